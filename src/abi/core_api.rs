@@ -1,0 +1,403 @@
+//! GL entry points other than the immediate-mode attributes: state, matrices, clears,
+//! queries, readback. Each converts C arguments and calls one Context method.
+
+use super::{gl, gl_or, read_array};
+use crate::enums::*;
+use crate::state::matrix::{from_column_major, frustum, ortho, rotation};
+use crate::state::query::StateValue;
+use crate::state::{invalid_value, Context, GlResult};
+use crate::types::*;
+use glam::{Mat4, Vec3};
+
+fn boolean(b: GLboolean) -> bool {
+    b != GL_FALSE
+}
+
+#[no_mangle]
+pub extern "C" fn glBegin(mode: GLenum) {
+    gl("glBegin", |c| c.begin(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glEnd() {
+    gl("glEnd", |c| c.end())
+}
+
+#[no_mangle]
+pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    gl("glEdgeFlag", |c| {
+        c.edge_flag(boolean(flag));
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `flag` is NULL or points to one GLboolean.
+#[no_mangle]
+pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    // SAFETY: the caller passes NULL or one readable value.
+    if let Some([f]) = unsafe { read_array::<_, 1>(flag) } {
+        glEdgeFlag(f)
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glMatrixMode(mode: GLenum) {
+    gl("glMatrixMode", |c| c.matrix_mode(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glLoadIdentity() {
+    gl("glLoadIdentity", |c| c.load_matrix(Mat4::IDENTITY))
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) };
+    gl("glLoadMatrixf", |c| {
+        matrix_arg(m).and_then(|m| c.load_matrix(m))
+    })
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) }.map(|m| m.map(|v| v as f32));
+    gl("glLoadMatrixd", |c| {
+        matrix_arg(m).and_then(|m| c.load_matrix(m))
+    })
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) };
+    gl("glMultMatrixf", |c| {
+        matrix_arg(m).and_then(|m| c.mult_matrix(m))
+    })
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values.
+#[no_mangle]
+pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) }.map(|m| m.map(|v| v as f32));
+    gl("glMultMatrixd", |c| {
+        matrix_arg(m).and_then(|m| c.mult_matrix(m))
+    })
+}
+
+/// A matrix argument; NULL is GL_INVALID_VALUE (softgl's choice; the spec has no NULL).
+fn matrix_arg(m: Option<[f32; 16]>) -> GlResult<Mat4> {
+    m.map(|m| from_column_major(&m))
+        .ok_or_else(|| invalid_value("the matrix pointer is NULL"))
+}
+
+#[no_mangle]
+pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+    gl("glRotatef", |c| c.mult_matrix(rotation(angle, x, y, z)))
+}
+
+#[no_mangle]
+pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    gl("glRotated", |c| {
+        c.mult_matrix(rotation(angle as f32, x as f32, y as f32, z as f32))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    gl("glTranslatef", |c| {
+        c.mult_matrix(Mat4::from_translation(Vec3::new(x, y, z)))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    glTranslatef(x as f32, y as f32, z as f32)
+}
+
+#[no_mangle]
+pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    gl("glScalef", |c| {
+        c.mult_matrix(Mat4::from_scale(Vec3::new(x, y, z)))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    glScalef(x as f32, y as f32, z as f32)
+}
+
+#[no_mangle]
+pub extern "C" fn glFrustum(
+    left: GLdouble,
+    right: GLdouble,
+    bottom: GLdouble,
+    top: GLdouble,
+    near_val: GLdouble,
+    far_val: GLdouble,
+) {
+    gl("glFrustum", |c| {
+        c.mult_checked(frustum(left, right, bottom, top, near_val, far_val))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glOrtho(
+    left: GLdouble,
+    right: GLdouble,
+    bottom: GLdouble,
+    top: GLdouble,
+    near_val: GLdouble,
+    far_val: GLdouble,
+) {
+    gl("glOrtho", |c| {
+        c.mult_checked(ortho(left, right, bottom, top, near_val, far_val))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPushMatrix() {
+    gl("glPushMatrix", Context::push_matrix)
+}
+
+#[no_mangle]
+pub extern "C" fn glPopMatrix() {
+    gl("glPopMatrix", Context::pop_matrix)
+}
+
+#[no_mangle]
+pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    gl("glViewport", |c| c.viewport(x, y, width, height))
+}
+
+#[no_mangle]
+pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    gl("glScissor", |c| c.scissor(x, y, width, height))
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
+    gl("glDepthRange", |c| c.depth_range(near_val, far_val))
+}
+
+#[no_mangle]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    gl("glClear", |c| c.clear(mask))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    gl("glClearColor", |c| c.clear_color([red, green, blue, alpha]))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearDepth(depth: GLclampd) {
+    gl("glClearDepth", |c| c.clear_depth(depth))
+}
+
+#[no_mangle]
+pub extern "C" fn glClearStencil(s: GLint) {
+    gl("glClearStencil", |c| c.clear_stencil(s))
+}
+
+#[no_mangle]
+pub extern "C" fn glEnable(cap: GLenum) {
+    gl("glEnable", |c| c.enable(cap, true))
+}
+
+#[no_mangle]
+pub extern "C" fn glDisable(cap: GLenum) {
+    gl("glDisable", |c| c.enable(cap, false))
+}
+
+#[no_mangle]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    gl("glIsEnabled", |c| c.is_enabled(cap).map(GLboolean::from))
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    gl("glDepthFunc", |c| c.depth_func(func))
+}
+
+#[no_mangle]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    gl("glDepthMask", |c| c.depth_mask(boolean(flag)))
+}
+
+#[no_mangle]
+pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
+    gl("glColorMask", |c| {
+        c.color_mask([red, green, blue, alpha].map(boolean))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    gl("glCullFace", |c| c.cull_face(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    gl("glFrontFace", |c| c.front_face(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    gl("glShadeModel", |c| c.shade_model(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glPointSize(size: GLfloat) {
+    gl("glPointSize", |c| c.point_size(size))
+}
+
+#[no_mangle]
+pub extern "C" fn glLineWidth(width: GLfloat) {
+    gl("glLineWidth", |c| c.line_width(width))
+}
+
+#[no_mangle]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    gl("glHint", |c| c.hint(target, mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glFlush() {
+    gl("glFlush", Context::flush)
+}
+
+#[no_mangle]
+pub extern "C" fn glFinish() {
+    gl("glFinish", Context::flush)
+}
+
+#[no_mangle]
+pub extern "C" fn glGetError() -> GLenum {
+    gl_or("glGetError", GL_NO_ERROR, |c| {
+        if c.immediate.is_open() {
+            // The spec: GL_INVALID_OPERATION inside glBegin/glEnd, returning 0.
+            c.outside_begin_end().map(|_| 0)
+        } else {
+            Ok(c.take_error())
+        }
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    gl_or("glGetString", std::ptr::null(), |c| {
+        c.string(name).map(|s| s.as_ptr() as *const GLubyte)
+    })
+}
+
+/// Writes a queried value into `params` with `convert`.
+///
+/// # Safety
+/// `params` is NULL or has room for every value of the queried pname.
+unsafe fn write_values<T>(
+    name: &'static str,
+    pname: GLenum,
+    params: *mut T,
+    convert: impl Fn(&StateValue) -> Vec<T>,
+) {
+    gl(name, |c| {
+        c.outside_begin_end()?;
+        let value = c.query(pname)?;
+        if !params.is_null() {
+            for (i, v) in convert(&value).into_iter().enumerate() {
+                // SAFETY: params has room for the pname's values (caller contract).
+                unsafe { params.add(i).write_unaligned(v) };
+            }
+        }
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        write_values("glGetBooleanv", pname, params, |v| {
+            v.as_booleans().map(GLboolean::from).collect()
+        })
+    }
+}
+
+/// # Safety
+/// `params` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        write_values("glGetIntegerv", pname, params, |v| {
+            v.as_integers().collect()
+        })
+    }
+}
+
+/// # Safety
+/// `params` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        write_values("glGetFloatv", pname, params, |v| {
+            v.values.iter().map(|&x| x as f32).collect()
+        })
+    }
+}
+
+/// # Safety
+/// `params` is NULL or has room for every value of `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
+    // SAFETY: forwarded caller contract.
+    unsafe { write_values("glGetDoublev", pname, params, |v| v.values.clone()) }
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    gl("glPixelStorei", |c| c.pixel_store(pname, param.into()))
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    gl("glPixelStoref", |c| c.pixel_store(pname, param.into()))
+}
+
+/// # Safety
+/// `pixels` is NULL or has room for the packed image the pack state describes.
+#[no_mangle]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *mut GLvoid,
+) {
+    gl("glReadPixels", |c| {
+        let size = c.read_pixels_size(width, height, format, ty)?;
+        if size == 0 || pixels.is_null() {
+            return Ok(());
+        }
+        // SAFETY: the caller provides `size` writable bytes, the size the spec's pack
+        // rules give for these arguments.
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
+        c.read_pixels(x, y, width, height, format, ty, dst)
+    })
+}

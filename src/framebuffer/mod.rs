@@ -1,0 +1,153 @@
+//! The buffers a context draws into: RGBA8 colour, an optional depth buffer of 16, 24 or
+//! 32 bits, an optional 8-bit stencil buffer. Row 0 is the bottom row (GL window
+//! coordinates). The window system (OSMesa, GLX) copies colour to its own memory and
+//! format at presentation points; the core never sees foreign memory.
+
+/// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`.
+#[derive(Clone, Debug)]
+pub struct DepthBuffer {
+    pub bits: u32,
+    pub values: Vec<u32>,
+}
+
+impl DepthBuffer {
+    /// The largest storable value, which z = 1.0 maps to.
+    pub fn max_value(&self) -> u32 {
+        max_depth_value(self.bits)
+    }
+
+    /// The stored value of window depth `z` (clamped to [0, 1]).
+    pub fn quantize(&self, z: f32) -> u32 {
+        quantize_depth(z, self.bits)
+    }
+}
+
+pub fn max_depth_value(bits: u32) -> u32 {
+    if bits >= 32 {
+        u32::MAX
+    } else {
+        (1u32 << bits) - 1
+    }
+}
+
+/// `round(clamp(z, 0, 1) * (2^bits - 1))`, computed in f64 so 24- and 32-bit values are exact.
+pub fn quantize_depth(z: f32, bits: u32) -> u32 {
+    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    (z as f64 * max_depth_value(bits) as f64).round() as u32
+}
+
+/// The buffers of one drawable. Sizes are fixed at creation; a resize makes a new one.
+#[derive(Clone, Debug)]
+pub struct Framebuffer {
+    pub width: usize,
+    pub height: usize,
+    pub color: Vec<[u8; 4]>,
+    pub depth: Option<DepthBuffer>,
+    pub stencil: Option<Vec<u8>>,
+}
+
+impl Framebuffer {
+    /// A framebuffer of `width`×`height` with the given depth and stencil bits (0 = none).
+    /// Returns None when the size overflows memory arithmetic.
+    pub fn new(width: usize, height: usize, depth_bits: u32, stencil_bits: u32) -> Option<Self> {
+        let pixels = width.checked_mul(height)?;
+        pixels.checked_mul(8)?;
+        Some(Framebuffer {
+            width,
+            height,
+            color: vec![[0, 0, 0, 0]; pixels],
+            depth: (depth_bits > 0).then(|| DepthBuffer {
+                bits: depth_bits.min(32),
+                values: vec![0; pixels],
+            }),
+            stencil: (stencil_bits > 0).then(|| vec![0; pixels]),
+        })
+    }
+
+    pub fn depth_bits(&self) -> u32 {
+        self.depth.as_ref().map_or(0, |d| d.bits)
+    }
+
+    pub fn stencil_bits(&self) -> u32 {
+        if self.stencil.is_some() {
+            8
+        } else {
+            0
+        }
+    }
+
+    /// Index of pixel (x, y); callers guarantee 0 <= x < width, 0 <= y < height.
+    #[inline]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        y * self.width + x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_quantization() {
+        assert_eq!(quantize_depth(1.0, 24), 0xFF_FFFF);
+        assert_eq!(quantize_depth(0.5, 16), 32768);
+        assert_eq!(quantize_depth(-3.0, 24), 0);
+        assert_eq!(quantize_depth(f32::NAN, 24), 0);
+        assert_eq!(quantize_depth(1.0, 32), u32::MAX);
+    }
+
+    #[test]
+    fn huge_sizes_are_refused() {
+        assert!(Framebuffer::new(usize::MAX, 2, 24, 8).is_none());
+    }
+}
+
+/// What glClear writes, with the masks that limit it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClearValues {
+    pub color: Option<([u8; 4], [bool; 4])>,
+    pub depth: Option<f64>,
+    pub stencil: Option<(u8, u8)>,
+}
+
+impl Framebuffer {
+    /// Clears the pixels x0..x1 × y0..y1 (already clipped to the framebuffer).
+    pub fn clear(&mut self, (x0, y0, x1, y1): (usize, usize, usize, usize), values: &ClearValues) {
+        let width = self.width;
+        let rows = || (y0..y1).map(move |y| y * width + x0..y * width + x1);
+        if let Some((color, mask)) = values.color {
+            for row in rows() {
+                if mask == [true; 4] {
+                    self.color[row].fill(color);
+                } else {
+                    for pixel in &mut self.color[row] {
+                        for c in 0..4 {
+                            if mask[c] {
+                                pixel[c] = color[c];
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        if let (Some(z), Some(depth)) = (values.depth, self.depth.as_mut()) {
+            let value = (z.clamp(0.0, 1.0) * max_depth_value(depth.bits) as f64).round() as u32;
+            for row in rows() {
+                depth.values[row].fill(value);
+            }
+        }
+        if let (Some((value, mask)), Some(stencil)) = (values.stencil, self.stencil.as_mut()) {
+            for row in rows() {
+                for s in &mut stencil[row] {
+                    *s = (*s & !mask) | (value & mask);
+                }
+            }
+        }
+    }
+}
+
+/// A window system's destination for finished frames: glFlush / glFinish (and the window
+/// system's own flush points) hand it the framebuffer.
+pub trait Presenter: Send {
+    fn present(&mut self, fb: &Framebuffer);
+}

@@ -1,0 +1,204 @@
+//! Clipping in homogeneous clip space against the six planes of the view volume
+//! (−w ≤ x, y, z ≤ w). Polygons use Sutherland–Hodgman, lines Liang–Barsky, points are
+//! kept or dropped whole. A new vertex on an edge is always computed from the edge's
+//! inside end toward its outside end, so two polygons sharing an edge get bit-identical
+//! new vertices and no crack opens between them.
+
+/// A vertex in clip space with the attributes that are interpolated at new vertices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClipVertex {
+    pub pos: [f32; 4],
+    pub color: [f32; 4],
+}
+
+impl ClipVertex {
+    /// The vertex `t` of the way from `self` to `other`.
+    fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
+        let mix = |a: [f32; 4], b: [f32; 4]| [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t);
+        ClipVertex {
+            pos: mix(self.pos, other.pos),
+            color: mix(self.color, other.color),
+        }
+    }
+
+    /// Signed distance to plane `plane` (0..6: −x, +x, −y, +y, −z, +z); inside when ≥ 0.
+    /// NaN compares as outside.
+    #[inline]
+    fn distance(&self, plane: usize) -> f32 {
+        let [x, y, z, w] = self.pos;
+        match plane {
+            0 => w + x,
+            1 => w - x,
+            2 => w + y,
+            3 => w - y,
+            4 => w + z,
+            _ => w - z,
+        }
+    }
+
+    /// One bit per plane the vertex is outside of.
+    #[inline]
+    pub fn outcode(&self) -> u8 {
+        (0..6).fold(0, |code, plane| {
+            // `!(d >= 0)` puts NaN outside.
+            code | (u8::from(!(self.distance(plane) >= 0.0)) << plane)
+        })
+    }
+}
+
+/// The point on edge (inside, outside) where it crosses `plane`.
+fn intersect(inside: &ClipVertex, outside: &ClipVertex, plane: usize) -> ClipVertex {
+    let (di, do_) = (inside.distance(plane), outside.distance(plane));
+    inside.lerp(outside, di / (di - do_))
+}
+
+/// Clips a convex polygon (dropped whole if a coordinate is not finite); `out` receives the clipped polygon (empty when nothing is left).
+/// `scratch` is reused working storage.
+pub fn clip_polygon(
+    polygon: &[ClipVertex],
+    out: &mut Vec<ClipVertex>,
+    scratch: &mut Vec<ClipVertex>,
+) {
+    out.clear();
+    if polygon.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
+        return;
+    }
+    out.extend_from_slice(polygon);
+    let union = polygon.iter().fold(0, |c, v| c | v.outcode());
+    for plane in (0..6).filter(|p| union & (1 << p) != 0) {
+        std::mem::swap(out, scratch);
+        out.clear();
+        let n = scratch.len();
+        for i in 0..n {
+            let (cur, next) = (&scratch[i], &scratch[(i + 1) % n]);
+            let (cur_in, next_in) = (cur.distance(plane) >= 0.0, next.distance(plane) >= 0.0);
+            if cur_in {
+                out.push(*cur);
+            }
+            match (cur_in, next_in) {
+                (true, false) => out.push(intersect(cur, next, plane)),
+                (false, true) => out.push(intersect(next, cur, plane)),
+                _ => {}
+            }
+        }
+        if out.len() < 3 {
+            out.clear();
+            return;
+        }
+    }
+}
+
+/// Clips a segment; None when it lies wholly outside.
+pub fn clip_line(a: &ClipVertex, b: &ClipVertex) -> Option<(ClipVertex, ClipVertex)> {
+    let (ca, cb) = (a.outcode(), b.outcode());
+    if ca & cb != 0 {
+        return None;
+    }
+    if ca | cb == 0 {
+        return Some((*a, *b));
+    }
+    let (mut t_in, mut t_out) = (0.0f32, 1.0f32);
+    for plane in 0..6 {
+        let (da, db) = (a.distance(plane), b.distance(plane));
+        if !(da >= 0.0) && !(db >= 0.0) {
+            return None;
+        }
+        if !(da >= 0.0) {
+            t_in = t_in.max(da / (da - db));
+        } else if !(db >= 0.0) {
+            t_out = t_out.min(da / (da - db));
+        }
+    }
+    if !(t_in <= t_out) {
+        return None;
+    }
+    // Each new end is computed from the original inside-or-not end nearest to it.
+    let start = if ca == 0 { *a } else { a.lerp(b, t_in) };
+    let end = if cb == 0 { *b } else { a.lerp(b, t_out) };
+    Some((start, end))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
+        ClipVertex {
+            pos: [x, y, z, w],
+            color: [x, y, 0.0, 1.0],
+        }
+    }
+
+    fn clip(poly: &[ClipVertex]) -> Vec<ClipVertex> {
+        let (mut out, mut scratch) = (Vec::new(), Vec::new());
+        clip_polygon(poly, &mut out, &mut scratch);
+        out
+    }
+
+    #[test]
+    fn inside_triangle_is_untouched() {
+        let t = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(0.5, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        ];
+        assert_eq!(clip(&t), t.to_vec());
+    }
+
+    #[test]
+    fn triangle_crossing_right_plane_gets_interpolated_vertices() {
+        let t = [
+            v(0.0, 0.0, 0.0, 1.0),
+            v(3.0, 0.0, 0.0, 1.0),
+            v(0.0, 0.5, 0.0, 1.0),
+        ];
+        let out = clip(&t);
+        assert_eq!(out.len(), 4);
+        assert!(out.iter().all(|p| p.pos[0] <= 1.0 + 1e-6));
+        let on_plane: Vec<_> = out
+            .iter()
+            .filter(|p| (p.pos[0] - 1.0).abs() < 1e-6)
+            .collect();
+        assert_eq!(on_plane.len(), 2);
+        // colour.r tracks x, interpolated along with it.
+        assert!(on_plane.iter().all(|p| (p.color[0] - 1.0).abs() < 1e-6));
+    }
+
+    #[test]
+    fn behind_the_eye_and_nan_are_removed() {
+        let t = [
+            v(0.0, 0.0, 0.0, -1.0),
+            v(0.1, 0.0, 0.0, -1.0),
+            v(0.0, 0.1, 0.0, -1.0),
+        ];
+        assert!(clip(&t).is_empty());
+        let n = [
+            v(f32::NAN, 0.0, 0.0, 1.0),
+            v(0.1, 0.0, 0.0, 1.0),
+            v(0.0, 0.1, 0.0, 1.0),
+        ];
+        assert!(clip(&n).is_empty());
+    }
+
+    #[test]
+    fn shared_edge_new_vertices_are_identical() {
+        let (a, b) = (v(0.2, 0.3, 0.0, 1.0), v(4.0, -0.7, 0.0, 1.0));
+        let one = clip(&[a, b, v(0.0, 1.0, 0.0, 1.0)]);
+        let other = clip(&[b, a, v(0.5, -3.0, 0.0, 1.0)]);
+        let on_right = |p: &Vec<ClipVertex>| {
+            p.iter()
+                .filter(|q| (q.pos[0] - 1.0).abs() < 1e-5 && (-0.6..0.3).contains(&q.pos[1]))
+                .map(|q| q.pos)
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(on_right(&one), on_right(&other));
+    }
+
+    #[test]
+    fn lines() {
+        let (a, b) = (v(-2.0, 0.0, 0.0, 1.0), v(2.0, 0.0, 0.0, 1.0));
+        let (s, e) = clip_line(&a, &b).unwrap();
+        assert_eq!((s.pos[0], e.pos[0]), (-1.0, 1.0));
+        assert!(clip_line(&v(2.0, 0.0, 0.0, 1.0), &v(3.0, 0.0, 0.0, 1.0)).is_none());
+    }
+}

@@ -1,0 +1,255 @@
+//! Primitive assembly and the clip → divide → viewport → cull steps that feed the
+//! rasterizer. Primitives decompose into points, segments and triangles the way Mesa's
+//! draw module does (quads split along their 1–3 diagonal, polygons and fans from vertex
+//! 0), each carrying its provoking vertex for flat shading.
+
+pub mod clip;
+
+use crate::enums::*;
+use crate::fragment::FragmentOps;
+use crate::framebuffer::Framebuffer;
+use crate::raster::line::rasterize_line;
+use crate::raster::point::rasterize_point;
+use crate::raster::triangle::TriangleSetup;
+use crate::raster::{ClipRect, Fragment, RasterVertex};
+use crate::types::GLenum;
+use clip::{clip_line, clip_polygon, ClipVertex};
+
+/// The ten glBegin modes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Points,
+    Lines,
+    LineLoop,
+    LineStrip,
+    Triangles,
+    TriangleStrip,
+    TriangleFan,
+    Quads,
+    QuadStrip,
+    Polygon,
+}
+
+impl Mode {
+    pub fn from_gl(mode: GLenum) -> Option<Self> {
+        Some(match mode {
+            GL_POINTS => Mode::Points,
+            GL_LINES => Mode::Lines,
+            GL_LINE_LOOP => Mode::LineLoop,
+            GL_LINE_STRIP => Mode::LineStrip,
+            GL_TRIANGLES => Mode::Triangles,
+            GL_TRIANGLE_STRIP => Mode::TriangleStrip,
+            GL_TRIANGLE_FAN => Mode::TriangleFan,
+            GL_QUADS => Mode::Quads,
+            GL_QUAD_STRIP => Mode::QuadStrip,
+            GL_POLYGON => Mode::Polygon,
+            _ => return None,
+        })
+    }
+}
+
+/// Which faces glCullFace removes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CullFace {
+    Front,
+    Back,
+    FrontAndBack,
+}
+
+/// The viewport transform: window = ndc · scale + translate (per axis, z into the depth range).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewportTransform {
+    pub scale: [f32; 3],
+    pub translate: [f32; 3],
+}
+
+impl ViewportTransform {
+    pub fn new(x: i32, y: i32, width: i32, height: i32, near: f64, far: f64) -> Self {
+        let (hw, hh) = (width as f32 * 0.5, height as f32 * 0.5);
+        ViewportTransform {
+            scale: [hw, hh, ((far - near) * 0.5) as f32],
+            translate: [x as f32 + hw, y as f32 + hh, ((far + near) * 0.5) as f32],
+        }
+    }
+
+    /// Perspective divide and viewport transform of one clipped vertex.
+    fn project(&self, v: &ClipVertex) -> RasterVertex {
+        let inv_w = 1.0 / v.pos[3];
+        let window = |i: usize| v.pos[i] * inv_w * self.scale[i] + self.translate[i];
+        RasterVertex {
+            pos: [window(0), window(1), window(2), inv_w],
+            color: v.color,
+        }
+    }
+}
+
+/// Everything the primitive and later stages need for one draw, validated once.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawState {
+    pub viewport: ViewportTransform,
+    /// Pixels fragments may land on: framebuffer ∩ scissor.
+    pub clip_rect: ClipRect,
+    /// `clip_rect` ∩ viewport, for triangles (whose geometry is clipped to the viewport).
+    pub triangle_rect: ClipRect,
+    pub cull: Option<CullFace>,
+    pub front_face_ccw: bool,
+    pub flat: bool,
+    pub point_size: f32,
+    pub line_width: f32,
+    pub ops: FragmentOps,
+}
+
+/// Reusable buffers for one draw.
+#[derive(Default)]
+struct Scratch {
+    polygon: Vec<ClipVertex>,
+    clipped: Vec<ClipVertex>,
+    work: Vec<ClipVertex>,
+}
+
+/// Draws the vertices of one glBegin/glEnd (clip coordinates) with `mode`.
+/// Incomplete primitives (a lone vertex of GL_LINES, ...) are dropped as the spec says.
+pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Framebuffer) {
+    let n = vertices.len();
+    let mut scratch = Scratch::default();
+    let mut emit = |f: &Fragment| state.ops.process(fb, f);
+    let mut segment = |a: usize, b: usize, provoking: usize| {
+        draw_segment(
+            &vertices[a],
+            &vertices[b],
+            &vertices[provoking],
+            state,
+            &mut emit,
+        )
+    };
+    match mode {
+        Mode::Points => {
+            for v in vertices {
+                if v.outcode() == 0 {
+                    let p = state.viewport.project(v);
+                    rasterize_point(&p, state.point_size, &state.clip_rect, &mut |f| {
+                        state.ops.process(fb, f)
+                    });
+                }
+            }
+            return;
+        }
+        Mode::Lines => (0..n / 2).for_each(|i| segment(2 * i, 2 * i + 1, 2 * i + 1)),
+        Mode::LineStrip | Mode::LineLoop if n >= 2 => {
+            (0..n - 1).for_each(|i| segment(i, i + 1, i + 1));
+            if mode == Mode::LineLoop {
+                segment(n - 1, 0, 0);
+            }
+        }
+        Mode::LineStrip | Mode::LineLoop => {}
+        _ => {
+            let mut triangle = |a: usize, b: usize, c: usize, provoking: usize| {
+                let v = [&vertices[a], &vertices[b], &vertices[c]];
+                draw_triangle(v, &vertices[provoking], state, &mut scratch, fb)
+            };
+            match mode {
+                Mode::Triangles => (0..n / 3).for_each(|i| {
+                    triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2);
+                }),
+                Mode::TriangleStrip => (0..n.saturating_sub(2)).for_each(|i| {
+                    if i % 2 == 0 {
+                        triangle(i, i + 1, i + 2, i + 2)
+                    } else {
+                        triangle(i + 1, i, i + 2, i + 2)
+                    }
+                }),
+                Mode::TriangleFan => {
+                    (0..n.saturating_sub(2)).for_each(|i| triangle(0, i + 1, i + 2, i + 2))
+                }
+                Mode::Quads => (0..n / 4).for_each(|i| {
+                    let q = 4 * i;
+                    triangle(q, q + 1, q + 3, q + 3);
+                    triangle(q + 1, q + 2, q + 3, q + 3);
+                }),
+                Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
+                    let q = 2 * i;
+                    triangle(q + 2, q, q + 3, q + 3);
+                    triangle(q, q + 1, q + 3, q + 3);
+                }),
+                Mode::Polygon => {
+                    (0..n.saturating_sub(2)).for_each(|i| triangle(i + 1, i + 2, 0, 0))
+                }
+                _ => unreachable!("point and line modes are handled above"),
+            }
+        }
+    }
+}
+
+/// `v` with the provoking vertex's colour when shading is flat.
+fn shaded(v: &ClipVertex, provoking: &ClipVertex, flat: bool) -> ClipVertex {
+    if flat {
+        ClipVertex {
+            color: provoking.color,
+            ..*v
+        }
+    } else {
+        *v
+    }
+}
+
+fn draw_segment(
+    a: &ClipVertex,
+    b: &ClipVertex,
+    provoking: &ClipVertex,
+    state: &DrawState,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    let (a, b) = (
+        shaded(a, provoking, state.flat),
+        shaded(b, provoking, state.flat),
+    );
+    if let Some((a, b)) = clip_line(&a, &b) {
+        let (pa, pb) = (state.viewport.project(&a), state.viewport.project(&b));
+        rasterize_line(&pa, &pb, state.line_width, &state.clip_rect, emit);
+    }
+}
+
+fn draw_triangle(
+    v: [&ClipVertex; 3],
+    provoking: &ClipVertex,
+    state: &DrawState,
+    scratch: &mut Scratch,
+    fb: &mut Framebuffer,
+) {
+    if state.cull == Some(CullFace::FrontAndBack) {
+        return;
+    }
+    let codes = v.map(|v| v.outcode());
+    if codes[0] & codes[1] & codes[2] != 0 {
+        return;
+    }
+    scratch.polygon.clear();
+    scratch
+        .polygon
+        .extend(v.iter().map(|v| shaded(v, provoking, state.flat)));
+    if codes[0] | codes[1] | codes[2] != 0 {
+        clip_polygon(&scratch.polygon, &mut scratch.clipped, &mut scratch.work);
+        std::mem::swap(&mut scratch.polygon, &mut scratch.clipped);
+    }
+    let projected: Vec<RasterVertex> = scratch
+        .polygon
+        .iter()
+        .filter(|v| v.pos[3] > 0.0)
+        .map(|v| state.viewport.project(v))
+        .collect();
+    for i in 1..projected.len().saturating_sub(1) {
+        let Some(setup) = TriangleSetup::new([&projected[0], &projected[i], &projected[i + 1]])
+        else {
+            continue;
+        };
+        let front = setup.is_counter_clockwise() == state.front_face_ccw;
+        let culled = match state.cull {
+            Some(CullFace::Front) => front,
+            Some(CullFace::Back) => !front,
+            _ => false,
+        };
+        if !culled {
+            setup.rasterize(&state.triangle_rect, &mut |f| state.ops.process(fb, f));
+        }
+    }
+}

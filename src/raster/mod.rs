@@ -1,0 +1,58 @@
+//! Rasterization: window-space primitives to fragments, following llvmpipe's conventions
+//! (DESIGN.md, "Rules that decide pixels"): vertex positions snap to 1/256 pixel, pixel
+//! centres at +½, a centre exactly on a left or bottom edge is drawn. Attributes are plane
+//! equations evaluated at pixel centres; colour is perspective-correct, depth linear.
+
+pub mod line;
+pub mod point;
+pub mod triangle;
+
+/// A vertex after clipping, perspective divide and viewport transform.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterVertex {
+    /// Window x, y (pixels, origin bottom-left, pixel centres at +0.5), window z in [0,1],
+    /// and 1/w_clip.
+    pub pos: [f32; 4],
+    /// RGBA colour in [0,1] (already clamped; for flat shading all vertices already carry
+    /// the provoking colour).
+    pub color: [f32; 4],
+}
+
+/// One fragment produced by rasterization.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fragment {
+    pub x: i32,
+    pub y: i32,
+    /// Window depth in [0,1].
+    pub z: f32,
+    pub color: [f32; 4],
+}
+
+/// Half-open pixel rectangle fragments must lie in (framebuffer ∩ scissor);
+/// x0 <= x < x1, y0 <= y < y1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClipRect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+impl ClipRect {
+    pub fn is_empty(&self) -> bool {
+        self.x0 >= self.x1 || self.y0 >= self.y1
+    }
+}
+
+/// Sub-pixel precision of vertex positions (GL_SUBPIXEL_BITS).
+pub const SUBPIXEL_BITS: u32 = 8;
+pub const FIXED_ONE: f32 = (1 << SUBPIXEL_BITS) as f32;
+
+/// A window coordinate in fixed point, relative to pixel centres (llvmpipe subtracts the
+/// half-pixel offset before snapping, so pixel (i, j) samples at fixed (i·256, j·256)).
+/// Rounds half to even like `lrintf`. Out-of-range values saturate; clipping keeps real
+/// coordinates far inside the range.
+#[inline]
+pub fn snap(coord: f32) -> i64 {
+    ((coord - 0.5) * FIXED_ONE).round_ties_even() as i64
+}

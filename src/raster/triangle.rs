@@ -1,0 +1,221 @@
+//! Triangle setup and scan conversion. Coverage is decided exactly, in integer fixed point
+//! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
+
+use super::{snap, ClipRect, Fragment, RasterVertex, FIXED_ONE};
+
+/// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
+#[derive(Clone, Copy, Debug)]
+struct Plane {
+    a0: f32,
+    dadx: f32,
+    dady: f32,
+}
+
+/// One edge function E(p) = dx·(py − ay) − dy·(px − ax) in fixed point; a pixel is inside
+/// when E + bias > 0, the bias of 1 drawing centres exactly on left and bottom edges.
+#[derive(Clone, Copy, Debug)]
+struct Edge {
+    dx: i64,
+    dy: i64,
+    ax: i64,
+    ay: i64,
+    bias: i64,
+}
+
+impl Edge {
+    fn new(a: (i64, i64), b: (i64, i64)) -> Self {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        // Counter-clockwise winding: left edges run downward, bottom edges run rightward.
+        let inclusive = dy < 0 || (dy == 0 && dx > 0);
+        Edge {
+            dx,
+            dy,
+            ax: a.0,
+            ay: a.1,
+            bias: i64::from(inclusive),
+        }
+    }
+
+    #[inline]
+    fn at(&self, px: i64, py: i64) -> i64 {
+        self.dx * (py - self.ay) - self.dy * (px - self.ax) + self.bias
+    }
+}
+
+/// A triangle ready to rasterize; built only for triangles of non-zero fixed-point area.
+#[derive(Clone, Debug)]
+pub struct TriangleSetup {
+    edges: [Edge; 3],
+    min: (i64, i64),
+    max: (i64, i64),
+    counter_clockwise: bool,
+    origin: (f32, f32),
+    z: Plane,
+    inv_w: Plane,
+    /// colour·(1/w) planes, for perspective-correct colour.
+    color: [Plane; 4],
+}
+
+impl TriangleSetup {
+    /// Sets up the triangle, or None when it is degenerate (zero area after snapping) or a
+    /// coordinate is not finite.
+    pub fn new(v: [&RasterVertex; 3]) -> Option<Self> {
+        if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
+            return None;
+        }
+        let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].pos[0]), snap(v[i].pos[1])));
+        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+        if area == 0 {
+            return None;
+        }
+        let counter_clockwise = area > 0;
+        let (p0, p1, p2) = if counter_clockwise {
+            (p[0], p[1], p[2])
+        } else {
+            (p[0], p[2], p[1])
+        };
+        let edges = [Edge::new(p0, p1), Edge::new(p1, p2), Edge::new(p2, p0)];
+        let min = (p0.0.min(p1.0).min(p2.0), p0.1.min(p1.1).min(p2.1));
+        let max = (p0.0.max(p1.0).max(p2.0), p0.1.max(p1.1).max(p2.1));
+
+        // Attribute planes from the float positions, relative to vertex 0.
+        let (x0, y0) = (v[0].pos[0], v[0].pos[1]);
+        let (dx1, dy1) = (v[1].pos[0] - x0, v[1].pos[1] - y0);
+        let (dx2, dy2) = (v[2].pos[0] - x0, v[2].pos[1] - y0);
+        let det = dx1 * dy2 - dx2 * dy1;
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        let inv_det = 1.0 / det;
+        let plane = |a: [f32; 3]| {
+            let (da1, da2) = (a[1] - a[0], a[2] - a[0]);
+            Plane {
+                a0: a[0],
+                dadx: (da1 * dy2 - da2 * dy1) * inv_det,
+                dady: (da2 * dx1 - da1 * dx2) * inv_det,
+            }
+        };
+        let inv_w = [v[0].pos[3], v[1].pos[3], v[2].pos[3]];
+        let color = [0, 1, 2, 3].map(|c| {
+            plane([
+                v[0].color[c] * inv_w[0],
+                v[1].color[c] * inv_w[1],
+                v[2].color[c] * inv_w[2],
+            ])
+        });
+        Some(TriangleSetup {
+            edges,
+            min,
+            max,
+            counter_clockwise,
+            origin: (x0, y0),
+            z: plane([v[0].pos[2], v[1].pos[2], v[2].pos[2]]),
+            inv_w: plane(inv_w),
+            color,
+        })
+    }
+
+    /// Whether the vertices run counter-clockwise in window coordinates (y up).
+    pub fn is_counter_clockwise(&self) -> bool {
+        self.counter_clockwise
+    }
+
+    /// Calls `emit` for each covered pixel inside `clip`, bottom row first.
+    pub fn rasterize(&self, clip: &ClipRect, emit: &mut dyn FnMut(&Fragment)) {
+        let one = FIXED_ONE as i64;
+        // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
+        let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
+        let y_start = self.min.1.div_euclid(one) + i64::from(self.min.1.rem_euclid(one) != 0);
+        let x_start = x_start.max(clip.x0 as i64);
+        let y_start = y_start.max(clip.y0 as i64);
+        let x_end = (self.max.0.div_euclid(one) + 1).min(clip.x1 as i64);
+        let y_end = (self.max.1.div_euclid(one) + 1).min(clip.y1 as i64);
+        for py in y_start..y_end {
+            let fy = py * one;
+            let cy = py as f32 + 0.5 - self.origin.1;
+            for px in x_start..x_end {
+                let fx = px * one;
+                if self.edges.iter().any(|e| e.at(fx, fy) <= 0) {
+                    continue;
+                }
+                let cx = px as f32 + 0.5 - self.origin.0;
+                let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
+                let w = 1.0 / eval(&self.inv_w);
+                let color = self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0));
+                emit(&Fragment {
+                    x: px as i32,
+                    y: py as i32,
+                    z: eval(&self.z),
+                    color,
+                });
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32, y: f32) -> RasterVertex {
+        RasterVertex {
+            pos: [x, y, 0.5, 1.0],
+            color: [1.0, 0.5, 0.25, 1.0],
+        }
+    }
+
+    fn covered(v: [RasterVertex; 3]) -> Vec<(i32, i32)> {
+        let mut out = Vec::new();
+        if let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]]) {
+            let clip = ClipRect {
+                x0: -100,
+                y0: -100,
+                x1: 100,
+                y1: 100,
+            };
+            t.rasterize(&clip, &mut |f| out.push((f.x, f.y)));
+        }
+        out.sort();
+        out
+    }
+
+    #[test]
+    fn tie_rule_draws_left_and_bottom_edges() {
+        // Right triangle with its legs through pixel centres of column 0 and row 0.
+        let px = covered([vertex(0.5, 0.5), vertex(4.5, 0.5), vertex(0.5, 4.5)]);
+        assert!(
+            px.contains(&(0, 0)),
+            "bottom-left corner on both inclusive edges"
+        );
+        assert!(px.contains(&(3, 0)), "bottom edge drawn");
+        assert!(
+            !px.contains(&(4, 0)),
+            "corner on the hypotenuse (a right edge)"
+        );
+        assert!(px.contains(&(0, 3)));
+    }
+
+    #[test]
+    fn shared_edge_covers_each_pixel_once() {
+        let (a, b, c, d) = (
+            vertex(0.3, 0.1),
+            vertex(9.7, 1.2),
+            vertex(8.1, 9.9),
+            vertex(0.2, 7.7),
+        );
+        let mut all = covered([a, b, c]);
+        all.extend(covered([a, c, d]));
+        let n = all.len();
+        all.sort();
+        all.dedup();
+        assert_eq!(n, all.len(), "a pixel was hit twice");
+        // Winding does not change coverage.
+        assert_eq!(covered([a, b, c]), covered([a, c, b]));
+    }
+
+    #[test]
+    fn degenerate_and_non_finite_triangles_are_dropped() {
+        assert!(covered([vertex(0.0, 0.0), vertex(1.0, 1.0), vertex(2.0, 2.0)]).is_empty());
+        assert!(covered([vertex(f32::NAN, 0.0), vertex(1.0, 9.0), vertex(9.0, 2.0)]).is_empty());
+    }
+}

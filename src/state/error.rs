@@ -1,0 +1,56 @@
+//! GL errors as values. Core methods return [`GlResult`]; the C boundary records the first
+//! error of a context until `glGetError` reads it, and prints each one under `SOFTGL_DEBUG=1`.
+
+use crate::enums::*;
+use crate::types::GLenum;
+use std::borrow::Cow;
+
+/// One GL error: the code the spec names and a sentence saying why, for `SOFTGL_DEBUG`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GlError {
+    pub code: GLenum,
+    pub reason: Cow<'static, str>,
+}
+
+pub type GlResult<T = ()> = Result<T, GlError>;
+
+impl GlError {
+    pub fn new(code: GLenum, reason: impl Into<Cow<'static, str>>) -> Self {
+        GlError {
+            code,
+            reason: reason.into(),
+        }
+    }
+
+    /// The spec's name of the error code.
+    pub fn code_name(&self) -> &'static str {
+        match self.code {
+            GL_INVALID_ENUM => "GL_INVALID_ENUM",
+            GL_INVALID_VALUE => "GL_INVALID_VALUE",
+            GL_INVALID_OPERATION => "GL_INVALID_OPERATION",
+            GL_STACK_OVERFLOW => "GL_STACK_OVERFLOW",
+            GL_STACK_UNDERFLOW => "GL_STACK_UNDERFLOW",
+            GL_OUT_OF_MEMORY => "GL_OUT_OF_MEMORY",
+            _ => "GL error",
+        }
+    }
+}
+
+pub fn invalid_enum(reason: impl Into<Cow<'static, str>>) -> GlError {
+    GlError::new(GL_INVALID_ENUM, reason)
+}
+
+pub fn invalid_value(reason: impl Into<Cow<'static, str>>) -> GlError {
+    GlError::new(GL_INVALID_VALUE, reason)
+}
+
+pub fn invalid_operation(reason: impl Into<Cow<'static, str>>) -> GlError {
+    GlError::new(GL_INVALID_OPERATION, reason)
+}
+
+/// `Err(GL_INVALID_ENUM)` naming the argument and its value in hex.
+pub fn bad_enum<T>(what: &str, value: GLenum) -> GlResult<T> {
+    Err(invalid_enum(format!(
+        "{what} 0x{value:04X} is not accepted"
+    )))
+}

@@ -1,0 +1,558 @@
+//! The Context: the GL state a program sets (as set), the framebuffer it draws into, and
+//! the GL commands that change state. Each command returns a [`GlResult`]; the C boundary
+//! records errors. Drawing commands live with their stage (`vertex/`), queries in `query`.
+
+pub mod caps;
+pub mod error;
+pub mod matrix;
+pub mod query;
+mod readback;
+
+use crate::enums::*;
+use crate::fragment::{CompareFunc, FragmentOps};
+use crate::framebuffer::Framebuffer;
+use crate::pixels::PixelStore;
+use crate::primitive::{CullFace, DrawState, ViewportTransform};
+use crate::raster::ClipRect;
+use crate::types::*;
+use crate::vertex::Immediate;
+use caps::Capabilities;
+pub use error::{bad_enum, invalid_enum, invalid_operation, invalid_value, GlError, GlResult};
+use glam::Mat4;
+use matrix::MatrixStack;
+
+/// GL_MAX_VIEWPORT_DIMS, as in Mesa.
+pub const MAX_VIEWPORT_SIZE: i32 = 16384;
+pub const MAX_MODELVIEW_STACK_DEPTH: usize = 32;
+pub const MAX_PROJECTION_STACK_DEPTH: usize = 32;
+pub const MAX_TEXTURE_STACK_DEPTH: usize = 10;
+
+/// The matrix stack glMatrixMode selects.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MatrixMode {
+    Modelview,
+    Projection,
+    Texture,
+}
+
+/// Current vertex attributes (glColor, glNormal, glTexCoord, glEdgeFlag).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Current {
+    pub color: [f32; 4],
+    pub normal: [f32; 3],
+    pub tex_coord: [f32; 4],
+    pub edge_flag: bool,
+    pub index: f32,
+}
+
+impl Default for Current {
+    fn default() -> Self {
+        Current {
+            color: [1.0; 4],
+            normal: [0.0, 0.0, 1.0],
+            tex_coord: [0.0, 0.0, 0.0, 1.0],
+            edge_flag: true,
+            index: 1.0,
+        }
+    }
+}
+
+/// The hints of glHint, as GL_FASTEST / GL_NICEST / GL_DONT_CARE.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hints {
+    pub perspective_correction: GLenum,
+    pub point_smooth: GLenum,
+    pub line_smooth: GLenum,
+    pub polygon_smooth: GLenum,
+    pub fog: GLenum,
+    pub generate_mipmap: GLenum,
+    pub texture_compression: GLenum,
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        Hints {
+            perspective_correction: GL_DONT_CARE,
+            point_smooth: GL_DONT_CARE,
+            line_smooth: GL_DONT_CARE,
+            polygon_smooth: GL_DONT_CARE,
+            fog: GL_DONT_CARE,
+            generate_mipmap: GL_DONT_CARE,
+            texture_compression: GL_DONT_CARE,
+        }
+    }
+}
+
+impl Hints {
+    fn slot(&mut self, target: GLenum) -> Option<&mut GLenum> {
+        Some(match target {
+            GL_PERSPECTIVE_CORRECTION_HINT => &mut self.perspective_correction,
+            GL_POINT_SMOOTH_HINT => &mut self.point_smooth,
+            GL_LINE_SMOOTH_HINT => &mut self.line_smooth,
+            GL_POLYGON_SMOOTH_HINT => &mut self.polygon_smooth,
+            GL_FOG_HINT => &mut self.fog,
+            GL_GENERATE_MIPMAP_HINT => &mut self.generate_mipmap,
+            GL_TEXTURE_COMPRESSION_HINT => &mut self.texture_compression,
+            _ => return None,
+        })
+    }
+}
+
+/// State as the program set it.
+#[derive(Clone, Debug)]
+pub struct State {
+    pub caps: Capabilities,
+    pub clear_color: [f32; 4],
+    pub clear_depth: f64,
+    pub clear_stencil: i32,
+    pub color_mask: [bool; 4],
+    pub depth_mask: bool,
+    pub depth_func: CompareFunc,
+    pub depth_range: [f64; 2],
+    pub viewport: [i32; 4],
+    pub scissor: [i32; 4],
+    pub cull_face: GLenum,
+    pub front_face: GLenum,
+    pub shade_model: GLenum,
+    pub point_size: f32,
+    pub line_width: f32,
+    pub hints: Hints,
+    pub matrix_mode: MatrixMode,
+    pub modelview: MatrixStack,
+    pub projection: MatrixStack,
+    pub texture_matrix: MatrixStack,
+    pub current: Current,
+    pub pack: PixelStore,
+    pub unpack: PixelStore,
+}
+
+impl State {
+    fn new(width: i32, height: i32) -> Self {
+        State {
+            caps: Capabilities::default(),
+            clear_color: [0.0; 4],
+            clear_depth: 1.0,
+            clear_stencil: 0,
+            color_mask: [true; 4],
+            depth_mask: true,
+            depth_func: CompareFunc::Less,
+            depth_range: [0.0, 1.0],
+            viewport: [0, 0, width, height],
+            scissor: [0, 0, width, height],
+            cull_face: GL_BACK,
+            front_face: GL_CCW,
+            shade_model: GL_SMOOTH,
+            point_size: 1.0,
+            line_width: 1.0,
+            hints: Hints::default(),
+            matrix_mode: MatrixMode::Modelview,
+            modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
+            projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
+            texture_matrix: MatrixStack::new(MAX_TEXTURE_STACK_DEPTH),
+            current: Current::default(),
+            pack: PixelStore::default(),
+            unpack: PixelStore::default(),
+        }
+    }
+
+    pub fn matrix_stack(&mut self) -> &mut MatrixStack {
+        match self.matrix_mode {
+            MatrixMode::Modelview => &mut self.modelview,
+            MatrixMode::Projection => &mut self.projection,
+            MatrixMode::Texture => &mut self.texture_matrix,
+        }
+    }
+}
+
+/// The visual a context renders with: bits of its depth, stencil and accumulation buffers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Visual {
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+    pub accum_bits: u32,
+}
+
+/// One GL context.
+pub struct Context {
+    pub state: State,
+    pub visual: Visual,
+    pub framebuffer: Framebuffer,
+    /// The open glBegin/glEnd, if any.
+    pub immediate: Immediate,
+    /// The first error not yet read by glGetError.
+    pub error: Option<GlError>,
+    /// Whether the viewport and scissor were initialised from the first drawable.
+    sized: bool,
+    /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
+    pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
+}
+
+impl Context {
+    pub fn new(visual: Visual) -> Self {
+        Context {
+            state: State::new(0, 0),
+            visual,
+            framebuffer: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
+                .expect("an empty framebuffer fits"),
+            immediate: Immediate::default(),
+            error: None,
+            sized: false,
+            presenter: None,
+        }
+    }
+
+    /// Attaches a framebuffer of the given size (made current on a drawable). Keeps the
+    /// contents when the size is unchanged. The first time, viewport and scissor become
+    /// the whole drawable, as the spec says.
+    pub fn resize(&mut self, width: usize, height: usize) -> bool {
+        if self.framebuffer.width != width || self.framebuffer.height != height {
+            match Framebuffer::new(
+                width,
+                height,
+                self.visual.depth_bits,
+                self.visual.stencil_bits,
+            ) {
+                Some(fb) => self.framebuffer = fb,
+                None => return false,
+            }
+        }
+        if !self.sized {
+            let (w, h) = (width as i32, height as i32);
+            self.state.viewport = [0, 0, w.min(MAX_VIEWPORT_SIZE), h.min(MAX_VIEWPORT_SIZE)];
+            self.state.scissor = [0, 0, w, h];
+            self.sized = true;
+        }
+        true
+    }
+
+    /// Records `error` unless an earlier one is still unread.
+    pub fn record(&mut self, error: GlError) {
+        if self.error.is_none() {
+            self.error = Some(error);
+        }
+    }
+
+    /// glGetError: the first recorded error, cleared.
+    pub fn take_error(&mut self) -> GLenum {
+        self.error.take().map_or(GL_NO_ERROR, |e| e.code)
+    }
+
+    /// GL_INVALID_OPERATION between glBegin and glEnd, where most commands are not allowed.
+    pub fn outside_begin_end(&self) -> GlResult {
+        if self.immediate.is_open() {
+            Err(invalid_operation("not allowed between glBegin and glEnd"))
+        } else {
+            Ok(())
+        }
+    }
+
+    pub fn enable(&mut self, cap: GLenum, on: bool) -> GlResult {
+        self.outside_begin_end()?;
+        if self.state.caps.set(cap, on) {
+            Ok(())
+        } else {
+            bad_enum("capability", cap)
+        }
+    }
+
+    pub fn is_enabled(&self, cap: GLenum) -> GlResult<bool> {
+        self.outside_begin_end()?;
+        match self.state.caps.get(cap) {
+            Some(on) => Ok(on),
+            None => bad_enum("capability", cap),
+        }
+    }
+
+    pub fn clear_color(&mut self, c: [f32; 4]) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.clear_color = c.map(|v| v.clamp(0.0, 1.0));
+        Ok(())
+    }
+
+    pub fn clear_depth(&mut self, depth: f64) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.clear_depth = depth.clamp(0.0, 1.0);
+        Ok(())
+    }
+
+    pub fn clear_stencil(&mut self, s: i32) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.clear_stencil = s;
+        Ok(())
+    }
+
+    pub fn color_mask(&mut self, mask: [bool; 4]) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.color_mask = mask;
+        Ok(())
+    }
+
+    pub fn depth_mask(&mut self, on: bool) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.depth_mask = on;
+        Ok(())
+    }
+
+    pub fn depth_func(&mut self, func: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.depth_func = CompareFunc::from_gl(func)
+            .ok_or_else(|| invalid_enum(format!("depth func 0x{func:04X}")))?;
+        Ok(())
+    }
+
+    pub fn depth_range(&mut self, near: f64, far: f64) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.depth_range = [near.clamp(0.0, 1.0), far.clamp(0.0, 1.0)];
+        Ok(())
+    }
+
+    pub fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        self.outside_begin_end()?;
+        if w < 0 || h < 0 {
+            return Err(invalid_value(format!("negative size {w}x{h}")));
+        }
+        self.state.viewport = [x, y, w.min(MAX_VIEWPORT_SIZE), h.min(MAX_VIEWPORT_SIZE)];
+        Ok(())
+    }
+
+    pub fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) -> GlResult {
+        self.outside_begin_end()?;
+        if w < 0 || h < 0 {
+            return Err(invalid_value(format!("negative size {w}x{h}")));
+        }
+        self.state.scissor = [x, y, w, h];
+        Ok(())
+    }
+
+    pub fn cull_face(&mut self, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        match mode {
+            GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => self.state.cull_face = mode,
+            _ => return bad_enum("cull face mode", mode),
+        }
+        Ok(())
+    }
+
+    pub fn front_face(&mut self, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        match mode {
+            GL_CW | GL_CCW => self.state.front_face = mode,
+            _ => return bad_enum("front face mode", mode),
+        }
+        Ok(())
+    }
+
+    pub fn shade_model(&mut self, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        match mode {
+            GL_FLAT | GL_SMOOTH => self.state.shade_model = mode,
+            _ => return bad_enum("shade model", mode),
+        }
+        Ok(())
+    }
+
+    pub fn point_size(&mut self, size: f32) -> GlResult {
+        self.outside_begin_end()?;
+        if !(size > 0.0) {
+            return Err(invalid_value(format!("point size {size} is not positive")));
+        }
+        self.state.point_size = size;
+        Ok(())
+    }
+
+    pub fn line_width(&mut self, width: f32) -> GlResult {
+        self.outside_begin_end()?;
+        if !(width > 0.0) {
+            return Err(invalid_value(format!("line width {width} is not positive")));
+        }
+        self.state.line_width = width;
+        Ok(())
+    }
+
+    pub fn hint(&mut self, target: GLenum, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        if !matches!(mode, GL_FASTEST | GL_NICEST | GL_DONT_CARE) {
+            return bad_enum("hint mode", mode);
+        }
+        match self.state.hints.slot(target) {
+            Some(slot) => *slot = mode,
+            None => return bad_enum("hint target", target),
+        }
+        Ok(())
+    }
+
+    pub fn matrix_mode(&mut self, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.matrix_mode = match mode {
+            GL_MODELVIEW => MatrixMode::Modelview,
+            GL_PROJECTION => MatrixMode::Projection,
+            GL_TEXTURE => MatrixMode::Texture,
+            _ => return bad_enum("matrix mode", mode),
+        };
+        Ok(())
+    }
+
+    pub fn push_matrix(&mut self) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.matrix_stack().push()
+    }
+
+    pub fn pop_matrix(&mut self) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.matrix_stack().pop()
+    }
+
+    pub fn load_matrix(&mut self, m: Mat4) -> GlResult {
+        self.outside_begin_end()?;
+        *self.state.matrix_stack().top_mut() = m;
+        Ok(())
+    }
+
+    pub fn mult_matrix(&mut self, m: Mat4) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.matrix_stack().multiply(&m);
+        Ok(())
+    }
+
+    /// Multiplies by a matrix that may be invalid (glOrtho, glFrustum).
+    pub fn mult_checked(&mut self, m: GlResult<Mat4>) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.matrix_stack().multiply(&m?);
+        Ok(())
+    }
+
+    pub fn pixel_store(&mut self, pname: GLenum, value: f64) -> GlResult {
+        self.outside_begin_end()?;
+        let int = value.round() as i32;
+        let is_pack = matches!(
+            pname,
+            GL_PACK_SWAP_BYTES
+                | GL_PACK_LSB_FIRST
+                | GL_PACK_ROW_LENGTH
+                | GL_PACK_SKIP_ROWS
+                | GL_PACK_SKIP_PIXELS
+                | GL_PACK_ALIGNMENT
+                | GL_PACK_SKIP_IMAGES
+                | GL_PACK_IMAGE_HEIGHT
+        );
+        let store = if is_pack {
+            &mut self.state.pack
+        } else {
+            &mut self.state.unpack
+        };
+        let non_negative = || {
+            if int < 0 {
+                Err(invalid_value(format!("value {int} is negative")))
+            } else {
+                Ok(int)
+            }
+        };
+        match pname {
+            GL_PACK_SWAP_BYTES | GL_UNPACK_SWAP_BYTES => store.swap_bytes = value != 0.0,
+            GL_PACK_LSB_FIRST | GL_UNPACK_LSB_FIRST => store.lsb_first = value != 0.0,
+            GL_PACK_ROW_LENGTH | GL_UNPACK_ROW_LENGTH => store.row_length = non_negative()?,
+            GL_PACK_SKIP_ROWS | GL_UNPACK_SKIP_ROWS => store.skip_rows = non_negative()?,
+            GL_PACK_SKIP_PIXELS | GL_UNPACK_SKIP_PIXELS => store.skip_pixels = non_negative()?,
+            GL_PACK_SKIP_IMAGES | GL_UNPACK_SKIP_IMAGES => store.skip_images = non_negative()?,
+            GL_PACK_IMAGE_HEIGHT | GL_UNPACK_IMAGE_HEIGHT => store.image_height = non_negative()?,
+            GL_PACK_ALIGNMENT | GL_UNPACK_ALIGNMENT => {
+                if !matches!(int, 1 | 2 | 4 | 8) {
+                    return Err(invalid_value(format!(
+                        "alignment {int} is not 1, 2, 4 or 8"
+                    )));
+                }
+                store.alignment = int
+            }
+            _ => return bad_enum("pixel store parameter", pname),
+        }
+        Ok(())
+    }
+
+    /// The state one draw needs, validated once before drawing.
+    pub fn draw_state(&self) -> DrawState {
+        let s = &self.state;
+        let fb = &self.framebuffer;
+        let fb_rect = ClipRect {
+            x0: 0,
+            y0: 0,
+            x1: fb.width as i32,
+            y1: fb.height as i32,
+        };
+        let clip_rect = if s.caps.on(GL_SCISSOR_TEST) {
+            intersect(fb_rect, rect_of(s.scissor))
+        } else {
+            fb_rect
+        };
+        let [vx, vy, vw, vh] = s.viewport;
+        let cull = s.caps.on(GL_CULL_FACE).then_some(match s.cull_face {
+            GL_FRONT => CullFace::Front,
+            GL_BACK => CullFace::Back,
+            _ => CullFace::FrontAndBack,
+        });
+        DrawState {
+            viewport: ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1]),
+            clip_rect,
+            triangle_rect: intersect(clip_rect, rect_of(s.viewport)),
+            cull,
+            front_face_ccw: s.front_face == GL_CCW,
+            flat: s.shade_model == GL_FLAT,
+            point_size: s.point_size,
+            line_width: s.line_width,
+            ops: FragmentOps {
+                depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth.is_some())
+                    .then_some(s.depth_func),
+                depth_write: s.depth_mask,
+                color_mask: s.color_mask,
+            },
+        }
+    }
+}
+
+/// The rectangle (x, y, w, h) as a half-open ClipRect, saturating.
+fn rect_of([x, y, w, h]: [i32; 4]) -> ClipRect {
+    ClipRect {
+        x0: x,
+        y0: y,
+        x1: x.saturating_add(w),
+        y1: y.saturating_add(h),
+    }
+}
+
+pub fn intersect(a: ClipRect, b: ClipRect) -> ClipRect {
+    ClipRect {
+        x0: a.x0.max(b.x0),
+        y0: a.y0.max(b.y0),
+        x1: a.x1.min(b.x1),
+        y1: a.y1.min(b.y1),
+    }
+}
+
+impl Context {
+    pub fn clear(&mut self, mask: GLbitfield) -> GlResult {
+        self.outside_begin_end()?;
+        let known =
+            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+        if mask & !known != 0 {
+            return Err(invalid_value(format!("mask 0x{mask:X} has unknown bits")));
+        }
+        let s = &self.state;
+        let rect = self.draw_state().clip_rect;
+        if rect.is_empty() {
+            return Ok(());
+        }
+        let values = crate::framebuffer::ClearValues {
+            color: (mask & GL_COLOR_BUFFER_BIT != 0)
+                .then(|| (s.clear_color.map(crate::fragment::to_unorm8), s.color_mask)),
+            depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
+            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0).then_some((s.clear_stencil as u8, 0xFF)),
+        };
+        let r = (
+            rect.x0 as usize,
+            rect.y0 as usize,
+            rect.x1 as usize,
+            rect.y1 as usize,
+        );
+        self.framebuffer.clear(r, &values);
+        Ok(())
+    }
+}

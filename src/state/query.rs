@@ -1,0 +1,177 @@
+//! glGet{Boolean,Integer,Float,Double}v and glGetString. Each pname yields a
+//! [`StateValue`] (its values and how they convert); the four getters convert per the
+//! spec's state-table rules (§6.1.2), colour-like values to integers as Mesa does.
+
+use super::{bad_enum, Context, GlResult, MatrixMode};
+use crate::enums::*;
+use crate::state::caps::Capabilities;
+use crate::state::{
+    MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH, MAX_TEXTURE_STACK_DEPTH,
+    MAX_VIEWPORT_SIZE,
+};
+use crate::types::GLenum;
+
+/// How a queried value converts between the getters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Boolean,
+    /// Integers and enums: exact in every getter.
+    Integer,
+    Float,
+    /// Colours, normals and depth values: to integers they map [-1, 1] onto the full range.
+    Normalized,
+}
+
+/// The values of one pname.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StateValue {
+    pub kind: Kind,
+    pub values: Vec<f64>,
+}
+
+impl StateValue {
+    fn new(kind: Kind, values: impl IntoIterator<Item = f64>) -> Self {
+        StateValue {
+            kind,
+            values: values.into_iter().collect(),
+        }
+    }
+
+    pub fn as_booleans(&self) -> impl Iterator<Item = bool> + '_ {
+        self.values.iter().map(|v| *v != 0.0)
+    }
+
+    pub fn as_integers(&self) -> impl Iterator<Item = i32> + '_ {
+        self.values.iter().map(move |&v| match self.kind {
+            // Mesa's FLOAT_TO_INT.
+            Kind::Normalized => (v.clamp(-1.0, 1.0) * 2147483647.0) as i32,
+            Kind::Float => v.round().clamp(i32::MIN as f64, i32::MAX as f64) as i32,
+            _ => v as i32,
+        })
+    }
+}
+
+const SMOOTH_RANGE: [f64; 2] = [1.0, 255.0];
+const ALIASED_RANGE: [f64; 2] = [1.0, 255.0];
+
+impl Context {
+    /// The value of `pname` for the glGet* family.
+    pub fn query(&self, pname: GLenum) -> GlResult<StateValue> {
+        use Kind::*;
+        let s = &self.state;
+        let b = |on: bool| StateValue::new(Boolean, [f64::from(u8::from(on))]);
+        let int = |v: i64| StateValue::new(Integer, [v as f64]);
+        let ints = |v: &[i32]| StateValue::new(Integer, v.iter().map(|&x| x as f64));
+        let floats = |v: &[f32]| StateValue::new(Float, v.iter().map(|&x| x as f64));
+        let norm = |v: &[f32]| StateValue::new(Normalized, v.iter().map(|&x| x as f64));
+        let matrix = |m: &glam::Mat4| floats(&m.to_cols_array());
+        if Capabilities::is_capability(pname) {
+            return Ok(b(s.caps.on(pname)));
+        }
+        let store = |st: &crate::pixels::PixelStore, which: GLenum| -> StateValue {
+            match which {
+                0 => b(st.swap_bytes),
+                1 => b(st.lsb_first),
+                2 => int(st.row_length.into()),
+                3 => int(st.skip_rows.into()),
+                4 => int(st.skip_pixels.into()),
+                5 => int(st.alignment.into()),
+                6 => int(st.skip_images.into()),
+                _ => int(st.image_height.into()),
+            }
+        };
+        let color_bits = 8;
+        Ok(match pname {
+            GL_CURRENT_COLOR => norm(&s.current.color),
+            GL_CURRENT_NORMAL => norm(&s.current.normal),
+            GL_CURRENT_TEXTURE_COORDS => floats(&s.current.tex_coord),
+            GL_CURRENT_INDEX => floats(&[s.current.index]),
+            GL_EDGE_FLAG => b(s.current.edge_flag),
+            GL_COLOR_CLEAR_VALUE => norm(&s.clear_color),
+            GL_DEPTH_CLEAR_VALUE => StateValue::new(Normalized, [s.clear_depth]),
+            GL_STENCIL_CLEAR_VALUE => int(s.clear_stencil.into()),
+            GL_COLOR_WRITEMASK => {
+                StateValue::new(Boolean, s.color_mask.map(|m| f64::from(u8::from(m))))
+            }
+            GL_DEPTH_WRITEMASK => b(s.depth_mask),
+            GL_DEPTH_FUNC => int(s.depth_func.to_gl().into()),
+            GL_DEPTH_RANGE => StateValue::new(Normalized, s.depth_range),
+            GL_VIEWPORT => ints(&s.viewport),
+            GL_SCISSOR_BOX => ints(&s.scissor),
+            GL_CULL_FACE_MODE => int(s.cull_face.into()),
+            GL_FRONT_FACE => int(s.front_face.into()),
+            GL_SHADE_MODEL => int(s.shade_model.into()),
+            GL_PERSPECTIVE_CORRECTION_HINT => int(s.hints.perspective_correction.into()),
+            GL_POINT_SMOOTH_HINT => int(s.hints.point_smooth.into()),
+            GL_LINE_SMOOTH_HINT => int(s.hints.line_smooth.into()),
+            GL_POLYGON_SMOOTH_HINT => int(s.hints.polygon_smooth.into()),
+            GL_FOG_HINT => int(s.hints.fog.into()),
+            GL_GENERATE_MIPMAP_HINT => int(s.hints.generate_mipmap.into()),
+            GL_TEXTURE_COMPRESSION_HINT => int(s.hints.texture_compression.into()),
+            GL_MATRIX_MODE => int(match s.matrix_mode {
+                MatrixMode::Modelview => GL_MODELVIEW,
+                MatrixMode::Projection => GL_PROJECTION,
+                MatrixMode::Texture => GL_TEXTURE,
+            }
+            .into()),
+            GL_MODELVIEW_MATRIX => matrix(s.modelview.top()),
+            GL_PROJECTION_MATRIX => matrix(s.projection.top()),
+            GL_TEXTURE_MATRIX => matrix(s.texture_matrix.top()),
+            GL_MODELVIEW_STACK_DEPTH => int(s.modelview.depth() as i64),
+            GL_PROJECTION_STACK_DEPTH => int(s.projection.depth() as i64),
+            GL_TEXTURE_STACK_DEPTH => int(s.texture_matrix.depth() as i64),
+            GL_MAX_MODELVIEW_STACK_DEPTH => int(MAX_MODELVIEW_STACK_DEPTH as i64),
+            GL_MAX_PROJECTION_STACK_DEPTH => int(MAX_PROJECTION_STACK_DEPTH as i64),
+            GL_MAX_TEXTURE_STACK_DEPTH => int(MAX_TEXTURE_STACK_DEPTH as i64),
+            GL_MAX_VIEWPORT_DIMS => ints(&[MAX_VIEWPORT_SIZE, MAX_VIEWPORT_SIZE]),
+            GL_MAX_LIGHTS => int(8),
+            GL_MAX_CLIP_PLANES => int(6),
+            GL_SUBPIXEL_BITS => int(crate::raster::SUBPIXEL_BITS.into()),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),
+            GL_INDEX_BITS => int(0),
+            GL_DEPTH_BITS => int(self.framebuffer.depth_bits().into()),
+            GL_STENCIL_BITS => int(self.framebuffer.stencil_bits().into()),
+            GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
+                int((self.visual.accum_bits / 4).into())
+            }
+            GL_RGBA_MODE => b(true),
+            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => b(false),
+            GL_POINT_SIZE => floats(&[s.point_size]),
+            GL_LINE_WIDTH => floats(&[s.line_width]),
+            GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => StateValue::new(Float, SMOOTH_RANGE),
+            GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {
+                StateValue::new(Float, ALIASED_RANGE)
+            }
+            GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => floats(&[0.125]),
+            GL_PACK_SWAP_BYTES => store(&s.pack, 0),
+            GL_PACK_LSB_FIRST => store(&s.pack, 1),
+            GL_PACK_ROW_LENGTH => store(&s.pack, 2),
+            GL_PACK_SKIP_ROWS => store(&s.pack, 3),
+            GL_PACK_SKIP_PIXELS => store(&s.pack, 4),
+            GL_PACK_ALIGNMENT => store(&s.pack, 5),
+            GL_PACK_SKIP_IMAGES => store(&s.pack, 6),
+            GL_PACK_IMAGE_HEIGHT => store(&s.pack, 7),
+            GL_UNPACK_SWAP_BYTES => store(&s.unpack, 0),
+            GL_UNPACK_LSB_FIRST => store(&s.unpack, 1),
+            GL_UNPACK_ROW_LENGTH => store(&s.unpack, 2),
+            GL_UNPACK_SKIP_ROWS => store(&s.unpack, 3),
+            GL_UNPACK_SKIP_PIXELS => store(&s.unpack, 4),
+            GL_UNPACK_ALIGNMENT => store(&s.unpack, 5),
+            GL_UNPACK_SKIP_IMAGES => store(&s.unpack, 6),
+            GL_UNPACK_IMAGE_HEIGHT => store(&s.unpack, 7),
+            _ => return bad_enum("state", pname),
+        })
+    }
+
+    /// glGetString's answer, or GL_INVALID_ENUM.
+    pub fn string(&self, name: GLenum) -> GlResult<&'static std::ffi::CStr> {
+        self.outside_begin_end()?;
+        Ok(match name {
+            GL_VENDOR => c"softgl",
+            GL_RENDERER => c"softgl (software rasterizer)",
+            GL_VERSION => c"1.1 softgl 0.1",
+            GL_EXTENSIONS => c"",
+            _ => return bad_enum("string name", name),
+        })
+    }
+}

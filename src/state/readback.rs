@@ -1,0 +1,87 @@
+//! glReadPixels, glFlush and glFinish: the commands that hand the framebuffer's contents
+//! out, to the program's memory or to the window system.
+
+use super::{invalid_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
+use crate::pixels::{self, PackError, ReadSource};
+use crate::types::GLenum;
+
+fn pack_error(e: PackError) -> GlError {
+    match e {
+        PackError::InvalidEnum(why) => invalid_enum(why),
+        PackError::InvalidValue(why) => invalid_value(why),
+        PackError::InvalidOperation(why) => invalid_operation(why),
+    }
+}
+
+impl Context {
+    fn read_source(&self) -> ReadSource<'_> {
+        let fb = &self.framebuffer;
+        ReadSource {
+            width: fb.width,
+            height: fb.height,
+            color: &fb.color,
+            depth: fb.depth.as_ref().map(|d| (&d.values[..], d.bits)),
+            stencil: fb.stencil.as_deref(),
+        }
+    }
+
+    /// The bytes glReadPixels will write for these arguments (validating them).
+    pub fn read_pixels_size(
+        &self,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+    ) -> GlResult<usize> {
+        self.outside_begin_end()?;
+        pixels::packed_size(
+            width,
+            height,
+            format,
+            ty,
+            &self.state.pack,
+            &self.read_source(),
+        )
+        .map_err(pack_error)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        dst: &mut [u8],
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        pixels::pack(
+            x,
+            y,
+            width,
+            height,
+            format,
+            ty,
+            &self.state.pack,
+            &self.read_source(),
+            dst,
+        )
+        .map_err(pack_error)
+    }
+
+    /// glFlush / glFinish: rendering is complete; deliver the frame to the window system.
+    pub fn flush(&mut self) -> GlResult {
+        self.outside_begin_end()?;
+        self.present();
+        Ok(())
+    }
+
+    /// Hands the framebuffer to the presenter, if the window system installed one.
+    pub fn present(&mut self) {
+        if let Some(presenter) = self.presenter.as_mut() {
+            presenter.present(&self.framebuffer);
+        }
+    }
+}

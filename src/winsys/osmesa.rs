@@ -1,0 +1,340 @@
+//! OSMesa: off-screen contexts that render into a buffer the program owns. softgl renders
+//! into its own RGBA8 framebuffer and, at glFlush / glFinish (Mesa's flush points too),
+//! converts it into the program's buffer in the context's format, bottom row first
+//! unless OSMESA_Y_UP is 0, with OSMESA_ROW_LENGTH as the row pitch.
+//! The behaviour follows Mesa's gallium OSMesa front end (src/gallium/frontends/osmesa).
+
+use super::ContextHandle;
+use crate::enums::*;
+use crate::framebuffer::{Framebuffer, Presenter};
+use crate::state::{Context, Visual};
+use crate::types::*;
+use std::sync::{Arc, Mutex};
+
+pub const OSMESA_COLOR_INDEX: GLenum = GL_COLOR_INDEX;
+pub const OSMESA_RGBA: GLenum = GL_RGBA;
+pub const OSMESA_BGRA: GLenum = 0x1;
+pub const OSMESA_ARGB: GLenum = 0x2;
+pub const OSMESA_RGB: GLenum = GL_RGB;
+pub const OSMESA_BGR: GLenum = 0x4;
+pub const OSMESA_RGB_565: GLenum = 0x5;
+pub const OSMESA_ROW_LENGTH: GLint = 0x10;
+pub const OSMESA_Y_UP: GLint = 0x11;
+pub const OSMESA_WIDTH: GLint = 0x20;
+pub const OSMESA_HEIGHT: GLint = 0x21;
+pub const OSMESA_FORMAT: GLint = 0x22;
+pub const OSMESA_TYPE: GLint = 0x23;
+pub const OSMESA_MAX_WIDTH: GLint = 0x24;
+pub const OSMESA_MAX_HEIGHT: GLint = 0x25;
+pub const OSMESA_DEPTH_BITS: GLint = 0x30;
+pub const OSMESA_STENCIL_BITS: GLint = 0x31;
+pub const OSMESA_ACCUM_BITS: GLint = 0x32;
+pub const OSMESA_PROFILE: GLint = 0x33;
+pub const OSMESA_CORE_PROFILE: GLint = 0x34;
+pub const OSMESA_COMPAT_PROFILE: GLint = 0x35;
+pub const OSMESA_CONTEXT_MAJOR_VERSION: GLint = 0x36;
+pub const OSMESA_CONTEXT_MINOR_VERSION: GLint = 0x37;
+
+/// The largest buffer side OSMesaMakeCurrent accepts (OSMESA_MAX_WIDTH / HEIGHT).
+pub const MAX_SIZE: i32 = 16384;
+/// The GL version softgl's contexts provide; OSMesaCreateContextAttribs refuses more.
+pub const MAX_VERSION: (i32, i32) = (1, 5);
+
+/// The program's buffer a context is bound to, and how to lay pixels out in it.
+#[derive(Clone, Copy, Debug)]
+pub struct Binding {
+    /// Address of the program's buffer (0 when unbound).
+    pub address: usize,
+    pub ty: GLenum,
+    pub width: i32,
+    pub height: i32,
+    pub row_length: i32,
+    pub y_up: bool,
+}
+
+/// One OSMesa context: its colour format, the GL context, and its buffer binding (shared
+/// with the presenter that writes into the buffer).
+pub struct OsMesaContext {
+    pub format: GLenum,
+    pub context: ContextHandle,
+    pub binding: Arc<Mutex<Binding>>,
+    /// Copy of the depth buffer handed out by OSMesaGetDepthBuffer (as Mesa does).
+    pub depth_copy: Mutex<Vec<u8>>,
+}
+
+/// Parsed OSMesaCreateContextAttribs list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContextAttribs {
+    pub format: GLenum,
+    pub depth_bits: i32,
+    pub stencil_bits: i32,
+    pub accum_bits: i32,
+    pub core_profile: bool,
+    pub version: (i32, i32),
+}
+
+impl Default for ContextAttribs {
+    fn default() -> Self {
+        ContextAttribs {
+            format: OSMESA_RGBA,
+            depth_bits: 0,
+            stencil_bits: 0,
+            accum_bits: 0,
+            core_profile: false,
+            version: (1, 0),
+        }
+    }
+}
+
+impl ContextAttribs {
+    /// Parses (name, value) pairs up to the terminating 0; None for an invalid list.
+    pub fn parse(pairs: impl IntoIterator<Item = (GLint, GLint)>) -> Option<Self> {
+        let mut a = ContextAttribs::default();
+        for (name, value) in pairs {
+            match name {
+                OSMESA_FORMAT => a.format = value as GLenum,
+                OSMESA_DEPTH_BITS if value >= 0 => a.depth_bits = value,
+                OSMESA_STENCIL_BITS if value >= 0 => a.stencil_bits = value,
+                OSMESA_ACCUM_BITS if value >= 0 => a.accum_bits = value,
+                OSMESA_PROFILE if value == OSMESA_CORE_PROFILE => a.core_profile = true,
+                OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => a.core_profile = false,
+                OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => a.version.0 = value,
+                OSMESA_CONTEXT_MINOR_VERSION if value >= 0 => a.version.1 = value,
+                _ => return None,
+            }
+        }
+        Some(a)
+    }
+
+    /// The context these attributes describe, or None for what softgl cannot provide:
+    /// colour-index format, an unknown format, a core profile, a version above 1.5.
+    pub fn create(&self) -> Option<OsMesaContext> {
+        let known = [
+            OSMESA_RGBA,
+            OSMESA_BGRA,
+            OSMESA_ARGB,
+            OSMESA_RGB,
+            OSMESA_BGR,
+            OSMESA_RGB_565,
+        ];
+        if !known.contains(&self.format) || self.core_profile || self.version > MAX_VERSION {
+            return None;
+        }
+        // Mesa's choice of depth/stencil formats: Z24S8 when both are asked for, S8 alone,
+        // Z24X8 for >= 24 bits, Z16 for >= 16 bits, none below.
+        let depth_bits = match (self.depth_bits, self.stencil_bits) {
+            (d, s) if d > 0 && s > 0 => 24,
+            (_, s) if s > 0 => 0,
+            (d, _) if d >= 24 => 24,
+            (d, _) if d >= 16 => 16,
+            _ => 0,
+        };
+        let visual = Visual {
+            depth_bits,
+            stencil_bits: if self.stencil_bits > 0 { 8 } else { 0 },
+            accum_bits: if self.accum_bits > 0 { 64 } else { 0 },
+        };
+        let binding = Arc::new(Mutex::new(Binding {
+            address: 0,
+            ty: GL_UNSIGNED_BYTE,
+            width: 0,
+            height: 0,
+            row_length: 0,
+            y_up: true,
+        }));
+        let mut context = Context::new(visual);
+        context.presenter = Some(Box::new(BufferPresenter {
+            format: self.format,
+            binding: binding.clone(),
+        }));
+        Some(OsMesaContext {
+            format: self.format,
+            context: Arc::new(Mutex::new(context)),
+            binding,
+            depth_copy: Mutex::new(Vec::new()),
+        })
+    }
+}
+
+/// Bytes per pixel of a format/type pair OSMesaMakeCurrent accepts; None otherwise.
+pub fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
+    match (format, ty) {
+        (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_UNSIGNED_BYTE) => Some(4),
+        (OSMESA_RGB | OSMESA_BGR, GL_UNSIGNED_BYTE) => Some(3),
+        (OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5) => Some(2),
+        _ => None,
+    }
+}
+
+/// Writes one RGBA8 pixel in `format` into `out` (its bytes-per-pixel long).
+#[inline]
+pub fn encode_pixel(format: GLenum, [r, g, b, a]: [u8; 4], out: &mut [u8]) {
+    match format {
+        OSMESA_RGBA => out.copy_from_slice(&[r, g, b, a]),
+        OSMESA_BGRA => out.copy_from_slice(&[b, g, r, a]),
+        OSMESA_ARGB => out.copy_from_slice(&[a, r, g, b]),
+        OSMESA_RGB => out.copy_from_slice(&[r, g, b]),
+        OSMESA_BGR => out.copy_from_slice(&[b, g, r]),
+        _ => {
+            let to = |c: u8, max: u32| (c as u32 * max + 127) / 255;
+            let packed = (to(r, 31) << 11) | (to(g, 63) << 5) | to(b, 31);
+            out.copy_from_slice(&(packed as u16).to_ne_bytes());
+        }
+    }
+}
+
+/// Converts the framebuffer into rows of the program's buffer. `row(y)` gives the
+/// destination row for framebuffer row y (bottom = 0).
+pub fn convert_rows<'a>(
+    fb: &Framebuffer,
+    format: GLenum,
+    bpp: usize,
+    mut row: impl FnMut(usize) -> Option<&'a mut [u8]>,
+) {
+    for y in 0..fb.height {
+        let Some(dst) = row(y) else { continue };
+        let src = &fb.color[y * fb.width..(y + 1) * fb.width];
+        if format == OSMESA_RGBA {
+            for (out, px) in dst.chunks_exact_mut(4).zip(src) {
+                out.copy_from_slice(px);
+            }
+        } else {
+            for (out, px) in dst.chunks_exact_mut(bpp).zip(src) {
+                encode_pixel(format, *px, out);
+            }
+        }
+    }
+}
+
+/// Presents a context's framebuffer into its bound program buffer.
+struct BufferPresenter {
+    format: GLenum,
+    binding: Arc<Mutex<Binding>>,
+}
+
+impl Presenter for BufferPresenter {
+    fn present(&mut self, fb: &Framebuffer) {
+        let b = *self.binding.lock().unwrap_or_else(|p| p.into_inner());
+        let Some(bpp) = bytes_per_pixel(self.format, b.ty) else {
+            return;
+        };
+        if b.address == 0 || fb.width != b.width as usize || fb.height != b.height as usize {
+            return;
+        }
+        let pitch = bpp
+            * if b.row_length > 0 {
+                b.row_length as usize
+            } else {
+                fb.width
+            };
+        let row_bytes = bpp * fb.width;
+        let height = fb.height;
+        convert_rows(fb, self.format, bpp, |y| {
+            let dst_row = if b.y_up { y } else { height - 1 - y };
+            let start = b.address + dst_row * pitch;
+            // SAFETY: OSMesaMakeCurrent's contract: the program's buffer holds `height`
+            // rows of `pitch` bytes (pitch from OSMESA_ROW_LENGTH or the width), and it
+            // stays valid while bound. Each row is a distinct, non-overlapping range
+            // whenever pitch >= row_bytes, which OSMesa requires of ROW_LENGTH.
+            Some(unsafe { std::slice::from_raw_parts_mut(start as *mut u8, row_bytes) })
+        });
+    }
+}
+
+// SAFETY: the presenter holds only an address and a mutex-protected binding; the program
+// owns the buffer and OSMesa's contract makes it usable from the thread the context is
+// current on, which is the only thread that presents.
+unsafe impl Send for BufferPresenter {}
+
+impl OsMesaContext {
+    /// Binds the context to the program's buffer and resizes its framebuffer to match.
+    /// Returns false for a type the format does not take or an unusable size.
+    pub fn bind(&self, address: usize, ty: GLenum, width: i32, height: i32) -> bool {
+        if address == 0 || !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
+            return false;
+        }
+        if bytes_per_pixel(self.format, ty).is_none() {
+            return false;
+        }
+        if !super::lock(&self.context).resize(width as usize, height as usize) {
+            return false;
+        }
+        let mut b = self.binding.lock().unwrap_or_else(|p| p.into_inner());
+        b.address = address;
+        b.ty = ty;
+        b.width = width;
+        b.height = height;
+        true
+    }
+
+    /// A copy of the depth buffer in Mesa's layout: 2 bytes per value for 16-bit depth,
+    /// else 4 (24-bit depth in the low bits). Returns (width, height, bytes per value).
+    pub fn copy_depth(&self) -> Option<(i32, i32, i32, *mut u8)> {
+        let ctx = super::lock(&self.context);
+        let fb = &ctx.framebuffer;
+        let depth = fb.depth.as_ref()?;
+        let bytes = if depth.bits == 16 { 2 } else { 4 };
+        let mut copy = self.depth_copy.lock().unwrap_or_else(|p| p.into_inner());
+        copy.clear();
+        for &z in &depth.values {
+            if bytes == 2 {
+                copy.extend_from_slice(&(z as u16).to_ne_bytes());
+            } else {
+                copy.extend_from_slice(&z.to_ne_bytes());
+            }
+        }
+        Some((fb.width as i32, fb.height as i32, bytes, copy.as_mut_ptr()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn attribs_follow_mesa() {
+        let a = ContextAttribs::parse([(OSMESA_DEPTH_BITS, 32)]).unwrap();
+        assert_eq!(
+            a.create()
+                .unwrap()
+                .context
+                .lock()
+                .unwrap()
+                .visual
+                .depth_bits,
+            24
+        );
+        let a = ContextAttribs::parse([(OSMESA_DEPTH_BITS, 8)]).unwrap();
+        assert_eq!(
+            a.create()
+                .unwrap()
+                .context
+                .lock()
+                .unwrap()
+                .visual
+                .depth_bits,
+            0
+        );
+        assert!(
+            ContextAttribs::parse([(OSMESA_PROFILE, OSMESA_CORE_PROFILE)])
+                .unwrap()
+                .create()
+                .is_none()
+        );
+        assert!(ContextAttribs::parse([(OSMESA_CONTEXT_MAJOR_VERSION, 3)])
+            .unwrap()
+            .create()
+            .is_none());
+        assert!(ContextAttribs::parse([(0x999, 1)]).is_none());
+    }
+
+    #[test]
+    fn pixel_encodings() {
+        let mut out = [0u8; 4];
+        encode_pixel(OSMESA_ARGB, [1, 2, 3, 4], &mut out);
+        assert_eq!(out, [4, 1, 2, 3]);
+        let mut out = [0u8; 2];
+        encode_pixel(OSMESA_RGB_565, [255, 0, 255, 0], &mut out);
+        assert_eq!(u16::from_ne_bytes(out), 0xF81F);
+    }
+}

@@ -1,0 +1,118 @@
+//! Project chores, run as `cargo xtask <command>`:
+//!
+//! - `build`: release-builds the two C libraries and lays them out in `target/softgl/lib/`
+//!   under their sonames (`libGL.so.1`, `libOSMesa.so.8`) with the link names
+//!   (`libGL.so`, `libOSMesa.so`) beside them.
+//! - `gen`: regenerates `src/enums.rs` (from the Khronos registry's `gl.xml`) and
+//!   `src/abi/immediate.rs`.
+//! - `test`: `build`, then `cargo test --workspace` against the built libraries.
+
+mod enums;
+mod immediate;
+
+use std::path::{Path, PathBuf};
+use std::process::{exit, Command};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let root = project_root();
+    let result = match args.first().map(String::as_str) {
+        Some("build") => build(&root).map(|_| ()),
+        Some("gen") => generate(&root),
+        Some("test") => build(&root).and_then(|lib| test(&root, &lib, &args[1..])),
+        _ => Err("usage: cargo xtask build | gen | test [cargo test args]".to_string()),
+    };
+    if let Err(message) = result {
+        eprintln!("xtask: {message}");
+        exit(1);
+    }
+}
+
+/// Writes every generated source file.
+fn generate(root: &Path) -> Result<(), String> {
+    for (path, text) in generated_files() {
+        let path = root.join(path);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// Each generated file with its freshly generated contents.
+fn generated_files() -> Vec<(&'static str, String)> {
+    vec![
+        (enums::OUTPUT, enums::generate(enums::registry())),
+        (immediate::OUTPUT, immediate::generate()),
+    ]
+}
+
+fn project_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives one level below the project root")
+        .to_path_buf()
+}
+
+fn run(command: &mut Command) -> Result<(), String> {
+    let status = command
+        .status()
+        .map_err(|e| format!("cannot run {command:?}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{command:?} failed: {status}"))
+    }
+}
+
+/// Builds the libraries and returns the folder holding them.
+fn build(root: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    run(Command::new(&cargo).current_dir(root).args([
+        "build",
+        "--release",
+        "--package",
+        "softgl-gl",
+        "--package",
+        "softgl-osmesa",
+    ]))?;
+    let release = root.join("target/release");
+    let lib = root.join("target/softgl/lib");
+    std::fs::create_dir_all(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    for (built, soname, link) in [
+        ("libGL.so", "libGL.so.1", "libGL.so"),
+        ("libOSMesa.so", "libOSMesa.so.8", "libOSMesa.so"),
+    ] {
+        let target = lib.join(soname);
+        // Copy through a temporary name so running programs keep their mapping intact.
+        let temporary = lib.join(format!(".{soname}.new"));
+        std::fs::copy(release.join(built), &temporary)
+            .and_then(|_| std::fs::rename(&temporary, &target))
+            .map_err(|e| format!("{}: {e}", target.display()))?;
+        let link_path = lib.join(link);
+        let _ = std::fs::remove_file(&link_path);
+        std::os::unix::fs::symlink(soname, &link_path)
+            .map_err(|e| format!("{}: {e}", link_path.display()))?;
+    }
+    eprintln!("xtask: libraries are in {}", lib.display());
+    Ok(lib)
+}
+
+fn test(root: &Path, lib: &Path, extra: &[String]) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    run(Command::new(cargo)
+        .current_dir(root)
+        .env("SOFTGL_LIB_DIR", lib)
+        .args(["test", "--workspace", "--release"])
+        .args(extra))
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn generated_files_are_fresh() {
+        let root = super::project_root();
+        for (path, text) in super::generated_files() {
+            let committed = std::fs::read_to_string(root.join(path)).unwrap_or_default();
+            assert!(committed == text, "{path} is stale: run `cargo xtask gen`");
+        }
+    }
+}
