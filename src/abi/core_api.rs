@@ -243,6 +243,21 @@ pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean,
 }
 
 #[no_mangle]
+pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
+    gl("glStencilFunc", |c| c.stencil_func(func, ref_, mask))
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    gl("glStencilOp", |c| c.stencil_op(fail, zfail, zpass))
+}
+
+#[no_mangle]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    gl("glStencilMask", |c| c.stencil_mask(mask))
+}
+
+#[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
     gl("glCullFace", |c| c.cull_face(mode))
 }

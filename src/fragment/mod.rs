@@ -64,15 +64,110 @@ impl CompareFunc {
     }
 }
 
-/// Converts a colour component in [0,1] to 8 bits, rounding to nearest.
+/// Converts a colour component in [0,1] to 8 bits as llvmpipe does (gallium's
+/// `float_to_ubyte` and `lp_build_clamped_float_to_unsigned_norm`): c·(255/256) is added
+/// to 2^15 in f32, so the float addition rounds c·255 to nearest-even at 1/256 steps and
+/// the low mantissa byte is the result. Measured: 0.3 clears to 76 on Mesa, not 77.
 #[inline]
 pub fn to_unorm8(c: f32) -> u8 {
-    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    if !(c > 0.0) {
+        0
+    } else if c >= 1.0 {
+        255
+    } else {
+        ((c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF) as u8
+    }
+}
+
+/// What glStencilOp does to a stencil value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StencilOp {
+    Keep,
+    Zero,
+    Replace,
+    Increment,
+    Decrement,
+    Invert,
+    IncrementWrap,
+    DecrementWrap,
+}
+
+impl StencilOp {
+    pub fn from_gl(op: GLenum) -> Option<Self> {
+        Some(match op {
+            GL_KEEP => StencilOp::Keep,
+            GL_ZERO => StencilOp::Zero,
+            GL_REPLACE => StencilOp::Replace,
+            GL_INCR => StencilOp::Increment,
+            GL_DECR => StencilOp::Decrement,
+            GL_INVERT => StencilOp::Invert,
+            GL_INCR_WRAP => StencilOp::IncrementWrap,
+            GL_DECR_WRAP => StencilOp::DecrementWrap,
+            _ => return None,
+        })
+    }
+
+    pub fn to_gl(self) -> GLenum {
+        match self {
+            StencilOp::Keep => GL_KEEP,
+            StencilOp::Zero => GL_ZERO,
+            StencilOp::Replace => GL_REPLACE,
+            StencilOp::Increment => GL_INCR,
+            StencilOp::Decrement => GL_DECR,
+            StencilOp::Invert => GL_INVERT,
+            StencilOp::IncrementWrap => GL_INCR_WRAP,
+            StencilOp::DecrementWrap => GL_DECR_WRAP,
+        }
+    }
+
+    fn apply(self, value: u8, reference: u8) -> u8 {
+        match self {
+            StencilOp::Keep => value,
+            StencilOp::Zero => 0,
+            StencilOp::Replace => reference,
+            StencilOp::Increment => value.saturating_add(1),
+            StencilOp::Decrement => value.saturating_sub(1),
+            StencilOp::Invert => !value,
+            StencilOp::IncrementWrap => value.wrapping_add(1),
+            StencilOp::DecrementWrap => value.wrapping_sub(1),
+        }
+    }
+}
+
+/// The stencil state of glStencilFunc / glStencilOp / glStencilMask, for 8-bit stencil.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Stencil {
+    pub func: CompareFunc,
+    /// The reference value, clamped to the buffer's range.
+    pub reference: u8,
+    pub value_mask: u8,
+    pub fail: StencilOp,
+    pub depth_fail: StencilOp,
+    pub depth_pass: StencilOp,
+    pub write_mask: u8,
+}
+
+impl Stencil {
+    /// Whether the stored value passes the test.
+    #[inline]
+    fn passes(&self, stored: u8) -> bool {
+        self.func
+            .passes(self.reference & self.value_mask, stored & self.value_mask)
+    }
+
+    /// Applies `op` to the stored value under the write mask.
+    #[inline]
+    fn update(&self, op: StencilOp, stored: &mut u8) {
+        let new = op.apply(*stored, self.reference);
+        *stored = (*stored & !self.write_mask) | (new & self.write_mask);
+    }
 }
 
 /// The fragment state of one draw.
 #[derive(Clone, Copy, Debug)]
 pub struct FragmentOps {
+    /// The stencil state when GL_STENCIL_TEST is on and a stencil buffer exists.
+    pub stencil: Option<Stencil>,
     /// The depth comparison when GL_DEPTH_TEST is on and a depth buffer exists.
     pub depth_test: Option<CompareFunc>,
     pub depth_write: bool,
@@ -85,14 +180,29 @@ impl FragmentOps {
     #[inline]
     pub fn process(&self, fb: &mut Framebuffer, f: &Fragment) {
         let index = fb.index(f.x as usize, f.y as usize);
+        let mut stencil = self
+            .stencil
+            .and_then(|st| fb.stencil.as_mut().map(|buffer| (st, &mut buffer[index])));
+        if let Some((st, stored)) = stencil.as_mut() {
+            if !st.passes(**stored) {
+                st.update(st.fail, stored);
+                return;
+            }
+        }
         if let (Some(func), Some(depth)) = (self.depth_test, fb.depth.as_mut()) {
             let z = depth.quantize(f.z);
             if !func.passes(z, depth.values[index]) {
+                if let Some((st, stored)) = stencil {
+                    st.update(st.depth_fail, stored);
+                }
                 return;
             }
             if self.depth_write {
                 depth.values[index] = z;
             }
+        }
+        if let Some((st, stored)) = stencil {
+            st.update(st.depth_pass, stored);
         }
         let pixel = &mut fb.color[index];
         for c in 0..4 {
@@ -112,6 +222,7 @@ mod tests {
         assert_eq!(to_unorm8(0.0), 0);
         assert_eq!(to_unorm8(1.0), 255);
         assert_eq!(to_unorm8(0.5), 128);
+        assert_eq!(to_unorm8(0.3), 76, "Mesa's rounding of 76.5000003");
         assert_eq!(to_unorm8(2.0), 255);
         assert_eq!(to_unorm8(f32::NAN), 0);
     }
@@ -121,6 +232,7 @@ mod tests {
         let mut fb = Framebuffer::new(2, 1, 24, 0).unwrap();
         fb.depth.as_mut().unwrap().values[0] = 1000;
         let ops = FragmentOps {
+            stencil: None,
             depth_test: Some(CompareFunc::Less),
             depth_write: true,
             color_mask: [true, false, true, true],
@@ -137,5 +249,42 @@ mod tests {
         ops.process(&mut fb, &near);
         assert_eq!(fb.color[0], [255, 0, 255, 255]);
         assert_eq!(fb.depth.as_ref().unwrap().values[0], 0);
+    }
+}
+
+#[cfg(test)]
+mod stencil_tests {
+    use super::*;
+
+    #[test]
+    fn stencil_counts_hits_and_masks_writes() {
+        let mut fb = Framebuffer::new(1, 1, 0, 8).unwrap();
+        let ops = FragmentOps {
+            stencil: Some(Stencil {
+                func: CompareFunc::Equal,
+                reference: 0,
+                value_mask: 0xFF,
+                fail: StencilOp::Increment,
+                depth_fail: StencilOp::Keep,
+                depth_pass: StencilOp::Increment,
+                write_mask: 0x0F,
+            }),
+            depth_test: None,
+            depth_write: true,
+            color_mask: [true; 4],
+        };
+        let f = Fragment {
+            x: 0,
+            y: 0,
+            z: 0.0,
+            color: [1.0; 4],
+        };
+        ops.process(&mut fb, &f);
+        assert_eq!(fb.stencil.as_ref().unwrap()[0], 1);
+        assert_eq!(fb.color[0], [255; 4]);
+        fb.color[0] = [0; 4];
+        ops.process(&mut fb, &f);
+        assert_eq!(fb.stencil.as_ref().unwrap()[0], 2, "failed test increments");
+        assert_eq!(fb.color[0], [0; 4], "failed test writes no colour");
     }
 }

@@ -30,10 +30,16 @@ pub fn max_depth_value(bits: u32) -> u32 {
     }
 }
 
-/// `round(clamp(z, 0, 1) * (2^bits - 1))`, computed in f64 so 24- and 32-bit values are exact.
+/// `round(clamp(z, 0, 1) * (2^bits - 1))`, ties to even (gallium's `util_pack_z` uses lrint),
+/// in f64 so 24- and 32-bit values are exact. Measured on Mesa: glClearDepth(0.5) stores 8388608.
 pub fn quantize_depth(z: f32, bits: u32) -> u32 {
+    quantize_depth_f64(z as f64, bits)
+}
+
+/// [`quantize_depth`] of a double (glClearDepth's value).
+pub fn quantize_depth_f64(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
-    (z as f64 * max_depth_value(bits) as f64).round() as u32
+    (z * max_depth_value(bits) as f64).round_ties_even() as u32
 }
 
 /// The buffers of one drawable. Sizes are fixed at creation; a resize makes a new one.
@@ -131,7 +137,7 @@ impl Framebuffer {
             }
         }
         if let (Some(z), Some(depth)) = (values.depth, self.depth.as_mut()) {
-            let value = (z.clamp(0.0, 1.0) * max_depth_value(depth.bits) as f64).round() as u32;
+            let value = quantize_depth_f64(z, depth.bits);
             for row in rows() {
                 depth.values[row].fill(value);
             }

@@ -9,7 +9,7 @@ pub mod query;
 mod readback;
 
 use crate::enums::*;
-use crate::fragment::{CompareFunc, FragmentOps};
+use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
 use crate::framebuffer::Framebuffer;
 use crate::pixels::PixelStore;
 use crate::primitive::{CullFace, DrawState, ViewportTransform};
@@ -109,6 +109,9 @@ pub struct State {
     pub depth_mask: bool,
     pub depth_func: CompareFunc,
     pub depth_range: [f64; 2],
+    /// glStencilFunc / glStencilOp / glStencilMask, with the reference as set (unclamped).
+    pub stencil: Stencil,
+    pub stencil_reference: i32,
     pub viewport: [i32; 4],
     pub scissor: [i32; 4],
     pub cull_face: GLenum,
@@ -137,6 +140,16 @@ impl State {
             depth_mask: true,
             depth_func: CompareFunc::Less,
             depth_range: [0.0, 1.0],
+            stencil: Stencil {
+                func: CompareFunc::Always,
+                reference: 0,
+                value_mask: 0xFF,
+                fail: StencilOp::Keep,
+                depth_fail: StencilOp::Keep,
+                depth_pass: StencilOp::Keep,
+                write_mask: 0xFF,
+            },
+            stencil_reference: 0,
             viewport: [0, 0, width, height],
             scissor: [0, 0, width, height],
             cull_face: GL_BACK,
@@ -303,6 +316,34 @@ impl Context {
     pub fn depth_range(&mut self, near: f64, far: f64) -> GlResult {
         self.outside_begin_end()?;
         self.state.depth_range = [near.clamp(0.0, 1.0), far.clamp(0.0, 1.0)];
+        Ok(())
+    }
+
+    pub fn stencil_func(&mut self, func: GLenum, reference: i32, mask: GLuint) -> GlResult {
+        self.outside_begin_end()?;
+        let func = CompareFunc::from_gl(func)
+            .ok_or_else(|| invalid_enum(format!("stencil func 0x{func:04X}")))?;
+        self.state.stencil.func = func;
+        self.state.stencil_reference = reference;
+        self.state.stencil.reference = reference.clamp(0, 255) as u8;
+        self.state.stencil.value_mask = mask as u8;
+        Ok(())
+    }
+
+    pub fn stencil_op(&mut self, fail: GLenum, depth_fail: GLenum, depth_pass: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        let op = |op: GLenum| {
+            StencilOp::from_gl(op).ok_or_else(|| invalid_enum(format!("stencil op 0x{op:04X}")))
+        };
+        let ops = (op(fail)?, op(depth_fail)?, op(depth_pass)?);
+        let st = &mut self.state.stencil;
+        (st.fail, st.depth_fail, st.depth_pass) = ops;
+        Ok(())
+    }
+
+    pub fn stencil_mask(&mut self, mask: GLuint) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.stencil.write_mask = mask as u8;
         Ok(())
     }
 
@@ -499,6 +540,7 @@ impl Context {
             point_size: s.point_size,
             line_width: s.line_width,
             ops: FragmentOps {
+                stencil: (s.caps.on(GL_STENCIL_TEST) && fb.stencil.is_some()).then_some(s.stencil),
                 depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth.is_some())
                     .then_some(s.depth_func),
                 depth_write: s.depth_mask,
@@ -544,7 +586,8 @@ impl Context {
             color: (mask & GL_COLOR_BUFFER_BIT != 0)
                 .then(|| (s.clear_color.map(crate::fragment::to_unorm8), s.color_mask)),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
-            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0).then_some((s.clear_stencil as u8, 0xFF)),
+            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
+                .then_some((s.clear_stencil as u8, s.stencil.write_mask)),
         };
         let r = (
             rect.x0 as usize,

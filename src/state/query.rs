@@ -96,6 +96,17 @@ impl Context {
             GL_DEPTH_WRITEMASK => b(s.depth_mask),
             GL_DEPTH_FUNC => int(s.depth_func.to_gl().into()),
             GL_DEPTH_RANGE => StateValue::new(Normalized, s.depth_range),
+            GL_STENCIL_FUNC => int(s.stencil.func.to_gl().into()),
+            GL_STENCIL_REF => int(s.stencil_reference.into()),
+            GL_STENCIL_VALUE_MASK => int(if self.framebuffer.stencil.is_some() {
+                s.stencil.value_mask.into()
+            } else {
+                0xFF
+            }),
+            GL_STENCIL_WRITEMASK => int(s.stencil.write_mask.into()),
+            GL_STENCIL_FAIL => int(s.stencil.fail.to_gl().into()),
+            GL_STENCIL_PASS_DEPTH_FAIL => int(s.stencil.depth_fail.to_gl().into()),
+            GL_STENCIL_PASS_DEPTH_PASS => int(s.stencil.depth_pass.to_gl().into()),
             GL_VIEWPORT => ints(&s.viewport),
             GL_SCISSOR_BOX => ints(&s.scissor),
             GL_CULL_FACE_MODE => int(s.cull_face.into()),
