@@ -8,16 +8,30 @@
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClipVertex {
     pub pos: [f32; 4],
-    pub color: [f32; 4],
+    /// Front and back primary colours (the same unless two-sided lighting is on).
+    pub colors: [[f32; 4]; 2],
+    /// Front and back secondary colours (separate specular; zero otherwise).
+    pub secondary: [[f32; 4]; 2],
 }
 
 impl ClipVertex {
+    /// A vertex with one colour for both faces and no secondary colour.
+    pub fn unlit(pos: [f32; 4], color: [f32; 4]) -> Self {
+        ClipVertex {
+            pos,
+            colors: [color; 2],
+            secondary: [[0.0; 4]; 2],
+        }
+    }
+
     /// The vertex `t` of the way from `self` to `other`.
     fn lerp(&self, other: &ClipVertex, t: f32) -> ClipVertex {
         let mix = |a: [f32; 4], b: [f32; 4]| [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t);
+        let mix2 = |a: [[f32; 4]; 2], b: [[f32; 4]; 2]| [mix(a[0], b[0]), mix(a[1], b[1])];
         ClipVertex {
             pos: mix(self.pos, other.pos),
-            color: mix(self.color, other.color),
+            colors: mix2(self.colors, other.colors),
+            secondary: mix2(self.secondary, other.secondary),
         }
     }
 
@@ -123,10 +137,7 @@ mod tests {
     use super::*;
 
     fn v(x: f32, y: f32, z: f32, w: f32) -> ClipVertex {
-        ClipVertex {
-            pos: [x, y, z, w],
-            color: [x, y, 0.0, 1.0],
-        }
+        ClipVertex::unlit([x, y, z, w], [x, y, 0.0, 1.0])
     }
 
     fn clip(poly: &[ClipVertex]) -> Vec<ClipVertex> {
@@ -161,7 +172,7 @@ mod tests {
             .collect();
         assert_eq!(on_plane.len(), 2);
         // colour.r tracks x, interpolated along with it.
-        assert!(on_plane.iter().all(|p| (p.color[0] - 1.0).abs() < 1e-6));
+        assert!(on_plane.iter().all(|p| (p.colors[0][0] - 1.0).abs() < 1e-6));
     }
 
     #[test]

@@ -10,7 +10,7 @@ use crate::fragment::FragmentOps;
 use crate::framebuffer::Framebuffer;
 use crate::raster::line::rasterize_line;
 use crate::raster::point::rasterize_point;
-use crate::raster::triangle::TriangleSetup;
+use crate::raster::triangle::{fixed_area, TriangleSetup};
 use crate::raster::{ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
 use clip::{clip_line, clip_polygon, ClipVertex};
@@ -72,14 +72,25 @@ impl ViewportTransform {
         }
     }
 
-    /// Perspective divide and viewport transform of one clipped vertex.
-    fn project(&self, v: &ClipVertex) -> RasterVertex {
+    /// Perspective divide and viewport transform of one clipped vertex, with the colour
+    /// of `face` (0 front, 1 back).
+    fn project(&self, v: &ClipVertex, face: usize) -> RasterVertex {
         let inv_w = 1.0 / v.pos[3];
         let window = |i: usize| v.pos[i] * inv_w * self.scale[i] + self.translate[i];
         RasterVertex {
             pos: [window(0), window(1), window(2), inv_w],
-            color: v.color,
+            color: v.colors[face],
         }
+    }
+
+    /// [`Self::project`] of the front face with the secondary colour summed in (points and
+    /// lines; only triangles add it per fragment).
+    fn project_summed(&self, v: &ClipVertex) -> RasterVertex {
+        let mut r = self.project(v, 0);
+        for c in 0..3 {
+            r.color[c] = (r.color[c] + v.secondary[0][c]).min(1.0);
+        }
+        r
     }
 }
 
@@ -94,6 +105,10 @@ pub struct DrawState {
     pub cull: Option<CullFace>,
     pub front_face_ccw: bool,
     pub flat: bool,
+    /// Two-sided lighting: back-facing polygons take the back colours.
+    pub two_sided: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR under lighting: add the secondary colour per fragment.
+    pub separate_specular: bool,
     pub point_size: f32,
     pub line_width: f32,
     pub ops: FragmentOps,
@@ -126,7 +141,7 @@ pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Fra
         Mode::Points => {
             for v in vertices {
                 if v.outcode() == 0 {
-                    let p = state.viewport.project(v);
+                    let p = state.viewport.project_summed(v);
                     rasterize_point(&p, state.point_size, &state.clip_rect, &mut |f| {
                         state.ops.process(fb, f)
                     });
@@ -180,11 +195,12 @@ pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Fra
     }
 }
 
-/// `v` with the provoking vertex's colour when shading is flat.
+/// `v` with the provoking vertex's colours when shading is flat.
 fn shaded(v: &ClipVertex, provoking: &ClipVertex, flat: bool) -> ClipVertex {
     if flat {
         ClipVertex {
-            color: provoking.color,
+            colors: provoking.colors,
+            secondary: provoking.secondary,
             ..*v
         }
     } else {
@@ -204,7 +220,10 @@ fn draw_segment(
         shaded(b, provoking, state.flat),
     );
     if let Some((a, b)) = clip_line(&a, &b) {
-        let (pa, pb) = (state.viewport.project(&a), state.viewport.project(&b));
+        let (pa, pb) = (
+            state.viewport.project_summed(&a),
+            state.viewport.project_summed(&b),
+        );
         rasterize_line(&pa, &pb, state.line_width, &state.clip_rect, emit);
     }
 }
@@ -231,25 +250,41 @@ fn draw_triangle(
         clip_polygon(&scratch.polygon, &mut scratch.clipped, &mut scratch.work);
         std::mem::swap(&mut scratch.polygon, &mut scratch.clipped);
     }
-    let projected: Vec<RasterVertex> = scratch
-        .polygon
+    let polygon: Vec<&ClipVertex> = scratch.polygon.iter().filter(|v| v.pos[3] > 0.0).collect();
+    let front_colors: Vec<RasterVertex> = polygon
         .iter()
-        .filter(|v| v.pos[3] > 0.0)
-        .map(|v| state.viewport.project(v))
+        .map(|v| state.viewport.project(v, 0))
         .collect();
-    for i in 1..projected.len().saturating_sub(1) {
-        let Some(setup) = TriangleSetup::new([&projected[0], &projected[i], &projected[i + 1]])
-        else {
+    for i in 1..front_colors.len().saturating_sub(1) {
+        let fan = [0, i, i + 1];
+        let area = fixed_area(fan.map(|k| &front_colors[k]));
+        if area == 0 {
             continue;
-        };
-        let front = setup.is_counter_clockwise() == state.front_face_ccw;
+        }
+        let front = (area > 0) == state.front_face_ccw;
         let culled = match state.cull {
             Some(CullFace::Front) => front,
             Some(CullFace::Back) => !front,
             _ => false,
         };
-        if !culled {
-            setup.rasterize(&state.triangle_rect, &mut |f| state.ops.process(fb, f));
+        if culled {
+            continue;
         }
+        let face = usize::from(state.two_sided && !front);
+        let vertices = fan.map(|k| {
+            if face == 0 {
+                front_colors[k]
+            } else {
+                state.viewport.project(polygon[k], face)
+            }
+        });
+        let secondary = state
+            .separate_specular
+            .then(|| fan.map(|k| polygon[k].secondary[face]));
+        let Some(setup) = TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], secondary)
+        else {
+            continue;
+        };
+        setup.rasterize(&state.triangle_rect, &mut |f| state.ops.process(fb, f));
     }
 }

@@ -42,6 +42,14 @@ impl Edge {
     }
 }
 
+/// Twice the signed area of the triangle in snapped fixed-point window coordinates
+/// (positive: counter-clockwise). Zero means degenerate: nothing is drawn. This decides
+/// both facing and coverage, so the two always agree.
+pub fn fixed_area(v: [&RasterVertex; 3]) -> i64 {
+    let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].pos[0]), snap(v[i].pos[1])));
+    (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
+}
+
 /// A triangle ready to rasterize; built only for triangles of non-zero fixed-point area.
 #[derive(Clone, Debug)]
 pub struct TriangleSetup {
@@ -54,17 +62,20 @@ pub struct TriangleSetup {
     inv_w: Plane,
     /// colour·(1/w) planes, for perspective-correct colour.
     color: [Plane; 4],
+    /// Secondary colour·(1/w) planes (separate specular), added per fragment.
+    secondary: Option<[Plane; 3]>,
 }
 
 impl TriangleSetup {
     /// Sets up the triangle, or None when it is degenerate (zero area after snapping) or a
-    /// coordinate is not finite.
-    pub fn new(v: [&RasterVertex; 3]) -> Option<Self> {
+    /// coordinate is not finite. `secondary` holds per-vertex secondary colours to add to
+    /// the primary colour at each fragment (GL_SEPARATE_SPECULAR_COLOR).
+    pub fn new(v: [&RasterVertex; 3], secondary: Option<[[f32; 4]; 3]>) -> Option<Self> {
         if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
             return None;
         }
         let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].pos[0]), snap(v[i].pos[1])));
-        let area = (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1);
+        let area = fixed_area(v);
         if area == 0 {
             return None;
         }
@@ -103,7 +114,11 @@ impl TriangleSetup {
                 v[2].color[c] * inv_w[2],
             ])
         });
+        let secondary = secondary.map(|s| {
+            [0, 1, 2].map(|c| plane([s[0][c] * inv_w[0], s[1][c] * inv_w[1], s[2][c] * inv_w[2]]))
+        });
         Some(TriangleSetup {
+            secondary,
             edges,
             min,
             max,
@@ -141,7 +156,12 @@ impl TriangleSetup {
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
                 let w = 1.0 / eval(&self.inv_w);
-                let color = self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0));
+                let mut color = self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0));
+                if let Some(secondary) = &self.secondary {
+                    for c in 0..3 {
+                        color[c] = (color[c] + (eval(&secondary[c]) * w).clamp(0.0, 1.0)).min(1.0);
+                    }
+                }
                 emit(&Fragment {
                     x: px as i32,
                     y: py as i32,
@@ -166,7 +186,7 @@ mod tests {
 
     fn covered(v: [RasterVertex; 3]) -> Vec<(i32, i32)> {
         let mut out = Vec::new();
-        if let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]]) {
+        if let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]], None) {
             let clip = ClipRect {
                 x0: -100,
                 y0: -100,

@@ -4,6 +4,7 @@
 
 pub mod caps;
 pub mod error;
+pub mod lighting;
 pub mod matrix;
 pub mod query;
 mod readback;
@@ -15,6 +16,7 @@ use crate::pixels::PixelStore;
 use crate::primitive::{CullFace, DrawState, ViewportTransform};
 use crate::raster::ClipRect;
 use crate::types::*;
+use crate::vertex::lighting::{Light, LightModel, Material, MAX_LIGHTS};
 use crate::vertex::Immediate;
 use caps::Capabilities;
 pub use error::{bad_enum, invalid_enum, invalid_operation, invalid_value, GlError, GlResult};
@@ -125,6 +127,12 @@ pub struct State {
     pub projection: MatrixStack,
     pub texture_matrix: MatrixStack,
     pub current: Current,
+    pub lights: [Light; MAX_LIGHTS],
+    /// Front and back materials.
+    pub materials: [Material; 2],
+    pub light_model: LightModel,
+    /// glColorMaterial's (face, mode).
+    pub color_material: (GLenum, GLenum),
     pub pack: PixelStore,
     pub unpack: PixelStore,
 }
@@ -163,6 +171,10 @@ impl State {
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
             texture_matrix: MatrixStack::new(MAX_TEXTURE_STACK_DEPTH),
             current: Current::default(),
+            lights: std::array::from_fn(Light::default_for),
+            materials: [Material::default(); 2],
+            light_model: LightModel::default(),
+            color_material: (GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
         }
@@ -262,6 +274,9 @@ impl Context {
     pub fn enable(&mut self, cap: GLenum, on: bool) -> GlResult {
         self.outside_begin_end()?;
         if self.state.caps.set(cap, on) {
+            if cap == GL_COLOR_MATERIAL {
+                self.apply_color_material();
+            }
             Ok(())
         } else {
             bad_enum("capability", cap)
@@ -537,6 +552,8 @@ impl Context {
             cull,
             front_face_ccw: s.front_face == GL_CCW,
             flat: s.shade_model == GL_FLAT,
+            two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
+            separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
             point_size: s.point_size,
             line_width: s.line_width,
             ops: FragmentOps {

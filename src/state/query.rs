@@ -135,7 +135,18 @@ impl Context {
             GL_MAX_PROJECTION_STACK_DEPTH => int(MAX_PROJECTION_STACK_DEPTH as i64),
             GL_MAX_TEXTURE_STACK_DEPTH => int(MAX_TEXTURE_STACK_DEPTH as i64),
             GL_MAX_VIEWPORT_DIMS => ints(&[MAX_VIEWPORT_SIZE, MAX_VIEWPORT_SIZE]),
-            GL_MAX_LIGHTS => int(8),
+            GL_MAX_LIGHTS => int(crate::vertex::lighting::MAX_LIGHTS as i64),
+            GL_LIGHT_MODEL_AMBIENT => norm(&s.light_model.ambient),
+            GL_LIGHT_MODEL_LOCAL_VIEWER => b(s.light_model.local_viewer),
+            GL_LIGHT_MODEL_TWO_SIDE => b(s.light_model.two_side),
+            GL_LIGHT_MODEL_COLOR_CONTROL => int(if s.light_model.separate_specular {
+                GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                GL_SINGLE_COLOR
+            }
+            .into()),
+            GL_COLOR_MATERIAL_FACE => int(s.color_material.0.into()),
+            GL_COLOR_MATERIAL_PARAMETER => int(s.color_material.1.into()),
             GL_MAX_CLIP_PLANES => int(6),
             GL_SUBPIXEL_BITS => int(crate::raster::SUBPIXEL_BITS.into()),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),

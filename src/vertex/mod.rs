@@ -1,12 +1,17 @@
 //! Immediate mode: glBegin opens a batch, each glVertex appends the position with the
-//! current attributes, glEnd transforms the whole batch (object → clip coordinates,
-//! colour clamp) and hands it to primitive assembly.
+//! current attributes, glEnd transforms and lights the whole batch (object → eye → clip
+//! coordinates, normals by the inverse transpose of the modelview, front and back
+//! colours) and hands it to primitive assembly.
+
+pub mod lighting;
 
 use crate::enums::*;
 use crate::primitive::clip::ClipVertex;
 use crate::primitive::{self, Mode};
 use crate::state::{bad_enum, invalid_operation, Context, GlResult};
 use crate::types::GLenum;
+use glam::{Mat3, Vec3, Vec4};
+use lighting::{LightSetup, Material};
 
 /// One vertex as glVertex captured it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,6 +21,8 @@ pub struct Vertex {
     pub normal: [f32; 3],
     pub tex_coord: [f32; 4],
     pub edge_flag: bool,
+    /// Index into the batch's materials (they may change between vertices).
+    pub material: u32,
 }
 
 /// The open glBegin/glEnd batch.
@@ -23,6 +30,8 @@ pub struct Vertex {
 pub struct Immediate {
     mode: Option<Mode>,
     vertices: Vec<Vertex>,
+    /// Front and back materials in effect, one entry per change inside the batch.
+    materials: Vec<[Material; 2]>,
     clip: Vec<ClipVertex>,
 }
 
@@ -30,6 +39,25 @@ impl Immediate {
     pub fn is_open(&self) -> bool {
         self.mode.is_some()
     }
+
+    /// Records a material change between glBegin and glEnd; later vertices use it.
+    pub fn material_changed(&mut self, materials: &[Material; 2]) {
+        if self.is_open() {
+            if self.vertices.last().map(|v| v.material as usize) == Some(self.materials.len() - 1) {
+                self.materials.push(*materials);
+            } else if let Some(last) = self.materials.last_mut() {
+                *last = *materials;
+            }
+        }
+    }
+}
+
+/// The normal transform: the inverse transpose of the modelview's upper 3×3, and
+/// GL_RESCALE_NORMAL's factor (from the inverse's third row, as the spec says).
+fn normal_transform(modelview: &glam::Mat4) -> (Mat3, f32) {
+    let inverse = Mat3::from_mat4(*modelview).inverse();
+    let row = inverse.row(2);
+    (inverse.transpose(), 1.0 / row.length())
 }
 
 impl Context {
@@ -42,6 +70,8 @@ impl Context {
         };
         self.immediate.mode = Some(mode);
         self.immediate.vertices.clear();
+        self.immediate.materials.clear();
+        self.immediate.materials.push(self.state.materials);
         Ok(())
     }
 
@@ -49,19 +79,58 @@ impl Context {
         let Some(mode) = self.immediate.mode.take() else {
             return Err(invalid_operation("glEnd without glBegin"));
         };
-        let mvp = *self.state.projection.top() * *self.state.modelview.top();
-        let immediate = &mut self.immediate;
-        immediate.clip.clear();
-        immediate
-            .clip
-            .extend(immediate.vertices.iter().map(|v| ClipVertex {
-                pos: (mvp * glam::Vec4::from_array(v.position)).to_array(),
-                color: v.color.map(|c| c.clamp(0.0, 1.0)),
-            }));
+        self.transform_and_light();
         let draw = self.draw_state();
         primitive::draw(mode, &self.immediate.clip, &draw, &mut self.framebuffer);
         self.immediate.vertices.clear();
         Ok(())
+    }
+
+    /// Fills the batch's clip-space vertices: positions, and colours either lit or the
+    /// vertex colours clamped.
+    fn transform_and_light(&mut self) {
+        let s = &self.state;
+        let modelview = *s.modelview.top();
+        let mvp = *s.projection.top() * modelview;
+        let immediate = &mut self.immediate;
+        immediate.clip.clear();
+        if !s.caps.on(GL_LIGHTING) {
+            immediate.clip.extend(immediate.vertices.iter().map(|v| {
+                let color = v.color.map(|c| c.clamp(0.0, 1.0));
+                ClipVertex::unlit((mvp * Vec4::from_array(v.position)).to_array(), color)
+            }));
+            return;
+        }
+        let setup = LightSetup::new(
+            &s.lights,
+            |i| s.caps.on(GL_LIGHT0 + i as GLenum),
+            s.light_model,
+        );
+        let (normal_matrix, rescale) = normal_transform(&modelview);
+        let (normalize, rescaling) = (s.caps.on(GL_NORMALIZE), s.caps.on(GL_RESCALE_NORMAL));
+        let two_side = s.light_model.two_side;
+        immediate.clip.extend(immediate.vertices.iter().map(|v| {
+            let object = Vec4::from_array(v.position);
+            let eye = (modelview * object).truncate();
+            let mut normal = normal_matrix * Vec3::from_array(v.normal);
+            if normalize {
+                normal = normal.normalize_or_zero();
+            } else if rescaling {
+                normal *= rescale;
+            }
+            let materials = &immediate.materials[v.material as usize];
+            let front = setup.shade(eye, normal, &materials[0]);
+            let back = if two_side {
+                setup.shade(eye, -normal, &materials[1])
+            } else {
+                front
+            };
+            ClipVertex {
+                pos: (mvp * object).to_array(),
+                colors: [front.primary, back.primary],
+                secondary: [front.secondary, back.secondary],
+            }
+        }));
     }
 
     /// glVertex: appends a vertex inside glBegin/glEnd; outside, the spec leaves the
@@ -75,12 +144,16 @@ impl Context {
                 normal: c.normal,
                 tex_coord: c.tex_coord,
                 edge_flag: c.edge_flag,
+                material: (self.immediate.materials.len() - 1) as u32,
             });
         }
     }
 
     pub fn color(&mut self, color: [f32; 4]) {
         self.state.current.color = color;
+        if self.state.caps.on(GL_COLOR_MATERIAL) {
+            self.apply_color_material();
+        }
     }
 
     pub fn normal(&mut self, normal: [f32; 3]) {
