@@ -1,7 +1,7 @@
 //! Primitive assembly and the clip → divide → viewport → cull steps that feed the
 //! rasterizer. Primitives decompose into points, segments and triangles the way Mesa's
-//! draw module does (quads split along their 1–3 diagonal, polygons and fans from vertex
-//! 0), each carrying its provoking vertex for flat shading.
+//! draw module does (quads split along their 0–2 diagonal, measured against Mesa's
+//! colour interpolation; quad strips along 2i–(2i+3); polygons and fans from vertex 0), each carrying its provoking vertex for flat shading.
 
 pub mod clip;
 
@@ -178,8 +178,8 @@ pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Fra
                 }
                 Mode::Quads => (0..n / 4).for_each(|i| {
                     let q = 4 * i;
-                    triangle(q, q + 1, q + 3, q + 3);
-                    triangle(q + 1, q + 2, q + 3, q + 3);
+                    triangle(q, q + 1, q + 2, q + 3);
+                    triangle(q, q + 2, q + 3, q + 3);
                 }),
                 Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
                     let q = 2 * i;
