@@ -367,12 +367,7 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 #[no_mangle]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
     gl("glColor4b", |c| {
-        c.color([
-            red.normalized(),
-            green.normalized(),
-            blue.normalized(),
-            alpha.normalized(),
-        ]);
+        c.color([red.normalized(), green.normalized(), blue.normalized(), alpha.normalized()]);
         Ok(())
     })
 }
@@ -390,12 +385,7 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 #[no_mangle]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
     gl("glColor4s", |c| {
-        c.color([
-            red.normalized(),
-            green.normalized(),
-            blue.normalized(),
-            alpha.normalized(),
-        ]);
+        c.color([red.normalized(), green.normalized(), blue.normalized(), alpha.normalized()]);
         Ok(())
     })
 }
@@ -413,12 +403,7 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
     gl("glColor4i", |c| {
-        c.color([
-            red.normalized(),
-            green.normalized(),
-            blue.normalized(),
-            alpha.normalized(),
-        ]);
+        c.color([red.normalized(), green.normalized(), blue.normalized(), alpha.normalized()]);
         Ok(())
     })
 }
@@ -472,12 +457,7 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
     gl("glColor4ub", |c| {
-        c.color([
-            red.normalized(),
-            green.normalized(),
-            blue.normalized(),
-            alpha.normalized(),
-        ]);
+        c.color([red.normalized(), green.normalized(), blue.normalized(), alpha.normalized()]);
         Ok(())
     })
 }
@@ -495,12 +475,7 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 #[no_mangle]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
     gl("glColor4us", |c| {
-        c.color([
-            red.normalized(),
-            green.normalized(),
-            blue.normalized(),
-            alpha.normalized(),
-        ]);
+        c.color([red.normalized(), green.normalized(), blue.normalized(), alpha.normalized()]);
         Ok(())
     })
 }
@@ -518,12 +493,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 #[no_mangle]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
     gl("glColor4ui", |c| {
-        c.color([
-            red.normalized(),
-            green.normalized(),
-            blue.normalized(),
-            alpha.normalized(),
-        ]);
+        c.color([red.normalized(), green.normalized(), blue.normalized(), alpha.normalized()]);
         Ok(())
     })
 }
@@ -918,9 +888,7 @@ pub unsafe extern "C" fn glTexCoord4dv(v: *const GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
-    gl("glRects", |c| {
-        c.rect(x1.value(), y1.value(), x2.value(), y2.value())
-    })
+    gl("glRects", |c| c.rect(x1.value(), y1.value(), x2.value(), y2.value()))
 }
 
 /// # Safety
@@ -936,9 +904,7 @@ pub unsafe extern "C" fn glRectsv(v1: *const GLshort, v2: *const GLshort) {
 
 #[no_mangle]
 pub extern "C" fn glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
-    gl("glRecti", |c| {
-        c.rect(x1.value(), y1.value(), x2.value(), y2.value())
-    })
+    gl("glRecti", |c| c.rect(x1.value(), y1.value(), x2.value(), y2.value()))
 }
 
 /// # Safety
@@ -954,9 +920,7 @@ pub unsafe extern "C" fn glRectiv(v1: *const GLint, v2: *const GLint) {
 
 #[no_mangle]
 pub extern "C" fn glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
-    gl("glRectf", |c| {
-        c.rect(x1.value(), y1.value(), x2.value(), y2.value())
-    })
+    gl("glRectf", |c| c.rect(x1.value(), y1.value(), x2.value(), y2.value()))
 }
 
 /// # Safety
@@ -972,9 +936,7 @@ pub unsafe extern "C" fn glRectfv(v1: *const GLfloat, v2: *const GLfloat) {
 
 #[no_mangle]
 pub extern "C" fn glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
-    gl("glRectd", |c| {
-        c.rect(x1.value(), y1.value(), x2.value(), y2.value())
-    })
+    gl("glRectd", |c| c.rect(x1.value(), y1.value(), x2.value(), y2.value()))
 }
 
 /// # Safety

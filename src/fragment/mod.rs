@@ -70,7 +70,7 @@ impl CompareFunc {
 /// the low mantissa byte is the result. Measured: 0.3 clears to 76 on Mesa, not 77.
 #[inline]
 pub fn to_unorm8(c: f32) -> u8 {
-    if !(c > 0.0) {
+    if c.is_nan() || c <= 0.0 {
         0
     } else if c >= 1.0 {
         255
@@ -205,9 +205,9 @@ impl FragmentOps {
             st.update(st.depth_pass, stored);
         }
         let pixel = &mut fb.color[index];
-        for c in 0..4 {
-            if self.color_mask[c] {
-                pixel[c] = to_unorm8(f.color[c]);
+        for ((out, &value), &write) in pixel.iter_mut().zip(&f.color).zip(&self.color_mask) {
+            if write {
+                *out = to_unorm8(value);
             }
         }
     }

@@ -50,12 +50,17 @@ impl ClipVertex {
         }
     }
 
+    /// Whether the vertex is inside `plane` (NaN is outside).
+    #[inline]
+    fn inside(&self, plane: usize) -> bool {
+        self.distance(plane) >= 0.0
+    }
+
     /// One bit per plane the vertex is outside of.
     #[inline]
     pub fn outcode(&self) -> u8 {
         (0..6).fold(0, |code, plane| {
-            // `!(d >= 0)` puts NaN outside.
-            code | (u8::from(!(self.distance(plane) >= 0.0)) << plane)
+            code | (u8::from(!self.inside(plane)) << plane)
         })
     }
 }
@@ -85,7 +90,7 @@ pub fn clip_polygon(
         let n = scratch.len();
         for i in 0..n {
             let (cur, next) = (&scratch[i], &scratch[(i + 1) % n]);
-            let (cur_in, next_in) = (cur.distance(plane) >= 0.0, next.distance(plane) >= 0.0);
+            let (cur_in, next_in) = (cur.inside(plane), next.inside(plane));
             if cur_in {
                 out.push(*cur);
             }
@@ -114,16 +119,14 @@ pub fn clip_line(a: &ClipVertex, b: &ClipVertex) -> Option<(ClipVertex, ClipVert
     let (mut t_in, mut t_out) = (0.0f32, 1.0f32);
     for plane in 0..6 {
         let (da, db) = (a.distance(plane), b.distance(plane));
-        if !(da >= 0.0) && !(db >= 0.0) {
-            return None;
-        }
-        if !(da >= 0.0) {
-            t_in = t_in.max(da / (da - db));
-        } else if !(db >= 0.0) {
-            t_out = t_out.min(da / (da - db));
+        match (a.inside(plane), b.inside(plane)) {
+            (false, false) => return None,
+            (false, true) => t_in = t_in.max(da / (da - db)),
+            (true, false) => t_out = t_out.min(da / (da - db)),
+            (true, true) => {}
         }
     }
-    if !(t_in <= t_out) {
+    if t_in.is_nan() || t_out.is_nan() || t_in > t_out {
         return None;
     }
     // Each new end is computed from the original inside-or-not end nearest to it.

@@ -147,7 +147,6 @@ pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Fra
                     });
                 }
             }
-            return;
         }
         Mode::Lines => (0..n / 2).for_each(|i| segment(2 * i, 2 * i + 1, 2 * i + 1)),
         Mode::LineStrip | Mode::LineLoop if n >= 2 => {

@@ -64,7 +64,7 @@ impl MatrixStack {
     /// Multiplies the current matrix on the right: M ← M · m.
     pub fn multiply(&mut self, m: &Mat4) {
         let top = self.top_mut();
-        *top = *top * *m;
+        *top *= *m;
     }
 }
 

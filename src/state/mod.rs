@@ -409,7 +409,7 @@ impl Context {
 
     pub fn point_size(&mut self, size: f32) -> GlResult {
         self.outside_begin_end()?;
-        if !(size > 0.0) {
+        if size.is_nan() || size <= 0.0 {
             return Err(invalid_value(format!("point size {size} is not positive")));
         }
         self.state.point_size = size;
@@ -418,7 +418,7 @@ impl Context {
 
     pub fn line_width(&mut self, width: f32) -> GlResult {
         self.outside_begin_end()?;
-        if !(width > 0.0) {
+        if width.is_nan() || width <= 0.0 {
             return Err(invalid_value(format!("line width {width} is not positive")));
         }
         self.state.line_width = width;

@@ -41,7 +41,10 @@ pub fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
 /// (one of that library's own functions), or NULL. Lets OSMesaGetProcAddress (and later
 /// glXGetProcAddress) answer for every exported GL function without a hand-kept table,
 /// and only for this library's own exports: names must start with `prefixes`.
-pub fn own_symbol(
+///
+/// # Safety
+/// `anchor` is an address inside a loaded shared object (a function of it).
+pub unsafe fn own_symbol(
     anchor: *const libc::c_void,
     name: &std::ffi::CStr,
     prefixes: &[&str],

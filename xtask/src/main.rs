@@ -3,11 +3,14 @@
 //! - `build`: release-builds the two C libraries and lays them out in `target/softgl/lib/`
 //!   under their sonames (`libGL.so.1`, `libOSMesa.so.8`) with the link names
 //!   (`libGL.so`, `libOSMesa.so`) beside them.
-//! - `gen`: regenerates `src/enums.rs` (from the Khronos registry's `gl.xml`) and
-//!   `src/abi/immediate.rs`.
+//! - `gen`: regenerates `src/enums.rs` (from the Khronos registry's `gl.xml`),
+//!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
+//! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
 
+mod demo;
 mod enums;
+mod headers;
 mod immediate;
 
 use std::path::{Path, PathBuf};
@@ -19,8 +22,13 @@ fn main() {
     let result = match args.first().map(String::as_str) {
         Some("build") => build(&root).map(|_| ()),
         Some("gen") => generate(&root),
+        Some("demo") => build(&root)
+            .and_then(|lib| demo::run(&root, &lib, args.get(1).map(String::as_str)))
+            .map(|_| ()),
         Some("test") => build(&root).and_then(|lib| test(&root, &lib, &args[1..])),
-        _ => Err("usage: cargo xtask build | gen | test [cargo test args]".to_string()),
+        _ => Err(
+            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args]".to_string(),
+        ),
     };
     if let Err(message) = result {
         eprintln!("xtask: {message}");
@@ -39,10 +47,13 @@ fn generate(root: &Path) -> Result<(), String> {
 
 /// Each generated file with its freshly generated contents.
 fn generated_files() -> Vec<(&'static str, String)> {
-    vec![
+    let mut files = vec![
         (enums::OUTPUT, enums::generate(enums::registry())),
         (immediate::OUTPUT, immediate::generate()),
-    ]
+    ];
+    // The headers are read from the Rust sources, including the ones generated above.
+    files.extend(headers::generate(&project_root(), &files));
+    files
 }
 
 fn project_root() -> PathBuf {
@@ -52,7 +63,7 @@ fn project_root() -> PathBuf {
         .to_path_buf()
 }
 
-fn run(command: &mut Command) -> Result<(), String> {
+pub(crate) fn run(command: &mut Command) -> Result<(), String> {
     let status = command
         .status()
         .map_err(|e| format!("cannot run {command:?}: {e}"))?;

@@ -98,6 +98,8 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     create(ContextAttribs::parse(pairs))
 }
 
+// The handle is only dereferenced after it is found in LIVE, so any pointer is safe here.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
 #[no_mangle]
 pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     let mut registry = live();
@@ -269,7 +271,8 @@ pub unsafe extern "C" fn OSMesaGetProcAddress(funcName: *const c_char) -> OSMESA
     // SAFETY: non-NULL and NUL-terminated (caller contract).
     let name = unsafe { CStr::from_ptr(funcName) };
     let anchor = OSMesaGetProcAddress as *const c_void;
-    let symbol = own_symbol(anchor, name, &["gl", "OSMesa"]);
+    // SAFETY: the anchor is this library's own function.
+    let symbol = unsafe { own_symbol(anchor, name, &["gl", "OSMesa"]) };
     // SAFETY: the symbol is one of this library's exported functions (or NULL, which maps
     // to None through the Option niche).
     unsafe { std::mem::transmute::<*const c_void, OSMESAproc>(symbol) }
