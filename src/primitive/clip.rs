@@ -4,6 +4,8 @@
 //! inside end toward its outside end, so two polygons sharing an edge get bit-identical
 //! new vertices and no crack opens between them.
 
+use crate::raster::triangle::VARYINGS;
+
 /// A vertex in clip space with the attributes that are interpolated at new vertices.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClipVertex {
@@ -12,6 +14,10 @@ pub struct ClipVertex {
     pub colors: [[f32; 4]; 2],
     /// Front and back secondary colours (separate specular; zero otherwise).
     pub secondary: [[f32; 4]; 2],
+    /// Per-fragment shader inputs: eye-space position and normal (Phong shading).
+    pub varyings: [f32; VARYINGS],
+    /// The vertex's material (an index into its batch's materials; not interpolated).
+    pub material: u32,
 }
 
 impl ClipVertex {
@@ -21,6 +27,8 @@ impl ClipVertex {
             pos,
             colors: [color; 2],
             secondary: [[0.0; 4]; 2],
+            varyings: [0.0; VARYINGS],
+            material: 0,
         }
     }
 
@@ -32,6 +40,10 @@ impl ClipVertex {
             pos: mix(self.pos, other.pos),
             colors: mix2(self.colors, other.colors),
             secondary: mix2(self.secondary, other.secondary),
+            varyings: std::array::from_fn(|i| {
+                self.varyings[i] + (other.varyings[i] - self.varyings[i]) * t
+            }),
+            material: self.material,
         }
     }
 

@@ -8,9 +8,10 @@ pub mod clip;
 use crate::enums::*;
 use crate::fragment::FragmentOps;
 use crate::framebuffer::Framebuffer;
-use crate::raster::line::rasterize_line;
-use crate::raster::point::rasterize_point;
-use crate::raster::triangle::{fixed_area, TriangleSetup};
+use crate::raster::line::rasterize_line_shaded;
+use crate::raster::line::Shading;
+use crate::raster::point::rasterize_point_shaded;
+use crate::raster::triangle::{fixed_area, Extras, Shader, TriangleSetup, VARYINGS};
 use crate::raster::{ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
 use clip::{clip_line, clip_polygon, ClipVertex};
@@ -109,9 +110,22 @@ pub struct DrawState {
     pub two_sided: bool,
     /// GL_SEPARATE_SPECULAR_COLOR under lighting: add the secondary colour per fragment.
     pub separate_specular: bool,
+    /// GL_PHONG_WIN under lighting: triangles are lit per fragment.
+    pub phong: bool,
     pub point_size: f32,
     pub line_width: f32,
     pub ops: FragmentOps,
+}
+
+impl DrawState {
+    /// How lines and points interpolate colour.
+    fn shading(&self) -> Shading {
+        if self.flat {
+            Shading::Flat
+        } else {
+            Shading::Smooth
+        }
+    }
 }
 
 /// Reusable buffers for one draw.
@@ -122,9 +136,20 @@ struct Scratch {
     work: Vec<ClipVertex>,
 }
 
+/// Lights one fragment from its interpolated varyings: (face 0 front / 1 back, the
+/// provoking vertex's material index, varyings) → colour. Used for Phong shading.
+pub type FragmentLighting<'a> = &'a dyn Fn(usize, u32, &[f32; VARYINGS]) -> [f32; 4];
+
 /// Draws the vertices of one glBegin/glEnd (clip coordinates) with `mode`.
 /// Incomplete primitives (a lone vertex of GL_LINES, ...) are dropped as the spec says.
-pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Framebuffer) {
+/// `lighting` lights triangle fragments when `state.phong` is set.
+pub fn draw(
+    mode: Mode,
+    vertices: &[ClipVertex],
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    fb: &mut Framebuffer,
+) {
     let n = vertices.len();
     let mut scratch = Scratch::default();
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
@@ -142,7 +167,8 @@ pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Fra
             for v in vertices {
                 if v.outcode() == 0 {
                     let p = state.viewport.project_summed(v);
-                    rasterize_point(&p, state.point_size, &state.clip_rect, &mut |f| {
+                    let clip = &state.clip_rect;
+                    rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut |f| {
                         state.ops.process(fb, f)
                     });
                 }
@@ -159,7 +185,7 @@ pub fn draw(mode: Mode, vertices: &[ClipVertex], state: &DrawState, fb: &mut Fra
         _ => {
             let mut triangle = |a: usize, b: usize, c: usize, provoking: usize| {
                 let v = [&vertices[a], &vertices[b], &vertices[c]];
-                draw_triangle(v, &vertices[provoking], state, &mut scratch, fb)
+                draw_triangle(v, &vertices[provoking], state, lighting, &mut scratch, fb)
             };
             match mode {
                 Mode::Triangles => (0..n / 3).for_each(|i| {
@@ -223,7 +249,8 @@ fn draw_segment(
             state.viewport.project_summed(&a),
             state.viewport.project_summed(&b),
         );
-        rasterize_line(&pa, &pb, state.line_width, &state.clip_rect, emit);
+        let clip = &state.clip_rect;
+        rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit);
     }
 }
 
@@ -231,6 +258,7 @@ fn draw_triangle(
     v: [&ClipVertex; 3],
     provoking: &ClipVertex,
     state: &DrawState,
+    lighting: Option<FragmentLighting>,
     scratch: &mut Scratch,
     fb: &mut Framebuffer,
 ) {
@@ -277,13 +305,25 @@ fn draw_triangle(
                 state.viewport.project(polygon[k], face)
             }
         });
-        let secondary = state
-            .separate_specular
+        let lighting = lighting.filter(|_| state.phong);
+        // A Phong shader adds the specular itself.
+        let secondary = (state.separate_specular && lighting.is_none())
             .then(|| fan.map(|k| polygon[k].secondary[face]));
-        let Some(setup) = TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], secondary)
-        else {
+        let varyings = lighting.map(|_| fan.map(|k| polygon[k].varyings));
+        let vertices = [&vertices[0], &vertices[1], &vertices[2]];
+        let extras = Extras {
+            flat: state.flat,
+            secondary,
+            varyings,
+        };
+        let Some(setup) = TriangleSetup::new(vertices, &extras) else {
             continue;
         };
-        setup.rasterize(&state.triangle_rect, &mut |f| state.ops.process(fb, f));
+        let material = provoking.material;
+        let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));
+        let shader = shader.as_ref().map(|s| s as Shader);
+        setup.rasterize(&state.triangle_rect, shader, &mut |f| {
+            state.ops.process(fb, f)
+        });
     }
 }

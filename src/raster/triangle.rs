@@ -62,15 +62,42 @@ pub struct TriangleSetup {
     inv_w: Plane,
     /// colour·(1/w) planes, for perspective-correct colour.
     color: [Plane; 4],
+    /// The constant colour of a flat-shaded triangle.
+    flat_color: Option<[f32; 4]>,
     /// Secondary colour·(1/w) planes (separate specular), added per fragment.
     secondary: Option<[Plane; 3]>,
+    /// Extra per-fragment inputs·(1/w) (eye position and normal for Phong shading).
+    varyings: Option<[Plane; VARYINGS]>,
 }
+
+/// What a triangle carries besides positions and primary colours.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Extras {
+    /// GL_FLAT: the colour is constant (llvmpipe then skips the perspective divide,
+    /// which can otherwise move a constant colour by one unit).
+    pub flat: bool,
+    /// Per-vertex secondary colours, added to the primary colour at each fragment
+    /// (GL_SEPARATE_SPECULAR_COLOR).
+    pub secondary: Option<[[f32; 4]; 3]>,
+    /// Per-vertex inputs of a fragment [`Shader`], interpolated perspective-correctly.
+    pub varyings: Option<[[f32; VARYINGS]; 3]>,
+}
+
+/// How many extra values [`TriangleSetup`] can interpolate for a fragment shader.
+pub const VARYINGS: usize = 6;
+
+/// Computes a fragment's colour from its interpolated varyings (Phong shading).
+pub type Shader<'a> = &'a dyn Fn(&[f32; VARYINGS]) -> [f32; 4];
 
 impl TriangleSetup {
     /// Sets up the triangle, or None when it is degenerate (zero area after snapping) or a
-    /// coordinate is not finite. `secondary` holds per-vertex secondary colours to add to
-    /// the primary colour at each fragment (GL_SEPARATE_SPECULAR_COLOR).
-    pub fn new(v: [&RasterVertex; 3], secondary: Option<[[f32; 4]; 3]>) -> Option<Self> {
+    /// coordinate is not finite.
+    pub fn new(v: [&RasterVertex; 3], extras: &Extras) -> Option<Self> {
+        let Extras {
+            flat,
+            secondary,
+            varyings,
+        } = *extras;
         if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
             return None;
         }
@@ -114,11 +141,19 @@ impl TriangleSetup {
                 v[2].color[c] * inv_w[2],
             ])
         });
+        let flat_color = flat.then_some(v[0].color);
         let secondary = secondary.map(|s| {
             [0, 1, 2].map(|c| plane([s[0][c] * inv_w[0], s[1][c] * inv_w[1], s[2][c] * inv_w[2]]))
         });
+        let varyings = varyings.map(|s| {
+            std::array::from_fn(|c| {
+                plane([s[0][c] * inv_w[0], s[1][c] * inv_w[1], s[2][c] * inv_w[2]])
+            })
+        });
         Some(TriangleSetup {
+            flat_color,
             secondary,
+            varyings,
             edges,
             min,
             max,
@@ -136,7 +171,14 @@ impl TriangleSetup {
     }
 
     /// Calls `emit` for each covered pixel inside `clip`, bottom row first.
-    pub fn rasterize(&self, clip: &ClipRect, emit: &mut dyn FnMut(&Fragment)) {
+    /// With a `shader` (and varyings set up), the shader's colour replaces the
+    /// interpolated one.
+    pub fn rasterize(
+        &self,
+        clip: &ClipRect,
+        shader: Option<Shader>,
+        emit: &mut dyn FnMut(&Fragment),
+    ) {
         let one = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
         let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
@@ -156,7 +198,13 @@ impl TriangleSetup {
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
                 let w = 1.0 / eval(&self.inv_w);
-                let mut color = self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0));
+                let mut color = match (shader, &self.varyings) {
+                    (Some(shade), Some(planes)) => shade(&planes.map(|p| eval(&p) * w)),
+                    _ => match self.flat_color {
+                        Some(c) => c,
+                        None => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
+                    },
+                };
                 if let Some(secondary) = &self.secondary {
                     for c in 0..3 {
                         color[c] = (color[c] + (eval(&secondary[c]) * w).clamp(0.0, 1.0)).min(1.0);
@@ -186,14 +234,14 @@ mod tests {
 
     fn covered(v: [RasterVertex; 3]) -> Vec<(i32, i32)> {
         let mut out = Vec::new();
-        if let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]], None) {
+        if let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]], &Extras::default()) {
             let clip = ClipRect {
                 x0: -100,
                 y0: -100,
                 x1: 100,
                 y1: 100,
             };
-            t.rasterize(&clip, &mut |f| out.push((f.x, f.y)));
+            t.rasterize(&clip, None, &mut |f| out.push((f.x, f.y)));
         }
         out.sort();
         out

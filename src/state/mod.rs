@@ -69,6 +69,8 @@ pub struct Hints {
     pub fog: GLenum,
     pub generate_mipmap: GLenum,
     pub texture_compression: GLenum,
+    /// GL_PHONG_HINT_WIN (GL_WIN_phong_shading).
+    pub phong: GLenum,
 }
 
 impl Default for Hints {
@@ -81,6 +83,7 @@ impl Default for Hints {
             fog: GL_DONT_CARE,
             generate_mipmap: GL_DONT_CARE,
             texture_compression: GL_DONT_CARE,
+            phong: GL_DONT_CARE,
         }
     }
 }
@@ -95,6 +98,7 @@ impl Hints {
             GL_FOG_HINT => &mut self.fog,
             GL_GENERATE_MIPMAP_HINT => &mut self.generate_mipmap,
             GL_TEXTURE_COMPRESSION_HINT => &mut self.texture_compression,
+            GL_PHONG_HINT_WIN => &mut self.phong,
             _ => return None,
         })
     }
@@ -401,7 +405,7 @@ impl Context {
     pub fn shade_model(&mut self, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
         match mode {
-            GL_FLAT | GL_SMOOTH => self.state.shade_model = mode,
+            GL_FLAT | GL_SMOOTH | GL_PHONG_WIN => self.state.shade_model = mode,
             _ => return bad_enum("shade model", mode),
         }
         Ok(())
@@ -554,6 +558,7 @@ impl Context {
             flat: s.shade_model == GL_FLAT,
             two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
             separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
+            phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
             point_size: s.point_size,
             line_width: s.line_width,
             ops: FragmentOps {

@@ -119,6 +119,7 @@ impl Context {
             GL_FOG_HINT => int(s.hints.fog.into()),
             GL_GENERATE_MIPMAP_HINT => int(s.hints.generate_mipmap.into()),
             GL_TEXTURE_COMPRESSION_HINT => int(s.hints.texture_compression.into()),
+            GL_PHONG_HINT_WIN => int(s.hints.phong.into()),
             GL_MATRIX_MODE => int(match s.matrix_mode {
                 MatrixMode::Modelview => GL_MODELVIEW,
                 MatrixMode::Projection => GL_PROJECTION,
@@ -192,7 +193,7 @@ impl Context {
             GL_VENDOR => c"softgl",
             GL_RENDERER => c"softgl (software rasterizer)",
             GL_VERSION => c"1.1 softgl 0.1",
-            GL_EXTENSIONS => c"",
+            GL_EXTENSIONS => c"GL_WIN_phong_shading",
             _ => return bad_enum("string name", name),
         })
     }

@@ -95,6 +95,18 @@ pub struct LitColor {
     pub secondary: [f32; 4],
 }
 
+impl LitColor {
+    /// Primary plus secondary colour, clamped: what a fragment shows when the
+    /// secondary colour is added at once.
+    pub fn summed(&self) -> [f32; 4] {
+        let mut color = self.primary;
+        for (c, s) in color.iter_mut().zip(&self.secondary).take(3) {
+            *c = (*c + s).min(1.0);
+        }
+        color
+    }
+}
+
 /// What lighting one batch needs: the enabled lights, precomputed once.
 #[derive(Clone, Debug)]
 pub struct LightSetup {

@@ -7,7 +7,8 @@ pub mod lighting;
 
 use crate::enums::*;
 use crate::primitive::clip::ClipVertex;
-use crate::primitive::{self, Mode};
+use crate::primitive::{self, FragmentLighting, Mode};
+use crate::raster::triangle::VARYINGS;
 use crate::state::{bad_enum, invalid_operation, Context, GlResult};
 use crate::types::GLenum;
 use glam::{Mat3, Vec3, Vec4};
@@ -79,16 +80,34 @@ impl Context {
         let Some(mode) = self.immediate.mode.take() else {
             return Err(invalid_operation("glEnd without glBegin"));
         };
-        self.transform_and_light();
+        let setup = self.transform_and_light();
         let draw = self.draw_state();
-        primitive::draw(mode, &self.immediate.clip, &draw, &mut self.framebuffer);
+        let materials = &self.immediate.materials;
+        let phong = setup.filter(|_| draw.phong).map(|setup| {
+            move |face: usize, material: u32, v: &[f32; VARYINGS]| {
+                let eye = Vec3::new(v[0], v[1], v[2]);
+                let normal = Vec3::new(v[3], v[4], v[5]).normalize_or_zero();
+                let normal = if face == 0 { normal } else { -normal };
+                setup
+                    .shade(eye, normal, &materials[material as usize][face])
+                    .summed()
+            }
+        });
+        let phong = phong.as_ref().map(|p| p as FragmentLighting);
+        primitive::draw(
+            mode,
+            &self.immediate.clip,
+            &draw,
+            phong,
+            &mut self.framebuffer,
+        );
         self.immediate.vertices.clear();
         Ok(())
     }
 
     /// Fills the batch's clip-space vertices: positions, and colours either lit or the
-    /// vertex colours clamped.
-    fn transform_and_light(&mut self) {
+    /// vertex colours clamped. Returns the lighting setup when lighting is on.
+    fn transform_and_light(&mut self) -> Option<LightSetup> {
         let s = &self.state;
         let modelview = *s.modelview.top();
         let mvp = *s.projection.top() * modelview;
@@ -99,7 +118,7 @@ impl Context {
                 let color = v.color.map(|c| c.clamp(0.0, 1.0));
                 ClipVertex::unlit((mvp * Vec4::from_array(v.position)).to_array(), color)
             }));
-            return;
+            return None;
         }
         let setup = LightSetup::new(
             &s.lights,
@@ -129,8 +148,11 @@ impl Context {
                 pos: (mvp * object).to_array(),
                 colors: [front.primary, back.primary],
                 secondary: [front.secondary, back.secondary],
+                varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
+                material: v.material,
             }
         }));
+        Some(setup)
     }
 
     /// glVertex: appends a vertex inside glBegin/glEnd; outside, the spec leaves the

@@ -1,0 +1,143 @@
+/* light_diffuse: Lambert diffuse reflection only (no ambient, no specular):
+ * colour = m_d * l_d * max(n.L, 0). Top row: a sphere under a directional
+ * light from the upper left, a sphere under a close positional light, and
+ * the default GL_LIGHT0 (directional along +z, white) on a sphere with the
+ * default material's diffuse 0.8. Bottom row: a finely tessellated floor under
+ * a positional light (n.L falls off with the angle), and two coloured lights
+ * on one sphere (diffuse terms add per channel). */
+#include "common.h"
+
+#define W 320
+#define H 240
+#define PI_F 3.14159265358979f
+
+/* A sphere of radius r at the origin, unit normals, CCW seen from outside. */
+static void sphere(float r, int slices, int stacks)
+{
+    int i, j;
+    for (i = 0; i < stacks; i++) {
+        float p0 = -PI_F / 2 + PI_F * i / stacks;
+        float p1 = -PI_F / 2 + PI_F * (i + 1) / stacks;
+        glBegin(GL_QUAD_STRIP);
+        for (j = 0; j <= slices; j++) {
+            float t = 2 * PI_F * j / slices;
+            float x1 = cosf(p1) * sinf(t), y1 = sinf(p1), z1 = cosf(p1) * cosf(t);
+            float x0 = cosf(p0) * sinf(t), y0 = sinf(p0), z0 = cosf(p0) * cosf(t);
+            glNormal3f(x1, y1, z1);
+            glVertex3f(r * x1, r * y1, r * z1);
+            glNormal3f(x0, y0, z0);
+            glVertex3f(r * x0, r * y0, r * z0);
+        }
+        glEnd();
+    }
+}
+
+/* A w x h rectangle in z = 0 centred on the origin, facing +z, n x m quads. */
+static void plane(float w, float h, int n, int m)
+{
+    int i, j;
+    for (i = 0; i < m; i++) {
+        float y0 = -h / 2 + h * i / m, y1 = -h / 2 + h * (i + 1) / m;
+        glBegin(GL_QUAD_STRIP);
+        glNormal3f(0.0f, 0.0f, 1.0f);
+        for (j = 0; j <= n; j++) {
+            float x = -w / 2 + w * j / n;
+            glVertex3f(x, y1, 0.0f);
+            glVertex3f(x, y0, 0.0f);
+        }
+        glEnd();
+    }
+}
+
+/* Viewport (and perspective projection of the same aspect) for one panel;
+ * the modelview is left at identity (the eye). */
+static void panel(int x, int y, int w, int h)
+{
+    float a = (float)w / (float)h;
+    glViewport(x, y, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-0.5 * a, 0.5 * a, -0.5, 0.5, 1.0, 30.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+static void set4(GLenum light, GLenum pname, float a, float b, float c, float d)
+{
+    float v[4];
+    v[0] = a; v[1] = b; v[2] = c; v[3] = d;
+    glLightfv(light, pname, v);
+}
+
+static void material(float r, float g, float b)
+{
+    float zero[4] = { 0.0f, 0.0f, 0.0f, 1.0f };
+    float d[4];
+    d[0] = r; d[1] = g; d[2] = b; d[3] = 1.0f;
+    glMaterialfv(GL_FRONT, GL_AMBIENT, zero);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, zero);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, d);
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = ct_path(argc, argv);
+    ct_window win = ct_open(W, H);
+    float no_ambient[4] = { 0.0f, 0.0f, 0.0f, 1.0f };
+
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, no_ambient);
+
+    /* Directional light from the upper left, in eye coordinates. */
+    panel(0, 120, 106, 120);
+    set4(GL_LIGHT0, GL_POSITION, -1.0f, 1.0f, 1.0f, 0.0f);
+    material(0.9f, 0.6f, 0.2f);
+    glTranslatef(0.0f, 0.0f, -3.0f);
+    sphere(1.0f, 40, 30);
+
+    /* Positional light just right of the sphere. */
+    panel(106, 120, 107, 120);
+    set4(GL_LIGHT0, GL_POSITION, 1.6f, 0.3f, -2.2f, 1.0f);
+    material(0.3f, 0.8f, 0.9f);
+    glTranslatef(0.0f, 0.0f, -3.0f);
+    sphere(1.0f, 40, 30);
+
+    /* Default light 0 and default material (diffuse 0.8). */
+    panel(213, 120, 107, 120);
+    set4(GL_LIGHT0, GL_POSITION, 0.0f, 0.0f, 1.0f, 0.0f);
+    {
+        float a[4] = { 0.2f, 0.2f, 0.2f, 1.0f };
+        float d[4] = { 0.8f, 0.8f, 0.8f, 1.0f };
+        glMaterialfv(GL_FRONT, GL_AMBIENT, a);
+        glMaterialfv(GL_FRONT, GL_DIFFUSE, d);
+    }
+    glTranslatef(0.0f, 0.0f, -3.0f);
+    sphere(1.0f, 40, 30);
+
+    /* A floor under a positional light (set in the floor's frame). */
+    panel(0, 0, 160, 120);
+    material(0.9f, 0.9f, 0.9f);
+    glTranslatef(0.0f, -1.0f, -4.0f);
+    glRotatef(-90.0f, 1.0f, 0.0f, 0.0f);
+    set4(GL_LIGHT0, GL_POSITION, 0.5f, 0.0f, 0.8f, 1.0f);
+    plane(6.0f, 6.0f, 48, 48);
+
+    /* Two coloured directional lights on one sphere. */
+    panel(160, 0, 160, 120);
+    set4(GL_LIGHT0, GL_POSITION, -1.0f, 0.2f, 0.5f, 0.0f);
+    set4(GL_LIGHT0, GL_DIFFUSE, 1.0f, 0.2f, 0.1f, 1.0f);
+    glEnable(GL_LIGHT1);
+    set4(GL_LIGHT1, GL_POSITION, 1.0f, 0.5f, 0.5f, 0.0f);
+    set4(GL_LIGHT1, GL_DIFFUSE, 0.1f, 0.4f, 1.0f, 1.0f);
+    material(0.8f, 0.8f, 0.8f);
+    glTranslatef(0.0f, 0.0f, -3.0f);
+    sphere(1.1f, 40, 30);
+
+    ct_check("end");
+    ct_finish(&win, out);
+    return 0;
+}

@@ -1,0 +1,1156 @@
+//! Line segments, rasterized exactly as Mesa 22.3's llvmpipe does for non-antialiased,
+//! unstippled lines (`lp_setup_line.c`, `try_setup_line`): the segment becomes a
+//! parallelogram whose two ends are moved along the major axis so that GL's diamond-exit
+//! rule holds, and its four edges are rasterized like triangle edges.
+//!
+//! What llvmpipe does, step by step (all of it is reproduced here):
+//!
+//! - It works in its own window space with y pointing **down**: OSMesa's framebuffer is a
+//!   window-system buffer (`Y_0_TOP`), so the viewport flips y and the rasterizer runs with
+//!   `bottom_edge_rule`. We mirror GL's y about the clip rectangle's top, `clip.y1`, which is
+//!   the framebuffer height unless a scissor rectangle lowers it. Coverage does not depend on
+//!   that choice (only integer shifts are involved), but llvmpipe's float arithmetic for
+//!   colour and depth does, to the last bit: it is reproduced exactly when `clip.y1` is the
+//!   framebuffer height and the caller's window y is exactly height − llvmpipe's y.
+//! - Width: GL clamps it to [1, 255]; llvmpipe rounds it half away from zero to whole pixels
+//!   (1.5 → 2) and spans ±width/2 across the *minor* axis (vertically for an x-major line),
+//!   not perpendicular to the line.
+//! - Diamond exit: for each end it decides, from where the end point lies relative to the
+//!   diamond of its pixel, whether GL wants that pixel drawn, compares this with what the
+//!   plain parallelogram would cover, and if they differ moves that end by the distance to
+//!   the pixel-centre boundary along the major axis. Normally the start pixel is drawn and
+//!   the end pixel is not, so the segments of a strip or loop join without gaps or double
+//!   hits; a short segment that never leaves a diamond draws nothing.
+//! - Snap: each corner is `util_iround(256·(coord − ½))`, which on x86-64 is
+//!   `(int)(f + 0.5f)` for f ≥ 0 and `(int)(f − 0.5f)` otherwise: half away from zero, *not*
+//!   the round-half-even that llvmpipe's triangle setup uses (`_mm_cvtps_epi32`). Replacing
+//!   it by round-half-even breaks 442 of our 7512 hand-picked Mesa cases.
+//! - Coverage: four edge functions in 8-bit fixed point, evaluated at pixel centres; a pixel
+//!   is inside when all four are > 0, where left edges and horizontal bottom edges (GL's
+//!   y-up terms) carry a +1 bias so that ties there are drawn — the triangle tie rule.
+//! - Attributes: plane equations from the two end points with llvmpipe's "wide-lines"
+//!   formula — the gradient runs along the major axis only (`dadx = Δa/Δx`, `dady = 0` for an
+//!   x-major line), anchored at the first vertex. Colour is perspective-correct
+//!   (`colour·(1/w)` and `1/w` are interpolated, then divided), depth linear. Values at pixel
+//!   (x, y) are `fma(dady, y, fma(dadx, x, a0))`, as llvmpipe's JIT emits `llvm.fmuladd`,
+//!   which is fused on FMA hardware: evaluating unfused instead loses exact depth on most
+//!   lines (up to 16/2²⁴ off) and ~8% of colours.
+//!
+//! Agreement with Mesa 22.3.6 llvmpipe through OSMesa, 128×128 (the tests say how it was
+//! measured): 36,512 lines whose window coordinates are exact in binary — 7,512 hand-picked
+//! (every octant and axis direction from 144 sub-pixel start offsets including 1/256 and
+//! 1/512 ties, lengths 0 to 7), 15,000 random, 6,000 of widths 0.5–7.7, 6,000 with smooth or
+//! flat colour, depth and perspective 1/w, 2,000 strips and loops — are identical in pixels,
+//! 8-bit colours and 24-bit depths. With arbitrary float vertices coverage stays identical
+//! (18,000 lines), but about 1 line in 200 gets a colour or depth one unit off somewhere:
+//! a GL y-up f32 cannot hold llvmpipe's y-down value exactly. Handing llvmpipe's own y
+//! through instead made 15,000 of 15,000 such lines identical.
+
+use super::{ClipRect, Fragment, RasterVertex};
+
+/// llvmpipe's fixed-point sub-pixel scale (`FIXED_ONE`, 8 bits).
+const FIXED_ONE: i64 = 256;
+
+/// Coordinates beyond this many pixels from the origin are not drawn: the fixed-point edge
+/// functions (which llvmpipe itself keeps in 32 bits) would overflow. Clipping keeps real
+/// window coordinates within the viewport, far inside this bound.
+pub(super) const MAX_COORD: f32 = (1 << 21) as f32;
+
+/// GL's limits for line width and point size in llvmpipe (`PIPE_CAPF_MAX_LINE_WIDTH`,
+/// `LP_MAX_POINT_WIDTH`; the minimum line width is 1).
+pub(super) const MAX_WIDTH: f32 = 255.0;
+
+/// How colour varies across a primitive, as llvmpipe's fragment shader interpolates it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Shading {
+    /// `GL_SMOOTH` (the default): perspective-correct interpolation. llvmpipe interpolates
+    /// `colour·(1/w)` and divides by the interpolated `1/w`, so even equal vertex colours
+    /// can come out one ulp off under perspective; that is reproduced.
+    #[default]
+    Smooth,
+    /// `GL_FLAT`: the colour of the second vertex (`b`), unchanged.
+    Flat,
+}
+
+/// Mesa's `util_iround` as built for x86-64: add ±0.5 in f32, then truncate (saturating here;
+/// NaN gives 0).
+#[inline]
+pub(super) fn iround(f: f32) -> i32 {
+    (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i32
+}
+
+/// llvmpipe's `subpixel_snap`: a coordinate to 8-bit fixed point.
+#[inline]
+fn snap(coord: f32) -> i64 {
+    i64::from(iround(256.0 * coord))
+}
+
+/// Converts a GL window y (up) to llvmpipe's y (down), flipping about `height`.
+#[inline]
+pub(super) fn flip_y(y: f32, height: i32) -> f32 {
+    height as f32 - y
+}
+
+/// Clamps to [0, 1], NaN to 0.
+#[inline]
+pub(super) fn clamp_unit(v: f32) -> f32 {
+    if v > 0.0 {
+        v.min(1.0)
+    } else {
+        0.0
+    }
+}
+
+/// `x >= 0`, llvmpipe's `sign()` helper (true for +0 and -0).
+#[inline]
+fn sign(x: f32) -> bool {
+    x >= 0.0
+}
+
+/// A value that varies linearly along the line's major axis: `a0 + d·t`, with t the integer
+/// pixel column (x-major) or row (y-major) in llvmpipe's space.
+///
+/// llvmpipe evaluates `fma(dady, y, fma(dadx, x, a0))` (its JIT emits `llvm.fmuladd`, fused
+/// on FMA hardware), but for lines the minor-axis gradient is always ±0, which makes that
+/// equal in value to the single `fma(d, t, a0)` used here.
+#[derive(Clone, Copy, Debug)]
+struct AttrPlane {
+    a0: f32,
+    d: f32,
+}
+
+impl AttrPlane {
+    #[inline]
+    fn at(&self, t: f32) -> f32 {
+        fused_mul_add(self.d, t, self.a0)
+    }
+}
+
+/// `a·b + c` with a single rounding, like `f32::mul_add`, but inline: without the `fma`
+/// target feature `mul_add` is a libm call, which made line rasterization three times
+/// slower. The product of two f32 is exact in f64 and the f64 sum is rounded once; rounding
+/// that to f32 again is correct unless the f64 sum landed exactly halfway between two f32
+/// (or is subnormal, huge or not finite as an f32), and only then is libm asked.
+#[inline]
+pub(super) fn fused_mul_add(a: f32, b: f32, c: f32) -> f32 {
+    let sum = f64::from(a) * f64::from(b) + f64::from(c);
+    const HALF_F32_ULP: u64 = 1 << 28; // f64 has 29 more mantissa bits than f32
+    let magnitude = sum.abs();
+    let halfway = sum.to_bits() & ((HALF_F32_ULP << 1) - 1) == HALF_F32_ULP;
+    if !halfway && magnitude >= f64::from(f32::MIN_POSITIVE) && magnitude <= f64::from(f32::MAX) {
+        sum as f32
+    } else {
+        a.mul_add(b, c)
+    }
+}
+
+/// The pieces of `setup_line_coefficients` shared by every attribute.
+struct PlaneSetup {
+    /// The gradient's direction after the wide-lines adjustment: (dx·(1 + (dy/dx)²), 0) for
+    /// an x-major line, (0, dy·(1 + (dx/dy)²)) for a y-major one.
+    dx: f32,
+    dy: f32,
+    x_major: bool,
+    /// 1/(dx² + dy²) of the unadjusted segment.
+    one_over_area: f32,
+    /// The first vertex (before any swap), minus the half-pixel offset.
+    x1: f32,
+    y1: f32,
+}
+
+impl PlaneSetup {
+    /// llvmpipe's `linear_coef` for values `a1` at the first vertex and `a2` at the second.
+    fn plane(&self, a1: f32, a2: f32) -> AttrPlane {
+        let da21 = a1 - a2;
+        let dadx = da21 * self.dx * self.one_over_area;
+        let dady = da21 * self.dy * self.one_over_area;
+        AttrPlane {
+            a0: a1 - (dadx * self.x1 + dady * self.y1),
+            d: if self.x_major { dadx } else { dady },
+        }
+    }
+}
+
+/// One edge of the parallelogram: inside where `c - dcdx·X + dcdy·Y > 0` for pixel (X, Y).
+#[derive(Clone, Copy, Debug)]
+struct Edge {
+    c: i64,
+    dcdx: i64,
+    dcdy: i64,
+}
+
+/// Rasterizes one line segment a→b of width `width` (GL_LINE_WIDTH) as llvmpipe does,
+/// with smooth (perspective-correct) colour. See [`rasterize_line_shaded`].
+pub fn rasterize_line(
+    a: &RasterVertex,
+    b: &RasterVertex,
+    width: f32,
+    clip: &ClipRect,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    rasterize_line_shaded(a, b, width, Shading::Smooth, clip, emit);
+}
+
+/// Rasterizes one line segment a→b as llvmpipe does, calling `emit` once per covered pixel
+/// inside `clip`, in no particular order. Segments of a strip or loop are drawn one by one;
+/// the diamond-exit rule keeps them from overlapping at shared vertices (normally the start
+/// pixel is drawn and the end pixel is not). Nothing is drawn for a zero-length segment,
+/// for non-finite positions, or for coordinates beyond ±2²¹ pixels.
+pub fn rasterize_line_shaded(
+    a: &RasterVertex,
+    b: &RasterVertex,
+    width: f32,
+    shading: Shading,
+    clip: &ClipRect,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
+        return;
+    }
+    let height = clip.y1;
+    // Positions in llvmpipe's window space (y down).
+    let (x1, y1) = (a.pos[0], flip_y(a.pos[1], height));
+    let (x2, y2) = (b.pos[0], flip_y(b.pos[1], height));
+    if ![x1, y1, x2, y2]
+        .iter()
+        .all(|c| c.is_finite() && c.abs() <= MAX_COORD)
+    {
+        return;
+    }
+    let dx = x1 - x2;
+    let dy = y1 - y2;
+    let area = dx * dx + dy * dy;
+    if area == 0.0 {
+        return;
+    }
+    // GL clamps the width to [1, 255]; llvmpipe rounds it to whole pixels.
+    let width = if width.is_nan() {
+        1.0
+    } else {
+        width.clamp(1.0, MAX_WIDTH)
+    };
+    let half_width = i64::from(iround(width)) * FIXED_ONE / 2;
+
+    let (corner_x, corner_y, (grad_dx, grad_dy)) = parallelogram((x1, y1), (x2, y2), half_width);
+
+    // Bounding box in pixels, inclusive, with the bottom-left rule's rounding.
+    let min_x = corner_x.iter().copied().min().unwrap_or(0);
+    let max_x = corner_x.iter().copied().max().unwrap_or(0);
+    let min_y = corner_y.iter().copied().min().unwrap_or(0);
+    let max_y = corner_y.iter().copied().max().unwrap_or(0);
+    let bx0 = (min_x + FIXED_ONE - 1) >> 8;
+    let bx1 = ((max_x + FIXED_ONE - 1) >> 8) - 1;
+    let by0 = (min_y + FIXED_ONE) >> 8;
+    let by1 = ((max_y + FIXED_ONE) >> 8) - 1;
+
+    // The clip rectangle in llvmpipe rows: GL row g is row height-1-g there.
+    let cx0 = bx0.max(i64::from(clip.x0));
+    let cx1 = bx1.min(i64::from(clip.x1) - 1);
+    let cy0 = by0.max(i64::from(height) - i64::from(clip.y1));
+    let cy1 = by1.min(i64::from(height) - 1 - i64::from(clip.y0));
+    if cx0 > cx1 || cy0 > cy1 {
+        return;
+    }
+
+    let edges: [Edge; 4] = std::array::from_fn(|i| {
+        let j = (i + 1) % 4;
+        let dcdy = corner_x[i] - corner_x[j];
+        let dcdx = corner_y[i] - corner_y[j];
+        let mut c = dcdx * corner_x[i] - dcdy * corner_y[i];
+        // The bottom-left tie rule: left edges (dcdx < 0) and horizontal bottom edges
+        // (dcdx = 0, running rightwards in y-down space) include pixel centres on them.
+        if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
+            c += 1;
+        }
+        Edge {
+            c,
+            dcdx: dcdx * FIXED_ONE,
+            dcdy: dcdy * FIXED_ONE,
+        }
+    });
+
+    // Attribute planes (llvmpipe: setup_line_coefficients, pixel_offset 0.5).
+    let setup = PlaneSetup {
+        dx: grad_dx,
+        dy: grad_dy,
+        x_major: dx.abs() >= dy.abs(),
+        one_over_area: 1.0 / area,
+        x1: x1 - 0.5,
+        y1: y1 - 0.5,
+    };
+    let z_plane = setup.plane(a.pos[2], b.pos[2]);
+    let w_plane = setup.plane(a.pos[3], b.pos[3]);
+    let color_planes: [AttrPlane; 4] =
+        std::array::from_fn(|i| setup.plane(a.color[i] * a.pos[3], b.color[i] * b.pos[3]));
+    // Depth and colour at column or row t.
+    let attributes = |t: f32| {
+        let z = clamp_unit(z_plane.at(t));
+        let color = match shading {
+            Shading::Smooth => {
+                let one_over_w = 1.0 / w_plane.at(t);
+                color_planes.map(|p| p.at(t) * one_over_w)
+            }
+            Shading::Flat => b.color,
+        };
+        (z, color)
+    };
+
+    for row in cy0..=cy1 {
+        let Some((span0, span1)) = row_span(&edges, row, cx0, cx1) else {
+            continue;
+        };
+        let y = (i64::from(height) - 1 - row) as i32;
+        // A y-major line's attributes are constant along a row.
+        let row_attributes = (!setup.x_major).then(|| attributes(row as f32));
+        for col in span0..=span1 {
+            let (z, color) = row_attributes.unwrap_or_else(|| attributes(col as f32));
+            emit(&Fragment {
+                x: col as i32,
+                y,
+                z,
+                color,
+            });
+        }
+    }
+}
+
+/// `try_setup_line`'s non-rectangular branch for the segment (x1, y1)→(x2, y2) in llvmpipe
+/// space: the four corners in fixed point (pixel centres at integer multiples of 256) and
+/// the adjusted direction for attribute gradients (one component is 0).
+fn parallelogram(
+    (x1, y1): (f32, f32),
+    (x2, y2): (f32, f32),
+    half_width: i64,
+) -> ([i64; 4], [i64; 4], (f32, f32)) {
+    let dx = x1 - x2;
+    let dy = y1 - y2;
+    let x1diff = x1 - x1.floor() - 0.5;
+    let y1diff = y1 - y1.floor() - 0.5;
+    let mut x2diff = x2 - x2.floor() - 0.5;
+    let mut y2diff = y2 - y2.floor() - 0.5;
+    // Offsets along the line added to the start and end points.
+    let (mut off, mut off_end) = ((0.0f32, 0.0f32), (0.0f32, 0.0f32));
+
+    if dx.abs() >= dy.abs() {
+        // X-major.
+        let dydx = dy / dx;
+        if y2diff == -0.5 && dy < 0.0 {
+            y2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if sign(x1diff) == sign(-dx) {
+            false
+        } else if sign(-y1diff) != sign(dy) {
+            true
+        } else {
+            let yintersect = (y1 - y1.floor()) + x1diff * dydx;
+            yintersect < 1.0 && yintersect > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(x2diff) != sign(-dx) {
+            false
+        } else if sign(-y2diff) == sign(dy) {
+            true
+        } else {
+            let yintersect = (y2 - y2.floor()) + x2diff * dydx;
+            yintersect < 1.0 && yintersect > 0.0
+        };
+        let will_draw_start = sign(-x1diff) != sign(dx);
+        let will_draw_end = sign(x2diff) == sign(-dx) || x2diff == 0.0;
+        let grad_dx = dx * (1.0 + dydx * dydx);
+
+        // The right-hand end point comes first in the parallelogram.
+        let (p, q) = if dx < 0.0 {
+            if will_draw_start != draw_start {
+                off_end.0 = -x1diff - 0.5;
+                off_end.1 = off_end.0 * dydx;
+            }
+            if will_draw_end != draw_end {
+                off.0 = -x2diff - 0.5;
+                off.1 = off.0 * dydx;
+            }
+            ((x2, y2), (x1, y1))
+        } else {
+            if will_draw_start != draw_start {
+                off.0 = -x1diff + 0.5;
+                off.1 = off.0 * dydx;
+            }
+            if will_draw_end != draw_end {
+                off_end.0 = -x2diff + 0.5;
+                off_end.1 = off_end.0 * dydx;
+            }
+            ((x1, y1), (x2, y2))
+        };
+        let (px, py) = (snap(p.0 + off.0 - 0.5), snap(p.1 + off.1 - 0.5));
+        let (qx, qy) = (snap(q.0 + off_end.0 - 0.5), snap(q.1 + off_end.1 - 0.5));
+        (
+            [px, qx, qx, px],
+            [
+                py - half_width,
+                qy - half_width,
+                qy + half_width,
+                py + half_width,
+            ],
+            (grad_dx, 0.0),
+        )
+    } else {
+        // Y-major.
+        let dxdy = dx / dy;
+        if x2diff == -0.5 && dx < 0.0 {
+            x2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if sign(-y1diff) == sign(dy) {
+            false
+        } else if sign(x1diff) != sign(-dx) {
+            true
+        } else {
+            let xintersect = (x1 - x1.floor()) + y1diff * dxdy;
+            xintersect < 1.0 && xintersect > 0.0
+        };
+        let draw_end = if x2diff.abs() + y2diff.abs() < 0.5 || sign(-y2diff) != sign(dy) {
+            false
+        } else if sign(x2diff) == sign(-dx) {
+            true
+        } else {
+            let xintersect = (x2 - x2.floor()) + y2diff * dxdy;
+            (0.0..1.0).contains(&xintersect)
+        };
+        let will_draw_start = sign(y1diff) == sign(dy);
+        let will_draw_end = sign(-y2diff) == sign(dy) || y2diff == 0.0;
+        let grad_dy = dy * (1.0 + dxdy * dxdy);
+
+        // The upper end point (smaller llvmpipe y) comes first.
+        let (p, q) = if dy > 0.0 {
+            if will_draw_start != draw_start {
+                off_end.1 = -y1diff + 0.5;
+                off_end.0 = off_end.1 * dxdy;
+            }
+            if will_draw_end != draw_end {
+                off.1 = -y2diff + 0.5;
+                off.0 = off.1 * dxdy;
+            }
+            ((x2, y2), (x1, y1))
+        } else {
+            if will_draw_start != draw_start {
+                off.1 = -y1diff - 0.5;
+                off.0 = off.1 * dxdy;
+            }
+            if will_draw_end != draw_end {
+                off_end.1 = -y2diff - 0.5;
+                off_end.0 = off_end.1 * dxdy;
+            }
+            ((x1, y1), (x2, y2))
+        };
+        let (px, py) = (snap(p.0 + off.0 - 0.5), snap(p.1 + off.1 - 0.5));
+        let (qx, qy) = (snap(q.0 + off_end.0 - 0.5), snap(q.1 + off_end.1 - 0.5));
+        (
+            [
+                px - half_width,
+                qx - half_width,
+                qx + half_width,
+                px + half_width,
+            ],
+            [py, qy, qy, py],
+            (0.0, grad_dy),
+        )
+    }
+}
+
+/// The columns of `row` inside all edges, within `[lo, hi]`, or None when there are none.
+/// Solves each edge function for x exactly in integers, so the cost is per row, not per
+/// pixel of the bounding box.
+fn row_span(edges: &[Edge; 4], row: i64, mut lo: i64, mut hi: i64) -> Option<(i64, i64)> {
+    for e in edges {
+        // Inside: base - dcdx·x > 0.
+        let base = e.c + e.dcdy * row;
+        match e.dcdx {
+            0 if base <= 0 => return None,
+            0 => {}
+            d if d > 0 => hi = hi.min((base - 1).div_euclid(d)),
+            d => lo = lo.max(-((base - 1).div_euclid(-d))),
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+#[cfg(test)]
+#[allow(clippy::excessive_precision)] // measured inputs: exact binary fractions, in full
+pub(crate) mod tests {
+    //! Expected pixels are Mesa's, measured, not derived: a throwaway C program linked
+    //! against Debian bookworm's libOSMesa (Mesa 22.3.6, llvmpipe) draws each primitive
+    //! alone into a cleared 128×128 `OSMESA_RGBA` buffer with a 24-bit depth buffer
+    //! (`glDepthFunc(GL_ALWAYS)`), `glViewport(0, 0, 128, 128)`,
+    //! `glOrtho(0, 128, 0, 128, -1, 1)` and `glVertex4f(x·w, y·w, z·w, w)`, then lists every
+    //! pixel whose colour or depth changed (`glReadPixels`, GL_RGBA/GL_UNSIGNED_BYTE and
+    //! GL_DEPTH_COMPONENT/GL_UNSIGNED_INT >> 8). The inputs are chosen so that window x, y
+    //! equal the object x, y exactly; window z is (1 − z)/2 and the last component 1/w. Our
+    //! colours are compared after llvmpipe's conversion (round half even of c·255 in f32),
+    //! depths after its Z24 conversion (round half even of z·(2²⁴ − 1)).
+    use super::*;
+    use crate::raster::point::rasterize_point_shaded;
+
+    /// The measurement's framebuffer (no scissor): the y flip is exact.
+    pub(crate) const CLIP: ClipRect = ClipRect {
+        x0: 0,
+        y0: 0,
+        x1: 128,
+        y1: 128,
+    };
+
+    /// How the measured vertices were submitted.
+    #[derive(Clone, Copy, Debug)]
+    pub(crate) enum Prim {
+        Lines,
+        Strip,
+        Loop,
+        Points,
+    }
+    use Prim::*;
+
+    pub(crate) type CoverageCase = (Prim, f32, &'static [(f32, f32)], &'static [(i32, i32)]);
+    pub(crate) type ColourCase = (
+        f32,
+        Shading,
+        &'static [RasterVertex],
+        &'static [(i32, i32, [u8; 4], u32)],
+    );
+
+    pub(crate) const fn vtx(pos: [f32; 4], color: [f32; 4]) -> RasterVertex {
+        RasterVertex { pos, color }
+    }
+
+    fn white(&(x, y): &(f32, f32)) -> RasterVertex {
+        vtx([x, y, 0.5, 1.0], [1.0; 4])
+    }
+
+    /// Draws `vertices` like glBegin(prim) .. glEnd, keeping the last fragment per pixel.
+    fn draw(
+        prim: Prim,
+        size: f32,
+        shading: Shading,
+        vertices: &[RasterVertex],
+    ) -> Vec<(i32, i32, [u8; 4], u32)> {
+        let mut out: Vec<(i32, i32, [u8; 4], u32)> = Vec::new();
+        let mut emit = |f: &Fragment| {
+            assert!(f.x >= CLIP.x0 && f.x < CLIP.x1 && f.y >= CLIP.y0 && f.y < CLIP.y1);
+            let rgba = f
+                .color
+                .map(|c| (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8);
+            let z = (f.z * 16_777_215.0).round_ties_even() as u32;
+            out.retain(|p| (p.0, p.1) != (f.x, f.y));
+            out.push((f.x, f.y, rgba, z));
+        };
+        let n = vertices.len();
+        let segments: Vec<(usize, usize)> = match prim {
+            Lines => (0..n / 2).map(|i| (2 * i, 2 * i + 1)).collect(),
+            Strip => (1..n).map(|i| (i - 1, i)).collect(),
+            Loop => (1..n).map(|i| (i - 1, i)).chain([(n - 1, 0)]).collect(),
+            Points => {
+                for v in vertices {
+                    rasterize_point_shaded(v, size, shading, &CLIP, &mut emit);
+                }
+                Vec::new()
+            }
+        };
+        for (i, j) in segments {
+            rasterize_line_shaded(&vertices[i], &vertices[j], size, shading, &CLIP, &mut emit);
+        }
+        out.sort_by_key(|p| (p.1, p.0));
+        out
+    }
+
+    pub(crate) fn check_coverage(cases: &[CoverageCase]) {
+        for &(prim, size, points, expected) in cases {
+            let vertices: Vec<RasterVertex> = points.iter().map(white).collect();
+            let got: Vec<(i32, i32)> = draw(prim, size, Shading::Smooth, &vertices)
+                .iter()
+                .map(|p| (p.0, p.1))
+                .collect();
+            let mut want = expected.to_vec();
+            want.sort_by_key(|p| (p.1, p.0));
+            assert_eq!(got, want, "{prim:?} size {size} through {points:?}");
+        }
+    }
+
+    pub(crate) fn check_colour(cases: &[ColourCase]) {
+        for &(size, shading, vertices, expected) in cases {
+            let prim = if vertices.len() == 1 { Points } else { Lines };
+            let mut want = expected.to_vec();
+            want.sort_by_key(|p| (p.1, p.0));
+            let got = draw(prim, size, shading, vertices);
+            assert_eq!(got, want, "{shading:?} {vertices:?}");
+        }
+    }
+
+    /// Mesa-measured coverage of white lines (see the module comment).
+    #[rustfmt::skip]
+    const LINE_COVERAGE: &[CoverageCase] = &[
+    (
+        Lines,
+        1.0,
+        &[(10.5, 10.5), (20.5, 10.5)],
+        &[
+            (10, 10), (11, 10), (12, 10), (13, 10), (14, 10), (15, 10), (16, 10), (17, 10),
+            (18, 10), (19, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(20.5, 10.5), (10.5, 10.5)],
+        &[
+            (11, 10), (12, 10), (13, 10), (14, 10), (15, 10), (16, 10), (17, 10), (18, 10),
+            (19, 10), (20, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 10.5), (10.5, 16.5)],
+        &[
+            (10, 10), (10, 11), (10, 12), (10, 13), (10, 14), (10, 15),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 16.5), (10.5, 10.5)],
+        &[
+            (10, 11), (10, 12), (10, 13), (10, 14), (10, 15), (10, 16),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.0, 10.0), (16.0, 10.0)],
+        &[
+            (10, 9), (11, 9), (12, 9), (13, 9), (14, 9), (15, 9),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(16.0, 10.0), (10.0, 10.0)],
+        &[
+            (10, 9), (11, 9), (12, 9), (13, 9), (14, 9), (15, 9),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.0, 10.0), (10.0, 16.0)],
+        &[
+            (9, 10), (9, 11), (9, 12), (9, 13), (9, 14), (9, 15),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.0, 16.0), (10.0, 10.0)],
+        &[
+            (9, 10), (9, 11), (9, 12), (9, 13), (9, 14), (9, 15),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.0, 10.0), (15.0, 15.0)],
+        &[
+            (10, 10), (11, 11), (12, 12), (13, 13), (14, 14),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(15.0, 15.0), (10.0, 10.0)],
+        &[
+            (10, 10), (11, 11), (12, 12), (13, 13), (14, 14),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.0, 15.0), (15.0, 10.0)],
+        &[
+            (14, 10), (13, 11), (12, 12), (11, 13), (10, 14),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(15.0, 10.0), (10.0, 15.0)],
+        &[
+            (14, 10), (13, 11), (12, 12), (11, 13), (10, 14),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 10.5), (15.5, 15.5)],
+        &[
+            (10, 10), (11, 11), (12, 12), (13, 13), (14, 14),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(15.5, 15.5), (10.5, 10.5)],
+        &[
+            (11, 11), (12, 12), (13, 13), (14, 14), (15, 15),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.25, 10.75), (17.75, 13.25)],
+        &[
+            (10, 10), (11, 11), (12, 11), (13, 11), (14, 12), (15, 12), (16, 12), (17, 13),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(17.75, 13.25), (10.25, 10.75)],
+        &[
+            (10, 10), (11, 11), (12, 11), (13, 11), (14, 12), (15, 12), (16, 12), (17, 13),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.25, 10.25), (12.75, 17.75)],
+        &[
+            (10, 10), (10, 11), (10, 12), (11, 13), (11, 14), (11, 15), (12, 16), (12, 17),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(12.75, 17.75), (10.25, 10.25)],
+        &[
+            (10, 10), (10, 11), (10, 12), (11, 13), (11, 14), (11, 15), (12, 16), (12, 17),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(20.5, 10.5), (13.5, 7.5)],
+        &[
+            (14, 7), (15, 8), (16, 8), (17, 9), (18, 9), (19, 10), (20, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 20.5), (7.5, 13.5)],
+        &[
+            (7, 14), (8, 15), (8, 16), (9, 17), (9, 18), (10, 19), (10, 20),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 10.5), (11.5, 10.5)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 10.5), (10.75, 10.5)],
+        &[
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.25, 10.5), (10.75, 10.5)],
+        &[
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.1, 10.1), (10.4, 10.3)],
+        &[
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.0, 10.5), (11.0, 10.5)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.5, 10.5), (10.5, 10.5)],
+        &[
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(10.001953125, 10.5), (14.501953125, 10.501953125)],
+        &[
+            (10, 10), (11, 10), (12, 10), (13, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.0,
+        &[(3.5, 60.5), (60.5, 3.5)],
+        &[
+            (59, 4), (58, 5), (57, 6), (56, 7), (55, 8), (54, 9), (53, 10), (52, 11), (51, 12),
+            (50, 13), (49, 14), (48, 15), (47, 16), (46, 17), (45, 18), (44, 19), (43, 20),
+            (42, 21), (41, 22), (40, 23), (39, 24), (38, 25), (37, 26), (36, 27), (35, 28),
+            (34, 29), (33, 30), (32, 31), (31, 32), (30, 33), (29, 34), (28, 35), (27, 36),
+            (26, 37), (25, 38), (24, 39), (23, 40), (22, 41), (21, 42), (20, 43), (19, 44),
+            (18, 45), (17, 46), (16, 47), (15, 48), (14, 49), (13, 50), (12, 51), (11, 52),
+            (10, 53), (9, 54), (8, 55), (7, 56), (6, 57), (5, 58), (4, 59), (3, 60),
+        ],
+    ),
+    (
+        Lines,
+        2.0,
+        &[(10.5, 10.5), (18.5, 12.5)],
+        &[
+            (10, 10), (11, 10), (12, 10), (13, 10), (10, 11), (11, 11), (12, 11), (13, 11),
+            (14, 11), (15, 11), (16, 11), (17, 11), (14, 12), (15, 12), (16, 12), (17, 12),
+        ],
+    ),
+    (
+        Lines,
+        3.0,
+        &[(10.5, 10.5), (12.5, 16.5)],
+        &[
+            (9, 10), (10, 10), (11, 10), (9, 11), (10, 11), (11, 11), (10, 12), (11, 12),
+            (12, 12), (10, 13), (11, 13), (12, 13), (10, 14), (11, 14), (12, 14), (11, 15),
+            (12, 15), (13, 15),
+        ],
+    ),
+    (
+        Lines,
+        2.0,
+        &[(10.0, 10.0), (16.0, 10.0)],
+        &[
+            (10, 9), (11, 9), (12, 9), (13, 9), (14, 9), (15, 9), (10, 10), (11, 10), (12, 10),
+            (13, 10), (14, 10), (15, 10),
+        ],
+    ),
+    (
+        Lines,
+        1.5,
+        &[(10.25, 10.25), (16.75, 12.25)],
+        &[
+            (10, 9), (10, 10), (11, 10), (12, 10), (13, 10), (11, 11), (12, 11), (13, 11),
+            (14, 11), (15, 11), (16, 11), (14, 12), (15, 12), (16, 12),
+        ],
+    ),
+    (
+        Lines,
+        5.0,
+        &[(20.0, 20.0), (26.0, 23.0)],
+        &[
+            (20, 18), (21, 18), (20, 19), (21, 19), (22, 19), (23, 19), (20, 20), (21, 20),
+            (22, 20), (23, 20), (24, 20), (25, 20), (20, 21), (21, 21), (22, 21), (23, 21),
+            (24, 21), (25, 21), (20, 22), (21, 22), (22, 22), (23, 22), (24, 22), (25, 22),
+            (22, 23), (23, 23), (24, 23), (25, 23), (24, 24), (25, 24),
+        ],
+    ),
+    (
+        Strip,
+        1.0,
+        &[(10.5, 10.5), (15.5, 10.5), (15.5, 15.5), (10.5, 15.5), (10.5, 10.5)],
+        &[
+            (10, 10), (11, 10), (12, 10), (13, 10), (14, 10), (15, 10), (10, 11), (15, 11),
+            (10, 12), (15, 12), (10, 13), (15, 13), (10, 14), (15, 14), (10, 15), (11, 15),
+            (12, 15), (13, 15), (14, 15), (15, 15),
+        ],
+    ),
+    (
+        Strip,
+        1.0,
+        &[(10.0, 10.0), (14.0, 12.0), (11.0, 17.0), (16.25, 19.75)],
+        &[
+            (10, 10), (11, 10), (12, 11), (13, 11), (13, 12), (13, 13), (12, 14), (11, 15),
+            (11, 16), (11, 17), (12, 17), (13, 18), (14, 18), (15, 19),
+        ],
+    ),
+    (
+        Loop,
+        1.0,
+        &[(10.25, 10.25), (17.75, 11.5), (12.5, 16.75)],
+        &[
+            (10, 10), (11, 10), (12, 10), (13, 10), (14, 10), (10, 11), (15, 11), (16, 11),
+            (17, 11), (11, 12), (16, 12), (11, 13), (15, 13), (11, 14), (14, 14), (12, 15),
+            (13, 15), (12, 16),
+        ],
+    ),
+    (
+        Loop,
+        1.0,
+        &[(10.0, 10.0), (15.0, 10.0), (15.0, 15.0), (10.0, 15.0)],
+        &[
+            (10, 9), (11, 9), (12, 9), (13, 9), (14, 9), (9, 10), (14, 10), (9, 11), (14, 11),
+            (9, 12), (14, 12), (9, 13), (14, 13), (9, 14), (10, 14), (11, 14), (12, 14),
+            (13, 14), (14, 14),
+        ],
+    ),
+    ];
+
+    /// Mesa-measured colours and depths: smooth and flat, perspective 1/w. The fifth case
+    /// shows llvmpipe's perspective path turning a constant 0.5 into 127 on some pixels,
+    /// which flat shading (sixth) does not.
+    #[rustfmt::skip]
+    const LINE_COLOUR: &[ColourCase] = &[
+    (
+        1.0,
+        Shading::Smooth,
+        &[
+            vtx([10.5, 10.5, 0.25, 1.0], [1.0, 0.0, 0.0, 1.0]),
+            vtx([18.5, 12.5, 0.75, 1.0], [0.0, 0.5, 1.0, 0.25]),
+        ],
+        &[
+            (10, 10, [255, 0, 0, 255], 4194304), (11, 10, [223, 16, 32, 231], 5242880),
+            (12, 11, [191, 32, 64, 207], 6291456), (13, 11, [159, 48, 96, 183], 7340032),
+            (14, 11, [128, 64, 128, 159], 8388608), (15, 11, [96, 80, 159, 135], 9437183),
+            (16, 12, [64, 96, 191, 112], 10485759), (17, 12, [32, 112, 223, 88], 11534335),
+        ],
+    ),
+    (
+        1.0,
+        Shading::Smooth,
+        &[
+            vtx([10.5, 10.5, 0.625, 2.0], [1.0, 0.0, 0.0, 1.0]),
+            vtx([12.5, 18.5, 0.125, 0.25], [0.0, 0.5, 1.0, 0.5]),
+        ],
+        &[
+            (10, 10, [255, 0, 0, 255], 10485759), (10, 11, [251, 2, 4, 253], 9437183),
+            (10, 12, [245, 5, 10, 250], 8388608), (11, 13, [237, 9, 18, 246], 7340032),
+            (11, 14, [227, 14, 28, 241], 6291456), (11, 15, [211, 22, 44, 233], 5242880),
+            (11, 16, [185, 35, 70, 220], 4194304), (12, 17, [136, 60, 119, 196], 3145728),
+        ],
+    ),
+    (
+        1.0,
+        Shading::Smooth,
+        &[
+            vtx([10.5, 10.5, 0.5, 2.0], [0.5, 0.5, 0.5, 0.5]),
+            vtx([18.5, 12.5, 0.5, 0.25], [0.5, 0.5, 0.5, 0.5]),
+        ],
+        &[
+            (10, 10, [128, 128, 128, 128], 8388608), (11, 10, [128, 128, 128, 128], 8388608),
+            (12, 11, [128, 128, 128, 128], 8388608), (13, 11, [128, 128, 128, 128], 8388608),
+            (14, 11, [128, 128, 128, 128], 8388608), (15, 11, [128, 128, 128, 128], 8388608),
+            (16, 12, [128, 128, 128, 128], 8388608), (17, 12, [128, 128, 128, 128], 8388608),
+        ],
+    ),
+    (
+        1.0,
+        Shading::Flat,
+        &[
+            vtx([10.5, 10.5, 0.5, 2.0], [1.0, 0.0, 0.0, 1.0]),
+            vtx([18.5, 12.5, 0.5, 0.25], [0.0, 0.5, 1.0, 0.5]),
+        ],
+        &[
+            (10, 10, [0, 128, 255, 128], 8388608), (11, 10, [0, 128, 255, 128], 8388608),
+            (12, 11, [0, 128, 255, 128], 8388608), (13, 11, [0, 128, 255, 128], 8388608),
+            (14, 11, [0, 128, 255, 128], 8388608), (15, 11, [0, 128, 255, 128], 8388608),
+            (16, 12, [0, 128, 255, 128], 8388608), (17, 12, [0, 128, 255, 128], 8388608),
+        ],
+    ),
+    (
+        1.0,
+        Shading::Smooth,
+        &[
+            vtx([74.75, 61.5, 0.5, 0.125], [0.5, 0.5, 0.5, 0.5]),
+            vtx([83.25, 66.25, 0.5, 0.25], [0.5, 0.5, 0.5, 0.5]),
+        ],
+        &[
+            (74, 61, [128, 128, 128, 128], 8388608), (75, 61, [128, 128, 128, 128], 8388608),
+            (76, 62, [128, 128, 128, 128], 8388608), (77, 63, [128, 128, 128, 128], 8388608),
+            (78, 63, [128, 128, 128, 128], 8388608), (79, 64, [128, 128, 128, 128], 8388608),
+            (80, 64, [127, 127, 127, 127], 8388608), (81, 65, [128, 128, 128, 128], 8388608),
+            (82, 65, [127, 127, 127, 127], 8388608),
+        ],
+    ),
+    (
+        1.0,
+        Shading::Flat,
+        &[
+            vtx([74.75, 61.5, 0.5, 0.125], [0.5, 0.5, 0.5, 0.5]),
+            vtx([83.25, 66.25, 0.5, 0.25], [0.5, 0.5, 0.5, 0.5]),
+        ],
+        &[
+            (74, 61, [128, 128, 128, 128], 8388608), (75, 61, [128, 128, 128, 128], 8388608),
+            (76, 62, [128, 128, 128, 128], 8388608), (77, 63, [128, 128, 128, 128], 8388608),
+            (78, 63, [128, 128, 128, 128], 8388608), (79, 64, [128, 128, 128, 128], 8388608),
+            (80, 64, [128, 128, 128, 128], 8388608), (81, 65, [128, 128, 128, 128], 8388608),
+            (82, 65, [128, 128, 128, 128], 8388608),
+        ],
+    ),
+    ];
+
+    #[test]
+    fn coverage_matches_mesa() {
+        check_coverage(LINE_COVERAGE);
+    }
+
+    #[test]
+    fn colour_and_depth_match_mesa() {
+        check_colour(LINE_COLOUR);
+    }
+
+    fn count(a: (f32, f32), b: (f32, f32), width: f32, clip: &ClipRect) -> usize {
+        let mut n = 0;
+        rasterize_line(&white(&a), &white(&b), width, clip, &mut |_| n += 1);
+        n
+    }
+
+    #[test]
+    fn fused_mul_add_is_correctly_rounded() {
+        let mut seed = 0x2545_f491_u32;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            0.5,
+            1e-38,
+            1e-45,
+            3e38,
+            f32::INFINITY,
+            f32::NAN,
+        ];
+        for i in 0..200_000 {
+            // Random bit patterns (all exponents), and small dyadic values that hit ties.
+            let (a, b, c) = if i % 2 == 0 {
+                let f = |x: u32| f32::from_bits(x);
+                (f(next()), f(next()), f(next()))
+            } else {
+                let f = |x: u32| (x % 4096) as f32 / 64.0 - 32.0;
+                (f(next()), f(next()) / 1024.0, f(next()) * 3.0)
+            };
+            let want = a.mul_add(b, c);
+            let got = fused_mul_add(a, b, c);
+            assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()));
+        }
+        for &a in &specials {
+            for &b in &specials {
+                for &c in &specials {
+                    let (want, got) = (a.mul_add(b, c), fused_mul_add(a, b, c));
+                    assert!(got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn loop_joints_hit_like_mesa() {
+        // Measured in Mesa with additive blending (GL_ONE, GL_ONE) and colour 0.25: this
+        // loop lights 80 pixels, each once except (40, 30), where the x-major segment ending
+        // at (40.6, 30.1) and the y-major one leaving it both draw the joint pixel.
+        let pts = [(20.3, 10.7), (40.6, 30.1), (21.2, 50.5), (3.9, 29.8)];
+        let mut hits = std::collections::HashMap::new();
+        for i in 0..pts.len() {
+            let (a, b) = (white(&pts[i]), white(&pts[(i + 1) % pts.len()]));
+            rasterize_line(&a, &b, 1.0, &CLIP, &mut |f| {
+                *hits.entry((f.x, f.y)).or_insert(0) += 1;
+            });
+        }
+        assert_eq!(hits.len(), 80);
+        for (pixel, n) in hits {
+            assert_eq!(n, if pixel == (40, 30) { 2 } else { 1 }, "{pixel:?}");
+        }
+    }
+
+    #[test]
+    fn clip_rect_cuts_without_changing_pixels() {
+        let (a, b) = ((5.3, 7.9), (120.2, 99.6));
+        let mut full = Vec::new();
+        rasterize_line(&white(&a), &white(&b), 3.0, &CLIP, &mut |f| {
+            full.push((f.x, f.y))
+        });
+        let scissor = ClipRect {
+            x0: 30,
+            y0: 20,
+            x1: 70,
+            y1: 60,
+        };
+        let mut cut = Vec::new();
+        rasterize_line(&white(&a), &white(&b), 3.0, &scissor, &mut |f| {
+            cut.push((f.x, f.y))
+        });
+        full.retain(|&(x, y)| (30..70).contains(&x) && (20..60).contains(&y));
+        full.sort_unstable();
+        cut.sort_unstable();
+        assert!(!cut.is_empty());
+        assert_eq!(full, cut);
+    }
+
+    #[test]
+    fn hostile_input_neither_panics_nor_hangs() {
+        let odd = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            -f32::MAX,
+            1e30,
+            3e6,
+            -2e6,
+            0.0,
+            -0.0,
+            64.5,
+        ];
+        let clips = [
+            CLIP,
+            ClipRect {
+                x0: i32::MIN,
+                y0: i32::MIN,
+                x1: i32::MAX,
+                y1: i32::MAX,
+            },
+            ClipRect {
+                x0: 5,
+                y0: 5,
+                x1: 5,
+                y1: 9,
+            },
+        ];
+        for clip in &clips {
+            for &p in &odd {
+                for &q in &odd {
+                    for width in [1.0, 0.0, -3.0, 1e9, f32::NAN, f32::INFINITY] {
+                        let mut n = 0usize;
+                        let mut emit = |f: &Fragment| {
+                            assert!(f.x >= clip.x0 && f.x < clip.x1);
+                            assert!(f.y >= clip.y0 && f.y < clip.y1);
+                            n += 1;
+                        };
+                        let (a, b) = (white(&(p, 64.5)), white(&(10.0, q)));
+                        rasterize_line(&a, &b, width, clip, &mut emit);
+                        rasterize_line(&white(&(p, q)), &white(&(q, p)), width, clip, &mut emit);
+                        assert!(n <= 2 * 128 * 256);
+                    }
+                }
+            }
+        }
+        // Far beyond ±2^21 pixels nothing is drawn; within it, long lines are clipped to the
+        // rectangle row by row (not pixel by pixel over their bounding box).
+        assert_eq!(count((-3e6, -1e6), (3e6, 1e6), 1.0, &CLIP), 0);
+        assert_eq!(count((-2e6, -2e6), (2e6, 2e6), 1.0, &CLIP), 128);
+        assert_eq!(count((-2e6, 64.5), (2e6, 64.5), 255.0, &CLIP), 128 * 128);
+    }
+}

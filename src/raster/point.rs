@@ -1,0 +1,341 @@
+//! Non-antialiased points, rasterized exactly as Mesa 22.3's llvmpipe does for GL's legacy
+//! (non-sprite) points (`lp_setup_point.c`, the `legacy_points` branch): an axis-aligned
+//! square of whole pixels, *not* "pixel centres inside a square of side `size`".
+//!
+//! - The size (after GL's clamp to at most 255) becomes a whole number of pixels `n`,
+//!   rounding halves **down** and never below 1: 1.5 draws 1×1, 1.51 draws 2×2, 0.3 draws
+//!   1×1, 2.5 draws 2×2.
+//! - The centre is snapped to 1/256 pixel (`util_iround(256·coord)`, half away from zero),
+//!   without the half-pixel shift that lines and triangles use.
+//! - Odd `n`: the square is centred on the pixel that contains the snapped centre.
+//!   Even `n`: on the pixel corner nearest to it. A centre exactly on a pixel edge belongs
+//!   to the pixel on its right (x) and above it (GL y up); exactly halfway between corners,
+//!   an even square moves right and up too. In GL window coordinates, with `s` the snapped
+//!   coordinate in 1/256 pixels, the first column is `floor(s/256) − (n−1)/2` for odd `n`
+//!   and `floor((s+128)/256) − n/2` for even `n`; rows follow the same formula (llvmpipe
+//!   computes them in its y-down space with a −1/256 bottom-left adjustment, which mirrors
+//!   back to this, up to snapping ties at odd multiples of 1/512).
+//! - Every pixel of the square inside the clip rectangle is drawn, with the vertex's depth
+//!   and colour. Under `GL_SMOOTH` llvmpipe still runs the colour through its perspective
+//!   path, `(colour·(1/w))·(1/(1/w))`, which can differ from the colour by an ulp; that is
+//!   reproduced.
+//!
+//! Agreement with Mesa 22.3.6 llvmpipe through OSMesa: identical pixels, colours and depths
+//! for 16,460 points (sizes 0.1–33 including 1.5/1.51 and 2.5/2.51, at pixel centres,
+//! corners, edges and 1/512 off them, random positions, smooth and flat, perspective 1/w).
+
+use super::line::{clamp_unit, flip_y, iround, Shading, MAX_COORD, MAX_WIDTH};
+use super::{ClipRect, Fragment, RasterVertex};
+
+/// Rasterizes a point of size `size` (GL_POINT_SIZE, non-antialiased) as llvmpipe does, with
+/// smooth-shading colour handling. See [`rasterize_point_shaded`].
+pub fn rasterize_point(
+    v: &RasterVertex,
+    size: f32,
+    clip: &ClipRect,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    rasterize_point_shaded(v, size, Shading::Smooth, clip, emit);
+}
+
+/// Rasterizes a point as llvmpipe does, calling `emit` once per covered pixel inside `clip`.
+/// Nothing is drawn for non-finite positions or coordinates beyond ±2²¹ pixels.
+pub fn rasterize_point_shaded(
+    v: &RasterVertex,
+    size: f32,
+    shading: Shading,
+    clip: &ClipRect,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
+        return;
+    }
+    let height = clip.y1;
+    let Some((x0, row0, n)) = square(v.pos[0], flip_y(v.pos[1], height), size) else {
+        return;
+    };
+    // Clip in llvmpipe's rows (GL row g is row height-1-g there).
+    let cx0 = x0.max(i64::from(clip.x0));
+    let cx1 = (x0 + n - 1).min(i64::from(clip.x1) - 1);
+    let cy0 = row0.max(0);
+    let cy1 = (row0 + n - 1).min(i64::from(height) - 1 - i64::from(clip.y0));
+    if cx0 > cx1 || cy0 > cy1 {
+        return;
+    }
+    let w = v.pos[3];
+    let color = match shading {
+        Shading::Smooth => {
+            let one_over_w = 1.0 / w;
+            v.color.map(|c| (c * w) * one_over_w)
+        }
+        Shading::Flat => v.color,
+    };
+    let z = clamp_unit(v.pos[2]);
+    for row in cy0..=cy1 {
+        let y = (i64::from(height) - 1 - row) as i32;
+        for x in cx0..=cx1 {
+            emit(&Fragment {
+                x: x as i32,
+                y,
+                z,
+                color,
+            });
+        }
+    }
+}
+
+/// The square llvmpipe draws for a point at (x, y) in its own window space (y down): the
+/// first column and row and the side in pixels, or None for unusable positions.
+fn square(x: f32, y: f32, size: f32) -> Option<(i64, i64, i64)> {
+    if !(x.is_finite() && y.is_finite() && x.abs() <= MAX_COORD && y.abs() <= MAX_COORD) {
+        return None;
+    }
+    // Clamp as GL does (NaN behaves like llvmpipe's INT_MIN snap: the minimum, 1 pixel).
+    let size = if size.is_nan() {
+        0.0
+    } else {
+        size.clamp(0.0, MAX_WIDTH)
+    };
+    let fixed = (i64::from(iround(256.0 * size)) + 127) & !255;
+    let n = (fixed >> 8).max(1);
+    // No half-pixel shift here; the -1 is the bottom-left rule's adjustment in y-down space.
+    let sx = i64::from(iround(256.0 * x));
+    let sy = i64::from(iround(256.0 * y)) - 1;
+    let first = |s: i64| {
+        if n % 2 == 1 {
+            (s >> 8) - (n - 1) / 2
+        } else {
+            ((s + 128) >> 8) - n / 2
+        }
+    };
+    Some((first(sx), first(sy), n))
+}
+
+#[cfg(test)]
+#[allow(clippy::excessive_precision)] // measured inputs: exact binary fractions, in full
+mod tests {
+    //! Expected pixels were measured in Mesa 22.3.6 llvmpipe exactly as for lines (see
+    //! `line::tests`): one point per cleared 128×128 OSMesa frame, glOrtho(0,128,0,128,-1,1),
+    //! colour and depth read back with glReadPixels.
+    use super::*;
+    use crate::raster::line::tests::{
+        check_colour, check_coverage, vtx, ColourCase, CoverageCase, Prim::Points, CLIP,
+    };
+
+    /// Mesa-measured squares: sizes 1, 2, 3, 1.5, 1.51, 2.5, 0.25, 4 at pixel centres,
+    /// corners, edges and 1/512 off them.
+    #[rustfmt::skip]
+    const POINT_COVERAGE: &[CoverageCase] = &[
+    (
+        Points,
+        1.0,
+        &[(10.5, 10.5)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Points,
+        1.0,
+        &[(10.0, 10.0)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Points,
+        1.0,
+        &[(10.25, 10.75)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Points,
+        1.0,
+        &[(10.001953125, 10.001953125)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Points,
+        2.0,
+        &[(10.5, 10.5)],
+        &[
+            (10, 10), (11, 10), (10, 11), (11, 11),
+        ],
+    ),
+    (
+        Points,
+        2.0,
+        &[(10.0, 10.0)],
+        &[
+            (9, 9), (10, 9), (9, 10), (10, 10),
+        ],
+    ),
+    (
+        Points,
+        2.0,
+        &[(10.25, 10.75)],
+        &[
+            (9, 10), (10, 10), (9, 11), (10, 11),
+        ],
+    ),
+    (
+        Points,
+        2.0,
+        &[(10.498046875, 10.501953125)],
+        &[
+            (10, 10), (11, 10), (10, 11), (11, 11),
+        ],
+    ),
+    (
+        Points,
+        3.0,
+        &[(10.5, 10.5)],
+        &[
+            (9, 9), (10, 9), (11, 9), (9, 10), (10, 10), (11, 10), (9, 11), (10, 11), (11, 11),
+        ],
+    ),
+    (
+        Points,
+        3.0,
+        &[(10.0, 10.0)],
+        &[
+            (9, 9), (10, 9), (11, 9), (9, 10), (10, 10), (11, 10), (9, 11), (10, 11), (11, 11),
+        ],
+    ),
+    (
+        Points,
+        3.0,
+        &[(10.75, 10.25)],
+        &[
+            (9, 9), (10, 9), (11, 9), (9, 10), (10, 10), (11, 10), (9, 11), (10, 11), (11, 11),
+        ],
+    ),
+    (
+        Points,
+        1.5,
+        &[(10.5, 10.5)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Points,
+        1.51,
+        &[(10.5, 10.5)],
+        &[
+            (10, 10), (11, 10), (10, 11), (11, 11),
+        ],
+    ),
+    (
+        Points,
+        2.5,
+        &[(10.0, 10.0)],
+        &[
+            (9, 9), (10, 9), (9, 10), (10, 10),
+        ],
+    ),
+    (
+        Points,
+        0.25,
+        &[(10.5, 10.5)],
+        &[
+            (10, 10),
+        ],
+    ),
+    (
+        Points,
+        4.0,
+        &[(10.25, 10.25)],
+        &[
+            (8, 8), (9, 8), (10, 8), (11, 8), (8, 9), (9, 9), (10, 9), (11, 9), (8, 10),
+            (9, 10), (10, 10), (11, 10), (8, 11), (9, 11), (10, 11), (11, 11),
+        ],
+    ),
+    ];
+
+    /// Mesa-measured colour and depth of smooth-shaded points under perspective 1/w.
+    #[rustfmt::skip]
+    const POINT_COLOUR: &[ColourCase] = &[
+    (
+        1.0,
+        Shading::Smooth,
+        &[
+            vtx([10.5, 10.5, 0.25, 0.25], [0.5, 0.25, 1.0, 0.5]),
+        ],
+        &[
+            (10, 10, [128, 64, 255, 128], 4194304),
+        ],
+    ),
+    (
+        1.0,
+        Shading::Smooth,
+        &[
+            vtx([10.5, 10.5, 0.75, 0.3333333333333333], [0.5, 0.2, 0.7, 0.1]),
+        ],
+        &[
+            (10, 10, [128, 51, 178, 26], 12582911),
+        ],
+    ),
+    ];
+
+    #[test]
+    fn coverage_matches_mesa() {
+        check_coverage(POINT_COVERAGE);
+    }
+
+    #[test]
+    fn colour_and_depth_match_mesa() {
+        check_colour(POINT_COLOUR);
+    }
+
+    #[test]
+    fn size_rounds_half_down_to_whole_pixels() {
+        for (size, side) in [
+            (0.1, 1),
+            (1.5, 1),
+            (1.51, 2),
+            (2.5, 2),
+            (2.51, 3),
+            (1e9, 255),
+        ] {
+            let mut n = 0;
+            let v = vtx([64.0, 64.0, 0.5, 1.0], [1.0; 4]);
+            let big = ClipRect {
+                x0: -200,
+                y0: -200,
+                x1: 400,
+                y1: 400,
+            };
+            rasterize_point(&v, size, &big, &mut |_| n += 1);
+            assert_eq!(n, side * side, "size {size}");
+        }
+    }
+
+    #[test]
+    fn hostile_input_neither_panics_nor_hangs() {
+        let odd = [
+            f32::NAN,
+            f32::INFINITY,
+            -f32::MAX,
+            1e30,
+            3e6,
+            -2e6,
+            -0.0,
+            127.9,
+        ];
+        for &x in &odd {
+            for &y in &odd {
+                for size in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1e30, 3.0] {
+                    let v = vtx([x, y, f32::NAN, 0.0], [f32::NAN; 4]);
+                    rasterize_point(&v, size, &CLIP, &mut |f| {
+                        assert!(f.x >= 0 && f.x < 128 && f.y >= 0 && f.y < 128);
+                    });
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,764 @@
+//! Golden-image tests: every C program in `c_tests/` rendered by softgl and by Mesa.
+//!
+//! Each `c_tests/X.c` is an OSMesa program that draws, writes one image (PAM) to the
+//! path in `argv[1]` and may print lines to stdout. For each scene this test
+//!
+//! 1. builds it against softgl's headers (`include/`) and libraries and runs it with
+//!    `LD_LIBRARY_PATH` set to softgl's library folder;
+//! 2. when Mesa's OSMesa is installed (the system `<GL/osmesa.h>` and `-lOSMesa`
+//!    link), builds it against the system headers and Mesa, runs it plainly (the live
+//!    reference, "Mesa live"), and compares softgl with it; it also runs that
+//!    Mesa-built binary with softgl's `LD_LIBRARY_PATH` (the drop-in check) and compares
+//!    that with Mesa live too;
+//! 3. compares softgl with the committed reference `tests/reference/X.png` (and
+//!    `X.txt`, the expected stdout, present when it is not empty), made by Mesa 22.3
+//!    llvmpipe, so the suite still means something where Mesa has no OSMesa.
+//!
+//! A pixel is off when any of R, G, B, A differs by more than 1 (of 255). A comparison
+//! passes when at most 0.5% of the pixels are off, both images have the same size and
+//! stdout is identical. Every scene prints one line
+//! (`scene X: N of M pixels off vs Mesa live (P%), K vs reference, D drop-in`, where D
+//! counts the drop-in run's pixels off vs Mesa live; see it
+//! with `cargo test --test c_tests -- --nocapture`). All scenes run; failures are
+//! reported together at the end. A failed comparison writes
+//! `target/c_test_failures/X_{actual,expected,diff}.png` (vs Mesa live; `X_ref_*` vs
+//! the reference, `X_dropin_*` for the drop-in run; the diff shows off pixels red on a
+//! dimmed grey copy of the expected image) and, when stdout differs,
+//! `X_*{actual,expected}.txt`.
+//!
+//! Environment:
+//! - `SOFTGL_LIB_DIR`: softgl's library folder (`libOSMesa.so.8`, `libOSMesa.so`, ...);
+//!   default `target/softgl/lib`, made by `cargo xtask build`.
+//! - `SOFTGL_CTEST=name[,name...]`: run only these scenes (file stems in `c_tests/`).
+//! - `SOFTGL_BLESS=1`: regenerate `tests/reference/` from the Mesa-built binaries (never
+//!   from softgl; refuses when Mesa's OSMesa is not installed). Needs no softgl.
+//! - `SOFTGL_NO_MESA=1`: behave as if Mesa's OSMesa were not installed (compare with
+//!   `tests/reference/` only), as on a machine without it.
+
+use image::{Rgba, RgbaImage};
+use std::fmt::Write as _;
+use std::fs::{self, File};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::thread;
+use std::time::{Duration, Instant};
+
+/// A channel may differ by this much (of 255) before the pixel counts as off.
+const CHANNEL_TOLERANCE: u8 = 1;
+/// At most this fraction of the pixels may be off.
+const MAX_OFF_FRACTION: f64 = 0.005;
+/// A scene program that runs longer than this is killed.
+const RUN_TIMEOUT: Duration = Duration::from_secs(120);
+
+/// Where everything lives.
+struct Paths {
+    manifest: PathBuf,
+    sources: PathBuf,
+    reference: PathBuf,
+    /// Scratch folder for binaries and images.
+    work: PathBuf,
+    failures: PathBuf,
+    lib_dir: PathBuf,
+}
+
+impl Paths {
+    fn new() -> Paths {
+        let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+        let target = tmp
+            .parent()
+            .map_or_else(|| manifest.join("target"), Path::to_path_buf);
+        let lib_dir = std::env::var_os("SOFTGL_LIB_DIR")
+            .map_or_else(|| manifest.join("target/softgl/lib"), PathBuf::from);
+        Paths {
+            sources: manifest.join("c_tests"),
+            reference: manifest.join("tests/reference"),
+            work: tmp.join("c_tests"),
+            failures: target.join("c_test_failures"),
+            lib_dir,
+            manifest,
+        }
+    }
+}
+
+/// Failure-file tags of the three comparisons.
+const LIVE_TAG: &str = "";
+const REFERENCE_TAG: &str = "ref_";
+const DROPIN_TAG: &str = "dropin_";
+
+/// Which implementation a scene binary is built against.
+#[derive(Clone, Copy)]
+enum Build {
+    /// softgl's `include/` and library folder.
+    Softgl,
+    /// The system headers and Mesa's libOSMesa.
+    Mesa,
+}
+
+/// What one run of a scene produced.
+struct Output {
+    image: RgbaImage,
+    stdout: String,
+}
+
+/// The outcome of comparing one output with an expected one.
+struct Comparison {
+    off: u64,
+    total: u64,
+    same_size: bool,
+    /// First differing stdout line, if any.
+    stdout_diff: Option<String>,
+}
+
+impl Comparison {
+    fn passed(&self) -> bool {
+        self.same_size
+            && self.stdout_diff.is_none()
+            && self.off as f64 <= self.total as f64 * MAX_OFF_FRACTION
+    }
+
+    fn percent(&self) -> f64 {
+        100.0 * self.off as f64 / self.total.max(1) as f64
+    }
+}
+
+/// One scene's summary line and failure messages.
+struct Report {
+    line: String,
+    failures: Vec<String>,
+}
+
+#[test]
+fn c_tests() {
+    let paths = Paths::new();
+    let scenes = select_scenes(&paths);
+    fs::create_dir_all(&paths.work).expect("cannot create the scratch folder");
+    let mesa = mesa_installed(&paths);
+    let bless = env_is_one("SOFTGL_BLESS");
+
+    if bless {
+        assert!(
+            mesa,
+            "SOFTGL_BLESS=1 needs Mesa's OSMesa (system <GL/osmesa.h> and -lOSMesa): \
+             references come from Mesa only, never from softgl"
+        );
+        fs::create_dir_all(&paths.reference).expect("cannot create tests/reference");
+    } else {
+        check_lib_dir(&paths.lib_dir);
+        if !mesa {
+            println!("Mesa's OSMesa is not installed: comparing with tests/reference only");
+        }
+    }
+
+    let reports = run_parallel(&scenes, |scene| {
+        if bless {
+            bless_scene(&paths, scene)
+        } else {
+            test_scene(&paths, scene, mesa)
+        }
+    });
+
+    let mut failures = Vec::new();
+    for (scene, report) in scenes.iter().zip(&reports) {
+        println!("{}", report.line);
+        failures.extend(report.failures.iter().map(|f| format!("{scene}: {f}")));
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} scenes failed:\n{}",
+        reports.iter().filter(|r| !r.failures.is_empty()).count(),
+        scenes.len(),
+        failures.join("\n")
+    );
+}
+
+fn env_is_one(name: &str) -> bool {
+    std::env::var(name).is_ok_and(|v| v == "1")
+}
+
+/// The scene names (file stems of `c_tests/*.c`), filtered by `SOFTGL_CTEST`.
+fn select_scenes(paths: &Paths) -> Vec<String> {
+    let mut all: Vec<String> = fs::read_dir(&paths.sources)
+        .expect("cannot read c_tests/")
+        .filter_map(|entry| {
+            let path = entry.ok()?.path();
+            (path.extension()? == "c").then(|| path.file_stem()?.to_str().map(str::to_owned))?
+        })
+        .collect();
+    all.sort();
+    let Ok(filter) = std::env::var("SOFTGL_CTEST") else {
+        return all;
+    };
+    let wanted: Vec<&str> = filter
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    for name in &wanted {
+        assert!(
+            all.iter().any(|s| s == name),
+            "SOFTGL_CTEST: no scene {name:?}; scenes are: {}",
+            all.join(", ")
+        );
+    }
+    all.retain(|s| wanted.contains(&s.as_str()));
+    all
+}
+
+/// Fails with a clear message when softgl's libraries have not been built.
+fn check_lib_dir(lib_dir: &Path) {
+    for lib in ["libOSMesa.so.8", "libOSMesa.so"] {
+        assert!(
+            lib_dir.join(lib).exists(),
+            "softgl's {lib} is not in {}: run `cargo xtask build` first \
+             (or point SOFTGL_LIB_DIR at softgl's library folder)",
+            lib_dir.display()
+        );
+    }
+}
+
+/// True when a program using the system `<GL/osmesa.h>` links with `-lOSMesa`
+/// (and `SOFTGL_NO_MESA=1` is not set).
+fn mesa_installed(paths: &Paths) -> bool {
+    if env_is_one("SOFTGL_NO_MESA") {
+        return false;
+    }
+    let probe = paths.work.join("mesa_probe.c");
+    let source = "#include <GL/osmesa.h>\n\
+                  int main(void) { return OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, 0) != 0; }\n";
+    if fs::write(&probe, source).is_err() {
+        return false;
+    }
+    Command::new("cc")
+        .arg(&probe)
+        .args(["-lOSMesa", "-o"])
+        .arg(paths.work.join("mesa_probe"))
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
+/// Runs `job` for every scene on a few worker threads; results in scene order.
+fn run_parallel<F>(scenes: &[String], job: F) -> Vec<Report>
+where
+    F: Fn(&str) -> Report + Sync,
+{
+    let workers = thread::available_parallelism()
+        .map_or(2, |n| n.get())
+        .clamp(1, 4);
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Report>>> = Mutex::new(scenes.iter().map(|_| None).collect());
+    thread::scope(|s| {
+        for _ in 0..workers {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::Relaxed);
+                let Some(scene) = scenes.get(i) else { break };
+                let report = job(scene);
+                results.lock().unwrap()[i] = Some(report);
+            });
+        }
+    });
+    results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.expect("a worker thread panicked"))
+        .collect()
+}
+
+/// Regenerates `tests/reference/scene.{png,txt}` from the Mesa-built binary.
+fn bless_scene(paths: &Paths, scene: &str) -> Report {
+    let result =
+        build(paths, scene, Build::Mesa).and_then(|exe| run(paths, scene, &exe, "bless", None));
+    let out = match result {
+        Ok(out) => out,
+        Err(e) => {
+            return Report {
+                line: format!("scene {scene}: not blessed"),
+                failures: vec![e],
+            }
+        }
+    };
+    let png = paths.reference.join(format!("{scene}.png"));
+    let txt = paths.reference.join(format!("{scene}.txt"));
+    let mut failures = Vec::new();
+    if let Err(e) = out.image.save(&png) {
+        failures.push(format!("cannot write {}: {e}", png.display()));
+    }
+    let written = if out.stdout.is_empty() {
+        fs::remove_file(&txt).or_else(|e| {
+            if e.kind() == std::io::ErrorKind::NotFound {
+                Ok(())
+            } else {
+                Err(e)
+            }
+        })
+    } else {
+        fs::write(&txt, &out.stdout)
+    };
+    if let Err(e) = written {
+        failures.push(format!("cannot update {}: {e}", txt.display()));
+    }
+    Report {
+        line: format!(
+            "scene {scene}: blessed from Mesa ({}x{}, {} stdout lines)",
+            out.image.width(),
+            out.image.height(),
+            out.stdout.lines().count()
+        ),
+        failures,
+    }
+}
+
+/// Builds and runs one scene on softgl and compares it with Mesa and the reference.
+fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
+    remove_old_failures(paths, scene);
+    let mut failures = Vec::new();
+    let softgl = build(paths, scene, Build::Softgl)
+        .and_then(|exe| run(paths, scene, &exe, "softgl", Some(&paths.lib_dir)))
+        .map_err(|e| failures.push(format!("softgl: {e}")))
+        .ok();
+
+    // Mesa live, and the Mesa-built binary run on softgl (drop-in).
+    let (mut live, mut dropin) = (None, None);
+    if mesa {
+        match build(paths, scene, Build::Mesa).and_then(|exe| {
+            let mesa = run(paths, scene, &exe, "mesa", None)?;
+            Ok((exe, mesa))
+        }) {
+            Ok((exe, mesa)) => {
+                if let Some(softgl) = &softgl {
+                    live = Some(compare_and_record(
+                        paths,
+                        scene,
+                        LIVE_TAG,
+                        "vs Mesa live",
+                        softgl,
+                        &mesa,
+                        &mut failures,
+                    ));
+                }
+                match run(paths, scene, &exe, "dropin", Some(&paths.lib_dir)) {
+                    Ok(out) => {
+                        dropin = Some(compare_and_record(
+                            paths,
+                            scene,
+                            DROPIN_TAG,
+                            "drop-in (Mesa-built binary on softgl) vs Mesa live",
+                            &out,
+                            &mesa,
+                            &mut failures,
+                        ))
+                    }
+                    Err(e) => failures.push(format!("drop-in (Mesa-built binary on softgl): {e}")),
+                }
+            }
+            Err(e) => failures.push(format!("Mesa build/run: {e}")),
+        }
+    }
+
+    let mut reference = None;
+    match load_reference(paths, scene) {
+        Ok(expected) => {
+            if let Some(softgl) = &softgl {
+                let tag = if mesa { REFERENCE_TAG } else { LIVE_TAG };
+                reference = Some(compare_and_record(
+                    paths,
+                    scene,
+                    tag,
+                    "vs reference",
+                    softgl,
+                    &expected,
+                    &mut failures,
+                ));
+            }
+        }
+        Err(e) => failures.push(e),
+    }
+
+    let mut line = format!("scene {scene}:");
+    if softgl.is_none() {
+        line.push_str(" softgl run failed,");
+    }
+    match &live {
+        Some(c) => {
+            let _ = write!(
+                line,
+                " {} of {} pixels off vs Mesa live ({:.3}%),",
+                c.off,
+                c.total,
+                c.percent()
+            );
+        }
+        None if !mesa => line.push_str(" Mesa not installed,"),
+        None => {}
+    }
+    if let Some(c) = &reference {
+        let _ = write!(line, " {} vs reference,", c.off);
+    }
+    if let Some(c) = &dropin {
+        let _ = write!(line, " {} drop-in,", c.off);
+    }
+    let mut line = line.trim_end_matches(',').to_owned();
+    if !failures.is_empty() {
+        line.push_str("  FAILED");
+    }
+    Report { line, failures }
+}
+
+/// Compiles `c_tests/scene.c` for one implementation; returns the executable.
+fn build(paths: &Paths, scene: &str, flavour: Build) -> Result<PathBuf, String> {
+    let (suffix, extra): (&str, Vec<String>) = match flavour {
+        Build::Softgl => (
+            "softgl",
+            vec![
+                format!("-I{}", paths.manifest.join("include").display()),
+                format!("-L{}", paths.lib_dir.display()),
+            ],
+        ),
+        Build::Mesa => ("mesa", Vec::new()),
+    };
+    let exe = paths.work.join(format!("{scene}_{suffix}"));
+    let source = paths.sources.join(format!("{scene}.c"));
+    let output = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Werror"])
+        .args(&extra)
+        .arg(&source)
+        .args(["-lOSMesa", "-lm", "-o"])
+        .arg(&exe)
+        .output()
+        .map_err(|e| format!("cannot run cc: {e}"))?;
+    if !output.status.success() {
+        return Err(format!(
+            "cc failed for {} ({suffix} build):\n{}",
+            source.display(),
+            String::from_utf8_lossy(&output.stderr)
+        ));
+    }
+    Ok(exe)
+}
+
+/// Runs a scene binary; `lib_dir` becomes `LD_LIBRARY_PATH` (none: unset it).
+fn run(
+    paths: &Paths,
+    scene: &str,
+    exe: &Path,
+    tag: &str,
+    lib_dir: Option<&Path>,
+) -> Result<Output, String> {
+    let stem = paths.work.join(format!("{scene}_{tag}"));
+    let image_path = stem.with_extension("pam");
+    let stdout_path = stem.with_extension("stdout");
+    let stderr_path = stem.with_extension("stderr");
+    let _ = fs::remove_file(&image_path);
+    let create =
+        |p: &Path| File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()));
+
+    let mut command = Command::new(exe);
+    command
+        .arg(&image_path)
+        .stdin(Stdio::null())
+        .stdout(create(&stdout_path)?)
+        .stderr(create(&stderr_path)?);
+    match lib_dir {
+        Some(dir) => command.env("LD_LIBRARY_PATH", dir),
+        None => command.env_remove("LD_LIBRARY_PATH"),
+    };
+    let mut child = command
+        .spawn()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
+            break status;
+        }
+        if started.elapsed() > RUN_TIMEOUT {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(format!(
+                "{} ({tag}) timed out after {RUN_TIMEOUT:?}",
+                exe.display()
+            ));
+        }
+        thread::sleep(Duration::from_millis(20));
+    };
+    let stdout = fs::read_to_string(&stdout_path).unwrap_or_default();
+    if !status.success() {
+        let stderr = fs::read_to_string(&stderr_path).unwrap_or_default();
+        return Err(format!(
+            "{} ({tag}) failed: {status}\nstderr:\n{stderr}",
+            exe.display()
+        ));
+    }
+    let image = read_image(&image_path)?;
+    Ok(Output { image, stdout })
+}
+
+/// Reads a PNG (references) or the binary PAM / PPM a scene program writes.
+fn read_image(path: &Path) -> Result<RgbaImage, String> {
+    let context = |e: String| format!("{}: {e}", path.display());
+    if path.extension().is_some_and(|e| e == "png") {
+        return image::open(path)
+            .map(|i| i.to_rgba8())
+            .map_err(|e| context(e.to_string()));
+    }
+    let bytes = fs::read(path).map_err(|e| context(format!("no image: {e}")))?;
+    parse_netpbm(&bytes).map_err(context)
+}
+
+/// Parses binary PAM (`P7`, `DEPTH` 3 or 4) or PPM (`P6`) with `MAXVAL` 255.
+fn parse_netpbm(bytes: &[u8]) -> Result<RgbaImage, String> {
+    let (width, height, depth, data) = if bytes.starts_with(b"P7\n") {
+        let end = bytes
+            .windows(7)
+            .position(|w| w == b"ENDHDR\n")
+            .ok_or("PAM header without ENDHDR")?;
+        let header = String::from_utf8_lossy(&bytes[3..end]);
+        let field = |key: &str| -> Result<u32, String> {
+            header
+                .lines()
+                .find_map(|l| l.strip_prefix(key)?.trim().parse().ok())
+                .ok_or(format!("PAM header without {key}"))
+        };
+        if field("MAXVAL")? != 255 {
+            return Err("PAM MAXVAL is not 255".into());
+        }
+        (
+            field("WIDTH")?,
+            field("HEIGHT")?,
+            field("DEPTH")?,
+            &bytes[end + 7..],
+        )
+    } else if bytes.starts_with(b"P6") {
+        let mut fields = Vec::new();
+        let mut pos = 2;
+        while fields.len() < 3 {
+            while bytes.get(pos).is_some_and(u8::is_ascii_whitespace) {
+                pos += 1;
+            }
+            let digits = bytes[pos..]
+                .iter()
+                .take_while(|b| b.is_ascii_digit())
+                .count();
+            let text = std::str::from_utf8(&bytes[pos..pos + digits]).unwrap_or("");
+            fields.push(text.parse::<u32>().map_err(|_| "bad PPM header")?);
+            pos += digits;
+        }
+        if fields[2] != 255 {
+            return Err("PPM maxval is not 255".into());
+        }
+        (
+            fields[0],
+            fields[1],
+            3,
+            bytes.get(pos + 1..).unwrap_or_default(),
+        )
+    } else {
+        return Err("not a binary PAM (P7) or PPM (P6) file".into());
+    };
+    if depth != 3 && depth != 4 {
+        return Err(format!("unsupported depth {depth}"));
+    }
+    let depth = depth as usize;
+    let needed = width as usize * height as usize * depth;
+    if data.len() < needed {
+        return Err(format!(
+            "image data is {} bytes, expected {needed}",
+            data.len()
+        ));
+    }
+    Ok(RgbaImage::from_fn(width, height, |x, y| {
+        let i = (y as usize * width as usize + x as usize) * depth;
+        let p = &data[i..i + depth];
+        Rgba([p[0], p[1], p[2], if depth == 4 { p[3] } else { 255 }])
+    }))
+}
+
+/// The committed reference: `scene.png` and `scene.txt` (missing = empty stdout).
+fn load_reference(paths: &Paths, scene: &str) -> Result<Output, String> {
+    let png = paths.reference.join(format!("{scene}.png"));
+    if !png.exists() {
+        return Err(format!(
+            "no reference {}: run `SOFTGL_BLESS=1 cargo test --test c_tests` where Mesa's OSMesa is installed",
+            png.display()
+        ));
+    }
+    let image = read_image(&png)?;
+    let stdout =
+        fs::read_to_string(paths.reference.join(format!("{scene}.txt"))).unwrap_or_default();
+    Ok(Output { image, stdout })
+}
+
+/// Compares `actual` with `expected`; on failure records why and writes the
+/// failure files `scene_{tag}{actual,expected,diff}.png` (and `.txt` for stdout).
+fn compare_and_record(
+    paths: &Paths,
+    scene: &str,
+    tag: &str,
+    what: &str,
+    actual: &Output,
+    expected: &Output,
+    failures: &mut Vec<String>,
+) -> Comparison {
+    let c = compare(actual, expected);
+    if c.passed() {
+        return c;
+    }
+    let mut why = Vec::new();
+    if !c.same_size {
+        why.push(format!(
+            "image is {}x{}, expected {}x{}",
+            actual.image.width(),
+            actual.image.height(),
+            expected.image.width(),
+            expected.image.height()
+        ));
+    }
+    if c.off as f64 > c.total as f64 * MAX_OFF_FRACTION {
+        why.push(format!(
+            "{} of {} pixels off ({:.3}%)",
+            c.off,
+            c.total,
+            c.percent()
+        ));
+    }
+    if let Some(diff) = &c.stdout_diff {
+        why.push(format!("stdout differs: {diff}"));
+    }
+    let written = write_failure_files(paths, scene, tag, actual, expected, c.stdout_diff.is_some());
+    let files = match written {
+        Ok(prefix) => format!("see {prefix}{{actual,expected,diff}}.png"),
+        Err(e) => format!("could not write failure images: {e}"),
+    };
+    failures.push(format!("{what}: {}; {files}", why.join("; ")));
+    c
+}
+
+fn compare(actual: &Output, expected: &Output) -> Comparison {
+    let (a, e) = (&actual.image, &expected.image);
+    let width = a.width().max(e.width());
+    let height = a.height().max(e.height());
+    let mut off = 0;
+    for y in 0..height {
+        for x in 0..width {
+            if pixel_off(a, e, x, y) {
+                off += 1;
+            }
+        }
+    }
+    Comparison {
+        off,
+        total: u64::from(width) * u64::from(height),
+        same_size: a.dimensions() == e.dimensions(),
+        stdout_diff: stdout_diff(&actual.stdout, &expected.stdout),
+    }
+}
+
+/// True when the pixel differs by more than the tolerance, or exists in only one image.
+fn pixel_off(a: &RgbaImage, e: &RgbaImage, x: u32, y: u32) -> bool {
+    match (a.get_pixel_checked(x, y), e.get_pixel_checked(x, y)) {
+        (Some(pa), Some(pe)) => {
+            pa.0.iter()
+                .zip(pe.0)
+                .any(|(&ca, ce)| ca.abs_diff(ce) > CHANNEL_TOLERANCE)
+        }
+        _ => true,
+    }
+}
+
+/// Describes the first differing line, or `None` when the texts are equal.
+fn stdout_diff(actual: &str, expected: &str) -> Option<String> {
+    if actual == expected {
+        return None;
+    }
+    let (mut a, mut e) = (actual.lines(), expected.lines());
+    let mut number = 0;
+    loop {
+        number += 1;
+        match (a.next(), e.next()) {
+            (Some(la), Some(le)) if la == le => {}
+            (la, le) => {
+                let show = |l: Option<&str>| {
+                    l.map_or_else(|| "end of output".to_owned(), |l| format!("{l:?}"))
+                };
+                return Some(format!(
+                    "line {number}: got {}, expected {}",
+                    show(la),
+                    show(le)
+                ));
+            }
+        }
+    }
+}
+
+/// Writes actual/expected/diff PNGs (and stdout texts); returns the path prefix.
+fn write_failure_files(
+    paths: &Paths,
+    scene: &str,
+    tag: &str,
+    actual: &Output,
+    expected: &Output,
+    with_stdout: bool,
+) -> Result<String, String> {
+    fs::create_dir_all(&paths.failures).map_err(|e| e.to_string())?;
+    let prefix = paths.failures.join(format!("{scene}_{tag}"));
+    let prefix = prefix.to_string_lossy().into_owned();
+    let save = |image: &RgbaImage, name: &str| {
+        image
+            .save(format!("{prefix}{name}.png"))
+            .map_err(|e| e.to_string())
+    };
+    save(&actual.image, "actual")?;
+    save(&expected.image, "expected")?;
+    save(&diff_image(&actual.image, &expected.image), "diff")?;
+    if with_stdout {
+        fs::write(format!("{prefix}actual.txt"), &actual.stdout).map_err(|e| e.to_string())?;
+        fs::write(format!("{prefix}expected.txt"), &expected.stdout).map_err(|e| e.to_string())?;
+    }
+    Ok(prefix)
+}
+
+/// Off pixels in red over a dimmed grey copy of the expected image.
+fn diff_image(actual: &RgbaImage, expected: &RgbaImage) -> RgbaImage {
+    let width = actual.width().max(expected.width());
+    let height = actual.height().max(expected.height());
+    RgbaImage::from_fn(width, height, |x, y| {
+        if pixel_off(actual, expected, x, y) {
+            return Rgba([255, 0, 0, 255]);
+        }
+        let [r, g, b, _] = expected.get_pixel(x, y).0;
+        let luma = (u32::from(r) * 299 + u32::from(g) * 587 + u32::from(b) * 114) / 1000;
+        let grey = (luma / 3) as u8;
+        Rgba([grey, grey, grey, 255])
+    })
+}
+
+/// Deletes failure files left by an earlier run of this scene.
+fn remove_old_failures(paths: &Paths, scene: &str) {
+    let Ok(entries) = fs::read_dir(&paths.failures) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        let Some(rest) = name.strip_prefix(scene).and_then(|r| r.strip_prefix('_')) else {
+            continue;
+        };
+        let is_ours = [LIVE_TAG, REFERENCE_TAG, DROPIN_TAG].iter().any(|tag| {
+            [
+                "actual.png",
+                "expected.png",
+                "diff.png",
+                "actual.txt",
+                "expected.txt",
+            ]
+            .iter()
+            .any(|file| rest == format!("{tag}{file}"))
+        });
+        if is_ours {
+            let _ = fs::remove_file(entry.path());
+        }
+    }
+}
