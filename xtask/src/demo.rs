@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 pub fn run(root: &Path, lib: &Path, out: Option<&str>) -> Result<PathBuf, String> {
-    let work = root.join("target/softgl");
+    let work = crate::target_dir(root).join("softgl");
     let exe = work.join("example_scene");
     let pam = work.join("example.pam");
     crate::run(

@@ -74,6 +74,11 @@ pub(crate) fn run(command: &mut Command) -> Result<(), String> {
     }
 }
 
+/// Cargo's target folder (CARGO_TARGET_DIR, else `target/` in the project).
+pub(crate) fn target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
+}
+
 /// Builds the libraries and returns the folder holding them.
 fn build(root: &Path) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
@@ -85,8 +90,9 @@ fn build(root: &Path) -> Result<PathBuf, String> {
         "--package",
         "softgl-osmesa",
     ]))?;
-    let release = root.join("target/release");
-    let lib = root.join("target/softgl/lib");
+    let target = target_dir(root);
+    let release = target.join("release");
+    let lib = target.join("softgl/lib");
     std::fs::create_dir_all(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     for (built, soname, link) in [
         ("libGL.so", "libGL.so.1", "libGL.so"),
