@@ -2,7 +2,7 @@
  * colour = m_d * l_d * max(n.L, 0). Top row: a sphere under a directional
  * light from the upper left, a sphere under a close positional light, and
  * the default GL_LIGHT0 (directional along +z, white) on a sphere with the
- * default material's diffuse 0.8. Bottom row: a finely tessellated floor under
+ * default material (diffuse 0.8). Bottom row: a finely tessellated floor under
  * a positional light (n.L falls off with the angle), and two coloured lights
  * on one sphere (diffuse terms add per channel). */
 #include "common.h"
@@ -12,7 +12,7 @@
 #define PI_F 3.14159265358979f
 
 /* A sphere of radius r at the origin, unit normals, CCW seen from outside. */
-static void sphere(float r, int slices, int stacks)
+static inline void sphere(float r, int slices, int stacks)
 {
     int i, j;
     for (i = 0; i < stacks; i++) {
@@ -33,7 +33,7 @@ static void sphere(float r, int slices, int stacks)
 }
 
 /* A w x h rectangle in z = 0 centred on the origin, facing +z, n x m quads. */
-static void plane(float w, float h, int n, int m)
+static inline void plane(float w, float h, int n, int m)
 {
     int i, j;
     for (i = 0; i < m; i++) {
@@ -49,9 +49,18 @@ static void plane(float w, float h, int n, int m)
     }
 }
 
-/* Viewport (and perspective projection of the same aspect) for one panel;
+/* The plane above turned into a floor (y = 0, facing +y). */
+static inline void floor_plane(float w, float d, int n, int m)
+{
+    glPushMatrix();
+    glRotatef(-90.0f, 1.0f, 0.0f, 0.0f);
+    plane(w, d, n, m);
+    glPopMatrix();
+}
+
+/* Viewport and a perspective projection of the same aspect for one panel;
  * the modelview is left at identity (the eye). */
-static void panel(int x, int y, int w, int h)
+static inline void panel(int x, int y, int w, int h)
 {
     float a = (float)w / (float)h;
     glViewport(x, y, w, h);
@@ -62,78 +71,89 @@ static void panel(int x, int y, int w, int h)
     glLoadIdentity();
 }
 
-static void set4(GLenum light, GLenum pname, float a, float b, float c, float d)
+static inline void light4(GLenum light, GLenum pname, float a, float b, float c, float d)
 {
     float v[4];
     v[0] = a; v[1] = b; v[2] = c; v[3] = d;
     glLightfv(light, pname, v);
 }
 
-static void material(float r, float g, float b)
+static inline void mat4(GLenum face, GLenum pname, float a, float b, float c, float d)
 {
-    float zero[4] = { 0.0f, 0.0f, 0.0f, 1.0f };
-    float d[4];
-    d[0] = r; d[1] = g; d[2] = b; d[3] = 1.0f;
-    glMaterialfv(GL_FRONT, GL_AMBIENT, zero);
-    glMaterialfv(GL_FRONT, GL_SPECULAR, zero);
-    glMaterialfv(GL_FRONT, GL_DIFFUSE, d);
+    float v[4];
+    v[0] = a; v[1] = b; v[2] = c; v[3] = d;
+    glMaterialfv(face, pname, v);
+}
+
+static inline void model_ambient(float r, float g, float b)
+{
+    float v[4];
+    v[0] = r; v[1] = g; v[2] = b; v[3] = 1.0f;
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, v);
+}
+
+/* Clears colour and depth, depth test and lighting on. */
+static inline void start(void)
+{
+    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+}
+
+static void diffuse_only(float r, float g, float b)
+{
+    mat4(GL_FRONT, GL_AMBIENT, 0.0f, 0.0f, 0.0f, 1.0f);
+    mat4(GL_FRONT, GL_SPECULAR, 0.0f, 0.0f, 0.0f, 1.0f);
+    mat4(GL_FRONT, GL_DIFFUSE, r, g, b, 1.0f);
 }
 
 int main(int argc, char **argv)
 {
     const char *out = ct_path(argc, argv);
     ct_window win = ct_open(W, H);
-    float no_ambient[4] = { 0.0f, 0.0f, 0.0f, 1.0f };
 
-    glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHTING);
+    start();
     glEnable(GL_LIGHT0);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, no_ambient);
+    model_ambient(0.0f, 0.0f, 0.0f);
 
     /* Directional light from the upper left, in eye coordinates. */
     panel(0, 120, 106, 120);
-    set4(GL_LIGHT0, GL_POSITION, -1.0f, 1.0f, 1.0f, 0.0f);
-    material(0.9f, 0.6f, 0.2f);
+    light4(GL_LIGHT0, GL_POSITION, -1.0f, 1.0f, 1.0f, 0.0f);
+    diffuse_only(0.9f, 0.6f, 0.2f);
     glTranslatef(0.0f, 0.0f, -3.0f);
     sphere(1.0f, 40, 30);
 
     /* Positional light just right of the sphere. */
     panel(106, 120, 107, 120);
-    set4(GL_LIGHT0, GL_POSITION, 1.6f, 0.3f, -2.2f, 1.0f);
-    material(0.3f, 0.8f, 0.9f);
+    light4(GL_LIGHT0, GL_POSITION, 1.6f, 0.3f, -2.2f, 1.0f);
+    diffuse_only(0.3f, 0.8f, 0.9f);
     glTranslatef(0.0f, 0.0f, -3.0f);
     sphere(1.0f, 40, 30);
 
-    /* Default light 0 and default material (diffuse 0.8). */
+    /* Default light 0 direction and the default material's diffuse 0.8. */
     panel(213, 120, 107, 120);
-    set4(GL_LIGHT0, GL_POSITION, 0.0f, 0.0f, 1.0f, 0.0f);
-    {
-        float a[4] = { 0.2f, 0.2f, 0.2f, 1.0f };
-        float d[4] = { 0.8f, 0.8f, 0.8f, 1.0f };
-        glMaterialfv(GL_FRONT, GL_AMBIENT, a);
-        glMaterialfv(GL_FRONT, GL_DIFFUSE, d);
-    }
+    light4(GL_LIGHT0, GL_POSITION, 0.0f, 0.0f, 1.0f, 0.0f);
+    mat4(GL_FRONT, GL_DIFFUSE, 0.8f, 0.8f, 0.8f, 1.0f);
     glTranslatef(0.0f, 0.0f, -3.0f);
     sphere(1.0f, 40, 30);
 
     /* A floor under a positional light (set in the floor's frame). */
     panel(0, 0, 160, 120);
-    material(0.9f, 0.9f, 0.9f);
-    glTranslatef(0.0f, -1.0f, -4.0f);
-    glRotatef(-90.0f, 1.0f, 0.0f, 0.0f);
-    set4(GL_LIGHT0, GL_POSITION, 0.5f, 0.0f, 0.8f, 1.0f);
-    plane(6.0f, 6.0f, 48, 48);
+    diffuse_only(0.9f, 0.9f, 0.9f);
+    glTranslatef(0.0f, 0.0f, -4.0f);
+    glRotatef(30.0f, 1.0f, 0.0f, 0.0f);
+    light4(GL_LIGHT0, GL_POSITION, 0.5f, 0.8f, 0.0f, 1.0f);
+    floor_plane(5.0f, 5.0f, 48, 48);
 
     /* Two coloured directional lights on one sphere. */
     panel(160, 0, 160, 120);
-    set4(GL_LIGHT0, GL_POSITION, -1.0f, 0.2f, 0.5f, 0.0f);
-    set4(GL_LIGHT0, GL_DIFFUSE, 1.0f, 0.2f, 0.1f, 1.0f);
+    light4(GL_LIGHT0, GL_POSITION, -1.0f, 0.2f, 0.5f, 0.0f);
+    light4(GL_LIGHT0, GL_DIFFUSE, 1.0f, 0.2f, 0.1f, 1.0f);
     glEnable(GL_LIGHT1);
-    set4(GL_LIGHT1, GL_POSITION, 1.0f, 0.5f, 0.5f, 0.0f);
-    set4(GL_LIGHT1, GL_DIFFUSE, 0.1f, 0.4f, 1.0f, 1.0f);
-    material(0.8f, 0.8f, 0.8f);
+    light4(GL_LIGHT1, GL_POSITION, 1.0f, 0.5f, 0.5f, 0.0f);
+    light4(GL_LIGHT1, GL_DIFFUSE, 0.1f, 0.4f, 1.0f, 1.0f);
+    diffuse_only(0.8f, 0.8f, 0.8f);
     glTranslatef(0.0f, 0.0f, -3.0f);
     sphere(1.1f, 40, 30);
 
