@@ -1,32 +1,49 @@
 //! `cargo xtask demo [out.png]`: renders `c_tests/example_scene.c` on softgl (built
 //! against softgl's headers and libraries) and saves it as a PNG, default
-//! `target/softgl/example.png`.
+//! `target/softgl/example.png`; then renders every `examples/*.c` beside it
+//! (`target/softgl/<name>.png`), e.g. the lecture's flat / Gouraud / Phong panels.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-pub fn run(root: &Path, lib: &Path, out: Option<&str>) -> Result<PathBuf, String> {
+pub fn run(root: &Path, lib: &Path, out: Option<&str>) -> Result<(), String> {
     let work = crate::target_dir(root).join("softgl");
-    let exe = work.join("example_scene");
-    let pam = work.join("example.pam");
+    let example = out.map_or_else(|| work.join("example.png"), PathBuf::from);
+    render(root, lib, &root.join("c_tests/example_scene.c"), &example)?;
+    let examples = std::fs::read_dir(root.join("examples")).map_err(|e| e.to_string())?;
+    let mut sources: Vec<PathBuf> = examples
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "c"))
+        .collect();
+    sources.sort();
+    for source in sources {
+        let stem = source.file_stem().unwrap_or_default().to_string_lossy();
+        render(root, lib, &source, &work.join(format!("{stem}.png")))?;
+    }
+    Ok(())
+}
+
+/// Builds one OSMesa program against softgl, runs it and converts its PAM to `png`.
+fn render(root: &Path, lib: &Path, source: &Path, png: &Path) -> Result<(), String> {
+    let work = crate::target_dir(root).join("softgl");
+    let stem = source.file_stem().unwrap_or_default().to_string_lossy();
+    let (exe, pam) = (work.join(&*stem), work.join(format!("{stem}.pam")));
     crate::run(
         Command::new("cc")
             .args(["-std=c99", "-Wall", "-Werror", "-I"])
             .arg(root.join("include"))
-            .arg(root.join("c_tests/example_scene.c"))
+            .arg(source)
             .arg("-L")
             .arg(lib)
             .args(["-lOSMesa", "-lm", "-o"])
             .arg(&exe),
     )?;
     crate::run(Command::new(&exe).env("LD_LIBRARY_PATH", lib).arg(&pam))?;
-    let png = out.map_or_else(|| work.join("example.png"), PathBuf::from);
-    let image = read_pam(&pam)?;
-    image
-        .save(&png)
+    read_pam(&pam)?
+        .save(png)
         .map_err(|e| format!("{}: {e}", png.display()))?;
     eprintln!("xtask: wrote {}", png.display());
-    Ok(png)
+    Ok(())
 }
 
 /// Reads the RGBA PAM (top row first) the C test programs write.
