@@ -73,13 +73,18 @@ impl ViewportTransform {
         }
     }
 
-    /// Perspective divide and viewport transform of one clipped vertex, with the colour
-    /// of `face` (0 front, 1 back).
-    fn project(&self, v: &ClipVertex, face: usize) -> RasterVertex {
+    /// Perspective divide and viewport transform of one clipped vertex: window x, y, z
+    /// and 1/w.
+    fn window(&self, v: &ClipVertex) -> [f32; 4] {
         let inv_w = 1.0 / v.pos[3];
         let window = |i: usize| v.pos[i] * inv_w * self.scale[i] + self.translate[i];
+        [window(0), window(1), window(2), inv_w]
+    }
+
+    /// [`Self::window`] with the colour of `face` (0 front, 1 back).
+    fn project(&self, v: &ClipVertex, face: usize) -> RasterVertex {
         RasterVertex {
-            pos: [window(0), window(1), window(2), inv_w],
+            pos: self.window(v),
             color: v.colors[face],
         }
     }
@@ -124,6 +129,36 @@ impl DrawState {
             Shading::Flat
         } else {
             Shading::Smooth
+        }
+    }
+}
+
+/// One draw's vertices with what is computed once per vertex: outcodes, and window
+/// positions (x, y, z, 1/w) of the vertices inside the view volume.
+struct Batch<'a> {
+    vertices: &'a [ClipVertex],
+    outcodes: Vec<u8>,
+    window: Vec<[f32; 4]>,
+}
+
+impl<'a> Batch<'a> {
+    fn new(vertices: &'a [ClipVertex], viewport: &ViewportTransform) -> Self {
+        let outcodes: Vec<u8> = vertices.iter().map(ClipVertex::outcode).collect();
+        let window = vertices
+            .iter()
+            .zip(&outcodes)
+            .map(|(v, &code)| {
+                if code == 0 {
+                    viewport.window(v)
+                } else {
+                    [0.0; 4]
+                }
+            })
+            .collect();
+        Batch {
+            vertices,
+            outcodes,
+            window,
         }
     }
 }
@@ -183,9 +218,17 @@ pub fn draw(
         }
         Mode::LineStrip | Mode::LineLoop => {}
         _ => {
+            let batch = Batch::new(vertices, &state.viewport);
             let mut triangle = |a: usize, b: usize, c: usize, provoking: usize| {
-                let v = [&vertices[a], &vertices[b], &vertices[c]];
-                draw_triangle(v, &vertices[provoking], state, lighting, &mut scratch, fb)
+                draw_triangle(
+                    &batch,
+                    [a, b, c],
+                    provoking,
+                    state,
+                    lighting,
+                    &mut scratch,
+                    fb,
+                )
             };
             match mode {
                 Mode::Triangles => (0..n / 3).for_each(|i| {
@@ -254,9 +297,13 @@ fn draw_segment(
     }
 }
 
+/// Draws one triangle of the batch: vertices `v` (indices into `batch`), the provoking
+/// vertex for flat shading. Triangles wholly inside the view volume skip clipping and use
+/// the batch's cached window positions.
 fn draw_triangle(
-    v: [&ClipVertex; 3],
-    provoking: &ClipVertex,
+    batch: &Batch,
+    v: [usize; 3],
+    provoking: usize,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
     scratch: &mut Scratch,
@@ -265,26 +312,51 @@ fn draw_triangle(
     if state.cull == Some(CullFace::FrontAndBack) {
         return;
     }
-    let codes = v.map(|v| v.outcode());
+    let codes = v.map(|i| batch.outcodes[i]);
     if codes[0] & codes[1] & codes[2] != 0 {
+        return;
+    }
+    let provoking = &batch.vertices[provoking];
+    let flat = state.flat.then_some(provoking);
+    if codes[0] | codes[1] | codes[2] == 0 {
+        let polygon = v.map(|i| &batch.vertices[i]);
+        let window = v.map(|i| batch.window[i]);
+        rasterize_fan(&polygon, &window, flat, provoking, state, lighting, fb);
         return;
     }
     scratch.polygon.clear();
     scratch
         .polygon
-        .extend(v.iter().map(|v| shaded(v, provoking, state.flat)));
-    if codes[0] | codes[1] | codes[2] != 0 {
-        clip_polygon(&scratch.polygon, &mut scratch.clipped, &mut scratch.work);
-        std::mem::swap(&mut scratch.polygon, &mut scratch.clipped);
-    }
-    let polygon: Vec<&ClipVertex> = scratch.polygon.iter().filter(|v| v.pos[3] > 0.0).collect();
-    let front_colors: Vec<RasterVertex> = polygon
-        .iter()
-        .map(|v| state.viewport.project(v, 0))
-        .collect();
-    for i in 1..front_colors.len().saturating_sub(1) {
+        .extend(v.map(|i| shaded(&batch.vertices[i], provoking, state.flat)));
+    clip_polygon(&scratch.polygon, &mut scratch.clipped, &mut scratch.work);
+    scratch.clipped.retain(|v| v.pos[3] > 0.0);
+    let polygon: Vec<&ClipVertex> = scratch.clipped.iter().collect();
+    let window: Vec<[f32; 4]> = polygon.iter().map(|v| state.viewport.window(v)).collect();
+    rasterize_fan(&polygon, &window, None, provoking, state, lighting, fb);
+}
+
+/// Rasterizes the fan (0, i, i+1) of a convex polygon: facing and culling per triangle
+/// from its snapped area, colours of the face it shows (those of `flat` for flat shading).
+fn rasterize_fan(
+    polygon: &[&ClipVertex],
+    window: &[[f32; 4]],
+    flat: Option<&ClipVertex>,
+    provoking: &ClipVertex,
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    fb: &mut Framebuffer,
+) {
+    let lighting = lighting.filter(|_| state.phong);
+    for i in 1..polygon.len().saturating_sub(1) {
         let fan = [0, i, i + 1];
-        let area = fixed_area(fan.map(|k| &front_colors[k]));
+        let raster = |face: usize| {
+            fan.map(|k| RasterVertex {
+                pos: window[k],
+                color: flat.unwrap_or(polygon[k]).colors[face],
+            })
+        };
+        let front_vertices = raster(0);
+        let area = fixed_area([&front_vertices[0], &front_vertices[1], &front_vertices[2]]);
         if area == 0 {
             continue;
         }
@@ -298,25 +370,21 @@ fn draw_triangle(
             continue;
         }
         let face = usize::from(state.two_sided && !front);
-        let vertices = fan.map(|k| {
-            if face == 0 {
-                front_colors[k]
-            } else {
-                state.viewport.project(polygon[k], face)
-            }
-        });
-        let lighting = lighting.filter(|_| state.phong);
+        let vertices = if face == 0 {
+            front_vertices
+        } else {
+            raster(face)
+        };
         // A Phong shader adds the specular itself.
         let secondary = (state.separate_specular && lighting.is_none())
-            .then(|| fan.map(|k| polygon[k].secondary[face]));
-        let varyings = lighting.map(|_| fan.map(|k| polygon[k].varyings));
-        let vertices = [&vertices[0], &vertices[1], &vertices[2]];
+            .then(|| fan.map(|k| flat.unwrap_or(polygon[k]).secondary[face]));
         let extras = Extras {
-            flat: state.flat,
+            flat: flat.is_some() || state.flat,
             secondary,
-            varyings,
+            varyings: lighting.map(|_| fan.map(|k| polygon[k].varyings)),
         };
-        let Some(setup) = TriangleSetup::new(vertices, &extras) else {
+        let Some(setup) = TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)
+        else {
             continue;
         };
         let material = provoking.material;
