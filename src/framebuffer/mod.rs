@@ -16,9 +16,10 @@ impl DepthBuffer {
         max_depth_value(self.bits)
     }
 
-    /// The stored value of window depth `z` (clamped to [0, 1]).
+    /// The stored value of a fragment's window depth `z` (clamped to [0, 1]).
+    #[inline]
     pub fn quantize(&self, z: f32) -> u32 {
-        quantize_depth(z, self.bits)
+        quantize_fragment_depth(z, self.bits)
     }
 }
 
@@ -36,10 +37,22 @@ pub fn quantize_depth(z: f32, bits: u32) -> u32 {
     quantize_depth_f64(z as f64, bits)
 }
 
+/// A fragment's depth as llvmpipe stores it: z clamped to [0, 1], multiplied by
+/// 2^bits − 1 in f32 (not f64: the f32 product's rounding is part of the result), then
+/// rounded to nearest-even. 32-bit depth goes through f64, where f32 would saturate.
+#[inline]
+pub fn quantize_fragment_depth(z: f32, bits: u32) -> u32 {
+    let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    if bits >= 32 {
+        return quantize_depth_f64(z as f64, bits);
+    }
+    crate::numeric::round_half_even((z * max_depth_value(bits) as f32) as f64) as u32
+}
+
 /// [`quantize_depth`] of a double (glClearDepth's value).
 pub fn quantize_depth_f64(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
-    (z * max_depth_value(bits) as f64).round_ties_even() as u32
+    crate::numeric::round_half_even(z * max_depth_value(bits) as f64) as u32
 }
 
 /// The buffers of one drawable. Sizes are fixed at creation; a resize makes a new one.

@@ -54,5 +54,5 @@ pub const FIXED_ONE: f32 = (1 << SUBPIXEL_BITS) as f32;
 /// coordinates far inside the range.
 #[inline]
 pub fn snap(coord: f32) -> i64 {
-    ((coord - 0.5) * FIXED_ONE).round_ties_even() as i64
+    crate::numeric::round_half_even(((coord - 0.5) * FIXED_ONE) as f64) as i64
 }

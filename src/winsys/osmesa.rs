@@ -256,7 +256,10 @@ impl OsMesaContext {
         if bytes_per_pixel(self.format, ty).is_none() {
             return false;
         }
-        if !super::lock(&self.context).resize(width as usize, height as usize) {
+        let resized = super::with_context(&self.context, |ctx| {
+            ctx.resize(width as usize, height as usize)
+        });
+        if resized != Some(true) {
             return false;
         }
         let mut b = self.binding.lock().unwrap_or_else(|p| p.into_inner());
@@ -270,20 +273,22 @@ impl OsMesaContext {
     /// A copy of the depth buffer in Mesa's layout: 2 bytes per value for 16-bit depth,
     /// else 4 (24-bit depth in the low bits). Returns (width, height, bytes per value).
     pub fn copy_depth(&self) -> Option<(i32, i32, i32, *mut u8)> {
-        let ctx = super::lock(&self.context);
-        let fb = &ctx.framebuffer;
-        let depth = fb.depth.as_ref()?;
-        let bytes = if depth.bits == 16 { 2 } else { 4 };
         let mut copy = self.depth_copy.lock().unwrap_or_else(|p| p.into_inner());
-        copy.clear();
-        for &z in &depth.values {
-            if bytes == 2 {
-                copy.extend_from_slice(&(z as u16).to_ne_bytes());
-            } else {
-                copy.extend_from_slice(&z.to_ne_bytes());
+        let (width, height, bytes) = super::with_context(&self.context, |ctx| {
+            let fb = &ctx.framebuffer;
+            let depth = fb.depth.as_ref()?;
+            let bytes = if depth.bits == 16 { 2 } else { 4 };
+            copy.clear();
+            for &z in &depth.values {
+                if bytes == 2 {
+                    copy.extend_from_slice(&(z as u16).to_ne_bytes());
+                } else {
+                    copy.extend_from_slice(&z.to_ne_bytes());
+                }
             }
-        }
-        Some((fb.width as i32, fb.height as i32, bytes, copy.as_mut_ptr()))
+            Some((fb.width as i32, fb.height as i32, bytes))
+        })??;
+        Some((width, height, bytes, copy.as_mut_ptr()))
     }
 }
 

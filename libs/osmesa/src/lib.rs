@@ -134,8 +134,10 @@ pub extern "C" fn OSMesaMakeCurrent(
         if !c.inner.bind(buffer as usize, type_, width, height) {
             return 0;
         }
+        if !winsys::set_current(Some(c.inner.context.clone())) {
+            return 0; // current on another thread
+        }
         CURRENT.with(|cur| cur.set(ctx as usize));
-        winsys::set_current(Some(c.inner.context.clone()));
         1
     })
 }
@@ -245,7 +247,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
 ) -> GLboolean {
     let found = with_handle(c, None, |c| {
         // Deliver pending rendering, so the buffer handed out is up to date.
-        winsys::lock(&c.inner.context).present();
+        winsys::with_context(&c.inner.context, |ctx| ctx.present());
         let b = *c.inner.binding.lock().unwrap_or_else(|p| p.into_inner());
         (b.address != 0).then_some((b.width, b.height, c.inner.format as GLint, b.address))
     });
