@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 130 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 122 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -898,6 +898,14 @@ GLAPI void APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params);
 GLAPI void APIENTRY glGetLightiv(GLenum light, GLenum pname, GLint *params);
 GLAPI void APIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params);
 GLAPI void APIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint *params);
+GLAPI GLuint APIENTRY glGenLists(GLsizei range);
+GLAPI void APIENTRY glNewList(GLuint list, GLenum mode);
+GLAPI void APIENTRY glEndList(void);
+GLAPI void APIENTRY glCallList(GLuint list);
+GLAPI void APIENTRY glListBase(GLuint base);
+GLAPI void APIENTRY glDeleteLists(GLuint list, GLsizei range);
+GLAPI GLboolean APIENTRY glIsList(GLuint list);
+GLAPI void APIENTRY glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
 GLAPI void APIENTRY glVertex2s(GLshort x, GLshort y);
 GLAPI void APIENTRY glVertex2sv(const GLshort *v);
 GLAPI void APIENTRY glVertex2i(GLint x, GLint y);

@@ -1,7 +1,7 @@
 //! GL entry points other than the immediate-mode attributes: state, matrices, clears,
 //! queries, readback. Each converts C arguments and calls one Context method.
 
-use super::{gl, gl_or, read_array};
+use super::{gl, gl_cmd, gl_or, read_array};
 use crate::enums::*;
 use crate::state::matrix::{from_column_major, frustum, ortho, rotation};
 use crate::state::query::StateValue;
@@ -15,17 +15,17 @@ fn boolean(b: GLboolean) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
-    gl("glBegin", |c| c.begin(mode))
+    gl_cmd("glBegin", move |c| c.begin(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    gl("glEnd", |c| c.end())
+    gl_cmd("glEnd", move |c| c.end())
 }
 
 #[no_mangle]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
-    gl("glEdgeFlag", |c| {
+    gl_cmd("glEdgeFlag", move |c| {
         c.edge_flag(boolean(flag));
         Ok(())
     })
@@ -43,12 +43,12 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 
 #[no_mangle]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    gl("glMatrixMode", |c| c.matrix_mode(mode))
+    gl_cmd("glMatrixMode", move |c| c.matrix_mode(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glLoadIdentity() {
-    gl("glLoadIdentity", |c| c.load_matrix(Mat4::IDENTITY))
+    gl_cmd("glLoadIdentity", move |c| c.load_matrix(Mat4::IDENTITY))
 }
 
 /// # Safety
@@ -57,7 +57,7 @@ pub extern "C" fn glLoadIdentity() {
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
     // SAFETY: the caller passes NULL or 16 readable values.
     let m = unsafe { read_array::<_, 16>(m) };
-    gl("glLoadMatrixf", |c| {
+    gl_cmd("glLoadMatrixf", move |c| {
         matrix_arg(m).and_then(|m| c.load_matrix(m))
     })
 }
@@ -68,7 +68,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
     // SAFETY: the caller passes NULL or 16 readable values.
     let m = unsafe { read_array::<_, 16>(m) }.map(|m| m.map(|v| v as f32));
-    gl("glLoadMatrixd", |c| {
+    gl_cmd("glLoadMatrixd", move |c| {
         matrix_arg(m).and_then(|m| c.load_matrix(m))
     })
 }
@@ -79,7 +79,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
     // SAFETY: the caller passes NULL or 16 readable values.
     let m = unsafe { read_array::<_, 16>(m) };
-    gl("glMultMatrixf", |c| {
+    gl_cmd("glMultMatrixf", move |c| {
         matrix_arg(m).and_then(|m| c.mult_matrix(m))
     })
 }
@@ -90,7 +90,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     // SAFETY: the caller passes NULL or 16 readable values.
     let m = unsafe { read_array::<_, 16>(m) }.map(|m| m.map(|v| v as f32));
-    gl("glMultMatrixd", |c| {
+    gl_cmd("glMultMatrixd", move |c| {
         matrix_arg(m).and_then(|m| c.mult_matrix(m))
     })
 }
@@ -103,19 +103,21 @@ fn matrix_arg(m: Option<[f32; 16]>) -> GlResult<Mat4> {
 
 #[no_mangle]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    gl("glRotatef", |c| c.mult_matrix(rotation(angle, x, y, z)))
+    gl_cmd("glRotatef", move |c| {
+        c.mult_matrix(rotation(angle, x, y, z))
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    gl("glRotated", |c| {
+    gl_cmd("glRotated", move |c| {
         c.mult_matrix(rotation(angle as f32, x as f32, y as f32, z as f32))
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    gl("glTranslatef", |c| {
+    gl_cmd("glTranslatef", move |c| {
         c.mult_matrix(Mat4::from_translation(Vec3::new(x, y, z)))
     })
 }
@@ -127,7 +129,7 @@ pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
 
 #[no_mangle]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    gl("glScalef", |c| {
+    gl_cmd("glScalef", move |c| {
         c.mult_matrix(Mat4::from_scale(Vec3::new(x, y, z)))
     })
 }
@@ -146,7 +148,7 @@ pub extern "C" fn glFrustum(
     near_val: GLdouble,
     far_val: GLdouble,
 ) {
-    gl("glFrustum", |c| {
+    gl_cmd("glFrustum", move |c| {
         c.mult_checked(frustum(left, right, bottom, top, near_val, far_val))
     })
 }
@@ -160,64 +162,66 @@ pub extern "C" fn glOrtho(
     near_val: GLdouble,
     far_val: GLdouble,
 ) {
-    gl("glOrtho", |c| {
+    gl_cmd("glOrtho", move |c| {
         c.mult_checked(ortho(left, right, bottom, top, near_val, far_val))
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glPushMatrix() {
-    gl("glPushMatrix", Context::push_matrix)
+    gl_cmd("glPushMatrix", Context::push_matrix)
 }
 
 #[no_mangle]
 pub extern "C" fn glPopMatrix() {
-    gl("glPopMatrix", Context::pop_matrix)
+    gl_cmd("glPopMatrix", Context::pop_matrix)
 }
 
 #[no_mangle]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    gl("glViewport", |c| c.viewport(x, y, width, height))
+    gl_cmd("glViewport", move |c| c.viewport(x, y, width, height))
 }
 
 #[no_mangle]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    gl("glScissor", |c| c.scissor(x, y, width, height))
+    gl_cmd("glScissor", move |c| c.scissor(x, y, width, height))
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
-    gl("glDepthRange", |c| c.depth_range(near_val, far_val))
+    gl_cmd("glDepthRange", move |c| c.depth_range(near_val, far_val))
 }
 
 #[no_mangle]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    gl("glClear", |c| c.clear(mask))
+    gl_cmd("glClear", move |c| c.clear(mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    gl("glClearColor", |c| c.clear_color([red, green, blue, alpha]))
+    gl_cmd("glClearColor", move |c| {
+        c.clear_color([red, green, blue, alpha])
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    gl("glClearDepth", |c| c.clear_depth(depth))
+    gl_cmd("glClearDepth", move |c| c.clear_depth(depth))
 }
 
 #[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
-    gl("glClearStencil", |c| c.clear_stencil(s))
+    gl_cmd("glClearStencil", move |c| c.clear_stencil(s))
 }
 
 #[no_mangle]
 pub extern "C" fn glEnable(cap: GLenum) {
-    gl("glEnable", |c| c.enable(cap, true))
+    gl_cmd("glEnable", move |c| c.enable(cap, true))
 }
 
 #[no_mangle]
 pub extern "C" fn glDisable(cap: GLenum) {
-    gl("glDisable", |c| c.enable(cap, false))
+    gl_cmd("glDisable", move |c| c.enable(cap, false))
 }
 
 #[no_mangle]
@@ -227,64 +231,64 @@ pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
 
 #[no_mangle]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    gl("glDepthFunc", |c| c.depth_func(func))
+    gl_cmd("glDepthFunc", move |c| c.depth_func(func))
 }
 
 #[no_mangle]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    gl("glDepthMask", |c| c.depth_mask(boolean(flag)))
+    gl_cmd("glDepthMask", move |c| c.depth_mask(boolean(flag)))
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    gl("glColorMask", |c| {
+    gl_cmd("glColorMask", move |c| {
         c.color_mask([red, green, blue, alpha].map(boolean))
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
-    gl("glStencilFunc", |c| c.stencil_func(func, ref_, mask))
+    gl_cmd("glStencilFunc", move |c| c.stencil_func(func, ref_, mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    gl("glStencilOp", |c| c.stencil_op(fail, zfail, zpass))
+    gl_cmd("glStencilOp", move |c| c.stencil_op(fail, zfail, zpass))
 }
 
 #[no_mangle]
 pub extern "C" fn glStencilMask(mask: GLuint) {
-    gl("glStencilMask", |c| c.stencil_mask(mask))
+    gl_cmd("glStencilMask", move |c| c.stencil_mask(mask))
 }
 
 #[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    gl("glCullFace", |c| c.cull_face(mode))
+    gl_cmd("glCullFace", move |c| c.cull_face(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    gl("glFrontFace", |c| c.front_face(mode))
+    gl_cmd("glFrontFace", move |c| c.front_face(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    gl("glShadeModel", |c| c.shade_model(mode))
+    gl_cmd("glShadeModel", move |c| c.shade_model(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    gl("glPointSize", |c| c.point_size(size))
+    gl_cmd("glPointSize", move |c| c.point_size(size))
 }
 
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    gl("glLineWidth", |c| c.line_width(width))
+    gl_cmd("glLineWidth", move |c| c.line_width(width))
 }
 
 #[no_mangle]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    gl("glHint", |c| c.hint(target, mode))
+    gl_cmd("glHint", move |c| c.hint(target, mode))
 }
 
 #[no_mangle]

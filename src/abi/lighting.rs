@@ -1,7 +1,7 @@
 //! Lighting entry points: glLight*, glMaterial*, glLightModel*, glColorMaterial and the
 //! getters. Vector forms read as many values as the parameter has (from `pname`).
 
-use super::{gl, Component};
+use super::{gl, gl_cmd, Component};
 use crate::state::lighting::{
     is_color_param, light_model_param_count, light_param_count, material_param_count,
 };
@@ -66,12 +66,14 @@ fn float_to_int(v: f32) -> GLint {
 
 #[no_mangle]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    gl("glLightf", |c| c.light(light, pname, &[param], true))
+    gl_cmd("glLightf", move |c| c.light(light, pname, &[param], true))
 }
 
 #[no_mangle]
 pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
-    gl("glLighti", |c| c.light(light, pname, &[param as f32], true))
+    gl_cmd("glLighti", move |c| {
+        c.light(light, pname, &[param as f32], true)
+    })
 }
 
 /// # Safety
@@ -80,7 +82,7 @@ pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
 pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     let v = unsafe { read_params(params, pname, light_param_count, false) };
-    gl("glLightfv", |c| c.light(light, pname, &v, false))
+    gl_cmd("glLightfv", move |c| c.light(light, pname, &v, false))
 }
 
 /// # Safety
@@ -89,17 +91,19 @@ pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const 
 pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
     let v = unsafe { read_params(params, pname, light_param_count, true) };
-    gl("glLightiv", |c| c.light(light, pname, &v, false))
+    gl_cmd("glLightiv", move |c| c.light(light, pname, &v, false))
 }
 
 #[no_mangle]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    gl("glMaterialf", |c| c.material(face, pname, &[param], true))
+    gl_cmd("glMaterialf", move |c| {
+        c.material(face, pname, &[param], true)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    gl("glMateriali", |c| {
+    gl_cmd("glMateriali", move |c| {
         c.material(face, pname, &[param as f32], true)
     })
 }
@@ -110,7 +114,7 @@ pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     let v = unsafe { read_params(params, pname, material_param_count, false) };
-    gl("glMaterialfv", |c| c.material(face, pname, &v, false))
+    gl_cmd("glMaterialfv", move |c| c.material(face, pname, &v, false))
 }
 
 /// # Safety
@@ -119,17 +123,19 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
 pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
     let v = unsafe { read_params(params, pname, material_param_count, true) };
-    gl("glMaterialiv", |c| c.material(face, pname, &v, false))
+    gl_cmd("glMaterialiv", move |c| c.material(face, pname, &v, false))
 }
 
 #[no_mangle]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    gl("glLightModelf", |c| c.light_model(pname, &[param], true))
+    gl_cmd("glLightModelf", move |c| {
+        c.light_model(pname, &[param], true)
+    })
 }
 
 #[no_mangle]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    gl("glLightModeli", |c| {
+    gl_cmd("glLightModeli", move |c| {
         c.light_model(pname, &[param as f32], true)
     })
 }
@@ -140,7 +146,7 @@ pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
 pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
     // SAFETY: forwarded caller contract.
     let v = unsafe { read_params(params, pname, light_model_param_count, false) };
-    gl("glLightModelfv", |c| c.light_model(pname, &v, false))
+    gl_cmd("glLightModelfv", move |c| c.light_model(pname, &v, false))
 }
 
 /// # Safety
@@ -149,12 +155,12 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
 pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
     // SAFETY: forwarded caller contract.
     let v = unsafe { read_params(params, pname, light_model_param_count, true) };
-    gl("glLightModeliv", |c| c.light_model(pname, &v, false))
+    gl_cmd("glLightModeliv", move |c| c.light_model(pname, &v, false))
 }
 
 #[no_mangle]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    gl("glColorMaterial", |c| c.color_material(face, mode))
+    gl_cmd("glColorMaterial", move |c| c.color_material(face, mode))
 }
 
 /// # Safety

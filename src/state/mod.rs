@@ -5,6 +5,7 @@
 pub mod caps;
 pub mod error;
 pub mod lighting;
+pub mod lists;
 pub mod matrix;
 pub mod query;
 mod readback;
@@ -210,6 +211,7 @@ pub struct Context {
     pub immediate: Immediate,
     /// The first error not yet read by glGetError.
     pub error: Option<GlError>,
+    pub lists: lists::DisplayLists,
     /// Whether the viewport and scissor were initialised from the first drawable.
     sized: bool,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
@@ -225,6 +227,7 @@ impl Context {
                 .expect("an empty framebuffer fits"),
             immediate: Immediate::default(),
             error: None,
+            lists: lists::DisplayLists::default(),
             sized: false,
             presenter: None,
         }
