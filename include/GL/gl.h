@@ -828,6 +828,22 @@ typedef void GLvoid;
 #define GL_PHONG_WIN 0x80EA
 #define GL_PHONG_HINT_WIN 0x80EB
 
+GLAPI void APIENTRY glArrayElement(GLint i);
+GLAPI void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);
+GLAPI void APIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid *indices);
+GLAPI void APIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type_, const GLvoid *indices);
+GLAPI void APIENTRY glVertexPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glNormalPointer(GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glTexCoordPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glIndexPointer(GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glEnableClientState(GLenum cap);
+GLAPI void APIENTRY glDisableClientState(GLenum cap);
+GLAPI void APIENTRY glPushClientAttrib(GLbitfield mask);
+GLAPI void APIENTRY glPopClientAttrib(void);
+GLAPI void APIENTRY glGetPointerv(GLenum pname, GLvoid **params);
 GLAPI void APIENTRY glBegin(GLenum mode);
 GLAPI void APIENTRY glEnd(void);
 GLAPI void APIENTRY glEdgeFlag(GLboolean flag);

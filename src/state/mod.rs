@@ -3,6 +3,7 @@
 //! records errors. Drawing commands live with their stage (`vertex/`), queries in `query`.
 
 pub mod caps;
+pub mod client;
 pub mod error;
 pub mod lighting;
 pub mod lists;
@@ -212,6 +213,7 @@ pub struct Context {
     /// The first error not yet read by glGetError.
     pub error: Option<GlError>,
     pub lists: lists::DisplayLists,
+    pub client: client::ClientState,
     /// Whether the viewport and scissor were initialised from the first drawable.
     sized: bool,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
@@ -228,6 +230,7 @@ impl Context {
             immediate: Immediate::default(),
             error: None,
             lists: lists::DisplayLists::default(),
+            client: client::ClientState::default(),
             sized: false,
             presenter: None,
         }
@@ -292,6 +295,9 @@ impl Context {
 
     pub fn is_enabled(&self, cap: GLenum) -> GlResult<bool> {
         self.outside_begin_end()?;
+        if let Some(kind) = client::ArrayKind::from_capability(cap) {
+            return Ok(self.client.arrays.get(kind).enabled);
+        }
         match self.state.caps.get(cap) {
             Some(on) => Ok(on),
             None => bad_enum("capability", cap),

@@ -68,6 +68,10 @@ impl Context {
         if Capabilities::is_capability(pname) {
             return Ok(b(s.caps.on(pname)));
         }
+        if let Some(kind) = crate::state::client::ArrayKind::from_capability(pname) {
+            return Ok(b(self.client.arrays.get(kind).enabled));
+        }
+        let arrays = &self.client.arrays;
         let store = |st: &crate::pixels::PixelStore, which: GLenum| -> StateValue {
             match which {
                 0 => b(st.swap_bytes),
@@ -140,6 +144,25 @@ impl Context {
             GL_LIST_BASE => int(self.lists.base.into()),
             GL_LIST_INDEX => int(self.lists.compiling_state().0.into()),
             GL_LIST_MODE => int(self.lists.compiling_state().1.into()),
+            GL_VERTEX_ARRAY_SIZE => int(arrays.vertex.size.into()),
+            GL_VERTEX_ARRAY_TYPE => int(arrays.vertex.ty.into()),
+            GL_VERTEX_ARRAY_STRIDE => int(arrays.vertex.stride.into()),
+            GL_NORMAL_ARRAY_TYPE => int(arrays.normal.ty.into()),
+            GL_NORMAL_ARRAY_STRIDE => int(arrays.normal.stride.into()),
+            GL_COLOR_ARRAY_SIZE => int(arrays.color.size.into()),
+            GL_COLOR_ARRAY_TYPE => int(arrays.color.ty.into()),
+            GL_COLOR_ARRAY_STRIDE => int(arrays.color.stride.into()),
+            GL_TEXTURE_COORD_ARRAY_SIZE => int(arrays.tex_coord.size.into()),
+            GL_TEXTURE_COORD_ARRAY_TYPE => int(arrays.tex_coord.ty.into()),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => int(arrays.tex_coord.stride.into()),
+            GL_EDGE_FLAG_ARRAY_STRIDE => int(arrays.edge_flag.stride.into()),
+            GL_INDEX_ARRAY_TYPE => int(arrays.index.ty.into()),
+            GL_INDEX_ARRAY_STRIDE => int(arrays.index.stride.into()),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => int(self.client_attrib_depth() as i64),
+            GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
+                int(crate::state::client::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64)
+            }
+            GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(3000),
             GL_MAX_LIGHTS => int(crate::vertex::lighting::MAX_LIGHTS as i64),
             GL_LIGHT_MODEL_AMBIENT => norm(&s.light_model.ambient),
             GL_LIGHT_MODEL_LOCAL_VIEWER => b(s.light_model.local_viewer),

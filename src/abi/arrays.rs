@@ -1,0 +1,418 @@
+//! Vertex-array entry points. Array elements live in the program's memory, so fetching
+//! them is boundary work: each draw reads its elements here (once, also when a display
+//! list records the draw, as the spec says) and replays them into the core as
+//! immediate-mode attributes and vertices.
+
+use super::{gl, gl_cmd, gl_or, Component};
+use crate::enums::*;
+use crate::state::client::{type_size, ArrayKind, ArrayPointer, Arrays};
+use crate::state::{bad_enum, invalid_value, Context, GlResult};
+use crate::types::*;
+
+/// One element fetched from the enabled arrays.
+#[derive(Clone, Copy, Debug, Default)]
+struct Element {
+    edge_flag: Option<bool>,
+    tex_coord: Option<[f32; 4]>,
+    color: Option<[f32; 4]>,
+    normal: Option<[f32; 3]>,
+    position: Option<[f32; 4]>,
+}
+
+/// Reads component `c` of element `i` of `array` as a float (normalised for colours and
+/// normals). None when the address arithmetic overflows.
+///
+/// # Safety
+/// The array's address, stride and type describe readable memory for element `i`.
+unsafe fn component(array: &ArrayPointer, i: usize, c: usize, normalized: bool) -> Option<f32> {
+    let offset = i
+        .checked_mul(array.step())?
+        .checked_add(c * type_size(array.ty))?;
+    let p = array.address.checked_add(offset)? as *const u8;
+    let convert = |v: f32, n: f32| if normalized { n } else { v };
+    // SAFETY: p points into the program's array (caller contract); reads are unaligned.
+    unsafe {
+        Some(match array.ty {
+            GL_BYTE => {
+                let v = p.cast::<i8>().read_unaligned();
+                convert(v.value(), v.normalized())
+            }
+            GL_UNSIGNED_BYTE => {
+                let v = p.read_unaligned();
+                convert(v.value(), v.normalized())
+            }
+            GL_SHORT => {
+                let v = p.cast::<i16>().read_unaligned();
+                convert(v.value(), v.normalized())
+            }
+            GL_UNSIGNED_SHORT => {
+                let v = p.cast::<u16>().read_unaligned();
+                convert(v.value(), v.normalized())
+            }
+            GL_INT => {
+                let v = p.cast::<i32>().read_unaligned();
+                convert(v.value(), v.normalized())
+            }
+            GL_UNSIGNED_INT => {
+                let v = p.cast::<u32>().read_unaligned();
+                convert(v.value(), v.normalized())
+            }
+            GL_DOUBLE => p.cast::<f64>().read_unaligned() as f32,
+            _ => p.cast::<f32>().read_unaligned(),
+        })
+    }
+}
+
+/// Element `i` of an enabled array as four floats with the missing ones from `defaults`.
+///
+/// # Safety
+/// As for [`component`].
+unsafe fn fetch(
+    array: &ArrayPointer,
+    i: usize,
+    normalized: bool,
+    defaults: [f32; 4],
+) -> Option<[f32; 4]> {
+    if !array.enabled || array.address == 0 {
+        return None;
+    }
+    let mut out = defaults;
+    for (c, slot) in out.iter_mut().enumerate().take(array.size as usize) {
+        // SAFETY: forwarded caller contract.
+        *slot = unsafe { component(array, i, c, normalized) }?;
+    }
+    Some(out)
+}
+
+/// Element `i` of every enabled array.
+///
+/// # Safety
+/// The enabled arrays describe readable memory for element `i`.
+unsafe fn fetch_element(arrays: &Arrays, i: usize) -> Element {
+    let unit = [0.0, 0.0, 0.0, 1.0];
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        Element {
+            edge_flag: fetch(&arrays.edge_flag, i, false, unit).map(|v| v[0] != 0.0),
+            tex_coord: fetch(&arrays.tex_coord, i, false, unit),
+            color: fetch(&arrays.color, i, true, [0.0, 0.0, 0.0, 1.0]),
+            normal: fetch(&arrays.normal, i, true, unit).map(|v| [v[0], v[1], v[2]]),
+            position: fetch(&arrays.vertex, i, false, unit),
+        }
+    }
+}
+
+/// Feeds one element into the core: attributes first, the vertex last.
+fn apply(c: &mut Context, e: &Element) {
+    if let Some(flag) = e.edge_flag {
+        c.edge_flag(flag);
+    }
+    if let Some(t) = e.tex_coord {
+        c.tex_coord(t);
+    }
+    if let Some(color) = e.color {
+        c.color(color);
+    }
+    if let Some(n) = e.normal {
+        c.normal(n);
+    }
+    if let Some(p) = e.position {
+        c.vertex(p);
+    }
+}
+
+/// The current context's arrays (a copy), or None without a context.
+fn current_arrays() -> Option<Arrays> {
+    gl_or("gl*Arrays", None, |c| Ok(Some(c.client.arrays)))
+}
+
+/// Records or runs a draw of already fetched elements.
+fn draw(name: &'static str, mode: GLenum, elements: Vec<Element>) {
+    gl_cmd(name, move |c| {
+        c.begin(mode)?;
+        for e in &elements {
+            apply(c, e);
+        }
+        c.end()
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glArrayElement(i: GLint) {
+    let Some(arrays) = current_arrays() else {
+        return;
+    };
+    if i < 0 {
+        return gl("glArrayElement", |_| Err(invalid_value("negative index")));
+    }
+    // SAFETY: the program's enabled arrays hold element i (GL's contract for the call).
+    let element = unsafe { fetch_element(&arrays, i as usize) };
+    gl_cmd("glArrayElement", move |c| {
+        apply(c, &element);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    let Some(arrays) = current_arrays() else {
+        return;
+    };
+    let valid = gl_or("glDrawArrays", false, |c| {
+        c.check_draw(mode, count)?;
+        if first < 0 {
+            return Err(invalid_value(format!("first {first} is negative")));
+        }
+        Ok(true)
+    });
+    if !valid {
+        return;
+    }
+    let (first, count) = (first as usize, count as usize);
+    // SAFETY: the program's enabled arrays hold elements first..first+count.
+    let elements = (first..first.saturating_add(count))
+        .map(|i| unsafe { fetch_element(&arrays, i) })
+        .collect();
+    draw("glDrawArrays", mode, elements);
+}
+
+/// Reads `count` indices of `ty` at `indices`.
+///
+/// # Safety
+/// `indices` is NULL or points to `count` values of `ty`.
+unsafe fn read_indices(count: usize, ty: GLenum, indices: *const GLvoid) -> GlResult<Vec<usize>> {
+    let size = match ty {
+        GL_UNSIGNED_BYTE => 1,
+        GL_UNSIGNED_SHORT => 2,
+        GL_UNSIGNED_INT => 4,
+        _ => return bad_enum("index type", ty),
+    };
+    if indices.is_null() {
+        return Ok(Vec::new());
+    }
+    // SAFETY: count indices of `size` bytes are readable (caller contract).
+    let bytes = unsafe { std::slice::from_raw_parts(indices as *const u8, count * size) };
+    Ok(bytes
+        .chunks_exact(size)
+        .map(|b| match size {
+            1 => b[0] as usize,
+            2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
+            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
+        })
+        .collect())
+}
+
+/// glDrawElements and glDrawRangeElements after their own checks.
+///
+/// # Safety
+/// `indices` is NULL or points to `count` indices of `ty` naming readable elements.
+unsafe fn draw_elements(
+    name: &'static str,
+    mode: GLenum,
+    count: GLsizei,
+    ty: GLenum,
+    indices: *const GLvoid,
+) {
+    let Some(arrays) = current_arrays() else {
+        return;
+    };
+    if !gl_or(name, false, |c| c.check_draw(mode, count).map(|_| true)) {
+        return;
+    }
+    // SAFETY: forwarded caller contract.
+    match unsafe { read_indices(count as usize, ty, indices) } {
+        Ok(list) => {
+            // SAFETY: each index names an element of the enabled arrays.
+            let elements = list
+                .iter()
+                .map(|&i| unsafe { fetch_element(&arrays, i) })
+                .collect();
+            draw(name, mode, elements)
+        }
+        Err(error) => gl(name, |_| Err::<(), _>(error)),
+    }
+}
+
+/// # Safety
+/// `indices` is NULL or points to `count` indices of `type_` naming readable elements.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawElements(
+    mode: GLenum,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe { draw_elements("glDrawElements", mode, count, type_, indices) }
+}
+
+/// # Safety
+/// `indices` is NULL or points to `count` indices of `type_` naming readable elements.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const GLvoid,
+) {
+    if end < start {
+        return gl("glDrawRangeElements", |_| Err(invalid_value("end < start")));
+    }
+    // SAFETY: forwarded caller contract.
+    unsafe { draw_elements("glDrawRangeElements", mode, count, type_, indices) }
+}
+
+fn pointer(
+    name: &'static str,
+    kind: ArrayKind,
+    size: GLint,
+    ty: GLenum,
+    stride: GLsizei,
+    ptr: *const GLvoid,
+) {
+    let address = ptr as usize;
+    gl(name, |c| c.array_pointer(kind, size, ty, stride, address))
+}
+
+#[no_mangle]
+pub extern "C" fn glVertexPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    pointer(
+        "glVertexPointer",
+        ArrayKind::Vertex,
+        size,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, pointer_: *const GLvoid) {
+    pointer(
+        "glNormalPointer",
+        ArrayKind::Normal,
+        3,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glColorPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    pointer(
+        "glColorPointer",
+        ArrayKind::Color,
+        size,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glTexCoordPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    pointer(
+        "glTexCoordPointer",
+        ArrayKind::TexCoord,
+        size,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, pointer_: *const GLvoid) {
+    pointer(
+        "glEdgeFlagPointer",
+        ArrayKind::EdgeFlag,
+        1,
+        GL_UNSIGNED_BYTE,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexPointer(type_: GLenum, stride: GLsizei, pointer_: *const GLvoid) {
+    pointer(
+        "glIndexPointer",
+        ArrayKind::Index,
+        1,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer_: *const GLvoid) {
+    let address = pointer_ as usize;
+    gl("glInterleavedArrays", |c| {
+        c.interleaved_arrays(format, stride, address)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glEnableClientState(cap: GLenum) {
+    gl("glEnableClientState", |c| c.enable_client_state(cap, true))
+}
+
+#[no_mangle]
+pub extern "C" fn glDisableClientState(cap: GLenum) {
+    gl("glDisableClientState", |c| {
+        c.enable_client_state(cap, false)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    gl("glPushClientAttrib", |c| c.push_client_attrib(mask))
+}
+
+#[no_mangle]
+pub extern "C" fn glPopClientAttrib() {
+    gl("glPopClientAttrib", Context::pop_client_attrib)
+}
+
+/// # Safety
+/// `params` is NULL or points to one writable pointer.
+#[no_mangle]
+pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
+    let address = gl_or("glGetPointerv", None, |c| {
+        let kind = match pname {
+            GL_VERTEX_ARRAY_POINTER => ArrayKind::Vertex,
+            GL_NORMAL_ARRAY_POINTER => ArrayKind::Normal,
+            GL_COLOR_ARRAY_POINTER => ArrayKind::Color,
+            GL_TEXTURE_COORD_ARRAY_POINTER => ArrayKind::TexCoord,
+            GL_EDGE_FLAG_ARRAY_POINTER => ArrayKind::EdgeFlag,
+            GL_INDEX_ARRAY_POINTER => ArrayKind::Index,
+            // No feedback or selection buffer is ever set: their pointers are NULL.
+            GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => return Ok(Some(0)),
+            _ => return bad_enum("pointer name", pname),
+        };
+        Ok(Some(c.client.arrays.get(kind).address))
+    });
+    if let (Some(address), false) = (address, params.is_null()) {
+        // SAFETY: params points to one writable pointer (caller contract).
+        unsafe { params.write_unaligned(address as *mut GLvoid) };
+    }
+}

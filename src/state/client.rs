@@ -1,0 +1,343 @@
+//! Client state: the GL 1.1 vertex arrays (pointers as addresses the C boundary reads)
+//! and glPushClientAttrib / glPopClientAttrib. The core never dereferences an array
+//! address; `abi/arrays.rs` fetches elements and feeds them in as immediate-mode calls.
+
+use super::{bad_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
+use crate::enums::*;
+use crate::pixels::PixelStore;
+use crate::types::GLenum;
+
+/// GL_MAX_CLIENT_ATTRIB_STACK_DEPTH.
+pub const MAX_CLIENT_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// One vertex array as gl*Pointer set it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArrayPointer {
+    pub enabled: bool,
+    pub size: i32,
+    pub ty: GLenum,
+    /// The stride as given (0: tightly packed).
+    pub stride: i32,
+    pub address: usize,
+}
+
+impl ArrayPointer {
+    const fn new(size: i32, ty: GLenum) -> Self {
+        ArrayPointer {
+            enabled: false,
+            size,
+            ty,
+            stride: 0,
+            address: 0,
+        }
+    }
+
+    /// Bytes between consecutive elements.
+    pub fn step(&self) -> usize {
+        if self.stride > 0 {
+            self.stride as usize
+        } else {
+            self.size as usize * type_size(self.ty)
+        }
+    }
+}
+
+/// Bytes of one component of type `ty` (0 for a type arrays do not take).
+pub fn type_size(ty: GLenum) -> usize {
+    match ty {
+        GL_BYTE | GL_UNSIGNED_BYTE => 1,
+        GL_SHORT | GL_UNSIGNED_SHORT => 2,
+        GL_INT | GL_UNSIGNED_INT | GL_FLOAT => 4,
+        GL_DOUBLE => 8,
+        _ => 0,
+    }
+}
+
+/// The six arrays of GL 1.x.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Arrays {
+    pub vertex: ArrayPointer,
+    pub normal: ArrayPointer,
+    pub color: ArrayPointer,
+    pub tex_coord: ArrayPointer,
+    pub edge_flag: ArrayPointer,
+    pub index: ArrayPointer,
+}
+
+impl Default for Arrays {
+    fn default() -> Self {
+        Arrays {
+            vertex: ArrayPointer::new(4, GL_FLOAT),
+            normal: ArrayPointer::new(3, GL_FLOAT),
+            color: ArrayPointer::new(4, GL_FLOAT),
+            tex_coord: ArrayPointer::new(4, GL_FLOAT),
+            edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
+            index: ArrayPointer::new(1, GL_FLOAT),
+        }
+    }
+}
+
+/// Which array a glEnableClientState capability or a pointer query names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArrayKind {
+    Vertex,
+    Normal,
+    Color,
+    TexCoord,
+    EdgeFlag,
+    Index,
+}
+
+impl ArrayKind {
+    pub fn from_capability(cap: GLenum) -> Option<Self> {
+        Some(match cap {
+            GL_VERTEX_ARRAY => ArrayKind::Vertex,
+            GL_NORMAL_ARRAY => ArrayKind::Normal,
+            GL_COLOR_ARRAY => ArrayKind::Color,
+            GL_TEXTURE_COORD_ARRAY => ArrayKind::TexCoord,
+            GL_EDGE_FLAG_ARRAY => ArrayKind::EdgeFlag,
+            GL_INDEX_ARRAY => ArrayKind::Index,
+            _ => return None,
+        })
+    }
+
+    /// (allowed sizes, allowed types) of the array's pointer command.
+    fn accepts(self) -> (&'static [i32], &'static [GLenum]) {
+        const FLOATING: &[GLenum] = &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE];
+        match self {
+            ArrayKind::Vertex => (&[2, 3, 4], FLOATING),
+            ArrayKind::TexCoord => (&[1, 2, 3, 4], FLOATING),
+            ArrayKind::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            ArrayKind::Color => (
+                &[3, 4],
+                &[
+                    GL_BYTE,
+                    GL_UNSIGNED_BYTE,
+                    GL_SHORT,
+                    GL_UNSIGNED_SHORT,
+                    GL_INT,
+                    GL_UNSIGNED_INT,
+                    GL_FLOAT,
+                    GL_DOUBLE,
+                ],
+            ),
+            ArrayKind::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
+            ArrayKind::Index => (
+                &[1],
+                &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
+            ),
+        }
+    }
+}
+
+impl Arrays {
+    pub fn get(&self, kind: ArrayKind) -> &ArrayPointer {
+        match kind {
+            ArrayKind::Vertex => &self.vertex,
+            ArrayKind::Normal => &self.normal,
+            ArrayKind::Color => &self.color,
+            ArrayKind::TexCoord => &self.tex_coord,
+            ArrayKind::EdgeFlag => &self.edge_flag,
+            ArrayKind::Index => &self.index,
+        }
+    }
+
+    fn get_mut(&mut self, kind: ArrayKind) -> &mut ArrayPointer {
+        match kind {
+            ArrayKind::Vertex => &mut self.vertex,
+            ArrayKind::Normal => &mut self.normal,
+            ArrayKind::Color => &mut self.color,
+            ArrayKind::TexCoord => &mut self.tex_coord,
+            ArrayKind::EdgeFlag => &mut self.edge_flag,
+            ArrayKind::Index => &mut self.index,
+        }
+    }
+}
+
+/// Client state with its attribute stack.
+#[derive(Clone, Debug, Default)]
+pub struct ClientState {
+    pub arrays: Arrays,
+    /// Saved (mask, arrays, pack, unpack) of glPushClientAttrib.
+    stack: Vec<(u32, Arrays, PixelStore, PixelStore)>,
+}
+
+/// glInterleavedArrays' layouts: (format, (colour size, colour type), normal?, texture
+/// size, vertex size, colour offset in floats... ) computed per spec table 2.5.
+struct Interleaved {
+    tex: i32,
+    color: Option<(i32, GLenum)>,
+    normal: bool,
+    vertex: i32,
+}
+
+fn interleaved(format: GLenum) -> Option<Interleaved> {
+    let layout = |tex, color, normal, vertex| Interleaved {
+        tex,
+        color,
+        normal,
+        vertex,
+    };
+    let ub = Some((4, GL_UNSIGNED_BYTE));
+    Some(match format {
+        GL_V2F => layout(0, None, false, 2),
+        GL_V3F => layout(0, None, false, 3),
+        GL_C4UB_V2F => layout(0, ub, false, 2),
+        GL_C4UB_V3F => layout(0, ub, false, 3),
+        GL_C3F_V3F => layout(0, Some((3, GL_FLOAT)), false, 3),
+        GL_N3F_V3F => layout(0, None, true, 3),
+        GL_C4F_N3F_V3F => layout(0, Some((4, GL_FLOAT)), true, 3),
+        GL_T2F_V3F => layout(2, None, false, 3),
+        GL_T4F_V4F => layout(4, None, false, 4),
+        GL_T2F_C4UB_V3F => layout(2, ub, false, 3),
+        GL_T2F_C3F_V3F => layout(2, Some((3, GL_FLOAT)), false, 3),
+        GL_T2F_N3F_V3F => layout(2, None, true, 3),
+        GL_T2F_C4F_N3F_V3F => layout(2, Some((4, GL_FLOAT)), true, 3),
+        GL_T4F_C4F_N3F_V4F => layout(4, Some((4, GL_FLOAT)), true, 4),
+        _ => return None,
+    })
+}
+
+impl Context {
+    /// gl{Vertex,Normal,Color,TexCoord,EdgeFlag,Index}Pointer.
+    pub fn array_pointer(
+        &mut self,
+        kind: ArrayKind,
+        size: i32,
+        ty: GLenum,
+        stride: i32,
+        address: usize,
+    ) -> GlResult {
+        let (sizes, types) = kind.accepts();
+        if !sizes.contains(&size) {
+            return Err(invalid_value(format!("size {size} is not accepted")));
+        }
+        if !types.contains(&ty) {
+            return bad_enum("array type", ty);
+        }
+        if stride < 0 {
+            return Err(invalid_value(format!("stride {stride} is negative")));
+        }
+        let array = self.client.arrays.get_mut(kind);
+        (array.size, array.ty, array.stride, array.address) = (size, ty, stride, address);
+        Ok(())
+    }
+
+    pub fn enable_client_state(&mut self, cap: GLenum, on: bool) -> GlResult {
+        let Some(kind) = ArrayKind::from_capability(cap) else {
+            return bad_enum("client capability", cap);
+        };
+        self.client.arrays.get_mut(kind).enabled = on;
+        Ok(())
+    }
+
+    /// glInterleavedArrays: enables and points the arrays the format names.
+    pub fn interleaved_arrays(&mut self, format: GLenum, stride: i32, address: usize) -> GlResult {
+        let Some(layout) = interleaved(format) else {
+            return bad_enum("interleaved format", format);
+        };
+        if stride < 0 {
+            return Err(invalid_value(format!("stride {stride} is negative")));
+        }
+        let float = 4usize;
+        let color_bytes = layout.color.map_or(0, |(size, ty)| {
+            if ty == GL_UNSIGNED_BYTE {
+                4
+            } else {
+                size as usize * float
+            }
+        });
+        let tex_bytes = layout.tex as usize * float;
+        let normal_bytes = if layout.normal { 3 * float } else { 0 };
+        let total = tex_bytes + color_bytes + normal_bytes + layout.vertex as usize * float;
+        let stride = if stride == 0 { total as i32 } else { stride };
+        let arrays = &mut self.client.arrays;
+        arrays.edge_flag.enabled = false;
+        arrays.index.enabled = false;
+        arrays.tex_coord.enabled = layout.tex > 0;
+        if layout.tex > 0 {
+            arrays.tex_coord = ArrayPointer {
+                enabled: true,
+                size: layout.tex,
+                ty: GL_FLOAT,
+                stride,
+                address,
+            };
+        }
+        arrays.color.enabled = layout.color.is_some();
+        if let Some((size, ty)) = layout.color {
+            arrays.color = ArrayPointer {
+                enabled: true,
+                size,
+                ty,
+                stride,
+                address: address + tex_bytes,
+            };
+        }
+        arrays.normal.enabled = layout.normal;
+        if layout.normal {
+            arrays.normal = ArrayPointer {
+                enabled: true,
+                size: 3,
+                ty: GL_FLOAT,
+                stride,
+                address: address + tex_bytes + color_bytes,
+            };
+        }
+        arrays.vertex = ArrayPointer {
+            enabled: true,
+            size: layout.vertex,
+            ty: GL_FLOAT,
+            stride,
+            address: address + tex_bytes + color_bytes + normal_bytes,
+        };
+        Ok(())
+    }
+
+    pub fn push_client_attrib(&mut self, mask: u32) -> GlResult {
+        if self.client.stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
+            return Err(GlError::new(
+                GL_STACK_OVERFLOW,
+                "client attribute stack is full",
+            ));
+        }
+        let entry = (mask, self.client.arrays, self.state.pack, self.state.unpack);
+        self.client.stack.push(entry);
+        Ok(())
+    }
+
+    pub fn pop_client_attrib(&mut self) -> GlResult {
+        let Some((mask, arrays, pack, unpack)) = self.client.stack.pop() else {
+            return Err(GlError::new(
+                GL_STACK_UNDERFLOW,
+                "client attribute stack is empty",
+            ));
+        };
+        if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
+            self.client.arrays = arrays;
+        }
+        if mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
+            self.state.pack = pack;
+            self.state.unpack = unpack;
+        }
+        Ok(())
+    }
+
+    pub fn client_attrib_depth(&self) -> usize {
+        self.client.stack.len()
+    }
+
+    /// Validates glDrawArrays / glDrawElements arguments before the boundary fetches.
+    pub fn check_draw(&self, mode: GLenum, count: i32) -> GlResult {
+        if crate::primitive::Mode::from_gl(mode).is_none() {
+            return bad_enum("primitive mode", mode);
+        }
+        if count < 0 {
+            return Err(invalid_value(format!("count {count} is negative")));
+        }
+        if self.immediate.is_open() {
+            return Err(invalid_operation("not allowed between glBegin and glEnd"));
+        }
+        Ok(())
+    }
+}
