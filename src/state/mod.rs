@@ -9,6 +9,7 @@ pub mod lighting;
 pub mod lists;
 pub mod matrix;
 pub mod query;
+pub mod raster_pos;
 mod readback;
 
 use crate::enums::*;
@@ -141,6 +142,8 @@ pub struct State {
     pub color_material: (GLenum, GLenum),
     pub pack: PixelStore,
     pub unpack: PixelStore,
+    /// Raster position and pixel zoom (glRasterPos, glWindowPos, glPixelZoom).
+    pub raster: raster_pos::RasterState,
 }
 
 impl State {
@@ -183,6 +186,7 @@ impl State {
             color_material: (GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE),
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            raster: raster_pos::RasterState::default(),
         }
     }
 
