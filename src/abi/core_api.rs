@@ -262,6 +262,16 @@ pub extern "C" fn glStencilMask(mask: GLuint) {
 }
 
 #[no_mangle]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    gl_cmd("glPushAttrib", move |c| c.push_attrib(mask))
+}
+
+#[no_mangle]
+pub extern "C" fn glPopAttrib() {
+    gl_cmd("glPopAttrib", Context::pop_attrib)
+}
+
+#[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
     gl_cmd("glCullFace", move |c| c.cull_face(mode))
 }
@@ -298,7 +308,7 @@ pub extern "C" fn glFlush() {
 
 #[no_mangle]
 pub extern "C" fn glFinish() {
-    gl("glFinish", Context::flush)
+    gl("glFinish", Context::finish)
 }
 
 #[no_mangle]

@@ -3,6 +3,8 @@
 //! coordinates). The window system (OSMesa, GLX) copies colour to its own memory and
 //! format at presentation points; the core never sees foreign memory.
 
+pub mod dump;
+
 /// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`.
 #[derive(Clone, Debug)]
 pub struct DepthBuffer {

@@ -2,6 +2,7 @@
 //! the GL commands that change state. Each command returns a [`GlResult`]; the C boundary
 //! records errors. Drawing commands live with their stage (`vertex/`), queries in `query`.
 
+pub mod attrib;
 pub mod caps;
 pub mod client;
 pub mod error;
@@ -218,6 +219,8 @@ pub struct Context {
     pub error: Option<GlError>,
     pub lists: lists::DisplayLists,
     pub client: client::ClientState,
+    /// glPushAttrib's saved (mask, state, list base).
+    pub attrib_stack: Vec<(GLbitfield, Box<State>, u32)>,
     /// Whether the viewport and scissor were initialised from the first drawable.
     sized: bool,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
@@ -235,6 +238,7 @@ impl Context {
             error: None,
             lists: lists::DisplayLists::default(),
             client: client::ClientState::default(),
+            attrib_stack: Vec::new(),
             sized: false,
             presenter: None,
         }

@@ -158,6 +158,8 @@ impl Context {
             GL_EDGE_FLAG_ARRAY_STRIDE => int(arrays.edge_flag.stride.into()),
             GL_INDEX_ARRAY_TYPE => int(arrays.index.ty.into()),
             GL_INDEX_ARRAY_STRIDE => int(arrays.index.stride.into()),
+            GL_ATTRIB_STACK_DEPTH => int(self.attrib_stack.len() as i64),
+            GL_MAX_ATTRIB_STACK_DEPTH => int(crate::state::attrib::MAX_ATTRIB_STACK_DEPTH as i64),
             GL_CLIENT_ATTRIB_STACK_DEPTH => int(self.client_attrib_depth() as i64),
             GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
                 int(crate::state::client::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64)

@@ -71,10 +71,17 @@ impl Context {
         .map_err(pack_error)
     }
 
-    /// glFlush / glFinish: rendering is complete; deliver the frame to the window system.
+    /// glFlush: deliver the frame to the window system.
     pub fn flush(&mut self) -> GlResult {
         self.outside_begin_end()?;
         self.present();
+        Ok(())
+    }
+
+    /// glFinish: as glFlush, and the frame counts as presented for SOFTGL_DUMP.
+    pub fn finish(&mut self) -> GlResult {
+        self.flush()?;
+        crate::framebuffer::dump::dump_frame(&self.framebuffer);
         Ok(())
     }
 

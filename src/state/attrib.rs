@@ -1,0 +1,200 @@
+//! glPushAttrib / glPopAttrib: a stack of saved server state. A push saves the whole
+//! `State` (cheap next to a frame) with its mask; a pop copies back only the groups the
+//! mask names, each group's enables included (GL 1.5 table 6.3–6.x "attribute" column).
+
+use super::{Context, GlError, GlResult, State};
+use crate::enums::*;
+use crate::types::GLbitfield;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH.
+pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
+
+/// Capabilities each attribute group saves besides GL_ENABLE_BIT.
+const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
+    (GL_POINT_BIT, &[GL_POINT_SMOOTH]),
+    (GL_LINE_BIT, &[GL_LINE_SMOOTH, GL_LINE_STIPPLE]),
+    (
+        GL_POLYGON_BIT,
+        &[
+            GL_CULL_FACE,
+            GL_POLYGON_SMOOTH,
+            GL_POLYGON_STIPPLE,
+            GL_POLYGON_OFFSET_FILL,
+            GL_POLYGON_OFFSET_LINE,
+            GL_POLYGON_OFFSET_POINT,
+        ],
+    ),
+    (
+        GL_LIGHTING_BIT,
+        &[
+            GL_LIGHTING,
+            GL_COLOR_MATERIAL,
+            GL_LIGHT0,
+            GL_LIGHT1,
+            GL_LIGHT2,
+            GL_LIGHT3,
+            GL_LIGHT4,
+            GL_LIGHT5,
+            GL_LIGHT6,
+            GL_LIGHT7,
+        ],
+    ),
+    (GL_FOG_BIT, &[GL_FOG]),
+    (GL_DEPTH_BUFFER_BIT, &[GL_DEPTH_TEST]),
+    (GL_STENCIL_BUFFER_BIT, &[GL_STENCIL_TEST]),
+    (
+        GL_TRANSFORM_BIT,
+        &[
+            GL_NORMALIZE,
+            GL_RESCALE_NORMAL,
+            GL_CLIP_PLANE0,
+            GL_CLIP_PLANE1,
+            GL_CLIP_PLANE2,
+            GL_CLIP_PLANE3,
+            GL_CLIP_PLANE4,
+            GL_CLIP_PLANE5,
+        ],
+    ),
+    (
+        GL_COLOR_BUFFER_BIT,
+        &[
+            GL_ALPHA_TEST,
+            GL_BLEND,
+            GL_DITHER,
+            GL_COLOR_LOGIC_OP,
+            GL_INDEX_LOGIC_OP,
+        ],
+    ),
+    (GL_SCISSOR_BIT, &[GL_SCISSOR_TEST]),
+    (
+        GL_MULTISAMPLE_BIT,
+        &[
+            GL_MULTISAMPLE,
+            GL_SAMPLE_ALPHA_TO_COVERAGE,
+            GL_SAMPLE_ALPHA_TO_ONE,
+            GL_SAMPLE_COVERAGE,
+        ],
+    ),
+];
+
+/// Copies the state of the groups in `mask` from `saved` into `state`.
+fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
+    let on = |bit: GLbitfield| mask & bit != 0;
+    if on(GL_ENABLE_BIT) {
+        state.caps = saved.caps;
+    }
+    for (bit, caps) in GROUP_CAPS {
+        if on(*bit) {
+            for &cap in *caps {
+                state.caps.set(cap, saved.caps.on(cap));
+            }
+        }
+    }
+    if on(GL_CURRENT_BIT) {
+        state.current = saved.current;
+        state.raster = saved.raster.clone();
+    }
+    if on(GL_POINT_BIT) {
+        state.point_size = saved.point_size;
+    }
+    if on(GL_LINE_BIT) {
+        state.line_width = saved.line_width;
+    }
+    if on(GL_POLYGON_BIT) {
+        state.cull_face = saved.cull_face;
+        state.front_face = saved.front_face;
+    }
+    if on(GL_LIGHTING_BIT) {
+        state.shade_model = saved.shade_model;
+        state.lights = saved.lights;
+        state.materials = saved.materials;
+        state.light_model = saved.light_model;
+        state.color_material = saved.color_material;
+    }
+    if on(GL_DEPTH_BUFFER_BIT) {
+        state.depth_func = saved.depth_func;
+        state.clear_depth = saved.clear_depth;
+        state.depth_mask = saved.depth_mask;
+    }
+    if on(GL_STENCIL_BUFFER_BIT) {
+        state.stencil = saved.stencil;
+        state.stencil_reference = saved.stencil_reference;
+        state.clear_stencil = saved.clear_stencil;
+    }
+    if on(GL_VIEWPORT_BIT) {
+        state.viewport = saved.viewport;
+        state.depth_range = saved.depth_range;
+    }
+    if on(GL_TRANSFORM_BIT) {
+        state.matrix_mode = saved.matrix_mode;
+    }
+    if on(GL_COLOR_BUFFER_BIT) {
+        state.clear_color = saved.clear_color;
+        state.color_mask = saved.color_mask;
+    }
+    if on(GL_HINT_BIT) {
+        state.hints = saved.hints;
+    }
+    if on(GL_SCISSOR_BIT) {
+        state.scissor = saved.scissor;
+    }
+    if on(GL_PIXEL_MODE_BIT) {
+        state.raster.zoom = saved.raster.zoom;
+    }
+}
+
+impl Context {
+    pub fn push_attrib(&mut self, mask: GLbitfield) -> GlResult {
+        self.outside_begin_end()?;
+        if self.attrib_stack.len() >= MAX_ATTRIB_STACK_DEPTH {
+            return Err(GlError::new(GL_STACK_OVERFLOW, "attribute stack is full"));
+        }
+        let list_base = self.lists.base;
+        self.attrib_stack
+            .push((mask, Box::new(self.state.clone()), list_base));
+        Ok(())
+    }
+
+    pub fn pop_attrib(&mut self) -> GlResult {
+        self.outside_begin_end()?;
+        let Some((mask, saved, list_base)) = self.attrib_stack.pop() else {
+            return Err(GlError::new(GL_STACK_UNDERFLOW, "attribute stack is empty"));
+        };
+        restore(&mut self.state, &saved, mask);
+        if mask & GL_LIST_BIT != 0 {
+            self.lists.base = list_base;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::Visual;
+
+    #[test]
+    fn pop_restores_only_the_pushed_groups() {
+        let mut c = Context::new(Visual::default());
+        c.push_attrib(GL_DEPTH_BUFFER_BIT | GL_VIEWPORT_BIT)
+            .unwrap();
+        c.enable(GL_DEPTH_TEST, true).unwrap();
+        c.enable(GL_BLEND, true).unwrap();
+        c.depth_func(GL_GREATER).unwrap();
+        c.viewport(1, 2, 3, 4).unwrap();
+        c.clear_color([1.0; 4]).unwrap();
+        c.pop_attrib().unwrap();
+        assert!(
+            !c.state.caps.on(GL_DEPTH_TEST),
+            "depth group restores its enable"
+        );
+        assert!(
+            c.state.caps.on(GL_BLEND),
+            "blend is not in the pushed groups"
+        );
+        assert_eq!(c.state.depth_func.to_gl(), GL_LESS);
+        assert_eq!(c.state.viewport, [0, 0, 0, 0]);
+        assert_eq!(c.state.clear_color, [1.0; 4]);
+        assert_eq!(c.pop_attrib().unwrap_err().code, GL_STACK_UNDERFLOW);
+    }
+}
