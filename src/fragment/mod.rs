@@ -180,22 +180,33 @@ impl FragmentOps {
     #[inline]
     pub fn process(&self, fb: &mut Framebuffer, f: &Fragment) {
         let index = fb.index(f.x as usize, f.y as usize);
+        if self.depth_stencil(fb, index, f.z) {
+            self.write_color(fb, index, &f.color);
+        }
+    }
+
+    /// The stencil and depth tests of the fragment at `index` with window depth `z`,
+    /// with their buffer updates. Returns whether the fragment survives (then its colour
+    /// is written with [`Self::write_color`]); the rasterizer runs this before computing
+    /// the colour, so hidden fragments cost no colour interpolation.
+    #[inline]
+    pub fn depth_stencil(&self, fb: &mut Framebuffer, index: usize, z: f32) -> bool {
         let mut stencil = self
             .stencil
             .and_then(|st| fb.stencil.as_mut().map(|buffer| (st, &mut buffer[index])));
         if let Some((st, stored)) = stencil.as_mut() {
             if !st.passes(**stored) {
                 st.update(st.fail, stored);
-                return;
+                return false;
             }
         }
         if let (Some(func), Some(depth)) = (self.depth_test, fb.depth.as_mut()) {
-            let z = depth.quantize(f.z);
+            let z = depth.quantize(z);
             if !func.passes(z, depth.values[index]) {
                 if let Some((st, stored)) = stencil {
                     st.update(st.depth_fail, stored);
                 }
-                return;
+                return false;
             }
             if self.depth_write {
                 depth.values[index] = z;
@@ -204,8 +215,14 @@ impl FragmentOps {
         if let Some((st, stored)) = stencil {
             st.update(st.depth_pass, stored);
         }
+        true
+    }
+
+    /// Writes a surviving fragment's colour under the colour mask.
+    #[inline]
+    pub fn write_color(&self, fb: &mut Framebuffer, index: usize, color: &[f32; 4]) {
         let pixel = &mut fb.color[index];
-        for ((out, &value), &write) in pixel.iter_mut().zip(&f.color).zip(&self.color_mask) {
+        for ((out, &value), &write) in pixel.iter_mut().zip(color).zip(&self.color_mask) {
             if write {
                 *out = to_unorm8(value);
             }

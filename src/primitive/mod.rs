@@ -390,8 +390,6 @@ fn rasterize_fan(
         let material = provoking.material;
         let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));
         let shader = shader.as_ref().map(|s| s as Shader);
-        setup.rasterize(&state.triangle_rect, shader, &mut |f| {
-            state.ops.process(fb, f)
-        });
+        setup.rasterize(&state.triangle_rect, shader, &state.ops, fb);
     }
 }

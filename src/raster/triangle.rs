@@ -2,6 +2,8 @@
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
 use super::{snap, ClipRect, Fragment, RasterVertex, FIXED_ONE};
+use crate::fragment::FragmentOps;
+use crate::framebuffer::Framebuffer;
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
 #[derive(Clone, Copy, Debug)]
@@ -36,7 +38,8 @@ impl Edge {
         }
     }
 
-    #[inline]
+    /// E + bias at fixed-point point (px, py): the per-pixel form the row spans solve.
+    #[cfg(test)]
     fn at(&self, px: i64, py: i64) -> i64 {
         self.dx * (py - self.ay) - self.dy * (px - self.ax) + self.bias
     }
@@ -171,53 +174,98 @@ impl TriangleSetup {
     }
 
     /// Calls `emit` for each covered pixel inside `clip`, bottom row first.
-    /// With a `shader` (and varyings set up), the shader's colour replaces the
-    /// interpolated one.
-    pub fn rasterize(
-        &self,
-        clip: &ClipRect,
-        shader: Option<Shader>,
-        emit: &mut dyn FnMut(&Fragment),
-    ) {
+    /// Calls `pixel(px, py)` for each covered pixel inside `clip`, bottom row first, left
+    /// to right. Each row's covered span comes from solving the three edge inequalities
+    /// exactly in integers, so coverage is the same as testing every pixel centre.
+    fn scan(&self, clip: &ClipRect, mut pixel: impl FnMut(i64, i64)) {
         let one = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
-        let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
         let y_start = self.min.1.div_euclid(one) + i64::from(self.min.1.rem_euclid(one) != 0);
+        let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
         let x_start = x_start.max(clip.x0 as i64);
         let y_start = y_start.max(clip.y0 as i64);
         let x_end = (self.max.0.div_euclid(one) + 1).min(clip.x1 as i64);
         let y_end = (self.max.1.div_euclid(one) + 1).min(clip.y1 as i64);
         for py in y_start..y_end {
             let fy = py * one;
-            let cy = py as f32 + 0.5 - self.origin.1;
-            for px in x_start..x_end {
-                let fx = px * one;
-                if self.edges.iter().any(|e| e.at(fx, fy) <= 0) {
-                    continue;
+            let (mut lo, mut hi) = (x_start, x_end);
+            for e in &self.edges {
+                // E(px) = c + k·px must be > 0.
+                let c = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
+                let k = -e.dy * one;
+                match k.signum() {
+                    0 if c <= 0 => hi = lo,
+                    1 => lo = lo.max((-c).div_euclid(k) + 1),
+                    -1 => hi = hi.min(-((-c).div_euclid(-k))),
+                    _ => {}
                 }
-                let cx = px as f32 + 0.5 - self.origin.0;
-                let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
-                let w = 1.0 / eval(&self.inv_w);
-                let mut color = match (shader, &self.varyings) {
-                    (Some(shade), Some(planes)) => shade(&planes.map(|p| eval(&p) * w)),
-                    _ => match self.flat_color {
-                        Some(c) => c,
-                        None => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
-                    },
-                };
-                if let Some(secondary) = &self.secondary {
-                    for c in 0..3 {
-                        color[c] = (color[c] + (eval(&secondary[c]) * w).clamp(0.0, 1.0)).min(1.0);
-                    }
-                }
-                emit(&Fragment {
-                    x: px as i32,
-                    y: py as i32,
-                    z: eval(&self.z),
-                    color,
-                });
+            }
+            for px in lo..hi {
+                pixel(px, py);
             }
         }
+    }
+
+    /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given.
+    #[inline]
+    fn color_at(&self, cx: f32, cy: f32, w: f32, shader: Option<Shader>) -> [f32; 4] {
+        let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
+        let mut color = match (shader, &self.varyings) {
+            (Some(shade), Some(planes)) => shade(&planes.map(|p| eval(&p) * w)),
+            _ => match self.flat_color {
+                Some(c) => c,
+                None => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
+            },
+        };
+        if let Some(secondary) = &self.secondary {
+            for (c, plane) in color.iter_mut().zip(secondary) {
+                *c = (*c + (eval(plane) * w).clamp(0.0, 1.0)).min(1.0);
+            }
+        }
+        color
+    }
+
+    /// Rasterizes into `fb` through the fragment operations `ops`, inside `clip`. The
+    /// stencil and depth tests run before the colour is computed. With a `shader` (and
+    /// varyings set up), the shader's colour replaces the interpolated one.
+    pub fn rasterize(
+        &self,
+        clip: &ClipRect,
+        shader: Option<Shader>,
+        ops: &FragmentOps,
+        fb: &mut Framebuffer,
+    ) {
+        let width = fb.width;
+        self.scan(clip, |px, py| {
+            let (cx, cy) = (
+                px as f32 + 0.5 - self.origin.0,
+                py as f32 + 0.5 - self.origin.1,
+            );
+            let index = py as usize * width + px as usize;
+            let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
+            if !ops.depth_stencil(fb, index, z) {
+                return;
+            }
+            let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
+            ops.write_color(fb, index, &self.color_at(cx, cy, w, shader));
+        });
+    }
+
+    /// The fragments the triangle produces inside `clip` (for tests and tools).
+    pub fn fragments(&self, clip: &ClipRect, emit: &mut dyn FnMut(&Fragment)) {
+        self.scan(clip, |px, py| {
+            let (cx, cy) = (
+                px as f32 + 0.5 - self.origin.0,
+                py as f32 + 0.5 - self.origin.1,
+            );
+            let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
+            emit(&Fragment {
+                x: px as i32,
+                y: py as i32,
+                z: self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
+                color: self.color_at(cx, cy, w, None),
+            });
+        });
     }
 }
 
@@ -241,7 +289,7 @@ mod tests {
                 x1: 100,
                 y1: 100,
             };
-            t.rasterize(&clip, None, &mut |f| out.push((f.x, f.y)));
+            t.fragments(&clip, &mut |f| out.push((f.x, f.y)));
         }
         out.sort();
         out
@@ -279,6 +327,40 @@ mod tests {
         assert_eq!(n, all.len(), "a pixel was hit twice");
         // Winding does not change coverage.
         assert_eq!(covered([a, b, c]), covered([a, c, b]));
+    }
+
+    #[test]
+    fn row_spans_equal_testing_every_pixel_centre() {
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 33) as f32 / (1u64 << 31) as f32) * 40.0 - 5.0
+        };
+        for _ in 0..500 {
+            let v = [0, 1, 2].map(|_| vertex(next(), next()));
+            let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]], &Extras::default()) else {
+                continue;
+            };
+            let clip = ClipRect {
+                x0: -10,
+                y0: -10,
+                x1: 40,
+                y1: 40,
+            };
+            let mut spans = Vec::new();
+            t.scan(&clip, |x, y| spans.push((x, y)));
+            let mut brute = Vec::new();
+            for y in clip.y0 as i64..clip.y1 as i64 {
+                for x in clip.x0 as i64..clip.x1 as i64 {
+                    if t.edges.iter().all(|e| e.at(x * 256, y * 256) > 0) {
+                        brute.push((x, y));
+                    }
+                }
+            }
+            assert_eq!(spans, brute, "triangle {v:?}");
+        }
     }
 
     #[test]

@@ -285,3 +285,28 @@ impl Context {
         self.immediate.material_changed(&self.state.materials);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::Visual;
+
+    /// The spec accepts only single-valued parameters in glLightf/glLightModelf (Mesa 22.3
+    /// instead treats a vector parameter as {param, 0, 0, 0}; softgl follows the spec).
+    #[test]
+    fn scalar_forms_refuse_vector_parameters() {
+        let mut c = Context::new(Visual::default());
+        let err = c.light(GL_LIGHT0, GL_POSITION, &[1.0], true).unwrap_err();
+        assert_eq!(err.code, GL_INVALID_ENUM);
+        let err = c
+            .light_model(GL_LIGHT_MODEL_AMBIENT, &[1.0], true)
+            .unwrap_err();
+        assert_eq!(err.code, GL_INVALID_ENUM);
+        assert_eq!(c.state.lights[0].position, [0.0, 0.0, 1.0, 0.0]);
+        c.light(GL_LIGHT0, GL_SPOT_CUTOFF, &[45.0], true).unwrap();
+        let err = c
+            .light(GL_LIGHT0, GL_SPOT_CUTOFF, &[95.0], true)
+            .unwrap_err();
+        assert_eq!(err.code, GL_INVALID_VALUE);
+    }
+}

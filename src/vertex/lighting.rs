@@ -140,7 +140,10 @@ impl LightSetup {
                     light,
                     position: Vec4::from_array(light.position),
                     spot_axis: Vec3::from_array(light.spot_direction).normalize_or_zero(),
-                    cos_cutoff: light.spot_cutoff.to_radians().cos(),
+                    // In f64 and clamped at 0, as Mesa stores _CosCutoff: at a 90°
+                    // cutoff a point exactly 90° off the axis stays dark (f32 gives
+                    // -4.4e-8 and would light it).
+                    cos_cutoff: ((light.spot_cutoff as f64).to_radians().cos() as f32).max(0.0),
                 }
             })
             .collect();
@@ -185,23 +188,36 @@ impl LightSetup {
             if factor == 0.0 {
                 continue;
             }
+            // Mesa's fixed-function program, for shininess 0 under a spot or a
+            // non-default attenuation, feeds n·L where n·H belongs and raises it to n·L
+            // (ffvertex_prog.c, material_shininess_is_zero); measured on Mesa 22.3.
+            let shininess_zero_quirk = m.shininess == 0.0
+                && (l.spot_cutoff != 180.0
+                    || (p.position.w != 0.0 && l.attenuation != [1.0, 0.0, 0.0]));
             let mut contribution = v3(m.ambient) * v3(l.ambient);
             let n_dot_l = normal.dot(to_light);
             if n_dot_l > 0.0 {
                 contribution += v3(m.diffuse) * v3(l.diffuse) * n_dot_l;
                 let half = (to_light + to_eye).normalize_or_zero();
                 let n_dot_h = normal.dot(half);
-                if n_dot_h > 0.0 {
-                    let s = n_dot_h.powf(m.shininess);
+                let s = if shininess_zero_quirk {
+                    n_dot_l.powf(n_dot_l)
+                } else if m.shininess == 0.0 {
+                    1.0 // (max(n·h, 0))^0, as Mesa's LIT computes it
+                } else if n_dot_h > 0.0 {
+                    n_dot_h.powf(m.shininess)
+                } else {
+                    0.0
+                };
+                if s > 0.0 {
                     specular_sum += factor * s * v3(m.specular) * v3(l.specular);
                 }
             }
             color += factor * contribution;
         }
-        let clamp = |v: Vec3, a: f32| {
-            let c = v.clamp(Vec3::ZERO, Vec3::ONE);
-            [c.x, c.y, c.z, a.clamp(0.0, 1.0)]
-        };
+        // NaN (e.g. 0·∞ from all-zero attenuation) saturates to 1, as llvmpipe writes it.
+        let clamp01 = |c: f32| if c.is_nan() { 1.0 } else { c.clamp(0.0, 1.0) };
+        let clamp = |v: Vec3, a: f32| [clamp01(v.x), clamp01(v.y), clamp01(v.z), clamp01(a)];
         let alpha = m.diffuse[3];
         if self.model.separate_specular {
             LitColor {
