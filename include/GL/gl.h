@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 120 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 118 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -882,6 +882,8 @@ GLAPI void APIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
 GLAPI void APIENTRY glStencilMask(GLuint mask);
 GLAPI void APIENTRY glPushAttrib(GLbitfield mask);
 GLAPI void APIENTRY glPopAttrib(void);
+GLAPI void APIENTRY glDrawBuffer(GLenum mode);
+GLAPI void APIENTRY glReadBuffer(GLenum mode);
 GLAPI void APIENTRY glCullFace(GLenum mode);
 GLAPI void APIENTRY glFrontFace(GLenum mode);
 GLAPI void APIENTRY glShadeModel(GLenum mode);

@@ -272,6 +272,16 @@ pub extern "C" fn glPopAttrib() {
 }
 
 #[no_mangle]
+pub extern "C" fn glDrawBuffer(mode: GLenum) {
+    gl_cmd("glDrawBuffer", move |c| c.draw_buffer(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glReadBuffer(mode: GLenum) {
+    gl_cmd("glReadBuffer", move |c| c.read_buffer(mode))
+}
+
+#[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
     gl_cmd("glCullFace", move |c| c.cull_face(mode))
 }

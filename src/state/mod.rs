@@ -145,10 +145,14 @@ pub struct State {
     pub unpack: PixelStore,
     /// Raster position and pixel zoom (glRasterPos, glWindowPos, glPixelZoom).
     pub raster: raster_pos::RasterState,
+    /// glDrawBuffer / glReadBuffer.
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
 }
 
 impl State {
-    fn new(width: i32, height: i32) -> Self {
+    fn new(width: i32, height: i32, double_buffered: bool) -> Self {
+        let buffer = if double_buffered { GL_BACK } else { GL_FRONT };
         State {
             caps: Capabilities::default(),
             clear_color: [0.0; 4],
@@ -188,6 +192,8 @@ impl State {
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             raster: raster_pos::RasterState::default(),
+            draw_buffer: buffer,
+            read_buffer: buffer,
         }
     }
 
@@ -206,6 +212,9 @@ pub struct Visual {
     pub depth_bits: u32,
     pub stencil_bits: u32,
     pub accum_bits: u32,
+    /// A back buffer exists (GLX double-buffered visuals): GL_BACK is the default
+    /// draw and read buffer. softgl renders into one colour buffer either way.
+    pub double_buffered: bool,
 }
 
 /// One GL context.
@@ -230,7 +239,7 @@ pub struct Context {
 impl Context {
     pub fn new(visual: Visual) -> Self {
         Context {
-            state: State::new(0, 0),
+            state: State::new(0, 0, visual.double_buffered),
             visual,
             framebuffer: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
                 .expect("an empty framebuffer fits"),
@@ -398,6 +407,39 @@ impl Context {
             return Err(invalid_value(format!("negative size {w}x{h}")));
         }
         self.state.scissor = [x, y, w, h];
+        Ok(())
+    }
+
+    /// Checks a glDrawBuffer / glReadBuffer argument against the visual's buffers.
+    fn color_buffer(&self, buffer: GLenum, draw: bool) -> GlResult<GLenum> {
+        self.outside_begin_end()?;
+        let back = matches!(buffer, GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT);
+        let stereo = matches!(buffer, GL_RIGHT | GL_FRONT_RIGHT | GL_BACK_RIGHT);
+        let known =
+            back || matches!(
+                buffer,
+                GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_RIGHT | GL_FRONT_RIGHT
+            ) || (draw && matches!(buffer, GL_FRONT_AND_BACK | GL_NONE))
+                || matches!(buffer, GL_AUX0..=GL_AUX3);
+        if !known {
+            return bad_enum("colour buffer", buffer);
+        }
+        let aux = matches!(buffer, GL_AUX0..=GL_AUX3);
+        if (back && !self.visual.double_buffered) || stereo || aux {
+            return Err(invalid_operation(format!(
+                "colour buffer 0x{buffer:04X} does not exist in this visual"
+            )));
+        }
+        Ok(buffer)
+    }
+
+    pub fn draw_buffer(&mut self, buffer: GLenum) -> GlResult {
+        self.state.draw_buffer = self.color_buffer(buffer, true)?;
+        Ok(())
+    }
+
+    pub fn read_buffer(&mut self, buffer: GLenum) -> GlResult {
+        self.state.read_buffer = self.color_buffer(buffer, false)?;
         Ok(())
     }
 
@@ -583,7 +625,12 @@ impl Context {
                 depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth.is_some())
                     .then_some(s.depth_func),
                 depth_write: s.depth_mask,
-                color_mask: s.color_mask,
+                // GL_NONE draws no colour; every other buffer is the one softgl has.
+                color_mask: if s.draw_buffer == GL_NONE {
+                    [false; 4]
+                } else {
+                    s.color_mask
+                },
             },
         }
     }

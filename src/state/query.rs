@@ -187,7 +187,11 @@ impl Context {
                 int((self.visual.accum_bits / 4).into())
             }
             GL_RGBA_MODE => b(true),
-            GL_INDEX_MODE | GL_DOUBLEBUFFER | GL_STEREO => b(false),
+            GL_DOUBLEBUFFER => b(self.visual.double_buffered),
+            GL_INDEX_MODE | GL_STEREO => b(false),
+            GL_DRAW_BUFFER => int(s.draw_buffer.into()),
+            GL_READ_BUFFER => int(s.read_buffer.into()),
+            GL_AUX_BUFFERS => int(0),
             GL_POINT_SIZE => floats(&[s.point_size]),
             GL_LINE_WIDTH => floats(&[s.line_width]),
             GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => StateValue::new(Float, SMOOTH_RANGE),

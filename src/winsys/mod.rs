@@ -40,7 +40,10 @@ fn try_lock(context: &ContextHandle) -> Option<MutexGuard<'_, Context>> {
 /// Makes `context` current on this thread (None: release the current one). Returns
 /// false, changing nothing, when the context is current on another thread.
 pub fn set_current(context: Option<ContextHandle>) -> bool {
-    CURRENT.with(|current| {
+    // try_with: after this thread's locals are destroyed (atexit handlers, e.g.
+    // freeglut's) there is no current context and nothing can become current.
+    let releasing = context.is_none();
+    let result = CURRENT.try_with(|current| {
         let mut current = current.borrow_mut();
         if let (Some(new), Some(old)) = (&context, current.as_ref()) {
             if Arc::ptr_eq(new, &old.handle) {
@@ -62,26 +65,35 @@ pub fn set_current(context: Option<ContextHandle>) -> bool {
         };
         *current = Some(Current { guard, handle });
         true
-    })
+    });
+    result.unwrap_or(releasing)
 }
 
 /// The handle of the context current on this thread.
 pub fn current() -> Option<ContextHandle> {
-    CURRENT.with(|c| c.borrow().as_ref().map(|c| c.handle.clone()))
+    CURRENT
+        .try_with(|c| c.borrow().as_ref().map(|c| c.handle.clone()))
+        .ok()
+        .flatten()
 }
 
 /// Whether `context` is the one current on this thread.
 pub fn is_current(context: &ContextHandle) -> bool {
-    CURRENT.with(|c| {
-        c.borrow()
-            .as_ref()
-            .is_some_and(|c| Arc::ptr_eq(&c.handle, context))
-    })
+    CURRENT
+        .try_with(|c| {
+            c.borrow()
+                .as_ref()
+                .is_some_and(|c| Arc::ptr_eq(&c.handle, context))
+        })
+        .unwrap_or(false)
 }
 
 /// Runs `f` on the current context, if any.
 pub fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
-    CURRENT.with(|c| c.borrow_mut().as_mut().map(|c| f(&mut c.guard)))
+    CURRENT
+        .try_with(|c| c.borrow_mut().as_mut().map(|c| f(&mut c.guard)))
+        .ok()
+        .flatten()
 }
 
 /// Runs `f` on `context`: through this thread's hold when it is current here, else by

@@ -133,6 +133,7 @@ impl ContextAttribs {
             depth_bits,
             stencil_bits: if self.stencil_bits > 0 { 8 } else { 0 },
             accum_bits: if self.accum_bits > 0 { 64 } else { 0 },
+            double_buffered: false,
         };
         let binding = Arc::new(Mutex::new(Binding {
             address: 0,

@@ -1,5 +1,5 @@
-//! Generates the committed C headers `include/GL/gl.h` and `include/GL/osmesa.h` from the
-//! Rust exports. cbindgen reads the sources and renders the items (typedefs of the aliases
+//! Generates the committed C headers `include/GL/gl.h`, `include/GL/osmesa.h` and
+//! `include/GL/glx.h` from the Rust exports. cbindgen reads the sources and renders the items (typedefs of the aliases
 //! in `src/types.rs`, every `pub const`, every `#[no_mangle] extern "C"` function); this
 //! module then lays its lines out the way Mesa's headers do, which cbindgen alone cannot:
 //!
@@ -11,7 +11,11 @@
 //!   (`0x0004`, not cbindgen's `4`), so `<GL/glext.h>` redefines them identically;
 //! - `GL_VERSION_1_x` is defined only when every command of GL 1.0 ..= 1.x is exported
 //!   (programs test it to decide what they may call);
-//! - only `GL_*` (gl.h) and `OSMESA_*` (osmesa.h) constants are published.
+//! - only `GL_*` (gl.h), `OSMESA_*` (osmesa.h) and `GLX_*` (glx.h, from the `pub`
+//!   constants of `libs/gl/src/glx/consts.rs`) constants are published;
+//! - glx.h takes the Xlib types from `<X11/Xlib.h>` / `<X11/Xutil.h>` and, as Mesa's does,
+//!   ends by including the system's `<GL/glxext.h>` (when present) for the extension
+//!   constants and `PFNGLX...PROC` types.
 //!
 //! Sources are read from the work tree, except the generated ones (`src/enums.rs`,
 //! `src/abi/immediate.rs`), whose fresh text is passed in so one `cargo xtask gen` is
@@ -22,6 +26,20 @@ use std::path::{Path, PathBuf};
 
 pub const GL_H: &str = "include/GL/gl.h";
 pub const OSMESA_H: &str = "include/GL/osmesa.h";
+pub const GLX_H: &str = "include/GL/glx.h";
+
+/// Types glx.h takes from Xlib's headers, and Rust-side aliases that are not part of C.
+const GLX_EXCLUDED_TYPES: &[&str] = &[
+    "Display",
+    "XVisualInfo",
+    "Bool",
+    "XID",
+    "Window",
+    "Pixmap",
+    "Font",
+    "Config",
+    "GlxContext",
+];
 
 /// The typedefs Mesa's gl.h always declares; the other aliases of `src/types.rs`
 /// (GLintptr, GLsizeiptr, ...) appear only when an exported function uses them, because
@@ -64,6 +82,7 @@ pub fn generate(root: &Path, generated: &[(&str, String)]) -> Vec<(&'static str,
     vec![
         (GL_H, gl_h(&sources, super::enums::registry())),
         (OSMESA_H, osmesa_h(&sources)),
+        (GLX_H, glx_h(&sources)),
     ]
 }
 
@@ -553,6 +572,88 @@ extern \"C\" {{
     out
 }
 
+fn glx_h(sources: &Sources) -> String {
+    let types = "src/types.rs";
+    let root = "libs/gl/src/glx/mod.rs";
+    let mut exclude_types: Vec<String> = type_aliases(types, &sources.read(types))
+        .into_iter()
+        .map(|(name, _)| name)
+        .collect();
+    exclude_types.extend(GLX_EXCLUDED_TYPES.iter().map(|s| s.to_string()));
+    let spec = Spec {
+        roots: vec![root.to_string()],
+        others: sources
+            .rust_files_under("libs/gl/src/glx")
+            .into_iter()
+            .filter(|f| f != root)
+            .collect(),
+        aliases: Vec::new(),
+        // Declared by Mesa's glx.h though no function uses them.
+        include_types: &["GLXFBConfigID", "GLXContextID"],
+        exclude_types,
+        constant_prefix: "GLX_",
+        unprototyped: &[],
+    };
+    let mut items = render(sources, &spec);
+    // Constants come from consts.rs only (the crate-private extension ones are glxext.h's).
+    let published: Vec<String> = syn_file("consts.rs", &sources.read("libs/gl/src/glx/consts.rs"))
+        .items
+        .iter()
+        .filter_map(|item| match item {
+            syn::Item::Const(c) if matches!(c.vis, syn::Visibility::Public(_)) => {
+                Some(c.ident.to_string())
+            }
+            _ => None,
+        })
+        .collect();
+    items.constants.retain(|(name, _)| published.contains(name));
+    let mut out = String::from(BANNER);
+    out.push_str(
+        "
+#ifndef GLX_H
+#define GLX_H
+
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <GL/gl.h>
+
+#ifdef __cplusplus
+extern \"C\" {
+#endif
+
+#define GLX_VERSION_1_1 1
+#define GLX_VERSION_1_2 1
+#define GLX_VERSION_1_3 1
+#define GLX_VERSION_1_4 1
+
+#define GLX_EXTENSION_NAME \"GLX\"
+
+/* glXGetProcAddressARB is declared below; <GL/glxext.h> then skips its own block. */
+#define GLX_ARB_get_proc_address 1
+",
+    );
+    out.push_str(&body(&items));
+    out.push_str(
+        "
+#ifdef __cplusplus
+}
+#endif
+
+/* As Mesa's glx.h: the extension constants and PFNGLX...PROC types come from the system's
+ * glxext.h, which needs GLintptr / GLsizeiptr from glext.h. */
+#if !defined(GLX_GLXEXT_LEGACY) && defined(__has_include)
+#if __has_include(<GL/glxext.h>)
+#include <GL/glext.h>
+#include <GL/glxext.h>
+#endif
+#endif
+
+#endif /* GLX_H */
+",
+    );
+    out
+}
+
 /// Typedefs, constants and prototypes, each group after a blank line.
 fn body(items: &Items) -> String {
     let mut out = String::new();
@@ -629,6 +730,31 @@ mod tests {
             "only OSMESA_* constants are published"
         );
         assert!(!osmesa.contains("typedef unsigned int GLenum;"));
+    }
+
+    #[test]
+    fn glx_h_has_mesa_layout() {
+        let glx = &headers()[2].1;
+        for line in [
+            "#include <X11/Xlib.h>",
+            "#define GLX_RGBA 4",
+            "#define GLX_DONT_CARE 0xFFFFFFFF",
+            "#define GLX_FBCONFIG_ID 0x8013",
+            "typedef struct __GLXcontextRec *GLXContext;",
+            "typedef struct __GLXFBConfigRec *GLXFBConfig;",
+            "typedef XID GLXDrawable;",
+            "typedef void (*__GLXextFuncPtr)(void);",
+            "GLAPI XVisualInfo * APIENTRY glXChooseVisual(Display *dpy, int screen, int *attribList);",
+            "GLAPI void APIENTRY glXSwapBuffers(Display *dpy, GLXDrawable drawable);",
+            "GLAPI __GLXextFuncPtr APIENTRY glXGetProcAddressARB(const GLubyte *procName);",
+        ] {
+            assert!(glx.lines().any(|l| l == line), "glx.h lacks {line:?}");
+        }
+        assert!(
+            !glx.contains("GLX_CONTEXT_MAJOR_VERSION_ARB"),
+            "extension constants come from glxext.h"
+        );
+        assert!(!glx.contains("typedef unsigned int GLenum;"));
     }
 
     #[test]

@@ -1,0 +1,43 @@
+/* A freeglut program (GLUT_DOUBLE | GLUT_DEPTH): draws the scene once, swaps, and writes
+ * the window's contents (found through glXGetCurrentDisplay / glXGetCurrentDrawable).
+ *
+ * usage: glut_scene OUT.pam
+ */
+#include <GL/freeglut.h>
+#include "common.h"
+
+static const char *out_path;
+
+static void display(void)
+{
+    Display *dpy = glXGetCurrentDisplay();
+    Window win = (Window)glXGetCurrentDrawable();
+    XWindowAttributes wa;
+    XVisualInfo template, *vi;
+    int n;
+    draw_scene(glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT), 10.0f);
+    glutSwapBuffers();
+    CHECK(dpy != NULL && win != 0, "current display and drawable");
+    XGetWindowAttributes(dpy, win, &wa);
+    template.visualid = XVisualIDFromVisual(wa.visual);
+    vi = XGetVisualInfo(dpy, VisualIDMask, &template, &n);
+    CHECK(vi != NULL, "visual");
+    write_window(dpy, win, vi, out_path);
+    XFree(vi);
+    exit(0);
+}
+
+int main(int argc, char **argv)
+{
+    CHECK(argc == 2, "usage: glut_scene OUT.pam");
+    out_path = argv[1];
+    argc = 1;
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
+    glutInitWindowSize(150, 110);
+    glutInitWindowPosition(600, 0);
+    glutCreateWindow("softgl glut");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 1;
+}
