@@ -3,7 +3,7 @@
 //! is snapshot once per draw into [`FragmentOps`] so the per-pixel path does no lookups.
 
 use crate::enums::*;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Framebuffer, Target};
 use crate::raster::Fragment;
 use crate::types::GLenum;
 
@@ -179,9 +179,10 @@ impl FragmentOps {
     /// fragment lies inside the framebuffer (the rasterizer clips to it).
     #[inline]
     pub fn process(&self, fb: &mut Framebuffer, f: &Fragment) {
-        let index = fb.index(f.x as usize, f.y as usize);
-        if self.depth_stencil(fb, index, f.z) {
-            self.write_color(fb, index, &f.color);
+        let mut target = fb.target();
+        let index = target.index(f.x as usize, f.y as usize);
+        if self.depth_stencil(&mut target, index, f.z) {
+            self.write_color(&mut target, index, &f.color);
         }
     }
 
@@ -190,7 +191,7 @@ impl FragmentOps {
     /// is written with [`Self::write_color`]); the rasterizer runs this before computing
     /// the colour, so hidden fragments cost no colour interpolation.
     #[inline]
-    pub fn depth_stencil(&self, fb: &mut Framebuffer, index: usize, z: f32) -> bool {
+    pub fn depth_stencil(&self, fb: &mut Target, index: usize, z: f32) -> bool {
         let mut stencil = self
             .stencil
             .and_then(|st| fb.stencil.as_mut().map(|buffer| (st, &mut buffer[index])));
@@ -200,16 +201,16 @@ impl FragmentOps {
                 return false;
             }
         }
-        if let (Some(func), Some(depth)) = (self.depth_test, fb.depth.as_mut()) {
-            let z = depth.quantize(z);
-            if !func.passes(z, depth.values[index]) {
+        if let (Some(func), Some((values, bits))) = (self.depth_test, fb.depth.as_mut()) {
+            let z = crate::framebuffer::quantize_fragment_depth(z, *bits);
+            if !func.passes(z, values[index]) {
                 if let Some((st, stored)) = stencil {
                     st.update(st.depth_fail, stored);
                 }
                 return false;
             }
             if self.depth_write {
-                depth.values[index] = z;
+                values[index] = z;
             }
         }
         if let Some((st, stored)) = stencil {
@@ -220,8 +221,12 @@ impl FragmentOps {
 
     /// Writes a surviving fragment's colour under the colour mask.
     #[inline]
-    pub fn write_color(&self, fb: &mut Framebuffer, index: usize, color: &[f32; 4]) {
+    pub fn write_color(&self, fb: &mut Target, index: usize, color: &[f32; 4]) {
         let pixel = &mut fb.color[index];
+        if self.color_mask == [true; 4] {
+            *pixel = color.map(to_unorm8);
+            return;
+        }
         for ((out, &value), &write) in pixel.iter_mut().zip(color).zip(&self.color_mask) {
             if write {
                 *out = to_unorm8(value);

@@ -123,6 +123,73 @@ mod tests {
     }
 }
 
+/// A band of rows of a framebuffer, borrowed mutably: what one rasterizer thread
+/// writes. Index arithmetic is relative to the band's first row `y0`.
+pub struct Target<'a> {
+    pub width: usize,
+    pub y0: usize,
+    pub rows: usize,
+    pub color: &'a mut [[u8; 4]],
+    pub depth: Option<(&'a mut [u32], u32)>,
+    pub stencil: Option<&'a mut [u8]>,
+}
+
+impl Target<'_> {
+    /// Index of pixel (x, y) in window coordinates; y lies in the band.
+    #[inline]
+    pub fn index(&self, x: usize, y: usize) -> usize {
+        (y - self.y0) * self.width + x
+    }
+}
+
+impl Framebuffer {
+    /// The whole framebuffer as one band.
+    pub fn target(&mut self) -> Target<'_> {
+        let (width, rows) = (self.width, self.height);
+        Target {
+            width,
+            y0: 0,
+            rows,
+            color: &mut self.color,
+            depth: self.depth.as_mut().map(|d| (&mut d.values[..], d.bits)),
+            stencil: self.stencil.as_deref_mut(),
+        }
+    }
+
+    /// The framebuffer cut into `bands` bands of whole rows, bottom first (fewer when
+    /// there are fewer rows), so threads can write disjoint rows at once.
+    pub fn bands(&mut self, bands: usize) -> Vec<Target<'_>> {
+        let (width, height) = (self.width, self.height);
+        let per_band = height.div_ceil(bands.max(1)).max(1);
+        let mut color = self.color.chunks_mut(per_band * width.max(1));
+        let mut depth = self
+            .depth
+            .as_mut()
+            .map(|d| (d.values.chunks_mut(per_band * width.max(1)), d.bits));
+        let mut stencil = self
+            .stencil
+            .as_mut()
+            .map(|s| s.chunks_mut(per_band * width.max(1)));
+        let mut out = Vec::new();
+        let mut y0 = 0;
+        while y0 < height {
+            let rows = per_band.min(height - y0);
+            out.push(Target {
+                width,
+                y0,
+                rows,
+                color: color.next().unwrap_or_default(),
+                depth: depth
+                    .as_mut()
+                    .and_then(|(chunks, bits)| chunks.next().map(|c| (c, *bits))),
+                stencil: stencil.as_mut().and_then(|chunks| chunks.next()),
+            });
+            y0 += rows;
+        }
+        out
+    }
+}
+
 /// What glClear writes, with the masks that limit it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClearValues {

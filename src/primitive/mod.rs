@@ -117,6 +117,8 @@ pub struct DrawState {
     pub separate_specular: bool,
     /// GL_PHONG_WIN under lighting: triangles are lit per fragment.
     pub phong: bool,
+    /// Rasterizer threads (SOFTGL_THREADS, default: the machine's cores).
+    pub threads: usize,
     pub point_size: f32,
     pub line_width: f32,
     pub ops: FragmentOps,
@@ -173,7 +175,7 @@ struct Scratch {
 
 /// Lights one fragment from its interpolated varyings: (face 0 front / 1 back, the
 /// provoking vertex's material index, varyings) → colour. Used for Phong shading.
-pub type FragmentLighting<'a> = &'a dyn Fn(usize, u32, &[f32; VARYINGS]) -> [f32; 4];
+pub type FragmentLighting<'a> = &'a (dyn Fn(usize, u32, &[f32; VARYINGS]) -> [f32; 4] + Sync);
 
 /// Draws the vertices of one glBegin/glEnd (clip coordinates) with `mode`.
 /// Incomplete primitives (a lone vertex of GL_LINES, ...) are dropped as the spec says.
@@ -261,6 +263,33 @@ pub fn draw(
             }
         }
     }
+}
+
+/// Triangles with more pixels than this are split across the worker threads by rows.
+const PARALLEL_AREA: i64 = 32 * 1024;
+
+/// Rasterizes one set-up triangle: in bands of rows on `state.threads` threads when it
+/// is big enough to pay for them. Each thread owns its rows, and a pixel's result does
+/// not depend on which thread computed it, so the image is the same for any count.
+fn rasterize_triangle(
+    setup: &TriangleSetup,
+    state: &DrawState,
+    shader: Option<Shader>,
+    fb: &mut Framebuffer,
+) {
+    let clip = &state.triangle_rect;
+    if state.threads <= 1 || setup.area_estimate(clip) < PARALLEL_AREA {
+        setup.rasterize(clip, shader, &state.ops, &mut fb.target());
+        return;
+    }
+    let mut bands = fb.bands(state.threads);
+    std::thread::scope(|scope| {
+        let (first, rest) = bands.split_first_mut().expect("at least one band");
+        for band in rest {
+            scope.spawn(|| setup.rasterize(clip, shader, &state.ops, band));
+        }
+        setup.rasterize(clip, shader, &state.ops, first);
+    });
 }
 
 /// `v` with the provoking vertex's colours when shading is flat.
@@ -390,6 +419,6 @@ fn rasterize_fan(
         let material = provoking.material;
         let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));
         let shader = shader.as_ref().map(|s| s as Shader);
-        setup.rasterize(&state.triangle_rect, shader, &state.ops, fb);
+        rasterize_triangle(&setup, state, shader, fb);
     }
 }

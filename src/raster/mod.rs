@@ -56,3 +56,16 @@ pub const FIXED_ONE: f32 = (1 << SUBPIXEL_BITS) as f32;
 pub fn snap(coord: f32) -> i64 {
     crate::numeric::round_half_even(((coord - 0.5) * FIXED_ONE) as f64) as i64
 }
+
+/// The rasterizer thread count: `SOFTGL_THREADS` if set (at least 1), else the
+/// machine's available parallelism. Read once per process.
+pub fn default_threads() -> usize {
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *THREADS.get_or_init(|| {
+        std::env::var("SOFTGL_THREADS")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .clamp(1, 64)
+    })
+}

@@ -3,7 +3,7 @@
 
 use super::{snap, ClipRect, Fragment, RasterVertex, FIXED_ONE};
 use crate::fragment::FragmentOps;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{quantize_fragment_depth, Target};
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
 #[derive(Clone, Copy, Debug)]
@@ -86,11 +86,34 @@ pub struct Extras {
     pub varyings: Option<[[f32; VARYINGS]; 3]>,
 }
 
+/// Pixels per block of the vectorized span loop.
+const LANES: usize = 8;
+
+/// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN), branch-free.
+#[inline]
+#[allow(clippy::manual_clamp)]
+fn saturate(x: f32) -> f32 {
+    x.max(0.0).min(1.0)
+}
+
+/// Round-half-even of a value in [0, 2^24): below 2^23 adding and subtracting 2^23 in
+/// f32 rounds it; from 2^23 on every f32 is already an integer. Branch-free, so it
+/// vectorizes; equals `numeric::round_half_even` on that range.
+#[inline]
+fn round_half_even_below_2_24(x: f32) -> f32 {
+    const TWO_23: f32 = 8_388_608.0;
+    if x < TWO_23 {
+        (x + TWO_23) - TWO_23
+    } else {
+        x
+    }
+}
+
 /// How many extra values [`TriangleSetup`] can interpolate for a fragment shader.
 pub const VARYINGS: usize = 6;
 
 /// Computes a fragment's colour from its interpolated varyings (Phong shading).
-pub type Shader<'a> = &'a dyn Fn(&[f32; VARYINGS]) -> [f32; 4];
+pub type Shader<'a> = &'a (dyn Fn(&[f32; VARYINGS]) -> [f32; 4] + Sync);
 
 impl TriangleSetup {
     /// Sets up the triangle, or None when it is degenerate (zero area after snapping) or a
@@ -178,6 +201,11 @@ impl TriangleSetup {
     /// to right. Each row's covered span comes from solving the three edge inequalities
     /// exactly in integers, so coverage is the same as testing every pixel centre.
     fn scan(&self, clip: &ClipRect, mut pixel: impl FnMut(i64, i64)) {
+        self.spans(clip, |py, lo, hi| (lo..hi).for_each(|px| pixel(px, py)));
+    }
+
+    /// Calls `span(py, lo, hi)` for each row's covered pixels lo..hi inside `clip`.
+    fn spans(&self, clip: &ClipRect, mut span: impl FnMut(i64, i64, i64)) {
         let one = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
         let y_start = self.min.1.div_euclid(one) + i64::from(self.min.1.rem_euclid(one) != 0);
@@ -200,8 +228,8 @@ impl TriangleSetup {
                     _ => {}
                 }
             }
-            for px in lo..hi {
-                pixel(px, py);
+            if lo < hi {
+                span(py, lo, hi);
             }
         }
     }
@@ -225,30 +253,113 @@ impl TriangleSetup {
         color
     }
 
-    /// Rasterizes into `fb` through the fragment operations `ops`, inside `clip`. The
-    /// stencil and depth tests run before the colour is computed. With a `shader` (and
-    /// varyings set up), the shader's colour replaces the interpolated one.
+    /// Rasterizes into the band `fb` through the fragment operations `ops`, inside
+    /// `clip`. The stencil and depth tests run before the colour is computed. With a
+    /// `shader` (and varyings set up), the shader's colour replaces the interpolated one.
     pub fn rasterize(
         &self,
         clip: &ClipRect,
         shader: Option<Shader>,
         ops: &FragmentOps,
-        fb: &mut Framebuffer,
+        fb: &mut Target,
     ) {
+        let band = ClipRect {
+            y0: clip.y0.max(fb.y0 as i32),
+            y1: clip.y1.min((fb.y0 + fb.rows) as i32),
+            ..*clip
+        };
         let width = fb.width;
-        self.scan(clip, |px, py| {
-            let (cx, cy) = (
-                px as f32 + 0.5 - self.origin.0,
-                py as f32 + 0.5 - self.origin.1,
-            );
-            let index = py as usize * width + px as usize;
-            let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
-            if !ops.depth_stencil(fb, index, z) {
-                return;
+        let y0 = fb.y0 as i64;
+        // The common case runs in blocks of LANES pixels the compiler vectorizes:
+        // no stencil, no shader, no secondary colour. It computes exactly what the
+        // general per-pixel path computes.
+        let blocks = ops.stencil.is_none() && shader.is_none() && self.secondary.is_none();
+        self.spans(&band, |py, lo, hi| {
+            let cy = py as f32 + 0.5 - self.origin.1;
+            let row = (py - y0) as usize * width;
+            let mut px = lo;
+            if blocks {
+                while px + LANES as i64 <= hi {
+                    self.block(px, cy, row, ops, fb);
+                    px += LANES as i64;
+                }
             }
-            let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
-            ops.write_color(fb, index, &self.color_at(cx, cy, w, shader));
+            for px in px..hi {
+                let cx = px as f32 + 0.5 - self.origin.0;
+                let index = row + px as usize;
+                let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
+                if !ops.depth_stencil(fb, index, z) {
+                    continue;
+                }
+                let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
+                ops.write_color(fb, index, &self.color_at(cx, cy, w, shader));
+            }
         });
+    }
+
+    /// LANES pixels from `px` on one row: depth test and write, colour interpolation,
+    /// conversion and masked write, each step over all lanes at once.
+    #[inline]
+    fn block(&self, px: i64, cy: f32, row: usize, ops: &FragmentOps, fb: &mut Target) {
+        let cx0 = px as f32 + 0.5 - self.origin.0;
+        let cx: [f32; LANES] = std::array::from_fn(|l| cx0 + l as f32);
+        let plane = |p: &Plane| -> [f32; LANES] {
+            std::array::from_fn(|l| p.a0 + p.dadx * cx[l] + p.dady * cy)
+        };
+        let start = row + px as usize;
+        let mut pass = [true; LANES];
+        if let (Some(func), Some((values, bits))) = (ops.depth_test, fb.depth.as_mut()) {
+            let z = plane(&self.z);
+            let max = crate::framebuffer::max_depth_value(*bits) as f32;
+            let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
+                .try_into()
+                .expect("a block is LANES pixels");
+            for l in 0..LANES {
+                let q = if *bits >= 32 {
+                    quantize_fragment_depth(z[l], *bits)
+                } else {
+                    round_half_even_below_2_24(saturate(z[l]) * max) as u32
+                };
+                pass[l] = func.passes(q, stored[l]);
+                if pass[l] && ops.depth_write {
+                    stored[l] = q;
+                }
+            }
+        }
+        if !pass.contains(&true) {
+            return;
+        }
+        let color: [[f32; LANES]; 4] = match self.flat_color {
+            Some(c) => c.map(|c| [c; LANES]),
+            None => {
+                let inv_w = plane(&self.inv_w);
+                let w: [f32; LANES] = std::array::from_fn(|l| 1.0 / inv_w[l]);
+                self.color.map(|p| {
+                    let v = plane(&p);
+                    std::array::from_fn(|l| saturate(v[l] * w[l]))
+                })
+            }
+        };
+        let pixels = &mut fb.color[start..start + LANES];
+        for (l, pixel) in pixels.iter_mut().enumerate() {
+            if pass[l] {
+                let rgba = [color[0][l], color[1][l], color[2][l], color[3][l]];
+                for ((out, value), write) in pixel.iter_mut().zip(rgba).zip(ops.color_mask) {
+                    if write {
+                        *out = crate::fragment::to_unorm8(value);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The number of pixels of the triangle's bounding box inside `clip` (a cost
+    /// estimate: whether splitting it across threads pays).
+    pub fn area_estimate(&self, clip: &ClipRect) -> i64 {
+        let one = FIXED_ONE as i64;
+        let w = (self.max.0 / one).min(clip.x1 as i64) - (self.min.0 / one).max(clip.x0 as i64);
+        let h = (self.max.1 / one).min(clip.y1 as i64) - (self.min.1 / one).max(clip.y0 as i64);
+        w.max(0) * h.max(0)
     }
 
     /// The fragments the triangle produces inside `clip` (for tests and tools).

@@ -232,6 +232,8 @@ pub struct Context {
     pub attrib_stack: Vec<(GLbitfield, Box<State>, u32)>,
     /// Whether the viewport and scissor were initialised from the first drawable.
     sized: bool,
+    /// Rasterizer threads; starts at [`crate::raster::default_threads`].
+    pub threads: usize,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
     pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
 }
@@ -250,6 +252,7 @@ impl Context {
             attrib_stack: Vec::new(),
             sized: false,
             presenter: None,
+            threads: crate::raster::default_threads(),
         }
     }
 
@@ -618,6 +621,7 @@ impl Context {
             two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
             separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
             phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
+            threads: self.threads,
             point_size: s.point_size,
             line_width: s.line_width,
             ops: FragmentOps {

@@ -1,0 +1,92 @@
+//! The rasterizer splits big triangles across threads by rows; the image must be
+//! bit-identical for every thread count (smooth colour, depth, stencil, Phong).
+
+use softgl::abi::*;
+use softgl::enums::*;
+use softgl::winsys::{self, osmesa::ContextAttribs};
+
+const W: i32 = 333;
+const H: i32 = 251;
+
+fn render(threads: usize) -> Vec<u8> {
+    let context = ContextAttribs {
+        depth_bits: 24,
+        stencil_bits: 8,
+        ..Default::default()
+    }
+    .create()
+    .expect("context");
+    let mut buffer = vec![0u8; (W * H * 4) as usize];
+    assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H));
+    winsys::set_current(Some(context.context.clone()));
+    winsys::with_current(|c| c.threads = threads);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_INCR, GL_INCR);
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    // Overlapping full-window triangles at several depths, smooth colours.
+    for i in 0..6 {
+        let z = -2.0 - i as f32 * 1.7;
+        glBegin(GL_TRIANGLES);
+        glColor3f(1.0, 0.1 * i as f32, 0.0);
+        glVertex3f(-9.0, -7.0, z);
+        glColor3f(0.0, 1.0, 0.2 * i as f32);
+        glVertex3f(9.0, -6.0, z - 3.0);
+        glColor3f(0.3, 0.0, 1.0);
+        glVertex3f(0.5, 8.0, z + 1.0);
+        glEnd();
+    }
+    // A Phong-lit quad across the window.
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glShadeModel(GL_PHONG_WIN);
+    glMaterialf(GL_FRONT, GL_SHININESS, 40.0);
+    // SAFETY: 4 floats.
+    unsafe { glMaterialfv(GL_FRONT, GL_SPECULAR, [1.0f32; 4].as_ptr()) };
+    glBegin(GL_QUADS);
+    glNormal3f(0.0, 0.0, 1.0);
+    for (x, y) in [(-3.0, -2.0), (3.0, -2.0), (3.0, 2.0), (-3.0, 2.0)] {
+        glVertex3f(x, y, -1.5);
+    }
+    glEnd();
+    let mut pixels = vec![0u8; (W * H * 5) as usize];
+    let (color, stencil) = pixels.split_at_mut((W * H * 4) as usize);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    // SAFETY: the buffers hold W×H RGBA bytes and W×H stencil bytes.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            W,
+            H,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            color.as_mut_ptr().cast(),
+        );
+        glReadPixels(
+            0,
+            0,
+            W,
+            H,
+            GL_STENCIL_INDEX,
+            GL_UNSIGNED_BYTE,
+            stencil.as_mut_ptr().cast(),
+        );
+    }
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    winsys::set_current(None);
+    pixels
+}
+
+#[test]
+fn images_are_identical_for_every_thread_count() {
+    let one = render(1);
+    assert!(one.iter().any(|&b| b != 0), "something was drawn");
+    for threads in [2, 3, 8] {
+        assert!(render(threads) == one, "{threads} threads differ from 1");
+    }
+}
