@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 118 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 115 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -884,6 +884,12 @@ GLAPI void APIENTRY glPushAttrib(GLbitfield mask);
 GLAPI void APIENTRY glPopAttrib(void);
 GLAPI void APIENTRY glDrawBuffer(GLenum mode);
 GLAPI void APIENTRY glReadBuffer(GLenum mode);
+GLAPI void APIENTRY glAlphaFunc(GLenum func, GLclampf ref_);
+GLAPI void APIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor);
+GLAPI void APIENTRY glBlendFuncSeparate(GLenum sfactor_rgb, GLenum dfactor_rgb, GLenum sfactor_alpha, GLenum dfactor_alpha);
+GLAPI void APIENTRY glBlendEquation(GLenum mode);
+GLAPI void APIENTRY glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+GLAPI void APIENTRY glLogicOp(GLenum opcode);
 GLAPI void APIENTRY glCullFace(GLenum mode);
 GLAPI void APIENTRY glFrontFace(GLenum mode);
 GLAPI void APIENTRY glShadeModel(GLenum mode);

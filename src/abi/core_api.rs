@@ -282,6 +282,47 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 }
 
 #[no_mangle]
+pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
+    gl_cmd("glAlphaFunc", move |c| c.alpha_func(func, ref_))
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    gl_cmd("glBlendFunc", move |c| {
+        c.blend_func(sfactor, dfactor, sfactor, dfactor)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendFuncSeparate(
+    sfactor_rgb: GLenum,
+    dfactor_rgb: GLenum,
+    sfactor_alpha: GLenum,
+    dfactor_alpha: GLenum,
+) {
+    gl_cmd("glBlendFuncSeparate", move |c| {
+        c.blend_func(sfactor_rgb, dfactor_rgb, sfactor_alpha, dfactor_alpha)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    gl_cmd("glBlendEquation", move |c| c.blend_equation(mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    gl_cmd("glBlendColor", move |c| {
+        c.blend_color([red, green, blue, alpha])
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glLogicOp(opcode: GLenum) {
+    gl_cmd("glLogicOp", move |c| c.logic_op(opcode))
+}
+
+#[no_mangle]
 pub extern "C" fn glCullFace(mode: GLenum) {
     gl_cmd("glCullFace", move |c| c.cull_face(mode))
 }

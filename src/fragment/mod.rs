@@ -2,6 +2,8 @@
 //! rectangle): depth test, then the masked colour and depth writes. The state they need
 //! is snapshot once per draw into [`FragmentOps`] so the per-pixel path does no lookups.
 
+pub mod blend;
+
 use crate::enums::*;
 use crate::framebuffer::{Framebuffer, Target};
 use crate::raster::Fragment;
@@ -172,6 +174,12 @@ pub struct FragmentOps {
     pub depth_test: Option<CompareFunc>,
     pub depth_write: bool,
     pub color_mask: [bool; 4],
+    /// GL_ALPHA_TEST's function and reference, when enabled.
+    pub alpha_test: Option<(CompareFunc, f32)>,
+    /// GL_BLEND's state, when enabled (and no logic op replaces it).
+    pub blend: Option<blend::Blend>,
+    /// GL_COLOR_LOGIC_OP's operation, when enabled.
+    pub logic_op: Option<GLenum>,
 }
 
 impl FragmentOps {
@@ -179,6 +187,9 @@ impl FragmentOps {
     /// fragment lies inside the framebuffer (the rasterizer clips to it).
     #[inline]
     pub fn process(&self, fb: &mut Framebuffer, f: &Fragment) {
+        if !self.alpha_passes(&f.color) {
+            return;
+        }
         let mut target = fb.target();
         let index = target.index(f.x as usize, f.y as usize);
         if self.depth_stencil(&mut target, index, f.z) {
@@ -219,17 +230,40 @@ impl FragmentOps {
         true
     }
 
-    /// Writes a surviving fragment's colour under the colour mask.
+    /// Whether every per-fragment colour operation is off (no alpha test, blend or
+    /// logic op): then the depth test can run before the colour is computed.
+    #[inline]
+    pub fn plain_color(&self) -> bool {
+        self.alpha_test.is_none() && self.blend.is_none() && self.logic_op.is_none()
+    }
+
+    /// The alpha test (passes when disabled).
+    #[inline]
+    pub fn alpha_passes(&self, color: &[f32; 4]) -> bool {
+        self.alpha_test
+            .is_none_or(|(func, reference)| func.passes(color[3].clamp(0.0, 1.0), reference))
+    }
+
+    /// Writes a surviving fragment's colour: logic op or blending with the stored
+    /// colour, then the colour mask.
     #[inline]
     pub fn write_color(&self, fb: &mut Target, index: usize, color: &[f32; 4]) {
         let pixel = &mut fb.color[index];
+        let value = match (self.logic_op, &self.blend) {
+            (Some(op), _) => {
+                let src = color.map(to_unorm8);
+                std::array::from_fn(|i| blend::logic_op(op, src[i], pixel[i]))
+            }
+            (None, Some(b)) => b.apply(color, *pixel).map(to_unorm8),
+            (None, None) => color.map(to_unorm8),
+        };
         if self.color_mask == [true; 4] {
-            *pixel = color.map(to_unorm8);
+            *pixel = value;
             return;
         }
-        for ((out, &value), &write) in pixel.iter_mut().zip(color).zip(&self.color_mask) {
+        for ((out, v), &write) in pixel.iter_mut().zip(value).zip(&self.color_mask) {
             if write {
-                *out = to_unorm8(value);
+                *out = v;
             }
         }
     }
@@ -258,6 +292,9 @@ mod tests {
             depth_test: Some(CompareFunc::Less),
             depth_write: true,
             color_mask: [true, false, true, true],
+            alpha_test: None,
+            blend: None,
+            logic_op: None,
         };
         let far = Fragment {
             x: 0,
@@ -294,6 +331,9 @@ mod stencil_tests {
             depth_test: None,
             depth_write: true,
             color_mask: [true; 4],
+            alpha_test: None,
+            blend: None,
+            logic_op: None,
         };
         let f = Fragment {
             x: 0,

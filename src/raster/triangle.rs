@@ -273,7 +273,11 @@ impl TriangleSetup {
         // The common case runs in blocks of LANES pixels the compiler vectorizes:
         // no stencil, no shader, no secondary colour. It computes exactly what the
         // general per-pixel path computes.
-        let blocks = ops.stencil.is_none() && shader.is_none() && self.secondary.is_none();
+        let blocks = ops.stencil.is_none()
+            && ops.plain_color()
+            && shader.is_none()
+            && self.secondary.is_none();
+        let color_first = !ops.plain_color();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
             let row = (py - y0) as usize * width;
@@ -288,11 +292,19 @@ impl TriangleSetup {
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let index = row + px as usize;
                 let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
-                if !ops.depth_stencil(fb, index, z) {
-                    continue;
+                let color = |this: &Self| {
+                    let w = 1.0 / (this.inv_w.a0 + this.inv_w.dadx * cx + this.inv_w.dady * cy);
+                    this.color_at(cx, cy, w, shader)
+                };
+                if color_first {
+                    // The alpha test needs the colour before the depth test.
+                    let c = color(self);
+                    if ops.alpha_passes(&c) && ops.depth_stencil(fb, index, z) {
+                        ops.write_color(fb, index, &c);
+                    }
+                } else if ops.depth_stencil(fb, index, z) {
+                    ops.write_color(fb, index, &color(self));
                 }
-                let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
-                ops.write_color(fb, index, &self.color_at(cx, cy, w, shader));
             }
         });
     }

@@ -131,6 +131,8 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     if on(GL_COLOR_BUFFER_BIT) {
         state.clear_color = saved.clear_color;
         state.color_mask = saved.color_mask;
+        state.color_ops = saved.color_ops;
+        state.draw_buffer = saved.draw_buffer;
     }
     if on(GL_HINT_BIT) {
         state.hints = saved.hints;

@@ -145,6 +145,8 @@ pub struct State {
     pub unpack: PixelStore,
     /// Raster position and pixel zoom (glRasterPos, glWindowPos, glPixelZoom).
     pub raster: raster_pos::RasterState,
+    /// glAlphaFunc, glBlend*, glLogicOp.
+    pub color_ops: crate::fragment::blend::ColorState,
     /// glDrawBuffer / glReadBuffer.
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
@@ -192,6 +194,7 @@ impl State {
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             raster: raster_pos::RasterState::default(),
+            color_ops: Default::default(),
             draw_buffer: buffer,
             read_buffer: buffer,
         }
@@ -446,6 +449,65 @@ impl Context {
         Ok(())
     }
 
+    pub fn alpha_func(&mut self, func: GLenum, reference: f32) -> GlResult {
+        self.outside_begin_end()?;
+        let c = &mut self.state.color_ops;
+        c.alpha_func = CompareFunc::from_gl(func)
+            .ok_or_else(|| invalid_enum(format!("alpha func 0x{func:04X}")))?;
+        c.alpha_ref = reference.clamp(0.0, 1.0);
+        Ok(())
+    }
+
+    /// glBlendFuncSeparate (glBlendFunc passes its pair twice).
+    pub fn blend_func(
+        &mut self,
+        src_rgb: GLenum,
+        dst_rgb: GLenum,
+        src_a: GLenum,
+        dst_a: GLenum,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        use crate::fragment::blend::is_blend_factor;
+        for (factor, dst) in [
+            (src_rgb, false),
+            (dst_rgb, true),
+            (src_a, false),
+            (dst_a, true),
+        ] {
+            if !is_blend_factor(factor, dst) {
+                return bad_enum("blend factor", factor);
+            }
+        }
+        let b = &mut self.state.color_ops.blend;
+        (b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha) = (src_rgb, dst_rgb, src_a, dst_a);
+        Ok(())
+    }
+
+    pub fn blend_equation(&mut self, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        if !crate::fragment::blend::is_blend_equation(mode) {
+            return bad_enum("blend equation", mode);
+        }
+        let b = &mut self.state.color_ops.blend;
+        (b.equation_rgb, b.equation_alpha) = (mode, mode);
+        Ok(())
+    }
+
+    pub fn blend_color(&mut self, color: [f32; 4]) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.color_ops.blend.constant = color.map(|c| c.clamp(0.0, 1.0));
+        Ok(())
+    }
+
+    pub fn logic_op(&mut self, op: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        if !crate::fragment::blend::is_logic_op(op) {
+            return bad_enum("logic op", op);
+        }
+        self.state.color_ops.logic_op = op;
+        Ok(())
+    }
+
     pub fn cull_face(&mut self, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
         match mode {
@@ -635,6 +697,12 @@ impl Context {
                 } else {
                     s.color_mask
                 },
+                alpha_test: s
+                    .caps
+                    .on(GL_ALPHA_TEST)
+                    .then_some((s.color_ops.alpha_func, s.color_ops.alpha_ref)),
+                blend: s.caps.on(GL_BLEND).then_some(s.color_ops.blend),
+                logic_op: s.caps.on(GL_COLOR_LOGIC_OP).then_some(s.color_ops.logic_op),
             },
         }
     }
