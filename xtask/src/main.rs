@@ -7,7 +7,10 @@
 //!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
 //! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
+//! - `bench [--quick] [scene...]`: `build`, then times `bench/*.c` on softgl, Mesa llvmpipe
+//!   and softpipe side by side (ms/frame, peak RSS, image check) and prints one table.
 
+mod bench;
 mod demo;
 mod enums;
 mod headers;
@@ -26,8 +29,11 @@ fn main() {
             .and_then(|lib| demo::run(&root, &lib, args.get(1).map(String::as_str)))
             .map(|_| ()),
         Some("test") => build(&root).and_then(|lib| test(&root, &lib, &args[1..])),
+        Some("bench") => bench::run(&root, &args[1..], build),
         _ => Err(
-            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args]".to_string(),
+            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] \
+             | bench [--quick] [scene...]"
+                .to_string(),
         ),
     };
     if let Err(message) = result {
