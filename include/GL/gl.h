@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 115 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 114 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -884,6 +884,8 @@ GLAPI void APIENTRY glPushAttrib(GLbitfield mask);
 GLAPI void APIENTRY glPopAttrib(void);
 GLAPI void APIENTRY glDrawBuffer(GLenum mode);
 GLAPI void APIENTRY glReadBuffer(GLenum mode);
+GLAPI void APIENTRY glPolygonMode(GLenum face, GLenum mode);
+GLAPI void APIENTRY glPolygonOffset(GLfloat factor, GLfloat units);
 GLAPI void APIENTRY glAlphaFunc(GLenum func, GLclampf ref_);
 GLAPI void APIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor);
 GLAPI void APIENTRY glBlendFuncSeparate(GLenum sfactor_rgb, GLenum dfactor_rgb, GLenum sfactor_alpha, GLenum dfactor_alpha);

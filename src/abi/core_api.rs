@@ -282,6 +282,16 @@ pub extern "C" fn glReadBuffer(mode: GLenum) {
 }
 
 #[no_mangle]
+pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
+    gl_cmd("glPolygonMode", move |c| c.polygon_mode(face, mode))
+}
+
+#[no_mangle]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    gl_cmd("glPolygonOffset", move |c| c.polygon_offset(factor, units))
+}
+
+#[no_mangle]
 pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
     gl_cmd("glAlphaFunc", move |c| c.alpha_func(func, ref_))
 }

@@ -18,6 +18,8 @@ pub struct ClipVertex {
     pub varyings: [f32; VARYINGS],
     /// The vertex's material (an index into its batch's materials; not interpolated).
     pub material: u32,
+    /// glEdgeFlag: whether the polygon edge starting here is a boundary edge.
+    pub edge: bool,
 }
 
 impl ClipVertex {
@@ -29,6 +31,7 @@ impl ClipVertex {
             secondary: [[0.0; 4]; 2],
             varyings: [0.0; VARYINGS],
             material: 0,
+            edge: true,
         }
     }
 
@@ -44,6 +47,7 @@ impl ClipVertex {
                 self.varyings[i] + (other.varyings[i] - self.varyings[i]) * t
             }),
             material: self.material,
+            edge: self.edge,
         }
     }
 

@@ -91,10 +91,10 @@ impl ViewportTransform {
 
     /// [`Self::project`] of the front face with the secondary colour summed in (points and
     /// lines; only triangles add it per fragment).
-    fn project_summed(&self, v: &ClipVertex) -> RasterVertex {
-        let mut r = self.project(v, 0);
+    fn project_summed(&self, v: &ClipVertex, face: usize) -> RasterVertex {
+        let mut r = self.project(v, face);
         for c in 0..3 {
-            r.color[c] = (r.color[c] + v.secondary[0][c]).min(1.0);
+            r.color[c] = (r.color[c] + v.secondary[face][c]).min(1.0);
         }
         r
     }
@@ -119,6 +119,12 @@ pub struct DrawState {
     pub phong: bool,
     /// Rasterizer threads (SOFTGL_THREADS, default: the machine's cores).
     pub threads: usize,
+    /// glPolygonMode of front and back faces.
+    pub polygon_mode: [PolygonMode; 2],
+    /// glPolygonOffset (factor, units) when GL_POLYGON_OFFSET_FILL is on.
+    pub polygon_offset: Option<(f32, f32)>,
+    /// The smallest depth step of the depth buffer, the unit of polygon offset.
+    pub depth_resolution: f32,
     pub point_size: f32,
     pub line_width: f32,
     pub ops: FragmentOps,
@@ -195,6 +201,7 @@ pub fn draw(
             &vertices[a],
             &vertices[b],
             &vertices[provoking],
+            0,
             state,
             &mut emit,
         )
@@ -203,7 +210,7 @@ pub fn draw(
         Mode::Points => {
             for v in vertices {
                 if v.outcode() == 0 {
-                    let p = state.viewport.project_summed(v);
+                    let p = state.viewport.project_summed(v, 0);
                     let clip = &state.clip_rect;
                     rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut |f| {
                         state.ops.process(fb, f)
@@ -221,11 +228,18 @@ pub fn draw(
         Mode::LineStrip | Mode::LineLoop => {}
         _ => {
             let batch = Batch::new(vertices, &state.viewport);
-            let mut triangle = |a: usize, b: usize, c: usize, provoking: usize| {
+            // Which edges of each triangle are edges of the original polygon (bit k:
+            // vertex k to k+1), for GL_LINE / GL_POINT polygon modes; edge flags
+            // apply to independent triangles, quads and polygons only.
+            let flags = matches!(mode, Mode::Triangles | Mode::Quads | Mode::Polygon);
+            let mut triangle = |a: usize, b: usize, c: usize, provoking: usize, mask: u8| {
+                let edges = Edges { mask, flags };
+                let v = [a, b, c];
                 draw_triangle(
                     &batch,
-                    [a, b, c],
+                    v,
                     provoking,
+                    edges,
                     state,
                     lighting,
                     &mut scratch,
@@ -234,35 +248,106 @@ pub fn draw(
             };
             match mode {
                 Mode::Triangles => (0..n / 3).for_each(|i| {
-                    triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2);
+                    triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111);
                 }),
                 Mode::TriangleStrip => (0..n.saturating_sub(2)).for_each(|i| {
                     if i % 2 == 0 {
-                        triangle(i, i + 1, i + 2, i + 2)
+                        triangle(i, i + 1, i + 2, i + 2, 0b111)
                     } else {
-                        triangle(i + 1, i, i + 2, i + 2)
+                        triangle(i + 1, i, i + 2, i + 2, 0b111)
                     }
                 }),
                 Mode::TriangleFan => {
-                    (0..n.saturating_sub(2)).for_each(|i| triangle(0, i + 1, i + 2, i + 2))
+                    (0..n.saturating_sub(2)).for_each(|i| triangle(0, i + 1, i + 2, i + 2, 0b111))
                 }
                 Mode::Quads => (0..n / 4).for_each(|i| {
                     let q = 4 * i;
-                    triangle(q, q + 1, q + 2, q + 3);
-                    triangle(q, q + 2, q + 3, q + 3);
+                    triangle(q, q + 1, q + 2, q + 3, 0b011);
+                    triangle(q, q + 2, q + 3, q + 3, 0b110);
                 }),
                 Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
                     let q = 2 * i;
-                    triangle(q + 2, q, q + 3, q + 3);
-                    triangle(q, q + 1, q + 3, q + 3);
+                    triangle(q + 2, q, q + 3, q + 3, 0b101);
+                    triangle(q, q + 1, q + 3, q + 3, 0b011);
                 }),
-                Mode::Polygon => {
-                    (0..n.saturating_sub(2)).for_each(|i| triangle(i + 1, i + 2, 0, 0))
-                }
+                Mode::Polygon => (0..n.saturating_sub(2)).for_each(|i| {
+                    let last = u8::from(i + 2 == n - 1) << 1;
+                    let first = u8::from(i == 0) << 2;
+                    triangle(i + 1, i + 2, 0, 0, 0b001 | last | first)
+                }),
                 _ => unreachable!("point and line modes are handled above"),
             }
         }
     }
+}
+
+/// glPolygonMode for one face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PolygonMode {
+    Point,
+    Line,
+    Fill,
+}
+
+/// A triangle's polygon edges: `mask` bit k marks edge k→k+1 as an edge of the original
+/// polygon (not a diagonal of its decomposition); with `flags`, the starting vertex's
+/// edge flag must also be set for the edge to be drawn.
+#[derive(Clone, Copy, Debug)]
+struct Edges {
+    mask: u8,
+    flags: bool,
+}
+
+/// GL_LINE / GL_POINT polygon modes: the triangle's polygon edges as segments, or its
+/// polygon vertices as points, with the colours of the face it shows. Facing comes from
+/// the clip-space orientation, culling applies first. Returns false when the face shown
+/// is filled (the caller rasterizes it).
+fn draw_unfilled(
+    v: [&ClipVertex; 3],
+    provoking: &ClipVertex,
+    edges: Edges,
+    state: &DrawState,
+    fb: &mut Framebuffer,
+) -> bool {
+    // det[x y w] of the clip-space vertices: the window-space orientation when all w > 0.
+    let [a, b, c] = v.map(|v| [v.pos[0] as f64, v.pos[1] as f64, v.pos[3] as f64]);
+    let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    if det == 0.0 || !det.is_finite() {
+        return true;
+    }
+    let front = (det > 0.0) == state.front_face_ccw;
+    let culled = match state.cull {
+        Some(CullFace::Front) => front,
+        Some(CullFace::Back) => !front,
+        Some(CullFace::FrontAndBack) => true,
+        None => false,
+    };
+    if culled {
+        return true;
+    }
+    let mode = state.polygon_mode[usize::from(!front)];
+    if mode == PolygonMode::Fill {
+        return false;
+    }
+    let face = usize::from(state.two_sided && !front);
+    let mut emit = |f: &Fragment| state.ops.process(fb, f);
+    for k in 0..3 {
+        let drawn = edges.mask & (1 << k) != 0 && (!edges.flags || v[k].edge);
+        if !drawn {
+            continue;
+        }
+        if mode == PolygonMode::Line {
+            draw_segment(v[k], v[(k + 1) % 3], provoking, face, state, &mut emit);
+        } else if v[k].outcode() == 0 {
+            let p = state
+                .viewport
+                .project_summed(&shaded(v[k], provoking, state.flat), face);
+            let clip = &state.clip_rect;
+            rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut emit);
+        }
+    }
+    true
 }
 
 /// Triangles with more pixels than this are split across the worker threads by rows.
@@ -305,10 +390,12 @@ fn shaded(v: &ClipVertex, provoking: &ClipVertex, flat: bool) -> ClipVertex {
     }
 }
 
+/// Draws segment a→b (clipped) with the colours of `face`.
 fn draw_segment(
     a: &ClipVertex,
     b: &ClipVertex,
     provoking: &ClipVertex,
+    face: usize,
     state: &DrawState,
     emit: &mut dyn FnMut(&Fragment),
 ) {
@@ -318,8 +405,8 @@ fn draw_segment(
     );
     if let Some((a, b)) = clip_line(&a, &b) {
         let (pa, pb) = (
-            state.viewport.project_summed(&a),
-            state.viewport.project_summed(&b),
+            state.viewport.project_summed(&a, face),
+            state.viewport.project_summed(&b, face),
         );
         let clip = &state.clip_rect;
         rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit);
@@ -329,10 +416,12 @@ fn draw_segment(
 /// Draws one triangle of the batch: vertices `v` (indices into `batch`), the provoking
 /// vertex for flat shading. Triangles wholly inside the view volume skip clipping and use
 /// the batch's cached window positions.
+#[allow(clippy::too_many_arguments)]
 fn draw_triangle(
     batch: &Batch,
     v: [usize; 3],
     provoking: usize,
+    edges: Edges,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
     scratch: &mut Scratch,
@@ -346,6 +435,12 @@ fn draw_triangle(
         return;
     }
     let provoking = &batch.vertices[provoking];
+    if state.polygon_mode != [PolygonMode::Fill; 2] {
+        let corners = v.map(|i| &batch.vertices[i]);
+        if draw_unfilled(corners, provoking, edges, state, fb) {
+            return;
+        }
+    }
     let flat = state.flat.then_some(provoking);
     if codes[0] | codes[1] | codes[2] == 0 {
         let polygon = v.map(|i| &batch.vertices[i]);
@@ -412,10 +507,14 @@ fn rasterize_fan(
             secondary,
             varyings: lighting.map(|_| fan.map(|k| polygon[k].varyings)),
         };
-        let Some(setup) = TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)
+        let Some(mut setup) =
+            TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)
         else {
             continue;
         };
+        if let Some((factor, units)) = state.polygon_offset {
+            setup.offset_depth(factor, units, state.depth_resolution);
+        }
         let material = provoking.material;
         let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));
         let shader = shader.as_ref().map(|s| s as Shader);

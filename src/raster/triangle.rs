@@ -191,6 +191,13 @@ impl TriangleSetup {
         })
     }
 
+    /// glPolygonOffset: moves the depth plane by factor·max(|dz/dx|, |dz/dy|) plus
+    /// `units` times the depth buffer's resolution (`mrd`, 1/(2^bits − 1)).
+    pub fn offset_depth(&mut self, factor: f32, units: f32, mrd: f32) {
+        let slope = self.z.dadx.abs().max(self.z.dady.abs());
+        self.z.a0 += factor * slope + units * mrd;
+    }
+
     /// Whether the vertices run counter-clockwise in window coordinates (y up).
     pub fn is_counter_clockwise(&self) -> bool {
         self.counter_clockwise

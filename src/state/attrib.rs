@@ -103,6 +103,8 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     if on(GL_POLYGON_BIT) {
         state.cull_face = saved.cull_face;
         state.front_face = saved.front_face;
+        state.polygon_mode = saved.polygon_mode;
+        state.polygon_offset = saved.polygon_offset;
     }
     if on(GL_LIGHTING_BIT) {
         state.shade_model = saved.shade_model;

@@ -17,7 +17,7 @@ use crate::enums::*;
 use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
 use crate::framebuffer::Framebuffer;
 use crate::pixels::PixelStore;
-use crate::primitive::{CullFace, DrawState, ViewportTransform};
+use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
 use crate::raster::ClipRect;
 use crate::types::*;
 use crate::vertex::lighting::{Light, LightModel, Material, MAX_LIGHTS};
@@ -145,6 +145,10 @@ pub struct State {
     pub unpack: PixelStore,
     /// Raster position and pixel zoom (glRasterPos, glWindowPos, glPixelZoom).
     pub raster: raster_pos::RasterState,
+    /// glPolygonMode of front and back faces.
+    pub polygon_mode: [GLenum; 2],
+    /// glPolygonOffset's factor and units.
+    pub polygon_offset: (f32, f32),
     /// glAlphaFunc, glBlend*, glLogicOp.
     pub color_ops: crate::fragment::blend::ColorState,
     /// glDrawBuffer / glReadBuffer.
@@ -195,6 +199,8 @@ impl State {
             unpack: PixelStore::default(),
             raster: raster_pos::RasterState::default(),
             color_ops: Default::default(),
+            polygon_mode: [GL_FILL; 2],
+            polygon_offset: (0.0, 0.0),
             draw_buffer: buffer,
             read_buffer: buffer,
         }
@@ -449,6 +455,29 @@ impl Context {
         Ok(())
     }
 
+    pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        let faces: &[usize] = match face {
+            GL_FRONT => &[0],
+            GL_BACK => &[1],
+            GL_FRONT_AND_BACK => &[0, 1],
+            _ => return bad_enum("face", face),
+        };
+        if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
+            return bad_enum("polygon mode", mode);
+        }
+        for &f in faces {
+            self.state.polygon_mode[f] = mode;
+        }
+        Ok(())
+    }
+
+    pub fn polygon_offset(&mut self, factor: f32, units: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.polygon_offset = (factor, units);
+        Ok(())
+    }
+
     pub fn alpha_func(&mut self, func: GLenum, reference: f32) -> GlResult {
         self.outside_begin_end()?;
         let c = &mut self.state.color_ops;
@@ -684,6 +713,17 @@ impl Context {
             separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
             phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
             threads: self.threads,
+            polygon_mode: s.polygon_mode.map(|m| match m {
+                GL_POINT => PolygonMode::Point,
+                GL_LINE => PolygonMode::Line,
+                _ => PolygonMode::Fill,
+            }),
+            polygon_offset: s
+                .caps
+                .on(GL_POLYGON_OFFSET_FILL)
+                .then_some(s.polygon_offset),
+            depth_resolution: 1.0
+                / crate::framebuffer::max_depth_value(fb.depth_bits().clamp(16, 24)) as f32,
             point_size: s.point_size,
             line_width: s.line_width,
             ops: FragmentOps {

@@ -116,7 +116,10 @@ impl Context {
         if !s.caps.on(GL_LIGHTING) {
             immediate.clip.extend(immediate.vertices.iter().map(|v| {
                 let color = v.color.map(|c| c.clamp(0.0, 1.0));
-                ClipVertex::unlit((mvp * Vec4::from_array(v.position)).to_array(), color)
+                ClipVertex {
+                    edge: v.edge_flag,
+                    ..ClipVertex::unlit((mvp * Vec4::from_array(v.position)).to_array(), color)
+                }
             }));
             return None;
         }
@@ -150,6 +153,7 @@ impl Context {
                 secondary: [front.secondary, back.secondary],
                 varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
                 material: v.material,
+                edge: v.edge_flag,
             }
         }));
         Some(setup)
