@@ -376,6 +376,7 @@ pub fn swap(dpy: *mut Display, draw: c_ulong) -> bool {
         surface.swapping.store(true, Ordering::SeqCst);
         ctx.present();
         surface.swapping.store(false, Ordering::SeqCst);
+        softgl::framebuffer::dump::dump_frame(&ctx.framebuffer);
         follow_size(ctx, &surface);
     })
     .is_some()
