@@ -2,7 +2,7 @@
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
 use super::{snap, ClipRect, Fragment, RasterVertex, FIXED_ONE};
-use crate::fragment::FragmentOps;
+use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
@@ -89,11 +89,33 @@ pub struct Extras {
 /// Pixels per block of the vectorized span loop.
 const LANES: usize = 8;
 
-/// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN), branch-free.
+/// The depth comparison of each lane, with the comparison chosen once per block.
 #[inline]
-#[allow(clippy::manual_clamp)]
+fn compare_lanes(func: CompareFunc, q: &[u32; LANES], stored: &[u32; LANES]) -> [bool; LANES] {
+    let lanes =
+        |f: fn(u32, u32) -> bool| -> [bool; LANES] { std::array::from_fn(|l| f(q[l], stored[l])) };
+    match func {
+        CompareFunc::Never => [false; LANES],
+        CompareFunc::Less => lanes(|a, b| a < b),
+        CompareFunc::Equal => lanes(|a, b| a == b),
+        CompareFunc::LessOrEqual => lanes(|a, b| a <= b),
+        CompareFunc::Greater => lanes(|a, b| a > b),
+        CompareFunc::NotEqual => lanes(|a, b| a != b),
+        CompareFunc::GreaterOrEqual => lanes(|a, b| a >= b),
+        CompareFunc::Always => [true; LANES],
+    }
+}
+
+/// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
+/// selects (not `max`/`min`, whose NaN rules the compiler will not vectorize).
+#[inline]
 fn saturate(x: f32) -> f32 {
-    x.max(0.0).min(1.0)
+    let below_one = if x < 1.0 { x } else { 1.0 };
+    if x > 0.0 {
+        below_one
+    } else {
+        0.0
+    }
 }
 
 /// Round-half-even of a value in [0, 2^24): below 2^23 adding and subtracting 2^23 in
@@ -317,7 +339,8 @@ impl TriangleSetup {
     }
 
     /// LANES pixels from `px` on one row: depth test and write, colour interpolation,
-    /// conversion and masked write, each step over all lanes at once.
+    /// conversion and masked write, each step a branch-free loop over all lanes so the
+    /// compiler turns it into SIMD. Computes exactly what the per-pixel path computes.
     #[inline]
     fn block(&self, px: i64, cy: f32, row: usize, ops: &FragmentOps, fb: &mut Target) {
         let cx0 = px as f32 + 0.5 - self.origin.0;
@@ -328,20 +351,21 @@ impl TriangleSetup {
         let start = row + px as usize;
         let mut pass = [true; LANES];
         if let (Some(func), Some((values, bits))) = (ops.depth_test, fb.depth.as_mut()) {
-            let z = plane(&self.z);
-            let max = crate::framebuffer::max_depth_value(*bits) as f32;
             let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
                 .try_into()
                 .expect("a block is LANES pixels");
-            for l in 0..LANES {
-                let q = if *bits >= 32 {
-                    quantize_fragment_depth(z[l], *bits)
-                } else {
-                    round_half_even_below_2_24(saturate(z[l]) * max) as u32
-                };
-                pass[l] = func.passes(q, stored[l]);
-                if pass[l] && ops.depth_write {
-                    stored[l] = q;
+            let z = plane(&self.z);
+            let q: [u32; LANES] = if *bits >= 32 {
+                z.map(|z| quantize_fragment_depth(z, *bits))
+            } else {
+                let max = crate::framebuffer::max_depth_value(*bits) as f32;
+                // Below 2^24 the i32 conversion (which SIMD has) is exact.
+                z.map(|z| round_half_even_below_2_24(saturate(z) * max) as i32 as u32)
+            };
+            pass = compare_lanes(func, &q, stored);
+            if ops.depth_write {
+                for l in 0..LANES {
+                    stored[l] = if pass[l] { q[l] } else { stored[l] };
                 }
             }
         }
@@ -359,16 +383,18 @@ impl TriangleSetup {
                 })
             }
         };
+        // to_unorm8 of saturated values is exactly the low byte of c·255/256 + 2^15.
+        let byte = |c: f32| (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF;
+        let keep = u32::from_le_bytes(ops.color_mask.map(|m| if m { 0 } else { 0xFF }));
         let pixels = &mut fb.color[start..start + LANES];
         for (l, pixel) in pixels.iter_mut().enumerate() {
-            if pass[l] {
-                let rgba = [color[0][l], color[1][l], color[2][l], color[3][l]];
-                for ((out, value), write) in pixel.iter_mut().zip(rgba).zip(ops.color_mask) {
-                    if write {
-                        *out = crate::fragment::to_unorm8(value);
-                    }
-                }
-            }
+            let new = byte(color[0][l])
+                | byte(color[1][l]) << 8
+                | byte(color[2][l]) << 16
+                | byte(color[3][l]) << 24;
+            let old = u32::from_le_bytes(*pixel);
+            let merged = (new & !keep) | (old & keep);
+            *pixel = (if pass[l] { merged } else { old }).to_le_bytes();
         }
     }
 
