@@ -24,15 +24,15 @@
 //! `SOFTGL_LIB_DIR` names softgl's library folder (default `target/softgl/lib`, made by
 //! `cargo xtask build`).
 
-use image::{Rgba, RgbaImage};
+mod support;
+
+use image::RgbaImage;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::thread;
 use std::time::{Duration, Instant};
 
-const CHANNEL_TOLERANCE: u8 = 1;
-const MAX_OFF_FRACTION: f64 = 0.005;
 const RUN_TIMEOUT: Duration = Duration::from_secs(60);
 
 struct Paths {
@@ -46,11 +46,8 @@ impl Paths {
     fn new() -> Paths {
         let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-        let target = tmp
-            .parent()
-            .map_or_else(|| manifest.join("target"), Path::to_path_buf);
-        let lib_dir = std::env::var_os("SOFTGL_LIB_DIR")
-            .map_or_else(|| manifest.join("target/softgl/lib"), PathBuf::from);
+        let target = support::target_dir();
+        let lib_dir = support::lib_dir();
         Paths {
             work: tmp.join("glx"),
             failures: target.join("glx_test_failures"),
@@ -220,31 +217,6 @@ fn run(exe: &Path, args: &[&Path], display: &str, lib_dir: Option<&Path>) -> Res
     Ok(result)
 }
 
-/// Reads the binary PAM (RGBA, top row first) the programs write.
-fn read_pam(path: &Path) -> Result<RgbaImage, String> {
-    let bytes = fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let end = bytes
-        .windows(7)
-        .position(|w| w == b"ENDHDR\n")
-        .ok_or(format!("{}: not a PAM", path.display()))?;
-    let header = String::from_utf8_lossy(&bytes[..end]);
-    let field = |key: &str| -> Result<u32, String> {
-        header
-            .lines()
-            .find_map(|l| l.strip_prefix(key)?.trim().parse().ok())
-            .ok_or(format!("{}: PAM without {key}", path.display()))
-    };
-    let (w, h) = (field("WIDTH")?, field("HEIGHT")?);
-    let data = &bytes[end + 7..];
-    if field("DEPTH")? != 4 || data.len() < (w * h * 4) as usize {
-        return Err(format!("{}: bad PAM data", path.display()));
-    }
-    Ok(RgbaImage::from_fn(w, h, |x, y| {
-        let i = ((y * w + x) * 4) as usize;
-        Rgba([data[i], data[i + 1], data[i + 2], data[i + 3]])
-    }))
-}
-
 /// Compares two images; returns the report line, and a failure message if it failed.
 fn compare(
     paths: &Paths,
@@ -252,28 +224,7 @@ fn compare(
     actual: &RgbaImage,
     expected: &RgbaImage,
 ) -> (String, Option<String>) {
-    let (w, h) = (
-        actual.width().max(expected.width()),
-        actual.height().max(expected.height()),
-    );
-    let mut off = 0u64;
-    for y in 0..h {
-        for x in 0..w {
-            let differs = match (
-                actual.get_pixel_checked(x, y),
-                expected.get_pixel_checked(x, y),
-            ) {
-                (Some(a), Some(e)) => {
-                    a.0.iter()
-                        .zip(e.0)
-                        .any(|(&a, e)| a.abs_diff(e) > CHANNEL_TOLERANCE)
-                }
-                _ => true,
-            };
-            off += u64::from(differs);
-        }
-    }
-    let total = u64::from(w) * u64::from(h);
+    let (off, total) = support::count_off(actual, expected);
     let percent = 100.0 * off as f64 / total.max(1) as f64;
     let same_size = actual.dimensions() == expected.dimensions();
     let mut line = format!("glx {name}: {off} of {total} pixels off vs Mesa ({percent:.3}%)");
@@ -286,7 +237,7 @@ fn compare(
             expected.height()
         ));
     }
-    let passed = same_size && off as f64 <= total as f64 * MAX_OFF_FRACTION;
+    let passed = support::passes(off, total, same_size);
     if passed {
         return (line, None);
     }
@@ -294,9 +245,16 @@ fn compare(
     let _ = fs::create_dir_all(&paths.failures);
     let a = paths.failures.join(format!("{name}_actual.png"));
     let e = paths.failures.join(format!("{name}_expected.png"));
+    let d = paths.failures.join(format!("{name}_diff.png"));
     let _ = actual.save(&a);
     let _ = expected.save(&e);
-    let message = format!("{line}; see {} and {}", a.display(), e.display());
+    let _ = support::diff_image(actual, expected).save(&d);
+    let message = format!(
+        "{line}; see {}, {} and {}",
+        a.display(),
+        e.display(),
+        d.display()
+    );
     (line, Some(message))
 }
 
@@ -388,7 +346,7 @@ fn glx_under_xvfb() {
         }
         for image in images.iter() {
             let file = format!("{image}.pam");
-            let expected = match read_pam(&out_mesa.join(&file)) {
+            let expected = match support::read_image(&out_mesa.join(&file)) {
                 Ok(i) => i,
                 Err(e) => {
                     failures.push(e);
@@ -400,7 +358,7 @@ fn glx_under_xvfb() {
                 outputs.push((format!("{image}_dropin"), out_dropin.join(&file)));
             }
             for (name, path) in outputs {
-                match read_pam(&path) {
+                match support::read_image(&path) {
                     Ok(actual) => {
                         let (line, failure) = compare(&paths, &name, &actual, &expected);
                         lines.push(line);
@@ -439,7 +397,9 @@ fn glx_under_xvfb() {
                 let expected = paths.work.join("glut_mesa.pam");
                 let result = compile(&paths, "glut_scene", Build::Mesa)
                     .and_then(|exe| run(&exe, &[&expected], display, None))
-                    .and_then(|_| Ok((read_pam(&out)?, read_pam(&expected)?)));
+                    .and_then(|_| {
+                        Ok((support::read_image(&out)?, support::read_image(&expected)?))
+                    });
                 match result {
                     Ok((actual, expected)) => {
                         let (line, failure) = compare(&paths, "glut", &actual, &expected);

@@ -1,0 +1,155 @@
+//! What the image-comparing test harnesses share: the pass rule, reading the images the
+//! C programs write (PAM / PPM, or committed PNGs), counting off pixels, diff images,
+//! and where softgl's libraries and the failure files are.
+
+#![allow(dead_code)] // each harness uses its own subset
+
+use image::{Rgba, RgbaImage};
+use std::fs;
+use std::path::{Path, PathBuf};
+
+/// A channel may differ by this much (of 255) before the pixel counts as off.
+pub const CHANNEL_TOLERANCE: u8 = 1;
+/// At most this fraction of the pixels may be off.
+pub const MAX_OFF_FRACTION: f64 = 0.005;
+
+/// softgl's library folder: `SOFTGL_LIB_DIR`, else `target/softgl/lib` (`cargo xtask build`).
+pub fn lib_dir() -> PathBuf {
+    std::env::var_os("SOFTGL_LIB_DIR").map_or_else(
+        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/softgl/lib"),
+        PathBuf::from,
+    )
+}
+
+/// Cargo's target folder (the parent of this test's scratch folder).
+pub fn target_dir() -> PathBuf {
+    let tmp = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    tmp.parent().map_or_else(
+        || PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target"),
+        Path::to_path_buf,
+    )
+}
+
+/// Off pixels and the pixel count of the union of both images' areas.
+pub fn count_off(a: &RgbaImage, e: &RgbaImage) -> (u64, u64) {
+    let (width, height) = (a.width().max(e.width()), a.height().max(e.height()));
+    let mut off = 0;
+    for y in 0..height {
+        for x in 0..width {
+            off += u64::from(pixel_off(a, e, x, y));
+        }
+    }
+    (off, u64::from(width) * u64::from(height))
+}
+
+/// The pass rule: same size and at most MAX_OFF_FRACTION of the pixels off.
+pub fn passes(off: u64, total: u64, same_size: bool) -> bool {
+    same_size && off as f64 <= total as f64 * MAX_OFF_FRACTION
+}
+
+/// Reads a PNG (references) or the binary PAM / PPM a scene program writes.
+pub fn read_image(path: &Path) -> Result<RgbaImage, String> {
+    let context = |e: String| format!("{}: {e}", path.display());
+    if path.extension().is_some_and(|e| e == "png") {
+        return image::open(path)
+            .map(|i| i.to_rgba8())
+            .map_err(|e| context(e.to_string()));
+    }
+    let bytes = fs::read(path).map_err(|e| context(format!("no image: {e}")))?;
+    parse_netpbm(&bytes).map_err(context)
+}
+
+/// Parses binary PAM (`P7`, `DEPTH` 3 or 4) or PPM (`P6`) with `MAXVAL` 255.
+pub fn parse_netpbm(bytes: &[u8]) -> Result<RgbaImage, String> {
+    let (width, height, depth, data) = if bytes.starts_with(b"P7\n") {
+        let end = bytes
+            .windows(7)
+            .position(|w| w == b"ENDHDR\n")
+            .ok_or("PAM header without ENDHDR")?;
+        let header = String::from_utf8_lossy(&bytes[3..end]);
+        let field = |key: &str| -> Result<u32, String> {
+            header
+                .lines()
+                .find_map(|l| l.strip_prefix(key)?.trim().parse().ok())
+                .ok_or(format!("PAM header without {key}"))
+        };
+        if field("MAXVAL")? != 255 {
+            return Err("PAM MAXVAL is not 255".into());
+        }
+        (
+            field("WIDTH")?,
+            field("HEIGHT")?,
+            field("DEPTH")?,
+            &bytes[end + 7..],
+        )
+    } else if bytes.starts_with(b"P6") {
+        let mut fields = Vec::new();
+        let mut pos = 2;
+        while fields.len() < 3 {
+            while bytes.get(pos).is_some_and(u8::is_ascii_whitespace) {
+                pos += 1;
+            }
+            let digits = bytes[pos..]
+                .iter()
+                .take_while(|b| b.is_ascii_digit())
+                .count();
+            let text = std::str::from_utf8(&bytes[pos..pos + digits]).unwrap_or("");
+            fields.push(text.parse::<u32>().map_err(|_| "bad PPM header")?);
+            pos += digits;
+        }
+        if fields[2] != 255 {
+            return Err("PPM maxval is not 255".into());
+        }
+        (
+            fields[0],
+            fields[1],
+            3,
+            bytes.get(pos + 1..).unwrap_or_default(),
+        )
+    } else {
+        return Err("not a binary PAM (P7) or PPM (P6) file".into());
+    };
+    if depth != 3 && depth != 4 {
+        return Err(format!("unsupported depth {depth}"));
+    }
+    let depth = depth as usize;
+    let needed = width as usize * height as usize * depth;
+    if data.len() < needed {
+        return Err(format!(
+            "image data is {} bytes, expected {needed}",
+            data.len()
+        ));
+    }
+    Ok(RgbaImage::from_fn(width, height, |x, y| {
+        let i = (y as usize * width as usize + x as usize) * depth;
+        let p = &data[i..i + depth];
+        Rgba([p[0], p[1], p[2], if depth == 4 { p[3] } else { 255 }])
+    }))
+}
+
+/// True when the pixel differs by more than the tolerance, or exists in only one image.
+pub fn pixel_off(a: &RgbaImage, e: &RgbaImage, x: u32, y: u32) -> bool {
+    match (a.get_pixel_checked(x, y), e.get_pixel_checked(x, y)) {
+        (Some(pa), Some(pe)) => {
+            pa.0.iter()
+                .zip(pe.0)
+                .any(|(&ca, ce)| ca.abs_diff(ce) > CHANNEL_TOLERANCE)
+        }
+        _ => true,
+    }
+}
+
+/// Off pixels in red over a dimmed grey copy of the expected image.
+pub fn diff_image(actual: &RgbaImage, expected: &RgbaImage) -> RgbaImage {
+    let width = actual.width().max(expected.width());
+    let height = actual.height().max(expected.height());
+    RgbaImage::from_fn(width, height, |x, y| {
+        if pixel_off(actual, expected, x, y) {
+            return Rgba([255, 0, 0, 255]);
+        }
+        let [r, g, b, _] = expected.get_pixel(x, y).0;
+        let luma = (u32::from(r) * 299 + u32::from(g) * 587 + u32::from(b) * 114) / 1000;
+        let grey = (luma / 3) as u8;
+        Rgba([grey, grey, grey, 255])
+    })
+}
