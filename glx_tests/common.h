@@ -138,6 +138,24 @@ static inline void write_window(Display *dpy, Window win, XVisualInfo *vi, const
     XDestroyImage(img);
 }
 
+/* For GLUT programs: the current drawable's contents (found through glXGetCurrentDisplay
+ * and glXGetCurrentDrawable), written with write_window. */
+static inline void write_current_window(const char *path)
+{
+    Display *dpy = glXGetCurrentDisplay();
+    Window win = (Window)glXGetCurrentDrawable();
+    XWindowAttributes wa;
+    XVisualInfo template, *vi;
+    int n;
+    CHECK(dpy != NULL && win != 0, "current display and drawable");
+    XGetWindowAttributes(dpy, win, &wa);
+    template.visualid = XVisualIDFromVisual(wa.visual);
+    vi = XGetVisualInfo(dpy, VisualIDMask, &template, &n);
+    CHECK(vi != NULL, "visual");
+    write_window(dpy, win, vi, path);
+    XFree(vi);
+}
+
 static inline void wait_configure(Display *dpy, Window win, int w, int h)
 {
     XEvent ev;

@@ -1,5 +1,6 @@
-//! The rasterizer splits big triangles across threads by rows; the image must be
-//! bit-identical for every thread count (smooth colour, depth, stencil, Phong).
+//! Big triangles are rasterized by rows and big batches transformed and lit in chunks on
+//! several threads; the image must be bit-identical for every thread count (smooth
+//! colour, depth, stencil, Phong, lighting).
 
 use softgl::abi::*;
 use softgl::enums::*;
@@ -51,6 +52,16 @@ fn render(threads: usize) -> Vec<u8> {
     glNormal3f(0.0, 0.0, 1.0);
     for (x, y) in [(-3.0, -2.0), (3.0, -2.0), (3.0, 2.0), (-3.0, 2.0)] {
         glVertex3f(x, y, -1.5);
+    }
+    glEnd();
+    // A lit batch big enough to be transformed and lit on several threads.
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLE_STRIP);
+    for i in 0..40_000 {
+        let t = i as f32 / 40_000.0;
+        let (x, y) = (-3.0 + 6.0 * t, if i % 2 == 0 { -1.9 } else { -1.6 });
+        glNormal3f(t - 0.5, 0.3, 1.0);
+        glVertex3f(x, y + (t * 40.0).sin() * 0.1, -1.6 - t);
     }
     glEnd();
     let mut pixels = vec![0u8; (W * H * 5) as usize];

@@ -126,14 +126,18 @@ fn current_arrays() -> Option<Arrays> {
     gl_or("gl*Arrays", None, |c| Ok(Some(c.client.arrays)))
 }
 
-/// Records or runs a draw of already fetched elements.
-fn draw(name: &'static str, mode: GLenum, elements: Vec<Element>) {
+/// Records or runs a draw of already fetched elements; `indexed` for glDrawElements and
+/// glDrawRangeElements.
+fn draw(name: &'static str, mode: GLenum, elements: Vec<Element>, indexed: bool) {
     gl_cmd(name, move |c| {
         c.begin(mode)?;
         for e in &elements {
             apply(c, e);
         }
-        c.end()
+        c.indexed_draw = indexed;
+        let result = c.end();
+        c.indexed_draw = false;
+        result
     })
 }
 
@@ -173,7 +177,7 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     let elements = (first..first.saturating_add(count))
         .map(|i| unsafe { fetch_element(&arrays, i) })
         .collect();
-    draw("glDrawArrays", mode, elements);
+    draw("glDrawArrays", mode, elements, false);
 }
 
 /// Reads `count` indices of `ty` at `indices`.
@@ -227,7 +231,7 @@ unsafe fn draw_elements(
                 .iter()
                 .map(|&i| unsafe { fetch_element(&arrays, i) })
                 .collect();
-            draw(name, mode, elements)
+            draw(name, mode, elements, true)
         }
         Err(error) => gl(name, |_| Err::<(), _>(error)),
     }

@@ -1,7 +1,7 @@
 //! GL entry points other than the immediate-mode attributes: state, matrices, clears,
 //! queries, readback. Each converts C arguments and calls one Context method.
 
-use super::{gl, gl_cmd, gl_or, read_array};
+use super::{gl, gl_cmd, gl_or, read_array, Component};
 use crate::enums::*;
 use crate::state::matrix::{from_column_major, frustum, ortho, rotation};
 use crate::state::query::StateValue;
@@ -210,6 +210,16 @@ pub extern "C" fn glClearDepth(depth: GLclampd) {
 }
 
 #[no_mangle]
+pub extern "C" fn glClearIndex(c: GLfloat) {
+    gl_cmd("glClearIndex", move |ctx| ctx.clear_index(c))
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexMask(mask: GLuint) {
+    gl_cmd("glIndexMask", move |c| c.index_mask(mask))
+}
+
+#[no_mangle]
 pub extern "C" fn glClearStencil(s: GLint) {
     gl_cmd("glClearStencil", move |c| c.clear_stencil(s))
 }
@@ -279,6 +289,87 @@ pub extern "C" fn glDrawBuffer(mode: GLenum) {
 #[no_mangle]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
     gl_cmd("glReadBuffer", move |c| c.read_buffer(mode))
+}
+
+/// # Safety
+/// `equation` is NULL or points to 4 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    let Some(equation) = (unsafe { read_array::<_, 4>(equation) }) else {
+        return gl("glClipPlane", |_| {
+            Err(invalid_value("the equation pointer is NULL"))
+        });
+    };
+    gl_cmd("glClipPlane", move |c| c.clip_plane(plane, equation))
+}
+
+/// # Safety
+/// `equation` is NULL or has room for 4 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    let values = gl_or("glGetClipPlane", None, |c| {
+        c.get_clip_plane(plane).map(Some)
+    });
+    if let (Some(values), false) = (values, equation.is_null()) {
+        for (i, v) in values.into_iter().enumerate() {
+            // SAFETY: room for 4 doubles (caller contract).
+            unsafe { equation.add(i).write_unaligned(v) };
+        }
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    gl_cmd("glFogf", move |c| c.fog(pname, &[param]))
+}
+
+#[no_mangle]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    gl_cmd("glFogi", move |c| c.fog(pname, &[param as f32]))
+}
+
+/// The number of values glFog*v reads for `pname`.
+fn fog_count(pname: GLenum) -> usize {
+    if pname == GL_FOG_COLOR {
+        4
+    } else {
+        1
+    }
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    let n = if params.is_null() {
+        0
+    } else {
+        fog_count(pname)
+    };
+    // SAFETY: n values are readable (caller contract, n from pname).
+    let v: Vec<f32> = (0..n)
+        .map(|i| unsafe { params.add(i).read_unaligned() })
+        .collect();
+    gl_cmd("glFogfv", move |c| c.fog(pname, &v))
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    let n = if params.is_null() {
+        0
+    } else {
+        fog_count(pname)
+    };
+    let color = pname == GL_FOG_COLOR;
+    let v: Vec<f32> = (0..n)
+        // SAFETY: n values are readable (caller contract, n from pname).
+        .map(|i| unsafe { params.add(i).read_unaligned() })
+        .map(|x| if color { x.normalized() } else { x as f32 })
+        .collect();
+    gl_cmd("glFogiv", move |c| c.fog(pname, &v))
 }
 
 #[no_mangle]

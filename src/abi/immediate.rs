@@ -887,6 +887,96 @@ pub unsafe extern "C" fn glTexCoord4dv(v: *const GLdouble) {
 }
 
 #[no_mangle]
+pub extern "C" fn glIndexs(index: GLshort) {
+    gl_cmd("glIndexs", move |c| {
+        c.index([index.value()]);
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glIndexsv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([index]) = unsafe { read_array::<_, 1>(v) } {
+        glIndexs(index);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexi(index: GLint) {
+    gl_cmd("glIndexi", move |c| {
+        c.index([index.value()]);
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glIndexiv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([index]) = unsafe { read_array::<_, 1>(v) } {
+        glIndexi(index);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexf(index: GLfloat) {
+    gl_cmd("glIndexf", move |c| {
+        c.index([index.value()]);
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glIndexfv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([index]) = unsafe { read_array::<_, 1>(v) } {
+        glIndexf(index);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexd(index: GLdouble) {
+    gl_cmd("glIndexd", move |c| {
+        c.index([index.value()]);
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glIndexdv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([index]) = unsafe { read_array::<_, 1>(v) } {
+        glIndexd(index);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexub(index: GLubyte) {
+    gl_cmd("glIndexub", move |c| {
+        c.index([index.value()]);
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glIndexubv(v: *const GLubyte) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([index]) = unsafe { read_array::<_, 1>(v) } {
+        glIndexub(index);
+    }
+}
+
+#[no_mangle]
 pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
     gl_cmd("glRects", move |c| c.rect(x1.value(), y1.value(), x2.value(), y2.value()))
 }

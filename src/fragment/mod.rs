@@ -3,6 +3,7 @@
 //! is snapshot once per draw into [`FragmentOps`] so the per-pixel path does no lookups.
 
 pub mod blend;
+pub mod fog;
 
 use crate::enums::*;
 use crate::framebuffer::{Framebuffer, Target};
@@ -195,6 +196,26 @@ impl FragmentOps {
         if self.depth_stencil(&mut target, index, f.z) {
             self.write_color(&mut target, index, &f.color);
         }
+    }
+
+    /// [`Self::depth_stencil`] with its common case (no stencil test) inlined: the
+    /// per-pixel path of small triangles calls this for every fragment.
+    #[inline(always)]
+    pub fn depth_test_fast(&self, fb: &mut Target, index: usize, z: f32) -> bool {
+        if self.stencil.is_some() {
+            return self.depth_stencil(fb, index, z);
+        }
+        if let (Some(func), Some((values, bits))) = (self.depth_test, fb.depth.as_mut()) {
+            let stored = &mut values[index];
+            let z = crate::framebuffer::quantize_fragment_depth(z, *bits);
+            if !func.passes(z, *stored) {
+                return false;
+            }
+            if self.depth_write {
+                *stored = z;
+            }
+        }
+        true
     }
 
     /// The stencil and depth tests of the fragment at `index` with window depth `z`,

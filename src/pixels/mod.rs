@@ -12,6 +12,8 @@
 //! - [`pack`](mod@pack): the conversions from framebuffer values to each client type, and
 //!   the row writers (one generic writer for every element type; a row `memcpy` for
 //!   `GL_RGBA`/`GL_UNSIGNED_BYTE`).
+//! - [`unpack`](mod@unpack): `glDrawPixels` / `glBitmap` images to fragment values, with
+//!   the conversions Mesa 22.3 llvmpipe applies.
 //!
 //! Why the numbers are Mesa's: softgl is diffed against Mesa 22.3's OSMesa (see DESIGN.md).
 //! Mesa's `glReadPixels` does not use the GL 1.x table 2.9 formulas everywhere: colour goes
@@ -23,6 +25,7 @@
 pub mod format;
 pub mod layout;
 pub mod pack;
+pub mod unpack;
 
 #[cfg(test)]
 mod tests;

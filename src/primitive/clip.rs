@@ -20,7 +20,17 @@ pub struct ClipVertex {
     pub material: u32,
     /// glEdgeFlag: whether the polygon edge starting here is a boundary edge.
     pub edge: bool,
+    /// Signed distances to the six user clip planes (glClipPlane), in eye space;
+    /// disabled planes hold 1 (inside).
+    pub user: [f32; USER_PLANES],
+    /// The fog coordinate, |z_eye| (set when fog is on).
+    pub fog: f32,
 }
+
+/// GL_MAX_CLIP_PLANES: 8, as Mesa's llvmpipe offers (GL 1.x requires 6).
+pub const USER_PLANES: usize = 8;
+/// The view volume's six planes and the user planes after them.
+const PLANES: usize = 6 + USER_PLANES;
 
 impl ClipVertex {
     /// A vertex with one colour for both faces and no secondary colour.
@@ -32,6 +42,8 @@ impl ClipVertex {
             varyings: [0.0; VARYINGS],
             material: 0,
             edge: true,
+            user: [1.0; USER_PLANES],
+            fog: 0.0,
         }
     }
 
@@ -48,11 +60,13 @@ impl ClipVertex {
             }),
             material: self.material,
             edge: self.edge,
+            user: std::array::from_fn(|i| self.user[i] + (other.user[i] - self.user[i]) * t),
+            fog: self.fog + (other.fog - self.fog) * t,
         }
     }
 
-    /// Signed distance to plane `plane` (0..6: −x, +x, −y, +y, −z, +z); inside when ≥ 0.
-    /// NaN compares as outside.
+    /// Signed distance to plane `plane` (0..6: −x, +x, −y, +y, −z, +z; 6..12: the user
+    /// planes); inside when ≥ 0. NaN compares as outside.
     #[inline]
     fn distance(&self, plane: usize) -> f32 {
         let [x, y, z, w] = self.pos;
@@ -62,7 +76,8 @@ impl ClipVertex {
             2 => w + y,
             3 => w - y,
             4 => w + z,
-            _ => w - z,
+            5 => w - z,
+            user => self.user[user - 6],
         }
     }
 
@@ -74,9 +89,9 @@ impl ClipVertex {
 
     /// One bit per plane the vertex is outside of.
     #[inline]
-    pub fn outcode(&self) -> u8 {
-        (0..6).fold(0, |code, plane| {
-            code | (u8::from(!self.inside(plane)) << plane)
+    pub fn outcode(&self) -> u16 {
+        (0..PLANES).fold(0, |code, plane| {
+            code | (u16::from(!self.inside(plane)) << plane)
         })
     }
 }
@@ -100,7 +115,7 @@ pub fn clip_polygon(
     }
     out.extend_from_slice(polygon);
     let union = polygon.iter().fold(0, |c, v| c | v.outcode());
-    for plane in (0..6).filter(|p| union & (1 << p) != 0) {
+    for plane in (0..PLANES).filter(|p| union & (1 << p) != 0) {
         std::mem::swap(out, scratch);
         out.clear();
         let n = scratch.len();
@@ -133,7 +148,7 @@ pub fn clip_line(a: &ClipVertex, b: &ClipVertex) -> Option<(ClipVertex, ClipVert
         return Some((*a, *b));
     }
     let (mut t_in, mut t_out) = (0.0f32, 1.0f32);
-    for plane in 0..6 {
+    for plane in 0..PLANES {
         let (da, db) = (a.distance(plane), b.distance(plane));
         match (a.inside(plane), b.inside(plane)) {
             (false, false) => return None,

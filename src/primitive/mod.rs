@@ -6,6 +6,7 @@
 pub mod clip;
 
 use crate::enums::*;
+use crate::fragment::fog::Fog;
 use crate::fragment::FragmentOps;
 use crate::framebuffer::Framebuffer;
 use crate::raster::line::rasterize_line_shaded;
@@ -91,10 +92,13 @@ impl ViewportTransform {
 
     /// [`Self::project`] of the front face with the secondary colour summed in (points and
     /// lines; only triangles add it per fragment).
-    fn project_summed(&self, v: &ClipVertex, face: usize) -> RasterVertex {
+    fn project_summed(&self, v: &ClipVertex, face: usize, fog: Option<&Fog>) -> RasterVertex {
         let mut r = self.project(v, face);
         for c in 0..3 {
             r.color[c] = (r.color[c] + v.secondary[face][c]).min(1.0);
+        }
+        if let Some(fog) = fog {
+            r.color = fog.apply(r.color, v.fog);
         }
         r
     }
@@ -125,6 +129,10 @@ pub struct DrawState {
     pub polygon_offset: Option<(f32, f32)>,
     /// The smallest depth step of the depth buffer, the unit of polygon offset.
     pub depth_resolution: f32,
+    /// Quads split as Mesa's draw pipeline splits them (see `draw`).
+    pub pipeline_quads: bool,
+    /// GL_FOG's state when enabled.
+    pub fog: Option<crate::fragment::fog::Fog>,
     pub point_size: f32,
     pub line_width: f32,
     pub ops: FragmentOps,
@@ -145,13 +153,13 @@ impl DrawState {
 /// positions (x, y, z, 1/w) of the vertices inside the view volume.
 struct Batch<'a> {
     vertices: &'a [ClipVertex],
-    outcodes: Vec<u8>,
+    outcodes: Vec<u16>,
     window: Vec<[f32; 4]>,
 }
 
 impl<'a> Batch<'a> {
     fn new(vertices: &'a [ClipVertex], viewport: &ViewportTransform) -> Self {
-        let outcodes: Vec<u8> = vertices.iter().map(ClipVertex::outcode).collect();
+        let outcodes: Vec<u16> = vertices.iter().map(ClipVertex::outcode).collect();
         let window = vertices
             .iter()
             .zip(&outcodes)
@@ -210,7 +218,7 @@ pub fn draw(
         Mode::Points => {
             for v in vertices {
                 if v.outcode() == 0 {
-                    let p = state.viewport.project_summed(v, 0);
+                    let p = state.viewport.project_summed(v, 0, state.fog.as_ref());
                     let clip = &state.clip_rect;
                     rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut |f| {
                         state.ops.process(fb, f)
@@ -260,6 +268,15 @@ pub fn draw(
                 Mode::TriangleFan => {
                     (0..n.saturating_sub(2)).for_each(|i| triangle(0, i + 1, i + 2, i + 2, 0b111))
                 }
+                // Mesa splits quads along 0–2 on its fast path but along 1–3 for
+                // indexed draws (glDrawElements, display-list replay) and when the draw
+                // goes through its draw-module pipeline (user clip planes, unfilled
+                // polygons); measured on each.
+                Mode::Quads if state.pipeline_quads => (0..n / 4).for_each(|i| {
+                    let q = 4 * i;
+                    triangle(q, q + 1, q + 3, q + 3, 0b101);
+                    triangle(q + 1, q + 2, q + 3, q + 3, 0b011);
+                }),
                 Mode::Quads => (0..n / 4).for_each(|i| {
                     let q = 4 * i;
                     triangle(q, q + 1, q + 2, q + 3, 0b011);
@@ -340,9 +357,11 @@ fn draw_unfilled(
         if mode == PolygonMode::Line {
             draw_segment(v[k], v[(k + 1) % 3], provoking, face, state, &mut emit);
         } else if v[k].outcode() == 0 {
-            let p = state
-                .viewport
-                .project_summed(&shaded(v[k], provoking, state.flat), face);
+            let p = state.viewport.project_summed(
+                &shaded(v[k], provoking, state.flat),
+                face,
+                state.fog.as_ref(),
+            );
             let clip = &state.clip_rect;
             rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut emit);
         }
@@ -405,8 +424,8 @@ fn draw_segment(
     );
     if let Some((a, b)) = clip_line(&a, &b) {
         let (pa, pb) = (
-            state.viewport.project_summed(&a, face),
-            state.viewport.project_summed(&b, face),
+            state.viewport.project_summed(&a, face, state.fog.as_ref()),
+            state.viewport.project_summed(&b, face, state.fog.as_ref()),
         );
         let clip = &state.clip_rect;
         rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit);
@@ -506,6 +525,7 @@ fn rasterize_fan(
             flat: flat.is_some() || state.flat,
             secondary,
             varyings: lighting.map(|_| fan.map(|k| polygon[k].varyings)),
+            fog: state.fog.map(|fog| (fan.map(|k| polygon[k].fog), fog)),
         };
         let Some(mut setup) =
             TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)

@@ -4,6 +4,7 @@
 //! equations evaluated at pixel centres; colour is perspective-correct, depth linear.
 
 pub mod line;
+pub mod pixel_rect;
 pub mod point;
 pub mod triangle;
 

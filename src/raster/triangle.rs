@@ -2,6 +2,7 @@
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
 use super::{snap, ClipRect, Fragment, RasterVertex, FIXED_ONE};
+use crate::fragment::fog::Fog;
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
 
@@ -69,6 +70,8 @@ pub struct TriangleSetup {
     flat_color: Option<[f32; 4]>,
     /// Secondary colour·(1/w) planes (separate specular), added per fragment.
     secondary: Option<[Plane; 3]>,
+    /// Fog coordinate·(1/w) plane and the fog state.
+    fog: Option<(Plane, Fog)>,
     /// Extra per-fragment inputs·(1/w) (eye position and normal for Phong shading).
     varyings: Option<[Plane; VARYINGS]>,
 }
@@ -84,6 +87,8 @@ pub struct Extras {
     pub secondary: Option<[[f32; 4]; 3]>,
     /// Per-vertex inputs of a fragment [`Shader`], interpolated perspective-correctly.
     pub varyings: Option<[[f32; VARYINGS]; 3]>,
+    /// Per-vertex fog coordinates and the fog applied per fragment.
+    pub fog: Option<([f32; 3], Fog)>,
 }
 
 /// Pixels per block of the vectorized span loop.
@@ -145,6 +150,7 @@ impl TriangleSetup {
             flat,
             secondary,
             varyings,
+            fog,
         } = *extras;
         if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
             return None;
@@ -198,7 +204,14 @@ impl TriangleSetup {
                 plane([s[0][c] * inv_w[0], s[1][c] * inv_w[1], s[2][c] * inv_w[2]])
             })
         });
+        let fog = fog.map(|(c, state)| {
+            (
+                plane([c[0] * inv_w[0], c[1] * inv_w[1], c[2] * inv_w[2]]),
+                state,
+            )
+        });
         Some(TriangleSetup {
+            fog,
             flat_color,
             secondary,
             varyings,
@@ -279,6 +292,9 @@ impl TriangleSetup {
                 *c = (*c + (eval(plane) * w).clamp(0.0, 1.0)).min(1.0);
             }
         }
+        if let Some((plane, fog)) = &self.fog {
+            color = fog.apply(color, eval(plane) * w);
+        }
         color
     }
 
@@ -305,7 +321,8 @@ impl TriangleSetup {
         let blocks = ops.stencil.is_none()
             && ops.plain_color()
             && shader.is_none()
-            && self.secondary.is_none();
+            && self.secondary.is_none()
+            && self.fog.is_none();
         let color_first = !ops.plain_color();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
@@ -328,10 +345,10 @@ impl TriangleSetup {
                 if color_first {
                     // The alpha test needs the colour before the depth test.
                     let c = color(self);
-                    if ops.alpha_passes(&c) && ops.depth_stencil(fb, index, z) {
+                    if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
                         ops.write_color(fb, index, &c);
                     }
-                } else if ops.depth_stencil(fb, index, z) {
+                } else if ops.depth_test_fast(fb, index, z) {
                     ops.write_color(fb, index, &color(self));
                 }
             }

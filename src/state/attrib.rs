@@ -53,6 +53,8 @@ const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
             GL_CLIP_PLANE3,
             GL_CLIP_PLANE4,
             GL_CLIP_PLANE5,
+            GL_CLIP_PLANE0 + 6,
+            GL_CLIP_PLANE0 + 7,
         ],
     ),
     (
@@ -129,12 +131,16 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     if on(GL_TRANSFORM_BIT) {
         state.matrix_mode = saved.matrix_mode;
+        state.clip_planes = saved.clip_planes;
     }
     if on(GL_COLOR_BUFFER_BIT) {
         state.clear_color = saved.clear_color;
         state.color_mask = saved.color_mask;
         state.color_ops = saved.color_ops;
         state.draw_buffer = saved.draw_buffer;
+    }
+    if on(GL_FOG_BIT) {
+        state.fog = saved.fog;
     }
     if on(GL_HINT_BIT) {
         state.hints = saved.hints;

@@ -49,6 +49,11 @@ impl DisplayLists {
         }
     }
 
+    /// Whether a glCallList is running (Mesa replays lists as indexed draws).
+    pub fn is_replaying(&self) -> bool {
+        self.depth > 0
+    }
+
     pub fn is_compiling(&self) -> bool {
         self.compiling.is_some()
     }

@@ -17,6 +17,7 @@ use crate::enums::*;
 use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
 use crate::framebuffer::Framebuffer;
 use crate::pixels::PixelStore;
+use crate::primitive::clip::USER_PLANES;
 use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
 use crate::raster::ClipRect;
 use crate::types::*;
@@ -115,6 +116,10 @@ pub struct State {
     pub clear_color: [f32; 4],
     pub clear_depth: f64,
     pub clear_stencil: i32,
+    /// glClearIndex and glIndexMask (colour-index state; an RGBA context keeps it only
+    /// for queries).
+    pub clear_index: f32,
+    pub index_mask: u32,
     pub color_mask: [bool; 4],
     pub depth_mask: bool,
     pub depth_func: CompareFunc,
@@ -145,6 +150,10 @@ pub struct State {
     pub unpack: PixelStore,
     /// Raster position and pixel zoom (glRasterPos, glWindowPos, glPixelZoom).
     pub raster: raster_pos::RasterState,
+    /// glFog.
+    pub fog: crate::fragment::fog::Fog,
+    /// glClipPlane equations, in eye coordinates.
+    pub clip_planes: [[f64; 4]; USER_PLANES],
     /// glPolygonMode of front and back faces.
     pub polygon_mode: [GLenum; 2],
     /// glPolygonOffset's factor and units.
@@ -164,6 +173,8 @@ impl State {
             clear_color: [0.0; 4],
             clear_depth: 1.0,
             clear_stencil: 0,
+            clear_index: 0.0,
+            index_mask: u32::MAX,
             color_mask: [true; 4],
             depth_mask: true,
             depth_func: CompareFunc::Less,
@@ -199,6 +210,8 @@ impl State {
             unpack: PixelStore::default(),
             raster: raster_pos::RasterState::default(),
             color_ops: Default::default(),
+            fog: Default::default(),
+            clip_planes: [[0.0; 4]; USER_PLANES],
             polygon_mode: [GL_FILL; 2],
             polygon_offset: (0.0, 0.0),
             draw_buffer: buffer,
@@ -241,6 +254,9 @@ pub struct Context {
     pub attrib_stack: Vec<(GLbitfield, Box<State>, u32)>,
     /// Whether the viewport and scissor were initialised from the first drawable.
     sized: bool,
+    /// Set while glDrawElements / glDrawRangeElements draw: Mesa splits their quads
+    /// along the other diagonal (see `primitive::draw`).
+    pub indexed_draw: bool,
     /// Rasterizer threads; starts at [`crate::raster::default_threads`].
     pub threads: usize,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
@@ -262,6 +278,7 @@ impl Context {
             sized: false,
             presenter: None,
             threads: crate::raster::default_threads(),
+            indexed_draw: false,
         }
     }
 
@@ -312,6 +329,10 @@ impl Context {
 
     pub fn enable(&mut self, cap: GLenum, on: bool) -> GlResult {
         self.outside_begin_end()?;
+        // Mesa accepts the client arrays here too (piglit relies on it).
+        if client::ArrayKind::from_capability(cap).is_some() {
+            return self.enable_client_state(cap, on);
+        }
         if self.state.caps.set(cap, on) {
             if cap == GL_COLOR_MATERIAL {
                 self.apply_color_material();
@@ -348,6 +369,18 @@ impl Context {
     pub fn clear_stencil(&mut self, s: i32) -> GlResult {
         self.outside_begin_end()?;
         self.state.clear_stencil = s;
+        Ok(())
+    }
+
+    pub fn clear_index(&mut self, index: f32) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.clear_index = index;
+        Ok(())
+    }
+
+    pub fn index_mask(&mut self, mask: u32) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.index_mask = mask;
         Ok(())
     }
 
@@ -452,6 +485,59 @@ impl Context {
 
     pub fn read_buffer(&mut self, buffer: GLenum) -> GlResult {
         self.state.read_buffer = self.color_buffer(buffer, false)?;
+        Ok(())
+    }
+
+    /// glClipPlane: the plane is stored in eye coordinates, transformed by the inverse
+    /// of the modelview matrix current at the call.
+    pub fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) -> GlResult {
+        self.outside_begin_end()?;
+        let index = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if index >= USER_PLANES {
+            return bad_enum("clip plane", plane);
+        }
+        let inverse = self.state.modelview.top().as_dmat4().inverse();
+        // The plane is a row vector: p_eye = p · M⁻¹.
+        let eye = inverse.transpose() * glam::DVec4::from_array(equation);
+        self.state.clip_planes[index] = eye.to_array();
+        Ok(())
+    }
+
+    pub fn get_clip_plane(&self, plane: GLenum) -> GlResult<[f64; 4]> {
+        self.outside_begin_end()?;
+        let index = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if index >= USER_PLANES {
+            return bad_enum("clip plane", plane);
+        }
+        Ok(self.state.clip_planes[index])
+    }
+
+    /// glFog*: `values` holds the parameter's values (4 for GL_FOG_COLOR).
+    pub fn fog(&mut self, pname: GLenum, values: &[f32]) -> GlResult {
+        self.outside_begin_end()?;
+        let Some(&v) = values.first() else {
+            return Err(invalid_value("no value"));
+        };
+        let fog = &mut self.state.fog;
+        match pname {
+            GL_FOG_MODE => match v as GLenum {
+                mode @ (GL_LINEAR | GL_EXP | GL_EXP2) => fog.mode = mode,
+                other => return bad_enum("fog mode", other),
+            },
+            GL_FOG_DENSITY if v < 0.0 => {
+                return Err(invalid_value(format!("fog density {v} is negative")))
+            }
+            GL_FOG_DENSITY => fog.density = v,
+            GL_FOG_START => fog.start = v,
+            GL_FOG_END => fog.end = v,
+            GL_FOG_INDEX => fog.index = v,
+            GL_FOG_COLOR if values.len() >= 4 => {
+                fog.color = [values[0], values[1], values[2], values[3]].map(|c| c.clamp(0.0, 1.0))
+            }
+            // GL_FOG_COORD_SRC: only the fragment depth source exists here.
+            GL_FOG_COORD_SRC if v as GLenum == GL_FRAGMENT_DEPTH => {}
+            _ => return bad_enum("fog parameter", pname),
+        }
         Ok(())
     }
 
@@ -722,6 +808,11 @@ impl Context {
                 .caps
                 .on(GL_POLYGON_OFFSET_FILL)
                 .then_some(s.polygon_offset),
+            fog: s.caps.on(GL_FOG).then_some(s.fog),
+            pipeline_quads: self.indexed_draw
+                || self.lists.is_replaying()
+                || s.polygon_mode != [GL_FILL; 2]
+                || (0..USER_PLANES as GLenum).any(|i| s.caps.on(GL_CLIP_PLANE0 + i)),
             depth_resolution: 1.0
                 / crate::framebuffer::max_depth_value(fb.depth_bits().clamp(16, 24)) as f32,
             point_size: s.point_size,

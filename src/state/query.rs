@@ -57,6 +57,9 @@ const ALIASED_RANGE: [f64; 2] = [1.0, 255.0];
 impl Context {
     /// The value of `pname` for the glGet* family.
     pub fn query(&self, pname: GLenum) -> GlResult<StateValue> {
+        if let Some(v) = self.query_raster(pname) {
+            return Ok(v);
+        }
         use Kind::*;
         let s = &self.state;
         let b = |on: bool| StateValue::new(Boolean, [f64::from(u8::from(on))]);
@@ -93,6 +96,8 @@ impl Context {
             GL_EDGE_FLAG => b(s.current.edge_flag),
             GL_COLOR_CLEAR_VALUE => norm(&s.clear_color),
             GL_DEPTH_CLEAR_VALUE => StateValue::new(Normalized, [s.clear_depth]),
+            GL_INDEX_CLEAR_VALUE => floats(&[s.clear_index]),
+            GL_INDEX_WRITEMASK => int(s.index_mask as i64),
             GL_STENCIL_CLEAR_VALUE => int(s.clear_stencil.into()),
             GL_COLOR_WRITEMASK => {
                 StateValue::new(Boolean, s.color_mask.map(|m| f64::from(u8::from(m))))
@@ -111,6 +116,13 @@ impl Context {
             GL_STENCIL_FAIL => int(s.stencil.fail.to_gl().into()),
             GL_STENCIL_PASS_DEPTH_FAIL => int(s.stencil.depth_fail.to_gl().into()),
             GL_STENCIL_PASS_DEPTH_PASS => int(s.stencil.depth_pass.to_gl().into()),
+            GL_FOG_MODE => int(s.fog.mode.into()),
+            GL_FOG_DENSITY => floats(&[s.fog.density]),
+            GL_FOG_START => floats(&[s.fog.start]),
+            GL_FOG_END => floats(&[s.fog.end]),
+            GL_FOG_INDEX => floats(&[s.fog.index]),
+            GL_FOG_COLOR => norm(&s.fog.color),
+            GL_FOG_COORD_SRC => int(GL_FRAGMENT_DEPTH.into()),
             GL_POLYGON_MODE => ints(&s.polygon_mode.map(|m| m as i32)),
             GL_POLYGON_OFFSET_FACTOR => floats(&[s.polygon_offset.0]),
             GL_POLYGON_OFFSET_UNITS => floats(&[s.polygon_offset.1]),
@@ -189,7 +201,7 @@ impl Context {
             .into()),
             GL_COLOR_MATERIAL_FACE => int(s.color_material.0.into()),
             GL_COLOR_MATERIAL_PARAMETER => int(s.color_material.1.into()),
-            GL_MAX_CLIP_PLANES => int(6),
+            GL_MAX_CLIP_PLANES => int(crate::primitive::clip::USER_PLANES as i64),
             GL_SUBPIXEL_BITS => int(crate::raster::SUBPIXEL_BITS.into()),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),
             GL_INDEX_BITS => int(0),
@@ -238,7 +250,8 @@ impl Context {
             GL_VENDOR => c"softgl",
             GL_RENDERER => c"softgl (software rasterizer)",
             GL_VERSION => c"1.1 softgl 0.1",
-            GL_EXTENSIONS => c"GL_WIN_phong_shading",
+            // A trailing space, as Mesa's list has: programs append to or split on it.
+            GL_EXTENSIONS => c"GL_WIN_phong_shading ",
             _ => return bad_enum("string name", name),
         })
     }

@@ -6,7 +6,7 @@
 pub mod lighting;
 
 use crate::enums::*;
-use crate::primitive::clip::ClipVertex;
+use crate::primitive::clip::{ClipVertex, USER_PLANES};
 use crate::primitive::{self, FragmentLighting, Mode};
 use crate::raster::triangle::VARYINGS;
 use crate::state::{bad_enum, invalid_operation, Context, GlResult};
@@ -51,6 +51,36 @@ impl Immediate {
             }
         }
     }
+}
+
+/// Batches with more vertices than this transform and light on several threads.
+const PARALLEL_VERTICES: usize = 16 * 1024;
+
+/// `out` = `vertices` mapped by `f`, in order; big batches are cut into one chunk per
+/// thread. Each vertex's result depends on that vertex only, so the output is the same
+/// for any thread count.
+fn map_in_parallel(
+    vertices: &[Vertex],
+    threads: usize,
+    f: impl Fn(&Vertex) -> ClipVertex + Sync,
+    out: &mut Vec<ClipVertex>,
+) {
+    if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
+        out.extend(vertices.iter().map(f));
+        return;
+    }
+    let chunk = vertices.len().div_ceil(threads);
+    out.resize(vertices.len(), ClipVertex::unlit([0.0; 4], [0.0; 4]));
+    std::thread::scope(|scope| {
+        for (input, output) in vertices.chunks(chunk).zip(out.chunks_mut(chunk)) {
+            let f = &f;
+            scope.spawn(move || {
+                for (v, o) in input.iter().zip(output) {
+                    *o = f(v);
+                }
+            });
+        }
+    });
 }
 
 /// The normal transform: the inverse transpose of the modelview's upper 3×3, and
@@ -113,14 +143,34 @@ impl Context {
         let mvp = *s.projection.top() * modelview;
         let immediate = &mut self.immediate;
         immediate.clip.clear();
+        // Enabled user clip planes (eye space); distances are plane · eye position.
+        let planes: Vec<(usize, Vec4)> = (0..USER_PLANES)
+            .filter(|&i| s.caps.on(GL_CLIP_PLANE0 + i as GLenum))
+            .map(|i| (i, Vec4::from_array(s.clip_planes[i].map(|c| c as f32))))
+            .collect();
+        let user = |eye: Vec4| {
+            let mut d = [1.0; USER_PLANES];
+            for &(i, plane) in &planes {
+                d[i] = plane.dot(eye);
+            }
+            d
+        };
+        let needs_eye = !planes.is_empty() || s.caps.on(GL_FOG);
+        let threads = self.threads;
         if !s.caps.on(GL_LIGHTING) {
-            immediate.clip.extend(immediate.vertices.iter().map(|v| {
+            let to_clip = |v: &Vertex| {
                 let color = v.color.map(|c| c.clamp(0.0, 1.0));
+                let object = Vec4::from_array(v.position);
+                let eye = (needs_eye).then(|| modelview * object);
+                let user = eye.map_or([1.0; USER_PLANES], user);
                 ClipVertex {
                     edge: v.edge_flag,
-                    ..ClipVertex::unlit((mvp * Vec4::from_array(v.position)).to_array(), color)
+                    user,
+                    fog: eye.map_or(0.0, |e| e.z.abs()),
+                    ..ClipVertex::unlit((mvp * object).to_array(), color)
                 }
-            }));
+            };
+            map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);
             return None;
         }
         let setup = LightSetup::new(
@@ -131,16 +181,18 @@ impl Context {
         let (normal_matrix, rescale) = normal_transform(&modelview);
         let (normalize, rescaling) = (s.caps.on(GL_NORMALIZE), s.caps.on(GL_RESCALE_NORMAL));
         let two_side = s.light_model.two_side;
-        immediate.clip.extend(immediate.vertices.iter().map(|v| {
+        let materials = &immediate.materials;
+        let to_clip = |v: &Vertex| {
             let object = Vec4::from_array(v.position);
-            let eye = (modelview * object).truncate();
+            let eye4 = modelview * object;
+            let eye = eye4.truncate();
             let mut normal = normal_matrix * Vec3::from_array(v.normal);
             if normalize {
                 normal = normal.normalize_or_zero();
             } else if rescaling {
                 normal *= rescale;
             }
-            let materials = &immediate.materials[v.material as usize];
+            let materials = &materials[v.material as usize];
             let front = setup.shade(eye, normal, &materials[0]);
             let back = if two_side {
                 setup.shade(eye, -normal, &materials[1])
@@ -154,8 +206,11 @@ impl Context {
                 varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
                 material: v.material,
                 edge: v.edge_flag,
+                user: user(eye4),
+                fog: eye4.z.abs(),
             }
-        }));
+        };
+        map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);
         Some(setup)
     }
 
@@ -188,6 +243,12 @@ impl Context {
 
     pub fn tex_coord(&mut self, tex_coord: [f32; 4]) {
         self.state.current.tex_coord = tex_coord;
+    }
+
+    /// glIndex: the current colour index (kept for queries; an RGBA context draws with
+    /// colours, so it has no other effect).
+    pub fn index(&mut self, [index]: [f32; 1]) {
+        self.state.current.index = index;
     }
 
     pub fn edge_flag(&mut self, flag: bool) {

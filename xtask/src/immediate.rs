@@ -28,6 +28,8 @@ struct Family {
     /// The Context method and how many components it takes.
     method: &'static str,
     width: usize,
+    /// Whether the arity is part of the name (glColor3f) or not (glIndexf).
+    arity_in_name: bool,
 }
 
 const FAMILIES: &[Family] = &[
@@ -40,6 +42,7 @@ const FAMILIES: &[Family] = &[
         normalize_integers: false,
         method: "vertex",
         width: 4,
+        arity_in_name: true,
     },
     Family {
         name: "glColor",
@@ -50,6 +53,7 @@ const FAMILIES: &[Family] = &[
         normalize_integers: true,
         method: "color",
         width: 4,
+        arity_in_name: true,
     },
     Family {
         name: "glNormal",
@@ -60,6 +64,7 @@ const FAMILIES: &[Family] = &[
         normalize_integers: true,
         method: "normal",
         width: 3,
+        arity_in_name: true,
     },
     Family {
         name: "glTexCoord",
@@ -70,6 +75,18 @@ const FAMILIES: &[Family] = &[
         normalize_integers: false,
         method: "tex_coord",
         width: 4,
+        arity_in_name: true,
+    },
+    Family {
+        name: "glIndex",
+        arities: &[1],
+        types: &["s", "i", "f", "d", "ub"],
+        params: ["index", "", "", ""],
+        defaults: ["0.0", "0.0", "0.0", "0.0"],
+        normalize_integers: false,
+        method: "index",
+        width: 1,
+        arity_in_name: false,
     },
 ];
 
@@ -91,7 +108,11 @@ pub fn generate() -> String {
     for family in FAMILIES {
         for &arity in family.arities {
             for &suffix in family.types {
-                let name = format!("{}{arity}{suffix}", family.name);
+                let name = if family.arity_in_name {
+                    format!("{}{arity}{suffix}", family.name)
+                } else {
+                    format!("{}{suffix}", family.name)
+                };
                 let ty = c_type(suffix);
                 let params = &family.params[..arity];
                 let convert = if family.normalize_integers && !matches!(suffix, "f" | "d") {

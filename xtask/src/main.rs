@@ -9,12 +9,17 @@
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
 //! - `bench [--quick] [scene...]`: `build`, then times `bench/*.c` on softgl, Mesa llvmpipe
 //!   and softpipe side by side (ms/frame, peak RSS, image check) and prints one table.
+//! - `piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]`: `build`, then runs
+//!   piglit's GL 1.x tests (`piglit/gl1-tests.tsv`) on softgl under a private Xvfb, prints
+//!   softgl's results beside Mesa's and why tests fail, and fails on a regression against
+//!   `piglit/softgl-baseline.tsv`.
 
 mod bench;
 mod demo;
 mod enums;
 mod headers;
 mod immediate;
+mod piglit;
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
@@ -30,9 +35,11 @@ fn main() {
             .map(|_| ()),
         Some("test") => build(&root).and_then(|lib| test(&root, &lib, &args[1..])),
         Some("bench") => bench::run(&root, &args[1..], build),
+        Some("piglit") => piglit::run(&root, &args[1..], build),
         _ => Err(
             "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] \
-             | bench [--quick] [scene...]"
+             | bench [--quick] [scene...] \
+             | piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]"
                 .to_string(),
         ),
     };

@@ -1,0 +1,422 @@
+//! Raster-position and pixel-rectangle entry points: glRasterPos*, glWindowPos*,
+//! glPixelZoom, glBitmap, glDrawPixels. All are recorded by display lists; while a list
+//! is compiled, glBitmap and glDrawPixels copy the client image here, at call time (as
+//! the spec says), with the unpack pixel-store state it was laid out by. Otherwise the
+//! core reads the program's memory in place.
+
+use super::{gl, gl_cmd, gl_or, read_array, Component};
+use crate::pixels::PixelStore;
+use crate::types::*;
+
+fn raster_pos(name: &'static str, p: [f32; 4]) {
+    gl_cmd(name, move |c| c.raster_pos(p))
+}
+
+fn window_pos(name: &'static str, x: f32, y: f32, z: f32) {
+    gl_cmd(name, move |c| c.window_pos(x, y, z))
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos2s(x: GLshort, y: GLshort) {
+    raster_pos("glRasterPos2s", [x.value(), y.value(), 0.0, 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos2sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glRasterPos2s(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos2i(x: GLint, y: GLint) {
+    raster_pos("glRasterPos2i", [x.value(), y.value(), 0.0, 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos2iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glRasterPos2i(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos2f(x: GLfloat, y: GLfloat) {
+    raster_pos("glRasterPos2f", [x.value(), y.value(), 0.0, 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos2fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glRasterPos2f(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
+    raster_pos("glRasterPos2d", [x.value(), y.value(), 0.0, 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos2dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glRasterPos2d(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    raster_pos("glRasterPos3s", [x.value(), y.value(), z.value(), 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glRasterPos3s(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    raster_pos("glRasterPos3i", [x.value(), y.value(), z.value(), 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glRasterPos3i(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    raster_pos("glRasterPos3f", [x.value(), y.value(), z.value(), 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glRasterPos3f(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    raster_pos("glRasterPos3d", [x.value(), y.value(), z.value(), 1.0])
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glRasterPos3d(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    raster_pos(
+        "glRasterPos4s",
+        [x.value(), y.value(), z.value(), w.value()],
+    )
+}
+
+/// # Safety
+/// `v` is NULL or points to 4 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos4sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some([x, y, z, w]) = unsafe { read_array::<_, 4>(v) } {
+        glRasterPos4s(x, y, z, w);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    raster_pos(
+        "glRasterPos4i",
+        [x.value(), y.value(), z.value(), w.value()],
+    )
+}
+
+/// # Safety
+/// `v` is NULL or points to 4 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos4iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some([x, y, z, w]) = unsafe { read_array::<_, 4>(v) } {
+        glRasterPos4i(x, y, z, w);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    raster_pos(
+        "glRasterPos4f",
+        [x.value(), y.value(), z.value(), w.value()],
+    )
+}
+
+/// # Safety
+/// `v` is NULL or points to 4 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos4fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some([x, y, z, w]) = unsafe { read_array::<_, 4>(v) } {
+        glRasterPos4f(x, y, z, w);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    raster_pos(
+        "glRasterPos4d",
+        [x.value(), y.value(), z.value(), w.value()],
+    )
+}
+
+/// # Safety
+/// `v` is NULL or points to 4 values.
+#[no_mangle]
+pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some([x, y, z, w]) = unsafe { read_array::<_, 4>(v) } {
+        glRasterPos4d(x, y, z, w);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos2s(x: GLshort, y: GLshort) {
+    window_pos("glWindowPos2s", x.value(), y.value(), 0.0)
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos2sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glWindowPos2s(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos2i(x: GLint, y: GLint) {
+    window_pos("glWindowPos2i", x.value(), y.value(), 0.0)
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos2iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glWindowPos2i(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos2f(x: GLfloat, y: GLfloat) {
+    window_pos("glWindowPos2f", x.value(), y.value(), 0.0)
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos2fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glWindowPos2f(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos2d(x: GLdouble, y: GLdouble) {
+    window_pos("glWindowPos2d", x.value(), y.value(), 0.0)
+}
+
+/// # Safety
+/// `v` is NULL or points to 2 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos2dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some([x, y]) = unsafe { read_array::<_, 2>(v) } {
+        glWindowPos2d(x, y);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    window_pos("glWindowPos3s", x.value(), y.value(), z.value())
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glWindowPos3s(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos3i(x: GLint, y: GLint, z: GLint) {
+    window_pos("glWindowPos3i", x.value(), y.value(), z.value())
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glWindowPos3i(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    window_pos("glWindowPos3f", x.value(), y.value(), z.value())
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glWindowPos3f(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glWindowPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    window_pos("glWindowPos3d", x.value(), y.value(), z.value())
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glWindowPos3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([x, y, z]) = unsafe { read_array::<_, 3>(v) } {
+        glWindowPos3d(x, y, z);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    gl_cmd("glPixelZoom", move |c| c.pixel_zoom(xfactor, yfactor))
+}
+
+/// The `size` bytes of a client image; None for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to `size` readable bytes that stay valid and unchanged for the
+/// returned lifetime (the duration of the GL call).
+unsafe fn image<'a>(p: *const u8, size: usize) -> Option<&'a [u8]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL, and `size` bytes readable per this function's contract.
+    Some(unsafe { std::slice::from_raw_parts(p, size) })
+}
+
+/// The current unpack store, the bytes a command's image covers, and whether a display
+/// list is being compiled (then the image is copied into the list); None without a
+/// current context.
+fn source(
+    name: &'static str,
+    f: impl FnOnce(&crate::state::Context) -> (PixelStore, usize),
+) -> Option<(PixelStore, usize, bool)> {
+    gl_or(name, None, |c| {
+        let (store, size) = f(c);
+        Ok(Some((store, size, c.lists.is_compiling())))
+    })
+}
+
+/// # Safety
+/// `bitmap` is NULL or points to the `width` x `height` bits that the unpack
+/// pixel-store parameters lay out (GL 1.5 §3.6.4).
+#[no_mangle]
+pub unsafe extern "C" fn glBitmap(
+    width: GLsizei,
+    height: GLsizei,
+    xorig: GLfloat,
+    yorig: GLfloat,
+    xmove: GLfloat,
+    ymove: GLfloat,
+    bitmap: *const GLubyte,
+) {
+    let Some((store, size, compiling)) = source("glBitmap", |c| c.bitmap_source(width, height))
+    else {
+        return;
+    };
+    let (origin, step) = ([xorig, yorig], [xmove, ymove]);
+    // SAFETY: the caller provides the image the unpack rules give `size` bytes for, for
+    // the duration of this call.
+    let data = unsafe { image(bitmap, size) };
+    if !compiling {
+        return gl("glBitmap", |c| {
+            c.bitmap(width, height, origin, step, data, &store)
+        });
+    }
+    let data = data.map(<[u8]>::to_vec);
+    gl_cmd("glBitmap", move |c| {
+        c.bitmap(width, height, origin, step, data.as_deref(), &store)
+    })
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the `width` x `height` image of `format` and `type_`
+/// that the unpack pixel-store parameters lay out (GL 1.5 §3.6.4).
+#[no_mangle]
+pub unsafe extern "C" fn glDrawPixels(
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let Some((store, size, compiling)) = source("glDrawPixels", |c| {
+        c.draw_pixels_source(width, height, format, type_)
+    }) else {
+        return;
+    };
+    // SAFETY: the caller provides the image the unpack rules give `size` bytes for, for
+    // the duration of this call.
+    let data = unsafe { image(pixels as *const u8, size) };
+    if !compiling {
+        return gl("glDrawPixels", |c| {
+            c.draw_pixels(width, height, format, type_, &store, data)
+        });
+    }
+    let data = data.map(<[u8]>::to_vec);
+    gl_cmd("glDrawPixels", move |c| {
+        c.draw_pixels(width, height, format, type_, &store, data.as_deref())
+    })
+}
