@@ -93,8 +93,11 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
         }
     }
     if on(GL_CURRENT_BIT) {
+        // The raster position group; the zoom belongs to GL_PIXEL_MODE_BIT (below).
+        let zoom = state.raster.zoom;
         state.current = saved.current;
         state.raster = saved.raster.clone();
+        state.raster.zoom = zoom;
     }
     if on(GL_POINT_BIT) {
         state.point_size = saved.point_size;
