@@ -18,7 +18,7 @@ fn bad_input_never_crashes() {
     );
     let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("abuse");
     let built = Command::new("cc")
-        .arg("-I")
+        .args(["-std=c99", "-Wall", "-Werror", "-I"])
         .arg(manifest.join("include"))
         .arg(manifest.join("tests/robustness/abuse.c"))
         .arg("-L")

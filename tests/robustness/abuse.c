@@ -34,11 +34,20 @@ int main(void){
   glBegin(GL_LINES); glVertex3f(INFINITY,0,0); glVertex3f(0,NAN,0); glEnd();
   glPointSize(1e30f); glLineWidth(1e30f); glBegin(GL_POINTS); glVertex2f(0,0); glEnd(); glBegin(GL_LINES); glVertex2f(-1,0); glVertex2f(1,0); glEnd();
   glPointSize(1); glLineWidth(1);
-  glBegin(GL_TRIANGLE_STRIP); for(i=0;i<1000000;i++) glVertex2f((i%2)*0.001f, i*1e-6f); glEnd();
+  glBegin(GL_TRIANGLE_STRIP);
+  for (i = 0; i < 1000000; i++)
+    glVertex2f((i % 2) * 0.001f, i * 1e-6f);
+  glEnd();
   glBitmap(100000, 100000, 0, 0, 0, 0, NULL); glDrawPixels(-1, 5, GL_RGBA, GL_UNSIGNED_BYTE, buf);
   glDrawPixels(0x7fffffff, 0x7fffffff, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
-  for(i=0;i<100;i++) glPushMatrix(); for(i=0;i<100;i++) glPopMatrix();
-  for(i=0;i<100;i++) glPushAttrib(GL_ALL_ATTRIB_BITS); for(i=0;i<100;i++) glPopAttrib();
+  for (i = 0; i < 100; i++)
+    glPushMatrix();
+  for (i = 0; i < 100; i++)
+    glPopMatrix();
+  for (i = 0; i < 100; i++)
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+  for (i = 0; i < 100; i++)
+    glPopAttrib();
   glNewList(1, GL_COMPILE); glCallList(1); glEndList(); glCallList(1);
   glFinish();
   printf("final error %x\n", glGetError());
