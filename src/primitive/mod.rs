@@ -386,13 +386,25 @@ fn rasterize_triangle(
         setup.rasterize(clip, shader, &state.ops, &mut fb.target());
         return;
     }
-    let mut bands = fb.bands(state.threads);
+    // Many thin bands dealt round-robin, so each thread gets rows from all over the
+    // triangle (a triangle's rows vary in width: contiguous halves measured 25/75).
+    let threads = state.threads;
+    let mut per_thread: Vec<Vec<_>> = (0..threads).map(|_| Vec::new()).collect();
+    for (i, band) in fb.bands(threads * 8).into_iter().enumerate() {
+        per_thread[i % threads].push(band);
+    }
     std::thread::scope(|scope| {
-        let (first, rest) = bands.split_first_mut().expect("at least one band");
-        for band in rest {
-            scope.spawn(|| setup.rasterize(clip, shader, &state.ops, band));
+        let (first, rest) = per_thread.split_first_mut().expect("at least one thread");
+        for bands in rest {
+            scope.spawn(|| {
+                for band in bands {
+                    setup.rasterize(clip, shader, &state.ops, band);
+                }
+            });
         }
-        setup.rasterize(clip, shader, &state.ops, first);
+        for band in first {
+            setup.rasterize(clip, shader, &state.ops, band);
+        }
     });
 }
 
