@@ -56,51 +56,59 @@ pub struct Blend {
     pub constant: [f32; 4],
 }
 
+/// a·b/255 rounded to nearest, exactly, in integers: llvmpipe's unorm8 multiply.
+#[inline]
+fn mul8(a: u8, b: u8) -> u8 {
+    let t = a as u32 * b as u32 + 128;
+    ((t + (t >> 8)) >> 8) as u8
+}
+
 impl Blend {
-    fn factor(&self, factor: GLenum, src: &[f32; 4], dst: &[f32; 4], channel: usize) -> f32 {
-        let c = &self.constant;
+    /// One blend factor in 8 bits for `channel` (3 = alpha).
+    fn factor(&self, factor: GLenum, src: &[u8; 4], dst: &[u8; 4], channel: usize) -> u8 {
+        let c = self.constant.map(super::to_unorm8);
         match factor {
-            GL_ZERO => 0.0,
-            GL_ONE => 1.0,
+            GL_ZERO => 0,
+            GL_ONE => 255,
             GL_SRC_COLOR => src[channel],
-            GL_ONE_MINUS_SRC_COLOR => 1.0 - src[channel],
+            GL_ONE_MINUS_SRC_COLOR => 255 - src[channel],
             GL_DST_COLOR => dst[channel],
-            GL_ONE_MINUS_DST_COLOR => 1.0 - dst[channel],
+            GL_ONE_MINUS_DST_COLOR => 255 - dst[channel],
             GL_SRC_ALPHA => src[3],
-            GL_ONE_MINUS_SRC_ALPHA => 1.0 - src[3],
+            GL_ONE_MINUS_SRC_ALPHA => 255 - src[3],
             GL_DST_ALPHA => dst[3],
-            GL_ONE_MINUS_DST_ALPHA => 1.0 - dst[3],
+            GL_ONE_MINUS_DST_ALPHA => 255 - dst[3],
             GL_CONSTANT_COLOR => c[channel],
-            GL_ONE_MINUS_CONSTANT_COLOR => 1.0 - c[channel],
+            GL_ONE_MINUS_CONSTANT_COLOR => 255 - c[channel],
             GL_CONSTANT_ALPHA => c[3],
-            GL_ONE_MINUS_CONSTANT_ALPHA => 1.0 - c[3],
+            GL_ONE_MINUS_CONSTANT_ALPHA => 255 - c[3],
             // GL_SRC_ALPHA_SATURATE: min(As, 1 - Ad) for RGB, 1 for alpha.
-            _ if channel == 3 => 1.0,
-            _ => src[3].min(1.0 - dst[3]),
+            _ if channel == 3 => 255,
+            _ => src[3].min(255 - dst[3]),
         }
     }
 
-    /// The blended colour of source `src` (a fragment, [0,1]) over stored `dst`.
-    pub fn apply(&self, src: &[f32; 4], dst: [u8; 4]) -> [f32; 4] {
-        let d = dst.map(|v| v as f32 / 255.0);
+    /// The blended colour of source `src` (a fragment, [0,1]) over stored `dst`. Like
+    /// llvmpipe for 8-bit colour buffers, the source converts to 8 bits first and the
+    /// blend runs in 8-bit fixed point (a·b/255 rounded, sums saturating). Measured:
+    /// white at alpha 0.5 over 26 gives 141, where float blending gives 140.
+    pub fn apply(&self, src: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
+        let s = src.map(super::to_unorm8);
         std::array::from_fn(|i| {
             let (sf, df, eq) = if i == 3 {
                 (self.src_alpha, self.dst_alpha, self.equation_alpha)
             } else {
                 (self.src_rgb, self.dst_rgb, self.equation_rgb)
             };
-            let (s, t) = (
-                src[i] * self.factor(sf, src, &d, i),
-                d[i] * self.factor(df, src, &d, i),
-            );
-            let v = match eq {
-                GL_FUNC_SUBTRACT => s - t,
-                GL_FUNC_REVERSE_SUBTRACT => t - s,
-                GL_MIN => src[i].min(d[i]),
-                GL_MAX => src[i].max(d[i]),
-                _ => s + t,
-            };
-            v.clamp(0.0, 1.0)
+            let a = mul8(s[i], self.factor(sf, &s, &dst, i));
+            let b = mul8(dst[i], self.factor(df, &s, &dst, i));
+            match eq {
+                GL_FUNC_SUBTRACT => a.saturating_sub(b),
+                GL_FUNC_REVERSE_SUBTRACT => b.saturating_sub(a),
+                GL_MIN => s[i].min(dst[i]),
+                GL_MAX => s[i].max(dst[i]),
+                _ => a.saturating_add(b),
+            }
         })
     }
 }
@@ -173,7 +181,9 @@ mod tests {
             constant: [0.0; 4],
         };
         let out = b.apply(&[1.0, 0.0, 0.0, 0.5], [0, 0, 255, 255]);
-        assert_eq!(out.map(to_unorm8), [128, 0, 128, 191]);
+        assert_eq!(out, [128, 0, 127, 191]);
+        // Mesa's figure: white at alpha 0.5 over 26 blends to 141.
+        assert_eq!(b.apply(&[1.0, 1.0, 1.0, 0.5], [26, 26, 26, 255])[0], 141);
         assert_eq!(logic_op(GL_XOR, 0b1100, 0b1010), 0b0110);
         assert_eq!(logic_op(GL_SET, 0, 0), 255);
         assert!(is_blend_factor(GL_SRC_ALPHA_SATURATE, false));

@@ -275,7 +275,7 @@ impl FragmentOps {
                 let src = color.map(to_unorm8);
                 std::array::from_fn(|i| blend::logic_op(op, src[i], pixel[i]))
             }
-            (None, Some(b)) => b.apply(color, *pixel).map(to_unorm8),
+            (None, Some(b)) => b.apply(color, *pixel),
             (None, None) => color.map(to_unorm8),
         };
         if self.color_mask == [true; 4] {
