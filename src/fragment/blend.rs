@@ -3,8 +3,6 @@
 //! operations. Blending runs in float on the stored 8-bit colour; the result converts
 //! with the same rounding as any fragment colour.
 
-#[cfg(test)]
-use super::to_unorm8;
 use super::CompareFunc;
 use crate::enums::*;
 use crate::types::GLenum;
