@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 71 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 69 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -985,6 +985,8 @@ GLAPI void APIENTRY glWindowPos3dv(const GLdouble *v);
 GLAPI void APIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 GLAPI void APIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 GLAPI void APIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
+GLAPI void APIENTRY glPolygonStipple(const GLubyte *mask);
+GLAPI void APIENTRY glGetPolygonStipple(GLubyte *mask);
 GLAPI void APIENTRY glVertex2s(GLshort x, GLshort y);
 GLAPI void APIENTRY glVertex2sv(const GLshort *v);
 GLAPI void APIENTRY glVertex2i(GLint x, GLint y);

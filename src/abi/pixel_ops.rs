@@ -420,3 +420,69 @@ pub unsafe extern "C" fn glDrawPixels(
         c.draw_pixels(width, height, format, type_, &store, data.as_deref())
     })
 }
+
+/// # Safety
+/// `mask` is NULL or points to the 32×32 bitmap the unpack pixel-store parameters lay out.
+#[no_mangle]
+pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    let Some(store) = gl_or("glPolygonStipple", None, |c| Ok(Some(c.state.unpack))) else {
+        return;
+    };
+    let Ok(size) = crate::pixels::unpack::bitmap_size(32, 32, &store) else {
+        return;
+    };
+    // SAFETY: the caller provides the bitmap the unpack rules give `size` bytes for.
+    let Some(data) = (unsafe { image(mask, size) }) else {
+        return;
+    };
+    let Ok(bitmap) = crate::pixels::unpack::Image::bitmap(32, 32, &store, data) else {
+        return;
+    };
+    let rows: [u32; 32] = std::array::from_fn(|j| {
+        (0..32).fold(0u32, |row, i| {
+            row | (u32::from(bitmap.bit(i, j)) << (31 - i))
+        })
+    });
+    gl_cmd("glPolygonStipple", move |c| c.polygon_stipple(rows))
+}
+
+/// # Safety
+/// `mask` is NULL or has room for the 32×32 bitmap the pack pixel-store parameters lay out.
+#[no_mangle]
+pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    let Some((rows, store)) = gl_or("glGetPolygonStipple", None, |c| {
+        c.outside_begin_end()?;
+        Ok(Some((c.state.polygon_stipple, c.state.pack)))
+    }) else {
+        return;
+    };
+    if mask.is_null() {
+        return;
+    }
+    // Bit layout per GL 1.5 §4.3.2 for GL_BITMAP: rows of row_length (or 32) bits,
+    // padded to the alignment, after skip_rows rows and skip_pixels bits.
+    let row_bits = if store.row_length > 0 {
+        store.row_length as usize
+    } else {
+        32
+    };
+    let align_bits = 8 * store.alignment.max(1) as usize;
+    let stride = row_bits.div_ceil(align_bits) * align_bits;
+    for (j, row) in rows.iter().enumerate() {
+        for i in 0..32 {
+            let bit = (store.skip_rows as usize + j) * stride + store.skip_pixels as usize + i;
+            let shift = if store.lsb_first {
+                bit % 8
+            } else {
+                7 - bit % 8
+            };
+            // SAFETY: the caller's buffer holds the packed bitmap (caller contract).
+            let byte = unsafe { &mut *mask.add(bit / 8) };
+            if row & (1 << (31 - i)) != 0 {
+                *byte |= 1 << shift;
+            } else {
+                *byte &= !(1 << shift);
+            }
+        }
+    }
+}

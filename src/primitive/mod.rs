@@ -133,6 +133,8 @@ pub struct DrawState {
     pub pipeline_quads: bool,
     /// GL_FOG's state when enabled.
     pub fog: Option<crate::fragment::fog::Fog>,
+    /// GL_POLYGON_STIPPLE's pattern when enabled.
+    pub polygon_stipple: Option<[u32; 32]>,
     pub point_size: f32,
     pub line_width: f32,
     pub ops: FragmentOps,
@@ -538,6 +540,7 @@ fn rasterize_fan(
             secondary,
             varyings: lighting.map(|_| fan.map(|k| polygon[k].varyings)),
             fog: state.fog.map(|fog| (fan.map(|k| polygon[k].fog), fog)),
+            stipple: state.polygon_stipple,
         };
         let Some(mut setup) =
             TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)

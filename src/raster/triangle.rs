@@ -70,6 +70,8 @@ pub struct TriangleSetup {
     flat_color: Option<[f32; 4]>,
     /// Secondary colour·(1/w) planes (separate specular), added per fragment.
     secondary: Option<[Plane; 3]>,
+    /// The polygon stipple pattern, when enabled.
+    stipple: Option<[u32; 32]>,
     /// Fog coordinate·(1/w) plane and the fog state.
     fog: Option<(Plane, Fog)>,
     /// Extra per-fragment inputs·(1/w) (eye position and normal for Phong shading).
@@ -89,6 +91,8 @@ pub struct Extras {
     pub varyings: Option<[[f32; VARYINGS]; 3]>,
     /// Per-vertex fog coordinates and the fog applied per fragment.
     pub fog: Option<([f32; 3], Fog)>,
+    /// GL_POLYGON_STIPPLE's 32×32 pattern (row y % 32, bit x % 32 from the left).
+    pub stipple: Option<[u32; 32]>,
 }
 
 /// Pixels per block of the vectorized span loop.
@@ -151,6 +155,7 @@ impl TriangleSetup {
             secondary,
             varyings,
             fog,
+            stipple,
         } = *extras;
         if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
             return None;
@@ -211,6 +216,7 @@ impl TriangleSetup {
             )
         });
         Some(TriangleSetup {
+            stipple,
             fog,
             flat_color,
             secondary,
@@ -322,7 +328,8 @@ impl TriangleSetup {
             && ops.plain_color()
             && shader.is_none()
             && self.secondary.is_none()
-            && self.fog.is_none();
+            && self.fog.is_none()
+            && self.stipple.is_none();
         let color_first = !ops.plain_color();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
@@ -334,7 +341,11 @@ impl TriangleSetup {
                     px += LANES as i64;
                 }
             }
+            let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
             for px in px..hi {
+                if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
+                    continue;
+                }
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let index = row + px as usize;
                 let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;

@@ -105,6 +105,9 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     if on(GL_LINE_BIT) {
         state.line_width = saved.line_width;
     }
+    if on(GL_POLYGON_STIPPLE_BIT) {
+        state.polygon_stipple = saved.polygon_stipple;
+    }
     if on(GL_POLYGON_BIT) {
         state.cull_face = saved.cull_face;
         state.front_face = saved.front_face;

@@ -152,6 +152,8 @@ pub struct State {
     pub raster: raster_pos::RasterState,
     /// glFog.
     pub fog: crate::fragment::fog::Fog,
+    /// glPolygonStipple: row j (from the bottom), bit 31 − i for column i.
+    pub polygon_stipple: [u32; 32],
     /// glClipPlane equations, in eye coordinates.
     pub clip_planes: [[f64; 4]; USER_PLANES],
     /// glPolygonMode of front and back faces.
@@ -211,6 +213,7 @@ impl State {
             raster: raster_pos::RasterState::default(),
             color_ops: Default::default(),
             fog: Default::default(),
+            polygon_stipple: [u32::MAX; 32],
             clip_planes: [[0.0; 4]; USER_PLANES],
             polygon_mode: [GL_FILL; 2],
             polygon_offset: (0.0, 0.0),
@@ -541,6 +544,12 @@ impl Context {
         Ok(())
     }
 
+    pub fn polygon_stipple(&mut self, rows: [u32; 32]) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.polygon_stipple = rows;
+        Ok(())
+    }
+
     pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
         let faces: &[usize] = match face {
@@ -809,6 +818,7 @@ impl Context {
                 .on(GL_POLYGON_OFFSET_FILL)
                 .then_some(s.polygon_offset),
             fog: s.caps.on(GL_FOG).then_some(s.fog),
+            polygon_stipple: s.caps.on(GL_POLYGON_STIPPLE).then_some(s.polygon_stipple),
             pipeline_quads: self.indexed_draw
                 || self.lists.is_replaying()
                 || s.polygon_mode != [GL_FILL; 2]
