@@ -25,7 +25,8 @@
 //! - `api.c` (softgl only, Mesa differs by design): glXGetProcAddressARB of a GL function
 //!   and of an unknown name, glXCreateContextAttribsARB refusing a 3.2 core profile,
 //!   destroy-while-current, bad XIDs and handles failing without X errors, glXCopyContext.
-//! - `glxinfo -B` (Debian mesa-utils) on softgl prints softgl's renderer string.
+//! - `glxinfo -B` (Debian mesa-utils) on softgl prints softgl's renderer string, and
+//!   `glxgears -info` animates on it (renderer and a frame rate after 5 s).
 //!
 //! Each image comparison prints `glx X: N of M pixels off vs Mesa (P%)`; it passes when
 //! at most 0.5% of the pixels differ by more than 1/255 in a channel and the sizes agree
@@ -511,6 +512,41 @@ fn frame_dump(
     }
 }
 
+/// Runs `glxgears -info` on softgl for a few seconds; returns its renderer and rate lines.
+fn glxgears(display: &str, lib_dir: &Path) -> Result<String, String> {
+    let mut child = Command::new("glxgears")
+        .arg("-info")
+        .env("DISPLAY", display)
+        .env("LD_LIBRARY_PATH", lib_dir)
+        .env("vblank_mode", "0")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot start: {e}"))?;
+    thread::sleep(Duration::from_millis(5500));
+    let exited = child.try_wait().map_err(|e| e.to_string())?;
+    let _ = child.kill();
+    let out = child.wait_with_output().map_err(|e| e.to_string())?;
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    if let Some(status) = exited {
+        return Err(format!(
+            "exited early ({status})\n{text}{}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let renderer = text
+        .lines()
+        .find(|l| l.starts_with("GL_RENDERER"))
+        .unwrap_or("");
+    let rate = text.lines().find(|l| l.contains("FPS")).unwrap_or("");
+    if !renderer.contains("softgl") || rate.is_empty() {
+        return Err(format!(
+            "no softgl renderer or frame rate in its output\n{text}"
+        ));
+    }
+    Ok(format!("{}; {}", renderer.trim(), rate.trim()))
+}
+
 /// True when a program built against the system headers links with Mesa's -lGL.
 fn mesa_installed(paths: &Paths) -> bool {
     let probe = paths.work.join("mesa_probe.c");
@@ -692,6 +728,17 @@ fn glx_under_xvfb() {
         }
     } else {
         lines.push("glx glxinfo: NOT RUN: glxinfo is not installed (Debian: mesa-utils)".into());
+    }
+
+    // glxgears -info on softgl: it animates until killed; after two seconds it must
+    // still be running, have printed softgl's renderer and at least one frame rate.
+    if tool_exists("glxgears") {
+        match glxgears(display, &paths.lib_dir) {
+            Ok(summary) => lines.push(format!("glx glxgears -info: {summary}")),
+            Err(e) => failures.push(format!("glxgears -info on softgl: {e}")),
+        }
+    } else {
+        lines.push("glx glxgears: NOT RUN: glxgears is not installed (Debian: mesa-utils)".into());
     }
 
     drop(xvfb);
