@@ -165,4 +165,27 @@ static inline void wait_configure(Display *dpy, Window win, int w, int h)
                ev.xconfigure.width == w && ev.xconfigure.height == h));
 }
 
+#ifdef FREEGLUT
+/* Where the GLUT programs write their captured window (argv[1]). */
+static const char *out_path;
+
+/* The main of a GLUT program: one window of w x h at (600, 0) whose display callback
+ * draws, captures the window to out_path and exits. */
+static inline int glut_main(int argc, char **argv, const char *title, unsigned int mode, int w,
+                            int h, void (*display)(void))
+{
+    CHECK(argc == 2, "usage: PROGRAM OUT.pam");
+    out_path = argv[1];
+    argc = 1;
+    glutInit(&argc, argv);
+    glutInitDisplayMode(mode);
+    glutInitWindowSize(w, h);
+    glutInitWindowPosition(600, 0);
+    glutCreateWindow(title);
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 1;
+}
+#endif
+
 #endif

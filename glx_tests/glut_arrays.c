@@ -13,7 +13,6 @@
 
 #define N 24 /* vertices per side */
 
-static const char *out_path;
 static GLfloat positions[N * N][3], normals[N * N][3];
 static GLubyte colours[N * N][4];
 static GLuint triangles[(N - 1) * (N - 1) * 6];
@@ -120,15 +119,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_arrays OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(260, 200);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut arrays");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut arrays", GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, 260, 200, display);
 }

@@ -11,8 +11,6 @@
 #include <GL/glu.h>
 #include "common.h"
 
-static const char *out_path;
-
 static void compile_lists(GLuint base)
 {
     glNewList(base, GL_COMPILE); /* unit cube centred on the origin */
@@ -148,15 +146,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_lists OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(260, 200);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut lists");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut lists", GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, 260, 200, display);
 }

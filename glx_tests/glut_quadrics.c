@@ -9,8 +9,6 @@
 #include <GL/glu.h>
 #include "common.h"
 
-static const char *out_path;
-
 static void material(float r, float g, float b)
 {
     GLfloat diffuse[4], ambient[4];
@@ -98,15 +96,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_quadrics OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(260, 200);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut quadrics");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut quadrics", GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, 260, 200, display);
 }

@@ -9,7 +9,6 @@
 #include <GL/glu.h>
 #include "common.h"
 
-static const char *out_path;
 static int frame, reshaped_w, reshaped_h;
 
 static void reshape(int w, int h)

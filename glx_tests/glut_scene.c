@@ -6,8 +6,6 @@
 #include <GL/freeglut.h>
 #include "common.h"
 
-static const char *out_path;
-
 static void display(void)
 {
     Display *dpy = glXGetCurrentDisplay();
@@ -29,15 +27,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_scene OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(150, 110);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut", GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, 150, 110, display);
 }

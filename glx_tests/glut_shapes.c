@@ -7,8 +7,6 @@
 #include <GL/glu.h>
 #include "common.h"
 
-static const char *out_path;
-
 static void material(float r, float g, float b)
 {
     GLfloat diffuse[4];
@@ -77,15 +75,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_shapes OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(260, 220);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut shapes");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut shapes", GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, 260, 220, display);
 }

@@ -8,8 +8,6 @@
 #include <GL/glu.h>
 #include "common.h"
 
-static const char *out_path;
-
 static void stroke(void *font, const char *s)
 {
     for (; *s; s++)
@@ -68,15 +66,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_stroke_text OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE);
-    glutInitWindowSize(260, 160);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut stroke text");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut stroke text", GLUT_RGB | GLUT_DOUBLE, 260, 160, display);
 }

@@ -8,8 +8,6 @@
 #include <GL/glu.h>
 #include "common.h"
 
-static const char *out_path;
-
 static void display(void)
 {
     static const GLfloat light0_pos[] = {3.0f, 4.0f, 5.0f, 1.0f};
@@ -65,15 +63,5 @@ static void display(void)
 
 int main(int argc, char **argv)
 {
-    CHECK(argc == 2, "usage: glut_teapot OUT.pam");
-    out_path = argv[1];
-    argc = 1;
-    glutInit(&argc, argv);
-    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH);
-    glutInitWindowSize(240, 180);
-    glutInitWindowPosition(600, 0);
-    glutCreateWindow("softgl glut teapot");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 1;
+    return glut_main(argc, argv, "softgl glut teapot", GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH, 240, 180, display);
 }

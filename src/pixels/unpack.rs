@@ -88,6 +88,28 @@ pub fn bitmap_size(width: usize, height: usize, store: &PixelStore) -> Result<us
     Ok(Layout::new(store, width, height, PixelSize::Bit)?.size)
 }
 
+/// One pixel's RGBA from its components `value(k)` in `format`'s order: luminance fills
+/// R, G and B; missing channels are `zero`, a missing alpha `one`.
+fn assemble<T: Copy>(format: Format, value: impl Fn(usize) -> T, zero: T, one: T) -> [T; 4] {
+    match format {
+        Format::Luminance => {
+            let l = value(0);
+            [l, l, l, one]
+        }
+        Format::LuminanceAlpha => {
+            let l = value(0);
+            [l, l, l, value(1)]
+        }
+        _ => {
+            let mut rgba = [zero, zero, zero, one];
+            for (k, &ch) in format.channels().unwrap_or(&[]).iter().enumerate() {
+                rgba[ch] = value(k);
+            }
+            rgba
+        }
+    }
+}
+
 /// A validated client image: its layout over the bytes that hold it.
 #[derive(Clone, Copy, Debug)]
 pub struct Image<'a> {
@@ -190,23 +212,7 @@ impl<'a> Image<'a> {
                 for (px, c) in bytes.chunks_exact(comps * size).zip(out.iter_mut()) {
                     let value =
                         |k: usize| component(b, &px[k * size..(k + 1) * size], self.swap_bytes);
-                    *c = match f {
-                        Format::Luminance => {
-                            let l = value(0);
-                            [l, l, l, 1.0]
-                        }
-                        Format::LuminanceAlpha => {
-                            let l = value(0);
-                            [l, l, l, value(1)]
-                        }
-                        _ => {
-                            let mut rgba = [0.0, 0.0, 0.0, 1.0];
-                            for (k, &ch) in f.channels().unwrap_or(&[]).iter().enumerate() {
-                                rgba[ch] = value(k);
-                            }
-                            rgba
-                        }
-                    };
+                    *c = assemble(f, value, 0.0, 1.0);
                 }
             }
             (Kind::Color(f), Type::Packed(p)) => {
@@ -244,23 +250,7 @@ impl<'a> Image<'a> {
                 for (px, c) in bytes.chunks_exact(comps * size).zip(out.iter_mut()) {
                     let value =
                         |k: usize| component8(b, &px[k * size..(k + 1) * size], self.swap_bytes);
-                    *c = match f {
-                        Format::Luminance => {
-                            let l = value(0);
-                            [l, l, l, 255]
-                        }
-                        Format::LuminanceAlpha => {
-                            let l = value(0);
-                            [l, l, l, value(1)]
-                        }
-                        _ => {
-                            let mut rgba = [0, 0, 0, 255];
-                            for (k, &ch) in f.channels().unwrap_or(&[]).iter().enumerate() {
-                                rgba[ch] = value(k);
-                            }
-                            rgba
-                        }
-                    };
+                    *c = assemble(f, value, 0, 255);
                 }
             }
             (Kind::Color(f), Type::Packed(p)) => {
