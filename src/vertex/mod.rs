@@ -53,6 +53,9 @@ impl Immediate {
     }
 }
 
+/// Vertices of independent primitives (points, lines, triangles, quads) drawn at once.
+const BATCH_CHUNK: usize = 48 * 1024;
+
 /// Batches with more vertices than this transform and light on several threads.
 const PARALLEL_VERTICES: usize = 16 * 1024;
 
@@ -110,6 +113,12 @@ impl Context {
         let Some(mode) = self.immediate.mode.take() else {
             return Err(invalid_operation("glEnd without glBegin"));
         };
+        self.draw_batch(mode);
+        Ok(())
+    }
+
+    /// Transforms, lights and draws the batch's vertices, then empties it.
+    fn draw_batch(&mut self, mode: Mode) {
         let setup = self.transform_and_light();
         let draw = self.draw_state();
         let materials = &self.immediate.materials;
@@ -132,7 +141,6 @@ impl Context {
             &mut self.framebuffer,
         );
         self.immediate.vertices.clear();
-        Ok(())
     }
 
     /// Fills the batch's clip-space vertices: positions, and colours either lit or the
@@ -227,6 +235,21 @@ impl Context {
                 edge_flag: c.edge_flag,
                 material: (self.immediate.materials.len() - 1) as u32,
             });
+            // Independent primitives draw in chunks, so a huge glBegin/glEnd needs no
+            // huge buffers (measured: 250k triangles held 180 MB).
+            let n = self.immediate.vertices.len();
+            if let Some(mode) = self.immediate.mode {
+                let per_primitive = match mode {
+                    Mode::Points => 1,
+                    Mode::Lines => 2,
+                    Mode::Triangles => 3,
+                    Mode::Quads => 4,
+                    _ => 0,
+                };
+                if per_primitive > 0 && n >= BATCH_CHUNK && n.is_multiple_of(per_primitive) {
+                    self.draw_batch(mode);
+                }
+            }
         }
     }
 
