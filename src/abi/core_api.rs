@@ -1,7 +1,7 @@
 //! GL entry points other than the immediate-mode attributes: state, matrices, clears,
 //! queries, readback. Each converts C arguments and calls one Context method.
 
-use super::{gl, gl_cmd, gl_or, read_array, Component};
+use super::{gl, gl_cmd, gl_or, read_array, write_array, Component};
 use crate::enums::*;
 use crate::state::matrix::{from_column_major, frustum, ortho, rotation};
 use crate::state::query::StateValue;
@@ -311,11 +311,9 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
     let values = gl_or("glGetClipPlane", None, |c| {
         c.get_clip_plane(plane).map(Some)
     });
-    if let (Some(values), false) = (values, equation.is_null()) {
-        for (i, v) in values.into_iter().enumerate() {
-            // SAFETY: room for 4 doubles (caller contract).
-            unsafe { equation.add(i).write_unaligned(v) };
-        }
+    if let Some(values) = values {
+        // SAFETY: NULL or room for 4 doubles (caller contract).
+        unsafe { write_array(equation, values) };
     }
 }
 
@@ -495,12 +493,8 @@ unsafe fn write_values<T>(
     gl(name, |c| {
         c.outside_begin_end()?;
         let value = c.query(pname)?;
-        if !params.is_null() {
-            for (i, v) in convert(&value).into_iter().enumerate() {
-                // SAFETY: params has room for the pname's values (caller contract).
-                unsafe { params.add(i).write_unaligned(v) };
-            }
-        }
+        // SAFETY: NULL or room for the pname's values (caller contract).
+        unsafe { write_array(params, convert(&value)) };
         Ok(())
     })
 }

@@ -1,7 +1,7 @@
 //! Lighting entry points: glLight*, glMaterial*, glLightModel*, glColorMaterial and the
 //! getters. Vector forms read as many values as the parameter has (from `pname`).
 
-use super::{gl, gl_cmd, Component};
+use super::{gl, gl_cmd, write_array, Component};
 use crate::state::lighting::{
     is_color_param, light_model_param_count, light_param_count, material_param_count,
 };
@@ -49,12 +49,8 @@ unsafe fn write_params<T>(
 ) {
     gl(name, |c| {
         let values = get(c)?;
-        if !params.is_null() {
-            for (i, v) in values.into_iter().enumerate() {
-                // SAFETY: room for every value (caller contract).
-                unsafe { params.add(i).write_unaligned(convert(v)) };
-            }
-        }
+        // SAFETY: NULL or room for every value (caller contract).
+        unsafe { write_array(params, values.into_iter().map(&convert)) };
         Ok(())
     })
 }

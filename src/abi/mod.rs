@@ -98,6 +98,22 @@ pub unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]>
     }))
 }
 
+/// Writes `values` to the out-array `p` of a GL getter; nothing for NULL.
+///
+/// # Safety
+/// `p` is NULL or has room for every value, which the GL spec requires of the caller for
+/// the getter's `pname`.
+pub unsafe fn write_array<T>(p: *mut T, values: impl IntoIterator<Item = T>) {
+    if p.is_null() {
+        return;
+    }
+    for (i, v) in values.into_iter().enumerate() {
+        // SAFETY: non-NULL with room for every value per this function's contract;
+        // unaligned writes keep odd C pointers safe.
+        unsafe { p.add(i).write_unaligned(v) };
+    }
+}
+
 /// A vertex component type of the C API and its conversions (GL 2.1 table 2.9, with
 /// Mesa's macros for the signed normalised forms).
 pub trait Component: Copy {

@@ -12,31 +12,12 @@ pub struct DepthBuffer {
     pub values: Vec<u32>,
 }
 
-impl DepthBuffer {
-    /// The largest storable value, which z = 1.0 maps to.
-    pub fn max_value(&self) -> u32 {
-        max_depth_value(self.bits)
-    }
-
-    /// The stored value of a fragment's window depth `z` (clamped to [0, 1]).
-    #[inline]
-    pub fn quantize(&self, z: f32) -> u32 {
-        quantize_fragment_depth(z, self.bits)
-    }
-}
-
 pub fn max_depth_value(bits: u32) -> u32 {
     if bits >= 32 {
         u32::MAX
     } else {
         (1u32 << bits) - 1
     }
-}
-
-/// `round(clamp(z, 0, 1) * (2^bits - 1))`, ties to even (gallium's `util_pack_z` uses lrint),
-/// in f64 so 24- and 32-bit values are exact. Measured on Mesa: glClearDepth(0.5) stores 8388608.
-pub fn quantize_depth(z: f32, bits: u32) -> u32 {
-    quantize_depth_f64(z as f64, bits)
 }
 
 /// A fragment's depth as llvmpipe stores it: z clamped to [0, 1], multiplied by
@@ -51,7 +32,9 @@ pub fn quantize_fragment_depth(z: f32, bits: u32) -> u32 {
     crate::numeric::round_half_even((z * max_depth_value(bits) as f32) as f64) as u32
 }
 
-/// [`quantize_depth`] of a double (glClearDepth's value).
+/// A glClearDepth value as stored: `round(clamp(z, 0, 1) * (2^bits - 1))`, ties to even
+/// (gallium's `util_pack_z` uses lrint), in f64 so 24- and 32-bit values are exact.
+/// Measured on Mesa: glClearDepth(0.5) stores 8388608.
 pub fn quantize_depth_f64(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     crate::numeric::round_half_even(z * max_depth_value(bits) as f64) as u32
@@ -110,11 +93,12 @@ mod tests {
 
     #[test]
     fn depth_quantization() {
-        assert_eq!(quantize_depth(1.0, 24), 0xFF_FFFF);
-        assert_eq!(quantize_depth(0.5, 16), 32768);
-        assert_eq!(quantize_depth(-3.0, 24), 0);
-        assert_eq!(quantize_depth(f32::NAN, 24), 0);
-        assert_eq!(quantize_depth(1.0, 32), u32::MAX);
+        assert_eq!(quantize_fragment_depth(1.0, 24), 0xFF_FFFF);
+        assert_eq!(quantize_fragment_depth(0.5, 16), 32768);
+        assert_eq!(quantize_fragment_depth(-3.0, 24), 0);
+        assert_eq!(quantize_fragment_depth(f32::NAN, 24), 0);
+        assert_eq!(quantize_depth_f64(0.5, 24), 8_388_608);
+        assert_eq!(quantize_fragment_depth(1.0, 32), u32::MAX);
     }
 
     #[test]

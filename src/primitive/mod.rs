@@ -15,6 +15,7 @@ use crate::raster::point::rasterize_point_shaded;
 use crate::raster::triangle::{fixed_area, Extras, Shader, TriangleSetup, VARYINGS};
 use crate::raster::{ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
+use crate::vertex::lighting::LitColor;
 use clip::{clip_line, clip_polygon, ClipVertex};
 
 /// The ten glBegin modes.
@@ -94,9 +95,11 @@ impl ViewportTransform {
     /// lines; only triangles add it per fragment).
     fn project_summed(&self, v: &ClipVertex, face: usize, fog: Option<&Fog>) -> RasterVertex {
         let mut r = self.project(v, face);
-        for c in 0..3 {
-            r.color[c] = (r.color[c] + v.secondary[face][c]).min(1.0);
+        r.color = LitColor {
+            primary: r.color,
+            secondary: v.secondary[face],
         }
+        .summed();
         if let Some(fog) = fog {
             r.color = fog.apply(r.color, v.fog);
         }

@@ -1,7 +1,9 @@
 //! Triangle setup and scan conversion. Coverage is decided exactly, in integer fixed point
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
-use super::{snap, ClipRect, Fragment, RasterVertex, FIXED_ONE};
+#[cfg(test)]
+use super::Fragment;
+use super::{snap, ClipRect, RasterVertex, FIXED_ONE};
 use crate::fragment::fog::Fog;
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
@@ -60,7 +62,6 @@ pub struct TriangleSetup {
     edges: [Edge; 3],
     min: (i64, i64),
     max: (i64, i64),
-    counter_clockwise: bool,
     origin: (f32, f32),
     z: Plane,
     inv_w: Plane,
@@ -165,8 +166,7 @@ impl TriangleSetup {
         if area == 0 {
             return None;
         }
-        let counter_clockwise = area > 0;
-        let (p0, p1, p2) = if counter_clockwise {
+        let (p0, p1, p2) = if area > 0 {
             (p[0], p[1], p[2])
         } else {
             (p[0], p[2], p[1])
@@ -224,7 +224,6 @@ impl TriangleSetup {
             edges,
             min,
             max,
-            counter_clockwise,
             origin: (x0, y0),
             z: plane([v[0].pos[2], v[1].pos[2], v[2].pos[2]]),
             inv_w: plane(inv_w),
@@ -239,20 +238,16 @@ impl TriangleSetup {
         self.z.a0 += factor * slope + units * mrd;
     }
 
-    /// Whether the vertices run counter-clockwise in window coordinates (y up).
-    pub fn is_counter_clockwise(&self) -> bool {
-        self.counter_clockwise
-    }
-
-    /// Calls `emit` for each covered pixel inside `clip`, bottom row first.
     /// Calls `pixel(px, py)` for each covered pixel inside `clip`, bottom row first, left
-    /// to right. Each row's covered span comes from solving the three edge inequalities
-    /// exactly in integers, so coverage is the same as testing every pixel centre.
+    /// to right (for the tests).
+    #[cfg(test)]
     fn scan(&self, clip: &ClipRect, mut pixel: impl FnMut(i64, i64)) {
         self.spans(clip, |py, lo, hi| (lo..hi).for_each(|px| pixel(px, py)));
     }
 
-    /// Calls `span(py, lo, hi)` for each row's covered pixels lo..hi inside `clip`.
+    /// Calls `span(py, lo, hi)` for each row's covered pixels lo..hi inside `clip`, bottom
+    /// row first. Each span comes from solving the three edge inequalities exactly in
+    /// integers, so coverage is the same as testing every pixel centre.
     fn spans(&self, clip: &ClipRect, mut span: impl FnMut(i64, i64, i64)) {
         let one = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
@@ -435,8 +430,9 @@ impl TriangleSetup {
         w.max(0) * h.max(0)
     }
 
-    /// The fragments the triangle produces inside `clip` (for tests and tools).
-    pub fn fragments(&self, clip: &ClipRect, emit: &mut dyn FnMut(&Fragment)) {
+    /// The fragments the triangle produces inside `clip` (for the tests).
+    #[cfg(test)]
+    fn fragments(&self, clip: &ClipRect, emit: &mut dyn FnMut(&Fragment)) {
         self.scan(clip, |px, py| {
             let (cx, cy) = (
                 px as f32 + 0.5 - self.origin.0,
