@@ -3,7 +3,8 @@
  * (glXChooseFBConfig + glXCreateWindow + glXCreateNewContext + glXMakeContextCurrent).
  * The second window is then resized and drawn again at its new size.
  *
- * usage: scene OUTDIR   writes OUTDIR/{visual,visual_read,fbconfig,fbconfig_read,resized}.pam
+ * usage: scene OUTDIR   writes OUTDIR/{visual,visual_read,fbconfig,fbconfig_read,resized,
+ *                       resized_read}.pam
  */
 #include "common.h"
 
@@ -77,12 +78,12 @@ int main(int argc, char **argv)
     glXSwapBuffers(dpy, glxwin);
     write_window(dpy, win2, vi, out("fbconfig"));
 
-    /* Resize: the frame after the swap that follows the resize has the new size. */
+    /* Resize: glViewport (the first call of draw_scene) picks up the new size, as Mesa's
+     * drivers do, so the first frame after the resize is drawn at the new size. */
     XResizeWindow(dpy, win2, 240, 180);
     wait_configure(dpy, win2, 240, 180);
     draw_scene(240, 180, 40.0f);
-    glXSwapBuffers(dpy, glxwin);
-    draw_scene(240, 180, 40.0f);
+    write_read_pixels(out("resized_read"), 240, 180);
     glXSwapBuffers(dpy, glxwin);
     write_window(dpy, win2, vi, out("resized"));
 

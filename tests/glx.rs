@@ -4,8 +4,15 @@
 //! - `scene.c`: a GLX 1.2 window (glXChooseVisual / glXCreateContext) and a GLX 1.3 one
 //!   (glXChooseFBConfig / glXCreateWindow / glXCreateNewContext), depth-tested
 //!   smooth-shaded triangles, glXSwapBuffers, read back with XGetImage and glReadPixels;
-//!   then the second window is resized (XResizeWindow) and drawn at its new size.
+//!   then the second window is resized (XResizeWindow) and its next frame, after
+//!   glViewport, is drawn and read back at the new size.
 //! - `threads.c`: two contexts current at once on two threads, one window each.
+//! - `buffers.c`: a double-buffered window's front and back buffers drawn and read
+//!   separately (glDrawBuffer / glReadBuffer GL_FRONT, GL_BACK, GL_FRONT_AND_BACK with the
+//!   depth test), the front shown by glFlush, then a swap. (Reading GL_FRONT after the
+//!   swap is not compared: Mesa's DRI front buffer still holds the old front there, the
+//!   failure piglit's gl-1.0-swapbuffers-behavior reports on Mesa; softgl's holds the
+//!   swapped frame, as GLX says, and passes that test.)
 //! - `glut_*.c`: freeglut + GLU programs built as `cc prog.c -lglut -lGLU -lGL -lm` (and
 //!   -lX11, for the capture helper in common.h), each drawing one frame in its display
 //!   callback, swapping and writing its window (XGetImage): `glut_scene` (the depth-tested
@@ -585,7 +592,7 @@ fn glx_under_xvfb() {
     let mut lines: Vec<String> = Vec::new();
 
     // Image-producing programs: (program, images it writes into its output folder).
-    let programs: [(&str, &[&str]); 2] = [
+    let programs: [(&str, &[&str]); 3] = [
         (
             "scene",
             &[
@@ -594,9 +601,21 @@ fn glx_under_xvfb() {
                 "fbconfig",
                 "fbconfig_read",
                 "resized",
+                "resized_read",
             ],
         ),
         ("threads", &["thread0", "thread1"]),
+        (
+            "buffers",
+            &[
+                "back",
+                "front",
+                "front_window",
+                "both_back",
+                "both_front",
+                "swapped_window",
+            ],
+        ),
     ];
     for (program, images) in programs {
         let out_softgl = paths.work.join(format!("{program}_out_softgl"));

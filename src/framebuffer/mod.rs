@@ -41,6 +41,11 @@ pub fn quantize_depth_f64(z: f64, bits: u32) -> u32 {
 }
 
 /// The buffers of one drawable. Sizes are fixed at creation; a resize makes a new one.
+///
+/// A double-buffered drawable has two colour buffers. `color` is always the one drawing
+/// goes to (the selected one, see [`Framebuffer::select_color`]); `other` holds the
+/// other one. Selecting swaps the two vectors, so every drawing path keeps writing
+/// `color` and pays nothing for the choice.
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     pub width: usize,
@@ -48,6 +53,17 @@ pub struct Framebuffer {
     pub color: Vec<[u8; 4]>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<Vec<u8>>,
+    /// The colour buffer not selected for drawing (double-buffered drawables only).
+    other: Option<Vec<[u8; 4]>>,
+    /// Whether `color` is the front buffer (always true when single-buffered).
+    front_selected: bool,
+}
+
+/// One of a drawable's colour buffers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColorBuffer {
+    Front,
+    Back,
 }
 
 impl Framebuffer {
@@ -65,7 +81,87 @@ impl Framebuffer {
                 values: vec![0; pixels],
             }),
             stencil: (stencil_bits > 0).then(|| vec![0; pixels]),
+            other: None,
+            front_selected: true,
         })
+    }
+
+    /// Adds a back buffer (a double-buffered drawable); the back buffer is selected.
+    pub fn with_back_buffer(mut self) -> Self {
+        self.other = Some(self.color.clone());
+        self.front_selected = false;
+        self
+    }
+
+    pub fn double_buffered(&self) -> bool {
+        self.other.is_some()
+    }
+
+    /// Makes `buffer` the one `color` holds. A single-buffered drawable has only the
+    /// front buffer; selecting its back buffer changes nothing (the state layer refuses
+    /// GL_BACK there).
+    pub fn select_color(&mut self, buffer: ColorBuffer) {
+        let front = buffer == ColorBuffer::Front;
+        if let Some(other) = self.other.as_mut() {
+            if front != self.front_selected {
+                std::mem::swap(&mut self.color, other);
+                self.front_selected = front;
+            }
+        }
+    }
+
+    /// Whether drawing currently goes to the front buffer.
+    pub fn drawing_to_front(&self) -> bool {
+        self.front_selected
+    }
+
+    /// The pixels of one colour buffer (the front buffer when single-buffered).
+    pub fn color_buffer(&self, buffer: ColorBuffer) -> &[[u8; 4]] {
+        match &self.other {
+            Some(other) if (buffer == ColorBuffer::Front) != self.front_selected => other,
+            _ => &self.color,
+        }
+    }
+
+    /// What the window shows: the front buffer.
+    pub fn front(&self) -> &[[u8; 4]] {
+        self.color_buffer(ColorBuffer::Front)
+    }
+
+    /// Runs `draw` once for each colour buffer of `buffers`, with it selected (none: once,
+    /// into the selected buffer). With two, depth and stencil are put back between the
+    /// passes, so both test against the same values: one set of fragments, written to
+    /// each buffer (GL_FRONT_AND_BACK).
+    pub fn draw_into(&mut self, buffers: &[ColorBuffer], mut draw: impl FnMut(&mut Framebuffer)) {
+        let Some((&last, first)) = buffers.split_last() else {
+            return draw(self);
+        };
+        let before = (!first.is_empty()).then(|| (self.depth.clone(), self.stencil.clone()));
+        for &buffer in first {
+            self.select_color(buffer);
+            draw(self);
+        }
+        if let Some((depth, stencil)) = before {
+            let after = (
+                std::mem::replace(&mut self.depth, depth),
+                std::mem::replace(&mut self.stencil, stencil),
+            );
+            self.select_color(last);
+            draw(self);
+            (self.depth, self.stencil) = after;
+        } else {
+            self.select_color(last);
+            draw(self);
+        }
+    }
+
+    /// Swap buffers: the back buffer's pixels become the front's. The back buffer keeps
+    /// its contents (a back-to-front copy, which GLX allows: the back buffer is
+    /// undefined after a swap).
+    pub fn swap_buffers(&mut self) {
+        if let Some(other) = self.other.as_mut() {
+            other.copy_from_slice(&self.color);
+        }
     }
 
     pub fn depth_bits(&self) -> u32 {
@@ -99,6 +195,21 @@ mod tests {
         assert_eq!(quantize_fragment_depth(f32::NAN, 24), 0);
         assert_eq!(quantize_depth_f64(0.5, 24), 8_388_608);
         assert_eq!(quantize_fragment_depth(1.0, 32), u32::MAX);
+    }
+
+    #[test]
+    fn front_and_back_buffers_are_separate() {
+        let mut fb = Framebuffer::new(1, 1, 0, 0).unwrap().with_back_buffer();
+        fb.color[0] = [1, 2, 3, 4];
+        fb.select_color(ColorBuffer::Front);
+        assert_eq!(fb.color[0], [0; 4]);
+        fb.color[0] = [9; 4];
+        assert_eq!(fb.color_buffer(ColorBuffer::Back), &[[1, 2, 3, 4]]);
+        fb.select_color(ColorBuffer::Back);
+        assert_eq!(fb.front(), &[[9; 4]]);
+        fb.swap_buffers();
+        assert_eq!(fb.front(), &[[1, 2, 3, 4]]);
+        assert_eq!(fb.color[0], [1, 2, 3, 4]);
     }
 
     #[test]
@@ -222,4 +333,11 @@ impl Framebuffer {
 /// system's own flush points) hand it the framebuffer.
 pub trait Presenter: Send {
     fn present(&mut self, fb: &Framebuffer);
+
+    /// The drawable's size now, when the window system can tell. glViewport asks, as
+    /// Mesa's drivers do, so a program that resizes its window and sets the viewport
+    /// draws its next frame into buffers of the new size.
+    fn drawable_size(&mut self) -> Option<(usize, usize)> {
+        None
+    }
 }

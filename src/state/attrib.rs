@@ -177,6 +177,7 @@ impl Context {
             return Err(GlError::new(GL_STACK_UNDERFLOW, "attribute stack is empty"));
         };
         restore(&mut self.state, &saved, mask);
+        self.select_draw_buffer();
         if mask & GL_LIST_BIT != 0 {
             self.lists.base = list_base;
         }

@@ -15,7 +15,7 @@ mod readback;
 
 use crate::enums::*;
 use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::pixels::PixelStore;
 use crate::primitive::clip::USER_PLANES;
 use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
@@ -296,6 +296,10 @@ impl Context {
                 self.visual.depth_bits,
                 self.visual.stencil_bits,
             ) {
+                Some(fb) if self.visual.double_buffered => {
+                    self.framebuffer = fb.with_back_buffer();
+                    self.select_draw_buffer();
+                }
                 Some(fb) => self.framebuffer = fb,
                 None => return false,
             }
@@ -446,6 +450,10 @@ impl Context {
             return Err(invalid_value(format!("negative size {w}x{h}")));
         }
         self.state.viewport = [x, y, w.min(MAX_VIEWPORT_SIZE), h.min(MAX_VIEWPORT_SIZE)];
+        if let Some((width, height)) = self.presenter.as_mut().and_then(|p| p.drawable_size()) {
+            // A size the buffers cannot be made for keeps the old ones.
+            self.resize(width, height);
+        }
         Ok(())
     }
 
@@ -483,7 +491,36 @@ impl Context {
 
     pub fn draw_buffer(&mut self, buffer: GLenum) -> GlResult {
         self.state.draw_buffer = self.color_buffer(buffer, true)?;
+        self.select_draw_buffer();
         Ok(())
+    }
+
+    /// The colour buffers glDrawBuffer's setting names, in drawing order (none for
+    /// GL_NONE, whose colour writes the colour mask already drops).
+    pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
+        let double = self.framebuffer.double_buffered();
+        match self.state.draw_buffer {
+            GL_BACK | GL_BACK_LEFT => &[ColorBuffer::Back],
+            GL_LEFT | GL_FRONT_AND_BACK if double => &[ColorBuffer::Back, ColorBuffer::Front],
+            GL_NONE => &[],
+            _ => &[ColorBuffer::Front],
+        }
+    }
+
+    /// Keeps the framebuffer's selected colour buffer that of glDrawBuffer (the first
+    /// of two), so every drawing path writes the right one.
+    pub fn select_draw_buffer(&mut self) {
+        if let Some(&first) = self.draw_color_buffers().first() {
+            self.framebuffer.select_color(first);
+        }
+    }
+
+    /// The colour buffer glReadBuffer names.
+    pub fn read_color_buffer(&self) -> ColorBuffer {
+        match self.state.read_buffer {
+            GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
+            _ => ColorBuffer::Front,
+        }
     }
 
     pub fn read_buffer(&mut self, buffer: GLenum) -> GlResult {
@@ -894,7 +931,9 @@ impl Context {
             rect.x1 as usize,
             rect.y1 as usize,
         );
-        self.framebuffer.clear(r, &values);
+        let buffers = self.draw_color_buffers();
+        self.framebuffer
+            .draw_into(buffers, |fb| fb.clear(r, &values));
         Ok(())
     }
 }

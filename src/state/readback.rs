@@ -19,7 +19,7 @@ impl Context {
         ReadSource {
             width: fb.width,
             height: fb.height,
-            color: &fb.color,
+            color: fb.color_buffer(self.read_color_buffer()),
             depth: fb.depth.as_ref().map(|d| (&d.values[..], d.bits)),
             stencil: fb.stencil.as_deref(),
         }
@@ -78,10 +78,13 @@ impl Context {
         Ok(())
     }
 
-    /// glFinish: as glFlush, and the frame counts as presented for SOFTGL_DUMP.
+    /// glFinish: as glFlush, and for a single-buffered drawable (OSMesa's) the frame
+    /// counts as presented for SOFTGL_DUMP; double-buffered ones present at swaps.
     pub fn finish(&mut self) -> GlResult {
         self.flush()?;
-        crate::framebuffer::dump::dump_frame(&self.framebuffer);
+        if !self.framebuffer.double_buffered() {
+            crate::framebuffer::dump::dump_frame(&self.framebuffer);
+        }
         Ok(())
     }
 

@@ -133,13 +133,10 @@ impl Context {
             }
         });
         let phong = phong.as_ref().map(|p| p as FragmentLighting);
-        primitive::draw(
-            mode,
-            &self.immediate.clip,
-            &draw,
-            phong,
-            &mut self.framebuffer,
-        );
+        let clip = &self.immediate.clip;
+        let buffers = self.draw_color_buffers();
+        self.framebuffer
+            .draw_into(buffers, |fb| primitive::draw(mode, clip, &draw, phong, fb));
         self.immediate.vertices.clear();
     }
 

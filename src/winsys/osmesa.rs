@@ -194,7 +194,7 @@ pub fn convert_rows<'a>(
 ) {
     for y in 0..fb.height {
         let Some(dst) = row(y) else { continue };
-        let src = &fb.color[y * fb.width..(y + 1) * fb.width];
+        let src = &fb.front()[y * fb.width..(y + 1) * fb.width];
         if format == OSMESA_RGBA {
             for (out, px) in dst.chunks_exact_mut(4).zip(src) {
                 out.copy_from_slice(px);

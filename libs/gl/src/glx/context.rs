@@ -374,6 +374,7 @@ pub fn swap(dpy: *mut Display, draw: c_ulong) -> bool {
     // None when another thread has the context current: that thread presents its own.
     winsys::with_context(&gl, |ctx| {
         surface.swapping.store(true, Ordering::SeqCst);
+        ctx.framebuffer.swap_buffers();
         ctx.present();
         surface.swapping.store(false, Ordering::SeqCst);
         softgl::framebuffer::dump::dump_frame(&ctx.framebuffer);
@@ -445,7 +446,10 @@ struct XPresenter {
 impl Presenter for XPresenter {
     fn present(&mut self, fb: &Framebuffer) {
         let s = &self.surface;
-        if !(s.front || s.swapping.load(Ordering::SeqCst)) || fb.width == 0 || fb.height == 0 {
+        // A double-buffered window shows its front buffer at swaps, and at flushes while
+        // the program draws to the front buffer.
+        let shown = s.front || s.swapping.load(Ordering::SeqCst) || fb.drawing_to_front();
+        if !shown || fb.width == 0 || fb.height == 0 {
             return;
         }
         let Some(x) = xlib::xlib() else { return };
@@ -462,6 +466,19 @@ impl Presenter for XPresenter {
                 "XPutImage to the drawable failed (destroyed?)",
             );
         }
+    }
+
+    fn drawable_size(&mut self) -> Option<(usize, usize)> {
+        let s = &self.surface;
+        let x = xlib::xlib()?;
+        if !xlib::is_open(s.display) {
+            return None;
+        }
+        let dpy = s.display.address as *mut Display;
+        // SAFETY: the display is open (checked just above), as in `present`.
+        let g = unsafe { xlib::geometry(x, dpy, s.drawable) }?;
+        *lock(&s.geometry) = g;
+        Some((g.width as usize, g.height as usize))
     }
 }
 
@@ -571,7 +588,7 @@ fn fill(
     ];
     let bytes_pp = (bpp as usize).div_ceil(8);
     for (y, row) in out.chunks_exact_mut(bpl).enumerate().take(fb.height) {
-        let src = &fb.color[(fb.height - 1 - y) * fb.width..][..fb.width];
+        let src = &fb.front()[(fb.height - 1 - y) * fb.width..][..fb.width];
         for (px, dst) in src.iter().zip(row.chunks_exact_mut(bytes_pp)) {
             let v = tables[0][px[0] as usize]
                 | tables[1][px[1] as usize]

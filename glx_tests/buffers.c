@@ -1,0 +1,102 @@
+/* Front and back buffers of a double-buffered window: the back buffer cleared and drawn,
+ * the front buffer drawn through glDrawBuffer(GL_FRONT) and shown by glFlush, a
+ * depth-tested quad drawn into both through GL_FRONT_AND_BACK, each buffer read back
+ * through glReadBuffer, then a swap.
+ *
+ * usage: buffers OUTDIR   writes OUTDIR/{back,front,front_window,both_back,both_front,
+ *                         swapped_window}.pam
+ */
+#include "common.h"
+
+static char path[4096];
+static const char *outdir;
+
+static const char *out(const char *name)
+{
+    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
+    return path;
+}
+
+static void triangle(float r, float g, float b, float z)
+{
+    glBegin(GL_TRIANGLES);
+    glColor3f(r, g, b);
+    glVertex3f(-0.8f, -0.7f, z);
+    glColor3f(b, r, g);
+    glVertex3f(0.7f, -0.5f, z);
+    glColor3f(g, b, r);
+    glVertex3f(-0.1f, 0.8f, z);
+    glEnd();
+}
+
+int main(int argc, char **argv)
+{
+    const int w = 120, h = 90;
+    Display *dpy;
+    XVisualInfo *vi;
+    Window win;
+    GLXContext ctx;
+    GLint value = 0;
+    int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8,
+                     GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 24, None};
+
+    CHECK(argc == 2, "usage: buffers OUTDIR");
+    outdir = argv[1];
+    dpy = XOpenDisplay(NULL);
+    CHECK(dpy != NULL, "XOpenDisplay");
+    vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
+    CHECK(vi != NULL, "glXChooseVisual");
+    win = open_window(dpy, vi, 0, 0, w, h);
+    ctx = glXCreateContext(dpy, vi, NULL, True);
+    CHECK(ctx != NULL && glXMakeCurrent(dpy, win, ctx), "context");
+    glGetIntegerv(GL_DRAW_BUFFER, &value);
+    CHECK(value == GL_BACK, "default draw buffer 0x%x", value);
+    glGetIntegerv(GL_READ_BUFFER, &value);
+    CHECK(value == GL_BACK, "default read buffer 0x%x", value);
+
+    glViewport(0, 0, w, h);
+    glEnable(GL_DEPTH_TEST);
+    glClearColor(0.6f, 0.1f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    triangle(1.0f, 0.5f, 0.0f, 0.2f);
+
+    glDrawBuffer(GL_FRONT);
+    glClearColor(0.1f, 0.5f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glRotatef(180.0f, 0.0f, 0.0f, 1.0f);
+    triangle(0.0f, 0.3f, 1.0f, -0.2f);
+    glLoadIdentity();
+    glFlush();
+    write_window(dpy, win, vi, out("front_window"));
+
+    glReadBuffer(GL_BACK);
+    write_read_pixels(out("back"), w, h);
+    glReadBuffer(GL_FRONT);
+    write_read_pixels(out("front"), w, h);
+
+    /* One depth-tested quad into both buffers: the depth buffer holds the back buffer's
+     * triangle (z 0.2; the front triangle was drawn after it at -0.2, depth-tested too). */
+    glDrawBuffer(GL_FRONT_AND_BACK);
+    glBegin(GL_QUADS);
+    glColor3f(0.9f, 0.9f, 0.2f);
+    glVertex3f(-0.5f, -0.5f, 0.0f);
+    glVertex3f(0.6f, -0.5f, 0.0f);
+    glColor3f(0.2f, 0.9f, 0.9f);
+    glVertex3f(0.6f, 0.4f, 0.0f);
+    glVertex3f(-0.5f, 0.4f, 0.0f);
+    glEnd();
+    glReadBuffer(GL_BACK);
+    write_read_pixels(out("both_back"), w, h);
+    glReadBuffer(GL_FRONT);
+    write_read_pixels(out("both_front"), w, h);
+
+    glDrawBuffer(GL_BACK);
+    glXSwapBuffers(dpy, win);
+    write_window(dpy, win, vi, out("swapped_window"));
+
+    glXMakeCurrent(dpy, None, NULL);
+    glXDestroyContext(dpy, ctx);
+    XFree(vi);
+    XCloseDisplay(dpy);
+    return 0;
+}
