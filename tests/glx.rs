@@ -39,7 +39,9 @@
 //! at most 0.5% of the pixels differ by more than 1/255 in a channel and the sizes agree
 //! (see them with `cargo test --test glx -- --nocapture`). Mesa runs with
 //! `LIBGL_ALWAYS_SOFTWARE=1` (llvmpipe through Xvfb's GLX). The Mesa-built `scene` binary
-//! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check. A failed comparison writes
+//! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check; for `scene`, `threads` and
+//! `buffers` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
+//! Xvfb offers, and XPutImage) are compared with Mesa. A failed comparison writes
 //! `target/glx_test_failures/X_{actual,expected}.png`.
 //!
 //! Skipped with a note when Xvfb is not installed (Debian: xvfb); the Mesa comparisons
@@ -646,7 +648,9 @@ fn glx_under_xvfb() {
             failures.push(format!("{program} on Mesa: {e}"));
             continue;
         }
-        let dropin = run(&mesa_exe, &[&out_dropin], display, lib);
+        // The drop-in run presents with plain XPutImage, the softgl run with MIT-SHM.
+        let no_shm = [("SOFTGL_NO_SHM", OsStr::new("1"))];
+        let dropin = run_with_env(&mesa_exe, &[&out_dropin], display, lib, &no_shm);
         if let Err(e) = &dropin {
             failures.push(format!(
                 "{program} drop-in (Mesa-built, run on softgl): {e}"

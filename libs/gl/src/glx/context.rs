@@ -17,6 +17,7 @@
 //! against the live list before use.
 
 use super::config::Config;
+use super::shm::ShmImage;
 use super::xlib::{self, lock, DisplayId, Geometry};
 use softgl::framebuffer::{Framebuffer, Presenter};
 use softgl::state::{Context, Visual};
@@ -319,6 +320,8 @@ pub unsafe fn make_current(
                 ctx.presenter = Some(Box::new(XPresenter {
                     surface: surface.clone(),
                     scratch: Vec::new(),
+                    shm: None,
+                    shm_refused: false,
                 }));
             }
             ctx.resize(geometry.width as usize, geometry.height as usize)
@@ -440,7 +443,12 @@ pub fn copy_state(src: *mut GlxContext, dst: *mut GlxContext) -> bool {
 /// Delivers a context's framebuffer to its X drawable.
 struct XPresenter {
     surface: Arc<Surface>,
+    /// The XPutImage staging bytes, when MIT-SHM is not used.
     scratch: Vec<u8>,
+    /// The MIT-SHM image, made for the framebuffer's size and the drawable's depth.
+    shm: Option<ShmImage>,
+    /// MIT-SHM failed once for this surface: XPutImage from now on.
+    shm_refused: bool,
 }
 
 impl Presenter for XPresenter {
@@ -457,9 +465,18 @@ impl Presenter for XPresenter {
             return;
         }
         let dpy = s.display.address as *mut Display;
-        // SAFETY: the display is open (checked just above; closing it from another
-        // thread while this one renders to it would be the program's own use-after-free).
-        let ok = unsafe { put_image(x, dpy, s, fb, &mut self.scratch) };
+        let size = (fb.width as u32, fb.height as u32, lock(&s.geometry).depth);
+        let fits = |i: &ShmImage| (i.width, i.height, i.depth) == size;
+        if !self.shm_refused && !self.shm.as_ref().is_some_and(fits) {
+            self.shm = None;
+            // SAFETY: the display is open (checked just above; closing it from another
+            // thread while this one renders to it would be the program's own
+            // use-after-free); no trap is active here.
+            self.shm = unsafe { ShmImage::new(x, dpy, s.display, size.2, size.0, size.1) };
+            self.shm_refused = self.shm.is_none();
+        }
+        // SAFETY: as above.
+        let ok = unsafe { put_image(x, dpy, s, fb, &mut self.scratch, self.shm.as_mut()) };
         if !ok {
             xlib::note(
                 "glXSwapBuffers",
@@ -496,17 +513,20 @@ fn channel_table(mask: c_ulong) -> [u32; 256] {
     })
 }
 
-/// XPutImage of `fb` (rows flipped) to the surface's drawable, then XGetGeometry (the
-/// round trip that reports errors and the drawable's new size), all trapped.
+/// XShmPutImage (with `shm`) or XPutImage of `fb`'s front buffer (rows flipped) to the
+/// surface's drawable, then XGetGeometry (the round trip that reports errors and the
+/// drawable's new size, and after which the server is done reading the segment), all
+/// trapped.
 ///
 /// # Safety
-/// `dpy` is an open display.
+/// `dpy` is an open display; `shm`, if any, is attached to it.
 unsafe fn put_image(
     x: &'static Xlib,
     dpy: *mut Display,
     s: &Surface,
     fb: &Framebuffer,
     scratch: &mut Vec<u8>,
+    shm: Option<&mut ShmImage>,
 ) -> bool {
     // SAFETY: dpy is open (caller contract); everything below runs inside the trap.
     let trap = unsafe { xlib::Trap::new(x, dpy) };
@@ -516,6 +536,36 @@ unsafe fn put_image(
         // SAFETY: dpy is open; a GC with default values for the drawable's depth.
         *gc = unsafe { (x.XCreateGC)(dpy, s.drawable, 0, std::ptr::null_mut()) } as usize;
     }
+    let (width, height) = (fb.width as u32, fb.height as u32);
+    if let Some(shm) = shm {
+        let (bpl, bpp, msb) = shm.layout();
+        fill(shm.data(), bpl, bpp, msb, s.masks, depth, fb);
+        // SAFETY: dpy is open and the image attached to it; `gc` is a GC of it.
+        unsafe { shm.put(dpy, s.drawable, *gc as _) };
+    } else if !unsafe { put_plain(x, dpy, s, fb, scratch, *gc as _, depth) } {
+        return false;
+    }
+    // SAFETY: dpy is open; the reply is the round trip that flushes the put's errors.
+    let g = unsafe { xlib::geometry_untrapped(x, dpy, s.drawable) };
+    if let Some(g) = g {
+        *lock(&s.geometry) = g;
+    }
+    trap.error() == 0 && g.is_some()
+}
+
+/// XPutImage of `fb`'s front buffer from `scratch`. False when no image can be made.
+///
+/// # Safety
+/// `dpy` is an open display; `gc` is a GC of it.
+unsafe fn put_plain(
+    x: &'static Xlib,
+    dpy: *mut Display,
+    s: &Surface,
+    fb: &Framebuffer,
+    scratch: &mut Vec<u8>,
+    gc: x11_dl::xlib::GC,
+    depth: u32,
+) -> bool {
     let (width, height) = (fb.width as u32, fb.height as u32);
     // SAFETY: dpy is open; with a NULL data pointer XCreateImage only fills in the layout
     // (bytes per line, bits per pixel, byte order) for this depth.
@@ -552,16 +602,11 @@ unsafe fn put_image(
     // for the XPutImage, and is reset to NULL before XDestroyImage so Xlib never frees it.
     unsafe {
         (*image).data = scratch.as_mut_ptr().cast();
-        (x.XPutImage)(dpy, s.drawable, *gc as _, image, 0, 0, 0, 0, width, height);
+        (x.XPutImage)(dpy, s.drawable, gc, image, 0, 0, 0, 0, width, height);
         (*image).data = std::ptr::null_mut();
         (x.XDestroyImage)(image);
     }
-    // SAFETY: dpy is open; the reply is the round trip that flushes the XPutImage's errors.
-    let g = unsafe { xlib::geometry_untrapped(x, dpy, s.drawable) };
-    if let Some(g) = g {
-        *lock(&s.geometry) = g;
-    }
-    trap.error() == 0 && g.is_some()
+    true
 }
 
 /// Packs the framebuffer into XImage bytes (top row first).

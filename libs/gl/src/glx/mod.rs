@@ -23,6 +23,7 @@ pub mod config;
 pub mod consts;
 pub mod context;
 pub mod types;
+pub mod shm;
 pub mod xlib;
 
 use config::Config;
