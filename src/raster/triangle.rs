@@ -99,26 +99,32 @@ pub struct Extras {
 /// Pixels per block of the vectorized span loop.
 const LANES: usize = 8;
 
-/// The depth comparison of each lane, with the comparison chosen once per block.
-#[inline]
-fn compare_lanes(func: CompareFunc, q: &[u32; LANES], stored: &[u32; LANES]) -> [bool; LANES] {
-    let lanes =
-        |f: fn(u32, u32) -> bool| -> [bool; LANES] { std::array::from_fn(|l| f(q[l], stored[l])) };
+/// The depth comparison of each lane as a mask (all ones: passes), with the comparison
+/// chosen once per block. Masks, not bools: the selects they feed vectorize.
+#[inline(always)]
+fn compare_lanes(func: CompareFunc, q: &[u32; LANES], stored: &[u32; LANES]) -> [u32; LANES] {
+    let mut mask = [0u32; LANES];
+    let mut lanes = |f: fn(u32, u32) -> bool| {
+        for l in 0..LANES {
+            mask[l] = if f(q[l], stored[l]) { !0 } else { 0 };
+        }
+    };
     match func {
-        CompareFunc::Never => [false; LANES],
+        CompareFunc::Never => {}
         CompareFunc::Less => lanes(|a, b| a < b),
         CompareFunc::Equal => lanes(|a, b| a == b),
         CompareFunc::LessOrEqual => lanes(|a, b| a <= b),
         CompareFunc::Greater => lanes(|a, b| a > b),
         CompareFunc::NotEqual => lanes(|a, b| a != b),
         CompareFunc::GreaterOrEqual => lanes(|a, b| a >= b),
-        CompareFunc::Always => [true; LANES],
+        CompareFunc::Always => mask = [!0; LANES],
     }
+    mask
 }
 
 /// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
 /// selects (not `max`/`min`, whose NaN rules the compiler will not vectorize).
-#[inline]
+#[inline(always)]
 fn saturate(x: f32) -> f32 {
     let below_one = if x < 1.0 { x } else { 1.0 };
     if x > 0.0 {
@@ -128,17 +134,34 @@ fn saturate(x: f32) -> f32 {
     }
 }
 
-/// Round-half-even of a value in [0, 2^24): below 2^23 adding and subtracting 2^23 in
-/// f32 rounds it; from 2^23 on every f32 is already an integer. Branch-free, so it
-/// vectorizes; equals `numeric::round_half_even` on that range.
-#[inline]
-fn round_half_even_below_2_24(x: f32) -> f32 {
+/// `round_half_even(x) as u32` for x in [0, 2^24), with bit operations only, so it
+/// vectorizes (a saturating `as` cast does not). Below 2^23, adding 2^23 rounds x to an
+/// integer (ties to even, as f32 addition does) and leaves it in the mantissa; from 2^23
+/// on x is already an integer whose mantissa, with the implicit bit, is its value.
+#[inline(always)]
+fn unorm_below_2_24(x: f32) -> u32 {
     const TWO_23: f32 = 8_388_608.0;
+    let small = (x + TWO_23).to_bits() - TWO_23.to_bits();
+    let large = (x.to_bits() & 0x7F_FFFF) | 0x80_0000;
     if x < TWO_23 {
-        (x + TWO_23) - TWO_23
+        small
     } else {
-        x
+        large
     }
+}
+
+/// A plane at LANES pixel centres of one row: `a0 + dadx·cx + dady·cy`, in that order.
+#[inline(always)]
+fn plane_lanes(p: &Plane, cx: &[f32; LANES], cy: f32, out: &mut [f32; LANES]) {
+    for l in 0..LANES {
+        out[l] = p.a0 + p.dadx * cx[l] + p.dady * cy;
+    }
+}
+
+/// to_unorm8 of a saturated value: exactly the low byte of c·255/256 + 2^15.
+#[inline(always)]
+fn unorm8_bits(c: f32) -> u32 {
+    (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF
 }
 
 /// How many extra values [`TriangleSetup`] can interpolate for a fragment shader.
@@ -248,6 +271,7 @@ impl TriangleSetup {
     /// Calls `span(py, lo, hi)` for each row's covered pixels lo..hi inside `clip`, bottom
     /// row first. Each span comes from solving the three edge inequalities exactly in
     /// integers, so coverage is the same as testing every pixel centre.
+    #[inline(always)]
     fn spans(&self, clip: &ClipRect, mut span: impl FnMut(i64, i64, i64)) {
         let one = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
@@ -364,60 +388,78 @@ impl TriangleSetup {
     /// LANES pixels from `px` on one row: depth test and write, colour interpolation,
     /// conversion and masked write, each step a branch-free loop over all lanes so the
     /// compiler turns it into SIMD. Computes exactly what the per-pixel path computes.
-    #[inline]
+    ///
+    /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
+    /// closures left uninlined here (a call per lane, 25% of the fill bench).
+    #[inline(always)]
     fn block(&self, px: i64, cy: f32, row: usize, ops: &FragmentOps, fb: &mut Target) {
         let cx0 = px as f32 + 0.5 - self.origin.0;
-        let cx: [f32; LANES] = std::array::from_fn(|l| cx0 + l as f32);
-        let plane = |p: &Plane| -> [f32; LANES] {
-            std::array::from_fn(|l| p.a0 + p.dadx * cx[l] + p.dady * cy)
-        };
+        let mut cx = [0.0f32; LANES];
+        for (l, x) in cx.iter_mut().enumerate() {
+            *x = cx0 + l as f32;
+        }
         let start = row + px as usize;
-        let mut pass = [true; LANES];
+        let mut pass = [!0u32; LANES];
         if let (Some(func), Some((values, bits))) = (ops.depth_test, fb.depth.as_mut()) {
             let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
                 .try_into()
                 .expect("a block is LANES pixels");
-            let z = plane(&self.z);
-            let q: [u32; LANES] = if *bits >= 32 {
-                z.map(|z| quantize_fragment_depth(z, *bits))
+            let mut z = [0.0f32; LANES];
+            plane_lanes(&self.z, &cx, cy, &mut z);
+            let mut q = [0u32; LANES];
+            if *bits >= 32 {
+                for l in 0..LANES {
+                    q[l] = quantize_fragment_depth(z[l], *bits);
+                }
             } else {
                 let max = crate::framebuffer::max_depth_value(*bits) as f32;
-                // Below 2^24 the i32 conversion (which SIMD has) is exact.
-                z.map(|z| round_half_even_below_2_24(saturate(z) * max) as i32 as u32)
-            };
+                for l in 0..LANES {
+                    q[l] = unorm_below_2_24(saturate(z[l]) * max);
+                }
+            }
             pass = compare_lanes(func, &q, stored);
             if ops.depth_write {
                 for l in 0..LANES {
-                    stored[l] = if pass[l] { q[l] } else { stored[l] };
+                    stored[l] = (q[l] & pass[l]) | (stored[l] & !pass[l]);
                 }
             }
         }
-        if !pass.contains(&true) {
+        if pass.iter().fold(0, |any, &m| any | m) == 0 {
             return;
         }
-        let color: [[f32; LANES]; 4] = match self.flat_color {
-            Some(c) => c.map(|c| [c; LANES]),
-            None => {
-                let inv_w = plane(&self.inv_w);
-                let w: [f32; LANES] = std::array::from_fn(|l| 1.0 / inv_w[l]);
-                self.color.map(|p| {
-                    let v = plane(&p);
-                    std::array::from_fn(|l| saturate(v[l] * w[l]))
-                })
+        let mut color = [[0.0f32; LANES]; 4];
+        match self.flat_color {
+            Some(c) => {
+                for (channel, value) in color.iter_mut().zip(c) {
+                    *channel = [value; LANES];
+                }
             }
-        };
-        // to_unorm8 of saturated values is exactly the low byte of c·255/256 + 2^15.
-        let byte = |c: f32| (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF;
+            None => {
+                let mut w = [0.0f32; LANES];
+                plane_lanes(&self.inv_w, &cx, cy, &mut w);
+                for v in &mut w {
+                    *v = 1.0 / *v;
+                }
+                for (channel, p) in color.iter_mut().zip(&self.color) {
+                    plane_lanes(p, &cx, cy, channel);
+                    for l in 0..LANES {
+                        channel[l] = saturate(channel[l] * w[l]);
+                    }
+                }
+            }
+        }
         let keep = u32::from_le_bytes(ops.color_mask.map(|m| if m { 0 } else { 0xFF }));
-        let pixels = &mut fb.color[start..start + LANES];
-        for (l, pixel) in pixels.iter_mut().enumerate() {
-            let new = byte(color[0][l])
-                | byte(color[1][l]) << 8
-                | byte(color[2][l]) << 16
-                | byte(color[3][l]) << 24;
-            let old = u32::from_le_bytes(*pixel);
-            let merged = (new & !keep) | (old & keep);
-            *pixel = (if pass[l] { merged } else { old }).to_le_bytes();
+        let pixels: &mut [[u8; 4]; LANES] = (&mut fb.color[start..start + LANES])
+            .try_into()
+            .expect("a block is LANES pixels");
+        for l in 0..LANES {
+            let new = unorm8_bits(color[0][l])
+                | unorm8_bits(color[1][l]) << 8
+                | unorm8_bits(color[2][l]) << 16
+                | unorm8_bits(color[3][l]) << 24;
+            let old = u32::from_le_bytes(pixels[l]);
+            let write = !keep & pass[l];
+            pixels[l] = ((new & write) | (old & !write)).to_le_bytes();
         }
     }
 
@@ -540,6 +582,28 @@ mod tests {
                 }
             }
             assert_eq!(spans, brute, "triangle {v:?}");
+        }
+    }
+
+    #[test]
+    fn unorm_conversion_is_round_half_even() {
+        let mut samples = vec![
+            0.0f32,
+            0.5,
+            1.5,
+            2.5,
+            8_388_607.5,
+            8_388_608.0,
+            16_777_215.0,
+        ];
+        let mut x = 0.3f32;
+        while x < 16_777_215.0 {
+            samples.push(x);
+            x = x * 1.37 + 0.25;
+        }
+        for x in samples {
+            let expected = crate::numeric::round_half_even(x as f64) as u32;
+            assert_eq!(unorm_below_2_24(x), expected, "{x}");
         }
     }
 

@@ -536,7 +536,6 @@ unsafe fn put_image(
         // SAFETY: dpy is open; a GC with default values for the drawable's depth.
         *gc = unsafe { (x.XCreateGC)(dpy, s.drawable, 0, std::ptr::null_mut()) } as usize;
     }
-    let (width, height) = (fb.width as u32, fb.height as u32);
     if let Some(shm) = shm {
         let (bpl, bpp, msb) = shm.layout();
         fill(shm.data(), bpl, bpp, msb, s.masks, depth, fb);
