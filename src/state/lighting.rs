@@ -172,7 +172,7 @@ impl Context {
         for &f in faces {
             let m = &mut self.state.materials[f];
             let set = |param: GLenum, slot: &mut [f32; 4]| {
-                if !tracked.contains(&(f, param)) {
+                if !tracked.clone().any(|t| t == (f, param)) {
                     *slot = four(values);
                 }
             };
@@ -246,11 +246,11 @@ impl Context {
     }
 
     /// The (face index, parameter) pairs GL_COLOR_MATERIAL is tracking now.
-    fn tracked_by_color_material(&self) -> Vec<(usize, GLenum)> {
-        if !self.state.caps.on(GL_COLOR_MATERIAL) {
-            return Vec::new();
-        }
+    /// (An iterator over static tables, not a Vec: glColor calls this for every vertex
+    /// while GL_COLOR_MATERIAL is on.)
+    fn tracked_by_color_material(&self) -> impl Iterator<Item = (usize, GLenum)> + Clone {
         let (face, mode) = self.state.color_material;
+        let on = self.state.caps.on(GL_COLOR_MATERIAL);
         let params: &[GLenum] = match mode {
             GL_AMBIENT_AND_DIFFUSE => &[GL_AMBIENT, GL_DIFFUSE],
             GL_AMBIENT => &[GL_AMBIENT],
@@ -258,18 +258,17 @@ impl Context {
             GL_SPECULAR => &[GL_SPECULAR],
             _ => &[GL_EMISSION],
         };
-        let faces = faces(face).unwrap_or(&[]);
+        let faces = if on { faces(face).unwrap_or(&[]) } else { &[] };
         faces
             .iter()
-            .flat_map(|&f| params.iter().map(move |&p| (f, p)))
-            .collect()
+            .flat_map(move |&f| params.iter().map(move |&p| (f, p)))
     }
 
     /// Copies the current colour into the tracked material parameters (when
     /// GL_COLOR_MATERIAL is on). Called when the colour, the mode or the enable changes.
     pub fn apply_color_material(&mut self) {
-        let tracked = self.tracked_by_color_material();
-        if tracked.is_empty() {
+        let mut tracked = self.tracked_by_color_material().peekable();
+        if tracked.peek().is_none() {
             return;
         }
         let color = self.state.current.color;
