@@ -39,4 +39,9 @@ fn bad_input_never_crashes() {
     // width × height × 16 bytes overflows: GL_INVALID_VALUE, nothing written.
     assert!(stdout.contains("huge read 501"), "{stdout}");
     assert!(stdout.contains("survived"), "{stdout}");
+    // Evaluator and feedback abuse: an 8-value feedback buffer overflows.
+    assert!(stdout.contains("feedback overflow -1"), "{stdout}");
+    // Bad input is handled, never a panic caught at the boundary.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("internal error"), "{stderr}");
 }

@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 69 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 38 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -917,6 +917,37 @@ GLAPI void APIENTRY glGetDoublev(GLenum pname, GLdouble *params);
 GLAPI void APIENTRY glPixelStorei(GLenum pname, GLint param);
 GLAPI void APIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum ty, GLvoid *pixels);
+GLAPI void APIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points);
+GLAPI void APIENTRY glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points);
+GLAPI void APIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);
+GLAPI void APIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, GLint vstride, GLint vorder, const GLdouble *points);
+GLAPI void APIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+GLAPI void APIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+GLAPI void APIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+GLAPI void APIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+GLAPI void APIENTRY glEvalCoord1f(GLfloat u);
+GLAPI void APIENTRY glEvalCoord1d(GLdouble u);
+GLAPI void APIENTRY glEvalCoord1fv(const GLfloat *u);
+GLAPI void APIENTRY glEvalCoord1dv(const GLdouble *u);
+GLAPI void APIENTRY glEvalCoord2f(GLfloat u, GLfloat v);
+GLAPI void APIENTRY glEvalCoord2d(GLdouble u, GLdouble v);
+GLAPI void APIENTRY glEvalCoord2fv(const GLfloat *u);
+GLAPI void APIENTRY glEvalCoord2dv(const GLdouble *u);
+GLAPI void APIENTRY glEvalPoint1(GLint i);
+GLAPI void APIENTRY glEvalPoint2(GLint i, GLint j);
+GLAPI void APIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2);
+GLAPI void APIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+GLAPI void APIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v);
+GLAPI void APIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+GLAPI void APIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v);
+GLAPI GLint APIENTRY glRenderMode(GLenum mode);
+GLAPI void APIENTRY glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
+GLAPI void APIENTRY glSelectBuffer(GLsizei size, GLuint *buffer);
+GLAPI void APIENTRY glPassThrough(GLfloat token);
+GLAPI void APIENTRY glInitNames(void);
+GLAPI void APIENTRY glLoadName(GLuint name);
+GLAPI void APIENTRY glPushName(GLuint name);
+GLAPI void APIENTRY glPopName(void);
 GLAPI void APIENTRY glLightf(GLenum light, GLenum pname, GLfloat param);
 GLAPI void APIENTRY glLighti(GLenum light, GLenum pname, GLint param);
 GLAPI void APIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params);

@@ -409,8 +409,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_TEXTURE_COORD_ARRAY_POINTER => ArrayKind::TexCoord,
             GL_EDGE_FLAG_ARRAY_POINTER => ArrayKind::EdgeFlag,
             GL_INDEX_ARRAY_POINTER => ArrayKind::Index,
-            // No feedback or selection buffer is ever set: their pointers are NULL.
-            GL_FEEDBACK_BUFFER_POINTER | GL_SELECTION_BUFFER_POINTER => return Ok(Some(0)),
+            GL_FEEDBACK_BUFFER_POINTER => return Ok(Some(c.render.feedback.address)),
+            GL_SELECTION_BUFFER_POINTER => return Ok(Some(c.render.select.address)),
             _ => return bad_enum("pointer name", pname),
         };
         Ok(Some(c.client.arrays.get(kind).address))

@@ -4,6 +4,8 @@
 
 pub mod arrays;
 pub mod core_api;
+pub mod eval;
+pub mod feedback;
 pub mod lighting;
 pub mod lists;
 pub mod pixel_ops;
@@ -12,6 +14,8 @@ pub mod immediate;
 
 pub use arrays::*;
 pub use core_api::*;
+pub use eval::*;
+pub use feedback::*;
 pub use immediate::*;
 pub use lighting::*;
 pub use lists::*;

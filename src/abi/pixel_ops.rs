@@ -9,11 +9,19 @@ use crate::pixels::PixelStore;
 use crate::types::*;
 
 fn raster_pos(name: &'static str, p: [f32; 4]) {
-    gl_cmd(name, move |c| c.raster_pos(p))
+    gl_cmd(name, move |c| {
+        c.raster_pos(p)?;
+        c.raster_pos_hit();
+        Ok(())
+    })
 }
 
 fn window_pos(name: &'static str, x: f32, y: f32, z: f32) {
-    gl_cmd(name, move |c| c.window_pos(x, y, z))
+    gl_cmd(name, move |c| {
+        c.window_pos(x, y, z)?;
+        c.raster_pos_hit();
+        Ok(())
+    })
 }
 
 #[no_mangle]
@@ -382,12 +390,14 @@ pub unsafe extern "C" fn glBitmap(
     let data = unsafe { image(bitmap, size) };
     if !compiling {
         return gl("glBitmap", |c| {
-            c.bitmap(width, height, origin, step, data, &store)
+            c.bitmap_feedback(width, height, step)
+                .unwrap_or_else(|| c.bitmap(width, height, origin, step, data, &store))
         });
     }
     let data = data.map(<[u8]>::to_vec);
     gl_cmd("glBitmap", move |c| {
-        c.bitmap(width, height, origin, step, data.as_deref(), &store)
+        c.bitmap_feedback(width, height, step)
+            .unwrap_or_else(|| c.bitmap(width, height, origin, step, data.as_deref(), &store))
     })
 }
 
@@ -412,12 +422,14 @@ pub unsafe extern "C" fn glDrawPixels(
     let data = unsafe { image(pixels as *const u8, size) };
     if !compiling {
         return gl("glDrawPixels", |c| {
-            c.draw_pixels(width, height, format, type_, &store, data)
+            c.draw_pixels_feedback(width, height, format, type_)
+                .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data))
         });
     }
     let data = data.map(<[u8]>::to_vec);
     gl_cmd("glDrawPixels", move |c| {
-        c.draw_pixels(width, height, format, type_, &store, data.as_deref())
+        c.draw_pixels_feedback(width, height, format, type_)
+            .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data.as_deref()))
     })
 }
 

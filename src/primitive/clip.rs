@@ -30,7 +30,7 @@ pub struct ClipVertex {
 /// GL_MAX_CLIP_PLANES: 8, as Mesa's llvmpipe offers (GL 1.x requires 6).
 pub const USER_PLANES: usize = 8;
 /// The view volume's six planes and the user planes after them.
-const PLANES: usize = 6 + USER_PLANES;
+pub const PLANES: usize = 6 + USER_PLANES;
 
 impl ClipVertex {
     /// A vertex with one colour for both faces and no secondary colour.
@@ -109,13 +109,31 @@ pub fn clip_polygon(
     out: &mut Vec<ClipVertex>,
     scratch: &mut Vec<ClipVertex>,
 ) {
+    clip_polygon_in_order(polygon, out, scratch, &DEFAULT_ORDER)
+}
+
+/// The planes in the order [`clip_polygon`] clips against them.
+const DEFAULT_ORDER: [usize; PLANES] = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13];
+
+/// The order of Mesa's draw module (right, left, top, bottom, near, far, then the user
+/// planes), which decides where a clipped polygon's vertex list starts; feedback mode
+/// reports that list.
+pub const DRAW_MODULE_ORDER: [usize; PLANES] = [1, 0, 3, 2, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13];
+
+/// [`clip_polygon`] against the planes in `order` (a permutation of 0..14).
+pub fn clip_polygon_in_order(
+    polygon: &[ClipVertex],
+    out: &mut Vec<ClipVertex>,
+    scratch: &mut Vec<ClipVertex>,
+    order: &[usize; PLANES],
+) {
     out.clear();
     if polygon.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
         return;
     }
     out.extend_from_slice(polygon);
     let union = polygon.iter().fold(0, |c, v| c | v.outcode());
-    for plane in (0..PLANES).filter(|p| union & (1 << p) != 0) {
+    for &plane in order.iter().filter(|&&p| union & (1 << p) != 0) {
         std::mem::swap(out, scratch);
         out.clear();
         let n = scratch.len();

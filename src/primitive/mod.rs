@@ -4,6 +4,7 @@
 //! colour interpolation; quad strips along 2i–(2i+3); polygons and fans from vertex 0), each carrying its provoking vertex for flat shading.
 
 pub mod clip;
+pub mod feedback;
 
 use crate::enums::*;
 use crate::fragment::fog::Fog;
@@ -209,7 +210,7 @@ pub fn draw(
     let n = vertices.len();
     let mut scratch = Scratch::default();
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
-    let mut segment = |a: usize, b: usize, provoking: usize| {
+    let segment = |a: usize, b: usize, provoking: usize, _first: bool| {
         draw_segment(
             &vertices[a],
             &vertices[b],
@@ -231,23 +232,10 @@ pub fn draw(
                 }
             }
         }
-        Mode::Lines => (0..n / 2).for_each(|i| segment(2 * i, 2 * i + 1, 2 * i + 1)),
-        Mode::LineStrip | Mode::LineLoop if n >= 2 => {
-            (0..n - 1).for_each(|i| segment(i, i + 1, i + 1));
-            if mode == Mode::LineLoop {
-                segment(n - 1, 0, 0);
-            }
-        }
-        Mode::LineStrip | Mode::LineLoop => {}
+        Mode::Lines | Mode::LineStrip | Mode::LineLoop => for_each_segment(mode, n, segment),
         _ => {
             let batch = Batch::new(vertices, &state.viewport);
-            // Which edges of each triangle are edges of the original polygon (bit k:
-            // vertex k to k+1), for GL_LINE / GL_POINT polygon modes; edge flags
-            // apply to independent triangles, quads and polygons only.
-            let flags = matches!(mode, Mode::Triangles | Mode::Quads | Mode::Polygon);
-            let mut triangle = |a: usize, b: usize, c: usize, provoking: usize, mask: u8| {
-                let edges = Edges { mask, flags };
-                let v = [a, b, c];
+            let triangle = |v: [usize; 3], provoking: usize, edges: Edges, _first: bool| {
                 draw_triangle(
                     &batch,
                     v,
@@ -259,47 +247,81 @@ pub fn draw(
                     fb,
                 )
             };
-            match mode {
-                Mode::Triangles => (0..n / 3).for_each(|i| {
-                    triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111);
-                }),
-                Mode::TriangleStrip => (0..n.saturating_sub(2)).for_each(|i| {
-                    if i % 2 == 0 {
-                        triangle(i, i + 1, i + 2, i + 2, 0b111)
-                    } else {
-                        triangle(i + 1, i, i + 2, i + 2, 0b111)
-                    }
-                }),
-                Mode::TriangleFan => {
-                    (0..n.saturating_sub(2)).for_each(|i| triangle(0, i + 1, i + 2, i + 2, 0b111))
-                }
-                // Mesa splits quads along 0–2 on its fast path but along 1–3 for
-                // indexed draws (glDrawElements, display-list replay) and when the draw
-                // goes through its draw-module pipeline (user clip planes, unfilled
-                // polygons); measured on each.
-                Mode::Quads if state.pipeline_quads => (0..n / 4).for_each(|i| {
-                    let q = 4 * i;
-                    triangle(q, q + 1, q + 3, q + 3, 0b101);
-                    triangle(q + 1, q + 2, q + 3, q + 3, 0b011);
-                }),
-                Mode::Quads => (0..n / 4).for_each(|i| {
-                    let q = 4 * i;
-                    triangle(q, q + 1, q + 2, q + 3, 0b011);
-                    triangle(q, q + 2, q + 3, q + 3, 0b110);
-                }),
-                Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
-                    let q = 2 * i;
-                    triangle(q + 2, q, q + 3, q + 3, 0b101);
-                    triangle(q, q + 1, q + 3, q + 3, 0b011);
-                }),
-                Mode::Polygon => (0..n.saturating_sub(2)).for_each(|i| {
-                    let last = u8::from(i + 2 == n - 1) << 1;
-                    let first = u8::from(i == 0) << 2;
-                    triangle(i + 1, i + 2, 0, 0, 0b001 | last | first)
-                }),
-                _ => unreachable!("point and line modes are handled above"),
+            for_each_triangle(mode, n, state.pipeline_quads, triangle);
+        }
+    }
+}
+
+/// The segments of `n` vertices in a line mode: (start, end, provoking vertex, whether
+/// the segment starts its primitive — where Mesa resets the line stipple).
+pub(crate) fn for_each_segment(mode: Mode, n: usize, mut f: impl FnMut(usize, usize, usize, bool)) {
+    match mode {
+        Mode::Lines => (0..n / 2).for_each(|i| f(2 * i, 2 * i + 1, 2 * i + 1, true)),
+        Mode::LineStrip | Mode::LineLoop if n >= 2 => {
+            (0..n - 1).for_each(|i| f(i, i + 1, i + 1, i == 0));
+            if mode == Mode::LineLoop {
+                f(n - 1, 0, 0, false);
             }
         }
+        _ => {}
+    }
+}
+
+/// The triangles of `n` vertices in a polygon mode, in Mesa's order: (vertices,
+/// provoking vertex, polygon edges, whether the triangle starts a primitive — where
+/// Mesa's draw module resets the line stipple). `pipeline_quads`: quads split along
+/// 1–3 (see [`DrawState::pipeline_quads`]).
+pub(crate) fn for_each_triangle(
+    mode: Mode,
+    n: usize,
+    pipeline_quads: bool,
+    mut triangle: impl FnMut([usize; 3], usize, Edges, bool),
+) {
+    // Which edges of each triangle are edges of the original polygon (bit k: vertex k
+    // to k+1), for GL_LINE / GL_POINT polygon modes; edge flags apply to independent
+    // triangles, quads and polygons only.
+    let flags = matches!(mode, Mode::Triangles | Mode::Quads | Mode::Polygon);
+    let mut tri = |a: usize, b: usize, c: usize, provoking: usize, mask: u8, first: bool| {
+        triangle([a, b, c], provoking, Edges { mask, flags }, first)
+    };
+    match mode {
+        Mode::Triangles => (0..n / 3).for_each(|i| {
+            tri(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111, true);
+        }),
+        Mode::TriangleStrip => (0..n.saturating_sub(2)).for_each(|i| {
+            if i % 2 == 0 {
+                tri(i, i + 1, i + 2, i + 2, 0b111, true)
+            } else {
+                tri(i + 1, i, i + 2, i + 2, 0b111, true)
+            }
+        }),
+        Mode::TriangleFan => {
+            (0..n.saturating_sub(2)).for_each(|i| tri(0, i + 1, i + 2, i + 2, 0b111, true))
+        }
+        // Mesa splits quads along 0–2 on its fast path but along 1–3 for indexed draws
+        // (glDrawElements, display-list replay) and when the draw goes through its
+        // draw-module pipeline (user clip planes, unfilled polygons); measured on each.
+        Mode::Quads if pipeline_quads => (0..n / 4).for_each(|i| {
+            let q = 4 * i;
+            tri(q, q + 1, q + 3, q + 3, 0b101, true);
+            tri(q + 1, q + 2, q + 3, q + 3, 0b011, false);
+        }),
+        Mode::Quads => (0..n / 4).for_each(|i| {
+            let q = 4 * i;
+            tri(q, q + 1, q + 2, q + 3, 0b011, true);
+            tri(q, q + 2, q + 3, q + 3, 0b110, false);
+        }),
+        Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
+            let q = 2 * i;
+            tri(q + 2, q, q + 3, q + 3, 0b101, true);
+            tri(q, q + 1, q + 3, q + 3, 0b011, false);
+        }),
+        Mode::Polygon => (0..n.saturating_sub(2)).for_each(|i| {
+            let last = u8::from(i + 2 == n - 1) << 1;
+            let first = u8::from(i == 0) << 2;
+            tri(i + 1, i + 2, 0, 0, 0b001 | last | first, i == 0)
+        }),
+        _ => {}
     }
 }
 
@@ -315,9 +337,9 @@ pub enum PolygonMode {
 /// polygon (not a diagonal of its decomposition); with `flags`, the starting vertex's
 /// edge flag must also be set for the edge to be drawn.
 #[derive(Clone, Copy, Debug)]
-struct Edges {
-    mask: u8,
-    flags: bool,
+pub(crate) struct Edges {
+    pub mask: u8,
+    pub flags: bool,
 }
 
 /// GL_LINE / GL_POINT polygon modes: the triangle's polygon edges as segments, or its

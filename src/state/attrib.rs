@@ -69,6 +69,30 @@ const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
     ),
     (GL_SCISSOR_BIT, &[GL_SCISSOR_TEST]),
     (
+        GL_EVAL_BIT,
+        &[
+            GL_AUTO_NORMAL,
+            GL_MAP1_COLOR_4,
+            GL_MAP1_INDEX,
+            GL_MAP1_NORMAL,
+            GL_MAP1_TEXTURE_COORD_1,
+            GL_MAP1_TEXTURE_COORD_2,
+            GL_MAP1_TEXTURE_COORD_3,
+            GL_MAP1_TEXTURE_COORD_4,
+            GL_MAP1_VERTEX_3,
+            GL_MAP1_VERTEX_4,
+            GL_MAP2_COLOR_4,
+            GL_MAP2_INDEX,
+            GL_MAP2_NORMAL,
+            GL_MAP2_TEXTURE_COORD_1,
+            GL_MAP2_TEXTURE_COORD_2,
+            GL_MAP2_TEXTURE_COORD_3,
+            GL_MAP2_TEXTURE_COORD_4,
+            GL_MAP2_VERTEX_3,
+            GL_MAP2_VERTEX_4,
+        ],
+    ),
+    (
         GL_MULTISAMPLE_BIT,
         &[
             GL_MULTISAMPLE,
@@ -153,6 +177,9 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     if on(GL_SCISSOR_BIT) {
         state.scissor = saved.scissor;
+    }
+    if on(GL_EVAL_BIT) {
+        state.grids = saved.grids;
     }
     if on(GL_PIXEL_MODE_BIT) {
         state.raster.zoom = saved.raster.zoom;

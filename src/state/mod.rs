@@ -6,6 +6,8 @@ pub mod attrib;
 pub mod caps;
 pub mod client;
 pub mod error;
+pub mod eval;
+pub mod feedback;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
@@ -165,6 +167,8 @@ pub struct State {
     /// glDrawBuffer / glReadBuffer.
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
+    /// glMapGrid1 / glMapGrid2 (GL_EVAL_BIT; the maps themselves are in the Context).
+    pub grids: eval::Grids,
 }
 
 impl State {
@@ -219,6 +223,7 @@ impl State {
             polygon_offset: (0.0, 0.0),
             draw_buffer: buffer,
             read_buffer: buffer,
+            grids: Default::default(),
         }
     }
 
@@ -264,6 +269,10 @@ pub struct Context {
     pub threads: usize,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
     pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
+    /// glMap1 / glMap2 evaluator maps.
+    pub eval_maps: eval::Maps,
+    /// glRenderMode and the feedback / selection buffers.
+    pub render: feedback::RenderMode,
 }
 
 impl Context {
@@ -282,6 +291,8 @@ impl Context {
             presenter: None,
             threads: crate::raster::default_threads(),
             indexed_draw: false,
+            eval_maps: Default::default(),
+            render: Default::default(),
         }
     }
 

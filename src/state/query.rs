@@ -239,6 +239,19 @@ impl Context {
             GL_UNPACK_ALIGNMENT => store(&s.unpack, 5),
             GL_UNPACK_SKIP_IMAGES => store(&s.unpack, 6),
             GL_UNPACK_IMAGE_HEIGHT => store(&s.unpack, 7),
+            GL_MAX_EVAL_ORDER => int(crate::state::eval::MAX_EVAL_ORDER.into()),
+            GL_MAP1_GRID_DOMAIN => floats(&s.grids.u1),
+            GL_MAP1_GRID_SEGMENTS => int(s.grids.un1.into()),
+            GL_MAP2_GRID_DOMAIN => {
+                floats(&[s.grids.u2[0], s.grids.u2[1], s.grids.v2[0], s.grids.v2[1]])
+            }
+            GL_MAP2_GRID_SEGMENTS => ints(&[s.grids.un2, s.grids.vn2]),
+            GL_RENDER_MODE => int(self.render.mode.into()),
+            GL_NAME_STACK_DEPTH => int(self.render.select.names.len() as i64),
+            GL_MAX_NAME_STACK_DEPTH => int(crate::state::feedback::MAX_NAME_STACK_DEPTH as i64),
+            GL_FEEDBACK_BUFFER_SIZE => int(self.render.feedback.size as i64),
+            GL_FEEDBACK_BUFFER_TYPE => int(self.render.feedback.ty.into()),
+            GL_SELECTION_BUFFER_SIZE => int(self.render.select.size as i64),
             _ => return bad_enum("state", pname),
         })
     }

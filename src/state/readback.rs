@@ -5,7 +5,7 @@ use super::{invalid_enum, invalid_operation, invalid_value, Context, GlError, Gl
 use crate::pixels::{self, PackError, ReadSource};
 use crate::types::GLenum;
 
-fn pack_error(e: PackError) -> GlError {
+pub(crate) fn pack_error(e: PackError) -> GlError {
     match e {
         PackError::InvalidEnum(why) => invalid_enum(why),
         PackError::InvalidValue(why) => invalid_value(why),

@@ -3,6 +3,7 @@
 //! coordinates, normals by the inverse transpose of the modelview, front and back
 //! colours) and hands it to primitive assembly.
 
+pub mod eval;
 pub mod lighting;
 
 use crate::enums::*;
@@ -121,6 +122,11 @@ impl Context {
     fn draw_batch(&mut self, mode: Mode) {
         let setup = self.transform_and_light();
         let draw = self.draw_state();
+        if self.render.mode != GL_RENDER {
+            self.feedback_batch(mode, &draw);
+            self.immediate.vertices.clear();
+            return;
+        }
         let materials = &self.immediate.materials;
         let phong = setup.filter(|_| draw.phong).map(|setup| {
             move |face: usize, material: u32, v: &[f32; VARYINGS]| {
@@ -141,6 +147,16 @@ impl Context {
             &mut self.framebuffer,
         );
         self.immediate.vertices.clear();
+    }
+
+    /// GL_FEEDBACK / GL_SELECT: the batch's primitives go to the render mode's buffers.
+    fn feedback_batch(&mut self, mode: Mode, draw: &primitive::DrawState) {
+        let mut recorder = crate::state::feedback::Recorder {
+            render: &mut self.render,
+            tex_coord: self.state.current.tex_coord,
+        };
+        let height = self.framebuffer.height as f32;
+        primitive::feedback::feedback(mode, &self.immediate.clip, draw, height, &mut recorder);
     }
 
     /// Fills the batch's clip-space vertices: positions, and colours either lit or the

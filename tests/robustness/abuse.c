@@ -1,7 +1,8 @@
 /* abuse: bad input from C that must never crash softgl (it would crash some GL
  * implementations, so it is not compared with Mesa): calls without a context, NULL
  * arrays, NaN/Inf/w=0 coordinates, overflowing sizes, a million-vertex strip, deep
- * stacks, a self-calling list, stale and garbage context handles. */
+ * stacks, a self-calling list, evaluator and feedback/selection abuse, stale and
+ * garbage context handles. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
@@ -49,6 +50,39 @@ int main(void){
   for (i = 0; i < 100; i++)
     glPopAttrib();
   glNewList(1, GL_COMPILE); glCallList(1); glEndList(); glCallList(1);
+  { /* evaluators: NULL points, huge orders, strides too small, NaN domains, maximum orders */
+    static GLfloat pts[30*30*4]; GLfloat fb[8]; GLuint sb[4];
+    for (i = 0; i < 30*30*4; i++) pts[i] = (GLfloat)(i % 7) - 3.0f;
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, NULL); glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, NULL);
+    glMap1d(GL_MAP1_VERTEX_4, 0, 1, 4, 1000000, NULL); glMap2f(GL_MAP2_VERTEX_4, 0, 1, 4, -5, 0, 1, 4, 0x7fffffff, pts);
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 1, 4, pts); glMap2f(GL_MAP2_VERTEX_3, 0, 1, -3, 2, 0, 1, 1, 2, pts);
+    glMap1f(GL_MAP1_VERTEX_3, NAN, INFINITY, 3, 4, pts); glMap1f(GL_MAP1_COLOR_4, 0, 0, 4, 2, pts);
+    glMap2f(GL_MAP2_VERTEX_4, 0, 1, 4, 30, 0, 1, 120, 30, pts); glMap2f(GL_MAP2_NORMAL, 0, 1, 3, 30, 0, 1, 90, 2, pts);
+    glMap2f(GL_MAP2_TEXTURE_COORD_1, 0, 1, 1, 1, 0, 1, 1, 1, pts); glMap2f(GL_MAP2_COLOR_4, 0, 1, 4, 2, 0, 1, 8, 30, pts);
+    glEnable(GL_MAP1_VERTEX_3); glEnable(GL_MAP2_VERTEX_4); glEnable(GL_MAP2_NORMAL); glEnable(GL_MAP2_COLOR_4);
+    glEnable(GL_MAP2_TEXTURE_COORD_1); glEnable(GL_AUTO_NORMAL);
+    glMapGrid1f(0x7fffffff, 0, 1); glEvalMesh1(GL_LINE, 0, 1000); glEvalMesh1(GL_POINT, 5, -5);
+    glMapGrid2f(1, NAN, 1, 1, 0, INFINITY); glEvalMesh2(GL_FILL, -5, 5, 5, -5); glEvalMesh2(GL_LINE, 0, 3, 0, 3);
+    glMapGrid2d(8, 0, 1, 8, 0, 1); glEvalMesh2(GL_FILL, 0, 8, 0, 8); glEvalMesh2(GL_POINT, -2, 2, -2, 2);
+    glMap2f(GL_MAP2_VERTEX_4, 0, 1, 4, 1, 0, 1, 4, 1, pts); glEvalCoord2f(0.5f, 0.5f);
+    glMap2f(GL_MAP2_VERTEX_4, 0, 1, 4, 2, 0, 1, 8, 1, pts); glEvalCoord2f(0.5f, 0.5f);
+    glEvalCoord1fv(NULL); glEvalCoord2dv(NULL); glEvalCoord2f(NAN, INFINITY); glEvalPoint2(0x7fffffff, -0x7fffffff);
+    glGetMapfv(GL_MAP2_VERTEX_4, GL_COEFF, NULL); glGetMapiv(GL_MAP1_VERTEX_3, GL_DOMAIN, NULL); glGetMapdv(0, 0, NULL);
+    /* feedback and selection: NULL buffers, negative sizes, tiny buffers, deep name stacks */
+    glFeedbackBuffer(8, GL_4D_COLOR_TEXTURE, NULL); glFeedbackBuffer(-5, GL_2D, fb);
+    glRenderMode(GL_FEEDBACK); glRenderMode(GL_RENDER);
+    glFeedbackBuffer(8, GL_4D_COLOR_TEXTURE, fb); glRenderMode(GL_FEEDBACK);
+    glEvalMesh2(GL_FILL, 0, 8, 0, 8); glPassThrough(NAN);
+    glBegin(GL_TRIANGLES); glVertex3f(NAN,0,0); glVertex4f(1,1,0,0); glVertex3f(1e38f,-1e38f,0); glEnd();
+    glBitmap(1, 1, 0, 0, 0, 0, NULL); glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    printf("feedback overflow %d\n", glRenderMode(GL_RENDER));
+    glSelectBuffer(4, NULL); glRenderMode(GL_SELECT); glRenderMode(GL_RENDER); glSelectBuffer(-1, sb);
+    glSelectBuffer(4, sb); glRenderMode(GL_SELECT);
+    for (i = 0; i < 100; i++) { glPushName(i); glRectf(-1, -1, 1, 1); }
+    for (i = 0; i < 100; i++) glPopName();
+    glLoadName(1); glRasterPos4f(NAN, 0, 0, 1);
+    glRenderMode(GL_RENDER); glRenderMode(GL_SELECT); glRenderMode(GL_FEEDBACK); glRenderMode(GL_RENDER);
+    glGetError(); }
   glFinish();
   printf("final error %x\n", glGetError());
   OSMesaMakeCurrent(c, NULL, GL_UNSIGNED_BYTE, w, h);
