@@ -11,6 +11,7 @@ pub mod numeric;
 pub mod pixels;
 pub mod primitive;
 pub mod raster;
+pub mod simd;
 pub mod state;
 pub mod types;
 pub mod vertex;

@@ -1,6 +1,7 @@
 //! Big triangles are rasterized by rows and big batches transformed and lit in chunks on
 //! several threads; the image must be bit-identical for every thread count (smooth
-//! colour, depth, stencil, Phong, lighting).
+//! colour, depth, stencil, Phong, lighting), and for the baseline and AVX2 copies of the
+//! vectorized loops (`softgl::simd`).
 
 use softgl::abi::*;
 use softgl::enums::*;
@@ -64,6 +65,22 @@ fn render(threads: usize) -> Vec<u8> {
         glVertex3f(x, y + (t * 40.0).sin() * 0.1, -1.6 - t);
     }
     glEnd();
+    // Without stencil, lighting and Phong: the vectorized block path, smooth and flat,
+    // depth-tested against what is there.
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_LIGHTING);
+    for (i, model) in [GL_SMOOTH, GL_FLAT, GL_SMOOTH].into_iter().enumerate() {
+        glShadeModel(model);
+        let z = -1.4 - i as f32 * 2.9;
+        glBegin(GL_TRIANGLES);
+        glColor4f(0.9, 0.2, 0.1 * i as f32, 0.7);
+        glVertex3f(-8.0, 6.0, z - 4.0);
+        glColor4f(0.1, 0.8, 0.9, 0.2);
+        glVertex3f(-7.5, -7.0, z + 1.0);
+        glColor4f(0.6, 0.6, 0.0, 1.0);
+        glVertex3f(9.0, 0.5, z);
+        glEnd();
+    }
     let mut pixels = vec![0u8; (W * H * 5) as usize];
     let (color, stencil) = pixels.split_at_mut((W * H * 4) as usize);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -100,4 +117,10 @@ fn images_are_identical_for_every_thread_count() {
     for threads in [2, 3, 8] {
         assert!(render(threads) == one, "{threads} threads differ from 1");
     }
+    // The baseline (SSE2) copies of the vectorized loops give the same bytes as the
+    // AVX2 ones (when the CPU has AVX2; otherwise both runs are baseline).
+    softgl::simd::force_baseline(true);
+    let baseline = render(2);
+    softgl::simd::force_baseline(false);
+    assert!(baseline == one, "the baseline SIMD path differs");
 }

@@ -355,10 +355,7 @@ impl TriangleSetup {
             let row = (py - y0) as usize * width;
             let mut px = lo;
             if blocks {
-                while px + LANES as i64 <= hi {
-                    self.block(px, cy, row, ops, fb);
-                    px += LANES as i64;
-                }
+                px = self.row_blocks(px, hi, cy, row, ops, fb);
             }
             let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
             for px in px..hi {
@@ -391,6 +388,56 @@ impl TriangleSetup {
     ///
     /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
     /// closures left uninlined here (a call per lane, 25% of the fill bench).
+    /// The blocks of LANES pixels of one row from `px` up to `hi`; returns where the
+    /// pixels left over start. Runs the AVX2 copy when the CPU has it (see `simd`).
+    fn row_blocks(
+        &self,
+        px: i64,
+        hi: i64,
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) -> i64 {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
+            return unsafe { self.row_blocks_avx2(px, hi, cy, row, ops, fb) };
+        }
+        self.row_blocks_here(px, hi, cy, row, ops, fb)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn row_blocks_avx2(
+        &self,
+        px: i64,
+        hi: i64,
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) -> i64 {
+        self.row_blocks_here(px, hi, cy, row, ops, fb)
+    }
+
+    #[inline(always)]
+    fn row_blocks_here(
+        &self,
+        mut px: i64,
+        hi: i64,
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) -> i64 {
+        while px + LANES as i64 <= hi {
+            self.block(px, cy, row, ops, fb);
+            px += LANES as i64;
+        }
+        px
+    }
+
     #[inline(always)]
     fn block(&self, px: i64, cy: f32, row: usize, ops: &FragmentOps, fb: &mut Target) {
         let cx0 = px as f32 + 0.5 - self.origin.0;
