@@ -382,12 +382,6 @@ impl TriangleSetup {
         });
     }
 
-    /// LANES pixels from `px` on one row: depth test and write, colour interpolation,
-    /// conversion and masked write, each step a branch-free loop over all lanes so the
-    /// compiler turns it into SIMD. Computes exactly what the per-pixel path computes.
-    ///
-    /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
-    /// closures left uninlined here (a call per lane, 25% of the fill bench).
     /// The blocks of LANES pixels of one row from `px` up to `hi`; returns where the
     /// pixels left over start. Runs the AVX2 copy when the CPU has it (see `simd`).
     fn row_blocks(
@@ -438,6 +432,12 @@ impl TriangleSetup {
         px
     }
 
+    /// LANES pixels from `px` on one row: depth test and write, colour interpolation,
+    /// conversion and masked write, each step a branch-free loop over all lanes so the
+    /// compiler turns it into SIMD. Computes exactly what the per-pixel path computes.
+    ///
+    /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
+    /// closures left uninlined here (a call per lane, 25% of the fill bench).
     #[inline(always)]
     fn block(&self, px: i64, cy: f32, row: usize, ops: &FragmentOps, fb: &mut Target) {
         let cx0 = px as f32 + 0.5 - self.origin.0;
