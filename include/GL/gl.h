@@ -42,7 +42,7 @@
 extern "C" {
 #endif
 
-/* GL_VERSION_1_0 and later are not defined: 69 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
+/* GL_VERSION_1_0 and later are not defined: 57 of the 306 commands GL_VERSION_1_0 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -987,6 +987,18 @@ GLAPI void APIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLflo
 GLAPI void APIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
 GLAPI void APIENTRY glPolygonStipple(const GLubyte *mask);
 GLAPI void APIENTRY glGetPolygonStipple(GLubyte *mask);
+GLAPI void APIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+GLAPI void APIENTRY glAccum(GLenum op, GLfloat value);
+GLAPI void APIENTRY glLineStipple(GLint factor, GLushort pattern);
+GLAPI void APIENTRY glPixelTransferf(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPixelTransferi(GLenum pname, GLint param);
+GLAPI void APIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+GLAPI void APIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+GLAPI void APIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+GLAPI void APIENTRY glGetPixelMapfv(GLenum map, GLfloat *values);
+GLAPI void APIENTRY glGetPixelMapuiv(GLenum map, GLuint *values);
+GLAPI void APIENTRY glGetPixelMapusv(GLenum map, GLushort *values);
+GLAPI void APIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty);
 GLAPI void APIENTRY glVertex2s(GLshort x, GLshort y);
 GLAPI void APIENTRY glVertex2sv(const GLshort *v);
 GLAPI void APIENTRY glVertex2i(GLint x, GLint y);

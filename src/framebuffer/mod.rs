@@ -48,6 +48,9 @@ pub struct Framebuffer {
     pub color: Vec<[u8; 4]>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<Vec<u8>>,
+    /// The accumulation buffer, when the visual has one: RGBA as signed 16-bit
+    /// normalized values (Mesa's `MESA_FORMAT_RGBA_SNORM16`), see `state::accum`.
+    pub accum: Option<Vec<[i16; 4]>>,
 }
 
 impl Framebuffer {
@@ -65,7 +68,14 @@ impl Framebuffer {
                 values: vec![0; pixels],
             }),
             stencil: (stencil_bits > 0).then(|| vec![0; pixels]),
+            accum: None,
         })
+    }
+
+    /// The framebuffer with an accumulation buffer (cleared to 0) when `accum` is set.
+    pub fn with_accum(mut self, accum: bool) -> Self {
+        self.accum = accum.then(|| vec![[0; 4]; self.width * self.height]);
+        self
     }
 
     pub fn depth_bits(&self) -> u32 {
@@ -180,6 +190,8 @@ pub struct ClearValues {
     pub color: Option<([u8; 4], [bool; 4])>,
     pub depth: Option<f64>,
     pub stencil: Option<(u8, u8)>,
+    /// The accumulation clear value, already converted to the buffer's 16-bit values.
+    pub accum: Option<[i16; 4]>,
 }
 
 impl Framebuffer {
@@ -213,6 +225,11 @@ impl Framebuffer {
                 for s in &mut stencil[row] {
                     *s = (*s & !mask) | (value & mask);
                 }
+            }
+        }
+        if let (Some(value), Some(accum)) = (values.accum, self.accum.as_mut()) {
+            for row in rows() {
+                accum[row].fill(value);
             }
         }
     }

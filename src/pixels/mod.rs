@@ -25,6 +25,7 @@
 pub mod format;
 pub mod layout;
 pub mod pack;
+pub mod transfer;
 pub mod unpack;
 
 #[cfg(test)]

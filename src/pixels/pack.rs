@@ -109,6 +109,58 @@ pub fn pack(
     src: &ReadSource,
     dst: &mut [u8],
 ) -> Result<(), PackError> {
+    pack_with(x, y, width, height, format, ty, store, src, None, dst)
+}
+
+/// [`pack`] with the colour given as floats (`colors`, one per pixel of `src`, not
+/// clamped), as glReadPixels has it after the pixel transfer operations: each client
+/// type converts the float (Mesa's `_mesa_float_to_unorm` / `_mesa_float_to_snorm`;
+/// GL_FLOAT keeps it). Packed types take the float rounded to 8 bits first.
+#[allow(clippy::too_many_arguments)] // glReadPixels' arguments, plus store, source, memory
+pub fn pack_float_color(
+    x: i32,
+    y: i32,
+    width: i32,
+    height: i32,
+    format: u32,
+    ty: u32,
+    store: &PixelStore,
+    src: &ReadSource,
+    colors: &[[f32; 4]],
+    dst: &mut [u8],
+) -> Result<(), PackError> {
+    if colors.len() < src.color.len() {
+        return Err(PackError::InvalidOperation(
+            "the read buffer is smaller than its size",
+        ));
+    }
+    pack_with(
+        x,
+        y,
+        width,
+        height,
+        format,
+        ty,
+        store,
+        src,
+        Some(colors),
+        dst,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn pack_with(
+    x: i32,
+    y: i32,
+    width: i32,
+    height: i32,
+    format: u32,
+    ty: u32,
+    store: &PixelStore,
+    src: &ReadSource,
+    colors: Option<&[[f32; 4]]>,
+    dst: &mut [u8],
+) -> Result<(), PackError> {
     let plan = plan(width, height, format, ty, store, src)?;
     if dst.len() < plan.layout.size {
         return Err(PackError::InvalidOperation(
@@ -135,7 +187,7 @@ pub fn pack(
     else {
         return Ok(());
     };
-    let rows_writer = Rows::new(plan.format, plan.ty, store.swap_bytes);
+    let rows_writer = Rows::new(plan.format, plan.ty, store.swap_bytes, colors.is_some());
     for r in 0..rows {
         let first = (y0 + r) * src.width + x0;
         let range = first..first + n;
@@ -144,7 +196,7 @@ pub fn pack(
         match plan.layout.pixel {
             PixelSize::Bytes(bpp) => {
                 let start = row_start + skip * bpp;
-                rows_writer.write(&mut dst[start..start + n * bpp], src, range);
+                rows_writer.write(&mut dst[start..start + n * bpp], src, colors, range);
             }
             PixelSize::Bit => {
                 let stencil = src.stencil.unwrap_or_default();
@@ -191,13 +243,14 @@ enum Rows {
 }
 
 impl Rows {
-    fn new(format: Format, ty: Type, swap: bool) -> Rows {
+    /// `float`: the colour comes as floats (no byte-copy shortcuts).
+    fn new(format: Format, ty: Type, swap: bool, float: bool) -> Rows {
         match (format, ty, format.channels()) {
             (_, Type::Bitmap, _) => Rows::Bits,
             (Format::DepthComponent, Type::Basic(b), _) => Rows::Depth(b, swap),
             (Format::StencilIndex, Type::Basic(b), _) => Rows::Stencil(b, swap),
-            (Format::Rgba, Type::Basic(Basic::UnsignedByte), _) => Rows::Rgba8,
-            (Format::Bgra, Type::Basic(Basic::UnsignedByte), _) => Rows::Bgra8,
+            (Format::Rgba, Type::Basic(Basic::UnsignedByte), _) if !float => Rows::Rgba8,
+            (Format::Bgra, Type::Basic(Basic::UnsignedByte), _) if !float => Rows::Bgra8,
             (_, Type::Basic(b), Some(channels)) => Rows::Channels(b, channels, swap),
             (_, Type::Basic(b), None) => Rows::Luminance(b, format.components(), swap),
             (_, Type::Packed(p), channels) => {
@@ -209,8 +262,45 @@ impl Rows {
     }
 
     /// Writes pixels `range` of `src` into `out` (exactly their size).
-    fn write(&self, out: &mut [u8], src: &ReadSource, range: std::ops::Range<usize>) {
+    fn write(
+        &self,
+        out: &mut [u8],
+        src: &ReadSource,
+        floats: Option<&[[f32; 4]]>,
+        range: std::ops::Range<usize>,
+    ) {
         let color = || &src.color[range.clone()];
+        match (self, floats) {
+            (&Rows::Channels(b, channels, swap), Some(f)) => {
+                let value = |c: &[f32; 4], k: usize| ColorF(c[channels[k]]);
+                return write_values(b, out, swap, &f[range], channels.len(), value);
+            }
+            (&Rows::Luminance(b, comps, swap), Some(f)) => {
+                let value = |c: &[f32; 4], k: usize| {
+                    ColorF(if k == 0 {
+                        (c[0] + c[1] + c[2]).clamp(0.0, 1.0)
+                    } else {
+                        c[3]
+                    })
+                };
+                return write_values(b, out, swap, &f[range], comps, value);
+            }
+            (Rows::Packed(fields, swap), Some(f)) => {
+                let swap = *swap;
+                let bytes: Vec<[u8; 4]> = f[range]
+                    .iter()
+                    .map(|c| c.map(|v| float_to_unorm(v, 8) as u8))
+                    .collect();
+                let value = |c: &[u8; 4], _| fields.pixel(c);
+                match fields.bytes {
+                    1 => write_elems(out, swap, &bytes, 1, |c, k| value(c, k) as u8),
+                    2 => write_elems(out, swap, &bytes, 1, |c, k| value(c, k) as u16),
+                    _ => write_elems(out, swap, &bytes, 1, value),
+                }
+                return;
+            }
+            _ => {}
+        }
         match *self {
             Rows::Rgba8 => out.copy_from_slice(color().as_flattened()),
             Rows::Bgra8 => {

@@ -494,3 +494,80 @@ fn fuzz_never_panics_and_stays_in_bounds() {
         );
     }
 }
+
+#[test]
+fn float_colour_source_converts_per_type() {
+    use super::pack::pack_float_color;
+    let color = [[0u8; 4]; 2];
+    let floats = [[-0.25, 0.5, 1.7, 0.2], [0.998, 0.0, 0.5, 1.0]];
+    let src = simple(2, 1, &color);
+    let store = PixelStore::default();
+    let mut f = [0u8; 32];
+    pack_float_color(
+        0,
+        0,
+        2,
+        1,
+        gl::RGBA,
+        gl::FLOAT,
+        &store,
+        &src,
+        &floats,
+        &mut f,
+    )
+    .unwrap();
+    let read: Vec<f32> = f
+        .chunks_exact(4)
+        .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    // GL_FLOAT keeps the values as they are, out of [0, 1] too.
+    assert_eq!(read, [-0.25, 0.5, 1.7, 0.2, 0.998, 0.0, 0.5, 1.0]);
+    let mut b = [0u8; 8];
+    pack_float_color(
+        0,
+        0,
+        2,
+        1,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        &store,
+        &src,
+        &floats,
+        &mut b,
+    )
+    .unwrap();
+    // Clamped, then rounded half to even (0.5 · 255 = 127.5 → 128).
+    assert_eq!(b, [0, 128, 255, 51, 254, 0, 128, 255]);
+    let mut l = [0u8; 2];
+    let lum = PixelStore {
+        alignment: 1,
+        ..PixelStore::default()
+    };
+    pack_float_color(
+        0,
+        0,
+        2,
+        1,
+        gl::LUMINANCE,
+        gl::UNSIGNED_BYTE,
+        &lum,
+        &src,
+        &floats,
+        &mut l,
+    )
+    .unwrap();
+    assert_eq!(l, [255, 255]);
+    assert!(pack_float_color(
+        0,
+        0,
+        2,
+        1,
+        gl::RGBA,
+        gl::FLOAT,
+        &store,
+        &src,
+        &floats[..1],
+        &mut f
+    )
+    .is_err());
+}

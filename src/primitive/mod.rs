@@ -4,6 +4,7 @@
 //! colour interpolation; quad strips along 2i–(2i+3); polygons and fans from vertex 0), each carrying its provoking vertex for flat shading.
 
 pub mod clip;
+pub mod stipple;
 
 use crate::enums::*;
 use crate::fragment::fog::Fog;
@@ -140,6 +141,8 @@ pub struct DrawState {
     pub polygon_stipple: Option<[u32; 32]>,
     pub point_size: f32,
     pub line_width: f32,
+    /// glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on.
+    pub line_stipple: Option<(i32, u16)>,
     pub ops: FragmentOps,
 }
 
@@ -190,6 +193,8 @@ struct Scratch {
     polygon: Vec<ClipVertex>,
     clipped: Vec<ClipVertex>,
     work: Vec<ClipVertex>,
+    /// The line stipple of polygon edges drawn in GL_LINE mode.
+    stipple: Option<stipple::Stipple>,
 }
 
 /// Lights one fragment from its interpolated varyings: (face 0 front / 1 back, the
@@ -207,15 +212,23 @@ pub fn draw(
     fb: &mut Framebuffer,
 ) {
     let n = vertices.len();
-    let mut scratch = Scratch::default();
+    let mut scratch = Scratch {
+        stipple: state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p)),
+        ..Scratch::default()
+    };
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
-    let mut segment = |a: usize, b: usize, provoking: usize| {
+    let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
+    let mut segment = |a: usize, b: usize, provoking: usize, reset: bool| {
+        if let (Some(s), true) = (stipple.as_mut(), reset) {
+            s.reset();
+        }
         draw_segment(
             &vertices[a],
             &vertices[b],
             &vertices[provoking],
             0,
             state,
+            stipple.as_mut(),
             &mut emit,
         )
     };
@@ -231,11 +244,11 @@ pub fn draw(
                 }
             }
         }
-        Mode::Lines => (0..n / 2).for_each(|i| segment(2 * i, 2 * i + 1, 2 * i + 1)),
+        Mode::Lines => (0..n / 2).for_each(|i| segment(2 * i, 2 * i + 1, 2 * i + 1, true)),
         Mode::LineStrip | Mode::LineLoop if n >= 2 => {
-            (0..n - 1).for_each(|i| segment(i, i + 1, i + 1));
+            (0..n - 1).for_each(|i| segment(i, i + 1, i + 1, i == 0));
             if mode == Mode::LineLoop {
-                segment(n - 1, 0, 0);
+                segment(n - 1, 0, 0, false);
             }
         }
         Mode::LineStrip | Mode::LineLoop => {}
@@ -245,8 +258,11 @@ pub fn draw(
             // vertex k to k+1), for GL_LINE / GL_POINT polygon modes; edge flags
             // apply to independent triangles, quads and polygons only.
             let flags = matches!(mode, Mode::Triangles | Mode::Quads | Mode::Polygon);
-            let mut triangle = |a: usize, b: usize, c: usize, provoking: usize, mask: u8| {
-                let edges = Edges { mask, flags };
+            // `reset`: the draw module restarts the line stipple at this triangle
+            // (every independent, strip and fan triangle; the first of each quad and
+            // of a polygon: `draw_decompose_tmp.h`).
+            let mut triangle = |a: usize, b: usize, c: usize, provoking: usize, mask: u8, reset| {
+                let edges = Edges { mask, flags, reset };
                 let v = [a, b, c];
                 draw_triangle(
                     &batch,
@@ -261,41 +277,40 @@ pub fn draw(
             };
             match mode {
                 Mode::Triangles => (0..n / 3).for_each(|i| {
-                    triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111);
+                    triangle(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111, true);
                 }),
                 Mode::TriangleStrip => (0..n.saturating_sub(2)).for_each(|i| {
                     if i % 2 == 0 {
-                        triangle(i, i + 1, i + 2, i + 2, 0b111)
+                        triangle(i, i + 1, i + 2, i + 2, 0b111, true)
                     } else {
-                        triangle(i + 1, i, i + 2, i + 2, 0b111)
+                        triangle(i + 1, i, i + 2, i + 2, 0b111, true)
                     }
                 }),
-                Mode::TriangleFan => {
-                    (0..n.saturating_sub(2)).for_each(|i| triangle(0, i + 1, i + 2, i + 2, 0b111))
-                }
+                Mode::TriangleFan => (0..n.saturating_sub(2))
+                    .for_each(|i| triangle(0, i + 1, i + 2, i + 2, 0b111, true)),
                 // Mesa splits quads along 0–2 on its fast path but along 1–3 for
                 // indexed draws (glDrawElements, display-list replay) and when the draw
                 // goes through its draw-module pipeline (user clip planes, unfilled
                 // polygons); measured on each.
                 Mode::Quads if state.pipeline_quads => (0..n / 4).for_each(|i| {
                     let q = 4 * i;
-                    triangle(q, q + 1, q + 3, q + 3, 0b101);
-                    triangle(q + 1, q + 2, q + 3, q + 3, 0b011);
+                    triangle(q, q + 1, q + 3, q + 3, 0b101, true);
+                    triangle(q + 1, q + 2, q + 3, q + 3, 0b011, false);
                 }),
                 Mode::Quads => (0..n / 4).for_each(|i| {
                     let q = 4 * i;
-                    triangle(q, q + 1, q + 2, q + 3, 0b011);
-                    triangle(q, q + 2, q + 3, q + 3, 0b110);
+                    triangle(q, q + 1, q + 2, q + 3, 0b011, true);
+                    triangle(q, q + 2, q + 3, q + 3, 0b110, false);
                 }),
                 Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
                     let q = 2 * i;
-                    triangle(q + 2, q, q + 3, q + 3, 0b101);
-                    triangle(q, q + 1, q + 3, q + 3, 0b011);
+                    triangle(q + 2, q, q + 3, q + 3, 0b101, true);
+                    triangle(q, q + 1, q + 3, q + 3, 0b011, false);
                 }),
                 Mode::Polygon => (0..n.saturating_sub(2)).for_each(|i| {
                     let last = u8::from(i + 2 == n - 1) << 1;
                     let first = u8::from(i == 0) << 2;
-                    triangle(i + 1, i + 2, 0, 0, 0b001 | last | first)
+                    triangle(i + 1, i + 2, 0, 0, 0b001 | last | first, i == 0)
                 }),
                 _ => unreachable!("point and line modes are handled above"),
             }
@@ -318,6 +333,8 @@ pub enum PolygonMode {
 struct Edges {
     mask: u8,
     flags: bool,
+    /// The line stipple restarts at this triangle.
+    reset: bool,
 }
 
 /// GL_LINE / GL_POINT polygon modes: the triangle's polygon edges as segments, or its
@@ -329,6 +346,7 @@ fn draw_unfilled(
     provoking: &ClipVertex,
     edges: Edges,
     state: &DrawState,
+    mut stipple: Option<&mut stipple::Stipple>,
     fb: &mut Framebuffer,
 ) -> bool {
     // det[x y w] of the clip-space vertices: the window-space orientation when all w > 0.
@@ -349,18 +367,35 @@ fn draw_unfilled(
         return true;
     }
     let mode = state.polygon_mode[usize::from(!front)];
+    if let (Some(s), true) = (stipple.as_deref_mut(), edges.reset) {
+        s.reset();
+    }
     if mode == PolygonMode::Fill {
+        // A filled triangle restarts the stipple too (`stipple_reset_tri`).
+        if let Some(s) = stipple {
+            s.reset();
+        }
         return false;
     }
     let face = usize::from(state.two_sided && !front);
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
-    for k in 0..3 {
+    // The draw module's order: edge 2 (v2→v0) first, then 0 and 1 (`draw_pipe_unfilled.c`).
+    for k in [2, 0, 1] {
         let drawn = edges.mask & (1 << k) != 0 && (!edges.flags || v[k].edge);
         if !drawn {
             continue;
         }
         if mode == PolygonMode::Line {
-            draw_segment(v[k], v[(k + 1) % 3], provoking, face, state, &mut emit);
+            let stipple = stipple.as_deref_mut();
+            draw_segment(
+                v[k],
+                v[(k + 1) % 3],
+                provoking,
+                face,
+                state,
+                stipple,
+                &mut emit,
+            );
         } else if v[k].outcode() == 0 {
             let p = state.viewport.project_summed(
                 &shaded(v[k], provoking, state.flat),
@@ -433,6 +468,7 @@ fn draw_segment(
     provoking: &ClipVertex,
     face: usize,
     state: &DrawState,
+    stipple: Option<&mut stipple::Stipple>,
     emit: &mut dyn FnMut(&Fragment),
 ) {
     let (a, b) = (
@@ -445,7 +481,12 @@ fn draw_segment(
             state.viewport.project_summed(&b, face, state.fog.as_ref()),
         );
         let clip = &state.clip_rect;
-        rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit);
+        match stipple {
+            Some(stipple) => stipple.line(&pa, &pb, clip.y1, |a, b| {
+                rasterize_line_shaded(a, b, state.line_width, state.shading(), clip, emit)
+            }),
+            None => rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit),
+        }
     }
 }
 
@@ -473,7 +514,14 @@ fn draw_triangle(
     let provoking = &batch.vertices[provoking];
     if state.polygon_mode != [PolygonMode::Fill; 2] {
         let corners = v.map(|i| &batch.vertices[i]);
-        if draw_unfilled(corners, provoking, edges, state, fb) {
+        if draw_unfilled(
+            corners,
+            provoking,
+            edges,
+            state,
+            scratch.stipple.as_mut(),
+            fb,
+        ) {
             return;
         }
     }

@@ -87,7 +87,7 @@ fn snap(coord: f32) -> i64 {
 
 /// Converts a GL window y (up) to llvmpipe's y (down), flipping about `height`.
 #[inline]
-pub(super) fn flip_y(y: f32, height: i32) -> f32 {
+pub fn flip_y(y: f32, height: i32) -> f32 {
     height as f32 - y
 }
 

@@ -35,8 +35,15 @@
 
 mod quad;
 
+use crate::enums::{
+    GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COPY, GL_DEPTH, GL_DEPTH_COMPONENT,
+    GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_NONE, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX,
+    GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
+};
 use crate::fragment::to_unorm8;
 use crate::framebuffer::Framebuffer;
+use crate::pixels::format::{Basic, Format, Packed, Type};
+use crate::pixels::transfer::unorm8_texel;
 use crate::pixels::unpack::{self, Image, Kind};
 use crate::pixels::{PackError, PixelStore};
 use crate::raster::ClipRect;
@@ -113,6 +120,7 @@ impl Coverage {
         size: [usize; 2],
         z: f32,
         clip: &ClipRect,
+        flip_t: bool,
     ) -> Self {
         if zoom[0].abs() == 1.0 && zoom[1].abs() == 1.0 {
             Coverage::Grid {
@@ -126,6 +134,7 @@ impl Coverage {
                 zoom,
                 (size[0], size[1]),
                 z,
+                flip_t,
             );
             Coverage::Quad(triangles)
         }
@@ -313,6 +322,49 @@ impl Context {
         }
         let (w, h) = (width as usize, height as usize);
         let image = Image::new(w, h, format, ty, store, data).map_err(pack_error)?;
+        let options = DrawOptions {
+            transfer: true,
+            depth_color: self.state.raster.fragment_color(),
+            top_down: false,
+        };
+        self.draw_image(&image, kind, options);
+        Ok(())
+    }
+
+    /// Draws an unpacked image at the raster position (valid), through pixel zoom, the
+    /// pixel transfer operations (when `options.transfer`) and the fragment operations.
+    fn draw_image(&mut self, image: &Image, kind: Kind, options: DrawOptions) {
+        let (w, h) = (image.width, image.height);
+        if kind == Kind::ColorIndex {
+            // Mesa stores colour indices as an RGBA8 texture, looked up in the I→R, I→G,
+            // I→B, I→A maps on the way, and draws it with no other transfer: no index
+            // shift or offset, scale, bias or colour maps (measured).
+            let transfer = &self.state.pixel_transfer;
+            let mut indices = vec![0u8; w];
+            let mut index32 = vec![0u32; w];
+            let mut rgba = vec![[0.0; 4]; w];
+            let mut bytes = Vec::with_capacity(w * h * 4);
+            for j in 0..h {
+                image.index_row(j, &mut indices);
+                for (wide, &i) in index32.iter_mut().zip(&indices) {
+                    *wide = u32::from(i);
+                }
+                transfer.index_to_rgba(&index32, &mut rgba, false);
+                bytes.extend(rgba.iter().flat_map(|c| c.map(to_unorm8)));
+            }
+            let store = PixelStore {
+                alignment: 1,
+                ..PixelStore::default()
+            };
+            if let Ok(rgba) = Image::new(w, h, GL_RGBA, GL_UNSIGNED_BYTE, &store, &bytes) {
+                let options = DrawOptions {
+                    transfer: false,
+                    ..options
+                };
+                self.draw_image(&rgba, Kind::Color(Format::Rgba), options);
+            }
+            return;
+        }
         let r = &self.state.raster;
         // lroundf into a GLint.
         let origin = [r.position[0].round() as i32, r.position[1].round() as i32];
@@ -328,10 +380,13 @@ impl Context {
             size,
             r.position[2],
             &clip,
+            options.top_down,
         );
+        let transfer = &self.state.pixel_transfer;
+        let color_transfer = options.transfer && !transfer.color_is_identity();
         let mut target = self.framebuffer.target();
         match kind {
-            Kind::Color(_) | Kind::ColorIndex if ops.plain_color() => {
+            Kind::Color(_) | Kind::ColorIndex if ops.plain_color() && !color_transfer => {
                 // No alpha test, blending or logic op: the colour lands as the fragment
                 // rounding gives it, so rows are converted to bytes once.
                 let z = quad_depth(r.position[2]);
@@ -363,7 +418,36 @@ impl Context {
             }
             Kind::Color(_) | Kind::ColorIndex => {
                 let z = quad_depth(r.position[2]);
-                let fill = |j, out: &mut [[f32; 4]]| image.color_row(j, out);
+                // Transferred colour starts from the texel Mesa's shader samples: 8-bit
+                // images as `unorm8_texel`, others as unpacked.
+                let unorm8 = matches!(
+                    image.ty,
+                    Type::Basic(Basic::UnsignedByte) | Type::Packed(Packed { bytes: 1, .. })
+                );
+                let mut bytes = vec![[0u8; 4]; w];
+                let mut texels = |j: usize, out: &mut [[f32; 4]]| {
+                    if color_transfer && unorm8 && image.color_row_unorm8(j, &mut bytes) {
+                        for (o, b) in out.iter_mut().zip(&bytes) {
+                            *o = b.map(unorm8_texel);
+                        }
+                    } else {
+                        image.color_row(j, out);
+                    }
+                };
+                // The colour maps look into the image itself (see `pixels::transfer`).
+                let mut whole = Vec::new();
+                if color_transfer && transfer.map_color {
+                    whole = vec![[0.0f32; 4]; w * h];
+                    for (j, row) in whole.chunks_exact_mut(w).enumerate() {
+                        texels(j, row);
+                    }
+                }
+                let fill = |j, out: &mut [[f32; 4]]| {
+                    texels(j, out);
+                    if color_transfer {
+                        transfer.draw_rgba(out, &whole, w, options.top_down);
+                    }
+                };
                 coverage.draw(&clip, height, size, fill, |x, y, c| {
                     let index = target.index(x as usize, y as usize);
                     if ops.alpha_passes(c) && ops.depth_stencil(&mut target, index, z) {
@@ -372,8 +456,14 @@ impl Context {
                 });
             }
             Kind::Depth => {
-                let color = r.fragment_color();
-                let fill = |j, out: &mut [f32]| image.depth_row(j, out);
+                let color = options.depth_color;
+                let depth_transfer = options.transfer && !transfer.depth_is_identity();
+                let fill = |j, out: &mut [f32]| {
+                    image.depth_row(j, out);
+                    if depth_transfer {
+                        transfer.depth(out);
+                    }
+                };
                 coverage.draw(&clip, height, size, fill, |x, y, &z| {
                     let index = target.index(x as usize, y as usize);
                     if ops.alpha_passes(&color) && ops.depth_stencil(&mut target, index, z) {
@@ -384,6 +474,8 @@ impl Context {
             Kind::Stencil => {
                 let mask = self.state.stencil.write_mask;
                 let width = target.width;
+                // Mesa 22.3 applies no index shift, offset or S→S map to stencil images
+                // (measured; its texture upload turns them off).
                 if let Some(stencil) = target.stencil.as_deref_mut() {
                     let fill = |j, out: &mut [u8]| image.index_row(j, out);
                     coverage.draw(&clip, height, size, fill, |x, y, &s| {
@@ -393,8 +485,232 @@ impl Context {
                 }
             }
         }
+    }
+
+    /// glCopyPixels: the `width`×`height` rectangle at (x, y) of the read buffer, copied
+    /// first (so overlapping regions work), then drawn at the raster position like
+    /// glDrawPixels. What Mesa 22.3 (`st_CopyPixels`) does, reproduced:
+    ///
+    /// - for GL_COLOR with pixel zoom exactly 1, source and destination (each clipped,
+    ///   the destination also by the scissor box) not overlapping, and no pixel
+    ///   transfer, blending, alpha test, logic op other than GL_COPY, depth test (other
+    ///   than GL_ALWAYS without depth writes), fog or stencil operation other than
+    ///   GL_KEEP on, Mesa blits: colours are copied as they are, past the colour mask;
+    /// - otherwise it draws the copy as a glDrawPixels image: colour with the colour
+    ///   transfer of glDrawPixels; depth without depth scale and bias, coloured with the
+    ///   current colour; stencil without any transfer, under the stencil write mask.
+    ///
+    /// Pixels of the source outside the read buffer are not copied by the blit and read
+    /// as 0 otherwise (Mesa draws what its fresh texture holds there). Copies wider or
+    /// taller than 16384 draw nothing without the blit (Mesa cannot make the texture).
+    pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        if width < 0 || height < 0 {
+            return Err(invalid_value(format!("negative size {width}x{height}")));
+        }
+        let kind = match ty {
+            GL_COLOR => CopyKind::Color,
+            GL_DEPTH => CopyKind::Depth,
+            GL_STENCIL => CopyKind::Stencil,
+            _ => return Err(invalid_enum(format!("copy type 0x{ty:04X}"))),
+        };
+        let fb = &self.framebuffer;
+        match kind {
+            CopyKind::Depth if fb.depth.is_none() => {
+                return Err(invalid_operation("there is no depth buffer to copy"))
+            }
+            CopyKind::Stencil if fb.stencil.is_none() => {
+                return Err(invalid_operation("there is no stencil buffer to copy"))
+            }
+            _ => {}
+        }
+        if !self.state.raster.valid || width == 0 || height == 0 {
+            return Ok(());
+        }
+        let s = &self.state;
+        let r = &s.raster;
+        let dest = [r.position[0].round() as i32, r.position[1].round() as i32];
+        let draw = self.draw_state();
+        let fb_rect = ClipRect {
+            x0: 0,
+            y0: 0,
+            x1: fb.width as i32,
+            y1: fb.height as i32,
+        };
+        // A source wholly outside the read buffer copies nothing (`_mesa_clip_readpixels`).
+        let Some(src) = clip_rect(x, y, width, height, &fb_rect) else {
+            return Ok(());
+        };
+        // Depth and stencil never blit: llvmpipe cannot render to their formats, which
+        // `blit_copy_pixels` asks for (measured: a GL_NEVER depth test stops the copy).
+        if r.zoom == [1.0, 1.0] && kind == CopyKind::Color && self.color_copy_may_blit() {
+            // Source pixel (x + i, y + j) lands on (dest + i, dest + j).
+            let (dx, dy) = (
+                i64::from(dest[0]) - i64::from(x),
+                i64::from(dest[1]) - i64::from(y),
+            );
+            let dst = crate::state::intersect(shift(&src, dx, dy), draw.clip_rect);
+            if dst.is_empty() {
+                return Ok(());
+            }
+            if !overlap(&shift(&dst, -dx, -dy), &dst) {
+                self.blit(&dst, dx, dy);
+                return Ok(());
+            }
+        }
+        // Mesa copies through a texture, which cannot be larger than llvmpipe's limit:
+        // larger copies draw nothing.
+        if width > MAX_COPY_SIZE || height > MAX_COPY_SIZE {
+            return Ok(());
+        }
+        let (w, h) = (width as usize, height as usize);
+        let fb = &self.framebuffer;
+        let pixel = |i: usize, j: usize| -> Option<usize> {
+            let (px, py) = (i64::from(x) + i as i64, i64::from(y) + j as i64);
+            (px >= 0 && py >= 0 && (px as usize) < fb.width && (py as usize) < fb.height)
+                .then(|| py as usize * fb.width + px as usize)
+        };
+        let store = PixelStore {
+            alignment: 1,
+            ..PixelStore::default()
+        };
+        let (bytes, format, ty, image_kind) = match kind {
+            CopyKind::Color => {
+                let mut bytes = Vec::with_capacity(w * h * 4);
+                for j in 0..h {
+                    for i in 0..w {
+                        bytes.extend(pixel(i, j).map_or([0; 4], |p| fb.color[p]));
+                    }
+                }
+                (bytes, GL_RGBA, GL_UNSIGNED_BYTE, Kind::Color(Format::Rgba))
+            }
+            CopyKind::Depth => {
+                let depth = fb.depth.as_ref().expect("checked above");
+                let max = crate::framebuffer::max_depth_value(depth.bits);
+                let mut bytes = Vec::with_capacity(w * h * 4);
+                for j in 0..h {
+                    for i in 0..w {
+                        let z = pixel(i, j).map_or(0, |p| depth.values[p]);
+                        bytes.extend(depth_value(z, max).to_ne_bytes());
+                    }
+                }
+                (bytes, GL_DEPTH_COMPONENT, GL_FLOAT, Kind::Depth)
+            }
+            CopyKind::Stencil => {
+                let stencil = fb.stencil.as_ref().expect("checked above");
+                let mut bytes = Vec::with_capacity(w * h);
+                for j in 0..h {
+                    for i in 0..w {
+                        bytes.push(pixel(i, j).map_or(0, |p| stencil[p]));
+                    }
+                }
+                (bytes, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, Kind::Stencil)
+            }
+        };
+        let image = Image::new(w, h, format, ty, &store, &bytes).map_err(pack_error)?;
+        let current = self.state.current.color.map(|c| c.clamp(0.0, 1.0));
+        let options = DrawOptions {
+            transfer: kind == CopyKind::Color,
+            depth_color: current,
+            top_down: true,
+        };
+        self.draw_image(&image, image_kind, options);
         Ok(())
     }
+
+    /// Whether Mesa's blit may copy colour: no fragment operation that would change it.
+    fn color_copy_may_blit(&self) -> bool {
+        let s = &self.state;
+        let on = |cap| s.caps.on(cap);
+        let st = &s.stencil;
+        s.draw_buffer != GL_NONE
+            && s.pixel_transfer.color_is_identity()
+            && !on(GL_BLEND)
+            && !on(GL_ALPHA_TEST)
+            && (!on(GL_COLOR_LOGIC_OP) || s.color_ops.logic_op == GL_COPY)
+            && (!on(GL_DEPTH_TEST)
+                || (s.depth_func == crate::fragment::CompareFunc::Always && !s.depth_mask))
+            && !on(GL_FOG)
+            && (!on(GL_STENCIL_TEST)
+                || [st.fail, st.depth_fail, st.depth_pass]
+                    .iter()
+                    .all(|op| *op == crate::fragment::StencilOp::Keep))
+    }
+
+    /// Mesa's blit of glCopyPixels(GL_COLOR): the destination pixels `dst` take the
+    /// colours of the pixels (−dx, −dy) from them, unchanged.
+    fn blit(&mut self, dst: &ClipRect, dx: i64, dy: i64) {
+        let fb = &mut self.framebuffer;
+        let width = fb.width;
+        for y in dst.y0..dst.y1 {
+            let sy = (i64::from(y) - dy) as usize;
+            let (d0, s0) = (
+                y as usize * width + dst.x0 as usize,
+                sy * width + (i64::from(dst.x0) - dx) as usize,
+            );
+            let n = (dst.x1 - dst.x0) as usize;
+            fb.color.copy_within(s0..s0 + n, d0);
+        }
+    }
+}
+
+/// llvmpipe's largest 2D texture (`LP_MAX_TEXTURE_2D_LEVELS` 15: 16384 texels).
+const MAX_COPY_SIZE: i32 = 16384;
+
+/// What glCopyPixels copies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum CopyKind {
+    Color,
+    Depth,
+    Stencil,
+}
+
+/// How [`Context::draw_image`] treats an image.
+#[derive(Clone, Copy, Debug)]
+struct DrawOptions {
+    /// Apply the pixel transfer operations.
+    transfer: bool,
+    /// The colour of depth images' fragments.
+    depth_color: [f32; 4],
+    /// Mesa's texture holds the image top-down (glCopyPixels): texel rows are sampled
+    /// from the top.
+    top_down: bool,
+}
+
+/// A stored depth value as the float the fragment pipeline gets back from Mesa's
+/// depth texture: `z / (2^bits − 1)`, in f64 for more than 16 bits.
+fn depth_value(z: u32, max: u32) -> f32 {
+    (f64::from(z) / f64::from(max)) as f32
+}
+
+/// The rectangle (x, y, w, h) clipped to `bounds`; None when nothing is left.
+fn clip_rect(x: i32, y: i32, w: i32, h: i32, bounds: &ClipRect) -> Option<ClipRect> {
+    let r = crate::state::intersect(
+        ClipRect {
+            x0: x,
+            y0: y,
+            x1: x.saturating_add(w),
+            y1: y.saturating_add(h),
+        },
+        *bounds,
+    );
+    (!r.is_empty()).then_some(r)
+}
+
+/// `r` moved by (dx, dy), saturating at the i32 range.
+fn shift(r: &ClipRect, dx: i64, dy: i64) -> ClipRect {
+    let s = |v: i32, d: i64| (i64::from(v) + d).clamp(i32::MIN.into(), i32::MAX.into()) as i32;
+    ClipRect {
+        x0: s(r.x0, dx),
+        y0: s(r.y0, dy),
+        x1: s(r.x1, dx),
+        y1: s(r.y1, dy),
+    }
+}
+
+/// `_mesa_regions_overlap` for two non-empty rectangles.
+fn overlap(a: &ClipRect, b: &ClipRect) -> bool {
+    a.x0.max(b.x0) < a.x1.min(b.x1) && a.y0.max(b.y0) < a.y1.min(b.y1)
 }
 
 #[cfg(test)]

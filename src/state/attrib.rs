@@ -104,6 +104,7 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     if on(GL_LINE_BIT) {
         state.line_width = saved.line_width;
+        state.line_stipple = saved.line_stipple;
     }
     if on(GL_POLYGON_STIPPLE_BIT) {
         state.polygon_stipple = saved.polygon_stipple;
@@ -156,6 +157,17 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     if on(GL_PIXEL_MODE_BIT) {
         state.raster.zoom = saved.raster.zoom;
+        state.read_buffer = saved.read_buffer;
+        // The pixel maps are not part of the group (GL 1.5 table 6.17; Mesa keeps them
+        // apart from ctx->Pixel too).
+        let maps = std::mem::take(&mut state.pixel_transfer.maps);
+        state.pixel_transfer = crate::pixels::transfer::PixelTransfer {
+            maps,
+            ..saved.pixel_transfer.clone()
+        };
+    }
+    if on(GL_ACCUM_BUFFER_BIT) {
+        state.accum_clear = saved.accum_clear;
     }
 }
 

@@ -2,6 +2,7 @@
 //! the GL commands that change state. Each command returns a [`GlResult`]; the C boundary
 //! records errors. Drawing commands live with their stage (`vertex/`), queries in `query`.
 
+pub mod accum;
 pub mod attrib;
 pub mod caps;
 pub mod client;
@@ -12,6 +13,7 @@ pub mod matrix;
 pub mod query;
 pub mod raster_pos;
 mod readback;
+pub mod transfer;
 
 use crate::enums::*;
 use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
@@ -165,6 +167,12 @@ pub struct State {
     /// glDrawBuffer / glReadBuffer.
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
+    /// glClearAccum, clamped to [-1, 1].
+    pub accum_clear: [f32; 4],
+    /// glLineStipple: (repeat factor 1..=256, pattern).
+    pub line_stipple: (i32, u16),
+    /// glPixelTransfer and glPixelMap state.
+    pub pixel_transfer: crate::pixels::transfer::PixelTransfer,
 }
 
 impl State {
@@ -219,6 +227,9 @@ impl State {
             polygon_offset: (0.0, 0.0),
             draw_buffer: buffer,
             read_buffer: buffer,
+            accum_clear: [0.0; 4],
+            line_stipple: (1, 0xFFFF),
+            pixel_transfer: Default::default(),
         }
     }
 
@@ -272,7 +283,8 @@ impl Context {
             state: State::new(0, 0, visual.double_buffered),
             visual,
             framebuffer: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
-                .expect("an empty framebuffer fits"),
+                .expect("an empty framebuffer fits")
+                .with_accum(visual.accum_bits > 0),
             immediate: Immediate::default(),
             error: None,
             lists: lists::DisplayLists::default(),
@@ -296,7 +308,7 @@ impl Context {
                 self.visual.depth_bits,
                 self.visual.stencil_bits,
             ) {
-                Some(fb) => self.framebuffer = fb,
+                Some(fb) => self.framebuffer = fb.with_accum(self.visual.accum_bits > 0),
                 None => return false,
             }
         }
@@ -827,6 +839,7 @@ impl Context {
                 / crate::framebuffer::max_depth_value(fb.depth_bits().clamp(16, 24)) as f32,
             point_size: s.point_size,
             line_width: s.line_width,
+            line_stipple: s.caps.on(GL_LINE_STIPPLE).then_some(s.line_stipple),
             ops: FragmentOps {
                 stencil: (s.caps.on(GL_STENCIL_TEST) && fb.stencil.is_some()).then_some(s.stencil),
                 depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth.is_some())
@@ -887,6 +900,7 @@ impl Context {
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
                 .then_some((s.clear_stencil as u8, s.stencil.write_mask)),
+            accum: (mask & GL_ACCUM_BUFFER_BIT != 0).then(|| accum::clear_value(s.accum_clear)),
         };
         let r = (
             rect.x0 as usize,

@@ -2,8 +2,16 @@
 //! out, to the program's memory or to the window system.
 
 use super::{invalid_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
+use crate::enums::{GL_DEPTH_COMPONENT, GL_STENCIL_INDEX};
 use crate::pixels::{self, PackError, ReadSource};
 use crate::types::GLenum;
+
+/// Framebuffer values after the pixel transfer operations (see `Context::transferred`).
+enum Transferred {
+    Color(Vec<[f32; 4]>),
+    Depth(Vec<u32>),
+    Stencil(Vec<u8>),
+}
 
 fn pack_error(e: PackError) -> GlError {
     match e {
@@ -57,18 +65,68 @@ impl Context {
         dst: &mut [u8],
     ) -> GlResult {
         self.outside_begin_end()?;
-        pixels::pack(
-            x,
-            y,
-            width,
-            height,
-            format,
-            ty,
-            &self.state.pack,
-            &self.read_source(),
-            dst,
-        )
-        .map_err(pack_error)
+        let transferred = self.transferred(format);
+        let mut src = self.read_source();
+        let store = &self.state.pack;
+        match &transferred {
+            Some(Transferred::Color(c)) => {
+                return pixels::pack::pack_float_color(
+                    x, y, width, height, format, ty, store, &src, c, dst,
+                )
+                .map_err(pack_error)
+            }
+            Some(Transferred::Depth(d)) => src.depth = Some((&d[..], 32)),
+            Some(Transferred::Stencil(s)) => src.stencil = Some(s),
+            None => {}
+        }
+        pixels::pack(x, y, width, height, format, ty, store, &src, dst).map_err(pack_error)
+    }
+
+    /// The framebuffer values glReadPixels of `format` reads after the pixel transfer
+    /// operations, or None when they change nothing. Mesa's CPU path
+    /// (`_mesa_readpixels`): colour bytes to floats (`unorm8_texel`), transfer, then
+    /// packed from the floats (`pack_float_color`); depth `z / (2^bits − 1)` scaled, biased and clamped (then
+    /// read as 32-bit depth);
+    /// stencil shifted, offset and mapped in 8 bits.
+    fn transferred(&self, format: GLenum) -> Option<Transferred> {
+        use crate::pixels::transfer::{is_color_format, unorm8_texel};
+        let t = &self.state.pixel_transfer;
+        let fb = &self.framebuffer;
+        if format == GL_DEPTH_COMPONENT {
+            let depth = fb.depth.as_ref()?;
+            if t.depth_is_identity() {
+                return None;
+            }
+            let max = f64::from(crate::framebuffer::max_depth_value(depth.bits));
+            let mut values: Vec<f32> = depth
+                .values
+                .iter()
+                .map(|&z| (f64::from(z) / max) as f32)
+                .collect();
+            t.depth(&mut values);
+            // Handed on as 32-bit depth, truncated like Mesa's `FLOAT_TO_UINT`: exact for
+            // GL_UNSIGNED_INT, and every other type converts from the float again.
+            let values = values
+                .iter()
+                .map(|&d| (f64::from(d) * 4294967295.0) as u32)
+                .collect();
+            return Some(Transferred::Depth(values));
+        }
+        if format == GL_STENCIL_INDEX {
+            let stencil = fb.stencil.as_ref()?;
+            if t.index_is_identity(true) {
+                return None;
+            }
+            let mut values = stencil.clone();
+            t.stencil(&mut values);
+            return Some(Transferred::Stencil(values));
+        }
+        if !is_color_format(format) || t.color_is_identity() {
+            return None;
+        }
+        let mut rows: Vec<[f32; 4]> = fb.color.iter().map(|c| c.map(unorm8_texel)).collect();
+        t.rgba(&mut rows);
+        Some(Transferred::Color(rows))
     }
 
     /// glFlush: deliver the frame to the window system.

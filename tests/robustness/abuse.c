@@ -1,7 +1,8 @@
 /* abuse: bad input from C that must never crash softgl (it would crash some GL
  * implementations, so it is not compared with Mesa): calls without a context, NULL
  * arrays, NaN/Inf/w=0 coordinates, overflowing sizes, a million-vertex strip, deep
- * stacks, a self-calling list, stale and garbage context handles. */
+ * stacks, a self-calling list, pixel maps / transfer / accumulation / line stipple /
+ * glCopyPixels with NULL tables, bad sizes and NaN, stale and garbage context handles. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
@@ -40,6 +41,45 @@ int main(void){
   glEnd();
   glBitmap(100000, 100000, 0, 0, 0, 0, NULL); glDrawPixels(-1, 5, GL_RGBA, GL_UNSIGNED_BYTE, buf);
   glDrawPixels(0x7fffffff, 0x7fffffff, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+  /* pixel maps and transfer, accumulation, line stipple, glCopyPixels */
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 4, NULL); glPixelMapuiv(GL_PIXEL_MAP_I_TO_I, 0, NULL);
+  glPixelMapusv(GL_PIXEL_MAP_S_TO_S, -5, NULL); glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, (GLfloat *)buf);
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0x7fffffff, (GLfloat *)buf); glPixelMapfv(0xFFFF, 2, (GLfloat *)buf);
+  glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 1, (GLfloat *)buf); glPixelMapuiv(GL_PIXEL_MAP_I_TO_G, 256, (GLuint *)buf);
+  glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, NULL); glGetPixelMapuiv(0xFFFF, NULL); glGetPixelMapusv(GL_PIXEL_MAP_S_TO_S, NULL);
+  glPixelTransferf(GL_INDEX_SHIFT, 1e30f); glPixelTransferf(GL_INDEX_OFFSET, NAN);
+  glPixelTransferi(GL_MAP_STENCIL, 1); glPixelTransferi(GL_MAP_COLOR, 1);
+  glPixelTransferf(GL_RED_SCALE, NAN); glPixelTransferf(GL_GREEN_BIAS, -INFINITY); glPixelTransferf(GL_DEPTH_SCALE, INFINITY);
+  for (i = 0; i < 256; i++) ((GLfloat *)buf)[i] = (i & 1) ? NAN : 1e30f;
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 256, (GLfloat *)buf); glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 256, (GLfloat *)buf);
+  glRasterPos2i(0, 0); glDrawPixels(8, 8, GL_RGBA, GL_FLOAT, buf); glDrawPixels(8, 8, GL_DEPTH_COMPONENT, GL_FLOAT, buf);
+  glDrawPixels(8, 8, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, buf);
+  glReadPixels(0, 0, 8, 8, GL_RGBA, GL_FLOAT, buf); glReadPixels(0, 0, 8, 8, GL_STENCIL_INDEX, GL_UNSIGNED_INT, buf);
+  glReadPixels(0, 0, 8, 8, GL_DEPTH_COMPONENT, GL_FLOAT, buf); glReadPixels(-5, -5, 8, 8, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, buf);
+  glPixelZoom(1e30f, -1e30f); glCopyPixels(0, 0, w, h, GL_COLOR); glPixelZoom(NAN, 0.5f);
+  glCopyPixels(-100, -100, 1000, 1000, GL_DEPTH); glCopyPixels(0, 0, 20000, 20000, GL_STENCIL);
+  glCopyPixels(0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff, GL_COLOR); glCopyPixels(0, 0, -1, -1, GL_COLOR);
+  glPixelZoom(1, 1); glCopyPixels(-0x7fffffff, 5, 0x7fffffff, 3, GL_COLOR); glCopyPixels(0, 0, 4, 4, 0xFFFF);
+  glPixelTransferi(GL_MAP_STENCIL, 0); glPixelTransferi(GL_MAP_COLOR, 0); glPixelTransferf(GL_RED_SCALE, 1);
+  glPixelTransferf(GL_GREEN_BIAS, 0); glPixelTransferf(GL_DEPTH_SCALE, 1); glPixelTransferf(GL_INDEX_SHIFT, 0);
+  glPixelTransferf(GL_INDEX_OFFSET, 0);
+  glAccum(GL_ACCUM, 1.0f); glAccum(0xFFFF, NAN); glClear(GL_ACCUM_BUFFER_BIT); glClearAccum(NAN, INFINITY, -INFINITY, 0);
+  glLineStipple(-5, 0); glLineStipple(0x7fffffff, 0xFFFF); glEnable(GL_LINE_STIPPLE); glLineWidth(7);
+  glBegin(GL_LINE_STRIP); glVertex2f(-1e30f, 0); glVertex2f(1e30f, 0.5f); glVertex2f(NAN, 0); glVertex4f(1, 1, 0, 0); glVertex2f(0.3f, -0.2f); glEnd();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE); glRectf(-2, -2, 2, 2); glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_LINE_STIPPLE); glLineWidth(1);
+  {
+    OSMesaContext a = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 16, NULL);
+    unsigned char small[16 * 16 * 4];
+    OSMesaMakeCurrent(a, small, GL_UNSIGNED_BYTE, 16, 16);
+    glClearAccum(NAN, 2, -2, INFINITY); glClear(GL_ACCUM_BUFFER_BIT);
+    glAccum(GL_LOAD, 1e30f); glAccum(GL_ACCUM, -INFINITY); glAccum(GL_MULT, NAN); glAccum(GL_ADD, 1e30f);
+    glAccum(GL_RETURN, INFINITY); glAccum(GL_RETURN, NAN);
+    glEnable(GL_SCISSOR_TEST); glScissor(-5, -5, 0x7fffffff, 3); glAccum(GL_RETURN, 1); glDisable(GL_SCISSOR_TEST);
+    printf("accum error %x\n", glGetError());
+    OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, w, h);
+    OSMesaDestroyContext(a);
+  }
   for (i = 0; i < 100; i++)
     glPushMatrix();
   for (i = 0; i < 100; i++)

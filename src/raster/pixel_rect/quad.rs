@@ -158,6 +158,9 @@ pub struct Triangle {
     coefs: [Coef; 2],
     /// Inclusive pixel bounds in gallium coordinates: x0, y0, x1, y1.
     bounds: [i64; 4],
+    /// The texture's rows run top-down (glCopyPixels' `invertTex`): t = 1 at the
+    /// image's first row, and texel row r is image row `height − 1 − r`.
+    flip_t: bool,
 }
 
 /// The coefficients `lp_state_setup.c` computes for attributes `st` of (v0, v1, v2).
@@ -220,17 +223,20 @@ fn setup(a: &Vertex, b: &Vertex, c: &Vertex) -> Option<Triangle> {
         edges,
         coefs,
         bounds: [lo(xs), lo(ys), hi(xs), hi(ys)],
+        flip_t: false,
     })
 }
 
 /// The triangles llvmpipe draws for a `size` image at integer window position `origin`
-/// (GL, y up) zoomed by `zoom`, in a `fb` = (width, height) framebuffer, at depth `z`.
+/// (GL, y up) zoomed by `zoom`, in a `fb` = (width, height) framebuffer, at depth `z`;
+/// `flip_t` for glCopyPixels' top-down texture.
 pub fn triangles(
     fb: (usize, usize),
     origin: (i32, i32),
     zoom: [f32; 2],
     size: (usize, usize),
     z: f32,
+    flip_t: bool,
 ) -> Vec<Triangle> {
     let (fw, fh) = (fb.0 as f32, fb.1 as f32);
     let x0 = origin.0 as f32;
@@ -257,18 +263,20 @@ pub fn triangles(
             st: [s, t],
         }
     };
-    // st_draw_quad's corners: (x0, y1), (x1, y1), (x1, y0), (x0, y0); t is 1 at y1.
+    // st_draw_quad's corners: (x0, y1), (x1, y1), (x1, y0), (x0, y0); t is 1 at y1
+    // (0 for a top-down texture).
+    let (t0, t1) = if flip_t { (1.0, 0.0) } else { (0.0, 1.0) };
     let v = [
-        corner(x0, y1, 0.0, 1.0),
-        corner(x1, y1, 1.0, 1.0),
-        corner(x1, y0, 1.0, 0.0),
-        corner(x0, y0, 0.0, 0.0),
+        corner(x0, y1, 0.0, t1),
+        corner(x1, y1, 1.0, t1),
+        corner(x1, y0, 1.0, t0),
+        corner(x0, y0, 0.0, t0),
     ];
     let fan = [[v[0], v[1], v[2]], [v[0], v[2], v[3]]];
     let mut out = Vec::new();
     if v.iter().all(|v| clip_mask(v) == 0) {
         out.extend(fan.iter().filter_map(|t| setup(&t[0], &t[1], &t[2])));
-        return out;
+        return flipped(out, flip_t);
     }
     for tri in fan {
         let masks = tri.map(|v| clip_mask(&v));
@@ -283,7 +291,14 @@ pub fn triangles(
             }
         }
     }
-    out
+    flipped(out, flip_t)
+}
+
+fn flipped(mut triangles: Vec<Triangle>, flip_t: bool) -> Vec<Triangle> {
+    for t in &mut triangles {
+        t.flip_t = flip_t;
+    }
+    triangles
 }
 
 /// One row of a triangle's pixels: window row `y` (GL), pixels `x0..=x1`, and what the
@@ -322,7 +337,12 @@ impl Triangle {
     fn texel(&self, k: usize, px: i64, py: i64, n: usize) -> usize {
         let c = &self.coefs[k];
         let a = c.dady.mul_add(py as f32, c.dadx.mul_add(px as f32, c.a0));
-        ((a * n as f32) as i64).clamp(0, n as i64 - 1) as usize
+        let texel = ((a * n as f32) as i64).clamp(0, n as i64 - 1) as usize;
+        if k == 1 && self.flip_t {
+            n - 1 - texel
+        } else {
+            texel
+        }
     }
 
     /// Calls `span` for each row of covered window pixels (GL coordinates) inside `clip`,
@@ -414,7 +434,7 @@ mod tests {
             y1: fb.1 as i32,
         };
         let mut out = Vec::new();
-        for t in triangles(fb, origin, zoom, size, 0.5) {
+        for t in triangles(fb, origin, zoom, size, 0.5, false) {
             t.for_each(&clip, fb.1, size, |x, y, i, j| out.push((x, y, i, j)));
         }
         out.sort_unstable();
