@@ -1,7 +1,7 @@
 /* feedback_prims: GL_FEEDBACK mode. Points, lines (strips and loops, with
  * GL_LINE_RESET_TOKEN), triangles, quads and polygons fed back as triangles,
  * primitives clipped by the view volume and by a user clip plane, culling,
- * glPassThrough, glBitmap / glDrawPixels tokens, GL_2D / GL_3D / GL_3D_COLOR /
+ * glPassThrough, glBitmap / glDrawPixels / glCopyPixels tokens, GL_2D / GL_3D / GL_3D_COLOR /
  * GL_4D_COLOR_TEXTURE vertices, overflow (-1), the render-mode queries and
  * errors. The buffers are printed token by token; nothing is drawn while in
  * feedback mode (the image shows only what GL_RENDER draws afterwards). */
@@ -130,9 +130,11 @@ static void scene(void)
     glBitmap(4, 2, 0, 0, 5, 0, bits);
     glBitmap(4, 2, 0, 0, 5, 0, bits);
     glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
     glRasterPos2f(-30, 40); /* invalid: no tokens */
     glBitmap(4, 2, 0, 0, 5, 0, bits);
     glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
 }
 
 int main(int argc, char **argv)

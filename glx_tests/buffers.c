@@ -1,6 +1,7 @@
 /* Front and back buffers of a double-buffered window: the back buffer cleared and drawn,
  * the front buffer drawn through glDrawBuffer(GL_FRONT) and shown by glFlush, a
- * depth-tested quad drawn into both through GL_FRONT_AND_BACK, each buffer read back
+ * depth-tested quad, a bitmap, an image and a copy drawn into both through
+ * GL_FRONT_AND_BACK, each buffer read back
  * through glReadBuffer, then a swap.
  *
  * usage: buffers OUTDIR   writes OUTDIR/{back,front,front_window,both_back,both_front,
@@ -85,6 +86,28 @@ int main(int argc, char **argv)
     glVertex3f(0.6f, 0.4f, 0.0f);
     glVertex3f(-0.5f, 0.4f, 0.0f);
     glEnd();
+    /* A bitmap and an image into both buffers, and a copy of the back buffer's lower
+     * left corner into both. */
+    {
+        static const GLubyte bits[8] = {0xF0, 0x0F, 0xF0, 0x0F, 0xAA, 0x55, 0xAA, 0x55};
+        GLubyte image[6 * 5 * 4];
+        int i;
+        /* Opaque: Mesa's visual for this request has no alpha bits (reads give 1),
+         * softgl's configs all have 8 (a known difference, not this test's subject). */
+        for (i = 0; i < 6 * 5 * 4; i++)
+            image[i] = (GLubyte)(i % 4 == 3 ? 255 : i * 9);
+        glDisable(GL_DEPTH_TEST);
+        glColor3f(1.0f, 1.0f, 1.0f);
+        glRasterPos2f(-0.9f, 0.6f);
+        glBitmap(8, 8, 0, 0, 0, 0, bits);
+        glRasterPos2f(0.5f, 0.6f);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glDrawPixels(6, 5, GL_RGBA, GL_UNSIGNED_BYTE, image);
+        glReadBuffer(GL_BACK);
+        glRasterPos2f(0.3f, -0.9f);
+        glCopyPixels(0, 0, 20, 12, GL_COLOR);
+        glEnable(GL_DEPTH_TEST);
+    }
     glReadBuffer(GL_BACK);
     write_read_pixels(out("both_back"), w, h);
     glReadBuffer(GL_FRONT);

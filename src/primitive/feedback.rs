@@ -96,6 +96,7 @@ pub fn feedback(
                 let all = Edges {
                     mask: 0b111,
                     flags: false,
+                    reset: false,
                 };
                 for i in 2..clipped.len() {
                     let t = [&clipped[i - 1], &clipped[i], &clipped[0]];

@@ -5,6 +5,7 @@
 
 pub mod clip;
 pub mod feedback;
+pub mod stipple;
 
 use crate::enums::*;
 use crate::fragment::fog::Fog;
@@ -141,6 +142,8 @@ pub struct DrawState {
     pub polygon_stipple: Option<[u32; 32]>,
     pub point_size: f32,
     pub line_width: f32,
+    /// glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on.
+    pub line_stipple: Option<(i32, u16)>,
     pub ops: FragmentOps,
 }
 
@@ -191,6 +194,8 @@ struct Scratch {
     polygon: Vec<ClipVertex>,
     clipped: Vec<ClipVertex>,
     work: Vec<ClipVertex>,
+    /// The line stipple of polygon edges drawn in GL_LINE mode.
+    stipple: Option<stipple::Stipple>,
 }
 
 /// Lights one fragment from its interpolated varyings: (face 0 front / 1 back, the
@@ -208,15 +213,23 @@ pub fn draw(
     fb: &mut Framebuffer,
 ) {
     let n = vertices.len();
-    let mut scratch = Scratch::default();
+    let mut scratch = Scratch {
+        stipple: state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p)),
+        ..Scratch::default()
+    };
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
-    let segment = |a: usize, b: usize, provoking: usize, _first: bool| {
+    let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
+    let segment = |a: usize, b: usize, provoking: usize, reset: bool| {
+        if let (Some(s), true) = (stipple.as_mut(), reset) {
+            s.reset();
+        }
         draw_segment(
             &vertices[a],
             &vertices[b],
             &vertices[provoking],
             0,
             state,
+            stipple.as_mut(),
             &mut emit,
         )
     };
@@ -282,7 +295,12 @@ pub(crate) fn for_each_triangle(
     // triangles, quads and polygons only.
     let flags = matches!(mode, Mode::Triangles | Mode::Quads | Mode::Polygon);
     let mut tri = |a: usize, b: usize, c: usize, provoking: usize, mask: u8, first: bool| {
-        triangle([a, b, c], provoking, Edges { mask, flags }, first)
+        let edges = Edges {
+            mask,
+            flags,
+            reset: first,
+        };
+        triangle([a, b, c], provoking, edges, first)
     };
     match mode {
         Mode::Triangles => (0..n / 3).for_each(|i| {
@@ -340,6 +358,8 @@ pub enum PolygonMode {
 pub(crate) struct Edges {
     pub mask: u8,
     pub flags: bool,
+    /// The line stipple restarts at this triangle.
+    pub reset: bool,
 }
 
 /// GL_LINE / GL_POINT polygon modes: the triangle's polygon edges as segments, or its
@@ -351,6 +371,7 @@ fn draw_unfilled(
     provoking: &ClipVertex,
     edges: Edges,
     state: &DrawState,
+    mut stipple: Option<&mut stipple::Stipple>,
     fb: &mut Framebuffer,
 ) -> bool {
     // det[x y w] of the clip-space vertices: the window-space orientation when all w > 0.
@@ -371,18 +392,35 @@ fn draw_unfilled(
         return true;
     }
     let mode = state.polygon_mode[usize::from(!front)];
+    if let (Some(s), true) = (stipple.as_deref_mut(), edges.reset) {
+        s.reset();
+    }
     if mode == PolygonMode::Fill {
+        // A filled triangle restarts the stipple too (`stipple_reset_tri`).
+        if let Some(s) = stipple {
+            s.reset();
+        }
         return false;
     }
     let face = usize::from(state.two_sided && !front);
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
-    for k in 0..3 {
+    // The draw module's order: edge 2 (v2→v0) first, then 0 and 1 (`draw_pipe_unfilled.c`).
+    for k in [2, 0, 1] {
         let drawn = edges.mask & (1 << k) != 0 && (!edges.flags || v[k].edge);
         if !drawn {
             continue;
         }
         if mode == PolygonMode::Line {
-            draw_segment(v[k], v[(k + 1) % 3], provoking, face, state, &mut emit);
+            let stipple = stipple.as_deref_mut();
+            draw_segment(
+                v[k],
+                v[(k + 1) % 3],
+                provoking,
+                face,
+                state,
+                stipple,
+                &mut emit,
+            );
         } else if v[k].outcode() == 0 {
             let p = state.viewport.project_summed(
                 &shaded(v[k], provoking, state.flat),
@@ -455,6 +493,7 @@ fn draw_segment(
     provoking: &ClipVertex,
     face: usize,
     state: &DrawState,
+    stipple: Option<&mut stipple::Stipple>,
     emit: &mut dyn FnMut(&Fragment),
 ) {
     let (a, b) = (
@@ -467,7 +506,12 @@ fn draw_segment(
             state.viewport.project_summed(&b, face, state.fog.as_ref()),
         );
         let clip = &state.clip_rect;
-        rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit);
+        match stipple {
+            Some(stipple) => stipple.line(&pa, &pb, clip.y1, |a, b| {
+                rasterize_line_shaded(a, b, state.line_width, state.shading(), clip, emit)
+            }),
+            None => rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit),
+        }
     }
 }
 
@@ -495,7 +539,14 @@ fn draw_triangle(
     let provoking = &batch.vertices[provoking];
     if state.polygon_mode != [PolygonMode::Fill; 2] {
         let corners = v.map(|i| &batch.vertices[i]);
-        if draw_unfilled(corners, provoking, edges, state, fb) {
+        if draw_unfilled(
+            corners,
+            provoking,
+            edges,
+            state,
+            scratch.stipple.as_mut(),
+            fb,
+        ) {
             return;
         }
     }

@@ -22,8 +22,8 @@
 pub mod config;
 pub mod consts;
 pub mod context;
-pub mod types;
 pub mod shm;
+pub mod types;
 pub mod xlib;
 
 use config::Config;
