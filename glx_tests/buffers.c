@@ -92,10 +92,9 @@ int main(int argc, char **argv)
         static const GLubyte bits[8] = {0xF0, 0x0F, 0xF0, 0x0F, 0xAA, 0x55, 0xAA, 0x55};
         GLubyte image[6 * 5 * 4];
         int i;
-        /* Opaque: Mesa's visual for this request has no alpha bits (reads give 1),
-         * softgl's configs all have 8 (a known difference, not this test's subject). */
+        /* Alpha too: the visual chosen has no alpha bits, so alpha reads as 1. */
         for (i = 0; i < 6 * 5 * 4; i++)
-            image[i] = (GLubyte)(i % 4 == 3 ? 255 : i * 9);
+            image[i] = (GLubyte)(i * 9);
         glDisable(GL_DEPTH_TEST);
         glColor3f(1.0f, 1.0f, 1.0f);
         glRasterPos2f(-0.9f, 0.6f);

@@ -100,6 +100,7 @@ impl Context {
         );
         let read = self.read_color_buffer();
         let buffers = self.draw_color_buffers();
+        let channels = self.written_channels();
         let s = &self.state;
         let fb = &mut self.framebuffer;
         let width = fb.width;
@@ -118,7 +119,7 @@ impl Context {
                     return Ok(());
                 }
                 let scale = value / 32767.0;
-                let mask = s.color_mask;
+                let mask = channels;
                 fb.draw_into(buffers, |fb| {
                     for row in rows.clone() {
                         let pixels = fb.color[row.clone()].iter_mut();

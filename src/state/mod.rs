@@ -254,8 +254,11 @@ pub struct Visual {
     pub stencil_bits: u32,
     pub accum_bits: u32,
     /// A back buffer exists (GLX double-buffered visuals): GL_BACK is the default
-    /// draw and read buffer. softgl renders into one colour buffer either way.
+    /// draw and read buffer.
     pub double_buffered: bool,
+    /// The colour buffer has no alpha channel (GLX configs with GLX_ALPHA_SIZE 0): alpha
+    /// is never written and reads as 1, as the spec says for a buffer without alpha.
+    pub no_alpha: bool,
 }
 
 /// One GL context.
@@ -319,7 +322,10 @@ impl Context {
                 self.visual.depth_bits,
                 self.visual.stencil_bits,
             ) {
-                Some(fb) => {
+                Some(mut fb) => {
+                    if self.visual.no_alpha {
+                        fb.color.fill([0, 0, 0, 255]);
+                    }
                     let fb = fb.with_accum(self.visual.accum_bits > 0);
                     if self.visual.double_buffered {
                         self.framebuffer = fb.with_back_buffer();
@@ -524,6 +530,13 @@ impl Context {
 
     /// The colour buffers glDrawBuffer's setting names, in drawing order (none for
     /// GL_NONE, whose colour writes the colour mask already drops).
+    /// The colour channels drawing writes: glColorMask's, without alpha when the visual
+    /// has none.
+    pub fn written_channels(&self) -> [bool; 4] {
+        let [r, g, b, a] = self.state.color_mask;
+        [r, g, b, a && !self.visual.no_alpha]
+    }
+
     pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
         let double = self.framebuffer.double_buffered();
         match self.state.draw_buffer {
@@ -897,11 +910,11 @@ impl Context {
                 depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth.is_some())
                     .then_some(s.depth_func),
                 depth_write: s.depth_mask,
-                // GL_NONE draws no colour; every other buffer is the one softgl has.
+                // GL_NONE draws no colour.
                 color_mask: if s.draw_buffer == GL_NONE {
                     [false; 4]
                 } else {
-                    s.color_mask
+                    self.written_channels()
                 },
                 alpha_test: s
                     .caps
@@ -947,8 +960,12 @@ impl Context {
             return Ok(());
         }
         let values = crate::framebuffer::ClearValues {
-            color: (mask & GL_COLOR_BUFFER_BIT != 0)
-                .then(|| (s.clear_color.map(crate::fragment::to_unorm8), s.color_mask)),
+            color: (mask & GL_COLOR_BUFFER_BIT != 0).then(|| {
+                (
+                    s.clear_color.map(crate::fragment::to_unorm8),
+                    self.written_channels(),
+                )
+            }),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
                 .then_some((s.clear_stencil as u8, s.stencil.write_mask)),

@@ -134,6 +134,7 @@ impl ContextAttribs {
             stencil_bits: if self.stencil_bits > 0 { 8 } else { 0 },
             accum_bits: if self.accum_bits > 0 { 64 } else { 0 },
             double_buffered: false,
+            no_alpha: false,
         };
         let binding = Arc::new(Mutex::new(Binding {
             address: 0,

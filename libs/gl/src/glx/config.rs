@@ -1,8 +1,10 @@
 //! Frame-buffer configurations (GLX 1.3 FBConfigs, and the GLX 1.2 visuals they stand
 //! for), made from the screen's real TrueColor visuals: for each kind of TrueColor visual
-//! (depth and colour masks), every combination softgl renders with: double-buffered or
-//! not × depth/stencil 24+8, 24, 16, none. softgl's colour buffer is RGBA8 whatever the
-//! visual, so every config has 8 alpha bits (as Mesa's do on Xvfb's 24-bit visuals).
+//! (depth and colour masks), every combination softgl renders with: 8 or 0 alpha bits ×
+//! double-buffered or not × depth/stencil 24+8, 24, 16, none. softgl's colour buffer is
+//! RGBA8 whatever the visual; without alpha bits alpha is never written and reads as 1.
+//! Mesa's libGL on Xvfb offers both too, and picks a config without alpha when the
+//! program does not ask for alpha (measured: glReadPixels of GL_ALPHA gives 1).
 //!
 //! Each config is given a visual ID of its own when the screen has enough visuals of its
 //! kind (Xvfb with its GLX extension has ~200), else the kind's first visual is shared, as
@@ -159,22 +161,24 @@ unsafe fn make_configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<Config
     let mut out = Vec::new();
     for ((depth, masks), ids) in kinds {
         let mut k = 0;
-        for double in [true, false] {
-            for (depth_bits, stencil_bits) in BUFFERS {
-                let visual_id = ids.get(k).copied().unwrap_or(ids[0]);
-                k += 1;
-                out.push(Config {
-                    id: *next_id,
-                    screen,
-                    visual_id,
-                    visual_depth: depth,
-                    masks,
-                    color: [8, 8, 8, 8],
-                    double,
-                    depth_bits,
-                    stencil_bits,
-                });
-                *next_id += 1;
+        for alpha in [8, 0] {
+            for double in [true, false] {
+                for (depth_bits, stencil_bits) in BUFFERS {
+                    let visual_id = ids.get(k).copied().unwrap_or(ids[0]);
+                    k += 1;
+                    out.push(Config {
+                        id: *next_id,
+                        screen,
+                        visual_id,
+                        visual_depth: depth,
+                        masks,
+                        color: [8, 8, 8, alpha],
+                        double,
+                        depth_bits,
+                        stencil_bits,
+                    });
+                    *next_id += 1;
+                }
             }
         }
     }
@@ -338,7 +342,9 @@ pub fn choose_visual(
             } else {
                 -(c.depth_bits as i64)
             };
-            (depth, c.stencil_bits, c.id)
+            // The smallest colour buffer first: no alpha unless GLX_ALPHA_SIZE asks
+            // (what Mesa's libGL picks on Xvfb).
+            (c.attribute(GLX_BUFFER_SIZE), depth, c.stencil_bits, c.id)
         })
 }
 

@@ -177,6 +177,7 @@ pub fn create(config: &'static Config, render_type: c_int) -> *mut GlxContext {
         stencil_bits: config.stencil_bits,
         accum_bits: 0,
         double_buffered: config.double,
+        no_alpha: config.color[3] == 0,
     });
     let handle = Box::into_raw(Box::new(GlxContext {
         gl: Arc::new(Mutex::new(context)),
