@@ -134,7 +134,8 @@ impl ContextAttribs {
             stencil_bits: if self.stencil_bits > 0 { 8 } else { 0 },
             accum_bits: if self.accum_bits > 0 { 64 } else { 0 },
             double_buffered: false,
-            no_alpha: false,
+            // Mesa's RGB formats have no alpha channel: GL_ALPHA_BITS 0, alpha reads 1.
+            no_alpha: matches!(self.format, OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565),
         };
         let binding = Arc::new(Mutex::new(Binding {
             address: 0,
