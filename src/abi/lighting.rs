@@ -56,7 +56,7 @@ unsafe fn write_params<T>(
 }
 
 /// Mesa's FLOAT_TO_INT, for colours read as integers.
-fn float_to_int(v: f32) -> GLint {
+pub(super) fn float_to_int(v: f32) -> GLint {
     (v.clamp(-1.0, 1.0) as f64 * 2147483647.0) as GLint
 }
 

@@ -4,6 +4,7 @@
 
 pub mod blend;
 pub mod fog;
+pub mod texture;
 
 use crate::enums::*;
 use crate::framebuffer::{Framebuffer, Target};

@@ -25,6 +25,9 @@ pub struct ClipVertex {
     pub user: [f32; USER_PLANES],
     /// The fog coordinate, |z_eye| (set when fog is on).
     pub fog: f32,
+    /// Texture coordinates (s, t, r, q) after generation and the texture matrix (set
+    /// when texturing is on).
+    pub tex: [f32; 4],
 }
 
 /// GL_MAX_CLIP_PLANES: 8, as Mesa's llvmpipe offers (GL 1.x requires 6).
@@ -44,6 +47,7 @@ impl ClipVertex {
             edge: true,
             user: [1.0; USER_PLANES],
             fog: 0.0,
+            tex: [0.0, 0.0, 0.0, 1.0],
         }
     }
 
@@ -62,6 +66,7 @@ impl ClipVertex {
             edge: self.edge,
             user: std::array::from_fn(|i| self.user[i] + (other.user[i] - self.user[i]) * t),
             fog: self.fog + (other.fog - self.fog) * t,
+            tex: mix(self.tex, other.tex),
         }
     }
 

@@ -7,12 +7,13 @@ pub mod clip;
 
 use crate::enums::*;
 use crate::fragment::fog::Fog;
+use crate::fragment::texture::Texturing;
 use crate::fragment::FragmentOps;
 use crate::framebuffer::Framebuffer;
-use crate::raster::line::rasterize_line_shaded;
 use crate::raster::line::Shading;
-use crate::raster::point::rasterize_point_shaded;
-use crate::raster::triangle::{fixed_area, Extras, Shader, TriangleSetup, VARYINGS};
+use crate::raster::line::{fused_mul_add, rasterize_line_textured, Textured};
+use crate::raster::point::rasterize_point_textured;
+use crate::raster::triangle::{fixed_area, Extras, Shader, TexInputs, TriangleSetup, VARYINGS};
 use crate::raster::{ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
 use crate::vertex::lighting::LitColor;
@@ -83,6 +84,24 @@ impl ViewportTransform {
         [window(0), window(1), window(2), inv_w]
     }
 
+    /// Window x, y of a vertex in gallium's y-down window of height `fb_height`, as
+    /// Mesa's draw module computes them: `fma(c·(1/w), scale, translate)` in its vertex
+    /// shader for vertices it did not clip (`unclipped`), plain C arithmetic for the
+    /// clipper's new vertices. Texture coordinates are set up from these.
+    fn gallium(&self, v: &ClipVertex, fb_height: f32, unclipped: bool) -> [f32; 2] {
+        let inv_w = 1.0 / v.pos[3];
+        let (sy, ty) = (-self.scale[1], fb_height - self.translate[1]);
+        let (x, y) = (v.pos[0] * inv_w, v.pos[1] * inv_w);
+        if unclipped {
+            [
+                fused_mul_add(x, self.scale[0], self.translate[0]),
+                fused_mul_add(y, sy, ty),
+            ]
+        } else {
+            [x * self.scale[0] + self.translate[0], y * sy + ty]
+        }
+    }
+
     /// [`Self::window`] with the colour of `face` (0 front, 1 back).
     fn project(&self, v: &ClipVertex, face: usize) -> RasterVertex {
         RasterVertex {
@@ -144,6 +163,33 @@ pub struct DrawState {
 }
 
 impl DrawState {
+    /// A point or line vertex for the rasterizer with the colours of `face`. Untextured,
+    /// the secondary colour and fog are applied to it at once; textured, they come after
+    /// the texture environment, so the vertex keeps its primary colour and they travel
+    /// with its texture coordinates.
+    fn project_point<'a>(
+        &self,
+        v: &ClipVertex,
+        face: usize,
+        texturing: Option<&'a Texturing>,
+    ) -> (RasterVertex, Option<Textured<'a, 1>>) {
+        match texturing {
+            None => (
+                self.viewport.project_summed(v, face, self.fog.as_ref()),
+                None,
+            ),
+            Some(texture) => (
+                self.viewport.project(v, face),
+                Some(Textured {
+                    texture,
+                    coords: [v.tex],
+                    secondary: [v.secondary[face]],
+                    fog: self.fog.map(|fog| (fog, [v.fog])),
+                }),
+            ),
+        }
+    }
+
     /// How lines and points interpolate colour.
     fn shading(&self) -> Shading {
         if self.flat {
@@ -204,6 +250,7 @@ pub fn draw(
     vertices: &[ClipVertex],
     state: &DrawState,
     lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
     let n = vertices.len();
@@ -216,6 +263,7 @@ pub fn draw(
             &vertices[provoking],
             0,
             state,
+            texturing,
             &mut emit,
         )
     };
@@ -223,9 +271,10 @@ pub fn draw(
         Mode::Points => {
             for v in vertices {
                 if v.outcode() == 0 {
-                    let p = state.viewport.project_summed(v, 0, state.fog.as_ref());
+                    let (p, textured) = state.project_point(v, 0, texturing);
                     let clip = &state.clip_rect;
-                    rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut |f| {
+                    let size = state.point_size;
+                    rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut |f| {
                         state.ops.process(fb, f)
                     });
                 }
@@ -255,6 +304,7 @@ pub fn draw(
                     edges,
                     state,
                     lighting,
+                    texturing,
                     &mut scratch,
                     fb,
                 )
@@ -329,6 +379,7 @@ fn draw_unfilled(
     provoking: &ClipVertex,
     edges: Edges,
     state: &DrawState,
+    texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) -> bool {
     // det[x y w] of the clip-space vertices: the window-space orientation when all w > 0.
@@ -360,15 +411,21 @@ fn draw_unfilled(
             continue;
         }
         if mode == PolygonMode::Line {
-            draw_segment(v[k], v[(k + 1) % 3], provoking, face, state, &mut emit);
-        } else if v[k].outcode() == 0 {
-            let p = state.viewport.project_summed(
-                &shaded(v[k], provoking, state.flat),
+            draw_segment(
+                v[k],
+                v[(k + 1) % 3],
+                provoking,
                 face,
-                state.fog.as_ref(),
+                state,
+                texturing,
+                &mut emit,
             );
+        } else if v[k].outcode() == 0 {
+            let (p, textured) =
+                state.project_point(&shaded(v[k], provoking, state.flat), face, texturing);
             let clip = &state.clip_rect;
-            rasterize_point_shaded(&p, state.point_size, state.shading(), clip, &mut emit);
+            let size = state.point_size;
+            rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut emit);
         }
     }
     true
@@ -384,11 +441,12 @@ fn rasterize_triangle(
     setup: &TriangleSetup,
     state: &DrawState,
     shader: Option<Shader>,
+    texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
     let clip = &state.triangle_rect;
     if state.threads <= 1 || setup.area_estimate(clip) < PARALLEL_AREA {
-        setup.rasterize(clip, shader, &state.ops, &mut fb.target());
+        setup.rasterize(clip, shader, texturing, &state.ops, &mut fb.target());
         return;
     }
     // Many thin bands dealt round-robin, so each thread gets rows from all over the
@@ -403,12 +461,12 @@ fn rasterize_triangle(
         for bands in rest {
             scope.spawn(|| {
                 for band in bands {
-                    setup.rasterize(clip, shader, &state.ops, band);
+                    setup.rasterize(clip, shader, texturing, &state.ops, band);
                 }
             });
         }
         for band in first {
-            setup.rasterize(clip, shader, &state.ops, band);
+            setup.rasterize(clip, shader, texturing, &state.ops, band);
         }
     });
 }
@@ -433,6 +491,7 @@ fn draw_segment(
     provoking: &ClipVertex,
     face: usize,
     state: &DrawState,
+    texturing: Option<&Texturing>,
     emit: &mut dyn FnMut(&Fragment),
 ) {
     let (a, b) = (
@@ -440,12 +499,20 @@ fn draw_segment(
         shaded(b, provoking, state.flat),
     );
     if let Some((a, b)) = clip_line(&a, &b) {
-        let (pa, pb) = (
-            state.viewport.project_summed(&a, face, state.fog.as_ref()),
-            state.viewport.project_summed(&b, face, state.fog.as_ref()),
-        );
+        let (pa, ta) = state.project_point(&a, face, texturing);
+        let (pb, tb) = state.project_point(&b, face, texturing);
         let clip = &state.clip_rect;
-        rasterize_line_shaded(&pa, &pb, state.line_width, state.shading(), clip, emit);
+        let textured = ta.zip(tb).map(|(ta, tb)| Textured {
+            texture: ta.texture,
+            coords: [ta.coords[0], tb.coords[0]],
+            secondary: [ta.secondary[0], tb.secondary[0]],
+            fog: ta
+                .fog
+                .zip(tb.fog)
+                .map(|((fog, fa), (_, fb))| (fog, [fa[0], fb[0]])),
+        });
+        let (width, shading) = (state.line_width, state.shading());
+        rasterize_line_textured(&pa, &pb, width, shading, clip, textured, emit);
     }
 }
 
@@ -460,6 +527,7 @@ fn draw_triangle(
     edges: Edges,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
     scratch: &mut Scratch,
     fb: &mut Framebuffer,
 ) {
@@ -473,7 +541,7 @@ fn draw_triangle(
     let provoking = &batch.vertices[provoking];
     if state.polygon_mode != [PolygonMode::Fill; 2] {
         let corners = v.map(|i| &batch.vertices[i]);
-        if draw_unfilled(corners, provoking, edges, state, fb) {
+        if draw_unfilled(corners, provoking, edges, state, texturing, fb) {
             return;
         }
     }
@@ -481,7 +549,9 @@ fn draw_triangle(
     if codes[0] | codes[1] | codes[2] == 0 {
         let polygon = v.map(|i| &batch.vertices[i]);
         let window = v.map(|i| batch.window[i]);
-        rasterize_fan(&polygon, &window, flat, provoking, state, lighting, fb);
+        rasterize_fan(
+            &polygon, &window, flat, provoking, state, lighting, texturing, polygon, fb,
+        );
         return;
     }
     scratch.polygon.clear();
@@ -491,12 +561,16 @@ fn draw_triangle(
     clip_polygon(&scratch.polygon, &mut scratch.clipped, &mut scratch.work);
     scratch.clipped.retain(|v| v.pos[3] > 0.0);
     let polygon: Vec<&ClipVertex> = scratch.clipped.iter().collect();
+    let originals = v.map(|i| &batch.vertices[i]);
     let window: Vec<[f32; 4]> = polygon.iter().map(|v| state.viewport.window(v)).collect();
-    rasterize_fan(&polygon, &window, None, provoking, state, lighting, fb);
+    rasterize_fan(
+        &polygon, &window, None, provoking, state, lighting, texturing, originals, fb,
+    );
 }
 
 /// Rasterizes the fan (0, i, i+1) of a convex polygon: facing and culling per triangle
 /// from its snapped area, colours of the face it shows (those of `flat` for flat shading).
+#[allow(clippy::too_many_arguments)]
 fn rasterize_fan(
     polygon: &[&ClipVertex],
     window: &[[f32; 4]],
@@ -504,6 +578,8 @@ fn rasterize_fan(
     provoking: &ClipVertex,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    originals: [&ClipVertex; 3],
     fb: &mut Framebuffer,
 ) {
     let lighting = lighting.filter(|_| state.phong);
@@ -544,6 +620,17 @@ fn rasterize_fan(
             varyings: lighting.map(|_| fan.map(|k| polygon[k].varyings)),
             fog: state.fog.map(|fog| (fan.map(|k| polygon[k].fog), fog)),
             stipple: state.polygon_stipple,
+            tex: texturing.map(|t| {
+                let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
+                TexInputs {
+                    coords: fan.map(|k| polygon[k].tex),
+                    gallium: fan.map(|k| {
+                        let v = polygon[k];
+                        state.viewport.gallium(v, t.fb_height(), unclipped(v))
+                    }),
+                    height: t.fb_height(),
+                }
+            }),
         };
         let Some(mut setup) =
             TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)
@@ -556,6 +643,6 @@ fn rasterize_fan(
         let material = provoking.material;
         let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));
         let shader = shader.as_ref().map(|s| s as Shader);
-        rasterize_triangle(&setup, state, shader, fb);
+        rasterize_triangle(&setup, state, shader, texturing, fb);
     }
 }

@@ -47,6 +47,43 @@
 //! through instead made 15,000 of 15,000 such lines identical.
 
 use super::{ClipRect, Fragment, RasterVertex};
+use crate::fragment::texture::Texturing;
+
+/// A textured primitive's texture and its vertices' texture coordinates (s, t, r, q),
+/// with what comes after the texture environment (GL 1.5 §3.9, §3.10): the secondary
+/// colours to add and the fog with the vertices' fog coordinates. The vertices' colours
+/// are then the primary colours alone, unfogged.
+#[derive(Clone, Copy)]
+pub struct Textured<'a, const N: usize> {
+    pub texture: &'a Texturing,
+    pub coords: [[f32; 4]; N],
+    pub secondary: [[f32; 4]; N],
+    pub fog: Option<(crate::fragment::fog::Fog, [f32; N])>,
+}
+
+impl<const N: usize> Textured<'_, N> {
+    /// The fragment colour `primary` through the environment with `texel`, then the
+    /// secondary colour `secondary` added and fog with coordinate `fog`.
+    #[inline]
+    pub(super) fn shade(
+        &self,
+        primary: [f32; 4],
+        texel: [f32; 4],
+        secondary: [f32; 4],
+        fog: f32,
+    ) -> [f32; 4] {
+        let mut color = self.texture.apply_env(primary, texel);
+        for (c, s) in color.iter_mut().zip(&secondary).take(3) {
+            *c += s;
+        }
+        // The sum is not clamped before fog (Mesa's fragment program adds, then
+        // mixes in the fog colour); only the result is.
+        if let Some((state, _)) = &self.fog {
+            color = state.apply(color, fog);
+        }
+        color.map(clamp_unit)
+    }
+}
 
 /// llvmpipe's fixed-point sub-pixel scale (`FIXED_ONE`, 8 bits).
 const FIXED_ONE: i64 = 256;
@@ -132,7 +169,7 @@ impl AttrPlane {
 /// that to f32 again is correct unless the f64 sum landed exactly halfway between two f32
 /// (or is subnormal, huge or not finite as an f32), and only then is libm asked.
 #[inline]
-pub(super) fn fused_mul_add(a: f32, b: f32, c: f32) -> f32 {
+pub(crate) fn fused_mul_add(a: f32, b: f32, c: f32) -> f32 {
     let sum = f64::from(a) * f64::from(b) + f64::from(c);
     const HALF_F32_ULP: u64 = 1 << 28; // f64 has 29 more mantissa bits than f32
     let magnitude = sum.abs();
@@ -202,6 +239,23 @@ pub fn rasterize_line_shaded(
     width: f32,
     shading: Shading,
     clip: &ClipRect,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    rasterize_line_textured(a, b, width, shading, clip, None, emit)
+}
+
+/// [`rasterize_line_shaded`] with texturing: the texture coordinates are interpolated
+/// like the colour (perspective-correct, along the major axis), divided by q, and the
+/// texel goes through the texture environment with the fragment's colour. The level of
+/// detail comes from each 2×2 quad as for triangles (across the minor axis nothing
+/// varies).
+pub fn rasterize_line_textured(
+    a: &RasterVertex,
+    b: &RasterVertex,
+    width: f32,
+    shading: Shading,
+    clip: &ClipRect,
+    textured: Option<Textured<2>>,
     emit: &mut dyn FnMut(&Fragment),
 ) {
     if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
@@ -295,6 +349,28 @@ pub fn rasterize_line_shaded(
         (z, color)
     };
 
+    // Texture coordinates (s, t, q), secondary colour and fog coordinate, all
+    // perspective-correct, at column or row t.
+    let tex_planes = textured.map(|tx| {
+        let [ta, tb] = tx.coords;
+        [0, 1, 3].map(|k| setup.plane(ta[k] * a.pos[3], tb[k] * b.pos[3]))
+    });
+    let after_planes = textured.map(|tx| {
+        let [sa, sb] = tx.secondary;
+        let [fa, fb] = tx.fog.map_or([0.0; 2], |(_, f)| f);
+        [
+            setup.plane(sa[0] * a.pos[3], sb[0] * b.pos[3]),
+            setup.plane(sa[1] * a.pos[3], sb[1] * b.pos[3]),
+            setup.plane(sa[2] * a.pos[3], sb[2] * b.pos[3]),
+            setup.plane(fa * a.pos[3], fb * b.pos[3]),
+        ]
+    });
+    let st_at = |planes: &[AttrPlane; 3], t: f32| {
+        let one_over_w = 1.0 / w_plane.at(t);
+        let [s, tt, q] = planes.map(|p| p.at(t) * one_over_w);
+        let rq = 1.0 / q;
+        [s * rq, tt * rq]
+    };
     for row in cy0..=cy1 {
         let Some((span0, span1)) = row_span(&edges, row, cx0, cx1) else {
             continue;
@@ -303,7 +379,34 @@ pub fn rasterize_line_shaded(
         // A y-major line's attributes are constant along a row.
         let row_attributes = (!setup.x_major).then(|| attributes(row as f32));
         for col in span0..=span1 {
-            let (z, color) = row_attributes.unwrap_or_else(|| attributes(col as f32));
+            let (z, mut color) = row_attributes.unwrap_or_else(|| attributes(col as f32));
+            if let (Some(tx), Some(planes)) = (textured, tex_planes.as_ref()) {
+                // The attribute's parameter at GL pixel (px, py).
+                let param = |px: i64, py: i64| {
+                    if setup.x_major {
+                        px as f32
+                    } else {
+                        (i64::from(height) - 1 - py) as f32
+                    }
+                };
+                let st = st_at(planes, param(col, i64::from(y)));
+                let quad = tx.texture.needs_lod().then(|| {
+                    tx.texture
+                        .quad(col, i64::from(y))
+                        .map(|(qx, qy)| st_at(planes, param(qx, qy)))
+                });
+                let texel = tx.texture.sample(st, quad.as_ref());
+                let t = param(col, i64::from(y));
+                let one_over_w = 1.0 / w_plane.at(t);
+                let [s0, s1, s2, f] = after_planes
+                    .as_ref()
+                    .map_or([0.0; 4], |p| p.map(|p| p.at(t) * one_over_w));
+                let secondary = match shading {
+                    Shading::Smooth => [s0, s1, s2, 0.0],
+                    Shading::Flat => tx.secondary[1],
+                };
+                color = tx.shade(color, texel, secondary.map(clamp_unit), f);
+            }
             emit(&Fragment {
                 x: col as i32,
                 y,

@@ -31,7 +31,10 @@
 //!   pointer, size, format and type whose first `w·h·bpp` bytes still match, whatever
 //!   the unpack alignment meanwhile. softgl unpacks every call.
 //!
-//! Fog and texturing do not apply to these fragments (yet).
+//! Texturing applies (Mesa draws these fragments with the current fragment program):
+//! the raster position's texture coordinates give one texel for the whole rectangle,
+//! combined by the texture environment with each fragment's colour. Fog does not apply
+//! (yet).
 
 mod quad;
 
@@ -205,6 +208,17 @@ impl<T: Clone + Default> RowCache<T> {
 }
 
 impl Context {
+    /// The texturing of a pixel rectangle: the environment applied to a fragment colour
+    /// with the texel at the raster texture coordinates (None when not texturing).
+    fn raster_texturing(&self) -> Option<impl Fn([f32; 4]) -> [f32; 4]> {
+        let texturing = self.texturing()?;
+        let tc = self.state.raster.tex_coord;
+        let rq = 1.0 / tc[3];
+        let st = [tc[0] * rq, tc[1] * rq];
+        let texel = texturing.sample(st, Some(&[st; 3]));
+        Some(move |c: [f32; 4]| texturing.apply_env(c, texel))
+    }
+
     /// The pixel-store state and byte count glDrawPixels reads for these arguments
     /// (0 when they are invalid: the error is raised when the command executes).
     pub fn draw_pixels_source(
@@ -256,7 +270,10 @@ impl Context {
             // Mesa's epsilon, "to satisfy conformance tests (matches SGI's OpenGL)".
             let corner = |axis: usize| (r.position[axis] + 1.0e-4 - origin[axis]).floor() as i64;
             let z = quad_depth(r.position[2]);
-            let color = r.fragment_color();
+            let mut color = r.fragment_color();
+            if let Some(texture) = self.raster_texturing() {
+                color = texture(color);
+            }
             let draw = self.draw_state();
             let clip = draw.clip_rect;
             let columns = Run::new(corner(0), false, image.width, clip.x0, clip.x1);
@@ -313,6 +330,7 @@ impl Context {
         }
         let (w, h) = (width as usize, height as usize);
         let image = Image::new(w, h, format, ty, store, data).map_err(pack_error)?;
+        let texture = self.raster_texturing();
         let r = &self.state.raster;
         // lroundf into a GLint.
         let origin = [r.position[0].round() as i32, r.position[1].round() as i32];
@@ -331,7 +349,7 @@ impl Context {
         );
         let mut target = self.framebuffer.target();
         match kind {
-            Kind::Color(_) | Kind::ColorIndex if ops.plain_color() => {
+            Kind::Color(_) | Kind::ColorIndex if ops.plain_color() && texture.is_none() => {
                 // No alpha test, blending or logic op: the colour lands as the fragment
                 // rounding gives it, so rows are converted to bytes once.
                 let z = quad_depth(r.position[2]);
@@ -365,14 +383,16 @@ impl Context {
                 let z = quad_depth(r.position[2]);
                 let fill = |j, out: &mut [[f32; 4]]| image.color_row(j, out);
                 coverage.draw(&clip, height, size, fill, |x, y, c| {
+                    let c = texture.as_ref().map_or(*c, |t| t(*c));
                     let index = target.index(x as usize, y as usize);
-                    if ops.alpha_passes(c) && ops.depth_stencil(&mut target, index, z) {
-                        ops.write_color(&mut target, index, c);
+                    if ops.alpha_passes(&c) && ops.depth_stencil(&mut target, index, z) {
+                        ops.write_color(&mut target, index, &c);
                     }
                 });
             }
             Kind::Depth => {
                 let color = r.fragment_color();
+                let color = texture.as_ref().map_or(color, |t| t(color));
                 let fill = |j, out: &mut [f32]| image.depth_row(j, out);
                 coverage.draw(&clip, height, size, fill, |x, y, &z| {
                     let index = target.index(x as usize, y as usize);

@@ -24,7 +24,7 @@
 //! for 16,460 points (sizes 0.1–33 including 1.5/1.51 and 2.5/2.51, at pixel centres,
 //! corners, edges and 1/512 off them, random positions, smooth and flat, perspective 1/w).
 
-use super::line::{clamp_unit, flip_y, iround, Shading, MAX_COORD, MAX_WIDTH};
+use super::line::{clamp_unit, flip_y, iround, Shading, Textured, MAX_COORD, MAX_WIDTH};
 use super::{ClipRect, Fragment, RasterVertex};
 
 /// Rasterizes a point of size `size` (GL_POINT_SIZE, non-antialiased) as llvmpipe does, with
@@ -45,6 +45,20 @@ pub fn rasterize_point_shaded(
     size: f32,
     shading: Shading,
     clip: &ClipRect,
+    emit: &mut dyn FnMut(&Fragment),
+) {
+    rasterize_point_textured(v, size, shading, clip, None, emit)
+}
+
+/// [`rasterize_point_shaded`] with texturing: one texture coordinate for the whole
+/// square (through llvmpipe's perspective path, then divided by q), magnified (its
+/// derivatives are zero), through the texture environment.
+pub fn rasterize_point_textured(
+    v: &RasterVertex,
+    size: f32,
+    shading: Shading,
+    clip: &ClipRect,
+    textured: Option<Textured<1>>,
     emit: &mut dyn FnMut(&Fragment),
 ) {
     if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
@@ -71,6 +85,22 @@ pub fn rasterize_point_shaded(
         Shading::Flat => v.color,
     };
     let z = clamp_unit(v.pos[2]);
+    let color = match textured {
+        Some(tx) => {
+            let one_over_w = 1.0 / w;
+            let [s, t, _, q] = tx.coords[0].map(|c| (c * w) * one_over_w);
+            let rq = 1.0 / q;
+            let st = [s * rq, t * rq];
+            let texel = tx.texture.sample(st, Some(&[st; 3]));
+            let secondary = tx.secondary[0].map(|c| match shading {
+                Shading::Smooth => (c * w) * one_over_w,
+                Shading::Flat => c,
+            });
+            let fog = tx.fog.map_or(0.0, |(_, f)| (f[0] * w) * one_over_w);
+            tx.shade(color, texel, secondary, fog)
+        }
+        None => color,
+    };
     for row in cy0..=cy1 {
         let y = (i64::from(height) - 1 - row) as i32;
         for x in cx0..=cx1 {

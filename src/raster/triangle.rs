@@ -1,10 +1,12 @@
 //! Triangle setup and scan conversion. Coverage is decided exactly, in integer fixed point
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
+use super::line::fused_mul_add;
 #[cfg(test)]
 use super::Fragment;
 use super::{snap, ClipRect, RasterVertex, FIXED_ONE};
 use crate::fragment::fog::Fog;
+use crate::fragment::texture::Texturing;
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
 
@@ -77,6 +79,98 @@ pub struct TriangleSetup {
     fog: Option<(Plane, Fog)>,
     /// Extra per-fragment inputs·(1/w) (eye position and normal for Phong shading).
     varyings: Option<[Plane; VARYINGS]>,
+    /// Texture coordinates s, t, q (·1/w) and 1/w, set up as llvmpipe does.
+    tex: Option<TexPlanes>,
+}
+
+/// The texture coordinates of the last 2×2 quad a row's pixels used, by its first pixel.
+type QuadCache = std::cell::Cell<Option<((i64, i64), [[f32; 2]; 3])>>;
+
+/// Texture-coordinate planes as llvmpipe's setup computes them (`lp_state_setup.c`,
+/// see `pixel_rect::quad`): in gallium's y-down window, a0 at pixel (0, 0), evaluated as
+/// `fma(dady, y, fma(dadx, x, a0))` at integer pixel coordinates. Texel boundaries fall
+/// on pixel centres often enough that the last bit of a coordinate shows.
+#[derive(Clone, Copy, Debug)]
+struct TexPlanes {
+    /// s, t, q (premultiplied by 1/w), 1/w, and the primary colour's r, g, b, a
+    /// (premultiplied by 1/w: a textured fragment's colour is interpolated the same
+    /// way, so that it is llvmpipe's to the last bit before the environment).
+    coefs: [Plane; 8],
+    /// The framebuffer height (to flip y).
+    height: f32,
+}
+
+impl TexPlanes {
+    fn new(v: [&RasterVertex; 3], tex: &TexInputs) -> Option<Self> {
+        let TexInputs {
+            coords: tex,
+            gallium: win,
+            height,
+        } = *tex;
+        let fixed = win.map(|w| (snap(w[0]), snap(w[1])));
+        let area = (fixed[0].0 - fixed[1].0) * (fixed[2].1 - fixed[0].1)
+            - (fixed[2].0 - fixed[0].0) * (fixed[0].1 - fixed[1].1);
+        let order = match area {
+            0 => return None,
+            a if a > 0 => [0, 1, 2],
+            _ => [1, 0, 2],
+        };
+        let [p0, p1, p2] = order.map(|i| win[i]);
+        let attrs = order.map(|i| {
+            let oow = v[i].pos[3];
+            let c = v[i].color;
+            [
+                tex[i][0] * oow,
+                tex[i][1] * oow,
+                tex[i][3] * oow,
+                oow,
+                c[0] * oow,
+                c[1] * oow,
+                c[2] * oow,
+                c[3] * oow,
+            ]
+        });
+        let (x0_center, y0_center) = (p0[0] - 0.5, p0[1] - 0.5);
+        let (dx01, dy01) = (p0[0] - p1[0], p0[1] - p1[1]);
+        let (dx20, dy20) = (p2[0] - p0[0], p2[1] - p0[1]);
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        let (dx20_ooa, dy20_ooa) = (dx20 * ooa, dy20 * ooa);
+        let (dx01_ooa, dy01_ooa) = (dx01 * ooa, dy01 * ooa);
+        let coefs = std::array::from_fn(|k| {
+            let da01 = attrs[0][k] - attrs[1][k];
+            let da20 = attrs[2][k] - attrs[0][k];
+            let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
+            let dady = da20 * dx01_ooa - da01 * dx20_ooa;
+            Plane {
+                a0: attrs[0][k] - (dadx * x0_center + dady * y0_center),
+                dadx,
+                dady,
+            }
+        });
+        Some(TexPlanes { coefs, height })
+    }
+
+    /// (s/q, t/q) at window pixel (px, py).
+    #[inline]
+    fn at(&self, px: i64, py: i64) -> [f32; 2] {
+        let (x, y) = (px as f32, self.height - 1.0 - py as f32);
+        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+        let [s, t, q, w, ..] = &self.coefs;
+        let oow = 1.0 / eval(w);
+        let (s, t, q) = (eval(s) * oow, eval(t) * oow, eval(q) * oow);
+        let rq = 1.0 / q;
+        [s * rq, t * rq]
+    }
+
+    /// The primary colour at window pixel (px, py).
+    #[inline]
+    fn color(&self, px: i64, py: i64) -> [f32; 4] {
+        let (x, y) = (px as f32, self.height - 1.0 - py as f32);
+        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+        let oow = 1.0 / eval(&self.coefs[3]);
+        let c = |k: usize| (eval(&self.coefs[k]) * oow).clamp(0.0, 1.0);
+        [c(4), c(5), c(6), c(7)]
+    }
 }
 
 /// What a triangle carries besides positions and primary colours.
@@ -94,6 +188,20 @@ pub struct Extras {
     pub fog: Option<([f32; 3], Fog)>,
     /// GL_POLYGON_STIPPLE's 32×32 pattern (row y % 32, bit x % 32 from the left).
     pub stipple: Option<[u32; 32]>,
+    /// Per-vertex texture coordinates and positions, when the draw textures.
+    pub tex: Option<TexInputs>,
+}
+
+/// What a textured triangle's texture-coordinate setup needs per vertex.
+#[derive(Clone, Copy, Debug)]
+pub struct TexInputs {
+    /// s, t, r, q.
+    pub coords: [[f32; 4]; 3],
+    /// Window x, y in gallium's y-down convention, rounded as Mesa's draw module rounds
+    /// them (see `primitive::ViewportTransform::gallium`).
+    pub gallium: [[f32; 2]; 3],
+    /// The framebuffer height.
+    pub height: f32,
 }
 
 /// Pixels per block of the vectorized span loop.
@@ -157,6 +265,7 @@ impl TriangleSetup {
             varyings,
             fog,
             stipple,
+            tex,
         } = *extras;
         if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
             return None;
@@ -215,7 +324,12 @@ impl TriangleSetup {
                 state,
             )
         });
+        let tex = match tex {
+            Some(t) => Some(TexPlanes::new(v, &t)?),
+            None => None,
+        };
         Some(TriangleSetup {
+            tex,
             stipple,
             fog,
             flat_color,
@@ -277,24 +391,84 @@ impl TriangleSetup {
         }
     }
 
-    /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given.
+    /// The texel of `texture` at window pixel (px, py), the level of detail from the
+    /// pixel's 2×2 quad.
+    /// `last_quad` keeps the coordinates of the quad last used (both pixels of a quad's
+    /// row share them).
+    fn texel_at(
+        &self,
+        texture: &Texturing,
+        px: i64,
+        py: i64,
+        last_quad: &QuadCache,
+    ) -> Option<[f32; 4]> {
+        let planes = self.tex.as_ref()?;
+        if !texture.needs_lod() {
+            return Some(texture.sample(planes.at(px, py), None));
+        }
+        let corners = texture.quad(px, py);
+        let quad = match last_quad.get() {
+            Some((key, coords)) if key == corners[0] => coords,
+            _ => {
+                let at = |k: usize| planes.at(corners[k].0, corners[k].1);
+                let coords = [at(0), at(1), at(2)];
+                last_quad.set(Some((corners[0], coords)));
+                coords
+            }
+        };
+        // Three of a quad's four pixels are its reference pixels: the same values.
+        let st = match corners.iter().position(|&c| c == (px, py)) {
+            Some(k) => quad[k],
+            None => planes.at(px, py),
+        };
+        if texture.needs_vector() {
+            // The quad beside it in llvmpipe's 4×2 vector.
+            let partner = corners.map(|(x, y)| planes.at(x ^ 2, y));
+            return Some(texture.sample_in_vector(st, &quad, &partner));
+        }
+        Some(texture.sample(st, Some(&quad)))
+    }
+
+    /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given,
+    /// with `texel` through the texture environment when texturing.
     #[inline]
-    fn color_at(&self, cx: f32, cy: f32, w: f32, shader: Option<Shader>) -> [f32; 4] {
+    fn color_at(
+        &self,
+        cx: f32,
+        cy: f32,
+        w: f32,
+        shader: Option<Shader>,
+        texel: Option<(&Texturing, [f32; 4], [f32; 4])>,
+    ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
         let mut color = match (shader, &self.varyings) {
             (Some(shade), Some(planes)) => shade(&planes.map(|p| eval(&p) * w)),
-            _ => match self.flat_color {
-                Some(c) => c,
-                None => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
+            _ => match (self.flat_color, texel) {
+                (Some(c), _) => c,
+                // A textured fragment's colour, from llvmpipe's planes.
+                (None, Some((_, _, primary))) => primary,
+                (None, None) => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
             },
         };
+        if let Some((texture, t, _)) = texel {
+            color = texture.apply_env(color, t);
+        }
         if let Some(secondary) = &self.secondary {
+            // With fog, the sum is not clamped before the fog colour is mixed in (as
+            // Mesa's fragment program does); only the result is.
+            let clamp = self.fog.is_none();
             for (c, plane) in color.iter_mut().zip(secondary) {
-                *c = (*c + (eval(plane) * w).clamp(0.0, 1.0)).min(1.0);
+                *c += (eval(plane) * w).clamp(0.0, 1.0);
+                if clamp {
+                    *c = c.min(1.0);
+                }
             }
         }
         if let Some((plane, fog)) = &self.fog {
             color = fog.apply(color, eval(plane) * w);
+            if self.secondary.is_some() {
+                color = color.map(|c| c.clamp(0.0, 1.0));
+            }
         }
         color
     }
@@ -306,9 +480,11 @@ impl TriangleSetup {
         &self,
         clip: &ClipRect,
         shader: Option<Shader>,
+        texture: Option<&Texturing>,
         ops: &FragmentOps,
         fb: &mut Target,
     ) {
+        let texture = texture.filter(|_| self.tex.is_some());
         let band = ClipRect {
             y0: clip.y0.max(fb.y0 as i32),
             y1: clip.y1.min((fb.y0 + fb.rows) as i32),
@@ -324,7 +500,8 @@ impl TriangleSetup {
             && shader.is_none()
             && self.secondary.is_none()
             && self.fog.is_none()
-            && self.stipple.is_none();
+            && self.stipple.is_none()
+            && texture.is_none();
         let color_first = !ops.plain_color();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
@@ -337,6 +514,7 @@ impl TriangleSetup {
                 }
             }
             let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
+            let last_quad = QuadCache::new(None);
             for px in px..hi {
                 if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
                     continue;
@@ -346,7 +524,11 @@ impl TriangleSetup {
                 let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
                 let color = |this: &Self| {
                     let w = 1.0 / (this.inv_w.a0 + this.inv_w.dadx * cx + this.inv_w.dady * cy);
-                    this.color_at(cx, cy, w, shader)
+                    let texel = texture.and_then(|t| {
+                        let texel = this.texel_at(t, px, py, &last_quad)?;
+                        Some((t, texel, this.tex.as_ref()?.color(px, py)))
+                    });
+                    this.color_at(cx, cy, w, shader, texel)
                 };
                 if color_first {
                     // The alpha test needs the colour before the depth test.
@@ -443,7 +625,7 @@ impl TriangleSetup {
                 x: px as i32,
                 y: py as i32,
                 z: self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
-                color: self.color_at(cx, cy, w, None),
+                color: self.color_at(cx, cy, w, None, None),
             });
         });
     }

@@ -69,6 +69,17 @@ const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
     ),
     (GL_SCISSOR_BIT, &[GL_SCISSOR_TEST]),
     (
+        GL_TEXTURE_BIT,
+        &[
+            GL_TEXTURE_1D,
+            GL_TEXTURE_2D,
+            GL_TEXTURE_GEN_S,
+            GL_TEXTURE_GEN_T,
+            GL_TEXTURE_GEN_R,
+            GL_TEXTURE_GEN_Q,
+        ],
+    ),
+    (
         GL_MULTISAMPLE_BIT,
         &[
             GL_MULTISAMPLE,
@@ -166,8 +177,13 @@ impl Context {
             return Err(GlError::new(GL_STACK_OVERFLOW, "attribute stack is full"));
         }
         let list_base = self.lists.base;
-        self.attrib_stack
-            .push((mask, Box::new(self.state.clone()), list_base));
+        let mut saved = Box::new(self.state.clone());
+        if mask & GL_TEXTURE_BIT != 0 {
+            // The bound objects' parameters belong to the group too.
+            let params = self.bound_texture_params();
+            saved.texture.units[saved.texture.active].saved_params = Some(params);
+        }
+        self.attrib_stack.push((mask, saved, list_base));
         Ok(())
     }
 
@@ -177,6 +193,9 @@ impl Context {
             return Err(GlError::new(GL_STACK_UNDERFLOW, "attribute stack is empty"));
         };
         restore(&mut self.state, &saved, mask);
+        if mask & GL_TEXTURE_BIT != 0 {
+            self.restore_texture_state(&saved.texture);
+        }
         if mask & GL_LIST_BIT != 0 {
             self.lists.base = list_base;
         }

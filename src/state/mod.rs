@@ -12,6 +12,7 @@ pub mod matrix;
 pub mod query;
 pub mod raster_pos;
 mod readback;
+pub mod texture;
 
 use crate::enums::*;
 use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
@@ -165,6 +166,8 @@ pub struct State {
     /// glDrawBuffer / glReadBuffer.
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
+    /// Texture units: bindings, environment, coordinate generation.
+    pub texture: texture::TextureState,
 }
 
 impl State {
@@ -219,6 +222,7 @@ impl State {
             polygon_offset: (0.0, 0.0),
             draw_buffer: buffer,
             read_buffer: buffer,
+            texture: Default::default(),
         }
     }
 
@@ -264,6 +268,8 @@ pub struct Context {
     pub threads: usize,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
     pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
+    /// Texture objects (shared by the units; not part of glPushAttrib's state).
+    pub textures: texture::TextureObjects,
 }
 
 impl Context {
@@ -282,6 +288,7 @@ impl Context {
             presenter: None,
             threads: crate::raster::default_threads(),
             indexed_draw: false,
+            textures: Default::default(),
         }
     }
 

@@ -189,6 +189,13 @@ impl Context {
                 int(crate::state::client::MAX_CLIENT_ATTRIB_STACK_DEPTH as i64)
             }
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(3000),
+            GL_MAX_TEXTURE_SIZE => int(crate::state::texture::MAX_TEXTURE_SIZE.into()),
+            GL_TEXTURE_BINDING_1D => {
+                int(self.texture_binding(crate::state::texture::Dim::One).into())
+            }
+            GL_TEXTURE_BINDING_2D => {
+                int(self.texture_binding(crate::state::texture::Dim::Two).into())
+            }
             GL_MAX_LIGHTS => int(crate::vertex::lighting::MAX_LIGHTS as i64),
             GL_LIGHT_MODEL_AMBIENT => norm(&s.light_model.ambient),
             GL_LIGHT_MODEL_LOCAL_VIEWER => b(s.light_model.local_viewer),

@@ -133,8 +133,31 @@ impl Context {
             // Mesa's current secondary colour is not tracked by softgl: (0, 0, 0, 1).
             (s.current.color, [0.0, 0.0, 0.0, 1.0])
         };
-        let tex_coord =
-            transform_point(&s.texture_matrix.top().to_cols_array(), s.current.tex_coord);
+        // Texture coordinates: generated as for a vertex, then the texture matrix.
+        let gens = [
+            GL_TEXTURE_GEN_S,
+            GL_TEXTURE_GEN_T,
+            GL_TEXTURE_GEN_R,
+            GL_TEXTURE_GEN_Q,
+        ]
+        .map(|g| s.caps.on(g));
+        let tex_coord = if gens.contains(&true) {
+            let unit = &s.texture.units[s.texture.active];
+            let coords = crate::vertex::texgen::TexCoords::new(unit, gens, s.texture_matrix.top());
+            let mut normal = glam::Mat3::from_mat4(modelview).inverse().transpose()
+                * glam::Vec3::from_array(s.current.normal);
+            if s.caps.on(GL_NORMALIZE) {
+                normal = normal.normalize_or_zero();
+            }
+            coords.apply(
+                s.current.tex_coord,
+                glam::Vec4::from_array(object),
+                glam::Vec4::from_array(eye),
+                normal,
+            )
+        } else {
+            transform_point(&s.texture_matrix.top().to_cols_array(), s.current.tex_coord)
+        };
         let zoom = s.raster.zoom;
         self.state.raster = RasterState {
             position,

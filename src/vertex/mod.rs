@@ -4,6 +4,7 @@
 //! colours) and hands it to primitive assembly.
 
 pub mod lighting;
+pub mod texgen;
 
 use crate::enums::*;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
@@ -94,6 +95,18 @@ fn normal_transform(modelview: &glam::Mat4) -> (Mat3, f32) {
     (inverse.transpose(), 1.0 / row.length())
 }
 
+/// A vertex normal in eye space: transformed, then normalised or rescaled as enabled.
+fn eye_normal(matrix: &Mat3, rescale: f32, n: [f32; 3], normalize: bool, rescaling: bool) -> Vec3 {
+    let normal = *matrix * Vec3::from_array(n);
+    if normalize {
+        normal.normalize_or_zero()
+    } else if rescaling {
+        normal * rescale
+    } else {
+        normal
+    }
+}
+
 impl Context {
     pub fn begin(&mut self, mode: GLenum) -> GlResult {
         if self.immediate.is_open() {
@@ -119,7 +132,8 @@ impl Context {
 
     /// Transforms, lights and draws the batch's vertices, then empties it.
     fn draw_batch(&mut self, mode: Mode) {
-        let setup = self.transform_and_light();
+        let texturing = self.texturing();
+        let setup = self.transform_and_light(texturing.is_some());
         let draw = self.draw_state();
         let materials = &self.immediate.materials;
         let phong = setup.filter(|_| draw.phong).map(|setup| {
@@ -138,6 +152,7 @@ impl Context {
             &self.immediate.clip,
             &draw,
             phong,
+            texturing.as_ref(),
             &mut self.framebuffer,
         );
         self.immediate.vertices.clear();
@@ -145,7 +160,7 @@ impl Context {
 
     /// Fills the batch's clip-space vertices: positions, and colours either lit or the
     /// vertex colours clamped. Returns the lighting setup when lighting is on.
-    fn transform_and_light(&mut self) -> Option<LightSetup> {
+    fn transform_and_light(&mut self, textured: bool) -> Option<LightSetup> {
         let s = &self.state;
         let modelview = *s.modelview.top();
         let mvp = *s.projection.top() * modelview;
@@ -163,18 +178,40 @@ impl Context {
             }
             d
         };
-        let needs_eye = !planes.is_empty() || s.caps.on(GL_FOG);
+        let tex = textured.then(|| {
+            let unit = &s.texture.units[s.texture.active];
+            let gens = [
+                GL_TEXTURE_GEN_S,
+                GL_TEXTURE_GEN_T,
+                GL_TEXTURE_GEN_R,
+                GL_TEXTURE_GEN_Q,
+            ];
+            texgen::TexCoords::new(unit, gens.map(|g| s.caps.on(g)), s.texture_matrix.top())
+        });
+        let tex = tex.as_ref();
+        let needs_eye =
+            !planes.is_empty() || s.caps.on(GL_FOG) || tex.is_some_and(|t| t.needs_eye());
         let threads = self.threads;
         if !s.caps.on(GL_LIGHTING) {
+            let normals = tex
+                .is_some_and(|t| t.needs_normal())
+                .then(|| normal_transform(&modelview));
+            let (normalize, rescaling) = (s.caps.on(GL_NORMALIZE), s.caps.on(GL_RESCALE_NORMAL));
             let to_clip = |v: &Vertex| {
                 let color = v.color.map(|c| c.clamp(0.0, 1.0));
                 let object = Vec4::from_array(v.position);
                 let eye = (needs_eye).then(|| modelview * object);
                 let user = eye.map_or([1.0; USER_PLANES], user);
+                let normal = normals.map_or(Vec3::ZERO, |(matrix, rescale)| {
+                    eye_normal(&matrix, rescale, v.normal, normalize, rescaling)
+                });
                 ClipVertex {
                     edge: v.edge_flag,
                     user,
                     fog: eye.map_or(0.0, |e| e.z.abs()),
+                    tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
+                        t.apply(v.tex_coord, object, eye.unwrap_or(Vec4::ZERO), normal)
+                    }),
                     ..ClipVertex::unlit((mvp * object).to_array(), color)
                 }
             };
@@ -194,12 +231,7 @@ impl Context {
             let object = Vec4::from_array(v.position);
             let eye4 = modelview * object;
             let eye = eye4.truncate();
-            let mut normal = normal_matrix * Vec3::from_array(v.normal);
-            if normalize {
-                normal = normal.normalize_or_zero();
-            } else if rescaling {
-                normal *= rescale;
-            }
+            let normal = eye_normal(&normal_matrix, rescale, v.normal, normalize, rescaling);
             let materials = &materials[v.material as usize];
             let front = setup.shade(eye, normal, &materials[0]);
             let back = if two_side {
@@ -216,6 +248,9 @@ impl Context {
                 edge: v.edge_flag,
                 user: user(eye4),
                 fog: eye4.z.abs(),
+                tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
+                    t.apply(v.tex_coord, object, eye4, normal)
+                }),
             }
         };
         map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);

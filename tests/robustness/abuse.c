@@ -1,7 +1,7 @@
 /* abuse: bad input from C that must never crash softgl (it would crash some GL
  * implementations, so it is not compared with Mesa): calls without a context, NULL
  * arrays, NaN/Inf/w=0 coordinates, overflowing sizes, a million-vertex strip, deep
- * stacks, a self-calling list, stale and garbage context handles. */
+ * stacks, a self-calling list, stale and garbage context handles, texture abuse. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
@@ -49,6 +49,48 @@ int main(void){
   for (i = 0; i < 100; i++)
     glPopAttrib();
   glNewList(1, GL_COMPILE); glCallList(1); glEndList(); glCallList(1);
+  /* textures: NULL pixels, huge and negative sizes, garbage names, wrong targets,
+   * NULL parameter arrays, non-finite texture coordinates */
+  glTexImage2D(GL_TEXTURE_2D,0,GL_RGBA,64,64,0,GL_RGBA,GL_UNSIGNED_BYTE,NULL);
+  glTexImage2D(GL_TEXTURE_2D,0,GL_RGBA,0x7fffffff,0x7fffffff,1,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glTexImage2D(GL_TEXTURE_2D,0x7fffffff,GL_RGBA,-5,-5,0,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glTexImage1D(GL_PROXY_TEXTURE_1D,-3,GL_RGBA,-1,0,GL_RGBA,GL_FLOAT,NULL);
+  glTexImage2D(GL_PROXY_TEXTURE_2D,0,GL_RGBA,0x7fffffff,2,0,GL_RGBA,GL_UNSIGNED_BYTE,NULL);
+  glTexSubImage2D(GL_TEXTURE_2D,0,-0x7fffffff,0x7fffffff,0x7fffffff,0x7fffffff,GL_RGBA,GL_UNSIGNED_BYTE,NULL);
+  glTexSubImage2D(GL_TEXTURE_2D,0,60,60,0x7fffffff,4,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glTexSubImage1D(GL_TEXTURE_1D,0,0,0x7fffffff,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glCopyTexImage2D(GL_TEXTURE_2D,0,GL_RGBA,-0x7fffffff,-0x7fffffff,256,256,0);
+  glCopyTexImage2D(GL_TEXTURE_2D,0,GL_RGBA,0,0,0x7fffffff,0x7fffffff,0);
+  glCopyTexSubImage2D(GL_TEXTURE_2D,0,0x7fffffff,0x7fffffff,0x7fffffff,0x7fffffff,4,4);
+  glCopyTexSubImage1D(GL_TEXTURE_1D,0,-1,0,0,0x7fffffff);
+  glBindTexture(GL_TEXTURE_2D,0xdeadbeef); glBindTexture(GL_TEXTURE_1D,0xdeadbeef); glBindTexture(0x1234,5);
+  glDeleteTextures(3,NULL); glGenTextures(5,NULL); glDeleteTextures(0x7fffffff,NULL);
+  glAreTexturesResident(5,NULL,NULL); glPrioritizeTextures(4,NULL,NULL); glIsTexture(0xffffffff);
+  glTexParameterfv(GL_TEXTURE_2D,GL_TEXTURE_BORDER_COLOR,NULL); glTexParameteriv(GL_TEXTURE_2D,GL_TEXTURE_MIN_FILTER,NULL);
+  glTexEnvfv(GL_TEXTURE_ENV,GL_TEXTURE_ENV_COLOR,NULL); glTexEnviv(GL_TEXTURE_ENV,GL_TEXTURE_ENV_MODE,NULL);
+  glTexGendv(GL_S,GL_EYE_PLANE,NULL); glTexGeniv(GL_T,GL_TEXTURE_GEN_MODE,NULL);
+  glGetTexParameteriv(GL_TEXTURE_2D,GL_TEXTURE_BORDER_COLOR,NULL); glGetTexLevelParameterfv(GL_TEXTURE_2D,99,GL_TEXTURE_WIDTH,NULL);
+  glGetTexImage(GL_TEXTURE_2D,0,GL_RGBA,GL_UNSIGNED_BYTE,NULL); glGetTexGenfv(GL_S,GL_EYE_PLANE,NULL);
+  glGetTexEnviv(GL_TEXTURE_ENV,GL_TEXTURE_ENV_COLOR,NULL); glGetTexLevelParameteriv(GL_TEXTURE_2D,0,GL_TEXTURE_WIDTH,NULL);
+  glBindTexture(GL_TEXTURE_2D,0);
+  glTexImage2D(GL_TEXTURE_2D,0,GL_RGBA,4,4,0,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glTexImage2D(GL_TEXTURE_2D,1,GL_RGBA,2,2,0,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glTexImage2D(GL_TEXTURE_2D,2,GL_RGBA,1,1,0,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glEnable(GL_TEXTURE_2D); glEnable(GL_TEXTURE_GEN_Q); glTexGeni(GL_Q,GL_TEXTURE_GEN_MODE,GL_EYE_LINEAR);
+  for (i = 0; i < 8; i++) {
+    GLenum wraps[4] = {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
+    glTexParameteri(GL_TEXTURE_2D,GL_TEXTURE_WRAP_S,(GLint)wraps[i%4]); glTexParameteri(GL_TEXTURE_2D,GL_TEXTURE_WRAP_T,(GLint)wraps[(i+1)%4]);
+    glTexParameteri(GL_TEXTURE_2D,GL_TEXTURE_MIN_FILTER,i<4?GL_LINEAR_MIPMAP_LINEAR:GL_NEAREST_MIPMAP_NEAREST);
+    glBegin(GL_TRIANGLES);
+    glTexCoord2f(NAN,INFINITY); glVertex2f(-1,-1); glTexCoord2f(1e30f,-1e30f); glVertex2f(1,-1); glTexCoord4f(1,1,0,0); glVertex2f(0,1);
+    glTexCoord2f(-INFINITY,3e9f); glVertex2f(-1,1); glTexCoord2f(2e9f,-2e9f); glVertex2f(1,1); glTexCoord4f(1,1,0,NAN); glVertex2f(0,-1);
+    glEnd();
+    glBegin(GL_LINES); glTexCoord2f(NAN,1); glVertex2f(-1,0); glTexCoord2f(1e38f,1); glVertex2f(1,0.5f); glEnd();
+    glBegin(GL_POINTS); glTexCoord4f(INFINITY,NAN,0,0); glVertex2f(0,0); glEnd();
+    glDisable(GL_TEXTURE_GEN_Q);
+  }
+  glDisable(GL_TEXTURE_2D);
+  glGetError();
   glFinish();
   printf("final error %x\n", glGetError());
   OSMesaMakeCurrent(c, NULL, GL_UNSIGNED_BYTE, w, h);

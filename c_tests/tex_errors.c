@@ -1,0 +1,117 @@
+/* tex_errors: the GL errors of the texture commands, printed one per case
+ * (compared with Mesa's). */
+#include "tex_common.h"
+
+#define E(what, call)                                                   \
+    do {                                                                \
+        call;                                                           \
+        printf("%-44s %s\n", what, ct_error_name(glGetError()));        \
+    } while (0)
+
+int main(int argc, char **argv)
+{
+    const char *out = ct_path(argc, argv);
+    ct_window win = ct_open(16, 16);
+    unsigned char px[64 * 64 * 4];
+    GLuint tex[2];
+    GLint iv[4];
+    GLfloat fv[4] = {0, 0, 0, 0};
+    GLboolean res[2];
+
+    memset(px, 128, sizeof px);
+    glGenTextures(2, tex);
+    E("gen negative", glGenTextures(-1, tex));
+    E("delete negative", glDeleteTextures(-1, tex));
+    E("delete unknown", glDeleteTextures(1, (GLuint[]){999}));
+    E("bind bad target", glBindTexture(GL_TEXTURE_3D + 100, tex[0]));
+    E("bind proxy", glBindTexture(GL_PROXY_TEXTURE_2D, tex[0]));
+    E("bind 2d", glBindTexture(GL_TEXTURE_2D, tex[0]));
+    E("bind same name 1d", glBindTexture(GL_TEXTURE_1D, tex[0]));
+    E("bind unknown name", glBindTexture(GL_TEXTURE_1D, 777));
+    E("image bad target", glTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image1d bad target", glTexImage1D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image negative level", glTexImage2D(GL_TEXTURE_2D, -1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image level 20", glTexImage2D(GL_TEXTURE_2D, 20, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image bad internal", glTexImage2D(GL_TEXTURE_2D, 0, 5, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image internal 0", glTexImage2D(GL_TEXTURE_2D, 0, 0, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image negative width", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, -4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image huge", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+    E("image border 2", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image border, width 1", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image bad format", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 0x1234, GL_UNSIGNED_BYTE, px));
+    E("image bad type", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, 0x1234, px));
+    E("image packed type mismatch", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, px));
+    E("image color index", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, px));
+    E("image depth format", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_DEPTH_COMPONENT, GL_FLOAT, px));
+    E("image bitmap type", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_BITMAP, px));
+    E("image npot", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 3, 5, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image null pixels", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+    E("image ok", glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("image in begin/end", { glBegin(GL_POINTS); glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px); glEnd(); });
+    E("proxy huge (no error)", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+    E("proxy bad internal", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, 77, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+    E("proxy bad format", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 0x1234, GL_UNSIGNED_BYTE, NULL));
+    E("sub ok", glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("sub outside", glTexSubImage2D(GL_TEXTURE_2D, 0, 6, 2, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("sub negative offset", glTexSubImage2D(GL_TEXTURE_2D, 0, -1, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("sub negative size", glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, -2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("sub missing level", glTexSubImage2D(GL_TEXTURE_2D, 3, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("sub bad target", glTexSubImage2D(GL_PROXY_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("sub bad format", glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, 0x1234, GL_UNSIGNED_BYTE, px));
+    E("sub1d no image", glTexSubImage1D(GL_TEXTURE_1D, 0, 0, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("copy ok", glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 8, 8, 0));
+    E("copy bad internal", glCopyTexImage2D(GL_TEXTURE_2D, 0, 99, 0, 0, 8, 8, 0));
+    E("copy proxy target", glCopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGB, 0, 0, 8, 8, 0));
+    E("copy negative size", glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, -8, 8, 0));
+    E("copy border 3", glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 8, 8, 3));
+    E("copysub ok", glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 1, 0, 0, 4, 4));
+    E("copysub outside", glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 6, 6, 0, 0, 4, 4));
+    E("copysub missing level", glCopyTexSubImage2D(GL_TEXTURE_2D, 2, 0, 0, 0, 0, 1, 1));
+    E("copy1d ok", glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 8, 0));
+    E("copysub1d outside", glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 7, 0, 0, 4));
+    E("param bad target", glTexParameteri(GL_TEXTURE_ENV, GL_TEXTURE_MIN_FILTER, GL_LINEAR));
+    E("param bad pname", glTexParameteri(GL_TEXTURE_2D, 0x1234, GL_LINEAR));
+    E("param bad min filter", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_REPEAT));
+    E("param mipmap mag filter", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR));
+    E("param bad wrap", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_LINEAR));
+    E("param clamp to edge", glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE));
+    E("param border scalar", glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, 1.0f));
+    E("param proxy target", glTexParameteri(GL_PROXY_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR));
+    E("getparam bad pname", glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WIDTH, iv));
+    E("getparam bad target", glGetTexParameterfv(GL_TEXTURE_ENV, GL_TEXTURE_MIN_FILTER, fv));
+    E("getlevel bad level", glGetTexLevelParameteriv(GL_TEXTURE_2D, -1, GL_TEXTURE_WIDTH, iv));
+    E("getlevel level 15", glGetTexLevelParameteriv(GL_TEXTURE_2D, 15, GL_TEXTURE_WIDTH, iv));
+    E("getlevel bad target", glGetTexLevelParameteriv(GL_TEXTURE_ENV, 0, GL_TEXTURE_WIDTH, iv));
+    E("getlevel bad pname", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_MIN_FILTER, iv));
+    E("getimage bad target", glGetTexImage(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("getimage bad level", glGetTexImage(GL_TEXTURE_2D, -1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("getimage bad format", glGetTexImage(GL_TEXTURE_2D, 0, 0x1234, GL_UNSIGNED_BYTE, px));
+    E("getimage bad type", glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, 0x1234, px));
+    E("getimage depth", glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, px));
+    E("getimage color index", glGetTexImage(GL_TEXTURE_2D, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, px));
+    E("getimage missing level", glGetTexImage(GL_TEXTURE_2D, 5, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("env bad target", glTexEnvi(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, GL_MODULATE));
+    E("env bad pname", glTexEnvi(GL_TEXTURE_ENV, 0x1234, GL_MODULATE));
+    E("env bad mode", glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_LINEAR));
+    E("env add", glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD));
+    E("env color scalar", glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, 1.0f));
+    E("getenv bad pname", glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_MIN_FILTER, iv));
+    E("getenv bad target", glGetTexEnvfv(GL_TEXTURE_2D, GL_TEXTURE_ENV_MODE, fv));
+    E("gen bad coord", glTexGeni(GL_TEXTURE_2D, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR));
+    E("gen bad pname", glTexGeni(GL_S, 0x1234, GL_EYE_LINEAR));
+    E("gen bad mode", glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_LINEAR));
+    E("gen sphere on r", glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP));
+    E("gen sphere on q", glTexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP));
+    E("gen plane scalar", glTexGenf(GL_S, GL_OBJECT_PLANE, 1.0f));
+    E("getgen bad coord", glGetTexGeniv(0x1234, GL_TEXTURE_GEN_MODE, iv));
+    E("getgen bad pname", glGetTexGendv(GL_S, 0x1234, (GLdouble *)px));
+    E("resident negative", glAreTexturesResident(-1, tex, res));
+    E("resident zero name", glAreTexturesResident(1, (GLuint[]){0}, res));
+    E("prioritize negative", glPrioritizeTextures(-1, tex, fv));
+    E("is texture in begin/end", { glBegin(GL_POINTS); glIsTexture(tex[0]); glEnd(); });
+    E("bind in begin/end", { glBegin(GL_POINTS); glBindTexture(GL_TEXTURE_2D, 0); glEnd(); });
+    E("env in begin/end", { glBegin(GL_POINTS); glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL); glEnd(); });
+    E("get max size", glGetIntegerv(GL_MAX_TEXTURE_SIZE, iv));
+    ct_finish(&win, out);
+    return 0;
+}

@@ -1,0 +1,770 @@
+//! Texture entry points (GL 1.1 §3.8): texture objects, images, parameters, the
+//! environment and coordinate generation, and their getters. Vector forms read as many
+//! values as the parameter has (from `pname`); integer colours are normalised.
+//! Display lists record glBindTexture, glTexImage*, glTexSubImage*, glCopyTex*,
+//! glTexParameter*, glTexEnv*, glTexGen* and glPrioritizeTextures; client images are
+//! copied at compile time with the unpack state they were laid out by. Proxy images and
+//! the object management and query commands are never recorded.
+
+use super::lighting::float_to_int;
+use super::{gl, gl_cmd, gl_or, write_array, Component};
+use crate::pixels::PixelStore;
+use crate::state::texture::{ClientImage, Dim};
+use crate::state::Context;
+use crate::types::*;
+
+/// Number of values of a texture parameter, environment or generation `pname`.
+fn vector_count(pname: GLenum) -> usize {
+    match pname {
+        crate::enums::GL_TEXTURE_BORDER_COLOR
+        | crate::enums::GL_TEXTURE_ENV_COLOR
+        | crate::enums::GL_OBJECT_PLANE
+        | crate::enums::GL_EYE_PLANE => 4,
+        _ => 1,
+    }
+}
+
+/// Reads the values of a vector parameter (none for NULL), normalising integer colours.
+///
+/// # Safety
+/// `p` is NULL or points to the parameter's values.
+unsafe fn read_vector<T: Component>(p: *const T, pname: GLenum, integer_color: bool) -> Vec<f32> {
+    if p.is_null() {
+        return Vec::new();
+    }
+    let colour = matches!(
+        pname,
+        crate::enums::GL_TEXTURE_BORDER_COLOR | crate::enums::GL_TEXTURE_ENV_COLOR
+    );
+    (0..vector_count(pname))
+        .map(|i| {
+            // SAFETY: the values `pname` has are readable (caller contract).
+            let v = unsafe { p.add(i).read_unaligned() };
+            if integer_color && colour {
+                v.normalized()
+            } else {
+                v.value()
+            }
+        })
+        .collect()
+}
+
+/// The bytes of a client image and the unpack store; None without a context.
+///
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack rules lay out for these arguments.
+unsafe fn client_bytes<'a>(
+    name: &'static str,
+    width: i32,
+    height: i32,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const GLvoid,
+) -> Option<(PixelStore, Option<&'a [u8]>, bool)> {
+    let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
+        let store = c.state.unpack;
+        let size = match (usize::try_from(width), usize::try_from(height)) {
+            (Ok(w), Ok(h)) => {
+                crate::pixels::unpack::image_size(w, h, format, ty, &store).unwrap_or(0)
+            }
+            _ => 0,
+        };
+        Ok(Some((store, size, c.lists.is_compiling())))
+    })?;
+    let data = if pixels.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL, and the caller provides the `size` bytes the unpack rules
+        // give for the image, for the duration of this call.
+        Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, size) })
+    };
+    Some((store, data, compiling))
+}
+
+/// Runs an image command now, or records it with a copy of the image.
+fn image_command(
+    name: &'static str,
+    compiling: bool,
+    data: Option<&[u8]>,
+    run: impl Fn(&mut Context, Option<&[u8]>) -> crate::state::GlResult + Send + Sync + 'static,
+) {
+    if !compiling {
+        return gl(name, |c| run(c, data));
+    }
+    let data = data.map(<[u8]>::to_vec);
+    gl_cmd(name, move |c| run(c, data.as_deref()))
+}
+
+fn is_proxy(target: GLenum) -> bool {
+    matches!(
+        target,
+        crate::enums::GL_PROXY_TEXTURE_1D | crate::enums::GL_PROXY_TEXTURE_2D
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn tex_image(
+    name: &'static str,
+    dims: Dim,
+    target: GLenum,
+    level: GLint,
+    internal_format: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract of glTexImage1D/2D.
+    let Some((store, data, compiling)) =
+        (unsafe { client_bytes(name, width, height, format, ty, pixels) })
+    else {
+        return;
+    };
+    // Proxy images are executed at once, never compiled (GL 1.5 §5.4).
+    let compiling = compiling && !is_proxy(target);
+    image_command(name, compiling, data, move |c, data| {
+        let image = ClientImage {
+            width,
+            height,
+            format,
+            ty,
+            store,
+            data,
+        };
+        c.tex_image(dims, target, level, internal_format, border, &image)
+    });
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    tex_image(
+        "glTexImage1D",
+        Dim::One,
+        target,
+        level,
+        internalformat,
+        width,
+        1,
+        border,
+        format,
+        type_,
+        pixels,
+    )
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    tex_image(
+        "glTexImage2D",
+        Dim::Two,
+        target,
+        level,
+        internalformat,
+        width,
+        height,
+        border,
+        format,
+        type_,
+        pixels,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn tex_sub_image(
+    name: &'static str,
+    dims: Dim,
+    target: GLenum,
+    level: GLint,
+    (xoffset, yoffset): (GLint, GLint),
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pixels: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract of glTexSubImage1D/2D.
+    let Some((store, data, compiling)) =
+        (unsafe { client_bytes(name, width, height, format, ty, pixels) })
+    else {
+        return;
+    };
+    image_command(name, compiling, data, move |c, data| {
+        let image = ClientImage {
+            width,
+            height,
+            format,
+            ty,
+            store,
+            data,
+        };
+        c.tex_sub_image(dims, target, level, xoffset, yoffset, &image)
+    });
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    tex_sub_image(
+        "glTexSubImage1D",
+        Dim::One,
+        target,
+        level,
+        (xoffset, 0),
+        width,
+        1,
+        format,
+        type_,
+        pixels,
+    )
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    tex_sub_image(
+        "glTexSubImage2D",
+        Dim::Two,
+        target,
+        level,
+        (xoffset, yoffset),
+        width,
+        height,
+        format,
+        type_,
+        pixels,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glCopyTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    border: GLint,
+) {
+    gl_cmd("glCopyTexImage1D", move |c| {
+        c.copy_tex_image(
+            Dim::One,
+            target,
+            level,
+            internalformat,
+            (x, y, width, 1),
+            border,
+        )
+    })
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+) {
+    gl_cmd("glCopyTexImage2D", move |c| {
+        c.copy_tex_image(
+            Dim::Two,
+            target,
+            level,
+            internalformat,
+            (x, y, width, height),
+            border,
+        )
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glCopyTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+) {
+    gl_cmd("glCopyTexSubImage1D", move |c| {
+        c.copy_tex_sub_image(Dim::One, target, level, (xoffset, 0), (x, y, width, 1))
+    })
+}
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub extern "C" fn glCopyTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    gl_cmd("glCopyTexSubImage2D", move |c| {
+        c.copy_tex_sub_image(
+            Dim::Two,
+            target,
+            level,
+            (xoffset, yoffset),
+            (x, y, width, height),
+        )
+    })
+}
+
+/// # Safety
+/// `textures` is NULL or has room for `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
+    gl("glGenTextures", |c| {
+        let names = c.gen_textures(n)?;
+        // SAFETY: NULL or room for n names (caller contract).
+        unsafe { write_array(textures, names) };
+        Ok(())
+    })
+}
+
+/// The `n` names at `p` (empty for NULL or n ≤ 0).
+///
+/// # Safety
+/// `p` is NULL or points to `n` values.
+unsafe fn read_n<T: Copy>(p: *const T, n: GLsizei) -> Vec<T> {
+    if p.is_null() || n <= 0 {
+        return Vec::new();
+    }
+    // SAFETY: n readable values (caller contract).
+    (0..n as usize)
+        .map(|i| unsafe { p.add(i).read_unaligned() })
+        .collect()
+}
+
+fn negative(n: GLsizei) -> crate::state::GlResult {
+    if n < 0 {
+        Err(crate::state::invalid_value(format!("n = {n} is negative")))
+    } else {
+        Ok(())
+    }
+}
+
+/// # Safety
+/// `textures` is NULL or points to `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
+    // SAFETY: forwarded caller contract.
+    let names = unsafe { read_n(textures, n) };
+    gl("glDeleteTextures", |c| {
+        negative(n)?;
+        c.delete_textures(&names)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBindTexture(target: GLenum, texture: GLuint) {
+    gl_cmd("glBindTexture", move |c| c.bind_texture(target, texture))
+}
+
+#[no_mangle]
+pub extern "C" fn glIsTexture(texture: GLuint) -> GLboolean {
+    gl("glIsTexture", |c| {
+        Ok(GLboolean::from(c.is_texture(texture)?))
+    })
+}
+
+/// # Safety
+/// `textures` is NULL or points to `n` names; `residences` is NULL or has room for `n`.
+#[no_mangle]
+pub unsafe extern "C" fn glAreTexturesResident(
+    n: GLsizei,
+    textures: *const GLuint,
+    residences: *mut GLboolean,
+) -> GLboolean {
+    // SAFETY: forwarded caller contract.
+    let names = unsafe { read_n(textures, n) };
+    gl("glAreTexturesResident", |c| {
+        negative(n)?;
+        let resident = c.are_textures_resident(&names)?;
+        // All textures are resident: GL_TRUE, and `residences` is left alone, as the
+        // spec says for that case.
+        let _ = (resident, residences);
+        Ok(1)
+    })
+}
+
+/// # Safety
+/// `textures` and `priorities` are NULL or point to `n` values.
+#[no_mangle]
+pub unsafe extern "C" fn glPrioritizeTextures(
+    n: GLsizei,
+    textures: *const GLuint,
+    priorities: *const GLclampf,
+) {
+    // SAFETY: forwarded caller contract.
+    let (names, values) = unsafe { (read_n(textures, n), read_n(priorities, n)) };
+    gl_cmd("glPrioritizeTextures", move |c| {
+        negative(n)?;
+        c.prioritize_textures(&names, &values)
+    })
+}
+
+fn tex_parameter(name: &'static str, target: GLenum, pname: GLenum, values: Vec<f32>) {
+    gl_cmd(name, move |c| c.tex_parameter(target, pname, &values))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
+    tex_parameter("glTexParameterf", target, pname, vec![param])
+}
+
+#[no_mangle]
+pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
+    tex_parameter("glTexParameteri", target, pname, vec![param as f32])
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexParameterfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_vector(params, pname, false) };
+    tex_parameter("glTexParameterfv", target, pname, v)
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_vector(params, pname, true) };
+    tex_parameter("glTexParameteriv", target, pname, v)
+}
+
+/// Writes a getter's values: colours to integers by FLOAT_TO_INT, others rounded.
+///
+/// # Safety
+/// `params` is NULL or has room for the values.
+unsafe fn write_values<T>(
+    params: *mut T,
+    (values, color): (Vec<f32>, bool),
+    int: bool,
+    convert: impl Fn(f32) -> T,
+    from_int: impl Fn(GLint) -> T,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        if int {
+            let ints = values.iter().map(|&v| {
+                if color {
+                    float_to_int(v)
+                } else {
+                    v.round() as GLint
+                }
+            });
+            write_array(params, ints.map(from_int));
+        } else {
+            write_array(params, values.into_iter().map(convert));
+        }
+    }
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    gl("glGetTexParameterfv", |c| {
+        let v = c.get_tex_parameter(target, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_values(params, v, false, |x| x, |x| x as f32) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    gl("glGetTexParameteriv", |c| {
+        let v = c.get_tex_parameter(target, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_values(params, v, true, |x| x as GLint, |x| x) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for one value.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexLevelParameterfv(
+    target: GLenum,
+    level: GLint,
+    pname: GLenum,
+    params: *mut GLfloat,
+) {
+    gl("glGetTexLevelParameterfv", |c| {
+        let v = c.get_tex_level_parameter(target, level, pname)?;
+        // SAFETY: NULL or room for one value (caller contract).
+        unsafe { write_array(params, [v as f32]) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for one value.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexLevelParameteriv(
+    target: GLenum,
+    level: GLint,
+    pname: GLenum,
+    params: *mut GLint,
+) {
+    gl("glGetTexLevelParameteriv", |c| {
+        let v = c.get_tex_level_parameter(target, level, pname)?;
+        // SAFETY: NULL or room for one value (caller contract).
+        unsafe { write_array(params, [v]) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `pixels` is NULL or has room for the image the pack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexImage(
+    target: GLenum,
+    level: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    gl("glGetTexImage", |c| {
+        let Some((w, h, texels)) = c.get_tex_image(target, level, format, type_)? else {
+            return Ok(());
+        };
+        let src = crate::pixels::ReadSource {
+            width: w,
+            height: h,
+            color: &texels,
+            depth: None,
+            stencil: None,
+        };
+        let store = c.state.pack;
+        let (wi, hi) = (w as i32, h as i32);
+        let size = crate::pixels::packed_size(wi, hi, format, type_, &store, &src)
+            .map_err(|e| crate::state::GlError::new(e.code(), e.reason()))?;
+        if size == 0 || pixels.is_null() {
+            return Ok(());
+        }
+        // SAFETY: the caller provides `size` writable bytes, the size the pack rules
+        // give for the image.
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
+        crate::pixels::pack(0, 0, wi, hi, format, type_, &store, &src, dst)
+            .map_err(|e| crate::state::GlError::new(e.code(), e.reason()))
+    })
+}
+
+/// The scalar forms pass their value as the first of four, the rest 0, as Mesa does
+/// (so glTexEnvf(GL_TEXTURE_ENV_COLOR, v) sets (v, 0, 0, 0)).
+fn padded<T: Copy + Default>(v: T) -> Vec<T> {
+    vec![v, T::default(), T::default(), T::default()]
+}
+
+fn tex_env(name: &'static str, target: GLenum, pname: GLenum, values: Vec<f32>) {
+    gl_cmd(name, move |c| c.tex_env(target, pname, &values))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexEnvf(target: GLenum, pname: GLenum, param: GLfloat) {
+    tex_env("glTexEnvf", target, pname, padded(param))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexEnvi(target: GLenum, pname: GLenum, param: GLint) {
+    tex_env("glTexEnvi", target, pname, padded(param as f32))
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnvfv(target: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_vector(params, pname, false) };
+    tex_env("glTexEnvfv", target, pname, v)
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexEnviv(target: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_vector(params, pname, true) };
+    tex_env("glTexEnviv", target, pname, v)
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *mut GLfloat) {
+    gl("glGetTexEnvfv", |c| {
+        let v = c.get_tex_env(target, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_values(params, v, false, |x| x, |x| x as f32) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *mut GLint) {
+    gl("glGetTexEnviv", |c| {
+        let v = c.get_tex_env(target, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_values(params, v, true, |x| x as GLint, |x| x) };
+        Ok(())
+    })
+}
+
+fn tex_gen(name: &'static str, coord: GLenum, pname: GLenum, values: Vec<f64>) {
+    gl_cmd(name, move |c| c.tex_gen(coord, pname, &values))
+}
+
+/// The values of a glTexGen vector (none for NULL).
+///
+/// # Safety
+/// `p` is NULL or points to the parameter's values.
+unsafe fn read_gen<T: Copy + Into<f64>>(p: *const T, pname: GLenum) -> Vec<f64> {
+    if p.is_null() {
+        return Vec::new();
+    }
+    (0..vector_count(pname))
+        // SAFETY: the values `pname` has are readable (caller contract).
+        .map(|i| unsafe { p.add(i).read_unaligned() }.into())
+        .collect()
+}
+
+#[no_mangle]
+pub extern "C" fn glTexGend(coord: GLenum, pname: GLenum, param: GLdouble) {
+    tex_gen("glTexGend", coord, pname, padded(param))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexGenf(coord: GLenum, pname: GLenum, param: GLfloat) {
+    tex_gen("glTexGenf", coord, pname, padded(param.into()))
+}
+
+#[no_mangle]
+pub extern "C" fn glTexGeni(coord: GLenum, pname: GLenum, param: GLint) {
+    tex_gen("glTexGeni", coord, pname, padded(param.into()))
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexGendv(coord: GLenum, pname: GLenum, params: *const GLdouble) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_gen(params, pname) };
+    tex_gen("glTexGendv", coord, pname, v)
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexGenfv(coord: GLenum, pname: GLenum, params: *const GLfloat) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_gen(params, pname) };
+    tex_gen("glTexGenfv", coord, pname, v)
+}
+
+/// # Safety
+/// `params` is NULL or points to the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glTexGeniv(coord: GLenum, pname: GLenum, params: *const GLint) {
+    // SAFETY: forwarded caller contract.
+    let v = unsafe { read_gen(params, pname) };
+    tex_gen("glTexGeniv", coord, pname, v)
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexGendv(coord: GLenum, pname: GLenum, params: *mut GLdouble) {
+    gl("glGetTexGendv", |c| {
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_array(params, v) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexGenfv(coord: GLenum, pname: GLenum, params: *mut GLfloat) {
+    gl("glGetTexGenfv", |c| {
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_array(params, v.into_iter().map(|x| x as f32)) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for the parameter's values.
+#[no_mangle]
+pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mut GLint) {
+    gl("glGetTexGeniv", |c| {
+        let v = c.get_tex_gen(coord, pname)?;
+        // SAFETY: NULL or room for the values (caller contract).
+        unsafe { write_array(params, v.into_iter().map(|x| x.round() as GLint)) };
+        Ok(())
+    })
+}

@@ -1,0 +1,728 @@
+//! Texturing, the first per-fragment stage (GL 1.5 §3.8): texture lookup (level of
+//! detail, filtering, wrap) and the texture environment that combines the texel with the
+//! fragment's colour. It sits in `fragment/` because it turns a fragment's interpolated
+//! inputs into its colour, before colour sum, fog and the per-fragment tests.
+//!
+//! The arithmetic is llvmpipe's (gallivm `lp_bld_sample.c`, `lp_bld_sample_aos.c`,
+//! `lp_bld_sample_soa.c`, Mesa 22.3 defaults: no brilinear, no rho approximation, one lod
+//! per 2×2 quad):
+//!
+//! - level of detail per quad of pixels (aligned in gallium's y-down window): the
+//!   differences of (s·w, t·h) between the quad's first pixel and its right and lower
+//!   neighbours give ρ² = max(dx², dy²); GL_*_MIPMAP_NEAREST takes level
+//!   ⌊(e + 1) / 2⌋ with e the exponent of ρ² (round(log2 ρ)), GL_*_MIPMAP_LINEAR uses
+//!   λ = ½·fastlog2(ρ²) (exponent + mantissa − 1); minification when ρ² > 1 (λ > 0);
+//! - 8-bit textures with GL_REPEAT / GL_CLAMP_TO_EDGE filter in fixed point (the "AoS"
+//!   path): linear weights are 8 bits (`round(u·256) − 128`), each lerp is
+//!   `a + ((w·(b − a) + 128) >> 8)`, and the mipmap blend weight is ⌊frac·256⌋;
+//! - GL_CLAMP and GL_CLAMP_TO_BORDER filter in float (the "SoA" path) with the border
+//!   colour for samples outside the image; there, with minification and magnification
+//!   filters that differ, the choice is made per 8-pixel vector (two quads side by
+//!   side): if any pixel needs the linear filter, the nearest ones are sampled by it
+//!   with 0/1 weights (which shows the border outside the image under GL_CLAMP);
+//! - texels become floats as `x · (1/255)`; the environment then works in float per the
+//!   GL 1.1 tables 3.18/3.19 (Mesa's derived combine modes; INTERPOLATE as
+//!   `a + t·(b − a)`).
+
+use crate::enums::*;
+use crate::state::texture::{Base, Dim, TexImage, TexParams};
+use crate::types::GLenum;
+use std::sync::Arc;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Filter {
+    Nearest,
+    Linear,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Mip {
+    None,
+    Nearest,
+    Linear,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Wrap {
+    Repeat,
+    Clamp,
+    Edge,
+    Border,
+}
+
+impl Wrap {
+    fn from_gl(mode: GLenum) -> Self {
+        match mode {
+            GL_CLAMP => Wrap::Clamp,
+            GL_CLAMP_TO_EDGE => Wrap::Edge,
+            GL_CLAMP_TO_BORDER => Wrap::Border,
+            _ => Wrap::Repeat,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Level {
+    width: i32,
+    height: i32,
+    texels: Arc<Vec<[u8; 4]>>,
+}
+
+/// The texture environment (glTexEnv) of a unit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Env {
+    pub mode: GLenum,
+    pub color: [f32; 4],
+}
+
+/// One unit's texturing for a draw: the complete texture's levels, its sampler state and
+/// the environment. Built once per draw (the levels are shared, not copied).
+#[derive(Clone, Debug)]
+pub struct Texturing {
+    levels: Vec<Level>,
+    two_d: bool,
+    min: Filter,
+    mip: Mip,
+    mag: Filter,
+    wrap: [Wrap; 2],
+    /// The border colour as a texel of the base format.
+    border: [f32; 4],
+    base: Base,
+    env: Env,
+    /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
+    fixed_point: bool,
+    /// The framebuffer height: quads are aligned in gallium's y-down window.
+    fb_height: i32,
+}
+
+/// Which level(s) to sample and how.
+#[derive(Clone, Copy, Debug)]
+struct Lod {
+    filter: Filter,
+    level0: usize,
+    /// A pixel needing GL_NEAREST that the float path samples with its linear filter
+    /// and 0/1 weights (see [`Texturing::sample_in_vector`]).
+    emulated_nearest: bool,
+    /// The second level and the blend weight, for GL_*_MIPMAP_LINEAR.
+    level1: Option<(usize, f32)>,
+}
+
+/// x·(1/255) in f32, llvmpipe's unorm8-to-float.
+#[inline]
+fn unorm8(x: u8) -> f32 {
+    f32::from(x) * (1.0 / 255.0)
+}
+
+/// The unbiased exponent of a float, plus `bias` (gallivm `lp_build_extract_exponent`).
+fn exponent(x: f32, bias: i32) -> i32 {
+    ((x.to_bits() >> 23) & 0xFF) as i32 - 127 + bias
+}
+
+/// gallivm's `lp_build_fast_log2`: exponent + mantissa − 1.
+fn fast_log2(x: f32) -> f32 {
+    let e = exponent(x, 0) as f32;
+    let mantissa = f32::from_bits((x.to_bits() & 0x007F_FFFF) | 0x3F80_0000);
+    e + (mantissa - 1.0)
+}
+
+/// `a + ((w·(b − a) + 128) >> 8)` per channel: llvmpipe's 8-bit lerp with 8-bit
+/// weights (a rounding `pmulhrsw` of w and (b − a)·2⁷).
+#[inline]
+fn lerp8(w: i32, a: [u8; 4], b: [u8; 4]) -> [u8; 4] {
+    // Written out per channel: `array::from_fn` here was not inlined (36% of a
+    // trilinear frame in a profile).
+    #[inline(always)]
+    fn one(w: i32, a: u8, b: u8) -> u8 {
+        let (a, b) = (i32::from(a), i32::from(b));
+        (a + ((w * (b - a) + 128) >> 8)) as u8
+    }
+    [
+        one(w, a[0], b[0]),
+        one(w, a[1], b[1]),
+        one(w, a[2], b[2]),
+        one(w, a[3], b[3]),
+    ]
+}
+
+#[inline]
+fn lerpf(w: f32, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    std::array::from_fn(|c| a[c] + w * (b[c] - a[c]))
+}
+
+/// Below 2^23 in magnitude every f32 may have a fraction; from there on it is an integer.
+const TWO_23: f32 = 8_388_608.0;
+
+/// `x.floor()` without the libm call (no SSE4.1 in the baseline target): exact for
+/// every f32, NaN stays NaN.
+#[inline]
+fn floor(x: f32) -> f32 {
+    if x.abs() < TWO_23 {
+        let t = (x as i32) as f32;
+        if t > x {
+            t - 1.0
+        } else {
+            t
+        }
+    } else {
+        x
+    }
+}
+
+/// `x.round_ties_even()` without the libm call: adding and subtracting 2^23 rounds
+/// to nearest even in f32 arithmetic.
+#[inline]
+fn round_even(x: f32) -> f32 {
+    if x.abs() < TWO_23 {
+        let c = TWO_23.copysign(x);
+        (x + c) - c
+    } else {
+        x
+    }
+}
+
+/// floor as i32 (saturating, NaN to 0).
+#[inline]
+fn ifloor(x: f32) -> i32 {
+    floor(x) as i32
+}
+
+/// fract clamped below 1 (gallivm `lp_build_fract_safe`).
+#[inline]
+fn fract_safe(x: f32) -> f32 {
+    (x - floor(x)).min(1.0 - f32::EPSILON / 2.0)
+}
+
+impl Texturing {
+    /// The texturing of a draw, from the complete `levels` of a texture of `dim`.
+    pub fn new(
+        dim: Dim,
+        levels: Vec<TexImage>,
+        params: &TexParams,
+        env: Env,
+        fb_height: usize,
+    ) -> Option<Self> {
+        let base = levels.first()?.format.base;
+        let (min, mip) = match params.min_filter {
+            GL_NEAREST => (Filter::Nearest, Mip::None),
+            GL_LINEAR => (Filter::Linear, Mip::None),
+            GL_NEAREST_MIPMAP_NEAREST => (Filter::Nearest, Mip::Nearest),
+            GL_LINEAR_MIPMAP_NEAREST => (Filter::Linear, Mip::Nearest),
+            GL_NEAREST_MIPMAP_LINEAR => (Filter::Nearest, Mip::Linear),
+            _ => (Filter::Linear, Mip::Linear),
+        };
+        let mag = if params.mag_filter == GL_NEAREST {
+            Filter::Nearest
+        } else {
+            Filter::Linear
+        };
+        let two_d = dim == Dim::Two;
+        let wrap = [
+            Wrap::from_gl(params.wrap_s),
+            if two_d {
+                Wrap::from_gl(params.wrap_t)
+            } else {
+                Wrap::Repeat
+            },
+        ];
+        let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::Edge);
+        // Formats of more than 8 bits are stored with 8 here; llvmpipe filters them
+        // in float, as it does the complex wrap modes.
+        let eight_bit = levels[0].format.bits.iter().all(|&b| b <= 8);
+        let fixed_point = eight_bit && simple(wrap[0]) && simple(wrap[1]);
+        let [r, g, b, a] = params.border_color;
+        let border = match base {
+            Base::Alpha => [0.0, 0.0, 0.0, a],
+            Base::Luminance => [r, r, r, 1.0],
+            Base::LuminanceAlpha => [r, r, r, a],
+            Base::Intensity => [r, r, r, r],
+            Base::Rgb => [r, g, b, 1.0],
+            Base::Rgba => [r, g, b, a],
+        };
+        Some(Texturing {
+            levels: levels
+                .into_iter()
+                .map(|l| Level {
+                    width: l.width as i32,
+                    height: l.height as i32,
+                    texels: l.texels,
+                })
+                .collect(),
+            two_d,
+            min,
+            mip,
+            mag,
+            wrap,
+            border,
+            base,
+            env,
+            fixed_point,
+            fb_height: fb_height as i32,
+        })
+    }
+
+    /// The framebuffer height the draw renders into.
+    pub fn fb_height(&self) -> f32 {
+        self.fb_height as f32
+    }
+
+    /// Whether the lookup needs the quad's neighbours (a level of detail).
+    pub fn needs_lod(&self) -> bool {
+        self.mip != Mip::None || self.min != self.mag
+    }
+
+    /// The pixels of the 2×2 quad holding window pixel (x, y) whose differences give
+    /// the level of detail: the quad's first pixel (top left in gallium's y-down
+    /// window), its right neighbour and the one below it.
+    pub fn quad(&self, x: i64, y: i64) -> [(i64, i64); 3] {
+        let gy = i64::from(self.fb_height) - 1 - y;
+        let top = i64::from(self.fb_height) - 1 - (gy & !1);
+        let x0 = x & !1;
+        [(x0, top), (x0 + 1, top), (x0, top - 1)]
+    }
+
+    /// Which levels and filter a quad with texture coordinates `q` (see [`Self::quad`])
+    /// samples.
+    fn lod(&self, q: Option<&[[f32; 2]; 3]>) -> Lod {
+        let Some(q) = q.filter(|_| self.needs_lod()) else {
+            return Lod {
+                filter: self.min,
+                emulated_nearest: false,
+                level0: 0,
+                level1: None,
+            };
+        };
+        let (positive, level0, level1) = self.levels_of(q);
+        if self.min == self.mag || positive {
+            Lod {
+                filter: self.min,
+                emulated_nearest: false,
+                level0,
+                level1,
+            }
+        } else {
+            Lod {
+                filter: self.mag,
+                emulated_nearest: false,
+                level0,
+                level1: None,
+            }
+        }
+    }
+
+    /// Whether the quad is minified, and the level(s) it samples when it is.
+    #[allow(clippy::type_complexity)]
+    fn levels_of(&self, q: &[[f32; 2]; 3]) -> (bool, usize, Option<(usize, f32)>) {
+        let last = self.levels.len() - 1;
+        let (w, h) = (self.levels[0].width as f32, self.levels[0].height as f32);
+        let (dsdx, dtdx) = (q[1][0] - q[0][0], q[1][1] - q[0][1]);
+        let (dsdy, dtdy) = (q[2][0] - q[0][0], q[2][1] - q[0][1]);
+        // ρ² for 2D; ρ (not squared) for 1D, whose rho has no exact form.
+        let (rho, squared) = if self.two_d {
+            let (a, b) = (dsdx * w, dtdx * h);
+            let (c, d) = (dsdy * w, dtdy * h);
+            ((a * a + b * b).max(c * c + d * d), true)
+        } else {
+            (dsdx.abs().max(dsdy.abs()) * w, false)
+        };
+        let (positive, level0, level1) = if self.mip != Mip::Linear {
+            let ipart = if squared {
+                exponent(rho, 1) >> 1
+            } else {
+                exponent(rho * std::f32::consts::SQRT_2, 0)
+            };
+            let level = if self.mip == Mip::None {
+                0
+            } else {
+                ipart.clamp(0, last as i32) as usize
+            };
+            (rho > 1.0, level, None)
+        } else {
+            let rho2 = if squared { rho } else { rho * rho };
+            let lod = fast_log2(rho2) * 0.5;
+            let ipart = floor(lod);
+            let fpart = lod - ipart;
+            let ipart = ipart as i32;
+            let (l0, l1) = if ipart < 0 {
+                (0, None)
+            } else if ipart >= last as i32 {
+                (last, None)
+            } else {
+                (ipart as usize, Some((ipart as usize + 1, fpart)))
+            };
+            (lod > 0.0, l0, l1)
+        };
+        (positive, level0, level1)
+    }
+
+    /// Whether [`Self::sample_in_vector`] needs the neighbouring quad: the float path
+    /// with minification and magnification filters that differ.
+    pub fn needs_vector(&self) -> bool {
+        !self.fixed_point && self.min != self.mag
+    }
+
+    /// [`Self::sample`] for a pixel whose 2×2 quad shares llvmpipe's 8-wide vector with
+    /// the quad `partner` (the 4×2 pixels of one half of a 4×4 block). On the float
+    /// path with differing filters llvmpipe decides per vector: if any pixel of it
+    /// needs the linear filter, every pixel is sampled by the linear filter, those
+    /// needing nearest with weights 0 or 1 (1 where the fraction exceeds ½), at the
+    /// levels of their own quad (`lp_build_sample_mipmap_both`). Otherwise all take
+    /// the nearest filter.
+    pub fn sample_in_vector(
+        &self,
+        st: [f32; 2],
+        quad: &[[f32; 2]; 3],
+        partner: &[[f32; 2]; 3],
+    ) -> [f32; 4] {
+        if !self.needs_vector() {
+            return self.sample(st, Some(quad));
+        }
+        let linear = |positive: bool| {
+            if self.min == Filter::Linear {
+                positive
+            } else {
+                !positive
+            }
+        };
+        let (positive, level0, level1) = self.levels_of(quad);
+        let (partner_positive, _, _) = self.levels_of(partner);
+        let own_linear = linear(positive);
+        let lod = if own_linear || linear(partner_positive) {
+            Lod {
+                filter: Filter::Linear,
+                emulated_nearest: !own_linear,
+                level0,
+                level1,
+            }
+        } else if self.min == Filter::Linear {
+            // All magnified: nearest at the first level.
+            Lod {
+                filter: Filter::Nearest,
+                emulated_nearest: false,
+                level0,
+                level1: None,
+            }
+        } else {
+            Lod {
+                filter: Filter::Nearest,
+                emulated_nearest: false,
+                level0,
+                level1,
+            }
+        };
+        self.sample_lod(st, lod)
+    }
+
+    /// The texel colour at texture coordinates `st` of a fragment whose quad has
+    /// coordinates `quad` (for the level of detail; None when not needed).
+    pub fn sample(&self, st: [f32; 2], quad: Option<&[[f32; 2]; 3]>) -> [f32; 4] {
+        self.sample_lod(st, self.lod(quad))
+    }
+
+    fn sample_lod(&self, st: [f32; 2], lod: Lod) -> [f32; 4] {
+        if self.fixed_point {
+            let c0 = self.fetch8(&self.levels[lod.level0], lod.filter, st);
+            let c = match lod.level1 {
+                Some((l1, frac)) => {
+                    let w = (frac * 256.0) as i32;
+                    if w > 0 {
+                        lerp8(w & 0xFF, c0, self.fetch8(&self.levels[l1], lod.filter, st))
+                    } else {
+                        c0
+                    }
+                }
+                None => c0,
+            };
+            [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
+        } else {
+            let c0 = self.fetchf(&self.levels[lod.level0], lod, st);
+            match lod.level1 {
+                Some((l1, frac)) if frac > 0.0 => {
+                    lerpf(frac, c0, self.fetchf(&self.levels[l1], lod, st))
+                }
+                _ => c0,
+            }
+        }
+    }
+
+    #[inline]
+    fn texel(level: &Level, i: i32, j: i32) -> [u8; 4] {
+        level.texels[(j * level.width + i) as usize]
+    }
+
+    /// Fixed-point lookup of one level (REPEAT / CLAMP_TO_EDGE only).
+    fn fetch8(&self, level: &Level, filter: Filter, st: [f32; 2]) -> [u8; 4] {
+        let sizes = [level.width, level.height];
+        match filter {
+            Filter::Nearest => {
+                let i = nearest8(st[0], sizes[0], self.wrap[0]);
+                let j = if self.two_d {
+                    nearest8(st[1], sizes[1], self.wrap[1])
+                } else {
+                    0
+                };
+                Self::texel(level, i, j)
+            }
+            Filter::Linear => {
+                let (i0, i1, ws) = linear8(st[0], sizes[0], self.wrap[0]);
+                if !self.two_d {
+                    return lerp8(ws, Self::texel(level, i0, 0), Self::texel(level, i1, 0));
+                }
+                let (j0, j1, wt) = linear8(st[1], sizes[1], self.wrap[1]);
+                let row0 = lerp8(ws, Self::texel(level, i0, j0), Self::texel(level, i1, j0));
+                let row1 = lerp8(ws, Self::texel(level, i0, j1), Self::texel(level, i1, j1));
+                lerp8(wt, row0, row1)
+            }
+        }
+    }
+
+    /// Float lookup of one level (any wrap mode; the border colour outside the image).
+    fn fetchf(&self, level: &Level, lod: Lod, st: [f32; 2]) -> [f32; 4] {
+        let sizes = [level.width, level.height];
+        let get = |i: Option<i32>, j: Option<i32>| match (i, j) {
+            (Some(i), Some(j)) => Self::texel(level, i, j).map(unorm8),
+            _ => self.border,
+        };
+        // Nearest sampled by the linear filter: the heavier texel gets all the weight.
+        let weight = |w: f32| {
+            if !lod.emulated_nearest {
+                w
+            } else if w > 0.5 {
+                1.0
+            } else {
+                0.0
+            }
+        };
+        match lod.filter {
+            Filter::Nearest => {
+                let i = nearestf(st[0], sizes[0], self.wrap[0]);
+                let j = if self.two_d {
+                    nearestf(st[1], sizes[1], self.wrap[1])
+                } else {
+                    Some(0)
+                };
+                get(i, j)
+            }
+            Filter::Linear => {
+                let (i0, i1, ws) = linearf(st[0], sizes[0], self.wrap[0]);
+                let ws = weight(ws);
+                if !self.two_d {
+                    return lerpf(ws, get(i0, Some(0)), get(i1, Some(0)));
+                }
+                let (j0, j1, wt) = linearf(st[1], sizes[1], self.wrap[1]);
+                let wt = weight(wt);
+                let row0 = lerpf(ws, get(i0, j0), get(i1, j0));
+                let row1 = lerpf(ws, get(i0, j1), get(i1, j1));
+                lerpf(wt, row0, row1)
+            }
+        }
+    }
+
+    /// The texture environment: the fragment colour `cf` combined with texel `t`.
+    pub fn apply_env(&self, cf: [f32; 4], t: [f32; 4]) -> [f32; 4] {
+        let Env { mode, color: cc } = self.env;
+        let rgb = |f: &dyn Fn(usize) -> f32| [f(0), f(1), f(2)];
+        let lerp = |a: f32, b: f32, w: f32| a + w * (b - a);
+        let keep = (rgb(&|i| cf[i]), cf[3] * t[3]);
+        let (c, a) = match (mode, self.base) {
+            (GL_REPLACE, Base::Alpha) => (rgb(&|i| cf[i]), t[3]),
+            (GL_REPLACE, Base::Luminance | Base::Rgb) => (rgb(&|i| t[i]), cf[3]),
+            (GL_REPLACE, _) => (rgb(&|i| t[i]), t[3]),
+            (GL_DECAL, Base::Rgb) => (rgb(&|i| t[i]), cf[3]),
+            (GL_DECAL, Base::Rgba) => (rgb(&|i| lerp(cf[i], t[i], t[3])), cf[3]),
+            // Undefined in the spec; Mesa keeps the fragment's colour.
+            (GL_DECAL, _) => (rgb(&|i| cf[i]), cf[3]),
+            (_, Base::Alpha) => keep,
+            (GL_MODULATE, Base::Luminance | Base::Rgb) => (rgb(&|i| cf[i] * t[i]), cf[3]),
+            (GL_MODULATE, _) => (rgb(&|i| cf[i] * t[i]), cf[3] * t[3]),
+            (GL_BLEND, Base::Luminance | Base::Rgb) => (rgb(&|i| lerp(cf[i], cc[i], t[i])), cf[3]),
+            (GL_BLEND, Base::Intensity) => {
+                (rgb(&|i| lerp(cf[i], cc[i], t[i])), lerp(cf[3], cc[3], t[3]))
+            }
+            (GL_BLEND, _) => (rgb(&|i| lerp(cf[i], cc[i], t[i])), cf[3] * t[3]),
+            (_, Base::Luminance | Base::Rgb) => (rgb(&|i| cf[i] + t[i]), cf[3]),
+            (_, Base::Intensity) => (rgb(&|i| cf[i] + t[i]), cf[3] + t[3]),
+            // GL_ADD with luminance-alpha or RGBA.
+            (_, _) => (rgb(&|i| cf[i] + t[i]), cf[3] * t[3]),
+        };
+        let clamp = |v: f32| v.clamp(0.0, 1.0);
+        [clamp(c[0]), clamp(c[1]), clamp(c[2]), clamp(a)]
+    }
+}
+
+/// Nearest texel index along one axis on the fixed-point path.
+fn nearest8(s: f32, len: i32, wrap: Wrap) -> i32 {
+    let pot = len & (len - 1) == 0;
+    match wrap {
+        Wrap::Repeat if pot => ifloor(s * len as f32) & (len - 1),
+        Wrap::Repeat => ((fract_safe(s) * len as f32) as i32).min(len - 1),
+        _ => ifloor(s * len as f32).clamp(0, len - 1),
+    }
+}
+
+/// The two texel indices and the 8-bit weight along one axis on the fixed-point path.
+fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
+    let pot = len & (len - 1) == 0;
+    if wrap == Wrap::Repeat && !pot {
+        let f = s - floor(s);
+        let c = (round_even((f * len as f32) * 256.0) as i32).wrapping_sub(128);
+        let w = c & 0xFF;
+        let mut i0 = c >> 8;
+        if i0 < 0 {
+            i0 = len - 1;
+        }
+        let i0 = i0.min(len - 1);
+        let i1 = if i0 != len - 1 { i0 + 1 } else { 0 };
+        return (i0, i1, w);
+    }
+    // Non-finite and huge coordinates saturate; the index arithmetic wraps like
+    // llvmpipe's 32-bit integers instead of overflowing.
+    let c = (round_even(s * (len * 256) as f32) as i32).wrapping_sub(128);
+    let (i, w) = (c >> 8, c & 0xFF);
+    match wrap {
+        Wrap::Repeat => (i & (len - 1), i.wrapping_add(1) & (len - 1), w),
+        _ => (
+            i.clamp(0, len - 1),
+            i.saturating_add(1).clamp(0, len - 1),
+            w,
+        ),
+    }
+}
+
+/// Nearest texel index along one axis on the float path (None: the border).
+fn nearestf(s: f32, len: i32, wrap: Wrap) -> Option<i32> {
+    let u = s * len as f32;
+    match wrap {
+        Wrap::Repeat => Some(nearest8(s, len, wrap)),
+        Wrap::Clamp | Wrap::Edge => Some(ifloor(u).clamp(0, len - 1)),
+        Wrap::Border => Some(ifloor(u)).filter(|i| (0..len).contains(i)),
+    }
+}
+
+/// The two texel indices (None: the border) and the weight along one axis on the float
+/// path.
+fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
+    let lenf = len as f32;
+    let inside = |i: i32| Some(i).filter(|i| (0..len).contains(i));
+    let split = |u: f32| (ifloor(u), u - floor(u));
+    match wrap {
+        Wrap::Repeat => {
+            let pot = len & (len - 1) == 0;
+            if pot {
+                let (i, w) = split(s * lenf - 0.5);
+                (Some(i & (len - 1)), Some(i.wrapping_add(1) & (len - 1)), w)
+            } else {
+                let (mut i, w) = split((s - floor(s)) * lenf - 0.5);
+                if i < 0 {
+                    i = len - 1;
+                }
+                let i = i.min(len - 1);
+                let i1 = if i + 1 >= len { 0 } else { i + 1 };
+                (Some(i), Some(i1), w)
+            }
+        }
+        Wrap::Clamp => {
+            let (i, w) = split((s * lenf).clamp(0.0, lenf) - 0.5);
+            (inside(i), inside(i.saturating_add(1)), w)
+        }
+        Wrap::Edge => {
+            let (i, w) = split(((s * lenf).min(lenf) - 0.5).max(0.0));
+            (
+                Some(i.min(len - 1)),
+                Some(i.saturating_add(1).min(len - 1)),
+                w,
+            )
+        }
+        Wrap::Border => {
+            let (i, w) = split((s * lenf).clamp(-0.5, lenf + 0.5) - 0.5);
+            (inside(i), inside(i.saturating_add(1)), w)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lerp8_rounds_like_llvmpipe() {
+        assert_eq!(lerp8(128, [0; 4], [255; 4]), [128; 4]);
+        assert_eq!(lerp8(128, [255; 4], [0; 4]), [128; 4]);
+        assert_eq!(lerp8(64, [0; 4], [2; 4]), [1; 4]);
+        assert_eq!(lerp8(0, [9; 4], [200; 4]), [9; 4]);
+    }
+
+    #[test]
+    fn fixed_point_linear_weights() {
+        // Texel centre 1 of 4: s = 1.5/4 gives index 1, weight 0.
+        assert_eq!(linear8(1.5 / 4.0, 4, Wrap::Repeat), (1, 2, 0));
+        assert_eq!(linear8(0.0, 4, Wrap::Repeat), (3, 0, 128));
+        assert_eq!(linear8(0.0, 4, Wrap::Edge), (0, 0, 128));
+    }
+
+    fn texturing(base_format: GLenum, mode: GLenum) -> Texturing {
+        let format = crate::state::texture::InternalFormat::from_gl(base_format).unwrap();
+        let image = TexImage {
+            width: 1,
+            height: 1,
+            internal_format: base_format,
+            format,
+            texels: Arc::new(vec![format.texel([51, 102, 153, 204])]),
+            border: 0,
+        };
+        let params = TexParams {
+            min_filter: GL_NEAREST,
+            ..TexParams::default()
+        };
+        let env = Env {
+            mode,
+            color: [1.0, 0.0, 0.0, 0.5],
+        };
+        Texturing::new(Dim::Two, vec![image], &params, env, 1).unwrap()
+    }
+
+    #[test]
+    fn environment_follows_the_base_format_tables() {
+        let cf = [0.5, 0.5, 0.5, 0.5];
+        let t = |f, m| {
+            let tx = texturing(f, m);
+            tx.apply_env(cf, tx.sample([0.5, 0.5], None))
+        };
+        let (r, a) = (51.0 * (1.0 / 255.0), 204.0 * (1.0 / 255.0));
+        assert_eq!(
+            t(GL_RGB, GL_REPLACE)[3],
+            0.5,
+            "RGB keeps the fragment alpha"
+        );
+        assert_eq!(t(GL_ALPHA, GL_REPLACE), [0.5, 0.5, 0.5, a]);
+        assert_eq!(
+            t(GL_LUMINANCE, GL_MODULATE),
+            [0.5 * r, 0.5 * r, 0.5 * r, 0.5]
+        );
+        assert_eq!(t(GL_INTENSITY, GL_ADD)[3], 0.5 + r);
+        // DECAL with RGBA: lerp by the texel alpha, fragment alpha kept.
+        let d = t(GL_RGBA, GL_DECAL);
+        assert_eq!(d[0], 0.5 + a * (r - 0.5));
+        assert_eq!(d[3], 0.5);
+        // BLEND with intensity blends alpha towards the environment alpha.
+        assert_eq!(t(GL_INTENSITY, GL_BLEND)[3], 0.5 + r * (0.5 - 0.5));
+    }
+
+    #[test]
+    fn floor_and_round_match_the_library() {
+        for x in [
+            -3.5f32, -2.5, -0.5, -0.0, 0.0, 0.49999997, 0.5, 1.5, 2.5, 8388607.5, -8388607.5, 1e30,
+            -1e30, 123.75, -123.25,
+        ] {
+            assert_eq!(floor(x), x.floor(), "{x}");
+            assert_eq!(round_even(x), x.round_ties_even(), "{x}");
+        }
+        assert!(floor(f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn fast_log2_is_piecewise_linear() {
+        assert_eq!(fast_log2(4.0), 2.0);
+        assert_eq!(fast_log2(3.0), 1.5);
+        assert_eq!(exponent(3.9, 1) >> 1, 1);
+    }
+}

@@ -1,0 +1,106 @@
+//! Per-vertex texture coordinates (GL 1.5 §2.10.4, §2.11): glTexGen's generated
+//! coordinates (object linear, eye linear, sphere map) replace the vertex's own, then
+//! the texture matrix transforms them. Computed only for draws that texture.
+//!
+//! The sphere map follows Mesa's fixed-function vertex program (`ffvertex_prog.c`):
+//! u = normalize(eye position), r = u − 2(n·u)n, m⁻¹ = ½·rsqrt(rx² + ry² + (rz + 1)²),
+//! (s, t) = r·m⁻¹ + ½, with the eye normal as lighting uses it.
+
+use crate::enums::*;
+use crate::state::texture::TextureUnit;
+use glam::{Mat4, Vec3, Vec4};
+
+/// How one coordinate is generated.
+#[derive(Clone, Copy, Debug)]
+enum Gen {
+    Object(Vec4),
+    Eye(Vec4),
+    Sphere,
+}
+
+/// A draw's texture-coordinate transform.
+#[derive(Clone, Copy, Debug)]
+pub struct TexCoords {
+    gen: [Option<Gen>; 4],
+    /// The texture matrix, unless it is the identity.
+    matrix: Option<Mat4>,
+}
+
+impl TexCoords {
+    /// From the unit's texgen state, the enables of S, T, R, Q and the texture matrix.
+    pub fn new(unit: &TextureUnit, enabled: [bool; 4], matrix: &Mat4) -> Self {
+        let plane = |p: [f64; 4]| Vec4::from_array(p.map(|c| c as f32));
+        TexCoords {
+            gen: std::array::from_fn(|i| {
+                let g = &unit.gen[i];
+                enabled[i].then(|| match g.mode {
+                    GL_OBJECT_LINEAR => Gen::Object(plane(g.object_plane)),
+                    GL_EYE_LINEAR => Gen::Eye(plane(g.eye_plane)),
+                    _ => Gen::Sphere,
+                })
+            }),
+            matrix: (*matrix != Mat4::IDENTITY).then_some(*matrix),
+        }
+    }
+
+    /// Whether generation needs the eye-space position.
+    pub fn needs_eye(&self) -> bool {
+        self.gen
+            .iter()
+            .any(|g| matches!(g, Some(Gen::Eye(_) | Gen::Sphere)))
+    }
+
+    /// Whether generation needs the eye-space normal.
+    pub fn needs_normal(&self) -> bool {
+        self.gen.iter().any(|g| matches!(g, Some(Gen::Sphere)))
+    }
+
+    /// The coordinates of a vertex with texture coordinate `tc`, object position
+    /// `object`, eye position `eye` and eye normal `normal` (the latter two only read
+    /// when [`Self::needs_eye`] / [`Self::needs_normal`]).
+    pub fn apply(&self, tc: [f32; 4], object: Vec4, eye: Vec4, normal: Vec3) -> [f32; 4] {
+        let mut out = tc;
+        let sphere = self.needs_normal().then(|| {
+            let u = eye.truncate().normalize_or_zero();
+            let two_nu = 2.0 * normal.dot(u);
+            let r = u - two_nu * normal;
+            let m = Vec3::new(r.x, r.y, r.z + 1.0);
+            let inv_m = 0.5 / m.dot(m).sqrt();
+            [r.x * inv_m + 0.5, r.y * inv_m + 0.5]
+        });
+        for (i, g) in self.gen.iter().enumerate() {
+            match g {
+                Some(Gen::Object(p)) => out[i] = p.dot(object),
+                Some(Gen::Eye(p)) => out[i] = p.dot(eye),
+                Some(Gen::Sphere) => out[i] = sphere.map_or(0.0, |s| s[i.min(1)]),
+                None => {}
+            }
+        }
+        match self.matrix {
+            Some(m) => (m * Vec4::from_array(out)).to_array(),
+            None => out,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::texture::TextureUnit;
+
+    #[test]
+    fn generation_then_the_texture_matrix() {
+        let mut unit = TextureUnit::default();
+        unit.gen[0].mode = GL_OBJECT_LINEAR;
+        unit.gen[0].object_plane = [2.0, 0.0, 0.0, 1.0];
+        unit.gen[1].mode = GL_SPHERE_MAP;
+        let matrix = Mat4::from_translation(glam::Vec3::new(0.25, 0.0, 0.0));
+        let coords = TexCoords::new(&unit, [true, true, false, false], &matrix);
+        assert!(coords.needs_eye() && coords.needs_normal());
+        let object = Vec4::new(1.0, 5.0, 0.0, 1.0);
+        // A normal facing the viewer, straight ahead: the sphere map's centre.
+        let eye = Vec4::new(0.0, 0.0, -3.0, 1.0);
+        let tc = coords.apply([9.0, 9.0, 7.0, 1.0], object, eye, Vec3::Z);
+        assert_eq!(tc, [3.0 + 0.25, 0.5, 7.0, 1.0]);
+    }
+}
