@@ -53,7 +53,7 @@ impl Stipple {
         a: &RasterVertex,
         b: &RasterVertex,
         height: i32,
-        mut draw: impl FnMut(&RasterVertex, &RasterVertex),
+        mut draw: impl FnMut(&RasterVertex, &RasterVertex, f32, f32),
     ) {
         let (ya, yb) = (flip_y(a.pos[1], height), flip_y(b.pos[1], height));
         let length = (a.pos[0] - b.pos[0]).abs().max((ya - yb).abs());
@@ -79,7 +79,7 @@ impl Stipple {
         let mut emit = |t0: f32, t1: f32| {
             let v0 = if t0 > 0.0 { interp(t0) } else { *a };
             let v1 = if t1 < 1.0 { interp(t1) } else { *b };
-            draw(&v0, &v1);
+            draw(&v0, &v1, t0.max(0.0), t1.min(1.0));
         };
         let mut state = false;
         let mut start = 0.0f32;
@@ -114,7 +114,7 @@ mod tests {
 
     fn pieces(stipple: &mut Stipple, a: (f32, f32), b: (f32, f32)) -> Vec<(f32, f32)> {
         let mut out = Vec::new();
-        stipple.line(&vtx(a.0, a.1), &vtx(b.0, b.1), 100, |p, q| {
+        stipple.line(&vtx(a.0, a.1), &vtx(b.0, b.1), 100, |p, q, _, _| {
             out.push((p.pos[0], q.pos[0]))
         });
         out

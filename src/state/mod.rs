@@ -15,6 +15,7 @@ pub mod matrix;
 pub mod query;
 pub mod raster_pos;
 mod readback;
+pub mod texture;
 pub mod transfer;
 
 use crate::enums::*;
@@ -177,6 +178,8 @@ pub struct State {
     pub line_stipple: (i32, u16),
     /// glPixelTransfer and glPixelMap state.
     pub pixel_transfer: crate::pixels::transfer::PixelTransfer,
+    /// Texture units: bindings, environment, coordinate generation.
+    pub texture: texture::TextureState,
 }
 
 impl State {
@@ -235,6 +238,7 @@ impl State {
             accum_clear: [0.0; 4],
             line_stipple: (1, 0xFFFF),
             pixel_transfer: Default::default(),
+            texture: Default::default(),
         }
     }
 
@@ -287,6 +291,8 @@ pub struct Context {
     pub eval_maps: eval::Maps,
     /// glRenderMode and the feedback / selection buffers.
     pub render: feedback::RenderMode,
+    /// Texture objects (shared by the units; not part of glPushAttrib's state).
+    pub textures: texture::TextureObjects,
 }
 
 impl Context {
@@ -308,6 +314,7 @@ impl Context {
             indexed_draw: false,
             eval_maps: Default::default(),
             render: Default::default(),
+            textures: Default::default(),
         }
     }
 
