@@ -20,6 +20,7 @@ mod enums;
 mod headers;
 mod immediate;
 mod piglit;
+mod version;
 
 use std::path::{Path, PathBuf};
 use std::process::{exit, Command};
