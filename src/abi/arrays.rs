@@ -402,6 +402,7 @@ pub extern "C" fn glPopClientAttrib() {
 #[no_mangle]
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
     let address = gl_or("glGetPointerv", None, |c| {
+        c.outside_begin_end()?;
         let kind = match pname {
             GL_VERTEX_ARRAY_POINTER => ArrayKind::Vertex,
             GL_NORMAL_ARRAY_POINTER => ArrayKind::Normal,

@@ -319,12 +319,15 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
 
 #[no_mangle]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    gl_cmd("glFogf", move |c| c.fog(pname, &[param]))
+    // A vector parameter (GL_FOG_COLOR) becomes {param, 0, 0, 0}, as in Mesa.
+    gl_cmd("glFogf", move |c| c.fog(pname, &[param, 0.0, 0.0, 0.0]))
 }
 
 #[no_mangle]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    gl_cmd("glFogi", move |c| c.fog(pname, &[param as f32]))
+    gl_cmd("glFogi", move |c| {
+        c.fog(pname, &[param as f32, 0.0, 0.0, 0.0])
+    })
 }
 
 /// The number of values glFog*v reads for `pname`.

@@ -461,14 +461,27 @@ fn tex_parameter(name: &'static str, target: GLenum, pname: GLenum, values: Vec<
     gl_cmd(name, move |c| c.tex_parameter(target, pname, &values))
 }
 
+/// glTexParameterf / glTexParameteri. In a display list Mesa compiles them as the vector
+/// forms with {param, 0, 0, 0} (`save_TexParameterf`), so there a vector parameter
+/// (GL_TEXTURE_BORDER_COLOR) is accepted; outside one it is GL_INVALID_ENUM.
+fn tex_parameter_scalar(name: &'static str, target: GLenum, pname: GLenum, param: f32) {
+    let compiling = gl_or(name, false, |c| Ok(c.lists.is_compiling()));
+    let values = if compiling {
+        vec![param, 0.0, 0.0, 0.0]
+    } else {
+        vec![param]
+    };
+    tex_parameter(name, target, pname, values)
+}
+
 #[no_mangle]
 pub extern "C" fn glTexParameterf(target: GLenum, pname: GLenum, param: GLfloat) {
-    tex_parameter("glTexParameterf", target, pname, vec![param])
+    tex_parameter_scalar("glTexParameterf", target, pname, param)
 }
 
 #[no_mangle]
 pub extern "C" fn glTexParameteri(target: GLenum, pname: GLenum, param: GLint) {
-    tex_parameter("glTexParameteri", target, pname, vec![param as f32])
+    tex_parameter_scalar("glTexParameteri", target, pname, param as f32)
 }
 
 /// # Safety

@@ -208,6 +208,9 @@ impl Context {
         stride: i32,
         address: usize,
     ) -> GlResult {
+        // Client state too is refused inside glBegin/glEnd, as Mesa does (GL 1.0 §2.6.3:
+        // any other command there is GL_INVALID_OPERATION; piglit's beginend-coverage).
+        self.outside_begin_end()?;
         let (sizes, types) = kind.accepts();
         if !sizes.contains(&size) {
             return Err(invalid_value(format!("size {size} is not accepted")));
@@ -224,6 +227,7 @@ impl Context {
     }
 
     pub fn enable_client_state(&mut self, cap: GLenum, on: bool) -> GlResult {
+        self.outside_begin_end()?;
         let Some(kind) = ArrayKind::from_capability(cap) else {
             return bad_enum("client capability", cap);
         };
@@ -233,6 +237,7 @@ impl Context {
 
     /// glInterleavedArrays: enables and points the arrays the format names.
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: i32, address: usize) -> GlResult {
+        self.outside_begin_end()?;
         let Some(layout) = interleaved(format) else {
             return bad_enum("interleaved format", format);
         };
@@ -295,6 +300,7 @@ impl Context {
     }
 
     pub fn push_client_attrib(&mut self, mask: u32) -> GlResult {
+        self.outside_begin_end()?;
         if self.client.stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
             return Err(GlError::new(
                 GL_STACK_OVERFLOW,
@@ -307,6 +313,7 @@ impl Context {
     }
 
     pub fn pop_client_attrib(&mut self) -> GlResult {
+        self.outside_begin_end()?;
         let Some((mask, arrays, pack, unpack)) = self.client.stack.pop() else {
             return Err(GlError::new(
                 GL_STACK_UNDERFLOW,
@@ -335,7 +342,9 @@ impl Context {
         if count < 0 {
             return Err(invalid_value(format!("count {count} is negative")));
         }
-        if self.immediate.is_open() {
+        // While compiling, the draw is recorded anyway: its glBegin raises the error
+        // when it runs (GL_COMPILE_AND_EXECUTE, and every glCallList), as in Mesa.
+        if self.immediate.is_open() && !self.lists.is_compiling() {
             return Err(invalid_operation("not allowed between glBegin and glEnd"));
         }
         Ok(())

@@ -80,21 +80,28 @@ fn four(v: &[f32]) -> [f32; 4] {
     [v[0], v[1], v[2], v[3]]
 }
 
-/// Checks the call form and value count of a parameter: glLightf-style calls
-/// (`scalar_call`) take only single-valued parameters.
-fn checked_count(
+/// The values of a parameter (`count` of them; None: an unknown parameter), padded to
+/// four. A glLightf-style call (`scalar_call`) of a vector parameter sets it to
+/// {param, 0, 0, 0}, as Mesa does: the spec says the scalar forms may only set
+/// single-valued parameters but names no error, piglit's gl-1.0-beginend-coverage
+/// expects none, and programs do write `glMaterialf(GL_FRONT, GL_AMBIENT, 0.1)`.
+fn checked_values(
     count: Option<usize>,
     pname: GLenum,
     values: &[f32],
     scalar_call: bool,
-) -> GlResult {
-    let count = count
-        .filter(|&n| !scalar_call || n == 1)
-        .ok_or_else(|| invalid_enum(format!("parameter 0x{pname:04X} is not accepted")))?;
-    if values.len() < count {
+) -> GlResult<[f32; 4]> {
+    let count =
+        count.ok_or_else(|| invalid_enum(format!("parameter 0x{pname:04X} is not accepted")))?;
+    let given = if scalar_call { 1 } else { count };
+    if values.len() < given.min(count) {
         return Err(invalid_value("too few values"));
     }
-    Ok(())
+    let mut out = [0.0; 4];
+    for (o, v) in out.iter_mut().zip(values.iter().take(given)) {
+        *o = *v;
+    }
+    Ok(out)
 }
 
 impl Context {
@@ -109,7 +116,7 @@ impl Context {
     ) -> GlResult {
         self.outside_begin_end()?;
         let index = light_index(light)?;
-        checked_count(light_param_count(pname), pname, values, scalar_call)?;
+        let values = &checked_values(light_param_count(pname), pname, values, scalar_call)?[..];
         let modelview = *self.state.modelview.top();
         let l = &mut self.state.lights[index];
         let v = values[0];
@@ -161,7 +168,7 @@ impl Context {
         scalar_call: bool,
     ) -> GlResult {
         let faces = faces(face)?;
-        checked_count(material_param_count(pname), pname, values, scalar_call)?;
+        let values = &checked_values(material_param_count(pname), pname, values, scalar_call)?[..];
         if pname == GL_SHININESS && !(0.0..=128.0).contains(&values[0]) {
             return Err(invalid_value(format!(
                 "shininess {} is outside [0, 128]",
@@ -214,7 +221,8 @@ impl Context {
 
     pub fn light_model(&mut self, pname: GLenum, values: &[f32], scalar_call: bool) -> GlResult {
         self.outside_begin_end()?;
-        checked_count(light_model_param_count(pname), pname, values, scalar_call)?;
+        let values =
+            &checked_values(light_model_param_count(pname), pname, values, scalar_call)?[..];
         let model = &mut self.state.light_model;
         match pname {
             GL_LIGHT_MODEL_AMBIENT => model.ambient = four(values),
@@ -290,18 +298,17 @@ mod tests {
     use super::*;
     use crate::state::Visual;
 
-    /// The spec accepts only single-valued parameters in glLightf/glLightModelf (Mesa 22.3
-    /// instead treats a vector parameter as {param, 0, 0, 0}; softgl follows the spec).
+    /// glLightf-style calls of vector parameters set {param, 0, 0, 0}, as Mesa 22.3 does
+    /// (measured; the spec names no error).
     #[test]
-    fn scalar_forms_refuse_vector_parameters() {
+    fn scalar_forms_set_vector_parameters_as_mesa_does() {
         let mut c = Context::new(Visual::default());
-        let err = c.light(GL_LIGHT0, GL_POSITION, &[1.0], true).unwrap_err();
-        assert_eq!(err.code, GL_INVALID_ENUM);
-        let err = c
-            .light_model(GL_LIGHT_MODEL_AMBIENT, &[1.0], true)
-            .unwrap_err();
-        assert_eq!(err.code, GL_INVALID_ENUM);
-        assert_eq!(c.state.lights[0].position, [0.0, 0.0, 1.0, 0.0]);
+        c.light(GL_LIGHT0, GL_POSITION, &[1.0], true).unwrap();
+        assert_eq!(c.state.lights[0].position, [1.0, 0.0, 0.0, 0.0]);
+        c.light_model(GL_LIGHT_MODEL_AMBIENT, &[0.5], true).unwrap();
+        assert_eq!(c.state.light_model.ambient, [0.5, 0.0, 0.0, 0.0]);
+        c.material(GL_FRONT, GL_AMBIENT, &[0.25], true).unwrap();
+        assert_eq!(c.state.materials[0].ambient, [0.25, 0.0, 0.0, 0.0]);
         c.light(GL_LIGHT0, GL_SPOT_CUTOFF, &[45.0], true).unwrap();
         let err = c
             .light(GL_LIGHT0, GL_SPOT_CUTOFF, &[95.0], true)

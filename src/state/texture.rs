@@ -21,6 +21,7 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
+use crate::pixels::transfer::PixelTransfer;
 use crate::pixels::unpack::{unorm_to_unorm8, Image};
 use crate::pixels::PixelStore;
 use crate::types::GLenum;
@@ -358,11 +359,13 @@ pub struct ClientImage<'a> {
 }
 
 impl ClientImage<'_> {
-    /// The RGBA bytes of the image, row by row from the bottom (None for a NULL image).
-    fn rgba8(&self) -> GlResult<Option<Vec<[u8; 4]>>> {
+    /// The RGBA bytes of the image, row by row from the bottom (None for a NULL image),
+    /// after the pixel transfer operations (GL 1.5 §3.8.1): colour indices through the
+    /// index shift and offset and the I→RGBA maps, colours through scale, bias and (with
+    /// GL_MAP_COLOR) the colour maps.
+    fn rgba8(&self, transfer: &PixelTransfer) -> GlResult<Option<Vec<[u8; 4]>>> {
         let (w, h) = (self.width.max(0) as usize, self.height.max(0) as usize);
-        // Colour indices go through the (default, all-zero) pixel maps, as the
-        // unpack code does; depth and stencil images are no colour.
+        // Depth and stencil images are no colour.
         if matches!(self.format, GL_STENCIL_INDEX | GL_DEPTH_COMPONENT) {
             crate::pixels::unpack::parse(self.format, self.ty).map_err(pack_error)?;
             return Err(invalid_operation(
@@ -377,15 +380,36 @@ impl ClientImage<'_> {
             Image::new(w, h, self.format, self.ty, &self.store, data).map_err(pack_error)?;
         let mut out = vec![[0u8; 4]; w * h];
         let mut floats = vec![[0f32; 4]; w];
+        let mut bytes = vec![[0u8; 4]; w];
+        let mut indices = vec![0u8; w];
+        let mut indices32 = vec![0u32; w];
+        let index = self.format == GL_COLOR_INDEX;
+        let identity = transfer.color_is_identity();
         for (row, dst) in out.chunks_exact_mut(w.max(1)).enumerate().take(h) {
-            // PIXEL TRANSFER HOOK: glPixelTransfer / glPixelMap (`pixels::transfer`)
-            // apply to the unpacked colours here, before the texels are formed (GL 1.5
-            // §3.8.1); with non-identity transfer state the float path must be taken.
-            if !image.color_row_unorm8(row, dst) {
-                image.color_row(row, &mut floats);
-                for (d, f) in dst.iter_mut().zip(&floats) {
-                    *d = f.map(crate::fragment::to_unorm8);
+            if index {
+                image.index_row(row, &mut indices);
+                for (wide, &i) in indices32.iter_mut().zip(&indices) {
+                    *wide = u32::from(i);
                 }
+                transfer.index_to_rgba(&indices32, &mut floats, true);
+            } else if identity {
+                if image.color_row_unorm8(row, dst) {
+                    continue;
+                }
+                image.color_row(row, &mut floats);
+            } else {
+                // 8-bit colours enter the transfer as the texels Mesa's unpack makes.
+                if image.color_row_unorm8(row, &mut bytes) {
+                    for (f, b) in floats.iter_mut().zip(&bytes) {
+                        *f = b.map(crate::pixels::transfer::unorm8_texel);
+                    }
+                } else {
+                    image.color_row(row, &mut floats);
+                }
+                transfer.rgba(&mut floats);
+            }
+            for (d, f) in dst.iter_mut().zip(&floats) {
+                *d = f.map(crate::fragment::to_unorm8);
             }
         }
         Ok(Some(out))
@@ -564,7 +588,7 @@ impl Context {
         }
         sized?;
         let full = ClientImage { height, ..*image };
-        let rgba = full.rgba8()?;
+        let rgba = full.rgba8(&self.state.pixel_transfer)?;
         let (w, h) = (image.width as usize, height as usize);
         let b = border as usize;
         let (iw, ih) = (w - 2 * b, h - 2 * b);
@@ -674,21 +698,22 @@ impl Context {
         let rect = (xoffset, yoffset, image.width, height);
         self.check_sub_rect(dims, level, rect)?;
         let full = ClientImage { height, ..*image };
-        let rgba = full.rgba8()?;
+        let rgba = full.rgba8(&self.state.pixel_transfer)?;
         self.write_sub_image(dims, level, rect, rgba)
     }
 
-    /// The framebuffer rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
-    /// outside the framebuffer read as 0. PIXEL TRANSFER HOOK: glCopyTexImage's colours
-    /// go through pixel transfer too (GL 1.5 §3.8.2); it would apply to `out` here.
+    /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
+    /// outside the framebuffer read as 0. (glCopyTexImage's colours should go through
+    /// pixel transfer too, GL 1.5 §3.8.2; not done yet.)
     fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<[u8; 4]> {
         let fb = &self.framebuffer;
+        let source = fb.color_buffer(self.read_color_buffer());
         let mut out = vec![[0u8; 4]; w * h];
         for j in 0..h {
             for i in 0..w {
                 let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
                 if fx >= 0 && fy >= 0 && (fx as usize) < fb.width && (fy as usize) < fb.height {
-                    out[j * w + i] = fb.color[fy as usize * fb.width + fx as usize];
+                    out[j * w + i] = source[fy as usize * fb.width + fx as usize];
                 }
             }
         }
