@@ -1,5 +1,5 @@
-//! Big triangles are rasterized by rows and big batches transformed and lit in chunks on
-//! several threads; the image must be bit-identical for every thread count (smooth
+//! Big triangles are rasterized by rows, big batches transformed and lit in chunks and
+//! their triangles drawn into bands of rows on several threads; the image must be bit-identical for every thread count (smooth
 //! colour, depth, stencil, Phong, lighting), and for the baseline and AVX2 copies of the
 //! vectorized loops (`softgl::simd`).
 
@@ -65,6 +65,41 @@ fn render(threads: usize) -> Vec<u8> {
         glVertex3f(x, y + (t * 40.0).sin() * 0.1, -1.6 - t);
     }
     glEnd();
+    // Many small lit triangles in one batch, drawn by all threads at once, each into its
+    // bands of rows: some cross the window edges and the near plane (clipped), lit
+    // two-sided by a local viewer with a spotlight, the material changing inside the
+    // batch (lit 8 vertices at a time where they share it, one at a time elsewhere).
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT1);
+    glEnable(GL_NORMALIZE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+    // SAFETY: 4 and 3 floats.
+    unsafe {
+        glLightfv(GL_LIGHT1, GL_POSITION, [1.0f32, 1.0, 1.0, 1.0].as_ptr());
+        glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, [-0.2f32, -0.2, -1.0].as_ptr());
+    }
+    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 40.0);
+    glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 6.0);
+    let mut seed = 7u32;
+    let mut next = move || {
+        seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+        (seed >> 8) as f32 / 16_777_216.0
+    };
+    glBegin(GL_TRIANGLES);
+    for i in 0..3000 {
+        if i % 700 == 0 {
+            glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 5.0 + i as f32 / 50.0);
+        }
+        let (x, y, z) = (next() * 9.0 - 4.5, next() * 7.0 - 3.5, -0.5 - next() * 6.0);
+        glNormal3f(next() - 0.5, next() - 0.5, 1.0);
+        glVertex3f(x, y, z);
+        glVertex3f(x + 0.3 * next(), y + 0.05, z - 0.2);
+        glVertex3f(x + 0.05, y + 0.3 * next(), z + 0.1);
+    }
+    glEnd();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
+    glDisable(GL_LIGHT1);
     // Without stencil, lighting and Phong: the vectorized block path, smooth and flat,
     // depth-tested against what is there.
     glDisable(GL_STENCIL_TEST);

@@ -9,12 +9,12 @@ pub mod feedback;
 use crate::enums::*;
 use crate::fragment::fog::Fog;
 use crate::fragment::FragmentOps;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Framebuffer, Target};
 use crate::raster::line::rasterize_line_shaded;
 use crate::raster::line::Shading;
 use crate::raster::point::rasterize_point_shaded;
-use crate::raster::triangle::{fixed_area, Extras, Shader, TriangleSetup, VARYINGS};
-use crate::raster::{ClipRect, Fragment, RasterVertex};
+use crate::raster::triangle::{snapped_area, Extras, Shader, TriangleSetup, VARYINGS};
+use crate::raster::{snap, ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
 use crate::vertex::lighting::LitColor;
 use clip::{clip_line, clip_polygon, ClipVertex};
@@ -156,34 +156,63 @@ impl DrawState {
 }
 
 /// One draw's vertices with what is computed once per vertex: outcodes, and window
-/// positions (x, y, z, 1/w) of the vertices inside the view volume.
+/// positions (x, y, z, 1/w) and their snapped fixed-point x, y for the vertices inside
+/// the view volume.
 struct Batch<'a> {
     vertices: &'a [ClipVertex],
     outcodes: Vec<u16>,
     window: Vec<[f32; 4]>,
+    snapped: Vec<(i64, i64)>,
 }
 
 impl<'a> Batch<'a> {
-    fn new(vertices: &'a [ClipVertex], viewport: &ViewportTransform) -> Self {
-        let outcodes: Vec<u16> = vertices.iter().map(ClipVertex::outcode).collect();
-        let window = vertices
-            .iter()
-            .zip(&outcodes)
-            .map(|(v, &code)| {
-                if code == 0 {
-                    viewport.window(v)
-                } else {
-                    [0.0; 4]
-                }
-            })
-            .collect();
-        Batch {
+    /// Computes the per-vertex values, in chunks on `threads` threads for batches of at
+    /// least [`PARALLEL_WINDOW`] vertices (each vertex's values depend on it alone).
+    fn new(vertices: &'a [ClipVertex], viewport: &ViewportTransform, threads: usize) -> Self {
+        let n = vertices.len();
+        let mut batch = Batch {
             vertices,
-            outcodes,
-            window,
+            outcodes: vec![0; n],
+            window: vec![[0.0; 4]; n],
+            snapped: vec![(0, 0); n],
+        };
+        let fill = |vertices: &[ClipVertex],
+                    outcodes: &mut [u16],
+                    window: &mut [[f32; 4]],
+                    snapped: &mut [(i64, i64)]| {
+            for (((v, code), w), s) in vertices.iter().zip(outcodes).zip(window).zip(snapped) {
+                *code = v.outcode();
+                if *code == 0 {
+                    *w = viewport.window(v);
+                }
+                *s = (snap(w[0]), snap(w[1]));
+            }
+        };
+        let (outcodes, window, snapped) =
+            (&mut batch.outcodes, &mut batch.window, &mut batch.snapped);
+        if threads <= 1 || n < PARALLEL_WINDOW {
+            fill(vertices, outcodes, window, snapped);
+            return batch;
         }
+        let chunk = n.div_ceil(threads);
+        std::thread::scope(|scope| {
+            let parts = vertices
+                .chunks(chunk)
+                .zip(outcodes.chunks_mut(chunk))
+                .zip(window.chunks_mut(chunk))
+                .zip(snapped.chunks_mut(chunk));
+            for (((v, c), w), s) in parts {
+                let fill = &fill;
+                scope.spawn(move || fill(v, c, w, s));
+            }
+        });
+        batch
     }
 }
+
+/// Batches with at least this many vertices compute their window positions on several
+/// threads (about 100 instructions a vertex: fewer do not pay for starting threads).
+const PARALLEL_WINDOW: usize = 16 * 1024;
 
 /// Reusable buffers for one draw.
 #[derive(Default)]
@@ -234,7 +263,15 @@ pub fn draw(
         }
         Mode::Lines | Mode::LineStrip | Mode::LineLoop => for_each_segment(mode, n, segment),
         _ => {
-            let batch = Batch::new(vertices, &state.viewport);
+            let batch = Batch::new(vertices, &state.viewport, state.threads);
+            if state.threads > 1
+                && n >= PARALLEL_BATCH
+                && state.polygon_mode == [PolygonMode::Fill; 2]
+            {
+                draw_triangles_in_bands(mode, &batch, state, lighting, fb);
+                return;
+            }
+            let mut sink = Sink::Whole(fb);
             let triangle = |v: [usize; 3], provoking: usize, edges: Edges, _first: bool| {
                 draw_triangle(
                     &batch,
@@ -244,12 +281,119 @@ pub fn draw(
                     state,
                     lighting,
                     &mut scratch,
-                    fb,
+                    &mut sink,
                 )
             };
             for_each_triangle(mode, n, state.pipeline_quads, triangle);
         }
     }
+}
+
+/// Filled-triangle batches with at least this many vertices are drawn by all the
+/// rasterizer threads at once, each into its own bands of rows (see
+/// [`draw_triangles_in_bands`]); smaller ones are not worth starting threads for.
+const PARALLEL_BATCH: usize = 1024;
+
+/// Where triangles are rasterized: the whole framebuffer (a big triangle is then split
+/// across threads by [`rasterize_triangle`]), or one thread's share of the bands.
+enum Sink<'f, 'b> {
+    Whole(&'f mut Framebuffer),
+    Bands(&'f mut ThreadBands<'b>),
+}
+
+/// One thread's bands: the framebuffer is cut into bands of `rows` rows (band i starts
+/// at row i·rows); this thread owns those that are Some.
+struct ThreadBands<'a> {
+    rows: i64,
+    bands: Vec<Option<Target<'a>>>,
+}
+
+impl ThreadBands<'_> {
+    /// The band indices that rows of fixed-point y in [min_y, max_y] (snapped, see
+    /// [`crate::raster::snap`]) may touch.
+    #[inline]
+    fn band_range(&self, min_y: i64, max_y: i64) -> std::ops::Range<usize> {
+        let one = crate::raster::FIXED_ONE as i64;
+        let last = self.bands.len() as i64 - 1;
+        let first = (min_y.div_euclid(one) / self.rows).clamp(0, last + 1);
+        let end = (max_y.div_euclid(one) / self.rows + 1).clamp(first, last + 1);
+        first as usize..end as usize
+    }
+
+    /// Whether this thread owns a band the rows [min_y, max_y] touch.
+    #[inline]
+    fn covers(&self, min_y: i64, max_y: i64) -> bool {
+        self.bands[self.band_range(min_y, max_y)]
+            .iter()
+            .any(Option::is_some)
+    }
+}
+
+impl Sink<'_, '_> {
+    /// Whether a triangle with snapped vertices `p` may draw anything here.
+    #[inline]
+    fn covers(&self, p: &[(i64, i64); 3]) -> bool {
+        match self {
+            Sink::Whole(_) => true,
+            Sink::Bands(bands) => {
+                let min_y = p[0].1.min(p[1].1).min(p[2].1);
+                let max_y = p[0].1.max(p[1].1).max(p[2].1);
+                bands.covers(min_y, max_y)
+            }
+        }
+    }
+}
+
+/// Draws a batch of filled triangles on `state.threads` threads at once. The framebuffer
+/// is cut into thin bands of rows dealt round-robin to the threads (so each gets rows from
+/// all over the screen); every thread walks all the triangles in order and rasterizes
+/// only the rows of its own bands. Each pixel is then written by one thread, by the same
+/// triangles in the same order as on one thread, so the image is the same for any count.
+fn draw_triangles_in_bands(
+    mode: Mode,
+    batch: &Batch,
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    fb: &mut Framebuffer,
+) {
+    let threads = state.threads;
+    let bands = fb.bands(threads * 8);
+    let rows = bands.first().map_or(1, |b| b.rows.max(1)) as i64;
+    let count = bands.len();
+    let mut per_thread: Vec<ThreadBands> = (0..threads)
+        .map(|_| ThreadBands {
+            rows,
+            bands: (0..count).map(|_| None).collect(),
+        })
+        .collect();
+    for (i, band) in bands.into_iter().enumerate() {
+        per_thread[i % threads].bands[i] = Some(band);
+    }
+    let n = batch.vertices.len();
+    let work = |bands: &mut ThreadBands| {
+        let mut scratch = Scratch::default();
+        let mut sink = Sink::Bands(bands);
+        let triangle = |v: [usize; 3], provoking: usize, edges: Edges, _first: bool| {
+            draw_triangle(
+                batch,
+                v,
+                provoking,
+                edges,
+                state,
+                lighting,
+                &mut scratch,
+                &mut sink,
+            )
+        };
+        for_each_triangle(mode, n, state.pipeline_quads, triangle);
+    };
+    std::thread::scope(|scope| {
+        let (first, rest) = per_thread.split_first_mut().expect("at least one thread");
+        for bands in rest {
+            scope.spawn(|| work(bands));
+        }
+        work(first);
+    });
 }
 
 /// The segments of `n` vertices in a line mode: (start, end, provoking vertex, whether
@@ -406,9 +550,20 @@ fn rasterize_triangle(
     setup: &TriangleSetup,
     state: &DrawState,
     shader: Option<Shader>,
-    fb: &mut Framebuffer,
+    sink: &mut Sink,
 ) {
     let clip = &state.triangle_rect;
+    let fb = match sink {
+        Sink::Whole(fb) => fb,
+        Sink::Bands(bands) => {
+            let (min_y, max_y) = setup.y_range();
+            let range = bands.band_range(min_y, max_y);
+            for band in bands.bands[range].iter_mut().flatten() {
+                setup.rasterize(clip, shader, &state.ops, band);
+            }
+            return;
+        }
+    };
     if state.threads <= 1 || setup.area_estimate(clip) < PARALLEL_AREA {
         setup.rasterize(clip, shader, &state.ops, &mut fb.target());
         return;
@@ -483,62 +638,79 @@ fn draw_triangle(
     state: &DrawState,
     lighting: Option<FragmentLighting>,
     scratch: &mut Scratch,
-    fb: &mut Framebuffer,
+    sink: &mut Sink,
 ) {
     if state.cull == Some(CullFace::FrontAndBack) {
         return;
     }
-    let codes = v.map(|i| batch.outcodes[i]);
+    let [a, b, c] = v;
+    let codes = [batch.outcodes[a], batch.outcodes[b], batch.outcodes[c]];
     if codes[0] & codes[1] & codes[2] != 0 {
         return;
     }
+    let inside = codes[0] | codes[1] | codes[2] == 0;
+    let snapped = [batch.snapped[a], batch.snapped[b], batch.snapped[c]];
+    // Another thread's rows: skipped before anything else is read.
+    if inside && !sink.covers(&snapped) {
+        return;
+    }
     let provoking = &batch.vertices[provoking];
-    if state.polygon_mode != [PolygonMode::Fill; 2] {
-        let corners = v.map(|i| &batch.vertices[i]);
-        if draw_unfilled(corners, provoking, edges, state, fb) {
+    let corners = [&batch.vertices[a], &batch.vertices[b], &batch.vertices[c]];
+    // (Batches with unfilled faces are drawn on one thread, into the whole framebuffer.)
+    if let Sink::Whole(fb) = sink {
+        if state.polygon_mode != [PolygonMode::Fill; 2]
+            && draw_unfilled(corners, provoking, edges, state, fb)
+        {
             return;
         }
     }
     let flat = state.flat.then_some(provoking);
-    if codes[0] | codes[1] | codes[2] == 0 {
-        let polygon = v.map(|i| &batch.vertices[i]);
-        let window = v.map(|i| batch.window[i]);
-        rasterize_fan(&polygon, &window, flat, provoking, state, lighting, fb);
+    if inside {
+        let window = [batch.window[a], batch.window[b], batch.window[c]];
+        rasterize_fan(
+            &corners, &window, &snapped, flat, provoking, state, lighting, sink,
+        );
         return;
     }
     scratch.polygon.clear();
     scratch
         .polygon
-        .extend(v.map(|i| shaded(&batch.vertices[i], provoking, state.flat)));
+        .extend(corners.map(|v| shaded(v, provoking, state.flat)));
     clip_polygon(&scratch.polygon, &mut scratch.clipped, &mut scratch.work);
     scratch.clipped.retain(|v| v.pos[3] > 0.0);
     let polygon: Vec<&ClipVertex> = scratch.clipped.iter().collect();
     let window: Vec<[f32; 4]> = polygon.iter().map(|v| state.viewport.window(v)).collect();
-    rasterize_fan(&polygon, &window, None, provoking, state, lighting, fb);
+    let snapped: Vec<(i64, i64)> = window.iter().map(|w| (snap(w[0]), snap(w[1]))).collect();
+    rasterize_fan(
+        &polygon, &window, &snapped, None, provoking, state, lighting, sink,
+    );
 }
 
 /// Rasterizes the fan (0, i, i+1) of a convex polygon: facing and culling per triangle
 /// from its snapped area, colours of the face it shows (those of `flat` for flat shading).
+/// `snapped` holds the snapped fixed-point x, y of each `window` position.
+///
+/// Plain arrays rather than `array::map`: callgrind showed those closures left uninlined
+/// here, several calls per triangle on the tiny-triangle bench.
+#[allow(clippy::too_many_arguments)]
 fn rasterize_fan(
     polygon: &[&ClipVertex],
     window: &[[f32; 4]],
+    snapped: &[(i64, i64)],
     flat: Option<&ClipVertex>,
     provoking: &ClipVertex,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
-    fb: &mut Framebuffer,
+    sink: &mut Sink,
 ) {
     let lighting = lighting.filter(|_| state.phong);
     for i in 1..polygon.len().saturating_sub(1) {
-        let fan = [0, i, i + 1];
-        let raster = |face: usize| {
-            fan.map(|k| RasterVertex {
-                pos: window[k],
-                color: flat.unwrap_or(polygon[k]).colors[face],
-            })
-        };
-        let front_vertices = raster(0);
-        let area = fixed_area([&front_vertices[0], &front_vertices[1], &front_vertices[2]]);
+        let (j, k) = (i, i + 1);
+        let p = [snapped[0], snapped[j], snapped[k]];
+        if !sink.covers(&p) {
+            continue;
+        }
+        let area = snapped_area(&p);
         if area == 0 {
             continue;
         }
@@ -552,24 +724,47 @@ fn rasterize_fan(
             continue;
         }
         let face = usize::from(state.two_sided && !front);
-        let vertices = if face == 0 {
-            front_vertices
-        } else {
-            raster(face)
+        let corners = [
+            flat.unwrap_or(polygon[0]),
+            flat.unwrap_or(polygon[j]),
+            flat.unwrap_or(polygon[k]),
+        ];
+        let raster = |n: usize, w: usize| RasterVertex {
+            pos: window[w],
+            color: corners[n].colors[face],
         };
+        let vertices = [raster(0, 0), raster(1, j), raster(2, k)];
         // A Phong shader adds the specular itself.
-        let secondary = (state.separate_specular && lighting.is_none())
-            .then(|| fan.map(|k| flat.unwrap_or(polygon[k]).secondary[face]));
-        let extras = Extras {
+        let secondary = (state.separate_specular && lighting.is_none()).then(|| {
+            [
+                corners[0].secondary[face],
+                corners[1].secondary[face],
+                corners[2].secondary[face],
+            ]
+        });
+        let mut extras = Extras {
             flat: flat.is_some() || state.flat,
             secondary,
-            varyings: lighting.map(|_| fan.map(|k| polygon[k].varyings)),
-            fog: state.fog.map(|fog| (fan.map(|k| polygon[k].fog), fog)),
-            stipple: state.polygon_stipple,
+            varyings: lighting.map(|_| {
+                [
+                    polygon[0].varyings,
+                    polygon[j].varyings,
+                    polygon[k].varyings,
+                ]
+            }),
+            fog: state
+                .fog
+                .map(|fog| ([polygon[0].fog, polygon[j].fog, polygon[k].fog], fog)),
+            // Copied only when set (as a struct field it cost a 132-byte memcpy each).
+            stipple: None,
         };
-        let Some(mut setup) =
-            TriangleSetup::new([&vertices[0], &vertices[1], &vertices[2]], &extras)
-        else {
+        if let Some(stipple) = &state.polygon_stipple {
+            extras.stipple = Some(*stipple);
+        }
+        // Used in place: moved out of the Option, the setup cost a 552-byte memcpy.
+        let mut setup =
+            TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras);
+        let Some(setup) = setup.as_mut() else {
             continue;
         };
         if let Some((factor, units)) = state.polygon_offset {
@@ -578,6 +773,6 @@ fn rasterize_fan(
         let material = provoking.material;
         let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));
         let shader = shader.as_ref().map(|s| s as Shader);
-        rasterize_triangle(&setup, state, shader, fb);
+        rasterize_triangle(setup, state, shader, sink);
     }
 }

@@ -52,7 +52,22 @@ impl Edge {
 /// (positive: counter-clockwise). Zero means degenerate: nothing is drawn. This decides
 /// both facing and coverage, so the two always agree.
 pub fn fixed_area(v: [&RasterVertex; 3]) -> i64 {
-    let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].pos[0]), snap(v[i].pos[1])));
+    snapped_area(&snap_positions([&v[0].pos, &v[1].pos, &v[2].pos]))
+}
+
+/// The snapped fixed-point (x, y) of three window positions (see [`snap`]).
+#[inline]
+pub fn snap_positions(pos: [&[f32; 4]; 3]) -> [(i64, i64); 3] {
+    let mut p = [(0, 0); 3];
+    for i in 0..3 {
+        p[i] = (snap(pos[i][0]), snap(pos[i][1]));
+    }
+    p
+}
+
+/// [`fixed_area`] of already snapped positions.
+#[inline]
+pub fn snapped_area(p: &[(i64, i64); 3]) -> i64 {
     (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
 }
 
@@ -164,6 +179,16 @@ fn unorm8_bits(c: f32) -> u32 {
     (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF
 }
 
+/// Triangles whose bounding box is at most this many pixels wide find their row spans
+/// by testing each pixel centre (see `spans`). (16 counted a few more instructions and
+/// ran no faster on the spheres bench.)
+const NARROW_SPAN: i64 = 8;
+
+/// A row's last pixels go through one masked block when there are at least this many;
+/// one alone is cheaper on the per-pixel path (callgrind, spheres bench, 2 frames: 0.726 G
+/// instructions with 1, 0.701 G with 2, 0.710 G with 3).
+const TAIL_BLOCK: i64 = 2;
+
 /// How many extra values [`TriangleSetup`] can interpolate for a fragment shader.
 pub const VARYINGS: usize = 6;
 
@@ -174,18 +199,31 @@ impl TriangleSetup {
     /// Sets up the triangle, or None when it is degenerate (zero area after snapping) or a
     /// coordinate is not finite.
     pub fn new(v: [&RasterVertex; 3], extras: &Extras) -> Option<Self> {
-        let Extras {
-            flat,
-            secondary,
-            varyings,
-            fog,
-            stipple,
-        } = *extras;
-        if v.iter().any(|v| v.pos.iter().any(|c| !c.is_finite())) {
-            return None;
+        let p = snap_positions([&v[0].pos, &v[1].pos, &v[2].pos]);
+        Self::new_snapped(v, &p, extras)
+    }
+
+    /// [`Self::new`] with the vertices' snapped positions `p` (from [`snap_positions`])
+    /// already computed.
+    ///
+    /// Plain loops rather than `array::map` / `array::from_fn`: callgrind showed their
+    /// closures left uninlined here (tiny bench: a call per plane and per coordinate).
+    #[inline(always)]
+    pub fn new_snapped(
+        v: [&RasterVertex; 3],
+        p: &[(i64, i64); 3],
+        extras: &Extras,
+    ) -> Option<Self> {
+        for v in &v {
+            if !(v.pos[0].is_finite()
+                & v.pos[1].is_finite()
+                & v.pos[2].is_finite()
+                & v.pos[3].is_finite())
+            {
+                return None;
+            }
         }
-        let p: [(i64, i64); 3] = [0, 1, 2].map(|i| (snap(v[i].pos[0]), snap(v[i].pos[1])));
-        let area = fixed_area(v);
+        let area = snapped_area(p);
         if area == 0 {
             return None;
         }
@@ -207,39 +245,46 @@ impl TriangleSetup {
             return None;
         }
         let inv_det = 1.0 / det;
-        let plane = |a: [f32; 3]| {
-            let (da1, da2) = (a[1] - a[0], a[2] - a[0]);
+        let plane = |a0: f32, a1: f32, a2: f32| {
+            let (da1, da2) = (a1 - a0, a2 - a0);
             Plane {
-                a0: a[0],
+                a0,
                 dadx: (da1 * dy2 - da2 * dy1) * inv_det,
                 dady: (da2 * dx1 - da1 * dx2) * inv_det,
             }
         };
         let inv_w = [v[0].pos[3], v[1].pos[3], v[2].pos[3]];
-        let color = [0, 1, 2, 3].map(|c| {
-            plane([
-                v[0].color[c] * inv_w[0],
-                v[1].color[c] * inv_w[1],
-                v[2].color[c] * inv_w[2],
-            ])
+        // An attribute given per vertex, times 1/w: its perspective-correct plane.
+        let plane_w = |a: [f32; 3]| plane(a[0] * inv_w[0], a[1] * inv_w[1], a[2] * inv_w[2]);
+        let zero = Plane {
+            a0: 0.0,
+            dadx: 0.0,
+            dady: 0.0,
+        };
+        let mut color = [zero; 4];
+        for (c, out) in color.iter_mut().enumerate() {
+            *out = plane_w([v[0].color[c], v[1].color[c], v[2].color[c]]);
+        }
+        let flat_color = extras.flat.then_some(v[0].color);
+        let secondary = extras.secondary.as_ref().map(|s| {
+            let mut planes = [zero; 3];
+            for (c, out) in planes.iter_mut().enumerate() {
+                *out = plane_w([s[0][c], s[1][c], s[2][c]]);
+            }
+            planes
         });
-        let flat_color = flat.then_some(v[0].color);
-        let secondary = secondary.map(|s| {
-            [0, 1, 2].map(|c| plane([s[0][c] * inv_w[0], s[1][c] * inv_w[1], s[2][c] * inv_w[2]]))
+        let varyings = extras.varyings.as_ref().map(|s| {
+            let mut planes = [zero; VARYINGS];
+            for (c, out) in planes.iter_mut().enumerate() {
+                *out = plane_w([s[0][c], s[1][c], s[2][c]]);
+            }
+            planes
         });
-        let varyings = varyings.map(|s| {
-            std::array::from_fn(|c| {
-                plane([s[0][c] * inv_w[0], s[1][c] * inv_w[1], s[2][c] * inv_w[2]])
-            })
-        });
-        let fog = fog.map(|(c, state)| {
-            (
-                plane([c[0] * inv_w[0], c[1] * inv_w[1], c[2] * inv_w[2]]),
-                state,
-            )
-        });
-        Some(TriangleSetup {
-            stipple,
+        let fog = extras.fog.map(|(c, state)| (plane_w(c), state));
+        // Built in the Option it is returned in, and the stipple copied only when set:
+        // moving the setup or its 132-byte stipple field cost a memcpy per triangle.
+        let mut setup = Some(TriangleSetup {
+            stipple: None,
             fog,
             flat_color,
             secondary,
@@ -248,10 +293,14 @@ impl TriangleSetup {
             min,
             max,
             origin: (x0, y0),
-            z: plane([v[0].pos[2], v[1].pos[2], v[2].pos[2]]),
-            inv_w: plane(inv_w),
+            z: plane(v[0].pos[2], v[1].pos[2], v[2].pos[2]),
+            inv_w: plane(inv_w[0], inv_w[1], inv_w[2]),
             color,
-        })
+        });
+        if let (Some(setup), Some(stipple)) = (&mut setup, &extras.stipple) {
+            setup.stipple = Some(*stipple);
+        }
+        setup
     }
 
     /// glPolygonOffset: moves the depth plane by factor·max(|dz/dx|, |dz/dy|) plus
@@ -281,9 +330,38 @@ impl TriangleSetup {
         let y_start = y_start.max(clip.y0 as i64);
         let x_end = (self.max.0.div_euclid(one) + 1).min(clip.x1 as i64);
         let y_end = (self.max.1.div_euclid(one) + 1).min(clip.y1 as i64);
+        // Narrow triangles test each pixel centre of their rows with the edge functions
+        // stepped along x: the same inequalities without the three 64-bit divisions a
+        // row costs otherwise (perf showed them as most of a small triangle's time).
+        let narrow = x_end - x_start <= NARROW_SPAN;
         for py in y_start..y_end {
             let fy = py * one;
             let (mut lo, mut hi) = (x_start, x_end);
+            if narrow {
+                let mut value = [0i64; 3];
+                let mut step = [0i64; 3];
+                for (i, e) in self.edges.iter().enumerate() {
+                    step[i] = -e.dy * one;
+                    value[i] = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias + step[i] * x_start;
+                }
+                // Covered pixels of a row are contiguous (the triangle is convex).
+                lo = x_end;
+                for px in x_start..x_end {
+                    if (value[0] > 0) & (value[1] > 0) & (value[2] > 0) {
+                        lo = lo.min(px);
+                        hi = px + 1;
+                    } else if lo < x_end {
+                        break;
+                    }
+                    for i in 0..3 {
+                        value[i] += step[i];
+                    }
+                }
+                if lo < hi {
+                    span(py, lo, hi);
+                }
+                continue;
+            }
             for e in &self.edges {
                 // E(px) = c + k·px must be > 0.
                 let c = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
@@ -431,22 +509,47 @@ impl TriangleSetup {
         ops: &FragmentOps,
         fb: &mut Target,
     ) -> i64 {
-        while px + LANES as i64 <= hi {
-            self.block(px, cy, row, ops, fb);
-            px += LANES as i64;
+        let lanes = LANES as i64;
+        while px + lanes <= hi {
+            self.block(px, [!0; LANES], cy, row, ops, fb);
+            px += lanes;
+        }
+        // The last pixels of the row (most of a small triangle's rows) as one block whose
+        // lanes outside px..hi are masked off; at the right edge of the framebuffer the
+        // block moves left to stay inside the row.
+        let width = fb.width as i64;
+        if hi - px >= TAIL_BLOCK && width >= lanes {
+            let start = px.min(width - lanes);
+            let mut covered = [0u32; LANES];
+            for (l, c) in covered.iter_mut().enumerate() {
+                let x = start + l as i64;
+                *c = if x >= px && x < hi { !0 } else { 0 };
+            }
+            self.block(start, covered, cy, row, ops, fb);
+            px = hi;
         }
         px
     }
 
+    /// The pixels `px..px + LANES` of one row; lanes whose `covered` mask is 0 are left
+    /// as they are (depth, stencil and colour).
     #[inline(always)]
-    fn block(&self, px: i64, cy: f32, row: usize, ops: &FragmentOps, fb: &mut Target) {
+    fn block(
+        &self,
+        px: i64,
+        covered: [u32; LANES],
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
         let cx0 = px as f32 + 0.5 - self.origin.0;
         let mut cx = [0.0f32; LANES];
         for (l, x) in cx.iter_mut().enumerate() {
             *x = cx0 + l as f32;
         }
         let start = row + px as usize;
-        let mut pass = [!0u32; LANES];
+        let mut pass = covered;
         if let (Some(func), Some((values, bits))) = (ops.depth_test, fb.depth.as_mut()) {
             let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
                 .try_into()
@@ -464,7 +567,10 @@ impl TriangleSetup {
                     q[l] = unorm_below_2_24(saturate(z[l]) * max);
                 }
             }
-            pass = compare_lanes(func, &q, stored);
+            let compared = compare_lanes(func, &q, stored);
+            for l in 0..LANES {
+                pass[l] &= compared[l];
+            }
             if ops.depth_write {
                 for l in 0..LANES {
                     stored[l] = (q[l] & pass[l]) | (stored[l] & !pass[l]);
@@ -508,6 +614,11 @@ impl TriangleSetup {
             let write = !keep & pass[l];
             pixels[l] = ((new & write) | (old & !write)).to_le_bytes();
         }
+    }
+
+    /// The lowest and highest snapped fixed-point y of the triangle's vertices.
+    pub fn y_range(&self) -> (i64, i64) {
+        (self.min.1, self.max.1)
     }
 
     /// The number of pixels of the triangle's bounding box inside `clip` (a cost
@@ -607,8 +718,17 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             ((seed >> 33) as f32 / (1u64 << 31) as f32) * 40.0 - 5.0
         };
-        for _ in 0..500 {
-            let v = [0, 1, 2].map(|_| vertex(next(), next()));
+        // Big triangles (spans solved by division) and, from 500 on, small ones (spans
+        // found pixel by pixel, NARROW_SPAN), some of them cut by the clip rectangle.
+        for i in 0..1500 {
+            let mut v = [0, 1, 2].map(|_| vertex(next(), next()));
+            if i >= 500 {
+                let (x, y) = (next(), next());
+                for v in &mut v {
+                    v.pos[0] = x + (v.pos[0] + 5.0) * 0.15;
+                    v.pos[1] = y + (v.pos[1] + 5.0) * 0.15;
+                }
+            }
             let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]], &Extras::default()) else {
                 continue;
             };

@@ -13,7 +13,7 @@ use crate::raster::triangle::VARYINGS;
 use crate::state::{bad_enum, invalid_operation, Context, GlResult};
 use crate::types::GLenum;
 use glam::{Mat3, Vec3, Vec4};
-use lighting::{LightSetup, Material};
+use lighting::{LightSetup, LitColor, Material, LANES};
 
 /// One vertex as glVertex captured it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,29 +60,32 @@ const BATCH_CHUNK: usize = 48 * 1024;
 /// Batches with more vertices than this transform and light on several threads.
 const PARALLEL_VERTICES: usize = 16 * 1024;
 
-/// `out` = `vertices` mapped by `f`, in order; big batches are cut into one chunk per
-/// thread. Each vertex's result depends on that vertex only, so the output is the same
-/// for any thread count.
+/// `out` = `vertices` mapped by `f`, in order: `f(vs, os)` fills every field of each
+/// `os[i]` from `vs[i]` (built in place: returned by value, the 176-byte vertex cost a
+/// memcpy each), for slices of the batch. Big batches are cut into one chunk per
+/// thread, each a multiple of [`lighting::LANES`] vertices. Each vertex's result depends
+/// on that vertex only, so the output is the same for any thread count.
 fn map_in_parallel(
     vertices: &[Vertex],
     threads: usize,
-    f: impl Fn(&Vertex) -> ClipVertex + Sync,
+    f: impl Fn(&[Vertex], &mut [ClipVertex]) + Sync,
     out: &mut Vec<ClipVertex>,
 ) {
+    // The buffer is reused from batch to batch: this only allocates past the longest
+    // batch so far, and `f` overwrites every field of every vertex.
+    out.resize(vertices.len(), ClipVertex::unlit([0.0; 4], [0.0; 4]));
     if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
-        out.extend(vertices.iter().map(f));
+        f(vertices, out);
         return;
     }
-    let chunk = vertices.len().div_ceil(threads);
-    out.resize(vertices.len(), ClipVertex::unlit([0.0; 4], [0.0; 4]));
+    let chunk = vertices
+        .len()
+        .div_ceil(threads)
+        .next_multiple_of(lighting::LANES);
     std::thread::scope(|scope| {
         for (input, output) in vertices.chunks(chunk).zip(out.chunks_mut(chunk)) {
             let f = &f;
-            scope.spawn(move || {
-                for (v, o) in input.iter().zip(output) {
-                    *o = f(v);
-                }
-            });
+            scope.spawn(move || f(input, output));
         }
     });
 }
@@ -163,7 +166,6 @@ impl Context {
         let modelview = *s.modelview.top();
         let mvp = *s.projection.top() * modelview;
         let immediate = &mut self.immediate;
-        immediate.clip.clear();
         // Enabled user clip planes (eye space); distances are plane · eye position.
         let planes: Vec<(usize, Vec4)> = (0..USER_PLANES)
             .filter(|&i| s.caps.on(GL_CLIP_PLANE0 + i as GLenum))
@@ -179,16 +181,18 @@ impl Context {
         let needs_eye = !planes.is_empty() || s.caps.on(GL_FOG);
         let threads = self.threads;
         if !s.caps.on(GL_LIGHTING) {
-            let to_clip = |v: &Vertex| {
-                let color = v.color.map(|c| c.clamp(0.0, 1.0));
-                let object = Vec4::from_array(v.position);
-                let eye = (needs_eye).then(|| modelview * object);
-                let user = eye.map_or([1.0; USER_PLANES], user);
-                ClipVertex {
-                    edge: v.edge_flag,
-                    user,
-                    fog: eye.map_or(0.0, |e| e.z.abs()),
-                    ..ClipVertex::unlit((mvp * object).to_array(), color)
+            let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| {
+                for (v, out) in vs.iter().zip(outs) {
+                    let color = v.color.map(|c| c.clamp(0.0, 1.0));
+                    let object = Vec4::from_array(v.position);
+                    let eye = (needs_eye).then(|| modelview * object);
+                    let user = eye.map_or([1.0; USER_PLANES], user);
+                    *out = ClipVertex {
+                        edge: v.edge_flag,
+                        user,
+                        fog: eye.map_or(0.0, |e| e.z.abs()),
+                        ..ClipVertex::unlit((mvp * object).to_array(), color)
+                    };
                 }
             };
             map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);
@@ -203,32 +207,72 @@ impl Context {
         let (normalize, rescaling) = (s.caps.on(GL_NORMALIZE), s.caps.on(GL_RESCALE_NORMAL));
         let two_side = s.light_model.two_side;
         let materials = &immediate.materials;
-        let to_clip = |v: &Vertex| {
-            let object = Vec4::from_array(v.position);
-            let eye4 = modelview * object;
-            let eye = eye4.truncate();
-            let mut normal = normal_matrix * Vec3::from_array(v.normal);
-            if normalize {
-                normal = normal.normalize_or_zero();
-            } else if rescaling {
-                normal *= rescale;
-            }
-            let materials = &materials[v.material as usize];
-            let front = setup.shade(eye, normal, &materials[0]);
-            let back = if two_side {
-                setup.shade(eye, -normal, &materials[1])
-            } else {
-                front
-            };
-            ClipVertex {
-                pos: (mvp * object).to_array(),
-                colors: [front.primary, back.primary],
-                secondary: [front.secondary, back.secondary],
-                varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
-                material: v.material,
-                edge: v.edge_flag,
-                user: user(eye4),
-                fog: eye4.z.abs(),
+        // Positions and normals one vertex at a time; lighting LANES vertices at a time
+        // when they share their material (bit for bit what one at a time gives).
+        let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| {
+            for (vs, outs) in vs.chunks(LANES).zip(outs.chunks_mut(LANES)) {
+                let mut eye_lanes = [[0.0; LANES]; 3];
+                let mut normal_lanes = [[0.0; LANES]; 3];
+                for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
+                    let object = Vec4::from_array(v.position);
+                    let eye4 = modelview * object;
+                    let eye = eye4.truncate();
+                    let mut normal = normal_matrix * Vec3::from_array(v.normal);
+                    if normalize {
+                        normal = normal.normalize_or_zero();
+                    } else if rescaling {
+                        normal *= rescale;
+                    }
+                    (eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]) = (eye.x, eye.y, eye.z);
+                    (normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]) =
+                        (normal.x, normal.y, normal.z);
+                    // A struct literal, so a new field cannot be forgotten here; the
+                    // colours are filled in once the chunk is lit.
+                    *out = ClipVertex {
+                        pos: (mvp * object).to_array(),
+                        colors: [[0.0; 4]; 2],
+                        secondary: [[0.0; 4]; 2],
+                        varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
+                        material: v.material,
+                        edge: v.edge_flag,
+                        user: user(eye4),
+                        fog: eye4.z.abs(),
+                    };
+                }
+                let material = vs[0].material;
+                if vs.len() == LANES && vs.iter().all(|v| v.material == material) {
+                    let materials = &materials[material as usize];
+                    let mut front = [LitColor::default(); LANES];
+                    setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
+                    let mut back = front;
+                    if two_side {
+                        for c in &mut normal_lanes {
+                            for n in c.iter_mut() {
+                                *n = -*n;
+                            }
+                        }
+                        setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[1], &mut back);
+                    }
+                    for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
+                        out.colors = [front.primary, back.primary];
+                        out.secondary = [front.secondary, back.secondary];
+                    }
+                } else {
+                    for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
+                        let eye = Vec3::new(eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]);
+                        let normal =
+                            Vec3::new(normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]);
+                        let materials = &materials[v.material as usize];
+                        let front = setup.shade(eye, normal, &materials[0]);
+                        let back = if two_side {
+                            setup.shade(eye, -normal, &materials[1])
+                        } else {
+                            front
+                        };
+                        out.colors = [front.primary, back.primary];
+                        out.secondary = [front.secondary, back.secondary];
+                    }
+                }
             }
         };
         map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);
