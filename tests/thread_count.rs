@@ -1,7 +1,8 @@
-//! Big triangles are rasterized by rows and big batches transformed and lit in chunks on
-//! several threads; the image must be bit-identical for every thread count (smooth
-//! colour, depth, stencil, Phong, lighting), and for the baseline and AVX2 copies of the
-//! vectorized loops (`softgl::simd`).
+//! Big triangles are rasterized by rows, big batches transformed and lit in chunks and
+//! their triangles drawn into bands of rows on several threads; the image must be
+//! bit-identical for every thread count (smooth colour, depth, stencil, Phong, lighting,
+//! mipmapped textures), and for the baseline and AVX2 copies of the vectorized loops
+//! (`softgl::simd`).
 
 use softgl::abi::*;
 use softgl::enums::*;
@@ -65,6 +66,41 @@ fn render(threads: usize) -> Vec<u8> {
         glVertex3f(x, y + (t * 40.0).sin() * 0.1, -1.6 - t);
     }
     glEnd();
+    // Many small lit triangles in one batch, drawn by all threads at once, each into its
+    // bands of rows: some cross the window edges and the near plane (clipped), lit
+    // two-sided by a local viewer with a spotlight, the material changing inside the
+    // batch (lit 8 vertices at a time where they share it, one at a time elsewhere).
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT1);
+    glEnable(GL_NORMALIZE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
+    // SAFETY: 4 and 3 floats.
+    unsafe {
+        glLightfv(GL_LIGHT1, GL_POSITION, [1.0f32, 1.0, 1.0, 1.0].as_ptr());
+        glLightfv(GL_LIGHT1, GL_SPOT_DIRECTION, [-0.2f32, -0.2, -1.0].as_ptr());
+    }
+    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 40.0);
+    glLightf(GL_LIGHT1, GL_SPOT_EXPONENT, 6.0);
+    let mut seed = 7u32;
+    let mut next = move || {
+        seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+        (seed >> 8) as f32 / 16_777_216.0
+    };
+    glBegin(GL_TRIANGLES);
+    for i in 0..3000 {
+        if i % 700 == 0 {
+            glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 5.0 + i as f32 / 50.0);
+        }
+        let (x, y, z) = (next() * 9.0 - 4.5, next() * 7.0 - 3.5, -0.5 - next() * 6.0);
+        glNormal3f(next() - 0.5, next() - 0.5, 1.0);
+        glVertex3f(x, y, z);
+        glVertex3f(x + 0.3 * next(), y + 0.05, z - 0.2);
+        glVertex3f(x + 0.05, y + 0.3 * next(), z + 0.1);
+    }
+    glEnd();
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
+    glDisable(GL_LIGHT1);
     // Without stencil, lighting and Phong: the vectorized block path, smooth and flat,
     // depth-tested against what is there.
     glDisable(GL_STENCIL_TEST);
@@ -81,6 +117,58 @@ fn render(threads: usize) -> Vec<u8> {
         glVertex3f(9.0, 0.5, z);
         glEnd();
     }
+    // Textured, mipmapped (LOD per 2x2 quad): one big triangle split by rows, and a big
+    // batch of small triangles drawn by all threads in bands.
+    let mut texels = vec![0u8; 32 * 32 * 4];
+    for (i, t) in texels.chunks_exact_mut(4).enumerate() {
+        let (x, y) = (i % 32, i / 32);
+        let on = ((x / 4) + (y / 4)) % 2 == 0;
+        t.copy_from_slice(&[if on { 230 } else { 20 }, (x * 8) as u8, (y * 8) as u8, 255]);
+    }
+    glTexParameteri(
+        GL_TEXTURE_2D,
+        GL_TEXTURE_MIN_FILTER,
+        GL_LINEAR_MIPMAP_LINEAR as i32,
+    );
+    for level in 0..6 {
+        let size = 32 >> level;
+        // SAFETY: size×size RGBA bytes (level 0's texels, the first rows, serve as each
+        // level's image).
+        unsafe {
+            glTexImage2D(
+                GL_TEXTURE_2D,
+                level,
+                GL_RGBA as i32,
+                size,
+                size,
+                0,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                texels.as_ptr().cast(),
+            )
+        };
+    }
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_TRIANGLES);
+    glTexCoord2f(0.0, 0.0);
+    glVertex3f(-9.0, -7.0, -3.0);
+    glTexCoord2f(9.0, 0.5);
+    glVertex3f(9.0, -6.0, -12.0);
+    glTexCoord2f(1.0, 7.0);
+    glVertex3f(-1.0, 8.0, -4.0);
+    glEnd();
+    glBegin(GL_TRIANGLES);
+    for i in 0..1200 {
+        let (x, y) = ((i % 40) as f32 * 0.15 - 3.0, (i / 40) as f32 * 0.15 - 2.2);
+        glTexCoord2f(x, y);
+        glVertex3f(x, y, -2.0 - x * 0.3);
+        glTexCoord2f(x + 0.7, y);
+        glVertex3f(x + 0.14, y, -2.0);
+        glTexCoord2f(x, y + 0.9);
+        glVertex3f(x, y + 0.14, -2.1);
+    }
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
     let mut pixels = vec![0u8; (W * H * 5) as usize];
     let (color, stencil) = pixels.split_at_mut((W * H * 4) as usize);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
