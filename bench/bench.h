@@ -355,8 +355,10 @@ static inline int bench_grid_triangles(const bench_grid *g)
     return g->cols * g->rows * bench_sphere_triangles(&g->sphere);
 }
 
-/* Draws the grid; expects an identity modelview (from bench_perspective). */
-static inline void bench_grid_draw(const bench_grid *g)
+/* Draws the grid, each sphere k by draw_sphere(g, k) under its material and
+ * transform; expects an identity modelview (from bench_perspective). */
+static inline void bench_grid_draw_each(const bench_grid *g,
+                                        void (*draw_sphere)(const bench_grid *g, int k))
 {
     int r, c;
     for (r = 0; r < g->rows; r++) {
@@ -368,11 +370,21 @@ static inline void bench_grid_draw(const bench_grid *g)
                          1.8f * ((float)r - 0.5f * (float)(g->rows - 1)), -12.0f);
             glRotatef(20.0f * (float)k, 0.3f, 1.0f, 0.1f);
             glScalef(0.8f, 0.8f, 0.8f);
-            bench_sphere_draw(&g->sphere,
-                              g->strip_rgb ? g->strip_rgb + 3 * k * g->sphere.stacks : NULL);
+            draw_sphere(g, k);
             glPopMatrix();
         }
     }
+}
+
+static inline void bench_grid_sphere_immediate(const bench_grid *g, int k)
+{
+    bench_sphere_draw(&g->sphere, g->strip_rgb ? g->strip_rgb + 3 * k * g->sphere.stacks : NULL);
+}
+
+/* Draws the grid in immediate mode. */
+static inline void bench_grid_draw(const bench_grid *g)
+{
+    bench_grid_draw_each(g, bench_grid_sphere_immediate);
 }
 
 #endif

@@ -56,6 +56,18 @@ const SCENES: &[Scene] = &[
         softpipe_frames: (4, 2),
     },
     Scene {
+        name: "spheres_list",
+        what: "the spheres, each a glCallList of one compiled display list",
+        frames: (21, 6),
+        softpipe_frames: (4, 2),
+    },
+    Scene {
+        name: "spheres_array",
+        what: "the spheres from vertex arrays, glDrawArrays per strip",
+        frames: (21, 6),
+        softpipe_frames: (4, 2),
+    },
+    Scene {
         name: "fill",
         what: "fill-bound: 16 full-screen smooth quads, depth tested",
         frames: (11, 4),
