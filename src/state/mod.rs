@@ -907,7 +907,9 @@ impl Context {
                 || self.lists.is_replaying()
                 || s.polygon_mode != [GL_FILL; 2]
                 || (0..USER_PLANES as GLenum).any(|i| s.caps.on(GL_CLIP_PLANE0 + i)),
-            depth_resolution: 1.0
+            // Mesa moves the depth by two steps per unit of glPolygonOffset (measured on
+            // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).
+            depth_resolution: 2.0
                 / crate::framebuffer::max_depth_value(fb.depth_bits().clamp(16, 24)) as f32,
             point_size: s.point_size,
             line_width: s.line_width,
