@@ -9,7 +9,9 @@
 //! compare the two.
 //!
 //! Measured (callgrind, 1 thread, 1024×768): triangle blocks, fill bench, 3 frames:
-//! 1.89 G instructions on SSE2, 1.36 G with the AVX2 copy of the per-row block loop;
+//! 1.89 G instructions on SSE2, 1.36 G with the AVX2 copy of the per-row block loop,
+//! 0.83 G with its colour arithmetic written with `core::arch` ([`avx2`]: the compiler
+//! had left the 1/w divisions and the saturation scalar in that copy);
 //! lighting 8 vertices at a time (`LightSetup::shade_lanes`), tiny bench, 2 frames:
 //! 1.94 G with the SSE2 copy, 1.79 G with the AVX2 one. (A copy has to be small: an
 //! AVX2 copy of the whole `rasterize`, or a closure compiled inside a target-feature
@@ -64,4 +66,60 @@ pub fn force_baseline(baseline: bool) {
         BASELINE
     };
     CHOICE.store(choice, Ordering::Relaxed);
+}
+
+/// AVX2 versions of the block loops' arithmetic, written with `core::arch` where the
+/// compiler's own vectorization of the plain loops came out scalar (the reciprocal of
+/// 1/w and the saturation of the colours in the triangle block: 8 `divss` a block).
+/// Each is the same IEEE operations in the same order as the plain loop it replaces.
+#[cfg(target_arch = "x86_64")]
+pub mod avx2 {
+    use std::arch::x86_64::*;
+
+    /// Loads eight floats.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn load(v: &[f32; 8]) -> __m256 {
+        // SAFETY: `v` is eight readable floats; the load is unaligned.
+        unsafe { _mm256_loadu_ps(v.as_ptr()) }
+    }
+
+    /// Stores eight floats.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn store(v: __m256, out: &mut [f32; 8]) {
+        // SAFETY: `out` is eight writable floats; the store is unaligned.
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), v) }
+    }
+
+    /// `a0 + dadx·cx + dady·cy` at eight x (a multiply and two adds in that order, as the
+    /// scalar plane).
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn plane(a0: f32, dadx: f32, dady: f32, cx: __m256, cy: f32) -> __m256 {
+        let partial = _mm256_add_ps(_mm256_set1_ps(a0), _mm256_mul_ps(_mm256_set1_ps(dadx), cx));
+        _mm256_add_ps(partial, _mm256_set1_ps(dady * cy))
+    }
+
+    /// `x` limited to [0, 1], NaN to 0: `min(x, 1)` then 0 unless `x > 0` (the scalar
+    /// `saturate`'s two selects).
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn saturate(x: __m256) -> __m256 {
+        let below_one = _mm256_min_ps(x, _mm256_set1_ps(1.0));
+        let positive = _mm256_cmp_ps::<_CMP_GT_OQ>(x, _mm256_setzero_ps());
+        _mm256_and_ps(below_one, positive)
+    }
 }

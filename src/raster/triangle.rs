@@ -657,7 +657,7 @@ impl TriangleSetup {
             // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
             return unsafe { self.row_blocks_avx2(px, hi, cy, row, ops, fb) };
         }
-        self.row_blocks_here(px, hi, cy, row, ops, fb)
+        self.row_blocks_here::<false>(px, hi, cy, row, ops, fb)
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -671,11 +671,13 @@ impl TriangleSetup {
         ops: &FragmentOps,
         fb: &mut Target,
     ) -> i64 {
-        self.row_blocks_here(px, hi, cy, row, ops, fb)
+        self.row_blocks_here::<true>(px, hi, cy, row, ops, fb)
     }
 
+    /// `AVX2`: compiled inside [`Self::row_blocks_avx2`], so the block may use the AVX2
+    /// arithmetic of `simd::avx2`.
     #[inline(always)]
-    fn row_blocks_here(
+    fn row_blocks_here<const AVX2: bool>(
         &self,
         mut px: i64,
         hi: i64,
@@ -686,7 +688,7 @@ impl TriangleSetup {
     ) -> i64 {
         let lanes = LANES as i64;
         while px + lanes <= hi {
-            self.block(px, [!0; LANES], cy, row, ops, fb);
+            self.block::<AVX2>(px, [!0; LANES], cy, row, ops, fb);
             px += lanes;
         }
         // The last pixels of the row (most of a small triangle's rows) as one block whose
@@ -700,7 +702,7 @@ impl TriangleSetup {
                 let x = start + l as i64;
                 *c = if x >= px && x < hi { !0 } else { 0 };
             }
-            self.block(start, covered, cy, row, ops, fb);
+            self.block::<AVX2>(start, covered, cy, row, ops, fb);
             px = hi;
         }
         px
@@ -714,7 +716,7 @@ impl TriangleSetup {
     /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
     /// closures left uninlined here (a call per lane, 25% of the fill bench).
     #[inline(always)]
-    fn block(
+    fn block<const AVX2: bool>(
         &self,
         px: i64,
         covered: [u32; LANES],
@@ -767,6 +769,12 @@ impl TriangleSetup {
                     *channel = [value; LANES];
                 }
             }
+            #[cfg(target_arch = "x86_64")]
+            None if AVX2 => {
+                // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
+                // called after simd::avx2() found AVX2 on this CPU.
+                unsafe { self.colors_avx2(&cx, cy, &mut color) }
+            }
             None => {
                 let mut w = [0.0f32; LANES];
                 plane_lanes(&self.inv_w, &cx, cy, &mut w);
@@ -793,6 +801,28 @@ impl TriangleSetup {
             let old = u32::from_le_bytes(pixels[l]);
             let write = !keep & pass[l];
             pixels[l] = ((new & write) | (old & !write)).to_le_bytes();
+        }
+    }
+
+    /// The block's smooth colours with `simd::avx2`: the same operations as the plain
+    /// loop of `block` (1/w, then each channel's plane times w, saturated).
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn colors_avx2(&self, cx: &[f32; LANES], cy: f32, color: &mut [[f32; LANES]; 4]) {
+        use crate::simd::avx2;
+        use std::arch::x86_64::*;
+        let cx = avx2::load(cx);
+        let p = &self.inv_w;
+        let w = _mm256_div_ps(
+            _mm256_set1_ps(1.0),
+            avx2::plane(p.a0, p.dadx, p.dady, cx, cy),
+        );
+        for (channel, p) in color.iter_mut().zip(&self.color) {
+            let v = avx2::plane(p.a0, p.dadx, p.dady, cx, cy);
+            avx2::store(avx2::saturate(_mm256_mul_ps(v, w)), channel);
         }
     }
 
