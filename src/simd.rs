@@ -11,7 +11,8 @@
 //! Measured (callgrind, 1 thread, 1024×768): triangle blocks, fill bench, 3 frames:
 //! 1.89 G instructions on SSE2, 1.36 G with the AVX2 copy of the per-row block loop,
 //! 0.83 G with its colour arithmetic written with `core::arch` ([`avx2`]: the compiler
-//! had left the 1/w divisions and the saturation scalar in that copy);
+//! had left the 1/w divisions and the saturation scalar in that copy), 0.70 G with the
+//! depth test too;
 //! lighting 8 vertices at a time (`LightSetup::shade_lanes`), tiny bench, 2 frames:
 //! 1.94 G with the SSE2 copy, 1.79 G with the AVX2 one. (A copy has to be small: an
 //! AVX2 copy of the whole `rasterize`, or a closure compiled inside a target-feature
@@ -108,6 +109,53 @@ pub mod avx2 {
     pub fn plane(a0: f32, dadx: f32, dady: f32, cx: __m256, cy: f32) -> __m256 {
         let partial = _mm256_add_ps(_mm256_set1_ps(a0), _mm256_mul_ps(_mm256_set1_ps(dadx), cx));
         _mm256_add_ps(partial, _mm256_set1_ps(dady * cy))
+    }
+
+    /// Loads eight integers.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn load_u32(v: &[u32; 8]) -> __m256i {
+        // SAFETY: `v` is eight readable integers; the load is unaligned.
+        unsafe { _mm256_loadu_si256(v.as_ptr().cast()) }
+    }
+
+    /// Stores eight integers.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn store_u32(v: __m256i, out: &mut [u32; 8]) {
+        // SAFETY: `out` is eight writable integers; the store is unaligned.
+        unsafe { _mm256_storeu_si256(out.as_mut_ptr().cast(), v) }
+    }
+
+    /// `round_half_even(x) as u32` for x in [0, 2^24), as the scalar
+    /// `unorm_below_2_24`: below 2^23 the bits of x + 2^23 less those of 2^23, from
+    /// 2^23 on the mantissa with its implicit bit.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn unorm_below_2_24(x: __m256) -> __m256i {
+        let two_23 = _mm256_set1_ps(8_388_608.0);
+        let small = _mm256_sub_epi32(
+            _mm256_castps_si256(_mm256_add_ps(x, two_23)),
+            _mm256_castps_si256(two_23),
+        );
+        let large = _mm256_or_si256(
+            _mm256_and_si256(_mm256_castps_si256(x), _mm256_set1_epi32(0x7F_FFFF)),
+            _mm256_set1_epi32(0x80_0000),
+        );
+        let below = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_LT_OQ>(x, two_23));
+        _mm256_or_si256(
+            _mm256_and_si256(below, small),
+            _mm256_andnot_si256(below, large),
+        )
     }
 
     /// `x` limited to [0, 1], NaN to 0: `min(x, 1)` then 0 unless `x > 0` (the scalar

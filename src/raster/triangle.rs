@@ -736,6 +736,19 @@ impl TriangleSetup {
             let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
                 .try_into()
                 .expect("a block is LANES pixels");
+            #[cfg(target_arch = "x86_64")]
+            if AVX2 && *bits < 32 {
+                let max = crate::framebuffer::max_depth_value(*bits) as f32;
+                // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
+                // called after simd::avx2() found AVX2 on this CPU.
+                let any = unsafe {
+                    self.depth_avx2(&cx, cy, func, max, ops.depth_write, stored, &mut pass)
+                };
+                if !any {
+                    return;
+                }
+                return self.shade_block::<AVX2>(&cx, cy, start, pass, ops, fb);
+            }
             let mut z = [0.0f32; LANES];
             plane_lanes(&self.z, &cx, cy, &mut z);
             let mut q = [0u32; LANES];
@@ -762,6 +775,22 @@ impl TriangleSetup {
         if pass.iter().fold(0, |any, &m| any | m) == 0 {
             return;
         }
+        self.shade_block::<AVX2>(&cx, cy, start, pass, ops, fb)
+    }
+
+    /// The colour half of [`Self::block`]: the lanes of `pass` get the interpolated
+    /// colour (under the colour mask).
+    #[inline(always)]
+    fn shade_block<const AVX2: bool>(
+        &self,
+        cx: &[f32; LANES],
+        cy: f32,
+        start: usize,
+        pass: [u32; LANES],
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
+        let cx = *cx;
         let mut color = [[0.0f32; LANES]; 4];
         match self.flat_color {
             Some(c) => {
@@ -802,6 +831,55 @@ impl TriangleSetup {
             let write = !keep & pass[l];
             pixels[l] = ((new & write) | (old & !write)).to_le_bytes();
         }
+    }
+
+    /// The depth half of [`Self::block`] with `simd::avx2` for depth buffers below 32
+    /// bits: the same quantisation and comparison as the plain loops. Narrows `pass` to
+    /// the lanes that pass, writes their depth when `write`; false when none passes.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[allow(clippy::too_many_arguments)]
+    fn depth_avx2(
+        &self,
+        cx: &[f32; LANES],
+        cy: f32,
+        func: CompareFunc,
+        max: f32,
+        write: bool,
+        stored: &mut [u32; LANES],
+        pass: &mut [u32; LANES],
+    ) -> bool {
+        use crate::simd::avx2;
+        use std::arch::x86_64::*;
+        let p = &self.z;
+        let z = avx2::plane(p.a0, p.dadx, p.dady, avx2::load(cx), cy);
+        let q = avx2::unorm_below_2_24(_mm256_mul_ps(avx2::saturate(z), _mm256_set1_ps(max)));
+        let old = avx2::load_u32(stored);
+        // Depths below 2^24 compare the same signed as unsigned.
+        let ones = _mm256_set1_epi32(-1);
+        let compared = match func {
+            CompareFunc::Never => _mm256_setzero_si256(),
+            CompareFunc::Less => _mm256_cmpgt_epi32(old, q),
+            CompareFunc::Equal => _mm256_cmpeq_epi32(q, old),
+            CompareFunc::LessOrEqual => _mm256_xor_si256(_mm256_cmpgt_epi32(q, old), ones),
+            CompareFunc::Greater => _mm256_cmpgt_epi32(q, old),
+            CompareFunc::NotEqual => _mm256_xor_si256(_mm256_cmpeq_epi32(q, old), ones),
+            CompareFunc::GreaterOrEqual => _mm256_xor_si256(_mm256_cmpgt_epi32(old, q), ones),
+            CompareFunc::Always => ones,
+        };
+        let passing = _mm256_and_si256(compared, avx2::load_u32(pass));
+        avx2::store_u32(passing, pass);
+        if write {
+            let merged = _mm256_or_si256(
+                _mm256_and_si256(passing, q),
+                _mm256_andnot_si256(passing, old),
+            );
+            avx2::store_u32(merged, stored);
+        }
+        _mm256_testz_si256(passing, passing) == 0
     }
 
     /// The block's smooth colours with `simd::avx2`: the same operations as the plain
