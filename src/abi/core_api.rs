@@ -1,7 +1,7 @@
 //! GL entry points other than the immediate-mode attributes: state, matrices, clears,
 //! queries, readback. Each converts C arguments and calls one Context method.
 
-use super::{gl, gl_cmd, gl_or, read_array, write_array, Component};
+use super::{gl, gl_cmd, gl_or, read_array, read_components, read_values, write_array};
 use crate::enums::*;
 use crate::state::matrix::{from_column_major, frustum, ortho, rotation};
 use crate::state::query::StateValue;
@@ -343,15 +343,8 @@ fn fog_count(pname: GLenum) -> usize {
 /// `params` is NULL or points to the parameter's values.
 #[no_mangle]
 pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
-    let n = if params.is_null() {
-        0
-    } else {
-        fog_count(pname)
-    };
-    // SAFETY: n values are readable (caller contract, n from pname).
-    let v: Vec<f32> = (0..n)
-        .map(|i| unsafe { params.add(i).read_unaligned() })
-        .collect();
+    // SAFETY: the values `pname` has are readable (caller contract).
+    let v = unsafe { read_values(params, fog_count(pname)) };
     gl_cmd("glFogfv", move |c| c.fog(pname, &v))
 }
 
@@ -359,17 +352,8 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
 /// `params` is NULL or points to the parameter's values.
 #[no_mangle]
 pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
-    let n = if params.is_null() {
-        0
-    } else {
-        fog_count(pname)
-    };
-    let color = pname == GL_FOG_COLOR;
-    let v: Vec<f32> = (0..n)
-        // SAFETY: n values are readable (caller contract, n from pname).
-        .map(|i| unsafe { params.add(i).read_unaligned() })
-        .map(|x| if color { x.normalized() } else { x as f32 })
-        .collect();
+    // SAFETY: the values `pname` has are readable (caller contract).
+    let v = unsafe { read_components(params, fog_count(pname), pname == GL_FOG_COLOR) };
     gl_cmd("glFogiv", move |c| c.fog(pname, &v))
 }
 

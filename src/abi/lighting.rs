@@ -1,7 +1,7 @@
 //! Lighting entry points: glLight*, glMaterial*, glLightModel*, glColorMaterial and the
 //! getters. Vector forms read as many values as the parameter has (from `pname`).
 
-use super::{gl, gl_cmd, write_array, Component};
+use super::{gl, gl_cmd, read_components, write_array, Component};
 use crate::state::lighting::{
     is_color_param, light_model_param_count, light_param_count, material_param_count,
 };
@@ -19,22 +19,9 @@ unsafe fn read_params<T: Component>(
     count: fn(GLenum) -> Option<usize>,
     integer: bool,
 ) -> Vec<f32> {
-    let n = if params.is_null() {
-        0
-    } else {
-        count(pname).unwrap_or(0)
-    };
-    (0..n)
-        .map(|i| {
-            // SAFETY: n values are readable (caller contract, n from pname).
-            let v = unsafe { params.add(i).read_unaligned() };
-            if integer && is_color_param(pname) {
-                v.normalized()
-            } else {
-                v.value()
-            }
-        })
-        .collect()
+    let n = count(pname).unwrap_or(0);
+    // SAFETY: n values are readable (caller contract, n from pname).
+    unsafe { read_components(params, n, integer && is_color_param(pname)) }
 }
 
 /// Writes the getter's values converted by `convert`.

@@ -106,6 +106,36 @@ pub unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]>
     }))
 }
 
+/// Reads the `n` values a GL pointer argument points to (`n` from its `pname` or size);
+/// none for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to at least `n` readable values.
+pub unsafe fn read_values<T: Copy>(p: *const T, n: usize) -> Vec<T> {
+    if p.is_null() {
+        return Vec::new();
+    }
+    // SAFETY: non-NULL and n elements readable per this function's contract; unaligned
+    // reads keep odd C pointers safe.
+    (0..n)
+        .map(|i| unsafe { p.add(i).read_unaligned() })
+        .collect()
+}
+
+/// [`read_values`] as floats, normalised (integer colours, GL 2.1 table 2.9) when
+/// `normalize`, else converted as they are.
+///
+/// # Safety
+/// As [`read_values`].
+pub unsafe fn read_components<T: Component>(p: *const T, n: usize, normalize: bool) -> Vec<f32> {
+    // SAFETY: forwarded caller contract.
+    let values = unsafe { read_values(p, n) };
+    values
+        .into_iter()
+        .map(|v| if normalize { v.normalized() } else { v.value() })
+        .collect()
+}
+
 /// Writes `values` to the out-array `p` of a GL getter; nothing for NULL.
 ///
 /// # Safety

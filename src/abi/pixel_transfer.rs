@@ -5,7 +5,7 @@
 //! converts them (`UINT_TO_FLOAT`, `USHORT_TO_FLOAT`, `FLOAT_TO_UINT`, and for
 //! glGetPixelMapusv round-half-even; index maps keep integers).
 
-use super::{gl, gl_cmd, write_array};
+use super::{gl, gl_cmd, read_values, write_array};
 use crate::pixels::transfer::{is_index_map, MAX_PIXEL_MAP_TABLE};
 use crate::types::*;
 
@@ -55,13 +55,9 @@ unsafe fn read_map<T: Copy>(
     if values.is_null() {
         return None;
     }
-    // SAFETY: non-NULL with `size` readable values per this function's contract;
-    // unaligned reads keep odd C pointers safe.
-    Some(
-        (0..size)
-            .map(|i| convert(unsafe { values.add(i).read_unaligned() }))
-            .collect(),
-    )
+    // SAFETY: non-NULL with `size` readable values per this function's contract.
+    let table = unsafe { read_values(values, size) };
+    Some(table.into_iter().map(convert).collect())
 }
 
 fn pixel_map(name: &'static str, map: GLenum, table: Option<Vec<f32>>) {

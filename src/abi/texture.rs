@@ -7,7 +7,7 @@
 //! the object management and query commands are never recorded.
 
 use super::lighting::float_to_int;
-use super::{gl, gl_cmd, gl_or, write_array, Component};
+use super::{gl, gl_cmd, gl_or, read_components, read_values, write_array, Component};
 use crate::pixels::PixelStore;
 use crate::state::texture::{ClientImage, Dim};
 use crate::state::Context;
@@ -29,24 +29,12 @@ fn vector_count(pname: GLenum) -> usize {
 /// # Safety
 /// `p` is NULL or points to the parameter's values.
 unsafe fn read_vector<T: Component>(p: *const T, pname: GLenum, integer_color: bool) -> Vec<f32> {
-    if p.is_null() {
-        return Vec::new();
-    }
     let colour = matches!(
         pname,
         crate::enums::GL_TEXTURE_BORDER_COLOR | crate::enums::GL_TEXTURE_ENV_COLOR
     );
-    (0..vector_count(pname))
-        .map(|i| {
-            // SAFETY: the values `pname` has are readable (caller contract).
-            let v = unsafe { p.add(i).read_unaligned() };
-            if integer_color && colour {
-                v.normalized()
-            } else {
-                v.value()
-            }
-        })
-        .collect()
+    // SAFETY: the values `pname` has are readable (caller contract).
+    unsafe { read_components(p, vector_count(pname), integer_color && colour) }
 }
 
 /// The bytes of a client image and the unpack store; None without a context.
@@ -380,13 +368,8 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
 /// # Safety
 /// `p` is NULL or points to `n` values.
 unsafe fn read_n<T: Copy>(p: *const T, n: GLsizei) -> Vec<T> {
-    if p.is_null() || n <= 0 {
-        return Vec::new();
-    }
     // SAFETY: n readable values (caller contract).
-    (0..n as usize)
-        .map(|i| unsafe { p.add(i).read_unaligned() })
-        .collect()
+    unsafe { read_values(p, usize::try_from(n).unwrap_or(0)) }
 }
 
 fn negative(n: GLsizei) -> crate::state::GlResult {
@@ -502,32 +485,29 @@ pub unsafe extern "C" fn glTexParameteriv(target: GLenum, pname: GLenum, params:
     tex_parameter("glTexParameteriv", target, pname, v)
 }
 
-/// Writes a getter's values: colours to integers by FLOAT_TO_INT, others rounded.
+/// Writes a float getter's values (the colour flag of `values` does not matter here).
 ///
 /// # Safety
 /// `params` is NULL or has room for the values.
-unsafe fn write_values<T>(
-    params: *mut T,
-    (values, color): (Vec<f32>, bool),
-    int: bool,
-    convert: impl Fn(f32) -> T,
-    from_int: impl Fn(GLint) -> T,
-) {
+unsafe fn write_floats(params: *mut GLfloat, (values, _color): (Vec<f32>, bool)) {
     // SAFETY: forwarded caller contract.
-    unsafe {
-        if int {
-            let ints = values.iter().map(|&v| {
-                if color {
-                    float_to_int(v)
-                } else {
-                    v.round() as GLint
-                }
-            });
-            write_array(params, ints.map(from_int));
+    unsafe { write_array(params, values) }
+}
+
+/// Writes an integer getter's values: colours by FLOAT_TO_INT, others rounded.
+///
+/// # Safety
+/// `params` is NULL or has room for the values.
+unsafe fn write_ints(params: *mut GLint, (values, color): (Vec<f32>, bool)) {
+    let int = |v: f32| {
+        if color {
+            float_to_int(v)
         } else {
-            write_array(params, values.into_iter().map(convert));
+            v.round() as GLint
         }
-    }
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe { write_array(params, values.into_iter().map(int)) }
 }
 
 /// # Safety
@@ -537,7 +517,7 @@ pub unsafe extern "C" fn glGetTexParameterfv(target: GLenum, pname: GLenum, para
     gl("glGetTexParameterfv", |c| {
         let v = c.get_tex_parameter(target, pname)?;
         // SAFETY: NULL or room for the values (caller contract).
-        unsafe { write_values(params, v, false, |x| x, |x| x as f32) };
+        unsafe { write_floats(params, v) };
         Ok(())
     })
 }
@@ -549,7 +529,7 @@ pub unsafe extern "C" fn glGetTexParameteriv(target: GLenum, pname: GLenum, para
     gl("glGetTexParameteriv", |c| {
         let v = c.get_tex_parameter(target, pname)?;
         // SAFETY: NULL or room for the values (caller contract).
-        unsafe { write_values(params, v, true, |x| x as GLint, |x| x) };
+        unsafe { write_ints(params, v) };
         Ok(())
     })
 }
@@ -669,7 +649,7 @@ pub unsafe extern "C" fn glGetTexEnvfv(target: GLenum, pname: GLenum, params: *m
     gl("glGetTexEnvfv", |c| {
         let v = c.get_tex_env(target, pname)?;
         // SAFETY: NULL or room for the values (caller contract).
-        unsafe { write_values(params, v, false, |x| x, |x| x as f32) };
+        unsafe { write_floats(params, v) };
         Ok(())
     })
 }
@@ -681,7 +661,7 @@ pub unsafe extern "C" fn glGetTexEnviv(target: GLenum, pname: GLenum, params: *m
     gl("glGetTexEnviv", |c| {
         let v = c.get_tex_env(target, pname)?;
         // SAFETY: NULL or room for the values (caller contract).
-        unsafe { write_values(params, v, true, |x| x as GLint, |x| x) };
+        unsafe { write_ints(params, v) };
         Ok(())
     })
 }
@@ -695,13 +675,9 @@ fn tex_gen(name: &'static str, coord: GLenum, pname: GLenum, values: Vec<f64>) {
 /// # Safety
 /// `p` is NULL or points to the parameter's values.
 unsafe fn read_gen<T: Copy + Into<f64>>(p: *const T, pname: GLenum) -> Vec<f64> {
-    if p.is_null() {
-        return Vec::new();
-    }
-    (0..vector_count(pname))
-        // SAFETY: the values `pname` has are readable (caller contract).
-        .map(|i| unsafe { p.add(i).read_unaligned() }.into())
-        .collect()
+    // SAFETY: the values `pname` has are readable (caller contract).
+    let values = unsafe { read_values(p, vector_count(pname)) };
+    values.into_iter().map(Into::into).collect()
 }
 
 #[no_mangle]
