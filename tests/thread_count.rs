@@ -1,5 +1,6 @@
 //! Big triangles are rasterized by rows, big batches transformed and lit in chunks and
-//! their triangles drawn into bands of rows on several threads; the image must be
+//! their triangles drawn into bands of rows on several threads, as are the queued
+//! triangles of many small batches; the image must be
 //! bit-identical for every thread count (smooth colour, depth, stencil, Phong, lighting,
 //! mipmapped textures), and for the baseline and AVX2 copies of the vectorized loops
 //! (`softgl::simd`).
@@ -99,6 +100,31 @@ fn render(threads: usize) -> Vec<u8> {
         glVertex3f(x + 0.05, y + 0.3 * next(), z + 0.1);
     }
     glEnd();
+    // Many short lit strips, one glBegin/glEnd each with the modelview and material
+    // changing between them: deferred, queued together and drawn by all threads in
+    // bands (primitive::deferred), over each other with the stencil counting.
+    for strip in 0..400 {
+        glPushMatrix();
+        glTranslatef(
+            (strip % 20) as f32 * 0.4 - 4.0,
+            (strip / 20) as f32 * 0.33 - 3.3,
+            0.0,
+        );
+        glRotatef(strip as f32 * 7.0, 0.2, 0.3, 1.0);
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, (strip % 60) as f32);
+        glBegin(if strip % 3 == 0 {
+            GL_QUAD_STRIP
+        } else {
+            GL_TRIANGLE_STRIP
+        });
+        for i in 0..24 {
+            let a = i as f32 * 0.3;
+            glNormal3f(a.cos(), 0.4, a.sin());
+            glVertex3f(a.cos() * 0.5, (i % 2) as f32 * 0.25, -2.5 - a.sin() * 0.5);
+        }
+        glEnd();
+        glPopMatrix();
+    }
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
     glDisable(GL_LIGHT1);
     // Without stencil, lighting and Phong: the vectorized block path, smooth and flat,

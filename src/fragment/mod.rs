@@ -168,7 +168,7 @@ impl Stencil {
 }
 
 /// The fragment state of one draw.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FragmentOps {
     /// The stencil state when GL_STENCIL_TEST is on and a stencil buffer exists.
     pub stencil: Option<Stencil>,

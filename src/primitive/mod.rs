@@ -4,6 +4,7 @@
 //! colour interpolation; quad strips along 2i–(2i+3); polygons and fans from vertex 0), each carrying its provoking vertex for flat shading.
 
 pub mod clip;
+pub mod deferred;
 pub mod feedback;
 pub mod stipple;
 
@@ -20,6 +21,7 @@ use crate::raster::{snap, ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
 use crate::vertex::lighting::LitColor;
 use clip::{clip_line, clip_polygon, ClipVertex};
+use deferred::QueuedDraw;
 
 /// The ten glBegin modes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -129,7 +131,7 @@ impl ViewportTransform {
 }
 
 /// Everything the primitive and later stages need for one draw, validated once.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DrawState {
     pub viewport: ViewportTransform,
     /// Pixels fragments may land on: framebuffer ∩ scissor.
@@ -289,10 +291,6 @@ pub fn draw(
     fb: &mut Framebuffer,
 ) {
     let n = vertices.len();
-    let mut scratch = Scratch {
-        stipple: state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p)),
-        ..Scratch::default()
-    };
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
     let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
     let segment = |a: usize, b: usize, provoking: usize, reset: bool| {
@@ -325,30 +323,73 @@ pub fn draw(
         }
         Mode::Lines | Mode::LineStrip | Mode::LineLoop => for_each_segment(mode, n, segment),
         _ => {
-            let batch = Batch::new(vertices, &state.viewport, state.threads);
-            if state.threads > 1
-                && n >= PARALLEL_BATCH
-                && state.polygon_mode == [PolygonMode::Fill; 2]
-            {
-                draw_triangles_in_bands(mode, &batch, state, lighting, texturing, fb);
-                return;
-            }
-            let mut sink = Sink::Whole(fb);
-            let triangle = |v: [usize; 3], provoking: usize, edges: Edges, _first: bool| {
-                draw_triangle(
-                    &batch,
-                    v,
-                    provoking,
-                    edges,
-                    state,
-                    lighting,
-                    texturing,
-                    &mut scratch,
-                    &mut sink,
-                )
-            };
-            for_each_triangle(mode, n, state.pipeline_quads, triangle);
+            let whole = [QueuedDraw {
+                mode,
+                start: 0,
+                len: n,
+            }];
+            draw_many(&whole, vertices, state, lighting, texturing, fb);
         }
+    }
+}
+
+/// Draws the triangles of several polygon-mode draws, `draws` ranges of `vertices` in
+/// order (one glBegin/glEnd, or a queue of them: see [`deferred`]). Big enough batches
+/// of filled triangles are rasterized by all the threads at once.
+pub fn draw_many(
+    draws: &[QueuedDraw],
+    vertices: &[ClipVertex],
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    fb: &mut Framebuffer,
+) {
+    let batch = Batch::new(vertices, &state.viewport, state.threads);
+    if state.threads > 1
+        && vertices.len() >= PARALLEL_BATCH
+        && state.polygon_mode == [PolygonMode::Fill; 2]
+    {
+        draw_triangles_in_bands(draws, &batch, state, lighting, texturing, fb);
+        return;
+    }
+    let mut scratch = Scratch::default();
+    let mut sink = Sink::Whole(fb);
+    for draw in draws {
+        // Each draw starts the line stipple of its unfilled polygons afresh.
+        scratch.stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
+        let triangle = |v: [usize; 3], provoking: usize, edges: Edges| {
+            draw_triangle(
+                &batch,
+                v,
+                provoking,
+                edges,
+                state,
+                lighting,
+                texturing,
+                &mut scratch,
+                &mut sink,
+            )
+        };
+        for_each_queued_triangle(std::slice::from_ref(draw), state.pipeline_quads, triangle);
+    }
+}
+
+/// [`for_each_triangle`] of each draw in turn, with indices into the whole queue.
+fn for_each_queued_triangle(
+    draws: &[QueuedDraw],
+    pipeline_quads: bool,
+    mut triangle: impl FnMut([usize; 3], usize, Edges),
+) {
+    for draw in draws {
+        let at = draw.start;
+        for_each_triangle(
+            draw.mode,
+            draw.len,
+            pipeline_quads,
+            |v, provoking, edges, _| {
+                triangle([v[0] + at, v[1] + at, v[2] + at], provoking + at, edges)
+            },
+        );
     }
 }
 
@@ -413,7 +454,7 @@ impl Sink<'_, '_> {
 /// only the rows of its own bands. Each pixel is then written by one thread, by the same
 /// triangles in the same order as on one thread, so the image is the same for any count.
 fn draw_triangles_in_bands(
-    mode: Mode,
+    draws: &[QueuedDraw],
     batch: &Batch,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
@@ -433,11 +474,10 @@ fn draw_triangles_in_bands(
     for (i, band) in bands.into_iter().enumerate() {
         per_thread[i % threads].bands[i] = Some(band);
     }
-    let n = batch.vertices.len();
     let work = |bands: &mut ThreadBands| {
         let mut scratch = Scratch::default();
         let mut sink = Sink::Bands(bands);
-        let triangle = |v: [usize; 3], provoking: usize, edges: Edges, _first: bool| {
+        let triangle = |v: [usize; 3], provoking: usize, edges: Edges| {
             draw_triangle(
                 batch,
                 v,
@@ -450,7 +490,7 @@ fn draw_triangles_in_bands(
                 &mut sink,
             )
         };
-        for_each_triangle(mode, n, state.pipeline_quads, triangle);
+        for_each_queued_triangle(draws, state.pipeline_quads, triangle);
     };
     std::thread::scope(|scope| {
         let (first, rest) = per_thread.split_first_mut().expect("at least one thread");

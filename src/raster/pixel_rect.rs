@@ -290,6 +290,7 @@ impl Context {
             let ops = draw.ops;
             let buffers = self.draw_color_buffers();
             if ops.alpha_passes(&color) {
+                self.flush_deferred();
                 self.framebuffer.draw_into(buffers, |fb| {
                     let mut target = fb.target();
                     for (y, j) in rows.pixels() {
@@ -354,6 +355,7 @@ impl Context {
     /// Draws an unpacked image at the raster position (valid), through pixel zoom, the
     /// pixel transfer operations (when `options.transfer`) and the fragment operations.
     fn draw_image(&mut self, image: &Image, kind: Kind, options: DrawOptions) {
+        self.flush_deferred();
         let (w, h) = (image.width, image.height);
         if kind == Kind::ColorIndex {
             // Mesa stores colour indices as an RGBA8 texture, looked up in the I→R, I→G,
@@ -534,6 +536,7 @@ impl Context {
     /// taller than 16384 draw nothing without the blit (Mesa cannot make the texture).
     pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_deferred();
         if width < 0 || height < 0 {
             return Err(invalid_value(format!("negative size {width}x{height}")));
         }

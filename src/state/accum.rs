@@ -82,6 +82,7 @@ impl Context {
     /// glAccum.
     pub fn accum(&mut self, op: GLenum, value: f32) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_deferred();
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
             return bad_enum("accumulation operation", op);
         }

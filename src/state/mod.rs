@@ -293,6 +293,9 @@ pub struct Context {
     pub render: feedback::RenderMode,
     /// Texture objects (shared by the units; not part of glPushAttrib's state).
     pub textures: texture::TextureObjects,
+    /// Triangles waiting to be drawn (see [`crate::primitive::deferred`]): call
+    /// [`Context::flush_deferred`] before any other access to the framebuffer's pixels.
+    pub deferred: crate::primitive::deferred::Deferred,
 }
 
 impl Context {
@@ -315,6 +318,7 @@ impl Context {
             eval_maps: Default::default(),
             render: Default::default(),
             textures: Default::default(),
+            deferred: Default::default(),
         }
     }
 
@@ -322,6 +326,7 @@ impl Context {
     /// contents when the size is unchanged. The first time, viewport and scissor become
     /// the whole drawable, as the spec says.
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
+        self.flush_deferred();
         if self.framebuffer.width != width || self.framebuffer.height != height {
             match Framebuffer::new(
                 width,
@@ -557,6 +562,7 @@ impl Context {
     /// Keeps the framebuffer's selected colour buffer that of glDrawBuffer (the first
     /// of two), so every drawing path writes the right one.
     pub fn select_draw_buffer(&mut self) {
+        self.flush_deferred();
         if let Some(&first) = self.draw_color_buffers().first() {
             self.framebuffer.select_color(first);
         }
@@ -958,6 +964,7 @@ pub fn intersect(a: ClipRect, b: ClipRect) -> ClipRect {
 impl Context {
     pub fn clear(&mut self, mask: GLbitfield) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_deferred();
         let known =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {

@@ -65,6 +65,7 @@ impl Context {
         dst: &mut [u8],
     ) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_deferred();
         let transferred = self.transferred(format);
         let mut src = self.read_source();
         let store = &self.state.pack;
@@ -147,8 +148,15 @@ impl Context {
         Ok(())
     }
 
+    /// glXSwapBuffers: draws what is deferred, then the back buffer becomes the front's.
+    pub fn swap_buffers(&mut self) {
+        self.flush_deferred();
+        self.framebuffer.swap_buffers();
+    }
+
     /// Hands the framebuffer to the presenter, if the window system installed one.
     pub fn present(&mut self) {
+        self.flush_deferred();
         if let Some(presenter) = self.presenter.as_mut() {
             presenter.present(&self.framebuffer);
         }

@@ -732,6 +732,7 @@ impl Context {
         border: i32,
     ) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_deferred();
         match Dim::from_target(target) {
             Some((d, false)) if d == dims => {}
             _ => return bad_enum("texture target", target),
@@ -782,6 +783,7 @@ impl Context {
         (x, y, width, height): (i32, i32, i32, i32),
     ) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_deferred();
         let level = self.sub_image_target(dims, target, level)?;
         let height = if dims == Dim::One { 1 } else { height };
         let rect = (xoffset, yoffset, width, height);

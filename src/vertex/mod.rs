@@ -144,6 +144,26 @@ impl Context {
             self.immediate.vertices.clear();
             return;
         }
+        let buffers = self.draw_color_buffers();
+        let lit_per_fragment = draw.phong && setup.is_some();
+        let filled_polygons = !matches!(
+            mode,
+            Mode::Points | Mode::Lines | Mode::LineStrip | Mode::LineLoop
+        ) && draw.polygon_mode == [primitive::PolygonMode::Fill; 2];
+        if filled_polygons && texturing.is_none() && !lit_per_fragment {
+            if !self.deferred.accepts(&draw, buffers) {
+                self.flush_deferred();
+            }
+            if self
+                .deferred
+                .push(mode, &self.immediate.clip, &draw, buffers)
+            {
+                self.flush_deferred();
+            }
+            self.immediate.vertices.clear();
+            return;
+        }
+        self.flush_deferred();
         let materials = &self.immediate.materials;
         let phong = setup.filter(|_| draw.phong).map(|setup| {
             move |face: usize, material: u32, v: &[f32; VARYINGS]| {
@@ -157,12 +177,29 @@ impl Context {
         });
         let phong = phong.as_ref().map(|p| p as FragmentLighting);
         let clip = &self.immediate.clip;
-        let buffers = self.draw_color_buffers();
         let texturing = texturing.as_ref();
         self.framebuffer.draw_into(buffers, |fb| {
             primitive::draw(mode, clip, &draw, phong, texturing, fb)
         });
         self.immediate.vertices.clear();
+    }
+
+    /// Draws the deferred triangles (see [`primitive::deferred`]). Everything that reads
+    /// or writes the framebuffer other than queued draws calls this first.
+    pub fn flush_deferred(&mut self) {
+        let framebuffer = &mut self.framebuffer;
+        self.deferred.drain(|pending| {
+            framebuffer.draw_into(pending.buffers, |fb| {
+                primitive::draw_many(
+                    pending.draws,
+                    pending.vertices,
+                    &pending.state,
+                    None,
+                    None,
+                    fb,
+                )
+            })
+        });
     }
 
     /// GL_FEEDBACK / GL_SELECT: the batch's primitives go to the render mode's buffers.

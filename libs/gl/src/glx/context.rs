@@ -378,7 +378,7 @@ pub fn swap(dpy: *mut Display, draw: c_ulong) -> bool {
     // None when another thread has the context current: that thread presents its own.
     winsys::with_context(&gl, |ctx| {
         surface.swapping.store(true, Ordering::SeqCst);
-        ctx.framebuffer.swap_buffers();
+        ctx.swap_buffers();
         ctx.present();
         surface.swapping.store(false, Ordering::SeqCst);
         softgl::framebuffer::dump::dump_frame(&ctx.framebuffer);

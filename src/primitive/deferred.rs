@@ -1,0 +1,91 @@
+//! Deferred triangles. glEnd of a filled, untextured triangle batch does not draw at
+//! once: its clip-space vertices join a queue of draws sharing one [`DrawState`], drawn
+//! together at the next flush point — a draw with other state, any other access to the
+//! framebuffer (clears, pixel rectangles, readback, glFlush / glFinish, swaps, resizes),
+//! or a full queue. Drawn together, a frame's many small batches (the strips of a
+//! sphere) are rasterized by all the threads at once, in bands of rows
+//! ([`super::draw_many`]); every pixel still sees the same triangles in the same order,
+//! so the image is the one drawing each batch at once gives.
+
+use super::clip::ClipVertex;
+use super::{DrawState, Mode};
+use crate::framebuffer::ColorBuffer;
+
+/// The queue holds up to about this many vertices (≈ 3 MB) before it is drawn: enough
+/// draws to share out between threads, few enough to stay in the cache.
+const DEFERRED_VERTICES: usize = 16 * 1024;
+
+/// One queued glBegin/glEnd: its mode and its vertices' range in the queue.
+#[derive(Clone, Copy, Debug)]
+pub struct QueuedDraw {
+    pub mode: Mode,
+    pub start: usize,
+    pub len: usize,
+}
+
+/// The queued draws, their vertices and the state and colour buffers they share.
+#[derive(Debug, Default)]
+pub struct Deferred {
+    key: Option<(DrawState, &'static [ColorBuffer])>,
+    vertices: Vec<ClipVertex>,
+    draws: Vec<QueuedDraw>,
+}
+
+/// What [`Deferred::take`] hands over to be drawn.
+pub struct Pending<'a> {
+    pub state: DrawState,
+    pub buffers: &'static [ColorBuffer],
+    pub vertices: &'a [ClipVertex],
+    pub draws: &'a [QueuedDraw],
+}
+
+impl Deferred {
+    /// Whether a draw with `state` into `buffers` can join the queue (empty, or
+    /// holding draws with the same state and buffers).
+    pub fn accepts(&self, state: &DrawState, buffers: &[ColorBuffer]) -> bool {
+        match &self.key {
+            None => true,
+            Some((queued, queued_buffers)) => queued == state && *queued_buffers == buffers,
+        }
+    }
+
+    /// Queues one draw (the caller checked [`Self::accepts`]). Returns whether the queue
+    /// is now full and should be drawn.
+    pub fn push(
+        &mut self,
+        mode: Mode,
+        vertices: &[ClipVertex],
+        state: &DrawState,
+        buffers: &'static [ColorBuffer],
+    ) -> bool {
+        debug_assert!(self.accepts(state, buffers));
+        self.key.get_or_insert((*state, buffers));
+        self.draws.push(QueuedDraw {
+            mode,
+            start: self.vertices.len(),
+            len: vertices.len(),
+        });
+        self.vertices.extend_from_slice(vertices);
+        self.vertices.len() >= DEFERRED_VERTICES
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.key.is_none()
+    }
+
+    /// Hands the queued draws to `draw` (nothing when there are none) and empties the
+    /// queue.
+    pub fn drain(&mut self, draw: impl FnOnce(Pending)) {
+        let Some((state, buffers)) = self.key.take() else {
+            return;
+        };
+        draw(Pending {
+            state,
+            buffers,
+            vertices: &self.vertices,
+            draws: &self.draws,
+        });
+        self.vertices.clear();
+        self.draws.clear();
+    }
+}
