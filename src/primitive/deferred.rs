@@ -27,7 +27,8 @@ pub struct QueuedDraw {
 #[derive(Debug, Default)]
 pub struct Deferred {
     key: Option<(DrawState, &'static [ColorBuffer])>,
-    vertices: Vec<ClipVertex>,
+    /// The queued draws' clip-space vertices, in order (T&L appends to it).
+    pub vertices: Vec<ClipVertex>,
     draws: Vec<QueuedDraw>,
 }
 
@@ -49,12 +50,13 @@ impl Deferred {
         }
     }
 
-    /// Queues one draw (the caller checked [`Self::accepts`]). Returns whether the queue
-    /// is now full and should be drawn.
-    pub fn push(
+    /// Queues one draw whose vertices were appended to [`Self::vertices`] from `start`
+    /// on (the caller checked [`Self::accepts`] first). Returns whether the queue is now
+    /// full and should be drawn.
+    pub fn queued(
         &mut self,
         mode: Mode,
-        vertices: &[ClipVertex],
+        start: usize,
         state: &DrawState,
         buffers: &'static [ColorBuffer],
     ) -> bool {
@@ -62,15 +64,10 @@ impl Deferred {
         self.key.get_or_insert((*state, buffers));
         self.draws.push(QueuedDraw {
             mode,
-            start: self.vertices.len(),
-            len: vertices.len(),
+            start,
+            len: self.vertices.len() - start,
         });
-        self.vertices.extend_from_slice(vertices);
         self.vertices.len() >= DEFERRED_VERTICES
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.key.is_none()
     }
 
     /// Hands the queued draws to `draw` (nothing when there are none) and empties the

@@ -61,7 +61,7 @@ const BATCH_CHUNK: usize = 48 * 1024;
 /// Batches with more vertices than this transform and light on several threads.
 const PARALLEL_VERTICES: usize = 16 * 1024;
 
-/// `out` = `vertices` mapped by `f`, in order: `f(vs, os)` fills every field of each
+/// `vertices` mapped by `f`, in order, appended to `out`: `f(vs, os)` fills every field of each
 /// `os[i]` from `vs[i]` (built in place: returned by value, the 176-byte vertex cost a
 /// memcpy each), for slices of the batch. Big batches are cut into one chunk per
 /// thread, each a multiple of [`lighting::LANES`] vertices. Each vertex's result depends
@@ -74,7 +74,12 @@ fn map_in_parallel(
 ) {
     // The buffer is reused from batch to batch: this only allocates past the longest
     // batch so far, and `f` overwrites every field of every vertex.
-    out.resize(vertices.len(), ClipVertex::unlit([0.0; 4], [0.0; 4]));
+    let start = out.len();
+    out.resize(
+        start + vertices.len(),
+        ClipVertex::unlit([0.0; 4], [0.0; 4]),
+    );
+    let out = &mut out[start..];
     if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
         f(vertices, out);
         return;
@@ -137,29 +142,33 @@ impl Context {
     /// Transforms, lights and draws the batch's vertices, then empties it.
     fn draw_batch(&mut self, mode: Mode) {
         let texturing = self.texturing();
-        let setup = self.transform_and_light(texturing.is_some());
         let draw = self.draw_state();
-        if self.render.mode != GL_RENDER {
-            self.feedback_batch(mode, &draw);
-            self.immediate.vertices.clear();
-            return;
-        }
         let buffers = self.draw_color_buffers();
-        let lit_per_fragment = draw.phong && setup.is_some();
+        let lit_per_fragment = draw.phong && self.state.caps.on(GL_LIGHTING);
         let filled_polygons = !matches!(
             mode,
             Mode::Points | Mode::Lines | Mode::LineStrip | Mode::LineLoop
         ) && draw.polygon_mode == [primitive::PolygonMode::Fill; 2];
-        if filled_polygons && texturing.is_none() && !lit_per_fragment {
+        let deferred = self.render.mode == GL_RENDER
+            && filled_polygons
+            && texturing.is_none()
+            && !lit_per_fragment;
+        if deferred {
+            // Transformed and lit straight into the queue.
             if !self.deferred.accepts(&draw, buffers) {
                 self.flush_deferred();
             }
-            if self
-                .deferred
-                .push(mode, &self.immediate.clip, &draw, buffers)
-            {
+            let start = self.deferred.vertices.len();
+            self.transform_and_light(false, true);
+            if self.deferred.queued(mode, start, &draw, buffers) {
                 self.flush_deferred();
             }
+            self.immediate.vertices.clear();
+            return;
+        }
+        let setup = self.transform_and_light(texturing.is_some(), false);
+        if self.render.mode != GL_RENDER {
+            self.feedback_batch(mode, &draw);
             self.immediate.vertices.clear();
             return;
         }
@@ -213,8 +222,9 @@ impl Context {
     }
 
     /// Fills the batch's clip-space vertices: positions, and colours either lit or the
-    /// vertex colours clamped. Returns the lighting setup when lighting is on.
-    fn transform_and_light(&mut self, textured: bool) -> Option<LightSetup> {
+    /// vertex colours clamped; into `immediate.clip`, or appended to the deferred queue
+    /// (`to_queue`). Returns the lighting setup when lighting is on.
+    fn transform_and_light(&mut self, textured: bool, to_queue: bool) -> Option<LightSetup> {
         let s = &self.state;
         let modelview = *s.modelview.top();
         let mvp = *s.projection.top() * modelview;
@@ -270,7 +280,13 @@ impl Context {
                     };
                 }
             };
-            map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);
+            let out = if to_queue {
+                &mut self.deferred.vertices
+            } else {
+                immediate.clip.clear();
+                &mut immediate.clip
+            };
+            map_in_parallel(&immediate.vertices, threads, to_clip, out);
             return None;
         }
         let setup = LightSetup::new(
@@ -349,7 +365,13 @@ impl Context {
                 }
             }
         };
-        map_in_parallel(&immediate.vertices, threads, to_clip, &mut immediate.clip);
+        let out = if to_queue {
+            &mut self.deferred.vertices
+        } else {
+            immediate.clip.clear();
+            &mut immediate.clip
+        };
+        map_in_parallel(&immediate.vertices, threads, to_clip, out);
         Some(setup)
     }
 
