@@ -143,6 +143,20 @@ fn render(threads: usize) -> Vec<u8> {
         glVertex3f(9.0, 0.5, z);
         glEnd();
     }
+    // Small triangles of the block path, at most 8 pixels wide (one masked block per
+    // row), some tall and thin, some over the window's right and top edges.
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLES);
+    for i in 0..2000 {
+        let (x, y) = ((i % 50) as f32 * 0.19 - 4.6, (i / 50) as f32 * 0.19 - 3.6);
+        let tall = if i % 7 == 0 { 2.5 } else { 0.1 };
+        glColor3f((i % 5) as f32 * 0.2, 0.5, (i % 3) as f32 * 0.3);
+        glVertex3f(x * 0.5, y * 0.5, -1.1 - (i % 11) as f32 * 0.01);
+        glColor3f(0.1, (i % 4) as f32 * 0.25, 0.9);
+        glVertex3f(x * 0.5 + 0.03, y * 0.5 + 0.01, -1.15);
+        glVertex3f(x * 0.5 + 0.01, y * 0.5 + tall * 0.5, -1.05);
+    }
+    glEnd();
     // Textured, mipmapped (LOD per 2x2 quad): one big triangle split by rows, and a big
     // batch of small triangles drawn by all threads in bands.
     let mut texels = vec![0u8; 32 * 32 * 4];

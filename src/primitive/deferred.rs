@@ -27,8 +27,10 @@ pub struct QueuedDraw {
 #[derive(Debug, Default)]
 pub struct Deferred {
     key: Option<(DrawState, &'static [ColorBuffer])>,
-    /// The queued draws' clip-space vertices, in order (T&L appends to it).
-    pub vertices: Vec<ClipVertex>,
+    /// The queued draws' clip-space vertices, in order: the first `used` (the buffer
+    /// is kept from queue to queue, and grows only past its longest use).
+    vertices: Vec<ClipVertex>,
+    used: usize,
     draws: Vec<QueuedDraw>,
 }
 
@@ -50,13 +52,23 @@ impl Deferred {
         }
     }
 
-    /// Queues one draw whose vertices were appended to [`Self::vertices`] from `start`
-    /// on (the caller checked [`Self::accepts`] first). Returns whether the queue is now
-    /// full and should be drawn.
+    /// Room for the next draw's `n` vertices, to be filled before [`Self::queued`].
+    pub fn slots(&mut self, n: usize) -> &mut [ClipVertex] {
+        let end = self.used + n;
+        if self.vertices.len() < end {
+            self.vertices
+                .resize(end, ClipVertex::unlit([0.0; 4], [0.0; 4]));
+        }
+        &mut self.vertices[self.used..end]
+    }
+
+    /// Queues one draw of the `n` vertices just written into [`Self::slots`] (the
+    /// caller checked [`Self::accepts`] first). Returns whether the queue is now full
+    /// and should be drawn.
     pub fn queued(
         &mut self,
         mode: Mode,
-        start: usize,
+        n: usize,
         state: &DrawState,
         buffers: &'static [ColorBuffer],
     ) -> bool {
@@ -64,10 +76,11 @@ impl Deferred {
         self.key.get_or_insert((*state, buffers));
         self.draws.push(QueuedDraw {
             mode,
-            start,
-            len: self.vertices.len() - start,
+            start: self.used,
+            len: n,
         });
-        self.vertices.len() >= DEFERRED_VERTICES
+        self.used += n;
+        self.used >= DEFERRED_VERTICES
     }
 
     /// Hands the queued draws to `draw` (nothing when there are none) and empties the
@@ -79,10 +92,10 @@ impl Deferred {
         draw(Pending {
             state,
             buffers,
-            vertices: &self.vertices,
+            vertices: &self.vertices[..self.used],
             draws: &self.draws,
         });
-        self.vertices.clear();
+        self.used = 0;
         self.draws.clear();
     }
 }

@@ -430,19 +430,29 @@ impl TriangleSetup {
         self.spans(clip, |py, lo, hi| (lo..hi).for_each(|px| pixel(px, py)));
     }
 
+    /// The pixels [x_start, x_end) × [y_start, y_end) whose centres the bounding box
+    /// holds, inside `clip`.
+    #[inline(always)]
+    fn pixel_bounds(&self, clip: &ClipRect) -> [i64; 4] {
+        let one = FIXED_ONE as i64;
+        // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
+        let y_start = self.min.1.div_euclid(one) + i64::from(self.min.1.rem_euclid(one) != 0);
+        let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
+        [
+            x_start.max(clip.x0 as i64),
+            y_start.max(clip.y0 as i64),
+            (self.max.0.div_euclid(one) + 1).min(clip.x1 as i64),
+            (self.max.1.div_euclid(one) + 1).min(clip.y1 as i64),
+        ]
+    }
+
     /// Calls `span(py, lo, hi)` for each row's covered pixels lo..hi inside `clip`, bottom
     /// row first. Each span comes from solving the three edge inequalities exactly in
     /// integers, so coverage is the same as testing every pixel centre.
     #[inline(always)]
     fn spans(&self, clip: &ClipRect, mut span: impl FnMut(i64, i64, i64)) {
         let one = FIXED_ONE as i64;
-        // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
-        let y_start = self.min.1.div_euclid(one) + i64::from(self.min.1.rem_euclid(one) != 0);
-        let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
-        let x_start = x_start.max(clip.x0 as i64);
-        let y_start = y_start.max(clip.y0 as i64);
-        let x_end = (self.max.0.div_euclid(one) + 1).min(clip.x1 as i64);
-        let y_end = (self.max.1.div_euclid(one) + 1).min(clip.y1 as i64);
+        let [x_start, y_start, x_end, y_end] = self.pixel_bounds(clip);
         // Narrow triangles test each pixel centre of their rows with the edge functions
         // stepped along x: the same inequalities without the three 64-bit divisions a
         // row costs otherwise (perf showed them as most of a small triangle's time).
@@ -603,6 +613,12 @@ impl TriangleSetup {
             && self.fog.is_none()
             && self.stipple.is_none()
             && texture.is_none();
+        if blocks && width >= LANES {
+            let bounds = self.pixel_bounds(&band);
+            if bounds[2] - bounds[0] <= LANES as i64 {
+                return self.small_blocks(bounds, ops, fb);
+            }
+        }
         let color_first = !ops.plain_color();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
@@ -706,6 +722,66 @@ impl TriangleSetup {
             px = hi;
         }
         px
+    }
+
+    /// A triangle of the block path at most LANES pixels wide (within `bounds`, from
+    /// [`Self::pixel_bounds`]): each row is one block, its coverage mask the edge
+    /// functions at the block's lanes — the inequalities `spans` solves, without its
+    /// search along the row or per-pixel leftovers. Runs the AVX2 copy when the CPU has
+    /// it (see `simd`).
+    fn small_blocks(&self, bounds: [i64; 4], ops: &FragmentOps, fb: &mut Target) {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
+            return unsafe { self.small_blocks_avx2(bounds, ops, fb) };
+        }
+        self.small_blocks_here::<false>(bounds, ops, fb)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn small_blocks_avx2(&self, bounds: [i64; 4], ops: &FragmentOps, fb: &mut Target) {
+        self.small_blocks_here::<true>(bounds, ops, fb)
+    }
+
+    /// `AVX2`: compiled inside [`Self::small_blocks_avx2`] (see `row_blocks_here`).
+    #[inline(always)]
+    fn small_blocks_here<const AVX2: bool>(
+        &self,
+        [x_start, y_start, x_end, y_end]: [i64; 4],
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
+        let one = FIXED_ONE as i64;
+        let width = fb.width;
+        // The block stays inside the row at the framebuffer's right edge.
+        let start = x_start.min((width - LANES) as i64);
+        let mut inside = [0u32; LANES];
+        // E(px, py) = dx·(py·one − ay) + dy·ax + bias − dy·one·px, the last term per lane.
+        let mut along = [[0i64; LANES]; 3];
+        for l in 0..LANES {
+            let x = start + l as i64;
+            inside[l] = if x >= x_start && x < x_end { !0 } else { 0 };
+            for (i, e) in self.edges.iter().enumerate() {
+                along[i][l] = -e.dy * one * x;
+            }
+        }
+        for py in y_start..y_end {
+            let fy = py * one;
+            let mut covered = inside;
+            for (i, e) in self.edges.iter().enumerate() {
+                let base = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
+                for l in 0..LANES {
+                    covered[l] &= if base + along[i][l] > 0 { !0 } else { 0 };
+                }
+            }
+            if covered.iter().fold(0, |any, &m| any | m) == 0 {
+                continue;
+            }
+            let cy = py as f32 + 0.5 - self.origin.1;
+            let row = (py - fb.y0 as i64) as usize * width;
+            self.block::<AVX2>(start, covered, cy, row, ops, fb);
+        }
     }
 
     /// The pixels `px..px + LANES` of one row; lanes whose `covered` mask is 0 are left

@@ -61,7 +61,7 @@ const BATCH_CHUNK: usize = 48 * 1024;
 /// Batches with more vertices than this transform and light on several threads.
 const PARALLEL_VERTICES: usize = 16 * 1024;
 
-/// `vertices` mapped by `f`, in order, appended to `out`: `f(vs, os)` fills every field of each
+/// `out` = `vertices` mapped by `f`, in order: `f(vs, os)` fills every field of each
 /// `os[i]` from `vs[i]` (built in place: returned by value, the 176-byte vertex cost a
 /// memcpy each), for slices of the batch. Big batches are cut into one chunk per
 /// thread, each a multiple of [`lighting::LANES`] vertices. Each vertex's result depends
@@ -70,16 +70,8 @@ fn map_in_parallel(
     vertices: &[Vertex],
     threads: usize,
     f: impl Fn(&[Vertex], &mut [ClipVertex]) + Sync,
-    out: &mut Vec<ClipVertex>,
+    out: &mut [ClipVertex],
 ) {
-    // The buffer is reused from batch to batch: this only allocates past the longest
-    // batch so far, and `f` overwrites every field of every vertex.
-    let start = out.len();
-    out.resize(
-        start + vertices.len(),
-        ClipVertex::unlit([0.0; 4], [0.0; 4]),
-    );
-    let out = &mut out[start..];
     if threads <= 1 || vertices.len() < PARALLEL_VERTICES {
         f(vertices, out);
         return;
@@ -94,6 +86,22 @@ fn map_in_parallel(
             scope.spawn(move || f(input, output));
         }
     });
+}
+
+/// Where the batch's clip-space vertices go: the deferred queue's next slots
+/// (`to_queue`) or the batch's own buffer. Both are reused from batch to batch and grow
+/// only past their longest use; T&L overwrites every field of every vertex.
+fn clip_slots<'a>(
+    n: usize,
+    clip: &'a mut Vec<ClipVertex>,
+    deferred: &'a mut primitive::deferred::Deferred,
+    to_queue: bool,
+) -> &'a mut [ClipVertex] {
+    if to_queue {
+        return deferred.slots(n);
+    }
+    clip.resize(n, ClipVertex::unlit([0.0; 4], [0.0; 4]));
+    clip
 }
 
 /// The normal transform: the inverse transpose of the modelview's upper 3×3, and
@@ -158,9 +166,9 @@ impl Context {
             if !self.deferred.accepts(&draw, buffers) {
                 self.flush_deferred();
             }
-            let start = self.deferred.vertices.len();
             self.transform_and_light(false, true);
-            if self.deferred.queued(mode, start, &draw, buffers) {
+            let n = self.immediate.vertices.len();
+            if self.deferred.queued(mode, n, &draw, buffers) {
                 self.flush_deferred();
             }
             self.immediate.vertices.clear();
@@ -280,12 +288,12 @@ impl Context {
                     };
                 }
             };
-            let out = if to_queue {
-                &mut self.deferred.vertices
-            } else {
-                immediate.clip.clear();
-                &mut immediate.clip
-            };
+            let out = clip_slots(
+                immediate.vertices.len(),
+                &mut immediate.clip,
+                &mut self.deferred,
+                to_queue,
+            );
             map_in_parallel(&immediate.vertices, threads, to_clip, out);
             return None;
         }
@@ -365,12 +373,12 @@ impl Context {
                 }
             }
         };
-        let out = if to_queue {
-            &mut self.deferred.vertices
-        } else {
-            immediate.clip.clear();
-            &mut immediate.clip
-        };
+        let out = clip_slots(
+            immediate.vertices.len(),
+            &mut immediate.clip,
+            &mut self.deferred,
+            to_queue,
+        );
         map_in_parallel(&immediate.vertices, threads, to_clip, out);
         Some(setup)
     }
