@@ -613,7 +613,7 @@ impl TriangleSetup {
             && self.fog.is_none()
             && self.stipple.is_none()
             && texture.is_none();
-        if blocks && width >= LANES {
+        if blocks && width >= LANES && self.fits_small_blocks() {
             let bounds = self.pixel_bounds(&band);
             if bounds[2] - bounds[0] <= LANES as i64 {
                 return self.small_blocks(bounds, ops, fb);
@@ -724,6 +724,14 @@ impl TriangleSetup {
         px
     }
 
+    /// Whether [`Self::small_blocks`] may draw the triangle: at most 16 pixels wide and
+    /// 256 tall (its edge functions then fit in i32 at any pixel of a block).
+    #[inline]
+    fn fits_small_blocks(&self) -> bool {
+        let one = FIXED_ONE as i64;
+        self.max.0 - self.min.0 <= 16 * one && self.max.1 - self.min.1 <= 256 * one
+    }
+
     /// A triangle of the block path at most LANES pixels wide (within `bounds`, from
     /// [`Self::pixel_bounds`]): each row is one block, its coverage mask the edge
     /// functions at the block's lanes — the inequalities `spans` solves, without its
@@ -757,20 +765,22 @@ impl TriangleSetup {
         // The block stays inside the row at the framebuffer's right edge.
         let start = x_start.min((width - LANES) as i64);
         let mut inside = [0u32; LANES];
-        // E(px, py) = dx·(py·one − ay) + dy·ax + bias − dy·one·px, the last term per lane.
-        let mut along = [[0i64; LANES]; 3];
+        // E(px, py) = dx·(py·one − ay) + bias − dy·(px·one − ax): the first two terms per
+        // row, the last per lane. Exact in i32 for the triangles `fits_small_blocks`
+        // admits: every term is below 2^29.
+        let mut along = [[0i32; LANES]; 3];
         for l in 0..LANES {
             let x = start + l as i64;
             inside[l] = if x >= x_start && x < x_end { !0 } else { 0 };
             for (i, e) in self.edges.iter().enumerate() {
-                along[i][l] = -e.dy * one * x;
+                along[i][l] = (-e.dy * (x * one - e.ax)) as i32;
             }
         }
         for py in y_start..y_end {
             let fy = py * one;
             let mut covered = inside;
             for (i, e) in self.edges.iter().enumerate() {
-                let base = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
+                let base = (e.dx * (fy - e.ay) + e.bias) as i32;
                 for l in 0..LANES {
                     covered[l] &= if base + along[i][l] > 0 { !0 } else { 0 };
                 }
@@ -1113,6 +1123,68 @@ mod tests {
                 }
             }
             assert_eq!(spans, brute, "triangle {v:?}");
+        }
+    }
+
+    #[test]
+    fn small_triangle_blocks_cover_each_pixel_centre_inside() {
+        // Triangles up to 16 pixels wide and 256 tall (drawn a block per row, their
+        // edge functions in i32) against testing every pixel centre in i64, some over
+        // the framebuffer's right edge (the block moves left) and cut by the clip.
+        let (w, h) = (40usize, 300usize);
+        let ops = FragmentOps {
+            stencil: None,
+            depth_test: None,
+            depth_write: false,
+            color_mask: [true; 4],
+            alpha_test: None,
+            blend: None,
+            logic_op: None,
+        };
+        let clip = ClipRect {
+            x0: 2,
+            y0: 3,
+            x1: w as i32 - 3,
+            y1: h as i32 - 5,
+        };
+        let mut seed = 99u64;
+        let mut next = |range: f32| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) as f32 / (1u64 << 31) as f32 * range
+        };
+        for i in 0..3000 {
+            let (x, y) = (next(w as f32 + 4.0) - 2.0, next(h as f32));
+            let (wide, tall) = (next(16.0), if i % 4 == 0 { next(255.0) } else { next(8.0) });
+            let mut v = [
+                vertex(x, y),
+                vertex(x + wide, y + next(tall)),
+                vertex(x + next(wide), y + tall),
+            ];
+            if i % 3 == 0 {
+                // On pixel centres: edges through centres test the tie rule.
+                for v in &mut v {
+                    v.pos[0] = v.pos[0].floor() + 0.5;
+                    v.pos[1] = v.pos[1].floor() + 0.5;
+                }
+            }
+            let Some(t) = TriangleSetup::new([&v[0], &v[1], &v[2]], &Extras::default()) else {
+                continue;
+            };
+            let mut fb = crate::framebuffer::Framebuffer::new(w, h, 0, 0).expect("fb");
+            t.rasterize(&clip, None, None, &ops, &mut fb.target());
+            for y in 0..h as i64 {
+                for x in 0..w as i64 {
+                    let inside = x >= clip.x0 as i64
+                        && x < clip.x1 as i64
+                        && y >= clip.y0 as i64
+                        && y < clip.y1 as i64
+                        && t.edges.iter().all(|e| e.at(x * 256, y * 256) > 0);
+                    let drawn = fb.color[y as usize * w + x as usize] != [0; 4];
+                    assert_eq!(drawn, inside, "pixel ({x}, {y}) of triangle {i}: {v:?}");
+                }
+            }
         }
     }
 
