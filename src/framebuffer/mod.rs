@@ -264,32 +264,43 @@ impl Framebuffer {
     /// The framebuffer cut into `bands` bands of whole rows, bottom first (fewer when
     /// there are fewer rows), so threads can write disjoint rows at once.
     pub fn bands(&mut self, bands: usize) -> Vec<Target<'_>> {
+        let per_band = self.height.div_ceil(bands.max(1)).max(1);
+        let starts: Vec<usize> = (0..self.height).step_by(per_band).collect();
+        self.bands_from(&starts)
+    }
+
+    /// The framebuffer cut into bands of whole rows starting at rows `starts` (rising,
+    /// the first 0; each band ends where the next starts, the last at the top row).
+    pub fn bands_from(&mut self, starts: &[usize]) -> Vec<Target<'_>> {
         let (width, height) = (self.width, self.height);
-        let per_band = height.div_ceil(bands.max(1)).max(1);
-        let mut color = self.color.chunks_mut(per_band * width.max(1));
-        let mut depth = self
-            .depth
-            .as_mut()
-            .map(|d| (d.values.chunks_mut(per_band * width.max(1)), d.bits));
-        let mut stencil = self
-            .stencil
-            .as_mut()
-            .map(|s| s.chunks_mut(per_band * width.max(1)));
-        let mut out = Vec::new();
-        let mut y0 = 0;
-        while y0 < height {
-            let rows = per_band.min(height - y0);
+        let mut color = &mut self.color[..];
+        let mut depth = self.depth.as_mut().map(|d| (&mut d.values[..], d.bits));
+        let mut stencil = self.stencil.as_deref_mut();
+        let mut out = Vec::with_capacity(starts.len());
+        for (i, &y0) in starts.iter().enumerate() {
+            let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
+            let rows = end.saturating_sub(y0);
+            let len = rows * width;
+            let band_color;
+            (band_color, color) = std::mem::take(&mut color).split_at_mut(len);
+            let band_depth = depth.as_mut().map(|(values, bits)| {
+                let band;
+                (band, *values) = std::mem::take(values).split_at_mut(len);
+                (band, *bits)
+            });
+            let band_stencil = stencil.as_mut().map(|values| {
+                let band;
+                (band, *values) = std::mem::take(values).split_at_mut(len);
+                band
+            });
             out.push(Target {
                 width,
                 y0,
                 rows,
-                color: color.next().unwrap_or_default(),
-                depth: depth
-                    .as_mut()
-                    .and_then(|(chunks, bits)| chunks.next().map(|c| (c, *bits))),
-                stencil: stencil.as_mut().and_then(|chunks| chunks.next()),
+                color: band_color,
+                depth: band_depth,
+                stencil: band_stencil,
             });
-            y0 += rows;
         }
         out
     }

@@ -13,7 +13,7 @@ use crate::framebuffer::ColorBuffer;
 
 /// The queue holds up to about this many vertices (≈ 3 MB) before it is drawn: enough
 /// draws to share out between threads, few enough to stay in the cache.
-const DEFERRED_VERTICES: usize = 16 * 1024;
+const DEFERRED_VERTICES: usize = 64 * 1024;
 
 /// One queued glBegin/glEnd: its mode and its vertices' range in the queue.
 #[derive(Clone, Copy, Debug)]

@@ -399,38 +399,10 @@ fn for_each_queued_triangle(
 const PARALLEL_BATCH: usize = 1024;
 
 /// Where triangles are rasterized: the whole framebuffer (a big triangle is then split
-/// across threads by [`rasterize_triangle`]), or one thread's share of the bands.
+/// across threads by [`rasterize_triangle`]), or one thread's band of rows.
 enum Sink<'f, 'b> {
     Whole(&'f mut Framebuffer),
-    Bands(&'f mut ThreadBands<'b>),
-}
-
-/// One thread's bands: the framebuffer is cut into bands of `rows` rows (band i starts
-/// at row i·rows); this thread owns those that are Some.
-struct ThreadBands<'a> {
-    rows: i64,
-    bands: Vec<Option<Target<'a>>>,
-}
-
-impl ThreadBands<'_> {
-    /// The band indices that rows of fixed-point y in [min_y, max_y] (snapped, see
-    /// [`crate::raster::snap`]) may touch.
-    #[inline]
-    fn band_range(&self, min_y: i64, max_y: i64) -> std::ops::Range<usize> {
-        let one = crate::raster::FIXED_ONE as i64;
-        let last = self.bands.len() as i64 - 1;
-        let first = (min_y.div_euclid(one) / self.rows).clamp(0, last + 1);
-        let end = (max_y.div_euclid(one) / self.rows + 1).clamp(first, last + 1);
-        first as usize..end as usize
-    }
-
-    /// Whether this thread owns a band the rows [min_y, max_y] touch.
-    #[inline]
-    fn covers(&self, min_y: i64, max_y: i64) -> bool {
-        self.bands[self.band_range(min_y, max_y)]
-            .iter()
-            .any(Option::is_some)
-    }
+    Band(&'f mut Target<'b>),
 }
 
 impl Sink<'_, '_> {
@@ -439,20 +411,85 @@ impl Sink<'_, '_> {
     fn covers(&self, p: &[(i64, i64); 3]) -> bool {
         match self {
             Sink::Whole(_) => true,
-            Sink::Bands(bands) => {
+            Sink::Band(band) => {
                 let min_y = p[0].1.min(p[1].1).min(p[2].1);
                 let max_y = p[0].1.max(p[1].1).max(p[2].1);
-                bands.covers(min_y, max_y)
+                band_covers(band, min_y, max_y)
             }
         }
     }
 }
 
+/// Whether rows of fixed-point y in [min_y, max_y] (snapped, see [`crate::raster::snap`])
+/// may touch `band`.
+#[inline]
+fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
+    let one = crate::raster::FIXED_ONE as i64;
+    let (y0, y1) = (band.y0 as i64, (band.y0 + band.rows) as i64);
+    max_y.div_euclid(one) >= y0 && min_y.div_euclid(one) < y1
+}
+
+/// The first rows of `threads` bands that share the batch's work about equally, the
+/// work of a row counted as the number of triangles that may touch it (from their
+/// snapped bounding boxes; clipped ones count on every row).
+fn balanced_band_starts(
+    draws: &[QueuedDraw],
+    batch: &Batch,
+    pipeline_quads: bool,
+    threads: usize,
+    height: usize,
+) -> Vec<usize> {
+    if height == 0 {
+        return vec![0];
+    }
+    let one = crate::raster::FIXED_ONE as i64;
+    // Triangles starting and ending at each row, summed into per-row counts below.
+    let mut change = vec![0i64; height + 1];
+    let last = height as i64 - 1;
+    for_each_queued_triangle(draws, pipeline_quads, |[a, b, c], _, _| {
+        let codes = [batch.outcodes[a], batch.outcodes[b], batch.outcodes[c]];
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return;
+        }
+        let (lo, hi) = if codes[0] | codes[1] | codes[2] == 0 {
+            let y = [batch.snapped[a].1, batch.snapped[b].1, batch.snapped[c].1];
+            let lo = y[0].min(y[1]).min(y[2]).div_euclid(one).clamp(0, last);
+            let hi = y[0].max(y[1]).max(y[2]).div_euclid(one).clamp(0, last);
+            (lo as usize, hi as usize)
+        } else {
+            (0, height - 1)
+        };
+        change[lo] += 1;
+        change[hi + 1] -= 1;
+    });
+    let mut work = Vec::with_capacity(height);
+    let mut count = 0;
+    for delta in &change[..height] {
+        count += delta;
+        work.push(count);
+    }
+    let total: i64 = work.iter().sum();
+    let mut starts = vec![0];
+    let mut sum = 0;
+    for (y, w) in work.iter().enumerate() {
+        let share = starts.len() as i64;
+        if share as usize == threads {
+            break;
+        }
+        if sum * threads as i64 >= total * share && y > *starts.last().unwrap_or(&0) {
+            starts.push(y);
+        }
+        sum += w;
+    }
+    starts
+}
+
 /// Draws a batch of filled triangles on `state.threads` threads at once. The framebuffer
-/// is cut into thin bands of rows dealt round-robin to the threads (so each gets rows from
-/// all over the screen); every thread walks all the triangles in order and rasterizes
-/// only the rows of its own bands. Each pixel is then written by one thread, by the same
-/// triangles in the same order as on one thread, so the image is the same for any count.
+/// is cut into one band of rows per thread, the bands sharing the batch's work (see
+/// [`balanced_band_starts`]); every thread walks all the triangles in order and
+/// rasterizes only the rows of its own band. Each pixel is then written by one thread,
+/// by the same triangles in the same order as on one thread, so the image is the same
+/// for any count.
 fn draw_triangles_in_bands(
     draws: &[QueuedDraw],
     batch: &Batch,
@@ -461,22 +498,11 @@ fn draw_triangles_in_bands(
     texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
-    let threads = state.threads;
-    let bands = fb.bands(threads * 8);
-    let rows = bands.first().map_or(1, |b| b.rows.max(1)) as i64;
-    let count = bands.len();
-    let mut per_thread: Vec<ThreadBands> = (0..threads)
-        .map(|_| ThreadBands {
-            rows,
-            bands: (0..count).map(|_| None).collect(),
-        })
-        .collect();
-    for (i, band) in bands.into_iter().enumerate() {
-        per_thread[i % threads].bands[i] = Some(band);
-    }
-    let work = |bands: &mut ThreadBands| {
+    let starts = balanced_band_starts(draws, batch, state.pipeline_quads, state.threads, fb.height);
+    let mut per_thread = fb.bands_from(&starts);
+    let work = |band: &mut Target| {
         let mut scratch = Scratch::default();
-        let mut sink = Sink::Bands(bands);
+        let mut sink = Sink::Band(band);
         let triangle = |v: [usize; 3], provoking: usize, edges: Edges| {
             draw_triangle(
                 batch,
@@ -686,10 +712,9 @@ fn rasterize_triangle(
     let clip = &state.triangle_rect;
     let fb = match sink {
         Sink::Whole(fb) => fb,
-        Sink::Bands(bands) => {
+        Sink::Band(band) => {
             let (min_y, max_y) = setup.y_range();
-            let range = bands.band_range(min_y, max_y);
-            for band in bands.bands[range].iter_mut().flatten() {
+            if band_covers(band, min_y, max_y) {
                 setup.rasterize(clip, shader, texturing, &state.ops, band);
             }
             return;
