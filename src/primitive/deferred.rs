@@ -52,19 +52,22 @@ impl Deferred {
         }
     }
 
-    /// Room for the next draw's `n` vertices, to be filled before [`Self::queued`].
-    pub fn slots(&mut self, n: usize) -> &mut [ClipVertex] {
-        let end = self.used + n;
-        if self.vertices.len() < end {
-            self.vertices
-                .resize(end, ClipVertex::unlit([0.0; 4], [0.0; 4]));
-        }
-        &mut self.vertices[self.used..end]
+    pub fn is_empty(&self) -> bool {
+        self.key.is_none()
     }
 
-    /// Queues one draw of the `n` vertices just written into [`Self::slots`] (the
-    /// caller checked [`Self::accepts`] first). Returns whether the queue is now full
-    /// and should be drawn.
+    /// The queued draws' clip-space vertices, for T&L to fill before [`Self::drain`].
+    pub fn clip_vertices(&mut self) -> &mut [ClipVertex] {
+        if self.vertices.len() < self.used {
+            self.vertices
+                .resize(self.used, ClipVertex::unlit([0.0; 4], [0.0; 4]));
+        }
+        &mut self.vertices[..self.used]
+    }
+
+    /// Queues one draw of `n` vertices (the caller checked [`Self::accepts`] first, and
+    /// fills their clip-space values through [`Self::clip_vertices`] before the queue
+    /// is drawn). Returns whether the queue is now full and should be drawn.
     pub fn queued(
         &mut self,
         mode: Mode,

@@ -6,15 +6,17 @@
 pub mod eval;
 pub mod lighting;
 pub mod texgen;
+pub mod transform;
 
 use crate::enums::*;
-use crate::primitive::clip::{ClipVertex, USER_PLANES};
+use crate::primitive::clip::ClipVertex;
 use crate::primitive::{self, FragmentLighting, Mode};
 use crate::raster::triangle::VARYINGS;
 use crate::state::{bad_enum, invalid_operation, Context, GlResult};
 use crate::types::GLenum;
-use glam::{Mat3, Vec3, Vec4};
-use lighting::{LightSetup, LitColor, Material, LANES};
+use glam::{Mat3, Vec3};
+use lighting::{LightSetup, Material};
+use transform::Transform;
 
 /// One vertex as glVertex captured it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,6 +38,8 @@ pub struct Immediate {
     /// Front and back materials in effect, one entry per change inside the batch.
     materials: Vec<[Material; 2]>,
     clip: Vec<ClipVertex>,
+    /// Batches waiting in the deferred queue, before T&L (see `primitive::deferred`).
+    queued: transform::Queued,
 }
 
 impl Immediate {
@@ -86,22 +90,6 @@ fn map_in_parallel(
             scope.spawn(move || f(input, output));
         }
     });
-}
-
-/// Where the batch's clip-space vertices go: the deferred queue's next slots
-/// (`to_queue`) or the batch's own buffer. Both are reused from batch to batch and grow
-/// only past their longest use; T&L overwrites every field of every vertex.
-fn clip_slots<'a>(
-    n: usize,
-    clip: &'a mut Vec<ClipVertex>,
-    deferred: &'a mut primitive::deferred::Deferred,
-    to_queue: bool,
-) -> &'a mut [ClipVertex] {
-    if to_queue {
-        return deferred.slots(n);
-    }
-    clip.resize(n, ClipVertex::unlit([0.0; 4], [0.0; 4]));
-    clip
 }
 
 /// The normal transform: the inverse transpose of the modelview's upper 3×3, and
@@ -162,19 +150,26 @@ impl Context {
             && texturing.is_none()
             && !lit_per_fragment;
         if deferred {
-            // Transformed and lit straight into the queue.
+            // Queued untransformed: the queue's batches are transformed and lit
+            // together, on all threads, when it is drawn.
             if !self.deferred.accepts(&draw, buffers) {
                 self.flush_deferred();
             }
-            self.transform_and_light(false, true);
-            let n = self.immediate.vertices.len();
-            if self.deferred.queued(mode, n, &draw, buffers) {
+            let transform = Transform::new(&self.state, false);
+            let immediate = &mut self.immediate;
+            immediate
+                .queued
+                .push(transform, &immediate.vertices, &immediate.materials);
+            if self
+                .deferred
+                .queued(mode, immediate.vertices.len(), &draw, buffers)
+            {
                 self.flush_deferred();
             }
             self.immediate.vertices.clear();
             return;
         }
-        let setup = self.transform_and_light(texturing.is_some(), false);
+        let setup = self.transform_and_light(texturing.is_some());
         if self.render.mode != GL_RENDER {
             self.feedback_batch(mode, &draw);
             self.immediate.vertices.clear();
@@ -204,6 +199,11 @@ impl Context {
     /// Draws the deferred triangles (see [`primitive::deferred`]). Everything that reads
     /// or writes the framebuffer other than queued draws calls this first.
     pub fn flush_deferred(&mut self) {
+        if self.deferred.is_empty() {
+            return;
+        }
+        let clip = self.deferred.clip_vertices();
+        self.immediate.queued.transform_into(clip, self.threads);
         let framebuffer = &mut self.framebuffer;
         self.deferred.drain(|pending| {
             framebuffer.draw_into(pending.buffers, |fb| {
@@ -229,158 +229,27 @@ impl Context {
         primitive::feedback::feedback(mode, &self.immediate.clip, draw, height, &mut recorder);
     }
 
-    /// Fills the batch's clip-space vertices: positions, and colours either lit or the
-    /// vertex colours clamped; into `immediate.clip`, or appended to the deferred queue
-    /// (`to_queue`). Returns the lighting setup when lighting is on.
-    fn transform_and_light(&mut self, textured: bool, to_queue: bool) -> Option<LightSetup> {
-        let s = &self.state;
-        let modelview = *s.modelview.top();
-        let mvp = *s.projection.top() * modelview;
+    /// Fills the batch's clip-space vertices (`immediate.clip`): positions, and colours
+    /// either lit or the vertex colours clamped. Returns the lighting setup when
+    /// lighting is on.
+    fn transform_and_light(&mut self, textured: bool) -> Option<LightSetup> {
+        let transform = Transform::new(&self.state, textured);
         let immediate = &mut self.immediate;
-        // Enabled user clip planes (eye space); distances are plane · eye position.
-        let planes: Vec<(usize, Vec4)> = (0..USER_PLANES)
-            .filter(|&i| s.caps.on(GL_CLIP_PLANE0 + i as GLenum))
-            .map(|i| (i, Vec4::from_array(s.clip_planes[i].map(|c| c as f32))))
-            .collect();
-        let user = |eye: Vec4| {
-            let mut d = [1.0; USER_PLANES];
-            for &(i, plane) in &planes {
-                d[i] = plane.dot(eye);
-            }
-            d
-        };
-        let tex = textured.then(|| {
-            let unit = &s.texture.units[s.texture.active];
-            let gens = [
-                GL_TEXTURE_GEN_S,
-                GL_TEXTURE_GEN_T,
-                GL_TEXTURE_GEN_R,
-                GL_TEXTURE_GEN_Q,
-            ];
-            texgen::TexCoords::new(unit, gens.map(|g| s.caps.on(g)), s.texture_matrix.top())
-        });
-        let tex = tex.as_ref();
-        let needs_eye =
-            !planes.is_empty() || s.caps.on(GL_FOG) || tex.is_some_and(|t| t.needs_eye());
-        let threads = self.threads;
-        if !s.caps.on(GL_LIGHTING) {
-            let normals = tex
-                .is_some_and(|t| t.needs_normal())
-                .then(|| normal_transform(&modelview));
-            let (normalize, rescaling) = (s.caps.on(GL_NORMALIZE), s.caps.on(GL_RESCALE_NORMAL));
-            let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| {
-                for (v, out) in vs.iter().zip(outs) {
-                    let color = v.color.map(|c| c.clamp(0.0, 1.0));
-                    let object = Vec4::from_array(v.position);
-                    let eye = (needs_eye).then(|| modelview * object);
-                    let user = eye.map_or([1.0; USER_PLANES], user);
-                    let normal = normals.map_or(Vec3::ZERO, |(matrix, rescale)| {
-                        eye_normal(&matrix, rescale, v.normal, normalize, rescaling)
-                    });
-                    *out = ClipVertex {
-                        edge: v.edge_flag,
-                        user,
-                        fog: eye.map_or(0.0, |e| e.z.abs()),
-                        tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
-                            t.apply(v.tex_coord, object, eye.unwrap_or(Vec4::ZERO), normal)
-                        }),
-                        ..ClipVertex::unlit((mvp * object).to_array(), color)
-                    };
-                }
-            };
-            let out = clip_slots(
-                immediate.vertices.len(),
-                &mut immediate.clip,
-                &mut self.deferred,
-                to_queue,
-            );
-            map_in_parallel(&immediate.vertices, threads, to_clip, out);
-            return None;
-        }
-        let setup = LightSetup::new(
-            &s.lights,
-            |i| s.caps.on(GL_LIGHT0 + i as GLenum),
-            s.light_model,
-        );
-        let (normal_matrix, rescale) = normal_transform(&modelview);
-        let (normalize, rescaling) = (s.caps.on(GL_NORMALIZE), s.caps.on(GL_RESCALE_NORMAL));
-        let two_side = s.light_model.two_side;
-        let materials = &immediate.materials;
-        // Positions and normals one vertex at a time; lighting LANES vertices at a time
-        // when they share their material (bit for bit what one at a time gives).
-        let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| {
-            for (vs, outs) in vs.chunks(LANES).zip(outs.chunks_mut(LANES)) {
-                let mut eye_lanes = [[0.0; LANES]; 3];
-                let mut normal_lanes = [[0.0; LANES]; 3];
-                for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
-                    let object = Vec4::from_array(v.position);
-                    let eye4 = modelview * object;
-                    let eye = eye4.truncate();
-                    let normal =
-                        eye_normal(&normal_matrix, rescale, v.normal, normalize, rescaling);
-                    (eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]) = (eye.x, eye.y, eye.z);
-                    (normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]) =
-                        (normal.x, normal.y, normal.z);
-                    // A struct literal, so a new field cannot be forgotten here; the
-                    // colours are filled in once the chunk is lit.
-                    *out = ClipVertex {
-                        pos: (mvp * object).to_array(),
-                        colors: [[0.0; 4]; 2],
-                        secondary: [[0.0; 4]; 2],
-                        varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
-                        material: v.material,
-                        edge: v.edge_flag,
-                        user: user(eye4),
-                        fog: eye4.z.abs(),
-                        tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
-                            t.apply(v.tex_coord, object, eye4, normal)
-                        }),
-                    };
-                }
-                let material = vs[0].material;
-                if vs.len() == LANES && vs.iter().all(|v| v.material == material) {
-                    let materials = &materials[material as usize];
-                    let mut front = [LitColor::default(); LANES];
-                    setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
-                    let mut back = front;
-                    if two_side {
-                        for c in &mut normal_lanes {
-                            for n in c.iter_mut() {
-                                *n = -*n;
-                            }
-                        }
-                        setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[1], &mut back);
-                    }
-                    for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
-                        out.colors = [front.primary, back.primary];
-                        out.secondary = [front.secondary, back.secondary];
-                    }
-                } else {
-                    for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
-                        let eye = Vec3::new(eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]);
-                        let normal =
-                            Vec3::new(normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]);
-                        let materials = &materials[v.material as usize];
-                        let front = setup.shade(eye, normal, &materials[0]);
-                        let back = if two_side {
-                            setup.shade(eye, -normal, &materials[1])
-                        } else {
-                            front
-                        };
-                        out.colors = [front.primary, back.primary];
-                        out.secondary = [front.secondary, back.secondary];
-                    }
-                }
-            }
-        };
-        let out = clip_slots(
+        // The buffer is reused from batch to batch: this only allocates past the longest
+        // batch so far, and T&L overwrites every field of every vertex.
+        immediate.clip.resize(
             immediate.vertices.len(),
-            &mut immediate.clip,
-            &mut self.deferred,
-            to_queue,
+            ClipVertex::unlit([0.0; 4], [0.0; 4]),
         );
-        map_in_parallel(&immediate.vertices, threads, to_clip, out);
-        Some(setup)
+        let materials = &immediate.materials;
+        let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| transform.apply(materials, vs, outs);
+        map_in_parallel(
+            &immediate.vertices,
+            self.threads,
+            to_clip,
+            &mut immediate.clip,
+        );
+        transform.light_setup().cloned()
     }
 
     /// glVertex: appends a vertex inside glBegin/glEnd; outside, the spec leaves the

@@ -1,0 +1,277 @@
+//! Transform and lighting of a batch: object → eye → clip coordinates, user clip
+//! distances, fog and texture coordinates, normals by the inverse transpose of the
+//! modelview, front and back colours. [`Transform`] holds what a batch's T&L reads from
+//! the GL state, captured when the batch is drawn, so it can run later and on any
+//! thread: at once for a batch drawn at once, or at the flush of the deferred queue
+//! ([`Queued`]) for the batches waiting there.
+
+use super::lighting::{LightSetup, LitColor, Material, LANES};
+use super::texgen::TexCoords;
+use super::{eye_normal, normal_transform, Vertex};
+use crate::enums::*;
+use crate::primitive::clip::{ClipVertex, USER_PLANES};
+use crate::state::State;
+use crate::types::GLenum;
+use glam::{Mat3, Mat4, Vec3, Vec4};
+
+/// What T&L of one batch needs besides its vertices and materials.
+#[derive(Clone, Debug)]
+pub struct Transform {
+    modelview: Mat4,
+    mvp: Mat4,
+    /// Enabled user clip planes (eye space); distances are plane · eye position.
+    planes: Vec<(usize, Vec4)>,
+    tex: Option<TexCoords>,
+    /// The eye position is needed (clip planes, fog, texgen) though lighting is off.
+    needs_eye: bool,
+    /// The normal matrix and GL_RESCALE_NORMAL's factor; unlit, only when texgen needs
+    /// normals.
+    normals: Option<(Mat3, f32)>,
+    normalize: bool,
+    rescaling: bool,
+    /// The lighting setup and two-sidedness, when GL_LIGHTING is on.
+    lighting: Option<(LightSetup, bool)>,
+}
+
+impl Transform {
+    /// From the current state; `textured`: texture coordinates are generated and
+    /// transformed (else they are left at (0, 0, 0, 1)).
+    pub fn new(s: &State, textured: bool) -> Self {
+        let modelview = *s.modelview.top();
+        let planes = (0..USER_PLANES)
+            .filter(|&i| s.caps.on(GL_CLIP_PLANE0 + i as GLenum))
+            .map(|i| (i, Vec4::from_array(s.clip_planes[i].map(|c| c as f32))))
+            .collect::<Vec<_>>();
+        let tex = textured.then(|| {
+            let unit = &s.texture.units[s.texture.active];
+            let gens = [
+                GL_TEXTURE_GEN_S,
+                GL_TEXTURE_GEN_T,
+                GL_TEXTURE_GEN_R,
+                GL_TEXTURE_GEN_Q,
+            ];
+            TexCoords::new(unit, gens.map(|g| s.caps.on(g)), s.texture_matrix.top())
+        });
+        let lit = s.caps.on(GL_LIGHTING);
+        let needs_eye =
+            !planes.is_empty() || s.caps.on(GL_FOG) || tex.is_some_and(|t| t.needs_eye());
+        let normals =
+            (lit || tex.is_some_and(|t| t.needs_normal())).then(|| normal_transform(&modelview));
+        let lighting = lit.then(|| {
+            let setup = LightSetup::new(
+                &s.lights,
+                |i| s.caps.on(GL_LIGHT0 + i as GLenum),
+                s.light_model,
+            );
+            (setup, s.light_model.two_side)
+        });
+        Transform {
+            modelview,
+            mvp: *s.projection.top() * modelview,
+            planes,
+            tex,
+            needs_eye,
+            normals,
+            normalize: s.caps.on(GL_NORMALIZE),
+            rescaling: s.caps.on(GL_RESCALE_NORMAL),
+            lighting,
+        }
+    }
+
+    /// The lighting setup, when lighting is on.
+    pub fn light_setup(&self) -> Option<&LightSetup> {
+        self.lighting.as_ref().map(|(setup, _)| setup)
+    }
+
+    /// Signed distances of an eye position to the user clip planes (1 for disabled).
+    #[inline]
+    fn user(&self, eye: Vec4) -> [f32; USER_PLANES] {
+        let mut d = [1.0; USER_PLANES];
+        for &(i, plane) in &self.planes {
+            d[i] = plane.dot(eye);
+        }
+        d
+    }
+
+    /// Fills every field of each `outs[i]` from `vs[i]`; `materials` are the batch's
+    /// (indexed by the vertices' `material`).
+    pub fn apply(&self, materials: &[[Material; 2]], vs: &[Vertex], outs: &mut [ClipVertex]) {
+        let Some((setup, two_side)) = &self.lighting else {
+            return self.apply_unlit(vs, outs);
+        };
+        let (modelview, mvp, tex) = (self.modelview, self.mvp, self.tex.as_ref());
+        let (normal_matrix, rescale) = self.normals.unwrap_or((Mat3::IDENTITY, 1.0));
+        let (normalize, rescaling) = (self.normalize, self.rescaling);
+        // Positions and normals one vertex at a time; lighting LANES vertices at a time
+        // when they share their material (bit for bit what one at a time gives).
+        for (vs, outs) in vs.chunks(LANES).zip(outs.chunks_mut(LANES)) {
+            let mut eye_lanes = [[0.0; LANES]; 3];
+            let mut normal_lanes = [[0.0; LANES]; 3];
+            for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
+                let object = Vec4::from_array(v.position);
+                let eye4 = modelview * object;
+                let eye = eye4.truncate();
+                let normal = eye_normal(&normal_matrix, rescale, v.normal, normalize, rescaling);
+                (eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]) = (eye.x, eye.y, eye.z);
+                (normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]) =
+                    (normal.x, normal.y, normal.z);
+                // A struct literal, so a new field cannot be forgotten here; the
+                // colours are filled in once the chunk is lit.
+                *out = ClipVertex {
+                    pos: (mvp * object).to_array(),
+                    colors: [[0.0; 4]; 2],
+                    secondary: [[0.0; 4]; 2],
+                    varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
+                    material: v.material,
+                    edge: v.edge_flag,
+                    user: self.user(eye4),
+                    fog: eye4.z.abs(),
+                    tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
+                        t.apply(v.tex_coord, object, eye4, normal)
+                    }),
+                };
+            }
+            let material = vs[0].material;
+            if vs.len() == LANES && vs.iter().all(|v| v.material == material) {
+                let materials = &materials[material as usize];
+                let mut front = [LitColor::default(); LANES];
+                setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
+                let mut back = front;
+                if *two_side {
+                    for c in &mut normal_lanes {
+                        for n in c.iter_mut() {
+                            *n = -*n;
+                        }
+                    }
+                    setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[1], &mut back);
+                }
+                for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
+                    out.colors = [front.primary, back.primary];
+                    out.secondary = [front.secondary, back.secondary];
+                }
+            } else {
+                for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
+                    let eye = Vec3::new(eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]);
+                    let normal =
+                        Vec3::new(normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]);
+                    let materials = &materials[v.material as usize];
+                    let front = setup.shade(eye, normal, &materials[0]);
+                    let back = if *two_side {
+                        setup.shade(eye, -normal, &materials[1])
+                    } else {
+                        front
+                    };
+                    out.colors = [front.primary, back.primary];
+                    out.secondary = [front.secondary, back.secondary];
+                }
+            }
+        }
+    }
+
+    /// [`Self::apply`] without lighting: the vertex colours, clamped.
+    fn apply_unlit(&self, vs: &[Vertex], outs: &mut [ClipVertex]) {
+        let (modelview, mvp, tex) = (self.modelview, self.mvp, self.tex.as_ref());
+        let (normalize, rescaling) = (self.normalize, self.rescaling);
+        for (v, out) in vs.iter().zip(outs) {
+            let color = v.color.map(|c| c.clamp(0.0, 1.0));
+            let object = Vec4::from_array(v.position);
+            let eye = self.needs_eye.then(|| modelview * object);
+            let user = eye.map_or([1.0; USER_PLANES], |e| self.user(e));
+            let normal = self.normals.map_or(Vec3::ZERO, |(matrix, rescale)| {
+                eye_normal(&matrix, rescale, v.normal, normalize, rescaling)
+            });
+            *out = ClipVertex {
+                edge: v.edge_flag,
+                user,
+                fog: eye.map_or(0.0, |e| e.z.abs()),
+                tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
+                    t.apply(v.tex_coord, object, eye.unwrap_or(Vec4::ZERO), normal)
+                }),
+                ..ClipVertex::unlit((mvp * object).to_array(), color)
+            };
+        }
+    }
+}
+
+/// The batches of the deferred queue before T&L: their vertices as glVertex captured
+/// them, each batch's transform and materials. They are transformed all at once, on
+/// all the threads, when the queue is drawn.
+#[derive(Clone, Debug, Default)]
+pub struct Queued {
+    vertices: Vec<Vertex>,
+    materials: Vec<[Material; 2]>,
+    /// (transform, first vertex, first material) of each batch, in order.
+    batches: Vec<(Transform, usize, usize)>,
+}
+
+/// Queues with at least this many vertices are transformed on several threads.
+const PARALLEL_QUEUE: usize = 4 * 1024;
+
+impl Queued {
+    /// Queues one batch.
+    pub fn push(&mut self, transform: Transform, vertices: &[Vertex], materials: &[[Material; 2]]) {
+        self.batches
+            .push((transform, self.vertices.len(), self.materials.len()));
+        self.vertices.extend_from_slice(vertices);
+        self.materials.extend_from_slice(materials);
+    }
+
+    pub fn len(&self) -> usize {
+        self.vertices.len()
+    }
+
+    /// Transforms and lights every queued vertex into `out` (as long as the queue), on
+    /// up to `threads` threads, and empties the queue. Each vertex's result depends on
+    /// its batch and itself only, so the output is the same for any thread count.
+    pub fn transform_into(&mut self, out: &mut [ClipVertex], threads: usize) {
+        let n = self.vertices.len();
+        let run = |start: usize, out: &mut [ClipVertex]| self.transform_range(start, out);
+        if threads <= 1 || n < PARALLEL_QUEUE {
+            run(0, out);
+        } else {
+            let chunk = n.div_ceil(threads).next_multiple_of(LANES);
+            std::thread::scope(|scope| {
+                let mut parts = out.chunks_mut(chunk).enumerate();
+                let first = parts.next();
+                for (i, part) in parts {
+                    let run = &run;
+                    scope.spawn(move || run(i * chunk, part));
+                }
+                if let Some((_, part)) = first {
+                    run(0, part);
+                }
+            });
+        }
+        self.vertices.clear();
+        self.materials.clear();
+        self.batches.clear();
+    }
+
+    /// T&L of the queued vertices `start..start + out.len()`, batch by batch.
+    fn transform_range(&self, start: usize, out: &mut [ClipVertex]) {
+        let end = start + out.len();
+        // The batch holding `start`: the last one starting at or before it.
+        let first = self
+            .batches
+            .partition_point(|b| b.1 <= start)
+            .saturating_sub(1);
+        for (k, (transform, from, materials)) in self.batches.iter().enumerate().skip(first) {
+            if *from >= end {
+                break;
+            }
+            let to = self.batches.get(k + 1).map_or(self.vertices.len(), |b| b.1);
+            let material_end = self
+                .batches
+                .get(k + 1)
+                .map_or(self.materials.len(), |b| b.2);
+            let (lo, hi) = ((*from).max(start), to.min(end));
+            if lo < hi {
+                transform.apply(
+                    &self.materials[*materials..material_end],
+                    &self.vertices[lo..hi],
+                    &mut out[lo - start..hi - start],
+                );
+            }
+        }
+    }
+}
