@@ -216,10 +216,6 @@ impl Queued {
         self.materials.extend_from_slice(materials);
     }
 
-    pub fn len(&self) -> usize {
-        self.vertices.len()
-    }
-
     /// Transforms and lights every queued vertex into `out` (as long as the queue), on
     /// up to `threads` threads, and empties the queue. Each vertex's result depends on
     /// its batch and itself only, so the output is the same for any thread count.
