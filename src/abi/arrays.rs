@@ -19,20 +19,16 @@ struct Element {
     position: Option<[f32; 4]>,
 }
 
-/// Reads component `c` of element `i` of `array` as a float (normalised for colours and
-/// normals). None when the address arithmetic overflows.
+/// Reads the component of type `ty` at `p` as a float (normalised for colours and
+/// normals).
 ///
 /// # Safety
-/// The array's address, stride and type describe readable memory for element `i`.
-unsafe fn component(array: &ArrayPointer, i: usize, c: usize, normalized: bool) -> Option<f32> {
-    let offset = i
-        .checked_mul(array.step())?
-        .checked_add(c * type_size(array.ty))?;
-    let p = array.address.checked_add(offset)? as *const u8;
+/// `p` points to a readable value of type `ty`.
+unsafe fn component(p: *const u8, ty: GLenum, normalized: bool) -> f32 {
     let convert = |v: f32, n: f32| if normalized { n } else { v };
     // SAFETY: p points into the program's array (caller contract); reads are unaligned.
     unsafe {
-        Some(match array.ty {
+        match ty {
             GL_BYTE => {
                 let v = p.cast::<i8>().read_unaligned();
                 convert(v.value(), v.normalized())
@@ -59,14 +55,15 @@ unsafe fn component(array: &ArrayPointer, i: usize, c: usize, normalized: bool) 
             }
             GL_DOUBLE => p.cast::<f64>().read_unaligned() as f32,
             _ => p.cast::<f32>().read_unaligned(),
-        })
+        }
     }
 }
 
-/// Element `i` of an enabled array as four floats with the missing ones from `defaults`.
+/// Element `i` of an enabled array as four floats with the missing ones from `defaults`;
+/// None when its address arithmetic overflows.
 ///
 /// # Safety
-/// As for [`component`].
+/// The array's address, stride and type describe readable memory for element `i`.
 unsafe fn fetch(
     array: &ArrayPointer,
     i: usize,
@@ -76,10 +73,23 @@ unsafe fn fetch(
     if !array.enabled || array.address == 0 {
         return None;
     }
+    let (n, size) = ((array.size as usize).min(4), type_size(array.ty));
+    // The element's first byte, and its last component's, checked once.
+    let start = array.address.checked_add(i.checked_mul(array.step())?)?;
+    start.checked_add(n.saturating_sub(1) * size)?;
+    let p = start as *const u8;
     let mut out = defaults;
-    for (c, slot) in out.iter_mut().enumerate().take(array.size as usize) {
-        // SAFETY: forwarded caller contract.
-        *slot = unsafe { component(array, i, c, normalized) }?;
+    if array.ty == GL_FLOAT {
+        // The common case without the per-component type dispatch.
+        for (c, slot) in out.iter_mut().enumerate().take(n) {
+            // SAFETY: forwarded caller contract; the offset stays inside the element.
+            *slot = unsafe { p.add(c * 4).cast::<f32>().read_unaligned() };
+        }
+        return Some(out);
+    }
+    for (c, slot) in out.iter_mut().enumerate().take(n) {
+        // SAFETY: forwarded caller contract; the offset stays inside the element.
+        *slot = unsafe { component(p.add(c * size), array.ty, normalized) };
     }
     Some(out)
 }
