@@ -8,7 +8,7 @@
 //! so the image is the one drawing each batch at once gives.
 
 use super::clip::ClipVertex;
-use super::{DrawState, Mode};
+use super::{DrawState, Mode, ViewportTransform, WindowCoords};
 use crate::framebuffer::ColorBuffer;
 
 /// The queue holds up to about this many vertices (≈ 3 MB) before it is drawn: enough
@@ -31,6 +31,8 @@ pub struct Deferred {
     /// is kept from queue to queue, and grows only past its longest use).
     vertices: Vec<ClipVertex>,
     used: usize,
+    /// The window coordinates of `vertices[..used]`.
+    coords: WindowCoords,
     draws: Vec<QueuedDraw>,
 }
 
@@ -39,6 +41,7 @@ pub struct Pending<'a> {
     pub state: DrawState,
     pub buffers: &'static [ColorBuffer],
     pub vertices: &'a [ClipVertex],
+    pub coords: &'a WindowCoords,
     pub draws: &'a [QueuedDraw],
 }
 
@@ -56,13 +59,20 @@ impl Deferred {
         self.key.is_none()
     }
 
-    /// The queued draws' clip-space vertices, for T&L to fill before [`Self::drain`].
-    pub fn clip_vertices(&mut self) -> &mut [ClipVertex] {
+    /// The queued draws' clip-space vertices and their window coordinates, for T&L to
+    /// fill before [`Self::drain`], and the viewport of the queued draws.
+    pub fn buffers(&mut self) -> (&mut [ClipVertex], &mut WindowCoords, ViewportTransform) {
         if self.vertices.len() < self.used {
             self.vertices
                 .resize(self.used, ClipVertex::unlit([0.0; 4], [0.0; 4]));
         }
-        &mut self.vertices[..self.used]
+        self.coords.resize(self.used);
+        let viewport = self.key.as_ref().map(|(state, _)| state.viewport);
+        (
+            &mut self.vertices[..self.used],
+            &mut self.coords,
+            viewport.unwrap_or(ViewportTransform::new(0, 0, 0, 0, 0.0, 1.0)),
+        )
     }
 
     /// Queues one draw of `n` vertices (the caller checked [`Self::accepts`] first, and
@@ -96,6 +106,7 @@ impl Deferred {
             state,
             buffers,
             vertices: &self.vertices[..self.used],
+            coords: &self.coords,
             draws: &self.draws,
         });
         self.used = 0;

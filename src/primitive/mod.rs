@@ -206,58 +206,97 @@ impl DrawState {
     }
 }
 
-/// One draw's vertices with what is computed once per vertex: outcodes, and window
-/// positions (x, y, z, 1/w) and their snapped fixed-point x, y for the vertices inside
-/// the view volume.
-struct Batch<'a> {
-    vertices: &'a [ClipVertex],
+/// What is computed once per vertex of a batch: outcodes, and window positions (x, y,
+/// z, 1/w) and their snapped fixed-point x, y for the vertices inside the view volume
+/// (zero for the others). The buffers are kept from batch to batch.
+#[derive(Debug, Default)]
+pub struct WindowCoords {
     outcodes: Vec<u16>,
     window: Vec<[f32; 4]>,
     snapped: Vec<(i64, i64)>,
 }
 
-impl<'a> Batch<'a> {
-    /// Computes the per-vertex values, in chunks on `threads` threads for batches of at
-    /// least [`PARALLEL_WINDOW`] vertices (each vertex's values depend on it alone).
-    fn new(vertices: &'a [ClipVertex], viewport: &ViewportTransform, threads: usize) -> Self {
+/// The [`WindowCoords`] of a run of a batch's vertices.
+pub struct WindowPart<'a> {
+    outcodes: &'a mut [u16],
+    window: &'a mut [[f32; 4]],
+    snapped: &'a mut [(i64, i64)],
+}
+
+impl WindowCoords {
+    /// Holds `n` vertices' values (not computed yet).
+    pub fn resize(&mut self, n: usize) {
+        self.outcodes.resize(n, 0);
+        self.window.resize(n, [0.0; 4]);
+        self.snapped.resize(n, (0, 0));
+    }
+
+    /// The values in parts of `chunk` vertices (the last shorter), in order.
+    pub fn parts(&mut self, chunk: usize) -> impl Iterator<Item = WindowPart<'_>> {
+        let chunk = chunk.max(1);
+        self.outcodes
+            .chunks_mut(chunk)
+            .zip(self.window.chunks_mut(chunk))
+            .zip(self.snapped.chunks_mut(chunk))
+            .map(|((outcodes, window), snapped)| WindowPart {
+                outcodes,
+                window,
+                snapped,
+            })
+    }
+
+    /// The values of `vertices`, computed in chunks on `threads` threads for batches of
+    /// at least [`PARALLEL_WINDOW`] vertices (each vertex's values depend on it alone).
+    fn compute(&mut self, vertices: &[ClipVertex], viewport: &ViewportTransform, threads: usize) {
         let n = vertices.len();
-        let mut batch = Batch {
-            vertices,
-            outcodes: vec![0; n],
-            window: vec![[0.0; 4]; n],
-            snapped: vec![(0, 0); n],
-        };
-        let fill = |vertices: &[ClipVertex],
-                    outcodes: &mut [u16],
-                    window: &mut [[f32; 4]],
-                    snapped: &mut [(i64, i64)]| {
-            for (((v, code), w), s) in vertices.iter().zip(outcodes).zip(window).zip(snapped) {
-                *code = v.outcode();
-                if *code == 0 {
-                    *w = viewport.window(v);
-                }
-                *s = (snap(w[0]), snap(w[1]));
-            }
-        };
-        let (outcodes, window, snapped) =
-            (&mut batch.outcodes, &mut batch.window, &mut batch.snapped);
+        self.resize(n);
         if threads <= 1 || n < PARALLEL_WINDOW {
-            fill(vertices, outcodes, window, snapped);
-            return batch;
+            if let Some(mut part) = self.parts(n).next() {
+                part.fill(vertices, viewport);
+            }
+            return;
         }
         let chunk = n.div_ceil(threads);
         std::thread::scope(|scope| {
-            let parts = vertices
-                .chunks(chunk)
-                .zip(outcodes.chunks_mut(chunk))
-                .zip(window.chunks_mut(chunk))
-                .zip(snapped.chunks_mut(chunk));
-            for (((v, c), w), s) in parts {
-                let fill = &fill;
-                scope.spawn(move || fill(v, c, w, s));
+            for (vertices, mut part) in vertices.chunks(chunk).zip(self.parts(chunk)) {
+                scope.spawn(move || part.fill(vertices, viewport));
             }
         });
-        batch
+    }
+}
+
+impl WindowPart<'_> {
+    /// Computes the values of `vertices` (as many as the part holds).
+    pub fn fill(&mut self, vertices: &[ClipVertex], viewport: &ViewportTransform) {
+        let parts = self.outcodes.iter_mut().zip(self.window.iter_mut());
+        for ((v, (code, w)), s) in vertices.iter().zip(parts).zip(self.snapped.iter_mut()) {
+            *code = v.outcode();
+            *w = if *code == 0 {
+                viewport.window(v)
+            } else {
+                [0.0; 4]
+            };
+            *s = (snap(w[0]), snap(w[1]));
+        }
+    }
+}
+
+/// One draw's vertices with their [`WindowCoords`].
+struct Batch<'a> {
+    vertices: &'a [ClipVertex],
+    outcodes: &'a [u16],
+    window: &'a [[f32; 4]],
+    snapped: &'a [(i64, i64)],
+}
+
+impl<'a> Batch<'a> {
+    fn new(vertices: &'a [ClipVertex], coords: &'a WindowCoords) -> Self {
+        Batch {
+            vertices,
+            outcodes: &coords.outcodes,
+            window: &coords.window,
+            snapped: &coords.snapped,
+        }
     }
 }
 
@@ -344,7 +383,22 @@ pub fn draw_many(
     texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
-    let batch = Batch::new(vertices, &state.viewport, state.threads);
+    let mut coords = WindowCoords::default();
+    coords.compute(vertices, &state.viewport, state.threads);
+    draw_prepared(draws, vertices, &coords, state, lighting, texturing, fb);
+}
+
+/// [`draw_many`] with the vertices' [`WindowCoords`] already computed.
+pub fn draw_prepared(
+    draws: &[QueuedDraw],
+    vertices: &[ClipVertex],
+    coords: &WindowCoords,
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    fb: &mut Framebuffer,
+) {
+    let batch = Batch::new(vertices, coords);
     if state.threads > 1
         && vertices.len() >= PARALLEL_BATCH
         && state.polygon_mode == [PolygonMode::Fill; 2]

@@ -202,19 +202,14 @@ impl Context {
         if self.deferred.is_empty() {
             return;
         }
-        let clip = self.deferred.clip_vertices();
-        self.immediate.queued.transform_into(clip, self.threads);
+        let (clip, coords, viewport) = self.deferred.buffers();
+        self.immediate
+            .queued
+            .transform_into(clip, coords, &viewport, self.threads);
         let framebuffer = &mut self.framebuffer;
-        self.deferred.drain(|pending| {
-            framebuffer.draw_into(pending.buffers, |fb| {
-                primitive::draw_many(
-                    pending.draws,
-                    pending.vertices,
-                    &pending.state,
-                    None,
-                    None,
-                    fb,
-                )
+        self.deferred.drain(|p| {
+            framebuffer.draw_into(p.buffers, |fb| {
+                primitive::draw_prepared(p.draws, p.vertices, p.coords, &p.state, None, None, fb)
             })
         });
     }

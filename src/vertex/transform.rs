@@ -10,6 +10,7 @@ use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Vertex};
 use crate::enums::*;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
+use crate::primitive::{ViewportTransform, WindowCoords, WindowPart};
 use crate::state::State;
 use crate::types::GLenum;
 use glam::{Mat3, Mat4, Vec3, Vec4};
@@ -216,28 +217,39 @@ impl Queued {
         self.materials.extend_from_slice(materials);
     }
 
-    /// Transforms and lights every queued vertex into `out` (as long as the queue), on
-    /// up to `threads` threads, and empties the queue. Each vertex's result depends on
-    /// its batch and itself only, so the output is the same for any thread count.
-    pub fn transform_into(&mut self, out: &mut [ClipVertex], threads: usize) {
+    /// Transforms and lights every queued vertex into `out` (as long as the queue) and
+    /// computes their window coordinates under `viewport` into `coords`, on up to
+    /// `threads` threads (each does both for its part, while the part is in its cache),
+    /// and empties the queue. Each vertex's result depends on its batch and itself only,
+    /// so the output is the same for any thread count.
+    pub fn transform_into(
+        &mut self,
+        out: &mut [ClipVertex],
+        coords: &mut WindowCoords,
+        viewport: &ViewportTransform,
+        threads: usize,
+    ) {
         let n = self.vertices.len();
-        let run = |start: usize, out: &mut [ClipVertex]| self.transform_range(start, out);
-        if threads <= 1 || n < PARALLEL_QUEUE {
-            run(0, out);
+        let chunk = if threads <= 1 || n < PARALLEL_QUEUE {
+            n.max(1)
         } else {
-            let chunk = n.div_ceil(threads).next_multiple_of(LANES);
-            std::thread::scope(|scope| {
-                let mut parts = out.chunks_mut(chunk).enumerate();
-                let first = parts.next();
-                for (i, part) in parts {
-                    let run = &run;
-                    scope.spawn(move || run(i * chunk, part));
-                }
-                if let Some((_, part)) = first {
-                    run(0, part);
-                }
-            });
-        }
+            n.div_ceil(threads).next_multiple_of(LANES)
+        };
+        let run = |start: usize, out: &mut [ClipVertex], mut window: WindowPart| {
+            self.transform_range(start, out);
+            window.fill(out, viewport);
+        };
+        let mut parts = out.chunks_mut(chunk).zip(coords.parts(chunk)).enumerate();
+        let first = parts.next();
+        std::thread::scope(|scope| {
+            for (i, (part, window)) in parts {
+                let run = &run;
+                scope.spawn(move || run(i * chunk, part, window));
+            }
+            if let Some((_, (part, window))) = first {
+                run(0, part, window);
+            }
+        });
         self.vertices.clear();
         self.materials.clear();
         self.batches.clear();
