@@ -945,6 +945,12 @@ fn rasterize_fan(
     sink: &mut Sink,
 ) {
     let lighting = lighting.filter(|_| state.phong);
+    // Nothing but positions and primary colours to set up (the common case).
+    let plain = lighting.is_none()
+        && texturing.is_none()
+        && state.fog.is_none()
+        && !state.separate_specular
+        && state.polygon_stipple.is_none();
     for i in 1..polygon.len().saturating_sub(1) {
         let (j, k) = (i, i + 1);
         let p = [snapped[0], snapped[j], snapped[k]];
@@ -975,48 +981,29 @@ fn rasterize_fan(
             color: corners[n].colors[face],
         };
         let vertices = [raster(0, 0), raster(1, j), raster(2, k)];
-        // A Phong shader adds the specular itself.
-        let secondary = (state.separate_specular && lighting.is_none()).then(|| {
-            [
-                corners[0].secondary[face],
-                corners[1].secondary[face],
-                corners[2].secondary[face],
-            ]
-        });
-        let mut extras = Extras {
-            flat: flat.is_some() || state.flat,
-            secondary,
-            varyings: lighting.map(|_| {
-                [
-                    polygon[0].varyings,
-                    polygon[j].varyings,
-                    polygon[k].varyings,
-                ]
-            }),
-            fog: state
-                .fog
-                .map(|fog| ([polygon[0].fog, polygon[j].fog, polygon[k].fog], fog)),
-            // Copied only when set (as a struct field it cost a 132-byte memcpy each).
-            stipple: None,
-            tex: texturing.map(|t| {
-                let fan = [0, j, k];
-                let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
-                TexInputs {
-                    coords: fan.map(|k| polygon[k].tex),
-                    gallium: fan.map(|k| {
-                        let v = polygon[k];
-                        state.viewport.gallium(v, t.fb_height(), unclipped(v))
-                    }),
-                    height: t.fb_height(),
-                }
-            }),
-        };
-        if let Some(stipple) = &state.polygon_stipple {
-            extras.stipple = Some(*stipple);
-        }
+        let flat_shaded = flat.is_some() || state.flat;
         // Used in place: moved out of the Option, the setup cost a 552-byte memcpy.
-        let mut setup =
-            TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras);
+        let mut setup = if plain {
+            // No extras: the constant `Extras` lets the setup skip their planes.
+            let extras = Extras {
+                flat: flat_shaded,
+                ..Extras::default()
+            };
+            TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras)
+        } else {
+            let extras = fan_extras(
+                polygon,
+                [0, j, k],
+                face,
+                flat_shaded,
+                corners,
+                state,
+                lighting,
+                texturing,
+                originals,
+            );
+            TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras)
+        };
         let Some(setup) = setup.as_mut() else {
             continue;
         };
@@ -1028,4 +1015,61 @@ fn rasterize_fan(
         let shader = shader.as_ref().map(|s| s as Shader);
         rasterize_triangle(setup, state, shader, texturing, sink);
     }
+}
+
+/// What a triangle (0, j, k) of a fan carries besides positions and primary colours,
+/// with the colours of `face` (`corners`: its vertices, the provoking one's for flat
+/// shading).
+#[allow(clippy::too_many_arguments)]
+fn fan_extras(
+    polygon: &[&ClipVertex],
+    [_, j, k]: [usize; 3],
+    face: usize,
+    flat: bool,
+    corners: [&ClipVertex; 3],
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    originals: [&ClipVertex; 3],
+) -> Extras {
+    // A Phong shader adds the specular itself.
+    let secondary = (state.separate_specular && lighting.is_none()).then(|| {
+        [
+            corners[0].secondary[face],
+            corners[1].secondary[face],
+            corners[2].secondary[face],
+        ]
+    });
+    let mut extras = Extras {
+        flat,
+        secondary,
+        varyings: lighting.map(|_| {
+            [
+                polygon[0].varyings,
+                polygon[j].varyings,
+                polygon[k].varyings,
+            ]
+        }),
+        fog: state
+            .fog
+            .map(|fog| ([polygon[0].fog, polygon[j].fog, polygon[k].fog], fog)),
+        // Copied only when set (as a struct field it cost a 132-byte memcpy each).
+        stipple: None,
+        tex: texturing.map(|t| {
+            let fan = [0, j, k];
+            let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
+            TexInputs {
+                coords: fan.map(|k| polygon[k].tex),
+                gallium: fan.map(|k| {
+                    let v = polygon[k];
+                    state.viewport.gallium(v, t.fb_height(), unclipped(v))
+                }),
+                height: t.fb_height(),
+            }
+        }),
+    };
+    if let Some(stipple) = &state.polygon_stipple {
+        extras.stipple = Some(*stipple);
+    }
+    extras
 }
