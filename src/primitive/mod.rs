@@ -399,12 +399,16 @@ pub fn draw_prepared(
     fb: &mut Framebuffer,
 ) {
     let batch = Batch::new(vertices, coords);
-    if state.threads > 1
-        && vertices.len() >= PARALLEL_BATCH
-        && state.polygon_mode == [PolygonMode::Fill; 2]
-    {
-        draw_triangles_in_bands(draws, &batch, state, lighting, texturing, fb);
-        return;
+    if state.threads > 1 && state.polygon_mode == [PolygonMode::Fill; 2] {
+        let layout = if vertices.len() >= PARALLEL_BATCH {
+            Some(BandLayout::Balanced)
+        } else {
+            (covered_area(draws, &batch, state) >= PARALLEL_AREA).then_some(BandLayout::Interleaved)
+        };
+        if let Some(layout) = layout {
+            draw_triangles_in_bands(draws, &batch, layout, state, lighting, texturing, fb);
+            return;
+        }
     }
     let mut scratch = Scratch::default();
     let mut sink = Sink::Whole(fb);
@@ -453,10 +457,10 @@ fn for_each_queued_triangle(
 const PARALLEL_BATCH: usize = 1024;
 
 /// Where triangles are rasterized: the whole framebuffer (a big triangle is then split
-/// across threads by [`rasterize_triangle`]), or one thread's band of rows.
+/// across threads by [`rasterize_triangle`]), or one thread's bands of rows.
 enum Sink<'f, 'b> {
     Whole(&'f mut Framebuffer),
-    Band(&'f mut Target<'b>),
+    Bands(&'f mut [Target<'b>]),
 }
 
 impl Sink<'_, '_> {
@@ -465,10 +469,10 @@ impl Sink<'_, '_> {
     fn covers(&self, p: &[(i64, i64); 3]) -> bool {
         match self {
             Sink::Whole(_) => true,
-            Sink::Band(band) => {
+            Sink::Bands(bands) => {
                 let min_y = p[0].1.min(p[1].1).min(p[2].1);
                 let max_y = p[0].1.max(p[1].1).max(p[2].1);
-                band_covers(band, min_y, max_y)
+                bands.iter().any(|band| band_covers(band, min_y, max_y))
             }
         }
     }
@@ -538,25 +542,72 @@ fn balanced_band_starts(
     starts
 }
 
+/// About how many pixels the batch's triangles cover: their snapped bounding boxes
+/// inside the viewport and scissor (a clipped triangle counts as the whole of it).
+fn covered_area(draws: &[QueuedDraw], batch: &Batch, state: &DrawState) -> i64 {
+    let one = crate::raster::FIXED_ONE as i64;
+    let r = &state.triangle_rect;
+    let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
+    let mut area = 0;
+    for_each_queued_triangle(draws, state.pipeline_quads, |[a, b, c], _, _| {
+        let codes = [batch.outcodes[a], batch.outcodes[b], batch.outcodes[c]];
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return;
+        }
+        if codes[0] | codes[1] | codes[2] != 0 {
+            area += whole;
+            return;
+        }
+        let p = [batch.snapped[a], batch.snapped[b], batch.snapped[c]];
+        let w = p[0].0.max(p[1].0).max(p[2].0) - p[0].0.min(p[1].0).min(p[2].0);
+        let h = p[0].1.max(p[1].1).max(p[2].1) - p[0].1.min(p[1].1).min(p[2].1);
+        area += (w / one) * (h / one);
+    });
+    area
+}
+
+/// How [`draw_triangles_in_bands`] shares the rows between threads.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum BandLayout {
+    /// One band per thread, the bands sharing the batch's work (many triangles: few
+    /// then cross a band edge and are set up twice).
+    Balanced,
+    /// Thin bands dealt round-robin (few big triangles, whose rows vary in width: each
+    /// thread gets rows from all over them).
+    Interleaved,
+}
+
 /// Draws a batch of filled triangles on `state.threads` threads at once. The framebuffer
-/// is cut into one band of rows per thread, the bands sharing the batch's work (see
-/// [`balanced_band_starts`]); every thread walks all the triangles in order and
-/// rasterizes only the rows of its own band. Each pixel is then written by one thread,
-/// by the same triangles in the same order as on one thread, so the image is the same
-/// for any count.
+/// is cut into bands of rows, each thread owning some (see [`BandLayout`]); every thread
+/// walks all the triangles in order and rasterizes only the rows of its own bands. Each
+/// pixel is then written by one thread, by the same triangles in the same order as on
+/// one thread, so the image is the same for any count.
+#[allow(clippy::too_many_arguments)]
 fn draw_triangles_in_bands(
     draws: &[QueuedDraw],
     batch: &Batch,
+    layout: BandLayout,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
     texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
-    let starts = balanced_band_starts(draws, batch, state.pipeline_quads, state.threads, fb.height);
-    let mut per_thread = fb.bands_from(&starts);
-    let work = |band: &mut Target| {
+    let threads = state.threads;
+    let mut per_thread: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
+    let bands = match layout {
+        BandLayout::Balanced => {
+            let starts =
+                balanced_band_starts(draws, batch, state.pipeline_quads, threads, fb.height);
+            fb.bands_from(&starts)
+        }
+        BandLayout::Interleaved => fb.bands(threads * 8),
+    };
+    for (i, band) in bands.into_iter().enumerate() {
+        per_thread[i % threads].push(band);
+    }
+    let work = |bands: &mut Vec<Target>| {
         let mut scratch = Scratch::default();
-        let mut sink = Sink::Band(band);
+        let mut sink = Sink::Bands(bands);
         let triangle = |v: [usize; 3], provoking: usize, edges: Edges| {
             draw_triangle(
                 batch,
@@ -766,10 +817,12 @@ fn rasterize_triangle(
     let clip = &state.triangle_rect;
     let fb = match sink {
         Sink::Whole(fb) => fb,
-        Sink::Band(band) => {
+        Sink::Bands(bands) => {
             let (min_y, max_y) = setup.y_range();
-            if band_covers(band, min_y, max_y) {
-                setup.rasterize(clip, shader, texturing, &state.ops, band);
+            for band in bands.iter_mut() {
+                if band_covers(band, min_y, max_y) {
+                    setup.rasterize(clip, shader, texturing, &state.ops, band);
+                }
             }
             return;
         }
