@@ -55,6 +55,12 @@ impl Deferred {
         }
     }
 
+    /// Whether `n` more vertices fit (an empty queue takes any number: a big batch is
+    /// drawn alone rather than copied in behind others).
+    pub fn has_room(&self, n: usize) -> bool {
+        self.used == 0 || self.used + n <= DEFERRED_VERTICES
+    }
+
     pub fn is_empty(&self) -> bool {
         self.key.is_none()
     }

@@ -266,6 +266,16 @@ impl WindowCoords {
 }
 
 impl WindowPart<'_> {
+    /// The values of vertices `from..from + len` of the part.
+    pub fn slice(&mut self, from: usize, len: usize) -> WindowPart<'_> {
+        let range = from..from + len;
+        WindowPart {
+            outcodes: &mut self.outcodes[range.clone()],
+            window: &mut self.window[range.clone()],
+            snapped: &mut self.snapped[range],
+        }
+    }
+
     /// Computes the values of `vertices` (as many as the part holds).
     pub fn fill(&mut self, vertices: &[ClipVertex], viewport: &ViewportTransform) {
         let parts = self.outcodes.iter_mut().zip(self.window.iter_mut());

@@ -152,21 +152,18 @@ impl Context {
         if deferred {
             // Queued untransformed: the queue's batches are transformed and lit
             // together, on all threads, when it is drawn.
-            if !self.deferred.accepts(&draw, buffers) {
+            let n = self.immediate.vertices.len();
+            if !self.deferred.accepts(&draw, buffers) || !self.deferred.has_room(n) {
                 self.flush_deferred();
             }
             let transform = Transform::new(&self.state, false);
             let immediate = &mut self.immediate;
             immediate
                 .queued
-                .push(transform, &immediate.vertices, &immediate.materials);
-            if self
-                .deferred
-                .queued(mode, immediate.vertices.len(), &draw, buffers)
-            {
+                .push(transform, &mut immediate.vertices, &immediate.materials);
+            if self.deferred.queued(mode, n, &draw, buffers) {
                 self.flush_deferred();
             }
-            self.immediate.vertices.clear();
             return;
         }
         let setup = self.transform_and_light(texturing.is_some());

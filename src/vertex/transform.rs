@@ -137,18 +137,23 @@ impl Transform {
                 let materials = &materials[material as usize];
                 let mut front = [LitColor::default(); LANES];
                 setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
-                let mut back = front;
                 if *two_side {
+                    let mut back = [LitColor::default(); LANES];
                     for c in &mut normal_lanes {
                         for n in c.iter_mut() {
                             *n = -*n;
                         }
                     }
                     setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[1], &mut back);
-                }
-                for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
-                    out.colors = [front.primary, back.primary];
-                    out.secondary = [front.secondary, back.secondary];
+                    for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
+                        out.colors = [front.primary, back.primary];
+                        out.secondary = [front.secondary, back.secondary];
+                    }
+                } else {
+                    for (out, front) in outs.iter_mut().zip(&front) {
+                        out.colors = [front.primary; 2];
+                        out.secondary = [front.secondary; 2];
+                    }
                 }
             } else {
                 for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
@@ -208,12 +213,26 @@ pub struct Queued {
 /// Queues with at least this many vertices are transformed on several threads.
 const PARALLEL_QUEUE: usize = 4 * 1024;
 
+/// Vertices transformed before their window coordinates are computed (≈ 80 KB of clip
+/// vertices, a multiple of the lighting's lanes).
+const CACHE_SLICE: usize = 512;
+
 impl Queued {
-    /// Queues one batch.
-    pub fn push(&mut self, transform: Transform, vertices: &[Vertex], materials: &[[Material; 2]]) {
+    /// Queues one batch, taking its vertices (`vertices` is left empty: into an empty
+    /// queue the two buffers are swapped, not copied).
+    pub fn push(
+        &mut self,
+        transform: Transform,
+        vertices: &mut Vec<Vertex>,
+        materials: &[[Material; 2]],
+    ) {
         self.batches
             .push((transform, self.vertices.len(), self.materials.len()));
-        self.vertices.extend_from_slice(vertices);
+        if self.vertices.is_empty() {
+            std::mem::swap(&mut self.vertices, vertices);
+        } else {
+            self.vertices.append(vertices);
+        }
         self.materials.extend_from_slice(materials);
     }
 
@@ -235,9 +254,14 @@ impl Queued {
         } else {
             n.div_ceil(threads).next_multiple_of(LANES)
         };
+        // In slices small enough that the window pass finds the clip vertices T&L just
+        // wrote still in the cache (a whole part did not stay there: perf, tiny bench).
         let run = |start: usize, out: &mut [ClipVertex], mut window: WindowPart| {
-            self.transform_range(start, out);
-            window.fill(out, viewport);
+            for (k, out) in out.chunks_mut(CACHE_SLICE).enumerate() {
+                let from = k * CACHE_SLICE;
+                self.transform_range(start + from, out);
+                window.slice(from, out.len()).fill(out, viewport);
+            }
         };
         let mut parts = out.chunks_mut(chunk).zip(coords.parts(chunk)).enumerate();
         let first = parts.next();
