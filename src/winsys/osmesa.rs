@@ -198,9 +198,10 @@ pub fn convert_rows<'a>(
         let Some(dst) = row(y) else { continue };
         let src = &fb.front()[y * fb.width..(y + 1) * fb.width];
         if format == OSMESA_RGBA {
-            for (out, px) in dst.chunks_exact_mut(4).zip(src) {
-                out.copy_from_slice(px);
-            }
+            // The framebuffer's own layout: one copy per row.
+            let bytes = src.as_flattened();
+            let n = dst.len().min(bytes.len());
+            dst[..n].copy_from_slice(&bytes[..n]);
         } else {
             for (out, px) in dst.chunks_exact_mut(bpp).zip(src) {
                 encode_pixel(format, *px, out);
