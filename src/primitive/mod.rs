@@ -425,21 +425,34 @@ pub fn draw_prepared(
     for draw in draws {
         // Each draw starts the line stipple of its unfilled polygons afresh.
         scratch.stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
-        let triangle = |v: [usize; 3], provoking: usize, edges: Edges| {
-            draw_triangle(
-                &batch,
-                v,
-                provoking,
-                edges,
-                state,
-                lighting,
-                texturing,
-                &mut scratch,
-                &mut sink,
-            )
-        };
-        for_each_queued_triangle(std::slice::from_ref(draw), state.pipeline_quads, triangle);
+        let draw = std::slice::from_ref(draw);
+        draw_queued(
+            draw,
+            &batch,
+            state,
+            lighting,
+            texturing,
+            &mut scratch,
+            &mut sink,
+        );
     }
+}
+
+/// Draws the triangles of `draws` into `sink`, in order.
+fn draw_queued(
+    draws: &[QueuedDraw],
+    batch: &Batch,
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    scratch: &mut Scratch,
+    sink: &mut Sink,
+) {
+    for_each_queued_triangle(draws, state.pipeline_quads, |v, provoking, edges| {
+        draw_triangle(
+            batch, v, provoking, edges, state, lighting, texturing, scratch, sink,
+        )
+    });
 }
 
 /// [`for_each_triangle`] of each draw in turn, with indices into the whole queue.
@@ -618,20 +631,15 @@ fn draw_triangles_in_bands(
     let work = |bands: &mut Vec<Target>| {
         let mut scratch = Scratch::default();
         let mut sink = Sink::Bands(bands);
-        let triangle = |v: [usize; 3], provoking: usize, edges: Edges| {
-            draw_triangle(
-                batch,
-                v,
-                provoking,
-                edges,
-                state,
-                lighting,
-                texturing,
-                &mut scratch,
-                &mut sink,
-            )
-        };
-        for_each_queued_triangle(draws, state.pipeline_quads, triangle);
+        draw_queued(
+            draws,
+            batch,
+            state,
+            lighting,
+            texturing,
+            &mut scratch,
+            &mut sink,
+        );
     };
     std::thread::scope(|scope| {
         let (first, rest) = per_thread.split_first_mut().expect("at least one thread");
