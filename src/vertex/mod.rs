@@ -1,7 +1,7 @@
 //! Immediate mode: glBegin opens a batch, each glVertex appends the position with the
-//! current attributes, glEnd transforms and lights the whole batch (object → eye → clip
-//! coordinates, normals by the inverse transpose of the modelview, front and back
-//! colours) and hands it to primitive assembly.
+//! current attributes, and glEnd hands the batch on: transformed and lit at once
+//! ([`transform`]) and drawn, or, for filled untextured triangles, queued with its
+//! transform and drawn with the queue at the next flush point (`primitive::deferred`).
 
 pub mod eval;
 pub mod lighting;
