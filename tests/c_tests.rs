@@ -16,7 +16,8 @@
 //!
 //! A pixel is off when any of R, G, B, A differs by more than 1 (of 255). A comparison
 //! passes when at most 0.5% of the pixels are off, both images have the same size and
-//! stdout is identical. Every scene prints one line
+//! stdout is identical, and the scene has no more pixels off than the figure recorded
+//! for it in `tests/reference/pixels_off.tsv` (0 when it is not listed). Every scene prints one line
 //! (`scene X: N of M pixels off vs Mesa live (P%), K vs reference, D drop-in`, where D
 //! counts the drop-in run's pixels off vs Mesa live; see it
 //! with `cargo test --test c_tests -- --nocapture`). All scenes run; failures are
@@ -374,6 +375,22 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
         Err(e) => failures.push(e),
     }
 
+    // Each scene is held to its recorded figure, however far under MAX_OFF_FRACTION.
+    let recorded = recorded_off(paths, scene);
+    for (what, c) in [
+        ("vs Mesa live", &live),
+        ("vs reference", &reference),
+        ("drop-in", &dropin),
+    ] {
+        if let Some(c) = c.as_ref().filter(|c| c.off > recorded) {
+            failures.push(format!(
+                "{} pixels off {what}, more than the {recorded} recorded in \
+                 tests/reference/pixels_off.tsv: a regression",
+                c.off
+            ));
+        }
+    }
+
     let mut line = format!("scene {scene}:");
     if softgl.is_none() {
         line.push_str(" softgl run failed,");
@@ -402,6 +419,20 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
         line.push_str("  FAILED");
     }
     Report { line, failures }
+}
+
+/// The pixels `scene` is known to have off against Mesa: its line in
+/// `tests/reference/pixels_off.tsv` (`scene<TAB>count`), 0 when it has none. A scene
+/// with more fails, so no change can make a scene's figure worse unnoticed; when one
+/// gets better, lower its line.
+fn recorded_off(paths: &Paths, scene: &str) -> u64 {
+    let table = fs::read_to_string(paths.reference.join("pixels_off.tsv")).unwrap_or_default();
+    table
+        .lines()
+        .filter_map(|line| line.split_once('\t'))
+        .find(|(name, _)| name.trim() == scene)
+        .and_then(|(_, count)| count.trim().parse().ok())
+        .unwrap_or(0)
 }
 
 /// Compiles `c_tests/scene.c` for one implementation; returns the executable.
