@@ -376,7 +376,7 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
     }
 
     // Each scene is held to its recorded figure, however far under MAX_OFF_FRACTION.
-    let recorded = recorded_off(paths, scene);
+    let recorded = support::recorded_off(&paths.reference.join("pixels_off.tsv"), scene);
     for (what, c) in [
         ("vs Mesa live", &live),
         ("vs reference", &reference),
@@ -419,20 +419,6 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
         line.push_str("  FAILED");
     }
     Report { line, failures }
-}
-
-/// The pixels `scene` is known to have off against Mesa: its line in
-/// `tests/reference/pixels_off.tsv` (`scene<TAB>count`), 0 when it has none. A scene
-/// with more fails, so no change can make a scene's figure worse unnoticed; when one
-/// gets better, lower its line.
-fn recorded_off(paths: &Paths, scene: &str) -> u64 {
-    let table = fs::read_to_string(paths.reference.join("pixels_off.tsv")).unwrap_or_default();
-    table
-        .lines()
-        .filter_map(|line| line.split_once('\t'))
-        .find(|(name, _)| name.trim() == scene)
-        .and_then(|(_, count)| count.trim().parse().ok())
-        .unwrap_or(0)
 }
 
 /// Compiles `c_tests/scene.c` for one implementation; returns the executable.

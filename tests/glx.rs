@@ -36,8 +36,9 @@
 //!   `glxgears -info` animates on it (renderer and a frame rate after 5 s).
 //!
 //! Each image comparison prints `glx X: N of M pixels off vs Mesa (P%)`; it passes when
-//! at most 0.5% of the pixels differ by more than 1/255 in a channel and the sizes agree
-//! (see them with `cargo test --test glx -- --nocapture`). Mesa runs with
+//! at most 0.5% of the pixels differ by more than 1/255 in a channel, no more than the
+//! figure recorded for X in `tests/reference/glx_pixels_off.tsv` (0 when it is not
+//! listed), and the sizes agree (see them with `cargo test --test glx -- --nocapture`). Mesa runs with
 //! `LIBGL_ALWAYS_SOFTWARE=1` (llvmpipe through Xvfb's GLX). The Mesa-built `scene` binary
 //! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check; for `scene`, `threads` and
 //! `buffers` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
@@ -288,9 +289,15 @@ fn compare_with(
             expected.height()
         ));
     }
-    let passed = support::passes(off, total, same_size);
-    if passed {
+    let table = paths.manifest.join("tests/reference/glx_pixels_off.tsv");
+    let recorded = support::recorded_off(&table, name);
+    if support::passes(off, total, same_size) && off <= recorded {
         return (line, None);
+    }
+    if off > recorded {
+        line.push_str(&format!(
+            ", more than the {recorded} recorded in tests/reference/glx_pixels_off.tsv"
+        ));
     }
     line.push_str("  FAILED");
     let _ = fs::create_dir_all(&paths.failures);

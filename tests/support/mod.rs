@@ -47,6 +47,21 @@ pub fn passes(off: u64, total: u64, same_size: bool) -> bool {
     same_size && off as f64 <= total as f64 * MAX_OFF_FRACTION
 }
 
+/// The pixels comparison `name` is known to have off against Mesa: its line in
+/// `table` (`name<TAB>count`), 0 when it has none. A comparison with more fails, so no
+/// change can make a figure worse unnoticed, however far under [`MAX_OFF_FRACTION`];
+/// when one gets better, lower its line.
+#[allow(dead_code)] // each test binary compiles this module and uses what it needs
+pub fn recorded_off(table: &Path, name: &str) -> u64 {
+    let table = std::fs::read_to_string(table).unwrap_or_default();
+    table
+        .lines()
+        .filter_map(|line| line.split_once('\t'))
+        .find(|(entry, _)| entry.trim() == name)
+        .and_then(|(_, count)| count.trim().parse().ok())
+        .unwrap_or(0)
+}
+
 /// Reads a PNG (references) or the binary PAM / PPM a scene program writes.
 pub fn read_image(path: &Path) -> Result<RgbaImage, String> {
     let context = |e: String| format!("{}: {e}", path.display());
