@@ -1,18 +1,22 @@
 //! Deferred triangles. glEnd of a filled, untextured triangle batch does not draw at
-//! once: its clip-space vertices join a queue of draws sharing one [`DrawState`], drawn
-//! together at the next flush point — a draw with other state, any other access to the
-//! framebuffer (clears, pixel rectangles, readback, glFlush / glFinish, swaps, resizes),
-//! or a full queue. Drawn together, a frame's many small batches (the strips of a
-//! sphere) are rasterized by all the threads at once, in bands of rows
-//! ([`super::draw_many`]); every pixel still sees the same triangles in the same order,
-//! so the image is the one drawing each batch at once gives.
+//! once: the batch joins a queue of draws sharing one [`DrawState`] (its vertices wait,
+//! untransformed, in `vertex::transform::Queued`), drawn together at the next flush
+//! point — a draw with other state, any other access to the framebuffer (clears, pixel
+//! rectangles, readback, glFlush / glFinish, swaps, resizes), or a full queue. Then all
+//! the threads transform and light the queue into the clip-space vertices and window
+//! coordinates held here, and rasterize it together in bands of rows
+//! ([`super::draw_prepared`]), so a frame's many small batches (the strips of a
+//! sphere) use every thread; every pixel still sees the same triangles in the same
+//! order, so the image is the one drawing each batch at once gives.
 
 use super::clip::ClipVertex;
 use super::{DrawState, Mode, ViewportTransform, WindowCoords};
 use crate::framebuffer::ColorBuffer;
 
-/// The queue holds up to about this many vertices (≈ 3 MB) before it is drawn: enough
-/// draws to share out between threads, few enough to stay in the cache.
+/// The queue holds up to about this many vertices (≈ 17 MB with their clip-space and
+/// window values) before it is drawn: enough to share out between threads and to pay
+/// for starting them (8K–24K measured slower on the sphere and tiny benches, 128K no
+/// faster).
 const DEFERRED_VERTICES: usize = 64 * 1024;
 
 /// One queued glBegin/glEnd: its mode and its vertices' range in the queue.
@@ -36,7 +40,7 @@ pub struct Deferred {
     draws: Vec<QueuedDraw>,
 }
 
-/// What [`Deferred::take`] hands over to be drawn.
+/// What [`Deferred::drain`] hands over to be drawn.
 pub struct Pending<'a> {
     pub state: DrawState,
     pub buffers: &'static [ColorBuffer],
@@ -82,7 +86,7 @@ impl Deferred {
     }
 
     /// Queues one draw of `n` vertices (the caller checked [`Self::accepts`] first, and
-    /// fills their clip-space values through [`Self::clip_vertices`] before the queue
+    /// fills their clip-space values through [`Self::buffers`] before the queue
     /// is drawn). Returns whether the queue is now full and should be drawn.
     pub fn queued(
         &mut self,
