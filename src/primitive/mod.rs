@@ -299,7 +299,39 @@ struct Batch<'a> {
     snapped: &'a [(i64, i64)],
 }
 
+/// Where a triangle of a batch lies, from its vertices' outcodes and snapped positions.
+enum Extent {
+    /// Wholly outside one plane of the view volume: nothing to draw.
+    Outside,
+    /// Crossing the view volume: clipped when drawn, anywhere on the viewport.
+    Clipped,
+    /// Inside: its snapped fixed-point bounding box (min x, min y), (max x, max y).
+    Inside((i64, i64), (i64, i64)),
+}
+
 impl<'a> Batch<'a> {
+    /// The [`Extent`] of the triangle of vertices `v`.
+    fn extent(&self, [a, b, c]: [usize; 3]) -> Extent {
+        let codes = [self.outcodes[a], self.outcodes[b], self.outcodes[c]];
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return Extent::Outside;
+        }
+        if codes[0] | codes[1] | codes[2] != 0 {
+            return Extent::Clipped;
+        }
+        let p = [self.snapped[a], self.snapped[b], self.snapped[c]];
+        Extent::Inside(
+            (
+                p[0].0.min(p[1].0).min(p[2].0),
+                p[0].1.min(p[1].1).min(p[2].1),
+            ),
+            (
+                p[0].0.max(p[1].0).max(p[2].0),
+                p[0].1.max(p[1].1).max(p[2].1),
+            ),
+        )
+    }
+
     fn new(vertices: &'a [ClipVertex], coords: &'a WindowCoords) -> Self {
         Batch {
             vertices,
@@ -527,18 +559,14 @@ fn balanced_band_starts(
     // Triangles starting and ending at each row, summed into per-row counts below.
     let mut change = vec![0i64; height + 1];
     let last = height as i64 - 1;
-    for_each_queued_triangle(draws, pipeline_quads, |[a, b, c], _, _| {
-        let codes = [batch.outcodes[a], batch.outcodes[b], batch.outcodes[c]];
-        if codes[0] & codes[1] & codes[2] != 0 {
-            return;
-        }
-        let (lo, hi) = if codes[0] | codes[1] | codes[2] == 0 {
-            let y = [batch.snapped[a].1, batch.snapped[b].1, batch.snapped[c].1];
-            let lo = y[0].min(y[1]).min(y[2]).div_euclid(one).clamp(0, last);
-            let hi = y[0].max(y[1]).max(y[2]).div_euclid(one).clamp(0, last);
-            (lo as usize, hi as usize)
-        } else {
-            (0, height - 1)
+    for_each_queued_triangle(draws, pipeline_quads, |v, _, _| {
+        let (lo, hi) = match batch.extent(v) {
+            Extent::Outside => return,
+            Extent::Clipped => (0, height - 1),
+            Extent::Inside(min, max) => {
+                let row = |y: i64| y.div_euclid(one).clamp(0, last) as usize;
+                (row(min.1), row(max.1))
+            }
         };
         change[lo] += 1;
         change[hi + 1] -= 1;
@@ -572,19 +600,12 @@ fn covered_area(draws: &[QueuedDraw], batch: &Batch, state: &DrawState) -> i64 {
     let r = &state.triangle_rect;
     let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
     let mut area = 0;
-    for_each_queued_triangle(draws, state.pipeline_quads, |[a, b, c], _, _| {
-        let codes = [batch.outcodes[a], batch.outcodes[b], batch.outcodes[c]];
-        if codes[0] & codes[1] & codes[2] != 0 {
-            return;
-        }
-        if codes[0] | codes[1] | codes[2] != 0 {
-            area += whole;
-            return;
-        }
-        let p = [batch.snapped[a], batch.snapped[b], batch.snapped[c]];
-        let w = p[0].0.max(p[1].0).max(p[2].0) - p[0].0.min(p[1].0).min(p[2].0);
-        let h = p[0].1.max(p[1].1).max(p[2].1) - p[0].1.min(p[1].1).min(p[2].1);
-        area += (w / one) * (h / one);
+    for_each_queued_triangle(draws, state.pipeline_quads, |v, _, _| {
+        area += match batch.extent(v) {
+            Extent::Outside => 0,
+            Extent::Clipped => whole,
+            Extent::Inside(min, max) => ((max.0 - min.0) / one) * ((max.1 - min.1) / one),
+        };
     });
     area
 }
@@ -616,7 +637,6 @@ fn draw_triangles_in_bands(
     fb: &mut Framebuffer,
 ) {
     let threads = state.threads;
-    let mut per_thread: Vec<Vec<Target>> = (0..threads).map(|_| Vec::new()).collect();
     let bands = match layout {
         BandLayout::Balanced => {
             let starts =
@@ -625,10 +645,7 @@ fn draw_triangles_in_bands(
         }
         BandLayout::Interleaved => fb.bands(threads * 8),
     };
-    for (i, band) in bands.into_iter().enumerate() {
-        per_thread[i % threads].push(band);
-    }
-    let work = |bands: &mut Vec<Target>| {
+    on_each_thread(bands, threads, |bands| {
         let mut scratch = Scratch::default();
         let mut sink = Sink::Bands(bands);
         draw_queued(
@@ -640,11 +657,26 @@ fn draw_triangles_in_bands(
             &mut scratch,
             &mut sink,
         );
-    };
+    });
+}
+
+/// Deals `bands` round-robin to `threads` threads and runs `work` on each thread's
+/// bands at once (the first share on this thread).
+fn on_each_thread<'b>(
+    bands: Vec<Target<'b>>,
+    threads: usize,
+    work: impl Fn(&mut [Target<'b>]) + Sync,
+) {
+    let mut per_thread: Vec<Vec<Target>> = (0..threads.max(1)).map(|_| Vec::new()).collect();
+    let count = per_thread.len();
+    for (i, band) in bands.into_iter().enumerate() {
+        per_thread[i % count].push(band);
+    }
     std::thread::scope(|scope| {
         let (first, rest) = per_thread.split_first_mut().expect("at least one thread");
         for bands in rest {
-            scope.spawn(|| work(bands));
+            let work = &work;
+            scope.spawn(move || work(bands));
         }
         work(first);
     });
@@ -852,20 +884,8 @@ fn rasterize_triangle(
     // Many thin bands dealt round-robin, so each thread gets rows from all over the
     // triangle (a triangle's rows vary in width: contiguous halves measured 25/75).
     let threads = state.threads;
-    let mut per_thread: Vec<Vec<_>> = (0..threads).map(|_| Vec::new()).collect();
-    for (i, band) in fb.bands(threads * 8).into_iter().enumerate() {
-        per_thread[i % threads].push(band);
-    }
-    std::thread::scope(|scope| {
-        let (first, rest) = per_thread.split_first_mut().expect("at least one thread");
-        for bands in rest {
-            scope.spawn(|| {
-                for band in bands {
-                    setup.rasterize(clip, shader, texturing, &state.ops, band);
-                }
-            });
-        }
-        for band in first {
+    on_each_thread(fb.bands(threads * 8), threads, |bands| {
+        for band in bands {
             setup.rasterize(clip, shader, texturing, &state.ops, band);
         }
     });

@@ -589,11 +589,15 @@ impl Context {
         if index >= USER_PLANES {
             return bad_enum("clip plane", plane);
         }
-        let inverse = self.state.modelview.top().as_dmat4().inverse();
-        // The plane is a row vector: p_eye = p · M⁻¹.
-        let eye = inverse.transpose() * glam::DVec4::from_array(equation);
-        self.state.clip_planes[index] = eye.to_array();
+        self.state.clip_planes[index] = self.eye_plane(equation);
         Ok(())
+    }
+
+    /// A plane given in object coordinates (glClipPlane, GL_EYE_PLANE) in eye
+    /// coordinates under the current modelview: the plane is a row vector, p_eye = p · M⁻¹.
+    pub fn eye_plane(&self, plane: [f64; 4]) -> [f64; 4] {
+        let inverse = self.state.modelview.top().as_dmat4().inverse();
+        (inverse.transpose() * glam::DVec4::from_array(plane)).to_array()
     }
 
     pub fn get_clip_plane(&self, plane: GLenum) -> GlResult<[f64; 4]> {

@@ -995,13 +995,7 @@ impl Context {
     /// glTexGen*: `values` holds the mode or the plane's 4 values.
     pub fn tex_gen(&mut self, coord: GLenum, pname: GLenum, values: &[f64]) -> GlResult {
         self.outside_begin_end()?;
-        let index = match coord {
-            GL_S => 0,
-            GL_T => 1,
-            GL_R => 2,
-            GL_Q => 3,
-            _ => return bad_enum("texture coordinate", coord),
-        };
+        let index = gen_index(coord)?;
         let Some(&v) = values.first() else {
             return Err(invalid_value("no value"));
         };
@@ -1020,10 +1014,8 @@ impl Context {
                     [values[0], values[1], values[2], values[3]]
             }
             GL_EYE_PLANE if values.len() >= 4 => {
-                // As glClipPlane: p_eye = p · M⁻¹ with the modelview of the call.
-                let inverse = self.state.modelview.top().as_dmat4().inverse();
-                let plane = glam::DVec4::new(values[0], values[1], values[2], values[3]);
-                self.unit_mut().gen[index].eye_plane = (inverse.transpose() * plane).to_array();
+                let plane = self.eye_plane([values[0], values[1], values[2], values[3]]);
+                self.unit_mut().gen[index].eye_plane = plane;
             }
             _ => return bad_enum("texture generation parameter", pname),
         }
@@ -1033,13 +1025,7 @@ impl Context {
     /// glGetTexGen*: the values (the mode as a number, or a plane).
     pub fn get_tex_gen(&self, coord: GLenum, pname: GLenum) -> GlResult<Vec<f64>> {
         self.outside_begin_end()?;
-        let index = match coord {
-            GL_S => 0,
-            GL_T => 1,
-            GL_R => 2,
-            GL_Q => 3,
-            _ => return bad_enum("texture coordinate", coord),
-        };
+        let index = gen_index(coord)?;
         let g = &self.unit().gen[index];
         Ok(match pname {
             GL_TEXTURE_GEN_MODE => vec![f64::from(g.mode)],
@@ -1130,6 +1116,17 @@ fn set_level(object: &mut TextureObject, level: usize, image: Option<TexImage>) 
 /// log2 helper for the sampler (levels of a w×h texture).
 pub fn level_count(w: usize, h: usize) -> usize {
     log2(w.max(h).max(1)) + 1
+}
+
+/// The texgen coordinate GL_S, GL_T, GL_R or GL_Q as an index 0–3.
+fn gen_index(coord: GLenum) -> GlResult<usize> {
+    Ok(match coord {
+        GL_S => 0,
+        GL_T => 1,
+        GL_R => 2,
+        GL_Q => 3,
+        _ => return bad_enum("texture coordinate", coord),
+    })
 }
 
 #[cfg(test)]
