@@ -47,6 +47,7 @@ pub fn report(name: &str, error: &GlError) {
 /// A command display lists record: runs `f` now, or stores it in the list being
 /// compiled (and runs it too under GL_COMPILE_AND_EXECUTE). `f` owns copies of its
 /// arguments, so it can run again at every glCallList.
+#[inline(always)]
 pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
     gl(name, |ctx| {
         if !ctx.lists.is_compiling() {
@@ -64,6 +65,7 @@ pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + 
 
 /// Calls `f` on the current context on behalf of GL function `name`; returns `default`
 /// when there is no current context, on error, or if the core panicked.
+#[inline(always)]
 pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     let result = catch_unwind(AssertUnwindSafe(|| {
         crate::winsys::with_current(|ctx| match f(ctx) {
@@ -86,8 +88,16 @@ pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> 
 }
 
 /// [`gl_or`] with the type's default (0, false, ()) as the fallback.
+#[inline(always)]
 pub fn gl<R: Default>(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     gl_or(name, R::default(), f)
+}
+
+/// The first `N` lanes of `v` (an entry point's arguments, carried as one SIMD value).
+#[inline(always)]
+pub fn first<const N: usize>(v: glam::Vec4) -> [f32; N] {
+    let lanes = v.to_array();
+    std::array::from_fn(|i| lanes[i])
 }
 
 /// Reads the `N` values a GL vector argument (`glColor3fv(v)`) points to; None for NULL.

@@ -51,7 +51,9 @@ pub enum MatrixMode {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Current {
     pub color: [f32; 4],
-    pub normal: [f32; 3],
+    /// A SIMD value (padded to 16 bytes), written and read whole: glNormal's three
+    /// 4-byte stores stalled glVertex's 8-byte load of them (perf, tiny bench).
+    pub normal: glam::Vec3A,
     pub tex_coord: [f32; 4],
     pub edge_flag: bool,
     pub index: f32,
@@ -61,7 +63,7 @@ impl Default for Current {
     fn default() -> Self {
         Current {
             color: [1.0; 4],
-            normal: [0.0, 0.0, 1.0],
+            normal: glam::Vec3A::Z,
             tex_coord: [0.0, 0.0, 0.0, 1.0],
             edge_flag: true,
             index: 1.0,

@@ -93,7 +93,7 @@ impl Context {
         let color_bits = 8;
         Ok(match pname {
             GL_CURRENT_COLOR => norm(&s.current.color),
-            GL_CURRENT_NORMAL => norm(&s.current.normal),
+            GL_CURRENT_NORMAL => norm(&s.current.normal.to_array()),
             GL_CURRENT_TEXTURE_COORDS => floats(&s.current.tex_coord),
             GL_CURRENT_INDEX => floats(&[s.current.index]),
             GL_EDGE_FLAG => b(s.current.edge_flag),

@@ -124,7 +124,7 @@ impl Context {
         let distance = (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt();
         let (color, secondary) = if s.caps.on(GL_LIGHTING) {
             let inverse = modelview.inverse().to_cols_array();
-            let n = s.current.normal;
+            let n = s.current.normal.to_array();
             let normal: [f32; 3] = std::array::from_fn(|r| {
                 n[0] * inverse[4 * r] + n[1] * inverse[4 * r + 1] + n[2] * inverse[4 * r + 2]
             });
@@ -145,7 +145,7 @@ impl Context {
             let unit = &s.texture.units[s.texture.active];
             let coords = crate::vertex::texgen::TexCoords::new(unit, gens, s.texture_matrix.top());
             let mut normal = glam::Mat3::from_mat4(modelview).inverse().transpose()
-                * glam::Vec3::from_array(s.current.normal);
+                * glam::Vec3::from(s.current.normal);
             if s.caps.on(GL_NORMALIZE) {
                 normal = normal.normalize_or_zero();
             }

@@ -252,7 +252,7 @@ impl Context {
             self.immediate.vertices.push(Vertex {
                 position,
                 color: c.color,
-                normal: c.normal,
+                normal: c.normal.to_array(),
                 tex_coord: c.tex_coord,
                 edge_flag: c.edge_flag,
                 material: (self.immediate.materials.len() - 1) as u32,
@@ -283,7 +283,7 @@ impl Context {
     }
 
     pub fn normal(&mut self, normal: [f32; 3]) {
-        self.state.current.normal = normal;
+        self.state.current.normal = glam::Vec3A::from_array(normal);
     }
 
     pub fn tex_coord(&mut self, tex_coord: [f32; 4]) {

@@ -89,6 +89,7 @@ pub fn is_current(context: &ContextHandle) -> bool {
 }
 
 /// Runs `f` on the current context, if any.
+#[inline(always)]
 pub fn with_current<R>(f: impl FnOnce(&mut Context) -> R) -> Option<R> {
     CURRENT
         .try_with(|c| c.borrow_mut().as_mut().map(|c| f(&mut c.guard)))
