@@ -4,6 +4,7 @@
 //! vector is normalize(L̂ + normalize(−P)), the infinite viewer's normalize(L̂ + (0,0,1));
 //! attenuation only for positional lights. Colours clamp to [0, 1] after the sum.
 
+use crate::numeric::{powf, powf_lanes};
 use glam::{Vec3, Vec4};
 
 pub const MAX_LIGHTS: usize = 8;
@@ -152,7 +153,7 @@ impl PreparedLight {
         } else {
             let cosine = (-to_light).dot(self.spot_axis);
             if cosine > self.cos_cutoff {
-                cosine.max(0.0).powf(l.spot_exponent)
+                powf(cosine.max(0.0), l.spot_exponent)
             } else {
                 0.0
             }
@@ -239,7 +240,7 @@ impl LightSetup {
             if n_dot_l > 0.0 {
                 contribution += v3(m.diffuse) * v3(l.diffuse) * n_dot_l;
                 let s = if shininess_zero_quirk {
-                    n_dot_l.powf(n_dot_l)
+                    powf(n_dot_l, n_dot_l)
                 } else if m.shininess == 0.0 {
                     1.0 // (max(n·h, 0))^0, as Mesa's LIT computes it
                 } else {
@@ -249,7 +250,7 @@ impl LightSetup {
                     };
                     let n_dot_h = normal.dot(half);
                     if n_dot_h > 0.0 {
-                        n_dot_h.powf(m.shininess)
+                        powf(n_dot_h, m.shininess)
                     } else {
                         0.0
                     }
@@ -307,18 +308,11 @@ fn scale_or_zero(v: &[Lanes; 3], length: &Lanes) -> [Lanes; 3] {
     out
 }
 
-/// `base[l].powf(exponent[l])` (libm's, as [`LightSetup::shade`] calls it) where
-/// `mask[l]`, else 0. Not inlined: the calls would break the vector code around them
-/// into blocks the compiler no longer vectorizes.
-#[inline(never)]
+/// `powf(base[l], exponent[l])` (as [`LightSetup::shade`] calls it) where `mask[l]`,
+/// else 0.
+#[inline(always)]
 fn powf_where(mask: &[bool; LANES], base: &Lanes, exponent: &Lanes) -> Lanes {
-    let mut out = [0.0; LANES];
-    for l in 0..LANES {
-        if mask[l] {
-            out[l] = base[l].powf(exponent[l]);
-        }
-    }
-    out
+    powf_lanes(mask, base, exponent)
 }
 
 /// `a · b` per lane, in glam's order: (x·x' + y·y') + z·z'.
@@ -355,7 +349,7 @@ fn clamp01(c: f32) -> f32 {
 impl LightSetup {
     /// [`Self::shade`] of LANES vertices with the same material at once: eye positions and
     /// normals as structure of arrays (`eye[0]` the x of each vertex...). Every lane runs
-    /// exactly the float operations `shade` runs, in the same order (and libm's `powf`
+    /// exactly the float operations `shade` runs, in the same order (and [`powf`]
     /// where it calls it), so each result is bit for bit `shade`'s; the operations run
     /// side by side on vector registers (the AVX2 copy when the CPU has it, see `simd`).
     pub fn shade_lanes(
