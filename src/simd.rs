@@ -69,6 +69,21 @@ pub fn force_baseline(baseline: bool) {
     CHOICE.store(choice, Ordering::Relaxed);
 }
 
+/// Asks the CPU to bring `slice[index]`'s cache line in (nothing when `index` is past
+/// the end, or off x86-64). A hint only: it changes no value.
+#[inline(always)]
+pub fn prefetch<T>(slice: &[T], index: usize) {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(item) = slice.get(index) {
+        use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+        // SAFETY: SSE (baseline on x86-64) has PREFETCHT0, which reads nothing into
+        // registers and never faults; the address is an element of `slice`.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>((item as *const T).cast()) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (slice, index);
+}
+
 /// AVX2 versions of the block loops' arithmetic, written with `core::arch` where the
 /// compiler's own vectorization of the plain loops came out scalar (the reciprocal of
 /// 1/w and the saturation of the colours in the triangle block: 8 `divss` a block).

@@ -506,6 +506,36 @@ fn for_each_queued_triangle(
     }
 }
 
+/// How many vertices ahead of the triangle being drawn [`prefetch_pixels`] looks.
+const PREFETCH_AHEAD: usize = 24;
+
+/// Prefetches the colour and depth of the pixel under vertex `v` of `batch`, and of the
+/// pixel below, when they lie in one of `bands`: a triangle drawn a few triangles later
+/// is likely there, and small scattered triangles otherwise wait on memory for
+/// each row they touch.
+#[inline]
+fn prefetch_pixels(batch: &Batch, v: usize, bands: &[Target]) {
+    if batch.outcodes.get(v) != Some(&0) {
+        return;
+    }
+    let one = crate::raster::FIXED_ONE as i64;
+    let (x, y) = batch.snapped[v];
+    let (x, y) = ((x / one) as usize, (y / one) as usize);
+    let Some(band) = bands
+        .iter()
+        .find(|b| y >= b.y0 && y < b.y0 + b.rows && x < b.width)
+    else {
+        return;
+    };
+    let at = band.index(x, y);
+    crate::simd::prefetch(band.color, at);
+    crate::simd::prefetch(band.color, at + band.width);
+    if let Some((depth, _)) = &band.depth {
+        crate::simd::prefetch(depth, at);
+        crate::simd::prefetch(depth, at + band.width);
+    }
+}
+
 /// Filled-triangle batches with at least this many vertices are drawn by all the
 /// rasterizer threads at once, each into its own bands of rows (see
 /// [`draw_triangles_in_bands`]); smaller ones are not worth starting threads for.
@@ -971,6 +1001,9 @@ fn draw_triangle(
     }
     let inside = codes[0] | codes[1] | codes[2] == 0;
     let snapped = [batch.snapped[a], batch.snapped[b], batch.snapped[c]];
+    if let Sink::Bands(bands) = sink {
+        prefetch_pixels(batch, a + PREFETCH_AHEAD, bands);
+    }
     // Another thread's rows: skipped before anything else is read.
     if inside && !sink.covers(&snapped) {
         return;
