@@ -3,7 +3,7 @@
 //! list records the draw, as the spec says) and replays them into the core as
 //! immediate-mode attributes and vertices.
 
-use super::{gl, gl_cmd, gl_or, Component};
+use super::{command, gl, gl_or, Component};
 use crate::enums::*;
 use crate::state::client::{type_size, ArrayKind, ArrayPointer, Arrays};
 use crate::state::{bad_enum, invalid_value, Context, GlResult};
@@ -64,6 +64,7 @@ unsafe fn component(p: *const u8, ty: GLenum, normalized: bool) -> f32 {
 ///
 /// # Safety
 /// The array's address, stride and type describe readable memory for element `i`.
+#[inline(always)]
 unsafe fn fetch(
     array: &ArrayPointer,
     i: usize,
@@ -98,6 +99,7 @@ unsafe fn fetch(
 ///
 /// # Safety
 /// The enabled arrays describe readable memory for element `i`.
+#[inline(always)]
 unsafe fn fetch_element(arrays: &Arrays, i: usize) -> Element {
     let unit = [0.0, 0.0, 0.0, 1.0];
     // SAFETY: forwarded caller contract.
@@ -131,63 +133,83 @@ fn apply(c: &mut Context, e: &Element) {
     }
 }
 
-/// The current context's arrays (a copy), or None without a context.
-fn current_arrays() -> Option<Arrays> {
-    gl_or("gl*Arrays", None, |c| Ok(Some(c.client.arrays)))
-}
-
-/// Records or runs a draw of already fetched elements; `indexed` for glDrawElements and
-/// glDrawRangeElements.
-fn draw(name: &'static str, mode: GLenum, elements: Vec<Element>, indexed: bool) {
-    gl_cmd(name, move |c| {
-        c.begin(mode)?;
-        for e in &elements {
-            apply(c, e);
-        }
+/// Runs a draw of the elements `indices` of the current arrays, or records it while a
+/// display list is compiled (the elements fetched now, as GL requires); `indexed` for
+/// glDrawElements and glDrawRangeElements. Run at once, the elements go straight from
+/// the arrays into the batch: staged in a vector first, they cost a tenth of the
+/// spheres_array bench.
+///
+/// # Safety
+/// Each index names a readable element of the enabled arrays.
+unsafe fn draw(
+    c: &mut Context,
+    name: &'static str,
+    mode: GLenum,
+    indices: impl Iterator<Item = usize>,
+    indexed: bool,
+) -> GlResult {
+    let arrays = c.client.arrays;
+    let end = move |c: &mut Context| {
         c.indexed_draw = indexed;
         let result = c.end();
         c.indexed_draw = false;
         result
+    };
+    if !c.lists.is_compiling() {
+        c.begin(mode)?;
+        for i in indices {
+            // SAFETY: forwarded caller contract.
+            apply(c, &unsafe { fetch_element(&arrays, i) });
+        }
+        return end(c);
+    }
+    // SAFETY: forwarded caller contract.
+    let elements: Vec<Element> = indices
+        .map(|i| unsafe { fetch_element(&arrays, i) })
+        .collect();
+    command(c, name, move |c| {
+        c.begin(mode)?;
+        for e in &elements {
+            apply(c, e);
+        }
+        end(c)
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glArrayElement(i: GLint) {
-    let Some(arrays) = current_arrays() else {
-        return;
-    };
-    if i < 0 {
-        return gl("glArrayElement", |_| Err(invalid_value("negative index")));
-    }
-    // SAFETY: the program's enabled arrays hold element i (GL's contract for the call).
-    let element = unsafe { fetch_element(&arrays, i as usize) };
-    gl_cmd("glArrayElement", move |c| {
-        apply(c, &element);
-        Ok(())
+    gl("glArrayElement", |c| {
+        if i < 0 {
+            return Err(invalid_value("negative index"));
+        }
+        // SAFETY: the program's enabled arrays hold element i (GL's contract for the call).
+        let element = unsafe { fetch_element(&c.client.arrays, i as usize) };
+        command(c, "glArrayElement", move |c| {
+            apply(c, &element);
+            Ok(())
+        })
     })
 }
 
 #[no_mangle]
 pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
-    let Some(arrays) = current_arrays() else {
-        return;
-    };
-    let valid = gl_or("glDrawArrays", false, |c| {
+    gl("glDrawArrays", |c| {
         c.check_draw(mode, count)?;
         if first < 0 {
             return Err(invalid_value(format!("first {first} is negative")));
         }
-        Ok(true)
-    });
-    if !valid {
-        return;
-    }
-    let (first, count) = (first as usize, count as usize);
-    // SAFETY: the program's enabled arrays hold elements first..first+count.
-    let elements = (first..first.saturating_add(count))
-        .map(|i| unsafe { fetch_element(&arrays, i) })
-        .collect();
-    draw("glDrawArrays", mode, elements, false);
+        let (first, count) = (first as usize, count as usize);
+        // SAFETY: the program's enabled arrays hold elements first..first+count.
+        unsafe {
+            draw(
+                c,
+                "glDrawArrays",
+                mode,
+                first..first.saturating_add(count),
+                false,
+            )
+        }
+    })
 }
 
 /// Reads `count` indices of `ty` at `indices`.
@@ -227,24 +249,13 @@ unsafe fn draw_elements(
     ty: GLenum,
     indices: *const GLvoid,
 ) {
-    let Some(arrays) = current_arrays() else {
-        return;
-    };
-    if !gl_or(name, false, |c| c.check_draw(mode, count).map(|_| true)) {
-        return;
-    }
-    // SAFETY: forwarded caller contract.
-    match unsafe { read_indices(count as usize, ty, indices) } {
-        Ok(list) => {
-            // SAFETY: each index names an element of the enabled arrays.
-            let elements = list
-                .iter()
-                .map(|&i| unsafe { fetch_element(&arrays, i) })
-                .collect();
-            draw(name, mode, elements, true)
-        }
-        Err(error) => gl(name, |_| Err::<(), _>(error)),
-    }
+    gl(name, |c| {
+        c.check_draw(mode, count)?;
+        // SAFETY: forwarded caller contract.
+        let list = unsafe { read_indices(count as usize, ty, indices) }?;
+        // SAFETY: each index names an element of the enabled arrays.
+        unsafe { draw(c, name, mode, list.into_iter(), true) }
+    })
 }
 
 /// # Safety

@@ -49,18 +49,27 @@ pub fn report(name: &str, error: &GlError) {
 /// arguments, so it can run again at every glCallList.
 #[inline(always)]
 pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
-    gl(name, |ctx| {
-        if !ctx.lists.is_compiling() {
-            return f(ctx);
-        }
-        let f = Arc::new(f);
-        let run = f.clone();
-        if ctx.lists.record(|| Command { name, run }) {
-            f(ctx)
-        } else {
-            Ok(())
-        }
-    })
+    gl(name, |ctx| command(ctx, name, f))
+}
+
+/// [`gl_cmd`] inside a call that already has the context: runs `f` on `ctx`, or records
+/// it in the list being compiled (and runs it under GL_COMPILE_AND_EXECUTE).
+#[inline(always)]
+pub fn command(
+    ctx: &mut Context,
+    name: &'static str,
+    f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+) -> GlResult {
+    if !ctx.lists.is_compiling() {
+        return f(ctx);
+    }
+    let f = Arc::new(f);
+    let run = f.clone();
+    if ctx.lists.record(|| Command { name, run }) {
+        f(ctx)
+    } else {
+        Ok(())
+    }
 }
 
 /// Calls `f` on the current context on behalf of GL function `name`; returns `default`
