@@ -1,4 +1,4 @@
-//! `cargo xtask bench [--quick] [scene...]`: runs the C scenes in `bench/` on softgl,
+//! `cargo xtask bench [--quick] [--rounds N] [scene...]`: runs the C scenes in `bench/` on softgl,
 //! Mesa llvmpipe and Mesa softpipe side by side and prints one table.
 //!
 //! Each `bench/X.c` is compiled twice, against softgl (`include/`, `-lOSMesa` from a
@@ -9,6 +9,10 @@
 //! `LP_NUM_THREADS` unset so it uses every core, as softgl does with `SOFTGL_THREADS`
 //! unset) and once with `GALLIUM_DRIVER=softpipe` and fewer frames. Each run's `GL_RENDERER` is checked, so a run can never silently
 //! measure the wrong library.
+//!
+//! Each frame scene runs `--rounds` times (3 by default) per renderer, the renderers
+//! taking turns, and the fastest run is reported: other work on the machine only slows a
+//! run down, and single runs moved by 10–20%.
 //!
 //! Per run: the program's own `ms_per_frame` (frames after one warm-up frame), and the peak
 //! RSS of the process from `wait4`. `startup` instead times whole processes (wall clock
@@ -28,6 +32,9 @@ use std::time::{Duration, Instant};
 
 /// Pixel sizes of the frame scenes; `--quick` runs only the first.
 const SIZES: [(u32, u32); 2] = [(1024, 768), (1920, 1080)];
+
+/// Runs per renderer of each frame scene (`--rounds N`); the fastest is reported.
+const DEFAULT_ROUNDS: u32 = 3;
 /// The window of the startup scene.
 const STARTUP_SIZE: (u32, u32) = (320, 240);
 /// A pixel is off when a channel differs by more than this.
@@ -144,16 +151,25 @@ pub fn run(
     build: fn(&Path) -> Result<PathBuf, String>,
 ) -> Result<(), String> {
     let mut quick = false;
+    let mut rounds = DEFAULT_ROUNDS;
     let mut selected = Vec::new();
-    for arg in args {
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
         match arg.as_str() {
             "--quick" => quick = true,
+            "--rounds" => {
+                rounds = args
+                    .next()
+                    .and_then(|n| n.parse().ok())
+                    .filter(|&n: &u32| n >= 1)
+                    .ok_or("--rounds takes a count of at least 1")?;
+            }
             name => match SCENES.iter().find(|s| s.name == name) {
                 Some(scene) => selected.push(scene),
                 None => {
                     let names: Vec<_> = SCENES.iter().map(|s| s.name).collect();
                     return Err(format!(
-                        "unknown scene {name:?}; usage: cargo xtask bench [--quick] [{}]",
+                        "unknown scene {name:?}; usage: cargo xtask bench [--quick] [--rounds N] [{}]",
                         names.join(" | ")
                     ));
                 }
@@ -178,12 +194,12 @@ pub fn run(
         } else {
             let sizes = if quick { &SIZES[..1] } else { &SIZES[..] };
             for &size in sizes {
-                rows.push(bench.frames(scene, size, quick));
+                rows.push(bench.frames(scene, size, quick, rounds));
             }
         }
         bench.remove_binaries();
     }
-    print_table(&rows, quick, &load);
+    print_table(&rows, quick, rounds, &load);
     let _ = std::fs::remove_dir_all(&lib);
     Ok(())
 }
@@ -327,12 +343,18 @@ impl<'a> Bench<'a> {
         Ok((process, measured))
     }
 
-    /// A frame scene at one size on all three renderers.
-    fn frames(&self, scene: &Scene, size: (u32, u32), quick: bool) -> Row {
+    /// A frame scene at one size on all three renderers: `rounds` runs each, the
+    /// renderers taking turns, and the fastest run of each kept (other work on the
+    /// machine only ever slows a run down).
+    fn frames(&self, scene: &Scene, size: (u32, u32), quick: bool, rounds: u32) -> Row {
         let pick = |(full, short): (u32, u32)| if quick { short } else { full };
-        let runs: Vec<_> = RENDERERS
-            .iter()
-            .map(|&renderer| {
+        let mut runs: Vec<Option<Result<Measured, String>>> =
+            RENDERERS.iter().map(|_| None).collect();
+        for _ in 0..rounds {
+            for (run, &renderer) in runs.iter_mut().zip(RENDERERS.iter()) {
+                if matches!(run, Some(Err(_))) {
+                    continue;
+                }
                 let frames = match renderer {
                     Renderer::Softpipe => pick(scene.softpipe_frames),
                     _ => pick(scene.frames),
@@ -349,8 +371,18 @@ impl<'a> Bench<'a> {
                     Ok(m) => eprintln!("{:.2} ms/frame", m.ms),
                     Err(e) => eprintln!("FAILED: {e}"),
                 }
-                result
-            })
+                *run = Some(match (run.take(), result) {
+                    (Some(Ok(best)), Ok(m)) => Ok(Measured {
+                        rss_kib: best.rss_kib.max(m.rss_kib),
+                        ..if m.ms < best.ms { m } else { best }
+                    }),
+                    (_, result) => result,
+                });
+            }
+        }
+        let runs: Vec<_> = runs
+            .into_iter()
+            .map(|run| run.unwrap_or_else(|| Err("not run".to_string())))
             .collect();
         let image = self.compare(&runs, size);
         Row {
@@ -597,7 +629,7 @@ fn off_fraction(a: &image::RgbaImage, b: &image::RgbaImage) -> Result<f64, Strin
     Ok(off as f64 / f64::from((a.width() * a.height()).max(1)))
 }
 
-fn print_table(rows: &[Row], quick: bool, load: &str) {
+fn print_table(rows: &[Row], quick: bool, rounds: u32, load: &str) {
     let header = [
         "scene",
         "size",
@@ -680,7 +712,8 @@ fn print_table(rows: &[Row], quick: bool, load: &str) {
 
     println!();
     println!(
-        "ms: per frame after one warm-up frame; startup: mean wall time per process. \
+        "ms: per frame after one warm-up frame, the fastest of {rounds} run(s) per renderer \
+         (renderers taking turns); startup: mean wall time per process. \
          RSS: peak resident set (wait4). image: pixels with a channel off by > {CHANNEL_TOLERANCE}/255, \
          ok up to {}%.{}",
         MAX_OFF_FRACTION * 100.0,
