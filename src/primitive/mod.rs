@@ -1027,6 +1027,9 @@ fn draw_triangle(
         }
     }
     let flat = state.flat.then_some(provoking);
+    if inside && lighting.is_none() && texturing.is_none() && plain_setup(state) {
+        return draw_plain(batch, v, provoking, snapped, state, sink);
+    }
     if inside {
         let window = [batch.window[a], batch.window[b], batch.window[c]];
         rasterize_fan(
@@ -1047,6 +1050,81 @@ fn draw_triangle(
     rasterize_fan(
         &polygon, &window, &snapped, None, provoking, state, lighting, texturing, originals, sink,
     );
+}
+
+/// Whether a filled triangle sets up nothing but positions and primary colours (no fog,
+/// separate specular, stipple, per-fragment lighting or texturing besides).
+#[inline]
+fn plain_setup(state: &DrawState) -> bool {
+    state.fog.is_none()
+        && !state.separate_specular
+        && state.polygon_stipple.is_none()
+        && !state.phong
+        && state.polygon_mode == [PolygonMode::Fill; 2]
+}
+
+/// [`rasterize_fan`] of one triangle inside the view volume with a [`plain_setup`]:
+/// the same facing, culling, colours and setup, straight from the batch (the general
+/// path's polygon slices and extras cost about a fifth of the setup: callgrind, tiny
+/// bench).
+#[inline(always)]
+fn draw_plain(
+    batch: &Batch,
+    [a, b, c]: [usize; 3],
+    provoking: &ClipVertex,
+    p: [(i64, i64); 3],
+    state: &DrawState,
+    sink: &mut Sink,
+) {
+    let area = snapped_area(&p);
+    if area == 0 {
+        return;
+    }
+    let front = (area > 0) == state.front_face_ccw;
+    let culled = match state.cull {
+        Some(CullFace::Front) => front,
+        Some(CullFace::Back) => !front,
+        _ => false,
+    };
+    if culled {
+        return;
+    }
+    let face = usize::from(state.two_sided && !front);
+    let color = |i: usize| {
+        let v = if state.flat {
+            provoking
+        } else {
+            &batch.vertices[i]
+        };
+        v.colors[face]
+    };
+    let vertices = [
+        RasterVertex {
+            pos: batch.window[a],
+            color: color(a),
+        },
+        RasterVertex {
+            pos: batch.window[b],
+            color: color(b),
+        },
+        RasterVertex {
+            pos: batch.window[c],
+            color: color(c),
+        },
+    ];
+    let extras = Extras {
+        flat: state.flat,
+        ..Extras::default()
+    };
+    let mut setup =
+        TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras);
+    let Some(setup) = setup.as_mut() else {
+        return;
+    };
+    if let Some((factor, units)) = state.polygon_offset {
+        setup.offset_depth(factor, units, state.depth_resolution);
+    }
+    rasterize_triangle(setup, state, None, None, sink);
 }
 
 /// Rasterizes the fan (0, i, i+1) of a convex polygon: facing and culling per triangle
