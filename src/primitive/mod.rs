@@ -1028,7 +1028,8 @@ fn draw_triangle(
     }
     let flat = state.flat.then_some(provoking);
     if inside && lighting.is_none() && texturing.is_none() && plain_setup(state) {
-        return draw_plain(batch, v, provoking, snapped, state, sink);
+        let colored = if state.flat { [provoking; 3] } else { corners };
+        return draw_plain(batch, v, colored, snapped, state, sink);
     }
     if inside {
         let window = [batch.window[a], batch.window[b], batch.window[c]];
@@ -1064,14 +1065,15 @@ fn plain_setup(state: &DrawState) -> bool {
 }
 
 /// [`rasterize_fan`] of one triangle inside the view volume with a [`plain_setup`]:
-/// the same facing, culling, colours and setup, straight from the batch (the general
+/// the same facing, culling, colours (those of `colored`: the corners, or the provoking
+/// vertex thrice for flat shading) and setup, straight from the batch (the general
 /// path's polygon slices and extras cost about a fifth of the setup: callgrind, tiny
 /// bench).
 #[inline(always)]
 fn draw_plain(
     batch: &Batch,
     [a, b, c]: [usize; 3],
-    provoking: &ClipVertex,
+    colored: [&ClipVertex; 3],
     p: [(i64, i64); 3],
     state: &DrawState,
     sink: &mut Sink,
@@ -1090,26 +1092,18 @@ fn draw_plain(
         return;
     }
     let face = usize::from(state.two_sided && !front);
-    let color = |i: usize| {
-        let v = if state.flat {
-            provoking
-        } else {
-            &batch.vertices[i]
-        };
-        v.colors[face]
-    };
     let vertices = [
         RasterVertex {
             pos: batch.window[a],
-            color: color(a),
+            color: colored[0].colors[face],
         },
         RasterVertex {
             pos: batch.window[b],
-            color: color(b),
+            color: colored[1].colors[face],
         },
         RasterVertex {
             pos: batch.window[c],
-            color: color(c),
+            color: colored[2].colors[face],
         },
     ];
     let extras = Extras {
