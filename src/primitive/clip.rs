@@ -92,6 +92,14 @@ impl ClipVertex {
         self.distance(plane) >= 0.0
     }
 
+    /// [`Self::outcode`] of the view volume's six planes only.
+    #[inline]
+    pub fn view_outcode(&self) -> u16 {
+        (0..6).fold(0, |code, plane| {
+            code | (u16::from(!self.inside(plane)) << plane)
+        })
+    }
+
     /// One bit per plane the vertex is outside of.
     #[inline]
     pub fn outcode(&self) -> u16 {

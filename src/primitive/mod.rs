@@ -252,14 +252,14 @@ impl WindowCoords {
         self.resize(n);
         if threads <= 1 || n < PARALLEL_WINDOW {
             if let Some(mut part) = self.parts(n).next() {
-                part.fill(vertices, viewport);
+                part.fill(vertices, viewport, true);
             }
             return;
         }
         let chunk = n.div_ceil(threads);
         std::thread::scope(|scope| {
             for (vertices, mut part) in vertices.chunks(chunk).zip(self.parts(chunk)) {
-                scope.spawn(move || part.fill(vertices, viewport));
+                scope.spawn(move || part.fill(vertices, viewport, true));
             }
         });
     }
@@ -276,11 +276,22 @@ impl WindowPart<'_> {
         }
     }
 
-    /// Computes the values of `vertices` (as many as the part holds).
-    pub fn fill(&mut self, vertices: &[ClipVertex], viewport: &ViewportTransform) {
+    /// Computes the values of `vertices` (as many as the part holds); their user clip
+    /// distances are tested only when `user_planes` (else they all hold 1: the view
+    /// volume's planes alone were a seventh fewer instructions a tiny frame, callgrind).
+    pub fn fill(
+        &mut self,
+        vertices: &[ClipVertex],
+        viewport: &ViewportTransform,
+        user_planes: bool,
+    ) {
         let parts = self.outcodes.iter_mut().zip(self.window.iter_mut());
         for ((v, (code, w)), s) in vertices.iter().zip(parts).zip(self.snapped.iter_mut()) {
-            *code = v.outcode();
+            *code = if user_planes {
+                v.outcode()
+            } else {
+                v.view_outcode()
+            };
             *w = if *code == 0 {
                 viewport.window(v)
             } else {

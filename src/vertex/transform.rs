@@ -256,11 +256,14 @@ impl Queued {
         };
         // In slices small enough that the window pass finds the clip vertices T&L just
         // wrote still in the cache (a whole part did not stay there: perf, tiny bench).
+        let user_planes = self.batches.iter().any(|(t, _, _)| !t.planes.is_empty());
         let run = |start: usize, out: &mut [ClipVertex], mut window: WindowPart| {
             for (k, out) in out.chunks_mut(CACHE_SLICE).enumerate() {
                 let from = k * CACHE_SLICE;
                 self.transform_range(start + from, out);
-                window.slice(from, out.len()).fill(out, viewport);
+                window
+                    .slice(from, out.len())
+                    .fill(out, viewport, user_planes);
             }
         };
         let mut parts = out.chunks_mut(chunk).zip(coords.parts(chunk)).enumerate();
