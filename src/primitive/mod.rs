@@ -529,9 +529,9 @@ fn prefetch_pixels(batch: &Batch, v: usize, bands: &[Target]) {
     if batch.outcodes.get(v) != Some(&0) {
         return;
     }
-    let one = crate::raster::FIXED_ONE as i64;
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let (x, y) = batch.snapped[v];
-    let (x, y) = ((x / one) as usize, (y / one) as usize);
+    let (x, y) = ((x / ONE) as usize, (y / ONE) as usize);
     let Some(band) = bands
         .iter()
         .find(|b| y >= b.y0 && y < b.y0 + b.rows && x < b.width)
@@ -578,9 +578,9 @@ impl Sink<'_, '_> {
 /// may touch `band`.
 #[inline]
 fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
-    let one = crate::raster::FIXED_ONE as i64;
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let (y0, y1) = (band.y0 as i64, (band.y0 + band.rows) as i64);
-    max_y.div_euclid(one) >= y0 && min_y.div_euclid(one) < y1
+    max_y.div_euclid(ONE) >= y0 && min_y.div_euclid(ONE) < y1
 }
 
 /// The first rows of `threads` bands that share the batch's work about equally, the
@@ -596,7 +596,7 @@ fn balanced_band_starts(
     if height == 0 {
         return vec![0];
     }
-    let one = crate::raster::FIXED_ONE as i64;
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     // Triangles starting and ending at each row, summed into per-row counts below.
     let mut change = vec![0i64; height + 1];
     let last = height as i64 - 1;
@@ -605,7 +605,7 @@ fn balanced_band_starts(
             Extent::Outside => return,
             Extent::Clipped => (0, height - 1),
             Extent::Inside(min, max) => {
-                let row = |y: i64| y.div_euclid(one).clamp(0, last) as usize;
+                let row = |y: i64| y.div_euclid(ONE).clamp(0, last) as usize;
                 (row(min.1), row(max.1))
             }
         };
@@ -637,7 +637,7 @@ fn balanced_band_starts(
 /// About how many pixels the batch's triangles cover: their snapped bounding boxes
 /// inside the viewport and scissor (a clipped triangle counts as the whole of it).
 fn covered_area(draws: &[QueuedDraw], batch: &Batch, state: &DrawState) -> i64 {
-    let one = crate::raster::FIXED_ONE as i64;
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let r = &state.triangle_rect;
     let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
     let mut area = 0;
@@ -645,7 +645,7 @@ fn covered_area(draws: &[QueuedDraw], batch: &Batch, state: &DrawState) -> i64 {
         area += match batch.extent(v) {
             Extent::Outside => 0,
             Extent::Clipped => whole,
-            Extent::Inside(min, max) => ((max.0 - min.0) / one) * ((max.1 - min.1) / one),
+            Extent::Inside(min, max) => ((max.0 - min.0) / ONE) * ((max.1 - min.1) / ONE),
         };
     });
     area

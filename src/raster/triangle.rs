@@ -434,15 +434,15 @@ impl TriangleSetup {
     /// holds, inside `clip`.
     #[inline(always)]
     fn pixel_bounds(&self, clip: &ClipRect) -> [i64; 4] {
-        let one = FIXED_ONE as i64;
+        const ONE: i64 = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
-        let y_start = self.min.1.div_euclid(one) + i64::from(self.min.1.rem_euclid(one) != 0);
-        let x_start = self.min.0.div_euclid(one) + i64::from(self.min.0.rem_euclid(one) != 0);
+        let y_start = self.min.1.div_euclid(ONE) + i64::from(self.min.1.rem_euclid(ONE) != 0);
+        let x_start = self.min.0.div_euclid(ONE) + i64::from(self.min.0.rem_euclid(ONE) != 0);
         [
             x_start.max(clip.x0 as i64),
             y_start.max(clip.y0 as i64),
-            (self.max.0.div_euclid(one) + 1).min(clip.x1 as i64),
-            (self.max.1.div_euclid(one) + 1).min(clip.y1 as i64),
+            (self.max.0.div_euclid(ONE) + 1).min(clip.x1 as i64),
+            (self.max.1.div_euclid(ONE) + 1).min(clip.y1 as i64),
         ]
     }
 
@@ -451,20 +451,20 @@ impl TriangleSetup {
     /// integers, so coverage is the same as testing every pixel centre.
     #[inline(always)]
     fn spans(&self, clip: &ClipRect, mut span: impl FnMut(i64, i64, i64)) {
-        let one = FIXED_ONE as i64;
+        const ONE: i64 = FIXED_ONE as i64;
         let [x_start, y_start, x_end, y_end] = self.pixel_bounds(clip);
         // Narrow triangles test each pixel centre of their rows with the edge functions
         // stepped along x: the same inequalities without the three 64-bit divisions a
         // row costs otherwise (perf showed them as most of a small triangle's time).
         let narrow = x_end - x_start <= NARROW_SPAN;
         for py in y_start..y_end {
-            let fy = py * one;
+            let fy = py * ONE;
             let (mut lo, mut hi) = (x_start, x_end);
             if narrow {
                 let mut value = [0i64; 3];
                 let mut step = [0i64; 3];
                 for (i, e) in self.edges.iter().enumerate() {
-                    step[i] = -e.dy * one;
+                    step[i] = -e.dy * ONE;
                     value[i] = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias + step[i] * x_start;
                 }
                 // Covered pixels of a row are contiguous (the triangle is convex).
@@ -488,7 +488,7 @@ impl TriangleSetup {
             for e in &self.edges {
                 // E(px) = c + k·px must be > 0.
                 let c = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
-                let k = -e.dy * one;
+                let k = -e.dy * ONE;
                 match k.signum() {
                     0 if c <= 0 => hi = lo,
                     1 => lo = lo.max((-c).div_euclid(k) + 1),
@@ -728,8 +728,8 @@ impl TriangleSetup {
     /// 256 tall (its edge functions then fit in i32 at any pixel of a block).
     #[inline]
     fn fits_small_blocks(&self) -> bool {
-        let one = FIXED_ONE as i64;
-        self.max.0 - self.min.0 <= 16 * one && self.max.1 - self.min.1 <= 256 * one
+        const ONE: i64 = FIXED_ONE as i64;
+        self.max.0 - self.min.0 <= 16 * ONE && self.max.1 - self.min.1 <= 256 * ONE
     }
 
     /// A triangle of the block path at most LANES pixels wide (within `bounds`, from
@@ -760,7 +760,7 @@ impl TriangleSetup {
         ops: &FragmentOps,
         fb: &mut Target,
     ) {
-        let one = FIXED_ONE as i64;
+        const ONE: i64 = FIXED_ONE as i64;
         let width = fb.width;
         // The block stays inside the row at the framebuffer's right edge.
         let start = x_start.min((width - LANES) as i64);
@@ -773,11 +773,11 @@ impl TriangleSetup {
             let x = start + l as i64;
             inside[l] = if x >= x_start && x < x_end { !0 } else { 0 };
             for (i, e) in self.edges.iter().enumerate() {
-                along[i][l] = (-e.dy * (x * one - e.ax)) as i32;
+                along[i][l] = (-e.dy * (x * ONE - e.ax)) as i32;
             }
         }
         for py in y_start..y_end {
-            let fy = py * one;
+            let fy = py * ONE;
             let mut covered = inside;
             for (i, e) in self.edges.iter().enumerate() {
                 let base = (e.dx * (fy - e.ay) + e.bias) as i32;
@@ -998,9 +998,9 @@ impl TriangleSetup {
     /// The number of pixels of the triangle's bounding box inside `clip` (a cost
     /// estimate: whether splitting it across threads pays).
     pub fn area_estimate(&self, clip: &ClipRect) -> i64 {
-        let one = FIXED_ONE as i64;
-        let w = (self.max.0 / one).min(clip.x1 as i64) - (self.min.0 / one).max(clip.x0 as i64);
-        let h = (self.max.1 / one).min(clip.y1 as i64) - (self.min.1 / one).max(clip.y0 as i64);
+        const ONE: i64 = FIXED_ONE as i64;
+        let w = (self.max.0 / ONE).min(clip.x1 as i64) - (self.min.0 / ONE).max(clip.x0 as i64);
+        let h = (self.max.1 / ONE).min(clip.y1 as i64) - (self.min.1 / ONE).max(clip.y0 as i64);
         w.max(0) * h.max(0)
     }
 
