@@ -214,6 +214,9 @@ pub struct WindowCoords {
     outcodes: Vec<u16>,
     window: Vec<[f32; 4]>,
     snapped: Vec<(i64, i64)>,
+    /// The front colour, copied while the clip vertex is in the cache: the band walk
+    /// then reads these 16 bytes a vertex instead of a 164-byte clip vertex.
+    front: Vec<[f32; 4]>,
 }
 
 /// The [`WindowCoords`] of a run of a batch's vertices.
@@ -221,6 +224,7 @@ pub struct WindowPart<'a> {
     outcodes: &'a mut [u16],
     window: &'a mut [[f32; 4]],
     snapped: &'a mut [(i64, i64)],
+    front: &'a mut [[f32; 4]],
 }
 
 impl WindowCoords {
@@ -229,6 +233,7 @@ impl WindowCoords {
         self.outcodes.resize(n, 0);
         self.window.resize(n, [0.0; 4]);
         self.snapped.resize(n, (0, 0));
+        self.front.resize(n, [0.0; 4]);
     }
 
     /// The values in parts of `chunk` vertices (the last shorter), in order.
@@ -238,10 +243,12 @@ impl WindowCoords {
             .chunks_mut(chunk)
             .zip(self.window.chunks_mut(chunk))
             .zip(self.snapped.chunks_mut(chunk))
-            .map(|((outcodes, window), snapped)| WindowPart {
+            .zip(self.front.chunks_mut(chunk))
+            .map(|(((outcodes, window), snapped), front)| WindowPart {
                 outcodes,
                 window,
                 snapped,
+                front,
             })
     }
 
@@ -272,7 +279,8 @@ impl WindowPart<'_> {
         WindowPart {
             outcodes: &mut self.outcodes[range.clone()],
             window: &mut self.window[range.clone()],
-            snapped: &mut self.snapped[range],
+            snapped: &mut self.snapped[range.clone()],
+            front: &mut self.front[range],
         }
     }
 
@@ -286,7 +294,10 @@ impl WindowPart<'_> {
         user_planes: bool,
     ) {
         let parts = self.outcodes.iter_mut().zip(self.window.iter_mut());
-        for ((v, (code, w)), s) in vertices.iter().zip(parts).zip(self.snapped.iter_mut()) {
+        let parts = parts
+            .zip(self.snapped.iter_mut())
+            .zip(self.front.iter_mut());
+        for (v, (((code, w), s), f)) in vertices.iter().zip(parts) {
             *code = if user_planes {
                 v.outcode()
             } else {
@@ -298,6 +309,7 @@ impl WindowPart<'_> {
                 [0.0; 4]
             };
             *s = (snap(w[0]), snap(w[1]));
+            *f = v.colors[0];
         }
     }
 }
@@ -308,6 +320,7 @@ struct Batch<'a> {
     outcodes: &'a [u16],
     window: &'a [[f32; 4]],
     snapped: &'a [(i64, i64)],
+    front: &'a [[f32; 4]],
 }
 
 /// Where a triangle of a batch lies, from its vertices' outcodes and snapped positions.
@@ -349,6 +362,7 @@ impl<'a> Batch<'a> {
             outcodes: &coords.outcodes,
             window: &coords.window,
             snapped: &coords.snapped,
+            front: &coords.front,
         }
     }
 }
@@ -1103,18 +1117,32 @@ fn draw_plain(
         return;
     }
     let face = usize::from(state.two_sided && !front);
+    // Smooth front faces take the colours copied beside the window coordinates.
+    let own = face == 0 && !state.flat;
     let vertices = [
         RasterVertex {
             pos: batch.window[a],
-            color: colored[0].colors[face],
+            color: if own {
+                batch.front[a]
+            } else {
+                colored[0].colors[face]
+            },
         },
         RasterVertex {
             pos: batch.window[b],
-            color: colored[1].colors[face],
+            color: if own {
+                batch.front[b]
+            } else {
+                colored[1].colors[face]
+            },
         },
         RasterVertex {
             pos: batch.window[c],
-            color: colored[2].colors[face],
+            color: if own {
+                batch.front[c]
+            } else {
+                colored[2].colors[face]
+            },
         },
     ];
     let extras = Extras {
