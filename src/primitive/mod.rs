@@ -1089,6 +1089,24 @@ fn plain_setup(state: &DrawState) -> bool {
         && state.polygon_mode == [PolygonMode::Fill; 2]
 }
 
+/// The face a triangle with snapped vertices `p` shows, as the index of the colours it
+/// takes (1: a back face under two-sided lighting, else 0); None when it has no area
+/// after snapping or is culled.
+#[inline(always)]
+fn shown_face(p: &[(i64, i64); 3], state: &DrawState) -> Option<usize> {
+    let area = snapped_area(p);
+    if area == 0 {
+        return None;
+    }
+    let front = (area > 0) == state.front_face_ccw;
+    let culled = match state.cull {
+        Some(CullFace::Front) => front,
+        Some(CullFace::Back) => !front,
+        _ => false,
+    };
+    (!culled).then_some(usize::from(state.two_sided && !front))
+}
+
 /// [`rasterize_fan`] of one triangle inside the view volume with a [`plain_setup`]:
 /// the same facing, culling, colours (those of `colored`: the corners, or the provoking
 /// vertex thrice for flat shading) and setup, straight from the batch (the general
@@ -1103,48 +1121,18 @@ fn draw_plain(
     state: &DrawState,
     sink: &mut Sink,
 ) {
-    let area = snapped_area(&p);
-    if area == 0 {
+    let Some(face) = shown_face(&p, state) else {
         return;
-    }
-    let front = (area > 0) == state.front_face_ccw;
-    let culled = match state.cull {
-        Some(CullFace::Front) => front,
-        Some(CullFace::Back) => !front,
-        _ => false,
     };
-    if culled {
-        return;
-    }
-    let face = usize::from(state.two_sided && !front);
     // Smooth front faces take the colours copied beside the window coordinates.
     let own = face == 0 && !state.flat;
-    let vertices = [
-        RasterVertex {
-            pos: batch.window[a],
-            color: if own {
-                batch.front[a]
-            } else {
-                colored[0].colors[face]
-            },
-        },
-        RasterVertex {
-            pos: batch.window[b],
-            color: if own {
-                batch.front[b]
-            } else {
-                colored[1].colors[face]
-            },
-        },
-        RasterVertex {
-            pos: batch.window[c],
-            color: if own {
-                batch.front[c]
-            } else {
-                colored[2].colors[face]
-            },
-        },
-    ];
+    let mut vertices = [RasterVertex::default(); 3];
+    for ((out, i), v) in vertices.iter_mut().zip([a, b, c]).zip(colored) {
+        *out = RasterVertex {
+            pos: batch.window[i],
+            color: if own { batch.front[i] } else { v.colors[face] },
+        };
+    }
     let extras = Extras {
         flat: state.flat,
         ..Extras::default()
@@ -1192,20 +1180,9 @@ fn rasterize_fan(
         if !sink.covers(&p) {
             continue;
         }
-        let area = snapped_area(&p);
-        if area == 0 {
+        let Some(face) = shown_face(&p, state) else {
             continue;
-        }
-        let front = (area > 0) == state.front_face_ccw;
-        let culled = match state.cull {
-            Some(CullFace::Front) => front,
-            Some(CullFace::Back) => !front,
-            _ => false,
         };
-        if culled {
-            continue;
-        }
-        let face = usize::from(state.two_sided && !front);
         let corners = [
             flat.unwrap_or(polygon[0]),
             flat.unwrap_or(polygon[j]),

@@ -9,7 +9,7 @@ pub mod point;
 pub mod triangle;
 
 /// A vertex after clipping, perspective divide and viewport transform.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RasterVertex {
     /// Window x, y (pixels, origin bottom-left, pixel centres at +0.5), window z in [0,1],
     /// and 1/w_clip.
