@@ -5,7 +5,7 @@
 //! per lane, where this one runs on vector registers.
 
 /// 1.5·2^52: adding it pushes every fraction bit of an f64 below 2^51 out of the mantissa.
-const MAGIC: f64 = 6_755_399_441_055_744.0;
+pub(crate) const MAGIC: f64 = 6_755_399_441_055_744.0;
 
 /// `x` rounded to the nearest integer, ties to even, for |x| < 2^51 (larger values are
 /// already integers or saturate in the caller's cast). NaN stays NaN.
@@ -16,6 +16,14 @@ pub fn round_half_even(x: f64) -> f64 {
     } else {
         x
     }
+}
+
+/// `x` rounded to the nearest integer, ties to even, as an i64: [`round_half_even`]
+/// then `as i64`, for |x| < 2^51, without a branch or a conversion instruction (the
+/// integer is the low mantissa bits of x + 1.5·2^52), so it vectorizes.
+#[inline(always)]
+pub fn round_half_even_i64(x: f64) -> i64 {
+    ((x + MAGIC).to_bits() as i64).wrapping_sub(MAGIC.to_bits() as i64)
 }
 
 /// `x^y` for lighting (spot and specular exponents): correctly rounded but for about one
@@ -205,6 +213,21 @@ mod tests {
             assert_eq!(round_half_even(x), x.round_ties_even(), "{x}");
         }
         assert!(round_half_even(f64::NAN).is_nan());
+        for x in [
+            0.5,
+            1.5,
+            -0.5,
+            -1.5,
+            -2.5,
+            3.25,
+            -7.75,
+            1e12 + 0.5,
+            -1e12 - 0.5,
+            0.0,
+            -0.0,
+        ] {
+            assert_eq!(round_half_even_i64(x), round_half_even(x) as i64, "{x}");
+        }
         assert_eq!(round_half_even(1e300), 1e300);
     }
 }

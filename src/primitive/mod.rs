@@ -7,6 +7,7 @@ pub mod clip;
 pub mod deferred;
 pub mod feedback;
 pub mod stipple;
+mod window_block;
 
 use crate::enums::*;
 use crate::fragment::fog::Fog;
@@ -293,11 +294,26 @@ impl WindowPart<'_> {
         viewport: &ViewportTransform,
         user_planes: bool,
     ) {
-        let parts = self.outcodes.iter_mut().zip(self.window.iter_mut());
+        // Blocks of vertices at a time where no user plane needs testing.
+        let done = if user_planes {
+            0
+        } else {
+            window_block::fill_blocks(
+                vertices,
+                viewport,
+                self.outcodes,
+                self.window,
+                self.snapped,
+                self.front,
+            )
+        };
+        let parts = self.outcodes[done..]
+            .iter_mut()
+            .zip(self.window[done..].iter_mut());
         let parts = parts
-            .zip(self.snapped.iter_mut())
-            .zip(self.front.iter_mut());
-        for (v, (((code, w), s), f)) in vertices.iter().zip(parts) {
+            .zip(self.snapped[done..].iter_mut())
+            .zip(self.front[done..].iter_mut());
+        for (v, (((code, w), s), f)) in vertices[done..].iter().zip(parts) {
             *code = if user_planes {
                 v.outcode()
             } else {
