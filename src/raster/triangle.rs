@@ -980,6 +980,15 @@ impl TriangleSetup {
         use std::arch::x86_64::*;
         let cx = avx2::load(cx);
         let p = &self.inv_w;
+        if p.a0 == 1.0 && p.dadx == 0.0 && p.dady == 0.0 {
+            // 1/w is 1 at every pixel (w = 1 at all three vertices, as under glOrtho):
+            // the plane times w is the plane itself, without the division.
+            for (channel, p) in color.iter_mut().zip(&self.color) {
+                let v = avx2::plane(p.a0, p.dadx, p.dady, cx, cy);
+                avx2::store(avx2::saturate(v), channel);
+            }
+            return;
+        }
         let w = _mm256_div_ps(
             _mm256_set1_ps(1.0),
             avx2::plane(p.a0, p.dadx, p.dady, cx, cy),
