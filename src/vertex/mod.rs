@@ -34,6 +34,9 @@ pub struct Vertex {
 #[derive(Clone, Debug, Default)]
 pub struct Immediate {
     mode: Option<Mode>,
+    /// The vertex count at which the open batch is drawn before it ends (see
+    /// [`BATCH_CHUNK`]; never for strips, fans, loops and polygons), set by glBegin.
+    chunk_at: usize,
     vertices: Vec<Vertex>,
     /// Front and back materials in effect, one entry per change inside the batch.
     materials: Vec<[Material; 2]>,
@@ -121,6 +124,19 @@ impl Context {
             return bad_enum("primitive mode", mode);
         };
         self.immediate.mode = Some(mode);
+        // Independent primitives draw in chunks of whole primitives.
+        let per_primitive = match mode {
+            Mode::Points => 1,
+            Mode::Lines => 2,
+            Mode::Triangles => 3,
+            Mode::Quads => 4,
+            _ => 0,
+        };
+        self.immediate.chunk_at = if per_primitive > 0 {
+            BATCH_CHUNK.next_multiple_of(per_primitive)
+        } else {
+            usize::MAX
+        };
         self.immediate.vertices.clear();
         self.immediate.materials.clear();
         self.immediate.materials.push(self.state.materials);
@@ -259,16 +275,8 @@ impl Context {
             });
             // Independent primitives draw in chunks, so a huge glBegin/glEnd needs no
             // huge buffers (measured: 250k triangles held 180 MB).
-            let n = self.immediate.vertices.len();
-            if let Some(mode) = self.immediate.mode {
-                let per_primitive = match mode {
-                    Mode::Points => 1,
-                    Mode::Lines => 2,
-                    Mode::Triangles => 3,
-                    Mode::Quads => 4,
-                    _ => 0,
-                };
-                if per_primitive > 0 && n >= BATCH_CHUNK && n.is_multiple_of(per_primitive) {
+            if self.immediate.vertices.len() >= self.immediate.chunk_at {
+                if let Some(mode) = self.immediate.mode {
                     self.draw_batch(mode);
                 }
             }
