@@ -1068,7 +1068,7 @@ fn draw_triangle(
         }
     }
     let flat = state.flat.then_some(provoking);
-    if inside && lighting.is_none() && texturing.is_none() && plain_setup(state) {
+    if inside && plain_setup(state, lighting, texturing) {
         let colored = if state.flat { [provoking; 3] } else { corners };
         return draw_plain(batch, v, colored, snapped, state, sink);
     }
@@ -1094,15 +1094,19 @@ fn draw_triangle(
     );
 }
 
-/// Whether a filled triangle sets up nothing but positions and primary colours (no fog,
-/// separate specular, stipple, per-fragment lighting or texturing besides).
+/// Whether a filled triangle sets up nothing but positions and primary colours: no fog,
+/// separate specular or stipple, and neither per-fragment `lighting` nor `texturing`.
 #[inline]
-fn plain_setup(state: &DrawState) -> bool {
-    state.fog.is_none()
+fn plain_setup(
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+) -> bool {
+    lighting.is_none()
+        && texturing.is_none()
+        && state.fog.is_none()
         && !state.separate_specular
         && state.polygon_stipple.is_none()
-        && !state.phong
-        && state.polygon_mode == [PolygonMode::Fill; 2]
 }
 
 /// The face a triangle with snapped vertices `p` shows, as the index of the colours it
@@ -1123,7 +1127,8 @@ fn shown_face(p: &[(i64, i64); 3], state: &DrawState) -> Option<usize> {
     (!culled).then_some(usize::from(state.two_sided && !front))
 }
 
-/// [`rasterize_fan`] of one triangle inside the view volume with a [`plain_setup`]:
+/// [`rasterize_fan`] of one filled triangle inside the view volume with a
+/// [`plain_setup`]:
 /// the same facing, culling, colours (those of `colored`: the corners, or the provoking
 /// vertex thrice for flat shading) and setup, straight from the batch (the general
 /// path's polygon slices and extras cost about a fifth of the setup: callgrind, tiny
@@ -1185,11 +1190,7 @@ fn rasterize_fan(
 ) {
     let lighting = lighting.filter(|_| state.phong);
     // Nothing but positions and primary colours to set up (the common case).
-    let plain = lighting.is_none()
-        && texturing.is_none()
-        && state.fog.is_none()
-        && !state.separate_specular
-        && state.polygon_stipple.is_none();
+    let plain = plain_setup(state, lighting, texturing);
     for i in 1..polygon.len().saturating_sub(1) {
         let (j, k) = (i, i + 1);
         let p = [snapped[0], snapped[j], snapped[k]];

@@ -8,8 +8,7 @@
 
 use super::clip::ClipVertex;
 use super::ViewportTransform;
-use crate::numeric::round_half_even_i64;
-use crate::raster::FIXED_ONE;
+use crate::raster::snap_near;
 
 /// Vertices a block.
 const BLOCK: usize = 8;
@@ -113,11 +112,11 @@ fn fill_block_here(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: 
         window[3][l] = if inside { inv_w } else { 0.0 };
     }
     // raster::snap of x and y: these are window coordinates of vertices inside the view
-    // volume (or 0), far inside round_half_even_i64's range.
+    // volume (or 0), so snap_near's.
     let mut snapped = [[0i64; BLOCK]; 2];
     for (s, coord) in snapped.iter_mut().zip(&window) {
         for l in 0..BLOCK {
-            s[l] = round_half_even_i64(f64::from((coord[l] - 0.5) * FIXED_ONE));
+            s[l] = snap_near(coord[l]);
         }
     }
     for l in 0..BLOCK {

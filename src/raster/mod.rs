@@ -58,6 +58,14 @@ pub fn snap(coord: f32) -> i64 {
     crate::numeric::round_half_even(((coord - 0.5) * FIXED_ONE) as f64) as i64
 }
 
+/// [`snap`] of a coordinate well inside the range (|coord| < 2^42: the window
+/// coordinates of a vertex inside the view volume), without a branch or a conversion
+/// instruction, so it vectorizes.
+#[inline(always)]
+pub fn snap_near(coord: f32) -> i64 {
+    crate::numeric::round_half_even_i64(((coord - 0.5) * FIXED_ONE) as f64)
+}
+
 /// The rasterizer thread count: `SOFTGL_THREADS` if set (at least 1), else the
 /// machine's available parallelism. Read once per process.
 pub fn default_threads() -> usize {
