@@ -218,7 +218,18 @@ pub struct WindowCoords {
     /// The front colour, copied while the clip vertex is in the cache: the band walk
     /// then reads these 16 bytes a vertex instead of a 164-byte clip vertex.
     front: Vec<[f32; 4]>,
+    /// For batches that may be drawn in balanced bands (at least [`PARALLEL_BATCH`]
+    /// vertices): how many vertices inside the view volume lie in each [`ROW_BINS`] bin
+    /// of rows, one set of bins per part (see [`Self::parts`]); empty otherwise.
+    /// Counted in the window pass, which runs on all the threads, so that sharing the
+    /// rows out between threads does not need a walk over the triangles on one.
+    rows: Vec<u32>,
 }
+
+/// The bins of [`WindowCoords::rows`]: rows `ROWS_PER_BIN·k ..` go to bin k, the rows
+/// past the last bin to the last.
+const ROW_BINS: usize = 1024;
+const ROWS_PER_BIN: usize = 4;
 
 /// The [`WindowCoords`] of a run of a batch's vertices.
 pub struct WindowPart<'a> {
@@ -226,6 +237,8 @@ pub struct WindowPart<'a> {
     window: &'a mut [[f32; 4]],
     snapped: &'a mut [(i64, i64)],
     front: &'a mut [[f32; 4]],
+    /// The part's row bins (see [`WindowCoords::rows`]), or empty.
+    rows: &'a mut [u32],
 }
 
 impl WindowCoords {
@@ -237,20 +250,30 @@ impl WindowCoords {
         self.front.resize(n, [0.0; 4]);
     }
 
-    /// The values in parts of `chunk` vertices (the last shorter), in order.
+    /// The values in parts of `chunk` vertices (the last shorter), in order. Their row
+    /// bins start at zero.
     pub fn parts(&mut self, chunk: usize) -> impl Iterator<Item = WindowPart<'_>> {
         let chunk = chunk.max(1);
+        let n = self.outcodes.len();
+        let bins = if n >= PARALLEL_BATCH { ROW_BINS } else { 0 };
+        self.rows.clear();
+        self.rows.resize(n.div_ceil(chunk) * bins, 0);
+        let rows = self.rows.chunks_mut(bins.max(1));
         self.outcodes
             .chunks_mut(chunk)
             .zip(self.window.chunks_mut(chunk))
             .zip(self.snapped.chunks_mut(chunk))
             .zip(self.front.chunks_mut(chunk))
-            .map(|(((outcodes, window), snapped), front)| WindowPart {
-                outcodes,
-                window,
-                snapped,
-                front,
-            })
+            .zip(rows.chain(std::iter::repeat_with(|| &mut [][..])))
+            .map(
+                |((((outcodes, window), snapped), front), rows)| WindowPart {
+                    outcodes,
+                    window,
+                    snapped,
+                    front,
+                    rows,
+                },
+            )
     }
 
     /// The values of `vertices`, computed in chunks on `threads` threads for batches of
@@ -282,6 +305,7 @@ impl WindowPart<'_> {
             window: &mut self.window[range.clone()],
             snapped: &mut self.snapped[range.clone()],
             front: &mut self.front[range],
+            rows: self.rows,
         }
     }
 
@@ -327,6 +351,21 @@ impl WindowPart<'_> {
             *s = (snap(w[0]), snap(w[1]));
             *f = v.colors[0];
         }
+        if !self.rows.is_empty() {
+            count_rows(self.outcodes, self.snapped, self.rows);
+        }
+    }
+}
+
+/// Adds the vertices inside the view volume to the row `bins` of their snapped y.
+fn count_rows(outcodes: &[u16], snapped: &[(i64, i64)], bins: &mut [u32]) {
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
+    let last = bins.len() - 1;
+    for (code, s) in outcodes.iter().zip(snapped) {
+        if *code == 0 {
+            let row = s.1.div_euclid(ONE).max(0) as usize;
+            bins[(row / ROWS_PER_BIN).min(last)] += 1;
+        }
     }
 }
 
@@ -337,6 +376,7 @@ struct Batch<'a> {
     window: &'a [[f32; 4]],
     snapped: &'a [(i64, i64)],
     front: &'a [[f32; 4]],
+    rows: &'a [u32],
 }
 
 /// Where a triangle of a batch lies, from its vertices' outcodes and snapped positions.
@@ -379,6 +419,7 @@ impl<'a> Batch<'a> {
             window: &coords.window,
             snapped: &coords.snapped,
             front: &coords.front,
+            rows: &coords.rows,
         }
     }
 }
@@ -614,49 +655,26 @@ fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
 }
 
 /// The first rows of `threads` bands that share the batch's work about equally, the
-/// work of a row counted as the number of triangles that may touch it (from their
-/// snapped bounding boxes; clipped ones count on every row).
-fn balanced_band_starts(
-    draws: &[QueuedDraw],
-    batch: &Batch,
-    pipeline_quads: bool,
-    threads: usize,
-    height: usize,
-) -> Vec<usize> {
-    if height == 0 {
-        return vec![0];
+/// work of a row counted as the number of vertices inside the view volume near it (the
+/// batch's row bins, see [`WindowCoords::rows`]: in a mesh each vertex brings about one
+/// triangle). Any bands give the same image; these only share the time.
+fn balanced_band_starts(batch: &Batch, threads: usize, height: usize) -> Vec<usize> {
+    let mut work = [0u64; ROW_BINS];
+    for part in batch.rows.chunks_exact(ROW_BINS) {
+        for (w, &count) in work.iter_mut().zip(part) {
+            *w += u64::from(count);
+        }
     }
-    const ONE: i64 = crate::raster::FIXED_ONE as i64;
-    // Triangles starting and ending at each row, summed into per-row counts below.
-    let mut change = vec![0i64; height + 1];
-    let last = height as i64 - 1;
-    for_each_queued_triangle(draws, pipeline_quads, |v, _, _| {
-        let (lo, hi) = match batch.extent(v) {
-            Extent::Outside => return,
-            Extent::Clipped => (0, height - 1),
-            Extent::Inside(min, max) => {
-                let row = |y: i64| y.div_euclid(ONE).clamp(0, last) as usize;
-                (row(min.1), row(max.1))
-            }
-        };
-        change[lo] += 1;
-        change[hi + 1] -= 1;
-    });
-    let mut work = Vec::with_capacity(height);
-    let mut count = 0;
-    for delta in &change[..height] {
-        count += delta;
-        work.push(count);
-    }
-    let total: i64 = work.iter().sum();
+    let total: u64 = work.iter().sum();
     let mut starts = vec![0];
     let mut sum = 0;
-    for (y, w) in work.iter().enumerate() {
-        let share = starts.len() as i64;
-        if share as usize == threads {
+    for (bin, w) in work.iter().enumerate() {
+        let y = bin * ROWS_PER_BIN;
+        let share = starts.len() as u64;
+        if share as usize == threads || y >= height {
             break;
         }
-        if sum * threads as i64 >= total * share && y > *starts.last().unwrap_or(&0) {
+        if sum * threads as u64 >= total * share && y > *starts.last().unwrap_or(&0) {
             starts.push(y);
         }
         sum += w;
@@ -710,8 +728,7 @@ fn draw_triangles_in_bands(
     let threads = state.threads;
     let bands = match layout {
         BandLayout::Balanced => {
-            let starts =
-                balanced_band_starts(draws, batch, state.pipeline_quads, threads, fb.height);
+            let starts = balanced_band_starts(batch, threads, fb.height);
             fb.bands_from(&starts)
         }
         BandLayout::Interleaved => fb.bands(threads * 8),
@@ -1301,4 +1318,55 @@ fn fan_extras(
         extras.stipple = Some(*stipple);
     }
     extras
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Vertices at window y `ys` (x in the middle), inside the view volume.
+    fn vertices_at(ys: &[f32], height: f32) -> Vec<ClipVertex> {
+        ys.iter()
+            .map(|y| ClipVertex::unlit([0.0, y / height * 2.0 - 1.0, 0.0, 1.0], [1.0; 4]))
+            .collect()
+    }
+
+    #[test]
+    fn bands_share_the_vertices_out_by_row() {
+        let height = 400;
+        let viewport = ViewportTransform::new(0, 0, 400, height, 0.0, 1.0);
+        // Three quarters of the vertices on row 10, the rest on row 300; one outside
+        // the view volume, which counts nowhere. Enough for two parts on two threads.
+        let mut ys = vec![10.5; 12 * 1024];
+        ys.extend([300.5; 4 * 1024]);
+        let mut vertices = vertices_at(&ys, height as f32);
+        vertices.push(ClipVertex::unlit([0.0, 3.0, 0.0, 1.0], [1.0; 4]));
+        for threads in [1, 2] {
+            let mut coords = WindowCoords::default();
+            coords.compute(&vertices, &viewport, threads);
+            let batch = Batch::new(&vertices, &coords);
+            let mut bins = [0u32; ROW_BINS];
+            for part in batch.rows.chunks_exact(ROW_BINS) {
+                bins.iter_mut().zip(part).for_each(|(b, c)| *b += c);
+            }
+            assert_eq!(batch.rows.len(), threads * ROW_BINS);
+            assert_eq!(bins[10 / ROWS_PER_BIN], 12 * 1024);
+            assert_eq!(bins[300 / ROWS_PER_BIN], 4 * 1024);
+            assert_eq!(bins.iter().sum::<u32>(), 16 * 1024);
+            // The second band starts in the bin after row 10's: each band then has
+            // at least half of the work before its start or after it.
+            let split = (10 / ROWS_PER_BIN + 1) * ROWS_PER_BIN;
+            assert_eq!(balanced_band_starts(&batch, 2, height as usize), [0, split]);
+            assert_eq!(balanced_band_starts(&batch, 1, height as usize), [0]);
+        }
+    }
+
+    #[test]
+    fn small_batches_count_no_rows() {
+        let viewport = ViewportTransform::new(0, 0, 64, 64, 0.0, 1.0);
+        let vertices = vertices_at(&[3.5; 16], 64.0);
+        let mut coords = WindowCoords::default();
+        coords.compute(&vertices, &viewport, 2);
+        assert!(coords.rows.is_empty());
+    }
 }
