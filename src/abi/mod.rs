@@ -25,7 +25,7 @@ pub use pixel_ops::*;
 pub use pixel_transfer::*;
 pub use texture::*;
 
-use crate::state::lists::Command;
+use crate::state::lists::{Attribute, Command};
 use crate::state::{Context, GlError, GlResult};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
@@ -65,11 +65,29 @@ pub fn command(
     }
     let f = Arc::new(f);
     let run = f.clone();
-    if ctx.lists.record(|| Command { name, run }) {
+    let attribute = None;
+    if ctx.lists.record(|| Command {
+        name,
+        run,
+        attribute,
+    }) {
         f(ctx)
     } else {
         Ok(())
     }
+}
+
+/// A vertex attribute entry point (glVertex*, glNormal*, glColor*, glTexCoord*): sets
+/// `attribute` now, or records it in the list being compiled (and sets it under
+/// GL_COMPILE_AND_EXECUTE), as a command glEndList can merge with its neighbours.
+#[inline(always)]
+pub fn gl_attribute(name: &'static str, attribute: Attribute) {
+    gl(name, |ctx| {
+        if !ctx.lists.is_compiling() || ctx.lists.record(|| attribute.command(name)) {
+            attribute.apply(ctx);
+        }
+        Ok(())
+    })
 }
 
 /// Calls `f` on the current context on behalf of GL function `name`; returns `default`
@@ -100,13 +118,6 @@ pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> 
 #[inline(always)]
 pub fn gl<R: Default>(name: &'static str, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     gl_or(name, R::default(), f)
-}
-
-/// The first `N` lanes of `v` (an entry point's arguments, carried as one SIMD value).
-#[inline(always)]
-pub fn first<const N: usize>(v: glam::Vec4) -> [f32; N] {
-    let lanes = v.to_array();
-    std::array::from_fn(|i| lanes[i])
 }
 
 /// Reads the `N` values a GL vector argument (`glColor3fv(v)`) points to; None for NULL.

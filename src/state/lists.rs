@@ -15,6 +15,89 @@ use std::sync::Arc;
 pub struct Command {
     pub name: &'static str,
     pub run: Arc<dyn Fn(&mut Context) -> GlResult + Send + Sync>,
+    /// The vertex attribute the command sets, when it is glVertex, glNormal, glColor or
+    /// glTexCoord: glEndList merges runs of them into one command (see [`Attributes`]).
+    pub attribute: Option<Attribute>,
+}
+
+/// A vertex attribute call (its components as the entry point converted them).
+#[derive(Clone, Copy, Debug)]
+pub enum Attribute {
+    Vertex(glam::Vec4),
+    Color(glam::Vec4),
+    /// x, y, z (w unused).
+    Normal(glam::Vec4),
+    TexCoord(glam::Vec4),
+}
+
+impl Attribute {
+    /// Makes the call. Attribute calls cannot fail.
+    #[inline(always)]
+    pub fn apply(self, ctx: &mut Context) {
+        match self {
+            Attribute::Vertex(v) => ctx.vertex(v.to_array()),
+            Attribute::Color(c) => ctx.color(c.to_array()),
+            Attribute::Normal(n) => ctx.normal(n.truncate().to_array()),
+            Attribute::TexCoord(t) => ctx.tex_coord(t.to_array()),
+        }
+    }
+
+    /// The command recording the call.
+    pub fn command(self, name: &'static str) -> Command {
+        Command {
+            name,
+            run: Arc::new(move |ctx| {
+                self.apply(ctx);
+                Ok(())
+            }),
+            attribute: Some(self),
+        }
+    }
+}
+
+/// A run of attribute calls recorded in a list (the strips of a mesh between glBegin
+/// and glEnd), replayed as one command: a loop over the calls instead of a call through
+/// a pointer and an error check for each (spheres_list bench: two calls a vertex).
+struct Attributes(Vec<Attribute>);
+
+impl Attributes {
+    /// `commands` with each run of at least two attribute commands merged into one.
+    fn merge(commands: Vec<Command>) -> Vec<Command> {
+        let mut out = Vec::with_capacity(commands.len());
+        let mut run: Vec<Command> = Vec::new();
+        let flush = |run: &mut Vec<Command>, out: &mut Vec<Command>| {
+            if run.len() < 2 {
+                out.append(run);
+                return;
+            }
+            let calls: Vec<Attribute> = run.drain(..).filter_map(|c| c.attribute).collect();
+            let calls = Attributes(calls);
+            out.push(Command {
+                name: "glVertex/glNormal/glColor/glTexCoord",
+                run: Arc::new(move |ctx| {
+                    calls.replay(ctx);
+                    Ok(())
+                }),
+                attribute: None,
+            });
+        };
+        for command in commands {
+            if command.attribute.is_some() {
+                run.push(command);
+            } else {
+                flush(&mut run, &mut out);
+                out.push(command);
+            }
+        }
+        flush(&mut run, &mut out);
+        out
+    }
+
+    fn replay(&self, ctx: &mut Context) {
+        for call in &self.0 {
+            call.apply(ctx);
+        }
+    }
 }
 
 /// GL_MAX_LIST_NESTING.
@@ -126,7 +209,8 @@ impl Context {
         let Some(done) = self.lists.compiling.take() else {
             return Err(invalid_operation("glEndList without glNewList"));
         };
-        self.lists.lists.insert(done.name, Arc::new(done.commands));
+        let commands = Attributes::merge(done.commands);
+        self.lists.lists.insert(done.name, Arc::new(commands));
         Ok(())
     }
 
@@ -198,6 +282,7 @@ mod tests {
         Command {
             name: "test",
             run: Arc::new(run),
+            attribute: None,
         }
     }
 
@@ -224,6 +309,36 @@ mod tests {
             1,
             "names are reused after deletion"
         );
+    }
+
+    #[test]
+    fn attribute_runs_merge_and_replay_in_order() {
+        let mut c = Context::new(Visual::default());
+        c.new_list(1, GL_COMPILE).unwrap();
+        let color = |r: f32| Attribute::Color(glam::Vec4::new(r, 0.0, 0.0, 1.0));
+        for r in [0.1, 0.2, 0.3] {
+            c.lists.record(|| color(r).command("glColor4f"));
+        }
+        c.lists
+            .record(|| command(|c| c.clear_color([0.0, 1.0, 0.0, 1.0])));
+        let normal = Attribute::Normal(glam::Vec4::new(0.0, 1.0, 0.0, 0.0));
+        c.lists.record(|| normal.command("glNormal3f"));
+        c.end_list().unwrap();
+        let list = c.lists.lists[&1].clone();
+        let names: Vec<&str> = list.iter().map(|c| c.name).collect();
+        assert_eq!(
+            names,
+            ["glVertex/glNormal/glColor/glTexCoord", "test", "glNormal3f"],
+            "three colours merged, the lone normal left as it is"
+        );
+        c.call_list(1).unwrap();
+        assert_eq!(
+            c.state.current.color,
+            [0.3, 0.0, 0.0, 1.0],
+            "the last colour"
+        );
+        assert_eq!(c.state.current.normal.to_array(), [0.0, 1.0, 0.0]);
+        assert_eq!(c.state.clear_color, [0.0, 1.0, 0.0, 1.0]);
     }
 
     #[test]
