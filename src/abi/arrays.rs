@@ -6,6 +6,7 @@
 use super::{command, gl, gl_or, Component};
 use crate::enums::*;
 use crate::state::client::{type_size, ArrayKind, ArrayPointer, Arrays};
+use crate::state::lists::Call;
 use crate::state::{bad_enum, invalid_value, Context, GlResult};
 use crate::types::*;
 
@@ -167,7 +168,7 @@ unsafe fn draw(
     let elements: Vec<Element> = indices
         .map(|i| unsafe { fetch_element(&arrays, i) })
         .collect();
-    command(c, name, move |c| {
+    command(c, name, Call::Other, move |c| {
         c.begin(mode)?;
         for e in &elements {
             apply(c, e);
@@ -184,7 +185,7 @@ pub extern "C" fn glArrayElement(i: GLint) {
         }
         // SAFETY: the program's enabled arrays hold element i (GL's contract for the call).
         let element = unsafe { fetch_element(&c.client.arrays, i as usize) };
-        command(c, "glArrayElement", move |c| {
+        command(c, "glArrayElement", Call::Other, move |c| {
             apply(c, &element);
             Ok(())
         })

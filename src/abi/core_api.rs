@@ -1,8 +1,9 @@
 //! GL entry points other than the immediate-mode attributes: state, matrices, clears,
 //! queries, readback. Each converts C arguments and calls one Context method.
 
-use super::{gl, gl_cmd, gl_or, read_array, read_components, read_values, write_array};
+use super::{gl, gl_cmd, gl_cmd_as, gl_or, read_array, read_components, read_values, write_array};
 use crate::enums::*;
+use crate::state::lists::Call;
 use crate::state::matrix::{from_column_major, frustum, ortho, rotation};
 use crate::state::query::StateValue;
 use crate::state::{invalid_value, Context, GlResult};
@@ -15,12 +16,12 @@ fn boolean(b: GLboolean) -> bool {
 
 #[no_mangle]
 pub extern "C" fn glBegin(mode: GLenum) {
-    gl_cmd("glBegin", move |c| c.begin(mode))
+    gl_cmd_as("glBegin", Call::Begin(mode), move |c| c.begin(mode))
 }
 
 #[no_mangle]
 pub extern "C" fn glEnd() {
-    gl_cmd("glEnd", move |c| c.end())
+    gl_cmd_as("glEnd", Call::End, move |c| c.end())
 }
 
 #[no_mangle]

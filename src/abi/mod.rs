@@ -25,7 +25,7 @@ pub use pixel_ops::*;
 pub use pixel_transfer::*;
 pub use texture::*;
 
-use crate::state::lists::{Attribute, Command};
+use crate::state::lists::{Attribute, Call, Command};
 use crate::state::{Context, GlError, GlResult};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
@@ -49,7 +49,17 @@ pub fn report(name: &str, error: &GlError) {
 /// arguments, so it can run again at every glCallList.
 #[inline(always)]
 pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
-    gl(name, |ctx| command(ctx, name, f))
+    gl(name, |ctx| command(ctx, name, Call::Other, f))
+}
+
+/// [`gl_cmd`] of a command glEndList looks at (`call`: glBegin, glEnd).
+#[inline(always)]
+pub fn gl_cmd_as(
+    name: &'static str,
+    call: Call,
+    f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static,
+) {
+    gl(name, |ctx| command(ctx, name, call, f))
 }
 
 /// [`gl_cmd`] inside a call that already has the context: runs `f` on `ctx`, or records
@@ -58,6 +68,7 @@ pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + 
 pub fn command(
     ctx: &mut Context,
     name: &'static str,
+    call: Call,
     f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static,
 ) -> GlResult {
     if !ctx.lists.is_compiling() {
@@ -65,12 +76,7 @@ pub fn command(
     }
     let f = Arc::new(f);
     let run = f.clone();
-    let attribute = None;
-    if ctx.lists.record(|| Command {
-        name,
-        run,
-        attribute,
-    }) {
+    if ctx.lists.record(|| Command { name, run, call }) {
         f(ctx)
     } else {
         Ok(())

@@ -4,9 +4,10 @@
 //! glCallList runs the closures in order. Commands the spec keeps out of lists (queries,
 //! glGenLists, pixel-store, client state, glFlush/glFinish, ...) never record.
 
-use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
+use super::{bad_enum, invalid_operation, invalid_value, Context, Current, GlResult};
 use crate::enums::*;
 use crate::types::GLenum;
+use crate::vertex::Vertex;
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
@@ -15,9 +16,18 @@ use std::sync::Arc;
 pub struct Command {
     pub name: &'static str,
     pub run: Arc<dyn Fn(&mut Context) -> GlResult + Send + Sync>,
-    /// The vertex attribute the command sets, when it is glVertex, glNormal, glColor or
-    /// glTexCoord: glEndList merges runs of them into one command (see [`Attributes`]).
-    pub attribute: Option<Attribute>,
+    /// What the command is, where glEndList needs to know (see [`compile`]).
+    pub call: Call,
+}
+
+/// The recorded commands glEndList looks at.
+#[derive(Clone, Copy, Debug)]
+pub enum Call {
+    Other,
+    /// glVertex, glNormal, glColor or glTexCoord.
+    Attribute(Attribute),
+    Begin(GLenum),
+    End,
 }
 
 /// A vertex attribute call (its components as the entry point converted them).
@@ -50,7 +60,7 @@ impl Attribute {
                 self.apply(ctx);
                 Ok(())
             }),
-            attribute: Some(self),
+            call: Call::Attribute(self),
         }
     }
 }
@@ -70,7 +80,11 @@ impl Attributes {
                 out.append(run);
                 return;
             }
-            let calls: Vec<Attribute> = run.drain(..).filter_map(|c| c.attribute).collect();
+            let calls = run.drain(..).filter_map(|c| match c.call {
+                Call::Attribute(a) => Some(a),
+                _ => None,
+            });
+            let calls: Vec<Attribute> = calls.collect();
             let calls = Attributes(calls);
             out.push(Command {
                 name: "glVertex/glNormal/glColor/glTexCoord",
@@ -78,11 +92,11 @@ impl Attributes {
                     calls.replay(ctx);
                     Ok(())
                 }),
-                attribute: None,
+                call: Call::Other,
             });
         };
         for command in commands {
-            if command.attribute.is_some() {
+            if matches!(command.call, Call::Attribute(_)) {
                 run.push(command);
             } else {
                 flush(&mut run, &mut out);
@@ -97,6 +111,154 @@ impl Attributes {
         for call in &self.0 {
             call.apply(ctx);
         }
+    }
+}
+
+/// What glEndList stores for the recorded `commands`: each glBegin/glEnd of nothing but
+/// glVertex, glNormal and glTexCoord calls becomes one [`Prebuilt`] batch, and the other
+/// runs of attribute calls are merged ([`Attributes`]). `assumed`: see [`Prebuilt`].
+fn compile(commands: Vec<Command>, assumed: &Current) -> Vec<Command> {
+    let mut out = Vec::with_capacity(commands.len());
+    let mut i = 0;
+    while i < commands.len() {
+        if let Some((prebuilt, len)) = Prebuilt::at(&commands[i..], assumed) {
+            out.push(prebuilt.command());
+            i += len;
+        } else {
+            out.push(commands[i].clone());
+            i += 1;
+        }
+    }
+    Attributes::merge(out)
+}
+
+/// A glBegin/glEnd of a display list whose vertices were captured when the list was
+/// compiled: glCallList queues them as they are (the deferred queue reads them where
+/// they are, see `vertex::transform::Queued::push_shared`), with no call per vertex and
+/// no copy (spheres_list bench: the replay and the copy were a tenth of the recording
+/// thread's time). It holds only glVertex, glNormal and glTexCoord calls, so the colour
+/// and edge flag of every vertex, and the normal and texture coordinates of those
+/// before the first glNormal / glTexCoord, are the current ones at glCallList: the
+/// vertices are built with the values current at glNewList (most often still current
+/// when the list is called), and when the current values differ the batch's calls are
+/// replayed one by one instead.
+struct Prebuilt {
+    mode: GLenum,
+    vertices: Arc<[Vertex]>,
+    /// The current values the vertices took: color and edge flag always, normal and
+    /// texture coordinates when some vertex came before the batch set them.
+    color: [f32; 4],
+    edge_flag: bool,
+    normal: Option<glam::Vec3A>,
+    tex_coord: Option<[f32; 4]>,
+    /// The batch's last normal and texture coordinates, current after it.
+    last_normal: Option<glam::Vec3A>,
+    last_tex_coord: Option<[f32; 4]>,
+    /// glBegin, the attribute calls and glEnd, as recorded.
+    calls: Vec<Command>,
+}
+
+impl Prebuilt {
+    /// The batch `commands` start with (glBegin ... glEnd), and how many commands it
+    /// takes; None when they do not start with such a batch.
+    fn at(commands: &[Command], assumed: &Current) -> Option<(Self, usize)> {
+        let Call::Begin(mode) = commands.first()?.call else {
+            return None;
+        };
+        crate::primitive::Mode::from_gl(mode)?;
+        let mut prebuilt = Prebuilt {
+            mode,
+            vertices: Arc::new([]),
+            color: assumed.color,
+            edge_flag: assumed.edge_flag,
+            normal: None,
+            tex_coord: None,
+            last_normal: None,
+            last_tex_coord: None,
+            calls: Vec::new(),
+        };
+        let (mut normal, mut tex_coord) = (assumed.normal, assumed.tex_coord);
+        let mut vertices = Vec::new();
+        for (k, command) in commands.iter().enumerate().skip(1) {
+            match command.call {
+                Call::End => {
+                    // Batches of independent primitives that long are drawn in chunks
+                    // as they are recorded (see `vertex::BATCH_CHUNK`): not built.
+                    if vertices.is_empty() || vertices.len() >= crate::vertex::BATCH_CHUNK {
+                        return None;
+                    }
+                    prebuilt.vertices = vertices.into();
+                    prebuilt.calls = commands[..=k].to_vec();
+                    return Some((prebuilt, k + 1));
+                }
+                Call::Attribute(Attribute::Vertex(v)) => {
+                    prebuilt.normal = prebuilt.normal.or(match prebuilt.last_normal {
+                        None => Some(normal),
+                        Some(_) => None,
+                    });
+                    if prebuilt.last_tex_coord.is_none() {
+                        prebuilt.tex_coord = Some(tex_coord);
+                    }
+                    vertices.push(Vertex {
+                        position: v.to_array(),
+                        color: prebuilt.color,
+                        normal: normal.to_array(),
+                        tex_coord,
+                        edge_flag: prebuilt.edge_flag,
+                        material: 0,
+                    });
+                }
+                Call::Attribute(Attribute::Normal(n)) => {
+                    normal = glam::Vec3A::from(n.truncate());
+                    prebuilt.last_normal = Some(normal);
+                }
+                Call::Attribute(Attribute::TexCoord(t)) => {
+                    tex_coord = t.to_array();
+                    prebuilt.last_tex_coord = Some(tex_coord);
+                }
+                Call::Attribute(Attribute::Color(_)) | Call::Begin(_) | Call::Other => return None,
+            }
+        }
+        None
+    }
+
+    fn command(self) -> Command {
+        Command {
+            name: "glBegin/glEnd (compiled)",
+            run: Arc::new(move |ctx| self.replay(ctx)),
+            call: Call::Other,
+        }
+    }
+
+    /// Whether the vertices as built are the ones the calls would give now.
+    fn holds(&self, ctx: &Context) -> bool {
+        let current = &ctx.state.current;
+        !ctx.immediate.is_open()
+            && current.color == self.color
+            && current.edge_flag == self.edge_flag
+            && self.normal.is_none_or(|n| current.normal == n)
+            && self.tex_coord.is_none_or(|t| current.tex_coord == t)
+    }
+
+    fn replay(&self, ctx: &mut Context) -> GlResult {
+        if !self.holds(ctx) {
+            for command in &self.calls {
+                if let Err(error) = (command.run)(ctx) {
+                    crate::abi::report(command.name, &error);
+                    ctx.record(error);
+                }
+            }
+            return Ok(());
+        }
+        ctx.begin(self.mode)?;
+        ctx.end_with(&self.vertices)?;
+        if let Some(normal) = self.last_normal {
+            ctx.state.current.normal = normal;
+        }
+        if let Some(tex_coord) = self.last_tex_coord {
+            ctx.state.current.tex_coord = tex_coord;
+        }
+        Ok(())
     }
 }
 
@@ -117,6 +279,9 @@ pub struct DisplayLists {
     compiling: Option<Compiling>,
     pub base: u32,
     depth: u32,
+    /// The current attributes when the list being compiled was started: what its
+    /// prebuilt batches take for the attributes they do not set (see [`Prebuilt`]).
+    assumed: Current,
 }
 
 impl DisplayLists {
@@ -196,6 +361,7 @@ impl Context {
                 "glNewList while a list is being compiled",
             ));
         }
+        self.lists.assumed = self.state.current;
         self.lists.compiling = Some(Compiling {
             name,
             execute,
@@ -209,7 +375,7 @@ impl Context {
         let Some(done) = self.lists.compiling.take() else {
             return Err(invalid_operation("glEndList without glNewList"));
         };
-        let commands = Attributes::merge(done.commands);
+        let commands = compile(done.commands, &self.lists.assumed);
         self.lists.lists.insert(done.name, Arc::new(commands));
         Ok(())
     }
@@ -282,7 +448,7 @@ mod tests {
         Command {
             name: "test",
             run: Arc::new(run),
-            attribute: None,
+            call: Call::Other,
         }
     }
 
@@ -339,6 +505,89 @@ mod tests {
         );
         assert_eq!(c.state.current.normal.to_array(), [0.0, 1.0, 0.0]);
         assert_eq!(c.state.clear_color, [0.0, 1.0, 0.0, 1.0]);
+    }
+
+    /// The commands of a lit triangle strip as the entry points record them: glBegin,
+    /// a glNormal before each glVertex (the first glVertex before any when
+    /// `normal_first` is false), glEnd.
+    fn strip_calls(normal_first: bool) -> Vec<Command> {
+        let v = glam::Vec4::new;
+        let mut calls = vec![Command {
+            name: "glBegin",
+            run: Arc::new(|c| c.begin(GL_TRIANGLE_STRIP)),
+            call: Call::Begin(GL_TRIANGLE_STRIP),
+        }];
+        let corners = [(-0.9, -0.9), (0.9, -0.8), (-0.7, 0.9), (0.8, 0.7)];
+        for (i, (x, y)) in corners.into_iter().enumerate() {
+            let normal = Attribute::Normal(v(x * 0.5, y * 0.5, 0.7, 0.0)).command("glNormal3f");
+            if normal_first || i > 0 {
+                calls.push(normal);
+            }
+            calls.push(Attribute::Vertex(v(x, y, 0.0, 1.0)).command("glVertex3f"));
+        }
+        calls.push(Command {
+            name: "glEnd",
+            run: Arc::new(|c| c.end()),
+            call: Call::End,
+        });
+        calls
+    }
+
+    /// A 16×16 context, `lit` or not, with its current colour set to `color`.
+    fn strip_context(lit: bool, color: [f32; 4]) -> Context {
+        let mut c = Context::new(Visual::default());
+        assert!(c.resize(16, 16));
+        c.enable(GL_LIGHTING, lit).unwrap();
+        c.enable(GL_LIGHT0, true).unwrap();
+        c.enable(GL_COLOR_MATERIAL, true).unwrap();
+        c.color(color);
+        c
+    }
+
+    /// The context after drawing the strip through a list compiled with the current
+    /// colour `compiled_with` and called with `called_with`, or, without colours, by
+    /// calling the commands directly.
+    fn draw_strip(lit: bool, colors: Option<([f32; 4], [f32; 4])>, normal_first: bool) -> Context {
+        let (compiled_with, called_with) = colors.unwrap_or(([1.0; 4], [0.2, 0.9, 0.4, 1.0]));
+        let mut c = strip_context(lit, compiled_with);
+        if colors.is_some() {
+            c.new_list(1, GL_COMPILE).unwrap();
+            for call in strip_calls(normal_first) {
+                c.lists.record(|| call);
+            }
+            c.end_list().unwrap();
+            let names: Vec<&str> = c.lists.lists[&1].iter().map(|c| c.name).collect();
+            assert_eq!(names, ["glBegin/glEnd (compiled)"]);
+            c.color(called_with);
+            c.call_list(1).unwrap();
+        } else {
+            c.color(called_with);
+            for call in strip_calls(normal_first) {
+                (call.run)(&mut c).unwrap();
+            }
+        }
+        c.flush_deferred();
+        c
+    }
+
+    #[test]
+    fn prebuilt_batches_draw_what_their_calls_draw() {
+        let green = [0.2, 0.9, 0.4, 1.0];
+        for (lit, normal_first) in [(true, true), (true, false), (false, true)] {
+            let direct = draw_strip(lit, None, normal_first);
+            assert!(
+                direct.framebuffer.color.iter().any(|p| p[1] > 100),
+                "something drawn"
+            );
+            // Compiled with the colour it is called with: the vertices as built. Called
+            // with another colour: the calls one by one. Both draw what the calls draw.
+            for compiled_with in [green, [1.0; 4]] {
+                let listed = draw_strip(lit, Some((compiled_with, green)), normal_first);
+                assert_eq!(listed.framebuffer.color, direct.framebuffer.color);
+                assert_eq!(listed.state.current.normal, direct.state.current.normal);
+                assert_eq!(listed.state.current.color, green);
+            }
+        }
     }
 
     #[test]

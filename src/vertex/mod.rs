@@ -16,6 +16,7 @@ use crate::state::{bad_enum, invalid_operation, Context, GlResult};
 use crate::types::GLenum;
 use glam::{Mat3, Vec3};
 use lighting::{LightSetup, Material};
+use std::sync::Arc;
 use transform::Transform;
 
 /// One vertex as glVertex captured it.
@@ -63,7 +64,7 @@ impl Immediate {
 }
 
 /// Vertices of independent primitives (points, lines, triangles, quads) drawn at once.
-const BATCH_CHUNK: usize = 48 * 1024;
+pub const BATCH_CHUNK: usize = 48 * 1024;
 
 /// Batches with more vertices than this transform and light on several threads.
 const PARALLEL_VERTICES: usize = 16 * 1024;
@@ -147,12 +148,24 @@ impl Context {
         let Some(mode) = self.immediate.mode.take() else {
             return Err(invalid_operation("glEnd without glBegin"));
         };
-        self.draw_batch(mode);
+        self.draw_batch(mode, None);
         Ok(())
     }
 
-    /// Transforms, lights and draws the batch's vertices, then empties it.
-    fn draw_batch(&mut self, mode: Mode) {
+    /// glEnd of a batch whose vertices are `vertices` (a display list's, built when it
+    /// was compiled: see `state::lists`), not the ones glVertex gave since glBegin
+    /// (there are none).
+    pub fn end_with(&mut self, vertices: &Arc<[Vertex]>) -> GlResult {
+        let Some(mode) = self.immediate.mode.take() else {
+            return Err(invalid_operation("glEnd without glBegin"));
+        };
+        self.draw_batch(mode, Some(vertices));
+        Ok(())
+    }
+
+    /// Transforms, lights and draws the batch's vertices (`shared`, when given), then
+    /// empties it.
+    fn draw_batch(&mut self, mode: Mode, shared: Option<&Arc<[Vertex]>>) {
         let texturing = self.texturing();
         let draw = self.draw_state();
         let buffers = self.draw_color_buffers();
@@ -168,19 +181,31 @@ impl Context {
         if deferred {
             // Queued untransformed: the queue's batches are transformed and lit
             // together, on all threads, when it is drawn.
-            let n = self.immediate.vertices.len();
+            let n = shared.map_or(self.immediate.vertices.len(), |v| v.len());
             if !self.deferred.accepts(&draw, buffers) || !self.deferred.has_room(n) {
                 self.flush_deferred();
             }
             let transform = Transform::new(&self.state, false);
             let immediate = &mut self.immediate;
-            immediate
-                .queued
-                .push(transform, &mut immediate.vertices, &immediate.materials);
+            match shared {
+                Some(vertices) => {
+                    immediate
+                        .queued
+                        .push_shared(transform, vertices, &immediate.materials)
+                }
+                None => {
+                    immediate
+                        .queued
+                        .push(transform, &mut immediate.vertices, &immediate.materials)
+                }
+            }
             if self.deferred.queued(mode, n, &draw, buffers) {
                 self.flush_deferred();
             }
             return;
+        }
+        if let Some(vertices) = shared {
+            self.immediate.vertices.extend_from_slice(vertices);
         }
         let setup = self.transform_and_light(texturing.is_some());
         if self.render.mode != GL_RENDER {
@@ -277,7 +302,7 @@ impl Context {
             // huge buffers (measured: 250k triangles held 180 MB).
             if self.immediate.vertices.len() >= self.immediate.chunk_at {
                 if let Some(mode) = self.immediate.mode {
-                    self.draw_batch(mode);
+                    self.draw_batch(mode, None);
                 }
             }
         }

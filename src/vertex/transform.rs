@@ -14,6 +14,7 @@ use crate::primitive::{ViewportTransform, WindowCoords, WindowPart};
 use crate::state::State;
 use crate::types::GLenum;
 use glam::{Mat3, Mat4, Vec3, Vec4};
+use std::sync::Arc;
 
 /// What T&L of one batch needs besides its vertices and materials.
 #[derive(Clone, Debug)]
@@ -204,10 +205,32 @@ impl Transform {
 /// all the threads, when the queue is drawn.
 #[derive(Clone, Debug, Default)]
 pub struct Queued {
+    /// The vertices of the batches glVertex filled, in order.
     vertices: Vec<Vertex>,
     materials: Vec<[Material; 2]>,
-    /// (transform, first vertex, first material) of each batch, in order.
-    batches: Vec<(Transform, usize, usize)>,
+    batches: Vec<QueuedBatch>,
+    /// How many vertices the batches hold together.
+    len: usize,
+}
+
+/// One queued batch.
+#[derive(Clone, Debug)]
+struct QueuedBatch {
+    transform: Transform,
+    /// Its first vertex's index in the queue (counting every batch's vertices).
+    start: usize,
+    /// Its first material in `Queued::materials`.
+    material: usize,
+    vertices: Source,
+}
+
+/// Where a queued batch's vertices are.
+#[derive(Clone, Debug)]
+enum Source {
+    /// In `Queued::vertices`, from this index.
+    Own(usize),
+    /// A display list's (built when the list was compiled): not copied.
+    Shared(Arc<[Vertex]>),
 }
 
 /// Queues with at least this many vertices are transformed on several threads.
@@ -226,13 +249,41 @@ impl Queued {
         vertices: &mut Vec<Vertex>,
         materials: &[[Material; 2]],
     ) {
-        self.batches
-            .push((transform, self.vertices.len(), self.materials.len()));
+        let n = vertices.len();
+        let own = Source::Own(self.vertices.len());
+        self.queue(transform, own, n, materials);
         if self.vertices.is_empty() {
             std::mem::swap(&mut self.vertices, vertices);
         } else {
             self.vertices.append(vertices);
         }
+    }
+
+    /// Queues one batch of a display list's `vertices`, which stay where they are.
+    pub fn push_shared(
+        &mut self,
+        transform: Transform,
+        vertices: &Arc<[Vertex]>,
+        materials: &[[Material; 2]],
+    ) {
+        let shared = Source::Shared(vertices.clone());
+        self.queue(transform, shared, vertices.len(), materials);
+    }
+
+    fn queue(
+        &mut self,
+        transform: Transform,
+        vertices: Source,
+        n: usize,
+        materials: &[[Material; 2]],
+    ) {
+        self.batches.push(QueuedBatch {
+            transform,
+            start: self.len,
+            material: self.materials.len(),
+            vertices,
+        });
+        self.len += n;
         self.materials.extend_from_slice(materials);
     }
 
@@ -248,7 +299,7 @@ impl Queued {
         viewport: &ViewportTransform,
         threads: usize,
     ) {
-        let n = self.vertices.len();
+        let n = self.len;
         let chunk = if threads <= 1 || n < PARALLEL_QUEUE {
             n.max(1)
         } else {
@@ -256,7 +307,7 @@ impl Queued {
         };
         // In slices small enough that the window pass finds the clip vertices T&L just
         // wrote still in the cache (a whole part did not stay there: perf, tiny bench).
-        let user_planes = self.batches.iter().any(|(t, _, _)| !t.planes.is_empty());
+        let user_planes = self.batches.iter().any(|b| !b.transform.planes.is_empty());
         let run = |start: usize, out: &mut [ClipVertex], mut window: WindowPart| {
             for (k, out) in out.chunks_mut(CACHE_SLICE).enumerate() {
                 let from = k * CACHE_SLICE;
@@ -280,6 +331,7 @@ impl Queued {
         self.vertices.clear();
         self.materials.clear();
         self.batches.clear();
+        self.len = 0;
     }
 
     /// T&L of the queued vertices `start..start + out.len()`, batch by batch.
@@ -288,22 +340,25 @@ impl Queued {
         // The batch holding `start`: the last one starting at or before it.
         let first = self
             .batches
-            .partition_point(|b| b.1 <= start)
+            .partition_point(|b| b.start <= start)
             .saturating_sub(1);
-        for (k, (transform, from, materials)) in self.batches.iter().enumerate().skip(first) {
-            if *from >= end {
+        for (k, batch) in self.batches.iter().enumerate().skip(first) {
+            if batch.start >= end {
                 break;
             }
-            let to = self.batches.get(k + 1).map_or(self.vertices.len(), |b| b.1);
-            let material_end = self
-                .batches
-                .get(k + 1)
-                .map_or(self.materials.len(), |b| b.2);
-            let (lo, hi) = ((*from).max(start), to.min(end));
+            let next = self.batches.get(k + 1);
+            let to = next.map_or(self.len, |b| b.start);
+            let material_end = next.map_or(self.materials.len(), |b| b.material);
+            let (lo, hi) = (batch.start.max(start), to.min(end));
             if lo < hi {
-                transform.apply(
-                    &self.materials[*materials..material_end],
-                    &self.vertices[lo..hi],
+                let range = lo - batch.start..hi - batch.start;
+                let vertices = match &batch.vertices {
+                    Source::Own(at) => &self.vertices[at + range.start..at + range.end],
+                    Source::Shared(vertices) => &vertices[range],
+                };
+                batch.transform.apply(
+                    &self.materials[batch.material..material_end],
+                    vertices,
                     &mut out[lo - start..hi - start],
                 );
             }
