@@ -224,6 +224,8 @@ pub struct WindowCoords {
     /// Counted in the window pass, which runs on all the threads, so that sharing the
     /// rows out between threads does not need a walk over the triangles on one.
     rows: Vec<u32>,
+    /// How many vertices the batch has (the buffers may be longer).
+    len: usize,
 }
 
 /// The bins of [`WindowCoords::rows`]: rows `ROWS_PER_BIN·k ..` go to bin k, the rows
@@ -242,28 +244,33 @@ pub struct WindowPart<'a> {
 }
 
 impl WindowCoords {
-    /// Holds `n` vertices' values (not computed yet).
+    /// Holds `n` vertices' values (not computed yet). The buffers only grow: their
+    /// first `len` are the batch's (refilling a queue's worth of defaults after a
+    /// shorter one was a serial memset of megabytes).
     pub fn resize(&mut self, n: usize) {
-        self.outcodes.resize(n, 0);
-        self.window.resize(n, [0.0; 4]);
-        self.snapped.resize(n, (0, 0));
-        self.front.resize(n, [0.0; 4]);
+        if self.outcodes.len() < n {
+            self.outcodes.resize(n, 0);
+            self.window.resize(n, [0.0; 4]);
+            self.snapped.resize(n, (0, 0));
+            self.front.resize(n, [0.0; 4]);
+        }
+        self.len = n;
     }
 
     /// The values in parts of `chunk` vertices (the last shorter), in order. Their row
     /// bins start at zero.
     pub fn parts(&mut self, chunk: usize) -> impl Iterator<Item = WindowPart<'_>> {
         let chunk = chunk.max(1);
-        let n = self.outcodes.len();
+        let n = self.len;
         let bins = if n >= PARALLEL_BATCH { ROW_BINS } else { 0 };
         self.rows.clear();
         self.rows.resize(n.div_ceil(chunk) * bins, 0);
         let rows = self.rows.chunks_mut(bins.max(1));
-        self.outcodes
+        self.outcodes[..n]
             .chunks_mut(chunk)
-            .zip(self.window.chunks_mut(chunk))
-            .zip(self.snapped.chunks_mut(chunk))
-            .zip(self.front.chunks_mut(chunk))
+            .zip(self.window[..n].chunks_mut(chunk))
+            .zip(self.snapped[..n].chunks_mut(chunk))
+            .zip(self.front[..n].chunks_mut(chunk))
             .zip(rows.chain(std::iter::repeat_with(|| &mut [][..])))
             .map(
                 |((((outcodes, window), snapped), front), rows)| WindowPart {
@@ -415,10 +422,10 @@ impl<'a> Batch<'a> {
     fn new(vertices: &'a [ClipVertex], coords: &'a WindowCoords) -> Self {
         Batch {
             vertices,
-            outcodes: &coords.outcodes,
-            window: &coords.window,
-            snapped: &coords.snapped,
-            front: &coords.front,
+            outcodes: &coords.outcodes[..coords.len],
+            window: &coords.window[..coords.len],
+            snapped: &coords.snapped[..coords.len],
+            front: &coords.front[..coords.len],
             rows: &coords.rows,
         }
     }

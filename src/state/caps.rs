@@ -120,6 +120,11 @@ impl Capabilities {
         Self::bit(cap).map(|bit| self.0 & bit != 0)
     }
 
+    /// The set as bits (for comparing sets).
+    pub fn bits(&self) -> u128 {
+        self.0
+    }
+
     /// Whether `cap` (a known capability) is on.
     pub fn on(&self, cap: GLenum) -> bool {
         self.get(cap).unwrap_or(false)

@@ -44,6 +44,7 @@ pub struct Immediate {
     clip: Vec<ClipVertex>,
     /// Batches waiting in the deferred queue, before T&L (see `primitive::deferred`).
     queued: transform::Queued,
+    transforms: transform::TransformCache,
 }
 
 impl Immediate {
@@ -185,7 +186,7 @@ impl Context {
             if !self.deferred.accepts(&draw, buffers) || !self.deferred.has_room(n) {
                 self.flush_deferred();
             }
-            let transform = Transform::new(&self.state, false);
+            let transform = self.immediate.transforms.untextured(&self.state);
             let immediate = &mut self.immediate;
             match shared {
                 Some(vertices) => {

@@ -5,7 +5,7 @@
 //! thread: at once for a batch drawn at once, or at the flush of the deferred queue
 //! ([`Queued`]) for the batches waiting there.
 
-use super::lighting::{LightSetup, LitColor, Material, LANES};
+use super::lighting::{LightSetup, LitColor, Material, LANES, MAX_LIGHTS};
 use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Vertex};
 use crate::enums::*;
@@ -200,6 +200,101 @@ impl Transform {
     }
 }
 
+/// What [`Transform::new`] reads of the state for an untextured batch, bit for bit:
+/// equal keys give equal transforms.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct TransformKey([u32; KEY_WORDS]);
+
+/// The matrices (32 floats), the capabilities (128 bits), the user clip planes (6 × 4
+/// doubles), the lights (8 × 24 floats) and the light model (5).
+const KEY_WORDS: usize = 32 + 4 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5;
+
+impl TransformKey {
+    fn of(s: &State) -> Self {
+        let mut key = KeyWriter {
+            words: [0; KEY_WORDS],
+            at: 0,
+        };
+        key.floats(&s.modelview.top().to_cols_array());
+        key.floats(&s.projection.top().to_cols_array());
+        // Every capability: a superset of those read (clip planes, lights, lighting,
+        // fog, normalizing), and cheaper to take whole than one by one.
+        let caps = s.caps.bits();
+        for word in 0..4 {
+            key.push((caps >> (32 * word)) as u32);
+        }
+        for plane in &s.clip_planes {
+            for c in plane {
+                let bits = c.to_bits();
+                key.push(bits as u32);
+                key.push((bits >> 32) as u32);
+            }
+        }
+        for light in &s.lights {
+            key.floats(&light.ambient);
+            key.floats(&light.diffuse);
+            key.floats(&light.specular);
+            key.floats(&light.position);
+            key.floats(&light.spot_direction);
+            key.floats(&[light.spot_exponent, light.spot_cutoff]);
+            key.floats(&light.attenuation);
+        }
+        let model = &s.light_model;
+        key.floats(&model.ambient);
+        let flags = [model.local_viewer, model.two_side, model.separate_specular];
+        key.push(
+            flags
+                .iter()
+                .rev()
+                .fold(0, |bits, &f| bits << 1 | u32::from(f)),
+        );
+        debug_assert_eq!(key.at, KEY_WORDS);
+        TransformKey(key.words)
+    }
+}
+
+/// Fills a [`TransformKey`].
+struct KeyWriter {
+    words: [u32; KEY_WORDS],
+    at: usize,
+}
+
+impl KeyWriter {
+    #[inline(always)]
+    fn push(&mut self, bits: u32) {
+        self.words[self.at] = bits;
+        self.at += 1;
+    }
+
+    #[inline(always)]
+    fn floats(&mut self, values: &[f32]) {
+        for v in values {
+            self.push(v.to_bits());
+        }
+    }
+}
+
+/// The last untextured transform built, used again while the state it was built from
+/// is unchanged: the strips of one mesh share it (spheres_list bench: building one was
+/// about 2000 instructions a strip, on the recording thread).
+#[derive(Clone, Debug, Default)]
+pub struct TransformCache(Option<(Box<TransformKey>, Arc<Transform>)>);
+
+impl TransformCache {
+    /// `Transform::new(s, false)`, built again only when `s` changed what it reads.
+    pub fn untextured(&mut self, s: &State) -> Arc<Transform> {
+        let key = TransformKey::of(s);
+        if let Some((cached, transform)) = &self.0 {
+            if **cached == key {
+                return transform.clone();
+            }
+        }
+        let transform = Arc::new(Transform::new(s, false));
+        self.0 = Some((Box::new(key), transform.clone()));
+        transform
+    }
+}
+
 /// The batches of the deferred queue before T&L: their vertices as glVertex captured
 /// them, each batch's transform and materials. They are transformed all at once, on
 /// all the threads, when the queue is drawn.
@@ -216,7 +311,7 @@ pub struct Queued {
 /// One queued batch.
 #[derive(Clone, Debug)]
 struct QueuedBatch {
-    transform: Transform,
+    transform: Arc<Transform>,
     /// Its first vertex's index in the queue (counting every batch's vertices).
     start: usize,
     /// Its first material in `Queued::materials`.
@@ -245,7 +340,7 @@ impl Queued {
     /// queue the two buffers are swapped, not copied).
     pub fn push(
         &mut self,
-        transform: Transform,
+        transform: Arc<Transform>,
         vertices: &mut Vec<Vertex>,
         materials: &[[Material; 2]],
     ) {
@@ -262,7 +357,7 @@ impl Queued {
     /// Queues one batch of a display list's `vertices`, which stay where they are.
     pub fn push_shared(
         &mut self,
-        transform: Transform,
+        transform: Arc<Transform>,
         vertices: &Arc<[Vertex]>,
         materials: &[[Material; 2]],
     ) {
@@ -272,7 +367,7 @@ impl Queued {
 
     fn queue(
         &mut self,
-        transform: Transform,
+        transform: Arc<Transform>,
         vertices: Source,
         n: usize,
         materials: &[[Material; 2]],
@@ -362,6 +457,48 @@ impl Queued {
                     &mut out[lo - start..hi - start],
                 );
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::{Context, Visual};
+
+    #[test]
+    fn the_cached_transform_is_built_again_when_what_it_reads_changes() {
+        let mut s = Context::new(Visual::default()).state;
+        let mut cache = TransformCache::default();
+        let first = cache.untextured(&s);
+        assert!(
+            Arc::ptr_eq(&first, &cache.untextured(&s)),
+            "unchanged: the same"
+        );
+        type Change = (&'static str, fn(&mut State));
+        let changes: [Change; 8] = [
+            ("modelview", |s| s.modelview.top_mut().w_axis.x = 2.0),
+            ("negative zero", |s| s.modelview.top_mut().x_axis.y = -0.0),
+            ("projection", |s| s.projection.top_mut().x_axis.x = 0.5),
+            ("lighting", |s| {
+                s.caps.set(GL_LIGHTING, true);
+            }),
+            ("a light's place", |s| s.lights[3].position[1] = 7.0),
+            ("a clip plane", |s| s.clip_planes[5][3] = 1e-300),
+            ("two-sided lighting", |s| s.light_model.two_side = true),
+            ("normalizing", |s| {
+                s.caps.set(GL_NORMALIZE, true);
+            }),
+        ];
+        for (what, change) in changes {
+            let before = cache.untextured(&s);
+            change(&mut s);
+            let after = cache.untextured(&s);
+            assert!(!Arc::ptr_eq(&before, &after), "{what} changed: built again");
+            assert!(
+                Arc::ptr_eq(&after, &cache.untextured(&s)),
+                "{what}: then kept"
+            );
         }
     }
 }
