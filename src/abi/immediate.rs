@@ -9,7 +9,7 @@ use glam::Vec4;
 #[no_mangle]
 pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
     let args = Vec4::new(x.value(), y.value(), 0.0, 1.0);
-    gl_attribute("glVertex2s", Attribute::Vertex(args))
+    gl_attribute("glVertex2s", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -25,7 +25,7 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
     let args = Vec4::new(x.value(), y.value(), 0.0, 1.0);
-    gl_attribute("glVertex2i", Attribute::Vertex(args))
+    gl_attribute("glVertex2i", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -41,7 +41,7 @@ pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
     let args = Vec4::new(x.value(), y.value(), 0.0, 1.0);
-    gl_attribute("glVertex2f", Attribute::Vertex(args))
+    gl_attribute("glVertex2f", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -57,7 +57,7 @@ pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
     let args = Vec4::new(x.value(), y.value(), 0.0, 1.0);
-    gl_attribute("glVertex2d", Attribute::Vertex(args))
+    gl_attribute("glVertex2d", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -73,7 +73,7 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
     let args = Vec4::new(x.value(), y.value(), z.value(), 1.0);
-    gl_attribute("glVertex3s", Attribute::Vertex(args))
+    gl_attribute("glVertex3s", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -89,7 +89,7 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
     let args = Vec4::new(x.value(), y.value(), z.value(), 1.0);
-    gl_attribute("glVertex3i", Attribute::Vertex(args))
+    gl_attribute("glVertex3i", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -105,7 +105,7 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
     let args = Vec4::new(x.value(), y.value(), z.value(), 1.0);
-    gl_attribute("glVertex3f", Attribute::Vertex(args))
+    gl_attribute("glVertex3f", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -121,7 +121,7 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
     let args = Vec4::new(x.value(), y.value(), z.value(), 1.0);
-    gl_attribute("glVertex3d", Attribute::Vertex(args))
+    gl_attribute("glVertex3d", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -137,7 +137,7 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
     let args = Vec4::new(x.value(), y.value(), z.value(), w.value());
-    gl_attribute("glVertex4s", Attribute::Vertex(args))
+    gl_attribute("glVertex4s", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -153,7 +153,7 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
     let args = Vec4::new(x.value(), y.value(), z.value(), w.value());
-    gl_attribute("glVertex4i", Attribute::Vertex(args))
+    gl_attribute("glVertex4i", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -169,7 +169,7 @@ pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
     let args = Vec4::new(x.value(), y.value(), z.value(), w.value());
-    gl_attribute("glVertex4f", Attribute::Vertex(args))
+    gl_attribute("glVertex4f", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -185,7 +185,7 @@ pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
     let args = Vec4::new(x.value(), y.value(), z.value(), w.value());
-    gl_attribute("glVertex4d", Attribute::Vertex(args))
+    gl_attribute("glVertex4d", args, Attribute::Vertex)
 }
 
 /// # Safety
@@ -201,7 +201,7 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 1.0);
-    gl_attribute("glColor3b", Attribute::Color(args))
+    gl_attribute("glColor3b", args, Attribute::Color)
 }
 
 /// # Safety
@@ -217,7 +217,7 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
 #[no_mangle]
 pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 1.0);
-    gl_attribute("glColor3s", Attribute::Color(args))
+    gl_attribute("glColor3s", args, Attribute::Color)
 }
 
 /// # Safety
@@ -233,7 +233,7 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 1.0);
-    gl_attribute("glColor3i", Attribute::Color(args))
+    gl_attribute("glColor3i", args, Attribute::Color)
 }
 
 /// # Safety
@@ -249,7 +249,7 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
     let args = Vec4::new(red.value(), green.value(), blue.value(), 1.0);
-    gl_attribute("glColor3f", Attribute::Color(args))
+    gl_attribute("glColor3f", args, Attribute::Color)
 }
 
 /// # Safety
@@ -265,7 +265,7 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
     let args = Vec4::new(red.value(), green.value(), blue.value(), 1.0);
-    gl_attribute("glColor3d", Attribute::Color(args))
+    gl_attribute("glColor3d", args, Attribute::Color)
 }
 
 /// # Safety
@@ -281,7 +281,7 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 1.0);
-    gl_attribute("glColor3ub", Attribute::Color(args))
+    gl_attribute("glColor3ub", args, Attribute::Color)
 }
 
 /// # Safety
@@ -297,7 +297,7 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
 #[no_mangle]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 1.0);
-    gl_attribute("glColor3us", Attribute::Color(args))
+    gl_attribute("glColor3us", args, Attribute::Color)
 }
 
 /// # Safety
@@ -313,7 +313,7 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
 #[no_mangle]
 pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 1.0);
-    gl_attribute("glColor3ui", Attribute::Color(args))
+    gl_attribute("glColor3ui", args, Attribute::Color)
 }
 
 /// # Safety
@@ -329,7 +329,7 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 #[no_mangle]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), alpha.normalized());
-    gl_attribute("glColor4b", Attribute::Color(args))
+    gl_attribute("glColor4b", args, Attribute::Color)
 }
 
 /// # Safety
@@ -345,7 +345,7 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 #[no_mangle]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), alpha.normalized());
-    gl_attribute("glColor4s", Attribute::Color(args))
+    gl_attribute("glColor4s", args, Attribute::Color)
 }
 
 /// # Safety
@@ -361,7 +361,7 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), alpha.normalized());
-    gl_attribute("glColor4i", Attribute::Color(args))
+    gl_attribute("glColor4i", args, Attribute::Color)
 }
 
 /// # Safety
@@ -377,7 +377,7 @@ pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glColor4f(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
     let args = Vec4::new(red.value(), green.value(), blue.value(), alpha.value());
-    gl_attribute("glColor4f", Attribute::Color(args))
+    gl_attribute("glColor4f", args, Attribute::Color)
 }
 
 /// # Safety
@@ -393,7 +393,7 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
     let args = Vec4::new(red.value(), green.value(), blue.value(), alpha.value());
-    gl_attribute("glColor4d", Attribute::Color(args))
+    gl_attribute("glColor4d", args, Attribute::Color)
 }
 
 /// # Safety
@@ -409,7 +409,7 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), alpha.normalized());
-    gl_attribute("glColor4ub", Attribute::Color(args))
+    gl_attribute("glColor4ub", args, Attribute::Color)
 }
 
 /// # Safety
@@ -425,7 +425,7 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 #[no_mangle]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), alpha.normalized());
-    gl_attribute("glColor4us", Attribute::Color(args))
+    gl_attribute("glColor4us", args, Attribute::Color)
 }
 
 /// # Safety
@@ -441,7 +441,7 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 #[no_mangle]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
     let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), alpha.normalized());
-    gl_attribute("glColor4ui", Attribute::Color(args))
+    gl_attribute("glColor4ui", args, Attribute::Color)
 }
 
 /// # Safety
@@ -457,7 +457,7 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
 #[no_mangle]
 pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
     let args = Vec4::new(nx.normalized(), ny.normalized(), nz.normalized(), 0.0);
-    gl_attribute("glNormal3b", Attribute::Normal(args))
+    gl_attribute("glNormal3b", args, Attribute::Normal)
 }
 
 /// # Safety
@@ -473,7 +473,7 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
 #[no_mangle]
 pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
     let args = Vec4::new(nx.normalized(), ny.normalized(), nz.normalized(), 0.0);
-    gl_attribute("glNormal3s", Attribute::Normal(args))
+    gl_attribute("glNormal3s", args, Attribute::Normal)
 }
 
 /// # Safety
@@ -489,7 +489,7 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
     let args = Vec4::new(nx.normalized(), ny.normalized(), nz.normalized(), 0.0);
-    gl_attribute("glNormal3i", Attribute::Normal(args))
+    gl_attribute("glNormal3i", args, Attribute::Normal)
 }
 
 /// # Safety
@@ -505,7 +505,7 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
     let args = Vec4::new(nx.value(), ny.value(), nz.value(), 0.0);
-    gl_attribute("glNormal3f", Attribute::Normal(args))
+    gl_attribute("glNormal3f", args, Attribute::Normal)
 }
 
 /// # Safety
@@ -521,7 +521,7 @@ pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
     let args = Vec4::new(nx.value(), ny.value(), nz.value(), 0.0);
-    gl_attribute("glNormal3d", Attribute::Normal(args))
+    gl_attribute("glNormal3d", args, Attribute::Normal)
 }
 
 /// # Safety
@@ -537,7 +537,7 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glTexCoord1s(s: GLshort) {
     let args = Vec4::new(s.value(), 0.0, 0.0, 1.0);
-    gl_attribute("glTexCoord1s", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord1s", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -553,7 +553,7 @@ pub unsafe extern "C" fn glTexCoord1sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glTexCoord1i(s: GLint) {
     let args = Vec4::new(s.value(), 0.0, 0.0, 1.0);
-    gl_attribute("glTexCoord1i", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord1i", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -569,7 +569,7 @@ pub unsafe extern "C" fn glTexCoord1iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glTexCoord1f(s: GLfloat) {
     let args = Vec4::new(s.value(), 0.0, 0.0, 1.0);
-    gl_attribute("glTexCoord1f", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord1f", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -585,7 +585,7 @@ pub unsafe extern "C" fn glTexCoord1fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glTexCoord1d(s: GLdouble) {
     let args = Vec4::new(s.value(), 0.0, 0.0, 1.0);
-    gl_attribute("glTexCoord1d", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord1d", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -601,7 +601,7 @@ pub unsafe extern "C" fn glTexCoord1dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glTexCoord2s(s: GLshort, t: GLshort) {
     let args = Vec4::new(s.value(), t.value(), 0.0, 1.0);
-    gl_attribute("glTexCoord2s", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord2s", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -617,7 +617,7 @@ pub unsafe extern "C" fn glTexCoord2sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glTexCoord2i(s: GLint, t: GLint) {
     let args = Vec4::new(s.value(), t.value(), 0.0, 1.0);
-    gl_attribute("glTexCoord2i", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord2i", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -633,7 +633,7 @@ pub unsafe extern "C" fn glTexCoord2iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glTexCoord2f(s: GLfloat, t: GLfloat) {
     let args = Vec4::new(s.value(), t.value(), 0.0, 1.0);
-    gl_attribute("glTexCoord2f", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord2f", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -649,7 +649,7 @@ pub unsafe extern "C" fn glTexCoord2fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glTexCoord2d(s: GLdouble, t: GLdouble) {
     let args = Vec4::new(s.value(), t.value(), 0.0, 1.0);
-    gl_attribute("glTexCoord2d", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord2d", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -665,7 +665,7 @@ pub unsafe extern "C" fn glTexCoord2dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glTexCoord3s(s: GLshort, t: GLshort, r: GLshort) {
     let args = Vec4::new(s.value(), t.value(), r.value(), 1.0);
-    gl_attribute("glTexCoord3s", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord3s", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -681,7 +681,7 @@ pub unsafe extern "C" fn glTexCoord3sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glTexCoord3i(s: GLint, t: GLint, r: GLint) {
     let args = Vec4::new(s.value(), t.value(), r.value(), 1.0);
-    gl_attribute("glTexCoord3i", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord3i", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -697,7 +697,7 @@ pub unsafe extern "C" fn glTexCoord3iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glTexCoord3f(s: GLfloat, t: GLfloat, r: GLfloat) {
     let args = Vec4::new(s.value(), t.value(), r.value(), 1.0);
-    gl_attribute("glTexCoord3f", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord3f", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -713,7 +713,7 @@ pub unsafe extern "C" fn glTexCoord3fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glTexCoord3d(s: GLdouble, t: GLdouble, r: GLdouble) {
     let args = Vec4::new(s.value(), t.value(), r.value(), 1.0);
-    gl_attribute("glTexCoord3d", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord3d", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -729,7 +729,7 @@ pub unsafe extern "C" fn glTexCoord3dv(v: *const GLdouble) {
 #[no_mangle]
 pub extern "C" fn glTexCoord4s(s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
     let args = Vec4::new(s.value(), t.value(), r.value(), q.value());
-    gl_attribute("glTexCoord4s", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord4s", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -745,7 +745,7 @@ pub unsafe extern "C" fn glTexCoord4sv(v: *const GLshort) {
 #[no_mangle]
 pub extern "C" fn glTexCoord4i(s: GLint, t: GLint, r: GLint, q: GLint) {
     let args = Vec4::new(s.value(), t.value(), r.value(), q.value());
-    gl_attribute("glTexCoord4i", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord4i", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -761,7 +761,7 @@ pub unsafe extern "C" fn glTexCoord4iv(v: *const GLint) {
 #[no_mangle]
 pub extern "C" fn glTexCoord4f(s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
     let args = Vec4::new(s.value(), t.value(), r.value(), q.value());
-    gl_attribute("glTexCoord4f", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord4f", args, Attribute::TexCoord)
 }
 
 /// # Safety
@@ -777,7 +777,7 @@ pub unsafe extern "C" fn glTexCoord4fv(v: *const GLfloat) {
 #[no_mangle]
 pub extern "C" fn glTexCoord4d(s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
     let args = Vec4::new(s.value(), t.value(), r.value(), q.value());
-    gl_attribute("glTexCoord4d", Attribute::TexCoord(args))
+    gl_attribute("glTexCoord4d", args, Attribute::TexCoord)
 }
 
 /// # Safety

@@ -86,14 +86,31 @@ pub fn command(
 /// A vertex attribute entry point (glVertex*, glNormal*, glColor*, glTexCoord*): sets
 /// `attribute` now, or records it in the list being compiled (and sets it under
 /// GL_COMPILE_AND_EXECUTE), as a command glEndList can merge with its neighbours.
+///
+/// `kind` is the variant's constructor, so each kind of attribute gets a copy of this
+/// with the variant fixed (one copy for all, dispatching on the variant, left the calls
+/// out of the entry points: 40 more instructions a glVertex3f, callgrind, tiny bench).
 #[inline(always)]
-pub fn gl_attribute(name: &'static str, attribute: Attribute) {
+pub fn gl_attribute(name: &'static str, args: glam::Vec4, kind: impl Fn(glam::Vec4) -> Attribute) {
     gl(name, |ctx| {
-        if !ctx.lists.is_compiling() || ctx.lists.record(|| attribute.command(name)) {
+        let attribute = kind(args);
+        if ctx.lists.is_compiling() {
+            record_attribute(ctx, name, attribute);
+        } else {
             attribute.apply(ctx);
         }
         Ok(())
     })
+}
+
+/// [`gl_attribute`] while a list is being compiled, out of line so the entry points
+/// stay small.
+#[cold]
+#[inline(never)]
+fn record_attribute(ctx: &mut Context, name: &'static str, attribute: Attribute) {
+    if ctx.lists.record(|| attribute.command(name)) {
+        attribute.apply(ctx);
+    }
 }
 
 /// Calls `f` on the current context on behalf of GL function `name`; returns `default`

@@ -151,7 +151,7 @@ pub fn generate() -> String {
                     let attribute = family.attribute.expect("vector families are attributes");
                     format!(
                         "    let args = Vec4::new({});\n    \
-                         gl_attribute(\"{name}\", Attribute::{attribute}(args))\n",
+                         gl_attribute(\"{name}\", args, Attribute::{attribute})\n",
                         padded.join(", ")
                     )
                 } else {
