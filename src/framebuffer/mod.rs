@@ -208,6 +208,52 @@ mod tests {
     }
 
     #[test]
+    fn clears_on_several_threads_write_what_one_writes() {
+        let (width, height) = (1280, 1024);
+        let all = (0, 0, width, height);
+        let cases = [
+            (all, Some(([9, 8, 7, 6], [true; 4])), Some(0.25)),
+            (
+                all,
+                Some(([9, 8, 7, 6], [true, false, true, true])),
+                Some(0.75),
+            ),
+            (all, None, Some(1.0)),
+            (all, Some(([1, 2, 3, 4], [true; 4])), None),
+            (
+                (0, 20, width, 1010),
+                Some(([5, 5, 5, 5], [true; 4])),
+                Some(0.5),
+            ),
+            (
+                (3, 0, width, height),
+                Some(([5, 5, 5, 5], [true; 4])),
+                Some(0.5),
+            ),
+        ];
+        for (rect, color, depth) in cases {
+            let values = ClearValues {
+                color,
+                depth,
+                stencil: Some((3, 0xFF)),
+                accum: None,
+            };
+            let cleared = |threads| {
+                let mut fb = Framebuffer::new(width, height, 24, 8).unwrap();
+                fb.color
+                    .iter_mut()
+                    .enumerate()
+                    .for_each(|(i, p)| *p = [i as u8; 4]);
+                fb.clear(rect, &values, threads);
+                (fb.color, fb.depth.map(|d| d.values), fb.stencil)
+            };
+            let one = cleared(1);
+            assert_eq!(cleared(2), one, "{rect:?} {values:?}");
+            assert_eq!(cleared(3), one, "{rect:?} {values:?}");
+        }
+    }
+
+    #[test]
     fn front_and_back_buffers_are_separate() {
         let mut fb = Framebuffer::new(1, 1, 0, 0).unwrap().with_back_buffer();
         fb.color[0] = [1, 2, 3, 4];
@@ -306,6 +352,45 @@ impl Framebuffer {
     }
 }
 
+/// Clears of at least this many pixels are shared between threads (the serial clear
+/// of a 1920×1080 frame was about 2% of the spheres bench's calling thread, perf; at
+/// 1024×768 two threads were no faster, within the noise, ABBA pairs).
+const PARALLEL_CLEAR: usize = 1024 * 1024;
+
+/// Fills `color` and `depth` (each a slice and its value) in `threads` parts at once.
+fn fill_on_threads(
+    color: Option<(&mut [[u8; 4]], [u8; 4])>,
+    depth: Option<(&mut [u32], u32)>,
+    threads: usize,
+) {
+    let chunk = |len: usize| len.div_ceil(threads).max(1);
+    let mut color = color.map(|(slice, value)| (slice.chunks_mut(chunk(slice.len())), value));
+    let mut depth = depth.map(|(slice, value)| (slice.chunks_mut(chunk(slice.len())), value));
+    std::thread::scope(|scope| {
+        for i in 0..threads {
+            let c = color
+                .as_mut()
+                .and_then(|(parts, v)| Some((parts.next()?, *v)));
+            let d = depth
+                .as_mut()
+                .and_then(|(parts, v)| Some((parts.next()?, *v)));
+            let fill = move || {
+                if let Some((slice, value)) = c {
+                    slice.fill(value);
+                }
+                if let Some((slice, value)) = d {
+                    slice.fill(value);
+                }
+            };
+            if i + 1 == threads {
+                fill();
+            } else {
+                scope.spawn(fill);
+            }
+        }
+    });
+}
+
 /// What glClear writes, with the masks that limit it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClearValues {
@@ -318,8 +403,37 @@ pub struct ClearValues {
 
 impl Framebuffer {
     /// Clears the pixels x0..x1 × y0..y1 (already clipped to the framebuffer).
-    pub fn clear(&mut self, (x0, y0, x1, y1): (usize, usize, usize, usize), values: &ClearValues) {
+    ///
+    /// Whole rows of colour (under no colour mask) and depth are cleared on up to
+    /// `threads` threads when there are enough of them.
+    pub fn clear(
+        &mut self,
+        (x0, y0, x1, y1): (usize, usize, usize, usize),
+        values: &ClearValues,
+        threads: usize,
+    ) {
         let width = self.width;
+        let whole_rows = x0 == 0 && x1 == width;
+        let pixels = (y1 - y0) * width;
+        let mut values = *values;
+        if whole_rows && threads > 1 && pixels >= PARALLEL_CLEAR {
+            let color = match values.color {
+                Some((color, [true, true, true, true])) => {
+                    values.color = None;
+                    Some((&mut self.color[y0 * width..y1 * width], color))
+                }
+                _ => None,
+            };
+            let depth = match (values.depth, self.depth.as_mut()) {
+                (Some(z), Some(depth)) => {
+                    values.depth = None;
+                    let value = quantize_depth_f64(z, depth.bits);
+                    Some((&mut depth.values[y0 * width..y1 * width], value))
+                }
+                _ => None,
+            };
+            fill_on_threads(color, depth, threads);
+        }
         let rows = || (y0..y1).map(move |y| y * width + x0..y * width + x1);
         if let Some((color, mask)) = values.color {
             for row in rows() {

@@ -1000,8 +1000,9 @@ impl Context {
             rect.y1 as usize,
         );
         let buffers = self.draw_color_buffers();
+        let threads = self.threads;
         self.framebuffer
-            .draw_into(buffers, |fb| fb.clear(r, &values));
+            .draw_into(buffers, |fb| fb.clear(r, &values, threads));
         Ok(())
     }
 }
