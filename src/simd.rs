@@ -173,6 +173,37 @@ pub mod avx2 {
         )
     }
 
+    /// The view-volume outcodes of eight clip positions (`ClipVertex::view_outcode`):
+    /// bit p set where the distance to plane p — w + x, w − x, w + y, w − y, w + z,
+    /// w − z — is not ≥ 0 (NaN is outside).
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (see [`super::avx2`]).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub fn view_outcodes(x: &[f32; 8], y: &[f32; 8], z: &[f32; 8], w: &[f32; 8]) -> [u16; 8] {
+        let (x, y, z, w) = (load(x), load(y), load(z), load(w));
+        let distances = [
+            _mm256_add_ps(w, x),
+            _mm256_sub_ps(w, x),
+            _mm256_add_ps(w, y),
+            _mm256_sub_ps(w, y),
+            _mm256_add_ps(w, z),
+            _mm256_sub_ps(w, z),
+        ];
+        let mut code = _mm256_setzero_si256();
+        for (plane, d) in distances.into_iter().enumerate() {
+            let outside = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_NGE_UQ>(d, _mm256_setzero_ps()));
+            code = _mm256_or_si256(
+                code,
+                _mm256_and_si256(outside, _mm256_set1_epi32(1 << plane)),
+            );
+        }
+        let mut lanes = [0u32; 8];
+        store_u32(code, &mut lanes);
+        lanes.map(|c| c as u16)
+    }
+
     /// `x` limited to [0, 1], NaN to 0: `min(x, 1)` then 0 unless `x > 0` (the scalar
     /// `saturate`'s two selects).
     ///

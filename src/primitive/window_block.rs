@@ -59,21 +59,26 @@ fn fill_block(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: Out) 
         // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
         return unsafe { fill_block_avx2(vs, viewport, out) };
     }
-    fill_block_here(vs, viewport, out)
+    fill_block_here::<false>(vs, viewport, out)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn fill_block_avx2(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: Out) {
-    fill_block_here(vs, viewport, out)
+    fill_block_here::<true>(vs, viewport, out)
 }
 
 /// Plain indexed loops over the lanes, so the compiler turns each into vector code.
 /// (`!(d >= 0.0)`, not `d < 0.0`: a NaN distance is outside, as `ClipVertex::inside`
-/// says.)
+/// says.) `AVX2`: compiled inside [`fill_block_avx2`], so the outcodes may use
+/// `simd::avx2`.
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-fn fill_block_here(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: Out) {
+fn fill_block_here<const AVX2: bool>(
+    vs: &[ClipVertex; BLOCK],
+    viewport: &ViewportTransform,
+    out: Out,
+) {
     let mut pos = [[0.0f32; BLOCK]; 4];
     for (l, v) in vs.iter().enumerate() {
         for (lanes, &value) in pos.iter_mut().zip(&v.pos) {
@@ -81,25 +86,19 @@ fn fill_block_here(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: 
         }
     }
     let [x, y, z, w] = &pos;
-    // ClipVertex::view_outcode: bit p set when the distance to plane p is not ≥ 0
-    // (NaN is outside). (The compiler vectorizes this across the planes, not the
-    // lanes; the ways of writing it across the lanes tried were slower: callgrind.)
-    let mut codes = [0u16; BLOCK];
-    for l in 0..BLOCK {
-        let distances = [
-            w[l] + x[l],
-            w[l] - x[l],
-            w[l] + y[l],
-            w[l] - y[l],
-            w[l] + z[l],
-            w[l] - z[l],
-        ];
-        let mut code = 0u16;
-        for (plane, d) in distances.iter().enumerate() {
-            code |= u16::from(!(*d >= 0.0)) << plane;
-        }
-        codes[l] = code;
-    }
+    // ClipVertex::view_outcode. (The compiler vectorizes the plain loop across the
+    // planes, not the lanes: about 28 instructions a vertex, callgrind, tiny bench; the
+    // AVX2 copy runs the lanes side by side.)
+    #[cfg(target_arch = "x86_64")]
+    let codes = if AVX2 {
+        // SAFETY: AVX2 is true only in the copy `fill_block_avx2` runs, which is called
+        // after simd::avx2() found AVX2 on this CPU.
+        unsafe { crate::simd::avx2::view_outcodes(x, y, z, w) }
+    } else {
+        view_outcodes(x, y, z, w)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let codes = view_outcodes(x, y, z, w);
     // ViewportTransform::window for vertices inside the view volume, else zeros.
     let mut window = [[0.0f32; BLOCK]; 4];
     for l in 0..BLOCK {
@@ -125,6 +124,35 @@ fn fill_block_here(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: 
         out.snapped[l] = (snapped[0][l], snapped[1][l]);
         out.front[l] = vs[l].colors[0];
     }
+}
+
+/// `ClipVertex::view_outcode` of each lane: bit p set when the distance to plane p is
+/// not ≥ 0 (NaN is outside).
+#[inline(always)]
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+fn view_outcodes(
+    x: &[f32; BLOCK],
+    y: &[f32; BLOCK],
+    z: &[f32; BLOCK],
+    w: &[f32; BLOCK],
+) -> [u16; BLOCK] {
+    let mut codes = [0u16; BLOCK];
+    for l in 0..BLOCK {
+        let distances = [
+            w[l] + x[l],
+            w[l] - x[l],
+            w[l] + y[l],
+            w[l] - y[l],
+            w[l] + z[l],
+            w[l] - z[l],
+        ];
+        let mut code = 0u16;
+        for (plane, d) in distances.iter().enumerate() {
+            code |= u16::from(!(*d >= 0.0)) << plane;
+        }
+        codes[l] = code;
+    }
+    codes
 }
 
 #[cfg(test)]
