@@ -49,7 +49,7 @@ pub fn report(name: &str, error: &GlError) {
 /// arguments, so it can run again at every glCallList.
 #[inline(always)]
 pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + Sync + 'static) {
-    gl(name, |ctx| command(ctx, name, Call::Other, f))
+    gl_cmd_as(name, Call::Other, f)
 }
 
 /// [`gl_cmd`] of a command glEndList looks at (`call`: glBegin, glEnd).

@@ -192,10 +192,9 @@ impl Prebuilt {
                     return Some((prebuilt, k + 1));
                 }
                 Call::Attribute(Attribute::Vertex(v)) => {
-                    prebuilt.normal = prebuilt.normal.or(match prebuilt.last_normal {
-                        None => Some(normal),
-                        Some(_) => None,
-                    });
+                    if prebuilt.last_normal.is_none() {
+                        prebuilt.normal = Some(normal);
+                    }
                     if prebuilt.last_tex_coord.is_none() {
                         prebuilt.tex_coord = Some(tex_coord);
                     }
@@ -242,12 +241,7 @@ impl Prebuilt {
 
     fn replay(&self, ctx: &mut Context) -> GlResult {
         if !self.holds(ctx) {
-            for command in &self.calls {
-                if let Err(error) = (command.run)(ctx) {
-                    crate::abi::report(command.name, &error);
-                    ctx.record(error);
-                }
-            }
+            ctx.run_commands(&self.calls);
             return Ok(());
         }
         ctx.begin(self.mode)?;
@@ -390,14 +384,19 @@ impl Context {
             return Ok(());
         }
         self.lists.depth += 1;
-        for command in list.iter() {
+        self.run_commands(&list);
+        self.lists.depth -= 1;
+        Ok(())
+    }
+
+    /// Runs recorded `commands` in order, recording the errors they raise as they run.
+    fn run_commands(&mut self, commands: &[Command]) {
+        for command in commands {
             if let Err(error) = (command.run)(self) {
                 crate::abi::report(command.name, &error);
                 self.record(error);
             }
         }
-        self.lists.depth -= 1;
-        Ok(())
     }
 
     /// glCallLists with the names already converted; the list base applies now.
