@@ -1,6 +1,7 @@
 //! Big triangles are rasterized by rows, big batches transformed and lit in chunks and
 //! their triangles drawn into bands of rows on several threads, as are the queued
-//! triangles of many small batches; the image must be
+//! triangles of many small batches, and full queues are transformed ahead on a worker
+//! thread while the next is recorded; the image must be
 //! bit-identical for every thread count (smooth colour, depth, stencil, Phong, lighting,
 //! mipmapped textures), and for the baseline and AVX2 copies of the vectorized loops
 //! (`softgl::simd`).
@@ -125,6 +126,28 @@ fn render(threads: usize) -> Vec<u8> {
         glEnd();
         glPopMatrix();
     }
+    // Queues drawn ahead (`vertex::flight`): big queues of small triangles, each ended
+    // by a depth-function change while the next is recorded, over the same pixels with
+    // the stencil counting; the last still in flight when a scissored clear must see
+    // it drawn first.
+    for (k, func) in [GL_LEQUAL, GL_ALWAYS, GL_GREATER, GL_LESS].into_iter().enumerate() {
+        glDepthFunc(func);
+        glBegin(GL_TRIANGLES);
+        for i in 0..7000 {
+            let (x, y) = ((i % 100) as f32 * 0.09 - 4.5, (i / 100) as f32 * 0.1 - 3.5);
+            let z = -1.2 - next() * 3.0 - k as f32 * 0.3;
+            glNormal3f(next() - 0.5, next() - 0.5, 1.0);
+            glVertex3f(x, y, z);
+            glVertex3f(x + 0.2, y + 0.02 * k as f32, z);
+            glVertex3f(x + 0.05, y + 0.22, z - 0.1);
+        }
+        glEnd();
+    }
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(60, 40, 90, 70);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthFunc(GL_LESS);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
     glDisable(GL_LIGHT1);
     // Without stencil, lighting and Phong: the vectorized block path, smooth and flat,

@@ -2,16 +2,18 @@
 //! once: the batch joins a queue of draws sharing one [`DrawState`] (its vertices wait,
 //! untransformed, in `vertex::transform::Queued`), drawn together at the next flush
 //! point — a draw with other state, any other access to the framebuffer (clears, pixel
-//! rectangles, readback, glFlush / glFinish, swaps, resizes), or a full queue. Then all
-//! the threads transform and light the queue into the clip-space vertices and window
-//! coordinates held here, and rasterize it together in bands of rows
-//! ([`super::draw_prepared`]), so a frame's many small batches (the strips of a
-//! sphere) use every thread; every pixel still sees the same triangles in the same
-//! order, so the image is the one drawing each batch at once gives.
+//! rectangles, readback, glFlush / glFinish, swaps, resizes), or a full queue. Then the
+//! queue is cut into [`Segment`]s of whole primitives; the threads transform and light
+//! the segments into the clip-space vertices and window coordinates each holds, and
+//! rasterize them together in bands of rows ([`super::draw_prepared`]), so a frame's
+//! many small batches (the strips of a sphere) use every thread; every pixel still sees
+//! the same triangles in the same order, so the image is the one drawing each batch at
+//! once gives. Segments are owned pieces so that a worker thread can transform a full
+//! queue's while the next queue is recorded (`vertex::flight`).
 
 use super::clip::ClipVertex;
-use super::{DrawState, Mode, ViewportTransform, WindowCoords};
-use crate::framebuffer::ColorBuffer;
+use super::{DrawState, Mode, Part, WindowCoords};
+use crate::framebuffer::{ColorBuffer, Framebuffer};
 
 /// The queue holds up to about this many vertices (≈ 17 MB with their clip-space and
 /// window values) before it is drawn: enough to share out between threads and to pay
@@ -19,7 +21,12 @@ use crate::framebuffer::ColorBuffer;
 /// faster).
 const DEFERRED_VERTICES: usize = 64 * 1024;
 
-/// One queued glBegin/glEnd: its mode and its vertices' range in the queue.
+/// A segment closes once it holds this many vertices (a draw that cannot be cut, a
+/// strip or a fan, may make it longer): the unit of T&L work a thread claims.
+const SEGMENT_VERTICES: usize = 4 * 1024;
+
+/// One queued glBegin/glEnd: its mode and its vertices' range (in the queue, or in a
+/// segment).
 #[derive(Clone, Copy, Debug)]
 pub struct QueuedDraw {
     pub mode: Mode,
@@ -27,26 +34,73 @@ pub struct QueuedDraw {
     pub len: usize,
 }
 
-/// The queued draws, their vertices and the state and colour buffers they share.
+/// The queued draws and the state and colour buffers they share.
 #[derive(Debug, Default)]
 pub struct Deferred {
     key: Option<(DrawState, &'static [ColorBuffer])>,
-    /// The queued draws' clip-space vertices, in order: the first `used` (the buffer
-    /// is kept from queue to queue, and grows only past its longest use).
-    vertices: Vec<ClipVertex>,
+    /// How many vertices the queued draws hold together.
     used: usize,
-    /// The window coordinates of `vertices[..used]`.
-    coords: WindowCoords,
     draws: Vec<QueuedDraw>,
 }
 
-/// What [`Deferred::drain`] hands over to be drawn.
-pub struct Pending<'a> {
+/// A run of whole primitives of a queue: the queue's vertices `start..start + len`,
+/// their draws, and (once T&L has run) their clip-space vertices and window
+/// coordinates. The buffers are kept from queue to queue and only grow.
+#[derive(Debug, Default)]
+pub struct Segment {
+    pub start: usize,
+    pub len: usize,
+    /// The draws, their starts counted from the segment's first vertex.
+    pub draws: Vec<QueuedDraw>,
+    /// The clip-space vertices: the first `len` are the segment's.
+    vertices: Vec<ClipVertex>,
+    pub coords: WindowCoords,
+}
+
+impl Segment {
+    /// The clip-space vertices and window coordinates for T&L to fill, `len` of each.
+    pub fn outputs(&mut self) -> (&mut [ClipVertex], &mut WindowCoords) {
+        if self.vertices.len() < self.len {
+            self.vertices
+                .resize(self.len, ClipVertex::unlit([0.0; 4], [0.0; 4]));
+        }
+        self.coords.resize(self.len);
+        (&mut self.vertices[..self.len], &mut self.coords)
+    }
+
+    fn part(&self) -> Part<'_> {
+        Part {
+            draws: &self.draws,
+            vertices: &self.vertices[..self.len],
+            coords: &self.coords,
+        }
+    }
+}
+
+/// A queue taken out of [`Deferred`] to be drawn: its state and buffers, and its
+/// segments (for T&L to fill, then [`Taken::draw`]).
+#[derive(Debug)]
+pub struct Taken {
     pub state: DrawState,
     pub buffers: &'static [ColorBuffer],
-    pub vertices: &'a [ClipVertex],
-    pub coords: &'a WindowCoords,
-    pub draws: &'a [QueuedDraw],
+    /// How many vertices the segments hold together.
+    pub len: usize,
+    pub segments: Vec<Segment>,
+}
+
+impl Taken {
+    /// Rasterizes the segments, in order, into `framebuffer`.
+    pub fn draw<'a>(
+        state: &DrawState,
+        buffers: &[ColorBuffer],
+        segments: impl Iterator<Item = &'a Segment> + Clone,
+        framebuffer: &mut Framebuffer,
+    ) {
+        let parts: Vec<Part> = segments.map(Segment::part).collect();
+        framebuffer.draw_into(buffers, |fb| {
+            super::draw_prepared(&parts, state, None, None, fb)
+        });
+    }
 }
 
 impl Deferred {
@@ -69,25 +123,14 @@ impl Deferred {
         self.key.is_none()
     }
 
-    /// The queued draws' clip-space vertices and their window coordinates, for T&L to
-    /// fill before [`Self::drain`], and the viewport of the queued draws.
-    pub fn buffers(&mut self) -> (&mut [ClipVertex], &mut WindowCoords, ViewportTransform) {
-        if self.vertices.len() < self.used {
-            self.vertices
-                .resize(self.used, ClipVertex::unlit([0.0; 4], [0.0; 4]));
-        }
-        self.coords.resize(self.used);
-        let viewport = self.key.as_ref().map(|(state, _)| state.viewport);
-        (
-            &mut self.vertices[..self.used],
-            &mut self.coords,
-            viewport.unwrap_or(ViewportTransform::new(0, 0, 0, 0, 0.0, 1.0)),
-        )
+    /// How many vertices the queued draws hold.
+    pub fn len(&self) -> usize {
+        self.used
     }
 
-    /// Queues one draw of `n` vertices (the caller checked [`Self::accepts`] first, and
-    /// fills their clip-space values through [`Self::buffers`] before the queue
-    /// is drawn). Returns whether the queue is now full and should be drawn.
+    /// Queues one draw of `n` vertices (the caller checked [`Self::accepts`] first; its
+    /// vertices wait in `vertex::transform::Queued`). Returns whether the queue is now
+    /// full and should be drawn.
     pub fn queued(
         &mut self,
         mode: Mode,
@@ -106,20 +149,118 @@ impl Deferred {
         self.used >= DEFERRED_VERTICES
     }
 
-    /// Hands the queued draws to `draw` (nothing when there are none) and empties the
-    /// queue.
-    pub fn drain(&mut self, draw: impl FnOnce(Pending)) {
-        let Some((state, buffers)) = self.key.take() else {
-            return;
-        };
-        draw(Pending {
-            state,
-            buffers,
-            vertices: &self.vertices[..self.used],
-            coords: &self.coords,
-            draws: &self.draws,
-        });
+    /// Empties the queue into segments (reusing the buffers of `spare`), or None when
+    /// it holds no draws.
+    pub fn take(&mut self, spare: &mut Vec<Segment>) -> Option<Taken> {
+        let (state, buffers) = self.key.take()?;
+        let mut segments = Vec::new();
+        let mut open: Option<Segment> = None;
+        for draw in &self.draws {
+            // Independent primitives may be cut between any two of them.
+            let per_primitive = match draw.mode {
+                Mode::Triangles => 3,
+                Mode::Quads => 4,
+                _ => draw.len,
+            };
+            let mut at = 0;
+            while at < draw.len {
+                let segment = open.get_or_insert_with(|| {
+                    let mut s = spare.pop().unwrap_or_default();
+                    s.start = draw.start + at;
+                    s.len = 0;
+                    s.draws.clear();
+                    s
+                });
+                let (left, room) = (draw.len - at, SEGMENT_VERTICES - segment.len);
+                let take = if left <= room {
+                    left
+                } else {
+                    (room / per_primitive * per_primitive)
+                        .max(per_primitive)
+                        .min(left)
+                };
+                segment.draws.push(QueuedDraw {
+                    mode: draw.mode,
+                    start: segment.len,
+                    len: take,
+                });
+                segment.len += take;
+                at += take;
+                if segment.len >= SEGMENT_VERTICES {
+                    segments.extend(open.take());
+                }
+            }
+        }
+        segments.extend(open);
+        let len = self.used;
         self.used = 0;
         self.draws.clear();
+        Some(Taken {
+            state,
+            buffers,
+            len,
+            segments,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn queue(draws: &[(Mode, usize)]) -> Taken {
+        let mut deferred = Deferred::default();
+        let state = crate::state::Context::new(crate::state::Visual::default()).draw_state();
+        for &(mode, n) in draws {
+            deferred.queued(mode, n, &state, &[]);
+        }
+        deferred.take(&mut Vec::new()).expect("draws were queued")
+    }
+
+    /// The segments' draws, mapped back to queue indices.
+    fn spans(taken: &Taken) -> Vec<(Mode, usize, usize)> {
+        taken
+            .segments
+            .iter()
+            .flat_map(|s| s.draws.iter().map(|d| (d.mode, s.start + d.start, d.len)))
+            .collect()
+    }
+
+    #[test]
+    fn segments_cut_independent_triangles_between_primitives_only() {
+        let taken = queue(&[(Mode::Triangles, 10_000), (Mode::TriangleStrip, 9_000)]);
+        let mut next = 0;
+        for segment in &taken.segments {
+            assert_eq!(segment.start, next, "segments follow each other");
+            assert_eq!(segment.len, segment.draws.iter().map(|d| d.len).sum());
+            next += segment.len;
+        }
+        assert_eq!(next, 19_000);
+        assert_eq!(taken.len, 19_000);
+        // The strip stays whole, in one segment.
+        assert!(spans(&taken).contains(&(Mode::TriangleStrip, 10_000, 9_000)));
+        assert!(taken.segments.len() >= 3);
+        // The triangles' draw starts at 0: each piece starts on a triangle.
+        for (mode, start, _) in spans(&taken) {
+            if mode == Mode::Triangles {
+                assert_eq!(start % 3, 0, "a triangle is never cut");
+            }
+        }
+        let triangles: usize = spans(&taken)
+            .iter()
+            .filter(|s| s.0 == Mode::Triangles)
+            .map(|s| s.2)
+            .sum();
+        assert_eq!(triangles, 10_000);
+    }
+
+    #[test]
+    fn small_draws_share_a_segment_and_empty_ones_are_left_out() {
+        let taken = queue(&[(Mode::Quads, 8), (Mode::Polygon, 0), (Mode::TriangleFan, 5)]);
+        assert_eq!(taken.segments.len(), 1);
+        assert_eq!(
+            spans(&taken),
+            [(Mode::Quads, 0, 8), (Mode::TriangleFan, 8, 5)]
+        );
     }
 }

@@ -257,12 +257,28 @@ impl WindowCoords {
         self.len = n;
     }
 
+    /// All the values as one part, to be filled by [`WindowPart::fill`]; with row bins
+    /// (starting at zero) when `count_rows`, for a segment of a queue that may be drawn
+    /// in balanced bands (see [`counts_rows`]).
+    pub fn whole(&mut self, count_rows: bool) -> WindowPart<'_> {
+        let n = self.len;
+        self.rows.clear();
+        self.rows.resize(if count_rows { ROW_BINS } else { 0 }, 0);
+        WindowPart {
+            outcodes: &mut self.outcodes[..n],
+            window: &mut self.window[..n],
+            snapped: &mut self.snapped[..n],
+            front: &mut self.front[..n],
+            rows: &mut self.rows,
+        }
+    }
+
     /// The values in parts of `chunk` vertices (the last shorter), in order. Their row
     /// bins start at zero.
-    pub fn parts(&mut self, chunk: usize) -> impl Iterator<Item = WindowPart<'_>> {
+    fn parts(&mut self, chunk: usize) -> impl Iterator<Item = WindowPart<'_>> {
         let chunk = chunk.max(1);
         let n = self.len;
-        let bins = if n >= PARALLEL_BATCH { ROW_BINS } else { 0 };
+        let bins = if counts_rows(n) { ROW_BINS } else { 0 };
         self.rows.clear();
         self.rows.resize(n.div_ceil(chunk) * bins, 0);
         let rows = self.rows.chunks_mut(bins.max(1));
@@ -376,8 +392,25 @@ fn count_rows(outcodes: &[u16], snapped: &[(i64, i64)], bins: &mut [u32]) {
     }
 }
 
-/// One draw's vertices with their [`WindowCoords`].
+/// Whether a batch (or queue) of `n` vertices may be drawn in balanced bands, and so
+/// needs the row bins of [`WindowCoords::rows`].
+pub fn counts_rows(n: usize) -> bool {
+    n >= PARALLEL_BATCH
+}
+
+/// Draws (their starts counted in `vertices`), their clip-space vertices and their
+/// [`WindowCoords`]: one glBegin/glEnd, or a segment of a deferred queue.
+#[derive(Clone, Copy)]
+pub struct Part<'a> {
+    pub draws: &'a [QueuedDraw],
+    pub vertices: &'a [ClipVertex],
+    pub coords: &'a WindowCoords,
+}
+
+/// A [`Part`]'s draws and vertices with their [`WindowCoords`] values.
+#[derive(Clone, Copy)]
 struct Batch<'a> {
+    draws: &'a [QueuedDraw],
     vertices: &'a [ClipVertex],
     outcodes: &'a [u16],
     window: &'a [[f32; 4]],
@@ -419,8 +452,14 @@ impl<'a> Batch<'a> {
         )
     }
 
-    fn new(vertices: &'a [ClipVertex], coords: &'a WindowCoords) -> Self {
+    fn new(part: &Part<'a>) -> Self {
+        let Part {
+            draws,
+            vertices,
+            coords,
+        } = *part;
         Batch {
+            draws,
             vertices,
             outcodes: &coords.outcodes[..coords.len],
             window: &coords.window[..coords.len],
@@ -516,52 +555,53 @@ pub fn draw_many(
 ) {
     let mut coords = WindowCoords::default();
     coords.compute(vertices, &state.viewport, state.threads);
-    draw_prepared(draws, vertices, &coords, state, lighting, texturing, fb);
+    let part = Part {
+        draws,
+        vertices,
+        coords: &coords,
+    };
+    draw_prepared(&[part], state, lighting, texturing, fb);
 }
 
-/// [`draw_many`] with the vertices' [`WindowCoords`] already computed.
+/// [`draw_many`] of the draws of `parts`, in order, with their vertices'
+/// [`WindowCoords`] already computed.
 pub fn draw_prepared(
-    draws: &[QueuedDraw],
-    vertices: &[ClipVertex],
-    coords: &WindowCoords,
+    parts: &[Part],
     state: &DrawState,
     lighting: Option<FragmentLighting>,
     texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
-    let batch = Batch::new(vertices, coords);
+    let batches: Vec<Batch> = parts.iter().map(Batch::new).collect();
     if state.threads > 1 && state.polygon_mode == [PolygonMode::Fill; 2] {
-        let layout = if vertices.len() >= PARALLEL_BATCH {
+        let n: usize = parts.iter().map(|p| p.vertices.len()).sum();
+        let layout = if counts_rows(n) {
             Some(BandLayout::Balanced)
         } else {
-            (covered_area(draws, &batch, state) >= PARALLEL_AREA).then_some(BandLayout::Interleaved)
+            (covered_area(&batches, state) >= PARALLEL_AREA).then_some(BandLayout::Interleaved)
         };
         if let Some(layout) = layout {
-            draw_triangles_in_bands(draws, &batch, layout, state, lighting, texturing, fb);
+            draw_triangles_in_bands(&batches, layout, state, lighting, texturing, fb);
             return;
         }
     }
     let mut scratch = Scratch::default();
     let mut sink = Sink::Whole(fb);
-    for draw in draws {
-        // Each draw starts the line stipple of its unfilled polygons afresh.
-        scratch.stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
-        let draw = std::slice::from_ref(draw);
-        draw_queued(
-            draw,
-            &batch,
-            state,
-            lighting,
-            texturing,
-            &mut scratch,
-            &mut sink,
-        );
+    for batch in &batches {
+        for draw in batch.draws {
+            // Each draw starts the line stipple of its unfilled polygons afresh.
+            scratch.stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
+            let one = Batch {
+                draws: std::slice::from_ref(draw),
+                ..*batch
+            };
+            draw_queued(&one, state, lighting, texturing, &mut scratch, &mut sink);
+        }
     }
 }
 
-/// Draws the triangles of `draws` into `sink`, in order.
+/// Draws the triangles of the batch's draws into `sink`, in order.
 fn draw_queued(
-    draws: &[QueuedDraw],
     batch: &Batch,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
@@ -569,7 +609,7 @@ fn draw_queued(
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
-    for_each_queued_triangle(draws, state.pipeline_quads, |v, provoking, edges| {
+    for_each_queued_triangle(batch.draws, state.pipeline_quads, |v, provoking, edges| {
         draw_triangle(
             batch, v, provoking, edges, state, lighting, texturing, scratch, sink,
         )
@@ -665,9 +705,9 @@ fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
 /// work of a row counted as the number of vertices inside the view volume near it (the
 /// batch's row bins, see [`WindowCoords::rows`]: in a mesh each vertex brings about one
 /// triangle). Any bands give the same image; these only share the time.
-fn balanced_band_starts(batch: &Batch, threads: usize, height: usize) -> Vec<usize> {
+fn balanced_band_starts(batches: &[Batch], threads: usize, height: usize) -> Vec<usize> {
     let mut work = [0u64; ROW_BINS];
-    for part in batch.rows.chunks_exact(ROW_BINS) {
+    for part in batches.iter().flat_map(|b| b.rows.chunks_exact(ROW_BINS)) {
         for (w, &count) in work.iter_mut().zip(part) {
             *w += u64::from(count);
         }
@@ -691,18 +731,20 @@ fn balanced_band_starts(batch: &Batch, threads: usize, height: usize) -> Vec<usi
 
 /// About how many pixels the batch's triangles cover: their snapped bounding boxes
 /// inside the viewport and scissor (a clipped triangle counts as the whole of it).
-fn covered_area(draws: &[QueuedDraw], batch: &Batch, state: &DrawState) -> i64 {
+fn covered_area(batches: &[Batch], state: &DrawState) -> i64 {
     const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let r = &state.triangle_rect;
     let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
     let mut area = 0;
-    for_each_queued_triangle(draws, state.pipeline_quads, |v, _, _| {
-        area += match batch.extent(v) {
-            Extent::Outside => 0,
-            Extent::Clipped => whole,
-            Extent::Inside(min, max) => ((max.0 - min.0) / ONE) * ((max.1 - min.1) / ONE),
-        };
-    });
+    for batch in batches {
+        for_each_queued_triangle(batch.draws, state.pipeline_quads, |v, _, _| {
+            area += match batch.extent(v) {
+                Extent::Outside => 0,
+                Extent::Clipped => whole,
+                Extent::Inside(min, max) => ((max.0 - min.0) / ONE) * ((max.1 - min.1) / ONE),
+            };
+        });
+    }
     area
 }
 
@@ -724,8 +766,7 @@ enum BandLayout {
 /// one thread, so the image is the same for any count.
 #[allow(clippy::too_many_arguments)]
 fn draw_triangles_in_bands(
-    draws: &[QueuedDraw],
-    batch: &Batch,
+    batches: &[Batch],
     layout: BandLayout,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
@@ -735,7 +776,7 @@ fn draw_triangles_in_bands(
     let threads = state.threads;
     let bands = match layout {
         BandLayout::Balanced => {
-            let starts = balanced_band_starts(batch, threads, fb.height);
+            let starts = balanced_band_starts(batches, threads, fb.height);
             fb.bands_from(&starts)
         }
         BandLayout::Interleaved => fb.bands(threads * 8),
@@ -743,15 +784,9 @@ fn draw_triangles_in_bands(
     on_each_thread(bands, threads, |bands| {
         let mut scratch = Scratch::default();
         let mut sink = Sink::Bands(bands);
-        draw_queued(
-            draws,
-            batch,
-            state,
-            lighting,
-            texturing,
-            &mut scratch,
-            &mut sink,
-        );
+        for batch in batches {
+            draw_queued(batch, state, lighting, texturing, &mut scratch, &mut sink);
+        }
     });
 }
 
@@ -1351,12 +1386,18 @@ mod tests {
         for threads in [1, 2] {
             let mut coords = WindowCoords::default();
             coords.compute(&vertices, &viewport, threads);
-            let batch = Batch::new(&vertices, &coords);
+            let part = Part {
+                draws: &[],
+                vertices: &vertices,
+                coords: &coords,
+            };
+            let batch = [Batch::new(&part)];
+            let rows = batch[0].rows;
             let mut bins = [0u32; ROW_BINS];
-            for part in batch.rows.chunks_exact(ROW_BINS) {
+            for part in rows.chunks_exact(ROW_BINS) {
                 bins.iter_mut().zip(part).for_each(|(b, c)| *b += c);
             }
-            assert_eq!(batch.rows.len(), threads * ROW_BINS);
+            assert_eq!(rows.len(), threads * ROW_BINS);
             assert_eq!(bins[10 / ROWS_PER_BIN], 12 * 1024);
             assert_eq!(bins[300 / ROWS_PER_BIN], 4 * 1024);
             assert_eq!(bins.iter().sum::<u32>(), 16 * 1024);

@@ -4,6 +4,7 @@
 //! transform and drawn with the queue at the next flush point (`primitive::deferred`).
 
 pub mod eval;
+pub mod flight;
 pub mod lighting;
 pub mod texgen;
 pub mod transform;
@@ -32,7 +33,7 @@ pub struct Vertex {
 }
 
 /// The open glBegin/glEnd batch.
-#[derive(Clone, Debug, Default)]
+#[derive(Debug, Default)]
 pub struct Immediate {
     mode: Option<Mode>,
     /// The vertex count at which the open batch is drawn before it ends (see
@@ -45,6 +46,8 @@ pub struct Immediate {
     /// Batches waiting in the deferred queue, before T&L (see `primitive::deferred`).
     queued: transform::Queued,
     transforms: transform::TransformCache,
+    /// The queue drawn ahead, if any, and buffers for the next.
+    flight: flight::Flight,
 }
 
 impl Immediate {
@@ -184,7 +187,7 @@ impl Context {
             // together, on all threads, when it is drawn.
             let n = shared.map_or(self.immediate.vertices.len(), |v| v.len());
             if !self.deferred.accepts(&draw, buffers) || !self.deferred.has_room(n) {
-                self.flush_deferred();
+                self.draw_deferred_ahead();
             }
             let transform = self.immediate.transforms.untextured(&self.state);
             let immediate = &mut self.immediate;
@@ -201,7 +204,7 @@ impl Context {
                 }
             }
             if self.deferred.queued(mode, n, &draw, buffers) {
-                self.flush_deferred();
+                self.draw_deferred_ahead();
             }
             return;
         }
@@ -235,22 +238,29 @@ impl Context {
         self.immediate.vertices.clear();
     }
 
-    /// Draws the deferred triangles (see [`primitive::deferred`]). Everything that reads
-    /// or writes the framebuffer other than queued draws calls this first.
+    /// Draws the deferred triangles (see [`primitive::deferred`]): the queue drawn
+    /// ahead, then the queued draws. Everything that reads or writes the framebuffer
+    /// other than queued draws calls this first.
     pub fn flush_deferred(&mut self) {
-        if self.deferred.is_empty() {
-            return;
-        }
-        let (clip, coords, viewport) = self.deferred.buffers();
-        self.immediate
-            .queued
-            .transform_into(clip, coords, &viewport, self.threads);
-        let framebuffer = &mut self.framebuffer;
-        self.deferred.drain(|p| {
-            framebuffer.draw_into(p.buffers, |fb| {
-                primitive::draw_prepared(p.draws, p.vertices, p.coords, &p.state, None, None, fb)
-            })
-        });
+        let immediate = &mut self.immediate;
+        immediate.flight.draw_now(
+            &mut self.deferred,
+            &mut immediate.queued,
+            self.threads,
+            &mut self.framebuffer,
+        );
+    }
+
+    /// Sends the queued draws on to be drawn (see [`flight`]) when more draws follow:
+    /// their T&L starts on a worker thread while the next queue is recorded.
+    fn draw_deferred_ahead(&mut self) {
+        let immediate = &mut self.immediate;
+        immediate.flight.launch(
+            &mut self.deferred,
+            &mut immediate.queued,
+            self.threads,
+            &mut self.framebuffer,
+        );
     }
 
     /// GL_FEEDBACK / GL_SELECT: the batch's primitives go to the render mode's buffers.

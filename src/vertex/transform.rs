@@ -10,7 +10,7 @@ use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Vertex};
 use crate::enums::*;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
-use crate::primitive::{ViewportTransform, WindowCoords, WindowPart};
+use crate::primitive::{ViewportTransform, WindowPart};
 use crate::state::State;
 use crate::types::GLenum;
 use glam::{Mat3, Mat4, Vec3, Vec4};
@@ -328,9 +328,6 @@ enum Source {
     Shared(Arc<[Vertex]>),
 }
 
-/// Queues with at least this many vertices are transformed on several threads.
-const PARALLEL_QUEUE: usize = 4 * 1024;
-
 /// Vertices transformed before their window coordinates are computed (≈ 80 KB of clip
 /// vertices, a multiple of the lighting's lanes).
 const CACHE_SLICE: usize = 512;
@@ -382,47 +379,36 @@ impl Queued {
         self.materials.extend_from_slice(materials);
     }
 
-    /// Transforms and lights every queued vertex into `out` (as long as the queue) and
-    /// computes their window coordinates under `viewport` into `coords`, on up to
-    /// `threads` threads (each does both for its part, while the part is in its cache),
-    /// and empties the queue. Each vertex's result depends on its batch and itself only,
-    /// so the output is the same for any thread count.
-    pub fn transform_into(
-        &mut self,
+    /// Transforms and lights the queued vertices `start..start + out.len()` into `out`
+    /// and computes their window coordinates under `viewport` into `window` (as long),
+    /// testing user clip distances only when `user_planes`. Each vertex's result depends
+    /// on its batch and itself only, so any cut of the queue gives the same values.
+    pub fn transform_segment(
+        &self,
+        start: usize,
         out: &mut [ClipVertex],
-        coords: &mut WindowCoords,
+        mut window: WindowPart,
         viewport: &ViewportTransform,
-        threads: usize,
+        user_planes: bool,
     ) {
-        let n = self.len;
-        let chunk = if threads <= 1 || n < PARALLEL_QUEUE {
-            n.max(1)
-        } else {
-            n.div_ceil(threads).next_multiple_of(LANES)
-        };
         // In slices small enough that the window pass finds the clip vertices T&L just
         // wrote still in the cache (a whole part did not stay there: perf, tiny bench).
-        let user_planes = self.batches.iter().any(|b| !b.transform.planes.is_empty());
-        let run = |start: usize, out: &mut [ClipVertex], mut window: WindowPart| {
-            for (k, out) in out.chunks_mut(CACHE_SLICE).enumerate() {
-                let from = k * CACHE_SLICE;
-                self.transform_range(start + from, out);
-                window
-                    .slice(from, out.len())
-                    .fill(out, viewport, user_planes);
-            }
-        };
-        let mut parts = out.chunks_mut(chunk).zip(coords.parts(chunk)).enumerate();
-        let first = parts.next();
-        std::thread::scope(|scope| {
-            for (i, (part, window)) in parts {
-                let run = &run;
-                scope.spawn(move || run(i * chunk, part, window));
-            }
-            if let Some((_, (part, window))) = first {
-                run(0, part, window);
-            }
-        });
+        for (k, out) in out.chunks_mut(CACHE_SLICE).enumerate() {
+            let from = k * CACHE_SLICE;
+            self.transform_range(start + from, out);
+            window
+                .slice(from, out.len())
+                .fill(out, viewport, user_planes);
+        }
+    }
+
+    /// Whether a queued batch clips against user planes.
+    pub fn has_user_planes(&self) -> bool {
+        self.batches.iter().any(|b| !b.transform.planes.is_empty())
+    }
+
+    /// Empties the queue (keeping its buffers).
+    pub fn clear(&mut self) {
         self.vertices.clear();
         self.materials.clear();
         self.batches.clear();
