@@ -130,7 +130,10 @@ fn render(threads: usize) -> Vec<u8> {
     // by a depth-function change while the next is recorded, over the same pixels with
     // the stencil counting; the last still in flight when a scissored clear must see
     // it drawn first.
-    for (k, func) in [GL_LEQUAL, GL_ALWAYS, GL_GREATER, GL_LESS].into_iter().enumerate() {
+    for (k, func) in [GL_LEQUAL, GL_ALWAYS, GL_GREATER, GL_LESS]
+        .into_iter()
+        .enumerate()
+    {
         glDepthFunc(func);
         glBegin(GL_TRIANGLES);
         for i in 0..7000 {

@@ -609,11 +609,77 @@ fn draw_queued(
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
-    for_each_queued_triangle(batch.draws, state.pipeline_quads, |v, provoking, edges| {
+    for draw in batch.draws {
+        if let (Mode::Triangles, Sink::Bands([band])) = (draw.mode, &sink) {
+            let rows = (band.y0 as i64, (band.y0 + band.rows) as i64);
+            draw_triangles_in_band(draw, rows, batch, state, lighting, texturing, scratch, sink);
+            continue;
+        }
+        let draws = std::slice::from_ref(draw);
+        for_each_queued_triangle(draws, state.pipeline_quads, |v, provoking, edges| {
+            if let Sink::Bands(bands) = sink {
+                prefetch_pixels(batch, v[0] + PREFETCH_AHEAD, bands);
+            }
+            draw_triangle(
+                batch, v, provoking, edges, state, lighting, texturing, scratch, sink,
+            )
+        });
+    }
+}
+
+/// [`draw_queued`] of one draw of independent triangles into one band of rows
+/// (`rows`, the first and past the last): as each thread walks every triangle, those
+/// that cannot touch the band, wholly outside the view volume or inside it but above
+/// or below the band, are skipped in a tight loop before anything else of
+/// [`draw_triangle`] runs (it makes the same tests: the triangles drawn are the same).
+#[allow(clippy::too_many_arguments)]
+fn draw_triangles_in_band(
+    draw: &QueuedDraw,
+    (y0, y1): (i64, i64),
+    batch: &Batch,
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    scratch: &mut Scratch,
+    sink: &mut Sink,
+) {
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
+    let (at, n) = (draw.start, draw.len / 3 * 3);
+    let codes = batch.outcodes[at..at + n].chunks_exact(3);
+    let snapped = batch.snapped[at..at + n].chunks_exact(3);
+    let edges = Edges {
+        mask: 0b111,
+        flags: true,
+        reset: true,
+    };
+    for (t, (c, p)) in codes.zip(snapped).enumerate() {
+        let a = at + 3 * t;
+        if let Sink::Bands(bands) = sink {
+            prefetch_pixels(batch, a + PREFETCH_AHEAD, bands);
+        }
+        if c[0] & c[1] & c[2] != 0 {
+            continue;
+        }
+        if c[0] | c[1] | c[2] == 0 {
+            let min_y = p[0].1.min(p[1].1).min(p[2].1);
+            let max_y = p[0].1.max(p[1].1).max(p[2].1);
+            if max_y.div_euclid(ONE) < y0 || min_y.div_euclid(ONE) >= y1 {
+                continue;
+            }
+        }
+        let v = [a, a + 1, a + 2];
         draw_triangle(
-            batch, v, provoking, edges, state, lighting, texturing, scratch, sink,
-        )
-    });
+            batch,
+            v,
+            a + 2,
+            edges,
+            state,
+            lighting,
+            texturing,
+            scratch,
+            sink,
+        );
+    }
 }
 
 /// [`for_each_triangle`] of each draw in turn, with indices into the whole queue.
@@ -1101,9 +1167,6 @@ fn draw_triangle(
     }
     let inside = codes[0] | codes[1] | codes[2] == 0;
     let snapped = [batch.snapped[a], batch.snapped[b], batch.snapped[c]];
-    if let Sink::Bands(bands) = sink {
-        prefetch_pixels(batch, a + PREFETCH_AHEAD, bands);
-    }
     // Another thread's rows: skipped before anything else is read.
     if inside && !sink.covers(&snapped) {
         return;
