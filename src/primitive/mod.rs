@@ -610,7 +610,8 @@ fn draw_queued(
     sink: &mut Sink,
 ) {
     for draw in batch.draws {
-        if let (Mode::Triangles, Sink::Bands([band])) = (draw.mode, &sink) {
+        let walked = matches!(draw.mode, Mode::Triangles | Mode::TriangleStrip);
+        if let (true, Sink::Bands([band])) = (walked, &sink) {
             let rows = (band.y0 as i64, (band.y0 + band.rows) as i64);
             draw_triangles_in_band(draw, rows, batch, state, lighting, texturing, scratch, sink);
             continue;
@@ -627,11 +628,12 @@ fn draw_queued(
     }
 }
 
-/// [`draw_queued`] of one draw of independent triangles into one band of rows
-/// (`rows`, the first and past the last): as each thread walks every triangle, those
-/// that cannot touch the band, wholly outside the view volume or inside it but above
-/// or below the band, are skipped in a tight loop before anything else of
-/// [`draw_triangle`] runs (it makes the same tests: the triangles drawn are the same).
+/// [`draw_queued`] of one draw of independent triangles or a triangle strip into one
+/// band of rows (`rows`, the first and past the last): as each thread walks every
+/// triangle, those that cannot touch the band, wholly outside the view volume or
+/// inside it but above or below the band, are skipped in a tight loop before anything
+/// else of [`draw_triangle`] runs (it makes the same tests: the triangles drawn are the
+/// same, in the order and with the vertices [`for_each_triangle`] gives).
 #[allow(clippy::too_many_arguments)]
 fn draw_triangles_in_band(
     draw: &QueuedDraw,
@@ -644,16 +646,18 @@ fn draw_triangles_in_band(
     sink: &mut Sink,
 ) {
     const ONE: i64 = crate::raster::FIXED_ONE as i64;
-    let (at, n) = (draw.start, draw.len / 3 * 3);
-    let codes = batch.outcodes[at..at + n].chunks_exact(3);
-    let snapped = batch.snapped[at..at + n].chunks_exact(3);
+    let strip = draw.mode == Mode::TriangleStrip;
+    let (at, n) = (draw.start, draw.len);
+    let codes = batch.outcodes[at..at + n].windows(3);
+    let snapped = batch.snapped[at..at + n].windows(3);
     let edges = Edges {
         mask: 0b111,
-        flags: true,
+        flags: !strip,
         reset: true,
     };
-    for (t, (c, p)) in codes.zip(snapped).enumerate() {
-        let a = at + 3 * t;
+    let step = if strip { 1 } else { 3 };
+    for (t, (c, p)) in codes.zip(snapped).step_by(step).enumerate() {
+        let a = at + step * t;
         if let Sink::Bands(bands) = sink {
             prefetch_pixels(batch, a + PREFETCH_AHEAD, bands);
         }
@@ -667,7 +671,12 @@ fn draw_triangles_in_band(
                 continue;
             }
         }
-        let v = [a, a + 1, a + 2];
+        // A strip's odd triangles swap their first two vertices.
+        let v = if strip && t % 2 == 1 {
+            [a + 1, a, a + 2]
+        } else {
+            [a, a + 1, a + 2]
+        };
         draw_triangle(
             batch,
             v,
