@@ -15,11 +15,12 @@ use super::clip::ClipVertex;
 use super::{DrawState, Mode, Part, WindowCoords};
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 
-/// The queue holds up to about this many vertices (≈ 17 MB with their clip-space and
+/// The queue holds up to about this many vertices (≈ 8 MB with their clip-space and
 /// window values) before it is drawn: enough to share out between threads and to pay
-/// for starting them (8K–24K measured slower on the sphere and tiny benches, 128K no
-/// faster).
-const DEFERRED_VERTICES: usize = 64 * 1024;
+/// for starting them, few enough that a frame's queues overlap one another's recording
+/// (`vertex::flight`). Measured against 64K with ABBA pairs: spheres 0.93 (1024×768) and
+/// 0.87 (1920×1080), flat_colormat 0.96, spheres_list 0.99 / 1.01; 16K no better.
+const DEFERRED_VERTICES: usize = 32 * 1024;
 
 /// A segment closes once it holds this many vertices (a draw that cannot be cut, a
 /// strip or a fan, may make it longer): the unit of T&L work a thread claims.
