@@ -128,8 +128,8 @@ fn render(threads: usize) -> Vec<u8> {
     }
     // Queues drawn ahead (`vertex::flight`): big queues of small triangles, each ended
     // by a depth-function change while the next is recorded, over the same pixels with
-    // the stencil counting; the last still in flight when a scissored clear must see
-    // it drawn first.
+    // the stencil counting; one still in flight, and the last queued, when a scissored
+    // clear must see both drawn first.
     for (k, func) in [GL_LEQUAL, GL_ALWAYS, GL_GREATER, GL_LESS]
         .into_iter()
         .enumerate()

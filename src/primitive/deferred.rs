@@ -94,7 +94,7 @@ impl Taken {
     pub fn draw<'a>(
         state: &DrawState,
         buffers: &[ColorBuffer],
-        segments: impl Iterator<Item = &'a Segment> + Clone,
+        segments: impl Iterator<Item = &'a Segment>,
         framebuffer: &mut Framebuffer,
     ) {
         let parts: Vec<Part> = segments.map(Segment::part).collect();
