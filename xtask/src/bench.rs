@@ -12,7 +12,9 @@
 //!
 //! Each frame scene runs `--rounds` times (3 by default) per renderer, the renderers
 //! taking turns, and the fastest run is reported: other work on the machine only slows a
-//! run down, and single runs moved by 10–20%.
+//! run down, and single runs moved by 10–20%. The rounds go over all the scenes and
+//! sizes in turn (round 1 of everything, then round 2, ...): on a shared host a slow
+//! phase lasted minutes, and it then slows one run of many rows, not every run of a few.
 //!
 //! Per run: the program's own `ms_per_frame` (frames after one warm-up frame), and the peak
 //! RSS of the process from `wait4`. `startup` instead times whole processes (wall clock
@@ -186,16 +188,51 @@ pub fn run(
     let work = crate::target_dir(root).join("softgl/bench");
     std::fs::create_dir_all(&work).map_err(|e| format!("{}: {e}", work.display()))?;
     let lib = snapshot(&build(root)?, &work.join("lib"))?;
-    let mut rows = Vec::new();
-    for scene in selected {
-        let bench = Bench::compile(root, &lib, &work, scene.name)?;
+    let mut benches = Vec::new();
+    for &scene in &selected {
+        benches.push((scene, Bench::compile(root, &lib, &work, scene.name)?));
+    }
+    // Round by round over every frame scene and size, so that a slow minute on the
+    // machine falls on one run of each row rather than on all the runs of a few.
+    let sizes = if quick { &SIZES[..1] } else { &SIZES[..] };
+    let mut rows: Vec<Row> = Vec::new();
+    let mut frame_rows = Vec::new();
+    for (scene, bench) in &benches {
+        if scene.name == "startup" {
+            continue;
+        }
+        for &size in sizes {
+            frame_rows.push((rows.len(), bench));
+            rows.push(Row {
+                scene: scene.name,
+                size,
+                runs: Vec::new(),
+                image: Err("not compared".to_string()),
+            });
+        }
+    }
+    let mut best: Vec<Vec<Option<Result<Measured, String>>>> = frame_rows
+        .iter()
+        .map(|_| RENDERERS.iter().map(|_| None).collect())
+        .collect();
+    for round in 0..rounds {
+        for (&(row, bench), runs) in frame_rows.iter().zip(&mut best) {
+            let scene = selected.iter().find(|s| s.name == rows[row].scene);
+            let scene = scene.expect("a selected scene");
+            bench.frames_round(scene, rows[row].size, quick, runs);
+            if round + 1 == rounds {
+                let runs = runs
+                    .iter_mut()
+                    .map(|run| run.take().unwrap_or_else(|| Err("not run".to_string())))
+                    .collect();
+                rows[row].runs = runs;
+                rows[row].image = bench.compare(&rows[row].runs, rows[row].size);
+            }
+        }
+    }
+    for (scene, bench) in &benches {
         if scene.name == "startup" {
             rows.push(bench.startup(scene, quick));
-        } else {
-            let sizes = if quick { &SIZES[..1] } else { &SIZES[..] };
-            for &size in sizes {
-                rows.push(bench.frames(scene, size, quick, rounds));
-            }
         }
         bench.remove_binaries();
     }
@@ -343,53 +380,44 @@ impl<'a> Bench<'a> {
         Ok((process, measured))
     }
 
-    /// A frame scene at one size on all three renderers: `rounds` runs each, the
-    /// renderers taking turns, and the fastest run of each kept (other work on the
-    /// machine only ever slows a run down).
-    fn frames(&self, scene: &Scene, size: (u32, u32), quick: bool, rounds: u32) -> Row {
+    /// One round of a frame scene at one size: a run on each renderer in turn, each
+    /// kept in `runs` when it is the fastest so far (other work on the machine only
+    /// ever slows a run down). A renderer that failed is not run again.
+    fn frames_round(
+        &self,
+        scene: &Scene,
+        size: (u32, u32),
+        quick: bool,
+        runs: &mut [Option<Result<Measured, String>>],
+    ) {
         let pick = |(full, short): (u32, u32)| if quick { short } else { full };
-        let mut runs: Vec<Option<Result<Measured, String>>> =
-            RENDERERS.iter().map(|_| None).collect();
-        for _ in 0..rounds {
-            for (run, &renderer) in runs.iter_mut().zip(RENDERERS.iter()) {
-                if matches!(run, Some(Err(_))) {
-                    continue;
-                }
-                let frames = match renderer {
-                    Renderer::Softpipe => pick(scene.softpipe_frames),
-                    _ => pick(scene.frames),
-                };
-                eprint!(
-                    "bench: {} {}x{} {} ({frames} frames)... ",
-                    scene.name,
-                    size.0,
-                    size.1,
-                    renderer.name()
-                );
-                let result = self.run_once(renderer, size, frames).map(|(_, m)| m);
-                match &result {
-                    Ok(m) => eprintln!("{:.2} ms/frame", m.ms),
-                    Err(e) => eprintln!("FAILED: {e}"),
-                }
-                *run = Some(match (run.take(), result) {
-                    (Some(Ok(best)), Ok(m)) => Ok(Measured {
-                        rss_kib: best.rss_kib.max(m.rss_kib),
-                        ..if m.ms < best.ms { m } else { best }
-                    }),
-                    (_, result) => result,
-                });
+        for (run, &renderer) in runs.iter_mut().zip(RENDERERS.iter()) {
+            if matches!(run, Some(Err(_))) {
+                continue;
             }
-        }
-        let runs: Vec<_> = runs
-            .into_iter()
-            .map(|run| run.unwrap_or_else(|| Err("not run".to_string())))
-            .collect();
-        let image = self.compare(&runs, size);
-        Row {
-            scene: scene.name,
-            size,
-            runs,
-            image,
+            let frames = match renderer {
+                Renderer::Softpipe => pick(scene.softpipe_frames),
+                _ => pick(scene.frames),
+            };
+            eprint!(
+                "bench: {} {}x{} {} ({frames} frames)... ",
+                scene.name,
+                size.0,
+                size.1,
+                renderer.name()
+            );
+            let result = self.run_once(renderer, size, frames).map(|(_, m)| m);
+            match &result {
+                Ok(m) => eprintln!("{:.2} ms/frame", m.ms),
+                Err(e) => eprintln!("FAILED: {e}"),
+            }
+            *run = Some(match (run.take(), result) {
+                (Some(Ok(best)), Ok(m)) => Ok(Measured {
+                    rss_kib: best.rss_kib.max(m.rss_kib),
+                    ..if m.ms < best.ms { m } else { best }
+                }),
+                (_, result) => result,
+            });
         }
     }
 
@@ -713,7 +741,8 @@ fn print_table(rows: &[Row], quick: bool, rounds: u32, load: &str) {
     println!();
     println!(
         "ms: per frame after one warm-up frame, the fastest of {rounds} run(s) per renderer \
-         (renderers taking turns); startup: mean wall time per process. \
+         (renderers taking turns, each round over every scene); startup: mean wall time \
+         per process. \
          RSS: peak resident set (wait4). image: pixels with a channel off by > {CHANNEL_TOLERANCE}/255, \
          ok up to {}%.{}",
         MAX_OFF_FRACTION * 100.0,
