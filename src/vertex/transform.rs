@@ -296,8 +296,8 @@ impl TransformCache {
 }
 
 /// The batches of the deferred queue before T&L: their vertices as glVertex captured
-/// them, each batch's transform and materials. They are transformed all at once, on
-/// all the threads, when the queue is drawn.
+/// them, each batch's transform and materials. They are transformed segment by segment
+/// on all the threads when the queue is drawn, or drawn ahead (see `super::flight`).
 #[derive(Clone, Debug, Default)]
 pub struct Queued {
     /// The vertices of the batches glVertex filled, in order.
