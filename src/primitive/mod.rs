@@ -877,14 +877,7 @@ fn on_each_thread<'b>(
     for (i, band) in bands.into_iter().enumerate() {
         per_thread[i % count].push(band);
     }
-    std::thread::scope(|scope| {
-        let (first, rest) = per_thread.split_first_mut().expect("at least one thread");
-        for bands in rest {
-            let work = &work;
-            scope.spawn(move || work(bands));
-        }
-        work(first);
-    });
+    crate::raster::run_parts(per_thread, |mut bands| work(&mut bands));
 }
 
 /// The segments of `n` vertices in a line mode: (start, end, provoking vertex, whether

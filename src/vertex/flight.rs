@@ -19,7 +19,6 @@ use crate::primitive::deferred::{Deferred, Segment, Taken};
 use crate::primitive::{counts_rows, DrawState};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
-use std::thread::JoinHandle;
 
 /// Queues with at least this many vertices are transformed on several threads, and
 /// drawn ahead (fewer do not pay for starting a thread).
@@ -34,28 +33,40 @@ struct Job {
     user_planes: bool,
     /// Whether the segments count row bins (see `primitive::counts_rows`).
     count_rows: bool,
-    segments: Vec<Mutex<Segment>>,
+    segments: Vec<Mutex<Slot>>,
     /// The next segment not yet claimed for T&L.
     next: AtomicUsize,
 }
 
+/// A segment and whether its T&L is done: a thread that claimed it may find it done
+/// by the recording thread, which transforms what is not done when it draws.
+#[derive(Debug)]
+struct Slot {
+    done: bool,
+    segment: Segment,
+}
+
 /// A segment's lock. No thread panics while holding one (T&L does not panic), and if
 /// one did, the segment would only be drawn with some vertices left from before.
-fn lock(segment: &Mutex<Segment>) -> MutexGuard<'_, Segment> {
-    segment
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner())
+fn lock(slot: &Mutex<Slot>) -> MutexGuard<'_, Slot> {
+    slot.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 impl Job {
     fn new(taken: Taken, queued: Queued) -> Self {
+        let slot = |segment| {
+            Mutex::new(Slot {
+                done: false,
+                segment,
+            })
+        };
         Job {
             state: taken.state,
             buffers: taken.buffers,
             user_planes: queued.has_user_planes(),
             count_rows: counts_rows(taken.len),
             queued,
-            segments: taken.segments.into_iter().map(Mutex::new).collect(),
+            segments: taken.segments.into_iter().map(slot).collect(),
             next: AtomicUsize::new(0),
         }
     }
@@ -64,35 +75,41 @@ impl Job {
     fn transform(&self) {
         loop {
             let i = self.next.fetch_add(1, Ordering::Relaxed);
-            let Some(segment) = self.segments.get(i) else {
+            let Some(slot) = self.segments.get(i) else {
                 return;
             };
-            let mut segment = lock(segment);
-            let start = segment.start;
-            let (out, coords) = segment.outputs();
-            let window = coords.whole(self.count_rows);
-            let viewport = &self.state.viewport;
-            self.queued
-                .transform_segment(start, out, window, viewport, self.user_planes);
+            self.transform_slot(&mut lock(slot));
         }
+    }
+
+    fn transform_slot(&self, slot: &mut Slot) {
+        if slot.done {
+            return;
+        }
+        let segment = &mut slot.segment;
+        let start = segment.start;
+        let (out, coords) = segment.outputs();
+        let window = coords.whole(self.count_rows);
+        let viewport = &self.state.viewport;
+        self.queued
+            .transform_segment(start, out, window, viewport, self.user_planes);
+        slot.done = true;
     }
 
     /// T&L on up to `threads` threads (this one among them).
     fn transform_on(&self, threads: usize) {
         let helpers = threads.min(self.segments.len()).saturating_sub(1);
-        std::thread::scope(|scope| {
-            for _ in 0..helpers {
-                scope.spawn(|| self.transform());
-            }
-            self.transform();
-        });
+        crate::raster::on_threads(helpers, || self.transform());
     }
 
-    /// Rasterizes the segments (all transformed: every thread's [`Self::transform`]
-    /// has returned).
+    /// Rasterizes the segments, first transforming any not done yet (claimed by a
+    /// worker that has not begun it); a segment a worker is transforming is waited for.
     fn draw(&self, framebuffer: &mut Framebuffer) {
-        let segments: Vec<MutexGuard<Segment>> = self.segments.iter().map(lock).collect();
-        let segments = segments.iter().map(|s| &**s);
+        let mut slots: Vec<MutexGuard<Slot>> = self.segments.iter().map(lock).collect();
+        for slot in &mut slots {
+            self.transform_slot(slot);
+        }
+        let segments = slots.iter().map(|s| &s.segment);
         Taken::draw(&self.state, self.buffers, segments, framebuffer);
     }
 }
@@ -100,26 +117,21 @@ impl Job {
 /// The queue in flight, if any, and the buffers of drawn ones, kept for the next.
 #[derive(Debug, Default)]
 pub struct Flight {
-    in_flight: Option<(Arc<Job>, JoinHandle<()>)>,
+    in_flight: Option<Arc<Job>>,
     spare_segments: Vec<Segment>,
     spare_queued: Queued,
 }
 
 impl Flight {
-    /// Finishes the queue in flight, if any: joins its T&L and rasterizes it.
+    /// Finishes the queue in flight, if any: transforms what the worker has not begun
+    /// and rasterizes it.
     pub fn land(&mut self, framebuffer: &mut Framebuffer) {
-        let Some((job, worker)) = self.in_flight.take() else {
+        let Some(job) = self.in_flight.take() else {
             return;
         };
         job.transform();
-        // The worker has no other work, and T&L does not panic; were it to, its
-        // segment is drawn as far as it got.
-        let _ = worker.join();
         job.draw(framebuffer);
-        // The worker has dropped its handle on the job, so this is the only one.
-        if let Ok(job) = Arc::try_unwrap(job) {
-            self.recycle(job);
-        }
+        self.recycle_shared(job);
     }
 
     /// Draws the queue in flight and then the queued draws (their vertices in
@@ -158,14 +170,9 @@ impl Flight {
         };
         let job = Arc::new(job);
         let worker_job = job.clone();
-        match std::thread::Builder::new().spawn(move || worker_job.transform()) {
-            Ok(worker) => self.in_flight = Some((job, worker)),
-            // No thread to be had: drawn here and now.
-            Err(_) => {
-                job.transform();
-                job.draw(framebuffer);
-            }
-        }
+        // Without a worker the queue is still drawn, by the recording thread at `land`.
+        crate::raster::in_background(move || worker_job.transform());
+        self.in_flight = Some(job);
     }
 
     /// Takes the queued draws and their vertices (`queued` is left empty, with the
@@ -176,12 +183,26 @@ impl Flight {
         Some(Job::new(taken, vertices))
     }
 
+    /// Keeps the buffers of a drawn job shared with a worker, once the worker has let
+    /// go of it: it has no segment left to claim, so only its return is waited for, a
+    /// short while (after which the buffers are left to it).
+    fn recycle_shared(&mut self, mut job: Arc<Job>) {
+        for _ in 0..1000 {
+            match Arc::try_unwrap(job) {
+                Ok(job) => return self.recycle(job),
+                Err(shared) => job = shared,
+            }
+            std::thread::yield_now();
+        }
+    }
+
     fn recycle(&mut self, job: Job) {
-        let segments = job.segments.into_iter();
-        self.spare_segments.extend(segments.map(|s| {
+        let slots = job.segments.into_iter();
+        let slots = slots.map(|s| {
             s.into_inner()
                 .unwrap_or_else(|poisoned| poisoned.into_inner())
-        }));
+        });
+        self.spare_segments.extend(slots.map(|slot| slot.segment));
         let mut queued = job.queued;
         queued.clear();
         self.spare_queued = queued;
