@@ -366,27 +366,23 @@ fn fill_on_threads(
     let chunk = |len: usize| len.div_ceil(threads).max(1);
     let mut color = color.map(|(slice, value)| (slice.chunks_mut(chunk(slice.len())), value));
     let mut depth = depth.map(|(slice, value)| (slice.chunks_mut(chunk(slice.len())), value));
-    std::thread::scope(|scope| {
-        for i in 0..threads {
+    let parts: Vec<_> = (0..threads)
+        .map(|_| {
             let c = color
                 .as_mut()
                 .and_then(|(parts, v)| Some((parts.next()?, *v)));
             let d = depth
                 .as_mut()
                 .and_then(|(parts, v)| Some((parts.next()?, *v)));
-            let fill = move || {
-                if let Some((slice, value)) = c {
-                    slice.fill(value);
-                }
-                if let Some((slice, value)) = d {
-                    slice.fill(value);
-                }
-            };
-            if i + 1 == threads {
-                fill();
-            } else {
-                scope.spawn(fill);
-            }
+            (c, d)
+        })
+        .collect();
+    crate::raster::run_parts(parts, |(c, d)| {
+        if let Some((slice, value)) = c {
+            slice.fill(value);
+        }
+        if let Some((slice, value)) = d {
+            slice.fill(value);
         }
     });
 }

@@ -311,10 +311,9 @@ impl WindowCoords {
             return;
         }
         let chunk = n.div_ceil(threads);
-        std::thread::scope(|scope| {
-            for (vertices, mut part) in vertices.chunks(chunk).zip(self.parts(chunk)) {
-                scope.spawn(move || part.fill(vertices, viewport, true));
-            }
+        let parts = vertices.chunks(chunk).zip(self.parts(chunk)).collect();
+        crate::raster::run_parts(parts, |(vertices, mut part)| {
+            part.fill(vertices, viewport, true)
         });
     }
 }

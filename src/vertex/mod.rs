@@ -92,12 +92,8 @@ fn map_in_parallel(
         .len()
         .div_ceil(threads)
         .next_multiple_of(lighting::LANES);
-    std::thread::scope(|scope| {
-        for (input, output) in vertices.chunks(chunk).zip(out.chunks_mut(chunk)) {
-            let f = &f;
-            scope.spawn(move || f(input, output));
-        }
-    });
+    let parts = vertices.chunks(chunk).zip(out.chunks_mut(chunk)).collect();
+    crate::raster::run_parts(parts, |(input, output)| f(input, output));
 }
 
 /// The normal transform: the inverse transpose of the modelview's upper 3×3, and
