@@ -353,9 +353,11 @@ impl Framebuffer {
 }
 
 /// Clears of at least this many pixels are shared between threads (the serial clear
-/// of a 1920×1080 frame was about 2% of the spheres bench's calling thread, perf; at
-/// 1024×768 two threads were no faster, within the noise, ABBA pairs).
-const PARALLEL_CLEAR: usize = 1024 * 1024;
+/// of a 1920×1080 frame was about 2% of the spheres bench's calling thread, perf). At
+/// 1024×768, with threads started per clear, two were no faster; with the kept workers,
+/// ABBA medians against clearing on one thread: spheres_list 0.969, flat_colormat
+/// 0.965, tiny 0.997, spheres 1.009.
+const PARALLEL_CLEAR: usize = 256 * 1024;
 
 /// Fills `color` and `depth` (each a slice and its value) in `threads` parts at once.
 fn fill_on_threads(
