@@ -106,6 +106,13 @@ impl Transform {
         let (normalize, rescaling) = (self.normalize, self.rescaling);
         // Positions and normals one vertex at a time; lighting LANES vertices at a time
         // when they share their material (bit for bit what one at a time gives).
+        let to_eye = |n: [f32; 3]| eye_normal(&normal_matrix, rescale, n, normalize, rescaling);
+        // A normal bit for bit the one before (glNormal once a triangle, as in the tiny
+        // bench) keeps its eye normal.
+        let Some(first) = vs.first() else {
+            return;
+        };
+        let mut last = (first.normal.map(f32::to_bits), to_eye(first.normal));
         for (vs, outs) in vs.chunks(LANES).zip(outs.chunks_mut(LANES)) {
             let mut eye_lanes = [[0.0; LANES]; 3];
             let mut normal_lanes = [[0.0; LANES]; 3];
@@ -113,7 +120,11 @@ impl Transform {
                 let object = Vec4::from_array(v.position);
                 let eye4 = modelview * object;
                 let eye = eye4.truncate();
-                let normal = eye_normal(&normal_matrix, rescale, v.normal, normalize, rescaling);
+                let bits = v.normal.map(f32::to_bits);
+                if bits != last.0 {
+                    last = (bits, to_eye(v.normal));
+                }
+                let normal = last.1;
                 (eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]) = (eye.x, eye.y, eye.z);
                 (normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]) =
                     (normal.x, normal.y, normal.z);
@@ -451,6 +462,57 @@ impl Queued {
 mod tests {
     use super::*;
     use crate::state::{Context, Visual};
+
+    #[test]
+    fn repeated_normals_light_as_each_vertex_alone() {
+        let mut s = Context::new(Visual::default()).state;
+        s.caps.set(GL_LIGHTING, true);
+        s.caps.set(GL_LIGHT0, true);
+        s.modelview.top_mut().x_axis.y = 0.3;
+        let transform = Transform::new(&s, false);
+        let materials = [s.materials];
+        // Runs of one normal, changes in one component, and -0.0 against 0.0 (without
+        // GL_NORMALIZE, as the bits go on into lighting), across the 8-vertex lanes.
+        let normals = [
+            [0.0, 0.6, 0.8],
+            [0.0, 0.6, 0.8],
+            [0.0, 0.6, 0.8],
+            [-0.0, 0.6, 0.8],
+            [-0.0, 0.6, 0.8],
+            [0.0, 0.6, 0.8],
+            [0.5, -0.2, 0.9],
+            [0.5, -0.2, 0.9],
+            [0.5, -0.2, 0.91],
+            [0.5, -0.2, 0.91],
+            [0.0, 0.6, 0.8],
+        ];
+        let vertices: Vec<Vertex> = normals
+            .iter()
+            .enumerate()
+            .map(|(i, &normal)| Vertex {
+                position: [i as f32 * 0.1, 0.2, -1.0, 1.0],
+                color: [1.0; 4],
+                normal,
+                tex_coord: [0.0, 0.0, 0.0, 1.0],
+                edge_flag: true,
+                material: 0,
+            })
+            .collect();
+        let blank = ClipVertex::unlit([0.0; 4], [0.0; 4]);
+        let mut together = vec![blank; vertices.len()];
+        transform.apply(&materials, &vertices, &mut together);
+        for (i, v) in vertices.iter().enumerate() {
+            let mut alone = [blank];
+            transform.apply(&materials, std::slice::from_ref(v), &mut alone);
+            let bits = |c: &ClipVertex| c.varyings.map(f32::to_bits);
+            assert_eq!(
+                bits(&together[i]),
+                bits(&alone[0]),
+                "vertex {i}: eye normal"
+            );
+            assert_eq!(together[i], alone[0], "vertex {i}");
+        }
+    }
 
     #[test]
     fn the_cached_transform_is_built_again_when_what_it_reads_changes() {
