@@ -76,16 +76,15 @@ fn workers() -> Option<&'static rayon_core::ThreadPool> {
     type Workers = Option<(rayon_core::ThreadPool, u32)>;
     static WORKERS: std::sync::OnceLock<Workers> = std::sync::OnceLock::new();
     let workers = WORKERS.get_or_init(|| {
-        let helpers = default_threads() - 1;
+        // (A count of 0 would ask rayon for one per CPU.)
+        let helpers = default_threads().checked_sub(1).filter(|&n| n > 0)?;
         let pool = rayon_core::ThreadPoolBuilder::new()
             .num_threads(helpers)
             .thread_name(|i| format!("softgl-{i}"))
             // Background work does not panic; were it to, the thread goes on.
             .panic_handler(|_| {})
             .build();
-        pool.ok()
-            .filter(|_| helpers > 0)
-            .map(|pool| (pool, std::process::id()))
+        pool.ok().map(|pool| (pool, std::process::id()))
     });
     let (pool, pid) = workers.as_ref()?;
     (*pid == std::process::id()).then_some(pool)
