@@ -79,7 +79,7 @@ impl Segment {
 }
 
 /// A queue taken out of [`Deferred`] to be drawn: its state and buffers, and its
-/// segments (for T&L to fill, then [`Taken::draw`]).
+/// segments (for T&L to fill, then [`draw_segments`]).
 #[derive(Debug)]
 pub struct Taken {
     pub state: DrawState,
@@ -89,19 +89,18 @@ pub struct Taken {
     pub segments: Vec<Segment>,
 }
 
-impl Taken {
-    /// Rasterizes the segments, in order, into `framebuffer`.
-    pub fn draw<'a>(
-        state: &DrawState,
-        buffers: &[ColorBuffer],
-        segments: impl Iterator<Item = &'a Segment>,
-        framebuffer: &mut Framebuffer,
-    ) {
-        let parts: Vec<Part> = segments.map(Segment::part).collect();
-        framebuffer.draw_into(buffers, |fb| {
-            super::draw_prepared(&parts, state, None, None, fb)
-        });
-    }
+/// Rasterizes a taken queue's `segments` (transformed), in order, with its `state`
+/// into its `buffers` of `framebuffer`.
+pub fn draw_segments<'a>(
+    state: &DrawState,
+    buffers: &[ColorBuffer],
+    segments: impl Iterator<Item = &'a Segment>,
+    framebuffer: &mut Framebuffer,
+) {
+    let parts: Vec<Part> = segments.map(Segment::part).collect();
+    framebuffer.draw_into(buffers, |fb| {
+        super::draw_prepared(&parts, state, None, None, fb)
+    });
 }
 
 impl Deferred {

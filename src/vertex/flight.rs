@@ -15,13 +15,13 @@
 
 use super::transform::Queued;
 use crate::framebuffer::{ColorBuffer, Framebuffer};
-use crate::primitive::deferred::{Deferred, Segment, Taken};
+use crate::primitive::deferred::{draw_segments, Deferred, Segment, Taken};
 use crate::primitive::{counts_rows, DrawState};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 
 /// Queues with at least this many vertices are transformed on several threads, and
-/// drawn ahead (fewer do not pay for starting a thread).
+/// drawn ahead (fewer do not pay for handing work to another thread).
 const PARALLEL_QUEUE: usize = 4 * 1024;
 
 /// A queue taken out to be drawn, with its vertices before T&L.
@@ -110,7 +110,7 @@ impl Job {
             self.transform_slot(slot);
         }
         let segments = slots.iter().map(|s| &s.segment);
-        Taken::draw(&self.state, self.buffers, segments, framebuffer);
+        draw_segments(&self.state, self.buffers, segments, framebuffer);
     }
 }
 

@@ -202,7 +202,7 @@ pub fn run(
             continue;
         }
         for &size in sizes {
-            frame_rows.push((rows.len(), bench));
+            frame_rows.push((rows.len(), *scene, bench));
             rows.push(Row {
                 scene: scene.name,
                 size,
@@ -216,9 +216,7 @@ pub fn run(
         .map(|_| RENDERERS.iter().map(|_| None).collect())
         .collect();
     for round in 0..rounds {
-        for (&(row, bench), runs) in frame_rows.iter().zip(&mut best) {
-            let scene = selected.iter().find(|s| s.name == rows[row].scene);
-            let scene = scene.expect("a selected scene");
+        for (&(row, scene, bench), runs) in frame_rows.iter().zip(&mut best) {
             bench.frames_round(scene, rows[row].size, quick, runs);
             if round + 1 == rounds {
                 let runs = runs
