@@ -7,6 +7,7 @@ pub mod abi;
 pub mod enums;
 pub mod fragment;
 pub mod framebuffer;
+pub mod memory;
 pub mod numeric;
 pub mod pixels;
 pub mod primitive;

@@ -374,10 +374,21 @@ fn glut_program(
     };
     let out = paths.work.join(format!("{name}_softgl.pam"));
     let _ = fs::remove_file(&out);
-    let exe = compile(paths, program, Build::Softgl)
-        .and_then(|exe| run(&exe, &[&out], display, lib).map(|_| exe));
+    // Under SOFTGL_DEBUG a correct program prints nothing of softgl's, teardown included
+    // (freeglut makes its context current from an atexit handler).
+    let debug = [("SOFTGL_DEBUG", OsStr::new("1"))];
+    let exe = compile(paths, program, Build::Softgl).and_then(|exe| {
+        run_with_env(&exe, &[&out], display, lib, &debug).map(|run| (exe, run.stderr))
+    });
     let exe = match exe {
-        Ok(exe) => exe,
+        Ok((exe, stderr)) => {
+            if stderr.contains("softgl:") {
+                failures.push(format!(
+                    "{name} on softgl printed under SOFTGL_DEBUG:\n{stderr}"
+                ));
+            }
+            exe
+        }
         Err(e) => {
             match not_run(&e) {
                 Some(line) => lines.push(line),

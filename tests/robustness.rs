@@ -45,3 +45,68 @@ fn bad_input_never_crashes() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!stderr.contains("internal error"), "{stderr}");
 }
+
+/// `tests/robustness/out_of_memory.c` under a 1 GB address-space limit (`ulimit -v`):
+/// a 1 GiB texture, a 1 GiB texture copy, a 1 GiB glCopyPixels and an 8192² drawable
+/// with depth, stencil and accumulation fail with GL_OUT_OF_MEMORY (GL_FALSE from
+/// OSMesaMakeCurrent) instead of aborting, the state stays as it was, and drawing goes
+/// on; two billion list names cost nothing.
+#[test]
+fn out_of_memory_is_an_error_not_an_abort() {
+    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let lib = support::lib_dir();
+    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("out_of_memory");
+    let built = Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Werror", "-I"])
+        .arg(manifest.join("include"))
+        .arg(manifest.join("tests/robustness/out_of_memory.c"))
+        .arg("-L")
+        .arg(&lib)
+        .args(["-lOSMesa", "-lm", "-o"])
+        .arg(&exe)
+        .status()
+        .expect("cc runs");
+    assert!(built.success(), "out_of_memory.c builds");
+    let out = Command::new("sh")
+        .args(["-c", "ulimit -v 1000000 && exec \"$0\""])
+        .arg(&exe)
+        .env("LD_LIBRARY_PATH", &lib)
+        .env("SOFTGL_DEBUG", "1")
+        .output()
+        .expect("out_of_memory runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success(),
+        "exit {:?}\n{stdout}\n{stderr}",
+        out.status
+    );
+    for line in [
+        "start: draws 0 255 0, error 0x0",
+        "huge texture: error 0x505",
+        "huge copied texture: error 0x505",
+        "after textures: draws 0 255 0, error 0x0",
+        "huge copy: error 0x505",
+        "after copy: draws 0 255 0, error 0x0",
+        "lists: first 1, error 0x0, is list 1 1",
+        "lists deleted: is list 0",
+        "huge drawable: made 0",
+        "after drawable: draws 0 255 0, error 0x0",
+        "select without a buffer: error 0x502",
+        "survived",
+    ] {
+        assert!(stdout.contains(line), "missing {line:?} in\n{stdout}");
+    }
+    assert_eq!(
+        stdout.matches("texture kept: width 4").count(),
+        2,
+        "{stdout}"
+    );
+    // Each error says why under SOFTGL_DEBUG.
+    for line in [
+        "glTexImage2D: GL_OUT_OF_MEMORY",
+        "glRenderMode: GL_INVALID_OPERATION: no buffer for this render mode",
+    ] {
+        assert!(stderr.contains(line), "missing {line:?} in\n{stderr}");
+    }
+}

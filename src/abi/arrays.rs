@@ -164,10 +164,9 @@ unsafe fn draw(
         }
         return end(c);
     }
+    let mut elements: Vec<Element> = crate::memory::with_capacity(indices.size_hint().0)?;
     // SAFETY: forwarded caller contract.
-    let elements: Vec<Element> = indices
-        .map(|i| unsafe { fetch_element(&arrays, i) })
-        .collect();
+    elements.extend(indices.map(|i| unsafe { fetch_element(&arrays, i) }));
     command(c, name, Call::Other, move |c| {
         c.begin(mode)?;
         for e in &elements {
@@ -229,14 +228,13 @@ unsafe fn read_indices(count: usize, ty: GLenum, indices: *const GLvoid) -> GlRe
     }
     // SAFETY: count indices of `size` bytes are readable (caller contract).
     let bytes = unsafe { std::slice::from_raw_parts(indices as *const u8, count * size) };
-    Ok(bytes
-        .chunks_exact(size)
-        .map(|b| match size {
-            1 => b[0] as usize,
-            2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
-            _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
-        })
-        .collect())
+    let mut out = crate::memory::with_capacity(count)?;
+    out.extend(bytes.chunks_exact(size).map(|b| match size {
+        1 => b[0] as usize,
+        2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
+        _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
+    }));
+    Ok(out)
 }
 
 /// glDrawElements and glDrawRangeElements after their own checks.

@@ -26,23 +26,11 @@ pub use pixel_transfer::*;
 pub use texture::*;
 
 use crate::state::lists::{Attribute, Call, Command};
-use crate::state::{Context, GlError, GlResult};
+use crate::state::{Context, GlResult};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Arc;
-use std::sync::OnceLock;
 
-/// Whether `SOFTGL_DEBUG` asks for each error on stderr.
-fn debug_enabled() -> bool {
-    static DEBUG: OnceLock<bool> = OnceLock::new();
-    *DEBUG.get_or_init(|| std::env::var("SOFTGL_DEBUG").is_ok_and(|v| !v.is_empty() && v != "0"))
-}
-
-/// Prints `error` of GL function `name` when SOFTGL_DEBUG asks for it.
-pub fn report(name: &str, error: &GlError) {
-    if debug_enabled() {
-        eprintln!("softgl: {name}: {}: {}", error.code_name(), error.reason);
-    }
-}
+pub use crate::state::error::report;
 
 /// A command display lists record: runs `f` now, or stores it in the list being
 /// compiled (and runs it too under GL_COMPILE_AND_EXECUTE). `f` owns copies of its

@@ -5,6 +5,8 @@
 
 pub mod dump;
 
+use crate::memory;
+
 /// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`.
 #[derive(Clone, Debug)]
 pub struct DepthBuffer {
@@ -71,19 +73,27 @@ pub enum ColorBuffer {
 
 impl Framebuffer {
     /// A framebuffer of `width`×`height` with the given depth and stencil bits (0 = none).
-    /// Returns None when the size overflows memory arithmetic.
+    /// Returns None when the size overflows memory arithmetic or memory runs out.
     pub fn new(width: usize, height: usize, depth_bits: u32, stencil_bits: u32) -> Option<Self> {
         let pixels = width.checked_mul(height)?;
         pixels.checked_mul(8)?;
+        let depth = match depth_bits {
+            0 => None,
+            bits => Some(DepthBuffer {
+                bits: bits.min(32),
+                values: memory::filled(pixels, 0).ok()?,
+            }),
+        };
+        let stencil = match stencil_bits {
+            0 => None,
+            _ => Some(memory::filled(pixels, 0).ok()?),
+        };
         Some(Framebuffer {
             width,
             height,
-            color: vec![[0, 0, 0, 0]; pixels],
-            depth: (depth_bits > 0).then(|| DepthBuffer {
-                bits: depth_bits.min(32),
-                values: vec![0; pixels],
-            }),
-            stencil: (stencil_bits > 0).then(|| vec![0; pixels]),
+            color: memory::filled(pixels, [0, 0, 0, 0]).ok()?,
+            depth,
+            stencil,
             other: None,
             front_selected: true,
             accum: None,
@@ -91,10 +101,11 @@ impl Framebuffer {
     }
 
     /// Adds a back buffer (a double-buffered drawable); the back buffer is selected.
-    pub fn with_back_buffer(mut self) -> Self {
-        self.other = Some(self.color.clone());
+    /// None when memory runs out.
+    pub fn with_back_buffer(mut self) -> Option<Self> {
+        self.other = Some(memory::copied(&self.color).ok()?);
         self.front_selected = false;
-        self
+        Some(self)
     }
 
     pub fn double_buffered(&self) -> bool {
@@ -169,9 +180,12 @@ impl Framebuffer {
     }
 
     /// The framebuffer with an accumulation buffer (cleared to 0) when `accum` is set.
-    pub fn with_accum(mut self, accum: bool) -> Self {
-        self.accum = accum.then(|| vec![[0; 4]; self.width * self.height]);
-        self
+    /// None when memory runs out.
+    pub fn with_accum(mut self, accum: bool) -> Option<Self> {
+        if accum {
+            self.accum = Some(memory::filled(self.width * self.height, [0; 4]).ok()?);
+        }
+        Some(self)
     }
 
     pub fn depth_bits(&self) -> u32 {
@@ -255,7 +269,10 @@ mod tests {
 
     #[test]
     fn front_and_back_buffers_are_separate() {
-        let mut fb = Framebuffer::new(1, 1, 0, 0).unwrap().with_back_buffer();
+        let mut fb = Framebuffer::new(1, 1, 0, 0)
+            .unwrap()
+            .with_back_buffer()
+            .unwrap();
         fb.color[0] = [1, 2, 3, 4];
         fb.select_color(ColorBuffer::Front);
         assert_eq!(fb.color[0], [0; 4]);

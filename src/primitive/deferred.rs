@@ -33,6 +33,22 @@ pub struct QueuedDraw {
     pub mode: Mode,
     pub start: usize,
     pub len: usize,
+    /// Where its first vertex lies in its run: what Mesa's vbo hands its draw module as
+    /// one draw (GL_QUADS glBegin/glEnd pairs with nothing between them merge into one;
+    /// see [`super::Decomposition`]). 0 when it starts a run.
+    pub run: usize,
+}
+
+impl QueuedDraw {
+    /// A draw of `len` vertices from `start` that starts its run.
+    pub fn alone(mode: Mode, start: usize, len: usize) -> Self {
+        QueuedDraw {
+            mode,
+            start,
+            len,
+            run: 0,
+        }
+    }
 }
 
 /// The queued draws and the state and colour buffers they share.
@@ -129,21 +145,37 @@ impl Deferred {
     }
 
     /// Queues one draw of `n` vertices (the caller checked [`Self::accepts`] first; its
-    /// vertices wait in `vertex::transform::Queued`). Returns whether the queue is now
-    /// full and should be drawn.
+    /// vertices wait in `vertex::transform::Queued`). `follows`: nothing that ends a
+    /// Mesa vbo draw (a matrix, light or material change) came since the draw before,
+    /// so a GL_QUADS draw after whole GL_QUADS joins its run. Returns whether the queue
+    /// is now full and should be drawn.
     pub fn queued(
         &mut self,
         mode: Mode,
         n: usize,
         state: &DrawState,
         buffers: &'static [ColorBuffer],
+        follows: bool,
     ) -> bool {
         debug_assert!(self.accepts(state, buffers));
         self.key.get_or_insert((*state, buffers));
+        // Mesa merges a GL_QUADS draw into one of whole quads before it.
+        let run = match self.draws.last() {
+            Some(last)
+                if follows
+                    && mode == Mode::Quads
+                    && last.mode == Mode::Quads
+                    && last.len % 4 == 0 =>
+            {
+                last.run + last.len
+            }
+            _ => 0,
+        };
         self.draws.push(QueuedDraw {
             mode,
             start: self.used,
             len: n,
+            run,
         });
         self.used += n;
         self.used >= DEFERRED_VERTICES
@@ -183,6 +215,7 @@ impl Deferred {
                     mode: draw.mode,
                     start: segment.len,
                     len: take,
+                    run: draw.run + at,
                 });
                 segment.len += take;
                 at += take;
@@ -212,7 +245,7 @@ mod tests {
         let mut deferred = Deferred::default();
         let state = crate::state::Context::new(crate::state::Visual::default()).draw_state();
         for &(mode, n) in draws {
-            deferred.queued(mode, n, &state, &[]);
+            deferred.queued(mode, n, &state, &[], true);
         }
         deferred.take(&mut Vec::new()).expect("draws were queued")
     }

@@ -15,7 +15,10 @@
 //! back by the feedback stage), w is the clip w.
 
 use super::clip::{clip_line, clip_polygon_in_order, ClipVertex, DRAW_MODULE_ORDER};
-use super::{for_each_segment, for_each_triangle, CullFace, DrawState, Edges, Mode, PolygonMode};
+use super::{
+    for_each_segment, for_each_triangle, CullFace, Decomposition, DrawState, Edges, Mode,
+    PolygonMode,
+};
 
 /// One fed-back vertex: window x, y, z, clip w, and its colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -74,7 +77,7 @@ pub fn feedback(
         }
         _ => {
             let (mut clipped, mut work) = (Vec::new(), Vec::new());
-            for_each_triangle(mode, n, true, |v, _, edges, first| {
+            for_each_triangle(mode, n, Decomposition::PIPELINE, |v, _, edges, first| {
                 let corners = v.map(|i| &vertices[i]);
                 let codes = corners.map(ClipVertex::outcode);
                 if codes[0] & codes[1] & codes[2] != 0 {

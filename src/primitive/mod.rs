@@ -1,7 +1,9 @@
 //! Primitive assembly and the clip → divide → viewport → cull steps that feed the
 //! rasterizer. Primitives decompose into points, segments and triangles the way Mesa's
-//! draw module does (quads split along their 0–2 diagonal, measured against Mesa's
-//! colour interpolation; quad strips along 2i–(2i+3); polygons and fans from vertex 0), each carrying its provoking vertex for flat shading.
+//! draw module does (see [`Decomposition`]: quads split along their 0–2 diagonal on its
+//! fast path and along 1–3 through its pipeline, measured against Mesa's colour
+//! interpolation; quad strips along 2i–(2i+3); polygons and fans from vertex 0), each
+//! carrying its provoking vertex for flat shading.
 
 pub mod clip;
 pub mod deferred;
@@ -156,7 +158,7 @@ pub struct DrawState {
     pub polygon_offset: Option<(f32, f32)>,
     /// The smallest depth step of the depth buffer, the unit of polygon offset.
     pub depth_resolution: f32,
-    /// Quads split as Mesa's draw pipeline splits them (see `draw`).
+    /// Every quad goes through Mesa's draw pipeline (see [`Decomposition`]).
     pub pipeline_quads: bool,
     /// GL_FOG's state when enabled.
     pub fog: Option<crate::fragment::fog::Fog>,
@@ -410,6 +412,8 @@ pub struct Part<'a> {
 #[derive(Clone, Copy)]
 struct Batch<'a> {
     draws: &'a [QueuedDraw],
+    /// Per draw, how its quads decompose.
+    decompositions: &'a [Decomposition<'a>],
     vertices: &'a [ClipVertex],
     outcodes: &'a [u16],
     window: &'a [[f32; 4]],
@@ -451,7 +455,7 @@ impl<'a> Batch<'a> {
         )
     }
 
-    fn new(part: &Part<'a>) -> Self {
+    fn new(part: &Part<'a>, decompositions: &'a [Decomposition<'a>]) -> Self {
         let Part {
             draws,
             vertices,
@@ -459,6 +463,7 @@ impl<'a> Batch<'a> {
         } = *part;
         Batch {
             draws,
+            decompositions,
             vertices,
             outcodes: &coords.outcodes[..coords.len],
             window: &coords.window[..coords.len],
@@ -531,11 +536,7 @@ pub fn draw(
         }
         Mode::Lines | Mode::LineStrip | Mode::LineLoop => for_each_segment(mode, n, segment),
         _ => {
-            let whole = [QueuedDraw {
-                mode,
-                start: 0,
-                len: n,
-            }];
+            let whole = [QueuedDraw::alone(mode, 0, n)];
             draw_many(&whole, vertices, state, lighting, texturing, fb);
         }
     }
@@ -571,7 +572,23 @@ pub fn draw_prepared(
     texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) {
-    let batches: Vec<Batch> = parts.iter().map(Batch::new).collect();
+    let (chunks, firsts) = clipped_chunks(parts);
+    let decompositions: Vec<Vec<Decomposition>> = parts
+        .iter()
+        .zip(&firsts)
+        .map(|(part, firsts)| {
+            (part.draws.iter().zip(firsts))
+                .map(|(draw, &first)| Decomposition {
+                    everywhere: state.pipeline_quads,
+                    run: draw.run,
+                    chunks: &chunks[first.min(chunks.len())..],
+                })
+                .collect()
+        })
+        .collect();
+    let batches: Vec<Batch> = (parts.iter().zip(&decompositions))
+        .map(|(part, d)| Batch::new(part, d))
+        .collect();
     if state.threads > 1 && state.polygon_mode == [PolygonMode::Fill; 2] {
         let n: usize = parts.iter().map(|p| p.vertices.len()).sum();
         let layout = if counts_rows(n) {
@@ -587,11 +604,12 @@ pub fn draw_prepared(
     let mut scratch = Scratch::default();
     let mut sink = Sink::Whole(fb);
     for batch in &batches {
-        for draw in batch.draws {
+        for (draw, decomposition) in batch.draws.iter().zip(batch.decompositions) {
             // Each draw starts the line stipple of its unfilled polygons afresh.
             scratch.stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
             let one = Batch {
                 draws: std::slice::from_ref(draw),
+                decompositions: std::slice::from_ref(decomposition),
                 ..*batch
             };
             draw_queued(&one, state, lighting, texturing, &mut scratch, &mut sink);
@@ -608,15 +626,14 @@ fn draw_queued(
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
-    for draw in batch.draws {
+    for (draw, decomposition) in batch.draws.iter().zip(batch.decompositions) {
         let walked = matches!(draw.mode, Mode::Triangles | Mode::TriangleStrip);
         if let (true, Sink::Bands([band])) = (walked, &sink) {
             let rows = (band.y0 as i64, (band.y0 + band.rows) as i64);
             draw_triangles_in_band(draw, rows, batch, state, lighting, texturing, scratch, sink);
             continue;
         }
-        let draws = std::slice::from_ref(draw);
-        for_each_queued_triangle(draws, state.pipeline_quads, |v, provoking, edges| {
+        for_each_queued_triangle(draw, *decomposition, |v, provoking, edges| {
             if let Sink::Bands(bands) = sink {
                 prefetch_pixels(batch, v[0] + PREFETCH_AHEAD, bands);
             }
@@ -690,23 +707,94 @@ fn draw_triangles_in_band(
     }
 }
 
-/// [`for_each_triangle`] of each draw in turn, with indices into the whole queue.
+/// [`for_each_triangle`] of a queued draw, with indices into the whole queue.
 fn for_each_queued_triangle(
-    draws: &[QueuedDraw],
-    pipeline_quads: bool,
+    draw: &QueuedDraw,
+    decomposition: Decomposition,
     mut triangle: impl FnMut([usize; 3], usize, Edges),
 ) {
-    for draw in draws {
-        let at = draw.start;
-        for_each_triangle(
-            draw.mode,
-            draw.len,
-            pipeline_quads,
-            |v, provoking, edges, _| {
-                triangle([v[0] + at, v[1] + at, v[2] + at], provoking + at, edges)
-            },
-        );
+    let at = draw.start;
+    for_each_triangle(
+        draw.mode,
+        draw.len,
+        decomposition,
+        |v, provoking, edges, _| triangle([v[0] + at, v[1] + at, v[2] + at], provoking + at, edges),
+    );
+}
+
+/// The vertices of a run (see [`QueuedDraw::run`]) that Mesa's draw module takes
+/// through its vertex stage at once, and so decides for together whether they need its
+/// pipeline: measured on Mesa 22.3, the quads of one glBegin/glEnd or of merged ones
+/// split 1–3 in blocks of 4096 vertices from the run's first, whatever the vertex size.
+const RUN_CHUNK: usize = 4096;
+
+/// How Mesa decomposes a draw's quads and quad strips: on its draw module's fast path
+/// (quads split 0–2, a quad strip's (2i, 2i+1, 2i+3) first) unless the draw goes
+/// through its pipeline (quads split 1–3, a quad strip's (2i+2, 2i, 2i+3) first), as
+/// it does for every draw of indexed arrays, display-list replay, unfilled polygons and
+/// user clip planes (`everywhere`), and for each [`RUN_CHUNK`] of a run with a vertex
+/// outside the view volume.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Decomposition<'a> {
+    pub everywhere: bool,
+    /// The draw's first vertex's place in its run.
+    pub run: usize,
+    /// From the chunk holding the draw's first vertex: whether each chunk of the run
+    /// holds a vertex outside the view volume.
+    pub chunks: &'a [bool],
+}
+
+impl Decomposition<'_> {
+    /// Every primitive through the pipeline (feedback and selection take that path).
+    pub const PIPELINE: Decomposition<'static> = Decomposition {
+        everywhere: true,
+        run: 0,
+        chunks: &[],
+    };
+
+    /// Whether the primitive starting at the draw's vertex `at` goes through the
+    /// pipeline.
+    fn pipeline(&self, at: usize) -> bool {
+        let chunk = (self.run + at) / RUN_CHUNK - self.run / RUN_CHUNK;
+        self.everywhere || self.chunks.get(chunk).copied().unwrap_or(false)
     }
+}
+
+/// For [`Decomposition::chunks`]: whether each chunk of each run of the quads and quad
+/// strips of `parts` holds a vertex outside the view volume, all runs' chunks in one
+/// list, and per part and draw the index of the chunk holding its first vertex. Runs
+/// continue from part to part (a queue's segments cut its draws).
+fn clipped_chunks(parts: &[Part]) -> (Vec<bool>, Vec<Vec<usize>>) {
+    let mut chunks = Vec::new();
+    // The index in `chunks` of the current run's first chunk.
+    let mut run_base = 0;
+    let firsts = parts
+        .iter()
+        .map(|part| {
+            let outcodes = &part.coords.outcodes[..part.coords.len];
+            (part.draws.iter())
+                .map(|draw| {
+                    if !matches!(draw.mode, Mode::Quads | Mode::QuadStrip) || draw.len == 0 {
+                        return usize::MAX;
+                    }
+                    if draw.run == 0 {
+                        run_base = chunks.len();
+                    }
+                    let first = run_base + draw.run / RUN_CHUNK;
+                    let last = run_base + (draw.run + draw.len - 1) / RUN_CHUNK;
+                    chunks.resize(chunks.len().max(last + 1), false);
+                    let codes = &outcodes[draw.start..draw.start + draw.len];
+                    for (i, &code) in codes.iter().enumerate() {
+                        if code != 0 {
+                            chunks[run_base + (draw.run + i) / RUN_CHUNK] = true;
+                        }
+                    }
+                    first
+                })
+                .collect()
+        })
+        .collect();
+    (chunks, firsts)
 }
 
 /// How many vertices ahead of the triangle being drawn [`prefetch_pixels`] looks.
@@ -811,13 +899,15 @@ fn covered_area(batches: &[Batch], state: &DrawState) -> i64 {
     let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
     let mut area = 0;
     for batch in batches {
-        for_each_queued_triangle(batch.draws, state.pipeline_quads, |v, _, _| {
-            area += match batch.extent(v) {
-                Extent::Outside => 0,
-                Extent::Clipped => whole,
-                Extent::Inside(min, max) => ((max.0 - min.0) / ONE) * ((max.1 - min.1) / ONE),
-            };
-        });
+        for (draw, decomposition) in batch.draws.iter().zip(batch.decompositions) {
+            for_each_queued_triangle(draw, *decomposition, |v, _, _| {
+                area += match batch.extent(v) {
+                    Extent::Outside => 0,
+                    Extent::Clipped => whole,
+                    Extent::Inside(min, max) => ((max.0 - min.0) / ONE) * ((max.1 - min.1) / ONE),
+                };
+            });
+        }
     }
     area
 }
@@ -896,12 +986,12 @@ pub(crate) fn for_each_segment(mode: Mode, n: usize, mut f: impl FnMut(usize, us
 
 /// The triangles of `n` vertices in a polygon mode, in Mesa's order: (vertices,
 /// provoking vertex, polygon edges, whether the triangle starts a primitive — where
-/// Mesa's draw module resets the line stipple). `pipeline_quads`: quads split along
-/// 1–3 (see [`DrawState::pipeline_quads`]).
+/// Mesa's draw module resets the line stipple), quads and quad strips as
+/// `decomposition` says.
 pub(crate) fn for_each_triangle(
     mode: Mode,
     n: usize,
-    pipeline_quads: bool,
+    decomposition: Decomposition,
     mut triangle: impl FnMut([usize; 3], usize, Edges, bool),
 ) {
     // Which edges of each triangle are edges of the original polygon (bit k: vertex k
@@ -930,23 +1020,26 @@ pub(crate) fn for_each_triangle(
         Mode::TriangleFan => {
             (0..n.saturating_sub(2)).for_each(|i| tri(0, i + 1, i + 2, i + 2, 0b111, true))
         }
-        // Mesa splits quads along 0–2 on its fast path but along 1–3 for indexed draws
-        // (glDrawElements, display-list replay) and when the draw goes through its
-        // draw-module pipeline (user clip planes, unfilled polygons); measured on each.
-        Mode::Quads if pipeline_quads => (0..n / 4).for_each(|i| {
-            let q = 4 * i;
-            tri(q, q + 1, q + 3, q + 3, 0b101, true);
-            tri(q + 1, q + 2, q + 3, q + 3, 0b011, false);
-        }),
+        // Measured on each of Mesa's paths (see `Decomposition`).
         Mode::Quads => (0..n / 4).for_each(|i| {
             let q = 4 * i;
-            tri(q, q + 1, q + 2, q + 3, 0b011, true);
-            tri(q, q + 2, q + 3, q + 3, 0b110, false);
+            if decomposition.pipeline(q) {
+                tri(q, q + 1, q + 3, q + 3, 0b101, true);
+                tri(q + 1, q + 2, q + 3, q + 3, 0b011, false);
+            } else {
+                tri(q, q + 1, q + 2, q + 3, 0b011, true);
+                tri(q, q + 2, q + 3, q + 3, 0b110, false);
+            }
         }),
         Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
             let q = 2 * i;
-            tri(q + 2, q, q + 3, q + 3, 0b101, true);
-            tri(q, q + 1, q + 3, q + 3, 0b011, false);
+            if decomposition.pipeline(q) {
+                tri(q + 2, q, q + 3, q + 3, 0b101, true);
+                tri(q, q + 1, q + 3, q + 3, 0b011, false);
+            } else {
+                tri(q, q + 1, q + 3, q + 3, 0b011, true);
+                tri(q + 2, q, q + 3, q + 3, 0b101, false);
+            }
         }),
         Mode::Polygon => (0..n.saturating_sub(2)).for_each(|i| {
             let last = u8::from(i + 2 == n - 1) << 1;
@@ -1455,7 +1548,7 @@ mod tests {
                 vertices: &vertices,
                 coords: &coords,
             };
-            let batch = [Batch::new(&part)];
+            let batch = [Batch::new(&part, &[])];
             let rows = batch[0].rows;
             let mut bins = [0u32; ROW_BINS];
             for part in rows.chunks_exact(ROW_BINS) {

@@ -45,6 +45,7 @@ use crate::enums::{
 };
 use crate::fragment::to_unorm8;
 use crate::framebuffer::Framebuffer;
+use crate::memory;
 use crate::pixels::format::{Basic, Format, Packed, Type};
 use crate::pixels::transfer::unorm8_texel;
 use crate::pixels::unpack::{self, Image, Kind};
@@ -348,13 +349,13 @@ impl Context {
             depth_color: self.state.raster.fragment_color(),
             top_down: false,
         };
-        self.draw_image(&image, kind, options);
-        Ok(())
+        self.draw_image(&image, kind, options)
     }
 
     /// Draws an unpacked image at the raster position (valid), through pixel zoom, the
     /// pixel transfer operations (when `options.transfer`) and the fragment operations.
-    fn draw_image(&mut self, image: &Image, kind: Kind, options: DrawOptions) {
+    /// GL_OUT_OF_MEMORY when its working copy does not fit (nothing is drawn then).
+    fn draw_image(&mut self, image: &Image, kind: Kind, options: DrawOptions) -> GlResult {
         self.flush_deferred();
         let (w, h) = (image.width, image.height);
         if kind == Kind::ColorIndex {
@@ -365,7 +366,7 @@ impl Context {
             let mut indices = vec![0u8; w];
             let mut index32 = vec![0u32; w];
             let mut rgba = vec![[0.0; 4]; w];
-            let mut bytes = Vec::with_capacity(w * h * 4);
+            let mut bytes = memory::with_capacity(w * h * 4)?;
             for j in 0..h {
                 image.index_row(j, &mut indices);
                 for (wide, &i) in index32.iter_mut().zip(&indices) {
@@ -383,9 +384,9 @@ impl Context {
                     transfer: false,
                     ..options
                 };
-                self.draw_image(&rgba, Kind::Color(Format::Rgba), options);
+                self.draw_image(&rgba, Kind::Color(Format::Rgba), options)?;
             }
-            return;
+            return Ok(());
         }
         let texture = self.raster_texturing();
         let r = &self.state.raster;
@@ -409,6 +410,13 @@ impl Context {
         let color_transfer = options.transfer && !transfer.color_is_identity();
         let write_mask = self.state.stencil.write_mask;
         let buffers = self.draw_color_buffers();
+        // The colour maps look into the image itself (see `pixels::transfer`): a copy of
+        // the whole image, made before anything is drawn.
+        let colors = matches!(kind, Kind::Color(_) | Kind::ColorIndex);
+        let mut whole = match colors && color_transfer && transfer.map_color {
+            true => memory::filled(w * h, [0.0f32; 4])?,
+            false => Vec::new(),
+        };
         self.framebuffer.draw_into(buffers, |fb| {
             let mut target = fb.target();
             match kind {
@@ -462,18 +470,14 @@ impl Context {
                             image.color_row(j, out);
                         }
                     };
-                    // The colour maps look into the image itself (see `pixels::transfer`).
-                    let mut whole = Vec::new();
-                    if color_transfer && transfer.map_color {
-                        whole = vec![[0.0f32; 4]; w * h];
-                        for (j, row) in whole.chunks_exact_mut(w).enumerate() {
-                            texels(j, row);
-                        }
+                    for (j, row) in whole.chunks_exact_mut(w.max(1)).enumerate() {
+                        texels(j, row);
                     }
+                    let whole = &whole;
                     let fill = |j, out: &mut [[f32; 4]]| {
                         texels(j, out);
                         if color_transfer {
-                            transfer.draw_rgba(out, &whole, w, options.top_down);
+                            transfer.draw_rgba(out, whole, w, options.top_down);
                         }
                     };
                     coverage.draw(&clip, height, size, fill, |x, y, c| {
@@ -516,6 +520,7 @@ impl Context {
                 }
             }
         });
+        Ok(())
     }
 
     /// glCopyPixels: the `width`×`height` rectangle at (x, y) of the read buffer, copied
@@ -614,7 +619,7 @@ impl Context {
         let source = fb.color_buffer(self.read_color_buffer());
         let (bytes, format, ty, image_kind) = match kind {
             CopyKind::Color => {
-                let mut bytes = Vec::with_capacity(w * h * 4);
+                let mut bytes = memory::with_capacity(w * h * 4)?;
                 for j in 0..h {
                     for i in 0..w {
                         bytes.extend(pixel(i, j).map_or([0; 4], |p| source[p]));
@@ -625,7 +630,7 @@ impl Context {
             CopyKind::Depth => {
                 let depth = fb.depth.as_ref().expect("checked above");
                 let max = crate::framebuffer::max_depth_value(depth.bits);
-                let mut bytes = Vec::with_capacity(w * h * 4);
+                let mut bytes = memory::with_capacity(w * h * 4)?;
                 for j in 0..h {
                     for i in 0..w {
                         let z = pixel(i, j).map_or(0, |p| depth.values[p]);
@@ -636,7 +641,7 @@ impl Context {
             }
             CopyKind::Stencil => {
                 let stencil = fb.stencil.as_ref().expect("checked above");
-                let mut bytes = Vec::with_capacity(w * h);
+                let mut bytes = memory::with_capacity(w * h)?;
                 for j in 0..h {
                     for i in 0..w {
                         bytes.push(pixel(i, j).map_or(0, |p| stencil[p]));
@@ -652,8 +657,7 @@ impl Context {
             depth_color: current,
             top_down: true,
         };
-        self.draw_image(&image, image_kind, options);
-        Ok(())
+        self.draw_image(&image, image_kind, options)
     }
 
     /// Whether Mesa's blit may copy colour: no fragment operation that would change it.

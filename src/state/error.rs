@@ -48,6 +48,26 @@ pub fn invalid_operation(reason: impl Into<Cow<'static, str>>) -> GlError {
     GlError::new(GL_INVALID_OPERATION, reason)
 }
 
+/// Whether `SOFTGL_DEBUG` asks for each error on stderr.
+fn debug_enabled() -> bool {
+    static DEBUG: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *DEBUG.get_or_init(|| std::env::var("SOFTGL_DEBUG").is_ok_and(|v| !v.is_empty() && v != "0"))
+}
+
+/// Prints `error` of GL function `name` when SOFTGL_DEBUG asks for it. Every error a
+/// context records passes here first (the boundary's, and [`super::Context::raise`]).
+pub fn report(name: &str, error: &GlError) {
+    if debug_enabled() {
+        eprintln!("softgl: {name}: {}: {}", error.code_name(), error.reason);
+    }
+}
+
+impl From<crate::memory::OutOfMemory> for GlError {
+    fn from(_: crate::memory::OutOfMemory) -> Self {
+        GlError::new(GL_OUT_OF_MEMORY, "not enough memory for the request")
+    }
+}
+
 /// `Err(GL_INVALID_ENUM)` naming the argument and its value in hex.
 pub fn bad_enum<T>(what: &str, value: GLenum) -> GlResult<T> {
     Err(invalid_enum(format!(

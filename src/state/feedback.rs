@@ -278,7 +278,10 @@ impl Context {
         r.mode = mode;
         if missing {
             // Mesa enters the mode anyway and reports the missing buffer.
-            self.record(invalid_operation("no buffer for this render mode"));
+            self.raise(
+                "glRenderMode",
+                invalid_operation("no buffer for this render mode"),
+            );
         }
         Ok((result, written))
     }

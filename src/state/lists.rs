@@ -270,6 +270,9 @@ struct Compiling {
 #[derive(Default)]
 pub struct DisplayLists {
     lists: BTreeMap<u32, Arc<Vec<Command>>>,
+    /// Names glGenLists reserved that hold no list yet, as disjoint ranges (first →
+    /// past the last): glGenLists(INT_MAX) costs one entry, not two billion.
+    reserved: BTreeMap<u32, u32>,
     compiling: Option<Compiling>,
     pub base: u32,
     depth: u32,
@@ -323,20 +326,23 @@ impl Context {
             return Ok(0);
         }
         let range = range as u32;
-        // The lowest run of `range` unused names (0 is never a list name).
+        // The lowest run of `range` unused names (0 is never a list name): walk the
+        // lists and the reserved ranges together, in order.
         let mut start = 1u32;
-        for (&name, _) in self.lists.lists.range(1..) {
-            if name >= start.saturating_add(range) {
+        let lists = self.lists.lists.keys().map(|&n| (n, n.saturating_add(1)));
+        let reserved = self.lists.reserved.iter().map(|(&a, &b)| (a, b));
+        let mut used: Vec<(u32, u32)> = lists.chain(reserved).collect();
+        used.sort_unstable();
+        for (first, end) in used {
+            if first >= start.saturating_add(range) {
                 break;
             }
-            start = name + 1;
+            start = start.max(end);
         }
         if start.checked_add(range).is_none() {
             return Ok(0);
         }
-        for name in start..start + range {
-            self.lists.lists.insert(name, Arc::new(Vec::new()));
-        }
+        self.lists.reserved.insert(start, start + range);
         Ok(start)
     }
 
@@ -393,8 +399,7 @@ impl Context {
     fn run_commands(&mut self, commands: &[Command]) {
         for command in commands {
             if let Err(error) = (command.run)(self) {
-                crate::abi::report(command.name, &error);
-                self.record(error);
+                self.raise(command.name, error);
             }
         }
     }
@@ -429,12 +434,28 @@ impl Context {
         for n in doomed {
             self.lists.lists.remove(&n);
         }
+        // Reserved ranges lose what falls in first..last, keeping the parts outside.
+        let cut: Vec<(u32, u32)> = (self.lists.reserved.iter())
+            .filter(|(&a, &b)| a < last && b > first)
+            .map(|(&a, &b)| (a, b))
+            .collect();
+        for (a, b) in cut {
+            self.lists.reserved.remove(&a);
+            if a < first {
+                self.lists.reserved.insert(a, first);
+            }
+            if b > last {
+                self.lists.reserved.insert(last, b);
+            }
+        }
         Ok(())
     }
 
     pub fn is_list(&self, name: u32) -> GlResult<bool> {
         self.outside_begin_end()?;
-        Ok(self.lists.lists.contains_key(&name))
+        let reserved =
+            (self.lists.reserved.range(..=name).next_back()).is_some_and(|(_, &end)| name < end);
+        Ok(reserved || self.lists.lists.contains_key(&name))
     }
 }
 
@@ -596,5 +617,31 @@ mod tests {
         c.lists.record(|| command(|c| c.call_list(1)));
         c.end_list().unwrap();
         c.call_list(1).unwrap(); // recursion stops at the nesting limit
+    }
+
+    #[test]
+    fn reserved_names_are_ranges() {
+        let mut c = Context::new(Visual::default());
+        // Two billion names reserved at once, in one entry.
+        assert_eq!(c.gen_lists(i32::MAX).unwrap(), 1);
+        assert!(c.is_list(1).unwrap() && c.is_list(i32::MAX as u32).unwrap());
+        assert!(!c.is_list(i32::MAX as u32 + 1).unwrap());
+        // The rest of the names: all but u32::MAX fit.
+        assert_eq!(c.gen_lists(i32::MAX).unwrap(), i32::MAX as u32 + 1);
+        assert_eq!(c.gen_lists(2).unwrap(), 0, "no run of two names is left");
+        // Deleting from the middle frees exactly those names, in the lowest place.
+        c.delete_lists(10, 5).unwrap();
+        assert!(c.is_list(9).unwrap() && !c.is_list(10).unwrap() && !c.is_list(14).unwrap());
+        assert!(c.is_list(15).unwrap());
+        assert_eq!(c.gen_lists(3).unwrap(), 10);
+        assert_eq!(c.gen_lists(3).unwrap(), 0, "only two names are free now");
+        assert_eq!(c.gen_lists(2).unwrap(), 13);
+        // A compiled list inside a reserved range stays a list when the range goes.
+        c.new_list(20, GL_COMPILE).unwrap();
+        c.end_list().unwrap();
+        c.delete_lists(16, 3).unwrap();
+        assert!(c.is_list(20).unwrap() && !c.is_list(17).unwrap());
+        c.delete_lists(20, 1).unwrap();
+        assert!(!c.is_list(20).unwrap() && c.is_list(21).unwrap());
     }
 }

@@ -306,8 +306,8 @@ impl Context {
             state: State::new(0, 0, visual.double_buffered),
             visual,
             framebuffer: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
-                .expect("an empty framebuffer fits")
-                .with_accum(visual.accum_bits > 0),
+                .and_then(|fb| fb.with_accum(visual.accum_bits > 0))
+                .expect("an empty framebuffer fits"),
             immediate: Immediate::default(),
             error: None,
             lists: lists::DisplayLists::default(),
@@ -330,25 +330,26 @@ impl Context {
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
         self.flush_deferred();
         if self.framebuffer.width != width || self.framebuffer.height != height {
-            match Framebuffer::new(
-                width,
-                height,
-                self.visual.depth_bits,
-                self.visual.stencil_bits,
-            ) {
-                Some(mut fb) => {
-                    if self.visual.no_alpha {
+            let visual = &self.visual;
+            let made = Framebuffer::new(width, height, visual.depth_bits, visual.stencil_bits)
+                .map(|mut fb| {
+                    if visual.no_alpha {
                         fb.color.fill([0, 0, 0, 255]);
                     }
-                    let fb = fb.with_accum(self.visual.accum_bits > 0);
-                    if self.visual.double_buffered {
-                        self.framebuffer = fb.with_back_buffer();
-                        self.select_draw_buffer();
-                    } else {
-                        self.framebuffer = fb;
-                    }
-                }
-                None => return false,
+                    fb
+                })
+                .and_then(|fb| fb.with_accum(visual.accum_bits > 0))
+                .and_then(|fb| match visual.double_buffered {
+                    true => fb.with_back_buffer(),
+                    false => Some(fb),
+                });
+            // Out of memory: the drawable keeps the framebuffer it had.
+            let Some(fb) = made else {
+                return false;
+            };
+            self.framebuffer = fb;
+            if self.visual.double_buffered {
+                self.select_draw_buffer();
             }
         }
         if !self.sized {
@@ -358,6 +359,14 @@ impl Context {
             self.sized = true;
         }
         true
+    }
+
+    /// Records an error of GL function `name` that does not end the command (it goes
+    /// on, or the error is found after the boundary returned), printed as the
+    /// boundary prints its own under SOFTGL_DEBUG.
+    pub fn raise(&mut self, name: &str, error: GlError) {
+        error::report(name, &error);
+        self.record(error);
     }
 
     /// Records `error` unless an earlier one is still unread.

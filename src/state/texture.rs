@@ -21,6 +21,7 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
+use crate::memory;
 use crate::pixels::transfer::PixelTransfer;
 use crate::pixels::unpack::{unorm_to_unorm8, Image};
 use crate::pixels::PixelStore;
@@ -378,7 +379,7 @@ impl ClientImage<'_> {
         };
         let image =
             Image::new(w, h, self.format, self.ty, &self.store, data).map_err(pack_error)?;
-        let mut out = vec![[0u8; 4]; w * h];
+        let mut out = memory::filled(w * h, [0u8; 4])?;
         let mut floats = vec![[0f32; 4]; w];
         let mut bytes = vec![[0u8; 4]; w];
         let mut indices = vec![0u8; w];
@@ -592,7 +593,7 @@ impl Context {
         let (w, h) = (image.width as usize, height as usize);
         let b = border as usize;
         let (iw, ih) = (w - 2 * b, h - 2 * b);
-        let mut texels = Vec::with_capacity(iw * ih);
+        let mut texels = memory::with_capacity(iw * ih)?;
         for j in 0..ih {
             for i in 0..iw {
                 let c = rgba
@@ -671,6 +672,10 @@ impl Context {
             return Ok(());
         };
         let format = image.format;
+        if Arc::get_mut(&mut image.texels).is_none() {
+            // Shared with a draw still holding it: written into a copy.
+            image.texels = Arc::new(memory::copied(&image.texels)?);
+        }
         let texels = Arc::make_mut(&mut image.texels);
         for j in 0..h as usize {
             for i in 0..w as usize {
@@ -705,10 +710,10 @@ impl Context {
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
     /// outside the framebuffer read as 0. (glCopyTexImage's colours should go through
     /// pixel transfer too, GL 1.5 §3.8.2; not done yet.)
-    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> Vec<[u8; 4]> {
+    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<[u8; 4]>> {
         let fb = &self.framebuffer;
         let source = fb.color_buffer(self.read_color_buffer());
-        let mut out = vec![[0u8; 4]; w * h];
+        let mut out = memory::filled(w * h, [0u8; 4])?;
         for j in 0..h {
             for i in 0..w {
                 let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
@@ -717,7 +722,7 @@ impl Context {
                 }
             }
         }
-        out
+        Ok(out)
     }
 
     /// glCopyTexImage1D / 2D: the image from the framebuffer (`height` 1 for 1D).
@@ -750,12 +755,14 @@ impl Context {
         check_size(dims, level as i32, width, height, border)?;
         let b = border as usize;
         let (w, h) = (width as usize, height as usize);
-        let rgba = self.read_rect(x, y, w, h);
+        let rgba = self.read_rect(x, y, w, h)?;
         let (iw, ih) = (w - 2 * b, h - 2 * b);
-        let texels = (0..ih)
-            .flat_map(|j| (0..iw).map(move |i| (i, j)))
-            .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b]))
-            .collect();
+        let mut texels = memory::with_capacity(iw * ih)?;
+        texels.extend(
+            (0..ih)
+                .flat_map(|j| (0..iw).map(move |i| (i, j)))
+                .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b])),
+        );
         let object = self.bound_texture_mut(dims, false);
         set_level(
             object,
@@ -788,7 +795,7 @@ impl Context {
         let height = if dims == Dim::One { 1 } else { height };
         let rect = (xoffset, yoffset, width, height);
         self.check_sub_rect(dims, level, rect)?;
-        let rgba = self.read_rect(x, y, width as usize, height as usize);
+        let rgba = self.read_rect(x, y, width as usize, height as usize)?;
         self.write_sub_image(dims, level, rect, Some(rgba))
     }
 
@@ -937,20 +944,22 @@ impl Context {
         };
         // Luminance is R alone (Mesa rebases; glReadPixels would sum R, G and B).
         let luminance = matches!(format, GL_LUMINANCE | GL_LUMINANCE_ALPHA);
-        let texels = image
-            .texels
-            .iter()
-            .map(|&[r, g, b, a]| match image.format.base {
-                Base::Intensity if luminance => [r, 0, 0, 255],
-                _ if luminance => [r, 0, 0, a],
-                Base::Alpha => [0, 0, 0, a],
-                Base::Luminance => [r, 0, 0, 255],
-                Base::LuminanceAlpha => [r, 0, 0, a],
-                Base::Intensity => [r, 0, 0, 255],
-                Base::Rgb => [r, g, b, 255],
-                Base::Rgba => [r, g, b, a],
-            })
-            .collect();
+        let mut texels = memory::with_capacity(image.texels.len())?;
+        texels.extend(
+            image
+                .texels
+                .iter()
+                .map(|&[r, g, b, a]| match image.format.base {
+                    Base::Intensity if luminance => [r, 0, 0, 255],
+                    _ if luminance => [r, 0, 0, a],
+                    Base::Alpha => [0, 0, 0, a],
+                    Base::Luminance => [r, 0, 0, 255],
+                    Base::LuminanceAlpha => [r, 0, 0, a],
+                    Base::Intensity => [r, 0, 0, 255],
+                    Base::Rgb => [r, g, b, 255],
+                    Base::Rgba => [r, g, b, a],
+                }),
+        );
         Ok(Some((image.width, image.height, texels)))
     }
 

@@ -10,6 +10,7 @@ pub mod texgen;
 pub mod transform;
 
 use crate::enums::*;
+use crate::memory;
 use crate::primitive::clip::ClipVertex;
 use crate::primitive::{self, FragmentLighting, Mode};
 use crate::raster::triangle::VARYINGS;
@@ -186,6 +187,7 @@ impl Context {
                 self.draw_deferred_ahead();
             }
             let transform = self.immediate.transforms.untextured(&self.state);
+            let follows = self.immediate.queued.ends_with(&transform);
             let immediate = &mut self.immediate;
             match shared {
                 Some(vertices) => {
@@ -199,7 +201,7 @@ impl Context {
                         .push(transform, &mut immediate.vertices, &immediate.materials)
                 }
             }
-            if self.deferred.queued(mode, n, &draw, buffers) {
+            if self.deferred.queued(mode, n, &draw, buffers, follows) {
                 self.draw_deferred_ahead();
             }
             return;
@@ -207,7 +209,14 @@ impl Context {
         if let Some(vertices) = shared {
             self.immediate.vertices.extend_from_slice(vertices);
         }
-        let setup = self.transform_and_light(texturing.is_some());
+        let setup = match self.transform_and_light(texturing.is_some()) {
+            Ok(setup) => setup,
+            Err(out_of_memory) => {
+                // The batch is not drawn.
+                self.immediate.vertices.clear();
+                return self.raise("glEnd", out_of_memory.into());
+            }
+        };
         if self.render.mode != GL_RENDER {
             self.feedback_batch(mode, &draw);
             self.immediate.vertices.clear();
@@ -272,11 +281,19 @@ impl Context {
     /// Fills the batch's clip-space vertices (`immediate.clip`): positions, and colours
     /// either lit or the vertex colours clamped. Returns the lighting setup when
     /// lighting is on.
-    fn transform_and_light(&mut self, textured: bool) -> Option<LightSetup> {
+    fn transform_and_light(
+        &mut self,
+        textured: bool,
+    ) -> Result<Option<LightSetup>, memory::OutOfMemory> {
         let transform = Transform::new(&self.state, textured);
         let immediate = &mut self.immediate;
         // The buffer is reused from batch to batch: this only allocates past the longest
         // batch so far, and T&L overwrites every field of every vertex.
+        let more = immediate
+            .vertices
+            .len()
+            .saturating_sub(immediate.clip.len());
+        memory::reserve(&mut immediate.clip, more)?;
         immediate.clip.resize(
             immediate.vertices.len(),
             ClipVertex::unlit([0.0; 4], [0.0; 4]),
@@ -289,13 +306,17 @@ impl Context {
             to_clip,
             &mut immediate.clip,
         );
-        transform.light_setup().cloned()
+        Ok(transform.light_setup().cloned())
     }
 
     /// glVertex: appends a vertex inside glBegin/glEnd; outside, the spec leaves the
     /// result undefined and softgl ignores it.
     pub fn vertex(&mut self, position: [f32; 4]) {
         if self.immediate.is_open() {
+            if memory::reserve(&mut self.immediate.vertices, 1).is_err() {
+                // The vertex is dropped; the batch so far is kept.
+                return self.raise("glVertex", memory::OutOfMemory.into());
+            }
             let c = &self.state.current;
             self.immediate.vertices.push(Vertex {
                 position,

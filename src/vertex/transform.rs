@@ -362,6 +362,14 @@ impl Queued {
         }
     }
 
+    /// Whether the last queued batch has `transform` (the same one: no matrix, light
+    /// or material change came between them).
+    pub fn ends_with(&self, transform: &Arc<Transform>) -> bool {
+        self.batches
+            .last()
+            .is_some_and(|b| Arc::ptr_eq(&b.transform, transform))
+    }
+
     /// Queues one batch of a display list's `vertices`, which stay where they are.
     pub fn push_shared(
         &mut self,

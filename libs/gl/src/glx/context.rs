@@ -249,6 +249,9 @@ pub fn release_current() {
 pub enum BindError {
     BadContext,
     BadAccess,
+    /// The thread's locals are gone (an `atexit` handler, as freeglut's teardown):
+    /// nothing can be current any more. Not the program's mistake, so not reported.
+    ThreadExiting,
     BadDrawable,
     BadAlloc,
 }
@@ -268,7 +271,7 @@ pub unsafe fn make_current(
         return Err(BindError::BadContext);
     }
     if !thread_alive() {
-        return Err(BindError::BadAccess);
+        return Err(BindError::ThreadExiting);
     }
     // SAFETY: dpy is open (caller contract).
     let display = unsafe { xlib::register(x, dpy) };

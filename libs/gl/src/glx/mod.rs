@@ -734,6 +734,7 @@ pub unsafe extern "C" fn glXMakeContextCurrent(
         // SAFETY: dpy is open (caller contract).
         match unsafe { context::make_current(x, dpy, draw, read, ctx) } {
             Ok(()) => TRUE,
+            Err(context::BindError::ThreadExiting) => FALSE,
             Err(e) => {
                 xlib::note("glXMakeCurrent", &format!("{e:?}"));
                 FALSE
