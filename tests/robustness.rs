@@ -7,8 +7,9 @@ mod support;
 use std::path::PathBuf;
 use std::process::Command;
 
-#[test]
-fn bad_input_never_crashes() {
+/// Builds `tests/robustness/<name>.c` against softgl; returns the program and softgl's
+/// library folder.
+fn build(name: &str) -> (PathBuf, PathBuf) {
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let lib = support::lib_dir();
     assert!(
@@ -16,18 +17,24 @@ fn bad_input_never_crashes() {
         "no softgl libraries in {}: run `cargo xtask build`",
         lib.display()
     );
-    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("abuse");
+    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
     let built = Command::new("cc")
         .args(["-std=c99", "-Wall", "-Werror", "-I"])
         .arg(manifest.join("include"))
-        .arg(manifest.join("tests/robustness/abuse.c"))
+        .arg(manifest.join(format!("tests/robustness/{name}.c")))
         .arg("-L")
         .arg(&lib)
         .args(["-lOSMesa", "-lm", "-o"])
         .arg(&exe)
         .status()
         .expect("cc runs");
-    assert!(built.success(), "abuse.c builds");
+    assert!(built.success(), "{name}.c builds");
+    (exe, lib)
+}
+
+#[test]
+fn bad_input_never_crashes() {
+    let (exe, lib) = build("abuse");
     let out = Command::new(&exe)
         .env("LD_LIBRARY_PATH", &lib)
         .output()
@@ -53,20 +60,7 @@ fn bad_input_never_crashes() {
 /// on; two billion list names cost nothing.
 #[test]
 fn out_of_memory_is_an_error_not_an_abort() {
-    let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = support::lib_dir();
-    let exe = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("out_of_memory");
-    let built = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Werror", "-I"])
-        .arg(manifest.join("include"))
-        .arg(manifest.join("tests/robustness/out_of_memory.c"))
-        .arg("-L")
-        .arg(&lib)
-        .args(["-lOSMesa", "-lm", "-o"])
-        .arg(&exe)
-        .status()
-        .expect("cc runs");
-    assert!(built.success(), "out_of_memory.c builds");
+    let (exe, lib) = build("out_of_memory");
     let out = Command::new("sh")
         .args(["-c", "ulimit -v 1000000 && exec \"$0\""])
         .arg(&exe)
