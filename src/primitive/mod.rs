@@ -412,8 +412,11 @@ pub struct Part<'a> {
 #[derive(Clone, Copy)]
 struct Batch<'a> {
     draws: &'a [QueuedDraw],
-    /// Per draw, how its quads decompose.
-    decompositions: &'a [Decomposition<'a>],
+    /// Per draw, the index in `chunks` of the chunk holding its first vertex (see
+    /// [`clipped_chunks`]).
+    firsts: &'a [usize],
+    /// Whether each chunk of the runs holds a vertex outside the view volume.
+    chunks: &'a [bool],
     vertices: &'a [ClipVertex],
     outcodes: &'a [u16],
     window: &'a [[f32; 4]],
@@ -455,7 +458,16 @@ impl<'a> Batch<'a> {
         )
     }
 
-    fn new(part: &Part<'a>, decompositions: &'a [Decomposition<'a>]) -> Self {
+    /// How the quads of draw `i` decompose (`everywhere`: [`DrawState::pipeline_quads`]).
+    fn decomposition(&self, i: usize, everywhere: bool) -> Decomposition<'a> {
+        Decomposition {
+            everywhere,
+            run: self.draws[i].run,
+            chunks: self.chunks.get(self.firsts[i]..).unwrap_or(&[]),
+        }
+    }
+
+    fn new(part: &Part<'a>, firsts: &'a [usize], chunks: &'a [bool]) -> Self {
         let Part {
             draws,
             vertices,
@@ -463,7 +475,8 @@ impl<'a> Batch<'a> {
         } = *part;
         Batch {
             draws,
-            decompositions,
+            firsts,
+            chunks,
             vertices,
             outcodes: &coords.outcodes[..coords.len],
             window: &coords.window[..coords.len],
@@ -573,21 +586,13 @@ pub fn draw_prepared(
     fb: &mut Framebuffer,
 ) {
     let (chunks, firsts) = clipped_chunks(parts);
-    let decompositions: Vec<Vec<Decomposition>> = parts
-        .iter()
-        .zip(&firsts)
-        .map(|(part, firsts)| {
-            (part.draws.iter().zip(firsts))
-                .map(|(draw, &first)| Decomposition {
-                    everywhere: state.pipeline_quads,
-                    run: draw.run,
-                    chunks: &chunks[first.min(chunks.len())..],
-                })
-                .collect()
+    let mut at = 0;
+    let batches: Vec<Batch> = (parts.iter())
+        .map(|part| {
+            let firsts = &firsts[at..at + part.draws.len()];
+            at += part.draws.len();
+            Batch::new(part, firsts, &chunks)
         })
-        .collect();
-    let batches: Vec<Batch> = (parts.iter().zip(&decompositions))
-        .map(|(part, d)| Batch::new(part, d))
         .collect();
     if state.threads > 1 && state.polygon_mode == [PolygonMode::Fill; 2] {
         let n: usize = parts.iter().map(|p| p.vertices.len()).sum();
@@ -604,12 +609,12 @@ pub fn draw_prepared(
     let mut scratch = Scratch::default();
     let mut sink = Sink::Whole(fb);
     for batch in &batches {
-        for (draw, decomposition) in batch.draws.iter().zip(batch.decompositions) {
+        for (draw, first) in batch.draws.iter().zip(batch.firsts) {
             // Each draw starts the line stipple of its unfilled polygons afresh.
             scratch.stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
             let one = Batch {
                 draws: std::slice::from_ref(draw),
-                decompositions: std::slice::from_ref(decomposition),
+                firsts: std::slice::from_ref(first),
                 ..*batch
             };
             draw_queued(&one, state, lighting, texturing, &mut scratch, &mut sink);
@@ -626,14 +631,15 @@ fn draw_queued(
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
-    for (draw, decomposition) in batch.draws.iter().zip(batch.decompositions) {
+    for (i, draw) in batch.draws.iter().enumerate() {
         let walked = matches!(draw.mode, Mode::Triangles | Mode::TriangleStrip);
         if let (true, Sink::Bands([band])) = (walked, &sink) {
             let rows = (band.y0 as i64, (band.y0 + band.rows) as i64);
             draw_triangles_in_band(draw, rows, batch, state, lighting, texturing, scratch, sink);
             continue;
         }
-        for_each_queued_triangle(draw, *decomposition, |v, provoking, edges| {
+        let decomposition = batch.decomposition(i, state.pipeline_quads);
+        for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
             if let Sink::Bands(bands) = sink {
                 prefetch_pixels(batch, v[0] + PREFETCH_AHEAD, bands);
             }
@@ -734,7 +740,7 @@ const RUN_CHUNK: usize = 4096;
 /// it does for every draw of indexed arrays, display-list replay, unfilled polygons and
 /// user clip planes (`everywhere`), and for each [`RUN_CHUNK`] of a run with a vertex
 /// outside the view volume.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug)]
 pub(crate) struct Decomposition<'a> {
     pub everywhere: bool,
     /// The draw's first vertex's place in its run.
@@ -762,38 +768,35 @@ impl Decomposition<'_> {
 
 /// For [`Decomposition::chunks`]: whether each chunk of each run of the quads and quad
 /// strips of `parts` holds a vertex outside the view volume, all runs' chunks in one
-/// list, and per part and draw the index of the chunk holding its first vertex. Runs
-/// continue from part to part (a queue's segments cut its draws).
-fn clipped_chunks(parts: &[Part]) -> (Vec<bool>, Vec<Vec<usize>>) {
+/// list, and for every draw of every part in turn the index of the chunk holding its
+/// first vertex (past the list for other modes). Runs continue from part to part (a
+/// queue's segments cut its draws).
+fn clipped_chunks(parts: &[Part]) -> (Vec<bool>, Vec<usize>) {
     let mut chunks = Vec::new();
+    let mut firsts = Vec::with_capacity(parts.iter().map(|p| p.draws.len()).sum());
     // The index in `chunks` of the current run's first chunk.
     let mut run_base = 0;
-    let firsts = parts
-        .iter()
-        .map(|part| {
-            let outcodes = &part.coords.outcodes[..part.coords.len];
-            (part.draws.iter())
-                .map(|draw| {
-                    if !matches!(draw.mode, Mode::Quads | Mode::QuadStrip) || draw.len == 0 {
-                        return usize::MAX;
-                    }
-                    if draw.run == 0 {
-                        run_base = chunks.len();
-                    }
-                    let first = run_base + draw.run / RUN_CHUNK;
-                    let last = run_base + (draw.run + draw.len - 1) / RUN_CHUNK;
-                    chunks.resize(chunks.len().max(last + 1), false);
-                    let codes = &outcodes[draw.start..draw.start + draw.len];
-                    for (i, &code) in codes.iter().enumerate() {
-                        if code != 0 {
-                            chunks[run_base + (draw.run + i) / RUN_CHUNK] = true;
-                        }
-                    }
-                    first
-                })
-                .collect()
-        })
-        .collect();
+    for part in parts {
+        let outcodes = &part.coords.outcodes[..part.coords.len];
+        for draw in part.draws {
+            if !matches!(draw.mode, Mode::Quads | Mode::QuadStrip) || draw.len == 0 {
+                firsts.push(usize::MAX);
+                continue;
+            }
+            if draw.run == 0 {
+                run_base = chunks.len();
+            }
+            let last = run_base + (draw.run + draw.len - 1) / RUN_CHUNK;
+            chunks.resize(chunks.len().max(last + 1), false);
+            let codes = &outcodes[draw.start..draw.start + draw.len];
+            for (i, &code) in codes.iter().enumerate() {
+                if code != 0 {
+                    chunks[run_base + (draw.run + i) / RUN_CHUNK] = true;
+                }
+            }
+            firsts.push(run_base + draw.run / RUN_CHUNK);
+        }
+    }
     (chunks, firsts)
 }
 
@@ -899,8 +902,9 @@ fn covered_area(batches: &[Batch], state: &DrawState) -> i64 {
     let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
     let mut area = 0;
     for batch in batches {
-        for (draw, decomposition) in batch.draws.iter().zip(batch.decompositions) {
-            for_each_queued_triangle(draw, *decomposition, |v, _, _| {
+        for (i, draw) in batch.draws.iter().enumerate() {
+            let decomposition = batch.decomposition(i, state.pipeline_quads);
+            for_each_queued_triangle(draw, decomposition, |v, _, _| {
                 area += match batch.extent(v) {
                     Extent::Outside => 0,
                     Extent::Clipped => whole,
@@ -1548,7 +1552,7 @@ mod tests {
                 vertices: &vertices,
                 coords: &coords,
             };
-            let batch = [Batch::new(&part, &[])];
+            let batch = [Batch::new(&part, &[], &[])];
             let rows = batch[0].rows;
             let mut bins = [0u32; ROW_BINS];
             for part in rows.chunks_exact(ROW_BINS) {

@@ -329,11 +329,25 @@ impl Context {
         // The lowest run of `range` unused names (0 is never a list name): walk the
         // lists and the reserved ranges together, in order.
         let mut start = 1u32;
-        let lists = self.lists.lists.keys().map(|&n| (n, n.saturating_add(1)));
-        let reserved = self.lists.reserved.iter().map(|(&a, &b)| (a, b));
-        let mut used: Vec<(u32, u32)> = lists.chain(reserved).collect();
-        used.sort_unstable();
-        for (first, end) in used {
+        let mut lists = (self.lists.lists.keys())
+            .map(|&n| (n, n.saturating_add(1)))
+            .peekable();
+        let mut reserved = (self.lists.reserved.iter())
+            .map(|(&a, &b)| (a, b))
+            .peekable();
+        loop {
+            let lists_first = match (lists.peek(), reserved.peek()) {
+                (Some(l), Some(r)) => l.0 <= r.0,
+                (l, _) => l.is_some(),
+            };
+            let next = if lists_first {
+                lists.next()
+            } else {
+                reserved.next()
+            };
+            let Some((first, end)) = next else {
+                break;
+            };
             if first >= start.saturating_add(range) {
                 break;
             }
