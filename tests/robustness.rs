@@ -55,7 +55,8 @@ fn bad_input_never_crashes() {
 
 /// `tests/robustness/out_of_memory.c` under a 1 GB address-space limit (`ulimit -v`):
 /// a 1 GiB texture, a 1 GiB texture copy, a 1 GiB glCopyPixels and an 8192² drawable
-/// with depth, stencil and accumulation fail with GL_OUT_OF_MEMORY (GL_FALSE from
+/// with depth, stencil and accumulation, and the buffers to draw a 4-million-vertex
+/// triangle strip (queued or textured) fail with GL_OUT_OF_MEMORY (GL_FALSE from
 /// OSMesaMakeCurrent) instead of aborting, the state stays as it was, and drawing goes
 /// on; two billion list names cost nothing.
 #[test]
@@ -86,6 +87,9 @@ fn out_of_memory_is_an_error_not_an_abort() {
         "lists deleted: is list 0",
         "huge drawable: made 0",
         "after drawable: draws 0 255 0, error 0x0",
+        "huge strip: error 0x505",
+        "huge textured strip: error 0x505",
+        "after strips: draws 0 255 0, error 0x0",
         "select without a buffer: error 0x502",
         "survived",
     ] {
@@ -99,6 +103,8 @@ fn out_of_memory_is_an_error_not_an_abort() {
     // Each error says why under SOFTGL_DEBUG.
     for line in [
         "glTexImage2D: GL_OUT_OF_MEMORY",
+        "drawing queued glBegin/glEnd batches: GL_OUT_OF_MEMORY",
+        "glDrawArrays: GL_OUT_OF_MEMORY",
         "glRenderMode: GL_INVALID_OPERATION: no buffer for this render mode",
     ] {
         assert!(stderr.contains(line), "missing {line:?} in\n{stderr}");

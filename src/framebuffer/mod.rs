@@ -5,7 +5,7 @@
 
 pub mod dump;
 
-use crate::memory;
+use crate::memory::{self, OutOfMemory};
 
 /// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`.
 #[derive(Clone, Debug)]
@@ -146,12 +146,21 @@ impl Framebuffer {
     /// Runs `draw` once for each colour buffer of `buffers`, with it selected (none: once,
     /// into the selected buffer). With two, depth and stencil are put back between the
     /// passes, so both test against the same values: one set of fragments, written to
-    /// each buffer (GL_FRONT_AND_BACK).
-    pub fn draw_into(&mut self, buffers: &[ColorBuffer], mut draw: impl FnMut(&mut Framebuffer)) {
+    /// each buffer (GL_FRONT_AND_BACK). [`OutOfMemory`]: no room to keep depth and
+    /// stencil, and nothing is drawn.
+    pub fn draw_into(
+        &mut self,
+        buffers: &[ColorBuffer],
+        mut draw: impl FnMut(&mut Framebuffer),
+    ) -> Result<(), OutOfMemory> {
         let Some((&last, first)) = buffers.split_last() else {
-            return draw(self);
+            draw(self);
+            return Ok(());
         };
-        let before = (!first.is_empty()).then(|| (self.depth.clone(), self.stencil.clone()));
+        let before = match first.is_empty() {
+            true => None,
+            false => Some((self.copied_depth()?, self.copied_stencil()?)),
+        };
         for &buffer in first {
             self.select_color(buffer);
             draw(self);
@@ -168,6 +177,21 @@ impl Framebuffer {
             self.select_color(last);
             draw(self);
         }
+        Ok(())
+    }
+
+    fn copied_depth(&self) -> Result<Option<DepthBuffer>, OutOfMemory> {
+        let copy = |d: &DepthBuffer| -> Result<DepthBuffer, OutOfMemory> {
+            Ok(DepthBuffer {
+                bits: d.bits,
+                values: memory::copied(&d.values)?,
+            })
+        };
+        self.depth.as_ref().map(copy).transpose()
+    }
+
+    fn copied_stencil(&self) -> Result<Option<Vec<u8>>, OutOfMemory> {
+        self.stencil.as_deref().map(memory::copied).transpose()
     }
 
     /// Swap buffers: the back buffer's pixels become the front's. The back buffer keeps

@@ -14,6 +14,7 @@
 use super::clip::ClipVertex;
 use super::{DrawState, Mode, Part, WindowCoords};
 use crate::framebuffer::{ColorBuffer, Framebuffer};
+use crate::memory::{self, OutOfMemory};
 
 /// The queue holds up to about this many vertices (≈ 8 MB with their clip-space and
 /// window values) before it is drawn: enough to share out between threads and to pay
@@ -75,13 +76,21 @@ pub struct Segment {
 }
 
 impl Segment {
-    /// The clip-space vertices and window coordinates for T&L to fill, `len` of each.
-    pub fn outputs(&mut self) -> (&mut [ClipVertex], &mut WindowCoords) {
-        if self.vertices.len() < self.len {
+    /// Makes the buffers hold `len` vertices, or [`OutOfMemory`]: done when the queue
+    /// is taken, on the recording thread, so that T&L (on any thread) allocates nothing.
+    fn allocate(&mut self) -> Result<(), OutOfMemory> {
+        let more = self.len.saturating_sub(self.vertices.len());
+        memory::reserve(&mut self.vertices, more)?;
+        self.coords.resize(self.len)?;
+        if more > 0 {
             self.vertices
                 .resize(self.len, ClipVertex::unlit([0.0; 4], [0.0; 4]));
         }
-        self.coords.resize(self.len);
+        Ok(())
+    }
+
+    /// The clip-space vertices and window coordinates for T&L to fill, `len` of each.
+    pub fn outputs(&mut self) -> (&mut [ClipVertex], &mut WindowCoords) {
         (&mut self.vertices[..self.len], &mut self.coords)
     }
 
@@ -106,17 +115,17 @@ pub struct Taken {
 }
 
 /// Rasterizes a taken queue's `segments` (transformed), in order, with its `state`
-/// into its `buffers` of `framebuffer`.
+/// into its `buffers` of `framebuffer` (see `Framebuffer::draw_into` for its error).
 pub fn draw_segments<'a>(
     state: &DrawState,
     buffers: &[ColorBuffer],
     segments: impl Iterator<Item = &'a Segment>,
     framebuffer: &mut Framebuffer,
-) {
+) -> Result<(), OutOfMemory> {
     let parts: Vec<Part> = segments.map(Segment::part).collect();
     framebuffer.draw_into(buffers, |fb| {
         super::draw_prepared(&parts, state, None, None, fb)
-    });
+    })
 }
 
 impl Deferred {
@@ -182,9 +191,12 @@ impl Deferred {
     }
 
     /// Empties the queue into segments (reusing the buffers of `spare`), or None when
-    /// it holds no draws.
-    pub fn take(&mut self, spare: &mut Vec<Segment>) -> Option<Taken> {
-        let (state, buffers) = self.key.take()?;
+    /// it holds no draws. When the segments' buffers cannot be had, the queue is
+    /// emptied all the same and its draws are lost: [`OutOfMemory`].
+    pub fn take(&mut self, spare: &mut Vec<Segment>) -> Result<Option<Taken>, OutOfMemory> {
+        let Some((state, buffers)) = self.key.take() else {
+            return Ok(None);
+        };
         let mut segments = Vec::new();
         let mut open: Option<Segment> = None;
         for draw in &self.draws {
@@ -228,12 +240,16 @@ impl Deferred {
         let len = self.used;
         self.used = 0;
         self.draws.clear();
-        Some(Taken {
+        if let Err(out_of_memory) = segments.iter_mut().try_for_each(Segment::allocate) {
+            spare.append(&mut segments);
+            return Err(out_of_memory);
+        }
+        Ok(Some(Taken {
             state,
             buffers,
             len,
             segments,
-        })
+        }))
     }
 }
 
@@ -247,7 +263,10 @@ mod tests {
         for &(mode, n) in draws {
             deferred.queued(mode, n, &state, &[], true);
         }
-        deferred.take(&mut Vec::new()).expect("draws were queued")
+        deferred
+            .take(&mut Vec::new())
+            .expect("memory")
+            .expect("draws were queued")
     }
 
     /// The segments' draws, mapped back to queue indices.

@@ -16,6 +16,7 @@ use crate::fragment::fog::Fog;
 use crate::fragment::texture::Texturing;
 use crate::fragment::FragmentOps;
 use crate::framebuffer::{Framebuffer, Target};
+use crate::memory::{self, OutOfMemory};
 use crate::raster::line::Shading;
 use crate::raster::line::{fused_mul_add, rasterize_line_textured, Textured};
 use crate::raster::point::rasterize_point_textured;
@@ -248,15 +249,22 @@ pub struct WindowPart<'a> {
 impl WindowCoords {
     /// Holds `n` vertices' values (not computed yet). The buffers only grow: their
     /// first `len` are the batch's (refilling a queue's worth of defaults after a
-    /// shorter one was a serial memset of megabytes).
-    pub fn resize(&mut self, n: usize) {
+    /// shorter one was a serial memset of megabytes). Or [`OutOfMemory`], the buffers
+    /// as they were.
+    pub fn resize(&mut self, n: usize) -> Result<(), OutOfMemory> {
         if self.outcodes.len() < n {
+            let more = n - self.outcodes.len();
+            memory::reserve(&mut self.outcodes, more)?;
+            memory::reserve(&mut self.window, more)?;
+            memory::reserve(&mut self.snapped, more)?;
+            memory::reserve(&mut self.front, more)?;
             self.outcodes.resize(n, 0);
             self.window.resize(n, [0.0; 4]);
             self.snapped.resize(n, (0, 0));
             self.front.resize(n, [0.0; 4]);
         }
         self.len = n;
+        Ok(())
     }
 
     /// All the values as one part, to be filled by [`WindowPart::fill`]; with row bins
@@ -303,20 +311,26 @@ impl WindowCoords {
 
     /// The values of `vertices`, computed in chunks on `threads` threads for batches of
     /// at least [`PARALLEL_WINDOW`] vertices (each vertex's values depend on it alone).
-    fn compute(&mut self, vertices: &[ClipVertex], viewport: &ViewportTransform, threads: usize) {
+    fn compute(
+        &mut self,
+        vertices: &[ClipVertex],
+        viewport: &ViewportTransform,
+        threads: usize,
+    ) -> Result<(), OutOfMemory> {
         let n = vertices.len();
-        self.resize(n);
+        self.resize(n)?;
         if threads <= 1 || n < PARALLEL_WINDOW {
             if let Some(mut part) = self.parts(n).next() {
                 part.fill(vertices, viewport, true);
             }
-            return;
+            return Ok(());
         }
         let chunk = n.div_ceil(threads);
         let parts = vertices.chunks(chunk).zip(self.parts(chunk)).collect();
         crate::raster::run_parts(parts, |(vertices, mut part)| {
             part.fill(vertices, viewport, true)
         });
+        Ok(())
     }
 }
 
@@ -505,12 +519,33 @@ struct Scratch {
 /// provoking vertex's material index, varyings) → colour. Used for Phong shading.
 pub type FragmentLighting<'a> = &'a (dyn Fn(usize, u32, &[f32; VARYINGS]) -> [f32; 4] + Sync);
 
-/// Draws the vertices of one glBegin/glEnd (clip coordinates) with `mode`.
-/// Incomplete primitives (a lone vertex of GL_LINES, ...) are dropped as the spec says.
-/// `lighting` lights triangle fragments when `state.phong` is set.
+/// The window coordinates [`draw`] needs for a glBegin/glEnd of `mode` (none for
+/// points and lines), or [`OutOfMemory`]. Computed once, before the batch is drawn
+/// into each of its colour buffers.
+pub fn window_coords(
+    mode: Mode,
+    vertices: &[ClipVertex],
+    state: &DrawState,
+) -> Result<WindowCoords, OutOfMemory> {
+    let mut coords = WindowCoords::default();
+    if !matches!(
+        mode,
+        Mode::Points | Mode::Lines | Mode::LineStrip | Mode::LineLoop
+    ) {
+        coords.compute(vertices, &state.viewport, state.threads)?;
+    }
+    Ok(coords)
+}
+
+/// Draws the vertices of one glBegin/glEnd (clip coordinates, and their
+/// [`window_coords`]) with `mode`. Incomplete primitives (a lone vertex of GL_LINES,
+/// ...) are dropped as the spec says. `lighting` lights triangle fragments when
+/// `state.phong` is set; the triangles of a big enough batch are rasterized by all the
+/// threads at once.
 pub fn draw(
     mode: Mode,
     vertices: &[ClipVertex],
+    coords: &WindowCoords,
     state: &DrawState,
     lighting: Option<FragmentLighting>,
     texturing: Option<&Texturing>,
@@ -549,35 +584,20 @@ pub fn draw(
         }
         Mode::Lines | Mode::LineStrip | Mode::LineLoop => for_each_segment(mode, n, segment),
         _ => {
-            let whole = [QueuedDraw::alone(mode, 0, n)];
-            draw_many(&whole, vertices, state, lighting, texturing, fb);
+            let part = Part {
+                draws: &[QueuedDraw::alone(mode, 0, n)],
+                vertices,
+                coords,
+            };
+            draw_prepared(&[part], state, lighting, texturing, fb);
         }
     }
 }
 
-/// Draws the triangles of several polygon-mode draws, `draws` ranges of `vertices` in
-/// order (one glBegin/glEnd, or a queue of them: see [`deferred`]). Big enough batches
-/// of filled triangles are rasterized by all the threads at once.
-pub fn draw_many(
-    draws: &[QueuedDraw],
-    vertices: &[ClipVertex],
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
-    fb: &mut Framebuffer,
-) {
-    let mut coords = WindowCoords::default();
-    coords.compute(vertices, &state.viewport, state.threads);
-    let part = Part {
-        draws,
-        vertices,
-        coords: &coords,
-    };
-    draw_prepared(&[part], state, lighting, texturing, fb);
-}
-
-/// [`draw_many`] of the draws of `parts`, in order, with their vertices'
-/// [`WindowCoords`] already computed.
+/// Draws the triangles of the draws of `parts` (polygon modes: one glBegin/glEnd, or a
+/// queue of them, see [`deferred`]), in order, with their vertices' [`WindowCoords`]
+/// already computed. Big enough batches of filled triangles are rasterized by all the
+/// threads at once.
 pub fn draw_prepared(
     parts: &[Part],
     state: &DrawState,
@@ -1546,7 +1566,9 @@ mod tests {
         vertices.push(ClipVertex::unlit([0.0, 3.0, 0.0, 1.0], [1.0; 4]));
         for threads in [1, 2] {
             let mut coords = WindowCoords::default();
-            coords.compute(&vertices, &viewport, threads);
+            coords
+                .compute(&vertices, &viewport, threads)
+                .expect("memory");
             let part = Part {
                 draws: &[],
                 vertices: &vertices,
@@ -1575,7 +1597,7 @@ mod tests {
         let viewport = ViewportTransform::new(0, 0, 64, 64, 0.0, 1.0);
         let vertices = vertices_at(&[3.5; 16], 64.0);
         let mut coords = WindowCoords::default();
-        coords.compute(&vertices, &viewport, 2);
+        coords.compute(&vertices, &viewport, 2).expect("memory");
         assert!(coords.rows.is_empty());
     }
 }

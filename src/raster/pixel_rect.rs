@@ -45,7 +45,7 @@ use crate::enums::{
 };
 use crate::fragment::to_unorm8;
 use crate::framebuffer::Framebuffer;
-use crate::memory;
+use crate::memory::{self, OutOfMemory};
 use crate::pixels::format::{Basic, Format, Packed, Type};
 use crate::pixels::transfer::unorm8_texel;
 use crate::pixels::unpack::{self, Image, Kind};
@@ -304,7 +304,7 @@ impl Context {
                             }
                         }
                     }
-                });
+                })?;
             }
         }
         self.advance_raster(step[0], step[1]);
@@ -519,7 +519,7 @@ impl Context {
                     }
                 }
             }
-        });
+        })?;
         Ok(())
     }
 
@@ -596,8 +596,7 @@ impl Context {
                 return Ok(());
             }
             if !overlap(&shift(&dst, -dx, -dy), &dst) {
-                self.blit(&dst, dx, dy);
-                return Ok(());
+                return Ok(self.blit(&dst, dx, dy)?);
             }
         }
         // Mesa copies through a texture, which cannot be larger than llvmpipe's limit:
@@ -682,11 +681,14 @@ impl Context {
     /// Mesa's blit of glCopyPixels(GL_COLOR): the destination pixels `dst` take the
     /// colours of the pixels (−dx, −dy) from them, unchanged.
     /// The read buffer is copied first unless it is the one buffer drawn to.
-    fn blit(&mut self, dst: &ClipRect, dx: i64, dy: i64) {
+    fn blit(&mut self, dst: &ClipRect, dx: i64, dy: i64) -> Result<(), OutOfMemory> {
         let read = self.read_color_buffer();
         let buffers = self.draw_color_buffers();
         let fb = &mut self.framebuffer;
-        let source = (buffers != [read]).then(|| fb.color_buffer(read).to_vec());
+        let source = match buffers != [read] {
+            true => Some(memory::copied(fb.color_buffer(read))?),
+            false => None,
+        };
         let width = fb.width;
         fb.draw_into(buffers, |fb| {
             for y in dst.y0..dst.y1 {
@@ -701,7 +703,7 @@ impl Context {
                     None => fb.color.copy_within(s0..s0 + n, d0),
                 }
             }
-        });
+        })
     }
 }
 

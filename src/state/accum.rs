@@ -121,7 +121,7 @@ impl Context {
                 }
                 let scale = value / 32767.0;
                 let mask = channels;
-                fb.draw_into(buffers, |fb| {
+                let returned = fb.draw_into(buffers, |fb| {
                     for row in rows.clone() {
                         let pixels = fb.color[row.clone()].iter_mut();
                         for (pixel, acc) in pixels.zip(&accum[row]) {
@@ -134,7 +134,7 @@ impl Context {
                     }
                 });
                 fb.accum = Some(accum);
-                return Ok(());
+                return Ok(returned?);
             }
             _ => {
                 fb.accum = Some(accum);

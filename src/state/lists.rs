@@ -245,14 +245,15 @@ impl Prebuilt {
             return Ok(());
         }
         ctx.begin(self.mode)?;
-        ctx.end_with(&self.vertices)?;
+        // The current values are the batch's last, drawn or not (out of memory).
+        let drawn = ctx.end_with(&self.vertices);
         if let Some(normal) = self.last_normal {
             ctx.state.current.normal = normal;
         }
         if let Some(tex_coord) = self.last_tex_coord {
             ctx.state.current.tex_coord = tex_coord;
         }
-        Ok(())
+        drawn
     }
 }
 

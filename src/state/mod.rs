@@ -1011,7 +1011,7 @@ impl Context {
         let buffers = self.draw_color_buffers();
         let threads = self.threads;
         self.framebuffer
-            .draw_into(buffers, |fb| fb.clear(r, &values, threads));
+            .draw_into(buffers, |fb| fb.clear(r, &values, threads))?;
         Ok(())
     }
 }

@@ -15,6 +15,7 @@
 
 use super::transform::Queued;
 use crate::framebuffer::{ColorBuffer, Framebuffer};
+use crate::memory::OutOfMemory;
 use crate::primitive::deferred::{draw_segments, Deferred, Segment, Taken};
 use crate::primitive::{counts_rows, DrawState};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -104,13 +105,13 @@ impl Job {
 
     /// Rasterizes the segments, first transforming any not done yet (claimed by a
     /// worker that has not begun it); a segment a worker is transforming is waited for.
-    fn draw(&self, framebuffer: &mut Framebuffer) {
+    fn draw(&self, framebuffer: &mut Framebuffer) -> Result<(), OutOfMemory> {
         let mut slots: Vec<MutexGuard<Slot>> = self.segments.iter().map(lock).collect();
         for slot in &mut slots {
             self.transform_slot(slot);
         }
         let segments = slots.iter().map(|s| &s.segment);
-        draw_segments(&self.state, self.buffers, segments, framebuffer);
+        draw_segments(&self.state, self.buffers, segments, framebuffer)
     }
 }
 
@@ -125,62 +126,77 @@ pub struct Flight {
 impl Flight {
     /// Finishes the queue in flight, if any: transforms what the worker has not begun
     /// and rasterizes it.
-    pub fn land(&mut self, framebuffer: &mut Framebuffer) {
+    pub fn land(&mut self, framebuffer: &mut Framebuffer) -> Result<(), OutOfMemory> {
         let Some(job) = self.in_flight.take() else {
-            return;
+            return Ok(());
         };
         job.transform();
-        job.draw(framebuffer);
+        let drawn = job.draw(framebuffer);
         self.recycle_shared(job);
+        drawn
     }
 
     /// Draws the queue in flight and then the queued draws (their vertices in
-    /// `queued`), T&L on up to `threads` threads.
+    /// `queued`), T&L on up to `threads` threads. [`OutOfMemory`]: the queued draws
+    /// could not be drawn and are dropped.
     pub fn draw_now(
         &mut self,
         deferred: &mut Deferred,
         queued: &mut Queued,
         threads: usize,
         framebuffer: &mut Framebuffer,
-    ) {
-        self.land(framebuffer);
-        if let Some(job) = self.take(deferred, queued) {
+    ) -> Result<(), OutOfMemory> {
+        let landed = self.land(framebuffer);
+        if let Some(job) = self.take(deferred, queued)? {
             job.transform_on(threads);
-            job.draw(framebuffer);
+            let drawn = job.draw(framebuffer);
             self.recycle(job);
+            drawn?;
         }
+        landed
     }
 
     /// Draws the queue in flight, and sends the queued draws on: a worker thread
     /// starts their T&L, and [`Self::land`] finishes them. Small queues, or a single
-    /// thread, draw at once instead.
+    /// thread, draw at once instead. [`OutOfMemory`] as for [`Self::draw_now`].
     pub fn launch(
         &mut self,
         deferred: &mut Deferred,
         queued: &mut Queued,
         threads: usize,
         framebuffer: &mut Framebuffer,
-    ) {
+    ) -> Result<(), OutOfMemory> {
         if threads <= 1 || deferred.len() < PARALLEL_QUEUE {
             return self.draw_now(deferred, queued, threads, framebuffer);
         }
-        self.land(framebuffer);
-        let Some(job) = self.take(deferred, queued) else {
-            return;
+        let landed = self.land(framebuffer);
+        let Some(job) = self.take(deferred, queued)? else {
+            return landed;
         };
         let job = Arc::new(job);
         let worker_job = job.clone();
         // Without a worker the queue is still drawn, by the recording thread at `land`.
         crate::raster::in_background(move || worker_job.transform());
         self.in_flight = Some(job);
+        landed
     }
 
     /// Takes the queued draws and their vertices (`queued` is left empty, with the
-    /// buffers of a queue drawn before).
-    fn take(&mut self, deferred: &mut Deferred, queued: &mut Queued) -> Option<Job> {
-        let taken = deferred.take(&mut self.spare_segments)?;
+    /// buffers of a queue drawn before; also when the segments' buffers cannot be had).
+    fn take(
+        &mut self,
+        deferred: &mut Deferred,
+        queued: &mut Queued,
+    ) -> Result<Option<Job>, OutOfMemory> {
+        let taken = deferred.take(&mut self.spare_segments);
+        if taken.is_err() {
+            queued.clear();
+        }
+        let Some(taken) = taken? else {
+            return Ok(None);
+        };
         let vertices = std::mem::replace(queued, std::mem::take(&mut self.spare_queued));
-        Some(Job::new(taken, vertices))
+        Ok(Some(Job::new(taken, vertices)))
     }
 
     /// Keeps the buffers of a drawn job shared with a worker, once the worker has let

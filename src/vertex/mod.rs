@@ -21,6 +21,10 @@ use lighting::{LightSetup, Material};
 use std::sync::Arc;
 use transform::Transform;
 
+/// The name errors of the deferred queue are reported under: they are found when the
+/// queue is drawn, after the glEnd that queued its last draw.
+const QUEUED_DRAWS: &str = "drawing queued glBegin/glEnd batches";
+
 /// One vertex as glVertex captured it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vertex {
@@ -149,8 +153,7 @@ impl Context {
         let Some(mode) = self.immediate.mode.take() else {
             return Err(invalid_operation("glEnd without glBegin"));
         };
-        self.draw_batch(mode, None);
-        Ok(())
+        self.draw_batch(mode, None)
     }
 
     /// glEnd of a batch whose vertices are `vertices` (a display list's, built when it
@@ -160,13 +163,12 @@ impl Context {
         let Some(mode) = self.immediate.mode.take() else {
             return Err(invalid_operation("glEnd without glBegin"));
         };
-        self.draw_batch(mode, Some(vertices));
-        Ok(())
+        self.draw_batch(mode, Some(vertices))
     }
 
     /// Transforms, lights and draws the batch's vertices (`shared`, when given), then
-    /// empties it.
-    fn draw_batch(&mut self, mode: Mode, shared: Option<&Arc<[Vertex]>>) {
+    /// empties it. GL_OUT_OF_MEMORY: the batch is not drawn.
+    fn draw_batch(&mut self, mode: Mode, shared: Option<&Arc<[Vertex]>>) -> GlResult {
         let texturing = self.texturing();
         let draw = self.draw_state();
         let buffers = self.draw_color_buffers();
@@ -204,7 +206,7 @@ impl Context {
             if self.deferred.queued(mode, n, &draw, buffers, follows) {
                 self.draw_deferred_ahead();
             }
-            return;
+            return Ok(());
         }
         if let Some(vertices) = shared {
             self.immediate.vertices.extend_from_slice(vertices);
@@ -212,15 +214,14 @@ impl Context {
         let setup = match self.transform_and_light(texturing.is_some()) {
             Ok(setup) => setup,
             Err(out_of_memory) => {
-                // The batch is not drawn.
                 self.immediate.vertices.clear();
-                return self.raise("glEnd", out_of_memory.into());
+                return Err(out_of_memory.into());
             }
         };
         if self.render.mode != GL_RENDER {
             self.feedback_batch(mode, &draw);
             self.immediate.vertices.clear();
-            return;
+            return Ok(());
         }
         self.flush_deferred();
         let materials = &self.immediate.materials;
@@ -236,36 +237,52 @@ impl Context {
         });
         let phong = phong.as_ref().map(|p| p as FragmentLighting);
         let clip = &self.immediate.clip;
+        let coords = match primitive::window_coords(mode, clip, &draw) {
+            Ok(coords) => coords,
+            Err(out_of_memory) => {
+                self.immediate.vertices.clear();
+                return Err(out_of_memory.into());
+            }
+        };
         let texturing = texturing.as_ref();
-        self.framebuffer.draw_into(buffers, |fb| {
-            primitive::draw(mode, clip, &draw, phong, texturing, fb)
+        let drawn = self.framebuffer.draw_into(buffers, |fb| {
+            primitive::draw(mode, clip, &coords, &draw, phong, texturing, fb)
         });
         self.immediate.vertices.clear();
+        Ok(drawn?)
     }
 
     /// Draws the deferred triangles (see [`primitive::deferred`]): the queue drawn
     /// ahead, then the queued draws. Everything that reads or writes the framebuffer
-    /// other than queued draws calls this first.
+    /// other than queued draws calls this first. Queued draws that cannot be drawn
+    /// for want of memory record GL_OUT_OF_MEMORY (the spec lets a GL record it at
+    /// any command after the one that ran out).
     pub fn flush_deferred(&mut self) {
         let immediate = &mut self.immediate;
-        immediate.flight.draw_now(
+        let drawn = immediate.flight.draw_now(
             &mut self.deferred,
             &mut immediate.queued,
             self.threads,
             &mut self.framebuffer,
         );
+        if let Err(out_of_memory) = drawn {
+            self.raise(QUEUED_DRAWS, out_of_memory.into());
+        }
     }
 
     /// Sends the queued draws on to be drawn (see [`flight`]) when more draws follow:
     /// their T&L starts on a worker thread while the next queue is recorded.
     fn draw_deferred_ahead(&mut self) {
         let immediate = &mut self.immediate;
-        immediate.flight.launch(
+        let launched = immediate.flight.launch(
             &mut self.deferred,
             &mut immediate.queued,
             self.threads,
             &mut self.framebuffer,
         );
+        if let Err(out_of_memory) = launched {
+            self.raise(QUEUED_DRAWS, out_of_memory.into());
+        }
     }
 
     /// GL_FEEDBACK / GL_SELECT: the batch's primitives go to the render mode's buffers.
@@ -330,7 +347,9 @@ impl Context {
             // huge buffers (measured: 250k triangles held 180 MB).
             if self.immediate.vertices.len() >= self.immediate.chunk_at {
                 if let Some(mode) = self.immediate.mode {
-                    self.draw_batch(mode, None);
+                    if let Err(error) = self.draw_batch(mode, None) {
+                        self.raise("glVertex", error);
+                    }
                 }
             }
         }

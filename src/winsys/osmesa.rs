@@ -275,15 +275,18 @@ impl OsMesaContext {
     }
 
     /// A copy of the depth buffer in Mesa's layout: 2 bytes per value for 16-bit depth,
-    /// else 4 (24-bit depth in the low bits). Returns (width, height, bytes per value).
+    /// else 4 (24-bit depth in the low bits). Returns (width, height, bytes per value),
+    /// or None without a depth buffer or the memory for the copy.
     pub fn copy_depth(&self) -> Option<(i32, i32, i32, *mut u8)> {
         let mut copy = self.depth_copy.lock().unwrap_or_else(|p| p.into_inner());
         let (width, height, bytes) = super::with_context(&self.context, |ctx| {
             ctx.flush_deferred();
             let fb = &ctx.framebuffer;
             let depth = fb.depth.as_ref()?;
-            let bytes = if depth.bits == 16 { 2 } else { 4 };
+            let bytes: i32 = if depth.bits == 16 { 2 } else { 4 };
             copy.clear();
+            // Out of memory: OSMesaGetDepthBuffer returns GL_FALSE.
+            crate::memory::reserve(&mut copy, depth.values.len() * bytes as usize).ok()?;
             for &z in &depth.values {
                 if bytes == 2 {
                     copy.extend_from_slice(&(z as u16).to_ne_bytes());

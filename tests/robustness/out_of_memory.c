@@ -10,6 +10,8 @@
 
 static unsigned char small[64 * 64 * 4];
 
+#define STRIP_VERTICES 4000000L
+
 static void draw_and_probe(const char *what)
 {
     unsigned char px[4] = {0, 0, 0, 0};
@@ -33,6 +35,8 @@ int main(void)
     GLuint list;
     unsigned char *huge;
     GLboolean made;
+    float *strip;
+    long i;
 
     if (!ctx || !OSMesaMakeCurrent(ctx, small, GL_UNSIGNED_BYTE, 64, 64)) {
         printf("no context\n");
@@ -76,6 +80,31 @@ int main(void)
     if (!OSMesaMakeCurrent(ctx, small, GL_UNSIGNED_BYTE, 64, 64))
         printf("small drawable refused\n");
     draw_and_probe("after drawable");
+
+    /* A 4-million-vertex triangle strip (one primitive, so drawn in one piece):
+     * its vertices fit, the buffers to transform them do not. Untextured it
+     * waits in the deferred queue and fails when the queue is drawn; textured it
+     * fails in glDrawArrays. */
+    strip = malloc(sizeof(float) * 2 * STRIP_VERTICES);
+    if (strip) {
+        for (i = 0; i < STRIP_VERTICES; i++) {
+            strip[2 * i] = (i & 1) ? 0.5f : -0.5f;
+            strip[2 * i + 1] = -0.5f + (float)i / STRIP_VERTICES;
+        }
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, strip);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, STRIP_VERTICES);
+        glFinish();
+        printf("huge strip: error 0x%x\n", glGetError());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glEnable(GL_TEXTURE_2D);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, STRIP_VERTICES);
+        printf("huge textured strip: error 0x%x\n", glGetError());
+        glDisable(GL_TEXTURE_2D);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        free(strip);
+    }
+    draw_and_probe("after strips");
 
     /* Not memory, but an error found after the command: still explained. */
     glRenderMode(GL_SELECT);
