@@ -101,11 +101,23 @@ fn record_attribute(ctx: &mut Context, name: &'static str, attribute: Attribute)
     }
 }
 
+/// The guard of every C entry point (GL here, GLX and OSMesa in their libraries): runs
+/// `f`; if it panics (a softgl bug), says so under the entry point's `name` and returns
+/// what `on_panic` gives. A panic never unwinds into C.
+pub fn guard<R>(name: &str, f: impl FnOnce() -> R, on_panic: impl FnOnce() -> R) -> R {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
+        eprintln!("softgl: {name}: internal error (panic caught at the C boundary)");
+        on_panic()
+    })
+}
+
 /// Calls `f` on the current context on behalf of GL function `name`; returns `default`
-/// when there is no current context, on error, or if the core panicked.
+/// when there is no current context or on error. If the core panicked, the context
+/// records GL_OUT_OF_MEMORY (after which the spec leaves the GL state undefined) and
+/// `default` is returned.
 #[inline(always)]
 pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let run = || {
         crate::winsys::with_current(|ctx| match f(ctx) {
             Ok(value) => Some(value),
             Err(error) => {
@@ -114,15 +126,13 @@ pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> 
                 None
             }
         })
-    }));
-    match result {
-        Ok(Some(Some(value))) => value,
-        Ok(_) => default,
-        Err(_) => {
-            eprintln!("softgl: {name}: internal error (panic caught at the C boundary)");
-            default
-        }
-    }
+        .flatten()
+    };
+    let panicked = || {
+        crate::winsys::with_current(|ctx| ctx.record(crate::memory::OutOfMemory.into()));
+        None
+    };
+    guard(name, run, panicked).unwrap_or(default)
 }
 
 /// [`gl_or`] with the type's default (0, false, ()) as the fallback.
@@ -244,5 +254,25 @@ mod tests {
     #[test]
     fn no_context_is_a_no_op() {
         assert_eq!(gl("glTest", |_| Ok(7)), 0);
+    }
+
+    /// A panic inside a core call stops at the boundary: the call returns its default,
+    /// the context records GL_OUT_OF_MEMORY, and the next calls work.
+    #[test]
+    fn a_panic_in_the_core_is_out_of_memory() {
+        use crate::enums::{GL_NO_ERROR, GL_OUT_OF_MEMORY};
+        use crate::state::{Context, Visual};
+        let context = std::sync::Arc::new(std::sync::Mutex::new(Context::new(Visual::default())));
+        assert!(crate::winsys::set_current(Some(context)));
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let value: i32 = gl_or("glTest", -1, |_| panic!("a softgl bug"));
+        std::panic::set_hook(hook);
+        assert_eq!(value, -1);
+        let error = |c: &mut Context| Ok(c.take_error());
+        assert_eq!(gl("glGetError", error), GL_OUT_OF_MEMORY);
+        assert_eq!(gl("glGetError", error), GL_NO_ERROR);
+        assert_eq!(gl("glTest", |_| Ok(7)), 7);
+        crate::winsys::set_current(None);
     }
 }

@@ -53,6 +53,7 @@ struct Out<'a> {
     front: &'a mut [[f32; 4]; BLOCK],
 }
 
+#[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
 fn fill_block(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: Out) {
     #[cfg(target_arch = "x86_64")]
     if crate::simd::avx2() {
@@ -74,6 +75,7 @@ fn fill_block_avx2(vs: &[ClipVertex; BLOCK], viewport: &ViewportTransform, out: 
 /// `simd::avx2`.
 #[inline(always)]
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
 fn fill_block_here<const AVX2: bool>(
     vs: &[ClipVertex; BLOCK],
     viewport: &ViewportTransform,

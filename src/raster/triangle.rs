@@ -659,6 +659,7 @@ impl TriangleSetup {
 
     /// The blocks of LANES pixels of one row from `px` up to `hi`; returns where the
     /// pixels left over start. Runs the AVX2 copy when the CPU has it (see `simd`).
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     fn row_blocks(
         &self,
         px: i64,
@@ -737,6 +738,7 @@ impl TriangleSetup {
     /// functions at the block's lanes — the inequalities `spans` solves, without its
     /// search along the row or per-pixel leftovers. Runs the AVX2 copy when the CPU has
     /// it (see `simd`).
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     fn small_blocks(&self, bounds: [i64; 4], ops: &FragmentOps, fb: &mut Target) {
         #[cfg(target_arch = "x86_64")]
         if crate::simd::avx2() {
@@ -802,6 +804,7 @@ impl TriangleSetup {
     /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
     /// closures left uninlined here (a call per lane, 25% of the fill bench).
     #[inline(always)]
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     fn block<const AVX2: bool>(
         &self,
         px: i64,
@@ -867,6 +870,7 @@ impl TriangleSetup {
     /// The colour half of [`Self::block`]: the lanes of `pass` get the interpolated
     /// colour (under the colour mask).
     #[inline(always)]
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     fn shade_block<const AVX2: bool>(
         &self,
         cx: &[f32; LANES],

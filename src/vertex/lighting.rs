@@ -352,6 +352,7 @@ impl LightSetup {
     /// exactly the float operations `shade` runs, in the same order (and [`powf`]
     /// where it calls it), so each result is bit for bit `shade`'s; the operations run
     /// side by side on vector registers (the AVX2 copy when the CPU has it, see `simd`).
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     pub fn shade_lanes(
         &self,
         eye: &[Lanes; 3],
@@ -568,6 +569,7 @@ mod tests {
     /// separate specular, shininess 0 (and its quirk), and odd inputs (zero normals,
     /// the eye at the light).
     #[test]
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     fn lanes_are_bit_identical_to_one_at_a_time() {
         let mut seed = 987654321u64;
         let mut next = move || {

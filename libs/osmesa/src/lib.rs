@@ -9,7 +9,6 @@ use softgl::winsys::osmesa::*;
 use softgl::winsys::{self, own_symbol};
 use std::cell::Cell;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::Mutex;
 
 /// The opaque context type of `<GL/osmesa.h>`.
@@ -32,25 +31,38 @@ fn live() -> std::sync::MutexGuard<'static, Vec<usize>> {
     LIVE.lock().unwrap_or_else(|p| p.into_inner())
 }
 
-/// Runs `f` on the context behind `handle` if it is live; `default` otherwise or on panic.
-fn with_handle<R>(handle: OSMesaContext, default: R, f: impl FnOnce(&osmesa_context) -> R) -> R {
-    let registry = live();
-    if handle.is_null() || !registry.contains(&(handle as usize)) {
-        return default;
-    }
-    // SAFETY: the handle is in LIVE, so it came from Box::into_raw in create() and has
-    // not been freed (destroy removes it under the same lock, which we hold).
-    let context = unsafe { &*handle };
-    catch_unwind(AssertUnwindSafe(|| f(context))).unwrap_or(default)
+/// Runs `f` for OSMesa function `name` on the context behind `handle` if it is live;
+/// `default` otherwise or on panic (see `softgl::abi::guard`).
+fn with_handle<R>(
+    name: &str,
+    handle: OSMesaContext,
+    default: R,
+    f: impl FnOnce(&osmesa_context) -> R,
+) -> R {
+    guard(name, default, || {
+        let registry = live();
+        if handle.is_null() || !registry.contains(&(handle as usize)) {
+            return None;
+        }
+        // SAFETY: the handle is in LIVE, so it came from Box::into_raw in create() and
+        // has not been freed (destroy removes it under the same lock, which we hold).
+        let context = unsafe { &*handle };
+        Some(f(context))
+    })
 }
 
-fn create(attribs: Option<ContextAttribs>) -> OSMesaContext {
-    let Some(inner) = attribs.and_then(|a| a.create()) else {
-        return std::ptr::null_mut();
-    };
-    let handle = Box::into_raw(Box::new(osmesa_context { inner }));
-    live().push(handle as usize);
-    handle
+/// Runs `f` for OSMesa function `name`; `default` when it gives None or panics.
+fn guard<R>(name: &str, default: R, f: impl FnOnce() -> Option<R>) -> R {
+    abi::guard(name, f, || None).unwrap_or(default)
+}
+
+fn create(name: &str, attribs: impl FnOnce() -> Option<ContextAttribs>) -> OSMesaContext {
+    guard(name, std::ptr::null_mut(), || {
+        let inner = attribs()?.create()?;
+        let handle = Box::into_raw(Box::new(osmesa_context { inner }));
+        live().push(handle as usize);
+        Some(handle)
+    })
 }
 
 #[no_mangle]
@@ -66,12 +78,14 @@ pub extern "C" fn OSMesaCreateContextExt(
     accumBits: GLint,
     _sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    create(ContextAttribs::parse([
-        (OSMESA_FORMAT, format as GLint),
-        (OSMESA_DEPTH_BITS, depthBits),
-        (OSMESA_STENCIL_BITS, stencilBits),
-        (OSMESA_ACCUM_BITS, accumBits),
-    ]))
+    create("OSMesaCreateContextExt", || {
+        ContextAttribs::parse([
+            (OSMESA_FORMAT, format as GLint),
+            (OSMESA_DEPTH_BITS, depthBits),
+            (OSMESA_STENCIL_BITS, stencilBits),
+            (OSMESA_ACCUM_BITS, accumBits),
+        ])
+    })
 }
 
 /// # Safety
@@ -81,40 +95,43 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
     attribList: *const c_int,
     _sharelist: OSMesaContext,
 ) -> OSMesaContext {
-    let mut pairs = Vec::new();
-    if !attribList.is_null() {
-        let mut i = 0;
-        // SAFETY: the list is 0-terminated at a name position; each name has a value.
-        // The bound keeps a list missing its terminator from running away.
-        while i < 2 * 1024 {
-            let name = unsafe { *attribList.add(i) };
-            if name == 0 {
-                break;
+    create("OSMesaCreateContextAttribs", || {
+        let mut pairs = Vec::new();
+        if !attribList.is_null() {
+            let mut i = 0;
+            // SAFETY: the list is 0-terminated at a name position; each name has a
+            // value. The bound keeps a list missing its terminator from running away.
+            while i < 2 * 1024 {
+                let name = unsafe { *attribList.add(i) };
+                if name == 0 {
+                    break;
+                }
+                pairs.push((name, unsafe { *attribList.add(i + 1) }));
+                i += 2;
             }
-            pairs.push((name, unsafe { *attribList.add(i + 1) }));
-            i += 2;
         }
-    }
-    create(ContextAttribs::parse(pairs))
+        ContextAttribs::parse(pairs)
+    })
 }
 
 // The handle is only dereferenced after it is found in LIVE, so any pointer is safe here.
 #[allow(clippy::not_unsafe_ptr_arg_deref)]
 #[no_mangle]
 pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
-    let mut registry = live();
-    let Some(slot) = registry.iter().position(|&h| h == ctx as usize && h != 0) else {
-        return;
-    };
-    registry.swap_remove(slot);
-    drop(registry);
-    if CURRENT.with(Cell::get) == ctx as usize {
-        CURRENT.with(|c| c.set(0));
-        winsys::set_current(None);
-    }
-    // SAFETY: the handle was live (from Box::into_raw) and is now out of LIVE, so no
-    // other call can reach it; this is the only free.
-    drop(unsafe { Box::from_raw(ctx) });
+    guard("OSMesaDestroyContext", (), || {
+        let mut registry = live();
+        let slot = registry.iter().position(|&h| h == ctx as usize && h != 0)?;
+        registry.swap_remove(slot);
+        drop(registry);
+        if CURRENT.with(Cell::get) == ctx as usize {
+            CURRENT.with(|c| c.set(0));
+            winsys::set_current(None);
+        }
+        // SAFETY: the handle was live (from Box::into_raw) and is now out of LIVE, so no
+        // other call can reach it; this is the only free.
+        drop(unsafe { Box::from_raw(ctx) });
+        Some(())
+    })
 }
 
 #[no_mangle]
@@ -126,11 +143,13 @@ pub extern "C" fn OSMesaMakeCurrent(
     height: GLsizei,
 ) -> GLboolean {
     if ctx.is_null() && buffer.is_null() {
-        CURRENT.with(|c| c.set(0));
-        winsys::set_current(None);
-        return 1;
+        return guard("OSMesaMakeCurrent", 0, || {
+            CURRENT.with(|c| c.set(0));
+            winsys::set_current(None);
+            Some(1)
+        });
     }
-    with_handle(ctx, 0, |c| {
+    with_handle("OSMesaMakeCurrent", ctx, 0, |c| {
         if !c.inner.bind(buffer as usize, type_, width, height) {
             return 0;
         }
@@ -145,16 +164,21 @@ pub extern "C" fn OSMesaMakeCurrent(
 #[no_mangle]
 pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
     let handle = CURRENT.with(Cell::get) as OSMesaContext;
-    with_handle(handle, std::ptr::null_mut(), |_| handle)
+    with_handle(
+        "OSMesaGetCurrentContext",
+        handle,
+        std::ptr::null_mut(),
+        |_| handle,
+    )
 }
 
-fn with_current<R>(default: R, f: impl FnOnce(&osmesa_context) -> R) -> R {
-    with_handle(OSMesaGetCurrentContext(), default, f)
+fn with_current<R>(name: &str, default: R, f: impl FnOnce(&osmesa_context) -> R) -> R {
+    with_handle(name, OSMesaGetCurrentContext(), default, f)
 }
 
 #[no_mangle]
 pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
-    with_current((), |c| {
+    with_current("OSMesaPixelStore", (), |c| {
         let mut b = c.inner.binding.lock().unwrap_or_else(|p| p.into_inner());
         match pname {
             OSMESA_ROW_LENGTH if value >= 0 => b.row_length = value,
@@ -170,7 +194,7 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
 pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
     let answer = match pname {
         OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => Some(MAX_SIZE),
-        _ => with_current(None, |c| {
+        _ => with_current("OSMesaGetIntegerv", None, |c| {
             let b = *c.inner.binding.lock().unwrap_or_else(|p| p.into_inner());
             match pname {
                 OSMESA_WIDTH => Some(b.width),
@@ -222,7 +246,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     bytesPerValue: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    let depth = with_handle(c, None, |c| c.inner.copy_depth());
+    let depth = with_handle("OSMesaGetDepthBuffer", c, None, |c| c.inner.copy_depth());
     let (w, h, bytes, address) = depth.unwrap_or((0, 0, 0, std::ptr::null_mut()));
     // SAFETY: forwarded caller contract.
     unsafe {
@@ -245,7 +269,7 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
     format: *mut GLint,
     buffer: *mut *mut c_void,
 ) -> GLboolean {
-    let found = with_handle(c, None, |c| {
+    let found = with_handle("OSMesaGetColorBuffer", c, None, |c| {
         // Deliver pending rendering, so the buffer handed out is up to date.
         winsys::with_context(&c.inner.context, |ctx| ctx.present());
         let b = *c.inner.binding.lock().unwrap_or_else(|p| p.into_inner());

@@ -32,7 +32,6 @@ use context::GlxContext;
 use softgl::types::GLubyte;
 use softgl::winsys::own_symbol;
 use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void, CStr};
-use std::panic::{catch_unwind, AssertUnwindSafe};
 use types::*;
 use x11_dl::xlib::Xlib;
 
@@ -48,12 +47,10 @@ const MAX_GL_VERSION: (c_int, c_int) = (1, 5);
 const FALSE: Bool = 0;
 const TRUE: Bool = 1;
 
-/// The boundary guard: runs `f`, returning `default` if it panicked.
+/// The boundary guard (`softgl::abi::guard`): runs `f`, returning `default` if it
+/// panicked.
 fn guard<R>(name: &str, default: R, f: impl FnOnce() -> R) -> R {
-    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| {
-        eprintln!("softgl: {name}: internal error (panic caught at the C boundary)");
-        default
-    })
+    softgl::abi::guard(name, f, || default)
 }
 
 /// Xlib, when `dpy` is not NULL and libX11 is loaded.
