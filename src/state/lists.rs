@@ -263,7 +263,10 @@ pub const MAX_LIST_NESTING: u32 = 64;
 /// The list being compiled.
 struct Compiling {
     name: u32,
-    execute: bool,
+    /// GL_COMPILE or GL_COMPILE_AND_EXECUTE. Kept as the enum, not a bool: reading the
+    /// mode outside glNewList must not branch on the bytes of a `None` (memcheck saw
+    /// a conditional move on a bool `execute` in `compiling_state`).
+    mode: GLenum,
     commands: Vec<Command>,
 }
 
@@ -289,7 +292,7 @@ impl DisplayLists {
         match self.compiling.as_mut() {
             Some(c) => {
                 c.commands.push(command());
-                c.execute
+                c.mode == GL_COMPILE_AND_EXECUTE
             }
             None => true,
         }
@@ -306,14 +309,10 @@ impl DisplayLists {
 
     /// GL_LIST_INDEX and GL_LIST_MODE.
     pub fn compiling_state(&self) -> (u32, GLenum) {
-        self.compiling.as_ref().map_or((0, 0), |c| {
-            let mode = if c.execute {
-                GL_COMPILE_AND_EXECUTE
-            } else {
-                GL_COMPILE
-            };
-            (c.name, mode)
-        })
+        match &self.compiling {
+            Some(c) => (c.name, c.mode),
+            None => (0, 0),
+        }
     }
 }
 
@@ -366,11 +365,9 @@ impl Context {
         if name == 0 {
             return Err(invalid_value("list name 0"));
         }
-        let execute = match mode {
-            GL_COMPILE => false,
-            GL_COMPILE_AND_EXECUTE => true,
-            _ => return bad_enum("list mode", mode),
-        };
+        if !matches!(mode, GL_COMPILE | GL_COMPILE_AND_EXECUTE) {
+            return bad_enum("list mode", mode);
+        }
         if self.lists.compiling.is_some() {
             return Err(invalid_operation(
                 "glNewList while a list is being compiled",
@@ -379,7 +376,7 @@ impl Context {
         self.lists.assumed = self.state.current;
         self.lists.compiling = Some(Compiling {
             name,
-            execute,
+            mode,
             commands: Vec::new(),
         });
         Ok(())
