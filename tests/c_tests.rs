@@ -17,11 +17,11 @@
 //! A pixel is off when any of R, G, B, A differs by more than 1 (of 255). A comparison
 //! passes when at most 0.5% of the pixels are off, both images have the same size and
 //! stdout is identical, and the scene has no more pixels off than the figure recorded
-//! for it in `tests/reference/pixels_off.tsv` (0 when it is not listed). Every scene prints one line
+//! for it in `tests/reference/pixels_off.tsv` (0 when it is not listed). Each scene is
+//! one test, named by its file stem (`cargo test --test c_tests lines` runs the scenes
+//! whose names contain "lines"; `-- --exact lines` that one), and prints one line
 //! (`scene X: N of M pixels off vs Mesa live (P%), K vs reference, D drop-in`, where D
-//! counts the drop-in run's pixels off vs Mesa live; see it
-//! with `cargo test --test c_tests -- --nocapture`). All scenes run; failures are
-//! reported together at the end. A failed comparison writes
+//! counts the drop-in run's pixels off vs Mesa live). A failed comparison writes
 //! `target/c_test_failures/X_{actual,expected,diff}.png` (vs Mesa live; `X_ref_*` vs
 //! the reference, `X_dropin_*` for the drop-in run; the diff shows off pixels red on a
 //! dimmed grey copy of the expected image) and, when stdout differs,
@@ -43,8 +43,6 @@ use std::fmt::Write as _;
 use std::fs::{self, File};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 use std::thread;
 use std::time::{Duration, Instant};
 use support::*;
@@ -127,8 +125,9 @@ struct Report {
     failures: Vec<String>,
 }
 
-#[test]
-fn c_tests() {
+/// One test per scene (`cargo test --test c_tests lines` runs the scenes whose names
+/// contain "lines"; libtest's usual options apply).
+fn main() -> std::process::ExitCode {
     let paths = Paths::new();
     let scenes = select_scenes(&paths);
     fs::create_dir_all(&paths.work).expect("cannot create the scratch folder");
@@ -149,26 +148,26 @@ fn c_tests() {
         }
     }
 
-    let reports = run_parallel(&scenes, |scene| {
-        if bless {
-            bless_scene(&paths, scene)
-        } else {
-            test_scene(&paths, scene, mesa)
-        }
-    });
-
-    let mut failures = Vec::new();
-    for (scene, report) in scenes.iter().zip(&reports) {
-        println!("{}", report.line);
-        failures.extend(report.failures.iter().map(|f| format!("{scene}: {f}")));
-    }
-    assert!(
-        failures.is_empty(),
-        "{} of {} scenes failed:\n{}",
-        reports.iter().filter(|r| !r.failures.is_empty()).count(),
-        scenes.len(),
-        failures.join("\n")
-    );
+    let paths = std::sync::Arc::new(paths);
+    let trials = scenes
+        .into_iter()
+        .map(|scene| {
+            let paths = paths.clone();
+            libtest_mimic::Trial::test(scene.clone(), move || {
+                let report = if bless {
+                    bless_scene(&paths, &scene)
+                } else {
+                    test_scene(&paths, &scene, mesa)
+                };
+                println!("{}", report.line);
+                match report.failures.is_empty() {
+                    true => Ok(()),
+                    false => Err(report.failures.join("\n").into()),
+                }
+            })
+        })
+        .collect();
+    libtest_mimic::run(&libtest_mimic::Arguments::from_args(), trials).exit_code()
 }
 
 fn env_is_one(name: &str) -> bool {
@@ -235,34 +234,6 @@ fn mesa_installed(paths: &Paths) -> bool {
         .stderr(Stdio::null())
         .status()
         .is_ok_and(|s| s.success())
-}
-
-/// Runs `job` for every scene on a few worker threads; results in scene order.
-fn run_parallel<F>(scenes: &[String], job: F) -> Vec<Report>
-where
-    F: Fn(&str) -> Report + Sync,
-{
-    let workers = thread::available_parallelism()
-        .map_or(2, |n| n.get())
-        .clamp(1, 4);
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Report>>> = Mutex::new(scenes.iter().map(|_| None).collect());
-    thread::scope(|s| {
-        for _ in 0..workers {
-            s.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::Relaxed);
-                let Some(scene) = scenes.get(i) else { break };
-                let report = job(scene);
-                results.lock().unwrap()[i] = Some(report);
-            });
-        }
-    });
-    results
-        .into_inner()
-        .unwrap()
-        .into_iter()
-        .map(|r| r.expect("a worker thread panicked"))
-        .collect()
 }
 
 /// Regenerates `tests/reference/scene.{png,txt}` from the Mesa-built binary.
