@@ -17,6 +17,7 @@ pub mod numeric;
 pub mod pixels;
 pub mod primitive;
 pub mod raster;
+pub mod renderer;
 #[allow(unsafe_code)]
 pub mod simd;
 pub mod state;

@@ -51,7 +51,7 @@ fn a_forked_child_draws_without_the_parent_s_workers() {
     let mut buffer = vec![0u8; (W * H * 4) as usize];
     assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H));
     winsys::set_current(Some(context.context.clone()));
-    winsys::with_current(|c| c.threads = 2);
+    winsys::with_current(|c| c.renderer.set_threads(2));
     assert_eq!(draw(1.0), [255, 128, 64, 255], "the parent draws");
     // SAFETY: the child only draws through softgl and leaves with _exit (no test
     // harness code, no destructors, no output).

@@ -24,7 +24,7 @@ fn render(threads: usize) -> Vec<u8> {
     let mut buffer = vec![0u8; (W * H * 4) as usize];
     assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H));
     winsys::set_current(Some(context.context.clone()));
-    winsys::with_current(|c| c.threads = threads);
+    winsys::with_current(|c| c.renderer.set_threads(threads));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_STENCIL_TEST);
@@ -103,7 +103,7 @@ fn render(threads: usize) -> Vec<u8> {
     glEnd();
     // Many short lit strips, one glBegin/glEnd each with the modelview and material
     // changing between them: deferred, queued together and drawn by all threads in
-    // bands (primitive::deferred), over each other with the stencil counting.
+    // bands (renderer::deferred), over each other with the stencil counting.
     for strip in 0..400 {
         glPushMatrix();
         glTranslatef(
@@ -126,7 +126,7 @@ fn render(threads: usize) -> Vec<u8> {
         glEnd();
         glPopMatrix();
     }
-    // Queues drawn ahead (`vertex::flight`): big queues of small triangles, each ended
+    // Queues drawn ahead (`renderer::flight`): big queues of small triangles, each ended
     // by a depth-function change while the next is recorded, over the same pixels with
     // the stencil counting; one still in flight, and the last queued, when a scissored
     // clear must see both drawn first.

@@ -6,7 +6,6 @@
 //! carrying its provoking vertex for flat shading.
 
 pub mod clip;
-pub mod deferred;
 pub mod feedback;
 pub mod stipple;
 mod window_block;
@@ -25,7 +24,6 @@ use crate::raster::{snap, ClipRect, Fragment, RasterVertex};
 use crate::types::GLenum;
 use crate::vertex::lighting::LitColor;
 use clip::{clip_line, clip_polygon, ClipVertex};
-use deferred::QueuedDraw;
 
 /// The ten glBegin modes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -518,6 +516,31 @@ struct Scratch {
 /// Lights one fragment from its interpolated varyings: (face 0 front / 1 back, the
 /// provoking vertex's material index, varyings) → colour. Used for Phong shading.
 pub type FragmentLighting<'a> = &'a (dyn Fn(usize, u32, &[f32; VARYINGS]) -> [f32; 4] + Sync);
+
+/// One glBegin/glEnd to draw: its mode and its vertices' range (in its batch, in the
+/// renderer's deferred queue, or in a segment of it).
+#[derive(Clone, Copy, Debug)]
+pub struct QueuedDraw {
+    pub mode: Mode,
+    pub start: usize,
+    pub len: usize,
+    /// Where its first vertex lies in its run: what Mesa's vbo hands its draw module as
+    /// one draw (GL_QUADS glBegin/glEnd pairs with nothing between them merge into one;
+    /// see [`Decomposition`]). 0 when it starts a run.
+    pub run: usize,
+}
+
+impl QueuedDraw {
+    /// A draw of `len` vertices from `start` that starts its run.
+    pub fn alone(mode: Mode, start: usize, len: usize) -> Self {
+        QueuedDraw {
+            mode,
+            start,
+            len,
+            run: 0,
+        }
+    }
+}
 
 /// The window coordinates [`draw`] needs for a glBegin/glEnd of `mode` (none for
 /// points and lines), or [`OutOfMemory`]. Computed once, before the batch is drawn

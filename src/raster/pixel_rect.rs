@@ -44,7 +44,6 @@ use crate::enums::{
     GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
 };
 use crate::fragment::to_unorm8;
-use crate::framebuffer::Framebuffer;
 use crate::memory::{self, OutOfMemory};
 use crate::pixels::format::{Basic, Format, Packed, Type};
 use crate::pixels::transfer::unorm8_texel;
@@ -118,7 +117,7 @@ enum Coverage {
 
 impl Coverage {
     fn new(
-        fb: &Framebuffer,
+        (width, height): (usize, usize),
         origin: [i32; 2],
         zoom: [f32; 2],
         size: [usize; 2],
@@ -133,7 +132,7 @@ impl Coverage {
             }
         } else {
             let triangles = quad::triangles(
-                (fb.width, fb.height),
+                (width, height),
                 (origin[0], origin[1]),
                 zoom,
                 (size[0], size[1]),
@@ -291,8 +290,7 @@ impl Context {
             let ops = draw.ops;
             let buffers = self.draw_color_buffers();
             if ops.alpha_passes(&color) {
-                self.flush_deferred();
-                self.framebuffer.draw_into(buffers, |fb| {
+                self.renderer.framebuffer().draw_into(buffers, |fb| {
                     let mut target = fb.target();
                     for (y, j) in rows.pixels() {
                         for (x, i) in columns.pixels() {
@@ -327,10 +325,10 @@ impl Context {
         }
         let (kind, _) = unpack::parse(format, ty).map_err(pack_error)?;
         match kind {
-            Kind::Depth if self.framebuffer.depth.is_none() => {
+            Kind::Depth if self.renderer.layout().depth_bits == 0 => {
                 return Err(invalid_operation("there is no depth buffer to draw into"))
             }
-            Kind::Stencil if self.framebuffer.stencil.is_none() => {
+            Kind::Stencil if self.renderer.layout().stencil_bits == 0 => {
                 return Err(invalid_operation("there is no stencil buffer to draw into"))
             }
             _ => {}
@@ -356,7 +354,6 @@ impl Context {
     /// pixel transfer operations (when `options.transfer`) and the fragment operations.
     /// GL_OUT_OF_MEMORY when its working copy does not fit (nothing is drawn then).
     fn draw_image(&mut self, image: &Image, kind: Kind, options: DrawOptions) -> GlResult {
-        self.flush_deferred();
         let (w, h) = (image.width, image.height);
         if kind == Kind::ColorIndex {
             // Mesa stores colour indices as an RGBA8 texture, looked up in the I→R, I→G,
@@ -395,10 +392,11 @@ impl Context {
         let draw = self.draw_state();
         let ops = draw.ops;
         let clip = draw.clip_rect;
-        let height = self.framebuffer.height;
+        let layout = self.renderer.layout();
+        let height = layout.height;
         let size = [w, h];
         let coverage = Coverage::new(
-            &self.framebuffer,
+            (layout.width, layout.height),
             origin,
             r.zoom,
             size,
@@ -417,7 +415,7 @@ impl Context {
             true => memory::filled(w * h, [0.0f32; 4])?,
             false => Vec::new(),
         };
-        self.framebuffer.draw_into(buffers, |fb| {
+        self.renderer.framebuffer().draw_into(buffers, |fb| {
             let mut target = fb.target();
             match kind {
                 Kind::Color(_) | Kind::ColorIndex
@@ -541,7 +539,6 @@ impl Context {
     /// taller than 16384 draw nothing without the blit (Mesa cannot make the texture).
     pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        self.flush_deferred();
         if width < 0 || height < 0 {
             return Err(invalid_value(format!("negative size {width}x{height}")));
         }
@@ -551,12 +548,12 @@ impl Context {
             GL_STENCIL => CopyKind::Stencil,
             _ => return Err(invalid_enum(format!("copy type 0x{ty:04X}"))),
         };
-        let fb = &self.framebuffer;
+        let layout = self.renderer.layout();
         match kind {
-            CopyKind::Depth if fb.depth.is_none() => {
+            CopyKind::Depth if layout.depth_bits == 0 => {
                 return Err(invalid_operation("there is no depth buffer to copy"))
             }
-            CopyKind::Stencil if fb.stencil.is_none() => {
+            CopyKind::Stencil if layout.stencil_bits == 0 => {
                 return Err(invalid_operation("there is no stencil buffer to copy"))
             }
             _ => {}
@@ -568,7 +565,6 @@ impl Context {
         if !self.state.raster.valid || width == 0 || height == 0 {
             return Ok(());
         }
-        let fb = &self.framebuffer;
         let s = &self.state;
         let r = &s.raster;
         let dest = [r.position[0].round() as i32, r.position[1].round() as i32];
@@ -576,8 +572,8 @@ impl Context {
         let fb_rect = ClipRect {
             x0: 0,
             y0: 0,
-            x1: fb.width as i32,
-            y1: fb.height as i32,
+            x1: layout.width as i32,
+            y1: layout.height as i32,
         };
         // A source wholly outside the read buffer copies nothing (`_mesa_clip_readpixels`).
         let Some(src) = clip_rect(x, y, width, height, &fb_rect) else {
@@ -605,7 +601,8 @@ impl Context {
             return Ok(());
         }
         let (w, h) = (width as usize, height as usize);
-        let fb = &self.framebuffer;
+        let read = self.read_color_buffer();
+        let fb = &*self.renderer.framebuffer();
         let pixel = |i: usize, j: usize| -> Option<usize> {
             let (px, py) = (i64::from(x) + i as i64, i64::from(y) + j as i64);
             (px >= 0 && py >= 0 && (px as usize) < fb.width && (py as usize) < fb.height)
@@ -615,7 +612,7 @@ impl Context {
             alignment: 1,
             ..PixelStore::default()
         };
-        let source = fb.color_buffer(self.read_color_buffer());
+        let source = fb.color_buffer(read);
         let (bytes, format, ty, image_kind) = match kind {
             CopyKind::Color => {
                 let mut bytes = memory::with_capacity(w * h * 4)?;
@@ -684,7 +681,7 @@ impl Context {
     fn blit(&mut self, dst: &ClipRect, dx: i64, dy: i64) -> Result<(), OutOfMemory> {
         let read = self.read_color_buffer();
         let buffers = self.draw_color_buffers();
-        let fb = &mut self.framebuffer;
+        let fb = self.renderer.framebuffer();
         let source = match buffers != [read] {
             true => Some(memory::copied(fb.color_buffer(read))?),
             false => None,

@@ -82,11 +82,10 @@ impl Context {
     /// glAccum.
     pub fn accum(&mut self, op: GLenum, value: f32) -> GlResult {
         self.outside_begin_end()?;
-        self.flush_deferred();
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
             return bad_enum("accumulation operation", op);
         }
-        if self.framebuffer.accum.is_none() {
+        if !self.renderer.layout().accum {
             return Err(invalid_operation("there is no accumulation buffer"));
         }
         let rect = self.draw_state().clip_rect;
@@ -103,7 +102,7 @@ impl Context {
         let buffers = self.draw_color_buffers();
         let channels = self.written_channels();
         let s = &self.state;
-        let fb = &mut self.framebuffer;
+        let fb = self.renderer.framebuffer();
         let width = fb.width;
         let Some(mut accum) = fb.accum.take() else {
             return Ok(());
@@ -185,11 +184,11 @@ mod tests {
             ..Visual::default()
         });
         assert!(c.resize(2, 1));
-        c.framebuffer.color = vec![[255, 128, 0, 255], [10, 20, 30, 40]];
+        c.renderer.framebuffer().color = vec![[255, 128, 0, 255], [10, 20, 30, 40]];
         c.accum(GL_LOAD, 0.5).unwrap();
         c.accum(GL_ACCUM, 0.5).unwrap();
         c.accum(GL_RETURN, 1.0).unwrap();
-        assert_eq!(c.framebuffer.color[0], [255, 128, 0, 255]);
+        assert_eq!(c.renderer.framebuffer().color[0], [255, 128, 0, 255]);
         assert_eq!(c.accum(0x1234, 1.0).unwrap_err().code, GL_INVALID_ENUM);
         let mut none = Context::new(Visual::default());
         assert_eq!(

@@ -598,7 +598,6 @@ mod tests {
                 (call.run)(&mut c).unwrap();
             }
         }
-        c.flush_deferred();
         c
     }
 
@@ -606,16 +605,14 @@ mod tests {
     fn prebuilt_batches_draw_what_their_calls_draw() {
         let green = [0.2, 0.9, 0.4, 1.0];
         for (lit, normal_first) in [(true, true), (true, false), (false, true)] {
-            let direct = draw_strip(lit, None, normal_first);
-            assert!(
-                direct.framebuffer.color.iter().any(|p| p[1] > 100),
-                "something drawn"
-            );
+            let mut direct = draw_strip(lit, None, normal_first);
+            let drawn = direct.renderer.framebuffer().color.clone();
+            assert!(drawn.iter().any(|p| p[1] > 100), "something drawn");
             // Compiled with the colour it is called with: the vertices as built. Called
             // with another colour: the calls one by one. Both draw what the calls draw.
             for compiled_with in [green, [1.0; 4]] {
-                let listed = draw_strip(lit, Some((compiled_with, green)), normal_first);
-                assert_eq!(listed.framebuffer.color, direct.framebuffer.color);
+                let mut listed = draw_strip(lit, Some((compiled_with, green)), normal_first);
+                assert_eq!(listed.renderer.framebuffer().color, drawn);
                 assert_eq!(listed.state.current.normal, direct.state.current.normal);
                 assert_eq!(listed.state.current.color, green);
             }

@@ -25,6 +25,7 @@ use crate::pixels::PixelStore;
 use crate::primitive::clip::USER_PLANES;
 use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
 use crate::raster::ClipRect;
+use crate::renderer::Renderer;
 use crate::types::*;
 use crate::vertex::lighting::{Light, LightModel, Material, MAX_LIGHTS};
 use crate::vertex::Immediate;
@@ -271,7 +272,8 @@ pub struct Visual {
 pub struct Context {
     pub state: State,
     pub visual: Visual,
-    pub framebuffer: Framebuffer,
+    /// The framebuffer and the draws queued for it (see [`crate::renderer`]).
+    pub renderer: Renderer,
     /// The open glBegin/glEnd, if any.
     pub immediate: Immediate,
     /// The first error not yet read by glGetError.
@@ -285,8 +287,6 @@ pub struct Context {
     /// Set while glDrawElements / glDrawRangeElements draw: Mesa splits their quads
     /// along the other diagonal (see `primitive::draw`).
     pub indexed_draw: bool,
-    /// Rasterizer threads; starts at [`crate::raster::default_threads`].
-    pub threads: usize,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
     pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
     /// glMap1 / glMap2 evaluator maps.
@@ -295,9 +295,6 @@ pub struct Context {
     pub render: feedback::RenderMode,
     /// Texture objects (shared by the units; not part of glPushAttrib's state).
     pub textures: texture::TextureObjects,
-    /// Triangles waiting to be drawn (see [`crate::primitive::deferred`]): call
-    /// [`Context::flush_deferred`] before any other access to the framebuffer's pixels.
-    pub deferred: crate::primitive::deferred::Deferred,
 }
 
 impl Context {
@@ -305,9 +302,11 @@ impl Context {
         Context {
             state: State::new(0, 0, visual.double_buffered),
             visual,
-            framebuffer: Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
-                .and_then(|fb| fb.with_accum(visual.accum_bits > 0))
-                .expect("an empty framebuffer fits"),
+            renderer: Renderer::new(
+                Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)
+                    .and_then(|fb| fb.with_accum(visual.accum_bits > 0))
+                    .expect("an empty framebuffer fits"),
+            ),
             immediate: Immediate::default(),
             error: None,
             lists: lists::DisplayLists::default(),
@@ -315,12 +314,10 @@ impl Context {
             attrib_stack: Vec::new(),
             sized: false,
             presenter: None,
-            threads: crate::raster::default_threads(),
             indexed_draw: false,
             eval_maps: Default::default(),
             render: Default::default(),
             textures: Default::default(),
-            deferred: Default::default(),
         }
     }
 
@@ -328,8 +325,8 @@ impl Context {
     /// contents when the size is unchanged. The first time, viewport and scissor become
     /// the whole drawable, as the spec says.
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
-        self.flush_deferred();
-        if self.framebuffer.width != width || self.framebuffer.height != height {
+        let layout = self.renderer.layout();
+        if layout.width != width || layout.height != height {
             let visual = &self.visual;
             let made = Framebuffer::new(width, height, visual.depth_bits, visual.stencil_bits)
                 .map(|mut fb| {
@@ -347,7 +344,7 @@ impl Context {
             let Some(fb) = made else {
                 return false;
             };
-            self.framebuffer = fb;
+            self.renderer.replace_framebuffer(fb);
             if self.visual.double_buffered {
                 self.select_draw_buffer();
             }
@@ -371,13 +368,27 @@ impl Context {
 
     /// Records `error` unless an earlier one is still unread.
     pub fn record(&mut self, error: GlError) {
+        self.record_lost_draws();
         if self.error.is_none() {
             self.error = Some(error);
         }
     }
 
+    /// Records GL_OUT_OF_MEMORY when the renderer lost queued draws for want of
+    /// memory: before any error recorded after, so that glGetError sees them in order.
+    fn record_lost_draws(&mut self) {
+        if let Some((name, lost)) = self.renderer.take_lost() {
+            let error = lost.into();
+            error::report(name, &error);
+            if self.error.is_none() {
+                self.error = Some(error);
+            }
+        }
+    }
+
     /// glGetError: the first recorded error, cleared.
     pub fn take_error(&mut self) -> GLenum {
+        self.record_lost_draws();
         self.error.take().map_or(GL_NO_ERROR, |e| e.code)
     }
 
@@ -561,7 +572,7 @@ impl Context {
     }
 
     pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
-        let double = self.framebuffer.double_buffered();
+        let double = self.renderer.layout().double_buffered;
         match self.state.draw_buffer {
             GL_BACK | GL_BACK_LEFT => &[ColorBuffer::Back],
             GL_LEFT | GL_FRONT_AND_BACK if double => &[ColorBuffer::Back, ColorBuffer::Front],
@@ -573,9 +584,8 @@ impl Context {
     /// Keeps the framebuffer's selected colour buffer that of glDrawBuffer (the first
     /// of two), so every drawing path writes the right one.
     pub fn select_draw_buffer(&mut self) {
-        self.flush_deferred();
         if let Some(&first) = self.draw_color_buffers().first() {
-            self.framebuffer.select_color(first);
+            self.renderer.framebuffer().select_color(first);
         }
     }
 
@@ -884,7 +894,7 @@ impl Context {
     /// The state one draw needs, validated once before drawing.
     pub fn draw_state(&self) -> DrawState {
         let s = &self.state;
-        let fb = &self.framebuffer;
+        let fb = self.renderer.layout();
         let fb_rect = ClipRect {
             x0: 0,
             y0: 0,
@@ -912,7 +922,7 @@ impl Context {
             two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
             separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
             phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
-            threads: self.threads,
+            threads: self.renderer.threads(),
             polygon_mode: s.polygon_mode.map(|m| match m {
                 GL_POINT => PolygonMode::Point,
                 GL_LINE => PolygonMode::Line,
@@ -931,14 +941,13 @@ impl Context {
             // Mesa moves the depth by two steps per unit of glPolygonOffset (measured on
             // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).
             depth_resolution: 2.0
-                / crate::framebuffer::max_depth_value(fb.depth_bits().clamp(16, 24)) as f32,
+                / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32,
             point_size: s.point_size,
             line_width: s.line_width,
             line_stipple: s.caps.on(GL_LINE_STIPPLE).then_some(s.line_stipple),
             ops: FragmentOps {
-                stencil: (s.caps.on(GL_STENCIL_TEST) && fb.stencil.is_some()).then_some(s.stencil),
-                depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth.is_some())
-                    .then_some(s.depth_func),
+                stencil: (s.caps.on(GL_STENCIL_TEST) && fb.stencil_bits > 0).then_some(s.stencil),
+                depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth_bits > 0).then_some(s.depth_func),
                 depth_write: s.depth_mask,
                 // GL_NONE draws no colour.
                 color_mask: if s.draw_buffer == GL_NONE {
@@ -979,7 +988,6 @@ pub fn intersect(a: ClipRect, b: ClipRect) -> ClipRect {
 impl Context {
     pub fn clear(&mut self, mask: GLbitfield) -> GlResult {
         self.outside_begin_end()?;
-        self.flush_deferred();
         let known =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
@@ -1009,8 +1017,9 @@ impl Context {
             rect.y1 as usize,
         );
         let buffers = self.draw_color_buffers();
-        let threads = self.threads;
-        self.framebuffer
+        let threads = self.renderer.threads();
+        self.renderer
+            .framebuffer()
             .draw_into(buffers, |fb| fb.clear(r, &values, threads))?;
         Ok(())
     }

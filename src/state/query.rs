@@ -110,7 +110,7 @@ impl Context {
             GL_DEPTH_RANGE => StateValue::new(Normalized, s.depth_range),
             GL_STENCIL_FUNC => int(s.stencil.func.to_gl().into()),
             GL_STENCIL_REF => int(s.stencil_reference.into()),
-            GL_STENCIL_VALUE_MASK => int(if self.framebuffer.stencil.is_some() {
+            GL_STENCIL_VALUE_MASK => int(if self.renderer.layout().stencil_bits > 0 {
                 s.stencil.value_mask.into()
             } else {
                 0xFF
@@ -216,8 +216,8 @@ impl Context {
             GL_ALPHA_BITS if self.visual.no_alpha => int(0),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),
             GL_INDEX_BITS => int(0),
-            GL_DEPTH_BITS => int(self.framebuffer.depth_bits().into()),
-            GL_STENCIL_BITS => int(self.framebuffer.stencil_bits().into()),
+            GL_DEPTH_BITS => int(self.renderer.layout().depth_bits.into()),
+            GL_STENCIL_BITS => int(self.renderer.layout().stencil_bits.into()),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
                 int((self.visual.accum_bits / 4).into())
             }

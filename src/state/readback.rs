@@ -3,6 +3,7 @@
 
 use super::{invalid_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
 use crate::enums::{GL_DEPTH_COMPONENT, GL_STENCIL_INDEX};
+use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::pixels::{self, PackError, ReadSource};
 use crate::types::GLenum;
 
@@ -21,36 +22,30 @@ pub(crate) fn pack_error(e: PackError) -> GlError {
     }
 }
 
-impl Context {
-    fn read_source(&self) -> ReadSource<'_> {
-        let fb = &self.framebuffer;
-        ReadSource {
-            width: fb.width,
-            height: fb.height,
-            color: fb.color_buffer(self.read_color_buffer()),
-            depth: fb.depth.as_ref().map(|d| (&d.values[..], d.bits)),
-            stencil: fb.stencil.as_deref(),
-        }
+/// What glReadPixels reads: `fb` with its colour buffer `read`.
+fn read_source(fb: &Framebuffer, read: ColorBuffer) -> ReadSource<'_> {
+    ReadSource {
+        width: fb.width,
+        height: fb.height,
+        color: fb.color_buffer(read),
+        depth: fb.depth.as_ref().map(|d| (&d.values[..], d.bits)),
+        stencil: fb.stencil.as_deref(),
     }
+}
 
+impl Context {
     /// The bytes glReadPixels will write for these arguments (validating them).
     pub fn read_pixels_size(
-        &self,
+        &mut self,
         width: i32,
         height: i32,
         format: GLenum,
         ty: GLenum,
     ) -> GlResult<usize> {
         self.outside_begin_end()?;
-        pixels::packed_size(
-            width,
-            height,
-            format,
-            ty,
-            &self.state.pack,
-            &self.read_source(),
-        )
-        .map_err(pack_error)
+        let read = self.read_color_buffer();
+        let src = read_source(self.renderer.framebuffer(), read);
+        pixels::packed_size(width, height, format, ty, &self.state.pack, &src).map_err(pack_error)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -65,9 +60,9 @@ impl Context {
         dst: &mut [u8],
     ) -> GlResult {
         self.outside_begin_end()?;
-        self.flush_deferred();
         let transferred = self.transferred(format);
-        let mut src = self.read_source();
+        let read = self.read_color_buffer();
+        let mut src = read_source(self.renderer.framebuffer(), read);
         let store = &self.state.pack;
         match &transferred {
             Some(Transferred::Color(c)) => {
@@ -89,10 +84,11 @@ impl Context {
     /// packed from the floats (`pack_float_color`); depth `z / (2^bits − 1)` scaled, biased and clamped (then
     /// read as 32-bit depth);
     /// stencil shifted, offset and mapped in 8 bits.
-    fn transferred(&self, format: GLenum) -> Option<Transferred> {
+    fn transferred(&mut self, format: GLenum) -> Option<Transferred> {
         use crate::pixels::transfer::{is_color_format, unorm8_texel};
+        let read = self.read_color_buffer();
         let t = &self.state.pixel_transfer;
-        let fb = &self.framebuffer;
+        let fb = self.renderer.framebuffer();
         if format == GL_DEPTH_COMPONENT {
             let depth = fb.depth.as_ref()?;
             if t.depth_is_identity() {
@@ -125,7 +121,7 @@ impl Context {
         if !is_color_format(format) || t.color_is_identity() {
             return None;
         }
-        let color = fb.color_buffer(self.read_color_buffer());
+        let color = fb.color_buffer(read);
         let mut rows: Vec<[f32; 4]> = color.iter().map(|c| c.map(unorm8_texel)).collect();
         t.rgba(&mut rows);
         Some(Transferred::Color(rows))
@@ -142,23 +138,22 @@ impl Context {
     /// counts as presented for SOFTGL_DUMP; double-buffered ones present at swaps.
     pub fn finish(&mut self) -> GlResult {
         self.flush()?;
-        if !self.framebuffer.double_buffered() {
-            crate::framebuffer::dump::dump_frame(&self.framebuffer);
+        if !self.renderer.layout().double_buffered {
+            crate::framebuffer::dump::dump_frame(self.renderer.framebuffer());
         }
         Ok(())
     }
 
     /// glXSwapBuffers: draws what is deferred, then the back buffer becomes the front's.
     pub fn swap_buffers(&mut self) {
-        self.flush_deferred();
-        self.framebuffer.swap_buffers();
+        self.renderer.framebuffer().swap_buffers();
     }
 
     /// Hands the framebuffer to the presenter, if the window system installed one.
     pub fn present(&mut self) {
-        self.flush_deferred();
+        let fb = self.renderer.framebuffer();
         if let Some(presenter) = self.presenter.as_mut() {
-            presenter.present(&self.framebuffer);
+            presenter.present(fb);
         }
     }
 }

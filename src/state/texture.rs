@@ -710,9 +710,10 @@ impl Context {
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
     /// outside the framebuffer read as 0. (glCopyTexImage's colours should go through
     /// pixel transfer too, GL 1.5 §3.8.2; not done yet.)
-    fn read_rect(&self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<[u8; 4]>> {
-        let fb = &self.framebuffer;
-        let source = fb.color_buffer(self.read_color_buffer());
+    fn read_rect(&mut self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<[u8; 4]>> {
+        let read = self.read_color_buffer();
+        let fb = self.renderer.framebuffer();
+        let source = fb.color_buffer(read);
         let mut out = memory::filled(w * h, [0u8; 4])?;
         for j in 0..h {
             for i in 0..w {
@@ -737,7 +738,6 @@ impl Context {
         border: i32,
     ) -> GlResult {
         self.outside_begin_end()?;
-        self.flush_deferred();
         match Dim::from_target(target) {
             Some((d, false)) if d == dims => {}
             _ => return bad_enum("texture target", target),
@@ -790,7 +790,6 @@ impl Context {
         (x, y, width, height): (i32, i32, i32, i32),
     ) -> GlResult {
         self.outside_begin_end()?;
-        self.flush_deferred();
         let level = self.sub_image_target(dims, target, level)?;
         let height = if dims == Dim::One { 1 } else { height };
         let rect = (xoffset, yoffset, width, height);
@@ -1104,7 +1103,7 @@ impl Context {
             levels,
             &object.params,
             env,
-            self.framebuffer.height,
+            self.renderer.layout().height,
         )
     }
 

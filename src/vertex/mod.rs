@@ -1,10 +1,9 @@
 //! Immediate mode: glBegin opens a batch, each glVertex appends the position with the
 //! current attributes, and glEnd hands the batch on: transformed and lit at once
 //! ([`transform`]) and drawn, or, for filled untextured triangles, queued with its
-//! transform and drawn with the queue at the next flush point (`primitive::deferred`).
+//! transform and drawn with the queue at the next flush point (`renderer::deferred`).
 
 pub mod eval;
-pub mod flight;
 pub mod lighting;
 pub mod texgen;
 pub mod transform;
@@ -14,16 +13,13 @@ use crate::memory;
 use crate::primitive::clip::ClipVertex;
 use crate::primitive::{self, FragmentLighting, Mode};
 use crate::raster::triangle::VARYINGS;
+use crate::renderer::Batch;
 use crate::state::{bad_enum, invalid_operation, Context, GlResult};
 use crate::types::GLenum;
 use glam::{Mat3, Vec3};
 use lighting::{LightSetup, Material};
 use std::sync::Arc;
 use transform::Transform;
-
-/// The name errors of the deferred queue are reported under: they are found when the
-/// queue is drawn, after the glEnd that queued its last draw.
-const QUEUED_DRAWS: &str = "drawing queued glBegin/glEnd batches";
 
 /// One vertex as glVertex captured it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,11 +44,7 @@ pub struct Immediate {
     /// Front and back materials in effect, one entry per change inside the batch.
     materials: Vec<[Material; 2]>,
     clip: Vec<ClipVertex>,
-    /// Batches waiting in the deferred queue, before T&L (see `primitive::deferred`).
-    queued: transform::Queued,
     transforms: transform::TransformCache,
-    /// The queue drawn ahead, if any, and buffers for the next.
-    flight: flight::Flight,
 }
 
 impl Immediate {
@@ -184,28 +176,14 @@ impl Context {
         if deferred {
             // Queued untransformed: the queue's batches are transformed and lit
             // together, on all threads, when it is drawn.
-            let n = shared.map_or(self.immediate.vertices.len(), |v| v.len());
-            if !self.deferred.accepts(&draw, buffers) || !self.deferred.has_room(n) {
-                self.draw_deferred_ahead();
-            }
             let transform = self.immediate.transforms.untextured(&self.state);
-            let follows = self.immediate.queued.ends_with(&transform);
             let immediate = &mut self.immediate;
-            match shared {
-                Some(vertices) => {
-                    immediate
-                        .queued
-                        .push_shared(transform, vertices, &immediate.materials)
-                }
-                None => {
-                    immediate
-                        .queued
-                        .push(transform, &mut immediate.vertices, &immediate.materials)
-                }
-            }
-            if self.deferred.queued(mode, n, &draw, buffers, follows) {
-                self.draw_deferred_ahead();
-            }
+            let batch = match shared {
+                Some(vertices) => Batch::Shared(vertices),
+                None => Batch::Own(&mut immediate.vertices),
+            };
+            let materials = &immediate.materials;
+            (self.renderer).queue(mode, &draw, buffers, transform, batch, materials);
             return Ok(());
         }
         if let Some(vertices) = shared {
@@ -223,7 +201,6 @@ impl Context {
             self.immediate.vertices.clear();
             return Ok(());
         }
-        self.flush_deferred();
         let materials = &self.immediate.materials;
         let phong = setup.filter(|_| draw.phong).map(|setup| {
             move |face: usize, material: u32, v: &[f32; VARYINGS]| {
@@ -245,44 +222,11 @@ impl Context {
             }
         };
         let texturing = texturing.as_ref();
-        let drawn = self.framebuffer.draw_into(buffers, |fb| {
+        let drawn = self.renderer.framebuffer().draw_into(buffers, |fb| {
             primitive::draw(mode, clip, &coords, &draw, phong, texturing, fb)
         });
         self.immediate.vertices.clear();
         Ok(drawn?)
-    }
-
-    /// Draws the deferred triangles (see [`primitive::deferred`]): the queue drawn
-    /// ahead, then the queued draws. Everything that reads or writes the framebuffer
-    /// other than queued draws calls this first. Queued draws that cannot be drawn
-    /// for want of memory record GL_OUT_OF_MEMORY (the spec lets a GL record it at
-    /// any command after the one that ran out).
-    pub fn flush_deferred(&mut self) {
-        let immediate = &mut self.immediate;
-        let drawn = immediate.flight.draw_now(
-            &mut self.deferred,
-            &mut immediate.queued,
-            self.threads,
-            &mut self.framebuffer,
-        );
-        if let Err(out_of_memory) = drawn {
-            self.raise(QUEUED_DRAWS, out_of_memory.into());
-        }
-    }
-
-    /// Sends the queued draws on to be drawn (see [`flight`]) when more draws follow:
-    /// their T&L starts on a worker thread while the next queue is recorded.
-    fn draw_deferred_ahead(&mut self) {
-        let immediate = &mut self.immediate;
-        let launched = immediate.flight.launch(
-            &mut self.deferred,
-            &mut immediate.queued,
-            self.threads,
-            &mut self.framebuffer,
-        );
-        if let Err(out_of_memory) = launched {
-            self.raise(QUEUED_DRAWS, out_of_memory.into());
-        }
     }
 
     /// GL_FEEDBACK / GL_SELECT: the batch's primitives go to the render mode's buffers.
@@ -291,7 +235,7 @@ impl Context {
             render: &mut self.render,
             tex_coord: self.state.current.tex_coord,
         };
-        let height = self.framebuffer.height as f32;
+        let height = self.renderer.layout().height as f32;
         primitive::feedback::feedback(mode, &self.immediate.clip, draw, height, &mut recorder);
     }
 
@@ -319,7 +263,7 @@ impl Context {
         let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| transform.apply(materials, vs, outs);
         map_in_parallel(
             &immediate.vertices,
-            self.threads,
+            self.renderer.threads(),
             to_clip,
             &mut immediate.clip,
         );

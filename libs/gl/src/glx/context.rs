@@ -384,7 +384,7 @@ pub fn swap(dpy: *mut Display, draw: c_ulong) -> bool {
         ctx.swap_buffers();
         ctx.present();
         surface.swapping.store(false, Ordering::SeqCst);
-        softgl::framebuffer::dump::dump_frame(&ctx.framebuffer);
+        softgl::framebuffer::dump::dump_frame(ctx.renderer.framebuffer());
         follow_size(ctx, &surface);
     })
     .is_some()
@@ -410,7 +410,8 @@ pub fn wait_gl() {
 fn follow_size(ctx: &mut Context, surface: &Surface) {
     let g = *lock(&surface.geometry);
     let (w, h) = (g.width as usize, g.height as usize);
-    if (w, h) != (ctx.framebuffer.width, ctx.framebuffer.height) {
+    let layout = ctx.renderer.layout();
+    if (w, h) != (layout.width, layout.height) {
         ctx.resize(w, h);
     }
 }

@@ -1,4 +1,4 @@
-//! Drawing the deferred queue (`primitive::deferred`), and drawing it ahead. A queue
+//! Drawing the deferred queue ([`super::deferred`]), and drawing it ahead. A queue
 //! that fills up, or that a draw with other state ends, is not drawn on the recording
 //! thread at once: a worker thread starts its T&L while the program records the next
 //! queue, and the recording thread joins that work at the next flush point, then
@@ -9,15 +9,15 @@
 //! so the recording thread takes what the worker has not begun. The segments are
 //! owned pieces of the queue (each behind its uncontended mutex), shared with the
 //! worker through an `Arc`; nothing of the framebuffer leaves the recording thread,
-//! and a queue is rasterized before anything after it touches the framebuffer (every
-//! such access calls `Context::flush_deferred`, which lands the queue in flight
-//! first), so the image is the one drawing in order gives.
+//! and a queue is rasterized before anything after it touches the framebuffer (the
+//! only way to it, `Renderer::framebuffer`, lands the queue in flight first), so the
+//! image is the one drawing in order gives.
 
-use super::transform::Queued;
+use super::deferred::{draw_segments, Deferred, Segment, Taken};
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::memory::OutOfMemory;
-use crate::primitive::deferred::{draw_segments, Deferred, Segment, Taken};
 use crate::primitive::{counts_rows, DrawState};
+use crate::vertex::transform::Queued;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 

@@ -5,52 +5,27 @@
 //! rectangles, readback, glFlush / glFinish, swaps, resizes), or a full queue. Then the
 //! queue is cut into [`Segment`]s of whole primitives; the threads transform and light
 //! the segments into the clip-space vertices and window coordinates each holds, and
-//! rasterize them together in bands of rows ([`super::draw_prepared`]), so a frame's
+//! rasterize them together in bands of rows ([`primitive::draw_prepared`]), so a frame's
 //! many small batches (the strips of a sphere) use every thread; every pixel still sees
 //! the same triangles in the same order, so the image is the one drawing each batch at
 //! once gives. Segments are owned pieces so that a worker thread can transform a full
-//! queue's while the next queue is recorded (`vertex::flight`).
+//! queue's while the next queue is recorded (`super::flight`).
 
-use super::clip::ClipVertex;
-use super::{DrawState, Mode, Part, WindowCoords};
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::memory::{self, OutOfMemory};
+use crate::primitive::clip::ClipVertex;
+use crate::primitive::{self, DrawState, Mode, Part, QueuedDraw, WindowCoords};
 
 /// The queue holds up to about this many vertices (≈ 8 MB with their clip-space and
 /// window values) before it is drawn: enough to share out between threads and to pay
 /// for starting them, few enough that a frame's queues overlap one another's recording
-/// (`vertex::flight`). Measured against 64K with ABBA pairs: spheres 0.93 (1024×768) and
+/// (`super::flight`). Measured against 64K with ABBA pairs: spheres 0.93 (1024×768) and
 /// 0.87 (1920×1080), flat_colormat 0.96, spheres_list 0.99 / 1.01; 16K no better.
 const DEFERRED_VERTICES: usize = 32 * 1024;
 
 /// A segment closes once it holds this many vertices (a draw that cannot be cut, a
 /// strip or a fan, may make it longer): the unit of T&L work a thread claims.
 const SEGMENT_VERTICES: usize = 4 * 1024;
-
-/// One queued glBegin/glEnd: its mode and its vertices' range (in the queue, or in a
-/// segment).
-#[derive(Clone, Copy, Debug)]
-pub struct QueuedDraw {
-    pub mode: Mode,
-    pub start: usize,
-    pub len: usize,
-    /// Where its first vertex lies in its run: what Mesa's vbo hands its draw module as
-    /// one draw (GL_QUADS glBegin/glEnd pairs with nothing between them merge into one;
-    /// see [`super::Decomposition`]). 0 when it starts a run.
-    pub run: usize,
-}
-
-impl QueuedDraw {
-    /// A draw of `len` vertices from `start` that starts its run.
-    pub fn alone(mode: Mode, start: usize, len: usize) -> Self {
-        QueuedDraw {
-            mode,
-            start,
-            len,
-            run: 0,
-        }
-    }
-}
 
 /// The queued draws and the state and colour buffers they share.
 #[derive(Debug, Default)]
@@ -124,7 +99,7 @@ pub fn draw_segments<'a>(
 ) -> Result<(), OutOfMemory> {
     let parts: Vec<Part> = segments.map(Segment::part).collect();
     framebuffer.draw_into(buffers, |fb| {
-        super::draw_prepared(&parts, state, None, None, fb)
+        primitive::draw_prepared(&parts, state, None, None, fb)
     })
 }
 

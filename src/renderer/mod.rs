@@ -1,0 +1,185 @@
+//! The renderer: what stands between the GL state and the pixels. It owns the draw
+//! target (the window's or the OSMesa buffer's framebuffer), the deferred queue of
+//! untransformed batches ([`deferred`]), the queue in flight on a worker thread
+//! ([`flight`]) and the rasterizer thread count. Its inputs are plain data: a validated
+//! `primitive::DrawState` with a batch of vertices to queue, or a request for the
+//! framebuffer to draw into or read from directly.
+//!
+//! The framebuffer is private: [`Renderer::framebuffer`] is the only way to it, and it
+//! draws everything queued first. So "draw what is queued before touching the pixels"
+//! is not a convention kept by each command but what the type allows. Sizes and bit
+//! depths, which queued draws do not change, are read without drawing through
+//! [`Renderer::layout`].
+
+pub mod deferred;
+pub mod flight;
+
+use crate::framebuffer::{ColorBuffer, Framebuffer};
+use crate::memory::OutOfMemory;
+use crate::primitive::{DrawState, Mode};
+use crate::vertex::lighting::Material;
+use crate::vertex::transform::{Queued, Transform};
+use crate::vertex::Vertex;
+use deferred::Deferred;
+use flight::Flight;
+use std::sync::Arc;
+
+/// The name errors of the deferred queue are reported under: they are found when the
+/// queue is drawn, after the glEnd that queued its last draw.
+const QUEUED_DRAWS: &str = "drawing queued glBegin/glEnd batches";
+
+pub struct Renderer {
+    framebuffer: Framebuffer,
+    deferred: Deferred,
+    /// The queued batches' vertices, before T&L.
+    queued: Queued,
+    /// The queue drawn ahead, if any, and buffers for the next.
+    flight: Flight,
+    /// Rasterizer (and T&L) threads; starts at [`crate::raster::default_threads`].
+    threads: usize,
+    /// Queued draws were lost for want of memory since the GL state last looked.
+    lost: Option<OutOfMemory>,
+}
+
+/// What a framebuffer is, without its pixels: read without drawing what is queued.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Layout {
+    pub width: usize,
+    pub height: usize,
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+    pub accum: bool,
+    pub double_buffered: bool,
+}
+
+/// The vertices of a batch to queue.
+pub enum Batch<'a> {
+    /// glVertex's (taken: the vector is left empty).
+    Own(&'a mut Vec<Vertex>),
+    /// A display list's, which stay where they are.
+    Shared(&'a Arc<[Vertex]>),
+}
+
+impl Batch<'_> {
+    pub fn len(&self) -> usize {
+        match self {
+            Batch::Own(vertices) => vertices.len(),
+            Batch::Shared(vertices) => vertices.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl Renderer {
+    pub fn new(framebuffer: Framebuffer) -> Self {
+        Renderer {
+            framebuffer,
+            deferred: Deferred::default(),
+            queued: Queued::default(),
+            flight: Flight::default(),
+            threads: crate::raster::default_threads(),
+            lost: None,
+        }
+    }
+
+    /// The framebuffer, with everything queued drawn into it first.
+    pub fn framebuffer(&mut self) -> &mut Framebuffer {
+        self.finish();
+        &mut self.framebuffer
+    }
+
+    /// Draws what is queued, then puts `framebuffer` in place of the one drawn into
+    /// (a drawable of another size).
+    pub fn replace_framebuffer(&mut self, framebuffer: Framebuffer) {
+        self.finish();
+        self.framebuffer = framebuffer;
+    }
+
+    pub fn layout(&self) -> Layout {
+        let fb = &self.framebuffer;
+        Layout {
+            width: fb.width,
+            height: fb.height,
+            depth_bits: fb.depth_bits(),
+            stencil_bits: fb.stencil_bits(),
+            accum: fb.accum.is_some(),
+            double_buffered: fb.double_buffered(),
+        }
+    }
+
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+
+    /// Sets the thread count (at least one); images do not depend on it.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.max(1);
+    }
+
+    /// Queues a batch of filled, untextured polygons (see [`deferred`]) drawn with
+    /// `state` into `buffers`, its T&L by `transform` with `materials`. A queue with
+    /// other state, or too full, is sent on to be drawn first.
+    pub fn queue(
+        &mut self,
+        mode: Mode,
+        state: &DrawState,
+        buffers: &'static [ColorBuffer],
+        transform: Arc<Transform>,
+        batch: Batch,
+        materials: &[[Material; 2]],
+    ) {
+        let n = batch.len();
+        if !self.deferred.accepts(state, buffers) || !self.deferred.has_room(n) {
+            self.draw_ahead();
+        }
+        let follows = self.queued.ends_with(&transform);
+        match batch {
+            Batch::Own(vertices) => self.queued.push(transform, vertices, materials),
+            Batch::Shared(vertices) => self.queued.push_shared(transform, vertices, materials),
+        }
+        if self.deferred.queued(mode, n, state, buffers, follows) {
+            self.draw_ahead();
+        }
+    }
+
+    /// Draws the queue in flight, then the queued draws.
+    fn finish(&mut self) {
+        let drawn = self.flight.draw_now(
+            &mut self.deferred,
+            &mut self.queued,
+            self.threads,
+            &mut self.framebuffer,
+        );
+        self.note(drawn);
+    }
+
+    /// Sends the queued draws on to be drawn (see [`flight`]) when more draws follow:
+    /// their T&L starts on a worker thread while the next queue is recorded.
+    fn draw_ahead(&mut self) {
+        let launched = self.flight.launch(
+            &mut self.deferred,
+            &mut self.queued,
+            self.threads,
+            &mut self.framebuffer,
+        );
+        self.note(launched);
+    }
+
+    /// Keeps queued draws that could not be drawn for want of memory for
+    /// [`Self::take_lost`].
+    fn note(&mut self, drawn: Result<(), OutOfMemory>) {
+        if let Err(out_of_memory) = drawn {
+            self.lost.get_or_insert(out_of_memory);
+        }
+    }
+
+    /// Whether queued draws were lost for want of memory since the last call, and the
+    /// name to report it under: the GL state records GL_OUT_OF_MEMORY then (the spec
+    /// lets a GL record it at any command after the one that ran out).
+    pub fn take_lost(&mut self) -> Option<(&'static str, OutOfMemory)> {
+        self.lost.take().map(|lost| (QUEUED_DRAWS, lost))
+    }
+}
