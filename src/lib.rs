@@ -21,6 +21,7 @@ pub mod renderer;
 #[allow(unsafe_code)]
 pub mod simd;
 pub mod state;
+pub mod texture;
 pub mod types;
 pub mod vertex;
 #[allow(unsafe_code)]

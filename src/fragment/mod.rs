@@ -8,8 +8,17 @@ pub mod texture;
 
 use crate::enums::*;
 use crate::framebuffer::{Framebuffer, Target};
-use crate::raster::Fragment;
 use crate::types::GLenum;
+
+/// One fragment produced by rasterization, for the fragment operations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fragment {
+    pub x: i32,
+    pub y: i32,
+    /// Window depth in [0,1].
+    pub z: f32,
+    pub color: [f32; 4],
+}
 
 /// A depth comparison, as glDepthFunc names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

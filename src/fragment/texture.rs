@@ -25,7 +25,7 @@
 //!   `a + t·(b − a)`).
 
 use crate::enums::*;
-use crate::state::texture::{Base, Dim, TexImage, TexParams};
+use crate::texture::{Base, Dim, TexImage, TexParams};
 use crate::types::GLenum;
 use std::sync::Arc;
 
@@ -660,7 +660,7 @@ mod tests {
     }
 
     fn texturing(base_format: GLenum, mode: GLenum) -> Texturing {
-        let format = crate::state::texture::InternalFormat::from_gl(base_format).unwrap();
+        let format = crate::texture::InternalFormat::from_gl(base_format).unwrap();
         let image = TexImage {
             width: 1,
             height: 1,

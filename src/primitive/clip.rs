@@ -6,6 +6,25 @@
 
 use crate::raster::triangle::VARYINGS;
 
+/// A lit colour: primary and (with separate specular) secondary, both clamped.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct LitColor {
+    pub primary: [f32; 4],
+    pub secondary: [f32; 4],
+}
+
+impl LitColor {
+    /// Primary plus secondary colour, clamped: what a fragment shows when the
+    /// secondary colour is added at once.
+    pub fn summed(&self) -> [f32; 4] {
+        let mut color = self.primary;
+        for (c, s) in color.iter_mut().zip(&self.secondary).take(3) {
+            *c = (*c + s).min(1.0);
+        }
+        color
+    }
+}
+
 /// A vertex in clip space with the attributes that are interpolated at new vertices.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClipVertex {

@@ -13,17 +13,16 @@ mod window_block;
 use crate::enums::*;
 use crate::fragment::fog::Fog;
 use crate::fragment::texture::Texturing;
-use crate::fragment::FragmentOps;
+use crate::fragment::{Fragment, FragmentOps};
 use crate::framebuffer::{Framebuffer, Target};
 use crate::memory::{self, OutOfMemory};
 use crate::raster::line::Shading;
 use crate::raster::line::{fused_mul_add, rasterize_line_textured, Textured};
 use crate::raster::point::rasterize_point_textured;
 use crate::raster::triangle::{snapped_area, Extras, Shader, TexInputs, TriangleSetup, VARYINGS};
-use crate::raster::{snap, ClipRect, Fragment, RasterVertex};
+use crate::raster::{snap, ClipRect, RasterVertex};
 use crate::types::GLenum;
-use crate::vertex::lighting::LitColor;
-use clip::{clip_line, clip_polygon, ClipVertex};
+use clip::{clip_line, clip_polygon, ClipVertex, LitColor};
 
 /// The ten glBegin modes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -46,8 +46,9 @@
 //! a GL y-up f32 cannot hold llvmpipe's y-down value exactly. Handing llvmpipe's own y
 //! through instead made 15,000 of 15,000 such lines identical.
 
-use super::{ClipRect, Fragment, RasterVertex};
+use super::{ClipRect, RasterVertex};
 use crate::fragment::texture::Texturing;
+use crate::fragment::Fragment;
 
 /// A textured primitive's texture and its vertices' texture coordinates (s, t, r, q),
 /// with what comes after the texture environment (GL 1.5 §3.9, §3.10): the secondary

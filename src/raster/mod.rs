@@ -19,16 +19,6 @@ pub struct RasterVertex {
     pub color: [f32; 4],
 }
 
-/// One fragment produced by rasterization.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Fragment {
-    pub x: i32,
-    pub y: i32,
-    /// Window depth in [0,1].
-    pub z: f32,
-    pub color: [f32; 4],
-}
-
 /// Half-open pixel rectangle fragments must lie in (framebuffer ∩ scissor);
 /// x0 <= x < x1, y0 <= y < y1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -25,7 +25,8 @@
 //! corners, edges and 1/512 off them, random positions, smooth and flat, perspective 1/w).
 
 use super::line::{clamp_unit, flip_y, iround, Shading, Textured, MAX_COORD, MAX_WIDTH};
-use super::{ClipRect, Fragment, RasterVertex};
+use super::{ClipRect, RasterVertex};
+use crate::fragment::Fragment;
 
 /// Rasterizes a point of size `size` (GL_POINT_SIZE, non-antialiased) as llvmpipe does, with
 /// smooth-shading colour handling. See [`rasterize_point_shaded`].

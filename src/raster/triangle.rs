@@ -2,11 +2,11 @@
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
 use super::line::fused_mul_add;
-#[cfg(test)]
-use super::Fragment;
 use super::{snap, ClipRect, RasterVertex, FIXED_ONE};
 use crate::fragment::fog::Fog;
 use crate::fragment::texture::Texturing;
+#[cfg(test)]
+use crate::fragment::Fragment;
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
 

@@ -143,7 +143,8 @@ impl Context {
         .map(|g| s.caps.on(g));
         let tex_coord = if gens.contains(&true) {
             let unit = &s.texture.units[s.texture.active];
-            let coords = crate::vertex::texgen::TexCoords::new(unit, gens, s.texture_matrix.top());
+            let coords =
+                crate::vertex::texgen::TexCoords::new(&unit.gen, gens, s.texture_matrix.top());
             let mut normal = glam::Mat3::from_mat4(modelview).inverse().transpose()
                 * glam::Vec3::from(s.current.normal);
             if s.caps.on(GL_NORMALIZE) {

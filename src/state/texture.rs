@@ -1,7 +1,8 @@
-//! Texture state (GL 1.1 §3.8): texture objects and their images and parameters, the
-//! texture units' bindings, environment (glTexEnv) and coordinate generation (glTexGen),
-//! and the commands that set and query them. Sampling and the environment's arithmetic
-//! live in `fragment::texture`; this module only keeps what the program set.
+//! Texture state (GL 1.1 §3.8): texture objects (their images and parameters are
+//! `crate::texture`'s types), the texture units' bindings, environment (glTexEnv) and
+//! coordinate generation (glTexGen, `vertex::texgen::TexGen`), and the commands that set
+//! and query them. Sampling and the environment's arithmetic live in
+//! `fragment::texture`; this module only keeps what the program set.
 //!
 //! Choices that follow Mesa 22.3 (llvmpipe), measured with glGetTexLevelParameter:
 //!
@@ -23,9 +24,11 @@ use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::memory;
 use crate::pixels::transfer::PixelTransfer;
-use crate::pixels::unpack::{unorm_to_unorm8, Image};
+use crate::pixels::unpack::Image;
 use crate::pixels::PixelStore;
+pub use crate::texture::{Base, Dim, InternalFormat, TexImage, TexParams};
 use crate::types::GLenum;
+use crate::vertex::texgen::TexGen;
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -35,153 +38,6 @@ pub const MAX_TEXTURE_SIZE: i32 = 16384;
 pub const MAX_LEVELS: usize = 15;
 /// Texture units (GL_MAX_TEXTURE_UNITS would be this; GL 1.1 has one).
 pub const UNITS: usize = 1;
-
-/// The two texture targets of GL 1.1.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Dim {
-    One = 0,
-    Two = 1,
-}
-
-impl Dim {
-    /// The target's dimensionality and whether it is the proxy target.
-    pub fn from_target(target: GLenum) -> Option<(Dim, bool)> {
-        Some(match target {
-            GL_TEXTURE_1D => (Dim::One, false),
-            GL_TEXTURE_2D => (Dim::Two, false),
-            GL_PROXY_TEXTURE_1D => (Dim::One, true),
-            GL_PROXY_TEXTURE_2D => (Dim::Two, true),
-            _ => return None,
-        })
-    }
-}
-
-/// The base internal format: which of R, G, B, A, luminance, intensity a texel has.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Base {
-    Alpha,
-    Luminance,
-    LuminanceAlpha,
-    Intensity,
-    Rgb,
-    Rgba,
-}
-
-/// An internal format: its base format and the bits Mesa's chosen format stores per
-/// component, in the order R, G, B, A, L, I.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct InternalFormat {
-    pub base: Base,
-    pub bits: [u8; 6],
-}
-
-impl InternalFormat {
-    /// The format for glTexImage's `internalformat`, or None when it is not one.
-    pub fn from_gl(format: GLenum) -> Option<Self> {
-        use Base::*;
-        let (base, bits) = match format {
-            GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 => (Alpha, [0, 0, 0, 8, 0, 0]),
-            GL_ALPHA12 | GL_ALPHA16 => (Alpha, [0, 0, 0, 16, 0, 0]),
-            1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 => (Luminance, [0, 0, 0, 0, 8, 0]),
-            GL_LUMINANCE12 | GL_LUMINANCE16 => (Luminance, [0, 0, 0, 0, 16, 0]),
-            2 | GL_LUMINANCE_ALPHA | GL_LUMINANCE6_ALPHA2 | GL_LUMINANCE8_ALPHA8 => {
-                (LuminanceAlpha, [0, 0, 0, 8, 8, 0])
-            }
-            GL_LUMINANCE4_ALPHA4 => (LuminanceAlpha, [0, 0, 0, 4, 4, 0]),
-            GL_LUMINANCE12_ALPHA4 | GL_LUMINANCE12_ALPHA12 | GL_LUMINANCE16_ALPHA16 => {
-                (LuminanceAlpha, [0, 0, 0, 16, 16, 0])
-            }
-            GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 => (Intensity, [0, 0, 0, 0, 0, 8]),
-            GL_INTENSITY12 | GL_INTENSITY16 => (Intensity, [0, 0, 0, 0, 0, 16]),
-            GL_R3_G3_B2 => (Rgb, [3, 3, 2, 0, 0, 0]),
-            GL_RGB4 => (Rgb, [4, 4, 4, 0, 0, 0]),
-            GL_RGB5 => (Rgb, [5, 5, 5, 0, 0, 0]),
-            3 | GL_RGB | GL_RGB8 => (Rgb, [8, 8, 8, 0, 0, 0]),
-            GL_RGB10 => (Rgb, [10, 10, 10, 0, 0, 0]),
-            GL_RGB12 | GL_RGB16 => (Rgb, [16, 16, 16, 0, 0, 0]),
-            GL_RGBA2 | GL_RGBA4 => (Rgba, [4, 4, 4, 4, 0, 0]),
-            GL_RGB5_A1 => (Rgba, [5, 5, 5, 1, 0, 0]),
-            4 | GL_RGBA | GL_RGBA8 => (Rgba, [8, 8, 8, 8, 0, 0]),
-            GL_RGB10_A2 => (Rgba, [10, 10, 10, 2, 0, 0]),
-            GL_RGBA12 | GL_RGBA16 => (Rgba, [16, 16, 16, 16, 0, 0]),
-            _ => return None,
-        };
-        Some(InternalFormat { base, bits })
-    }
-
-    /// An RGBA colour in [0, 1] as the texel the format stores, in the form the sampler
-    /// reads: luminance in R, G and B (alpha 1), intensity in all four, alpha alone with
-    /// black, missing alpha 1. Components of fewer than 8 bits are narrowed.
-    pub fn texel(&self, rgba: [u8; 4]) -> [u8; 4] {
-        let q = |v: u8, bits: u8| -> u8 {
-            if bits == 0 || bits >= 8 {
-                v
-            } else {
-                let max = (1u32 << bits) - 1;
-                // Mesa's _mesa_unorm_to_unorm narrowing: rounded.
-                let n = (u32::from(v) * max + 127) / 255;
-                unorm_to_unorm8(n, bits.into())
-            }
-        };
-        let [r, g, b, a] = rgba;
-        let [br, bg, bb, ba, bl, bi] = self.bits;
-        match self.base {
-            Base::Alpha => [0, 0, 0, q(a, ba)],
-            Base::Luminance => {
-                let l = q(r, bl);
-                [l, l, l, 255]
-            }
-            Base::LuminanceAlpha => {
-                let l = q(r, bl);
-                [l, l, l, q(a, ba)]
-            }
-            Base::Intensity => {
-                let i = q(r, bi);
-                [i, i, i, i]
-            }
-            Base::Rgb => [q(r, br), q(g, bg), q(b, bb), 255],
-            Base::Rgba => [q(r, br), q(g, bg), q(b, bb), q(a, ba)],
-        }
-    }
-}
-
-/// One mipmap level's image (border stripped).
-#[derive(Clone, Debug)]
-pub struct TexImage {
-    pub width: usize,
-    pub height: usize,
-    /// glTexImage's internalformat as given (what GL_TEXTURE_INTERNAL_FORMAT returns).
-    pub internal_format: GLenum,
-    pub format: InternalFormat,
-    /// Texels row by row, bottom row first, in the sampler's RGBA form.
-    pub texels: Arc<Vec<[u8; 4]>>,
-    /// The border a proxy image reports (real images have theirs stripped: 0).
-    pub border: u8,
-}
-
-/// A texture object's parameters (glTexParameter).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TexParams {
-    pub min_filter: GLenum,
-    pub mag_filter: GLenum,
-    pub wrap_s: GLenum,
-    pub wrap_t: GLenum,
-    pub border_color: [f32; 4],
-    pub priority: f32,
-}
-
-impl Default for TexParams {
-    fn default() -> Self {
-        TexParams {
-            min_filter: GL_NEAREST_MIPMAP_LINEAR,
-            mag_filter: GL_LINEAR,
-            wrap_s: GL_REPEAT,
-            wrap_t: GL_REPEAT,
-            border_color: [0.0; 4],
-            priority: 1.0,
-        }
-    }
-}
 
 /// A texture object: its target once bound, its levels and parameters.
 #[derive(Clone, Debug, Default)]
@@ -229,15 +85,6 @@ impl TextureObject {
     }
 }
 
-/// glTexGen state of one coordinate.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TexGen {
-    pub mode: GLenum,
-    pub object_plane: [f64; 4],
-    /// The eye plane as stored: the plane given times the inverse modelview at the call.
-    pub eye_plane: [f64; 4],
-}
-
 /// One texture unit's state (bindings, environment, coordinate generation); the
 /// enables are capabilities and the texture matrix is `State::texture_matrix`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -254,20 +101,11 @@ pub struct TextureUnit {
 
 impl Default for TextureUnit {
     fn default() -> Self {
-        let plane = |i: usize| std::array::from_fn(|k| f64::from(u8::from(k == i)));
         TextureUnit {
             bound: [0, 0],
             env_mode: GL_MODULATE,
             env_color: [0.0; 4],
-            gen: std::array::from_fn(|i| {
-                // S and T planes default to x and y; R and Q to zero.
-                let p = if i < 2 { plane(i) } else { [0.0; 4] };
-                TexGen {
-                    mode: GL_EYE_LINEAR,
-                    object_plane: p,
-                    eye_plane: p,
-                }
-            }),
+            gen: TexGen::initial(),
             saved_params: None,
         }
     }

@@ -5,6 +5,7 @@
 //! attenuation only for positional lights. Colours clamp to [0, 1] after the sum.
 
 use crate::numeric::{powf, powf_lanes};
+use crate::primitive::clip::LitColor;
 use glam::{Vec3, Vec4};
 
 pub const MAX_LIGHTS: usize = 8;
@@ -86,25 +87,6 @@ impl Default for LightModel {
             two_side: false,
             separate_specular: false,
         }
-    }
-}
-
-/// A lit colour: primary and (with separate specular) secondary, both clamped.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct LitColor {
-    pub primary: [f32; 4],
-    pub secondary: [f32; 4],
-}
-
-impl LitColor {
-    /// Primary plus secondary colour, clamped: what a fragment shows when the
-    /// secondary colour is added at once.
-    pub fn summed(&self) -> [f32; 4] {
-        let mut color = self.primary;
-        for (c, s) in color.iter_mut().zip(&self.secondary).take(3) {
-            *c = (*c + s).min(1.0);
-        }
-        color
     }
 }
 

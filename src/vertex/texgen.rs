@@ -7,8 +7,33 @@
 //! (s, t) = r·m⁻¹ + ½, with the eye normal as lighting uses it.
 
 use crate::enums::*;
-use crate::state::texture::TextureUnit;
+use crate::types::GLenum;
 use glam::{Mat4, Vec3, Vec4};
+
+/// glTexGen state of one coordinate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexGen {
+    pub mode: GLenum,
+    pub object_plane: [f64; 4],
+    /// The eye plane as stored: the plane given times the inverse modelview at the call.
+    pub eye_plane: [f64; 4],
+}
+
+impl TexGen {
+    /// The initial state of S, T, R and Q: eye linear, the S and T planes x and y, the
+    /// R and Q planes zero.
+    pub fn initial() -> [TexGen; 4] {
+        let plane = |i: usize| std::array::from_fn(|k| f64::from(u8::from(k == i)));
+        std::array::from_fn(|i| {
+            let p = if i < 2 { plane(i) } else { [0.0; 4] };
+            TexGen {
+                mode: GL_EYE_LINEAR,
+                object_plane: p,
+                eye_plane: p,
+            }
+        })
+    }
+}
 
 /// How one coordinate is generated.
 #[derive(Clone, Copy, Debug)]
@@ -27,12 +52,12 @@ pub struct TexCoords {
 }
 
 impl TexCoords {
-    /// From the unit's texgen state, the enables of S, T, R, Q and the texture matrix.
-    pub fn new(unit: &TextureUnit, enabled: [bool; 4], matrix: &Mat4) -> Self {
+    /// From a unit's texgen state of S, T, R, Q, their enables and the texture matrix.
+    pub fn new(gens: &[TexGen; 4], enabled: [bool; 4], matrix: &Mat4) -> Self {
         let plane = |p: [f64; 4]| Vec4::from_array(p.map(|c| c as f32));
         TexCoords {
             gen: std::array::from_fn(|i| {
-                let g = &unit.gen[i];
+                let g = &gens[i];
                 enabled[i].then(|| match g.mode {
                     GL_OBJECT_LINEAR => Gen::Object(plane(g.object_plane)),
                     GL_EYE_LINEAR => Gen::Eye(plane(g.eye_plane)),
@@ -86,16 +111,15 @@ impl TexCoords {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::state::texture::TextureUnit;
 
     #[test]
     fn generation_then_the_texture_matrix() {
-        let mut unit = TextureUnit::default();
-        unit.gen[0].mode = GL_OBJECT_LINEAR;
-        unit.gen[0].object_plane = [2.0, 0.0, 0.0, 1.0];
-        unit.gen[1].mode = GL_SPHERE_MAP;
+        let mut gens = TexGen::initial();
+        gens[0].mode = GL_OBJECT_LINEAR;
+        gens[0].object_plane = [2.0, 0.0, 0.0, 1.0];
+        gens[1].mode = GL_SPHERE_MAP;
         let matrix = Mat4::from_translation(glam::Vec3::new(0.25, 0.0, 0.0));
-        let coords = TexCoords::new(&unit, [true, true, false, false], &matrix);
+        let coords = TexCoords::new(&gens, [true, true, false, false], &matrix);
         assert!(coords.needs_eye() && coords.needs_normal());
         let object = Vec4::new(1.0, 5.0, 0.0, 1.0);
         // A normal facing the viewer, straight ahead: the sphere map's centre.

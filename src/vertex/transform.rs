@@ -5,10 +5,11 @@
 //! thread: at once for a batch drawn at once, or at the flush of the deferred queue
 //! ([`Queued`]) for the batches waiting there.
 
-use super::lighting::{LightSetup, LitColor, Material, LANES, MAX_LIGHTS};
+use super::lighting::{LightSetup, Material, LANES, MAX_LIGHTS};
 use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Vertex};
 use crate::enums::*;
+use crate::primitive::clip::LitColor;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
 use crate::primitive::{ViewportTransform, WindowPart};
 use crate::state::State;
@@ -52,7 +53,11 @@ impl Transform {
                 GL_TEXTURE_GEN_R,
                 GL_TEXTURE_GEN_Q,
             ];
-            TexCoords::new(unit, gens.map(|g| s.caps.on(g)), s.texture_matrix.top())
+            TexCoords::new(
+                &unit.gen,
+                gens.map(|g| s.caps.on(g)),
+                s.texture_matrix.top(),
+            )
         });
         let lit = s.caps.on(GL_LIGHTING);
         let needs_eye =
