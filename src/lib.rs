@@ -1,6 +1,12 @@
-//! softgl: fixed-function OpenGL 1.x in software. The pipeline stages live one per folder
-//! (see DESIGN.md): `abi` (the C boundary) → `state` → `vertex` → `primitive` → `raster`
-//! → `fragment` → `framebuffer`, with `pixels` for readback and `winsys` for OSMesa.
+//! softgl: fixed-function OpenGL 1.x in software. The modules, in the order the data
+//! flows (each uses only those after it; `cargo xtask imports` checks it):
+//! `abi` (the C entry points) → `winsys` (OSMesa's binding of contexts to buffers) →
+//! `state` (the GL state and the commands that change it) → `renderer` (the draw target,
+//! the queue of batches and its threads) → `vertex` (transform and lighting) →
+//! `primitive` (clipping, assembly, window coordinates) → `raster` (fragments) →
+//! `fragment` (texturing, fog, the per-fragment tests and blending) → `texture` (images
+//! as stored) → `framebuffer` → `pixels` (packing and unpacking), with the leaf helpers
+//! `memory`, `numeric`, `simd`, `workers`, `enums` and `types` below.
 #![deny(unsafe_code)]
 // `unsafe` is allowed where it is meant to be: the C boundary (`abi`), the window-system
 // glue (`winsys`), the SIMD copies (`simd`), and the calls into AVX2 code after its
@@ -26,3 +32,4 @@ pub mod types;
 pub mod vertex;
 #[allow(unsafe_code)]
 pub mod winsys;
+pub mod workers;

@@ -420,7 +420,7 @@ fn fill_on_threads(
             (c, d)
         })
         .collect();
-    crate::raster::run_parts(parts, |(c, d)| {
+    crate::workers::run_parts(parts, |(c, d)| {
         if let Some((slice, value)) = c {
             slice.fill(value);
         }

@@ -324,7 +324,7 @@ impl WindowCoords {
         }
         let chunk = n.div_ceil(threads);
         let parts = vertices.chunks(chunk).zip(self.parts(chunk)).collect();
-        crate::raster::run_parts(parts, |(vertices, mut part)| {
+        crate::workers::run_parts(parts, |(vertices, mut part)| {
             part.fill(vertices, viewport, true)
         });
         Ok(())
@@ -1012,7 +1012,7 @@ fn on_each_thread<'b>(
     for (i, band) in bands.into_iter().enumerate() {
         per_thread[i % count].push(band);
     }
-    crate::raster::run_parts(per_thread, |mut bands| work(&mut bands));
+    crate::workers::run_parts(per_thread, |mut bands| work(&mut bands));
 }
 
 /// The segments of `n` vertices in a line mode: (start, end, provoking vertex, whether

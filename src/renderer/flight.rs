@@ -100,7 +100,7 @@ impl Job {
     /// T&L on up to `threads` threads (this one among them).
     fn transform_on(&self, threads: usize) {
         let helpers = threads.min(self.segments.len()).saturating_sub(1);
-        crate::raster::on_threads(helpers, || self.transform());
+        crate::workers::on_threads(helpers, || self.transform());
     }
 
     /// Rasterizes the segments, first transforming any not done yet (claimed by a
@@ -176,7 +176,7 @@ impl Flight {
         let job = Arc::new(job);
         let worker_job = job.clone();
         // Without a worker the queue is still drawn, by the recording thread at `land`.
-        crate::raster::in_background(move || worker_job.transform());
+        crate::workers::in_background(move || worker_job.transform());
         self.in_flight = Some(job);
         landed
     }

@@ -35,7 +35,7 @@ pub struct Renderer {
     queued: Queued,
     /// The queue drawn ahead, if any, and buffers for the next.
     flight: Flight,
-    /// Rasterizer (and T&L) threads; starts at [`crate::raster::default_threads`].
+    /// Rasterizer (and T&L) threads; starts at [`crate::workers::default_threads`].
     threads: usize,
     /// Queued draws were lost for want of memory since the GL state last looked.
     lost: Option<OutOfMemory>,
@@ -80,7 +80,7 @@ impl Renderer {
             deferred: Deferred::default(),
             queued: Queued::default(),
             flight: Flight::default(),
-            threads: crate::raster::default_threads(),
+            threads: crate::workers::default_threads(),
             lost: None,
         }
     }

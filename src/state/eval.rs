@@ -1,5 +1,11 @@
 //! Evaluator state (GL 1.5 §5.1): the one- and two-dimensional maps of glMap1 / glMap2
-//! and the grids of glMapGrid, with their errors and glGetMap queries.
+//! and the grids of glMapGrid, with their errors and glGetMap queries; and glEvalCoord,
+//! glEvalPoint and glEvalMesh, which evaluate the enabled maps (`vertex::eval`'s
+//! arithmetic) into vertices through the immediate-mode path. As in Mesa, an evaluated
+//! colour, normal or texture coordinate belongs to that vertex only: the current values
+//! are restored afterwards. Index maps are ignored (an RGBA context has no use for
+//! them; Mesa's vbo ignores them too). glEvalMesh steps its parameter by repeated
+//! addition of the grid step, as Mesa's `vbo_exec_EvalMesh*`.
 //!
 //! The control points are stored as Mesa's `_mesa_copy_map_points1f/2f` store them: f32
 //! (glMap*d converts), packed `[u][v][component]`, with the domain's `1 / (u2 − u1)`
@@ -10,9 +16,8 @@
 use super::{bad_enum, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::types::GLenum;
-
-/// GL_MAX_EVAL_ORDER, as in Mesa.
-pub const MAX_EVAL_ORDER: i32 = 30;
+pub use crate::vertex::eval::MAX_EVAL_ORDER;
+use crate::vertex::eval::{de_casteljau_surf, horner_curve, horner_surf, normal_of};
 
 /// The nine map targets of each dimension, in enum order from GL_MAP1_COLOR_4 /
 /// GL_MAP2_COLOR_4: colour, index, normal, texture 1–4, vertex 3, vertex 4.
@@ -272,6 +277,235 @@ impl Context {
             (GL_DOMAIN, true) => vec![map.u[0], map.u[1], map.v[0], map.v[1]],
             _ => return bad_enum("map query", query),
         })
+    }
+}
+
+/// The enabled map of the first enabled target in `targets` (most preferred first).
+fn enabled<'a>(c: &'a Context, targets: &[GLenum]) -> Option<&'a Map> {
+    targets
+        .iter()
+        .find(|&&t| c.state.caps.on(t))
+        .and_then(|&t| c.eval_maps.get(t))
+}
+
+/// The maps Mesa evaluates, per attribute: (colour, texture, normal, vertex).
+fn active(c: &Context, two: bool) -> [Option<Map>; 4] {
+    let t = |one: GLenum, two_d: GLenum| if two { two_d } else { one };
+    [
+        enabled(c, &[t(GL_MAP1_COLOR_4, GL_MAP2_COLOR_4)]),
+        enabled(
+            c,
+            &[
+                t(GL_MAP1_TEXTURE_COORD_4, GL_MAP2_TEXTURE_COORD_4),
+                t(GL_MAP1_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_3),
+                t(GL_MAP1_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_2),
+                t(GL_MAP1_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_1),
+            ],
+        ),
+        enabled(c, &[t(GL_MAP1_NORMAL, GL_MAP2_NORMAL)]),
+        enabled(
+            c,
+            &[
+                t(GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_4),
+                t(GL_MAP1_VERTEX_3, GL_MAP2_VERTEX_3),
+            ],
+        ),
+    ]
+    .map(|m| m.cloned())
+}
+
+impl Context {
+    /// Sets the evaluated attributes of one vertex, emits it, and restores the current
+    /// attributes. `eval(map, out)` evaluates a map at the parameters.
+    fn emit_evaluated(
+        &mut self,
+        maps: [Option<Map>; 4],
+        auto_normal: Option<[f32; 3]>,
+        position: Option<[f32; 4]>,
+        eval: impl Fn(&Map, &mut [f32; 4]),
+    ) {
+        let saved = self.state.current;
+        let [color, tex, normal, _] = &maps;
+        let value = |m: &Map| {
+            let mut out = [0.0, 0.0, 0.0, 1.0];
+            eval(m, &mut out);
+            out
+        };
+        if let Some(m) = color {
+            self.color(value(m));
+        }
+        if let Some(m) = tex {
+            self.tex_coord(value(m));
+        }
+        if let Some(m) = normal {
+            let n = value(m);
+            self.normal([n[0], n[1], n[2]]);
+        }
+        if let Some(n) = auto_normal {
+            self.normal(n);
+        }
+        if let Some(p) = position {
+            self.vertex(p);
+        }
+        let color_changed = color.is_some();
+        self.state.current = saved;
+        if color_changed {
+            self.color(saved.color);
+        }
+    }
+
+    /// glEvalCoord1.
+    pub fn eval_coord1(&mut self, u: f32) -> GlResult {
+        let maps = active(self, false);
+        let position = maps[3].as_ref().map(|m| {
+            let mut p = [0.0, 0.0, 0.0, 1.0];
+            horner_curve(&m.points, &mut p, (u - m.u[0]) * m.du, m.size, m.uorder);
+            p
+        });
+        self.emit_evaluated(maps, None, position, |m, out| {
+            horner_curve(&m.points, out, (u - m.u[0]) * m.du, m.size, m.uorder)
+        });
+        Ok(())
+    }
+
+    /// glEvalCoord2.
+    pub fn eval_coord2(&mut self, u: f32, v: f32) -> GlResult {
+        let maps = active(self, true);
+        let params = |m: &Map| ((u - m.u[0]) * m.du, (v - m.v[0]) * m.dv);
+        let mut auto_normal = None;
+        let position = maps[3].as_ref().map(|m| {
+            let (uu, vv) = params(m);
+            let mut p = [0.0, 0.0, 0.0, 1.0];
+            if self.state.caps.on(GL_AUTO_NORMAL) {
+                let (mut du, mut dv) = ([0.0; 4], [0.0; 4]);
+                de_casteljau_surf(
+                    &m.points, &mut p, &mut du, &mut dv, uu, vv, m.size, m.uorder, m.vorder,
+                );
+                if m.size == 4 {
+                    for k in 0..3 {
+                        du[k] = du[k] * p[3] - du[3] * p[k];
+                        dv[k] = dv[k] * p[3] - dv[3] * p[k];
+                    }
+                }
+                auto_normal = Some(normal_of(&du, &dv));
+            } else {
+                horner_surf(&m.points, &mut p, uu, vv, m.size, m.uorder, m.vorder);
+            }
+            p
+        });
+        self.emit_evaluated(maps, auto_normal, position, |m, out| {
+            let (uu, vv) = params(m);
+            horner_surf(&m.points, out, uu, vv, m.size, m.uorder, m.vorder)
+        });
+        Ok(())
+    }
+
+    /// glEvalPoint1: the grid's i-th parameter, `i · du + u1`.
+    pub fn eval_point1(&mut self, i: i32) -> GlResult {
+        let g = self.state.grids;
+        let du = Grids::step(g.un1, g.u1);
+        self.eval_coord1(i as f32 * du + g.u1[0])
+    }
+
+    /// glEvalPoint2.
+    pub fn eval_point2(&mut self, i: i32, j: i32) -> GlResult {
+        let g = self.state.grids;
+        let du = Grids::step(g.un2, g.u2);
+        let dv = Grids::step(g.vn2, g.v2);
+        self.eval_coord2(i as f32 * du + g.u2[0], j as f32 * dv + g.v2[0])
+    }
+
+    /// glEvalMesh1: GL_POINTS or one GL_LINE_STRIP over grid points i1..=i2.
+    pub fn eval_mesh1(&mut self, mode: GLenum, i1: i32, i2: i32) -> GlResult {
+        self.outside_begin_end()?;
+        let prim = match mode {
+            GL_POINT => GL_POINTS,
+            GL_LINE => GL_LINE_STRIP,
+            _ => return bad_enum("mesh mode", mode),
+        };
+        if !self.state.caps.on(GL_MAP1_VERTEX_4) && !self.state.caps.on(GL_MAP1_VERTEX_3) {
+            return Ok(());
+        }
+        let g = self.state.grids;
+        let du = Grids::step(g.un1, g.u1);
+        let mut u = g.u1[0] + i1 as f32 * du;
+        self.begin(prim)?;
+        for _ in i1..=i2 {
+            self.eval_coord1(u)?;
+            u += du;
+        }
+        self.end()
+    }
+
+    /// glEvalMesh2: points, the grid's lines (rows of constant v, then columns), or one
+    /// triangle strip per row, in Mesa's order.
+    pub fn eval_mesh2(&mut self, mode: GLenum, i1: i32, i2: i32, j1: i32, j2: i32) -> GlResult {
+        self.outside_begin_end()?;
+        if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
+            return bad_enum("mesh mode", mode);
+        }
+        if !self.state.caps.on(GL_MAP2_VERTEX_4) && !self.state.caps.on(GL_MAP2_VERTEX_3) {
+            return Ok(());
+        }
+        let g = self.state.grids;
+        let du = Grids::step(g.un2, g.u2);
+        let dv = Grids::step(g.vn2, g.v2);
+        let v1 = g.v2[0] + j1 as f32 * dv;
+        let u1 = g.u2[0] + i1 as f32 * du;
+        match mode {
+            GL_POINT => {
+                self.begin(GL_POINTS)?;
+                let mut v = v1;
+                for _ in j1..=j2 {
+                    let mut u = u1;
+                    for _ in i1..=i2 {
+                        self.eval_coord2(u, v)?;
+                        u += du;
+                    }
+                    v += dv;
+                }
+                self.end()?;
+            }
+            GL_LINE => {
+                let mut v = v1;
+                for _ in j1..=j2 {
+                    self.begin(GL_LINE_STRIP)?;
+                    let mut u = u1;
+                    for _ in i1..=i2 {
+                        self.eval_coord2(u, v)?;
+                        u += du;
+                    }
+                    self.end()?;
+                    v += dv;
+                }
+                let mut u = u1;
+                for _ in i1..=i2 {
+                    self.begin(GL_LINE_STRIP)?;
+                    let mut v = v1;
+                    for _ in j1..=j2 {
+                        self.eval_coord2(u, v)?;
+                        v += dv;
+                    }
+                    self.end()?;
+                    u += du;
+                }
+            }
+            _ => {
+                let mut v = v1;
+                for _ in j1..j2 {
+                    self.begin(GL_TRIANGLE_STRIP)?;
+                    let mut u = u1;
+                    for _ in i1..=i2 {
+                        self.eval_coord2(u, v)?;
+                        self.eval_coord2(u, v + dv)?;
+                        u += du;
+                    }
+                    self.end()?;
+                    v += dv;
+                }
+            }
+        }
+        Ok(())
     }
 }
 

@@ -183,8 +183,8 @@ impl Prebuilt {
             match command.call {
                 Call::End => {
                     // Batches of independent primitives that long are drawn in chunks
-                    // as they are recorded (see `vertex::BATCH_CHUNK`): not built.
-                    if vertices.is_empty() || vertices.len() >= crate::vertex::BATCH_CHUNK {
+                    // as they are recorded (see `state::immediate::BATCH_CHUNK`): not built.
+                    if vertices.is_empty() || vertices.len() >= super::immediate::BATCH_CHUNK {
                         return None;
                     }
                     prebuilt.vertices = vertices.into();

@@ -9,14 +9,17 @@ pub mod client;
 pub mod error;
 pub mod eval;
 pub mod feedback;
+pub mod immediate;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod pixel_rect;
 pub mod query;
 pub mod raster_pos;
 mod readback;
 pub mod texture;
 pub mod transfer;
+pub mod transform;
 
 use crate::enums::*;
 use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
@@ -28,10 +31,10 @@ use crate::raster::ClipRect;
 use crate::renderer::Renderer;
 use crate::types::*;
 use crate::vertex::lighting::{Light, LightModel, Material, MAX_LIGHTS};
-use crate::vertex::Immediate;
 use caps::Capabilities;
 pub use error::{bad_enum, invalid_enum, invalid_operation, invalid_value, GlError, GlResult};
 use glam::Mat4;
+use immediate::Immediate;
 use matrix::MatrixStack;
 
 /// GL_MAX_VIEWPORT_DIMS, as in Mesa.
@@ -902,7 +905,7 @@ impl Context {
             y1: fb.height as i32,
         };
         let clip_rect = if s.caps.on(GL_SCISSOR_TEST) {
-            intersect(fb_rect, rect_of(s.scissor))
+            fb_rect.intersect(rect_of(s.scissor))
         } else {
             fb_rect
         };
@@ -915,7 +918,7 @@ impl Context {
         DrawState {
             viewport: ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1]),
             clip_rect,
-            triangle_rect: intersect(clip_rect, rect_of(s.viewport)),
+            triangle_rect: clip_rect.intersect(rect_of(s.viewport)),
             cull,
             front_face_ccw: s.front_face == GL_CCW,
             flat: s.shade_model == GL_FLAT,
@@ -973,15 +976,6 @@ fn rect_of([x, y, w, h]: [i32; 4]) -> ClipRect {
         y0: y,
         x1: x.saturating_add(w),
         y1: y.saturating_add(h),
-    }
-}
-
-pub fn intersect(a: ClipRect, b: ClipRect) -> ClipRect {
-    ClipRect {
-        x0: a.x0.max(b.x0),
-        y0: a.y0.max(b.y0),
-        x1: a.x1.min(b.x1),
-        y1: a.y1.min(b.y1),
     }
 }
 

@@ -20,6 +20,7 @@
 //!
 //! The state is an array of units (one now) so GL 1.3 multitexture can extend it.
 
+use super::readback::pack_error;
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::memory;
@@ -173,15 +174,6 @@ fn check_level(level: i32) -> GlResult<usize> {
         return Err(invalid_value(format!("level {level} is outside 0..15")));
     }
     Ok(level as usize)
-}
-
-fn pack_error(e: crate::pixels::PackError) -> super::GlError {
-    use crate::pixels::PackError::*;
-    match e {
-        InvalidEnum(why) => super::invalid_enum(why),
-        InvalidValue(why) => invalid_value(why),
-        InvalidOperation(why) => invalid_operation(why),
-    }
 }
 
 /// An image read back: width, height and RGBA texels, bottom row first.

@@ -5,17 +5,31 @@
 //! thread: at once for a batch drawn at once, or at the flush of the deferred queue
 //! ([`Queued`]) for the batches waiting there.
 
-use super::lighting::{LightSetup, Material, LANES, MAX_LIGHTS};
+use super::lighting::{LightSetup, Material, LANES};
 use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Vertex};
-use crate::enums::*;
 use crate::primitive::clip::LitColor;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
 use crate::primitive::{ViewportTransform, WindowPart};
-use crate::state::State;
-use crate::types::GLenum;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use std::sync::Arc;
+
+/// What the GL state says of a batch's T&L.
+#[derive(Clone, Debug)]
+pub struct TransformInputs {
+    pub modelview: Mat4,
+    pub projection: Mat4,
+    /// Enabled user clip planes (eye space).
+    pub planes: Vec<(usize, Vec4)>,
+    /// Texture coordinates generated and transformed; None: left at (0, 0, 0, 1).
+    pub tex: Option<TexCoords>,
+    /// GL_FOG is on (the fog coordinate is the eye distance).
+    pub fog: bool,
+    pub normalize: bool,
+    pub rescaling: bool,
+    /// The lighting setup and two-sidedness, when GL_LIGHTING is on.
+    pub lighting: Option<(LightSetup, bool)>,
+}
 
 /// What T&L of one batch needs besides its vertices and materials.
 #[derive(Clone, Debug)]
@@ -37,50 +51,30 @@ pub struct Transform {
 }
 
 impl Transform {
-    /// From the current state; `textured`: texture coordinates are generated and
-    /// transformed (else they are left at (0, 0, 0, 1)).
-    pub fn new(s: &State, textured: bool) -> Self {
-        let modelview = *s.modelview.top();
-        let planes = (0..USER_PLANES)
-            .filter(|&i| s.caps.on(GL_CLIP_PLANE0 + i as GLenum))
-            .map(|i| (i, Vec4::from_array(s.clip_planes[i].map(|c| c as f32))))
-            .collect::<Vec<_>>();
-        let tex = textured.then(|| {
-            let unit = &s.texture.units[s.texture.active];
-            let gens = [
-                GL_TEXTURE_GEN_S,
-                GL_TEXTURE_GEN_T,
-                GL_TEXTURE_GEN_R,
-                GL_TEXTURE_GEN_Q,
-            ];
-            TexCoords::new(
-                &unit.gen,
-                gens.map(|g| s.caps.on(g)),
-                s.texture_matrix.top(),
-            )
-        });
-        let lit = s.caps.on(GL_LIGHTING);
-        let needs_eye =
-            !planes.is_empty() || s.caps.on(GL_FOG) || tex.is_some_and(|t| t.needs_eye());
-        let normals =
-            (lit || tex.is_some_and(|t| t.needs_normal())).then(|| normal_transform(&modelview));
-        let lighting = lit.then(|| {
-            let setup = LightSetup::new(
-                &s.lights,
-                |i| s.caps.on(GL_LIGHT0 + i as GLenum),
-                s.light_model,
-            );
-            (setup, s.light_model.two_side)
-        });
+    /// From what the GL state says of the batch (see `state::transform`).
+    pub fn new(inputs: TransformInputs) -> Self {
+        let TransformInputs {
+            modelview,
+            projection,
+            planes,
+            tex,
+            fog,
+            normalize,
+            rescaling,
+            lighting,
+        } = inputs;
+        let needs_eye = !planes.is_empty() || fog || tex.is_some_and(|t| t.needs_eye());
+        let normals = (lighting.is_some() || tex.is_some_and(|t| t.needs_normal()))
+            .then(|| normal_transform(&modelview));
         Transform {
             modelview,
-            mvp: *s.projection.top() * modelview,
+            mvp: projection * modelview,
             planes,
             tex,
             needs_eye,
             normals,
-            normalize: s.caps.on(GL_NORMALIZE),
-            rescaling: s.caps.on(GL_RESCALE_NORMAL),
+            normalize,
+            rescaling,
             lighting,
         }
     }
@@ -213,101 +207,6 @@ impl Transform {
                 ..ClipVertex::unlit((mvp * object).to_array(), color)
             };
         }
-    }
-}
-
-/// What [`Transform::new`] reads of the state for an untextured batch, bit for bit:
-/// equal keys give equal transforms.
-#[derive(Clone, Debug, PartialEq, Eq)]
-struct TransformKey([u32; KEY_WORDS]);
-
-/// The matrices (32 floats), the capabilities (128 bits), the user clip planes (6 × 4
-/// doubles), the lights (8 × 24 floats) and the light model (5).
-const KEY_WORDS: usize = 32 + 4 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5;
-
-impl TransformKey {
-    fn of(s: &State) -> Self {
-        let mut key = KeyWriter {
-            words: [0; KEY_WORDS],
-            at: 0,
-        };
-        key.floats(&s.modelview.top().to_cols_array());
-        key.floats(&s.projection.top().to_cols_array());
-        // Every capability: a superset of those read (clip planes, lights, lighting,
-        // fog, normalizing), and cheaper to take whole than one by one.
-        let caps = s.caps.bits();
-        for word in 0..4 {
-            key.push((caps >> (32 * word)) as u32);
-        }
-        for plane in &s.clip_planes {
-            for c in plane {
-                let bits = c.to_bits();
-                key.push(bits as u32);
-                key.push((bits >> 32) as u32);
-            }
-        }
-        for light in &s.lights {
-            key.floats(&light.ambient);
-            key.floats(&light.diffuse);
-            key.floats(&light.specular);
-            key.floats(&light.position);
-            key.floats(&light.spot_direction);
-            key.floats(&[light.spot_exponent, light.spot_cutoff]);
-            key.floats(&light.attenuation);
-        }
-        let model = &s.light_model;
-        key.floats(&model.ambient);
-        let flags = [model.local_viewer, model.two_side, model.separate_specular];
-        key.push(
-            flags
-                .iter()
-                .rev()
-                .fold(0, |bits, &f| bits << 1 | u32::from(f)),
-        );
-        debug_assert_eq!(key.at, KEY_WORDS);
-        TransformKey(key.words)
-    }
-}
-
-/// Fills a [`TransformKey`].
-struct KeyWriter {
-    words: [u32; KEY_WORDS],
-    at: usize,
-}
-
-impl KeyWriter {
-    #[inline(always)]
-    fn push(&mut self, bits: u32) {
-        self.words[self.at] = bits;
-        self.at += 1;
-    }
-
-    #[inline(always)]
-    fn floats(&mut self, values: &[f32]) {
-        for v in values {
-            self.push(v.to_bits());
-        }
-    }
-}
-
-/// The last untextured transform built, used again while the state it was built from
-/// is unchanged: the strips of one mesh share it (spheres_list bench: building one was
-/// about 2000 instructions a strip, on the recording thread).
-#[derive(Clone, Debug, Default)]
-pub struct TransformCache(Option<(Box<TransformKey>, Arc<Transform>)>);
-
-impl TransformCache {
-    /// `Transform::new(s, false)`, built again only when `s` changed what it reads.
-    pub fn untextured(&mut self, s: &State) -> Arc<Transform> {
-        let key = TransformKey::of(s);
-        if let Some((cached, transform)) = &self.0 {
-            if **cached == key {
-                return transform.clone();
-            }
-        }
-        let transform = Arc::new(Transform::new(s, false));
-        self.0 = Some((Box::new(key), transform.clone()));
-        transform
     }
 }
 
@@ -467,99 +366,6 @@ impl Queued {
                     &mut out[lo - start..hi - start],
                 );
             }
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::state::{Context, Visual};
-
-    #[test]
-    fn repeated_normals_light_as_each_vertex_alone() {
-        let mut s = Context::new(Visual::default()).state;
-        s.caps.set(GL_LIGHTING, true);
-        s.caps.set(GL_LIGHT0, true);
-        s.modelview.top_mut().x_axis.y = 0.3;
-        let transform = Transform::new(&s, false);
-        let materials = [s.materials];
-        // Runs of one normal, changes in one component, and -0.0 against 0.0 (without
-        // GL_NORMALIZE, as the bits go on into lighting), across the 8-vertex lanes.
-        let normals = [
-            [0.0, 0.6, 0.8],
-            [0.0, 0.6, 0.8],
-            [0.0, 0.6, 0.8],
-            [-0.0, 0.6, 0.8],
-            [-0.0, 0.6, 0.8],
-            [0.0, 0.6, 0.8],
-            [0.5, -0.2, 0.9],
-            [0.5, -0.2, 0.9],
-            [0.5, -0.2, 0.91],
-            [0.5, -0.2, 0.91],
-            [0.0, 0.6, 0.8],
-        ];
-        let vertices: Vec<Vertex> = normals
-            .iter()
-            .enumerate()
-            .map(|(i, &normal)| Vertex {
-                position: [i as f32 * 0.1, 0.2, -1.0, 1.0],
-                color: [1.0; 4],
-                normal,
-                tex_coord: [0.0, 0.0, 0.0, 1.0],
-                edge_flag: true,
-                material: 0,
-            })
-            .collect();
-        let blank = ClipVertex::unlit([0.0; 4], [0.0; 4]);
-        let mut together = vec![blank; vertices.len()];
-        transform.apply(&materials, &vertices, &mut together);
-        for (i, v) in vertices.iter().enumerate() {
-            let mut alone = [blank];
-            transform.apply(&materials, std::slice::from_ref(v), &mut alone);
-            let bits = |c: &ClipVertex| c.varyings.map(f32::to_bits);
-            assert_eq!(
-                bits(&together[i]),
-                bits(&alone[0]),
-                "vertex {i}: eye normal"
-            );
-            assert_eq!(together[i], alone[0], "vertex {i}");
-        }
-    }
-
-    #[test]
-    fn the_cached_transform_is_built_again_when_what_it_reads_changes() {
-        let mut s = Context::new(Visual::default()).state;
-        let mut cache = TransformCache::default();
-        let first = cache.untextured(&s);
-        assert!(
-            Arc::ptr_eq(&first, &cache.untextured(&s)),
-            "unchanged: the same"
-        );
-        type Change = (&'static str, fn(&mut State));
-        let changes: [Change; 8] = [
-            ("modelview", |s| s.modelview.top_mut().w_axis.x = 2.0),
-            ("negative zero", |s| s.modelview.top_mut().x_axis.y = -0.0),
-            ("projection", |s| s.projection.top_mut().x_axis.x = 0.5),
-            ("lighting", |s| {
-                s.caps.set(GL_LIGHTING, true);
-            }),
-            ("a light's place", |s| s.lights[3].position[1] = 7.0),
-            ("a clip plane", |s| s.clip_planes[5][3] = 1e-300),
-            ("two-sided lighting", |s| s.light_model.two_side = true),
-            ("normalizing", |s| {
-                s.caps.set(GL_NORMALIZE, true);
-            }),
-        ];
-        for (what, change) in changes {
-            let before = cache.untextured(&s);
-            change(&mut s);
-            let after = cache.untextured(&s);
-            assert!(!Arc::ptr_eq(&before, &after), "{what} changed: built again");
-            assert!(
-                Arc::ptr_eq(&after, &cache.untextured(&s)),
-                "{what}: then kept"
-            );
         }
     }
 }

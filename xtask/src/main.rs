@@ -7,6 +7,8 @@
 //!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
 //! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
+//! - `imports`: checks that the core's modules import one another along the data flow
+//!   (`imports::FLOW`; also a test, so `test` checks it).
 //! - `bench [--quick] [scene...]`: `build`, then times `bench/*.c` on softgl, Mesa llvmpipe
 //!   and softpipe side by side (ms/frame, peak RSS, image check) and prints one table.
 //! - `piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]`: `build`, then runs
@@ -19,6 +21,7 @@ mod demo;
 mod enums;
 mod headers;
 mod immediate;
+mod imports;
 mod piglit;
 mod version;
 
@@ -35,10 +38,11 @@ fn main() {
             .and_then(|lib| demo::run(&root, &lib, args.get(1).map(String::as_str)))
             .map(|_| ()),
         Some("test") => build(&root).and_then(|lib| test(&root, &lib, &args[1..])),
+        Some("imports") => check_imports(&root),
         Some("bench") => bench::run(&root, &args[1..], build),
         Some("piglit") => piglit::run(&root, &args[1..], build),
         _ => Err(
-            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] \
+            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports \
              | bench [--quick] [scene...] \
              | piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]"
                 .to_string(),
@@ -134,6 +138,19 @@ fn test(root: &Path, lib: &Path, extra: &[String]) -> Result<(), String> {
         .env("SOFTGL_LIB_DIR", lib)
         .args(["test", "--workspace", "--release"])
         .args(extra))
+}
+
+/// `imports`: prints every import against the data flow; fails when there is one.
+fn check_imports(root: &Path) -> Result<(), String> {
+    let found = imports::violations(root)?;
+    for line in &found {
+        println!("{line}");
+    }
+    if !found.is_empty() {
+        return Err(format!("{} imports against the data flow", found.len()));
+    }
+    println!("xtask: imports follow the data flow");
+    Ok(())
 }
 
 #[cfg(test)]

@@ -1,0 +1,567 @@
+//! Pixel rectangles: the fragments of glBitmap and glDrawPixels (GL 1.5 §3.6.5, §3.7),
+//! placed at the current raster position and sent through the per-fragment operations
+//! (scissor, alpha, stencil, depth, blending, masks) like any primitive's. The viewport
+//! does not clip them; nothing is drawn while the raster position is invalid.
+//!
+//! Placement is Mesa 22.3's (`_mesa_Bitmap`, `_mesa_DrawPixels`, `st_cb_drawpixels.c`):
+//!
+//! - glBitmap draws bit (i, j) at (⌊x_r + 10⁻⁴ − x_orig⌋ + i, ⌊y_r + 10⁻⁴ − y_orig⌋ + j)
+//!   with the raster colour and z, then moves the raster position by (x_move, y_move),
+//!   also for an empty or NULL bitmap;
+//! - glDrawPixels starts at the raster position rounded half away from zero (`lroundf`);
+//!   with glPixelZoom, image pixel (i, j) covers the window pixels whose centres lie in
+//!   the rectangle from (x + i·zx, y + j·zy) to (x + (i+1)·zx, y + (j+1)·zy), its left and
+//!   bottom edges included (negative factors mirror the image) — for factors ±1 exactly
+//!   so; for others, centres on a boundary go where llvmpipe's arithmetic sends them,
+//!   which the `quad` submodule reproduces;
+//! - colour images carry the raster z, depth images the raster colour; stencil images
+//!   bypass the fragment tests (Mesa draws them with stencil test ALWAYS / REPLACE under
+//!   the stencil write mask, scissored, no colour or depth);
+//! - the z of a bitmap or colour image went through Mesa's quad, `(2z − 1)·½ + ½` in f32.
+//!
+//! Not reproduced, both Mesa caches with visible side effects:
+//!
+//! - the bitmap cache (`st_cb_bitmap.c`): Mesa gathers consecutive glBitmap calls of one
+//!   raster colour and z inside a 512x32 area and draws their union later (at the next
+//!   glBitmap that does not fit, or a draw, clear, read or flush) with the state of that
+//!   moment: overlapping bits of one batch count once (visible under blending or
+//!   stencil counting), and a state change between a glBitmap and that moment changes
+//!   how the bitmap is drawn. softgl draws each bitmap at once, with its call's state;
+//! - the glDrawPixels cache: Mesa reuses its texture of an earlier call with the same
+//!   pointer, size, format and type whose first `w·h·bpp` bytes still match, whatever
+//!   the unpack alignment meanwhile. softgl unpacks every call.
+//!
+//! Texturing applies (Mesa draws these fragments with the current fragment program):
+//! the raster position's texture coordinates give one texel for the whole rectangle,
+//! combined by the texture environment with each fragment's colour. Fog does not apply
+//! (yet).
+
+use super::readback::pack_error;
+use super::{invalid_enum, invalid_operation, invalid_value, Context, GlResult};
+use crate::enums::{
+    GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COPY, GL_DEPTH, GL_DEPTH_COMPONENT,
+    GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_NONE, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX,
+    GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
+};
+use crate::fragment::to_unorm8;
+use crate::memory::{self, OutOfMemory};
+use crate::pixels::format::{Basic, Format, Packed, Type};
+use crate::pixels::transfer::unorm8_texel;
+use crate::pixels::unpack::{self, Image, Kind};
+use crate::pixels::PixelStore;
+use crate::raster::pixel_rect::{
+    clip_rect, depth_value, overlap, quad_depth, shift, Coverage, Run,
+};
+use crate::raster::ClipRect;
+use crate::types::GLenum;
+
+impl Context {
+    /// The texturing of a pixel rectangle: the environment applied to a fragment colour
+    /// with the texel at the raster texture coordinates (None when not texturing).
+    fn raster_texturing(&self) -> Option<impl Fn([f32; 4]) -> [f32; 4]> {
+        let texturing = self.texturing()?;
+        let tc = self.state.raster.tex_coord;
+        let rq = 1.0 / tc[3];
+        let st = [tc[0] * rq, tc[1] * rq];
+        let texel = texturing.sample(st, Some(&[st; 3]));
+        Some(move |c: [f32; 4]| texturing.apply_env(c, texel))
+    }
+
+    /// The pixel-store state and byte count glDrawPixels reads for these arguments
+    /// (0 when they are invalid: the error is raised when the command executes).
+    pub fn draw_pixels_source(
+        &self,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+    ) -> (PixelStore, usize) {
+        let store = self.state.unpack;
+        let size = match (usize::try_from(width), usize::try_from(height)) {
+            (Ok(w), Ok(h)) => unpack::image_size(w, h, format, ty, &store).unwrap_or(0),
+            _ => 0,
+        };
+        (store, size)
+    }
+
+    /// [`Context::draw_pixels_source`] for glBitmap.
+    pub fn bitmap_source(&self, width: i32, height: i32) -> (PixelStore, usize) {
+        let store = self.state.unpack;
+        let size = match (usize::try_from(width), usize::try_from(height)) {
+            (Ok(w), Ok(h)) => unpack::bitmap_size(w, h, &store).unwrap_or(0),
+            _ => 0,
+        };
+        (store, size)
+    }
+
+    /// glBitmap with the image `data` (None: a NULL pointer) laid out by `store`.
+    pub fn bitmap(
+        &mut self,
+        width: i32,
+        height: i32,
+        origin: [f32; 2],
+        step: [f32; 2],
+        data: Option<&[u8]>,
+        store: &PixelStore,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        if width < 0 || height < 0 {
+            return Err(invalid_value(format!("negative size {width}x{height}")));
+        }
+        if !self.state.raster.valid {
+            return Ok(());
+        }
+        if let (Some(data), true) = (data, width > 0 && height > 0) {
+            let image =
+                Image::bitmap(width as usize, height as usize, store, data).map_err(pack_error)?;
+            let r = &self.state.raster;
+            // Mesa's epsilon, "to satisfy conformance tests (matches SGI's OpenGL)".
+            let corner = |axis: usize| (r.position[axis] + 1.0e-4 - origin[axis]).floor() as i64;
+            let z = quad_depth(r.position[2]);
+            let mut color = r.fragment_color();
+            if let Some(texture) = self.raster_texturing() {
+                color = texture(color);
+            }
+            let draw = self.draw_state();
+            let clip = draw.clip_rect;
+            let columns = Run::new(corner(0), false, image.width, clip.x0, clip.x1);
+            let rows = Run::new(corner(1), false, image.height, clip.y0, clip.y1);
+            let ops = draw.ops;
+            let buffers = self.draw_color_buffers();
+            if ops.alpha_passes(&color) {
+                self.renderer.framebuffer().draw_into(buffers, |fb| {
+                    let mut target = fb.target();
+                    for (y, j) in rows.pixels() {
+                        for (x, i) in columns.pixels() {
+                            if image.bit(i, j) {
+                                let index = target.index(x as usize, y as usize);
+                                if ops.depth_stencil(&mut target, index, z) {
+                                    ops.write_color(&mut target, index, &color);
+                                }
+                            }
+                        }
+                    }
+                })?;
+            }
+        }
+        self.advance_raster(step[0], step[1]);
+        Ok(())
+    }
+
+    /// glDrawPixels with the image `data` (None: a NULL pointer) laid out by `store`.
+    pub fn draw_pixels(
+        &mut self,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        store: &PixelStore,
+        data: Option<&[u8]>,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        if width < 0 || height < 0 {
+            return Err(invalid_value(format!("negative size {width}x{height}")));
+        }
+        let (kind, _) = unpack::parse(format, ty).map_err(pack_error)?;
+        match kind {
+            Kind::Depth if self.renderer.layout().depth_bits == 0 => {
+                return Err(invalid_operation("there is no depth buffer to draw into"))
+            }
+            Kind::Stencil if self.renderer.layout().stencil_bits == 0 => {
+                return Err(invalid_operation("there is no stencil buffer to draw into"))
+            }
+            _ => {}
+        }
+        // Mesa records GL_OUT_OF_MEMORY for a NULL image; softgl draws nothing.
+        let Some(data) = data else {
+            return Ok(());
+        };
+        if !self.state.raster.valid || width == 0 || height == 0 {
+            return Ok(());
+        }
+        let (w, h) = (width as usize, height as usize);
+        let image = Image::new(w, h, format, ty, store, data).map_err(pack_error)?;
+        let options = DrawOptions {
+            transfer: true,
+            depth_color: self.state.raster.fragment_color(),
+            top_down: false,
+        };
+        self.draw_image(&image, kind, options)
+    }
+
+    /// Draws an unpacked image at the raster position (valid), through pixel zoom, the
+    /// pixel transfer operations (when `options.transfer`) and the fragment operations.
+    /// GL_OUT_OF_MEMORY when its working copy does not fit (nothing is drawn then).
+    fn draw_image(&mut self, image: &Image, kind: Kind, options: DrawOptions) -> GlResult {
+        let (w, h) = (image.width, image.height);
+        if kind == Kind::ColorIndex {
+            // Mesa stores colour indices as an RGBA8 texture, looked up in the I→R, I→G,
+            // I→B, I→A maps on the way, and draws it with no other transfer: no index
+            // shift or offset, scale, bias or colour maps (measured).
+            let transfer = &self.state.pixel_transfer;
+            let mut indices = vec![0u8; w];
+            let mut index32 = vec![0u32; w];
+            let mut rgba = vec![[0.0; 4]; w];
+            let mut bytes = memory::with_capacity(w * h * 4)?;
+            for j in 0..h {
+                image.index_row(j, &mut indices);
+                for (wide, &i) in index32.iter_mut().zip(&indices) {
+                    *wide = u32::from(i);
+                }
+                transfer.index_to_rgba(&index32, &mut rgba, false);
+                bytes.extend(rgba.iter().flat_map(|c| c.map(to_unorm8)));
+            }
+            let store = PixelStore {
+                alignment: 1,
+                ..PixelStore::default()
+            };
+            if let Ok(rgba) = Image::new(w, h, GL_RGBA, GL_UNSIGNED_BYTE, &store, &bytes) {
+                let options = DrawOptions {
+                    transfer: false,
+                    ..options
+                };
+                self.draw_image(&rgba, Kind::Color(Format::Rgba), options)?;
+            }
+            return Ok(());
+        }
+        let texture = self.raster_texturing();
+        let r = &self.state.raster;
+        // lroundf into a GLint.
+        let origin = [r.position[0].round() as i32, r.position[1].round() as i32];
+        let draw = self.draw_state();
+        let ops = draw.ops;
+        let clip = draw.clip_rect;
+        let layout = self.renderer.layout();
+        let height = layout.height;
+        let size = [w, h];
+        let coverage = Coverage::new(
+            (layout.width, layout.height),
+            origin,
+            r.zoom,
+            size,
+            r.position[2],
+            &clip,
+            options.top_down,
+        );
+        let transfer = &self.state.pixel_transfer;
+        let color_transfer = options.transfer && !transfer.color_is_identity();
+        let write_mask = self.state.stencil.write_mask;
+        let buffers = self.draw_color_buffers();
+        // The colour maps look into the image itself (see `pixels::transfer`): a copy of
+        // the whole image, made before anything is drawn.
+        let colors = matches!(kind, Kind::Color(_) | Kind::ColorIndex);
+        let mut whole = match colors && color_transfer && transfer.map_color {
+            true => memory::filled(w * h, [0.0f32; 4])?,
+            false => Vec::new(),
+        };
+        self.renderer.framebuffer().draw_into(buffers, |fb| {
+            let mut target = fb.target();
+            match kind {
+                Kind::Color(_) | Kind::ColorIndex
+                    if ops.plain_color() && !color_transfer && texture.is_none() =>
+                {
+                    // No alpha test, blending or logic op: the colour lands as the fragment
+                    // rounding gives it, so rows are converted to bytes once.
+                    let z = quad_depth(r.position[2]);
+                    let masked = ops.color_mask != [true; 4];
+                    let mut floats = vec![[0.0f32; 4]; w];
+                    let fill = |j, out: &mut [[u8; 4]]| {
+                        if !image.color_row_unorm8(j, out) {
+                            image.color_row(j, &mut floats);
+                            for (o, c) in out.iter_mut().zip(&floats) {
+                                *o = c.map(to_unorm8);
+                            }
+                        }
+                    };
+                    coverage.draw(&clip, height, size, fill, |x, y, c| {
+                        let index = target.index(x as usize, y as usize);
+                        if ops.depth_test_fast(&mut target, index, z) {
+                            if masked {
+                                let pixel = &mut target.color[index];
+                                for k in 0..4 {
+                                    if ops.color_mask[k] {
+                                        pixel[k] = c[k];
+                                    }
+                                }
+                            } else {
+                                target.color[index] = *c;
+                            }
+                        }
+                    });
+                }
+                Kind::Color(_) | Kind::ColorIndex => {
+                    let z = quad_depth(r.position[2]);
+                    // Transferred colour starts from the texel Mesa's shader samples: 8-bit
+                    // images as `unorm8_texel`, others as unpacked.
+                    let unorm8 = matches!(
+                        image.ty,
+                        Type::Basic(Basic::UnsignedByte) | Type::Packed(Packed { bytes: 1, .. })
+                    );
+                    let mut bytes = vec![[0u8; 4]; w];
+                    let mut texels = |j: usize, out: &mut [[f32; 4]]| {
+                        if color_transfer && unorm8 && image.color_row_unorm8(j, &mut bytes) {
+                            for (o, b) in out.iter_mut().zip(&bytes) {
+                                *o = b.map(unorm8_texel);
+                            }
+                        } else {
+                            image.color_row(j, out);
+                        }
+                    };
+                    for (j, row) in whole.chunks_exact_mut(w.max(1)).enumerate() {
+                        texels(j, row);
+                    }
+                    let whole = &whole;
+                    let fill = |j, out: &mut [[f32; 4]]| {
+                        texels(j, out);
+                        if color_transfer {
+                            transfer.draw_rgba(out, whole, w, options.top_down);
+                        }
+                    };
+                    coverage.draw(&clip, height, size, fill, |x, y, c| {
+                        let c = texture.as_ref().map_or(*c, |t| t(*c));
+                        let index = target.index(x as usize, y as usize);
+                        if ops.alpha_passes(&c) && ops.depth_stencil(&mut target, index, z) {
+                            ops.write_color(&mut target, index, &c);
+                        }
+                    });
+                }
+                Kind::Depth => {
+                    let color = options.depth_color;
+                    let color = texture.as_ref().map_or(color, |t| t(color));
+                    let depth_transfer = options.transfer && !transfer.depth_is_identity();
+                    let fill = |j, out: &mut [f32]| {
+                        image.depth_row(j, out);
+                        if depth_transfer {
+                            transfer.depth(out);
+                        }
+                    };
+                    coverage.draw(&clip, height, size, fill, |x, y, &z| {
+                        let index = target.index(x as usize, y as usize);
+                        if ops.alpha_passes(&color) && ops.depth_stencil(&mut target, index, z) {
+                            ops.write_color(&mut target, index, &color);
+                        }
+                    });
+                }
+                Kind::Stencil => {
+                    let mask = write_mask;
+                    let width = target.width;
+                    // Mesa 22.3 applies no index shift, offset or S→S map to stencil images
+                    // (measured; its texture upload turns them off).
+                    if let Some(stencil) = target.stencil.as_deref_mut() {
+                        let fill = |j, out: &mut [u8]| image.index_row(j, out);
+                        coverage.draw(&clip, height, size, fill, |x, y, &s| {
+                            let stored = &mut stencil[y as usize * width + x as usize];
+                            *stored = (*stored & !mask) | (s & mask);
+                        });
+                    }
+                }
+            }
+        })?;
+        Ok(())
+    }
+
+    /// glCopyPixels: the `width`×`height` rectangle at (x, y) of the read buffer, copied
+    /// first (so overlapping regions work), then drawn at the raster position like
+    /// glDrawPixels. What Mesa 22.3 (`st_CopyPixels`) does, reproduced:
+    ///
+    /// - for GL_COLOR with pixel zoom exactly 1, source and destination (each clipped,
+    ///   the destination also by the scissor box) not overlapping, and no pixel
+    ///   transfer, blending, alpha test, logic op other than GL_COPY, depth test (other
+    ///   than GL_ALWAYS without depth writes), fog or stencil operation other than
+    ///   GL_KEEP on, Mesa blits: colours are copied as they are, past the colour mask;
+    /// - otherwise it draws the copy as a glDrawPixels image: colour with the colour
+    ///   transfer of glDrawPixels; depth without depth scale and bias, coloured with the
+    ///   current colour; stencil without any transfer, under the stencil write mask.
+    ///
+    /// Pixels of the source outside the read buffer are not copied by the blit and read
+    /// as 0 otherwise (Mesa draws what its fresh texture holds there). Copies wider or
+    /// taller than 16384 draw nothing without the blit (Mesa cannot make the texture).
+    pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        if width < 0 || height < 0 {
+            return Err(invalid_value(format!("negative size {width}x{height}")));
+        }
+        let kind = match ty {
+            GL_COLOR => CopyKind::Color,
+            GL_DEPTH => CopyKind::Depth,
+            GL_STENCIL => CopyKind::Stencil,
+            _ => return Err(invalid_enum(format!("copy type 0x{ty:04X}"))),
+        };
+        let layout = self.renderer.layout();
+        match kind {
+            CopyKind::Depth if layout.depth_bits == 0 => {
+                return Err(invalid_operation("there is no depth buffer to copy"))
+            }
+            CopyKind::Stencil if layout.stencil_bits == 0 => {
+                return Err(invalid_operation("there is no stencil buffer to copy"))
+            }
+            _ => {}
+        }
+        // GL_FEEDBACK writes a GL_COPY_PIXEL_TOKEN; neither it nor GL_SELECT draws.
+        if self.copy_pixel_token() {
+            return Ok(());
+        }
+        if !self.state.raster.valid || width == 0 || height == 0 {
+            return Ok(());
+        }
+        let s = &self.state;
+        let r = &s.raster;
+        let dest = [r.position[0].round() as i32, r.position[1].round() as i32];
+        let draw = self.draw_state();
+        let fb_rect = ClipRect {
+            x0: 0,
+            y0: 0,
+            x1: layout.width as i32,
+            y1: layout.height as i32,
+        };
+        // A source wholly outside the read buffer copies nothing (`_mesa_clip_readpixels`).
+        let Some(src) = clip_rect(x, y, width, height, &fb_rect) else {
+            return Ok(());
+        };
+        // Depth and stencil never blit: llvmpipe cannot render to their formats, which
+        // `blit_copy_pixels` asks for (measured: a GL_NEVER depth test stops the copy).
+        if r.zoom == [1.0, 1.0] && kind == CopyKind::Color && self.color_copy_may_blit() {
+            // Source pixel (x + i, y + j) lands on (dest + i, dest + j).
+            let (dx, dy) = (
+                i64::from(dest[0]) - i64::from(x),
+                i64::from(dest[1]) - i64::from(y),
+            );
+            let dst = shift(&src, dx, dy).intersect(draw.clip_rect);
+            if dst.is_empty() {
+                return Ok(());
+            }
+            if !overlap(&shift(&dst, -dx, -dy), &dst) {
+                return Ok(self.blit(&dst, dx, dy)?);
+            }
+        }
+        // Mesa copies through a texture, which cannot be larger than llvmpipe's limit:
+        // larger copies draw nothing.
+        if width > MAX_COPY_SIZE || height > MAX_COPY_SIZE {
+            return Ok(());
+        }
+        let (w, h) = (width as usize, height as usize);
+        let read = self.read_color_buffer();
+        let fb = &*self.renderer.framebuffer();
+        let pixel = |i: usize, j: usize| -> Option<usize> {
+            let (px, py) = (i64::from(x) + i as i64, i64::from(y) + j as i64);
+            (px >= 0 && py >= 0 && (px as usize) < fb.width && (py as usize) < fb.height)
+                .then(|| py as usize * fb.width + px as usize)
+        };
+        let store = PixelStore {
+            alignment: 1,
+            ..PixelStore::default()
+        };
+        let source = fb.color_buffer(read);
+        let (bytes, format, ty, image_kind) = match kind {
+            CopyKind::Color => {
+                let mut bytes = memory::with_capacity(w * h * 4)?;
+                for j in 0..h {
+                    for i in 0..w {
+                        bytes.extend(pixel(i, j).map_or([0; 4], |p| source[p]));
+                    }
+                }
+                (bytes, GL_RGBA, GL_UNSIGNED_BYTE, Kind::Color(Format::Rgba))
+            }
+            CopyKind::Depth => {
+                let depth = fb.depth.as_ref().expect("checked above");
+                let max = crate::framebuffer::max_depth_value(depth.bits);
+                let mut bytes = memory::with_capacity(w * h * 4)?;
+                for j in 0..h {
+                    for i in 0..w {
+                        let z = pixel(i, j).map_or(0, |p| depth.values[p]);
+                        bytes.extend(depth_value(z, max).to_ne_bytes());
+                    }
+                }
+                (bytes, GL_DEPTH_COMPONENT, GL_FLOAT, Kind::Depth)
+            }
+            CopyKind::Stencil => {
+                let stencil = fb.stencil.as_ref().expect("checked above");
+                let mut bytes = memory::with_capacity(w * h)?;
+                for j in 0..h {
+                    for i in 0..w {
+                        bytes.push(pixel(i, j).map_or(0, |p| stencil[p]));
+                    }
+                }
+                (bytes, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, Kind::Stencil)
+            }
+        };
+        let image = Image::new(w, h, format, ty, &store, &bytes).map_err(pack_error)?;
+        let current = self.state.current.color.map(|c| c.clamp(0.0, 1.0));
+        let options = DrawOptions {
+            transfer: kind == CopyKind::Color,
+            depth_color: current,
+            top_down: true,
+        };
+        self.draw_image(&image, image_kind, options)
+    }
+
+    /// Whether Mesa's blit may copy colour: no fragment operation that would change it.
+    fn color_copy_may_blit(&self) -> bool {
+        let s = &self.state;
+        let on = |cap| s.caps.on(cap);
+        let st = &s.stencil;
+        s.draw_buffer != GL_NONE
+            && s.pixel_transfer.color_is_identity()
+            && !on(GL_BLEND)
+            && !on(GL_ALPHA_TEST)
+            && (!on(GL_COLOR_LOGIC_OP) || s.color_ops.logic_op == GL_COPY)
+            && (!on(GL_DEPTH_TEST)
+                || (s.depth_func == crate::fragment::CompareFunc::Always && !s.depth_mask))
+            && !on(GL_FOG)
+            && (!on(GL_STENCIL_TEST)
+                || [st.fail, st.depth_fail, st.depth_pass]
+                    .iter()
+                    .all(|op| *op == crate::fragment::StencilOp::Keep))
+    }
+
+    /// Mesa's blit of glCopyPixels(GL_COLOR): the destination pixels `dst` take the
+    /// colours of the pixels (−dx, −dy) from them, unchanged.
+    /// The read buffer is copied first unless it is the one buffer drawn to.
+    fn blit(&mut self, dst: &ClipRect, dx: i64, dy: i64) -> Result<(), OutOfMemory> {
+        let read = self.read_color_buffer();
+        let buffers = self.draw_color_buffers();
+        let fb = self.renderer.framebuffer();
+        let source = match buffers != [read] {
+            true => Some(memory::copied(fb.color_buffer(read))?),
+            false => None,
+        };
+        let width = fb.width;
+        fb.draw_into(buffers, |fb| {
+            for y in dst.y0..dst.y1 {
+                let sy = (i64::from(y) - dy) as usize;
+                let (d0, s0) = (
+                    y as usize * width + dst.x0 as usize,
+                    sy * width + (i64::from(dst.x0) - dx) as usize,
+                );
+                let n = (dst.x1 - dst.x0) as usize;
+                match &source {
+                    Some(source) => fb.color[d0..d0 + n].copy_from_slice(&source[s0..s0 + n]),
+                    None => fb.color.copy_within(s0..s0 + n, d0),
+                }
+            }
+        })
+    }
+}
+
+/// llvmpipe's largest 2D texture (`LP_MAX_TEXTURE_2D_LEVELS` 15: 16384 texels).
+const MAX_COPY_SIZE: i32 = 16384;
+
+/// What glCopyPixels copies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum CopyKind {
+    Color,
+    Depth,
+    Stencil,
+}
+
+/// How [`Context::draw_image`] treats an image.
+#[derive(Clone, Copy, Debug)]
+struct DrawOptions {
+    /// Apply the pixel transfer operations.
+    transfer: bool,
+    /// The colour of depth images' fragments.
+    depth_color: [f32; 4],
+    /// Mesa's texture holds the image top-down (glCopyPixels): texel rows are sampled
+    /// from the top.
+    top_down: bool,
+}
