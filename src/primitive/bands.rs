@@ -1,0 +1,251 @@
+//! Drawing a batch's triangles in bands of rows on all the threads: where the bands
+//! start so that they share the work evenly, each thread's walk over the triangles of
+//! its bands, and the prefetch of the framebuffer rows a few triangles ahead. Every
+//! pixel sees the same triangles in the same order as on one thread.
+
+use super::draw_queued;
+use super::for_each_queued_triangle;
+use super::Batch;
+use super::DrawState;
+use super::Extent;
+use super::FragmentLighting;
+use super::Scratch;
+use super::ROWS_PER_BIN;
+use super::ROW_BINS;
+use crate::fragment::texture::Texturing;
+use crate::framebuffer::Framebuffer;
+use crate::framebuffer::Target;
+
+/// How many vertices ahead of the triangle being drawn [`prefetch_pixels`] looks.
+pub(super) const PREFETCH_AHEAD: usize = 24;
+
+/// Prefetches the colour and depth of the pixel under vertex `v` of `batch`, and of the
+/// pixel below, when they lie in one of `bands`: a triangle drawn a few triangles later
+/// is likely there, and small scattered triangles otherwise wait on memory for
+/// each row they touch.
+#[inline]
+pub(super) fn prefetch_pixels(batch: &Batch, v: usize, bands: &[Target]) {
+    if batch.outcodes.get(v) != Some(&0) {
+        return;
+    }
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
+    let (x, y) = batch.snapped[v];
+    let (x, y) = ((x / ONE) as usize, (y / ONE) as usize);
+    let Some(band) = bands
+        .iter()
+        .find(|b| y >= b.y0 && y < b.y0 + b.rows && x < b.width)
+    else {
+        return;
+    };
+    let at = band.index(x, y);
+    crate::simd::prefetch(band.color, at);
+    crate::simd::prefetch(band.color, at + band.width);
+    if let Some((depth, _)) = &band.depth {
+        crate::simd::prefetch(depth, at);
+        crate::simd::prefetch(depth, at + band.width);
+    }
+}
+
+/// Filled-triangle batches with at least this many vertices are drawn by all the
+/// rasterizer threads at once, each into its own bands of rows (see
+/// [`draw_triangles_in_bands`]); smaller ones are not worth starting threads for.
+pub(super) const PARALLEL_BATCH: usize = 1024;
+
+/// Where triangles are rasterized: the whole framebuffer (a big triangle is then split
+/// across threads by [`rasterize_triangle`]), or one thread's bands of rows.
+pub(super) enum Sink<'f, 'b> {
+    Whole(&'f mut Framebuffer),
+    Bands(&'f mut [Target<'b>]),
+}
+
+impl Sink<'_, '_> {
+    /// Whether a triangle with snapped vertices `p` may draw anything here.
+    #[inline]
+    pub(super) fn covers(&self, p: &[(i64, i64); 3]) -> bool {
+        match self {
+            Sink::Whole(_) => true,
+            Sink::Bands(bands) => {
+                let min_y = p[0].1.min(p[1].1).min(p[2].1);
+                let max_y = p[0].1.max(p[1].1).max(p[2].1);
+                bands.iter().any(|band| band_covers(band, min_y, max_y))
+            }
+        }
+    }
+}
+
+/// Whether rows of fixed-point y in [min_y, max_y] (snapped, see [`crate::raster::snap`])
+/// may touch `band`.
+#[inline]
+pub(super) fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
+    let (y0, y1) = (band.y0 as i64, (band.y0 + band.rows) as i64);
+    max_y.div_euclid(ONE) >= y0 && min_y.div_euclid(ONE) < y1
+}
+
+/// The first rows of `threads` bands that share the batch's work about equally, the
+/// work of a row counted as the number of vertices inside the view volume near it (the
+/// batch's row bins, see [`WindowCoords::rows`]: in a mesh each vertex brings about one
+/// triangle). Any bands give the same image; these only share the time.
+pub(super) fn balanced_band_starts(batches: &[Batch], threads: usize, height: usize) -> Vec<usize> {
+    let mut work = [0u64; ROW_BINS];
+    for part in batches.iter().flat_map(|b| b.rows.chunks_exact(ROW_BINS)) {
+        for (w, &count) in work.iter_mut().zip(part) {
+            *w += u64::from(count);
+        }
+    }
+    let total: u64 = work.iter().sum();
+    let mut starts = vec![0];
+    let mut sum = 0;
+    for (bin, w) in work.iter().enumerate() {
+        let y = bin * ROWS_PER_BIN;
+        let share = starts.len() as u64;
+        if share as usize == threads || y >= height {
+            break;
+        }
+        if sum * threads as u64 >= total * share && y > *starts.last().unwrap_or(&0) {
+            starts.push(y);
+        }
+        sum += w;
+    }
+    starts
+}
+
+/// About how many pixels the batch's triangles cover: their snapped bounding boxes
+/// inside the viewport and scissor (a clipped triangle counts as the whole of it).
+pub(super) fn covered_area(batches: &[Batch], state: &DrawState) -> i64 {
+    const ONE: i64 = crate::raster::FIXED_ONE as i64;
+    let r = &state.triangle_rect;
+    let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
+    let mut area = 0;
+    for batch in batches {
+        for (i, draw) in batch.draws.iter().enumerate() {
+            let decomposition = batch.decomposition(i, state.pipeline_quads);
+            for_each_queued_triangle(draw, decomposition, |v, _, _| {
+                area += match batch.extent(v) {
+                    Extent::Outside => 0,
+                    Extent::Clipped => whole,
+                    Extent::Inside(min, max) => ((max.0 - min.0) / ONE) * ((max.1 - min.1) / ONE),
+                };
+            });
+        }
+    }
+    area
+}
+
+/// How [`draw_triangles_in_bands`] shares the rows between threads.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum BandLayout {
+    /// One band per thread, the bands sharing the batch's work (many triangles: few
+    /// then cross a band edge and are set up twice).
+    Balanced,
+    /// Thin bands dealt round-robin (few big triangles, whose rows vary in width: each
+    /// thread gets rows from all over them).
+    Interleaved,
+}
+
+/// Draws a batch of filled triangles on `state.threads` threads at once. The framebuffer
+/// is cut into bands of rows, each thread owning some (see [`BandLayout`]); every thread
+/// walks all the triangles in order and rasterizes only the rows of its own bands. Each
+/// pixel is then written by one thread, by the same triangles in the same order as on
+/// one thread, so the image is the same for any count.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn draw_triangles_in_bands(
+    batches: &[Batch],
+    layout: BandLayout,
+    state: &DrawState,
+    lighting: Option<FragmentLighting>,
+    texturing: Option<&Texturing>,
+    fb: &mut Framebuffer,
+) {
+    let threads = state.threads;
+    let bands = match layout {
+        BandLayout::Balanced => {
+            let starts = balanced_band_starts(batches, threads, fb.height);
+            fb.bands_from(&starts)
+        }
+        BandLayout::Interleaved => fb.bands(threads * 8),
+    };
+    on_each_thread(bands, threads, |bands| {
+        let mut scratch = Scratch::default();
+        let mut sink = Sink::Bands(bands);
+        for batch in batches {
+            draw_queued(batch, state, lighting, texturing, &mut scratch, &mut sink);
+        }
+    });
+}
+
+/// Deals `bands` round-robin to `threads` threads and runs `work` on each thread's
+/// bands at once (the first share on this thread).
+pub(super) fn on_each_thread<'b>(
+    bands: Vec<Target<'b>>,
+    threads: usize,
+    work: impl Fn(&mut [Target<'b>]) + Sync,
+) {
+    let mut per_thread: Vec<Vec<Target>> = (0..threads.max(1)).map(|_| Vec::new()).collect();
+    let count = per_thread.len();
+    for (i, band) in bands.into_iter().enumerate() {
+        per_thread[i % count].push(band);
+    }
+    crate::workers::run_parts(per_thread, |mut bands| work(&mut bands));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Part, ViewportTransform, WindowCoords};
+    use super::*;
+    use crate::primitive::clip::ClipVertex;
+
+    /// Vertices at window y `ys` (x in the middle), inside the view volume.
+    pub(super) fn vertices_at(ys: &[f32], height: f32) -> Vec<ClipVertex> {
+        ys.iter()
+            .map(|y| ClipVertex::unlit([0.0, y / height * 2.0 - 1.0, 0.0, 1.0], [1.0; 4]))
+            .collect()
+    }
+
+    #[test]
+    pub(super) fn bands_share_the_vertices_out_by_row() {
+        let height = 400;
+        let viewport = ViewportTransform::new(0, 0, 400, height, 0.0, 1.0);
+        // Three quarters of the vertices on row 10, the rest on row 300; one outside
+        // the view volume, which counts nowhere. Enough for two parts on two threads.
+        let mut ys = vec![10.5; 12 * 1024];
+        ys.extend([300.5; 4 * 1024]);
+        let mut vertices = vertices_at(&ys, height as f32);
+        vertices.push(ClipVertex::unlit([0.0, 3.0, 0.0, 1.0], [1.0; 4]));
+        for threads in [1, 2] {
+            let mut coords = WindowCoords::default();
+            coords
+                .compute(&vertices, &viewport, threads)
+                .expect("memory");
+            let part = Part {
+                draws: &[],
+                vertices: &vertices,
+                coords: &coords,
+            };
+            let batch = [Batch::new(&part, &[], &[])];
+            let rows = batch[0].rows;
+            let mut bins = [0u32; ROW_BINS];
+            for part in rows.chunks_exact(ROW_BINS) {
+                bins.iter_mut().zip(part).for_each(|(b, c)| *b += c);
+            }
+            assert_eq!(rows.len(), threads * ROW_BINS);
+            assert_eq!(bins[10 / ROWS_PER_BIN], 12 * 1024);
+            assert_eq!(bins[300 / ROWS_PER_BIN], 4 * 1024);
+            assert_eq!(bins.iter().sum::<u32>(), 16 * 1024);
+            // The second band starts in the bin after row 10's: each band then has
+            // at least half of the work before its start or after it.
+            let split = (10 / ROWS_PER_BIN + 1) * ROWS_PER_BIN;
+            assert_eq!(balanced_band_starts(&batch, 2, height as usize), [0, split]);
+            assert_eq!(balanced_band_starts(&batch, 1, height as usize), [0]);
+        }
+    }
+
+    #[test]
+    pub(super) fn small_batches_count_no_rows() {
+        let viewport = ViewportTransform::new(0, 0, 64, 64, 0.0, 1.0);
+        let vertices = vertices_at(&[3.5; 16], 64.0);
+        let mut coords = WindowCoords::default();
+        coords.compute(&vertices, &viewport, 2).expect("memory");
+        assert!(coords.rows.is_empty());
+    }
+}

@@ -1,0 +1,212 @@
+//! What a draw needs of the GL state, validated once before it is drawn: the mode, the
+//! viewport transform, culling, polygon modes and the fragment operations
+//! ([`DrawState`]).
+
+use super::clip::ClipVertex;
+use super::clip::LitColor;
+use crate::enums::*;
+use crate::fragment::fog::Fog;
+use crate::fragment::texture::Texturing;
+use crate::fragment::FragmentOps;
+use crate::raster::line::fused_mul_add;
+use crate::raster::line::Shading;
+use crate::raster::line::Textured;
+use crate::raster::ClipRect;
+use crate::raster::RasterVertex;
+use crate::types::GLenum;
+
+/// The ten glBegin modes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    Points,
+    Lines,
+    LineLoop,
+    LineStrip,
+    Triangles,
+    TriangleStrip,
+    TriangleFan,
+    Quads,
+    QuadStrip,
+    Polygon,
+}
+
+impl Mode {
+    pub fn from_gl(mode: GLenum) -> Option<Self> {
+        Some(match mode {
+            GL_POINTS => Mode::Points,
+            GL_LINES => Mode::Lines,
+            GL_LINE_LOOP => Mode::LineLoop,
+            GL_LINE_STRIP => Mode::LineStrip,
+            GL_TRIANGLES => Mode::Triangles,
+            GL_TRIANGLE_STRIP => Mode::TriangleStrip,
+            GL_TRIANGLE_FAN => Mode::TriangleFan,
+            GL_QUADS => Mode::Quads,
+            GL_QUAD_STRIP => Mode::QuadStrip,
+            GL_POLYGON => Mode::Polygon,
+            _ => return None,
+        })
+    }
+}
+
+/// Which faces glCullFace removes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CullFace {
+    Front,
+    Back,
+    FrontAndBack,
+}
+
+/// The viewport transform: window = ndc · scale + translate (per axis, z into the depth range).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ViewportTransform {
+    pub scale: [f32; 3],
+    pub translate: [f32; 3],
+}
+
+impl ViewportTransform {
+    pub fn new(x: i32, y: i32, width: i32, height: i32, near: f64, far: f64) -> Self {
+        let (hw, hh) = (width as f32 * 0.5, height as f32 * 0.5);
+        ViewportTransform {
+            scale: [hw, hh, ((far - near) * 0.5) as f32],
+            translate: [x as f32 + hw, y as f32 + hh, ((far + near) * 0.5) as f32],
+        }
+    }
+
+    /// Perspective divide and viewport transform of one clipped vertex: window x, y, z
+    /// and 1/w.
+    pub(super) fn window(&self, v: &ClipVertex) -> [f32; 4] {
+        let inv_w = 1.0 / v.pos[3];
+        let window = |i: usize| v.pos[i] * inv_w * self.scale[i] + self.translate[i];
+        [window(0), window(1), window(2), inv_w]
+    }
+
+    /// Window x, y of a vertex in gallium's y-down window of height `fb_height`, as
+    /// Mesa's draw module computes them: `fma(c·(1/w), scale, translate)` in its vertex
+    /// shader for vertices it did not clip (`unclipped`), plain C arithmetic for the
+    /// clipper's new vertices. Texture coordinates are set up from these.
+    pub(super) fn gallium(&self, v: &ClipVertex, fb_height: f32, unclipped: bool) -> [f32; 2] {
+        let inv_w = 1.0 / v.pos[3];
+        let (sy, ty) = (-self.scale[1], fb_height - self.translate[1]);
+        let (x, y) = (v.pos[0] * inv_w, v.pos[1] * inv_w);
+        if unclipped {
+            [
+                fused_mul_add(x, self.scale[0], self.translate[0]),
+                fused_mul_add(y, sy, ty),
+            ]
+        } else {
+            [x * self.scale[0] + self.translate[0], y * sy + ty]
+        }
+    }
+
+    /// [`Self::window`] with the colour of `face` (0 front, 1 back).
+    pub(super) fn project(&self, v: &ClipVertex, face: usize) -> RasterVertex {
+        RasterVertex {
+            pos: self.window(v),
+            color: v.colors[face],
+        }
+    }
+
+    /// [`Self::project`] of the front face with the secondary colour summed in (points and
+    /// lines; only triangles add it per fragment).
+    pub(super) fn project_summed(
+        &self,
+        v: &ClipVertex,
+        face: usize,
+        fog: Option<&Fog>,
+    ) -> RasterVertex {
+        let mut r = self.project(v, face);
+        r.color = LitColor {
+            primary: r.color,
+            secondary: v.secondary[face],
+        }
+        .summed();
+        if let Some(fog) = fog {
+            r.color = fog.apply(r.color, v.fog);
+        }
+        r
+    }
+}
+
+/// Everything the primitive and later stages need for one draw, validated once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawState {
+    pub viewport: ViewportTransform,
+    /// Pixels fragments may land on: framebuffer ∩ scissor.
+    pub clip_rect: ClipRect,
+    /// `clip_rect` ∩ viewport, for triangles (whose geometry is clipped to the viewport).
+    pub triangle_rect: ClipRect,
+    pub cull: Option<CullFace>,
+    pub front_face_ccw: bool,
+    pub flat: bool,
+    /// Two-sided lighting: back-facing polygons take the back colours.
+    pub two_sided: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR under lighting: add the secondary colour per fragment.
+    pub separate_specular: bool,
+    /// GL_PHONG_WIN under lighting: triangles are lit per fragment.
+    pub phong: bool,
+    /// Rasterizer threads (SOFTGL_THREADS, default: the machine's cores).
+    pub threads: usize,
+    /// glPolygonMode of front and back faces.
+    pub polygon_mode: [PolygonMode; 2],
+    /// glPolygonOffset (factor, units) when GL_POLYGON_OFFSET_FILL is on.
+    pub polygon_offset: Option<(f32, f32)>,
+    /// The smallest depth step of the depth buffer, the unit of polygon offset.
+    pub depth_resolution: f32,
+    /// Every quad goes through Mesa's draw pipeline (see [`Decomposition`]).
+    pub pipeline_quads: bool,
+    /// GL_FOG's state when enabled.
+    pub fog: Option<crate::fragment::fog::Fog>,
+    /// GL_POLYGON_STIPPLE's pattern when enabled.
+    pub polygon_stipple: Option<[u32; 32]>,
+    pub point_size: f32,
+    pub line_width: f32,
+    /// glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on.
+    pub line_stipple: Option<(i32, u16)>,
+    pub ops: FragmentOps,
+}
+
+impl DrawState {
+    /// A point or line vertex for the rasterizer with the colours of `face`. Untextured,
+    /// the secondary colour and fog are applied to it at once; textured, they come after
+    /// the texture environment, so the vertex keeps its primary colour and they travel
+    /// with its texture coordinates.
+    pub(super) fn project_point<'a>(
+        &self,
+        v: &ClipVertex,
+        face: usize,
+        texturing: Option<&'a Texturing>,
+    ) -> (RasterVertex, Option<Textured<'a, 1>>) {
+        match texturing {
+            None => (
+                self.viewport.project_summed(v, face, self.fog.as_ref()),
+                None,
+            ),
+            Some(texture) => (
+                self.viewport.project(v, face),
+                Some(Textured {
+                    texture,
+                    coords: [v.tex],
+                    secondary: [v.secondary[face]],
+                    fog: self.fog.map(|fog| (fog, [v.fog])),
+                }),
+            ),
+        }
+    }
+
+    /// How lines and points interpolate colour.
+    pub(super) fn shading(&self) -> Shading {
+        if self.flat {
+            Shading::Flat
+        } else {
+            Shading::Smooth
+        }
+    }
+}
+
+/// glPolygonMode for one face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PolygonMode {
+    Point,
+    Line,
+    Fill,
+}
