@@ -6,13 +6,12 @@
 use super::draw_queued;
 use super::for_each_queued_triangle;
 use super::Batch;
+use super::DrawInputs;
 use super::DrawState;
 use super::Extent;
-use super::FragmentLighting;
 use super::Scratch;
 use super::ROWS_PER_BIN;
 use super::ROW_BINS;
-use crate::fragment::texture::Texturing;
 use crate::framebuffer::Framebuffer;
 use crate::framebuffer::Target;
 
@@ -148,15 +147,13 @@ pub(super) enum BandLayout {
 /// walks all the triangles in order and rasterizes only the rows of its own bands. Each
 /// pixel is then written by one thread, by the same triangles in the same order as on
 /// one thread, so the image is the same for any count.
-#[allow(clippy::too_many_arguments)]
 pub(super) fn draw_triangles_in_bands(
     batches: &[Batch],
     layout: BandLayout,
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
+    inputs: DrawInputs,
     fb: &mut Framebuffer,
 ) {
+    let DrawInputs { state, .. } = inputs;
     let threads = state.threads;
     let bands = match layout {
         BandLayout::Balanced => {
@@ -169,7 +166,7 @@ pub(super) fn draw_triangles_in_bands(
         let mut scratch = Scratch::default();
         let mut sink = Sink::Bands(bands);
         for batch in batches {
-            draw_queued(batch, state, lighting, texturing, &mut scratch, &mut sink);
+            draw_queued(batch, inputs, &mut scratch, &mut sink);
         }
     });
 }

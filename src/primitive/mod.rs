@@ -36,6 +36,15 @@ pub use draw_state::*;
 use unfilled::*;
 pub use window::*;
 
+/// What a draw is drawn with beside its vertices: the validated state, and the
+/// per-fragment lighting (Phong) and texturing when on.
+#[derive(Clone, Copy)]
+pub struct DrawInputs<'a> {
+    pub state: &'a DrawState,
+    pub lighting: Option<FragmentLighting<'a>>,
+    pub texturing: Option<&'a Texturing>,
+}
+
 /// Draws (their starts counted in `vertices`), their clip-space vertices and their
 /// [`WindowCoords`]: one glBegin/glEnd, or a segment of a deferred queue.
 #[derive(Clone, Copy)]
@@ -172,11 +181,12 @@ pub fn draw(
     mode: Mode,
     vertices: &[ClipVertex],
     coords: &WindowCoords,
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
+    inputs: DrawInputs,
     fb: &mut Framebuffer,
 ) {
+    let DrawInputs {
+        state, texturing, ..
+    } = inputs;
     let n = vertices.len();
     let mut emit = |f: &Fragment| state.ops.process(fb, f);
     let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
@@ -189,9 +199,8 @@ pub fn draw(
             &vertices[b],
             &vertices[provoking],
             0,
-            state,
+            inputs,
             stipple.as_mut(),
-            texturing,
             &mut emit,
         )
     };
@@ -215,7 +224,7 @@ pub fn draw(
                 vertices,
                 coords,
             };
-            draw_prepared(&[part], state, lighting, texturing, fb);
+            draw_prepared(&[part], inputs, fb);
         }
     }
 }
@@ -224,13 +233,8 @@ pub fn draw(
 /// queue of them, see [`deferred`]), in order, with their vertices' [`WindowCoords`]
 /// already computed. Big enough batches of filled triangles are rasterized by all the
 /// threads at once.
-pub fn draw_prepared(
-    parts: &[Part],
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
-    fb: &mut Framebuffer,
-) {
+pub fn draw_prepared(parts: &[Part], inputs: DrawInputs, fb: &mut Framebuffer) {
+    let DrawInputs { state, .. } = inputs;
     let (chunks, firsts) = clipped_chunks(parts);
     let mut at = 0;
     let batches: Vec<Batch> = (parts.iter())
@@ -248,7 +252,7 @@ pub fn draw_prepared(
             (covered_area(&batches, state) >= PARALLEL_AREA).then_some(BandLayout::Interleaved)
         };
         if let Some(layout) = layout {
-            draw_triangles_in_bands(&batches, layout, state, lighting, texturing, fb);
+            draw_triangles_in_bands(&batches, layout, inputs, fb);
             return;
         }
     }
@@ -263,25 +267,19 @@ pub fn draw_prepared(
                 firsts: std::slice::from_ref(first),
                 ..*batch
             };
-            draw_queued(&one, state, lighting, texturing, &mut scratch, &mut sink);
+            draw_queued(&one, inputs, &mut scratch, &mut sink);
         }
     }
 }
 
 /// Draws the triangles of the batch's draws into `sink`, in order.
-fn draw_queued(
-    batch: &Batch,
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
-    scratch: &mut Scratch,
-    sink: &mut Sink,
-) {
+fn draw_queued(batch: &Batch, inputs: DrawInputs, scratch: &mut Scratch, sink: &mut Sink) {
+    let DrawInputs { state, .. } = inputs;
     for (i, draw) in batch.draws.iter().enumerate() {
         let walked = matches!(draw.mode, Mode::Triangles | Mode::TriangleStrip);
         if let (true, Sink::Bands([band])) = (walked, &sink) {
             let rows = (band.y0 as i64, (band.y0 + band.rows) as i64);
-            draw_triangles_in_band(draw, rows, batch, state, lighting, texturing, scratch, sink);
+            draw_triangles_in_band(draw, rows, batch, inputs, scratch, sink);
             continue;
         }
         let decomposition = batch.decomposition(i, state.pipeline_quads);
@@ -289,9 +287,7 @@ fn draw_queued(
             if let Sink::Bands(bands) = sink {
                 prefetch_pixels(batch, v[0] + PREFETCH_AHEAD, bands);
             }
-            draw_triangle(
-                batch, v, provoking, edges, state, lighting, texturing, scratch, sink,
-            )
+            draw_triangle(batch, v, provoking, edges, inputs, scratch, sink)
         });
     }
 }
@@ -302,14 +298,11 @@ fn draw_queued(
 /// inside it but above or below the band, are skipped in a tight loop before anything
 /// else of [`draw_triangle`] runs (it makes the same tests: the triangles drawn are the
 /// same, in the order and with the vertices [`for_each_triangle`] gives).
-#[allow(clippy::too_many_arguments)]
 fn draw_triangles_in_band(
     draw: &QueuedDraw,
     (y0, y1): (i64, i64),
     batch: &Batch,
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
+    inputs: DrawInputs,
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
@@ -345,17 +338,7 @@ fn draw_triangles_in_band(
         } else {
             [a, a + 1, a + 2]
         };
-        draw_triangle(
-            batch,
-            v,
-            a + 2,
-            edges,
-            state,
-            lighting,
-            texturing,
-            scratch,
-            sink,
-        );
+        draw_triangle(batch, v, a + 2, edges, inputs, scratch, sink);
     }
 }
 
@@ -428,17 +411,18 @@ fn shaded(v: &ClipVertex, provoking: &ClipVertex, flat: bool) -> ClipVertex {
 }
 
 /// Draws segment a→b (clipped) with the colours of `face`.
-#[allow(clippy::too_many_arguments)]
 fn draw_segment(
     a: &ClipVertex,
     b: &ClipVertex,
     provoking: &ClipVertex,
     face: usize,
-    state: &DrawState,
+    inputs: DrawInputs,
     stipple: Option<&mut stipple::Stipple>,
-    texturing: Option<&Texturing>,
     emit: &mut dyn FnMut(&Fragment),
 ) {
+    let DrawInputs {
+        state, texturing, ..
+    } = inputs;
     let (a, b) = (
         shaded(a, provoking, state.flat),
         shaded(b, provoking, state.flat),
@@ -472,18 +456,16 @@ fn draw_segment(
 /// Draws one triangle of the batch: vertices `v` (indices into `batch`), the provoking
 /// vertex for flat shading. Triangles wholly inside the view volume skip clipping and use
 /// the batch's cached window positions.
-#[allow(clippy::too_many_arguments)]
 fn draw_triangle(
     batch: &Batch,
     v: [usize; 3],
     provoking: usize,
     edges: Edges,
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
+    inputs: DrawInputs,
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
+    let DrawInputs { state, .. } = inputs;
     if state.cull == Some(CullFace::FrontAndBack) {
         return;
     }
@@ -507,9 +489,8 @@ fn draw_triangle(
                 corners,
                 provoking,
                 edges,
-                state,
+                inputs,
                 scratch.stipple.as_mut(),
-                texturing,
                 fb,
             )
         {
@@ -517,15 +498,21 @@ fn draw_triangle(
         }
     }
     let flat = state.flat.then_some(provoking);
-    if inside && plain_setup(state, lighting, texturing) {
+    if inside && plain_setup(inputs) {
         let colored = if state.flat { [provoking; 3] } else { corners };
         return draw_plain(batch, v, colored, snapped, state, sink);
     }
     if inside {
         let window = [batch.window[a], batch.window[b], batch.window[c]];
-        rasterize_fan(
-            &corners, &window, &snapped, flat, provoking, state, lighting, texturing, corners, sink,
-        );
+        let fan = Fan {
+            polygon: &corners,
+            window: &window,
+            snapped: &snapped,
+            flat,
+            provoking,
+            originals: corners,
+        };
+        rasterize_fan(&fan, inputs, sink);
         return;
     }
     scratch.polygon.clear();
@@ -538,19 +525,26 @@ fn draw_triangle(
     let originals = v.map(|i| &batch.vertices[i]);
     let window: Vec<[f32; 4]> = polygon.iter().map(|v| state.viewport.window(v)).collect();
     let snapped: Vec<(i64, i64)> = window.iter().map(|w| (snap(w[0]), snap(w[1]))).collect();
-    rasterize_fan(
-        &polygon, &window, &snapped, None, provoking, state, lighting, texturing, originals, sink,
-    );
+    let fan = Fan {
+        polygon: &polygon,
+        window: &window,
+        snapped: &snapped,
+        flat: None,
+        provoking,
+        originals,
+    };
+    rasterize_fan(&fan, inputs, sink);
 }
 
 /// Whether a filled triangle sets up nothing but positions and primary colours: no fog,
 /// separate specular or stipple, and neither per-fragment `lighting` nor `texturing`.
 #[inline]
-fn plain_setup(
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
-) -> bool {
+fn plain_setup(inputs: DrawInputs) -> bool {
+    let DrawInputs {
+        state,
+        lighting,
+        texturing,
+    } = inputs;
     lighting.is_none()
         && texturing.is_none()
         && state.fog.is_none()
@@ -618,28 +612,46 @@ fn draw_plain(
     rasterize_triangle(setup, state, None, None, sink);
 }
 
-/// Rasterizes the fan (0, i, i+1) of a convex polygon: facing and culling per triangle
-/// from its snapped area, colours of the face it shows (those of `flat` for flat shading).
-/// `snapped` holds the snapped fixed-point x, y of each `window` position.
+/// A convex polygon to draw as the fan (0, i, i+1): its vertices, their window
+/// positions and the snapped fixed-point x, y of each, the vertex whose colours flat
+/// shading shows (if any), the provoking vertex, and the triangle's vertices before
+/// clipping (which tell the clipped corners apart).
+struct Fan<'a> {
+    polygon: &'a [&'a ClipVertex],
+    window: &'a [[f32; 4]],
+    snapped: &'a [(i64, i64)],
+    flat: Option<&'a ClipVertex>,
+    provoking: &'a ClipVertex,
+    originals: [&'a ClipVertex; 3],
+}
+
+/// Rasterizes a [`Fan`]: facing and culling per triangle from its snapped area, colours
+/// of the face it shows (those of `flat` for flat shading).
 ///
 /// Plain arrays rather than `array::map`: callgrind showed those closures left uninlined
 /// here, several calls per triangle on the tiny-triangle bench.
-#[allow(clippy::too_many_arguments)]
-fn rasterize_fan(
-    polygon: &[&ClipVertex],
-    window: &[[f32; 4]],
-    snapped: &[(i64, i64)],
-    flat: Option<&ClipVertex>,
-    provoking: &ClipVertex,
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
-    originals: [&ClipVertex; 3],
-    sink: &mut Sink,
-) {
+fn rasterize_fan(fan: &Fan, inputs: DrawInputs, sink: &mut Sink) {
+    let Fan {
+        polygon,
+        window,
+        snapped,
+        flat,
+        provoking,
+        ..
+    } = *fan;
+    let DrawInputs {
+        state,
+        lighting,
+        texturing,
+    } = inputs;
     let lighting = lighting.filter(|_| state.phong);
+    let inputs = DrawInputs {
+        state,
+        lighting,
+        texturing,
+    };
     // Nothing but positions and primary colours to set up (the common case).
-    let plain = plain_setup(state, lighting, texturing);
+    let plain = plain_setup(inputs);
     for i in 1..polygon.len().saturating_sub(1) {
         let (j, k) = (i, i + 1);
         let p = [snapped[0], snapped[j], snapped[k]];
@@ -669,17 +681,7 @@ fn rasterize_fan(
             };
             TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras)
         } else {
-            let extras = fan_extras(
-                polygon,
-                [0, j, k],
-                face,
-                flat_shaded,
-                corners,
-                state,
-                lighting,
-                texturing,
-                originals,
-            );
+            let extras = fan_extras(fan, [0, j, k], face, flat_shaded, corners, inputs);
             TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras)
         };
         let Some(setup) = setup.as_mut() else {
@@ -698,18 +700,20 @@ fn rasterize_fan(
 /// What a triangle (0, j, k) of a fan carries besides positions and primary colours,
 /// with the colours of `face` (`corners`: its vertices, the provoking one's for flat
 /// shading).
-#[allow(clippy::too_many_arguments)]
 fn fan_extras(
-    polygon: &[&ClipVertex],
+    fan: &Fan,
     [_, j, k]: [usize; 3],
     face: usize,
     flat: bool,
     corners: [&ClipVertex; 3],
-    state: &DrawState,
-    lighting: Option<FragmentLighting>,
-    texturing: Option<&Texturing>,
-    originals: [&ClipVertex; 3],
+    inputs: DrawInputs,
 ) -> Extras {
+    let (polygon, originals) = (fan.polygon, fan.originals);
+    let DrawInputs {
+        state,
+        lighting,
+        texturing,
+    } = inputs;
     // A Phong shader adds the specular itself.
     let secondary = (state.separate_specular && lighting.is_none()).then(|| {
         [

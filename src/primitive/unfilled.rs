@@ -6,10 +6,9 @@ use super::draw_segment;
 use super::shaded;
 use super::stipple;
 use super::CullFace;
-use super::DrawState;
+use super::DrawInputs;
 use super::Edges;
 use super::PolygonMode;
-use crate::fragment::texture::Texturing;
 use crate::fragment::Fragment;
 use crate::framebuffer::Framebuffer;
 use crate::raster::point::rasterize_point_textured;
@@ -22,11 +21,13 @@ pub(super) fn draw_unfilled(
     v: [&ClipVertex; 3],
     provoking: &ClipVertex,
     edges: Edges,
-    state: &DrawState,
+    inputs: DrawInputs,
     mut stipple: Option<&mut stipple::Stipple>,
-    texturing: Option<&Texturing>,
     fb: &mut Framebuffer,
 ) -> bool {
+    let DrawInputs {
+        state, texturing, ..
+    } = inputs;
     // det[x y w] of the clip-space vertices: the window-space orientation when all w > 0.
     let [a, b, c] = v.map(|v| [v.pos[0] as f64, v.pos[1] as f64, v.pos[3] as f64]);
     let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
@@ -70,9 +71,8 @@ pub(super) fn draw_unfilled(
                 v[(k + 1) % 3],
                 provoking,
                 face,
-                state,
+                inputs,
                 stipple,
-                texturing,
                 &mut emit,
             );
         } else if v[k].outcode() == 0 {

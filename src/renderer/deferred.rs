@@ -14,7 +14,7 @@
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::memory::{self, OutOfMemory};
 use crate::primitive::clip::ClipVertex;
-use crate::primitive::{self, DrawState, Mode, Part, QueuedDraw, WindowCoords};
+use crate::primitive::{self, DrawInputs, DrawState, Mode, Part, QueuedDraw, WindowCoords};
 
 /// The queue holds up to about this many vertices (≈ 8 MB with their clip-space and
 /// window values) before it is drawn: enough to share out between threads and to pay
@@ -98,9 +98,12 @@ pub fn draw_segments<'a>(
     framebuffer: &mut Framebuffer,
 ) -> Result<(), OutOfMemory> {
     let parts: Vec<Part> = segments.map(Segment::part).collect();
-    framebuffer.draw_into(buffers, |fb| {
-        primitive::draw_prepared(&parts, state, None, None, fb)
-    })
+    let inputs = DrawInputs {
+        state,
+        lighting: None,
+        texturing: None,
+    };
+    framebuffer.draw_into(buffers, |fb| primitive::draw_prepared(&parts, inputs, fb))
 }
 
 impl Deferred {

@@ -160,9 +160,13 @@ impl Context {
                 return Err(out_of_memory.into());
             }
         };
-        let texturing = texturing.as_ref();
-        let drawn = self.renderer.framebuffer().draw_into(buffers, |fb| {
-            primitive::draw(mode, clip, &coords, &draw, phong, texturing, fb)
+        let inputs = primitive::DrawInputs {
+            state: &draw,
+            lighting: phong,
+            texturing: texturing.as_ref(),
+        };
+        let drawn = (self.renderer.framebuffer()).draw_into(buffers, |fb| {
+            primitive::draw(mode, clip, &coords, inputs, fb)
         });
         self.immediate.vertices.clear();
         Ok(drawn?)
