@@ -561,6 +561,6 @@ pub unsafe extern "C" fn glReadPixels(
         // SAFETY: the caller provides `size` writable bytes, the size the spec's pack
         // rules give for these arguments.
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
-        c.read_pixels(x, y, width, height, format, ty, dst)
+        c.read_pixels([x, y, width, height], format, ty, dst)
     })
 }

@@ -599,7 +599,7 @@ pub unsafe extern "C" fn glGetTexImage(
         // SAFETY: the caller provides `size` writable bytes, the size the pack rules
         // give for the image.
         let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
-        crate::pixels::pack(0, 0, wi, hi, format, type_, &store, &src, dst)
+        crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, &src, dst)
             .map_err(|e| crate::state::GlError::new(e.code(), e.reason()))
     })
 }

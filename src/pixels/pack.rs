@@ -92,38 +92,29 @@ pub fn packed_size(
     Ok(plan(width, height, format, ty, store, src)?.layout.size)
 }
 
-/// Packs the window region (x, y, width, height) into `dst`, which must hold at least
+/// Packs the window `region` (x, y, width, height) of `format_type` (glReadPixels'
+/// format and type) into `dst`, which must hold at least
 /// [`packed_size`] bytes (else `GL_INVALID_OPERATION`, as `glReadnPixels` does). Pixels
 /// of the region outside the source (negative x/y or beyond width/height) are not
 /// written: their bytes in `dst` stay as they were (as Mesa does). A source whose
 /// buffers are shorter than `width * height` is `GL_INVALID_OPERATION`.
-#[allow(clippy::too_many_arguments)] // glReadPixels' arguments, plus store, source, memory
 pub fn pack(
-    x: i32,
-    y: i32,
-    width: i32,
-    height: i32,
-    format: u32,
-    ty: u32,
+    region: [i32; 4],
+    format_type: (u32, u32),
     store: &PixelStore,
     src: &ReadSource,
     dst: &mut [u8],
 ) -> Result<(), PackError> {
-    pack_with(x, y, width, height, format, ty, store, src, None, dst)
+    pack_with(region, format_type, store, src, None, dst)
 }
 
 /// [`pack`] with the colour given as floats (`colors`, one per pixel of `src`, not
 /// clamped), as glReadPixels has it after the pixel transfer operations: each client
 /// type converts the float (Mesa's `_mesa_float_to_unorm` / `_mesa_float_to_snorm`;
 /// GL_FLOAT keeps it). Packed types take the float rounded to 8 bits first.
-#[allow(clippy::too_many_arguments)] // glReadPixels' arguments, plus store, source, memory
 pub fn pack_float_color(
-    x: i32,
-    y: i32,
-    width: i32,
-    height: i32,
-    format: u32,
-    ty: u32,
+    region: [i32; 4],
+    format_type: (u32, u32),
     store: &PixelStore,
     src: &ReadSource,
     colors: &[[f32; 4]],
@@ -134,28 +125,12 @@ pub fn pack_float_color(
             "the read buffer is smaller than its size",
         ));
     }
-    pack_with(
-        x,
-        y,
-        width,
-        height,
-        format,
-        ty,
-        store,
-        src,
-        Some(colors),
-        dst,
-    )
+    pack_with(region, format_type, store, src, Some(colors), dst)
 }
 
-#[allow(clippy::too_many_arguments)]
 fn pack_with(
-    x: i32,
-    y: i32,
-    width: i32,
-    height: i32,
-    format: u32,
-    ty: u32,
+    [x, y, width, height]: [i32; 4],
+    (format, ty): (u32, u32),
     store: &PixelStore,
     src: &ReadSource,
     colors: Option<&[[f32; 4]]>,

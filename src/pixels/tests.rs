@@ -92,12 +92,8 @@ fn run(call: &Call, src: &ReadSource) -> (u32, String) {
     let pass = |fill: u8| {
         let mut mem = vec![fill; MEMORY];
         let r = pack(
-            call.x,
-            call.y,
-            call.w,
-            call.h,
-            call.format,
-            call.ty,
+            [call.x, call.y, call.w, call.h],
+            (call.format, call.ty),
             &call.store,
             src,
             &mut mem,
@@ -206,12 +202,8 @@ fn rgba_ubyte_is_a_copy_and_rows_are_bottom_first() {
     let store = PixelStore::default();
     let mut out = vec![0u8; 24];
     pack(
-        0,
-        0,
-        3,
-        2,
-        gl::RGBA,
-        gl::UNSIGNED_BYTE,
+        [0, 0, 3, 2],
+        (gl::RGBA, gl::UNSIGNED_BYTE),
         &store,
         &src,
         &mut out,
@@ -233,7 +225,7 @@ fn conversion_spot_values() {
     let store = PixelStore::default();
     let read = |format, ty, n| {
         let mut out = vec![0u8; n];
-        pack(0, 0, 1, 1, format, ty, &store, &src, &mut out).unwrap();
+        pack([0, 0, 1, 1], (format, ty), &store, &src, &mut out).unwrap();
         out
     };
     assert_eq!(read(gl::RGBA, gl::BYTE, 4), [127, 64, 0, 0]);
@@ -263,7 +255,7 @@ fn conversion_spot_values() {
     };
     let read = |format, ty, store: &PixelStore, n| {
         let mut out = vec![0u8; n];
-        pack(0, 0, 1, 1, format, ty, store, &src, &mut out).unwrap();
+        pack([0, 0, 1, 1], (format, ty), store, &src, &mut out).unwrap();
         out
     };
     let depth = |ty, n| read(gl::DEPTH_COMPONENT, ty, &store, n);
@@ -296,12 +288,8 @@ fn bitmap_follows_the_spec() {
         let size = packed_size(w, 1, gl::STENCIL_INDEX, gl::BITMAP, store, &src).unwrap();
         let mut out = vec![fill; size];
         pack(
-            x,
-            0,
-            w,
-            1,
-            gl::STENCIL_INDEX,
-            gl::BITMAP,
+            [x, 0, w, 1],
+            (gl::STENCIL_INDEX, gl::BITMAP),
             store,
             &src,
             &mut out,
@@ -346,12 +334,8 @@ fn errors_in_mesa_order() {
     assert_eq!(size(0, 0, gl::RGBA, gl::FLOAT), Ok(0));
     let mut small = [0u8; 3];
     let e = pack(
-        0,
-        0,
-        1,
-        1,
-        gl::RGBA,
-        gl::UNSIGNED_BYTE,
+        [0, 0, 1, 1],
+        (gl::RGBA, gl::UNSIGNED_BYTE),
         &store,
         &src,
         &mut small,
@@ -360,12 +344,8 @@ fn errors_in_mesa_order() {
     let short = simple(2, 2, &color);
     let mut out = [0u8; 16];
     let e = pack(
-        0,
-        0,
-        1,
-        1,
-        gl::RGBA,
-        gl::UNSIGNED_BYTE,
+        [0, 0, 1, 1],
+        (gl::RGBA, gl::UNSIGNED_BYTE),
         &store,
         &short,
         &mut out,
@@ -484,7 +464,7 @@ fn fuzz_never_panics_and_stays_in_bounds() {
             _ => 64,
         };
         let mut mem = vec![0xA5u8; len + 16];
-        let r = pack(x, y, rw, rh, format, ty, &store, &src, &mut mem[..len]);
+        let r = pack([x, y, rw, rh], (format, ty), &store, &src, &mut mem[..len]);
         if r.is_ok() {
             assert!(size.is_ok_and(|s| s <= len));
         }
@@ -504,12 +484,8 @@ fn float_colour_source_converts_per_type() {
     let store = PixelStore::default();
     let mut f = [0u8; 32];
     pack_float_color(
-        0,
-        0,
-        2,
-        1,
-        gl::RGBA,
-        gl::FLOAT,
+        [0, 0, 2, 1],
+        (gl::RGBA, gl::FLOAT),
         &store,
         &src,
         &floats,
@@ -524,12 +500,8 @@ fn float_colour_source_converts_per_type() {
     assert_eq!(read, [-0.25, 0.5, 1.7, 0.2, 0.998, 0.0, 0.5, 1.0]);
     let mut b = [0u8; 8];
     pack_float_color(
-        0,
-        0,
-        2,
-        1,
-        gl::RGBA,
-        gl::UNSIGNED_BYTE,
+        [0, 0, 2, 1],
+        (gl::RGBA, gl::UNSIGNED_BYTE),
         &store,
         &src,
         &floats,
@@ -544,12 +516,8 @@ fn float_colour_source_converts_per_type() {
         ..PixelStore::default()
     };
     pack_float_color(
-        0,
-        0,
-        2,
-        1,
-        gl::LUMINANCE,
-        gl::UNSIGNED_BYTE,
+        [0, 0, 2, 1],
+        (gl::LUMINANCE, gl::UNSIGNED_BYTE),
         &lum,
         &src,
         &floats,
@@ -558,12 +526,8 @@ fn float_colour_source_converts_per_type() {
     .unwrap();
     assert_eq!(l, [255, 255]);
     assert!(pack_float_color(
-        0,
-        0,
-        2,
-        1,
-        gl::RGBA,
-        gl::FLOAT,
+        [0, 0, 2, 1],
+        (gl::RGBA, gl::FLOAT),
         &store,
         &src,
         &floats[..1],

@@ -831,7 +831,7 @@ impl TriangleSetup {
                 // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
                 // called after simd::avx2() found AVX2 on this CPU.
                 let any = unsafe {
-                    self.depth_avx2(&cx, cy, func, max, ops.depth_write, stored, &mut pass)
+                    self.depth_avx2(&cx, cy, (func, max, ops.depth_write), stored, &mut pass)
                 };
                 if !any {
                     return;
@@ -931,14 +931,11 @@ impl TriangleSetup {
     /// The CPU has AVX2 (`simd::avx2()`).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    #[allow(clippy::too_many_arguments)]
     fn depth_avx2(
         &self,
         cx: &[f32; LANES],
         cy: f32,
-        func: CompareFunc,
-        max: f32,
-        write: bool,
+        (func, max, write): (CompareFunc, f32, bool),
         stored: &mut [u32; LANES],
         pass: &mut [u32; LANES],
     ) -> bool {

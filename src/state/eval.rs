@@ -379,7 +379,13 @@ impl Context {
             if self.state.caps.on(GL_AUTO_NORMAL) {
                 let (mut du, mut dv) = ([0.0; 4], [0.0; 4]);
                 de_casteljau_surf(
-                    &m.points, &mut p, &mut du, &mut dv, uu, vv, m.size, m.uorder, m.vorder,
+                    &m.points,
+                    &mut p,
+                    &mut du,
+                    &mut dv,
+                    uu,
+                    vv,
+                    [m.size, m.uorder, m.vorder],
                 );
                 if m.size == 4 {
                     for k in 0..3 {

@@ -48,13 +48,10 @@ impl Context {
         pixels::packed_size(width, height, format, ty, &self.state.pack, &src).map_err(pack_error)
     }
 
-    #[allow(clippy::too_many_arguments)]
+    /// glReadPixels of `region` (x, y, width, height) in `format` and `ty` into `dst`.
     pub fn read_pixels(
         &mut self,
-        x: i32,
-        y: i32,
-        width: i32,
-        height: i32,
+        region: [i32; 4],
         format: GLenum,
         ty: GLenum,
         dst: &mut [u8],
@@ -66,16 +63,14 @@ impl Context {
         let store = &self.state.pack;
         match &transferred {
             Some(Transferred::Color(c)) => {
-                return pixels::pack::pack_float_color(
-                    x, y, width, height, format, ty, store, &src, c, dst,
-                )
-                .map_err(pack_error)
+                return pixels::pack::pack_float_color(region, (format, ty), store, &src, c, dst)
+                    .map_err(pack_error)
             }
             Some(Transferred::Depth(d)) => src.depth = Some((&d[..], 32)),
             Some(Transferred::Stencil(s)) => src.stencil = Some(s),
             None => {}
         }
-        pixels::pack(x, y, width, height, format, ty, store, &src, dst).map_err(pack_error)
+        pixels::pack(region, (format, ty), store, &src, dst).map_err(pack_error)
     }
 
     /// The framebuffer values glReadPixels of `format` reads after the pixel transfer

@@ -517,7 +517,6 @@ impl Context {
     }
 
     /// glTexSubImage1D / 2D.
-    #[allow(clippy::too_many_arguments)]
     pub fn tex_sub_image(
         &mut self,
         dims: Dim,
@@ -557,7 +556,6 @@ impl Context {
     }
 
     /// glCopyTexImage1D / 2D: the image from the framebuffer (`height` 1 for 1D).
-    #[allow(clippy::too_many_arguments)]
     pub fn copy_tex_image(
         &mut self,
         dims: Dim,
@@ -610,7 +608,6 @@ impl Context {
     }
 
     /// glCopyTexSubImage1D / 2D.
-    #[allow(clippy::too_many_arguments)]
     pub fn copy_tex_sub_image(
         &mut self,
         dims: Dim,

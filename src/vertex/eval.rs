@@ -81,8 +81,8 @@ pub fn horner_surf(cn: &[f32], out: &mut [f32], u: f32, v: f32, dim: usize, uo: 
 }
 
 /// A point on a Bézier surface and its partial derivative directions (unscaled), by
-/// de Casteljau (Mesa's `_math_de_casteljau_surf`, case by case).
-#[allow(clippy::too_many_arguments)]
+/// de Casteljau (Mesa's `_math_de_casteljau_surf`, case by case). `shape`: the values
+/// per control point and the u and v orders.
 pub fn de_casteljau_surf(
     cn: &[f32],
     out: &mut [f32; 4],
@@ -90,9 +90,7 @@ pub fn de_casteljau_surf(
     dv: &mut [f32; 4],
     u: f32,
     v: f32,
-    dim: usize,
-    uo: usize,
-    vo: usize,
+    [dim, uo, vo]: [usize; 3],
 ) {
     // Mesa's scratch net, indexed [i][j] with row length vorder (its rows alias as
     // Mesa's do), with room for the widest index any case below uses.
@@ -272,7 +270,7 @@ mod tests {
             }
         }
         let (mut p, mut du, mut dv) = ([0.0, 0.0, 0.0, 1.0], [0.0; 4], [0.0; 4]);
-        de_casteljau_surf(&cn, &mut p, &mut du, &mut dv, 0.5, 0.25, 3, 4, 4);
+        de_casteljau_surf(&cn, &mut p, &mut du, &mut dv, 0.5, 0.25, [3, 4, 4]);
         assert_eq!(&p[..3], &[1.5, 0.75, 0.0]);
         assert_eq!(normal_of(&du, &dv), [0.0, 0.0, 1.0]);
         let mut q = [0.0, 0.0, 0.0, 1.0];
@@ -282,7 +280,7 @@ mod tests {
         let cn2: Vec<f32> = (0..2)
             .flat_map(|i| (0..4).flat_map(move |j| [i as f32, j as f32, 0.0]))
             .collect();
-        de_casteljau_surf(&cn2, &mut p, &mut du, &mut dv, 0.5, 0.5, 3, 2, 4);
+        de_casteljau_surf(&cn2, &mut p, &mut du, &mut dv, 0.5, 0.5, [3, 2, 4]);
         assert_eq!(&p[..3], &[0.5, 1.5, 0.0]);
         assert_eq!(normal_of(&du, &dv), [0.0, 0.0, 1.0]);
     }
