@@ -9,8 +9,9 @@
 use super::lighting::float_to_int;
 use super::{gl, gl_cmd, gl_or, read_components, read_values, write_array, Component};
 use crate::pixels::PixelStore;
-use crate::state::texture::{ClientImage, Dim};
+use crate::state::tex_image::ClientImage;
 use crate::state::Context;
+use crate::texture::Dim;
 use crate::types::*;
 
 /// Number of values of a texture parameter, environment or generation `pname`.

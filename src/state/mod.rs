@@ -6,6 +6,7 @@ pub mod accum;
 pub mod attrib;
 pub mod caps;
 pub mod client;
+mod draw;
 pub mod error;
 pub mod eval;
 pub mod feedback;
@@ -17,17 +18,16 @@ pub mod pixel_rect;
 pub mod query;
 pub mod raster_pos;
 mod readback;
+pub mod tex_image;
 pub mod texture;
 pub mod transfer;
 pub mod transform;
 
 use crate::enums::*;
-use crate::fragment::{CompareFunc, FragmentOps, Stencil, StencilOp};
-use crate::framebuffer::{ColorBuffer, Framebuffer};
+use crate::fragment::{CompareFunc, Stencil, StencilOp};
+use crate::framebuffer::Framebuffer;
 use crate::pixels::PixelStore;
 use crate::primitive::clip::USER_PLANES;
-use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
-use crate::raster::ClipRect;
 use crate::renderer::Renderer;
 use crate::types::*;
 use crate::vertex::lighting::{Light, LightModel, Material, MAX_LIGHTS};
@@ -536,75 +536,6 @@ impl Context {
         Ok(())
     }
 
-    /// Checks a glDrawBuffer / glReadBuffer argument against the visual's buffers.
-    fn color_buffer(&self, buffer: GLenum, draw: bool) -> GlResult<GLenum> {
-        self.outside_begin_end()?;
-        let back = matches!(buffer, GL_BACK | GL_BACK_LEFT | GL_BACK_RIGHT);
-        let stereo = matches!(buffer, GL_RIGHT | GL_FRONT_RIGHT | GL_BACK_RIGHT);
-        let known =
-            back || matches!(
-                buffer,
-                GL_FRONT | GL_FRONT_LEFT | GL_LEFT | GL_RIGHT | GL_FRONT_RIGHT
-            ) || (draw && matches!(buffer, GL_FRONT_AND_BACK | GL_NONE))
-                || matches!(buffer, GL_AUX0..=GL_AUX3);
-        if !known {
-            return bad_enum("colour buffer", buffer);
-        }
-        let aux = matches!(buffer, GL_AUX0..=GL_AUX3);
-        if (back && !self.visual.double_buffered) || stereo || aux {
-            return Err(invalid_operation(format!(
-                "colour buffer 0x{buffer:04X} does not exist in this visual"
-            )));
-        }
-        Ok(buffer)
-    }
-
-    pub fn draw_buffer(&mut self, buffer: GLenum) -> GlResult {
-        self.state.draw_buffer = self.color_buffer(buffer, true)?;
-        self.select_draw_buffer();
-        Ok(())
-    }
-
-    /// The colour buffers glDrawBuffer's setting names, in drawing order (none for
-    /// GL_NONE, whose colour writes the colour mask already drops).
-    /// The colour channels drawing writes: glColorMask's, without alpha when the visual
-    /// has none.
-    pub fn written_channels(&self) -> [bool; 4] {
-        let [r, g, b, a] = self.state.color_mask;
-        [r, g, b, a && !self.visual.no_alpha]
-    }
-
-    pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
-        let double = self.renderer.layout().double_buffered;
-        match self.state.draw_buffer {
-            GL_BACK | GL_BACK_LEFT => &[ColorBuffer::Back],
-            GL_LEFT | GL_FRONT_AND_BACK if double => &[ColorBuffer::Back, ColorBuffer::Front],
-            GL_NONE => &[],
-            _ => &[ColorBuffer::Front],
-        }
-    }
-
-    /// Keeps the framebuffer's selected colour buffer that of glDrawBuffer (the first
-    /// of two), so every drawing path writes the right one.
-    pub fn select_draw_buffer(&mut self) {
-        if let Some(&first) = self.draw_color_buffers().first() {
-            self.renderer.framebuffer().select_color(first);
-        }
-    }
-
-    /// The colour buffer glReadBuffer names.
-    pub fn read_color_buffer(&self) -> ColorBuffer {
-        match self.state.read_buffer {
-            GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
-            _ => ColorBuffer::Front,
-        }
-    }
-
-    pub fn read_buffer(&mut self, buffer: GLenum) -> GlResult {
-        self.state.read_buffer = self.color_buffer(buffer, false)?;
-        Ok(())
-    }
-
     /// glClipPlane: the plane is stored in eye coordinates, transformed by the inverse
     /// of the modelview matrix current at the call.
     pub fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) -> GlResult {
@@ -891,130 +822,6 @@ impl Context {
             }
             _ => return bad_enum("pixel store parameter", pname),
         }
-        Ok(())
-    }
-
-    /// The state one draw needs, validated once before drawing.
-    pub fn draw_state(&self) -> DrawState {
-        let s = &self.state;
-        let fb = self.renderer.layout();
-        let fb_rect = ClipRect {
-            x0: 0,
-            y0: 0,
-            x1: fb.width as i32,
-            y1: fb.height as i32,
-        };
-        let clip_rect = if s.caps.on(GL_SCISSOR_TEST) {
-            fb_rect.intersect(rect_of(s.scissor))
-        } else {
-            fb_rect
-        };
-        let [vx, vy, vw, vh] = s.viewport;
-        let cull = s.caps.on(GL_CULL_FACE).then_some(match s.cull_face {
-            GL_FRONT => CullFace::Front,
-            GL_BACK => CullFace::Back,
-            _ => CullFace::FrontAndBack,
-        });
-        DrawState {
-            viewport: ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1]),
-            clip_rect,
-            triangle_rect: clip_rect.intersect(rect_of(s.viewport)),
-            cull,
-            front_face_ccw: s.front_face == GL_CCW,
-            flat: s.shade_model == GL_FLAT,
-            two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
-            separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
-            phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
-            threads: self.renderer.threads(),
-            polygon_mode: s.polygon_mode.map(|m| match m {
-                GL_POINT => PolygonMode::Point,
-                GL_LINE => PolygonMode::Line,
-                _ => PolygonMode::Fill,
-            }),
-            polygon_offset: s
-                .caps
-                .on(GL_POLYGON_OFFSET_FILL)
-                .then_some(s.polygon_offset),
-            fog: s.caps.on(GL_FOG).then_some(s.fog),
-            polygon_stipple: s.caps.on(GL_POLYGON_STIPPLE).then_some(s.polygon_stipple),
-            pipeline_quads: self.indexed_draw
-                || self.lists.is_replaying()
-                || s.polygon_mode != [GL_FILL; 2]
-                || (0..USER_PLANES as GLenum).any(|i| s.caps.on(GL_CLIP_PLANE0 + i)),
-            // Mesa moves the depth by two steps per unit of glPolygonOffset (measured on
-            // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).
-            depth_resolution: 2.0
-                / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32,
-            point_size: s.point_size,
-            line_width: s.line_width,
-            line_stipple: s.caps.on(GL_LINE_STIPPLE).then_some(s.line_stipple),
-            ops: FragmentOps {
-                stencil: (s.caps.on(GL_STENCIL_TEST) && fb.stencil_bits > 0).then_some(s.stencil),
-                depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth_bits > 0).then_some(s.depth_func),
-                depth_write: s.depth_mask,
-                // GL_NONE draws no colour.
-                color_mask: if s.draw_buffer == GL_NONE {
-                    [false; 4]
-                } else {
-                    self.written_channels()
-                },
-                alpha_test: s
-                    .caps
-                    .on(GL_ALPHA_TEST)
-                    .then_some((s.color_ops.alpha_func, s.color_ops.alpha_ref)),
-                blend: s.caps.on(GL_BLEND).then_some(s.color_ops.blend),
-                logic_op: s.caps.on(GL_COLOR_LOGIC_OP).then_some(s.color_ops.logic_op),
-            },
-        }
-    }
-}
-
-/// The rectangle (x, y, w, h) as a half-open ClipRect, saturating.
-fn rect_of([x, y, w, h]: [i32; 4]) -> ClipRect {
-    ClipRect {
-        x0: x,
-        y0: y,
-        x1: x.saturating_add(w),
-        y1: y.saturating_add(h),
-    }
-}
-
-impl Context {
-    pub fn clear(&mut self, mask: GLbitfield) -> GlResult {
-        self.outside_begin_end()?;
-        let known =
-            GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
-        if mask & !known != 0 {
-            return Err(invalid_value(format!("mask 0x{mask:X} has unknown bits")));
-        }
-        let s = &self.state;
-        let rect = self.draw_state().clip_rect;
-        if rect.is_empty() {
-            return Ok(());
-        }
-        let values = crate::framebuffer::ClearValues {
-            color: (mask & GL_COLOR_BUFFER_BIT != 0).then(|| {
-                (
-                    s.clear_color.map(crate::fragment::to_unorm8),
-                    self.written_channels(),
-                )
-            }),
-            depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
-            stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
-                .then_some((s.clear_stencil as u8, s.stencil.write_mask)),
-            accum: (mask & GL_ACCUM_BUFFER_BIT != 0).then(|| accum::clear_value(s.accum_clear)),
-        };
-        let r = (
-            rect.x0 as usize,
-            rect.y0 as usize,
-            rect.x1 as usize,
-            rect.y1 as usize,
-        );
-        let buffers = self.draw_color_buffers();
-        let threads = self.renderer.threads();
-        self.renderer
-            .framebuffer()
-            .draw_into(buffers, |fb| fb.clear(r, &values, threads))?;
         Ok(())
     }
 }
