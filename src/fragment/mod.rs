@@ -75,6 +75,33 @@ impl CompareFunc {
             CompareFunc::Always => true,
         }
     }
+
+    /// [`Self::passes`] of each lane as a mask (all ones: passes), with the comparison
+    /// chosen once for all the lanes. Masks, not bools: the selects they feed vectorize.
+    #[inline(always)]
+    pub fn pass_masks<const N: usize>(self, incoming: &[u32; N], stored: &[u32; N]) -> [u32; N] {
+        let mut mask = [0u32; N];
+        let mut lanes = |passes: fn(u32, u32) -> bool| {
+            for l in 0..N {
+                mask[l] = if passes(incoming[l], stored[l]) {
+                    !0
+                } else {
+                    0
+                };
+            }
+        };
+        match self {
+            CompareFunc::Never => {}
+            CompareFunc::Less => lanes(|a, b| CompareFunc::Less.passes(a, b)),
+            CompareFunc::Equal => lanes(|a, b| CompareFunc::Equal.passes(a, b)),
+            CompareFunc::LessOrEqual => lanes(|a, b| CompareFunc::LessOrEqual.passes(a, b)),
+            CompareFunc::Greater => lanes(|a, b| CompareFunc::Greater.passes(a, b)),
+            CompareFunc::NotEqual => lanes(|a, b| CompareFunc::NotEqual.passes(a, b)),
+            CompareFunc::GreaterOrEqual => lanes(|a, b| CompareFunc::GreaterOrEqual.passes(a, b)),
+            CompareFunc::Always => mask = [!0; N],
+        }
+        mask
+    }
 }
 
 /// Converts a colour component in [0,1] to 8 bits as llvmpipe does (gallium's

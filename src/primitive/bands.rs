@@ -14,6 +14,7 @@ use super::ROWS_PER_BIN;
 use super::ROW_BINS;
 use crate::framebuffer::Framebuffer;
 use crate::framebuffer::Target;
+use crate::raster::fixed::ONE;
 
 /// How many vertices ahead of the triangle being drawn [`prefetch_pixels`] looks.
 pub(super) const PREFETCH_AHEAD: usize = 24;
@@ -27,7 +28,6 @@ pub(super) fn prefetch_pixels(batch: &Batch, v: usize, bands: &[Target]) {
     if batch.outcodes.get(v) != Some(&0) {
         return;
     }
-    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let (x, y) = batch.snapped[v];
     let (x, y) = ((x / ONE) as usize, (y / ONE) as usize);
     let Some(band) = bands
@@ -76,7 +76,6 @@ impl Sink<'_, '_> {
 /// may touch `band`.
 #[inline]
 pub(super) fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
-    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let (y0, y1) = (band.y0 as i64, (band.y0 + band.rows) as i64);
     max_y.div_euclid(ONE) >= y0 && min_y.div_euclid(ONE) < y1
 }
@@ -112,7 +111,6 @@ pub(super) fn balanced_band_starts(batches: &[Batch], threads: usize, height: us
 /// About how many pixels the batch's triangles cover: their snapped bounding boxes
 /// inside the viewport and scissor (a clipped triangle counts as the whole of it).
 pub(super) fn covered_area(batches: &[Batch], state: &DrawState) -> i64 {
-    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let r = &state.triangle_rect;
     let whole = i64::from(r.x1 - r.x0).max(0) * i64::from(r.y1 - r.y0).max(0);
     let mut area = 0;

@@ -24,10 +24,11 @@ mod window_block;
 use crate::fragment::texture::Texturing;
 use crate::fragment::Fragment;
 use crate::framebuffer::Framebuffer;
+use crate::raster::fixed::{snap, ONE};
 use crate::raster::line::{rasterize_line_textured, Textured};
 use crate::raster::point::rasterize_point_textured;
 use crate::raster::triangle::{snapped_area, Extras, Shader, TexInputs, TriangleSetup, VARYINGS};
-use crate::raster::{snap, RasterVertex};
+use crate::raster::RasterVertex;
 use clip::{clip_line, clip_polygon, ClipVertex};
 
 use bands::*;
@@ -306,7 +307,6 @@ fn draw_triangles_in_band(
     scratch: &mut Scratch,
     sink: &mut Sink,
 ) {
-    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let strip = draw.mode == Mode::TriangleStrip;
     let (at, n) = (draw.start, draw.len);
     let codes = batch.outcodes[at..at + n].windows(3);

@@ -10,7 +10,7 @@ use super::Mode;
 use super::ViewportTransform;
 use crate::memory;
 use crate::memory::OutOfMemory;
-use crate::raster::snap;
+use crate::raster::fixed::{snap, ONE};
 
 /// What is computed once per vertex of a batch: outcodes, and window positions (x, y,
 /// z, 1/w) and their snapped fixed-point x, y for the vertices inside the view volume
@@ -199,7 +199,6 @@ impl WindowPart<'_> {
 
 /// Adds the vertices inside the view volume to the row `bins` of their snapped y.
 pub(super) fn count_rows(outcodes: &[u16], snapped: &[(i64, i64)], bins: &mut [u32]) {
-    const ONE: i64 = crate::raster::FIXED_ONE as i64;
     let last = bins.len() - 1;
     for (code, s) in outcodes.iter().zip(snapped) {
         if *code == 0 {

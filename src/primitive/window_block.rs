@@ -8,7 +8,7 @@
 
 use super::clip::ClipVertex;
 use super::ViewportTransform;
-use crate::raster::snap_near;
+use crate::raster::fixed::snap_near;
 
 /// Vertices a block.
 const BLOCK: usize = 8;
@@ -160,7 +160,7 @@ fn view_outcodes(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::raster::snap;
+    use crate::raster::fixed::snap;
 
     /// The blocks give what one vertex at a time gives, on both copies, for vertices
     /// inside, outside, on the planes and with NaN or infinite coordinates.

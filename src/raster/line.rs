@@ -46,6 +46,7 @@
 //! a GL y-up f32 cannot hold llvmpipe's y-down value exactly. Handing llvmpipe's own y
 //! through instead made 15,000 of 15,000 such lines identical.
 
+use super::fixed::{iround, snap_line, ONE};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::texture::Texturing;
 use crate::fragment::Fragment;
@@ -109,9 +110,6 @@ impl<const N: usize> Textured<'_, N> {
     }
 }
 
-/// llvmpipe's fixed-point sub-pixel scale (`FIXED_ONE`, 8 bits).
-const FIXED_ONE: i64 = 256;
-
 /// Coordinates beyond this many pixels from the origin are not drawn: the fixed-point edge
 /// functions (which llvmpipe itself keeps in 32 bits) would overflow. Clipping keeps real
 /// window coordinates within the viewport, far inside this bound.
@@ -131,19 +129,6 @@ pub enum Shading {
     Smooth,
     /// `GL_FLAT`: the colour of the second vertex (`b`), unchanged.
     Flat,
-}
-
-/// Mesa's `util_iround` as built for x86-64: add ±0.5 in f32, then truncate (saturating here;
-/// NaN gives 0).
-#[inline]
-pub(super) fn iround(f: f32) -> i32 {
-    (if f >= 0.0 { f + 0.5 } else { f - 0.5 }) as i32
-}
-
-/// llvmpipe's `subpixel_snap`: a coordinate to 8-bit fixed point.
-#[inline]
-fn snap(coord: f32) -> i64 {
-    i64::from(iround(256.0 * coord))
 }
 
 /// Converts a GL window y (up) to llvmpipe's y (down), flipping about `height`.
@@ -234,7 +219,7 @@ impl PlaneSetup {
 
 /// One edge of the parallelogram: inside where `c - dcdx·X + dcdy·Y > 0` for pixel (X, Y).
 #[derive(Clone, Copy, Debug)]
-struct Edge {
+struct ParallelogramEdge {
     c: i64,
     dcdx: i64,
     dcdy: i64,
@@ -307,7 +292,7 @@ pub fn rasterize_line_textured(
     } else {
         width.clamp(1.0, MAX_WIDTH)
     };
-    let half_width = i64::from(iround(width)) * FIXED_ONE / 2;
+    let half_width = i64::from(iround(width)) * ONE / 2;
 
     let (corner_x, corner_y, (grad_dx, grad_dy)) = parallelogram((x1, y1), (x2, y2), half_width);
 
@@ -316,10 +301,10 @@ pub fn rasterize_line_textured(
     let max_x = corner_x.iter().copied().max().unwrap_or(0);
     let min_y = corner_y.iter().copied().min().unwrap_or(0);
     let max_y = corner_y.iter().copied().max().unwrap_or(0);
-    let bx0 = (min_x + FIXED_ONE - 1) >> 8;
-    let bx1 = ((max_x + FIXED_ONE - 1) >> 8) - 1;
-    let by0 = (min_y + FIXED_ONE) >> 8;
-    let by1 = ((max_y + FIXED_ONE) >> 8) - 1;
+    let bx0 = (min_x + ONE - 1) >> 8;
+    let bx1 = ((max_x + ONE - 1) >> 8) - 1;
+    let by0 = (min_y + ONE) >> 8;
+    let by1 = ((max_y + ONE) >> 8) - 1;
 
     // The clip rectangle in llvmpipe rows: GL row g is row height-1-g there.
     let cx0 = bx0.max(i64::from(clip.x0));
@@ -330,7 +315,7 @@ pub fn rasterize_line_textured(
         return;
     }
 
-    let edges: [Edge; 4] = std::array::from_fn(|i| {
+    let edges: [ParallelogramEdge; 4] = std::array::from_fn(|i| {
         let j = (i + 1) % 4;
         let dcdy = corner_x[i] - corner_x[j];
         let dcdx = corner_y[i] - corner_y[j];
@@ -340,10 +325,10 @@ pub fn rasterize_line_textured(
         if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
             c += 1;
         }
-        Edge {
+        ParallelogramEdge {
             c,
-            dcdx: dcdx * FIXED_ONE,
-            dcdy: dcdy * FIXED_ONE,
+            dcdx: dcdx * ONE,
+            dcdy: dcdy * ONE,
         }
     });
 
@@ -508,8 +493,11 @@ fn parallelogram(
             }
             ((x1, y1), (x2, y2))
         };
-        let (px, py) = (snap(p.0 + off.0 - 0.5), snap(p.1 + off.1 - 0.5));
-        let (qx, qy) = (snap(q.0 + off_end.0 - 0.5), snap(q.1 + off_end.1 - 0.5));
+        let (px, py) = (snap_line(p.0 + off.0 - 0.5), snap_line(p.1 + off.1 - 0.5));
+        let (qx, qy) = (
+            snap_line(q.0 + off_end.0 - 0.5),
+            snap_line(q.1 + off_end.1 - 0.5),
+        );
         (
             [px, qx, qx, px],
             [
@@ -570,8 +558,11 @@ fn parallelogram(
             }
             ((x1, y1), (x2, y2))
         };
-        let (px, py) = (snap(p.0 + off.0 - 0.5), snap(p.1 + off.1 - 0.5));
-        let (qx, qy) = (snap(q.0 + off_end.0 - 0.5), snap(q.1 + off_end.1 - 0.5));
+        let (px, py) = (snap_line(p.0 + off.0 - 0.5), snap_line(p.1 + off.1 - 0.5));
+        let (qx, qy) = (
+            snap_line(q.0 + off_end.0 - 0.5),
+            snap_line(q.1 + off_end.1 - 0.5),
+        );
         (
             [
                 px - half_width,
@@ -588,7 +579,12 @@ fn parallelogram(
 /// The columns of `row` inside all edges, within `[lo, hi]`, or None when there are none.
 /// Solves each edge function for x exactly in integers, so the cost is per row, not per
 /// pixel of the bounding box.
-fn row_span(edges: &[Edge; 4], row: i64, mut lo: i64, mut hi: i64) -> Option<(i64, i64)> {
+fn row_span(
+    edges: &[ParallelogramEdge; 4],
+    row: i64,
+    mut lo: i64,
+    mut hi: i64,
+) -> Option<(i64, i64)> {
     for e in edges {
         // Inside: base - dcdx·x > 0.
         let base = e.c + e.dcdy * row;

@@ -3,6 +3,7 @@
 //! centres at +½, a centre exactly on a left or bottom edge is drawn. Attributes are plane
 //! equations evaluated at pixel centres; colour is perspective-correct, depth linear.
 
+pub mod fixed;
 pub mod line;
 pub mod pixel_rect;
 pub mod point;
@@ -43,25 +44,4 @@ impl ClipRect {
             y1: self.y1.min(other.y1),
         }
     }
-}
-
-/// Sub-pixel precision of vertex positions (GL_SUBPIXEL_BITS).
-pub const SUBPIXEL_BITS: u32 = 8;
-pub const FIXED_ONE: f32 = (1 << SUBPIXEL_BITS) as f32;
-
-/// A window coordinate in fixed point, relative to pixel centres (llvmpipe subtracts the
-/// half-pixel offset before snapping, so pixel (i, j) samples at fixed (i·256, j·256)).
-/// Rounds half to even like `lrintf`. Out-of-range values saturate; clipping keeps real
-/// coordinates far inside the range.
-#[inline]
-pub fn snap(coord: f32) -> i64 {
-    crate::numeric::round_half_even(((coord - 0.5) * FIXED_ONE) as f64) as i64
-}
-
-/// [`snap`] of a coordinate well inside the range (|coord| < 2^42: the window
-/// coordinates of a vertex inside the view volume), without a branch or a conversion
-/// instruction, so it vectorizes.
-#[inline(always)]
-pub fn snap_near(coord: f32) -> i64 {
-    crate::numeric::round_half_even_i64(((coord - 0.5) * FIXED_ONE) as f64)
 }

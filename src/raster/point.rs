@@ -24,7 +24,8 @@
 //! for 16,460 points (sizes 0.1–33 including 1.5/1.51 and 2.5/2.51, at pixel centres,
 //! corners, edges and 1/512 off them, random positions, smooth and flat, perspective 1/w).
 
-use super::line::{clamp_unit, flip_y, iround, Shading, Textured, MAX_COORD, MAX_WIDTH};
+use super::fixed::snap_line;
+use super::line::{clamp_unit, flip_y, Shading, Textured, MAX_COORD, MAX_WIDTH};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::Fragment;
 
@@ -127,11 +128,11 @@ fn square(x: f32, y: f32, size: f32) -> Option<(i64, i64, i64)> {
     } else {
         size.clamp(0.0, MAX_WIDTH)
     };
-    let fixed = (i64::from(iround(256.0 * size)) + 127) & !255;
+    let fixed = (snap_line(size) + 127) & !255;
     let n = (fixed >> 8).max(1);
     // No half-pixel shift here; the -1 is the bottom-left rule's adjustment in y-down space.
-    let sx = i64::from(iround(256.0 * x));
-    let sy = i64::from(iround(256.0 * y)) - 1;
+    let sx = snap_line(x);
+    let sy = snap_line(y) - 1;
     let first = |s: i64| {
         if n % 2 == 1 {
             (s >> 8) - (n - 1) / 2

@@ -1,8 +1,9 @@
 //! Triangle setup and scan conversion. Coverage is decided exactly, in integer fixed point
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
+use super::fixed::{snap, Edge, ONE};
 use super::line::fused_mul_add;
-use super::{snap, ClipRect, RasterVertex, FIXED_ONE};
+use super::{ClipRect, RasterVertex};
 use crate::fragment::fog::Fog;
 use crate::fragment::texture::Texturing;
 #[cfg(test)]
@@ -16,38 +17,6 @@ struct Plane {
     a0: f32,
     dadx: f32,
     dady: f32,
-}
-
-/// One edge function E(p) = dx·(py − ay) − dy·(px − ax) in fixed point; a pixel is inside
-/// when E + bias > 0, the bias of 1 drawing centres exactly on left and bottom edges.
-#[derive(Clone, Copy, Debug)]
-struct Edge {
-    dx: i64,
-    dy: i64,
-    ax: i64,
-    ay: i64,
-    bias: i64,
-}
-
-impl Edge {
-    fn new(a: (i64, i64), b: (i64, i64)) -> Self {
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        // Counter-clockwise winding: left edges run downward, bottom edges run rightward.
-        let inclusive = dy < 0 || (dy == 0 && dx > 0);
-        Edge {
-            dx,
-            dy,
-            ax: a.0,
-            ay: a.1,
-            bias: i64::from(inclusive),
-        }
-    }
-
-    /// E + bias at fixed-point point (px, py): the per-pixel form the row spans solve.
-    #[cfg(test)]
-    fn at(&self, px: i64, py: i64) -> i64 {
-        self.dx * (py - self.ay) - self.dy * (px - self.ax) + self.bias
-    }
 }
 
 /// Twice the signed area of the triangle in snapped fixed-point window coordinates
@@ -221,29 +190,6 @@ pub struct TexInputs {
 
 /// Pixels per block of the vectorized span loop.
 const LANES: usize = 8;
-
-/// The depth comparison of each lane as a mask (all ones: passes), with the comparison
-/// chosen once per block. Masks, not bools: the selects they feed vectorize.
-#[inline(always)]
-fn compare_lanes(func: CompareFunc, q: &[u32; LANES], stored: &[u32; LANES]) -> [u32; LANES] {
-    let mut mask = [0u32; LANES];
-    let mut lanes = |f: fn(u32, u32) -> bool| {
-        for l in 0..LANES {
-            mask[l] = if f(q[l], stored[l]) { !0 } else { 0 };
-        }
-    };
-    match func {
-        CompareFunc::Never => {}
-        CompareFunc::Less => lanes(|a, b| a < b),
-        CompareFunc::Equal => lanes(|a, b| a == b),
-        CompareFunc::LessOrEqual => lanes(|a, b| a <= b),
-        CompareFunc::Greater => lanes(|a, b| a > b),
-        CompareFunc::NotEqual => lanes(|a, b| a != b),
-        CompareFunc::GreaterOrEqual => lanes(|a, b| a >= b),
-        CompareFunc::Always => mask = [!0; LANES],
-    }
-    mask
-}
 
 /// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
 /// selects (not `max`/`min`, whose NaN rules the compiler will not vectorize).
@@ -434,7 +380,6 @@ impl TriangleSetup {
     /// holds, inside `clip`.
     #[inline(always)]
     fn pixel_bounds(&self, clip: &ClipRect) -> [i64; 4] {
-        const ONE: i64 = FIXED_ONE as i64;
         // Pixel i samples at fixed i·256 (see `snap`); cover [min, max].
         let y_start = self.min.1.div_euclid(ONE) + i64::from(self.min.1.rem_euclid(ONE) != 0);
         let x_start = self.min.0.div_euclid(ONE) + i64::from(self.min.0.rem_euclid(ONE) != 0);
@@ -451,7 +396,6 @@ impl TriangleSetup {
     /// integers, so coverage is the same as testing every pixel centre.
     #[inline(always)]
     fn spans(&self, clip: &ClipRect, mut span: impl FnMut(i64, i64, i64)) {
-        const ONE: i64 = FIXED_ONE as i64;
         let [x_start, y_start, x_end, y_end] = self.pixel_bounds(clip);
         // Narrow triangles test each pixel centre of their rows with the edge functions
         // stepped along x: the same inequalities without the three 64-bit divisions a
@@ -465,7 +409,7 @@ impl TriangleSetup {
                 let mut step = [0i64; 3];
                 for (i, e) in self.edges.iter().enumerate() {
                     step[i] = -e.dy * ONE;
-                    value[i] = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias + step[i] * x_start;
+                    value[i] = e.row_start(fy) + step[i] * x_start;
                 }
                 // Covered pixels of a row are contiguous (the triangle is convex).
                 lo = x_end;
@@ -487,7 +431,7 @@ impl TriangleSetup {
             }
             for e in &self.edges {
                 // E(px) = c + k·px must be > 0.
-                let c = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
+                let c = e.row_start(fy);
                 let k = -e.dy * ONE;
                 match k.signum() {
                     0 if c <= 0 => hi = lo,
@@ -729,7 +673,6 @@ impl TriangleSetup {
     /// 256 tall (its edge functions then fit in i32 at any pixel of a block).
     #[inline]
     fn fits_small_blocks(&self) -> bool {
-        const ONE: i64 = FIXED_ONE as i64;
         self.max.0 - self.min.0 <= 16 * ONE && self.max.1 - self.min.1 <= 256 * ONE
     }
 
@@ -762,7 +705,6 @@ impl TriangleSetup {
         ops: &FragmentOps,
         fb: &mut Target,
     ) {
-        const ONE: i64 = FIXED_ONE as i64;
         let width = fb.width;
         // The block stays inside the row at the framebuffer's right edge.
         let start = x_start.min((width - LANES) as i64);
@@ -851,7 +793,7 @@ impl TriangleSetup {
                     q[l] = unorm_below_2_24(saturate(z[l]) * max);
                 }
             }
-            let compared = compare_lanes(func, &q, stored);
+            let compared = func.pass_masks(&q, stored);
             for l in 0..LANES {
                 pass[l] &= compared[l];
             }
@@ -1008,7 +950,6 @@ impl TriangleSetup {
     /// The number of pixels of the triangle's bounding box inside `clip` (a cost
     /// estimate: whether splitting it across threads pays).
     pub fn area_estimate(&self, clip: &ClipRect) -> i64 {
-        const ONE: i64 = FIXED_ONE as i64;
         let w = (self.max.0 / ONE).min(clip.x1 as i64) - (self.min.0 / ONE).max(clip.x0 as i64);
         let h = (self.max.1 / ONE).min(clip.y1 as i64) - (self.min.1 / ONE).max(clip.y0 as i64);
         w.max(0) * h.max(0)

@@ -212,7 +212,7 @@ impl Context {
             GL_COLOR_MATERIAL_FACE => int(s.color_material.0.into()),
             GL_COLOR_MATERIAL_PARAMETER => int(s.color_material.1.into()),
             GL_MAX_CLIP_PLANES => int(crate::primitive::clip::USER_PLANES as i64),
-            GL_SUBPIXEL_BITS => int(crate::raster::SUBPIXEL_BITS.into()),
+            GL_SUBPIXEL_BITS => int(crate::raster::fixed::SUBPIXEL_BITS.into()),
             GL_ALPHA_BITS if self.visual.no_alpha => int(0),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),
             GL_INDEX_BITS => int(0),

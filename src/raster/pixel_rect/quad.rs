@@ -24,7 +24,8 @@
 //! partly off screen), where the spec's rule missed in 60% of the scenes with a factor
 //! other than ±1 or an integer.
 
-use crate::raster::{snap, ClipRect};
+use crate::raster::fixed::{snap, Edge};
+use crate::raster::ClipRect;
 
 #[derive(Clone, Copy, Debug)]
 struct Vertex {
@@ -139,17 +140,6 @@ struct Coef {
     dady: f32,
 }
 
-/// An edge of a triangle in fixed point, in GL orientation (y up: the snapped gallium
-/// y negated), with the fill rule's bias.
-#[derive(Clone, Copy, Debug)]
-struct Edge {
-    dx: i64,
-    dy: i64,
-    ax: i64,
-    ay: i64,
-    bias: i64,
-}
-
 /// One triangle of the quad, ready to rasterize.
 #[derive(Clone, Debug)]
 pub struct Triangle {
@@ -204,17 +194,9 @@ fn setup(a: &Vertex, b: &Vertex, c: &Vertex) -> Option<Triangle> {
     if ccw < 0 {
         q.swap(1, 2);
     }
-    let edges = std::array::from_fn(|i| {
-        let (a, b) = (q[i], q[(i + 1) % 3]);
-        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-        Edge {
-            dx,
-            dy,
-            ax: a.0,
-            ay: a.1,
-            bias: i64::from(dy < 0 || (dy == 0 && dx > 0)),
-        }
-    });
+    // Edges in GL orientation (y up: the snapped gallium y negated), with the fill rule's
+    // bias.
+    let edges = std::array::from_fn(|i| Edge::new(q[i], q[(i + 1) % 3]));
     let xs = p.map(|v| v.0);
     let ys = p.map(|v| v.1);
     let lo = |v: [i64; 3]| v.iter().min().copied().unwrap_or(0).div_euclid(256);
@@ -374,7 +356,7 @@ impl Triangle {
             // Each edge is E = c + k·px > 0 along the row: solve it for the span.
             let (mut lo, mut hi) = (x_lo, x_hi);
             for e in &self.edges {
-                let c = e.dx * (fy - e.ay) + e.dy * e.ax + e.bias;
+                let c = e.row_start(fy);
                 let k = -e.dy * 256;
                 match k.signum() {
                     0 if c <= 0 => hi = lo - 1,
