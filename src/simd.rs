@@ -8,15 +8,11 @@
 //! off). `SOFTGL_SIMD=0` (or [`force_baseline`]) runs the baseline copies, so tests can
 //! compare the two.
 //!
-//! Measured (callgrind, 1 thread, 1024×768): triangle blocks, fill bench, 3 frames:
-//! 1.89 G instructions on SSE2, 1.36 G with the AVX2 copy of the per-row block loop,
-//! 0.83 G with its colour arithmetic written with `core::arch` ([`avx2`]: the compiler
-//! had left the 1/w divisions and the saturation scalar in that copy), 0.70 G with the
-//! depth test too;
-//! lighting 8 vertices at a time (`LightSetup::shade_lanes`), tiny bench, 2 frames:
-//! 1.94 G with the SSE2 copy, 1.79 G with the AVX2 one. (A copy has to be small: an
-//! AVX2 copy of the whole `rasterize`, or a closure compiled inside a target-feature
-//! function, came out scalar — 3.07 G.)
+//! The triangle blocks' colour and depth arithmetic is written with `core::arch`
+//! ([`avx2`]): the compiler left the 1/w divisions and the saturation scalar in the
+//! AVX2 copy of the plain loop. A copy has to be small: an AVX2 copy of a whole
+//! rasterizer, or a closure compiled inside a target-feature function, came out scalar.
+//! (What each step measured: `bench/README.md`, "Tuning".)
 //!
 //! `unsafe`: calling a `#[target_feature]` function is unsafe, and sound once the CPU
 //! was asked. That is the only `unsafe` allowed outside the C boundary and window-system

@@ -77,7 +77,7 @@ pub fn command(
 ///
 /// `kind` is the variant's constructor, so each kind of attribute gets a copy of this
 /// with the variant fixed (one copy for all, dispatching on the variant, left the calls
-/// out of the entry points: 40 more instructions a glVertex3f, callgrind, tiny bench).
+/// out of the entry points).
 #[inline(always)]
 pub fn gl_attribute(name: &'static str, args: glam::Vec4, kind: impl Fn(glam::Vec4) -> Attribute) {
     gl(name, |ctx| {

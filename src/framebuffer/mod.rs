@@ -393,11 +393,9 @@ impl Framebuffer {
     }
 }
 
-/// Clears of at least this many pixels are shared between threads (the serial clear
-/// of a 1920×1080 frame was about 2% of the spheres bench's calling thread, perf). At
-/// 1024×768, with threads started per clear, two were no faster; with the kept workers,
-/// ABBA medians against clearing on one thread: spheres_list 0.969, flat_colormat
-/// 0.965, tiny 0.997, spheres 1.009.
+/// Clears of at least this many pixels are shared between threads: a serial clear of a
+/// big frame is a visible part of the calling thread's time (`bench/README.md`,
+/// "Tuning").
 const PARALLEL_CLEAR: usize = 256 * 1024;
 
 /// Fills `color` and `depth` (each a slice and its value) in `threads` parts at once.

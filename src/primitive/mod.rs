@@ -574,8 +574,7 @@ fn shown_face(p: &[(i64, i64); 3], state: &DrawState) -> Option<usize> {
 /// [`plain_setup`]:
 /// the same facing, culling, colours (those of `colored`: the corners, or the provoking
 /// vertex thrice for flat shading) and setup, straight from the batch (the general
-/// path's polygon slices and extras cost about a fifth of the setup: callgrind, tiny
-/// bench).
+/// path's polygon slices and extras are a large part of a small triangle's setup).
 #[inline(always)]
 fn draw_plain(
     batch: &Batch,

@@ -151,7 +151,7 @@ impl WindowPart<'_> {
 
     /// Computes the values of `vertices` (as many as the part holds); their user clip
     /// distances are tested only when `user_planes` (else they all hold 1: the view
-    /// volume's planes alone were a seventh fewer instructions a tiny frame, callgrind).
+    /// volume's planes alone are much cheaper).
     pub fn fill(
         &mut self,
         vertices: &[ClipVertex],
@@ -215,7 +215,7 @@ pub fn counts_rows(n: usize) -> bool {
 }
 
 /// Batches with at least this many vertices compute their window positions on several
-/// threads (about 100 instructions a vertex: fewer do not pay for starting threads).
+/// threads (fewer do not pay for handing work to them).
 pub(super) const PARALLEL_WINDOW: usize = 16 * 1024;
 
 /// The window coordinates [`draw`] needs for a glBegin/glEnd of `mode` (none for

@@ -3,8 +3,7 @@
 //! perspective divide and viewport, snapped fixed-point x and y, and the front colour.
 //! Every lane runs the very operations the one-vertex path runs, in the same order, so
 //! the values are bit for bit the same; the lanes run side by side on vector registers
-//! (the AVX2 copy when the CPU has it, see `simd`). One vertex at a time the pass was
-//! about 90 instructions a vertex (callgrind, tiny bench).
+//! (the AVX2 copy when the CPU has it, see `simd`).
 
 use super::clip::ClipVertex;
 use super::ViewportTransform;
@@ -89,8 +88,7 @@ fn fill_block_here<const AVX2: bool>(
     }
     let [x, y, z, w] = &pos;
     // ClipVertex::view_outcode. (The compiler vectorizes the plain loop across the
-    // planes, not the lanes: about 28 instructions a vertex, callgrind, tiny bench; the
-    // AVX2 copy runs the lanes side by side.)
+    // planes, not the lanes; the AVX2 copy runs the lanes side by side.)
     #[cfg(target_arch = "x86_64")]
     let codes = if AVX2 {
         // SAFETY: AVX2 is true only in the copy `fill_block_avx2` runs, which is called

@@ -234,13 +234,11 @@ fn unorm8_bits(c: f32) -> u32 {
 }
 
 /// Triangles whose bounding box is at most this many pixels wide find their row spans
-/// by testing each pixel centre (see `spans`). (16 counted a few more instructions and
-/// ran no faster on the spheres bench.)
+/// by testing each pixel centre (see `spans`).
 const NARROW_SPAN: i64 = 8;
 
 /// A row's last pixels go through one masked block when there are at least this many;
-/// one alone is cheaper on the per-pixel path (callgrind, spheres bench, 2 frames: 0.726 G
-/// instructions with 1, 0.701 G with 2, 0.710 G with 3).
+/// one alone is cheaper on the per-pixel path.
 const TAIL_BLOCK: i64 = 2;
 
 /// How many extra values [`TriangleSetup`] can interpolate for a fragment shader.

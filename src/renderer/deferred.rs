@@ -19,8 +19,7 @@ use crate::primitive::{self, DrawInputs, DrawState, Mode, Part, QueuedDraw, Wind
 /// The queue holds up to about this many vertices (≈ 8 MB with their clip-space and
 /// window values) before it is drawn: enough to share out between threads and to pay
 /// for starting them, few enough that a frame's queues overlap one another's recording
-/// (`super::flight`). Measured against 64K with ABBA pairs: spheres 0.93 (1024×768) and
-/// 0.87 (1920×1080), flat_colormat 0.96, spheres_list 0.99 / 1.01; 16K no better.
+/// (`super::flight`). (Measured against 64K and 16K: `bench/README.md`, "Tuning".)
 const DEFERRED_VERTICES: usize = 32 * 1024;
 
 /// A segment closes once it holds this many vertices (a draw that cannot be cut, a

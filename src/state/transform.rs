@@ -129,8 +129,8 @@ impl KeyWriter {
 }
 
 /// The last untextured transform built, used again while the state it was built from
-/// is unchanged: the strips of one mesh share it (spheres_list bench: building one was
-/// about 2000 instructions a strip, on the recording thread).
+/// is unchanged: the strips of one mesh share it (building one for each strip was a
+/// visible cost on the recording thread).
 #[derive(Clone, Debug, Default)]
 pub struct TransformCache(Option<(Box<TransformKey>, Arc<Transform>)>);
 

@@ -309,8 +309,7 @@ fn dot_lanes(a: &[Lanes; 3], b: &[Lanes; 3]) -> Lanes {
 
 /// The lighting colour clamp: NaN (e.g. 0·∞ from all-zero attenuation) saturates to 1,
 /// as llvmpipe writes it; the rest clamps to [0, 1]. Spelled out as `f32::clamp` does it
-/// (two compares), which vectorizes where `clamp` itself did not (callgrind: +50 M
-/// instructions on the tiny bench).
+/// (two compares), which vectorizes where `clamp` itself did not.
 #[inline(always)]
 #[allow(clippy::manual_clamp)]
 fn clamp01(c: f32) -> f32 {
