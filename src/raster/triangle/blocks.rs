@@ -1,0 +1,402 @@
+//! A triangle's pixels 8 at a time ([`LANES`]): the rows of a triangle's spans in blocks
+//! of lanes, or a small triangle's bounding box block by block, each block's coverage,
+//! depth test, colour and writes computed side by side (the AVX2 copies when the CPU
+//! has it, see `simd`), bit for bit what the one-pixel path gives.
+
+use super::{Plane, TriangleSetup, LANES};
+use crate::fragment::{CompareFunc, FragmentOps};
+use crate::framebuffer::{quantize_fragment_depth, Target};
+use crate::raster::fixed::ONE;
+
+/// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
+/// selects (not `max`/`min`, whose NaN rules the compiler will not vectorize).
+#[inline(always)]
+pub(super) fn saturate(x: f32) -> f32 {
+    let below_one = if x < 1.0 { x } else { 1.0 };
+    if x > 0.0 {
+        below_one
+    } else {
+        0.0
+    }
+}
+
+/// `round_half_even(x) as u32` for x in [0, 2^24), with bit operations only, so it
+/// vectorizes (a saturating `as` cast does not). Below 2^23, adding 2^23 rounds x to an
+/// integer (ties to even, as f32 addition does) and leaves it in the mantissa; from 2^23
+/// on x is already an integer whose mantissa, with the implicit bit, is its value.
+#[inline(always)]
+pub(super) fn unorm_below_2_24(x: f32) -> u32 {
+    const TWO_23: f32 = 8_388_608.0;
+    let small = (x + TWO_23).to_bits() - TWO_23.to_bits();
+    let large = (x.to_bits() & 0x7F_FFFF) | 0x80_0000;
+    if x < TWO_23 {
+        small
+    } else {
+        large
+    }
+}
+
+/// A plane at LANES pixel centres of one row: `a0 + dadx·cx + dady·cy`, in that order.
+#[inline(always)]
+pub(super) fn plane_lanes(p: &Plane, cx: &[f32; LANES], cy: f32, out: &mut [f32; LANES]) {
+    for l in 0..LANES {
+        out[l] = p.a0 + p.dadx * cx[l] + p.dady * cy;
+    }
+}
+
+/// to_unorm8 of a saturated value: exactly the low byte of c·255/256 + 2^15.
+#[inline(always)]
+pub(super) fn unorm8_bits(c: f32) -> u32 {
+    (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF
+}
+
+/// Triangles whose bounding box is at most this many pixels wide find their row spans
+/// by testing each pixel centre (see `spans`).
+pub(super) const NARROW_SPAN: i64 = 8;
+
+/// A row's last pixels go through one masked block when there are at least this many;
+/// one alone is cheaper on the per-pixel path.
+pub(super) const TAIL_BLOCK: i64 = 2;
+
+impl TriangleSetup {
+    /// The blocks of LANES pixels of one row from `px` up to `hi`; returns where the
+    /// pixels left over start. Runs the AVX2 copy when the CPU has it (see `simd`).
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+    pub(super) fn row_blocks(
+        &self,
+        px: i64,
+        hi: i64,
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) -> i64 {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
+            return unsafe { self.row_blocks_avx2(px, hi, cy, row, ops, fb) };
+        }
+        self.row_blocks_here::<false>(px, hi, cy, row, ops, fb)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub(super) fn row_blocks_avx2(
+        &self,
+        px: i64,
+        hi: i64,
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) -> i64 {
+        self.row_blocks_here::<true>(px, hi, cy, row, ops, fb)
+    }
+
+    /// `AVX2`: compiled inside [`Self::row_blocks_avx2`], so the block may use the AVX2
+    /// arithmetic of `simd::avx2`.
+    #[inline(always)]
+    pub(super) fn row_blocks_here<const AVX2: bool>(
+        &self,
+        mut px: i64,
+        hi: i64,
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) -> i64 {
+        let lanes = LANES as i64;
+        while px + lanes <= hi {
+            self.block::<AVX2>(px, [!0; LANES], cy, row, ops, fb);
+            px += lanes;
+        }
+        // The last pixels of the row (most of a small triangle's rows) as one block whose
+        // lanes outside px..hi are masked off; at the right edge of the framebuffer the
+        // block moves left to stay inside the row.
+        let width = fb.width as i64;
+        if hi - px >= TAIL_BLOCK && width >= lanes {
+            let start = px.min(width - lanes);
+            let mut covered = [0u32; LANES];
+            for (l, c) in covered.iter_mut().enumerate() {
+                let x = start + l as i64;
+                *c = if x >= px && x < hi { !0 } else { 0 };
+            }
+            self.block::<AVX2>(start, covered, cy, row, ops, fb);
+            px = hi;
+        }
+        px
+    }
+
+    /// Whether [`Self::small_blocks`] may draw the triangle: at most 16 pixels wide and
+    /// 256 tall (its edge functions then fit in i32 at any pixel of a block).
+    #[inline]
+    pub(super) fn fits_small_blocks(&self) -> bool {
+        self.max.0 - self.min.0 <= 16 * ONE && self.max.1 - self.min.1 <= 256 * ONE
+    }
+
+    /// A triangle of the block path at most LANES pixels wide (within `bounds`, from
+    /// [`Self::pixel_bounds`]): each row is one block, its coverage mask the edge
+    /// functions at the block's lanes — the inequalities `spans` solves, without its
+    /// search along the row or per-pixel leftovers. Runs the AVX2 copy when the CPU has
+    /// it (see `simd`).
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+    pub(super) fn small_blocks(&self, bounds: [i64; 4], ops: &FragmentOps, fb: &mut Target) {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
+            return unsafe { self.small_blocks_avx2(bounds, ops, fb) };
+        }
+        self.small_blocks_here::<false>(bounds, ops, fb)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub(super) fn small_blocks_avx2(&self, bounds: [i64; 4], ops: &FragmentOps, fb: &mut Target) {
+        self.small_blocks_here::<true>(bounds, ops, fb)
+    }
+
+    /// `AVX2`: compiled inside [`Self::small_blocks_avx2`] (see `row_blocks_here`).
+    #[inline(always)]
+    pub(super) fn small_blocks_here<const AVX2: bool>(
+        &self,
+        [x_start, y_start, x_end, y_end]: [i64; 4],
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
+        let width = fb.width;
+        // The block stays inside the row at the framebuffer's right edge.
+        let start = x_start.min((width - LANES) as i64);
+        let mut inside = [0u32; LANES];
+        // E(px, py) = dx·(py·one − ay) + bias − dy·(px·one − ax): the first two terms per
+        // row, the last per lane. Exact in i32 for the triangles `fits_small_blocks`
+        // admits: every term is below 2^29.
+        let mut along = [[0i32; LANES]; 3];
+        for l in 0..LANES {
+            let x = start + l as i64;
+            inside[l] = if x >= x_start && x < x_end { !0 } else { 0 };
+            for (i, e) in self.edges.iter().enumerate() {
+                along[i][l] = (-e.dy * (x * ONE - e.ax)) as i32;
+            }
+        }
+        for py in y_start..y_end {
+            let fy = py * ONE;
+            let mut covered = inside;
+            for (i, e) in self.edges.iter().enumerate() {
+                let base = (e.dx * (fy - e.ay) + e.bias) as i32;
+                for l in 0..LANES {
+                    covered[l] &= if base + along[i][l] > 0 { !0 } else { 0 };
+                }
+            }
+            if covered.iter().fold(0, |any, &m| any | m) == 0 {
+                continue;
+            }
+            let cy = py as f32 + 0.5 - self.origin.1;
+            let row = (py - fb.y0 as i64) as usize * width;
+            self.block::<AVX2>(start, covered, cy, row, ops, fb);
+        }
+    }
+
+    /// The pixels `px..px + LANES` of one row; lanes whose `covered` mask is 0 are left
+    /// as they are (depth, stencil and colour). Each step is a branch-free loop over all
+    /// lanes so the compiler turns it into SIMD; computes exactly what the per-pixel path
+    /// computes.
+    ///
+    /// Plain indexed loops, not `array::from_fn` / `array::map`: callgrind showed those
+    /// closures left uninlined here (a call per lane, 25% of the fill bench).
+    #[inline(always)]
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+    pub(super) fn block<const AVX2: bool>(
+        &self,
+        px: i64,
+        covered: [u32; LANES],
+        cy: f32,
+        row: usize,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
+        let cx0 = px as f32 + 0.5 - self.origin.0;
+        let mut cx = [0.0f32; LANES];
+        for (l, x) in cx.iter_mut().enumerate() {
+            *x = cx0 + l as f32;
+        }
+        let start = row + px as usize;
+        let mut pass = covered;
+        if let (Some(func), Some((values, bits))) = (ops.depth_test, fb.depth.as_mut()) {
+            let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
+                .try_into()
+                .expect("a block is LANES pixels");
+            #[cfg(target_arch = "x86_64")]
+            if AVX2 && *bits < 32 {
+                let max = crate::framebuffer::max_depth_value(*bits) as f32;
+                // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
+                // called after simd::avx2() found AVX2 on this CPU.
+                let any = unsafe {
+                    self.depth_avx2(&cx, cy, (func, max, ops.depth_write), stored, &mut pass)
+                };
+                if !any {
+                    return;
+                }
+                return self.shade_block::<AVX2>(&cx, cy, start, pass, ops, fb);
+            }
+            let mut z = [0.0f32; LANES];
+            plane_lanes(&self.z, &cx, cy, &mut z);
+            let mut q = [0u32; LANES];
+            if *bits >= 32 {
+                for l in 0..LANES {
+                    q[l] = quantize_fragment_depth(z[l], *bits);
+                }
+            } else {
+                let max = crate::framebuffer::max_depth_value(*bits) as f32;
+                for l in 0..LANES {
+                    q[l] = unorm_below_2_24(saturate(z[l]) * max);
+                }
+            }
+            let compared = func.pass_masks(&q, stored);
+            for l in 0..LANES {
+                pass[l] &= compared[l];
+            }
+            if ops.depth_write {
+                for l in 0..LANES {
+                    stored[l] = (q[l] & pass[l]) | (stored[l] & !pass[l]);
+                }
+            }
+        }
+        if pass.iter().fold(0, |any, &m| any | m) == 0 {
+            return;
+        }
+        self.shade_block::<AVX2>(&cx, cy, start, pass, ops, fb)
+    }
+
+    /// The colour half of [`Self::block`]: the lanes of `pass` get the interpolated
+    /// colour (under the colour mask).
+    #[inline(always)]
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+    pub(super) fn shade_block<const AVX2: bool>(
+        &self,
+        cx: &[f32; LANES],
+        cy: f32,
+        start: usize,
+        pass: [u32; LANES],
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
+        let cx = *cx;
+        let mut color = [[0.0f32; LANES]; 4];
+        match self.flat_color {
+            Some(c) => {
+                for (channel, value) in color.iter_mut().zip(c) {
+                    *channel = [value; LANES];
+                }
+            }
+            #[cfg(target_arch = "x86_64")]
+            None if AVX2 => {
+                // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
+                // called after simd::avx2() found AVX2 on this CPU.
+                unsafe { self.colors_avx2(&cx, cy, &mut color) }
+            }
+            None => {
+                let mut w = [0.0f32; LANES];
+                plane_lanes(&self.inv_w, &cx, cy, &mut w);
+                for v in &mut w {
+                    *v = 1.0 / *v;
+                }
+                for (channel, p) in color.iter_mut().zip(&self.color) {
+                    plane_lanes(p, &cx, cy, channel);
+                    for l in 0..LANES {
+                        channel[l] = saturate(channel[l] * w[l]);
+                    }
+                }
+            }
+        }
+        let keep = u32::from_le_bytes(ops.color_mask.map(|m| if m { 0 } else { 0xFF }));
+        let pixels: &mut [[u8; 4]; LANES] = (&mut fb.color[start..start + LANES])
+            .try_into()
+            .expect("a block is LANES pixels");
+        for l in 0..LANES {
+            let new = unorm8_bits(color[0][l])
+                | unorm8_bits(color[1][l]) << 8
+                | unorm8_bits(color[2][l]) << 16
+                | unorm8_bits(color[3][l]) << 24;
+            let old = u32::from_le_bytes(pixels[l]);
+            let write = !keep & pass[l];
+            pixels[l] = ((new & write) | (old & !write)).to_le_bytes();
+        }
+    }
+
+    /// The depth half of [`Self::block`] with `simd::avx2` for depth buffers below 32
+    /// bits: the same quantisation and comparison as the plain loops. Narrows `pass` to
+    /// the lanes that pass, writes their depth when `write`; false when none passes.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub(super) fn depth_avx2(
+        &self,
+        cx: &[f32; LANES],
+        cy: f32,
+        (func, max, write): (CompareFunc, f32, bool),
+        stored: &mut [u32; LANES],
+        pass: &mut [u32; LANES],
+    ) -> bool {
+        use crate::simd::avx2;
+        use std::arch::x86_64::*;
+        let p = &self.z;
+        let z = avx2::plane(p.a0, p.dadx, p.dady, avx2::load(cx), cy);
+        let q = avx2::unorm_below_2_24(_mm256_mul_ps(avx2::saturate(z), _mm256_set1_ps(max)));
+        let old = avx2::load_u32(stored);
+        // Depths below 2^24 compare the same signed as unsigned.
+        let ones = _mm256_set1_epi32(-1);
+        let compared = match func {
+            CompareFunc::Never => _mm256_setzero_si256(),
+            CompareFunc::Less => _mm256_cmpgt_epi32(old, q),
+            CompareFunc::Equal => _mm256_cmpeq_epi32(q, old),
+            CompareFunc::LessOrEqual => _mm256_xor_si256(_mm256_cmpgt_epi32(q, old), ones),
+            CompareFunc::Greater => _mm256_cmpgt_epi32(q, old),
+            CompareFunc::NotEqual => _mm256_xor_si256(_mm256_cmpeq_epi32(q, old), ones),
+            CompareFunc::GreaterOrEqual => _mm256_xor_si256(_mm256_cmpgt_epi32(old, q), ones),
+            CompareFunc::Always => ones,
+        };
+        let passing = _mm256_and_si256(compared, avx2::load_u32(pass));
+        avx2::store_u32(passing, pass);
+        if write {
+            let merged = _mm256_or_si256(
+                _mm256_and_si256(passing, q),
+                _mm256_andnot_si256(passing, old),
+            );
+            avx2::store_u32(merged, stored);
+        }
+        _mm256_testz_si256(passing, passing) == 0
+    }
+
+    /// The block's smooth colours with `simd::avx2`: the same operations as the plain
+    /// loop of `block` (1/w, then each channel's plane times w, saturated).
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub(super) fn colors_avx2(&self, cx: &[f32; LANES], cy: f32, color: &mut [[f32; LANES]; 4]) {
+        use crate::simd::avx2;
+        use std::arch::x86_64::*;
+        let cx = avx2::load(cx);
+        let p = &self.inv_w;
+        if p.a0 == 1.0 && p.dadx == 0.0 && p.dady == 0.0 {
+            // 1/w is 1 at every pixel (w = 1 at all three vertices, as under glOrtho):
+            // the plane times w is the plane itself, without the division.
+            for (channel, p) in color.iter_mut().zip(&self.color) {
+                let v = avx2::plane(p.a0, p.dadx, p.dady, cx, cy);
+                avx2::store(avx2::saturate(v), channel);
+            }
+            return;
+        }
+        let w = _mm256_div_ps(
+            _mm256_set1_ps(1.0),
+            avx2::plane(p.a0, p.dadx, p.dady, cx, cy),
+        );
+        for (channel, p) in color.iter_mut().zip(&self.color) {
+            let v = avx2::plane(p.a0, p.dadx, p.dady, cx, cy);
+            avx2::store(avx2::saturate(_mm256_mul_ps(v, w)), channel);
+        }
+    }
+}
