@@ -9,7 +9,19 @@ use crate::framebuffer::ColorBuffer;
 use crate::primitive::clip::USER_PLANES;
 use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
 use crate::raster::ClipRect;
+use crate::renderer::Layout;
 use crate::types::{GLbitfield, GLenum};
+use std::cell::Cell;
+
+/// What is derived from the GL state and kept until it changes.
+#[derive(Debug, Default)]
+pub struct Derived {
+    /// The draw state, with the state generation, layout and thread count it was built
+    /// from.
+    draw: Cell<Option<(DrawKey, DrawState)>>,
+}
+
+type DrawKey = (u64, Layout, usize);
 
 impl Context {
     /// Checks a glDrawBuffer / glReadBuffer argument against the visual's buffers.
@@ -81,8 +93,29 @@ impl Context {
         Ok(())
     }
 
-    /// The state one draw needs, validated once before drawing.
+    /// The state one draw needs: validated again only when the GL state, the
+    /// framebuffer's layout or the thread count changed since the last draw.
     pub fn draw_state(&self) -> DrawState {
+        let key = (
+            self.state.generation(),
+            self.renderer.layout(),
+            self.renderer.threads(),
+        );
+        let mut state = match self.derived.draw.get() {
+            Some((cached, state)) if cached == key => state,
+            _ => {
+                let state = self.validate_draw_state();
+                self.derived.draw.set(Some((key, state)));
+                state
+            }
+        };
+        // What may change from one draw to the next without a state change.
+        state.pipeline_quads |= self.indexed_draw || self.lists.is_replaying();
+        state
+    }
+
+    /// [`Self::draw_state`] built from the GL state.
+    fn validate_draw_state(&self) -> DrawState {
         let s = &self.state;
         let fb = self.renderer.layout();
         let fb_rect = ClipRect {
@@ -124,9 +157,7 @@ impl Context {
                 .then_some(s.polygon_offset),
             fog: s.caps.on(GL_FOG).then_some(s.fog),
             polygon_stipple: s.caps.on(GL_POLYGON_STIPPLE).then_some(s.polygon_stipple),
-            pipeline_quads: self.indexed_draw
-                || self.lists.is_replaying()
-                || s.polygon_mode != [GL_FILL; 2]
+            pipeline_quads: s.polygon_mode != [GL_FILL; 2]
                 || (0..USER_PLANES as GLenum).any(|i| s.caps.on(GL_CLIP_PLANE0 + i)),
             // Mesa moves the depth by two steps per unit of glPolygonOffset (measured on
             // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).
@@ -203,5 +234,51 @@ impl Context {
             .framebuffer()
             .draw_into(buffers, |fb| fb.clear(r, &values, threads))?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::Visual;
+
+    /// The draw state is kept while nothing it reads changed, and rebuilt after any
+    /// change through the state, the framebuffer or the thread count.
+    #[test]
+    fn the_draw_state_follows_every_change() {
+        let mut c = Context::new(Visual {
+            depth_bits: 24,
+            ..Visual::default()
+        });
+        assert!(c.resize(8, 8));
+        let first = c.draw_state();
+        let generation = c.state.generation();
+        c.color([0.5; 4]);
+        c.normal([0.0, 1.0, 0.0]);
+        assert_eq!(
+            c.state.generation(),
+            generation,
+            "vertex attributes are not changes"
+        );
+        assert_eq!(c.draw_state(), first);
+        c.enable(GL_DEPTH_TEST, true).unwrap();
+        assert!(c.draw_state().ops.depth_test.is_some());
+        c.scissor(1, 1, 2, 2).unwrap();
+        c.enable(GL_SCISSOR_TEST, true).unwrap();
+        assert_eq!(c.draw_state().clip_rect.x1, 3);
+        assert!(c.resize(4, 4));
+        assert_eq!(
+            c.draw_state().viewport,
+            first.viewport,
+            "the viewport stays"
+        );
+        c.enable(GL_SCISSOR_TEST, false).unwrap();
+        assert_eq!(c.draw_state().clip_rect.x1, 4, "the new size");
+        c.renderer.set_threads(3);
+        assert_eq!(c.draw_state().threads, 3);
+        c.indexed_draw = true;
+        assert!(c.draw_state().pipeline_quads, "per draw, not cached");
+        c.indexed_draw = false;
+        assert!(!c.draw_state().pipeline_quads);
     }
 }

@@ -243,28 +243,28 @@ impl Context {
     }
 
     pub fn color(&mut self, color: [f32; 4]) {
-        self.state.current.color = color;
+        self.state.current_mut().color = color;
         if self.state.caps.on(GL_COLOR_MATERIAL) {
             self.apply_color_material();
         }
     }
 
     pub fn normal(&mut self, normal: [f32; 3]) {
-        self.state.current.normal = glam::Vec3A::from_array(normal);
+        self.state.current_mut().normal = glam::Vec3A::from_array(normal);
     }
 
     pub fn tex_coord(&mut self, tex_coord: [f32; 4]) {
-        self.state.current.tex_coord = tex_coord;
+        self.state.current_mut().tex_coord = tex_coord;
     }
 
     /// glIndex: the current colour index (kept for queries; an RGBA context draws with
     /// colours, so it has no other effect).
     pub fn index(&mut self, [index]: [f32; 1]) {
-        self.state.current.index = index;
+        self.state.current_mut().index = index;
     }
 
     pub fn edge_flag(&mut self, flag: bool) {
-        self.state.current.edge_flag = flag;
+        self.state.current_mut().edge_flag = flag;
     }
 
     /// glRect: a GL_POLYGON of the four corners, counter-clockwise from (x1, y1).

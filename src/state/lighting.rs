@@ -177,7 +177,7 @@ impl Context {
         }
         let tracked = self.tracked_by_color_material();
         for &f in faces {
-            let m = &mut self.state.materials[f];
+            let m = &mut self.state.materials_mut()[f];
             let set = |param: GLenum, slot: &mut [f32; 4]| {
                 if !tracked.clone().any(|t| t == (f, param)) {
                     *slot = four(values);
@@ -281,7 +281,7 @@ impl Context {
         }
         let color = self.state.current.color;
         for (f, param) in tracked {
-            let m = &mut self.state.materials[f];
+            let m = &mut self.state.materials_mut()[f];
             match param {
                 GL_AMBIENT => m.ambient = color,
                 GL_DIFFUSE => m.diffuse = color,

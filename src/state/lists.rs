@@ -248,10 +248,10 @@ impl Prebuilt {
         // The current values are the batch's last, drawn or not (out of memory).
         let drawn = ctx.end_with(&self.vertices);
         if let Some(normal) = self.last_normal {
-            ctx.state.current.normal = normal;
+            ctx.state.current_mut().normal = normal;
         }
         if let Some(tex_coord) = self.last_tex_coord {
-            ctx.state.current.tex_coord = tex_coord;
+            ctx.state.current_mut().tex_coord = tex_coord;
         }
         drawn
     }

@@ -271,9 +271,63 @@ pub struct Visual {
     pub no_alpha: bool,
 }
 
+/// The GL state with a count of its changes: every mutable access through it counts as a
+/// change, so what is derived from the state (the draw state, the transform) is rebuilt
+/// only after one, and a change can never be missed. The current vertex attributes and
+/// materials, which glVertex-rate calls set and nothing derived reads, are set through
+/// [`Tracked::current_mut`] and [`Tracked::materials_mut`] without counting.
+#[derive(Debug)]
+pub struct Tracked {
+    state: State,
+    generation: u64,
+}
+
+impl Tracked {
+    pub fn new(state: State) -> Self {
+        Tracked {
+            state,
+            generation: 0,
+        }
+    }
+
+    /// How many times the state may have changed: equal generations, equal state (but
+    /// for the current attributes and materials).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// The current vertex attributes (glColor, glNormal, glTexCoord, ...), set without
+    /// counting a change: neither the draw state nor the transform reads them.
+    pub fn current_mut(&mut self) -> &mut Current {
+        &mut self.state.current
+    }
+
+    /// The front and back materials, set without counting a change: the transform reads
+    /// a batch's materials from the batch.
+    pub fn materials_mut(&mut self) -> &mut [Material; 2] {
+        &mut self.state.materials
+    }
+}
+
+impl std::ops::Deref for Tracked {
+    type Target = State;
+    fn deref(&self) -> &State {
+        &self.state
+    }
+}
+
+impl std::ops::DerefMut for Tracked {
+    fn deref_mut(&mut self) -> &mut State {
+        self.generation = self.generation.wrapping_add(1);
+        &mut self.state
+    }
+}
+
 /// One GL context.
 pub struct Context {
-    pub state: State,
+    /// The GL state; what is derived from it is rebuilt when it has changed (see
+    /// [`Tracked`]).
+    pub state: Tracked,
     pub visual: Visual,
     /// The framebuffer and the draws queued for it (see [`crate::renderer`]).
     pub renderer: Renderer,
@@ -298,12 +352,15 @@ pub struct Context {
     pub render: feedback::RenderMode,
     /// Texture objects (shared by the units; not part of glPushAttrib's state).
     pub textures: texture::TextureObjects,
+    /// The draw state last validated (see [`Context::draw_state`]).
+    derived: draw::Derived,
 }
 
 impl Context {
     pub fn new(visual: Visual) -> Self {
         Context {
-            state: State::new(0, 0, visual.double_buffered),
+            state: Tracked::new(State::new(0, 0, visual.double_buffered)),
+            derived: Default::default(),
             visual,
             renderer: Renderer::new(
                 Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)

@@ -3,7 +3,7 @@
 //! coordinate generation), and the cache that hands out the same one again while the
 //! state it reads is unchanged.
 
-use super::State;
+use super::{State, Tracked};
 use crate::enums::*;
 use crate::primitive::clip::USER_PLANES;
 use crate::types::GLenum;
@@ -132,19 +132,39 @@ impl KeyWriter {
 /// is unchanged: the strips of one mesh share it (building one for each strip was a
 /// visible cost on the recording thread).
 #[derive(Clone, Debug, Default)]
-pub struct TransformCache(Option<(Box<TransformKey>, Arc<Transform>)>);
+pub struct TransformCache(Option<Cached>);
+
+/// A transform, the key of the state it was built from, and the state's generation
+/// when that key was last checked.
+#[derive(Clone, Debug)]
+struct Cached {
+    key: Box<TransformKey>,
+    generation: u64,
+    transform: Arc<Transform>,
+}
 
 impl TransformCache {
-    /// `transform(s, false)`, built again only when `s` changed what it reads.
-    pub fn untextured(&mut self, s: &State) -> Arc<Transform> {
+    /// `transform(s, false)`, built again only when `s` changed what it reads: not at
+    /// all while the state has not changed, else when its key differs.
+    pub fn untextured(&mut self, s: &Tracked) -> Arc<Transform> {
+        if let Some(cached) = &self.0 {
+            if cached.generation == s.generation() {
+                return cached.transform.clone();
+            }
+        }
         let key = TransformKey::of(s);
-        if let Some((cached, transform)) = &self.0 {
-            if **cached == key {
-                return transform.clone();
+        if let Some(cached) = &mut self.0 {
+            if *cached.key == key {
+                cached.generation = s.generation();
+                return cached.transform.clone();
             }
         }
         let transform = Arc::new(transform(s, false));
-        self.0 = Some((Box::new(key), transform.clone()));
+        self.0 = Some(Cached {
+            key: Box::new(key),
+            generation: s.generation(),
+            transform: transform.clone(),
+        });
         transform
     }
 }

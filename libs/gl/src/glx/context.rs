@@ -440,7 +440,7 @@ pub fn copy_state(src: *mut GlxContext, dst: *mut GlxContext) -> bool {
         if lock(&c.state).owner.is_some() {
             return false;
         }
-        winsys::with_context(&c.gl, |ctx| ctx.state = state).is_some()
+        winsys::with_context(&c.gl, |ctx| *ctx.state = state).is_some()
     })
     .unwrap_or(false)
 }
