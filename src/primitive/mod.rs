@@ -38,12 +38,39 @@ use unfilled::*;
 pub use window::*;
 
 /// What a draw is drawn with beside its vertices: the validated state, and the
-/// per-fragment lighting (Phong) and texturing when on.
+/// per-fragment lighting (Phong) and texturing when on; and which triangle setup it
+/// takes, chosen once for the draw.
 #[derive(Clone, Copy)]
 pub struct DrawInputs<'a> {
     pub state: &'a DrawState,
     pub lighting: Option<FragmentLighting<'a>>,
     pub texturing: Option<&'a Texturing>,
+    /// Filled triangles set up nothing but positions and primary colours: no fog,
+    /// separate specular or stipple, and neither per-fragment lighting nor texturing
+    /// (the common case, with its own path: `draw_plain`).
+    plain: bool,
+}
+
+impl<'a> DrawInputs<'a> {
+    /// The inputs of a draw; `lighting` applies under Phong shading only.
+    pub fn new(
+        state: &'a DrawState,
+        lighting: Option<FragmentLighting<'a>>,
+        texturing: Option<&'a Texturing>,
+    ) -> Self {
+        let lighting = lighting.filter(|_| state.phong);
+        let plain = lighting.is_none()
+            && texturing.is_none()
+            && state.fog.is_none()
+            && !state.separate_specular
+            && state.polygon_stipple.is_none();
+        DrawInputs {
+            state,
+            lighting,
+            texturing,
+            plain,
+        }
+    }
 }
 
 /// Draws (their starts counted in `vertices`), their clip-space vertices and their
@@ -498,7 +525,7 @@ fn draw_triangle(
         }
     }
     let flat = state.flat.then_some(provoking);
-    if inside && plain_setup(inputs) {
+    if inside && inputs.plain {
         let colored = if state.flat { [provoking; 3] } else { corners };
         return draw_plain(batch, v, colored, snapped, state, sink);
     }
@@ -536,22 +563,6 @@ fn draw_triangle(
     rasterize_fan(&fan, inputs, sink);
 }
 
-/// Whether a filled triangle sets up nothing but positions and primary colours: no fog,
-/// separate specular or stipple, and neither per-fragment `lighting` nor `texturing`.
-#[inline]
-fn plain_setup(inputs: DrawInputs) -> bool {
-    let DrawInputs {
-        state,
-        lighting,
-        texturing,
-    } = inputs;
-    lighting.is_none()
-        && texturing.is_none()
-        && state.fog.is_none()
-        && !state.separate_specular
-        && state.polygon_stipple.is_none()
-}
-
 /// The face a triangle with snapped vertices `p` shows, as the index of the colours it
 /// takes (1: a back face under two-sided lighting, else 0); None when it has no area
 /// after snapping or is culled.
@@ -571,7 +582,7 @@ fn shown_face(p: &[(i64, i64); 3], state: &DrawState) -> Option<usize> {
 }
 
 /// [`rasterize_fan`] of one filled triangle inside the view volume with a
-/// [`plain_setup`]:
+/// `DrawInputs::plain`:
 /// the same facing, culling, colours (those of `colored`: the corners, or the provoking
 /// vertex thrice for flat shading) and setup, straight from the batch (the general
 /// path's polygon slices and extras are a large part of a small triangle's setup).
@@ -642,15 +653,8 @@ fn rasterize_fan(fan: &Fan, inputs: DrawInputs, sink: &mut Sink) {
         state,
         lighting,
         texturing,
+        plain,
     } = inputs;
-    let lighting = lighting.filter(|_| state.phong);
-    let inputs = DrawInputs {
-        state,
-        lighting,
-        texturing,
-    };
-    // Nothing but positions and primary colours to set up (the common case).
-    let plain = plain_setup(inputs);
     for i in 1..polygon.len().saturating_sub(1) {
         let (j, k) = (i, i + 1);
         let p = [snapped[0], snapped[j], snapped[k]];
@@ -712,6 +716,7 @@ fn fan_extras(
         state,
         lighting,
         texturing,
+        ..
     } = inputs;
     // A Phong shader adds the specular itself.
     let secondary = (state.separate_specular && lighting.is_none()).then(|| {

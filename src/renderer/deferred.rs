@@ -97,11 +97,7 @@ pub fn draw_segments<'a>(
     framebuffer: &mut Framebuffer,
 ) -> Result<(), OutOfMemory> {
     let parts: Vec<Part> = segments.map(Segment::part).collect();
-    let inputs = DrawInputs {
-        state,
-        lighting: None,
-        texturing: None,
-    };
+    let inputs = DrawInputs::new(state, None, None);
     framebuffer.draw_into(buffers, |fb| primitive::draw_prepared(&parts, inputs, fb))
 }
 

@@ -160,11 +160,7 @@ impl Context {
                 return Err(out_of_memory.into());
             }
         };
-        let inputs = primitive::DrawInputs {
-            state: &draw,
-            lighting: phong,
-            texturing: texturing.as_ref(),
-        };
+        let inputs = primitive::DrawInputs::new(&draw, phong, texturing.as_ref());
         let drawn = (self.renderer.framebuffer()).draw_into(buffers, |fb| {
             primitive::draw(mode, clip, &coords, inputs, fb)
         });
