@@ -6,6 +6,8 @@
  *
  * Layout, types and values follow Mesa's header of the same name, so programs written
  * for Mesa compile unchanged; only what softgl exports is declared.
+ *
+ * Copyright (c) the softgl authors. SPDX-License-Identifier: MIT (see LICENSE).
  */
 
 #if !defined(__gl_h_) && !defined(__GL_H__)

@@ -54,6 +54,25 @@ impl StateValue {
 const SMOOTH_RANGE: [f64; 2] = [1.0, 255.0];
 const ALIASED_RANGE: [f64; 2] = [1.0, 255.0];
 
+/// GL_RENDERER: softgl and its release.
+const RENDERER: &std::ffi::CStr = cstr(concat!(
+    "softgl ",
+    env!("CARGO_PKG_VERSION"),
+    " (software rasterizer)\0"
+));
+
+/// GL_VERSION: the GL version, then softgl's release, as the spec's "version number,
+/// space, vendor-specific information" form asks.
+const VERSION: &std::ffi::CStr = cstr(concat!("1.1 softgl ", env!("CARGO_PKG_VERSION"), "\0"));
+
+/// A NUL-terminated literal as a C string, checked when compiled.
+const fn cstr(s: &'static str) -> &'static std::ffi::CStr {
+    match std::ffi::CStr::from_bytes_with_nul(s.as_bytes()) {
+        Ok(c) => c,
+        Err(_) => panic!("a C string literal ends with its only NUL"),
+    }
+}
+
 impl Context {
     /// The value of `pname` for the glGet* family.
     pub fn query(&self, pname: GLenum) -> GlResult<StateValue> {
@@ -267,13 +286,14 @@ impl Context {
         })
     }
 
-    /// glGetString's answer, or GL_INVALID_ENUM.
+    /// glGetString's answer, or GL_INVALID_ENUM. GL_RENDERER and GL_VERSION carry
+    /// softgl's release (the crate's version), as Mesa's carry theirs.
     pub fn string(&self, name: GLenum) -> GlResult<&'static std::ffi::CStr> {
         self.outside_begin_end()?;
         Ok(match name {
             GL_VENDOR => c"softgl",
-            GL_RENDERER => c"softgl (software rasterizer)",
-            GL_VERSION => c"1.1 softgl 0.1",
+            GL_RENDERER => RENDERER,
+            GL_VERSION => VERSION,
             // A trailing space, as Mesa's list has: programs append to or split on it.
             GL_EXTENSIONS => c"GL_WIN_phong_shading ",
             _ => return bad_enum("string name", name),

@@ -7,6 +7,8 @@
 //!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
 //! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
+//! - `install [--prefix DIR] [--destdir DIR] [--libdir DIR]`, `uninstall` (the same
+//!   options): `build`, then softgl as a C library under the prefix (see `install`).
 //! - `imports`: checks that the core's modules import one another along the data flow
 //!   (`imports::FLOW`; also a test, so `test` checks it).
 //! - `bench [--quick] [scene...]`: `build`, then times `bench/*.c` on softgl, Mesa llvmpipe
@@ -22,6 +24,7 @@ mod enums;
 mod headers;
 mod immediate;
 mod imports;
+mod install;
 mod piglit;
 mod version;
 
@@ -39,10 +42,26 @@ fn main() {
             .map(|_| ()),
         Some("test") => build(&root).and_then(|lib| test(&root, &lib, &args[1..])),
         Some("imports") => check_imports(&root),
+        Some("install") => install::Layout::parse(&args[1..]).and_then(|layout| {
+            let lib = build(&root)?;
+            let written = install::install(&root, &lib, &layout)?;
+            println!(
+                "xtask: installed {} files under {} (libraries in {})",
+                written.len(),
+                layout.prefix.display(),
+                layout.libdir.display()
+            );
+            Ok(())
+        }),
+        Some("uninstall") => install::Layout::parse(&args[1..]).and_then(|layout| {
+            let removed = install::uninstall(&layout)?;
+            println!("xtask: removed {removed} files under {}", layout.prefix.display());
+            Ok(())
+        }),
         Some("bench") => bench::run(&root, &args[1..], build),
         Some("piglit") => piglit::run(&root, &args[1..], build),
         _ => Err(
-            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports \
+            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports | install [--prefix DIR] [--destdir DIR] [--libdir DIR] | uninstall [...] \
              | bench [--quick] [scene...] \
              | piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]"
                 .to_string(),

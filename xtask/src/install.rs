@@ -1,0 +1,388 @@
+//! `install [--prefix DIR] [--destdir DIR] [--libdir DIR]` and `uninstall` (the same
+//! options): softgl laid out as a C library is, so that a C program, pkg-config, a build
+//! system or a package finds it.
+//!
+//! Under the prefix (default `/usr/local`): `<libdir>/libGL.so.1` and `libOSMesa.so.8`
+//! with their link names, stripped, their debug info in `<libdir>/.debug/` (where GDB
+//! looks for a `.gnu_debuglink`); `include/GL/` the headers; `<libdir>/pkgconfig/` the
+//! `gl`, `glx` and `osmesa` files that Mesa's serve, at softgl's version; `bin/softgl-run`;
+//! `share/doc/softgl/` the licence, changelog and README; and
+//! `share/softgl/installed-files`, the list `uninstall` removes. `--destdir` stages it
+//! all below another root (as packagers do); the files still name the prefix.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Where things go.
+#[derive(Clone, Debug)]
+pub struct Layout {
+    pub prefix: PathBuf,
+    pub libdir: PathBuf,
+    /// The staging root, if any.
+    pub destdir: Option<PathBuf>,
+}
+
+impl Layout {
+    /// From the command line's options.
+    pub fn parse(args: &[String]) -> Result<Layout, String> {
+        let mut prefix = PathBuf::from("/usr/local");
+        let (mut libdir, mut destdir) = (None, None);
+        let mut args = args.iter();
+        while let Some(arg) = args.next() {
+            let mut value = |name: &str| {
+                args.next()
+                    .map(PathBuf::from)
+                    .ok_or_else(|| format!("{name} needs a folder"))
+            };
+            match arg.as_str() {
+                "--prefix" => prefix = value("--prefix")?,
+                "--libdir" => libdir = Some(value("--libdir")?),
+                "--destdir" => destdir = Some(value("--destdir")?),
+                other => return Err(format!("install: unknown option {other:?}")),
+            }
+        }
+        if !prefix.is_absolute() {
+            prefix = std::env::current_dir()
+                .map_err(|e| e.to_string())?
+                .join(prefix);
+        }
+        let libdir = match libdir {
+            Some(dir) if dir.is_absolute() => dir,
+            Some(dir) => prefix.join(dir),
+            None => prefix.join("lib"),
+        };
+        Ok(Layout {
+            prefix,
+            libdir,
+            destdir,
+        })
+    }
+
+    /// Where a file of the final path `path` is written.
+    fn staged(&self, path: &Path) -> PathBuf {
+        match &self.destdir {
+            Some(root) => root.join(path.strip_prefix("/").unwrap_or(path)),
+            None => path.to_path_buf(),
+        }
+    }
+
+    fn manifest(&self) -> PathBuf {
+        self.prefix.join("share/softgl/installed-files")
+    }
+}
+
+const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// Installs the libraries built in `lib` (`target/softgl/lib`) and the project's files
+/// from `root`. Returns the files written (final paths).
+pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    let libdir = &layout.libdir;
+    for (soname, link) in [
+        ("libGL.so.1", "libGL.so"),
+        ("libOSMesa.so.8", "libOSMesa.so"),
+    ] {
+        let target = libdir.join(soname);
+        let debug = libdir.join(".debug").join(format!("{soname}.debug"));
+        let (staged, staged_debug) = (layout.staged(&target), layout.staged(&debug));
+        make_parent(&staged_debug)?;
+        let built = lib.join(soname);
+        objcopy(&["--only-keep-debug"], &built, &staged_debug)?;
+        // The link names the debug file by its file name; GDB finds it in .debug/.
+        let debuglink = format!("--add-gnu-debuglink={}", staged_debug.display());
+        objcopy(
+            &["--strip-debug", "--strip-unneeded", &debuglink],
+            &built,
+            &staged,
+        )?;
+        let staged_link = layout.staged(&libdir.join(link));
+        let _ = std::fs::remove_file(&staged_link);
+        std::os::unix::fs::symlink(soname, &staged_link)
+            .map_err(|e| format!("{}: {e}", staged_link.display()))?;
+        written.extend([target, debug, libdir.join(link)]);
+    }
+    for header in ["gl.h", "glx.h", "osmesa.h"] {
+        let to = layout.prefix.join("include/GL").join(header);
+        copy(&root.join("include/GL").join(header), &layout.staged(&to))?;
+        written.push(to);
+    }
+    for (name, text) in pkg_config_files(layout) {
+        let to = libdir.join("pkgconfig").join(name);
+        write(&layout.staged(&to), &text)?;
+        written.push(to);
+    }
+    let launcher = layout.prefix.join("bin/softgl-run");
+    write(&layout.staged(&launcher), &softgl_run(libdir))?;
+    set_executable(&layout.staged(&launcher))?;
+    written.push(launcher);
+    for doc in ["LICENSE", "CHANGELOG.md", "README.md"] {
+        let to = layout.prefix.join("share/doc/softgl").join(doc);
+        copy(&root.join(doc), &layout.staged(&to))?;
+        written.push(to);
+    }
+    let manifest = layout.manifest();
+    written.push(manifest.clone());
+    let list: String = written
+        .iter()
+        .map(|p| format!("{}\n", p.display()))
+        .collect();
+    write(&layout.staged(&manifest), &list)?;
+    Ok(written)
+}
+
+/// Removes what [`install`] wrote (its list), then the folders it leaves empty.
+pub fn uninstall(layout: &Layout) -> Result<usize, String> {
+    let manifest = layout.staged(&layout.manifest());
+    let list = std::fs::read_to_string(&manifest)
+        .map_err(|e| format!("{}: {e} (nothing installed there?)", manifest.display()))?;
+    let files: Vec<PathBuf> = list.lines().map(|l| layout.staged(Path::new(l))).collect();
+    for file in &files {
+        match std::fs::remove_file(file) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                return Err(format!("{}: {e}", file.display()))
+            }
+            _ => {}
+        }
+    }
+    // Parents, deepest first, while empty, below the prefix (a folder someone else uses
+    // stays).
+    let mut dirs: Vec<PathBuf> = files
+        .iter()
+        .filter_map(|f| f.parent())
+        .map(Path::to_path_buf)
+        .collect();
+    dirs.sort_by_key(|d| std::cmp::Reverse(d.components().count()));
+    dirs.dedup();
+    for dir in dirs {
+        let mut dir = dir.as_path();
+        let prefix = layout.staged(&layout.prefix);
+        while dir.starts_with(&prefix) && dir != prefix && std::fs::remove_dir(dir).is_ok() {
+            match dir.parent() {
+                Some(parent) => dir = parent,
+                None => break,
+            }
+        }
+    }
+    Ok(files.len())
+}
+
+/// The pkg-config files: what Mesa's `gl.pc`, `glx.pc` (softgl's GLX is in libGL) and
+/// `osmesa.pc` give, at softgl's version.
+fn pkg_config_files(layout: &Layout) -> Vec<(&'static str, String)> {
+    // Under the prefix, the library folder is named from it (the file moves with it).
+    let libdir = match layout.libdir.strip_prefix(&layout.prefix) {
+        Ok(below) => format!("${{prefix}}/{}", below.display()),
+        Err(_) => layout.libdir.display().to_string(),
+    };
+    let head = format!(
+        "prefix={}\nincludedir=${{prefix}}/include\nlibdir={libdir}\n\n",
+        layout.prefix.display()
+    );
+    let file = |name: &str, description: &str, libs: &str, private: &str| {
+        format!(
+            "{head}Name: {name}\nDescription: {description}\nVersion: {VERSION}\n\
+             Libs: -L${{libdir}} {libs}\n{private}Cflags: -I${{includedir}}\n"
+        )
+    };
+    vec![
+        (
+            "gl.pc",
+            file(
+                "GL",
+                "softgl: legacy OpenGL and GLX in software",
+                "-lGL",
+                "",
+            ),
+        ),
+        (
+            "glx.pc",
+            file("GLX", "softgl: GLX (in softgl's libGL)", "-lGL", ""),
+        ),
+        (
+            "osmesa.pc",
+            file(
+                "osmesa",
+                "softgl: the OSMesa off-screen rendering API in software",
+                "-lOSMesa",
+                "Libs.private: -lpthread -pthread -lm -ldl\n",
+            ),
+        ),
+    ]
+}
+
+/// `softgl-run PROGRAM [ARGS...]`: runs a program with softgl's libraries first on the
+/// loader path and says which libGL / libOSMesa it links (`SOFTGL_RUN_QUIET=1`: not).
+fn softgl_run(libdir: &Path) -> String {
+    format!(
+        r#"#!/bin/sh
+# softgl-run {VERSION}: runs PROGRAM on softgl (libGL.so.1 and libOSMesa.so.8 from
+# {libdir}) without knowing about loader paths, and says which libGL and libOSMesa
+# the program links (SOFTGL_RUN_QUIET=1: it does not).
+libdir='{libdir}'
+if [ $# -eq 0 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
+    echo "usage: softgl-run PROGRAM [ARGS...]   (runs PROGRAM on softgl from $libdir)"
+    [ $# -eq 0 ] && exit 2
+    exit 0
+fi
+LD_LIBRARY_PATH="$libdir${{LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}}"
+export LD_LIBRARY_PATH
+if [ "${{SOFTGL_RUN_QUIET:-0}}" != 1 ]; then
+    program=$(command -v "$1" 2>/dev/null)
+    links=""
+    if [ -n "$program" ] && command -v ldd >/dev/null 2>&1; then
+        links=$(ldd "$program" 2>/dev/null | grep -E 'lib(GL|OSMesa)\.so')
+    fi
+    if [ -n "$links" ]; then
+        echo "$links" | sed 's/^[[:space:]]*/softgl-run: /;s/ (0x[0-9a-f]*)$//' >&2
+        case "$links" in
+            *"$libdir"/*) ;;
+            *) echo "softgl-run: warning: $1 does not get softgl's libraries" >&2 ;;
+        esac
+    else
+        echo "softgl-run: $1 links no libGL or libOSMesa; what it loads at run time comes from $libdir first" >&2
+    fi
+fi
+exec "$@"
+"#,
+        libdir = libdir.display()
+    )
+}
+
+fn objcopy(flags: &[&str], from: &Path, to: &Path) -> Result<(), String> {
+    make_parent(to)?;
+    crate::run(Command::new("objcopy").args(flags).arg(from).arg(to))
+}
+
+fn make_parent(path: &Path) -> Result<(), String> {
+    let parent = path.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))
+}
+
+fn copy(from: &Path, to: &Path) -> Result<(), String> {
+    make_parent(to)?;
+    std::fs::copy(from, to)
+        .map(|_| ())
+        .map_err(|e| format!("{} -> {}: {e}", from.display(), to.display()))
+}
+
+fn write(to: &Path, text: &str) -> Result<(), String> {
+    make_parent(to)?;
+    std::fs::write(to, text).map_err(|e| format!("{}: {e}", to.display()))
+}
+
+fn set_executable(path: &Path) -> Result<(), String> {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755))
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A C program that says which GL it runs on.
+    const PROBE: &str = r#"
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+static unsigned char buffer[16 * 16 * 4];
+int main(void)
+{
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, 16, 16))
+        return 1;
+    printf("%s\n", (const char *)glGetString(GL_RENDERER));
+    OSMesaDestroyContext(ctx);
+    return 0;
+}
+"#;
+
+    /// Installs the built libraries into a temporary prefix, builds a program with
+    /// `pkg-config osmesa` against it, runs it with `softgl-run`, and uninstalls.
+    #[test]
+    fn installs_then_a_pkg_config_build_runs_on_softgl() {
+        let root = crate::project_root();
+        let lib = crate::target_dir(&root).join("softgl/lib");
+        assert!(
+            lib.join("libOSMesa.so.8").exists(),
+            "run `cargo xtask build` first (cargo xtask test does)"
+        );
+        let tmp = tempfile::tempdir().expect("a temporary folder");
+        let prefix = tmp.path().join("prefix");
+        let layout = Layout::parse(&["--prefix".into(), prefix.display().to_string()]).unwrap();
+        let written = install(&root, &lib, &layout).expect("install");
+        for soname in ["libGL.so.1", "libOSMesa.so.8"] {
+            let size = std::fs::metadata(prefix.join("lib").join(soname))
+                .unwrap()
+                .len();
+            assert!(size <= 3 << 20, "{soname} is {size} bytes, stripped");
+        }
+        let pkg = |args: &[&str]| {
+            let out = Command::new("pkg-config")
+                .args(args)
+                .env("PKG_CONFIG_PATH", prefix.join("lib/pkgconfig"))
+                .output()
+                .expect("pkg-config runs");
+            assert!(out.status.success(), "pkg-config {args:?}");
+            String::from_utf8_lossy(&out.stdout).trim().to_string()
+        };
+        assert_eq!(pkg(&["--modversion", "osmesa"]), VERSION);
+        let flags = pkg(&["--cflags", "--libs", "osmesa"]);
+        let source = tmp.path().join("probe.c");
+        std::fs::write(&source, PROBE).unwrap();
+        let exe = tmp.path().join("probe");
+        let status = Command::new("cc")
+            .arg(&source)
+            .args(flags.split_whitespace())
+            .arg("-o")
+            .arg(&exe)
+            .status()
+            .expect("cc runs");
+        assert!(status.success(), "the probe builds with {flags}");
+        let out = Command::new(prefix.join("bin/softgl-run"))
+            .arg(&exe)
+            .env_remove("LD_LIBRARY_PATH")
+            .output()
+            .expect("softgl-run runs");
+        let (stdout, stderr) = (
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr),
+        );
+        assert!(out.status.success(), "{stdout}\n{stderr}");
+        assert!(stdout.starts_with(&format!("softgl {VERSION}")), "{stdout}");
+        let installed = prefix.join("lib/libOSMesa.so.8").display().to_string();
+        assert!(
+            stderr.contains(&installed),
+            "softgl-run names the library: {stderr}"
+        );
+        assert_eq!(uninstall(&layout).expect("uninstall"), written.len());
+        let left: Vec<_> = std::fs::read_dir(&prefix).unwrap().collect();
+        assert!(left.is_empty(), "uninstall leaves nothing: {left:?}");
+    }
+
+    #[test]
+    fn destdir_stages_files_that_name_the_prefix() {
+        let layout = Layout::parse(
+            &[
+                "--prefix",
+                "/opt/softgl",
+                "--destdir",
+                "/tmp/stage",
+                "--libdir",
+                "lib64",
+            ]
+            .map(String::from),
+        )
+        .unwrap();
+        assert_eq!(layout.libdir, Path::new("/opt/softgl/lib64"));
+        assert_eq!(
+            layout.staged(&layout.libdir.join("libGL.so.1")),
+            Path::new("/tmp/stage/opt/softgl/lib64/libGL.so.1")
+        );
+        let (_, osmesa) = &pkg_config_files(&layout)[2];
+        assert!(osmesa.contains("libdir=${prefix}/lib64\n"), "{osmesa}");
+        assert!(osmesa.contains("prefix=/opt/softgl\n"), "{osmesa}");
+        assert!(softgl_run(&layout.libdir).contains("libdir='/opt/softgl/lib64'"));
+        assert!(Layout::parse(&["--bogus".into()]).is_err());
+    }
+}
