@@ -297,8 +297,9 @@ int main(void)
 }
 "#;
 
-    /// Installs the built libraries into a temporary prefix, builds a program with
-    /// `pkg-config osmesa` against it, runs it with `softgl-run`, and uninstalls.
+    /// Installs the built libraries into a temporary prefix, builds an OSMesa program
+    /// against it with pkg-config, CMake and meson, runs each with `softgl-run` (and
+    /// checks that it ran on softgl), and uninstalls.
     #[test]
     fn installs_then_a_pkg_config_build_runs_on_softgl() {
         let root = crate::project_root();
@@ -339,25 +340,99 @@ int main(void)
             .status()
             .expect("cc runs");
         assert!(status.success(), "the probe builds with {flags}");
-        let out = Command::new(prefix.join("bin/softgl-run"))
-            .arg(&exe)
-            .env_remove("LD_LIBRARY_PATH")
-            .output()
-            .expect("softgl-run runs");
-        let (stdout, stderr) = (
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr),
-        );
-        assert!(out.status.success(), "{stdout}\n{stderr}");
-        assert!(stdout.starts_with(&format!("softgl {VERSION}")), "{stdout}");
         let installed = prefix.join("lib/libOSMesa.so.8").display().to_string();
-        assert!(
-            stderr.contains(&installed),
-            "softgl-run names the library: {stderr}"
-        );
+        let runs_on_softgl = |exe: &Path, how: &str| {
+            let out = Command::new(prefix.join("bin/softgl-run"))
+                .arg(exe)
+                .env_remove("LD_LIBRARY_PATH")
+                .output()
+                .expect("softgl-run runs");
+            let (stdout, stderr) = (
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr),
+            );
+            assert!(out.status.success(), "{how}: {stdout}\n{stderr}");
+            assert!(
+                stdout.starts_with(&format!("softgl {VERSION}")),
+                "{how}: {stdout}"
+            );
+            assert!(
+                stderr.contains(&installed),
+                "{how}: softgl-run names it: {stderr}"
+            );
+        };
+        runs_on_softgl(&exe, "pkg-config");
+        runs_on_softgl(&cmake_build(tmp.path(), &source, &prefix), "CMake");
+        runs_on_softgl(&meson_build(tmp.path(), &source, &prefix), "meson");
         assert_eq!(uninstall(&layout).expect("uninstall"), written.len());
         let left: Vec<_> = std::fs::read_dir(&prefix).unwrap().collect();
         assert!(left.is_empty(), "uninstall leaves nothing: {left:?}");
+    }
+
+    /// The probe built by CMake with `pkg_check_modules(... osmesa)`, the prefix on
+    /// CMAKE_PREFIX_PATH.
+    fn cmake_build(tmp: &Path, source: &Path, prefix: &Path) -> PathBuf {
+        let project = tmp.join("cmake");
+        std::fs::create_dir_all(&project).unwrap();
+        std::fs::copy(source, project.join("probe.c")).unwrap();
+        std::fs::write(
+            project.join("CMakeLists.txt"),
+            "cmake_minimum_required(VERSION 3.16)\nproject(probe C)\n\
+             find_package(PkgConfig REQUIRED)\n\
+             pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)\n\
+             add_executable(probe probe.c)\n\
+             target_link_libraries(probe PkgConfig::OSMESA)\n",
+        )
+        .unwrap();
+        let build = project.join("build");
+        let configure = Command::new("cmake")
+            .arg("-S")
+            .arg(&project)
+            .arg("-B")
+            .arg(&build)
+            .arg(format!("-DCMAKE_PREFIX_PATH={}", prefix.display()))
+            .env_remove("PKG_CONFIG_PATH")
+            .output()
+            .expect("cmake runs (apt-get install cmake)");
+        assert!(configure.status.success(), "{configure:?}");
+        let made = Command::new("cmake")
+            .arg("--build")
+            .arg(&build)
+            .output()
+            .unwrap();
+        assert!(made.status.success(), "{made:?}");
+        build.join("probe")
+    }
+
+    /// The probe built by meson with `dependency('osmesa')`, the prefix's pkg-config
+    /// folder on PKG_CONFIG_PATH.
+    fn meson_build(tmp: &Path, source: &Path, prefix: &Path) -> PathBuf {
+        let project = tmp.join("meson");
+        std::fs::create_dir_all(&project).unwrap();
+        std::fs::copy(source, project.join("probe.c")).unwrap();
+        std::fs::write(
+            project.join("meson.build"),
+            "project('probe', 'c')\n\
+             executable('probe', 'probe.c', dependencies: dependency('osmesa'))\n",
+        )
+        .unwrap();
+        let build = project.join("build");
+        let setup = Command::new("meson")
+            .arg("setup")
+            .arg(&build)
+            .arg(&project)
+            .env("PKG_CONFIG_PATH", prefix.join("lib/pkgconfig"))
+            .output()
+            .expect("meson runs (apt-get install meson ninja-build)");
+        assert!(setup.status.success(), "{setup:?}");
+        let made = Command::new("meson")
+            .arg("compile")
+            .arg("-C")
+            .arg(&build)
+            .output()
+            .unwrap();
+        assert!(made.status.success(), "{made:?}");
+        build.join("probe")
     }
 
     #[test]
