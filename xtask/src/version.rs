@@ -37,12 +37,14 @@ mod tests {
     fn reported_version_has_all_its_commands() {
         let root = env!("CARGO_MANIFEST_DIR").to_string() + "/..";
         let query = std::fs::read_to_string(format!("{root}/src/state/query.rs")).unwrap();
+        // `const VERSION: &CStr = cstr(concat!("X.Y softgl ", ...))`: the first literal.
         let version: f32 = query
-            .split("GL_VERSION => c\"")
+            .split("const VERSION")
             .nth(1)
+            .and_then(|s| s.split('"').nth(1))
             .and_then(|s| s.split(' ').next())
             .and_then(|v| v.parse().ok())
-            .expect("query.rs reports GL_VERSION as c\"X.Y ...\"");
+            .expect("query.rs reports GL_VERSION as const VERSION ... \"X.Y ...\"");
         let header = std::fs::read_to_string(format!("{root}/include/GL/gl.h")).unwrap();
         let features = required_commands(registry());
         assert!(features.iter().any(|(n, _)| *n == 1.0), "gl.xml has GL 1.0");
