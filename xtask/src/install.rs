@@ -298,8 +298,9 @@ int main(void)
 "#;
 
     /// Installs the built libraries into a temporary prefix, builds an OSMesa program
-    /// against it with pkg-config, CMake and meson, runs each with `softgl-run` (and
-    /// checks that it ran on softgl), and uninstalls.
+    /// against it with pkg-config, CMake and meson and a GLUT program with pkg-config
+    /// and CMake, runs each with `softgl-run` (the GLUT ones under Xvfb) and checks that
+    /// it ran on softgl, and uninstalls.
     #[test]
     fn installs_then_a_pkg_config_build_runs_on_softgl() {
         let root = crate::project_root();
@@ -341,12 +342,13 @@ int main(void)
             .expect("cc runs");
         assert!(status.success(), "the probe builds with {flags}");
         let installed = prefix.join("lib/libOSMesa.so.8").display().to_string();
-        let runs_on_softgl = |exe: &Path, how: &str| {
-            let out = Command::new(prefix.join("bin/softgl-run"))
-                .arg(exe)
-                .env_remove("LD_LIBRARY_PATH")
-                .output()
-                .expect("softgl-run runs");
+        let runs_on_softgl = |exe: &Path, how: &str, library: &str, display: Option<&str>| {
+            let mut run = Command::new(prefix.join("bin/softgl-run"));
+            run.arg(exe).env_remove("LD_LIBRARY_PATH");
+            if let Some(display) = display {
+                run.env("DISPLAY", display);
+            }
+            let out = run.output().expect("softgl-run runs");
             let (stdout, stderr) = (
                 String::from_utf8_lossy(&out.stdout),
                 String::from_utf8_lossy(&out.stderr),
@@ -357,31 +359,131 @@ int main(void)
                 "{how}: {stdout}"
             );
             assert!(
-                stderr.contains(&installed),
-                "{how}: softgl-run names it: {stderr}"
+                stderr.contains(library),
+                "{how}: softgl-run names {library}: {stderr}"
             );
         };
-        runs_on_softgl(&exe, "pkg-config");
-        runs_on_softgl(&cmake_build(tmp.path(), &source, &prefix), "CMake");
-        runs_on_softgl(&meson_build(tmp.path(), &source, &prefix), "meson");
+        runs_on_softgl(&exe, "pkg-config", &installed, None);
+        let cmake = cmake_build(tmp.path(), "osmesa", &source, CMAKE_OSMESA, &prefix);
+        runs_on_softgl(&cmake, "CMake", &installed, None);
+        runs_on_softgl(
+            &meson_build(tmp.path(), &source, &prefix),
+            "meson",
+            &installed,
+            None,
+        );
+        // A GLUT program, under an X server: with pkg-config gl, and with CMake's
+        // find_package(OpenGL) and find_package(GLUT).
+        let xvfb = start_xvfb().expect("Xvfb starts (apt-get install xvfb)");
+        let display = Some(xvfb.display.as_str());
+        let libgl = prefix.join("lib/libGL.so.1").display().to_string();
+        let glut = tmp.path().join("glut_probe.c");
+        std::fs::write(&glut, GLUT_PROBE).unwrap();
+        let glut_exe = tmp.path().join("glut_probe");
+        let gl_flags = pkg(&["--cflags", "--libs", "gl"]);
+        let status = Command::new("cc")
+            .arg(&glut)
+            .args(gl_flags.split_whitespace())
+            .args(["-lglut", "-o"])
+            .arg(&glut_exe)
+            .status()
+            .expect("cc runs");
+        assert!(
+            status.success(),
+            "the GLUT probe builds with {gl_flags} -lglut"
+        );
+        runs_on_softgl(&glut_exe, "GLUT, pkg-config gl", &libgl, display);
+        let cmake = cmake_build(tmp.path(), "glut", &glut, CMAKE_GLUT, &prefix);
+        runs_on_softgl(&cmake, "GLUT, CMake find_package(OpenGL)", &libgl, display);
         assert_eq!(uninstall(&layout).expect("uninstall"), written.len());
         let left: Vec<_> = std::fs::read_dir(&prefix).unwrap().collect();
         assert!(left.is_empty(), "uninstall leaves nothing: {left:?}");
     }
 
-    /// The probe built by CMake with `pkg_check_modules(... osmesa)`, the prefix on
-    /// CMAKE_PREFIX_PATH.
-    fn cmake_build(tmp: &Path, source: &Path, prefix: &Path) -> PathBuf {
-        let project = tmp.join("cmake");
+    /// An OSMesa program's CMakeLists: pkg-config's osmesa.
+    const CMAKE_OSMESA: &str = "find_package(PkgConfig REQUIRED)\n\
+        pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)\n\
+        add_executable(probe probe.c)\n\
+        target_link_libraries(probe PkgConfig::OSMESA)\n";
+
+    /// A GLUT program's CMakeLists: CMake's own FindOpenGL (the libGL it finds, not
+    /// glvnd's libOpenGL) and FindGLUT.
+    const CMAKE_GLUT: &str = "set(OpenGL_GL_PREFERENCE LEGACY)\n\
+        find_package(OpenGL REQUIRED)\n\
+        find_package(GLUT REQUIRED)\n\
+        add_executable(probe probe.c)\n\
+        target_link_libraries(probe GLUT::GLUT OpenGL::GL)\n";
+
+    /// A GLUT program that says which GL it runs on, from its first frame.
+    const GLUT_PROBE: &str = r#"
+#include <GL/glut.h>
+#include <stdio.h>
+#include <stdlib.h>
+static void display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    printf("%s\n", (const char *)glGetString(GL_RENDERER));
+    exit(0);
+}
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    glutInitDisplayMode(GLUT_RGB);
+    glutInitWindowSize(32, 32);
+    glutCreateWindow("probe");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 1;
+}
+"#;
+
+    /// An Xvfb on a free display, stopped when dropped.
+    struct Xvfb {
+        child: std::process::Child,
+        display: String,
+    }
+
+    impl Drop for Xvfb {
+        fn drop(&mut self) {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+
+    fn start_xvfb() -> Option<Xvfb> {
+        use std::io::BufRead;
+        let mut child = Command::new("Xvfb")
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "320x240x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .ok()?;
+        let mut line = String::new();
+        std::io::BufReader::new(child.stdout.take()?)
+            .read_line(&mut line)
+            .ok()?;
+        let display = format!(":{}", line.trim());
+        Some(Xvfb { child, display })
+    }
+
+    /// `source` built by CMake with `lists` (after the project line), the prefix on
+    /// CMAKE_PREFIX_PATH, in `tmp/<name>`.
+    fn cmake_build(tmp: &Path, name: &str, source: &Path, lists: &str, prefix: &Path) -> PathBuf {
+        let project = tmp.join(format!("cmake_{name}"));
         std::fs::create_dir_all(&project).unwrap();
         std::fs::copy(source, project.join("probe.c")).unwrap();
         std::fs::write(
             project.join("CMakeLists.txt"),
-            "cmake_minimum_required(VERSION 3.16)\nproject(probe C)\n\
-             find_package(PkgConfig REQUIRED)\n\
-             pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)\n\
-             add_executable(probe probe.c)\n\
-             target_link_libraries(probe PkgConfig::OSMESA)\n",
+            format!("cmake_minimum_required(VERSION 3.16)\nproject(probe C)\n{lists}"),
         )
         .unwrap();
         let build = project.join("build");
