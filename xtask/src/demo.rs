@@ -1,7 +1,9 @@
 //! `cargo xtask demo [out.png]`: renders `c_tests/example_scene.c` on softgl (built
 //! against softgl's headers and libraries) and saves it as a PNG, default
 //! `target/softgl/example.png`; then renders every `examples/*.c` beside it
-//! (`target/softgl/<name>.png`), e.g. the lecture's flat / Gouraud / Phong panels.
+//! (`target/softgl/<name>.png`), e.g. the lecture's flat / Gouraud / Phong panels. Each
+//! line it prints says what it rendered and where; what the programs print (their
+//! `glGetError` at the end) follows, indented.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -23,11 +25,14 @@ pub fn run(root: &Path, lib: &Path, out: Option<&str>) -> Result<(), String> {
     Ok(())
 }
 
-/// Builds one OSMesa program against softgl, runs it and converts its PAM to `png`.
+/// Builds one OSMesa program against softgl, runs it and converts its PAM to `png`;
+/// the program and its PAM are made in a scratch folder and removed, so only the PNGs
+/// are left beside one another. Says what was rendered, and what the program printed.
 fn render(root: &Path, lib: &Path, source: &Path, png: &Path) -> Result<(), String> {
-    let work = crate::target_dir(root).join("softgl");
+    let scratch = crate::target_dir(root).join("softgl/demo-build");
+    std::fs::create_dir_all(&scratch).map_err(|e| format!("{}: {e}", scratch.display()))?;
     let stem = source.file_stem().unwrap_or_default().to_string_lossy();
-    let (exe, pam) = (work.join(&*stem), work.join(format!("{stem}.pam")));
+    let (exe, pam) = (scratch.join(&*stem), scratch.join(format!("{stem}.pam")));
     crate::run(
         Command::new("cc")
             .args(["-std=c99", "-Wall", "-Werror", "-I"])
@@ -38,11 +43,33 @@ fn render(root: &Path, lib: &Path, source: &Path, png: &Path) -> Result<(), Stri
             .args(["-lOSMesa", "-lm", "-o"])
             .arg(&exe),
     )?;
-    crate::run(Command::new(&exe).env("LD_LIBRARY_PATH", lib).arg(&pam))?;
+    let out = Command::new(&exe)
+        .env("LD_LIBRARY_PATH", lib)
+        .arg(&pam)
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    if !out.status.success() {
+        return Err(format!(
+            "{} failed ({}): {}",
+            exe.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
     read_pam(&pam)?
         .save(png)
         .map_err(|e| format!("{}: {e}", png.display()))?;
-    eprintln!("xtask: wrote {}", png.display());
+    let _ = (std::fs::remove_file(&pam), std::fs::remove_file(&exe));
+    let relative = source.strip_prefix(root).unwrap_or(source);
+    eprintln!(
+        "xtask: rendered {} on softgl: {}",
+        relative.display(),
+        png.display()
+    );
+    // The programs end by printing their glGetError (GL_NO_ERROR: all went well).
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        eprintln!("    it printed: {line}");
+    }
     Ok(())
 }
 
