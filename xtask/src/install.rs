@@ -1,5 +1,5 @@
-//! `install [--prefix DIR] [--destdir DIR] [--libdir DIR]` and `uninstall` (the same
-//! options): softgl laid out as a C library is, so that a C program, pkg-config, a build
+//! `install [--prefix DIR] [--destdir DIR] [--libdir DIR] [--includedir DIR]` and
+//! `uninstall` (the same options): softgl laid out as a C library is, so that a C program, pkg-config, a build
 //! system or a package finds it.
 //!
 //! Under the prefix (default `/usr/local`): `<libdir>/libGL.so.1` and `libOSMesa.so.8`
@@ -18,6 +18,8 @@ use std::process::Command;
 pub struct Layout {
     pub prefix: PathBuf,
     pub libdir: PathBuf,
+    /// Where `GL/` with the headers goes.
+    pub includedir: PathBuf,
     /// The staging root, if any.
     pub destdir: Option<PathBuf>,
 }
@@ -26,7 +28,7 @@ impl Layout {
     /// From the command line's options.
     pub fn parse(args: &[String]) -> Result<Layout, String> {
         let mut prefix = PathBuf::from("/usr/local");
-        let (mut libdir, mut destdir) = (None, None);
+        let (mut libdir, mut includedir, mut destdir) = (None, None, None);
         let mut args = args.iter();
         while let Some(arg) = args.next() {
             let mut value = |name: &str| {
@@ -37,6 +39,7 @@ impl Layout {
             match arg.as_str() {
                 "--prefix" => prefix = value("--prefix")?,
                 "--libdir" => libdir = Some(value("--libdir")?),
+                "--includedir" => includedir = Some(value("--includedir")?),
                 "--destdir" => destdir = Some(value("--destdir")?),
                 other => return Err(format!("install: unknown option {other:?}")),
             }
@@ -46,14 +49,16 @@ impl Layout {
                 .map_err(|e| e.to_string())?
                 .join(prefix);
         }
-        let libdir = match libdir {
+        // Relative folders are relative to the prefix.
+        let under = |dir: Option<PathBuf>, default: &str| match dir {
             Some(dir) if dir.is_absolute() => dir,
             Some(dir) => prefix.join(dir),
-            None => prefix.join("lib"),
+            None => prefix.join(default),
         };
         Ok(Layout {
+            libdir: under(libdir, "lib"),
+            includedir: under(includedir, "include"),
             prefix,
-            libdir,
             destdir,
         })
     }
@@ -102,7 +107,7 @@ pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>,
         written.extend([target, debug, libdir.join(link)]);
     }
     for header in ["gl.h", "glx.h", "osmesa.h"] {
-        let to = layout.prefix.join("include/GL").join(header);
+        let to = layout.includedir.join("GL").join(header);
         copy(&root.join("include/GL").join(header), &layout.staged(&to))?;
         written.push(to);
     }
@@ -169,14 +174,16 @@ pub fn uninstall(layout: &Layout) -> Result<usize, String> {
 /// The pkg-config files: what Mesa's `gl.pc`, `glx.pc` (softgl's GLX is in libGL) and
 /// `osmesa.pc` give, at softgl's version.
 fn pkg_config_files(layout: &Layout) -> Vec<(&'static str, String)> {
-    // Under the prefix, the library folder is named from it (the file moves with it).
-    let libdir = match layout.libdir.strip_prefix(&layout.prefix) {
+    // Under the prefix, folders are named from it (the file moves with it).
+    let named = |dir: &Path| match dir.strip_prefix(&layout.prefix) {
         Ok(below) => format!("${{prefix}}/{}", below.display()),
-        Err(_) => layout.libdir.display().to_string(),
+        Err(_) => dir.display().to_string(),
     };
     let head = format!(
-        "prefix={}\nincludedir=${{prefix}}/include\nlibdir={libdir}\n\n",
-        layout.prefix.display()
+        "prefix={}\nincludedir={}\nlibdir={}\n\n",
+        layout.prefix.display(),
+        named(&layout.includedir),
+        named(&layout.libdir)
     );
     let file = |name: &str, description: &str, libs: &str, private: &str| {
         format!(

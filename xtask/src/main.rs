@@ -9,6 +9,8 @@
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
 //! - `install [--prefix DIR] [--destdir DIR] [--libdir DIR]`, `uninstall` (the same
 //!   options): `build`, then softgl as a C library under the prefix (see `install`).
+//! - `deb [--out DIR]`: `build`, then Debian packages `softgl` and `softgl-dbgsym` that
+//!   install beside Mesa's (see `deb`), in `target/softgl/deb/` by default.
 //! - `imports`: checks that the core's modules import one another along the data flow
 //!   (`imports::FLOW`; also a test, so `test` checks it).
 //! - `bench [--quick] [scene...]`: `build`, then times `bench/*.c` on softgl, Mesa llvmpipe
@@ -19,6 +21,7 @@
 //!   `piglit/softgl-baseline.tsv`.
 
 mod bench;
+mod deb;
 mod demo;
 mod enums;
 mod headers;
@@ -53,6 +56,20 @@ fn main() {
             );
             Ok(())
         }),
+        Some("deb") => {
+            let out = match args.get(1).map(String::as_str) {
+                Some("--out") => args.get(2).map(PathBuf::from).ok_or("--out needs a folder"),
+                Some(_) => Err("deb: the one option is --out DIR"),
+                None => Ok(target_dir(&root).join("softgl/deb")),
+            };
+            out.map_err(String::from).and_then(|out| {
+                let lib = build(&root)?;
+                for deb in deb::build(&root, &lib, &out)? {
+                    println!("xtask: built {}", deb.display());
+                }
+                Ok(())
+            })
+        }
         Some("uninstall") => install::Layout::parse(&args[1..]).and_then(|layout| {
             let removed = install::uninstall(&layout)?;
             println!("xtask: removed {removed} files under {}", layout.prefix.display());
@@ -61,7 +78,7 @@ fn main() {
         Some("bench") => bench::run(&root, &args[1..], build),
         Some("piglit") => piglit::run(&root, &args[1..], build),
         _ => Err(
-            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports | install [--prefix DIR] [--destdir DIR] [--libdir DIR] | uninstall [...] \
+            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports | install [--prefix DIR] [--destdir DIR] [--libdir DIR] | uninstall [...] | deb [--out DIR] \
              | bench [--quick] [scene...] \
              | piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]"
                 .to_string(),
