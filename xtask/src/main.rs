@@ -54,6 +54,14 @@ fn main() {
                 layout.prefix.display(),
                 layout.libdir.display()
             );
+            let bin = layout.prefix.join("bin/softgl-run");
+            println!(
+                "xtask: run a program on softgl with {} PROGRAM; without it, the loader \
+                 finds softgl only through LD_LIBRARY_PATH={} (or, for a folder in \
+                 /etc/ld.so.conf such as /usr/local/lib, after `ldconfig`)",
+                bin.display(),
+                layout.libdir.display()
+            );
             Ok(())
         }),
         Some("deb") => {
