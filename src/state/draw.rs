@@ -96,15 +96,12 @@ impl Context {
     /// The state one draw needs: validated again only when the GL state, the
     /// framebuffer's layout or the thread count changed since the last draw.
     pub fn draw_state(&self) -> DrawState {
-        let key = (
-            self.state.generation(),
-            self.renderer.layout(),
-            self.renderer.threads(),
-        );
+        let (layout, threads) = (self.renderer.layout(), self.renderer.threads());
+        let key = (self.state.generation(), layout, threads);
         let mut state = match self.derived.draw.get() {
             Some((cached, state)) if cached == key => state,
             _ => {
-                let state = self.validate_draw_state();
+                let state = self.validate_draw_state(layout, threads);
                 self.derived.draw.set(Some((key, state)));
                 state
             }
@@ -114,10 +111,10 @@ impl Context {
         state
     }
 
-    /// [`Self::draw_state`] built from the GL state.
-    fn validate_draw_state(&self) -> DrawState {
+    /// [`Self::draw_state`] built from the GL state, for a framebuffer of layout `fb`
+    /// drawn on `threads` threads.
+    fn validate_draw_state(&self, fb: Layout, threads: usize) -> DrawState {
         let s = &self.state;
-        let fb = self.renderer.layout();
         let fb_rect = ClipRect {
             x0: 0,
             y0: 0,
@@ -145,7 +142,7 @@ impl Context {
             two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
             separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
             phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
-            threads: self.renderer.threads(),
+            threads,
             polygon_mode: s.polygon_mode.map(|m| match m {
                 GL_POINT => PolygonMode::Point,
                 GL_LINE => PolygonMode::Line,

@@ -429,9 +429,7 @@ impl Context {
     /// Records `error` unless an earlier one is still unread.
     pub fn record(&mut self, error: GlError) {
         self.record_lost_draws();
-        if self.error.is_none() {
-            self.error = Some(error);
-        }
+        self.error.get_or_insert(error);
     }
 
     /// Records GL_OUT_OF_MEMORY when the renderer lost queued draws for want of
@@ -440,9 +438,7 @@ impl Context {
         if let Some((name, lost)) = self.renderer.take_lost() {
             let error = lost.into();
             error::report(name, &error);
-            if self.error.is_none() {
-                self.error = Some(error);
-            }
+            self.error.get_or_insert(error);
         }
     }
 
