@@ -175,20 +175,35 @@ impl Context {
                 texels.push(format.texel(c));
             }
         }
-        let object = self.bound_texture_mut(dim, false);
-        set_level(
-            object,
+        self.store_image(
+            dim,
             level,
-            Some(TexImage {
-                width: iw,
-                height: ih,
-                internal_format: internal_format as GLenum,
-                format,
-                texels: Arc::new(texels),
-                border: 0,
-            }),
+            (internal_format as GLenum, format),
+            (iw, ih),
+            texels,
         );
         Ok(())
+    }
+
+    /// Puts an image of `size` texels (its border stripped) at `level` of the texture
+    /// bound to `dim`'s target; `formats`: the internal format as given and as stored.
+    fn store_image(
+        &mut self,
+        dim: Dim,
+        level: usize,
+        (internal_format, format): (GLenum, InternalFormat),
+        (width, height): (usize, usize),
+        texels: Vec<[u8; 4]>,
+    ) {
+        let image = TexImage {
+            width,
+            height,
+            internal_format,
+            format,
+            texels: Arc::new(texels),
+            border: 0,
+        };
+        set_level(self.bound_texture_mut(dim, false), level, Some(image));
     }
 
     /// The image at `level` of the texture bound to `target` for a sub-image update.
@@ -334,19 +349,7 @@ impl Context {
                 .flat_map(|j| (0..iw).map(move |i| (i, j)))
                 .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b])),
         );
-        let object = self.bound_texture_mut(dims, false);
-        set_level(
-            object,
-            level,
-            Some(TexImage {
-                width: iw,
-                height: ih,
-                internal_format,
-                format,
-                texels: Arc::new(texels),
-                border: 0,
-            }),
-        );
+        self.store_image(dims, level, (internal_format, format), (iw, ih), texels);
         Ok(())
     }
 
