@@ -119,12 +119,7 @@ mod tests {
     /// installed package (Mesa's among them) owns.
     #[test]
     fn packages_install_beside_mesa() {
-        let root = crate::project_root();
-        let lib = crate::target_dir(&root).join("softgl/lib");
-        assert!(
-            lib.join("libOSMesa.so.8").exists(),
-            "run `cargo xtask build` first"
-        );
+        let (root, lib) = crate::tests::built_libraries();
         let out = tempfile::tempdir().unwrap();
         let debs = build(&root, &lib, out.path()).expect("the packages build");
         let (_, triplet) = architecture().unwrap();

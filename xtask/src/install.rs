@@ -310,12 +310,7 @@ int main(void)
     /// it ran on softgl, and uninstalls.
     #[test]
     fn installs_then_a_pkg_config_build_runs_on_softgl() {
-        let root = crate::project_root();
-        let lib = crate::target_dir(&root).join("softgl/lib");
-        assert!(
-            lib.join("libOSMesa.so.8").exists(),
-            "run `cargo xtask build` first (cargo xtask test does)"
-        );
+        let (root, lib) = crate::tests::built_libraries();
         let tmp = tempfile::tempdir().expect("a temporary folder");
         let prefix = tmp.path().join("prefix");
         let layout = Layout::parse(&["--prefix".into(), prefix.display().to_string()]).unwrap();

@@ -199,6 +199,20 @@ fn check_imports(root: &Path) -> Result<(), String> {
 
 #[cfg(test)]
 mod tests {
+    use std::path::PathBuf;
+
+    /// The project root and the folder `cargo xtask build` puts the libraries in, for
+    /// the tests that install or package them (`cargo xtask test` builds them first).
+    pub(crate) fn built_libraries() -> (PathBuf, PathBuf) {
+        let root = super::project_root();
+        let lib = super::target_dir(&root).join("softgl/lib");
+        assert!(
+            lib.join("libOSMesa.so.8").exists(),
+            "run `cargo xtask build` first (cargo xtask test does)"
+        );
+        (root, lib)
+    }
+
     #[test]
     fn generated_files_are_fresh() {
         let root = super::project_root();
