@@ -68,6 +68,15 @@ struct Level {
     texels: Arc<Vec<[u8; 4]>>,
 }
 
+impl PartialEq for Level {
+    /// The same image: texture storage is copied on write (`state::tex_image`), so a
+    /// shared image never changes under a draw holding it.
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.texels, &other.texels)
+            && (self.width, self.height) == (other.width, other.height)
+    }
+}
+
 /// The texture environment (glTexEnv) of a unit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Env {
@@ -76,8 +85,11 @@ pub struct Env {
 }
 
 /// One unit's texturing for a draw: the complete texture's levels, its sampler state and
-/// the environment. Built once per draw (the levels are shared, not copied).
-#[derive(Clone, Debug)]
+/// the environment. Built once per draw (the levels are shared, not copied). Two are
+/// equal when they sample the same texels the same way: the same levels (the same
+/// shared images, not equal copies: comparing texels would cost more than drawing)
+/// with the same sampler state and environment.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Texturing {
     levels: Vec<Level>,
     two_d: bool,

@@ -1,5 +1,5 @@
-//! Deferred triangles. glEnd of a filled, untextured triangle batch does not draw at
-//! once: the batch joins a queue of draws sharing one [`DrawState`] (its vertices wait,
+//! Deferred triangles. glEnd of a filled triangle batch does not draw at once: the
+//! batch joins a queue of draws sharing one [`QueueKey`] (its vertices wait,
 //! untransformed, in `vertex::transform::Queued`), drawn together at the next flush
 //! point — a draw with other state, any other access to the framebuffer (clears, pixel
 //! rectangles, readback, glFlush / glFinish, swaps, resizes), or a full queue. Then the
@@ -11,6 +11,7 @@
 //! once gives. Segments are owned pieces so that a worker thread can transform a full
 //! queue's while the next queue is recorded (`super::flight`).
 
+use crate::fragment::texture::Texturing;
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::memory::{self, OutOfMemory};
 use crate::primitive::clip::ClipVertex;
@@ -26,10 +27,20 @@ const DEFERRED_VERTICES: usize = 32 * 1024;
 /// strip or a fan, may make it longer): the unit of T&L work a thread claims.
 const SEGMENT_VERTICES: usize = 4 * 1024;
 
-/// The queued draws and the state and colour buffers they share.
+/// What the draws of a queue share: the state they are drawn with, the colour buffers
+/// they are drawn into and their texturing (textures are copied on write, so a queued
+/// draw samples the texels it was drawn with whatever comes after it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct QueueKey {
+    pub state: DrawState,
+    pub buffers: &'static [ColorBuffer],
+    pub texturing: Option<Texturing>,
+}
+
+/// The queued draws and what they share.
 #[derive(Debug, Default)]
 pub struct Deferred {
-    key: Option<(DrawState, &'static [ColorBuffer])>,
+    key: Option<QueueKey>,
     /// How many vertices the queued draws hold together.
     used: usize,
     draws: Vec<QueuedDraw>,
@@ -77,38 +88,35 @@ impl Segment {
     }
 }
 
-/// A queue taken out of [`Deferred`] to be drawn: its state and buffers, and its
+/// A queue taken out of [`Deferred`] to be drawn: what its draws share, and its
 /// segments (for T&L to fill, then [`draw_segments`]).
 #[derive(Debug)]
 pub struct Taken {
-    pub state: DrawState,
-    pub buffers: &'static [ColorBuffer],
+    pub key: QueueKey,
     /// How many vertices the segments hold together.
     pub len: usize,
     pub segments: Vec<Segment>,
 }
 
-/// Rasterizes a taken queue's `segments` (transformed), in order, with its `state`
-/// into its `buffers` of `framebuffer` (see `Framebuffer::draw_into` for its error).
+/// Rasterizes a taken queue's `segments` (transformed), in order, as its `key` says
+/// into `framebuffer` (see `Framebuffer::draw_into` for its error).
 pub fn draw_segments<'a>(
-    state: &DrawState,
-    buffers: &[ColorBuffer],
+    key: &QueueKey,
     segments: impl Iterator<Item = &'a Segment>,
     framebuffer: &mut Framebuffer,
 ) -> Result<(), OutOfMemory> {
     let parts: Vec<Part> = segments.map(Segment::part).collect();
-    let inputs = DrawInputs::new(state, None, None);
-    framebuffer.draw_into(buffers, |fb| primitive::draw_prepared(&parts, inputs, fb))
+    let inputs = DrawInputs::new(&key.state, None, key.texturing.as_ref());
+    framebuffer.draw_into(key.buffers, |fb| {
+        primitive::draw_prepared(&parts, inputs, fb)
+    })
 }
 
 impl Deferred {
-    /// Whether a draw with `state` into `buffers` can join the queue (empty, or
-    /// holding draws with the same state and buffers).
-    pub fn accepts(&self, state: &DrawState, buffers: &[ColorBuffer]) -> bool {
-        match &self.key {
-            None => true,
-            Some((queued, queued_buffers)) => queued == state && *queued_buffers == buffers,
-        }
+    /// Whether a draw with `key` can join the queue (empty, or holding draws with the
+    /// same key).
+    pub fn accepts(&self, key: &QueueKey) -> bool {
+        self.key.as_ref().is_none_or(|queued| queued == key)
     }
 
     /// Whether `n` more vertices fit (an empty queue takes any number: a big batch is
@@ -131,16 +139,9 @@ impl Deferred {
     /// Mesa vbo draw (a matrix, light or material change) came since the draw before,
     /// so a GL_QUADS draw after whole GL_QUADS joins its run. Returns whether the queue
     /// is now full and should be drawn.
-    pub fn queued(
-        &mut self,
-        mode: Mode,
-        n: usize,
-        state: &DrawState,
-        buffers: &'static [ColorBuffer],
-        follows: bool,
-    ) -> bool {
-        debug_assert!(self.accepts(state, buffers));
-        self.key.get_or_insert((*state, buffers));
+    pub fn queued(&mut self, mode: Mode, n: usize, key: QueueKey, follows: bool) -> bool {
+        debug_assert!(self.accepts(&key));
+        self.key.get_or_insert(key);
         // Mesa merges a GL_QUADS draw into one of whole quads before it.
         let run = match self.draws.last() {
             Some(last)
@@ -167,7 +168,7 @@ impl Deferred {
     /// it holds no draws. When the segments' buffers cannot be had, the queue is
     /// emptied all the same and its draws are lost: [`OutOfMemory`].
     pub fn take(&mut self, spare: &mut Vec<Segment>) -> Result<Option<Taken>, OutOfMemory> {
-        let Some((state, buffers)) = self.key.take() else {
+        let Some(key) = self.key.take() else {
             return Ok(None);
         };
         let mut segments = Vec::new();
@@ -217,12 +218,7 @@ impl Deferred {
             spare.append(&mut segments);
             return Err(out_of_memory);
         }
-        Ok(Some(Taken {
-            state,
-            buffers,
-            len,
-            segments,
-        }))
+        Ok(Some(Taken { key, len, segments }))
     }
 }
 
@@ -234,7 +230,12 @@ mod tests {
         let mut deferred = Deferred::default();
         let state = crate::state::Context::new(crate::state::Visual::default()).draw_state();
         for &(mode, n) in draws {
-            deferred.queued(mode, n, &state, &[], true);
+            let key = QueueKey {
+                state,
+                buffers: &[],
+                texturing: None,
+            };
+            deferred.queued(mode, n, key, true);
         }
         deferred
             .take(&mut Vec::new())

@@ -13,10 +13,10 @@
 //! only way to it, `Renderer::framebuffer`, lands the queue in flight first), so the
 //! image is the one drawing in order gives.
 
-use super::deferred::{draw_segments, Deferred, Segment, Taken};
-use crate::framebuffer::{ColorBuffer, Framebuffer};
+use super::deferred::{draw_segments, Deferred, QueueKey, Segment, Taken};
+use crate::framebuffer::Framebuffer;
 use crate::memory::OutOfMemory;
-use crate::primitive::{counts_rows, DrawState};
+use crate::primitive::counts_rows;
 use crate::vertex::transform::Queued;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -28,8 +28,7 @@ const PARALLEL_QUEUE: usize = 4 * 1024;
 /// A queue taken out to be drawn, with its vertices before T&L.
 #[derive(Debug)]
 struct Job {
-    state: DrawState,
-    buffers: &'static [ColorBuffer],
+    key: QueueKey,
     queued: Queued,
     user_planes: bool,
     /// Whether the segments count row bins (see `primitive::counts_rows`).
@@ -62,8 +61,7 @@ impl Job {
             })
         };
         Job {
-            state: taken.state,
-            buffers: taken.buffers,
+            key: taken.key,
             user_planes: queued.has_user_planes(),
             count_rows: counts_rows(taken.len),
             queued,
@@ -91,7 +89,7 @@ impl Job {
         let start = segment.start;
         let (out, coords) = segment.outputs();
         let window = coords.whole(self.count_rows);
-        let viewport = &self.state.viewport;
+        let viewport = &self.key.state.viewport;
         self.queued
             .transform_segment(start, out, window, viewport, self.user_planes);
         slot.done = true;
@@ -111,7 +109,7 @@ impl Job {
             self.transform_slot(slot);
         }
         let segments = slots.iter().map(|s| &s.segment);
-        draw_segments(&self.state, self.buffers, segments, framebuffer)
+        draw_segments(&self.key, segments, framebuffer)
     }
 }
 

@@ -14,13 +14,14 @@
 pub mod deferred;
 pub mod flight;
 
-use crate::framebuffer::{ColorBuffer, Framebuffer};
+use crate::framebuffer::Framebuffer;
 use crate::memory::OutOfMemory;
-use crate::primitive::{DrawState, Mode};
+use crate::primitive::Mode;
 use crate::vertex::lighting::Material;
 use crate::vertex::transform::{Queued, Transform};
 use crate::vertex::Vertex;
 use deferred::Deferred;
+pub use deferred::QueueKey;
 use flight::Flight;
 use std::sync::Arc;
 
@@ -119,20 +120,19 @@ impl Renderer {
         self.threads = threads.max(1);
     }
 
-    /// Queues a batch of filled, untextured polygons (see [`deferred`]) drawn with
-    /// `state` into `buffers`, its T&L by `transform` with `materials`. A queue with
-    /// other state, or too full, is sent on to be drawn first.
+    /// Queues a batch of filled polygons (see [`deferred`]) drawn as `key` says, its
+    /// T&L by `transform` with `materials`. A queue with another key, or too full, is
+    /// sent on to be drawn first.
     pub fn queue(
         &mut self,
         mode: Mode,
-        state: &DrawState,
-        buffers: &'static [ColorBuffer],
+        key: QueueKey,
         transform: Arc<Transform>,
         batch: Batch,
         materials: &[[Material; 2]],
     ) {
         let n = batch.len();
-        if !self.deferred.accepts(state, buffers) || !self.deferred.has_room(n) {
+        if !self.deferred.accepts(&key) || !self.deferred.has_room(n) {
             self.draw_ahead();
         }
         let follows = self.queued.ends_with(&transform);
@@ -140,7 +140,7 @@ impl Renderer {
             Batch::Own(vertices) => self.queued.push(transform, vertices, materials),
             Batch::Shared(vertices) => self.queued.push_shared(transform, vertices, materials),
         }
-        if self.deferred.queued(mode, n, state, buffers, follows) {
+        if self.deferred.queued(mode, n, key, follows) {
             self.draw_ahead();
         }
     }

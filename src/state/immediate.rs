@@ -1,6 +1,6 @@
 //! Immediate mode (GL 1.5 §2.6): glBegin opens a batch, each glVertex appends the
 //! position with the current attributes, and glEnd hands the batch on: transformed and
-//! lit at once (`vertex::transform`) and drawn, or, for filled untextured polygons,
+//! lit at once (`vertex::transform`) and drawn, or, for filled polygons lit per vertex,
 //! queued by the renderer with its transform and drawn with the queue
 //! (`renderer::deferred`).
 
@@ -11,7 +11,7 @@ use crate::memory;
 use crate::primitive::clip::ClipVertex;
 use crate::primitive::{self, FragmentLighting, Mode};
 use crate::raster::triangle::VARYINGS;
-use crate::renderer::Batch;
+use crate::renderer::{Batch, QueueKey};
 use crate::types::GLenum;
 use crate::vertex::lighting::{LightSetup, Material};
 use crate::vertex::{map_in_parallel, Vertex};
@@ -108,21 +108,24 @@ impl Context {
             mode,
             Mode::Points | Mode::Lines | Mode::LineStrip | Mode::LineLoop
         ) && draw.polygon_mode == [primitive::PolygonMode::Fill; 2];
-        let deferred = self.render.mode == GL_RENDER
-            && filled_polygons
-            && texturing.is_none()
-            && !lit_per_fragment;
+        let deferred = self.render.mode == GL_RENDER && filled_polygons && !lit_per_fragment;
         if deferred {
             // Queued untransformed: the queue's batches are transformed and lit
             // together, on all threads, when it is drawn.
-            let transform = self.immediate.transforms.untextured(&self.state);
+            let textured = texturing.is_some();
+            let transform = self.immediate.transforms.get(&self.state, textured);
             let immediate = &mut self.immediate;
             let batch = match shared {
                 Some(vertices) => Batch::Shared(vertices),
                 None => Batch::Own(&mut immediate.vertices),
             };
             let materials = &immediate.materials;
-            (self.renderer).queue(mode, &draw, buffers, transform, batch, materials);
+            let key = QueueKey {
+                state: draw,
+                buffers,
+                texturing,
+            };
+            (self.renderer).queue(mode, key, transform, batch, materials);
             return Ok(());
         }
         if let Some(vertices) = shared {

@@ -54,17 +54,21 @@ pub fn transform(s: &State, textured: bool) -> Transform {
     })
 }
 
-/// What [`transform`] reads of the state for an untextured batch, bit for bit:
-/// equal keys give equal transforms.
+/// What [`transform`] reads of the state, bit for bit: equal keys give equal
+/// transforms. An untextured batch's key leaves the texture words zero.
 #[derive(Clone, Debug, PartialEq, Eq)]
 struct TransformKey([u32; KEY_WORDS]);
 
 /// The matrices (32 floats), the capabilities (128 bits), the user clip planes (6 × 4
-/// doubles), the lights (8 × 24 floats) and the light model (5).
-const KEY_WORDS: usize = 32 + 4 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5;
+/// doubles), the lights (8 × 24 floats), the light model (5) and [`TEX_WORDS`].
+const KEY_WORDS: usize = 32 + 4 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5 + TEX_WORDS;
+
+/// Textured or not, the texture matrix (16 floats) and the active unit's texgen of S,
+/// T, R and Q (a mode and two planes of 4 doubles each).
+const TEX_WORDS: usize = 1 + 16 + 4 * (1 + 16);
 
 impl TransformKey {
-    fn of(s: &State) -> Self {
+    fn of(s: &State, textured: bool) -> Self {
         let mut key = KeyWriter {
             words: [0; KEY_WORDS],
             at: 0,
@@ -102,6 +106,20 @@ impl TransformKey {
                 .rev()
                 .fold(0, |bits, &f| bits << 1 | u32::from(f)),
         );
+        if textured {
+            key.push(1);
+            key.floats(&s.texture_matrix.top().to_cols_array());
+            for gen in &s.texture.units[s.texture.active].gen {
+                key.push(gen.mode);
+                for c in gen.object_plane.iter().chain(&gen.eye_plane) {
+                    let bits = c.to_bits();
+                    key.push(bits as u32);
+                    key.push((bits >> 32) as u32);
+                }
+            }
+        } else {
+            key.at += TEX_WORDS;
+        }
         debug_assert_eq!(key.at, KEY_WORDS);
         TransformKey(key.words)
     }
@@ -128,11 +146,12 @@ impl KeyWriter {
     }
 }
 
-/// The last untextured transform built, used again while the state it was built from
-/// is unchanged: the strips of one mesh share it (building one for each strip was a
-/// visible cost on the recording thread).
+/// The last transform built for untextured and for textured batches, used again while
+/// the state it was built from is unchanged: the strips of one mesh share it (building
+/// one for each strip was a visible cost on the recording thread), and so a queue sees
+/// that nothing came between them that ends a Mesa vbo draw.
 #[derive(Clone, Debug, Default)]
-pub struct TransformCache(Option<Cached>);
+pub struct TransformCache([Option<Cached>; 2]);
 
 /// A transform, the key of the state it was built from, and the state's generation
 /// when that key was last checked.
@@ -144,23 +163,24 @@ struct Cached {
 }
 
 impl TransformCache {
-    /// `transform(s, false)`, built again only when `s` changed what it reads: not at
-    /// all while the state has not changed, else when its key differs.
-    pub fn untextured(&mut self, s: &Tracked) -> Arc<Transform> {
-        if let Some(cached) = &self.0 {
+    /// `transform(s, textured)`, built again only when `s` changed what it reads: not
+    /// at all while the state has not changed, else when its key differs.
+    pub fn get(&mut self, s: &Tracked, textured: bool) -> Arc<Transform> {
+        let slot = &mut self.0[usize::from(textured)];
+        if let Some(cached) = slot {
             if cached.generation == s.generation() {
                 return cached.transform.clone();
             }
         }
-        let key = TransformKey::of(s);
-        if let Some(cached) = &mut self.0 {
+        let key = TransformKey::of(s, textured);
+        if let Some(cached) = slot {
             if *cached.key == key {
                 cached.generation = s.generation();
                 return cached.transform.clone();
             }
         }
-        let transform = Arc::new(transform(s, false));
-        self.0 = Some(Cached {
+        let transform = Arc::new(transform(s, textured));
+        *slot = Some(Cached {
             key: Box::new(key),
             generation: s.generation(),
             transform: transform.clone(),
@@ -231,33 +251,54 @@ mod tests {
     fn the_cached_transform_is_built_again_when_what_it_reads_changes() {
         let mut s = Context::new(Visual::default()).state;
         let mut cache = TransformCache::default();
-        let first = cache.untextured(&s);
+        for textured in [false, true] {
+            let first = cache.get(&s, textured);
+            assert!(
+                Arc::ptr_eq(&first, &cache.get(&s, textured)),
+                "unchanged: the same"
+            );
+        }
         assert!(
-            Arc::ptr_eq(&first, &cache.untextured(&s)),
-            "unchanged: the same"
+            !Arc::ptr_eq(&cache.get(&s, false), &cache.get(&s, true)),
+            "textured and untextured transforms differ"
         );
-        type Change = (&'static str, fn(&mut State));
-        let changes: [Change; 8] = [
-            ("modelview", |s| s.modelview.top_mut().w_axis.x = 2.0),
-            ("negative zero", |s| s.modelview.top_mut().x_axis.y = -0.0),
-            ("projection", |s| s.projection.top_mut().x_axis.x = 0.5),
-            ("lighting", |s| {
+        type Change = (&'static str, bool, fn(&mut State));
+        let changes: [Change; 11] = [
+            ("modelview", false, |s| s.modelview.top_mut().w_axis.x = 2.0),
+            ("negative zero", false, |s| {
+                s.modelview.top_mut().x_axis.y = -0.0
+            }),
+            ("projection", false, |s| {
+                s.projection.top_mut().x_axis.x = 0.5
+            }),
+            ("lighting", false, |s| {
                 s.caps.set(GL_LIGHTING, true);
             }),
-            ("a light's place", |s| s.lights[3].position[1] = 7.0),
-            ("a clip plane", |s| s.clip_planes[5][3] = 1e-300),
-            ("two-sided lighting", |s| s.light_model.two_side = true),
-            ("normalizing", |s| {
+            ("a light's place", false, |s| s.lights[3].position[1] = 7.0),
+            ("a clip plane", false, |s| s.clip_planes[5][3] = 1e-300),
+            ("two-sided lighting", false, |s| {
+                s.light_model.two_side = true
+            }),
+            ("normalizing", false, |s| {
                 s.caps.set(GL_NORMALIZE, true);
             }),
+            ("the texture matrix", true, |s| {
+                s.texture_matrix.top_mut().y_axis.y = 3.0
+            }),
+            ("a texgen mode", true, |s| {
+                s.texture.units[0].gen[1].mode = GL_SPHERE_MAP
+            }),
+            ("a texgen plane", true, |s| {
+                s.texture.units[0].gen[3].eye_plane[2] = 0.25
+            }),
         ];
-        for (what, change) in changes {
-            let before = cache.untextured(&s);
+        for (what, textured, change) in changes {
+            let before = cache.get(&s, textured);
             change(&mut s);
-            let after = cache.untextured(&s);
+            let after = cache.get(&s, textured);
             assert!(!Arc::ptr_eq(&before, &after), "{what} changed: built again");
             assert!(
-                Arc::ptr_eq(&after, &cache.untextured(&s)),
+                Arc::ptr_eq(&after, &cache.get(&s, textured)),
                 "{what}: then kept"
             );
         }

@@ -77,6 +77,12 @@ const SCENES: &[Scene] = &[
         softpipe_frames: (4, 2),
     },
     Scene {
+        name: "spheres_textured",
+        what: "the spheres textured: trilinear mipmaps, sphere-map texgen",
+        frames: (21, 6),
+        softpipe_frames: (4, 2),
+    },
+    Scene {
         name: "fill",
         what: "fill-bound: 16 full-screen smooth quads, depth tested",
         frames: (11, 4),
