@@ -7,7 +7,7 @@ pub mod fog;
 pub mod texture;
 
 use crate::enums::*;
-use crate::framebuffer::{Framebuffer, Target};
+use crate::framebuffer::Target;
 use crate::types::GLenum;
 
 /// One fragment produced by rasterization, for the fragment operations.
@@ -220,21 +220,80 @@ pub struct FragmentOps {
     pub logic_op: Option<GLenum>,
 }
 
-impl FragmentOps {
-    /// Applies the operations to one fragment, writing what passes into `fb`. The
-    /// fragment lies inside the framebuffer (the rasterizer clips to it).
+/// Where rasterized fragments go, one at a time: lines, points, bitmaps and pixel
+/// rectangles hand each of theirs to a [`Fragments`] (the tests, to a closure that
+/// collects them).
+pub trait FragmentSink {
+    fn fragment(&mut self, f: &Fragment);
+}
+
+impl<F: FnMut(&Fragment)> FragmentSink for F {
     #[inline]
-    pub fn process(&self, fb: &mut Framebuffer, f: &Fragment) {
-        if !self.alpha_passes(&f.color) {
+    fn fragment(&mut self, f: &Fragment) {
+        self(f)
+    }
+}
+
+/// A draw's fragment operations and the target (a framebuffer or a band of its rows)
+/// they write into: where every rasterizer's fragments go. Lines, points, bitmaps and
+/// pixel rectangles hand it one fragment at a time ([`FragmentSink`], [`Self::write`]);
+/// triangles run [`Self::ops`] on [`Self::target`] themselves, 8 pixels at a time,
+/// testing depth before computing colour.
+pub struct Fragments<'a, 't> {
+    pub ops: &'a FragmentOps,
+    pub target: &'a mut Target<'t>,
+}
+
+impl<'a, 't> Fragments<'a, 't> {
+    pub fn new(ops: &'a FragmentOps, target: &'a mut Target<'t>) -> Self {
+        Fragments { ops, target }
+    }
+
+    /// Applies the operations to the fragment at (x, y) with window depth `z`, writing
+    /// what passes. The fragment lies inside the target (the rasterizer clips to it).
+    #[inline]
+    pub fn write(&mut self, x: i32, y: i32, z: f32, color: &[f32; 4]) {
+        let ops = self.ops;
+        if !ops.alpha_passes(color) {
             return;
         }
-        let mut target = fb.target();
-        let index = target.index(f.x as usize, f.y as usize);
-        if self.depth_stencil(&mut target, index, f.z) {
-            self.write_color(&mut target, index, &f.color);
+        let index = self.target.index(x as usize, y as usize);
+        if ops.depth_stencil(self.target, index, z) {
+            ops.write_color(self.target, index, color);
         }
     }
 
+    /// [`Self::write`] of a fragment whose colour is already 8-bit, when the operations
+    /// have no per-fragment colour operation ([`FragmentOps::plain_color`]): the depth
+    /// and stencil tests, then the bytes stored under the colour mask.
+    #[inline]
+    pub fn write_bytes(&mut self, x: i32, y: i32, z: f32, color: &[u8; 4]) {
+        let ops = self.ops;
+        debug_assert!(ops.plain_color());
+        let index = self.target.index(x as usize, y as usize);
+        if ops.depth_test_fast(self.target, index, z) {
+            let pixel = &mut self.target.color[index];
+            if ops.color_mask == [true; 4] {
+                *pixel = *color;
+                return;
+            }
+            for ((out, &c), &write) in pixel.iter_mut().zip(color).zip(&ops.color_mask) {
+                if write {
+                    *out = c;
+                }
+            }
+        }
+    }
+}
+
+impl FragmentSink for Fragments<'_, '_> {
+    #[inline]
+    fn fragment(&mut self, f: &Fragment) {
+        self.write(f.x, f.y, f.z, &f.color)
+    }
+}
+
+impl FragmentOps {
     /// [`Self::depth_stencil`] with its common case (no stencil test) inlined: the
     /// per-pixel path of small triangles calls this for every fragment.
     #[inline(always)]
@@ -330,6 +389,12 @@ impl FragmentOps {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::framebuffer::Framebuffer;
+
+    /// One fragment through `ops` into `fb`.
+    pub(super) fn process(ops: &FragmentOps, fb: &mut Framebuffer, f: &Fragment) {
+        Fragments::new(ops, &mut fb.target()).fragment(f);
+    }
 
     #[test]
     fn unorm8_rounds_to_nearest() {
@@ -360,10 +425,10 @@ mod tests {
             z: 0.5,
             color: [1.0; 4],
         };
-        ops.process(&mut fb, &far);
+        process(&ops, &mut fb, &far);
         assert_eq!(fb.color[0], [0, 0, 0, 0], "z=0.5 is behind 1000/2^24");
         let near = Fragment { z: 0.0, ..far };
-        ops.process(&mut fb, &near);
+        process(&ops, &mut fb, &near);
         assert_eq!(fb.color[0], [255, 0, 255, 255]);
         assert_eq!(fb.depth.as_ref().unwrap().values[0], 0);
     }
@@ -371,7 +436,9 @@ mod tests {
 
 #[cfg(test)]
 mod stencil_tests {
+    use super::tests::process;
     use super::*;
+    use crate::framebuffer::Framebuffer;
 
     #[test]
     fn stencil_counts_hits_and_masks_writes() {
@@ -399,11 +466,11 @@ mod stencil_tests {
             z: 0.0,
             color: [1.0; 4],
         };
-        ops.process(&mut fb, &f);
+        process(&ops, &mut fb, &f);
         assert_eq!(fb.stencil.as_ref().unwrap()[0], 1);
         assert_eq!(fb.color[0], [255; 4]);
         fb.color[0] = [0; 4];
-        ops.process(&mut fb, &f);
+        process(&ops, &mut fb, &f);
         assert_eq!(fb.stencil.as_ref().unwrap()[0], 2, "failed test increments");
         assert_eq!(fb.color[0], [0; 4], "failed test writes no colour");
     }

@@ -22,7 +22,7 @@ mod window;
 mod window_block;
 
 use crate::fragment::texture::Texturing;
-use crate::fragment::Fragment;
+use crate::fragment::Fragments;
 use crate::framebuffer::Framebuffer;
 use crate::raster::fixed::{snap, ONE};
 use crate::raster::line::{rasterize_line_textured, Textured};
@@ -216,7 +216,8 @@ pub fn draw(
         state, texturing, ..
     } = inputs;
     let n = vertices.len();
-    let mut emit = |f: &Fragment| state.ops.process(fb, f);
+    let mut target = fb.target();
+    let mut fragments = Fragments::new(&state.ops, &mut target);
     let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
     let segment = |a: usize, b: usize, provoking: usize, reset: bool| {
         if let (Some(s), true) = (stipple.as_mut(), reset) {
@@ -229,7 +230,7 @@ pub fn draw(
             0,
             inputs,
             stipple.as_mut(),
-            &mut emit,
+            &mut fragments,
         )
     };
     match mode {
@@ -239,9 +240,8 @@ pub fn draw(
                     let (p, textured) = state.project_point(v, 0, texturing);
                     let clip = &state.clip_rect;
                     let size = state.point_size;
-                    rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut |f| {
-                        state.ops.process(fb, f)
-                    });
+                    let shading = state.shading();
+                    rasterize_point_textured(&p, size, shading, clip, textured, &mut fragments);
                 }
             }
         }
@@ -404,14 +404,21 @@ fn rasterize_triangle(
             let (min_y, max_y) = setup.y_range();
             for band in bands.iter_mut() {
                 if band_covers(band, min_y, max_y) {
-                    setup.rasterize(clip, shader, texturing, &state.ops, band);
+                    let mut fragments = Fragments::new(&state.ops, band);
+                    setup.rasterize(clip, shader, texturing, &mut fragments);
                 }
             }
             return;
         }
     };
     if state.threads <= 1 || setup.area_estimate(clip) < PARALLEL_AREA {
-        setup.rasterize(clip, shader, texturing, &state.ops, &mut fb.target());
+        let mut target = fb.target();
+        setup.rasterize(
+            clip,
+            shader,
+            texturing,
+            &mut Fragments::new(&state.ops, &mut target),
+        );
         return;
     }
     // Many thin bands dealt round-robin, so each thread gets rows from all over the
@@ -419,7 +426,12 @@ fn rasterize_triangle(
     let threads = state.threads;
     on_each_thread(fb.bands(threads * 8), threads, |bands| {
         for band in bands {
-            setup.rasterize(clip, shader, texturing, &state.ops, band);
+            setup.rasterize(
+                clip,
+                shader,
+                texturing,
+                &mut Fragments::new(&state.ops, band),
+            );
         }
     });
 }
@@ -445,7 +457,7 @@ fn draw_segment(
     face: usize,
     inputs: DrawInputs,
     stipple: Option<&mut stipple::Stipple>,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut Fragments,
 ) {
     let DrawInputs {
         state, texturing, ..
@@ -473,9 +485,9 @@ fn draw_segment(
             // space as the draw module's stipple stage does.
             Some(stipple) => stipple.line(&pa, &pb, clip.y1, |a, b, t0, t1| {
                 let piece = textured.as_ref().map(|t| t.piece(t0, t1));
-                rasterize_line_textured(a, b, width, shading, clip, piece, emit)
+                rasterize_line_textured(a, b, width, shading, clip, piece, fragments)
             }),
-            None => rasterize_line_textured(&pa, &pb, width, shading, clip, textured, emit),
+            None => rasterize_line_textured(&pa, &pb, width, shading, clip, textured, fragments),
         }
     }
 }

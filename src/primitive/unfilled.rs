@@ -9,7 +9,7 @@ use super::CullFace;
 use super::DrawInputs;
 use super::Edges;
 use super::PolygonMode;
-use crate::fragment::Fragment;
+use crate::fragment::Fragments;
 use crate::framebuffer::Framebuffer;
 use crate::raster::point::rasterize_point_textured;
 
@@ -57,7 +57,8 @@ pub(super) fn draw_unfilled(
         return false;
     }
     let face = usize::from(state.two_sided && !front);
-    let mut emit = |f: &Fragment| state.ops.process(fb, f);
+    let mut target = fb.target();
+    let mut fragments = Fragments::new(&state.ops, &mut target);
     // The draw module's order: edge 2 (v2→v0) first, then 0 and 1 (`draw_pipe_unfilled.c`).
     for k in [2, 0, 1] {
         let drawn = edges.mask & (1 << k) != 0 && (!edges.flags || v[k].edge);
@@ -73,14 +74,14 @@ pub(super) fn draw_unfilled(
                 face,
                 inputs,
                 stipple,
-                &mut emit,
+                &mut fragments,
             );
         } else if v[k].outcode() == 0 {
             let (p, textured) =
                 state.project_point(&shaded(v[k], provoking, state.flat), face, texturing);
             let clip = &state.clip_rect;
             let size = state.point_size;
-            rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut emit);
+            rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut fragments);
         }
     }
     true

@@ -49,7 +49,7 @@
 use super::fixed::{iround, snap_line, ONE};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::texture::Texturing;
-use crate::fragment::Fragment;
+use crate::fragment::{Fragment, FragmentSink};
 
 /// A textured primitive's texture and its vertices' texture coordinates (s, t, r, q),
 /// with what comes after the texture environment (GL 1.5 §3.9, §3.10): the secondary
@@ -232,12 +232,12 @@ pub fn rasterize_line(
     b: &RasterVertex,
     width: f32,
     clip: &ClipRect,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut impl FragmentSink,
 ) {
-    rasterize_line_shaded(a, b, width, Shading::Smooth, clip, emit);
+    rasterize_line_shaded(a, b, width, Shading::Smooth, clip, fragments);
 }
 
-/// Rasterizes one line segment a→b as llvmpipe does, calling `emit` once per covered pixel
+/// Rasterizes one line segment a→b as llvmpipe does, handing `fragments` each covered pixel
 /// inside `clip`, in no particular order. Segments of a strip or loop are drawn one by one;
 /// the diamond-exit rule keeps them from overlapping at shared vertices (normally the start
 /// pixel is drawn and the end pixel is not). Nothing is drawn for a zero-length segment,
@@ -248,9 +248,9 @@ pub fn rasterize_line_shaded(
     width: f32,
     shading: Shading,
     clip: &ClipRect,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut impl FragmentSink,
 ) {
-    rasterize_line_textured(a, b, width, shading, clip, None, emit)
+    rasterize_line_textured(a, b, width, shading, clip, None, fragments)
 }
 
 /// [`rasterize_line_shaded`] with texturing: the texture coordinates are interpolated
@@ -265,7 +265,7 @@ pub fn rasterize_line_textured(
     shading: Shading,
     clip: &ClipRect,
     textured: Option<Textured<2>>,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut impl FragmentSink,
 ) {
     if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
         return;
@@ -416,7 +416,7 @@ pub fn rasterize_line_textured(
                 };
                 color = tx.shade(color, texel, secondary.map(clamp_unit), f);
             }
-            emit(&Fragment {
+            fragments.fragment(&Fragment {
                 x: col as i32,
                 y,
                 z,

@@ -27,7 +27,7 @@
 use super::fixed::snap_line;
 use super::line::{clamp_unit, flip_y, Shading, Textured, MAX_COORD, MAX_WIDTH};
 use super::{ClipRect, RasterVertex};
-use crate::fragment::Fragment;
+use crate::fragment::{Fragment, FragmentSink};
 
 /// Rasterizes a point of size `size` (GL_POINT_SIZE, non-antialiased) as llvmpipe does, with
 /// smooth-shading colour handling. See [`rasterize_point_shaded`].
@@ -35,21 +35,21 @@ pub fn rasterize_point(
     v: &RasterVertex,
     size: f32,
     clip: &ClipRect,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut impl FragmentSink,
 ) {
-    rasterize_point_shaded(v, size, Shading::Smooth, clip, emit);
+    rasterize_point_shaded(v, size, Shading::Smooth, clip, fragments);
 }
 
-/// Rasterizes a point as llvmpipe does, calling `emit` once per covered pixel inside `clip`.
+/// Rasterizes a point as llvmpipe does, handing `fragments` each covered pixel inside `clip`.
 /// Nothing is drawn for non-finite positions or coordinates beyond ±2²¹ pixels.
 pub fn rasterize_point_shaded(
     v: &RasterVertex,
     size: f32,
     shading: Shading,
     clip: &ClipRect,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut impl FragmentSink,
 ) {
-    rasterize_point_textured(v, size, shading, clip, None, emit)
+    rasterize_point_textured(v, size, shading, clip, None, fragments)
 }
 
 /// [`rasterize_point_shaded`] with texturing: one texture coordinate for the whole
@@ -61,7 +61,7 @@ pub fn rasterize_point_textured(
     shading: Shading,
     clip: &ClipRect,
     textured: Option<Textured<1>>,
-    emit: &mut dyn FnMut(&Fragment),
+    fragments: &mut impl FragmentSink,
 ) {
     if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
         return;
@@ -106,7 +106,7 @@ pub fn rasterize_point_textured(
     for row in cy0..=cy1 {
         let y = (i64::from(height) - 1 - row) as i32;
         for x in cx0..=cx1 {
-            emit(&Fragment {
+            fragments.fragment(&Fragment {
                 x: x as i32,
                 y,
                 z,
@@ -342,7 +342,7 @@ mod tests {
                 x1: 400,
                 y1: 400,
             };
-            rasterize_point(&v, size, &big, &mut |_| n += 1);
+            rasterize_point(&v, size, &big, &mut |_: &Fragment| n += 1);
             assert_eq!(n, side * side, "size {size}");
         }
     }
@@ -363,7 +363,7 @@ mod tests {
             for &y in &odd {
                 for size in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1e30, 3.0] {
                     let v = vtx([x, y, f32::NAN, 0.0], [f32::NAN; 4]);
-                    rasterize_point(&v, size, &CLIP, &mut |f| {
+                    rasterize_point(&v, size, &CLIP, &mut |f: &Fragment| {
                         assert!(f.x >= 0 && f.x < 128 && f.y >= 0 && f.y < 128);
                     });
                 }

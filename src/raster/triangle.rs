@@ -14,8 +14,7 @@ use crate::fragment::fog::Fog;
 use crate::fragment::texture::Texturing;
 #[cfg(test)]
 use crate::fragment::Fragment;
-use crate::fragment::FragmentOps;
-use crate::framebuffer::Target;
+use crate::fragment::Fragments;
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
 #[derive(Clone, Copy, Debug)]
@@ -490,9 +489,9 @@ impl TriangleSetup {
         clip: &ClipRect,
         shader: Option<Shader>,
         texture: Option<&Texturing>,
-        ops: &FragmentOps,
-        fb: &mut Target,
+        fragments: &mut Fragments,
     ) {
+        let (ops, fb) = (fragments.ops, &mut *fragments.target);
         let texture = texture.filter(|_| self.tex.is_some());
         let band = ClipRect {
             y0: clip.y0.max(fb.y0 as i32),
@@ -590,6 +589,7 @@ impl TriangleSetup {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fragment::FragmentOps;
 
     fn vertex(x: f32, y: f32) -> RasterVertex {
         RasterVertex {
@@ -737,7 +737,12 @@ mod tests {
                 continue;
             };
             let mut fb = crate::framebuffer::Framebuffer::new(w, h, 0, 0).expect("fb");
-            t.rasterize(&clip, None, None, &ops, &mut fb.target());
+            t.rasterize(
+                &clip,
+                None,
+                None,
+                &mut Fragments::new(&ops, &mut fb.target()),
+            );
             for y in 0..h as i64 {
                 for x in 0..w as i64 {
                     let inside = x >= clip.x0 as i64

@@ -43,7 +43,7 @@ use crate::enums::{
     GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_NONE, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX,
     GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
 };
-use crate::fragment::to_unorm8;
+use crate::fragment::{to_unorm8, Fragments};
 use crate::memory::{self, OutOfMemory};
 use crate::pixels::format::{Basic, Format, Packed, Type};
 use crate::pixels::transfer::unorm8_texel;
@@ -128,21 +128,17 @@ impl Context {
             let rows = Run::new(corner(1), false, image.height, clip.y0, clip.y1);
             let ops = draw.ops;
             let buffers = self.draw_color_buffers();
-            if ops.alpha_passes(&color) {
-                self.renderer.framebuffer().draw_into(buffers, |fb| {
-                    let mut target = fb.target();
-                    for (y, j) in rows.pixels() {
-                        for (x, i) in columns.pixels() {
-                            if image.bit(i, j) {
-                                let index = target.index(x as usize, y as usize);
-                                if ops.depth_stencil(&mut target, index, z) {
-                                    ops.write_color(&mut target, index, &color);
-                                }
-                            }
+            self.renderer.framebuffer().draw_into(buffers, |fb| {
+                let mut target = fb.target();
+                let mut fragments = Fragments::new(&ops, &mut target);
+                for (y, j) in rows.pixels() {
+                    for (x, i) in columns.pixels() {
+                        if image.bit(i, j) {
+                            fragments.write(x, y, z, &color);
                         }
                     }
-                })?;
-            }
+                }
+            })?;
         }
         self.advance_raster(step[0], step[1]);
         Ok(())
@@ -256,6 +252,7 @@ impl Context {
         };
         self.renderer.framebuffer().draw_into(buffers, |fb| {
             let mut target = fb.target();
+            let mut fragments = Fragments::new(&ops, &mut target);
             match kind {
                 Kind::Color(_) | Kind::ColorIndex
                     if ops.plain_color() && !color_transfer && texture.is_none() =>
@@ -263,7 +260,6 @@ impl Context {
                     // No alpha test, blending or logic op: the colour lands as the fragment
                     // rounding gives it, so rows are converted to bytes once.
                     let z = quad_depth(r.position[2]);
-                    let masked = ops.color_mask != [true; 4];
                     let mut floats = vec![[0.0f32; 4]; w];
                     let fill = |j, out: &mut [[u8; 4]]| {
                         if !image.color_row_unorm8(j, out) {
@@ -274,19 +270,7 @@ impl Context {
                         }
                     };
                     coverage.draw(&clip, height, size, fill, |x, y, c| {
-                        let index = target.index(x as usize, y as usize);
-                        if ops.depth_test_fast(&mut target, index, z) {
-                            if masked {
-                                let pixel = &mut target.color[index];
-                                for k in 0..4 {
-                                    if ops.color_mask[k] {
-                                        pixel[k] = c[k];
-                                    }
-                                }
-                            } else {
-                                target.color[index] = *c;
-                            }
-                        }
+                        fragments.write_bytes(x, y, z, c)
                     });
                 }
                 Kind::Color(_) | Kind::ColorIndex => {
@@ -319,10 +303,7 @@ impl Context {
                     };
                     coverage.draw(&clip, height, size, fill, |x, y, c| {
                         let c = texture.as_ref().map_or(*c, |t| t(*c));
-                        let index = target.index(x as usize, y as usize);
-                        if ops.alpha_passes(&c) && ops.depth_stencil(&mut target, index, z) {
-                            ops.write_color(&mut target, index, &c);
-                        }
+                        fragments.write(x, y, z, &c);
                     });
                 }
                 Kind::Depth => {
@@ -336,10 +317,7 @@ impl Context {
                         }
                     };
                     coverage.draw(&clip, height, size, fill, |x, y, &z| {
-                        let index = target.index(x as usize, y as usize);
-                        if ops.alpha_passes(&color) && ops.depth_stencil(&mut target, index, z) {
-                            ops.write_color(&mut target, index, &color);
-                        }
+                        fragments.write(x, y, z, &color)
                     });
                 }
                 Kind::Stencil => {

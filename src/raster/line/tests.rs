@@ -530,7 +530,9 @@ fn colour_and_depth_match_mesa() {
 
 fn count(a: (f32, f32), b: (f32, f32), width: f32, clip: &ClipRect) -> usize {
     let mut n = 0;
-    rasterize_line(&white(&a), &white(&b), width, clip, &mut |_| n += 1);
+    rasterize_line(&white(&a), &white(&b), width, clip, &mut |_: &Fragment| {
+        n += 1
+    });
     n
 }
 
@@ -586,7 +588,7 @@ fn loop_joints_hit_like_mesa() {
     let mut hits = std::collections::HashMap::new();
     for i in 0..pts.len() {
         let (a, b) = (white(&pts[i]), white(&pts[(i + 1) % pts.len()]));
-        rasterize_line(&a, &b, 1.0, &CLIP, &mut |f| {
+        rasterize_line(&a, &b, 1.0, &CLIP, &mut |f: &Fragment| {
             *hits.entry((f.x, f.y)).or_insert(0) += 1;
         });
     }
@@ -600,7 +602,7 @@ fn loop_joints_hit_like_mesa() {
 fn clip_rect_cuts_without_changing_pixels() {
     let (a, b) = ((5.3, 7.9), (120.2, 99.6));
     let mut full = Vec::new();
-    rasterize_line(&white(&a), &white(&b), 3.0, &CLIP, &mut |f| {
+    rasterize_line(&white(&a), &white(&b), 3.0, &CLIP, &mut |f: &Fragment| {
         full.push((f.x, f.y))
     });
     let scissor = ClipRect {
@@ -610,9 +612,13 @@ fn clip_rect_cuts_without_changing_pixels() {
         y1: 60,
     };
     let mut cut = Vec::new();
-    rasterize_line(&white(&a), &white(&b), 3.0, &scissor, &mut |f| {
-        cut.push((f.x, f.y))
-    });
+    rasterize_line(
+        &white(&a),
+        &white(&b),
+        3.0,
+        &scissor,
+        &mut |f: &Fragment| cut.push((f.x, f.y)),
+    );
     full.retain(|&(x, y)| (30..70).contains(&x) && (20..60).contains(&y));
     full.sort_unstable();
     cut.sort_unstable();
