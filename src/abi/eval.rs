@@ -7,23 +7,36 @@ use super::{gl, gl_cmd, read_array, write_array, Component};
 use crate::state::eval::{check_map, components, MapPoints};
 use crate::types::*;
 
-/// Copies the `uorder` (× `vorder` for a 2D map, `two`) control points of `target` from
-/// `points`; the error when the arguments are invalid (the core raises it).
+/// One parametric axis of a map as glMap gives it: the range, the distance between
+/// control points (in values) and their count.
+#[derive(Clone, Copy)]
+struct Axis {
+    range: [f32; 2],
+    stride: GLint,
+    order: GLint,
+}
+
+/// The v axis of a 1D map.
+const NO_AXIS: Axis = Axis {
+    range: [0.0, 1.0],
+    stride: 0,
+    order: 0,
+};
+
+/// Copies the `u.order` (× `v.order` for a 2D map, `two`) control points of `target`
+/// from `points`; the error when the arguments are invalid (the core raises it).
 ///
 /// # Safety
 /// `points` is NULL or holds the points the strides and orders describe.
-#[allow(clippy::too_many_arguments)]
 unsafe fn copy_points<T: Component>(
     two: bool,
     target: GLenum,
-    u: [f32; 2],
-    ustride: GLint,
-    uorder: GLint,
-    v: [f32; 2],
-    vstride: GLint,
-    vorder: GLint,
+    u: Axis,
+    v: Axis,
     points: *const T,
 ) -> Result<MapPoints, crate::state::GlError> {
+    let (ustride, uorder, vstride, vorder) = (u.stride, u.order, v.stride, v.order);
+    let (u, v) = (u.range, v.range);
     let vs = two.then_some((v, vstride, vorder));
     check_map(target, u, ustride, uorder, vs, !points.is_null())?;
     let k = components(target).expect("checked");
@@ -70,20 +83,13 @@ pub unsafe extern "C" fn glMap1f(
     order: GLint,
     points: *const GLfloat,
 ) {
-    // SAFETY: forwarded caller contract.
-    let m = unsafe {
-        copy_points(
-            false,
-            target,
-            [u1, u2],
-            stride,
-            order,
-            [0.0, 1.0],
-            0,
-            0,
-            points,
-        )
+    let u = Axis {
+        range: [u1, u2],
+        stride,
+        order,
     };
+    // SAFETY: forwarded caller contract.
+    let m = unsafe { copy_points(false, target, u, NO_AXIS, points) };
     map("glMap1f", m)
 }
 
@@ -98,16 +104,19 @@ pub unsafe extern "C" fn glMap1d(
     order: GLint,
     points: *const GLdouble,
 ) {
-    let u = [u1 as f32, u2 as f32];
+    let u = Axis {
+        range: [u1 as f32, u2 as f32],
+        stride,
+        order,
+    };
     // SAFETY: forwarded caller contract.
-    let m = unsafe { copy_points(false, target, u, stride, order, [0.0, 1.0], 0, 0, points) };
+    let m = unsafe { copy_points(false, target, u, NO_AXIS, points) };
     map("glMap1d", m)
 }
 
 /// # Safety
 /// `points` is NULL or holds `uorder` × `vorder` points `ustride` / `vstride` floats apart.
 #[no_mangle]
-#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn glMap2f(
     target: GLenum,
     u1: GLfloat,
@@ -120,16 +129,24 @@ pub unsafe extern "C" fn glMap2f(
     vorder: GLint,
     points: *const GLfloat,
 ) {
-    let (u, v) = ([u1, u2], [v1, v2]);
+    let u = Axis {
+        range: [u1, u2],
+        stride: ustride,
+        order: uorder,
+    };
+    let v = Axis {
+        range: [v1, v2],
+        stride: vstride,
+        order: vorder,
+    };
     // SAFETY: forwarded caller contract.
-    let m = unsafe { copy_points(true, target, u, ustride, uorder, v, vstride, vorder, points) };
+    let m = unsafe { copy_points(true, target, u, v, points) };
     map("glMap2f", m)
 }
 
 /// # Safety
 /// `points` is NULL or holds `uorder` × `vorder` points `ustride` / `vstride` doubles apart.
 #[no_mangle]
-#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn glMap2d(
     target: GLenum,
     u1: GLdouble,
@@ -142,9 +159,18 @@ pub unsafe extern "C" fn glMap2d(
     vorder: GLint,
     points: *const GLdouble,
 ) {
-    let (u, v) = ([u1 as f32, u2 as f32], [v1 as f32, v2 as f32]);
+    let u = Axis {
+        range: [u1 as f32, u2 as f32],
+        stride: ustride,
+        order: uorder,
+    };
+    let v = Axis {
+        range: [v1 as f32, v2 as f32],
+        stride: vstride,
+        order: vorder,
+    };
     // SAFETY: forwarded caller contract.
-    let m = unsafe { copy_points(true, target, u, ustride, uorder, v, vstride, vorder, points) };
+    let m = unsafe { copy_points(true, target, u, v, points) };
     map("glMap2d", m)
 }
 

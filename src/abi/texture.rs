@@ -38,18 +38,32 @@ unsafe fn read_vector<T: Component>(p: *const T, pname: GLenum, integer_color: b
     unsafe { read_components(p, vector_count(pname), integer_color && colour) }
 }
 
+/// An image as a program passes it to glTexImage and glTexSubImage: its size, format,
+/// type and pointer (NULL, or the image the unpack rules lay out for the rest).
+#[derive(Clone, Copy)]
+struct ClientPixels {
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    ty: GLenum,
+    pointer: *const GLvoid,
+}
+
 /// The bytes of a client image and the unpack store; None without a context.
 ///
 /// # Safety
-/// `pixels` is NULL or points to the image the unpack rules lay out for these arguments.
+/// `image.pointer` is NULL or points to the image the unpack rules lay out for it.
 unsafe fn client_bytes<'a>(
     name: &'static str,
-    width: i32,
-    height: i32,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const GLvoid,
+    image: ClientPixels,
 ) -> Option<(PixelStore, Option<&'a [u8]>, bool)> {
+    let ClientPixels {
+        width,
+        height,
+        format,
+        ty,
+        pointer: pixels,
+    } = image;
     let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
         let store = c.state.unpack;
         let size = match (usize::try_from(width), usize::try_from(height)) {
@@ -91,26 +105,28 @@ fn is_proxy(target: GLenum) -> bool {
     )
 }
 
-#[allow(clippy::too_many_arguments)]
-fn tex_image(
+/// # Safety
+/// `pixels.pointer` is NULL or points to the image the unpack rules lay out for it.
+unsafe fn tex_image(
     name: &'static str,
     dims: Dim,
     target: GLenum,
     level: GLint,
     internal_format: GLint,
-    width: GLsizei,
-    height: GLsizei,
     border: GLint,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const GLvoid,
+    pixels: ClientPixels,
 ) {
     // SAFETY: forwarded caller contract of glTexImage1D/2D.
-    let Some((store, data, compiling)) =
-        (unsafe { client_bytes(name, width, height, format, ty, pixels) })
-    else {
+    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels) }) else {
         return;
     };
+    let ClientPixels {
+        width,
+        height,
+        format,
+        ty,
+        ..
+    } = pixels;
     // Proxy images are executed at once, never compiled (GL 1.5 §5.4).
     let compiling = compiling && !is_proxy(target);
     image_command(name, compiling, data, move |c, data| {
@@ -139,19 +155,25 @@ pub unsafe extern "C" fn glTexImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    tex_image(
-        "glTexImage1D",
-        Dim::One,
-        target,
-        level,
-        internalformat,
+    let pixels = ClientPixels {
         width,
-        1,
-        border,
+        height: 1,
         format,
-        type_,
-        pixels,
-    )
+        ty: type_,
+        pointer: pixels,
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        tex_image(
+            "glTexImage1D",
+            Dim::One,
+            target,
+            level,
+            internalformat,
+            border,
+            pixels,
+        )
+    }
 }
 
 /// # Safety
@@ -168,40 +190,48 @@ pub unsafe extern "C" fn glTexImage2D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    tex_image(
-        "glTexImage2D",
-        Dim::Two,
-        target,
-        level,
-        internalformat,
+    let pixels = ClientPixels {
         width,
         height,
-        border,
         format,
-        type_,
-        pixels,
-    )
+        ty: type_,
+        pointer: pixels,
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        tex_image(
+            "glTexImage2D",
+            Dim::Two,
+            target,
+            level,
+            internalformat,
+            border,
+            pixels,
+        )
+    }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn tex_sub_image(
+/// # Safety
+/// `pixels.pointer` is NULL or points to the image the unpack rules lay out for it.
+unsafe fn tex_sub_image(
     name: &'static str,
     dims: Dim,
     target: GLenum,
     level: GLint,
     (xoffset, yoffset): (GLint, GLint),
-    width: GLsizei,
-    height: GLsizei,
-    format: GLenum,
-    ty: GLenum,
-    pixels: *const GLvoid,
+    pixels: ClientPixels,
 ) {
     // SAFETY: forwarded caller contract of glTexSubImage1D/2D.
-    let Some((store, data, compiling)) =
-        (unsafe { client_bytes(name, width, height, format, ty, pixels) })
-    else {
+    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels) }) else {
         return;
     };
+    let ClientPixels {
+        width,
+        height,
+        format,
+        ty,
+        ..
+    } = pixels;
     image_command(name, compiling, data, move |c, data| {
         let image = ClientImage {
             width,
@@ -227,18 +257,16 @@ pub unsafe extern "C" fn glTexSubImage1D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    tex_sub_image(
-        "glTexSubImage1D",
-        Dim::One,
-        target,
-        level,
-        (xoffset, 0),
+    let pixels = ClientPixels {
         width,
-        1,
+        height: 1,
         format,
-        type_,
-        pixels,
-    )
+        ty: type_,
+        pointer: pixels,
+    };
+    let offset = (xoffset, 0);
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_sub_image("glTexSubImage1D", Dim::One, target, level, offset, pixels) }
 }
 
 /// # Safety
@@ -255,18 +283,16 @@ pub unsafe extern "C" fn glTexSubImage2D(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    tex_sub_image(
-        "glTexSubImage2D",
-        Dim::Two,
-        target,
-        level,
-        (xoffset, yoffset),
+    let pixels = ClientPixels {
         width,
         height,
         format,
-        type_,
-        pixels,
-    )
+        ty: type_,
+        pointer: pixels,
+    };
+    let offset = (xoffset, yoffset);
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_sub_image("glTexSubImage2D", Dim::Two, target, level, offset, pixels) }
 }
 
 #[no_mangle]
@@ -292,7 +318,6 @@ pub extern "C" fn glCopyTexImage1D(
 }
 
 #[no_mangle]
-#[allow(clippy::too_many_arguments)]
 pub extern "C" fn glCopyTexImage2D(
     target: GLenum,
     level: GLint,
@@ -330,7 +355,6 @@ pub extern "C" fn glCopyTexSubImage1D(
 }
 
 #[no_mangle]
-#[allow(clippy::too_many_arguments)]
 pub extern "C" fn glCopyTexSubImage2D(
     target: GLenum,
     level: GLint,
