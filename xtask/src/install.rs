@@ -6,7 +6,7 @@
 //! with their link names, stripped, their debug info in `<libdir>/.debug/` (where GDB
 //! looks for a `.gnu_debuglink`); `include/GL/` the headers; `<libdir>/pkgconfig/` the
 //! `gl`, `glx` and `osmesa` files that Mesa's serve, at softgl's version; `bin/softgl-run`;
-//! `share/doc/softgl/` the licence, changelog and README; and
+//! `share/doc/softgl/` the licence, changelog, README and design notes; and
 //! `share/softgl/installed-files`, the list `uninstall` removes. `--destdir` stages it
 //! all below another root (as packagers do); the files still name the prefix.
 
@@ -120,8 +120,9 @@ pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>,
     write(&layout.staged(&launcher), &softgl_run(libdir))?;
     set_executable(&layout.staged(&launcher))?;
     written.push(launcher);
-    for doc in ["LICENSE", "CHANGELOG.md", "README.md"] {
-        let to = layout.prefix.join("share/doc/softgl").join(doc);
+    for doc in ["LICENSE", "CHANGELOG.md", "README.md", "docs/DESIGN.md"] {
+        let name = Path::new(doc).file_name().expect("a file");
+        let to = layout.prefix.join("share/doc/softgl").join(name);
         copy(&root.join(doc), &layout.staged(&to))?;
         written.push(to);
     }
