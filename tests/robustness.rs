@@ -89,6 +89,7 @@ fn out_of_memory_is_an_error_not_an_abort() {
         "after drawable: draws 0 255 0, error 0x0",
         "huge strip: error 0x505",
         "huge textured strip: error 0x505",
+        "huge outlined strip: error 0x505",
         "after strips: draws 0 255 0, error 0x0",
         "select without a buffer: error 0x502",
         "survived",

@@ -82,9 +82,9 @@ int main(void)
     draw_and_probe("after drawable");
 
     /* A 4-million-vertex triangle strip (one primitive, so drawn in one piece):
-     * its vertices fit, the buffers to transform them do not. Untextured it
-     * waits in the deferred queue and fails when the queue is drawn; textured it
-     * fails in glDrawArrays. */
+     * its vertices fit, the buffers to transform them do not. Filled, textured
+     * or not, it waits in the deferred queue and fails when the queue is drawn;
+     * outlined (drawn at once) it fails in glDrawArrays. */
     strip = malloc(sizeof(float) * 2 * STRIP_VERTICES);
     if (strip) {
         for (i = 0; i < STRIP_VERTICES; i++) {
@@ -101,6 +101,10 @@ int main(void)
         glDrawArrays(GL_TRIANGLE_STRIP, 0, STRIP_VERTICES);
         printf("huge textured strip: error 0x%x\n", glGetError());
         glDisable(GL_TEXTURE_2D);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, STRIP_VERTICES);
+        printf("huge outlined strip: error 0x%x\n", glGetError());
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         glDisableClientState(GL_VERTEX_ARRAY);
         free(strip);
     }
