@@ -175,13 +175,30 @@ fn build(root: &Path) -> Result<PathBuf, String> {
     Ok(lib)
 }
 
+/// The workspace's tests (or, with `extra` arguments, `cargo test --workspace` with
+/// them): softgl's packages first, then xtask's. One run of the whole workspace would
+/// unify xtask's dependencies' features with the libraries' (tempfile's rustix turns on
+/// bitflags' `std`, which png uses), and so build softgl a second time instead of
+/// reusing the build `build` just made.
 fn test(root: &Path, lib: &Path, extra: &[String]) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    run(Command::new(cargo)
-        .current_dir(root)
-        .env("SOFTGL_LIB_DIR", lib)
-        .args(["test", "--workspace", "--release"])
-        .args(extra))
+    let runs: &[&[&str]] = if extra.is_empty() {
+        &[
+            &["--workspace", "--exclude", "xtask"],
+            &["--package", "xtask"],
+        ]
+    } else {
+        &[&["--workspace"]]
+    };
+    for &packages in runs {
+        run(Command::new(&cargo)
+            .current_dir(root)
+            .env("SOFTGL_LIB_DIR", lib)
+            .args(["test", "--release"])
+            .args(packages)
+            .args(extra))?;
+    }
+    Ok(())
 }
 
 /// `imports`: prints every import against the data flow; fails when there is one.
