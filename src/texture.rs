@@ -141,6 +141,12 @@ pub struct TexParams {
     pub wrap_t: GLenum,
     pub border_color: [f32; 4],
     pub priority: f32,
+    /// GL 1.2's level-of-detail controls: the range λ is clamped to, and the levels
+    /// a mipmap uses (from the base level up to the maximum level, or the chain's end).
+    pub min_lod: f32,
+    pub max_lod: f32,
+    pub base_level: i32,
+    pub max_level: i32,
 }
 
 impl Default for TexParams {
@@ -152,6 +158,10 @@ impl Default for TexParams {
             wrap_t: GL_REPEAT,
             border_color: [0.0; 4],
             priority: 1.0,
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
         }
     }
 }

@@ -103,9 +103,49 @@ pub struct Texturing {
     env: Env,
     /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
     fixed_point: bool,
+    lod_clamp: LodClamp,
     /// The framebuffer height: quads are aligned in gallium's y-down window.
     fb_height: i32,
 }
+
+/// GL_TEXTURE_MIN_LOD and MAX_LOD as llvmpipe applies them, measured against Mesa
+/// 22.3 (`c_tests/tex_lod.c`). Mesa's state tracker hands gallium MIN_LOD no lower than
+/// 0 and MAX_LOD as set (not swapped when it is the smaller: then the minimum wins).
+/// llvmpipe applies them only when a level of detail is computed at all, a minimum only
+/// above 0, a maximum only below [`LLVMPIPE_LAST_LOD`], and samples one level of detail
+/// everywhere when the two are equal (`lp_sampler_static_sampler_state`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum LodClamp {
+    /// Nothing to apply: λ takes llvmpipe's integer shortcuts.
+    Off,
+    /// The same λ for every pixel.
+    Fixed(f32),
+    /// λ computed in float, then limited.
+    Range { min: Option<f32>, max: Option<f32> },
+}
+
+impl LodClamp {
+    /// `lod_needed`: a level of detail is computed at all (mipmaps, or minification and
+    /// magnification filters that differ).
+    fn new(params: &TexParams, lod_needed: bool) -> Self {
+        let (min, max) = (params.min_lod.max(0.0), params.max_lod);
+        if !lod_needed {
+            LodClamp::Off
+        } else if min == max {
+            LodClamp::Fixed(min)
+        } else {
+            let min = (min > 0.0).then_some(min);
+            let max = (max < LLVMPIPE_LAST_LOD).then_some(max);
+            match (min, max) {
+                (None, None) => LodClamp::Off,
+                (min, max) => LodClamp::Range { min, max },
+            }
+        }
+    }
+}
+
+/// gallium's PIPE_MAX_TEXTURE_LEVELS − 1: a MAX_LOD from here on changes nothing.
+const LLVMPIPE_LAST_LOD: f32 = 15.0;
 
 /// Which level(s) to sample and how.
 #[derive(Clone, Copy, Debug)]
@@ -236,6 +276,7 @@ impl Texturing {
                 Wrap::Repeat
             },
         ];
+        let lod_clamp = LodClamp::new(params, mip != Mip::None || min != mag);
         let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::Edge);
         // Formats of more than 8 bits are stored with 8 here; llvmpipe filters them
         // in float, as it does the complex wrap modes.
@@ -268,6 +309,7 @@ impl Texturing {
             base,
             env,
             fixed_point,
+            lod_clamp,
             fb_height: fb_height as i32,
         })
     }
@@ -336,6 +378,24 @@ impl Texturing {
         } else {
             (dsdx.abs().max(dsdy.abs()) * w, false)
         };
+        let clamped = match self.lod_clamp {
+            LodClamp::Off => None,
+            LodClamp::Fixed(lod) => Some(lod),
+            LodClamp::Range { min, max } => {
+                let rho2 = if squared { rho } else { rho * rho };
+                let mut lod = fast_log2(rho2) * 0.5;
+                if let Some(max) = max {
+                    lod = lod.min(max);
+                }
+                if let Some(min) = min {
+                    lod = lod.max(min);
+                }
+                Some(lod)
+            }
+        };
+        if let Some(lod) = clamped {
+            return self.levels_at(lod);
+        }
         let (positive, level0, level1) = if self.mip != Mip::Linear {
             let ipart = if squared {
                 exponent(rho, 1) >> 1
@@ -350,20 +410,38 @@ impl Texturing {
             (rho > 1.0, level, None)
         } else {
             let rho2 = if squared { rho } else { rho * rho };
-            let lod = fast_log2(rho2) * 0.5;
-            let ipart = floor(lod);
-            let fpart = lod - ipart;
-            let ipart = ipart as i32;
-            let (l0, l1) = if ipart < 0 {
-                (0, None)
-            } else if ipart >= last as i32 {
-                (last, None)
-            } else {
-                (ipart as usize, Some((ipart as usize + 1, fpart)))
-            };
-            (lod > 0.0, l0, l1)
+            return self.levels_at(fast_log2(rho2) * 0.5);
         };
         (positive, level0, level1)
+    }
+
+    /// [`Self::levels_of`] for a level of detail `lod` computed in float: rounded
+    /// (half to even) for nearest mipmaps, floor and fraction for linear ones, clamped
+    /// to the levels there are.
+    #[allow(clippy::type_complexity)]
+    fn levels_at(&self, lod: f32) -> (bool, usize, Option<(usize, f32)>) {
+        let last = self.levels.len() - 1;
+        let positive = lod > 0.0;
+        match self.mip {
+            Mip::None => (positive, 0, None),
+            Mip::Nearest => {
+                let level = (round_even(lod) as i32).clamp(0, last as i32) as usize;
+                (positive, level, None)
+            }
+            Mip::Linear => {
+                let ipart = floor(lod);
+                let fpart = lod - ipart;
+                let ipart = ipart as i32;
+                if ipart < 0 {
+                    (positive, 0, None)
+                } else if ipart >= last as i32 {
+                    (positive, last, None)
+                } else {
+                    let level = ipart as usize;
+                    (positive, level, Some((level + 1, fpart)))
+                }
+            }
+        }
     }
 
     /// Whether [`Self::sample_in_vector`] needs the neighbouring quad: the float path

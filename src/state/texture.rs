@@ -53,18 +53,25 @@ impl TextureObject {
     /// image of non-zero size and, for a mipmap filter, every level down to 1×1 of the
     /// sizes and internal format the base implies. Returns the levels to sample.
     pub fn complete_levels(&self) -> Option<Vec<TexImage>> {
-        let base = self.level(0)?;
+        let params = &self.params;
+        if params.base_level > params.max_level {
+            return None;
+        }
+        let first = usize::try_from(params.base_level).ok()?;
+        let base = self.level(first)?;
         if base.width == 0 || base.height == 0 {
             return None;
         }
-        let mipmapped = !matches!(self.params.min_filter, GL_NEAREST | GL_LINEAR);
+        let mipmapped = !matches!(params.min_filter, GL_NEAREST | GL_LINEAR);
         if !mipmapped {
             return Some(vec![base.clone()]);
         }
+        // Levels base..=q, q the chain's last (1×1) or GL_TEXTURE_MAX_LEVEL.
+        let max_level = usize::try_from(params.max_level).unwrap_or(0);
         let mut levels = vec![base.clone()];
         let (mut w, mut h) = (base.width, base.height);
-        let mut i = 0;
-        while w > 1 || h > 1 {
+        let mut i = first;
+        while (w > 1 || h > 1) && i < max_level {
             i += 1;
             w = (w / 2).max(1);
             h = (h / 2).max(1);
@@ -319,6 +326,20 @@ impl Context {
                 params.border_color = [values[0], values[1], values[2], values[3]]
             }
             GL_TEXTURE_PRIORITY => params.priority = v.clamp(0.0, 1.0),
+            GL_TEXTURE_MIN_LOD => params.min_lod = v,
+            GL_TEXTURE_MAX_LOD => params.max_lod = v,
+            GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
+                // Integer parameters given as floats round to the nearest.
+                let level = v.round() as i32;
+                if level < 0 {
+                    return Err(invalid_value(format!("negative level {level}")));
+                }
+                if pname == GL_TEXTURE_BASE_LEVEL {
+                    params.base_level = level
+                } else {
+                    params.max_level = level
+                }
+            }
             _ => return bad_enum("texture parameter", pname),
         }
         Ok(())
@@ -338,6 +359,10 @@ impl Context {
             GL_TEXTURE_WRAP_T => e(p.wrap_t),
             GL_TEXTURE_BORDER_COLOR => (p.border_color.to_vec(), true),
             GL_TEXTURE_PRIORITY => (vec![p.priority], false),
+            GL_TEXTURE_MIN_LOD => (vec![p.min_lod], false),
+            GL_TEXTURE_MAX_LOD => (vec![p.max_lod], false),
+            GL_TEXTURE_BASE_LEVEL => (vec![p.base_level as f32], false),
+            GL_TEXTURE_MAX_LEVEL => (vec![p.max_level as f32], false),
             GL_TEXTURE_RESIDENT => e(1),
             _ => return bad_enum("texture parameter", pname),
         })
@@ -617,6 +642,36 @@ mod tests {
         c.tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &[GL_LINEAR as f32])
             .unwrap();
         assert!(c.texturing().is_some(), "no mipmaps needed");
+    }
+
+    #[test]
+    fn base_and_max_level_choose_the_levels_a_mipmap_uses() {
+        let mut c = Context::new(Visual::default());
+        let px = [255u8; 64];
+        // Levels 1 (4x4), 2 and 3 (1x1); no level 0.
+        for (level, size) in [(1, 4), (2, 2), (3, 1)] {
+            let image = rgba_image(size, size, &px);
+            c.tex_image(Dim::Two, GL_TEXTURE_2D, level, GL_RGBA as i32, 0, &image)
+                .unwrap();
+        }
+        let levels = |c: &Context| {
+            (c.bound_texture(Dim::Two).complete_levels())
+                .map(|l| l.iter().map(|i| i.width).collect::<Vec<_>>())
+        };
+        let set = |c: &mut Context, pname, v: f32| c.tex_parameter(GL_TEXTURE_2D, pname, &[v]);
+        assert_eq!(levels(&c), None, "no base level image");
+        set(&mut c, GL_TEXTURE_BASE_LEVEL, 1.0).unwrap();
+        assert_eq!(levels(&c), Some(vec![4, 2, 1]));
+        set(&mut c, GL_TEXTURE_MAX_LEVEL, 2.0).unwrap();
+        assert_eq!(levels(&c), Some(vec![4, 2]), "up to the maximum level");
+        set(&mut c, GL_TEXTURE_BASE_LEVEL, 2.6).unwrap();
+        assert_eq!(levels(&c), None, "2.6 rounds to 3, above the maximum level");
+        set(&mut c, GL_TEXTURE_MAX_LEVEL, 1000.0).unwrap();
+        assert_eq!(levels(&c), Some(vec![1]));
+        set(&mut c, GL_TEXTURE_MAX_LEVEL, 0.0).unwrap();
+        assert_eq!(levels(&c), None, "base level above the maximum");
+        let error = set(&mut c, GL_TEXTURE_BASE_LEVEL, -1.0).unwrap_err();
+        assert_eq!(error.code, GL_INVALID_VALUE);
     }
 
     #[test]
