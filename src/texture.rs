@@ -147,6 +147,8 @@ pub struct TexParams {
     pub max_lod: f32,
     pub base_level: i32,
     pub max_level: i32,
+    /// GL 1.4's GL_TEXTURE_LOD_BIAS of the object, added to the unit's.
+    pub lod_bias: f32,
 }
 
 impl Default for TexParams {
@@ -162,6 +164,7 @@ impl Default for TexParams {
             max_lod: 1000.0,
             base_level: 0,
             max_level: 1000,
+            lod_bias: 0.0,
         }
     }
 }

@@ -82,6 +82,8 @@ impl PartialEq for Level {
 pub struct Env {
     pub mode: GLenum,
     pub color: [f32; 4],
+    /// The unit's level-of-detail bias, added to the texture's.
+    pub lod_bias: f32,
 }
 
 /// One unit's texturing for a draw: the complete texture's levels, its sampler state and
@@ -103,43 +105,54 @@ pub struct Texturing {
     env: Env,
     /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
     fixed_point: bool,
-    lod_clamp: LodClamp,
+    lod_adjust: LodAdjust,
     /// The framebuffer height: quads are aligned in gallium's y-down window.
     fb_height: i32,
 }
 
-/// GL_TEXTURE_MIN_LOD and MAX_LOD as llvmpipe applies them, measured against Mesa
-/// 22.3 (`c_tests/tex_lod.c`). Mesa's state tracker hands gallium MIN_LOD no lower than
+/// GL_TEXTURE_LOD_BIAS, MIN_LOD and MAX_LOD as llvmpipe applies them, measured against
+/// Mesa 22.3 (`c_tests/tex_lod.c`). Mesa's state tracker hands gallium the unit's and
+/// the texture's biases summed and clamped to ±[`MAX_LOD_BIAS`], MIN_LOD no lower than
 /// 0 and MAX_LOD as set (not swapped when it is the smaller: then the minimum wins).
-/// llvmpipe applies them only when a level of detail is computed at all, a minimum only
-/// above 0, a maximum only below [`LLVMPIPE_LAST_LOD`], and samples one level of detail
-/// everywhere when the two are equal (`lp_sampler_static_sampler_state`).
+/// llvmpipe adjusts λ only when it is computed at all, adds a bias that is not 0,
+/// applies a minimum only above 0 and a maximum only below [`LLVMPIPE_LAST_LOD`], and
+/// samples one level of detail everywhere (no bias) when the two limits are equal
+/// (`lp_sampler_static_sampler_state`, `lp_build_lod_selector`).
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum LodClamp {
+enum LodAdjust {
     /// Nothing to apply: λ takes llvmpipe's integer shortcuts.
     Off,
     /// The same λ for every pixel.
     Fixed(f32),
-    /// λ computed in float, then limited.
-    Range { min: Option<f32>, max: Option<f32> },
+    /// λ computed in float, biased, then limited.
+    Adjusted {
+        bias: f32,
+        min: Option<f32>,
+        max: Option<f32>,
+    },
 }
 
-impl LodClamp {
+/// GL_MAX_TEXTURE_LOD_BIAS, as llvmpipe reports it.
+pub const MAX_LOD_BIAS: f32 = 16.0;
+
+impl LodAdjust {
     /// `lod_needed`: a level of detail is computed at all (mipmaps, or minification and
-    /// magnification filters that differ).
-    fn new(params: &TexParams, lod_needed: bool) -> Self {
+    /// magnification filters that differ); `unit_bias`: the texture unit's bias.
+    fn new(params: &TexParams, unit_bias: f32, lod_needed: bool) -> Self {
         let (min, max) = (params.min_lod.max(0.0), params.max_lod);
+        let bias = (params.lod_bias + unit_bias).clamp(-MAX_LOD_BIAS, MAX_LOD_BIAS);
         if !lod_needed {
-            LodClamp::Off
-        } else if min == max {
-            LodClamp::Fixed(min)
+            return LodAdjust::Off;
+        }
+        if min == max {
+            return LodAdjust::Fixed(min);
+        }
+        let min = (min > 0.0).then_some(min);
+        let max = (max < LLVMPIPE_LAST_LOD).then_some(max);
+        if bias == 0.0 && min.is_none() && max.is_none() {
+            LodAdjust::Off
         } else {
-            let min = (min > 0.0).then_some(min);
-            let max = (max < LLVMPIPE_LAST_LOD).then_some(max);
-            match (min, max) {
-                (None, None) => LodClamp::Off,
-                (min, max) => LodClamp::Range { min, max },
-            }
+            LodAdjust::Adjusted { bias, min, max }
         }
     }
 }
@@ -276,7 +289,7 @@ impl Texturing {
                 Wrap::Repeat
             },
         ];
-        let lod_clamp = LodClamp::new(params, mip != Mip::None || min != mag);
+        let lod_adjust = LodAdjust::new(params, env.lod_bias, mip != Mip::None || min != mag);
         let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::Edge);
         // Formats of more than 8 bits are stored with 8 here; llvmpipe filters them
         // in float, as it does the complex wrap modes.
@@ -309,7 +322,7 @@ impl Texturing {
             base,
             env,
             fixed_point,
-            lod_clamp,
+            lod_adjust,
             fb_height: fb_height as i32,
         })
     }
@@ -378,12 +391,15 @@ impl Texturing {
         } else {
             (dsdx.abs().max(dsdy.abs()) * w, false)
         };
-        let clamped = match self.lod_clamp {
-            LodClamp::Off => None,
-            LodClamp::Fixed(lod) => Some(lod),
-            LodClamp::Range { min, max } => {
+        let adjusted = match self.lod_adjust {
+            LodAdjust::Off => None,
+            LodAdjust::Fixed(lod) => Some(lod),
+            LodAdjust::Adjusted { bias, min, max } => {
                 let rho2 = if squared { rho } else { rho * rho };
                 let mut lod = fast_log2(rho2) * 0.5;
+                if bias != 0.0 {
+                    lod += bias;
+                }
                 if let Some(max) = max {
                     lod = lod.min(max);
                 }
@@ -393,7 +409,7 @@ impl Texturing {
                 Some(lod)
             }
         };
-        if let Some(lod) = clamped {
+        if let Some(lod) = adjusted {
             return self.levels_at(lod);
         }
         let (positive, level0, level1) = if self.mip != Mip::Linear {
@@ -609,7 +625,9 @@ impl Texturing {
 
     /// The texture environment: the fragment colour `cf` combined with texel `t`.
     pub fn apply_env(&self, cf: [f32; 4], t: [f32; 4]) -> [f32; 4] {
-        let Env { mode, color: cc } = self.env;
+        let Env {
+            mode, color: cc, ..
+        } = self.env;
         let rgb = |f: &dyn Fn(usize) -> f32| [f(0), f(1), f(2)];
         let lerp = |a: f32, b: f32, w: f32| a + w * (b - a);
         let keep = (rgb(&|i| cf[i]), cf[3] * t[3]);
@@ -766,6 +784,7 @@ mod tests {
         let env = Env {
             mode,
             color: [1.0, 0.0, 0.0, 0.5],
+            lod_bias: 0.0,
         };
         Texturing::new(Dim::Two, vec![image], &params, env, 1).unwrap()
     }

@@ -212,6 +212,7 @@ impl Context {
             }
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(3000),
             GL_MAX_TEXTURE_SIZE => int(crate::state::texture::MAX_TEXTURE_SIZE.into()),
+            GL_MAX_TEXTURE_LOD_BIAS => floats(&[crate::fragment::texture::MAX_LOD_BIAS]),
             GL_TEXTURE_BINDING_1D => {
                 int(self.texture_binding(crate::state::texture::Dim::One).into())
             }

@@ -97,6 +97,8 @@ pub struct TextureUnit {
     pub bound: [u32; 2],
     pub env_mode: GLenum,
     pub env_color: [f32; 4],
+    /// GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS (GL 1.4, EXT_texture_lod_bias).
+    pub lod_bias: f32,
     /// S, T, R, Q.
     pub gen: [TexGen; 4],
     /// glPushAttrib(GL_TEXTURE_BIT) keeps the bound objects' parameters here.
@@ -109,6 +111,7 @@ impl Default for TextureUnit {
             bound: [0, 0],
             env_mode: GL_MODULATE,
             env_color: [0.0; 4],
+            lod_bias: 0.0,
             gen: TexGen::initial(),
             saved_params: None,
         }
@@ -327,6 +330,7 @@ impl Context {
             }
             GL_TEXTURE_PRIORITY => params.priority = v.clamp(0.0, 1.0),
             GL_TEXTURE_MIN_LOD => params.min_lod = v,
+            GL_TEXTURE_LOD_BIAS => params.lod_bias = v,
             GL_TEXTURE_MAX_LOD => params.max_lod = v,
             GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
                 // Integer parameters given as floats round to the nearest.
@@ -360,6 +364,7 @@ impl Context {
             GL_TEXTURE_BORDER_COLOR => (p.border_color.to_vec(), true),
             GL_TEXTURE_PRIORITY => (vec![p.priority], false),
             GL_TEXTURE_MIN_LOD => (vec![p.min_lod], false),
+            GL_TEXTURE_LOD_BIAS => (vec![p.lod_bias], false),
             GL_TEXTURE_MAX_LOD => (vec![p.max_lod], false),
             GL_TEXTURE_BASE_LEVEL => (vec![p.base_level as f32], false),
             GL_TEXTURE_MAX_LEVEL => (vec![p.max_level as f32], false),
@@ -408,12 +413,19 @@ impl Context {
     /// glTexEnv*: `values` holds GL_TEXTURE_ENV_COLOR's 4 values or the mode.
     pub fn tex_env(&mut self, target: GLenum, pname: GLenum, values: &[f32]) -> GlResult {
         self.outside_begin_end()?;
-        if target != GL_TEXTURE_ENV {
-            return bad_enum("texture environment target", target);
-        }
         let Some(&v) = values.first() else {
             return Err(invalid_value("no value"));
         };
+        if target == GL_TEXTURE_FILTER_CONTROL {
+            if pname != GL_TEXTURE_LOD_BIAS {
+                return bad_enum("texture filter control parameter", pname);
+            }
+            self.unit_mut().lod_bias = v;
+            return Ok(());
+        }
+        if target != GL_TEXTURE_ENV {
+            return bad_enum("texture environment target", target);
+        }
         match pname {
             GL_TEXTURE_ENV_MODE => match v as GLenum {
                 mode @ (GL_MODULATE | GL_DECAL | GL_BLEND | GL_REPLACE | GL_ADD) => {
@@ -433,6 +445,12 @@ impl Context {
     /// glGetTexEnv*: the values and whether they are a colour.
     pub fn get_tex_env(&self, target: GLenum, pname: GLenum) -> GlResult<(Vec<f32>, bool)> {
         self.outside_begin_end()?;
+        if target == GL_TEXTURE_FILTER_CONTROL {
+            if pname != GL_TEXTURE_LOD_BIAS {
+                return bad_enum("texture filter control parameter", pname);
+            }
+            return Ok((vec![self.unit().lod_bias], false));
+        }
         if target != GL_TEXTURE_ENV {
             return bad_enum("texture environment target", target);
         }
@@ -540,6 +558,7 @@ impl Context {
         let env = crate::fragment::texture::Env {
             mode: unit.env_mode,
             color: unit.env_color,
+            lod_bias: unit.lod_bias,
         };
         crate::fragment::texture::Texturing::new(
             dim,
