@@ -158,6 +158,17 @@ int main(int argc, char **argv)
         glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
         ct_print_bytes("cleared through the proc address", px, 4);
     }
+    /* An extension's suffixed name: the core function. */
+    proc = OSMesaGetProcAddress("glBlendColorEXT");
+    printf("glBlendColorEXT: %s\n", proc ? "found" : "NULL");
+    if (proc) {
+        GLfloat color[4];
+        ((clear_color_fn)proc)(0.25f, 0.5f, 0.75f, 1.0f);
+        glGetFloatv(GL_BLEND_COLOR, color);
+        printf("blend colour through it: %g %g %g %g\n", color[0], color[1], color[2],
+               color[3]);
+    }
+    printf("glWindowPos2iARB: %s\n", OSMesaGetProcAddress("glWindowPos2iARB") ? "found" : "NULL");
     ct_check("errors");
 
     /* Release: nothing current. */

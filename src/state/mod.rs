@@ -9,6 +9,7 @@ pub mod client;
 mod draw;
 pub mod error;
 pub mod eval;
+pub mod extensions;
 pub mod feedback;
 pub mod immediate;
 pub mod lighting;

@@ -295,8 +295,7 @@ impl Context {
             GL_VENDOR => c"softgl",
             GL_RENDERER => RENDERER,
             GL_VERSION => VERSION,
-            // A trailing space, as Mesa's list has: programs append to or split on it.
-            GL_EXTENSIONS => c"GL_WIN_phong_shading ",
+            GL_EXTENSIONS => crate::state::extensions::names(),
             _ => return bad_enum("string name", name),
         })
     }

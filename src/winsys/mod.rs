@@ -107,9 +107,11 @@ pub fn with_context<R>(context: &ContextHandle, f: impl FnOnce(&mut Context) -> 
 }
 
 /// The address of exported function `name` in the shared library that contains `anchor`
-/// (one of that library's own functions), or NULL. Lets OSMesaGetProcAddress (and later
-/// glXGetProcAddress) answer for every exported GL function without a hand-kept table,
-/// and only for this library's own exports: names must start with `prefixes`.
+/// (one of that library's own functions), or NULL. Lets OSMesaGetProcAddress and
+/// glXGetProcAddress answer for every exported GL function without a hand-kept table,
+/// and only for this library's own exports: names must start with `prefixes`. The
+/// suffixed names of an advertised extension's entry points give the core functions
+/// (`state::extensions`).
 ///
 /// # Safety
 /// `anchor` is an address inside a loaded shared object (a function of it).
@@ -136,7 +138,14 @@ pub unsafe fn own_symbol(
         if handle.is_null() {
             return std::ptr::null();
         }
-        let symbol = libc::dlsym(handle, name.as_ptr());
+        let mut symbol = libc::dlsym(handle, name.as_ptr());
+        // An advertised extension's suffixed name is the core function.
+        if symbol.is_null() {
+            let core = crate::state::extensions::core_name(text);
+            if let Some(core) = core.and_then(|c| std::ffi::CString::new(c).ok()) {
+                symbol = libc::dlsym(handle, core.as_ptr());
+            }
+        }
         libc::dlclose(handle);
         symbol
     }

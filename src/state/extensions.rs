@@ -1,0 +1,148 @@
+//! The extensions softgl names in GL_EXTENSIONS. Each is listed only when all of it
+//! works and a C scene checks it against Mesa (named beside it), with its entry points
+//! by their core names: glXGetProcAddress and OSMesaGetProcAddress hand out the core
+//! function for the suffixed name (`glBlendColorEXT` is `glBlendColor`), as Mesa's
+//! dispatch does for the extensions GL 1.2–1.4 made core.
+
+use std::ffi::CString;
+use std::sync::OnceLock;
+
+pub struct Extension {
+    pub name: &'static str,
+    /// The suffix of its entry points' names, after the core name.
+    pub suffix: &'static str,
+    /// Its entry points, by their core names.
+    pub commands: &'static [&'static str],
+}
+
+const fn ext(name: &'static str) -> Extension {
+    Extension {
+        name,
+        suffix: "",
+        commands: &[],
+    }
+}
+
+/// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
+pub const EXTENSIONS: &[Extension] = &[
+    // tex_wrap.
+    ext("GL_ARB_texture_border_clamp"),
+    // tex_env (GL_ADD).
+    ext("GL_ARB_texture_env_add"),
+    // window_pos, drawpixels.
+    Extension {
+        name: "GL_ARB_window_pos",
+        suffix: "ARB",
+        commands: &[
+            "glWindowPos2d",
+            "glWindowPos2dv",
+            "glWindowPos2f",
+            "glWindowPos2fv",
+            "glWindowPos2i",
+            "glWindowPos2iv",
+            "glWindowPos2s",
+            "glWindowPos2sv",
+            "glWindowPos3d",
+            "glWindowPos3dv",
+            "glWindowPos3f",
+            "glWindowPos3fv",
+            "glWindowPos3i",
+            "glWindowPos3iv",
+            "glWindowPos3s",
+            "glWindowPos3sv",
+        ],
+    },
+    // drawpixels, readpixels_formats, tex_queries.
+    ext("GL_EXT_bgra"),
+    // blend_equations, blend_alpha.
+    Extension {
+        name: "GL_EXT_blend_color",
+        suffix: "EXT",
+        commands: &["glBlendColor"],
+    },
+    Extension {
+        name: "GL_EXT_blend_func_separate",
+        suffix: "EXT",
+        commands: &["glBlendFuncSeparate"],
+    },
+    Extension {
+        name: "GL_EXT_blend_minmax",
+        suffix: "EXT",
+        commands: &["glBlendEquation"],
+    },
+    ext("GL_EXT_blend_subtract"),
+    // vertex_arrays.
+    Extension {
+        name: "GL_EXT_draw_range_elements",
+        suffix: "EXT",
+        commands: &["glDrawRangeElements"],
+    },
+    // drawpixels.
+    ext("GL_EXT_packed_pixels"),
+    // light_normalize, light_state.
+    ext("GL_EXT_rescale_normal"),
+    // light_separate_specular, tex_fog_specular.
+    ext("GL_EXT_separate_specular_color"),
+    // stencil_wrap.
+    ext("GL_EXT_stencil_wrap"),
+    // tex_env.
+    ext("GL_EXT_texture_env_add"),
+    // tex_lod.
+    ext("GL_EXT_texture_lod_bias"),
+    // tex_wrap.
+    ext("GL_SGIS_texture_edge_clamp"),
+    // tex_lod.
+    ext("GL_SGIS_texture_lod"),
+    // tests/phong.rs.
+    ext("GL_WIN_phong_shading"),
+];
+
+/// GL_EXTENSIONS: the names, each followed by a space (as Mesa's list: programs append
+/// to it or split on it).
+pub fn names() -> &'static std::ffi::CStr {
+    static NAMES: OnceLock<CString> = OnceLock::new();
+    NAMES.get_or_init(|| {
+        let list: String = EXTENSIONS.iter().map(|e| format!("{} ", e.name)).collect();
+        CString::new(list).expect("no NUL in a name")
+    })
+}
+
+/// The core entry point a suffixed extension name stands for, if an advertised
+/// extension has it.
+pub fn core_name(name: &str) -> Option<&'static str> {
+    EXTENSIONS.iter().find_map(|e| {
+        let stem = name
+            .strip_suffix(e.suffix)
+            .filter(|_| !e.suffix.is_empty())?;
+        e.commands.iter().copied().find(|&c| c == stem)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suffixed_names_map_to_the_core_ones() {
+        assert_eq!(core_name("glBlendColorEXT"), Some("glBlendColor"));
+        assert_eq!(core_name("glWindowPos3fvARB"), Some("glWindowPos3fv"));
+        assert_eq!(core_name("glBlendColor"), None, "core names are exported");
+        assert_eq!(core_name("glWindowPos3fEXT"), None, "the wrong suffix");
+        assert_eq!(core_name("glTexImage3DEXT"), None, "not advertised");
+    }
+
+    #[test]
+    fn the_list_is_sorted_and_each_name_once() {
+        let listed: Vec<&str> = EXTENSIONS.iter().map(|e| e.name).collect();
+        let mut sorted = listed.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(listed, sorted);
+        let text = names().to_str().unwrap();
+        assert!(text.ends_with("GL_WIN_phong_shading "));
+        assert_eq!(
+            text.split(' ').filter(|n| !n.is_empty()).count(),
+            EXTENSIONS.len()
+        );
+    }
+}
