@@ -9,11 +9,27 @@ use crate::pixels::unpack::unorm_to_unorm8;
 use crate::types::GLenum;
 use std::sync::Arc;
 
-/// The two texture targets of GL 1.1.
+/// The texture targets: GL 1.1's 1D and 2D, GL 1.2's 3D.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dim {
     One = 0,
     Two = 1,
+    Three = 2,
+}
+
+/// How many targets [`Dim`] has (the length of per-target arrays).
+pub const DIMS: usize = 3;
+
+impl Dim {
+    pub const ALL: [Dim; DIMS] = [Dim::One, Dim::Two, Dim::Three];
+
+    /// The target without proxies, as glBindTexture and glTexParameter name it.
+    pub fn from_bind_target(target: GLenum) -> Option<Dim> {
+        match Dim::from_target(target) {
+            Some((dim, false)) => Some(dim),
+            _ => None,
+        }
+    }
 }
 
 impl Dim {
@@ -22,8 +38,10 @@ impl Dim {
         Some(match target {
             GL_TEXTURE_1D => (Dim::One, false),
             GL_TEXTURE_2D => (Dim::Two, false),
+            GL_TEXTURE_3D => (Dim::Three, false),
             GL_PROXY_TEXTURE_1D => (Dim::One, true),
             GL_PROXY_TEXTURE_2D => (Dim::Two, true),
+            GL_PROXY_TEXTURE_3D => (Dim::Three, true),
             _ => return None,
         })
     }
@@ -123,10 +141,13 @@ impl InternalFormat {
 pub struct TexImage {
     pub width: usize,
     pub height: usize,
+    /// 1 for 1D and 2D images.
+    pub depth: usize,
     /// glTexImage's internalformat as given (what GL_TEXTURE_INTERNAL_FORMAT returns).
     pub internal_format: GLenum,
     pub format: InternalFormat,
-    /// Texels row by row, bottom row first, in the sampler's RGBA form.
+    /// Texels row by row, bottom row first, slice by slice (a 3D image's), in the
+    /// sampler's RGBA form.
     pub texels: Arc<Vec<[u8; 4]>>,
     /// The border a proxy image reports (real images have theirs stripped: 0).
     pub border: u8,
@@ -139,6 +160,7 @@ pub struct TexParams {
     pub mag_filter: GLenum,
     pub wrap_s: GLenum,
     pub wrap_t: GLenum,
+    pub wrap_r: GLenum,
     pub border_color: [f32; 4],
     pub priority: f32,
     /// GL 1.2's level-of-detail controls: the range λ is clamped to, and the levels
@@ -158,6 +180,7 @@ impl Default for TexParams {
             mag_filter: GL_LINEAR,
             wrap_s: GL_REPEAT,
             wrap_t: GL_REPEAT,
+            wrap_r: GL_REPEAT,
             border_color: [0.0; 4],
             priority: 1.0,
             min_lod: -1000.0,

@@ -44,6 +44,10 @@ unsafe fn read_vector<T: Component>(p: *const T, pname: GLenum, integer_color: b
 struct ClientPixels {
     width: GLsizei,
     height: GLsizei,
+    /// 1 for 1D and 2D images.
+    depth: GLsizei,
+    /// glTexImage3D's or glTexSubImage3D's.
+    three_d: bool,
     format: GLenum,
     ty: GLenum,
     pointer: *const GLvoid,
@@ -60,14 +64,20 @@ unsafe fn client_bytes<'a>(
     let ClientPixels {
         width,
         height,
+        depth,
         format,
         ty,
         pointer: pixels,
+        ..
     } = image;
+    let sizes = [width, height, depth].map(usize::try_from);
     let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
         let store = c.state.unpack;
-        let size = match (usize::try_from(width), usize::try_from(height)) {
-            (Ok(w), Ok(h)) => {
+        let size = match sizes {
+            [Ok(w), Ok(h), Ok(d)] if three_d(image) => {
+                crate::pixels::unpack::image_size_3d((w, h, d), format, ty, &store).unwrap_or(0)
+            }
+            [Ok(w), Ok(h), _] => {
                 crate::pixels::unpack::image_size(w, h, format, ty, &store).unwrap_or(0)
             }
             _ => 0,
@@ -82,6 +92,11 @@ unsafe fn client_bytes<'a>(
         Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, size) })
     };
     Some((store, data, compiling))
+}
+
+/// Whether the image is a 3D one (its slices placed by the image height and skip).
+fn three_d(image: ClientPixels) -> bool {
+    image.three_d
 }
 
 /// Runs an image command now, or records it with a copy of the image.
@@ -99,10 +114,7 @@ fn image_command(
 }
 
 fn is_proxy(target: GLenum) -> bool {
-    matches!(
-        target,
-        crate::enums::GL_PROXY_TEXTURE_1D | crate::enums::GL_PROXY_TEXTURE_2D
-    )
+    matches!(Dim::from_target(target), Some((_, true)))
 }
 
 /// # Safety
@@ -123,6 +135,8 @@ unsafe fn tex_image(
     let ClientPixels {
         width,
         height,
+        depth,
+        three_d,
         format,
         ty,
         ..
@@ -133,6 +147,8 @@ unsafe fn tex_image(
         let image = ClientImage {
             width,
             height,
+            depth,
+            three_d,
             format,
             ty,
             store,
@@ -158,6 +174,8 @@ pub unsafe extern "C" fn glTexImage1D(
     let pixels = ClientPixels {
         width,
         height: 1,
+        depth: 1,
+        three_d: false,
         format,
         ty: type_,
         pointer: pixels,
@@ -193,6 +211,8 @@ pub unsafe extern "C" fn glTexImage2D(
     let pixels = ClientPixels {
         width,
         height,
+        depth: 1,
+        three_d: false,
         format,
         ty: type_,
         pointer: pixels,
@@ -218,7 +238,7 @@ unsafe fn tex_sub_image(
     dims: Dim,
     target: GLenum,
     level: GLint,
-    (xoffset, yoffset): (GLint, GLint),
+    offset: (GLint, GLint, GLint),
     pixels: ClientPixels,
 ) {
     // SAFETY: forwarded caller contract of glTexSubImage1D/2D.
@@ -228,6 +248,8 @@ unsafe fn tex_sub_image(
     let ClientPixels {
         width,
         height,
+        depth,
+        three_d,
         format,
         ty,
         ..
@@ -236,12 +258,14 @@ unsafe fn tex_sub_image(
         let image = ClientImage {
             width,
             height,
+            depth,
+            three_d,
             format,
             ty,
             store,
             data,
         };
-        c.tex_sub_image(dims, target, level, xoffset, yoffset, &image)
+        c.tex_sub_image(dims, target, level, offset, &image)
     });
 }
 
@@ -260,11 +284,13 @@ pub unsafe extern "C" fn glTexSubImage1D(
     let pixels = ClientPixels {
         width,
         height: 1,
+        depth: 1,
+        three_d: false,
         format,
         ty: type_,
         pointer: pixels,
     };
-    let offset = (xoffset, 0);
+    let offset = (xoffset, 0, 0);
     // SAFETY: forwarded caller contract.
     unsafe { tex_sub_image("glTexSubImage1D", Dim::One, target, level, offset, pixels) }
 }
@@ -286,13 +312,101 @@ pub unsafe extern "C" fn glTexSubImage2D(
     let pixels = ClientPixels {
         width,
         height,
+        depth: 1,
+        three_d: false,
         format,
         ty: type_,
         pointer: pixels,
     };
-    let offset = (xoffset, yoffset);
+    let offset = (xoffset, yoffset, 0);
     // SAFETY: forwarded caller contract.
     unsafe { tex_sub_image("glTexSubImage2D", Dim::Two, target, level, offset, pixels) }
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let pixels = ClientPixels {
+        width,
+        height,
+        depth,
+        three_d: true,
+        format,
+        ty: type_,
+        pointer: pixels,
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        tex_image(
+            "glTexImage3D",
+            Dim::Three,
+            target,
+            level,
+            internalformat,
+            border,
+            pixels,
+        )
+    }
+}
+
+/// # Safety
+/// `pixels` is NULL or points to the image the unpack pixel-store state lays out.
+#[no_mangle]
+pub unsafe extern "C" fn glTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const GLvoid,
+) {
+    let pixels = ClientPixels {
+        width,
+        height,
+        depth,
+        three_d: true,
+        format,
+        ty: type_,
+        pointer: pixels,
+    };
+    let offset = (xoffset, yoffset, zoffset);
+    // SAFETY: forwarded caller contract.
+    unsafe { tex_sub_image("glTexSubImage3D", Dim::Three, target, level, offset, pixels) }
+}
+
+#[no_mangle]
+pub extern "C" fn glCopyTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    gl_cmd("glCopyTexSubImage3D", move |c| {
+        let offset = (xoffset, yoffset, zoffset);
+        c.copy_tex_sub_image(Dim::Three, target, level, offset, (x, y, width, height))
+    })
 }
 
 #[no_mangle]
@@ -350,7 +464,7 @@ pub extern "C" fn glCopyTexSubImage1D(
     width: GLsizei,
 ) {
     gl_cmd("glCopyTexSubImage1D", move |c| {
-        c.copy_tex_sub_image(Dim::One, target, level, (xoffset, 0), (x, y, width, 1))
+        c.copy_tex_sub_image(Dim::One, target, level, (xoffset, 0, 0), (x, y, width, 1))
     })
 }
 
@@ -370,7 +484,7 @@ pub extern "C" fn glCopyTexSubImage2D(
             Dim::Two,
             target,
             level,
-            (xoffset, yoffset),
+            (xoffset, yoffset, 0),
             (x, y, width, height),
         )
     })
@@ -604,28 +718,40 @@ pub unsafe extern "C" fn glGetTexImage(
     pixels: *mut GLvoid,
 ) {
     gl("glGetTexImage", |c| {
-        let Some((w, h, texels)) = c.get_tex_image(target, level, format, type_)? else {
+        let Some((w, h, d, texels)) = c.get_tex_image(target, level, format, type_)? else {
             return Ok(());
-        };
-        let src = crate::pixels::ReadSource {
-            width: w,
-            height: h,
-            color: &texels,
-            depth: None,
-            stencil: None,
         };
         let store = c.state.pack;
+        let error = |e: crate::pixels::PackError| crate::state::GlError::new(e.code(), e.reason());
+        // A 3D image's slices go where the pack store's image height and skip say.
+        let (stride, skip) = if target == crate::enums::GL_TEXTURE_3D {
+            crate::pixels::unpack::slice_offsets(w, h, format, type_, &store).map_err(error)?
+        } else {
+            (0, 0)
+        };
         let (wi, hi) = (w as i32, h as i32);
-        let size = crate::pixels::packed_size(wi, hi, format, type_, &store, &src)
-            .map_err(|e| crate::state::GlError::new(e.code(), e.reason()))?;
-        if size == 0 || pixels.is_null() {
-            return Ok(());
+        for (k, slice) in texels.chunks_exact((w * h).max(1)).take(d).enumerate() {
+            let src = crate::pixels::ReadSource {
+                width: w,
+                height: h,
+                color: slice,
+                depth: None,
+                stencil: None,
+            };
+            let size =
+                crate::pixels::packed_size(wi, hi, format, type_, &store, &src).map_err(error)?;
+            if size == 0 || pixels.is_null() {
+                return Ok(());
+            }
+            let start = skip + k * stride;
+            // SAFETY: the caller provides the bytes the pack rules give for the image:
+            // this slice's `size` bytes from `start`.
+            let dst =
+                unsafe { std::slice::from_raw_parts_mut((pixels as *mut u8).add(start), size) };
+            crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, &src, dst)
+                .map_err(error)?;
         }
-        // SAFETY: the caller provides `size` writable bytes, the size the pack rules
-        // give for the image.
-        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
-        crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, &src, dst)
-            .map_err(|e| crate::state::GlError::new(e.code(), e.reason()))
+        Ok(())
     })
 }
 

@@ -65,15 +65,20 @@ impl Wrap {
 struct Level {
     width: i32,
     height: i32,
+    depth: i32,
     texels: Arc<Vec<[u8; 4]>>,
 }
+
+/// A fragment's texture coordinates s, t, r (divided by q); 1D and 2D textures leave
+/// the last ones unread.
+pub type Coords = [f32; 3];
 
 impl PartialEq for Level {
     /// The same image: texture storage is copied on write (`state::tex_image`), so a
     /// shared image never changes under a draw holding it.
     fn eq(&self, other: &Self) -> bool {
         Arc::ptr_eq(&self.texels, &other.texels)
-            && (self.width, self.height) == (other.width, other.height)
+            && (self.width, self.height, self.depth) == (other.width, other.height, other.depth)
     }
 }
 
@@ -94,11 +99,12 @@ pub struct Env {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Texturing {
     levels: Vec<Level>,
-    two_d: bool,
+    /// 1, 2 or 3: the coordinates the texture reads.
+    dims: usize,
     min: Filter,
     mip: Mip,
     mag: Filter,
-    wrap: [Wrap; 2],
+    wrap: [Wrap; 3],
     /// The border colour as a texel of the base format.
     border: [f32; 4],
     base: Base,
@@ -280,21 +286,21 @@ impl Texturing {
         } else {
             Filter::Linear
         };
-        let two_d = dim == Dim::Two;
-        let wrap = [
-            Wrap::from_gl(params.wrap_s),
-            if two_d {
-                Wrap::from_gl(params.wrap_t)
-            } else {
-                Wrap::Repeat
-            },
-        ];
+        let dims = dim as usize + 1;
+        let wrap =
+            [(params.wrap_s, 1), (params.wrap_t, 2), (params.wrap_r, 3)].map(|(wrap, reader)| {
+                if dims >= reader {
+                    Wrap::from_gl(wrap)
+                } else {
+                    Wrap::Repeat
+                }
+            });
         let lod_adjust = LodAdjust::new(params, env.lod_bias, mip != Mip::None || min != mag);
         let simple = |w: Wrap| matches!(w, Wrap::Repeat | Wrap::Edge);
         // Formats of more than 8 bits are stored with 8 here; llvmpipe filters them
         // in float, as it does the complex wrap modes.
         let eight_bit = levels[0].format.bits.iter().all(|&b| b <= 8);
-        let fixed_point = eight_bit && simple(wrap[0]) && simple(wrap[1]);
+        let fixed_point = eight_bit && wrap.iter().all(|&w| simple(w));
         let [r, g, b, a] = params.border_color;
         let border = match base {
             Base::Alpha => [0.0, 0.0, 0.0, a],
@@ -310,10 +316,11 @@ impl Texturing {
                 .map(|l| Level {
                     width: l.width as i32,
                     height: l.height as i32,
+                    depth: l.depth as i32,
                     texels: l.texels,
                 })
                 .collect(),
-            two_d,
+            dims,
             min,
             mip,
             mag,
@@ -330,6 +337,11 @@ impl Texturing {
     /// The framebuffer height the draw renders into.
     pub fn fb_height(&self) -> f32 {
         self.fb_height as f32
+    }
+
+    /// The coordinates the texture reads: 1, 2 or 3 (s, t, r).
+    pub fn dims(&self) -> usize {
+        self.dims
     }
 
     /// Whether the lookup needs the quad's neighbours (a level of detail).
@@ -349,7 +361,7 @@ impl Texturing {
 
     /// Which levels and filter a quad with texture coordinates `q` (see [`Self::quad`])
     /// samples.
-    fn lod(&self, q: Option<&[[f32; 2]; 3]>) -> Lod {
+    fn lod(&self, q: Option<&[Coords; 3]>) -> Lod {
         let Some(q) = q.filter(|_| self.needs_lod()) else {
             return Lod {
                 filter: self.min,
@@ -378,13 +390,21 @@ impl Texturing {
 
     /// Whether the quad is minified, and the level(s) it samples when it is.
     #[allow(clippy::type_complexity)]
-    fn levels_of(&self, q: &[[f32; 2]; 3]) -> (bool, usize, Option<(usize, f32)>) {
+    fn levels_of(&self, q: &[Coords; 3]) -> (bool, usize, Option<(usize, f32)>) {
         let last = self.levels.len() - 1;
-        let (w, h) = (self.levels[0].width as f32, self.levels[0].height as f32);
+        let base = &self.levels[0];
+        let size = [base.width, base.height, base.depth].map(|n| n as f32);
         let (dsdx, dtdx) = (q[1][0] - q[0][0], q[1][1] - q[0][1]);
         let (dsdy, dtdy) = (q[2][0] - q[0][0], q[2][1] - q[0][1]);
-        // ρ² for 2D; ρ (not squared) for 1D, whose rho has no exact form.
-        let (rho, squared) = if self.two_d {
+        let (w, h) = (size[0], size[1]);
+        // ρ² for 2D and 3D; ρ (not squared) for 1D, whose rho has no exact form.
+        let (rho, squared) = if self.dims == 3 {
+            let d = size[2];
+            let (drdx, drdy) = (q[1][2] - q[0][2], q[2][2] - q[0][2]);
+            let [a, b, e] = [dsdx * w, dtdx * h, drdx * d];
+            let [c, f, g] = [dsdy * w, dtdy * h, drdy * d];
+            ((a * a + b * b + e * e).max(c * c + f * f + g * g), true)
+        } else if self.dims == 2 {
             let (a, b) = (dsdx * w, dtdx * h);
             let (c, d) = (dsdy * w, dtdy * h);
             ((a * a + b * b).max(c * c + d * d), true)
@@ -475,9 +495,9 @@ impl Texturing {
     /// the nearest filter.
     pub fn sample_in_vector(
         &self,
-        st: [f32; 2],
-        quad: &[[f32; 2]; 3],
-        partner: &[[f32; 2]; 3],
+        st: Coords,
+        quad: &[Coords; 3],
+        partner: &[Coords; 3],
     ) -> [f32; 4] {
         if !self.needs_vector() {
             return self.sample(st, Some(quad));
@@ -520,11 +540,11 @@ impl Texturing {
 
     /// The texel colour at texture coordinates `st` of a fragment whose quad has
     /// coordinates `quad` (for the level of detail; None when not needed).
-    pub fn sample(&self, st: [f32; 2], quad: Option<&[[f32; 2]; 3]>) -> [f32; 4] {
+    pub fn sample(&self, st: Coords, quad: Option<&[Coords; 3]>) -> [f32; 4] {
         self.sample_lod(st, self.lod(quad))
     }
 
-    fn sample_lod(&self, st: [f32; 2], lod: Lod) -> [f32; 4] {
+    fn sample_lod(&self, st: Coords, lod: Lod) -> [f32; 4] {
         if self.fixed_point {
             let c0 = self.fetch8(&self.levels[lod.level0], lod.filter, st);
             let c = match lod.level1 {
@@ -551,41 +571,62 @@ impl Texturing {
     }
 
     #[inline]
-    fn texel(level: &Level, i: i32, j: i32) -> [u8; 4] {
-        level.texels[(j * level.width + i) as usize]
+    fn texel(level: &Level, i: i32, j: i32, k: i32) -> [u8; 4] {
+        level.texels[((k * level.height + j) * level.width + i) as usize]
     }
 
-    /// Fixed-point lookup of one level (REPEAT / CLAMP_TO_EDGE only).
-    fn fetch8(&self, level: &Level, filter: Filter, st: [f32; 2]) -> [u8; 4] {
-        let sizes = [level.width, level.height];
+    /// Fixed-point lookup of one level (REPEAT / CLAMP_TO_EDGE only): the lerps run
+    /// along s, then t, then r, as llvmpipe's `lp_build_lerp_3d`.
+    fn fetch8(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
+        let sizes = [level.width, level.height, level.depth];
+        let dims = self.dims;
         match filter {
             Filter::Nearest => {
-                let i = nearest8(st[0], sizes[0], self.wrap[0]);
-                let j = if self.two_d {
-                    nearest8(st[1], sizes[1], self.wrap[1])
-                } else {
-                    0
+                let index = |a: usize| {
+                    if a < dims {
+                        nearest8(st[a], sizes[a], self.wrap[a])
+                    } else {
+                        0
+                    }
                 };
-                Self::texel(level, i, j)
+                Self::texel(level, index(0), index(1), index(2))
             }
             Filter::Linear => {
                 let (i0, i1, ws) = linear8(st[0], sizes[0], self.wrap[0]);
-                if !self.two_d {
-                    return lerp8(ws, Self::texel(level, i0, 0), Self::texel(level, i1, 0));
+                let axis = |a: usize| {
+                    if a < dims {
+                        linear8(st[a], sizes[a], self.wrap[a])
+                    } else {
+                        (0, 0, 0)
+                    }
+                };
+                let (j0, j1, wt) = axis(1);
+                let (k0, k1, wr) = axis(2);
+                let row = |j, k| {
+                    lerp8(
+                        ws,
+                        Self::texel(level, i0, j, k),
+                        Self::texel(level, i1, j, k),
+                    )
+                };
+                if dims == 1 {
+                    return row(0, 0);
                 }
-                let (j0, j1, wt) = linear8(st[1], sizes[1], self.wrap[1]);
-                let row0 = lerp8(ws, Self::texel(level, i0, j0), Self::texel(level, i1, j0));
-                let row1 = lerp8(ws, Self::texel(level, i0, j1), Self::texel(level, i1, j1));
-                lerp8(wt, row0, row1)
+                let slice = |k| lerp8(wt, row(j0, k), row(j1, k));
+                if dims == 2 {
+                    return slice(0);
+                }
+                lerp8(wr, slice(k0), slice(k1))
             }
         }
     }
 
     /// Float lookup of one level (any wrap mode; the border colour outside the image).
-    fn fetchf(&self, level: &Level, lod: Lod, st: [f32; 2]) -> [f32; 4] {
-        let sizes = [level.width, level.height];
-        let get = |i: Option<i32>, j: Option<i32>| match (i, j) {
-            (Some(i), Some(j)) => Self::texel(level, i, j).map(unorm8),
+    fn fetchf(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
+        let sizes = [level.width, level.height, level.depth];
+        let dims = self.dims;
+        let get = |i: Option<i32>, j: Option<i32>, k: Option<i32>| match (i, j, k) {
+            (Some(i), Some(j), Some(k)) => Self::texel(level, i, j, k).map(unorm8),
             _ => self.border,
         };
         // Nearest sampled by the linear filter: the heavier texel gets all the weight.
@@ -600,25 +641,37 @@ impl Texturing {
         };
         match lod.filter {
             Filter::Nearest => {
-                let i = nearestf(st[0], sizes[0], self.wrap[0]);
-                let j = if self.two_d {
-                    nearestf(st[1], sizes[1], self.wrap[1])
-                } else {
-                    Some(0)
+                let index = |a: usize| {
+                    if a < dims {
+                        nearestf(st[a], sizes[a], self.wrap[a])
+                    } else {
+                        Some(0)
+                    }
                 };
-                get(i, j)
+                get(index(0), index(1), index(2))
             }
             Filter::Linear => {
                 let (i0, i1, ws) = linearf(st[0], sizes[0], self.wrap[0]);
                 let ws = weight(ws);
-                if !self.two_d {
-                    return lerpf(ws, get(i0, Some(0)), get(i1, Some(0)));
+                let axis = |a: usize| {
+                    if a < dims {
+                        let (lo, hi, w) = linearf(st[a], sizes[a], self.wrap[a]);
+                        (lo, hi, weight(w))
+                    } else {
+                        (Some(0), Some(0), 0.0)
+                    }
+                };
+                let (j0, j1, wt) = axis(1);
+                let (k0, k1, wr) = axis(2);
+                let row = |j, k| lerpf(ws, get(i0, j, k), get(i1, j, k));
+                if dims == 1 {
+                    return row(Some(0), Some(0));
                 }
-                let (j0, j1, wt) = linearf(st[1], sizes[1], self.wrap[1]);
-                let wt = weight(wt);
-                let row0 = lerpf(ws, get(i0, j0), get(i1, j0));
-                let row1 = lerpf(ws, get(i0, j1), get(i1, j1));
-                lerpf(wt, row0, row1)
+                let slice = |k| lerpf(wt, row(j0, k), row(j1, k));
+                if dims == 2 {
+                    return slice(Some(0));
+                }
+                lerpf(wr, slice(k0), slice(k1))
             }
         }
     }
@@ -772,6 +825,7 @@ mod tests {
         let image = TexImage {
             width: 1,
             height: 1,
+            depth: 1,
             internal_format: base_format,
             format,
             texels: Arc::new(vec![format.texel([51, 102, 153, 204])]),
@@ -794,7 +848,7 @@ mod tests {
         let cf = [0.5, 0.5, 0.5, 0.5];
         let t = |f, m| {
             let tx = texturing(f, m);
-            tx.apply_env(cf, tx.sample([0.5, 0.5], None))
+            tx.apply_env(cf, tx.sample([0.5, 0.5, 0.0], None))
         };
         let (r, a) = (51.0 * (1.0 / 255.0), 204.0 * (1.0 / 255.0));
         assert_eq!(

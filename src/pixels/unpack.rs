@@ -83,6 +83,51 @@ pub fn image_size(
     Ok(Layout::new(store, width, height, pixel_size(kind, ty))?.size)
 }
 
+/// A 3D image's slices in memory (GL 1.5 §3.8.1): the bytes from one slice's start to
+/// the next (GL_*_IMAGE_HEIGHT rows, or `height` when that is 0), and the bytes of the
+/// GL_*_SKIP_IMAGES slices skipped before the first.
+pub fn slice_offsets(
+    width: usize,
+    height: usize,
+    format: u32,
+    ty: u32,
+    store: &PixelStore,
+) -> Result<(usize, usize), PackError> {
+    let (kind, ty) = parse(format, ty)?;
+    let layout = Layout::new(store, width, 1, pixel_size(kind, ty))?;
+    let rows = match usize::try_from(store.image_height) {
+        Ok(0) => height,
+        Ok(rows) => rows,
+        Err(_) => return Err(PackError::InvalidValue("negative image height")),
+    };
+    let skip = usize::try_from(store.skip_images)
+        .map_err(|_| PackError::InvalidValue("negative image skip"))?;
+    let too_big = PackError::InvalidValue("image too large for the address space");
+    let stride = layout.row_stride.checked_mul(rows).ok_or(too_big)?;
+    Ok((stride, stride.checked_mul(skip).ok_or(too_big)?))
+}
+
+/// The bytes a `width` × `height` × `depth` image covers in memory under `store`.
+pub fn image_size_3d(
+    (width, height, depth): (usize, usize, usize),
+    format: u32,
+    ty: u32,
+    store: &PixelStore,
+) -> Result<usize, PackError> {
+    let one = image_size(width, height, format, ty, store)?;
+    if depth == 0 || one == 0 {
+        return Ok(0);
+    }
+    let (stride, skip) = slice_offsets(width, height, format, ty, store)?;
+    (depth - 1)
+        .checked_mul(stride)
+        .and_then(|n| n.checked_add(skip))
+        .and_then(|n| n.checked_add(one))
+        .ok_or(PackError::InvalidValue(
+            "image too large for the address space",
+        ))
+}
+
 /// The bytes a `glBitmap` image covers (one bit per pixel).
 pub fn bitmap_size(width: usize, height: usize, store: &PixelStore) -> Result<usize, PackError> {
     Ok(Layout::new(store, width, height, PixelSize::Bit)?.size)

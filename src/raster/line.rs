@@ -358,11 +358,11 @@ pub fn rasterize_line_textured(
         (z, color)
     };
 
-    // Texture coordinates (s, t, q), secondary colour and fog coordinate, all
+    // Texture coordinates (s, t, r, q), secondary colour and fog coordinate, all
     // perspective-correct, at column or row t.
     let tex_planes = textured.map(|tx| {
         let [ta, tb] = tx.coords;
-        [0, 1, 3].map(|k| setup.plane(ta[k] * a.pos[3], tb[k] * b.pos[3]))
+        [0, 1, 2, 3].map(|k| setup.plane(ta[k] * a.pos[3], tb[k] * b.pos[3]))
     });
     let after_planes = textured.map(|tx| {
         let [sa, sb] = tx.secondary;
@@ -374,11 +374,11 @@ pub fn rasterize_line_textured(
             setup.plane(fa * a.pos[3], fb * b.pos[3]),
         ]
     });
-    let st_at = |planes: &[AttrPlane; 3], t: f32| {
+    let st_at = |planes: &[AttrPlane; 4], t: f32| {
         let one_over_w = 1.0 / w_plane.at(t);
-        let [s, tt, q] = planes.map(|p| p.at(t) * one_over_w);
+        let [s, tt, r, q] = planes.map(|p| p.at(t) * one_over_w);
         let rq = 1.0 / q;
-        [s * rq, tt * rq]
+        [s * rq, tt * rq, r * rq]
     };
     for row in cy0..=cy1 {
         let Some((span0, span1)) = row_span(&edges, row, cx0, cx1) else {

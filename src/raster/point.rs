@@ -90,9 +90,9 @@ pub fn rasterize_point_textured(
     let color = match textured {
         Some(tx) => {
             let one_over_w = 1.0 / w;
-            let [s, t, _, q] = tx.coords[0].map(|c| (c * w) * one_over_w);
+            let [s, t, r, q] = tx.coords[0].map(|c| (c * w) * one_over_w);
             let rq = 1.0 / q;
-            let st = [s * rq, t * rq];
+            let st = [s * rq, t * rq, r * rq];
             let texel = tx.texture.sample(st, Some(&[st; 3]));
             let secondary = tx.secondary[0].map(|c| match shading {
                 Shading::Smooth => (c * w) * one_over_w,

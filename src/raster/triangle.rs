@@ -11,7 +11,7 @@ use super::fixed::{snap, Edge, ONE};
 use super::line::fused_mul_add;
 use super::{ClipRect, RasterVertex};
 use crate::fragment::fog::Fog;
-use crate::fragment::texture::Texturing;
+use crate::fragment::texture::{Coords, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
 use crate::fragment::Fragments;
@@ -73,7 +73,7 @@ pub struct TriangleSetup {
 }
 
 /// The texture coordinates of the last 2×2 quad a row's pixels used, by its first pixel.
-type QuadCache = std::cell::Cell<Option<((i64, i64), [[f32; 2]; 3])>>;
+type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3])>>;
 
 /// Texture-coordinate planes as llvmpipe's setup computes them (`lp_state_setup.c`,
 /// see `pixel_rect::quad`): in gallium's y-down window, a0 at pixel (0, 0), evaluated as
@@ -81,10 +81,11 @@ type QuadCache = std::cell::Cell<Option<((i64, i64), [[f32; 2]; 3])>>;
 /// on pixel centres often enough that the last bit of a coordinate shows.
 #[derive(Clone, Copy, Debug)]
 struct TexPlanes {
-    /// s, t, q (premultiplied by 1/w), 1/w, and the primary colour's r, g, b, a
+    /// s, t, q (premultiplied by 1/w), 1/w, the primary colour's r, g, b, a
     /// (premultiplied by 1/w: a textured fragment's colour is interpolated the same
-    /// way, so that it is llvmpipe's to the last bit before the environment).
-    coefs: [Plane; 8],
+    /// way, so that it is llvmpipe's to the last bit before the environment), and r
+    /// (premultiplied by 1/w), read for 3D textures only.
+    coefs: [Plane; 9],
     /// The framebuffer height (to flip y).
     height: f32,
 }
@@ -117,6 +118,7 @@ impl TexPlanes {
                 c[1] * oow,
                 c[2] * oow,
                 c[3] * oow,
+                tex[i][2] * oow,
             ]
         });
         let (x0_center, y0_center) = (p0[0] - 0.5, p0[1] - 0.5);
@@ -139,16 +141,17 @@ impl TexPlanes {
         Some(TexPlanes { coefs, height })
     }
 
-    /// (s/q, t/q) at window pixel (px, py).
+    /// (s/q, t/q, and with `three_d` r/q, else 0) at window pixel (px, py).
     #[inline]
-    fn at(&self, px: i64, py: i64) -> [f32; 2] {
+    fn at(&self, px: i64, py: i64, three_d: bool) -> Coords {
         let (x, y) = (px as f32, self.height - 1.0 - py as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
-        let [s, t, q, w, ..] = &self.coefs;
+        let [s, t, q, w, .., r] = &self.coefs;
         let oow = 1.0 / eval(w);
         let (s, t, q) = (eval(s) * oow, eval(t) * oow, eval(q) * oow);
         let rq = 1.0 / q;
-        [s * rq, t * rq]
+        let r = if three_d { eval(r) * oow * rq } else { 0.0 };
+        [s * rq, t * rq, r]
     }
 
     /// The primary colour at window pixel (px, py).
@@ -411,14 +414,15 @@ impl TriangleSetup {
         last_quad: &QuadCache,
     ) -> Option<[f32; 4]> {
         let planes = self.tex.as_ref()?;
+        let three_d = texture.dims() == 3;
         if !texture.needs_lod() {
-            return Some(texture.sample(planes.at(px, py), None));
+            return Some(texture.sample(planes.at(px, py, three_d), None));
         }
         let corners = texture.quad(px, py);
         let quad = match last_quad.get() {
             Some((key, coords)) if key == corners[0] => coords,
             _ => {
-                let at = |k: usize| planes.at(corners[k].0, corners[k].1);
+                let at = |k: usize| planes.at(corners[k].0, corners[k].1, three_d);
                 let coords = [at(0), at(1), at(2)];
                 last_quad.set(Some((corners[0], coords)));
                 coords
@@ -427,11 +431,11 @@ impl TriangleSetup {
         // Three of a quad's four pixels are its reference pixels: the same values.
         let st = match corners.iter().position(|&c| c == (px, py)) {
             Some(k) => quad[k],
-            None => planes.at(px, py),
+            None => planes.at(px, py, three_d),
         };
         if texture.needs_vector() {
             // The quad beside it in llvmpipe's 4×2 vector.
-            let partner = corners.map(|(x, y)| planes.at(x ^ 2, y));
+            let partner = corners.map(|(x, y)| planes.at(x ^ 2, y, three_d));
             return Some(texture.sample_in_vector(st, &quad, &partner));
         }
         Some(texture.sample(st, Some(&quad)))

@@ -97,6 +97,7 @@ const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
         &[
             GL_TEXTURE_1D,
             GL_TEXTURE_2D,
+            GL_TEXTURE_3D,
             GL_TEXTURE_GEN_S,
             GL_TEXTURE_GEN_T,
             GL_TEXTURE_GEN_R,

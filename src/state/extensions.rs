@@ -85,6 +85,12 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_separate_specular_color"),
     // stencil_wrap.
     ext("GL_EXT_stencil_wrap"),
+    // tex_3d.
+    Extension {
+        name: "GL_EXT_texture3D",
+        suffix: "EXT",
+        commands: &["glTexImage3D", "glTexSubImage3D"],
+    },
     // tex_env.
     ext("GL_EXT_texture_env_add"),
     // tex_lod.
@@ -128,7 +134,8 @@ mod tests {
         assert_eq!(core_name("glWindowPos3fvARB"), Some("glWindowPos3fv"));
         assert_eq!(core_name("glBlendColor"), None, "core names are exported");
         assert_eq!(core_name("glWindowPos3fEXT"), None, "the wrong suffix");
-        assert_eq!(core_name("glTexImage3DEXT"), None, "not advertised");
+        assert_eq!(core_name("glTexImage3DEXT"), Some("glTexImage3D"));
+        assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
     }
 
     #[test]

@@ -62,7 +62,7 @@ impl Context {
         let texturing = self.texturing()?;
         let tc = self.state.raster.tex_coord;
         let rq = 1.0 / tc[3];
-        let st = [tc[0] * rq, tc[1] * rq];
+        let st = [tc[0] * rq, tc[1] * rq, tc[2] * rq];
         let texel = texturing.sample(st, Some(&[st; 3]));
         Some(move |c: [f32; 4]| texturing.apply_env(c, texel))
     }

@@ -4,7 +4,7 @@
 //! `state::texture`).
 
 use super::readback::pack_error;
-use super::texture::{TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS, MAX_TEXTURE_SIZE};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::memory;
@@ -22,19 +22,31 @@ fn log2(n: usize) -> usize {
 
 /// Checks an image size with `border` against the limits of `level`: INVALID_VALUE
 /// (the caller turns it into an empty proxy for proxy targets).
-fn check_size(dim: Dim, level: i32, width: i32, height: i32, border: i32) -> GlResult {
+fn check_size(dim: Dim, level: i32, (width, height, depth): Size, border: i32) -> GlResult {
     if border != 0 && border != 1 {
         return Err(invalid_value(format!("border {border} is not 0 or 1")));
     }
-    let max = MAX_TEXTURE_SIZE >> level;
+    let max = match dim {
+        Dim::Three => MAX_3D_TEXTURE_SIZE,
+        _ => MAX_TEXTURE_SIZE,
+    } >> level;
     let ok = |n: i32| n >= 2 * border && n - 2 * border <= max;
-    if !ok(width) || (dim == Dim::Two && !ok(height)) {
+    let sides = match dim {
+        Dim::One => 1,
+        Dim::Two => 2,
+        Dim::Three => 3,
+    };
+    let fits = [width, height, depth].iter().take(sides).all(|&n| ok(n));
+    if !fits {
         return Err(invalid_value(format!(
-            "size {width}x{height} with border {border} is outside 0..={max} at level {level}"
+            "size {width}x{height}x{depth} with border {border} is outside 0..={max} at level {level}"
         )));
     }
     Ok(())
 }
+
+/// An image's width, height and depth as the program gives them.
+type Size = (i32, i32, i32);
 
 pub(super) fn check_level(level: i32) -> GlResult<usize> {
     if !(0..MAX_LEVELS as i32).contains(&level) {
@@ -43,13 +55,18 @@ pub(super) fn check_level(level: i32) -> GlResult<usize> {
     Ok(level as usize)
 }
 
-/// An image read back: width, height and RGBA texels, bottom row first.
-pub type ImageData = (usize, usize, Vec<[u8; 4]>);
+/// An image read back: width, height, depth and RGBA texels, bottom row first.
+pub type ImageData = (usize, usize, usize, Vec<[u8; 4]>);
 
 /// A client image for glTexImage / glTexSubImage: size, format, type, layout and bytes.
 pub struct ClientImage<'a> {
     pub width: i32,
     pub height: i32,
+    /// 1 for 1D and 2D images.
+    pub depth: i32,
+    /// A 3D image: its slices lie in memory as the pixel store's image height and skip
+    /// say.
+    pub three_d: bool,
     pub format: GLenum,
     pub ty: GLenum,
     pub store: PixelStore,
@@ -62,6 +79,37 @@ impl ClientImage<'_> {
     /// index shift and offset and the I→RGBA maps, colours through scale, bias and (with
     /// GL_MAP_COLOR) the colour maps.
     fn rgba8(&self, transfer: &PixelTransfer) -> GlResult<Option<Vec<[u8; 4]>>> {
+        if !self.three_d {
+            return self.slice_rgba8(transfer, self.data);
+        }
+        let (w, h, d) = (
+            self.width.max(0) as usize,
+            self.height.max(0) as usize,
+            self.depth.max(0) as usize,
+        );
+        let Some(data) = self.data else {
+            return self.slice_rgba8(transfer, None);
+        };
+        let (stride, skip) =
+            crate::pixels::unpack::slice_offsets(w, h, self.format, self.ty, &self.store)
+                .map_err(pack_error)?;
+        let mut out = memory::with_capacity(w * h * d)?;
+        for k in 0..d {
+            let start = skip + k * stride;
+            let slice = data.get(start..).unwrap_or(&[]);
+            if let Some(texels) = self.slice_rgba8(transfer, Some(slice))? {
+                out.extend_from_slice(&texels);
+            }
+        }
+        Ok(Some(out))
+    }
+
+    /// [`Self::rgba8`] of one 2D image (a slice) at `data`.
+    fn slice_rgba8(
+        &self,
+        transfer: &PixelTransfer,
+        data: Option<&[u8]>,
+    ) -> GlResult<Option<Vec<[u8; 4]>>> {
         let (w, h) = (self.width.max(0) as usize, self.height.max(0) as usize);
         // Depth and stencil images are no colour.
         if matches!(self.format, GL_STENCIL_INDEX | GL_DEPTH_COMPONENT) {
@@ -70,7 +118,7 @@ impl ClientImage<'_> {
                 "colour-index, stencil and depth images do not make colour textures",
             ));
         }
-        let Some(data) = self.data else {
+        let Some(data) = data else {
             crate::pixels::unpack::parse(self.format, self.ty).map_err(pack_error)?;
             return Ok(None);
         };
@@ -115,7 +163,7 @@ impl ClientImage<'_> {
 }
 
 impl Context {
-    /// glTexImage1D / glTexImage2D (`dims` says which was called).
+    /// glTexImage1D / 2D / 3D (`dims` says which was called).
     pub fn tex_image(
         &mut self,
         dims: Dim,
@@ -136,22 +184,31 @@ impl Context {
                 "internal format 0x{internal_format:04X} is not accepted"
             )));
         };
+        // The sides a lower-dimensional image does not have are one texel and its border.
+        let unused = 1 + 2 * border;
         let height = if dim == Dim::One {
-            1 + 2 * border
+            unused
         } else {
             image.height
         };
-        let sized = check_size(dim, level as i32, image.width, height, border);
+        let depth = if dim == Dim::Three {
+            image.depth
+        } else {
+            unused
+        };
+        let sized = check_size(dim, level as i32, (image.width, height, depth), border);
         if proxy {
             crate::pixels::unpack::parse(image.format, image.ty).map_err(pack_error)?;
             let object = self.bound_texture_mut(dim, true);
+            let given = |n: i32, used: bool| if used { n as usize } else { 1 };
             set_level(
                 object,
                 level,
                 // Mesa keeps a proxy's size and border as given.
                 sized.is_ok().then(|| TexImage {
                     width: image.width as usize,
-                    height: if dim == Dim::One { 1 } else { height as usize },
+                    height: given(height, dim != Dim::One),
+                    depth: given(depth, dim == Dim::Three),
                     internal_format: internal_format as GLenum,
                     format,
                     texels: Arc::new(Vec::new()),
@@ -161,25 +218,39 @@ impl Context {
             return Ok(());
         }
         sized?;
-        let full = ClientImage { height, ..*image };
+        let full = ClientImage {
+            height: if dim == Dim::One { 1 } else { height },
+            depth: if dim == Dim::Three { depth } else { 1 },
+            ..*image
+        };
         let rgba = full.rgba8(&self.state.pixel_transfer)?;
-        let (w, h) = (image.width as usize, height as usize);
         let b = border as usize;
-        let (iw, ih) = (w - 2 * b, h - 2 * b);
-        let mut texels = memory::with_capacity(iw * ih)?;
-        for j in 0..ih {
-            for i in 0..iw {
-                let c = rgba
-                    .as_ref()
-                    .map_or([0, 0, 0, 0], |px| px[(j + b) * w + i + b]);
-                texels.push(format.texel(c));
+        let (w, h, d) = (
+            image.width as usize,
+            full.height as usize,
+            full.depth as usize,
+        );
+        // A 1D image's border is on its two ends only, a 2D image's around it.
+        let (bh, bd) = (
+            if dim == Dim::One { 0 } else { b },
+            if dim == Dim::Three { b } else { 0 },
+        );
+        let (iw, ih, id) = (w - 2 * b, h - 2 * bh, d - 2 * bd);
+        let mut texels = memory::with_capacity(iw * ih * id)?;
+        for k in 0..id {
+            for j in 0..ih {
+                for i in 0..iw {
+                    let at = ((k + bd) * h + j + bh) * w + i + b;
+                    let c = rgba.as_ref().map_or([0, 0, 0, 0], |px| px[at]);
+                    texels.push(format.texel(c));
+                }
             }
         }
         self.store_image(
             dim,
             level,
             (internal_format as GLenum, format),
-            (iw, ih),
+            (iw, ih, id),
             texels,
         );
         Ok(())
@@ -192,12 +263,13 @@ impl Context {
         dim: Dim,
         level: usize,
         (internal_format, format): (GLenum, InternalFormat),
-        (width, height): (usize, usize),
+        (width, height, depth): (usize, usize, usize),
         texels: Vec<[u8; 4]>,
     ) {
         let image = TexImage {
             width,
             height,
+            depth,
             internal_format,
             format,
             texels: Arc::new(texels),
@@ -219,43 +291,41 @@ impl Context {
         Ok(level)
     }
 
-    /// Checks that the rectangle (x, y, w, h) lies inside `level` of the bound texture
+    /// Checks that the box at `offset` of `size` lies inside `level` of the bound texture
     /// (before any image is read or allocated).
-    fn check_sub_rect(
-        &self,
-        dim: Dim,
-        level: usize,
-        (x, y, w, h): (i32, i32, i32, i32),
-    ) -> GlResult {
+    fn check_sub_box(&self, dim: Dim, level: usize, offset: Size, size: Size) -> GlResult {
         let image = self
             .bound_texture(dim)
             .level(level)
             .expect("checked by the caller");
-        let (iw, ih) = (image.width as i64, image.height as i64);
-        let (x, y, w, h) = (x as i64, y as i64, w as i64, h as i64);
-        if w < 0 || h < 0 || x < 0 || y < 0 || x + w > iw || y + h > ih {
+        let sides = [image.width, image.height, image.depth].map(|n| n as i64);
+        let offset = [offset.0, offset.1, offset.2].map(i64::from);
+        let size = [size.0, size.1, size.2].map(i64::from);
+        let inside =
+            (0..3).all(|k| size[k] >= 0 && offset[k] >= 0 && offset[k] + size[k] <= sides[k]);
+        if !inside {
             return Err(invalid_value(format!(
-                "rectangle {x},{y} {w}x{h} is outside the {iw}x{ih} image"
+                "box at {offset:?} of {size:?} is outside the {sides:?} image"
             )));
         }
         Ok(())
     }
 
-    /// Writes `rgba` (w×h, bottom row first) at (x, y) of `level` of the bound texture;
-    /// the rectangle was checked by [`Self::check_sub_rect`].
+    /// Writes `rgba` (w×h×d, bottom row first) at `offset` of `level` of the bound
+    /// texture; the box was checked by [`Self::check_sub_box`].
     fn write_sub_image(
         &mut self,
         dim: Dim,
         level: usize,
-        (x, y, w, h): (i32, i32, i32, i32),
+        (x, y, z): Size,
+        (w, h, d): Size,
         rgba: Option<Vec<[u8; 4]>>,
     ) -> GlResult {
         let object = self.bound_texture_mut(dim, false);
         let image = object.levels[level]
             .as_mut()
             .expect("checked by the caller");
-        let iw = image.width as i64;
-        let (x, y, w, h) = (x as i64, y as i64, w as i64, h as i64);
+        let (iw, ih) = (image.width, image.height);
         let Some(rgba) = rgba else {
             return Ok(());
         };
@@ -265,33 +335,40 @@ impl Context {
             image.texels = Arc::new(memory::copied(&image.texels)?);
         }
         let texels = Arc::make_mut(&mut image.texels);
-        for j in 0..h as usize {
-            for i in 0..w as usize {
-                texels[(y as usize + j) * iw as usize + x as usize + i] =
-                    format.texel(rgba[j * w as usize + i]);
+        let [x, y, z, w, h, d] = [x, y, z, w, h, d].map(|n| n as usize);
+        for k in 0..d {
+            for j in 0..h {
+                for i in 0..w {
+                    texels[((z + k) * ih + y + j) * iw + x + i] =
+                        format.texel(rgba[(k * h + j) * w + i]);
+                }
             }
         }
         Ok(())
     }
 
-    /// glTexSubImage1D / 2D.
+    /// glTexSubImage1D / 2D / 3D.
     pub fn tex_sub_image(
         &mut self,
         dims: Dim,
         target: GLenum,
         level: i32,
-        xoffset: i32,
-        yoffset: i32,
+        offset: Size,
         image: &ClientImage,
     ) -> GlResult {
         self.outside_begin_end()?;
         let level = self.sub_image_target(dims, target, level)?;
         let height = if dims == Dim::One { 1 } else { image.height };
-        let rect = (xoffset, yoffset, image.width, height);
-        self.check_sub_rect(dims, level, rect)?;
-        let full = ClientImage { height, ..*image };
+        let depth = if dims == Dim::Three { image.depth } else { 1 };
+        let size = (image.width, height, depth);
+        self.check_sub_box(dims, level, offset, size)?;
+        let full = ClientImage {
+            height,
+            depth,
+            ..*image
+        };
         let rgba = full.rgba8(&self.state.pixel_transfer)?;
-        self.write_sub_image(dims, level, rect, rgba)
+        self.write_sub_image(dims, level, offset, size, rgba)
     }
 
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
@@ -325,7 +402,7 @@ impl Context {
     ) -> GlResult {
         self.outside_begin_end()?;
         match Dim::from_target(target) {
-            Some((d, false)) if d == dims => {}
+            Some((d, false)) if d == dims && d != Dim::Three => {}
             _ => return bad_enum("texture target", target),
         }
         let level = check_level(level)?;
@@ -338,7 +415,7 @@ impl Context {
         } else {
             height
         };
-        check_size(dims, level as i32, width, height, border)?;
+        check_size(dims, level as i32, (width, height, 1 + 2 * border), border)?;
         let b = border as usize;
         let (w, h) = (width as usize, height as usize);
         let rgba = self.read_rect(x, y, w, h)?;
@@ -349,29 +426,31 @@ impl Context {
                 .flat_map(|j| (0..iw).map(move |i| (i, j)))
                 .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b])),
         );
-        self.store_image(dims, level, (internal_format, format), (iw, ih), texels);
+        let formats = (internal_format, format);
+        self.store_image(dims, level, formats, (iw, ih, 1), texels);
         Ok(())
     }
 
-    /// glCopyTexSubImage1D / 2D.
+    /// glCopyTexSubImage1D / 2D / 3D: the rectangle (x, y, width, height) of the
+    /// framebuffer into the texture at `offset` (one slice of a 3D texture).
     pub fn copy_tex_sub_image(
         &mut self,
         dims: Dim,
         target: GLenum,
         level: i32,
-        (xoffset, yoffset): (i32, i32),
+        offset: Size,
         (x, y, width, height): (i32, i32, i32, i32),
     ) -> GlResult {
         self.outside_begin_end()?;
         let level = self.sub_image_target(dims, target, level)?;
         let height = if dims == Dim::One { 1 } else { height };
-        let rect = (xoffset, yoffset, width, height);
-        self.check_sub_rect(dims, level, rect)?;
+        let size = (width, height, 1);
+        self.check_sub_box(dims, level, offset, size)?;
         let rgba = self.read_rect(x, y, width as usize, height as usize)?;
-        self.write_sub_image(dims, level, rect, Some(rgba))
+        self.write_sub_image(dims, level, offset, size, Some(rgba))
     }
 
-    /// glGetTexImage: checks the arguments and returns the image (w, h, RGBA as the
+    /// glGetTexImage: checks the arguments and returns the image (w, h, d, RGBA as the
     /// base format reads: GL 1.5 §6.1.4, luminance in R, intensity in R, G, B, A).
     pub fn get_tex_image(
         &self,
@@ -381,10 +460,8 @@ impl Context {
         ty: GLenum,
     ) -> GlResult<Option<ImageData>> {
         self.outside_begin_end()?;
-        let dim = match target {
-            GL_TEXTURE_1D => Dim::One,
-            GL_TEXTURE_2D => Dim::Two,
-            _ => return bad_enum("texture target", target),
+        let Some(dim) = Dim::from_bind_target(target) else {
+            return bad_enum("texture target", target);
         };
         let level = check_level(level)?;
         match format {
@@ -421,7 +498,7 @@ impl Context {
                     Base::Rgba => [r, g, b, a],
                 }),
         );
-        Ok(Some((image.width, image.height, texels)))
+        Ok(Some((image.width, image.height, image.depth, texels)))
     }
 }
 

@@ -24,13 +24,15 @@
 use super::tex_image::check_level;
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-pub use crate::texture::{Base, Dim, InternalFormat, TexImage, TexParams};
+pub use crate::texture::{Base, Dim, InternalFormat, TexImage, TexParams, DIMS};
 use crate::types::GLenum;
 use crate::vertex::texgen::TexGen;
 use std::collections::HashMap;
 
 /// GL_MAX_TEXTURE_SIZE, as llvmpipe's.
 pub const MAX_TEXTURE_SIZE: i32 = 16384;
+/// GL_MAX_3D_TEXTURE_SIZE, as llvmpipe's.
+pub const MAX_3D_TEXTURE_SIZE: i32 = 2048;
 /// Mipmap levels of the largest texture (log2(MAX_TEXTURE_SIZE) + 1).
 pub const MAX_LEVELS: usize = 15;
 /// Texture units (GL_MAX_TEXTURE_UNITS would be this; GL 1.1 has one).
@@ -59,7 +61,7 @@ impl TextureObject {
         }
         let first = usize::try_from(params.base_level).ok()?;
         let base = self.level(first)?;
-        if base.width == 0 || base.height == 0 {
+        if base.width == 0 || base.height == 0 || base.depth == 0 {
             return None;
         }
         let mipmapped = !matches!(params.min_filter, GL_NEAREST | GL_LINEAR);
@@ -69,16 +71,16 @@ impl TextureObject {
         // Levels base..=q, q the chain's last (1×1) or GL_TEXTURE_MAX_LEVEL.
         let max_level = usize::try_from(params.max_level).unwrap_or(0);
         let mut levels = vec![base.clone()];
-        let (mut w, mut h) = (base.width, base.height);
+        let (mut w, mut h, mut d) = (base.width, base.height, base.depth);
         let mut i = first;
-        while (w > 1 || h > 1) && i < max_level {
+        while (w > 1 || h > 1 || d > 1) && i < max_level {
             i += 1;
             w = (w / 2).max(1);
             h = (h / 2).max(1);
+            d = (d / 2).max(1);
             let image = self.level(i)?;
             // Mesa compares the internal formats as given (GL_RGBA and GL_RGBA8 differ).
-            if image.width != w
-                || image.height != h
+            if (image.width, image.height, image.depth) != (w, h, d)
                 || image.internal_format != base.internal_format
             {
                 return None;
@@ -93,8 +95,8 @@ impl TextureObject {
 /// enables are capabilities and the texture matrix is `State::texture_matrix`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TextureUnit {
-    /// Names bound to GL_TEXTURE_1D and GL_TEXTURE_2D.
-    pub bound: [u32; 2],
+    /// Names bound to GL_TEXTURE_1D, GL_TEXTURE_2D and GL_TEXTURE_3D.
+    pub bound: [u32; DIMS],
     pub env_mode: GLenum,
     pub env_color: [f32; 4],
     /// GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS (GL 1.4, EXT_texture_lod_bias).
@@ -102,13 +104,13 @@ pub struct TextureUnit {
     /// S, T, R, Q.
     pub gen: [TexGen; 4],
     /// glPushAttrib(GL_TEXTURE_BIT) keeps the bound objects' parameters here.
-    pub saved_params: Option<[TexParams; 2]>,
+    pub saved_params: Option<[TexParams; DIMS]>,
 }
 
 impl Default for TextureUnit {
     fn default() -> Self {
         TextureUnit {
-            bound: [0, 0],
+            bound: [0; DIMS],
             env_mode: GL_MODULATE,
             env_color: [0.0; 4],
             lod_bias: 0.0,
@@ -130,9 +132,9 @@ pub struct TextureState {
 #[derive(Debug, Default)]
 pub struct TextureObjects {
     objects: HashMap<u32, TextureObject>,
-    defaults: [TextureObject; 2],
-    /// Proxy images (GL_PROXY_TEXTURE_1D/2D): only their sizes are kept.
-    proxies: [TextureObject; 2],
+    defaults: [TextureObject; DIMS],
+    /// Proxy images (GL_PROXY_TEXTURE_1D/2D/3D): only their sizes are kept.
+    proxies: [TextureObject; DIMS],
     next_name: u32,
 }
 
@@ -223,10 +225,8 @@ impl Context {
 
     pub fn bind_texture(&mut self, target: GLenum, name: u32) -> GlResult {
         self.outside_begin_end()?;
-        let dim = match target {
-            GL_TEXTURE_1D => Dim::One,
-            GL_TEXTURE_2D => Dim::Two,
-            _ => return bad_enum("texture target", target),
+        let Some(dim) = Dim::from_bind_target(target) else {
+            return bad_enum("texture target", target);
         };
         if name != 0 {
             let object = self.textures.objects.entry(name).or_default();
@@ -281,10 +281,9 @@ impl Context {
 
     /// The dimensionality of a glTexParameter / glGetTexParameter target.
     fn param_target(target: GLenum) -> GlResult<Dim> {
-        match target {
-            GL_TEXTURE_1D => Ok(Dim::One),
-            GL_TEXTURE_2D => Ok(Dim::Two),
-            _ => bad_enum("texture target", target),
+        match Dim::from_bind_target(target) {
+            Some(dim) => Ok(dim),
+            None => bad_enum("texture target", target),
         }
     }
 
@@ -312,17 +311,17 @@ impl Context {
                 GL_NEAREST | GL_LINEAR => params.mag_filter = e,
                 _ => return bad_enum("magnification filter", e),
             },
-            GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T => {
+            GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
                 if !matches!(
                     e,
                     GL_REPEAT | GL_CLAMP | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER
                 ) {
                     return bad_enum("wrap mode", e);
                 }
-                if pname == GL_TEXTURE_WRAP_S {
-                    params.wrap_s = e
-                } else {
-                    params.wrap_t = e
+                match pname {
+                    GL_TEXTURE_WRAP_S => params.wrap_s = e,
+                    GL_TEXTURE_WRAP_T => params.wrap_t = e,
+                    _ => params.wrap_r = e,
                 }
             }
             GL_TEXTURE_BORDER_COLOR if values.len() >= 4 => {
@@ -361,6 +360,7 @@ impl Context {
             GL_TEXTURE_MAG_FILTER => e(p.mag_filter),
             GL_TEXTURE_WRAP_S => e(p.wrap_s),
             GL_TEXTURE_WRAP_T => e(p.wrap_t),
+            GL_TEXTURE_WRAP_R => e(p.wrap_r),
             GL_TEXTURE_BORDER_COLOR => (p.border_color.to_vec(), true),
             GL_TEXTURE_PRIORITY => (vec![p.priority], false),
             GL_TEXTURE_MIN_LOD => (vec![p.min_lod], false),
@@ -395,6 +395,7 @@ impl Context {
         Ok(match pname {
             GL_TEXTURE_WIDTH => image.map_or(0, |i| i.width as i32),
             GL_TEXTURE_HEIGHT => image.map_or(0, |i| i.height as i32),
+            GL_TEXTURE_DEPTH => image.map_or(0, |i| i.depth as i32),
             GL_TEXTURE_BORDER => image.map_or(0, |i| i32::from(i.border)),
             // Mesa answers GL_RGBA for a level without an image (the spec: 1).
             GL_TEXTURE_INTERNAL_FORMAT => {
@@ -505,8 +506,8 @@ impl Context {
     }
 
     /// The parameters of the objects bound on the active unit (glPushAttrib).
-    pub fn bound_texture_params(&self) -> [TexParams; 2] {
-        [Dim::One, Dim::Two].map(|d| self.bound_texture(d).params)
+    pub fn bound_texture_params(&self) -> [TexParams; DIMS] {
+        Dim::ALL.map(|d| self.bound_texture(d).params)
     }
 
     /// glPopAttrib(GL_TEXTURE_BIT): bindings back, then the saved parameters into the
@@ -520,7 +521,7 @@ impl Context {
             active: saved.active,
         };
         for (unit, saved_unit) in saved.units.iter().enumerate() {
-            for dim in [Dim::One, Dim::Two] {
+            for dim in Dim::ALL {
                 let name = saved_unit.bound[dim as usize];
                 match self.textures.get_mut(name, dim) {
                     Some(object) => {
@@ -535,11 +536,13 @@ impl Context {
         }
     }
 
-    /// The texture the active unit samples, per the enables (2D wins over 1D), when it is
-    /// complete; None turns texturing off for the unit, as the spec says.
+    /// The texture the active unit samples, per the enables (3D wins over 2D, 2D over
+    /// 1D), when it is complete; None turns texturing off for the unit, as the spec says.
     pub fn enabled_texture(&self) -> Option<(Dim, &TextureObject)> {
         let caps = &self.state.caps;
-        let dim = if caps.on(GL_TEXTURE_2D) {
+        let dim = if caps.on(GL_TEXTURE_3D) {
+            Dim::Three
+        } else if caps.on(GL_TEXTURE_2D) {
             Dim::Two
         } else if caps.on(GL_TEXTURE_1D) {
             Dim::One
@@ -597,6 +600,8 @@ mod tests {
         ClientImage {
             width: w,
             height: h,
+            depth: 1,
+            three_d: false,
             format: GL_RGBA,
             ty: GL_UNSIGNED_BYTE,
             store: PixelStore {
