@@ -578,8 +578,18 @@ impl Texturing {
     /// Fixed-point lookup of one level (REPEAT / CLAMP_TO_EDGE only): the lerps run
     /// along s, then t, then r, as llvmpipe's `lp_build_lerp_3d`.
     fn fetch8(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
+        match self.dims {
+            1 => self.fetch8_in::<1>(level, filter, st),
+            2 => self.fetch8_in::<2>(level, filter, st),
+            _ => self.fetch8_in::<3>(level, filter, st),
+        }
+    }
+
+    /// [`Self::fetch8`] of a texture of `DIMS` dimensions (compiled for each).
+    #[inline(always)]
+    fn fetch8_in<const DIMS: usize>(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
         let sizes = [level.width, level.height, level.depth];
-        let dims = self.dims;
+        let dims = DIMS;
         match filter {
             Filter::Nearest => {
                 let index = |a: usize| {
@@ -593,38 +603,49 @@ impl Texturing {
             }
             Filter::Linear => {
                 let (i0, i1, ws) = linear8(st[0], sizes[0], self.wrap[0]);
-                let axis = |a: usize| {
-                    if a < dims {
-                        linear8(st[a], sizes[a], self.wrap[a])
-                    } else {
-                        (0, 0, 0)
-                    }
-                };
-                let (j0, j1, wt) = axis(1);
-                let (k0, k1, wr) = axis(2);
-                let row = |j, k| {
-                    lerp8(
-                        ws,
-                        Self::texel(level, i0, j, k),
-                        Self::texel(level, i1, j, k),
-                    )
-                };
                 if dims == 1 {
-                    return row(0, 0);
+                    let a = Self::texel(level, i0, 0, 0);
+                    return lerp8(ws, a, Self::texel(level, i1, 0, 0));
                 }
-                let slice = |k| lerp8(wt, row(j0, k), row(j1, k));
+                let (j0, j1, wt) = linear8(st[1], sizes[1], self.wrap[1]);
+                let (k0, k1, wr) = if dims == 3 {
+                    linear8(st[2], sizes[2], self.wrap[2])
+                } else {
+                    (0, 0, 0)
+                };
+                let texel = |i, j, k| Self::texel(level, i, j, k);
+                let slice0 = lerp8(
+                    wt,
+                    lerp8(ws, texel(i0, j0, k0), texel(i1, j0, k0)),
+                    lerp8(ws, texel(i0, j1, k0), texel(i1, j1, k0)),
+                );
                 if dims == 2 {
-                    return slice(0);
+                    return slice0;
                 }
-                lerp8(wr, slice(k0), slice(k1))
+                let slice1 = lerp8(
+                    wt,
+                    lerp8(ws, texel(i0, j0, k1), texel(i1, j0, k1)),
+                    lerp8(ws, texel(i0, j1, k1), texel(i1, j1, k1)),
+                );
+                lerp8(wr, slice0, slice1)
             }
         }
     }
 
     /// Float lookup of one level (any wrap mode; the border colour outside the image).
     fn fetchf(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
+        match self.dims {
+            1 => self.fetchf_in::<1>(level, lod, st),
+            2 => self.fetchf_in::<2>(level, lod, st),
+            _ => self.fetchf_in::<3>(level, lod, st),
+        }
+    }
+
+    /// [`Self::fetchf`] of a texture of `DIMS` dimensions (compiled for each).
+    #[inline(always)]
+    fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
         let sizes = [level.width, level.height, level.depth];
-        let dims = self.dims;
+        let dims = DIMS;
         let get = |i: Option<i32>, j: Option<i32>, k: Option<i32>| match (i, j, k) {
             (Some(i), Some(j), Some(k)) => Self::texel(level, i, j, k).map(unorm8),
             _ => self.border,

@@ -763,6 +763,7 @@ fn fan_extras(
                     state.viewport.gallium(v, t.fb_height(), unclipped(v))
                 }),
                 height: t.fb_height(),
+                three_d: t.dims() == 3,
             }
         }),
     };

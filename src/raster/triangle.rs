@@ -81,11 +81,12 @@ type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3])>>;
 /// on pixel centres often enough that the last bit of a coordinate shows.
 #[derive(Clone, Copy, Debug)]
 struct TexPlanes {
-    /// s, t, q (premultiplied by 1/w), 1/w, the primary colour's r, g, b, a
+    /// s, t, q (premultiplied by 1/w), 1/w, and the primary colour's r, g, b, a
     /// (premultiplied by 1/w: a textured fragment's colour is interpolated the same
-    /// way, so that it is llvmpipe's to the last bit before the environment), and r
-    /// (premultiplied by 1/w), read for 3D textures only.
-    coefs: [Plane; 9],
+    /// way, so that it is llvmpipe's to the last bit before the environment).
+    coefs: [Plane; 8],
+    /// r (premultiplied by 1/w), set up and read for 3D textures only.
+    r: Plane,
     /// The framebuffer height (to flip y).
     height: f32,
 }
@@ -96,6 +97,7 @@ impl TexPlanes {
             coords: tex,
             gallium: win,
             height,
+            three_d,
         } = *tex;
         let fixed = win.map(|w| (snap(w[0]), snap(w[1])));
         let area = (fixed[0].0 - fixed[1].0) * (fixed[2].1 - fixed[0].1)
@@ -127,7 +129,7 @@ impl TexPlanes {
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
         let (dx20_ooa, dy20_ooa) = (dx20 * ooa, dy20 * ooa);
         let (dx01_ooa, dy01_ooa) = (dx01 * ooa, dy01 * ooa);
-        let coefs = std::array::from_fn(|k| {
+        let plane = |k: usize| {
             let da01 = attrs[0][k] - attrs[1][k];
             let da20 = attrs[2][k] - attrs[0][k];
             let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
@@ -137,8 +139,18 @@ impl TexPlanes {
                 dadx,
                 dady,
             }
-        });
-        Some(TexPlanes { coefs, height })
+        };
+        let coefs = std::array::from_fn(plane);
+        let r = if three_d {
+            plane(8)
+        } else {
+            Plane {
+                a0: 0.0,
+                dadx: 0.0,
+                dady: 0.0,
+            }
+        };
+        Some(TexPlanes { coefs, r, height })
     }
 
     /// (s/q, t/q, and with `three_d` r/q, else 0) at window pixel (px, py).
@@ -146,11 +158,15 @@ impl TexPlanes {
     fn at(&self, px: i64, py: i64, three_d: bool) -> Coords {
         let (x, y) = (px as f32, self.height - 1.0 - py as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
-        let [s, t, q, w, .., r] = &self.coefs;
+        let [s, t, q, w, ..] = &self.coefs;
         let oow = 1.0 / eval(w);
         let (s, t, q) = (eval(s) * oow, eval(t) * oow, eval(q) * oow);
         let rq = 1.0 / q;
-        let r = if three_d { eval(r) * oow * rq } else { 0.0 };
+        let r = if three_d {
+            eval(&self.r) * oow * rq
+        } else {
+            0.0
+        };
         [s * rq, t * rq, r]
     }
 
@@ -194,6 +210,8 @@ pub struct TexInputs {
     pub gallium: [[f32; 2]; 3],
     /// The framebuffer height.
     pub height: f32,
+    /// A 3D texture: r is interpolated too.
+    pub three_d: bool,
 }
 
 /// Pixels per block of the vectorized span loop.
