@@ -47,7 +47,7 @@ extern "C" {
 #define GL_VERSION_1_0 1
 #define GL_VERSION_1_1 1
 #define GL_VERSION_1_2 1
-/* GL_VERSION_1_3 and later are not defined: 46 of the 46 commands GL_VERSION_1_3 adds are not exported yet. */
+/* GL_VERSION_1_3 and later are not defined: 42 of the 46 commands GL_VERSION_1_3 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -859,6 +859,10 @@ GLAPI void APIENTRY glLoadMatrixf(const GLfloat *m);
 GLAPI void APIENTRY glLoadMatrixd(const GLdouble *m);
 GLAPI void APIENTRY glMultMatrixf(const GLfloat *m);
 GLAPI void APIENTRY glMultMatrixd(const GLdouble *m);
+GLAPI void APIENTRY glLoadTransposeMatrixf(const GLfloat *m);
+GLAPI void APIENTRY glLoadTransposeMatrixd(const GLdouble *m);
+GLAPI void APIENTRY glMultTransposeMatrixf(const GLfloat *m);
+GLAPI void APIENTRY glMultTransposeMatrixd(const GLdouble *m);
 GLAPI void APIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
 GLAPI void APIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z);
 GLAPI void APIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z);

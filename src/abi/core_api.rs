@@ -96,6 +96,50 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
     })
 }
 
+/// # Safety
+/// `m` is NULL or points to 16 values, row after row.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) };
+    gl_cmd("glLoadTransposeMatrixf", move |c| {
+        matrix_arg(m).and_then(|m| c.load_matrix(m.transpose()))
+    })
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values, row after row.
+#[no_mangle]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) }.map(|m| m.map(|v| v as f32));
+    gl_cmd("glLoadTransposeMatrixd", move |c| {
+        matrix_arg(m).and_then(|m| c.load_matrix(m.transpose()))
+    })
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values, row after row.
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) };
+    gl_cmd("glMultTransposeMatrixf", move |c| {
+        matrix_arg(m).and_then(|m| c.mult_matrix(m.transpose()))
+    })
+}
+
+/// # Safety
+/// `m` is NULL or points to 16 values, row after row.
+#[no_mangle]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    let m = unsafe { read_array::<_, 16>(m) }.map(|m| m.map(|v| v as f32));
+    gl_cmd("glMultTransposeMatrixd", move |c| {
+        matrix_arg(m).and_then(|m| c.mult_matrix(m.transpose()))
+    })
+}
+
 /// A matrix argument; NULL is GL_INVALID_VALUE (softgl's choice; the spec has no NULL).
 fn matrix_arg(m: Option<[f32; 16]>) -> GlResult<Mat4> {
     m.map(|m| from_column_major(&m))

@@ -29,6 +29,17 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_ARB_texture_border_clamp"),
     // tex_env (GL_ADD).
     ext("GL_ARB_texture_env_add"),
+    // transpose_matrix.
+    Extension {
+        name: "GL_ARB_transpose_matrix",
+        suffix: "ARB",
+        commands: &[
+            "glLoadTransposeMatrixd",
+            "glLoadTransposeMatrixf",
+            "glMultTransposeMatrixd",
+            "glMultTransposeMatrixf",
+        ],
+    },
     // window_pos, drawpixels.
     Extension {
         name: "GL_ARB_window_pos",
