@@ -4,6 +4,10 @@
 //! How Mesa 22.3 stores each format, and so what is kept here, is told in
 //! `state::texture`.
 
+/// Texture units: GL_MAX_TEXTURE_UNITS and GL_MAX_TEXTURE_COORDS, as llvmpipe offers
+/// them to the fixed-function pipeline (each vertex carries a coordinate set per unit).
+pub const UNITS: usize = 8;
+
 use crate::enums::*;
 use crate::pixels::unpack::unorm_to_unorm8;
 use crate::types::GLenum;
@@ -33,6 +37,15 @@ impl Dim {
 }
 
 impl Dim {
+    /// The (non-proxy) target, which is also the capability that enables it.
+    pub fn target(self) -> GLenum {
+        match self {
+            Dim::One => GL_TEXTURE_1D,
+            Dim::Two => GL_TEXTURE_2D,
+            Dim::Three => GL_TEXTURE_3D,
+        }
+    }
+
     /// The target's dimensionality and whether it is the proxy target.
     pub fn from_target(target: GLenum) -> Option<(Dim, bool)> {
         Some(match target {

@@ -65,7 +65,7 @@ fn parse_prototypes(header: &str) -> Vec<Proto> {
             } else {
                 args.split(',')
                     .map(|arg| {
-                        let arg = arg.trim();
+                        let arg = support::array_as_pointer(arg);
                         let split = arg.rfind([' ', '*']).expect("typed parameter") + 1;
                         Param {
                             ty: arg[..split].trim().to_string(),

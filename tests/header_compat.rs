@@ -10,6 +10,8 @@
 //!
 //! Comparisons with Mesa are skipped, with a note on stderr, when its headers are absent.
 
+mod support;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -282,7 +284,8 @@ fn signature(decl: &str) -> Option<Signature> {
         params
             .split(',')
             .map(|p| {
-                let mut t = tokens(p);
+                let p = support::array_as_pointer(p);
+                let mut t = tokens(&p);
                 // Drop the parameter name (both headers name every parameter).
                 if t.len() > 1 && t.last().is_some_and(|l| *l != "*") {
                     t.pop();
@@ -439,7 +442,8 @@ fn call_everything(ours: &Declarations) -> String {
             .iter()
             .zip(written)
             .map(|(ty, text)| {
-                let mut t = tokens(text);
+                let text = support::array_as_pointer(text);
+                let mut t = tokens(&text);
                 t.pop(); // the name
                 let ty_text = t.join(" ");
                 if ty.contains('*') {

@@ -47,7 +47,7 @@ extern "C" {
 #define GL_VERSION_1_0 1
 #define GL_VERSION_1_1 1
 #define GL_VERSION_1_2 1
-/* GL_VERSION_1_3 and later are not defined: 42 of the 46 commands GL_VERSION_1_3 adds are not exported yet. */
+/* GL_VERSION_1_3 and later are not defined: 8 of the 46 commands GL_VERSION_1_3 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -859,10 +859,10 @@ GLAPI void APIENTRY glLoadMatrixf(const GLfloat *m);
 GLAPI void APIENTRY glLoadMatrixd(const GLdouble *m);
 GLAPI void APIENTRY glMultMatrixf(const GLfloat *m);
 GLAPI void APIENTRY glMultMatrixd(const GLdouble *m);
-GLAPI void APIENTRY glLoadTransposeMatrixf(const GLfloat *m);
-GLAPI void APIENTRY glLoadTransposeMatrixd(const GLdouble *m);
-GLAPI void APIENTRY glMultTransposeMatrixf(const GLfloat *m);
-GLAPI void APIENTRY glMultTransposeMatrixd(const GLdouble *m);
+GLAPI void APIENTRY glLoadTransposeMatrixf(const GLfloat m[16]);
+GLAPI void APIENTRY glLoadTransposeMatrixd(const GLdouble m[16]);
+GLAPI void APIENTRY glMultTransposeMatrixf(const GLfloat m[16]);
+GLAPI void APIENTRY glMultTransposeMatrixd(const GLdouble m[16]);
 GLAPI void APIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
 GLAPI void APIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z);
 GLAPI void APIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z);
@@ -1052,6 +1052,8 @@ GLAPI void APIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffse
 GLAPI void APIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
 GLAPI void APIENTRY glGenTextures(GLsizei n, GLuint *textures);
 GLAPI void APIENTRY glDeleteTextures(GLsizei n, const GLuint *textures);
+GLAPI void APIENTRY glActiveTexture(GLenum texture);
+GLAPI void APIENTRY glClientActiveTexture(GLenum texture);
 GLAPI void APIENTRY glBindTexture(GLenum target, GLuint texture);
 GLAPI GLboolean APIENTRY glIsTexture(GLuint texture);
 GLAPI GLboolean APIENTRY glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences);
@@ -1188,6 +1190,38 @@ GLAPI void APIENTRY glIndexd(GLdouble index);
 GLAPI void APIENTRY glIndexdv(const GLdouble *v);
 GLAPI void APIENTRY glIndexub(GLubyte index);
 GLAPI void APIENTRY glIndexubv(const GLubyte *v);
+GLAPI void APIENTRY glMultiTexCoord1s(GLenum target, GLshort s);
+GLAPI void APIENTRY glMultiTexCoord1sv(GLenum target, const GLshort *v);
+GLAPI void APIENTRY glMultiTexCoord1i(GLenum target, GLint s);
+GLAPI void APIENTRY glMultiTexCoord1iv(GLenum target, const GLint *v);
+GLAPI void APIENTRY glMultiTexCoord1f(GLenum target, GLfloat s);
+GLAPI void APIENTRY glMultiTexCoord1fv(GLenum target, const GLfloat *v);
+GLAPI void APIENTRY glMultiTexCoord1d(GLenum target, GLdouble s);
+GLAPI void APIENTRY glMultiTexCoord1dv(GLenum target, const GLdouble *v);
+GLAPI void APIENTRY glMultiTexCoord2s(GLenum target, GLshort s, GLshort t);
+GLAPI void APIENTRY glMultiTexCoord2sv(GLenum target, const GLshort *v);
+GLAPI void APIENTRY glMultiTexCoord2i(GLenum target, GLint s, GLint t);
+GLAPI void APIENTRY glMultiTexCoord2iv(GLenum target, const GLint *v);
+GLAPI void APIENTRY glMultiTexCoord2f(GLenum target, GLfloat s, GLfloat t);
+GLAPI void APIENTRY glMultiTexCoord2fv(GLenum target, const GLfloat *v);
+GLAPI void APIENTRY glMultiTexCoord2d(GLenum target, GLdouble s, GLdouble t);
+GLAPI void APIENTRY glMultiTexCoord2dv(GLenum target, const GLdouble *v);
+GLAPI void APIENTRY glMultiTexCoord3s(GLenum target, GLshort s, GLshort t, GLshort r);
+GLAPI void APIENTRY glMultiTexCoord3sv(GLenum target, const GLshort *v);
+GLAPI void APIENTRY glMultiTexCoord3i(GLenum target, GLint s, GLint t, GLint r);
+GLAPI void APIENTRY glMultiTexCoord3iv(GLenum target, const GLint *v);
+GLAPI void APIENTRY glMultiTexCoord3f(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+GLAPI void APIENTRY glMultiTexCoord3fv(GLenum target, const GLfloat *v);
+GLAPI void APIENTRY glMultiTexCoord3d(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+GLAPI void APIENTRY glMultiTexCoord3dv(GLenum target, const GLdouble *v);
+GLAPI void APIENTRY glMultiTexCoord4s(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+GLAPI void APIENTRY glMultiTexCoord4sv(GLenum target, const GLshort *v);
+GLAPI void APIENTRY glMultiTexCoord4i(GLenum target, GLint s, GLint t, GLint r, GLint q);
+GLAPI void APIENTRY glMultiTexCoord4iv(GLenum target, const GLint *v);
+GLAPI void APIENTRY glMultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+GLAPI void APIENTRY glMultiTexCoord4fv(GLenum target, const GLfloat *v);
+GLAPI void APIENTRY glMultiTexCoord4d(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+GLAPI void APIENTRY glMultiTexCoord4dv(GLenum target, const GLdouble *v);
 GLAPI void APIENTRY glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2);
 GLAPI void APIENTRY glRectsv(const GLshort *v1, const GLshort *v2);
 GLAPI void APIENTRY glRecti(GLint x1, GLint y1, GLint x2, GLint y2);

@@ -14,7 +14,8 @@ use crate::types::*;
 #[derive(Clone, Copy, Debug, Default)]
 struct Element {
     edge_flag: Option<bool>,
-    tex_coord: Option<[f32; 4]>,
+    /// Each texture unit's.
+    tex_coords: [Option<[f32; 4]>; crate::texture::UNITS],
     color: Option<[f32; 4]>,
     normal: Option<[f32; 3]>,
     position: Option<[f32; 4]>,
@@ -107,7 +108,7 @@ unsafe fn fetch_element(arrays: &Arrays, i: usize) -> Element {
     unsafe {
         Element {
             edge_flag: fetch(&arrays.edge_flag, i, false, unit).map(|v| v[0] != 0.0),
-            tex_coord: fetch(&arrays.tex_coord, i, false, unit),
+            tex_coords: std::array::from_fn(|u| fetch(&arrays.tex_coords[u], i, false, unit)),
             color: fetch(&arrays.color, i, true, [0.0, 0.0, 0.0, 1.0]),
             normal: fetch(&arrays.normal, i, true, unit).map(|v| [v[0], v[1], v[2]]),
             position: fetch(&arrays.vertex, i, false, unit),
@@ -120,8 +121,10 @@ fn apply(c: &mut Context, e: &Element) {
     if let Some(flag) = e.edge_flag {
         c.edge_flag(flag);
     }
-    if let Some(t) = e.tex_coord {
-        c.tex_coord(t);
+    for (unit, t) in e.tex_coords.iter().enumerate() {
+        if let Some(t) = *t {
+            c.tex_coord(unit, t);
+        }
     }
     if let Some(color) = e.color {
         c.color(color);

@@ -40,6 +40,19 @@ pub fn gl_cmd(name: &'static str, f: impl Fn(&mut Context) -> GlResult + Send + 
     gl_cmd_as(name, Call::Other, f)
 }
 
+/// A copy of a client image for the display list being compiled, or None for no image;
+/// when there is no memory for it, `name` records GL_OUT_OF_MEMORY now (as Mesa's list
+/// compiler does) and the command is compiled without its image.
+pub fn list_copy(name: &'static str, data: Option<&[u8]>) -> Option<Vec<u8>> {
+    match crate::memory::copied(data?) {
+        Ok(copy) => Some(copy),
+        Err(e) => {
+            gl(name, |_| Err::<(), _>(e.into()));
+            None
+        }
+    }
+}
+
 /// [`gl_cmd`] of a command glEndList looks at (`call`: glBegin, glEnd).
 #[inline(always)]
 pub fn gl_cmd_as(
@@ -89,6 +102,12 @@ pub fn gl_attribute(name: &'static str, args: glam::Vec4, kind: impl Fn(glam::Ve
         }
         Ok(())
     })
+}
+
+/// The texture unit a glMultiTexCoord `target` (GL_TEXTUREi) names: as Mesa's vbo module
+/// takes it, its low three bits (a target past GL_TEXTURE7 wraps, with no error).
+pub fn tex_coord_unit(target: crate::types::GLenum) -> usize {
+    (target & 7) as usize
 }
 
 /// [`gl_attribute`] while a list is being compiled, out of line so the entry points

@@ -4,7 +4,7 @@
 //! the spec says), with the unpack pixel-store state it was laid out by. Otherwise the
 //! core reads the program's memory in place.
 
-use super::{gl, gl_cmd, gl_or, read_array, Component};
+use super::{gl, gl_cmd, gl_or, list_copy, read_array, Component};
 use crate::pixels::PixelStore;
 use crate::types::*;
 
@@ -394,7 +394,7 @@ pub unsafe extern "C" fn glBitmap(
                 .unwrap_or_else(|| c.bitmap(width, height, origin, step, data, &store))
         });
     }
-    let data = data.map(<[u8]>::to_vec);
+    let data = list_copy("glBitmap", data);
     gl_cmd("glBitmap", move |c| {
         c.bitmap_feedback(width, height, step)
             .unwrap_or_else(|| c.bitmap(width, height, origin, step, data.as_deref(), &store))
@@ -426,7 +426,7 @@ pub unsafe extern "C" fn glDrawPixels(
                 .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data))
         });
     }
-    let data = data.map(<[u8]>::to_vec);
+    let data = list_copy("glDrawPixels", data);
     gl_cmd("glDrawPixels", move |c| {
         c.draw_pixels_feedback(width, height, format, type_)
             .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data.as_deref()))

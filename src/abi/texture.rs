@@ -7,9 +7,10 @@
 //! the object management and query commands are never recorded.
 
 use super::lighting::float_to_int;
-use super::{gl, gl_cmd, gl_or, read_components, read_values, write_array, Component};
+use super::{gl, gl_cmd, gl_or, list_copy, read_components, read_values, write_array, Component};
 use crate::pixels::PixelStore;
 use crate::state::tex_image::ClientImage;
+use crate::state::texture::{MAX_3D_TEXTURE_SIZE, MAX_TEXTURE_SIZE};
 use crate::state::Context;
 use crate::texture::Dim;
 use crate::types::*;
@@ -73,6 +74,16 @@ unsafe fn client_bytes<'a>(
     let sizes = [width, height, depth].map(usize::try_from);
     let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
         let store = c.state.unpack;
+        // A list compiles the image only when its sides could be a texture's: a command
+        // with larger ones fails before it reads its image (as does one with a negative
+        // side), so its bytes are never read.
+        let largest = if three_d(image) {
+            MAX_3D_TEXTURE_SIZE
+        } else {
+            MAX_TEXTURE_SIZE
+        } as usize
+            + 2;
+        let sizes = sizes.map(|n| n.ok().filter(|&n| n <= largest).ok_or(()));
         let size = match sizes {
             [Ok(w), Ok(h), Ok(d)] if three_d(image) => {
                 crate::pixels::unpack::image_size_3d((w, h, d), format, ty, &store).unwrap_or(0)
@@ -109,7 +120,7 @@ fn image_command(
     if !compiling {
         return gl(name, |c| run(c, data));
     }
-    let data = data.map(<[u8]>::to_vec);
+    let data = list_copy(name, data);
     gl_cmd(name, move |c| run(c, data.as_deref()))
 }
 
@@ -528,6 +539,21 @@ pub unsafe extern "C" fn glDeleteTextures(n: GLsizei, textures: *const GLuint) {
     gl("glDeleteTextures", |c| {
         negative(n)?;
         c.delete_textures(&names)
+    })
+}
+
+/// glActiveTexture: the unit texture state commands address (compiled into lists).
+#[no_mangle]
+pub extern "C" fn glActiveTexture(texture: GLenum) {
+    gl_cmd("glActiveTexture", move |c| c.active_texture(texture))
+}
+
+/// glClientActiveTexture: the unit the texture-coordinate array commands address
+/// (client state: never compiled).
+#[no_mangle]
+pub extern "C" fn glClientActiveTexture(texture: GLenum) {
+    gl("glClientActiveTexture", |c| {
+        c.client_active_texture(texture)
     })
 }
 

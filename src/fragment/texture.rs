@@ -98,6 +98,8 @@ pub struct Env {
 /// with the same sampler state and environment.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Texturing {
+    /// The texture unit: its coordinate set is the vertices' `tex[unit]`.
+    unit: usize,
     levels: Vec<Level>,
     /// 1, 2 or 3: the coordinates the texture reads.
     dims: usize,
@@ -266,6 +268,7 @@ fn fract_safe(x: f32) -> f32 {
 impl Texturing {
     /// The texturing of a draw, from the complete `levels` of a texture of `dim`.
     pub fn new(
+        unit: usize,
         dim: Dim,
         levels: Vec<TexImage>,
         params: &TexParams,
@@ -311,6 +314,7 @@ impl Texturing {
             Base::Rgba => [r, g, b, a],
         };
         Some(Texturing {
+            unit,
             levels: levels
                 .into_iter()
                 .map(|l| Level {
@@ -332,6 +336,11 @@ impl Texturing {
             lod_adjust,
             fb_height: fb_height as i32,
         })
+    }
+
+    /// The texture unit (and so the coordinate set) this is.
+    pub fn unit(&self) -> usize {
+        self.unit
     }
 
     /// The framebuffer height the draw renders into.
@@ -861,7 +870,7 @@ mod tests {
             color: [1.0, 0.0, 0.0, 0.5],
             lod_bias: 0.0,
         };
-        Texturing::new(Dim::Two, vec![image], &params, env, 1).unwrap()
+        Texturing::new(0, Dim::Two, vec![image], &params, env, 1).unwrap()
     }
 
     #[test]
@@ -908,5 +917,51 @@ mod tests {
         assert_eq!(fast_log2(4.0), 2.0);
         assert_eq!(fast_log2(3.0), 1.5);
         assert_eq!(exponent(3.9, 1) >> 1, 1);
+    }
+}
+
+/// A draw's texturing: the texture units that texture (enabled, with a complete
+/// texture), in unit order; each unit's environment takes the colour the unit before it
+/// made, the first the fragment's primary colour (GL 1.5 §3.8.16).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stages(Vec<Texturing>);
+
+impl Stages {
+    /// The stages of `units`, or None when no unit textures.
+    pub fn new(units: Vec<Texturing>) -> Option<Self> {
+        (!units.is_empty()).then_some(Stages(units))
+    }
+
+    pub fn iter(&self) -> std::slice::Iter<'_, Texturing> {
+        self.0.iter()
+    }
+
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Never: a draw without texturing has no stages.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// One bit per texture unit that textures.
+    pub fn units(&self) -> u8 {
+        self.0.iter().fold(0, |m, t| m | 1 << t.unit)
+    }
+
+    /// Whether a stage samples a 3D texture (its r coordinate is interpolated).
+    pub fn any_3d(&self) -> bool {
+        self.0.iter().any(|t| t.dims == 3)
+    }
+
+    /// The colour `primary` through each stage's environment with its texel, `texels`
+    /// in stage order.
+    #[inline]
+    pub fn apply_envs(&self, primary: [f32; 4], texels: &[[f32; 4]]) -> [f32; 4] {
+        self.0
+            .iter()
+            .zip(texels)
+            .fold(primary, |c, (stage, &t)| stage.apply_env(c, t))
     }
 }

@@ -5,6 +5,7 @@
 //! new vertices and no crack opens between them.
 
 use crate::raster::triangle::VARYINGS;
+use crate::texture::UNITS as TEX_UNITS;
 
 /// A lit colour: primary and (with separate specular) secondary, both clamped.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -44,9 +45,9 @@ pub struct ClipVertex {
     pub user: [f32; USER_PLANES],
     /// The fog coordinate, |z_eye| (set when fog is on).
     pub fog: f32,
-    /// Texture coordinates (s, t, r, q) after generation and the texture matrix (set
-    /// when texturing is on).
-    pub tex: [f32; 4],
+    /// Each texture unit's coordinates (s, t, r, q) after generation and the unit's
+    /// texture matrix (set for the units that texture).
+    pub tex: [[f32; 4]; TEX_UNITS],
 }
 
 /// GL_MAX_CLIP_PLANES: 8, as Mesa's llvmpipe offers (GL 1.x requires 6).
@@ -66,7 +67,7 @@ impl ClipVertex {
             edge: true,
             user: [1.0; USER_PLANES],
             fog: 0.0,
-            tex: [0.0, 0.0, 0.0, 1.0],
+            tex: [[0.0, 0.0, 0.0, 1.0]; TEX_UNITS],
         }
     }
 
@@ -85,7 +86,7 @@ impl ClipVertex {
             edge: self.edge,
             user: std::array::from_fn(|i| self.user[i] + (other.user[i] - self.user[i]) * t),
             fog: self.fog + (other.fog - self.fog) * t,
-            tex: mix(self.tex, other.tex),
+            tex: std::array::from_fn(|u| mix(self.tex[u], other.tex[u])),
         }
     }
 

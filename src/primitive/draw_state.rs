@@ -6,7 +6,7 @@ use super::clip::ClipVertex;
 use super::clip::LitColor;
 use crate::enums::*;
 use crate::fragment::fog::Fog;
-use crate::fragment::texture::Texturing;
+use crate::fragment::texture::Stages;
 use crate::fragment::FragmentOps;
 use crate::raster::line::fused_mul_add;
 use crate::raster::line::Shading;
@@ -174,7 +174,7 @@ impl DrawState {
         &self,
         v: &ClipVertex,
         face: usize,
-        texturing: Option<&'a Texturing>,
+        texturing: Option<&'a Stages>,
     ) -> (RasterVertex, Option<Textured<'a, 1>>) {
         match texturing {
             None => (

@@ -21,7 +21,7 @@ mod unfilled;
 mod window;
 mod window_block;
 
-use crate::fragment::texture::Texturing;
+use crate::fragment::texture::{Stages, Texturing};
 use crate::fragment::Fragments;
 use crate::framebuffer::Framebuffer;
 use crate::raster::fixed::{snap, ONE};
@@ -44,7 +44,7 @@ pub use window::*;
 pub struct DrawInputs<'a> {
     pub state: &'a DrawState,
     pub lighting: Option<FragmentLighting<'a>>,
-    pub texturing: Option<&'a Texturing>,
+    pub texturing: Option<&'a Stages>,
     /// Filled triangles set up nothing but positions and primary colours: no fog,
     /// separate specular or stipple, and neither per-fragment lighting nor texturing
     /// (the common case, with its own path: `draw_plain`).
@@ -56,7 +56,7 @@ impl<'a> DrawInputs<'a> {
     pub fn new(
         state: &'a DrawState,
         lighting: Option<FragmentLighting<'a>>,
-        texturing: Option<&'a Texturing>,
+        texturing: Option<&'a Stages>,
     ) -> Self {
         let lighting = lighting.filter(|_| state.phong);
         let plain = lighting.is_none()
@@ -394,7 +394,7 @@ fn rasterize_triangle(
     setup: &TriangleSetup,
     state: &DrawState,
     shader: Option<Shader>,
-    texturing: Option<&Texturing>,
+    texturing: Option<&Stages>,
     sink: &mut Sink,
 ) {
     let clip = &state.triangle_rect;
@@ -756,14 +756,16 @@ fn fan_extras(
         tex: texturing.map(|t| {
             let fan = [0, j, k];
             let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
+            let height = t.iter().next().map_or(0.0, Texturing::fb_height);
             TexInputs {
                 coords: fan.map(|k| polygon[k].tex),
+                units: t.units(),
                 gallium: fan.map(|k| {
                     let v = polygon[k];
-                    state.viewport.gallium(v, t.fb_height(), unclipped(v))
+                    state.viewport.gallium(v, height, unclipped(v))
                 }),
-                height: t.fb_height(),
-                three_d: t.dims() == 3,
+                height,
+                three_d: t.any_3d(),
             }
         }),
     };

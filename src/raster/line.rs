@@ -48,17 +48,19 @@
 
 use super::fixed::{iround, snap_line, ONE};
 use super::{ClipRect, RasterVertex};
-use crate::fragment::texture::Texturing;
+use crate::fragment::texture::Stages;
 use crate::fragment::{Fragment, FragmentSink};
+use crate::texture::UNITS as TEX_UNITS;
 
-/// A textured primitive's texture and its vertices' texture coordinates (s, t, r, q),
+/// A textured primitive's texture units and its vertices' texture coordinates (each
+/// unit's s, t, r, q),
 /// with what comes after the texture environment (GL 1.5 §3.9, §3.10): the secondary
 /// colours to add and the fog with the vertices' fog coordinates. The vertices' colours
 /// are then the primary colours alone, unfogged.
 #[derive(Clone, Copy)]
 pub struct Textured<'a, const N: usize> {
-    pub texture: &'a Texturing,
-    pub coords: [[f32; 4]; N],
+    pub texture: &'a Stages,
+    pub coords: [[[f32; 4]; TEX_UNITS]; N],
     pub secondary: [[f32; 4]; N],
     pub fog: Option<(crate::fragment::fog::Fog, [f32; N])>,
 }
@@ -75,9 +77,11 @@ impl<'a> Textured<'a, 2> {
             out
         };
         let ends = |v: &[[f32; 4]; 2]| [lerp4(v, t0), lerp4(v, t1)];
+        let units =
+            |t: f32| std::array::from_fn(|u| lerp4(&[self.coords[0][u], self.coords[1][u]], t));
         Textured {
             texture: self.texture,
-            coords: ends(&self.coords),
+            coords: [units(t0), units(t1)],
             secondary: ends(&self.secondary),
             fog: self
                 .fog
@@ -87,17 +91,17 @@ impl<'a> Textured<'a, 2> {
 }
 
 impl<const N: usize> Textured<'_, N> {
-    /// The fragment colour `primary` through the environment with `texel`, then the
-    /// secondary colour `secondary` added and fog with coordinate `fog`.
+    /// The fragment colour `primary` through the environments with `texels` (one per
+    /// stage), then the secondary colour `secondary` added and fog with coordinate `fog`.
     #[inline]
     pub(super) fn shade(
         &self,
         primary: [f32; 4],
-        texel: [f32; 4],
+        texels: &[[f32; 4]],
         secondary: [f32; 4],
         fog: f32,
     ) -> [f32; 4] {
-        let mut color = self.texture.apply_env(primary, texel);
+        let mut color = self.texture.apply_envs(primary, texels);
         for (c, s) in color.iter_mut().zip(&secondary).take(3) {
             *c += s;
         }
@@ -360,10 +364,14 @@ pub fn rasterize_line_textured(
 
     // Texture coordinates (s, t, r, q), secondary colour and fog coordinate, all
     // perspective-correct, at column or row t.
-    let tex_planes = textured.map(|tx| {
+    let mut stage_planes = [[setup.plane(0.0, 0.0); 4]; TEX_UNITS];
+    if let Some(tx) = textured {
         let [ta, tb] = tx.coords;
-        [0, 1, 2, 3].map(|k| setup.plane(ta[k] * a.pos[3], tb[k] * b.pos[3]))
-    });
+        for (out, stage) in stage_planes.iter_mut().zip(tx.texture.iter()) {
+            let (ta, tb) = (ta[stage.unit()], tb[stage.unit()]);
+            *out = [0, 1, 2, 3].map(|k| setup.plane(ta[k] * a.pos[3], tb[k] * b.pos[3]));
+        }
+    }
     let after_planes = textured.map(|tx| {
         let [sa, sb] = tx.secondary;
         let [fa, fb] = tx.fog.map_or([0.0; 2], |(_, f)| f);
@@ -389,7 +397,7 @@ pub fn rasterize_line_textured(
         let row_attributes = (!setup.x_major).then(|| attributes(row as f32));
         for col in span0..=span1 {
             let (z, mut color) = row_attributes.unwrap_or_else(|| attributes(col as f32));
-            if let (Some(tx), Some(planes)) = (textured, tex_planes.as_ref()) {
+            if let Some(tx) = textured {
                 // The attribute's parameter at GL pixel (px, py).
                 let param = |px: i64, py: i64| {
                     if setup.x_major {
@@ -398,13 +406,19 @@ pub fn rasterize_line_textured(
                         (i64::from(height) - 1 - py) as f32
                     }
                 };
-                let st = st_at(planes, param(col, i64::from(y)));
-                let quad = tx.texture.needs_lod().then(|| {
-                    tx.texture
-                        .quad(col, i64::from(y))
-                        .map(|(qx, qy)| st_at(planes, param(qx, qy)))
-                });
-                let texel = tx.texture.sample(st, quad.as_ref());
+                let mut texels = [[0.0; 4]; TEX_UNITS];
+                for ((texel, stage), planes) in
+                    texels.iter_mut().zip(tx.texture.iter()).zip(&stage_planes)
+                {
+                    let st = st_at(planes, param(col, i64::from(y)));
+                    let quad = stage.needs_lod().then(|| {
+                        stage
+                            .quad(col, i64::from(y))
+                            .map(|(qx, qy)| st_at(planes, param(qx, qy)))
+                    });
+                    *texel = stage.sample(st, quad.as_ref());
+                }
+                let texels = &texels[..tx.texture.len()];
                 let t = param(col, i64::from(y));
                 let one_over_w = 1.0 / w_plane.at(t);
                 let [s0, s1, s2, f] = after_planes
@@ -414,7 +428,7 @@ pub fn rasterize_line_textured(
                     Shading::Smooth => [s0, s1, s2, 0.0],
                     Shading::Flat => tx.secondary[1],
                 };
-                color = tx.shade(color, texel, secondary.map(clamp_unit), f);
+                color = tx.shade(color, texels, secondary.map(clamp_unit), f);
             }
             fragments.fragment(&Fragment {
                 x: col as i32,

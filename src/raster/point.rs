@@ -28,6 +28,7 @@ use super::fixed::snap_line;
 use super::line::{clamp_unit, flip_y, Shading, Textured, MAX_COORD, MAX_WIDTH};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::{Fragment, FragmentSink};
+use crate::texture::UNITS as TEX_UNITS;
 
 /// Rasterizes a point of size `size` (GL_POINT_SIZE, non-antialiased) as llvmpipe does, with
 /// smooth-shading colour handling. See [`rasterize_point_shaded`].
@@ -90,16 +91,19 @@ pub fn rasterize_point_textured(
     let color = match textured {
         Some(tx) => {
             let one_over_w = 1.0 / w;
-            let [s, t, r, q] = tx.coords[0].map(|c| (c * w) * one_over_w);
-            let rq = 1.0 / q;
-            let st = [s * rq, t * rq, r * rq];
-            let texel = tx.texture.sample(st, Some(&[st; 3]));
+            let mut texels = [[0.0; 4]; TEX_UNITS];
+            for (texel, stage) in texels.iter_mut().zip(tx.texture.iter()) {
+                let [s, t, r, q] = tx.coords[0][stage.unit()].map(|c| (c * w) * one_over_w);
+                let rq = 1.0 / q;
+                let st = [s * rq, t * rq, r * rq];
+                *texel = stage.sample(st, Some(&[st; 3]));
+            }
             let secondary = tx.secondary[0].map(|c| match shading {
                 Shading::Smooth => (c * w) * one_over_w,
                 Shading::Flat => c,
             });
             let fog = tx.fog.map_or(0.0, |(_, f)| (f[0] * w) * one_over_w);
-            tx.shade(color, texel, secondary, fog)
+            tx.shade(color, &texels[..tx.texture.len()], secondary, fog)
         }
         None => color,
     };

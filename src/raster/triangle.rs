@@ -11,10 +11,11 @@ use super::fixed::{snap, Edge, ONE};
 use super::line::fused_mul_add;
 use super::{ClipRect, RasterVertex};
 use crate::fragment::fog::Fog;
-use crate::fragment::texture::{Coords, Texturing};
+use crate::fragment::texture::{Coords, Stages, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
 use crate::fragment::Fragments;
+use crate::texture::UNITS as TEX_UNITS;
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
 #[derive(Clone, Copy, Debug)]
@@ -72,6 +73,9 @@ pub struct TriangleSetup {
     tex: Option<TexPlanes>,
 }
 
+/// A textured fragment's stages, their texels (one per stage) and its primary colour.
+type StageTexels<'a> = (&'a Stages, &'a [[f32; 4]], [f32; 4]);
+
 /// The texture coordinates of the last 2×2 quad a row's pixels used, by its first pixel.
 type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3])>>;
 
@@ -81,12 +85,13 @@ type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3])>>;
 /// on pixel centres often enough that the last bit of a coordinate shows.
 #[derive(Clone, Copy, Debug)]
 struct TexPlanes {
-    /// s, t, q (premultiplied by 1/w), 1/w, and the primary colour's r, g, b, a
-    /// (premultiplied by 1/w: a textured fragment's colour is interpolated the same
-    /// way, so that it is llvmpipe's to the last bit before the environment).
-    coefs: [Plane; 8],
-    /// r (premultiplied by 1/w), set up and read for 3D textures only.
-    r: Plane,
+    /// 1/w, and the primary colour's r, g, b, a (premultiplied by 1/w: a textured
+    /// fragment's colour is interpolated the same way, so that it is llvmpipe's to the
+    /// last bit before the environment).
+    shared: [Plane; 5],
+    /// Each texturing unit's s, t, q and r (premultiplied by 1/w); r is set up for 3D
+    /// textures only.
+    units: [[Plane; 4]; TEX_UNITS],
     /// The framebuffer height (to flip y).
     height: f32,
 }
@@ -94,9 +99,10 @@ struct TexPlanes {
 impl TexPlanes {
     fn new(v: [&RasterVertex; 3], tex: &TexInputs) -> Option<Self> {
         let TexInputs {
-            coords: tex,
+            coords: ref tex,
             gallium: win,
             height,
+            units,
             three_d,
         } = *tex;
         let fixed = win.map(|w| (snap(w[0]), snap(w[1])));
@@ -108,65 +114,62 @@ impl TexPlanes {
             _ => [1, 0, 2],
         };
         let [p0, p1, p2] = order.map(|i| win[i]);
-        let attrs = order.map(|i| {
-            let oow = v[i].pos[3];
-            let c = v[i].color;
-            [
-                tex[i][0] * oow,
-                tex[i][1] * oow,
-                tex[i][3] * oow,
-                oow,
-                c[0] * oow,
-                c[1] * oow,
-                c[2] * oow,
-                c[3] * oow,
-                tex[i][2] * oow,
-            ]
-        });
         let (x0_center, y0_center) = (p0[0] - 0.5, p0[1] - 0.5);
         let (dx01, dy01) = (p0[0] - p1[0], p0[1] - p1[1]);
         let (dx20, dy20) = (p2[0] - p0[0], p2[1] - p0[1]);
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
         let (dx20_ooa, dy20_ooa) = (dx20 * ooa, dy20 * ooa);
         let (dx01_ooa, dy01_ooa) = (dx01 * ooa, dy01 * ooa);
-        let plane = |k: usize| {
-            let da01 = attrs[0][k] - attrs[1][k];
-            let da20 = attrs[2][k] - attrs[0][k];
+        // The plane of an attribute given per vertex (in `order`), times 1/w.
+        let plane = |a: [f32; 3]| {
+            let a = [0, 1, 2].map(|n| a[order[n]] * v[order[n]].pos[3]);
+            let da01 = a[0] - a[1];
+            let da20 = a[2] - a[0];
             let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
             let dady = da20 * dx01_ooa - da01 * dx20_ooa;
             Plane {
-                a0: attrs[0][k] - (dadx * x0_center + dady * y0_center),
+                a0: a[0] - (dadx * x0_center + dady * y0_center),
                 dadx,
                 dady,
             }
         };
-        let coefs = std::array::from_fn(plane);
-        let r = if three_d {
-            plane(8)
-        } else {
-            Plane {
-                a0: 0.0,
-                dadx: 0.0,
-                dady: 0.0,
-            }
+        let zero = Plane {
+            a0: 0.0,
+            dadx: 0.0,
+            dady: 0.0,
         };
-        Some(TexPlanes { coefs, r, height })
+        let shared = [
+            plane([1.0; 3]),
+            plane([0, 1, 2].map(|i| v[i].color[0])),
+            plane([0, 1, 2].map(|i| v[i].color[1])),
+            plane([0, 1, 2].map(|i| v[i].color[2])),
+            plane([0, 1, 2].map(|i| v[i].color[3])),
+        ];
+        let mut planes = [[zero; 4]; TEX_UNITS];
+        for (unit, out) in planes.iter_mut().enumerate() {
+            if units & 1 << unit != 0 {
+                let c = |k: usize| plane([0, 1, 2].map(|i| tex[i][unit][k]));
+                *out = [c(0), c(1), c(3), if three_d { c(2) } else { zero }];
+            }
+        }
+        Some(TexPlanes {
+            shared,
+            units: planes,
+            height,
+        })
     }
 
-    /// (s/q, t/q, and with `three_d` r/q, else 0) at window pixel (px, py).
+    /// Texture unit `unit`'s (s/q, t/q, and with `three_d` r/q, else 0) at window
+    /// pixel (px, py).
     #[inline]
-    fn at(&self, px: i64, py: i64, three_d: bool) -> Coords {
+    fn at(&self, unit: usize, px: i64, py: i64, three_d: bool) -> Coords {
         let (x, y) = (px as f32, self.height - 1.0 - py as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
-        let [s, t, q, w, ..] = &self.coefs;
-        let oow = 1.0 / eval(w);
+        let [s, t, q, r] = &self.units[unit];
+        let oow = 1.0 / eval(&self.shared[0]);
         let (s, t, q) = (eval(s) * oow, eval(t) * oow, eval(q) * oow);
         let rq = 1.0 / q;
-        let r = if three_d {
-            eval(&self.r) * oow * rq
-        } else {
-            0.0
-        };
+        let r = if three_d { eval(r) * oow * rq } else { 0.0 };
         [s * rq, t * rq, r]
     }
 
@@ -175,9 +178,9 @@ impl TexPlanes {
     fn color(&self, px: i64, py: i64) -> [f32; 4] {
         let (x, y) = (px as f32, self.height - 1.0 - py as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
-        let oow = 1.0 / eval(&self.coefs[3]);
-        let c = |k: usize| (eval(&self.coefs[k]) * oow).clamp(0.0, 1.0);
-        [c(4), c(5), c(6), c(7)]
+        let oow = 1.0 / eval(&self.shared[0]);
+        let c = |k: usize| (eval(&self.shared[k]) * oow).clamp(0.0, 1.0);
+        [c(1), c(2), c(3), c(4)]
     }
 }
 
@@ -203,14 +206,16 @@ pub struct Extras {
 /// What a textured triangle's texture-coordinate setup needs per vertex.
 #[derive(Clone, Copy, Debug)]
 pub struct TexInputs {
-    /// s, t, r, q.
-    pub coords: [[f32; 4]; 3],
+    /// Each texture unit's s, t, r, q.
+    pub coords: [[[f32; 4]; TEX_UNITS]; 3],
+    /// One bit per texture unit that textures.
+    pub units: u8,
     /// Window x, y in gallium's y-down convention, rounded as Mesa's draw module rounds
     /// them (see `primitive::ViewportTransform::gallium`).
     pub gallium: [[f32; 2]; 3],
     /// The framebuffer height.
     pub height: f32,
-    /// A 3D texture: r is interpolated too.
+    /// A unit samples a 3D texture: r is interpolated too.
     pub three_d: bool,
 }
 
@@ -433,14 +438,15 @@ impl TriangleSetup {
     ) -> Option<[f32; 4]> {
         let planes = self.tex.as_ref()?;
         let three_d = texture.dims() == 3;
+        let unit = texture.unit();
         if !texture.needs_lod() {
-            return Some(texture.sample(planes.at(px, py, three_d), None));
+            return Some(texture.sample(planes.at(unit, px, py, three_d), None));
         }
         let corners = texture.quad(px, py);
         let quad = match last_quad.get() {
             Some((key, coords)) if key == corners[0] => coords,
             _ => {
-                let at = |k: usize| planes.at(corners[k].0, corners[k].1, three_d);
+                let at = |k: usize| planes.at(unit, corners[k].0, corners[k].1, three_d);
                 let coords = [at(0), at(1), at(2)];
                 last_quad.set(Some((corners[0], coords)));
                 coords
@@ -449,11 +455,11 @@ impl TriangleSetup {
         // Three of a quad's four pixels are its reference pixels: the same values.
         let st = match corners.iter().position(|&c| c == (px, py)) {
             Some(k) => quad[k],
-            None => planes.at(px, py, three_d),
+            None => planes.at(unit, px, py, three_d),
         };
         if texture.needs_vector() {
             // The quad beside it in llvmpipe's 4×2 vector.
-            let partner = corners.map(|(x, y)| planes.at(x ^ 2, y, three_d));
+            let partner = corners.map(|(x, y)| planes.at(unit, x ^ 2, y, three_d));
             return Some(texture.sample_in_vector(st, &quad, &partner));
         }
         Some(texture.sample(st, Some(&quad)))
@@ -468,7 +474,7 @@ impl TriangleSetup {
         cy: f32,
         w: f32,
         shader: Option<Shader>,
-        texel: Option<(&Texturing, [f32; 4], [f32; 4])>,
+        texel: Option<StageTexels>,
     ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
         let mut color = match (shader, &self.varyings) {
@@ -480,8 +486,8 @@ impl TriangleSetup {
                 (None, None) => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
             },
         };
-        if let Some((texture, t, _)) = texel {
-            color = texture.apply_env(color, t);
+        if let Some((stages, texels, _)) = texel {
+            color = stages.apply_envs(color, texels);
         }
         if let Some(secondary) = &self.secondary {
             // With fog, the sum is not clamped before the fog colour is mixed in (as
@@ -510,7 +516,7 @@ impl TriangleSetup {
         &self,
         clip: &ClipRect,
         shader: Option<Shader>,
-        texture: Option<&Texturing>,
+        texture: Option<&Stages>,
         fragments: &mut Fragments,
     ) {
         let (ops, fb) = (fragments.ops, &mut *fragments.target);
@@ -547,7 +553,7 @@ impl TriangleSetup {
                 px = self.row_blocks(px, hi, cy, row, ops, fb);
             }
             let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
-            let last_quad = QuadCache::new(None);
+            let last_quads: [QuadCache; TEX_UNITS] = Default::default();
             for px in px..hi {
                 if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
                     continue;
@@ -557,9 +563,13 @@ impl TriangleSetup {
                 let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
                 let color = |this: &Self| {
                     let w = 1.0 / (this.inv_w.a0 + this.inv_w.dadx * cx + this.inv_w.dady * cy);
-                    let texel = texture.and_then(|t| {
-                        let texel = this.texel_at(t, px, py, &last_quad)?;
-                        Some((t, texel, this.tex.as_ref()?.color(px, py)))
+                    let mut texels = [[0.0; 4]; TEX_UNITS];
+                    let texel = texture.and_then(|stages| {
+                        for (k, stage) in stages.iter().enumerate() {
+                            texels[k] = this.texel_at(stage, px, py, &last_quads[k])?;
+                        }
+                        let primary = this.tex.as_ref()?.color(px, py);
+                        Some((stages, &texels[..stages.len()], primary))
                     });
                     this.color_at(cx, cy, w, shader, texel)
                 };

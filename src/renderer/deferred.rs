@@ -11,7 +11,7 @@
 //! once gives. Segments are owned pieces so that a worker thread can transform a full
 //! queue's while the next queue is recorded (`super::flight`).
 
-use crate::fragment::texture::Texturing;
+use crate::fragment::texture::Stages;
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::memory::{self, OutOfMemory};
 use crate::primitive::clip::ClipVertex;
@@ -34,7 +34,7 @@ const SEGMENT_VERTICES: usize = 4 * 1024;
 pub struct QueueKey {
     pub state: DrawState,
     pub buffers: &'static [ColorBuffer],
-    pub texturing: Option<Texturing>,
+    pub texturing: Option<Stages>,
 }
 
 /// The queued draws and what they share.

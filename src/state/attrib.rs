@@ -123,8 +123,11 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     for (bit, caps) in GROUP_CAPS {
         if on(*bit) {
+            // A texture unit's capabilities are restored in every unit.
             for &cap in *caps {
-                state.caps.set(cap, saved.caps.on(cap));
+                for unit in 0..super::texture::UNITS {
+                    state.caps.set_in(unit, cap, saved.caps.on_in(unit, cap));
+                }
             }
         }
     }
@@ -219,9 +222,10 @@ impl Context {
         let list_base = self.lists.base;
         let mut saved = Box::new(self.state.clone());
         if mask & GL_TEXTURE_BIT != 0 {
-            // The bound objects' parameters belong to the group too.
-            let params = self.bound_texture_params();
-            saved.texture.units[saved.texture.active].saved_params = Some(params);
+            // The bound objects' parameters belong to the group too, in every unit.
+            for unit in 0..super::texture::UNITS {
+                saved.texture.units[unit].saved_params = Some(self.bound_texture_params(unit));
+            }
         }
         self.attrib_stack.push((mask, saved, list_base));
         Ok(())

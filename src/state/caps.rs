@@ -1,5 +1,8 @@
 //! The capabilities of glEnable / glDisable / glIsEnabled (GL 1.0–1.5), and their defaults.
+//! The texture enables and texture-coordinate generation enables are each texture
+//! unit's own (GL 1.5 §2.7): glEnable sets them in the active unit.
 
+use super::texture::UNITS;
 use crate::enums::*;
 use crate::types::GLenum;
 
@@ -77,16 +80,36 @@ pub const CAPABILITIES: &[GLenum] = &[
     GL_TEXTURE_GEN_T,
 ];
 
+/// The capabilities each texture unit has of its own, one bit each in
+/// [`Capabilities::units`].
+pub const UNIT_CAPABILITIES: [GLenum; 8] = [
+    GL_TEXTURE_1D,
+    GL_TEXTURE_2D,
+    GL_TEXTURE_3D,
+    GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_GEN_S,
+    GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R,
+    GL_TEXTURE_GEN_Q,
+];
+
 /// Capabilities that start enabled.
 pub const ENABLED_BY_DEFAULT: &[GLenum] = &[GL_DITHER, GL_MULTISAMPLE];
 
-/// The set of enabled capabilities, one bit per entry of [`CAPABILITIES`].
+/// The set of enabled capabilities: one bit per entry of [`CAPABILITIES`] that is not a
+/// unit's, and each texture unit's [`UNIT_CAPABILITIES`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Capabilities(u128);
+pub struct Capabilities {
+    bits: u128,
+    units: [u8; UNITS],
+}
 
 impl Default for Capabilities {
     fn default() -> Self {
-        let mut caps = Capabilities(0);
+        let mut caps = Capabilities {
+            bits: 0,
+            units: [0; UNITS],
+        };
         for &cap in ENABLED_BY_DEFAULT {
             caps.set(cap, true);
         }
@@ -99,35 +122,74 @@ impl Capabilities {
         CAPABILITIES
             .iter()
             .position(|&c| c == cap)
+            .filter(|_| Self::unit_bit(cap).is_none())
             .map(|i| 1u128 << i)
     }
 
-    pub fn is_capability(cap: GLenum) -> bool {
-        Self::bit(cap).is_some()
+    fn unit_bit(cap: GLenum) -> Option<u8> {
+        UNIT_CAPABILITIES
+            .iter()
+            .position(|&c| c == cap)
+            .map(|i| 1u8 << i)
     }
 
-    /// Sets `cap`; returns false when it is not a capability.
-    pub fn set(&mut self, cap: GLenum, on: bool) -> bool {
+    pub fn is_capability(cap: GLenum) -> bool {
+        CAPABILITIES.contains(&cap)
+    }
+
+    /// Sets `cap`, in texture unit `unit` when it is a unit's; returns false when it is
+    /// not a capability.
+    pub fn set_in(&mut self, unit: usize, cap: GLenum, on: bool) -> bool {
+        if let Some(bit) = Self::unit_bit(cap) {
+            let bits = &mut self.units[unit];
+            *bits = if on { *bits | bit } else { *bits & !bit };
+            return true;
+        }
         match Self::bit(cap) {
-            Some(bit) if on => self.0 |= bit,
-            Some(bit) => self.0 &= !bit,
+            Some(bit) if on => self.bits |= bit,
+            Some(bit) => self.bits &= !bit,
             None => return false,
         }
         true
     }
 
+    /// Whether `cap` is on (in texture unit `unit` when it is a unit's); None when it is
+    /// not a capability.
+    pub fn get_in(&self, unit: usize, cap: GLenum) -> Option<bool> {
+        if let Some(bit) = Self::unit_bit(cap) {
+            return Some(self.units[unit] & bit != 0);
+        }
+        Self::bit(cap).map(|bit| self.bits & bit != 0)
+    }
+
+    /// [`Self::set_in`] texture unit 0.
+    pub fn set(&mut self, cap: GLenum, on: bool) -> bool {
+        self.set_in(0, cap, on)
+    }
+
+    /// [`Self::get_in`] texture unit 0.
     pub fn get(&self, cap: GLenum) -> Option<bool> {
-        Self::bit(cap).map(|bit| self.0 & bit != 0)
+        self.get_in(0, cap)
     }
 
-    /// The set as bits (for comparing sets).
-    pub fn bits(&self) -> u128 {
-        self.0
+    /// The set as bits (for comparing sets): the shared ones, and each unit's.
+    pub fn bits(&self) -> (u128, [u8; UNITS]) {
+        (self.bits, self.units)
     }
 
-    /// Whether `cap` (a known capability) is on.
+    /// Whether `cap` (a known capability that is not a unit's) is on.
     pub fn on(&self, cap: GLenum) -> bool {
         self.get(cap).unwrap_or(false)
+    }
+
+    /// Whether `cap` (a known capability) is on in texture unit `unit`.
+    pub fn on_in(&self, unit: usize, cap: GLenum) -> bool {
+        self.get_in(unit, cap).unwrap_or(false)
+    }
+
+    /// Whether texture unit `unit` has any of its texture targets enabled.
+    pub fn unit_textures(&self, unit: usize) -> bool {
+        self.units[unit] & 0x0F != 0
     }
 }
 

@@ -59,9 +59,13 @@ pub struct Arrays {
     pub vertex: ArrayPointer,
     pub normal: ArrayPointer,
     pub color: ArrayPointer,
-    pub tex_coord: ArrayPointer,
+    /// Each texture unit's.
+    pub tex_coords: [ArrayPointer; super::texture::UNITS],
     pub edge_flag: ArrayPointer,
     pub index: ArrayPointer,
+    /// The unit glTexCoordPointer and the texture-coordinate array's enable and queries
+    /// address (glClientActiveTexture).
+    pub client_active: usize,
 }
 
 impl Default for Arrays {
@@ -70,9 +74,10 @@ impl Default for Arrays {
             vertex: ArrayPointer::new(4, GL_FLOAT),
             normal: ArrayPointer::new(3, GL_FLOAT),
             color: ArrayPointer::new(4, GL_FLOAT),
-            tex_coord: ArrayPointer::new(4, GL_FLOAT),
+            tex_coords: [ArrayPointer::new(4, GL_FLOAT); super::texture::UNITS],
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             index: ArrayPointer::new(1, GL_FLOAT),
+            client_active: 0,
         }
     }
 }
@@ -136,7 +141,7 @@ impl Arrays {
             ArrayKind::Vertex => &self.vertex,
             ArrayKind::Normal => &self.normal,
             ArrayKind::Color => &self.color,
-            ArrayKind::TexCoord => &self.tex_coord,
+            ArrayKind::TexCoord => &self.tex_coords[self.client_active],
             ArrayKind::EdgeFlag => &self.edge_flag,
             ArrayKind::Index => &self.index,
         }
@@ -147,7 +152,7 @@ impl Arrays {
             ArrayKind::Vertex => &mut self.vertex,
             ArrayKind::Normal => &mut self.normal,
             ArrayKind::Color => &mut self.color,
-            ArrayKind::TexCoord => &mut self.tex_coord,
+            ArrayKind::TexCoord => &mut self.tex_coords[self.client_active],
             ArrayKind::EdgeFlag => &mut self.edge_flag,
             ArrayKind::Index => &mut self.index,
         }
@@ -259,9 +264,9 @@ impl Context {
         let arrays = &mut self.client.arrays;
         arrays.edge_flag.enabled = false;
         arrays.index.enabled = false;
-        arrays.tex_coord.enabled = layout.tex > 0;
+        arrays.tex_coords[arrays.client_active].enabled = layout.tex > 0;
         if layout.tex > 0 {
-            arrays.tex_coord = ArrayPointer {
+            arrays.tex_coords[arrays.client_active] = ArrayPointer {
                 enabled: true,
                 size: layout.tex,
                 ty: GL_FLOAT,

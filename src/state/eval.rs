@@ -335,7 +335,7 @@ impl Context {
             self.color(value(m));
         }
         if let Some(m) = tex {
-            self.tex_coord(value(m));
+            self.tex_coord(0, value(m));
         }
         if let Some(m) = normal {
             let n = value(m);

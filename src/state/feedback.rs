@@ -409,7 +409,7 @@ impl Context {
             GL_FEEDBACK => {
                 let r = &self.state.raster;
                 if r.valid {
-                    let (pos, color, tex) = (r.position, r.color, r.tex_coord);
+                    let (pos, color, tex) = (r.position, r.color, r.tex_coords[0]);
                     let f = &mut self.render.feedback;
                     f.token(token as f32);
                     f.vertex(pos, color, tex);

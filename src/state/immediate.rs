@@ -7,6 +7,7 @@
 use super::transform::{transform, TransformCache};
 use super::{bad_enum, invalid_operation, Context, GlResult};
 use crate::enums::*;
+use crate::fragment::texture::Stages;
 use crate::memory;
 use crate::primitive::clip::ClipVertex;
 use crate::primitive::{self, FragmentLighting, Mode};
@@ -112,7 +113,7 @@ impl Context {
         if deferred {
             // Queued untransformed: the queue's batches are transformed and lit
             // together, on all threads, when it is drawn.
-            let textured = texturing.is_some();
+            let textured = texturing.as_ref().map_or(0, Stages::units);
             let transform = self.immediate.transforms.get(&self.state, textured);
             let immediate = &mut self.immediate;
             let batch = match shared {
@@ -131,7 +132,7 @@ impl Context {
         if let Some(vertices) = shared {
             self.immediate.vertices.extend_from_slice(vertices);
         }
-        let setup = match self.transform_and_light(texturing.is_some()) {
+        let setup = match self.transform_and_light(texturing.as_ref().map_or(0, Stages::units)) {
             Ok(setup) => setup,
             Err(out_of_memory) => {
                 self.immediate.vertices.clear();
@@ -175,7 +176,7 @@ impl Context {
     fn feedback_batch(&mut self, mode: Mode, draw: &primitive::DrawState) {
         let mut recorder = crate::state::feedback::Recorder {
             render: &mut self.render,
-            tex_coord: self.state.current.tex_coord,
+            tex_coord: self.state.current.tex_coords[0],
         };
         let height = self.renderer.layout().height as f32;
         primitive::feedback::feedback(mode, &self.immediate.clip, draw, height, &mut recorder);
@@ -186,7 +187,7 @@ impl Context {
     /// lighting is on.
     fn transform_and_light(
         &mut self,
-        textured: bool,
+        textured: u8,
     ) -> Result<Option<LightSetup>, memory::OutOfMemory> {
         let transform = transform(&self.state, textured);
         let immediate = &mut self.immediate;
@@ -225,7 +226,7 @@ impl Context {
                 position,
                 color: c.color,
                 normal: c.normal.to_array(),
-                tex_coord: c.tex_coord,
+                tex_coords: c.tex_coords,
                 edge_flag: c.edge_flag,
                 material: (self.immediate.materials.len() - 1) as u32,
             });
@@ -252,8 +253,9 @@ impl Context {
         self.state.current_mut().normal = glam::Vec3A::from_array(normal);
     }
 
-    pub fn tex_coord(&mut self, tex_coord: [f32; 4]) {
-        self.state.current_mut().tex_coord = tex_coord;
+    /// glTexCoord (`unit` 0) and glMultiTexCoord.
+    pub fn tex_coord(&mut self, unit: usize, tex_coord: [f32; 4]) {
+        self.state.current_mut().tex_coords[unit] = tex_coord;
     }
 
     /// glIndex: the current colour index (kept for queries; an RGBA context draws with

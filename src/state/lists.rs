@@ -6,6 +6,7 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, Current, GlResult};
 use crate::enums::*;
+use crate::texture::UNITS as TEX_UNITS;
 use crate::types::GLenum;
 use crate::vertex::Vertex;
 use std::collections::BTreeMap;
@@ -37,7 +38,10 @@ pub enum Attribute {
     Color(glam::Vec4),
     /// x, y, z (w unused).
     Normal(glam::Vec4),
+    /// Texture unit 0's (glTexCoord).
     TexCoord(glam::Vec4),
+    /// A texture unit's (glMultiTexCoord).
+    MultiTexCoord(usize, glam::Vec4),
 }
 
 impl Attribute {
@@ -48,7 +52,8 @@ impl Attribute {
             Attribute::Vertex(v) => ctx.vertex(v.to_array()),
             Attribute::Color(c) => ctx.color(c.to_array()),
             Attribute::Normal(n) => ctx.normal(n.truncate().to_array()),
-            Attribute::TexCoord(t) => ctx.tex_coord(t.to_array()),
+            Attribute::TexCoord(t) => ctx.tex_coord(0, t.to_array()),
+            Attribute::MultiTexCoord(unit, t) => ctx.tex_coord(unit, t.to_array()),
         }
     }
 
@@ -150,10 +155,15 @@ struct Prebuilt {
     color: [f32; 4],
     edge_flag: bool,
     normal: Option<glam::Vec3A>,
-    tex_coord: Option<[f32; 4]>,
-    /// The batch's last normal and texture coordinates, current after it.
+    /// The texture coordinates current at glNewList, and the units whose coordinates
+    /// some vertex took from them.
+    tex_coords: [[f32; 4]; TEX_UNITS],
+    assumed_units: u8,
+    /// The batch's last normal, and the texture coordinates current after it in the
+    /// units it set (`set_units`).
     last_normal: Option<glam::Vec3A>,
-    last_tex_coord: Option<[f32; 4]>,
+    last_tex_coords: [[f32; 4]; TEX_UNITS],
+    set_units: u8,
     /// glBegin, the attribute calls and glEnd, as recorded.
     calls: Vec<Command>,
 }
@@ -172,12 +182,14 @@ impl Prebuilt {
             color: assumed.color,
             edge_flag: assumed.edge_flag,
             normal: None,
-            tex_coord: None,
+            tex_coords: assumed.tex_coords,
+            assumed_units: 0,
             last_normal: None,
-            last_tex_coord: None,
+            last_tex_coords: assumed.tex_coords,
+            set_units: 0,
             calls: Vec::new(),
         };
-        let (mut normal, mut tex_coord) = (assumed.normal, assumed.tex_coord);
+        let mut normal = assumed.normal;
         let mut vertices = Vec::new();
         for (k, command) in commands.iter().enumerate().skip(1) {
             match command.call {
@@ -195,14 +207,12 @@ impl Prebuilt {
                     if prebuilt.last_normal.is_none() {
                         prebuilt.normal = Some(normal);
                     }
-                    if prebuilt.last_tex_coord.is_none() {
-                        prebuilt.tex_coord = Some(tex_coord);
-                    }
+                    prebuilt.assumed_units |= !prebuilt.set_units;
                     vertices.push(Vertex {
                         position: v.to_array(),
                         color: prebuilt.color,
                         normal: normal.to_array(),
-                        tex_coord,
+                        tex_coords: prebuilt.last_tex_coords,
                         edge_flag: prebuilt.edge_flag,
                         material: 0,
                     });
@@ -211,14 +221,19 @@ impl Prebuilt {
                     normal = glam::Vec3A::from(n.truncate());
                     prebuilt.last_normal = Some(normal);
                 }
-                Call::Attribute(Attribute::TexCoord(t)) => {
-                    tex_coord = t.to_array();
-                    prebuilt.last_tex_coord = Some(tex_coord);
+                Call::Attribute(Attribute::TexCoord(t)) => prebuilt.set_tex_coord(0, t),
+                Call::Attribute(Attribute::MultiTexCoord(unit, t)) => {
+                    prebuilt.set_tex_coord(unit, t)
                 }
                 Call::Attribute(Attribute::Color(_)) | Call::Begin(_) | Call::Other => return None,
             }
         }
         None
+    }
+
+    fn set_tex_coord(&mut self, unit: usize, t: glam::Vec4) {
+        self.last_tex_coords[unit] = t.to_array();
+        self.set_units |= 1 << unit;
     }
 
     fn command(self) -> Command {
@@ -236,7 +251,9 @@ impl Prebuilt {
             && current.color == self.color
             && current.edge_flag == self.edge_flag
             && self.normal.is_none_or(|n| current.normal == n)
-            && self.tex_coord.is_none_or(|t| current.tex_coord == t)
+            && (0..TEX_UNITS).all(|u| {
+                self.assumed_units & 1 << u == 0 || current.tex_coords[u] == self.tex_coords[u]
+            })
     }
 
     fn replay(&self, ctx: &mut Context) -> GlResult {
@@ -250,8 +267,11 @@ impl Prebuilt {
         if let Some(normal) = self.last_normal {
             ctx.state.current_mut().normal = normal;
         }
-        if let Some(tex_coord) = self.last_tex_coord {
-            ctx.state.current_mut().tex_coord = tex_coord;
+        if self.set_units != 0 {
+            let current = ctx.state.current_mut();
+            for u in (0..TEX_UNITS).filter(|u| self.set_units & 1 << u != 0) {
+                current.tex_coords[u] = self.last_tex_coords[u];
+            }
         }
         drawn
     }

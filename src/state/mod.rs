@@ -59,7 +59,8 @@ pub struct Current {
     /// A SIMD value (padded to 16 bytes), written and read whole: glNormal's three
     /// 4-byte stores stalled glVertex's 8-byte load of them (perf, tiny bench).
     pub normal: glam::Vec3A,
-    pub tex_coord: [f32; 4],
+    /// Each texture unit's (glTexCoord sets unit 0's, glMultiTexCoord any unit's).
+    pub tex_coords: [[f32; 4]; texture::UNITS],
     pub edge_flag: bool,
     pub index: f32,
 }
@@ -69,7 +70,7 @@ impl Default for Current {
         Current {
             color: [1.0; 4],
             normal: glam::Vec3A::Z,
-            tex_coord: [0.0, 0.0, 0.0, 1.0],
+            tex_coords: [[0.0, 0.0, 0.0, 1.0]; texture::UNITS],
             edge_flag: true,
             index: 1.0,
         }
@@ -150,7 +151,8 @@ pub struct State {
     pub matrix_mode: MatrixMode,
     pub modelview: MatrixStack,
     pub projection: MatrixStack,
-    pub texture_matrix: MatrixStack,
+    /// Each texture unit's (glMatrixMode(GL_TEXTURE) addresses the active unit's).
+    pub texture_matrices: [MatrixStack; texture::UNITS],
     pub current: Current,
     pub lights: [Light; MAX_LIGHTS],
     /// Front and back materials.
@@ -224,7 +226,7 @@ impl State {
             matrix_mode: MatrixMode::Modelview,
             modelview: MatrixStack::new(MAX_MODELVIEW_STACK_DEPTH),
             projection: MatrixStack::new(MAX_PROJECTION_STACK_DEPTH),
-            texture_matrix: MatrixStack::new(MAX_TEXTURE_STACK_DEPTH),
+            texture_matrices: std::array::from_fn(|_| MatrixStack::new(MAX_TEXTURE_STACK_DEPTH)),
             current: Current::default(),
             lights: std::array::from_fn(Light::default_for),
             materials: [Material::default(); 2],
@@ -253,8 +255,13 @@ impl State {
         match self.matrix_mode {
             MatrixMode::Modelview => &mut self.modelview,
             MatrixMode::Projection => &mut self.projection,
-            MatrixMode::Texture => &mut self.texture_matrix,
+            MatrixMode::Texture => &mut self.texture_matrices[self.texture.active],
         }
+    }
+
+    /// The active texture unit's texture matrix stack.
+    pub fn texture_matrix(&self) -> &MatrixStack {
+        &self.texture_matrices[self.texture.active]
     }
 }
 
@@ -464,7 +471,8 @@ impl Context {
         if client::ArrayKind::from_capability(cap).is_some() {
             return self.enable_client_state(cap, on);
         }
-        if self.state.caps.set(cap, on) {
+        let unit = self.state.texture.active;
+        if self.state.caps.set_in(unit, cap, on) {
             if cap == GL_COLOR_MATERIAL {
                 self.apply_color_material();
             }
@@ -479,7 +487,7 @@ impl Context {
         if let Some(kind) = client::ArrayKind::from_capability(cap) {
             return Ok(self.client.arrays.get(kind).enabled);
         }
-        match self.state.caps.get(cap) {
+        match self.state.caps.get_in(self.state.texture.active, cap) {
             Some(on) => Ok(on),
             None => bad_enum("capability", cap),
         }

@@ -60,11 +60,16 @@ impl Context {
     /// with the texel at the raster texture coordinates (None when not texturing).
     fn raster_texturing(&self) -> Option<impl Fn([f32; 4]) -> [f32; 4]> {
         let texturing = self.texturing()?;
-        let tc = self.state.raster.tex_coord;
-        let rq = 1.0 / tc[3];
-        let st = [tc[0] * rq, tc[1] * rq, tc[2] * rq];
-        let texel = texturing.sample(st, Some(&[st; 3]));
-        Some(move |c: [f32; 4]| texturing.apply_env(c, texel))
+        let texels: Vec<[f32; 4]> = texturing
+            .iter()
+            .map(|stage| {
+                let tc = self.state.raster.tex_coords[stage.unit()];
+                let rq = 1.0 / tc[3];
+                let st = [tc[0] * rq, tc[1] * rq, tc[2] * rq];
+                stage.sample(st, Some(&[st; 3]))
+            })
+            .collect();
+        Some(move |c: [f32; 4]| texturing.apply_envs(c, &texels))
     }
 
     /// The pixel-store state and byte count glDrawPixels reads for these arguments

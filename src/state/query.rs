@@ -113,7 +113,7 @@ impl Context {
         Ok(match pname {
             GL_CURRENT_COLOR => norm(&s.current.color),
             GL_CURRENT_NORMAL => norm(&s.current.normal.to_array()),
-            GL_CURRENT_TEXTURE_COORDS => floats(&s.current.tex_coord),
+            GL_CURRENT_TEXTURE_COORDS => floats(&s.current.tex_coords[s.texture.active]),
             GL_CURRENT_INDEX => floats(&[s.current.index]),
             GL_EDGE_FLAG => b(s.current.edge_flag),
             GL_COLOR_CLEAR_VALUE => norm(&s.clear_color),
@@ -178,13 +178,13 @@ impl Context {
             .into()),
             GL_MODELVIEW_MATRIX => matrix(s.modelview.top()),
             GL_PROJECTION_MATRIX => matrix(s.projection.top()),
-            GL_TEXTURE_MATRIX => matrix(s.texture_matrix.top()),
+            GL_TEXTURE_MATRIX => matrix(s.texture_matrix().top()),
             GL_TRANSPOSE_MODELVIEW_MATRIX => matrix(&s.modelview.top().transpose()),
             GL_TRANSPOSE_PROJECTION_MATRIX => matrix(&s.projection.top().transpose()),
-            GL_TRANSPOSE_TEXTURE_MATRIX => matrix(&s.texture_matrix.top().transpose()),
+            GL_TRANSPOSE_TEXTURE_MATRIX => matrix(&s.texture_matrix().top().transpose()),
             GL_MODELVIEW_STACK_DEPTH => int(s.modelview.depth() as i64),
             GL_PROJECTION_STACK_DEPTH => int(s.projection.depth() as i64),
-            GL_TEXTURE_STACK_DEPTH => int(s.texture_matrix.depth() as i64),
+            GL_TEXTURE_STACK_DEPTH => int(s.texture_matrix().depth() as i64),
             GL_MAX_MODELVIEW_STACK_DEPTH => int(MAX_MODELVIEW_STACK_DEPTH as i64),
             GL_MAX_PROJECTION_STACK_DEPTH => int(MAX_PROJECTION_STACK_DEPTH as i64),
             GL_MAX_TEXTURE_STACK_DEPTH => int(MAX_TEXTURE_STACK_DEPTH as i64),
@@ -201,9 +201,11 @@ impl Context {
             GL_COLOR_ARRAY_SIZE => int(arrays.color.size.into()),
             GL_COLOR_ARRAY_TYPE => int(arrays.color.ty.into()),
             GL_COLOR_ARRAY_STRIDE => int(arrays.color.stride.into()),
-            GL_TEXTURE_COORD_ARRAY_SIZE => int(arrays.tex_coord.size.into()),
-            GL_TEXTURE_COORD_ARRAY_TYPE => int(arrays.tex_coord.ty.into()),
-            GL_TEXTURE_COORD_ARRAY_STRIDE => int(arrays.tex_coord.stride.into()),
+            GL_TEXTURE_COORD_ARRAY_SIZE => int(arrays.tex_coords[arrays.client_active].size.into()),
+            GL_TEXTURE_COORD_ARRAY_TYPE => int(arrays.tex_coords[arrays.client_active].ty.into()),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => {
+                int(arrays.tex_coords[arrays.client_active].stride.into())
+            }
             GL_EDGE_FLAG_ARRAY_STRIDE => int(arrays.edge_flag.stride.into()),
             GL_INDEX_ARRAY_TYPE => int(arrays.index.ty.into()),
             GL_INDEX_ARRAY_STRIDE => int(arrays.index.stride.into()),
@@ -215,6 +217,11 @@ impl Context {
             }
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(3000),
             GL_MAX_TEXTURE_SIZE => int(crate::state::texture::MAX_TEXTURE_SIZE.into()),
+            GL_MAX_TEXTURE_UNITS => int(crate::state::texture::UNITS as i64),
+            GL_ACTIVE_TEXTURE => int(i64::from(GL_TEXTURE0) + s.texture.active as i64),
+            GL_CLIENT_ACTIVE_TEXTURE => {
+                int(i64::from(GL_TEXTURE0) + self.client.arrays.client_active as i64)
+            }
             GL_MAX_TEXTURE_LOD_BIAS => floats(&[crate::fragment::texture::MAX_LOD_BIAS]),
             GL_TEXTURE_BINDING_1D => {
                 int(self.texture_binding(crate::state::texture::Dim::One).into())

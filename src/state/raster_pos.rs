@@ -35,7 +35,8 @@ pub struct RasterState {
     pub color: [f32; 4],
     /// The secondary raster colour (separate specular lighting).
     pub secondary_color: [f32; 4],
-    pub tex_coord: [f32; 4],
+    /// Each texture unit's raster texture coordinates.
+    pub tex_coords: [[f32; 4]; super::texture::UNITS],
     pub distance: f32,
     pub zoom: [f32; 2],
 }
@@ -47,7 +48,7 @@ impl Default for RasterState {
             valid: true,
             color: [1.0; 4],
             secondary_color: [0.0, 0.0, 0.0, 1.0],
-            tex_coord: [0.0, 0.0, 0.0, 1.0],
+            tex_coords: [[0.0, 0.0, 0.0, 1.0]; super::texture::UNITS],
             distance: 0.0,
             zoom: [1.0, 1.0],
         }
@@ -133,39 +134,40 @@ impl Context {
             // Mesa's current secondary colour is not tracked by softgl: (0, 0, 0, 1).
             (s.current.color, [0.0, 0.0, 0.0, 1.0])
         };
-        // Texture coordinates: generated as for a vertex, then the texture matrix.
+        // Each unit's texture coordinates: generated as for a vertex, then the unit's
+        // texture matrix.
         let gens = [
             GL_TEXTURE_GEN_S,
             GL_TEXTURE_GEN_T,
             GL_TEXTURE_GEN_R,
             GL_TEXTURE_GEN_Q,
-        ]
-        .map(|g| s.caps.on(g));
-        let tex_coord = if gens.contains(&true) {
-            let unit = &s.texture.units[s.texture.active];
-            let coords =
-                crate::vertex::texgen::TexCoords::new(&unit.gen, gens, s.texture_matrix.top());
+        ];
+        let tex_coords = std::array::from_fn(|unit| {
+            let current = s.current.tex_coords[unit];
+            let matrix = s.texture_matrices[unit].top();
+            if !gens.iter().any(|&g| s.caps.on_in(unit, g)) {
+                return transform_point(&matrix.to_cols_array(), current);
+            }
+            let coords = super::transform::tex_coords(s, unit);
             let mut normal = glam::Mat3::from_mat4(modelview).inverse().transpose()
                 * glam::Vec3::from(s.current.normal);
             if s.caps.on(GL_NORMALIZE) {
                 normal = normal.normalize_or_zero();
             }
             coords.apply(
-                s.current.tex_coord,
+                current,
                 glam::Vec4::from_array(object),
                 glam::Vec4::from_array(eye),
                 normal,
             )
-        } else {
-            transform_point(&s.texture_matrix.top().to_cols_array(), s.current.tex_coord)
-        };
+        });
         let zoom = s.raster.zoom;
         self.state.raster = RasterState {
             position,
             valid: true,
             color,
             secondary_color: secondary,
-            tex_coord,
+            tex_coords,
             distance,
             zoom,
         };
@@ -222,7 +224,7 @@ impl Context {
             valid: true,
             color: s.current.color.map(|c| c.clamp(0.0, 1.0)),
             secondary_color: [0.0, 0.0, 0.0, 1.0],
-            tex_coord: s.current.tex_coord,
+            tex_coords: s.current.tex_coords,
             distance: 0.0,
             zoom,
         };
@@ -366,7 +368,9 @@ impl Context {
             }
             GL_CURRENT_RASTER_COLOR => value(Kind::Normalized, &r.color),
             GL_CURRENT_RASTER_DISTANCE => value(Kind::Float, &[r.distance]),
-            GL_CURRENT_RASTER_TEXTURE_COORDS => value(Kind::Float, &r.tex_coord),
+            GL_CURRENT_RASTER_TEXTURE_COORDS => {
+                value(Kind::Float, &r.tex_coords[self.state.texture.active])
+            }
             GL_CURRENT_RASTER_INDEX => value(Kind::Float, &[1.0]),
             GL_ZOOM_X => value(Kind::Float, &[r.zoom[0]]),
             GL_ZOOM_Y => value(Kind::Float, &[r.zoom[1]]),

@@ -24,6 +24,7 @@
 use super::tex_image::check_level;
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
+use crate::fragment::texture::Stages;
 pub use crate::texture::{Base, Dim, InternalFormat, TexImage, TexParams, DIMS};
 use crate::types::GLenum;
 use crate::vertex::texgen::TexGen;
@@ -35,8 +36,7 @@ pub const MAX_TEXTURE_SIZE: i32 = 16384;
 pub const MAX_3D_TEXTURE_SIZE: i32 = 2048;
 /// Mipmap levels of the largest texture (log2(MAX_TEXTURE_SIZE) + 1).
 pub const MAX_LEVELS: usize = 15;
-/// Texture units (GL_MAX_TEXTURE_UNITS would be this; GL 1.1 has one).
-pub const UNITS: usize = 1;
+pub use crate::texture::UNITS;
 
 /// A texture object: its target once bound, its levels and parameters.
 #[derive(Clone, Debug, Default)]
@@ -168,7 +168,12 @@ impl Context {
 
     /// The object bound to `dim` on the active unit.
     pub fn bound_texture(&self, dim: Dim) -> &TextureObject {
-        let name = self.unit().bound[dim as usize];
+        self.bound_texture_in(self.state.texture.active, dim)
+    }
+
+    /// The object bound to `dim` on texture unit `unit`.
+    fn bound_texture_in(&self, unit: usize, dim: Dim) -> &TextureObject {
+        let name = self.state.texture.units[unit].bound[dim as usize];
         self.textures
             .get(name, dim)
             .unwrap_or(&self.textures.defaults[dim as usize])
@@ -220,6 +225,27 @@ impl Context {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// The unit GL_TEXTUREi names, or INVALID_ENUM. (Mesa takes units up to its
+    /// combined image-unit count, 192 on llvmpipe, for shaders' sake; past the eight
+    /// its fixed-function pipeline textures with, softgl gives INVALID_ENUM.)
+    fn unit_of(texture: GLenum, what: &str) -> GlResult<usize> {
+        match texture.checked_sub(GL_TEXTURE0) {
+            Some(unit) if (unit as usize) < UNITS => Ok(unit as usize),
+            _ => bad_enum(what, texture),
+        }
+    }
+
+    pub fn active_texture(&mut self, texture: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.texture.active = Self::unit_of(texture, "texture unit")?;
+        Ok(())
+    }
+
+    pub fn client_active_texture(&mut self, texture: GLenum) -> GlResult {
+        self.client.arrays.client_active = Self::unit_of(texture, "texture unit")?;
         Ok(())
     }
 
@@ -505,9 +531,9 @@ impl Context {
         })
     }
 
-    /// The parameters of the objects bound on the active unit (glPushAttrib).
-    pub fn bound_texture_params(&self) -> [TexParams; DIMS] {
-        Dim::ALL.map(|d| self.bound_texture(d).params)
+    /// The parameters of the objects bound on texture unit `unit` (glPushAttrib).
+    pub fn bound_texture_params(&self, unit: usize) -> [TexParams; DIMS] {
+        Dim::ALL.map(|d| self.bound_texture_in(unit, d).params)
     }
 
     /// glPopAttrib(GL_TEXTURE_BIT): bindings back, then the saved parameters into the
@@ -536,40 +562,44 @@ impl Context {
         }
     }
 
-    /// The texture the active unit samples, per the enables (3D wins over 2D, 2D over
-    /// 1D), when it is complete; None turns texturing off for the unit, as the spec says.
-    pub fn enabled_texture(&self) -> Option<(Dim, &TextureObject)> {
+    /// The texture unit `unit` samples, per its enables (3D wins over 2D, 2D over 1D),
+    /// whether or not it is complete.
+    fn enabled_texture(&self, unit: usize) -> Option<(Dim, &TextureObject)> {
         let caps = &self.state.caps;
-        let dim = if caps.on(GL_TEXTURE_3D) {
-            Dim::Three
-        } else if caps.on(GL_TEXTURE_2D) {
-            Dim::Two
-        } else if caps.on(GL_TEXTURE_1D) {
-            Dim::One
-        } else {
-            return None;
-        };
-        Some((dim, self.bound_texture(dim)))
+        let dim = [Dim::Three, Dim::Two, Dim::One]
+            .into_iter()
+            .find(|&d| caps.on_in(unit, d.target()))?;
+        Some((dim, self.bound_texture_in(unit, dim)))
     }
 
-    /// The active unit's texturing for a draw: None when no texture is enabled or the
-    /// enabled one is incomplete.
-    pub fn texturing(&self) -> Option<crate::fragment::texture::Texturing> {
-        let (dim, object) = self.enabled_texture()?;
+    /// Texture unit `unit`'s texturing for a draw: None when no texture is enabled on
+    /// it or the enabled one is incomplete (the unit is then off, as the spec says).
+    fn unit_texturing(&self, unit: usize) -> Option<crate::fragment::texture::Texturing> {
+        let (dim, object) = self.enabled_texture(unit)?;
         let levels = object.complete_levels()?;
-        let unit = self.unit();
+        let state = &self.state.texture.units[unit];
         let env = crate::fragment::texture::Env {
-            mode: unit.env_mode,
-            color: unit.env_color,
-            lod_bias: unit.lod_bias,
+            mode: state.env_mode,
+            color: state.env_color,
+            lod_bias: state.lod_bias,
         };
         crate::fragment::texture::Texturing::new(
+            unit,
             dim,
             levels,
             &object.params,
             env,
             self.renderer.layout().height,
         )
+    }
+
+    /// A draw's texturing: every unit that textures, in order; None when none does.
+    pub fn texturing(&self) -> Option<Stages> {
+        let units = (0..UNITS)
+            .filter(|&u| self.state.caps.unit_textures(u))
+            .filter_map(|u| self.unit_texturing(u))
+            .collect();
+        Stages::new(units)
     }
 
     /// The texture the active unit's binding of `dim` names (for queries).

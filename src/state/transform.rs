@@ -6,6 +6,7 @@
 use super::{State, Tracked};
 use crate::enums::*;
 use crate::primitive::clip::USER_PLANES;
+use crate::texture::UNITS as TEX_UNITS;
 use crate::types::GLenum;
 use crate::vertex::lighting::{LightSetup, MAX_LIGHTS};
 use crate::vertex::texgen::TexCoords;
@@ -13,27 +14,17 @@ use crate::vertex::transform::{Transform, TransformInputs};
 use glam::Vec4;
 use std::sync::Arc;
 
-/// The transform of a batch drawn now; `textured`: texture coordinates are generated
-/// and transformed (else they are left at (0, 0, 0, 1)).
-pub fn transform(s: &State, textured: bool) -> Transform {
+/// The transform of a batch drawn now; `textured`: one bit per texture unit whose
+/// coordinates are generated and transformed (the others are left at (0, 0, 0, 1)).
+pub fn transform(s: &State, textured: u8) -> Transform {
     let planes = (0..USER_PLANES)
         .filter(|&i| s.caps.on(GL_CLIP_PLANE0 + i as GLenum))
         .map(|i| (i, Vec4::from_array(s.clip_planes[i].map(|c| c as f32))))
         .collect::<Vec<_>>();
-    let tex = textured.then(|| {
-        let unit = &s.texture.units[s.texture.active];
-        let gens = [
-            GL_TEXTURE_GEN_S,
-            GL_TEXTURE_GEN_T,
-            GL_TEXTURE_GEN_R,
-            GL_TEXTURE_GEN_Q,
-        ];
-        TexCoords::new(
-            &unit.gen,
-            gens.map(|g| s.caps.on(g)),
-            s.texture_matrix.top(),
-        )
-    });
+    let tex = (0..TEX_UNITS)
+        .filter(|u| textured & 1 << u != 0)
+        .map(|u| (u, tex_coords(s, u)))
+        .collect();
     let lighting = s.caps.on(GL_LIGHTING).then(|| {
         let setup = LightSetup::new(
             &s.lights,
@@ -54,21 +45,37 @@ pub fn transform(s: &State, textured: bool) -> Transform {
     })
 }
 
+/// Texture unit `unit`'s coordinate generation and texture matrix.
+pub fn tex_coords(s: &State, unit: usize) -> TexCoords {
+    let gens = [
+        GL_TEXTURE_GEN_S,
+        GL_TEXTURE_GEN_T,
+        GL_TEXTURE_GEN_R,
+        GL_TEXTURE_GEN_Q,
+    ];
+    TexCoords::new(
+        &s.texture.units[unit].gen,
+        gens.map(|g| s.caps.on_in(unit, g)),
+        s.texture_matrices[unit].top(),
+    )
+}
+
 /// What [`transform`] reads of the state, bit for bit: equal keys give equal
-/// transforms. An untextured batch's key leaves the texture words zero.
+/// transforms. The key leaves the texture words of units that do not texture zero.
 #[derive(Clone, Debug, PartialEq, Eq)]
 struct TransformKey([u32; KEY_WORDS]);
 
-/// The matrices (32 floats), the capabilities (128 bits), the user clip planes (6 × 4
+/// The matrices (32 floats), the capabilities (128 bits and 8 per texture unit), the user clip planes (6 × 4
 /// doubles), the lights (8 × 24 floats), the light model (5) and [`TEX_WORDS`].
-const KEY_WORDS: usize = 32 + 4 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5 + TEX_WORDS;
+const KEY_WORDS: usize =
+    32 + 4 + 2 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5 + 1 + TEX_UNITS * TEX_WORDS;
 
-/// Textured or not, the texture matrix (16 floats) and the active unit's texgen of S,
-/// T, R and Q (a mode and two planes of 4 doubles each).
-const TEX_WORDS: usize = 1 + 16 + 4 * (1 + 16);
+/// Per texture unit that textures: its texture matrix (16 floats) and texgen of S, T,
+/// R and Q (a mode and two planes of 4 doubles each).
+const TEX_WORDS: usize = 16 + 4 * (1 + 16);
 
 impl TransformKey {
-    fn of(s: &State, textured: bool) -> Self {
+    fn of(s: &State, textured: u8) -> Self {
         let mut key = KeyWriter {
             words: [0; KEY_WORDS],
             at: 0,
@@ -77,10 +84,12 @@ impl TransformKey {
         key.floats(&s.projection.top().to_cols_array());
         // Every capability: a superset of those read (clip planes, lights, lighting,
         // fog, normalizing), and cheaper to take whole than one by one.
-        let caps = s.caps.bits();
+        let (caps, units) = s.caps.bits();
         for word in 0..4 {
             key.push((caps >> (32 * word)) as u32);
         }
+        key.push(u64::from_le_bytes(units) as u32);
+        key.push((u64::from_le_bytes(units) >> 32) as u32);
         for plane in &s.clip_planes {
             for c in plane {
                 let bits = c.to_bits();
@@ -106,10 +115,14 @@ impl TransformKey {
                 .rev()
                 .fold(0, |bits, &f| bits << 1 | u32::from(f)),
         );
-        if textured {
-            key.push(1);
-            key.floats(&s.texture_matrix.top().to_cols_array());
-            for gen in &s.texture.units[s.texture.active].gen {
+        key.push(textured.into());
+        for unit in 0..TEX_UNITS {
+            if textured & 1 << unit == 0 {
+                key.at += TEX_WORDS;
+                continue;
+            }
+            key.floats(&s.texture_matrices[unit].top().to_cols_array());
+            for gen in &s.texture.units[unit].gen {
                 key.push(gen.mode);
                 for c in gen.object_plane.iter().chain(&gen.eye_plane) {
                     let bits = c.to_bits();
@@ -117,8 +130,6 @@ impl TransformKey {
                     key.push((bits >> 32) as u32);
                 }
             }
-        } else {
-            key.at += TEX_WORDS;
         }
         debug_assert_eq!(key.at, KEY_WORDS);
         TransformKey(key.words)
@@ -165,8 +176,8 @@ struct Cached {
 impl TransformCache {
     /// `transform(s, textured)`, built again only when `s` changed what it reads: not
     /// at all while the state has not changed, else when its key differs.
-    pub fn get(&mut self, s: &Tracked, textured: bool) -> Arc<Transform> {
-        let slot = &mut self.0[usize::from(textured)];
+    pub fn get(&mut self, s: &Tracked, textured: u8) -> Arc<Transform> {
+        let slot = &mut self.0[usize::from(textured != 0)];
         if let Some(cached) = slot {
             if cached.generation == s.generation() {
                 return cached.transform.clone();
@@ -202,7 +213,7 @@ mod tests {
         s.caps.set(GL_LIGHTING, true);
         s.caps.set(GL_LIGHT0, true);
         s.modelview.top_mut().x_axis.y = 0.3;
-        let transform = transform(&s, false);
+        let transform = transform(&s, 0);
         let materials = [s.materials];
         // Runs of one normal, changes in one component, and -0.0 against 0.0 (without
         // GL_NORMALIZE, as the bits go on into lighting), across the 8-vertex lanes.
@@ -226,7 +237,7 @@ mod tests {
                 position: [i as f32 * 0.1, 0.2, -1.0, 1.0],
                 color: [1.0; 4],
                 normal,
-                tex_coord: [0.0, 0.0, 0.0, 1.0],
+                tex_coords: [[0.0, 0.0, 0.0, 1.0]; TEX_UNITS],
                 edge_flag: true,
                 material: 0,
             })
@@ -251,7 +262,7 @@ mod tests {
     fn the_cached_transform_is_built_again_when_what_it_reads_changes() {
         let mut s = Context::new(Visual::default()).state;
         let mut cache = TransformCache::default();
-        for textured in [false, true] {
+        for textured in [0, 1] {
             let first = cache.get(&s, textured);
             assert!(
                 Arc::ptr_eq(&first, &cache.get(&s, textured)),
@@ -259,7 +270,7 @@ mod tests {
             );
         }
         assert!(
-            !Arc::ptr_eq(&cache.get(&s, false), &cache.get(&s, true)),
+            !Arc::ptr_eq(&cache.get(&s, 0), &cache.get(&s, 1)),
             "textured and untextured transforms differ"
         );
         type Change = (&'static str, bool, fn(&mut State));
@@ -283,7 +294,7 @@ mod tests {
                 s.caps.set(GL_NORMALIZE, true);
             }),
             ("the texture matrix", true, |s| {
-                s.texture_matrix.top_mut().y_axis.y = 3.0
+                s.texture_matrices[0].top_mut().y_axis.y = 3.0
             }),
             ("a texgen mode", true, |s| {
                 s.texture.units[0].gen[1].mode = GL_SPHERE_MAP
@@ -293,6 +304,7 @@ mod tests {
             }),
         ];
         for (what, textured, change) in changes {
+            let textured = u8::from(textured);
             let before = cache.get(&s, textured);
             change(&mut s);
             let after = cache.get(&s, textured);

@@ -9,6 +9,7 @@ pub mod texgen;
 pub mod transform;
 
 use crate::primitive::clip::ClipVertex;
+use crate::texture::UNITS as TEX_UNITS;
 use glam::{Mat3, Vec3};
 
 /// One vertex as glVertex captured it.
@@ -17,7 +18,8 @@ pub struct Vertex {
     pub position: [f32; 4],
     pub color: [f32; 4],
     pub normal: [f32; 3],
-    pub tex_coord: [f32; 4],
+    /// Each texture unit's coordinates.
+    pub tex_coords: [[f32; 4]; TEX_UNITS],
     pub edge_flag: bool,
     /// Index into the batch's materials (they may change between vertices).
     pub material: u32,

@@ -11,6 +11,7 @@ use super::{eye_normal, normal_transform, Vertex};
 use crate::primitive::clip::LitColor;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
 use crate::primitive::{ViewportTransform, WindowPart};
+use crate::texture::UNITS as TEX_UNITS;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use std::sync::Arc;
 
@@ -21,8 +22,9 @@ pub struct TransformInputs {
     pub projection: Mat4,
     /// Enabled user clip planes (eye space).
     pub planes: Vec<(usize, Vec4)>,
-    /// Texture coordinates generated and transformed; None: left at (0, 0, 0, 1).
-    pub tex: Option<TexCoords>,
+    /// The texture units whose coordinates are generated and transformed, each with
+    /// its transform; the others' are left at (0, 0, 0, 1).
+    pub tex: Vec<(usize, TexCoords)>,
     /// GL_FOG is on (the fog coordinate is the eye distance).
     pub fog: bool,
     pub normalize: bool,
@@ -38,7 +40,7 @@ pub struct Transform {
     mvp: Mat4,
     /// Enabled user clip planes (eye space); distances are plane · eye position.
     planes: Vec<(usize, Vec4)>,
-    tex: Option<TexCoords>,
+    tex: Vec<(usize, TexCoords)>,
     /// The eye position is needed (clip planes, fog, texgen) though lighting is off.
     needs_eye: bool,
     /// The normal matrix and GL_RESCALE_NORMAL's factor; unlit, only when texgen needs
@@ -63,8 +65,8 @@ impl Transform {
             rescaling,
             lighting,
         } = inputs;
-        let needs_eye = !planes.is_empty() || fog || tex.is_some_and(|t| t.needs_eye());
-        let normals = (lighting.is_some() || tex.is_some_and(|t| t.needs_normal()))
+        let needs_eye = !planes.is_empty() || fog || tex.iter().any(|(_, t)| t.needs_eye());
+        let normals = (lighting.is_some() || tex.iter().any(|(_, t)| t.needs_normal()))
             .then(|| normal_transform(&modelview));
         Transform {
             modelview,
@@ -94,13 +96,30 @@ impl Transform {
         d
     }
 
+    /// The texture coordinates of each unit for vertex `v` at object position `object`,
+    /// eye position `eye` and eye normal `normal`.
+    #[inline]
+    fn tex_coords(
+        &self,
+        v: &Vertex,
+        object: Vec4,
+        eye: Vec4,
+        normal: Vec3,
+    ) -> [[f32; 4]; TEX_UNITS] {
+        let mut out = [[0.0, 0.0, 0.0, 1.0]; TEX_UNITS];
+        for (unit, coords) in &self.tex {
+            out[*unit] = coords.apply(v.tex_coords[*unit], object, eye, normal);
+        }
+        out
+    }
+
     /// Fills every field of each `outs[i]` from `vs[i]`; `materials` are the batch's
     /// (indexed by the vertices' `material`).
     pub fn apply(&self, materials: &[[Material; 2]], vs: &[Vertex], outs: &mut [ClipVertex]) {
         let Some((setup, two_side)) = &self.lighting else {
             return self.apply_unlit(vs, outs);
         };
-        let (modelview, mvp, tex) = (self.modelview, self.mvp, self.tex.as_ref());
+        let (modelview, mvp) = (self.modelview, self.mvp);
         let (normal_matrix, rescale) = self.normals.unwrap_or((Mat3::IDENTITY, 1.0));
         let (normalize, rescaling) = (self.normalize, self.rescaling);
         // Positions and normals one vertex at a time; lighting LANES vertices at a time
@@ -138,9 +157,7 @@ impl Transform {
                     edge: v.edge_flag,
                     user: self.user(eye4),
                     fog: eye4.z.abs(),
-                    tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
-                        t.apply(v.tex_coord, object, eye4, normal)
-                    }),
+                    tex: self.tex_coords(v, object, eye4, normal),
                 };
             }
             let material = vs[0].material;
@@ -187,7 +204,7 @@ impl Transform {
 
     /// [`Self::apply`] without lighting: the vertex colours, clamped.
     fn apply_unlit(&self, vs: &[Vertex], outs: &mut [ClipVertex]) {
-        let (modelview, mvp, tex) = (self.modelview, self.mvp, self.tex.as_ref());
+        let (modelview, mvp) = (self.modelview, self.mvp);
         let (normalize, rescaling) = (self.normalize, self.rescaling);
         for (v, out) in vs.iter().zip(outs) {
             let color = v.color.map(|c| c.clamp(0.0, 1.0));
@@ -201,9 +218,7 @@ impl Transform {
                 edge: v.edge_flag,
                 user,
                 fog: eye.map_or(0.0, |e| e.z.abs()),
-                tex: tex.map_or([0.0, 0.0, 0.0, 1.0], |t| {
-                    t.apply(v.tex_coord, object, eye.unwrap_or(Vec4::ZERO), normal)
-                }),
+                tex: self.tex_coords(v, object, eye.unwrap_or(Vec4::ZERO), normal),
                 ..ClipVertex::unlit((mvp * object).to_array(), color)
             };
         }

@@ -168,3 +168,18 @@ pub fn diff_image(actual: &RgbaImage, expected: &RgbaImage) -> RgbaImage {
         Rgba([grey, grey, grey, 255])
     })
 }
+
+/// A prototype's parameter with an array declarator written as the pointer it is:
+/// `const GLfloat m[16]` (as Mesa's gl.h and softgl's declare the transpose matrices)
+/// is `const GLfloat *m`.
+pub fn array_as_pointer(param: &str) -> String {
+    let param = param.trim();
+    match (param.find('['), param.ends_with(']')) {
+        (Some(open), true) => {
+            let decl = param[..open].trim_end();
+            let split = decl.rfind([' ', '*']).map_or(0, |i| i + 1);
+            format!("{} *{}", decl[..split].trim_end(), &decl[split..])
+        }
+        _ => param.to_string(),
+    }
+}

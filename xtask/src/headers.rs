@@ -225,9 +225,10 @@ fn render(sources: &Sources, spec: &Spec) -> Items {
             }
         } else if line.starts_with("GLAPI ") && line.ends_with(");") {
             let name = function_name(line);
+            let line = as_mesa_arrays(line, name);
             items
                 .functions
-                .push((name.to_string(), with_apientry(line, name)));
+                .push((name.to_string(), with_apientry(&line, name)));
         } else if let Some(body) = line.strip_prefix("typedef ") {
             let name = body.trim_end_matches(';').rsplit(' ').next().unwrap_or("");
             if let Some(mut rust) = aliases.get(name).copied() {
@@ -334,6 +335,41 @@ fn function_name(line: &str) -> &str {
         .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
         .map_or(0, |i| i + 1);
     &line[start..open]
+}
+
+/// Parameters Mesa's gl.h declares as arrays (`const GLfloat m[16]`), where a Rust
+/// pointer gives `const GLfloat *m`: the same type, but GCC warns when a redeclaration
+/// differs (-Warray-parameter), so softgl's header says it as Mesa's does.
+const ARRAY_PARAMETERS: &[(&str, &str, &str)] = &[
+    (
+        "glLoadTransposeMatrixf",
+        "const GLfloat *m",
+        "const GLfloat m[16]",
+    ),
+    (
+        "glLoadTransposeMatrixd",
+        "const GLdouble *m",
+        "const GLdouble m[16]",
+    ),
+    (
+        "glMultTransposeMatrixf",
+        "const GLfloat *m",
+        "const GLfloat m[16]",
+    ),
+    (
+        "glMultTransposeMatrixd",
+        "const GLdouble *m",
+        "const GLdouble m[16]",
+    ),
+];
+
+fn as_mesa_arrays(line: &str, name: &str) -> String {
+    ARRAY_PARAMETERS
+        .iter()
+        .filter(|(function, ..)| *function == name)
+        .fold(line.to_string(), |line, (_, pointer, array)| {
+            line.replace(pointer, array)
+        })
 }
 
 /// `GLAPI const GLubyte *glGetString(...)` → `GLAPI const GLubyte * APIENTRY glGetString(...)`.
