@@ -30,6 +30,14 @@ pub fn reserve<T>(v: &mut Vec<T>, additional: usize) -> Result<(), OutOfMemory> 
     v.try_reserve(additional).map_err(|_| OutOfMemory)
 }
 
+/// Makes room in `map` for `additional` more entries, or [`OutOfMemory`].
+pub fn reserve_map<K: Eq + std::hash::Hash, V>(
+    map: &mut std::collections::HashMap<K, V>,
+    additional: usize,
+) -> Result<(), OutOfMemory> {
+    map.try_reserve(additional).map_err(|_| OutOfMemory)
+}
+
 /// A copy of `items`, or [`OutOfMemory`].
 pub fn copied<T: Clone>(items: &[T]) -> Result<Vec<T>, OutOfMemory> {
     let mut v = with_capacity(items.len())?;

@@ -254,6 +254,19 @@ const OVERRIDES: &[(&str, &str, &str)] = &[
     ("glPrioritizeTextures", "textures", "in_small(r, GL_UNSIGNED_INT, 4096, 24)"),
     ("glPrioritizeTextures", "priorities", "in_vec_n(r, K_FLOAT, 4096)"),
     ("glBindTexture", "texture", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glGenBuffers", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteBuffers", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteBuffers", "buffers", "in_small(r, GL_UNSIGNED_INT, 4096, 24)"),
+    ("glBindBuffer", "buffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glIsBuffer", "buffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    // Stores up to 4 MiB, read from the scratch buffer; now and then a size no
+    // allocator gives (fails at once, without touching memory).
+    ("glBufferData", "size", "r_buffer_size(r)"),
+    ("glBufferData", "data", "v_size > (1 << 22) || chance(r, 15) ? NULL : scr_ptr(r)"),
+    ("glBufferSubData", "size", "r_buffer_size(r)"),
+    ("glBufferSubData", "data", "v_size > (1 << 22) || chance(r, 15) ? NULL : scr_ptr(r)"),
+    ("glGetBufferSubData", "size", "r_buffer_size(r)"),
+    ("glGetBufferSubData", "data", "v_size > (1 << 22) || chance(r, 15) ? NULL : scr_ptr(r)"),
 ];
 
 /// Enum pools by parameter name (70% of draws; the rest come from every enum of gl.h
@@ -270,6 +283,11 @@ const POOLS: &[(&str, &str)] = &[
                 MAP1_VERTEX_3 MAP1_VERTEX_4 MAP1_COLOR_4 MAP1_NORMAL MAP1_INDEX MAP1_TEXTURE_COORD_1 \
                 MAP1_TEXTURE_COORD_4 MAP2_VERTEX_3 MAP2_VERTEX_4 MAP2_COLOR_4 MAP2_NORMAL MAP2_INDEX \
                 MAP2_TEXTURE_COORD_2 MAP2_TEXTURE_COORD_3 PERSPECTIVE_CORRECTION_HINT FOG_HINT LINE_SMOOTH_HINT"),
+    ("BUFTARGET", "ARRAY_BUFFER ELEMENT_ARRAY_BUFFER"),
+    ("USAGE", "STREAM_DRAW STREAM_READ STREAM_COPY STATIC_DRAW STATIC_READ STATIC_COPY DYNAMIC_DRAW \
+               DYNAMIC_READ DYNAMIC_COPY"),
+    ("ACCESS", "READ_ONLY WRITE_ONLY READ_WRITE"),
+    ("BUFPNAME", "BUFFER_SIZE BUFFER_USAGE BUFFER_ACCESS BUFFER_MAPPED BUFFER_MAP_POINTER"),
     ("TEXTARGET", "TEXTURE_1D TEXTURE_2D TEXTURE_2D TEXTURE_2D PROXY_TEXTURE_1D PROXY_TEXTURE_2D"),
     ("TEX1D", "TEXTURE_1D TEXTURE_1D PROXY_TEXTURE_1D"),
     ("TEX2D", "TEXTURE_2D TEXTURE_2D PROXY_TEXTURE_2D"),
@@ -340,6 +358,10 @@ fn pool_of(function: &str, param: &str) -> Option<&'static str> {
             "MAPTARGET"
         }
         "target" if function == "glHint" => "HINT",
+        "target" if function.contains("Buffer") => "BUFTARGET",
+        "pname" if function.contains("Buffer") => "BUFPNAME",
+        "usage" => "USAGE",
+        "access" => "ACCESS",
         "target" if function.contains("TexEnv") => "TARGET",
         "target" if function.contains("Tex") && function.ends_with("1D") => "TEX1D",
         "target" if function.contains("Tex") && function.ends_with("2D") => "TEX2D",
@@ -395,6 +417,8 @@ const FIXUPS: &[(&str, &str)] = &[
     ("glReadPixels", "fix_wh(&v_width, &v_height);"),
     ("glTexSubImage1D", "if (huge_pix(v_width)) v_width = 0;"),
     ("glTexSubImage2D", "fix_wh(&v_width, &v_height);"),
+    ("glTexImage3D", "fix_whd(&v_width, &v_height, &v_depth);"),
+    ("glTexSubImage3D", "fix_whd(&v_width, &v_height, &v_depth);"),
     (
         "glPixelStorei",
         "if (len_pname(v_pname)) v_param = (GLint)clamp_max(v_param, 64);",
@@ -511,7 +535,8 @@ fn arg_code(proto: &Proto, p: &Param) -> (String, String, String) {
                 (ty.into(), "tof(r_floatv(r))".into(), format!("tr_f({var})"))
             }
             "GLdouble" | "GLclampd" => (ty.into(), "r_floatv(r)".into(), format!("tr_f({var})")),
-            "GLbyte" | "GLubyte" | "GLshort" | "GLushort" | "GLint" | "GLuint" | "GLsizei" => (
+            "GLbyte" | "GLubyte" | "GLshort" | "GLushort" | "GLint" | "GLuint" | "GLsizei"
+            | "GLintptr" | "GLsizeiptr" => (
                 ty.into(),
                 format!("({ty})r_intv(r)"),
                 format!("tr_i((long long){var})"),

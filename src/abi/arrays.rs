@@ -1,10 +1,16 @@
-//! Vertex-array entry points. Array elements live in the program's memory, so fetching
-//! them is boundary work: each draw reads its elements here (once, also when a display
-//! list records the draw, as the spec says) and replays them into the core as
-//! immediate-mode attributes and vertices.
+//! Vertex-array entry points. Array elements live in the program's memory or in buffer
+//! objects, so fetching them is boundary work: each draw reads its elements here (once,
+//! also when a display list records the draw, as the spec says) and replays them into
+//! the core as immediate-mode attributes and vertices.
+//!
+//! Reads past a buffer's end are defined: an element whose bytes are not all inside
+//! its buffer reads as zero components, as llvmpipe fetches it; an index in an element
+//! buffer past its end reads as 0, and a draw whose indices start past the end or at an
+//! offset that is not a multiple of the index size draws nothing (Mesa 22.3).
 
 use super::{command, gl, gl_or, Component};
 use crate::enums::*;
+use crate::state::buffers::Buffers;
 use crate::state::client::{type_size, ArrayKind, ArrayPointer, Arrays};
 use crate::state::lists::Call;
 use crate::state::{bad_enum, invalid_value, Context, GlResult};
@@ -60,37 +66,56 @@ unsafe fn component(p: *const u8, ty: GLenum, normalized: bool) -> f32 {
     }
 }
 
+/// Where element `i` of a buffer array starts, when all its `bytes` lie in the store.
+#[inline(always)]
+fn in_buffer(array: &ArrayPointer, buffers: &Buffers, i: usize, bytes: usize) -> Option<*const u8> {
+    let store = buffers.get(array.buffer)?.store();
+    let start = array.address.checked_add(i.checked_mul(array.step())?)?;
+    let end = start.checked_add(bytes)?;
+    (end <= store.len()).then(|| store[start..].as_ptr())
+}
+
 /// Element `i` of an enabled array as four floats with the missing ones from `defaults`;
 /// None when its address arithmetic overflows.
 ///
 /// # Safety
-/// The array's address, stride and type describe readable memory for element `i`.
+/// A client array's address, stride and type describe readable memory for element `i`.
 #[inline(always)]
 unsafe fn fetch(
     array: &ArrayPointer,
+    buffers: &Buffers,
     i: usize,
     normalized: bool,
     defaults: [f32; 4],
 ) -> Option<[f32; 4]> {
-    if !array.enabled || array.address == 0 {
+    if !array.enabled || (array.address == 0 && array.buffer == 0) {
         return None;
     }
     let (n, size) = ((array.size as usize).min(4), type_size(array.ty));
-    // The element's first byte, and its last component's, checked once.
-    let start = array.address.checked_add(i.checked_mul(array.step())?)?;
-    start.checked_add(n.saturating_sub(1) * size)?;
-    let p = start as *const u8;
     let mut out = defaults;
+    let p = if array.buffer == 0 {
+        // The element's first byte, and its last component's, checked once.
+        let start = array.address.checked_add(i.checked_mul(array.step())?)?;
+        start.checked_add(n.saturating_sub(1) * size)?;
+        start as *const u8
+    } else if let Some(p) = in_buffer(array, buffers, i, n * size) {
+        p
+    } else {
+        out[..n].fill(0.0);
+        return Some(out);
+    };
     if array.ty == GL_FLOAT {
         // The common case without the per-component type dispatch.
         for (c, slot) in out.iter_mut().enumerate().take(n) {
-            // SAFETY: forwarded caller contract; the offset stays inside the element.
+            // SAFETY: forwarded caller contract (a buffer element lies in its store);
+            // the offset stays inside the element.
             *slot = unsafe { p.add(c * 4).cast::<f32>().read_unaligned() };
         }
         return Some(out);
     }
     for (c, slot) in out.iter_mut().enumerate().take(n) {
-        // SAFETY: forwarded caller contract; the offset stays inside the element.
+        // SAFETY: forwarded caller contract (a buffer element lies in its store);
+        // the offset stays inside the element.
         *slot = unsafe { component(p.add(c * size), array.ty, normalized) };
     }
     Some(out)
@@ -99,18 +124,19 @@ unsafe fn fetch(
 /// Element `i` of every enabled array.
 ///
 /// # Safety
-/// The enabled arrays describe readable memory for element `i`.
+/// The enabled client arrays describe readable memory for element `i`.
 #[inline(always)]
-unsafe fn fetch_element(arrays: &Arrays, i: usize) -> Element {
+unsafe fn fetch_element(arrays: &Arrays, buffers: &Buffers, i: usize) -> Element {
     let unit = [0.0, 0.0, 0.0, 1.0];
+    let b = buffers;
     // SAFETY: forwarded caller contract.
     unsafe {
         Element {
-            edge_flag: fetch(&arrays.edge_flag, i, false, unit).map(|v| v[0] != 0.0),
-            tex_coord: fetch(&arrays.tex_coord, i, false, unit),
-            color: fetch(&arrays.color, i, true, [0.0, 0.0, 0.0, 1.0]),
-            normal: fetch(&arrays.normal, i, true, unit).map(|v| [v[0], v[1], v[2]]),
-            position: fetch(&arrays.vertex, i, false, unit),
+            edge_flag: fetch(&arrays.edge_flag, b, i, false, unit).map(|v| v[0] != 0.0),
+            tex_coord: fetch(&arrays.tex_coord, b, i, false, unit),
+            color: fetch(&arrays.color, b, i, true, [0.0, 0.0, 0.0, 1.0]),
+            normal: fetch(&arrays.normal, b, i, true, unit).map(|v| [v[0], v[1], v[2]]),
+            position: fetch(&arrays.vertex, b, i, false, unit),
         }
     }
 }
@@ -157,16 +183,19 @@ unsafe fn draw(
         result
     };
     if !c.lists.is_compiling() {
-        c.begin(mode)?;
-        for i in indices {
-            // SAFETY: forwarded caller contract.
-            apply(c, &unsafe { fetch_element(&arrays, i) });
-        }
-        return end(c);
+        return c.with_buffers(|c, buffers| {
+            c.begin(mode)?;
+            for i in indices {
+                // SAFETY: forwarded caller contract.
+                apply(c, &unsafe { fetch_element(&arrays, buffers, i) });
+            }
+            end(c)
+        });
     }
     let mut elements: Vec<Element> = crate::memory::with_capacity(indices.size_hint().0)?;
+    let buffers = &c.buffers;
     // SAFETY: forwarded caller contract.
-    elements.extend(indices.map(|i| unsafe { fetch_element(&arrays, i) }));
+    elements.extend(indices.map(|i| unsafe { fetch_element(&arrays, buffers, i) }));
     command(c, name, Call::Other, move |c| {
         c.begin(mode)?;
         for e in &elements {
@@ -183,7 +212,7 @@ pub extern "C" fn glArrayElement(i: GLint) {
             return Err(invalid_value("negative index"));
         }
         // SAFETY: the program's enabled arrays hold element i (GL's contract for the call).
-        let element = unsafe { fetch_element(&c.client.arrays, i as usize) };
+        let element = unsafe { fetch_element(&c.client.arrays, &c.buffers, i as usize) };
         command(c, "glArrayElement", Call::Other, move |c| {
             apply(c, &element);
             Ok(())
@@ -212,29 +241,50 @@ pub extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
     })
 }
 
-/// Reads `count` indices of `ty` at `indices`.
+/// The indices of a draw: `count` of `ty` at `indices`, an address or, while a buffer is
+/// bound to GL_ELEMENT_ARRAY_BUFFER, an offset into it (see the module's note for the
+/// indices past its end).
 ///
 /// # Safety
-/// `indices` is NULL or points to `count` values of `ty`.
-unsafe fn read_indices(count: usize, ty: GLenum, indices: *const GLvoid) -> GlResult<Vec<usize>> {
+/// Without an element buffer, `indices` is NULL or points to `count` values of `ty`.
+unsafe fn read_indices(
+    c: &Context,
+    count: usize,
+    ty: GLenum,
+    indices: *const GLvoid,
+) -> GlResult<impl Iterator<Item = usize>> {
     let size = match ty {
         GL_UNSIGNED_BYTE => 1,
         GL_UNSIGNED_SHORT => 2,
         GL_UNSIGNED_INT => 4,
         _ => return bad_enum("index type", ty),
     };
-    if indices.is_null() {
-        return Ok(Vec::new());
-    }
-    // SAFETY: count indices of `size` bytes are readable (caller contract).
-    let bytes = unsafe { std::slice::from_raw_parts(indices as *const u8, count * size) };
-    let mut out = crate::memory::with_capacity(count)?;
-    out.extend(bytes.chunks_exact(size).map(|b| match size {
+    let decode = move |b: &[u8]| match size {
         1 => b[0] as usize,
         2 => u16::from_ne_bytes([b[0], b[1]]) as usize,
         _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as usize,
-    }));
-    Ok(out)
+    };
+    let (bytes, total) = match c.buffers.get(c.client.arrays.element_buffer) {
+        Some(buffer) => {
+            let (store, offset) = (buffer.store(), indices as usize);
+            if offset % size != 0 || offset > store.len() {
+                (&[][..], 0)
+            } else {
+                let whole = (store.len() - offset) / size;
+                (&store[offset..offset + whole.min(count) * size], count)
+            }
+        }
+        None if indices.is_null() => (&[][..], 0),
+        // SAFETY: count indices of `size` bytes are readable (caller contract).
+        None => unsafe {
+            let bytes = std::slice::from_raw_parts(indices as *const u8, count * size);
+            (bytes, count)
+        },
+    };
+    let mut out: Vec<usize> = crate::memory::with_capacity(bytes.len() / size)?;
+    out.extend(bytes.chunks_exact(size).map(decode));
+    let past_end = total - out.len();
+    Ok(out.into_iter().chain(std::iter::repeat_n(0, past_end)))
 }
 
 /// glDrawElements and glDrawRangeElements after their own checks.
@@ -251,9 +301,9 @@ unsafe fn draw_elements(
     gl(name, |c| {
         c.check_draw(mode, count)?;
         // SAFETY: forwarded caller contract.
-        let list = unsafe { read_indices(count as usize, ty, indices) }?;
+        let list = unsafe { read_indices(c, count as usize, ty, indices) }?;
         // SAFETY: each index names an element of the enabled arrays.
-        unsafe { draw(c, name, mode, list.into_iter(), true) }
+        unsafe { draw(c, name, mode, list, true) }
     })
 }
 

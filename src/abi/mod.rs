@@ -3,6 +3,7 @@
 //! context: a no-op returning 0 / NULL), and record the first error. No GL logic here.
 
 pub mod arrays;
+pub mod buffers;
 pub mod core_api;
 pub mod eval;
 pub mod feedback;
@@ -15,6 +16,7 @@ pub mod texture;
 pub mod immediate;
 
 pub use arrays::*;
+pub use buffers::*;
 pub use core_api::*;
 pub use eval::*;
 pub use feedback::*;

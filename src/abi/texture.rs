@@ -506,12 +506,12 @@ pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
 ///
 /// # Safety
 /// `p` is NULL or points to `n` values.
-unsafe fn read_n<T: Copy>(p: *const T, n: GLsizei) -> Vec<T> {
+pub(super) unsafe fn read_n<T: Copy>(p: *const T, n: GLsizei) -> Vec<T> {
     // SAFETY: n readable values (caller contract).
     unsafe { read_values(p, usize::try_from(n).unwrap_or(0)) }
 }
 
-fn negative(n: GLsizei) -> crate::state::GlResult {
+pub(super) fn negative(n: GLsizei) -> crate::state::GlResult {
     if n < 0 {
         Err(crate::state::invalid_value(format!("n = {n} is negative")))
     } else {

@@ -1,7 +1,9 @@
-//! Client state: the GL 1.1 vertex arrays (pointers as addresses the C boundary reads)
-//! and glPushClientAttrib / glPopClientAttrib. The core never dereferences an array
+//! Client state: the vertex arrays (pointers as addresses the C boundary reads, or
+//! offsets into the buffer object bound to GL_ARRAY_BUFFER at the gl*Pointer call) and
+//! glPushClientAttrib / glPopClientAttrib. The core never dereferences an array
 //! address; `abi/arrays.rs` fetches elements and feeds them in as immediate-mode calls.
 
+use super::buffers::BufferId;
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
 use crate::enums::*;
 use crate::pixels::PixelStore;
@@ -18,7 +20,10 @@ pub struct ArrayPointer {
     pub ty: GLenum,
     /// The stride as given (0: tightly packed).
     pub stride: i32,
+    /// The pointer as given: an address, or an offset into `buffer`.
     pub address: usize,
+    /// The buffer object the array reads (0: client memory).
+    pub buffer: BufferId,
 }
 
 impl ArrayPointer {
@@ -29,6 +34,7 @@ impl ArrayPointer {
             ty,
             stride: 0,
             address: 0,
+            buffer: 0,
         }
     }
 
@@ -62,6 +68,9 @@ pub struct Arrays {
     pub tex_coord: ArrayPointer,
     pub edge_flag: ArrayPointer,
     pub index: ArrayPointer,
+    /// GL_ARRAY_BUFFER and GL_ELEMENT_ARRAY_BUFFER bindings.
+    pub array_buffer: BufferId,
+    pub element_buffer: BufferId,
 }
 
 impl Default for Arrays {
@@ -73,6 +82,8 @@ impl Default for Arrays {
             tex_coord: ArrayPointer::new(4, GL_FLOAT),
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             index: ArrayPointer::new(1, GL_FLOAT),
+            array_buffer: 0,
+            element_buffer: 0,
         }
     }
 }
@@ -142,6 +153,50 @@ impl Arrays {
         }
     }
 
+    /// Every array.
+    fn all(&self) -> [&ArrayPointer; 6] {
+        [
+            &self.vertex,
+            &self.normal,
+            &self.color,
+            &self.tex_coord,
+            &self.edge_flag,
+            &self.index,
+        ]
+    }
+
+    fn all_mut(&mut self) -> [&mut ArrayPointer; 6] {
+        [
+            &mut self.vertex,
+            &mut self.normal,
+            &mut self.color,
+            &mut self.tex_coord,
+            &mut self.edge_flag,
+            &mut self.index,
+        ]
+    }
+
+    /// Whether an array or binding holds buffer `id`.
+    fn holds(&self, id: BufferId) -> bool {
+        self.array_buffer == id
+            || self.element_buffer == id
+            || self.all().iter().any(|a| a.buffer == id)
+    }
+
+    /// Resets every binding of buffer `id` to 0 (the buffer is deleted).
+    pub fn unbind(&mut self, id: BufferId) {
+        for b in [&mut self.array_buffer, &mut self.element_buffer] {
+            if *b == id {
+                *b = 0;
+            }
+        }
+        for a in self.all_mut() {
+            if a.buffer == id {
+                a.buffer = 0;
+            }
+        }
+    }
+
     fn get_mut(&mut self, kind: ArrayKind) -> &mut ArrayPointer {
         match kind {
             ArrayKind::Vertex => &mut self.vertex,
@@ -151,6 +206,13 @@ impl Arrays {
             ArrayKind::EdgeFlag => &mut self.edge_flag,
             ArrayKind::Index => &mut self.index,
         }
+    }
+}
+
+impl ClientState {
+    /// Whether the arrays or a saved copy of them hold buffer `id`.
+    pub fn holds_buffer(&self, id: BufferId) -> bool {
+        self.arrays.holds(id) || self.stack.iter().any(|(_, a, _, _)| a.holds(id))
     }
 }
 
@@ -221,8 +283,10 @@ impl Context {
         if stride < 0 {
             return Err(invalid_value(format!("stride {stride} is negative")));
         }
+        let buffer = self.client.arrays.array_buffer;
         let array = self.client.arrays.get_mut(kind);
-        (array.size, array.ty, array.stride, array.address) = (size, ty, stride, address);
+        (array.size, array.ty, array.stride) = (size, ty, stride);
+        (array.address, array.buffer) = (address, buffer);
         Ok(())
     }
 
@@ -257,6 +321,8 @@ impl Context {
         let total = tex_bytes + color_bytes + normal_bytes + layout.vertex as usize * float;
         let stride = if stride == 0 { total as i32 } else { stride };
         let arrays = &mut self.client.arrays;
+        let buffer = arrays.array_buffer;
+        let at = |offset: usize| address.wrapping_add(offset);
         arrays.edge_flag.enabled = false;
         arrays.index.enabled = false;
         arrays.tex_coord.enabled = layout.tex > 0;
@@ -267,6 +333,7 @@ impl Context {
                 ty: GL_FLOAT,
                 stride,
                 address,
+                buffer,
             };
         }
         arrays.color.enabled = layout.color.is_some();
@@ -276,7 +343,8 @@ impl Context {
                 size,
                 ty,
                 stride,
-                address: address + tex_bytes,
+                address: at(tex_bytes),
+                buffer,
             };
         }
         arrays.normal.enabled = layout.normal;
@@ -286,7 +354,8 @@ impl Context {
                 size: 3,
                 ty: GL_FLOAT,
                 stride,
-                address: address + tex_bytes + color_bytes,
+                address: at(tex_bytes + color_bytes),
+                buffer,
             };
         }
         arrays.vertex = ArrayPointer {
@@ -294,7 +363,8 @@ impl Context {
             size: layout.vertex,
             ty: GL_FLOAT,
             stride,
-            address: address + tex_bytes + color_bytes + normal_bytes,
+            address: at(tex_bytes + color_bytes + normal_bytes),
+            buffer,
         };
         Ok(())
     }
@@ -322,7 +392,12 @@ impl Context {
         };
         if mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
             self.client.arrays = arrays;
+            let bound = &self.client.arrays;
+            let (array, element) = (bound.array_buffer, bound.element_buffer);
+            self.client.arrays.array_buffer = self.rebind_deleted(array);
+            self.client.arrays.element_buffer = self.rebind_deleted(element);
         }
+        self.collect_buffers();
         if mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
             self.state.pack = pack;
             self.state.unpack = unpack;

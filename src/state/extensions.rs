@@ -40,6 +40,24 @@ pub const EXTENSIONS: &[Extension] = &[
             "glMultTransposeMatrixf",
         ],
     },
+    // buffer_objects.
+    Extension {
+        name: "GL_ARB_vertex_buffer_object",
+        suffix: "ARB",
+        commands: &[
+            "glBindBuffer",
+            "glBufferData",
+            "glBufferSubData",
+            "glDeleteBuffers",
+            "glGenBuffers",
+            "glGetBufferParameteriv",
+            "glGetBufferPointerv",
+            "glGetBufferSubData",
+            "glIsBuffer",
+            "glMapBuffer",
+            "glUnmapBuffer",
+        ],
+    },
     // window_pos, drawpixels.
     Extension {
         name: "GL_ARB_window_pos",
@@ -146,6 +164,7 @@ mod tests {
         assert_eq!(core_name("glBlendColor"), None, "core names are exported");
         assert_eq!(core_name("glWindowPos3fEXT"), None, "the wrong suffix");
         assert_eq!(core_name("glTexImage3DEXT"), Some("glTexImage3D"));
+        assert_eq!(core_name("glMapBufferARB"), Some("glMapBuffer"));
         assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
     }
 

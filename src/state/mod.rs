@@ -4,6 +4,7 @@
 
 pub mod accum;
 pub mod attrib;
+pub mod buffers;
 pub mod caps;
 pub mod client;
 mod draw;
@@ -353,6 +354,8 @@ pub struct Context {
     pub render: feedback::RenderMode,
     /// Texture objects (shared by the units; not part of glPushAttrib's state).
     pub textures: texture::TextureObjects,
+    /// Buffer objects (glBindBuffer's bindings are client state: `client.arrays`).
+    pub buffers: buffers::Buffers,
     /// The draw state last validated (see [`Context::draw_state`]).
     derived: draw::Derived,
 }
@@ -379,6 +382,7 @@ impl Context {
             eval_maps: Default::default(),
             render: Default::default(),
             textures: Default::default(),
+            buffers: Default::default(),
         }
     }
 

@@ -109,6 +109,7 @@ impl Context {
                 _ => int(st.image_height.into()),
             }
         };
+        let buffer = |id| int(self.buffers.name(id).into());
         let color_bits = 8;
         Ok(match pname {
             GL_CURRENT_COLOR => norm(&s.current.color),
@@ -207,6 +208,14 @@ impl Context {
             GL_EDGE_FLAG_ARRAY_STRIDE => int(arrays.edge_flag.stride.into()),
             GL_INDEX_ARRAY_TYPE => int(arrays.index.ty.into()),
             GL_INDEX_ARRAY_STRIDE => int(arrays.index.stride.into()),
+            GL_ARRAY_BUFFER_BINDING => buffer(arrays.array_buffer),
+            GL_ELEMENT_ARRAY_BUFFER_BINDING => buffer(arrays.element_buffer),
+            GL_VERTEX_ARRAY_BUFFER_BINDING => buffer(arrays.vertex.buffer),
+            GL_NORMAL_ARRAY_BUFFER_BINDING => buffer(arrays.normal.buffer),
+            GL_COLOR_ARRAY_BUFFER_BINDING => buffer(arrays.color.buffer),
+            GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING => buffer(arrays.tex_coord.buffer),
+            GL_INDEX_ARRAY_BUFFER_BINDING => buffer(arrays.index.buffer),
+            GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => buffer(arrays.edge_flag.buffer),
             GL_ATTRIB_STACK_DEPTH => int(self.attrib_stack.len() as i64),
             GL_MAX_ATTRIB_STACK_DEPTH => int(crate::state::attrib::MAX_ATTRIB_STACK_DEPTH as i64),
             GL_CLIENT_ATTRIB_STACK_DEPTH => int(self.client_attrib_depth() as i64),

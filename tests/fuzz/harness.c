@@ -155,7 +155,19 @@ static void fix_wh(GLsizei *w, GLsizei *h)
     if (huge_pix(*w) && *h > 0) *h = 0;
     if (huge_pix(*h) && *w > 0) *w = 0;
 }
+/* The same for 3D images: at most 1M pixels (16 MiB at 16 bytes a pixel) are read. */
+static void fix_whd(GLsizei *w, GLsizei *h, GLsizei *d)
+{
+    if (*w > 0 && *h > 0 && *d > 0 && (long long)*w * *h * *d > (1 << 20)) *d = 0;
+}
 static long long clamp_max(long long v, long long max) { return v > max ? v % (max + 1) : v; }
+/* a buffer store size: mostly up to 4 MiB (the scratch buffer holds it), sometimes
+ * negative or far beyond any allocator */
+static long long r_buffer_size(rng *r)
+{
+    if (chance(r, 85)) return (long long)below(r, chance(r, 80) ? 4096 : 1u << 22);
+    return chance(r, 50) ? r_intv(r) % (1 << 22) : (long long)1 << 62;
+}
 static GLsizei r_stride(rng *r) { return (GLsizei)clamp_max(r_intv(r), 256); }
 static GLsizei r_count(rng *r, long long first)
 {
