@@ -20,8 +20,9 @@ use crate::types::*;
 #[derive(Clone, Copy, Debug, Default)]
 struct Element {
     edge_flag: Option<bool>,
-    /// Each texture unit's.
-    tex_coords: [Option<[f32; 4]>; crate::texture::UNITS],
+    /// Each texture unit's, for the units in `tex_units` (one bit each).
+    tex_coords: [[f32; 4]; crate::texture::UNITS],
+    tex_units: u8,
     color: Option<[f32; 4]>,
     normal: Option<[f32; 3]>,
     position: Option<[f32; 4]>,
@@ -130,11 +131,23 @@ unsafe fn fetch(
 unsafe fn fetch_element(arrays: &Arrays, buffers: &Buffers, i: usize) -> Element {
     let unit = [0.0, 0.0, 0.0, 1.0];
     let b = buffers;
+    let mut tex_coords = [unit; crate::texture::UNITS];
+    let mut tex_units = 0;
+    for (u, (array, out)) in arrays.tex_coords.iter().zip(&mut tex_coords).enumerate() {
+        if array.enabled {
+            // SAFETY: forwarded caller contract.
+            if let Some(t) = unsafe { fetch(array, b, i, false, unit) } {
+                *out = t;
+                tex_units |= 1 << u;
+            }
+        }
+    }
     // SAFETY: forwarded caller contract.
     unsafe {
         Element {
             edge_flag: fetch(&arrays.edge_flag, b, i, false, unit).map(|v| v[0] != 0.0),
-            tex_coords: std::array::from_fn(|u| fetch(&arrays.tex_coords[u], b, i, false, unit)),
+            tex_coords,
+            tex_units,
             color: fetch(&arrays.color, b, i, true, [0.0, 0.0, 0.0, 1.0]),
             normal: fetch(&arrays.normal, b, i, true, unit).map(|v| [v[0], v[1], v[2]]),
             position: fetch(&arrays.vertex, b, i, false, unit),
@@ -147,10 +160,11 @@ fn apply(c: &mut Context, e: &Element) {
     if let Some(flag) = e.edge_flag {
         c.edge_flag(flag);
     }
-    for (unit, t) in e.tex_coords.iter().enumerate() {
-        if let Some(t) = *t {
-            c.tex_coord(unit, t);
-        }
+    let mut units = e.tex_units;
+    while units != 0 {
+        let unit = units.trailing_zeros() as usize;
+        c.tex_coord(unit, e.tex_coords[unit]);
+        units &= units - 1;
     }
     if let Some(color) = e.color {
         c.color(color);

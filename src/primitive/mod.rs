@@ -715,14 +715,14 @@ fn rasterize_fan(fan: &Fan, inputs: DrawInputs, sink: &mut Sink) {
 /// What a triangle (0, j, k) of a fan carries besides positions and primary colours,
 /// with the colours of `face` (`corners`: its vertices, the provoking one's for flat
 /// shading).
-fn fan_extras(
-    fan: &Fan,
+fn fan_extras<'a>(
+    fan: &Fan<'a>,
     [_, j, k]: [usize; 3],
     face: usize,
     flat: bool,
     corners: [&ClipVertex; 3],
     inputs: DrawInputs,
-) -> Extras {
+) -> Extras<'a> {
     let (polygon, originals) = (fan.polygon, fan.originals);
     let DrawInputs {
         state,
@@ -758,7 +758,7 @@ fn fan_extras(
             let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
             let height = t.iter().next().map_or(0.0, Texturing::fb_height);
             TexInputs {
-                coords: fan.map(|k| polygon[k].tex),
+                coords: [polygon[0], polygon[j], polygon[k]].map(|v| &v.tex),
                 units: t.units(),
                 gallium: fan.map(|k| {
                     let v = polygon[k];

@@ -83,23 +83,24 @@ type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3])>>;
 /// see `pixel_rect::quad`): in gallium's y-down window, a0 at pixel (0, 0), evaluated as
 /// `fma(dady, y, fma(dadx, x, a0))` at integer pixel coordinates. Texel boundaries fall
 /// on pixel centres often enough that the last bit of a coordinate shows.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 struct TexPlanes {
     /// 1/w, and the primary colour's r, g, b, a (premultiplied by 1/w: a textured
     /// fragment's colour is interpolated the same way, so that it is llvmpipe's to the
     /// last bit before the environment).
     shared: [Plane; 5],
-    /// Each texturing unit's s, t, q and r (premultiplied by 1/w); r is set up for 3D
-    /// textures only.
-    units: [[Plane; 4]; TEX_UNITS],
+    /// The first stage's s, t, q and r (premultiplied by 1/w; r set up for 3D textures
+    /// only), and the further stages' (multitexturing: allocated per triangle).
+    first: [Plane; 4],
+    more: Vec<[Plane; 4]>,
     /// The framebuffer height (to flip y).
     height: f32,
 }
 
 impl TexPlanes {
-    fn new(v: [&RasterVertex; 3], tex: &TexInputs) -> Option<Self> {
+    fn new(v: [&RasterVertex; 3], tex: &TexInputs<'_>) -> Option<Self> {
         let TexInputs {
-            coords: ref tex,
+            coords: tex,
             gallium: win,
             height,
             units,
@@ -120,52 +121,57 @@ impl TexPlanes {
         let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
         let (dx20_ooa, dy20_ooa) = (dx20 * ooa, dy20 * ooa);
         let (dx01_ooa, dy01_ooa) = (dx01 * ooa, dy01 * ooa);
-        // The plane of an attribute given per vertex (in `order`), times 1/w.
+        let oow = [v[order[0]].pos[3], v[order[1]].pos[3], v[order[2]].pos[3]];
+        // The plane of an attribute given per vertex (`a`, in `order`), times 1/w.
+        // Plain code rather than `array::map`: such closures stay uninlined here.
         let plane = |a: [f32; 3]| {
-            let a = [0, 1, 2].map(|n| a[order[n]] * v[order[n]].pos[3]);
-            let da01 = a[0] - a[1];
-            let da20 = a[2] - a[0];
+            let (a0, a1, a2) = (a[0] * oow[0], a[1] * oow[1], a[2] * oow[2]);
+            let da01 = a0 - a1;
+            let da20 = a2 - a0;
             let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
             let dady = da20 * dx01_ooa - da01 * dx20_ooa;
             Plane {
-                a0: a[0] - (dadx * x0_center + dady * y0_center),
+                a0: a0 - (dadx * x0_center + dady * y0_center),
                 dadx,
                 dady,
             }
         };
-        let zero = Plane {
-            a0: 0.0,
-            dadx: 0.0,
-            dady: 0.0,
+        let [i0, i1, i2] = order;
+        let color = |c: usize| plane([v[i0].color[c], v[i1].color[c], v[i2].color[c]]);
+        let shared = [plane([1.0; 3]), color(0), color(1), color(2), color(3)];
+        let stage = |unit: usize| {
+            let c = |k: usize| plane([tex[i0][unit][k], tex[i1][unit][k], tex[i2][unit][k]]);
+            let r = if three_d {
+                c(2)
+            } else {
+                Plane {
+                    a0: 0.0,
+                    dadx: 0.0,
+                    dady: 0.0,
+                }
+            };
+            [c(0), c(1), c(3), r]
         };
-        let shared = [
-            plane([1.0; 3]),
-            plane([0, 1, 2].map(|i| v[i].color[0])),
-            plane([0, 1, 2].map(|i| v[i].color[1])),
-            plane([0, 1, 2].map(|i| v[i].color[2])),
-            plane([0, 1, 2].map(|i| v[i].color[3])),
-        ];
-        let mut planes = [[zero; 4]; TEX_UNITS];
-        for (unit, out) in planes.iter_mut().enumerate() {
-            if units & 1 << unit != 0 {
-                let c = |k: usize| plane([0, 1, 2].map(|i| tex[i][unit][k]));
-                *out = [c(0), c(1), c(3), if three_d { c(2) } else { zero }];
-            }
-        }
+        let mut stages = (0..TEX_UNITS).filter(|u| units & 1 << u != 0);
+        let first = stage(stages.next().unwrap_or(0));
         Some(TexPlanes {
             shared,
-            units: planes,
+            first,
+            more: stages.map(stage).collect(),
             height,
         })
     }
 
-    /// Texture unit `unit`'s (s/q, t/q, and with `three_d` r/q, else 0) at window
-    /// pixel (px, py).
+    /// Stage `stage`'s (s/q, t/q, and with `three_d` r/q, else 0) at window pixel
+    /// (px, py).
     #[inline]
-    fn at(&self, unit: usize, px: i64, py: i64, three_d: bool) -> Coords {
+    fn at(&self, stage: usize, px: i64, py: i64, three_d: bool) -> Coords {
         let (x, y) = (px as f32, self.height - 1.0 - py as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
-        let [s, t, q, r] = &self.units[unit];
+        let [s, t, q, r] = match stage {
+            0 => &self.first,
+            k => &self.more[k - 1],
+        };
         let oow = 1.0 / eval(&self.shared[0]);
         let (s, t, q) = (eval(s) * oow, eval(t) * oow, eval(q) * oow);
         let rq = 1.0 / q;
@@ -186,7 +192,7 @@ impl TexPlanes {
 
 /// What a triangle carries besides positions and primary colours.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Extras {
+pub struct Extras<'a> {
     /// GL_FLAT: the colour is constant (llvmpipe then skips the perspective divide,
     /// which can otherwise move a constant colour by one unit).
     pub flat: bool,
@@ -200,14 +206,15 @@ pub struct Extras {
     /// GL_POLYGON_STIPPLE's 32×32 pattern (row y % 32, bit x % 32 from the left).
     pub stipple: Option<[u32; 32]>,
     /// Per-vertex texture coordinates and positions, when the draw textures.
-    pub tex: Option<TexInputs>,
+    pub tex: Option<TexInputs<'a>>,
 }
 
 /// What a textured triangle's texture-coordinate setup needs per vertex.
 #[derive(Clone, Copy, Debug)]
-pub struct TexInputs {
-    /// Each texture unit's s, t, r, q.
-    pub coords: [[[f32; 4]; TEX_UNITS]; 3],
+pub struct TexInputs<'a> {
+    /// Each texture unit's s, t, r, q (the vertices' own: copied, they cost a memcpy
+    /// per triangle).
+    pub coords: [&'a [[f32; 4]; TEX_UNITS]; 3],
     /// One bit per texture unit that textures.
     pub units: u8,
     /// Window x, y in gallium's y-down convention, rounded as Mesa's draw module rounds
@@ -425,28 +432,28 @@ impl TriangleSetup {
         }
     }
 
-    /// The texel of `texture` at window pixel (px, py), the level of detail from the
-    /// pixel's 2×2 quad.
+    /// The texel of `texture` (the draw's stage `stage`) at window pixel (px, py), the
+    /// level of detail from the pixel's 2×2 quad.
     /// `last_quad` keeps the coordinates of the quad last used (both pixels of a quad's
     /// row share them).
     fn texel_at(
         &self,
         texture: &Texturing,
+        stage: usize,
         px: i64,
         py: i64,
         last_quad: &QuadCache,
     ) -> Option<[f32; 4]> {
         let planes = self.tex.as_ref()?;
         let three_d = texture.dims() == 3;
-        let unit = texture.unit();
         if !texture.needs_lod() {
-            return Some(texture.sample(planes.at(unit, px, py, three_d), None));
+            return Some(texture.sample(planes.at(stage, px, py, three_d), None));
         }
         let corners = texture.quad(px, py);
         let quad = match last_quad.get() {
             Some((key, coords)) if key == corners[0] => coords,
             _ => {
-                let at = |k: usize| planes.at(unit, corners[k].0, corners[k].1, three_d);
+                let at = |k: usize| planes.at(stage, corners[k].0, corners[k].1, three_d);
                 let coords = [at(0), at(1), at(2)];
                 last_quad.set(Some((corners[0], coords)));
                 coords
@@ -455,11 +462,11 @@ impl TriangleSetup {
         // Three of a quad's four pixels are its reference pixels: the same values.
         let st = match corners.iter().position(|&c| c == (px, py)) {
             Some(k) => quad[k],
-            None => planes.at(unit, px, py, three_d),
+            None => planes.at(stage, px, py, three_d),
         };
         if texture.needs_vector() {
             // The quad beside it in llvmpipe's 4×2 vector.
-            let partner = corners.map(|(x, y)| planes.at(unit, x ^ 2, y, three_d));
+            let partner = corners.map(|(x, y)| planes.at(stage, x ^ 2, y, three_d));
             return Some(texture.sample_in_vector(st, &quad, &partner));
         }
         Some(texture.sample(st, Some(&quad)))
@@ -566,7 +573,7 @@ impl TriangleSetup {
                     let mut texels = [[0.0; 4]; TEX_UNITS];
                     let texel = texture.and_then(|stages| {
                         for (k, stage) in stages.iter().enumerate() {
-                            texels[k] = this.texel_at(stage, px, py, &last_quads[k])?;
+                            texels[k] = this.texel_at(stage, k, px, py, &last_quads[k])?;
                         }
                         let primary = this.tex.as_ref()?.color(px, py);
                         Some((stages, &texels[..stages.len()], primary))

@@ -17,9 +17,9 @@ pub mod flight;
 use crate::framebuffer::Framebuffer;
 use crate::memory::OutOfMemory;
 use crate::primitive::Mode;
-use crate::vertex::lighting::Material;
+
 use crate::vertex::transform::{Queued, Transform};
-use crate::vertex::Vertex;
+use crate::vertex::{Tables, Vertex};
 use deferred::Deferred;
 pub use deferred::QueueKey;
 use flight::Flight;
@@ -121,7 +121,7 @@ impl Renderer {
     }
 
     /// Queues a batch of filled polygons (see [`deferred`]) drawn as `key` says, its
-    /// T&L by `transform` with `materials`. A queue with another key, or too full, is
+    /// T&L by `transform` with the batch's `tables`. A queue with another key, or too full, is
     /// sent on to be drawn first.
     pub fn queue(
         &mut self,
@@ -129,7 +129,7 @@ impl Renderer {
         key: QueueKey,
         transform: Arc<Transform>,
         batch: Batch,
-        materials: &[[Material; 2]],
+        tables: Tables,
     ) {
         let n = batch.len();
         if !self.deferred.accepts(&key) || !self.deferred.has_room(n) {
@@ -137,8 +137,8 @@ impl Renderer {
         }
         let follows = self.queued.ends_with(&transform);
         match batch {
-            Batch::Own(vertices) => self.queued.push(transform, vertices, materials),
-            Batch::Shared(vertices) => self.queued.push_shared(transform, vertices, materials),
+            Batch::Own(vertices) => self.queued.push(transform, vertices, tables),
+            Batch::Shared(vertices) => self.queued.push_shared(transform, vertices, tables),
         }
         if self.deferred.queued(mode, n, key, follows) {
             self.draw_ahead();

@@ -15,7 +15,7 @@ use crate::raster::triangle::VARYINGS;
 use crate::renderer::{Batch, QueueKey};
 use crate::types::GLenum;
 use crate::vertex::lighting::{LightSetup, Material};
-use crate::vertex::{map_in_parallel, Vertex};
+use crate::vertex::{map_in_parallel, Tables, TexSet, Vertex};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -29,6 +29,10 @@ pub struct Immediate {
     vertices: Vec<Vertex>,
     /// Front and back materials in effect, one entry per change inside the batch.
     materials: Vec<[Material; 2]>,
+    /// The coordinates of texture units 1–7 in effect, one entry per change inside the
+    /// batch; `tex_changed`: a glMultiTexCoord of one of them since the last vertex.
+    tex_sets: Vec<TexSet>,
+    tex_changed: bool,
     clip: Vec<ClipVertex>,
     transforms: TransformCache,
 }
@@ -78,6 +82,11 @@ impl Context {
         self.immediate.vertices.clear();
         self.immediate.materials.clear();
         self.immediate.materials.push(self.state.materials);
+        self.immediate.tex_sets.clear();
+        self.immediate
+            .tex_sets
+            .push(other_units(&self.state.current.tex_coords));
+        self.immediate.tex_changed = false;
         Ok(())
     }
 
@@ -120,13 +129,16 @@ impl Context {
                 Some(vertices) => Batch::Shared(vertices),
                 None => Batch::Own(&mut immediate.vertices),
             };
-            let materials = &immediate.materials;
+            let tables = Tables {
+                materials: &immediate.materials,
+                tex_sets: &immediate.tex_sets,
+            };
             let key = QueueKey {
                 state: draw,
                 buffers,
                 texturing,
             };
-            (self.renderer).queue(mode, key, transform, batch, materials);
+            (self.renderer).queue(mode, key, transform, batch, tables);
             return Ok(());
         }
         if let Some(vertices) = shared {
@@ -202,8 +214,11 @@ impl Context {
             immediate.vertices.len(),
             ClipVertex::unlit([0.0; 4], [0.0; 4]),
         );
-        let materials = &immediate.materials;
-        let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| transform.apply(materials, vs, outs);
+        let tables = Tables {
+            materials: &immediate.materials,
+            tex_sets: &immediate.tex_sets,
+        };
+        let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| transform.apply(tables, vs, outs);
         map_in_parallel(
             &immediate.vertices,
             self.renderer.threads(),
@@ -222,13 +237,22 @@ impl Context {
                 return self.raise("glVertex", memory::OutOfMemory.into());
             }
             let c = &self.state.current;
-            self.immediate.vertices.push(Vertex {
+            let immediate = &mut self.immediate;
+            if immediate.tex_changed {
+                immediate.tex_changed = false;
+                if memory::reserve(&mut immediate.tex_sets, 1).is_err() {
+                    return self.raise("glVertex", memory::OutOfMemory.into());
+                }
+                immediate.tex_sets.push(other_units(&c.tex_coords));
+            }
+            immediate.vertices.push(Vertex {
                 position,
                 color: c.color,
                 normal: c.normal.to_array(),
-                tex_coords: c.tex_coords,
+                tex_coord: c.tex_coords[0],
                 edge_flag: c.edge_flag,
-                material: (self.immediate.materials.len() - 1) as u32,
+                material: (immediate.materials.len() - 1) as u32,
+                tex_set: (immediate.tex_sets.len() - 1) as u32,
             });
             // Independent primitives draw in chunks, so a huge glBegin/glEnd needs no
             // huge buffers (measured: 250k triangles held 180 MB).
@@ -256,6 +280,7 @@ impl Context {
     /// glTexCoord (`unit` 0) and glMultiTexCoord.
     pub fn tex_coord(&mut self, unit: usize, tex_coord: [f32; 4]) {
         self.state.current_mut().tex_coords[unit] = tex_coord;
+        self.immediate.tex_changed |= unit > 0;
     }
 
     /// glIndex: the current colour index (kept for queries; an RGBA context draws with
@@ -277,4 +302,9 @@ impl Context {
         }
         self.end()
     }
+}
+
+/// The coordinates of texture units 1–7 of `coords`.
+fn other_units(coords: &[[f32; 4]; crate::texture::UNITS]) -> TexSet {
+    std::array::from_fn(|u| coords[u + 1])
 }

@@ -6,7 +6,6 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, Current, GlResult};
 use crate::enums::*;
-use crate::texture::UNITS as TEX_UNITS;
 use crate::types::GLenum;
 use crate::vertex::Vertex;
 use std::collections::BTreeMap;
@@ -155,15 +154,12 @@ struct Prebuilt {
     color: [f32; 4],
     edge_flag: bool,
     normal: Option<glam::Vec3A>,
-    /// The texture coordinates current at glNewList, and the units whose coordinates
-    /// some vertex took from them.
-    tex_coords: [[f32; 4]; TEX_UNITS],
-    assumed_units: u8,
-    /// The batch's last normal, and the texture coordinates current after it in the
-    /// units it set (`set_units`).
+    /// Texture unit 0's coordinates; the other units' are those current at glCallList
+    /// (a batch that sets them is not built).
+    tex_coord: Option<[f32; 4]>,
+    /// The batch's last normal and texture coordinates, current after it.
     last_normal: Option<glam::Vec3A>,
-    last_tex_coords: [[f32; 4]; TEX_UNITS],
-    set_units: u8,
+    last_tex_coord: Option<[f32; 4]>,
     /// glBegin, the attribute calls and glEnd, as recorded.
     calls: Vec<Command>,
 }
@@ -182,14 +178,12 @@ impl Prebuilt {
             color: assumed.color,
             edge_flag: assumed.edge_flag,
             normal: None,
-            tex_coords: assumed.tex_coords,
-            assumed_units: 0,
+            tex_coord: None,
             last_normal: None,
-            last_tex_coords: assumed.tex_coords,
-            set_units: 0,
+            last_tex_coord: None,
             calls: Vec::new(),
         };
-        let mut normal = assumed.normal;
+        let (mut normal, mut tex_coord) = (assumed.normal, assumed.tex_coords[0]);
         let mut vertices = Vec::new();
         for (k, command) in commands.iter().enumerate().skip(1) {
             match command.call {
@@ -207,33 +201,33 @@ impl Prebuilt {
                     if prebuilt.last_normal.is_none() {
                         prebuilt.normal = Some(normal);
                     }
-                    prebuilt.assumed_units |= !prebuilt.set_units;
+                    if prebuilt.last_tex_coord.is_none() {
+                        prebuilt.tex_coord = Some(tex_coord);
+                    }
                     vertices.push(Vertex {
                         position: v.to_array(),
                         color: prebuilt.color,
                         normal: normal.to_array(),
-                        tex_coords: prebuilt.last_tex_coords,
+                        tex_coord,
                         edge_flag: prebuilt.edge_flag,
                         material: 0,
+                        tex_set: 0,
                     });
                 }
                 Call::Attribute(Attribute::Normal(n)) => {
                     normal = glam::Vec3A::from(n.truncate());
                     prebuilt.last_normal = Some(normal);
                 }
-                Call::Attribute(Attribute::TexCoord(t)) => prebuilt.set_tex_coord(0, t),
-                Call::Attribute(Attribute::MultiTexCoord(unit, t)) => {
-                    prebuilt.set_tex_coord(unit, t)
+                Call::Attribute(Attribute::TexCoord(t) | Attribute::MultiTexCoord(0, t)) => {
+                    tex_coord = t.to_array();
+                    prebuilt.last_tex_coord = Some(tex_coord);
                 }
-                Call::Attribute(Attribute::Color(_)) | Call::Begin(_) | Call::Other => return None,
+                Call::Attribute(Attribute::Color(_) | Attribute::MultiTexCoord(..))
+                | Call::Begin(_)
+                | Call::Other => return None,
             }
         }
         None
-    }
-
-    fn set_tex_coord(&mut self, unit: usize, t: glam::Vec4) {
-        self.last_tex_coords[unit] = t.to_array();
-        self.set_units |= 1 << unit;
     }
 
     fn command(self) -> Command {
@@ -251,9 +245,7 @@ impl Prebuilt {
             && current.color == self.color
             && current.edge_flag == self.edge_flag
             && self.normal.is_none_or(|n| current.normal == n)
-            && (0..TEX_UNITS).all(|u| {
-                self.assumed_units & 1 << u == 0 || current.tex_coords[u] == self.tex_coords[u]
-            })
+            && self.tex_coord.is_none_or(|t| current.tex_coords[0] == t)
     }
 
     fn replay(&self, ctx: &mut Context) -> GlResult {
@@ -267,11 +259,8 @@ impl Prebuilt {
         if let Some(normal) = self.last_normal {
             ctx.state.current_mut().normal = normal;
         }
-        if self.set_units != 0 {
-            let current = ctx.state.current_mut();
-            for u in (0..TEX_UNITS).filter(|u| self.set_units & 1 << u != 0) {
-                current.tex_coords[u] = self.last_tex_coords[u];
-            }
+        if let Some(tex_coord) = self.last_tex_coord {
+            ctx.state.current_mut().tex_coords[0] = tex_coord;
         }
         drawn
     }

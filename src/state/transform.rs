@@ -237,17 +237,22 @@ mod tests {
                 position: [i as f32 * 0.1, 0.2, -1.0, 1.0],
                 color: [1.0; 4],
                 normal,
-                tex_coords: [[0.0, 0.0, 0.0, 1.0]; TEX_UNITS],
+                tex_coord: [0.0, 0.0, 0.0, 1.0],
                 edge_flag: true,
                 material: 0,
+                tex_set: 0,
             })
             .collect();
         let blank = ClipVertex::unlit([0.0; 4], [0.0; 4]);
         let mut together = vec![blank; vertices.len()];
-        transform.apply(&materials, &vertices, &mut together);
+        let tables = crate::vertex::Tables {
+            materials: &materials,
+            tex_sets: &[],
+        };
+        transform.apply(tables, &vertices, &mut together);
         for (i, v) in vertices.iter().enumerate() {
             let mut alone = [blank];
-            transform.apply(&materials, std::slice::from_ref(v), &mut alone);
+            transform.apply(tables, std::slice::from_ref(v), &mut alone);
             let bits = |c: &ClipVertex| c.varyings.map(f32::to_bits);
             assert_eq!(
                 bits(&together[i]),

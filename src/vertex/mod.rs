@@ -18,11 +18,25 @@ pub struct Vertex {
     pub position: [f32; 4],
     pub color: [f32; 4],
     pub normal: [f32; 3],
-    /// Each texture unit's coordinates.
-    pub tex_coords: [[f32; 4]; TEX_UNITS],
+    /// Texture unit 0's coordinates.
+    pub tex_coord: [f32; 4],
     pub edge_flag: bool,
     /// Index into the batch's materials (they may change between vertices).
     pub material: u32,
+    /// Index into the batch's coordinates of units 1–7 (they change between vertices
+    /// only in multitextured batches: kept apart, they cost other batches nothing).
+    pub tex_set: u32,
+}
+
+/// The texture coordinates of units 1–7 a batch's vertices index (`Vertex::tex_set`).
+pub type TexSet = [[f32; 4]; TEX_UNITS - 1];
+
+/// What a batch's vertices index besides themselves: its materials and its coordinate
+/// sets of the texture units past the first.
+#[derive(Clone, Copy, Debug)]
+pub struct Tables<'a> {
+    pub materials: &'a [[lighting::Material; 2]],
+    pub tex_sets: &'a [TexSet],
 }
 
 /// Batches with more vertices than this transform and light on several threads.

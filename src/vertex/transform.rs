@@ -7,10 +7,11 @@
 
 use super::lighting::{LightSetup, Material, LANES};
 use super::texgen::TexCoords;
-use super::{eye_normal, normal_transform, Vertex};
+use super::{eye_normal, normal_transform, Tables, TexSet, Vertex};
 use crate::primitive::clip::LitColor;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
 use crate::primitive::{ViewportTransform, WindowPart};
+use crate::raster::triangle::VARYINGS;
 use crate::texture::UNITS as TEX_UNITS;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use std::sync::Arc;
@@ -99,26 +100,32 @@ impl Transform {
     /// The texture coordinates of each unit for vertex `v` at object position `object`,
     /// eye position `eye` and eye normal `normal`.
     #[inline]
+    /// Only the texturing units' are written: the others' are never read.
     fn tex_coords(
         &self,
+        out: &mut [[f32; 4]; TEX_UNITS],
         v: &Vertex,
+        tex_sets: &[TexSet],
         object: Vec4,
         eye: Vec4,
         normal: Vec3,
-    ) -> [[f32; 4]; TEX_UNITS] {
-        let mut out = [[0.0, 0.0, 0.0, 1.0]; TEX_UNITS];
-        for (unit, coords) in &self.tex {
-            out[*unit] = coords.apply(v.tex_coords[*unit], object, eye, normal);
+    ) {
+        for &(unit, ref coords) in &self.tex {
+            let given = match unit {
+                0 => v.tex_coord,
+                _ => tex_sets[v.tex_set as usize][unit - 1],
+            };
+            out[unit] = coords.apply(given, object, eye, normal);
         }
-        out
     }
 
-    /// Fills every field of each `outs[i]` from `vs[i]`; `materials` are the batch's
-    /// (indexed by the vertices' `material`).
-    pub fn apply(&self, materials: &[[Material; 2]], vs: &[Vertex], outs: &mut [ClipVertex]) {
+    /// Fills every field of each `outs[i]` from `vs[i]`; `tables` are the batch's
+    /// (indexed by the vertices' `material` and `tex_set`).
+    pub fn apply(&self, tables: Tables, vs: &[Vertex], outs: &mut [ClipVertex]) {
         let Some((setup, two_side)) = &self.lighting else {
-            return self.apply_unlit(vs, outs);
+            return self.apply_unlit(tables.tex_sets, vs, outs);
         };
+        let materials = tables.materials;
         let (modelview, mvp) = (self.modelview, self.mvp);
         let (normal_matrix, rescale) = self.normals.unwrap_or((Mat3::IDENTITY, 1.0));
         let (normalize, rescaling) = (self.normalize, self.rescaling);
@@ -148,17 +155,28 @@ impl Transform {
                     (normal.x, normal.y, normal.z);
                 // A struct literal, so a new field cannot be forgotten here; the
                 // colours are filled in once the chunk is lit.
-                *out = ClipVertex {
-                    pos: (mvp * object).to_array(),
-                    colors: [[0.0; 4]; 2],
-                    secondary: [[0.0; 4]; 2],
-                    varyings: [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z],
-                    material: v.material,
-                    edge: v.edge_flag,
-                    user: self.user(eye4),
-                    fog: eye4.z.abs(),
-                    tex: self.tex_coords(v, object, eye4, normal),
-                };
+                // Every field named, so a new one cannot be forgotten here; the
+                // colours are filled in once the chunk is lit.
+                let ClipVertex {
+                    pos,
+                    colors,
+                    secondary,
+                    varyings,
+                    material,
+                    edge,
+                    user,
+                    fog,
+                    tex,
+                } = out;
+                *pos = (mvp * object).to_array();
+                *colors = [[0.0; 4]; 2];
+                *secondary = [[0.0; 4]; 2];
+                *varyings = [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z];
+                *material = v.material;
+                *edge = v.edge_flag;
+                *user = self.user(eye4);
+                *fog = eye4.z.abs();
+                self.tex_coords(tex, v, tables.tex_sets, object, eye4, normal);
             }
             let material = vs[0].material;
             if vs.len() == LANES && vs.iter().all(|v| v.material == material) {
@@ -203,7 +221,7 @@ impl Transform {
     }
 
     /// [`Self::apply`] without lighting: the vertex colours, clamped.
-    fn apply_unlit(&self, vs: &[Vertex], outs: &mut [ClipVertex]) {
+    fn apply_unlit(&self, tex_sets: &[TexSet], vs: &[Vertex], outs: &mut [ClipVertex]) {
         let (modelview, mvp) = (self.modelview, self.mvp);
         let (normalize, rescaling) = (self.normalize, self.rescaling);
         for (v, out) in vs.iter().zip(outs) {
@@ -214,13 +232,26 @@ impl Transform {
             let normal = self.normals.map_or(Vec3::ZERO, |(matrix, rescale)| {
                 eye_normal(&matrix, rescale, v.normal, normalize, rescaling)
             });
-            *out = ClipVertex {
-                edge: v.edge_flag,
-                user,
-                fog: eye.map_or(0.0, |e| e.z.abs()),
-                tex: self.tex_coords(v, object, eye.unwrap_or(Vec4::ZERO), normal),
-                ..ClipVertex::unlit((mvp * object).to_array(), color)
-            };
+            let ClipVertex {
+                pos,
+                colors,
+                secondary,
+                varyings,
+                material,
+                edge,
+                user: out_user,
+                fog,
+                tex,
+            } = out;
+            *pos = (mvp * object).to_array();
+            *colors = [color; 2];
+            *secondary = [[0.0; 4]; 2];
+            *varyings = [0.0; VARYINGS];
+            *material = 0;
+            *edge = v.edge_flag;
+            *out_user = user;
+            *fog = eye.map_or(0.0, |e| e.z.abs());
+            self.tex_coords(tex, v, tex_sets, object, eye.unwrap_or(Vec4::ZERO), normal);
         }
     }
 }
@@ -233,6 +264,7 @@ pub struct Queued {
     /// The vertices of the batches glVertex filled, in order.
     vertices: Vec<Vertex>,
     materials: Vec<[Material; 2]>,
+    tex_sets: Vec<TexSet>,
     batches: Vec<QueuedBatch>,
     /// How many vertices the batches hold together.
     len: usize,
@@ -244,8 +276,9 @@ struct QueuedBatch {
     transform: Arc<Transform>,
     /// Its first vertex's index in the queue (counting every batch's vertices).
     start: usize,
-    /// Its first material in `Queued::materials`.
+    /// Its first material in `Queued::materials`, its first set in `Queued::tex_sets`.
     material: usize,
+    tex_set: usize,
     vertices: Source,
 }
 
@@ -265,15 +298,10 @@ const CACHE_SLICE: usize = 512;
 impl Queued {
     /// Queues one batch, taking its vertices (`vertices` is left empty: into an empty
     /// queue the two buffers are swapped, not copied).
-    pub fn push(
-        &mut self,
-        transform: Arc<Transform>,
-        vertices: &mut Vec<Vertex>,
-        materials: &[[Material; 2]],
-    ) {
+    pub fn push(&mut self, transform: Arc<Transform>, vertices: &mut Vec<Vertex>, tables: Tables) {
         let n = vertices.len();
         let own = Source::Own(self.vertices.len());
-        self.queue(transform, own, n, materials);
+        self.queue(transform, own, n, tables);
         if self.vertices.is_empty() {
             std::mem::swap(&mut self.vertices, vertices);
         } else {
@@ -294,27 +322,23 @@ impl Queued {
         &mut self,
         transform: Arc<Transform>,
         vertices: &Arc<[Vertex]>,
-        materials: &[[Material; 2]],
+        tables: Tables,
     ) {
         let shared = Source::Shared(vertices.clone());
-        self.queue(transform, shared, vertices.len(), materials);
+        self.queue(transform, shared, vertices.len(), tables);
     }
 
-    fn queue(
-        &mut self,
-        transform: Arc<Transform>,
-        vertices: Source,
-        n: usize,
-        materials: &[[Material; 2]],
-    ) {
+    fn queue(&mut self, transform: Arc<Transform>, vertices: Source, n: usize, tables: Tables) {
         self.batches.push(QueuedBatch {
             transform,
             start: self.len,
             material: self.materials.len(),
+            tex_set: self.tex_sets.len(),
             vertices,
         });
         self.len += n;
-        self.materials.extend_from_slice(materials);
+        self.materials.extend_from_slice(tables.materials);
+        self.tex_sets.extend_from_slice(tables.tex_sets);
     }
 
     /// Transforms and lights the queued vertices `start..start + out.len()` into `out`
@@ -349,6 +373,7 @@ impl Queued {
     pub fn clear(&mut self) {
         self.vertices.clear();
         self.materials.clear();
+        self.tex_sets.clear();
         self.batches.clear();
         self.len = 0;
     }
@@ -368,6 +393,7 @@ impl Queued {
             let next = self.batches.get(k + 1);
             let to = next.map_or(self.len, |b| b.start);
             let material_end = next.map_or(self.materials.len(), |b| b.material);
+            let tex_set_end = next.map_or(self.tex_sets.len(), |b| b.tex_set);
             let (lo, hi) = (batch.start.max(start), to.min(end));
             if lo < hi {
                 let range = lo - batch.start..hi - batch.start;
@@ -375,11 +401,13 @@ impl Queued {
                     Source::Own(at) => &self.vertices[at + range.start..at + range.end],
                     Source::Shared(vertices) => &vertices[range],
                 };
-                batch.transform.apply(
-                    &self.materials[batch.material..material_end],
-                    vertices,
-                    &mut out[lo - start..hi - start],
-                );
+                let tables = Tables {
+                    materials: &self.materials[batch.material..material_end],
+                    tex_sets: &self.tex_sets[batch.tex_set..tex_set_end],
+                };
+                batch
+                    .transform
+                    .apply(tables, vertices, &mut out[lo - start..hi - start]);
             }
         }
     }
