@@ -1085,7 +1085,13 @@ fn fuzz_call_sequences() {
 
 const MEMCHECK_SEEDS: &[u64] = &[1, 2, 3];
 const MEMCHECK_CALLS: u64 = 20_000;
-const MEMCHECK_SCENES: &[&str] = &["triangles", "tex_mipmap", "display_lists", "feedback_prims"];
+const MEMCHECK_SCENES: &[&str] = &[
+    "triangles",
+    "tex_mipmap",
+    "display_lists",
+    "feedback_prims",
+    "buffer_objects",
+];
 
 fn valgrind_available() -> bool {
     Command::new("valgrind")

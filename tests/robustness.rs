@@ -54,8 +54,8 @@ fn bad_input_never_crashes() {
 }
 
 /// `tests/robustness/out_of_memory.c` under a 1 GB address-space limit (`ulimit -v`):
-/// a 1 GiB texture, a 1 GiB texture copy, a 1 GiB glCopyPixels and an 8192² drawable
-/// with depth, stencil and accumulation, and the buffers to draw a 4-million-vertex
+/// a 1 GiB texture, a 1 GiB texture copy, a 1 GiB glCopyPixels, a 1.5 GiB buffer
+/// object store, an 8192² drawable with depth, stencil and accumulation, and the buffers to draw a 4-million-vertex
 /// triangle strip (queued or textured) fail with GL_OUT_OF_MEMORY (GL_FALSE from
 /// OSMesaMakeCurrent) instead of aborting, the state stays as it was, and drawing goes
 /// on; two billion list names cost nothing.
@@ -85,6 +85,8 @@ fn out_of_memory_is_an_error_not_an_abort() {
         "after copy: draws 0 255 0, error 0x0",
         "lists: first 1, error 0x0, is list 1 1",
         "lists deleted: is list 0",
+        "huge buffer: error 0x505",
+        "buffer kept: size 16",
         "huge drawable: made 0",
         "after drawable: draws 0 255 0, error 0x0",
         "huge strip: error 0x505",

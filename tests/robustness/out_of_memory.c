@@ -71,6 +71,15 @@ int main(void)
     glDeleteLists(1, INT_MAX);
     printf("lists deleted: is list %d\n", glIsList(1));
 
+    /* A 1.5 GiB buffer object store with no data: refused, the old store kept. */
+    glBindBuffer(GL_ARRAY_BUFFER, 1);
+    glBufferData(GL_ARRAY_BUFFER, 16, texels, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)1536 << 20, NULL, GL_STATIC_DRAW);
+    printf("huge buffer: error 0x%x\n", glGetError());
+    glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &width);
+    printf("buffer kept: size %d\n", width);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+
     /* An 8192x8192 drawable with depth, stencil and accumulation (~1.1 GiB):
      * refused, and the context stays bound to its small buffer. */
     huge = malloc((size_t)8192 * 8192 * 4);

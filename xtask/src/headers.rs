@@ -321,7 +321,8 @@ fn c_type(rust: &str) -> Option<&'static str> {
         "f32" | "c_float" => "float",
         "f64" | "c_double" => "double",
         "c_void" => "void",
-        "isize" => "ptrdiff_t",
+        // GLintptr and GLsizeiptr: khrplatform.h's signed long int, as in glext.h.
+        "isize" => "long",
         "usize" => "size_t",
         _ => return None,
     })
