@@ -47,7 +47,7 @@ extern "C" {
 #define GL_VERSION_1_0 1
 #define GL_VERSION_1_1 1
 #define GL_VERSION_1_2 1
-/* GL_VERSION_1_3 and later are not defined: 42 of the 46 commands GL_VERSION_1_3 adds are not exported yet. */
+/* GL_VERSION_1_3 and later are not defined: 35 of the 46 commands GL_VERSION_1_3 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -832,6 +832,14 @@ typedef void GLvoid;
 #define GL_SRC2_ALPHA 0x858A
 #define GL_PHONG_WIN 0x80EA
 #define GL_PHONG_HINT_WIN 0x80EB
+#define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
+#define GL_COMPRESSED_RGBA_S3TC_DXT1_EXT 0x83F1
+#define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
+#define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
+#define GL_RGB_S3TC 0x83A0
+#define GL_RGB4_S3TC 0x83A1
+#define GL_RGBA_S3TC 0x83A2
+#define GL_RGBA4_S3TC 0x83A3
 
 GLAPI void APIENTRY glArrayElement(GLint i);
 GLAPI void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);
@@ -1080,6 +1088,13 @@ GLAPI void APIENTRY glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
 GLAPI void APIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
 GLAPI void APIENTRY glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
 GLAPI void APIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+GLAPI void APIENTRY glCompressedTexImage1D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glGetCompressedTexImage(GLenum target, GLint level, GLvoid *img);
 GLAPI void APIENTRY glVertex2s(GLshort x, GLshort y);
 GLAPI void APIENTRY glVertex2sv(const GLshort *v);
 GLAPI void APIENTRY glVertex2i(GLint x, GLint y);

@@ -908,3 +908,302 @@ pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mu
         Ok(())
     })
 }
+
+/// The bytes of a compressed image or box: `image_size` of them when that is the size
+/// the format and box give (a command of another size fails without reading any); and
+/// whether a display list is being compiled. None without a context.
+///
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+unsafe fn compressed_bytes<'a>(
+    name: &'static str,
+    format: GLenum,
+    size: (GLsizei, GLsizei, GLsizei),
+    image_size: GLsizei,
+    data: *const GLvoid,
+) -> Option<(Option<&'a [u8]>, bool)> {
+    let compiling = gl_or(name, None, |c: &mut Context| {
+        Ok(Some(c.lists.is_compiling()))
+    })?;
+    let valid = crate::state::tex_compressed::compressed_size(format, size)
+        .filter(|&n| usize::try_from(image_size).ok() == Some(n));
+    let bytes = match valid {
+        Some(n) if !data.is_null() => {
+            // SAFETY: non-NULL, and the caller provides `image_size` bytes (= n) for the
+            // duration of this call.
+            Some(unsafe { std::slice::from_raw_parts(data as *const u8, n) })
+        }
+        _ => None,
+    };
+    Some((bytes, compiling))
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[allow(clippy::too_many_arguments)]
+unsafe fn compressed_tex_image(
+    name: &'static str,
+    dims: Dim,
+    target: GLenum,
+    level: GLint,
+    internal_format: GLenum,
+    size: (GLsizei, GLsizei, GLsizei),
+    border: GLint,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract.
+    let Some((bytes, compiling)) =
+        (unsafe { compressed_bytes(name, internal_format, size, image_size, data) })
+    else {
+        return;
+    };
+    let null = data.is_null();
+    let compiling = compiling && !is_proxy(target);
+    image_command(name, compiling, bytes, move |c, bytes| {
+        // A non-NULL image of the wrong size reads nothing and fails on its size.
+        let data = if null {
+            None
+        } else {
+            Some(bytes.unwrap_or(&[]))
+        };
+        c.compressed_tex_image(
+            dims,
+            target,
+            level,
+            internal_format,
+            size,
+            border,
+            image_size,
+            data,
+        )
+    });
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glCompressedTexImage1D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    let size = (width, 1, 1);
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        compressed_tex_image(
+            "glCompressedTexImage1D",
+            Dim::One,
+            target,
+            level,
+            internalformat,
+            size,
+            border,
+            image_size,
+            data,
+        )
+    }
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glCompressedTexImage2D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    let size = (width, height, 1);
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        compressed_tex_image(
+            "glCompressedTexImage2D",
+            Dim::Two,
+            target,
+            level,
+            internalformat,
+            size,
+            border,
+            image_size,
+            data,
+        )
+    }
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glCompressedTexImage3D(
+    target: GLenum,
+    level: GLint,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    border: GLint,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    let size = (width, height, depth);
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        compressed_tex_image(
+            "glCompressedTexImage3D",
+            Dim::Three,
+            target,
+            level,
+            internalformat,
+            size,
+            border,
+            image_size,
+            data,
+        )
+    }
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[allow(clippy::too_many_arguments)]
+unsafe fn compressed_tex_sub_image(
+    name: &'static str,
+    dims: Dim,
+    target: GLenum,
+    level: GLint,
+    offset: (GLint, GLint, GLint),
+    size: (GLsizei, GLsizei, GLsizei),
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract.
+    let Some((bytes, compiling)) =
+        (unsafe { compressed_bytes(name, format, size, image_size, data) })
+    else {
+        return;
+    };
+    let null = data.is_null();
+    image_command(name, compiling, bytes, move |c, bytes| {
+        let data = if null {
+            None
+        } else {
+            Some(bytes.unwrap_or(&[]))
+        };
+        c.compressed_tex_sub_image(dims, target, level, offset, size, format, image_size, data)
+    });
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glCompressedTexSubImage1D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    width: GLsizei,
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        compressed_tex_sub_image(
+            "glCompressedTexSubImage1D",
+            Dim::One,
+            target,
+            level,
+            (xoffset, 0, 0),
+            (width, 1, 1),
+            format,
+            image_size,
+            data,
+        )
+    }
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glCompressedTexSubImage2D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        compressed_tex_sub_image(
+            "glCompressedTexSubImage2D",
+            Dim::Two,
+            target,
+            level,
+            (xoffset, yoffset, 0),
+            (width, height, 1),
+            format,
+            image_size,
+            data,
+        )
+    }
+}
+
+/// # Safety
+/// `data` is NULL or points to `image_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glCompressedTexSubImage3D(
+    target: GLenum,
+    level: GLint,
+    xoffset: GLint,
+    yoffset: GLint,
+    zoffset: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    depth: GLsizei,
+    format: GLenum,
+    image_size: GLsizei,
+    data: *const GLvoid,
+) {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        compressed_tex_sub_image(
+            "glCompressedTexSubImage3D",
+            Dim::Three,
+            target,
+            level,
+            (xoffset, yoffset, zoffset),
+            (width, height, depth),
+            format,
+            image_size,
+            data,
+        )
+    }
+}
+
+/// # Safety
+/// `img` is NULL or has room for GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut GLvoid) {
+    gl("glGetCompressedTexImage", |c| {
+        let Some(blocks) = c.get_compressed_tex_image(target, level)? else {
+            return Ok(());
+        };
+        if !img.is_null() {
+            // SAFETY: the caller provides the image's compressed size in bytes.
+            let dst = unsafe { std::slice::from_raw_parts_mut(img as *mut u8, blocks.len()) };
+            dst.copy_from_slice(&blocks);
+        }
+        Ok(())
+    })
+}

@@ -15,6 +15,8 @@
 //! - 8-bit textures with GL_REPEAT / GL_CLAMP_TO_EDGE filter in fixed point (the "AoS"
 //!   path): linear weights are 8 bits (`round(u·256) − 128`), each lerp is
 //!   `a + ((w·(b − a) + 128) >> 8)`, and the mipmap blend weight is ⌊frac·256⌋;
+//! - GL_MIRRORED_REPEAT maps s to |2·(s/2 − round(s/2))| (`lp_build_coord_mirror`),
+//!   then clamps the texel indices to the image; it filters in float, as the clamps do;
 //! - GL_CLAMP and GL_CLAMP_TO_BORDER filter in float (the "SoA" path) with the border
 //!   colour for samples outside the image; there, with minification and magnification
 //!   filters that differ, the choice is made per 8-pixel vector (two quads side by
@@ -48,6 +50,8 @@ enum Wrap {
     Clamp,
     Edge,
     Border,
+    /// GL 1.4's GL_MIRRORED_REPEAT.
+    Mirror,
 }
 
 impl Wrap {
@@ -56,6 +60,7 @@ impl Wrap {
             GL_CLAMP => Wrap::Clamp,
             GL_CLAMP_TO_EDGE => Wrap::Edge,
             GL_CLAMP_TO_BORDER => Wrap::Border,
+            GL_MIRRORED_REPEAT => Wrap::Mirror,
             _ => Wrap::Repeat,
         }
     }
@@ -777,6 +782,22 @@ fn nearestf(s: f32, len: i32, wrap: Wrap) -> Option<i32> {
         Wrap::Repeat => Some(nearest8(s, len, wrap)),
         Wrap::Clamp | Wrap::Edge => Some(ifloor(u).clamp(0, len - 1)),
         Wrap::Border => Some(ifloor(u)).filter(|i| (0..len).contains(i)),
+        // m ≥ 0, so truncation is the floor.
+        Wrap::Mirror => Some(((mirror(s) * len as f32) as i32).min(len - 1)),
+    }
+}
+
+/// llvmpipe's mirror function (`lp_build_coord_mirror`): 2·(x − round(x)) for x = s/2,
+/// rounded half to even, made positive; NaN becomes 0.
+#[inline]
+fn mirror(s: f32) -> f32 {
+    let half = s * 0.5;
+    let f = half - round_even(half);
+    let m = (f + f).abs();
+    if m.is_nan() {
+        0.0
+    } else {
+        m
     }
 }
 
@@ -818,6 +839,10 @@ fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
             let (i, w) = split((s * lenf).clamp(-0.5, lenf + 0.5) - 0.5);
             (inside(i), inside(i.saturating_add(1)), w)
         }
+        Wrap::Mirror => {
+            let (i, w) = split(mirror(s) * lenf - 0.5);
+            (Some(i.max(0)), Some((i + 1).min(len - 1)), w)
+        }
     }
 }
 
@@ -851,6 +876,7 @@ mod tests {
             format,
             texels: Arc::new(vec![format.texel([51, 102, 153, 204])]),
             border: 0,
+            blocks: None,
         };
         let params = TexParams {
             min_filter: GL_NEAREST,
@@ -901,6 +927,18 @@ mod tests {
             assert_eq!(round_even(x), x.round_ties_even(), "{x}");
         }
         assert!(floor(f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn mirrored_repeat_reflects_every_other_period() {
+        assert_eq!(mirror(0.25), 0.25);
+        assert_eq!(mirror(1.25), 0.75);
+        assert_eq!(mirror(-0.25), 0.25);
+        assert_eq!(mirror(2.25), 0.25);
+        assert_eq!(mirror(f32::NAN), 0.0);
+        assert_eq!(nearestf(1.1, 4, Wrap::Mirror), Some(3));
+        assert_eq!(nearestf(1.0, 4, Wrap::Mirror), Some(3));
+        assert_eq!(linearf(0.0, 4, Wrap::Mirror), (Some(0), Some(0), 0.5));
     }
 
     #[test]

@@ -27,8 +27,24 @@ const fn ext(name: &'static str) -> Extension {
 pub const EXTENSIONS: &[Extension] = &[
     // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
+    // tex_compressed.
+    Extension {
+        name: "GL_ARB_texture_compression",
+        suffix: "ARB",
+        commands: &[
+            "glCompressedTexImage1D",
+            "glCompressedTexImage2D",
+            "glCompressedTexImage3D",
+            "glCompressedTexSubImage1D",
+            "glCompressedTexSubImage2D",
+            "glCompressedTexSubImage3D",
+            "glGetCompressedTexImage",
+        ],
+    },
     // tex_env (GL_ADD).
     ext("GL_ARB_texture_env_add"),
+    // tex_mirrored_repeat.
+    ext("GL_ARB_texture_mirrored_repeat"),
     // transpose_matrix.
     Extension {
         name: "GL_ARB_transpose_matrix",
@@ -102,10 +118,16 @@ pub const EXTENSIONS: &[Extension] = &[
         suffix: "EXT",
         commands: &["glTexImage3D", "glTexSubImage3D"],
     },
+    // tex_compressed.
+    ext("GL_EXT_texture_compression_s3tc"),
     // tex_env.
     ext("GL_EXT_texture_env_add"),
     // tex_lod.
     ext("GL_EXT_texture_lod_bias"),
+    // tex_mirrored_repeat.
+    ext("GL_IBM_texture_mirrored_repeat"),
+    // tex_compressed (GL_RGB_S3TC, GL_RGBA_S3TC and their 4-bit forms).
+    ext("GL_S3_s3tc"),
     // tex_wrap.
     ext("GL_SGIS_texture_edge_clamp"),
     // tex_lod.
@@ -146,6 +168,10 @@ mod tests {
         assert_eq!(core_name("glBlendColor"), None, "core names are exported");
         assert_eq!(core_name("glWindowPos3fEXT"), None, "the wrong suffix");
         assert_eq!(core_name("glTexImage3DEXT"), Some("glTexImage3D"));
+        assert_eq!(
+            core_name("glCompressedTexImage2DARB"),
+            Some("glCompressedTexImage2D")
+        );
         assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
     }
 

@@ -19,6 +19,7 @@ pub mod pixel_rect;
 pub mod query;
 pub mod raster_pos;
 mod readback;
+pub mod tex_compressed;
 pub mod tex_image;
 pub mod texture;
 pub mod transfer;

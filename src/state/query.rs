@@ -215,6 +215,8 @@ impl Context {
             }
             GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => int(3000),
             GL_MAX_TEXTURE_SIZE => int(crate::state::texture::MAX_TEXTURE_SIZE.into()),
+            GL_NUM_COMPRESSED_TEXTURE_FORMATS => int(COMPRESSED_FORMATS.len() as i64),
+            GL_COMPRESSED_TEXTURE_FORMATS => ints(&COMPRESSED_FORMATS.map(|f| f as i32)),
             GL_MAX_TEXTURE_LOD_BIAS => floats(&[crate::fragment::texture::MAX_LOD_BIAS]),
             GL_TEXTURE_BINDING_1D => {
                 int(self.texture_binding(crate::state::texture::Dim::One).into())
@@ -307,3 +309,11 @@ impl Context {
         })
     }
 }
+
+/// GL_COMPRESSED_TEXTURE_FORMATS: the S3TC formats, in Mesa's order and, as Mesa, without
+/// GL_COMPRESSED_RGBA_S3TC_DXT1_EXT (its alpha makes it no general-purpose format).
+const COMPRESSED_FORMATS: [GLenum; 3] = [
+    GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
+    GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+    GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
+];

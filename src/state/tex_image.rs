@@ -11,7 +11,7 @@ use crate::memory;
 use crate::pixels::transfer::PixelTransfer;
 use crate::pixels::unpack::Image;
 use crate::pixels::PixelStore;
-use crate::texture::{Base, Dim, InternalFormat, TexImage};
+use crate::texture::{Base, Compression, Dim, InternalFormat, TexImage};
 use crate::types::GLenum;
 use std::sync::Arc;
 
@@ -22,7 +22,12 @@ fn log2(n: usize) -> usize {
 
 /// Checks an image size with `border` against the limits of `level`: INVALID_VALUE
 /// (the caller turns it into an empty proxy for proxy targets).
-fn check_size(dim: Dim, level: i32, (width, height, depth): Size, border: i32) -> GlResult {
+pub(super) fn check_size(
+    dim: Dim,
+    level: i32,
+    (width, height, depth): Size,
+    border: i32,
+) -> GlResult {
     if border != 0 && border != 1 {
         return Err(invalid_value(format!("border {border} is not 0 or 1")));
     }
@@ -46,7 +51,7 @@ fn check_size(dim: Dim, level: i32, (width, height, depth): Size, border: i32) -
 }
 
 /// An image's width, height and depth as the program gives them.
-type Size = (i32, i32, i32);
+pub(super) type Size = (i32, i32, i32);
 
 pub(super) fn check_level(level: i32) -> GlResult<usize> {
     if !(0..MAX_LEVELS as i32).contains(&level) {
@@ -184,6 +189,10 @@ impl Context {
                 "internal format 0x{internal_format:04X} is not accepted"
             )));
         };
+        let format = compressible(dim, internal_format as GLenum, format)?;
+        if format.compression.is_some() && border != 0 {
+            return Err(invalid_operation("compressed images have no border"));
+        }
         // The sides a lower-dimensional image does not have are one texel and its border.
         let unused = 1 + 2 * border;
         let height = if dim == Dim::One {
@@ -213,6 +222,7 @@ impl Context {
                     format,
                     texels: Arc::new(Vec::new()),
                     border: border as u8,
+                    blocks: None,
                 }),
             );
             return Ok(());
@@ -252,12 +262,12 @@ impl Context {
             (internal_format as GLenum, format),
             (iw, ih, id),
             texels,
-        );
-        Ok(())
+        )
     }
 
     /// Puts an image of `size` texels (its border stripped) at `level` of the texture
     /// bound to `dim`'s target; `formats`: the internal format as given and as stored.
+    /// A compressed format's image is encoded, and its texels are the blocks decoded.
     fn store_image(
         &mut self,
         dim: Dim,
@@ -265,7 +275,17 @@ impl Context {
         (internal_format, format): (GLenum, InternalFormat),
         (width, height, depth): (usize, usize, usize),
         texels: Vec<[u8; 4]>,
-    ) {
+    ) -> GlResult {
+        let (texels, blocks) = match format.compression {
+            Some(c) => {
+                let blocks = encode(c, &texels, (width, height, depth))?;
+                (
+                    decode(c, &blocks, (width, height, depth))?,
+                    Some(Arc::new(blocks)),
+                )
+            }
+            None => (texels, None),
+        };
         let image = TexImage {
             width,
             height,
@@ -274,8 +294,10 @@ impl Context {
             format,
             texels: Arc::new(texels),
             border: 0,
+            blocks,
         };
         set_level(self.bound_texture_mut(dim, false), level, Some(image));
+        Ok(())
     }
 
     /// The image at `level` of the texture bound to `target` for a sub-image update.
@@ -293,7 +315,13 @@ impl Context {
 
     /// Checks that the box at `offset` of `size` lies inside `level` of the bound texture
     /// (before any image is read or allocated).
-    fn check_sub_box(&self, dim: Dim, level: usize, offset: Size, size: Size) -> GlResult {
+    pub(super) fn check_sub_box(
+        &self,
+        dim: Dim,
+        level: usize,
+        offset: Size,
+        size: Size,
+    ) -> GlResult {
         let image = self
             .bound_texture(dim)
             .level(level)
@@ -307,6 +335,18 @@ impl Context {
             return Err(invalid_value(format!(
                 "box at {offset:?} of {size:?} is outside the {sides:?} image"
             )));
+        }
+        // A compressed image is written in whole blocks: the box starts on a block
+        // and ends on one or at the image's edge (Mesa; the depth is not blocked).
+        if image.format.compression.is_some() {
+            let aligned = (0..2).all(|k| {
+                offset[k] % 4 == 0 && (size[k] % 4 == 0 || offset[k] + size[k] == sides[k])
+            });
+            if !aligned {
+                return Err(invalid_operation(format!(
+                    "box at {offset:?} of {size:?} is not aligned to 4x4 blocks"
+                )));
+            }
         }
         Ok(())
     }
@@ -330,6 +370,12 @@ impl Context {
             return Ok(());
         };
         let format = image.format;
+        if let Some(c) = format.compression {
+            let [x, y, z, w, h, d] = [x, y, z, w, h, d].map(|n| n as usize);
+            let texels: Vec<[u8; 4]> = rgba.iter().map(|&t| format.texel(t)).collect();
+            let blocks = encode(c, &texels, (w, h, d))?;
+            return write_blocks(image, c, (x, y, z), (w, h, d), &blocks);
+        }
         if Arc::get_mut(&mut image.texels).is_none() {
             // Shared with a draw still holding it: written into a copy.
             image.texels = Arc::new(memory::copied(&image.texels)?);
@@ -410,6 +456,10 @@ impl Context {
             // glCopyTexImage's error differs from glTexImage's (Mesa).
             return bad_enum("internal format", internal_format);
         };
+        let format = compressible(dims, internal_format, format)?;
+        if format.compression.is_some() && border != 0 {
+            return Err(invalid_operation("compressed images have no border"));
+        }
         let height = if dims == Dim::One {
             1 + 2 * border
         } else {
@@ -427,8 +477,7 @@ impl Context {
                 .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b])),
         );
         let formats = (internal_format, format);
-        self.store_image(dims, level, formats, (iw, ih, 1), texels);
-        Ok(())
+        self.store_image(dims, level, formats, (iw, ih, 1), texels)
     }
 
     /// glCopyTexSubImage1D / 2D / 3D: the rectangle (x, y, width, height) of the
@@ -502,8 +551,120 @@ impl Context {
     }
 }
 
+/// The format an image of `internal_format` takes for a texture of `dim`: the S3TC
+/// formats make 2D images only (GL_INVALID_ENUM otherwise, as Mesa), the generic
+/// compressed ones are stored uncompressed in 1D.
+fn compressible(
+    dim: Dim,
+    internal_format: GLenum,
+    format: InternalFormat,
+) -> GlResult<InternalFormat> {
+    if Compression::from_gl(internal_format).is_some() && dim != Dim::Two {
+        return bad_enum("internal format for this target", internal_format);
+    }
+    Ok(if dim == Dim::One {
+        format.uncompressed()
+    } else {
+        format
+    })
+}
+
+/// The blocks of a w×h×d image of texels (rows from the first, slice by slice).
+pub(super) fn encode(
+    c: Compression,
+    texels: &[[u8; 4]],
+    (w, h, d): (usize, usize, usize),
+) -> GlResult<Vec<u8>> {
+    let size = c.image_size(w, h, d).ok_or(memory::OutOfMemory)?;
+    let mut blocks = memory::filled(size, 0u8)?;
+    let bytes = c.block_bytes();
+    let mut out = blocks.chunks_exact_mut(bytes);
+    for k in 0..d {
+        for by in (0..h).step_by(4) {
+            for bx in (0..w).step_by(4) {
+                let mut block = [[0u8; 4]; 16];
+                let (nx, ny) = ((w - bx).min(4), (h - by).min(4));
+                for j in 0..ny {
+                    for i in 0..nx {
+                        block[j * 4 + i] = texels[(k * h + by + j) * w + bx + i];
+                    }
+                }
+                let dst = out.next().expect("sized by image_size");
+                c.encode_block(&block, nx, ny, dst);
+            }
+        }
+    }
+    Ok(blocks)
+}
+
+/// The texels of a w×h×d image's blocks.
+pub(super) fn decode(
+    c: Compression,
+    blocks: &[u8],
+    (w, h, d): (usize, usize, usize),
+) -> GlResult<Vec<[u8; 4]>> {
+    let mut texels = memory::filled(w * h * d, [0u8; 4])?;
+    let (bw, bh) = (w.div_ceil(4), h.div_ceil(4));
+    for (n, block) in blocks.chunks_exact(c.block_bytes()).enumerate() {
+        let (bx, by, k) = (
+            n % bw.max(1),
+            (n / bw.max(1)) % bh.max(1),
+            n / (bw * bh).max(1),
+        );
+        let decoded = c.decode_block(block);
+        for j in 0..4.min(h.saturating_sub(by * 4)) {
+            for i in 0..4.min(w.saturating_sub(bx * 4)) {
+                texels[(k * h + by * 4 + j) * w + bx * 4 + i] = decoded[j * 4 + i];
+            }
+        }
+    }
+    Ok(texels)
+}
+
+/// Writes the blocks of a w×h×d box (block-aligned, checked) at `(x, y, z)` of a
+/// compressed image and decodes them into its texels.
+pub(super) fn write_blocks(
+    image: &mut TexImage,
+    c: Compression,
+    (x, y, z): (usize, usize, usize),
+    (w, h, d): (usize, usize, usize),
+    blocks: &[u8],
+) -> GlResult {
+    let bytes = c.block_bytes();
+    let (iw, ih) = (image.width, image.height);
+    let (ibw, ibh) = (iw.div_ceil(4), ih.div_ceil(4));
+    let (bw, bh) = (w.div_ceil(4), h.div_ceil(4));
+    let Some(stored) = image.blocks.as_mut() else {
+        return Ok(());
+    };
+    // Copied on write, as the texels are (a queued draw may hold them).
+    let mut stored_copy = memory::copied(stored)?;
+    let mut texels = memory::copied(&image.texels)?;
+    for k in 0..d {
+        for j in 0..bh {
+            for i in 0..bw {
+                let src = ((k * bh + j) * bw + i) * bytes;
+                let (bx, by) = (x / 4 + i, y / 4 + j);
+                let dst = (((z + k) * ibh + by) * ibw + bx) * bytes;
+                let block = &blocks[src..src + bytes];
+                stored_copy[dst..dst + bytes].copy_from_slice(block);
+                let decoded = c.decode_block(block);
+                for jj in 0..4.min(ih - by * 4) {
+                    for ii in 0..4.min(iw - bx * 4) {
+                        texels[((z + k) * ih + by * 4 + jj) * iw + bx * 4 + ii] =
+                            decoded[jj * 4 + ii];
+                    }
+                }
+            }
+        }
+    }
+    *stored = Arc::new(stored_copy);
+    image.texels = Arc::new(texels);
+    Ok(())
+}
+
 /// Stores `image` (or clears, for None) at `level`, growing the level list as needed.
-fn set_level(object: &mut TextureObject, level: usize, image: Option<TexImage>) {
+pub(super) fn set_level(object: &mut TextureObject, level: usize, image: Option<TexImage>) {
     if object.levels.len() <= level {
         object.levels.resize(level + 1, None);
     }

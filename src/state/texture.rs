@@ -314,7 +314,11 @@ impl Context {
             GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R => {
                 if !matches!(
                     e,
-                    GL_REPEAT | GL_CLAMP | GL_CLAMP_TO_EDGE | GL_CLAMP_TO_BORDER
+                    GL_REPEAT
+                        | GL_CLAMP
+                        | GL_CLAMP_TO_EDGE
+                        | GL_CLAMP_TO_BORDER
+                        | GL_MIRRORED_REPEAT
                 ) {
                     return bad_enum("wrap mode", e);
                 }
@@ -398,9 +402,13 @@ impl Context {
             GL_TEXTURE_DEPTH => image.map_or(0, |i| i.depth as i32),
             GL_TEXTURE_BORDER => image.map_or(0, |i| i32::from(i.border)),
             // Mesa answers GL_RGBA for a level without an image (the spec: 1).
-            GL_TEXTURE_INTERNAL_FORMAT => {
-                image.map_or(GL_RGBA as i32, |i| i.internal_format as i32)
+            GL_TEXTURE_INTERNAL_FORMAT => image.map_or(GL_RGBA as i32, |i| {
+                i.format.reported(i.internal_format) as i32
+            }),
+            GL_TEXTURE_COMPRESSED => {
+                i32::from(image.is_some_and(|i| i.format.compression.is_some()))
             }
+            GL_TEXTURE_COMPRESSED_IMAGE_SIZE => Self::compressed_image_size(image)?,
             GL_TEXTURE_RED_SIZE => bits(0),
             GL_TEXTURE_GREEN_SIZE => bits(1),
             GL_TEXTURE_BLUE_SIZE => bits(2),

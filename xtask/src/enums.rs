@@ -15,7 +15,18 @@ const FEATURES: &[&str] = &[
 ];
 
 /// Extension enums softgl implements beyond the core features.
-const EXTENSION_ENUMS: &[&str] = &["GL_PHONG_WIN", "GL_PHONG_HINT_WIN"];
+const EXTENSION_ENUMS: &[&str] = &[
+    "GL_PHONG_WIN",
+    "GL_PHONG_HINT_WIN",
+    "GL_COMPRESSED_RGB_S3TC_DXT1_EXT",
+    "GL_COMPRESSED_RGBA_S3TC_DXT1_EXT",
+    "GL_COMPRESSED_RGBA_S3TC_DXT3_EXT",
+    "GL_COMPRESSED_RGBA_S3TC_DXT5_EXT",
+    "GL_RGB_S3TC",
+    "GL_RGB4_S3TC",
+    "GL_RGBA_S3TC",
+    "GL_RGBA4_S3TC",
+];
 
 /// Enums whose C type is GLboolean rather than GLenum.
 const BOOLEAN_ENUMS: &[&str] = &["GL_TRUE", "GL_FALSE"];

@@ -4,9 +4,12 @@
 //! How Mesa 22.3 stores each format, and so what is kept here, is told in
 //! `state::texture`.
 
+pub mod s3tc;
+
 use crate::enums::*;
 use crate::pixels::unpack::unorm_to_unorm8;
 use crate::types::GLenum;
+pub use s3tc::Compression;
 use std::sync::Arc;
 
 /// The texture targets: GL 1.1's 1D and 2D, GL 1.2's 3D.
@@ -59,30 +62,57 @@ pub enum Base {
 }
 
 /// An internal format: its base format and the bits Mesa's chosen format stores per
-/// component, in the order R, G, B, A, L, I.
+/// component, in the order R, G, B, A, L, I (4 for S3TC, as Mesa reports them), and
+/// the S3TC format an image of it is compressed to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct InternalFormat {
     pub base: Base,
     pub bits: [u8; 6],
+    pub compression: Option<Compression>,
 }
 
 impl InternalFormat {
-    /// The format for glTexImage's `internalformat`, or None when it is not one.
+    /// The format for glTexImage's `internalformat`, or None when it is not one. The
+    /// generic compressed formats are what Mesa 22.3 picks for a 2D or 3D image:
+    /// GL_COMPRESSED_RGB is DXT1, GL_COMPRESSED_RGBA DXT5, alpha and intensity stay
+    /// uncompressed (Mesa stores luminance and luminance-alpha as LATC1/LATC2, which
+    /// softgl does not have: they stay uncompressed here).
     pub fn from_gl(format: GLenum) -> Option<Self> {
         use Base::*;
+        if let Some(c) = Compression::from_gl(format).or(match format {
+            GL_COMPRESSED_RGB => Some(Compression::Dxt1Rgb),
+            GL_COMPRESSED_RGBA => Some(Compression::Dxt5),
+            _ => None,
+        }) {
+            let (base, alpha) = match c {
+                Compression::Dxt1Rgb => (Rgb, 0),
+                _ => (Rgba, 4),
+            };
+            return Some(InternalFormat {
+                base,
+                bits: [4, 4, 4, alpha, 0, 0],
+                compression: Some(c),
+            });
+        }
         let (base, bits) = match format {
-            GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 => (Alpha, [0, 0, 0, 8, 0, 0]),
+            GL_ALPHA | GL_ALPHA4 | GL_ALPHA8 | GL_COMPRESSED_ALPHA => (Alpha, [0, 0, 0, 8, 0, 0]),
             GL_ALPHA12 | GL_ALPHA16 => (Alpha, [0, 0, 0, 16, 0, 0]),
-            1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 => (Luminance, [0, 0, 0, 0, 8, 0]),
-            GL_LUMINANCE12 | GL_LUMINANCE16 => (Luminance, [0, 0, 0, 0, 16, 0]),
-            2 | GL_LUMINANCE_ALPHA | GL_LUMINANCE6_ALPHA2 | GL_LUMINANCE8_ALPHA8 => {
-                (LuminanceAlpha, [0, 0, 0, 8, 8, 0])
+            1 | GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_COMPRESSED_LUMINANCE => {
+                (Luminance, [0, 0, 0, 0, 8, 0])
             }
+            GL_LUMINANCE12 | GL_LUMINANCE16 => (Luminance, [0, 0, 0, 0, 16, 0]),
+            2
+            | GL_LUMINANCE_ALPHA
+            | GL_LUMINANCE6_ALPHA2
+            | GL_LUMINANCE8_ALPHA8
+            | GL_COMPRESSED_LUMINANCE_ALPHA => (LuminanceAlpha, [0, 0, 0, 8, 8, 0]),
             GL_LUMINANCE4_ALPHA4 => (LuminanceAlpha, [0, 0, 0, 4, 4, 0]),
             GL_LUMINANCE12_ALPHA4 | GL_LUMINANCE12_ALPHA12 | GL_LUMINANCE16_ALPHA16 => {
                 (LuminanceAlpha, [0, 0, 0, 16, 16, 0])
             }
-            GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 => (Intensity, [0, 0, 0, 0, 0, 8]),
+            GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 | GL_COMPRESSED_INTENSITY => {
+                (Intensity, [0, 0, 0, 0, 0, 8])
+            }
             GL_INTENSITY12 | GL_INTENSITY16 => (Intensity, [0, 0, 0, 0, 0, 16]),
             GL_R3_G3_B2 => (Rgb, [3, 3, 2, 0, 0, 0]),
             GL_RGB4 => (Rgb, [4, 4, 4, 0, 0, 0]),
@@ -97,15 +127,62 @@ impl InternalFormat {
             GL_RGBA12 | GL_RGBA16 => (Rgba, [16, 16, 16, 16, 0, 0]),
             _ => return None,
         };
-        Some(InternalFormat { base, bits })
+        Some(InternalFormat {
+            base,
+            bits,
+            compression: None,
+        })
+    }
+
+    /// The format without compression (what Mesa stores a 1D image of a generic
+    /// compressed format as: 8 bits a channel).
+    pub fn uncompressed(self) -> Self {
+        if self.compression.is_none() {
+            return self;
+        }
+        let bits = match self.base {
+            Base::Rgb => [8, 8, 8, 0, 0, 0],
+            _ => [8, 8, 8, 8, 0, 0],
+        };
+        InternalFormat {
+            base: self.base,
+            bits,
+            compression: None,
+        }
+    }
+
+    /// GL_TEXTURE_INTERNAL_FORMAT of an image made with `given` (Mesa: the S3TC name
+    /// of a compressed image, the base format for a generic compressed format stored
+    /// uncompressed, else the format as given).
+    pub fn reported(self, given: GLenum) -> GLenum {
+        if let Some(c) = self.compression {
+            return c.gl();
+        }
+        match given {
+            GL_COMPRESSED_ALPHA
+            | GL_COMPRESSED_LUMINANCE
+            | GL_COMPRESSED_LUMINANCE_ALPHA
+            | GL_COMPRESSED_INTENSITY
+            | GL_COMPRESSED_RGB
+            | GL_COMPRESSED_RGBA => match self.base {
+                Base::Alpha => GL_ALPHA,
+                Base::Luminance => GL_LUMINANCE,
+                Base::LuminanceAlpha => GL_LUMINANCE_ALPHA,
+                Base::Intensity => GL_INTENSITY,
+                Base::Rgb => GL_RGB,
+                Base::Rgba => GL_RGBA,
+            },
+            _ => given,
+        }
     }
 
     /// An RGBA colour in [0, 1] as the texel the format stores, in the form the sampler
     /// reads: luminance in R, G and B (alpha 1), intensity in all four, alpha alone with
     /// black, missing alpha 1. Components of fewer than 8 bits are narrowed.
     pub fn texel(&self, rgba: [u8; 4]) -> [u8; 4] {
+        let compressed = self.compression.is_some();
         let q = |v: u8, bits: u8| -> u8 {
-            if bits == 0 || bits >= 8 {
+            if bits == 0 || bits >= 8 || compressed {
                 v
             } else {
                 let max = (1u32 << bits) - 1;
@@ -151,6 +228,9 @@ pub struct TexImage {
     pub texels: Arc<Vec<[u8; 4]>>,
     /// The border a proxy image reports (real images have theirs stripped: 0).
     pub border: u8,
+    /// A compressed image's blocks (`format.compression`'s), slice by slice, each
+    /// slice's rows of blocks from the image's first row; `texels` holds them decoded.
+    pub blocks: Option<Arc<Vec<u8>>>,
 }
 
 /// A texture object's parameters (glTexParameter).
