@@ -60,6 +60,7 @@ struct ClientPixels {
 unsafe fn client_bytes<'a>(
     name: &'static str,
     image: ClientPixels,
+    plausible: bool,
 ) -> Option<(PixelStore, Option<&'a [u8]>, bool)> {
     let ClientPixels {
         width,
@@ -70,7 +71,8 @@ unsafe fn client_bytes<'a>(
         pointer: pixels,
         ..
     } = image;
-    let sizes = [width, height, depth].map(usize::try_from);
+    // A command whose target or level is wrong fails before it reads the image.
+    let sizes = [width, height, depth].map(|n| usize::try_from(if plausible { n } else { 0 }));
     let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
         let store = c.state.unpack;
         let size = match sizes {
@@ -109,8 +111,20 @@ fn image_command(
     if !compiling {
         return gl(name, |c| run(c, data));
     }
-    let data = data.map(<[u8]>::to_vec);
+    // Copied fallibly: a huge image that does not fit is GL_OUT_OF_MEMORY.
+    let data = match data.map(crate::memory::copied).transpose() {
+        Ok(data) => data,
+        Err(e) => return gl(name, |_| Err(e.into())),
+    };
     gl_cmd(name, move |c| run(c, data.as_deref()))
+}
+
+/// Whether an image command of `dims` names a target of its own (a proxy when
+/// `proxy_ok`) and a level that exists: only then may it read its image.
+fn plausible(dims: Dim, target: GLenum, level: GLint, proxy_ok: bool) -> bool {
+    let levels = 0..crate::state::texture::MAX_LEVELS as GLint;
+    matches!(Dim::from_target(target), Some((d, proxy)) if d == dims && (proxy_ok || !proxy))
+        && levels.contains(&level)
 }
 
 fn is_proxy(target: GLenum) -> bool {
@@ -128,8 +142,9 @@ unsafe fn tex_image(
     border: GLint,
     pixels: ClientPixels,
 ) {
+    let plausible = plausible(dims, target, level, true);
     // SAFETY: forwarded caller contract of glTexImage1D/2D.
-    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels) }) else {
+    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels, plausible) }) else {
         return;
     };
     let ClientPixels {
@@ -241,8 +256,9 @@ unsafe fn tex_sub_image(
     offset: (GLint, GLint, GLint),
     pixels: ClientPixels,
 ) {
+    let plausible = plausible(dims, target, level, false);
     // SAFETY: forwarded caller contract of glTexSubImage1D/2D.
-    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels) }) else {
+    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels, plausible) }) else {
         return;
     };
     let ClientPixels {
