@@ -115,7 +115,11 @@ static void quad_immediate(float x0, float y0, float x1, float y1)
     glColor3f(1.0f, 1.0f, 1.0f);
     glTexCoord2f(0, 2); /* unit 0, as glMultiTexCoord(GL_TEXTURE0) */
     glMultiTexCoord2fv(GL_TEXTURE1, (const GLfloat[]){0.0f, 1.0f});
-    glMultiTexCoord4d(GL_TEXTURE3, 0.0, 1.0, 0.0, 1.0);
+    /* Two components, as the other vertices give: one that gives four after two is
+     * drawn otherwise by Mesa from a display list (its list compiler widens the
+     * attribute mid-batch and the other units' coordinates come out changed), a
+     * quirk not reproduced. */
+    glMultiTexCoord2d(GL_TEXTURE3, 0.0, 1.0);
     glVertex2f(x0, y1);
     glEnd();
 }
@@ -200,13 +204,11 @@ int main(int argc, char **argv)
     glDisableClientState(GL_VERTEX_ARRAY);
     glClientActiveTexture(GL_TEXTURE0);
 
-    /* A display list, bottom right: unit 1 switched to GL_REPLACE inside it. (With
-     * GL_ADD on unit 1 before unit 2's GL_BLEND, softgl is off in 2% of the pixels:
-     * an open question, left out here.) */
+    /* A display list, bottom right: unit 1 switched to GL_ADD inside it. */
     list = glGenLists(1);
     glNewList(list, GL_COMPILE);
     glActiveTexture(GL_TEXTURE1);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
     glActiveTexture(GL_TEXTURE0);
     quad_immediate(0.05f, -0.95f, 0.95f, -0.05f);
     glActiveTexture(GL_TEXTURE1);
@@ -231,7 +233,7 @@ int main(int argc, char **argv)
     glMultiTexCoord2f(GL_TEXTURE1, 0.0f, 0.5f);
     glVertex2f(0.1f, 0.2f);
     glMultiTexCoord2f(GL_TEXTURE0, 4.0f, 0.3f);
-    glMultiTexCoord2f(GL_TEXTURE1, 1.0f, 0.5f);
+    glMultiTexCoord4f(GL_TEXTURE1, 2.0f, 1.0f, 0.0f, 2.0f);
     glVertex2f(0.9f, 0.35f);
     glEnd();
     glPointSize(6.0f);
