@@ -246,16 +246,12 @@ int main(int argc, char **argv)
     glVertex2f(0.4f, 0.8f);
     glEnd();
 
-    /* Each unit's raster texture coordinates. (A pixel rectangle textured by two
-     * units is off against Mesa: an open question, left out here.) */
+    /* A pixel rectangle textured by units 0 and 1: unit 0 at its raster coordinates,
+     * unit 1 (in Mesa) at (0, 0) whatever its own. */
     glMultiTexCoord2f(GL_TEXTURE0, 0.7f, 0.2f);
     glMultiTexCoord2f(GL_TEXTURE1, 0.25f, 0.75f);
     glRasterPos2f(0.6f, 0.6f);
-    glActiveTexture(GL_TEXTURE1);
-    glDisable(GL_TEXTURE_2D);
     glDrawPixels(4, 6, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-    glEnable(GL_TEXTURE_2D);
-    glActiveTexture(GL_TEXTURE0);
 
     /* glMultiTexCoord's unit past GL_TEXTURE7 wraps, as in Mesa. */
     glMultiTexCoord3f(GL_TEXTURE0 + 9, 0.5f, 0.25f, 0.125f);

@@ -56,16 +56,27 @@ use crate::raster::ClipRect;
 use crate::types::GLenum;
 
 impl Context {
-    /// The texturing of a pixel rectangle: the environment applied to a fragment colour
-    /// with the texel at the raster texture coordinates (None when not texturing).
-    fn raster_texturing(&self) -> Option<impl Fn([f32; 4]) -> [f32; 4]> {
+    /// The texturing of a pixel rectangle: the environments applied to a fragment colour
+    /// with each unit's texel (None when not texturing). A bitmap's units (`every_unit`)
+    /// sample at their raster texture coordinates; glDrawPixels' and glCopyPixels' unit
+    /// 0 at its own and the units past it at (0, 0, 0), whatever theirs: Mesa's image
+    /// quads carry unit 0's coordinates only (measured, Mesa 22.3: a glDrawPixels
+    /// textured by unit 1 alone takes texel (0, 0) of a NEAREST texture and the four
+    /// corner texels of a LINEAR one, for any raster coordinates; a glBitmap the texel
+    /// at unit 1's).
+    fn raster_texturing(&self, every_unit: bool) -> Option<impl Fn([f32; 4]) -> [f32; 4]> {
         let texturing = self.texturing()?;
         let texels: Vec<[f32; 4]> = texturing
             .iter()
             .map(|stage| {
-                let tc = self.state.raster.tex_coords[stage.unit()];
-                let rq = 1.0 / tc[3];
-                let st = [tc[0] * rq, tc[1] * rq, tc[2] * rq];
+                let st = match stage.unit() {
+                    unit if unit == 0 || every_unit => {
+                        let tc = self.state.raster.tex_coords[unit];
+                        let rq = 1.0 / tc[3];
+                        [tc[0] * rq, tc[1] * rq, tc[2] * rq]
+                    }
+                    _ => [0.0; 3],
+                };
                 stage.sample(st, Some(&[st; 3]))
             })
             .collect();
@@ -124,7 +135,7 @@ impl Context {
             let corner = |axis: usize| (r.position[axis] + 1.0e-4 - origin[axis]).floor() as i64;
             let z = quad_depth(r.position[2]);
             let mut color = r.fragment_color();
-            if let Some(texture) = self.raster_texturing() {
+            if let Some(texture) = self.raster_texturing(true) {
                 color = texture(color);
             }
             let draw = self.draw_state();
@@ -225,7 +236,7 @@ impl Context {
             }
             return Ok(());
         }
-        let texture = self.raster_texturing();
+        let texture = self.raster_texturing(false);
         let r = &self.state.raster;
         // lroundf into a GLint.
         let origin = [r.position[0].round() as i32, r.position[1].round() as i32];
