@@ -778,3 +778,5 @@ pub const GL_RGB_S3TC: GLenum = 0x83A0;
 pub const GL_RGB4_S3TC: GLenum = 0x83A1;
 pub const GL_RGBA_S3TC: GLenum = 0x83A2;
 pub const GL_RGBA4_S3TC: GLenum = 0x83A3;
+pub const GL_DOT3_RGB_EXT: GLenum = 0x8740;
+pub const GL_DOT3_RGBA_EXT: GLenum = 0x8741;

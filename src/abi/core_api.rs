@@ -242,6 +242,15 @@ pub extern "C" fn glClear(mask: GLbitfield) {
     gl_cmd("glClear", move |c| c.clear(mask))
 }
 
+/// glSampleCoverage (GL 1.3): kept for queries and glPushAttrib; a single-sample
+/// framebuffer performs no multisample operation.
+#[no_mangle]
+pub extern "C" fn glSampleCoverage(value: GLclampf, invert: GLboolean) {
+    gl_cmd("glSampleCoverage", move |c| {
+        c.sample_coverage(value, invert != 0)
+    })
+}
+
 #[no_mangle]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
     gl_cmd("glClearColor", move |c| {

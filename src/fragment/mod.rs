@@ -3,6 +3,7 @@
 //! is snapshot once per draw into [`FragmentOps`] so the per-pixel path does no lookups.
 
 pub mod blend;
+pub mod combine;
 pub mod fog;
 pub mod texture;
 

@@ -94,6 +94,8 @@ pub struct Env {
     pub color: [f32; 4],
     /// The unit's level-of-detail bias, added to the texture's.
     pub lod_bias: f32,
+    /// GL_COMBINE's functions and arguments, when the mode is GL_COMBINE.
+    pub combine: Option<super::combine::Combine>,
 }
 
 /// One unit's texturing for a draw: the complete texture's levels, its sampler state and
@@ -895,6 +897,7 @@ mod tests {
             mode,
             color: [1.0, 0.0, 0.0, 0.5],
             lod_bias: 0.0,
+            combine: None,
         };
         Texturing::new(0, Dim::Two, vec![image], &params, env, 1).unwrap()
     }
@@ -997,9 +1000,28 @@ impl Stages {
     /// in stage order.
     #[inline]
     pub fn apply_envs(&self, primary: [f32; 4], texels: &[[f32; 4]]) -> [f32; 4] {
-        self.0
-            .iter()
-            .zip(texels)
-            .fold(primary, |c, (stage, &t)| stage.apply_env(c, t))
+        let mut color = primary;
+        for (stage, &texel) in self.0.iter().zip(texels) {
+            color = match &stage.env.combine {
+                None => stage.apply_env(color, texel),
+                Some(combine) => {
+                    let inputs = super::combine::Inputs {
+                        texel,
+                        primary,
+                        previous: color,
+                        constant: stage.env.color,
+                    };
+                    // Another unit's texel, zero when it does not texture (Mesa's).
+                    let unit_texel = |u: usize| {
+                        self.0
+                            .iter()
+                            .position(|t| t.unit == u)
+                            .map_or([0.0; 4], |k| texels[k])
+                    };
+                    combine.apply(&inputs, unit_texel)
+                }
+            };
+        }
+        color
     }
 }

@@ -211,6 +211,9 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     if on(GL_ACCUM_BUFFER_BIT) {
         state.accum_clear = saved.accum_clear;
     }
+    if on(GL_MULTISAMPLE_BIT) {
+        state.sample_coverage = saved.sample_coverage;
+    }
 }
 
 impl Context {

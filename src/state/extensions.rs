@@ -26,6 +26,48 @@ const fn ext(name: &'static str) -> Extension {
 /// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
 pub const EXTENSIONS: &[Extension] = &[
     // tex_wrap.
+    // multitexture, multitexture_pixels (a glBitmap textured by two units at once takes
+    // coordinates in Mesa that vary by row, which the spec does not give: not matched).
+    Extension {
+        name: "GL_ARB_multitexture",
+        suffix: "ARB",
+        commands: &[
+            "glActiveTexture",
+            "glClientActiveTexture",
+            "glMultiTexCoord1d",
+            "glMultiTexCoord1dv",
+            "glMultiTexCoord1f",
+            "glMultiTexCoord1fv",
+            "glMultiTexCoord1i",
+            "glMultiTexCoord1iv",
+            "glMultiTexCoord1s",
+            "glMultiTexCoord1sv",
+            "glMultiTexCoord2d",
+            "glMultiTexCoord2dv",
+            "glMultiTexCoord2f",
+            "glMultiTexCoord2fv",
+            "glMultiTexCoord2i",
+            "glMultiTexCoord2iv",
+            "glMultiTexCoord2s",
+            "glMultiTexCoord2sv",
+            "glMultiTexCoord3d",
+            "glMultiTexCoord3dv",
+            "glMultiTexCoord3f",
+            "glMultiTexCoord3fv",
+            "glMultiTexCoord3i",
+            "glMultiTexCoord3iv",
+            "glMultiTexCoord3s",
+            "glMultiTexCoord3sv",
+            "glMultiTexCoord4d",
+            "glMultiTexCoord4dv",
+            "glMultiTexCoord4f",
+            "glMultiTexCoord4fv",
+            "glMultiTexCoord4i",
+            "glMultiTexCoord4iv",
+            "glMultiTexCoord4s",
+            "glMultiTexCoord4sv",
+        ],
+    },
     ext("GL_ARB_texture_border_clamp"),
     // tex_compressed.
     Extension {
@@ -43,6 +85,12 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // tex_env (GL_ADD).
     ext("GL_ARB_texture_env_add"),
+    // tex_combine.
+    ext("GL_ARB_texture_env_combine"),
+    // tex_combine (GL_TEXTUREn sources).
+    ext("GL_ARB_texture_env_crossbar"),
+    // tex_combine.
+    ext("GL_ARB_texture_env_dot3"),
     // tex_mirrored_repeat.
     ext("GL_ARB_texture_mirrored_repeat"),
     // transpose_matrix.
@@ -140,6 +188,10 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_texture_compression_s3tc"),
     // tex_env.
     ext("GL_EXT_texture_env_add"),
+    // tex_combine.
+    ext("GL_EXT_texture_env_combine"),
+    // tex_combine (GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT).
+    ext("GL_EXT_texture_env_dot3"),
     // tex_lod.
     ext("GL_EXT_texture_lod_bias"),
     // tex_mirrored_repeat.
@@ -191,7 +243,8 @@ mod tests {
             core_name("glCompressedTexImage2DARB"),
             Some("glCompressedTexImage2D")
         );
-        assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
+        assert_eq!(core_name("glMultiTexCoord2fARB"), Some("glMultiTexCoord2f"));
+        assert_eq!(core_name("glColorTableEXT"), None, "not advertised");
     }
 
     #[test]

@@ -185,6 +185,9 @@ pub struct State {
     pub grids: eval::Grids,
     /// glClearAccum, clamped to [-1, 1].
     pub accum_clear: [f32; 4],
+    /// glSampleCoverage's value (clamped to [0, 1]) and invert flag (kept and queried;
+    /// a single-sample framebuffer performs no multisample operation).
+    pub sample_coverage: (f32, bool),
     /// glLineStipple: (repeat factor 1..=256, pattern).
     pub line_stipple: (i32, u16),
     /// glPixelTransfer and glPixelMap state.
@@ -247,6 +250,7 @@ impl State {
             read_buffer: buffer,
             grids: Default::default(),
             accum_clear: [0.0; 4],
+            sample_coverage: (1.0, false),
             line_stipple: (1, 0xFFFF),
             pixel_transfer: Default::default(),
             texture: Default::default(),
@@ -496,6 +500,12 @@ impl Context {
             Some(on) => Ok(on),
             None => bad_enum("capability", cap),
         }
+    }
+
+    pub fn sample_coverage(&mut self, value: f32, invert: bool) -> GlResult {
+        self.outside_begin_end()?;
+        self.state.sample_coverage = (value.clamp(0.0, 1.0), invert);
+        Ok(())
     }
 
     pub fn clear_color(&mut self, c: [f32; 4]) -> GlResult {

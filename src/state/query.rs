@@ -91,7 +91,7 @@ impl Context {
         let norm = |v: &[f32]| StateValue::new(Normalized, v.iter().map(|&x| x as f64));
         let matrix = |m: &glam::Mat4| floats(&m.to_cols_array());
         if Capabilities::is_capability(pname) {
-            return Ok(b(s.caps.on(pname)));
+            return Ok(b(s.caps.on_in(s.texture.active, pname)));
         }
         if let Some(kind) = crate::state::client::ArrayKind::from_capability(pname) {
             return Ok(b(self.client.arrays.get(kind).enabled));
@@ -149,6 +149,10 @@ impl Context {
             GL_POLYGON_MODE => ints(&s.polygon_mode.map(|m| m as i32)),
             GL_POLYGON_OFFSET_FACTOR => floats(&[s.polygon_offset.0]),
             GL_POLYGON_OFFSET_UNITS => floats(&[s.polygon_offset.1]),
+            GL_SAMPLE_COVERAGE_VALUE => floats(&[s.sample_coverage.0]),
+            GL_SAMPLE_COVERAGE_INVERT => b(s.sample_coverage.1),
+            // A single-sample framebuffer (GL 1.3 §3.2.1: no multisample operations).
+            GL_SAMPLE_BUFFERS | GL_SAMPLES => int(0),
             GL_ALPHA_TEST_FUNC => int(s.color_ops.alpha_func.to_gl().into()),
             GL_ALPHA_TEST_REF => StateValue::new(Normalized, [s.color_ops.alpha_ref as f64]),
             GL_BLEND_SRC | GL_BLEND_SRC_RGB => int(s.color_ops.blend.src_rgb.into()),

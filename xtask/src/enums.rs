@@ -26,6 +26,8 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_RGB4_S3TC",
     "GL_RGBA_S3TC",
     "GL_RGBA4_S3TC",
+    "GL_DOT3_RGB_EXT",
+    "GL_DOT3_RGBA_EXT",
 ];
 
 /// Enums whose C type is GLboolean rather than GLenum.
