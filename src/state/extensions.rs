@@ -198,6 +198,8 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_IBM_texture_mirrored_repeat"),
     // tex_compressed (GL_RGB_S3TC, GL_RGBA_S3TC and their 4-bit forms).
     ext("GL_S3_s3tc"),
+    // tex_generate_mipmap.
+    ext("GL_SGIS_generate_mipmap"),
     // tex_wrap.
     ext("GL_SGIS_texture_edge_clamp"),
     // tex_lod.

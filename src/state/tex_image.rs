@@ -11,7 +11,7 @@ use crate::memory;
 use crate::pixels::transfer::PixelTransfer;
 use crate::pixels::unpack::Image;
 use crate::pixels::PixelStore;
-use crate::texture::{Base, Compression, Dim, InternalFormat, TexImage};
+use crate::texture::{Base, Compression, Dim, InternalFormat, TexImage, TexParams};
 use crate::types::GLenum;
 use std::sync::Arc;
 
@@ -297,6 +297,83 @@ impl Context {
             blocks,
         };
         set_level(self.bound_texture_mut(dim, false), level, Some(image));
+        self.base_level_changed(dim, level)
+    }
+
+    /// After a change to `level` of the texture bound to `dim`: when it is the base
+    /// level and GL_GENERATE_MIPMAP is on, the levels after it up to the chain's last
+    /// (or GL_TEXTURE_MAX_LEVEL) are computed from it, each from the one before, as
+    /// llvmpipe's mipmap blit does: every texel a bilinear sample (8-bit, as the
+    /// sampler filters) of the level before at its centre, edges clamped, stored as
+    /// [`generated_texel`] says. Compressed images are left as they are.
+    fn base_level_changed(&mut self, dim: Dim, level: usize) -> GlResult {
+        let object = self.bound_texture(dim);
+        let params = object.params;
+        if !params.generate_mipmap || usize::try_from(params.base_level) != Ok(level) {
+            return Ok(());
+        }
+        let Some(mut previous) = object.level(level).cloned() else {
+            return Ok(());
+        };
+        if previous.format.compression.is_some() || previous.border != 0 {
+            return Ok(());
+        }
+        let sampling = TexParams {
+            min_filter: GL_LINEAR,
+            mag_filter: GL_LINEAR,
+            wrap_s: GL_CLAMP_TO_EDGE,
+            wrap_t: GL_CLAMP_TO_EDGE,
+            wrap_r: GL_CLAMP_TO_EDGE,
+            ..TexParams::default()
+        };
+        let env = crate::fragment::texture::Env {
+            mode: GL_REPLACE,
+            color: [0.0; 4],
+            lod_bias: 0.0,
+            combine: None,
+        };
+        let last = usize::try_from(params.max_level).unwrap_or(usize::MAX);
+        let mut at = level;
+        while (previous.width > 1 || previous.height > 1 || previous.depth > 1) && at < last {
+            at += 1;
+            let halve = |n: usize, used: bool| if used { (n / 2).max(1) } else { n };
+            let (w, h, d) = (
+                halve(previous.width, true),
+                halve(previous.height, dim != Dim::One),
+                halve(previous.depth, dim == Dim::Three),
+            );
+            let Some(sampler) = crate::fragment::texture::Texturing::new(
+                0,
+                dim,
+                vec![previous.clone()],
+                &sampling,
+                env,
+                1,
+            ) else {
+                return Ok(());
+            };
+            let mut texels = memory::with_capacity(w * h * d)?;
+            let centre = |i: usize, n: usize| (i as f32 + 0.5) / n as f32;
+            for k in 0..d {
+                for j in 0..h {
+                    for i in 0..w {
+                        let st = [centre(i, w), centre(j, h), centre(k, d)];
+                        let rgba = sampler.sample(st, None).map(|c| (c * 255.0).round() as u8);
+                        texels.push(generated_texel(&previous.format, rgba));
+                    }
+                }
+            }
+            let image = TexImage {
+                width: w,
+                height: h,
+                depth: d,
+                texels: Arc::new(texels),
+                blocks: None,
+                ..previous
+            };
+            set_level(self.bound_texture_mut(dim, false), at, Some(image.clone()));
+            previous = image;
+        }
         Ok(())
     }
 
@@ -414,7 +491,8 @@ impl Context {
             ..*image
         };
         let rgba = full.rgba8(&self.state.pixel_transfer)?;
-        self.write_sub_image(dims, level, offset, size, rgba)
+        self.write_sub_image(dims, level, offset, size, rgba)?;
+        self.base_level_changed(dims, level)
     }
 
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
@@ -496,7 +574,8 @@ impl Context {
         let size = (width, height, 1);
         self.check_sub_box(dims, level, offset, size)?;
         let rgba = self.read_rect(x, y, width as usize, height as usize)?;
-        self.write_sub_image(dims, level, offset, size, Some(rgba))
+        self.write_sub_image(dims, level, offset, size, Some(rgba))?;
+        self.base_level_changed(dims, level)
     }
 
     /// glGetTexImage: checks the arguments and returns the image (w, h, d, RGBA as the
@@ -661,6 +740,25 @@ pub(super) fn write_blocks(
     *stored = Arc::new(stored_copy);
     image.texels = Arc::new(texels);
     Ok(())
+}
+
+/// A generated level's texel of `format` from the 8-bit filtered value `rgba`, as
+/// llvmpipe's mipmap blit writes it: a component of 5 to 7 bits takes the top bits (a
+/// shift), one of fewer the nearest value, then the form the sampler reads (Mesa 22.3,
+/// measured on 1,024 averages each: GL_RGB5_A1 truncates, GL_RGBA4 rounds). Not
+/// matched: GL_R3_G3_B2, which Mesa cannot render to and box-filters in software
+/// (truncating), and the formats of more than 8 bits, which softgl stores with 8.
+fn generated_texel(format: &InternalFormat, rgba: [u8; 4]) -> [u8; 4] {
+    let bits = format.stored_bits();
+    std::array::from_fn(|c| {
+        let (v, b) = (u32::from(rgba[c]), u32::from(bits[c]));
+        let n = match b {
+            8.. => return rgba[c],
+            5..=7 => v >> (8 - b),
+            _ => (v * ((1 << b) - 1) + 127) / 255,
+        };
+        crate::pixels::unpack::unorm_to_unorm8(n, b)
+    })
 }
 
 /// Stores `image` (or clears, for None) at `level`, growing the level list as needed.

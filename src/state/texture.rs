@@ -478,6 +478,7 @@ impl Context {
             GL_TEXTURE_MIN_LOD => params.min_lod = v,
             GL_TEXTURE_LOD_BIAS => params.lod_bias = v,
             GL_TEXTURE_MAX_LOD => params.max_lod = v,
+            GL_GENERATE_MIPMAP => params.generate_mipmap = v != 0.0,
             GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
                 // Integer parameters given as floats round to the nearest.
                 let level = v.round() as i32;
@@ -515,6 +516,7 @@ impl Context {
             GL_TEXTURE_MAX_LOD => (vec![p.max_lod], false),
             GL_TEXTURE_BASE_LEVEL => (vec![p.base_level as f32], false),
             GL_TEXTURE_MAX_LEVEL => (vec![p.max_level as f32], false),
+            GL_GENERATE_MIPMAP => e(u32::from(p.generate_mipmap)),
             GL_TEXTURE_RESIDENT => e(1),
             _ => return bad_enum("texture parameter", pname),
         })

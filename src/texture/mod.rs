@@ -189,6 +189,21 @@ impl InternalFormat {
         }
     }
 
+    /// The bits of each component of a stored texel (R, G, B, A as the sampler reads
+    /// them: luminance in R, G and B, intensity in all four); 8 for a constant one.
+    pub fn stored_bits(&self) -> [u8; 4] {
+        let [br, bg, bb, ba, bl, bi] = self.bits;
+        match self.base {
+            Base::Alpha => [8, 8, 8, ba],
+            Base::Luminance => [bl, bl, bl, 8],
+            Base::LuminanceAlpha => [bl, bl, bl, ba],
+            Base::Intensity => [bi; 4],
+            Base::Rgb => [br, bg, bb, 8],
+            Base::Rgba => [br, bg, bb, ba],
+        }
+        .map(|b| if b == 0 { 8 } else { b })
+    }
+
     /// An RGBA colour in [0, 1] as the texel the format stores, in the form the sampler
     /// reads: luminance in R, G and B (alpha 1), intensity in all four, alpha alone with
     /// black, missing alpha 1. Components of fewer than 8 bits are narrowed.
@@ -264,6 +279,9 @@ pub struct TexParams {
     pub max_level: i32,
     /// GL 1.4's GL_TEXTURE_LOD_BIAS of the object, added to the unit's.
     pub lod_bias: f32,
+    /// GL 1.4's GL_GENERATE_MIPMAP (SGIS_generate_mipmap): a change to the base level
+    /// computes the levels after it.
+    pub generate_mipmap: bool,
 }
 
 impl Default for TexParams {
@@ -281,6 +299,7 @@ impl Default for TexParams {
             base_level: 0,
             max_level: 1000,
             lod_bias: 0.0,
+            generate_mipmap: false,
         }
     }
 }
