@@ -130,7 +130,7 @@ fn image_command(
 /// `proxy_ok`) and a level that exists: only then may it read its image.
 fn plausible(dims: Dim, target: GLenum, level: GLint, proxy_ok: bool) -> bool {
     let levels = 0..crate::state::texture::MAX_LEVELS as GLint;
-    matches!(Dim::from_target(target), Some((d, proxy)) if d == dims && (proxy_ok || !proxy))
+    matches!(Dim::for_command(dims, target), Some((_, proxy, _)) if proxy_ok || !proxy)
         && levels.contains(&level)
 }
 

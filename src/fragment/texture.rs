@@ -107,9 +107,12 @@ pub struct Env {
 pub struct Texturing {
     /// The texture unit: its coordinate set is the vertices' `tex[unit]`.
     unit: usize,
-    levels: Vec<Level>,
-    /// 1, 2 or 3: the coordinates the texture reads.
+    /// The levels of each face: one face, or a cube map's six.
+    faces: Vec<Vec<Level>>,
+    /// 1, 2 or 3: the coordinates an image is sampled by (2 for a cube map's faces).
     dims: usize,
+    /// A cube map: (s, t, r) chooses the face and the coordinates on it.
+    cube: bool,
     min: Filter,
     mip: Mip,
     mag: Filter,
@@ -273,15 +276,17 @@ fn fract_safe(x: f32) -> f32 {
 }
 
 impl Texturing {
-    /// The texturing of a draw, from the complete `levels` of a texture of `dim`.
+    /// The texturing of a draw, from the complete levels of each face of a texture of
+    /// `dim` (one face but for cube maps).
     pub fn new(
         unit: usize,
         dim: Dim,
-        levels: Vec<TexImage>,
+        faces: Vec<Vec<TexImage>>,
         params: &TexParams,
         env: Env,
         fb_height: usize,
     ) -> Option<Self> {
+        let levels = faces.first()?;
         let base = levels.first()?.format.base;
         let (min, mip) = match params.min_filter {
             GL_NEAREST => (Filter::Nearest, Mip::None),
@@ -296,13 +301,17 @@ impl Texturing {
         } else {
             Filter::Linear
         };
-        let dims = dim as usize + 1;
+        let dims = dim.image_dims() as usize + 1;
         let wrap =
             [(params.wrap_s, 1), (params.wrap_t, 2), (params.wrap_r, 3)].map(|(wrap, reader)| {
-                if dims >= reader {
-                    Wrap::from_gl(wrap)
-                } else {
+                if dims < reader {
                     Wrap::Repeat
+                } else if dim == Dim::Cube {
+                    // llvmpipe samples every cube map face clamped to its edge, whatever
+                    // the wrap modes (`lp_build_sample_soa_code`, seamless or not).
+                    Wrap::Edge
+                } else {
+                    Wrap::from_gl(wrap)
                 }
             });
         let lod_adjust = LodAdjust::new(params, env.lod_bias, mip != Mip::None || min != mag);
@@ -322,16 +331,21 @@ impl Texturing {
         };
         Some(Texturing {
             unit,
-            levels: levels
+            faces: faces
                 .into_iter()
-                .map(|l| Level {
-                    width: l.width as i32,
-                    height: l.height as i32,
-                    depth: l.depth as i32,
-                    texels: l.texels,
+                .map(|levels| {
+                    (levels.into_iter())
+                        .map(|l| Level {
+                            width: l.width as i32,
+                            height: l.height as i32,
+                            depth: l.depth as i32,
+                            texels: l.texels,
+                        })
+                        .collect()
                 })
                 .collect(),
             dims,
+            cube: dim == Dim::Cube,
             min,
             mip,
             mag,
@@ -355,9 +369,18 @@ impl Texturing {
         self.fb_height as f32
     }
 
-    /// The coordinates the texture reads: 1, 2 or 3 (s, t, r).
+    /// The coordinates the texture reads: 1, 2 or 3 (s, t, r; a cube map all three).
     pub fn dims(&self) -> usize {
-        self.dims
+        if self.cube {
+            3
+        } else {
+            self.dims
+        }
+    }
+
+    /// The first face's levels (their sizes give the level of detail).
+    fn levels(&self) -> &[Level] {
+        &self.faces[0]
     }
 
     /// Whether the lookup needs the quad's neighbours (a level of detail).
@@ -407,14 +430,16 @@ impl Texturing {
     /// Whether the quad is minified, and the level(s) it samples when it is.
     #[allow(clippy::type_complexity)]
     fn levels_of(&self, q: &[Coords; 3]) -> (bool, usize, Option<(usize, f32)>) {
-        let last = self.levels.len() - 1;
-        let base = &self.levels[0];
+        let last = self.levels().len() - 1;
+        let base = &self.levels()[0];
         let size = [base.width, base.height, base.depth].map(|n| n as f32);
         let (dsdx, dtdx) = (q[1][0] - q[0][0], q[1][1] - q[0][1]);
         let (dsdy, dtdy) = (q[2][0] - q[0][0], q[2][1] - q[0][1]);
         let (w, h) = (size[0], size[1]);
         // ρ² for 2D and 3D; ρ (not squared) for 1D, whose rho has no exact form.
-        let (rho, squared) = if self.dims == 3 {
+        let (rho, squared) = if self.cube {
+            (cube_rho(q, w), true)
+        } else if self.dims == 3 {
             let d = size[2];
             let (drdx, drdy) = (q[1][2] - q[0][2], q[2][2] - q[0][2]);
             let [a, b, e] = [dsdx * w, dtdx * h, drdx * d];
@@ -472,7 +497,7 @@ impl Texturing {
     /// to the levels there are.
     #[allow(clippy::type_complexity)]
     fn levels_at(&self, lod: f32) -> (bool, usize, Option<(usize, f32)>) {
-        let last = self.levels.len() - 1;
+        let last = self.levels().len() - 1;
         let positive = lod > 0.0;
         match self.mip {
             Mip::None => (positive, 0, None),
@@ -561,13 +586,19 @@ impl Texturing {
     }
 
     fn sample_lod(&self, st: Coords, lod: Lod) -> [f32; 4] {
+        let (levels, st) = if self.cube {
+            let (face, st) = cube_lookup(st, self.needs_lod());
+            (&self.faces[face], st)
+        } else {
+            (&self.faces[0], st)
+        };
         if self.fixed_point {
-            let c0 = self.fetch8(&self.levels[lod.level0], lod.filter, st);
+            let c0 = self.fetch8(&levels[lod.level0], lod.filter, st);
             let c = match lod.level1 {
                 Some((l1, frac)) => {
                     let w = (frac * 256.0) as i32;
                     if w > 0 {
-                        lerp8(w & 0xFF, c0, self.fetch8(&self.levels[l1], lod.filter, st))
+                        lerp8(w & 0xFF, c0, self.fetch8(&levels[l1], lod.filter, st))
                     } else {
                         c0
                     }
@@ -576,10 +607,10 @@ impl Texturing {
             };
             [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
         } else {
-            let c0 = self.fetchf(&self.levels[lod.level0], lod, st);
+            let c0 = self.fetchf(&levels[lod.level0], lod, st);
             match lod.level1 {
                 Some((l1, frac)) if frac > 0.0 => {
-                    lerpf(frac, c0, self.fetchf(&self.levels[l1], lod, st))
+                    lerpf(frac, c0, self.fetchf(&levels[l1], lod, st))
                 }
                 _ => c0,
             }
@@ -747,6 +778,81 @@ impl Texturing {
     }
 }
 
+/// A cube map lookup's major axis (0, 1, 2: x, y, z) for (s, t, r), and the coordinate
+/// along it (gallivm `lp_build_cube_lookup`): x when |s| > |t|, else y; z instead when
+/// |r| ≥ both (ties go to z, then y).
+fn cube_axis(v: Coords) -> (usize, f32) {
+    let [a_s, a_t, a_r] = v.map(f32::abs);
+    let axis = if a_r >= a_s.max(a_t) {
+        2
+    } else if a_s > a_t {
+        0
+    } else {
+        1
+    };
+    (axis, v[axis])
+}
+
+/// The face's (sc, tc) of a vector `v` (coordinates or their derivatives) on the face of
+/// major `axis` whose coordinate has the sign of `negative` (GL 1.5 table 3.19, as
+/// gallivm flips sign bits: +X (−r, −t), −X (r, −t), +Y (s, r), −Y (s, −r), +Z (s, −t),
+/// −Z (−s, −t)).
+fn cube_minor(v: Coords, axis: usize, negative: bool) -> (f32, f32) {
+    let flip = |x: f32| if negative { -x } else { x };
+    let [s, t, r] = v;
+    match axis {
+        0 => (flip(-r), -t),
+        1 => (s, flip(r)),
+        _ => (flip(s), -t),
+    }
+}
+
+/// The face (0–5: +X, −X, +Y, −Y, +Z, −Z) and its coordinates, sc·½/|ma| + ½ and
+/// tc·½/|ma| + ½, for cube map coordinates `v`. With `derivs` (a level of detail is
+/// needed) llvmpipe forms ½/|ma| as |½·(1/ma)|; without, as 0 when ma is 0.
+fn cube_lookup(v: Coords, derivs: bool) -> (usize, Coords) {
+    let (axis, ma) = cube_axis(v);
+    let negative = ma.is_sign_negative();
+    let (sc, tc) = cube_minor(v, axis, negative);
+    let half_ima = if derivs {
+        (0.5 * (1.0 / ma)).abs()
+    } else if ma.abs() > 0.0 {
+        0.5 / ma.abs()
+    } else {
+        0.0
+    };
+    let face = axis * 2 + usize::from(negative);
+    (face, [sc * half_ima + 0.5, tc * half_ima + 0.5, 0.0])
+}
+
+/// ρ² of a cube map quad with coordinates `q` (see [`Texturing::quad`]) on faces of
+/// `size` texels: the derivatives of the first pixel's face coordinates by the quotient
+/// rule, dx.s = ½·(dx.sc − sc·dx.ma/ma)/ma (`lp_build_cube_lookup`), then
+/// max((size·dx.s)² + (size·dx.t)², (size·dy.s)² + (size·dy.t)²), 0 if not finite
+/// (`lp_build_rho`, no approximation, the quad's first pixel's).
+fn cube_rho(q: &[Coords; 3], size: f32) -> f32 {
+    let (axis, ma) = cube_axis(q[0]);
+    let negative = ma.is_sign_negative();
+    let ima = 1.0 / ma;
+    let half_ima = 0.5 * ima;
+    let (sc, tc) = cube_minor(q[0], axis, negative);
+    let rho_along = |k: usize| {
+        let d: Coords = std::array::from_fn(|c| q[k][c] - q[0][c]);
+        let (dsc, dtc) = cube_minor(d, axis, negative);
+        let dma_over_ma = d[axis] * ima;
+        let ds = (dsc - dma_over_ma * sc) * half_ima;
+        let dt = (dtc - dma_over_ma * tc) * half_ima;
+        let (a, b) = (size * ds, size * dt);
+        a * a + b * b
+    };
+    let rho = rho_along(1).max(rho_along(2));
+    if rho.is_finite() {
+        rho
+    } else {
+        0.0
+    }
+}
+
 /// Nearest texel index along one axis on the fixed-point path.
 fn nearest8(s: f32, len: i32, wrap: Wrap) -> i32 {
     let pot = len & (len - 1) == 0;
@@ -899,7 +1005,7 @@ mod tests {
             lod_bias: 0.0,
             combine: None,
         };
-        Texturing::new(0, Dim::Two, vec![image], &params, env, 1).unwrap()
+        Texturing::new(0, Dim::Two, vec![vec![image]], &params, env, 1).unwrap()
     }
 
     #[test]
@@ -993,7 +1099,7 @@ impl Stages {
 
     /// Whether a stage samples a 3D texture (its r coordinate is interpolated).
     pub fn any_3d(&self) -> bool {
-        self.0.iter().any(|t| t.dims == 3)
+        self.0.iter().any(|t| t.dims() == 3)
     }
 
     /// The colour `primary` through each stage's environment with its texel, `texels`

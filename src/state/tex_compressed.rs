@@ -8,6 +8,7 @@
 //! (GL_INVALID_OPERATION). The pixel store does not apply to compressed bytes.
 
 use super::tex_image::{check_level, check_size, decode, set_level, write_blocks, Size};
+use super::texture::TextureObject;
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::memory;
 use crate::texture::{Compression, Dim, InternalFormat, TexImage};
@@ -25,10 +26,10 @@ pub fn compressed_size(format: GLenum, (w, h, d): Size) -> Option<usize> {
 }
 
 /// The target's dimensionality for a compressed command of `dims` (proxies allowed
-/// when `proxy_ok`): S3TC is 2D only.
-fn compressed_target(dims: Dim, target: GLenum, proxy_ok: bool) -> GlResult<(Dim, bool)> {
-    match Dim::from_target(target) {
-        Some((d, proxy)) if d == dims && (proxy_ok || !proxy) && d == Dim::Two => Ok((d, proxy)),
+/// when `proxy_ok`) and the image's face: S3TC is 2D (and cube map faces) only.
+fn compressed_target(dims: Dim, target: GLenum, proxy_ok: bool) -> GlResult<(Dim, bool, usize)> {
+    match Dim::for_command(dims, target) {
+        Some((d, proxy, face)) if (proxy_ok || !proxy) && dims == Dim::Two => Ok((d, proxy, face)),
         _ => bad_enum("compressed texture target", target),
     }
 }
@@ -49,11 +50,12 @@ impl Context {
         data: Option<&[u8]>,
     ) -> GlResult {
         self.outside_begin_end()?;
-        let (dim, proxy) = compressed_target(dims, target, true)?;
+        let (dim, proxy, face) = compressed_target(dims, target, true)?;
         let Some(c) = Compression::from_gl(internal_format) else {
             return bad_enum("compressed internal format", internal_format);
         };
         let level = check_level(level)?;
+        let slot = TextureObject::slot(face, level);
         if border != 0 {
             return Err(invalid_operation("compressed images have no border"));
         }
@@ -77,7 +79,7 @@ impl Context {
                 border: 0,
                 blocks: None,
             });
-            set_level(self.bound_texture_mut(dim, true), level, image);
+            set_level(self.bound_texture_mut(dim, true), slot, image);
             return Ok(());
         }
         sized?;
@@ -100,7 +102,7 @@ impl Context {
             border: 0,
             blocks: Some(Arc::new(blocks)),
         };
-        set_level(self.bound_texture_mut(dim, false), level, Some(image));
+        set_level(self.bound_texture_mut(dim, false), slot, Some(image));
         Ok(())
     }
 
@@ -118,12 +120,13 @@ impl Context {
         data: Option<&[u8]>,
     ) -> GlResult {
         self.outside_begin_end()?;
-        match Dim::from_target(target) {
-            Some((d, false)) if d == dims && d != Dim::One => {}
+        let (dim, face) = match Dim::for_command(dims, target) {
+            Some((d, false, face)) if dims != Dim::One => (d, face),
             _ => return bad_enum("compressed texture target", target),
-        }
+        };
         let level = check_level(level)?;
-        let image = self.bound_texture(dims).level(level);
+        let slot = TextureObject::slot(face, level);
+        let image = self.bound_texture(dim).level(slot);
         let Some(image) = image.filter(|_| dims == Dim::Two) else {
             return Err(invalid_operation(format!(
                 "level {level} has no compressed image"
@@ -141,7 +144,7 @@ impl Context {
                 "imageSize {image_size} is not the {expected:?} bytes of the box"
             )));
         }
-        self.check_sub_box(dims, level, offset, size)?;
+        self.check_sub_box(dim, slot, offset, size)?;
         let Some(data) = data else {
             return Ok(());
         };
@@ -150,8 +153,8 @@ impl Context {
             return Err(invalid_value("the box's data is short"));
         }
         let c = Compression::from_gl(format).expect("checked");
-        let object = self.bound_texture_mut(dims, false);
-        let image = object.levels[level].as_mut().expect("checked");
+        let object = self.bound_texture_mut(dim, false);
+        let image = object.levels[slot].as_mut().expect("checked");
         let [x, y, z, w, h, d] =
             [offset.0, offset.1, offset.2, size.0, size.1, size.2].map(|n| n as usize);
         write_blocks(image, c, (x, y, z), (w, h, d), &data[..bytes])
@@ -166,11 +169,14 @@ impl Context {
         level: i32,
     ) -> GlResult<Option<Arc<Vec<u8>>>> {
         self.outside_begin_end()?;
-        let Some(dim) = Dim::from_bind_target(target) else {
+        let Some((dim, false, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
         let level = check_level(level)?;
-        let Some(image) = self.bound_texture(dim).level(level) else {
+        let Some(image) = self
+            .bound_texture(dim)
+            .level(TextureObject::slot(face, level))
+        else {
             if dim == Dim::Three {
                 return Ok(None);
             }

@@ -4,7 +4,9 @@
 //! `state::texture`).
 
 use super::readback::pack_error;
-use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use super::texture::{
+    TextureObject, MAX_3D_TEXTURE_SIZE, MAX_CUBE_MAP_TEXTURE_SIZE, MAX_LEVELS, MAX_TEXTURE_SIZE,
+};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::memory;
@@ -33,14 +35,20 @@ pub(super) fn check_size(
     }
     let max = match dim {
         Dim::Three => MAX_3D_TEXTURE_SIZE,
+        Dim::Cube => MAX_CUBE_MAP_TEXTURE_SIZE,
         _ => MAX_TEXTURE_SIZE,
     } >> level;
     let ok = |n: i32| n >= 2 * border && n - 2 * border <= max;
     let sides = match dim {
         Dim::One => 1,
-        Dim::Two => 2,
+        Dim::Two | Dim::Cube => 2,
         Dim::Three => 3,
     };
+    if dim == Dim::Cube && width != height {
+        return Err(invalid_value(format!(
+            "a cube map face of {width}x{height} is not square"
+        )));
+    }
     let fits = [width, height, depth].iter().take(sides).all(|&n| ok(n));
     if !fits {
         return Err(invalid_value(format!(
@@ -179,11 +187,11 @@ impl Context {
         image: &ClientImage,
     ) -> GlResult {
         self.outside_begin_end()?;
-        let (dim, proxy) = match Dim::from_target(target) {
-            Some((d, p)) if d == dims => (d, p),
-            _ => return bad_enum("texture target", target),
+        let Some((dim, proxy, face)) = Dim::for_command(dims, target) else {
+            return bad_enum("texture target", target);
         };
         let level = check_level(level)?;
+        let slot = TextureObject::slot(face, level);
         let Some(format) = InternalFormat::from_gl(internal_format as GLenum) else {
             return Err(invalid_value(format!(
                 "internal format 0x{internal_format:04X} is not accepted"
@@ -212,7 +220,7 @@ impl Context {
             let given = |n: i32, used: bool| if used { n as usize } else { 1 };
             set_level(
                 object,
-                level,
+                slot,
                 // Mesa keeps a proxy's size and border as given.
                 sized.is_ok().then(|| TexImage {
                     width: image.width as usize,
@@ -258,15 +266,15 @@ impl Context {
         }
         self.store_image(
             dim,
-            level,
+            slot,
             (internal_format as GLenum, format),
             (iw, ih, id),
             texels,
         )
     }
 
-    /// Puts an image of `size` texels (its border stripped) at `level` of the texture
-    /// bound to `dim`'s target; `formats`: the internal format as given and as stored.
+    /// Puts an image of `size` texels (its border stripped) at `level` (a
+    /// [`TextureObject::slot`]) of the texture bound to `dim`'s target; `formats`: the internal format as given and as stored.
     /// A compressed format's image is encoded, and its texels are the blocks decoded.
     fn store_image(
         &mut self,
@@ -300,17 +308,18 @@ impl Context {
         Ok(())
     }
 
-    /// The image at `level` of the texture bound to `target` for a sub-image update.
-    fn sub_image_target(&self, dims: Dim, target: GLenum, level: i32) -> GlResult<usize> {
-        match Dim::from_target(target) {
-            Some((d, false)) if d == dims => {}
-            _ => return bad_enum("texture target", target),
-        }
+    /// The target's texture and the [`TextureObject::slot`] of the image at `level`
+    /// for a sub-image update.
+    fn sub_image_target(&self, dims: Dim, target: GLenum, level: i32) -> GlResult<(Dim, usize)> {
+        let Some((dim, false, face)) = Dim::for_command(dims, target) else {
+            return bad_enum("texture target", target);
+        };
         let level = check_level(level)?;
-        if self.bound_texture(dims).level(level).is_none() {
+        let slot = TextureObject::slot(face, level);
+        if self.bound_texture(dim).level(slot).is_none() {
             return Err(invalid_operation(format!("level {level} has no image")));
         }
-        Ok(level)
+        Ok((dim, slot))
     }
 
     /// Checks that the box at `offset` of `size` lies inside `level` of the bound texture
@@ -403,18 +412,18 @@ impl Context {
         image: &ClientImage,
     ) -> GlResult {
         self.outside_begin_end()?;
-        let level = self.sub_image_target(dims, target, level)?;
+        let (dim, level) = self.sub_image_target(dims, target, level)?;
         let height = if dims == Dim::One { 1 } else { image.height };
         let depth = if dims == Dim::Three { image.depth } else { 1 };
         let size = (image.width, height, depth);
-        self.check_sub_box(dims, level, offset, size)?;
+        self.check_sub_box(dim, level, offset, size)?;
         let full = ClientImage {
             height,
             depth,
             ..*image
         };
         let rgba = full.rgba8(&self.state.pixel_transfer)?;
-        self.write_sub_image(dims, level, offset, size, rgba)
+        self.write_sub_image(dim, level, offset, size, rgba)
     }
 
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
@@ -447,11 +456,11 @@ impl Context {
         border: i32,
     ) -> GlResult {
         self.outside_begin_end()?;
-        match Dim::from_target(target) {
-            Some((d, false)) if d == dims && d != Dim::Three => {}
+        let dim = match Dim::for_command(dims, target) {
+            Some((d, false, face)) if d != Dim::Three => (d, face),
             _ => return bad_enum("texture target", target),
-        }
-        let level = check_level(level)?;
+        };
+        let ((dim, face), level) = (dim, check_level(level)?);
         let Some(format) = InternalFormat::from_gl(internal_format) else {
             // glCopyTexImage's error differs from glTexImage's (Mesa).
             return bad_enum("internal format", internal_format);
@@ -465,7 +474,7 @@ impl Context {
         } else {
             height
         };
-        check_size(dims, level as i32, (width, height, 1 + 2 * border), border)?;
+        check_size(dim, level as i32, (width, height, 1 + 2 * border), border)?;
         let b = border as usize;
         let (w, h) = (width as usize, height as usize);
         let rgba = self.read_rect(x, y, w, h)?;
@@ -477,7 +486,8 @@ impl Context {
                 .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b])),
         );
         let formats = (internal_format, format);
-        self.store_image(dims, level, formats, (iw, ih, 1), texels)
+        let slot = TextureObject::slot(face, level);
+        self.store_image(dim, slot, formats, (iw, ih, 1), texels)
     }
 
     /// glCopyTexSubImage1D / 2D / 3D: the rectangle (x, y, width, height) of the
@@ -491,12 +501,12 @@ impl Context {
         (x, y, width, height): (i32, i32, i32, i32),
     ) -> GlResult {
         self.outside_begin_end()?;
-        let level = self.sub_image_target(dims, target, level)?;
+        let (dim, level) = self.sub_image_target(dims, target, level)?;
         let height = if dims == Dim::One { 1 } else { height };
         let size = (width, height, 1);
-        self.check_sub_box(dims, level, offset, size)?;
+        self.check_sub_box(dim, level, offset, size)?;
         let rgba = self.read_rect(x, y, width as usize, height as usize)?;
-        self.write_sub_image(dims, level, offset, size, Some(rgba))
+        self.write_sub_image(dim, level, offset, size, Some(rgba))
     }
 
     /// glGetTexImage: checks the arguments and returns the image (w, h, d, RGBA as the
@@ -509,10 +519,10 @@ impl Context {
         ty: GLenum,
     ) -> GlResult<Option<ImageData>> {
         self.outside_begin_end()?;
-        let Some(dim) = Dim::from_bind_target(target) else {
+        let Some((dim, false, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
-        let level = check_level(level)?;
+        let level = TextureObject::slot(face, check_level(level)?);
         match format {
             // Mesa accepts colour indices and returns nothing for a colour texture.
             GL_COLOR_INDEX => {
@@ -559,7 +569,7 @@ fn compressible(
     internal_format: GLenum,
     format: InternalFormat,
 ) -> GlResult<InternalFormat> {
-    if Compression::from_gl(internal_format).is_some() && dim != Dim::Two {
+    if Compression::from_gl(internal_format).is_some() && dim.image_dims() != Dim::Two {
         return bad_enum("internal format for this target", internal_format);
     }
     Ok(if dim == Dim::One {

@@ -26,7 +26,7 @@ use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::fragment::combine::{Combine, Function, Operand, Source};
 use crate::fragment::texture::Stages;
-pub use crate::texture::{Base, Dim, InternalFormat, TexImage, TexParams, DIMS};
+pub use crate::texture::{Base, Dim, InternalFormat, TexImage, TexParams, DIMS, FACES};
 use crate::types::GLenum;
 use crate::vertex::texgen::TexGen;
 use std::collections::HashMap;
@@ -35,6 +35,8 @@ use std::collections::HashMap;
 pub const MAX_TEXTURE_SIZE: i32 = 16384;
 /// GL_MAX_3D_TEXTURE_SIZE, as llvmpipe's.
 pub const MAX_3D_TEXTURE_SIZE: i32 = 2048;
+/// GL_MAX_CUBE_MAP_TEXTURE_SIZE, as llvmpipe's.
+pub const MAX_CUBE_MAP_TEXTURE_SIZE: i32 = 16384;
 /// Mipmap levels of the largest texture (log2(MAX_TEXTURE_SIZE) + 1).
 pub const MAX_LEVELS: usize = 15;
 pub use crate::texture::UNITS;
@@ -48,20 +50,53 @@ pub struct TextureObject {
 }
 
 impl TextureObject {
+    /// Where face `face`'s (0 for a target without faces) level `level` is kept in
+    /// [`TextureObject::levels`]: each face's levels follow the previous face's.
+    pub fn slot(face: usize, level: usize) -> usize {
+        face * MAX_LEVELS + level
+    }
+
     pub(super) fn level(&self, level: usize) -> Option<&TexImage> {
         self.levels.get(level).and_then(Option::as_ref)
+    }
+
+    /// The levels to sample, one chain per face (one face but for a cube map), when
+    /// the texture is complete: [`Self::complete_levels`] of each face, and a cube
+    /// map's six base images of one size and internal format (GL 1.5 §3.8.10).
+    pub fn complete_faces(&self, dim: Dim) -> Option<Vec<Vec<TexImage>>> {
+        if dim != Dim::Cube {
+            return Some(vec![self.complete_levels()?]);
+        }
+        let faces = (0..FACES)
+            .map(|face| self.chain(face))
+            .collect::<Option<Vec<_>>>()?;
+        let base = |f: &Vec<TexImage>| (f[0].width, f[0].height, f[0].internal_format);
+        faces
+            .iter()
+            .all(|f| base(f) == base(&faces[0]))
+            .then_some(faces)
     }
 
     /// Whether the texture can be sampled with its filters (GL 1.5 §3.8.10): a base
     /// image of non-zero size and, for a mipmap filter, every level down to 1×1 of the
     /// sizes and internal format the base implies. Returns the levels to sample.
     pub fn complete_levels(&self) -> Option<Vec<TexImage>> {
+        self.chain(0)
+    }
+
+    /// [`Self::complete_levels`] of face `face`.
+    fn chain(&self, face: usize) -> Option<Vec<TexImage>> {
         let params = &self.params;
         if params.base_level > params.max_level {
             return None;
         }
         let first = usize::try_from(params.base_level).ok()?;
-        let base = self.level(first)?;
+        let at = |level: usize| {
+            (level < MAX_LEVELS)
+                .then(|| self.level(Self::slot(face, level)))
+                .flatten()
+        };
+        let base = at(first)?;
         if base.width == 0 || base.height == 0 || base.depth == 0 {
             return None;
         }
@@ -79,7 +114,7 @@ impl TextureObject {
             w = (w / 2).max(1);
             h = (h / 2).max(1);
             d = (d / 2).max(1);
-            let image = self.level(i)?;
+            let image = at(i)?;
             // Mesa compares the internal formats as given (GL_RGBA and GL_RGBA8 differ).
             if (image.width, image.height, image.depth) != (w, h, d)
                 || image.internal_format != base.internal_format
@@ -528,7 +563,7 @@ impl Context {
         pname: GLenum,
     ) -> GlResult<i32> {
         self.outside_begin_end()?;
-        let Some((dim, proxy)) = Dim::from_target(target) else {
+        let Some((dim, proxy, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
         let level = check_level(level)?;
@@ -537,7 +572,7 @@ impl Context {
         } else {
             self.bound_texture(dim)
         };
-        let image = object.level(level);
+        let image = object.level(TextureObject::slot(face, level));
         let bits = |k: usize| image.map_or(0, |i| i32::from(i.format.bits[k]));
         Ok(match pname {
             GL_TEXTURE_WIDTH => image.map_or(0, |i| i.width as i32),
@@ -632,9 +667,11 @@ impl Context {
                 GL_SPHERE_MAP if index >= 2 => {
                     return bad_enum("texture generation mode for R and Q", GL_SPHERE_MAP)
                 }
-                mode @ (GL_OBJECT_LINEAR | GL_EYE_LINEAR | GL_SPHERE_MAP) => {
-                    self.unit_mut().gen[index].mode = mode
+                mode @ (GL_NORMAL_MAP | GL_REFLECTION_MAP) if index == 3 => {
+                    return bad_enum("texture generation mode for Q", mode)
                 }
+                mode @ (GL_OBJECT_LINEAR | GL_EYE_LINEAR | GL_SPHERE_MAP | GL_NORMAL_MAP
+                | GL_REFLECTION_MAP) => self.unit_mut().gen[index].mode = mode,
                 other => return bad_enum("texture generation mode", other),
             },
             GL_OBJECT_PLANE if values.len() >= 4 => {
@@ -694,11 +731,12 @@ impl Context {
         }
     }
 
-    /// The texture unit `unit` samples, per its enables (3D wins over 2D, 2D over 1D),
+    /// The texture unit `unit` samples, per its enables (a cube map wins over 3D, 3D
+    /// over 2D, 2D over 1D),
     /// whether or not it is complete.
     fn enabled_texture(&self, unit: usize) -> Option<(Dim, &TextureObject)> {
         let caps = &self.state.caps;
-        let dim = [Dim::Three, Dim::Two, Dim::One]
+        let dim = [Dim::Cube, Dim::Three, Dim::Two, Dim::One]
             .into_iter()
             .find(|&d| caps.on_in(unit, d.target()))?;
         Some((dim, self.bound_texture_in(unit, dim)))
@@ -708,7 +746,7 @@ impl Context {
     /// it or the enabled one is incomplete (the unit is then off, as the spec says).
     fn unit_texturing(&self, unit: usize) -> Option<crate::fragment::texture::Texturing> {
         let (dim, object) = self.enabled_texture(unit)?;
-        let levels = object.complete_levels()?;
+        let levels = object.complete_faces(dim)?;
         let state = &self.state.texture.units[unit];
         let env = crate::fragment::texture::Env {
             mode: state.env_mode,

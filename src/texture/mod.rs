@@ -16,40 +16,45 @@ use crate::types::GLenum;
 pub use s3tc::Compression;
 use std::sync::Arc;
 
-/// The texture targets: GL 1.1's 1D and 2D, GL 1.2's 3D.
+/// The texture targets: GL 1.1's 1D and 2D, GL 1.2's 3D, GL 1.3's cube map.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dim {
     One = 0,
     Two = 1,
     Three = 2,
+    Cube = 3,
 }
 
 /// How many targets [`Dim`] has (the length of per-target arrays).
-pub const DIMS: usize = 3;
+pub const DIMS: usize = 4;
+
+/// A cube map's faces, in the order of their targets (+X, −X, +Y, −Y, +Z, −Z).
+pub const FACES: usize = 6;
 
 impl Dim {
-    pub const ALL: [Dim; DIMS] = [Dim::One, Dim::Two, Dim::Three];
+    pub const ALL: [Dim; DIMS] = [Dim::One, Dim::Two, Dim::Three, Dim::Cube];
 
     /// The target without proxies, as glBindTexture and glTexParameter name it.
     pub fn from_bind_target(target: GLenum) -> Option<Dim> {
         match Dim::from_target(target) {
+            _ if target == GL_TEXTURE_CUBE_MAP => Some(Dim::Cube),
             Some((dim, false)) => Some(dim),
             _ => None,
         }
     }
-}
 
-impl Dim {
     /// The (non-proxy) target, which is also the capability that enables it.
     pub fn target(self) -> GLenum {
         match self {
             Dim::One => GL_TEXTURE_1D,
             Dim::Two => GL_TEXTURE_2D,
             Dim::Three => GL_TEXTURE_3D,
+            Dim::Cube => GL_TEXTURE_CUBE_MAP,
         }
     }
 
-    /// The target's dimensionality and whether it is the proxy target.
+    /// The target's dimensionality and whether it is the proxy target, for the targets
+    /// that name a whole texture's image (GL_TEXTURE_CUBE_MAP names six: not one).
     pub fn from_target(target: GLenum) -> Option<(Dim, bool)> {
         Some(match target {
             GL_TEXTURE_1D => (Dim::One, false),
@@ -58,8 +63,37 @@ impl Dim {
             GL_PROXY_TEXTURE_1D => (Dim::One, true),
             GL_PROXY_TEXTURE_2D => (Dim::Two, true),
             GL_PROXY_TEXTURE_3D => (Dim::Three, true),
+            GL_PROXY_TEXTURE_CUBE_MAP => (Dim::Cube, true),
             _ => return None,
         })
+    }
+
+    /// A target that names one image: [`Dim::from_target`]'s or a cube map face
+    /// (GL_TEXTURE_CUBE_MAP_POSITIVE_X ...), with the face (0 for other targets).
+    pub fn from_image_target(target: GLenum) -> Option<(Dim, bool, usize)> {
+        if (GL_TEXTURE_CUBE_MAP_POSITIVE_X..=GL_TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&target) {
+            return Some((
+                Dim::Cube,
+                false,
+                (target - GL_TEXTURE_CUBE_MAP_POSITIVE_X) as usize,
+            ));
+        }
+        Dim::from_target(target).map(|(dim, proxy)| (dim, proxy, 0))
+    }
+
+    /// The image command's dimensionality the target's images take: a cube map's faces
+    /// are glTexImage2D's.
+    pub fn image_dims(self) -> Dim {
+        match self {
+            Dim::Cube => Dim::Two,
+            d => d,
+        }
+    }
+
+    /// [`Dim::from_image_target`] for an image command of `dims` (glTexImage2D takes
+    /// 2D and cube map targets).
+    pub fn for_command(dims: Dim, target: GLenum) -> Option<(Dim, bool, usize)> {
+        Dim::from_image_target(target).filter(|&(d, _, _)| d.image_dims() == dims)
     }
 }
 

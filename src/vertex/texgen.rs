@@ -4,7 +4,9 @@
 //!
 //! The sphere map follows Mesa's fixed-function vertex program (`ffvertex_prog.c`):
 //! u = normalize(eye position), r = u − 2(n·u)n, m⁻¹ = ½·rsqrt(rx² + ry² + (rz + 1)²),
-//! (s, t) = r·m⁻¹ + ½, with the eye normal as lighting uses it.
+//! (s, t) = r·m⁻¹ + ½, with the eye normal as lighting uses it. GL 1.3's cube map modes
+//! are the same program's: GL_NORMAL_MAP is that eye normal, GL_REFLECTION_MAP that r
+//! (of the normalised eye position).
 
 use crate::enums::*;
 use crate::types::GLenum;
@@ -41,6 +43,8 @@ enum Gen {
     Object(Vec4),
     Eye(Vec4),
     Sphere,
+    Normal,
+    Reflection,
 }
 
 /// A draw's texture-coordinate transform.
@@ -61,6 +65,8 @@ impl TexCoords {
                 enabled[i].then(|| match g.mode {
                     GL_OBJECT_LINEAR => Gen::Object(plane(g.object_plane)),
                     GL_EYE_LINEAR => Gen::Eye(plane(g.eye_plane)),
+                    GL_NORMAL_MAP => Gen::Normal,
+                    GL_REFLECTION_MAP => Gen::Reflection,
                     _ => Gen::Sphere,
                 })
             }),
@@ -72,12 +78,17 @@ impl TexCoords {
     pub fn needs_eye(&self) -> bool {
         self.gen
             .iter()
-            .any(|g| matches!(g, Some(Gen::Eye(_) | Gen::Sphere)))
+            .any(|g| matches!(g, Some(Gen::Eye(_) | Gen::Sphere | Gen::Reflection)))
     }
 
     /// Whether generation needs the eye-space normal.
     pub fn needs_normal(&self) -> bool {
-        self.gen.iter().any(|g| matches!(g, Some(Gen::Sphere)))
+        (self.gen.iter()).any(|g| matches!(g, Some(Gen::Sphere | Gen::Normal | Gen::Reflection)))
+    }
+
+    /// Whether generation needs the reflection vector (sphere and reflection maps).
+    fn needs_reflection(&self) -> bool {
+        (self.gen.iter()).any(|g| matches!(g, Some(Gen::Sphere | Gen::Reflection)))
     }
 
     /// The coordinates of a vertex with texture coordinate `tc`, object position
@@ -85,10 +96,12 @@ impl TexCoords {
     /// when [`Self::needs_eye`] / [`Self::needs_normal`]).
     pub fn apply(&self, tc: [f32; 4], object: Vec4, eye: Vec4, normal: Vec3) -> [f32; 4] {
         let mut out = tc;
-        let sphere = self.needs_normal().then(|| {
+        let reflection = self.needs_reflection().then(|| {
             let u = eye.truncate().normalize_or_zero();
             let two_nu = 2.0 * normal.dot(u);
-            let r = u - two_nu * normal;
+            u - two_nu * normal
+        });
+        let sphere = reflection.map(|r| {
             let m = Vec3::new(r.x, r.y, r.z + 1.0);
             let inv_m = 0.5 / m.dot(m).sqrt();
             [r.x * inv_m + 0.5, r.y * inv_m + 0.5]
@@ -98,6 +111,8 @@ impl TexCoords {
                 Some(Gen::Object(p)) => out[i] = p.dot(object),
                 Some(Gen::Eye(p)) => out[i] = p.dot(eye),
                 Some(Gen::Sphere) => out[i] = sphere.map_or(0.0, |s| s[i.min(1)]),
+                Some(Gen::Normal) => out[i] = normal[i.min(2)],
+                Some(Gen::Reflection) => out[i] = reflection.map_or(0.0, |r| r[i.min(2)]),
                 None => {}
             }
         }
