@@ -968,6 +968,20 @@ mod tests {
     use super::*;
 
     #[test]
+    fn cube_faces_by_the_major_axis_ties_to_z_then_y() {
+        // +X at its centre; −Z's (−s, −t) mirrored; a tie of |s| and |r| goes to z.
+        assert_eq!(cube_lookup([2.0, 0.0, 0.0], false), (0, [0.5, 0.5, 0.0]));
+        assert_eq!(
+            cube_lookup([0.5, -0.5, -1.0], false),
+            (5, [0.25, 0.75, 0.0])
+        );
+        assert_eq!(cube_lookup([1.0, 0.0, 1.0], false).0, 4);
+        assert_eq!(cube_lookup([1.0, 1.0, 0.0], false).0, 2);
+        // ma = 0: the lookup without derivatives gives the centre.
+        assert_eq!(cube_lookup([0.0; 3], false), (4, [0.5, 0.5, 0.0]));
+    }
+
+    #[test]
     fn lerp8_rounds_like_llvmpipe() {
         assert_eq!(lerp8(128, [0; 4], [255; 4]), [128; 4]);
         assert_eq!(lerp8(128, [255; 4], [0; 4]), [128; 4]);

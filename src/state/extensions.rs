@@ -83,6 +83,9 @@ pub const EXTENSIONS: &[Extension] = &[
             "glGetCompressedTexImage",
         ],
     },
+    // tex_cube (mipmapped cube maps: a residue in the level of detail where a quad's
+    // reference pixel lies past the horizon, see tests/reference/pixels_off.tsv).
+    ext("GL_ARB_texture_cube_map"),
     // tex_env (GL_ADD).
     ext("GL_ARB_texture_env_add"),
     // tex_combine.
@@ -186,6 +189,8 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // tex_compressed.
     ext("GL_EXT_texture_compression_s3tc"),
+    // tex_cube (as GL_ARB_texture_cube_map).
+    ext("GL_EXT_texture_cube_map"),
     // tex_env.
     ext("GL_EXT_texture_env_add"),
     // tex_combine.
