@@ -400,7 +400,7 @@ impl Texturing {
 
     /// Which levels and filter a quad with texture coordinates `q` (see [`Self::quad`])
     /// samples.
-    fn lod(&self, q: Option<&[Coords; 3]>) -> Lod {
+    fn lod(&self, st: Coords, q: Option<&[Coords; 3]>) -> Lod {
         let Some(q) = q.filter(|_| self.needs_lod()) else {
             return Lod {
                 filter: self.min,
@@ -409,7 +409,7 @@ impl Texturing {
                 level1: None,
             };
         };
-        let (positive, level0, level1) = self.levels_of(q);
+        let (positive, level0, level1) = self.levels_of(st, q);
         if self.min == self.mag || positive {
             Lod {
                 filter: self.min,
@@ -429,7 +429,7 @@ impl Texturing {
 
     /// Whether the quad is minified, and the level(s) it samples when it is.
     #[allow(clippy::type_complexity)]
-    fn levels_of(&self, q: &[Coords; 3]) -> (bool, usize, Option<(usize, f32)>) {
+    fn levels_of(&self, st: Coords, q: &[Coords; 3]) -> (bool, usize, Option<(usize, f32)>) {
         let last = self.levels().len() - 1;
         let base = &self.levels()[0];
         let size = [base.width, base.height, base.depth].map(|n| n as f32);
@@ -438,7 +438,9 @@ impl Texturing {
         let (w, h) = (size[0], size[1]);
         // ρ² for 2D and 3D; ρ (not squared) for 1D, whose rho has no exact form.
         let (rho, squared) = if self.cube {
-            (cube_rho(q, w), true)
+            // Mipmapped: a level of detail per pixel, at its own coordinates.
+            let at = if self.mip == Mip::None { q[0] } else { st };
+            (cube_rho(at, q, w), true)
         } else if self.dims == 3 {
             let d = size[2];
             let (drdx, drdy) = (q[1][2] - q[0][2], q[2][2] - q[0][2]);
@@ -550,8 +552,8 @@ impl Texturing {
                 !positive
             }
         };
-        let (positive, level0, level1) = self.levels_of(quad);
-        let (partner_positive, _, _) = self.levels_of(partner);
+        let (positive, level0, level1) = self.levels_of(st, quad);
+        let (partner_positive, _, _) = self.levels_of(partner[0], partner);
         let own_linear = linear(positive);
         let lod = if own_linear || linear(partner_positive) {
             Lod {
@@ -582,7 +584,7 @@ impl Texturing {
     /// The texel colour at texture coordinates `st` of a fragment whose quad has
     /// coordinates `quad` (for the level of detail; None when not needed).
     pub fn sample(&self, st: Coords, quad: Option<&[Coords; 3]>) -> [f32; 4] {
-        self.sample_lod(st, self.lod(quad))
+        self.sample_lod(st, self.lod(st, quad))
     }
 
     fn sample_lod(&self, st: Coords, lod: Lod) -> [f32; 4] {
@@ -826,16 +828,18 @@ fn cube_lookup(v: Coords, derivs: bool) -> (usize, Coords) {
 }
 
 /// ρ² of a cube map quad with coordinates `q` (see [`Texturing::quad`]) on faces of
-/// `size` texels: the derivatives of the first pixel's face coordinates by the quotient
-/// rule, dx.s = ½·(dx.sc − sc·dx.ma/ma)/ma (`lp_build_cube_lookup`), then
+/// `size` texels, at coordinates `at`: the derivatives of the face coordinates by the
+/// quotient rule, dx.s = ½·(dx.sc − sc·dx.ma/ma)/ma (`lp_build_cube_lookup`), then
 /// max((size·dx.s)² + (size·dx.t)², (size·dy.s)² + (size·dy.t)²), 0 if not finite
-/// (`lp_build_rho`, no approximation, the quad's first pixel's).
-fn cube_rho(q: &[Coords; 3], size: f32) -> f32 {
-    let (axis, ma) = cube_axis(q[0]);
+/// (`lp_build_rho`, no approximation). llvmpipe takes `at` as the quad's first pixel
+/// when there are no mipmaps, and each pixel's own coordinates with mipmaps (a level of
+/// detail per pixel for cube maps); the derivatives are the quad's first pixel's here.
+fn cube_rho(at: Coords, q: &[Coords; 3], size: f32) -> f32 {
+    let (axis, ma) = cube_axis(at);
     let negative = ma.is_sign_negative();
     let ima = 1.0 / ma;
     let half_ima = 0.5 * ima;
-    let (sc, tc) = cube_minor(q[0], axis, negative);
+    let (sc, tc) = cube_minor(at, axis, negative);
     let rho_along = |k: usize| {
         let d: Coords = std::array::from_fn(|c| q[k][c] - q[0][c]);
         let (dsc, dtc) = cube_minor(d, axis, negative);

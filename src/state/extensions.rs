@@ -83,8 +83,8 @@ pub const EXTENSIONS: &[Extension] = &[
             "glGetCompressedTexImage",
         ],
     },
-    // tex_cube (mipmapped cube maps: a residue in the level of detail where a quad's
-    // reference pixel lies past the horizon, see tests/reference/pixels_off.tsv).
+    // tex_cube (mipmapped cube maps: a residue in the per-pixel level of detail, whose
+    // derivatives are taken from the quad's first pixel; tests/reference/pixels_off.tsv).
     ext("GL_ARB_texture_cube_map"),
     // tex_env (GL_ADD).
     ext("GL_ARB_texture_env_add"),
