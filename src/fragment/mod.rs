@@ -218,6 +218,9 @@ pub struct FragmentOps {
     pub blend: Option<blend::Blend>,
     /// GL_COLOR_LOGIC_OP's operation, when enabled.
     pub logic_op: Option<GLenum>,
+    /// An occlusion query is active: the fragments that pass every test are counted
+    /// into the target's `samples` (whatever the masks let them write, as llvmpipe).
+    pub count: bool,
 }
 
 /// Where rasterized fragments go, one at a time: lines, points, bitmaps and pixel
@@ -259,6 +262,7 @@ impl<'a, 't> Fragments<'a, 't> {
         }
         let index = self.target.index(x as usize, y as usize);
         if ops.depth_stencil(self.target, index, z) {
+            self.target.samples += u64::from(ops.count);
             ops.write_color(self.target, index, color);
         }
     }
@@ -272,6 +276,7 @@ impl<'a, 't> Fragments<'a, 't> {
         debug_assert!(ops.plain_color());
         let index = self.target.index(x as usize, y as usize);
         if ops.depth_test_fast(self.target, index, z) {
+            self.target.samples += u64::from(ops.count);
             let pixel = &mut self.target.color[index];
             if ops.color_mask == [true; 4] {
                 *pixel = *color;
@@ -418,6 +423,7 @@ mod tests {
             alpha_test: None,
             blend: None,
             logic_op: None,
+            count: false,
         };
         let far = Fragment {
             x: 0,
@@ -459,6 +465,7 @@ mod stencil_tests {
             alpha_test: None,
             blend: None,
             logic_op: None,
+            count: false,
         };
         let f = Fragment {
             x: 0,

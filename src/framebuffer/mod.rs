@@ -62,6 +62,9 @@ pub struct Framebuffer {
     /// The accumulation buffer, when the visual has one: RGBA as signed 16-bit
     /// normalized values (Mesa's `MESA_FORMAT_RGBA_SNORM16`), see `state::accum`.
     pub accum: Option<Vec<[i16; 4]>>,
+    /// Fragments that passed the fragment tests in draws that count them (an occlusion
+    /// query is active), in all drawing so far: see [`Samples`].
+    pub samples: Samples,
 }
 
 /// One of a drawable's colour buffers.
@@ -97,6 +100,7 @@ impl Framebuffer {
             other: None,
             front_selected: true,
             accum: None,
+            samples: Samples::default(),
         })
     }
 
@@ -157,6 +161,8 @@ impl Framebuffer {
             draw(self);
             return Ok(());
         };
+        // The passes write one set of fragments: they are counted once, in the last.
+        let counted = self.samples.get();
         let before = match first.is_empty() {
             true => None,
             false => Some((self.copied_depth()?, self.copied_stencil()?)),
@@ -164,6 +170,7 @@ impl Framebuffer {
         for &buffer in first {
             self.select_color(buffer);
             draw(self);
+            self.samples.set(counted);
         }
         if let Some((depth, stencil)) = before {
             let after = (
@@ -324,6 +331,44 @@ pub struct Target<'a> {
     pub color: &'a mut [[u8; 4]],
     pub depth: Option<(&'a mut [u32], u32)>,
     pub stencil: Option<&'a mut [u8]>,
+    /// The fragments this band passed in counted draws (`FragmentOps::count`), added to
+    /// the framebuffer's [`Samples`] when the band is dropped.
+    pub samples: u64,
+    total: &'a Samples,
+}
+
+impl Drop for Target<'_> {
+    fn drop(&mut self) {
+        if self.samples != 0 {
+            self.total.add(self.samples);
+        }
+    }
+}
+
+/// The framebuffer's count of samples passed (one per fragment: no multisampling),
+/// what occlusion queries read. Bands on several threads add to it as they finish,
+/// so it is atomic; the sum does not depend on the thread count.
+#[derive(Debug, Default)]
+pub struct Samples(std::sync::atomic::AtomicU64);
+
+impl Samples {
+    pub fn get(&self) -> u64 {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
+    pub fn set(&self, value: u64) {
+        self.0.store(value, std::sync::atomic::Ordering::Relaxed)
+    }
+
+    fn add(&self, n: u64) {
+        self.0.fetch_add(n, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+impl Clone for Samples {
+    fn clone(&self) -> Self {
+        Samples(self.get().into())
+    }
 }
 
 impl Target<'_> {
@@ -345,6 +390,8 @@ impl Framebuffer {
             color: &mut self.color,
             depth: self.depth.as_mut().map(|d| (&mut d.values[..], d.bits)),
             stencil: self.stencil.as_deref_mut(),
+            samples: 0,
+            total: &self.samples,
         }
     }
 
@@ -363,6 +410,7 @@ impl Framebuffer {
         let mut color = &mut self.color[..];
         let mut depth = self.depth.as_mut().map(|d| (&mut d.values[..], d.bits));
         let mut stencil = self.stencil.as_deref_mut();
+        let total = &self.samples;
         let mut out = Vec::with_capacity(starts.len());
         for (i, &y0) in starts.iter().enumerate() {
             let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
@@ -387,6 +435,8 @@ impl Framebuffer {
                 color: band_color,
                 depth: band_depth,
                 stencil: band_stencil,
+                samples: 0,
+                total,
             });
         }
         out

@@ -216,25 +216,10 @@ pub fn draw(
         state, texturing, ..
     } = inputs;
     let n = vertices.len();
-    let mut target = fb.target();
-    let mut fragments = Fragments::new(&state.ops, &mut target);
-    let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
-    let segment = |a: usize, b: usize, provoking: usize, reset: bool| {
-        if let (Some(s), true) = (stipple.as_mut(), reset) {
-            s.reset();
-        }
-        draw_segment(
-            &vertices[a],
-            &vertices[b],
-            &vertices[provoking],
-            0,
-            inputs,
-            stipple.as_mut(),
-            &mut fragments,
-        )
-    };
     match mode {
         Mode::Points => {
+            let mut target = fb.target();
+            let mut fragments = Fragments::new(&state.ops, &mut target);
             for v in vertices {
                 if v.outcode() == 0 {
                     let (p, textured) = state.project_point(v, 0, texturing);
@@ -245,7 +230,26 @@ pub fn draw(
                 }
             }
         }
-        Mode::Lines | Mode::LineStrip | Mode::LineLoop => for_each_segment(mode, n, segment),
+        Mode::Lines | Mode::LineStrip | Mode::LineLoop => {
+            let mut target = fb.target();
+            let mut fragments = Fragments::new(&state.ops, &mut target);
+            let mut stipple = state.line_stipple.map(|(f, p)| stipple::Stipple::new(f, p));
+            let segment = |a: usize, b: usize, provoking: usize, reset: bool| {
+                if let (Some(s), true) = (stipple.as_mut(), reset) {
+                    s.reset();
+                }
+                draw_segment(
+                    &vertices[a],
+                    &vertices[b],
+                    &vertices[provoking],
+                    0,
+                    inputs,
+                    stipple.as_mut(),
+                    &mut fragments,
+                )
+            };
+            for_each_segment(mode, n, segment)
+        }
         _ => {
             let part = Part {
                 draws: &[QueuedDraw::alone(mode, 0, n)],

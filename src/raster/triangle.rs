@@ -584,9 +584,11 @@ impl TriangleSetup {
                     // The alpha test needs the colour before the depth test.
                     let c = color(self);
                     if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
+                        fb.samples += u64::from(ops.count);
                         ops.write_color(fb, index, &c);
                     }
                 } else if ops.depth_test_fast(fb, index, z) {
+                    fb.samples += u64::from(ops.count);
                     ops.write_color(fb, index, &color(self));
                 }
             }
@@ -743,6 +745,7 @@ mod tests {
             alpha_test: None,
             blend: None,
             logic_op: None,
+            count: false,
         };
         let clip = ClipRect {
             x0: 2,

@@ -122,6 +122,11 @@ pub struct Flight {
 }
 
 impl Flight {
+    /// Whether no queue is in flight.
+    pub fn is_empty(&self) -> bool {
+        self.in_flight.is_none()
+    }
+
     /// Finishes the queue in flight, if any: transforms what the worker has not begun
     /// and rasterizes it.
     pub fn land(&mut self, framebuffer: &mut Framebuffer) -> Result<(), OutOfMemory> {

@@ -96,7 +96,28 @@ impl Renderer {
     /// (a drawable of another size).
     pub fn replace_framebuffer(&mut self, framebuffer: Framebuffer) {
         self.finish();
+        let samples = self.framebuffer.samples.get();
         self.framebuffer = framebuffer;
+        self.framebuffer.samples.set(samples);
+    }
+
+    /// The samples counted in the draws drawn so far (see `Framebuffer::samples`),
+    /// without drawing what is queued.
+    pub fn samples_drawn(&self) -> u64 {
+        self.framebuffer.samples.get()
+    }
+
+    /// Whether every draw sent is drawn (nothing queued, nothing in flight).
+    pub fn is_idle(&self) -> bool {
+        self.deferred.is_empty() && self.flight.is_empty()
+    }
+
+    /// Sends what is queued on to be drawn (on a worker, when it is big enough), without
+    /// waiting for it: a query whose result is asked for but not yet drawn starts it.
+    pub fn start(&mut self) {
+        if !self.deferred.is_empty() {
+            self.draw_ahead();
+        }
     }
 
     pub fn layout(&self) -> Layout {

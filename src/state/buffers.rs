@@ -83,10 +83,16 @@ impl Buffers {
 
     /// A free name: after the largest used, else the first free one.
     fn free_name(&self) -> Option<u32> {
-        match self.max_name.checked_add(1) {
-            Some(n) if !self.names.contains_key(&n) => Some(n),
-            _ => (1..=u32::MAX).find(|n| !self.names.contains_key(n)),
-        }
+        free_name(&self.names, self.max_name)
+    }
+}
+
+/// The name Mesa's name allocator hands out next: the one after the largest used
+/// (`max_name`), or the lowest free one once that runs out.
+pub(super) fn free_name<V>(names: &HashMap<u32, V>, max_name: u32) -> Option<u32> {
+    match max_name.checked_add(1) {
+        Some(n) if !names.contains_key(&n) => Some(n),
+        _ => (1..=u32::MAX).find(|n| !names.contains_key(n)),
     }
 }
 

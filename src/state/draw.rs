@@ -21,7 +21,8 @@ pub struct Derived {
     draw: Cell<Option<(DrawKey, DrawState)>>,
 }
 
-type DrawKey = (u64, Layout, usize);
+/// The state generation, layout, thread count and whether an occlusion query counts.
+type DrawKey = (u64, Layout, usize, bool);
 
 impl Context {
     /// Checks a glDrawBuffer / glReadBuffer argument against the visual's buffers.
@@ -97,7 +98,12 @@ impl Context {
     /// framebuffer's layout or the thread count changed since the last draw.
     pub fn draw_state(&self) -> DrawState {
         let (layout, threads) = (self.renderer.layout(), self.renderer.threads());
-        let key = (self.state.generation(), layout, threads);
+        let key = (
+            self.state.generation(),
+            layout,
+            threads,
+            self.queries.counting(),
+        );
         let mut state = match self.derived.draw.get() {
             Some((cached, state)) if cached == key => state,
             _ => {
@@ -179,6 +185,7 @@ impl Context {
                     .then_some((s.color_ops.alpha_func, s.color_ops.alpha_ref)),
                 blend: s.caps.on(GL_BLEND).then_some(s.color_ops.blend),
                 logic_op: s.caps.on(GL_COLOR_LOGIC_OP).then_some(s.color_ops.logic_op),
+                count: self.queries.counting(),
             },
         }
     }

@@ -25,6 +25,21 @@ const fn ext(name: &'static str) -> Extension {
 
 /// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
 pub const EXTENSIONS: &[Extension] = &[
+    // occlusion_query.
+    Extension {
+        name: "GL_ARB_occlusion_query",
+        suffix: "ARB",
+        commands: &[
+            "glBeginQuery",
+            "glDeleteQueries",
+            "glEndQuery",
+            "glGenQueries",
+            "glGetQueryObjectiv",
+            "glGetQueryObjectuiv",
+            "glGetQueryiv",
+            "glIsQuery",
+        ],
+    },
     // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
     // tex_compressed.
@@ -192,6 +207,7 @@ mod tests {
             Some("glCompressedTexImage2D")
         );
         assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
+        assert_eq!(core_name("glBeginQueryARB"), Some("glBeginQuery"));
     }
 
     #[test]

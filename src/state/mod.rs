@@ -16,6 +16,7 @@ pub mod immediate;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod occlusion;
 pub mod pixel_rect;
 pub mod query;
 pub mod raster_pos;
@@ -364,6 +365,8 @@ pub struct Context {
     pub textures: texture::TextureObjects,
     /// Buffer objects (glBindBuffer's bindings are client state: `client.arrays`).
     pub buffers: buffers::Buffers,
+    /// Occlusion query objects and the active query.
+    pub queries: occlusion::Queries,
     /// The draw state last validated (see [`Context::draw_state`]).
     derived: draw::Derived,
 }
@@ -391,6 +394,7 @@ impl Context {
             render: Default::default(),
             textures: Default::default(),
             buffers: Default::default(),
+            queries: Default::default(),
         }
     }
 

@@ -330,12 +330,19 @@ impl Context {
                     let width = target.width;
                     // Mesa 22.3 applies no index shift, offset or S→S map to stencil images
                     // (measured; its texture upload turns them off).
+                    // Every pixel written passes (Mesa's shader exports the stencil with
+                    // the tests replaced), so each is counted.
+                    let mut passed = 0;
                     if let Some(stencil) = target.stencil.as_deref_mut() {
                         let fill = |j, out: &mut [u8]| image.index_row(j, out);
                         coverage.draw(&clip, height, size, fill, |x, y, &s| {
                             let stored = &mut stencil[y as usize * width + x as usize];
                             *stored = (*stored & !mask) | (s & mask);
+                            passed += 1;
                         });
+                    }
+                    if ops.count {
+                        target.samples += passed;
                     }
                 }
             }
@@ -484,6 +491,8 @@ impl Context {
         let on = |cap| s.caps.on(cap);
         let st = &s.stencil;
         s.draw_buffer != GL_NONE
+            // Mesa draws the copy as a quad while an occlusion query counts.
+            && !self.queries.counting()
             && s.pixel_transfer.color_is_identity()
             && !on(GL_BLEND)
             && !on(GL_ALPHA_TEST)

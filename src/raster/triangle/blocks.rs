@@ -268,7 +268,7 @@ impl TriangleSetup {
     }
 
     /// The colour half of [`Self::block`]: the lanes of `pass` get the interpolated
-    /// colour (under the colour mask).
+    /// colour (under the colour mask), and are counted when the draw counts samples.
     #[inline(always)]
     #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     pub(super) fn shade_block<const AVX2: bool>(
@@ -280,6 +280,9 @@ impl TriangleSetup {
         ops: &FragmentOps,
         fb: &mut Target,
     ) {
+        if ops.count {
+            fb.samples += pass.iter().map(|&m| u64::from(m & 1)).sum::<u64>();
+        }
         let cx = *cx;
         let mut color = [[0.0f32; LANES]; 4];
         match self.flat_color {
