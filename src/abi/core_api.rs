@@ -473,6 +473,75 @@ pub extern "C" fn glPointSize(size: GLfloat) {
     gl_cmd("glPointSize", move |c| c.point_size(size))
 }
 
+/// The values glPointParameter{f,i}v reads for `pname`: three for
+/// GL_POINT_DISTANCE_ATTENUATION, else one (the others zero, as Mesa passes them on);
+/// None for NULL.
+///
+/// # Safety
+/// `params` is NULL or points to the values the spec gives `pname`.
+unsafe fn point_params<T: Copy + Into<f64>>(pname: GLenum, params: *const T) -> Option<[f32; 3]> {
+    let n = if pname == GL_POINT_DISTANCE_ATTENUATION {
+        3
+    } else {
+        1
+    };
+    // SAFETY: NULL or n readable values (caller contract).
+    let values = unsafe { read_values(params, n) };
+    let first = values.first()?;
+    let mut out = [(*first).into() as f32, 0.0, 0.0];
+    for (o, v) in out.iter_mut().zip(&values).skip(1) {
+        *o = (*v).into() as f32;
+    }
+    Some(out)
+}
+
+#[no_mangle]
+pub extern "C" fn glPointParameterf(pname: GLenum, param: GLfloat) {
+    gl_cmd("glPointParameterf", move |c| {
+        c.point_parameter(pname, [param, 0.0, 0.0])
+    })
+}
+
+/// # Safety
+/// `params` is NULL or points to the values the spec gives `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glPointParameterfv(pname: GLenum, params: *const GLfloat) {
+    // SAFETY: forwarded caller contract.
+    if let Some(values) = unsafe { point_params(pname, params) } {
+        gl_cmd("glPointParameterfv", move |c| {
+            c.point_parameter(pname, values)
+        })
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glPointParameteri(pname: GLenum, param: GLint) {
+    gl_cmd("glPointParameteri", move |c| {
+        c.point_parameter(pname, [param as f32, 0.0, 0.0])
+    })
+}
+
+/// # Safety
+/// `params` is NULL or points to the values the spec gives `pname`.
+#[no_mangle]
+pub unsafe extern "C" fn glPointParameteriv(pname: GLenum, params: *const GLint) {
+    // SAFETY: forwarded caller contract.
+    let Some(values) = (unsafe { point_params(pname, params) }) else {
+        return;
+    };
+    gl("glPointParameteriv", |c| {
+        // Mesa's list compiler keeps only the first value (`save_PointParameteriv`),
+        // also for GL_COMPILE_AND_EXECUTE (measured: (4, 5, 6) compiles as (4, 0, 0)).
+        let values = match c.lists.is_compiling() {
+            true => [values[0], 0.0, 0.0],
+            false => values,
+        };
+        super::command(c, "glPointParameteriv", Call::Other, move |c| {
+            c.point_parameter(pname, values)
+        })
+    })
+}
+
 #[no_mangle]
 pub extern "C" fn glLineWidth(width: GLfloat) {
     gl_cmd("glLineWidth", move |c| c.line_width(width))

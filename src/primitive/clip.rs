@@ -43,7 +43,7 @@ pub struct ClipVertex {
     /// Signed distances to the six user clip planes (glClipPlane), in eye space;
     /// disabled planes hold 1 (inside).
     pub user: [f32; USER_PLANES],
-    /// The fog coordinate, |z_eye| (set when fog is on).
+    /// The fog coordinate, |z_eye| (set when fog is on or point sizes are attenuated).
     pub fog: f32,
     /// Each texture unit's coordinates (s, t, r, q) after generation and the unit's
     /// texture matrix (set for the units that texture).

@@ -158,7 +158,7 @@ pub struct DrawState {
     pub fog: Option<crate::fragment::fog::Fog>,
     /// GL_POLYGON_STIPPLE's pattern when enabled.
     pub polygon_stipple: Option<[u32; 32]>,
-    pub point_size: f32,
+    pub point_size: PointSize,
     pub line_width: f32,
     /// glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on.
     pub line_stipple: Option<(i32, u16)>,
@@ -209,4 +209,41 @@ pub enum PolygonMode {
     Point,
     Line,
     Fill,
+}
+
+/// The size of a draw's points: glPointSize clamped to GL_POINT_SIZE_MIN / MAX, and
+/// GL_POINT_DISTANCE_ATTENUATION when it is not (1, 0, 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointSize {
+    pub size: f32,
+    pub attenuation: Option<Attenuation>,
+}
+
+/// Distance attenuation (GL 1.4 §3.3): the size at eye distance d is
+/// size·√(1 / (a + b·d + c·d²)), clamped to [min, max].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Attenuation {
+    /// a, b, c.
+    pub coefficients: [f32; 3],
+    pub min: f32,
+    pub max: f32,
+}
+
+impl PointSize {
+    /// The size of the point at `v`. With attenuation, as Mesa's fixed-function vertex
+    /// program computes it (`build_pointsize`), in f32: d is |z_eye| (the fog
+    /// coordinate, which the transform fills then), the polynomial two multiply-adds
+    /// (a + d·(b + d·c)), then RSQ of its absolute value as 1/√, times the size, MAX
+    /// with the minimum, MIN with the maximum.
+    #[inline]
+    pub fn at(&self, v: &ClipVertex) -> f32 {
+        let Some(att) = &self.attenuation else {
+            return self.size;
+        };
+        let [a, b, c] = att.coefficients;
+        let d = v.fog;
+        let factor = d * (d * c + b) + a;
+        let size = 1.0 / factor.abs().sqrt() * self.size;
+        size.max(att.min).min(att.max)
+    }
 }

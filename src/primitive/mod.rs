@@ -224,7 +224,7 @@ pub fn draw(
                 if v.outcode() == 0 {
                     let (p, textured) = state.project_point(v, 0, texturing);
                     let clip = &state.clip_rect;
-                    let size = state.point_size;
+                    let size = state.point_size.at(v);
                     let shading = state.shading();
                     rasterize_point_textured(&p, size, shading, clip, textured, &mut fragments);
                 }

@@ -80,7 +80,7 @@ pub(super) fn draw_unfilled(
             let (p, textured) =
                 state.project_point(&shaded(v[k], provoking, state.flat), face, texturing);
             let clip = &state.clip_rect;
-            let size = state.point_size;
+            let size = state.point_size.at(v[k]);
             rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut fragments);
         }
     }

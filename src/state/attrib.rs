@@ -140,6 +140,7 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     if on(GL_POINT_BIT) {
         state.point_size = saved.point_size;
+        state.point = saved.point;
     }
     if on(GL_LINE_BIT) {
         state.line_width = saved.line_width;

@@ -166,7 +166,7 @@ impl Context {
             // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).
             depth_resolution: 2.0
                 / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32,
-            point_size: s.point_size,
+            point_size: self.point_size_state(),
             line_width: s.line_width,
             line_stipple: s.caps.on(GL_LINE_STIPPLE).then_some(s.line_stipple),
             ops: FragmentOps {

@@ -40,6 +40,12 @@ pub const EXTENSIONS: &[Extension] = &[
             "glIsQuery",
         ],
     },
+    // point_parameters.
+    Extension {
+        name: "GL_ARB_point_parameters",
+        suffix: "ARB",
+        commands: &["glPointParameterf", "glPointParameterfv"],
+    },
     // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
     // tex_compressed.
@@ -139,6 +145,12 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // drawpixels.
     ext("GL_EXT_packed_pixels"),
+    // point_parameters.
+    Extension {
+        name: "GL_EXT_point_parameters",
+        suffix: "EXT",
+        commands: &["glPointParameterf", "glPointParameterfv"],
+    },
     // light_normalize, light_state.
     ext("GL_EXT_rescale_normal"),
     // light_separate_specular, tex_fog_specular.
@@ -208,6 +220,11 @@ mod tests {
         );
         assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
         assert_eq!(core_name("glBeginQueryARB"), Some("glBeginQuery"));
+        assert_eq!(
+            core_name("glPointParameterfvEXT"),
+            Some("glPointParameterfv")
+        );
+        assert_eq!(core_name("glPointParameteriARB"), None, "GL 1.4 only");
     }
 
     #[test]

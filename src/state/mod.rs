@@ -18,6 +18,7 @@ pub mod lists;
 pub mod matrix;
 pub mod occlusion;
 pub mod pixel_rect;
+pub mod points;
 pub mod query;
 pub mod raster_pos;
 mod readback;
@@ -149,6 +150,8 @@ pub struct State {
     pub front_face: GLenum,
     pub shade_model: GLenum,
     pub point_size: f32,
+    /// glPointParameter's limits, fade threshold and attenuation.
+    pub point: points::PointParams,
     pub line_width: f32,
     pub hints: Hints,
     pub matrix_mode: MatrixMode,
@@ -224,6 +227,7 @@ impl State {
             front_face: GL_CCW,
             shade_model: GL_SMOOTH,
             point_size: 1.0,
+            point: Default::default(),
             line_width: 1.0,
             hints: Hints::default(),
             matrix_mode: MatrixMode::Modelview,

@@ -24,9 +24,10 @@
 //! - the bitmap cache (`st_cb_bitmap.c`): Mesa gathers consecutive glBitmap calls of one
 //!   raster colour and z inside a 512x32 area and draws their union later (at the next
 //!   glBitmap that does not fit, or a draw, clear, read or flush) with the state of that
-//!   moment: overlapping bits of one batch count once (visible under blending or
-//!   stencil counting), and a state change between a glBitmap and that moment changes
-//!   how the bitmap is drawn. softgl draws each bitmap at once, with its call's state;
+//!   moment: overlapping bits of one batch count once (visible under blending,
+//!   stencil counting or an occlusion query: two 8x8 bitmaps at one place count 64),
+//!   and a state change between a glBitmap and that moment changes how the bitmap is
+//!   drawn. softgl draws each bitmap at once, with its call's state;
 //! - the glDrawPixels cache: Mesa reuses its texture of an earlier call with the same
 //!   pointer, size, format and type whose first `w·h·bpp` bytes still match, whatever
 //!   the unpack alignment meanwhile. softgl unpacks every call.

@@ -275,6 +275,10 @@ impl Context {
             GL_READ_BUFFER => int(s.read_buffer.into()),
             GL_AUX_BUFFERS => int(0),
             GL_POINT_SIZE => floats(&[s.point_size]),
+            GL_POINT_SIZE_MIN => floats(&[s.point.min]),
+            GL_POINT_SIZE_MAX => floats(&[s.point.max]),
+            GL_POINT_FADE_THRESHOLD_SIZE => floats(&[s.point.fade_threshold]),
+            GL_POINT_DISTANCE_ATTENUATION => floats(&s.point.attenuation),
             GL_LINE_WIDTH => floats(&[s.line_width]),
             GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => StateValue::new(Float, SMOOTH_RANGE),
             GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {

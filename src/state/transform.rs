@@ -38,7 +38,7 @@ pub fn transform(s: &State, textured: u8) -> Transform {
         projection: *s.projection.top(),
         planes,
         tex,
-        fog: s.caps.on(GL_FOG),
+        fog: s.caps.on(GL_FOG) || s.point.attenuated(),
         normalize: s.caps.on(GL_NORMALIZE),
         rescaling: s.caps.on(GL_RESCALE_NORMAL),
         lighting,

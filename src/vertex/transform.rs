@@ -26,7 +26,8 @@ pub struct TransformInputs {
     /// The texture units whose coordinates are generated and transformed, each with
     /// its transform; the others' are left at (0, 0, 0, 1).
     pub tex: Vec<(usize, TexCoords)>,
-    /// GL_FOG is on (the fog coordinate is the eye distance).
+    /// The fog coordinate, the eye distance |z_eye|, is needed: GL_FOG is on, or point
+    /// sizes are attenuated by that distance.
     pub fog: bool,
     pub normalize: bool,
     pub rescaling: bool,
