@@ -259,6 +259,13 @@ const OVERRIDES: &[(&str, &str, &str)] = &[
     ("glDeleteBuffers", "buffers", "in_small(r, GL_UNSIGNED_INT, 4096, 24)"),
     ("glBindBuffer", "buffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
     ("glIsBuffer", "buffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glGenQueries", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteQueries", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteQueries", "ids", "in_small(r, GL_UNSIGNED_INT, 4096, 24)"),
+    ("glBeginQuery", "id", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glIsQuery", "id", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glGetQueryObjectiv", "id", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glGetQueryObjectuiv", "id", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
     // Stores up to 4 MiB, read from the scratch buffer; now and then a size no
     // allocator gives (fails at once, without touching memory).
     ("glBufferData", "size", "r_buffer_size(r)"),

@@ -203,13 +203,17 @@ impl Context {
             }
             GL_QUERY_RESULT_AVAILABLE => {
                 if ended {
-                    // Not drawn yet: the first look starts the draws and says no, the
-                    // next draws the rest, so that waiting on it always ends.
+                    // Not drawn yet: the first look starts the draws (small queues are
+                    // drawn at once) and says no unless they are done, the next draws
+                    // the rest, so that waiting on it always ends.
                     match self.queries.ended.as_mut() {
                         Some((_, _, asked)) if !*asked && !self.renderer.is_idle() => {
                             *asked = true;
                             self.renderer.start();
-                            return Ok(0);
+                            if !self.renderer.is_idle() {
+                                return Ok(0);
+                            }
+                            self.resolve_ended();
                         }
                         _ => self.resolve_ended(),
                     }
@@ -219,5 +223,41 @@ impl Context {
             _ => return bad_enum("glGetQueryObject pname", pname),
         }
         Ok(self.queries.objects[&name].result.unwrap_or(0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::Visual;
+
+    /// A 16x16 quad drawn through the deferred queue.
+    fn quad(c: &mut Context) {
+        c.begin(GL_QUADS).unwrap();
+        for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            c.vertex([x, y, 0.0, 1.0]);
+        }
+        c.end().unwrap();
+    }
+
+    #[test]
+    fn results_wait_for_queued_draws_and_restart_at_each_begin() {
+        let mut c = Context::new(Visual::default());
+        assert!(c.resize(16, 16));
+        let names = c.gen_queries(2).unwrap();
+        c.begin_query(GL_SAMPLES_PASSED, names[0]).unwrap();
+        assert!(c.draw_state().ops.count);
+        quad(&mut c);
+        c.end_query(GL_SAMPLES_PASSED).unwrap();
+        assert!(!c.draw_state().ops.count);
+        quad(&mut c);
+        c.begin_query(GL_SAMPLES_PASSED, names[1]).unwrap();
+        c.end_query(GL_SAMPLES_PASSED).unwrap();
+        assert_eq!(c.get_query_object(names[0], GL_QUERY_RESULT), Ok(256));
+        assert_eq!(
+            c.get_query_object(names[1], GL_QUERY_RESULT_AVAILABLE),
+            Ok(1)
+        );
+        assert_eq!(c.get_query_object(names[1], GL_QUERY_RESULT), Ok(0));
     }
 }
