@@ -48,7 +48,7 @@ extern "C" {
 #define GL_VERSION_1_1 1
 #define GL_VERSION_1_2 1
 #define GL_VERSION_1_3 1
-/* GL_VERSION_1_4 and later are not defined: 28 of the 47 commands GL_VERSION_1_4 adds are not exported yet. */
+/* GL_VERSION_1_4 and later are not defined: 24 of the 47 commands GL_VERSION_1_4 adds are not exported yet. */
 
 typedef unsigned int GLenum;
 typedef unsigned char GLboolean;
@@ -938,6 +938,10 @@ GLAPI void APIENTRY glCullFace(GLenum mode);
 GLAPI void APIENTRY glFrontFace(GLenum mode);
 GLAPI void APIENTRY glShadeModel(GLenum mode);
 GLAPI void APIENTRY glPointSize(GLfloat size);
+GLAPI void APIENTRY glPointParameterf(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPointParameterfv(GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glPointParameteri(GLenum pname, GLint param);
+GLAPI void APIENTRY glPointParameteriv(GLenum pname, const GLint *params);
 GLAPI void APIENTRY glLineWidth(GLfloat width);
 GLAPI void APIENTRY glHint(GLenum target, GLenum mode);
 GLAPI void APIENTRY glFlush(void);
@@ -1064,6 +1068,14 @@ GLAPI void APIENTRY glGetPixelMapfv(GLenum map, GLfloat *values);
 GLAPI void APIENTRY glGetPixelMapuiv(GLenum map, GLuint *values);
 GLAPI void APIENTRY glGetPixelMapusv(GLenum map, GLushort *values);
 GLAPI void APIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty);
+GLAPI void APIENTRY glGenQueries(GLsizei n, GLuint *ids);
+GLAPI void APIENTRY glDeleteQueries(GLsizei n, const GLuint *ids);
+GLAPI GLboolean APIENTRY glIsQuery(GLuint id);
+GLAPI void APIENTRY glBeginQuery(GLenum target, GLuint id);
+GLAPI void APIENTRY glEndQuery(GLenum target);
+GLAPI void APIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
 GLAPI void APIENTRY glTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border, GLenum format, GLenum type_, const GLvoid *pixels);
 GLAPI void APIENTRY glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type_, const GLvoid *pixels);
 GLAPI void APIENTRY glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type_, const GLvoid *pixels);

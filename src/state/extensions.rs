@@ -25,7 +25,6 @@ const fn ext(name: &'static str) -> Extension {
 
 /// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
 pub const EXTENSIONS: &[Extension] = &[
-    // tex_wrap.
     // multitexture, multitexture_pixels (a glBitmap textured by two units at once takes
     // coordinates in Mesa that vary by row, which the spec does not give: not matched).
     Extension {
@@ -68,6 +67,28 @@ pub const EXTENSIONS: &[Extension] = &[
             "glMultiTexCoord4sv",
         ],
     },
+    // occlusion_query.
+    Extension {
+        name: "GL_ARB_occlusion_query",
+        suffix: "ARB",
+        commands: &[
+            "glBeginQuery",
+            "glDeleteQueries",
+            "glEndQuery",
+            "glGenQueries",
+            "glGetQueryObjectiv",
+            "glGetQueryObjectuiv",
+            "glGetQueryiv",
+            "glIsQuery",
+        ],
+    },
+    // point_parameters.
+    Extension {
+        name: "GL_ARB_point_parameters",
+        suffix: "ARB",
+        commands: &["glPointParameterf", "glPointParameterfv"],
+    },
+    // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
     // tex_compressed.
     Extension {
@@ -175,6 +196,12 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // drawpixels.
     ext("GL_EXT_packed_pixels"),
+    // point_parameters.
+    Extension {
+        name: "GL_EXT_point_parameters",
+        suffix: "EXT",
+        commands: &["glPointParameterf", "glPointParameterfv"],
+    },
     // light_normalize, light_state.
     ext("GL_EXT_rescale_normal"),
     // light_separate_specular, tex_fog_specular.
@@ -252,6 +279,12 @@ mod tests {
         );
         assert_eq!(core_name("glMultiTexCoord2fARB"), Some("glMultiTexCoord2f"));
         assert_eq!(core_name("glColorTableEXT"), None, "not advertised");
+        assert_eq!(core_name("glBeginQueryARB"), Some("glBeginQuery"));
+        assert_eq!(
+            core_name("glPointParameterfvEXT"),
+            Some("glPointParameterfv")
+        );
+        assert_eq!(core_name("glPointParameteriARB"), None, "GL 1.4 only");
     }
 
     #[test]

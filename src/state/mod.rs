@@ -16,7 +16,9 @@ pub mod immediate;
 pub mod lighting;
 pub mod lists;
 pub mod matrix;
+pub mod occlusion;
 pub mod pixel_rect;
+pub mod points;
 pub mod query;
 pub mod raster_pos;
 mod readback;
@@ -148,6 +150,8 @@ pub struct State {
     pub front_face: GLenum,
     pub shade_model: GLenum,
     pub point_size: f32,
+    /// glPointParameter's limits, fade threshold and attenuation.
+    pub point: points::PointParams,
     pub line_width: f32,
     pub hints: Hints,
     pub matrix_mode: MatrixMode,
@@ -226,6 +230,7 @@ impl State {
             front_face: GL_CCW,
             shade_model: GL_SMOOTH,
             point_size: 1.0,
+            point: Default::default(),
             line_width: 1.0,
             hints: Hints::default(),
             matrix_mode: MatrixMode::Modelview,
@@ -368,6 +373,8 @@ pub struct Context {
     pub textures: texture::TextureObjects,
     /// Buffer objects (glBindBuffer's bindings are client state: `client.arrays`).
     pub buffers: buffers::Buffers,
+    /// Occlusion query objects and the active query.
+    pub queries: occlusion::Queries,
     /// The draw state last validated (see [`Context::draw_state`]).
     derived: draw::Derived,
 }
@@ -395,6 +402,7 @@ impl Context {
             render: Default::default(),
             textures: Default::default(),
             buffers: Default::default(),
+            queries: Default::default(),
         }
     }
 

@@ -24,9 +24,10 @@
 //! - the bitmap cache (`st_cb_bitmap.c`): Mesa gathers consecutive glBitmap calls of one
 //!   raster colour and z inside a 512x32 area and draws their union later (at the next
 //!   glBitmap that does not fit, or a draw, clear, read or flush) with the state of that
-//!   moment: overlapping bits of one batch count once (visible under blending or
-//!   stencil counting), and a state change between a glBitmap and that moment changes
-//!   how the bitmap is drawn. softgl draws each bitmap at once, with its call's state;
+//!   moment: overlapping bits of one batch count once (visible under blending,
+//!   stencil counting or an occlusion query: two 8x8 bitmaps at one place count 64),
+//!   and a state change between a glBitmap and that moment changes how the bitmap is
+//!   drawn. softgl draws each bitmap at once, with its call's state;
 //! - the glDrawPixels cache: Mesa reuses its texture of an earlier call with the same
 //!   pointer, size, format and type whose first `w·h·bpp` bytes still match, whatever
 //!   the unpack alignment meanwhile. softgl unpacks every call.
@@ -341,12 +342,19 @@ impl Context {
                     let width = target.width;
                     // Mesa 22.3 applies no index shift, offset or S→S map to stencil images
                     // (measured; its texture upload turns them off).
+                    // Every pixel written passes (Mesa's shader exports the stencil with
+                    // the tests replaced), so each is counted.
+                    let mut passed = 0;
                     if let Some(stencil) = target.stencil.as_deref_mut() {
                         let fill = |j, out: &mut [u8]| image.index_row(j, out);
                         coverage.draw(&clip, height, size, fill, |x, y, &s| {
                             let stored = &mut stencil[y as usize * width + x as usize];
                             *stored = (*stored & !mask) | (s & mask);
+                            passed += 1;
                         });
+                    }
+                    if ops.count {
+                        target.samples += passed;
                     }
                 }
             }
@@ -495,6 +503,8 @@ impl Context {
         let on = |cap| s.caps.on(cap);
         let st = &s.stencil;
         s.draw_buffer != GL_NONE
+            // Mesa draws the copy as a quad while an occlusion query counts.
+            && !self.queries.counting()
             && s.pixel_transfer.color_is_identity()
             && !on(GL_BLEND)
             && !on(GL_ALPHA_TEST)
