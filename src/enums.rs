@@ -778,3 +778,4 @@ pub const GL_RGB_S3TC: GLenum = 0x83A0;
 pub const GL_RGB4_S3TC: GLenum = 0x83A1;
 pub const GL_RGBA_S3TC: GLenum = 0x83A2;
 pub const GL_RGBA4_S3TC: GLenum = 0x83A3;
+pub const GL_CURRENT_RASTER_SECONDARY_COLOR: GLenum = 0x845F;

@@ -842,15 +842,20 @@ typedef long GLsizeiptr;
 #define GL_RGB4_S3TC 0x83A1
 #define GL_RGBA_S3TC 0x83A2
 #define GL_RGBA4_S3TC 0x83A3
+#define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 
 GLAPI void APIENTRY glArrayElement(GLint i);
 GLAPI void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);
 GLAPI void APIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid *indices);
 GLAPI void APIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type_, const GLvoid *indices);
+GLAPI void APIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
+GLAPI void APIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type_, const GLvoid *const *indices, GLsizei primcount);
 GLAPI void APIENTRY glVertexPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
 GLAPI void APIENTRY glNormalPointer(GLenum type_, GLsizei stride, const GLvoid *pointer_);
 GLAPI void APIENTRY glColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
 GLAPI void APIENTRY glTexCoordPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glSecondaryColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer_);
+GLAPI void APIENTRY glFogCoordPointer(GLenum type_, GLsizei stride, const GLvoid *pointer_);
 GLAPI void APIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *pointer_);
 GLAPI void APIENTRY glIndexPointer(GLenum type_, GLsizei stride, const GLvoid *pointer_);
 GLAPI void APIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer_);
@@ -1208,6 +1213,26 @@ GLAPI void APIENTRY glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q);
 GLAPI void APIENTRY glTexCoord4fv(const GLfloat *v);
 GLAPI void APIENTRY glTexCoord4d(GLdouble s, GLdouble t, GLdouble r, GLdouble q);
 GLAPI void APIENTRY glTexCoord4dv(const GLdouble *v);
+GLAPI void APIENTRY glSecondaryColor3b(GLbyte red, GLbyte green, GLbyte blue);
+GLAPI void APIENTRY glSecondaryColor3bv(const GLbyte *v);
+GLAPI void APIENTRY glSecondaryColor3s(GLshort red, GLshort green, GLshort blue);
+GLAPI void APIENTRY glSecondaryColor3sv(const GLshort *v);
+GLAPI void APIENTRY glSecondaryColor3i(GLint red, GLint green, GLint blue);
+GLAPI void APIENTRY glSecondaryColor3iv(const GLint *v);
+GLAPI void APIENTRY glSecondaryColor3f(GLfloat red, GLfloat green, GLfloat blue);
+GLAPI void APIENTRY glSecondaryColor3fv(const GLfloat *v);
+GLAPI void APIENTRY glSecondaryColor3d(GLdouble red, GLdouble green, GLdouble blue);
+GLAPI void APIENTRY glSecondaryColor3dv(const GLdouble *v);
+GLAPI void APIENTRY glSecondaryColor3ub(GLubyte red, GLubyte green, GLubyte blue);
+GLAPI void APIENTRY glSecondaryColor3ubv(const GLubyte *v);
+GLAPI void APIENTRY glSecondaryColor3us(GLushort red, GLushort green, GLushort blue);
+GLAPI void APIENTRY glSecondaryColor3usv(const GLushort *v);
+GLAPI void APIENTRY glSecondaryColor3ui(GLuint red, GLuint green, GLuint blue);
+GLAPI void APIENTRY glSecondaryColor3uiv(const GLuint *v);
+GLAPI void APIENTRY glFogCoordf(GLfloat coord);
+GLAPI void APIENTRY glFogCoordfv(const GLfloat *v);
+GLAPI void APIENTRY glFogCoordd(GLdouble coord);
+GLAPI void APIENTRY glFogCoorddv(const GLdouble *v);
 GLAPI void APIENTRY glIndexs(GLshort index);
 GLAPI void APIENTRY glIndexsv(const GLshort *v);
 GLAPI void APIENTRY glIndexi(GLint index);

@@ -25,6 +25,8 @@ struct Element {
     tex_units: u8,
     color: Option<[f32; 4]>,
     normal: Option<[f32; 3]>,
+    secondary_color: Option<[f32; 3]>,
+    fog_coord: Option<f32>,
     position: Option<[f32; 4]>,
 }
 
@@ -150,6 +152,9 @@ unsafe fn fetch_element(arrays: &Arrays, buffers: &Buffers, i: usize) -> Element
             tex_units,
             color: fetch(&arrays.color, b, i, true, [0.0, 0.0, 0.0, 1.0]),
             normal: fetch(&arrays.normal, b, i, true, unit).map(|v| [v[0], v[1], v[2]]),
+            secondary_color: fetch(&arrays.secondary_color, b, i, true, unit)
+                .map(|v| [v[0], v[1], v[2]]),
+            fog_coord: fetch(&arrays.fog_coord, b, i, false, unit).map(|v| v[0]),
             position: fetch(&arrays.vertex, b, i, false, unit),
         }
     }
@@ -171,6 +176,12 @@ fn apply(c: &mut Context, e: &Element) {
     }
     if let Some(n) = e.normal {
         c.normal(n);
+    }
+    if let Some(color) = e.secondary_color {
+        c.secondary_color(color);
+    }
+    if let Some(coord) = e.fog_coord {
+        c.fog_coord([coord]);
     }
     if let Some(p) = e.position {
         c.vertex(p);
@@ -355,6 +366,177 @@ pub unsafe extern "C" fn glDrawRangeElements(
     unsafe { draw_elements("glDrawRangeElements", mode, count, type_, indices) }
 }
 
+/// The values a C array argument points to, read where they are (a huge count must not
+/// allocate a copy); none for NULL.
+#[derive(Clone, Copy)]
+struct CArray<T> {
+    p: *const T,
+    n: usize,
+}
+
+impl<T: Copy> CArray<T> {
+    /// # Safety
+    /// `p` is NULL or points to `n` readable values (a negative `n`: none).
+    unsafe fn new(p: *const T, n: GLsizei) -> Self {
+        let n = if p.is_null() { 0 } else { n.max(0) as usize };
+        CArray { p, n }
+    }
+
+    fn iter(self) -> impl Iterator<Item = T> {
+        // SAFETY: `new`'s contract: `n` values are readable at `p` (unaligned reads
+        // keep odd C pointers safe).
+        (0..self.n).map(move |i| unsafe { self.p.add(i).read_unaligned() })
+    }
+}
+
+/// glMultiDrawArrays (GL 1.4): each of the `primcount` draws as the glDrawArrays Mesa
+/// makes of it, after Mesa's checks of them all (see [`multi_draw`]); a draw with a
+/// negative first draws nothing, with no error (Mesa checks none).
+///
+/// # Safety
+/// `first` and `count` are NULL or point to `primcount` values each, naming readable
+/// elements of the enabled arrays.
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawArrays(
+    mode: GLenum,
+    first: *const GLint,
+    count: *const GLsizei,
+    primcount: GLsizei,
+) {
+    let name = "glMultiDrawArrays";
+    gl(name, |c| {
+        // SAFETY: the caller passes NULL or primcount values in each.
+        let (firsts, counts) =
+            unsafe { (CArray::new(first, primcount), CArray::new(count, primcount)) };
+        let check = |compiling: bool| {
+            if compiling {
+                check_mode(mode)?;
+                check_primcount(primcount)?;
+            } else {
+                check_primcount(primcount)?;
+                check_mode(mode)?;
+            }
+            check_counts(counts)
+        };
+        multi_draw(c, name, check, |c| {
+            for (first, count) in firsts.iter().zip(counts.iter()) {
+                let (Ok(first), Ok(count @ 1..)) = (usize::try_from(first), usize::try_from(count))
+                else {
+                    continue;
+                };
+                let indices = first..first.saturating_add(count);
+                // SAFETY: the program's enabled arrays hold elements first..first+count.
+                unsafe { draw(c, name, mode, indices, false) }?;
+            }
+            Ok(())
+        })
+    })
+}
+
+/// glMultiDrawElements (GL 1.4): each of the `primcount` draws as the glDrawElements
+/// Mesa makes of it, after Mesa's checks (see [`multi_draw`]); without an element
+/// buffer, a NULL index pointer among them draws nothing at all.
+///
+/// # Safety
+/// `count` and `indices` are NULL or point to `primcount` values each; each index
+/// pointer is NULL or points to its count of indices naming readable elements.
+#[no_mangle]
+pub unsafe extern "C" fn glMultiDrawElements(
+    mode: GLenum,
+    count: *const GLsizei,
+    type_: GLenum,
+    indices: *const *const GLvoid,
+    primcount: GLsizei,
+) {
+    let name = "glMultiDrawElements";
+    gl(name, |c| {
+        // SAFETY: the caller passes NULL or primcount values in each.
+        let (counts, lists) = unsafe {
+            (
+                CArray::new(count, primcount),
+                CArray::new(indices, primcount),
+            )
+        };
+        let index_type = || match type_ {
+            GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT => Ok(()),
+            _ => bad_enum("index type", type_),
+        };
+        let check = |compiling: bool| {
+            if compiling {
+                // Mesa's list compiler: nothing for a negative primcount, the counts
+                // before the type.
+                check_mode(mode)?;
+                check_counts(counts)?;
+                index_type()
+            } else {
+                check_primcount(primcount)?;
+                check_mode(mode)?;
+                index_type()?;
+                check_counts(counts)
+            }
+        };
+        if c.client.arrays.element_buffer == 0 && lists.iter().any(|p| p.is_null()) {
+            return multi_draw(c, name, check, |_| Ok(()));
+        }
+        multi_draw(c, name, check, |c| {
+            for (count, list) in counts.iter().zip(lists.iter()) {
+                let Ok(count @ 1..) = usize::try_from(count) else {
+                    continue;
+                };
+                // SAFETY: forwarded caller contract.
+                let list = unsafe { read_indices(c, count, type_, list) }?;
+                // SAFETY: each index names an element of the enabled arrays.
+                unsafe { draw(c, name, mode, list, true) }?;
+            }
+            Ok(())
+        })
+    })
+}
+
+/// A multi-draw after `check` (given whether a list is being compiled) accepts its
+/// arguments, as Mesa 22.3 makes it: between glBegin and glEnd GL_INVALID_OPERATION
+/// first; while a list is being compiled an error is recorded in the list and raised
+/// when it runs (as well as now under GL_COMPILE_AND_EXECUTE), and `draws` records the
+/// single draws.
+fn multi_draw(
+    c: &mut Context,
+    name: &'static str,
+    check: impl FnOnce(bool) -> GlResult,
+    draws: impl FnOnce(&mut Context) -> GlResult,
+) -> GlResult {
+    let compiling = c.lists.is_compiling();
+    if !compiling {
+        c.outside_begin_end()?;
+    }
+    match check(compiling) {
+        Err(error) if compiling => command(c, name, Call::Other, move |_| Err(error.clone())),
+        Err(error) => Err(error),
+        Ok(()) => draws(c),
+    }
+}
+
+fn check_primcount(primcount: GLsizei) -> GlResult {
+    if primcount < 0 {
+        return Err(invalid_value(format!("primcount {primcount} is negative")));
+    }
+    Ok(())
+}
+
+fn check_mode(mode: GLenum) -> GlResult {
+    match crate::primitive::Mode::from_gl(mode) {
+        Some(_) => Ok(()),
+        None => bad_enum("primitive mode", mode),
+    }
+}
+
+/// GL_INVALID_VALUE for a negative count among a multi-draw's.
+fn check_counts(counts: CArray<GLsizei>) -> GlResult {
+    match counts.iter().enumerate().find(|&(_, n)| n < 0) {
+        Some((i, n)) => Err(invalid_value(format!("count[{i}] {n} is negative"))),
+        None => Ok(()),
+    }
+}
+
 fn pointer(
     name: &'static str,
     kind: ArrayKind,
@@ -431,6 +613,35 @@ pub extern "C" fn glTexCoordPointer(
 }
 
 #[no_mangle]
+pub extern "C" fn glSecondaryColorPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    pointer(
+        "glSecondaryColorPointer",
+        ArrayKind::SecondaryColor,
+        size,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordPointer(type_: GLenum, stride: GLsizei, pointer_: *const GLvoid) {
+    pointer(
+        "glFogCoordPointer",
+        ArrayKind::FogCoord,
+        1,
+        type_,
+        stride,
+        pointer_,
+    )
+}
+
+#[no_mangle]
 pub extern "C" fn glEdgeFlagPointer(stride: GLsizei, pointer_: *const GLvoid) {
     pointer(
         "glEdgeFlagPointer",
@@ -497,6 +708,8 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
             GL_TEXTURE_COORD_ARRAY_POINTER => ArrayKind::TexCoord,
             GL_EDGE_FLAG_ARRAY_POINTER => ArrayKind::EdgeFlag,
             GL_INDEX_ARRAY_POINTER => ArrayKind::Index,
+            GL_SECONDARY_COLOR_ARRAY_POINTER => ArrayKind::SecondaryColor,
+            GL_FOG_COORD_ARRAY_POINTER => ArrayKind::FogCoord,
             GL_FEEDBACK_BUFFER_POINTER => return Ok(Some(c.render.feedback.address)),
             GL_SELECTION_BUFFER_POINTER => return Ok(Some(c.render.select.address)),
             _ => return bad_enum("pointer name", pname),

@@ -791,6 +791,166 @@ pub unsafe extern "C" fn glTexCoord4dv(v: *const GLdouble) {
 }
 
 #[no_mangle]
+pub extern "C" fn glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 0.0);
+    gl_attribute("glSecondaryColor3b", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3b(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort) {
+    let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 0.0);
+    gl_attribute("glSecondaryColor3s", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3s(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
+    let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 0.0);
+    gl_attribute("glSecondaryColor3i", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3i(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    let args = Vec4::new(red.value(), green.value(), blue.value(), 0.0);
+    gl_attribute("glSecondaryColor3f", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3f(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    let args = Vec4::new(red.value(), green.value(), blue.value(), 0.0);
+    gl_attribute("glSecondaryColor3d", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3d(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 0.0);
+    gl_attribute("glSecondaryColor3ub", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3ub(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort) {
+    let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 0.0);
+    gl_attribute("glSecondaryColor3us", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3usv(v: *const GLushort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3us(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
+    let args = Vec4::new(red.normalized(), green.normalized(), blue.normalized(), 0.0);
+    gl_attribute("glSecondaryColor3ui", args, Attribute::SecondaryColor)
+}
+
+/// # Safety
+/// `v` is NULL or points to 3 values.
+#[no_mangle]
+pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some([red, green, blue]) = unsafe { read_array::<_, 3>(v) } {
+        glSecondaryColor3ui(red, green, blue);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordf(coord: GLfloat) {
+    let args = Vec4::new(coord.value(), 0.0, 0.0, 0.0);
+    gl_attribute("glFogCoordf", args, Attribute::FogCoord)
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glFogCoordfv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([coord]) = unsafe { read_array::<_, 1>(v) } {
+        glFogCoordf(coord);
+    }
+}
+
+#[no_mangle]
+pub extern "C" fn glFogCoordd(coord: GLdouble) {
+    let args = Vec4::new(coord.value(), 0.0, 0.0, 0.0);
+    gl_attribute("glFogCoordd", args, Attribute::FogCoord)
+}
+
+/// # Safety
+/// `v` is NULL or points to 1 values.
+#[no_mangle]
+pub unsafe extern "C" fn glFogCoorddv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 1 readable values.
+    if let Some([coord]) = unsafe { read_array::<_, 1>(v) } {
+        glFogCoordd(coord);
+    }
+}
+
+#[no_mangle]
 pub extern "C" fn glIndexs(index: GLshort) {
     gl_cmd("glIndexs", move |c| {
         c.index([index.value()]);

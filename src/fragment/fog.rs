@@ -1,6 +1,7 @@
 //! Fog (glFog): each fragment's colour is mixed with the fog colour by a factor from its
 //! interpolated fog coordinate, the eye-space distance |z_eye| as Mesa's fixed-function
-//! programs compute it (NV_fog_distance's default, EYE_PLANE_ABSOLUTE).
+//! programs compute it (NV_fog_distance's default, EYE_PLANE_ABSOLUTE), or the
+//! vertices' glFogCoord under GL_FOG_COORD_SRC = GL_FOG_COORD.
 
 use crate::enums::*;
 use crate::types::GLenum;
@@ -14,6 +15,8 @@ pub struct Fog {
     pub end: f32,
     pub color: [f32; 4],
     pub index: f32,
+    /// GL_FOG_COORD_SRC: GL_FRAGMENT_DEPTH (|z_eye|) or GL_FOG_COORD (glFogCoord's).
+    pub coord_source: GLenum,
 }
 
 impl Default for Fog {
@@ -25,6 +28,7 @@ impl Default for Fog {
             end: 1.0,
             color: [0.0; 4],
             index: 0.0,
+            coord_source: GL_FRAGMENT_DEPTH,
         }
     }
 }

@@ -140,8 +140,9 @@ pub struct DrawState {
     pub flat: bool,
     /// Two-sided lighting: back-facing polygons take the back colours.
     pub two_sided: bool,
-    /// GL_SEPARATE_SPECULAR_COLOR under lighting: add the secondary colour per fragment.
-    pub separate_specular: bool,
+    /// Add the secondary colour per fragment, after texturing: GL_SEPARATE_SPECULAR_COLOR
+    /// under lighting, GL_COLOR_SUM without (GL 1.5 §3.9).
+    pub color_sum: bool,
     /// GL_PHONG_WIN under lighting: triangles are lit per fragment.
     pub phong: bool,
     /// Rasterizer threads (SOFTGL_THREADS, default: the machine's cores).

@@ -62,7 +62,7 @@ impl<'a> DrawInputs<'a> {
         let plain = lighting.is_none()
             && texturing.is_none()
             && state.fog.is_none()
-            && !state.separate_specular
+            && !state.color_sum
             && state.polygon_stipple.is_none();
         DrawInputs {
             state,
@@ -731,7 +731,7 @@ fn fan_extras<'a>(
         ..
     } = inputs;
     // A Phong shader adds the specular itself.
-    let secondary = (state.separate_specular && lighting.is_none()).then(|| {
+    let secondary = (state.color_sum && lighting.is_none()).then(|| {
         [
             corners[0].secondary[face],
             corners[1].secondary[face],

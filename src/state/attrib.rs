@@ -119,7 +119,11 @@ const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
 fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     let on = |bit: GLbitfield| mask & bit != 0;
     if on(GL_ENABLE_BIT) {
+        // Mesa 22.3 saves GL_COLOR_SUM with neither group: glPopAttrib leaves it as it
+        // is (measured: GL_ENABLE_BIT and GL_FOG_BIT, on and off; secondary_color).
+        let color_sum = state.caps.on(GL_COLOR_SUM);
         state.caps = saved.caps;
+        state.caps.set_in(0, GL_COLOR_SUM, color_sum);
     }
     for (bit, caps) in GROUP_CAPS {
         if on(*bit) {

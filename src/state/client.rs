@@ -59,7 +59,7 @@ pub fn type_size(ty: GLenum) -> usize {
     }
 }
 
-/// The six arrays of GL 1.x.
+/// The arrays of GL 1.4.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Arrays {
     pub vertex: ArrayPointer,
@@ -69,6 +69,8 @@ pub struct Arrays {
     pub tex_coords: [ArrayPointer; super::texture::UNITS],
     pub edge_flag: ArrayPointer,
     pub index: ArrayPointer,
+    pub secondary_color: ArrayPointer,
+    pub fog_coord: ArrayPointer,
     /// The unit glTexCoordPointer and the texture-coordinate array's enable and queries
     /// address (glClientActiveTexture).
     pub client_active: usize,
@@ -86,6 +88,8 @@ impl Default for Arrays {
             tex_coords: [ArrayPointer::new(4, GL_FLOAT); super::texture::UNITS],
             edge_flag: ArrayPointer::new(1, GL_UNSIGNED_BYTE),
             index: ArrayPointer::new(1, GL_FLOAT),
+            secondary_color: ArrayPointer::new(3, GL_FLOAT),
+            fog_coord: ArrayPointer::new(1, GL_FLOAT),
             client_active: 0,
             array_buffer: 0,
             element_buffer: 0,
@@ -102,6 +106,8 @@ pub enum ArrayKind {
     TexCoord,
     EdgeFlag,
     Index,
+    SecondaryColor,
+    FogCoord,
 }
 
 impl ArrayKind {
@@ -113,6 +119,8 @@ impl ArrayKind {
             GL_TEXTURE_COORD_ARRAY => ArrayKind::TexCoord,
             GL_EDGE_FLAG_ARRAY => ArrayKind::EdgeFlag,
             GL_INDEX_ARRAY => ArrayKind::Index,
+            GL_SECONDARY_COLOR_ARRAY => ArrayKind::SecondaryColor,
+            GL_FOG_COORD_ARRAY => ArrayKind::FogCoord,
             _ => return None,
         })
     }
@@ -124,7 +132,8 @@ impl ArrayKind {
             ArrayKind::Vertex => (&[2, 3, 4], FLOATING),
             ArrayKind::TexCoord => (&[1, 2, 3, 4], FLOATING),
             ArrayKind::Normal => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
-            ArrayKind::Color => (
+            // Mesa 22.3 takes 4 for the secondary colour too (its alpha unused).
+            ArrayKind::Color | ArrayKind::SecondaryColor => (
                 &[3, 4],
                 &[
                     GL_BYTE,
@@ -138,6 +147,7 @@ impl ArrayKind {
                 ],
             ),
             ArrayKind::EdgeFlag => (&[1], &[GL_UNSIGNED_BYTE]),
+            ArrayKind::FogCoord => (&[1], &[GL_FLOAT, GL_DOUBLE]),
             ArrayKind::Index => (
                 &[1],
                 &[GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE],
@@ -155,6 +165,8 @@ impl Arrays {
             ArrayKind::TexCoord => &self.tex_coords[self.client_active],
             ArrayKind::EdgeFlag => &self.edge_flag,
             ArrayKind::Index => &self.index,
+            ArrayKind::SecondaryColor => &self.secondary_color,
+            ArrayKind::FogCoord => &self.fog_coord,
         }
     }
 
@@ -166,6 +178,8 @@ impl Arrays {
             &self.color,
             &self.edge_flag,
             &self.index,
+            &self.secondary_color,
+            &self.fog_coord,
         ]
         .into_iter()
         .chain(&self.tex_coords)
@@ -178,6 +192,8 @@ impl Arrays {
             &mut self.color,
             &mut self.edge_flag,
             &mut self.index,
+            &mut self.secondary_color,
+            &mut self.fog_coord,
         ]
         .into_iter()
         .chain(&mut self.tex_coords)
@@ -210,6 +226,8 @@ impl Arrays {
             ArrayKind::TexCoord => &mut self.tex_coords[self.client_active],
             ArrayKind::EdgeFlag => &mut self.edge_flag,
             ArrayKind::Index => &mut self.index,
+            ArrayKind::SecondaryColor => &mut self.secondary_color,
+            ArrayKind::FogCoord => &mut self.fog_coord,
         }
     }
 }

@@ -140,7 +140,11 @@ impl Context {
             front_face_ccw: s.front_face == GL_CCW,
             flat: s.shade_model == GL_FLAT,
             two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
-            separate_specular: s.caps.on(GL_LIGHTING) && s.light_model.separate_specular,
+            color_sum: if s.caps.on(GL_LIGHTING) {
+                s.light_model.separate_specular
+            } else {
+                s.caps.on(GL_COLOR_SUM)
+            },
             phong: s.caps.on(GL_LIGHTING) && s.shade_model == GL_PHONG_WIN,
             threads,
             polygon_mode: s.polygon_mode.map(|m| match m {

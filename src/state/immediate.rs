@@ -15,7 +15,7 @@ use crate::raster::triangle::VARYINGS;
 use crate::renderer::{Batch, QueueKey};
 use crate::types::GLenum;
 use crate::vertex::lighting::{LightSetup, Material};
-use crate::vertex::{map_in_parallel, Tables, TexSet, Vertex};
+use crate::vertex::{map_in_parallel, Extras, Tables, Vertex};
 use glam::Vec3;
 use std::sync::Arc;
 
@@ -29,10 +29,11 @@ pub struct Immediate {
     vertices: Vec<Vertex>,
     /// Front and back materials in effect, one entry per change inside the batch.
     materials: Vec<[Material; 2]>,
-    /// The coordinates of texture units 1–7 in effect, one entry per change inside the
-    /// batch; `tex_changed`: a glMultiTexCoord of one of them since the last vertex.
-    tex_sets: Vec<TexSet>,
-    tex_changed: bool,
+    /// The [`Extras`] in effect, one entry per change inside the batch;
+    /// `extras_changed`: a glMultiTexCoord of units 1–7, a glSecondaryColor or a
+    /// glFogCoord since the last vertex.
+    extras: Vec<Extras>,
+    extras_changed: bool,
     clip: Vec<ClipVertex>,
     transforms: TransformCache,
 }
@@ -82,11 +83,9 @@ impl Context {
         self.immediate.vertices.clear();
         self.immediate.materials.clear();
         self.immediate.materials.push(self.state.materials);
-        self.immediate.tex_sets.clear();
-        self.immediate
-            .tex_sets
-            .push(other_units(&self.state.current.tex_coords));
-        self.immediate.tex_changed = false;
+        self.immediate.extras.clear();
+        self.immediate.extras.push(self.state.current.extras());
+        self.immediate.extras_changed = false;
         Ok(())
     }
 
@@ -131,7 +130,7 @@ impl Context {
             };
             let tables = Tables {
                 materials: &immediate.materials,
-                tex_sets: &immediate.tex_sets,
+                extras: &immediate.extras,
             };
             let key = QueueKey {
                 state: draw,
@@ -216,7 +215,7 @@ impl Context {
         );
         let tables = Tables {
             materials: &immediate.materials,
-            tex_sets: &immediate.tex_sets,
+            extras: &immediate.extras,
         };
         let to_clip = |vs: &[Vertex], outs: &mut [ClipVertex]| transform.apply(tables, vs, outs);
         map_in_parallel(
@@ -238,12 +237,12 @@ impl Context {
             }
             let c = &self.state.current;
             let immediate = &mut self.immediate;
-            if immediate.tex_changed {
-                immediate.tex_changed = false;
-                if memory::reserve(&mut immediate.tex_sets, 1).is_err() {
+            if immediate.extras_changed {
+                immediate.extras_changed = false;
+                if memory::reserve(&mut immediate.extras, 1).is_err() {
                     return self.raise("glVertex", memory::OutOfMemory.into());
                 }
-                immediate.tex_sets.push(other_units(&c.tex_coords));
+                immediate.extras.push(c.extras());
             }
             immediate.vertices.push(Vertex {
                 position,
@@ -252,7 +251,7 @@ impl Context {
                 tex_coord: c.tex_coords[0],
                 edge_flag: c.edge_flag,
                 material: (immediate.materials.len() - 1) as u32,
-                tex_set: (immediate.tex_sets.len() - 1) as u32,
+                extras: (immediate.extras.len() - 1) as u32,
             });
             // Independent primitives draw in chunks, so a huge glBegin/glEnd needs no
             // huge buffers (measured: 250k triangles held 180 MB).
@@ -280,7 +279,19 @@ impl Context {
     /// glTexCoord (`unit` 0) and glMultiTexCoord.
     pub fn tex_coord(&mut self, unit: usize, tex_coord: [f32; 4]) {
         self.state.current_mut().tex_coords[unit] = tex_coord;
-        self.immediate.tex_changed |= unit > 0;
+        self.immediate.extras_changed |= unit > 0;
+    }
+
+    /// glSecondaryColor (alpha stays 1).
+    pub fn secondary_color(&mut self, [r, g, b]: [f32; 3]) {
+        self.state.current_mut().secondary_color = [r, g, b, 1.0];
+        self.immediate.extras_changed = true;
+    }
+
+    /// glFogCoord.
+    pub fn fog_coord(&mut self, [c]: [f32; 1]) {
+        self.state.current_mut().fog_coord = c;
+        self.immediate.extras_changed = true;
     }
 
     /// glIndex: the current colour index (kept for queries; an RGBA context draws with
@@ -302,9 +313,4 @@ impl Context {
         }
         self.end()
     }
-}
-
-/// The coordinates of texture units 1–7 of `coords`.
-fn other_units(coords: &[[f32; 4]; crate::texture::UNITS]) -> TexSet {
-    std::array::from_fn(|u| coords[u + 1])
 }

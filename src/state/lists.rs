@@ -24,7 +24,8 @@ pub struct Command {
 #[derive(Clone, Copy, Debug)]
 pub enum Call {
     Other,
-    /// glVertex, glNormal, glColor or glTexCoord.
+    /// glVertex, glNormal, glColor, glTexCoord, glMultiTexCoord, glSecondaryColor or
+    /// glFogCoord.
     Attribute(Attribute),
     Begin(GLenum),
     End,
@@ -41,6 +42,10 @@ pub enum Attribute {
     TexCoord(glam::Vec4),
     /// A texture unit's (glMultiTexCoord).
     MultiTexCoord(usize, glam::Vec4),
+    /// r, g, b (w unused).
+    SecondaryColor(glam::Vec4),
+    /// The coordinate in x.
+    FogCoord(glam::Vec4),
 }
 
 impl Attribute {
@@ -53,6 +58,8 @@ impl Attribute {
             Attribute::Normal(n) => ctx.normal(n.truncate().to_array()),
             Attribute::TexCoord(t) => ctx.tex_coord(0, t.to_array()),
             Attribute::MultiTexCoord(unit, t) => ctx.tex_coord(unit, t.to_array()),
+            Attribute::SecondaryColor(c) => ctx.secondary_color(c.truncate().to_array()),
+            Attribute::FogCoord(f) => ctx.fog_coord([f.x]),
         }
     }
 
@@ -211,7 +218,7 @@ impl Prebuilt {
                         tex_coord,
                         edge_flag: prebuilt.edge_flag,
                         material: 0,
-                        tex_set: 0,
+                        extras: 0,
                     });
                 }
                 Call::Attribute(Attribute::Normal(n)) => {
@@ -222,7 +229,12 @@ impl Prebuilt {
                     tex_coord = t.to_array();
                     prebuilt.last_tex_coord = Some(tex_coord);
                 }
-                Call::Attribute(Attribute::Color(_) | Attribute::MultiTexCoord(..))
+                Call::Attribute(
+                    Attribute::Color(_)
+                    | Attribute::MultiTexCoord(..)
+                    | Attribute::SecondaryColor(_)
+                    | Attribute::FogCoord(_),
+                )
                 | Call::Begin(_)
                 | Call::Other => return None,
             }

@@ -65,6 +65,10 @@ pub struct Current {
     pub tex_coords: [[f32; 4]; texture::UNITS],
     pub edge_flag: bool,
     pub index: f32,
+    /// glSecondaryColor's (alpha 1, which no command sets).
+    pub secondary_color: [f32; 4],
+    /// glFogCoord's.
+    pub fog_coord: f32,
 }
 
 impl Default for Current {
@@ -75,6 +79,19 @@ impl Default for Current {
             tex_coords: [[0.0, 0.0, 0.0, 1.0]; texture::UNITS],
             edge_flag: true,
             index: 1.0,
+            secondary_color: [0.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
+        }
+    }
+}
+
+impl Current {
+    /// The attributes a vertex indexes in its batch's table (`vertex::Extras`).
+    pub fn extras(&self) -> crate::vertex::Extras {
+        crate::vertex::Extras {
+            tex: std::array::from_fn(|u| self.tex_coords[u + 1]),
+            secondary_color: self.secondary_color,
+            fog_coord: self.fog_coord,
         }
     }
 }
@@ -653,8 +670,10 @@ impl Context {
             GL_FOG_COLOR if values.len() >= 4 => {
                 fog.color = [values[0], values[1], values[2], values[3]].map(|c| c.clamp(0.0, 1.0))
             }
-            // GL_FOG_COORD_SRC: only the fragment depth source exists here.
-            GL_FOG_COORD_SRC if v as GLenum == GL_FRAGMENT_DEPTH => {}
+            GL_FOG_COORD_SRC => match v as GLenum {
+                source @ (GL_FRAGMENT_DEPTH | GL_FOG_COORD) => fog.coord_source = source,
+                other => return bad_enum("fog coordinate source", other),
+            },
             _ => return bad_enum("fog parameter", pname),
         }
         Ok(())

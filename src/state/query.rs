@@ -116,6 +116,8 @@ impl Context {
             GL_CURRENT_NORMAL => norm(&s.current.normal.to_array()),
             GL_CURRENT_TEXTURE_COORDS => floats(&s.current.tex_coords[s.texture.active]),
             GL_CURRENT_INDEX => floats(&[s.current.index]),
+            GL_CURRENT_SECONDARY_COLOR => norm(&s.current.secondary_color),
+            GL_CURRENT_FOG_COORD => floats(&[s.current.fog_coord]),
             GL_EDGE_FLAG => b(s.current.edge_flag),
             GL_COLOR_CLEAR_VALUE => norm(&s.clear_color),
             GL_DEPTH_CLEAR_VALUE => StateValue::new(Normalized, [s.clear_depth]),
@@ -145,7 +147,7 @@ impl Context {
             GL_FOG_END => floats(&[s.fog.end]),
             GL_FOG_INDEX => floats(&[s.fog.index]),
             GL_FOG_COLOR => norm(&s.fog.color),
-            GL_FOG_COORD_SRC => int(GL_FRAGMENT_DEPTH.into()),
+            GL_FOG_COORD_SRC => int(s.fog.coord_source.into()),
             GL_POLYGON_MODE => ints(&s.polygon_mode.map(|m| m as i32)),
             GL_POLYGON_OFFSET_FACTOR => floats(&[s.polygon_offset.0]),
             GL_POLYGON_OFFSET_UNITS => floats(&[s.polygon_offset.1]),
@@ -208,6 +210,11 @@ impl Context {
                 int(arrays.tex_coords[arrays.client_active].stride.into())
             }
             GL_EDGE_FLAG_ARRAY_STRIDE => int(arrays.edge_flag.stride.into()),
+            GL_SECONDARY_COLOR_ARRAY_SIZE => int(arrays.secondary_color.size.into()),
+            GL_SECONDARY_COLOR_ARRAY_TYPE => int(arrays.secondary_color.ty.into()),
+            GL_SECONDARY_COLOR_ARRAY_STRIDE => int(arrays.secondary_color.stride.into()),
+            GL_FOG_COORD_ARRAY_TYPE => int(arrays.fog_coord.ty.into()),
+            GL_FOG_COORD_ARRAY_STRIDE => int(arrays.fog_coord.stride.into()),
             GL_INDEX_ARRAY_TYPE => int(arrays.index.ty.into()),
             GL_INDEX_ARRAY_STRIDE => int(arrays.index.stride.into()),
             GL_ARRAY_BUFFER_BINDING => buffer(arrays.array_buffer),
@@ -220,6 +227,8 @@ impl Context {
             }
             GL_INDEX_ARRAY_BUFFER_BINDING => buffer(arrays.index.buffer),
             GL_EDGE_FLAG_ARRAY_BUFFER_BINDING => buffer(arrays.edge_flag.buffer),
+            GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING => buffer(arrays.secondary_color.buffer),
+            GL_FOG_COORD_ARRAY_BUFFER_BINDING => buffer(arrays.fog_coord.buffer),
             GL_ATTRIB_STACK_DEPTH => int(self.attrib_stack.len() as i64),
             GL_MAX_ATTRIB_STACK_DEPTH => int(crate::state::attrib::MAX_ATTRIB_STACK_DEPTH as i64),
             GL_CLIENT_ATTRIB_STACK_DEPTH => int(self.client_attrib_depth() as i64),

@@ -11,7 +11,9 @@
 //! - the unlit raster colour is the current colour unclamped (glGet returns 2.0 after
 //!   glColor4f(2, ...)); glWindowPos clamps it, lighting clamps its result;
 //! - glWindowPos's z is `clamp(z) * (far - near) + near` in f32 (0.5 in [0.2, 0.6] reads
-//!   back as 0.400000036), its raster distance 0;
+//!   back as 0.400000036), its raster distance 0 (the current fog coordinate under
+//!   GL_FOG_COORD_SRC = GL_FOG_COORD, as for glRasterPos), its secondary colour the
+//!   current one clamped (glRasterPos's unlit: unclamped);
 //! - the raster texture coordinates are the current ones times the texture matrix.
 //!
 //! Lit raster colours follow Mesa's `shade_rastpos`, which is not the vertex pipeline's
@@ -33,7 +35,8 @@ pub struct RasterState {
     pub valid: bool,
     /// The raster colour (unclamped when it is the current colour, as in Mesa).
     pub color: [f32; 4],
-    /// The secondary raster colour (separate specular lighting).
+    /// The secondary raster colour (separate specular lighting, or unlit the current
+    /// secondary colour).
     pub secondary_color: [f32; 4],
     /// Each texture unit's raster texture coordinates.
     pub tex_coords: [[f32; 4]; super::texture::UNITS],
@@ -122,7 +125,11 @@ impl Context {
             ndc[2] * scale[2] + translate[2],
             cw,
         ];
-        let distance = (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt();
+        let distance = if s.fog.coord_source == GL_FOG_COORD {
+            s.current.fog_coord
+        } else {
+            (eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]).sqrt()
+        };
         let (color, secondary) = if s.caps.on(GL_LIGHTING) {
             let inverse = modelview.inverse().to_cols_array();
             let n = s.current.normal.to_array();
@@ -131,8 +138,7 @@ impl Context {
             });
             self.shade_raster([object[0], object[1], object[2]], normal)
         } else {
-            // Mesa's current secondary colour is not tracked by softgl: (0, 0, 0, 1).
-            (s.current.color, [0.0, 0.0, 0.0, 1.0])
+            (s.current.color, s.current.secondary_color)
         };
         // Each unit's texture coordinates: generated as for a vertex, then the unit's
         // texture matrix.
@@ -223,9 +229,13 @@ impl Context {
             position: [x, y, z, 1.0],
             valid: true,
             color: s.current.color.map(|c| c.clamp(0.0, 1.0)),
-            secondary_color: [0.0, 0.0, 0.0, 1.0],
+            secondary_color: s.current.secondary_color.map(|c| c.clamp(0.0, 1.0)),
             tex_coords: s.current.tex_coords,
-            distance: 0.0,
+            distance: if s.fog.coord_source == GL_FOG_COORD {
+                s.current.fog_coord
+            } else {
+                0.0
+            },
             zoom,
         };
         Ok(())
@@ -367,6 +377,7 @@ impl Context {
                 value(Kind::Boolean, &[f32::from(u8::from(r.valid))])
             }
             GL_CURRENT_RASTER_COLOR => value(Kind::Normalized, &r.color),
+            GL_CURRENT_RASTER_SECONDARY_COLOR => value(Kind::Normalized, &r.secondary_color),
             GL_CURRENT_RASTER_DISTANCE => value(Kind::Float, &[r.distance]),
             GL_CURRENT_RASTER_TEXTURE_COORDS => {
                 value(Kind::Float, &r.tex_coords[self.state.texture.active])

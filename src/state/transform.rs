@@ -39,6 +39,8 @@ pub fn transform(s: &State, textured: u8) -> Transform {
         planes,
         tex,
         fog: s.caps.on(GL_FOG),
+        fog_coord: s.fog.coord_source == GL_FOG_COORD,
+        color_sum: s.caps.on(GL_COLOR_SUM),
         normalize: s.caps.on(GL_NORMALIZE),
         rescaling: s.caps.on(GL_RESCALE_NORMAL),
         lighting,
@@ -108,7 +110,12 @@ impl TransformKey {
         }
         let model = &s.light_model;
         key.floats(&model.ambient);
-        let flags = [model.local_viewer, model.two_side, model.separate_specular];
+        let flags = [
+            model.local_viewer,
+            model.two_side,
+            model.separate_specular,
+            s.fog.coord_source == GL_FOG_COORD,
+        ];
         key.push(
             flags
                 .iter()
@@ -240,14 +247,14 @@ mod tests {
                 tex_coord: [0.0, 0.0, 0.0, 1.0],
                 edge_flag: true,
                 material: 0,
-                tex_set: 0,
+                extras: 0,
             })
             .collect();
         let blank = ClipVertex::unlit([0.0; 4], [0.0; 4]);
         let mut together = vec![blank; vertices.len()];
         let tables = crate::vertex::Tables {
             materials: &materials,
-            tex_sets: &[],
+            extras: &[],
         };
         transform.apply(tables, &vertices, &mut together);
         for (i, v) in vertices.iter().enumerate() {

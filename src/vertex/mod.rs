@@ -23,20 +23,29 @@ pub struct Vertex {
     pub edge_flag: bool,
     /// Index into the batch's materials (they may change between vertices).
     pub material: u32,
-    /// Index into the batch's coordinates of units 1–7 (they change between vertices
-    /// only in multitextured batches: kept apart, they cost other batches nothing).
-    pub tex_set: u32,
+    /// Index into the batch's [`Extras`] (they change between vertices only in
+    /// batches that set them: kept apart, they cost other batches nothing).
+    pub extras: u32,
 }
 
-/// The texture coordinates of units 1–7 a batch's vertices index (`Vertex::tex_set`).
-pub type TexSet = [[f32; 4]; TEX_UNITS - 1];
+/// The attributes of a vertex that most programs never set, which a batch's vertices
+/// index (`Vertex::extras`): a new entry only when one of them changes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extras {
+    /// The coordinates of texture units 1–7.
+    pub tex: [[f32; 4]; TEX_UNITS - 1],
+    /// glSecondaryColor's (r, g, b, a).
+    pub secondary_color: [f32; 4],
+    /// glFogCoord's.
+    pub fog_coord: f32,
+}
 
-/// What a batch's vertices index besides themselves: its materials and its coordinate
-/// sets of the texture units past the first.
+/// What a batch's vertices index besides themselves: its materials and its
+/// [`Extras`].
 #[derive(Clone, Copy, Debug)]
 pub struct Tables<'a> {
     pub materials: &'a [[lighting::Material; 2]],
-    pub tex_sets: &'a [TexSet],
+    pub extras: &'a [Extras],
 }
 
 /// Batches with more vertices than this transform and light on several threads.

@@ -7,7 +7,7 @@
 
 use super::lighting::{LightSetup, Material, LANES};
 use super::texgen::TexCoords;
-use super::{eye_normal, normal_transform, Tables, TexSet, Vertex};
+use super::{eye_normal, normal_transform, Extras, Tables, Vertex};
 use crate::primitive::clip::LitColor;
 use crate::primitive::clip::{ClipVertex, USER_PLANES};
 use crate::primitive::{ViewportTransform, WindowPart};
@@ -28,6 +28,10 @@ pub struct TransformInputs {
     pub tex: Vec<(usize, TexCoords)>,
     /// GL_FOG is on (the fog coordinate is the eye distance).
     pub fog: bool,
+    /// GL_FOG_COORD_SRC is GL_FOG_COORD: the fog coordinate is the vertex's own.
+    pub fog_coord: bool,
+    /// The vertices' secondary colours are summed in (GL_COLOR_SUM, lighting off).
+    pub color_sum: bool,
     pub normalize: bool,
     pub rescaling: bool,
     /// The lighting setup and two-sidedness, when GL_LIGHTING is on.
@@ -44,6 +48,10 @@ pub struct Transform {
     tex: Vec<(usize, TexCoords)>,
     /// The eye position is needed (clip planes, fog, texgen) though lighting is off.
     needs_eye: bool,
+    /// The fog coordinate: none (fog off), |z_eye| or the vertex's glFogCoord.
+    fog: FogSource,
+    /// See [`TransformInputs::color_sum`].
+    color_sum: bool,
     /// The normal matrix and GL_RESCALE_NORMAL's factor; unlit, only when texgen needs
     /// normals.
     normals: Option<(Mat3, f32)>,
@@ -51,6 +59,14 @@ pub struct Transform {
     rescaling: bool,
     /// The lighting setup and two-sidedness, when GL_LIGHTING is on.
     lighting: Option<(LightSetup, bool)>,
+}
+
+/// Where a vertex's fog coordinate comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum FogSource {
+    Off,
+    EyeDistance,
+    Given,
 }
 
 impl Transform {
@@ -62,11 +78,20 @@ impl Transform {
             planes,
             tex,
             fog,
+            fog_coord,
+            color_sum,
             normalize,
             rescaling,
             lighting,
         } = inputs;
-        let needs_eye = !planes.is_empty() || fog || tex.iter().any(|(_, t)| t.needs_eye());
+        let fog = match (fog, fog_coord) {
+            (false, _) => FogSource::Off,
+            (true, false) => FogSource::EyeDistance,
+            (true, true) => FogSource::Given,
+        };
+        let needs_eye = !planes.is_empty()
+            || fog == FogSource::EyeDistance
+            || tex.iter().any(|(_, t)| t.needs_eye());
         let normals = (lighting.is_some() || tex.iter().any(|(_, t)| t.needs_normal()))
             .then(|| normal_transform(&modelview));
         Transform {
@@ -75,6 +100,8 @@ impl Transform {
             planes,
             tex,
             needs_eye,
+            fog,
+            color_sum: color_sum && lighting.is_none(),
             normals,
             normalize,
             rescaling,
@@ -105,7 +132,7 @@ impl Transform {
         &self,
         out: &mut [[f32; 4]; TEX_UNITS],
         v: &Vertex,
-        tex_sets: &[TexSet],
+        extras: &[Extras],
         object: Vec4,
         eye: Vec4,
         normal: Vec3,
@@ -113,17 +140,27 @@ impl Transform {
         for &(unit, ref coords) in &self.tex {
             let given = match unit {
                 0 => v.tex_coord,
-                _ => tex_sets[v.tex_set as usize][unit - 1],
+                _ => extras[v.extras as usize].tex[unit - 1],
             };
             out[unit] = coords.apply(given, object, eye, normal);
         }
     }
 
+    /// The fog coordinate of vertex `v` at eye position `eye` (when computed).
+    #[inline]
+    fn fog_coord(&self, v: &Vertex, extras: &[Extras], eye: Option<Vec4>) -> f32 {
+        match self.fog {
+            FogSource::Off => 0.0,
+            FogSource::EyeDistance => eye.map_or(0.0, |e| e.z.abs()),
+            FogSource::Given => extras[v.extras as usize].fog_coord,
+        }
+    }
+
     /// Fills every field of each `outs[i]` from `vs[i]`; `tables` are the batch's
-    /// (indexed by the vertices' `material` and `tex_set`).
+    /// (indexed by the vertices' `material` and `extras`).
     pub fn apply(&self, tables: Tables, vs: &[Vertex], outs: &mut [ClipVertex]) {
         let Some((setup, two_side)) = &self.lighting else {
-            return self.apply_unlit(tables.tex_sets, vs, outs);
+            return self.apply_unlit(tables.extras, vs, outs);
         };
         let materials = tables.materials;
         let (modelview, mvp) = (self.modelview, self.mvp);
@@ -175,8 +212,8 @@ impl Transform {
                 *material = v.material;
                 *edge = v.edge_flag;
                 *user = self.user(eye4);
-                *fog = eye4.z.abs();
-                self.tex_coords(tex, v, tables.tex_sets, object, eye4, normal);
+                *fog = self.fog_coord(v, tables.extras, Some(eye4));
+                self.tex_coords(tex, v, tables.extras, object, eye4, normal);
             }
             let material = vs[0].material;
             if vs.len() == LANES && vs.iter().all(|v| v.material == material) {
@@ -221,7 +258,7 @@ impl Transform {
     }
 
     /// [`Self::apply`] without lighting: the vertex colours, clamped.
-    fn apply_unlit(&self, tex_sets: &[TexSet], vs: &[Vertex], outs: &mut [ClipVertex]) {
+    fn apply_unlit(&self, extras: &[Extras], vs: &[Vertex], outs: &mut [ClipVertex]) {
         let (modelview, mvp) = (self.modelview, self.mvp);
         let (normalize, rescaling) = (self.normalize, self.rescaling);
         for (v, out) in vs.iter().zip(outs) {
@@ -245,13 +282,18 @@ impl Transform {
             } = out;
             *pos = (mvp * object).to_array();
             *colors = [color; 2];
-            *secondary = [[0.0; 4]; 2];
+            *secondary = if self.color_sum {
+                let given = extras[v.extras as usize].secondary_color;
+                [given.map(|c| c.clamp(0.0, 1.0)); 2]
+            } else {
+                [[0.0; 4]; 2]
+            };
             *varyings = [0.0; VARYINGS];
             *material = 0;
             *edge = v.edge_flag;
             *out_user = user;
-            *fog = eye.map_or(0.0, |e| e.z.abs());
-            self.tex_coords(tex, v, tex_sets, object, eye.unwrap_or(Vec4::ZERO), normal);
+            *fog = self.fog_coord(v, extras, eye);
+            self.tex_coords(tex, v, extras, object, eye.unwrap_or(Vec4::ZERO), normal);
         }
     }
 }
@@ -264,7 +306,7 @@ pub struct Queued {
     /// The vertices of the batches glVertex filled, in order.
     vertices: Vec<Vertex>,
     materials: Vec<[Material; 2]>,
-    tex_sets: Vec<TexSet>,
+    extras: Vec<Extras>,
     batches: Vec<QueuedBatch>,
     /// How many vertices the batches hold together.
     len: usize,
@@ -276,9 +318,9 @@ struct QueuedBatch {
     transform: Arc<Transform>,
     /// Its first vertex's index in the queue (counting every batch's vertices).
     start: usize,
-    /// Its first material in `Queued::materials`, its first set in `Queued::tex_sets`.
+    /// Its first material in `Queued::materials`, its first set in `Queued::extras`.
     material: usize,
-    tex_set: usize,
+    extras: usize,
     vertices: Source,
 }
 
@@ -333,12 +375,12 @@ impl Queued {
             transform,
             start: self.len,
             material: self.materials.len(),
-            tex_set: self.tex_sets.len(),
+            extras: self.extras.len(),
             vertices,
         });
         self.len += n;
         self.materials.extend_from_slice(tables.materials);
-        self.tex_sets.extend_from_slice(tables.tex_sets);
+        self.extras.extend_from_slice(tables.extras);
     }
 
     /// Transforms and lights the queued vertices `start..start + out.len()` into `out`
@@ -373,7 +415,7 @@ impl Queued {
     pub fn clear(&mut self) {
         self.vertices.clear();
         self.materials.clear();
-        self.tex_sets.clear();
+        self.extras.clear();
         self.batches.clear();
         self.len = 0;
     }
@@ -393,7 +435,7 @@ impl Queued {
             let next = self.batches.get(k + 1);
             let to = next.map_or(self.len, |b| b.start);
             let material_end = next.map_or(self.materials.len(), |b| b.material);
-            let tex_set_end = next.map_or(self.tex_sets.len(), |b| b.tex_set);
+            let tex_set_end = next.map_or(self.extras.len(), |b| b.extras);
             let (lo, hi) = (batch.start.max(start), to.min(end));
             if lo < hi {
                 let range = lo - batch.start..hi - batch.start;
@@ -403,7 +445,7 @@ impl Queued {
                 };
                 let tables = Tables {
                     materials: &self.materials[batch.material..material_end],
-                    tex_sets: &self.tex_sets[batch.tex_set..tex_set_end],
+                    extras: &self.extras[batch.extras..tex_set_end],
                 };
                 batch
                     .transform

@@ -274,6 +274,36 @@ static void *in_small(rng *r, GLenum type, long n, uint32_t bound)
     }
     return p;
 }
+/* The draws of a multi-draw: at most MULTI_DRAWS, each as glDrawArrays' or
+ * glDrawElements' arguments are drawn (firsts, counts that keep first + count in
+ * the arrays, index lists, now and then NULL) */
+#define MULTI_DRAWS 8
+static GLsizei r_primcount(rng *r)
+{
+    return chance(r, 10) ? -(GLsizei)below(r, 3) - 1 : (GLsizei)below(r, MULTI_DRAWS + 1);
+}
+static const GLint *in_firsts(rng *r)
+{
+    static GLint p[MULTI_DRAWS];
+    int i;
+    for (i = 0; i < MULTI_DRAWS; i++) p[i] = r_first(r);
+    return p;
+}
+static const GLsizei *in_counts(rng *r, const GLint *firsts)
+{
+    static GLsizei p[MULTI_DRAWS];
+    int i;
+    for (i = 0; i < MULTI_DRAWS; i++) p[i] = r_count(r, firsts ? firsts[i] : 0);
+    return p;
+}
+static const GLvoid *const *in_index_lists(rng *r, GLenum type, const GLsizei *counts)
+{
+    static const GLvoid *lists[MULTI_DRAWS];
+    int i;
+    for (i = 0; i < MULTI_DRAWS; i++)
+        lists[i] = chance(r, 5) ? NULL : in_small(r, type, counts[i] > 0 ? counts[i] : 0, MAX_VERTS);
+    return lists;
+}
 
 /* ---- trace ---- */
 static char tbuf[8192];

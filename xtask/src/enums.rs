@@ -26,6 +26,8 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_RGB4_S3TC",
     "GL_RGBA_S3TC",
     "GL_RGBA4_S3TC",
+    // GL 3.0's compatibility profile; Mesa answers it for EXT_secondary_color.
+    "GL_CURRENT_RASTER_SECONDARY_COLOR",
 ];
 
 /// Enums whose C type is GLboolean rather than GLenum.

@@ -1,6 +1,6 @@
-//! Generates `src/abi/immediate.rs`: the ~110 immediate-mode attribute entry points
-//! (glVertex*, glColor*, glNormal*, glTexCoord*, glRect*), which differ only in arity and
-//! component type. They must be written out (not macro-expanded) because cbindgen reads
+//! Generates `src/abi/immediate.rs`: the ~200 immediate-mode attribute entry points
+//! (glVertex*, glColor*, glNormal*, glTexCoord*, glSecondaryColor*, glFogCoord*,
+//! glMultiTexCoord*, glRect*), which differ only in arity and component type. They must be written out (not macro-expanded) because cbindgen reads
 //! them to write `gl.h`.
 
 pub const OUTPUT: &str = "src/abi/immediate.rs";
@@ -27,8 +27,8 @@ struct Family {
     normalize_integers: bool,
     /// The Context method and how many components it takes.
     method: &'static str,
-    /// The `state::lists::Attribute` the call records in a display list (the families
-    /// of more than one component).
+    /// The `state::lists::Attribute` the call records in a display list (None: a plain
+    /// command, for glIndex).
     attribute: Option<&'static str>,
     width: usize,
     /// Whether the arity is part of the name (glColor3f) or not (glIndexf).
@@ -83,6 +83,30 @@ const FAMILIES: &[Family] = &[
         attribute: Some("TexCoord"),
         width: 4,
         arity_in_name: true,
+    },
+    Family {
+        name: "glSecondaryColor",
+        arities: &[3],
+        types: &["b", "s", "i", "f", "d", "ub", "us", "ui"],
+        params: ["red", "green", "blue", ""],
+        defaults: ["0.0", "0.0", "0.0", "1.0"],
+        normalize_integers: true,
+        method: "secondary_color",
+        attribute: Some("SecondaryColor"),
+        width: 3,
+        arity_in_name: true,
+    },
+    Family {
+        name: "glFogCoord",
+        arities: &[1],
+        types: &["f", "d"],
+        params: ["coord", "", "", ""],
+        defaults: ["0.0", "0.0", "0.0", "0.0"],
+        normalize_integers: false,
+        method: "fog_coord",
+        attribute: Some("FogCoord"),
+        width: 1,
+        arity_in_name: false,
     },
     Family {
         name: "glIndex",
@@ -141,14 +165,13 @@ pub fn generate() -> String {
                 // a register: separate f32 captures were packed into a u64 through the
                 // stack, and the load stalled on store forwarding (perf, tiny bench:
                 // glVertex3f + glNormal3f went from 14% to 7% of the time).
-                let body = if family.width > 1 {
+                let body = if let Some(attribute) = family.attribute {
                     let padded: Vec<&str> = values
                         .iter()
                         .map(String::as_str)
                         .chain(std::iter::repeat("0.0"))
                         .take(4)
                         .collect();
-                    let attribute = family.attribute.expect("vector families are attributes");
                     format!(
                         "    let args = Vec4::new({});\n    \
                          gl_attribute(\"{name}\", args, Attribute::{attribute})\n",
