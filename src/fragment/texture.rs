@@ -964,6 +964,10 @@ mod tests {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stages(Vec<Texturing>);
 
+/// No stages: what an untextured line that fogs per fragment goes through (see
+/// `primitive::draw_segment`).
+pub static NO_STAGES: Stages = Stages(Vec::new());
+
 impl Stages {
     /// The stages of `units`, or None when no unit textures.
     pub fn new(units: Vec<Texturing>) -> Option<Self> {
@@ -978,7 +982,7 @@ impl Stages {
         self.0.len()
     }
 
-    /// Never: a draw without texturing has no stages.
+    /// Only for [`NO_STAGES`]: a draw without texturing has no stages.
     pub fn is_empty(&self) -> bool {
         self.0.is_empty()
     }

@@ -462,6 +462,11 @@ fn draw_segment(
     let DrawInputs {
         state, texturing, ..
     } = inputs;
+    // Fog applies per fragment, as llvmpipe's fragment shader does (an exponential fog
+    // along a line is not a linear colour ramp, and flat shading leaves the fog
+    // coordinate interpolated): an untextured fogged line takes the textured path with
+    // no stages.
+    let texturing = texturing.or(state.fog.map(|_| &crate::fragment::texture::NO_STAGES));
     let (a, b) = (
         shaded(a, provoking, state.flat),
         shaded(b, provoking, state.flat),

@@ -190,7 +190,10 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
         state.draw_buffer = saved.draw_buffer;
     }
     if on(GL_FOG_BIT) {
+        // Mesa 22.3 does not restore GL_FOG_COORD_SRC (measured: fog_coord).
+        let coord_source = state.fog.coord_source;
         state.fog = saved.fog;
+        state.fog.coord_source = coord_source;
     }
     if on(GL_HINT_BIT) {
         state.hints = saved.hints;

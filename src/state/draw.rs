@@ -158,7 +158,10 @@ impl Context {
                 .then_some(s.polygon_offset),
             fog: s.caps.on(GL_FOG).then_some(s.fog),
             polygon_stipple: s.caps.on(GL_POLYGON_STIPPLE).then_some(s.polygon_stipple),
+            // Flat quads are cut along 1–3 with the provoking vertex in both halves, as
+            // the pipeline cuts them (measured with fog coordinates: fog_coord).
             pipeline_quads: s.polygon_mode != [GL_FILL; 2]
+                || s.shade_model == GL_FLAT
                 || (0..USER_PLANES as GLenum).any(|i| s.caps.on(GL_CLIP_PLANE0 + i)),
             // Mesa moves the depth by two steps per unit of glPolygonOffset (measured on
             // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).

@@ -48,7 +48,7 @@ pub struct Transform {
     tex: Vec<(usize, TexCoords)>,
     /// The eye position is needed (clip planes, fog, texgen) though lighting is off.
     needs_eye: bool,
-    /// The fog coordinate: none (fog off), |z_eye| or the vertex's glFogCoord.
+    /// The fog coordinate: none (fog off), |z_eye| or |the vertex's glFogCoord|.
     fog: FogSource,
     /// See [`TransformInputs::color_sum`].
     color_sum: bool,
@@ -152,7 +152,9 @@ impl Transform {
         match self.fog {
             FogSource::Off => 0.0,
             FogSource::EyeDistance => eye.map_or(0.0, |e| e.z.abs()),
-            FogSource::Given => extras[v.extras as usize].fog_coord,
+            // Mesa's fixed-function vertex program takes |c| (measured: -2 fogs as 2,
+            // and -3, -3, 3 at a triangle's corners fog it all as 3).
+            FogSource::Given => extras[v.extras as usize].fog_coord.abs(),
         }
     }
 
