@@ -205,9 +205,9 @@ unsafe fn draw(
 ) -> GlResult {
     let arrays = c.client.arrays;
     let end = move |c: &mut Context| {
-        c.indexed_draw = indexed;
+        (c.indexed_draw, c.array_draw) = (indexed, true);
         let result = c.end();
-        c.indexed_draw = false;
+        (c.indexed_draw, c.array_draw) = (false, false);
         result
     };
     if !c.lists.is_compiling() {

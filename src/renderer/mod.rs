@@ -40,6 +40,9 @@ pub struct Renderer {
     threads: usize,
     /// Queued draws were lost for want of memory since the GL state last looked.
     lost: Option<OutOfMemory>,
+    /// The last queued draw came from glBegin/glEnd, which a GL_QUADS draw after it may
+    /// join (Mesa's vbo merges those, not vertex-array draws).
+    last_merges: bool,
 }
 
 /// What a framebuffer is, without its pixels: read without drawing what is queued.
@@ -80,6 +83,7 @@ impl Renderer {
             framebuffer,
             deferred: Deferred::default(),
             queued: Queued::default(),
+            last_merges: false,
             flight: Flight::default(),
             threads: crate::workers::default_threads(),
             lost: None,
@@ -121,8 +125,10 @@ impl Renderer {
     }
 
     /// Queues a batch of filled polygons (see [`deferred`]) drawn as `key` says, its
-    /// T&L by `transform` with the batch's `tables`. A queue with another key, or too full, is
-    /// sent on to be drawn first.
+    /// T&L by `transform` with the batch's `tables`; `merges`: it comes from
+    /// glBegin/glEnd (not a vertex-array draw: those Mesa keeps apart, each cutting its
+    /// quads by its own vertices, multi-draws' sub-draws included). A queue with another
+    /// key, or too full, is sent on to be drawn first.
     pub fn queue(
         &mut self,
         mode: Mode,
@@ -130,12 +136,14 @@ impl Renderer {
         transform: Arc<Transform>,
         batch: Batch,
         tables: Tables,
+        merges: bool,
     ) {
         let n = batch.len();
         if !self.deferred.accepts(&key) || !self.deferred.has_room(n) {
             self.draw_ahead();
         }
-        let follows = self.queued.ends_with(&transform);
+        let follows = merges && self.last_merges && self.queued.ends_with(&transform);
+        self.last_merges = merges;
         match batch {
             Batch::Own(vertices) => self.queued.push(transform, vertices, tables),
             Batch::Shared(vertices) => self.queued.push_shared(transform, vertices, tables),

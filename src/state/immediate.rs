@@ -137,7 +137,8 @@ impl Context {
                 buffers,
                 texturing,
             };
-            (self.renderer).queue(mode, key, transform, batch, tables);
+            let merges = !self.array_draw;
+            (self.renderer).queue(mode, key, transform, batch, tables, merges);
             return Ok(());
         }
         if let Some(vertices) = shared {

@@ -371,6 +371,8 @@ pub struct Context {
     /// Set while glDrawElements / glDrawRangeElements draw: Mesa splits their quads
     /// along the other diagonal (see `primitive::draw`).
     pub indexed_draw: bool,
+    /// Set while a vertex-array draw draws: its quads join no glBegin/glEnd run.
+    pub array_draw: bool,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
     pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
     /// glMap1 / glMap2 evaluator maps.
@@ -404,6 +406,7 @@ impl Context {
             sized: false,
             presenter: None,
             indexed_draw: false,
+            array_draw: false,
             eval_maps: Default::default(),
             render: Default::default(),
             textures: Default::default(),
