@@ -122,10 +122,52 @@ pub const EXTENSIONS: &[Extension] = &[
         suffix: "EXT",
         commands: &["glDrawRangeElements"],
     },
+    // fog_coord.
+    Extension {
+        name: "GL_EXT_fog_coord",
+        suffix: "EXT",
+        commands: &[
+            "glFogCoordPointer",
+            "glFogCoordd",
+            "glFogCoorddv",
+            "glFogCoordf",
+            "glFogCoordfv",
+        ],
+    },
+    // multi_draw.
+    Extension {
+        name: "GL_EXT_multi_draw_arrays",
+        suffix: "EXT",
+        commands: &["glMultiDrawArrays", "glMultiDrawElements"],
+    },
     // drawpixels.
     ext("GL_EXT_packed_pixels"),
     // light_normalize, light_state.
     ext("GL_EXT_rescale_normal"),
+    // secondary_color.
+    Extension {
+        name: "GL_EXT_secondary_color",
+        suffix: "EXT",
+        commands: &[
+            "glSecondaryColor3b",
+            "glSecondaryColor3bv",
+            "glSecondaryColor3d",
+            "glSecondaryColor3dv",
+            "glSecondaryColor3f",
+            "glSecondaryColor3fv",
+            "glSecondaryColor3i",
+            "glSecondaryColor3iv",
+            "glSecondaryColor3s",
+            "glSecondaryColor3sv",
+            "glSecondaryColor3ub",
+            "glSecondaryColor3ubv",
+            "glSecondaryColor3ui",
+            "glSecondaryColor3uiv",
+            "glSecondaryColor3us",
+            "glSecondaryColor3usv",
+            "glSecondaryColorPointer",
+        ],
+    },
     // light_separate_specular, tex_fog_specular.
     ext("GL_EXT_separate_specular_color"),
     // stencil_wrap.
@@ -192,6 +234,15 @@ mod tests {
             Some("glCompressedTexImage2D")
         );
         assert_eq!(core_name("glMultiTexCoord2fARB"), None, "not advertised");
+        assert_eq!(
+            core_name("glSecondaryColor3ubvEXT"),
+            Some("glSecondaryColor3ubv")
+        );
+        assert_eq!(core_name("glFogCoordPointerEXT"), Some("glFogCoordPointer"));
+        assert_eq!(
+            core_name("glMultiDrawElementsEXT"),
+            Some("glMultiDrawElements")
+        );
     }
 
     #[test]
