@@ -217,6 +217,34 @@ int main(int argc, char **argv)
         ct_print_floats("secondary after the list", v, 4);
     }
 
+    /* Bitmaps under GL_COLOR_SUM: unlit, the current secondary colour (not the
+     * raster one) is added; lit, nothing. glDrawPixels adds none. */
+    {
+        static const GLubyte bits[8] = {0xff, 0x81, 0xbd, 0xa5, 0xa5, 0xbd, 0x81, 0xff};
+        static const GLubyte pixels[4 * 4 * 4] = {
+            90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255,
+            90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255,
+            90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255,
+            90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255, 90, 90, 90, 255,
+        };
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glColor3f(0.2f, 0.2f, 0.2f);
+        glSecondaryColor3f(0.5f, 0.0f, 0.25f);
+        glRasterPos2f(0.05f, 1.5f);
+        glSecondaryColor3f(0.0f, 0.5f, 0.0f);
+        glSecondaryColor3f(2.0f, -1.0f, 0.1f);
+        glBitmap(8, 8, 0, 0, 10, 0, bits);
+        /* (A bitmap after glDrawPixels gets no secondary colour from Mesa.) */
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+        glEnable(GL_LIGHTING);
+        glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+        glRasterPos2f(0.05f, 1.75f);
+        glBitmap(8, 8, 0, 0, 10, 0, bits);
+        glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+        glDisable(GL_LIGHTING);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    }
+
     /* State. */
     glSecondaryColor3f(0.25f, 0.5f, 0.75f);
     glGetFloatv(GL_CURRENT_SECONDARY_COLOR, v);

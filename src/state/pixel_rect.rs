@@ -39,9 +39,9 @@
 use super::readback::pack_error;
 use super::{invalid_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::{
-    GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COPY, GL_DEPTH, GL_DEPTH_COMPONENT,
-    GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_NONE, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX,
-    GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
+    GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COLOR_SUM, GL_COPY, GL_DEPTH,
+    GL_DEPTH_COMPONENT, GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_LIGHTING, GL_NONE, GL_RGBA, GL_STENCIL,
+    GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
 };
 use crate::fragment::{to_unorm8, Fragments};
 use crate::memory::{self, OutOfMemory};
@@ -128,6 +128,16 @@ impl Context {
                 color = texture(color);
             }
             let draw = self.draw_state();
+            // Unlit under GL_COLOR_SUM, Mesa's bitmaps add the *current* secondary colour
+            // (clamped) after texturing, not the raster one; lit, nothing (measured;
+            // glDrawPixels' fragments add none).
+            let s = &self.state;
+            if s.caps.on(GL_COLOR_SUM) && !s.caps.on(GL_LIGHTING) {
+                let secondary = s.current.secondary_color.map(|c| c.clamp(0.0, 1.0));
+                for (c, s) in color.iter_mut().zip(secondary).take(3) {
+                    *c = (*c + s).min(1.0);
+                }
+            }
             let clip = draw.clip_rect;
             let columns = Run::new(corner(0), false, image.width, clip.x0, clip.x1);
             let rows = Run::new(corner(1), false, image.height, clip.y0, clip.y1);
