@@ -780,3 +780,4 @@ pub const GL_RGBA_S3TC: GLenum = 0x83A2;
 pub const GL_RGBA4_S3TC: GLenum = 0x83A3;
 pub const GL_DOT3_RGB_EXT: GLenum = 0x8740;
 pub const GL_DOT3_RGBA_EXT: GLenum = 0x8741;
+pub const GL_CURRENT_RASTER_SECONDARY_COLOR: GLenum = 0x845F;

@@ -62,7 +62,7 @@ impl<'a> DrawInputs<'a> {
         let plain = lighting.is_none()
             && texturing.is_none()
             && state.fog.is_none()
-            && !state.separate_specular
+            && !state.color_sum
             && state.polygon_stipple.is_none();
         DrawInputs {
             state,
@@ -466,6 +466,11 @@ fn draw_segment(
     let DrawInputs {
         state, texturing, ..
     } = inputs;
+    // Fog applies per fragment, as llvmpipe's fragment shader does (an exponential fog
+    // along a line is not a linear colour ramp, and flat shading leaves the fog
+    // coordinate interpolated): an untextured fogged line takes the textured path with
+    // no stages.
+    let texturing = texturing.or(state.fog.map(|_| &crate::fragment::texture::NO_STAGES));
     let (a, b) = (
         shaded(a, provoking, state.flat),
         shaded(b, provoking, state.flat),
@@ -735,7 +740,7 @@ fn fan_extras<'a>(
         ..
     } = inputs;
     // A Phong shader adds the specular itself.
-    let secondary = (state.separate_specular && lighting.is_none()).then(|| {
+    let secondary = (state.color_sum && lighting.is_none()).then(|| {
         [
             corners[0].secondary[face],
             corners[1].secondary[face],

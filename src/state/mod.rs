@@ -67,6 +67,10 @@ pub struct Current {
     pub tex_coords: [[f32; 4]; texture::UNITS],
     pub edge_flag: bool,
     pub index: f32,
+    /// glSecondaryColor's (alpha 1, which no command sets).
+    pub secondary_color: [f32; 4],
+    /// glFogCoord's.
+    pub fog_coord: f32,
 }
 
 impl Default for Current {
@@ -77,6 +81,19 @@ impl Default for Current {
             tex_coords: [[0.0, 0.0, 0.0, 1.0]; texture::UNITS],
             edge_flag: true,
             index: 1.0,
+            secondary_color: [0.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
+        }
+    }
+}
+
+impl Current {
+    /// The attributes a vertex indexes in its batch's table (`vertex::Extras`).
+    pub fn extras(&self) -> crate::vertex::Extras {
+        crate::vertex::Extras {
+            tex: std::array::from_fn(|u| self.tex_coords[u + 1]),
+            secondary_color: self.secondary_color,
+            fog_coord: self.fog_coord,
         }
     }
 }
@@ -363,6 +380,8 @@ pub struct Context {
     /// Set while glDrawElements / glDrawRangeElements draw: Mesa splits their quads
     /// along the other diagonal (see `primitive::draw`).
     pub indexed_draw: bool,
+    /// Set while a vertex-array draw draws: its quads join no glBegin/glEnd run.
+    pub array_draw: bool,
     /// Where glFlush / glFinish deliver the framebuffer (the window system's buffer).
     pub presenter: Option<Box<dyn crate::framebuffer::Presenter>>,
     /// glMap1 / glMap2 evaluator maps.
@@ -398,6 +417,7 @@ impl Context {
             sized: false,
             presenter: None,
             indexed_draw: false,
+            array_draw: false,
             eval_maps: Default::default(),
             render: Default::default(),
             textures: Default::default(),
@@ -671,8 +691,10 @@ impl Context {
             GL_FOG_COLOR if values.len() >= 4 => {
                 fog.color = [values[0], values[1], values[2], values[3]].map(|c| c.clamp(0.0, 1.0))
             }
-            // GL_FOG_COORD_SRC: only the fragment depth source exists here.
-            GL_FOG_COORD_SRC if v as GLenum == GL_FRAGMENT_DEPTH => {}
+            GL_FOG_COORD_SRC => match v as GLenum {
+                source @ (GL_FRAGMENT_DEPTH | GL_FOG_COORD) => fog.coord_source = source,
+                other => return bad_enum("fog coordinate source", other),
+            },
             _ => return bad_enum("fog parameter", pname),
         }
         Ok(())

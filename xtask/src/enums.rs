@@ -28,6 +28,8 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_RGBA4_S3TC",
     "GL_DOT3_RGB_EXT",
     "GL_DOT3_RGBA_EXT",
+    // GL 3.0's compatibility profile; Mesa answers it for EXT_secondary_color.
+    "GL_CURRENT_RASTER_SECONDARY_COLOR",
 ];
 
 /// Enums whose C type is GLboolean rather than GLenum.
