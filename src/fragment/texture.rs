@@ -1128,6 +1128,12 @@ impl Stages {
     /// in stage order.
     #[inline]
     pub fn apply_envs(&self, primary: [f32; 4], texels: &[[f32; 4]]) -> [f32; 4] {
+        if let ([stage], [texel]) = (self.0.as_slice(), texels) {
+            if stage.env.combine.is_none() {
+                // The common case: one unit, a classic environment.
+                return stage.apply_env(primary, *texel);
+            }
+        }
         let mut color = primary;
         for (stage, &texel) in self.0.iter().zip(texels) {
             color = match &stage.env.combine {
