@@ -273,6 +273,19 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_ACTIVE_TEXTURE, &v);
     printf("after glPopAttrib GL_ACTIVE_TEXTURE 0x%X\n", v);
     print_unit_state("restored");
+    /* GL_TEXTURE_BIT alone restores every unit's enables, the cube map's too. */
+    glActiveTexture(GL_TEXTURE7);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glEnable(GL_TEXTURE_GEN_T);
+    glPushAttrib(GL_TEXTURE_BIT);
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    glDisable(GL_TEXTURE_GEN_T);
+    glPopAttrib();
+    printf("unit 7 after GL_TEXTURE_BIT: cube map %d gen_t %d\n",
+           glIsEnabled(GL_TEXTURE_CUBE_MAP), glIsEnabled(GL_TEXTURE_GEN_T));
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    glDisable(GL_TEXTURE_GEN_T);
+    glActiveTexture(GL_TEXTURE0);
 
     ct_check("before errors");
     glActiveTexture(GL_TEXTURE0 + 200);

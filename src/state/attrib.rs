@@ -2,6 +2,7 @@
 //! `State` (cheap next to a frame) with its mask; a pop copies back only the groups the
 //! mask names, each group's enables included (GL 1.5 table 6.3–6.x "attribute" column).
 
+use super::caps::UNIT_CAPABILITIES;
 use super::{Context, GlError, GlResult, State};
 use crate::enums::*;
 use crate::types::GLbitfield;
@@ -92,18 +93,8 @@ const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
             GL_MAP2_VERTEX_4,
         ],
     ),
-    (
-        GL_TEXTURE_BIT,
-        &[
-            GL_TEXTURE_1D,
-            GL_TEXTURE_2D,
-            GL_TEXTURE_3D,
-            GL_TEXTURE_GEN_S,
-            GL_TEXTURE_GEN_T,
-            GL_TEXTURE_GEN_R,
-            GL_TEXTURE_GEN_Q,
-        ],
-    ),
+    // Every texture unit's enables, the cube map's among them.
+    (GL_TEXTURE_BIT, &UNIT_CAPABILITIES),
     (
         GL_MULTISAMPLE_BIT,
         &[
@@ -127,9 +118,14 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
     }
     for (bit, caps) in GROUP_CAPS {
         if on(*bit) {
-            // A texture unit's capabilities are restored in every unit.
             for &cap in *caps {
-                for unit in 0..super::texture::UNITS {
+                // A texture unit's capabilities are restored in every unit.
+                let units = if UNIT_CAPABILITIES.contains(&cap) {
+                    super::texture::UNITS
+                } else {
+                    1
+                };
+                for unit in 0..units {
                     state.caps.set_in(unit, cap, saved.caps.on_in(unit, cap));
                 }
             }

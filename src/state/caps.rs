@@ -189,7 +189,9 @@ impl Capabilities {
 
     /// Whether texture unit `unit` has any of its texture targets enabled.
     pub fn unit_textures(&self, unit: usize) -> bool {
-        self.units[unit] & 0x0F != 0
+        // The targets are the first four of UNIT_CAPABILITIES.
+        const TARGETS: u8 = 0b1111;
+        self.units[unit] & TARGETS != 0
     }
 }
 
