@@ -70,8 +70,9 @@ pub fn tex_coords(s: &State, unit: usize) -> TexCoords {
 #[derive(Clone, Debug, PartialEq, Eq)]
 struct TransformKey([u32; KEY_WORDS]);
 
-/// The matrices (32 floats), the capabilities (128 bits and 8 per texture unit), the user clip planes (6 × 4
-/// doubles), the lights (8 × 24 floats), the light model (5) and [`TEX_WORDS`].
+/// The matrices (32 floats), the capabilities (128 bits and 8 per texture unit), the
+/// user clip planes (6 × 4 doubles), the lights (8 × 24 floats), the light model and
+/// flags (5), the texturing units (1) and [`TEX_WORDS`] per unit.
 const KEY_WORDS: usize =
     32 + 4 + 2 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5 + 1 + TEX_UNITS * TEX_WORDS;
 
@@ -118,6 +119,8 @@ impl TransformKey {
             model.two_side,
             model.separate_specular,
             s.fog.coord_source == GL_FOG_COORD,
+            // Not a capability, but the fog coordinate is computed for it.
+            s.point.attenuated(),
         ];
         key.push(
             flags
@@ -289,7 +292,7 @@ mod tests {
             "textured and untextured transforms differ"
         );
         type Change = (&'static str, bool, fn(&mut State));
-        let changes: [Change; 11] = [
+        let changes: [Change; 12] = [
             ("modelview", false, |s| s.modelview.top_mut().w_axis.x = 2.0),
             ("negative zero", false, |s| {
                 s.modelview.top_mut().x_axis.y = -0.0
@@ -307,6 +310,9 @@ mod tests {
             }),
             ("normalizing", false, |s| {
                 s.caps.set(GL_NORMALIZE, true);
+            }),
+            ("point size attenuation", false, |s| {
+                s.point.attenuation = [1.0, 0.5, 0.0]
             }),
             ("the texture matrix", true, |s| {
                 s.texture_matrices[0].top_mut().y_axis.y = 3.0

@@ -126,9 +126,9 @@ impl Transform {
     }
 
     /// The texture coordinates of each unit for vertex `v` at object position `object`,
-    /// eye position `eye` and eye normal `normal`.
+    /// eye position `eye` and eye normal `normal`, into `out`. Only the texturing
+    /// units' are written: the others' are never read.
     #[inline]
-    /// Only the texturing units' are written: the others' are never read.
     fn tex_coords(
         &self,
         out: &mut [[f32; 4]; TEX_UNITS],
@@ -193,8 +193,6 @@ impl Transform {
                 (eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]) = (eye.x, eye.y, eye.z);
                 (normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]) =
                     (normal.x, normal.y, normal.z);
-                // A struct literal, so a new field cannot be forgotten here; the
-                // colours are filled in once the chunk is lit.
                 // Every field named, so a new one cannot be forgotten here; the
                 // colours are filled in once the chunk is lit.
                 let ClipVertex {
@@ -438,7 +436,7 @@ impl Queued {
             let next = self.batches.get(k + 1);
             let to = next.map_or(self.len, |b| b.start);
             let material_end = next.map_or(self.materials.len(), |b| b.material);
-            let tex_set_end = next.map_or(self.extras.len(), |b| b.extras);
+            let extras_end = next.map_or(self.extras.len(), |b| b.extras);
             let (lo, hi) = (batch.start.max(start), to.min(end));
             if lo < hi {
                 let range = lo - batch.start..hi - batch.start;
@@ -448,7 +446,7 @@ impl Queued {
                 };
                 let tables = Tables {
                     materials: &self.materials[batch.material..material_end],
-                    extras: &self.extras[batch.extras..tex_set_end],
+                    extras: &self.extras[batch.extras..extras_end],
                 };
                 batch
                     .transform
