@@ -42,6 +42,22 @@ impl Function {
         })
     }
 
+    /// The GLenum it is named by (for glGetTexEnv).
+    pub fn to_gl(self) -> GLenum {
+        match self {
+            Function::Replace => GL_REPLACE,
+            Function::Modulate => GL_MODULATE,
+            Function::Add => GL_ADD,
+            Function::AddSigned => GL_ADD_SIGNED,
+            Function::Interpolate => GL_INTERPOLATE,
+            Function::Subtract => GL_SUBTRACT,
+            Function::Dot3Rgb => GL_DOT3_RGB,
+            Function::Dot3Rgba => GL_DOT3_RGBA,
+            Function::Dot3RgbExt => GL_DOT3_RGB_EXT,
+            Function::Dot3RgbaExt => GL_DOT3_RGBA_EXT,
+        }
+    }
+
     /// Whether its result can leave [0, 1] (Mesa's `need_saturate`).
     fn saturates(self) -> bool {
         !matches!(
@@ -107,6 +123,19 @@ impl Source {
             },
         })
     }
+
+    /// The GLenum it is named by (for glGetTexEnv).
+    pub fn to_gl(self) -> GLenum {
+        match self {
+            Source::Texture => GL_TEXTURE,
+            Source::Unit(u) => GL_TEXTURE0 + u as GLenum,
+            Source::Constant => GL_CONSTANT,
+            Source::Primary => GL_PRIMARY_COLOR,
+            Source::Previous => GL_PREVIOUS,
+            Source::Zero => GL_ZERO,
+            Source::One => GL_ONE,
+        }
+    }
 }
 
 /// How an argument reads its source (GL_OPERANDn_RGB / GL_OPERANDn_ALPHA).
@@ -130,6 +159,16 @@ impl Operand {
         })
     }
 
+    /// The GLenum it is named by (for glGetTexEnv).
+    pub fn to_gl(self) -> GLenum {
+        match self {
+            Operand::Color => GL_SRC_COLOR,
+            Operand::OneMinusColor => GL_ONE_MINUS_SRC_COLOR,
+            Operand::Alpha => GL_SRC_ALPHA,
+            Operand::OneMinusAlpha => GL_ONE_MINUS_SRC_ALPHA,
+        }
+    }
+
     #[inline]
     fn read(self, s: [f32; 4]) -> [f32; 4] {
         match self {
@@ -141,7 +180,8 @@ impl Operand {
     }
 }
 
-/// A unit's GL_COMBINE state for a draw.
+/// A unit's GL_COMBINE state (glTexEnv keeps it whatever the mode; a draw uses it under
+/// GL_COMBINE).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Combine {
     pub rgb: Function,
@@ -150,6 +190,20 @@ pub struct Combine {
     pub alpha_args: [(Source, Operand); 3],
     /// GL_RGB_SCALE and GL_ALPHA_SCALE: 1, 2 or 4.
     pub scales: [f32; 2],
+}
+
+impl Default for Combine {
+    /// ARB_texture_env_combine's initial state.
+    fn default() -> Self {
+        use {Operand::*, Source::*};
+        Combine {
+            rgb: Function::Modulate,
+            alpha: Function::Modulate,
+            rgb_args: [(Texture, Color), (Previous, Color), (Constant, Alpha)],
+            alpha_args: [(Texture, Alpha), (Previous, Alpha), (Constant, Alpha)],
+            scales: [1.0; 2],
+        }
+    }
 }
 
 /// What a unit's arguments read besides the other units' texels.

@@ -137,8 +137,8 @@ pub struct TextureUnit {
     pub env_color: [f32; 4],
     /// GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS (GL 1.4, EXT_texture_lod_bias).
     pub lod_bias: f32,
-    /// GL_COMBINE's state, as set.
-    pub combine: CombineState,
+    /// GL_COMBINE's state, as set (kept whatever the mode).
+    pub combine: Combine,
     /// S, T, R, Q.
     pub gen: [TexGen; 4],
     /// glPushAttrib(GL_TEXTURE_BIT) keeps the bound objects' parameters here.
@@ -152,123 +152,80 @@ impl Default for TextureUnit {
             env_mode: GL_MODULATE,
             env_color: [0.0; 4],
             lod_bias: 0.0,
-            combine: CombineState::default(),
+            combine: Combine::default(),
             gen: TexGen::initial(),
             saved_params: None,
         }
     }
 }
 
-/// A unit's GL_COMBINE state (ARB_texture_env_combine), as glTexEnv set it: the RGB and
-/// alpha functions, each argument's source and operand, and the RGB and alpha scales.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CombineState {
-    pub functions: [GLenum; 2],
-    pub sources: [[GLenum; 3]; 2],
-    pub operands: [[GLenum; 3]; 2],
-    pub scales: [f32; 2],
+/// glTexEnv of a GL_COMBINE parameter into `combine`; Ok(false) when `pname` is not one.
+fn set_combine(combine: &mut Combine, pname: GLenum, v: f32) -> GlResult<bool> {
+    let e = v as GLenum;
+    // The argument `pname` names among those from `first` (0, 1, 2).
+    let arg = |first: GLenum| (pname - first) as usize;
+    match pname {
+        GL_COMBINE_RGB | GL_COMBINE_ALPHA => {
+            let alpha = pname == GL_COMBINE_ALPHA;
+            let Some(f) = Function::from_gl(e, alpha) else {
+                return bad_enum("combine function", e);
+            };
+            *(if alpha {
+                &mut combine.alpha
+            } else {
+                &mut combine.rgb
+            }) = f;
+        }
+        GL_SOURCE0_RGB..=GL_SOURCE2_RGB | GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA => {
+            let Some(source) = Source::from_gl(e, UNITS) else {
+                return bad_enum("combine source", e);
+            };
+            if pname >= GL_SOURCE0_ALPHA {
+                combine.alpha_args[arg(GL_SOURCE0_ALPHA)].0 = source;
+            } else {
+                combine.rgb_args[arg(GL_SOURCE0_RGB)].0 = source;
+            }
+        }
+        GL_OPERAND0_RGB..=GL_OPERAND2_RGB | GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA => {
+            let alpha = pname >= GL_OPERAND0_ALPHA;
+            let Some(operand) = Operand::from_gl(e, alpha) else {
+                return bad_enum("combine operand", e);
+            };
+            if alpha {
+                combine.alpha_args[arg(GL_OPERAND0_ALPHA)].1 = operand;
+            } else {
+                combine.rgb_args[arg(GL_OPERAND0_RGB)].1 = operand;
+            }
+        }
+        GL_RGB_SCALE | GL_ALPHA_SCALE => {
+            if ![1.0, 2.0, 4.0].contains(&v) {
+                return Err(invalid_value(format!("combine scale {v} is not 1, 2 or 4")));
+            }
+            combine.scales[usize::from(pname == GL_ALPHA_SCALE)] = v;
+        }
+        _ => return Ok(false),
+    }
+    Ok(true)
 }
 
-impl Default for CombineState {
-    fn default() -> Self {
-        CombineState {
-            functions: [GL_MODULATE; 2],
-            sources: [[GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT]; 2],
-            operands: [
-                [GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA],
-                [GL_SRC_ALPHA; 3],
-            ],
-            scales: [1.0; 2],
+/// glGetTexEnv of a GL_COMBINE parameter of `combine`.
+fn get_combine(combine: &Combine, pname: GLenum) -> Option<f32> {
+    let e = |v: GLenum| Some(v as f32);
+    let arg = |first: GLenum| (pname - first) as usize;
+    match pname {
+        GL_COMBINE_RGB => e(combine.rgb.to_gl()),
+        GL_COMBINE_ALPHA => e(combine.alpha.to_gl()),
+        GL_SOURCE0_RGB..=GL_SOURCE2_RGB => e(combine.rgb_args[arg(GL_SOURCE0_RGB)].0.to_gl()),
+        GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA => {
+            e(combine.alpha_args[arg(GL_SOURCE0_ALPHA)].0.to_gl())
         }
-    }
-}
-
-impl CombineState {
-    /// The state for a draw (every value was checked when it was set).
-    fn for_draw(&self) -> Combine {
-        let arg = |channel: usize, k: usize| {
-            let alpha = channel == 1;
-            (
-                Source::from_gl(self.sources[channel][k], UNITS).unwrap_or(Source::Texture),
-                Operand::from_gl(self.operands[channel][k], alpha).unwrap_or(Operand::Alpha),
-            )
-        };
-        Combine {
-            rgb: Function::from_gl(self.functions[0], false).unwrap_or(Function::Modulate),
-            alpha: Function::from_gl(self.functions[1], true).unwrap_or(Function::Modulate),
-            rgb_args: [0, 1, 2].map(|k| arg(0, k)),
-            alpha_args: [0, 1, 2].map(|k| arg(1, k)),
-            scales: self.scales,
+        GL_OPERAND0_RGB..=GL_OPERAND2_RGB => e(combine.rgb_args[arg(GL_OPERAND0_RGB)].1.to_gl()),
+        GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA => {
+            e(combine.alpha_args[arg(GL_OPERAND0_ALPHA)].1.to_gl())
         }
-    }
-
-    /// glTexEnv of a GL_COMBINE parameter; Ok(false) when `pname` is not one.
-    fn set(&mut self, pname: GLenum, v: f32) -> GlResult<bool> {
-        let e = v as GLenum;
-        match pname {
-            GL_COMBINE_RGB | GL_COMBINE_ALPHA => {
-                let alpha = pname == GL_COMBINE_ALPHA;
-                if Function::from_gl(e, alpha).is_none() {
-                    return bad_enum("combine function", e);
-                }
-                self.functions[usize::from(alpha)] = e;
-            }
-            GL_SOURCE0_RGB..=GL_SOURCE2_RGB | GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA => {
-                if Source::from_gl(e, UNITS).is_none() {
-                    return bad_enum("combine source", e);
-                }
-                let alpha = pname >= GL_SOURCE0_ALPHA;
-                let base = if alpha {
-                    GL_SOURCE0_ALPHA
-                } else {
-                    GL_SOURCE0_RGB
-                };
-                self.sources[usize::from(alpha)][(pname - base) as usize] = e;
-            }
-            GL_OPERAND0_RGB..=GL_OPERAND2_RGB | GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA => {
-                let alpha = pname >= GL_OPERAND0_ALPHA;
-                if Operand::from_gl(e, alpha).is_none() {
-                    return bad_enum("combine operand", e);
-                }
-                let base = if alpha {
-                    GL_OPERAND0_ALPHA
-                } else {
-                    GL_OPERAND0_RGB
-                };
-                self.operands[usize::from(alpha)][(pname - base) as usize] = e;
-            }
-            GL_RGB_SCALE | GL_ALPHA_SCALE => {
-                if ![1.0, 2.0, 4.0].contains(&v) {
-                    return Err(invalid_value(format!("combine scale {v} is not 1, 2 or 4")));
-                }
-                self.scales[usize::from(pname == GL_ALPHA_SCALE)] = v;
-            }
-            _ => return Ok(false),
-        }
-        Ok(true)
-    }
-
-    /// glGetTexEnv of a GL_COMBINE parameter.
-    fn get(&self, pname: GLenum) -> Option<f32> {
-        Some(match pname {
-            GL_COMBINE_RGB => self.functions[0] as f32,
-            GL_COMBINE_ALPHA => self.functions[1] as f32,
-            GL_SOURCE0_RGB..=GL_SOURCE2_RGB => {
-                self.sources[0][(pname - GL_SOURCE0_RGB) as usize] as f32
-            }
-            GL_SOURCE0_ALPHA..=GL_SOURCE2_ALPHA => {
-                self.sources[1][(pname - GL_SOURCE0_ALPHA) as usize] as f32
-            }
-            GL_OPERAND0_RGB..=GL_OPERAND2_RGB => {
-                self.operands[0][(pname - GL_OPERAND0_RGB) as usize] as f32
-            }
-            GL_OPERAND0_ALPHA..=GL_OPERAND2_ALPHA => {
-                self.operands[1][(pname - GL_OPERAND0_ALPHA) as usize] as f32
-            }
-            GL_RGB_SCALE => self.scales[0],
-            GL_ALPHA_SCALE => self.scales[1],
-            _ => return None,
-        })
+        GL_RGB_SCALE => Some(combine.scales[0]),
+        GL_ALPHA_SCALE => Some(combine.scales[1]),
+        _ => None,
     }
 }
 
@@ -627,7 +584,7 @@ impl Context {
                     [values[0], values[1], values[2], values[3]].map(|c| c.clamp(0.0, 1.0))
             }
             _ => {
-                if !self.unit_mut().combine.set(pname, v)? {
+                if !set_combine(&mut self.unit_mut().combine, pname, v)? {
                     return bad_enum("texture environment parameter", pname);
                 }
             }
@@ -650,7 +607,7 @@ impl Context {
         Ok(match pname {
             GL_TEXTURE_ENV_MODE => (vec![self.unit().env_mode as f32], false),
             GL_TEXTURE_ENV_COLOR => (self.unit().env_color.to_vec(), true),
-            _ => match self.unit().combine.get(pname) {
+            _ => match get_combine(&self.unit().combine, pname) {
                 Some(v) => (vec![v], false),
                 None => return bad_enum("texture environment parameter", pname),
             },
@@ -754,7 +711,7 @@ impl Context {
             mode: state.env_mode,
             color: state.env_color,
             lod_bias: state.lod_bias,
-            combine: (state.env_mode == GL_COMBINE).then(|| state.combine.for_draw()),
+            combine: (state.env_mode == GL_COMBINE).then_some(state.combine),
         };
         crate::fragment::texture::Texturing::new(
             unit,
