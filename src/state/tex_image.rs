@@ -274,8 +274,9 @@ impl Context {
     }
 
     /// Puts an image of `size` texels (its border stripped) at `level` (a
-    /// [`TextureObject::slot`]) of the texture bound to `dim`'s target; `formats`: the internal format as given and as stored.
-    /// A compressed format's image is encoded, and its texels are the blocks decoded.
+    /// [`TextureObject::slot`]) of the texture bound to `dim`'s target; `formats`: the
+    /// internal format as given and as stored. A compressed format's image is encoded,
+    /// and its texels are the blocks decoded.
     fn store_image(
         &mut self,
         dim: Dim,
@@ -317,8 +318,7 @@ impl Context {
     fn base_level_changed(&mut self, dim: Dim, slot: usize) -> GlResult {
         let object = self.bound_texture(dim);
         let params = object.params;
-        // A cube map face's levels follow one another from its first slot.
-        let (face, level) = (slot / MAX_LEVELS, slot % MAX_LEVELS);
+        let (face, level) = TextureObject::face_level(slot);
         if !params.generate_mipmap || usize::try_from(params.base_level) != Ok(level) {
             return Ok(());
         }
@@ -544,11 +544,11 @@ impl Context {
         border: i32,
     ) -> GlResult {
         self.outside_begin_end()?;
-        let dim = match Dim::for_command(dims, target) {
+        let (dim, face) = match Dim::for_command(dims, target) {
             Some((d, false, face)) if d != Dim::Three => (d, face),
             _ => return bad_enum("texture target", target),
         };
-        let ((dim, face), level) = (dim, check_level(level)?);
+        let level = check_level(level)?;
         let Some(format) = InternalFormat::from_gl(internal_format) else {
             // glCopyTexImage's error differs from glTexImage's (Mesa).
             return bad_enum("internal format", internal_format);
@@ -710,14 +710,24 @@ pub(super) fn decode(
             (n / bw.max(1)) % bh.max(1),
             n / (bw * bh).max(1),
         );
-        let decoded = c.decode_block(block);
-        for j in 0..4.min(h.saturating_sub(by * 4)) {
-            for i in 0..4.min(w.saturating_sub(bx * 4)) {
-                texels[(k * h + by * 4 + j) * w + bx * 4 + i] = decoded[j * 4 + i];
-            }
-        }
+        place_block(&mut texels, (w, h), (bx, by, k), &c.decode_block(block));
     }
     Ok(texels)
+}
+
+/// Puts a decoded block's texels at block (bx, by) of slice k of a w×h image's
+/// texels (those of a partial block at an edge dropped).
+fn place_block(
+    texels: &mut [[u8; 4]],
+    (w, h): (usize, usize),
+    (bx, by, k): (usize, usize, usize),
+    decoded: &[[u8; 4]; 16],
+) {
+    for j in 0..4.min(h.saturating_sub(by * 4)) {
+        for i in 0..4.min(w.saturating_sub(bx * 4)) {
+            texels[(k * h + by * 4 + j) * w + bx * 4 + i] = decoded[j * 4 + i];
+        }
+    }
 }
 
 /// Writes the blocks of a w×h×d box (block-aligned, checked) at `(x, y, z)` of a
@@ -747,13 +757,12 @@ pub(super) fn write_blocks(
                 let dst = (((z + k) * ibh + by) * ibw + bx) * bytes;
                 let block = &blocks[src..src + bytes];
                 stored_copy[dst..dst + bytes].copy_from_slice(block);
-                let decoded = c.decode_block(block);
-                for jj in 0..4.min(ih - by * 4) {
-                    for ii in 0..4.min(iw - bx * 4) {
-                        texels[((z + k) * ih + by * 4 + jj) * iw + bx * 4 + ii] =
-                            decoded[jj * 4 + ii];
-                    }
-                }
+                place_block(
+                    &mut texels,
+                    (iw, ih),
+                    (bx, by, z + k),
+                    &c.decode_block(block),
+                );
             }
         }
     }

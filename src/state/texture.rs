@@ -56,6 +56,11 @@ impl TextureObject {
         face * MAX_LEVELS + level
     }
 
+    /// The (face, level) a [`Self::slot`] holds.
+    pub fn face_level(slot: usize) -> (usize, usize) {
+        (slot / MAX_LEVELS, slot % MAX_LEVELS)
+    }
+
     pub(super) fn level(&self, level: usize) -> Option<&TexImage> {
         self.levels.get(level).and_then(Option::as_ref)
     }
