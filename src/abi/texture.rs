@@ -72,25 +72,27 @@ unsafe fn client_bytes<'a>(
         pointer: pixels,
         ..
     } = image;
-    // A command whose target or level is wrong fails before it reads the image.
-    let sizes = [width, height, depth].map(|n| usize::try_from(if plausible { n } else { 0 }));
+    // The image is read (now, or copied into a list) only when the command could
+    // succeed: one with a wrong target or level (not `plausible`), or a side negative
+    // or larger than a texture's, fails before it reads its image.
+    let largest = if image.three_d {
+        MAX_3D_TEXTURE_SIZE
+    } else {
+        MAX_TEXTURE_SIZE
+    } as usize
+        + 2;
+    let sides = [width, height, depth].map(|n| {
+        usize::try_from(n)
+            .ok()
+            .filter(|&n| plausible && n <= largest)
+    });
     let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
         let store = c.state.unpack;
-        // A list compiles the image only when its sides could be a texture's: a command
-        // with larger ones fails before it reads its image (as does one with a negative
-        // side), so its bytes are never read.
-        let largest = if three_d(image) {
-            MAX_3D_TEXTURE_SIZE
-        } else {
-            MAX_TEXTURE_SIZE
-        } as usize
-            + 2;
-        let sizes = sizes.map(|n| n.ok().filter(|&n| n <= largest).ok_or(()));
-        let size = match sizes {
-            [Ok(w), Ok(h), Ok(d)] if three_d(image) => {
+        let size = match sides {
+            [Some(w), Some(h), Some(d)] if image.three_d => {
                 crate::pixels::unpack::image_size_3d((w, h, d), format, ty, &store).unwrap_or(0)
             }
-            [Ok(w), Ok(h), _] => {
+            [Some(w), Some(h), _] => {
                 crate::pixels::unpack::image_size(w, h, format, ty, &store).unwrap_or(0)
             }
             _ => 0,
@@ -105,11 +107,6 @@ unsafe fn client_bytes<'a>(
         Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, size) })
     };
     Some((store, data, compiling))
-}
-
-/// Whether the image is a 3D one (its slices placed by the image height and skip).
-fn three_d(image: ClientPixels) -> bool {
-    image.three_d
 }
 
 /// Runs an image command now, or records it with a copy of the image.
