@@ -53,10 +53,9 @@ use crate::fragment::{Fragment, FragmentSink};
 use crate::texture::UNITS as TEX_UNITS;
 
 /// A textured primitive's texture units and its vertices' texture coordinates (each
-/// unit's s, t, r, q),
-/// with what comes after the texture environment (GL 1.5 §3.9, §3.10): the secondary
-/// colours to add and the fog with the vertices' fog coordinates. The vertices' colours
-/// are then the primary colours alone, unfogged.
+/// unit's s, t, r, q), with what comes after the texture environments (GL 1.5 §3.9,
+/// §3.10): the secondary colours to add and the fog with the vertices' fog coordinates.
+/// The vertices' colours are then the primary colours alone, unfogged.
 #[derive(Clone, Copy)]
 pub struct Textured<'a, const N: usize> {
     pub texture: &'a Stages,

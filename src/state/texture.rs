@@ -696,8 +696,7 @@ impl Context {
     }
 
     /// The texture unit `unit` samples, per its enables (a cube map wins over 3D, 3D
-    /// over 2D, 2D over 1D),
-    /// whether or not it is complete.
+    /// over 2D, 2D over 1D), whether or not it is complete.
     fn enabled_texture(&self, unit: usize) -> Option<(Dim, &TextureObject)> {
         let caps = &self.state.caps;
         let dim = [Dim::Cube, Dim::Three, Dim::Two, Dim::One]
