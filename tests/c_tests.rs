@@ -284,6 +284,8 @@ fn bless_scene(paths: &Paths, scene: &str) -> Report {
 fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
     remove_old_failures(paths, scene);
     let mut failures = Vec::new();
+    // Each scene is held to its recorded figure, however far under MAX_OFF_FRACTION.
+    let recorded = support::recorded_off(&paths.reference.join("pixels_off.tsv"), scene);
     let softgl = build(paths, scene, Build::Softgl)
         .and_then(|exe| run(paths, scene, &exe, "softgl", Some(&paths.lib_dir)))
         .map_err(|e| failures.push(format!("softgl: {e}")))
@@ -299,8 +301,7 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
             Ok((exe, mesa)) => {
                 if let Some(softgl) = &softgl {
                     live = Some(compare_and_record(
-                        paths,
-                        scene,
+                        (paths, scene, recorded),
                         LIVE_TAG,
                         "vs Mesa live",
                         softgl,
@@ -311,8 +312,7 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
                 match run(paths, scene, &exe, "dropin", Some(&paths.lib_dir)) {
                     Ok(out) => {
                         dropin = Some(compare_and_record(
-                            paths,
-                            scene,
+                            (paths, scene, recorded),
                             DROPIN_TAG,
                             "drop-in (Mesa-built binary on softgl) vs Mesa live",
                             &out,
@@ -333,8 +333,7 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
             if let Some(softgl) = &softgl {
                 let tag = if mesa { REFERENCE_TAG } else { LIVE_TAG };
                 reference = Some(compare_and_record(
-                    paths,
-                    scene,
+                    (paths, scene, recorded),
                     tag,
                     "vs reference",
                     softgl,
@@ -344,22 +343,6 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
             }
         }
         Err(e) => failures.push(e),
-    }
-
-    // Each scene is held to its recorded figure, however far under MAX_OFF_FRACTION.
-    let recorded = support::recorded_off(&paths.reference.join("pixels_off.tsv"), scene);
-    for (what, c) in [
-        ("vs Mesa live", &live),
-        ("vs reference", &reference),
-        ("drop-in", &dropin),
-    ] {
-        if let Some(c) = c.as_ref().filter(|c| c.off > recorded) {
-            failures.push(format!(
-                "{} pixels off {what}, more than the {recorded} recorded in \
-                 tests/reference/pixels_off.tsv: a regression",
-                c.off
-            ));
-        }
     }
 
     let mut line = format!("scene {scene}:");
@@ -498,8 +481,7 @@ fn load_reference(paths: &Paths, scene: &str) -> Result<Output, String> {
 /// Compares `actual` with `expected`; on failure records why and writes the
 /// failure files `scene_{tag}{actual,expected,diff}.png` (and `.txt` for stdout).
 fn compare_and_record(
-    paths: &Paths,
-    scene: &str,
+    (paths, scene, recorded): (&Paths, &str, u64),
     tag: &str,
     what: &str,
     actual: &Output,
@@ -507,7 +489,7 @@ fn compare_and_record(
     failures: &mut Vec<String>,
 ) -> Comparison {
     let c = compare(actual, expected);
-    if c.passed() {
+    if c.passed() && c.off <= recorded {
         return c;
     }
     let mut why = Vec::new();
@@ -526,6 +508,12 @@ fn compare_and_record(
             c.off,
             c.total,
             c.percent()
+        ));
+    } else if c.off > recorded {
+        why.push(format!(
+            "{} pixels off, more than the {recorded} recorded in \
+             tests/reference/pixels_off.tsv: a regression",
+            c.off
         ));
     }
     if let Some(diff) = &c.stdout_diff {
