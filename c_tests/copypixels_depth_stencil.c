@@ -1,8 +1,9 @@
 /* copypixels_depth_stencil: glCopyPixels(GL_DEPTH) and (GL_STENCIL): plain copies (Mesa
  * blits them, past the depth test and the stencil write mask), overlapping and zoomed
  * copies (drawn as fragments: depth tested, coloured with the current colour; stencil
- * under the write mask), the depth and stencil shown by drawing over them; the errors
- * without depth or stencil buffers are printed. */
+ * under the write mask), the depth and stencil shown by drawing over them; then
+ * GL_DEPTH_STENCIL_EXT copies (plain, and overlapping and zoomed); the errors without
+ * depth or stencil buffers are printed. */
 #define GL_GLEXT_PROTOTYPES
 #include "common.h"
 
@@ -112,6 +113,43 @@ int main(int argc, char **argv)
     }
     glDisable(GL_STENCIL_TEST);
 
+    /* GL_DEPTH_STENCIL_EXT (EXT_packed_depth_stencil, which Mesa takes in any GL): the
+     * stencil then the depth of the rectangle, each as its own copy would. */
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    depth_ramp(100, 40);
+    stencil_ramp(100, 40);
+    glRasterPos2i(130, 40);
+    glCopyPixels(100, 40, 24, 24, GL_DEPTH_STENCIL_EXT);
+    /* Overlapping and zoomed: both drawn as fragments. */
+    glDepthFunc(GL_LESS);
+    glPixelZoom(1.0f, 2.0f);
+    glColor3f(1, 0.5f, 0);
+    glRasterPos2i(104, 44);
+    glCopyPixels(100, 40, 24, 24, GL_DEPTH_STENCIL_EXT);
+    glPixelZoom(1.0f, 1.0f);
+    ct_check("depth-stencil copies");
+    glReadPixels(131, 41, 4, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z);
+    printf("depth-stencil copied depth: %08x %08x %08x %08x\n", z[0], z[1], z[2], z[3]);
+    glReadPixels(131, 41, 4, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
+    ct_print_bytes("depth-stencil copied stencil", s, 4);
+    glReadPixels(106, 50, 4, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
+    ct_print_bytes("depth-stencil zoomed stencil", s, 4);
+    /* Near 1.0, where a 24-bit value's trips through f32 move it (one trip for depth
+     * with stencil, two for depth alone). */
+    glReadPixels(148, 62, 4, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z);
+    printf("depth-stencil copied depth near 1: %08x %08x %08x %08x\n", z[0], z[1], z[2], z[3]);
+    glDepthFunc(GL_ALWAYS);
+    depth_ramp(100, 40);
+    glRasterPos2i(130, 40);
+    glCopyPixels(100, 40, 24, 24, GL_DEPTH);
+    glReadPixels(148, 62, 4, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z);
+    printf("depth copied depth near 1: %08x %08x %08x %08x\n", z[0], z[1], z[2], z[3]);
+    show_depth(96, 38, W, 92);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DEPTH_TEST);
+
     ct_check("end");
     ct_finish(&win, ct_path(argc, argv));
 
@@ -121,6 +159,8 @@ int main(int argc, char **argv)
     ct_check("depth copy without depth buffer");
     glCopyPixels(0, 0, 2, 2, GL_STENCIL);
     ct_check("stencil copy without stencil buffer");
+    glCopyPixels(0, 0, 2, 2, GL_DEPTH_STENCIL_EXT);
+    ct_check("depth-stencil copy without either buffer");
     ct_close(&win);
     return 0;
 }

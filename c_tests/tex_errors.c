@@ -112,6 +112,25 @@ int main(int argc, char **argv)
     E("bind in begin/end", { glBegin(GL_POINTS); glBindTexture(GL_TEXTURE_2D, 0); glEnd(); });
     E("env in begin/end", { glBegin(GL_POINTS); glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL); glEnd(); });
     E("get max size", glGetIntegerv(GL_MAX_TEXTURE_SIZE, iv));
+    /* GL 1.1: glCopyTexImage takes no component count as its internal format. */
+    E("copy internal 3", glCopyTexImage2D(GL_TEXTURE_2D, 0, 3, 0, 0, 8, 8, 0));
+    E("copy1d internal 1", glCopyTexImage1D(GL_TEXTURE_1D, 0, 1, 0, 0, 8, 0));
+    E("copy internal 4 level 1", glCopyTexImage2D(GL_TEXTURE_2D, 1, 4, 0, 0, 4, 4, 0));
+    /* A proxy with a bad border or a negative side is an error, not an empty proxy;
+     * the earlier good proxy stays. */
+    E("proxy ok", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_FLOAT, NULL));
+    E("proxy negative width", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, -8, 8, 0, GL_RGBA, GL_FLOAT, NULL));
+    E("proxy border 2", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 8, 2, GL_RGBA, GL_FLOAT, NULL));
+    E("proxy1d negative width", glTexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, -1, 0, GL_RGBA, GL_FLOAT, NULL));
+    E("proxy3d negative depth", glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 4, 4, -4, 0, GL_RGBA, GL_FLOAT, NULL));
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, iv);
+    printf("proxy width after the errors: %d\n", iv[0]);
+    E("proxy too large", glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 1 << 20, 8, 0, GL_RGBA, GL_FLOAT, NULL));
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, iv);
+    printf("proxy width after too large: %d\n", iv[0]);
+    iv[0] = -1;
+    E("getlevel stencil size", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, iv));
+    printf("stencil size: %d\n", iv[0]);
     ct_finish(&win, out);
     return 0;
 }

@@ -781,3 +781,5 @@ pub const GL_RGBA4_S3TC: GLenum = 0x83A3;
 pub const GL_DOT3_RGB_EXT: GLenum = 0x8740;
 pub const GL_DOT3_RGBA_EXT: GLenum = 0x8741;
 pub const GL_CURRENT_RASTER_SECONDARY_COLOR: GLenum = 0x845F;
+pub const GL_TEXTURE_STENCIL_SIZE: GLenum = 0x88F1;
+pub const GL_DEPTH_STENCIL_EXT: GLenum = 0x84F9;

@@ -847,6 +847,8 @@ typedef long GLsizeiptr;
 #define GL_DOT3_RGB_EXT 0x8740
 #define GL_DOT3_RGBA_EXT 0x8741
 #define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
+#define GL_TEXTURE_STENCIL_SIZE 0x88F1
+#define GL_DEPTH_STENCIL_EXT 0x84F9
 
 GLAPI void APIENTRY glArrayElement(GLint i);
 GLAPI void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);

@@ -163,10 +163,12 @@ impl<T: Clone + Default> RowCache<T> {
     }
 }
 
-/// A stored depth value as the float the fragment pipeline gets back from Mesa's
-/// depth texture: `z / (2^bits − 1)`, in f64 for more than 16 bits.
-pub fn depth_value(z: u32, max: u32) -> f32 {
-    (f64::from(z) / f64::from(max)) as f32
+/// A stored depth value as the float llvmpipe samples from Mesa's depth texture:
+/// `z · (1/(2^bits − 1))` in f32 (a product with the rounded reciprocal, not a
+/// quotient: it differs from `z / (2^bits − 1)` for some 24-bit values).
+pub fn depth_texel(z: u32, bits: u32) -> f32 {
+    let max = crate::framebuffer::max_depth_value(bits);
+    z as f32 * (1.0 / max as f32)
 }
 
 /// The rectangle (x, y, w, h) clipped to `bounds`; None when nothing is left.

@@ -41,17 +41,18 @@ use super::readback::pack_error;
 use super::{invalid_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::{
     GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COLOR_SUM, GL_COPY, GL_DEPTH,
-    GL_DEPTH_COMPONENT, GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_LIGHTING, GL_NONE, GL_RGBA, GL_STENCIL,
-    GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
+    GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_EXT, GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_LIGHTING,
+    GL_NONE, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
 };
 use crate::fragment::{to_unorm8, Fragments};
+use crate::framebuffer::quantize_fragment_depth;
 use crate::memory::{self, OutOfMemory};
 use crate::pixels::format::{Basic, Format, Packed, Type};
 use crate::pixels::transfer::unorm8_texel;
 use crate::pixels::unpack::{self, Image, Kind};
 use crate::pixels::PixelStore;
 use crate::raster::pixel_rect::{
-    clip_rect, depth_value, overlap, quad_depth, shift, Coverage, Run,
+    clip_rect, depth_texel, overlap, quad_depth, shift, Coverage, Run,
 };
 use crate::raster::ClipRect;
 use crate::types::GLenum;
@@ -208,6 +209,7 @@ impl Context {
             transfer: true,
             depth_color: self.state.raster.fragment_color(),
             top_down: false,
+            stencil: None,
         };
         self.draw_image(&image, kind, options)
     }
@@ -269,6 +271,7 @@ impl Context {
         let transfer = &self.state.pixel_transfer;
         let color_transfer = options.transfer && !transfer.color_is_identity();
         let write_mask = self.state.stencil.write_mask;
+        let depth_mask = self.state.depth_mask;
         let buffers = self.draw_color_buffers();
         // The colour maps look into the image itself (see `pixels::transfer`): a copy of
         // the whole image, made before anything is drawn.
@@ -333,6 +336,32 @@ impl Context {
                         fragments.write(x, y, z, &c);
                     });
                 }
+                Kind::Depth if options.stencil.is_some() => {
+                    let stencil = options.stencil.unwrap_or_default();
+                    let mut depth = vec![0.0; w];
+                    let fill = |j: usize, out: &mut [(f32, u8)]| {
+                        image.depth_row(j, &mut depth);
+                        let row = stencil.get(j * w..(j + 1) * w).unwrap_or_default();
+                        for ((o, &z), &s) in out.iter_mut().zip(&depth).zip(row) {
+                            *o = (z, s);
+                        }
+                    };
+                    let width = target.width;
+                    let mut passed = 0;
+                    coverage.draw(&clip, height, size, fill, |x, y, &(z, s)| {
+                        let index = y as usize * width + x as usize;
+                        if let Some((values, bits)) = target.depth.as_mut().filter(|_| depth_mask) {
+                            values[index] = quantize_fragment_depth(z, *bits);
+                        }
+                        if let Some(stored) = target.stencil.as_deref_mut().map(|b| &mut b[index]) {
+                            *stored = (*stored & !write_mask) | (s & write_mask);
+                        }
+                        passed += 1;
+                    });
+                    if ops.count {
+                        target.samples += passed;
+                    }
+                }
                 Kind::Depth => {
                     let color = options.depth_color;
                     let color = texture.as_ref().map_or(color, |t| t(color));
@@ -388,6 +417,15 @@ impl Context {
     /// Pixels of the source outside the read buffer are not copied by the blit and read
     /// as 0 otherwise (Mesa draws what its fresh texture holds there). Copies wider or
     /// taller than 16384 draw nothing without the blit (Mesa cannot make the texture).
+    ///
+    /// Depth reaches the fragments as Mesa's copy through a depth texture gives it: a
+    /// stored z sampled as `z · (1/(2^bits − 1))` in f32, stored again as a fragment's
+    /// depth, sampled again (two trips; measured on all 576 values of a 24-bit ramp).
+    ///
+    /// EXT_packed_depth_stencil's GL_DEPTH_STENCIL_EXT (which Mesa takes without the
+    /// extension named) needs both buffers and copies both at once, in one trip, as
+    /// Mesa's `draw_textured_quad` writes them: the stencil replaced under the write
+    /// mask, the depth under the depth mask, both tests passing, no colour written.
     pub fn copy_pixels(&mut self, x: i32, y: i32, width: i32, height: i32, ty: GLenum) -> GlResult {
         self.outside_begin_end()?;
         if width < 0 || height < 0 {
@@ -397,17 +435,17 @@ impl Context {
             GL_COLOR => CopyKind::Color,
             GL_DEPTH => CopyKind::Depth,
             GL_STENCIL => CopyKind::Stencil,
+            GL_DEPTH_STENCIL_EXT => CopyKind::DepthStencil,
             _ => return Err(invalid_enum(format!("copy type 0x{ty:04X}"))),
         };
         let layout = self.renderer.layout();
-        match kind {
-            CopyKind::Depth if layout.depth_bits == 0 => {
-                return Err(invalid_operation("there is no depth buffer to copy"))
-            }
-            CopyKind::Stencil if layout.stencil_bits == 0 => {
-                return Err(invalid_operation("there is no stencil buffer to copy"))
-            }
-            _ => {}
+        let depth = matches!(kind, CopyKind::Depth | CopyKind::DepthStencil);
+        let stencil = matches!(kind, CopyKind::Stencil | CopyKind::DepthStencil);
+        if depth && layout.depth_bits == 0 {
+            return Err(invalid_operation("there is no depth buffer to copy"));
+        }
+        if stencil && layout.stencil_bits == 0 {
+            return Err(invalid_operation("there is no stencil buffer to copy"));
         }
         // GL_FEEDBACK writes a GL_COPY_PIXEL_TOKEN; neither it nor GL_SELECT draws.
         if self.copy_pixel_token() {
@@ -464,6 +502,32 @@ impl Context {
             ..PixelStore::default()
         };
         let source = fb.color_buffer(read);
+        let stencil_bytes = || -> Result<Vec<u8>, OutOfMemory> {
+            let stencil = fb.stencil.as_ref().expect("checked above");
+            let mut bytes = memory::with_capacity(w * h)?;
+            for j in 0..h {
+                for i in 0..w {
+                    bytes.push(pixel(i, j).map_or(0, |p| stencil[p]));
+                }
+            }
+            Ok(bytes)
+        };
+        // The depth as Mesa's depth texture gives it, after `trips` trips through it.
+        let depth_floats = |trips: usize| -> Result<Vec<u8>, OutOfMemory> {
+            let depth = fb.depth.as_ref().expect("checked above");
+            let mut bytes = memory::with_capacity(w * h * 4)?;
+            for j in 0..h {
+                for i in 0..w {
+                    let mut z = pixel(i, j).map_or(0, |p| depth.values[p]);
+                    for _ in 1..trips {
+                        z = quantize_fragment_depth(depth_texel(z, depth.bits), depth.bits);
+                    }
+                    bytes.extend(depth_texel(z, depth.bits).to_ne_bytes());
+                }
+            }
+            Ok(bytes)
+        };
+        let mut copied_stencil = None;
         let (bytes, format, ty, image_kind) = match kind {
             CopyKind::Color => {
                 let mut bytes = memory::with_capacity(w * h * 4)?;
@@ -474,27 +538,16 @@ impl Context {
                 }
                 (bytes, GL_RGBA, GL_UNSIGNED_BYTE, Kind::Color(Format::Rgba))
             }
-            CopyKind::Depth => {
-                let depth = fb.depth.as_ref().expect("checked above");
-                let max = crate::framebuffer::max_depth_value(depth.bits);
-                let mut bytes = memory::with_capacity(w * h * 4)?;
-                for j in 0..h {
-                    for i in 0..w {
-                        let z = pixel(i, j).map_or(0, |p| depth.values[p]);
-                        bytes.extend(depth_value(z, max).to_ne_bytes());
-                    }
-                }
-                (bytes, GL_DEPTH_COMPONENT, GL_FLOAT, Kind::Depth)
-            }
-            CopyKind::Stencil => {
-                let stencil = fb.stencil.as_ref().expect("checked above");
-                let mut bytes = memory::with_capacity(w * h)?;
-                for j in 0..h {
-                    for i in 0..w {
-                        bytes.push(pixel(i, j).map_or(0, |p| stencil[p]));
-                    }
-                }
-                (bytes, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, Kind::Stencil)
+            CopyKind::Depth => (depth_floats(2)?, GL_DEPTH_COMPONENT, GL_FLOAT, Kind::Depth),
+            CopyKind::Stencil => (
+                stencil_bytes()?,
+                GL_STENCIL_INDEX,
+                GL_UNSIGNED_BYTE,
+                Kind::Stencil,
+            ),
+            CopyKind::DepthStencil => {
+                copied_stencil = Some(stencil_bytes()?);
+                (depth_floats(1)?, GL_DEPTH_COMPONENT, GL_FLOAT, Kind::Depth)
             }
         };
         let image = Image::new(w, h, format, ty, &store, &bytes).map_err(pack_error)?;
@@ -503,6 +556,7 @@ impl Context {
             transfer: kind == CopyKind::Color,
             depth_color: current,
             top_down: true,
+            stencil: copied_stencil.as_deref(),
         };
         self.draw_image(&image, image_kind, options)
     }
@@ -566,11 +620,12 @@ enum CopyKind {
     Color,
     Depth,
     Stencil,
+    DepthStencil,
 }
 
 /// How [`Context::draw_image`] treats an image.
 #[derive(Clone, Copy, Debug)]
-struct DrawOptions {
+struct DrawOptions<'a> {
     /// Apply the pixel transfer operations.
     transfer: bool,
     /// The colour of depth images' fragments.
@@ -578,4 +633,9 @@ struct DrawOptions {
     /// Mesa's texture holds the image top-down (glCopyPixels): texel rows are sampled
     /// from the top.
     top_down: bool,
+    /// A depth image's stencil, row by row as its depth: drawn as Mesa draws depth and
+    /// stencil together (`draw_textured_quad` with both written): the stencil replaced
+    /// under the write mask, the depth under the depth mask, both tests passing, no
+    /// colour written.
+    stencil: Option<&'a [u8]>,
 }

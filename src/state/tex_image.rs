@@ -30,9 +30,7 @@ pub(super) fn check_size(
     (width, height, depth): Size,
     border: i32,
 ) -> GlResult {
-    if border != 0 && border != 1 {
-        return Err(invalid_value(format!("border {border} is not 0 or 1")));
-    }
+    check_border_and_signs((width, height, depth), border)?;
     let max = match dim {
         Dim::Three => MAX_3D_TEXTURE_SIZE,
         Dim::Cube => MAX_CUBE_MAP_TEXTURE_SIZE,
@@ -53,6 +51,21 @@ pub(super) fn check_size(
     if !fits {
         return Err(invalid_value(format!(
             "size {width}x{height}x{depth} with border {border} is outside 0..={max} at level {level}"
+        )));
+    }
+    Ok(())
+}
+
+/// The errors an image's size gives even for a proxy target (Mesa's
+/// texture_error_check): a border other than 0 or 1, a negative side. A size that is
+/// only too large empties a proxy image instead.
+fn check_border_and_signs((width, height, depth): Size, border: i32) -> GlResult {
+    if border != 0 && border != 1 {
+        return Err(invalid_value(format!("border {border} is not 0 or 1")));
+    }
+    if width < 0 || height < 0 || depth < 0 {
+        return Err(invalid_value(format!(
+            "size {width}x{height}x{depth} has a negative side"
         )));
     }
     Ok(())
@@ -213,7 +226,9 @@ impl Context {
         } else {
             unused
         };
-        let sized = check_size(dim, level as i32, (image.width, height, depth), border);
+        let size = (image.width, height, depth);
+        check_border_and_signs(size, border)?;
+        let sized = check_size(dim, level as i32, size, border);
         if proxy {
             crate::pixels::unpack::parse(image.format, image.ty).map_err(pack_error)?;
             let object = self.bound_texture_mut(dim, true);
@@ -549,8 +564,13 @@ impl Context {
             _ => return bad_enum("texture target", target),
         };
         let level = check_level(level)?;
-        let Some(format) = InternalFormat::from_gl(internal_format) else {
-            // glCopyTexImage's error differs from glTexImage's (Mesa).
+        // GL 1.1 §3.8.2: glCopyTexImage takes no GL 1.0 component count (1–4) as
+        // its internal format; its error for an unknown one differs from glTexImage's
+        // (Mesa: GL_INVALID_ENUM for both).
+        let format = (internal_format > 4)
+            .then(|| InternalFormat::from_gl(internal_format))
+            .flatten();
+        let Some(format) = format else {
             return bad_enum("internal format", internal_format);
         };
         let format = compressible(dims, internal_format, format)?;

@@ -557,6 +557,8 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => bits(3),
             GL_TEXTURE_LUMINANCE_SIZE => bits(4),
             GL_TEXTURE_INTENSITY_SIZE => bits(5),
+            // No format softgl stores has stencil.
+            GL_TEXTURE_STENCIL_SIZE => 0,
             _ => return bad_enum("texture level parameter", pname),
         })
     }

@@ -30,6 +30,10 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_DOT3_RGBA_EXT",
     // GL 3.0's compatibility profile; Mesa answers it for EXT_secondary_color.
     "GL_CURRENT_RASTER_SECONDARY_COLOR",
+    // EXT_packed_depth_stencil's; Mesa answers glGetTexLevelParameter for it in any GL.
+    "GL_TEXTURE_STENCIL_SIZE",
+    // EXT_packed_depth_stencil's glCopyPixels type, which Mesa takes in any GL.
+    "GL_DEPTH_STENCIL_EXT",
 ];
 
 /// Enums whose C type is GLboolean rather than GLenum.
