@@ -7,6 +7,9 @@
 //!   then the second window is resized (XResizeWindow) and its next frame, after
 //!   glViewport, is drawn and read back at the new size.
 //! - `threads.c`: two contexts current at once on two threads, one window each.
+//! - `accum.c`: a visual and an FBConfig with an accumulation buffer (GLX_ACCUM_*_SIZE,
+//!   16 bits a channel as Mesa's), a frame loaded into it and returned (Mesa's other
+//!   glAccum operations on a GLX window are compared in OSMesa instead: see `accum.c`).
 //! - `buffers.c`: a double-buffered window's front and back buffers drawn and read
 //!   separately (glDrawBuffer / glReadBuffer GL_FRONT, GL_BACK, GL_FRONT_AND_BACK with the
 //!   depth test), the front shown by glFlush, then a swap. (Reading GL_FRONT after the
@@ -40,8 +43,8 @@
 //! figure recorded for X in `tests/reference/glx_pixels_off.tsv` (0 when it is not
 //! listed), and the sizes agree (see them with `cargo test --test glx -- --nocapture`). Mesa runs with
 //! `LIBGL_ALWAYS_SOFTWARE=1` (llvmpipe through Xvfb's GLX). The Mesa-built `scene` binary
-//! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check; for `scene`, `threads` and
-//! `buffers` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
+//! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check; for `scene`, `threads`,
+//! `buffers` and `accum` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
 //! Xvfb offers, and XPutImage) are compared with Mesa. A failed comparison writes
 //! `target/glx_test_failures/X_{actual,expected}.png`.
 //!
@@ -612,7 +615,7 @@ fn glx_under_xvfb() {
     let mut lines: Vec<String> = Vec::new();
 
     // Image-producing programs: (program, images it writes into its output folder).
-    let programs: [(&str, &[&str]); 3] = [
+    let programs: [(&str, &[&str]); 4] = [
         (
             "scene",
             &[
@@ -636,6 +639,7 @@ fn glx_under_xvfb() {
                 "swapped_window",
             ],
         ),
+        ("accum", &["returned", "returned_read"]),
     ];
     for (program, images) in programs {
         let out_softgl = paths.work.join(format!("{program}_out_softgl"));

@@ -1,7 +1,10 @@
 //! Frame-buffer configurations (GLX 1.3 FBConfigs, and the GLX 1.2 visuals they stand
 //! for), made from the screen's real TrueColor visuals: for each kind of TrueColor visual
 //! (depth and colour masks), every combination softgl renders with: 8 or 0 alpha bits ×
-//! double-buffered or not × depth/stencil 24+8, 24, 16, none. softgl's colour buffer is
+//! double-buffered or not × depth/stencil 24+8, 24, 16, none × an accumulation buffer of
+//! 16 bits a channel or none (as Mesa's swrast configs come in pairs, measured with
+//! `glxinfo -v` on Xvfb: every config has a twin with accum 16/16/16/16, which sorts after
+//! it). softgl's colour buffer is
 //! RGBA8 whatever the visual; without alpha bits alpha is never written and reads as 1.
 //! Mesa's libGL on Xvfb offers both too, and picks a config without alpha when the
 //! program does not ask for alpha (measured: glReadPixels of GL_ALPHA gives 1).
@@ -36,12 +39,16 @@ pub struct __GLXFBConfigRec {
     pub double: bool,
     pub depth_bits: u32,
     pub stencil_bits: u32,
+    /// Bits of each accumulation buffer channel (16, as Mesa's), 0 without one.
+    pub accum_bits: u32,
 }
 
 pub type Config = __GLXFBConfigRec;
 
 /// Depth/stencil combinations, most capable first (so a visual's first config is it).
 const BUFFERS: [(u32, u32); 4] = [(24, 8), (24, 0), (16, 0), (0, 0)];
+/// The accumulation buffer's bits a channel when a config has one (Mesa's RGBA16).
+const ACCUM_BITS: u32 = 16;
 
 struct ScreenConfigs {
     display: DisplayId,
@@ -164,20 +171,23 @@ unsafe fn make_configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<Config
         for alpha in [8, 0] {
             for double in [true, false] {
                 for (depth_bits, stencil_bits) in BUFFERS {
-                    let visual_id = ids.get(k).copied().unwrap_or(ids[0]);
-                    k += 1;
-                    out.push(Config {
-                        id: *next_id,
-                        screen,
-                        visual_id,
-                        visual_depth: depth,
-                        masks,
-                        color: [8, 8, 8, alpha],
-                        double,
-                        depth_bits,
-                        stencil_bits,
-                    });
-                    *next_id += 1;
+                    for accum_bits in [0, ACCUM_BITS] {
+                        let visual_id = ids.get(k).copied().unwrap_or(ids[0]);
+                        k += 1;
+                        out.push(Config {
+                            id: *next_id,
+                            screen,
+                            visual_id,
+                            visual_depth: depth,
+                            masks,
+                            color: [8, 8, 8, alpha],
+                            double,
+                            depth_bits,
+                            stencil_bits,
+                            accum_bits,
+                        });
+                        *next_id += 1;
+                    }
                 }
             }
         }
@@ -201,7 +211,7 @@ impl Config {
             GLX_DEPTH_SIZE => self.depth_bits as c_int,
             GLX_STENCIL_SIZE => self.stencil_bits as c_int,
             GLX_ACCUM_RED_SIZE | GLX_ACCUM_GREEN_SIZE | GLX_ACCUM_BLUE_SIZE
-            | GLX_ACCUM_ALPHA_SIZE => 0,
+            | GLX_ACCUM_ALPHA_SIZE => self.accum_bits as c_int,
             GLX_CONFIG_CAVEAT => GLX_NONE,
             GLX_X_VISUAL_TYPE => GLX_TRUE_COLOR,
             GLX_TRANSPARENT_TYPE => GLX_NONE,
@@ -344,7 +354,13 @@ pub fn choose_visual(
             };
             // The smallest colour buffer first: no alpha unless GLX_ALPHA_SIZE asks
             // (what Mesa's libGL picks on Xvfb).
-            (c.attribute(GLX_BUFFER_SIZE), depth, c.stencil_bits, c.id)
+            (
+                c.attribute(GLX_BUFFER_SIZE),
+                depth,
+                c.stencil_bits,
+                c.accum_bits,
+                c.id,
+            )
         })
 }
 
@@ -418,7 +434,8 @@ pub fn choose_fbconfig(
         .collect();
     // Table 3.4: caveat; larger total of the requested colour sizes; smaller buffer size;
     // single-buffered first; fewer aux buffers; fewer samples; smaller depth; smaller
-    // stencil; larger accum; visual type; then (unspecified) the config ID.
+    // stencil; larger accum, but none first (Mesa's PREFER_LARGER_OR_ZERO; softgl's
+    // configs have 0 or 16 bits: none first); visual type; then (unspecified) the ID.
     matching.sort_by_key(|c| {
         let color: c_int = (0..4)
             .filter(|&i| color_requested[i])
@@ -430,6 +447,7 @@ pub fn choose_fbconfig(
             c.double,
             c.depth_bits,
             c.stencil_bits,
+            c.accum_bits,
             c.id,
         )
     });
@@ -451,6 +469,7 @@ mod tests {
             double,
             depth_bits,
             stencil_bits,
+            accum_bits: if id % 2 == 0 { ACCUM_BITS } else { 0 },
         }))
     }
 
@@ -459,8 +478,10 @@ mod tests {
         let mut id = 1;
         for double in [true, false] {
             for (d, s) in BUFFERS {
-                v.push(config(id, double, d, s));
-                id += 1;
+                for _accum in 0..2 {
+                    v.push(config(id, double, d, s));
+                    id += 1;
+                }
             }
         }
         v
@@ -480,7 +501,10 @@ mod tests {
         let c = choose_visual(&configs, &[(GLX_RGBA, 1), (GLX_STENCIL_SIZE, 1)]).unwrap();
         assert_eq!(c.stencil_bits, 8);
         assert!(choose_visual(&configs, &[(GLX_DOUBLEBUFFER, 1)]).is_none());
-        assert!(choose_visual(&configs, &[(GLX_RGBA, 1), (GLX_ACCUM_RED_SIZE, 1)]).is_none());
+        assert_eq!(c.accum_bits, 0, "no accumulation buffer unless asked");
+        let c = choose_visual(&configs, &[(GLX_RGBA, 1), (GLX_ACCUM_RED_SIZE, 1)]).unwrap();
+        assert_eq!((c.accum_bits, c.depth_bits), (ACCUM_BITS, 0));
+        assert!(choose_visual(&configs, &[(GLX_RGBA, 1), (GLX_ACCUM_RED_SIZE, 17)]).is_none());
     }
 
     #[test]
@@ -492,10 +516,11 @@ mod tests {
             (GLX_RED_SIZE, 8),
         ];
         let got = choose_fbconfig(&configs, &list).unwrap();
-        assert_eq!(got.len(), 3);
+        assert_eq!(got.len(), 6);
         assert_eq!((got[0].depth_bits, got[0].stencil_bits), (16, 0));
+        assert_eq!((got[0].accum_bits, got[1].accum_bits), (0, ACCUM_BITS));
         let got = choose_fbconfig(&configs, &[]).unwrap();
-        assert_eq!(got.len(), 8);
+        assert_eq!(got.len(), 16);
         assert!(
             !got[0].double && got[0].depth_bits == 0,
             "single-buffered, no depth first"
@@ -507,6 +532,8 @@ mod tests {
         assert!(choose_fbconfig(&configs, &[(0x7777, 1)]).is_none());
         let dont_care = GLX_DONT_CARE as c_int;
         let got = choose_fbconfig(&configs, &[(GLX_DOUBLEBUFFER, dont_care)]).unwrap();
-        assert_eq!(got.len(), 8);
+        assert_eq!(got.len(), 16);
+        let got = choose_fbconfig(&configs, &[(GLX_ACCUM_RED_SIZE, 1)]).unwrap();
+        assert!(got.iter().all(|c| c.accum_bits == ACCUM_BITS) && got.len() == 8);
     }
 }

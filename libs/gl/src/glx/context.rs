@@ -175,7 +175,8 @@ pub fn create(config: &'static Config, render_type: c_int) -> *mut GlxContext {
     let context = Context::new(Visual {
         depth_bits: config.depth_bits,
         stencil_bits: config.stencil_bits,
-        accum_bits: 0,
+        // The core takes the accumulation buffer's bits over all four channels.
+        accum_bits: 4 * config.accum_bits,
         double_buffered: config.double,
         no_alpha: config.color[3] == 0,
     });
