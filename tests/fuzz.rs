@@ -286,6 +286,25 @@ const OVERRIDES: &[(&str, &str, &str)] = &[
     ("glBufferSubData", "data", "v_size > (1 << 22) || chance(r, 15) ? NULL : scr_ptr(r)"),
     ("glGetBufferSubData", "size", "r_buffer_size(r)"),
     ("glGetBufferSubData", "data", "v_size > (1 << 22) || chance(r, 15) ? NULL : scr_ptr(r)"),
+    ("glGenRenderbuffers", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteRenderbuffers", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteRenderbuffers", "renderbuffers", "in_small(r, GL_UNSIGNED_INT, 4096, 24)"),
+    ("glBindRenderbuffer", "renderbuffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glIsRenderbuffer", "renderbuffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glRenderbufferStorage", "width", "r_pix(r)"),
+    ("glRenderbufferStorage", "height", "r_pix(r)"),
+    ("glRenderbufferStorageMultisample", "width", "r_pix(r)"),
+    ("glRenderbufferStorageMultisample", "height", "r_pix(r)"),
+    ("glGenFramebuffers", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteFramebuffers", "n", "(GLsizei)clamp_max(r_intv(r), 4096)"),
+    ("glDeleteFramebuffers", "framebuffers", "in_small(r, GL_UNSIGNED_INT, 4096, 24)"),
+    ("glBindFramebuffer", "framebuffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glIsFramebuffer", "framebuffer", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    (
+        "glFramebufferRenderbuffer",
+        "renderbuffer",
+        "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)",
+    ),
 ];
 
 /// Enum pools by parameter name (70% of draws; the rest come from every enum of gl.h
@@ -303,6 +322,11 @@ const POOLS: &[(&str, &str)] = &[
                 MAP1_TEXTURE_COORD_4 MAP2_VERTEX_3 MAP2_VERTEX_4 MAP2_COLOR_4 MAP2_NORMAL MAP2_INDEX \
                 MAP2_TEXTURE_COORD_2 MAP2_TEXTURE_COORD_3 PERSPECTIVE_CORRECTION_HINT FOG_HINT LINE_SMOOTH_HINT"),
     ("BUFTARGET", "ARRAY_BUFFER ELEMENT_ARRAY_BUFFER"),
+    ("FBTARGET", "FRAMEBUFFER FRAMEBUFFER READ_FRAMEBUFFER DRAW_FRAMEBUFFER RENDERBUFFER"),
+    ("ATTACHMENT", "COLOR_ATTACHMENT0 COLOR_ATTACHMENT0 COLOR_ATTACHMENT1 COLOR_ATTACHMENT7 \
+                    DEPTH_ATTACHMENT STENCIL_ATTACHMENT DEPTH_STENCIL_ATTACHMENT"),
+    ("RBFORMAT", "RGBA8 RGBA RGB8 RGB DEPTH_COMPONENT24 DEPTH_COMPONENT16 DEPTH_COMPONENT32 \
+                  DEPTH24_STENCIL8 STENCIL_INDEX8 ALPHA8 RGBA4 LUMINANCE"),
     ("USAGE", "STREAM_DRAW STREAM_READ STREAM_COPY STATIC_DRAW STATIC_READ STATIC_COPY DYNAMIC_DRAW \
                DYNAMIC_READ DYNAMIC_COPY"),
     ("ACCESS", "READ_ONLY WRITE_ONLY READ_WRITE"),
@@ -377,6 +401,13 @@ fn pool_of(function: &str, param: &str) -> Option<&'static str> {
             "MAPTARGET"
         }
         "target" if function == "glHint" => "HINT",
+        "target" | "renderbuffertarget"
+            if function.contains("ramebuffer") || function.contains("enderbuffer") =>
+        {
+            "FBTARGET"
+        }
+        "attachment" => "ATTACHMENT",
+        "internalformat" if function.contains("enderbuffer") => "RBFORMAT",
         "target" if function.contains("Buffer") => "BUFTARGET",
         "pname" if function.contains("Buffer") => "BUFPNAME",
         "usage" => "USAGE",

@@ -104,6 +104,33 @@ impl Framebuffer {
         })
     }
 
+    /// A single-buffered framebuffer of the given buffers (each `width`×`height`): a
+    /// framebuffer object's attachments, see `state::fbo`.
+    pub fn from_parts(
+        width: usize,
+        height: usize,
+        color: Vec<[u8; 4]>,
+        depth: Option<DepthBuffer>,
+        stencil: Option<Vec<u8>>,
+    ) -> Self {
+        Framebuffer {
+            width,
+            height,
+            color,
+            depth,
+            stencil,
+            other: None,
+            front_selected: true,
+            accum: None,
+            samples: Samples::default(),
+        }
+    }
+
+    /// The buffers [`Framebuffer::from_parts`] took.
+    pub fn into_parts(self) -> (Vec<[u8; 4]>, Option<DepthBuffer>, Option<Vec<u8>>) {
+        (self.color, self.depth, self.stencil)
+    }
+
     /// Adds a back buffer (a double-buffered drawable); the back buffer is selected.
     /// None when memory runs out.
     pub fn with_back_buffer(mut self) -> Option<Self> {

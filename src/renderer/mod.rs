@@ -56,6 +56,19 @@ pub struct Layout {
     pub double_buffered: bool,
 }
 
+impl Layout {
+    pub fn of(fb: &Framebuffer) -> Layout {
+        Layout {
+            width: fb.width,
+            height: fb.height,
+            depth_bits: fb.depth_bits(),
+            stencil_bits: fb.stencil_bits(),
+            accum: fb.accum.is_some(),
+            double_buffered: fb.double_buffered(),
+        }
+    }
+}
+
 /// The vertices of a batch to queue.
 pub enum Batch<'a> {
     /// glVertex's (taken: the vector is left empty).
@@ -105,6 +118,16 @@ impl Renderer {
         self.framebuffer.samples.set(samples);
     }
 
+    /// Draws what is queued, then puts `framebuffer` in place of the one drawn into and
+    /// returns that one (a framebuffer object bound or unbound, see `state::fbo`).
+    pub fn swap_framebuffer(&mut self, framebuffer: Framebuffer) -> Framebuffer {
+        self.finish();
+        let samples = self.framebuffer.samples.get();
+        let old = std::mem::replace(&mut self.framebuffer, framebuffer);
+        self.framebuffer.samples.set(samples);
+        old
+    }
+
     /// The samples counted in the draws drawn so far (see `Framebuffer::samples`),
     /// without drawing what is queued.
     pub fn samples_drawn(&self) -> u64 {
@@ -125,15 +148,7 @@ impl Renderer {
     }
 
     pub fn layout(&self) -> Layout {
-        let fb = &self.framebuffer;
-        Layout {
-            width: fb.width,
-            height: fb.height,
-            depth_bits: fb.depth_bits(),
-            stencil_bits: fb.stencil_bits(),
-            accum: fb.accum.is_some(),
-            double_buffered: fb.double_buffered(),
-        }
+        Layout::of(&self.framebuffer)
     }
 
     pub fn threads(&self) -> usize {

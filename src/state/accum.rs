@@ -85,6 +85,7 @@ impl Context {
         if !matches!(op, GL_ACCUM | GL_LOAD | GL_RETURN | GL_MULT | GL_ADD) {
             return bad_enum("accumulation operation", op);
         }
+        self.check_pixel_framebuffer("glAccum")?;
         if !self.renderer.layout().accum {
             return Err(invalid_operation("there is no accumulation buffer"));
         }

@@ -80,11 +80,6 @@ impl Buffers {
         self.max_name = self.max_name.max(name);
         id
     }
-
-    /// A free name: after the largest used, else the first free one.
-    fn free_name(&self) -> Option<u32> {
-        free_name(&self.names, self.max_name)
-    }
 }
 
 /// The name Mesa's name allocator hands out next: the one after the largest used
@@ -94,6 +89,27 @@ pub(super) fn free_name<V>(names: &HashMap<u32, V>, max_name: u32) -> Option<u32
         Some(n) if !names.contains_key(&n) => Some(n),
         _ => (1..=u32::MAX).find(|n| !names.contains_key(n)),
     }
+}
+
+/// `n` (not negative) new names, each entered into `names` without an object, as
+/// Mesa's name allocator hands them out; GL_OUT_OF_MEMORY when they do not fit.
+pub(super) fn gen_names<V>(
+    names: &mut HashMap<u32, Option<V>>,
+    max_name: &mut u32,
+    n: i32,
+) -> GlResult<Vec<u32>> {
+    let n = usize::try_from(n).unwrap_or(0);
+    let mut out = crate::memory::with_capacity(n)?;
+    crate::memory::reserve_map(names, n)?;
+    for _ in 0..n {
+        let Some(name) = free_name(names, *max_name) else {
+            return Err(crate::memory::OutOfMemory.into());
+        };
+        names.insert(name, None);
+        *max_name = (*max_name).max(name);
+        out.push(name);
+    }
+    Ok(out)
 }
 
 /// glMapBuffer's access values.
@@ -164,17 +180,7 @@ impl Context {
         if n < 0 {
             return Err(invalid_value(format!("n = {n} is negative")));
         }
-        let mut names = crate::memory::with_capacity(n as usize)?;
-        crate::memory::reserve_map(&mut self.buffers.names, n as usize)?;
-        for _ in 0..n {
-            let Some(name) = self.buffers.free_name() else {
-                return Err(crate::memory::OutOfMemory.into());
-            };
-            self.buffers.names.insert(name, None);
-            self.buffers.max_name = self.buffers.max_name.max(name);
-            names.push(name);
-        }
-        Ok(names)
+        gen_names(&mut self.buffers.names, &mut self.buffers.max_name, n)
     }
 
     /// glDeleteBuffers: each buffer is unmapped and unbound from the current state.

@@ -49,6 +49,13 @@ impl Context {
     }
 
     pub fn draw_buffer(&mut self, buffer: GLenum) -> GlResult {
+        if self.fbos.drawing_to_object() {
+            self.outside_begin_end()?;
+            let buffer = self.object_color_buffer(buffer)?;
+            let old = std::mem::replace(&mut self.state.draw_buffer, buffer);
+            self.object_draw_buffer_changed(old);
+            return Ok(());
+        }
         self.state.draw_buffer = self.color_buffer(buffer, true)?;
         self.select_draw_buffer();
         Ok(())
@@ -60,7 +67,8 @@ impl Context {
     /// has none.
     pub fn written_channels(&self) -> [bool; 4] {
         let [r, g, b, a] = self.state.color_mask;
-        [r, g, b, a && !self.visual.no_alpha]
+        let alpha = self.fbos.draw_alpha().unwrap_or(!self.visual.no_alpha);
+        [r, g, b, a && alpha]
     }
 
     pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
@@ -90,6 +98,12 @@ impl Context {
     }
 
     pub fn read_buffer(&mut self, buffer: GLenum) -> GlResult {
+        if self.fbos.read != 0 {
+            self.outside_begin_end()?;
+            self.state.read_buffer = self.object_color_buffer(buffer)?;
+            self.object_read_buffer_changed();
+            return Ok(());
+        }
         self.state.read_buffer = self.color_buffer(buffer, false)?;
         Ok(())
     }
@@ -216,6 +230,7 @@ impl Context {
         if mask & !known != 0 {
             return Err(invalid_value(format!("mask 0x{mask:X} has unknown bits")));
         }
+        self.check_draw_framebuffer("glClear")?;
         let s = &self.state;
         let rect = self.draw_state().clip_rect;
         if rect.is_empty() {

@@ -66,6 +66,7 @@ impl Context {
         let Some(mode) = Mode::from_gl(mode) else {
             return bad_enum("primitive mode", mode);
         };
+        self.check_draw_framebuffer("glBegin")?;
         self.immediate.mode = Some(mode);
         // Independent primitives draw in chunks of whole primitives.
         let per_primitive = match mode {

@@ -11,6 +11,7 @@ mod draw;
 pub mod error;
 pub mod eval;
 pub mod extensions;
+pub mod fbo;
 pub mod feedback;
 pub mod immediate;
 pub mod lighting;
@@ -394,6 +395,8 @@ pub struct Context {
     pub buffers: buffers::Buffers,
     /// Occlusion query objects and the active query.
     pub queries: occlusion::Queries,
+    /// Framebuffer and renderbuffer objects and their bindings.
+    pub fbos: fbo::Objects,
     /// The draw state last validated (see [`Context::draw_state`]).
     derived: draw::Derived,
 }
@@ -423,6 +426,7 @@ impl Context {
             textures: Default::default(),
             buffers: Default::default(),
             queries: Default::default(),
+            fbos: Default::default(),
         }
     }
 
@@ -430,7 +434,7 @@ impl Context {
     /// contents when the size is unchanged. The first time, viewport and scissor become
     /// the whole drawable, as the spec says.
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
-        let layout = self.renderer.layout();
+        let layout = crate::renderer::Layout::of(self.window_framebuffer());
         if layout.width != width || layout.height != height {
             let visual = &self.visual;
             let made = Framebuffer::new(width, height, visual.depth_bits, visual.stencil_bits)
@@ -449,7 +453,7 @@ impl Context {
             let Some(fb) = made else {
                 return false;
             };
-            self.renderer.replace_framebuffer(fb);
+            self.replace_window_framebuffer(fb);
             if self.visual.double_buffered {
                 self.select_draw_buffer();
             }

@@ -123,6 +123,7 @@ impl Context {
         store: &PixelStore,
     ) -> GlResult {
         self.outside_begin_end()?;
+        self.check_pixel_framebuffer("glBitmap")?;
         if width < 0 || height < 0 {
             return Err(invalid_value(format!("negative size {width}x{height}")));
         }
@@ -187,6 +188,7 @@ impl Context {
             return Err(invalid_value(format!("negative size {width}x{height}")));
         }
         let (kind, _) = unpack::parse(format, ty).map_err(pack_error)?;
+        self.check_pixel_framebuffer("glDrawPixels")?;
         match kind {
             Kind::Depth if self.renderer.layout().depth_bits == 0 => {
                 return Err(invalid_operation("there is no depth buffer to draw into"))
@@ -438,13 +440,19 @@ impl Context {
             GL_DEPTH_STENCIL_EXT => CopyKind::DepthStencil,
             _ => return Err(invalid_enum(format!("copy type 0x{ty:04X}"))),
         };
+        self.check_pixel_framebuffer("glCopyPixels")?;
         let layout = self.renderer.layout();
+        let read_layout =
+            self.with_read_framebuffer("glCopyPixels", |c| Ok(c.renderer.layout()))?;
+        if kind == CopyKind::Color {
+            self.check_read_color("glCopyPixels")?;
+        }
         let depth = matches!(kind, CopyKind::Depth | CopyKind::DepthStencil);
         let stencil = matches!(kind, CopyKind::Stencil | CopyKind::DepthStencil);
-        if depth && layout.depth_bits == 0 {
+        if depth && (layout.depth_bits == 0 || read_layout.depth_bits == 0) {
             return Err(invalid_operation("there is no depth buffer to copy"));
         }
-        if stencil && layout.stencil_bits == 0 {
+        if stencil && (layout.stencil_bits == 0 || read_layout.stencil_bits == 0) {
             return Err(invalid_operation("there is no stencil buffer to copy"));
         }
         // GL_FEEDBACK writes a GL_COPY_PIXEL_TOKEN; neither it nor GL_SELECT draws.
@@ -461,8 +469,8 @@ impl Context {
         let fb_rect = ClipRect {
             x0: 0,
             y0: 0,
-            x1: layout.width as i32,
-            y1: layout.height as i32,
+            x1: read_layout.width as i32,
+            y1: read_layout.height as i32,
         };
         // A source wholly outside the read buffer copies nothing (`_mesa_clip_readpixels`).
         let Some(src) = clip_rect(x, y, width, height, &fb_rect) else {
@@ -470,7 +478,14 @@ impl Context {
         };
         // Depth and stencil never blit: llvmpipe cannot render to their formats, which
         // `blit_copy_pixels` asks for (measured: a GL_NEVER depth test stops the copy).
-        if r.zoom == [1.0, 1.0] && kind == CopyKind::Color && self.color_copy_may_blit() {
+        let reads_drawn = self
+            .fbos
+            .reads_drawn(self.state.read_buffer, self.state.draw_buffer);
+        if r.zoom == [1.0, 1.0]
+            && kind == CopyKind::Color
+            && reads_drawn
+            && self.color_copy_may_blit()
+        {
             // Source pixel (x + i, y + j) lands on (dest + i, dest + j).
             let (dx, dy) = (
                 i64::from(dest[0]) - i64::from(x),
@@ -490,16 +505,42 @@ impl Context {
             return Ok(());
         }
         let (w, h) = (width as usize, height as usize);
+        let source = self.with_read_framebuffer("glCopyPixels", |c| {
+            Ok(c.read_copy_source(kind, (x, y), (w, h))?)
+        })?;
+        let store = PixelStore {
+            alignment: 1,
+            ..PixelStore::default()
+        };
+        let (bytes, format, ty, image_kind) = (source.bytes, source.format, source.ty, source.kind);
+        let copied_stencil = source.stencil;
+        let image = Image::new(w, h, format, ty, &store, &bytes).map_err(pack_error)?;
+        let current = self.state.current.color.map(|c| c.clamp(0.0, 1.0));
+        let options = DrawOptions {
+            transfer: kind == CopyKind::Color,
+            depth_color: current,
+            // Mesa's window framebuffers are stored top row first, its framebuffer
+            // objects bottom row first: the copy's texture is one or the other.
+            top_down: self.fbos.read == 0,
+            stencil: copied_stencil.as_deref(),
+        };
+        self.draw_image(&image, image_kind, options)
+    }
+
+    /// What glCopyPixels copies from the renderer's framebuffer: the `size` rectangle
+    /// at `at`, as the image [`Context::draw_image`] draws.
+    fn read_copy_source(
+        &mut self,
+        kind: CopyKind,
+        (x, y): (i32, i32),
+        (w, h): (usize, usize),
+    ) -> Result<CopySource, OutOfMemory> {
         let read = self.read_color_buffer();
         let fb = &*self.renderer.framebuffer();
         let pixel = |i: usize, j: usize| -> Option<usize> {
             let (px, py) = (i64::from(x) + i as i64, i64::from(y) + j as i64);
             (px >= 0 && py >= 0 && (px as usize) < fb.width && (py as usize) < fb.height)
                 .then(|| py as usize * fb.width + px as usize)
-        };
-        let store = PixelStore {
-            alignment: 1,
-            ..PixelStore::default()
         };
         let source = fb.color_buffer(read);
         let stencil_bytes = || -> Result<Vec<u8>, OutOfMemory> {
@@ -550,15 +591,13 @@ impl Context {
                 (depth_floats(1)?, GL_DEPTH_COMPONENT, GL_FLOAT, Kind::Depth)
             }
         };
-        let image = Image::new(w, h, format, ty, &store, &bytes).map_err(pack_error)?;
-        let current = self.state.current.color.map(|c| c.clamp(0.0, 1.0));
-        let options = DrawOptions {
-            transfer: kind == CopyKind::Color,
-            depth_color: current,
-            top_down: true,
-            stencil: copied_stencil.as_deref(),
-        };
-        self.draw_image(&image, image_kind, options)
+        Ok(CopySource {
+            bytes,
+            stencil: copied_stencil,
+            format,
+            ty,
+            kind: image_kind,
+        })
     }
 
     /// Whether Mesa's blit may copy colour: no fragment operation that would change it.
@@ -621,6 +660,16 @@ enum CopyKind {
     Depth,
     Stencil,
     DepthStencil,
+}
+
+/// What glCopyPixels read, to draw: the image's bytes in `format` and `ty`, and the
+/// stencil drawn with a depth-stencil copy's depth.
+struct CopySource {
+    bytes: Vec<u8>,
+    stencil: Option<Vec<u8>>,
+    format: GLenum,
+    ty: GLenum,
+    kind: Kind,
 }
 
 /// How [`Context::draw_image`] treats an image.

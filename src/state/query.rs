@@ -279,16 +279,31 @@ impl Context {
             GL_COLOR_MATERIAL_PARAMETER => int(s.color_material.1.into()),
             GL_MAX_CLIP_PLANES => int(crate::primitive::clip::USER_PLANES as i64),
             GL_SUBPIXEL_BITS => int(crate::raster::fixed::SUBPIXEL_BITS.into()),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS
+                if self.fbos.drawing_to_object() =>
+            {
+                let bits = self.fbos.draw_color_bits();
+                int(bits[(pname - GL_RED_BITS) as usize].into())
+            }
             GL_ALPHA_BITS if self.visual.no_alpha => int(0),
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),
             GL_INDEX_BITS => int(0),
             GL_DEPTH_BITS => int(self.renderer.layout().depth_bits.into()),
             GL_STENCIL_BITS => int(self.renderer.layout().stencil_bits.into()),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
-                int((self.visual.accum_bits / 4).into())
+                int(match self.fbos.drawing_to_object() {
+                    true => 0,
+                    false => (self.visual.accum_bits / 4).into(),
+                })
             }
             GL_RGBA_MODE => b(true),
-            GL_DOUBLEBUFFER => b(self.visual.double_buffered),
+            GL_DOUBLEBUFFER => b(self.visual.double_buffered && !self.fbos.drawing_to_object()),
+            GL_FRAMEBUFFER_BINDING => int(self.fbos.draw.into()),
+            GL_READ_FRAMEBUFFER_BINDING => int(self.fbos.read.into()),
+            GL_RENDERBUFFER_BINDING => int(self.fbos.renderbuffer.into()),
+            GL_MAX_RENDERBUFFER_SIZE => int(super::fbo::MAX_RENDERBUFFER_SIZE.into()),
+            GL_MAX_COLOR_ATTACHMENTS => int(super::fbo::MAX_COLOR_ATTACHMENTS as i64),
+            GL_MAX_SAMPLES => int(0),
             GL_INDEX_MODE | GL_STEREO => b(false),
             GL_DRAW_BUFFER => int(s.draw_buffer.into()),
             GL_READ_BUFFER => int(s.read_buffer.into()),

@@ -43,9 +43,14 @@ impl Context {
         ty: GLenum,
     ) -> GlResult<usize> {
         self.outside_begin_end()?;
-        let read = self.read_color_buffer();
-        let src = read_source(self.renderer.framebuffer(), read);
-        pixels::packed_size(width, height, format, ty, &self.state.pack, &src).map_err(pack_error)
+        self.with_read_framebuffer("glReadPixels", |c| {
+            if crate::pixels::transfer::is_color_format(format) {
+                c.check_read_color("glReadPixels")?;
+            }
+            let read = c.read_color_buffer();
+            let src = read_source(c.renderer.framebuffer(), read);
+            pixels::packed_size(width, height, format, ty, &c.state.pack, &src).map_err(pack_error)
+        })
     }
 
     /// glReadPixels of `region` (x, y, width, height) in `format` and `ty` into `dst`.
@@ -57,6 +62,18 @@ impl Context {
         dst: &mut [u8],
     ) -> GlResult {
         self.outside_begin_end()?;
+        self.with_read_framebuffer("glReadPixels", |c| {
+            c.read_bound_pixels(region, (format, ty), dst)
+        })
+    }
+
+    /// [`Context::read_pixels`] from the renderer's framebuffer.
+    fn read_bound_pixels(
+        &mut self,
+        region: [i32; 4],
+        (format, ty): (GLenum, GLenum),
+        dst: &mut [u8],
+    ) -> GlResult {
         let transferred = self.transferred(format);
         let read = self.read_color_buffer();
         let mut src = read_source(self.renderer.framebuffer(), read);
@@ -133,22 +150,24 @@ impl Context {
     /// counts as presented for SOFTGL_DUMP; double-buffered ones present at swaps.
     pub fn finish(&mut self) -> GlResult {
         self.flush()?;
-        if !self.renderer.layout().double_buffered {
-            crate::framebuffer::dump::dump_frame(self.renderer.framebuffer());
+        let window = self.window_framebuffer();
+        if !window.double_buffered() {
+            crate::framebuffer::dump::dump_frame(window);
         }
         Ok(())
     }
 
     /// glXSwapBuffers: draws what is deferred, then the back buffer becomes the front's.
     pub fn swap_buffers(&mut self) {
-        self.renderer.framebuffer().swap_buffers();
+        self.window_framebuffer().swap_buffers();
     }
 
     /// Hands the framebuffer to the presenter, if the window system installed one.
     pub fn present(&mut self) {
-        let fb = self.renderer.framebuffer();
-        if let Some(presenter) = self.presenter.as_mut() {
-            presenter.present(fb);
-        }
+        let Some(mut presenter) = self.presenter.take() else {
+            return;
+        };
+        presenter.present(self.window_framebuffer());
+        self.presenter = Some(presenter);
     }
 }

@@ -533,19 +533,22 @@ impl Context {
     /// outside the framebuffer read as 0. (glCopyTexImage's colours should go through
     /// pixel transfer too, GL 1.5 §3.8.2; not done yet.)
     fn read_rect(&mut self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<[u8; 4]>> {
-        let read = self.read_color_buffer();
-        let fb = self.renderer.framebuffer();
-        let source = fb.color_buffer(read);
-        let mut out = memory::filled(w * h, [0u8; 4])?;
-        for j in 0..h {
-            for i in 0..w {
-                let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
-                if fx >= 0 && fy >= 0 && (fx as usize) < fb.width && (fy as usize) < fb.height {
-                    out[j * w + i] = source[fy as usize * fb.width + fx as usize];
+        self.with_read_framebuffer("glCopyTexImage", |c| {
+            c.check_read_color("glCopyTexImage")?;
+            let read = c.read_color_buffer();
+            let fb = c.renderer.framebuffer();
+            let source = fb.color_buffer(read);
+            let mut out = memory::filled(w * h, [0u8; 4])?;
+            for j in 0..h {
+                for i in 0..w {
+                    let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
+                    if fx >= 0 && fy >= 0 && (fx as usize) < fb.width && (fy as usize) < fb.height {
+                        out[j * w + i] = source[fy as usize * fb.width + fx as usize];
+                    }
                 }
             }
-        }
-        Ok(out)
+            Ok(out)
+        })
     }
 
     /// glCopyTexImage1D / 2D: the image from the framebuffer (`height` 1 for 1D).

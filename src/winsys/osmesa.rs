@@ -280,7 +280,7 @@ impl OsMesaContext {
     pub fn copy_depth(&self) -> Option<(i32, i32, i32, *mut u8)> {
         let mut copy = self.depth_copy.lock().unwrap_or_else(|p| p.into_inner());
         let (width, height, bytes) = super::with_context(&self.context, |ctx| {
-            let fb = ctx.renderer.framebuffer();
+            let fb = ctx.window_framebuffer();
             let depth = fb.depth.as_ref()?;
             let bytes: i32 = if depth.bits == 16 { 2 } else { 4 };
             copy.clear();

@@ -385,7 +385,7 @@ pub fn swap(dpy: *mut Display, draw: c_ulong) -> bool {
         ctx.swap_buffers();
         ctx.present();
         surface.swapping.store(false, Ordering::SeqCst);
-        softgl::framebuffer::dump::dump_frame(ctx.renderer.framebuffer());
+        softgl::framebuffer::dump::dump_frame(ctx.window_framebuffer());
         follow_size(ctx, &surface);
     })
     .is_some()
@@ -411,8 +411,8 @@ pub fn wait_gl() {
 fn follow_size(ctx: &mut Context, surface: &Surface) {
     let g = *lock(&surface.geometry);
     let (w, h) = (g.width as usize, g.height as usize);
-    let layout = ctx.renderer.layout();
-    if (w, h) != (layout.width, layout.height) {
+    let window = ctx.window_framebuffer();
+    if (w, h) != (window.width, window.height) {
         ctx.resize(w, h);
     }
 }

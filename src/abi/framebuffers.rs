@@ -1,0 +1,159 @@
+//! Framebuffer- and renderbuffer-object entry points (ARB_framebuffer_object, GL 3.0):
+//! none of these commands is compiled into display lists (they run at once, as in Mesa).
+
+use super::texture::{negative, read_n};
+use super::{gl, write_array};
+use crate::types::*;
+
+/// # Safety
+/// `renderbuffers` is NULL or has room for `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glGenRenderbuffers(n: GLsizei, renderbuffers: *mut GLuint) {
+    gl("glGenRenderbuffers", |c| {
+        let names = c.gen_renderbuffers(n)?;
+        // SAFETY: NULL or room for n names (caller contract).
+        unsafe { write_array(renderbuffers, names) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `renderbuffers` is NULL or points to `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glDeleteRenderbuffers(n: GLsizei, renderbuffers: *const GLuint) {
+    // SAFETY: forwarded caller contract.
+    let names = unsafe { read_n(renderbuffers, n) };
+    gl("glDeleteRenderbuffers", |c| {
+        negative(n)?;
+        c.delete_renderbuffers(&names)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glIsRenderbuffer(renderbuffer: GLuint) -> GLboolean {
+    gl("glIsRenderbuffer", |c| {
+        Ok(GLboolean::from(c.is_renderbuffer(renderbuffer)?))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBindRenderbuffer(target: GLenum, renderbuffer: GLuint) {
+    gl("glBindRenderbuffer", |c| {
+        c.bind_renderbuffer(target, renderbuffer)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glRenderbufferStorage(
+    target: GLenum,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    gl("glRenderbufferStorage", |c| {
+        c.renderbuffer_storage(target, 0, internalformat, width, height)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glRenderbufferStorageMultisample(
+    target: GLenum,
+    samples: GLsizei,
+    internalformat: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) {
+    gl("glRenderbufferStorageMultisample", |c| {
+        c.renderbuffer_storage(target, samples, internalformat, width, height)
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for one value.
+#[no_mangle]
+pub unsafe extern "C" fn glGetRenderbufferParameteriv(
+    target: GLenum,
+    pname: GLenum,
+    params: *mut GLint,
+) {
+    gl("glGetRenderbufferParameteriv", |c| {
+        let value = c.get_renderbuffer_parameter(target, pname)?;
+        // SAFETY: NULL or room for one value (caller contract).
+        unsafe { write_array(params, [value]) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `framebuffers` is NULL or has room for `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glGenFramebuffers(n: GLsizei, framebuffers: *mut GLuint) {
+    gl("glGenFramebuffers", |c| {
+        let names = c.gen_framebuffers(n)?;
+        // SAFETY: NULL or room for n names (caller contract).
+        unsafe { write_array(framebuffers, names) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `framebuffers` is NULL or points to `n` names.
+#[no_mangle]
+pub unsafe extern "C" fn glDeleteFramebuffers(n: GLsizei, framebuffers: *const GLuint) {
+    // SAFETY: forwarded caller contract.
+    let names = unsafe { read_n(framebuffers, n) };
+    gl("glDeleteFramebuffers", |c| {
+        negative(n)?;
+        c.delete_framebuffers(&names)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glIsFramebuffer(framebuffer: GLuint) -> GLboolean {
+    gl("glIsFramebuffer", |c| {
+        Ok(GLboolean::from(c.is_framebuffer(framebuffer)?))
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glBindFramebuffer(target: GLenum, framebuffer: GLuint) {
+    gl("glBindFramebuffer", |c| {
+        c.bind_framebuffer(target, framebuffer)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glCheckFramebufferStatus(target: GLenum) -> GLenum {
+    gl("glCheckFramebufferStatus", |c| {
+        c.check_framebuffer_status(target)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glFramebufferRenderbuffer(
+    target: GLenum,
+    attachment: GLenum,
+    renderbuffertarget: GLenum,
+    renderbuffer: GLuint,
+) {
+    gl("glFramebufferRenderbuffer", |c| {
+        c.framebuffer_renderbuffer(target, attachment, renderbuffertarget, renderbuffer)
+    })
+}
+
+/// # Safety
+/// `params` is NULL or has room for one value.
+#[no_mangle]
+pub unsafe extern "C" fn glGetFramebufferAttachmentParameteriv(
+    target: GLenum,
+    attachment: GLenum,
+    pname: GLenum,
+    params: *mut GLint,
+) {
+    gl("glGetFramebufferAttachmentParameteriv", |c| {
+        let value = c.get_framebuffer_attachment_parameter(target, attachment, pname)?;
+        // SAFETY: NULL or room for one value (caller contract).
+        unsafe { write_array(params, [value]) };
+        Ok(())
+    })
+}

@@ -1,0 +1,1183 @@
+//! Framebuffer and renderbuffer objects (ARB_framebuffer_object, GL 3.0's, with the
+//! EXT_framebuffer_object names): their names, storage, attachments, completeness and the
+//! draw and read bindings, with Mesa 22.3's errors and reported sizes.
+//!
+//! How drawing reaches an object: the renderer draws into one `Framebuffer`. Binding a
+//! complete framebuffer object for drawing *lends* its attachments' storage to a
+//! `Framebuffer` made of them (the vectors move; nothing is copied) and puts it in the
+//! renderer; the window's framebuffer waits in [`Objects::window`] until framebuffer 0 is
+//! bound again. Every command that changes or reads an attachment's storage from outside
+//! takes it back first ([`Context::reclaim_draw`]) and lends it again after
+//! ([`Context::lend_draw`]), so an attachment's pixels live in exactly one place. A read
+//! framebuffer that is not the draw framebuffer is made the renderer's for the length of
+//! the read ([`Context::with_read_framebuffer`]), so every read path reads "the
+//! renderer's framebuffer" whatever is bound.
+//!
+//! Storage is what softgl's framebuffer holds: colour as RGBA8 (without alpha for base
+//! formats without it: alpha reads 1 and is not written), depth of 16, 24 or 32 bits,
+//! stencil of 8. Mesa's llvmpipe stores colour formats of other sizes in as many bits
+//! (GL_RGBA4 in 4, GL_RGB16 in 16); softgl keeps them in 8 and reports 8, which the spec
+//! allows ("as closely as possible"); their low bits can differ from Mesa's.
+
+use super::buffers::gen_names;
+use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
+use crate::enums::*;
+use crate::framebuffer::{DepthBuffer, Framebuffer};
+use crate::memory::{self, OutOfMemory};
+use crate::types::GLenum;
+use std::collections::HashMap;
+
+/// GL_MAX_COLOR_ATTACHMENTS, as Mesa's llvmpipe offers them.
+pub const MAX_COLOR_ATTACHMENTS: usize = 8;
+/// GL_MAX_RENDERBUFFER_SIZE (Mesa's llvmpipe: 16384).
+pub const MAX_RENDERBUFFER_SIZE: i32 = 16384;
+
+/// The id of a renderbuffer object: attachments hold ids, not names, so a deleted
+/// renderbuffer stays attached to framebuffers that are not bound (GL 3.0 §4.4.2.1)
+/// while its name is free again. Ids are never reused.
+pub type RenderbufferId = u64;
+
+/// What a renderbuffer's internal format stores, and the sizes Mesa reports for it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RenderbufferFormat {
+    pub kind: Kind,
+    /// GL_RENDERBUFFER_{RED,GREEN,BLUE,ALPHA,DEPTH,STENCIL}_SIZE.
+    pub bits: [u8; 6],
+}
+
+/// The base format of an attachment.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Color { alpha: bool },
+    Depth,
+    Stencil,
+    DepthStencil,
+}
+
+impl RenderbufferFormat {
+    /// glRenderbufferStorage's `internalformat`, or None when it is not one (Mesa's
+    /// `_mesa_base_fbo_format` for a compatibility context without ARB_texture_rg and
+    /// float formats, which softgl does not offer).
+    pub fn from_gl(format: GLenum) -> Option<Self> {
+        let color = |alpha: bool, bits: [u8; 4]| RenderbufferFormat {
+            kind: Kind::Color { alpha },
+            bits: [bits[0], bits[1], bits[2], bits[3], 0, 0],
+        };
+        // softgl stores 8 bits a colour channel (see the module doc).
+        let rgb = color(false, [8, 8, 8, 0]);
+        let rgba = color(true, [8, 8, 8, 8]);
+        Some(match format {
+            GL_RGB | GL_R3_G3_B2 | GL_RGB4 | GL_RGB5 | GL_RGB8 | GL_RGB10 | GL_RGB12 | GL_RGB16 => {
+                rgb
+            }
+            GL_RGBA | GL_RGBA2 | GL_RGBA4 | GL_RGB5_A1 | GL_RGBA8 | GL_RGB10_A2 | GL_RGBA12
+            | GL_RGBA16 => rgba,
+            // Luminance and intensity have no renderbuffer size query: Mesa reports 0
+            // for every channel but alpha.
+            GL_ALPHA
+            | GL_ALPHA4
+            | GL_ALPHA8
+            | GL_ALPHA12
+            | GL_ALPHA16
+            | GL_LUMINANCE_ALPHA
+            | GL_LUMINANCE4_ALPHA4
+            | GL_LUMINANCE6_ALPHA2
+            | GL_LUMINANCE8_ALPHA8
+            | GL_LUMINANCE12_ALPHA4
+            | GL_LUMINANCE12_ALPHA12
+            | GL_LUMINANCE16_ALPHA16 => color(true, [0, 0, 0, 8]),
+            GL_LUMINANCE | GL_LUMINANCE4 | GL_LUMINANCE8 | GL_LUMINANCE12 | GL_LUMINANCE16
+            | GL_INTENSITY | GL_INTENSITY4 | GL_INTENSITY8 | GL_INTENSITY12 | GL_INTENSITY16 => {
+                color(false, [0; 4])
+            }
+            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => depth(24),
+            GL_DEPTH_COMPONENT16 => depth(16),
+            GL_DEPTH_COMPONENT32 => depth(32),
+            GL_STENCIL_INDEX | GL_STENCIL_INDEX1 | GL_STENCIL_INDEX4 | GL_STENCIL_INDEX8
+            | GL_STENCIL_INDEX16 => RenderbufferFormat {
+                kind: Kind::Stencil,
+                bits: [0, 0, 0, 0, 0, 8],
+            },
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => RenderbufferFormat {
+                kind: Kind::DepthStencil,
+                bits: [0, 0, 0, 0, 24, 8],
+            },
+            _ => return None,
+        })
+    }
+
+    fn depth_bits(&self) -> u32 {
+        self.bits[4].into()
+    }
+}
+
+fn depth(bits: u8) -> RenderbufferFormat {
+    RenderbufferFormat {
+        kind: Kind::Depth,
+        bits: [0, 0, 0, 0, bits, 0],
+    }
+}
+
+/// An attachment's pixels.
+#[derive(Debug)]
+enum Storage {
+    Color(Vec<[u8; 4]>),
+    Depth(DepthBuffer),
+    Stencil(Vec<u8>),
+    DepthStencil(DepthBuffer, Vec<u8>),
+}
+
+#[derive(Debug)]
+pub struct Renderbuffer {
+    pub name: u32,
+    pub width: usize,
+    pub height: usize,
+    /// As given to glRenderbufferStorage (GL_RGBA before the first).
+    pub internal_format: GLenum,
+    pub format: Option<RenderbufferFormat>,
+    /// None before the first glRenderbufferStorage, or while lent to the renderer.
+    storage: Option<Storage>,
+}
+
+/// A framebuffer object's state.
+#[derive(Debug)]
+pub struct FramebufferObject {
+    pub color: [Option<RenderbufferId>; MAX_COLOR_ATTACHMENTS],
+    pub depth: Option<RenderbufferId>,
+    pub stencil: Option<RenderbufferId>,
+    /// glDrawBuffer's and glReadBuffer's settings, the framebuffer's own state.
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
+    /// The colour buffer drawing writes into when the draw buffer is GL_NONE (nothing is
+    /// written to it: the colour mask is off); kept so a depth-only framebuffer is not
+    /// given a new one at every bind.
+    scratch: Vec<[u8; 4]>,
+}
+
+impl Default for FramebufferObject {
+    fn default() -> Self {
+        FramebufferObject {
+            color: [None; MAX_COLOR_ATTACHMENTS],
+            depth: None,
+            stencil: None,
+            draw_buffer: GL_COLOR_ATTACHMENT0,
+            read_buffer: GL_COLOR_ATTACHMENT0,
+            scratch: Vec::new(),
+        }
+    }
+}
+
+impl FramebufferObject {
+    /// The renderbuffer at a colour attachment point named by a draw or read buffer.
+    fn color_at(&self, buffer: GLenum) -> Option<RenderbufferId> {
+        let i = buffer.checked_sub(GL_COLOR_ATTACHMENT0)? as usize;
+        self.color.get(i).copied().flatten()
+    }
+
+    fn attachments(&self) -> impl Iterator<Item = RenderbufferId> + '_ {
+        self.color
+            .iter()
+            .chain([&self.depth, &self.stencil])
+            .flatten()
+            .copied()
+    }
+}
+
+/// Where the draw and read bindings point (0: the window's framebuffer).
+#[derive(Debug, Default)]
+pub struct Objects {
+    renderbuffers: HashMap<RenderbufferId, Renderbuffer>,
+    renderbuffer_names: HashMap<u32, Option<RenderbufferId>>,
+    last_id: RenderbufferId,
+    max_renderbuffer_name: u32,
+    /// Framebuffer objects by name: None until first bound.
+    framebuffers: HashMap<u32, Option<FramebufferObject>>,
+    max_framebuffer_name: u32,
+    pub draw: u32,
+    pub read: u32,
+    /// GL_RENDERBUFFER's binding, by name.
+    pub renderbuffer: u32,
+    /// The window's framebuffer while a framebuffer object is bound for drawing.
+    window: Option<Framebuffer>,
+    /// The window's glDrawBuffer and glReadBuffer while a framebuffer object's are the
+    /// state's.
+    window_buffers: Option<(GLenum, GLenum)>,
+    /// The framebuffer object whose attachments the renderer holds (see the module doc).
+    lent: Option<u32>,
+}
+
+impl Objects {
+    fn object(&self, name: u32) -> Option<&FramebufferObject> {
+        self.framebuffers.get(&name).and_then(Option::as_ref)
+    }
+
+    fn object_mut(&mut self, name: u32) -> Option<&mut FramebufferObject> {
+        self.framebuffers.get_mut(&name).and_then(Option::as_mut)
+    }
+
+    fn renderbuffer_id(&self, name: u32) -> Option<RenderbufferId> {
+        self.renderbuffer_names.get(&name).copied().flatten()
+    }
+
+    /// The renderbuffer object GL_RENDERBUFFER is bound to.
+    fn bound_renderbuffer(&mut self) -> Option<&mut Renderbuffer> {
+        let id = self.renderbuffer_id(self.renderbuffer)?;
+        self.renderbuffers.get_mut(&id)
+    }
+
+    /// Whether reads come from the buffer drawing writes (or, for the window, from its
+    /// own buffers): the same framebuffer, and for an object the same attachment.
+    pub fn reads_drawn(&self, read_buffer: GLenum, draw_buffer: GLenum) -> bool {
+        self.read == self.draw && (self.read == 0 || read_buffer == draw_buffer)
+    }
+
+    /// Whether a framebuffer object is bound for drawing.
+    pub fn drawing_to_object(&self) -> bool {
+        self.draw != 0
+    }
+
+    /// Whether the draw framebuffer's colour buffer has alpha (the window's: None, the
+    /// visual decides).
+    pub fn draw_alpha(&self) -> Option<bool> {
+        let fbo = self.object(self.draw)?;
+        let id = fbo.color_at(fbo.draw_buffer)?;
+        match self.renderbuffers.get(&id)?.format?.kind {
+            Kind::Color { alpha } => Some(alpha),
+            _ => None,
+        }
+    }
+
+    /// GL_RED_BITS .. GL_ALPHA_BITS of the draw framebuffer object: its draw buffer's.
+    pub fn draw_color_bits(&self) -> [u8; 4] {
+        let format = self
+            .object(self.draw)
+            .and_then(|f| f.color_at(f.draw_buffer))
+            .and_then(|id| self.renderbuffers.get(&id)?.format);
+        match format {
+            Some(f) => [f.bits[0], f.bits[1], f.bits[2], f.bits[3]],
+            None => [0; 4],
+        }
+    }
+
+    /// glCheckFramebufferStatus of the object `name` (GL 3.0 §4.4.4.2, in Mesa's order:
+    /// attachments, then a missing one, then the draw and read buffers).
+    pub fn status(&self, name: u32) -> GLenum {
+        let Some(fbo) = self.object(name) else {
+            return GL_FRAMEBUFFER_COMPLETE; // the window's
+        };
+        let format = |id: RenderbufferId| self.renderbuffers.get(&id).and_then(|r| r.format);
+        let sized = |id: RenderbufferId| {
+            self.renderbuffers
+                .get(&id)
+                .is_some_and(|r| r.width > 0 && r.height > 0)
+        };
+        for &id in fbo.color.iter().flatten() {
+            let ok = matches!(format(id).map(|f| f.kind), Some(Kind::Color { .. }));
+            if !ok || !sized(id) {
+                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+            }
+        }
+        if let Some(id) = fbo.depth {
+            let ok = matches!(
+                format(id).map(|f| f.kind),
+                Some(Kind::Depth | Kind::DepthStencil)
+            );
+            if !ok || !sized(id) {
+                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+            }
+        }
+        if let Some(id) = fbo.stencil {
+            let ok = matches!(
+                format(id).map(|f| f.kind),
+                Some(Kind::Stencil | Kind::DepthStencil)
+            );
+            if !ok || !sized(id) {
+                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+            }
+        }
+        if fbo.attachments().next().is_none() {
+            return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+        }
+        // Mesa's state tracker takes depth and stencil from one buffer only.
+        if let (Some(d), Some(s)) = (fbo.depth, fbo.stencil) {
+            if d != s {
+                return GL_FRAMEBUFFER_UNSUPPORTED;
+            }
+        }
+        // No draw or read buffer check: with ARB_ES2_compatibility (llvmpipe has it)
+        // Mesa drops GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER and _READ_BUFFER; drawing to
+        // a point without an attachment writes no colour.
+        GL_FRAMEBUFFER_COMPLETE
+    }
+
+    /// The smallest width and height of the object's attachments (GL 3.0: drawing
+    /// covers their intersection).
+    fn size(&self, fbo: &FramebufferObject) -> (usize, usize) {
+        fbo.attachments()
+            .filter_map(|id| self.renderbuffers.get(&id))
+            .fold((usize::MAX, usize::MAX), |(w, h), r| {
+                (w.min(r.width), h.min(r.height))
+            })
+    }
+
+    /// A framebuffer made of the object's storage, colour from `color_buffer` (a draw
+    /// or read buffer): the storage moves into it, and it must come back through
+    /// [`Objects::give_back`]. Attachments larger than the others are cut to the common
+    /// size (copied, then copied back).
+    fn assemble(&mut self, name: u32, color_buffer: GLenum) -> Result<Framebuffer, OutOfMemory> {
+        let fbo = self.object(name).expect("a bound framebuffer object");
+        let (width, height) = self.size(fbo);
+        let color_id = fbo.color_at(color_buffer);
+        let (depth_id, stencil_id) = (fbo.depth, fbo.stencil);
+        let mut scratch = std::mem::take(&mut self.object_mut(name).expect("bound").scratch);
+        let pixels = width * height;
+        let color = match color_id {
+            Some(id) => {
+                let rb = self.renderbuffers.get_mut(&id).expect("attached");
+                match rb.storage.take() {
+                    Some(Storage::Color(v)) => cut(v, rb.width, (width, height))?,
+                    other => {
+                        rb.storage = other;
+                        memory::filled(pixels, [0, 0, 0, 255])?
+                    }
+                }
+            }
+            None => {
+                if scratch.len() != pixels {
+                    scratch = memory::filled(pixels, [0, 0, 0, 0])?;
+                }
+                std::mem::take(&mut scratch)
+            }
+        };
+        self.object_mut(name).expect("bound").scratch = scratch;
+        let mut depth = None;
+        let mut stencil = None;
+        for id in [depth_id, stencil_id].into_iter().flatten() {
+            let rb = self.renderbuffers.get_mut(&id).expect("attached");
+            let w = rb.width;
+            match rb.storage.take() {
+                Some(Storage::Depth(d)) => {
+                    depth = Some(DepthBuffer {
+                        bits: d.bits,
+                        values: cut(d.values, w, (width, height))?,
+                    })
+                }
+                Some(Storage::Stencil(s)) => stencil = Some(cut(s, w, (width, height))?),
+                Some(Storage::DepthStencil(d, s)) => {
+                    depth = Some(DepthBuffer {
+                        bits: d.bits,
+                        values: cut(d.values, w, (width, height))?,
+                    });
+                    stencil = Some(cut(s, w, (width, height))?);
+                }
+                other => rb.storage = other,
+            }
+        }
+        Ok(Framebuffer::from_parts(
+            width, height, color, depth, stencil,
+        ))
+    }
+
+    /// Puts the storage of a framebuffer [`Objects::assemble`] made back into the
+    /// object's renderbuffers.
+    fn give_back(&mut self, name: u32, color_buffer: GLenum, fb: Framebuffer) {
+        let Some(fbo) = self.object(name) else {
+            return;
+        };
+        let (width, height) = (fb.width, fb.height);
+        let color_id = fbo.color_at(color_buffer);
+        let (depth_id, stencil_id) = (fbo.depth, fbo.stencil);
+        let (color, depth, stencil) = fb.into_parts();
+        match color_id {
+            Some(id) => {
+                if let Some(rb) = self.renderbuffers.get_mut(&id) {
+                    if rb.storage.is_none() {
+                        rb.storage = Some(Storage::Color(uncut(color, (width, height), rb)));
+                    }
+                }
+            }
+            None => {
+                if let Some(fbo) = self.object_mut(name) {
+                    fbo.scratch = color;
+                }
+            }
+        }
+        let same = depth_id.is_some() && depth_id == stencil_id;
+        let mut depth = depth;
+        let mut stencil = stencil;
+        for id in [depth_id, stencil_id].into_iter().flatten() {
+            let Some(rb) = self.renderbuffers.get_mut(&id) else {
+                continue;
+            };
+            if rb.storage.is_some() {
+                continue;
+            }
+            let back = match rb.format.map(|f| f.kind) {
+                Some(Kind::DepthStencil) if same || depth.is_some() && stencil.is_some() => {
+                    match (depth.take(), stencil.take()) {
+                        (Some(d), Some(s)) => Some(Storage::DepthStencil(
+                            DepthBuffer {
+                                bits: d.bits,
+                                values: uncut(d.values, (width, height), rb),
+                            },
+                            uncut(s, (width, height), rb),
+                        )),
+                        _ => None,
+                    }
+                }
+                Some(Kind::Depth) => depth.take().map(|d| {
+                    Storage::Depth(DepthBuffer {
+                        bits: d.bits,
+                        values: uncut(d.values, (width, height), rb),
+                    })
+                }),
+                Some(Kind::Stencil) => stencil
+                    .take()
+                    .map(|s| Storage::Stencil(uncut(s, (width, height), rb))),
+                _ => None,
+            };
+            rb.storage = back;
+        }
+    }
+}
+
+/// A buffer of `width`-wide rows cut to its first `size.1` rows of `size.0` pixels
+/// (moved when it already is that size).
+fn cut<T: Copy>(values: Vec<T>, width: usize, size: (usize, usize)) -> Result<Vec<T>, OutOfMemory> {
+    let (w, h) = size;
+    if width == w && values.len() == w * h {
+        return Ok(values);
+    }
+    let mut out = memory::with_capacity(w * h)?;
+    for row in values.chunks(width.max(1)).take(h) {
+        out.extend_from_slice(&row[..w.min(row.len())]);
+    }
+    Ok(out)
+}
+
+/// [`cut`]'s inverse: `values` (rows of `size.0`) written back into the renderbuffer's
+/// own storage size. The renderbuffer's storage is lent (None) when this is called, so
+/// the part outside the common size is lost only when the sizes differed; it is kept
+/// as it was by copying into a buffer the size of the renderbuffer, whose outside part
+/// reads 0 (attachments of different sizes are rare: GL 2.x required equal ones).
+fn uncut<T: Copy + Default>(values: Vec<T>, size: (usize, usize), rb: &Renderbuffer) -> Vec<T> {
+    let (w, h) = size;
+    if rb.width == w && rb.height == h {
+        return values;
+    }
+    let mut out = vec![T::default(); rb.width * rb.height];
+    for (j, row) in values.chunks(w.max(1)).enumerate().take(h) {
+        out[j * rb.width..j * rb.width + row.len()].copy_from_slice(row);
+    }
+    out
+}
+
+/// The attachment point a glFramebufferRenderbuffer / query `attachment` names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Point {
+    Color(usize),
+    Depth,
+    Stencil,
+    DepthStencil,
+}
+
+/// GL_COLOR_ATTACHMENT0 + 31, the last colour point GL names.
+const LAST_COLOR_POINT: GLenum = GL_COLOR_ATTACHMENT0 + 31;
+
+/// The point `attachment` names: GL_INVALID_ENUM for no point, GL_INVALID_OPERATION
+/// for a colour point past GL_MAX_COLOR_ATTACHMENTS (Mesa's `get_attachment`).
+fn attachment_point(attachment: GLenum) -> GlResult<Point> {
+    Ok(match attachment {
+        GL_DEPTH_ATTACHMENT => Point::Depth,
+        GL_STENCIL_ATTACHMENT => Point::Stencil,
+        GL_DEPTH_STENCIL_ATTACHMENT => Point::DepthStencil,
+        a if (GL_COLOR_ATTACHMENT0..=LAST_COLOR_POINT).contains(&a) => {
+            let i = (a - GL_COLOR_ATTACHMENT0) as usize;
+            if i >= MAX_COLOR_ATTACHMENTS {
+                return Err(invalid_operation(format!(
+                    "colour attachment {i} is past GL_MAX_COLOR_ATTACHMENTS"
+                )));
+            }
+            Point::Color(i)
+        }
+        _ => return bad_enum("attachment", attachment),
+    })
+}
+
+/// A framebuffer target's bindings: (draw, read).
+fn target_binds(target: GLenum) -> Option<(bool, bool)> {
+    match target {
+        GL_FRAMEBUFFER => Some((true, true)),
+        GL_DRAW_FRAMEBUFFER => Some((true, false)),
+        GL_READ_FRAMEBUFFER => Some((false, true)),
+        _ => None,
+    }
+}
+
+fn invalid_framebuffer_operation(what: &str) -> super::GlError {
+    super::GlError::new(
+        GL_INVALID_FRAMEBUFFER_OPERATION,
+        format!("{what}: the framebuffer is not complete"),
+    )
+}
+
+impl Context {
+    /// The window's framebuffer, wherever it is (in the renderer, or waiting while a
+    /// framebuffer object is drawn into): what the window system presents and resizes.
+    pub fn window_framebuffer(&mut self) -> &mut Framebuffer {
+        match self.fbos.window.as_mut() {
+            Some(fb) => fb,
+            None => self.renderer.framebuffer(),
+        }
+    }
+
+    /// Puts a new window framebuffer in place (a resize).
+    pub fn replace_window_framebuffer(&mut self, fb: Framebuffer) {
+        match self.fbos.window.as_mut() {
+            Some(window) => *window = fb,
+            None => self.renderer.replace_framebuffer(fb),
+        }
+    }
+
+    /// Takes the lent storage back from the renderer (which then holds the window's
+    /// framebuffer, or an empty one), so attachments can change or be read.
+    pub(super) fn reclaim_draw(&mut self) {
+        let Some(name) = self.fbos.lent.take() else {
+            return;
+        };
+        let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
+        let fb = self.renderer.swap_framebuffer(empty);
+        let draw_buffer = self.state.draw_buffer;
+        self.fbos.give_back(name, draw_buffer, fb);
+    }
+
+    /// Puts the draw binding's framebuffer in the renderer: the window's, or the bound
+    /// object's storage when it is complete (else an empty framebuffer: drawing records
+    /// GL_INVALID_FRAMEBUFFER_OPERATION and draws nothing).
+    pub(super) fn lend_draw(&mut self) -> GlResult {
+        let name = self.fbos.draw;
+        if name == 0 {
+            if let Some(window) = self.fbos.window.take() {
+                self.renderer.replace_framebuffer(window);
+            }
+            return Ok(());
+        }
+        if self.fbos.window.is_none() {
+            let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
+            self.fbos.window = Some(self.renderer.swap_framebuffer(empty));
+        }
+        if self.fbos.lent.is_some() || self.fbos.status(name) != GL_FRAMEBUFFER_COMPLETE {
+            return Ok(());
+        }
+        let fb = self.fbos.assemble(name, self.state.draw_buffer)?;
+        self.renderer.replace_framebuffer(fb);
+        self.fbos.lent = Some(name);
+        Ok(())
+    }
+
+    /// Runs `f` with the read binding's framebuffer as the renderer's (drawn up to
+    /// date), then puts the draw binding's back: every read path reads the renderer's
+    /// framebuffer. GL_INVALID_FRAMEBUFFER_OPERATION when the read framebuffer is not
+    /// complete.
+    pub fn with_read_framebuffer<R>(
+        &mut self,
+        what: &str,
+        f: impl FnOnce(&mut Context) -> GlResult<R>,
+    ) -> GlResult<R> {
+        let (draw, read) = (self.fbos.draw, self.fbos.read);
+        if read != 0 && self.fbos.status(read) != GL_FRAMEBUFFER_COMPLETE {
+            return Err(invalid_framebuffer_operation(what));
+        }
+        let read_buffer = self.state.read_buffer;
+        let same_color = read == draw
+            && (read == 0 || self.fbos.lent.is_some() && read_buffer == self.state.draw_buffer);
+        if same_color {
+            return f(self);
+        }
+        self.reclaim_draw();
+        let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
+        let held = self.renderer.swap_framebuffer(empty);
+        let source = if read == 0 {
+            self.fbos
+                .window
+                .take()
+                .expect("the window's waits while an object draws")
+        } else {
+            match self.fbos.assemble(read, read_buffer) {
+                Ok(fb) => fb,
+                Err(e) => {
+                    self.renderer.replace_framebuffer(held);
+                    self.lend_draw()?;
+                    return Err(e.into());
+                }
+            }
+        };
+        self.renderer.replace_framebuffer(source);
+        let result = f(self);
+        let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
+        let source = self.renderer.swap_framebuffer(empty);
+        if read == 0 {
+            self.fbos.window = Some(source);
+        } else {
+            self.fbos.give_back(read, read_buffer, source);
+        }
+        self.renderer.replace_framebuffer(held);
+        self.lend_draw()?;
+        result
+    }
+
+    /// GL_INVALID_FRAMEBUFFER_OPERATION for drawing into an incomplete framebuffer
+    /// object (`what` names the command).
+    pub fn check_draw_framebuffer(&self, what: &str) -> GlResult {
+        let name = self.fbos.draw;
+        if name != 0 && self.fbos.status(name) != GL_FRAMEBUFFER_COMPLETE {
+            return Err(invalid_framebuffer_operation(what));
+        }
+        Ok(())
+    }
+
+    /// glDrawPixels, glBitmap, glCopyPixels and glAccum into an incomplete framebuffer
+    /// object: Mesa finds the buffer they write missing first, GL_INVALID_OPERATION
+    /// (measured), where other drawing records GL_INVALID_FRAMEBUFFER_OPERATION.
+    pub fn check_pixel_framebuffer(&self, what: &str) -> GlResult {
+        self.check_draw_framebuffer(what)
+            .map_err(|_| invalid_operation(format!("{what}: the framebuffer is not complete")))
+    }
+
+    /// GL_INVALID_OPERATION for reading colour where the read framebuffer object has
+    /// none: its read buffer is GL_NONE or names a point without an attachment.
+    pub fn check_read_color(&self, what: &str) -> GlResult {
+        let Some(fbo) = self.fbos.object(self.fbos.read) else {
+            return Ok(());
+        };
+        match fbo.color_at(self.state.read_buffer) {
+            Some(_) => Ok(()),
+            None => Err(invalid_operation(format!(
+                "{what}: the read framebuffer has no colour buffer to read"
+            ))),
+        }
+    }
+
+    pub fn gen_renderbuffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
+        self.outside_begin_end()?;
+        if n < 0 {
+            return Err(invalid_value(format!("n = {n} is negative")));
+        }
+        let objects = &mut self.fbos;
+        gen_names(
+            &mut objects.renderbuffer_names,
+            &mut objects.max_renderbuffer_name,
+            n,
+        )
+    }
+
+    /// glDeleteRenderbuffers: a renderbuffer attached to the bound framebuffers is
+    /// detached from them first; other attachments keep the object.
+    pub fn delete_renderbuffers(&mut self, names: &[u32]) -> GlResult {
+        self.outside_begin_end()?;
+        self.reclaim_draw();
+        for &name in names {
+            if name == 0 {
+                continue;
+            }
+            let Some(entry) = self.fbos.renderbuffer_names.remove(&name) else {
+                continue;
+            };
+            if self.fbos.renderbuffer == name {
+                self.fbos.renderbuffer = 0;
+            }
+            let Some(id) = entry else { continue };
+            for bound in [self.fbos.draw, self.fbos.read] {
+                if let Some(fbo) = self.fbos.object_mut(bound) {
+                    for slot in fbo
+                        .color
+                        .iter_mut()
+                        .chain([&mut fbo.depth, &mut fbo.stencil])
+                    {
+                        if *slot == Some(id) {
+                            *slot = None;
+                        }
+                    }
+                }
+            }
+            let attached = self
+                .fbos
+                .framebuffers
+                .values()
+                .flatten()
+                .any(|f| f.attachments().any(|a| a == id));
+            if !attached {
+                self.fbos.renderbuffers.remove(&id);
+            }
+        }
+        self.lend_draw()
+    }
+
+    pub fn is_renderbuffer(&self, name: u32) -> GlResult<bool> {
+        self.outside_begin_end()?;
+        Ok(self.fbos.renderbuffer_id(name).is_some())
+    }
+
+    pub fn bind_renderbuffer(&mut self, target: GLenum, name: u32) -> GlResult {
+        self.outside_begin_end()?;
+        if target != GL_RENDERBUFFER {
+            return bad_enum("renderbuffer target", target);
+        }
+        if name != 0 && self.fbos.renderbuffer_id(name).is_none() {
+            // GL 3.0 compatibility: any name binds, making the object.
+            self.fbos.last_id += 1;
+            let id = self.fbos.last_id;
+            self.fbos.renderbuffers.insert(
+                id,
+                Renderbuffer {
+                    name,
+                    width: 0,
+                    height: 0,
+                    internal_format: GL_RGBA,
+                    format: None,
+                    storage: None,
+                },
+            );
+            self.fbos.renderbuffer_names.insert(name, Some(id));
+            self.fbos.max_renderbuffer_name = self.fbos.max_renderbuffer_name.max(name);
+        }
+        self.fbos.renderbuffer = name;
+        Ok(())
+    }
+
+    /// glRenderbufferStorage (`samples` 0) and glRenderbufferStorageMultisample.
+    pub fn renderbuffer_storage(
+        &mut self,
+        target: GLenum,
+        samples: i32,
+        internal_format: GLenum,
+        width: i32,
+        height: i32,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        if target != GL_RENDERBUFFER {
+            return bad_enum("renderbuffer target", target);
+        }
+        let Some(format) = RenderbufferFormat::from_gl(internal_format) else {
+            return bad_enum("renderbuffer internal format", internal_format);
+        };
+        let limit = 0..=MAX_RENDERBUFFER_SIZE;
+        if !limit.contains(&width) || !limit.contains(&height) {
+            return Err(invalid_value(format!(
+                "size {width}x{height} is outside 0..={MAX_RENDERBUFFER_SIZE}"
+            )));
+        }
+        if samples < 0 {
+            return Err(invalid_value(format!("negative sample count {samples}")));
+        }
+        if samples > 0 {
+            // Multisample storage is not there yet: GL_MAX_SAMPLES is 0, and Mesa
+            // records GL_INVALID_OPERATION past it.
+            return Err(invalid_operation(format!(
+                "{samples} samples is more than GL_MAX_SAMPLES (0)"
+            )));
+        }
+        if self.fbos.bound_renderbuffer().is_none() {
+            return Err(invalid_operation("no renderbuffer is bound"));
+        }
+        let (w, h) = (width as usize, height as usize);
+        let pixels = w * h;
+        let storage = match format.kind {
+            Kind::Color { alpha } => Storage::Color(memory::filled(
+                pixels,
+                [0, 0, 0, if alpha { 0 } else { 255 }],
+            )?),
+            Kind::Depth => Storage::Depth(DepthBuffer {
+                bits: format.depth_bits(),
+                values: memory::filled(pixels, 0)?,
+            }),
+            Kind::Stencil => Storage::Stencil(memory::filled(pixels, 0)?),
+            Kind::DepthStencil => Storage::DepthStencil(
+                DepthBuffer {
+                    bits: format.depth_bits(),
+                    values: memory::filled(pixels, 0)?,
+                },
+                memory::filled(pixels, 0)?,
+            ),
+        };
+        self.reclaim_draw();
+        if let Some(rb) = self.fbos.bound_renderbuffer() {
+            rb.width = w;
+            rb.height = h;
+            rb.internal_format = internal_format;
+            rb.format = Some(format);
+            rb.storage = Some(storage);
+        }
+        self.lend_draw()
+    }
+
+    pub fn get_renderbuffer_parameter(&mut self, target: GLenum, pname: GLenum) -> GlResult<i32> {
+        self.outside_begin_end()?;
+        if target != GL_RENDERBUFFER {
+            return bad_enum("renderbuffer target", target);
+        }
+        let Some(rb) = self.fbos.bound_renderbuffer() else {
+            return Err(invalid_operation("no renderbuffer is bound"));
+        };
+        let bits = |k: usize| rb.format.map_or(0, |f| i32::from(f.bits[k]));
+        Ok(match pname {
+            GL_RENDERBUFFER_WIDTH => rb.width as i32,
+            GL_RENDERBUFFER_HEIGHT => rb.height as i32,
+            GL_RENDERBUFFER_INTERNAL_FORMAT => rb.internal_format as i32,
+            GL_RENDERBUFFER_SAMPLES => 0,
+            GL_RENDERBUFFER_RED_SIZE => bits(0),
+            GL_RENDERBUFFER_GREEN_SIZE => bits(1),
+            GL_RENDERBUFFER_BLUE_SIZE => bits(2),
+            GL_RENDERBUFFER_ALPHA_SIZE => bits(3),
+            GL_RENDERBUFFER_DEPTH_SIZE => bits(4),
+            GL_RENDERBUFFER_STENCIL_SIZE => bits(5),
+            _ => return bad_enum("renderbuffer parameter", pname),
+        })
+    }
+
+    pub fn gen_framebuffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
+        self.outside_begin_end()?;
+        if n < 0 {
+            return Err(invalid_value(format!("n = {n} is negative")));
+        }
+        let objects = &mut self.fbos;
+        gen_names(
+            &mut objects.framebuffers,
+            &mut objects.max_framebuffer_name,
+            n,
+        )
+    }
+
+    /// glDeleteFramebuffers: a bound framebuffer is unbound first (its binding
+    /// reverts to 0, the window's).
+    pub fn delete_framebuffers(&mut self, names: &[u32]) -> GlResult {
+        self.outside_begin_end()?;
+        for &name in names {
+            if name == 0 || !self.fbos.framebuffers.contains_key(&name) {
+                continue;
+            }
+            let (draw, read) = (self.fbos.draw == name, self.fbos.read == name);
+            if draw || read {
+                let target = match (draw, read) {
+                    (true, true) => GL_FRAMEBUFFER,
+                    (true, false) => GL_DRAW_FRAMEBUFFER,
+                    _ => GL_READ_FRAMEBUFFER,
+                };
+                self.bind_framebuffer(target, 0)?;
+            }
+            if let Some(Some(fbo)) = self.fbos.framebuffers.remove(&name) {
+                // Renderbuffers whose names were deleted live only as long as this.
+                for id in fbo.attachments() {
+                    let named = self
+                        .fbos
+                        .renderbuffer_names
+                        .values()
+                        .any(|&n| n == Some(id));
+                    let attached = self
+                        .fbos
+                        .framebuffers
+                        .values()
+                        .flatten()
+                        .any(|f| f.attachments().any(|a| a == id));
+                    if !named && !attached {
+                        self.fbos.renderbuffers.remove(&id);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub fn is_framebuffer(&self, name: u32) -> GlResult<bool> {
+        self.outside_begin_end()?;
+        Ok(self.fbos.object(name).is_some())
+    }
+
+    /// glBindFramebuffer: any name binds (making its object, GL 3.0 compatibility). The
+    /// draw binding's glDrawBuffer / glReadBuffer become the state's.
+    pub fn bind_framebuffer(&mut self, target: GLenum, name: u32) -> GlResult {
+        self.outside_begin_end()?;
+        let Some((draw, read)) = target_binds(target) else {
+            return bad_enum("framebuffer target", target);
+        };
+        if name != 0 {
+            let entry = self.fbos.framebuffers.entry(name).or_insert(None);
+            if entry.is_none() {
+                *entry = Some(FramebufferObject::default());
+            }
+            self.fbos.max_framebuffer_name = self.fbos.max_framebuffer_name.max(name);
+        }
+        self.reclaim_draw();
+        // The state's draw and read buffers are the draw framebuffer's (GL 3.0 §4.2.1:
+        // each framebuffer keeps its own); the read binding's are read from it.
+        self.save_buffers();
+        if draw {
+            self.fbos.draw = name;
+        }
+        if read {
+            self.fbos.read = name;
+        }
+        self.load_buffers();
+        self.lend_draw()
+    }
+
+    /// The state's draw and read buffers back into the framebuffer they belong to.
+    fn save_buffers(&mut self) {
+        let (d, r) = (self.state.draw_buffer, self.state.read_buffer);
+        match self.fbos.object_mut(self.fbos.draw) {
+            Some(fbo) => {
+                fbo.draw_buffer = d;
+            }
+            None => self.fbos.window_buffers = Some((d, r)),
+        }
+        match self.fbos.object_mut(self.fbos.read) {
+            Some(fbo) => fbo.read_buffer = r,
+            None => {
+                if let Some(w) = self.fbos.window_buffers.as_mut() {
+                    w.1 = r;
+                }
+            }
+        }
+    }
+
+    /// The bound framebuffers' draw and read buffers into the state.
+    fn load_buffers(&mut self) {
+        let window = self
+            .fbos
+            .window_buffers
+            .unwrap_or((self.state.draw_buffer, self.state.read_buffer));
+        let draw = self
+            .fbos
+            .object(self.fbos.draw)
+            .map_or(window.0, |f| f.draw_buffer);
+        let read = self
+            .fbos
+            .object(self.fbos.read)
+            .map_or(window.1, |f| f.read_buffer);
+        if self.state.draw_buffer != draw {
+            self.state.draw_buffer = draw;
+        }
+        if self.state.read_buffer != read {
+            self.state.read_buffer = read;
+        }
+        if self.fbos.draw == 0 {
+            self.select_draw_buffer();
+        }
+    }
+
+    /// glDrawBuffer / glReadBuffer while a framebuffer object is bound: GL_NONE or one
+    /// of its colour attachment points.
+    pub(super) fn object_color_buffer(&self, buffer: GLenum) -> GlResult<GLenum> {
+        let attachment = (GL_COLOR_ATTACHMENT0
+            ..GL_COLOR_ATTACHMENT0 + MAX_COLOR_ATTACHMENTS as GLenum)
+            .contains(&buffer);
+        if buffer == GL_NONE || attachment {
+            return Ok(buffer);
+        }
+        let known = matches!(
+            buffer,
+            GL_FRONT
+                | GL_BACK
+                | GL_LEFT
+                | GL_RIGHT
+                | GL_FRONT_LEFT
+                | GL_FRONT_RIGHT
+                | GL_BACK_LEFT
+                | GL_BACK_RIGHT
+                | GL_FRONT_AND_BACK
+                | GL_AUX0..=GL_AUX3
+        ) || (GL_COLOR_ATTACHMENT0..=LAST_COLOR_POINT).contains(&buffer);
+        if known {
+            Err(invalid_operation(format!(
+                "colour buffer 0x{buffer:04X} is not one of a framebuffer object's"
+            )))
+        } else {
+            bad_enum("colour buffer", buffer)
+        }
+    }
+
+    /// A draw buffer change while an object is drawn into: it draws into another
+    /// attachment now.
+    pub(super) fn object_draw_buffer_changed(&mut self, old: GLenum) {
+        if let Some(name) = self.fbos.lent.take() {
+            let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
+            let fb = self.renderer.swap_framebuffer(empty);
+            self.fbos.give_back(name, old, fb);
+        }
+        if let Some(fbo) = self.fbos.object_mut(self.fbos.draw) {
+            fbo.draw_buffer = self.state.draw_buffer;
+        }
+        let _ = self.lend_draw();
+    }
+
+    /// glReadBuffer's setting while an object is bound for reading.
+    pub(super) fn object_read_buffer_changed(&mut self) {
+        let read = self.state.read_buffer;
+        if let Some(fbo) = self.fbos.object_mut(self.fbos.read) {
+            fbo.read_buffer = read;
+        }
+    }
+
+    pub fn check_framebuffer_status(&self, target: GLenum) -> GlResult<GLenum> {
+        self.outside_begin_end()?;
+        let Some((draw, _)) = target_binds(target) else {
+            return bad_enum("framebuffer target", target);
+        };
+        let name = if draw { self.fbos.draw } else { self.fbos.read };
+        Ok(self.fbos.status(name))
+    }
+
+    /// glFramebufferRenderbuffer: `renderbuffer` 0 detaches.
+    pub fn framebuffer_renderbuffer(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        rb_target: GLenum,
+        renderbuffer: u32,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        let Some((draw, _)) = target_binds(target) else {
+            return bad_enum("framebuffer target", target);
+        };
+        let point = attachment_point(attachment)?;
+        if rb_target != GL_RENDERBUFFER {
+            return bad_enum("renderbuffer target", rb_target);
+        }
+        let name = if draw { self.fbos.draw } else { self.fbos.read };
+        if name == 0 {
+            return Err(invalid_operation(
+                "framebuffer 0 has no attachments to change",
+            ));
+        }
+        let id = match renderbuffer {
+            0 => None,
+            n => Some(self.fbos.renderbuffer_id(n).ok_or_else(|| {
+                invalid_operation(format!("{n} does not name a renderbuffer object"))
+            })?),
+        };
+        self.reclaim_draw();
+        let fbo = self.fbos.object_mut(name).expect("bound");
+        match point {
+            Point::Color(i) => fbo.color[i] = id,
+            Point::Depth => fbo.depth = id,
+            Point::Stencil => fbo.stencil = id,
+            Point::DepthStencil => {
+                fbo.depth = id;
+                fbo.stencil = id;
+            }
+        }
+        self.lend_draw()
+    }
+
+    pub fn get_framebuffer_attachment_parameter(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        pname: GLenum,
+    ) -> GlResult<i32> {
+        self.outside_begin_end()?;
+        let Some((draw, _)) = target_binds(target) else {
+            return bad_enum("framebuffer target", target);
+        };
+        let name = if draw { self.fbos.draw } else { self.fbos.read };
+        if name == 0 {
+            return self.window_attachment_parameter(attachment, pname);
+        }
+        let point = attachment_point(attachment)?;
+        let fbo = self.fbos.object(name).expect("bound");
+        let id = match point {
+            Point::Color(i) => fbo.color[i],
+            Point::Depth => fbo.depth,
+            Point::Stencil => fbo.stencil,
+            Point::DepthStencil => {
+                if fbo.depth != fbo.stencil {
+                    return Err(invalid_operation(
+                        "depth and stencil attachments differ: GL_DEPTH_STENCIL_ATTACHMENT names no one",
+                    ));
+                }
+                fbo.depth
+            }
+        };
+        let Some(rb) = id.and_then(|id| self.fbos.renderbuffers.get(&id)) else {
+            return match pname {
+                GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Ok(GL_NONE as i32),
+                GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Ok(0),
+                _ => Err(invalid_operation("nothing is attached there")),
+            };
+        };
+        let format = rb.format;
+        let bits = |k: usize| format.map_or(0, |f| i32::from(f.bits[k]));
+        let depth_stencil = matches!(format.map(|f| f.kind), Some(Kind::DepthStencil));
+        Ok(match pname {
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => GL_RENDERBUFFER as i32,
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => rb.name as i32,
+            GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE => bits(0),
+            GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE => bits(1),
+            GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE => bits(2),
+            GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE => bits(3),
+            GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE => bits(4),
+            GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE => bits(5),
+            GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => match format.map(|f| f.kind) {
+                Some(Kind::Stencil) => GL_INDEX as i32,
+                _ if point == Point::Stencil && depth_stencil => GL_INDEX as i32,
+                _ => GL_UNSIGNED_NORMALIZED as i32,
+            },
+            GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => GL_LINEAR as i32,
+            _ => return bad_enum("attachment parameter", pname),
+        })
+    }
+
+    /// glGetFramebufferAttachmentParameteriv of framebuffer 0 (the window's buffers), as
+    /// Mesa answers it (measured on OSMesa): GL_BACK_LEFT and GL_BACK name the colour
+    /// buffer of a single-buffered drawable too; GL_DEPTH and GL_STENCIL both name the
+    /// one depth-stencil buffer, with its depth and stencil sizes.
+    fn window_attachment_parameter(&mut self, attachment: GLenum, pname: GLenum) -> GlResult<i32> {
+        let layout = self.renderer_layout_of_window();
+        let exists = match attachment {
+            GL_FRONT_LEFT | GL_BACK_LEFT | GL_FRONT | GL_BACK => true,
+            GL_FRONT_RIGHT | GL_BACK_RIGHT => false,
+            GL_DEPTH => layout.depth_bits > 0,
+            GL_STENCIL => layout.stencil_bits > 0,
+            _ => return bad_enum("attachment of framebuffer 0", attachment),
+        };
+        let color = matches!(
+            attachment,
+            GL_FRONT_LEFT | GL_BACK_LEFT | GL_FRONT | GL_BACK
+        );
+        if pname == GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE {
+            return Ok(if exists {
+                GL_FRAMEBUFFER_DEFAULT
+            } else {
+                GL_NONE
+            } as i32);
+        }
+        if !exists {
+            return Err(invalid_operation("framebuffer 0 has no such buffer"));
+        }
+        let alpha = if self.visual.no_alpha { 0 } else { 8 };
+        Ok(match pname {
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => 0,
+            GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE
+            | GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE
+            | GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE => 8 * i32::from(color),
+            GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE => alpha * i32::from(color),
+            GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE if !color => layout.depth_bits as i32,
+            GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE if !color => layout.stencil_bits as i32,
+            GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE | GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE => 0,
+            GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => match attachment {
+                GL_STENCIL => GL_INDEX as i32,
+                _ => GL_UNSIGNED_NORMALIZED as i32,
+            },
+            GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => GL_LINEAR as i32,
+            _ => return bad_enum("attachment parameter", pname),
+        })
+    }
+
+    /// The window framebuffer's layout, wherever it is.
+    fn renderer_layout_of_window(&mut self) -> crate::renderer::Layout {
+        match self.fbos.window.as_ref() {
+            Some(fb) => crate::renderer::Layout::of(fb),
+            None => self.renderer.layout(),
+        }
+    }
+}
