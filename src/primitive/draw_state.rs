@@ -7,10 +7,12 @@ use super::clip::LitColor;
 use crate::enums::*;
 use crate::fragment::fog::Fog;
 use crate::fragment::texture::Stages;
-use crate::fragment::FragmentOps;
+use crate::fragment::{FragmentOps, FragmentSink};
 use crate::raster::line::fused_mul_add;
 use crate::raster::line::Shading;
 use crate::raster::line::Textured;
+use crate::raster::point::rasterize_point_textured;
+use crate::raster::sprite::{rasterize_sprite, Sprite};
 use crate::raster::ClipRect;
 use crate::raster::RasterVertex;
 use crate::types::GLenum;
@@ -160,6 +162,9 @@ pub struct DrawState {
     /// GL_POLYGON_STIPPLE's pattern when enabled.
     pub polygon_stipple: Option<[u32; 32]>,
     pub point_size: PointSize,
+    /// With GL_POINT_SPRITE on, the texture units whose coordinates the sprite replaces
+    /// (GL_COORD_REPLACE, one bit each); points are then sprites (`raster::sprite`).
+    pub point_sprite: Option<u8>,
     pub line_width: f32,
     /// glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on.
     pub line_stipple: Option<(i32, u16)>,
@@ -192,6 +197,31 @@ impl DrawState {
                 }),
             ),
         }
+    }
+
+    /// Rasterizes the point at `v`, projected to `p` (with `textured`, see
+    /// [`Self::project_point`]), into a framebuffer `fb_height` rows high: a sprite
+    /// with GL_POINT_SPRITE on, else a legacy point.
+    pub(super) fn rasterize_point(
+        &self,
+        v: &ClipVertex,
+        p: &RasterVertex,
+        textured: Option<Textured<1>>,
+        fb_height: usize,
+        fragments: &mut impl FragmentSink,
+    ) {
+        let size = self.point_size.at(v);
+        let (shading, clip) = (self.shading(), &self.clip_rect);
+        let Some(replace) = self.point_sprite else {
+            rasterize_point_textured(p, size, shading, clip, textured, fragments);
+            return;
+        };
+        let sprite = Sprite {
+            centre: self.viewport.gallium(v, fb_height as f32, true),
+            height: fb_height as i32,
+            replace,
+        };
+        rasterize_sprite(p, size, shading, &sprite, clip, textured, fragments);
     }
 
     /// How lines and points interpolate colour.

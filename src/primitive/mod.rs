@@ -26,7 +26,6 @@ use crate::fragment::Fragments;
 use crate::framebuffer::Framebuffer;
 use crate::raster::fixed::{snap, ONE};
 use crate::raster::line::{rasterize_line_textured, Textured};
-use crate::raster::point::rasterize_point_textured;
 use crate::raster::triangle::{snapped_area, Extras, Shader, TexInputs, TriangleSetup, VARYINGS};
 use crate::raster::RasterVertex;
 use clip::{clip_line, clip_polygon, ClipVertex};
@@ -218,15 +217,13 @@ pub fn draw(
     let n = vertices.len();
     match mode {
         Mode::Points => {
+            let height = fb.height;
             let mut target = fb.target();
             let mut fragments = Fragments::new(&state.ops, &mut target);
             for v in vertices {
                 if v.outcode() == 0 {
                     let (p, textured) = state.project_point(v, 0, texturing);
-                    let clip = &state.clip_rect;
-                    let size = state.point_size.at(v);
-                    let shading = state.shading();
-                    rasterize_point_textured(&p, size, shading, clip, textured, &mut fragments);
+                    state.rasterize_point(v, &p, textured, height, &mut fragments);
                 }
             }
         }

@@ -11,7 +11,6 @@ use super::Edges;
 use super::PolygonMode;
 use crate::fragment::Fragments;
 use crate::framebuffer::Framebuffer;
-use crate::raster::point::rasterize_point_textured;
 
 /// GL_LINE / GL_POINT polygon modes: the triangle's polygon edges as segments, or its
 /// polygon vertices as points, with the colours of the face it shows. Facing comes from
@@ -57,6 +56,7 @@ pub(super) fn draw_unfilled(
         return false;
     }
     let face = usize::from(state.two_sided && !front);
+    let height = fb.height;
     let mut target = fb.target();
     let mut fragments = Fragments::new(&state.ops, &mut target);
     // The draw module's order: edge 2 (v2→v0) first, then 0 and 1 (`draw_pipe_unfilled.c`).
@@ -79,9 +79,7 @@ pub(super) fn draw_unfilled(
         } else if v[k].outcode() == 0 {
             let (p, textured) =
                 state.project_point(&shaded(v[k], provoking, state.flat), face, texturing);
-            let clip = &state.clip_rect;
-            let size = state.point_size.at(v[k]);
-            rasterize_point_textured(&p, size, state.shading(), clip, textured, &mut fragments);
+            state.rasterize_point(v[k], &p, textured, height, &mut fragments);
         }
     }
     true

@@ -7,6 +7,7 @@ pub mod fixed;
 pub mod line;
 pub mod pixel_rect;
 pub mod point;
+pub mod sprite;
 pub mod triangle;
 
 /// A vertex after clipping, perspective divide and viewport transform.

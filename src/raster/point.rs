@@ -1,6 +1,7 @@
 //! Non-antialiased points, rasterized exactly as Mesa 22.3's llvmpipe does for GL's legacy
 //! (non-sprite) points (`lp_setup_point.c`, the `legacy_points` branch): an axis-aligned
 //! square of whole pixels, *not* "pixel centres inside a square of side `size`".
+//! With GL_POINT_SPRITE on llvmpipe takes its other branch: see [`super::sprite`].
 //!
 //! - The size (after GL's clamp to at most 255) becomes a whole number of pixels `n`,
 //!   rounding halves **down** and never below 1: 1.5 draws 1×1, 1.51 draws 2×2, 0.3 draws

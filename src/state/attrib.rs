@@ -12,7 +12,7 @@ pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Capabilities each attribute group saves besides GL_ENABLE_BIT.
 const GROUP_CAPS: &[(GLbitfield, &[u32])] = &[
-    (GL_POINT_BIT, &[GL_POINT_SMOOTH]),
+    (GL_POINT_BIT, &[GL_POINT_SMOOTH, GL_POINT_SPRITE]),
     (GL_LINE_BIT, &[GL_LINE_SMOOTH, GL_LINE_STIPPLE]),
     (
         GL_POLYGON_BIT,

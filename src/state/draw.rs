@@ -174,6 +174,7 @@ impl Context {
             depth_resolution: 2.0
                 / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32,
             point_size: self.point_size_state(),
+            point_sprite: s.caps.on(GL_POINT_SPRITE).then_some(s.point.coord_replace),
             line_width: s.line_width,
             line_stipple: s.caps.on(GL_LINE_STIPPLE).then_some(s.line_stipple),
             ops: FragmentOps {

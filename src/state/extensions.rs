@@ -88,6 +88,8 @@ pub const EXTENSIONS: &[Extension] = &[
         suffix: "ARB",
         commands: &["glPointParameterf", "glPointParameterfv"],
     },
+    // point_sprite (GL_NV_point_sprite: Mesa 22.3 does not advertise it on llvmpipe).
+    ext("GL_ARB_point_sprite"),
     // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
     // tex_compressed.

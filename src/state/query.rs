@@ -298,6 +298,9 @@ impl Context {
             GL_POINT_SIZE_MAX => floats(&[s.point.max]),
             GL_POINT_FADE_THRESHOLD_SIZE => floats(&[s.point.fade_threshold]),
             GL_POINT_DISTANCE_ATTENUATION => floats(&s.point.attenuation),
+            // GL 2.0's, answered by Mesa whatever the version (`get_hash_params.py`:
+            // NO_EXTRA); below 2.0 it cannot change.
+            GL_POINT_SPRITE_COORD_ORIGIN => int(GL_UPPER_LEFT.into()),
             GL_LINE_WIDTH => floats(&[s.line_width]),
             GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE => StateValue::new(Float, SMOOTH_RANGE),
             GL_ALIASED_POINT_SIZE_RANGE | GL_ALIASED_LINE_WIDTH_RANGE => {

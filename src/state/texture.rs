@@ -574,6 +574,9 @@ impl Context {
             self.unit_mut().lod_bias = v;
             return Ok(());
         }
+        if target == GL_POINT_SPRITE {
+            return self.set_coord_replace(pname, v);
+        }
         if target != GL_TEXTURE_ENV {
             return bad_enum("texture environment target", target);
         }
@@ -605,6 +608,9 @@ impl Context {
                 return bad_enum("texture filter control parameter", pname);
             }
             return Ok((vec![self.unit().lod_bias], false));
+        }
+        if target == GL_POINT_SPRITE {
+            return Ok((vec![self.coord_replace(pname)?], false));
         }
         if target != GL_TEXTURE_ENV {
             return bad_enum("texture environment target", target);

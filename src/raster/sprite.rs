@@ -1,0 +1,323 @@
+//! Point sprites (ARB_point_sprite: GL_POINT_SPRITE on), rasterized as Mesa 22.3's llvmpipe
+//! does (`lp_setup_point.c` without `legacy_points`, which the state tracker sets by
+//! `point_quad_rasterization` whenever sprites are on; llvmpipe never hands points to the
+//! draw module's wide-point stage). Unlike legacy points ([`super::point`]) the square
+//! is not made of whole pixels:
+//!
+//! - Size: clamped to at most 255, then `w = max(256, util_iround(256·size))` in 1/256
+//!   pixel (so 2.5 is 2.5 pixels wide, anything below 1 is 1); NaN is 1.
+//! - Square: in llvmpipe's y-down window, `x0 = util_iround(256·(x − ½)) − w/2` (C's
+//!   integer halving), `x1 = x0 + w`, and the same for y, from the centre as the draw
+//!   module computes it (`ViewportTransform::gallium`).
+//! - Coverage: four edges like a triangle's, at pixel centres: column c is in when
+//!   `x0 ≤ 256·c < x1`, llvmpipe row r when `y0 < 256·r ≤ y1` (left and GL-bottom edges
+//!   drawn, right and top not: the triangle tie rule).
+//! - Attributes: colour, depth, fog, the secondary colour and the coordinates of units
+//!   without GL_COORD_REPLACE are the vertex's, as for legacy points. A unit with
+//!   GL_COORD_REPLACE gets planes (`texcoord_coef`): `ds/dx = dt/dy = 256/w` (f32),
+//!   `s0 = ½ − ds/dx·(x − ½)` and `t0 = ½ − dt/dy·(y − ½)` (the subtraction in double,
+//!   stored as f32), r = 0, q = 1; all premultiplied by 1/w_clip as perspective inputs
+//!   are, evaluated at the pixel as `fma(dady, row, fma(dadx, column, a0))`, divided by
+//!   the interpolated w and then by q, as triangles' coordinates are. The origin is
+//!   GL_UPPER_LEFT (OSMesa's buffers are y-down, so llvmpipe's `sprite_coord_mode` is
+//!   upper-left and t grows downwards); GL 2.0's GL_POINT_SPRITE_COORD_ORIGIN does not
+//!   exist below 2.0. The level of detail comes from the pixel's 2×2 quad, as for
+//!   triangles.
+
+use super::fixed::snap_line;
+use super::line::{clamp_unit, fused_mul_add, Shading, Textured, MAX_WIDTH};
+use super::{ClipRect, RasterVertex};
+use crate::fragment::texture::{Coords, Texturing};
+use crate::fragment::{Fragment, FragmentSink};
+use crate::texture::UNITS as TEX_UNITS;
+
+/// What a sprite needs besides a legacy point's inputs.
+#[derive(Clone, Copy, Debug)]
+pub struct Sprite {
+    /// The centre in llvmpipe's y-down window (as the draw module computes it).
+    pub centre: [f32; 2],
+    /// The framebuffer height (llvmpipe row r is GL row height − 1 − r).
+    pub height: i32,
+    /// The texture units with GL_COORD_REPLACE, one bit each.
+    pub replace: u8,
+}
+
+/// A replaced coordinate's plane in llvmpipe's window: `a0 + dadx·column + dady·row`,
+/// premultiplied by 1/w_clip.
+#[derive(Clone, Copy, Debug)]
+struct Plane {
+    a0: f32,
+    dadx: f32,
+    dady: f32,
+}
+
+impl Plane {
+    #[inline]
+    fn at(&self, column: f32, row: f32) -> f32 {
+        fused_mul_add(self.dady, row, fused_mul_add(self.dadx, column, self.a0))
+    }
+}
+
+/// The s and t planes of a replaced unit and what divides them.
+#[derive(Clone, Copy, Debug)]
+struct SpriteCoords {
+    s: Plane,
+    t: Plane,
+    /// 1/w (the interpolated position w is the vertex's).
+    oow: f32,
+    /// 1/q, q being w·(1/w).
+    rq: f32,
+}
+
+impl SpriteCoords {
+    /// `texcoord_coef` for a sprite `fixed_width`/256 pixels wide centred at `centre`
+    /// (llvmpipe's window), with `w` the vertex's 1/w_clip.
+    fn new(centre: [f32; 2], fixed_width: i64, w: f32) -> Self {
+        let d = 256.0 / fixed_width as f32;
+        let (x0, y0) = (centre[0] - 0.5, centre[1] - 0.5);
+        // `0.5 - (dadx * x0 + dady * y0)`: f32 products and sum, a double subtraction.
+        let a0 = |sum: f32| (0.5 - f64::from(sum)) as f32;
+        let s = Plane {
+            a0: a0(d * x0 + 0.0 * y0) * w,
+            dadx: d * w,
+            dady: 0.0 * w,
+        };
+        let t = Plane {
+            a0: a0(0.0 * x0 + d * y0) * w,
+            dadx: 0.0 * w,
+            dady: d * w,
+        };
+        let oow = 1.0 / w;
+        SpriteCoords {
+            s,
+            t,
+            oow,
+            rq: 1.0 / (w * oow),
+        }
+    }
+
+    /// (s, t, r) at llvmpipe's pixel (column, row).
+    #[inline]
+    fn at(&self, column: i64, row: i64) -> Coords {
+        let (x, y) = (column as f32, row as f32);
+        let s = self.s.at(x, y) * self.oow;
+        let t = self.t.at(x, y) * self.oow;
+        [s * self.rq, t * self.rq, 0.0]
+    }
+}
+
+/// The sprite's side in 1/256 pixel (`fixed_width`).
+fn fixed_width(size: f32) -> i64 {
+    let size = if size.is_nan() {
+        0.0
+    } else {
+        size.min(MAX_WIDTH)
+    };
+    snap_line(size).max(256)
+}
+
+/// The columns and llvmpipe rows (inclusive) a sprite covers, before clipping, or None
+/// for unusable centres.
+fn square(centre: [f32; 2], fixed_width: i64) -> Option<([i64; 2], [i64; 2])> {
+    if !centre
+        .iter()
+        .all(|c| c.is_finite() && c.abs() <= super::line::MAX_COORD)
+    {
+        return None;
+    }
+    let x0 = snap_line(centre[0] - 0.5) - fixed_width / 2;
+    let y0 = snap_line(centre[1] - 0.5) - fixed_width / 2;
+    // x0 ≤ 256·c < x0 + w; y0 < 256·r ≤ y0 + w.
+    let columns = [(x0 + 255) >> 8, ((x0 + fixed_width + 255) >> 8) - 1];
+    let rows = [(y0 >> 8) + 1, (y0 + fixed_width) >> 8];
+    Some((columns, rows))
+}
+
+/// The texel of `texture` at GL window pixel (x, y) whose coordinates are `coords` at
+/// llvmpipe pixels, the level of detail from the pixel's 2×2 quad.
+fn sprite_texel(texture: &Texturing, x: i64, y: i64, at: impl Fn(i64, i64) -> Coords) -> [f32; 4] {
+    let height = texture.fb_height() as i64;
+    let coords = |(x, y): (i64, i64)| at(x, height - 1 - y);
+    let st = coords((x, y));
+    if !texture.needs_lod() {
+        return texture.sample(st, None);
+    }
+    let corners = texture.quad(x, y);
+    let quad = corners.map(coords);
+    if texture.needs_vector() {
+        // The quad beside it in llvmpipe's 4×2 vector.
+        let partner = corners.map(|(x, y)| coords((x ^ 2, y)));
+        return texture.sample_in_vector(st, &quad, &partner);
+    }
+    texture.sample(st, Some(&quad))
+}
+
+/// Rasterizes a point sprite of size `size` centred at `v` (its depth, colour and 1/w;
+/// the position is `sprite.centre`), handing `fragments` each covered pixel inside `clip`.
+/// Nothing is drawn for non-finite centres or centres beyond ±2²¹ pixels.
+pub fn rasterize_sprite(
+    v: &RasterVertex,
+    size: f32,
+    shading: Shading,
+    sprite: &Sprite,
+    clip: &ClipRect,
+    textured: Option<Textured<1>>,
+    fragments: &mut impl FragmentSink,
+) {
+    if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
+        return;
+    }
+    let fixed_width = fixed_width(size);
+    let Some((columns, rows)) = square(sprite.centre, fixed_width) else {
+        return;
+    };
+    let height = i64::from(sprite.height);
+    let cx0 = columns[0].max(i64::from(clip.x0));
+    let cx1 = columns[1].min(i64::from(clip.x1) - 1);
+    let cy0 = rows[0].max(height - i64::from(clip.y1));
+    let cy1 = rows[1].min(height - 1 - i64::from(clip.y0));
+    if cx0 > cx1 || cy0 > cy1 {
+        return;
+    }
+    let w = v.pos[3];
+    let one_over_w = 1.0 / w;
+    let perspective = |c: f32| (c * w) * one_over_w;
+    let color = match shading {
+        Shading::Smooth => v.color.map(perspective),
+        Shading::Flat => v.color,
+    };
+    let z = clamp_unit(v.pos[2]);
+    let fragment = |x: i64, row: i64, color: [f32; 4]| Fragment {
+        x: x as i32,
+        y: (height - 1 - row) as i32,
+        z,
+        color,
+    };
+    let Some(tx) = textured else {
+        for row in cy0..=cy1 {
+            for x in cx0..=cx1 {
+                fragments.fragment(&fragment(x, row, color));
+            }
+        }
+        return;
+    };
+    let replaced = SpriteCoords::new(sprite.centre, fixed_width, w);
+    // The other units' coordinates are the vertex's, constant over the square.
+    let constant: [Coords; TEX_UNITS] = std::array::from_fn(|unit| {
+        let [s, t, r, q] = tx.coords[0][unit].map(perspective);
+        let rq = 1.0 / q;
+        [s * rq, t * rq, r * rq]
+    });
+    let secondary = tx.secondary[0].map(|c| match shading {
+        Shading::Smooth => perspective(c),
+        Shading::Flat => c,
+    });
+    let fog = tx.fog.map_or(0.0, |(_, f)| perspective(f[0]));
+    let stages = tx.texture.len();
+    for row in cy0..=cy1 {
+        let y = height - 1 - row;
+        for x in cx0..=cx1 {
+            let mut texels = [[0.0; 4]; TEX_UNITS];
+            for (texel, stage) in texels.iter_mut().zip(tx.texture.iter()) {
+                let unit = stage.unit();
+                *texel = if sprite.replace & 1 << unit != 0 {
+                    sprite_texel(stage, x, y, |c, r| replaced.at(c, r))
+                } else {
+                    let st = constant[unit];
+                    stage.sample(st, Some(&[st; 3]))
+                };
+            }
+            let shaded = tx.shade(color, &texels[..stages], secondary, fog);
+            fragments.fragment(&fragment(x, row, shaded));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The covered (column, llvmpipe row) ranges of a sprite.
+    fn cover(x: f32, y: f32, size: f32) -> ([i64; 2], [i64; 2]) {
+        square([x, y], fixed_width(size)).unwrap()
+    }
+
+    #[test]
+    fn whole_pixel_sprites_cover_the_centres_inside() {
+        // Size 1 at a pixel centre: that pixel alone.
+        assert_eq!(cover(10.5, 20.5, 1.0), ([10, 10], [20, 20]));
+        // Size 2 centred on a corner: the four pixels around it.
+        assert_eq!(cover(10.0, 20.0, 2.0), ([9, 10], [19, 20]));
+        // Size 2 at a centre: the centres 1 away lie on the edges; left and (in GL)
+        // bottom ones, i.e. llvmpipe's larger row, are drawn.
+        assert_eq!(cover(10.5, 20.5, 2.0), ([9, 10], [20, 21]));
+        // Size 3 at a centre: 3×3.
+        assert_eq!(cover(10.5, 20.5, 3.0), ([9, 11], [19, 21]));
+    }
+
+    #[test]
+    fn fractional_sizes_are_not_rounded() {
+        // 2.5 wide at a centre: x0 = 2560 − 320, x1 = 2560 + 320: columns 9..=11.
+        assert_eq!(cover(10.5, 20.5, 2.5), ([9, 11], [19, 21]));
+        // Below one pixel: one pixel wide.
+        assert_eq!(cover(10.5, 20.5, 0.25), ([10, 10], [20, 20]));
+        assert_eq!(fixed_width(f32::NAN), 256);
+        assert_eq!(fixed_width(1e9), 255 * 256);
+        assert_eq!(fixed_width(1.5), 384);
+    }
+
+    #[test]
+    fn replaced_coordinates_span_the_square() {
+        // A 4-pixel sprite at (10, 20): s at column 8 (centre 8.5) is 1/8, at 11 7/8.
+        let c = SpriteCoords::new([10.0, 20.0], 1024, 1.0);
+        assert_eq!(c.at(8, 18), [0.125, 0.125, 0.0]);
+        assert_eq!(c.at(11, 21), [0.875, 0.875, 0.0]);
+        // Perspective: premultiplied by 1/w and divided again.
+        let p = SpriteCoords::new([10.0, 20.0], 1024, 0.5);
+        assert_eq!(p.at(9, 19), [0.375, 0.375, 0.0]);
+    }
+
+    #[test]
+    fn hostile_input_neither_panics_nor_hangs() {
+        let clip = ClipRect {
+            x0: 0,
+            y0: 0,
+            x1: 64,
+            y1: 64,
+        };
+        let odd = [
+            f32::NAN,
+            f32::INFINITY,
+            -f32::MAX,
+            1e30,
+            3e6,
+            -2e6,
+            -0.0,
+            63.9,
+        ];
+        for &x in &odd {
+            for &y in &odd {
+                for size in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1e30, 3.0] {
+                    let v = RasterVertex {
+                        pos: [x, y, f32::NAN, 0.0],
+                        color: [f32::NAN; 4],
+                    };
+                    let sprite = Sprite {
+                        centre: [x, y],
+                        height: 64,
+                        replace: 1,
+                    };
+                    rasterize_sprite(
+                        &v,
+                        size,
+                        Shading::Smooth,
+                        &sprite,
+                        &clip,
+                        None,
+                        &mut |f: &Fragment| assert!(f.x >= 0 && f.x < 64 && f.y >= 0 && f.y < 64),
+                    );
+                }
+            }
+        }
+    }
+}
