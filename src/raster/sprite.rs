@@ -12,6 +12,9 @@
 //! - Coverage: four edges like a triangle's, at pixel centres: column c is in when
 //!   `x0 ≤ 256·c < x1`, llvmpipe row r when `y0 < 256·r ≤ y1` (left and GL-bottom edges
 //!   drawn, right and top not: the triangle tie rule).
+//! - Clipping: to the scissor rectangle and the framebuffer, except that a sprite whose
+//!   bottom the scissor rectangle cuts also draws the row just below it where
+//!   llvmpipe's rasterizer looks ([`draws_row_below`]).
 //! - Attributes: colour, depth, fog, the secondary colour and the coordinates of units
 //!   without GL_COORD_REPLACE are the vertex's, as for legacy points. A unit with
 //!   GL_COORD_REPLACE gets planes (`texcoord_coef`): `ds/dx = dt/dy = 256/w` (f32),
@@ -116,9 +119,20 @@ fn fixed_width(size: f32) -> i64 {
     snap_line(size).max(256)
 }
 
-/// The columns and llvmpipe rows (inclusive) a sprite covers, before clipping, or None
-/// for unusable centres.
-fn square(centre: [f32; 2], fixed_width: i64) -> Option<([i64; 2], [i64; 2])> {
+/// The pixels of a sprite before clipping, in llvmpipe's window.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Square {
+    /// The first and last column and row (inclusive) whose centres the edges take.
+    columns: [i64; 2],
+    rows: [i64; 2],
+    /// llvmpipe's bounding box (x0, y0, x1, y1, inclusive), which bins the sprite and
+    /// may start a column or row earlier than the edges.
+    bbox: [i64; 4],
+}
+
+/// The [`Square`] of a sprite `fixed_width`/256 pixels wide at `centre`, or None for
+/// unusable centres.
+fn square(centre: [f32; 2], fixed_width: i64) -> Option<Square> {
     if !centre
         .iter()
         .all(|c| c.is_finite() && c.abs() <= super::line::MAX_COORD)
@@ -127,10 +141,49 @@ fn square(centre: [f32; 2], fixed_width: i64) -> Option<([i64; 2], [i64; 2])> {
     }
     let x0 = snap_line(centre[0] - 0.5) - fixed_width / 2;
     let y0 = snap_line(centre[1] - 0.5) - fixed_width / 2;
-    // x0 ≤ 256·c < x0 + w; y0 < 256·r ≤ y0 + w.
-    let columns = [(x0 + 255) >> 8, ((x0 + fixed_width + 255) >> 8) - 1];
-    let rows = [(y0 >> 8) + 1, (y0 + fixed_width) >> 8];
-    Some((columns, rows))
+    let (x1, y1) = (x0 + fixed_width, y0 + fixed_width);
+    // x0 ≤ 256·c < x1; y0 < 256·r ≤ y1 (the bottom-left rule's +1 on the last rows).
+    Some(Square {
+        columns: [(x0 + 255) >> 8, ((x1 + 255) >> 8) - 1],
+        rows: [(y0 >> 8) + 1, y1 >> 8],
+        bbox: [
+            x0 >> 8,
+            (y0 + 1) >> 8,
+            ((x1 + 255) >> 8) - 1,
+            ((y1 + 256) >> 8) - 1,
+        ],
+    })
+}
+
+/// The largest power of two not above `n` (0 for 0), as llvmpipe's `floor_pot`.
+fn floor_pot(n: i64) -> i64 {
+    if n <= 0 {
+        0
+    } else {
+        1 << (63 - n.leading_zeros())
+    }
+}
+
+/// Whether llvmpipe also draws the row below `bbox` (its bounding box clipped to the
+/// scissor rectangle and framebuffer, in its window), which it does when that clip cut
+/// the sprite's bottom: `lp_setup_point.c` moves the bottom edge to the clip and then
+/// adds the bottom-left rule's +1, so the row just outside passes the edge test. It is
+/// drawn where the rasterizer looks: in the 64×64 tile of the box's last row, and for a
+/// box binned as one 16×16 block (`lp_setup_bin_triangle`: one tile, an extent below 16
+/// from its 4-aligned corner) only inside that block.
+fn draws_row_below(bbox: [i64; 4]) -> bool {
+    let [x0, y0, x1, y1] = bbox;
+    let below = y1 + 1;
+    if below >> 6 != y1 >> 6 {
+        return false;
+    }
+    let one_tile = floor_pot((x0 ^ x1) | (y0 ^ y1)) < 64;
+    let block = floor_pot((x1 - (x0 & !3)) | (y1 - (y0 & !3))) < 16;
+    if one_tile && block {
+        let top = (y0 & 63 & !3).min(48);
+        return (below & 63) < top + 16;
+    }
+    true
 }
 
 /// The texel of `texture` at GL window pixel (x, y) whose coordinates are `coords` at
@@ -168,14 +221,36 @@ pub fn rasterize_sprite(
         return;
     }
     let fixed_width = fixed_width(size);
-    let Some((columns, rows)) = square(sprite.centre, fixed_width) else {
+    let Some(square) = square(sprite.centre, fixed_width) else {
         return;
     };
     let height = i64::from(sprite.height);
-    let cx0 = columns[0].max(i64::from(clip.x0));
-    let cx1 = columns[1].min(i64::from(clip.x1) - 1);
-    let cy0 = rows[0].max(height - i64::from(clip.y1));
-    let cy1 = rows[1].min(height - 1 - i64::from(clip.y0));
+    // The clip rectangle in llvmpipe's window (inclusive).
+    let region = [
+        i64::from(clip.x0),
+        height - i64::from(clip.y1),
+        i64::from(clip.x1) - 1,
+        height - 1 - i64::from(clip.y0),
+    ];
+    let [bx0, by0, bx1, by1] = square.bbox;
+    let bbox = [
+        bx0.max(region[0]),
+        by0.max(region[1]),
+        bx1.min(region[2]),
+        by1.min(region[3]),
+    ];
+    if bbox[0] > bbox[2] || bbox[1] > bbox[3] {
+        return;
+    }
+    let [cx0, cx1] = [
+        square.columns[0].max(bbox[0]),
+        square.columns[1].min(bbox[2]),
+    ];
+    let cy0 = square.rows[0].max(bbox[1]);
+    let mut cy1 = square.rows[1].min(bbox[3]);
+    if square.rows[1] > bbox[3] && region[3] < height - 1 && draws_row_below(bbox) {
+        cy1 += 1;
+    }
     if cx0 > cx1 || cy0 > cy1 {
         return;
     }
@@ -239,7 +314,8 @@ mod tests {
 
     /// The covered (column, llvmpipe row) ranges of a sprite.
     fn cover(x: f32, y: f32, size: f32) -> ([i64; 2], [i64; 2]) {
-        square([x, y], fixed_width(size)).unwrap()
+        let s = square([x, y], fixed_width(size)).unwrap();
+        (s.columns, s.rows)
     }
 
     #[test]
@@ -264,6 +340,21 @@ mod tests {
         assert_eq!(fixed_width(f32::NAN), 256);
         assert_eq!(fixed_width(1e9), 255 * 256);
         assert_eq!(fixed_width(1.5), 384);
+    }
+
+    #[test]
+    fn a_scissor_cutting_the_bottom_lets_one_more_row_through_where_llvmpipe_looks() {
+        // Measured (point_sprite_more): a 255-pixel sprite cut by a scissor rectangle's
+        // bottom edge in the middle of a tile draws the row below it too.
+        assert!(draws_row_below([103, 0, 357, 89]));
+        // Not when that row starts the next tile.
+        assert!(!draws_row_below([103, 0, 357, 63]));
+        // A box binned as one 16×16 block: only inside the block.
+        assert!(draws_row_below([20, 4, 30, 14]));
+        assert!(!draws_row_below([20, 4, 30, 19]));
+        assert!(!draws_row_below([20, 8, 22, 23]));
+        assert_eq!(floor_pot(0), 0);
+        assert_eq!(floor_pot(17), 16);
     }
 
     #[test]
