@@ -194,6 +194,31 @@ static inline void ct_check(const char *what)
         printf("%s: unknown error 0x%04X\n", what, e);
 }
 
+/* A w x h viewport whose object coordinates are window pixels (glOrtho(0, w, 0, h,
+ * -1, 1)), identity modelview, the matrix mode left at GL_MODELVIEW. */
+static inline void ct_pixel_ortho(int w, int h)
+{
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, 0, h, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
+/* Prints every pending GL error as "what: NAME" in order, or "what: no error". */
+static inline void ct_errors(const char *what)
+{
+    GLenum e;
+    int any = 0;
+    while ((e = glGetError()) != GL_NO_ERROR) {
+        printf("%s: %s\n", what, ct_error_name(e) ? ct_error_name(e) : "unknown");
+        any = 1;
+    }
+    if (!any)
+        printf("%s: no error\n", what);
+}
+
 /* Formats v with `decimals` digits, printing 0 for anything that rounds to
  * zero so that -0.0 and tiny negative values print as "0.0000". */
 static inline void ct_format_float(char *out, double v, int decimals)

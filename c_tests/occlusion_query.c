@@ -17,18 +17,6 @@
 
 static GLuint query;
 
-static void errors(const char *what)
-{
-    GLenum e;
-    int any = 0;
-    while ((e = glGetError()) != GL_NO_ERROR) {
-        printf("%s: %s\n", what, ct_error_name(e) ? ct_error_name(e) : "unknown");
-        any = 1;
-    }
-    if (!any)
-        printf("%s: no error\n", what);
-}
-
 static void begin(void)
 {
     glBeginQuery(GL_SAMPLES_PASSED, query);
@@ -74,17 +62,17 @@ static void error_cases(void)
     GLint v = -7;
 
     glGenQueries(-1, names);
-    errors("glGenQueries(-1)");
+    ct_errors("glGenQueries(-1)");
     glGenQueries(3, names);
     printf("names %u %u %u\n", names[0], names[1], names[2]);
     printf("glIsQuery: generated %d, 0 %d, unused %d\n", glIsQuery(names[0]),
            glIsQuery(0), glIsQuery(999));
     glGetQueryObjectuiv(names[0], GL_QUERY_RESULT, &u);
-    errors("result of a query never begun");
+    ct_errors("result of a query never begun");
     glGetQueryObjectuiv(0, GL_QUERY_RESULT, &u);
-    errors("result of name 0");
+    ct_errors("result of name 0");
     glGetQueryObjectuiv(999, GL_QUERY_RESULT_AVAILABLE, &u);
-    errors("availability of an unused name");
+    ct_errors("availability of an unused name");
     printf("u %u\n", u);
     glGetQueryiv(GL_SAMPLES_PASSED, GL_QUERY_COUNTER_BITS, &v);
     printf("counter bits %d\n", v);
@@ -92,98 +80,98 @@ static void error_cases(void)
     printf("current %d\n", v);
     v = -7;
     glGetQueryiv(GL_TEXTURE_2D, GL_CURRENT_QUERY, &v);
-    errors("glGetQueryiv(GL_TEXTURE_2D)");
+    ct_errors("glGetQueryiv(GL_TEXTURE_2D)");
     glGetQueryiv(GL_SAMPLES_PASSED, GL_QUERY_RESULT, &v);
-    errors("glGetQueryiv(GL_QUERY_RESULT)");
+    ct_errors("glGetQueryiv(GL_QUERY_RESULT)");
     printf("v %d\n", v);
     glBeginQuery(GL_TEXTURE_2D, names[0]);
-    errors("glBeginQuery(GL_TEXTURE_2D)");
+    ct_errors("glBeginQuery(GL_TEXTURE_2D)");
     glBeginQuery(GL_SAMPLES_PASSED, 0);
-    errors("glBeginQuery(0)");
+    ct_errors("glBeginQuery(0)");
     glEndQuery(GL_SAMPLES_PASSED);
-    errors("glEndQuery with none active");
+    ct_errors("glEndQuery with none active");
     glBeginQuery(GL_SAMPLES_PASSED, 50);
-    errors("glBeginQuery of a name not generated");
+    ct_errors("glBeginQuery of a name not generated");
     printf("glIsQuery(50) %d\n", glIsQuery(50));
     glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
     printf("current %d\n", v);
     glBeginQuery(GL_SAMPLES_PASSED, names[0]);
-    errors("glBeginQuery while one is active");
+    ct_errors("glBeginQuery while one is active");
     glBeginQuery(GL_SAMPLES_PASSED, 50);
-    errors("glBeginQuery of the active query");
+    ct_errors("glBeginQuery of the active query");
     glBeginQuery(GL_SAMPLES_PASSED, 0);
-    errors("glBeginQuery(0) while one is active");
+    ct_errors("glBeginQuery(0) while one is active");
     glGetQueryObjectuiv(50, GL_QUERY_RESULT, &u);
-    errors("result of the active query");
+    ct_errors("result of the active query");
     glGetQueryObjectuiv(50, GL_QUERY_RESULT_AVAILABLE, &u);
-    errors("availability of the active query");
+    ct_errors("availability of the active query");
     glEndQuery(GL_TEXTURE_2D);
-    errors("glEndQuery(GL_TEXTURE_2D)");
+    ct_errors("glEndQuery(GL_TEXTURE_2D)");
     rect(0, 0, 4, 4, 0);
     glBegin(GL_TRIANGLES);
     glEndQuery(GL_SAMPLES_PASSED);
     glEnd();
-    errors("glEndQuery inside glBegin");
+    ct_errors("glEndQuery inside glBegin");
     glEndQuery(GL_SAMPLES_PASSED);
-    errors("glEndQuery");
+    ct_errors("glEndQuery");
     glEndQuery(GL_SAMPLES_PASSED);
-    errors("glEndQuery again");
+    ct_errors("glEndQuery again");
     glGetQueryObjectuiv(50, GL_QUERY_RESULT, &u);
     printf("query 50: %u\n", u);
     glGetQueryObjectiv(50, GL_QUERY_RESULT_AVAILABLE, &v);
     printf("query 50 available %d\n", v);
     glGetQueryObjectiv(50, GL_CURRENT_QUERY, &v);
-    errors("glGetQueryObjectiv(GL_CURRENT_QUERY)");
+    ct_errors("glGetQueryObjectiv(GL_CURRENT_QUERY)");
     glGetQueryObjectiv(0, GL_CURRENT_QUERY, &v);
-    errors("glGetQueryObjectiv(0, GL_CURRENT_QUERY)");
+    ct_errors("glGetQueryObjectiv(0, GL_CURRENT_QUERY)");
 
     glBegin(GL_TRIANGLES);
     glBeginQuery(GL_SAMPLES_PASSED, names[1]);
     glEnd();
-    errors("glBeginQuery inside glBegin");
+    ct_errors("glBeginQuery inside glBegin");
     glBegin(GL_TRIANGLES);
     glGenQueries(1, &u);
     glEnd();
-    errors("glGenQueries inside glBegin");
+    ct_errors("glGenQueries inside glBegin");
     glBegin(GL_TRIANGLES);
     v = glIsQuery(50);
     glEnd();
-    errors("glIsQuery inside glBegin");
+    ct_errors("glIsQuery inside glBegin");
     printf("glIsQuery inside glBegin %d\n", v);
     glBegin(GL_TRIANGLES);
     glGetQueryiv(GL_SAMPLES_PASSED, GL_QUERY_COUNTER_BITS, &v);
     glEnd();
-    errors("glGetQueryiv inside glBegin");
+    ct_errors("glGetQueryiv inside glBegin");
     glBegin(GL_TRIANGLES);
     glGetQueryObjectuiv(50, GL_QUERY_RESULT, &u);
     glEnd();
-    errors("glGetQueryObjectuiv inside glBegin");
+    ct_errors("glGetQueryObjectuiv inside glBegin");
     glBegin(GL_TRIANGLES);
     glDeleteQueries(1, &names[2]);
     glEnd();
-    errors("glDeleteQueries inside glBegin");
+    ct_errors("glDeleteQueries inside glBegin");
     glDeleteQueries(-1, names);
-    errors("glDeleteQueries(-1)");
+    ct_errors("glDeleteQueries(-1)");
 
     /* Deleting the active query ends it, without an error. */
     glBeginQuery(GL_SAMPLES_PASSED, names[1]);
     rect(0, 0, 4, 4, 0);
     glDeleteQueries(1, &names[1]);
-    errors("glDeleteQueries of the active query");
+    ct_errors("glDeleteQueries of the active query");
     glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
     printf("current after deleting it %d\n", v);
     glEndQuery(GL_SAMPLES_PASSED);
-    errors("glEndQuery after deleting it");
+    ct_errors("glEndQuery after deleting it");
     printf("glIsQuery of the deleted query %d\n", glIsQuery(names[1]));
     glDeleteQueries(2, zero_and_unused);
-    errors("glDeleteQueries of 0 and an unused name");
+    ct_errors("glDeleteQueries of 0 and an unused name");
     /* A deleted query's result, not read before. */
     glBeginQuery(GL_SAMPLES_PASSED, names[2]);
     rect(0, 0, 4, 4, 0);
     glEndQuery(GL_SAMPLES_PASSED);
     glDeleteQueries(1, &names[2]);
     glGetQueryObjectuiv(names[2], GL_QUERY_RESULT, &u);
-    errors("result of a query deleted after glEndQuery");
+    ct_errors("result of a query deleted after glEndQuery");
     glGenQueries(2, names);
     printf("next names %u %u\n", names[0], names[1]);
 }
@@ -198,7 +186,7 @@ static void display_lists(void)
     rect(200, 200, 210, 210, 0);
     glEndQuery(GL_SAMPLES_PASSED);
     glEndList();
-    errors("compiling glBeginQuery / glEndQuery");
+    ct_errors("compiling glBeginQuery / glEndQuery");
     glGetQueryiv(GL_SAMPLES_PASSED, GL_CURRENT_QUERY, &v);
     printf("current after compiling %d\n", v);
     glCallList(list);
@@ -209,9 +197,9 @@ static void display_lists(void)
     glBeginQuery(GL_TEXTURE_2D, query);
     glEndQuery(GL_TEXTURE_2D);
     glEndList();
-    errors("compiling glBeginQuery(GL_TEXTURE_2D)");
+    ct_errors("compiling glBeginQuery(GL_TEXTURE_2D)");
     glCallList(list + 1);
-    errors("calling it");
+    ct_errors("calling it");
 
     /* A list that ends the query begun outside it. */
     glNewList(list + 1, GL_COMPILE);
@@ -221,7 +209,7 @@ static void display_lists(void)
     begin();
     rect(224, 200, 230, 210, 0);
     glCallList(list + 1);
-    errors("glEndQuery from a list");
+    ct_errors("glEndQuery from a list");
     glGetQueryObjectuiv(query, GL_QUERY_RESULT, &u);
     printf("query ended by a list: %u\n", u);
     glDeleteLists(list, 2);
@@ -489,7 +477,7 @@ int main(int argc, char **argv)
     printf("glGetQueryObjectiv: %d\n", available);
 
     display_lists();
-    errors("at the end");
+    ct_errors("at the end");
     ct_finish(&win, out);
     return 0;
 }

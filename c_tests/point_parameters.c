@@ -17,18 +17,6 @@
 
 static GLuint query;
 
-static void errors(const char *what)
-{
-    GLenum e;
-    int any = 0;
-    while ((e = glGetError()) != GL_NO_ERROR) {
-        printf("%s: %s\n", what, ct_error_name(e) ? ct_error_name(e) : "unknown");
-        any = 1;
-    }
-    if (!any)
-        printf("%s: no error\n", what);
-}
-
 static void print_state(const char *what)
 {
     GLfloat f[3], min, max, threshold;
@@ -87,23 +75,23 @@ static void error_cases(void)
     glGetIntegerv(GL_POINT_SIZE_MAX, i3);
     printf("GL_POINT_SIZE_MAX as integer %d\n", i3[0]);
     glPointParameterf(GL_POINT_SIZE_MIN, -1.0f);
-    errors("GL_POINT_SIZE_MIN -1");
+    ct_errors("GL_POINT_SIZE_MIN -1");
     glPointParameterf(GL_POINT_SIZE_MAX, -0.5f);
-    errors("GL_POINT_SIZE_MAX -0.5");
+    ct_errors("GL_POINT_SIZE_MAX -0.5");
     glPointParameteri(GL_POINT_FADE_THRESHOLD_SIZE, -2);
-    errors("GL_POINT_FADE_THRESHOLD_SIZE -2");
+    ct_errors("GL_POINT_FADE_THRESHOLD_SIZE -2");
     glPointParameterf(GL_POINT_SIZE, 2.0f);
-    errors("glPointParameterf(GL_POINT_SIZE)");
+    ct_errors("glPointParameterf(GL_POINT_SIZE)");
     glPointParameteri(GL_LINE_WIDTH, 2);
-    errors("glPointParameteri(GL_LINE_WIDTH)");
+    ct_errors("glPointParameteri(GL_LINE_WIDTH)");
     glBegin(GL_POINTS);
     glPointParameterf(GL_POINT_SIZE_MIN, 2.0f);
     glEnd();
-    errors("glPointParameterf inside glBegin");
+    ct_errors("glPointParameterf inside glBegin");
     print_state("after the errors");
     /* The scalar forms of GL_POINT_DISTANCE_ATTENUATION set (v, 0, 0). */
     glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 2.0f);
-    errors("glPointParameterf(GL_POINT_DISTANCE_ATTENUATION)");
+    ct_errors("glPointParameterf(GL_POINT_DISTANCE_ATTENUATION)");
     print_state("attenuation from glPointParameterf");
     glPointParameteri(GL_POINT_DISTANCE_ATTENUATION, 3);
     print_state("attenuation from glPointParameteri");
@@ -117,7 +105,7 @@ static void error_cases(void)
     glPointParameteri(GL_POINT_SIZE_MIN, 3);
     glPointParameterf(GL_POINT_SIZE_MAX, 2.5f);
     glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 0.0f);
-    errors("zero threshold, minimum above maximum");
+    ct_errors("zero threshold, minimum above maximum");
     print_state("set");
     glGetIntegerv(GL_POINT_SIZE_MAX, i3);
     printf("GL_POINT_SIZE_MAX 2.5 as integer %d\n", i3[0]);
@@ -152,10 +140,10 @@ static void display_lists(void)
     glPointParameteriv(GL_POINT_DISTANCE_ATTENUATION, iv);
     glPointParameterf(GL_POINT_SIZE_MIN, -3.0f);
     glEndList();
-    errors("compiling glPointParameter");
+    ct_errors("compiling glPointParameter");
     print_state("after compiling");
     glCallList(list);
-    errors("calling it");
+    ct_errors("calling it");
     print_state("after calling it");
     glNewList(list, GL_COMPILE_AND_EXECUTE);
     glPointParameteriv(GL_POINT_DISTANCE_ATTENUATION, iv);
@@ -307,7 +295,7 @@ int main(int argc, char **argv)
     set_attenuation(1.0f, 0.0f, 0.0f);
 
     display_lists();
-    errors("at the end");
+    ct_errors("at the end");
     ct_finish(&win, out);
     return 0;
 }

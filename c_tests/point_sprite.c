@@ -16,18 +16,6 @@
 
 static GLuint tex[3];
 
-static void errors(const char *what)
-{
-    GLenum e;
-    int any = 0;
-    while ((e = glGetError()) != GL_NO_ERROR) {
-        printf("%s: %s\n", what, ct_error_name(e) ? ct_error_name(e) : "unknown");
-        any = 1;
-    }
-    if (!any)
-        printf("%s: no error\n", what);
-}
-
 /* GL_POINT_SPRITE and each of the first two units' GL_COORD_REPLACE. */
 static void print_state(const char *what)
 {
@@ -62,39 +50,39 @@ static void state_cases(void)
     print_state("defaults");
     glGetIntegerv(GL_POINT_SPRITE_COORD_ORIGIN, &i);
     printf("GL_POINT_SPRITE_COORD_ORIGIN 0x%04X\n", i);
-    errors("defaults");
+    ct_errors("defaults");
     glTexEnvi(GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB, 2);
-    errors("GL_COORD_REPLACE 2");
+    ct_errors("GL_COORD_REPLACE 2");
     glTexEnvi(GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB, -1);
-    errors("GL_COORD_REPLACE -1");
+    ct_errors("GL_COORD_REPLACE -1");
     glTexEnvf(GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB, 1.75f);
-    errors("GL_COORD_REPLACE 1.75");
+    ct_errors("GL_COORD_REPLACE 1.75");
     print_state("after 1.75");
     glTexEnvf(GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB, 0.5f);
-    errors("GL_COORD_REPLACE 0.5");
+    ct_errors("GL_COORD_REPLACE 0.5");
     print_state("after 0.5");
     glTexEnvi(GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB, GL_TRUE);
     print_state("unit 0 on");
     glTexEnvi(GL_POINT_SPRITE_ARB, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    errors("glTexEnv(GL_POINT_SPRITE, GL_TEXTURE_ENV_MODE)");
+    ct_errors("glTexEnv(GL_POINT_SPRITE, GL_TEXTURE_ENV_MODE)");
     glTexEnvi(GL_TEXTURE_ENV, GL_COORD_REPLACE_ARB, GL_TRUE);
-    errors("glTexEnv(GL_TEXTURE_ENV, GL_COORD_REPLACE)");
+    ct_errors("glTexEnv(GL_TEXTURE_ENV, GL_COORD_REPLACE)");
     glGetTexEnviv(GL_POINT_SPRITE_ARB, GL_TEXTURE_ENV_MODE, &i);
-    errors("glGetTexEnviv(GL_POINT_SPRITE, GL_TEXTURE_ENV_MODE)");
+    ct_errors("glGetTexEnviv(GL_POINT_SPRITE, GL_TEXTURE_ENV_MODE)");
     glGetTexEnvfv(GL_TEXTURE_ENV, GL_COORD_REPLACE_ARB, &f);
-    errors("glGetTexEnvfv(GL_TEXTURE_ENV, GL_COORD_REPLACE)");
+    ct_errors("glGetTexEnvfv(GL_TEXTURE_ENV, GL_COORD_REPLACE)");
     glBegin(GL_POINTS);
     glTexEnvi(GL_POINT_SPRITE_ARB, GL_COORD_REPLACE_ARB, GL_FALSE);
     glEnd();
-    errors("glTexEnv inside glBegin");
+    ct_errors("glTexEnv inside glBegin");
     glBegin(GL_POINTS);
     glEnable(GL_POINT_SPRITE_ARB);
     glEnd();
-    errors("glEnable inside glBegin");
+    ct_errors("glEnable inside glBegin");
     print_state("after the errors");
 
     glEnable(GL_POINT_SPRITE_ARB);
-    errors("glEnable(GL_POINT_SPRITE)");
+    ct_errors("glEnable(GL_POINT_SPRITE)");
     set_replace(1, GL_TRUE);
     print_state("enabled, unit 1 on");
     glPushAttrib(GL_POINT_BIT);
@@ -188,12 +176,7 @@ static void small_sizes(float x0, float y0, unsigned *seed)
 
 static void ortho(void)
 {
-    glViewport(0, 0, W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    ct_pixel_ortho(W, H);
 }
 
 /* Textured sprites under glFrustum with distance attenuation, in the viewport
@@ -337,7 +320,7 @@ int main(int argc, char **argv)
         glVertex2f(360.5f + 24.0f * i, 600.5f);
         glEnd();
     }
-    errors("at the end");
+    ct_errors("at the end");
     ct_finish(&win, out);
     return 0;
 }

@@ -13,18 +13,6 @@
 #define W 400
 #define H 400
 
-static void errors(const char *what)
-{
-    GLenum e;
-    int any = 0;
-    while ((e = glGetError()) != GL_NO_ERROR) {
-        printf("%s: %s\n", what, ct_error_name(e) ? ct_error_name(e) : "unknown");
-        any = 1;
-    }
-    if (!any)
-        printf("%s: no error\n", what);
-}
-
 static void texture_2d(int n)
 {
     static unsigned char texels[32 * 32 * 4];
@@ -92,12 +80,7 @@ int main(int argc, char **argv)
 
     glClearColor(0.05f, 0.1f, 0.1f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glViewport(0, 0, W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    ct_pixel_ortho(W, H);
     glGenTextures(3, tex);
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     texture_2d(16);
@@ -241,7 +224,7 @@ int main(int argc, char **argv)
     glVertex2f(230.3f, 300.6f);
     glEnd();
     glDisable(GL_SCISSOR_TEST);
-    errors("at the end");
+    ct_errors("at the end");
     ct_finish(&win, out);
     return 0;
 }

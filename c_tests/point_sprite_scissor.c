@@ -37,11 +37,7 @@ int main(int argc, char **argv)
 
     glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    glViewport(0, 0, W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
+    ct_pixel_ortho(W, H);
     glEnable(GL_POINT_SPRITE_ARB);
     glEnable(GL_SCISSOR_TEST);
     for (k = 0; k < 6; k++) {

@@ -162,9 +162,12 @@ pub struct DrawState {
     /// GL_POLYGON_STIPPLE's pattern when enabled.
     pub polygon_stipple: Option<[u32; 32]>,
     pub point_size: PointSize,
-    /// With GL_POINT_SPRITE on, the texture units whose coordinates the sprite replaces
-    /// (GL_COORD_REPLACE, one bit each); points are then sprites (`raster::sprite`).
-    pub point_sprite: Option<u8>,
+    /// GL_POINT_SPRITE: points are sprites (`raster::sprite`).
+    pub point_sprite: bool,
+    /// The texture units whose coordinates a sprite replaces (GL_COORD_REPLACE, one bit
+    /// each). Kept with sprites off too: a change ends Mesa's vbo run as any point
+    /// state does (see `primitive::Decomposition`).
+    pub coord_replace: u8,
     pub line_width: f32,
     /// glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on.
     pub line_stipple: Option<(i32, u16)>,
@@ -212,14 +215,14 @@ impl DrawState {
     ) {
         let size = self.point_size.at(v);
         let (shading, clip) = (self.shading(), &self.clip_rect);
-        let Some(replace) = self.point_sprite else {
+        if !self.point_sprite {
             rasterize_point_textured(p, size, shading, clip, textured, fragments);
             return;
-        };
+        }
         let sprite = Sprite {
             centre: self.viewport.gallium(v, fb_height as f32, true),
             height: fb_height as i32,
-            replace,
+            replace: self.coord_replace,
         };
         rasterize_sprite(p, size, shading, &sprite, clip, textured, fragments);
     }

@@ -156,7 +156,8 @@ mod tests {
     //! colour and depth read back with glReadPixels.
     use super::*;
     use crate::raster::line::tests::{
-        check_colour, check_coverage, vtx, ColourCase, CoverageCase, Prim::Points, CLIP,
+        check_colour, check_coverage, for_each_hostile_point, vtx, ColourCase, CoverageCase,
+        Prim::Points, CLIP,
     };
 
     /// Mesa-measured squares: sizes 1, 2, 3, 1.5, 1.51, 2.5, 0.25, 4 at pixel centres,
@@ -354,25 +355,6 @@ mod tests {
 
     #[test]
     fn hostile_input_neither_panics_nor_hangs() {
-        let odd = [
-            f32::NAN,
-            f32::INFINITY,
-            -f32::MAX,
-            1e30,
-            3e6,
-            -2e6,
-            -0.0,
-            127.9,
-        ];
-        for &x in &odd {
-            for &y in &odd {
-                for size in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1e30, 3.0] {
-                    let v = vtx([x, y, f32::NAN, 0.0], [f32::NAN; 4]);
-                    rasterize_point(&v, size, &CLIP, &mut |f: &Fragment| {
-                        assert!(f.x >= 0 && f.x < 128 && f.y >= 0 && f.y < 128);
-                    });
-                }
-            }
-        }
+        for_each_hostile_point(|v, size, mut inside| rasterize_point(v, size, &CLIP, &mut inside));
     }
 }

@@ -311,6 +311,7 @@ pub fn rasterize_sprite(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::line::tests::{for_each_hostile_point, CLIP};
 
     /// The covered (column, llvmpipe row) ranges of a sprite.
     fn cover(x: f32, y: f32, size: f32) -> ([i64; 2], [i64; 2]) {
@@ -370,45 +371,13 @@ mod tests {
 
     #[test]
     fn hostile_input_neither_panics_nor_hangs() {
-        let clip = ClipRect {
-            x0: 0,
-            y0: 0,
-            x1: 64,
-            y1: 64,
-        };
-        let odd = [
-            f32::NAN,
-            f32::INFINITY,
-            -f32::MAX,
-            1e30,
-            3e6,
-            -2e6,
-            -0.0,
-            63.9,
-        ];
-        for &x in &odd {
-            for &y in &odd {
-                for size in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1e30, 3.0] {
-                    let v = RasterVertex {
-                        pos: [x, y, f32::NAN, 0.0],
-                        color: [f32::NAN; 4],
-                    };
-                    let sprite = Sprite {
-                        centre: [x, y],
-                        height: 64,
-                        replace: 1,
-                    };
-                    rasterize_sprite(
-                        &v,
-                        size,
-                        Shading::Smooth,
-                        &sprite,
-                        &clip,
-                        None,
-                        &mut |f: &Fragment| assert!(f.x >= 0 && f.x < 64 && f.y >= 0 && f.y < 64),
-                    );
-                }
-            }
-        }
+        for_each_hostile_point(|v, size, mut inside| {
+            let sprite = Sprite {
+                centre: [v.pos[0], v.pos[1]],
+                height: CLIP.y1,
+                replace: 1,
+            };
+            rasterize_sprite(v, size, Shading::Smooth, &sprite, &CLIP, None, &mut inside);
+        });
     }
 }

@@ -174,7 +174,8 @@ impl Context {
             depth_resolution: 2.0
                 / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32,
             point_size: self.point_size_state(),
-            point_sprite: s.caps.on(GL_POINT_SPRITE).then_some(s.point.coord_replace),
+            point_sprite: s.caps.on(GL_POINT_SPRITE),
+            coord_replace: s.point.coord_replace,
             line_width: s.line_width,
             line_stipple: s.caps.on(GL_LINE_STIPPLE).then_some(s.line_stipple),
             ops: FragmentOps {
@@ -292,5 +293,10 @@ mod tests {
         assert!(c.draw_state().pipeline_quads, "per draw, not cached");
         c.indexed_draw = false;
         assert!(!c.draw_state().pipeline_quads);
+        c.tex_env(GL_POINT_SPRITE, GL_COORD_REPLACE, &[1.0])
+            .unwrap();
+        assert_eq!(c.draw_state().coord_replace, 1, "with sprites off too");
+        c.enable(GL_POINT_SPRITE, true).unwrap();
+        assert!(c.draw_state().point_sprite);
     }
 }

@@ -42,6 +42,37 @@ pub(crate) const fn vtx(pos: [f32; 4], color: [f32; 4]) -> RasterVertex {
     RasterVertex { pos, color }
 }
 
+/// Calls `draw` with a point at each pair of hostile window coordinates (NaN, ±∞, huge,
+/// -0, just inside [`CLIP`]) and each hostile size, its depth, colour and 1/w NaN or 0,
+/// with a sink that fails for fragments outside [`CLIP`]: the point rasterizers'
+/// neither-panic-nor-hang tests.
+pub(crate) fn for_each_hostile_point(
+    mut draw: impl FnMut(&RasterVertex, f32, &mut dyn FnMut(&Fragment)),
+) {
+    let odd = [
+        f32::NAN,
+        f32::INFINITY,
+        -f32::MAX,
+        1e30,
+        3e6,
+        -2e6,
+        -0.0,
+        127.9,
+    ];
+    let mut inside = |f: &Fragment| assert!(f.x >= 0 && f.x < 128 && f.y >= 0 && f.y < 128);
+    for &x in &odd {
+        for &y in &odd {
+            for size in [f32::NAN, f32::INFINITY, -1.0, 0.0, 1e30, 3.0] {
+                draw(
+                    &vtx([x, y, f32::NAN, 0.0], [f32::NAN; 4]),
+                    size,
+                    &mut inside,
+                );
+            }
+        }
+    }
+}
+
 fn white(&(x, y): &(f32, f32)) -> RasterVertex {
     vtx([x, y, 0.5, 1.0], [1.0; 4])
 }
