@@ -6,7 +6,7 @@
  * magnification GL_NEAREST); a 3D texture and a q != 1 on a replaced unit; the
  * texture matrix and texture-coordinate generation (which replacement overrides);
  * vertex arrays; sizes clamped by GL_POINT_SIZE_MIN / MAX and by the largest point
- * (300). Prints the errors. */
+ * (300); GL_POINT_SMOOTH, which sprites ignore. Prints the errors. */
 #define GL_GLEXT_PROTOTYPES 1
 #include "common.h"
 
@@ -214,6 +214,16 @@ int main(int argc, char **argv)
     glBegin(GL_POINTS);
     glVertex2f(50.0f, 330.0f);
     glEnd();
+    /* GL_POINT_SMOOTH does nothing to sprites. */
+    glEnable(GL_POINT_SMOOTH);
+    glPointSize(9.5f);
+    glBegin(GL_POINTS);
+    glColor3f(0.4f, 1.0f, 0.6f);
+    glVertex2f(15.5f, 380.5f);
+    glVertex2f(35.0f, 381.0f);
+    glVertex2f(55.3f, 379.8f);
+    glEnd();
+    glDisable(GL_POINT_SMOOTH);
     glPointParameterf(GL_POINT_SIZE_MAX, 1000.0f);
     glPointSize(300.0f);
     glDisable(GL_TEXTURE_2D);
