@@ -26,6 +26,11 @@
 //!   upper-left and t grows downwards); GL 2.0's GL_POINT_SPRITE_COORD_ORIGIN does not
 //!   exist below 2.0. The level of detail comes from the pixel's 2×2 quad, as for
 //!   triangles.
+//!
+//! Agreement with Mesa 22.3.6 llvmpipe through OSMesa: identical pixels for the ~1,000
+//! sprites of the scenes `point_sprite`, `point_sprite_more` and `point_sprite_scissor`
+//! (sizes 0.25–300 at centres, edges, corners and random positions, every texture
+//! environment, both filters, mipmaps, multitexture, perspective, scissor rectangles).
 
 use super::fixed::snap_line;
 use super::line::{clamp_unit, fused_mul_add, Shading, Textured, MAX_WIDTH};
@@ -186,8 +191,8 @@ fn draws_row_below(bbox: [i64; 4]) -> bool {
     true
 }
 
-/// The texel of `texture` at GL window pixel (x, y) whose coordinates are `coords` at
-/// llvmpipe pixels, the level of detail from the pixel's 2×2 quad.
+/// The texel of `texture` at GL window pixel (x, y), `at(column, row)` giving the
+/// coordinates at llvmpipe's pixels; the level of detail from the pixel's 2×2 quad.
 fn sprite_texel(texture: &Texturing, x: i64, y: i64, at: impl Fn(i64, i64) -> Coords) -> [f32; 4] {
     let height = texture.fb_height() as i64;
     let coords = |(x, y): (i64, i64)| at(x, height - 1 - y);
