@@ -846,7 +846,6 @@ typedef long GLsizeiptr;
 #define GL_RGBA4_S3TC 0x83A3
 #define GL_DOT3_RGB_EXT 0x8740
 #define GL_DOT3_RGBA_EXT 0x8741
-#define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 #define GL_POINT_SPRITE 0x8861
 #define GL_POINT_SPRITE_ARB 0x8861
 #define GL_COORD_REPLACE 0x8862
@@ -854,6 +853,7 @@ typedef long GLsizeiptr;
 #define GL_POINT_SPRITE_COORD_ORIGIN 0x8CA0
 #define GL_LOWER_LEFT 0x8CA1
 #define GL_UPPER_LEFT 0x8CA2
+#define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 
 GLAPI void APIENTRY glArrayElement(GLint i);
 GLAPI void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);

@@ -28,8 +28,6 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_RGBA4_S3TC",
     "GL_DOT3_RGB_EXT",
     "GL_DOT3_RGBA_EXT",
-    // GL 3.0's compatibility profile; Mesa answers it for EXT_secondary_color.
-    "GL_CURRENT_RASTER_SECONDARY_COLOR",
     // ARB_point_sprite, and GL 2.0's names for it; Mesa answers glGet of the coordinate
     // origin (always GL_UPPER_LEFT below GL 2.0) whatever the version.
     "GL_POINT_SPRITE",
@@ -39,6 +37,8 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_POINT_SPRITE_COORD_ORIGIN",
     "GL_LOWER_LEFT",
     "GL_UPPER_LEFT",
+    // GL 3.0's compatibility profile; Mesa answers it for EXT_secondary_color.
+    "GL_CURRENT_RASTER_SECONDARY_COLOR",
 ];
 
 /// Enums whose C type is GLboolean rather than GLenum.
