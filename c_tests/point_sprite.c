@@ -5,7 +5,7 @@
  * and GL_LINEAR; unit 0 replaced and unit 1 not (multitexture, unit 1's coordinates
  * per point); unit 1 replaced and unit 0 not; sprites without texturing (sizes
  * below one and fractional ones too); distance attenuation under a perspective
- * projection (w != 1); a mipmapped texture minified by small sprites; polygons drawn
+ * projection (w != 1), GL_NEAREST and GL_LINEAR; a mipmapped texture minified by small sprites; polygons drawn
  * as sprite points; a display list; legacy points after it all. Prints the queried
  * state, glPushAttrib's groups and the errors for bad input. */
 #define GL_GLEXT_PROTOTYPES 1
@@ -180,12 +180,12 @@ static void ortho(void)
 }
 
 /* Textured sprites under glFrustum with distance attenuation, in the viewport
- * (x, y, 160, 160). */
-static void attenuated(int x, int y, unsigned *seed)
+ * (x, y, w, 160). */
+static void attenuated(int x, int y, int w, unsigned *seed)
 {
     GLfloat quadratic[3] = {0.0f, 0.0f, 0.02f};
     int i;
-    glViewport(x, y, 160, 160);
+    glViewport(x, y, w, 160);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     glFrustum(-1, 1, -1, 1, 1, 30);
@@ -257,7 +257,10 @@ int main(int argc, char **argv)
     glActiveTexture(GL_TEXTURE0);
 
     /* Attenuated, perspective. */
-    attenuated(0, 336, &seed);
+    attenuated(0, 336, 160, &seed);
+    filter(GL_LINEAR, GL_REPEAT);
+    attenuated(164, 336, 90, &seed);
+    filter(GL_NEAREST, GL_REPEAT);
 
     /* A mipmapped 64 x 64 texture, minified by sprites smaller than it. */
     glBindTexture(GL_TEXTURE_2D, tex[2]);

@@ -4,7 +4,8 @@
  * is drawn too where its rasterizer looks (the tile of the last row, or the 16x16
  * block of a small sprite). Six rectangles whose bottom edges fall at different
  * places in llvmpipe's 64x64 tiles and 4x4 stamps, each with random sprites of
- * sizes 1 to 24 around its edges, untextured and textured (coordinates replaced). */
+ * sizes 1 to 24 around its edges, untextured and textured (coordinates replaced).
+ * Attenuated sprites in viewports smaller than the buffer, which clip them too. */
 #define GL_GLEXT_PROTOTYPES 1
 #include "common.h"
 
@@ -68,6 +69,40 @@ int main(int argc, char **argv)
         }
     }
     glDisable(GL_SCISSOR_TEST);
+
+    /* With distance attenuation (sizes per vertex) llvmpipe also clips sprites to the
+     * viewport, its bottom edge as the scissor rectangle's. */
+    {
+        GLfloat quadratic[3] = {0.2f, 0.0f, 0.05f};
+        static const int vp[3][4] = {{10, 10, 70, 60}, {100, 21, 61, 50}, {180, 8, 64, 80}};
+        glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, quadratic);
+        glPointSize(30.0f);
+        for (k = 0; k < 3; k++) {
+            glViewport(vp[k][0], vp[k][1], vp[k][2], vp[k][3]);
+            glMatrixMode(GL_PROJECTION);
+            glLoadIdentity();
+            glFrustum(-1, 1, -1, 1, 1, 10);
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            if (k == 2) {
+                glEnable(GL_SCISSOR_TEST);
+                glScissor(170, 20, 60, 100);
+            }
+            if (k == 1)
+                glEnable(GL_TEXTURE_2D);
+            glBegin(GL_POINTS);
+            for (i = 0; i < 24; i++) {
+                float z = -1.2f - ct_randf(&seed) * 4.0f;
+                float sx = ct_rand_range(&seed, -0.98f, 0.98f);
+                float sy = ct_rand_range(&seed, -0.98f, 0.98f);
+                glColor3f(ct_randf(&seed), 0.6f, 0.3f + ct_randf(&seed) * 0.7f);
+                glVertex3f(sx * -z, sy * -z, z);
+            }
+            glEnd();
+            glDisable(GL_TEXTURE_2D);
+            glDisable(GL_SCISSOR_TEST);
+        }
+    }
     ct_finish(&win, out);
     return 0;
 }

@@ -74,6 +74,26 @@ impl ViewportTransform {
         }
     }
 
+    /// The viewport as llvmpipe's setup rounds it into a rectangle of whole pixels
+    /// (`lp_setup_set_viewports`' `vpwh`, inclusive: `(int)(x0 + 0.499)` to
+    /// `(int)(x0 + width − 0.501)`, in its y-down window of height `fb_height`), as a GL
+    /// clip rectangle.
+    pub(super) fn pixel_rect(&self, fb_height: usize) -> ClipRect {
+        let height = fb_height as f32;
+        let half_height = self.scale[1].abs();
+        let x0 = self.translate[0] - self.scale[0];
+        let y0 = (height - self.translate[1]) - half_height;
+        let first = |x0: f32| (x0 + 0.499) as i32;
+        let last = |x0: f32, size: f32| (size + x0 - 0.501) as i32;
+        let (top, bottom) = (first(y0), last(y0, half_height * 2.0));
+        ClipRect {
+            x0: first(x0),
+            x1: last(x0, self.scale[0] * 2.0).saturating_add(1),
+            y0: (fb_height as i32).saturating_sub(bottom).saturating_sub(1),
+            y1: (fb_height as i32).saturating_sub(top),
+        }
+    }
+
     /// Perspective divide and viewport transform of one clipped vertex: window x, y, z
     /// and 1/w.
     pub(super) fn window(&self, v: &ClipVertex) -> [f32; 4] {
@@ -224,7 +244,13 @@ impl DrawState {
             height: fb_height as i32,
             replace: self.coord_replace,
         };
-        rasterize_sprite(p, size, shading, &sprite, clip, textured, fragments);
+        // With sizes per vertex llvmpipe also clips sprites to the viewport (measured: a
+        // 90×100 viewport in a 256×256 buffer, with and without attenuation).
+        let clip = match self.point_size.attenuation {
+            Some(_) => clip.intersect(self.viewport.pixel_rect(fb_height)),
+            None => *clip,
+        };
+        rasterize_sprite(p, size, shading, &sprite, &clip, textured, fragments);
     }
 
     /// How lines and points interpolate colour.
@@ -279,5 +305,20 @@ impl PointSize {
         let factor = d * (d * c + b) + a;
         let size = 1.0 / factor.abs().sqrt() * self.size;
         size.max(att.min).min(att.max)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_viewport_rounds_to_llvmpipes_pixel_rectangle() {
+        let rect = |x, y, w, h| ViewportTransform::new(x, y, w, h, 0.0, 1.0).pixel_rect(256);
+        let expect = |x0, y0, x1, y1| ClipRect { x0, y0, x1, y1 };
+        assert_eq!(rect(60, 60, 90, 100), expect(60, 60, 150, 160));
+        assert_eq!(rect(0, 0, 256, 256), expect(0, 0, 256, 256));
+        // C's conversion truncates towards zero: a viewport from x = -5 starts at -4.
+        assert_eq!(rect(-5, 10, 20, 30).x0, -4);
     }
 }

@@ -12,9 +12,10 @@
 //! - Coverage: four edges like a triangle's, at pixel centres: column c is in when
 //!   `x0 ≤ 256·c < x1`, llvmpipe row r when `y0 < 256·r ≤ y1` (left and GL-bottom edges
 //!   drawn, right and top not: the triangle tie rule).
-//! - Clipping: to the scissor rectangle and the framebuffer, except that a sprite whose
-//!   bottom the scissor rectangle cuts also draws the row just below it where
-//!   llvmpipe's rasterizer looks ([`draws_row_below`]).
+//! - Clipping: to the scissor rectangle and the framebuffer, and with sizes per vertex
+//!   (distance attenuation) to the viewport's pixels too (measured; the caller narrows
+//!   `clip`), except that a sprite whose bottom such a rectangle cuts also draws the row
+//!   just below it where llvmpipe's rasterizer looks ([`draws_row_below`]).
 //! - Attributes: colour, depth, fog, the secondary colour and the coordinates of units
 //!   without GL_COORD_REPLACE are the vertex's, as for legacy points. A unit with
 //!   GL_COORD_REPLACE gets planes (`texcoord_coef`): `ds/dx = dt/dy = 256/w` (f32),
