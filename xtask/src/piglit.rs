@@ -1,17 +1,28 @@
-//! `cargo xtask piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]`: runs Mesa's
-//! piglit tests of GL 1.x (the list and Mesa's results are `piglit/gl1-tests.tsv`) on
-//! softgl's `libGL.so.1` under a private Xvfb, prints softgl's result beside Mesa's, and
-//! compares with softgl's own recorded results, `piglit/softgl-baseline.tsv`.
+//! `cargo xtask piglit [--update-baseline] [--lib DIR] [--timeout S] [--set NAME] [test...]`:
+//! runs Mesa's piglit tests of GL 1.0–1.5 and of the era's extensions on softgl's
+//! `libGL.so.1` under a private Xvfb, prints softgl's results beside Mesa 22.3 llvmpipe's
+//! per group, and compares with softgl's own recorded results, `piglit/softgl-baseline.tsv`.
 //!
-//! - Every test in the list runs except `gl-1.0-blend-func` (over 300 s on llvmpipe), unless
-//!   tests are named. Each runs as `<test> -auto` with `DISPLAY`, `PIGLIT_PLATFORM=glx`,
-//!   `SOFTGL_DEBUG=1` and `LD_LIBRARY_PATH` at the library folder, two at a time (CI has two
-//!   cores), each in its own process group, killed after [`TIMEOUT`] (`--timeout S`). No
-//!   `-fbo`: the list records none, and softgl has no framebuffer objects, so every test
-//!   draws to its window as Mesa's did.
+//! - The tests are `piglit/tests.tsv`: each by its name in piglit's own profile
+//!   (`spec@!opengl 1.1@read-front samples=2`; the group is the name up to its last `@`),
+//!   with Mesa's results (`mesa_llvmpipe`; `mesa_as_gl1.5` where measured) and the named
+//!   sets it belongs to (`gl1`: the 84 tests of GL 1.x behaviour this command ran first;
+//!   `ci`: what CI runs). How each runs is read at run time from the installed profile,
+//!   `tests/opengl.xml.gz` in the piglit folder ([`profile`]), so the arguments are those
+//!   of the installed piglit: `bin/<command> <args> -auto` in the piglit folder, with
+//!   `PIGLIT_SOURCE_DIR` there, the test's own environment, `DISPLAY`,
+//!   `PIGLIT_PLATFORM=glx`, `SOFTGL_DEBUG=1` and `LD_LIBRARY_PATH` at the library folder.
+//!   No `-fbo`: every test draws to its window as Mesa's did.
+//! - Every test in the list runs except [`SLOW`] ones, unless a set (`--set NAME`) or tests
+//!   are named: a test by its whole name or its last part (`read-front`), or a group by
+//!   its name with or without `spec@` (`'!opengl 1.1'`).
+//! - Tests the profile marks `run_concurrent` run [`JOBS`] at a time, the others alone
+//!   after them, each in its own process group, killed after [`TIMEOUT`] (`--timeout S`).
+//!   A test that timed out runs once more, alone, and that result counts: a timeout under
+//!   load is not yet a regression.
 //! - The result is the last line starting `PIGLIT: {"result": "..."}` on stdout, as piglit's
-//!   runner reads it (the exit code is 0 for a skip too). No such line: a crash, or a fail
-//!   if the exit status is 0. A killed test is a timeout.
+//!   runner reads it (subtest lines have no `"result"`; the exit code is 0 for a skip too).
+//!   No such line: a crash, or a fail if the exit status is 0. A killed test is a timeout.
 //! - A test that no longer passes (the baseline says `pass`) is a regression: the command
 //!   fails. `--update-baseline` rewrites the baseline from this run instead (rows of tests
 //!   not run are kept).
@@ -20,34 +31,45 @@
 //!   probe, a crash; and the GL errors softgl raised. Then, statically (`nm -D` of each test
 //!   binary against the library's exports), every GL function such a test references that
 //!   softgl does not export, ranked by the number of tests it holds back. Logs go to
-//!   `target/softgl/piglit/`.
+//!   `target/softgl/piglit/`, with every test's row in `results.tsv` there.
 //! - `--lib DIR` uses libraries already built in DIR instead of running `cargo xtask build`.
-//!   `PIGLIT_BIN_DIR` overrides where the test binaries are.
+//!   `PIGLIT_DIR` overrides the piglit folder.
+
+mod profile;
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fs::File;
-use std::os::unix::net::UnixStream;
+use std::io::BufRead;
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitStatus, Stdio};
+use std::process::{Child, ChildStdout, Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-/// Where Debian's `piglit` package puts the test binaries.
-const PIGLIT_BIN: &str = "/usr/lib/x86_64-linux-gnu/piglit/bin";
-/// The tests, with Mesa 22.3's results (columns `mesa_llvmpipe`, `mesa_as_gl1.5`).
-const TESTS: &str = "piglit/gl1-tests.tsv";
+use profile::ProfileTest;
+
+/// Where Debian's `piglit` package puts its tests (`bin/`, `tests/opengl.xml.gz`).
+const PIGLIT_DIR: &str = "/usr/lib/x86_64-linux-gnu/piglit";
+/// The profile, in the piglit folder.
+const PROFILE: &str = "tests/opengl.xml.gz";
+/// The tests, with Mesa 22.3's results and the sets they belong to.
+const TESTS: &str = "piglit/tests.tsv";
 /// softgl's recorded results.
 const BASELINE: &str = "piglit/softgl-baseline.tsv";
-/// Left out unless named: over 300 s on llvmpipe.
-const SLOW: &[&str] = &["gl-1.0-blend-func"];
+/// Left out unless named by their whole or last name: over 300 s on llvmpipe.
+const SLOW: &[&str] = &["spec@!opengl 1.0@gl-1.0-blend-func"];
 /// A test running longer is killed and counts as a timeout (`--timeout` changes it).
 const TIMEOUT: Duration = Duration::from_secs(60);
-/// Tests run at once.
+/// A test whose stdout or stderr grows past this is killed and counts as a timeout: one
+/// that loops on a GL error fills the disk with `SOFTGL_DEBUG` lines (over 1 GiB a minute).
+const OUTPUT_LIMIT: u64 = 64 << 20;
+/// Tests run at once (CI has two cores).
 const JOBS: usize = 2;
 /// How softgl's `SOFTGL_DEBUG=1` error lines start.
 const DEBUG_PREFIX: &str = "softgl: ";
+const USAGE: &str = "usage: cargo xtask piglit [--update-baseline] [--lib DIR] [--timeout S] \
+                     [--set NAME] [test...]";
 
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
 enum Outcome {
@@ -145,7 +167,7 @@ impl Kind {
             Kind::NeedsExtension => format!("needs {detail}"),
             Kind::WrongResult => format!("wrong result: {first}"),
             Kind::Crash => format!("crash: {first}"),
-            Kind::Timeout => "timeout".to_string(),
+            Kind::Timeout => format!("timeout: {detail}"),
             Kind::Other => first,
         }
     }
@@ -158,18 +180,47 @@ struct Cause {
 
 /// How every test runs.
 struct Setup {
-    bin: PathBuf,
+    /// The piglit folder: the tests' working directory and `PIGLIT_SOURCE_DIR`.
+    dir: PathBuf,
     lib: PathBuf,
     display: u32,
     logs: PathBuf,
     timeout: Duration,
 }
 
-/// One line of `gl1-tests.tsv`.
+/// One line of `tests.tsv`.
 struct Listed {
+    /// The profile's name for the test.
     name: String,
     mesa: String,
+    /// Empty where not measured.
     mesa_gl15: String,
+    sets: Vec<String>,
+}
+
+impl Listed {
+    fn group(&self) -> &str {
+        group(&self.name)
+    }
+}
+
+/// A test chosen to run: its line and how the profile runs it.
+struct Test<'a> {
+    listed: &'a Listed,
+    profile: ProfileTest,
+    /// The stem of its log files.
+    log: String,
+}
+
+impl Test<'_> {
+    fn name(&self) -> &str {
+        &self.listed.name
+    }
+
+    /// The test binary.
+    fn binary(&self, dir: &Path) -> PathBuf {
+        dir.join("bin").join(&self.profile.command[0])
+    }
 }
 
 struct Run {
@@ -177,10 +228,29 @@ struct Run {
     /// None for a pass.
     cause: Option<Cause>,
     seconds: f64,
-    /// The X server refused the first attempt: it ran again.
-    retried: bool,
+    /// Why it ran a second time (that run's result is this one), if it did.
+    retried: Option<&'static str>,
     /// The distinct GL errors softgl reported (`SOFTGL_DEBUG=1` lines on stderr).
     gl_errors: Vec<String>,
+}
+
+/// The group of a profile name: all before the last `@` (`spec@!opengl 1.1`).
+fn group(name: &str) -> &str {
+    name.rsplit_once('@').map_or("", |(group, _)| group)
+}
+
+/// A file name for a test's logs: the profile name with every character other than
+/// letters, digits and `-_.=` made `_`.
+fn log_stem(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "-_.=".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
 }
 
 pub fn run(
@@ -191,6 +261,7 @@ pub fn run(
     let mut update = false;
     let mut lib = None;
     let mut timeout = TIMEOUT;
+    let mut set = None;
     let mut named = Vec::new();
     let mut args = args.iter();
     while let Some(arg) = args.next() {
@@ -204,36 +275,16 @@ pub fn run(
                 let seconds = args.next().and_then(|s| s.parse().ok());
                 timeout = Duration::from_secs(seconds.ok_or("--timeout needs seconds")?);
             }
+            "--set" => set = Some(args.next().ok_or("--set needs a name")?.clone()),
             option if option.starts_with('-') => {
-                return Err(format!(
-                    "piglit: unknown option {option}; \
-                     usage: cargo xtask piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]"
-                ))
+                return Err(format!("piglit: unknown option {option}; {USAGE}"))
             }
             test => named.push(test.to_string()),
         }
     }
 
     let listed = read_list(&root.join(TESTS))?;
-    let tests: Vec<&Listed> = if named.is_empty() {
-        listed
-            .iter()
-            .filter(|t| !SLOW.contains(&t.name.as_str()))
-            .collect()
-    } else {
-        let mut chosen = Vec::new();
-        for name in &named {
-            let test = listed
-                .iter()
-                .find(|t| &t.name == name)
-                .ok_or_else(|| format!("piglit: {name} is not in {TESTS}"))?;
-            chosen.push(test);
-        }
-        chosen
-    };
-    if tests.is_empty() {
-        return Err(format!("piglit: no tests in {TESTS}"));
-    }
+    let chosen = select(&listed, set.as_deref(), &named)?;
     let baseline_path = root.join(BASELINE);
     let baseline = match std::fs::read_to_string(&baseline_path) {
         Ok(text) => parse_baseline(&text),
@@ -247,13 +298,31 @@ pub fn run(
     };
 
     // Fail before building when the tools are missing.
-    let bin =
-        std::env::var_os("PIGLIT_BIN_DIR").map_or_else(|| PathBuf::from(PIGLIT_BIN), PathBuf::from);
-    if !bin.join(&tests[0].name).is_file() {
+    let dir =
+        std::env::var_os("PIGLIT_DIR").map_or_else(|| PathBuf::from(PIGLIT_DIR), PathBuf::from);
+    let profile_path = dir.join(PROFILE);
+    if !profile_path.is_file() {
         return Err(format!(
             "piglit is not installed: no {} (Debian/Ubuntu: apt-get install piglit)",
-            bin.join(&tests[0].name).display()
+            profile_path.display()
         ));
+    }
+    let mut profile = profile::read(&profile_path)?;
+    let mut tests = Vec::new();
+    for listed in chosen {
+        let profile = profile.remove(&listed.name).ok_or_else(|| {
+            format!(
+                "piglit: {} is not in {} (another piglit version?)",
+                listed.name,
+                profile_path.display()
+            )
+        })?;
+        let log = log_stem(&listed.name);
+        tests.push(Test {
+            listed,
+            profile,
+            log,
+        });
     }
     if !in_path("Xvfb") {
         return Err("Xvfb is not installed (Debian/Ubuntu: apt-get install xvfb)".to_string());
@@ -272,43 +341,53 @@ pub fn run(
     let runs = {
         // Stopped (by its PID) when this block ends, also on an error.
         let xvfb = Xvfb::start(&logs.join("Xvfb.log"))?;
+        let alone = tests.iter().filter(|t| !t.profile.concurrent).count();
         eprintln!(
-            "xtask: piglit: {} tests on :{}, {JOBS} at a time, logs in {}",
+            "xtask: piglit: {} tests on :{} ({} {JOBS} at a time, then {alone} alone), logs in {}",
             tests.len(),
             xvfb.display,
+            tests.len() - alone,
             logs.display()
         );
         let setup = Setup {
-            bin: bin.clone(),
+            dir: dir.clone(),
             lib: lib.clone(),
             display: xvfb.display,
             logs: logs.clone(),
             timeout,
         };
         check_renderer(&setup)?;
-        run_all(&tests, &setup)
+        // A timeout is run again alone where it would be a regression, and for a new
+        // baseline.
+        let retry = |test: &Test| update || baseline.get(test.name()).is_some_and(|r| r == "pass");
+        run_all(&tests, &setup, retry)
     };
     let elapsed = started.elapsed().as_secs_f64();
 
-    print_table(&tests, &runs, &baseline);
+    print_table(&tests, &runs, &baseline, &logs);
+    print_groups(&tests, &runs);
     print_totals(&tests, &runs);
     print_causes(&tests, &runs);
     print_gl_errors(&tests, &runs);
-    print_missing(&tests, &runs, &bin, &lib, &logs);
-    println!("\n{} tests in {elapsed:.1} s", tests.len());
+    print_missing(&tests, &runs, &dir, &lib, &logs);
+    println!(
+        "\n{} tests in {elapsed:.1} s ({:.1} min, {JOBS} at a time)",
+        tests.len(),
+        elapsed / 60.0
+    );
 
     // Against the baseline.
     let mut regressions = Vec::new();
     let mut fixed = Vec::new();
     let mut changed = Vec::new();
     for (test, run) in tests.iter().zip(&runs) {
-        let now = run.outcome.name();
-        match baseline.get(&test.name).map(String::as_str) {
-            Some("pass") if now != "pass" => regressions.push(format!("{} ({now})", test.name)),
-            Some(old) if old != now && now == "pass" => fixed.push(test.name.clone()),
-            Some(old) if old != now => changed.push(format!("{} ({old} -> {now})", test.name)),
-            None if now == "pass" => fixed.push(test.name.clone()),
-            None => changed.push(format!("{} (new: {now})", test.name)),
+        let (name, now) = (test.name(), run.outcome.name());
+        match baseline.get(name).map(String::as_str) {
+            Some("pass") if now != "pass" => regressions.push(format!("{name} ({now})")),
+            Some(old) if old != now && now == "pass" => fixed.push(name.to_string()),
+            Some(old) if old != now => changed.push(format!("{name} ({old} -> {now})")),
+            None if now == "pass" => fixed.push(name.to_string()),
+            None => changed.push(format!("{name} (new: {now})")),
             _ => {}
         }
     }
@@ -341,21 +420,78 @@ pub fn run(
     }
 }
 
+/// `test<TAB>mesa_llvmpipe<TAB>mesa_as_gl1.5<TAB>sets` lines after the header; sets are
+/// separated by commas.
 fn read_list(path: &Path) -> Result<Vec<Listed>, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    parse_list(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+fn parse_list(text: &str) -> Result<Vec<Listed>, String> {
     let mut tests = Vec::new();
     for line in text.lines().skip(1).filter(|l| !l.trim().is_empty()) {
         let fields: Vec<&str> = line.split('\t').collect();
-        match fields[..] {
-            [name, mesa, mesa_gl15, ..] => tests.push(Listed {
-                name: name.to_string(),
-                mesa: mesa.to_string(),
-                mesa_gl15: mesa_gl15.to_string(),
-            }),
-            _ => return Err(format!("{}: bad line {line:?}", path.display())),
+        let [name, mesa, mesa_gl15, sets] = fields[..] else {
+            return Err(format!("not 4 fields: {line:?}"));
+        };
+        for result in [mesa, mesa_gl15] {
+            if !result.is_empty() && Outcome::parse(result).is_none() {
+                return Err(format!("not a result: {result:?} in {line:?}"));
+            }
         }
+        tests.push(Listed {
+            name: name.to_string(),
+            mesa: mesa.to_string(),
+            mesa_gl15: mesa_gl15.to_string(),
+            sets: sets
+                .split(',')
+                .filter(|s| !s.is_empty())
+                .map(str::to_string)
+                .collect(),
+        });
     }
     Ok(tests)
+}
+
+/// The tests to run, in the list's order: those named (a test by its whole name or its
+/// last part, a group by its name with or without `spec@`), else the set's, else all;
+/// [`SLOW`] tests only when named as tests.
+fn select<'a>(
+    listed: &'a [Listed],
+    set: Option<&str>,
+    named: &[String],
+) -> Result<Vec<&'a Listed>, String> {
+    let as_test = |t: &Listed, n: &str| t.name == n || t.name.rsplit('@').next() == Some(n);
+    let as_group =
+        |t: &Listed, n: &str| t.group() == n || t.group().strip_prefix("spec@") == Some(n);
+    for n in named {
+        if !listed.iter().any(|t| as_test(t, n) || as_group(t, n)) {
+            return Err(format!("piglit: no test or group {n:?} in {TESTS}"));
+        }
+    }
+    if let Some(set) = set {
+        if !listed.iter().any(|t| t.sets.iter().any(|s| s == set)) {
+            return Err(format!("piglit: no set {set:?} in {TESTS}"));
+        }
+    }
+    let chosen: Vec<&Listed> = listed
+        .iter()
+        .filter(|t| {
+            if !named.is_empty() {
+                let slow = SLOW.contains(&t.name.as_str());
+                named
+                    .iter()
+                    .any(|n| as_test(t, n) || (!slow && as_group(t, n)))
+            } else {
+                !SLOW.contains(&t.name.as_str())
+                    && set.is_none_or(|set| t.sets.iter().any(|s| s == set))
+            }
+        })
+        .collect();
+    if chosen.is_empty() {
+        return Err(format!("piglit: no tests chosen from {TESTS}"));
+    }
+    Ok(chosen)
 }
 
 /// test -> result, from `test<TAB>softgl<TAB>why` lines after the header.
@@ -374,7 +510,7 @@ fn parse_baseline(text: &str) -> BTreeMap<String, String> {
 fn write_baseline(
     path: &Path,
     listed: &[Listed],
-    tests: &[&Listed],
+    tests: &[Test],
     runs: &[Run],
 ) -> Result<(), String> {
     let old_text = std::fs::read_to_string(path).unwrap_or_default();
@@ -385,7 +521,7 @@ fn write_baseline(
         .collect();
     let mut text = String::from("test\tsoftgl\twhy\n");
     for test in listed {
-        match tests.iter().position(|t| t.name == test.name) {
+        match tests.iter().position(|t| t.listed.name == test.name) {
             Some(i) => {
                 let why = runs[i].cause.as_ref().map(|c| c.kind.short(&c.detail));
                 let (name, result) = (&test.name, runs[i].outcome.name());
@@ -407,66 +543,93 @@ fn in_path(program: &str) -> bool {
         .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(program).is_file()))
 }
 
+/// Display numbers this command tries, in order: below the 140.. that `tests/glx.rs`
+/// starts its own Xvfb at.
+const DISPLAYS: std::ops::Range<u32> = 90..140;
+
 /// A private X server; stopped by its PID when dropped.
 struct Xvfb {
     child: Child,
     display: u32,
+    /// Kept open: the server wrote its display number there and may write again.
+    _ready: std::io::BufReader<ChildStdout>,
 }
 
 impl Xvfb {
-    /// Starts `Xvfb :N` on the first display number with no lock file and no socket, and
-    /// waits until its socket accepts connections. `-noreset`: by default the server
-    /// resets when its last client leaves, and a test connecting during the reset gets
-    /// "XOpenDisplay failed" (seen in about one run in two with two tests at a time).
+    /// Starts `Xvfb :N` on the first display number with no lock file and no socket. Safe
+    /// beside other servers starting at once: a server that finds its number taken (it
+    /// cannot bind the socket) exits, and the next number is tried; a server that got its
+    /// number says so itself, writing it to its stdout when it accepts connections
+    /// (`-displayfd 1`), so another server's socket is never mistaken for this one's.
+    /// `-noreset`: by default the server resets when its last client leaves, and a test
+    /// connecting during the reset gets "XOpenDisplay failed" (seen in about one run in
+    /// two with two tests at a time).
     fn start(log: &Path) -> Result<Xvfb, String> {
-        for display in 90..190 {
+        for display in DISPLAYS {
             let socket = PathBuf::from(format!("/tmp/.X11-unix/X{display}"));
             if Path::new(&format!("/tmp/.X{display}-lock")).exists() || socket.exists() {
                 continue;
             }
             let log_file = File::create(log).map_err(|e| format!("{}: {e}", log.display()))?;
-            let child = Command::new("Xvfb")
+            let mut child = Command::new("Xvfb")
                 .arg(format!(":{display}"))
-                .args([
-                    "-screen",
-                    "0",
-                    "1024x768x24",
-                    "-nolisten",
-                    "tcp",
-                    "-noreset",
-                ])
+                .args(["-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+                .args(["-noreset", "-displayfd", "1"])
                 .stdin(Stdio::null())
-                .stdout(Stdio::null())
+                .stdout(Stdio::piped())
                 .stderr(log_file)
                 .spawn()
                 .map_err(|e| format!("cannot start Xvfb: {e}"))?;
-            let mut xvfb = Xvfb { child, display };
-            let deadline = Instant::now() + Duration::from_secs(15);
-            loop {
-                if let Ok(Some(_)) = xvfb.child.try_wait() {
-                    // Lost a race for this display number: try the next.
-                    break;
+            let stdout = child.stdout.take().expect("piped");
+            let (tx, rx) = std::sync::mpsc::channel();
+            std::thread::spawn(move || {
+                let mut reader = std::io::BufReader::new(stdout);
+                let mut line = String::new();
+                let read = reader.read_line(&mut line);
+                let _ = tx.send((read.map(|_| line), reader));
+            });
+            let xvfb = |child, reader| Xvfb {
+                child,
+                display,
+                _ready: reader,
+            };
+            match rx.recv_timeout(Duration::from_secs(15)) {
+                Ok((Ok(line), reader)) if line.trim() == display.to_string() => {
+                    return Ok(xvfb(child, reader))
                 }
-                if UnixStream::connect(&socket).is_ok() {
-                    return Ok(xvfb);
+                // Nothing written: it exited, having lost this number to another server.
+                Ok((Ok(line), _)) if line.is_empty() => {
+                    let _ = child.wait();
                 }
-                if Instant::now() > deadline {
+                Ok((read, reader)) => {
+                    drop(xvfb(child, reader));
+                    return Err(format!(
+                        "Xvfb :{display} said {read:?}, not its display number (see {})",
+                        log.display()
+                    ));
+                }
+                Err(_) => {
+                    let _ = child.kill();
+                    let _ = child.wait();
                     return Err(format!(
                         "Xvfb :{display} did not start in 15 s (see {})",
                         log.display()
                     ));
                 }
-                std::thread::sleep(Duration::from_millis(50));
             }
         }
-        Err("no free X display number in :90..:189".to_string())
+        Err(format!(
+            "no free X display number in :{}..:{}",
+            DISPLAYS.start,
+            DISPLAYS.end - 1
+        ))
     }
 }
 
 impl Drop for Xvfb {
     fn drop(&mut self) {
         if let Ok(None) = self.child.try_wait() {
-            // SIGTERM lets it remove its lock file and socket.
+            // SIGTERM lets it remove its socket.
             unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
             let deadline = Instant::now() + Duration::from_secs(5);
             while let Ok(None) = self.child.try_wait() {
@@ -485,10 +648,15 @@ impl Drop for Xvfb {
 /// libGL instead.
 fn check_renderer(setup: &Setup) -> Result<(), String> {
     const GLINFO: &str = "glinfo";
-    if !setup.bin.join(GLINFO).is_file() {
+    if !setup.dir.join("bin").join(GLINFO).is_file() {
         return Ok(());
     }
-    run_test(GLINFO, setup);
+    let glinfo = ProfileTest {
+        command: vec![GLINFO.to_string()],
+        concurrent: false,
+        env: Vec::new(),
+    };
+    run_test(GLINFO, &glinfo, setup);
     let output = output(&setup.logs, GLINFO);
     let renderer = output.lines().find(|l| l.starts_with("GL_RENDERER"));
     match renderer {
@@ -501,34 +669,69 @@ fn check_renderer(setup: &Setup) -> Result<(), String> {
     }
 }
 
-fn run_all(tests: &[&Listed], setup: &Setup) -> Vec<Run> {
-    let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
+/// Runs every test: the concurrent ones [`JOBS`] at a time, then the others one at a time,
+/// then once more, alone, each that timed out and is to be retried.
+fn run_all(tests: &[Test], setup: &Setup, retry: impl Fn(&Test) -> bool) -> Vec<Run> {
     let runs: Mutex<Vec<Option<Run>>> = Mutex::new((0..tests.len()).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..JOBS.min(tests.len()) {
-            scope.spawn(|| loop {
-                let i = next.fetch_add(1, Ordering::SeqCst);
-                let Some(test) = tests.get(i) else { break };
-                let mut run = run_test(&test.name, setup);
-                if run.outcome != Outcome::Pass
-                    && output(&setup.logs, &test.name).contains("XOpenDisplay failed")
-                {
-                    run = run_test(&test.name, setup);
-                    run.retried = true;
-                }
-                let k = done.fetch_add(1, Ordering::SeqCst) + 1;
-                eprintln!(
-                    "[{k:2}/{}] {:<42} {:<7} {:6.2} s",
-                    tests.len(),
-                    test.name,
-                    run.outcome.name(),
-                    run.seconds
-                );
-                runs.lock().unwrap()[i] = Some(run);
-            });
-        }
-    });
+    let done = AtomicUsize::new(0);
+    let (concurrent, alone): (Vec<usize>, Vec<usize>) =
+        (0..tests.len()).partition(|&i| tests[i].profile.concurrent);
+    let pool = |chosen: &[usize], jobs: usize, retry: Option<&'static str>| {
+        let next = AtomicUsize::new(0);
+        std::thread::scope(|scope| {
+            for _ in 0..jobs.min(chosen.len()) {
+                scope.spawn(|| {
+                    while let Some(&i) = chosen.get(next.fetch_add(1, Ordering::SeqCst)) {
+                        let test = &tests[i];
+                        let mut run = run_test(&test.log, &test.profile, setup);
+                        if run.outcome != Outcome::Pass
+                            && output(&setup.logs, &test.log).contains("XOpenDisplay failed")
+                        {
+                            run = run_test(&test.log, &test.profile, setup);
+                            run.retried = Some("XOpenDisplay failed");
+                        }
+                        if retry.is_some() {
+                            run.retried = retry;
+                        }
+                        let k = done.fetch_add(1, Ordering::SeqCst) + 1;
+                        eprintln!(
+                            "[{k:3}/{}] {:<60} {:<7} {:6.2} s{}",
+                            tests.len(),
+                            test.name(),
+                            run.outcome.name(),
+                            run.seconds,
+                            if retry.is_some() {
+                                " (again, alone)"
+                            } else {
+                                ""
+                            }
+                        );
+                        runs.lock().unwrap()[i] = Some(run);
+                    }
+                });
+            }
+        });
+    };
+    pool(&concurrent, JOBS, None);
+    pool(&alone, 1, None);
+    let timed_out: Vec<usize> = runs
+        .lock()
+        .unwrap()
+        .iter()
+        .enumerate()
+        .filter(|&(i, r)| {
+            r.as_ref().is_some_and(|r| r.outcome == Outcome::Timeout) && retry(&tests[i])
+        })
+        .map(|(i, _)| i)
+        .collect();
+    if !timed_out.is_empty() {
+        eprintln!(
+            "xtask: piglit: {} timed out; running them again, alone",
+            timed_out.len()
+        );
+        done.fetch_sub(timed_out.len(), Ordering::SeqCst);
+        pool(&timed_out, 1, Some("timed out: ran again alone"));
+    }
     runs.into_inner()
         .unwrap()
         .into_iter()
@@ -536,16 +739,16 @@ fn run_all(tests: &[&Listed], setup: &Setup) -> Vec<Run> {
         .collect()
 }
 
-fn log_paths(logs: &Path, test: &str) -> (PathBuf, PathBuf) {
+fn log_paths(logs: &Path, log: &str) -> (PathBuf, PathBuf) {
     (
-        logs.join(format!("{test}.stdout")),
-        logs.join(format!("{test}.stderr")),
+        logs.join(format!("{log}.stdout")),
+        logs.join(format!("{log}.stderr")),
     )
 }
 
 /// A test's stdout and stderr, one after the other.
-fn output(logs: &Path, test: &str) -> String {
-    let (out, err) = log_paths(logs, test);
+fn output(logs: &Path, log: &str) -> String {
+    let (out, err) = log_paths(logs, log);
     read_lossy(&out) + &read_lossy(&err)
 }
 
@@ -554,20 +757,26 @@ fn read_lossy(path: &Path) -> String {
     String::from_utf8_lossy(&std::fs::read(path).unwrap_or_default()).into_owned()
 }
 
-fn run_test(test: &str, setup: &Setup) -> Run {
+/// Runs `bin/<command> <args> -auto` in the piglit folder, its output in `<log>.stdout`
+/// and `<log>.stderr`.
+fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
     let Setup {
-        bin,
+        dir,
         lib,
         display,
         logs,
         timeout,
     } = setup;
-    let (out_path, err_path) = log_paths(logs, test);
+    let (out_path, err_path) = log_paths(logs, log);
     let started = Instant::now();
     let files = File::create(&out_path).and_then(|out| Ok((out, File::create(&err_path)?)));
     let spawned = files.and_then(|(out, err)| {
-        Command::new(bin.join(test))
+        Command::new(dir.join("bin").join(&test.command[0]))
+            .args(&test.command[1..])
             .arg("-auto")
+            .current_dir(dir)
+            .env("PIGLIT_SOURCE_DIR", dir)
+            .envs(test.env.iter().map(|(k, v)| (k, v)))
             .env("DISPLAY", format!(":{display}"))
             .env("PIGLIT_PLATFORM", "glx")
             .env("SOFTGL_DEBUG", "1")
@@ -585,27 +794,43 @@ fn run_test(test: &str, setup: &Setup) -> Run {
                 outcome: Outcome::Crash,
                 cause: Some(Cause {
                     kind: Kind::Crash,
-                    detail: format!("cannot start: {e}"),
+                    detail: format!("cannot start bin/{}: {e}", test.command[0]),
                 }),
                 seconds: 0.0,
-                retried: false,
+                retried: None,
                 gl_errors: Vec::new(),
             }
         }
     };
+    let too_much = || {
+        [&out_path, &err_path]
+            .into_iter()
+            .find(|p| std::fs::metadata(p).is_ok_and(|m| m.len() > OUTPUT_LIMIT))
+    };
     let status = loop {
-        match child.try_wait() {
-            Ok(Some(status)) => break Some(status),
-            Ok(None) if started.elapsed() < *timeout => {
-                std::thread::sleep(Duration::from_millis(10))
+        let killed = match child.try_wait() {
+            Ok(Some(status)) => break Ok(status),
+            Ok(None) if started.elapsed() >= *timeout => {
+                format!("killed after {} s", timeout.as_secs())
             }
-            _ => {
-                // The whole process group: a test may have started helpers.
-                unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGKILL) };
-                let _ = child.wait();
-                break None;
-            }
-        }
+            Ok(None) => match too_much() {
+                Some(path) => format!(
+                    "killed after {:.1} s: over {} MiB in {}",
+                    started.elapsed().as_secs_f64(),
+                    OUTPUT_LIMIT >> 20,
+                    path.display()
+                ),
+                None => {
+                    std::thread::sleep(Duration::from_millis(10));
+                    continue;
+                }
+            },
+            Err(e) => format!("killed: cannot wait for it: {e}"),
+        };
+        // The whole process group: a test may have started helpers.
+        unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGKILL) };
+        let _ = child.wait();
+        break Err(killed);
     };
     let seconds = started.elapsed().as_secs_f64();
     let (stdout, stderr) = (read_lossy(&out_path), read_lossy(&err_path));
@@ -615,12 +840,13 @@ fn run_test(test: &str, setup: &Setup) -> Run {
             gl_errors.push(line.to_string());
         }
     }
-    let (outcome, cause) = judge(status.ok_or(*timeout), &stdout, &stderr);
+    let status = status.as_ref().copied().map_err(String::as_str);
+    let (outcome, cause) = judge(status, &stdout, &stderr);
     Run {
         outcome,
         cause,
         seconds,
-        retried: false,
+        retried: None,
         gl_errors,
     }
 }
@@ -637,19 +863,15 @@ fn result_line(stdout: &str) -> Option<Outcome> {
     })
 }
 
-/// The outcome and, unless it passed, why. `status` is the exit status, or the time after
-/// which the test was killed.
-fn judge(
-    status: Result<ExitStatus, Duration>,
-    stdout: &str,
-    stderr: &str,
-) -> (Outcome, Option<Cause>) {
+/// The outcome and, unless it passed, why. `status` is the exit status, or why the test
+/// was killed (a timeout).
+fn judge(status: Result<ExitStatus, &str>, stdout: &str, stderr: &str) -> (Outcome, Option<Cause>) {
     let status = match status {
         Ok(status) => status,
-        Err(timeout) => {
+        Err(killed) => {
             let cause = Cause {
                 kind: Kind::Timeout,
-                detail: format!("killed after {} s", timeout.as_secs()),
+                detail: killed.to_string(),
             };
             return (Outcome::Timeout, Some(cause));
         }
@@ -773,51 +995,170 @@ fn signal_name(signal: i32) -> String {
     name.to_string()
 }
 
-fn print_table(tests: &[&Listed], runs: &[Run], baseline: &BTreeMap<String, String>) {
-    let width = tests.iter().map(|t| t.name.len()).max().unwrap_or(4).max(4);
-    println!(
-        "{:<width$}  {:<7}  {:<13}  {:<13}  {:>6}  note",
-        "test", "softgl", "mesa_llvmpipe", "mesa_as_gl1.5", "s"
-    );
+/// One row for every test: `results.tsv` in the log folder; on stdout only those where
+/// softgl and Mesa differ or that have a note (the baseline differs, it ran twice).
+fn print_table(tests: &[Test], runs: &[Run], baseline: &BTreeMap<String, String>, logs: &Path) {
+    let mut rows = Vec::new();
     for (test, run) in tests.iter().zip(runs) {
         let now = run.outcome.name();
-        let mut note = match baseline.get(&test.name).map(String::as_str) {
+        let mut note = match baseline.get(test.name()).map(String::as_str) {
             Some("pass") if now != "pass" => "REGRESSION (baseline: pass)".to_string(),
             Some(old) if old != now => format!("baseline: {old}"),
             Some(_) => String::new(),
             None => "not in baseline".to_string(),
         };
-        if run.retried {
-            note.push_str(" (ran twice: XOpenDisplay failed)");
+        if let Some(why) = run.retried {
+            note.push_str(&format!(" (ran twice: {why})"));
         }
+        let listed = test.listed;
+        let gl15 = if listed.mesa_gl15.is_empty() {
+            "-"
+        } else {
+            &listed.mesa_gl15
+        };
+        let seconds = format!("{:.2}", run.seconds);
+        rows.push(
+            [
+                test.name(),
+                now,
+                &listed.mesa,
+                gl15,
+                seconds.as_str(),
+                note.trim(),
+            ]
+            .map(str::to_string),
+        );
+    }
+    let header = [
+        "test",
+        "softgl",
+        "mesa_llvmpipe",
+        "mesa_as_gl1.5",
+        "s",
+        "note",
+    ];
+    let mut tsv = header.join("\t") + "\n";
+    for row in &rows {
+        tsv.push_str(&(row.join("\t") + "\n"));
+    }
+    let path = logs.join("results.tsv");
+    let _ = std::fs::write(&path, tsv);
+    let shown: Vec<_> = rows
+        .iter()
+        .filter(|row| row[1] != row[2] || !row[5].is_empty())
+        .collect();
+    println!(
+        "{} of {} tests where softgl's result is not Mesa's or that have a note (all: {}):",
+        shown.len(),
+        rows.len(),
+        path.display()
+    );
+    let width = shown.iter().map(|r| r[0].len()).max().unwrap_or(4).max(4);
+    let [test, softgl, mesa, gl15, s, note] = header;
+    println!("{test:<width$}  {softgl:<7}  {mesa:<13}  {gl15:<13}  {s:>6}  {note}");
+    for [test, softgl, mesa, gl15, s, note] in shown {
+        println!("{test:<width$}  {softgl:<7}  {mesa:<13}  {gl15:<13}  {s:>6}  {note}");
+    }
+}
+
+/// A group's counts: its tests, softgl's and Mesa's passes, and softgl's passes among
+/// Mesa's.
+#[derive(Debug, PartialEq, Eq, Default)]
+struct GroupCount<'a> {
+    group: &'a str,
+    tests: usize,
+    softgl: usize,
+    mesa: usize,
+    both: usize,
+}
+
+impl GroupCount<'_> {
+    fn add(&mut self, softgl: bool, mesa: bool) {
+        self.tests += 1;
+        self.softgl += usize::from(softgl);
+        self.mesa += usize::from(mesa);
+        self.both += usize::from(softgl && mesa);
+    }
+}
+
+/// Counts by group, in the order groups first appear, and the totals. Each test is
+/// `(name, softgl passes, Mesa passes)`.
+fn count_groups<'a>(
+    tests: impl IntoIterator<Item = (&'a str, bool, bool)>,
+) -> (Vec<GroupCount<'a>>, GroupCount<'a>) {
+    let mut groups: Vec<GroupCount> = Vec::new();
+    let mut total = GroupCount {
+        group: "total",
+        ..GroupCount::default()
+    };
+    for (name, softgl, mesa) in tests {
+        let name = group(name);
+        let i = match groups.iter().position(|g| g.group == name) {
+            Some(i) => i,
+            None => {
+                groups.push(GroupCount {
+                    group: name,
+                    ..GroupCount::default()
+                });
+                groups.len() - 1
+            }
+        };
+        groups[i].add(softgl, mesa);
+        total.add(softgl, mesa);
+    }
+    (groups, total)
+}
+
+fn print_groups(tests: &[Test], runs: &[Run]) {
+    let passes = tests.iter().zip(runs).map(|(test, run)| {
+        let mesa = test.listed.mesa == Outcome::Pass.name();
+        (test.name(), run.outcome == Outcome::Pass, mesa)
+    });
+    let (groups, total) = count_groups(passes);
+    let width = groups
+        .iter()
+        .map(|g| g.group.len())
+        .max()
+        .unwrap_or(5)
+        .max(5);
+    println!(
+        "\npasses by group (\"softgl of Mesa's\": softgl passes where Mesa passes):\n\
+         {:<width$}  {:>5}  {:>6}  {:>4}  softgl of Mesa's",
+        "group", "tests", "softgl", "Mesa"
+    );
+    for g in groups.iter().chain([&total]) {
+        let share = if g.mesa == 0 {
+            String::new()
+        } else {
+            format!(" ({:.0}%)", 100.0 * g.both as f64 / g.mesa as f64)
+        };
         println!(
-            "{:<width$}  {:<7}  {:<13}  {:<13}  {:>6.2}  {}",
-            test.name,
-            now,
-            test.mesa,
-            test.mesa_gl15,
-            run.seconds,
-            note.trim()
+            "{:<width$}  {:>5}  {:>6}  {:>4}  {:>3} of {}{share}",
+            g.group, g.tests, g.softgl, g.mesa, g.both, g.mesa
         );
     }
 }
 
-fn print_totals(tests: &[&Listed], runs: &[Run]) {
+fn print_totals(tests: &[Test], runs: &[Run]) {
     println!();
     print!("{:<14}", "totals");
     for outcome in OUTCOMES {
         print!(" {:>7}", outcome.name());
     }
     println!();
+    let measured = tests
+        .iter()
+        .filter(|t| !t.listed.mesa_gl15.is_empty())
+        .count();
     let rows: [(&str, Vec<&str>); 3] = [
         ("softgl", runs.iter().map(|r| r.outcome.name()).collect()),
         (
             "mesa_llvmpipe",
-            tests.iter().map(|t| t.mesa.as_str()).collect(),
+            tests.iter().map(|t| t.listed.mesa.as_str()).collect(),
         ),
         (
             "mesa_as_gl1.5",
-            tests.iter().map(|t| t.mesa_gl15.as_str()).collect(),
+            tests.iter().map(|t| t.listed.mesa_gl15.as_str()).collect(),
         ),
     ];
     for (who, results) in rows {
@@ -828,16 +1169,20 @@ fn print_totals(tests: &[&Listed], runs: &[Run]) {
         }
         println!();
     }
+    println!(
+        "(mesa_as_gl1.5: Mesa advertising only GL 1.5, measured for {measured} of these {} tests)",
+        tests.len()
+    );
 }
 
-fn print_causes(tests: &[&Listed], runs: &[Run]) {
+fn print_causes(tests: &[Test], runs: &[Run]) {
     let mut by_kind: BTreeMap<Kind, Vec<(&str, &str, Outcome)>> = BTreeMap::new();
     for (test, run) in tests.iter().zip(runs) {
         if let Some(cause) = &run.cause {
             by_kind
                 .entry(cause.kind)
                 .or_default()
-                .push((&test.name, &cause.detail, run.outcome));
+                .push((test.name(), &cause.detail, run.outcome));
         }
     }
     if by_kind.is_empty() {
@@ -869,12 +1214,12 @@ fn print_causes(tests: &[&Listed], runs: &[Run]) {
 }
 
 /// The GL errors softgl reported in the tests that do not pass, by message.
-fn print_gl_errors(tests: &[&Listed], runs: &[Run]) {
+fn print_gl_errors(tests: &[Test], runs: &[Run]) {
     let mut by_message: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
     for (test, run) in tests.iter().zip(runs) {
         if run.outcome != Outcome::Pass {
             for error in &run.gl_errors {
-                by_message.entry(error).or_default().push(&test.name);
+                by_message.entry(error).or_default().push(test.name());
             }
         }
     }
@@ -929,7 +1274,7 @@ fn dynamic_symbols(binary: &Path, defined_only: bool) -> Option<BTreeSet<String>
 
 /// Ranks the GL functions softgl does not export by how many non-passing tests reference
 /// them, and writes each such test's list to `missing.tsv` in the log folder.
-fn print_missing(tests: &[&Listed], runs: &[Run], bin: &Path, lib: &Path, logs: &Path) {
+fn print_missing(tests: &[Test], runs: &[Run], dir: &Path, lib: &Path, logs: &Path) {
     let Some(exported) = dynamic_symbols(&lib.join("libGL.so.1"), true) else {
         println!(
             "\n(`nm` not found: no static list of missing functions; apt-get install binutils)"
@@ -937,18 +1282,24 @@ fn print_missing(tests: &[&Listed], runs: &[Run], bin: &Path, lib: &Path, logs: 
         return;
     };
     let mut by_function: BTreeMap<String, (usize, usize, Vec<&str>)> = BTreeMap::new();
+    let mut by_binary: HashMap<PathBuf, Option<BTreeSet<String>>> = HashMap::new();
     let mut table = String::from("test\tsoftgl\tmissing functions the test references\n");
     for (test, run) in tests.iter().zip(runs) {
         if run.outcome == Outcome::Pass {
             continue;
         }
-        let Some(used) = referenced(&bin.join(&test.name)) else {
+        // Many tests share a binary (one per argument list): `nm` each once.
+        let binary = test.binary(dir);
+        let used = by_binary
+            .entry(binary.clone())
+            .or_insert_with(|| referenced(&binary));
+        let Some(used) = used else {
             continue;
         };
         let missing: Vec<&String> = used.iter().filter(|f| !exported.contains(*f)).collect();
         table.push_str(&format!(
             "{}\t{}\t{}\n",
-            test.name,
+            test.name(),
             run.outcome.name(),
             missing
                 .iter()
@@ -962,7 +1313,7 @@ fn print_missing(tests: &[&Listed], runs: &[Run], bin: &Path, lib: &Path, logs: 
             if missing.len() == 1 {
                 entry.1 += 1;
             }
-            entry.2.push(&test.name);
+            entry.2.push(test.name());
         }
     }
     let _ = std::fs::write(logs.join("missing.tsv"), table);
@@ -1074,10 +1425,108 @@ mod tests {
         let (outcome, cause) = judge(ok, glued, "");
         assert_eq!((outcome, cause.unwrap().kind), (Outcome::Fail, Kind::Other));
 
-        assert_eq!(judge(Err(TIMEOUT), "", "").0, Outcome::Timeout);
+        assert_eq!(judge(Err("killed"), "", "").0, Outcome::Timeout);
         assert!(judge(ok, "PIGLIT: {\"result\": \"pass\" }\n", "")
             .1
             .is_none());
+    }
+
+    fn listed(name: &str, mesa: &str, sets: &[&str]) -> Listed {
+        Listed {
+            name: name.to_string(),
+            mesa: mesa.to_string(),
+            mesa_gl15: String::new(),
+            sets: sets.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn reads_the_list() {
+        let text = "test\tmesa_llvmpipe\tmesa_as_gl1.5\tsets\n\
+                    spec@!opengl 1.1@read-front samples=2\tskip\t\t\n\
+                    spec@!opengl 1.1@polygon-mode\tpass\tpass\tgl1,ci\n";
+        let tests = parse_list(text).unwrap();
+        assert_eq!(tests.len(), 2);
+        assert_eq!(tests[0].group(), "spec@!opengl 1.1");
+        assert_eq!((tests[0].mesa_gl15.as_str(), tests[0].sets.len()), ("", 0));
+        assert_eq!(tests[1].sets, ["gl1", "ci"]);
+        assert!(parse_list("h\nx\tpass\n").is_err());
+        assert!(parse_list("h\nx\tpassed\t\t\n").is_err());
+    }
+
+    #[test]
+    fn groups_and_names() {
+        assert_eq!(
+            group("spec@arb_depth_texture@depth-level-clamp"),
+            "spec@arb_depth_texture"
+        );
+        assert_eq!(group("no-group"), "");
+        assert_eq!(
+            log_stem("spec@!opengl 1.1@read-front samples=2"),
+            "spec__opengl_1.1_read-front_samples=2"
+        );
+
+        let list = [
+            listed("spec@!opengl 1.0@gl-1.0-blend-func", "pass", &[]),
+            listed("spec@!opengl 1.0@gl-1.0-edgeflag", "pass", &["ci"]),
+            listed("spec@!opengl 1.1@read-front", "pass", &[]),
+            listed("spec@!opengl 1.1@read-front samples=2", "skip", &["ci"]),
+            listed("spec@ext_fog_coord@ext_fog_coord-modes", "fail", &[]),
+        ];
+        let names = |set: Option<&str>, named: &[&str]| -> Vec<&str> {
+            let named: Vec<String> = named.iter().map(|s| s.to_string()).collect();
+            select(&list, set, &named)
+                .unwrap()
+                .iter()
+                .map(|t| t.name.as_str())
+                .collect()
+        };
+        assert_eq!(names(None, &[]).len(), 4, "all but the slow one");
+        assert_eq!(
+            names(Some("ci"), &[]),
+            [
+                "spec@!opengl 1.0@gl-1.0-edgeflag",
+                "spec@!opengl 1.1@read-front samples=2"
+            ]
+        );
+        assert_eq!(
+            names(None, &["read-front"]),
+            ["spec@!opengl 1.1@read-front"]
+        );
+        assert_eq!(
+            names(None, &["!opengl 1.0"]),
+            ["spec@!opengl 1.0@gl-1.0-edgeflag"]
+        );
+        assert_eq!(names(None, &["spec@!opengl 1.1"]).len(), 2);
+        assert_eq!(
+            names(None, &["gl-1.0-blend-func"]),
+            ["spec@!opengl 1.0@gl-1.0-blend-func"]
+        );
+        let none = |set: Option<&str>, named: &[&str]| {
+            let named: Vec<String> = named.iter().map(|s| s.to_string()).collect();
+            select(&list, set, &named).is_err()
+        };
+        assert!(none(None, &["read"]));
+        assert!(none(Some("nightly"), &[]));
+
+        let (groups, total) = count_groups([
+            ("spec@a@x", true, true),
+            ("spec@b@y", false, true),
+            ("spec@a@z", true, false),
+            ("spec@a@w", false, false),
+        ]);
+        let count = |group, tests, softgl, mesa, both| GroupCount {
+            group,
+            tests,
+            softgl,
+            mesa,
+            both,
+        };
+        assert_eq!(
+            groups,
+            [count("spec@a", 3, 2, 1, 1), count("spec@b", 1, 0, 1, 0)]
+        );
+        assert_eq!(total, count("total", 4, 2, 2, 1));
     }
 
     #[test]
@@ -1085,7 +1534,13 @@ mod tests {
         let root = crate::project_root();
         let listed = read_list(&root.join(TESTS)).unwrap();
         let baseline = parse_baseline(&std::fs::read_to_string(root.join(BASELINE)).unwrap());
+        let mut stems = BTreeSet::new();
         for test in &listed {
+            assert!(
+                stems.insert(log_stem(&test.name)),
+                "{TESTS}: {} shares its log files with another test",
+                test.name
+            );
             if !SLOW.contains(&test.name.as_str()) {
                 let result = baseline.get(&test.name).map(String::as_str);
                 assert!(
@@ -1095,5 +1550,30 @@ mod tests {
                 );
             }
         }
+        assert!(baseline
+            .keys()
+            .all(|name| listed.iter().any(|t| &t.name == name)));
+    }
+
+    /// Every listed test is in the installed profile (when piglit is installed).
+    #[test]
+    fn the_list_is_in_the_profile() {
+        let path = Path::new(PIGLIT_DIR).join(PROFILE);
+        if !path.is_file() {
+            eprintln!("no {}: not checked", path.display());
+            return;
+        }
+        let profile = profile::read(&path).unwrap();
+        let listed = read_list(&crate::project_root().join(TESTS)).unwrap();
+        for test in &listed {
+            assert!(
+                profile.contains_key(&test.name),
+                "{} is not in the profile",
+                test.name
+            );
+        }
+        let read_front = &profile["spec@!opengl 1.1@read-front samples=2"];
+        assert_eq!(read_front.command, ["read-front", "-samples=2"]);
+        assert!(!read_front.concurrent);
     }
 }
