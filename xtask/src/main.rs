@@ -15,9 +15,10 @@
 //!   (`imports::FLOW`; also a test, so `test` checks it).
 //! - `bench [--quick] [scene...]`: `build`, then times `bench/*.c` on softgl, Mesa llvmpipe
 //!   and softpipe side by side (ms/frame, peak RSS, image check) and prints one table.
-//! - `piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]`: `build`, then runs
-//!   piglit's GL 1.x tests (`piglit/gl1-tests.tsv`) on softgl under a private Xvfb, prints
-//!   softgl's results beside Mesa's and why tests fail, and fails on a regression against
+//! - `piglit [--update-baseline] [--lib DIR] [--timeout S] [--set NAME] [test...]`: `build`,
+//!   then runs piglit's tests of GL 1.0–1.5 and the era's extensions (`piglit/tests.tsv`,
+//!   each as piglit's profile runs it) on softgl under a private Xvfb, prints softgl's
+//!   results beside Mesa's per group and why tests fail, and fails on a regression against
 //!   `piglit/softgl-baseline.tsv`.
 
 mod bench;
@@ -88,7 +89,7 @@ fn main() {
         _ => Err(
             "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports | install [--prefix DIR] [--destdir DIR] [--libdir DIR] | uninstall [...] | deb [--out DIR] \
              | bench [--quick] [scene...] \
-             | piglit [--update-baseline] [--lib DIR] [--timeout S] [test...]"
+             | piglit [--update-baseline] [--lib DIR] [--timeout S] [--set NAME] [test...]"
                 .to_string(),
         ),
     };

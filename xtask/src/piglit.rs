@@ -5,15 +5,15 @@
 //!
 //! - The tests are `piglit/tests.tsv`: each by its name in piglit's own profile
 //!   (`spec@!opengl 1.1@read-front samples=2`; the group is the name up to its last `@`),
-//!   with Mesa's results (`mesa_llvmpipe`; `mesa_as_gl1.5` where measured) and the named
-//!   sets it belongs to (`gl1`: the 84 tests of GL 1.x behaviour this command ran first;
-//!   `ci`: what CI runs). How each runs is read at run time from the installed profile,
+//!   with Mesa's results (`mesa_llvmpipe`; `mesa_as_gl1.5`, Mesa advertising only GL 1.5,
+//!   where measured) and the named sets it belongs to (`gl1`: the 84 tests of GL 1.x
+//!   behaviour this command ran first). How each runs is read at run time from the installed profile,
 //!   `tests/opengl.xml.gz` in the piglit folder ([`profile`]), so the arguments are those
 //!   of the installed piglit: `bin/<command> <args> -auto` in the piglit folder, with
 //!   `PIGLIT_SOURCE_DIR` there, the test's own environment, `DISPLAY`,
 //!   `PIGLIT_PLATFORM=glx`, `SOFTGL_DEBUG=1` and `LD_LIBRARY_PATH` at the library folder.
 //!   No `-fbo`: every test draws to its window as Mesa's did.
-//! - Every test in the list runs except [`SLOW`] ones, unless a set (`--set NAME`) or tests
+//! - Every test in the list runs except the [`LEFT_OUT`] ones, unless a set (`--set NAME`) or tests
 //!   are named: a test by its whole name or its last part (`read-front`), or a group by
 //!   its name with or without `spec@` (`'!opengl 1.1'`).
 //! - Tests the profile marks `run_concurrent` run [`JOBS`] at a time, the others alone
@@ -57,8 +57,21 @@ const PROFILE: &str = "tests/opengl.xml.gz";
 const TESTS: &str = "piglit/tests.tsv";
 /// softgl's recorded results.
 const BASELINE: &str = "piglit/softgl-baseline.tsv";
-/// Left out unless named by their whole or last name: over 300 s on llvmpipe.
-const SLOW: &[&str] = &["spec@!opengl 1.0@gl-1.0-blend-func"];
+/// Left out unless named by their whole or last name, and why.
+const LEFT_OUT: &[(&str, &str)] = &[
+    (
+        "spec@!opengl 1.0@gl-1.0-blend-func",
+        "over 300 s on llvmpipe",
+    ),
+    (
+        "spec@!opengl 1.2@tex3d-maxsize",
+        "4 GiB 3D textures: still running after 4.5 min, at 16 GB of memory, on softgl",
+    ),
+];
+
+fn left_out(name: &str) -> bool {
+    LEFT_OUT.iter().any(|(t, _)| *t == name)
+}
 /// A test running longer is killed and counts as a timeout (`--timeout` changes it).
 const TIMEOUT: Duration = Duration::from_secs(60);
 /// A test whose stdout or stderr grows past this is killed and counts as a timeout: one
@@ -120,10 +133,15 @@ enum Kind {
     NeedsVersion,
     /// The test needs an extension (or GLSL).
     NeedsExtension,
+    /// No GLX config has what the test asks for (multisampling, an accumulation buffer):
+    /// waffle's `glXChooseFBConfig returned no matching configs`.
+    NoConfig,
     /// A probe saw other pixels (or another value) than expected.
     WrongResult,
     Crash,
     Timeout,
+    /// Killed for writing more than [`OUTPUT_LIMIT`] (the outcome is a timeout).
+    TooMuchOutput,
     /// Anything else: the detail is the test's first line of output.
     Other,
 }
@@ -135,9 +153,11 @@ impl Kind {
             Kind::NotOffered => "function not offered by GL_VERSION / GL_EXTENSIONS",
             Kind::NeedsVersion => "needs a newer GL_VERSION",
             Kind::NeedsExtension => "needs an extension",
+            Kind::NoConfig => "no GLX config with what the test asks for",
             Kind::WrongResult => "wrong result",
             Kind::Crash => "crash",
             Kind::Timeout => "timeout",
+            Kind::TooMuchOutput => "killed for its output's size (counts as a timeout)",
             Kind::Other => "other",
         }
     }
@@ -147,7 +167,11 @@ impl Kind {
     fn grouped(self) -> bool {
         matches!(
             self,
-            Kind::MissingFunction | Kind::NotOffered | Kind::NeedsVersion | Kind::NeedsExtension
+            Kind::MissingFunction
+                | Kind::NotOffered
+                | Kind::NeedsVersion
+                | Kind::NeedsExtension
+                | Kind::NoConfig
         )
     }
 
@@ -165,9 +189,11 @@ impl Kind {
             Kind::NotOffered => format!("{detail} not offered"),
             Kind::NeedsVersion => format!("needs GL {detail}"),
             Kind::NeedsExtension => format!("needs {detail}"),
+            Kind::NoConfig => detail.to_string(),
             Kind::WrongResult => format!("wrong result: {first}"),
             Kind::Crash => format!("crash: {first}"),
-            Kind::Timeout => format!("timeout: {detail}"),
+            Kind::Timeout => "timeout".to_string(),
+            Kind::TooMuchOutput => format!("output over {} MiB", OUTPUT_LIMIT >> 20),
             Kind::Other => first,
         }
     }
@@ -285,6 +311,11 @@ pub fn run(
 
     let listed = read_list(&root.join(TESTS))?;
     let chosen = select(&listed, set.as_deref(), &named)?;
+    if named.is_empty() {
+        for (test, why) in LEFT_OUT {
+            eprintln!("xtask: piglit: left out unless named: {test} ({why})");
+        }
+    }
     let baseline_path = root.join(BASELINE);
     let baseline = match std::fs::read_to_string(&baseline_path) {
         Ok(text) => parse_baseline(&text),
@@ -455,7 +486,7 @@ fn parse_list(text: &str) -> Result<Vec<Listed>, String> {
 
 /// The tests to run, in the list's order: those named (a test by its whole name or its
 /// last part, a group by its name with or without `spec@`), else the set's, else all;
-/// [`SLOW`] tests only when named as tests.
+/// [`LEFT_OUT`] tests only when named as tests.
 fn select<'a>(
     listed: &'a [Listed],
     set: Option<&str>,
@@ -478,13 +509,12 @@ fn select<'a>(
         .iter()
         .filter(|t| {
             if !named.is_empty() {
-                let slow = SLOW.contains(&t.name.as_str());
+                let out = left_out(&t.name);
                 named
                     .iter()
-                    .any(|n| as_test(t, n) || (!slow && as_group(t, n)))
+                    .any(|n| as_test(t, n) || (!out && as_group(t, n)))
             } else {
-                !SLOW.contains(&t.name.as_str())
-                    && set.is_none_or(|set| t.sets.iter().any(|s| s == set))
+                !left_out(&t.name) && set.is_none_or(|set| t.sets.iter().any(|s| s == set))
             }
         })
         .collect();
@@ -676,35 +706,22 @@ fn run_all(tests: &[Test], setup: &Setup, retry: impl Fn(&Test) -> bool) -> Vec<
     let done = AtomicUsize::new(0);
     let (concurrent, alone): (Vec<usize>, Vec<usize>) =
         (0..tests.len()).partition(|&i| tests[i].profile.concurrent);
-    let pool = |chosen: &[usize], jobs: usize, retry: Option<&'static str>| {
+    let pool = |chosen: &[usize], jobs: usize, again: Option<&'static str>| {
         let next = AtomicUsize::new(0);
         std::thread::scope(|scope| {
             for _ in 0..jobs.min(chosen.len()) {
                 scope.spawn(|| {
                     while let Some(&i) = chosen.get(next.fetch_add(1, Ordering::SeqCst)) {
-                        let test = &tests[i];
-                        let mut run = run_test(&test.log, &test.profile, setup);
-                        if run.outcome != Outcome::Pass
-                            && output(&setup.logs, &test.log).contains("XOpenDisplay failed")
-                        {
-                            run = run_test(&test.log, &test.profile, setup);
-                            run.retried = Some("XOpenDisplay failed");
-                        }
-                        if retry.is_some() {
-                            run.retried = retry;
-                        }
+                        let mut run = run_once_more_if_no_display(&tests[i], setup);
+                        run.retried = again.or(run.retried);
                         let k = done.fetch_add(1, Ordering::SeqCst) + 1;
                         eprintln!(
                             "[{k:3}/{}] {:<60} {:<7} {:6.2} s{}",
                             tests.len(),
-                            test.name(),
+                            tests[i].name(),
                             run.outcome.name(),
                             run.seconds,
-                            if retry.is_some() {
-                                " (again, alone)"
-                            } else {
-                                ""
-                            }
+                            again.map_or("", |_| " (again, alone)")
                         );
                         runs.lock().unwrap()[i] = Some(run);
                     }
@@ -737,6 +754,20 @@ fn run_all(tests: &[Test], setup: &Setup, retry: impl Fn(&Test) -> bool) -> Vec<
         .into_iter()
         .map(|r| r.expect("every test ran"))
         .collect()
+}
+
+/// Runs a test, and once more if it could not connect to the X server.
+fn run_once_more_if_no_display(test: &Test, setup: &Setup) -> Run {
+    let run = run_test(&test.log, &test.profile, setup);
+    if run.outcome == Outcome::Pass
+        || !output(&setup.logs, &test.log).contains("XOpenDisplay failed")
+    {
+        return run;
+    }
+    Run {
+        retried: Some("XOpenDisplay failed"),
+        ..run_test(&test.log, &test.profile, setup)
+    }
 }
 
 fn log_paths(logs: &Path, log: &str) -> (PathBuf, PathBuf) {
@@ -808,29 +839,33 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
             .find(|p| std::fs::metadata(p).is_ok_and(|m| m.len() > OUTPUT_LIMIT))
     };
     let status = loop {
-        let killed = match child.try_wait() {
+        let (kind, detail) = match child.try_wait() {
             Ok(Some(status)) => break Ok(status),
-            Ok(None) if started.elapsed() >= *timeout => {
-                format!("killed after {} s", timeout.as_secs())
-            }
+            Ok(None) if started.elapsed() >= *timeout => (
+                Kind::Timeout,
+                format!("killed after {} s", timeout.as_secs()),
+            ),
             Ok(None) => match too_much() {
-                Some(path) => format!(
-                    "killed after {:.1} s: over {} MiB in {}",
-                    started.elapsed().as_secs_f64(),
-                    OUTPUT_LIMIT >> 20,
-                    path.display()
+                Some(path) => (
+                    Kind::TooMuchOutput,
+                    format!(
+                        "killed after {:.1} s: over {} MiB in {}",
+                        started.elapsed().as_secs_f64(),
+                        OUTPUT_LIMIT >> 20,
+                        path.display()
+                    ),
                 ),
                 None => {
                     std::thread::sleep(Duration::from_millis(10));
                     continue;
                 }
             },
-            Err(e) => format!("killed: cannot wait for it: {e}"),
+            Err(e) => (Kind::Timeout, format!("killed: cannot wait for it: {e}")),
         };
         // The whole process group: a test may have started helpers.
         unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGKILL) };
         let _ = child.wait();
-        break Err(killed);
+        break Err(Cause { kind, detail });
     };
     let seconds = started.elapsed().as_secs_f64();
     let (stdout, stderr) = (read_lossy(&out_path), read_lossy(&err_path));
@@ -840,7 +875,6 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
             gl_errors.push(line.to_string());
         }
     }
-    let status = status.as_ref().copied().map_err(String::as_str);
     let (outcome, cause) = judge(status, &stdout, &stderr);
     Run {
         outcome,
@@ -865,16 +899,14 @@ fn result_line(stdout: &str) -> Option<Outcome> {
 
 /// The outcome and, unless it passed, why. `status` is the exit status, or why the test
 /// was killed (a timeout).
-fn judge(status: Result<ExitStatus, &str>, stdout: &str, stderr: &str) -> (Outcome, Option<Cause>) {
+fn judge(
+    status: Result<ExitStatus, Cause>,
+    stdout: &str,
+    stderr: &str,
+) -> (Outcome, Option<Cause>) {
     let status = match status {
         Ok(status) => status,
-        Err(killed) => {
-            let cause = Cause {
-                kind: Kind::Timeout,
-                detail: killed.to_string(),
-            };
-            return (Outcome::Timeout, Some(cause));
-        }
+        Err(killed) => return (Outcome::Timeout, Some(killed)),
     };
     // piglit's own runner also reads only lines that start with `PIGLIT:`.
     let outcome = match result_line(stdout) {
@@ -920,6 +952,8 @@ fn judge(status: Result<ExitStatus, &str>, stdout: &str, stderr: &str) -> (Outco
         cause(Kind::NeedsExtension, &e)
     } else if text.contains("GLSL not supported") {
         cause(Kind::NeedsExtension, "GLSL")
+    } else if text.contains("glXChooseFBConfig returned no matching configs") {
+        cause(Kind::NoConfig, "glXChooseFBConfig: no matching config")
     } else {
         None
     };
@@ -1368,7 +1402,7 @@ mod tests {
 
     #[test]
     fn finds_causes() {
-        let ok = Ok(ExitStatus::from_raw(0));
+        let ok = || Ok(ExitStatus::from_raw(0));
         let fail = "GetProcAddress failed for \"glPolygonMode\"\nPIGLIT: {\"result\": \"fail\" }\n";
         let (outcome, cause) = judge(Ok(ExitStatus::from_raw(256)), fail, "");
         let cause = cause.unwrap();
@@ -1379,14 +1413,14 @@ mod tests {
 
         let version = "piglit: error: Requested a OpenGL 1.3 Compatibility Context, but actual \
                        context version is 1.1\nPIGLIT: {\"result\": \"skip\" }\n";
-        let cause = judge(ok, "", version).1.unwrap();
+        let cause = judge(ok(), "", version).1.unwrap();
         assert_eq!(
             (cause.kind, cause.detail.as_str()),
             (Kind::NeedsVersion, "1.3")
         );
 
         let ext = "Test requires GL_ARB_provoking_vertex\nPIGLIT: {\"result\": \"skip\" }\n";
-        let cause = judge(ok, ext, "").1.unwrap();
+        let cause = judge(ok(), ext, "").1.unwrap();
         assert_eq!(
             (cause.kind, cause.detail.as_str()),
             (Kind::NeedsExtension, "GL_ARB_provoking_vertex")
@@ -1394,11 +1428,17 @@ mod tests {
 
         let offered = "Function \"glBlendEquation\" not supported on this implementation\n\
                        PIGLIT: {\"result\": \"skip\" }\n";
-        let cause = judge(ok, offered, "").1.unwrap();
+        let cause = judge(ok(), offered, "").1.unwrap();
         assert_eq!(
             (cause.kind, cause.detail.as_str()),
             (Kind::NotOffered, "glBlendEquation")
         );
+
+        let config = "piglit: error: waffle_config_choose failed due to WAFFLE_ERROR_UNKNOWN: \
+                      glXChooseFBConfig returned no matching configs\n\
+                      PIGLIT: {\"result\": \"skip\" }\n";
+        let cause = judge(ok(), config, "").1.unwrap();
+        assert_eq!(cause.kind, Kind::NoConfig);
 
         let ld = "prog: symbol lookup error: prog: undefined symbol: glFoo\n";
         let (outcome, cause) = judge(Ok(ExitStatus::from_raw(127 << 8)), "", ld);
@@ -1414,7 +1454,7 @@ mod tests {
         );
 
         let probe = "Probe color at (0,0)\n  Expected: 0 1 0\n  Observed: 1 0 0\nPIGLIT: {\"result\": \"fail\" }\n";
-        let cause = judge(ok, probe, "").1.unwrap();
+        let cause = judge(ok(), probe, "").1.unwrap();
         assert_eq!(cause.kind, Kind::WrongResult);
         assert_eq!(
             cause.detail,
@@ -1422,11 +1462,21 @@ mod tests {
         );
 
         let glued = "Extensions:\nGL_XPIGLIT: {\"result\": \"pass\" }\n";
-        let (outcome, cause) = judge(ok, glued, "");
+        let (outcome, cause) = judge(ok(), glued, "");
         assert_eq!((outcome, cause.unwrap().kind), (Outcome::Fail, Kind::Other));
 
-        assert_eq!(judge(Err("killed"), "", "").0, Outcome::Timeout);
-        assert!(judge(ok, "PIGLIT: {\"result\": \"pass\" }\n", "")
+        let killed = Cause {
+            kind: Kind::TooMuchOutput,
+            detail: "killed after 3.2 s: over 64 MiB in x.stderr".to_string(),
+        };
+        let (outcome, cause) = judge(Err(killed), "", "");
+        let cause = cause.unwrap();
+        assert_eq!(
+            (outcome, cause.kind),
+            (Outcome::Timeout, Kind::TooMuchOutput)
+        );
+        assert_eq!(cause.kind.short(&cause.detail), "output over 64 MiB");
+        assert!(judge(ok(), "PIGLIT: {\"result\": \"pass\" }\n", "")
             .1
             .is_none());
     }
@@ -1541,7 +1591,7 @@ mod tests {
                 "{TESTS}: {} shares its log files with another test",
                 test.name
             );
-            if !SLOW.contains(&test.name.as_str()) {
+            if !left_out(&test.name) {
                 let result = baseline.get(&test.name).map(String::as_str);
                 assert!(
                     result.and_then(Outcome::parse).is_some(),
