@@ -1030,7 +1030,8 @@ fn signal_name(signal: i32) -> String {
 }
 
 /// One row for every test: `results.tsv` in the log folder; on stdout only those where
-/// softgl and Mesa differ or that have a note (the baseline differs, it ran twice).
+/// softgl and Mesa differ and softgl did not skip (skips are listed by reason after), and
+/// those that have a note (the baseline differs, it ran twice).
 fn print_table(tests: &[Test], runs: &[Run], baseline: &BTreeMap<String, String>, logs: &Path) {
     let mut rows = Vec::new();
     for (test, run) in tests.iter().zip(runs) {
@@ -1077,17 +1078,28 @@ fn print_table(tests: &[Test], runs: &[Run], baseline: &BTreeMap<String, String>
     }
     let path = logs.join("results.tsv");
     let _ = std::fs::write(&path, tsv);
+    let differ = |row: &&[String; 6]| row[1] != row[2];
+    let skip = Outcome::Skip.name();
     let shown: Vec<_> = rows
         .iter()
-        .filter(|row| row[1] != row[2] || !row[5].is_empty())
+        .filter(|row| (differ(row) && row[1] != skip) || !row[5].is_empty())
         .collect();
+    let skipped = rows.iter().filter(|r| differ(r) && r[1] == skip).count();
     println!(
-        "{} of {} tests where softgl's result is not Mesa's or that have a note (all: {}):",
-        shown.len(),
+        "softgl's result is not Mesa's in {} of {} tests; the {} where softgl did not skip, \
+         and any with a note (all: {}):",
+        rows.iter().filter(differ).count(),
         rows.len(),
+        rows.iter().filter(differ).count() - skipped,
         path.display()
     );
-    let width = shown.iter().map(|r| r[0].len()).max().unwrap_or(4).max(4);
+    // Longer names push their row's columns out.
+    let width = shown
+        .iter()
+        .map(|r| r[0].len())
+        .max()
+        .unwrap_or(4)
+        .clamp(4, 64);
     let [test, softgl, mesa, gl15, s, note] = header;
     println!("{test:<width$}  {softgl:<7}  {mesa:<13}  {gl15:<13}  {s:>6}  {note}");
     for [test, softgl, mesa, gl15, s, note] in shown {
