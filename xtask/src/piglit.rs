@@ -31,7 +31,8 @@
 //!   probe, a crash; and the GL errors softgl raised. Then, statically (`nm -D` of each test
 //!   binary against the library's exports), every GL function such a test references that
 //!   softgl does not export, ranked by the number of tests it holds back. Logs go to
-//!   `target/softgl/piglit/`, with every test's row in `results.tsv` there.
+//!   `target/softgl/piglit/`, with every test's row (result, seconds, peak resident memory)
+//!   in `results.tsv` there.
 //! - `--lib DIR` uses libraries already built in DIR instead of running `cargo xtask build`.
 //!   `PIGLIT_DIR` overrides the piglit folder.
 
@@ -39,7 +40,7 @@ mod profile;
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fs::File;
-use std::io::BufRead;
+use std::io::{BufRead, Read, Seek, SeekFrom};
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdout, Command, ExitStatus, Stdio};
@@ -72,11 +73,15 @@ const LEFT_OUT: &[(&str, &str)] = &[
 fn left_out(name: &str) -> bool {
     LEFT_OUT.iter().any(|(t, _)| *t == name)
 }
-/// A test running longer is killed and counts as a timeout (`--timeout` changes it).
-const TIMEOUT: Duration = Duration::from_secs(60);
+/// A test running longer is killed and counts as a timeout (`--timeout` changes it). The
+/// slowest test that finishes, streaming-texture-leak, takes 45 s alone and 55 s beside
+/// another on a loaded 2-core machine.
+const TIMEOUT: Duration = Duration::from_secs(120);
 /// A test whose stdout or stderr grows past this is killed and counts as a timeout: one
 /// that loops on a GL error fills the disk with `SOFTGL_DEBUG` lines (over 1 GiB a minute).
 const OUTPUT_LIMIT: u64 = 64 << 20;
+/// How much of a log's head and of its tail are read.
+const LOG_READ: u64 = 1 << 20;
 /// Tests run at once (CI has two cores).
 const JOBS: usize = 2;
 /// How softgl's `SOFTGL_DEBUG=1` error lines start.
@@ -254,6 +259,8 @@ struct Run {
     /// None for a pass.
     cause: Option<Cause>,
     seconds: f64,
+    /// The test process's peak resident memory.
+    peak_mib: f64,
     /// Why it ran a second time (that run's result is this one), if it did.
     retried: Option<&'static str>,
     /// The distinct GL errors softgl reported (`SOFTGL_DEBUG=1` lines on stderr).
@@ -783,9 +790,26 @@ fn output(logs: &Path, log: &str) -> String {
     read_lossy(&out) + &read_lossy(&err)
 }
 
-/// A log file as text (empty if unreadable).
+/// A log file as text (empty if unreadable); of a log over twice [`LOG_READ`], only its
+/// first and last [`LOG_READ`] bytes (the result line is at the end). Reading less keeps
+/// this process small, which the tests' memory figures depend on (see [`reap`]).
 fn read_lossy(path: &Path) -> String {
-    String::from_utf8_lossy(&std::fs::read(path).unwrap_or_default()).into_owned()
+    let Ok(mut file) = File::open(path) else {
+        return String::new();
+    };
+    let len = file.metadata().map_or(0, |m| m.len());
+    let mut read = |from: u64, n: u64| {
+        let mut bytes = Vec::new();
+        let _ = file.seek(SeekFrom::Start(from));
+        let _ = (&mut file).take(n).read_to_end(&mut bytes);
+        String::from_utf8_lossy(&bytes).into_owned()
+    };
+    if len <= 2 * LOG_READ {
+        return read(0, len);
+    }
+    let head = read(0, LOG_READ);
+    let tail = read(len - LOG_READ, LOG_READ);
+    format!("{head}\n[{} bytes not read]\n{tail}", len - 2 * LOG_READ)
 }
 
 /// Runs `bin/<command> <args> -auto` in the piglit folder, its output in `<log>.stdout`
@@ -818,7 +842,7 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
             .process_group(0)
             .spawn()
     });
-    let mut child = match spawned {
+    let child = match spawned {
         Ok(child) => child,
         Err(e) => {
             return Run {
@@ -828,6 +852,7 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
                     detail: format!("cannot start bin/{}: {e}", test.command[0]),
                 }),
                 seconds: 0.0,
+                peak_mib: 0.0,
                 retried: None,
                 gl_errors: Vec::new(),
             }
@@ -838,9 +863,14 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
             .into_iter()
             .find(|p| std::fs::metadata(p).is_ok_and(|m| m.len() > OUTPUT_LIMIT))
     };
+    let pid = child.id() as libc::pid_t;
+    let mut peak_kib = 0;
     let status = loop {
-        let (kind, detail) = match child.try_wait() {
-            Ok(Some(status)) => break Ok(status),
+        let (kind, detail) = match reap(pid, false) {
+            Ok(Some((status, peak))) => {
+                peak_kib = peak;
+                break Ok(status);
+            }
             Ok(None) if started.elapsed() >= *timeout => (
                 Kind::Timeout,
                 format!("killed after {} s", timeout.as_secs()),
@@ -863,8 +893,11 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
             Err(e) => (Kind::Timeout, format!("killed: cannot wait for it: {e}")),
         };
         // The whole process group: a test may have started helpers.
-        unsafe { libc::kill(-(child.id() as libc::pid_t), libc::SIGKILL) };
-        let _ = child.wait();
+        // SAFETY: kill takes no pointers; -pid is the test's own process group.
+        unsafe { libc::kill(-pid, libc::SIGKILL) };
+        if let Ok(Some((_, peak))) = reap(pid, true) {
+            peak_kib = peak;
+        }
         break Err(Cause { kind, detail });
     };
     let seconds = started.elapsed().as_secs_f64();
@@ -880,8 +913,30 @@ fn run_test(log: &str, test: &ProfileTest, setup: &Setup) -> Run {
         outcome,
         cause,
         seconds,
+        peak_mib: peak_kib as f64 / 1024.0,
         retried: None,
         gl_errors,
+    }
+}
+
+/// Reaps the child `pid` if it has exited (waits for it with `block`): its exit status
+/// and its peak resident memory in KiB (`ru_maxrss`), which std's `Child::wait` does
+/// not give. Linux counts a forked child's peak from its parent's at the fork, so a
+/// figure below this process's own peak (about 16 MiB) reads as that.
+fn reap(pid: libc::pid_t, block: bool) -> std::io::Result<Option<(ExitStatus, u64)>> {
+    let mut raw = 0;
+    // SAFETY: rusage is a plain C struct of integers, for which all zeros is valid.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let flags = if block { 0 } else { libc::WNOHANG };
+    // SAFETY: raw and usage are valid for writes for the call's duration.
+    let got = unsafe { libc::wait4(pid, &mut raw, flags, &mut usage) };
+    match got {
+        0 => Ok(None),
+        _ if got == pid => {
+            let peak = u64::try_from(usage.ru_maxrss).unwrap_or(0);
+            Ok(Some((ExitStatus::from_raw(raw), peak)))
+        }
+        _ => Err(std::io::Error::last_os_error()),
     }
 }
 
@@ -1033,6 +1088,15 @@ fn signal_name(signal: i32) -> String {
 /// softgl and Mesa differ and softgl did not skip (skips are listed by reason after), and
 /// those that have a note (the baseline differs, it ran twice).
 fn print_table(tests: &[Test], runs: &[Run], baseline: &BTreeMap<String, String>, logs: &Path) {
+    const HEADER: [&str; 7] = [
+        "test",
+        "softgl",
+        "mesa_llvmpipe",
+        "mesa_as_gl1.5",
+        "s",
+        "MiB",
+        "note",
+    ];
     let mut rows = Vec::new();
     for (test, run) in tests.iter().zip(runs) {
         let now = run.outcome.name();
@@ -1052,37 +1116,29 @@ fn print_table(tests: &[Test], runs: &[Run], baseline: &BTreeMap<String, String>
             &listed.mesa_gl15
         };
         let seconds = format!("{:.2}", run.seconds);
-        rows.push(
-            [
-                test.name(),
-                now,
-                &listed.mesa,
-                gl15,
-                seconds.as_str(),
-                note.trim(),
-            ]
-            .map(str::to_string),
-        );
+        let mib = format!("{:.0}", run.peak_mib);
+        let row = [
+            test.name(),
+            now,
+            &listed.mesa,
+            gl15,
+            &seconds,
+            &mib,
+            note.trim(),
+        ];
+        rows.push(row.map(str::to_string));
     }
-    let header = [
-        "test",
-        "softgl",
-        "mesa_llvmpipe",
-        "mesa_as_gl1.5",
-        "s",
-        "note",
-    ];
-    let mut tsv = header.join("\t") + "\n";
+    let mut tsv = HEADER.join("\t") + "\n";
     for row in &rows {
         tsv.push_str(&(row.join("\t") + "\n"));
     }
     let path = logs.join("results.tsv");
     let _ = std::fs::write(&path, tsv);
-    let differ = |row: &&[String; 6]| row[1] != row[2];
+    let differ = |row: &&[String; 7]| row[1] != row[2];
     let skip = Outcome::Skip.name();
     let shown: Vec<_> = rows
         .iter()
-        .filter(|row| (differ(row) && row[1] != skip) || !row[5].is_empty())
+        .filter(|row| (differ(row) && row[1] != skip) || !row[6].is_empty())
         .collect();
     let skipped = rows.iter().filter(|r| differ(r) && r[1] == skip).count();
     println!(
@@ -1100,11 +1156,18 @@ fn print_table(tests: &[Test], runs: &[Run], baseline: &BTreeMap<String, String>
         .max()
         .unwrap_or(4)
         .clamp(4, 64);
-    let [test, softgl, mesa, gl15, s, note] = header;
-    println!("{test:<width$}  {softgl:<7}  {mesa:<13}  {gl15:<13}  {s:>6}  {note}");
-    for [test, softgl, mesa, gl15, s, note] in shown {
-        println!("{test:<width$}  {softgl:<7}  {mesa:<13}  {gl15:<13}  {s:>6}  {note}");
+    for [test, softgl, mesa, gl15, s, mib, note] in [HEADER.map(str::to_string)].iter().chain(shown)
+    {
+        println!("{test:<width$}  {softgl:<7}  {mesa:<13}  {gl15:<13}  {s:>6}  {mib:>5}  {note}");
     }
+    let mut heaviest: Vec<(&Test, &Run)> = tests.iter().zip(runs).collect();
+    heaviest.sort_by(|a, b| b.1.peak_mib.total_cmp(&a.1.peak_mib));
+    let named: Vec<String> = heaviest
+        .iter()
+        .take(5)
+        .map(|(t, r)| format!("{} ({:.0} MiB)", t.name(), r.peak_mib))
+        .collect();
+    println!("most memory (peak resident): {}", named.join(", "));
 }
 
 /// A group's counts: its tests, softgl's and Mesa's passes, and softgl's passes among
@@ -1615,6 +1678,26 @@ mod tests {
         assert!(baseline
             .keys()
             .all(|name| listed.iter().any(|t| &t.name == name)));
+    }
+
+    #[test]
+    fn reads_the_ends_of_a_long_log() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.stdout");
+        let line = "softgl: glTexImage2D: GL_INVALID_ENUM\n";
+        let n = 3 * LOG_READ as usize / line.len();
+        let text = format!(
+            "first\n{}PIGLIT: {{\"result\": \"fail\" }}\n",
+            line.repeat(n)
+        );
+        std::fs::write(&path, &text).unwrap();
+        let read = read_lossy(&path);
+        assert!(read.len() < text.len() && read.len() as u64 > 2 * LOG_READ);
+        assert!(read.starts_with("first\n") && read.contains(" bytes not read]\n"));
+        assert_eq!(result_line(&read), Some(Outcome::Fail));
+        std::fs::write(&path, "short").unwrap();
+        assert_eq!(read_lossy(&path), "short");
+        assert_eq!(read_lossy(&dir.path().join("none")), "");
     }
 
     /// Every listed test is in the installed profile (when piglit is installed).
