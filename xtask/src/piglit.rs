@@ -7,19 +7,20 @@
 //!   (`spec@!opengl 1.1@read-front samples=2`; the group is the name up to its last `@`),
 //!   with Mesa's results (`mesa_llvmpipe`; `mesa_as_gl1.5`, Mesa advertising only GL 1.5,
 //!   where measured) and the named sets it belongs to (`gl1`: the 84 tests of GL 1.x
-//!   behaviour this command ran first). How each runs is read at run time from the installed profile,
-//!   `tests/opengl.xml.gz` in the piglit folder ([`profile`]), so the arguments are those
-//!   of the installed piglit: `bin/<command> <args> -auto` in the piglit folder, with
-//!   `PIGLIT_SOURCE_DIR` there, the test's own environment, `DISPLAY`,
+//!   behaviour this command ran first). How each runs is read at run time from the
+//!   installed profile, `tests/opengl.xml.gz` in the piglit folder ([`profile`]), so the
+//!   arguments are those of the installed piglit: `bin/<command> <args> -auto` in the
+//!   piglit folder, with `PIGLIT_SOURCE_DIR` there, the test's own environment, `DISPLAY`,
 //!   `PIGLIT_PLATFORM=glx`, `SOFTGL_DEBUG=1` and `LD_LIBRARY_PATH` at the library folder.
 //!   No `-fbo`: every test draws to its window as Mesa's did.
-//! - Every test in the list runs except the [`LEFT_OUT`] ones, unless a set (`--set NAME`) or tests
-//!   are named: a test by its whole name or its last part (`read-front`), or a group by
-//!   its name with or without `spec@` (`'!opengl 1.1'`).
+//! - Every test in the list runs except the [`LEFT_OUT`] ones, unless a set (`--set NAME`)
+//!   or tests are named: a test by its whole name or its last part (`read-front`), or a
+//!   group by its name with or without `spec@` (`'!opengl 1.1'`).
 //! - Tests the profile marks `run_concurrent` run [`JOBS`] at a time, the others alone
-//!   after them, each in its own process group, killed after [`TIMEOUT`] (`--timeout S`).
-//!   A test that timed out runs once more, alone, and that result counts: a timeout under
-//!   load is not yet a regression.
+//!   after them, each in its own process group, killed after [`TIMEOUT`] (`--timeout S`)
+//!   or once its stdout or stderr passes [`OUTPUT_LIMIT`]. A test that timed out where the
+//!   baseline says pass (any, with `--update-baseline`) runs once more, alone, and that
+//!   result counts: a timeout under load is not yet a regression.
 //! - The result is the last line starting `PIGLIT: {"result": "..."}` on stdout, as piglit's
 //!   runner reads it (subtest lines have no `"result"`; the exit code is 0 for a skip too).
 //!   No such line: a crash, or a fail if the exit status is 0. A killed test is a timeout.
@@ -69,10 +70,6 @@ const LEFT_OUT: &[(&str, &str)] = &[
         "4 GiB 3D textures: still running after 4.5 min, at 16 GB of memory, on softgl",
     ),
 ];
-
-fn left_out(name: &str) -> bool {
-    LEFT_OUT.iter().any(|(t, _)| *t == name)
-}
 /// A test running longer is killed and counts as a timeout (`--timeout` changes it). The
 /// slowest test that finishes, streaming-texture-leak, takes 45 s alone and 55 s beside
 /// another on a loaded 2-core machine.
@@ -265,6 +262,10 @@ struct Run {
     retried: Option<&'static str>,
     /// The distinct GL errors softgl reported (`SOFTGL_DEBUG=1` lines on stderr).
     gl_errors: Vec<String>,
+}
+
+fn left_out(name: &str) -> bool {
+    LEFT_OUT.iter().any(|(t, _)| *t == name)
 }
 
 /// The group of a profile name: all before the last `@` (`spec@!opengl 1.1`).
