@@ -373,6 +373,8 @@ pub fn run(
     if !lib.join("libGL.so.1").is_file() {
         return Err(format!("no libGL.so.1 in {}", lib.display()));
     }
+    // Absolute: the tests run in the piglit folder.
+    let lib = std::fs::canonicalize(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
     let logs = crate::target_dir(root).join("softgl/piglit");
     std::fs::create_dir_all(&logs).map_err(|e| format!("{}: {e}", logs.display()))?;
 
