@@ -1079,6 +1079,7 @@ GLAPI void APIENTRY glBindFramebuffer(GLenum target, GLuint framebuffer);
 GLAPI GLenum APIENTRY glCheckFramebufferStatus(GLenum target);
 GLAPI void APIENTRY glFramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
 GLAPI void APIENTRY glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint *params);
+GLAPI void APIENTRY glBlitFramebuffer(GLint src_x0, GLint src_y0, GLint src_x1, GLint src_y1, GLint dst_x0, GLint dst_y0, GLint dst_x1, GLint dst_y1, GLbitfield mask, GLenum filter);
 GLAPI void APIENTRY glLightf(GLenum light, GLenum pname, GLfloat param);
 GLAPI void APIENTRY glLighti(GLenum light, GLenum pname, GLint param);
 GLAPI void APIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params);

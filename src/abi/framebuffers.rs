@@ -157,3 +157,24 @@ pub unsafe extern "C" fn glGetFramebufferAttachmentParameteriv(
         Ok(())
     })
 }
+
+#[no_mangle]
+#[allow(clippy::too_many_arguments)] // glBlitFramebuffer's C signature
+pub extern "C" fn glBlitFramebuffer(
+    src_x0: GLint,
+    src_y0: GLint,
+    src_x1: GLint,
+    src_y1: GLint,
+    dst_x0: GLint,
+    dst_y0: GLint,
+    dst_x1: GLint,
+    dst_y1: GLint,
+    mask: GLbitfield,
+    filter: GLenum,
+) {
+    gl("glBlitFramebuffer", |c| {
+        let src = [src_x0, src_y0, src_x1, src_y1];
+        let dst = [dst_x0, dst_y0, dst_x1, dst_y1];
+        c.blit_framebuffer(src, dst, mask, filter)
+    })
+}

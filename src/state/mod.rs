@@ -4,6 +4,7 @@
 
 pub mod accum;
 pub mod attrib;
+pub mod blit;
 pub mod buffers;
 pub mod caps;
 pub mod client;
