@@ -160,18 +160,46 @@ impl ContextAttribs {
 }
 
 /// Bytes per pixel of a format/type pair OSMesaMakeCurrent accepts; None otherwise.
+///
+/// GL_UNSIGNED_SHORT and GL_FLOAT buffers hold 16-bit and float channels in R, G, B(, A)
+/// order whatever the format says, as Mesa's (`osmesa_choose_format`: R16G16B16A16 and
+/// R32G32B32A32 for RGBA, BGRA and ARGB, no alpha for RGB). softgl renders into them at
+/// 8 bits a channel and widens at glFlush / glFinish (`c·257`, `c/255`): Mesa renders
+/// at the buffer's precision, so their values differ beyond 8 bits (a colour buffer of
+/// the caller's precision is still to come, #15).
 pub fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
     match (format, ty) {
         (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_UNSIGNED_BYTE) => Some(4),
         (OSMESA_RGB | OSMESA_BGR, GL_UNSIGNED_BYTE) => Some(3),
         (OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5) => Some(2),
+        (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_UNSIGNED_SHORT) => Some(8),
+        (OSMESA_RGB, GL_UNSIGNED_SHORT) => Some(6),
+        (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_FLOAT) => Some(16),
+        (OSMESA_RGB, GL_FLOAT) => Some(12),
         _ => None,
     }
 }
 
-/// Writes one RGBA8 pixel in `format` into `out` (its bytes-per-pixel long).
+/// Writes one RGBA8 pixel in `format` and `ty` into `out` (its bytes-per-pixel long).
 #[inline]
-pub fn encode_pixel(format: GLenum, [r, g, b, a]: [u8; 4], out: &mut [u8]) {
+pub fn encode_pixel(format: GLenum, ty: GLenum, rgba: [u8; 4], out: &mut [u8]) {
+    let channels = out.len() / if ty == GL_FLOAT { 4 } else { 2 };
+    match ty {
+        GL_FLOAT => {
+            for (o, &c) in out.chunks_exact_mut(4).zip(&rgba[..channels]) {
+                o.copy_from_slice(&(f32::from(c) / 255.0).to_ne_bytes());
+            }
+            return;
+        }
+        GL_UNSIGNED_SHORT => {
+            for (o, &c) in out.chunks_exact_mut(2).zip(&rgba[..channels]) {
+                o.copy_from_slice(&(u16::from(c) * 257).to_ne_bytes());
+            }
+            return;
+        }
+        _ => {}
+    }
+    let [r, g, b, a] = rgba;
     match format {
         OSMESA_RGBA => out.copy_from_slice(&[r, g, b, a]),
         OSMESA_BGRA => out.copy_from_slice(&[b, g, r, a]),
@@ -190,21 +218,21 @@ pub fn encode_pixel(format: GLenum, [r, g, b, a]: [u8; 4], out: &mut [u8]) {
 /// destination row for framebuffer row y (bottom = 0).
 pub fn convert_rows<'a>(
     fb: &Framebuffer,
-    format: GLenum,
+    (format, ty): (GLenum, GLenum),
     bpp: usize,
     mut row: impl FnMut(usize) -> Option<&'a mut [u8]>,
 ) {
     for y in 0..fb.height {
         let Some(dst) = row(y) else { continue };
         let src = &fb.front()[y * fb.width..(y + 1) * fb.width];
-        if format == OSMESA_RGBA {
+        if format == OSMESA_RGBA && ty == GL_UNSIGNED_BYTE {
             // The framebuffer's own layout: one copy per row.
             let bytes = src.as_flattened();
             let n = dst.len().min(bytes.len());
             dst[..n].copy_from_slice(&bytes[..n]);
         } else {
             for (out, px) in dst.chunks_exact_mut(bpp).zip(src) {
-                encode_pixel(format, *px, out);
+                encode_pixel(format, ty, *px, out);
             }
         }
     }
@@ -233,7 +261,7 @@ impl Presenter for BufferPresenter {
             };
         let row_bytes = bpp * fb.width;
         let height = fb.height;
-        convert_rows(fb, self.format, bpp, |y| {
+        convert_rows(fb, (self.format, b.ty), bpp, |y| {
             let dst_row = if b.y_up { y } else { height - 1 - y };
             let start = b.address + dst_row * pitch;
             // SAFETY: OSMesaMakeCurrent's contract: the program's buffer holds `height`
@@ -343,10 +371,26 @@ mod tests {
     #[test]
     fn pixel_encodings() {
         let mut out = [0u8; 4];
-        encode_pixel(OSMESA_ARGB, [1, 2, 3, 4], &mut out);
+        encode_pixel(OSMESA_ARGB, GL_UNSIGNED_BYTE, [1, 2, 3, 4], &mut out);
         assert_eq!(out, [4, 1, 2, 3]);
         let mut out = [0u8; 2];
-        encode_pixel(OSMESA_RGB_565, [255, 0, 255, 0], &mut out);
+        encode_pixel(
+            OSMESA_RGB_565,
+            GL_UNSIGNED_SHORT_5_6_5,
+            [255, 0, 255, 0],
+            &mut out,
+        );
         assert_eq!(u16::from_ne_bytes(out), 0xF81F);
+        let mut out = [0u8; 8];
+        encode_pixel(OSMESA_BGRA, GL_UNSIGNED_SHORT, [255, 1, 0, 128], &mut out);
+        assert_eq!(
+            out,
+            [255, 255, 1, 1, 0, 0, 128, 128],
+            "R, G, B, A order, c * 257"
+        );
+        let mut out = [0u8; 12];
+        encode_pixel(OSMESA_RGB, GL_FLOAT, [255, 51, 0, 9], &mut out);
+        let f = |i: usize| f32::from_ne_bytes(out[4 * i..4 * i + 4].try_into().unwrap());
+        assert_eq!((f(0), f(1), f(2)), (1.0, 0.2, 0.0));
     }
 }
