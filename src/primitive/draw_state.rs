@@ -234,21 +234,25 @@ impl DrawState {
         fragments: &mut impl FragmentSink,
     ) {
         let size = self.point_size.at(v);
-        let (shading, clip) = (self.shading(), &self.clip_rect);
+        let shading = self.shading();
+        // With sizes per vertex llvmpipe also clips points, legacy and sprites, to the
+        // viewport's pixels; a fixed size only to the scissor rectangle and the buffer
+        // (measured: sprites in a 90×100 viewport of a 256×256 buffer, legacy points
+        // in viewports of 33×35 to 140×20 in a 160×120 one, points_viewport).
+        let clip = match self.point_size.attenuation {
+            Some(_) => self
+                .clip_rect
+                .intersect(self.viewport.pixel_rect(fb_height)),
+            None => self.clip_rect,
+        };
         if !self.point_sprite {
-            rasterize_point_textured(p, size, shading, clip, textured, fragments);
+            rasterize_point_textured(p, size, shading, &clip, textured, fragments);
             return;
         }
         let sprite = Sprite {
             centre: self.viewport.gallium(v, fb_height as f32, true),
             height: fb_height as i32,
             replace: self.coord_replace,
-        };
-        // With sizes per vertex llvmpipe also clips sprites to the viewport (measured: a
-        // 90×100 viewport in a 256×256 buffer, with and without attenuation).
-        let clip = match self.point_size.attenuation {
-            Some(_) => clip.intersect(self.viewport.pixel_rect(fb_height)),
-            None => *clip,
         };
         rasterize_sprite(p, size, shading, &sprite, &clip, textured, fragments);
     }
