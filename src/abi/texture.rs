@@ -9,7 +9,7 @@
 use super::lighting::float_to_int;
 use super::{gl, gl_cmd, gl_or, list_copy, read_components, read_values, write_array, Component};
 use crate::pixels::PixelStore;
-use crate::state::tex_image::ClientImage;
+use crate::state::tex_image::{ClientImage, Texels};
 use crate::state::texture::{MAX_3D_TEXTURE_SIZE, MAX_TEXTURE_SIZE};
 use crate::state::Context;
 use crate::texture::Dim;
@@ -753,10 +753,12 @@ pub unsafe extern "C" fn glGetTexImage(
     pixels: *mut GLvoid,
 ) {
     gl("glGetTexImage", |c| {
-        let Some((w, h, d, texels)) = c.get_tex_image(target, level, format, type_)? else {
+        let Some(image) = c.get_tex_image(target, level, format, type_)? else {
             return Ok(());
         };
+        let (w, h, d) = image.size;
         let store = c.state.pack;
+        let transfer = !c.state.pixel_transfer.depth_is_identity();
         let error = |e: crate::pixels::PackError| crate::state::GlError::new(e.code(), e.reason());
         // A 3D image's slices go where the pack store's image height and skip say.
         let (stride, skip) = if target == crate::enums::GL_TEXTURE_3D {
@@ -765,16 +767,31 @@ pub unsafe extern "C" fn glGetTexImage(
             (0, 0)
         };
         let (wi, hi) = (w as i32, h as i32);
-        for (k, slice) in texels.chunks_exact((w * h).max(1)).take(d).enumerate() {
-            let src = crate::pixels::ReadSource {
+        let n = (w * h).max(1);
+        let slices: Vec<crate::pixels::ReadSource> = match &image.texels {
+            Texels::Color(texels) => (texels.chunks_exact(n).take(d))
+                .map(|slice| crate::pixels::ReadSource {
+                    width: w,
+                    height: h,
+                    color: slice,
+                    depth: None,
+                    stencil: None,
+                    texture_depth: false,
+                })
+                .collect(),
+            Texels::Depth(values) => vec![crate::pixels::ReadSource {
                 width: w,
                 height: h,
-                color: slice,
-                depth: None,
+                color: &[],
+                depth: Some((values, u32::from(image.depth_bits))),
                 stencil: None,
-            };
+                // Mesa copies 32-bit images as they are (`get_tex_memcpy`).
+                texture_depth: image.depth_bits != 32 || transfer,
+            }],
+        };
+        for (k, src) in slices.iter().enumerate() {
             let size =
-                crate::pixels::packed_size(wi, hi, format, type_, &store, &src).map_err(error)?;
+                crate::pixels::packed_size(wi, hi, format, type_, &store, src).map_err(error)?;
             if size == 0 || pixels.is_null() {
                 return Ok(());
             }
@@ -783,7 +800,7 @@ pub unsafe extern "C" fn glGetTexImage(
             // this slice's `size` bytes from `start`.
             let dst =
                 unsafe { std::slice::from_raw_parts_mut((pixels as *mut u8).add(start), size) };
-            crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, &src, dst)
+            crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, src, dst)
                 .map_err(error)?;
         }
         Ok(())

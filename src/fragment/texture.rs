@@ -72,6 +72,8 @@ struct Level {
     height: i32,
     depth: i32,
     texels: Arc<Vec<[u8; 4]>>,
+    /// A depth image's stored values (`TexImage::depth_values`) and their bits.
+    depth_values: Option<(Arc<Vec<u32>>, u8)>,
 }
 
 /// A fragment's texture coordinates s, t, r (divided by q); 1D and 2D textures leave
@@ -82,8 +84,74 @@ impl PartialEq for Level {
     /// The same image: texture storage is copied on write (`state::tex_image`), so a
     /// shared image never changes under a draw holding it.
     fn eq(&self, other: &Self) -> bool {
+        let same_depth = match (&self.depth_values, &other.depth_values) {
+            (Some((a, _)), Some((b, _))) => Arc::ptr_eq(a, b),
+            (a, b) => a.is_none() && b.is_none(),
+        };
         Arc::ptr_eq(&self.texels, &other.texels)
+            && same_depth
             && (self.width, self.height, self.depth) == (other.width, other.height, other.depth)
+    }
+}
+
+/// How a depth texture is sampled (GL 1.4's ARB_depth_texture and ARB_shadow, GL
+/// 1.5's EXT_shadow_funcs), as llvmpipe does it (`lp_bld_sample_soa.c`): on the float
+/// path, each texel's depth `z` read as [`crate::texture::sample_depth`]; with a compare
+/// function every texel fetched (the border colour's red too, clamped to [0, 1]) is
+/// compared first, `r FUNC z` giving 1 or 0 (r = r/q clamped to [0, 1]), and the
+/// results are filtered as the values would be (percentage-closer filtering); the value
+/// then goes where GL_DEPTH_TEXTURE_MODE puts it (Mesa's sampler-view swizzle:
+/// luminance (v, v, v, 1), intensity (v, v, v, v), alpha (0, 0, 0, v), red (v, 0, 0, 1)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct DepthSampling {
+    mode: GLenum,
+    /// The compare function under GL_COMPARE_R_TO_TEXTURE.
+    compare: Option<GLenum>,
+}
+
+impl DepthSampling {
+    /// The environment's base format for the mode (Mesa's `update_tex_combine` takes
+    /// GL_DEPTH_TEXTURE_MODE as the base format; red is as RGB there).
+    fn base(self) -> Base {
+        match self.mode {
+            GL_INTENSITY => Base::Intensity,
+            GL_ALPHA => Base::Alpha,
+            GL_RED => Base::Rgb,
+            _ => Base::Luminance,
+        }
+    }
+
+    /// The texel of filtered value `v`.
+    fn swizzle(self, v: f32) -> [f32; 4] {
+        match self.mode {
+            GL_INTENSITY => [v; 4],
+            GL_ALPHA => [0.0, 0.0, 0.0, v],
+            GL_RED => [v, 0.0, 0.0, 1.0],
+            _ => [v, v, v, 1.0],
+        }
+    }
+
+    /// The value sampled for depth `z` with reference `r` (clamped already).
+    #[inline]
+    fn value(self, r: f32, z: f32) -> f32 {
+        let Some(func) = self.compare else {
+            return z;
+        };
+        let pass = match func {
+            GL_LEQUAL => r <= z,
+            GL_GEQUAL => r >= z,
+            GL_LESS => r < z,
+            GL_GREATER => r > z,
+            GL_EQUAL => r == z,
+            GL_NOTEQUAL => r != z,
+            GL_ALWAYS => true,
+            _ => false,
+        };
+        if pass {
+            1.0
+        } else {
+            0.0
+        }
     }
 }
 
@@ -117,9 +185,13 @@ pub struct Texturing {
     mip: Mip,
     mag: Filter,
     wrap: [Wrap; 3],
-    /// The border colour as a texel of the base format.
+    /// The border colour as a texel of the base format (a depth texture's: its red
+    /// clamped to [0, 1], in all four).
     border: [f32; 4],
+    /// The base format the environment sees (a depth texture's by its mode).
     base: Base,
+    /// A depth texture's sampling.
+    depth: Option<DepthSampling>,
     env: Env,
     /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
     fixed_point: bool,
@@ -232,6 +304,16 @@ fn lerpf(w: f32, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
     std::array::from_fn(|c| a[c] + w * (b[c] - a[c]))
 }
 
+/// x clamped to [0, 1], NaN to 0 (gallivm's clamp by SSE max and min).
+#[inline]
+fn unit_clamp(x: f32) -> f32 {
+    if x.is_nan() {
+        0.0
+    } else {
+        x.clamp(0.0, 1.0)
+    }
+}
+
 /// Below 2^23 in magnitude every f32 may have a fraction; from there on it is an integer.
 const TWO_23: f32 = 8_388_608.0;
 
@@ -288,6 +370,13 @@ impl Texturing {
     ) -> Option<Self> {
         let levels = faces.first()?;
         let base = levels.first()?.format.base;
+        // Compare on cube maps is not matched (Mesa takes its reference from q there):
+        // they sample their depth values as they are.
+        let depth = (base == Base::Depth).then(|| DepthSampling {
+            mode: params.depth_mode,
+            compare: (params.compare_mode == GL_COMPARE_R_TO_TEXTURE && dim != Dim::Cube)
+                .then_some(params.compare_func),
+        });
         let (min, mip) = match params.min_filter {
             GL_NEAREST => (Filter::Nearest, Mip::None),
             GL_LINEAR => (Filter::Linear, Mip::None),
@@ -319,7 +408,8 @@ impl Texturing {
         // Formats of more than 8 bits are stored with 8 here; llvmpipe filters them
         // in float, as it does the complex wrap modes.
         let eight_bit = levels[0].format.bits.iter().all(|&b| b <= 8);
-        let fixed_point = eight_bit && wrap.iter().all(|&w| simple(w));
+        // Depth textures always take the float path.
+        let fixed_point = eight_bit && depth.is_none() && wrap.iter().all(|&w| simple(w));
         let [r, g, b, a] = params.border_color;
         let border = match base {
             Base::Alpha => [0.0, 0.0, 0.0, a],
@@ -328,7 +418,9 @@ impl Texturing {
             Base::Intensity => [r, r, r, r],
             Base::Rgb => [r, g, b, 1.0],
             Base::Rgba => [r, g, b, a],
+            Base::Depth => [unit_clamp(r); 4],
         };
+        let base = depth.map_or(base, DepthSampling::base);
         Some(Texturing {
             unit,
             faces: faces
@@ -340,6 +432,7 @@ impl Texturing {
                             height: l.height as i32,
                             depth: l.depth as i32,
                             texels: l.texels,
+                            depth_values: l.depth_values.map(|z| (z, l.format.depth)),
                         })
                         .collect()
                 })
@@ -352,6 +445,7 @@ impl Texturing {
             wrap,
             border,
             base,
+            depth,
             env,
             fixed_point,
             lod_adjust,
@@ -369,9 +463,10 @@ impl Texturing {
         self.fb_height as f32
     }
 
-    /// The coordinates the texture reads: 1, 2 or 3 (s, t, r; a cube map all three).
+    /// The coordinates the texture reads: 1, 2 or 3 (s, t, r; a cube map all three,
+    /// and a depth texture that compares r too).
     pub fn dims(&self) -> usize {
-        if self.cube {
+        if self.cube || self.depth.is_some_and(|d| d.compare.is_some()) {
             3
         } else {
             self.dims
@@ -610,12 +705,29 @@ impl Texturing {
             [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
         } else {
             let c0 = self.fetchf(&levels[lod.level0], lod, st);
-            match lod.level1 {
+            let c = match lod.level1 {
                 Some((l1, frac)) if frac > 0.0 => {
                     lerpf(frac, c0, self.fetchf(&levels[l1], lod, st))
                 }
                 _ => c0,
+            };
+            match self.depth {
+                Some(depth) => depth.swizzle(c[0]),
+                None => c,
             }
+        }
+    }
+
+    /// Texel (i, j, k) of `level` on the float path; a depth texture's as its value
+    /// (compared to `r` when it compares) in all four.
+    #[inline]
+    fn texelf(&self, level: &Level, r: f32, (i, j, k): (i32, i32, i32)) -> [f32; 4] {
+        match (&level.depth_values, self.depth) {
+            (Some((values, bits)), Some(depth)) => {
+                let z = values[((k * level.height + j) * level.width + i) as usize];
+                [depth.value(r, crate::texture::sample_depth(z, *bits)); 4]
+            }
+            _ => Self::texel(level, i, j, k).map(unorm8),
         }
     }
 
@@ -695,9 +807,15 @@ impl Texturing {
     fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
         let sizes = [level.width, level.height, level.depth];
         let dims = DIMS;
+        // A depth comparison's reference: r clamped to [0, 1] (NaN to 0, as SSE's max).
+        let r = unit_clamp(st[2]);
+        let border = match self.depth {
+            Some(depth) => [depth.value(r, self.border[0]); 4],
+            None => self.border,
+        };
         let get = |i: Option<i32>, j: Option<i32>, k: Option<i32>| match (i, j, k) {
-            (Some(i), Some(j), Some(k)) => Self::texel(level, i, j, k).map(unorm8),
-            _ => self.border,
+            (Some(i), Some(j), Some(k)) => self.texelf(level, r, (i, j, k)),
+            _ => border,
         };
         // Nearest sampled by the linear filter: the heavier texel gets all the weight.
         let weight = |w: f32| {
@@ -1012,6 +1130,7 @@ mod tests {
             texels: Arc::new(vec![format.texel([51, 102, 153, 204])]),
             border: 0,
             blocks: None,
+            depth_values: None,
         };
         let params = TexParams {
             min_filter: GL_NEAREST,

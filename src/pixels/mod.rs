@@ -124,6 +124,10 @@ pub struct ReadSource<'a> {
     pub depth: Option<(&'a [u32], u32)>,
     /// 8-bit stencil indices.
     pub stencil: Option<&'a [u8]>,
+    /// The depth values are a depth texture's (glGetTexImage): GL_UNSIGNED_INT is
+    /// converted from the float as the other types are (Mesa's `get_tex_depth`), not
+    /// the stored bits replicated.
+    pub texture_depth: bool,
 }
 
 /// Why a pixel transfer was refused: the GL error to record and a reason for

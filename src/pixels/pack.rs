@@ -300,7 +300,8 @@ impl Rows {
             }
             Rows::Depth(b, swap) => {
                 let (z, bits) = src.depth.unwrap_or_default();
-                let value = |&z: &u32, _| Depth::new(z, bits, !swap);
+                let exact = !swap && !src.texture_depth;
+                let value = |&z: &u32, _| Depth::new(z, bits, exact);
                 write_values(b, out, swap, &z[range], 1, value);
             }
             Rows::Stencil(b, swap) => {

@@ -55,6 +55,7 @@ impl Scene {
                 color: &self.color[..16],
                 depth: None,
                 stencil: None,
+                texture_depth: false,
             },
             "z16" => ReadSource {
                 width: SIDE,
@@ -62,6 +63,7 @@ impl Scene {
                 color: &self.color,
                 depth: Some((&self.depth16, 16)),
                 stencil: None,
+                texture_depth: false,
             },
             _ => ReadSource {
                 width: SIDE,
@@ -69,6 +71,7 @@ impl Scene {
                 color: &self.color,
                 depth: Some((&self.depth24, 24)),
                 stencil: Some(&self.stencil),
+                texture_depth: false,
             },
         }
     }
@@ -192,6 +195,7 @@ fn simple(w: usize, h: usize, color: &[[u8; 4]]) -> ReadSource<'_> {
         color,
         depth: None,
         stencil: None,
+        texture_depth: false,
     }
 }
 
@@ -252,6 +256,7 @@ fn conversion_spot_values() {
         color: &color,
         depth: Some((&z, 24)),
         stencil: Some(&stencil),
+        texture_depth: false,
     };
     let read = |format, ty, store: &PixelStore, n| {
         let mut out = vec![0u8; n];
@@ -283,6 +288,7 @@ fn bitmap_follows_the_spec() {
         color: &color,
         depth: None,
         stencil: Some(&stencil),
+        texture_depth: false,
     };
     let read = |x, w, store: &PixelStore, fill: u8| {
         let size = packed_size(w, 1, gl::STENCIL_INDEX, gl::BITMAP, store, &src).unwrap();
@@ -428,6 +434,7 @@ fn fuzz_never_panics_and_stays_in_bounds() {
             color: &color[..rng.pick(&[0, w * h, 64])],
             depth: rng.pick(&[true, false]).then_some((&depth[..w * h], bits)),
             stencil: rng.pick(&[true, false]).then_some(&stencil[..w * h]),
+            texture_depth: false,
         };
         let weird = round % 10 == 0;
         let param = |rng: &mut Rng| {

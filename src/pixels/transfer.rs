@@ -154,6 +154,11 @@ impl PixelTransfer {
         !self.map_color && self.scale == [1.0; 4] && self.bias == [0.0; 4]
     }
 
+    /// GL_DEPTH_SCALE and GL_DEPTH_BIAS.
+    pub fn depth_scale_bias(&self) -> (f32, f32) {
+        (self.depth_scale, self.depth_bias)
+    }
+
     pub fn depth_is_identity(&self) -> bool {
         self.depth_scale == 1.0 && self.depth_bias == 0.0
     }

@@ -321,6 +321,19 @@ impl<'a> Image<'a> {
         }
     }
 
+    /// The raw depth values of row `row` into `out` (each the bits of one element of
+    /// the image's type), and that type; None for a type that is no basic one.
+    pub fn depth_row_raw(&self, row: usize, out: &mut [u32]) -> Option<Basic> {
+        let Type::Basic(b) = self.ty else {
+            return None;
+        };
+        let bytes = self.row_bytes(row);
+        for (v, d) in bytes.chunks_exact(b.size()).zip(out.iter_mut()) {
+            *d = read_uint(v, self.swap_bytes);
+        }
+        Some(b)
+    }
+
     /// Stencil (or colour) indices of row `row` into `out`, as 8-bit values.
     pub fn index_row(&self, row: usize, out: &mut [u8]) {
         match self.ty {
@@ -454,6 +467,32 @@ fn z24_store(d: f32) -> u32 {
     (d.clamp(0.0, 1.0) * 16_777_215.0) as u32
 }
 
+/// The float Mesa's `_mesa_unpack_depth_span` makes of a depth value `v` (the raw
+/// bits of type `ty`), before depth scale, bias and clamping: `b / 255`, `v / (2^16 -
+/// 1)`, `v / (2^32 - 1)` (in double), floats as given; the signed types `(2s + 1) /
+/// (2^n - 1)`, and 0 for `s <= 0` (measured).
+pub fn mesa_depth_float(ty: Basic, v: u32) -> f32 {
+    match ty {
+        Basic::Float => f32::from_bits(v),
+        Basic::UnsignedShort => v as f32 * (1.0f32 / 65535.0),
+        Basic::UnsignedInt => (f64::from(v) * (1.0 / 4_294_967_295.0)) as f32,
+        Basic::UnsignedByte => f32::from(v as u8) / 255.0,
+        Basic::Byte => match v as u8 as i8 {
+            b if b <= 0 => 0.0,
+            b => (2.0 * f32::from(b) + 1.0) * (1.0f32 / 255.0),
+        },
+        Basic::Short => match v as u16 as i16 {
+            s if s <= 0 => 0.0,
+            s => (2.0 * f32::from(s) + 1.0) * (1.0f32 / 65535.0),
+        },
+        // Mesa's INT_TO_FLOAT: 2i + 1 in f32, scaled in double.
+        Basic::Int => match v as i32 {
+            i if i <= 0 => 0.0,
+            i => (f64::from(2.0 * i as f32 + 1.0) * (1.0 / 4_294_967_294.0)) as f32,
+        },
+    }
+}
+
 /// The window z of a depth value `v` (the raw bits of type `ty`).
 fn depth(ty: Basic, v: u32) -> f32 {
     match ty {
@@ -461,33 +500,8 @@ fn depth(ty: Basic, v: u32) -> f32 {
         Basic::UnsignedShort => v as f32 * (1.0f32 / 65535.0),
         // llvmpipe's fetch of a 32-bit unorm: the top 23 bits as a mantissa, rescaled.
         Basic::UnsignedInt => ((v >> 9) as f32 * (1.0 / 8_388_608.0)) * (1.0 + 1.0 / 8_388_608.0),
-        Basic::UnsignedByte => z24_texel(z24_store(f32::from(v as u8) / 255.0)),
-        Basic::Byte => {
-            let b = v as u8 as i8;
-            if b <= 0 {
-                0.0
-            } else {
-                z24_texel(z24_store((2.0 * f32::from(b) + 1.0) * (1.0f32 / 255.0)))
-            }
-        }
-        Basic::Short => {
-            let s = v as u16 as i16;
-            if s <= 0 {
-                0.0
-            } else {
-                z24_texel(z24_store((2.0 * f32::from(s) + 1.0) * (1.0f32 / 65535.0)))
-            }
-        }
-        Basic::Int => {
-            let i = v as i32;
-            if i <= 0 {
-                0.0
-            } else {
-                // Mesa's INT_TO_FLOAT: 2i + 1 in f32, scaled in double.
-                let d = (f64::from(2.0 * i as f32 + 1.0) * (1.0 / 4_294_967_294.0)) as f32;
-                z24_texel(z24_store(d))
-            }
-        }
+        // The other types go through a Z24 texture (zero stays zero).
+        _ => z24_texel(z24_store(mesa_depth_float(ty, v))),
     }
 }
 

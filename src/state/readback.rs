@@ -30,6 +30,7 @@ fn read_source(fb: &Framebuffer, read: ColorBuffer) -> ReadSource<'_> {
         color: fb.color_buffer(read),
         depth: fb.depth.as_ref().map(|d| (&d.values[..], d.bits)),
         stencil: fb.stencil.as_deref(),
+        texture_depth: false,
     }
 }
 

@@ -78,6 +78,7 @@ impl Context {
                 texels: Arc::new(Vec::new()),
                 border: 0,
                 blocks: None,
+                depth_values: None,
             });
             set_level(self.bound_texture_mut(dim, true), slot, image);
             return Ok(());
@@ -101,6 +102,7 @@ impl Context {
             texels: Arc::new(texels),
             border: 0,
             blocks: Some(Arc::new(blocks)),
+            depth_values: None,
         };
         set_level(self.bound_texture_mut(dim, false), slot, Some(image));
         Ok(())

@@ -10,10 +10,13 @@ use super::texture::{
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::memory;
+use crate::pixels::format::Basic;
 use crate::pixels::transfer::PixelTransfer;
-use crate::pixels::unpack::Image;
+use crate::pixels::unpack::{mesa_depth_float, Image};
 use crate::pixels::PixelStore;
-use crate::texture::{Base, Compression, Dim, InternalFormat, TexImage, TexParams};
+use crate::texture::{
+    sample_depth, store_depth, Base, Compression, Dim, InternalFormat, TexImage, TexParams,
+};
 use crate::types::GLenum;
 use std::sync::Arc;
 
@@ -81,8 +84,21 @@ pub(super) fn check_level(level: i32) -> GlResult<usize> {
     Ok(level as usize)
 }
 
-/// An image read back: width, height, depth and RGBA texels, bottom row first.
-pub type ImageData = (usize, usize, usize, Vec<[u8; 4]>);
+/// An image's texels, bottom row first: RGBA, or a depth image's values as stored.
+pub enum Texels {
+    Color(Vec<[u8; 4]>),
+    Depth(Vec<u32>),
+}
+
+/// An image read back by glGetTexImage.
+pub struct ImageData {
+    /// Width, height and depth.
+    pub size: (usize, usize, usize),
+    /// RGBA as the base format reads, or the depth values.
+    pub texels: Texels,
+    /// The bits of each depth value (0 for colour).
+    pub depth_bits: u8,
+}
 
 /// A client image for glTexImage / glTexSubImage: size, format, type, layout and bytes.
 pub struct ClientImage<'a> {
@@ -100,6 +116,28 @@ pub struct ClientImage<'a> {
 }
 
 impl ClientImage<'_> {
+    /// The depth values of a GL_DEPTH_COMPONENT image (1D or 2D, row by row from the
+    /// bottom; None for a NULL image) as a depth texture of `bits` bits stores them,
+    /// which is Mesa's `_mesa_texstore`: [`stored_depth`] of each.
+    fn depth_texels(&self, transfer: &PixelTransfer, bits: u8) -> GlResult<Option<Vec<u32>>> {
+        let (w, h) = (self.width.max(0) as usize, self.height.max(0) as usize);
+        let Some(data) = self.data else {
+            crate::pixels::unpack::parse(self.format, self.ty).map_err(pack_error)?;
+            return Ok(None);
+        };
+        let image =
+            Image::new(w, h, self.format, self.ty, &self.store, data).map_err(pack_error)?;
+        let mut out = memory::with_capacity(w * h)?;
+        let mut raw = vec![0u32; w];
+        for row in 0..h {
+            let Some(ty) = image.depth_row_raw(row, &mut raw) else {
+                return Err(invalid_operation("depth images take no packed types"));
+            };
+            out.extend(raw.iter().map(|&v| stored_depth(ty, v, bits, transfer)));
+        }
+        Ok(Some(out))
+    }
+
     /// The RGBA bytes of the image, row by row from the bottom (None for a NULL image),
     /// after the pixel transfer operations (GL 1.5 §3.8.1): colour indices through the
     /// index shift and offset and the I→RGBA maps, colours through scale, bias and (with
@@ -214,6 +252,7 @@ impl Context {
         if format.compression.is_some() && border != 0 {
             return Err(invalid_operation("compressed images have no border"));
         }
+        check_depth(dim, &format, image.format, image.ty)?;
         // The sides a lower-dimensional image does not have are one texel and its border.
         let unused = 1 + 2 * border;
         let height = if dim == Dim::One {
@@ -246,6 +285,7 @@ impl Context {
                     texels: Arc::new(Vec::new()),
                     border: border as u8,
                     blocks: None,
+                    depth_values: None,
                 }),
             );
             return Ok(());
@@ -256,7 +296,6 @@ impl Context {
             depth: if dim == Dim::Three { depth } else { 1 },
             ..*image
         };
-        let rgba = full.rgba8(&self.state.pixel_transfer)?;
         let b = border as usize;
         let (w, h, d) = (
             image.width as usize,
@@ -269,16 +308,19 @@ impl Context {
             if dim == Dim::Three { b } else { 0 },
         );
         let (iw, ih, id) = (w - 2 * b, h - 2 * bh, d - 2 * bd);
-        let mut texels = memory::with_capacity(iw * ih * id)?;
-        for k in 0..id {
-            for j in 0..ih {
-                for i in 0..iw {
-                    let at = ((k + bd) * h + j + bh) * w + i + b;
-                    let c = rgba.as_ref().map_or([0, 0, 0, 0], |px| px[at]);
-                    texels.push(format.texel(c));
-                }
-            }
-        }
+        // The texel at (i, j, k) inside the border.
+        let inside = |i: usize, j: usize, k: usize| ((k + bd) * h + j + bh) * w + i + b;
+        let texels = if format.is_depth() {
+            let z = full.depth_texels(&self.state.pixel_transfer, format.depth)?;
+            Texels::Depth(stripped((iw, ih, id), inside, |at| {
+                z.as_ref().map_or(0, |z| z[at])
+            })?)
+        } else {
+            let rgba = full.rgba8(&self.state.pixel_transfer)?;
+            Texels::Color(stripped((iw, ih, id), inside, |at| {
+                format.texel(rgba.as_ref().map_or([0, 0, 0, 0], |px| px[at]))
+            })?)
+        };
         self.store_image(
             dim,
             slot,
@@ -298,17 +340,19 @@ impl Context {
         level: usize,
         (internal_format, format): (GLenum, InternalFormat),
         (width, height, depth): (usize, usize, usize),
-        texels: Vec<[u8; 4]>,
+        texels: Texels,
     ) -> GlResult {
-        let (texels, blocks) = match format.compression {
-            Some(c) => {
+        let (texels, blocks, depth_values) = match (texels, format.compression) {
+            (Texels::Depth(z), _) => (Vec::new(), None, Some(Arc::new(z))),
+            (Texels::Color(texels), Some(c)) => {
                 let blocks = encode(c, &texels, (width, height, depth))?;
                 (
                     decode(c, &blocks, (width, height, depth))?,
                     Some(Arc::new(blocks)),
+                    None,
                 )
             }
-            None => (texels, None),
+            (Texels::Color(texels), None) => (texels, None, None),
         };
         let image = TexImage {
             width,
@@ -319,6 +363,7 @@ impl Context {
             texels: Arc::new(texels),
             border: 0,
             blocks,
+            depth_values,
         };
         set_level(self.bound_texture_mut(dim, false), level, Some(image));
         self.base_level_changed(dim, level)
@@ -340,7 +385,12 @@ impl Context {
         let Some(mut previous) = object.level(slot).cloned() else {
             return Ok(());
         };
-        if previous.format.compression.is_some() || previous.border != 0 {
+        // Not matched yet for depth images (llvmpipe blits them with the depth
+        // pipeline): their further levels are left as they are.
+        if previous.format.compression.is_some()
+            || previous.border != 0
+            || previous.format.is_depth()
+        {
             return Ok(());
         }
         let sampling = TexParams {
@@ -470,19 +520,39 @@ impl Context {
         level: usize,
         (x, y, z): Size,
         (w, h, d): Size,
-        rgba: Option<Vec<[u8; 4]>>,
+        texels: Option<Texels>,
     ) -> GlResult {
         let object = self.bound_texture_mut(dim, false);
         let image = object.levels[level]
             .as_mut()
             .expect("checked by the caller");
         let (iw, ih) = (image.width, image.height);
-        let Some(rgba) = rgba else {
-            return Ok(());
+        let at = |i: usize, j: usize, k: usize| {
+            let [x, y, z] = [x, y, z].map(|n| n as usize);
+            ((z + k) * ih + y + j) * iw + x + i
+        };
+        let [w, h, d] = [w, h, d].map(|n| n as usize);
+        let rgba = match texels {
+            None => return Ok(()),
+            Some(Texels::Color(rgba)) => rgba,
+            Some(Texels::Depth(z)) => {
+                let Some(values) = image.depth_values.as_mut() else {
+                    return Ok(());
+                };
+                if Arc::get_mut(values).is_none() {
+                    // Shared with a draw still holding it, as colour texels can be.
+                    *values = Arc::new(memory::copied(values)?);
+                }
+                let values = Arc::make_mut(values);
+                for_box((w, h, d), |i, j, k| {
+                    values[at(i, j, k)] = z[(k * h + j) * w + i]
+                });
+                return Ok(());
+            }
         };
         let format = image.format;
         if let Some(c) = format.compression {
-            let [x, y, z, w, h, d] = [x, y, z, w, h, d].map(|n| n as usize);
+            let [x, y, z] = [x, y, z].map(|n| n as usize);
             let texels: Vec<[u8; 4]> = rgba.iter().map(|&t| format.texel(t)).collect();
             let blocks = encode(c, &texels, (w, h, d))?;
             return write_blocks(image, c, (x, y, z), (w, h, d), &blocks);
@@ -492,15 +562,9 @@ impl Context {
             image.texels = Arc::new(memory::copied(&image.texels)?);
         }
         let texels = Arc::make_mut(&mut image.texels);
-        let [x, y, z, w, h, d] = [x, y, z, w, h, d].map(|n| n as usize);
-        for k in 0..d {
-            for j in 0..h {
-                for i in 0..w {
-                    texels[((z + k) * ih + y + j) * iw + x + i] =
-                        format.texel(rgba[(k * h + j) * w + i]);
-                }
-            }
-        }
+        for_box((w, h, d), |i, j, k| {
+            texels[at(i, j, k)] = format.texel(rgba[(k * h + j) * w + i])
+        });
         Ok(())
     }
 
@@ -524,9 +588,71 @@ impl Context {
             depth,
             ..*image
         };
-        let rgba = full.rgba8(&self.state.pixel_transfer)?;
-        self.write_sub_image(dim, level, offset, size, rgba)?;
+        let format = self.image_format(dim, level);
+        check_depth(dim, &format, image.format, image.ty)?;
+        let texels = if format.is_depth() {
+            (full.depth_texels(&self.state.pixel_transfer, format.depth)?).map(Texels::Depth)
+        } else {
+            (full.rgba8(&self.state.pixel_transfer)?).map(Texels::Color)
+        };
+        self.write_sub_image(dim, level, offset, size, texels)?;
         self.base_level_changed(dim, level)
+    }
+
+    /// The stored format of image `level` (a slot, checked) of the texture bound to `dim`.
+    fn image_format(&self, dim: Dim, level: usize) -> InternalFormat {
+        let image = self.bound_texture(dim).level(level);
+        image.expect("checked by the caller").format
+    }
+
+    /// The depth buffer's rectangle (x, y, w, h) as the values of a depth texture of
+    /// `bits` bits, bottom row first (0 outside the framebuffer); GL_INVALID_OPERATION
+    /// without a depth buffer. Mesa 22.3 (measured): without depth scale and bias it
+    /// blits, each value sampled as its float and written as a fragment's depth
+    /// (rounded), so values of as many bits as the buffer's are copied unchanged; with
+    /// them it copies in software (`fallback_copy_texsubimage`): the value widened to
+    /// 32 bits by replication, `z·scale + bias·(2^32 − 1)` in double clamped and
+    /// truncated, then its top `bits` bits.
+    fn read_depth_rect(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: usize,
+        h: usize,
+        bits: u8,
+    ) -> GlResult<Vec<u32>> {
+        let transfer = &self.state.pixel_transfer;
+        let identity = transfer.depth_is_identity();
+        let (scale, bias) = transfer.depth_scale_bias();
+        let fb = self.renderer.framebuffer();
+        let (width, height) = (fb.width, fb.height);
+        let Some(buffer) = fb.depth.as_ref() else {
+            return Err(invalid_operation("there is no depth buffer to copy from"));
+        };
+        let source_bits = buffer.bits as u8;
+        let convert = |z: u32| {
+            if !identity {
+                let max = f64::from(u32::MAX);
+                let z32 = f64::from(widen_depth(z, source_bits));
+                let d = (z32 * f64::from(scale) + f64::from(bias) * max).clamp(0.0, max);
+                (d as u32) >> (32 - u32::from(bits))
+            } else if source_bits == bits {
+                z
+            } else {
+                let d = sample_depth(z, source_bits);
+                crate::framebuffer::quantize_fragment_depth(d, u32::from(bits))
+            }
+        };
+        let mut out = memory::filled(w * h, 0u32)?;
+        for j in 0..h {
+            for i in 0..w {
+                let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
+                if fx >= 0 && fy >= 0 && (fx as usize) < width && (fy as usize) < height {
+                    out[j * w + i] = convert(buffer.values[fy as usize * width + fx as usize]);
+                }
+            }
+        }
+        Ok(out)
     }
 
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
@@ -588,14 +714,15 @@ impl Context {
         check_size(dim, level as i32, (width, height, 1 + 2 * border), border)?;
         let b = border as usize;
         let (w, h) = (width as usize, height as usize);
-        let rgba = self.read_rect(x, y, w, h)?;
         let (iw, ih) = (w - 2 * b, h - 2 * b);
-        let mut texels = memory::with_capacity(iw * ih)?;
-        texels.extend(
-            (0..ih)
-                .flat_map(|j| (0..iw).map(move |i| (i, j)))
-                .map(|(i, j)| format.texel(rgba[(j + b) * w + i + b])),
-        );
+        let inside = |i: usize, j: usize, _| (j + b) * w + i + b;
+        let texels = if format.is_depth() {
+            let z = self.read_depth_rect(x, y, w, h, format.depth)?;
+            Texels::Depth(stripped((iw, ih, 1), inside, |at| z[at])?)
+        } else {
+            let rgba = self.read_rect(x, y, w, h)?;
+            Texels::Color(stripped((iw, ih, 1), inside, |at| format.texel(rgba[at]))?)
+        };
         let formats = (internal_format, format);
         let slot = TextureObject::slot(face, level);
         self.store_image(dim, slot, formats, (iw, ih, 1), texels)
@@ -616,8 +743,14 @@ impl Context {
         let height = if dims == Dim::One { 1 } else { height };
         let size = (width, height, 1);
         self.check_sub_box(dim, level, offset, size)?;
-        let rgba = self.read_rect(x, y, width as usize, height as usize)?;
-        self.write_sub_image(dim, level, offset, size, Some(rgba))?;
+        let format = self.image_format(dim, level);
+        let (w, h) = (width as usize, height as usize);
+        let texels = if format.is_depth() {
+            Texels::Depth(self.read_depth_rect(x, y, w, h, format.depth)?)
+        } else {
+            Texels::Color(self.read_rect(x, y, w, h)?)
+        };
+        self.write_sub_image(dim, level, offset, size, Some(texels))?;
         self.base_level_changed(dim, level)
     }
 
@@ -635,11 +768,37 @@ impl Context {
             return bad_enum("texture target", target);
         };
         let level = TextureObject::slot(face, check_level(level)?);
+        let image = self.bound_texture(dim).level(level);
+        let depth_image = image.is_some_and(|i| i.format.is_depth());
         match format {
             // Mesa accepts colour indices and returns nothing for a colour texture.
             GL_COLOR_INDEX => {
                 crate::pixels::unpack::parse(format, ty).map_err(pack_error)?;
                 return Ok(None);
+            }
+            GL_DEPTH_COMPONENT if depth_image => {
+                crate::pixels::format::parse(format, ty).map_err(pack_error)?;
+                let image = image.expect("a depth image");
+                let values = image.depth_values.as_deref().map_or(&[][..], |z| &z[..]);
+                let transfer = &self.state.pixel_transfer;
+                let (values, depth_bits) = if transfer.depth_is_identity() {
+                    (memory::copied(values)?, image.format.depth)
+                } else {
+                    // Mesa's `_mesa_pack_depth_span` scales and biases the floats;
+                    // handed on as 32-bit values (`FLOAT_TO_UINT`), as glReadPixels'.
+                    let bits = image.format.depth;
+                    let mut floats = memory::with_capacity(values.len())?;
+                    floats.extend(values.iter().map(|&z| unpack_float_z(z, bits)));
+                    transfer.depth(&mut floats);
+                    let mut out = memory::with_capacity(floats.len())?;
+                    out.extend(floats.iter().map(|&d| (f64::from(d) * 4294967295.0) as u32));
+                    (out, 32)
+                };
+                return Ok(Some(ImageData {
+                    size: (image.width, image.height, image.depth),
+                    texels: Texels::Depth(values),
+                    depth_bits,
+                }));
             }
             GL_STENCIL_INDEX | GL_DEPTH_COMPONENT => {
                 crate::pixels::unpack::parse(format, ty).map_err(pack_error)?;
@@ -648,9 +807,14 @@ impl Context {
             _ => {}
         }
         crate::pixels::format::parse(format, ty).map_err(pack_error)?;
-        let Some(image) = self.bound_texture(dim).level(level) else {
+        let Some(image) = image else {
             return Ok(None);
         };
+        if depth_image {
+            return Err(invalid_operation(
+                "a depth texture reads back as depth only",
+            ));
+        }
         // Luminance is R alone (Mesa rebases; glReadPixels would sum R, G and B).
         let luminance = matches!(format, GL_LUMINANCE | GL_LUMINANCE_ALPHA);
         let mut texels = memory::with_capacity(image.texels.len())?;
@@ -665,12 +829,103 @@ impl Context {
                     Base::Luminance => [r, 0, 0, 255],
                     Base::LuminanceAlpha => [r, 0, 0, a],
                     Base::Intensity => [r, 0, 0, 255],
-                    Base::Rgb => [r, g, b, 255],
+                    Base::Rgb | Base::Depth => [r, g, b, 255],
                     Base::Rgba => [r, g, b, a],
                 }),
         );
-        Ok(Some((image.width, image.height, image.depth, texels)))
+        Ok(Some(ImageData {
+            size: (image.width, image.height, image.depth),
+            texels: Texels::Color(texels),
+            depth_bits: 0,
+        }))
     }
+}
+
+/// The checks Mesa makes of a depth image (`texture_formats_agree`,
+/// `_mesa_legal_texture_base_format_for_target`): depth data for depth formats only and
+/// the other way round (GL_INVALID_OPERATION once the format and type themselves are
+/// valid), and no 3D depth textures (GL_INVALID_OPERATION). Cube maps may be depth
+/// textures, as in Mesa's compatibility contexts of GL 3.0 and later.
+fn check_depth(dim: Dim, format: &InternalFormat, data_format: GLenum, ty: GLenum) -> GlResult {
+    let depth = format.is_depth();
+    if depth != (data_format == GL_DEPTH_COMPONENT) {
+        crate::pixels::unpack::parse(data_format, ty).map_err(pack_error)?;
+        return Err(invalid_operation(
+            "depth images make depth textures, and only they do",
+        ));
+    }
+    if depth && dim == Dim::Three {
+        return Err(invalid_operation("a 3D texture cannot hold depth"));
+    }
+    Ok(())
+}
+
+/// A depth value `v` (raw bits of type `ty`) as a depth texture of `bits` bits stores
+/// it, as Mesa's `_mesa_texstore` does: GL_UNSIGNED_SHORT into 16 bits and
+/// GL_UNSIGNED_INT into 32 copied, GL_UNSIGNED_INT into 16 bits shifted and
+/// GL_UNSIGNED_SHORT into 32 replicated (while depth scale and bias do nothing); else
+/// [`mesa_depth_float`], scaled, biased and clamped, then [`store_depth`].
+fn stored_depth(ty: Basic, v: u32, bits: u8, transfer: &PixelTransfer) -> u32 {
+    let identity = transfer.depth_is_identity();
+    if identity {
+        match (ty, bits) {
+            (Basic::UnsignedShort, 16) | (Basic::UnsignedInt, 32) => return v,
+            (Basic::UnsignedInt, 16) => return v >> 16,
+            (Basic::UnsignedShort, 32) => return v | v << 16,
+            _ => {}
+        }
+    }
+    let mut d = [mesa_depth_float(ty, v)];
+    if !identity {
+        transfer.depth(&mut d);
+    }
+    store_depth(d[0], bits)
+}
+
+/// A depth value of `bits` bits widened to 32 by bit replication (gallium's
+/// `z24_unorm_to_z32_unorm` and its kin).
+fn widen_depth(z: u32, bits: u8) -> u32 {
+    let bits = u32::from(bits.clamp(1, 32));
+    let mut v = z << (32 - bits);
+    let mut filled = bits;
+    while filled < 32 {
+        v |= v >> filled;
+        filled *= 2;
+    }
+    v
+}
+
+/// A depth texel of `bits` bits as the float Mesa's `_mesa_unpack_float_z_row` reads
+/// (16 bits in f32, more in double).
+fn unpack_float_z(z: u32, bits: u8) -> f32 {
+    let max = crate::texture::depth_max(bits);
+    if bits <= 16 {
+        z as f32 * (1.0 / max as f32)
+    } else {
+        (f64::from(z) * (1.0 / f64::from(max))) as f32
+    }
+}
+
+/// Calls `f(i, j, k)` for each texel of a w×h×d box, row by row, slice by slice.
+fn for_box((w, h, d): (usize, usize, usize), mut f: impl FnMut(usize, usize, usize)) {
+    for k in 0..d {
+        for j in 0..h {
+            for i in 0..w {
+                f(i, j, k);
+            }
+        }
+    }
+}
+
+/// The w×h×d texels inside an image's border: `texel(inside(i, j, k))` for each.
+fn stripped<T>(
+    size: (usize, usize, usize),
+    inside: impl Fn(usize, usize, usize) -> usize,
+    texel: impl Fn(usize) -> T,
+) -> GlResult<Vec<T>> {
+    let mut out = memory::with_capacity(size.0 * size.1 * size.2)?;
+    for_box(size, |i, j, k| out.push(texel(inside(i, j, k))));
+    Ok(out)
 }
 
 /// The format an image of `internal_format` takes for a texture of `dim`: the S3TC
@@ -824,4 +1079,38 @@ pub(super) fn set_level(object: &mut TextureObject, level: usize, image: Option<
 /// log2 helper for the sampler (levels of a w×h texture).
 pub fn level_count(w: usize, h: usize) -> usize {
     log2(w.max(h).max(1)) + 1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_widens_by_replication() {
+        assert_eq!(widen_depth(0xABCDEF, 24), 0xABCDEFAB);
+        assert_eq!(widen_depth(0x1234, 16), 0x12341234);
+        assert_eq!(widen_depth(7, 32), 7);
+    }
+
+    #[test]
+    fn depth_data_is_stored_as_mesas_texstore() {
+        let t = PixelTransfer::default();
+        // Copies and shifts while scale and bias do nothing.
+        assert_eq!(stored_depth(Basic::UnsignedShort, 0x1234, 16, &t), 0x1234);
+        assert_eq!(
+            stored_depth(Basic::UnsignedInt, 0x89AB_CDEF, 16, &t),
+            0x89AB
+        );
+        assert_eq!(
+            stored_depth(Basic::UnsignedShort, 0x1234, 32, &t),
+            0x1234_1234
+        );
+        // Else through the float, truncated.
+        assert_eq!(stored_depth(Basic::UnsignedByte, 255, 24, &t), 0xFF_FFFF);
+        assert_eq!(
+            stored_depth(Basic::Float, 0.5f32.to_bits(), 24, &t),
+            0x7F_FFFF
+        );
+        assert_eq!(stored_depth(Basic::Float, 2.0f32.to_bits(), 16, &t), 0xFFFF);
+    }
 }

@@ -476,6 +476,20 @@ impl Context {
             GL_TEXTURE_LOD_BIAS => params.lod_bias = v,
             GL_TEXTURE_MAX_LOD => params.max_lod = v,
             GL_GENERATE_MIPMAP => params.generate_mipmap = v != 0.0,
+            // Mesa's compatibility contexts take GL_RED too (ARB_texture_rg).
+            GL_DEPTH_TEXTURE_MODE => match e {
+                GL_LUMINANCE | GL_INTENSITY | GL_ALPHA | GL_RED => params.depth_mode = e,
+                _ => return bad_enum("depth texture mode", e),
+            },
+            GL_TEXTURE_COMPARE_MODE => match e {
+                GL_NONE | GL_COMPARE_R_TO_TEXTURE => params.compare_mode = e,
+                _ => return bad_enum("texture compare mode", e),
+            },
+            GL_TEXTURE_COMPARE_FUNC => match e {
+                GL_LEQUAL | GL_GEQUAL | GL_LESS | GL_GREATER | GL_EQUAL | GL_NOTEQUAL
+                | GL_ALWAYS | GL_NEVER => params.compare_func = e,
+                _ => return bad_enum("texture compare function", e),
+            },
             GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
                 // Integer parameters given as floats round to the nearest.
                 let level = v.round() as i32;
@@ -514,6 +528,9 @@ impl Context {
             GL_TEXTURE_BASE_LEVEL => (vec![p.base_level as f32], false),
             GL_TEXTURE_MAX_LEVEL => (vec![p.max_level as f32], false),
             GL_GENERATE_MIPMAP => e(u32::from(p.generate_mipmap)),
+            GL_DEPTH_TEXTURE_MODE => e(p.depth_mode),
+            GL_TEXTURE_COMPARE_MODE => e(p.compare_mode),
+            GL_TEXTURE_COMPARE_FUNC => e(p.compare_func),
             GL_TEXTURE_RESIDENT => e(1),
             _ => return bad_enum("texture parameter", pname),
         })
@@ -557,6 +574,7 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => bits(3),
             GL_TEXTURE_LUMINANCE_SIZE => bits(4),
             GL_TEXTURE_INTENSITY_SIZE => bits(5),
+            GL_TEXTURE_DEPTH_SIZE => image.map_or(0, |i| i32::from(i.format.depth)),
             // No format softgl stores has stencil.
             GL_TEXTURE_STENCIL_SIZE => 0,
             _ => return bad_enum("texture level parameter", pname),
@@ -883,6 +901,49 @@ mod tests {
         );
         c.delete_textures(&names).unwrap();
         assert_eq!(c.texture_binding(Dim::Two), 0);
+    }
+
+    #[test]
+    fn depth_images_and_their_errors() {
+        let mut c = Context::new(Visual::default());
+        let data: Vec<u8> = [0u16, 0x8000, 0xFFFF, 1]
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let mut image = rgba_image(2, 2, &data);
+        image.format = GL_DEPTH_COMPONENT;
+        image.ty = GL_UNSIGNED_SHORT;
+        let depth16 = GL_DEPTH_COMPONENT16 as i32;
+        c.tex_image(Dim::Two, GL_TEXTURE_2D, 0, depth16, 0, &image)
+            .unwrap();
+        let stored = c.bound_texture(Dim::Two).level(0).unwrap();
+        assert_eq!(
+            stored.depth_values.as_deref(),
+            Some(&vec![0, 0x8000, 0xFFFF, 1])
+        );
+        let size = c.get_tex_level_parameter(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE);
+        assert_eq!(size.unwrap(), 16);
+        let rgba = GL_RGBA as i32;
+        let error = c.tex_image(Dim::Two, GL_TEXTURE_2D, 0, rgba, 0, &image);
+        assert_eq!(error.unwrap_err().code, GL_INVALID_OPERATION);
+        let three_d = ClientImage {
+            three_d: true,
+            ..image
+        };
+        let error = c.tex_image(Dim::Three, GL_TEXTURE_3D, 0, depth16, 0, &three_d);
+        assert_eq!(error.unwrap_err().code, GL_INVALID_OPERATION);
+        let mode =
+            |c: &mut Context, pname, v: GLenum| c.tex_parameter(GL_TEXTURE_2D, pname, &[v as f32]);
+        assert!(mode(&mut c, GL_DEPTH_TEXTURE_MODE, GL_INTENSITY).is_ok());
+        let bad = mode(&mut c, GL_DEPTH_TEXTURE_MODE, GL_RGBA).unwrap_err();
+        assert_eq!(bad.code, GL_INVALID_ENUM);
+        assert!(mode(&mut c, GL_TEXTURE_COMPARE_FUNC, GL_NEVER).is_ok());
+        let bad = mode(&mut c, GL_TEXTURE_COMPARE_MODE, GL_LEQUAL).unwrap_err();
+        assert_eq!(bad.code, GL_INVALID_ENUM);
+        let (v, _) = c
+            .get_tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC)
+            .unwrap();
+        assert_eq!(v, vec![GL_NEVER as f32]);
     }
 
     #[test]

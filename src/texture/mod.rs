@@ -97,7 +97,8 @@ impl Dim {
     }
 }
 
-/// The base internal format: which of R, G, B, A, luminance, intensity a texel has.
+/// The base internal format: which of R, G, B, A, luminance, intensity a texel has, or
+/// a depth texture's one depth value (GL 1.4, ARB_depth_texture).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Base {
     Alpha,
@@ -106,16 +107,22 @@ pub enum Base {
     Intensity,
     Rgb,
     Rgba,
+    Depth,
 }
 
 /// An internal format: its base format and the bits Mesa's chosen format stores per
-/// component, in the order R, G, B, A, L, I (4 for S3TC, as Mesa reports them), and
-/// the S3TC format an image of it is compressed to.
+/// component, in the order R, G, B, A, L, I (4 for S3TC, as Mesa reports them), the
+/// S3TC format an image of it is compressed to, and a depth format's depth bits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct InternalFormat {
     pub base: Base,
     pub bits: [u8; 6],
     pub compression: Option<Compression>,
+    /// The depth bits of the gallium format Mesa 22.3's `st_choose_format` picks on
+    /// llvmpipe (0 for colour formats): GL_DEPTH_COMPONENT16 is Z16_UNORM,
+    /// GL_DEPTH_COMPONENT and GL_DEPTH_COMPONENT24 Z24X8_UNORM (the first of its
+    /// default depth formats), GL_DEPTH_COMPONENT32 Z32_UNORM.
+    pub depth: u8,
 }
 
 impl InternalFormat {
@@ -139,6 +146,21 @@ impl InternalFormat {
                 base,
                 bits: [4, 4, 4, alpha, 0, 0],
                 compression: Some(c),
+                depth: 0,
+            });
+        }
+        let depth = match format {
+            GL_DEPTH_COMPONENT16 => 16,
+            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => 24,
+            GL_DEPTH_COMPONENT32 => 32,
+            _ => 0,
+        };
+        if depth != 0 {
+            return Some(InternalFormat {
+                base: Depth,
+                bits: [0; 6],
+                compression: None,
+                depth,
             });
         }
         let (base, bits) = match format {
@@ -178,6 +200,7 @@ impl InternalFormat {
             base,
             bits,
             compression: None,
+            depth: 0,
         })
     }
 
@@ -195,7 +218,13 @@ impl InternalFormat {
             base: self.base,
             bits,
             compression: None,
+            depth: 0,
         }
+    }
+
+    /// Whether images of the format hold depth values (`TexImage::depth_values`).
+    pub fn is_depth(&self) -> bool {
+        self.base == Base::Depth
     }
 
     /// GL_TEXTURE_INTERNAL_FORMAT of an image made with `given` (Mesa: the S3TC name
@@ -218,6 +247,7 @@ impl InternalFormat {
                 Base::Intensity => GL_INTENSITY,
                 Base::Rgb => GL_RGB,
                 Base::Rgba => GL_RGBA,
+                Base::Depth => GL_DEPTH_COMPONENT,
             },
             _ => given,
         }
@@ -232,7 +262,7 @@ impl InternalFormat {
             Base::Luminance => [bl, bl, bl, 8],
             Base::LuminanceAlpha => [bl, bl, bl, ba],
             Base::Intensity => [bi; 4],
-            Base::Rgb => [br, bg, bb, 8],
+            Base::Rgb | Base::Depth => [br, bg, bb, 8],
             Base::Rgba => [br, bg, bb, ba],
         }
         .map(|b| if b == 0 { 8 } else { b })
@@ -271,7 +301,45 @@ impl InternalFormat {
             }
             Base::Rgb => [q(r, br), q(g, bg), q(b, bb), 255],
             Base::Rgba => [q(r, br), q(g, bg), q(b, bb), q(a, ba)],
+            // Depth images keep no colour texels (`TexImage::depth_values`).
+            Base::Depth => [0, 0, 0, 255],
         }
+    }
+}
+
+/// The largest stored value of a depth texel of `bits` bits (16, 24 or 32).
+pub fn depth_max(bits: u8) -> u32 {
+    u32::MAX >> (32 - u32::from(bits.clamp(1, 32)))
+}
+
+/// A depth in [0, 1] (after clamping) as a texel of `bits` bits, as Mesa's
+/// `_mesa_unpack_depth_span` stores it: times 2^bits − 1 in f32 and truncated, in f64
+/// for 32 bits (saturated at the top).
+pub fn store_depth(d: f32, bits: u8) -> u32 {
+    let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+    let max = depth_max(bits);
+    if bits < 32 {
+        (d * max as f32) as u32
+    } else {
+        let z = f64::from(d) * f64::from(max);
+        if z >= f64::from(max) {
+            max
+        } else {
+            z as u32
+        }
+    }
+}
+
+/// A depth texel of `bits` bits as llvmpipe's sampler reads it
+/// (`lp_build_unsigned_norm_to_float`): up to 24 bits `z · f32(1/(2^bits − 1))`; 32
+/// bits from the top 23 as a mantissa, `(z >> 9)·2^-23 · f32(2^23/(2^23 − 1))`.
+#[inline]
+pub fn sample_depth(z: u32, bits: u8) -> f32 {
+    if bits < 32 {
+        z as f32 * (1.0 / f64::from(depth_max(bits))) as f32
+    } else {
+        let scale = (8_388_608.0f64 / 8_388_607.0) as f32;
+        ((z >> 9) as f32 * (1.0 / 8_388_608.0)) * scale
     }
 }
 
@@ -293,6 +361,11 @@ pub struct TexImage {
     /// A compressed image's blocks (`format.compression`'s), slice by slice, each
     /// slice's rows of blocks from the image's first row; `texels` holds them decoded.
     pub blocks: Option<Arc<Vec<u8>>>,
+    /// A depth image's values as stored (`format.depth` bits each, as `texels` would
+    /// be ordered; `texels` is then empty). Kept as integers beside the 8-bit colour
+    /// texels rather than in them: Mesa's depth formats have 16 to 32 bits, and the
+    /// colour path keeps its [u8; 4] texels and fixed-point sampler untouched.
+    pub depth_values: Option<Arc<Vec<u32>>>,
 }
 
 /// A texture object's parameters (glTexParameter).
@@ -316,6 +389,15 @@ pub struct TexParams {
     /// GL 1.4's GL_GENERATE_MIPMAP (SGIS_generate_mipmap): a change to the base level
     /// computes the levels after it.
     pub generate_mipmap: bool,
+    /// GL 1.4's GL_DEPTH_TEXTURE_MODE (ARB_depth_texture): GL_LUMINANCE, GL_INTENSITY,
+    /// GL_ALPHA (or GL_RED, which Mesa's compatibility contexts take too).
+    pub depth_mode: GLenum,
+    /// GL 1.4's GL_TEXTURE_COMPARE_MODE (ARB_shadow): GL_NONE or
+    /// GL_COMPARE_R_TO_TEXTURE.
+    pub compare_mode: GLenum,
+    /// GL_TEXTURE_COMPARE_FUNC: GL_LEQUAL, GL_GEQUAL (GL 1.4) or another of the eight
+    /// (GL 1.5, EXT_shadow_funcs).
+    pub compare_func: GLenum,
 }
 
 impl Default for TexParams {
@@ -334,6 +416,38 @@ impl Default for TexParams {
             max_level: 1000,
             lod_bias: 0.0,
             generate_mipmap: false,
+            depth_mode: GL_LUMINANCE,
+            compare_mode: GL_NONE,
+            compare_func: GL_LEQUAL,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_formats_are_mesas_choices() {
+        let bits = |f| InternalFormat::from_gl(f).map(|f| (f.base, f.depth));
+        assert_eq!(bits(GL_DEPTH_COMPONENT), Some((Base::Depth, 24)));
+        assert_eq!(bits(GL_DEPTH_COMPONENT16), Some((Base::Depth, 16)));
+        assert_eq!(bits(GL_DEPTH_COMPONENT24), Some((Base::Depth, 24)));
+        assert_eq!(bits(GL_DEPTH_COMPONENT32), Some((Base::Depth, 32)));
+        assert_eq!(bits(GL_RGBA8).map(|b| b.1), Some(0));
+    }
+
+    #[test]
+    fn depth_values_store_truncated_and_sample_as_llvmpipe() {
+        assert_eq!(store_depth(0.5, 16), 32767);
+        assert_eq!(store_depth(1.0, 24), 0xFF_FFFF);
+        assert_eq!(store_depth(1.0, 32), u32::MAX);
+        assert_eq!(store_depth(-3.0, 24), 0);
+        assert_eq!(store_depth(f32::NAN, 16), 0);
+        assert_eq!(sample_depth(65535, 16), 1.0);
+        assert_eq!(sample_depth(0, 24), 0.0);
+        // 32 bits: the top 23 bits, so the lowest 9 do not count.
+        assert_eq!(sample_depth(0x1FF, 32), 0.0);
+        assert_eq!(sample_depth(u32::MAX, 32), 1.0);
     }
 }
