@@ -98,7 +98,8 @@ impl PartialEq for Level {
 /// 1.5's EXT_shadow_funcs), as llvmpipe does it (`lp_bld_sample_soa.c`): on the float
 /// path, each texel's depth `z` read as [`crate::texture::sample_depth`]; with a compare
 /// function every texel fetched (the border colour's red too, clamped to [0, 1]) is
-/// compared first, `r FUNC z` giving 1 or 0 (r = r/q clamped to [0, 1]), and the
+/// compared first, `r FUNC z` giving 1 or 0 (r = r/q clamped to [0, 1]; t/q for 1D
+/// textures, as Mesa 22.3 does), and the
 /// results are filtered as the values would be (percentage-closer filtering); the value
 /// then goes where GL_DEPTH_TEXTURE_MODE puts it (Mesa's sampler-view swizzle:
 /// luminance (v, v, v, 1), intensity (v, v, v, v), alpha (0, 0, 0, v), red (v, 0, 0, 1)).
@@ -807,8 +808,10 @@ impl Texturing {
     fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
         let sizes = [level.width, level.height, level.depth];
         let dims = DIMS;
-        // A depth comparison's reference: r clamped to [0, 1] (NaN to 0, as SSE's max).
-        let r = unit_clamp(st[2]);
+        // A depth comparison's reference clamped to [0, 1] (NaN to 0, as SSE's max):
+        // r, but a 1D texture's t (measured: Mesa's fixed-function shader hands the
+        // sampler the second coordinate for a 1D shadow texture).
+        let r = unit_clamp(st[if DIMS == 1 { 1 } else { 2 }]);
         let border = match self.depth {
             Some(depth) => [depth.value(r, self.border[0]); 4],
             None => self.border,

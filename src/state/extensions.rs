@@ -25,6 +25,8 @@ const fn ext(name: &'static str) -> Extension {
 
 /// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
 pub const EXTENSIONS: &[Extension] = &[
+    // tex_depth.
+    ext("GL_ARB_depth_texture"),
     // multitexture, multitexture_pixels (a glBitmap textured by two units at once takes
     // coordinates in Mesa that vary by row, which the spec does not give: not matched).
     Extension {
@@ -90,6 +92,8 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // point_sprite (GL_NV_point_sprite: Mesa 22.3 does not advertise it on llvmpipe).
     ext("GL_ARB_point_sprite"),
+    // tex_shadow (a 1D texture compares t, as Mesa's; cube maps do not compare).
+    ext("GL_ARB_shadow"),
     // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
     // tex_compressed.
@@ -250,6 +254,8 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // light_separate_specular, tex_fog_specular.
     ext("GL_EXT_separate_specular_color"),
+    // tex_shadow (the eight functions).
+    ext("GL_EXT_shadow_funcs"),
     // stencil_wrap.
     ext("GL_EXT_stencil_wrap"),
     // tex_3d.
