@@ -338,6 +338,47 @@ int main(int argc, char **argv)
         printf("copied biased depths: 0x%08X 0x%08X 0x%08X 0x%08X\n", u[0], u[1], u[2], u[3]);
     }
 
+    /* Generated mipmaps of each depth format. */
+    {
+        static const GLenum formats[3] = {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24,
+                                          GL_DEPTH_COMPONENT32};
+        GLuint z[64], t;
+        int f, k, l;
+        for (k = 0; k < 64; k++)
+            z[k] = (GLuint)((unsigned)k * 2654435761u) ^ ((unsigned)k << 27);
+        glGenTextures(1, &t);
+        glBindTexture(GL_TEXTURE_2D, t);
+        glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        for (f = 0; f < 3; f++) {
+            glTexImage2D(GL_TEXTURE_2D, 0, (GLint)formats[f], 8, 8, 0, GL_DEPTH_COMPONENT,
+                         GL_UNSIGNED_INT, z);
+            for (l = 1; l < 4; l++) {
+                GLuint u[16];
+                GLint w = 0;
+                glGetTexLevelParameteriv(GL_TEXTURE_2D, l, GL_TEXTURE_WIDTH, &w);
+                glGetTexImage(GL_TEXTURE_2D, l, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, u);
+                printf("generated 0x%04X level %d (%d):", formats[f], l, w);
+                for (k = 0; k < w * w; k++)
+                    printf(" %08X", u[k]);
+                printf("\n");
+            }
+        }
+        glViewport(0, 0, 300, 300);
+        filter2d(GL_TEXTURE_2D, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+        glEnable(GL_TEXTURE_2D);
+        glViewport(250, 0, 50, 50);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0.0f, 0.0f); glVertex2f(-1.0f, -1.0f);
+        glTexCoord2f(4.0f, 0.0f); glVertex2f(1.0f, -1.0f);
+        glTexCoord2f(4.0f, 8.0f); glVertex2f(0.3f, 1.0f);
+        glTexCoord2f(0.0f, 8.0f); glVertex2f(-0.3f, 1.0f);
+        glEnd();
+        glDisable(GL_TEXTURE_2D);
+        glDeleteTextures(1, &t);
+        ct_check("generated mipmaps");
+    }
+
     /* Read back and the level queries. */
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     image(GL_DEPTH_COMPONENT, GL_FLOAT, zf);

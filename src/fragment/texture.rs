@@ -22,6 +22,8 @@
 //!   filters that differ, the choice is made per 8-pixel vector (two quads side by
 //!   side): if any pixel needs the linear filter, the nearest ones are sampled by it
 //!   with 0/1 weights (which shows the border outside the image under GL_CLAMP);
+//! - depth textures take the float path, compared before filtering when they compare
+//!   ([`DepthSampling`]);
 //! - texels become floats as `x · (1/255)`; the environment then works in float per the
 //!   GL 1.1 tables 3.18/3.19 (Mesa's derived combine modes; INTERPOLATE as
 //!   `a + t·(b − a)`).
@@ -193,6 +195,8 @@ pub struct Texturing {
     base: Base,
     /// A depth texture's sampling.
     depth: Option<DepthSampling>,
+    /// The coordinates a lookup reads (see [`Self::coords_read`]).
+    reads: usize,
     env: Env,
     /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
     fixed_point: bool,
@@ -447,6 +451,11 @@ impl Texturing {
             border,
             base,
             depth,
+            reads: if dim == Dim::Cube || depth.is_some_and(|d| d.compare.is_some()) {
+                3
+            } else {
+                dims
+            },
             env,
             fixed_point,
             lod_adjust,
@@ -466,12 +475,9 @@ impl Texturing {
 
     /// The coordinates the texture reads: 1, 2 or 3 (s, t, r; a cube map all three,
     /// and a depth texture that compares r too).
-    pub fn dims(&self) -> usize {
-        if self.cube || self.depth.is_some_and(|d| d.compare.is_some()) {
-            3
-        } else {
-            self.dims
-        }
+    #[inline]
+    pub fn coords_read(&self) -> usize {
+        self.reads
     }
 
     /// The first face's levels (their sizes give the level of detail).
@@ -1243,7 +1249,7 @@ impl Stages {
 
     /// Whether a stage samples a 3D texture (its r coordinate is interpolated).
     pub fn any_3d(&self) -> bool {
-        self.0.iter().any(|t| t.dims() == 3)
+        self.0.iter().any(|t| t.coords_read() == 3)
     }
 
     /// The colour `primary` through each stage's environment with its texel, `texels`

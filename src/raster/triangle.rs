@@ -445,7 +445,7 @@ impl TriangleSetup {
         last_quad: &QuadCache,
     ) -> Option<[f32; 4]> {
         let planes = self.tex.as_ref()?;
-        let three_d = texture.dims() == 3;
+        let three_d = texture.coords_read() == 3;
         if !texture.needs_lod() {
             return Some(texture.sample(planes.at(stage, px, py, three_d), None));
         }

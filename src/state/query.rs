@@ -63,7 +63,7 @@ const RENDERER: &std::ffi::CStr = cstr(concat!(
 
 /// GL_VERSION: the GL version, then softgl's release, as the spec's "version number,
 /// space, vendor-specific information" form asks.
-const VERSION: &std::ffi::CStr = cstr(concat!("1.3 softgl ", env!("CARGO_PKG_VERSION"), "\0"));
+const VERSION: &std::ffi::CStr = cstr(concat!("1.5 softgl ", env!("CARGO_PKG_VERSION"), "\0"));
 
 /// A NUL-terminated literal as a C string, checked when compiled.
 const fn cstr(s: &'static str) -> &'static std::ffi::CStr {

@@ -385,12 +385,7 @@ impl Context {
         let Some(mut previous) = object.level(slot).cloned() else {
             return Ok(());
         };
-        // Not matched yet for depth images (llvmpipe blits them with the depth
-        // pipeline): their further levels are left as they are.
-        if previous.format.compression.is_some()
-            || previous.border != 0
-            || previous.format.is_depth()
-        {
+        if previous.format.compression.is_some() || previous.border != 0 {
             return Ok(());
         }
         let sampling = TexParams {
@@ -430,23 +425,38 @@ impl Context {
             ) else {
                 return Ok(());
             };
-            let mut texels = memory::with_capacity(w * h * d)?;
             let centre = |i: usize, n: usize| (i as f32 + 0.5) / n as f32;
-            for k in 0..d {
-                for j in 0..h {
-                    for i in 0..w {
-                        let st = [centre(i, w), centre(j, h), centre(k, d)];
-                        let rgba = sampler.sample(st, None).map(|c| (c * 255.0).round() as u8);
-                        texels.push(generated_texel(&previous.format, rgba));
+            let sample = |i, j, k| sampler.sample([centre(i, w), centre(j, h), centre(k, d)], None);
+            let format = previous.format;
+            // A depth level: the filtered depth (the luminance of the default depth
+            // mode) written as a fragment's depth (measured on Mesa 22.3's levels of
+            // 16, 24 and 32 bits): rounded, but 32 bits as the float times 2^32 (the
+            // f32 product, exact), saturated.
+            let (texels, depth_values) = if format.is_depth() {
+                let bits = u32::from(format.depth);
+                let z = collect_box((w, h, d), |i, j, k| {
+                    let z = sample(i, j, k)[0];
+                    if bits < 32 {
+                        crate::framebuffer::quantize_fragment_depth(z, bits)
+                    } else {
+                        (f64::from(z) * 4294967296.0).min(f64::from(u32::MAX)) as u32
                     }
-                }
-            }
+                })?;
+                (Vec::new(), Some(Arc::new(z)))
+            } else {
+                let texels = collect_box((w, h, d), |i, j, k| {
+                    let rgba = sample(i, j, k).map(|c| (c * 255.0).round() as u8);
+                    generated_texel(&format, rgba)
+                })?;
+                (texels, None)
+            };
             let image = TexImage {
                 width: w,
                 height: h,
                 depth: d,
                 texels: Arc::new(texels),
                 blocks: None,
+                depth_values,
                 ..previous
             };
             let at_slot = TextureObject::slot(face, at);
@@ -917,15 +927,23 @@ fn for_box((w, h, d): (usize, usize, usize), mut f: impl FnMut(usize, usize, usi
     }
 }
 
+/// `texel(i, j, k)` for each texel of a w×h×d box, in [`for_box`]'s order.
+fn collect_box<T>(
+    size: (usize, usize, usize),
+    mut texel: impl FnMut(usize, usize, usize) -> T,
+) -> GlResult<Vec<T>> {
+    let mut out = memory::with_capacity(size.0 * size.1 * size.2)?;
+    for_box(size, |i, j, k| out.push(texel(i, j, k)));
+    Ok(out)
+}
+
 /// The w×h×d texels inside an image's border: `texel(inside(i, j, k))` for each.
 fn stripped<T>(
     size: (usize, usize, usize),
     inside: impl Fn(usize, usize, usize) -> usize,
     texel: impl Fn(usize) -> T,
 ) -> GlResult<Vec<T>> {
-    let mut out = memory::with_capacity(size.0 * size.1 * size.2)?;
-    for_box(size, |i, j, k| out.push(texel(inside(i, j, k))));
-    Ok(out)
+    collect_box(size, |i, j, k| texel(inside(i, j, k)))
 }
 
 /// The format an image of `internal_format` takes for a texture of `dim`: the S3TC

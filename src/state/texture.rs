@@ -13,6 +13,9 @@
 //!   narrowed with rounding (`_mesa_unorm_to_unorm`) and widened again by bit
 //!   replication. Formats with more than 8 bits
 //!   (GL_RGBA16, GL_LUMINANCE12, ...) report Mesa's sizes but keep 8 bits here;
+//! - depth images (GL_DEPTH_COMPONENT, _16, _24, _32) keep their values as integers of
+//!   the bits of the format Mesa picks (Z16, Z24X8, Z24X8, Z32 on llvmpipe) beside the
+//!   colour texels, which they leave empty (`TexImage::depth_values`);
 //! - a border is stripped at glTexImage time (`StripTextureBorder`, as gallium has no
 //!   texture borders): the image is stored without it and reports border 0; filtering
 //!   at the edge uses GL_TEXTURE_BORDER_COLOR instead;
