@@ -55,6 +55,17 @@ static void quad(float s0, float s1)
     glEnd();
 }
 
+/* A quad receding towards the top, s to `s` and t to 2s (for mipmaps). */
+static void receding(float s)
+{
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0f, 0.0f); glVertex2f(-1.0f, -1.0f);
+    glTexCoord2f(s, 0.0f); glVertex2f(1.0f, -1.0f);
+    glTexCoord2f(s, 2.0f * s); glVertex2f(0.3f, 1.0f);
+    glTexCoord2f(0.0f, 2.0f * s); glVertex2f(-0.3f, 1.0f);
+    glEnd();
+}
+
 static void image(GLenum internal, GLenum type, const void *data)
 {
     glTexImage2D(GL_TEXTURE_2D, 0, (GLint)internal, N, N, 0, GL_DEPTH_COMPONENT, type, data);
@@ -150,21 +161,24 @@ int main(int argc, char **argv)
     mode(GL_LUMINANCE);
     env(GL_MODULATE);
     filter2d(GL_TEXTURE_2D, GL_LINEAR, GL_LINEAR);
-    image(GL_DEPTH_COMPONENT16, GL_UNSIGNED_SHORT, zs);
-    cell(c++);
-    quad(0.0f, 1.0f);
-    image(GL_DEPTH_COMPONENT32, GL_UNSIGNED_INT, zi);
-    cell(c++);
-    quad(0.0f, 1.0f);
-    image(GL_DEPTH_COMPONENT24, GL_UNSIGNED_BYTE, zb);
-    cell(c++);
-    quad(0.0f, 1.0f);
-    image(GL_DEPTH_COMPONENT16, GL_UNSIGNED_INT, zi);
-    cell(c++);
-    quad(0.0f, 1.0f);
-    image(GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, zs);
-    cell(c++);
-    quad(0.0f, 1.0f);
+    {
+        static const struct {
+            GLenum internal, type;
+        } images[5] = {
+            {GL_DEPTH_COMPONENT16, GL_UNSIGNED_SHORT}, {GL_DEPTH_COMPONENT32, GL_UNSIGNED_INT},
+            {GL_DEPTH_COMPONENT24, GL_UNSIGNED_BYTE}, {GL_DEPTH_COMPONENT16, GL_UNSIGNED_INT},
+            {GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT},
+        };
+        int k;
+        for (k = 0; k < 5; k++) {
+            GLenum ty = images[k].type;
+            image(images[k].internal, ty,
+                  ty == GL_UNSIGNED_SHORT ? (const void *)zs
+                  : ty == GL_UNSIGNED_INT ? (const void *)zi : (const void *)zb);
+            cell(c++);
+            quad(0.0f, 1.0f);
+        }
+    }
     ct_check("integer images");
 
     /* Depth scale and bias on the way in. */
@@ -230,12 +244,7 @@ int main(int argc, char **argv)
     }
     filter2d(GL_TEXTURE_2D, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
     cell(c++);
-    glBegin(GL_QUADS);
-    glTexCoord2f(0.0f, 0.0f); glVertex2f(-1.0f, -1.0f);
-    glTexCoord2f(8.0f, 0.0f); glVertex2f(1.0f, -1.0f);
-    glTexCoord2f(8.0f, 16.0f); glVertex2f(0.3f, 1.0f);
-    glTexCoord2f(0.0f, 16.0f); glVertex2f(-0.3f, 1.0f);
-    glEnd();
+    receding(8.0f);
     fill();
     ct_check("mipmaps");
 
@@ -368,12 +377,7 @@ int main(int argc, char **argv)
         filter2d(GL_TEXTURE_2D, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
         glEnable(GL_TEXTURE_2D);
         glViewport(250, 0, 50, 50);
-        glBegin(GL_QUADS);
-        glTexCoord2f(0.0f, 0.0f); glVertex2f(-1.0f, -1.0f);
-        glTexCoord2f(4.0f, 0.0f); glVertex2f(1.0f, -1.0f);
-        glTexCoord2f(4.0f, 8.0f); glVertex2f(0.3f, 1.0f);
-        glTexCoord2f(0.0f, 8.0f); glVertex2f(-0.3f, 1.0f);
-        glEnd();
+        receding(4.0f);
         glDisable(GL_TEXTURE_2D);
         glDeleteTextures(1, &t);
         ct_check("generated mipmaps");

@@ -336,22 +336,18 @@ int main(int argc, char **argv)
             glTexImage2D(GL_TEXTURE_2D, level, GL_DEPTH_COMPONENT16, n, n, 0, GL_DEPTH_COMPONENT,
                          GL_FLOAT, z);
         }
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        cell(c++);
-        glBegin(GL_QUADS);
-        glTexCoord3f(0.0f, 0.0f, 0.2f); glVertex2f(-1.0f, -1.0f);
-        glTexCoord3f(8.0f, 0.0f, 0.2f); glVertex2f(1.0f, -1.0f);
-        glTexCoord3f(8.0f, 16.0f, 0.8f); glVertex2f(0.3f, 1.0f);
-        glTexCoord3f(0.0f, 16.0f, 0.8f); glVertex2f(-0.3f, 1.0f);
-        glEnd();
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
-        cell(c++);
-        glBegin(GL_QUADS);
-        glTexCoord3f(0.0f, 0.0f, 0.2f); glVertex2f(-1.0f, -1.0f);
-        glTexCoord3f(8.0f, 0.0f, 0.2f); glVertex2f(1.0f, -1.0f);
-        glTexCoord3f(8.0f, 16.0f, 0.8f); glVertex2f(0.3f, 1.0f);
-        glTexCoord3f(0.0f, 16.0f, 0.8f); glVertex2f(-0.3f, 1.0f);
-        glEnd();
+        static const GLenum mins[2] = {GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST};
+        int m;
+        for (m = 0; m < 2; m++) {
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)mins[m]);
+            cell(c++);
+            glBegin(GL_QUADS);
+            glTexCoord3f(0.0f, 0.0f, 0.2f); glVertex2f(-1.0f, -1.0f);
+            glTexCoord3f(8.0f, 0.0f, 0.2f); glVertex2f(1.0f, -1.0f);
+            glTexCoord3f(8.0f, 16.0f, 0.8f); glVertex2f(0.3f, 1.0f);
+            glTexCoord3f(0.0f, 16.0f, 0.8f); glVertex2f(-0.3f, 1.0f);
+            glEnd();
+        }
     }
     ct_check("mipmaps");
 
