@@ -3,7 +3,7 @@
  * runs across each quad, for every function, nearest and linear (percentage-
  * closer filtering), in each depth texture mode; projective coordinates, r
  * outside [0, 1], a colour texture (no comparison), a 1D shadow texture,
- * mipmaps, the border, points and lines; then a classic shadow map made with
+ * mipmaps, the border, points and lines, a depth cube map; then a classic shadow map made with
  * glCopyTexSubImage2D from the depth buffer and projected with EYE_LINEAR
  * texgen. The parameters' queries, glPushAttrib and the errors on stdout. */
 #define GL_GLEXT_PROTOTYPES 1
@@ -370,6 +370,36 @@ int main(int argc, char **argv)
     quad(0.0f, 1.0f);
     glDisable(GL_TEXTURE_1D);
     ct_check("1D");
+
+    /* A depth cube map compares with q/q (Mesa): only depths of 1 are not below it.
+     * (With q varying over a primitive Mesa's q * (1/q) is not always 1: not matched.) */
+    {
+        GLfloat z[N * N];
+        int face, k;
+        glBindTexture(GL_TEXTURE_CUBE_MAP, tex[3]);
+        for (face = 0; face < 6; face++) {
+            for (k = 0; k < N * N; k++)
+                z[k] = (k * 3 + face) % 4 == 0 ? 1.0f : ramp[k];
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)face, 0, GL_DEPTH_COMPONENT, N,
+                         N, 0, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+        }
+        glEnable(GL_TEXTURE_CUBE_MAP);
+        for (k = 0; k < 3; k++) {
+            static const GLenum cube_funcs[3] = {GL_LEQUAL, GL_NOTEQUAL, GL_GEQUAL};
+            filter(GL_TEXTURE_CUBE_MAP, k == 1 ? GL_NEAREST : GL_LINEAR);
+            compare(GL_TEXTURE_CUBE_MAP, cube_funcs[k]);
+            cell(c++);
+            glBegin(GL_QUADS);
+            glTexCoord3f(1.0f, -0.9f, -0.9f); glVertex2f(-0.9f, -0.9f);
+            glTexCoord3f(1.0f, 0.9f, -0.9f); glVertex2f(0.9f, -0.9f);
+            glTexCoord3f(0.7f, 0.9f, 1.0f); glVertex2f(0.9f, 0.9f);
+            glTexCoord3f(0.7f, -0.9f, 1.0f); glVertex2f(-0.9f, 0.9f);
+            glEnd();
+        }
+        glDisable(GL_TEXTURE_CUBE_MAP);
+        glDeleteTextures(1, &tex[3]);
+        ct_check("cube map");
+    }
 
     /* Queries and glPushAttrib(GL_TEXTURE_BIT). */
     {

@@ -101,7 +101,7 @@ impl PartialEq for Level {
 /// path, each texel's depth `z` read as [`crate::texture::sample_depth`]; with a compare
 /// function every texel fetched (the border colour's red too, clamped to [0, 1]) is
 /// compared first, `r FUNC z` giving 1 or 0 (r = r/q clamped to [0, 1]; t/q for 1D
-/// textures, as Mesa 22.3 does), and the
+/// textures and 1 for cube maps, as Mesa 22.3 does), and the
 /// results are filtered as the values would be (percentage-closer filtering); the value
 /// then goes where GL_DEPTH_TEXTURE_MODE puts it (Mesa's sampler-view swizzle:
 /// luminance (v, v, v, 1), intensity (v, v, v, v), alpha (0, 0, 0, v), red (v, 0, 0, 1)).
@@ -375,11 +375,9 @@ impl Texturing {
     ) -> Option<Self> {
         let levels = faces.first()?;
         let base = levels.first()?.format.base;
-        // Compare on cube maps is not matched (Mesa takes its reference from q there):
-        // they sample their depth values as they are.
         let depth = (base == Base::Depth).then(|| DepthSampling {
             mode: params.depth_mode,
-            compare: (params.compare_mode == GL_COMPARE_R_TO_TEXTURE && dim != Dim::Cube)
+            compare: (params.compare_mode == GL_COMPARE_R_TO_TEXTURE)
                 .then_some(params.compare_func),
         });
         let (min, mip) = match params.min_filter {
@@ -815,9 +813,15 @@ impl Texturing {
         let sizes = [level.width, level.height, level.depth];
         let dims = DIMS;
         // A depth comparison's reference clamped to [0, 1] (NaN to 0, as SSE's max):
-        // r, but a 1D texture's t (measured: Mesa's fixed-function shader hands the
-        // sampler the second coordinate for a 1D shadow texture).
-        let r = unit_clamp(st[if DIMS == 1 { 1 } else { 2 }]);
+        // r, but a 1D texture's t, and 1 for a cube map (measured: Mesa's fixed-function
+        // shader hands the sampler the second coordinate for a 1D shadow texture, and
+        // q·(1/q) of the interpolated q for a cube map's: 1 where q is constant, one
+        // ulp off at some pixels where it varies, which is not matched).
+        let r = if self.cube {
+            1.0
+        } else {
+            unit_clamp(st[if DIMS == 1 { 1 } else { 2 }])
+        };
         let border = match self.depth {
             Some(depth) => [depth.value(r, self.border[0]); 4],
             None => self.border,

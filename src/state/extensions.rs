@@ -92,7 +92,7 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // point_sprite (GL_NV_point_sprite: Mesa 22.3 does not advertise it on llvmpipe).
     ext("GL_ARB_point_sprite"),
-    // tex_shadow (a 1D texture compares t, as Mesa's; cube maps do not compare).
+    // tex_shadow (a 1D texture compares t, a cube map 1, as Mesa's).
     ext("GL_ARB_shadow"),
     // tex_wrap.
     ext("GL_ARB_texture_border_clamp"),
