@@ -709,17 +709,22 @@ impl Texturing {
             };
             [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
         } else {
-            let c0 = self.fetchf(&levels[lod.level0], lod, st);
-            let c = match lod.level1 {
-                Some((l1, frac)) if frac > 0.0 => {
-                    lerpf(frac, c0, self.fetchf(&levels[l1], lod, st))
-                }
-                _ => c0,
-            };
-            match self.depth {
-                Some(depth) => depth.swizzle(c[0]),
-                None => c,
-            }
+            self.sample_float(levels, lod, st)
+        }
+    }
+
+    /// [`Self::sample_lod`] on the float path (kept out of line: the 8-bit path's code
+    /// is the hot one).
+    #[inline(never)]
+    fn sample_float(&self, levels: &[Level], lod: Lod, st: Coords) -> [f32; 4] {
+        let c0 = self.fetchf(&levels[lod.level0], lod, st);
+        let c = match lod.level1 {
+            Some((l1, frac)) if frac > 0.0 => lerpf(frac, c0, self.fetchf(&levels[l1], lod, st)),
+            _ => c0,
+        };
+        match self.depth {
+            Some(depth) => depth.swizzle(c[0]),
+            None => c,
         }
     }
 
