@@ -252,7 +252,6 @@ impl Context {
         if format.compression.is_some() && border != 0 {
             return Err(invalid_operation("compressed images have no border"));
         }
-        check_depth(dim, &format, image.format, image.ty)?;
         // The sides a lower-dimensional image does not have are one texel and its border.
         let unused = 1 + 2 * border;
         let height = if dim == Dim::One {
@@ -267,6 +266,7 @@ impl Context {
         };
         let size = (image.width, height, depth);
         check_border_and_signs(size, border)?;
+        check_depth(dim, &format, image.format, image.ty)?;
         let sized = check_size(dim, level as i32, size, border);
         if proxy {
             crate::pixels::unpack::parse(image.format, image.ty).map_err(pack_error)?;
