@@ -345,6 +345,16 @@ int main(int argc, char **argv)
         glPixelTransferf(GL_DEPTH_BIAS, 0.0f);
         glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, u);
         printf("copied biased depths: 0x%08X 0x%08X 0x%08X 0x%08X\n", u[0], u[1], u[2], u[3]);
+        glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32, 0, 0, 8, 8, 0);
+        {
+            GLuint z32[64];
+            int k;
+            glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z32);
+            printf("copied to 32 bits:");
+            for (k = 0; k < 64; k += 5)
+                printf(" %08X", z32[k]);
+            printf("\n");
+        }
     }
 
     /* Generated mipmaps of each depth format. */

@@ -429,18 +429,10 @@ impl Context {
             let sample = |i, j, k| sampler.sample([centre(i, w), centre(j, h), centre(k, d)], None);
             let format = previous.format;
             // A depth level: the filtered depth (the luminance of the default depth
-            // mode) written as a fragment's depth (measured on Mesa 22.3's levels of
-            // 16, 24 and 32 bits): rounded, but 32 bits as the float times 2^32 (the
-            // f32 product, exact), saturated.
+            // mode) as the blit writes it.
             let (texels, depth_values) = if format.is_depth() {
-                let bits = u32::from(format.depth);
                 let z = collect_box((w, h, d), |i, j, k| {
-                    let z = sample(i, j, k)[0];
-                    if bits < 32 {
-                        crate::framebuffer::quantize_fragment_depth(z, bits)
-                    } else {
-                        (f64::from(z) * 4294967296.0).min(f64::from(u32::MAX)) as u32
-                    }
+                    blitted_depth(sample(i, j, k)[0], format.depth)
                 })?;
                 (Vec::new(), Some(Arc::new(z)))
             } else {
@@ -649,8 +641,7 @@ impl Context {
             } else if source_bits == bits {
                 z
             } else {
-                let d = sample_depth(z, source_bits);
-                crate::framebuffer::quantize_fragment_depth(d, u32::from(bits))
+                blitted_depth(sample_depth(z, source_bits), bits)
             }
         };
         let mut out = memory::filled(w * h, 0u32)?;
@@ -890,6 +881,18 @@ fn stored_depth(ty: Basic, v: u32, bits: u8, transfer: &PixelTransfer) -> u32 {
         transfer.depth(&mut d);
     }
     store_depth(d[0], bits)
+}
+
+/// A depth `z` as llvmpipe's blit writes it into a depth texture of `bits` bits (its
+/// fragment depth output; measured on Mesa 22.3's generated levels of 16, 24 and 32
+/// bits): rounded as a fragment's depth, but 32 bits as the float times 2^32 (the f32
+/// product, exact), saturated.
+fn blitted_depth(z: f32, bits: u8) -> u32 {
+    if bits < 32 {
+        crate::framebuffer::quantize_fragment_depth(z, u32::from(bits))
+    } else {
+        (f64::from(z) * 4294967296.0).min(f64::from(u32::MAX)) as u32
+    }
 }
 
 /// A depth value of `bits` bits widened to 32 by bit replication (gallium's
