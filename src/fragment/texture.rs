@@ -1163,6 +1163,66 @@ mod tests {
         Texturing::new(0, Dim::Two, vec![vec![image]], &params, env, 1).unwrap()
     }
 
+    /// A 2×1 depth texture of 16 bits (0.25 and 0.75) sampled with `params`.
+    fn depth_texturing(params: TexParams) -> Texturing {
+        let format = crate::texture::InternalFormat::from_gl(GL_DEPTH_COMPONENT16).unwrap();
+        let image = TexImage {
+            width: 2,
+            height: 1,
+            depth: 1,
+            internal_format: GL_DEPTH_COMPONENT16,
+            format,
+            texels: Arc::new(Vec::new()),
+            border: 0,
+            blocks: None,
+            depth_values: Some(Arc::new(vec![16384, 49151])),
+        };
+        let env = Env {
+            mode: GL_REPLACE,
+            color: [0.0; 4],
+            lod_bias: 0.0,
+            combine: None,
+        };
+        Texturing::new(0, Dim::Two, vec![vec![image]], &params, env, 1).unwrap()
+    }
+
+    #[test]
+    fn shadow_comparison_filters_the_results() {
+        let linear = TexParams {
+            min_filter: GL_LINEAR,
+            mag_filter: GL_LINEAR,
+            wrap_s: GL_CLAMP_TO_EDGE,
+            compare_mode: GL_COMPARE_R_TO_TEXTURE,
+            compare_func: GL_LEQUAL,
+            ..TexParams::default()
+        };
+        let t = depth_texturing(linear);
+        assert_eq!(t.coords_read(), 3, "r is read");
+        // Between the two texel centres: only the second passes r <= z.
+        let v = t.sample([0.5, 0.5, 0.5], None);
+        assert_eq!(v, [0.5, 0.5, 0.5, 1.0]);
+        // r is clamped to [0, 1]: -1 passes both, 2 neither.
+        assert_eq!(t.sample([0.5, 0.5, -1.0], None)[0], 1.0);
+        assert_eq!(t.sample([0.5, 0.5, 2.0], None)[0], 0.0);
+        let alpha = depth_texturing(TexParams {
+            depth_mode: GL_ALPHA,
+            compare_func: GL_GREATER,
+            min_filter: GL_NEAREST,
+            mag_filter: GL_NEAREST,
+            ..linear
+        });
+        assert_eq!(alpha.sample([0.25, 0.5, 0.5], None), [0.0, 0.0, 0.0, 1.0]);
+        // Without comparison the depth itself, as luminance.
+        let plain = depth_texturing(TexParams {
+            compare_mode: GL_NONE,
+            min_filter: GL_NEAREST,
+            mag_filter: GL_NEAREST,
+            ..linear
+        });
+        let z = 16384.0 * (1.0 / 65535.0f64) as f32;
+        assert_eq!(plain.sample([0.25, 0.5, 0.0], None), [z, z, z, 1.0]);
+    }
+
     #[test]
     fn environment_follows_the_base_format_tables() {
         let cf = [0.5, 0.5, 0.5, 0.5];
