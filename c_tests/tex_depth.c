@@ -34,6 +34,17 @@ static void fill(void)
         }
 }
 
+/* The depth image of type `type`. */
+static const void *data_of(GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_SHORT: return zs;
+    case GL_UNSIGNED_INT: return zi;
+    case GL_UNSIGNED_BYTE: return zb;
+    default: return zf;
+    }
+}
+
 static void cell(int c)
 {
     glViewport((c % 6) * 50, 250 - (c / 6) * 50, 50, 50);
@@ -171,10 +182,7 @@ int main(int argc, char **argv)
         };
         int k;
         for (k = 0; k < 5; k++) {
-            GLenum ty = images[k].type;
-            image(images[k].internal, ty,
-                  ty == GL_UNSIGNED_SHORT ? (const void *)zs
-                  : ty == GL_UNSIGNED_INT ? (const void *)zi : (const void *)zb);
+            image(images[k].internal, images[k].type, data_of(images[k].type));
             cell(c++);
             quad(0.0f, 1.0f);
         }
@@ -395,22 +403,28 @@ int main(int argc, char **argv)
 
     /* Read back and the level queries. */
     glBindTexture(GL_TEXTURE_2D, tex[0]);
-    image(GL_DEPTH_COMPONENT, GL_FLOAT, zf);
-    read_back("DEPTH_COMPONENT from float");
-    print_level("DEPTH_COMPONENT", GL_TEXTURE_2D);
-    image(GL_DEPTH_COMPONENT16, GL_FLOAT, zf);
-    read_back("DEPTH_COMPONENT16 from float");
-    print_level("DEPTH_COMPONENT16", GL_TEXTURE_2D);
-    image(GL_DEPTH_COMPONENT24, GL_UNSIGNED_SHORT, zs);
-    read_back("DEPTH_COMPONENT24 from ushort");
-    print_level("DEPTH_COMPONENT24", GL_TEXTURE_2D);
-    image(GL_DEPTH_COMPONENT32, GL_UNSIGNED_INT, zi);
-    read_back("DEPTH_COMPONENT32 from uint");
-    print_level("DEPTH_COMPONENT32", GL_TEXTURE_2D);
-    image(GL_DEPTH_COMPONENT32, GL_UNSIGNED_SHORT, zs);
-    read_back("DEPTH_COMPONENT32 from ushort");
-    image(GL_DEPTH_COMPONENT16, GL_UNSIGNED_INT, zi);
-    read_back("DEPTH_COMPONENT16 from uint");
+    {
+        static const struct {
+            GLenum internal, type;
+            const char *what, *level;
+        } reads[6] = {
+            {GL_DEPTH_COMPONENT, GL_FLOAT, "DEPTH_COMPONENT from float", "DEPTH_COMPONENT"},
+            {GL_DEPTH_COMPONENT16, GL_FLOAT, "DEPTH_COMPONENT16 from float", "DEPTH_COMPONENT16"},
+            {GL_DEPTH_COMPONENT24, GL_UNSIGNED_SHORT, "DEPTH_COMPONENT24 from ushort",
+             "DEPTH_COMPONENT24"},
+            {GL_DEPTH_COMPONENT32, GL_UNSIGNED_INT, "DEPTH_COMPONENT32 from uint",
+             "DEPTH_COMPONENT32"},
+            {GL_DEPTH_COMPONENT32, GL_UNSIGNED_SHORT, "DEPTH_COMPONENT32 from ushort", NULL},
+            {GL_DEPTH_COMPONENT16, GL_UNSIGNED_INT, "DEPTH_COMPONENT16 from uint", NULL},
+        };
+        int k;
+        for (k = 0; k < 6; k++) {
+            image(reads[k].internal, reads[k].type, data_of(reads[k].type));
+            read_back(reads[k].what);
+            if (reads[k].level)
+                print_level(reads[k].level, GL_TEXTURE_2D);
+        }
+    }
     glPixelTransferf(GL_DEPTH_SCALE, 2.0f);
     glPixelTransferf(GL_DEPTH_BIAS, -0.25f);
     image(GL_DEPTH_COMPONENT24, GL_UNSIGNED_BYTE, zb);

@@ -1137,22 +1137,25 @@ mod tests {
         assert_eq!(linear8(0.0, 4, Wrap::Edge), (0, 0, 128));
     }
 
-    fn texturing(base_format: GLenum, mode: GLenum) -> Texturing {
-        let format = crate::texture::InternalFormat::from_gl(base_format).unwrap();
+    /// A one-row 2D texture of `internal_format` with colour `texels` or depth `values`
+    /// sampled with `params` under environment `mode`.
+    fn row_texturing(
+        internal_format: GLenum,
+        (texels, values): (Vec<[u8; 4]>, Option<Vec<u32>>),
+        params: &TexParams,
+        mode: GLenum,
+    ) -> Texturing {
+        let format = crate::texture::InternalFormat::from_gl(internal_format).unwrap();
         let image = TexImage {
-            width: 1,
+            width: texels.len().max(values.as_ref().map_or(0, Vec::len)),
             height: 1,
             depth: 1,
-            internal_format: base_format,
+            internal_format,
             format,
-            texels: Arc::new(vec![format.texel([51, 102, 153, 204])]),
+            texels: Arc::new(texels),
             border: 0,
             blocks: None,
-            depth_values: None,
-        };
-        let params = TexParams {
-            min_filter: GL_NEAREST,
-            ..TexParams::default()
+            depth_values: values.map(Arc::new),
         };
         let env = Env {
             mode,
@@ -1160,30 +1163,23 @@ mod tests {
             lod_bias: 0.0,
             combine: None,
         };
-        Texturing::new(0, Dim::Two, vec![vec![image]], &params, env, 1).unwrap()
+        Texturing::new(0, Dim::Two, vec![vec![image]], params, env, 1).unwrap()
+    }
+
+    fn texturing(base_format: GLenum, mode: GLenum) -> Texturing {
+        let format = crate::texture::InternalFormat::from_gl(base_format).unwrap();
+        let params = TexParams {
+            min_filter: GL_NEAREST,
+            ..TexParams::default()
+        };
+        let texel = format.texel([51, 102, 153, 204]);
+        row_texturing(base_format, (vec![texel], None), &params, mode)
     }
 
     /// A 2×1 depth texture of 16 bits (0.25 and 0.75) sampled with `params`.
     fn depth_texturing(params: TexParams) -> Texturing {
-        let format = crate::texture::InternalFormat::from_gl(GL_DEPTH_COMPONENT16).unwrap();
-        let image = TexImage {
-            width: 2,
-            height: 1,
-            depth: 1,
-            internal_format: GL_DEPTH_COMPONENT16,
-            format,
-            texels: Arc::new(Vec::new()),
-            border: 0,
-            blocks: None,
-            depth_values: Some(Arc::new(vec![16384, 49151])),
-        };
-        let env = Env {
-            mode: GL_REPLACE,
-            color: [0.0; 4],
-            lod_bias: 0.0,
-            combine: None,
-        };
-        Texturing::new(0, Dim::Two, vec![vec![image]], &params, env, 1).unwrap()
+        let values = (Vec::new(), Some(vec![16384, 49151]));
+        row_texturing(GL_DEPTH_COMPONENT16, values, &params, GL_REPLACE)
     }
 
     #[test]
