@@ -15,6 +15,9 @@ static GLfloat zf[N * N];
 static GLushort zs[N * N];
 static GLuint zi[N * N];
 static GLubyte zb[N * N];
+static GLshort zss[N * N];
+static GLint zii[N * N];
+static GLbyte zbb[N * N];
 
 /* A depth image with a ramp in s, a ramp in t and a few extremes. */
 static void fill(void)
@@ -31,6 +34,10 @@ static void fill(void)
             zs[j * N + i] = (GLushort)(d * 65535.0f + 0.5f);
             zi[j * N + i] = (GLuint)(d * 4294967040.0);
             zb[j * N + i] = (GLubyte)(d * 255.0f + 0.5f);
+            /* The signed ones run from below 0 (clamped) to the top. */
+            zss[j * N + i] = (GLshort)(d * 40000.0f - 7000.0f);
+            zii[j * N + i] = (GLint)(d * 2400000000.0 - 300000000.0);
+            zbb[j * N + i] = (GLbyte)(d * 150.0f - 20.0f);
         }
 }
 
@@ -41,6 +48,9 @@ static const void *data_of(GLenum type)
     case GL_UNSIGNED_SHORT: return zs;
     case GL_UNSIGNED_INT: return zi;
     case GL_UNSIGNED_BYTE: return zb;
+    case GL_SHORT: return zss;
+    case GL_INT: return zii;
+    case GL_BYTE: return zbb;
     default: return zf;
     }
 }
@@ -407,7 +417,7 @@ int main(int argc, char **argv)
         static const struct {
             GLenum internal, type;
             const char *what, *level;
-        } reads[6] = {
+        } reads[10] = {
             {GL_DEPTH_COMPONENT, GL_FLOAT, "DEPTH_COMPONENT from float", "DEPTH_COMPONENT"},
             {GL_DEPTH_COMPONENT16, GL_FLOAT, "DEPTH_COMPONENT16 from float", "DEPTH_COMPONENT16"},
             {GL_DEPTH_COMPONENT24, GL_UNSIGNED_SHORT, "DEPTH_COMPONENT24 from ushort",
@@ -416,9 +426,13 @@ int main(int argc, char **argv)
              "DEPTH_COMPONENT32"},
             {GL_DEPTH_COMPONENT32, GL_UNSIGNED_SHORT, "DEPTH_COMPONENT32 from ushort", NULL},
             {GL_DEPTH_COMPONENT16, GL_UNSIGNED_INT, "DEPTH_COMPONENT16 from uint", NULL},
+            {GL_DEPTH_COMPONENT24, GL_UNSIGNED_INT, "DEPTH_COMPONENT24 from uint", NULL},
+            {GL_DEPTH_COMPONENT, GL_SHORT, "DEPTH_COMPONENT from short", NULL},
+            {GL_DEPTH_COMPONENT16, GL_INT, "DEPTH_COMPONENT16 from int", NULL},
+            {GL_DEPTH_COMPONENT32, GL_BYTE, "DEPTH_COMPONENT32 from byte", NULL},
         };
         int k;
-        for (k = 0; k < 6; k++) {
+        for (k = 0; k < 10; k++) {
             image(reads[k].internal, reads[k].type, data_of(reads[k].type));
             read_back(reads[k].what);
             if (reads[k].level)
