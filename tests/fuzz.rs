@@ -305,6 +305,14 @@ const OVERRIDES: &[(&str, &str, &str)] = &[
         "renderbuffer",
         "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)",
     ),
+    ("glFramebufferTexture1D", "texture", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glFramebufferTexture2D", "texture", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glFramebufferTexture3D", "texture", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glFramebufferTextureLayer", "texture", "chance(r, 80) ? (GLuint)below(r, 24) : (GLuint)r_intv(r)"),
+    ("glFramebufferTexture1D", "level", "chance(r, 80) ? (GLint)below(r, 4) : r_intv(r)"),
+    ("glFramebufferTexture2D", "level", "chance(r, 80) ? (GLint)below(r, 4) : r_intv(r)"),
+    ("glFramebufferTexture3D", "level", "chance(r, 80) ? (GLint)below(r, 4) : r_intv(r)"),
+    ("glFramebufferTextureLayer", "level", "chance(r, 80) ? (GLint)below(r, 4) : r_intv(r)"),
 ];
 
 /// Enum pools by parameter name (70% of draws; the rest come from every enum of gl.h
@@ -409,6 +417,8 @@ fn pool_of(function: &str, param: &str) -> Option<&'static str> {
             "FBTARGET"
         }
         "attachment" => "ATTACHMENT",
+        "textarget" => "TEXTARGET",
+        "target" if function == "glGenerateMipmap" => "TEXTARGET",
         "internalformat" if function.contains("enderbuffer") => "RBFORMAT",
         "target" if function.contains("Buffer") => "BUFTARGET",
         "pname" if function.contains("Buffer") => "BUFPNAME",

@@ -3,6 +3,7 @@
 
 use super::texture::{negative, read_n};
 use super::{gl, write_array};
+use crate::texture::Dim;
 use crate::types::*;
 
 /// # Safety
@@ -177,4 +178,72 @@ pub extern "C" fn glBlitFramebuffer(
         let dst = [dst_x0, dst_y0, dst_x1, dst_y1];
         c.blit_framebuffer(src, dst, mask, filter)
     })
+}
+
+#[no_mangle]
+pub extern "C" fn glFramebufferTexture1D(
+    target: GLenum,
+    attachment: GLenum,
+    textarget: GLenum,
+    texture: GLuint,
+    level: GLint,
+) {
+    gl("glFramebufferTexture1D", |c| {
+        let points = (target, attachment);
+        c.framebuffer_texture(points, (Dim::One, Some(textarget)), texture, level, 0)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glFramebufferTexture2D(
+    target: GLenum,
+    attachment: GLenum,
+    textarget: GLenum,
+    texture: GLuint,
+    level: GLint,
+) {
+    gl("glFramebufferTexture2D", |c| {
+        let points = (target, attachment);
+        c.framebuffer_texture(points, (Dim::Two, Some(textarget)), texture, level, 0)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glFramebufferTexture3D(
+    target: GLenum,
+    attachment: GLenum,
+    textarget: GLenum,
+    texture: GLuint,
+    level: GLint,
+    zoffset: GLint,
+) {
+    gl("glFramebufferTexture3D", |c| {
+        let points = (target, attachment);
+        c.framebuffer_texture(
+            points,
+            (Dim::Three, Some(textarget)),
+            texture,
+            level,
+            zoffset,
+        )
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glFramebufferTextureLayer(
+    target: GLenum,
+    attachment: GLenum,
+    texture: GLuint,
+    level: GLint,
+    layer: GLint,
+) {
+    gl("glFramebufferTextureLayer", |c| {
+        let points = (target, attachment);
+        c.framebuffer_texture(points, (Dim::Three, None), texture, level, layer)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glGenerateMipmap(target: GLenum) {
+    gl("glGenerateMipmap", |c| c.generate_mipmap(target))
 }

@@ -173,7 +173,7 @@ unsafe fn tex_image(
             store,
             data,
         };
-        c.tex_image(dims, target, level, internal_format, border, &image)
+        c.with_textures_home(|c| c.tex_image(dims, target, level, internal_format, border, &image))
     });
 }
 
@@ -285,7 +285,7 @@ unsafe fn tex_sub_image(
             store,
             data,
         };
-        c.tex_sub_image(dims, target, level, offset, &image)
+        c.with_textures_home(|c| c.tex_sub_image(dims, target, level, offset, &image))
     });
 }
 
@@ -425,7 +425,9 @@ pub extern "C" fn glCopyTexSubImage3D(
 ) {
     gl_cmd("glCopyTexSubImage3D", move |c| {
         let offset = (xoffset, yoffset, zoffset);
-        c.copy_tex_sub_image(Dim::Three, target, level, offset, (x, y, width, height))
+        c.with_textures_home(|c| {
+            c.copy_tex_sub_image(Dim::Three, target, level, offset, (x, y, width, height))
+        })
     })
 }
 
@@ -440,14 +442,16 @@ pub extern "C" fn glCopyTexImage1D(
     border: GLint,
 ) {
     gl_cmd("glCopyTexImage1D", move |c| {
-        c.copy_tex_image(
-            Dim::One,
-            target,
-            level,
-            internalformat,
-            (x, y, width, 1),
-            border,
-        )
+        c.with_textures_home(|c| {
+            c.copy_tex_image(
+                Dim::One,
+                target,
+                level,
+                internalformat,
+                (x, y, width, 1),
+                border,
+            )
+        })
     })
 }
 
@@ -463,14 +467,16 @@ pub extern "C" fn glCopyTexImage2D(
     border: GLint,
 ) {
     gl_cmd("glCopyTexImage2D", move |c| {
-        c.copy_tex_image(
-            Dim::Two,
-            target,
-            level,
-            internalformat,
-            (x, y, width, height),
-            border,
-        )
+        c.with_textures_home(|c| {
+            c.copy_tex_image(
+                Dim::Two,
+                target,
+                level,
+                internalformat,
+                (x, y, width, height),
+                border,
+            )
+        })
     })
 }
 
@@ -484,7 +490,9 @@ pub extern "C" fn glCopyTexSubImage1D(
     width: GLsizei,
 ) {
     gl_cmd("glCopyTexSubImage1D", move |c| {
-        c.copy_tex_sub_image(Dim::One, target, level, (xoffset, 0, 0), (x, y, width, 1))
+        c.with_textures_home(|c| {
+            c.copy_tex_sub_image(Dim::One, target, level, (xoffset, 0, 0), (x, y, width, 1))
+        })
     })
 }
 
@@ -500,13 +508,15 @@ pub extern "C" fn glCopyTexSubImage2D(
     height: GLsizei,
 ) {
     gl_cmd("glCopyTexSubImage2D", move |c| {
-        c.copy_tex_sub_image(
-            Dim::Two,
-            target,
-            level,
-            (xoffset, yoffset, 0),
-            (x, y, width, height),
-        )
+        c.with_textures_home(|c| {
+            c.copy_tex_sub_image(
+                Dim::Two,
+                target,
+                level,
+                (xoffset, yoffset, 0),
+                (x, y, width, height),
+            )
+        })
     })
 }
 
@@ -753,7 +763,9 @@ pub unsafe extern "C" fn glGetTexImage(
     pixels: *mut GLvoid,
 ) {
     gl("glGetTexImage", |c| {
-        let Some(image) = c.get_tex_image(target, level, format, type_)? else {
+        let Some(image) =
+            c.with_textures_home(|c| c.get_tex_image(target, level, format, type_))?
+        else {
             return Ok(());
         };
         let (w, h, d) = image.size;
@@ -1019,16 +1031,18 @@ unsafe fn compressed_tex_image(
         } else {
             Some(bytes.unwrap_or(&[]))
         };
-        c.compressed_tex_image(
-            dims,
-            target,
-            level,
-            internal_format,
-            size,
-            border,
-            image_size,
-            data,
-        )
+        c.with_textures_home(|c| {
+            c.compressed_tex_image(
+                dims,
+                target,
+                level,
+                internal_format,
+                size,
+                border,
+                image_size,
+                data,
+            )
+        })
     });
 }
 
@@ -1149,7 +1163,9 @@ unsafe fn compressed_tex_sub_image(
         } else {
             Some(bytes.unwrap_or(&[]))
         };
-        c.compressed_tex_sub_image(dims, target, level, offset, size, format, image_size, data)
+        c.with_textures_home(|c| {
+            c.compressed_tex_sub_image(dims, target, level, offset, size, format, image_size, data)
+        })
     });
 }
 
@@ -1248,7 +1264,8 @@ pub unsafe extern "C" fn glCompressedTexSubImage3D(
 #[no_mangle]
 pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, img: *mut GLvoid) {
     gl("glGetCompressedTexImage", |c| {
-        let Some(blocks) = c.get_compressed_tex_image(target, level)? else {
+        let Some(blocks) = c.with_textures_home(|c| c.get_compressed_tex_image(target, level))?
+        else {
             return Ok(());
         };
         if !img.is_null() {

@@ -67,7 +67,7 @@ impl Context {
     /// has none.
     pub fn written_channels(&self) -> [bool; 4] {
         let [r, g, b, a] = self.state.color_mask;
-        let alpha = self.fbos.draw_alpha().unwrap_or(!self.visual.no_alpha);
+        let alpha = self.draw_alpha().unwrap_or(!self.visual.no_alpha);
         [r, g, b, a && alpha]
     }
 

@@ -20,12 +20,15 @@
 //! allows ("as closely as possible"); their low bits can differ from Mesa's.
 
 use super::buffers::gen_names;
+use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::framebuffer::{DepthBuffer, Framebuffer};
 use crate::memory::{self, OutOfMemory};
+use crate::texture::{Base, Dim};
 use crate::types::GLenum;
 use std::collections::HashMap;
+use std::sync::Arc;
 
 /// GL_MAX_COLOR_ATTACHMENTS, as Mesa's llvmpipe offers them.
 pub const MAX_COLOR_ATTACHMENTS: usize = 8;
@@ -139,12 +142,39 @@ pub struct Renderbuffer {
     storage: Option<Storage>,
 }
 
+/// What an attachment point holds: a renderbuffer, or one image of a texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Attachment {
+    Renderbuffer(RenderbufferId),
+    Texture(TextureImage),
+}
+
+/// A texture image attached: the object's name, its image's
+/// [`TextureObject::slot`] (face and level) and, for a 3D texture, the slice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TextureImage {
+    pub name: u32,
+    pub slot: usize,
+    pub layer: usize,
+}
+
+/// What an attachment is, as completeness and the size queries see it.
+#[derive(Clone, Copy, Debug)]
+struct Described {
+    width: usize,
+    height: usize,
+    /// None: not renderable (a compressed texture image).
+    kind: Option<Kind>,
+    /// R, G, B, A, depth, stencil bits.
+    bits: [u8; 6],
+}
+
 /// A framebuffer object's state.
 #[derive(Debug)]
 pub struct FramebufferObject {
-    pub color: [Option<RenderbufferId>; MAX_COLOR_ATTACHMENTS],
-    pub depth: Option<RenderbufferId>,
-    pub stencil: Option<RenderbufferId>,
+    pub color: [Option<Attachment>; MAX_COLOR_ATTACHMENTS],
+    pub depth: Option<Attachment>,
+    pub stencil: Option<Attachment>,
     /// glDrawBuffer's and glReadBuffer's settings, the framebuffer's own state.
     pub draw_buffer: GLenum,
     pub read_buffer: GLenum,
@@ -152,6 +182,10 @@ pub struct FramebufferObject {
     /// written to it: the colour mask is off); kept so a depth-only framebuffer is not
     /// given a new one at every bind.
     scratch: Vec<[u8; 4]>,
+    /// While lent: the half of a depth-stencil renderbuffer attached at one point only
+    /// (its depth at the depth point: its stencil waits here, and the other way round).
+    spare_depth: Option<DepthBuffer>,
+    spare_stencil: Option<Vec<u8>>,
 }
 
 impl Default for FramebufferObject {
@@ -163,23 +197,45 @@ impl Default for FramebufferObject {
             draw_buffer: GL_COLOR_ATTACHMENT0,
             read_buffer: GL_COLOR_ATTACHMENT0,
             scratch: Vec::new(),
+            spare_depth: None,
+            spare_stencil: None,
         }
     }
 }
 
 impl FramebufferObject {
-    /// The renderbuffer at a colour attachment point named by a draw or read buffer.
-    fn color_at(&self, buffer: GLenum) -> Option<RenderbufferId> {
+    /// The attachment at a colour point named by a draw or read buffer.
+    fn color_at(&self, buffer: GLenum) -> Option<Attachment> {
         let i = buffer.checked_sub(GL_COLOR_ATTACHMENT0)? as usize;
         self.color.get(i).copied().flatten()
     }
 
-    fn attachments(&self) -> impl Iterator<Item = RenderbufferId> + '_ {
+    fn attachments(&self) -> impl Iterator<Item = Attachment> + '_ {
         self.color
             .iter()
             .chain([&self.depth, &self.stencil])
             .flatten()
             .copied()
+    }
+
+    fn renderbuffers(&self) -> impl Iterator<Item = RenderbufferId> + '_ {
+        self.attachments().filter_map(|a| match a {
+            Attachment::Renderbuffer(id) => Some(id),
+            Attachment::Texture(_) => None,
+        })
+    }
+
+    /// Every attachment point holding `a` made empty.
+    fn detach(&mut self, a: Attachment) {
+        for slot in self
+            .color
+            .iter_mut()
+            .chain([&mut self.depth, &mut self.stencil])
+        {
+            if *slot == Some(a) {
+                *slot = None;
+            }
+        }
     }
 }
 
@@ -235,210 +291,6 @@ impl Objects {
     pub fn drawing_to_object(&self) -> bool {
         self.draw != 0
     }
-
-    /// Whether the draw framebuffer's colour buffer has alpha (the window's: None, the
-    /// visual decides).
-    pub fn draw_alpha(&self) -> Option<bool> {
-        let fbo = self.object(self.draw)?;
-        let id = fbo.color_at(fbo.draw_buffer)?;
-        match self.renderbuffers.get(&id)?.format?.kind {
-            Kind::Color { alpha } => Some(alpha),
-            _ => None,
-        }
-    }
-
-    /// GL_RED_BITS .. GL_ALPHA_BITS of the draw framebuffer object: its draw buffer's.
-    pub fn draw_color_bits(&self) -> [u8; 4] {
-        let format = self
-            .object(self.draw)
-            .and_then(|f| f.color_at(f.draw_buffer))
-            .and_then(|id| self.renderbuffers.get(&id)?.format);
-        match format {
-            Some(f) => [f.bits[0], f.bits[1], f.bits[2], f.bits[3]],
-            None => [0; 4],
-        }
-    }
-
-    /// glCheckFramebufferStatus of the object `name` (GL 3.0 §4.4.4.2, in Mesa's order:
-    /// attachments, then a missing one, then the draw and read buffers).
-    pub fn status(&self, name: u32) -> GLenum {
-        let Some(fbo) = self.object(name) else {
-            return GL_FRAMEBUFFER_COMPLETE; // the window's
-        };
-        let format = |id: RenderbufferId| self.renderbuffers.get(&id).and_then(|r| r.format);
-        let sized = |id: RenderbufferId| {
-            self.renderbuffers
-                .get(&id)
-                .is_some_and(|r| r.width > 0 && r.height > 0)
-        };
-        for &id in fbo.color.iter().flatten() {
-            let ok = matches!(format(id).map(|f| f.kind), Some(Kind::Color { .. }));
-            if !ok || !sized(id) {
-                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
-            }
-        }
-        if let Some(id) = fbo.depth {
-            let ok = matches!(
-                format(id).map(|f| f.kind),
-                Some(Kind::Depth | Kind::DepthStencil)
-            );
-            if !ok || !sized(id) {
-                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
-            }
-        }
-        if let Some(id) = fbo.stencil {
-            let ok = matches!(
-                format(id).map(|f| f.kind),
-                Some(Kind::Stencil | Kind::DepthStencil)
-            );
-            if !ok || !sized(id) {
-                return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
-            }
-        }
-        if fbo.attachments().next().is_none() {
-            return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
-        }
-        // Mesa's state tracker takes depth and stencil from one buffer only.
-        if let (Some(d), Some(s)) = (fbo.depth, fbo.stencil) {
-            if d != s {
-                return GL_FRAMEBUFFER_UNSUPPORTED;
-            }
-        }
-        // No draw or read buffer check: with ARB_ES2_compatibility (llvmpipe has it)
-        // Mesa drops GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER and _READ_BUFFER; drawing to
-        // a point without an attachment writes no colour.
-        GL_FRAMEBUFFER_COMPLETE
-    }
-
-    /// The smallest width and height of the object's attachments (GL 3.0: drawing
-    /// covers their intersection).
-    fn size(&self, fbo: &FramebufferObject) -> (usize, usize) {
-        fbo.attachments()
-            .filter_map(|id| self.renderbuffers.get(&id))
-            .fold((usize::MAX, usize::MAX), |(w, h), r| {
-                (w.min(r.width), h.min(r.height))
-            })
-    }
-
-    /// A framebuffer made of the object's storage, colour from `color_buffer` (a draw
-    /// or read buffer): the storage moves into it, and it must come back through
-    /// [`Objects::give_back`]. Attachments larger than the others are cut to the common
-    /// size (copied, then copied back).
-    fn assemble(&mut self, name: u32, color_buffer: GLenum) -> Result<Framebuffer, OutOfMemory> {
-        let fbo = self.object(name).expect("a bound framebuffer object");
-        let (width, height) = self.size(fbo);
-        let color_id = fbo.color_at(color_buffer);
-        let (depth_id, stencil_id) = (fbo.depth, fbo.stencil);
-        let mut scratch = std::mem::take(&mut self.object_mut(name).expect("bound").scratch);
-        let pixels = width * height;
-        let color = match color_id {
-            Some(id) => {
-                let rb = self.renderbuffers.get_mut(&id).expect("attached");
-                match rb.storage.take() {
-                    Some(Storage::Color(v)) => cut(v, rb.width, (width, height))?,
-                    other => {
-                        rb.storage = other;
-                        memory::filled(pixels, [0, 0, 0, 255])?
-                    }
-                }
-            }
-            None => {
-                if scratch.len() != pixels {
-                    scratch = memory::filled(pixels, [0, 0, 0, 0])?;
-                }
-                std::mem::take(&mut scratch)
-            }
-        };
-        self.object_mut(name).expect("bound").scratch = scratch;
-        let mut depth = None;
-        let mut stencil = None;
-        for id in [depth_id, stencil_id].into_iter().flatten() {
-            let rb = self.renderbuffers.get_mut(&id).expect("attached");
-            let w = rb.width;
-            match rb.storage.take() {
-                Some(Storage::Depth(d)) => {
-                    depth = Some(DepthBuffer {
-                        bits: d.bits,
-                        values: cut(d.values, w, (width, height))?,
-                    })
-                }
-                Some(Storage::Stencil(s)) => stencil = Some(cut(s, w, (width, height))?),
-                Some(Storage::DepthStencil(d, s)) => {
-                    depth = Some(DepthBuffer {
-                        bits: d.bits,
-                        values: cut(d.values, w, (width, height))?,
-                    });
-                    stencil = Some(cut(s, w, (width, height))?);
-                }
-                other => rb.storage = other,
-            }
-        }
-        Ok(Framebuffer::from_parts(
-            width, height, color, depth, stencil,
-        ))
-    }
-
-    /// Puts the storage of a framebuffer [`Objects::assemble`] made back into the
-    /// object's renderbuffers.
-    fn give_back(&mut self, name: u32, color_buffer: GLenum, fb: Framebuffer) {
-        let Some(fbo) = self.object(name) else {
-            return;
-        };
-        let (width, height) = (fb.width, fb.height);
-        let color_id = fbo.color_at(color_buffer);
-        let (depth_id, stencil_id) = (fbo.depth, fbo.stencil);
-        let (color, depth, stencil) = fb.into_parts();
-        match color_id {
-            Some(id) => {
-                if let Some(rb) = self.renderbuffers.get_mut(&id) {
-                    if rb.storage.is_none() {
-                        rb.storage = Some(Storage::Color(uncut(color, (width, height), rb)));
-                    }
-                }
-            }
-            None => {
-                if let Some(fbo) = self.object_mut(name) {
-                    fbo.scratch = color;
-                }
-            }
-        }
-        let same = depth_id.is_some() && depth_id == stencil_id;
-        let mut depth = depth;
-        let mut stencil = stencil;
-        for id in [depth_id, stencil_id].into_iter().flatten() {
-            let Some(rb) = self.renderbuffers.get_mut(&id) else {
-                continue;
-            };
-            if rb.storage.is_some() {
-                continue;
-            }
-            let back = match rb.format.map(|f| f.kind) {
-                Some(Kind::DepthStencil) if same || depth.is_some() && stencil.is_some() => {
-                    match (depth.take(), stencil.take()) {
-                        (Some(d), Some(s)) => Some(Storage::DepthStencil(
-                            DepthBuffer {
-                                bits: d.bits,
-                                values: uncut(d.values, (width, height), rb),
-                            },
-                            uncut(s, (width, height), rb),
-                        )),
-                        _ => None,
-                    }
-                }
-                Some(Kind::Depth) => depth.take().map(|d| {
-                    Storage::Depth(DepthBuffer {
-                        bits: d.bits,
-                        values: uncut(d.values, (width, height), rb),
-                    })
-                }),
-                Some(Kind::Stencil) => stencil
-                    .take()
-                    .map(|s| Storage::Stencil(uncut(s, (width, height), rb))),
-                _ => None,
-            };
-            rb.storage = back;
-        }
-    }
 }
 
 /// A buffer of `width`-wide rows cut to its first `size.1` rows of `size.0` pixels
@@ -455,19 +307,18 @@ fn cut<T: Copy>(values: Vec<T>, width: usize, size: (usize, usize)) -> Result<Ve
     Ok(out)
 }
 
-/// [`cut`]'s inverse: `values` (rows of `size.0`) written back into the renderbuffer's
-/// own storage size. The renderbuffer's storage is lent (None) when this is called, so
-/// the part outside the common size is lost only when the sizes differed; it is kept
-/// as it was by copying into a buffer the size of the renderbuffer, whose outside part
-/// reads 0 (attachments of different sizes are rare: GL 2.x required equal ones).
-fn uncut<T: Copy + Default>(values: Vec<T>, size: (usize, usize), rb: &Renderbuffer) -> Vec<T> {
+/// [`cut`]'s inverse: `values` (rows of `size.0`) in a buffer of the attachment's own
+/// size `full`. The part outside the common size reads 0 when the sizes differed
+/// (attachments of different sizes are rare: GL 2.x required equal ones).
+fn uncut<T: Copy + Default>(values: Vec<T>, size: (usize, usize), full: (usize, usize)) -> Vec<T> {
     let (w, h) = size;
-    if rb.width == w && rb.height == h {
+    if full == size {
         return values;
     }
-    let mut out = vec![T::default(); rb.width * rb.height];
-    for (j, row) in values.chunks(w.max(1)).enumerate().take(h) {
-        out[j * rb.width..j * rb.width + row.len()].copy_from_slice(row);
+    let mut out = vec![T::default(); full.0 * full.1];
+    for (j, row) in values.chunks(w.max(1)).enumerate().take(h.min(full.1)) {
+        let n = row.len().min(full.0);
+        out[j * full.0..j * full.0 + n].copy_from_slice(&row[..n]);
     }
     out
 }
@@ -522,6 +373,322 @@ fn invalid_framebuffer_operation(what: &str) -> super::GlError {
 }
 
 impl Context {
+    /// What `a` is: its size, kind and bits (None when it names nothing any more).
+    fn describe(&self, a: Attachment) -> Option<Described> {
+        match a {
+            Attachment::Renderbuffer(id) => {
+                let rb = self.fbos.renderbuffers.get(&id)?;
+                let format = rb.format?;
+                Some(Described {
+                    width: rb.width,
+                    height: rb.height,
+                    kind: Some(format.kind),
+                    bits: format.bits,
+                })
+            }
+            Attachment::Texture(t) => {
+                let image = self.textures.image(t.name, t.slot)?;
+                let object = self.textures.object(t.name)?;
+                let (face, level) = TextureObject::face_level(t.slot);
+                // Mesa: an image after the base level of a texture that is not mipmap
+                // complete cannot be rendered to.
+                let beyond_base = usize::try_from(object.params.base_level).ok() != Some(level);
+                let f = image.format;
+                let kind =
+                    if f.compression.is_some() || beyond_base && !object.mipmap_complete(face) {
+                        None
+                    } else if f.is_depth() {
+                        Some(Kind::Depth)
+                    } else {
+                        Some(Kind::Color {
+                            alpha: matches!(
+                                f.base,
+                                Base::Alpha | Base::LuminanceAlpha | Base::Intensity | Base::Rgba
+                            ),
+                        })
+                    };
+                let [r, g, b, alpha, _, _] = f.bits;
+                Some(Described {
+                    width: image.width,
+                    height: image.height,
+                    kind,
+                    bits: [r, g, b, alpha, f.depth, 0],
+                })
+            }
+        }
+    }
+
+    /// Whether the draw framebuffer's colour buffer has alpha (the window's: None, the
+    /// visual decides).
+    pub fn draw_alpha(&self) -> Option<bool> {
+        let fbo = self.fbos.object(self.fbos.draw)?;
+        match self.describe(fbo.color_at(fbo.draw_buffer)?)?.kind? {
+            Kind::Color { alpha } => Some(alpha),
+            _ => None,
+        }
+    }
+
+    /// GL_RED_BITS .. GL_ALPHA_BITS of the draw framebuffer object: its draw buffer's.
+    pub fn draw_color_bits(&self) -> [u8; 4] {
+        let described = self
+            .fbos
+            .object(self.fbos.draw)
+            .and_then(|f| f.color_at(f.draw_buffer))
+            .and_then(|a| self.describe(a));
+        match described {
+            Some(d) => [d.bits[0], d.bits[1], d.bits[2], d.bits[3]],
+            None => [0; 4],
+        }
+    }
+
+    /// glCheckFramebufferStatus of the object `name` (GL 3.0 §4.4.4.2, in Mesa's order:
+    /// attachments, then a missing one).
+    pub fn framebuffer_status(&self, name: u32) -> GLenum {
+        let Some(fbo) = self.fbos.object(name) else {
+            return GL_FRAMEBUFFER_COMPLETE; // the window's
+        };
+        let fits = |a: &Option<Attachment>, ok: &dyn Fn(Kind) -> bool| {
+            a.is_none_or(|a| {
+                self.describe(a)
+                    .is_some_and(|d| d.width > 0 && d.height > 0 && d.kind.is_some_and(ok))
+            })
+        };
+        let color = |k: Kind| matches!(k, Kind::Color { .. });
+        let depth = |k: Kind| matches!(k, Kind::Depth | Kind::DepthStencil);
+        let stencil = |k: Kind| matches!(k, Kind::Stencil | Kind::DepthStencil);
+        if !fbo.color.iter().all(|a| fits(a, &color))
+            || !fits(&fbo.depth, &depth)
+            || !fits(&fbo.stencil, &stencil)
+        {
+            return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+        }
+        if fbo.attachments().next().is_none() {
+            return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+        }
+        // Mesa's state tracker takes depth and stencil from one buffer only.
+        if let (Some(d), Some(s)) = (fbo.depth, fbo.stencil) {
+            if d != s {
+                return GL_FRAMEBUFFER_UNSUPPORTED;
+            }
+        }
+        // No draw or read buffer check: with ARB_ES2_compatibility (llvmpipe has it)
+        // Mesa drops GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER and _READ_BUFFER; drawing to
+        // a point without an attachment writes no colour.
+        GL_FRAMEBUFFER_COMPLETE
+    }
+
+    /// The width and height of `a`.
+    fn attachment_size(&self, a: Attachment) -> (usize, usize) {
+        self.describe(a).map_or((0, 0), |d| (d.width, d.height))
+    }
+
+    /// The smallest width and height of the object's attachments (GL 3.0: drawing
+    /// covers their intersection).
+    fn common_size(&self, fbo: &FramebufferObject) -> (usize, usize) {
+        fbo.attachments()
+            .map(|a| self.attachment_size(a))
+            .fold((usize::MAX, usize::MAX), |(w, h), (aw, ah)| {
+                (w.min(aw), h.min(ah))
+            })
+    }
+
+    /// `a`'s pixels for a framebuffer: a renderbuffer's move out; a texture image's are
+    /// copied in the framebuffer's form (colour as the sampler holds it; depth values)
+    /// and written back by [`Context::put_storage`].
+    fn take_storage(&mut self, a: Attachment) -> Result<Option<Storage>, OutOfMemory> {
+        match a {
+            Attachment::Renderbuffer(id) => Ok(self
+                .fbos
+                .renderbuffers
+                .get_mut(&id)
+                .and_then(|rb| rb.storage.take())),
+            Attachment::Texture(t) => {
+                let Some(image) = self.textures.image(t.name, t.slot) else {
+                    return Ok(None);
+                };
+                let n = image.width * image.height;
+                let range = t.layer * n..(t.layer + 1) * n;
+                if let Some(values) = image.depth_values.as_ref() {
+                    let values = memory::copied(values.get(range).unwrap_or_default())?;
+                    return Ok(Some(Storage::Depth(DepthBuffer {
+                        bits: image.format.depth.into(),
+                        values,
+                    })));
+                }
+                let texels = memory::copied(image.texels.get(range).unwrap_or_default())?;
+                Ok(Some(Storage::Color(texels)))
+            }
+        }
+    }
+
+    /// Puts what [`Context::take_storage`] took back into `a`.
+    fn put_storage(&mut self, a: Attachment, storage: Storage) {
+        match a {
+            Attachment::Renderbuffer(id) => {
+                if let Some(rb) = self.fbos.renderbuffers.get_mut(&id) {
+                    rb.storage = Some(storage);
+                }
+            }
+            Attachment::Texture(t) => {
+                let Some(image) = self.textures.image_mut(t.name, t.slot) else {
+                    return;
+                };
+                let n = image.width * image.height;
+                let start = t.layer * n;
+                match storage {
+                    Storage::Color(pixels) => {
+                        let format = image.format;
+                        let texels = Arc::make_mut(&mut image.texels);
+                        if let Some(dst) = texels.get_mut(start..start + n) {
+                            for (t, &c) in dst.iter_mut().zip(&pixels) {
+                                *t = format.texel(c);
+                            }
+                        }
+                    }
+                    Storage::Depth(d) => {
+                        if let Some(values) = image.depth_values.as_mut() {
+                            if let Some(dst) = Arc::make_mut(values).get_mut(start..start + n) {
+                                dst.copy_from_slice(&d.values[..n.min(d.values.len())]);
+                            }
+                        }
+                    }
+                    Storage::Stencil(_) | Storage::DepthStencil(..) => {}
+                }
+            }
+        }
+    }
+
+    /// A framebuffer made of the object's storage, colour from `color_buffer` (a draw
+    /// or read buffer); it must come back through [`Context::give_back`]. Attachments
+    /// larger than the others are cut to the common size (copied, then copied back).
+    fn assemble(&mut self, name: u32, color_buffer: GLenum) -> Result<Framebuffer, OutOfMemory> {
+        let fbo = self.fbos.object(name).expect("a bound framebuffer object");
+        let (width, height) = self.common_size(fbo);
+        let (color_at, depth_at, stencil_at) = (fbo.color_at(color_buffer), fbo.depth, fbo.stencil);
+        let pixels = width * height;
+        let full = |c: &Context, a: Attachment| c.attachment_size(a).0;
+        let color = match color_at {
+            Some(a) => {
+                let w = full(self, a);
+                match self.take_storage(a)? {
+                    Some(Storage::Color(v)) => cut(v, w, (width, height))?,
+                    other => {
+                        if let Some(other) = other {
+                            self.put_storage(a, other);
+                        }
+                        memory::filled(pixels, [0, 0, 0, 255])?
+                    }
+                }
+            }
+            None => {
+                let fbo = self.fbos.object_mut(name).expect("bound");
+                let mut scratch = std::mem::take(&mut fbo.scratch);
+                if scratch.len() != pixels {
+                    scratch = memory::filled(pixels, [0, 0, 0, 0])?;
+                }
+                scratch
+            }
+        };
+        let (mut depth, mut stencil) = (None, None);
+        let (mut spare_depth, mut spare_stencil) = (None, None);
+        let same = depth_at.is_some() && depth_at == stencil_at;
+        let points = if same {
+            vec![depth_at]
+        } else {
+            vec![depth_at, stencil_at]
+        };
+        for (k, a) in points.into_iter().enumerate() {
+            let Some(a) = a else { continue };
+            let w = full(self, a);
+            let at_depth = k == 0 && depth_at == Some(a);
+            let cut_depth = |d: DepthBuffer| -> Result<DepthBuffer, OutOfMemory> {
+                Ok(DepthBuffer {
+                    bits: d.bits,
+                    values: cut(d.values, w, (width, height))?,
+                })
+            };
+            match self.take_storage(a)? {
+                Some(Storage::Depth(d)) => depth = Some(cut_depth(d)?),
+                Some(Storage::Stencil(s)) => stencil = Some(cut(s, w, (width, height))?),
+                Some(Storage::DepthStencil(d, s)) if same => {
+                    depth = Some(cut_depth(d)?);
+                    stencil = Some(cut(s, w, (width, height))?);
+                }
+                Some(Storage::DepthStencil(d, s)) if at_depth => {
+                    depth = Some(cut_depth(d)?);
+                    spare_stencil = Some(s);
+                }
+                Some(Storage::DepthStencil(d, s)) => {
+                    stencil = Some(cut(s, w, (width, height))?);
+                    spare_depth = Some(d);
+                }
+                Some(other) => self.put_storage(a, other),
+                None => {}
+            }
+        }
+        let fbo = self.fbos.object_mut(name).expect("bound");
+        fbo.spare_depth = spare_depth;
+        fbo.spare_stencil = spare_stencil;
+        Ok(Framebuffer::from_parts(
+            width, height, color, depth, stencil,
+        ))
+    }
+
+    /// Puts the storage of a framebuffer [`Context::assemble`] made back into the
+    /// object's attachments.
+    fn give_back(&mut self, name: u32, color_buffer: GLenum, fb: Framebuffer) {
+        let Some(fbo) = self.fbos.object_mut(name) else {
+            return;
+        };
+        let (color_at, depth_at, stencil_at) = (fbo.color_at(color_buffer), fbo.depth, fbo.stencil);
+        let (spare_depth, spare_stencil) = (fbo.spare_depth.take(), fbo.spare_stencil.take());
+        let size = (fb.width, fb.height);
+        let (color, depth, stencil) = fb.into_parts();
+        match color_at {
+            Some(a) => {
+                let full = self.attachment_size(a);
+                self.put_storage(a, Storage::Color(uncut(color, size, full)));
+            }
+            None => {
+                if let Some(fbo) = self.fbos.object_mut(name) {
+                    fbo.scratch = color;
+                }
+            }
+        }
+        let restore = |d: DepthBuffer, full| DepthBuffer {
+            bits: d.bits,
+            values: uncut(d.values, size, full),
+        };
+        if let Some(a) = depth_at.filter(|_| depth_at == stencil_at) {
+            let full = self.attachment_size(a);
+            if let (Some(d), Some(s)) = (depth, stencil) {
+                self.put_storage(
+                    a,
+                    Storage::DepthStencil(restore(d, full), uncut(s, size, full)),
+                );
+            }
+            return;
+        }
+        if let (Some(a), Some(d)) = (depth_at, depth) {
+            let full = self.attachment_size(a);
+            let d = restore(d, full);
+            let back = match spare_stencil {
+                Some(s) => Storage::DepthStencil(d, s),
+                None => Storage::Depth(d),
+            };
+            self.put_storage(a, back);
+        }
+        if let (Some(a), Some(s)) = (stencil_at, stencil) {
+            let full = self.attachment_size(a);
+            let s = uncut(s, size, full);
+            let back = match spare_depth {
+                Some(d) => Storage::DepthStencil(d, s),
+                None => Storage::Stencil(s),
+            };
+            self.put_storage(a, back);
+        }
+    }
+
     /// The window's framebuffer, wherever it is (in the renderer, or waiting while a
     /// framebuffer object is drawn into): what the window system presents and resizes.
     pub fn window_framebuffer(&mut self) -> &mut Framebuffer {
@@ -548,7 +715,7 @@ impl Context {
         let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
         let fb = self.renderer.swap_framebuffer(empty);
         let draw_buffer = self.state.draw_buffer;
-        self.fbos.give_back(name, draw_buffer, fb);
+        self.give_back(name, draw_buffer, fb);
     }
 
     /// Puts the draw binding's framebuffer in the renderer: the window's, or the bound
@@ -566,10 +733,10 @@ impl Context {
             let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
             self.fbos.window = Some(self.renderer.swap_framebuffer(empty));
         }
-        if self.fbos.lent.is_some() || self.fbos.status(name) != GL_FRAMEBUFFER_COMPLETE {
+        if self.fbos.lent.is_some() || self.framebuffer_status(name) != GL_FRAMEBUFFER_COMPLETE {
             return Ok(());
         }
-        let fb = self.fbos.assemble(name, self.state.draw_buffer)?;
+        let fb = self.assemble(name, self.state.draw_buffer)?;
         self.renderer.replace_framebuffer(fb);
         self.fbos.lent = Some(name);
         Ok(())
@@ -585,7 +752,7 @@ impl Context {
         f: impl FnOnce(&mut Context) -> GlResult<R>,
     ) -> GlResult<R> {
         let (draw, read) = (self.fbos.draw, self.fbos.read);
-        if read != 0 && self.fbos.status(read) != GL_FRAMEBUFFER_COMPLETE {
+        if read != 0 && self.framebuffer_status(read) != GL_FRAMEBUFFER_COMPLETE {
             return Err(invalid_framebuffer_operation(what));
         }
         let read_buffer = self.state.read_buffer;
@@ -603,7 +770,7 @@ impl Context {
                 .take()
                 .expect("the window's waits while an object draws")
         } else {
-            match self.fbos.assemble(read, read_buffer) {
+            match self.assemble(read, read_buffer) {
                 Ok(fb) => fb,
                 Err(e) => {
                     self.renderer.replace_framebuffer(held);
@@ -619,7 +786,7 @@ impl Context {
         if read == 0 {
             self.fbos.window = Some(source);
         } else {
-            self.fbos.give_back(read, read_buffer, source);
+            self.give_back(read, read_buffer, source);
         }
         self.renderer.replace_framebuffer(held);
         self.lend_draw()?;
@@ -630,7 +797,7 @@ impl Context {
     /// object (`what` names the command).
     pub fn check_draw_framebuffer(&self, what: &str) -> GlResult {
         let name = self.fbos.draw;
-        if name != 0 && self.fbos.status(name) != GL_FRAMEBUFFER_COMPLETE {
+        if name != 0 && self.framebuffer_status(name) != GL_FRAMEBUFFER_COMPLETE {
             return Err(invalid_framebuffer_operation(what));
         }
         Ok(())
@@ -689,15 +856,7 @@ impl Context {
             let Some(id) = entry else { continue };
             for bound in [self.fbos.draw, self.fbos.read] {
                 if let Some(fbo) = self.fbos.object_mut(bound) {
-                    for slot in fbo
-                        .color
-                        .iter_mut()
-                        .chain([&mut fbo.depth, &mut fbo.stencil])
-                    {
-                        if *slot == Some(id) {
-                            *slot = None;
-                        }
-                    }
+                    fbo.detach(Attachment::Renderbuffer(id));
                 }
             }
             let attached = self
@@ -705,7 +864,7 @@ impl Context {
                 .framebuffers
                 .values()
                 .flatten()
-                .any(|f| f.attachments().any(|a| a == id));
+                .any(|f| f.renderbuffers().any(|a| a == id));
             if !attached {
                 self.fbos.renderbuffers.remove(&id);
             }
@@ -867,7 +1026,7 @@ impl Context {
             }
             if let Some(Some(fbo)) = self.fbos.framebuffers.remove(&name) {
                 // Renderbuffers whose names were deleted live only as long as this.
-                for id in fbo.attachments() {
+                for id in fbo.renderbuffers() {
                     let named = self
                         .fbos
                         .renderbuffer_names
@@ -878,7 +1037,7 @@ impl Context {
                         .framebuffers
                         .values()
                         .flatten()
-                        .any(|f| f.attachments().any(|a| a == id));
+                        .any(|f| f.renderbuffers().any(|a| a == id));
                     if !named && !attached {
                         self.fbos.renderbuffers.remove(&id);
                     }
@@ -1002,7 +1161,7 @@ impl Context {
         if let Some(name) = self.fbos.lent.take() {
             let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
             let fb = self.renderer.swap_framebuffer(empty);
-            self.fbos.give_back(name, old, fb);
+            self.give_back(name, old, fb);
         }
         if let Some(fbo) = self.fbos.object_mut(self.fbos.draw) {
             fbo.draw_buffer = self.state.draw_buffer;
@@ -1024,7 +1183,7 @@ impl Context {
             return bad_enum("framebuffer target", target);
         };
         let name = if draw { self.fbos.draw } else { self.fbos.read };
-        Ok(self.fbos.status(name))
+        Ok(self.framebuffer_status(name))
     }
 
     /// glFramebufferRenderbuffer: `renderbuffer` 0 detaches.
@@ -1036,37 +1195,157 @@ impl Context {
         renderbuffer: u32,
     ) -> GlResult {
         self.outside_begin_end()?;
+        let (name, point) = self.attachment_target(target, attachment)?;
+        if rb_target != GL_RENDERBUFFER {
+            return bad_enum("renderbuffer target", rb_target);
+        }
+        let attached = match renderbuffer {
+            0 => None,
+            n => Some(Attachment::Renderbuffer(
+                self.fbos.renderbuffer_id(n).ok_or_else(|| {
+                    invalid_operation(format!("{n} does not name a renderbuffer object"))
+                })?,
+            )),
+        };
+        self.attach(name, point, attached)
+    }
+
+    /// glFramebufferTexture1D / 2D / 3D and glFramebufferTextureLayer: one image of
+    /// `texture` (0 detaches), `textarget` naming its target (a cube map's face for 2D;
+    /// None for glFramebufferTextureLayer, which takes the texture's own), `layer` a 3D
+    /// texture's slice. Mesa's checks and errors, in its order.
+    pub fn framebuffer_texture(
+        &mut self,
+        (target, attachment): (GLenum, GLenum),
+        (dims, textarget): (Dim, Option<GLenum>),
+        texture: u32,
+        level: i32,
+        layer: i32,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        let (name, point) = self.attachment_target(target, attachment)?;
+        if texture == 0 {
+            return self.attach(name, point, None);
+        }
+        // A target the command does not take is GL_INVALID_OPERATION (Mesa's
+        // `check_textarget`), whatever the enum.
+        let face = match textarget {
+            Some(t) => match Dim::for_command(dims, t) {
+                Some((_, false, face)) => Some(face),
+                _ => {
+                    return Err(invalid_operation(format!(
+                        "texture target 0x{t:04X} is not one of this command's"
+                    )))
+                }
+            },
+            None => None,
+        };
+        let Some(object) = self.textures.object(texture) else {
+            return Err(invalid_operation(format!(
+                "{texture} does not name a texture object"
+            )));
+        };
+        let dim = object.dim;
+        let expected = match textarget {
+            Some(t) => Dim::from_image_target(t).map(|(d, _, _)| d),
+            None => Some(Dim::Three),
+        };
+        if dim.is_some() && dim != expected {
+            return Err(invalid_operation(
+                "the texture's target is not the one the attachment names",
+            ));
+        }
+        // Mesa's `_mesa_max_texture_levels`: log2 of the largest side, plus one.
+        let levels = match expected {
+            Some(Dim::Three) => MAX_3D_TEXTURE_SIZE.ilog2() as usize + 1,
+            _ => MAX_LEVELS,
+        };
+        let Ok(level) = usize::try_from(level)
+            .map_err(|_| ())
+            .and_then(|l| (l < levels).then_some(l).ok_or(()))
+        else {
+            return Err(invalid_value(format!(
+                "level {level} is outside the texture's"
+            )));
+        };
+        if expected == Some(Dim::Three) && !(0..MAX_3D_TEXTURE_SIZE).contains(&layer) {
+            return Err(invalid_value(format!(
+                "layer {layer} is outside 0..{MAX_3D_TEXTURE_SIZE}"
+            )));
+        }
+        let attached = Attachment::Texture(TextureImage {
+            name: texture,
+            slot: TextureObject::slot(face.unwrap_or(0), level),
+            layer: if expected == Some(Dim::Three) {
+                layer as usize
+            } else {
+                0
+            },
+        });
+        self.attach(name, point, Some(attached))
+    }
+
+    /// The framebuffer object a target's binding names and the point `attachment`
+    /// names, with Mesa's errors (framebuffer 0 has no attachments to change).
+    fn attachment_target(&self, target: GLenum, attachment: GLenum) -> GlResult<(u32, Point)> {
         let Some((draw, _)) = target_binds(target) else {
             return bad_enum("framebuffer target", target);
         };
         let point = attachment_point(attachment)?;
-        if rb_target != GL_RENDERBUFFER {
-            return bad_enum("renderbuffer target", rb_target);
-        }
         let name = if draw { self.fbos.draw } else { self.fbos.read };
         if name == 0 {
             return Err(invalid_operation(
                 "framebuffer 0 has no attachments to change",
             ));
         }
-        let id = match renderbuffer {
-            0 => None,
-            n => Some(self.fbos.renderbuffer_id(n).ok_or_else(|| {
-                invalid_operation(format!("{n} does not name a renderbuffer object"))
-            })?),
-        };
+        Ok((name, point))
+    }
+
+    /// Puts `attached` at `point` of the object `name` (a bound one).
+    fn attach(&mut self, name: u32, point: Point, attached: Option<Attachment>) -> GlResult {
         self.reclaim_draw();
         let fbo = self.fbos.object_mut(name).expect("bound");
         match point {
-            Point::Color(i) => fbo.color[i] = id,
-            Point::Depth => fbo.depth = id,
-            Point::Stencil => fbo.stencil = id,
+            Point::Color(i) => fbo.color[i] = attached,
+            Point::Depth => fbo.depth = attached,
+            Point::Stencil => fbo.stencil = attached,
             Point::DepthStencil => {
-                fbo.depth = id;
-                fbo.stencil = id;
+                fbo.depth = attached;
+                fbo.stencil = attached;
             }
         }
         self.lend_draw()
+    }
+
+    /// Texture `name` deleted: detached from the bound framebuffers (GL 3.0 §4.4.2.3).
+    pub(super) fn detach_texture(&mut self, name: u32) {
+        self.reclaim_draw();
+        for bound in [self.fbos.draw, self.fbos.read] {
+            if let Some(fbo) = self.fbos.object_mut(bound) {
+                for slot in fbo
+                    .color
+                    .iter_mut()
+                    .chain([&mut fbo.depth, &mut fbo.stencil])
+                {
+                    if matches!(slot, Some(Attachment::Texture(t)) if t.name == name) {
+                        *slot = None;
+                    }
+                }
+            }
+        }
+        let _ = self.lend_draw();
+    }
+
+    /// Runs `f` (which changes or reads texture images) with every lent texture image
+    /// back in its texture.
+    pub fn with_textures_home<R>(&mut self, f: impl FnOnce(&mut Context) -> R) -> R {
+        if self.fbos.lent.is_none() {
+            return f(self);
+        }
+        self.reclaim_draw();
+        let result = f(self);
+        let _ = self.lend_draw();
+        result
     }
 
     pub fn get_framebuffer_attachment_parameter(
@@ -1085,7 +1364,7 @@ impl Context {
         }
         let point = attachment_point(attachment)?;
         let fbo = self.fbos.object(name).expect("bound");
-        let id = match point {
+        let attached = match point {
             Point::Color(i) => fbo.color[i],
             Point::Depth => fbo.depth,
             Point::Stencil => fbo.stencil,
@@ -1098,28 +1377,58 @@ impl Context {
                 fbo.depth
             }
         };
-        let Some(rb) = id.and_then(|id| self.fbos.renderbuffers.get(&id)) else {
+        let Some(a) = attached else {
             return match pname {
                 GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => Ok(GL_NONE as i32),
                 GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => Ok(0),
                 _ => Err(invalid_operation("nothing is attached there")),
             };
         };
-        let format = rb.format;
-        let bits = |k: usize| format.map_or(0, |f| i32::from(f.bits[k]));
-        let depth_stencil = matches!(format.map(|f| f.kind), Some(Kind::DepthStencil));
+        let described = self.describe(a);
+        let bits = |k: usize| described.map_or(0, |d| i32::from(d.bits[k]));
+        let kind = described.and_then(|d| d.kind);
+        let texture = match a {
+            Attachment::Texture(t) => Some(t),
+            Attachment::Renderbuffer(_) => None,
+        };
         Ok(match pname {
-            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => GL_RENDERBUFFER as i32,
-            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => rb.name as i32,
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE => match texture {
+                Some(_) => GL_TEXTURE as i32,
+                None => GL_RENDERBUFFER as i32,
+            },
+            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME => match a {
+                Attachment::Texture(t) => t.name as i32,
+                Attachment::Renderbuffer(id) => self
+                    .fbos
+                    .renderbuffers
+                    .get(&id)
+                    .map_or(0, |r| r.name as i32),
+            },
+            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL if texture.is_some() => {
+                TextureObject::face_level(texture.expect("checked").slot).1 as i32
+            }
+            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE if texture.is_some() => {
+                let t = texture.expect("checked");
+                let cube = self.textures.object(t.name).and_then(|o| o.dim) == Some(Dim::Cube);
+                let face = TextureObject::face_level(t.slot).0 as GLenum;
+                if cube {
+                    (GL_TEXTURE_CUBE_MAP_POSITIVE_X + face) as i32
+                } else {
+                    0
+                }
+            }
+            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER if texture.is_some() => {
+                texture.expect("checked").layer as i32
+            }
             GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE => bits(0),
             GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE => bits(1),
             GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE => bits(2),
             GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE => bits(3),
             GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE => bits(4),
             GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE => bits(5),
-            GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => match format.map(|f| f.kind) {
+            GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => match kind {
                 Some(Kind::Stencil) => GL_INDEX as i32,
-                _ if point == Point::Stencil && depth_stencil => GL_INDEX as i32,
+                Some(Kind::DepthStencil) if point == Point::Stencil => GL_INDEX as i32,
                 _ => GL_UNSIGNED_NORMALIZED as i32,
             },
             GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => GL_LINEAR as i32,

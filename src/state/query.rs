@@ -282,7 +282,7 @@ impl Context {
             GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS
                 if self.fbos.drawing_to_object() =>
             {
-                let bits = self.fbos.draw_color_bits();
+                let bits = self.draw_color_bits();
                 int(bits[(pname - GL_RED_BITS) as usize].into())
             }
             GL_ALPHA_BITS if self.visual.no_alpha => int(0),

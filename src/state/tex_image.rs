@@ -15,7 +15,7 @@ use crate::pixels::transfer::PixelTransfer;
 use crate::pixels::unpack::{mesa_depth_float, Image};
 use crate::pixels::PixelStore;
 use crate::texture::{
-    sample_depth, store_depth, Base, Compression, Dim, InternalFormat, TexImage, TexParams,
+    sample_depth, store_depth, Base, Compression, Dim, InternalFormat, TexImage, TexParams, FACES,
 };
 use crate::types::GLenum;
 use std::sync::Arc;
@@ -376,16 +376,58 @@ impl Context {
     /// sampler filters) of the level before at its centre, edges clamped, stored as
     /// [`generated_texel`] says. Compressed images are left as they are.
     fn base_level_changed(&mut self, dim: Dim, slot: usize) -> GlResult {
-        let object = self.bound_texture(dim);
-        let params = object.params;
+        let params = self.bound_texture(dim).params;
         let (face, level) = TextureObject::face_level(slot);
         if !params.generate_mipmap || usize::try_from(params.base_level) != Ok(level) {
             return Ok(());
         }
-        let Some(mut previous) = object.level(slot).cloned() else {
+        self.generate_levels(dim, face)
+    }
+
+    /// glGenerateMipmap (ARB_framebuffer_object, GL 3.0): the levels after the base
+    /// level of the texture bound to `target`, as GL_GENERATE_MIPMAP computes them
+    /// (each face of a cube map); nothing without a base image. A compressed image's
+    /// levels are computed from its decoded texels and compressed again, as Mesa does.
+    pub fn generate_mipmap(&mut self, target: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        let Some(dim) = Dim::from_bind_target(target) else {
+            return bad_enum("mipmap target", target);
+        };
+        let object = self.bound_texture(dim);
+        let Ok(base) = usize::try_from(object.params.base_level) else {
             return Ok(());
         };
-        if previous.format.compression.is_some() || previous.border != 0 {
+        let faces = if dim == Dim::Cube { FACES } else { 1 };
+        if dim == Dim::Cube {
+            // GL 3.0 §3.9.7: a cube map's faces must be cube complete.
+            let size = |f: usize| {
+                object
+                    .level(TextureObject::slot(f, base))
+                    .map(|i| (i.width, i.height, i.internal_format))
+            };
+            if size(0).is_none() || (1..FACES).any(|f| size(f) != size(0)) {
+                return Err(invalid_operation("the cube map is not cube complete"));
+            }
+        }
+        self.reclaim_draw();
+        for face in 0..faces {
+            self.generate_levels(dim, face)?;
+        }
+        self.lend_draw()
+    }
+
+    /// The levels after the base level of `face` of the texture bound to `dim`,
+    /// computed from it (see [`Context::base_level_changed`]).
+    fn generate_levels(&mut self, dim: Dim, face: usize) -> GlResult {
+        let object = self.bound_texture(dim);
+        let params = object.params;
+        let Ok(level) = usize::try_from(params.base_level) else {
+            return Ok(());
+        };
+        let Some(mut previous) = object.level(TextureObject::slot(face, level)).cloned() else {
+            return Ok(());
+        };
+        if previous.border != 0 {
             return Ok(());
         }
         let sampling = TexParams {
@@ -442,12 +484,19 @@ impl Context {
                 })?;
                 (texels, None)
             };
+            let (texels, blocks) = match format.compression {
+                Some(c) => {
+                    let blocks = encode(c, &texels, (w, h, d))?;
+                    (decode(c, &blocks, (w, h, d))?, Some(Arc::new(blocks)))
+                }
+                None => (texels, None),
+            };
             let image = TexImage {
                 width: w,
                 height: h,
                 depth: d,
                 texels: Arc::new(texels),
-                blocks: None,
+                blocks,
                 depth_values,
                 ..previous
             };

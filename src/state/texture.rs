@@ -94,6 +94,20 @@ impl TextureObject {
 
     /// [`Self::complete_levels`] of face `face`.
     fn chain(&self, face: usize) -> Option<Vec<TexImage>> {
+        let mipmapped = !matches!(self.params.min_filter, GL_NEAREST | GL_LINEAR);
+        self.levels_of(face, mipmapped)
+    }
+
+    /// Whether face `face` has every level a mipmap filter samples, whatever the
+    /// filter (Mesa's `_MipmapComplete`).
+    pub fn mipmap_complete(&self, face: usize) -> bool {
+        self.levels_of(face, true).is_some()
+    }
+
+    /// The base level of face `face` and, when `mipmapped`, the levels after it down to
+    /// 1×1 or GL_TEXTURE_MAX_LEVEL, if all are there in the sizes and format the base
+    /// implies.
+    fn levels_of(&self, face: usize, mipmapped: bool) -> Option<Vec<TexImage>> {
         let params = &self.params;
         if params.base_level > params.max_level {
             return None;
@@ -108,7 +122,6 @@ impl TextureObject {
         if base.width == 0 || base.height == 0 || base.depth == 0 {
             return None;
         }
-        let mipmapped = !matches!(params.min_filter, GL_NEAREST | GL_LINEAR);
         if !mipmapped {
             return Some(vec![base.clone()]);
         }
@@ -264,6 +277,20 @@ impl TextureObjects {
         }
     }
 
+    /// The image at `slot` ([`TextureObject::slot`]) of the object named `name` (not 0).
+    pub fn image(&self, name: u32, slot: usize) -> Option<&TexImage> {
+        self.objects.get(&name)?.level(slot)
+    }
+
+    pub fn image_mut(&mut self, name: u32, slot: usize) -> Option<&mut TexImage> {
+        self.objects.get_mut(&name)?.levels.get_mut(slot)?.as_mut()
+    }
+
+    /// The object named `name` (not 0), if it exists.
+    pub fn object(&self, name: u32) -> Option<&TextureObject> {
+        self.objects.get(&name)
+    }
+
     fn get_mut(&mut self, name: u32, dim: Dim) -> Option<&mut TextureObject> {
         if name == 0 {
             Some(&mut self.defaults[dim as usize])
@@ -330,9 +357,11 @@ impl Context {
     pub fn delete_textures(&mut self, names: &[u32]) -> GlResult {
         self.outside_begin_end()?;
         for &name in names {
-            if name == 0 || self.textures.objects.remove(&name).is_none() {
+            if name == 0 || !self.textures.objects.contains_key(&name) {
                 continue;
             }
+            self.detach_texture(name);
+            self.textures.objects.remove(&name);
             // A deleted bound texture reverts the binding to the default object.
             for unit in &mut self.state.texture.units {
                 for b in &mut unit.bound {
