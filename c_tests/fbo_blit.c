@@ -2,23 +2,12 @@
  * scaled up and down with GL_NEAREST and GL_LINEAR, mirrored, partly outside the
  * source, under the scissor test and a colour mask, depth and stencil blits read back,
  * the window blitted into an object, and the errors Mesa records. */
-#define GL_GLEXT_PROTOTYPES
-#include "common.h"
-#include <GL/glext.h>
+#include "fbo_common.h"
 
 #define W 200
 #define H 150
 #define FW 40
 #define FH 30
-
-static GLuint renderbuffer(GLenum format, int w, int h)
-{
-    GLuint rb;
-    glGenRenderbuffers(1, &rb);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb);
-    glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
-    return rb;
-}
 
 static GLuint object(GLenum color_format, GLenum depth_format, int w, int h)
 {
@@ -27,12 +16,12 @@ static GLuint object(GLenum color_format, GLenum depth_format, int w, int h)
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     if (color_format)
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                  renderbuffer(color_format, w, h));
+                                  ct_renderbuffer(color_format, w, h));
     if (depth_format)
         glFramebufferRenderbuffer(GL_FRAMEBUFFER,
                                   depth_format == GL_DEPTH24_STENCIL8 ? GL_DEPTH_STENCIL_ATTACHMENT
                                                                       : GL_DEPTH_ATTACHMENT,
-                                  GL_RENDERBUFFER, renderbuffer(depth_format, w, h));
+                                  GL_RENDERBUFFER, ct_renderbuffer(depth_format, w, h));
     return fbo;
 }
 

@@ -5,9 +5,7 @@
  * object into the window through the read binding, separate draw and read bindings,
  * and the errors of bad arguments and of drawing into an incomplete object. The window
  * shows what was read and copied; the window's own drawing survives the binds. */
-#define GL_GLEXT_PROTOTYPES
-#include "common.h"
-#include <GL/glext.h>
+#include "fbo_common.h"
 
 #define W 160
 #define H 120
@@ -34,15 +32,6 @@ static void status(const char *what, GLenum target)
     ct_check(what);
 }
 
-static GLuint renderbuffer(GLenum format, int w, int h)
-{
-    GLuint rb;
-    glGenRenderbuffers(1, &rb);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb);
-    glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
-    return rb;
-}
-
 static void print_renderbuffer(const char *name, GLenum format)
 {
     static const GLenum q[] = {GL_RENDERBUFFER_WIDTH, GL_RENDERBUFFER_HEIGHT,
@@ -51,7 +40,7 @@ static void print_renderbuffer(const char *name, GLenum format)
                                GL_RENDERBUFFER_ALPHA_SIZE, GL_RENDERBUFFER_DEPTH_SIZE,
                                GL_RENDERBUFFER_STENCIL_SIZE, GL_RENDERBUFFER_SAMPLES};
     GLint v[10];
-    GLuint rb = renderbuffer(format, 5, 3);
+    GLuint rb = ct_renderbuffer(format, 5, 3);
     int i;
     for (i = 0; i < 10; i++)
         glGetRenderbufferParameteriv(GL_RENDERBUFFER, q[i], &v[i]);
@@ -130,7 +119,7 @@ int main(int argc, char **argv)
     glBindRenderbuffer(GL_RENDERBUFFER, zero);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, zero);
     status("renderbuffer without storage", GL_FRAMEBUFFER);
-    d24 = renderbuffer(GL_DEPTH_COMPONENT24, FW, FH);
+    d24 = ct_renderbuffer(GL_DEPTH_COMPONENT24, FW, FH);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, d24);
     status("depth format at a colour point", GL_FRAMEBUFFER);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, 0);
@@ -139,7 +128,7 @@ int main(int argc, char **argv)
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);
     status("depth only, draw and read buffers none", GL_FRAMEBUFFER);
-    s8 = renderbuffer(GL_STENCIL_INDEX8, FW, FH);
+    s8 = ct_renderbuffer(GL_STENCIL_INDEX8, FW, FH);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, s8);
     status("separate depth and stencil renderbuffers", GL_FRAMEBUFFER);
     glGetIntegerv(GL_DRAW_BUFFER, &v);
@@ -150,8 +139,8 @@ int main(int argc, char **argv)
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glGetIntegerv(GL_DRAW_BUFFER, &v);
     printf("draw buffer of a new object: 0x%04X\n", v);
-    color = renderbuffer(GL_RGBA8, FW, FH);
-    depth_stencil = renderbuffer(GL_DEPTH24_STENCIL8, FW, FH);
+    color = ct_renderbuffer(GL_RGBA8, FW, FH);
+    depth_stencil = ct_renderbuffer(GL_DEPTH24_STENCIL8, FW, FH);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               depth_stencil);
@@ -188,7 +177,7 @@ int main(int argc, char **argv)
     /* An RGB8 object: alpha reads 1; blending with GL_DST_ALPHA sees 1. */
     glGenFramebuffers(1, &fbo_rgb);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_rgb);
-    rgb = renderbuffer(GL_RGB8, FW, FH);
+    rgb = ct_renderbuffer(GL_RGB8, FW, FH);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rgb);
     status("RGB8", GL_FRAMEBUFFER);
     glViewport(0, 0, FW, FH);

@@ -3,9 +3,7 @@
  * shadow map and compared (MuJoCo's shadows), an RGB8 texture, a mipmap level, a cube
  * map face and a 3D texture's slice as attachments, glGenerateMipmap of a rendered
  * texture sampled minified, the attachment queries, and the errors Mesa records. */
-#define GL_GLEXT_PROTOTYPES
-#include "common.h"
-#include <GL/glext.h>
+#include "fbo_common.h"
 
 #define W 192
 #define H 128
@@ -97,13 +95,8 @@ int main(int argc, char **argv)
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     color = texture(GL_TEXTURE_2D, GL_RGBA8, T, T);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
-    {
-        GLuint rb;
-        glGenRenderbuffers(1, &rb);
-        glBindRenderbuffer(GL_RENDERBUFFER, rb);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, T, T);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb);
-    }
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              ct_renderbuffer(GL_DEPTH_COMPONENT24, T, T));
     status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     printf("RGBA8 texture + depth: 0x%04X\n", status);
     print_attachment("colour texture", GL_COLOR_ATTACHMENT0);

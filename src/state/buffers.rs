@@ -91,14 +91,17 @@ pub(super) fn free_name<V>(names: &HashMap<u32, V>, max_name: u32) -> Option<u32
     }
 }
 
-/// `n` (not negative) new names, each entered into `names` without an object, as
-/// Mesa's name allocator hands them out; GL_OUT_OF_MEMORY when they do not fit.
+/// `n` new names, each entered into `names` without an object, as Mesa's name
+/// allocator hands them out; GL_INVALID_VALUE for a negative `n`, GL_OUT_OF_MEMORY when
+/// they do not fit.
 pub(super) fn gen_names<V>(
     names: &mut HashMap<u32, Option<V>>,
     max_name: &mut u32,
     n: i32,
 ) -> GlResult<Vec<u32>> {
-    let n = usize::try_from(n).unwrap_or(0);
+    let Ok(n) = usize::try_from(n) else {
+        return Err(invalid_value(format!("n = {n} is negative")));
+    };
     let mut out = crate::memory::with_capacity(n)?;
     crate::memory::reserve_map(names, n)?;
     for _ in 0..n {
@@ -177,9 +180,6 @@ impl Context {
 
     pub fn gen_buffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
         self.outside_begin_end()?;
-        if n < 0 {
-            return Err(invalid_value(format!("n = {n} is negative")));
-        }
         gen_names(&mut self.buffers.names, &mut self.buffers.max_name, n)
     }
 

@@ -827,9 +827,6 @@ impl Context {
 
     pub fn gen_renderbuffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
         self.outside_begin_end()?;
-        if n < 0 {
-            return Err(invalid_value(format!("n = {n} is negative")));
-        }
         let objects = &mut self.fbos;
         gen_names(
             &mut objects.renderbuffer_names,
@@ -996,9 +993,6 @@ impl Context {
 
     pub fn gen_framebuffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
         self.outside_begin_end()?;
-        if n < 0 {
-            return Err(invalid_value(format!("n = {n} is negative")));
-        }
         let objects = &mut self.fbos;
         gen_names(
             &mut objects.framebuffers,
