@@ -459,7 +459,9 @@ impl Context {
                 self.select_draw_buffer();
             }
         }
-        if !self.sized {
+        // A 0×0 drawable (an EGL context made current with no surface) leaves them for
+        // the first real one, as Mesa's _mesa_check_init_viewport does.
+        if !self.sized && width > 0 && height > 0 {
             let (w, h) = (width as i32, height as i32);
             self.state.viewport = [0, 0, w.min(MAX_VIEWPORT_SIZE), h.min(MAX_VIEWPORT_SIZE)];
             self.state.scissor = [0, 0, w, h];

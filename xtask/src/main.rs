@@ -2,7 +2,8 @@
 //!
 //! - `build`: release-builds the two C libraries and lays them out in `target/softgl/lib/`
 //!   under their sonames (`libGL.so.1`, `libOSMesa.so.8`) with the link names
-//!   (`libGL.so`, `libOSMesa.so`) beside them.
+//!   (`libGL.so`, `libOSMesa.so`) beside them, and the EGL vendor library
+//!   `libEGL_softgl.so.0` with its libglvnd vendor file `softgl_egl.json`.
 //! - `gen`: regenerates `src/enums.rs` (from the Khronos registry's `gl.xml`),
 //!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
 //! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
@@ -152,6 +153,8 @@ fn build(root: &Path) -> Result<PathBuf, String> {
         "softgl-gl",
         "--package",
         "softgl-osmesa",
+        "--package",
+        "softgl-egl",
     ]))?;
     let target = target_dir(root);
     let release = target.join("release");
@@ -172,8 +175,34 @@ fn build(root: &Path) -> Result<PathBuf, String> {
         std::os::unix::fs::symlink(soname, &link_path)
             .map_err(|e| format!("{}: {e}", link_path.display()))?;
     }
+    // The EGL vendor library has no link name (programs link libglvnd's libEGL.so.1,
+    // which loads it through the JSON file naming it).
+    let egl = lib.join(EGL_VENDOR_LIBRARY);
+    let temporary = lib.join(format!(".{EGL_VENDOR_LIBRARY}.new"));
+    std::fs::copy(release.join("libEGL_softgl.so"), &temporary)
+        .and_then(|_| std::fs::rename(&temporary, &egl))
+        .map_err(|e| format!("{}: {e}", egl.display()))?;
+    let json = lib.join(EGL_VENDOR_JSON);
+    let absolute = std::fs::canonicalize(&egl).unwrap_or_else(|_| egl.clone());
+    std::fs::write(&json, egl_vendor_json(&absolute))
+        .map_err(|e| format!("{}: {e}", json.display()))?;
     eprintln!("xtask: libraries are in {}", lib.display());
     Ok(lib)
+}
+
+/// softgl's libglvnd EGL vendor library, and the vendor file naming it
+/// (`__EGL_VENDOR_LIBRARY_FILENAMES=<lib>/softgl_egl.json`).
+const EGL_VENDOR_LIBRARY: &str = "libEGL_softgl.so.0";
+const EGL_VENDOR_JSON: &str = "softgl_egl.json";
+
+/// libglvnd's EGL vendor file (format 1.0.0) for the library at `library`. The path is
+/// absolute, so the file works from any folder.
+fn egl_vendor_json(library: &Path) -> String {
+    let path = library.display().to_string();
+    let escaped = path.replace('\\', "\\\\").replace('"', "\\\"");
+    format!(
+        "{{\n    \"file_format_version\" : \"1.0.0\",\n    \"ICD\" : {{\n        \"library_path\" : \"{escaped}\"\n    }}\n}}\n"
+    )
 }
 
 /// The workspace's tests (or, with `extra` arguments, `cargo test --workspace` with

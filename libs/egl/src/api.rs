@@ -1,0 +1,1004 @@
+//! The EGL entry points libEGL dispatches to this vendor, with the errors EGL 1.5 gives
+//! for each bad argument. Each one runs under [`entry`]: the error it returns is the
+//! thread's last error (EGL_SUCCESS when it succeeds), a panic is caught and reported as
+//! EGL_BAD_ALLOC, and `SOFTGL_DEBUG=1` prints every error with the function's name.
+
+use crate::config::{self, Config, MAX_PBUFFER_SIZE};
+use crate::consts::*;
+use crate::objects::*;
+use crate::{EGLConfig, EGLContext, EGLDeviceEXT, EGLDisplay, EGLSurface};
+use softgl::state::Visual;
+use softgl::winsys;
+use std::ffi::{c_char, c_void, CStr};
+use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
+
+/// The client extensions (eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)).
+const CLIENT_EXTENSIONS: &CStr = c"EGL_EXT_client_extensions EGL_EXT_device_base \
+    EGL_EXT_device_enumeration EGL_EXT_device_query EGL_EXT_platform_base \
+    EGL_EXT_platform_device EGL_MESA_platform_surfaceless";
+/// The platform extensions, which libEGL adds to its client extensions.
+pub const PLATFORM_EXTENSIONS: &CStr = c"EGL_EXT_platform_device EGL_MESA_platform_surfaceless";
+/// A display's extensions.
+const DISPLAY_EXTENSIONS: &CStr = c"EGL_KHR_create_context EGL_KHR_surfaceless_context";
+const VENDOR: &CStr = c"softgl";
+const VERSION: &CStr = c"1.5 softgl";
+const CLIENT_APIS: &CStr = c"OpenGL";
+/// The device's extensions (none beyond EGL_EXT_device_query's queries).
+const DEVICE_EXTENSIONS: &CStr = c"";
+
+/// EGL_NONE as an EGLenum: eglGetDisplay's platform, and no rendering API.
+const NO_PLATFORM: EGLenum = EGL_NONE as EGLenum;
+
+/// The GL version softgl's contexts provide; eglCreateContext refuses more.
+const MAX_GL_VERSION: (EGLint, EGLint) = (1, 5);
+
+fn error_name(code: EGLint) -> &'static str {
+    match code {
+        EGL_NOT_INITIALIZED => "EGL_NOT_INITIALIZED",
+        EGL_BAD_ACCESS => "EGL_BAD_ACCESS",
+        EGL_BAD_ALLOC => "EGL_BAD_ALLOC",
+        EGL_BAD_ATTRIBUTE => "EGL_BAD_ATTRIBUTE",
+        EGL_BAD_CONFIG => "EGL_BAD_CONFIG",
+        EGL_BAD_CONTEXT => "EGL_BAD_CONTEXT",
+        EGL_BAD_DISPLAY => "EGL_BAD_DISPLAY",
+        EGL_BAD_MATCH => "EGL_BAD_MATCH",
+        EGL_BAD_NATIVE_PIXMAP => "EGL_BAD_NATIVE_PIXMAP",
+        EGL_BAD_NATIVE_WINDOW => "EGL_BAD_NATIVE_WINDOW",
+        EGL_BAD_PARAMETER => "EGL_BAD_PARAMETER",
+        EGL_BAD_SURFACE => "EGL_BAD_SURFACE",
+        EGL_BAD_DEVICE_EXT => "EGL_BAD_DEVICE_EXT",
+        _ => "EGL error",
+    }
+}
+
+fn debug_enabled() -> bool {
+    static DEBUG: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *DEBUG.get_or_init(|| std::env::var("SOFTGL_DEBUG").is_ok_and(|v| !v.is_empty() && v != "0"))
+}
+
+/// Runs EGL function `name`: its result, or `fail` with the error recorded.
+fn entry<R>(name: &str, fail: R, f: impl FnOnce() -> Result<R, EGLint>) -> R {
+    match softgl::abi::guard(name, f, || Err(EGL_BAD_ALLOC)) {
+        Ok(value) => {
+            set_error(EGL_SUCCESS);
+            value
+        }
+        Err(code) => {
+            if debug_enabled() {
+                eprintln!("softgl: {name}: {} (0x{code:04X})", error_name(code));
+            }
+            set_error(code);
+            fail
+        }
+    }
+}
+
+/// The (name, value) pairs of an attribute list ending with EGL_NONE (NULL: none).
+///
+/// # Safety
+/// `list` is NULL or an attribute list ending with EGL_NONE at a name position.
+unsafe fn pairs<T: Copy>(list: *const T, to: impl Fn(T) -> i64) -> Vec<(i64, i64)> {
+    let mut out = Vec::new();
+    if list.is_null() {
+        return out;
+    }
+    // The bound keeps a list missing its terminator from running away.
+    for i in 0..1024 {
+        // SAFETY: the list holds pairs up to its EGL_NONE (caller contract).
+        let name = to(unsafe { list.add(2 * i).read_unaligned() });
+        if name == i64::from(EGL_NONE) {
+            break;
+        }
+        // SAFETY: as above: a name before EGL_NONE has its value.
+        let value = to(unsafe { list.add(2 * i + 1).read_unaligned() });
+        out.push((name, value));
+    }
+    out
+}
+
+/// An attribute list of EGLint pairs.
+///
+/// # Safety
+/// As [`pairs`].
+unsafe fn int_pairs(list: *const EGLint) -> Vec<(EGLint, EGLint)> {
+    // SAFETY: forwarded caller contract.
+    unsafe { pairs(list, i64::from) }
+        .into_iter()
+        .map(|(n, v)| (n as EGLint, v as EGLint))
+        .collect()
+}
+
+/// Writes `value` to an out-pointer; EGL_BAD_PARAMETER for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to one writable `T`.
+unsafe fn put<T>(p: *mut T, value: T) -> Result<(), EGLint> {
+    if p.is_null() {
+        return Err(EGL_BAD_PARAMETER);
+    }
+    // SAFETY: non-NULL and writable (caller contract).
+    unsafe { p.write_unaligned(value) };
+    Ok(())
+}
+
+fn display(dpy: EGLDisplay) -> Result<&'static Display, EGLint> {
+    Display::from_handle(dpy).ok_or(EGL_BAD_DISPLAY)
+}
+
+/// A display that is initialized, locked.
+fn initialized(dpy: EGLDisplay) -> Result<MutexGuard<'static, DisplayState>, EGLint> {
+    let state = lock(&display(dpy)?.state);
+    if !state.initialized {
+        return Err(EGL_NOT_INITIALIZED);
+    }
+    Ok(state)
+}
+
+fn config_of(config: EGLConfig) -> Result<&'static Config, EGLint> {
+    Config::from_handle(config).ok_or(EGL_BAD_CONFIG)
+}
+
+// ---------------------------------------------------------------------------------------
+// Displays and devices.
+
+/// `getPlatformDisplay` of the vendor imports: eglGetPlatformDisplay(EXT) and
+/// eglGetDisplay (platform EGL_NONE for EGL_DEFAULT_DISPLAY).
+///
+/// # Safety
+/// `attribs` is NULL or an EGLAttrib list ending with EGL_NONE.
+pub unsafe extern "C" fn get_platform_display(
+    platform: EGLenum,
+    native: *mut c_void,
+    attribs: *const EGLAttrib,
+) -> EGLDisplay {
+    entry("eglGetPlatformDisplay", std::ptr::null_mut(), || {
+        // SAFETY: forwarded caller contract.
+        let attribs = unsafe { pairs(attribs, |a| a as i64) };
+        let display = match platform {
+            NO_PLATFORM | EGL_PLATFORM_SURFACELESS_MESA if native.is_null() => {
+                Display::for_platform(EGL_PLATFORM_SURFACELESS_MESA)
+            }
+            EGL_PLATFORM_DEVICE_EXT if native == device_handle() => {
+                Display::for_platform(EGL_PLATFORM_DEVICE_EXT)
+            }
+            _ => return Err(EGL_BAD_PARAMETER),
+        };
+        if !attribs.is_empty() {
+            return Err(EGL_BAD_ATTRIBUTE);
+        }
+        Ok(display.handle())
+    })
+}
+
+unsafe extern "C" fn eglInitialize(
+    dpy: EGLDisplay,
+    major: *mut EGLint,
+    minor: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglInitialize", EGL_FALSE, || {
+        lock(&display(dpy)?.state).initialized = true;
+        for (p, v) in [(major, 1), (minor, 5)] {
+            if !p.is_null() {
+                // SAFETY: non-NULL out-pointers point to one EGLint (EGL's contract).
+                unsafe { p.write_unaligned(v) };
+            }
+        }
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglTerminate(dpy: EGLDisplay) -> EGLBoolean {
+    entry("eglTerminate", EGL_FALSE, || {
+        let mut state = lock(&display(dpy)?.state);
+        // Handles become invalid now; what is current stays alive until released.
+        *state = DisplayState::default();
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglQueryString(dpy: EGLDisplay, name: EGLint) -> *const c_char {
+    entry("eglQueryString", std::ptr::null(), || {
+        if dpy.is_null() {
+            return match name {
+                EGL_EXTENSIONS => Ok(CLIENT_EXTENSIONS.as_ptr()),
+                _ => Err(EGL_BAD_DISPLAY),
+            };
+        }
+        drop(initialized(dpy)?);
+        let text = match name {
+            EGL_VENDOR => VENDOR,
+            EGL_VERSION => VERSION,
+            EGL_EXTENSIONS => DISPLAY_EXTENSIONS,
+            EGL_CLIENT_APIS => CLIENT_APIS,
+            _ => return Err(EGL_BAD_PARAMETER),
+        };
+        Ok(text.as_ptr())
+    })
+}
+
+unsafe extern "C" fn eglQueryDevicesEXT(
+    max_devices: EGLint,
+    devices: *mut EGLDeviceEXT,
+    num_devices: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglQueryDevicesEXT", EGL_FALSE, || {
+        if num_devices.is_null() || (!devices.is_null() && max_devices <= 0) {
+            return Err(EGL_BAD_PARAMETER);
+        }
+        if !devices.is_null() {
+            // SAFETY: `devices` holds max_devices (> 0) handles (EGL's contract).
+            unsafe { devices.write_unaligned(device_handle()) };
+        }
+        // SAFETY: checked non-NULL above.
+        unsafe { put(num_devices, 1) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
+fn check_device(device: EGLDeviceEXT) -> Result<(), EGLint> {
+    match device == device_handle() {
+        true => Ok(()),
+        false => Err(EGL_BAD_DEVICE_EXT),
+    }
+}
+
+extern "C" fn eglQueryDeviceStringEXT(device: EGLDeviceEXT, name: EGLint) -> *const c_char {
+    entry("eglQueryDeviceStringEXT", std::ptr::null(), || {
+        check_device(device)?;
+        match name {
+            EGL_EXTENSIONS => Ok(DEVICE_EXTENSIONS.as_ptr()),
+            _ => Err(EGL_BAD_PARAMETER),
+        }
+    })
+}
+
+extern "C" fn eglQueryDeviceAttribEXT(
+    device: EGLDeviceEXT,
+    attribute: EGLint,
+    value: *mut EGLAttrib,
+) -> EGLBoolean {
+    let _ = (attribute, value);
+    entry("eglQueryDeviceAttribEXT", EGL_FALSE, || {
+        check_device(device)?;
+        // EGL_EXT_device_query defines no device attributes of its own.
+        Err(EGL_BAD_ATTRIBUTE)
+    })
+}
+
+unsafe extern "C" fn eglQueryDisplayAttribEXT(
+    dpy: EGLDisplay,
+    attribute: EGLint,
+    value: *mut EGLAttrib,
+) -> EGLBoolean {
+    entry("eglQueryDisplayAttribEXT", EGL_FALSE, || {
+        drop(initialized(dpy)?);
+        if attribute != EGL_DEVICE_EXT {
+            return Err(EGL_BAD_ATTRIBUTE);
+        }
+        // SAFETY: `value` is NULL or one writable EGLAttrib (EGL's contract).
+        unsafe { put(value, device_handle() as EGLAttrib) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Configs.
+
+/// Writes up to `size` handles of `found` to `configs` (NULL: none) and the number
+/// written (or, for NULL, the number there are) to `num`.
+///
+/// # Safety
+/// `configs` is NULL or holds `size` handles; `num` is NULL or one writable EGLint.
+unsafe fn hand_out(
+    found: &[&'static Config],
+    configs: *mut EGLConfig,
+    size: EGLint,
+    num: *mut EGLint,
+) -> Result<EGLBoolean, EGLint> {
+    if num.is_null() {
+        return Err(EGL_BAD_PARAMETER);
+    }
+    let count = match configs.is_null() {
+        true => found.len(),
+        false => found.len().min(size.max(0) as usize),
+    };
+    if !configs.is_null() {
+        for (i, c) in found.iter().take(count).enumerate() {
+            // SAFETY: i < size, and `configs` holds `size` handles (caller contract).
+            unsafe { configs.add(i).write_unaligned(c.handle()) };
+        }
+    }
+    // SAFETY: non-NULL (checked) and writable (caller contract).
+    unsafe { put(num, count as EGLint) }?;
+    Ok(EGL_TRUE)
+}
+
+unsafe extern "C" fn eglGetConfigs(
+    dpy: EGLDisplay,
+    configs: *mut EGLConfig,
+    size: EGLint,
+    num: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglGetConfigs", EGL_FALSE, || {
+        drop(initialized(dpy)?);
+        let all: Vec<&'static Config> = config::CONFIGS.iter().collect();
+        // SAFETY: forwarded caller contract.
+        unsafe { hand_out(&all, configs, size, num) }
+    })
+}
+
+unsafe extern "C" fn eglChooseConfig(
+    dpy: EGLDisplay,
+    attribs: *const EGLint,
+    configs: *mut EGLConfig,
+    size: EGLint,
+    num: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglChooseConfig", EGL_FALSE, || {
+        drop(initialized(dpy)?);
+        // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+        let found = config::choose(&unsafe { int_pairs(attribs) })?;
+        // SAFETY: forwarded caller contract.
+        unsafe { hand_out(&found, configs, size, num) }
+    })
+}
+
+unsafe extern "C" fn eglGetConfigAttrib(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    attribute: EGLint,
+    value: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglGetConfigAttrib", EGL_FALSE, || {
+        drop(initialized(dpy)?);
+        let v = config_of(config)?
+            .attrib(attribute)
+            .ok_or(EGL_BAD_ATTRIBUTE)?;
+        // SAFETY: NULL or one writable EGLint (EGL's contract).
+        unsafe { put(value, v) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Surfaces.
+
+unsafe extern "C" fn eglCreatePbufferSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    attribs: *const EGLint,
+) -> EGLSurface {
+    entry("eglCreatePbufferSurface", std::ptr::null_mut(), || {
+        let mut state = initialized(dpy)?;
+        let config = config_of(config)?;
+        let (mut width, mut height, mut largest) = (0, 0, false);
+        // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+        for (name, value) in unsafe { int_pairs(attribs) } {
+            match name {
+                EGL_WIDTH | EGL_HEIGHT if value < 0 => return Err(EGL_BAD_PARAMETER),
+                EGL_WIDTH => width = value,
+                EGL_HEIGHT => height = value,
+                EGL_LARGEST_PBUFFER => largest = value != 0,
+                // No config binds to textures, so these take only their defaults (as
+                // Mesa, which refuses them for such configs with EGL_BAD_ATTRIBUTE).
+                EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET if value == EGL_NO_TEXTURE => {}
+                EGL_MIPMAP_TEXTURE if value == EGL_FALSE as EGLint => {}
+                EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_LINEAR => {}
+                EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_SRGB => return Err(EGL_BAD_MATCH),
+                EGL_VG_COLORSPACE | EGL_VG_ALPHA_FORMAT => return Err(EGL_BAD_MATCH),
+                _ => return Err(EGL_BAD_ATTRIBUTE),
+            }
+        }
+        if width > MAX_PBUFFER_SIZE || height > MAX_PBUFFER_SIZE {
+            if !largest {
+                return Err(EGL_BAD_ALLOC);
+            }
+            (width, height) = (width.min(MAX_PBUFFER_SIZE), height.min(MAX_PBUFFER_SIZE));
+        }
+        let surface = Arc::new(Surface {
+            config,
+            width,
+            height,
+            largest,
+            owner: Mutex::new(None),
+            mipmap_level: AtomicI32::new(0),
+            swap_behavior: AtomicI32::new(EGL_BUFFER_DESTROYED),
+            multisample_resolve: AtomicI32::new(EGL_MULTISAMPLE_RESOLVE_DEFAULT),
+            swap_interval: AtomicI32::new(1),
+        });
+        let handle = Arc::as_ptr(&surface) as EGLSurface;
+        state.surfaces.push(surface);
+        Ok(handle)
+    })
+}
+
+/// Window and pixmap surfaces: no config here renders to them.
+fn no_native_surface(name: &str, dpy: EGLDisplay, config: EGLConfig) -> EGLSurface {
+    entry(name, std::ptr::null_mut(), || {
+        drop(initialized(dpy)?);
+        config_of(config)?;
+        // The configs' EGL_SURFACE_TYPE has neither EGL_WINDOW_BIT nor EGL_PIXMAP_BIT.
+        Err(EGL_BAD_MATCH)
+    })
+}
+
+extern "C" fn eglCreateWindowSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    _window: usize,
+    _attribs: *const EGLint,
+) -> EGLSurface {
+    no_native_surface("eglCreateWindowSurface", dpy, config)
+}
+
+extern "C" fn eglCreatePixmapSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    _pixmap: usize,
+    _attribs: *const EGLint,
+) -> EGLSurface {
+    no_native_surface("eglCreatePixmapSurface", dpy, config)
+}
+
+extern "C" fn eglCreatePlatformWindowSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    _window: *mut c_void,
+    _attribs: *const EGLAttrib,
+) -> EGLSurface {
+    no_native_surface("eglCreatePlatformWindowSurface", dpy, config)
+}
+
+extern "C" fn eglCreatePlatformPixmapSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    _pixmap: *mut c_void,
+    _attribs: *const EGLAttrib,
+) -> EGLSurface {
+    no_native_surface("eglCreatePlatformPixmapSurface", dpy, config)
+}
+
+extern "C" fn eglCreatePbufferFromClientBuffer(
+    dpy: EGLDisplay,
+    buftype: EGLenum,
+    _buffer: *mut c_void,
+    _config: EGLConfig,
+    _attribs: *const EGLint,
+) -> EGLSurface {
+    entry(
+        "eglCreatePbufferFromClientBuffer",
+        std::ptr::null_mut(),
+        || {
+            drop(initialized(dpy)?);
+            // EGL_OPENVG_IMAGE is the one client buffer type, and there is no OpenVG here
+            // to own a VGImage: either way the buffer is not one this display knows.
+            let _ = buftype;
+            Err(EGL_BAD_PARAMETER)
+        },
+    )
+}
+
+extern "C" fn eglDestroySurface(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean {
+    entry("eglDestroySurface", EGL_FALSE, || {
+        let mut state = initialized(dpy)?;
+        state.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        state
+            .surfaces
+            .retain(|s| Arc::as_ptr(s) as EGLSurface != surface);
+        Ok(EGL_TRUE)
+    })
+}
+
+unsafe extern "C" fn eglQuerySurface(
+    dpy: EGLDisplay,
+    surface: EGLSurface,
+    attribute: EGLint,
+    value: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglQuerySurface", EGL_FALSE, || {
+        let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        let v = match attribute {
+            EGL_CONFIG_ID => s.config.id,
+            EGL_WIDTH => s.width,
+            EGL_HEIGHT => s.height,
+            EGL_LARGEST_PBUFFER => s.largest as EGLint,
+            EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
+            EGL_MIPMAP_TEXTURE => EGL_FALSE as EGLint,
+            EGL_MIPMAP_LEVEL => s.mipmap_level.load(Ordering::Relaxed),
+            EGL_RENDER_BUFFER => EGL_BACK_BUFFER,
+            EGL_SWAP_BEHAVIOR => s.swap_behavior.load(Ordering::Relaxed),
+            EGL_MULTISAMPLE_RESOLVE => s.multisample_resolve.load(Ordering::Relaxed),
+            EGL_HORIZONTAL_RESOLUTION | EGL_VERTICAL_RESOLUTION | EGL_PIXEL_ASPECT_RATIO => {
+                EGL_UNKNOWN
+            }
+            EGL_GL_COLORSPACE => EGL_GL_COLORSPACE_LINEAR,
+            EGL_VG_COLORSPACE => EGL_GL_COLORSPACE_SRGB,
+            EGL_VG_ALPHA_FORMAT => EGL_VG_ALPHA_FORMAT_NONPRE,
+            _ => return Err(EGL_BAD_ATTRIBUTE),
+        };
+        // SAFETY: NULL or one writable EGLint (EGL's contract).
+        unsafe { put(value, v) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglSurfaceAttrib(
+    dpy: EGLDisplay,
+    surface: EGLSurface,
+    attribute: EGLint,
+    value: EGLint,
+) -> EGLBoolean {
+    entry("eglSurfaceAttrib", EGL_FALSE, || {
+        let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        let slot = match attribute {
+            EGL_MIPMAP_LEVEL => &s.mipmap_level,
+            EGL_SWAP_BEHAVIOR => match value {
+                EGL_BUFFER_DESTROYED => &s.swap_behavior,
+                // The configs lack EGL_SWAP_BEHAVIOR_PRESERVED_BIT.
+                EGL_BUFFER_PRESERVED => return Err(EGL_BAD_MATCH),
+                _ => return Err(EGL_BAD_PARAMETER),
+            },
+            EGL_MULTISAMPLE_RESOLVE => match value {
+                EGL_MULTISAMPLE_RESOLVE_DEFAULT => &s.multisample_resolve,
+                // The configs lack EGL_MULTISAMPLE_RESOLVE_BOX_BIT.
+                EGL_MULTISAMPLE_RESOLVE_BOX => return Err(EGL_BAD_MATCH),
+                _ => return Err(EGL_BAD_PARAMETER),
+            },
+            _ => return Err(EGL_BAD_ATTRIBUTE),
+        };
+        slot.store(value, Ordering::Relaxed);
+        Ok(EGL_TRUE)
+    })
+}
+
+/// eglBindTexImage / eglReleaseTexImage: no pbuffer here has a texture format.
+fn tex_image(name: &str, dpy: EGLDisplay, surface: EGLSurface, buffer: EGLint) -> EGLBoolean {
+    entry(name, EGL_FALSE, || {
+        initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        if buffer != EGL_BACK_BUFFER {
+            return Err(EGL_BAD_PARAMETER);
+        }
+        // Its EGL_TEXTURE_FORMAT is EGL_NO_TEXTURE.
+        Err(EGL_BAD_MATCH)
+    })
+}
+
+extern "C" fn eglBindTexImage(dpy: EGLDisplay, surface: EGLSurface, buffer: EGLint) -> EGLBoolean {
+    tex_image("eglBindTexImage", dpy, surface, buffer)
+}
+
+extern "C" fn eglReleaseTexImage(
+    dpy: EGLDisplay,
+    surface: EGLSurface,
+    buffer: EGLint,
+) -> EGLBoolean {
+    tex_image("eglReleaseTexImage", dpy, surface, buffer)
+}
+
+extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, _pixmap: usize) -> EGLBoolean {
+    entry("eglCopyBuffers", EGL_FALSE, || {
+        initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        // No native pixmaps on these platforms.
+        Err(EGL_BAD_NATIVE_PIXMAP)
+    })
+}
+
+/// The surface current on this thread's context, if `surface` of `dpy` is it.
+fn current_surface(dpy: EGLDisplay) -> Result<Option<Arc<Surface>>, EGLint> {
+    with_bound(|b| match b {
+        Some(b) if b.display.handle() == dpy => Ok(b.surface.clone()),
+        _ => Err(EGL_BAD_CONTEXT),
+    })
+}
+
+extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean {
+    entry("eglSwapBuffers", EGL_FALSE, || {
+        let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        // EGL 1.5 §3.10.1: the surface must be bound to the current context.
+        let bound = current_surface(dpy).map_err(|_| EGL_BAD_SURFACE)?;
+        if !bound.is_some_and(|b| Arc::ptr_eq(&b, &s)) {
+            return Err(EGL_BAD_SURFACE);
+        }
+        // A pbuffer has no back buffer to post: no effect.
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglSwapInterval(dpy: EGLDisplay, interval: EGLint) -> EGLBoolean {
+    entry("eglSwapInterval", EGL_FALSE, || {
+        drop(initialized(dpy)?);
+        let surface = current_surface(dpy)?.ok_or(EGL_BAD_SURFACE)?;
+        let (min, max) = (
+            surface.config.attrib(EGL_MIN_SWAP_INTERVAL).unwrap_or(0),
+            surface.config.attrib(EGL_MAX_SWAP_INTERVAL).unwrap_or(1),
+        );
+        surface
+            .swap_interval
+            .store(interval.clamp(min, max), Ordering::Relaxed);
+        Ok(EGL_TRUE)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Contexts.
+
+/// Checks an eglCreateContext attribute list for an OpenGL context (EGL 1.5 §3.7.1 and
+/// EGL_KHR_create_context) and returns the major version asked for. A version softgl
+/// does not provide (above 1.5, or one that does not exist) is EGL_BAD_MATCH, as are a
+/// forward-compatible context (only 3.0 and later have one), robust access and reset
+/// notification (softgl has no GL_ARB_robustness). The profile mask is ignored below 3.2,
+/// as the spec says.
+fn context_version(attribs: &[(EGLint, EGLint)]) -> Result<EGLint, EGLint> {
+    let (mut major, mut minor, mut flags) = (1, 0, 0);
+    let mut profile = EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
+    let mut lose_on_reset = false;
+    for &(name, value) in attribs {
+        match name {
+            EGL_CONTEXT_MAJOR_VERSION => major = value,
+            EGL_CONTEXT_MINOR_VERSION => minor = value,
+            EGL_CONTEXT_OPENGL_PROFILE_MASK => profile = value,
+            EGL_CONTEXT_FLAGS_KHR => flags = value,
+            EGL_CONTEXT_OPENGL_DEBUG => set_flag(&mut flags, 1, value)?,
+            EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE => set_flag(&mut flags, 2, value)?,
+            EGL_CONTEXT_OPENGL_ROBUST_ACCESS => set_flag(&mut flags, 4, value)?,
+            EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY => match value {
+                EGL_NO_RESET_NOTIFICATION => lose_on_reset = false,
+                EGL_LOSE_CONTEXT_ON_RESET => lose_on_reset = true,
+                _ => return Err(EGL_BAD_ATTRIBUTE),
+            },
+            _ => return Err(EGL_BAD_ATTRIBUTE),
+        }
+    }
+    if flags & !7 != 0 {
+        return Err(EGL_BAD_ATTRIBUTE);
+    }
+    let exists = match major {
+        1 => (0..=5).contains(&minor),
+        2 => (0..=1).contains(&minor),
+        3 => (0..=3).contains(&minor),
+        4 => (0..=6).contains(&minor),
+        _ => false,
+    };
+    let from_3_2 = (major, minor) >= (3, 2);
+    let profile_ok = !from_3_2
+        || profile == EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+        || profile == EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
+    if !exists || !profile_ok || (major, minor) > MAX_GL_VERSION {
+        return Err(EGL_BAD_MATCH);
+    }
+    if flags & (2 | 4) != 0 || lose_on_reset {
+        return Err(EGL_BAD_MATCH);
+    }
+    Ok(major)
+}
+
+/// EGL 1.5's boolean context attributes, as flag bits.
+fn set_flag(flags: &mut EGLint, bit: EGLint, value: EGLint) -> Result<(), EGLint> {
+    match value as EGLBoolean {
+        EGL_TRUE => *flags |= bit,
+        EGL_FALSE => *flags &= !bit,
+        _ => return Err(EGL_BAD_ATTRIBUTE),
+    }
+    Ok(())
+}
+
+/// The rendering API bound on this thread (libEGL keeps it).
+fn current_api() -> EGLenum {
+    let Some(get) = crate::exports().and_then(|e| e.get_current_api) else {
+        return EGL_OPENGL_ES_API;
+    };
+    // SAFETY: libEGL's export, called as its prototype says.
+    unsafe { get() }
+}
+
+unsafe extern "C" fn eglCreateContext(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    share: EGLContext,
+    attribs: *const EGLint,
+) -> EGLContext {
+    entry("eglCreateContext", std::ptr::null_mut(), || {
+        let mut state = initialized(dpy)?;
+        // EGL_KHR_no_config_context is not offered: a context needs a config.
+        let config = config_of(config)?;
+        match current_api() {
+            EGL_OPENGL_API => {}
+            NO_PLATFORM => return Err(EGL_BAD_MATCH), // EGL_NONE
+            // OpenGL ES: the config's EGL_RENDERABLE_TYPE does not have it.
+            _ => return Err(EGL_BAD_CONFIG),
+        }
+        if !share.is_null() {
+            state.context(share).ok_or(EGL_BAD_CONTEXT)?;
+            // softgl's contexts keep their objects to themselves: no shared name spaces.
+            return Err(EGL_BAD_MATCH);
+        }
+        // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+        let major = context_version(&unsafe { int_pairs(attribs) })?;
+        let visual = Visual {
+            depth_bits: config.depth as u32,
+            stencil_bits: config.stencil as u32,
+            accum_bits: 0,
+            // Mesa's pbuffers are double-buffered: GL_DRAW_BUFFER and GL_READ_BUFFER
+            // are GL_BACK (measured: egl_tests/pbuffer.c), and eglSwapBuffers does not
+            // swap them.
+            double_buffered: true,
+            no_alpha: config.alpha == 0,
+        };
+        let context = Arc::new(EglContext {
+            config,
+            gl: Arc::new(Mutex::new(softgl::state::Context::new(visual))),
+            major,
+            owner: Mutex::new(None),
+        });
+        let handle = Arc::as_ptr(&context) as EGLContext;
+        state.contexts.push(context);
+        Ok(handle)
+    })
+}
+
+extern "C" fn eglDestroyContext(dpy: EGLDisplay, ctx: EGLContext) -> EGLBoolean {
+    entry("eglDestroyContext", EGL_FALSE, || {
+        let mut state = initialized(dpy)?;
+        state.context(ctx).ok_or(EGL_BAD_CONTEXT)?;
+        state
+            .contexts
+            .retain(|c| Arc::as_ptr(c) as EGLContext != ctx);
+        Ok(EGL_TRUE)
+    })
+}
+
+unsafe extern "C" fn eglQueryContext(
+    dpy: EGLDisplay,
+    ctx: EGLContext,
+    attribute: EGLint,
+    value: *mut EGLint,
+) -> EGLBoolean {
+    entry("eglQueryContext", EGL_FALSE, || {
+        let c = initialized(dpy)?.context(ctx).ok_or(EGL_BAD_CONTEXT)?;
+        let v = match attribute {
+            EGL_CONFIG_ID => c.config.id,
+            EGL_CONTEXT_CLIENT_TYPE => EGL_OPENGL_API as EGLint,
+            EGL_CONTEXT_CLIENT_VERSION => c.major,
+            EGL_RENDER_BUFFER => {
+                let on_surface = with_bound(|b| {
+                    b.is_some_and(|b| Arc::ptr_eq(&b.context, &c) && b.surface.is_some())
+                });
+                // A context on a pbuffer renders to its back buffer; otherwise none.
+                match on_surface {
+                    true => EGL_BACK_BUFFER,
+                    false => EGL_NONE,
+                }
+            }
+            _ => return Err(EGL_BAD_ATTRIBUTE),
+        };
+        // SAFETY: NULL or one writable EGLint (EGL's contract).
+        unsafe { put(value, v) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglMakeCurrent(
+    dpy: EGLDisplay,
+    draw: EGLSurface,
+    read: EGLSurface,
+    ctx: EGLContext,
+) -> EGLBoolean {
+    entry("eglMakeCurrent", EGL_FALSE, || {
+        let display = display(dpy)?;
+        let state = lock(&display.state);
+        if ctx.is_null() {
+            if !draw.is_null() || !read.is_null() {
+                return Err(EGL_BAD_MATCH);
+            }
+            // Releasing is allowed on a display that is not initialized (as Mesa).
+            drop(state);
+            release_current();
+            return Ok(EGL_TRUE);
+        }
+        if !state.initialized {
+            return Err(EGL_NOT_INITIALIZED);
+        }
+        let context = state.context(ctx).ok_or(EGL_BAD_CONTEXT)?;
+        let surface = match (draw.is_null(), read.is_null()) {
+            (true, true) => None, // EGL_KHR_surfaceless_context
+            (true, false) | (false, true) => return Err(EGL_BAD_MATCH),
+            (false, false) => {
+                let d = state.surface(draw).ok_or(EGL_BAD_SURFACE)?;
+                state.surface(read).ok_or(EGL_BAD_SURFACE)?;
+                // softgl's context renders into and reads from one framebuffer, its
+                // own, so it draws and reads one surface.
+                if draw != read {
+                    return Err(EGL_BAD_MATCH);
+                }
+                Some(d)
+            }
+        };
+        drop(state);
+        if let Some(s) = &surface {
+            let c = s.config;
+            let same_buffers = (c.alpha, c.depth, c.stencil)
+                == (
+                    context.config.alpha,
+                    context.config.depth,
+                    context.config.stencil,
+                );
+            if !same_buffers {
+                return Err(EGL_BAD_MATCH);
+            }
+        }
+        let me = std::thread::current().id();
+        let elsewhere =
+            |owner: &Mutex<Option<std::thread::ThreadId>>| lock(owner).is_some_and(|o| o != me);
+        if elsewhere(&context.owner) || surface.as_ref().is_some_and(|s| elsewhere(&s.owner)) {
+            return Err(EGL_BAD_ACCESS);
+        }
+        // Size the framebuffer first, so a failure leaves the old binding current.
+        let (width, height) = surface
+            .as_ref()
+            .map_or((0, 0), |s| (s.width as usize, s.height as usize));
+        match winsys::with_context(&context.gl, |gl| gl.resize(width, height)) {
+            None => return Err(EGL_BAD_ACCESS),
+            Some(false) => return Err(EGL_BAD_ALLOC),
+            Some(true) => {}
+        }
+        // The old binding's owners are cleared before the new ones are set.
+        set_bound(None);
+        if !winsys::set_current(Some(context.gl.clone())) {
+            winsys::set_current(None);
+            return Err(EGL_BAD_ACCESS);
+        }
+        *lock(&context.owner) = Some(me);
+        if let Some(s) = &surface {
+            *lock(&s.owner) = Some(me);
+        }
+        set_bound(Some(Bound {
+            display,
+            context,
+            surface,
+        }));
+        Ok(EGL_TRUE)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Threads, errors, waits.
+
+extern "C" fn eglGetError() -> EGLint {
+    take_error()
+}
+
+extern "C" fn eglBindAPI(api: EGLenum) -> EGLBoolean {
+    // libEGL checks the API and keeps it; this only answers for the vendor.
+    entry("eglBindAPI", EGL_FALSE, || match api {
+        EGL_OPENGL_API => Ok(EGL_TRUE),
+        _ => Err(EGL_BAD_PARAMETER),
+    })
+}
+
+extern "C" fn eglReleaseThread() -> EGLBoolean {
+    entry("eglReleaseThread", EGL_TRUE, || {
+        release_current();
+        Ok(EGL_TRUE)
+    })
+}
+
+/// eglWaitGL / eglWaitClient: GL rendering is complete when they return.
+fn wait_client(name: &str) -> EGLBoolean {
+    entry(name, EGL_FALSE, || {
+        // Drawing what is queued is glFinish's work; between glBegin and glEnd it
+        // reports GL_INVALID_OPERATION, which is GL's error, not this call's.
+        winsys::with_current(|gl| {
+            let _ = gl.finish();
+        });
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglWaitGL() -> EGLBoolean {
+    wait_client("eglWaitGL")
+}
+
+extern "C" fn eglWaitClient() -> EGLBoolean {
+    wait_client("eglWaitClient")
+}
+
+extern "C" fn eglWaitNative(engine: EGLint) -> EGLBoolean {
+    entry("eglWaitNative", EGL_FALSE, || match engine {
+        // No native rendering on these platforms: nothing to wait for.
+        EGL_CORE_NATIVE_ENGINE => Ok(EGL_TRUE),
+        _ => Err(EGL_BAD_PARAMETER),
+    })
+}
+
+/// The EGL function called `name`, as getProcAddress hands it to libEGL.
+pub fn entry_point(name: &str) -> Option<*mut c_void> {
+    Some(match name {
+        "eglInitialize" => eglInitialize as *mut c_void,
+        "eglTerminate" => eglTerminate as *mut c_void,
+        "eglQueryString" => eglQueryString as *mut c_void,
+        "eglGetConfigs" => eglGetConfigs as *mut c_void,
+        "eglChooseConfig" => eglChooseConfig as *mut c_void,
+        "eglGetConfigAttrib" => eglGetConfigAttrib as *mut c_void,
+        "eglCreatePbufferSurface" => eglCreatePbufferSurface as *mut c_void,
+        "eglCreateWindowSurface" => eglCreateWindowSurface as *mut c_void,
+        "eglCreatePixmapSurface" => eglCreatePixmapSurface as *mut c_void,
+        "eglCreatePlatformWindowSurface" | "eglCreatePlatformWindowSurfaceEXT" => {
+            eglCreatePlatformWindowSurface as *mut c_void
+        }
+        "eglCreatePlatformPixmapSurface" | "eglCreatePlatformPixmapSurfaceEXT" => {
+            eglCreatePlatformPixmapSurface as *mut c_void
+        }
+        "eglCreatePbufferFromClientBuffer" => eglCreatePbufferFromClientBuffer as *mut c_void,
+        "eglDestroySurface" => eglDestroySurface as *mut c_void,
+        "eglQuerySurface" => eglQuerySurface as *mut c_void,
+        "eglSurfaceAttrib" => eglSurfaceAttrib as *mut c_void,
+        "eglBindTexImage" => eglBindTexImage as *mut c_void,
+        "eglReleaseTexImage" => eglReleaseTexImage as *mut c_void,
+        "eglCopyBuffers" => eglCopyBuffers as *mut c_void,
+        "eglSwapBuffers" => eglSwapBuffers as *mut c_void,
+        "eglSwapInterval" => eglSwapInterval as *mut c_void,
+        "eglCreateContext" => eglCreateContext as *mut c_void,
+        "eglDestroyContext" => eglDestroyContext as *mut c_void,
+        "eglQueryContext" => eglQueryContext as *mut c_void,
+        "eglMakeCurrent" => eglMakeCurrent as *mut c_void,
+        "eglGetError" => eglGetError as *mut c_void,
+        "eglBindAPI" => eglBindAPI as *mut c_void,
+        "eglReleaseThread" => eglReleaseThread as *mut c_void,
+        "eglWaitGL" => eglWaitGL as *mut c_void,
+        "eglWaitClient" => eglWaitClient as *mut c_void,
+        "eglWaitNative" => eglWaitNative as *mut c_void,
+        "eglQueryDevicesEXT" => eglQueryDevicesEXT as *mut c_void,
+        "eglQueryDeviceStringEXT" => eglQueryDeviceStringEXT as *mut c_void,
+        "eglQueryDeviceAttribEXT" => eglQueryDeviceAttribEXT as *mut c_void,
+        "eglQueryDisplayAttribEXT" | "eglQueryDisplayAttribKHR" => {
+            eglQueryDisplayAttribEXT as *mut c_void
+        }
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn context_versions() {
+        assert_eq!(context_version(&[]), Ok(1));
+        assert_eq!(
+            context_version(&[
+                (EGL_CONTEXT_MAJOR_VERSION, 1),
+                (EGL_CONTEXT_MINOR_VERSION, 5)
+            ]),
+            Ok(1)
+        );
+        assert_eq!(
+            context_version(&[(EGL_CONTEXT_MAJOR_VERSION, 2)]),
+            Err(EGL_BAD_MATCH)
+        );
+        assert_eq!(
+            context_version(&[
+                (EGL_CONTEXT_MAJOR_VERSION, 3),
+                (EGL_CONTEXT_MINOR_VERSION, 2),
+                (
+                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+                )
+            ]),
+            Err(EGL_BAD_MATCH)
+        );
+        // Below 3.2 the profile mask is ignored.
+        assert_eq!(
+            context_version(&[(
+                EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
+            )]),
+            Ok(1)
+        );
+        assert_eq!(context_version(&[(0x1234, 0)]), Err(EGL_BAD_ATTRIBUTE));
+        assert_eq!(
+            context_version(&[(EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE as EGLint)]),
+            Ok(1)
+        );
+    }
+}

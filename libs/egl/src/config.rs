@@ -1,0 +1,246 @@
+//! The frame buffer configurations softgl's EGL offers, and eglChooseConfig's matching
+//! and sorting (EGL 1.5 §3.4.1).
+//!
+//! softgl renders into 8-bit RGBA, so the configs are Mesa surfaceless platform's 8-bit
+//! ones (RGBA8 and RGB8, each with no depth, depth 16, depth 24 and depth 24 + stencil 8),
+//! without its 10-bit, 32-bit-depth and multisampled ones: pbuffers only, desktop GL only.
+
+use crate::consts::*;
+
+/// One configuration; its address is its EGLConfig handle.
+#[derive(Debug)]
+pub struct Config {
+    pub id: EGLint,
+    pub alpha: EGLint,
+    pub depth: EGLint,
+    pub stencil: EGLint,
+}
+
+const fn config(id: EGLint, alpha: EGLint, depth: EGLint, stencil: EGLint) -> Config {
+    Config {
+        id,
+        alpha,
+        depth,
+        stencil,
+    }
+}
+
+/// Every configuration, in CONFIG_ID order.
+pub static CONFIGS: [Config; 8] = [
+    config(1, 8, 0, 0),
+    config(2, 8, 16, 0),
+    config(3, 8, 24, 0),
+    config(4, 8, 24, 8),
+    config(5, 0, 0, 0),
+    config(6, 0, 16, 0),
+    config(7, 0, 24, 0),
+    config(8, 0, 24, 8),
+];
+
+/// The largest pbuffer side (softgl's largest framebuffer, as OSMesa's).
+pub const MAX_PBUFFER_SIZE: EGLint = 16384;
+
+impl Config {
+    /// The handle C sees.
+    pub fn handle(&'static self) -> *mut std::ffi::c_void {
+        self as *const Config as *mut std::ffi::c_void
+    }
+
+    /// The config behind a handle, if it is one of ours.
+    pub fn from_handle(handle: *mut std::ffi::c_void) -> Option<&'static Config> {
+        CONFIGS.iter().find(|c| c.handle() == handle)
+    }
+
+    /// eglGetConfigAttrib's value of `attribute`; None for an attribute EGL does not
+    /// define for configs.
+    pub fn attrib(&self, attribute: EGLint) -> Option<EGLint> {
+        Some(match attribute {
+            EGL_BUFFER_SIZE => 24 + self.alpha,
+            EGL_RED_SIZE | EGL_GREEN_SIZE | EGL_BLUE_SIZE => 8,
+            EGL_ALPHA_SIZE => self.alpha,
+            EGL_DEPTH_SIZE => self.depth,
+            EGL_STENCIL_SIZE => self.stencil,
+            EGL_CONFIG_ID => self.id,
+            EGL_CONFIG_CAVEAT | EGL_NATIVE_VISUAL_TYPE | EGL_TRANSPARENT_TYPE => EGL_NONE,
+            EGL_LEVEL
+            | EGL_NATIVE_VISUAL_ID
+            | EGL_SAMPLES
+            | EGL_SAMPLE_BUFFERS
+            | EGL_LUMINANCE_SIZE
+            | EGL_ALPHA_MASK_SIZE
+            | EGL_TRANSPARENT_RED_VALUE
+            | EGL_TRANSPARENT_GREEN_VALUE
+            | EGL_TRANSPARENT_BLUE_VALUE => 0,
+            EGL_MAX_PBUFFER_WIDTH | EGL_MAX_PBUFFER_HEIGHT => MAX_PBUFFER_SIZE,
+            EGL_MAX_PBUFFER_PIXELS => MAX_PBUFFER_SIZE * MAX_PBUFFER_SIZE,
+            EGL_NATIVE_RENDERABLE | EGL_BIND_TO_TEXTURE_RGB | EGL_BIND_TO_TEXTURE_RGBA => {
+                EGL_FALSE as EGLint
+            }
+            // Pbuffers do not swap; Mesa's configs say 0 and 1 as well.
+            EGL_MIN_SWAP_INTERVAL => 0,
+            EGL_MAX_SWAP_INTERVAL => 1,
+            EGL_COLOR_BUFFER_TYPE => EGL_RGB_BUFFER,
+            EGL_RENDERABLE_TYPE | EGL_CONFORMANT => EGL_OPENGL_BIT,
+            EGL_SURFACE_TYPE => EGL_PBUFFER_BIT,
+            _ => return None,
+        })
+    }
+}
+
+/// How eglChooseConfig compares a requested value with a config's (Table 3.4).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Rule {
+    AtLeast,
+    Exact,
+    Mask,
+    /// Not compared: EGL_MAX_PBUFFER_*, EGL_NATIVE_VISUAL_ID (ignored by the spec),
+    /// EGL_MATCH_NATIVE_PIXMAP (no native pixmaps here: only EGL_NONE is accepted).
+    Ignored,
+}
+
+/// Each attribute eglChooseConfig accepts, with its rule and default.
+const CRITERIA: [(EGLint, Rule, EGLint); 33] = [
+    (EGL_BUFFER_SIZE, Rule::AtLeast, 0),
+    (EGL_RED_SIZE, Rule::AtLeast, 0),
+    (EGL_GREEN_SIZE, Rule::AtLeast, 0),
+    (EGL_BLUE_SIZE, Rule::AtLeast, 0),
+    (EGL_LUMINANCE_SIZE, Rule::AtLeast, 0),
+    (EGL_ALPHA_SIZE, Rule::AtLeast, 0),
+    (EGL_ALPHA_MASK_SIZE, Rule::AtLeast, 0),
+    (EGL_BIND_TO_TEXTURE_RGB, Rule::Exact, EGL_DONT_CARE),
+    (EGL_BIND_TO_TEXTURE_RGBA, Rule::Exact, EGL_DONT_CARE),
+    (EGL_COLOR_BUFFER_TYPE, Rule::Exact, EGL_RGB_BUFFER),
+    (EGL_CONFIG_CAVEAT, Rule::Exact, EGL_DONT_CARE),
+    (EGL_CONFIG_ID, Rule::Exact, EGL_DONT_CARE),
+    (EGL_CONFORMANT, Rule::Mask, 0),
+    (EGL_DEPTH_SIZE, Rule::AtLeast, 0),
+    (EGL_LEVEL, Rule::Exact, 0),
+    (EGL_MATCH_NATIVE_PIXMAP, Rule::Ignored, EGL_NONE),
+    (EGL_MAX_SWAP_INTERVAL, Rule::Exact, EGL_DONT_CARE),
+    (EGL_MIN_SWAP_INTERVAL, Rule::Exact, EGL_DONT_CARE),
+    (EGL_NATIVE_RENDERABLE, Rule::Exact, EGL_DONT_CARE),
+    (EGL_NATIVE_VISUAL_TYPE, Rule::Exact, EGL_DONT_CARE),
+    (EGL_RENDERABLE_TYPE, Rule::Mask, EGL_OPENGL_ES_BIT),
+    (EGL_SAMPLE_BUFFERS, Rule::AtLeast, 0),
+    (EGL_SAMPLES, Rule::AtLeast, 0),
+    (EGL_STENCIL_SIZE, Rule::AtLeast, 0),
+    (EGL_SURFACE_TYPE, Rule::Mask, EGL_WINDOW_BIT),
+    (EGL_TRANSPARENT_TYPE, Rule::Exact, EGL_NONE),
+    (EGL_TRANSPARENT_RED_VALUE, Rule::Exact, EGL_DONT_CARE),
+    (EGL_TRANSPARENT_GREEN_VALUE, Rule::Exact, EGL_DONT_CARE),
+    (EGL_TRANSPARENT_BLUE_VALUE, Rule::Exact, EGL_DONT_CARE),
+    (EGL_MAX_PBUFFER_WIDTH, Rule::Ignored, 0),
+    (EGL_MAX_PBUFFER_HEIGHT, Rule::Ignored, 0),
+    (EGL_MAX_PBUFFER_PIXELS, Rule::Ignored, 0),
+    (EGL_NATIVE_VISUAL_ID, Rule::Ignored, 0),
+];
+
+/// eglChooseConfig: the configs matching the (name, value) pairs, best first; Err(the
+/// EGL error) for an attribute it does not take or a value out of range.
+pub fn choose(pairs: &[(EGLint, EGLint)]) -> Result<Vec<&'static Config>, EGLint> {
+    let mut wanted: Vec<(EGLint, Rule, EGLint)> = CRITERIA.to_vec();
+    for &(name, value) in pairs {
+        let entry = wanted
+            .iter_mut()
+            .find(|(n, ..)| *n == name)
+            .ok_or(EGL_BAD_ATTRIBUTE)?;
+        let dont_care_refused = matches!(name, EGL_LEVEL | EGL_MATCH_NATIVE_PIXMAP);
+        if value == EGL_DONT_CARE && dont_care_refused {
+            return Err(EGL_BAD_ATTRIBUTE);
+        }
+        if name == EGL_MATCH_NATIVE_PIXMAP && value != EGL_NONE {
+            // No native pixmaps on these platforms.
+            return Err(EGL_BAD_NATIVE_PIXMAP);
+        }
+        entry.2 = value;
+    }
+    let requested = |name: EGLint| {
+        wanted
+            .iter()
+            .find(|(n, ..)| *n == name)
+            .map_or(EGL_DONT_CARE, |w| w.2)
+    };
+    let by_id = requested(EGL_CONFIG_ID);
+    let mut matching: Vec<&'static Config> = CONFIGS
+        .iter()
+        .filter(|c| {
+            if by_id != EGL_DONT_CARE {
+                // "all other attributes are ignored" when EGL_CONFIG_ID is given.
+                return c.id == by_id;
+            }
+            wanted.iter().all(|&(name, rule, value)| {
+                let have = c.attrib(name).unwrap_or(0);
+                value == EGL_DONT_CARE
+                    || match rule {
+                        Rule::AtLeast => have >= value,
+                        Rule::Exact => have == value,
+                        Rule::Mask => have & value == value,
+                        Rule::Ignored => true,
+                    }
+            })
+        })
+        .collect();
+    // §3.4.1.2: colour bits counted for the channels asked for with a value above 0
+    // (more first), then a smaller buffer, samples, depth, stencil, alpha mask, id.
+    let counted: Vec<EGLint> = [EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE]
+        .into_iter()
+        .filter(|&n| requested(n) > 0)
+        .collect();
+    let colour_bits =
+        |c: &Config| -> EGLint { counted.iter().map(|&n| c.attrib(n).unwrap_or(0)).sum() };
+    matching.sort_by_key(|c| {
+        (
+            std::cmp::Reverse(colour_bits(c)),
+            c.attrib(EGL_BUFFER_SIZE),
+            c.depth,
+            c.stencil,
+            c.id,
+        )
+    });
+    Ok(matching)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ids(pairs: &[(EGLint, EGLint)]) -> Vec<EGLint> {
+        choose(pairs).unwrap().iter().map(|c| c.id).collect()
+    }
+
+    #[test]
+    fn defaults_ask_for_es_windows() {
+        // The defaults are EGL_RENDERABLE_TYPE EGL_OPENGL_ES_BIT and EGL_SURFACE_TYPE
+        // EGL_WINDOW_BIT, which no softgl config has.
+        assert!(ids(&[]).is_empty());
+    }
+
+    #[test]
+    fn sorting_follows_the_spec() {
+        let gl = [
+            (EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT),
+            (EGL_SURFACE_TYPE, EGL_PBUFFER_BIT),
+        ];
+        // Nothing asked of colour: the smaller buffer (RGB) first, then less depth.
+        assert_eq!(ids(&gl), [5, 6, 7, 8, 1, 2, 3, 4]);
+        let mut alpha = gl.to_vec();
+        alpha.extend([(EGL_ALPHA_SIZE, 1), (EGL_DEPTH_SIZE, 16)]);
+        assert_eq!(ids(&alpha), [2, 3, 4]);
+        let mut rgb = gl.to_vec();
+        rgb.push((EGL_RED_SIZE, 8));
+        assert_eq!(ids(&rgb), [5, 6, 7, 8, 1, 2, 3, 4]);
+        assert_eq!(
+            ids(&[(EGL_CONFIG_ID, 4), (EGL_SURFACE_TYPE, EGL_WINDOW_BIT)]),
+            [4]
+        );
+    }
+
+    #[test]
+    fn bad_attributes() {
+        assert_eq!(choose(&[(0x1234, 0)]).unwrap_err(), EGL_BAD_ATTRIBUTE);
+        assert_eq!(
+            choose(&[(EGL_LEVEL, EGL_DONT_CARE)]).unwrap_err(),
+            EGL_BAD_ATTRIBUTE
+        );
+    }
+}

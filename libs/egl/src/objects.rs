@@ -1,0 +1,174 @@
+//! EGL's objects: the two displays, their contexts and pbuffers, what is current on each
+//! thread, and each thread's last error.
+//!
+//! A context owns its framebuffer (softgl's core keeps it in the GL context, as OSMesa
+//! and GLX do): made current on a pbuffer, it is sized to the pbuffer; with no surface,
+//! 0×0. Handles are the objects' addresses, looked up in their display's lists before
+//! use, so a stale or foreign handle is an error, never a dereference. Destroying a
+//! context or surface that is current only takes it off the lists (its handle is invalid
+//! from then on); it lives until released, as EGL 1.5 §3.7.3 and §3.5.6 say.
+
+use crate::config::Config;
+use crate::consts::*;
+use softgl::winsys::{self, ContextHandle};
+use std::cell::{Cell, RefCell};
+use std::ffi::c_void;
+use std::sync::atomic::AtomicI32;
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::thread::ThreadId;
+
+pub fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// One EGLDisplay: a platform's connection (there is one of each).
+pub struct Display {
+    pub platform: EGLenum,
+    pub state: Mutex<DisplayState>,
+}
+
+#[derive(Default)]
+pub struct DisplayState {
+    pub initialized: bool,
+    pub contexts: Vec<Arc<EglContext>>,
+    pub surfaces: Vec<Arc<Surface>>,
+}
+
+impl DisplayState {
+    pub fn context(&self, handle: *mut c_void) -> Option<Arc<EglContext>> {
+        self.contexts
+            .iter()
+            .find(|c| Arc::as_ptr(c) as *mut c_void == handle && !handle.is_null())
+            .cloned()
+    }
+
+    pub fn surface(&self, handle: *mut c_void) -> Option<Arc<Surface>> {
+        self.surfaces
+            .iter()
+            .find(|s| Arc::as_ptr(s) as *mut c_void == handle && !handle.is_null())
+            .cloned()
+    }
+}
+
+const fn display(platform: EGLenum) -> Display {
+    Display {
+        platform,
+        state: Mutex::new(DisplayState {
+            initialized: false,
+            contexts: Vec::new(),
+            surfaces: Vec::new(),
+        }),
+    }
+}
+
+/// The surfaceless display (also eglGetDisplay(EGL_DEFAULT_DISPLAY)'s) and the device's.
+pub static DISPLAYS: [Display; 2] = [
+    display(EGL_PLATFORM_SURFACELESS_MESA),
+    display(EGL_PLATFORM_DEVICE_EXT),
+];
+
+impl Display {
+    pub fn handle(&'static self) -> *mut c_void {
+        self as *const Display as *mut c_void
+    }
+
+    pub fn from_handle(handle: *mut c_void) -> Option<&'static Display> {
+        DISPLAYS.iter().find(|d| d.handle() == handle)
+    }
+
+    pub fn for_platform(platform: EGLenum) -> &'static Display {
+        DISPLAYS
+            .iter()
+            .find(|d| d.platform == platform)
+            .unwrap_or(&DISPLAYS[0])
+    }
+}
+
+/// The one EGLDeviceEXT: softgl's software renderer. Its address is the handle.
+pub static DEVICE: u8 = 0;
+
+pub fn device_handle() -> *mut c_void {
+    &DEVICE as *const u8 as *mut c_void
+}
+
+/// One EGLContext.
+pub struct EglContext {
+    pub config: &'static Config,
+    pub gl: ContextHandle,
+    /// EGL_CONTEXT_MAJOR_VERSION as asked (eglQueryContext's EGL_CONTEXT_CLIENT_VERSION).
+    pub major: EGLint,
+    /// The thread it is current on.
+    pub owner: Mutex<Option<ThreadId>>,
+}
+
+/// One pbuffer.
+pub struct Surface {
+    pub config: &'static Config,
+    pub width: EGLint,
+    pub height: EGLint,
+    pub largest: bool,
+    /// The thread whose current context draws to it.
+    pub owner: Mutex<Option<ThreadId>>,
+    pub mipmap_level: AtomicI32,
+    pub swap_behavior: AtomicI32,
+    pub multisample_resolve: AtomicI32,
+    pub swap_interval: AtomicI32,
+}
+
+/// What is current on a thread. Dropping it (release, or the thread's exit) frees the
+/// context and surface for other threads.
+pub struct Bound {
+    pub display: &'static Display,
+    pub context: Arc<EglContext>,
+    pub surface: Option<Arc<Surface>>,
+}
+
+impl Drop for Bound {
+    fn drop(&mut self) {
+        *lock(&self.context.owner) = None;
+        if let Some(surface) = &self.surface {
+            *lock(&surface.owner) = None;
+        }
+    }
+}
+
+thread_local! {
+    static CURRENT: RefCell<Option<Bound>> = const { RefCell::new(None) };
+    static LAST_ERROR: Cell<EGLint> = const { Cell::new(EGL_SUCCESS) };
+}
+
+/// Runs `f` on this thread's binding (None when nothing is current or the thread's
+/// locals are gone).
+pub fn with_bound<R>(f: impl FnOnce(Option<&Bound>) -> R) -> R {
+    let mut f = Some(f);
+    let result = CURRENT.try_with(|c| (f.take().expect("called once"))(c.borrow().as_ref()));
+    match result {
+        Ok(r) => r,
+        Err(_) => (f.take().expect("not called"))(None),
+    }
+}
+
+/// Makes `bound` this thread's (None: releases the current context). The GL side must
+/// already be made current (or released) by the caller.
+pub fn set_bound(bound: Option<Bound>) {
+    let old = CURRENT.try_with(|c| std::mem::replace(&mut *c.borrow_mut(), bound));
+    // The old binding drops here, outside the borrow (its Drop takes locks).
+    drop(old);
+}
+
+/// Releases this thread's current context, GL side and EGL side.
+pub fn release_current() {
+    winsys::set_current(None);
+    set_bound(None);
+}
+
+pub fn set_error(code: EGLint) {
+    let _ = LAST_ERROR.try_with(|e| e.set(code));
+}
+
+/// eglGetError: the last error of this thread, reset to EGL_SUCCESS.
+pub fn take_error() -> EGLint {
+    LAST_ERROR
+        .try_with(|e| e.replace(EGL_SUCCESS))
+        .unwrap_or(EGL_SUCCESS)
+}
