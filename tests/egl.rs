@@ -1,0 +1,268 @@
+//! EGL through libglvnd: the programs in `egl_tests/`, built as `cc prog.c -lEGL -lOpenGL`
+//! against Debian's libglvnd, run once with softgl's vendor library
+//! (`__EGL_VENDOR_LIBRARY_FILENAMES=<lib>/softgl_egl.json`, written by `cargo xtask
+//! build`) and once with Mesa's (`/usr/share/glvnd/egl_vendor.d/50_mesa.json`,
+//! `EGL_PLATFORM=surfaceless LIBGL_ALWAYS_SOFTWARE=1`: llvmpipe), and compared.
+//!
+//! - `pbuffer.c`, on the surfaceless and device platforms and eglGetDisplay's default
+//!   display: an RGBA8 / depth 24 / stencil 8 pbuffer, a depth-tested smooth-shaded
+//!   scene read back with glReadPixels, then the context surfaceless and a second context
+//!   made current first without a surface. softgl's run must report softgl's
+//!   GL_RENDERER; stdout (EGL and GL state) must equal Mesa's, and the images may have
+//!   no pixel off (a channel differing by more than 1 of 255, as `tests/c_tests.rs`).
+//! - `errors.c`, on both platforms: the error of each bad call, which must equal Mesa's
+//!   (calls where Mesa's error is not the spec's print to stderr and are not compared).
+//!
+//! Skipped with a note when libglvnd's EGL (libegl-dev, libopengl-dev) is missing; the
+//! Mesa comparison when Mesa's EGL (libegl-mesa0) is.
+
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::thread;
+use std::time::{Duration, Instant};
+
+const RUN_TIMEOUT: Duration = Duration::from_secs(60);
+const MESA_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
+
+struct Setup {
+    work: PathBuf,
+    softgl_vendor: PathBuf,
+}
+
+fn setup() -> Option<Setup> {
+    if !Path::new("/usr/include/EGL/egl.h").exists() {
+        eprintln!(
+            "egl: SKIPPED: no <EGL/egl.h> (Debian: apt-get install libegl-dev libopengl-dev)"
+        );
+        return None;
+    }
+    let softgl_vendor = support::lib_dir().join("softgl_egl.json");
+    assert!(
+        softgl_vendor.exists(),
+        "{} is missing: run `cargo xtask build` first (cargo xtask test does)",
+        softgl_vendor.display()
+    );
+    let work = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("egl");
+    std::fs::create_dir_all(&work).expect("scratch folder");
+    Some(Setup {
+        work,
+        softgl_vendor,
+    })
+}
+
+/// Builds `egl_tests/<program>.c` against libglvnd; None (with a note) when it cannot
+/// be linked for want of libglvnd's libraries.
+fn compile(setup: &Setup, program: &str) -> Option<PathBuf> {
+    let exe = setup.work.join(program);
+    let source = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("egl_tests")
+        .join(format!("{program}.c"));
+    let out = Command::new("cc")
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-D_DEFAULT_SOURCE",
+        ])
+        .arg(&source)
+        .args(["-lEGL", "-lOpenGL", "-lpthread", "-o"])
+        .arg(&exe)
+        .output()
+        .expect("cc runs");
+    if !out.status.success() {
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        if stderr.contains("cannot find -lEGL") || stderr.contains("cannot find -lOpenGL") {
+            eprintln!("egl: SKIPPED: libglvnd's libEGL / libOpenGL are missing (Debian: apt-get install libegl-dev libopengl-dev)");
+            return None;
+        }
+        panic!("cc failed for {program}:\n{stderr}");
+    }
+    Some(exe)
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Vendor {
+    Softgl,
+    Mesa,
+}
+
+struct Run {
+    stdout: String,
+    stderr: String,
+}
+
+/// Runs `exe` with one vendor library; Err with its output when it fails.
+fn run(setup: &Setup, exe: &Path, args: &[&str], vendor: Vendor) -> Result<Run, String> {
+    let tag = match vendor {
+        Vendor::Softgl => "softgl",
+        Vendor::Mesa => "mesa",
+    };
+    let program = exe
+        .file_name()
+        .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    let stem = format!("{program}_{}.{tag}", args.first().copied().unwrap_or(""));
+    let stdout_path = setup.work.join(format!("{stem}.stdout"));
+    let stderr_path = setup.work.join(format!("{stem}.stderr"));
+    let mut command = Command::new(exe);
+    command
+        .args(args)
+        .env_remove("LD_LIBRARY_PATH")
+        .env_remove("DISPLAY")
+        .env_remove("__EGL_VENDOR_LIBRARY_DIRS")
+        .stdin(Stdio::null())
+        .stdout(std::fs::File::create(&stdout_path).map_err(|e| e.to_string())?)
+        .stderr(std::fs::File::create(&stderr_path).map_err(|e| e.to_string())?);
+    match vendor {
+        Vendor::Softgl => command
+            .env("__EGL_VENDOR_LIBRARY_FILENAMES", &setup.softgl_vendor)
+            .env_remove("EGL_PLATFORM"),
+        Vendor::Mesa => command
+            .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_VENDOR)
+            .env("EGL_PLATFORM", "surfaceless")
+            .env("LIBGL_ALWAYS_SOFTWARE", "1"),
+    };
+    let mut child = command
+        .spawn()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
+            break status;
+        }
+        if started.elapsed() > RUN_TIMEOUT {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(format!("{} {args:?} on {tag} timed out", exe.display()));
+        }
+        thread::sleep(Duration::from_millis(20));
+    };
+    let result = Run {
+        stdout: std::fs::read_to_string(&stdout_path).unwrap_or_default(),
+        stderr: std::fs::read_to_string(&stderr_path).unwrap_or_default(),
+    };
+    if !status.success() {
+        return Err(format!(
+            "{} {args:?} on {tag} failed: {status}\nstdout:\n{}stderr:\n{}",
+            exe.display(),
+            result.stdout,
+            result.stderr
+        ));
+    }
+    Ok(result)
+}
+
+/// Whether Mesa's EGL is there to compare with (a note when not).
+fn mesa_available() -> bool {
+    let there = Path::new(MESA_VENDOR).exists();
+    if !there {
+        eprintln!(
+            "egl: Mesa comparison SKIPPED: no {MESA_VENDOR} (Debian: apt-get install libegl-mesa0)"
+        );
+    }
+    there
+}
+
+/// The first line where two outputs differ.
+fn first_difference(actual: &str, expected: &str) -> Option<String> {
+    let (a, e): (Vec<&str>, Vec<&str>) = (actual.lines().collect(), expected.lines().collect());
+    (0..a.len().max(e.len())).find_map(|i| {
+        let (x, y) = (a.get(i).copied(), e.get(i).copied());
+        (x != y).then(|| format!("line {}: softgl {x:?}, Mesa {y:?}", i + 1))
+    })
+}
+
+#[test]
+fn pbuffer_scene_matches_mesa() {
+    let Some(setup) = setup() else { return };
+    let Some(exe) = compile(&setup, "pbuffer") else {
+        return;
+    };
+    let mesa = mesa_available();
+    let mut failures = Vec::new();
+    for platform in ["surfaceless", "device", "default"] {
+        let image = |tag: &str| setup.work.join(format!("pbuffer_{platform}.{tag}.pam"));
+        let softgl_image = image("softgl");
+        let softgl = run(
+            &setup,
+            &exe,
+            &[platform, softgl_image.to_str().expect("UTF-8 path")],
+            Vendor::Softgl,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            softgl.stderr.contains("GL_RENDERER: softgl"),
+            "{platform}: softgl's vendor library did not render:\n{}",
+            softgl.stderr
+        );
+        if !mesa {
+            continue;
+        }
+        let mesa_image = image("mesa");
+        let expected = match run(
+            &setup,
+            &exe,
+            &[platform, mesa_image.to_str().expect("UTF-8 path")],
+            Vendor::Mesa,
+        ) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!(
+                    "egl pbuffer {platform}: Mesa comparison SKIPPED: Mesa's EGL failed: {e}"
+                );
+                continue;
+            }
+        };
+        if !expected.stderr.contains("llvmpipe") {
+            eprintln!("egl pbuffer {platform}: Mesa comparison SKIPPED: Mesa did not use llvmpipe");
+            continue;
+        }
+        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
+            failures.push(format!("{platform}: stdout differs at {d}"));
+        }
+        let a = support::read_image(&softgl_image).expect("softgl's image");
+        let e = support::read_image(&mesa_image).expect("Mesa's image");
+        let (off, total) = support::count_off(&a, &e);
+        println!("egl pbuffer {platform}: {off} of {total} pixels off vs Mesa");
+        if off != 0 || a.dimensions() != e.dimensions() {
+            let diff = setup.work.join(format!("pbuffer_{platform}.diff.png"));
+            let _ = support::diff_image(&a, &e).save(&diff);
+            failures.push(format!(
+                "{platform}: {off} of {total} pixels off vs Mesa (0 expected); see {}",
+                diff.display()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn errors_match_mesa() {
+    let Some(setup) = setup() else { return };
+    let Some(exe) = compile(&setup, "errors") else {
+        return;
+    };
+    let mesa = mesa_available();
+    for platform in ["surfaceless", "device"] {
+        let softgl =
+            run(&setup, &exe, &[platform], Vendor::Softgl).unwrap_or_else(|e| panic!("{e}"));
+        assert!(softgl.stdout.contains("display ok"), "{}", softgl.stdout);
+        if !mesa {
+            continue;
+        }
+        let expected = match run(&setup, &exe, &[platform], Vendor::Mesa) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!("egl errors {platform}: Mesa comparison SKIPPED: Mesa's EGL failed: {e}");
+                continue;
+            }
+        };
+        let lines = expected.stdout.lines().count();
+        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
+            panic!("egl errors {platform}: {d}");
+        }
+        println!("egl errors {platform}: {lines} lines, all as Mesa's");
+    }
+}
