@@ -194,7 +194,31 @@ int main(int argc, char **argv)
       eglMakeCurrent(dpy, pbuffer, EGL_NO_SURFACE, ctx));
     E("eglMakeCurrent(bogus surfaces)", eglMakeCurrent(dpy, BOGUS, BOGUS, ctx));
     E("eglMakeCurrent(bogus display)", eglMakeCurrent(BOGUS, pbuffer, pbuffer, ctx));
+    /* Fence syncs (EGL 1.5). */
+    E("eglCreateSync(fence, no current context)", eglCreateSync(dpy, EGL_SYNC_FENCE, NULL));
     E("eglMakeCurrent", eglMakeCurrent(dpy, pbuffer, pbuffer, ctx));
+    static const EGLAttrib bad_sync_attrib[] = {0x1234, 0, EGL_NONE};
+    E("eglCreateSync(bad type)", eglCreateSync(dpy, 0x1234, NULL));
+    E("eglCreateSync(bad attribute)", eglCreateSync(dpy, EGL_SYNC_FENCE, bad_sync_attrib));
+    EGLSync sync = eglCreateSync(dpy, EGL_SYNC_FENCE, NULL);
+    printf("%-64s 0x%04x\n", "eglCreateSync(fence)", (unsigned)eglGetError());
+    EGLint waited = eglClientWaitSync(dpy, sync, EGL_SYNC_FLUSH_COMMANDS_BIT, EGL_FOREVER);
+    printf("%-64s 0x%04x 0x%04x\n", "eglClientWaitSync", (unsigned)waited, (unsigned)eglGetError());
+    EGLAttrib attrib = 0;
+    E("eglGetSyncAttrib(EGL_SYNC_STATUS)", eglGetSyncAttrib(dpy, sync, EGL_SYNC_STATUS, &attrib));
+    printf("%-64s 0x%04x\n", "sync status after the wait", (unsigned)attrib);
+    E("eglGetSyncAttrib(EGL_SYNC_TYPE)", eglGetSyncAttrib(dpy, sync, EGL_SYNC_TYPE, &attrib));
+    printf("%-64s 0x%04x\n", "sync type", (unsigned)attrib);
+    E("eglGetSyncAttrib(EGL_SYNC_CONDITION)",
+      eglGetSyncAttrib(dpy, sync, EGL_SYNC_CONDITION, &attrib));
+    printf("%-64s 0x%04x\n", "sync condition", (unsigned)attrib);
+    E("eglGetSyncAttrib(bad attribute)", eglGetSyncAttrib(dpy, sync, 0x1234, &attrib));
+    E("eglGetSyncAttrib(bogus sync)", eglGetSyncAttrib(dpy, BOGUS, EGL_SYNC_TYPE, &attrib));
+    E("eglWaitSync(flags)", eglWaitSync(dpy, sync, 1));
+    E("eglWaitSync", eglWaitSync(dpy, sync, 0));
+    E("eglClientWaitSync(bogus sync)", eglClientWaitSync(dpy, BOGUS, 0, 0));
+    E("eglDestroySync", eglDestroySync(dpy, sync));
+    E("eglDestroySync(twice)", eglDestroySync(dpy, sync));
     E("eglSwapBuffers(current pbuffer)", eglSwapBuffers(dpy, pbuffer));
     E("eglSwapInterval(current pbuffer)", eglSwapInterval(dpy, 1));
     E("eglWaitNative(bad engine)", eglWaitNative(0x1234));

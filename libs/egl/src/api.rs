@@ -911,6 +911,98 @@ extern "C" fn eglWaitNative(engine: EGLint) -> EGLBoolean {
     })
 }
 
+// ---------------------------------------------------------------------------------------
+// Fence syncs (EGL 1.5 §3.8).
+
+/// EGLSync handles.
+type EGLSync = *mut c_void;
+
+unsafe extern "C" fn eglCreateSync(
+    dpy: EGLDisplay,
+    kind: EGLenum,
+    attribs: *const EGLAttrib,
+) -> EGLSync {
+    entry("eglCreateSync", std::ptr::null_mut(), || {
+        drop(initialized(dpy)?);
+        if kind != EGL_SYNC_FENCE {
+            // EGL_SYNC_CL_EVENT needs OpenCL; no other type exists in EGL 1.5.
+            return Err(EGL_BAD_PARAMETER);
+        }
+        // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+        if !unsafe { pairs(attribs, |a| a as i64) }.is_empty() {
+            return Err(EGL_BAD_ATTRIBUTE);
+        }
+        // A fence goes into the current context's command stream, on this display.
+        let on_display = with_bound(|b| b.is_some_and(|b| b.display.handle() == dpy));
+        if !on_display {
+            return Err(EGL_BAD_MATCH);
+        }
+        winsys::with_current(|gl| {
+            let _ = gl.finish();
+        });
+        let sync = Arc::new(FenceSync);
+        let handle = Arc::as_ptr(&sync) as EGLSync;
+        initialized(dpy)?.syncs.push(sync);
+        Ok(handle)
+    })
+}
+
+extern "C" fn eglDestroySync(dpy: EGLDisplay, sync: EGLSync) -> EGLBoolean {
+    entry("eglDestroySync", EGL_FALSE, || {
+        let mut state = initialized(dpy)?;
+        state.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
+        state.syncs.retain(|s| Arc::as_ptr(s) as EGLSync != sync);
+        Ok(EGL_TRUE)
+    })
+}
+
+extern "C" fn eglClientWaitSync(
+    dpy: EGLDisplay,
+    sync: EGLSync,
+    flags: EGLint,
+    timeout: u64,
+) -> EGLint {
+    let _ = (flags, timeout);
+    entry("eglClientWaitSync", EGL_FALSE as EGLint, || {
+        initialized(dpy)?.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
+        // Signaled since it was made.
+        Ok(EGL_CONDITION_SATISFIED)
+    })
+}
+
+extern "C" fn eglWaitSync(dpy: EGLDisplay, sync: EGLSync, flags: EGLint) -> EGLBoolean {
+    entry("eglWaitSync", EGL_FALSE, || {
+        initialized(dpy)?.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
+        if flags != 0 {
+            return Err(EGL_BAD_PARAMETER);
+        }
+        if !with_bound(|b| b.is_some_and(|b| b.display.handle() == dpy)) {
+            return Err(EGL_BAD_MATCH);
+        }
+        Ok(EGL_TRUE)
+    })
+}
+
+unsafe extern "C" fn eglGetSyncAttrib(
+    dpy: EGLDisplay,
+    sync: EGLSync,
+    attribute: EGLint,
+    value: *mut EGLAttrib,
+) -> EGLBoolean {
+    entry("eglGetSyncAttrib", EGL_FALSE, || {
+        initialized(dpy)?.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
+        let v = match attribute {
+            EGL_SYNC_TYPE => EGL_SYNC_FENCE as EGLint,
+            EGL_SYNC_STATUS => EGL_SIGNALED,
+            EGL_SYNC_CONDITION => EGL_SYNC_PRIOR_COMMANDS_COMPLETE,
+            _ => return Err(EGL_BAD_ATTRIBUTE),
+        };
+        // SAFETY: NULL or one writable EGLAttrib (EGL's contract).
+        unsafe { put(value, v as EGLAttrib) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
 /// The EGL function called `name`, as getProcAddress hands it to libEGL.
 pub fn entry_point(name: &str) -> Option<*mut c_void> {
     Some(match name {
@@ -948,6 +1040,11 @@ pub fn entry_point(name: &str) -> Option<*mut c_void> {
         "eglWaitGL" => eglWaitGL as *mut c_void,
         "eglWaitClient" => eglWaitClient as *mut c_void,
         "eglWaitNative" => eglWaitNative as *mut c_void,
+        "eglCreateSync" => eglCreateSync as *mut c_void,
+        "eglDestroySync" => eglDestroySync as *mut c_void,
+        "eglClientWaitSync" => eglClientWaitSync as *mut c_void,
+        "eglWaitSync" => eglWaitSync as *mut c_void,
+        "eglGetSyncAttrib" => eglGetSyncAttrib as *mut c_void,
         "eglQueryDevicesEXT" => eglQueryDevicesEXT as *mut c_void,
         "eglQueryDeviceStringEXT" => eglQueryDeviceStringEXT as *mut c_void,
         "eglQueryDeviceAttribEXT" => eglQueryDeviceAttribEXT as *mut c_void,

@@ -32,6 +32,7 @@ pub struct DisplayState {
     pub initialized: bool,
     pub contexts: Vec<Arc<EglContext>>,
     pub surfaces: Vec<Arc<Surface>>,
+    pub syncs: Vec<Arc<FenceSync>>,
 }
 
 impl DisplayState {
@@ -39,6 +40,13 @@ impl DisplayState {
         self.contexts
             .iter()
             .find(|c| Arc::as_ptr(c) as *mut c_void == handle && !handle.is_null())
+            .cloned()
+    }
+
+    pub fn sync(&self, handle: *mut c_void) -> Option<Arc<FenceSync>> {
+        self.syncs
+            .iter()
+            .find(|s| Arc::as_ptr(s) as *mut c_void == handle && !handle.is_null())
             .cloned()
     }
 
@@ -57,6 +65,7 @@ const fn display(platform: EGLenum) -> Display {
             initialized: false,
             contexts: Vec::new(),
             surfaces: Vec::new(),
+            syncs: Vec::new(),
         }),
     }
 }
@@ -100,6 +109,11 @@ pub struct EglContext {
     /// The thread it is current on.
     pub owner: Mutex<Option<ThreadId>>,
 }
+
+/// One EGL_SYNC_FENCE. softgl's rendering is complete when the fence is made (the
+/// context's queued draws are drawn first), so it is created signaled.
+/// (Its handle is the address of its Arc's allocation, unique while it lives.)
+pub struct FenceSync;
 
 /// One pbuffer.
 pub struct Surface {
