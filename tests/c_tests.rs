@@ -43,8 +43,7 @@ use std::fmt::Write as _;
 use std::fs::{self, File};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::thread;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use support::*;
 
 /// A scene program that runs longer than this is killed.
@@ -436,21 +435,8 @@ fn run(
     let mut child = command
         .spawn()
         .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
-    let started = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
-            break status;
-        }
-        if started.elapsed() > RUN_TIMEOUT {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!(
-                "{} ({tag}) timed out after {RUN_TIMEOUT:?}",
-                exe.display()
-            ));
-        }
-        thread::sleep(Duration::from_millis(20));
-    };
+    let status = wait_with_timeout(&mut child, RUN_TIMEOUT)
+        .map_err(|e| format!("{} ({tag}) {e}", exe.display()))?;
     let stdout = fs::read_to_string(&stdout_path).unwrap_or_default();
     if !status.success() {
         let stderr = fs::read_to_string(&stderr_path).unwrap_or_default();

@@ -20,8 +20,7 @@ mod support;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::thread;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 const RUN_TIMEOUT: Duration = Duration::from_secs(60);
 const MESA_VENDOR: &str = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
@@ -127,18 +126,8 @@ fn run(setup: &Setup, exe: &Path, args: &[&str], vendor: Vendor) -> Result<Run, 
     let mut child = command
         .spawn()
         .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
-    let started = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
-            break status;
-        }
-        if started.elapsed() > RUN_TIMEOUT {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("{} {args:?} on {tag} timed out", exe.display()));
-        }
-        thread::sleep(Duration::from_millis(20));
-    };
+    let status = support::wait_with_timeout(&mut child, RUN_TIMEOUT)
+        .map_err(|e| format!("{} {args:?} on {tag} {e}", exe.display()))?;
     let result = Run {
         stdout: std::fs::read_to_string(&stdout_path).unwrap_or_default(),
         stderr: std::fs::read_to_string(&stderr_path).unwrap_or_default(),
@@ -152,6 +141,14 @@ fn run(setup: &Setup, exe: &Path, args: &[&str], vendor: Vendor) -> Result<Run, 
         ));
     }
     Ok(result)
+}
+
+/// Runs `exe` on Mesa's EGL; None, with a note, when Mesa fails there (the comparison
+/// is skipped, not failed: it is Mesa's setup that is missing).
+fn run_mesa(setup: &Setup, exe: &Path, args: &[&str]) -> Option<Run> {
+    run(setup, exe, args, Vendor::Mesa)
+        .map_err(|e| eprintln!("egl {args:?}: Mesa comparison SKIPPED: Mesa's EGL failed: {e}"))
+        .ok()
 }
 
 /// Whether Mesa's EGL is there to compare with (a note when not).
@@ -201,19 +198,9 @@ fn pbuffer_scene_matches_mesa() {
             continue;
         }
         let mesa_image = image("mesa");
-        let expected = match run(
-            &setup,
-            &exe,
-            &[platform, mesa_image.to_str().expect("UTF-8 path")],
-            Vendor::Mesa,
-        ) {
-            Ok(run) => run,
-            Err(e) => {
-                eprintln!(
-                    "egl pbuffer {platform}: Mesa comparison SKIPPED: Mesa's EGL failed: {e}"
-                );
-                continue;
-            }
+        let mesa_args = [platform, mesa_image.to_str().expect("UTF-8 path")];
+        let Some(expected) = run_mesa(&setup, &exe, &mesa_args) else {
+            continue;
         };
         if !expected.stderr.contains("llvmpipe") {
             eprintln!("egl pbuffer {platform}: Mesa comparison SKIPPED: Mesa did not use llvmpipe");
@@ -252,12 +239,8 @@ fn errors_match_mesa() {
         if !mesa {
             continue;
         }
-        let expected = match run(&setup, &exe, &[platform], Vendor::Mesa) {
-            Ok(run) => run,
-            Err(e) => {
-                eprintln!("egl errors {platform}: Mesa comparison SKIPPED: Mesa's EGL failed: {e}");
-                continue;
-            }
+        let Some(expected) = run_mesa(&setup, &exe, &[platform]) else {
+            continue;
         };
         let lines = expected.stdout.lines().count();
         if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {

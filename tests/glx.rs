@@ -233,18 +233,8 @@ fn run_with_env(
     let mut child = command
         .spawn()
         .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
-    let started = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
-            break status;
-        }
-        if started.elapsed() > RUN_TIMEOUT {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("{} ({tag}) timed out", exe.display()));
-        }
-        thread::sleep(Duration::from_millis(20));
-    };
+    let status = support::wait_with_timeout(&mut child, RUN_TIMEOUT)
+        .map_err(|e| format!("{} ({tag}) {e}", exe.display()))?;
     let result = Run {
         stdout: fs::read_to_string(&stdout_path).unwrap_or_default(),
         stderr: fs::read_to_string(&stderr_path).unwrap_or_default(),

@@ -30,6 +30,26 @@ pub fn target_dir() -> PathBuf {
     )
 }
 
+/// Waits for `child` to exit, at most `timeout`: past it, kills it and returns
+/// Err("timed out after ...").
+pub fn wait_with_timeout(
+    child: &mut std::process::Child,
+    timeout: std::time::Duration,
+) -> Result<std::process::ExitStatus, String> {
+    let started = std::time::Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().map_err(|e| e.to_string())? {
+            return Ok(status);
+        }
+        if started.elapsed() > timeout {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(format!("timed out after {timeout:?}"));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
 /// Off pixels and the pixel count of the union of both images' areas.
 pub fn count_off(a: &RgbaImage, e: &RgbaImage) -> (u64, u64) {
     let (width, height) = (a.width().max(e.width()), a.height().max(e.height()));
