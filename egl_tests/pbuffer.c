@@ -104,6 +104,13 @@ static void print_gl_state(const char *when)
            bits[1], bits[2], glGetError());
 }
 
+static void print_pixel(const char *what, int x, int y)
+{
+    unsigned char p[4] = {0, 0, 0, 0};
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    printf("%s: (%d, %d) = %d %d %d %d\n", what, x, y, p[0], p[1], p[2], p[3]);
+}
+
 static void draw_scene(void)
 {
     glClearColor(0.1f, 0.15f, 0.2f, 1.0f);
@@ -241,6 +248,14 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_VIEWPORT, viewport);
     printf("surfaceless: viewport kept %d %d %d %d\n", viewport[0], viewport[1], viewport[2],
            viewport[3]);
+    /* Drawing with no framebuffer draws nothing (Mesa reports
+     * GL_INVALID_FRAMEBUFFER_OPERATION, GL 3.0's error; stderr, not compared). */
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(0.0f, 0.0f); glVertex2f(1.0f, 0.0f); glVertex2f(0.0f, 1.0f);
+    glEnd();
+    glFinish();
+    fprintf(stderr, "surfaceless draw: glGetError 0x%04x\n", glGetError());
 
     /* A second context, first made current with no surface. */
     EGLContext ctx2 = eglCreateContext(dpy, config, EGL_NO_CONTEXT, NULL);
@@ -251,6 +266,17 @@ int main(int argc, char **argv)
            viewport[2], viewport[3]);
     check(eglMakeCurrent(dpy, pbuffer, pbuffer, ctx2), "eglMakeCurrent(second, pbuffer)");
     print_gl_state("second, then on the pbuffer");
+    /* The pbuffer's pixels are the surface's: the second context reads what the first
+     * drew, draws over a corner, and the first context then sees that corner. */
+    print_pixel("second context reads the first's scene", 100, 75);
+    glClearColor(1.0f, 0.5f, 0.25f, 1.0f);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 10, 10);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    check(eglMakeCurrent(dpy, pbuffer, pbuffer, ctx), "eglMakeCurrent(first again)");
+    print_pixel("first context reads the second's corner", 5, 5);
+    print_pixel("first context reads its scene", 100, 75);
 
     check(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT), "release");
     printf("released: current context none %d\n", eglGetCurrentContext() == EGL_NO_CONTEXT);

@@ -122,6 +122,19 @@ unsafe fn put<T>(p: *mut T, value: T) -> Result<(), EGLint> {
     Ok(())
 }
 
+/// A query writing one value: EGL function `name` answers `f`'s value in `out`.
+///
+/// # Safety
+/// `out` is NULL (EGL_BAD_PARAMETER) or points to one writable `T`.
+unsafe fn answer<T>(name: &str, out: *mut T, f: impl FnOnce() -> Result<T, EGLint>) -> EGLBoolean {
+    entry(name, EGL_FALSE, || {
+        let value = f()?;
+        // SAFETY: forwarded caller contract.
+        unsafe { put(out, value) }?;
+        Ok(EGL_TRUE)
+    })
+}
+
 fn display(dpy: EGLDisplay) -> Result<&'static Display, EGLint> {
     Display::from_handle(dpy).ok_or(EGL_BAD_DISPLAY)
 }
@@ -350,15 +363,15 @@ unsafe extern "C" fn eglGetConfigAttrib(
     attribute: EGLint,
     value: *mut EGLint,
 ) -> EGLBoolean {
-    entry("eglGetConfigAttrib", EGL_FALSE, || {
-        drop(initialized(dpy)?);
-        let v = config_of(config)?
-            .attrib(attribute)
-            .ok_or(EGL_BAD_ATTRIBUTE)?;
-        // SAFETY: NULL or one writable EGLint (EGL's contract).
-        unsafe { put(value, v) }?;
-        Ok(EGL_TRUE)
-    })
+    // SAFETY: `value` is NULL or one writable value (EGL's contract).
+    unsafe {
+        answer("eglGetConfigAttrib", value, || {
+            drop(initialized(dpy)?);
+            config_of(config)?
+                .attrib(attribute)
+                .ok_or(EGL_BAD_ATTRIBUTE)
+        })
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -406,6 +419,7 @@ unsafe extern "C" fn eglCreatePbufferSurface(
             swap_behavior: AtomicI32::new(EGL_BUFFER_DESTROYED),
             multisample_resolve: AtomicI32::new(EGL_MULTISAMPLE_RESOLVE_DEFAULT),
             swap_interval: AtomicI32::new(1),
+            content: Mutex::new(Content::Nothing),
         });
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
@@ -482,11 +496,10 @@ extern "C" fn eglCreatePbufferFromClientBuffer(
 extern "C" fn eglDestroySurface(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean {
     entry("eglDestroySurface", EGL_FALSE, || {
         let mut state = initialized(dpy)?;
-        state.surface(surface).ok_or(EGL_BAD_SURFACE)?;
-        state
-            .surfaces
-            .retain(|s| Arc::as_ptr(s) as EGLSurface != surface);
-        Ok(EGL_TRUE)
+        match remove(&mut state.surfaces, surface) {
+            true => Ok(EGL_TRUE),
+            false => Err(EGL_BAD_SURFACE),
+        }
     })
 }
 
@@ -496,31 +509,31 @@ unsafe extern "C" fn eglQuerySurface(
     attribute: EGLint,
     value: *mut EGLint,
 ) -> EGLBoolean {
-    entry("eglQuerySurface", EGL_FALSE, || {
-        let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
-        let v = match attribute {
-            EGL_CONFIG_ID => s.config.id,
-            EGL_WIDTH => s.width,
-            EGL_HEIGHT => s.height,
-            EGL_LARGEST_PBUFFER => s.largest as EGLint,
-            EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
-            EGL_MIPMAP_TEXTURE => EGL_FALSE as EGLint,
-            EGL_MIPMAP_LEVEL => s.mipmap_level.load(Ordering::Relaxed),
-            EGL_RENDER_BUFFER => EGL_BACK_BUFFER,
-            EGL_SWAP_BEHAVIOR => s.swap_behavior.load(Ordering::Relaxed),
-            EGL_MULTISAMPLE_RESOLVE => s.multisample_resolve.load(Ordering::Relaxed),
-            EGL_HORIZONTAL_RESOLUTION | EGL_VERTICAL_RESOLUTION | EGL_PIXEL_ASPECT_RATIO => {
-                EGL_UNKNOWN
-            }
-            EGL_GL_COLORSPACE => EGL_GL_COLORSPACE_LINEAR,
-            EGL_VG_COLORSPACE => EGL_GL_COLORSPACE_SRGB,
-            EGL_VG_ALPHA_FORMAT => EGL_VG_ALPHA_FORMAT_NONPRE,
-            _ => return Err(EGL_BAD_ATTRIBUTE),
-        };
-        // SAFETY: NULL or one writable EGLint (EGL's contract).
-        unsafe { put(value, v) }?;
-        Ok(EGL_TRUE)
-    })
+    // SAFETY: `value` is NULL or one writable value (EGL's contract).
+    unsafe {
+        answer("eglQuerySurface", value, || {
+            let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+            Ok(match attribute {
+                EGL_CONFIG_ID => s.config.id,
+                EGL_WIDTH => s.width,
+                EGL_HEIGHT => s.height,
+                EGL_LARGEST_PBUFFER => s.largest as EGLint,
+                EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
+                EGL_MIPMAP_TEXTURE => EGL_FALSE as EGLint,
+                EGL_MIPMAP_LEVEL => s.mipmap_level.load(Ordering::Relaxed),
+                EGL_RENDER_BUFFER => EGL_BACK_BUFFER,
+                EGL_SWAP_BEHAVIOR => s.swap_behavior.load(Ordering::Relaxed),
+                EGL_MULTISAMPLE_RESOLVE => s.multisample_resolve.load(Ordering::Relaxed),
+                EGL_HORIZONTAL_RESOLUTION | EGL_VERTICAL_RESOLUTION | EGL_PIXEL_ASPECT_RATIO => {
+                    EGL_UNKNOWN
+                }
+                EGL_GL_COLORSPACE => EGL_GL_COLORSPACE_LINEAR,
+                EGL_VG_COLORSPACE => EGL_GL_COLORSPACE_SRGB,
+                EGL_VG_ALPHA_FORMAT => EGL_VG_ALPHA_FORMAT_NONPRE,
+                _ => return Err(EGL_BAD_ATTRIBUTE),
+            })
+        })
+    }
 }
 
 extern "C" fn eglSurfaceAttrib(
@@ -730,6 +743,7 @@ unsafe extern "C" fn eglCreateContext(
             gl: Arc::new(Mutex::new(softgl::state::Context::new(visual))),
             major,
             owner: Mutex::new(None),
+            holds: Mutex::new(std::sync::Weak::new()),
         });
         let handle = Arc::as_ptr(&context) as EGLContext;
         state.contexts.push(context);
@@ -740,11 +754,10 @@ unsafe extern "C" fn eglCreateContext(
 extern "C" fn eglDestroyContext(dpy: EGLDisplay, ctx: EGLContext) -> EGLBoolean {
     entry("eglDestroyContext", EGL_FALSE, || {
         let mut state = initialized(dpy)?;
-        state.context(ctx).ok_or(EGL_BAD_CONTEXT)?;
-        state
-            .contexts
-            .retain(|c| Arc::as_ptr(c) as EGLContext != ctx);
-        Ok(EGL_TRUE)
+        match remove(&mut state.contexts, ctx) {
+            true => Ok(EGL_TRUE),
+            false => Err(EGL_BAD_CONTEXT),
+        }
     })
 }
 
@@ -754,28 +767,28 @@ unsafe extern "C" fn eglQueryContext(
     attribute: EGLint,
     value: *mut EGLint,
 ) -> EGLBoolean {
-    entry("eglQueryContext", EGL_FALSE, || {
-        let c = initialized(dpy)?.context(ctx).ok_or(EGL_BAD_CONTEXT)?;
-        let v = match attribute {
-            EGL_CONFIG_ID => c.config.id,
-            EGL_CONTEXT_CLIENT_TYPE => EGL_OPENGL_API as EGLint,
-            EGL_CONTEXT_CLIENT_VERSION => c.major,
-            EGL_RENDER_BUFFER => {
-                let on_surface = with_bound(|b| {
-                    b.is_some_and(|b| Arc::ptr_eq(&b.context, &c) && b.surface.is_some())
-                });
-                // A context on a pbuffer renders to its back buffer; otherwise none.
-                match on_surface {
-                    true => EGL_BACK_BUFFER,
-                    false => EGL_NONE,
+    // SAFETY: `value` is NULL or one writable value (EGL's contract).
+    unsafe {
+        answer("eglQueryContext", value, || {
+            let c = initialized(dpy)?.context(ctx).ok_or(EGL_BAD_CONTEXT)?;
+            Ok(match attribute {
+                EGL_CONFIG_ID => c.config.id,
+                EGL_CONTEXT_CLIENT_TYPE => EGL_OPENGL_API as EGLint,
+                EGL_CONTEXT_CLIENT_VERSION => c.major,
+                EGL_RENDER_BUFFER => {
+                    let on_surface = with_bound(|b| {
+                        b.is_some_and(|b| Arc::ptr_eq(&b.context, &c) && b.surface.is_some())
+                    });
+                    // A context on a pbuffer renders to its back buffer; otherwise none.
+                    match on_surface {
+                        true => EGL_BACK_BUFFER,
+                        false => EGL_NONE,
+                    }
                 }
-            }
-            _ => return Err(EGL_BAD_ATTRIBUTE),
-        };
-        // SAFETY: NULL or one writable EGLint (EGL's contract).
-        unsafe { put(value, v) }?;
-        Ok(EGL_TRUE)
-    })
+                _ => return Err(EGL_BAD_ATTRIBUTE),
+            })
+        })
+    }
 }
 
 extern "C" fn eglMakeCurrent(
@@ -833,15 +846,8 @@ extern "C" fn eglMakeCurrent(
         if elsewhere(&context.owner) || surface.as_ref().is_some_and(|s| elsewhere(&s.owner)) {
             return Err(EGL_BAD_ACCESS);
         }
-        // Size the framebuffer first, so a failure leaves the old binding current.
-        let (width, height) = surface
-            .as_ref()
-            .map_or((0, 0), |s| (s.width as usize, s.height as usize));
-        match winsys::with_context(&context.gl, |gl| gl.resize(width, height)) {
-            None => return Err(EGL_BAD_ACCESS),
-            Some(false) => return Err(EGL_BAD_ALLOC),
-            Some(true) => {}
-        }
+        // The framebuffer first, so a failure leaves the old binding current.
+        attach(&context, surface.as_ref())?;
         // The old binding's owners are cleared before the new ones are set.
         set_bound(None);
         if !winsys::set_current(Some(context.gl.clone())) {
@@ -950,9 +956,10 @@ unsafe extern "C" fn eglCreateSync(
 extern "C" fn eglDestroySync(dpy: EGLDisplay, sync: EGLSync) -> EGLBoolean {
     entry("eglDestroySync", EGL_FALSE, || {
         let mut state = initialized(dpy)?;
-        state.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
-        state.syncs.retain(|s| Arc::as_ptr(s) as EGLSync != sync);
-        Ok(EGL_TRUE)
+        match remove(&mut state.syncs, sync) {
+            true => Ok(EGL_TRUE),
+            false => Err(EGL_BAD_PARAMETER),
+        }
     })
 }
 
@@ -989,18 +996,18 @@ unsafe extern "C" fn eglGetSyncAttrib(
     attribute: EGLint,
     value: *mut EGLAttrib,
 ) -> EGLBoolean {
-    entry("eglGetSyncAttrib", EGL_FALSE, || {
-        initialized(dpy)?.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
-        let v = match attribute {
-            EGL_SYNC_TYPE => EGL_SYNC_FENCE as EGLint,
-            EGL_SYNC_STATUS => EGL_SIGNALED,
-            EGL_SYNC_CONDITION => EGL_SYNC_PRIOR_COMMANDS_COMPLETE,
-            _ => return Err(EGL_BAD_ATTRIBUTE),
-        };
-        // SAFETY: NULL or one writable EGLAttrib (EGL's contract).
-        unsafe { put(value, v as EGLAttrib) }?;
-        Ok(EGL_TRUE)
-    })
+    // SAFETY: `value` is NULL or one writable value (EGL's contract).
+    unsafe {
+        answer("eglGetSyncAttrib", value, || {
+            initialized(dpy)?.sync(sync).ok_or(EGL_BAD_PARAMETER)?;
+            Ok(match attribute {
+                EGL_SYNC_TYPE => EGL_SYNC_FENCE as EGLint,
+                EGL_SYNC_STATUS => EGL_SIGNALED,
+                EGL_SYNC_CONDITION => EGL_SYNC_PRIOR_COMMANDS_COMPLETE,
+                _ => return Err(EGL_BAD_ATTRIBUTE),
+            } as EGLAttrib)
+        })
+    }
 }
 
 /// The EGL function called `name`, as getProcAddress hands it to libEGL.

@@ -1,20 +1,24 @@
 //! EGL's objects: the two displays, their contexts and pbuffers, what is current on each
 //! thread, and each thread's last error.
 //!
-//! A context owns its framebuffer (softgl's core keeps it in the GL context, as OSMesa
-//! and GLX do): made current on a pbuffer, it is sized to the pbuffer; with no surface,
-//! 0×0. Handles are the objects' addresses, looked up in their display's lists before
+//! softgl's core keeps the framebuffer in the GL context (as OSMesa and GLX use it), but
+//! an EGL pbuffer's pixels are the surface's: a context made current on a pbuffer takes
+//! the pbuffer's framebuffer in (from the surface, or from the context that last drew
+//! to it), and gives its own back to the surface it last drew to ([`attach`]). With no
+//! surface, its framebuffer is 0×0. Handles are the objects' addresses, looked up in their display's lists before
 //! use, so a stale or foreign handle is an error, never a dereference. Destroying a
 //! context or surface that is current only takes it off the lists (its handle is invalid
 //! from then on); it lives until released, as EGL 1.5 §3.7.3 and §3.5.6 say.
 
 use crate::config::Config;
 use crate::consts::*;
+use softgl::framebuffer::Framebuffer;
+use softgl::state::Context;
 use softgl::winsys::{self, ContextHandle};
 use std::cell::{Cell, RefCell};
 use std::ffi::c_void;
 use std::sync::atomic::AtomicI32;
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::{Arc, Mutex, MutexGuard, Weak};
 use std::thread::ThreadId;
 
 pub fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
@@ -37,25 +41,30 @@ pub struct DisplayState {
 
 impl DisplayState {
     pub fn context(&self, handle: *mut c_void) -> Option<Arc<EglContext>> {
-        self.contexts
-            .iter()
-            .find(|c| Arc::as_ptr(c) as *mut c_void == handle && !handle.is_null())
-            .cloned()
-    }
-
-    pub fn sync(&self, handle: *mut c_void) -> Option<Arc<FenceSync>> {
-        self.syncs
-            .iter()
-            .find(|s| Arc::as_ptr(s) as *mut c_void == handle && !handle.is_null())
-            .cloned()
+        find(&self.contexts, handle)
     }
 
     pub fn surface(&self, handle: *mut c_void) -> Option<Arc<Surface>> {
-        self.surfaces
-            .iter()
-            .find(|s| Arc::as_ptr(s) as *mut c_void == handle && !handle.is_null())
-            .cloned()
+        find(&self.surfaces, handle)
     }
+
+    pub fn sync(&self, handle: *mut c_void) -> Option<Arc<FenceSync>> {
+        find(&self.syncs, handle)
+    }
+}
+
+/// The object of `list` whose handle (address) is `handle`.
+fn find<T>(list: &[Arc<T>], handle: *mut c_void) -> Option<Arc<T>> {
+    list.iter()
+        .find(|o| Arc::as_ptr(o) as *mut c_void == handle && !handle.is_null())
+        .cloned()
+}
+
+/// Takes the object whose handle is `handle` off `list`; false when it is not there.
+pub fn remove<T>(list: &mut Vec<Arc<T>>, handle: *mut c_void) -> bool {
+    let before = list.len();
+    list.retain(|o| Arc::as_ptr(o) as *mut c_void != handle);
+    list.len() != before
 }
 
 const fn display(platform: EGLenum) -> Display {
@@ -108,6 +117,8 @@ pub struct EglContext {
     pub major: EGLint,
     /// The thread it is current on.
     pub owner: Mutex<Option<ThreadId>>,
+    /// The pbuffer whose pixels its framebuffer holds.
+    pub holds: Mutex<Weak<Surface>>,
 }
 
 /// One EGL_SYNC_FENCE. softgl's rendering is complete when the fence is made (the
@@ -127,6 +138,68 @@ pub struct Surface {
     pub swap_behavior: AtomicI32,
     pub multisample_resolve: AtomicI32,
     pub swap_interval: AtomicI32,
+    pub content: Mutex<Content>,
+}
+
+/// Where a pbuffer's pixels are.
+#[derive(Default)]
+pub enum Content {
+    /// Not drawn yet.
+    #[default]
+    Nothing,
+    /// Kept by the surface, since the context that drew them moved on.
+    Stored(Framebuffer),
+    /// In this context's framebuffer.
+    HeldBy(Weak<EglContext>),
+}
+
+/// Takes a context's window framebuffer out of it (drawing what is queued first),
+/// leaving an empty one that keeps its occlusion sample count. None without the memory.
+fn take_framebuffer(gl: &mut Context) -> Option<Framebuffer> {
+    let visual = gl.visual;
+    let empty = Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)?;
+    let window = gl.window_framebuffer();
+    empty.samples.set(window.samples.get());
+    Some(std::mem::replace(window, empty))
+}
+
+/// Gives `context` the framebuffer of `surface` (None: a 0×0 one), as
+/// [`Content`] says where it is; the framebuffer the context had goes back to the
+/// surface it was drawing to. Err(EGL_BAD_ACCESS) when a context involved is current
+/// on another thread, Err(EGL_BAD_ALLOC) without the memory.
+pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Result<(), EGLint> {
+    let held = lock(&context.holds).upgrade();
+    let same = matches!((&held, surface), (Some(h), Some(s)) if Arc::ptr_eq(h, s));
+    let (width, height) = surface.map_or((0, 0), |s| (s.width as usize, s.height as usize));
+    if !same {
+        if let Some(previous) = held {
+            let fb = winsys::with_context(&context.gl, take_framebuffer).ok_or(EGL_BAD_ACCESS)?;
+            *lock(&previous.content) = fb.map_or(Content::Nothing, Content::Stored);
+        }
+        *lock(&context.holds) = Weak::new();
+        let incoming = match surface.map(|s| std::mem::take(&mut *lock(&s.content))) {
+            Some(Content::Stored(fb)) => Some(fb),
+            Some(Content::HeldBy(other)) => other.upgrade().and_then(|other| {
+                *lock(&other.holds) = Weak::new();
+                winsys::with_context(&other.gl, take_framebuffer).flatten()
+            }),
+            _ => None,
+        };
+        if let Some(fb) = incoming.filter(|fb| (fb.width, fb.height) == (width, height)) {
+            winsys::with_context(&context.gl, |gl| gl.replace_window_framebuffer(fb))
+                .ok_or(EGL_BAD_ACCESS)?;
+        }
+    }
+    match winsys::with_context(&context.gl, |gl| gl.resize(width, height)) {
+        None => return Err(EGL_BAD_ACCESS),
+        Some(false) => return Err(EGL_BAD_ALLOC),
+        Some(true) => {}
+    }
+    if let Some(s) = surface {
+        *lock(&s.content) = Content::HeldBy(Arc::downgrade(context));
+        *lock(&context.holds) = Arc::downgrade(s);
+    }
+    Ok(())
 }
 
 /// What is current on a thread. Dropping it (release, or the thread's exit) frees the
