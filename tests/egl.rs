@@ -162,6 +162,14 @@ fn mesa_available() -> bool {
     there
 }
 
+/// The scratch folder, `egl_tests/<program>.c` built, and whether Mesa's EGL is there;
+/// None (with a note) when libglvnd's EGL is missing.
+fn prepare(program: &str) -> Option<(Setup, PathBuf, bool)> {
+    let setup = setup()?;
+    let exe = compile(&setup, program)?;
+    Some((setup, exe, mesa_available()))
+}
+
 /// The first line where two outputs differ.
 fn first_difference(actual: &str, expected: &str) -> Option<String> {
     let (a, e): (Vec<&str>, Vec<&str>) = (actual.lines().collect(), expected.lines().collect());
@@ -173,11 +181,9 @@ fn first_difference(actual: &str, expected: &str) -> Option<String> {
 
 #[test]
 fn pbuffer_scene_matches_mesa() {
-    let Some(setup) = setup() else { return };
-    let Some(exe) = compile(&setup, "pbuffer") else {
+    let Some((setup, exe, mesa)) = prepare("pbuffer") else {
         return;
     };
-    let mesa = mesa_available();
     let mut failures = Vec::new();
     for platform in ["surfaceless", "device", "default"] {
         let image = |tag: &str| setup.work.join(format!("pbuffer_{platform}.{tag}.pam"));
@@ -227,11 +233,9 @@ fn pbuffer_scene_matches_mesa() {
 
 #[test]
 fn errors_match_mesa() {
-    let Some(setup) = setup() else { return };
-    let Some(exe) = compile(&setup, "errors") else {
+    let Some((setup, exe, mesa)) = prepare("errors") else {
         return;
     };
-    let mesa = mesa_available();
     for platform in ["surfaceless", "device"] {
         let softgl =
             run(&setup, &exe, &[platform], Vendor::Softgl).unwrap_or_else(|e| panic!("{e}"));

@@ -135,6 +135,24 @@ unsafe fn answer<T>(name: &str, out: *mut T, f: impl FnOnce() -> Result<T, EGLin
     })
 }
 
+/// eglDestroySurface / eglDestroyContext / eglDestroySync: takes the object `handle`
+/// off its display's `list`; `error` when it is not on it.
+fn destroy<T>(
+    name: &str,
+    dpy: EGLDisplay,
+    handle: *mut c_void,
+    error: EGLint,
+    list: impl FnOnce(&mut DisplayState) -> &mut Vec<Arc<T>>,
+) -> EGLBoolean {
+    entry(name, EGL_FALSE, || {
+        let mut state = initialized(dpy)?;
+        match remove(list(&mut state), handle) {
+            true => Ok(EGL_TRUE),
+            false => Err(error),
+        }
+    })
+}
+
 fn display(dpy: EGLDisplay) -> Result<&'static Display, EGLint> {
     Display::from_handle(dpy).ok_or(EGL_BAD_DISPLAY)
 }
@@ -494,12 +512,8 @@ extern "C" fn eglCreatePbufferFromClientBuffer(
 }
 
 extern "C" fn eglDestroySurface(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean {
-    entry("eglDestroySurface", EGL_FALSE, || {
-        let mut state = initialized(dpy)?;
-        match remove(&mut state.surfaces, surface) {
-            true => Ok(EGL_TRUE),
-            false => Err(EGL_BAD_SURFACE),
-        }
+    destroy("eglDestroySurface", dpy, surface, EGL_BAD_SURFACE, |s| {
+        &mut s.surfaces
     })
 }
 
@@ -752,12 +766,8 @@ unsafe extern "C" fn eglCreateContext(
 }
 
 extern "C" fn eglDestroyContext(dpy: EGLDisplay, ctx: EGLContext) -> EGLBoolean {
-    entry("eglDestroyContext", EGL_FALSE, || {
-        let mut state = initialized(dpy)?;
-        match remove(&mut state.contexts, ctx) {
-            true => Ok(EGL_TRUE),
-            false => Err(EGL_BAD_CONTEXT),
-        }
+    destroy("eglDestroyContext", dpy, ctx, EGL_BAD_CONTEXT, |s| {
+        &mut s.contexts
     })
 }
 
@@ -954,12 +964,8 @@ unsafe extern "C" fn eglCreateSync(
 }
 
 extern "C" fn eglDestroySync(dpy: EGLDisplay, sync: EGLSync) -> EGLBoolean {
-    entry("eglDestroySync", EGL_FALSE, || {
-        let mut state = initialized(dpy)?;
-        match remove(&mut state.syncs, sync) {
-            true => Ok(EGL_TRUE),
-            false => Err(EGL_BAD_PARAMETER),
-        }
+    destroy("eglDestroySync", dpy, sync, EGL_BAD_PARAMETER, |s| {
+        &mut s.syncs
     })
 }
 
