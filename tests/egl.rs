@@ -54,10 +54,17 @@ fn setup() -> Option<Setup> {
 /// Builds `egl_tests/<program>.c` against libglvnd; None (with a note) when it cannot
 /// be linked for want of libglvnd's libraries.
 fn compile(setup: &Setup, program: &str) -> Option<PathBuf> {
-    let exe = setup.work.join(program);
-    let source = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("egl_tests")
-        .join(format!("{program}.c"));
+    let source = manifest().join("egl_tests").join(format!("{program}.c"));
+    build(setup, program, &[source])
+}
+
+fn manifest() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Links `sources` (with `c_tests/` on the include path) into `name` against libglvnd.
+fn build(setup: &Setup, name: &str, sources: &[PathBuf]) -> Option<PathBuf> {
+    let exe = setup.work.join(name);
     let out = Command::new("cc")
         .args([
             "-std=c99",
@@ -66,8 +73,9 @@ fn compile(setup: &Setup, program: &str) -> Option<PathBuf> {
             "-Werror",
             "-D_DEFAULT_SOURCE",
         ])
-        .arg(&source)
-        .args(["-lEGL", "-lOpenGL", "-lpthread", "-o"])
+        .arg(format!("-I{}", manifest().join("c_tests").display()))
+        .args(sources)
+        .args(["-lEGL", "-lOpenGL", "-lpthread", "-lm", "-o"])
         .arg(&exe)
         .output()
         .expect("cc runs");
@@ -77,7 +85,7 @@ fn compile(setup: &Setup, program: &str) -> Option<PathBuf> {
             eprintln!("egl: SKIPPED: libglvnd's libEGL / libOpenGL are missing (Debian: apt-get install libegl-dev libopengl-dev)");
             return None;
         }
-        panic!("cc failed for {program}:\n{stderr}");
+        panic!("cc failed for {name}:\n{stderr}");
     }
     Some(exe)
 }
@@ -102,7 +110,12 @@ fn run(setup: &Setup, exe: &Path, args: &[&str], vendor: Vendor) -> Result<Run, 
     let program = exe
         .file_name()
         .map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    let stem = format!("{program}_{}.{tag}", args.first().copied().unwrap_or(""));
+    // The first argument names the run: a platform, or the image's file name.
+    let first = args.first().map(Path::new).and_then(Path::file_name);
+    let stem = format!(
+        "{program}_{}.{tag}",
+        first.unwrap_or_default().to_string_lossy()
+    );
     let stdout_path = setup.work.join(format!("{stem}.stdout"));
     let stderr_path = setup.work.join(format!("{stem}.stderr"));
     let mut command = Command::new(exe);
@@ -252,4 +265,123 @@ fn errors_match_mesa() {
         }
         println!("egl errors {platform}: {lines} lines, all as Mesa's");
     }
+}
+
+/// c_tests scenes whose EGL images differ from Mesa's for a reason of the EGL set-up,
+/// not of the renderer: not compared.
+const SCENES_NOT_COMPARED: [(&str, &str); 4] = [
+    // Mesa's pbuffers have one colour buffer that GL_FRONT and GL_BACK both name (its
+    // GL_READ_BUFFER starts as GL_FRONT, GL_DRAW_BUFFER as GL_BACK); softgl's have two.
+    // These scenes draw to GL_FRONT (OSMesa's buffer) and read back the default.
+    (
+        "copypixels_color",
+        "draws to GL_FRONT: Mesa's pbuffer front is its back",
+    ),
+    (
+        "deferred_order",
+        "draws to GL_FRONT: Mesa's pbuffer front is its back",
+    ),
+    // softgl: a framebuffer object on a double-buffered window (the pbuffer) leaves the
+    // window reading zeros afterwards; OSMesa's single-buffered windows are right.
+    (
+        "fbo_blit",
+        "framebuffer objects on a double-buffered drawable (softgl bug)",
+    ),
+    (
+        "fbo_renderbuffers",
+        "framebuffer objects on a double-buffered drawable (softgl bug)",
+    ),
+];
+
+/// Every c_tests scene that needs no more of OSMesa than `c_tests/common.h`'s ct_open
+/// (RGBA, read back with glReadPixels), built with `egl_tests/osmesa_on_egl.c` (those
+/// OSMesa calls on an EGL pbuffer) and run on softgl's EGL and on Mesa's: the same
+/// stdout, and no more pixels off than the scene has through OSMesa
+/// (`tests/reference/pixels_off.tsv`).
+#[test]
+fn c_scenes_on_egl_match_mesa() {
+    let Some(setup) = setup() else { return };
+    let mesa = mesa_available();
+    let table = manifest().join("tests/reference/pixels_off.tsv");
+    let shim = manifest().join("egl_tests/osmesa_on_egl.c");
+    let mut scenes: Vec<PathBuf> = std::fs::read_dir(manifest().join("c_tests"))
+        .expect("c_tests/")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "c"))
+        .filter(|p| {
+            let text = std::fs::read_to_string(p).unwrap_or_default();
+            !text.contains("OSMesa") && !text.contains("OSMESA")
+        })
+        .collect();
+    scenes.sort();
+    let (mut compared, mut exact, mut failures) = (0, 0, Vec::new());
+    for source in &scenes {
+        let scene = source
+            .file_stem()
+            .expect("a name")
+            .to_string_lossy()
+            .into_owned();
+        let Some(exe) = build(
+            &setup,
+            &format!("scene_{scene}"),
+            &[source.clone(), shim.clone()],
+        ) else {
+            return;
+        };
+        let image = |tag: &str| setup.work.join(format!("scene_{scene}.{tag}.pam"));
+        let (softgl_image, mesa_image) = (image("softgl"), image("mesa"));
+        let softgl = match run(
+            &setup,
+            &exe,
+            &[softgl_image.to_str().expect("UTF-8")],
+            Vendor::Softgl,
+        ) {
+            Ok(run) => run,
+            Err(e) => {
+                failures.push(format!("{scene}: {e}"));
+                continue;
+            }
+        };
+        let skipped = SCENES_NOT_COMPARED.iter().find(|(s, _)| *s == scene);
+        if let Some((_, why)) = skipped {
+            println!("egl scene {scene}: not compared ({why})");
+            continue;
+        }
+        if !mesa {
+            continue;
+        }
+        let Some(expected) = run_mesa(&setup, &exe, &[mesa_image.to_str().expect("UTF-8")]) else {
+            continue;
+        };
+        compared += 1;
+        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
+            failures.push(format!("{scene}: stdout differs at {d}"));
+        }
+        let (a, e) = match (
+            support::read_image(&softgl_image),
+            support::read_image(&mesa_image),
+        ) {
+            (Ok(a), Ok(e)) => (a, e),
+            (a, e) => {
+                failures.push(format!("{scene}: no image: {:?} {:?}", a.err(), e.err()));
+                continue;
+            }
+        };
+        let (off, total) = support::count_off(&a, &e);
+        let allowed = support::recorded_off(&table, &scene);
+        println!(
+            "egl scene {scene}: {off} of {total} pixels off vs Mesa (OSMesa's figure {allowed})"
+        );
+        exact += usize::from(off == 0);
+        if off > allowed || a.dimensions() != e.dimensions() {
+            failures.push(format!(
+                "{scene}: {off} of {total} pixels off vs Mesa, {allowed} recorded"
+            ));
+        }
+    }
+    println!(
+        "egl scenes: {} built, {compared} compared with Mesa's EGL, {exact} with 0 pixels off",
+        scenes.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

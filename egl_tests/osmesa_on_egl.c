@@ -1,0 +1,137 @@
+/* The OSMesa calls of c_tests/common.h (OSMesaCreateContext(Ext), OSMesaMakeCurrent,
+ * OSMesaDestroyContext, OSMesaGetCurrentContext, OSMesaGetProcAddress) on EGL through
+ * libglvnd: a surfaceless display, an RGBA8 pbuffer config with the depth and stencil
+ * OSMesa would choose, a pbuffer of the buffer's size. The scenes read their image back
+ * with glReadPixels (ct_save), so the caller's buffer itself is never written.
+ * tests/egl.rs builds each c_tests scene that uses only these with this file
+ * (cc scene.c osmesa_on_egl.c -lEGL -lOpenGL -lm) and compares softgl's EGL with Mesa's. */
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+struct osmesa_context {
+    EGLConfig config;
+    EGLContext ctx;
+    EGLSurface surface;
+    int width, height;
+};
+
+static EGLDisplay dpy = EGL_NO_DISPLAY;
+static OSMesaContext current = NULL;
+
+static EGLDisplay display(void)
+{
+    if (dpy == EGL_NO_DISPLAY) {
+        PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display =
+            (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
+        if (!get_platform_display)
+            return EGL_NO_DISPLAY;
+        dpy = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+        if (dpy == EGL_NO_DISPLAY || !eglInitialize(dpy, NULL, NULL) ||
+            !eglBindAPI(EGL_OPENGL_API)) {
+            fprintf(stderr, "osmesa_on_egl: no EGL display (0x%04x)\n", (unsigned)eglGetError());
+            dpy = EGL_NO_DISPLAY;
+        }
+    }
+    return dpy;
+}
+
+OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
+                                     GLint accumBits, OSMesaContext sharelist)
+{
+    if (format != OSMESA_RGBA || accumBits > 0 || sharelist || display() == EGL_NO_DISPLAY)
+        return NULL;
+    /* OSMesa's choice: Z24S8 with stencil, else Z24 from 24 bits, Z16 from 16. */
+    EGLint depth = stencilBits > 0 ? 24 : depthBits >= 24 ? 24 : depthBits >= 16 ? 16 : 0;
+    EGLint stencil = stencilBits > 0 ? 8 : 0;
+    if (stencilBits > 0 && depthBits <= 0)
+        return NULL; /* no stencil-only EGL config */
+    static const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig configs[128];
+    EGLint n = 0;
+    if (!eglChooseConfig(dpy, attribs, configs, 128, &n))
+        return NULL;
+    for (EGLint i = 0; i < n; i++) {
+        EGLint v[6];
+        const EGLint names[6] = {EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE,
+                                 EGL_DEPTH_SIZE, EGL_STENCIL_SIZE};
+        for (int k = 0; k < 6; k++)
+            eglGetConfigAttrib(dpy, configs[i], names[k], &v[k]);
+        EGLint samples = 0;
+        eglGetConfigAttrib(dpy, configs[i], EGL_SAMPLES, &samples);
+        if (v[0] != 8 || v[1] != 8 || v[2] != 8 || v[3] != 8 || v[4] != depth ||
+            v[5] != stencil || samples != 0)
+            continue;
+        struct osmesa_context *c = calloc(1, sizeof *c);
+        if (!c)
+            return NULL;
+        c->config = configs[i];
+        c->ctx = eglCreateContext(dpy, configs[i], EGL_NO_CONTEXT, NULL);
+        c->surface = EGL_NO_SURFACE;
+        if (c->ctx == EGL_NO_CONTEXT) {
+            free(c);
+            return NULL;
+        }
+        return c;
+    }
+    return NULL;
+}
+
+OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
+{
+    return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
+}
+
+GLboolean OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLenum type, GLsizei width,
+                            GLsizei height)
+{
+    if (!c) {
+        current = NULL;
+        return eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
+    if (!buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1)
+        return GL_FALSE;
+    if (c->surface == EGL_NO_SURFACE || c->width != width || c->height != height) {
+        const EGLint size[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
+        EGLSurface surface = eglCreatePbufferSurface(dpy, c->config, size);
+        if (surface == EGL_NO_SURFACE)
+            return GL_FALSE;
+        if (c->surface != EGL_NO_SURFACE)
+            eglDestroySurface(dpy, c->surface);
+        c->surface = surface;
+        c->width = width;
+        c->height = height;
+    }
+    if (!eglMakeCurrent(dpy, c->surface, c->surface, c->ctx))
+        return GL_FALSE;
+    current = c;
+    return GL_TRUE;
+}
+
+void OSMesaDestroyContext(OSMesaContext c)
+{
+    if (!c)
+        return;
+    if (current == c) {
+        eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        current = NULL;
+    }
+    eglDestroyContext(dpy, c->ctx);
+    if (c->surface != EGL_NO_SURFACE)
+        eglDestroySurface(dpy, c->surface);
+    free(c);
+}
+
+OSMesaContext OSMesaGetCurrentContext(void)
+{
+    return current;
+}
+
+OSMESAproc OSMesaGetProcAddress(const char *funcName)
+{
+    return (OSMESAproc)eglGetProcAddress(funcName);
+}
