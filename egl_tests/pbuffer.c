@@ -92,16 +92,17 @@ static EGLConfig choose_config(EGLDisplay dpy)
 
 static void print_gl_state(const char *when)
 {
-    GLint viewport[4], draw_buffer, bits[3];
+    GLint viewport[4], draw_buffer, read_buffer, bits[3];
     glGetIntegerv(GL_VIEWPORT, viewport);
     glGetIntegerv(GL_DRAW_BUFFER, &draw_buffer);
+    glGetIntegerv(GL_READ_BUFFER, &read_buffer);
     glGetIntegerv(GL_DEPTH_BITS, &bits[0]);
     glGetIntegerv(GL_STENCIL_BITS, &bits[1]);
     glGetIntegerv(GL_ALPHA_BITS, &bits[2]);
-    printf("%s: viewport %d %d %d %d, draw buffer 0x%04x, depth %d stencil %d alpha %d, "
-           "glGetError 0x%04x\n",
-           when, viewport[0], viewport[1], viewport[2], viewport[3], draw_buffer, bits[0],
-           bits[1], bits[2], glGetError());
+    printf("%s: viewport %d %d %d %d, draw buffer 0x%04x, read buffer 0x%04x, depth %d "
+           "stencil %d alpha %d, glGetError 0x%04x\n",
+           when, viewport[0], viewport[1], viewport[2], viewport[3], draw_buffer, read_buffer,
+           bits[0], bits[1], bits[2], glGetError());
 }
 
 static void print_pixel(const char *what, int x, int y)

@@ -267,32 +267,6 @@ fn errors_match_mesa() {
     }
 }
 
-/// c_tests scenes whose EGL images differ from Mesa's for a reason of the EGL set-up,
-/// not of the renderer: not compared.
-const SCENES_NOT_COMPARED: [(&str, &str); 4] = [
-    // Mesa's pbuffers have one colour buffer that GL_FRONT and GL_BACK both name (its
-    // GL_READ_BUFFER starts as GL_FRONT, GL_DRAW_BUFFER as GL_BACK); softgl's have two.
-    // These scenes draw to GL_FRONT (OSMesa's buffer) and read back the default.
-    (
-        "copypixels_color",
-        "draws to GL_FRONT: Mesa's pbuffer front is its back",
-    ),
-    (
-        "deferred_order",
-        "draws to GL_FRONT: Mesa's pbuffer front is its back",
-    ),
-    // softgl: a framebuffer object on a double-buffered window (the pbuffer) leaves the
-    // window reading zeros afterwards; OSMesa's single-buffered windows are right.
-    (
-        "fbo_blit",
-        "framebuffer objects on a double-buffered drawable (softgl bug)",
-    ),
-    (
-        "fbo_renderbuffers",
-        "framebuffer objects on a double-buffered drawable (softgl bug)",
-    ),
-];
-
 /// Every c_tests scene that needs no more of OSMesa than `c_tests/common.h`'s ct_open
 /// (RGBA, read back with glReadPixels), built with `egl_tests/osmesa_on_egl.c` (those
 /// OSMesa calls on an EGL pbuffer) and run on softgl's EGL and on Mesa's: the same
@@ -342,11 +316,6 @@ fn c_scenes_on_egl_match_mesa() {
                 continue;
             }
         };
-        let skipped = SCENES_NOT_COMPARED.iter().find(|(s, _)| *s == scene);
-        if let Some((_, why)) = skipped {
-            println!("egl scene {scene}: not compared ({why})");
-            continue;
-        }
         if !mesa {
             continue;
         }

@@ -40,7 +40,8 @@ impl Context {
             return bad_enum("colour buffer", buffer);
         }
         let aux = matches!(buffer, GL_AUX0..=GL_AUX3);
-        if (back && !self.visual.double_buffered) || stereo || aux {
+        let has_back = self.visual.double_buffered || self.visual.back_is_front;
+        if (back && !has_back) || stereo || aux {
             return Err(invalid_operation(format!(
                 "colour buffer 0x{buffer:04X} does not exist in this visual"
             )));
@@ -73,8 +74,9 @@ impl Context {
 
     pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
         let double = self.renderer.layout().double_buffered;
+        // Without a back buffer of its own, GL_BACK is the front (`back_is_front`).
         match self.state.draw_buffer {
-            GL_BACK | GL_BACK_LEFT => &[ColorBuffer::Back],
+            GL_BACK | GL_BACK_LEFT if double => &[ColorBuffer::Back],
             GL_LEFT | GL_FRONT_AND_BACK if double => &[ColorBuffer::Back, ColorBuffer::Front],
             GL_NONE => &[],
             _ => &[ColorBuffer::Front],
@@ -92,7 +94,7 @@ impl Context {
     /// The colour buffer glReadBuffer names.
     pub fn read_color_buffer(&self) -> ColorBuffer {
         match self.state.read_buffer {
-            GL_BACK | GL_BACK_LEFT => ColorBuffer::Back,
+            GL_BACK | GL_BACK_LEFT if self.visual.double_buffered => ColorBuffer::Back,
             _ => ColorBuffer::Front,
         }
     }

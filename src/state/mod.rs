@@ -307,6 +307,10 @@ pub struct Visual {
     /// The colour buffer has no alpha channel (GLX configs with GLX_ALPHA_SIZE 0): alpha
     /// is never written and reads as 1, as the spec says for a buffer without alpha.
     pub no_alpha: bool,
+    /// One colour buffer that GL_BACK names as well as GL_FRONT (EGL pbuffers, as
+    /// Mesa's: GL_DRAW_BUFFER starts as GL_BACK and GL_READ_BUFFER as GL_FRONT, and a
+    /// clear of either reads back through the other).
+    pub back_is_front: bool,
 }
 
 /// The GL state with a count of its changes: every mutable access through it counts as a
@@ -404,8 +408,12 @@ pub struct Context {
 
 impl Context {
     pub fn new(visual: Visual) -> Self {
+        let mut state = State::new(0, 0, visual.double_buffered);
+        if visual.back_is_front {
+            state.draw_buffer = GL_BACK;
+        }
         Context {
-            state: Tracked::new(State::new(0, 0, visual.double_buffered)),
+            state: Tracked::new(state),
             derived: Default::default(),
             visual,
             renderer: Renderer::new(

@@ -746,11 +746,12 @@ unsafe extern "C" fn eglCreateContext(
             depth_bits: config.depth as u32,
             stencil_bits: config.stencil as u32,
             accum_bits: 0,
-            // Mesa's pbuffers are double-buffered: GL_DRAW_BUFFER and GL_READ_BUFFER
-            // are GL_BACK (measured: egl_tests/pbuffer.c), and eglSwapBuffers does not
-            // swap them.
-            double_buffered: true,
+            // Mesa's pbuffers have one colour buffer, which GL_FRONT and GL_BACK both
+            // name: GL_DRAW_BUFFER starts as GL_BACK, GL_READ_BUFFER as GL_FRONT
+            // (measured), and eglSwapBuffers does not swap.
+            double_buffered: false,
             no_alpha: config.alpha == 0,
+            back_is_front: true,
         };
         let context = Arc::new(EglContext {
             config,

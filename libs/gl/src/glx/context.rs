@@ -179,6 +179,7 @@ pub fn create(config: &'static Config, render_type: c_int) -> *mut GlxContext {
         accum_bits: 4 * config.accum_bits,
         double_buffered: config.double,
         no_alpha: config.color[3] == 0,
+        back_is_front: false,
     });
     let handle = Box::into_raw(Box::new(GlxContext {
         gl: Arc::new(Mutex::new(context)),
