@@ -12,6 +12,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "egl_common.h"
+
 struct osmesa_context {
     EGLConfig config;
     EGLContext ctx;
@@ -49,36 +51,20 @@ OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stenc
     EGLint stencil = stencilBits > 0 ? 8 : 0;
     if (stencilBits > 0 && depthBits <= 0)
         return NULL; /* no stencil-only EGL config */
-    static const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                     EGL_OPENGL_BIT, EGL_NONE};
-    EGLConfig configs[128];
-    EGLint n = 0;
-    if (!eglChooseConfig(dpy, attribs, configs, 128, &n))
+    EGLConfig config = egl_rgba8_config(dpy, depth, stencil);
+    if (!config)
         return NULL;
-    for (EGLint i = 0; i < n; i++) {
-        EGLint v[6];
-        const EGLint names[6] = {EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE,
-                                 EGL_DEPTH_SIZE, EGL_STENCIL_SIZE};
-        for (int k = 0; k < 6; k++)
-            eglGetConfigAttrib(dpy, configs[i], names[k], &v[k]);
-        EGLint samples = 0;
-        eglGetConfigAttrib(dpy, configs[i], EGL_SAMPLES, &samples);
-        if (v[0] != 8 || v[1] != 8 || v[2] != 8 || v[3] != 8 || v[4] != depth ||
-            v[5] != stencil || samples != 0)
-            continue;
-        struct osmesa_context *c = calloc(1, sizeof *c);
-        if (!c)
-            return NULL;
-        c->config = configs[i];
-        c->ctx = eglCreateContext(dpy, configs[i], EGL_NO_CONTEXT, NULL);
-        c->surface = EGL_NO_SURFACE;
-        if (c->ctx == EGL_NO_CONTEXT) {
-            free(c);
-            return NULL;
-        }
-        return c;
+    struct osmesa_context *c = calloc(1, sizeof *c);
+    if (!c)
+        return NULL;
+    c->config = config;
+    c->ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, NULL);
+    c->surface = EGL_NO_SURFACE;
+    if (c->ctx == EGL_NO_CONTEXT) {
+        free(c);
+        return NULL;
     }
-    return NULL;
+    return c;
 }
 
 OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext sharelist)

@@ -15,6 +15,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "egl_common.h"
+
 #define W 200
 #define H 150
 
@@ -59,35 +61,20 @@ static EGLDisplay open_display(const char *platform)
     return get_platform_display(EGL_PLATFORM_DEVICE_EXT, chosen, NULL);
 }
 
-/* The first config with exactly RGBA 8888, depth 24 and stencil 8. */
+/* The RGBA8 / depth 24 / stencil 8 config, described. */
 static EGLConfig choose_config(EGLDisplay dpy)
 {
-    static const EGLint attribs[] = {
-        EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-        EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-        EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_NONE,
-    };
-    EGLConfig configs[64];
-    EGLint n = 0;
-    check(eglChooseConfig(dpy, attribs, configs, 64, &n) && n > 0, "eglChooseConfig");
-    for (EGLint i = 0; i < n; i++) {
-        EGLint v[6];
-        const EGLint names[6] = {EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE,
-                                 EGL_DEPTH_SIZE, EGL_STENCIL_SIZE};
-        for (int k = 0; k < 6; k++)
-            eglGetConfigAttrib(dpy, configs[i], names[k], &v[k]);
-        if (v[0] == 8 && v[1] == 8 && v[2] == 8 && v[3] == 8 && v[4] == 24 && v[5] == 8) {
-            EGLint surface_type, renderable, samples;
-            eglGetConfigAttrib(dpy, configs[i], EGL_SURFACE_TYPE, &surface_type);
-            eglGetConfigAttrib(dpy, configs[i], EGL_RENDERABLE_TYPE, &renderable);
-            eglGetConfigAttrib(dpy, configs[i], EGL_SAMPLES, &samples);
-            printf("config: rgba 8888 depth 24 stencil 8, pbuffer %d, opengl %d, samples %d\n",
-                   (surface_type & EGL_PBUFFER_BIT) != 0, (renderable & EGL_OPENGL_BIT) != 0,
-                   samples);
-            return configs[i];
-        }
+    EGLConfig config = egl_rgba8_config(dpy, 24, 8);
+    if (config) {
+        EGLint surface_type, renderable, samples;
+        eglGetConfigAttrib(dpy, config, EGL_SURFACE_TYPE, &surface_type);
+        eglGetConfigAttrib(dpy, config, EGL_RENDERABLE_TYPE, &renderable);
+        eglGetConfigAttrib(dpy, config, EGL_SAMPLES, &samples);
+        printf("config: rgba 8888 depth 24 stencil 8, pbuffer %d, opengl %d, samples %d\n",
+               (surface_type & EGL_PBUFFER_BIT) != 0, (renderable & EGL_OPENGL_BIT) != 0,
+               samples);
     }
-    return NULL;
+    return config;
 }
 
 static void print_gl_state(const char *when)

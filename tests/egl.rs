@@ -74,6 +74,7 @@ fn build(setup: &Setup, name: &str, sources: &[PathBuf]) -> Option<PathBuf> {
             "-D_DEFAULT_SOURCE",
         ])
         .arg(format!("-I{}", manifest().join("c_tests").display()))
+        .arg(format!("-I{}", manifest().join("egl_tests").display()))
         .args(sources)
         .args(["-lEGL", "-lOpenGL", "-lpthread", "-lm", "-o"])
         .arg(&exe)

@@ -302,15 +302,16 @@ unsafe extern "C" fn eglQueryDisplayAttribEXT(
     attribute: EGLint,
     value: *mut EGLAttrib,
 ) -> EGLBoolean {
-    entry("eglQueryDisplayAttribEXT", EGL_FALSE, || {
-        drop(initialized(dpy)?);
-        if attribute != EGL_DEVICE_EXT {
-            return Err(EGL_BAD_ATTRIBUTE);
-        }
-        // SAFETY: `value` is NULL or one writable EGLAttrib (EGL's contract).
-        unsafe { put(value, device_handle() as EGLAttrib) }?;
-        Ok(EGL_TRUE)
-    })
+    // SAFETY: `value` is NULL or one writable EGLAttrib (EGL's contract).
+    unsafe {
+        answer("eglQueryDisplayAttribEXT", value, || {
+            drop(initialized(dpy)?);
+            match attribute {
+                EGL_DEVICE_EXT => Ok(device_handle() as EGLAttrib),
+                _ => Err(EGL_BAD_ATTRIBUTE),
+            }
+        })
+    }
 }
 
 // ---------------------------------------------------------------------------------------
