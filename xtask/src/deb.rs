@@ -60,7 +60,9 @@ pub fn build(root: &Path, lib: &Path, out: &Path) -> Result<Vec<PathBuf>, String
         "fixed-function OpenGL 1.x and OSMesa in software\n \
          softgl's libGL.so.1 and libOSMesa.so.8 in {libdir}, beside Mesa's\n \
          (not replacing them). Run a program on them with softgl-run PROGRAM, or\n \
-         build against them with PKG_CONFIG_PATH={libdir}/pkgconfig."
+         build against them with PKG_CONFIG_PATH={libdir}/pkgconfig. EGL programs\n \
+         (libglvnd) run on softgl with\n \
+         __EGL_VENDOR_LIBRARY_FILENAMES={libdir}/softgl_egl.json."
     );
     let mut built = Vec::new();
     for (root, package, extra, description) in [
@@ -127,6 +129,8 @@ mod tests {
         for wanted in [
             format!("/usr/lib/{triplet}/softgl/libOSMesa.so.8"),
             format!("/usr/lib/{triplet}/softgl/libGL.so.1"),
+            format!("/usr/lib/{triplet}/softgl/libEGL_softgl.so.0"),
+            format!("/usr/lib/{triplet}/softgl/softgl_egl.json"),
             format!("/usr/lib/{triplet}/softgl/pkgconfig/osmesa.pc"),
             "/usr/include/softgl/GL/gl.h".to_string(),
             "/usr/bin/softgl-run".to_string(),

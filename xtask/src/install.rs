@@ -3,8 +3,9 @@
 //! system or a package finds it.
 //!
 //! Under the prefix (default `/usr/local`): `<libdir>/libGL.so.1` and `libOSMesa.so.8`
-//! with their link names, stripped, their debug info in `<libdir>/.debug/` (where GDB
-//! looks for a `.gnu_debuglink`); `include/GL/` the headers; `<libdir>/pkgconfig/` the
+//! with their link names and the EGL vendor library `libEGL_softgl.so.0` with its
+//! libglvnd vendor file `softgl_egl.json`, stripped, their debug info in
+//! `<libdir>/.debug/` (where GDB looks for a `.gnu_debuglink`); `include/GL/` the headers; `<libdir>/pkgconfig/` the
 //! `gl`, `glx` and `osmesa` files that Mesa's serve, at softgl's version; `bin/softgl-run`;
 //! `share/doc/softgl/` the licence, changelog, README and design notes; and
 //! `share/softgl/installed-files`, the list `uninstall` removes. `--destdir` stages it
@@ -83,9 +84,11 @@ const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     let libdir = &layout.libdir;
+    // The EGL vendor library has no link name: programs link libglvnd's libEGL.
     for (soname, link) in [
-        ("libGL.so.1", "libGL.so"),
-        ("libOSMesa.so.8", "libOSMesa.so"),
+        ("libGL.so.1", Some("libGL.so")),
+        ("libOSMesa.so.8", Some("libOSMesa.so")),
+        (crate::EGL_VENDOR_LIBRARY, None),
     ] {
         let target = libdir.join(soname);
         let debug = libdir.join(".debug").join(format!("{soname}.debug"));
@@ -100,12 +103,21 @@ pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>,
             &built,
             &staged,
         )?;
-        let staged_link = layout.staged(&libdir.join(link));
-        let _ = std::fs::remove_file(&staged_link);
-        std::os::unix::fs::symlink(soname, &staged_link)
-            .map_err(|e| format!("{}: {e}", staged_link.display()))?;
-        written.extend([target, debug, libdir.join(link)]);
+        written.extend([target, debug]);
+        if let Some(link) = link {
+            let staged_link = layout.staged(&libdir.join(link));
+            let _ = std::fs::remove_file(&staged_link);
+            std::os::unix::fs::symlink(soname, &staged_link)
+                .map_err(|e| format!("{}: {e}", staged_link.display()))?;
+            written.push(libdir.join(link));
+        }
     }
+    // libglvnd's vendor file for the EGL library, naming its installed path
+    // (`__EGL_VENDOR_LIBRARY_FILENAMES=<libdir>/softgl_egl.json`).
+    let json = libdir.join(crate::EGL_VENDOR_JSON);
+    let egl = libdir.join(crate::EGL_VENDOR_LIBRARY);
+    write(&layout.staged(&json), &crate::egl_vendor_json(&egl))?;
+    written.push(json);
     for header in ["gl.h", "glx.h", "osmesa.h"] {
         let to = layout.includedir.join("GL").join(header);
         copy(&root.join("include/GL").join(header), &layout.staged(&to))?;

@@ -192,12 +192,12 @@ fn build(root: &Path) -> Result<PathBuf, String> {
 
 /// softgl's libglvnd EGL vendor library, and the vendor file naming it
 /// (`__EGL_VENDOR_LIBRARY_FILENAMES=<lib>/softgl_egl.json`).
-const EGL_VENDOR_LIBRARY: &str = "libEGL_softgl.so.0";
-const EGL_VENDOR_JSON: &str = "softgl_egl.json";
+pub(crate) const EGL_VENDOR_LIBRARY: &str = "libEGL_softgl.so.0";
+pub(crate) const EGL_VENDOR_JSON: &str = "softgl_egl.json";
 
 /// libglvnd's EGL vendor file (format 1.0.0) for the library at `library`. The path is
 /// absolute, so the file works from any folder.
-fn egl_vendor_json(library: &Path) -> String {
+pub(crate) fn egl_vendor_json(library: &Path) -> String {
     let path = library.display().to_string();
     let escaped = path.replace('\\', "\\\\").replace('"', "\\\"");
     format!(
