@@ -160,9 +160,12 @@ fn build(root: &Path) -> Result<PathBuf, String> {
     let release = target.join("release");
     let lib = target.join("softgl/lib");
     std::fs::create_dir_all(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+    // The EGL vendor library has no link name (programs link libglvnd's libEGL.so.1,
+    // which loads it through the JSON file naming it).
     for (built, soname, link) in [
-        ("libGL.so", "libGL.so.1", "libGL.so"),
-        ("libOSMesa.so", "libOSMesa.so.8", "libOSMesa.so"),
+        ("libGL.so", "libGL.so.1", Some("libGL.so")),
+        ("libOSMesa.so", "libOSMesa.so.8", Some("libOSMesa.so")),
+        ("libEGL_softgl.so", EGL_VENDOR_LIBRARY, None),
     ] {
         let target = lib.join(soname);
         // Copy through a temporary name so running programs keep their mapping intact.
@@ -170,18 +173,13 @@ fn build(root: &Path) -> Result<PathBuf, String> {
         std::fs::copy(release.join(built), &temporary)
             .and_then(|_| std::fs::rename(&temporary, &target))
             .map_err(|e| format!("{}: {e}", target.display()))?;
+        let Some(link) = link else { continue };
         let link_path = lib.join(link);
         let _ = std::fs::remove_file(&link_path);
         std::os::unix::fs::symlink(soname, &link_path)
             .map_err(|e| format!("{}: {e}", link_path.display()))?;
     }
-    // The EGL vendor library has no link name (programs link libglvnd's libEGL.so.1,
-    // which loads it through the JSON file naming it).
     let egl = lib.join(EGL_VENDOR_LIBRARY);
-    let temporary = lib.join(format!(".{EGL_VENDOR_LIBRARY}.new"));
-    std::fs::copy(release.join("libEGL_softgl.so"), &temporary)
-        .and_then(|_| std::fs::rename(&temporary, &egl))
-        .map_err(|e| format!("{}: {e}", egl.display()))?;
     let json = lib.join(EGL_VENDOR_JSON);
     let absolute = std::fs::canonicalize(&egl).unwrap_or_else(|_| egl.clone());
     std::fs::write(&json, egl_vendor_json(&absolute))
