@@ -1,0 +1,261 @@
+//! EGL's objects: the two displays, their contexts and pbuffers, what is current on each
+//! thread, and each thread's last error.
+//!
+//! softgl's core keeps the framebuffer in the GL context (as OSMesa and GLX use it), but
+//! an EGL pbuffer's pixels are the surface's: a context made current on a pbuffer takes
+//! the pbuffer's framebuffer in (from the surface, or from the context that last drew
+//! to it), and gives its own back to the surface it last drew to ([`attach`]). With no
+//! surface, its framebuffer is 0×0. Handles are the objects' addresses, looked up in their display's lists before
+//! use, so a stale or foreign handle is an error, never a dereference. Destroying a
+//! context or surface that is current only takes it off the lists (its handle is invalid
+//! from then on); it lives until released, as EGL 1.5 §3.7.3 and §3.5.6 say.
+
+use crate::config::Config;
+use crate::consts::*;
+use softgl::framebuffer::Framebuffer;
+use softgl::state::Context;
+use softgl::winsys::{self, ContextHandle};
+use std::cell::{Cell, RefCell};
+use std::ffi::c_void;
+use std::sync::atomic::AtomicI32;
+use std::sync::{Arc, Mutex, MutexGuard, Weak};
+use std::thread::ThreadId;
+
+pub fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// One EGLDisplay: a platform's connection (there is one of each).
+pub struct Display {
+    pub platform: EGLenum,
+    pub state: Mutex<DisplayState>,
+}
+
+#[derive(Default)]
+pub struct DisplayState {
+    pub initialized: bool,
+    pub contexts: Vec<Arc<EglContext>>,
+    pub surfaces: Vec<Arc<Surface>>,
+    pub syncs: Vec<Arc<FenceSync>>,
+}
+
+impl DisplayState {
+    pub fn context(&self, handle: *mut c_void) -> Option<Arc<EglContext>> {
+        find(&self.contexts, handle)
+    }
+
+    pub fn surface(&self, handle: *mut c_void) -> Option<Arc<Surface>> {
+        find(&self.surfaces, handle)
+    }
+
+    pub fn sync(&self, handle: *mut c_void) -> Option<Arc<FenceSync>> {
+        find(&self.syncs, handle)
+    }
+}
+
+/// The object of `list` whose handle (address) is `handle`.
+fn find<T>(list: &[Arc<T>], handle: *mut c_void) -> Option<Arc<T>> {
+    list.iter()
+        .find(|o| Arc::as_ptr(o) as *mut c_void == handle && !handle.is_null())
+        .cloned()
+}
+
+/// Takes the object whose handle is `handle` off `list`; false when it is not there.
+pub fn remove<T>(list: &mut Vec<Arc<T>>, handle: *mut c_void) -> bool {
+    let before = list.len();
+    list.retain(|o| Arc::as_ptr(o) as *mut c_void != handle);
+    list.len() != before
+}
+
+const fn display(platform: EGLenum) -> Display {
+    Display {
+        platform,
+        state: Mutex::new(DisplayState {
+            initialized: false,
+            contexts: Vec::new(),
+            surfaces: Vec::new(),
+            syncs: Vec::new(),
+        }),
+    }
+}
+
+/// The surfaceless display (also eglGetDisplay(EGL_DEFAULT_DISPLAY)'s) and the device's.
+pub static DISPLAYS: [Display; 2] = [
+    display(EGL_PLATFORM_SURFACELESS_MESA),
+    display(EGL_PLATFORM_DEVICE_EXT),
+];
+
+impl Display {
+    pub fn handle(&'static self) -> *mut c_void {
+        self as *const Display as *mut c_void
+    }
+
+    pub fn from_handle(handle: *mut c_void) -> Option<&'static Display> {
+        DISPLAYS.iter().find(|d| d.handle() == handle)
+    }
+
+    pub fn for_platform(platform: EGLenum) -> &'static Display {
+        DISPLAYS
+            .iter()
+            .find(|d| d.platform == platform)
+            .unwrap_or(&DISPLAYS[0])
+    }
+}
+
+/// The one EGLDeviceEXT: softgl's software renderer. Its address is the handle.
+pub static DEVICE: u8 = 0;
+
+pub fn device_handle() -> *mut c_void {
+    &DEVICE as *const u8 as *mut c_void
+}
+
+/// One EGLContext.
+pub struct EglContext {
+    pub config: &'static Config,
+    pub gl: ContextHandle,
+    /// EGL_CONTEXT_MAJOR_VERSION as asked (eglQueryContext's EGL_CONTEXT_CLIENT_VERSION).
+    pub major: EGLint,
+    /// The thread it is current on.
+    pub owner: Mutex<Option<ThreadId>>,
+    /// The pbuffer whose pixels its framebuffer holds.
+    pub holds: Mutex<Weak<Surface>>,
+}
+
+/// One EGL_SYNC_FENCE. softgl's rendering is complete when the fence is made (the
+/// context's queued draws are drawn first), so it is created signaled.
+/// (Its handle is the address of its Arc's allocation, unique while it lives.)
+pub struct FenceSync;
+
+/// One pbuffer.
+pub struct Surface {
+    pub config: &'static Config,
+    pub width: EGLint,
+    pub height: EGLint,
+    pub largest: bool,
+    /// The thread whose current context draws to it.
+    pub owner: Mutex<Option<ThreadId>>,
+    pub mipmap_level: AtomicI32,
+    pub swap_behavior: AtomicI32,
+    pub multisample_resolve: AtomicI32,
+    pub swap_interval: AtomicI32,
+    pub content: Mutex<Content>,
+}
+
+/// Where a pbuffer's pixels are.
+#[derive(Default)]
+pub enum Content {
+    /// Not drawn yet.
+    #[default]
+    Nothing,
+    /// Kept by the surface, since the context that drew them moved on.
+    Stored(Framebuffer),
+    /// In this context's framebuffer.
+    HeldBy(Weak<EglContext>),
+}
+
+/// Takes a context's window framebuffer out of it (drawing what is queued first),
+/// leaving an empty one that keeps its occlusion sample count. None without the memory.
+fn take_framebuffer(gl: &mut Context) -> Option<Framebuffer> {
+    let visual = gl.visual;
+    let empty = Framebuffer::new(0, 0, visual.depth_bits, visual.stencil_bits)?;
+    let window = gl.window_framebuffer();
+    empty.samples.set(window.samples.get());
+    Some(std::mem::replace(window, empty))
+}
+
+/// Gives `context` the framebuffer of `surface` (None: a 0×0 one), as
+/// [`Content`] says where it is; the framebuffer the context had goes back to the
+/// surface it was drawing to. Err(EGL_BAD_ACCESS) when a context involved is current
+/// on another thread, Err(EGL_BAD_ALLOC) without the memory.
+pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Result<(), EGLint> {
+    let held = lock(&context.holds).upgrade();
+    let same = matches!((&held, surface), (Some(h), Some(s)) if Arc::ptr_eq(h, s));
+    let (width, height) = surface.map_or((0, 0), |s| (s.width as usize, s.height as usize));
+    if !same {
+        if let Some(previous) = held {
+            let fb = winsys::with_context(&context.gl, take_framebuffer).ok_or(EGL_BAD_ACCESS)?;
+            *lock(&previous.content) = fb.map_or(Content::Nothing, Content::Stored);
+        }
+        *lock(&context.holds) = Weak::new();
+        let incoming = match surface.map(|s| std::mem::take(&mut *lock(&s.content))) {
+            Some(Content::Stored(fb)) => Some(fb),
+            Some(Content::HeldBy(other)) => other.upgrade().and_then(|other| {
+                *lock(&other.holds) = Weak::new();
+                winsys::with_context(&other.gl, take_framebuffer).flatten()
+            }),
+            _ => None,
+        };
+        if let Some(fb) = incoming.filter(|fb| (fb.width, fb.height) == (width, height)) {
+            winsys::with_context(&context.gl, |gl| gl.replace_window_framebuffer(fb))
+                .ok_or(EGL_BAD_ACCESS)?;
+        }
+    }
+    match winsys::with_context(&context.gl, |gl| gl.resize(width, height)) {
+        None => return Err(EGL_BAD_ACCESS),
+        Some(false) => return Err(EGL_BAD_ALLOC),
+        Some(true) => {}
+    }
+    if let Some(s) = surface {
+        *lock(&s.content) = Content::HeldBy(Arc::downgrade(context));
+        *lock(&context.holds) = Arc::downgrade(s);
+    }
+    Ok(())
+}
+
+/// What is current on a thread. Dropping it (release, or the thread's exit) frees the
+/// context and surface for other threads.
+pub struct Bound {
+    pub display: &'static Display,
+    pub context: Arc<EglContext>,
+    pub surface: Option<Arc<Surface>>,
+}
+
+impl Drop for Bound {
+    fn drop(&mut self) {
+        *lock(&self.context.owner) = None;
+        if let Some(surface) = &self.surface {
+            *lock(&surface.owner) = None;
+        }
+    }
+}
+
+thread_local! {
+    static CURRENT: RefCell<Option<Bound>> = const { RefCell::new(None) };
+    static LAST_ERROR: Cell<EGLint> = const { Cell::new(EGL_SUCCESS) };
+}
+
+/// Runs `f` on this thread's binding (None when nothing is current or the thread's
+/// locals are gone).
+pub fn with_bound<R>(f: impl FnOnce(Option<&Bound>) -> R) -> R {
+    let mut f = Some(f);
+    let result = CURRENT.try_with(|c| (f.take().expect("called once"))(c.borrow().as_ref()));
+    match result {
+        Ok(r) => r,
+        Err(_) => (f.take().expect("not called"))(None),
+    }
+}
+
+/// Makes `bound` this thread's (None: releases the current context). The GL side must
+/// already be made current (or released) by the caller.
+pub fn set_bound(bound: Option<Bound>) {
+    let old = CURRENT.try_with(|c| std::mem::replace(&mut *c.borrow_mut(), bound));
+    // The old binding drops here, outside the borrow (its Drop takes locks).
+    drop(old);
+}
+
+/// Releases this thread's current context, GL side and EGL side.
+pub fn release_current() {
+    winsys::set_current(None);
+    set_bound(None);
+}
+
+pub fn set_error(code: EGLint) {
+    let _ = LAST_ERROR.try_with(|e| e.set(code));
+}
+
+/// eglGetError: the last error of this thread, reset to EGL_SUCCESS.
+pub fn take_error() -> EGLint {
+    LAST_ERROR
+        .try_with(|e| e.replace(EGL_SUCCESS))
+        .unwrap_or(EGL_SUCCESS)
+}
