@@ -10,6 +10,8 @@
 //! - `accum.c`: a visual and an FBConfig with an accumulation buffer (GLX_ACCUM_*_SIZE,
 //!   16 bits a channel as Mesa's), a frame loaded into it and returned (Mesa's other
 //!   glAccum operations on a GLX window are compared in OSMesa instead: see `accum.c`).
+//! - `fbo.c`: a framebuffer object drawn into and blitted into part of a double-buffered
+//!   window's back buffer, the read binding moved to the object and back first.
 //! - `buffers.c`: a double-buffered window's front and back buffers drawn and read
 //!   separately (glDrawBuffer / glReadBuffer GL_FRONT, GL_BACK, GL_FRONT_AND_BACK with the
 //!   depth test), the front shown by glFlush, then a swap. (Reading GL_FRONT after the
@@ -44,7 +46,7 @@
 //! listed), and the sizes agree (see them with `cargo test --test glx -- --nocapture`). Mesa runs with
 //! `LIBGL_ALWAYS_SOFTWARE=1` (llvmpipe through Xvfb's GLX). The Mesa-built `scene` binary
 //! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check; for `scene`, `threads`,
-//! `buffers` and `accum` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
+//! `buffers`, `accum` and `fbo` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
 //! Xvfb offers, and XPutImage) are compared with Mesa. A failed comparison writes
 //! `target/glx_test_failures/X_{actual,expected}.png`.
 //!
@@ -605,7 +607,7 @@ fn glx_under_xvfb() {
     let mut lines: Vec<String> = Vec::new();
 
     // Image-producing programs: (program, images it writes into its output folder).
-    let programs: [(&str, &[&str]); 4] = [
+    let programs: [(&str, &[&str]); 5] = [
         (
             "scene",
             &[
@@ -630,6 +632,7 @@ fn glx_under_xvfb() {
             ],
         ),
         ("accum", &["returned", "returned_read"]),
+        ("fbo", &["blitted", "blitted_read"]),
     ];
     for (program, images) in programs {
         let out_softgl = paths.work.join(format!("{program}_out_softgl"));

@@ -1074,23 +1074,21 @@ impl Context {
         self.lend_draw()
     }
 
-    /// The state's draw and read buffers back into the framebuffer they belong to.
+    /// The state's draw and read buffers back into the framebuffers they belong to: the
+    /// draw buffer to the draw binding's, the read buffer to the read binding's (the
+    /// window's wait in `window_buffers`).
     fn save_buffers(&mut self) {
         let (d, r) = (self.state.draw_buffer, self.state.read_buffer);
+        let mut window = self.fbos.window_buffers.unwrap_or((d, r));
         match self.fbos.object_mut(self.fbos.draw) {
-            Some(fbo) => {
-                fbo.draw_buffer = d;
-            }
-            None => self.fbos.window_buffers = Some((d, r)),
+            Some(fbo) => fbo.draw_buffer = d,
+            None => window.0 = d,
         }
         match self.fbos.object_mut(self.fbos.read) {
             Some(fbo) => fbo.read_buffer = r,
-            None => {
-                if let Some(w) = self.fbos.window_buffers.as_mut() {
-                    w.1 = r;
-                }
-            }
+            None => window.1 = r,
         }
+        self.fbos.window_buffers = Some(window);
     }
 
     /// The bound framebuffers' draw and read buffers into the state.
