@@ -211,13 +211,15 @@ unsafe fn draw(
         result
     };
     if !c.lists.is_compiling() {
-        return c.with_buffers(|c, buffers| {
-            c.begin(mode)?;
-            for i in indices {
-                // SAFETY: forwarded caller contract.
-                apply(c, &unsafe { fetch_element(&arrays, buffers, i) });
-            }
-            end(c)
+        return keeping_current(c, |c| {
+            c.with_buffers(|c, buffers| {
+                c.begin(mode)?;
+                for i in indices {
+                    // SAFETY: forwarded caller contract.
+                    apply(c, &unsafe { fetch_element(&arrays, buffers, i) });
+                }
+                end(c)
+            })
         });
     }
     let mut elements: Vec<Element> = crate::memory::with_capacity(indices.size_hint().0)?;
@@ -225,12 +227,27 @@ unsafe fn draw(
     // SAFETY: forwarded caller contract.
     elements.extend(indices.map(|i| unsafe { fetch_element(&arrays, buffers, i) }));
     command(c, name, Call::Other, move |c| {
-        c.begin(mode)?;
-        for e in &elements {
-            apply(c, e);
-        }
-        end(c)
+        keeping_current(c, |c| {
+            c.begin(mode)?;
+            for e in &elements {
+                apply(c, e);
+            }
+            end(c)
+        })
     })
+}
+
+/// Runs an array draw, which goes through glBegin/glEnd here, and puts the current
+/// values back after it: Mesa's array draws (made at once or called from a list) leave
+/// them as they were (measured, arrays_current; piglit draw-vertices), where
+/// glArrayElement sets them as glColor would.
+fn keeping_current(c: &mut Context, draw: impl FnOnce(&mut Context) -> GlResult) -> GlResult {
+    let current = c.state.current;
+    let result = draw(c);
+    if c.state.current != current {
+        c.state.current = current;
+    }
+    result
 }
 
 #[no_mangle]
