@@ -8,9 +8,11 @@
  * Usage: pbuffer surfaceless|device|default OUT.ppm
  * stdout: values both implementations must agree on; stderr: the renderer and client
  * APIs, which differ. Exit status 0 when every EGL call that should succeed did. */
+#define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -236,14 +238,22 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_VIEWPORT, viewport);
     printf("surfaceless: viewport kept %d %d %d %d\n", viewport[0], viewport[1], viewport[2],
            viewport[3]);
-    /* Drawing with no framebuffer draws nothing (Mesa reports
-     * GL_INVALID_FRAMEBUFFER_OPERATION, GL 3.0's error; stderr, not compared). */
+    /* With no surface, framebuffer 0 is GL_FRAMEBUFFER_UNDEFINED (what MuJoCo asks to
+     * find out that there is no window) and drawing records
+     * GL_INVALID_FRAMEBUFFER_OPERATION. */
+    printf("surfaceless: framebuffer status 0x%04x\n", glCheckFramebufferStatus(GL_FRAMEBUFFER));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    printf("surfaceless glClear: glGetError 0x%04x\n", glGetError());
     glBegin(GL_TRIANGLES);
     glVertex2f(0.0f, 0.0f); glVertex2f(1.0f, 0.0f); glVertex2f(0.0f, 1.0f);
     glEnd();
+    printf("surfaceless glBegin: glGetError 0x%04x\n", glGetError());
+    {
+        GLubyte px[4];
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        printf("surfaceless glReadPixels: glGetError 0x%04x\n", glGetError());
+    }
     glFinish();
-    fprintf(stderr, "surfaceless draw: glGetError 0x%04x\n", glGetError());
 
     /* A second context, first made current with no surface. */
     EGLContext ctx2 = eglCreateContext(dpy, config, EGL_NO_CONTEXT, NULL);

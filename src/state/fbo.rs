@@ -445,7 +445,13 @@ impl Context {
     /// attachments, then a missing one).
     pub fn framebuffer_status(&self, name: u32) -> GLenum {
         let Some(fbo) = self.fbos.object(name) else {
-            return GL_FRAMEBUFFER_COMPLETE; // the window's
+            // The window's: GL_FRAMEBUFFER_UNDEFINED when there is none (a context
+            // current without a surface, EGL_KHR_surfaceless_context: a 0×0 buffer).
+            let window = self.window_layout();
+            if window.width == 0 || window.height == 0 {
+                return GL_FRAMEBUFFER_UNDEFINED;
+            }
+            return GL_FRAMEBUFFER_COMPLETE;
         };
         let fits = |a: &Option<Attachment>, ok: &dyn Fn(Kind) -> bool| {
             a.is_none_or(|a| {
@@ -752,7 +758,7 @@ impl Context {
         f: impl FnOnce(&mut Context) -> GlResult<R>,
     ) -> GlResult<R> {
         let (draw, read) = (self.fbos.draw, self.fbos.read);
-        if read != 0 && self.framebuffer_status(read) != GL_FRAMEBUFFER_COMPLETE {
+        if self.framebuffer_status(read) != GL_FRAMEBUFFER_COMPLETE {
             return Err(invalid_framebuffer_operation(what));
         }
         let read_buffer = self.state.read_buffer;
@@ -796,8 +802,7 @@ impl Context {
     /// GL_INVALID_FRAMEBUFFER_OPERATION for drawing into an incomplete framebuffer
     /// object (`what` names the command).
     pub fn check_draw_framebuffer(&self, what: &str) -> GlResult {
-        let name = self.fbos.draw;
-        if name != 0 && self.framebuffer_status(name) != GL_FRAMEBUFFER_COMPLETE {
+        if self.framebuffer_status(self.fbos.draw) != GL_FRAMEBUFFER_COMPLETE {
             return Err(invalid_framebuffer_operation(what));
         }
         Ok(())
@@ -1433,7 +1438,7 @@ impl Context {
     /// buffer of a single-buffered drawable too; GL_DEPTH and GL_STENCIL both name the
     /// one depth-stencil buffer, with its depth and stencil sizes.
     fn window_attachment_parameter(&mut self, attachment: GLenum, pname: GLenum) -> GlResult<i32> {
-        let layout = self.renderer_layout_of_window();
+        let layout = self.window_layout();
         let exists = match attachment {
             GL_FRONT_LEFT | GL_BACK_LEFT | GL_FRONT | GL_BACK => true,
             GL_FRONT_RIGHT | GL_BACK_RIGHT => false,
@@ -1475,7 +1480,7 @@ impl Context {
     }
 
     /// The window framebuffer's layout, wherever it is.
-    fn renderer_layout_of_window(&mut self) -> crate::renderer::Layout {
+    fn window_layout(&self) -> crate::renderer::Layout {
         match self.fbos.window.as_ref() {
             Some(fb) => crate::renderer::Layout::of(fb),
             None => self.renderer.layout(),
