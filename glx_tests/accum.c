@@ -50,9 +50,7 @@ int main(int argc, char **argv)
     CHECK(value == 0 || value == 16, "visual accum alpha %d", value);
     glXGetConfig(dpy, vi, GLX_ACCUM_RED_SIZE, &value);
     CHECK(value == 16, "visual accum red %d", value);
-    win = open_window(dpy, vi, 0, 0, w, h);
-    ctx = glXCreateContext(dpy, vi, NULL, True);
-    CHECK(ctx != NULL && glXMakeCurrent(dpy, win, ctx), "context");
+    ctx = open_current_window(dpy, vi, w, h, &win);
     glGetIntegerv(GL_ACCUM_RED_BITS, &bits[0]);
     glGetIntegerv(GL_ACCUM_GREEN_BITS, &bits[1]);
     glGetIntegerv(GL_ACCUM_BLUE_BITS, &bits[2]);

@@ -47,9 +47,7 @@ int main(int argc, char **argv)
     CHECK(dpy != NULL, "XOpenDisplay");
     vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     CHECK(vi != NULL, "glXChooseVisual");
-    win = open_window(dpy, vi, 0, 0, w, h);
-    ctx = glXCreateContext(dpy, vi, NULL, True);
-    CHECK(ctx != NULL && glXMakeCurrent(dpy, win, ctx), "context");
+    ctx = open_current_window(dpy, vi, w, h, &win);
     glGetIntegerv(GL_DRAW_BUFFER, &value);
     CHECK(value == GL_BACK, "default draw buffer 0x%x", value);
     glGetIntegerv(GL_READ_BUFFER, &value);

@@ -45,6 +45,17 @@ static inline Window open_window(Display *dpy, XVisualInfo *vi, int x, int y, in
     return win;
 }
 
+/* open_window at (0, 0) with a direct context of the visual made current on it. */
+static inline GLXContext open_current_window(Display *dpy, XVisualInfo *vi, int w, int h,
+                                             Window *win)
+{
+    GLXContext ctx;
+    *win = open_window(dpy, vi, 0, 0, w, h);
+    ctx = glXCreateContext(dpy, vi, NULL, True);
+    CHECK(ctx != NULL && glXMakeCurrent(dpy, *win, ctx), "context");
+    return ctx;
+}
+
 /* Three overlapping smooth-shaded triangles at different depths, and a quad that
  * pierces them, so the depth test decides visible pixels. */
 static inline void draw_scene(int width, int height, float spin)

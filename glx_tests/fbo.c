@@ -36,9 +36,7 @@ int main(int argc, char **argv)
     CHECK(dpy != NULL, "XOpenDisplay");
     vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     CHECK(vi != NULL, "glXChooseVisual");
-    win = open_window(dpy, vi, 0, 0, w, h);
-    ctx = glXCreateContext(dpy, vi, NULL, True);
-    CHECK(ctx != NULL && glXMakeCurrent(dpy, win, ctx), "context");
+    ctx = open_current_window(dpy, vi, w, h, &win);
 
     draw_scene(w, h, 15.0f);
 

@@ -128,6 +128,12 @@ impl Renderer {
         old
     }
 
+    /// [`Renderer::swap_framebuffer`] with an empty framebuffer: the one drawn into,
+    /// taken out.
+    pub fn take_framebuffer(&mut self) -> Framebuffer {
+        self.swap_framebuffer(Framebuffer::from_parts(0, 0, Vec::new(), None, None))
+    }
+
     /// The samples counted in the draws drawn so far (see `Framebuffer::samples`),
     /// without drawing what is queued.
     pub fn samples_drawn(&self) -> u64 {

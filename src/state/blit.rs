@@ -130,7 +130,7 @@ impl Context {
         if x0 >= x1 || y0 >= y1 {
             return Ok(());
         }
-        let alpha = self.draw_alpha().unwrap_or(!self.visual.no_alpha);
+        let alpha = self.draw_has_alpha();
         let buffers = self.draw_color_buffers();
         let linear = filter == GL_LINEAR;
         let texel = |s: f64, len: usize| -> Option<usize> {

@@ -62,16 +62,15 @@ impl Context {
         Ok(())
     }
 
-    /// The colour buffers glDrawBuffer's setting names, in drawing order (none for
-    /// GL_NONE, whose colour writes the colour mask already drops).
-    /// The colour channels drawing writes: glColorMask's, without alpha when the visual
-    /// has none.
+    /// The colour channels drawing writes: glColorMask's, without alpha when the draw
+    /// framebuffer has none.
     pub fn written_channels(&self) -> [bool; 4] {
         let [r, g, b, a] = self.state.color_mask;
-        let alpha = self.draw_alpha().unwrap_or(!self.visual.no_alpha);
-        [r, g, b, a && alpha]
+        [r, g, b, a && self.draw_has_alpha()]
     }
 
+    /// The colour buffers glDrawBuffer's setting names, in drawing order (none for
+    /// GL_NONE, whose colour writes the colour mask already drops).
     pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
         let double = self.renderer.layout().double_buffered;
         // Without a back buffer of its own, GL_BACK is the front (`back_is_front`).

@@ -418,13 +418,17 @@ impl Context {
         }
     }
 
-    /// Whether the draw framebuffer's colour buffer has alpha (the window's: None, the
-    /// visual decides).
-    pub fn draw_alpha(&self) -> Option<bool> {
-        let fbo = self.fbos.object(self.fbos.draw)?;
-        match self.describe(fbo.color_at(fbo.draw_buffer)?)?.kind? {
-            Kind::Color { alpha } => Some(alpha),
-            _ => None,
+    /// Whether the draw framebuffer's colour buffer has alpha: the visual's for the
+    /// window, the draw buffer's attachment's for an object (none: the visual's too,
+    /// whose writes the GL_NONE colour mask drops anyway).
+    pub fn draw_has_alpha(&self) -> bool {
+        let attached = self
+            .fbos
+            .object(self.fbos.draw)
+            .and_then(|f| f.color_at(f.draw_buffer));
+        match attached.and_then(|a| self.describe(a)?.kind) {
+            Some(Kind::Color { alpha }) => alpha,
+            _ => !self.visual.no_alpha,
         }
     }
 
@@ -444,7 +448,7 @@ impl Context {
     /// glCheckFramebufferStatus of the object `name` (GL 3.0 §4.4.4.2, in Mesa's order:
     /// attachments, then a missing one).
     pub fn framebuffer_status(&self, name: u32) -> GLenum {
-        let Some(fbo) = self.fbos.object(name) else {
+        if name == 0 {
             // The window's: GL_FRAMEBUFFER_UNDEFINED when there is none (a context
             // current without a surface, EGL_KHR_surfaceless_context: a 0×0 buffer).
             let window = self.window_layout();
@@ -452,6 +456,9 @@ impl Context {
                 return GL_FRAMEBUFFER_UNDEFINED;
             }
             return GL_FRAMEBUFFER_COMPLETE;
+        }
+        let Some(fbo) = self.fbos.object(name) else {
+            return GL_FRAMEBUFFER_COMPLETE; // a name never bound: nothing to check
         };
         let fits = |a: &Option<Attachment>, ok: &dyn Fn(Kind) -> bool| {
             a.is_none_or(|a| {
@@ -715,13 +722,15 @@ impl Context {
     /// Takes the lent storage back from the renderer (which then holds the window's
     /// framebuffer, or an empty one), so attachments can change or be read.
     pub(super) fn reclaim_draw(&mut self) {
-        let Some(name) = self.fbos.lent.take() else {
-            return;
-        };
-        let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
-        let fb = self.renderer.swap_framebuffer(empty);
-        let draw_buffer = self.state.draw_buffer;
-        self.give_back(name, draw_buffer, fb);
+        self.reclaim_draw_from(self.state.draw_buffer);
+    }
+
+    /// [`Context::reclaim_draw`] of storage lent with `draw_buffer` as the colour buffer.
+    fn reclaim_draw_from(&mut self, draw_buffer: GLenum) {
+        if let Some(name) = self.fbos.lent.take() {
+            let fb = self.renderer.take_framebuffer();
+            self.give_back(name, draw_buffer, fb);
+        }
     }
 
     /// Puts the draw binding's framebuffer in the renderer: the window's, or the bound
@@ -736,8 +745,7 @@ impl Context {
             return Ok(());
         }
         if self.fbos.window.is_none() {
-            let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
-            self.fbos.window = Some(self.renderer.swap_framebuffer(empty));
+            self.fbos.window = Some(self.renderer.take_framebuffer());
         }
         if self.fbos.lent.is_some() || self.framebuffer_status(name) != GL_FRAMEBUFFER_COMPLETE {
             return Ok(());
@@ -768,8 +776,7 @@ impl Context {
             return f(self);
         }
         self.reclaim_draw();
-        let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
-        let held = self.renderer.swap_framebuffer(empty);
+        let held = self.renderer.take_framebuffer();
         let source = if read == 0 {
             self.fbos
                 .window
@@ -787,8 +794,7 @@ impl Context {
         };
         self.renderer.replace_framebuffer(source);
         let result = f(self);
-        let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
-        let source = self.renderer.swap_framebuffer(empty);
+        let source = self.renderer.take_framebuffer();
         if read == 0 {
             self.fbos.window = Some(source);
         } else {
@@ -1155,11 +1161,7 @@ impl Context {
     /// A draw buffer change while an object is drawn into: it draws into another
     /// attachment now.
     pub(super) fn object_draw_buffer_changed(&mut self, old: GLenum) {
-        if let Some(name) = self.fbos.lent.take() {
-            let empty = Framebuffer::new(0, 0, 0, 0).expect("an empty framebuffer fits");
-            let fb = self.renderer.swap_framebuffer(empty);
-            self.give_back(name, old, fb);
-        }
+        self.reclaim_draw_from(old);
         if let Some(fbo) = self.fbos.object_mut(self.fbos.draw) {
             fbo.draw_buffer = self.state.draw_buffer;
         }

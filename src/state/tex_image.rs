@@ -409,11 +409,8 @@ impl Context {
                 return Err(invalid_operation("the cube map is not cube complete"));
             }
         }
-        self.reclaim_draw();
-        for face in 0..faces {
-            self.generate_levels(dim, face)?;
-        }
-        self.lend_draw()
+        // Attached images come home first, and go back even when a level does not fit.
+        self.with_textures_home(|c| (0..faces).try_for_each(|face| c.generate_levels(dim, face)))
     }
 
     /// The levels after the base level of `face` of the texture bound to `dim`,
