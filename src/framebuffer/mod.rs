@@ -91,17 +91,10 @@ impl Framebuffer {
             0 => None,
             _ => Some(memory::filled(pixels, 0).ok()?),
         };
-        Some(Framebuffer {
-            width,
-            height,
-            color: memory::filled(pixels, [0, 0, 0, 0]).ok()?,
-            depth,
-            stencil,
-            other: None,
-            front_selected: true,
-            accum: None,
-            samples: Samples::default(),
-        })
+        let color = memory::filled(pixels, [0, 0, 0, 0]).ok()?;
+        Some(Framebuffer::from_parts(
+            width, height, color, depth, stencil,
+        ))
     }
 
     /// A single-buffered framebuffer of the given buffers (each `width`×`height`): a

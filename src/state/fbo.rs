@@ -275,6 +275,20 @@ impl Objects {
         self.renderbuffer_names.get(&name).copied().flatten()
     }
 
+    /// Drops renderbuffer `id` once no name and no framebuffer object refers to it (a
+    /// deleted renderbuffer lives on while attached somewhere).
+    fn drop_if_unreferenced(&mut self, id: RenderbufferId) {
+        let named = self.renderbuffer_names.values().any(|&n| n == Some(id));
+        let attached = self
+            .framebuffers
+            .values()
+            .flatten()
+            .any(|f| f.renderbuffers().any(|a| a == id));
+        if !named && !attached {
+            self.renderbuffers.remove(&id);
+        }
+    }
+
     /// The renderbuffer object GL_RENDERBUFFER is bound to.
     fn bound_renderbuffer(&mut self) -> Option<&mut Renderbuffer> {
         let id = self.renderbuffer_id(self.renderbuffer)?;
@@ -867,15 +881,7 @@ impl Context {
                     fbo.detach(Attachment::Renderbuffer(id));
                 }
             }
-            let attached = self
-                .fbos
-                .framebuffers
-                .values()
-                .flatten()
-                .any(|f| f.renderbuffers().any(|a| a == id));
-            if !attached {
-                self.fbos.renderbuffers.remove(&id);
-            }
+            self.fbos.drop_if_unreferenced(id);
         }
         self.lend_draw()
     }
@@ -1032,20 +1038,7 @@ impl Context {
             if let Some(Some(fbo)) = self.fbos.framebuffers.remove(&name) {
                 // Renderbuffers whose names were deleted live only as long as this.
                 for id in fbo.renderbuffers() {
-                    let named = self
-                        .fbos
-                        .renderbuffer_names
-                        .values()
-                        .any(|&n| n == Some(id));
-                    let attached = self
-                        .fbos
-                        .framebuffers
-                        .values()
-                        .flatten()
-                        .any(|f| f.renderbuffers().any(|a| a == id));
-                    if !named && !attached {
-                        self.fbos.renderbuffers.remove(&id);
-                    }
+                    self.fbos.drop_if_unreferenced(id);
                 }
             }
         }
