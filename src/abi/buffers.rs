@@ -2,19 +2,15 @@
 //! the core's stores here; none of these commands is compiled into display lists.
 
 use super::texture::{negative, read_n};
-use super::{gl, gl_or, write_array};
+use super::{gl, gl_or, write_array, write_generated_names};
 use crate::types::*;
 
 /// # Safety
 /// `buffers` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenBuffers(n: GLsizei, buffers: *mut GLuint) {
-    gl("glGenBuffers", |c| {
-        let names = c.gen_buffers(n)?;
-        // SAFETY: NULL or room for n names (caller contract).
-        unsafe { write_array(buffers, names) };
-        Ok(())
-    })
+    // SAFETY: NULL or room for n names (caller contract).
+    unsafe { write_generated_names("glGenBuffers", buffers, |c| c.gen_buffers(n)) }
 }
 
 /// # Safety

@@ -2,7 +2,7 @@
 //! none of these commands is compiled into display lists (they run at once, as in Mesa).
 
 use super::texture::{negative, read_n};
-use super::{gl, write_array};
+use super::{gl, write_array, write_generated_names};
 use crate::texture::Dim;
 use crate::types::*;
 
@@ -10,12 +10,12 @@ use crate::types::*;
 /// `renderbuffers` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenRenderbuffers(n: GLsizei, renderbuffers: *mut GLuint) {
-    gl("glGenRenderbuffers", |c| {
-        let names = c.gen_renderbuffers(n)?;
-        // SAFETY: NULL or room for n names (caller contract).
-        unsafe { write_array(renderbuffers, names) };
-        Ok(())
-    })
+    // SAFETY: NULL or room for n names (caller contract).
+    unsafe {
+        write_generated_names("glGenRenderbuffers", renderbuffers, |c| {
+            c.gen_renderbuffers(n)
+        })
+    }
 }
 
 /// # Safety
@@ -89,12 +89,8 @@ pub unsafe extern "C" fn glGetRenderbufferParameteriv(
 /// `framebuffers` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenFramebuffers(n: GLsizei, framebuffers: *mut GLuint) {
-    gl("glGenFramebuffers", |c| {
-        let names = c.gen_framebuffers(n)?;
-        // SAFETY: NULL or room for n names (caller contract).
-        unsafe { write_array(framebuffers, names) };
-        Ok(())
-    })
+    // SAFETY: NULL or room for n names (caller contract).
+    unsafe { write_generated_names("glGenFramebuffers", framebuffers, |c| c.gen_framebuffers(n)) }
 }
 
 /// # Safety

@@ -212,6 +212,24 @@ pub unsafe fn read_components<T: Component>(p: *const T, n: usize, normalize: bo
         .collect()
 }
 
+/// A glGen* command: runs `generate` (which checks `n` and makes the names) and writes
+/// the names to `out`.
+///
+/// # Safety
+/// `out` is NULL or has room for every name `generate` makes (the `n` the caller passed).
+pub unsafe fn write_generated_names(
+    name: &'static str,
+    out: *mut u32,
+    generate: impl FnOnce(&mut Context) -> GlResult<Vec<u32>>,
+) {
+    gl(name, |c| {
+        let names = generate(c)?;
+        // SAFETY: NULL or room for the n names (caller contract).
+        unsafe { write_array(out, names) };
+        Ok(())
+    })
+}
+
 /// Writes `values` to the out-array `p` of a GL getter; nothing for NULL.
 ///
 /// # Safety

@@ -2,19 +2,15 @@
 //! display lists (as Mesa does); the others run at once, as the spec says.
 
 use super::texture::read_n;
-use super::{gl, gl_cmd, write_array};
+use super::{gl, gl_cmd, write_array, write_generated_names};
 use crate::types::*;
 
 /// # Safety
 /// `ids` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenQueries(n: GLsizei, ids: *mut GLuint) {
-    gl("glGenQueries", |c| {
-        let names = c.gen_queries(n)?;
-        // SAFETY: NULL or room for n names (caller contract).
-        unsafe { write_array(ids, names) };
-        Ok(())
-    })
+    // SAFETY: NULL or room for n names (caller contract).
+    unsafe { write_generated_names("glGenQueries", ids, |c| c.gen_queries(n)) }
 }
 
 /// # Safety

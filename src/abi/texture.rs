@@ -7,7 +7,10 @@
 //! the object management and query commands are never recorded.
 
 use super::lighting::float_to_int;
-use super::{gl, gl_cmd, gl_or, list_copy, read_components, read_values, write_array, Component};
+use super::{
+    gl, gl_cmd, gl_or, list_copy, read_components, read_values, write_array, write_generated_names,
+    Component,
+};
 use crate::pixels::PixelStore;
 use crate::state::tex_image::{ClientImage, Texels};
 use crate::state::texture::{MAX_3D_TEXTURE_SIZE, MAX_TEXTURE_SIZE};
@@ -524,12 +527,8 @@ pub extern "C" fn glCopyTexSubImage2D(
 /// `textures` is NULL or has room for `n` names.
 #[no_mangle]
 pub unsafe extern "C" fn glGenTextures(n: GLsizei, textures: *mut GLuint) {
-    gl("glGenTextures", |c| {
-        let names = c.gen_textures(n)?;
-        // SAFETY: NULL or room for n names (caller contract).
-        unsafe { write_array(textures, names) };
-        Ok(())
-    })
+    // SAFETY: NULL or room for n names (caller contract).
+    unsafe { write_generated_names("glGenTextures", textures, |c| c.gen_textures(n)) }
 }
 
 /// The `n` names at `p` (empty for NULL or n ≤ 0).
