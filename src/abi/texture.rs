@@ -799,6 +799,14 @@ pub unsafe extern "C" fn glGetTexImage(
                 // Mesa copies 32-bit images as they are (`get_tex_memcpy`).
                 texture_depth: image.depth_bits != 32 || transfer,
             }],
+            Texels::DepthStencil(values, stencil) => vec![crate::pixels::ReadSource {
+                width: w,
+                height: h,
+                color: &[],
+                depth: Some((values, u32::from(image.depth_bits))),
+                stencil: Some(stencil),
+                texture_depth: true,
+            }],
         };
         for (k, src) in slices.iter().enumerate() {
             let size =

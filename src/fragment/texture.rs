@@ -1156,6 +1156,7 @@ mod tests {
             border: 0,
             blocks: None,
             depth_values: values.map(Arc::new),
+            stencil_values: None,
         };
         let env = Env {
             mode,

@@ -25,6 +25,9 @@ pub enum Format {
     LuminanceAlpha,
     DepthComponent,
     StencilIndex,
+    /// EXT_packed_depth_stencil's GL_DEPTH_STENCIL: depth and stencil in one
+    /// GL_UNSIGNED_INT_24_8 per pixel.
+    DepthStencil,
 }
 
 impl Format {
@@ -42,6 +45,7 @@ impl Format {
             gl::LUMINANCE_ALPHA => Format::LuminanceAlpha,
             gl::DEPTH_COMPONENT => Format::DepthComponent,
             gl::STENCIL_INDEX => Format::StencilIndex,
+            gl::DEPTH_STENCIL => Format::DepthStencil,
             _ => return None,
         })
     }
@@ -61,14 +65,18 @@ impl Format {
             Format::Luminance
             | Format::LuminanceAlpha
             | Format::DepthComponent
-            | Format::StencilIndex => return None,
+            | Format::StencilIndex
+            | Format::DepthStencil => return None,
         })
     }
 
     /// Components per pixel.
     pub fn components(self) -> usize {
         match self {
-            Format::Luminance | Format::DepthComponent | Format::StencilIndex => 1,
+            Format::Luminance
+            | Format::DepthComponent
+            | Format::StencilIndex
+            | Format::DepthStencil => 1,
             Format::LuminanceAlpha => 2,
             colour => colour.channels().map_or(1, <[usize]>::len),
         }
@@ -155,6 +163,9 @@ pub enum Type {
     Packed(Packed),
     /// One bit per pixel, `GL_STENCIL_INDEX` only.
     Bitmap,
+    /// GL_UNSIGNED_INT_24_8, `GL_DEPTH_STENCIL` only: the depth in the top 24 bits of
+    /// a 32-bit unsigned integer, the stencil index in the low 8.
+    DepthStencil24_8,
 }
 
 /// Bytes per pixel of a valid pair, or `None` for `GL_BITMAP` (one bit per pixel).
@@ -162,12 +173,23 @@ pub fn pixel_bytes(format: Format, ty: Type) -> Option<usize> {
     match ty {
         Type::Basic(b) => Some(b.size() * format.components()),
         Type::Packed(p) => Some(p.bytes),
+        Type::DepthStencil24_8 => Some(4),
         Type::Bitmap => None,
     }
 }
 
 /// Validates a `format`/`type` pair, with Mesa's choice of error for each bad pair.
 pub fn parse(format: u32, ty: u32) -> Result<(Format, Type), PackError> {
+    // Mesa checks GL_UNSIGNED_INT_24_8 against its one format first, as the packed
+    // types; GL_DEPTH_STENCIL takes no other type (GL_INVALID_ENUM, below).
+    if ty == gl::UNSIGNED_INT_24_8 {
+        return match format {
+            gl::DEPTH_STENCIL => Ok((Format::DepthStencil, Type::DepthStencil24_8)),
+            _ => Err(PackError::InvalidOperation(
+                "GL_UNSIGNED_INT_24_8 needs format GL_DEPTH_STENCIL",
+            )),
+        };
+    }
     if let Some(packed) = Packed::from_gl(ty) {
         let fits = match packed.bits.len() {
             3 => format == gl::RGB,
@@ -208,6 +230,9 @@ pub fn parse(format: u32, ty: u32) -> Result<(Format, Type), PackError> {
         ));
     }
     match Format::from_gl(format) {
+        Some(Format::DepthStencil) => Err(PackError::InvalidEnum(
+            "GL_DEPTH_STENCIL needs type GL_UNSIGNED_INT_24_8",
+        )),
         Some(f) => Ok((f, ty)),
         None => Err(PackError::InvalidEnum("unknown format")),
     }
@@ -255,6 +280,20 @@ mod tests {
             parse(gl::STENCIL_INDEX, gl::BITMAP),
             Ok((Format::StencilIndex, Type::Bitmap))
         );
+    }
+
+    #[test]
+    fn depth_stencil_takes_its_one_type() {
+        assert_eq!(
+            parse(gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8),
+            Ok((Format::DepthStencil, Type::DepthStencil24_8))
+        );
+        let e = parse(gl::DEPTH_COMPONENT, gl::UNSIGNED_INT_24_8).unwrap_err();
+        assert_eq!(e.code(), gl::INVALID_OPERATION);
+        let e = parse(gl::DEPTH_STENCIL, gl::UNSIGNED_INT).unwrap_err();
+        assert_eq!(e.code(), gl::INVALID_ENUM);
+        let e = parse(gl::DEPTH_STENCIL, gl::BITMAP).unwrap_err();
+        assert_eq!(e.code(), gl::INVALID_ENUM);
     }
 
     #[test]

@@ -49,6 +49,7 @@ pub(crate) mod gl {
     pub const LUMINANCE_ALPHA: u32 = 0x190A;
     pub const BGR: u32 = 0x80E0;
     pub const BGRA: u32 = 0x80E1;
+    pub const DEPTH_STENCIL: u32 = 0x84F9;
 
     pub const BYTE: u32 = 0x1400;
     pub const UNSIGNED_BYTE: u32 = 0x1401;
@@ -70,6 +71,7 @@ pub(crate) mod gl {
     pub const UNSIGNED_INT_8_8_8_8_REV: u32 = 0x8367;
     pub const UNSIGNED_INT_10_10_10_2: u32 = 0x8036;
     pub const UNSIGNED_INT_2_10_10_10_REV: u32 = 0x8368;
+    pub const UNSIGNED_INT_24_8: u32 = 0x84FA;
 
     pub const INVALID_ENUM: u32 = 0x0500;
     pub const INVALID_VALUE: u32 = 0x0501;

@@ -69,6 +69,11 @@ fn plan(
             "there is no stencil buffer to read",
         ));
     }
+    if format == gl::DEPTH_STENCIL && (src.depth.is_none() || src.stencil.is_none()) {
+        return Err(PackError::InvalidOperation(
+            "GL_DEPTH_STENCIL reads a depth and a stencil buffer",
+        ));
+    }
     let (format, ty) = format::parse(format, ty)?;
     let pixel = format::pixel_bytes(format, ty).map_or(PixelSize::Bit, PixelSize::Bytes);
     let layout = Layout::new(store, w, h, pixel)?;
@@ -149,6 +154,11 @@ fn pack_with(
             .depth
             .is_some_and(|(z, bits)| holds(z.len()) && (1..=32).contains(&bits)),
         Format::StencilIndex => src.stencil.is_some_and(|s| holds(s.len())),
+        Format::DepthStencil => {
+            src.depth
+                .is_some_and(|(z, bits)| holds(z.len()) && (1..=32).contains(&bits))
+                && src.stencil.is_some_and(|s| holds(s.len()))
+        }
         _ => holds(src.color.len()),
     };
     if !source_ok {
@@ -213,6 +223,8 @@ enum Rows {
     Packed(PackedFields, bool),
     Depth(Basic, bool),
     Stencil(Basic, bool),
+    /// `GL_DEPTH_STENCIL` / `GL_UNSIGNED_INT_24_8`.
+    DepthStencil(bool),
     /// `GL_BITMAP` rows are written by `write_bits`.
     Bits,
 }
@@ -222,6 +234,7 @@ impl Rows {
     fn new(format: Format, ty: Type, swap: bool, float: bool) -> Rows {
         match (format, ty, format.channels()) {
             (_, Type::Bitmap, _) => Rows::Bits,
+            (_, Type::DepthStencil24_8, _) => Rows::DepthStencil(swap),
             (Format::DepthComponent, Type::Basic(b), _) => Rows::Depth(b, swap),
             (Format::StencilIndex, Type::Basic(b), _) => Rows::Stencil(b, swap),
             (Format::Rgba, Type::Basic(Basic::UnsignedByte), _) if !float => Rows::Rgba8,
@@ -307,6 +320,18 @@ impl Rows {
             Rows::Stencil(b, swap) => {
                 let s = src.stencil.unwrap_or_default();
                 write_values(b, out, swap, &s[range], 1, |&s, _| Stencil(s));
+            }
+            Rows::DepthStencil(swap) => {
+                let (z, bits) = src.depth.unwrap_or_default();
+                let s = src.stencil.unwrap_or_default();
+                let pairs: Vec<(u32, u8)> = z[range.clone()]
+                    .iter()
+                    .zip(&s[range])
+                    .map(|(&z, &s)| (z, s))
+                    .collect();
+                write_elems(out, swap, &pairs, 1, |&(z, s), _| {
+                    depth_stencil_word(z, bits, s)
+                });
             }
             Rows::Bits => {}
         }
@@ -618,6 +643,18 @@ impl Value for Depth {
     fn float(self) -> f32 {
         self.d
     }
+}
+
+/// A depth `z` of `bits` bits and a stencil index as one GL_UNSIGNED_INT_24_8 word:
+/// 24-bit depth copied (Mesa's Z24S8 row copy), other sizes through the float truncated
+/// to 24 bits (`_mesa_pack_depth_stencil_span`).
+fn depth_stencil_word(z: u32, bits: u32, s: u8) -> u32 {
+    let z24 = if bits == 24 {
+        z.min(0xff_ffff)
+    } else {
+        (f64::from(Depth::new(z, bits, false).d) * f64::from(0xff_ffffu32)) as u32
+    };
+    z24 << 8 | u32::from(s)
 }
 
 /// A stencil index.

@@ -41,6 +41,8 @@ pub enum Kind {
     Depth,
     /// Stencil indices, written to the stencil buffer.
     Stencil,
+    /// Depth and stencil in one GL_UNSIGNED_INT_24_8 word (EXT_packed_depth_stencil).
+    DepthStencil,
 }
 
 /// Validates `glDrawPixels`' `format`/`type` pair with Mesa's errors: those of
@@ -55,6 +57,7 @@ pub fn parse(format: u32, ty: u32) -> Result<(Kind, Type), PackError> {
     let kind = match f {
         Format::DepthComponent => Kind::Depth,
         Format::StencilIndex => Kind::Stencil,
+        Format::DepthStencil => Kind::DepthStencil,
         colour => Kind::Color(colour),
     };
     Ok((kind, ty))
@@ -66,6 +69,7 @@ fn pixel_size(kind: Kind, ty: Type) -> PixelSize {
         Kind::Color(f) => f,
         Kind::Depth => Format::DepthComponent,
         Kind::ColorIndex | Kind::Stencil => Format::StencilIndex,
+        Kind::DepthStencil => Format::DepthStencil,
     };
     format::pixel_bytes(format, ty).map_or(PixelSize::Bit, PixelSize::Bytes)
 }
@@ -309,9 +313,16 @@ impl<'a> Image<'a> {
         true
     }
 
-    /// Depth values of row `row` into `out`, as the fragments' window z.
+    /// Depth values of row `row` into `out`, as the fragments' window z (a
+    /// GL_UNSIGNED_INT_24_8 depth as its Z24S8 texel samples: `z24 / (2^24 − 1)`).
     pub fn depth_row(&self, row: usize, out: &mut [f32]) {
         let bytes = self.row_bytes(row);
+        if self.ty == Type::DepthStencil24_8 {
+            for (v, d) in bytes.chunks_exact(4).zip(out.iter_mut()) {
+                *d = (read_uint(v, self.swap_bytes) >> 8) as f32 * (1.0 / 16777215.0);
+            }
+            return;
+        }
         let Type::Basic(b) = self.ty else {
             return out.fill(0.0);
         };
@@ -334,6 +345,19 @@ impl<'a> Image<'a> {
         Some(b)
     }
 
+    /// The GL_UNSIGNED_INT_24_8 words of row `row` into `out` (depth in the top 24
+    /// bits, stencil in the low 8); false for an image of another type.
+    pub fn depth_stencil_row(&self, row: usize, out: &mut [u32]) -> bool {
+        if self.ty != Type::DepthStencil24_8 {
+            return false;
+        }
+        let bytes = self.row_bytes(row);
+        for (v, d) in bytes.chunks_exact(4).zip(out.iter_mut()) {
+            *d = read_uint(v, self.swap_bytes);
+        }
+        true
+    }
+
     /// Stencil (or colour) indices of row `row` into `out`, as 8-bit values.
     pub fn index_row(&self, row: usize, out: &mut [u8]) {
         match self.ty {
@@ -347,6 +371,12 @@ impl<'a> Image<'a> {
             Type::Bitmap => {
                 for (i, s) in out.iter_mut().enumerate().take(self.width) {
                     *s = u8::from(self.bit(i, row));
+                }
+            }
+            Type::DepthStencil24_8 => {
+                let bytes = self.row_bytes(row);
+                for (v, s) in bytes.chunks_exact(4).zip(out.iter_mut()) {
+                    *s = read_uint(v, self.swap_bytes) as u8;
                 }
             }
             Type::Packed(_) => out.fill(0),

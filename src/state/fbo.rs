@@ -321,6 +321,18 @@ fn cut<T: Copy>(values: Vec<T>, width: usize, size: (usize, usize)) -> Result<Ve
     Ok(out)
 }
 
+/// Writes `values` back into a texture image's `stored` values from texel `start`
+/// (the layer a framebuffer lent), as far as both reach.
+fn put_back<T: Copy>(stored: &mut Option<Arc<Vec<T>>>, start: usize, values: &[T]) {
+    let Some(stored) = stored.as_mut() else {
+        return;
+    };
+    if let Some(dst) = Arc::make_mut(stored).get_mut(start..) {
+        let n = dst.len().min(values.len());
+        dst[..n].copy_from_slice(&values[..n]);
+    }
+}
+
 /// [`cut`]'s inverse: `values` (rows of `size.0`) in a buffer of the attachment's own
 /// size `full`. The part outside the common size reads 0 when the sizes differed
 /// (attachments of different sizes are rare: GL 2.x required equal ones).
@@ -411,6 +423,8 @@ impl Context {
                 let kind =
                     if f.compression.is_some() || beyond_base && !object.mipmap_complete(face) {
                         None
+                    } else if f.has_stencil() {
+                        Some(Kind::DepthStencil)
                     } else if f.is_depth() {
                         Some(Kind::Depth)
                     } else {
@@ -426,7 +440,7 @@ impl Context {
                     width: image.width,
                     height: image.height,
                     kind,
-                    bits: [r, g, b, alpha, f.depth, 0],
+                    bits: [r, g, b, alpha, f.depth, f.stencil],
                 })
             }
         }
@@ -536,11 +550,18 @@ impl Context {
                 let n = image.width * image.height;
                 let range = t.layer * n..(t.layer + 1) * n;
                 if let Some(values) = image.depth_values.as_ref() {
-                    let values = memory::copied(values.get(range).unwrap_or_default())?;
-                    return Ok(Some(Storage::Depth(DepthBuffer {
+                    let values = memory::copied(values.get(range.clone()).unwrap_or_default())?;
+                    let depth = DepthBuffer {
                         bits: image.format.depth.into(),
                         values,
-                    })));
+                    };
+                    return Ok(Some(match image.stencil_values.as_ref() {
+                        Some(s) => Storage::DepthStencil(
+                            depth,
+                            memory::copied(s.get(range).unwrap_or_default())?,
+                        ),
+                        None => Storage::Depth(depth),
+                    }));
                 }
                 let texels = memory::copied(image.texels.get(range).unwrap_or_default())?;
                 Ok(Some(Storage::Color(texels)))
@@ -572,14 +593,13 @@ impl Context {
                             }
                         }
                     }
-                    Storage::Depth(d) => {
-                        if let Some(values) = image.depth_values.as_mut() {
-                            if let Some(dst) = Arc::make_mut(values).get_mut(start..start + n) {
-                                dst.copy_from_slice(&d.values[..n.min(d.values.len())]);
-                            }
-                        }
+                    Storage::Depth(d) => put_back(&mut image.depth_values, start, &d.values),
+                    Storage::DepthStencil(d, s) => {
+                        put_back(&mut image.depth_values, start, &d.values);
+                        put_back(&mut image.stencil_values, start, &s);
                     }
-                    Storage::Stencil(_) | Storage::DepthStencil(..) => {}
+                    // No texture holds stencil alone.
+                    Storage::Stencil(_) => {}
                 }
             }
         }

@@ -196,6 +196,14 @@ impl Context {
             Kind::Stencil if self.renderer.layout().stencil_bits == 0 => {
                 return Err(invalid_operation("there is no stencil buffer to draw into"))
             }
+            Kind::DepthStencil
+                if self.renderer.layout().depth_bits == 0
+                    || self.renderer.layout().stencil_bits == 0 =>
+            {
+                return Err(invalid_operation(
+                    "GL_DEPTH_STENCIL draws into a depth and a stencil buffer",
+                ))
+            }
             _ => {}
         }
         // Mesa records GL_OUT_OF_MEMORY for a NULL image; softgl draws nothing.
@@ -207,11 +215,27 @@ impl Context {
         }
         let (w, h) = (width as usize, height as usize);
         let image = Image::new(w, h, format, ty, store, data).map_err(pack_error)?;
+        // A depth-stencil image draws as depth with its stencil beside it, as
+        // glCopyPixels(GL_DEPTH_STENCIL) does (Mesa's `draw_textured_quad` for both).
+        let stencil = match kind {
+            Kind::DepthStencil => {
+                let mut s = memory::filled(w * h, 0u8)?;
+                for (j, row) in s.chunks_exact_mut(w).enumerate() {
+                    image.index_row(j, row);
+                }
+                Some(s)
+            }
+            _ => None,
+        };
         let options = DrawOptions {
-            transfer: true,
+            transfer: stencil.is_none(),
             depth_color: self.state.raster.fragment_color(),
             top_down: false,
-            stencil: None,
+            stencil: stencil.as_deref(),
+        };
+        let kind = match kind {
+            Kind::DepthStencil => Kind::Depth,
+            k => k,
         };
         self.draw_image(&image, kind, options)
     }
@@ -378,6 +402,8 @@ impl Context {
                         fragments.write(x, y, z, &color)
                     });
                 }
+                // Drawn as depth with `options.stencil` (see `draw_pixels`).
+                Kind::DepthStencil => {}
                 Kind::Stencil => {
                     let mask = write_mask;
                     let width = target.width;

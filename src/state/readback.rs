@@ -2,7 +2,7 @@
 //! out, to the program's memory or to the window system.
 
 use super::{invalid_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
-use crate::enums::{GL_DEPTH_COMPONENT, GL_STENCIL_INDEX};
+use crate::enums::{GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL, GL_STENCIL_INDEX};
 use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::pixels::{self, PackError, ReadSource};
 use crate::types::GLenum;
@@ -10,8 +10,8 @@ use crate::types::GLenum;
 /// Framebuffer values after the pixel transfer operations (see `Context::transferred`).
 enum Transferred {
     Color(Vec<[f32; 4]>),
-    Depth(Vec<u32>),
-    Stencil(Vec<u8>),
+    /// Depth values with their bits, stencil indices: each None when read unchanged.
+    DepthStencil(Option<(Vec<u32>, u32)>, Option<Vec<u8>>),
 }
 
 pub(crate) fn pack_error(e: PackError) -> GlError {
@@ -84,8 +84,14 @@ impl Context {
                 return pixels::pack::pack_float_color(region, (format, ty), store, &src, c, dst)
                     .map_err(pack_error)
             }
-            Some(Transferred::Depth(d)) => src.depth = Some((&d[..], 32)),
-            Some(Transferred::Stencil(s)) => src.stencil = Some(s),
+            Some(Transferred::DepthStencil(depth, stencil)) => {
+                if let Some((d, bits)) = depth {
+                    src.depth = Some((&d[..], *bits));
+                }
+                if let Some(s) = stencil {
+                    src.stencil = Some(s);
+                }
+            }
             None => {}
         }
         pixels::pack(region, (format, ty), store, &src, dst).map_err(pack_error)
@@ -102,34 +108,56 @@ impl Context {
         let read = self.read_color_buffer();
         let t = &self.state.pixel_transfer;
         let fb = self.renderer.framebuffer();
-        if format == GL_DEPTH_COMPONENT {
-            let depth = fb.depth.as_ref()?;
-            if t.depth_is_identity() {
+        if matches!(
+            format,
+            GL_DEPTH_COMPONENT | GL_STENCIL_INDEX | GL_DEPTH_STENCIL
+        ) {
+            let wants_depth = format != GL_STENCIL_INDEX;
+            let wants_stencil = format != GL_DEPTH_COMPONENT;
+            let depth_changes = wants_depth && !t.depth_is_identity();
+            let stencil_changes = wants_stencil && !t.index_is_identity(true);
+            // GL_DEPTH_STENCIL leaves Mesa's row copy for its float path when anything
+            // changes (`_mesa_pack_depth_stencil_span`): depth truncated to 24 bits.
+            let packed = format == GL_DEPTH_STENCIL && (depth_changes || stencil_changes);
+            let depth = match fb.depth.as_ref() {
+                Some(depth) if depth_changes || packed => {
+                    let max = f64::from(crate::framebuffer::max_depth_value(depth.bits));
+                    let mut values: Vec<f32> = depth
+                        .values
+                        .iter()
+                        .map(|&z| (f64::from(z) / max) as f32)
+                        .collect();
+                    if depth_changes {
+                        t.depth(&mut values);
+                    }
+                    Some(if packed {
+                        let z24 = values.iter().map(|&d| (d * 16777215.0) as u32).collect();
+                        (z24, 24)
+                    } else {
+                        // Handed on as 32-bit depth, truncated like Mesa's
+                        // `FLOAT_TO_UINT`: exact for GL_UNSIGNED_INT, and every other
+                        // type converts from the float again.
+                        let z32 = values
+                            .iter()
+                            .map(|&d| (f64::from(d) * 4294967295.0) as u32)
+                            .collect();
+                        (z32, 32)
+                    })
+                }
+                _ => None,
+            };
+            let stencil = match fb.stencil.as_ref() {
+                Some(stencil) if stencil_changes => {
+                    let mut values = stencil.clone();
+                    t.stencil(&mut values);
+                    Some(values)
+                }
+                _ => None,
+            };
+            if depth.is_none() && stencil.is_none() {
                 return None;
             }
-            let max = f64::from(crate::framebuffer::max_depth_value(depth.bits));
-            let mut values: Vec<f32> = depth
-                .values
-                .iter()
-                .map(|&z| (f64::from(z) / max) as f32)
-                .collect();
-            t.depth(&mut values);
-            // Handed on as 32-bit depth, truncated like Mesa's `FLOAT_TO_UINT`: exact for
-            // GL_UNSIGNED_INT, and every other type converts from the float again.
-            let values = values
-                .iter()
-                .map(|&d| (f64::from(d) * 4294967295.0) as u32)
-                .collect();
-            return Some(Transferred::Depth(values));
-        }
-        if format == GL_STENCIL_INDEX {
-            let stencil = fb.stencil.as_ref()?;
-            if t.index_is_identity(true) {
-                return None;
-            }
-            let mut values = stencil.clone();
-            t.stencil(&mut values);
-            return Some(Transferred::Stencil(values));
+            return Some(Transferred::DepthStencil(depth, stencil));
         }
         if !is_color_format(format) || t.color_is_identity() {
             return None;

@@ -79,6 +79,7 @@ impl Context {
                 border: 0,
                 blocks: None,
                 depth_values: None,
+                stencil_values: None,
             });
             set_level(self.bound_texture_mut(dim, true), slot, image);
             return Ok(());
@@ -103,6 +104,7 @@ impl Context {
             border: 0,
             blocks: Some(Arc::new(blocks)),
             depth_values: None,
+            stencil_values: None,
         };
         set_level(self.bound_texture_mut(dim, false), slot, Some(image));
         Ok(())

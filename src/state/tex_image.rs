@@ -84,10 +84,12 @@ pub(super) fn check_level(level: i32) -> GlResult<usize> {
     Ok(level as usize)
 }
 
-/// An image's texels, bottom row first: RGBA, or a depth image's values as stored.
+/// An image's texels, bottom row first: RGBA, or a depth image's values as stored
+/// (with a depth-stencil image's stencil indices).
 pub enum Texels {
     Color(Vec<[u8; 4]>),
     Depth(Vec<u32>),
+    DepthStencil(Vec<u32>, Vec<u8>),
 }
 
 /// An image read back by glGetTexImage.
@@ -99,6 +101,9 @@ pub struct ImageData {
     /// The bits of each depth value (0 for colour).
     pub depth_bits: u8,
 }
+
+/// Depth values as stored, and the stencil indices of a GL_DEPTH_STENCIL image.
+type DepthTexels = (Vec<u32>, Option<Vec<u8>>);
 
 /// A client image for glTexImage / glTexSubImage: size, format, type, layout and bytes.
 pub struct ClientImage<'a> {
@@ -116,10 +121,12 @@ pub struct ClientImage<'a> {
 }
 
 impl ClientImage<'_> {
-    /// The depth values of a GL_DEPTH_COMPONENT image (1D or 2D, row by row from the
-    /// bottom; None for a NULL image) as a depth texture of `bits` bits stores them,
-    /// which is Mesa's `_mesa_texstore`: [`stored_depth`] of each.
-    fn depth_texels(&self, transfer: &PixelTransfer, bits: u8) -> GlResult<Option<Vec<u32>>> {
+    /// The depth values of a GL_DEPTH_COMPONENT or GL_DEPTH_STENCIL image (1D or 2D,
+    /// row by row from the bottom; None for a NULL image) as a depth texture of `bits`
+    /// bits stores them, which is Mesa's `_mesa_texstore`: [`stored_depth`] of each; and
+    /// a GL_DEPTH_STENCIL image's stencil indices (through the index shift, offset and
+    /// map, as `_mesa_unpack_stencil_span`).
+    fn depth_texels(&self, transfer: &PixelTransfer, bits: u8) -> GlResult<Option<DepthTexels>> {
         let (w, h) = (self.width.max(0) as usize, self.height.max(0) as usize);
         let Some(data) = self.data else {
             crate::pixels::unpack::parse(self.format, self.ty).map_err(pack_error)?;
@@ -127,15 +134,27 @@ impl ClientImage<'_> {
         };
         let image =
             Image::new(w, h, self.format, self.ty, &self.store, data).map_err(pack_error)?;
-        let mut out = memory::with_capacity(w * h)?;
+        let mut depth = memory::with_capacity(w * h)?;
         let mut raw = vec![0u32; w];
+        if self.format == GL_DEPTH_STENCIL {
+            let mut stencil = memory::with_capacity(w * h)?;
+            for row in 0..h {
+                image.depth_stencil_row(row, &mut raw);
+                depth.extend(raw.iter().map(|&v| stored_depth_24_8(v, bits, transfer)));
+                stencil.extend(raw.iter().map(|&v| v as u8));
+            }
+            if !transfer.index_is_identity(true) {
+                transfer.stencil(&mut stencil);
+            }
+            return Ok(Some((depth, Some(stencil))));
+        }
         for row in 0..h {
             let Some(ty) = image.depth_row_raw(row, &mut raw) else {
                 return Err(invalid_operation("depth images take no packed types"));
             };
-            out.extend(raw.iter().map(|&v| stored_depth(ty, v, bits, transfer)));
+            depth.extend(raw.iter().map(|&v| stored_depth(ty, v, bits, transfer)));
         }
-        Ok(Some(out))
+        Ok(Some((depth, None)))
     }
 
     /// The RGBA bytes of the image, row by row from the bottom (None for a NULL image),
@@ -176,7 +195,10 @@ impl ClientImage<'_> {
     ) -> GlResult<Option<Vec<[u8; 4]>>> {
         let (w, h) = (self.width.max(0) as usize, self.height.max(0) as usize);
         // Depth and stencil images are no colour.
-        if matches!(self.format, GL_STENCIL_INDEX | GL_DEPTH_COMPONENT) {
+        if matches!(
+            self.format,
+            GL_STENCIL_INDEX | GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL
+        ) {
             crate::pixels::unpack::parse(self.format, self.ty).map_err(pack_error)?;
             return Err(invalid_operation(
                 "colour-index, stencil and depth images do not make colour textures",
@@ -286,6 +308,7 @@ impl Context {
                     border: border as u8,
                     blocks: None,
                     depth_values: None,
+                    stencil_values: None,
                 }),
             );
             return Ok(());
@@ -312,9 +335,17 @@ impl Context {
         let inside = |i: usize, j: usize, k: usize| ((k + bd) * h + j + bh) * w + i + b;
         let texels = if format.is_depth() {
             let z = full.depth_texels(&self.state.pixel_transfer, format.depth)?;
-            Texels::Depth(stripped((iw, ih, id), inside, |at| {
-                z.as_ref().map_or(0, |z| z[at])
-            })?)
+            let depth = stripped((iw, ih, id), inside, |at| {
+                z.as_ref().map_or(0, |(z, _)| z[at])
+            })?;
+            if format.has_stencil() {
+                // Depth data leaves the stencil as a fresh image has it: 0.
+                let s = z.as_ref().and_then(|(_, s)| s.as_ref());
+                let stencil = stripped((iw, ih, id), inside, |at| s.map_or(0, |s| s[at]))?;
+                Texels::DepthStencil(depth, stencil)
+            } else {
+                Texels::Depth(depth)
+            }
         } else {
             let rgba = full.rgba8(&self.state.pixel_transfer)?;
             Texels::Color(stripped((iw, ih, id), inside, |at| {
@@ -342,8 +373,13 @@ impl Context {
         (width, height, depth): (usize, usize, usize),
         texels: Texels,
     ) -> GlResult {
+        let mut stencil_values = None;
         let (texels, blocks, depth_values) = match (texels, format.compression) {
             (Texels::Depth(z), _) => (Vec::new(), None, Some(Arc::new(z))),
+            (Texels::DepthStencil(z, s), _) => {
+                stencil_values = Some(Arc::new(s));
+                (Vec::new(), None, Some(Arc::new(z)))
+            }
             (Texels::Color(texels), Some(c)) => {
                 let blocks = encode(c, &texels, (width, height, depth))?;
                 (
@@ -364,6 +400,7 @@ impl Context {
             border: 0,
             blocks,
             depth_values,
+            stencil_values,
         };
         set_level(self.bound_texture_mut(dim, false), level, Some(image));
         self.base_level_changed(dim, level)
@@ -398,6 +435,13 @@ impl Context {
             return Ok(());
         };
         let faces = if dim == Dim::Cube { FACES } else { 1 };
+        let base_image = object.level(TextureObject::slot(0, base));
+        if base_image.is_some_and(|i| i.format.has_stencil()) {
+            // Mesa's `_mesa_generate_mipmap`: no depth-stencil formats.
+            return Err(invalid_operation(
+                "depth-stencil textures have no generated mipmaps",
+            ));
+        }
         if dim == Dim::Cube {
             // GL 3.0 §3.9.7: a cube map's faces must be cube complete.
             let size = |f: usize| {
@@ -488,6 +532,20 @@ impl Context {
                 }
                 None => (texels, None),
             };
+            // A depth-stencil level's stencil: the nearest index of the level before
+            // (the lower left of each 2×2 block), as a nearest blit copies stencil.
+            let stencil_values = match previous.stencil_values.as_ref() {
+                Some(s) => {
+                    let (pw, ph) = (previous.width, previous.height);
+                    let from = |i: usize, n: usize, pn: usize| (i * pn / n).min(pn - 1);
+                    let nearest = collect_box((w, h, d), |i, j, k| {
+                        let (x, y) = (from(i, w, pw), from(j, h, ph));
+                        s[(k * ph + y) * pw + x]
+                    })?;
+                    Some(Arc::new(nearest))
+                }
+                None => None,
+            };
             let image = TexImage {
                 width: w,
                 height: h,
@@ -495,6 +553,7 @@ impl Context {
                 texels: Arc::new(texels),
                 blocks,
                 depth_values,
+                stencil_values,
                 ..previous
             };
             let at_slot = TextureObject::slot(face, at);
@@ -584,17 +643,18 @@ impl Context {
             None => return Ok(()),
             Some(Texels::Color(rgba)) => rgba,
             Some(Texels::Depth(z)) => {
-                let Some(values) = image.depth_values.as_mut() else {
-                    return Ok(());
-                };
-                if Arc::get_mut(values).is_none() {
-                    // Shared with a draw still holding it, as colour texels can be.
-                    *values = Arc::new(memory::copied(values)?);
+                if let Some(values) = image.depth_values.as_mut() {
+                    write_box(values, (w, h, d), at, &z)?;
                 }
-                let values = Arc::make_mut(values);
-                for_box((w, h, d), |i, j, k| {
-                    values[at(i, j, k)] = z[(k * h + j) * w + i]
-                });
+                return Ok(());
+            }
+            Some(Texels::DepthStencil(z, s)) => {
+                if let Some(values) = image.depth_values.as_mut() {
+                    write_box(values, (w, h, d), at, &z)?;
+                }
+                if let Some(values) = image.stencil_values.as_mut() {
+                    write_box(values, (w, h, d), at, &s)?;
+                }
                 return Ok(());
             }
         };
@@ -639,7 +699,12 @@ impl Context {
         let format = self.image_format(dim, level);
         check_depth(dim, &format, image.format, image.ty)?;
         let texels = if format.is_depth() {
-            (full.depth_texels(&self.state.pixel_transfer, format.depth)?).map(Texels::Depth)
+            let z = full.depth_texels(&self.state.pixel_transfer, format.depth)?;
+            // Depth data keeps a depth-stencil image's stencil (`_mesa_texstore_z24_s8`).
+            z.map(|(z, s)| match s {
+                Some(s) if format.has_stencil() => Texels::DepthStencil(z, s),
+                _ => Texels::Depth(z),
+            })
         } else {
             (full.rgba8(&self.state.pixel_transfer)?).map(Texels::Color)
         };
@@ -653,9 +718,10 @@ impl Context {
         image.expect("checked by the caller").format
     }
 
-    /// The depth buffer's rectangle (x, y, w, h) as the values of a depth texture of
-    /// `bits` bits, bottom row first (0 outside the framebuffer); GL_INVALID_OPERATION
-    /// without a depth buffer. Mesa 22.3 (measured): without depth scale and bias it
+    /// The read framebuffer's depth rectangle (x, y, w, h) as the values of a depth
+    /// texture of `bits` bits, bottom row first (0 outside the framebuffer), with the
+    /// stencil indices beside them when `with_stencil` (a depth-stencil texture's
+    /// copy); GL_INVALID_OPERATION without a depth (or that stencil) buffer. Mesa 22.3 (measured): without depth scale and bias it
     /// blits, each value sampled as its float and written as a fragment's depth
     /// (rounded), so values of as many bits as the buffer's are copied unchanged; with
     /// them it copies in software (`fallback_copy_texsubimage`): the value widened to
@@ -663,43 +729,58 @@ impl Context {
     /// truncated, then its top `bits` bits.
     fn read_depth_rect(
         &mut self,
-        x: i32,
-        y: i32,
-        w: usize,
-        h: usize,
+        (x, y, w, h): (i32, i32, usize, usize),
         bits: u8,
-    ) -> GlResult<Vec<u32>> {
-        let transfer = &self.state.pixel_transfer;
-        let identity = transfer.depth_is_identity();
-        let (scale, bias) = transfer.depth_scale_bias();
-        let fb = self.renderer.framebuffer();
-        let (width, height) = (fb.width, fb.height);
-        let Some(buffer) = fb.depth.as_ref() else {
-            return Err(invalid_operation("there is no depth buffer to copy from"));
-        };
-        let source_bits = buffer.bits as u8;
-        let convert = |z: u32| {
-            if !identity {
-                let max = f64::from(u32::MAX);
-                let z32 = f64::from(widen_depth(z, source_bits));
-                let d = (z32 * f64::from(scale) + f64::from(bias) * max).clamp(0.0, max);
-                (d as u32) >> (32 - u32::from(bits))
-            } else if source_bits == bits {
-                z
-            } else {
-                blitted_depth(sample_depth(z, source_bits), bits)
-            }
-        };
-        let mut out = memory::filled(w * h, 0u32)?;
-        for j in 0..h {
-            for i in 0..w {
-                let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
-                if fx >= 0 && fy >= 0 && (fx as usize) < width && (fy as usize) < height {
-                    out[j * w + i] = convert(buffer.values[fy as usize * width + fx as usize]);
+        with_stencil: bool,
+    ) -> GlResult<Texels> {
+        self.with_read_framebuffer("glCopyTexImage", |c| {
+            let transfer = &c.state.pixel_transfer;
+            let identity = transfer.depth_is_identity();
+            let (scale, bias) = transfer.depth_scale_bias();
+            let fb = c.renderer.framebuffer();
+            let (width, height) = (fb.width, fb.height);
+            let Some(buffer) = fb.depth.as_ref() else {
+                return Err(invalid_operation("there is no depth buffer to copy from"));
+            };
+            let stencil = match (with_stencil, fb.stencil.as_ref()) {
+                (false, _) => None,
+                (true, Some(s)) => Some(s),
+                (true, None) => {
+                    return Err(invalid_operation(
+                        "a depth-stencil texture copies a stencil buffer, and there is none",
+                    ))
                 }
-            }
-        }
-        Ok(out)
+            };
+            let source_bits = buffer.bits as u8;
+            let convert = |z: u32| {
+                if !identity {
+                    let max = f64::from(u32::MAX);
+                    let z32 = f64::from(widen_depth(z, source_bits));
+                    let d = (z32 * f64::from(scale) + f64::from(bias) * max).clamp(0.0, max);
+                    (d as u32) >> (32 - u32::from(bits))
+                } else if source_bits == bits {
+                    z
+                } else {
+                    blitted_depth(sample_depth(z, source_bits), bits)
+                }
+            };
+            let inside = |i: usize, j: usize| {
+                let (fx, fy) = (x as i64 + i as i64, y as i64 + j as i64);
+                (fx >= 0 && fy >= 0 && (fx as usize) < width && (fy as usize) < height)
+                    .then(|| fy as usize * width + fx as usize)
+            };
+            let depth = collect_box((w, h, 1), |i, j, _| {
+                inside(i, j).map_or(0, |at| convert(buffer.values[at]))
+            })?;
+            Ok(match stencil {
+                Some(s) => {
+                    let stencil =
+                        collect_box((w, h, 1), |i, j, _| inside(i, j).map_or(0, |at| s[at]))?;
+                    Texels::DepthStencil(depth, stencil)
+                }
+                None => Texels::Depth(depth),
+            })
+        })
     }
 
     /// The read buffer's rectangle (x, y, w, h) as RGBA bytes, bottom row first; pixels
@@ -764,8 +845,15 @@ impl Context {
         let (iw, ih) = (w - 2 * b, h - 2 * b);
         let inside = |i: usize, j: usize, _| (j + b) * w + i + b;
         let texels = if format.is_depth() {
-            let z = self.read_depth_rect(x, y, w, h, format.depth)?;
-            Texels::Depth(stripped((iw, ih, 1), inside, |at| z[at])?)
+            let rect = (x, y, w, h);
+            match self.read_depth_rect(rect, format.depth, format.has_stencil())? {
+                Texels::DepthStencil(z, s) => Texels::DepthStencil(
+                    stripped((iw, ih, 1), inside, |at| z[at])?,
+                    stripped((iw, ih, 1), inside, |at| s[at])?,
+                ),
+                Texels::Depth(z) => Texels::Depth(stripped((iw, ih, 1), inside, |at| z[at])?),
+                Texels::Color(_) => unreachable!("depth rectangles hold depth"),
+            }
         } else {
             let rgba = self.read_rect(x, y, w, h)?;
             Texels::Color(stripped((iw, ih, 1), inside, |at| format.texel(rgba[at]))?)
@@ -793,7 +881,7 @@ impl Context {
         let format = self.image_format(dim, level);
         let (w, h) = (width as usize, height as usize);
         let texels = if format.is_depth() {
-            Texels::Depth(self.read_depth_rect(x, y, w, h, format.depth)?)
+            self.read_depth_rect((x, y, w, h), format.depth, format.has_stencil())?
         } else {
             Texels::Color(self.read_rect(x, y, w, h)?)
         };
@@ -847,7 +935,22 @@ impl Context {
                     depth_bits,
                 }));
             }
-            GL_STENCIL_INDEX | GL_DEPTH_COMPONENT => {
+            // A depth-stencil image reads back both at once, or its stencil alone
+            // (Mesa's `get_tex_depth_stencil` and `get_tex_stencil`: no transfer).
+            GL_DEPTH_STENCIL | GL_STENCIL_INDEX
+                if image.is_some_and(|i| i.stencil_values.is_some()) =>
+            {
+                crate::pixels::format::parse(format, ty).map_err(pack_error)?;
+                let image = image.expect("a depth-stencil image");
+                let values = image.depth_values.as_deref().map_or(&[][..], |z| &z[..]);
+                let stencil = image.stencil_values.as_deref().map_or(&[][..], |s| &s[..]);
+                return Ok(Some(ImageData {
+                    size: (image.width, image.height, image.depth),
+                    texels: Texels::DepthStencil(memory::copied(values)?, memory::copied(stencil)?),
+                    depth_bits: image.format.depth,
+                }));
+            }
+            GL_STENCIL_INDEX | GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL => {
                 crate::pixels::unpack::parse(format, ty).map_err(pack_error)?;
                 return Err(invalid_operation("the texture has no depth or stencil"));
             }
@@ -895,7 +998,8 @@ impl Context {
 /// textures, as in Mesa's compatibility contexts of GL 3.0 and later.
 fn check_depth(dim: Dim, format: &InternalFormat, data_format: GLenum, ty: GLenum) -> GlResult {
     let depth = format.is_depth();
-    if depth != (data_format == GL_DEPTH_COMPONENT) {
+    let depth_data = matches!(data_format, GL_DEPTH_COMPONENT | GL_DEPTH_STENCIL);
+    if depth != depth_data || data_format == GL_STENCIL_INDEX {
         crate::pixels::unpack::parse(data_format, ty).map_err(pack_error)?;
         return Err(invalid_operation(
             "depth images make depth textures, and only they do",
@@ -924,6 +1028,21 @@ fn stored_depth(ty: Basic, v: u32, bits: u8, transfer: &PixelTransfer) -> u32 {
     }
     let mut d = [mesa_depth_float(ty, v)];
     if !identity {
+        transfer.depth(&mut d);
+    }
+    store_depth(d[0], bits)
+}
+
+/// A GL_UNSIGNED_INT_24_8 word's depth as a depth texture of `bits` bits stores it
+/// (`_mesa_unpack_depth_span`): its 24 bits copied into 24 bits, else `z24 / (2^24 −
+/// 1)` (in double), scaled, biased and clamped, then [`store_depth`].
+fn stored_depth_24_8(v: u32, bits: u8, transfer: &PixelTransfer) -> u32 {
+    let z24 = v >> 8;
+    if bits == 24 && transfer.depth_is_identity() {
+        return z24;
+    }
+    let mut d = [(f64::from(z24) / f64::from(0xff_ffffu32)) as f32];
+    if !transfer.depth_is_identity() {
         transfer.depth(&mut d);
     }
     store_depth(d[0], bits)
@@ -963,6 +1082,24 @@ fn unpack_float_z(z: u32, bits: u8) -> f32 {
     } else {
         (f64::from(z) * (1.0 / f64::from(max))) as f32
     }
+}
+
+/// Writes `src` (a w×h×d box, row by row, slice by slice) into `values` at `at(i, j,
+/// k)`; values shared with a draw still holding them are written into a copy.
+fn write_box<T: Copy>(
+    values: &mut Arc<Vec<T>>,
+    (w, h, d): (usize, usize, usize),
+    at: impl Fn(usize, usize, usize) -> usize,
+    src: &[T],
+) -> GlResult {
+    if Arc::get_mut(values).is_none() {
+        *values = Arc::new(memory::copied(values)?);
+    }
+    let values = Arc::make_mut(values);
+    for_box((w, h, d), |i, j, k| {
+        values[at(i, j, k)] = src[(k * h + j) * w + i]
+    });
+    Ok(())
 }
 
 /// Calls `f(i, j, k)` for each texel of a w×h×d box, row by row, slice by slice.

@@ -607,8 +607,7 @@ impl Context {
             GL_TEXTURE_LUMINANCE_SIZE => bits(4),
             GL_TEXTURE_INTENSITY_SIZE => bits(5),
             GL_TEXTURE_DEPTH_SIZE => image.map_or(0, |i| i32::from(i.format.depth)),
-            // No format softgl stores has stencil.
-            GL_TEXTURE_STENCIL_SIZE => 0,
+            GL_TEXTURE_STENCIL_SIZE => image.map_or(0, |i| i32::from(i.format.stencil)),
             _ => return bad_enum("texture level parameter", pname),
         })
     }

@@ -121,8 +121,12 @@ pub struct InternalFormat {
     /// The depth bits of the gallium format Mesa 22.3's `st_choose_format` picks on
     /// llvmpipe (0 for colour formats): GL_DEPTH_COMPONENT16 is Z16_UNORM,
     /// GL_DEPTH_COMPONENT and GL_DEPTH_COMPONENT24 Z24X8_UNORM (the first of its
-    /// default depth formats), GL_DEPTH_COMPONENT32 Z32_UNORM.
+    /// default depth formats), GL_DEPTH_COMPONENT32 Z32_UNORM; GL_DEPTH_STENCIL and
+    /// GL_DEPTH24_STENCIL8 Z24_UNORM_S8_UINT.
     pub depth: u8,
+    /// The stencil bits of a packed depth-stencil format (EXT_packed_depth_stencil):
+    /// 8 for Z24_UNORM_S8_UINT, 0 for every other format.
+    pub stencil: u8,
 }
 
 impl InternalFormat {
@@ -147,13 +151,15 @@ impl InternalFormat {
                 bits: [4, 4, 4, alpha, 0, 0],
                 compression: Some(c),
                 depth: 0,
+                stencil: 0,
             });
         }
-        let depth = match format {
-            GL_DEPTH_COMPONENT16 => 16,
-            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => 24,
-            GL_DEPTH_COMPONENT32 => 32,
-            _ => 0,
+        let (depth, stencil) = match format {
+            GL_DEPTH_COMPONENT16 => (16, 0),
+            GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => (24, 0),
+            GL_DEPTH_COMPONENT32 => (32, 0),
+            GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => (24, 8),
+            _ => (0, 0),
         };
         if depth != 0 {
             return Some(InternalFormat {
@@ -161,6 +167,7 @@ impl InternalFormat {
                 bits: [0; 6],
                 compression: None,
                 depth,
+                stencil,
             });
         }
         let (base, bits) = match format {
@@ -201,6 +208,7 @@ impl InternalFormat {
             bits,
             compression: None,
             depth: 0,
+            stencil: 0,
         })
     }
 
@@ -219,12 +227,19 @@ impl InternalFormat {
             bits,
             compression: None,
             depth: 0,
+            stencil: 0,
         }
     }
 
     /// Whether images of the format hold depth values (`TexImage::depth_values`).
     pub fn is_depth(&self) -> bool {
         self.base == Base::Depth
+    }
+
+    /// Whether images of the format hold stencil indices beside their depth
+    /// (`TexImage::stencil_values`).
+    pub fn has_stencil(&self) -> bool {
+        self.stencil > 0
     }
 
     /// GL_TEXTURE_INTERNAL_FORMAT of an image made with `given` (Mesa: the S3TC name
@@ -366,6 +381,9 @@ pub struct TexImage {
     /// texels rather than in them: Mesa's depth formats have 16 to 32 bits, and the
     /// colour path keeps its [u8; 4] texels and fixed-point sampler untouched.
     pub depth_values: Option<Arc<Vec<u32>>>,
+    /// A depth-stencil image's stencil indices, beside `depth_values` in the same
+    /// order (None for every other format).
+    pub stencil_values: Option<Arc<Vec<u8>>>,
 }
 
 /// A texture object's parameters (glTexParameter).
@@ -434,6 +452,9 @@ mod tests {
         assert_eq!(bits(GL_DEPTH_COMPONENT16), Some((Base::Depth, 16)));
         assert_eq!(bits(GL_DEPTH_COMPONENT24), Some((Base::Depth, 24)));
         assert_eq!(bits(GL_DEPTH_COMPONENT32), Some((Base::Depth, 32)));
+        assert_eq!(bits(GL_DEPTH24_STENCIL8), Some((Base::Depth, 24)));
+        let packed = InternalFormat::from_gl(GL_DEPTH_STENCIL).map(|f| f.stencil);
+        assert_eq!(packed, Some(8));
         assert_eq!(bits(GL_RGBA8).map(|b| b.1), Some(0));
     }
 
