@@ -29,6 +29,7 @@
 //!   `a + t·(b − a)`).
 
 use crate::enums::*;
+use crate::framebuffer::YAxis;
 use crate::texture::{Base, Dim, TexImage, TexParams};
 use crate::types::GLenum;
 use std::sync::Arc;
@@ -201,8 +202,8 @@ pub struct Texturing {
     /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
     fixed_point: bool,
     lod_adjust: LodAdjust,
-    /// The framebuffer height: quads are aligned in gallium's y-down window.
-    fb_height: i32,
+    /// llvmpipe's y axis in the framebuffer: quads are aligned in its window.
+    y_axis: YAxis,
 }
 
 /// GL_TEXTURE_LOD_BIAS, MIN_LOD and MAX_LOD as llvmpipe applies them, measured against
@@ -371,7 +372,7 @@ impl Texturing {
         faces: Vec<Vec<TexImage>>,
         params: &TexParams,
         env: Env,
-        fb_height: usize,
+        y_axis: YAxis,
     ) -> Option<Self> {
         let levels = faces.first()?;
         let base = levels.first()?.format.base;
@@ -457,7 +458,7 @@ impl Texturing {
             env,
             fixed_point,
             lod_adjust,
-            fb_height: fb_height as i32,
+            y_axis,
         })
     }
 
@@ -466,9 +467,9 @@ impl Texturing {
         self.unit
     }
 
-    /// The framebuffer height the draw renders into.
-    pub fn fb_height(&self) -> f32 {
-        self.fb_height as f32
+    /// llvmpipe's y axis in the framebuffer the draw renders into.
+    pub fn y_axis(&self) -> YAxis {
+        self.y_axis
     }
 
     /// The coordinates the texture reads: 1, 2 or 3 (s, t, r; a cube map all three,
@@ -489,13 +490,14 @@ impl Texturing {
     }
 
     /// The pixels of the 2×2 quad holding window pixel (x, y) whose differences give
-    /// the level of detail: the quad's first pixel (top left in gallium's y-down
-    /// window), its right neighbour and the one below it.
+    /// the level of detail: the quad's first pixel (its first row in llvmpipe's
+    /// window), its right neighbour and the one in the quad's next row there.
     pub fn quad(&self, x: i64, y: i64) -> [(i64, i64); 3] {
-        let gy = i64::from(self.fb_height) - 1 - y;
-        let top = i64::from(self.fb_height) - 1 - (gy & !1);
+        let axis = self.y_axis;
+        let first_row = axis.row(y) & !1;
+        let (top, next) = (axis.row(first_row), axis.row(first_row + 1));
         let x0 = x & !1;
-        [(x0, top), (x0 + 1, top), (x0, top - 1)]
+        [(x0, top), (x0 + 1, top), (x0, next)]
     }
 
     /// Which levels and filter a quad with texture coordinates `q` (see [`Self::quad`])
@@ -1164,7 +1166,15 @@ mod tests {
             lod_bias: 0.0,
             combine: None,
         };
-        Texturing::new(0, Dim::Two, vec![vec![image]], params, env, 1).unwrap()
+        Texturing::new(
+            0,
+            Dim::Two,
+            vec![vec![image]],
+            params,
+            env,
+            YAxis::window(1),
+        )
+        .unwrap()
     }
 
     fn texturing(base_format: GLenum, mode: GLenum) -> Texturing {

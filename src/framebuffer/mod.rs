@@ -7,6 +7,66 @@ pub mod dump;
 
 use crate::memory::{self, OutOfMemory};
 
+/// llvmpipe's y axis in the framebuffer drawn into, which its rasterizer's arithmetic
+/// follows to the last bit: a window-system buffer runs y down (gallium's `Y_0_TOP`: its
+/// y is H − GL y, its row r is GL row H − 1 − r, and it fills by `bottom_edge_rule`); a
+/// framebuffer object runs y up as GL does (`Y_0_BOTTOM`: y and rows as GL's, the
+/// top-left fill rule). In GL's terms both fill by the bottom-left rule, but the floats
+/// of attribute planes, the 2×2 quads of the level of detail, line ends and point
+/// squares are computed in llvmpipe's space, so they follow this.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct YAxis {
+    /// The framebuffer's height.
+    pub height: i32,
+    /// Y runs down (a window-system buffer).
+    pub down: bool,
+}
+
+impl YAxis {
+    /// A window-system buffer's axis, `height` rows high.
+    pub fn window(height: usize) -> Self {
+        YAxis {
+            height: height.min(i32::MAX as usize) as i32,
+            down: true,
+        }
+    }
+
+    /// A framebuffer object's axis.
+    pub fn object(height: usize) -> Self {
+        YAxis {
+            down: false,
+            ..YAxis::window(height)
+        }
+    }
+
+    /// A GL window y in llvmpipe's space (and back: the map is its own inverse).
+    #[inline]
+    pub fn y(self, y: f32) -> f32 {
+        if self.down {
+            self.height as f32 - y
+        } else {
+            y
+        }
+    }
+
+    /// A GL row in llvmpipe's rows (and back).
+    #[inline]
+    pub fn row(self, row: i64) -> i64 {
+        if self.down {
+            i64::from(self.height) - 1 - row
+        } else {
+            row
+        }
+    }
+
+    /// GL rows `y0..y1` as llvmpipe's rows, inclusive (lowest first).
+    #[inline]
+    pub fn rows(self, y0: i32, y1: i32) -> (i64, i64) {
+        let (a, b) = (self.row(i64::from(y0)), self.row(i64::from(y1) - 1));
+        (a.min(b), a.max(b))
+    }
+}
+
 /// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`.
 #[derive(Clone, Debug)]
 pub struct DepthBuffer {

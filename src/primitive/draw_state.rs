@@ -8,6 +8,7 @@ use crate::enums::*;
 use crate::fragment::fog::Fog;
 use crate::fragment::texture::Stages;
 use crate::fragment::{FragmentOps, FragmentSink};
+use crate::framebuffer::YAxis;
 use crate::raster::line::fused_mul_add;
 use crate::raster::line::Shading;
 use crate::raster::line::Textured;
@@ -63,6 +64,11 @@ pub enum CullFace {
 pub struct ViewportTransform {
     pub scale: [f32; 3],
     pub translate: [f32; 3],
+    /// Window positions are `fma(c·(1/w), scale, translate)`, as Mesa's draw module
+    /// computes them: set for framebuffer objects, whose llvmpipe window is GL's. (A
+    /// window-system buffer's is mirrored, and the separate product and sum, measured
+    /// against Mesa there, stay.)
+    pub fused: bool,
 }
 
 impl ViewportTransform {
@@ -71,26 +77,27 @@ impl ViewportTransform {
         ViewportTransform {
             scale: [hw, hh, ((far - near) * 0.5) as f32],
             translate: [x as f32 + hw, y as f32 + hh, ((far + near) * 0.5) as f32],
+            fused: false,
         }
     }
 
     /// The viewport as llvmpipe's setup rounds it into a rectangle of whole pixels
     /// (`lp_setup_set_viewports`' `vpwh`, inclusive: `(int)(x0 + 0.499)` to
-    /// `(int)(x0 + width − 0.501)`, in its y-down window of height `fb_height`), as a GL
-    /// clip rectangle.
-    pub(super) fn pixel_rect(&self, fb_height: usize) -> ClipRect {
-        let height = fb_height as f32;
+    /// `(int)(x0 + width − 0.501)`, in its window along `axis`), as a GL clip rectangle.
+    pub(super) fn pixel_rect(&self, axis: YAxis) -> ClipRect {
         let half_height = self.scale[1].abs();
         let x0 = self.translate[0] - self.scale[0];
-        let y0 = (height - self.translate[1]) - half_height;
+        let y0 = axis.y(self.translate[1]) - half_height;
         let first = |x0: f32| (x0 + 0.499) as i32;
         let last = |x0: f32, size: f32| (size + x0 - 0.501) as i32;
         let (top, bottom) = (first(y0), last(y0, half_height * 2.0));
+        let (y0, y1) = axis.rows(top, bottom.saturating_add(1));
+        let gl = |row: i64| row.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
         ClipRect {
             x0: first(x0),
             x1: last(x0, self.scale[0] * 2.0).saturating_add(1),
-            y0: (fb_height as i32).saturating_sub(bottom).saturating_sub(1),
-            y1: (fb_height as i32).saturating_sub(top),
+            y0: gl(y0),
+            y1: gl(y1).saturating_add(1),
         }
     }
 
@@ -98,17 +105,32 @@ impl ViewportTransform {
     /// and 1/w.
     pub(super) fn window(&self, v: &ClipVertex) -> [f32; 4] {
         let inv_w = 1.0 / v.pos[3];
-        let window = |i: usize| v.pos[i] * inv_w * self.scale[i] + self.translate[i];
+        let window = |i: usize| self.transform(i, v.pos[i] * inv_w);
         [window(0), window(1), window(2), inv_w]
     }
 
-    /// Window x, y of a vertex in gallium's y-down window of height `fb_height`, as
-    /// Mesa's draw module computes them: `fma(c·(1/w), scale, translate)` in its vertex
-    /// shader for vertices it did not clip (`unclipped`), plain C arithmetic for the
-    /// clipper's new vertices. Texture coordinates are set up from these.
-    pub(super) fn gallium(&self, v: &ClipVertex, fb_height: f32, unclipped: bool) -> [f32; 2] {
+    /// Coordinate `i` (0 x, 1 y, 2 z) of normalized device coordinate `c` in the window.
+    #[inline(always)]
+    pub(super) fn transform(&self, i: usize, c: f32) -> f32 {
+        if self.fused {
+            fused_mul_add(c, self.scale[i], self.translate[i])
+        } else {
+            c * self.scale[i] + self.translate[i]
+        }
+    }
+
+    /// Window x, y of a vertex in llvmpipe's window along `axis`, as Mesa's draw
+    /// module computes them: `fma(c·(1/w), scale, translate)` in its vertex shader for
+    /// vertices it did not clip (`unclipped`), plain C arithmetic for the clipper's new
+    /// vertices (a y-down window's viewport has its y scale negated and its translation
+    /// `H − t`). Texture coordinates are set up from these.
+    pub(super) fn gallium(&self, v: &ClipVertex, axis: YAxis, unclipped: bool) -> [f32; 2] {
         let inv_w = 1.0 / v.pos[3];
-        let (sy, ty) = (-self.scale[1], fb_height - self.translate[1]);
+        let (sy, ty) = if axis.down {
+            (-self.scale[1], axis.y(self.translate[1]))
+        } else {
+            (self.scale[1], self.translate[1])
+        };
         let (x, y) = (v.pos[0] * inv_w, v.pos[1] * inv_w);
         if unclipped {
             [
@@ -153,6 +175,8 @@ impl ViewportTransform {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DrawState {
     pub viewport: ViewportTransform,
+    /// llvmpipe's y axis in the framebuffer drawn into.
+    pub y_axis: YAxis,
     /// Pixels fragments may land on: framebuffer ∩ scissor.
     pub clip_rect: ClipRect,
     /// `clip_rect` ∩ viewport, for triangles (whose geometry is clipped to the viewport).
@@ -195,23 +219,31 @@ pub struct DrawState {
 }
 
 impl DrawState {
-    /// A point or line vertex for the rasterizer with the colours of `face`. Untextured,
-    /// the secondary colour and fog are applied to it at once; textured, they come after
-    /// the texture environment, so the vertex keeps its primary colour and they travel
-    /// with its texture coordinates.
+    /// A point or line vertex for the rasterizer with the colours of `face`, its x and y
+    /// in llvmpipe's window (`unclipped`: not made by the clipper, see
+    /// [`ViewportTransform::gallium`]). Untextured, the secondary colour and fog are
+    /// applied to it at once; textured, they come after the texture environment, so the
+    /// vertex keeps its primary colour and they travel with its texture coordinates.
     pub(super) fn project_point<'a>(
         &self,
         v: &ClipVertex,
         face: usize,
         texturing: Option<&'a Stages>,
+        unclipped: bool,
     ) -> (RasterVertex, Option<Textured<'a, 1>>) {
+        let mut r = match texturing {
+            None => self.viewport.project_summed(v, face, self.fog.as_ref()),
+            Some(_) => self.viewport.project(v, face),
+        };
+        // Points and lines are rasterized in llvmpipe's window: the position as the
+        // draw module computes it there.
+        let [x, y] = self.viewport.gallium(v, self.y_axis, unclipped);
+        r.pos[0] = x;
+        r.pos[1] = y;
         match texturing {
-            None => (
-                self.viewport.project_summed(v, face, self.fog.as_ref()),
-                None,
-            ),
+            None => (r, None),
             Some(texture) => (
-                self.viewport.project(v, face),
+                r,
                 Some(Textured {
                     texture,
                     coords: [v.tex],
@@ -223,16 +255,16 @@ impl DrawState {
     }
 
     /// Rasterizes the point at `v`, projected to `p` (with `textured`, see
-    /// [`Self::project_point`]), into a framebuffer `fb_height` rows high: a sprite
-    /// with GL_POINT_SPRITE on, else a legacy point.
+    /// [`Self::project_point`]): a sprite with GL_POINT_SPRITE on, else a legacy
+    /// point.
     pub(super) fn rasterize_point(
         &self,
         v: &ClipVertex,
         p: &RasterVertex,
         textured: Option<Textured<1>>,
-        fb_height: usize,
         fragments: &mut impl FragmentSink,
     ) {
+        let axis = self.y_axis;
         let size = self.point_size.at(v);
         let shading = self.shading();
         // With sizes per vertex llvmpipe also clips points, legacy and sprites, to the
@@ -240,18 +272,16 @@ impl DrawState {
         // (measured: sprites in a 90×100 viewport of a 256×256 buffer, legacy points
         // in viewports of 33×35 to 140×20 in a 160×120 one, points_viewport).
         let clip = match self.point_size.attenuation {
-            Some(_) => self
-                .clip_rect
-                .intersect(self.viewport.pixel_rect(fb_height)),
+            Some(_) => self.clip_rect.intersect(self.viewport.pixel_rect(axis)),
             None => self.clip_rect,
         };
         if !self.point_sprite {
-            rasterize_point_textured(p, size, shading, &clip, textured, fragments);
+            rasterize_point_textured(p, size, shading, axis, &clip, textured, fragments);
             return;
         }
         let sprite = Sprite {
-            centre: self.viewport.gallium(v, fb_height as f32, true),
-            height: fb_height as i32,
+            centre: self.viewport.gallium(v, axis, true),
+            axis,
             replace: self.coord_replace,
         };
         rasterize_sprite(p, size, shading, &sprite, &clip, textured, fragments);
@@ -318,7 +348,9 @@ mod tests {
 
     #[test]
     fn the_viewport_rounds_to_llvmpipes_pixel_rectangle() {
-        let rect = |x, y, w, h| ViewportTransform::new(x, y, w, h, 0.0, 1.0).pixel_rect(256);
+        let rect = |x, y, w, h| {
+            ViewportTransform::new(x, y, w, h, 0.0, 1.0).pixel_rect(YAxis::window(256))
+        };
         let expect = |x0, y0, x1, y1| ClipRect { x0, y0, x1, y1 };
         assert_eq!(rect(60, 60, 90, 100), expect(60, 60, 150, 160));
         assert_eq!(rect(0, 0, 256, 256), expect(0, 0, 256, 256));

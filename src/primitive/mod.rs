@@ -21,7 +21,7 @@ mod unfilled;
 mod window;
 mod window_block;
 
-use crate::fragment::texture::{Stages, Texturing};
+use crate::fragment::texture::Stages;
 use crate::fragment::Fragments;
 use crate::framebuffer::Framebuffer;
 use crate::raster::fixed::{snap, ONE};
@@ -217,13 +217,12 @@ pub fn draw(
     let n = vertices.len();
     match mode {
         Mode::Points => {
-            let height = fb.height;
             let mut target = fb.target();
             let mut fragments = Fragments::new(&state.ops, &mut target);
             for v in vertices {
                 if v.outcode() == 0 {
-                    let (p, textured) = state.project_point(v, 0, texturing);
-                    state.rasterize_point(v, &p, textured, height, &mut fragments);
+                    let (p, textured) = state.project_point(v, 0, texturing, true);
+                    state.rasterize_point(v, &p, textured, &mut fragments);
                 }
             }
         }
@@ -472,10 +471,11 @@ fn draw_segment(
         shaded(a, provoking, state.flat),
         shaded(b, provoking, state.flat),
     );
-    if let Some((a, b)) = clip_line(&a, &b) {
-        let (pa, ta) = state.project_point(&a, face, texturing);
-        let (pb, tb) = state.project_point(&b, face, texturing);
-        let clip = &state.clip_rect;
+    if let Some((ca, cb)) = clip_line(&a, &b) {
+        // The clipper's new ends are computed as plain C (see `ViewportTransform::gallium`).
+        let (pa, ta) = state.project_point(&ca, face, texturing, ca.pos == a.pos);
+        let (pb, tb) = state.project_point(&cb, face, texturing, cb.pos == b.pos);
+        let (clip, axis) = (&state.clip_rect, state.y_axis);
         let textured = ta.zip(tb).map(|(ta, tb)| Textured {
             texture: ta.texture,
             coords: [ta.coords[0], tb.coords[0]],
@@ -489,11 +489,13 @@ fn draw_segment(
         match stipple {
             // The pieces' attributes are the line's, interpolated linearly in window
             // space as the draw module's stipple stage does.
-            Some(stipple) => stipple.line(&pa, &pb, clip.y1, |a, b, t0, t1| {
+            Some(stipple) => stipple.line(&pa, &pb, |a, b, t0, t1| {
                 let piece = textured.as_ref().map(|t| t.piece(t0, t1));
-                rasterize_line_textured(a, b, width, shading, clip, piece, fragments)
+                rasterize_line_textured(a, b, width, shading, axis, clip, piece, fragments)
             }),
-            None => rasterize_line_textured(&pa, &pb, width, shading, clip, textured, fragments),
+            None => {
+                rasterize_line_textured(&pa, &pb, width, shading, axis, clip, textured, fragments)
+            }
         }
     }
 }
@@ -762,15 +764,14 @@ fn fan_extras<'a>(
         tex: texturing.map(|t| {
             let fan = [0, j, k];
             let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
-            let height = t.iter().next().map_or(0.0, Texturing::fb_height);
             TexInputs {
                 coords: [polygon[0], polygon[j], polygon[k]].map(|v| &v.tex),
                 units: t.units(),
                 gallium: fan.map(|k| {
                     let v = polygon[k];
-                    state.viewport.gallium(v, height, unclipped(v))
+                    state.viewport.gallium(v, state.y_axis, unclipped(v))
                 }),
-                height,
+                axis: state.y_axis,
                 three_d: t.any_3d(),
             }
         }),

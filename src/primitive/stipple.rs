@@ -16,7 +16,6 @@
 //! segment of GL_LINES and at the start of each strip or loop (the loop's closing segment
 //! continues it), and at each polygon drawn in GL_LINE mode.
 
-use crate::raster::line::flip_y;
 use crate::raster::RasterVertex;
 
 /// The stipple state of one primitive being drawn.
@@ -46,16 +45,15 @@ impl Stipple {
         self.pattern & (1 << bit) != 0
     }
 
-    /// Cuts segment a→b (window coordinates, GL's y up; `height` is the y that
-    /// `raster::line` flips about) and hands each piece to `draw`.
+    /// Cuts segment a→b (positions in llvmpipe's window, as `raster::line` takes them)
+    /// and hands each piece to `draw`.
     pub fn line(
         &mut self,
         a: &RasterVertex,
         b: &RasterVertex,
-        height: i32,
         mut draw: impl FnMut(&RasterVertex, &RasterVertex, f32, f32),
     ) {
-        let (ya, yb) = (flip_y(a.pos[1], height), flip_y(b.pos[1], height));
+        let (ya, yb) = (a.pos[1], b.pos[1]);
         let length = (a.pos[0] - b.pos[0]).abs().max((ya - yb).abs());
         let steps = if length.is_finite() {
             length.ceil() as i32
@@ -69,7 +67,7 @@ impl Stipple {
             RasterVertex {
                 pos: [
                     lerp(a.pos[0], b.pos[0]),
-                    height as f32 - y,
+                    y,
                     lerp(a.pos[2], b.pos[2]),
                     lerp(a.pos[3], b.pos[3]),
                 ],
@@ -114,7 +112,7 @@ mod tests {
 
     fn pieces(stipple: &mut Stipple, a: (f32, f32), b: (f32, f32)) -> Vec<(f32, f32)> {
         let mut out = Vec::new();
-        stipple.line(&vtx(a.0, a.1), &vtx(b.0, b.1), 100, |p, q, _, _| {
+        stipple.line(&vtx(a.0, a.1), &vtx(b.0, b.1), |p, q, _, _| {
             out.push((p.pos[0], q.pos[0]))
         });
         out

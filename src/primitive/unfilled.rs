@@ -56,7 +56,6 @@ pub(super) fn draw_unfilled(
         return false;
     }
     let face = usize::from(state.two_sided && !front);
-    let height = fb.height;
     let mut target = fb.target();
     let mut fragments = Fragments::new(&state.ops, &mut target);
     // The draw module's order: edge 2 (v2→v0) first, then 0 and 1 (`draw_pipe_unfilled.c`).
@@ -78,8 +77,8 @@ pub(super) fn draw_unfilled(
             );
         } else if v[k].outcode() == 0 {
             let (p, textured) =
-                state.project_point(&shaded(v[k], provoking, state.flat), face, texturing);
-            state.rasterize_point(v[k], &p, textured, height, &mut fragments);
+                state.project_point(&shaded(v[k], provoking, state.flat), face, texturing, true);
+            state.rasterize_point(v[k], &p, textured, &mut fragments);
         }
     }
     true

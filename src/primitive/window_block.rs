@@ -105,7 +105,7 @@ fn fill_block_here<const AVX2: bool>(
         let inv_w = 1.0 / w[l];
         let inside = codes[l] == 0;
         for i in 0..3 {
-            let value = pos[i][l] * inv_w * viewport.scale[i] + viewport.translate[i];
+            let value = viewport.transform(i, pos[i][l] * inv_w);
             window[i][l] = if inside { value } else { 0.0 };
         }
         window[3][l] = if inside { inv_w } else { 0.0 };

@@ -50,6 +50,7 @@ use super::fixed::{iround, snap_line, ONE};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::texture::Stages;
 use crate::fragment::{Fragment, FragmentSink};
+use crate::framebuffer::YAxis;
 use crate::texture::UNITS as TEX_UNITS;
 
 /// A textured primitive's texture units and its vertices' texture coordinates (each
@@ -132,12 +133,6 @@ pub enum Shading {
     Smooth,
     /// `GL_FLAT`: the colour of the second vertex (`b`), unchanged.
     Flat,
-}
-
-/// Converts a GL window y (up) to llvmpipe's y (down), flipping about `height`.
-#[inline]
-pub fn flip_y(y: f32, height: i32) -> f32 {
-    height as f32 - y
 }
 
 /// Clamps to [0, 1], NaN to 0.
@@ -253,19 +248,31 @@ pub fn rasterize_line_shaded(
     clip: &ClipRect,
     fragments: &mut impl FragmentSink,
 ) {
-    rasterize_line_textured(a, b, width, shading, clip, None, fragments)
+    // GL window positions, in a window-system buffer as high as the clip rectangle's
+    // top.
+    let axis = YAxis::window(clip.y1.max(0) as usize);
+    let flipped = |v: &RasterVertex| {
+        let mut v = *v;
+        v.pos[1] = axis.y(v.pos[1]);
+        v
+    };
+    let (a, b) = (flipped(a), flipped(b));
+    rasterize_line_textured(&a, &b, width, shading, axis, clip, None, fragments)
 }
 
 /// [`rasterize_line_shaded`] with texturing: the texture coordinates are interpolated
 /// like the colour (perspective-correct, along the major axis), divided by q, and the
 /// texel goes through the texture environment with the fragment's colour. The level of
 /// detail comes from each 2×2 quad as for triangles (across the minor axis nothing
-/// varies).
+/// varies). Unlike the plain forms it takes `a` and `b` in llvmpipe's window along
+/// `axis` (as the draw module computes them there), and draws into GL's rows.
+#[allow(clippy::too_many_arguments)]
 pub fn rasterize_line_textured(
     a: &RasterVertex,
     b: &RasterVertex,
     width: f32,
     shading: Shading,
+    axis: YAxis,
     clip: &ClipRect,
     textured: Option<Textured<2>>,
     fragments: &mut impl FragmentSink,
@@ -273,10 +280,8 @@ pub fn rasterize_line_textured(
     if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
         return;
     }
-    let height = clip.y1;
-    // Positions in llvmpipe's window space (y down).
-    let (x1, y1) = (a.pos[0], flip_y(a.pos[1], height));
-    let (x2, y2) = (b.pos[0], flip_y(b.pos[1], height));
+    let (x1, y1) = (a.pos[0], a.pos[1]);
+    let (x2, y2) = (b.pos[0], b.pos[1]);
     if ![x1, y1, x2, y2]
         .iter()
         .all(|c| c.is_finite() && c.abs() <= MAX_COORD)
@@ -299,21 +304,24 @@ pub fn rasterize_line_textured(
 
     let (corner_x, corner_y, (grad_dx, grad_dy)) = parallelogram((x1, y1), (x2, y2), half_width);
 
-    // Bounding box in pixels, inclusive, with the bottom-left rule's rounding.
+    // Bounding box in pixels, inclusive, rounded as the fill rule says: the bottom-left
+    // rule in a y-down window, the top-left rule in a y-up object.
     let min_x = corner_x.iter().copied().min().unwrap_or(0);
     let max_x = corner_x.iter().copied().max().unwrap_or(0);
     let min_y = corner_y.iter().copied().min().unwrap_or(0);
     let max_y = corner_y.iter().copied().max().unwrap_or(0);
     let bx0 = (min_x + ONE - 1) >> 8;
     let bx1 = ((max_x + ONE - 1) >> 8) - 1;
-    let by0 = (min_y + ONE) >> 8;
-    let by1 = ((max_y + ONE) >> 8) - 1;
+    let y_round = if axis.down { ONE } else { ONE - 1 };
+    let by0 = (min_y + y_round) >> 8;
+    let by1 = ((max_y + y_round) >> 8) - 1;
 
-    // The clip rectangle in llvmpipe rows: GL row g is row height-1-g there.
+    // The clip rectangle in llvmpipe's rows.
+    let (clip_y0, clip_y1) = axis.rows(clip.y0, clip.y1);
     let cx0 = bx0.max(i64::from(clip.x0));
     let cx1 = bx1.min(i64::from(clip.x1) - 1);
-    let cy0 = by0.max(i64::from(height) - i64::from(clip.y1));
-    let cy1 = by1.min(i64::from(height) - 1 - i64::from(clip.y0));
+    let cy0 = by0.max(clip_y0);
+    let cy1 = by1.min(clip_y1);
     if cx0 > cx1 || cy0 > cy1 {
         return;
     }
@@ -323,9 +331,12 @@ pub fn rasterize_line_textured(
         let dcdy = corner_x[i] - corner_x[j];
         let dcdx = corner_y[i] - corner_y[j];
         let mut c = dcdx * corner_x[i] - dcdy * corner_y[i];
-        // The bottom-left tie rule: left edges (dcdx < 0) and horizontal bottom edges
-        // (dcdx = 0, running rightwards in y-down space) include pixel centres on them.
-        if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
+        // The tie rule: left edges (dcdx < 0) and horizontal bottom edges include pixel
+        // centres on them, bottom in GL's terms: in a y-down window those running
+        // rightwards (dcdy < 0, `bottom_edge_rule`), in a y-up object those running
+        // leftwards (the top-left rule in llvmpipe's space).
+        let horizontal_tie = if axis.down { dcdy < 0 } else { dcdy > 0 };
+        if dcdx < 0 || (dcdx == 0 && horizontal_tie) {
             c += 1;
         }
         ParallelogramEdge {
@@ -391,7 +402,7 @@ pub fn rasterize_line_textured(
         let Some((span0, span1)) = row_span(&edges, row, cx0, cx1) else {
             continue;
         };
-        let y = (i64::from(height) - 1 - row) as i32;
+        let y = axis.row(row) as i32;
         // A y-major line's attributes are constant along a row.
         let row_attributes = (!setup.x_major).then(|| attributes(row as f32));
         for col in span0..=span1 {
@@ -402,7 +413,7 @@ pub fn rasterize_line_textured(
                     if setup.x_major {
                         px as f32
                     } else {
-                        (i64::from(height) - 1 - py) as f32
+                        axis.row(py) as f32
                     }
                 };
                 let mut texels = [[0.0; 4]; TEX_UNITS];

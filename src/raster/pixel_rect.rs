@@ -6,6 +6,7 @@
 
 mod quad;
 
+use crate::framebuffer::YAxis;
 use crate::raster::ClipRect;
 
 /// The raster z after Mesa's round trip through clip space and its quad's viewport.
@@ -58,13 +59,23 @@ impl Run {
 pub enum Coverage {
     /// Factors ±1: one run per axis.
     Grid { columns: Run, rows: Run },
-    /// Other factors: llvmpipe's triangles.
-    Quad(Vec<quad::Triangle>),
+    /// Other factors: llvmpipe's triangles, and whether their rows land mirrored (see
+    /// [`Coverage::new`]) in a framebuffer that many rows high.
+    Quad {
+        triangles: Vec<quad::Triangle>,
+        mirrored: Option<i32>,
+    },
 }
 
 impl Coverage {
+    /// The coverage of a `size` image at `origin` zoomed by `zoom` in a framebuffer
+    /// `width` wide along `axis`. Mesa's `draw_textured_quad` places its quad in a
+    /// y-down window whatever the buffer (its viewport is always inverted and its
+    /// rasterizer always has `bottom_edge_rule`); into a y-up object it mirrors the
+    /// position first (`y' = H − (int)(y + height·zoom_y)`) and the texture, so the
+    /// quad is the window's for y' and its rows land mirrored.
     pub fn new(
-        (width, height): (usize, usize),
+        (width, axis): (usize, YAxis),
         origin: [i32; 2],
         zoom: [f32; 2],
         size: [usize; 2],
@@ -73,25 +84,37 @@ impl Coverage {
         flip_t: bool,
     ) -> Self {
         if zoom[0].abs() == 1.0 && zoom[1].abs() == 1.0 {
-            Coverage::Grid {
+            return Coverage::Grid {
                 columns: Run::new(origin[0].into(), zoom[0] < 0.0, size[0], clip.x0, clip.x1),
                 rows: Run::new(origin[1].into(), zoom[1] < 0.0, size[1], clip.y0, clip.y1),
-            }
+            };
+        }
+        let height = axis.height;
+        // `flip_t`: the texture's rows run top-down (glCopyPixels from a y-down buffer),
+        // which is also Mesa's `invertTex` before the mirroring.
+        let (origin_y, invert_t, mirrored) = if axis.down {
+            (origin[1], flip_t, None)
         } else {
-            let triangles = quad::triangles(
-                (width, height),
-                (origin[0], origin[1]),
-                zoom,
-                (size[0], size[1]),
-                z,
-                flip_t,
-            );
-            Coverage::Quad(triangles)
+            let top = (origin[1] as f32 + size[1] as f32 * zoom[1]) as i32;
+            (height.saturating_sub(top), !flip_t, Some(height))
+        };
+        let triangles = quad::triangles(
+            (width, height.max(0) as usize),
+            (origin[0], origin_y),
+            zoom,
+            (size[0], size[1]),
+            z,
+            (invert_t, flip_t),
+        );
+        Coverage::Quad {
+            triangles,
+            mirrored,
         }
     }
 
-    /// Hands `emit(x, y, value)` each covered window pixel with the value of the image
-    /// pixel it shows, `fill(j, row)` unpacking image rows on demand.
+    /// Hands `emit(x, y, value)` each covered window pixel inside `clip` (a framebuffer
+    /// `height` rows high) with the value of the image pixel it shows, `fill(j, row)`
+    /// unpacking image rows on demand.
     pub fn draw<T: Clone + Default>(
         &self,
         clip: &ClipRect,
@@ -110,20 +133,37 @@ impl Coverage {
                     }
                 }
             }
-            Coverage::Quad(triangles) => {
+            Coverage::Quad {
+                triangles,
+                mirrored,
+            } => {
                 let mut cache = RowCache::new(size[0]);
                 let dims = (size[0], size[1]);
+                // The window rows the triangles are computed in, and back.
+                let row = |y: i32| match mirrored {
+                    Some(h) => h - 1 - y,
+                    None => y,
+                };
+                let clip = match mirrored {
+                    Some(h) => ClipRect {
+                        y0: h - clip.y1,
+                        y1: h - clip.y0,
+                        ..*clip
+                    },
+                    None => *clip,
+                };
                 for t in triangles {
-                    t.for_each_span(clip, height, dims, |span| {
+                    t.for_each_span(&clip, height, dims, |span| {
+                        let y = row(span.y);
                         if let (Some(columns), Some(j)) = (span.columns, span.row) {
-                            let row = cache.get(j, &mut fill);
+                            let pixels = cache.get(j, &mut fill);
                             for (x, &i) in (span.x0..=span.x1).zip(columns) {
-                                emit(x, span.y, &row[i]);
+                                emit(x, y, &pixels[i]);
                             }
                         } else {
                             for x in span.x0..=span.x1 {
                                 let (i, j) = span.texel(x, dims);
-                                emit(x, span.y, &cache.get(j, &mut fill)[i]);
+                                emit(x, y, &cache.get(j, &mut fill)[i]);
                             }
                         }
                     });

@@ -26,9 +26,10 @@
 //! corners, edges and 1/512 off them, random positions, smooth and flat, perspective 1/w).
 
 use super::fixed::snap_line;
-use super::line::{clamp_unit, flip_y, Shading, Textured, MAX_COORD, MAX_WIDTH};
+use super::line::{clamp_unit, Shading, Textured, MAX_COORD, MAX_WIDTH};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::{Fragment, FragmentSink};
+use crate::framebuffer::YAxis;
 use crate::texture::UNITS as TEX_UNITS;
 
 /// Rasterizes a point of size `size` (GL_POINT_SIZE, non-antialiased) as llvmpipe does, with
@@ -51,16 +52,23 @@ pub fn rasterize_point_shaded(
     clip: &ClipRect,
     fragments: &mut impl FragmentSink,
 ) {
-    rasterize_point_textured(v, size, shading, clip, None, fragments)
+    // A GL window position, in a window-system buffer as high as the clip rectangle's
+    // top.
+    let axis = YAxis::window(clip.y1.max(0) as usize);
+    let mut v = *v;
+    v.pos[1] = axis.y(v.pos[1]);
+    rasterize_point_textured(&v, size, shading, axis, clip, None, fragments)
 }
 
 /// [`rasterize_point_shaded`] with texturing: one texture coordinate for the whole
 /// square (through llvmpipe's perspective path, then divided by q), magnified (its
-/// derivatives are zero), through the texture environment.
+/// derivatives are zero), through the texture environment. Unlike the plain forms it
+/// takes `v` in llvmpipe's window along `axis`, and draws into GL's rows.
 pub fn rasterize_point_textured(
     v: &RasterVertex,
     size: f32,
     shading: Shading,
+    axis: YAxis,
     clip: &ClipRect,
     textured: Option<Textured<1>>,
     fragments: &mut impl FragmentSink,
@@ -68,15 +76,15 @@ pub fn rasterize_point_textured(
     if clip.x0 >= clip.x1 || clip.y0 >= clip.y1 {
         return;
     }
-    let height = clip.y1;
-    let Some((x0, row0, n)) = square(v.pos[0], flip_y(v.pos[1], height), size) else {
+    let Some((x0, row0, n)) = square(v.pos[0], v.pos[1], size, axis.down) else {
         return;
     };
-    // Clip in llvmpipe's rows (GL row g is row height-1-g there).
+    // Clip in llvmpipe's rows.
+    let (clip_y0, clip_y1) = axis.rows(clip.y0, clip.y1);
     let cx0 = x0.max(i64::from(clip.x0));
     let cx1 = (x0 + n - 1).min(i64::from(clip.x1) - 1);
-    let cy0 = row0.max(0);
-    let cy1 = (row0 + n - 1).min(i64::from(height) - 1 - i64::from(clip.y0));
+    let cy0 = row0.max(clip_y0);
+    let cy1 = (row0 + n - 1).min(clip_y1);
     if cx0 > cx1 || cy0 > cy1 {
         return;
     }
@@ -109,7 +117,7 @@ pub fn rasterize_point_textured(
         None => color,
     };
     for row in cy0..=cy1 {
-        let y = (i64::from(height) - 1 - row) as i32;
+        let y = axis.row(row) as i32;
         for x in cx0..=cx1 {
             fragments.fragment(&Fragment {
                 x: x as i32,
@@ -121,9 +129,9 @@ pub fn rasterize_point_textured(
     }
 }
 
-/// The square llvmpipe draws for a point at (x, y) in its own window space (y down): the
-/// first column and row and the side in pixels, or None for unusable positions.
-fn square(x: f32, y: f32, size: f32) -> Option<(i64, i64, i64)> {
+/// The square llvmpipe draws for a point at (x, y) in its own window space: the first
+/// column and row and the side in pixels, or None for unusable positions.
+fn square(x: f32, y: f32, size: f32, bottom_edge_rule: bool) -> Option<(i64, i64, i64)> {
     if !(x.is_finite() && y.is_finite() && x.abs() <= MAX_COORD && y.abs() <= MAX_COORD) {
         return None;
     }
@@ -137,7 +145,7 @@ fn square(x: f32, y: f32, size: f32) -> Option<(i64, i64, i64)> {
     let n = (fixed >> 8).max(1);
     // No half-pixel shift here; the -1 is the bottom-left rule's adjustment in y-down space.
     let sx = snap_line(x);
-    let sy = snap_line(y) - 1;
+    let sy = snap_line(y) - i64::from(bottom_edge_rule);
     let first = |s: i64| {
         if n % 2 == 1 {
             (s >> 8) - (n - 1) / 2

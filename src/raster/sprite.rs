@@ -38,15 +38,16 @@ use super::line::{clamp_unit, fused_mul_add, Shading, Textured, MAX_WIDTH};
 use super::{ClipRect, RasterVertex};
 use crate::fragment::texture::{Coords, Texturing};
 use crate::fragment::{Fragment, FragmentSink};
+use crate::framebuffer::YAxis;
 use crate::texture::UNITS as TEX_UNITS;
 
 /// What a sprite needs besides a legacy point's inputs.
 #[derive(Clone, Copy, Debug)]
 pub struct Sprite {
-    /// The centre in llvmpipe's y-down window (as the draw module computes it).
+    /// The centre in llvmpipe's window (as the draw module computes it).
     pub centre: [f32; 2],
-    /// The framebuffer height (llvmpipe row r is GL row height − 1 − r).
-    pub height: i32,
+    /// llvmpipe's y axis in the framebuffer.
+    pub axis: YAxis,
     /// The texture units with GL_COORD_REPLACE, one bit each.
     pub replace: u8,
 }
@@ -80,9 +81,12 @@ struct SpriteCoords {
 
 impl SpriteCoords {
     /// `texcoord_coef` for a sprite `fixed_width`/256 pixels wide centred at `centre`
-    /// (llvmpipe's window), with `w` the vertex's 1/w_clip.
-    fn new(centre: [f32; 2], fixed_width: i64, w: f32) -> Self {
+    /// (llvmpipe's window), with `w` the vertex's 1/w_clip. GL's upper-left origin is
+    /// llvmpipe's `sprite_coord_mode` upper left in a y-down window; in a y-up object
+    /// the state tracker makes it lower left, which negates t's slope.
+    fn new(centre: [f32; 2], fixed_width: i64, w: f32, axis: YAxis) -> Self {
         let d = 256.0 / fixed_width as f32;
+        let dt = if axis.down { d } else { -d };
         let (x0, y0) = (centre[0] - 0.5, centre[1] - 0.5);
         // `0.5 - (dadx * x0 + dady * y0)`: f32 products and sum, a double subtraction.
         let a0 = |sum: f32| (0.5 - f64::from(sum)) as f32;
@@ -92,9 +96,9 @@ impl SpriteCoords {
             dady: 0.0 * w,
         };
         let t = Plane {
-            a0: a0(0.0 * x0 + d * y0) * w,
+            a0: a0(0.0 * x0 + dt * y0) * w,
             dadx: 0.0 * w,
-            dady: d * w,
+            dady: dt * w,
         };
         let oow = 1.0 / w;
         SpriteCoords {
@@ -137,8 +141,8 @@ struct Square {
 }
 
 /// The [`Square`] of a sprite `fixed_width`/256 pixels wide at `centre`, or None for
-/// unusable centres.
-fn square(centre: [f32; 2], fixed_width: i64) -> Option<Square> {
+/// unusable centres; `bottom_edge_rule` in a y-down window, the top-left rule else.
+fn square(centre: [f32; 2], fixed_width: i64, bottom_edge_rule: bool) -> Option<Square> {
     if !centre
         .iter()
         .all(|c| c.is_finite() && c.abs() <= super::line::MAX_COORD)
@@ -148,6 +152,16 @@ fn square(centre: [f32; 2], fixed_width: i64) -> Option<Square> {
     let x0 = snap_line(centre[0] - 0.5) - fixed_width / 2;
     let y0 = snap_line(centre[1] - 0.5) - fixed_width / 2;
     let (x1, y1) = (x0 + fixed_width, y0 + fixed_width);
+    if !bottom_edge_rule {
+        // x0 ≤ 256·c < x1 and y0 ≤ 256·r < y1.
+        let columns = [(x0 + 255) >> 8, ((x1 + 255) >> 8) - 1];
+        let rows = [(y0 + 255) >> 8, ((y1 + 255) >> 8) - 1];
+        return Some(Square {
+            columns,
+            rows,
+            bbox: [x0 >> 8, y0 >> 8, columns[1], rows[1]],
+        });
+    }
     // x0 ≤ 256·c < x1; y0 < 256·r ≤ y1 (the bottom-left rule's +1 on the last rows).
     Some(Square {
         columns: [(x0 + 255) >> 8, ((x1 + 255) >> 8) - 1],
@@ -195,8 +209,8 @@ fn draws_row_below(bbox: [i64; 4]) -> bool {
 /// The texel of `texture` at GL window pixel (x, y), `at(column, row)` giving the
 /// coordinates at llvmpipe's pixels; the level of detail from the pixel's 2×2 quad.
 fn sprite_texel(texture: &Texturing, x: i64, y: i64, at: impl Fn(i64, i64) -> Coords) -> [f32; 4] {
-    let height = texture.fb_height() as i64;
-    let coords = |(x, y): (i64, i64)| at(x, height - 1 - y);
+    let axis = texture.y_axis();
+    let coords = |(x, y): (i64, i64)| at(x, axis.row(y));
     let st = coords((x, y));
     if !texture.needs_lod() {
         return texture.sample(st, None);
@@ -227,17 +241,13 @@ pub fn rasterize_sprite(
         return;
     }
     let fixed_width = fixed_width(size);
-    let Some(square) = square(sprite.centre, fixed_width) else {
+    let axis = sprite.axis;
+    let Some(square) = square(sprite.centre, fixed_width, axis.down) else {
         return;
     };
-    let height = i64::from(sprite.height);
     // The clip rectangle in llvmpipe's window (inclusive).
-    let region = [
-        i64::from(clip.x0),
-        height - i64::from(clip.y1),
-        i64::from(clip.x1) - 1,
-        height - 1 - i64::from(clip.y0),
-    ];
+    let (clip_y0, clip_y1) = axis.rows(clip.y0, clip.y1);
+    let region = [i64::from(clip.x0), clip_y0, i64::from(clip.x1) - 1, clip_y1];
     let [bx0, by0, bx1, by1] = square.bbox;
     let bbox = [
         bx0.max(region[0]),
@@ -254,7 +264,9 @@ pub fn rasterize_sprite(
     ];
     let cy0 = square.rows[0].max(bbox[1]);
     let mut cy1 = square.rows[1].min(bbox[3]);
-    if square.rows[1] > bbox[3] && region[3] < height - 1 && draws_row_below(bbox) {
+    // (Measured in y-down windows only: objects draw the square as the edges say.)
+    let last_row = i64::from(axis.height) - 1;
+    if axis.down && square.rows[1] > bbox[3] && region[3] < last_row && draws_row_below(bbox) {
         cy1 += 1;
     }
     if cx0 > cx1 || cy0 > cy1 {
@@ -270,7 +282,7 @@ pub fn rasterize_sprite(
     let z = clamp_unit(v.pos[2]);
     let fragment = |x: i64, row: i64, color: [f32; 4]| Fragment {
         x: x as i32,
-        y: (height - 1 - row) as i32,
+        y: axis.row(row) as i32,
         z,
         color,
     };
@@ -282,7 +294,7 @@ pub fn rasterize_sprite(
         }
         return;
     };
-    let replaced = SpriteCoords::new(sprite.centre, fixed_width, w);
+    let replaced = SpriteCoords::new(sprite.centre, fixed_width, w, axis);
     // The other units' coordinates are the vertex's, constant over the square.
     let constant: [Coords; TEX_UNITS] = std::array::from_fn(|unit| {
         let [s, t, r, q] = tx.coords[0][unit].map(perspective);
@@ -296,7 +308,7 @@ pub fn rasterize_sprite(
     let fog = tx.fog.map_or(0.0, |(_, f)| perspective(f[0]));
     let stages = tx.texture.len();
     for row in cy0..=cy1 {
-        let y = height - 1 - row;
+        let y = axis.row(row);
         for x in cx0..=cx1 {
             let mut texels = [[0.0; 4]; TEX_UNITS];
             for (texel, stage) in texels.iter_mut().zip(tx.texture.iter()) {
@@ -321,8 +333,19 @@ mod tests {
 
     /// The covered (column, llvmpipe row) ranges of a sprite.
     fn cover(x: f32, y: f32, size: f32) -> ([i64; 2], [i64; 2]) {
-        let s = square([x, y], fixed_width(size)).unwrap();
+        let s = square([x, y], fixed_width(size), true).unwrap();
         (s.columns, s.rows)
+    }
+
+    #[test]
+    fn in_an_object_ties_go_to_the_smaller_row() {
+        // The top-left rule in llvmpipe's y-up window of an object: a size-2 sprite at a
+        // centre draws rows 19 and 20 (a window's bottom-left rule: 20 and 21).
+        let s = square([10.5, 20.5], fixed_width(2.0), false).unwrap();
+        assert_eq!((s.columns, s.rows), ([9, 10], [19, 20]));
+        let t = SpriteCoords::new([10.0, 20.0], 1024, 1.0, YAxis::object(64));
+        // t runs down the screen: GL's upper-left origin, llvmpipe's lower left there.
+        assert_eq!(t.at(8, 21), [0.125, 0.125, 0.0]);
     }
 
     #[test]
@@ -367,11 +390,11 @@ mod tests {
     #[test]
     fn replaced_coordinates_span_the_square() {
         // A 4-pixel sprite at (10, 20): s at column 8 (centre 8.5) is 1/8, at 11 7/8.
-        let c = SpriteCoords::new([10.0, 20.0], 1024, 1.0);
+        let c = SpriteCoords::new([10.0, 20.0], 1024, 1.0, YAxis::window(64));
         assert_eq!(c.at(8, 18), [0.125, 0.125, 0.0]);
         assert_eq!(c.at(11, 21), [0.875, 0.875, 0.0]);
         // Perspective: premultiplied by 1/w and divided again.
-        let p = SpriteCoords::new([10.0, 20.0], 1024, 0.5);
+        let p = SpriteCoords::new([10.0, 20.0], 1024, 0.5, YAxis::window(64));
         assert_eq!(p.at(9, 19), [0.375, 0.375, 0.0]);
     }
 
@@ -380,7 +403,7 @@ mod tests {
         for_each_hostile_point(|v, size, mut inside| {
             let sprite = Sprite {
                 centre: [v.pos[0], v.pos[1]],
-                height: CLIP.y1,
+                axis: YAxis::window(CLIP.y1 as usize),
                 replace: 1,
             };
             rasterize_sprite(v, size, Shading::Smooth, &sprite, &CLIP, None, &mut inside);

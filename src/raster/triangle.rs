@@ -15,6 +15,7 @@ use crate::fragment::texture::{Coords, Stages, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
 use crate::fragment::Fragments;
+use crate::framebuffer::YAxis;
 use crate::texture::UNITS as TEX_UNITS;
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
@@ -93,8 +94,8 @@ struct TexPlanes {
     /// only), and the further stages' (multitexturing: allocated per triangle).
     first: [Plane; 4],
     more: Vec<[Plane; 4]>,
-    /// The framebuffer height (to flip y).
-    height: f32,
+    /// llvmpipe's y axis, in which the planes are evaluated.
+    axis: YAxis,
 }
 
 impl TexPlanes {
@@ -102,7 +103,7 @@ impl TexPlanes {
         let TexInputs {
             coords: tex,
             gallium: win,
-            height,
+            axis,
             units,
             three_d,
         } = *tex;
@@ -158,7 +159,7 @@ impl TexPlanes {
             shared,
             first,
             more: stages.map(stage).collect(),
-            height,
+            axis,
         })
     }
 
@@ -166,7 +167,7 @@ impl TexPlanes {
     /// (px, py).
     #[inline]
     fn at(&self, stage: usize, px: i64, py: i64, three_d: bool) -> Coords {
-        let (x, y) = (px as f32, self.height - 1.0 - py as f32);
+        let (x, y) = (px as f32, self.axis.row(py) as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
         let [s, t, q, r] = match stage {
             0 => &self.first,
@@ -182,7 +183,7 @@ impl TexPlanes {
     /// The primary colour at window pixel (px, py).
     #[inline]
     fn color(&self, px: i64, py: i64) -> [f32; 4] {
-        let (x, y) = (px as f32, self.height - 1.0 - py as f32);
+        let (x, y) = (px as f32, self.axis.row(py) as f32);
         let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
         let oow = 1.0 / eval(&self.shared[0]);
         let c = |k: usize| (eval(&self.shared[k]) * oow).clamp(0.0, 1.0);
@@ -217,11 +218,11 @@ pub struct TexInputs<'a> {
     pub coords: [&'a [[f32; 4]; TEX_UNITS]; 3],
     /// One bit per texture unit that textures.
     pub units: u8,
-    /// Window x, y in gallium's y-down convention, rounded as Mesa's draw module rounds
-    /// them (see `primitive::ViewportTransform::gallium`).
+    /// Window x, y in llvmpipe's space (along `axis`), rounded as Mesa's draw module
+    /// rounds them (see `primitive::ViewportTransform::gallium`).
     pub gallium: [[f32; 2]; 3],
-    /// The framebuffer height.
-    pub height: f32,
+    /// llvmpipe's y axis in the framebuffer drawn into.
+    pub axis: YAxis,
     /// A unit samples a 3D texture: r is interpolated too.
     pub three_d: bool,
 }

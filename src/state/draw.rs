@@ -5,7 +5,7 @@
 use super::{accum, bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::fragment::FragmentOps;
-use crate::framebuffer::ColorBuffer;
+use crate::framebuffer::{ColorBuffer, YAxis};
 use crate::primitive::clip::USER_PLANES;
 use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
 use crate::raster::ClipRect;
@@ -21,8 +21,9 @@ pub struct Derived {
     draw: Cell<Option<(DrawKey, DrawState)>>,
 }
 
-/// The state generation, layout, thread count and whether an occlusion query counts.
-type DrawKey = (u64, Layout, usize, bool);
+/// The state generation, layout, thread count, whether an occlusion query counts, and
+/// the draw framebuffer object (its y axis).
+type DrawKey = (u64, Layout, usize, bool, u32);
 
 impl Context {
     /// Checks a glDrawBuffer / glReadBuffer argument against the visual's buffers.
@@ -118,6 +119,7 @@ impl Context {
             layout,
             threads,
             self.queries.counting(),
+            self.fbos.draw,
         );
         let mut state = match self.derived.draw.get() {
             Some((cached, state)) if cached == key => state,
@@ -154,7 +156,11 @@ impl Context {
             _ => CullFace::FrontAndBack,
         });
         DrawState {
-            viewport: ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1]),
+            viewport: ViewportTransform {
+                fused: self.fbos.draw != 0,
+                ..ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1])
+            },
+            y_axis: self.y_axis(),
             clip_rect,
             triangle_rect: clip_rect.intersect(rect_of(s.viewport)),
             cull,
@@ -211,6 +217,19 @@ impl Context {
                 logic_op: s.caps.on(GL_COLOR_LOGIC_OP).then_some(s.color_ops.logic_op),
                 count: self.queries.counting(),
             },
+        }
+    }
+}
+
+impl Context {
+    /// llvmpipe's y axis in the draw framebuffer: down in the window's, up in an
+    /// object's.
+    pub fn y_axis(&self) -> YAxis {
+        let height = self.renderer.layout().height;
+        if self.fbos.draw == 0 {
+            YAxis::window(height)
+        } else {
+            YAxis::object(height)
         }
     }
 }

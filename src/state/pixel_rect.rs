@@ -283,10 +283,10 @@ impl Context {
         let ops = draw.ops;
         let clip = draw.clip_rect;
         let layout = self.renderer.layout();
-        let height = layout.height;
         let size = [w, h];
+        let axis = self.y_axis();
         let coverage = Coverage::new(
-            (layout.width, layout.height),
+            (layout.width, axis),
             origin,
             r.zoom,
             size,
@@ -325,7 +325,7 @@ impl Context {
                             }
                         }
                     };
-                    coverage.draw(&clip, height, size, fill, |x, y, c| {
+                    coverage.draw(&clip, layout.height, size, fill, |x, y, c| {
                         fragments.write_bytes(x, y, z, c)
                     });
                 }
@@ -357,7 +357,7 @@ impl Context {
                             transfer.draw_rgba(out, whole, w, options.top_down);
                         }
                     };
-                    coverage.draw(&clip, height, size, fill, |x, y, c| {
+                    coverage.draw(&clip, layout.height, size, fill, |x, y, c| {
                         let c = texture.as_ref().map_or(*c, |t| t(*c));
                         fragments.write(x, y, z, &c);
                     });
@@ -374,7 +374,7 @@ impl Context {
                     };
                     let width = target.width;
                     let mut passed = 0;
-                    coverage.draw(&clip, height, size, fill, |x, y, &(z, s)| {
+                    coverage.draw(&clip, layout.height, size, fill, |x, y, &(z, s)| {
                         let index = y as usize * width + x as usize;
                         if let Some((values, bits)) = target.depth.as_mut().filter(|_| depth_mask) {
                             values[index] = quantize_fragment_depth(z, *bits);
@@ -398,7 +398,7 @@ impl Context {
                             transfer.depth(out);
                         }
                     };
-                    coverage.draw(&clip, height, size, fill, |x, y, &z| {
+                    coverage.draw(&clip, layout.height, size, fill, |x, y, &z| {
                         fragments.write(x, y, z, &color)
                     });
                 }
@@ -414,7 +414,7 @@ impl Context {
                     let mut passed = 0;
                     if let Some(stencil) = target.stencil.as_deref_mut() {
                         let fill = |j, out: &mut [u8]| image.index_row(j, out);
-                        coverage.draw(&clip, height, size, fill, |x, y, &s| {
+                        coverage.draw(&clip, layout.height, size, fill, |x, y, &s| {
                             let stored = &mut stencil[y as usize * width + x as usize];
                             *stored = (*stored & !mask) | (s & mask);
                             passed += 1;

@@ -504,7 +504,7 @@ impl Context {
                 vec![vec![previous.clone()]],
                 &sampling,
                 env,
-                1,
+                crate::framebuffer::YAxis::window(1),
             ) else {
                 return Ok(());
             };

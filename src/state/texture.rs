@@ -780,7 +780,7 @@ impl Context {
             levels,
             &object.params,
             env,
-            self.renderer.layout().height,
+            self.y_axis(),
         )
     }
 

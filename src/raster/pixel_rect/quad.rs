@@ -211,14 +211,15 @@ fn setup(a: &Vertex, b: &Vertex, c: &Vertex) -> Option<Triangle> {
 
 /// The triangles llvmpipe draws for a `size` image at integer window position `origin`
 /// (GL, y up) zoomed by `zoom`, in a `fb` = (width, height) framebuffer, at depth `z`;
-/// `flip_t` for glCopyPixels' top-down texture.
+/// `invert_t`: Mesa's `invertTex` (t = 1 at the image's first row), `top_down`: the
+/// texture's rows run top-down (glCopyPixels from a y-down buffer).
 pub fn triangles(
     fb: (usize, usize),
     origin: (i32, i32),
     zoom: [f32; 2],
     size: (usize, usize),
     z: f32,
-    flip_t: bool,
+    (invert_t, top_down): (bool, bool),
 ) -> Vec<Triangle> {
     let (fw, fh) = (fb.0 as f32, fb.1 as f32);
     let x0 = origin.0 as f32;
@@ -246,8 +247,8 @@ pub fn triangles(
         }
     };
     // st_draw_quad's corners: (x0, y1), (x1, y1), (x1, y0), (x0, y0); t is 1 at y1
-    // (0 for a top-down texture).
-    let (t0, t1) = if flip_t { (1.0, 0.0) } else { (0.0, 1.0) };
+    // (0 with `invertTex`).
+    let (t0, t1) = if invert_t { (1.0, 0.0) } else { (0.0, 1.0) };
     let v = [
         corner(x0, y1, 0.0, t1),
         corner(x1, y1, 1.0, t1),
@@ -258,7 +259,7 @@ pub fn triangles(
     let mut out = Vec::new();
     if v.iter().all(|v| clip_mask(v) == 0) {
         out.extend(fan.iter().filter_map(|t| setup(&t[0], &t[1], &t[2])));
-        return flipped(out, flip_t);
+        return flipped(out, top_down);
     }
     for tri in fan {
         let masks = tri.map(|v| clip_mask(&v));
@@ -273,7 +274,7 @@ pub fn triangles(
             }
         }
     }
-    flipped(out, flip_t)
+    flipped(out, top_down)
 }
 
 fn flipped(mut triangles: Vec<Triangle>, flip_t: bool) -> Vec<Triangle> {
@@ -416,7 +417,7 @@ mod tests {
             y1: fb.1 as i32,
         };
         let mut out = Vec::new();
-        for t in triangles(fb, origin, zoom, size, 0.5, false) {
+        for t in triangles(fb, origin, zoom, size, 0.5, (false, false)) {
             t.for_each(&clip, fb.1, size, |x, y, i, j| out.push((x, y, i, j)));
         }
         out.sort_unstable();
