@@ -125,6 +125,49 @@ pub struct Framebuffer {
     /// Fragments that passed the fragment tests in draws that count them (an occlusion
     /// query is active), in all drawing so far: see [`Samples`].
     pub samples: Samples,
+    /// A multisample buffer's samples after the first (whose values are `color`,
+    /// `depth` and `stencil`); empty for a single-sample buffer. See [`Multisample`].
+    pub more_samples: Vec<SamplePlane>,
+    /// While [`Framebuffer::draw_into`] draws one sample of a multisample buffer: where
+    /// that sample lies, relative to the pixel centre (1/256 pixel, GL's axes).
+    pub sample_offset: Option<(i64, i64)>,
+}
+
+/// One sample of every pixel of a multisample buffer.
+#[derive(Clone, Debug)]
+pub struct SamplePlane {
+    pub color: Vec<[u8; 4]>,
+    pub depth: Option<DepthBuffer>,
+    pub stencil: Option<Vec<u8>>,
+}
+
+/// Multisampling as llvmpipe does it (4 samples, the only count it offers besides 1):
+/// coverage, depth and stencil per sample at its standard positions; the colour computed
+/// once per pixel at the pixel centre (no sample shading) and written to each sample
+/// covered. softgl keeps sample k of every pixel in one plane and draws a primitive once
+/// per plane (`draw_into`), the rasterizers testing coverage and interpolating depth at
+/// that plane's sample (`Target::sample_offset`).
+pub struct Multisample;
+
+impl Multisample {
+    /// GL_MAX_SAMPLES, and the count a request of 1 to 4 samples gets (llvmpipe's).
+    pub const SAMPLES: usize = 4;
+
+    /// llvmpipe's 4× sample positions (`lp_sample_pos_4x`) in a pixel of its window,
+    /// from the pixel's first corner: in an object, whose window is GL's, the lower left.
+    pub const POSITIONS: [(f32, f32); 4] = [
+        (0.375, 0.125),
+        (0.875, 0.375),
+        (0.125, 0.625),
+        (0.625, 0.875),
+    ];
+
+    /// Sample `k`'s offset from the pixel centre in 1/256 pixel, GL's axes, in a
+    /// buffer whose llvmpipe window runs y up (framebuffer objects).
+    pub fn offset(k: usize) -> (i64, i64) {
+        let (x, y) = Self::POSITIONS[k % Self::SAMPLES];
+        (((x - 0.5) * 256.0) as i64, ((y - 0.5) * 256.0) as i64)
+    }
 }
 
 /// One of a drawable's colour buffers.
@@ -176,7 +219,54 @@ impl Framebuffer {
             front_selected: true,
             accum: None,
             samples: Samples::default(),
+            more_samples: Vec::new(),
+            sample_offset: None,
         }
+    }
+
+    /// Whether the buffer is multisampled (GL_SAMPLE_BUFFERS 1).
+    pub fn multisampled(&self) -> bool {
+        !self.more_samples.is_empty()
+    }
+
+    /// GL_SAMPLES: 0 for a single-sample buffer.
+    pub fn sample_count(&self) -> usize {
+        match self.more_samples.len() {
+            0 => 0,
+            n => n + 1,
+        }
+    }
+
+    /// Swaps sample `k`'s plane into `color`, `depth` and `stencil` (k ≥ 1; again to
+    /// swap it back). Sample 0's values are always there between draws.
+    fn swap_sample(&mut self, k: usize) {
+        if let Some(plane) = k.checked_sub(1).and_then(|i| self.more_samples.get_mut(i)) {
+            std::mem::swap(&mut self.color, &mut plane.color);
+            std::mem::swap(&mut self.depth, &mut plane.depth);
+            std::mem::swap(&mut self.stencil, &mut plane.stencil);
+        }
+    }
+
+    /// The colour a multisample buffer resolves to (each pixel its samples' mean, as
+    /// llvmpipe's resolve blit computes it: the samples' texels summed in float, times
+    /// 1/n, stored as a fragment's colour); a single-sample buffer's own colour.
+    pub fn resolved_color(&self) -> Result<Vec<[u8; 4]>, OutOfMemory> {
+        if !self.multisampled() {
+            return memory::copied(&self.color);
+        }
+        let n = self.sample_count() as f32;
+        let mut out = memory::with_capacity(self.color.len())?;
+        for (i, first) in self.color.iter().enumerate() {
+            let mut sum = first.map(crate::pixels::transfer::unorm8_texel);
+            for plane in &self.more_samples {
+                let c = plane.color[i].map(crate::pixels::transfer::unorm8_texel);
+                for k in 0..4 {
+                    sum[k] += c[k];
+                }
+            }
+            out.push(sum.map(|s| crate::fragment::to_unorm8(s * (1.0 / n))));
+        }
+        Ok(out)
     }
 
     /// The buffers [`Framebuffer::from_parts`] took.
@@ -237,6 +327,17 @@ impl Framebuffer {
         buffers: &[ColorBuffer],
         mut draw: impl FnMut(&mut Framebuffer),
     ) -> Result<(), OutOfMemory> {
+        if self.multisampled() {
+            // Once per sample (a multisample buffer is an object's: one colour buffer).
+            for k in 0..self.sample_count() {
+                self.swap_sample(k);
+                self.sample_offset = Some(Multisample::offset(k));
+                draw(self);
+                self.sample_offset = None;
+                self.swap_sample(k);
+            }
+            return Ok(());
+        }
         let Some((&last, first)) = buffers.split_last() else {
             draw(self);
             return Ok(());
@@ -414,6 +515,9 @@ pub struct Target<'a> {
     /// The fragments this band passed in counted draws (`FragmentOps::count`), added to
     /// the framebuffer's [`Samples`] when the band is dropped.
     pub samples: u64,
+    /// The sample of a multisample buffer being drawn (its offset from the pixel centre,
+    /// see [`Framebuffer::sample_offset`]); None for a single-sample buffer.
+    pub sample_offset: Option<(i64, i64)>,
     total: &'a Samples,
 }
 
@@ -471,6 +575,7 @@ impl Framebuffer {
             depth: self.depth.as_mut().map(|d| (&mut d.values[..], d.bits)),
             stencil: self.stencil.as_deref_mut(),
             samples: 0,
+            sample_offset: self.sample_offset,
             total: &self.samples,
         }
     }
@@ -491,6 +596,7 @@ impl Framebuffer {
         let mut depth = self.depth.as_mut().map(|d| (&mut d.values[..], d.bits));
         let mut stencil = self.stencil.as_deref_mut();
         let total = &self.samples;
+        let sample_offset = self.sample_offset;
         let mut out = Vec::with_capacity(starts.len());
         for (i, &y0) in starts.iter().enumerate() {
             let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
@@ -516,6 +622,7 @@ impl Framebuffer {
                 depth: band_depth,
                 stencil: band_stencil,
                 samples: 0,
+                sample_offset,
                 total,
             });
         }

@@ -527,6 +527,40 @@ impl TriangleSetup {
         texture: Option<&Stages>,
         fragments: &mut Fragments,
     ) {
+        match fragments.target.sample_offset {
+            Some(offset) => self
+                .at_sample(offset)
+                .rasterize_pixels(clip, shader, texture, fragments),
+            None => self.rasterize_pixels(clip, shader, texture, fragments),
+        }
+    }
+
+    /// The triangle as one sample of a multisample buffer sees it: coverage and depth
+    /// at the point `offset` (1/256 pixel) from each pixel centre, the colour and the
+    /// other attributes still at the centre (llvmpipe shades once per pixel). The
+    /// triangle moves by −offset for coverage; the depth plane's constant takes the
+    /// step to the sample.
+    fn at_sample(&self, (ox, oy): (i64, i64)) -> Self {
+        let mut at = self.clone();
+        for e in &mut at.edges {
+            e.ax -= ox;
+            e.ay -= oy;
+        }
+        at.min = (self.min.0 - ox, self.min.1 - oy);
+        at.max = (self.max.0 - ox, self.max.1 - oy);
+        let (dx, dy) = (ox as f32 / ONE as f32, oy as f32 / ONE as f32);
+        at.z.a0 += self.z.dadx * dx + self.z.dady * dy;
+        at
+    }
+
+    /// [`Self::rasterize`] at pixel centres.
+    fn rasterize_pixels(
+        &self,
+        clip: &ClipRect,
+        shader: Option<Shader>,
+        texture: Option<&Stages>,
+        fragments: &mut Fragments,
+    ) {
         let (ops, fb) = (fragments.ops, &mut *fragments.target);
         let texture = texture.filter(|_| self.tex.is_some());
         let band = ClipRect {

@@ -54,6 +54,8 @@ pub struct Layout {
     pub stencil_bits: u32,
     pub accum: bool,
     pub double_buffered: bool,
+    /// GL_SAMPLES (0: single-sample).
+    pub samples: usize,
 }
 
 impl Layout {
@@ -65,6 +67,7 @@ impl Layout {
             stencil_bits: fb.stencil_bits(),
             accum: fb.accum.is_some(),
             double_buffered: fb.double_buffered(),
+            samples: fb.sample_count(),
         }
     }
 }

@@ -11,7 +11,7 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::framebuffer::{DepthBuffer, Framebuffer};
+use crate::framebuffer::{DepthBuffer, Framebuffer, Multisample, SamplePlane};
 use crate::memory;
 use crate::types::{GLbitfield, GLenum};
 
@@ -19,9 +19,14 @@ use crate::types::{GLbitfield, GLenum};
 struct Source {
     width: usize,
     height: usize,
+    /// The colour (a multisample buffer's resolved: its samples' mean).
     color: Option<Vec<[u8; 4]>>,
+    /// Depth and stencil (a multisample buffer's first sample's).
     depth: Option<DepthBuffer>,
     stencil: Option<Vec<u8>>,
+    /// A multisample source blitted into a multisample draw framebuffer: every
+    /// sample's colour, depth and stencil, copied sample to sample.
+    planes: Vec<SamplePlane>,
 }
 
 /// The source coordinate a destination pixel's centre maps to, along one axis.
@@ -73,6 +78,8 @@ impl Context {
         }
         self.check_draw_framebuffer("glBlitFramebuffer")?;
         let layout = self.renderer.layout();
+        let same_size = (src[2] - src[0]).abs() == (dst[2] - dst[0]).abs()
+            && (src[3] - src[1]).abs() == (dst[3] - dst[1]).abs();
         let want_color = mask & GL_COLOR_BUFFER_BIT != 0 && self.state.draw_buffer != GL_NONE;
         let source = self.with_read_framebuffer("glBlitFramebuffer", |c| {
             let has_color =
@@ -91,10 +98,28 @@ impl Context {
                     "the read and draw framebuffers' depth formats differ",
                 ));
             }
+            // GL 3.0 §4.3.3: a multisample source is resolved or copied sample to
+            // sample, never scaled, and only into as many samples.
+            let samples = fb.sample_count();
+            if samples > 0 && !same_size {
+                return Err(invalid_operation(
+                    "a multisample framebuffer is blitted without scaling",
+                ));
+            }
+            if samples > 0 && layout.samples > 0 && samples != layout.samples {
+                return Err(invalid_operation(
+                    "the read and draw framebuffers' sample counts differ",
+                ));
+            }
+            let planes = match layout.samples > 0 && samples > 0 {
+                true => fb.more_samples.clone(),
+                false => Vec::new(),
+            };
             Ok(Source {
                 width: fb.width,
                 height: fb.height,
                 color: match want_color && has_color {
+                    true if samples > 0 && layout.samples == 0 => Some(fb.resolved_color()?),
                     true => Some(memory::copied(fb.color_buffer(read))?),
                     false => None,
                 },
@@ -109,6 +134,7 @@ impl Context {
                     Some(s) => Some(memory::copied(s)?),
                     None => None,
                 },
+                planes,
             })
         })?;
         let (sx, sy) = (
@@ -130,46 +156,111 @@ impl Context {
         if x0 >= x1 || y0 >= y1 {
             return Ok(());
         }
-        let alpha = self.draw_has_alpha();
         let buffers = self.draw_color_buffers();
-        let linear = filter == GL_LINEAR;
+        let copy = Copy {
+            rect: (x0, x1, y0, y1),
+            axes: (sx, sy),
+            linear: filter == GL_LINEAR,
+            alpha: self.draw_has_alpha(),
+        };
+        let size = (source.width, source.height);
+        let fb = self.renderer.framebuffer();
+        // A multisample source into a multisample draw framebuffer: sample k to sample k
+        // (the first through `draw_into` below, which then draws only it).
+        let to_samples = !source.planes.is_empty();
+        for (from, to) in source.planes.iter().zip(fb.more_samples.iter_mut()) {
+            let from = (
+                from.color.as_slice(),
+                from.depth.as_ref(),
+                from.stencil.as_deref(),
+            );
+            let to = (
+                &mut to.color[..],
+                to.depth.as_mut(),
+                to.stencil.as_deref_mut(),
+            );
+            copy.write(from, size, to, fb.width);
+        }
+        let from = (
+            source.color.as_deref().unwrap_or_default(),
+            source.depth.as_ref(),
+            source.stencil.as_deref(),
+        );
+        let from_color = source.color.is_some();
+        fb.draw_into(buffers, |fb: &mut Framebuffer| {
+            if to_samples
+                && fb
+                    .sample_offset
+                    .is_some_and(|o| o != Multisample::offset(0))
+            {
+                return;
+            }
+            let color: &mut [[u8; 4]] = if from_color { &mut fb.color } else { &mut [] };
+            let to = (color, fb.depth.as_mut(), fb.stencil.as_deref_mut());
+            copy.write(from, size, to, fb.width);
+        })?;
+        Ok(())
+    }
+}
+
+/// One glBlitFramebuffer's mapping: the destination rectangle (x0, x1, y0, y1, clipped),
+/// where each destination pixel's centre lands in the source, the filter, and whether
+/// the destination keeps alpha.
+struct Copy {
+    rect: (i32, i32, i32, i32),
+    axes: (Axis, Axis),
+    linear: bool,
+    alpha: bool,
+}
+
+/// A source's or destination's colour (empty: none), depth and stencil.
+type Buffers<'a> = (&'a [[u8; 4]], Option<&'a DepthBuffer>, Option<&'a [u8]>);
+type BuffersMut<'a> = (
+    &'a mut [[u8; 4]],
+    Option<&'a mut DepthBuffer>,
+    Option<&'a mut [u8]>,
+);
+
+impl Copy {
+    /// Writes the destination rectangle of `to` (a buffer `width` wide) from `from` (of
+    /// `size`): each buffer both have; pixels whose point falls outside the source stay.
+    fn write(&self, from: Buffers, (sw, sh): (usize, usize), to: BuffersMut, width: usize) {
+        let (x0, x1, y0, y1) = self.rect;
+        let (sx, sy) = self.axes;
         let texel = |s: f64, len: usize| -> Option<usize> {
             let i = s.floor();
             (i >= 0.0 && i < len as f64).then_some(i as usize)
         };
-        let (sw, sh) = (source.width, source.height);
-        self.renderer
-            .framebuffer()
-            .draw_into(buffers, |fb: &mut Framebuffer| {
-                let width = fb.width;
-                for y in y0..y1 {
-                    let v = sy.at(y);
-                    let Some(ty) = texel(v, sh) else { continue };
-                    for x in x0..x1 {
-                        let u = sx.at(x);
-                        let Some(tx) = texel(u, sw) else { continue };
-                        let d = y as usize * width + x as usize;
-                        if let Some(color) = source.color.as_ref() {
-                            let mut c = if linear {
-                                bilinear(color, (sw, sh), u, v)
-                            } else {
-                                color[ty * sw + tx]
-                            };
-                            if !alpha {
-                                c[3] = 255;
-                            }
-                            fb.color[d] = c;
-                        }
-                        if let (Some(s), Some(t)) = (source.depth.as_ref(), fb.depth.as_mut()) {
-                            t.values[d] = s.values[ty * sw + tx];
-                        }
-                        if let (Some(s), Some(t)) = (source.stencil.as_ref(), fb.stencil.as_mut()) {
-                            t[d] = s[ty * sw + tx];
-                        }
+        let (color, mut depth, mut stencil) = to;
+        let (src_color, src_depth, src_stencil) = from;
+        let with_color = !color.is_empty() && !src_color.is_empty();
+        for y in y0..y1 {
+            let v = sy.at(y);
+            let Some(ty) = texel(v, sh) else { continue };
+            for x in x0..x1 {
+                let u = sx.at(x);
+                let Some(tx) = texel(u, sw) else { continue };
+                let d = y as usize * width + x as usize;
+                let s = ty * sw + tx;
+                if with_color {
+                    let mut c = if self.linear {
+                        bilinear(src_color, (sw, sh), u, v)
+                    } else {
+                        src_color[s]
+                    };
+                    if !self.alpha {
+                        c[3] = 255;
                     }
+                    color[d] = c;
                 }
-            })?;
-        Ok(())
+                if let (Some(f), Some(t)) = (src_depth, depth.as_mut()) {
+                    t.values[d] = f.values[s];
+                }
+                if let (Some(f), Some(t)) = (src_stencil, stencil.as_mut()) {
+                    t[d] = f[s];
+                }
+            }
+        }
     }
 }
 

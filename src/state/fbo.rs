@@ -23,7 +23,7 @@ use super::buffers::gen_names;
 use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::framebuffer::{DepthBuffer, Framebuffer};
+use crate::framebuffer::{DepthBuffer, Framebuffer, Multisample, SamplePlane};
 use crate::memory::{self, OutOfMemory};
 use crate::texture::{Base, Dim};
 use crate::types::GLenum;
@@ -138,8 +138,13 @@ pub struct Renderbuffer {
     /// As given to glRenderbufferStorage (GL_RGBA before the first).
     pub internal_format: GLenum,
     pub format: Option<RenderbufferFormat>,
+    /// GL_RENDERBUFFER_SAMPLES: 0, or [`Multisample::SAMPLES`].
+    pub samples: usize,
     /// None before the first glRenderbufferStorage, or while lent to the renderer.
     storage: Option<Storage>,
+    /// A multisample renderbuffer's samples after the first (`storage` holds the
+    /// first), lent with it.
+    more_samples: Vec<Storage>,
 }
 
 /// What an attachment point holds: a renderbuffer, or one image of a texture.
@@ -167,6 +172,8 @@ struct Described {
     kind: Option<Kind>,
     /// R, G, B, A, depth, stencil bits.
     bits: [u8; 6],
+    /// GL_RENDERBUFFER_SAMPLES (0 for textures).
+    samples: usize,
 }
 
 /// A framebuffer object's state.
@@ -410,6 +417,7 @@ impl Context {
                     height: rb.height,
                     kind: Some(format.kind),
                     bits: format.bits,
+                    samples: rb.samples,
                 })
             }
             Attachment::Texture(t) => {
@@ -441,6 +449,7 @@ impl Context {
                     height: image.height,
                     kind,
                     bits: [r, g, b, alpha, f.depth, f.stencil],
+                    samples: 0,
                 })
             }
         }
@@ -505,6 +514,13 @@ impl Context {
         }
         if fbo.attachments().next().is_none() {
             return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+        }
+        let mut samples = fbo
+            .attachments()
+            .map(|a| self.describe(a).map_or(0, |d| d.samples));
+        let first = samples.next();
+        if samples.any(|n| Some(n) != first) {
+            return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
         }
         // Mesa's state tracker takes depth and stencil from one buffer only.
         if let (Some(d), Some(s)) = (fbo.depth, fbo.stencil) {
@@ -676,18 +692,101 @@ impl Context {
         let fbo = self.fbos.object_mut(name).expect("bound");
         fbo.spare_depth = spare_depth;
         fbo.spare_stencil = spare_stencil;
-        Ok(Framebuffer::from_parts(
-            width, height, color, depth, stencil,
-        ))
+        let mut fb = Framebuffer::from_parts(width, height, color, depth, stencil);
+        fb.more_samples = self.take_samples(color_at, depth_at.or(stencil_at), pixels);
+        Ok(fb)
+    }
+
+    /// The samples after the first of a multisample object's colour attachment
+    /// `color_at` and depth-stencil attachment `depth_at`, as the planes of its
+    /// framebuffer (`pixels` each; renderbuffers of one size, the only multisample
+    /// attachments). Empty for a single-sample object.
+    fn take_samples(
+        &mut self,
+        color_at: Option<Attachment>,
+        depth_at: Option<Attachment>,
+        pixels: usize,
+    ) -> Vec<SamplePlane> {
+        let mut take = |a: Option<Attachment>| match a {
+            Some(Attachment::Renderbuffer(id)) => self
+                .fbos
+                .renderbuffers
+                .get_mut(&id)
+                .map(|rb| std::mem::take(&mut rb.more_samples))
+                .unwrap_or_default(),
+            _ => Vec::new(),
+        };
+        let (colors, depths) = (take(color_at), take(depth_at));
+        let n = colors.len().max(depths.len());
+        let mut colors = colors.into_iter();
+        let mut depths = depths.into_iter();
+        (0..n)
+            .map(|_| {
+                let color = match colors.next() {
+                    Some(Storage::Color(c)) => c,
+                    // No colour attachment drawn: samples of nothing.
+                    _ => vec![[0, 0, 0, 0]; pixels],
+                };
+                let (depth, stencil) = match depths.next() {
+                    Some(Storage::Depth(d)) => (Some(d), None),
+                    Some(Storage::Stencil(s)) => (None, Some(s)),
+                    Some(Storage::DepthStencil(d, s)) => (Some(d), Some(s)),
+                    _ => (None, None),
+                };
+                SamplePlane {
+                    color,
+                    depth,
+                    stencil,
+                }
+            })
+            .collect()
+    }
+
+    /// Puts the planes [`Context::take_samples`] made back into the attachments.
+    fn give_back_samples(
+        &mut self,
+        planes: Vec<SamplePlane>,
+        color_at: Option<Attachment>,
+        depth_at: Option<Attachment>,
+    ) {
+        let mut colors = Vec::with_capacity(planes.len());
+        let mut depths = Vec::with_capacity(planes.len());
+        for plane in planes {
+            colors.push(Storage::Color(plane.color));
+            depths.push(match (plane.depth, plane.stencil) {
+                (Some(d), Some(s)) => Storage::DepthStencil(d, s),
+                (Some(d), None) => Storage::Depth(d),
+                (None, Some(s)) => Storage::Stencil(s),
+                (None, None) => continue,
+            });
+        }
+        let mut put = |a: Option<Attachment>, samples: Vec<Storage>| {
+            if let Some(Attachment::Renderbuffer(id)) = a {
+                if let Some(rb) = self.fbos.renderbuffers.get_mut(&id) {
+                    rb.more_samples = samples;
+                }
+            }
+        };
+        if matches!(color_at, Some(Attachment::Renderbuffer(_))) {
+            put(color_at, colors);
+        }
+        put(depth_at, depths);
     }
 
     /// Puts the storage of a framebuffer [`Context::assemble`] made back into the
     /// object's attachments.
-    fn give_back(&mut self, name: u32, color_buffer: GLenum, fb: Framebuffer) {
+    fn give_back(&mut self, name: u32, color_buffer: GLenum, mut fb: Framebuffer) {
         let Some(fbo) = self.fbos.object_mut(name) else {
             return;
         };
         let (color_at, depth_at, stencil_at) = (fbo.color_at(color_buffer), fbo.depth, fbo.stencil);
+        let planes = std::mem::take(&mut fb.more_samples);
+        if !planes.is_empty() {
+            self.give_back_samples(planes, color_at, depth_at.or(stencil_at));
+        }
+        let Some(fbo) = self.fbos.object_mut(name) else {
+            return;
+        };
         let (spare_depth, spare_stencil) = (fbo.spare_depth.take(), fbo.spare_stencil.take());
         let size = (fb.width, fb.height);
         let (color, depth, stencil) = fb.into_parts();
@@ -788,6 +887,25 @@ impl Context {
         self.renderer.replace_framebuffer(fb);
         self.fbos.lent = Some(name);
         Ok(())
+    }
+
+    /// [`Context::with_read_framebuffer`] for the commands that read pixels
+    /// (glReadPixels, glCopyPixels, glCopyTexImage): GL_INVALID_OPERATION from a
+    /// multisample read framebuffer.
+    pub fn with_pixel_read_framebuffer<R>(
+        &mut self,
+        what: &str,
+        f: impl FnOnce(&mut Context) -> GlResult<R>,
+    ) -> GlResult<R> {
+        self.with_read_framebuffer(what, |c| {
+            if c.renderer.framebuffer().multisampled() {
+                // GL 3.0 §4.3.2: pixels are not read from a multisample buffer.
+                return Err(invalid_operation(format!(
+                    "{what}: the read framebuffer is multisampled (resolve it with glBlitFramebuffer)"
+                )));
+            }
+            f(c)
+        })
     }
 
     /// Runs `f` with the read binding's framebuffer as the renderer's (drawn up to
@@ -928,7 +1046,9 @@ impl Context {
                     height: 0,
                     internal_format: GL_RGBA,
                     format: None,
+                    samples: 0,
                     storage: None,
+                    more_samples: Vec::new(),
                 },
             );
             self.fbos.renderbuffer_names.insert(name, Some(id));
@@ -963,43 +1083,33 @@ impl Context {
         if samples < 0 {
             return Err(invalid_value(format!("negative sample count {samples}")));
         }
-        if samples > 0 {
-            // Multisample storage is not there yet: GL_MAX_SAMPLES is 0, and Mesa
-            // records GL_INVALID_OPERATION past it.
+        if samples as usize > Multisample::SAMPLES {
+            // Mesa: GL_INVALID_OPERATION past GL_MAX_SAMPLES.
             return Err(invalid_operation(format!(
-                "{samples} samples is more than GL_MAX_SAMPLES (0)"
+                "{samples} samples is more than GL_MAX_SAMPLES ({})",
+                Multisample::SAMPLES
             )));
         }
+        // llvmpipe offers 1 and 4 samples: 1 to 4 get 4.
+        let samples = if samples > 0 { Multisample::SAMPLES } else { 0 };
         if self.fbos.bound_renderbuffer().is_none() {
             return Err(invalid_operation("no renderbuffer is bound"));
         }
         let (w, h) = (width as usize, height as usize);
-        let pixels = w * h;
-        let storage = match format.kind {
-            Kind::Color { alpha } => Storage::Color(memory::filled(
-                pixels,
-                [0, 0, 0, if alpha { 0 } else { 255 }],
-            )?),
-            Kind::Depth => Storage::Depth(DepthBuffer {
-                bits: format.depth_bits(),
-                values: memory::filled(pixels, 0)?,
-            }),
-            Kind::Stencil => Storage::Stencil(memory::filled(pixels, 0)?),
-            Kind::DepthStencil => Storage::DepthStencil(
-                DepthBuffer {
-                    bits: format.depth_bits(),
-                    values: memory::filled(pixels, 0)?,
-                },
-                memory::filled(pixels, 0)?,
-            ),
-        };
+        let storage = new_storage(format, w * h)?;
+        let mut more_samples = Vec::new();
+        for _ in 1..samples {
+            more_samples.push(new_storage(format, w * h)?);
+        }
         self.reclaim_draw();
         if let Some(rb) = self.fbos.bound_renderbuffer() {
             rb.width = w;
             rb.height = h;
             rb.internal_format = internal_format;
             rb.format = Some(format);
+            rb.samples = samples;
             rb.storage = Some(storage);
+            rb.more_samples = more_samples;
         }
         self.lend_draw()
     }
@@ -1017,7 +1127,7 @@ impl Context {
             GL_RENDERBUFFER_WIDTH => rb.width as i32,
             GL_RENDERBUFFER_HEIGHT => rb.height as i32,
             GL_RENDERBUFFER_INTERNAL_FORMAT => rb.internal_format as i32,
-            GL_RENDERBUFFER_SAMPLES => 0,
+            GL_RENDERBUFFER_SAMPLES => rb.samples as i32,
             GL_RENDERBUFFER_RED_SIZE => bits(0),
             GL_RENDERBUFFER_GREEN_SIZE => bits(1),
             GL_RENDERBUFFER_BLUE_SIZE => bits(2),
@@ -1027,7 +1137,31 @@ impl Context {
             _ => return bad_enum("renderbuffer parameter", pname),
         })
     }
+}
 
+/// The storage of one sample of a `format` renderbuffer of `pixels` pixels, cleared.
+fn new_storage(format: RenderbufferFormat, pixels: usize) -> Result<Storage, OutOfMemory> {
+    Ok(match format.kind {
+        Kind::Color { alpha } => Storage::Color(memory::filled(
+            pixels,
+            [0, 0, 0, if alpha { 0 } else { 255 }],
+        )?),
+        Kind::Depth => Storage::Depth(DepthBuffer {
+            bits: format.depth_bits(),
+            values: memory::filled(pixels, 0)?,
+        }),
+        Kind::Stencil => Storage::Stencil(memory::filled(pixels, 0)?),
+        Kind::DepthStencil => Storage::DepthStencil(
+            DepthBuffer {
+                bits: format.depth_bits(),
+                values: memory::filled(pixels, 0)?,
+            },
+            memory::filled(pixels, 0)?,
+        ),
+    })
+}
+
+impl Context {
     pub fn gen_framebuffers(&mut self, n: i32) -> GlResult<Vec<u32>> {
         self.outside_begin_end()?;
         let objects = &mut self.fbos;

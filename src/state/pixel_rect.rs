@@ -469,7 +469,7 @@ impl Context {
         self.check_pixel_framebuffer("glCopyPixels")?;
         let layout = self.renderer.layout();
         let read_layout =
-            self.with_read_framebuffer("glCopyPixels", |c| Ok(c.renderer.layout()))?;
+            self.with_pixel_read_framebuffer("glCopyPixels", |c| Ok(c.renderer.layout()))?;
         if kind == CopyKind::Color {
             self.check_read_color("glCopyPixels")?;
         }
@@ -531,7 +531,7 @@ impl Context {
             return Ok(());
         }
         let (w, h) = (width as usize, height as usize);
-        let source = self.with_read_framebuffer("glCopyPixels", |c| {
+        let source = self.with_pixel_read_framebuffer("glCopyPixels", |c| {
             Ok(c.read_copy_source(kind, (x, y), (w, h))?)
         })?;
         let store = PixelStore {

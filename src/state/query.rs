@@ -153,8 +153,9 @@ impl Context {
             GL_POLYGON_OFFSET_UNITS => floats(&[s.polygon_offset.1]),
             GL_SAMPLE_COVERAGE_VALUE => floats(&[s.sample_coverage.0]),
             GL_SAMPLE_COVERAGE_INVERT => b(s.sample_coverage.1),
-            // A single-sample framebuffer (GL 1.3 §3.2.1: no multisample operations).
-            GL_SAMPLE_BUFFERS | GL_SAMPLES => int(0),
+            // The draw framebuffer's (a multisample renderbuffer's objects: 4 samples).
+            GL_SAMPLE_BUFFERS => int(i64::from(self.renderer.layout().samples > 0)),
+            GL_SAMPLES => int(self.renderer.layout().samples as i64),
             GL_ALPHA_TEST_FUNC => int(s.color_ops.alpha_func.to_gl().into()),
             GL_ALPHA_TEST_REF => StateValue::new(Normalized, [s.color_ops.alpha_ref as f64]),
             GL_BLEND_SRC | GL_BLEND_SRC_RGB => int(s.color_ops.blend.src_rgb.into()),
@@ -303,7 +304,7 @@ impl Context {
             GL_RENDERBUFFER_BINDING => int(self.fbos.renderbuffer.into()),
             GL_MAX_RENDERBUFFER_SIZE => int(super::fbo::MAX_RENDERBUFFER_SIZE.into()),
             GL_MAX_COLOR_ATTACHMENTS => int(super::fbo::MAX_COLOR_ATTACHMENTS as i64),
-            GL_MAX_SAMPLES => int(0),
+            GL_MAX_SAMPLES => int(crate::framebuffer::Multisample::SAMPLES as i64),
             GL_INDEX_MODE | GL_STEREO => b(false),
             GL_DRAW_BUFFER => int(s.draw_buffer.into()),
             GL_READ_BUFFER => int(s.read_buffer.into()),

@@ -44,7 +44,7 @@ impl Context {
         ty: GLenum,
     ) -> GlResult<usize> {
         self.outside_begin_end()?;
-        self.with_read_framebuffer("glReadPixels", |c| {
+        self.with_pixel_read_framebuffer("glReadPixels", |c| {
             if crate::pixels::transfer::is_color_format(format) {
                 c.check_read_color("glReadPixels")?;
             }
@@ -63,7 +63,7 @@ impl Context {
         dst: &mut [u8],
     ) -> GlResult {
         self.outside_begin_end()?;
-        self.with_read_framebuffer("glReadPixels", |c| {
+        self.with_pixel_read_framebuffer("glReadPixels", |c| {
             c.read_bound_pixels(region, (format, ty), dst)
         })
     }

@@ -733,7 +733,7 @@ impl Context {
         bits: u8,
         with_stencil: bool,
     ) -> GlResult<Texels> {
-        self.with_read_framebuffer("glCopyTexImage", |c| {
+        self.with_pixel_read_framebuffer("glCopyTexImage", |c| {
             let transfer = &c.state.pixel_transfer;
             let identity = transfer.depth_is_identity();
             let (scale, bias) = transfer.depth_scale_bias();
@@ -787,7 +787,7 @@ impl Context {
     /// outside the framebuffer read as 0. (glCopyTexImage's colours should go through
     /// pixel transfer too, GL 1.5 §3.8.2; not done yet.)
     fn read_rect(&mut self, x: i32, y: i32, w: usize, h: usize) -> GlResult<Vec<[u8; 4]>> {
-        self.with_read_framebuffer("glCopyTexImage", |c| {
+        self.with_pixel_read_framebuffer("glCopyTexImage", |c| {
             c.check_read_color("glCopyTexImage")?;
             let read = c.read_color_buffer();
             let fb = c.renderer.framebuffer();
