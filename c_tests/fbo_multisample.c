@@ -3,8 +3,9 @@
  * completeness, GL_SAMPLES and GL_SAMPLE_BUFFERS while one is bound, triangles drawn
  * into 4 samples (coverage and depth per sample, colour per pixel: smooth, textured,
  * blended, depth-tested and stencilled) and resolved by glBlitFramebuffer into the window
- * and into a single-sample object, a sample-to-sample blit, and the errors of reading
- * pixels from, or scaling a blit of, a multisample buffer. */
+ * and into a single-sample object, a sample-to-sample blit, the multisample operations
+ * (GL_MULTISAMPLE off, glSampleCoverage, alpha to coverage and to one), and the errors
+ * of reading pixels from, or scaling a blit of, a multisample buffer. */
 #include "fbo_common.h"
 
 #define W 160
@@ -172,6 +173,55 @@ int main(int argc, char **argv)
     glBlitFramebuffer(0, 0, FW, FH, 2, FH + 6, FW + 2, 2 * FH + 6, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
     ct_check("resolve of the copy");
+
+    /* The multisample operations, each on one triangle. */
+    {
+        static const float coverage[3][2] = {{0.5f, 0}, {0.5f, 1}, {0.75f, 0}};
+        multisample_fbo(4);
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0, FW, 0, FH, -1, 1);
+        glDisable(GL_MULTISAMPLE);
+        glColor3f(1, 0.5f, 0);
+        glBegin(GL_TRIANGLES);
+        glVertex2f(2.3f, 2.1f); glVertex2f(22.7f, 6.4f); glVertex2f(8.9f, 24.6f);
+        glEnd();
+        glEnable(GL_MULTISAMPLE);
+        glEnable(GL_SAMPLE_COVERAGE);
+        for (i = 0; i < 3; i++) {
+            float x = 26.0f + 16.0f * (float)i;
+            glSampleCoverage(coverage[i][0], coverage[i][1] != 0);
+            glColor3f(0.2f, 0.9f, 0.3f + 0.3f * (float)i);
+            glBegin(GL_TRIANGLES);
+            glVertex2f(x, 2.2f); glVertex2f(x + 14.6f, 4.9f); glVertex2f(x + 4.1f, 24.3f);
+            glEnd();
+        }
+        glDisable(GL_SAMPLE_COVERAGE);
+        glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+        glBegin(GL_TRIANGLES);
+        glColor4f(1, 1, 1, 0.0f); glVertex2f(2.5f, 28.0f);
+        glColor4f(1, 1, 1, 1.0f); glVertex2f(36.0f, 30.0f);
+        glColor4f(1, 1, 1, 0.6f); glVertex2f(14.0f, 51.0f);
+        glEnd();
+        glEnable(GL_SAMPLE_ALPHA_TO_ONE);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glBegin(GL_TRIANGLES);
+        glColor4f(0.3f, 0.6f, 1, 0.2f); glVertex2f(40.0f, 28.0f);
+        glColor4f(0.3f, 0.6f, 1, 0.9f); glVertex2f(73.0f, 31.0f);
+        glColor4f(0.3f, 0.6f, 1, 0.5f); glVertex2f(52.0f, 51.5f);
+        glEnd();
+        glDisable(GL_BLEND);
+        glDisable(GL_SAMPLE_ALPHA_TO_ONE);
+        glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+        ct_check("multisample operations");
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        glBlitFramebuffer(0, 0, FW, FH, FW + 6, FH + 6, 2 * FW + 6, 2 * FH + 6,
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
 
     /* Attachments of different sample counts. */
     glBindFramebuffer(GL_FRAMEBUFFER, copy);

@@ -222,6 +222,24 @@ pub struct FragmentOps {
     /// An occlusion query is active: the fragments that pass every test are counted
     /// into the target's `samples` (whatever the masks let them write, as llvmpipe).
     pub count: bool,
+    /// The multisample operations, drawing into a multisample buffer with
+    /// GL_MULTISAMPLE on; None otherwise (a multisample buffer's samples then all take
+    /// the fragment of the pixel's centre).
+    pub multisample: Option<SampleOps>,
+}
+
+/// Multisample fragment operations (GL 1.5 §4.1.3), as Mesa's state tracker hands them
+/// to llvmpipe.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SampleOps {
+    /// The samples written (bit k: sample k): GL_SAMPLE_COVERAGE's value times the
+    /// sample count, truncated, as that many first samples (inverted with
+    /// GL_SAMPLE_COVERAGE_INVERT); all without it.
+    pub mask: u8,
+    /// GL_SAMPLE_ALPHA_TO_COVERAGE: sample k is kept where alpha > k/n.
+    pub alpha_to_coverage: bool,
+    /// GL_SAMPLE_ALPHA_TO_ONE: alpha is 1 after the coverage.
+    pub alpha_to_one: bool,
 }
 
 /// Where rasterized fragments go, one at a time: lines, points, bitmaps and pixel
@@ -357,7 +375,12 @@ impl FragmentOps {
     /// logic op): then the depth test can run before the colour is computed.
     #[inline]
     pub fn plain_color(&self) -> bool {
-        self.alpha_test.is_none() && self.blend.is_none() && self.logic_op.is_none()
+        self.alpha_test.is_none()
+            && self.blend.is_none()
+            && self.logic_op.is_none()
+            && self
+                .multisample
+                .is_none_or(|m| !m.alpha_to_coverage && !m.alpha_to_one)
     }
 
     /// The alpha test (passes when disabled).
@@ -425,6 +448,7 @@ mod tests {
             blend: None,
             logic_op: None,
             count: false,
+            multisample: None,
         };
         let far = Fragment {
             x: 0,
@@ -467,6 +491,7 @@ mod stencil_tests {
             blend: None,
             logic_op: None,
             count: false,
+            multisample: None,
         };
         let f = Fragment {
             x: 0,

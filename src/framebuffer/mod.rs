@@ -128,9 +128,9 @@ pub struct Framebuffer {
     /// A multisample buffer's samples after the first (whose values are `color`,
     /// `depth` and `stencil`); empty for a single-sample buffer. See [`Multisample`].
     pub more_samples: Vec<SamplePlane>,
-    /// While [`Framebuffer::draw_into`] draws one sample of a multisample buffer: where
-    /// that sample lies, relative to the pixel centre (1/256 pixel, GL's axes).
-    pub sample_offset: Option<(i64, i64)>,
+    /// While [`Framebuffer::draw_into`] draws one sample of a multisample buffer:
+    /// which (its position: [`Multisample::offset`]).
+    pub sample: Option<usize>,
 }
 
 /// One sample of every pixel of a multisample buffer.
@@ -146,7 +146,7 @@ pub struct SamplePlane {
 /// once per pixel at the pixel centre (no sample shading) and written to each sample
 /// covered. softgl keeps sample k of every pixel in one plane and draws a primitive once
 /// per plane (`draw_into`), the rasterizers testing coverage and interpolating depth at
-/// that plane's sample (`Target::sample_offset`).
+/// that plane's sample (`Target::sample`).
 pub struct Multisample;
 
 impl Multisample {
@@ -220,7 +220,7 @@ impl Framebuffer {
             accum: None,
             samples: Samples::default(),
             more_samples: Vec::new(),
-            sample_offset: None,
+            sample: None,
         }
     }
 
@@ -331,9 +331,9 @@ impl Framebuffer {
             // Once per sample (a multisample buffer is an object's: one colour buffer).
             for k in 0..self.sample_count() {
                 self.swap_sample(k);
-                self.sample_offset = Some(Multisample::offset(k));
+                self.sample = Some(k);
                 draw(self);
-                self.sample_offset = None;
+                self.sample = None;
                 self.swap_sample(k);
             }
             return Ok(());
@@ -515,9 +515,9 @@ pub struct Target<'a> {
     /// The fragments this band passed in counted draws (`FragmentOps::count`), added to
     /// the framebuffer's [`Samples`] when the band is dropped.
     pub samples: u64,
-    /// The sample of a multisample buffer being drawn (its offset from the pixel centre,
-    /// see [`Framebuffer::sample_offset`]); None for a single-sample buffer.
-    pub sample_offset: Option<(i64, i64)>,
+    /// The sample of a multisample buffer being drawn (see [`Framebuffer::sample`]);
+    /// None for a single-sample buffer.
+    pub sample: Option<usize>,
     total: &'a Samples,
 }
 
@@ -575,7 +575,7 @@ impl Framebuffer {
             depth: self.depth.as_mut().map(|d| (&mut d.values[..], d.bits)),
             stencil: self.stencil.as_deref_mut(),
             samples: 0,
-            sample_offset: self.sample_offset,
+            sample: self.sample,
             total: &self.samples,
         }
     }
@@ -596,7 +596,7 @@ impl Framebuffer {
         let mut depth = self.depth.as_mut().map(|d| (&mut d.values[..], d.bits));
         let mut stencil = self.stencil.as_deref_mut();
         let total = &self.samples;
-        let sample_offset = self.sample_offset;
+        let sample = self.sample;
         let mut out = Vec::with_capacity(starts.len());
         for (i, &y0) in starts.iter().enumerate() {
             let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
@@ -622,7 +622,7 @@ impl Framebuffer {
                 depth: band_depth,
                 stencil: band_stencil,
                 samples: 0,
-                sample_offset,
+                sample,
                 total,
             });
         }

@@ -14,7 +14,8 @@ use crate::fragment::fog::Fog;
 use crate::fragment::texture::{Coords, Stages, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
-use crate::fragment::Fragments;
+use crate::fragment::{Fragments, SampleOps};
+use crate::framebuffer::Multisample;
 use crate::framebuffer::YAxis;
 use crate::texture::UNITS as TEX_UNITS;
 
@@ -72,6 +73,9 @@ pub struct TriangleSetup {
     varyings: Option<[Plane; VARYINGS]>,
     /// Texture coordinates s, t, q (·1/w) and 1/w, set up as llvmpipe does.
     tex: Option<TexPlanes>,
+    /// The sample of a multisample buffer this copy draws, and the multisample
+    /// operations (see [`TriangleSetup::at_sample`]).
+    sample: Option<(usize, SampleOps)>,
 }
 
 /// A textured fragment's stages, their texels (one per stage) and its primary colour.
@@ -342,6 +346,7 @@ impl TriangleSetup {
             z: plane(v[0].pos[2], v[1].pos[2], v[2].pos[2]),
             inv_w: plane(inv_w[0], inv_w[1], inv_w[2]),
             color,
+            sample: None,
         });
         if let (Some(setup), Some(stipple)) = (&mut setup, &extras.stipple) {
             setup.stipple = Some(*stipple);
@@ -527,21 +532,25 @@ impl TriangleSetup {
         texture: Option<&Stages>,
         fragments: &mut Fragments,
     ) {
-        match fragments.target.sample_offset {
-            Some(offset) => self
-                .at_sample(offset)
+        match (fragments.target.sample, fragments.ops.multisample) {
+            (Some(k), Some(ops)) if ops.mask & (1 << k) != 0 => self
+                .at_sample(k, ops)
                 .rasterize_pixels(clip, shader, texture, fragments),
-            None => self.rasterize_pixels(clip, shader, texture, fragments),
+            (Some(_), Some(_)) => {} // not in glSampleCoverage's mask
+            // Single-sample, or GL_MULTISAMPLE off: every sample takes the centre's.
+            _ => self.rasterize_pixels(clip, shader, texture, fragments),
         }
     }
 
-    /// The triangle as one sample of a multisample buffer sees it: coverage and depth
-    /// at the point `offset` (1/256 pixel) from each pixel centre, the colour and the
-    /// other attributes still at the centre (llvmpipe shades once per pixel). The
-    /// triangle moves by −offset for coverage; the depth plane's constant takes the
-    /// step to the sample.
-    fn at_sample(&self, (ox, oy): (i64, i64)) -> Self {
+    /// The triangle as sample `k` of a multisample buffer sees it: coverage and depth
+    /// at the sample's point (1/256 pixel from each pixel centre), the colour and the
+    /// other attributes still at the centre (llvmpipe shades once per pixel), through
+    /// the multisample operations `ops`. The triangle moves by −offset for coverage; the
+    /// depth plane's constant takes the step to the sample.
+    fn at_sample(&self, k: usize, ops: SampleOps) -> Self {
+        let (ox, oy) = Multisample::offset(k);
         let mut at = self.clone();
+        at.sample = Some((k, ops));
         for e in &mut at.edges {
             e.ax -= ox;
             e.ay -= oy;
@@ -617,7 +626,9 @@ impl TriangleSetup {
                 };
                 if color_first {
                     // The alpha test needs the colour before the depth test.
-                    let c = color(self);
+                    let Some(c) = self.sample_alpha(color(self)) else {
+                        continue;
+                    };
                     if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
                         fb.samples += u64::from(ops.count);
                         ops.write_color(fb, index, &c);
@@ -628,6 +639,22 @@ impl TriangleSetup {
                 }
             }
         });
+    }
+
+    /// A fragment's colour through alpha to coverage (None: this sample is not
+    /// covered; llvmpipe keeps sample k of n where alpha > k/n) and alpha to one.
+    #[inline]
+    fn sample_alpha(&self, mut color: [f32; 4]) -> Option<[f32; 4]> {
+        if let Some((k, ops)) = self.sample {
+            let n = Multisample::SAMPLES as f32;
+            if ops.alpha_to_coverage && color[3] <= k as f32 / n {
+                return None;
+            }
+            if ops.alpha_to_one {
+                color[3] = 1.0;
+            }
+        }
+        Some(color)
     }
 
     /// The lowest and highest snapped fixed-point y of the triangle's vertices.
@@ -781,6 +808,7 @@ mod tests {
             blend: None,
             logic_op: None,
             count: false,
+            multisample: None,
         };
         let clip = ClipRect {
             x0: 2,

@@ -11,7 +11,7 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::framebuffer::{DepthBuffer, Framebuffer, Multisample, SamplePlane};
+use crate::framebuffer::{DepthBuffer, Framebuffer, SamplePlane};
 use crate::memory;
 use crate::types::{GLbitfield, GLenum};
 
@@ -188,11 +188,7 @@ impl Context {
         );
         let from_color = source.color.is_some();
         fb.draw_into(buffers, |fb: &mut Framebuffer| {
-            if to_samples
-                && fb
-                    .sample_offset
-                    .is_some_and(|o| o != Multisample::offset(0))
-            {
+            if to_samples && fb.sample.is_some_and(|k| k != 0) {
                 return;
             }
             let color: &mut [[u8; 4]] = if from_color { &mut fb.color } else { &mut [] };

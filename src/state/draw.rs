@@ -4,7 +4,7 @@
 
 use super::{accum, bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::fragment::FragmentOps;
+use crate::fragment::{FragmentOps, SampleOps};
 use crate::framebuffer::{ColorBuffer, YAxis};
 use crate::primitive::clip::USER_PLANES;
 use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
@@ -216,6 +216,22 @@ impl Context {
                 blend: s.caps.on(GL_BLEND).then_some(s.color_ops.blend),
                 logic_op: s.caps.on(GL_COLOR_LOGIC_OP).then_some(s.color_ops.logic_op),
                 count: self.queries.counting(),
+                multisample: (fb.samples > 0 && s.caps.on(GL_MULTISAMPLE)).then(|| {
+                    let n = fb.samples as u32;
+                    let all = (1u32 << n) - 1;
+                    let mask = if s.caps.on(GL_SAMPLE_COVERAGE) {
+                        let (value, invert) = s.sample_coverage;
+                        let bits = (1u32 << ((value * n as f32) as u32).min(n)) - 1;
+                        if invert { !bits & all } else { bits }
+                    } else {
+                        all
+                    };
+                    SampleOps {
+                        mask: mask as u8,
+                        alpha_to_coverage: s.caps.on(GL_SAMPLE_ALPHA_TO_COVERAGE),
+                        alpha_to_one: s.caps.on(GL_SAMPLE_ALPHA_TO_ONE),
+                    }
+                }),
             },
         }
     }
