@@ -2,7 +2,7 @@
  * glRenderbufferStorageMultisample): the sample counts Mesa gives each request, their
  * completeness, GL_SAMPLES and GL_SAMPLE_BUFFERS while one is bound, triangles drawn
  * into 4 samples (coverage and depth per sample, colour per pixel: smooth, textured,
- * blended, depth-tested and stencilled) and resolved by glBlitFramebuffer into the window
+ * blended, depth-tested and stencilled) and lines (rectangles there) and resolved by glBlitFramebuffer into the window
  * and into a single-sample object, a sample-to-sample blit, the multisample operations
  * (GL_MULTISAMPLE off, glSampleCoverage, alpha to coverage and to one), and the errors
  * of reading pixels from, or scaling a blit of, a multisample buffer. */
@@ -93,6 +93,23 @@ static void scene(void)
     glVertex2f(8.0f, 40.0f); glVertex2f(30.5f, 44.5f); glVertex2f(12.0f, 50.9f);
     glEnd();
     glDisable(GL_BLEND);
+
+    /* Lines: rectangles there, of widths 1, 2.5 and 4. */
+    glBegin(GL_LINES);
+    glColor3f(1, 1, 1); glVertex2f(2.5f, 31.0f);
+    glColor3f(1, 0, 0); glVertex2f(36.0f, 33.5f);
+    glEnd();
+    glLineWidth(2.5f);
+    glBegin(GL_LINE_STRIP);
+    glColor3f(0, 1, 0); glVertex2f(36.2f, 2.2f);
+    glColor3f(0, 0, 1); glVertex2f(38.7f, 29.4f);
+    glColor3f(1, 1, 0); glVertex2f(60.1f, 30.2f);
+    glEnd();
+    glLineWidth(4.0f);
+    glBegin(GL_LINES);
+    glColor3f(1, 0.5f, 0.5f); glVertex2f(60.0f, 2.0f); glVertex2f(73.0f, 20.0f);
+    glEnd();
+    glLineWidth(1.0f);
 
     /* Stencil: a triangle writes 1, a rectangle drawn where it is 1. */
     glEnable(GL_STENCIL_TEST);

@@ -27,7 +27,7 @@ use crate::framebuffer::Framebuffer;
 use crate::raster::fixed::{snap, ONE};
 use crate::raster::line::{rasterize_line_textured, Textured};
 use crate::raster::triangle::{snapped_area, Extras, Shader, TexInputs, TriangleSetup, VARYINGS};
-use crate::raster::RasterVertex;
+use crate::raster::{ClipRect, RasterVertex};
 use clip::{clip_line, clip_polygon, ClipVertex};
 
 use bands::*;
@@ -486,6 +486,13 @@ fn draw_segment(
                 .map(|((fog, fa), (_, fb))| (fog, [fa[0], fb[0]])),
         });
         let (width, shading) = (state.line_width, state.shading());
+        if textured.is_none()
+            && fragments.target.sample.is_some()
+            && state.ops.multisample.is_some()
+        {
+            // Multisampled: a rectangle (see `multisample_line`).
+            return multisample_line(&pa, &pb, width, clip, fragments);
+        }
         match stipple {
             // The pieces' attributes are the line's, interpolated linearly in window
             // space as the draw module's stipple stage does.
@@ -496,6 +503,59 @@ fn draw_segment(
             None => {
                 rasterize_line_textured(&pa, &pb, width, shading, axis, clip, textured, fragments)
             }
+        }
+    }
+}
+
+/// A line into one sample of a multisample buffer, as llvmpipe rasterizes it there
+/// (`rectangular_lines`: GL 1.5 §3.4.4's rectangle, width w across the segment, corners
+/// at the ends ± (−dy, dx)·w/2/length snapped to 1/256): two triangles through the
+/// triangle rasterizer, which tests the sample's coverage. Positions are in llvmpipe's
+/// window (a multisample buffer is an object's, whose window is GL's). Colour and depth
+/// are interpolated along the segment as the triangles' planes give them, half a pixel
+/// on in x and y: llvmpipe sets multisample lines' planes up from the pixel corner
+/// (`pixel_offset` 0) and its shader still adds the half pixel (measured: a ramp along
+/// a line reads as the value at x + 1 from the pixel's corner). Textured lines keep the
+/// aliased path.
+fn multisample_line(
+    a: &RasterVertex,
+    b: &RasterVertex,
+    width: f32,
+    clip: &ClipRect,
+    fragments: &mut Fragments,
+) {
+    let (dx, dy) = (a.pos[0] - b.pos[0], a.pos[1] - b.pos[1]);
+    let area = dx * dx + dy * dy;
+    if area == 0.0 || !area.is_finite() {
+        return;
+    }
+    let scale = (width.clamp(1.0, 255.0) * 0.5) / area.sqrt();
+    let snap = |v: f32| {
+        crate::raster::fixed::iround(crate::raster::fixed::ONE_F32 * v) as f32
+            / crate::raster::fixed::ONE_F32
+    };
+    let (tx, ty) = (snap(-dy * scale), snap(dx * scale));
+    // The corners half a pixel down and left for the planes; the coverage moves back.
+    let corner = |v: &RasterVertex, sign: f32| RasterVertex {
+        pos: [
+            v.pos[0] + sign * tx - 0.5,
+            v.pos[1] + sign * ty - 0.5,
+            v.pos[2],
+            v.pos[3],
+        ],
+        color: v.color,
+    };
+    let quad = [
+        corner(a, -1.0),
+        corner(b, -1.0),
+        corner(b, 1.0),
+        corner(a, 1.0),
+    ];
+    for t in [[0, 1, 2], [0, 2, 3]] {
+        let v = t.map(|i| &quad[i]);
+        if let Some(mut setup) = TriangleSetup::new(v, &Extras::default()) {
+            setup.move_coverage((ONE / 2, ONE / 2));
+            setup.rasterize(clip, None, None, fragments);
         }
     }
 }

@@ -551,15 +551,21 @@ impl TriangleSetup {
         let (ox, oy) = Multisample::offset(k);
         let mut at = self.clone();
         at.sample = Some((k, ops));
-        for e in &mut at.edges {
-            e.ax -= ox;
-            e.ay -= oy;
-        }
-        at.min = (self.min.0 - ox, self.min.1 - oy);
-        at.max = (self.max.0 - ox, self.max.1 - oy);
+        at.move_coverage((-ox, -oy));
         let (dx, dy) = (ox as f32 / ONE as f32, oy as f32 / ONE as f32);
         at.z.a0 += self.z.dadx * dx + self.z.dady * dy;
         at
+    }
+
+    /// Moves the pixels the triangle covers by (dx, dy) (1/256 pixel), its attribute
+    /// planes staying where they are.
+    pub fn move_coverage(&mut self, (dx, dy): (i64, i64)) {
+        for e in &mut self.edges {
+            e.ax += dx;
+            e.ay += dy;
+        }
+        self.min = (self.min.0 + dx, self.min.1 + dy);
+        self.max = (self.max.0 + dx, self.max.1 + dy);
     }
 
     /// [`Self::rasterize`] at pixel centres.

@@ -222,7 +222,11 @@ impl Context {
                     let mask = if s.caps.on(GL_SAMPLE_COVERAGE) {
                         let (value, invert) = s.sample_coverage;
                         let bits = (1u32 << ((value * n as f32) as u32).min(n)) - 1;
-                        if invert { !bits & all } else { bits }
+                        if invert {
+                            !bits & all
+                        } else {
+                            bits
+                        }
                     } else {
                         all
                     };
