@@ -263,6 +263,8 @@ fn run(scene: &Scene, backend: Backend) -> Result<Run, String> {
         .arg(scripts().join("render.py"))
         .arg(&scene.name)
         .arg(&dir)
+        // MuJoCo writes MUJOCO_LOG.TXT into the working folder when it fails.
+        .current_dir(&dir)
         .env("MUJOCO_GL", "osmesa")
         .env("PYOPENGL_PLATFORM", "osmesa")
         .env_remove("LD_LIBRARY_PATH")
