@@ -123,13 +123,20 @@ static inline int mask_shift(unsigned long m)
     return s;
 }
 
-/* The window's contents as the X server has them (XGetImage), alpha set to 255. */
+/* The window's contents as the X server has them (XGetImage), alpha set to 255. Prints
+ * "GL_RENDERER: ..." of the current context first (which implementation drew it: the
+ * glvnd test checks that libglvnd chose softgl). */
 static inline void write_window(Display *dpy, Window win, XVisualInfo *vi, const char *path)
 {
     XWindowAttributes wa;
     XImage *img;
     unsigned char *out;
     int x, y;
+    const GLubyte *renderer = glGetString(GL_RENDERER);
+    if (renderer) {
+        printf("GL_RENDERER: %s\n", (const char *)renderer);
+        fflush(stdout);
+    }
     XSync(dpy, False);
     XGetWindowAttributes(dpy, win, &wa);
     img = XGetImage(dpy, win, 0, 0, (unsigned)wa.width, (unsigned)wa.height, AllPlanes, ZPixmap);

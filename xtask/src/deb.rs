@@ -4,7 +4,10 @@
 //! pkg-config's default path) and the headers in `/usr/include/softgl/GL/`, so nothing
 //! of Mesa's (`libgl1`, `libosmesa6`, `mesa-common-dev`, ...) is replaced or shadowed;
 //! programs use softgl through `softgl-run`, or are built against it with
-//! `PKG_CONFIG_PATH=/usr/lib/<triplet>/softgl/pkgconfig`. `softgl-dbgsym` holds the
+//! `PKG_CONFIG_PATH=/usr/lib/<triplet>/softgl/pkgconfig`. The one file outside that
+//! folder is the link `/usr/lib/<triplet>/libGLX_softgl.so.0` to the GLX vendor library,
+//! where libglvnd's libGLX finds it by name (`__GLX_VENDOR_LIBRARY_NAME=softgl`), beside
+//! Mesa's `libGLX_mesa.so.0`. `softgl-dbgsym` holds the
 //! libraries' debug info, kept apart as distributions do.
 
 use crate::install::{install, Layout};
@@ -40,6 +43,10 @@ pub fn build(root: &Path, lib: &Path, out: &Path) -> Result<Vec<PathBuf>, String
             &libdir,
             "--includedir",
             "/usr/include/softgl",
+            // libGLX finds its vendors by name on the loader path: a link beside
+            // glvnd's own (libGLX_mesa.so.0), a name no other package uses.
+            "--glvnd-libdir",
+            &format!("/usr/lib/{triplet}"),
             "--destdir",
             &main.display().to_string(),
         ]
@@ -60,9 +67,11 @@ pub fn build(root: &Path, lib: &Path, out: &Path) -> Result<Vec<PathBuf>, String
         "fixed-function OpenGL 1.x and OSMesa in software\n \
          softgl's libGL.so.1 and libOSMesa.so.8 in {libdir}, beside Mesa's\n \
          (not replacing them). Run a program on them with softgl-run PROGRAM, or\n \
-         build against them with PKG_CONFIG_PATH={libdir}/pkgconfig. EGL programs\n \
-         (libglvnd) run on softgl with\n \
-         __EGL_VENDOR_LIBRARY_FILENAMES={libdir}/softgl_egl.json."
+         build against them with PKG_CONFIG_PATH={libdir}/pkgconfig. Programs\n \
+         linked with libglvnd run on softgl's vendor libraries with\n \
+         __GLX_VENDOR_LIBRARY_NAME=softgl (GLX: libGLX_softgl.so.0) and\n \
+         __EGL_VENDOR_LIBRARY_FILENAMES={libdir}/softgl_egl.json (EGL), or\n \
+         softgl-run --glvnd PROGRAM."
     );
     let mut built = Vec::new();
     for (root, package, extra, description) in [
@@ -131,6 +140,8 @@ mod tests {
             format!("/usr/lib/{triplet}/softgl/libGL.so.1"),
             format!("/usr/lib/{triplet}/softgl/libEGL_softgl.so.0"),
             format!("/usr/lib/{triplet}/softgl/softgl_egl.json"),
+            format!("/usr/lib/{triplet}/softgl/libGLX_softgl.so.0"),
+            format!("/usr/lib/{triplet}/libGLX_softgl.so.0"),
             format!("/usr/lib/{triplet}/softgl/pkgconfig/osmesa.pc"),
             "/usr/include/softgl/GL/gl.h".to_string(),
             "/usr/bin/softgl-run".to_string(),

@@ -1,15 +1,24 @@
-//! `install [--prefix DIR] [--destdir DIR] [--libdir DIR] [--includedir DIR]` and
-//! `uninstall` (the same options): softgl laid out as a C library is, so that a C program, pkg-config, a build
-//! system or a package finds it.
+//! `install [--prefix DIR] [--destdir DIR] [--libdir DIR] [--includedir DIR]
+//! [--glvnd-libdir DIR]` and `uninstall` (the same options): softgl laid out as a C
+//! library is, so that a C program, pkg-config, a build system or a package finds it.
 //!
 //! Under the prefix (default `/usr/local`): `<libdir>/libGL.so.1` and `libOSMesa.so.8`
-//! with their link names and the EGL vendor library `libEGL_softgl.so.0` with its
-//! libglvnd vendor file `softgl_egl.json`, stripped, their debug info in
+//! with their link names, the EGL vendor library `libEGL_softgl.so.0` with its
+//! libglvnd vendor file `softgl_egl.json` and the GLX vendor library
+//! `libGLX_softgl.so.0`, stripped, their debug info in
 //! `<libdir>/.debug/` (where GDB looks for a `.gnu_debuglink`); `include/GL/` the headers; `<libdir>/pkgconfig/` the
 //! `gl`, `glx` and `osmesa` files that Mesa's serve, at softgl's version; `bin/softgl-run`;
 //! `share/doc/softgl/` the licence, changelog, README and design notes; and
 //! `share/softgl/installed-files`, the list `uninstall` removes. `--destdir` stages it
 //! all below another root (as packagers do); the files still name the prefix.
+//!
+//! libglvnd's libGLX finds a GLX vendor by name on the loader path
+//! (`__GLX_VENDOR_LIBRARY_NAME=softgl` loads `libGLX_softgl.so.0`), so the GLX vendor is
+//! also linked from `<glvnd-libdir>/libGLX_softgl.so.0`: by default `<libdir>/glvnd/`, a
+//! folder holding only it, for `LD_LIBRARY_PATH` (softgl's libGL.so.1 beside it would
+//! replace glvnd's); `--glvnd-libdir /usr/lib/<triplet>` puts it beside glvnd's own
+//! vendors (`libGLX_mesa.so.0`), where the loader finds it with no `LD_LIBRARY_PATH`.
+//! `softgl-run --glvnd PROGRAM` runs a glvnd program on softgl's vendor libraries.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -21,6 +30,8 @@ pub struct Layout {
     pub libdir: PathBuf,
     /// Where `GL/` with the headers goes.
     pub includedir: PathBuf,
+    /// Where the link to the GLX vendor library goes (see the module's note).
+    pub glvnd_libdir: PathBuf,
     /// The staging root, if any.
     pub destdir: Option<PathBuf>,
 }
@@ -30,6 +41,7 @@ impl Layout {
     pub fn parse(args: &[String]) -> Result<Layout, String> {
         let mut prefix = PathBuf::from("/usr/local");
         let (mut libdir, mut includedir, mut destdir) = (None, None, None);
+        let mut glvnd_libdir = None;
         let mut args = args.iter();
         while let Some(arg) = args.next() {
             let mut value = |name: &str| {
@@ -42,6 +54,7 @@ impl Layout {
                 "--libdir" => libdir = Some(value("--libdir")?),
                 "--includedir" => includedir = Some(value("--includedir")?),
                 "--destdir" => destdir = Some(value("--destdir")?),
+                "--glvnd-libdir" => glvnd_libdir = Some(value("--glvnd-libdir")?),
                 other => return Err(format!("install: unknown option {other:?}")),
             }
         }
@@ -56,8 +69,14 @@ impl Layout {
             Some(dir) => prefix.join(dir),
             None => prefix.join(default),
         };
+        let libdir = under(libdir, "lib");
+        let glvnd_libdir = match glvnd_libdir {
+            Some(dir) => under(Some(dir), ""),
+            None => libdir.join("glvnd"),
+        };
         Ok(Layout {
-            libdir: under(libdir, "lib"),
+            glvnd_libdir,
+            libdir,
             includedir: under(includedir, "include"),
             prefix,
             destdir,
@@ -84,11 +103,12 @@ const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     let libdir = &layout.libdir;
-    // The EGL vendor library has no link name: programs link libglvnd's libEGL.
+    // The vendor libraries have no link name: programs link libglvnd's libraries.
     for (soname, link) in [
         ("libGL.so.1", Some("libGL.so")),
         ("libOSMesa.so.8", Some("libOSMesa.so")),
         (crate::EGL_VENDOR_LIBRARY, None),
+        (crate::GLX_VENDOR_LIBRARY, None),
     ] {
         let target = libdir.join(soname);
         let debug = libdir.join(".debug").join(format!("{soname}.debug"));
@@ -118,6 +138,16 @@ pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>,
     let egl = libdir.join(crate::EGL_VENDOR_LIBRARY);
     write(&layout.staged(&json), &crate::egl_vendor_json(&egl))?;
     written.push(json);
+    // Where libGLX looks the GLX vendor up (an absolute link: the folder may be anywhere).
+    let vendor_link = layout.glvnd_libdir.join(crate::GLX_VENDOR_LIBRARY);
+    if vendor_link != libdir.join(crate::GLX_VENDOR_LIBRARY) {
+        let staged_link = layout.staged(&vendor_link);
+        make_parent(&staged_link)?;
+        let _ = std::fs::remove_file(&staged_link);
+        std::os::unix::fs::symlink(libdir.join(crate::GLX_VENDOR_LIBRARY), &staged_link)
+            .map_err(|e| format!("{}: {e}", staged_link.display()))?;
+        written.push(vendor_link);
+    }
     for header in ["gl.h", "glx.h", "osmesa.h"] {
         let to = layout.includedir.join("GL").join(header);
         copy(&root.join("include/GL").join(header), &layout.staged(&to))?;
@@ -129,7 +159,10 @@ pub fn install(root: &Path, lib: &Path, layout: &Layout) -> Result<Vec<PathBuf>,
         written.push(to);
     }
     let launcher = layout.prefix.join("bin/softgl-run");
-    write(&layout.staged(&launcher), &softgl_run(libdir))?;
+    write(
+        &layout.staged(&launcher),
+        &softgl_run(libdir, &layout.glvnd_libdir),
+    )?;
     set_executable(&layout.staged(&launcher))?;
     written.push(launcher);
     for doc in ["LICENSE", "CHANGELOG.md", "README.md", "docs/DESIGN.md"] {
@@ -232,17 +265,32 @@ fn pkg_config_files(layout: &Layout) -> Vec<(&'static str, String)> {
 
 /// `softgl-run PROGRAM [ARGS...]`: runs a program with softgl's libraries first on the
 /// loader path and says which libGL / libOSMesa it links (`SOFTGL_RUN_QUIET=1`: not).
-fn softgl_run(libdir: &Path) -> String {
+fn softgl_run(libdir: &Path, glvnd_libdir: &Path) -> String {
     format!(
         r#"#!/bin/sh
 # softgl-run {VERSION}: runs PROGRAM on softgl (libGL.so.1 and libOSMesa.so.8 from
 # {libdir}) without knowing about loader paths, and says which libGL and libOSMesa
-# the program links (SOFTGL_RUN_QUIET=1: it does not).
+# the program links (SOFTGL_RUN_QUIET=1: it does not). With --glvnd, PROGRAM keeps
+# libglvnd's libGL / libOpenGL / libGLX / libEGL, which choose softgl's vendor
+# libraries (libGLX_softgl.so.0 from {glvnd_libdir}, libEGL_softgl.so.0).
 libdir='{libdir}'
+glvnd_libdir='{glvnd_libdir}'
 if [ $# -eq 0 ] || [ "$1" = "--help" ] || [ "$1" = "-h" ]; then
-    echo "usage: softgl-run PROGRAM [ARGS...]   (runs PROGRAM on softgl from $libdir)"
+    echo "usage: softgl-run [--glvnd] PROGRAM [ARGS...]   (runs PROGRAM on softgl from $libdir)"
     [ $# -eq 0 ] && exit 2
     exit 0
+fi
+if [ "$1" = "--glvnd" ]; then
+    shift
+    [ $# -eq 0 ] && {{ echo "usage: softgl-run --glvnd PROGRAM [ARGS...]" >&2; exit 2; }}
+    __GLX_VENDOR_LIBRARY_NAME=softgl
+    __EGL_VENDOR_LIBRARY_FILENAMES="$libdir/softgl_egl.json"
+    export __GLX_VENDOR_LIBRARY_NAME __EGL_VENDOR_LIBRARY_FILENAMES
+    if [ "$glvnd_libdir" != "$libdir" ]; then
+        LD_LIBRARY_PATH="$glvnd_libdir${{LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}}"
+        export LD_LIBRARY_PATH
+    fi
+    exec "$@"
 fi
 LD_LIBRARY_PATH="$libdir${{LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}}"
 export LD_LIBRARY_PATH
@@ -264,7 +312,8 @@ if [ "${{SOFTGL_RUN_QUIET:-0}}" != 1 ]; then
 fi
 exec "$@"
 "#,
-        libdir = libdir.display()
+        libdir = libdir.display(),
+        glvnd_libdir = glvnd_libdir.display()
     )
 }
 
@@ -574,7 +623,17 @@ int main(int argc, char **argv)
         let (_, osmesa) = &pkg_config_files(&layout)[2];
         assert!(osmesa.contains("libdir=${prefix}/lib64\n"), "{osmesa}");
         assert!(osmesa.contains("prefix=/opt/softgl\n"), "{osmesa}");
-        assert!(softgl_run(&layout.libdir).contains("libdir='/opt/softgl/lib64'"));
+        let launcher = softgl_run(&layout.libdir, &layout.glvnd_libdir);
+        assert!(
+            launcher.contains("libdir='/opt/softgl/lib64'"),
+            "{launcher}"
+        );
+        assert!(
+            launcher.contains("glvnd_libdir='/opt/softgl/lib64/glvnd'"),
+            "{launcher}"
+        );
+        let beside_glvnd = Layout::parse(&["--glvnd-libdir", "/usr/lib/x"].map(String::from));
+        assert_eq!(beside_glvnd.unwrap().glvnd_libdir, Path::new("/usr/lib/x"));
         assert!(Layout::parse(&["--bogus".into()]).is_err());
     }
 }

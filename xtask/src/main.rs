@@ -2,8 +2,11 @@
 //!
 //! - `build`: release-builds the two C libraries and lays them out in `target/softgl/lib/`
 //!   under their sonames (`libGL.so.1`, `libOSMesa.so.8`) with the link names
-//!   (`libGL.so`, `libOSMesa.so`) beside them, and the EGL vendor library
-//!   `libEGL_softgl.so.0` with its libglvnd vendor file `softgl_egl.json`.
+//!   (`libGL.so`, `libOSMesa.so`) beside them, the EGL vendor library
+//!   `libEGL_softgl.so.0` with its libglvnd vendor file `softgl_egl.json`, and the GLX
+//!   vendor library `libGLX_softgl.so.0`, linked from `target/softgl/glvnd/` too: a
+//!   folder holding only it, for `LD_LIBRARY_PATH` (libGLX looks the vendor up by name on
+//!   the loader path; softgl's own libGL.so.1 beside it would replace glvnd's).
 //! - `gen`: regenerates `src/enums.rs` (from the Khronos registry's `gl.xml`),
 //!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
 //! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
@@ -155,17 +158,20 @@ fn build(root: &Path) -> Result<PathBuf, String> {
         "softgl-osmesa",
         "--package",
         "softgl-egl",
+        "--package",
+        "softgl-glx",
     ]))?;
     let target = target_dir(root);
     let release = target.join("release");
     let lib = target.join("softgl/lib");
     std::fs::create_dir_all(&lib).map_err(|e| format!("{}: {e}", lib.display()))?;
-    // The EGL vendor library has no link name (programs link libglvnd's libEGL.so.1,
-    // which loads it through the JSON file naming it).
+    // The vendor libraries have no link name (programs link libglvnd's libEGL.so.1 or
+    // libGL.so.1 / libGLX.so.0, which load them).
     for (built, soname, link) in [
         ("libGL.so", "libGL.so.1", Some("libGL.so")),
         ("libOSMesa.so", "libOSMesa.so.8", Some("libOSMesa.so")),
         ("libEGL_softgl.so", EGL_VENDOR_LIBRARY, None),
+        ("libGLX_softgl.so", GLX_VENDOR_LIBRARY, None),
     ] {
         let target = lib.join(soname);
         // Copy through a temporary name so running programs keep their mapping intact.
@@ -184,9 +190,20 @@ fn build(root: &Path) -> Result<PathBuf, String> {
     let absolute = std::fs::canonicalize(&egl).unwrap_or_else(|_| egl.clone());
     std::fs::write(&json, egl_vendor_json(&absolute))
         .map_err(|e| format!("{}: {e}", json.display()))?;
+    let glvnd = target.join(GLX_VENDOR_DIR);
+    std::fs::create_dir_all(&glvnd).map_err(|e| format!("{}: {e}", glvnd.display()))?;
+    let vendor_link = glvnd.join(GLX_VENDOR_LIBRARY);
+    let _ = std::fs::remove_file(&vendor_link);
+    std::os::unix::fs::symlink(Path::new("../lib").join(GLX_VENDOR_LIBRARY), &vendor_link)
+        .map_err(|e| format!("{}: {e}", vendor_link.display()))?;
     eprintln!("xtask: libraries are in {}", lib.display());
     Ok(lib)
 }
+
+/// softgl's libglvnd GLX vendor library (`__GLX_VENDOR_LIBRARY_NAME=softgl`), and the
+/// folder below the target folder that holds only it (a link to `softgl/lib`'s).
+pub(crate) const GLX_VENDOR_LIBRARY: &str = "libGLX_softgl.so.0";
+pub(crate) const GLX_VENDOR_DIR: &str = "softgl/glvnd";
 
 /// softgl's libglvnd EGL vendor library, and the vendor file naming it
 /// (`__EGL_VENDOR_LIBRARY_FILENAMES=<lib>/softgl_egl.json`).
