@@ -26,6 +26,8 @@ static void *render(void *arg)
         glXSwapBuffers(j->dpy, j->win);
     }
     j->ok = glXGetCurrentContext() == j->ctx;
+    /* Which implementation drew (write_window, on the main thread, has no context). */
+    printf("GL_RENDERER: %s\n", (const char *)glGetString(GL_RENDERER));
     glXMakeCurrent(j->dpy, None, NULL);
     return NULL;
 }

@@ -61,9 +61,10 @@ use image::RgbaImage;
 use std::ffi::OsStr;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::{Command, Stdio};
 use std::thread;
-use std::time::{Duration, Instant};
+use std::time::Duration;
+use support::{start_xvfb, tool_exists};
 
 const RUN_TIMEOUT: Duration = Duration::from_secs(60);
 
@@ -87,66 +88,6 @@ impl Paths {
             manifest,
         }
     }
-}
-
-/// An Xvfb this test started; stopped (by its own PID) when dropped.
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        // SIGTERM first, so Xvfb removes its socket and lock file; SIGKILL if it lingers.
-        // SAFETY: kill(2) on the PID of our own child, which we have not reaped yet.
-        unsafe { libc::kill(self.child.id() as libc::pid_t, libc::SIGTERM) };
-        let started = Instant::now();
-        while started.elapsed() < Duration::from_secs(5) {
-            if let Ok(Some(_)) = self.child.try_wait() {
-                return;
-            }
-            thread::sleep(Duration::from_millis(20));
-        }
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn tool_exists(tool: &str) -> bool {
-    std::env::var_os("PATH")
-        .is_some_and(|paths| std::env::split_paths(&paths).any(|dir| dir.join(tool).is_file()))
-}
-
-/// Starts `Xvfb :N -screen 0 1024x768x24 -nolisten tcp` on the first free display number.
-fn start_xvfb() -> Xvfb {
-    for n in 140..240 {
-        let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
-        if socket.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
-            continue;
-        }
-        let display = format!(":{n}");
-        let mut child = Command::new("Xvfb")
-            .args([&display, "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
-            .stdin(Stdio::null())
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("cannot start Xvfb");
-        let started = Instant::now();
-        while started.elapsed() < Duration::from_secs(15) {
-            if let Ok(Some(_)) = child.try_wait() {
-                break; // lost a race for this number: try the next
-            }
-            if socket.exists() {
-                thread::sleep(Duration::from_millis(200));
-                return Xvfb { child, display };
-            }
-            thread::sleep(Duration::from_millis(50));
-        }
-        let _ = child.kill();
-        let _ = child.wait();
-    }
-    panic!("could not start Xvfb on any display :140..:239");
 }
 
 #[derive(Clone, Copy, PartialEq)]

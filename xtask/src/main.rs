@@ -11,8 +11,9 @@
 //!   `src/abi/immediate.rs`, and the C headers `include/GL/gl.h` and `osmesa.h`.
 //! - `demo [out.png]`: `build`, then renders `c_tests/example_scene.c` on softgl to a PNG.
 //! - `test`: `build`, then `cargo test --workspace` against the built libraries.
-//! - `install [--prefix DIR] [--destdir DIR] [--libdir DIR]`, `uninstall` (the same
-//!   options): `build`, then softgl as a C library under the prefix (see `install`).
+//! - `install [--prefix DIR] [--destdir DIR] [--libdir DIR] [--glvnd-libdir DIR]`,
+//!   `uninstall` (the same options): `build`, then softgl as a C library under the prefix
+//!   (see `install`).
 //! - `deb [--out DIR]`: `build`, then Debian packages `softgl` and `softgl-dbgsym` that
 //!   install beside Mesa's (see `deb`), in `target/softgl/deb/` by default.
 //! - `imports`: checks that the core's modules import one another along the data flow
@@ -67,6 +68,15 @@ fn main() {
                 bin.display(),
                 layout.libdir.display()
             );
+            println!(
+                "xtask: programs linked with libglvnd (glvnd's libGL, libOpenGL + libGLX) run \
+                 on softgl's GLX vendor with {} --glvnd PROGRAM, or with \
+                 __GLX_VENDOR_LIBRARY_NAME=softgl and {} on the loader path (install with \
+                 --glvnd-libdir set to the folder of glvnd's libGLX_mesa.so.0 to need no \
+                 LD_LIBRARY_PATH)",
+                bin.display(),
+                layout.glvnd_libdir.display()
+            );
             Ok(())
         }),
         Some("deb") => {
@@ -91,7 +101,7 @@ fn main() {
         Some("bench") => bench::run(&root, &args[1..], build),
         Some("piglit") => piglit::run(&root, &args[1..], build),
         _ => Err(
-            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports | install [--prefix DIR] [--destdir DIR] [--libdir DIR] | uninstall [...] | deb [--out DIR] \
+            "usage: cargo xtask build | demo [out.png] | gen | test [cargo test args] | imports | install [--prefix DIR] [--destdir DIR] [--libdir DIR] [--glvnd-libdir DIR] | uninstall [...] | deb [--out DIR] \
              | bench [--quick] [scene...] \
              | piglit [--update-baseline] [--lib DIR] [--timeout S] [--set NAME] [test...]"
                 .to_string(),
