@@ -226,35 +226,6 @@ fn compare(
     (line, Some(message))
 }
 
-/// The GLX programs, the images each writes into its output folder.
-const PROGRAMS: [(&str, &[&str]); 5] = [
-    (
-        "scene",
-        &[
-            "visual",
-            "visual_read",
-            "fbconfig",
-            "fbconfig_read",
-            "resized",
-            "resized_read",
-        ],
-    ),
-    ("threads", &["thread0", "thread1"]),
-    (
-        "buffers",
-        &[
-            "back",
-            "front",
-            "front_window",
-            "both_back",
-            "both_front",
-            "swapped_window",
-        ],
-    ),
-    ("accum", &["returned", "returned_read"]),
-    ("fbo", &["blitted", "blitted_read"]),
-];
-
 /// The freeglut + GLU programs (one image each).
 const GLUT_PROGRAMS: [&str; 9] = [
     "glut_scene",
@@ -526,7 +497,7 @@ fn glvnd_programs_run_on_softgl() {
     let xvfb = start_xvfb();
     let display = xvfb.display.as_str();
     let mut failures = Vec::new();
-    for (name, images) in PROGRAMS {
+    for (name, images) in support::GLX_PROGRAMS {
         program(
             &paths,
             display,

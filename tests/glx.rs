@@ -547,34 +547,7 @@ fn glx_under_xvfb() {
     let mut failures: Vec<String> = Vec::new();
     let mut lines: Vec<String> = Vec::new();
 
-    // Image-producing programs: (program, images it writes into its output folder).
-    let programs: [(&str, &[&str]); 5] = [
-        (
-            "scene",
-            &[
-                "visual",
-                "visual_read",
-                "fbconfig",
-                "fbconfig_read",
-                "resized",
-                "resized_read",
-            ],
-        ),
-        ("threads", &["thread0", "thread1"]),
-        (
-            "buffers",
-            &[
-                "back",
-                "front",
-                "front_window",
-                "both_back",
-                "both_front",
-                "swapped_window",
-            ],
-        ),
-        ("accum", &["returned", "returned_read"]),
-        ("fbo", &["blitted", "blitted_read"]),
-    ];
+    let programs = support::GLX_PROGRAMS;
     for (program, images) in programs {
         let out_softgl = paths.work.join(format!("{program}_out_softgl"));
         let out_mesa = paths.work.join(format!("{program}_out_mesa"));

@@ -9,6 +9,14 @@
 //! - Mesa softpipe: the same library, `GALLIUM_DRIVER=softpipe`;
 //! - softgl: `LD_LIBRARY_PATH=<softgl lib dir>` (`support::lib_dir()`).
 //!
+//! MuJoCo picks its rendering path by the extensions it finds: with Mesa's
+//! GL_ARB_clip_control and GL_ARB_depth_buffer_float it renders with reversed float
+//! depth (its shadow maps too), with GL_ARB_seamless_cube_map seamless cube maps.
+//! softgl, a GL 1.5, has none of these, so the Mesa runs hide them
+//! (`MESA_EXTENSION_OVERRIDE`, [`MESA_HIDDEN`]) and all three draw the same program
+//! path; without that the shadow scene alone differs (its shadow edges, 197 pixels), by
+//! MuJoCo's choice and not by either renderer.
+//!
 //! PyOpenGL's osmesa platform loads libOSMesa by name with RTLD_GLOBAL, and MuJoCo
 //! takes every gl* function from that library's OSMesaGetProcAddress (see render.py),
 //! so LD_LIBRARY_PATH alone decides who renders. Each run prints the GetProcAddress
@@ -30,9 +38,8 @@
 //! `$CARGO_TARGET_TMPDIR/mujoco_failures/<scene>_<pass>_{actual,expected,diff}.png`.
 //!
 //! `mesa_llvmpipe_vs_softpipe` checks the Mesa side works (every image written, not
-//! blank, distances printed) and runs by default. `softgl_vs_mesa` is ignored until
-//! softgl advertises GL_ARB_framebuffer_object, which MuJoCo requires (#15):
-//! `cargo test --release --test mujoco -- --include-ignored --nocapture`.
+//! blank, distances printed); `softgl_vs_mesa` compares softgl with it
+//! (`cargo test --release --test mujoco -- --nocapture` prints every figure).
 //!
 //! Skipped with "mujoco: SKIPPED: ..." when python3 cannot `import mujoco, OpenGL,
 //! numpy` (`pip install mujoco PyOpenGL`) or Mesa's libOSMesa is not installed.
@@ -48,6 +55,13 @@ use std::time::Duration;
 
 /// A scene run longer than this is killed (softpipe takes about a second).
 const RUN_TIMEOUT: Duration = Duration::from_secs(300);
+/// The extensions MuJoCo 4.2 looks for (`strings libmujoco.so`) that Mesa has and softgl
+/// has not and that change what it draws, hidden from the Mesa runs so that MuJoCo takes
+/// softgl's path on both. (GL_KHR_debug cannot be hidden and only reports; hiding
+/// GL_EXT_texture_sRGB makes Mesa's GL 2.0, where MuJoCo fails.)
+const MESA_HIDDEN: &str =
+    "-GL_ARB_clip_control -GL_ARB_depth_buffer_float -GL_ARB_seamless_cube_map";
+
 /// A depth value is off when it differs by more than this fraction of itself.
 const DEPTH_RELATIVE_TOLERANCE: f64 = 1e-4;
 
@@ -275,7 +289,9 @@ fn run(scene: &Scene, backend: Backend) -> Result<Run, String> {
         .stdout(std::fs::File::create(&stdout_path).map_err(|e| e.to_string())?)
         .stderr(std::fs::File::create(&stderr_path).map_err(|e| e.to_string())?);
     match backend {
-        Backend::Llvmpipe | Backend::Softpipe => command.env("GALLIUM_DRIVER", backend.name()),
+        Backend::Llvmpipe | Backend::Softpipe => command
+            .env("GALLIUM_DRIVER", backend.name())
+            .env("MESA_EXTENSION_OVERRIDE", MESA_HIDDEN),
         Backend::Softgl => command.env("LD_LIBRARY_PATH", support::lib_dir()),
     };
     let mut child = command
@@ -675,7 +691,6 @@ fn mesa_llvmpipe_vs_softpipe() {
 }
 
 #[test]
-#[ignore = "softgl does not advertise ARB_framebuffer_object yet (#15)"]
 fn softgl_vs_mesa() {
     let Some(mesa) = mesa() else { return };
     let library = support::lib_dir().join("libOSMesa.so.8");

@@ -247,28 +247,6 @@ impl Framebuffer {
         }
     }
 
-    /// The colour a multisample buffer resolves to (each pixel its samples' mean, as
-    /// llvmpipe's resolve blit computes it: the samples' texels summed in float, times
-    /// 1/n, stored as a fragment's colour); a single-sample buffer's own colour.
-    pub fn resolved_color(&self) -> Result<Vec<[u8; 4]>, OutOfMemory> {
-        if !self.multisampled() {
-            return memory::copied(&self.color);
-        }
-        let n = self.sample_count() as f32;
-        let mut out = memory::with_capacity(self.color.len())?;
-        for (i, first) in self.color.iter().enumerate() {
-            let mut sum = first.map(crate::pixels::transfer::unorm8_texel);
-            for plane in &self.more_samples {
-                let c = plane.color[i].map(crate::pixels::transfer::unorm8_texel);
-                for k in 0..4 {
-                    sum[k] += c[k];
-                }
-            }
-            out.push(sum.map(|s| crate::fragment::to_unorm8(s * (1.0 / n))));
-        }
-        Ok(out)
-    }
-
     /// The buffers [`Framebuffer::from_parts`] took.
     pub fn into_parts(self) -> (Vec<[u8; 4]>, Option<DepthBuffer>, Option<Vec<u8>>) {
         (self.color, self.depth, self.stencil)

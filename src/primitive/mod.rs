@@ -689,6 +689,7 @@ fn draw_plain(
     }
     let extras = Extras {
         flat: state.flat,
+        llvmpipe_depth: !state.y_axis.down,
         ..Extras::default()
     };
     let mut setup =
@@ -760,6 +761,7 @@ fn rasterize_fan(fan: &Fan, inputs: DrawInputs, sink: &mut Sink) {
             // No extras: the constant `Extras` lets the setup skip their planes.
             let extras = Extras {
                 flat: flat_shaded,
+                llvmpipe_depth: !state.y_axis.down,
                 ..Extras::default()
             };
             TriangleSetup::new_snapped([&vertices[0], &vertices[1], &vertices[2]], &p, &extras)
@@ -808,6 +810,7 @@ fn fan_extras<'a>(
     });
     let mut extras = Extras {
         flat,
+        llvmpipe_depth: !state.y_axis.down,
         secondary,
         varyings: lighting.map(|_| {
             [

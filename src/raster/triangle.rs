@@ -27,6 +27,61 @@ struct Plane {
     dady: f32,
 }
 
+/// `lp_state_setup.c`'s setup of a triangle at positions `win` (x, y in llvmpipe's
+/// window): the vertices reordered (1, 0, 2) for a negative snapped area, the edge
+/// deltas divided by the area, and vertex 0's offset from the pixel centre.
+#[derive(Clone, Copy)]
+struct LlvmpipeSetup {
+    order: [usize; 3],
+    center: (f32, f32),
+    /// dx20/area, dy20/area, dx01/area, dy01/area.
+    ooa: [f32; 4],
+}
+
+impl LlvmpipeSetup {
+    /// None for a triangle of no snapped area.
+    fn new(win: [[f32; 2]; 3]) -> Option<Self> {
+        let fixed = win.map(|w| (snap(w[0]), snap(w[1])));
+        let area = (fixed[0].0 - fixed[1].0) * (fixed[2].1 - fixed[0].1)
+            - (fixed[2].0 - fixed[0].0) * (fixed[0].1 - fixed[1].1);
+        let order = match area {
+            0 => return None,
+            a if a > 0 => [0, 1, 2],
+            _ => [1, 0, 2],
+        };
+        let [p0, p1, p2] = order.map(|i| win[i]);
+        let (dx01, dy01) = (p0[0] - p1[0], p0[1] - p1[1]);
+        let (dx20, dy20) = (p2[0] - p0[0], p2[1] - p0[1]);
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        Some(LlvmpipeSetup {
+            order,
+            center: (p0[0] - 0.5, p0[1] - 0.5),
+            ooa: [dx20 * ooa, dy20 * ooa, dx01 * ooa, dy01 * ooa],
+        })
+    }
+
+    /// The plane of an attribute with values `a` at the vertices (already in `order`):
+    /// `dadx = da01·(dy20/area) − da20·(dy01/area)` and the like, a0 at pixel (0, 0).
+    #[inline(always)]
+    fn plane(&self, [a0, a1, a2]: [f32; 3]) -> Plane {
+        let [dx20_ooa, dy20_ooa, dx01_ooa, dy01_ooa] = self.ooa;
+        let (da01, da20) = (a0 - a1, a2 - a0);
+        let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
+        let dady = da20 * dx01_ooa - da01 * dx20_ooa;
+        Plane {
+            a0: a0 - (dadx * self.center.0 + dady * self.center.1),
+            dadx,
+            dady,
+        }
+    }
+}
+
+/// llvmpipe's depth plane of a triangle whose positions `v` are its window's.
+fn llvmpipe_depth(v: [&RasterVertex; 3]) -> Option<Plane> {
+    let setup = LlvmpipeSetup::new(v.map(|v| [v.pos[0], v.pos[1]]))?;
+    Some(setup.plane(setup.order.map(|i| v[i].pos[2])))
+}
+
 /// Twice the signed area of the triangle in snapped fixed-point window coordinates
 /// (positive: counter-clockwise). Zero means degenerate: nothing is drawn. This decides
 /// both facing and coverage, so the two always agree.
@@ -76,6 +131,10 @@ pub struct TriangleSetup {
     /// The sample of a multisample buffer this copy draws, and the multisample
     /// operations (see [`TriangleSetup::at_sample`]).
     sample: Option<(usize, SampleOps)>,
+    /// Depth as llvmpipe computes it, where the positions are its window's
+    /// ([`Extras::llvmpipe_depth`]): `lp_state_setup.c`'s plane (a0 at pixel (0, 0)),
+    /// evaluated as `fma(dady, y, fma(dadx, x, a0))` at the pixel's integer coordinates.
+    exact_z: Option<Plane>,
 }
 
 /// A textured fragment's stages, their texels (one per stage) and its primary colour.
@@ -111,36 +170,11 @@ impl TexPlanes {
             units,
             three_d,
         } = *tex;
-        let fixed = win.map(|w| (snap(w[0]), snap(w[1])));
-        let area = (fixed[0].0 - fixed[1].0) * (fixed[2].1 - fixed[0].1)
-            - (fixed[2].0 - fixed[0].0) * (fixed[0].1 - fixed[1].1);
-        let order = match area {
-            0 => return None,
-            a if a > 0 => [0, 1, 2],
-            _ => [1, 0, 2],
-        };
-        let [p0, p1, p2] = order.map(|i| win[i]);
-        let (x0_center, y0_center) = (p0[0] - 0.5, p0[1] - 0.5);
-        let (dx01, dy01) = (p0[0] - p1[0], p0[1] - p1[1]);
-        let (dx20, dy20) = (p2[0] - p0[0], p2[1] - p0[1]);
-        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
-        let (dx20_ooa, dy20_ooa) = (dx20 * ooa, dy20 * ooa);
-        let (dx01_ooa, dy01_ooa) = (dx01 * ooa, dy01 * ooa);
+        let setup = LlvmpipeSetup::new(win)?;
+        let order = setup.order;
         let oow = [v[order[0]].pos[3], v[order[1]].pos[3], v[order[2]].pos[3]];
         // The plane of an attribute given per vertex (`a`, in `order`), times 1/w.
-        // Plain code rather than `array::map`: such closures stay uninlined here.
-        let plane = |a: [f32; 3]| {
-            let (a0, a1, a2) = (a[0] * oow[0], a[1] * oow[1], a[2] * oow[2]);
-            let da01 = a0 - a1;
-            let da20 = a2 - a0;
-            let dadx = da01 * dy20_ooa - da20 * dy01_ooa;
-            let dady = da20 * dx01_ooa - da01 * dx20_ooa;
-            Plane {
-                a0: a0 - (dadx * x0_center + dady * y0_center),
-                dadx,
-                dady,
-            }
-        };
+        let plane = |a: [f32; 3]| setup.plane([a[0] * oow[0], a[1] * oow[1], a[2] * oow[2]]);
         let [i0, i1, i2] = order;
         let color = |c: usize| plane([v[i0].color[c], v[i1].color[c], v[i2].color[c]]);
         let shared = [plane([1.0; 3]), color(0), color(1), color(2), color(3)];
@@ -201,6 +235,9 @@ pub struct Extras<'a> {
     /// GL_FLAT: the colour is constant (llvmpipe then skips the perspective divide,
     /// which can otherwise move a constant colour by one unit).
     pub flat: bool,
+    /// The positions are llvmpipe's window's (a framebuffer object's, drawn y up): depth
+    /// comes from llvmpipe's own plane ([`TriangleSetup::llvmpipe_z`]).
+    pub llvmpipe_depth: bool,
     /// Per-vertex secondary colours, added to the primary colour at each fragment
     /// (GL_SEPARATE_SPECULAR_COLOR).
     pub secondary: Option<[[f32; 4]; 3]>,
@@ -347,6 +384,7 @@ impl TriangleSetup {
             inv_w: plane(inv_w[0], inv_w[1], inv_w[2]),
             color,
             sample: None,
+            exact_z: extras.llvmpipe_depth.then(|| llvmpipe_depth(v)).flatten(),
         });
         if let (Some(setup), Some(stipple)) = (&mut setup, &extras.stipple) {
             setup.stipple = Some(*stipple);
@@ -359,6 +397,19 @@ impl TriangleSetup {
     pub fn offset_depth(&mut self, factor: f32, units: f32, mrd: f32) {
         let slope = self.z.dadx.abs().max(self.z.dady.abs());
         self.z.a0 += factor * slope + units * mrd;
+        if let Some(z) = self.exact_z.as_mut() {
+            z.a0 += factor * slope + units * mrd;
+        }
+    }
+
+    /// The depth at pixel (px, py) ([`Self::exact_z`], else the plane at the centre
+    /// (cx, cy) from the origin).
+    #[inline(always)]
+    fn depth_at(&self, px: i64, py: i64, (cx, cy): (f32, f32)) -> f32 {
+        match &self.exact_z {
+            Some(p) => fused_mul_add(p.dady, py as f32, fused_mul_add(p.dadx, px as f32, p.a0)),
+            None => self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
+        }
     }
 
     /// Calls `pixel(px, py)` for each covered pixel inside `clip`, bottom row first, left
@@ -554,6 +605,9 @@ impl TriangleSetup {
         at.move_coverage((-ox, -oy));
         let (dx, dy) = (ox as f32 / ONE as f32, oy as f32 / ONE as f32);
         at.z.a0 += self.z.dadx * dx + self.z.dady * dy;
+        if let Some(z) = at.exact_z.as_mut() {
+            z.a0 += z.dadx * dx + z.dady * dy;
+        }
         at
     }
 
@@ -589,6 +643,7 @@ impl TriangleSetup {
         // no stencil, no shader, no secondary colour. It computes exactly what the
         // general per-pixel path computes.
         let blocks = ops.stencil.is_none()
+            && self.exact_z.is_none()
             && ops.plain_color()
             && shader.is_none()
             && self.secondary.is_none()
@@ -617,7 +672,7 @@ impl TriangleSetup {
                 }
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let index = row + px as usize;
-                let z = self.z.a0 + self.z.dadx * cx + self.z.dady * cy;
+                let z = self.depth_at(px, py, (cx, cy));
                 let color = |this: &Self| {
                     let w = 1.0 / (this.inv_w.a0 + this.inv_w.dadx * cx + this.inv_w.dady * cy);
                     let mut texels = [[0.0; 4]; TEX_UNITS];

@@ -27,6 +27,9 @@ const fn ext(name: &'static str) -> Extension {
 pub const EXTENSIONS: &[Extension] = &[
     // tex_depth.
     ext("GL_ARB_depth_texture"),
+    // fbo_renderbuffers, fbo_textures, fbo_blit, fbo_multisample, fbo_orientation,
+    // depth_stencil_packed (GL 3.0's names: no suffix).
+    ext("GL_ARB_framebuffer_object"),
     // multitexture, multitexture_pixels (a glBitmap textured by two units at once takes
     // coordinates in Mesa that vary by row, which the spec does not give: not matched).
     Extension {
@@ -212,12 +215,51 @@ pub const EXTENSIONS: &[Extension] = &[
             "glFogCoordfv",
         ],
     },
+    // fbo_blit.
+    Extension {
+        name: "GL_EXT_framebuffer_blit",
+        suffix: "EXT",
+        commands: &["glBlitFramebuffer"],
+    },
+    // fbo_multisample.
+    Extension {
+        name: "GL_EXT_framebuffer_multisample",
+        suffix: "EXT",
+        commands: &["glRenderbufferStorageMultisample"],
+    },
+    // fbo_renderbuffers, fbo_textures (its entry points are ARB_framebuffer_object's:
+    // Mesa's EXT and ARB functions differ only in core profiles, which softgl has not).
+    Extension {
+        name: "GL_EXT_framebuffer_object",
+        suffix: "EXT",
+        commands: &[
+            "glBindFramebuffer",
+            "glBindRenderbuffer",
+            "glCheckFramebufferStatus",
+            "glDeleteFramebuffers",
+            "glDeleteRenderbuffers",
+            "glFramebufferRenderbuffer",
+            "glFramebufferTexture1D",
+            "glFramebufferTexture2D",
+            "glFramebufferTexture3D",
+            "glGenFramebuffers",
+            "glGenRenderbuffers",
+            "glGenerateMipmap",
+            "glGetFramebufferAttachmentParameteriv",
+            "glGetRenderbufferParameteriv",
+            "glIsFramebuffer",
+            "glIsRenderbuffer",
+            "glRenderbufferStorage",
+        ],
+    },
     // multi_draw.
     Extension {
         name: "GL_EXT_multi_draw_arrays",
         suffix: "EXT",
         commands: &["glMultiDrawArrays", "glMultiDrawElements"],
     },
+    // depth_stencil_packed.
+    ext("GL_EXT_packed_depth_stencil"),
     // drawpixels.
     ext("GL_EXT_packed_pixels"),
     // point_parameters.

@@ -455,6 +455,35 @@ impl Context {
         }
     }
 
+    /// The read framebuffer's colour as glReadPixels reads it when its read buffer is a
+    /// texture image of an alpha, luminance or intensity format (None otherwise):
+    /// rebased as Mesa's readback rebases such a buffer and glGetTexImage reads such a
+    /// texture, luminance and intensity in R alone.
+    pub fn rebased_read_color(&mut self) -> GlResult<Option<Vec<[u8; 4]>>> {
+        let attached = self
+            .fbos
+            .object(self.fbos.read)
+            .filter(|_| self.fbos.read != 0)
+            .and_then(|f| f.color_at(f.read_buffer));
+        let Some(Attachment::Texture(t)) = attached else {
+            return Ok(None);
+        };
+        let Some(base) = self.textures.image(t.name, t.slot).map(|i| i.format.base) else {
+            return Ok(None);
+        };
+        let rebase: fn([u8; 4]) -> [u8; 4] = match base {
+            Base::Alpha => |[_, _, _, a]| [0, 0, 0, a],
+            Base::Luminance | Base::Intensity => |[r, ..]| [r, 0, 0, 255],
+            Base::LuminanceAlpha => |[r, _, _, a]| [r, 0, 0, a],
+            _ => return Ok(None),
+        };
+        let read = self.read_color_buffer();
+        let color = self.renderer.framebuffer().color_buffer(read);
+        let mut out = memory::with_capacity(color.len())?;
+        out.extend(color.iter().map(|&c| rebase(c)));
+        Ok(Some(out))
+    }
+
     /// Whether the draw framebuffer's colour buffer has alpha: the visual's for the
     /// window, the draw buffer's attachment's for an object (none: the visual's too,
     /// whose writes the GL_NONE colour mask drops anyway).
@@ -512,9 +541,6 @@ impl Context {
         {
             return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         }
-        if fbo.attachments().next().is_none() {
-            return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
-        }
         let mut samples = fbo
             .attachments()
             .map(|a| self.describe(a).map_or(0, |d| d.samples));
@@ -522,15 +548,20 @@ impl Context {
         if samples.any(|n| Some(n) != first) {
             return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
         }
+        if fbo.attachments().next().is_none() {
+            return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+        }
+        // No draw or read buffer check: with ARB_ES2_compatibility (llvmpipe has it) Mesa
+        // drops GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER and _READ_BUFFER, as GL 4.1 does,
+        // and programs made on Mesa count on it; drawing to a point without an attachment
+        // writes no colour. (piglit's ext_framebuffer_object-error-handling wants them
+        // from a GL without that extension: softgl follows Mesa there.)
         // Mesa's state tracker takes depth and stencil from one buffer only.
         if let (Some(d), Some(s)) = (fbo.depth, fbo.stencil) {
             if d != s {
                 return GL_FRAMEBUFFER_UNSUPPORTED;
             }
         }
-        // No draw or read buffer check: with ARB_ES2_compatibility (llvmpipe has it)
-        // Mesa drops GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER and _READ_BUFFER; drawing to
-        // a point without an attachment writes no colour.
         GL_FRAMEBUFFER_COMPLETE
     }
 

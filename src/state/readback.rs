@@ -75,9 +75,13 @@ impl Context {
         (format, ty): (GLenum, GLenum),
         dst: &mut [u8],
     ) -> GlResult {
-        let transferred = self.transferred(format);
+        let rebased = self.rebased_read_color()?;
+        let transferred = self.transferred(format, rebased.as_deref());
         let read = self.read_color_buffer();
         let mut src = read_source(self.renderer.framebuffer(), read);
+        if let Some(color) = rebased.as_deref() {
+            src.color = color;
+        }
         let store = &self.state.pack;
         match &transferred {
             Some(Transferred::Color(c)) => {
@@ -103,7 +107,7 @@ impl Context {
     /// packed from the floats (`pack_float_color`); depth `z / (2^bits − 1)` scaled, biased and clamped (then
     /// read as 32-bit depth);
     /// stencil shifted, offset and mapped in 8 bits.
-    fn transferred(&mut self, format: GLenum) -> Option<Transferred> {
+    fn transferred(&mut self, format: GLenum, rebased: Option<&[[u8; 4]]>) -> Option<Transferred> {
         use crate::pixels::transfer::{is_color_format, unorm8_texel};
         let read = self.read_color_buffer();
         let t = &self.state.pixel_transfer;
@@ -162,7 +166,7 @@ impl Context {
         if !is_color_format(format) || t.color_is_identity() {
             return None;
         }
-        let color = fb.color_buffer(read);
+        let color = rebased.unwrap_or(fb.color_buffer(read));
         let mut rows: Vec<[f32; 4]> = color.iter().map(|c| c.map(unorm8_texel)).collect();
         t.rgba(&mut rows);
         Some(Transferred::Color(rows))

@@ -266,3 +266,33 @@ pub fn start_xvfb() -> Xvfb {
     }
     panic!("could not start Xvfb on any display :140..:239");
 }
+
+/// The image-writing GLX programs of `glx_tests/` (tests/glx.rs, tests/glvnd_glx.rs),
+/// with the images each writes into its output folder.
+pub const GLX_PROGRAMS: [(&str, &[&str]); 5] = [
+    (
+        "scene",
+        &[
+            "visual",
+            "visual_read",
+            "fbconfig",
+            "fbconfig_read",
+            "resized",
+            "resized_read",
+        ],
+    ),
+    ("threads", &["thread0", "thread1"]),
+    (
+        "buffers",
+        &[
+            "back",
+            "front",
+            "front_window",
+            "both_back",
+            "both_front",
+            "swapped_window",
+        ],
+    ),
+    ("accum", &["returned", "returned_read"]),
+    ("fbo", &["blitted", "blitted_read"]),
+];
