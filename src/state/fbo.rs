@@ -330,14 +330,41 @@ fn cut<T: Copy>(values: Vec<T>, width: usize, size: (usize, usize)) -> Result<Ve
 
 /// Writes `values` back into a texture image's `stored` values from texel `start`
 /// (the layer a framebuffer lent), as far as both reach.
-fn put_back<T: Copy>(stored: &mut Option<Arc<Vec<T>>>, start: usize, values: &[T]) {
-    let Some(stored) = stored.as_mut() else {
-        return;
-    };
+fn put_back<T: Copy>(stored: &mut Option<Arc<Vec<T>>>, start: usize, values: Vec<T>) {
+    if let Some(stored) = stored.as_mut() {
+        put_back_values(stored, start, values);
+    }
+}
+
+/// [`put_back`] of one texture image's values: moved back in when they are the whole
+/// image [`lend_values`] moved out (no copy), else copied into place.
+fn put_back_values<T: Copy>(stored: &mut Arc<Vec<T>>, start: usize, values: Vec<T>) {
+    if start == 0 {
+        if let Some(empty) = Arc::get_mut(stored).filter(|v| v.is_empty()) {
+            *empty = values;
+            return;
+        }
+    }
     if let Some(dst) = Arc::make_mut(stored).get_mut(start..) {
         let n = dst.len().min(values.len());
         dst[..n].copy_from_slice(&values[..n]);
     }
+}
+
+/// `range` of a texture image's values for a framebuffer: moved out when it is the
+/// whole image and nothing else holds it (a queued draw sampling the texture would),
+/// leaving the image's values empty until [`put_back_values`] (a 4096² shadow map is
+/// 64 MB each way, per bind); else copied.
+fn lend_values<T: Copy>(
+    stored: &mut Arc<Vec<T>>,
+    range: std::ops::Range<usize>,
+) -> Result<Vec<T>, OutOfMemory> {
+    if range.start == 0 && range.end == stored.len() {
+        if let Some(values) = Arc::get_mut(stored) {
+            return Ok(std::mem::take(values));
+        }
+    }
+    memory::copied(stored.get(range).unwrap_or_default())
 }
 
 /// [`cut`]'s inverse: `values` (rows of `size.0`) in a buffer of the attachment's own
@@ -591,27 +618,23 @@ impl Context {
                 .get_mut(&id)
                 .and_then(|rb| rb.storage.take())),
             Attachment::Texture(t) => {
-                let Some(image) = self.textures.image(t.name, t.slot) else {
+                let Some(image) = self.textures.image_mut(t.name, t.slot) else {
                     return Ok(None);
                 };
                 let n = image.width * image.height;
                 let range = t.layer * n..(t.layer + 1) * n;
-                if let Some(values) = image.depth_values.as_ref() {
-                    let values = memory::copied(values.get(range.clone()).unwrap_or_default())?;
+                let bits = image.format.depth.into();
+                if let Some(values) = image.depth_values.as_mut() {
                     let depth = DepthBuffer {
-                        bits: image.format.depth.into(),
-                        values,
+                        bits,
+                        values: lend_values(values, range.clone())?,
                     };
-                    return Ok(Some(match image.stencil_values.as_ref() {
-                        Some(s) => Storage::DepthStencil(
-                            depth,
-                            memory::copied(s.get(range).unwrap_or_default())?,
-                        ),
+                    return Ok(Some(match image.stencil_values.as_mut() {
+                        Some(s) => Storage::DepthStencil(depth, lend_values(s, range)?),
                         None => Storage::Depth(depth),
                     }));
                 }
-                let texels = memory::copied(image.texels.get(range).unwrap_or_default())?;
-                Ok(Some(Storage::Color(texels)))
+                Ok(Some(Storage::Color(lend_values(&mut image.texels, range)?)))
             }
         }
     }
@@ -631,19 +654,18 @@ impl Context {
                 let n = image.width * image.height;
                 let start = t.layer * n;
                 match storage {
-                    Storage::Color(pixels) => {
+                    Storage::Color(mut pixels) => {
+                        // In the texture's form again (alpha 1 without alpha, and so on).
                         let format = image.format;
-                        let texels = Arc::make_mut(&mut image.texels);
-                        if let Some(dst) = texels.get_mut(start..start + n) {
-                            for (t, &c) in dst.iter_mut().zip(&pixels) {
-                                *t = format.texel(c);
-                            }
+                        for c in &mut pixels {
+                            *c = format.texel(*c);
                         }
+                        put_back_values(&mut image.texels, start, pixels);
                     }
-                    Storage::Depth(d) => put_back(&mut image.depth_values, start, &d.values),
+                    Storage::Depth(d) => put_back(&mut image.depth_values, start, d.values),
                     Storage::DepthStencil(d, s) => {
-                        put_back(&mut image.depth_values, start, &d.values);
-                        put_back(&mut image.stencil_values, start, &s);
+                        put_back(&mut image.depth_values, start, d.values);
+                        put_back(&mut image.stencil_values, start, s);
                     }
                     // No texture holds stencil alone.
                     Storage::Stencil(_) => {}

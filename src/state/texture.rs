@@ -767,6 +767,16 @@ impl Context {
     fn unit_texturing(&self, unit: usize) -> Option<crate::fragment::texture::Texturing> {
         let (dim, object) = self.enabled_texture(unit)?;
         let levels = object.complete_faces(dim)?;
+        // An image lent whole to the draw framebuffer (`state::fbo`) has no values here
+        // meanwhile: sampling what is being drawn is undefined (GL 3.0 §4.4.3), and the
+        // unit is off for it.
+        let lent = |i: &crate::texture::TexImage| match &i.depth_values {
+            Some(z) => z.is_empty(),
+            None => i.texels.is_empty() && i.blocks.is_none(),
+        };
+        if levels.iter().flatten().any(lent) {
+            return None;
+        }
         let state = &self.state.texture.units[unit];
         let env = crate::fragment::texture::Env {
             mode: state.env_mode,

@@ -55,6 +55,9 @@ struct Scene {
     frames: (u32, u32),
     /// softpipe: (full, quick).
     softpipe_frames: (u32, u32),
+    /// A Python program in `bench/` (run by python3 with `MUJOCO_GL=osmesa`) instead of
+    /// `bench/NAME.c`, and the sizes it runs at instead of [`SIZES`].
+    python: Option<(&'static str, &'static [(u32, u32)])>,
 }
 
 const SCENES: &[Scene] = &[
@@ -63,48 +66,63 @@ const SCENES: &[Scene] = &[
         what: "vertex-bound: 48 lit smooth spheres, 98k triangles in strips",
         frames: (21, 6),
         softpipe_frames: (4, 2),
+        python: None,
     },
     Scene {
         name: "spheres_list",
         what: "the spheres, each a glCallList of one compiled display list",
         frames: (21, 6),
         softpipe_frames: (4, 2),
+        python: None,
     },
     Scene {
         name: "spheres_array",
         what: "the spheres from vertex arrays, glDrawArrays per strip",
         frames: (21, 6),
         softpipe_frames: (4, 2),
+        python: None,
     },
     Scene {
         name: "spheres_textured",
         what: "the spheres textured: trilinear mipmaps, sphere-map texgen",
         frames: (21, 6),
         softpipe_frames: (4, 2),
+        python: None,
     },
     Scene {
         name: "fill",
         what: "fill-bound: 16 full-screen smooth quads, depth tested",
         frames: (11, 4),
         softpipe_frames: (3, 2),
+        python: None,
     },
     Scene {
         name: "tiny",
         what: "setup-bound: 250k lit triangles of 1-3 pixels",
         frames: (11, 4),
         softpipe_frames: (2, 2),
+        python: None,
     },
     Scene {
         name: "flat_colormat",
         what: "spheres with GL_FLAT and GL_COLOR_MATERIAL",
         frames: (21, 6),
         softpipe_frames: (4, 2),
+        python: None,
     },
     Scene {
         name: "startup",
         what: "whole process: context, one lit sphere at 320x240, readback, exit",
         frames: (20, 10),
         softpipe_frames: (20, 10),
+        python: None,
+    },
+    Scene {
+        name: "mujoco",
+        what: "MuJoCo's mujoco.Renderer loop: a step and a read-back frame, 4 samples, shadows",
+        frames: (11, 4),
+        softpipe_frames: (2, 2),
+        python: Some(("mujoco_loop.py", &[(640, 480)])),
     },
 ];
 
@@ -196,7 +214,14 @@ pub fn run(
     let lib = snapshot(&build(root)?, &work.join("lib"))?;
     let mut benches = Vec::new();
     for &scene in &selected {
-        benches.push((scene, Bench::compile(root, &lib, &work, scene.name)?));
+        if scene.python.is_some() && !mujoco_installed() {
+            eprintln!(
+                "bench: {} SKIPPED: python3 cannot import mujoco (pip install mujoco PyOpenGL)",
+                scene.name
+            );
+            continue;
+        }
+        benches.push((scene, Bench::compile(root, &lib, &work, scene)?));
     }
     // Round by round over every frame scene and size, so that a slow minute on the
     // machine falls on one run of each row rather than on all the runs of a few.
@@ -207,6 +232,7 @@ pub fn run(
         if scene.name == "startup" {
             continue;
         }
+        let sizes = scene.python.map_or(sizes, |(_, own)| own);
         for &size in sizes {
             frame_rows.push((rows.len(), *scene, bench));
             rows.push(Row {
@@ -265,6 +291,18 @@ struct Bench<'a> {
     name: &'static str,
     softgl: PathBuf,
     mesa: PathBuf,
+    /// A Python scene's program (both renderers run it).
+    python: Option<PathBuf>,
+}
+
+/// Whether python3 has MuJoCo and PyOpenGL (the Python scene's needs).
+fn mujoco_installed() -> bool {
+    Command::new("python3")
+        .args(["-c", "import mujoco, OpenGL"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
 }
 
 impl<'a> Bench<'a> {
@@ -272,11 +310,22 @@ impl<'a> Bench<'a> {
         root: &Path,
         lib: &'a Path,
         work: &'a Path,
-        name: &'static str,
+        scene: &Scene,
     ) -> Result<Bench<'a>, String> {
+        let name = scene.name;
         let source = root.join("bench").join(format!("{name}.c"));
         let softgl = work.join(format!("{name}-softgl"));
         let mesa = work.join(format!("{name}-mesa"));
+        if let Some((program, _)) = scene.python {
+            return Ok(Bench {
+                lib,
+                work,
+                name,
+                softgl,
+                mesa,
+                python: Some(root.join("bench").join(program)),
+            });
+        }
         let cc = || {
             let mut command = Command::new("cc");
             command.args(["-std=c99", "-Wall", "-Werror", "-O2"]);
@@ -306,6 +355,7 @@ impl<'a> Bench<'a> {
             name,
             softgl,
             mesa,
+            python: None,
         })
     }
 
@@ -321,9 +371,17 @@ impl<'a> Bench<'a> {
 
     /// The command that runs this scene on `renderer`.
     fn command(&self, renderer: Renderer, size: (u32, u32), frames: u32) -> Command {
-        let mut command = match renderer {
-            Renderer::Softgl => Command::new(&self.softgl),
-            Renderer::Llvmpipe | Renderer::Softpipe => Command::new(&self.mesa),
+        let mut command = match (&self.python, renderer) {
+            (Some(program), _) => {
+                let mut command = Command::new("python3");
+                command
+                    .arg(program)
+                    .env("MUJOCO_GL", "osmesa")
+                    .env("PYOPENGL_PLATFORM", "osmesa");
+                command
+            }
+            (None, Renderer::Softgl) => Command::new(&self.softgl),
+            (None, _) => Command::new(&self.mesa),
         };
         command
             .arg(size.0.to_string())
