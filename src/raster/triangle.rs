@@ -643,7 +643,6 @@ impl TriangleSetup {
         // no stencil, no shader, no secondary colour. It computes exactly what the
         // general per-pixel path computes.
         let blocks = ops.stencil.is_none()
-            && self.exact_z.is_none()
             && ops.plain_color()
             && shader.is_none()
             && self.secondary.is_none()

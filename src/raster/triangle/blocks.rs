@@ -7,6 +7,7 @@ use super::{Plane, TriangleSetup, LANES};
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
 use crate::raster::fixed::ONE;
+use crate::raster::line::fused_mul_add;
 
 /// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
 /// selects (not `max`/`min`, whose NaN rules the compiler will not vectorize).
@@ -226,7 +227,7 @@ impl TriangleSetup {
                 .try_into()
                 .expect("a block is LANES pixels");
             #[cfg(target_arch = "x86_64")]
-            if AVX2 && *bits < 32 {
+            if AVX2 && *bits < 32 && self.exact_z.is_none() {
                 let max = crate::framebuffer::max_depth_value(*bits) as f32;
                 // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
                 // called after simd::avx2() found AVX2 on this CPU.
@@ -239,7 +240,18 @@ impl TriangleSetup {
                 return self.shade_block::<AVX2>(&cx, cy, start, pass, ops, fb);
             }
             let mut z = [0.0f32; LANES];
-            plane_lanes(&self.z, &cx, cy, &mut z);
+            match &self.exact_z {
+                Some(p) => {
+                    // llvmpipe's plane at the pixels' integer coordinates (see
+                    // `TriangleSetup::depth_at`).
+                    let y = (row / fb.width.max(1) + fb.y0) as f32;
+                    for (l, z) in z.iter_mut().enumerate() {
+                        let x = (px + l as i64) as f32;
+                        *z = fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+                    }
+                }
+                None => plane_lanes(&self.z, &cx, cy, &mut z),
+            }
             let mut q = [0u32; LANES];
             if *bits >= 32 {
                 for l in 0..LANES {
