@@ -2,7 +2,7 @@
  * glRenderbufferStorageMultisample): the sample counts Mesa gives each request, their
  * completeness, GL_SAMPLES and GL_SAMPLE_BUFFERS while one is bound, triangles drawn
  * into 4 samples (coverage and depth per sample, colour per pixel: smooth, textured,
- * blended, depth-tested and stencilled) and lines (rectangles there) and resolved by glBlitFramebuffer into the window
+ * blended, depth-tested and stencilled), lines (rectangles there) and points (squares) and resolved by glBlitFramebuffer into the window
  * and into a single-sample object, a sample-to-sample blit, the multisample operations
  * (GL_MULTISAMPLE off, glSampleCoverage, alpha to coverage and to one), and the errors
  * of reading pixels from, or scaling a blit of, a multisample buffer. */
@@ -110,6 +110,20 @@ static void scene(void)
     glColor3f(1, 0.5f, 0.5f); glVertex2f(60.0f, 2.0f); glVertex2f(73.0f, 20.0f);
     glEnd();
     glLineWidth(1.0f);
+
+    /* Points: squares there, of sizes 1, 2.5 and 5. */
+    glBegin(GL_POINTS);
+    glColor3f(1, 0.2f, 0.8f); glVertex2f(66.3f, 22.7f);
+    glEnd();
+    glPointSize(2.5f);
+    glBegin(GL_POINTS);
+    glColor3f(0.2f, 1, 0.8f); glVertex2f(69.0f, 25.5f); glVertex2f(63.6f, 26.1f);
+    glEnd();
+    glPointSize(5.0f);
+    glBegin(GL_POINTS);
+    glColor3f(1, 1, 1); glVertex2f(58.2f, 23.8f);
+    glEnd();
+    glPointSize(1.0f);
 
     /* Stencil: a triangle writes 1, a rectangle drawn where it is 1. */
     glEnable(GL_STENCIL_TEST);

@@ -7,7 +7,7 @@ use super::clip::LitColor;
 use crate::enums::*;
 use crate::fragment::fog::Fog;
 use crate::fragment::texture::Stages;
-use crate::fragment::{FragmentOps, FragmentSink};
+use crate::fragment::{FragmentOps, Fragments};
 use crate::framebuffer::YAxis;
 use crate::raster::line::fused_mul_add;
 use crate::raster::line::Shading;
@@ -262,7 +262,7 @@ impl DrawState {
         v: &ClipVertex,
         p: &RasterVertex,
         textured: Option<Textured<1>>,
-        fragments: &mut impl FragmentSink,
+        fragments: &mut Fragments,
     ) {
         let axis = self.y_axis;
         let size = self.point_size.at(v);
@@ -275,6 +275,14 @@ impl DrawState {
             Some(_) => self.clip_rect.intersect(self.viewport.pixel_rect(axis)),
             None => self.clip_rect,
         };
+        if textured.is_none()
+            && !self.point_sprite
+            && fragments.target.sample.is_some()
+            && self.ops.multisample.is_some()
+        {
+            // Multisampled: a square (see `multisample_point`).
+            return super::multisample_point(p, size, &clip, fragments);
+        }
         if !self.point_sprite {
             rasterize_point_textured(p, size, shading, axis, &clip, textured, fragments);
             return;

@@ -560,6 +560,33 @@ fn multisample_line(
     }
 }
 
+/// A point into one sample of a multisample buffer, as llvmpipe rasterizes it there (not
+/// its legacy points: `legacy_points` is off with multisampling): a square of side
+/// `max(1, size)` snapped to 1/256 (the sprites' `fixed_width`) centred on the point,
+/// two triangles through the triangle rasterizer, which tests the sample's coverage; its
+/// colour and depth the vertex's. Positions are in llvmpipe's window (an object's).
+/// Textured points and sprites keep their own paths.
+fn multisample_point(p: &RasterVertex, size: f32, clip: &ClipRect, fragments: &mut Fragments) {
+    let size = if size.is_nan() { 0.0 } else { size.min(255.0) };
+    let half = (crate::raster::fixed::snap_line(size).max(ONE) / 2) as f32 / ONE as f32;
+    let corner = |dx: f32, dy: f32| RasterVertex {
+        pos: [p.pos[0] + dx, p.pos[1] + dy, p.pos[2], p.pos[3]],
+        color: p.color,
+    };
+    let quad = [
+        corner(-half, -half),
+        corner(half, -half),
+        corner(half, half),
+        corner(-half, half),
+    ];
+    for t in [[0, 1, 2], [0, 2, 3]] {
+        let v = t.map(|i| &quad[i]);
+        if let Some(setup) = TriangleSetup::new(v, &Extras::default()) {
+            setup.rasterize(clip, None, None, fragments);
+        }
+    }
+}
+
 /// Draws one triangle of the batch: vertices `v` (indices into `batch`), the provoking
 /// vertex for flat shading. Triangles wholly inside the view volume skip clipping and use
 /// the batch's cached window positions.
