@@ -62,6 +62,25 @@ fn mul8(a: u8, b: u8) -> u8 {
 }
 
 impl Blend {
+    /// The blend into a colour buffer without alpha, as Mesa's state tracker sets it
+    /// up (`fix_xrgb_alpha`): GL_DST_ALPHA reads as 1, so it is GL_ONE, and
+    /// GL_ONE_MINUS_DST_ALPHA and GL_SRC_ALPHA_SATURATE are GL_ZERO, whatever the
+    /// buffer holds in place of alpha (an intensity texture's texels hold I there).
+    pub fn without_dst_alpha(self) -> Blend {
+        let fix = |factor: GLenum| match factor {
+            GL_DST_ALPHA => GL_ONE,
+            GL_ONE_MINUS_DST_ALPHA | GL_SRC_ALPHA_SATURATE => GL_ZERO,
+            f => f,
+        };
+        Blend {
+            src_rgb: fix(self.src_rgb),
+            dst_rgb: fix(self.dst_rgb),
+            src_alpha: fix(self.src_alpha),
+            dst_alpha: fix(self.dst_alpha),
+            ..self
+        }
+    }
+
     /// One blend factor in 8 bits for `channel` (3 = alpha).
     fn factor(&self, factor: GLenum, src: &[u8; 4], dst: &[u8; 4], channel: usize) -> u8 {
         let c = self.constant.map(super::to_unorm8);

@@ -213,7 +213,14 @@ impl Context {
                     .caps
                     .on(GL_ALPHA_TEST)
                     .then_some((s.color_ops.alpha_func, s.color_ops.alpha_ref)),
-                blend: s.caps.on(GL_BLEND).then_some(s.color_ops.blend),
+                blend: s.caps.on(GL_BLEND).then(|| {
+                    let blend = s.color_ops.blend;
+                    if self.draw_has_alpha() {
+                        blend
+                    } else {
+                        blend.without_dst_alpha()
+                    }
+                }),
                 logic_op: s.caps.on(GL_COLOR_LOGIC_OP).then_some(s.color_ops.logic_op),
                 count: self.queries.counting(),
                 multisample: (fb.samples > 0 && s.caps.on(GL_MULTISAMPLE)).then(|| {

@@ -193,6 +193,17 @@ pub struct FramebufferObject {
     /// (its depth at the depth point: its stencil waits here, and the other way round).
     spare_depth: Option<DepthBuffer>,
     spare_stencil: Option<Vec<u8>>,
+    /// While lent: the whole values of attachments larger than the framebuffer (cut to
+    /// the common size), so what lies outside it is kept when the cut part comes back.
+    uncut: Uncut,
+}
+
+/// The whole values of the attachments [`cut`] cut, one buffer of each kind.
+#[derive(Debug, Default)]
+struct Uncut {
+    color: Option<Vec<[u8; 4]>>,
+    depth: Option<Vec<u32>>,
+    stencil: Option<Vec<u8>>,
 }
 
 impl Default for FramebufferObject {
@@ -206,6 +217,7 @@ impl Default for FramebufferObject {
             scratch: Vec::new(),
             spare_depth: None,
             spare_stencil: None,
+            uncut: Uncut::default(),
         }
     }
 }
@@ -315,17 +327,22 @@ impl Objects {
 }
 
 /// A buffer of `width`-wide rows cut to its first `size.1` rows of `size.0` pixels
-/// (moved when it already is that size).
-fn cut<T: Copy>(values: Vec<T>, width: usize, size: (usize, usize)) -> Result<Vec<T>, OutOfMemory> {
+/// (moved when it already is that size), and the whole values when they were cut, for
+/// [`uncut`].
+fn cut<T: Copy>(
+    values: Vec<T>,
+    width: usize,
+    size: (usize, usize),
+) -> Result<(Vec<T>, Option<Vec<T>>), OutOfMemory> {
     let (w, h) = size;
     if width == w && values.len() == w * h {
-        return Ok(values);
+        return Ok((values, None));
     }
     let mut out = memory::with_capacity(w * h)?;
     for row in values.chunks(width.max(1)).take(h) {
         out.extend_from_slice(&row[..w.min(row.len())]);
     }
-    Ok(out)
+    Ok((out, Some(values)))
 }
 
 /// Writes `values` back into a texture image's `stored` values from texel `start`
@@ -341,14 +358,22 @@ fn put_back<T: Copy>(stored: &mut Option<Arc<Vec<T>>>, start: usize, values: &[T
 }
 
 /// [`cut`]'s inverse: `values` (rows of `size.0`) in a buffer of the attachment's own
-/// size `full`. The part outside the common size reads 0 when the sizes differed
-/// (attachments of different sizes are rare: GL 2.x required equal ones).
-fn uncut<T: Copy + Default>(values: Vec<T>, size: (usize, usize), full: (usize, usize)) -> Vec<T> {
+/// size `full`: written into the whole values `cut` kept, so the part outside the
+/// common size is as it was (Mesa draws into the part only: a mipmap level attached
+/// beside a smaller one keeps the rest, measured). 0 there if none were kept.
+fn uncut<T: Copy + Default>(
+    values: Vec<T>,
+    size: (usize, usize),
+    full: (usize, usize),
+    whole: Option<Vec<T>>,
+) -> Vec<T> {
     let (w, h) = size;
     if full == size {
         return values;
     }
-    let mut out = vec![T::default(); full.0 * full.1];
+    let mut out = whole
+        .filter(|v| v.len() == full.0 * full.1)
+        .unwrap_or_else(|| vec![T::default(); full.0 * full.1]);
     for (j, row) in values.chunks(w.max(1)).enumerate().take(h.min(full.1)) {
         let n = row.len().min(full.0);
         out[j * full.0..j * full.0 + n].copy_from_slice(&row[..n]);
@@ -428,21 +453,24 @@ impl Context {
                 // complete cannot be rendered to.
                 let beyond_base = usize::try_from(object.params.base_level).ok() != Some(level);
                 let f = image.format;
-                let kind =
-                    if f.compression.is_some() || beyond_base && !object.mipmap_complete(face) {
-                        None
-                    } else if f.has_stencil() {
-                        Some(Kind::DepthStencil)
-                    } else if f.is_depth() {
-                        Some(Kind::Depth)
-                    } else {
-                        Some(Kind::Color {
-                            alpha: matches!(
-                                f.base,
-                                Base::Alpha | Base::LuminanceAlpha | Base::Intensity | Base::Rgba
-                            ),
-                        })
-                    };
+                // A 3D texture's slice past its last is not an image (Mesa's
+                // `test_attachment_completeness`: GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT).
+                let kind = if f.compression.is_some()
+                    || beyond_base && !object.mipmap_complete(face)
+                    || t.layer >= image.depth
+                {
+                    None
+                } else if f.has_stencil() {
+                    Some(Kind::DepthStencil)
+                } else if f.is_depth() {
+                    Some(Kind::Depth)
+                } else {
+                    // Intensity has no alpha to draw into: Mesa's base format has no
+                    // alpha channel (`_mesa_base_format_has_channel`).
+                    Some(Kind::Color {
+                        alpha: matches!(f.base, Base::Alpha | Base::LuminanceAlpha | Base::Rgba),
+                    })
+                };
                 let [r, g, b, alpha, _, _] = f.bits;
                 Some(Described {
                     width: image.width,
@@ -456,7 +484,8 @@ impl Context {
     }
 
     /// The read framebuffer's colour as glReadPixels reads it when its read buffer is a
-    /// texture image of an alpha, luminance or intensity format (None otherwise):
+    /// texture image or renderbuffer of an alpha, luminance or intensity format (None
+    /// otherwise):
     /// rebased as Mesa's readback rebases such a buffer and glGetTexImage reads such a
     /// texture, luminance and intensity in R alone.
     pub fn rebased_read_color(&mut self) -> GlResult<Option<Vec<[u8; 4]>>> {
@@ -465,10 +494,21 @@ impl Context {
             .object(self.fbos.read)
             .filter(|_| self.fbos.read != 0)
             .and_then(|f| f.color_at(f.read_buffer));
-        let Some(Attachment::Texture(t)) = attached else {
-            return Ok(None);
+        let base = match attached {
+            Some(Attachment::Texture(t)) => {
+                self.textures.image(t.name, t.slot).map(|i| i.format.base)
+            }
+            // A renderbuffer's by its internal format, as Mesa's `_BaseFormat` (measured:
+            // a GL_LUMINANCE8_ALPHA8 renderbuffer reads (L, 0, 0, A)).
+            Some(Attachment::Renderbuffer(id)) => self
+                .fbos
+                .renderbuffers
+                .get(&id)
+                .and_then(|rb| crate::texture::InternalFormat::from_gl(rb.internal_format))
+                .map(|f| f.base),
+            None => None,
         };
-        let Some(base) = self.textures.image(t.name, t.slot).map(|i| i.format.base) else {
+        let Some(base) = base else {
             return Ok(None);
         };
         let rebase: fn([u8; 4]) -> [u8; 4] = match base {
@@ -661,11 +701,16 @@ impl Context {
         let (color_at, depth_at, stencil_at) = (fbo.color_at(color_buffer), fbo.depth, fbo.stencil);
         let pixels = width * height;
         let full = |c: &Context, a: Attachment| c.attachment_size(a).0;
+        let mut uncut = Uncut::default();
         let color = match color_at {
             Some(a) => {
                 let w = full(self, a);
                 match self.take_storage(a)? {
-                    Some(Storage::Color(v)) => cut(v, w, (width, height))?,
+                    Some(Storage::Color(v)) => {
+                        let (v, whole) = cut(v, w, (width, height))?;
+                        uncut.color = whole;
+                        v
+                    }
                     other => {
                         if let Some(other) = other {
                             self.put_storage(a, other);
@@ -695,25 +740,32 @@ impl Context {
             let Some(a) = a else { continue };
             let w = full(self, a);
             let at_depth = k == 0 && depth_at == Some(a);
-            let cut_depth = |d: DepthBuffer| -> Result<DepthBuffer, OutOfMemory> {
+            let mut cut_depth = |d: DepthBuffer| -> Result<DepthBuffer, OutOfMemory> {
+                let (values, whole) = cut(d.values, w, (width, height))?;
+                uncut.depth = whole;
                 Ok(DepthBuffer {
                     bits: d.bits,
-                    values: cut(d.values, w, (width, height))?,
+                    values,
                 })
+            };
+            let mut cut_stencil = |s: Vec<u8>| -> Result<Vec<u8>, OutOfMemory> {
+                let (values, whole) = cut(s, w, (width, height))?;
+                uncut.stencil = whole;
+                Ok(values)
             };
             match self.take_storage(a)? {
                 Some(Storage::Depth(d)) => depth = Some(cut_depth(d)?),
-                Some(Storage::Stencil(s)) => stencil = Some(cut(s, w, (width, height))?),
+                Some(Storage::Stencil(s)) => stencil = Some(cut_stencil(s)?),
                 Some(Storage::DepthStencil(d, s)) if same => {
                     depth = Some(cut_depth(d)?);
-                    stencil = Some(cut(s, w, (width, height))?);
+                    stencil = Some(cut_stencil(s)?);
                 }
                 Some(Storage::DepthStencil(d, s)) if at_depth => {
                     depth = Some(cut_depth(d)?);
                     spare_stencil = Some(s);
                 }
                 Some(Storage::DepthStencil(d, s)) => {
-                    stencil = Some(cut(s, w, (width, height))?);
+                    stencil = Some(cut_stencil(s)?);
                     spare_depth = Some(d);
                 }
                 Some(other) => self.put_storage(a, other),
@@ -723,6 +775,7 @@ impl Context {
         let fbo = self.fbos.object_mut(name).expect("bound");
         fbo.spare_depth = spare_depth;
         fbo.spare_stencil = spare_stencil;
+        fbo.uncut = uncut;
         let mut fb = Framebuffer::from_parts(width, height, color, depth, stencil);
         fb.more_samples = self.take_samples(color_at, depth_at.or(stencil_at), pixels);
         Ok(fb)
@@ -819,12 +872,13 @@ impl Context {
             return;
         };
         let (spare_depth, spare_stencil) = (fbo.spare_depth.take(), fbo.spare_stencil.take());
+        let whole = std::mem::take(&mut fbo.uncut);
         let size = (fb.width, fb.height);
         let (color, depth, stencil) = fb.into_parts();
         match color_at {
             Some(a) => {
                 let full = self.attachment_size(a);
-                self.put_storage(a, Storage::Color(uncut(color, size, full)));
+                self.put_storage(a, Storage::Color(uncut(color, size, full, whole.color)));
             }
             None => {
                 if let Some(fbo) = self.fbos.object_mut(name) {
@@ -834,14 +888,14 @@ impl Context {
         }
         let restore = |d: DepthBuffer, full| DepthBuffer {
             bits: d.bits,
-            values: uncut(d.values, size, full),
+            values: uncut(d.values, size, full, whole.depth),
         };
         if let Some(a) = depth_at.filter(|_| depth_at == stencil_at) {
             let full = self.attachment_size(a);
             if let (Some(d), Some(s)) = (depth, stencil) {
                 self.put_storage(
                     a,
-                    Storage::DepthStencil(restore(d, full), uncut(s, size, full)),
+                    Storage::DepthStencil(restore(d, full), uncut(s, size, full, whole.stencil)),
                 );
             }
             return;
@@ -857,7 +911,7 @@ impl Context {
         }
         if let (Some(a), Some(s)) = (stencil_at, stencil) {
             let full = self.attachment_size(a);
-            let s = uncut(s, size, full);
+            let s = uncut(s, size, full, whole.stencil);
             let back = match spare_depth {
                 Some(d) => Storage::DepthStencil(d, s),
                 None => Storage::Stencil(s),
@@ -989,10 +1043,16 @@ impl Context {
     }
 
     /// GL_INVALID_FRAMEBUFFER_OPERATION for drawing into an incomplete framebuffer
-    /// object (`what` names the command).
-    pub fn check_draw_framebuffer(&self, what: &str) -> GlResult {
+    /// object (`what` names the command). A complete one is lent to the renderer here if
+    /// it is not yet: an object becomes complete by changes that do not lend it (a
+    /// texture image given storage while nothing was lent, a level made to exist), and
+    /// Mesa checks completeness at the draw, as here.
+    pub fn check_draw_framebuffer(&mut self, what: &str) -> GlResult {
         if self.framebuffer_status(self.fbos.draw) != GL_FRAMEBUFFER_COMPLETE {
             return Err(invalid_framebuffer_operation(what));
+        }
+        if self.fbos.draw != 0 && self.fbos.lent.is_none() {
+            self.lend_draw()?;
         }
         Ok(())
     }
@@ -1000,7 +1060,7 @@ impl Context {
     /// glDrawPixels, glBitmap, glCopyPixels and glAccum into an incomplete framebuffer
     /// object: Mesa finds the buffer they write missing first, GL_INVALID_OPERATION
     /// (measured), where other drawing records GL_INVALID_FRAMEBUFFER_OPERATION.
-    pub fn check_pixel_framebuffer(&self, what: &str) -> GlResult {
+    pub fn check_pixel_framebuffer(&mut self, what: &str) -> GlResult {
         self.check_draw_framebuffer(what)
             .map_err(|_| invalid_operation(format!("{what}: the framebuffer is not complete")))
     }
