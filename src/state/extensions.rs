@@ -126,6 +126,8 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_ARB_texture_env_dot3"),
     // tex_mirrored_repeat.
     ext("GL_ARB_texture_mirrored_repeat"),
+    // tex_npot, tex_wrap, tex_mirrored_repeat.
+    ext("GL_ARB_texture_non_power_of_two"),
     // transpose_matrix.
     Extension {
         name: "GL_ARB_transpose_matrix",
