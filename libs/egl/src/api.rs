@@ -16,11 +16,17 @@ use std::sync::{Arc, Mutex, MutexGuard};
 /// The client extensions (eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)).
 const CLIENT_EXTENSIONS: &CStr = c"EGL_EXT_client_extensions EGL_EXT_device_base \
     EGL_EXT_device_enumeration EGL_EXT_device_query EGL_EXT_platform_base \
-    EGL_EXT_platform_device EGL_MESA_platform_surfaceless";
-/// The platform extensions, which libEGL adds to its client extensions.
-pub const PLATFORM_EXTENSIONS: &CStr = c"EGL_EXT_platform_device EGL_MESA_platform_surfaceless";
+    EGL_EXT_platform_device EGL_EXT_platform_x11 EGL_KHR_platform_x11 \
+    EGL_MESA_platform_surfaceless";
+/// The platform extensions, which libEGL adds to its client extensions (and from which
+/// it learns that this vendor takes X11 displays: glvnd's eglGetDisplay(Display *)).
+pub const PLATFORM_EXTENSIONS: &CStr = c"EGL_EXT_platform_device EGL_EXT_platform_x11 \
+    EGL_KHR_platform_x11 EGL_MESA_platform_surfaceless";
 /// A display's extensions.
 const DISPLAY_EXTENSIONS: &CStr = c"EGL_KHR_create_context EGL_KHR_surfaceless_context";
+/// An X11 display's: eglChooseConfig also matches EGL_NATIVE_VISUAL_ID there.
+const X11_DISPLAY_EXTENSIONS: &CStr = c"EGL_KHR_create_context EGL_KHR_surfaceless_context \
+    EGL_MESA_x11_native_visual_id";
 const VENDOR: &CStr = c"softgl";
 const VERSION: &CStr = c"1.5 softgl";
 const CLIENT_APIS: &CStr = c"OpenGL";
@@ -166,8 +172,20 @@ fn initialized(dpy: EGLDisplay) -> Result<MutexGuard<'static, DisplayState>, EGL
     Ok(state)
 }
 
-fn config_of(config: EGLConfig) -> Result<&'static Config, EGLint> {
-    Config::from_handle(config).ok_or(EGL_BAD_CONFIG)
+/// A config of display `dpy` (whose state `state` is).
+fn config_of(
+    dpy: EGLDisplay,
+    state: &DisplayState,
+    config: EGLConfig,
+) -> Result<&'static Config, EGLint> {
+    let c = Config::from_handle(config).ok_or(EGL_BAD_CONFIG)?;
+    let display = display(dpy)?;
+    match display.x11 {
+        // An X11 display's configs are its own screen's.
+        Some(_) if !state.configs.iter().any(|o| std::ptr::eq(*o, c)) => Err(EGL_BAD_CONFIG),
+        None if c.x11.is_some() => Err(EGL_BAD_CONFIG),
+        _ => Ok(c),
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -193,6 +211,7 @@ pub unsafe extern "C" fn get_platform_display(
             EGL_PLATFORM_DEVICE_EXT if native == device_handle() => {
                 Display::for_platform(EGL_PLATFORM_DEVICE_EXT)
             }
+            EGL_PLATFORM_X11_KHR => return crate::x11::get_display(native, &attribs),
             _ => return Err(EGL_BAD_PARAMETER),
         };
         if !attribs.is_empty() {
@@ -208,7 +227,15 @@ unsafe extern "C" fn eglInitialize(
     minor: *mut EGLint,
 ) -> EGLBoolean {
     entry("eglInitialize", EGL_FALSE, || {
-        lock(&display(dpy)?.state).initialized = true;
+        let display = display(dpy)?;
+        let mut state = lock(&display.state);
+        if let Some(native) = &display.x11 {
+            if !state.initialized {
+                state.configs = crate::x11::configs(native)?;
+            }
+        }
+        state.initialized = true;
+        drop(state);
         for (p, v) in [(major, 1), (minor, 5)] {
             if !p.is_null() {
                 // SAFETY: non-NULL out-pointers point to one EGLint (EGL's contract).
@@ -240,6 +267,7 @@ extern "C" fn eglQueryString(dpy: EGLDisplay, name: EGLint) -> *const c_char {
         let text = match name {
             EGL_VENDOR => VENDOR,
             EGL_VERSION => VERSION,
+            EGL_EXTENSIONS if display(dpy)?.x11.is_some() => X11_DISPLAY_EXTENSIONS,
             EGL_EXTENSIONS => DISPLAY_EXTENSIONS,
             EGL_CLIENT_APIS => CLIENT_APIS,
             _ => return Err(EGL_BAD_PARAMETER),
@@ -353,8 +381,7 @@ unsafe extern "C" fn eglGetConfigs(
     num: *mut EGLint,
 ) -> EGLBoolean {
     entry("eglGetConfigs", EGL_FALSE, || {
-        drop(initialized(dpy)?);
-        let all: Vec<&'static Config> = config::CONFIGS.iter().collect();
+        let all = display(dpy)?.configs(&*initialized(dpy)?);
         // SAFETY: forwarded caller contract.
         unsafe { hand_out(&all, configs, size, num) }
     })
@@ -368,9 +395,9 @@ unsafe extern "C" fn eglChooseConfig(
     num: *mut EGLint,
 ) -> EGLBoolean {
     entry("eglChooseConfig", EGL_FALSE, || {
-        drop(initialized(dpy)?);
+        let all = display(dpy)?.configs(&*initialized(dpy)?);
         // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
-        let found = config::choose(&unsafe { int_pairs(attribs) })?;
+        let found = config::choose(&all, &unsafe { int_pairs(attribs) })?;
         // SAFETY: forwarded caller contract.
         unsafe { hand_out(&found, configs, size, num) }
     })
@@ -385,8 +412,7 @@ unsafe extern "C" fn eglGetConfigAttrib(
     // SAFETY: `value` is NULL or one writable value (EGL's contract).
     unsafe {
         answer("eglGetConfigAttrib", value, || {
-            drop(initialized(dpy)?);
-            config_of(config)?
+            config_of(dpy, &*initialized(dpy)?, config)?
                 .attrib(attribute)
                 .ok_or(EGL_BAD_ATTRIBUTE)
         })
@@ -403,7 +429,7 @@ unsafe extern "C" fn eglCreatePbufferSurface(
 ) -> EGLSurface {
     entry("eglCreatePbufferSurface", std::ptr::null_mut(), || {
         let mut state = initialized(dpy)?;
-        let config = config_of(config)?;
+        let config = config_of(dpy, &state, config)?;
         let (mut width, mut height, mut largest) = (0, 0, false);
         // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
         for (name, value) in unsafe { int_pairs(attribs) } {
@@ -430,6 +456,7 @@ unsafe extern "C" fn eglCreatePbufferSurface(
         }
         let surface = Arc::new(Surface {
             config,
+            window: None,
             width,
             height,
             largest,
@@ -446,23 +473,151 @@ unsafe extern "C" fn eglCreatePbufferSurface(
     })
 }
 
-/// Window and pixmap surfaces: no config here renders to them.
-fn no_native_surface(name: &str, dpy: EGLDisplay, config: EGLConfig) -> EGLSurface {
+/// Pixmap surfaces: no config here renders to them.
+fn no_pixmap_surface(name: &str, dpy: EGLDisplay, config: EGLConfig) -> EGLSurface {
     entry(name, std::ptr::null_mut(), || {
-        drop(initialized(dpy)?);
-        config_of(config)?;
-        // The configs' EGL_SURFACE_TYPE has neither EGL_WINDOW_BIT nor EGL_PIXMAP_BIT.
+        config_of(dpy, &*initialized(dpy)?, config)?;
+        // The configs' EGL_SURFACE_TYPE has no EGL_PIXMAP_BIT.
         Err(EGL_BAD_MATCH)
     })
 }
 
-extern "C" fn eglCreateWindowSurface(
+/// eglCreateWindowSurface and eglCreatePlatformWindowSurface(EXT): a surface on X window
+/// `window` (EGL 1.5 §3.5.1 with EGL_KHR_platform_x11).
+fn window_surface(
+    name: &str,
     dpy: EGLDisplay,
     config: EGLConfig,
-    _window: usize,
-    _attribs: *const EGLint,
+    window: Option<std::ffi::c_ulong>,
+    attribs: Vec<(i64, i64)>,
 ) -> EGLSurface {
-    no_native_surface("eglCreateWindowSurface", dpy, config)
+    entry(name, std::ptr::null_mut(), || {
+        let display = display(dpy)?;
+        let mut state = initialized(dpy)?;
+        let config = config_of(dpy, &state, config)?;
+        let (Some(native), Some(visual)) = (display.x11, config.x11.as_ref()) else {
+            // Headless displays have no windows: their configs lack EGL_WINDOW_BIT.
+            return Err(EGL_BAD_MATCH);
+        };
+        for (name, value) in attribs {
+            let value = value as EGLint;
+            match name as EGLint {
+                // Softgl draws windows double-buffered; EGL_SINGLE_BUFFER is a request
+                // the spec lets an implementation not honour (EGL_RENDER_BUFFER then
+                // says EGL_BACK_BUFFER), as Mesa's X11 windows do.
+                EGL_RENDER_BUFFER if value == EGL_BACK_BUFFER || value == EGL_SINGLE_BUFFER => {}
+                EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_LINEAR => {}
+                EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_SRGB => return Err(EGL_BAD_MATCH),
+                EGL_VG_COLORSPACE | EGL_VG_ALPHA_FORMAT => return Err(EGL_BAD_MATCH),
+                _ => return Err(EGL_BAD_ATTRIBUTE),
+            }
+        }
+        let window = window.ok_or(EGL_BAD_NATIVE_WINDOW)?;
+        let x = softgl_gl::glx::xlib::xlib().ok_or(EGL_BAD_NATIVE_WINDOW)?;
+        let info = crate::x11::window_info(x, &native, window).ok_or(EGL_BAD_NATIVE_WINDOW)?;
+        // "the attributes of native_window do not correspond to config": another kind
+        // of visual packs pixels another way.
+        if !visual.ids.contains(&info.visual) {
+            return Err(EGL_BAD_MATCH);
+        }
+        // One EGL window surface per native window.
+        if state
+            .surfaces
+            .iter()
+            .any(|s| s.window.as_ref().is_some_and(|w| w.drawable == window))
+        {
+            return Err(EGL_BAD_ALLOC);
+        }
+        // SAFETY: the display is open (window_info checked it).
+        let presented = unsafe {
+            softgl_gl::glx::context::window_surface(
+                x,
+                native.dpy(),
+                window,
+                visual.masks,
+                info.geometry,
+            )
+        };
+        let surface = Arc::new(Surface {
+            config,
+            window: Some(presented),
+            width: 0,
+            height: 0,
+            largest: false,
+            owner: Mutex::new(None),
+            mipmap_level: AtomicI32::new(0),
+            swap_behavior: AtomicI32::new(EGL_BUFFER_DESTROYED),
+            multisample_resolve: AtomicI32::new(EGL_MULTISAMPLE_RESOLVE_DEFAULT),
+            swap_interval: AtomicI32::new(1),
+            content: Mutex::new(Content::Nothing),
+        });
+        let handle = Arc::as_ptr(&surface) as EGLSurface;
+        state.surfaces.push(surface);
+        Ok(handle)
+    })
+}
+
+unsafe extern "C" fn eglCreateWindowSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    window: usize,
+    attribs: *const EGLint,
+) -> EGLSurface {
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, i64::from) };
+    // On X11, EGLNativeWindowType is the Window XID itself.
+    let window = (window != 0).then_some(window as std::ffi::c_ulong);
+    window_surface("eglCreateWindowSurface", dpy, config, window, attribs)
+}
+
+/// The XID a platform window points at: EGL_KHR_platform_x11 passes a `Window *`.
+///
+/// # Safety
+/// `window` is NULL or points to a readable `Window`.
+unsafe fn platform_window(window: *mut c_void) -> Option<std::ffi::c_ulong> {
+    // SAFETY: non-NULL pointers point to a Window (caller contract).
+    let xid =
+        (!window.is_null()).then(|| unsafe { window.cast::<std::ffi::c_ulong>().read_unaligned() });
+    xid.filter(|&w| w != 0)
+}
+
+unsafe extern "C" fn eglCreatePlatformWindowSurface(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    window: *mut c_void,
+    attribs: *const EGLAttrib,
+) -> EGLSurface {
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, |a| a as i64) };
+    // SAFETY: `window` is NULL or a `Window *` (EGL_KHR_platform_x11).
+    let window = unsafe { platform_window(window) };
+    window_surface(
+        "eglCreatePlatformWindowSurface",
+        dpy,
+        config,
+        window,
+        attribs,
+    )
+}
+
+/// EGL_EXT_platform_base's form: the attribute list holds EGLints.
+unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    window: *mut c_void,
+    attribs: *const EGLint,
+) -> EGLSurface {
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, i64::from) };
+    // SAFETY: `window` is NULL or a `Window *` (EGL_EXT_platform_x11).
+    let window = unsafe { platform_window(window) };
+    window_surface(
+        "eglCreatePlatformWindowSurfaceEXT",
+        dpy,
+        config,
+        window,
+        attribs,
+    )
 }
 
 extern "C" fn eglCreatePixmapSurface(
@@ -471,16 +626,7 @@ extern "C" fn eglCreatePixmapSurface(
     _pixmap: usize,
     _attribs: *const EGLint,
 ) -> EGLSurface {
-    no_native_surface("eglCreatePixmapSurface", dpy, config)
-}
-
-extern "C" fn eglCreatePlatformWindowSurface(
-    dpy: EGLDisplay,
-    config: EGLConfig,
-    _window: *mut c_void,
-    _attribs: *const EGLAttrib,
-) -> EGLSurface {
-    no_native_surface("eglCreatePlatformWindowSurface", dpy, config)
+    no_pixmap_surface("eglCreatePixmapSurface", dpy, config)
 }
 
 extern "C" fn eglCreatePlatformPixmapSurface(
@@ -489,7 +635,7 @@ extern "C" fn eglCreatePlatformPixmapSurface(
     _pixmap: *mut c_void,
     _attribs: *const EGLAttrib,
 ) -> EGLSurface {
-    no_native_surface("eglCreatePlatformPixmapSurface", dpy, config)
+    no_pixmap_surface("eglCreatePlatformPixmapSurface", dpy, config)
 }
 
 extern "C" fn eglCreatePbufferFromClientBuffer(
@@ -528,10 +674,12 @@ unsafe extern "C" fn eglQuerySurface(
     unsafe {
         answer("eglQuerySurface", value, || {
             let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+            // A window's size as softgl last saw it (make-current and every swap ask).
+            let (width, height) = s.size(false).unwrap_or((0, 0));
             Ok(match attribute {
                 EGL_CONFIG_ID => s.config.id,
-                EGL_WIDTH => s.width,
-                EGL_HEIGHT => s.height,
+                EGL_WIDTH => width,
+                EGL_HEIGHT => height,
                 EGL_LARGEST_PBUFFER => s.largest as EGLint,
                 EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
                 EGL_MIPMAP_TEXTURE => EGL_FALSE as EGLint,
@@ -628,8 +776,17 @@ extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean
         if !bound.is_some_and(|b| Arc::ptr_eq(&b, &s)) {
             return Err(EGL_BAD_SURFACE);
         }
-        // A pbuffer has no back buffer to post: no effect.
-        Ok(EGL_TRUE)
+        let Some(window) = &s.window else {
+            // A pbuffer has no back buffer to post: no effect.
+            return Ok(EGL_TRUE);
+        };
+        // The back buffer to the window, then the window's new size (GLX's swap).
+        let shown = winsys::with_current(|gl| softgl_gl::glx::context::swap_surface(gl, window));
+        match shown {
+            Some(true) => Ok(EGL_TRUE),
+            // The window was destroyed (EGL 1.5 §3.10.1: EGL_BAD_NATIVE_WINDOW).
+            _ => Err(EGL_BAD_NATIVE_WINDOW),
+        }
     })
 }
 
@@ -729,7 +886,7 @@ unsafe extern "C" fn eglCreateContext(
     entry("eglCreateContext", std::ptr::null_mut(), || {
         let mut state = initialized(dpy)?;
         // EGL_KHR_no_config_context is not offered: a context needs a config.
-        let config = config_of(config)?;
+        let config = config_of(dpy, &state, config)?;
         match current_api() {
             EGL_OPENGL_API => {}
             NO_PLATFORM => return Err(EGL_BAD_MATCH), // EGL_NONE
@@ -750,9 +907,11 @@ unsafe extern "C" fn eglCreateContext(
             // Mesa's pbuffers have one colour buffer, which GL_FRONT and GL_BACK both
             // name: GL_DRAW_BUFFER starts as GL_BACK, GL_READ_BUFFER as GL_FRONT
             // (measured), and eglSwapBuffers does not swap.
-            double_buffered: false,
+            // An X11 config's windows are double-buffered, as GLX's: drawn to the
+            // back buffer, shown by eglSwapBuffers.
+            double_buffered: config.x11.is_some(),
             no_alpha: config.alpha == 0,
-            back_is_front: true,
+            back_is_front: config.x11.is_none(),
         };
         let context = Arc::new(EglContext {
             config,
@@ -1030,9 +1189,8 @@ pub fn entry_point(name: &str) -> Option<*mut c_void> {
         "eglCreatePbufferSurface" => eglCreatePbufferSurface as *mut c_void,
         "eglCreateWindowSurface" => eglCreateWindowSurface as *mut c_void,
         "eglCreatePixmapSurface" => eglCreatePixmapSurface as *mut c_void,
-        "eglCreatePlatformWindowSurface" | "eglCreatePlatformWindowSurfaceEXT" => {
-            eglCreatePlatformWindowSurface as *mut c_void
-        }
+        "eglCreatePlatformWindowSurface" => eglCreatePlatformWindowSurface as *mut c_void,
+        "eglCreatePlatformWindowSurfaceEXT" => eglCreatePlatformWindowSurfaceEXT as *mut c_void,
         "eglCreatePlatformPixmapSurface" | "eglCreatePlatformPixmapSurfaceEXT" => {
             eglCreatePlatformPixmapSurface as *mut c_void
         }

@@ -4,8 +4,16 @@
 //! softgl renders into 8-bit RGBA, so the configs are Mesa surfaceless platform's 8-bit
 //! ones (RGBA8 and RGB8, each with no depth, depth 16, depth 24 and depth 24 + stencil 8),
 //! without its 10-bit, 32-bit-depth and multisampled ones: pbuffers only, desktop GL only.
+//!
+//! An X11 display's configs are made from its screen's TrueColor visuals instead
+//! (`crate::x11`): the same four depth/stencil combinations for each kind of visual, RGB8
+//! on depth-24 visuals and RGBA8 on depth-32 ones (as Mesa's X11 configs), with
+//! EGL_WINDOW_BIT and the visual as EGL_NATIVE_VISUAL_ID. There eglChooseConfig matches
+//! EGL_NATIVE_VISUAL_ID (EGL_MESA_x11_native_visual_id): a config matches every visual of
+//! its kind, as any of them makes the same window.
 
 use crate::consts::*;
+use std::ffi::c_ulong;
 
 /// One configuration; its address is its EGLConfig handle.
 #[derive(Debug)]
@@ -14,6 +22,21 @@ pub struct Config {
     pub alpha: EGLint,
     pub depth: EGLint,
     pub stencil: EGLint,
+    /// An X11 display's config: the visual its windows have.
+    pub x11: Option<X11Visual>,
+}
+
+/// The kind of X visual an X11 config renders to.
+#[derive(Debug)]
+pub struct X11Visual {
+    pub screen: i32,
+    /// EGL_NATIVE_VISUAL_ID: the screen's default visual when it is of this kind, else
+    /// the kind's first.
+    pub id: c_ulong,
+    /// Every visual of the kind (the same depth and colour masks).
+    pub ids: Vec<c_ulong>,
+    pub depth: i32,
+    pub masks: [c_ulong; 3],
 }
 
 const fn config(id: EGLint, alpha: EGLint, depth: EGLint, stencil: EGLint) -> Config {
@@ -22,7 +45,41 @@ const fn config(id: EGLint, alpha: EGLint, depth: EGLint, stencil: EGLint) -> Co
         alpha,
         depth,
         stencil,
+        x11: None,
     }
+}
+
+/// The X11 configs ever made (they live as long as the process: handles stay valid).
+static X11_CONFIGS: std::sync::Mutex<Vec<&'static Config>> = std::sync::Mutex::new(Vec::new());
+
+/// The depth/stencil combinations of every kind of buffer, in CONFIG_ID order.
+pub const BUFFERS: [(EGLint, EGLint); 4] = [(0, 0), (16, 0), (24, 0), (24, 8)];
+
+/// Makes (once for the process) the configs of one kind of X visual, ids from `first_id`.
+pub fn x11_configs(visual: X11Visual, first_id: EGLint) -> Vec<&'static Config> {
+    let alpha = if visual.depth == 32 { 8 } else { 0 };
+    let mut all = crate::objects::lock(&X11_CONFIGS);
+    BUFFERS
+        .iter()
+        .enumerate()
+        .map(|(i, &(depth, stencil))| {
+            let c: &'static Config = Box::leak(Box::new(Config {
+                id: first_id + i as EGLint,
+                alpha,
+                depth,
+                stencil,
+                x11: Some(X11Visual {
+                    screen: visual.screen,
+                    id: visual.id,
+                    ids: visual.ids.clone(),
+                    depth: visual.depth,
+                    masks: visual.masks,
+                }),
+            }));
+            all.push(c);
+            c
+        })
+        .collect()
 }
 
 /// Every configuration, in CONFIG_ID order.
@@ -48,12 +105,31 @@ impl Config {
 
     /// The config behind a handle, if it is one of ours.
     pub fn from_handle(handle: *mut std::ffi::c_void) -> Option<&'static Config> {
-        CONFIGS.iter().find(|c| c.handle() == handle)
+        CONFIGS.iter().find(|c| c.handle() == handle).or_else(|| {
+            crate::objects::lock(&X11_CONFIGS)
+                .iter()
+                .find(|c| c.handle() == handle)
+                .copied()
+        })
     }
 
     /// eglGetConfigAttrib's value of `attribute`; None for an attribute EGL does not
     /// define for configs.
     pub fn attrib(&self, attribute: EGLint) -> Option<EGLint> {
+        if let Some(v) = &self.x11 {
+            match attribute {
+                EGL_NATIVE_VISUAL_ID => return Some(v.id as EGLint),
+                EGL_NATIVE_VISUAL_TYPE => return Some(X_TRUE_COLOR),
+                EGL_SURFACE_TYPE => return Some(EGL_WINDOW_BIT | EGL_PBUFFER_BIT),
+                // OpenGL ES 1 as well, as Mesa's X11 configs say: Debian's xscreensaver
+                // 6.06 asks for EGL_OPENGL_ES_BIT and then binds EGL_OPENGL_API. No ES
+                // context can be made (eglBindAPI(EGL_OPENGL_ES_API) fails: libEGL
+                // finds no vendor for it), so the bit only lets such programs find the
+                // config they then use for desktop GL.
+                EGL_RENDERABLE_TYPE => return Some(EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT),
+                _ => {}
+            }
+        }
         Some(match attribute {
             EGL_BUFFER_SIZE => 24 + self.alpha,
             EGL_RED_SIZE | EGL_GREEN_SIZE | EGL_BLUE_SIZE => 8,
@@ -96,6 +172,8 @@ enum Rule {
     /// Not compared: EGL_MAX_PBUFFER_*, EGL_NATIVE_VISUAL_ID (ignored by the spec),
     /// EGL_MATCH_NATIVE_PIXMAP (no native pixmaps here: only EGL_NONE is accepted).
     Ignored,
+    /// EGL_NATIVE_VISUAL_ID: any visual of an X11 config's kind (ignored elsewhere).
+    Visual,
 }
 
 /// Each attribute eglChooseConfig accepts, with its rule and default.
@@ -132,12 +210,15 @@ const CRITERIA: [(EGLint, Rule, EGLint); 33] = [
     (EGL_MAX_PBUFFER_WIDTH, Rule::Ignored, 0),
     (EGL_MAX_PBUFFER_HEIGHT, Rule::Ignored, 0),
     (EGL_MAX_PBUFFER_PIXELS, Rule::Ignored, 0),
-    (EGL_NATIVE_VISUAL_ID, Rule::Ignored, 0),
+    (EGL_NATIVE_VISUAL_ID, Rule::Visual, EGL_DONT_CARE),
 ];
 
 /// eglChooseConfig: the configs matching the (name, value) pairs, best first; Err(the
 /// EGL error) for an attribute it does not take or a value out of range.
-pub fn choose(pairs: &[(EGLint, EGLint)]) -> Result<Vec<&'static Config>, EGLint> {
+pub fn choose(
+    configs: &[&'static Config],
+    pairs: &[(EGLint, EGLint)],
+) -> Result<Vec<&'static Config>, EGLint> {
     let mut wanted: Vec<(EGLint, Rule, EGLint)> = CRITERIA.to_vec();
     for &(name, value) in pairs {
         let entry = wanted
@@ -161,8 +242,9 @@ pub fn choose(pairs: &[(EGLint, EGLint)]) -> Result<Vec<&'static Config>, EGLint
             .map_or(EGL_DONT_CARE, |w| w.2)
     };
     let by_id = requested(EGL_CONFIG_ID);
-    let mut matching: Vec<&'static Config> = CONFIGS
+    let mut matching: Vec<&'static Config> = configs
         .iter()
+        .copied()
         .filter(|c| {
             if by_id != EGL_DONT_CARE {
                 // "all other attributes are ignored" when EGL_CONFIG_ID is given.
@@ -176,6 +258,10 @@ pub fn choose(pairs: &[(EGLint, EGLint)]) -> Result<Vec<&'static Config>, EGLint
                         Rule::Exact => have == value,
                         Rule::Mask => have & value == value,
                         Rule::Ignored => true,
+                        Rule::Visual => c
+                            .x11
+                            .as_ref()
+                            .is_none_or(|v| v.ids.contains(&(value as c_ulong))),
                     }
             })
         })
@@ -203,6 +289,11 @@ pub fn choose(pairs: &[(EGLint, EGLint)]) -> Result<Vec<&'static Config>, EGLint
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn choose(pairs: &[(EGLint, EGLint)]) -> Result<Vec<&'static Config>, EGLint> {
+        let all: Vec<&'static Config> = CONFIGS.iter().collect();
+        super::choose(&all, pairs)
+    }
 
     fn ids(pairs: &[(EGLint, EGLint)]) -> Vec<EGLint> {
         choose(pairs).unwrap().iter().map(|c| c.id).collect()

@@ -158,3 +158,9 @@ pub const EGL_SIGNALED: EGLint = 0x30F2;
 pub const EGL_SYNC_PRIOR_COMMANDS_COMPLETE: EGLint = 0x30F0;
 pub const EGL_CONDITION_SATISFIED: EGLint = 0x30F6;
 pub const EGL_SYNC_FLUSH_COMMANDS_BIT: EGLint = 0x0001;
+
+// EGL_KHR_platform_x11 / EGL_EXT_platform_x11 (the same values).
+pub const EGL_PLATFORM_X11_KHR: EGLenum = 0x31D5;
+pub const EGL_PLATFORM_X11_SCREEN_KHR: EGLint = 0x31D6;
+/// X's TrueColor visual class: EGL_NATIVE_VISUAL_TYPE of the X11 configs.
+pub const X_TRUE_COLOR: EGLint = 4;

@@ -22,9 +22,12 @@
 //! `eglGetError` here answers for the calls libEGL dispatched to this vendor.
 //!
 //! Platforms: `EGL_PLATFORM_SURFACELESS_MESA`, `EGL_PLATFORM_DEVICE_EXT` (one softgl
-//! device) and `eglGetDisplay(EGL_DEFAULT_DISPLAY)` (the surfaceless display). Surfaces:
-//! pbuffers; contexts made current without one (`EGL_KHR_surfaceless_context`) have a
-//! 0×0 framebuffer. X11 windows are the next step of #18.
+//! device), `eglGetDisplay(EGL_DEFAULT_DISPLAY)` (the surfaceless display) and
+//! `EGL_PLATFORM_X11_KHR` (`x11`: glvnd's `eglGetDisplay(Display *)` too). Surfaces:
+//! pbuffers and X11 windows, presented by the stand-alone libGL's GLX code (linked in,
+//! as `libGLX_softgl.so.0` links it; its `glX*` names are never called from outside:
+//! libEGL dlopens this library RTLD_LOCAL); contexts made current without a surface
+//! (`EGL_KHR_surfaceless_context`) have a 0×0 framebuffer.
 #![allow(non_snake_case, non_camel_case_types)]
 
 pub use softgl::abi;
@@ -33,6 +36,7 @@ mod api;
 mod config;
 mod consts;
 mod objects;
+mod x11;
 
 use consts::*;
 use std::ffi::{c_char, c_int, c_void, CStr};

@@ -21,19 +21,43 @@ use std::sync::atomic::AtomicI32;
 use std::sync::{Arc, Mutex, MutexGuard, Weak};
 use std::thread::ThreadId;
 
+pub use softgl_gl::glx::context::Surface as XSurface;
+
+impl Surface {
+    /// Its size now: a pbuffer's as made, a window's at the last look (None: the
+    /// window is gone).
+    pub fn size(&self, ask_server: bool) -> Option<(EGLint, EGLint)> {
+        match &self.window {
+            None => Some((self.width, self.height)),
+            Some(w) => {
+                let g = match ask_server {
+                    true => w.query_geometry()?,
+                    false => w.geometry(),
+                };
+                Some((g.width as EGLint, g.height as EGLint))
+            }
+        }
+    }
+}
+
 pub fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|p| p.into_inner())
 }
 
-/// One EGLDisplay: a platform's connection (there is one of each).
+/// One EGLDisplay: a platform's connection (one of each headless platform, and one for
+/// each X display and screen).
 pub struct Display {
     pub platform: EGLenum,
+    /// The X display (`Display *`) of an X11 one.
+    pub x11: Option<crate::x11::Native>,
     pub state: Mutex<DisplayState>,
 }
 
 #[derive(Default)]
 pub struct DisplayState {
     pub initialized: bool,
+    /// An X11 display's configs, made by eglInitialize.
+    pub configs: Vec<&'static Config>,
     pub contexts: Vec<Arc<EglContext>>,
     pub surfaces: Vec<Arc<Surface>>,
     pub syncs: Vec<Arc<FenceSync>>,
@@ -70,8 +94,10 @@ pub fn remove<T>(list: &mut Vec<Arc<T>>, handle: *mut c_void) -> bool {
 const fn display(platform: EGLenum) -> Display {
     Display {
         platform,
+        x11: None,
         state: Mutex::new(DisplayState {
             initialized: false,
+            configs: Vec::new(),
             contexts: Vec::new(),
             surfaces: Vec::new(),
             syncs: Vec::new(),
@@ -91,7 +117,18 @@ impl Display {
     }
 
     pub fn from_handle(handle: *mut c_void) -> Option<&'static Display> {
-        DISPLAYS.iter().find(|d| d.handle() == handle)
+        DISPLAYS
+            .iter()
+            .find(|d| d.handle() == handle)
+            .or_else(|| crate::x11::display_from_handle(handle))
+    }
+
+    /// Its configs: the headless ones, or an X11 display's own.
+    pub fn configs(&self, state: &DisplayState) -> Vec<&'static Config> {
+        match self.x11 {
+            Some(_) => state.configs.clone(),
+            None => crate::config::CONFIGS.iter().collect(),
+        }
     }
 
     pub fn for_platform(platform: EGLenum) -> &'static Display {
@@ -126,9 +163,11 @@ pub struct EglContext {
 /// (Its handle is the address of its Arc's allocation, unique while it lives.)
 pub struct FenceSync;
 
-/// One pbuffer.
+/// One pbuffer or X11 window surface.
 pub struct Surface {
     pub config: &'static Config,
+    /// A window surface's X window, presented as GLX presents (`softgl_gl::glx`).
+    pub window: Option<Arc<XSurface>>,
     pub width: EGLint,
     pub height: EGLint,
     pub largest: bool,
@@ -170,7 +209,12 @@ fn take_framebuffer(gl: &mut Context) -> Option<Framebuffer> {
 pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Result<(), EGLint> {
     let held = lock(&context.holds).upgrade();
     let same = matches!((&held, surface), (Some(h), Some(s)) if Arc::ptr_eq(h, s));
-    let (width, height) = surface.map_or((0, 0), |s| (s.width as usize, s.height as usize));
+    // A window's size is asked of the server at every make-current, as GLX does.
+    let (width, height) = match surface {
+        None => (0, 0),
+        Some(s) => s.size(true).ok_or(EGL_BAD_NATIVE_WINDOW)?,
+    };
+    let (width, height) = (width as usize, height as usize);
     if !same {
         if let Some(previous) = held {
             let fb = winsys::with_context(&context.gl, take_framebuffer).ok_or(EGL_BAD_ACCESS)?;
@@ -190,7 +234,15 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
                 .ok_or(EGL_BAD_ACCESS)?;
         }
     }
-    match winsys::with_context(&context.gl, |gl| gl.resize(width, height)) {
+    let window = surface.and_then(|s| s.window.clone());
+    let resized = winsys::with_context(&context.gl, |gl| {
+        if !same || window.is_none() {
+            // Frames go to the window drawn to, and nowhere from a pbuffer.
+            gl.presenter = window.as_ref().map(softgl_gl::glx::context::presenter);
+        }
+        gl.resize(width, height)
+    });
+    match resized {
         None => return Err(EGL_BAD_ACCESS),
         Some(false) => return Err(EGL_BAD_ALLOC),
         Some(true) => {}

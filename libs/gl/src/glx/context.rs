@@ -62,6 +62,8 @@ pub struct Surface {
     front: bool,
     /// Set while glXSwapBuffers presents.
     swapping: AtomicBool,
+    /// Set when a presentation failed (the drawable is gone).
+    lost: AtomicBool,
     masks: [c_ulong; 3],
     /// Size and depth at the last XGetGeometry.
     geometry: Mutex<Geometry>,
@@ -312,6 +314,7 @@ pub unsafe fn make_current(
                 drawable: draw,
                 front: pixmap || !c.config.double,
                 swapping: AtomicBool::new(false),
+                lost: AtomicBool::new(false),
                 masks: c.config.masks,
                 geometry: Mutex::new(geometry),
                 gc: Mutex::new(0),
@@ -381,15 +384,80 @@ pub fn swap(dpy: *mut Display, draw: c_ulong) -> bool {
         return false;
     };
     // None when another thread has the context current: that thread presents its own.
-    winsys::with_context(&gl, |ctx| {
-        surface.swapping.store(true, Ordering::SeqCst);
-        ctx.swap_buffers();
-        ctx.present();
-        surface.swapping.store(false, Ordering::SeqCst);
-        softgl::framebuffer::dump::dump_frame(ctx.window_framebuffer());
-        follow_size(ctx, &surface);
+    winsys::with_context(&gl, |ctx| swap_surface(ctx, &surface)).is_some()
+}
+
+/// Swaps `ctx`'s buffers and presents its front buffer on `surface`'s drawable (dumped
+/// with SOFTGL_DUMP), then follows the drawable's new size: glXSwapBuffers, and
+/// eglSwapBuffers on an X11 window surface. False when the drawable could not be drawn
+/// to (destroyed).
+pub fn swap_surface(ctx: &mut Context, surface: &Surface) -> bool {
+    surface.lost.store(false, Ordering::SeqCst);
+    surface.swapping.store(true, Ordering::SeqCst);
+    ctx.swap_buffers();
+    ctx.present();
+    surface.swapping.store(false, Ordering::SeqCst);
+    softgl::framebuffer::dump::dump_frame(ctx.window_framebuffer());
+    follow_size(ctx, surface);
+    !surface.lost.load(Ordering::SeqCst)
+}
+
+/// A double-buffered X window presented as GLX presents it, for another window system
+/// (EGL's X11 window surfaces): `masks` are its visual's, `geometry` its size now.
+/// Install [`presenter`] in the context that draws to it.
+///
+/// # Safety
+/// `dpy` is an open display.
+pub unsafe fn window_surface(
+    x: &'static Xlib,
+    dpy: *mut Display,
+    window: c_ulong,
+    masks: [c_ulong; 3],
+    geometry: Geometry,
+) -> Arc<Surface> {
+    // SAFETY: dpy is open (caller contract).
+    let display = unsafe { xlib::register(x, dpy) };
+    Arc::new(Surface {
+        display,
+        drawable: window,
+        front: false,
+        swapping: AtomicBool::new(false),
+        lost: AtomicBool::new(false),
+        masks,
+        geometry: Mutex::new(geometry),
+        gc: Mutex::new(0),
+        swap_interval: AtomicI32::new(1),
     })
-    .is_some()
+}
+
+/// The presenter that shows a context's frames on `surface` (MIT-SHM, else XPutImage).
+pub fn presenter(surface: &Arc<Surface>) -> Box<dyn Presenter> {
+    Box::new(XPresenter {
+        surface: surface.clone(),
+        scratch: Vec::new(),
+        shm: None,
+        shm_refused: false,
+    })
+}
+
+impl Surface {
+    /// The drawable's size and depth at the last XGetGeometry.
+    pub fn geometry(&self) -> Geometry {
+        *lock(&self.geometry)
+    }
+
+    /// Asks the server for the drawable's size now (as glXMakeCurrent does); None when
+    /// it is gone or its display closed.
+    pub fn query_geometry(&self) -> Option<Geometry> {
+        let x = xlib::xlib()?;
+        if !xlib::is_open(self.display) {
+            return None;
+        }
+        // SAFETY: the display is open (checked just above).
+        let g = unsafe { xlib::geometry(x, self.display.address as *mut Display, self.drawable) }?;
+        *lock(&self.geometry) = g;
+        Some(g)
+    }
 }
 
 /// glXWaitGL / implicit flushes: presents a single-buffered drawable, follows its size.
@@ -485,6 +553,7 @@ impl Presenter for XPresenter {
         // SAFETY: as above.
         let ok = unsafe { put_image(x, dpy, s, fb, &mut self.scratch, self.shm.as_mut()) };
         if !ok {
+            s.lost.store(true, Ordering::SeqCst);
             xlib::note(
                 "glXSwapBuffers",
                 "XPutImage to the drawable failed (destroyed?)",
