@@ -13,8 +13,16 @@
 //! - `errors.c`, on both platforms: the error of each bad call, which must equal Mesa's
 //!   (calls where Mesa's error is not the spec's print to stderr and are not compared).
 //!
+//! - `x11_window.c`, under a private Xvfb, once with eglGetDisplay(Display *) and once
+//!   with eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR): a window surface on an X window of
+//!   the default visual, a scene shown with eglSwapBuffers, the window resized and drawn
+//!   again, read back with XGetImage. softgl must report its GL_RENDERER and
+//!   EGL_BAD_NATIVE_WINDOW for an XID that is no window (a call Mesa 22.3 crashes on, so
+//!   run on softgl only); stdout must equal Mesa's and the images have no pixel off.
+//!
 //! Skipped with a note when libglvnd's EGL (libegl-dev, libopengl-dev) is missing; the
-//! Mesa comparison when Mesa's EGL (libegl-mesa0) is.
+//! Mesa comparison when Mesa's EGL (libegl-mesa0) is; the X11 test when Xvfb or the
+//! libX11 headers are.
 
 mod support;
 
@@ -55,7 +63,7 @@ fn setup() -> Option<Setup> {
 /// be linked for want of libglvnd's libraries.
 fn compile(setup: &Setup, program: &str) -> Option<PathBuf> {
     let source = manifest().join("egl_tests").join(format!("{program}.c"));
-    build(setup, program, &[source])
+    build(setup, program, &[source], &[])
 }
 
 fn manifest() -> &'static Path {
@@ -63,7 +71,7 @@ fn manifest() -> &'static Path {
 }
 
 /// Links `sources` (with `c_tests/` on the include path) into `name` against libglvnd.
-fn build(setup: &Setup, name: &str, sources: &[PathBuf]) -> Option<PathBuf> {
+fn build(setup: &Setup, name: &str, sources: &[PathBuf], libs: &[&str]) -> Option<PathBuf> {
     let exe = setup.work.join(name);
     let out = Command::new("cc")
         .args([
@@ -76,7 +84,9 @@ fn build(setup: &Setup, name: &str, sources: &[PathBuf]) -> Option<PathBuf> {
         .arg(format!("-I{}", manifest().join("c_tests").display()))
         .arg(format!("-I{}", manifest().join("egl_tests").display()))
         .args(sources)
-        .args(["-lEGL", "-lOpenGL", "-lpthread", "-lm", "-o"])
+        .args(["-lEGL", "-lOpenGL"])
+        .args(libs)
+        .args(["-lpthread", "-lm", "-o"])
         .arg(&exe)
         .output()
         .expect("cc runs");
@@ -104,6 +114,18 @@ struct Run {
 
 /// Runs `exe` with one vendor library; Err with its output when it fails.
 fn run(setup: &Setup, exe: &Path, args: &[&str], vendor: Vendor) -> Result<Run, String> {
+    run_on(setup, exe, args, vendor, None)
+}
+
+/// [`run`], on X display `display` when there is one (then Mesa is not told to use the
+/// surfaceless platform).
+fn run_on(
+    setup: &Setup,
+    exe: &Path,
+    args: &[&str],
+    vendor: Vendor,
+    display: Option<&str>,
+) -> Result<Run, String> {
     let tag = match vendor {
         Vendor::Softgl => "softgl",
         Vendor::Mesa => "mesa",
@@ -137,6 +159,9 @@ fn run(setup: &Setup, exe: &Path, args: &[&str], vendor: Vendor) -> Result<Run, 
             .env("EGL_PLATFORM", "surfaceless")
             .env("LIBGL_ALWAYS_SOFTWARE", "1"),
     };
+    if let Some(display) = display {
+        command.env("DISPLAY", display).env_remove("EGL_PLATFORM");
+    }
     let mut child = command
         .spawn()
         .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
@@ -300,6 +325,7 @@ fn c_scenes_on_egl_match_mesa() {
             &setup,
             &format!("scene_{scene}"),
             &[source.clone(), shim.clone()],
+            &[],
         ) else {
             return;
         };
@@ -353,5 +379,75 @@ fn c_scenes_on_egl_match_mesa() {
         "egl scenes: {} built, {compared} compared with Mesa's EGL, {exact} with 0 pixels off",
         scenes.len()
     );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn x11_window_matches_mesa() {
+    if !support::tool_exists("Xvfb") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        eprintln!("egl x11_window: SKIPPED: no Xvfb or no <X11/Xlib.h> (Debian: apt-get install xvfb libx11-dev)");
+        return;
+    }
+    let Some(setup) = setup() else { return };
+    let source = manifest().join("egl_tests/x11_window.c");
+    let Some(exe) = build(&setup, "x11_window", &[source], &["-lX11"]) else {
+        return;
+    };
+    let mesa = mesa_available();
+    let xvfb = support::start_xvfb();
+    let display = Some(xvfb.display.as_str());
+    let mut failures = Vec::new();
+    for platform in ["get_display", "platform"] {
+        let image = |tag: &str| setup.work.join(format!("x11_window_{platform}.{tag}.pam"));
+        let softgl_image = image("softgl");
+        let path = softgl_image.to_str().expect("UTF-8 path");
+        let softgl = run_on(
+            &setup,
+            &exe,
+            &[platform, path, "bad_xid"],
+            Vendor::Softgl,
+            display,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            softgl.stderr.contains("GL_RENDERER: softgl"),
+            "{platform}: softgl's vendor library did not render:\n{}",
+            softgl.stderr
+        );
+        if !mesa {
+            continue;
+        }
+        let mesa_image = image("mesa");
+        let mesa_args = [platform, mesa_image.to_str().expect("UTF-8 path")];
+        let expected = match run_on(&setup, &exe, &mesa_args, Vendor::Mesa, display) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!("egl x11_window {platform}: Mesa comparison SKIPPED: {e}");
+                continue;
+            }
+        };
+        if !expected.stderr.contains("llvmpipe") {
+            eprintln!(
+                "egl x11_window {platform}: Mesa comparison SKIPPED: Mesa did not use llvmpipe"
+            );
+            continue;
+        }
+        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
+            failures.push(format!("{platform}: stdout differs at {d}"));
+        }
+        let a = support::read_image(&softgl_image).expect("softgl's image");
+        let e = support::read_image(&mesa_image).expect("Mesa's image");
+        let (off, total) = support::count_off(&a, &e);
+        println!("egl x11_window {platform}: {off} of {total} pixels off vs Mesa");
+        if off != 0 || a.dimensions() != e.dimensions() {
+            let diff = setup.work.join(format!("x11_window_{platform}.diff.png"));
+            let _ = support::diff_image(&a, &e).save(&diff);
+            failures.push(format!(
+                "{platform}: {off} of {total} pixels off vs Mesa (0 expected); see {}",
+                diff.display()
+            ));
+        }
+    }
+    drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -237,6 +237,11 @@ pub fn tool_exists(tool: &str) -> bool {
 
 /// Starts `Xvfb :N -screen 0 1024x768x24 -nolisten tcp` on the first free display number.
 pub fn start_xvfb() -> Xvfb {
+    start_xvfb_sized("1024x768x24")
+}
+
+/// [`start_xvfb`] with a screen of `geometry` (`WxHxDEPTH`).
+pub fn start_xvfb_sized(geometry: &str) -> Xvfb {
     for n in 140..240 {
         let socket = PathBuf::from(format!("/tmp/.X11-unix/X{n}"));
         if socket.exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
@@ -244,7 +249,7 @@ pub fn start_xvfb() -> Xvfb {
         }
         let display = format!(":{n}");
         let mut child = Command::new("Xvfb")
-            .args([&display, "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+            .args([&display, "-screen", "0", geometry, "-nolisten", "tcp"])
             .stdin(Stdio::null())
             .stdout(Stdio::null())
             .stderr(Stdio::null())
