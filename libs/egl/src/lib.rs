@@ -71,7 +71,7 @@ type ProcFn = unsafe extern "C" fn(*const c_char) -> *mut c_void;
 
 /// `__EGLapiImports`: what the vendor fills in. libEGL allocates it zeroed; the optional
 /// entry-point patching callbacks stay NULL (a speed-up the ABI says no vendor may rely
-/// on), and so does `findNativeDisplayPlatform` (no native displays yet).
+/// on), and so does `findNativeDisplayPlatform` (libEGL recognises X11 displays itself).
 #[repr(C)]
 pub struct Imports {
     pub get_platform_display:
