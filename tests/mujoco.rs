@@ -3,11 +3,14 @@
 //! overlay, and one scene at MuJoCo's default multisampling), rendered off-screen by
 //! `tests/mujoco/render.py` with `MUJOCO_GL=osmesa`: mujoco.Renderer's colour, depth
 //! and segmentation passes, and the low-level mjr_render / mjr_overlay / mjr_readPixels
-//! API. Each scene runs in its own process three times:
+//! API. Each scene runs in its own process four times:
 //!
 //! - Mesa llvmpipe: Debian's libOSMesa, `GALLIUM_DRIVER=llvmpipe` (the reference);
 //! - Mesa softpipe: the same library, `GALLIUM_DRIVER=softpipe`;
-//! - softgl: `LD_LIBRARY_PATH=<softgl lib dir>` (`support::lib_dir()`).
+//! - softgl: `LD_LIBRARY_PATH=<softgl lib dir>` (`support::lib_dir()`);
+//! - softgl through EGL: `MUJOCO_GL=egl` with libglvnd's libEGL and softgl's vendor
+//!   (`__EGL_VENDOR_LIBRARY_FILENAMES=<lib dir>/softgl_egl.json`, no LD_LIBRARY_PATH),
+//!   as users who left OSMesa run it; compared with Mesa as the OSMesa run is.
 //!
 //! MuJoCo picks its rendering path by the extensions it finds: with Mesa's
 //! GL_ARB_clip_control and GL_ARB_depth_buffer_float it renders with reversed float
@@ -70,6 +73,9 @@ enum Backend {
     Llvmpipe,
     Softpipe,
     Softgl,
+    /// softgl through libglvnd's libEGL with `MUJOCO_GL=egl`: softgl's EGL vendor
+    /// (`__EGL_VENDOR_LIBRARY_FILENAMES=<lib>/softgl_egl.json`), surfaceless.
+    SoftglEgl,
 }
 
 impl Backend {
@@ -78,9 +84,13 @@ impl Backend {
             Backend::Llvmpipe => "llvmpipe",
             Backend::Softpipe => "softpipe",
             Backend::Softgl => "softgl",
+            Backend::SoftglEgl => "softgl-egl",
         }
     }
 }
+
+/// libglvnd's libEGL, which the EGL run goes through.
+const GLVND_EGL: &str = "/usr/lib/x86_64-linux-gnu/libEGL.so.1";
 
 /// What an image file holds, which decides how it is compared.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -293,6 +303,13 @@ fn run(scene: &Scene, backend: Backend) -> Result<Run, String> {
             .env("GALLIUM_DRIVER", backend.name())
             .env("MESA_EXTENSION_OVERRIDE", MESA_HIDDEN),
         Backend::Softgl => command.env("LD_LIBRARY_PATH", support::lib_dir()),
+        Backend::SoftglEgl => command
+            .env("MUJOCO_GL", "egl")
+            .env("PYOPENGL_PLATFORM", "egl")
+            .env(
+                "__EGL_VENDOR_LIBRARY_FILENAMES",
+                support::lib_dir().join("softgl_egl.json"),
+            ),
     };
     let mut child = command
         .spawn()
@@ -564,6 +581,14 @@ fn check_gl(run: &Run, backend: Backend) -> Result<(), String> {
                 && source.split_whitespace().nth(1).is_some_and(in_softgl)
                 && libraries.iter().all(|l| in_softgl(l))
         }
+        // glvnd's libEGL and libOpenGL dispatch to softgl's vendor; no Mesa library.
+        Backend::SoftglEgl => {
+            renderer.contains("softgl")
+                && libraries.iter().any(|l| in_softgl(l))
+                && !libraries
+                    .iter()
+                    .any(|l| l.contains("mesa") || l.contains("gallium"))
+        }
         mesa => {
             renderer.contains(mesa.name())
                 && !source.split_whitespace().nth(1).is_some_and(in_softgl)
@@ -700,20 +725,32 @@ fn softgl_vs_mesa() {
         library.display()
     );
     let mut failures = Vec::new();
-    for m in mesa {
-        let softgl = match run(&m.scene, Backend::Softgl) {
+    let mut backends = vec![Backend::Softgl];
+    if Path::new(GLVND_EGL).exists() {
+        backends.push(Backend::SoftglEgl);
+    } else {
+        eprintln!(
+            "mujoco: MUJOCO_GL=egl SKIPPED: no {GLVND_EGL} (Debian: apt-get install libegl1)"
+        );
+    }
+    for (m, backend) in mesa
+        .iter()
+        .flat_map(|m| backends.iter().map(move |&b| (m, b)))
+    {
+        let who = backend.name();
+        let softgl = match run(&m.scene, backend) {
             Ok(r) => r,
             Err(e) => {
-                println!("mujoco {}: softgl FAILED", m.scene.name);
+                println!("mujoco {}: {who} FAILED", m.scene.name);
                 failures.push(e);
                 continue;
             }
         };
-        if let Err(e) = check_gl(&softgl, Backend::Softgl) {
+        if let Err(e) = check_gl(&softgl, backend) {
             failures.push(format!("{}: {e}", m.scene.name));
         }
         for line in softgl.stdout.lines().filter(|l| l.starts_with("gl_error")) {
-            println!("mujoco {} softgl {line}", m.scene.name);
+            println!("mujoco {} {who} {line}", m.scene.name);
         }
         let bounds = m.distances.iter().zip(&m.bounds);
         for (output, (mesa, bound)) in m.scene.outputs.iter().zip(bounds) {
@@ -729,7 +766,7 @@ fn softgl_vs_mesa() {
                 false => String::new(),
             };
             println!(
-                "mujoco {} {}: softgl-llvmpipe {distance}; llvmpipe-softpipe {mesa}{tighter}{}",
+                "mujoco {} {}: {who}-llvmpipe {distance}; llvmpipe-softpipe {mesa}{tighter}{}",
                 m.scene.name,
                 output.label,
                 if within { "" } else { "  FAILED" }
@@ -737,7 +774,7 @@ fn softgl_vs_mesa() {
             if !within {
                 let files = write_failure(&m.scene.name, output, actual, expected, mask.as_slice());
                 failures.push(format!(
-                    "{} {}: softgl is further from llvmpipe ({distance}) than allowed \
+                    "{} {}: {who} is further from llvmpipe ({distance}) than allowed \
                      ({} px; softpipe {mesa}); {files}",
                     m.scene.name, output.label, bound.off
                 ));
