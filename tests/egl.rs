@@ -210,6 +210,37 @@ fn prepare(program: &str) -> Option<(Setup, PathBuf, bool)> {
 }
 
 /// The first line where two outputs differ.
+/// Compares a program's run on softgl with its run on Mesa (`runs`), their stdout and
+/// the images they wrote (`images`): no line and no pixel may differ. A Mesa run that
+/// did not use llvmpipe is no reference: the comparison is skipped with a note.
+fn compare_with_mesa(
+    setup: &Setup,
+    (program, platform): (&str, &str),
+    (softgl, expected): (&Run, &Run),
+    (softgl_image, mesa_image): (&Path, &Path),
+    failures: &mut Vec<String>,
+) {
+    if !expected.stderr.contains("llvmpipe") {
+        eprintln!("egl {program} {platform}: Mesa comparison SKIPPED: Mesa did not use llvmpipe");
+        return;
+    }
+    if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
+        failures.push(format!("{platform}: stdout differs at {d}"));
+    }
+    let a = support::read_image(softgl_image).expect("softgl's image");
+    let e = support::read_image(mesa_image).expect("Mesa's image");
+    let (off, total) = support::count_off(&a, &e);
+    println!("egl {program} {platform}: {off} of {total} pixels off vs Mesa");
+    if off != 0 || a.dimensions() != e.dimensions() {
+        let diff = setup.work.join(format!("{program}_{platform}.diff.png"));
+        let _ = support::diff_image(&a, &e).save(&diff);
+        failures.push(format!(
+            "{platform}: {off} of {total} pixels off vs Mesa (0 expected); see {}",
+            diff.display()
+        ));
+    }
+}
+
 fn first_difference(actual: &str, expected: &str) -> Option<String> {
     let (a, e): (Vec<&str>, Vec<&str>) = (actual.lines().collect(), expected.lines().collect());
     (0..a.len().max(e.len())).find_map(|i| {
@@ -247,25 +278,9 @@ fn pbuffer_scene_matches_mesa() {
         let Some(expected) = run_mesa(&setup, &exe, &mesa_args) else {
             continue;
         };
-        if !expected.stderr.contains("llvmpipe") {
-            eprintln!("egl pbuffer {platform}: Mesa comparison SKIPPED: Mesa did not use llvmpipe");
-            continue;
-        }
-        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
-            failures.push(format!("{platform}: stdout differs at {d}"));
-        }
-        let a = support::read_image(&softgl_image).expect("softgl's image");
-        let e = support::read_image(&mesa_image).expect("Mesa's image");
-        let (off, total) = support::count_off(&a, &e);
-        println!("egl pbuffer {platform}: {off} of {total} pixels off vs Mesa");
-        if off != 0 || a.dimensions() != e.dimensions() {
-            let diff = setup.work.join(format!("pbuffer_{platform}.diff.png"));
-            let _ = support::diff_image(&a, &e).save(&diff);
-            failures.push(format!(
-                "{platform}: {off} of {total} pixels off vs Mesa (0 expected); see {}",
-                diff.display()
-            ));
-        }
+        let runs = (&softgl, &expected);
+        let images = (softgl_image.as_path(), mesa_image.as_path());
+        compare_with_mesa(&setup, ("pbuffer", platform), runs, images, &mut failures);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
@@ -426,27 +441,15 @@ fn x11_window_matches_mesa() {
                 continue;
             }
         };
-        if !expected.stderr.contains("llvmpipe") {
-            eprintln!(
-                "egl x11_window {platform}: Mesa comparison SKIPPED: Mesa did not use llvmpipe"
-            );
-            continue;
-        }
-        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
-            failures.push(format!("{platform}: stdout differs at {d}"));
-        }
-        let a = support::read_image(&softgl_image).expect("softgl's image");
-        let e = support::read_image(&mesa_image).expect("Mesa's image");
-        let (off, total) = support::count_off(&a, &e);
-        println!("egl x11_window {platform}: {off} of {total} pixels off vs Mesa");
-        if off != 0 || a.dimensions() != e.dimensions() {
-            let diff = setup.work.join(format!("x11_window_{platform}.diff.png"));
-            let _ = support::diff_image(&a, &e).save(&diff);
-            failures.push(format!(
-                "{platform}: {off} of {total} pixels off vs Mesa (0 expected); see {}",
-                diff.display()
-            ));
-        }
+        let runs = (&softgl, &expected);
+        let images = (softgl_image.as_path(), mesa_image.as_path());
+        compare_with_mesa(
+            &setup,
+            ("x11_window", platform),
+            runs,
+            images,
+            &mut failures,
+        );
     }
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));

@@ -10,7 +10,7 @@ use crate::{EGLConfig, EGLContext, EGLDeviceEXT, EGLDisplay, EGLSurface};
 use softgl::state::Visual;
 use softgl::winsys;
 use std::ffi::{c_char, c_void, CStr};
-use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::atomic::Ordering;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 /// The client extensions (eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)).
@@ -454,19 +454,7 @@ unsafe extern "C" fn eglCreatePbufferSurface(
             }
             (width, height) = (width.min(MAX_PBUFFER_SIZE), height.min(MAX_PBUFFER_SIZE));
         }
-        let surface = Arc::new(Surface {
-            config,
-            window: None,
-            width,
-            height,
-            largest,
-            owner: Mutex::new(None),
-            mipmap_level: AtomicI32::new(0),
-            swap_behavior: AtomicI32::new(EGL_BUFFER_DESTROYED),
-            multisample_resolve: AtomicI32::new(EGL_MULTISAMPLE_RESOLVE_DEFAULT),
-            swap_interval: AtomicI32::new(1),
-            content: Mutex::new(Content::Nothing),
-        });
+        let surface = Arc::new(Surface::new(config, None, (width, height), largest));
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
         Ok(handle)
@@ -538,19 +526,7 @@ fn window_surface(
                 info.geometry,
             )
         };
-        let surface = Arc::new(Surface {
-            config,
-            window: Some(presented),
-            width: 0,
-            height: 0,
-            largest: false,
-            owner: Mutex::new(None),
-            mipmap_level: AtomicI32::new(0),
-            swap_behavior: AtomicI32::new(EGL_BUFFER_DESTROYED),
-            multisample_resolve: AtomicI32::new(EGL_MULTISAMPLE_RESOLVE_DEFAULT),
-            swap_interval: AtomicI32::new(1),
-            content: Mutex::new(Content::Nothing),
-        });
+        let surface = Arc::new(Surface::new(config, Some(presented), (0, 0), false));
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
         Ok(handle)

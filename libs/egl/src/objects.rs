@@ -24,6 +24,29 @@ use std::thread::ThreadId;
 pub use softgl_gl::glx::context::Surface as XSurface;
 
 impl Surface {
+    /// A new surface of `config`: a window's (`window`, sized as the window is) or a
+    /// pbuffer of `width`×`height`, its attributes at their initial values.
+    pub fn new(
+        config: &'static Config,
+        window: Option<Arc<XSurface>>,
+        (width, height): (EGLint, EGLint),
+        largest: bool,
+    ) -> Surface {
+        Surface {
+            config,
+            window,
+            width,
+            height,
+            largest,
+            owner: Mutex::new(None),
+            mipmap_level: AtomicI32::new(0),
+            swap_behavior: AtomicI32::new(EGL_BUFFER_DESTROYED),
+            multisample_resolve: AtomicI32::new(EGL_MULTISAMPLE_RESOLVE_DEFAULT),
+            swap_interval: AtomicI32::new(1),
+            content: Mutex::new(Content::Nothing),
+        }
+    }
+
     /// Its size now: a pbuffer's as made, a window's at the last look (None: the
     /// window is gone).
     pub fn size(&self, ask_server: bool) -> Option<(EGLint, EGLint)> {
