@@ -496,6 +496,9 @@ pub struct Target<'a> {
     /// The sample of a multisample buffer being drawn (see [`Framebuffer::sample`]);
     /// None for a single-sample buffer.
     pub sample: Option<usize>,
+    /// While sample 0 of a multisample buffer is drawn: the same band of the other
+    /// samples' planes, so that a triangle shades each pixel once for all its samples.
+    pub more: Vec<Target<'a>>,
     total: &'a Samples,
 }
 
@@ -544,18 +547,8 @@ impl Target<'_> {
 impl Framebuffer {
     /// The whole framebuffer as one band.
     pub fn target(&mut self) -> Target<'_> {
-        let (width, rows) = (self.width, self.height);
-        Target {
-            width,
-            y0: 0,
-            rows,
-            color: &mut self.color,
-            depth: self.depth.as_mut().map(|d| (&mut d.values[..], d.bits)),
-            stencil: self.stencil.as_deref_mut(),
-            samples: 0,
-            sample: self.sample,
-            total: &self.samples,
-        }
+        let mut bands = self.bands_from(&[0]);
+        bands.pop().expect("one start makes one band")
     }
 
     /// The framebuffer cut into `bands` bands of whole rows, bottom first (fewer when
@@ -570,45 +563,89 @@ impl Framebuffer {
     /// the first 0; each band ends where the next starts, the last at the top row).
     pub fn bands_from(&mut self, starts: &[usize]) -> Vec<Target<'_>> {
         let (width, height) = (self.width, self.height);
-        let mut color = &mut self.color[..];
-        let mut depth = self.depth.as_mut().map(|d| (&mut d.values[..], d.bits));
-        let mut stencil = self.stencil.as_deref_mut();
         let total = &self.samples;
         let sample = self.sample;
-        let mut out = Vec::with_capacity(starts.len());
-        for (i, &y0) in starts.iter().enumerate() {
-            let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
-            let rows = end.saturating_sub(y0);
-            let len = rows * width;
-            let band_color;
-            (band_color, color) = std::mem::take(&mut color).split_at_mut(len);
-            let band_depth = depth.as_mut().map(|(values, bits)| {
-                let band;
-                (band, *values) = std::mem::take(values).split_at_mut(len);
-                (band, *bits)
-            });
-            let band_stencil = stencil.as_mut().map(|values| {
-                let band;
-                (band, *values) = std::mem::take(values).split_at_mut(len);
-                band
-            });
-            out.push(Target {
-                width,
-                y0,
-                rows,
-                color: band_color,
-                depth: band_depth,
-                stencil: band_stencil,
-                samples: 0,
-                sample,
-                total,
-            });
+        let mut out = split_bands(
+            (
+                &mut self.color,
+                self.depth.as_mut(),
+                self.stencil.as_deref_mut(),
+            ),
+            (width, height),
+            starts,
+            (sample, total),
+        );
+        // Sample 0 of a multisample buffer carries the other planes' same bands.
+        if sample == Some(0) {
+            for plane in &mut self.more_samples {
+                let planes = split_bands(
+                    (
+                        &mut plane.color,
+                        plane.depth.as_mut(),
+                        plane.stencil.as_deref_mut(),
+                    ),
+                    (width, height),
+                    starts,
+                    (sample, total),
+                );
+                for (band, more) in out.iter_mut().zip(planes) {
+                    band.more.push(more);
+                }
+            }
         }
         out
     }
 }
 
-/// Clears of at least this many pixels are shared between threads: a serial clear of a
+/// One set of buffers (colour, depth, stencil of `width`×`height`) cut into bands of
+/// whole rows starting at rows `starts` (see [`Framebuffer::bands_from`]).
+fn split_bands<'a>(
+    (color, depth, stencil): (
+        &'a mut [[u8; 4]],
+        Option<&'a mut DepthBuffer>,
+        Option<&'a mut [u8]>,
+    ),
+    (width, height): (usize, usize),
+    starts: &[usize],
+    (sample, total): (Option<usize>, &'a Samples),
+) -> Vec<Target<'a>> {
+    let mut color = color;
+    let mut depth = depth.map(|d| (&mut d.values[..], d.bits));
+    let mut stencil = stencil;
+    let mut out = Vec::with_capacity(starts.len());
+    for (i, &y0) in starts.iter().enumerate() {
+        let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
+        let rows = end.saturating_sub(y0);
+        let len = rows * width;
+        let band_color;
+        (band_color, color) = std::mem::take(&mut color).split_at_mut(len);
+        let band_depth = depth.as_mut().map(|(values, bits)| {
+            let band;
+            (band, *values) = std::mem::take(values).split_at_mut(len);
+            (band, *bits)
+        });
+        let band_stencil = stencil.as_mut().map(|values| {
+            let band;
+            (band, *values) = std::mem::take(values).split_at_mut(len);
+            band
+        });
+        out.push(Target {
+            width,
+            y0,
+            rows,
+            color: band_color,
+            depth: band_depth,
+            stencil: band_stencil,
+            samples: 0,
+            sample,
+            more: Vec::new(),
+            total,
+        });
+    }
+    out
+}
+
+/// Clears of at least this many pixels are shared between threads/// Clears of at least this many pixels are shared between threads: a serial clear of a
 /// big frame is a visible part of the calling thread's time (`bench/README.md`,
 /// "Tuning").
 const PARALLEL_CLEAR: usize = 256 * 1024;

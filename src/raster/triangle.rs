@@ -15,8 +15,8 @@ use crate::fragment::texture::{Coords, Stages, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
 use crate::fragment::{Fragments, SampleOps};
-use crate::framebuffer::Multisample;
 use crate::framebuffer::YAxis;
+use crate::framebuffer::{Multisample, Target};
 use crate::texture::UNITS as TEX_UNITS;
 
 /// An attribute plane: value = a0 + dadx·(x − x0) + dady·(y − y0), at pixel centres.
@@ -584,13 +584,120 @@ impl TriangleSetup {
         fragments: &mut Fragments,
     ) {
         match (fragments.target.sample, fragments.ops.multisample) {
-            (Some(k), Some(ops)) if ops.mask & (1 << k) != 0 => self
-                .at_sample(k, ops)
-                .rasterize_pixels(clip, shader, texture, fragments),
-            (Some(_), Some(_)) => {} // not in glSampleCoverage's mask
+            (Some(0), Some(ops)) if !fragments.target.more.is_empty() => {
+                self.rasterize_samples(clip, shader, texture, fragments, ops)
+            }
+            // Drawn with sample 0, every sample at once.
+            (Some(_), Some(_)) => {}
             // Single-sample, or GL_MULTISAMPLE off: every sample takes the centre's.
             _ => self.rasterize_pixels(clip, shader, texture, fragments),
         }
+    }
+
+    /// [`Self::rasterize`] into every sample of a multisample buffer at once (the band's
+    /// `more` planes beside sample 0's): coverage, depth and stencil per sample (the
+    /// copies [`Self::at_sample`] makes), the colour computed once per pixel at its
+    /// centre and written to each sample that takes it, as llvmpipe shades a pixel once
+    /// for all its samples.
+    fn rasterize_samples(
+        &self,
+        clip: &ClipRect,
+        shader: Option<Shader>,
+        texture: Option<&Stages>,
+        fragments: &mut Fragments,
+        ms: SampleOps,
+    ) {
+        let (ops, fb) = (fragments.ops, &mut *fragments.target);
+        let mut more = std::mem::take(&mut fb.more);
+        let n = 1 + more.len();
+        let copies: Vec<Self> = (0..n).map(|k| self.at_sample(k, ms)).collect();
+        let texture = texture.filter(|_| self.tex.is_some());
+        let band = ClipRect {
+            y0: clip.y0.max(fb.y0 as i32),
+            y1: clip.y1.min((fb.y0 + fb.rows) as i32),
+            ..*clip
+        };
+        let (width, y0) = (fb.width, fb.y0 as i64);
+        // Each sample's spans, row by row (bottom first).
+        let spans: Vec<Vec<(i64, i64, i64)>> = copies
+            .iter()
+            .map(|c| {
+                let mut rows = Vec::new();
+                c.spans(&band, |py, lo, hi| rows.push((py, lo, hi)));
+                rows
+            })
+            .collect();
+        let rows = spans.iter().flat_map(|s| s.first().zip(s.last()));
+        let (first, last) = rows.fold((i64::MAX, i64::MIN), |(a, b), (f, l)| {
+            (a.min(f.0), b.max(l.0))
+        });
+        let color_first = !ops.plain_color();
+        let mut next = vec![0usize; n];
+        let mut row_spans = vec![None; n];
+        for py in first..=last {
+            for k in 0..n {
+                row_spans[k] = None;
+                if let Some(&(row, lo, hi)) = spans[k].get(next[k]).filter(|s| s.0 == py) {
+                    debug_assert_eq!(row, py);
+                    row_spans[k] = Some((lo, hi));
+                    next[k] += 1;
+                }
+            }
+            let covered = row_spans.iter().flatten();
+            let (lo, hi) =
+                covered.fold((i64::MAX, i64::MIN), |(a, b), &(l, h)| (a.min(l), b.max(h)));
+            if lo >= hi {
+                continue;
+            }
+            let cy = py as f32 + 0.5 - self.origin.1;
+            let row = (py - y0) as usize * width;
+            let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
+            let last_quads: [QuadCache; TEX_UNITS] = Default::default();
+            for px in lo..hi {
+                if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
+                    continue;
+                }
+                let cx = px as f32 + 0.5 - self.origin.0;
+                let index = row + px as usize;
+                let mut shaded: Option<[f32; 4]> = None;
+                let mut color = || {
+                    *shaded.get_or_insert_with(|| {
+                        let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
+                        let mut texels = [[0.0; 4]; TEX_UNITS];
+                        let texel = texture.and_then(|stages| {
+                            for (k, stage) in stages.iter().enumerate() {
+                                texels[k] = self.texel_at(stage, k, px, py, &last_quads[k])?;
+                            }
+                            let primary = self.tex.as_ref()?.color(px, py);
+                            Some((stages, &texels[..stages.len()], primary))
+                        });
+                        self.color_at(cx, cy, w, shader, texel)
+                    })
+                };
+                for (k, copy) in copies.iter().enumerate() {
+                    let inside = row_spans[k].is_some_and(|(l, h)| px >= l && px < h);
+                    if !inside || ms.mask & (1 << k) == 0 {
+                        continue;
+                    }
+                    let target: &mut Target = if k == 0 { &mut *fb } else { &mut more[k - 1] };
+                    let z = copy.depth_at(px, py, (cx, cy));
+                    if color_first {
+                        // The alpha test needs the colour before the depth test.
+                        let Some(c) = copy.sample_alpha(color()) else {
+                            continue;
+                        };
+                        if ops.alpha_passes(&c) && ops.depth_test_fast(target, index, z) {
+                            target.samples += u64::from(ops.count);
+                            ops.write_color(target, index, &c);
+                        }
+                    } else if ops.depth_test_fast(target, index, z) {
+                        target.samples += u64::from(ops.count);
+                        ops.write_color(target, index, &color());
+                    }
+                }
+            }
+        }
+        fb.more = more;
     }
 
     /// The triangle as sample `k` of a multisample buffer sees it: coverage and depth
