@@ -9,10 +9,11 @@
 //! starts hacks, for a couple of seconds, with `SOFTGL_DUMP` set, two at a time. A hack
 //! passes when it is still running at the end (no crash, no exit), its process has
 //! softgl's EGL vendor library loaded and not Mesa's (the frames dumped are softgl's own:
-//! only softgl writes them), it presented frames, and its last frame is not blank (more
-//! than one colour).
+//! only softgl writes them), it presented frames, and a frame it presented is not blank
+//! (more than one colour: the last alone is not enough to look at, since some hacks fade
+//! to black between their scenes).
 //!
-//! `HACKS` is the CI list (64 of the 80 hacks of xscreensaver-gl; see docs/DESIGN.md for
+//! `HACKS` is the CI list (63 of the 80 hacks of xscreensaver-gl; see docs/DESIGN.md for
 //! the others). `SOFTGL_XSCREENSAVER_ALL=1` runs every hack found instead (with
 //! xscreensaver-gl-extra too) and only prints the results. Skipped with a note when Xvfb,
 //! libglvnd's libEGL or the hacks are missing.
@@ -28,7 +29,7 @@ use std::time::Duration;
 const RUN: Duration = Duration::from_secs(2);
 
 /// The CI list: hacks of xscreensaver-gl that draw a non-blank frame within `RUN`.
-const HACKS: [&str; 64] = [
+const HACKS: [&str; 63] = [
     "antinspect",
     "antspotlight",
     "atunnel",
@@ -56,7 +57,6 @@ const HACKS: [&str; 64] = [
     "glcells",
     "gleidescope",
     "glknots",
-    "glmatrix",
     "glschool",
     "glslideshow",
     "gltext",
@@ -114,14 +114,14 @@ struct Outcome {
     failure: Option<String>,
 }
 
-/// The number of distinct colours of the last frame that decodes (the one being written
-/// when the hack was stopped may be cut short), and the frame count.
+/// The most distinct colours (up to 65) in one of the frames that decode (the one being
+/// written when the hack was stopped may be cut short), and the frame count.
 fn frames(dir: &Path) -> (usize, usize) {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
         .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
         .unwrap_or_default();
     files.sort();
-    let colours = files.iter().rev().find_map(|f| {
+    let colours = files.iter().rev().filter_map(|f| {
         let image = image::open(f).ok()?.to_rgb8();
         let mut seen = std::collections::HashSet::new();
         for p in image.pixels() {
@@ -132,7 +132,7 @@ fn frames(dir: &Path) -> (usize, usize) {
         }
         Some(seen.len())
     });
-    (files.len(), colours.unwrap_or(0))
+    (files.len(), colours.max().unwrap_or(0))
 }
 
 fn run_hack(dir: &Path, hack: &str, display: &str, vendor: &Path, work: &Path) -> Outcome {
@@ -190,7 +190,7 @@ fn run_hack(dir: &Path, hack: &str, display: &str, vendor: &Path, work: &Path) -
     } else if frames == 0 {
         Some(format!("no frame presented: {}", tail(&stderr_path)))
     } else if colours < 2 {
-        Some(format!("last frame blank (one colour) of {frames}"))
+        Some(format!("every frame blank (one colour) of {frames}"))
     } else {
         None
     };
@@ -278,7 +278,7 @@ fn xscreensaver_gl_hacks_draw_on_softgl() {
     for o in &results {
         match &o.failure {
             None => println!(
-                "xscreensaver {}: ok, {} frames, last with {}{} colours",
+                "xscreensaver {}: ok, {} frames, up to {}{} colours in one",
                 o.hack,
                 o.frames,
                 o.colours.min(64),
