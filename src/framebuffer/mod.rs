@@ -144,9 +144,11 @@ pub struct SamplePlane {
 /// Multisampling as llvmpipe does it (4 samples, the only count it offers besides 1):
 /// coverage, depth and stencil per sample at its standard positions; the colour computed
 /// once per pixel at the pixel centre (no sample shading) and written to each sample
-/// covered. softgl keeps sample k of every pixel in one plane and draws a primitive once
-/// per plane (`draw_into`), the rasterizers testing coverage and interpolating depth at
-/// that plane's sample (`Target::sample`).
+/// covered. softgl keeps sample k of every pixel in one plane. `draw_into` draws once per
+/// plane (`Target::sample`); triangles (lines and points there are triangles) draw every
+/// sample in sample 0's pass, whose band carries the other planes (`Target::more`), and
+/// the passes of the others take the rest: pixel rectangles, textured lines and points,
+/// sprites, clears.
 pub struct Multisample;
 
 impl Multisample {

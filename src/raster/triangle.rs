@@ -82,6 +82,20 @@ fn llvmpipe_depth(v: [&RasterVertex; 3]) -> Option<Plane> {
     Some(setup.plane(setup.order.map(|i| v[i].pos[2])))
 }
 
+/// A fragment's colour for sample `k` through alpha to coverage (None: the sample is not
+/// covered; llvmpipe keeps sample k of n where alpha > k/n) and alpha to one.
+#[inline]
+fn sample_alpha(k: usize, ops: SampleOps, mut color: [f32; 4]) -> Option<[f32; 4]> {
+    let n = Multisample::SAMPLES as f32;
+    if ops.alpha_to_coverage && color[3] <= k as f32 / n {
+        return None;
+    }
+    if ops.alpha_to_one {
+        color[3] = 1.0;
+    }
+    Some(color)
+}
+
 /// Twice the signed area of the triangle in snapped fixed-point window coordinates
 /// (positive: counter-clockwise). Zero means degenerate: nothing is drawn. This decides
 /// both facing and coverage, so the two always agree.
@@ -128,9 +142,6 @@ pub struct TriangleSetup {
     varyings: Option<[Plane; VARYINGS]>,
     /// Texture coordinates s, t, q (·1/w) and 1/w, set up as llvmpipe does.
     tex: Option<TexPlanes>,
-    /// The sample of a multisample buffer this copy draws, and the multisample
-    /// operations (see [`TriangleSetup::at_sample`]).
-    sample: Option<(usize, SampleOps)>,
     /// Depth as llvmpipe computes it, where the positions are its window's
     /// ([`Extras::llvmpipe_depth`]): `lp_state_setup.c`'s plane (a0 at pixel (0, 0)),
     /// evaluated as `fma(dady, y, fma(dadx, x, a0))` at the pixel's integer coordinates.
@@ -383,7 +394,6 @@ impl TriangleSetup {
             z: plane(v[0].pos[2], v[1].pos[2], v[2].pos[2]),
             inv_w: plane(inv_w[0], inv_w[1], inv_w[2]),
             color,
-            sample: None,
             exact_z: extras.llvmpipe_depth.then(|| llvmpipe_depth(v)).flatten(),
         });
         if let (Some(setup), Some(stipple)) = (&mut setup, &extras.stipple) {
@@ -529,6 +539,31 @@ impl TriangleSetup {
         Some(texture.sample(st, Some(&quad)))
     }
 
+    /// The fragment colour at window pixel (px, py), centre offset `centre` from the
+    /// setup origin: 1/w there, the texels of the draw's stages, then [`Self::color_at`].
+    #[inline]
+    fn shade(
+        &self,
+        px: i64,
+        py: i64,
+        centre: (f32, f32),
+        shader: Option<Shader>,
+        texture: Option<&Stages>,
+        last_quads: &[QuadCache; TEX_UNITS],
+    ) -> [f32; 4] {
+        let (cx, cy) = centre;
+        let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
+        let mut texels = [[0.0; 4]; TEX_UNITS];
+        let texel = texture.and_then(|stages| {
+            for (k, stage) in stages.iter().enumerate() {
+                texels[k] = self.texel_at(stage, k, px, py, &last_quads[k])?;
+            }
+            let primary = self.tex.as_ref()?.color(px, py);
+            Some((stages, &texels[..stages.len()], primary))
+        });
+        self.color_at(cx, cy, w, shader, texel)
+    }
+
     /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given,
     /// with `texel` through the texture environment when texturing.
     #[inline]
@@ -610,7 +645,7 @@ impl TriangleSetup {
         let (ops, fb) = (fragments.ops, &mut *fragments.target);
         let mut more = std::mem::take(&mut fb.more);
         let n = 1 + more.len();
-        let copies: Vec<Self> = (0..n).map(|k| self.at_sample(k, ms)).collect();
+        let copies: Vec<Self> = (0..n).map(|k| self.at_sample(k)).collect();
         let texture = texture.filter(|_| self.tex.is_some());
         let band = ClipRect {
             y0: clip.y0.max(fb.y0 as i32),
@@ -662,16 +697,7 @@ impl TriangleSetup {
                 let mut shaded: Option<[f32; 4]> = None;
                 let mut color = || {
                     *shaded.get_or_insert_with(|| {
-                        let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
-                        let mut texels = [[0.0; 4]; TEX_UNITS];
-                        let texel = texture.and_then(|stages| {
-                            for (k, stage) in stages.iter().enumerate() {
-                                texels[k] = self.texel_at(stage, k, px, py, &last_quads[k])?;
-                            }
-                            let primary = self.tex.as_ref()?.color(px, py);
-                            Some((stages, &texels[..stages.len()], primary))
-                        });
-                        self.color_at(cx, cy, w, shader, texel)
+                        self.shade(px, py, (cx, cy), shader, texture, &last_quads)
                     })
                 };
                 for (k, copy) in copies.iter().enumerate() {
@@ -683,7 +709,7 @@ impl TriangleSetup {
                     let z = copy.depth_at(px, py, (cx, cy));
                     if color_first {
                         // The alpha test needs the colour before the depth test.
-                        let Some(c) = copy.sample_alpha(color()) else {
+                        let Some(c) = sample_alpha(k, ms, color()) else {
                             continue;
                         };
                         if ops.alpha_passes(&c) && ops.depth_test_fast(target, index, z) {
@@ -702,13 +728,12 @@ impl TriangleSetup {
 
     /// The triangle as sample `k` of a multisample buffer sees it: coverage and depth
     /// at the sample's point (1/256 pixel from each pixel centre), the colour and the
-    /// other attributes still at the centre (llvmpipe shades once per pixel), through
-    /// the multisample operations `ops`. The triangle moves by −offset for coverage; the
-    /// depth plane's constant takes the step to the sample.
-    fn at_sample(&self, k: usize, ops: SampleOps) -> Self {
+    /// other attributes still at the centre (llvmpipe shades once per pixel). The
+    /// triangle moves by −offset for coverage; the depth plane's constant takes the step
+    /// to the sample.
+    fn at_sample(&self, k: usize) -> Self {
         let (ox, oy) = Multisample::offset(k);
         let mut at = self.clone();
-        at.sample = Some((k, ops));
         at.move_coverage((-ox, -oy));
         let (dx, dy) = (ox as f32 / ONE as f32, oy as f32 / ONE as f32);
         at.z.a0 += self.z.dadx * dx + self.z.dady * dy;
@@ -779,49 +804,20 @@ impl TriangleSetup {
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let index = row + px as usize;
                 let z = self.depth_at(px, py, (cx, cy));
-                let color = |this: &Self| {
-                    let w = 1.0 / (this.inv_w.a0 + this.inv_w.dadx * cx + this.inv_w.dady * cy);
-                    let mut texels = [[0.0; 4]; TEX_UNITS];
-                    let texel = texture.and_then(|stages| {
-                        for (k, stage) in stages.iter().enumerate() {
-                            texels[k] = this.texel_at(stage, k, px, py, &last_quads[k])?;
-                        }
-                        let primary = this.tex.as_ref()?.color(px, py);
-                        Some((stages, &texels[..stages.len()], primary))
-                    });
-                    this.color_at(cx, cy, w, shader, texel)
-                };
+                let color = || self.shade(px, py, (cx, cy), shader, texture, &last_quads);
                 if color_first {
                     // The alpha test needs the colour before the depth test.
-                    let Some(c) = self.sample_alpha(color(self)) else {
-                        continue;
-                    };
+                    let c = color();
                     if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
                         fb.samples += u64::from(ops.count);
                         ops.write_color(fb, index, &c);
                     }
                 } else if ops.depth_test_fast(fb, index, z) {
                     fb.samples += u64::from(ops.count);
-                    ops.write_color(fb, index, &color(self));
+                    ops.write_color(fb, index, &color());
                 }
             }
         });
-    }
-
-    /// A fragment's colour through alpha to coverage (None: this sample is not
-    /// covered; llvmpipe keeps sample k of n where alpha > k/n) and alpha to one.
-    #[inline]
-    fn sample_alpha(&self, mut color: [f32; 4]) -> Option<[f32; 4]> {
-        if let Some((k, ops)) = self.sample {
-            let n = Multisample::SAMPLES as f32;
-            if ops.alpha_to_coverage && color[3] <= k as f32 / n {
-                return None;
-            }
-            if ops.alpha_to_one {
-                color[3] = 1.0;
-            }
-        }
-        Some(color)
     }
 
     /// The lowest and highest snapped fixed-point y of the triangle's vertices.
@@ -845,12 +841,11 @@ impl TriangleSetup {
                 px as f32 + 0.5 - self.origin.0,
                 py as f32 + 0.5 - self.origin.1,
             );
-            let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
             emit(&Fragment {
                 x: px as i32,
                 y: py as i32,
                 z: self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
-                color: self.color_at(cx, cy, w, None, None),
+                color: self.shade(px, py, (cx, cy), None, None, &Default::default()),
             });
         });
     }
