@@ -5,7 +5,10 @@
 //! compiled with `#[target_feature(enable = "avx2")]` (8 lanes), called when [`avx2`]
 //! says the CPU has it. Both copies compute the same bytes: vector instructions are the
 //! same IEEE operations, and Rust never fuses a multiply and an add by itself (FMA stays
-//! off). `SOFTGL_SIMD=0` (or [`force_baseline`]) runs the baseline copies, so tests can
+//! off). Where llvmpipe fuses one (its planes, `fma(dady, y, fma(dadx, x, a0))`), the
+//! baseline rounds once in f64 (`raster::line::fused_mul_add`) and a copy compiled with
+//! `#[target_feature(enable = "fma")]` runs `f32::mul_add` as one instruction: the
+//! same value. `SOFTGL_SIMD=0` (or [`force_baseline`]) runs the baseline copies, so tests can
 //! compare the two.
 //!
 //! The triangle blocks' colour and depth arithmetic is written with `core::arch`
@@ -27,8 +30,9 @@ const AVX2: u8 = 2;
 
 static CHOICE: AtomicU8 = AtomicU8::new(UNKNOWN);
 
-/// Whether the AVX2 copies run: the CPU has AVX2 and neither `SOFTGL_SIMD=0` nor
-/// [`force_baseline`] said otherwise.
+/// Whether the AVX2 copies run: the CPU has AVX2 and FMA (every AVX2 CPU made has both;
+/// the copies use FMA where the baseline emulates one rounding) and neither
+/// `SOFTGL_SIMD=0` nor [`force_baseline`] said otherwise.
 #[inline]
 pub fn avx2() -> bool {
     match CHOICE.load(Ordering::Relaxed) {
@@ -45,7 +49,9 @@ fn detected() -> bool {
     let allowed = std::env::var("SOFTGL_SIMD").map_or(true, |v| v.trim() != "0");
     #[cfg(target_arch = "x86_64")]
     {
-        allowed && std::arch::is_x86_feature_detected!("avx2")
+        allowed
+            && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

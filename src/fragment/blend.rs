@@ -55,7 +55,7 @@ pub struct Blend {
 }
 
 /// a·b/255 rounded to nearest, exactly, in integers: llvmpipe's unorm8 multiply.
-#[inline]
+#[inline(always)]
 fn mul8(a: u8, b: u8) -> u8 {
     let t = a as u32 * b as u32 + 128;
     ((t + (t >> 8)) >> 8) as u8
@@ -81,9 +81,10 @@ impl Blend {
         }
     }
 
-    /// One blend factor in 8 bits for `channel` (3 = alpha).
-    fn factor(&self, factor: GLenum, src: &[u8; 4], dst: &[u8; 4], channel: usize) -> u8 {
-        let c = self.constant.map(super::to_unorm8);
+    /// One blend factor in 8 bits for `channel` (3 = alpha), `c` the constant colour in
+    /// 8 bits.
+    #[inline(always)]
+    fn factor(factor: GLenum, src: &[u8; 4], dst: &[u8; 4], c: &[u8; 4], channel: usize) -> u8 {
         match factor {
             GL_ZERO => 0,
             GL_ONE => 255,
@@ -110,23 +111,59 @@ impl Blend {
     /// blend runs in 8-bit fixed point (a·b/255 rounded, sums saturating). Measured:
     /// white at alpha 0.5 over 26 gives 141, where float blending gives 140.
     pub fn apply(&self, src: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
-        let s = src.map(super::to_unorm8);
-        std::array::from_fn(|i| {
+        let s = [
+            super::to_unorm8(src[0]),
+            super::to_unorm8(src[1]),
+            super::to_unorm8(src[2]),
+            super::to_unorm8(src[3]),
+        ];
+        if self.src_rgb == GL_SRC_ALPHA
+            && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
+            && self.src_alpha == GL_SRC_ALPHA
+            && self.dst_alpha == GL_ONE_MINUS_SRC_ALPHA
+            && self.equation_rgb == GL_FUNC_ADD
+            && self.equation_alpha == GL_FUNC_ADD
+        {
+            // The "over" operator most programs blend with, without the factors' match.
+            let (a, keep) = (s[3], 255 - s[3]);
+            return std::array::from_fn(|i| mul8(s[i], a).saturating_add(mul8(dst[i], keep)));
+        }
+        // The constant colour converts once per fragment, and only when a factor reads
+        // it (converting it in every factor was a fifth of a blended textured fill).
+        let constant = |f: GLenum| (GL_CONSTANT_COLOR..=GL_ONE_MINUS_CONSTANT_ALPHA).contains(&f);
+        let c = if constant(self.src_rgb)
+            || constant(self.dst_rgb)
+            || constant(self.src_alpha)
+            || constant(self.dst_alpha)
+        {
+            self.constant.map(super::to_unorm8)
+        } else {
+            [0; 4]
+        };
+        // A plain loop the compiler unrolls (`array::from_fn`'s closure stayed a call
+        // per channel: callgrind counted 380 instructions a fragment here).
+        let mut out = [0u8; 4];
+        for i in 0..4 {
             let (sf, df, eq) = if i == 3 {
                 (self.src_alpha, self.dst_alpha, self.equation_alpha)
             } else {
                 (self.src_rgb, self.dst_rgb, self.equation_rgb)
             };
-            let a = mul8(s[i], self.factor(sf, &s, &dst, i));
-            let b = mul8(dst[i], self.factor(df, &s, &dst, i));
-            match eq {
-                GL_FUNC_SUBTRACT => a.saturating_sub(b),
-                GL_FUNC_REVERSE_SUBTRACT => b.saturating_sub(a),
+            out[i] = match eq {
                 GL_MIN => s[i].min(dst[i]),
                 GL_MAX => s[i].max(dst[i]),
-                _ => a.saturating_add(b),
-            }
-        })
+                _ => {
+                    let a = mul8(s[i], Self::factor(sf, &s, &dst, &c, i));
+                    let b = mul8(dst[i], Self::factor(df, &s, &dst, &c, i));
+                    match eq {
+                        GL_FUNC_SUBTRACT => a.saturating_sub(b),
+                        GL_FUNC_REVERSE_SUBTRACT => b.saturating_sub(a),
+                        _ => a.saturating_add(b),
+                    }
+                }
+            };
+        }
+        out
     }
 }
 
@@ -201,6 +238,28 @@ mod tests {
         assert_eq!(out, [128, 0, 127, 191]);
         // Mesa's figure: white at alpha 0.5 over 26 blends to 141.
         assert_eq!(b.apply(&[1.0, 1.0, 1.0, 0.5], [26, 26, 26, 255])[0], 141);
+        // The "over" shortcut gives what the general factors give.
+        for s in (0..=255).step_by(5) {
+            for d in (0..=255).step_by(7) {
+                let src = [
+                    s as f32 / 255.0,
+                    0.5,
+                    1.0 - s as f32 / 255.0,
+                    s as f32 / 300.0,
+                ];
+                let dst = [d as u8, 255 - d as u8, 17, d as u8];
+                let mut out = [0u8; 4];
+                for i in 0..4 {
+                    let (sf, df) = (b.src_rgb, b.dst_rgb);
+                    let s8 = src.map(super::super::to_unorm8);
+                    let c = [0; 4];
+                    let a = mul8(s8[i], Blend::factor(sf, &s8, &dst, &c, i));
+                    let z = mul8(dst[i], Blend::factor(df, &s8, &dst, &c, i));
+                    out[i] = a.saturating_add(z);
+                }
+                assert_eq!(b.apply(&src, dst), out, "src {src:?} dst {dst:?}");
+            }
+        }
         assert_eq!(logic_op(GL_XOR, 0b1100, 0b1010), 0b0110);
         assert_eq!(logic_op(GL_SET, 0, 0), 255);
         assert!(is_blend_factor(GL_SRC_ALPHA_SATURATE, false));

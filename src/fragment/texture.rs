@@ -258,7 +258,7 @@ const LLVMPIPE_LAST_LOD: f32 = 15.0;
 
 /// Which level(s) to sample and how.
 #[derive(Clone, Copy, Debug)]
-struct Lod {
+pub struct Lod {
     filter: Filter,
     level0: usize,
     /// A pixel needing GL_NEAREST that the float path samples with its linear filter
@@ -287,22 +287,44 @@ fn fast_log2(x: f32) -> f32 {
 }
 
 /// `a + ((w·(b − a) + 128) >> 8)` per channel: llvmpipe's 8-bit lerp with 8-bit
-/// weights (a rounding `pmulhrsw` of w and (b − a)·2⁷).
+/// weights (a rounding `pmulhrsw` of w and (b − a)·2⁷), w in 0..=255.
 #[inline]
 fn lerp8(w: i32, a: [u8; 4], b: [u8; 4]) -> [u8; 4] {
-    // Written out per channel: `array::from_fn` here was not inlined (36% of a
-    // trilinear frame in a profile).
+    Spread::of(a).lerp(w, Spread::of(b)).texel()
+}
+
+/// A texel's four 8-bit channels in the 16-bit lanes of a u64, so that a lerp runs on
+/// all four at once in integer arithmetic. The per-channel loops here cost a call
+/// per channel, or four times the work (36% of a trilinear frame in one profile).
+#[derive(Clone, Copy)]
+struct Spread(u64);
+
+impl Spread {
+    const LOW_BYTES: u64 = 0x00FF_00FF_00FF_00FF;
+
     #[inline(always)]
-    fn one(w: i32, a: u8, b: u8) -> u8 {
-        let (a, b) = (i32::from(a), i32::from(b));
-        (a + ((w * (b - a) + 128) >> 8)) as u8
+    fn of(texel: [u8; 4]) -> Spread {
+        let v = u64::from(u32::from_le_bytes(texel));
+        let v = (v | v << 16) & 0x0000_FFFF_0000_FFFF;
+        Spread((v | v << 8) & Self::LOW_BYTES)
     }
-    [
-        one(w, a[0], b[0]),
-        one(w, a[1], b[1]),
-        one(w, a[2], b[2]),
-        one(w, a[3], b[3]),
-    ]
+
+    #[inline(always)]
+    fn texel(self) -> [u8; 4] {
+        let v = self.0;
+        let v = (v | v >> 8) & 0x0000_FFFF_0000_FFFF;
+        ((v | v >> 16) as u32).to_le_bytes()
+    }
+
+    /// [`lerp8`] towards `b`: `a + ((w·(b − a) + 128) >> 8)` is
+    /// `(a·(256 − w) + b·w + 128) >> 8` (the shift floors either way), whose terms are
+    /// never negative and stay below 2^16 in each lane.
+    #[inline(always)]
+    fn lerp(self, w: i32, b: Spread) -> Spread {
+        let w = w as u64;
+        let sum = self.0 * (256 - w) + b.0 * w + 0x0080_0080_0080_0080;
+        Spread((sum >> 8) & Self::LOW_BYTES)
+    }
 }
 
 #[inline]
@@ -689,7 +711,15 @@ impl Texturing {
         self.sample_lod(st, self.lod(st, quad))
     }
 
-    fn sample_lod(&self, st: Coords, lod: Lod) -> [f32; 4] {
+    /// The level of detail every pixel of a quad with coordinates `quad` shares, for
+    /// [`Self::sample_lod`]; None where each pixel has its own (mipmapped cube maps).
+    pub fn quad_lod(&self, quad: &[Coords; 3]) -> Option<Lod> {
+        let own = self.cube && self.mip != Mip::None;
+        (!own).then(|| self.lod(quad[0], Some(quad)))
+    }
+
+    /// The texel colour at texture coordinates `st` sampled as `lod` says.
+    pub fn sample_lod(&self, st: Coords, lod: Lod) -> [f32; 4] {
         let (levels, st) = if self.cube {
             let (face, st) = cube_lookup(st, self.needs_lod());
             (&self.faces[face], st)
@@ -776,9 +806,9 @@ impl Texturing {
             }
             Filter::Linear => {
                 let (i0, i1, ws) = linear8(st[0], sizes[0], self.wrap[0]);
+                let texel = |i, j, k| Spread::of(Self::texel(level, i, j, k));
                 if dims == 1 {
-                    let a = Self::texel(level, i0, 0, 0);
-                    return lerp8(ws, a, Self::texel(level, i1, 0, 0));
+                    return texel(i0, 0, 0).lerp(ws, texel(i1, 0, 0)).texel();
                 }
                 let (j0, j1, wt) = linear8(st[1], sizes[1], self.wrap[1]);
                 let (k0, k1, wr) = if dims == 3 {
@@ -786,21 +816,14 @@ impl Texturing {
                 } else {
                     (0, 0, 0)
                 };
-                let texel = |i, j, k| Self::texel(level, i, j, k);
-                let slice0 = lerp8(
-                    wt,
-                    lerp8(ws, texel(i0, j0, k0), texel(i1, j0, k0)),
-                    lerp8(ws, texel(i0, j1, k0), texel(i1, j1, k0)),
-                );
+                let slice = |k| {
+                    let row = |j| texel(i0, j, k).lerp(ws, texel(i1, j, k));
+                    row(j0).lerp(wt, row(j1))
+                };
                 if dims == 2 {
-                    return slice0;
+                    return slice(k0).texel();
                 }
-                let slice1 = lerp8(
-                    wt,
-                    lerp8(ws, texel(i0, j0, k1), texel(i1, j0, k1)),
-                    lerp8(ws, texel(i0, j1, k1), texel(i1, j1, k1)),
-                );
-                lerp8(wr, slice0, slice1)
+                slice(k0).lerp(wr, slice(k1)).texel()
             }
         }
     }
@@ -1129,6 +1152,21 @@ mod tests {
         assert_eq!(lerp8(128, [255; 4], [0; 4]), [128; 4]);
         assert_eq!(lerp8(64, [0; 4], [2; 4]), [1; 4]);
         assert_eq!(lerp8(0, [9; 4], [200; 4]), [9; 4]);
+        // The four channels at once equal llvmpipe's formula per channel, for every
+        // weight and pair of values (each lane beside neighbours that differ).
+        for w in 0..256 {
+            for a in 0..256 {
+                for b in (0..256).step_by(3) {
+                    let one = |a: i32, b: i32| (a + ((w * (b - a) + 128) >> 8)) as u8;
+                    let (a8, b8) = (a as u8, b as u8);
+                    let texel_a = [a8, 255 - a8, b8, a8 / 2];
+                    let texel_b = [b8, 255 - b8, a8, b8 / 3];
+                    let expected =
+                        std::array::from_fn(|c| one(i32::from(texel_a[c]), i32::from(texel_b[c])));
+                    assert_eq!(lerp8(w, texel_a, texel_b), expected, "w {w} a {a} b {b}");
+                }
+            }
+        }
     }
 
     #[test]

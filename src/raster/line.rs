@@ -174,14 +174,17 @@ impl AttrPlane {
 /// target feature `mul_add` is a libm call, which made line rasterization three times
 /// slower. The product of two f32 is exact in f64 and the f64 sum is rounded once; rounding
 /// that to f32 again is correct unless the f64 sum landed exactly halfway between two f32
-/// (or is subnormal, huge or not finite as an f32), and only then is libm asked.
+/// (or is subnormal, huge or not finite as an f32), and only then is libm asked. An f64
+/// sum of 0 is exact (and signed as the fused one). Code compiled with the `fma` target
+/// feature calls `f32::mul_add` instead (see `simd`).
 #[inline]
 pub(crate) fn fused_mul_add(a: f32, b: f32, c: f32) -> f32 {
     let sum = f64::from(a) * f64::from(b) + f64::from(c);
     const HALF_F32_ULP: u64 = 1 << 28; // f64 has 29 more mantissa bits than f32
     let magnitude = sum.abs();
     let halfway = sum.to_bits() & ((HALF_F32_ULP << 1) - 1) == HALF_F32_ULP;
-    if !halfway && magnitude >= f64::from(f32::MIN_POSITIVE) && magnitude <= f64::from(f32::MAX) {
+    let normal = magnitude >= f64::from(f32::MIN_POSITIVE) && magnitude <= f64::from(f32::MAX);
+    if !halfway && (normal || sum == 0.0) {
         sum as f32
     } else {
         a.mul_add(b, c)

@@ -11,7 +11,7 @@ use super::fixed::{snap, Edge, ONE};
 use super::line::fused_mul_add;
 use super::{ClipRect, RasterVertex};
 use crate::fragment::fog::Fog;
-use crate::fragment::texture::{Coords, Stages, Texturing};
+use crate::fragment::texture::{Coords, Lod, Stages, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
 use crate::fragment::{Fragments, SampleOps};
@@ -151,8 +151,9 @@ pub struct TriangleSetup {
 /// A textured fragment's stages, their texels (one per stage) and its primary colour.
 type StageTexels<'a> = (&'a Stages, &'a [[f32; 4]], [f32; 4]);
 
-/// The texture coordinates of the last 2×2 quad a row's pixels used, by its first pixel.
-type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3])>>;
+/// The texture coordinates of the last 2×2 quad a row's pixels used, by its first pixel,
+/// and its level of detail where the quad's pixels share one.
+type QuadCache = std::cell::Cell<Option<((i64, i64), [Coords; 3], Option<Lod>)>>;
 
 /// Texture-coordinate planes as llvmpipe's setup computes them (`lp_state_setup.c`,
 /// see `pixel_rect::quad`): in gallium's y-down window, a0 at pixel (0, 0), evaluated as
@@ -213,11 +214,36 @@ impl TexPlanes {
     }
 
     /// Stage `stage`'s (s/q, t/q, and with `three_d` r/q, else 0) at window pixel
-    /// (px, py).
+    /// (px, py). Runs the FMA copy when the CPU has it (see `simd`).
     #[inline]
+    #[allow(unsafe_code)] // calls the FMA copy once its run-time check passed
     fn at(&self, stage: usize, px: i64, py: i64, three_d: bool) -> Coords {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found FMA on this CPU, all the copy enables.
+            return unsafe { self.at_fma(stage, px, py, three_d) };
+        }
+        self.at_with(fused_mul_add, stage, px, py, three_d)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "fma")]
+    fn at_fma(&self, stage: usize, px: i64, py: i64, three_d: bool) -> Coords {
+        self.at_with(f32::mul_add, stage, px, py, three_d)
+    }
+
+    /// [`Self::at`] with `fma` the fused multiply-add (one rounding either way).
+    #[inline(always)]
+    fn at_with(
+        &self,
+        fma: impl Fn(f32, f32, f32) -> f32,
+        stage: usize,
+        px: i64,
+        py: i64,
+        three_d: bool,
+    ) -> Coords {
         let (x, y) = (px as f32, self.axis.row(py) as f32);
-        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+        let eval = |p: &Plane| fma(p.dady, y, fma(p.dadx, x, p.a0));
         let [s, t, q, r] = match stage {
             0 => &self.first,
             k => &self.more[k - 1],
@@ -229,11 +255,30 @@ impl TexPlanes {
         [s * rq, t * rq, r]
     }
 
-    /// The primary colour at window pixel (px, py).
+    /// The primary colour at window pixel (px, py). Runs the FMA copy when the CPU has
+    /// it (see `simd`).
     #[inline]
+    #[allow(unsafe_code)] // calls the FMA copy once its run-time check passed
     fn color(&self, px: i64, py: i64) -> [f32; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found FMA on this CPU, all the copy enables.
+            return unsafe { self.color_fma(px, py) };
+        }
+        self.color_with(fused_mul_add, px, py)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "fma")]
+    fn color_fma(&self, px: i64, py: i64) -> [f32; 4] {
+        self.color_with(f32::mul_add, px, py)
+    }
+
+    /// [`Self::color`] with `fma` the fused multiply-add.
+    #[inline(always)]
+    fn color_with(&self, fma: impl Fn(f32, f32, f32) -> f32, px: i64, py: i64) -> [f32; 4] {
         let (x, y) = (px as f32, self.axis.row(py) as f32);
-        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+        let eval = |p: &Plane| fma(p.dady, y, fma(p.dadx, x, p.a0));
         let oow = 1.0 / eval(&self.shared[0]);
         let c = |k: usize| (eval(&self.shared[k]) * oow).clamp(0.0, 1.0);
         [c(1), c(2), c(3), c(4)]
@@ -517,13 +562,19 @@ impl TriangleSetup {
             return Some(texture.sample(planes.at(stage, px, py, three_d), None));
         }
         let corners = texture.quad(px, py);
-        let quad = match last_quad.get() {
-            Some((key, coords)) if key == corners[0] => coords,
+        let (quad, lod) = match last_quad.get() {
+            Some((key, coords, lod)) if key == corners[0] => (coords, lod),
             _ => {
                 let at = |k: usize| planes.at(stage, corners[k].0, corners[k].1, three_d);
                 let coords = [at(0), at(1), at(2)];
-                last_quad.set(Some((corners[0], coords)));
-                coords
+                let vector = texture.needs_vector();
+                let lod = if vector {
+                    None
+                } else {
+                    texture.quad_lod(&coords)
+                };
+                last_quad.set(Some((corners[0], coords, lod)));
+                (coords, lod)
             }
         };
         // Three of a quad's four pixels are its reference pixels: the same values.
@@ -536,7 +587,10 @@ impl TriangleSetup {
             let partner = corners.map(|(x, y)| planes.at(stage, x ^ 2, y, three_d));
             return Some(texture.sample_in_vector(st, &quad, &partner));
         }
-        Some(texture.sample(st, Some(&quad)))
+        Some(match lod {
+            Some(lod) => texture.sample_lod(st, lod),
+            None => texture.sample(st, Some(&quad)),
+        })
     }
 
     /// The fragment colour at window pixel (px, py), centre offset `centre` from the

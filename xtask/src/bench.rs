@@ -97,6 +97,13 @@ const SCENES: &[Scene] = &[
         python: None,
     },
     Scene {
+        name: "floor",
+        what: "fill-bound, textured: 8 slanted floor quads, trilinear 512² RGBA, blended",
+        frames: (11, 4),
+        softpipe_frames: (3, 2),
+        python: None,
+    },
+    Scene {
         name: "tiny",
         what: "setup-bound: 250k lit triangles of 1-3 pixels",
         frames: (11, 4),
