@@ -51,6 +51,17 @@ pub(super) fn unorm8_bits(c: f32) -> u32 {
     (c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF
 }
 
+/// Where a block's depth is evaluated: its pixel centres' offsets from the setup origin
+/// (`cx`, `cy`) and its first pixel's integer window coordinates (`x`, `y`, for
+/// llvmpipe's exact plane).
+#[derive(Clone, Copy)]
+pub(super) struct Centres<'a> {
+    cx: &'a [f32; LANES],
+    cy: f32,
+    x: f32,
+    y: f32,
+}
+
 /// Triangles whose bounding box is at most this many pixels wide find their row spans
 /// by testing each pixel centre (see `spans`).
 pub(super) const NARROW_SPAN: i64 = 8;
@@ -227,13 +238,18 @@ impl TriangleSetup {
                 .try_into()
                 .expect("a block is LANES pixels");
             #[cfg(target_arch = "x86_64")]
-            if AVX2 && *bits < 32 && self.exact_z.is_none() {
+            if AVX2 && *bits < 32 {
                 let max = crate::framebuffer::max_depth_value(*bits) as f32;
-                // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
-                // called after simd::avx2() found AVX2 on this CPU.
-                let any = unsafe {
-                    self.depth_avx2(&cx, cy, (func, max, ops.depth_write), stored, &mut pass)
+                let at = Centres {
+                    cx: &cx,
+                    cy,
+                    x: px as f32,
+                    y: (row / fb.width.max(1) + fb.y0) as f32,
                 };
+                // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
+                // called after simd::avx2() found AVX2 and FMA on this CPU.
+                let any =
+                    unsafe { self.depth_avx2(at, (func, max, ops.depth_write), stored, &mut pass) };
                 if !any {
                     return;
                 }
@@ -339,25 +355,36 @@ impl TriangleSetup {
     }
 
     /// The depth half of [`Self::block`] with `simd::avx2` for depth buffers below 32
-    /// bits: the same quantisation and comparison as the plain loops. Narrows `pass` to
-    /// the lanes that pass, writes their depth when `write`; false when none passes.
+    /// bits: the same plane, quantisation and comparison as the plain loops (llvmpipe's
+    /// exact plane with FMA). Narrows `pass` to the lanes that pass, writes their depth
+    /// when `write`; false when none passes.
     ///
     /// # Safety
-    /// The CPU has AVX2 (`simd::avx2()`).
+    /// The CPU has AVX2 and FMA (`simd::avx2()`).
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     pub(super) fn depth_avx2(
         &self,
-        cx: &[f32; LANES],
-        cy: f32,
+        at: Centres,
         (func, max, write): (CompareFunc, f32, bool),
         stored: &mut [u32; LANES],
         pass: &mut [u32; LANES],
     ) -> bool {
         use crate::simd::avx2;
         use std::arch::x86_64::*;
-        let p = &self.z;
-        let z = avx2::plane(p.a0, p.dadx, p.dady, avx2::load(cx), cy);
+        let z = match &self.exact_z {
+            None => {
+                let p = &self.z;
+                avx2::plane(p.a0, p.dadx, p.dady, avx2::load(at.cx), at.cy)
+            }
+            Some(p) => {
+                // fma(dady, y, fma(dadx, x, a0)) at the lanes' integer x (exact in f32).
+                let lanes = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+                let x = _mm256_add_ps(_mm256_set1_ps(at.x), lanes);
+                let along = _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), x, _mm256_set1_ps(p.a0));
+                _mm256_fmadd_ps(_mm256_set1_ps(p.dady), _mm256_set1_ps(at.y), along)
+            }
+        };
         let q = avx2::unorm_below_2_24(_mm256_mul_ps(avx2::saturate(z), _mm256_set1_ps(max)));
         let old = avx2::load_u32(stored);
         // Depths below 2^24 compare the same signed as unsigned.
