@@ -373,6 +373,19 @@ fn round_even(x: f32) -> f32 {
     }
 }
 
+/// `round_even(x) as i32`: below 2^22 in magnitude, x + 1.5·2^23 lies where the f32
+/// step is 1, so the addition rounds x to an integer (ties to even) and the bits above
+/// those of 1.5·2^23 are it; elsewhere (and NaN) the saturating cast.
+#[inline(always)]
+fn round_even_i32(x: f32) -> i32 {
+    const MAGIC: f32 = 12_582_912.0;
+    if x.abs() < 4_194_304.0 {
+        (x + MAGIC).to_bits() as i32 - MAGIC.to_bits() as i32
+    } else {
+        round_even(x) as i32
+    }
+}
+
 /// floor as i32 (saturating, NaN to 0).
 #[inline]
 fn ifloor(x: f32) -> i32 {
@@ -1033,7 +1046,7 @@ fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
     let pot = len & (len - 1) == 0;
     if wrap == Wrap::Repeat && !pot {
         let f = s - floor(s);
-        let c = (round_even((f * len as f32) * 256.0) as i32).wrapping_sub(128);
+        let c = round_even_i32((f * len as f32) * 256.0).wrapping_sub(128);
         let w = c & 0xFF;
         let mut i0 = c >> 8;
         if i0 < 0 {
@@ -1045,7 +1058,7 @@ fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
     }
     // Non-finite and huge coordinates saturate; the index arithmetic wraps like
     // llvmpipe's 32-bit integers instead of overflowing.
-    let c = (round_even(s * (len * 256) as f32) as i32).wrapping_sub(128);
+    let c = round_even_i32(s * (len * 256) as f32).wrapping_sub(128);
     let (i, w) = (c >> 8, c & 0xFF);
     match wrap {
         Wrap::Repeat => (i & (len - 1), i.wrapping_add(1) & (len - 1), w),
@@ -1293,6 +1306,29 @@ mod tests {
         assert_eq!(d[3], 0.5);
         // BLEND with intensity blends alpha towards the environment alpha.
         assert_eq!(t(GL_INTENSITY, GL_BLEND)[3], 0.5 + r * (0.5 - 0.5));
+    }
+
+    #[test]
+    fn rounding_to_integers_matches_the_library() {
+        let mut x = -5_000_000.0f32;
+        while x < 5_000_000.0 {
+            for v in [x, x + 0.5, x + 0.25, x - 0.5, x + 0.75] {
+                assert_eq!(round_even_i32(v), v.round_ties_even() as i32, "{v}");
+            }
+            x += 997.125;
+        }
+        for v in [
+            f32::NAN,
+            f32::INFINITY,
+            -1e30,
+            4_194_303.5,
+            -4_194_304.5,
+            -0.5,
+            0.5,
+            1.5,
+        ] {
+            assert_eq!(round_even_i32(v), v.round_ties_even() as i32, "{v}");
+        }
     }
 
     #[test]

@@ -594,7 +594,7 @@ impl TriangleSetup {
     }
 
     /// The fragment colour at window pixel (px, py), centre offset `centre` from the
-    /// setup origin: 1/w there, the texels of the draw's stages, then [`Self::color_at`].
+    /// setup origin: the texels of the draw's stages, then [`Self::color_at`].
     #[inline]
     fn shade(
         &self,
@@ -606,7 +606,6 @@ impl TriangleSetup {
         last_quads: &[QuadCache; TEX_UNITS],
     ) -> [f32; 4] {
         let (cx, cy) = centre;
-        let w = 1.0 / (self.inv_w.a0 + self.inv_w.dadx * cx + self.inv_w.dady * cy);
         let mut texels = [[0.0; 4]; TEX_UNITS];
         let texel = texture.and_then(|stages| {
             for (k, stage) in stages.iter().enumerate() {
@@ -615,21 +614,31 @@ impl TriangleSetup {
             let primary = self.tex.as_ref()?.color(px, py);
             Some((stages, &texels[..stages.len()], primary))
         });
-        self.color_at(cx, cy, w, shader, texel)
+        self.color_at(cx, cy, shader, texel)
     }
 
-    /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given,
-    /// with `texel` through the texture environment when texturing.
+    /// The colour at pixel centre offset (cx, cy) from the setup origin, with `texel`
+    /// through the texture environment when texturing.
     #[inline]
     fn color_at(
         &self,
         cx: f32,
         cy: f32,
-        w: f32,
         shader: Option<Shader>,
         texel: Option<StageTexels>,
     ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
+        // w (from the 1/w plane) for what is interpolated here; a textured or flat
+        // fragment's own colour does without (its division was a tenth of the
+        // per-pixel colour's time), and NaN marks it unread.
+        let own_color = texel.is_some() || self.flat_color.is_some();
+        let needs_w =
+            !own_color || shader.is_some() || self.secondary.is_some() || self.fog.is_some();
+        let w = if needs_w {
+            1.0 / eval(&self.inv_w)
+        } else {
+            f32::NAN
+        };
         let mut color = match (shader, &self.varyings) {
             (Some(shade), Some(planes)) => shade(&planes.map(|p| eval(&p) * w)),
             _ => match (self.flat_color, texel) {
