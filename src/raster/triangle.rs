@@ -119,6 +119,25 @@ pub fn snapped_area(p: &[(i64, i64); 3]) -> i64 {
     (p[1].0 - p[0].0) * (p[2].1 - p[0].1) - (p[2].0 - p[0].0) * (p[1].1 - p[0].1)
 }
 
+/// llvmpipe's plane `p` at integer pixel (x, y): `fma(dady, y, fma(dadx, x, a0))`, by
+/// the FMA copy when the CPU has it (see `simd`).
+#[inline]
+#[allow(unsafe_code)] // calls the FMA copy once its run-time check passed
+fn exact_plane(p: &Plane, x: f32, y: f32) -> f32 {
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::avx2() {
+        // SAFETY: simd::avx2() found FMA on this CPU, all the copy enables.
+        return unsafe { exact_plane_fma(p, x, y) };
+    }
+    fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn exact_plane_fma(p: &Plane, x: f32, y: f32) -> f32 {
+    p.dady.mul_add(y, p.dadx.mul_add(x, p.a0))
+}
+
 /// A triangle ready to rasterize; built only for triangles of non-zero fixed-point area.
 #[derive(Clone, Debug)]
 pub struct TriangleSetup {
@@ -462,7 +481,7 @@ impl TriangleSetup {
     #[inline(always)]
     fn depth_at(&self, px: i64, py: i64, (cx, cy): (f32, f32)) -> f32 {
         match &self.exact_z {
-            Some(p) => fused_mul_add(p.dady, py as f32, fused_mul_add(p.dadx, px as f32, p.a0)),
+            Some(p) => exact_plane(p, px as f32, py as f32),
             None => self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
         }
     }
