@@ -383,6 +383,17 @@ impl FragmentOps {
                 .is_none_or(|m| !m.alpha_to_coverage && !m.alpha_to_one)
     }
 
+    /// Whether a fragment's colour must be known before its depth test: the alpha test
+    /// and alpha to coverage decide whether it is written, alpha to one what (blending
+    /// and logic ops need the colour only to write it, after the depth test).
+    #[inline]
+    pub fn color_before_depth(&self) -> bool {
+        self.alpha_test.is_some()
+            || self
+                .multisample
+                .is_some_and(|m| m.alpha_to_coverage || m.alpha_to_one)
+    }
+
     /// The alpha test (passes when disabled).
     #[inline]
     pub fn alpha_passes(&self, color: &[f32; 4]) -> bool {

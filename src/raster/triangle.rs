@@ -748,7 +748,7 @@ impl TriangleSetup {
         let (first, last) = rows.fold((i64::MAX, i64::MIN), |(a, b), (f, l)| {
             (a.min(f.0), b.max(l.0))
         });
-        let color_first = !ops.plain_color();
+        let color_first = ops.color_before_depth();
         let mut next = vec![0usize; n];
         let mut row_spans = vec![None; n];
         for py in first..=last {
@@ -854,10 +854,12 @@ impl TriangleSetup {
         let width = fb.width;
         let y0 = fb.y0 as i64;
         // The common case runs in blocks of LANES pixels the compiler vectorizes:
-        // no stencil, no shader, no secondary colour. It computes exactly what the
-        // general per-pixel path computes.
+        // no stencil, no shader, no secondary colour, no logic op, nothing that needs
+        // the colour before the depth test (blending is done lane by lane). It
+        // computes exactly what the general per-pixel path computes.
         let blocks = ops.stencil.is_none()
-            && ops.plain_color()
+            && !ops.color_before_depth()
+            && ops.logic_op.is_none()
             && shader.is_none()
             && self.secondary.is_none()
             && self.fog.is_none()
@@ -869,7 +871,7 @@ impl TriangleSetup {
                 return self.small_blocks(bounds, ops, fb);
             }
         }
-        let color_first = !ops.plain_color();
+        let color_first = ops.color_before_depth();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
             let row = (py - y0) as usize * width;

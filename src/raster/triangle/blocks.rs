@@ -296,7 +296,8 @@ impl TriangleSetup {
     }
 
     /// The colour half of [`Self::block`]: the lanes of `pass` get the interpolated
-    /// colour (under the colour mask), and are counted when the draw counts samples.
+    /// colour, blended when the draw blends (under the colour mask), and are counted
+    /// when the draw counts samples.
     #[inline(always)]
     #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
     pub(super) fn shade_block<const AVX2: bool>(
@@ -343,6 +344,19 @@ impl TriangleSetup {
         let pixels: &mut [[u8; 4]; LANES] = (&mut fb.color[start..start + LANES])
             .try_into()
             .expect("a block is LANES pixels");
+        if let Some(blend) = &ops.blend {
+            // Blended lane by lane, as `FragmentOps::write_color` blends a fragment.
+            for l in 0..LANES {
+                if pass[l] == 0 {
+                    continue;
+                }
+                let c = [color[0][l], color[1][l], color[2][l], color[3][l]];
+                let new = u32::from_le_bytes(blend.apply(&c, pixels[l]));
+                let old = u32::from_le_bytes(pixels[l]);
+                pixels[l] = ((new & !keep) | (old & keep)).to_le_bytes();
+            }
+            return;
+        }
         for l in 0..LANES {
             let new = unorm8_bits(color[0][l])
                 | unorm8_bits(color[1][l]) << 8
