@@ -406,14 +406,52 @@ impl FragmentOps {
     #[inline]
     pub fn write_color(&self, fb: &mut Target, index: usize, color: &[f32; 4]) {
         let pixel = &mut fb.color[index];
-        let value = match (self.logic_op, &self.blend) {
+        let value = self.color_value(color, *pixel);
+        self.store_masked(pixel, value);
+    }
+
+    /// [`Self::write_color`] for one of the samples of a pixel, which share `color`:
+    /// `memo` keeps the last stored colour a destination gave, reused while the
+    /// destination is the same (a pixel's samples mostly hold one colour, and blending
+    /// each again was most of a multisampled blended pixel's cost).
+    #[inline]
+    pub fn write_sample_color(
+        &self,
+        fb: &mut Target,
+        index: usize,
+        color: &[f32; 4],
+        memo: &mut Option<([u8; 4], [u8; 4])>,
+    ) {
+        let pixel = &mut fb.color[index];
+        let dst = *pixel;
+        let value = match *memo {
+            Some((seen, value)) if seen == dst => value,
+            _ => {
+                let value = self.color_value(color, dst);
+                *memo = Some((dst, value));
+                value
+            }
+        };
+        self.store_masked(pixel, value);
+    }
+
+    /// The colour a fragment of colour `color` leaves over stored `dst`, before the
+    /// colour mask.
+    #[inline]
+    fn color_value(&self, color: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
+        match (self.logic_op, &self.blend) {
             (Some(op), _) => {
                 let src = color.map(to_unorm8);
-                std::array::from_fn(|i| blend::logic_op(op, src[i], pixel[i]))
+                std::array::from_fn(|i| blend::logic_op(op, src[i], dst[i]))
             }
-            (None, Some(b)) => b.apply(color, *pixel),
+            (None, Some(b)) => b.apply(color, dst),
             (None, None) => color.map(to_unorm8),
-        };
+        }
+    }
+
+    /// Stores `value` into `pixel` under the colour mask.
+    #[inline]
+    fn store_masked(&self, pixel: &mut [u8; 4], value: [u8; 4]) {
         if self.color_mask == [true; 4] {
             *pixel = value;
             return;

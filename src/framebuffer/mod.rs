@@ -91,7 +91,9 @@ pub fn quantize_fragment_depth(z: f32, bits: u32) -> u32 {
     if bits >= 32 {
         return quantize_depth_f64(z as f64, bits);
     }
-    crate::numeric::round_half_even((z * max_depth_value(bits) as f32) as f64) as u32
+    // Below 2^24, with no branch or saturating conversion (the per-pixel paths run
+    // this for every sample).
+    crate::numeric::round_half_even_i64((z * max_depth_value(bits) as f32) as f64) as u32
 }
 
 /// A glClearDepth value as stored: `round(clamp(z, 0, 1) * (2^bits - 1))`, ties to even
@@ -407,6 +409,25 @@ mod tests {
     fn depth_quantization() {
         assert_eq!(quantize_fragment_depth(1.0, 24), 0xFF_FFFF);
         assert_eq!(quantize_fragment_depth(0.5, 16), 32768);
+        // The branch-free rounding is the library's, ties to even, at every depth size.
+        for bits in [16, 24] {
+            let max = max_depth_value(bits) as f32;
+            for i in 0..=200_000u32 {
+                let z = i as f32 / 200_000.0;
+                let expected = ((z * max) as f64).round_ties_even() as u32;
+                assert_eq!(quantize_fragment_depth(z, bits), expected, "{z} at {bits}");
+                let tie = ((i as f32 + 0.5) / max).min(1.0);
+                let expected = ((tie * max) as f64).round_ties_even() as u32;
+                assert_eq!(
+                    quantize_fragment_depth(tie, bits),
+                    expected,
+                    "{tie} at {bits}"
+                );
+            }
+        }
+        assert_eq!(quantize_fragment_depth(f32::NAN, 24), 0);
+        assert_eq!(quantize_fragment_depth(-3.0, 24), 0);
+        assert_eq!(quantize_fragment_depth(7.0, 16), 65535);
         assert_eq!(quantize_fragment_depth(-3.0, 24), 0);
         assert_eq!(quantize_fragment_depth(f32::NAN, 24), 0);
         assert_eq!(quantize_depth_f64(0.5, 24), 8_388_608);

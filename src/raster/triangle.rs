@@ -777,6 +777,7 @@ impl TriangleSetup {
                 let cx = px as f32 + 0.5 - self.origin.0;
                 let index = row + px as usize;
                 let mut shaded: Option<[f32; 4]> = None;
+                let mut memo = None;
                 let mut color = || {
                     *shaded.get_or_insert_with(|| {
                         self.shade(px, py, (cx, cy), shader, texture, &last_quads)
@@ -800,7 +801,7 @@ impl TriangleSetup {
                         }
                     } else if ops.depth_test_fast(target, index, z) {
                         target.samples += u64::from(ops.count);
-                        ops.write_color(target, index, &color());
+                        ops.write_sample_color(target, index, &color(), &mut memo);
                     }
                 }
             }
