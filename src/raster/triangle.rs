@@ -597,9 +597,15 @@ impl TriangleSetup {
             }
         };
         // Three of a quad's four pixels are its reference pixels: the same values.
-        let st = match corners.iter().position(|&c| c == (px, py)) {
-            Some(k) => quad[k],
-            None => planes.at(stage, px, py, three_d),
+        // (Compared one by one: the iterator's search was 80 instructions a pixel.)
+        let st = if (px, py) == corners[0] {
+            quad[0]
+        } else if (px, py) == corners[1] {
+            quad[1]
+        } else if (px, py) == corners[2] {
+            quad[2]
+        } else {
+            planes.at(stage, px, py, three_d)
         };
         if texture.needs_vector() {
             // The quad beside it in llvmpipe's 4×2 vector.
