@@ -18,6 +18,21 @@ pub fn round_half_even(x: f64) -> f64 {
     }
 }
 
+/// Converts a colour component in [0,1] to 8 bits as llvmpipe does (gallium's
+/// `float_to_ubyte` and `lp_build_clamped_float_to_unsigned_norm`): c·(255/256) is added
+/// to 2^15 in f32, so the float addition rounds c·255 to nearest-even at 1/256 steps and
+/// the low mantissa byte is the result. Measured: 0.3 clears to 76 on Mesa, not 77.
+#[inline]
+pub fn to_unorm8(c: f32) -> u8 {
+    if c.is_nan() || c <= 0.0 {
+        0
+    } else if c >= 1.0 {
+        255
+    } else {
+        ((c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF) as u8
+    }
+}
+
 /// `x` rounded to the nearest integer, ties to even, as an i64: [`round_half_even`]
 /// then `as i64`, for |x| < 2^51, without a branch or a conversion instruction (the
 /// integer is the low mantissa bits of x + 1.5·2^52), so it vectorizes.

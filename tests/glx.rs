@@ -12,6 +12,12 @@
 //!   glAccum operations on a GLX window are compared in OSMesa instead: see `accum.c`).
 //! - `fbo.c`: a framebuffer object drawn into and blitted into part of a double-buffered
 //!   window's back buffer, the read binding moved to the object and back first.
+//! - `multisample.c`: a 4-sample FBConfig (GLX_SAMPLE_BUFFERS 1, GLX_SAMPLES 4, what
+//!   piglit's `samples=4` asks), GL_SAMPLES and GL_SAMPLE_BUFFERS in its context, and
+//!   triangles, lines, points, glDrawPixels, glCopyPixels and a scissored clear drawn
+//!   into its back buffer, read back by glReadPixels (Mesa reads the first sample), by
+//!   glCopyTexImage2D, by glBlitFramebuffer into a single-sample object, and after
+//!   glXSwapBuffers (those three resolved: each pixel its samples' mean).
 //! - `buffers.c`: a double-buffered window's front and back buffers drawn and read
 //!   separately (glDrawBuffer / glReadBuffer GL_FRONT, GL_BACK, GL_FRONT_AND_BACK with the
 //!   depth test), the front shown by glFlush, then a swap. (Reading GL_FRONT after the
@@ -46,7 +52,7 @@
 //! listed), and the sizes agree (see them with `cargo test --test glx -- --nocapture`). Mesa runs with
 //! `LIBGL_ALWAYS_SOFTWARE=1` (llvmpipe through Xvfb's GLX). The Mesa-built `scene` binary
 //! also runs on softgl (`LD_LIBRARY_PATH`), the drop-in check; for `scene`, `threads`,
-//! `buffers`, `accum` and `fbo` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
+//! `buffers`, `accum`, `fbo` and `multisample` that run sets `SOFTGL_NO_SHM=1`, so both ways of presenting (MIT-SHM, which
 //! Xvfb offers, and XPutImage) are compared with Mesa. A failed comparison writes
 //! `target/glx_test_failures/X_{actual,expected}.png`.
 //!

@@ -105,20 +105,7 @@ impl CompareFunc {
     }
 }
 
-/// Converts a colour component in [0,1] to 8 bits as llvmpipe does (gallium's
-/// `float_to_ubyte` and `lp_build_clamped_float_to_unsigned_norm`): c·(255/256) is added
-/// to 2^15 in f32, so the float addition rounds c·255 to nearest-even at 1/256 steps and
-/// the low mantissa byte is the result. Measured: 0.3 clears to 76 on Mesa, not 77.
-#[inline]
-pub fn to_unorm8(c: f32) -> u8 {
-    if c.is_nan() || c <= 0.0 {
-        0
-    } else if c >= 1.0 {
-        255
-    } else {
-        ((c * (255.0 / 256.0) + 32768.0).to_bits() & 0xFF) as u8
-    }
-}
+pub use crate::numeric::to_unorm8;
 
 /// What glStencilOp does to a stencil value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -240,6 +227,9 @@ pub struct SampleOps {
     pub alpha_to_coverage: bool,
     /// GL_SAMPLE_ALPHA_TO_ONE: alpha is 1 after the coverage.
     pub alpha_to_one: bool,
+    /// The buffer is a window's, whose llvmpipe y runs down: the sample positions and
+    /// the corners of lines and points are placed in that y (see `YAxis`).
+    pub y_down: bool,
 }
 
 /// Where rasterized fragments go, one at a time: lines, points, bitmaps and pixel

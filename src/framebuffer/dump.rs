@@ -34,8 +34,10 @@ pub fn dump_frame(fb: &Framebuffer) {
     }
     let n = NEXT.fetch_add(1, Ordering::Relaxed);
     let path = dir.join(format!("frame-{n:05}.png"));
+    // A multisample window's front buffer resolved, as it is shown.
+    let Some(front) = fb.shown() else { return };
     let mut rgba = Vec::with_capacity(fb.width * fb.height * 4);
-    for row in fb.front().chunks_exact(fb.width).rev() {
+    for row in front.chunks_exact(fb.width).rev() {
         rgba.extend(row.iter().flatten());
     }
     let saved = image::RgbaImage::from_raw(fb.width as u32, fb.height as u32, rgba)

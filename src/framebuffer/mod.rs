@@ -6,6 +6,7 @@
 pub mod dump;
 
 use crate::memory::{self, OutOfMemory};
+use std::borrow::Cow;
 
 /// llvmpipe's y axis in the framebuffer drawn into, which its rasterizer's arithmetic
 /// follows to the last bit: a window-system buffer runs y down (gallium's `Y_0_TOP`: its
@@ -128,6 +129,10 @@ pub struct Framebuffer {
     /// A multisample buffer's samples after the first (whose values are `color`,
     /// `depth` and `stencil`); empty for a single-sample buffer. See [`Multisample`].
     pub more_samples: Vec<SamplePlane>,
+    /// A double-buffered multisample window's samples after the first of the colour
+    /// buffer not selected (`other`'s), swapped with `more_samples`' colours as `other`
+    /// is with `color`; depth and stencil samples are the drawable's, shared.
+    other_samples: Vec<Vec<[u8; 4]>>,
     /// While [`Framebuffer::draw_into`] draws one sample of a multisample buffer:
     /// which (its position: [`Multisample::offset`]).
     pub sample: Option<usize>,
@@ -165,10 +170,12 @@ impl Multisample {
     ];
 
     /// Sample `k`'s offset from the pixel centre in 1/256 pixel, GL's axes, in a
-    /// buffer whose llvmpipe window runs y up (framebuffer objects).
-    pub fn offset(k: usize) -> (i64, i64) {
+    /// buffer whose llvmpipe window runs y up (framebuffer objects) or, `down`, y down
+    /// (a window: the positions are from the pixel's upper left there).
+    pub fn offset(k: usize, down: bool) -> (i64, i64) {
         let (x, y) = Self::POSITIONS[k % Self::SAMPLES];
-        (((x - 0.5) * 256.0) as i64, ((y - 0.5) * 256.0) as i64)
+        let (dx, dy) = (((x - 0.5) * 256.0) as i64, ((y - 0.5) * 256.0) as i64);
+        (dx, if down { -dy } else { dy })
     }
 }
 
@@ -222,8 +229,43 @@ impl Framebuffer {
             accum: None,
             samples: Samples::default(),
             more_samples: Vec::new(),
+            other_samples: Vec::new(),
             sample: None,
         }
+    }
+
+    /// The framebuffer with [`Multisample::SAMPLES`] samples a pixel when `samples` is
+    /// not 0 (a multisample window: GLX_SAMPLES 4), each sample starting as the pixel
+    /// is now. None when memory runs out.
+    pub fn with_samples(mut self, samples: usize) -> Option<Self> {
+        if samples == 0 {
+            return Some(self);
+        }
+        let copy = |d: &DepthBuffer| {
+            Some(DepthBuffer {
+                bits: d.bits,
+                values: memory::copied(&d.values).ok()?,
+            })
+        };
+        for _ in 1..Multisample::SAMPLES {
+            let depth = match &self.depth {
+                Some(d) => Some(copy(d)?),
+                None => None,
+            };
+            let stencil = match &self.stencil {
+                Some(s) => Some(memory::copied(s).ok()?),
+                None => None,
+            };
+            self.more_samples.push(SamplePlane {
+                color: memory::copied(&self.color).ok()?,
+                depth,
+                stencil,
+            });
+            if let Some(other) = &self.other {
+                self.other_samples.push(memory::copied(other).ok()?);
+            }
+        }
+        Some(self)
     }
 
     /// Whether the buffer is multisampled (GL_SAMPLE_BUFFERS 1).
@@ -274,6 +316,9 @@ impl Framebuffer {
         if let Some(other) = self.other.as_mut() {
             if front != self.front_selected {
                 std::mem::swap(&mut self.color, other);
+                for (plane, other) in self.more_samples.iter_mut().zip(&mut self.other_samples) {
+                    std::mem::swap(&mut plane.color, other);
+                }
                 self.front_selected = front;
             }
         }
@@ -282,6 +327,14 @@ impl Framebuffer {
     /// Whether drawing currently goes to the front buffer.
     pub fn drawing_to_front(&self) -> bool {
         self.front_selected
+    }
+
+    /// The colour buffer `color` holds.
+    fn selected(&self) -> ColorBuffer {
+        match self.front_selected {
+            true => ColorBuffer::Front,
+            false => ColorBuffer::Back,
+        }
     }
 
     /// The pixels of one colour buffer (the front buffer when single-buffered).
@@ -297,6 +350,46 @@ impl Framebuffer {
         self.color_buffer(ColorBuffer::Front)
     }
 
+    /// The front buffer as presented: a multisample window's resolved (see
+    /// [`Framebuffer::resolved`]). None when memory runs out.
+    pub fn shown(&self) -> Option<Cow<'_, [[u8; 4]]>> {
+        self.resolved(ColorBuffer::Front).ok()
+    }
+
+    /// The pixels one colour buffer resolves to: each its samples' mean, as llvmpipe's
+    /// resolve blit computes it (the samples' texels summed in float, times 1/n, stored
+    /// as a fragment's colour); what a single-sample buffer holds. What glXSwapBuffers
+    /// shows, glCopyPixels, glCopyTexImage and glBlitFramebuffer read of a multisample
+    /// window (glReadPixels reads its first sample, as Mesa's does: measured).
+    pub fn resolved(&self, buffer: ColorBuffer) -> Result<Cow<'_, [[u8; 4]]>, OutOfMemory> {
+        let first = self.color_buffer(buffer);
+        if !self.multisampled() {
+            return Ok(Cow::Borrowed(first));
+        }
+        let others: Vec<&[[u8; 4]]> = match (&self.other, buffer) {
+            (Some(_), ColorBuffer::Front) if !self.front_selected => {
+                self.other_samples.iter().map(|c| &c[..]).collect()
+            }
+            (Some(_), ColorBuffer::Back) if self.front_selected => {
+                self.other_samples.iter().map(|c| &c[..]).collect()
+            }
+            _ => self.more_samples.iter().map(|p| &p.color[..]).collect(),
+        };
+        let n = (1 + others.len()) as f32;
+        let texel = crate::pixels::transfer::unorm8_texel;
+        let mut out = memory::with_capacity(first.len())?;
+        for (i, first) in first.iter().enumerate() {
+            let mut sum = first.map(texel);
+            for plane in &others {
+                for (s, &c) in sum.iter_mut().zip(&plane[i]) {
+                    *s += texel(c);
+                }
+            }
+            out.push(sum.map(|s| crate::numeric::to_unorm8(s * (1.0 / n))));
+        }
+        Ok(Cow::Owned(out))
+    }
+
     /// Runs `draw` once for each colour buffer of `buffers`, with it selected (none: once,
     /// into the selected buffer). With two, depth and stencil are put back between the
     /// passes, so both test against the same values: one set of fragments, written to
@@ -308,13 +401,23 @@ impl Framebuffer {
         mut draw: impl FnMut(&mut Framebuffer),
     ) -> Result<(), OutOfMemory> {
         if self.multisampled() {
-            // Once per sample (a multisample buffer is an object's: one colour buffer).
-            for k in 0..self.sample_count() {
-                self.swap_sample(k);
-                self.sample = Some(k);
-                draw(self);
-                self.sample = None;
-                self.swap_sample(k);
+            // Once per sample, into each colour buffer (an object's one, a window's
+            // selected ones).
+            let selected = [self.selected()];
+            let chosen = if buffers.is_empty() {
+                &selected
+            } else {
+                buffers
+            };
+            for &buffer in chosen {
+                self.select_color(buffer);
+                for k in 0..self.sample_count() {
+                    self.swap_sample(k);
+                    self.sample = Some(k);
+                    draw(self);
+                    self.sample = None;
+                    self.swap_sample(k);
+                }
             }
             return Ok(());
         }
@@ -368,6 +471,9 @@ impl Framebuffer {
     pub fn swap_buffers(&mut self) {
         if let Some(other) = self.other.as_mut() {
             other.copy_from_slice(&self.color);
+            for (plane, other) in self.more_samples.iter().zip(&mut self.other_samples) {
+                other.copy_from_slice(&plane.color);
+            }
         }
     }
 

@@ -281,7 +281,7 @@ impl DrawState {
             && self.ops.multisample.is_some()
         {
             // Multisampled: a square (see `multisample_point`).
-            return super::multisample_point(p, size, &clip, fragments);
+            return super::multisample_point(p, size, (&clip, axis), fragments);
         }
         if !self.point_sprite {
             rasterize_point_textured(p, size, shading, axis, &clip, textured, fragments);

@@ -23,7 +23,7 @@ mod window_block;
 
 use crate::fragment::texture::Stages;
 use crate::fragment::Fragments;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Framebuffer, YAxis};
 use crate::raster::fixed::{snap, ONE};
 use crate::raster::line::{rasterize_line_textured, Textured};
 use crate::raster::triangle::{snapped_area, Extras, Shader, TexInputs, TriangleSetup, VARYINGS};
@@ -491,7 +491,7 @@ fn draw_segment(
             && state.ops.multisample.is_some()
         {
             // Multisampled: a rectangle (see `multisample_line`).
-            return multisample_line(&pa, &pb, width, clip, fragments);
+            return multisample_line((&pa, &pb), width, (clip, axis), fragments);
         }
         match stipple {
             // The pieces' attributes are the line's, interpolated linearly in window
@@ -510,18 +510,18 @@ fn draw_segment(
 /// A line into one sample of a multisample buffer, as llvmpipe rasterizes it there
 /// (`rectangular_lines`: GL 1.5 §3.4.4's rectangle, width w across the segment, corners
 /// at the ends ± (−dy, dx)·w/2/length snapped to 1/256): two triangles through the
-/// triangle rasterizer, which tests the sample's coverage. Positions are in llvmpipe's
-/// window (a multisample buffer is an object's, whose window is GL's). Colour and depth
+/// triangle rasterizer, which tests the sample's coverage. Positions and corners are in
+/// llvmpipe's window (`axis`: GL's for an object, y down for a window), the corners
+/// then taken to GL's for the triangles. Colour and depth
 /// are interpolated along the segment as the triangles' planes give them, half a pixel
 /// on in x and y: llvmpipe sets multisample lines' planes up from the pixel corner
 /// (`pixel_offset` 0) and its shader still adds the half pixel (measured: a ramp along
 /// a line reads as the value at x + 1 from the pixel's corner). Textured lines keep the
 /// aliased path.
 fn multisample_line(
-    a: &RasterVertex,
-    b: &RasterVertex,
+    (a, b): (&RasterVertex, &RasterVertex),
     width: f32,
-    clip: &ClipRect,
+    (clip, axis): (&ClipRect, YAxis),
     fragments: &mut Fragments,
 ) {
     let (dx, dy) = (a.pos[0] - b.pos[0], a.pos[1] - b.pos[1]);
@@ -539,7 +539,7 @@ fn multisample_line(
     let corner = |v: &RasterVertex, sign: f32| RasterVertex {
         pos: [
             v.pos[0] + sign * tx - 0.5,
-            v.pos[1] + sign * ty - 0.5,
+            axis.y(v.pos[1] + sign * ty - 0.5),
             v.pos[2],
             v.pos[3],
         ],
@@ -554,7 +554,8 @@ fn multisample_line(
     for t in [[0, 1, 2], [0, 2, 3]] {
         let v = t.map(|i| &quad[i]);
         if let Some(mut setup) = TriangleSetup::new(v, &Extras::default()) {
-            setup.move_coverage((ONE / 2, ONE / 2));
+            let up = if axis.down { -ONE / 2 } else { ONE / 2 };
+            setup.move_coverage((ONE / 2, up));
             setup.rasterize(clip, None, None, fragments);
         }
     }
@@ -564,13 +565,18 @@ fn multisample_line(
 /// its legacy points: `legacy_points` is off with multisampling): a square of side
 /// `max(1, size)` snapped to 1/256 (the sprites' `fixed_width`) centred on the point,
 /// two triangles through the triangle rasterizer, which tests the sample's coverage; its
-/// colour and depth the vertex's. Positions are in llvmpipe's window (an object's).
+/// colour and depth the vertex's. Corners are placed in llvmpipe's window, as lines'.
 /// Textured points and sprites keep their own paths.
-fn multisample_point(p: &RasterVertex, size: f32, clip: &ClipRect, fragments: &mut Fragments) {
+fn multisample_point(
+    p: &RasterVertex,
+    size: f32,
+    (clip, axis): (&ClipRect, YAxis),
+    fragments: &mut Fragments,
+) {
     let size = if size.is_nan() { 0.0 } else { size.min(255.0) };
     let half = (crate::raster::fixed::snap_line(size).max(ONE) / 2) as f32 / ONE as f32;
     let corner = |dx: f32, dy: f32| RasterVertex {
-        pos: [p.pos[0] + dx, p.pos[1] + dy, p.pos[2], p.pos[3]],
+        pos: [p.pos[0] + dx, axis.y(p.pos[1] + dy), p.pos[2], p.pos[3]],
         color: p.color,
     };
     let quad = [

@@ -645,7 +645,7 @@ impl TriangleSetup {
         let (ops, fb) = (fragments.ops, &mut *fragments.target);
         let mut more = std::mem::take(&mut fb.more);
         let n = 1 + more.len();
-        let copies: Vec<Self> = (0..n).map(|k| self.at_sample(k)).collect();
+        let copies: Vec<Self> = (0..n).map(|k| self.at_sample(k, ms.y_down)).collect();
         let texture = texture.filter(|_| self.tex.is_some());
         let band = ClipRect {
             y0: clip.y0.max(fb.y0 as i32),
@@ -730,9 +730,9 @@ impl TriangleSetup {
     /// at the sample's point (1/256 pixel from each pixel centre), the colour and the
     /// other attributes still at the centre (llvmpipe shades once per pixel). The
     /// triangle moves by −offset for coverage; the depth plane's constant takes the step
-    /// to the sample.
-    fn at_sample(&self, k: usize) -> Self {
-        let (ox, oy) = Multisample::offset(k);
+    /// to the sample. `down`: the buffer is a window's (see [`Multisample::offset`]).
+    fn at_sample(&self, k: usize, down: bool) -> Self {
+        let (ox, oy) = Multisample::offset(k, down);
         let mut at = self.clone();
         at.move_coverage((-ox, -oy));
         let (dx, dy) = (ox as f32 / ONE as f32, oy as f32 / ONE as f32);

@@ -119,7 +119,9 @@ impl Context {
                 width: fb.width,
                 height: fb.height,
                 color: match want_color && has_color {
-                    true if samples > 0 && layout.samples == 0 => Some(resolved_color(fb)?),
+                    true if samples > 0 && layout.samples == 0 => {
+                        Some(fb.resolved(read)?.into_owned())
+                    }
                     true => Some(memory::copied(fb.color_buffer(read))?),
                     false => None,
                 },
@@ -258,25 +260,6 @@ impl Copy {
             }
         }
     }
-}
-
-/// The colour a multisample buffer resolves to: each pixel its samples' mean, as
-/// llvmpipe's resolve blit computes it (the samples' texels summed in float, times 1/n,
-/// stored as a fragment's colour).
-fn resolved_color(fb: &Framebuffer) -> Result<Vec<[u8; 4]>, memory::OutOfMemory> {
-    let n = fb.sample_count().max(1) as f32;
-    let texel = crate::pixels::transfer::unorm8_texel;
-    let mut out = memory::with_capacity(fb.color.len())?;
-    for (i, first) in fb.color.iter().enumerate() {
-        let mut sum = first.map(texel);
-        for plane in &fb.more_samples {
-            for (s, &c) in sum.iter_mut().zip(&plane.color[i]) {
-                *s += texel(c);
-            }
-        }
-        out.push(sum.map(|s| crate::fragment::to_unorm8(s * (1.0 / n))));
-    }
-    Ok(out)
 }
 
 /// The bilinear sample at (u, v) (texel units, centres at +½) of an RGBA8 image,

@@ -241,6 +241,7 @@ impl Context {
                         mask: mask as u8,
                         alpha_to_coverage: s.caps.on(GL_SAMPLE_ALPHA_TO_COVERAGE),
                         alpha_to_one: s.caps.on(GL_SAMPLE_ALPHA_TO_ONE),
+                        y_down: self.fbos.draw == 0,
                     }
                 }),
             },

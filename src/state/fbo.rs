@@ -998,14 +998,15 @@ impl Context {
 
     /// [`Context::with_read_framebuffer`] for the commands that read pixels
     /// (glReadPixels, glCopyPixels, glCopyTexImage): GL_INVALID_OPERATION from a
-    /// multisample read framebuffer.
+    /// multisample framebuffer object. A multisample window is read (Mesa resolves it).
     pub fn with_pixel_read_framebuffer<R>(
         &mut self,
         what: &str,
         f: impl FnOnce(&mut Context) -> GlResult<R>,
     ) -> GlResult<R> {
+        let object = self.fbos.read != 0;
         self.with_read_framebuffer(what, |c| {
-            if c.renderer.framebuffer().multisampled() {
+            if object && c.renderer.framebuffer().multisampled() {
                 // GL 3.0 §4.3.2: pixels are not read from a multisample buffer.
                 return Err(invalid_operation(format!(
                     "{what}: the read framebuffer is multisampled (resolve it with glBlitFramebuffer)"

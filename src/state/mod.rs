@@ -311,6 +311,9 @@ pub struct Visual {
     /// Mesa's: GL_DRAW_BUFFER starts as GL_BACK and GL_READ_BUFFER as GL_FRONT, and a
     /// clear of either reads back through the other).
     pub back_is_front: bool,
+    /// Samples a pixel (GLX_SAMPLES / EGL_SAMPLES): 0, or llvmpipe's 4 for a multisample
+    /// window, whose default framebuffer is then drawn as a multisample renderbuffer's.
+    pub samples: usize,
 }
 
 /// The GL state with a count of its changes: every mutable access through it counts as a
@@ -457,7 +460,8 @@ impl Context {
                 .and_then(|fb| match visual.double_buffered {
                     true => fb.with_back_buffer(),
                     false => Some(fb),
-                });
+                })
+                .and_then(|fb| fb.with_samples(visual.samples));
             // Out of memory: the drawable keeps the framebuffer it had.
             let Some(fb) = made else {
                 return false;

@@ -568,7 +568,8 @@ impl Context {
             (px >= 0 && py >= 0 && (px as usize) < fb.width && (py as usize) < fb.height)
                 .then(|| py as usize * fb.width + px as usize)
         };
-        let source = fb.color_buffer(read);
+        // A multisample window's read buffer resolved (Mesa copies it to a texture).
+        let source = fb.resolved(read)?;
         let stencil_bytes = || -> Result<Vec<u8>, OutOfMemory> {
             let stencil = fb.stencil.as_ref().expect("checked above");
             let mut bytes = memory::with_capacity(w * h)?;

@@ -791,7 +791,8 @@ impl Context {
             c.check_read_color("glCopyTexImage")?;
             let read = c.read_color_buffer();
             let fb = c.renderer.framebuffer();
-            let source = fb.color_buffer(read);
+            // A multisample window's read buffer resolved.
+            let source = fb.resolved(read)?;
             let mut out = memory::filled(w * h, [0u8; 4])?;
             for j in 0..h {
                 for i in 0..w {

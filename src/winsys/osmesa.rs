@@ -137,6 +137,7 @@ impl ContextAttribs {
             // Mesa's RGB formats have no alpha channel: GL_ALPHA_BITS 0, alpha reads 1.
             no_alpha: matches!(self.format, OSMESA_RGB | OSMESA_BGR | OSMESA_RGB_565),
             back_is_front: false,
+            samples: 0,
         };
         let binding = Arc::new(Mutex::new(Binding {
             address: 0,

@@ -274,7 +274,7 @@ pub fn start_xvfb_sized(geometry: &str) -> Xvfb {
 
 /// The image-writing GLX programs of `glx_tests/` (tests/glx.rs, tests/glvnd_glx.rs),
 /// with the images each writes into its output folder.
-pub const GLX_PROGRAMS: [(&str, &[&str]); 5] = [
+pub const GLX_PROGRAMS: [(&str, &[&str]); 6] = [
     (
         "scene",
         &[
@@ -300,4 +300,8 @@ pub const GLX_PROGRAMS: [(&str, &[&str]); 5] = [
     ),
     ("accum", &["returned", "returned_read"]),
     ("fbo", &["blitted", "blitted_read"]),
+    (
+        "multisample",
+        &["ms_window", "ms_read", "ms_copytex", "ms_blit"],
+    ),
 ];

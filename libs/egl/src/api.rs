@@ -888,6 +888,7 @@ unsafe extern "C" fn eglCreateContext(
             double_buffered: config.x11.is_some(),
             no_alpha: config.alpha == 0,
             back_is_front: config.x11.is_none(),
+            samples: 0,
         };
         let context = Arc::new(EglContext {
             config,

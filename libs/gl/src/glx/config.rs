@@ -4,7 +4,10 @@
 //! double-buffered or not × depth/stencil 24+8, 24, 16, none × an accumulation buffer of
 //! 16 bits a channel or none (as Mesa's swrast configs come in pairs, measured with
 //! `glxinfo -v` on Xvfb: every config has a twin with accum 16/16/16/16, which sorts after
-//! it). softgl's colour buffer is
+//! it), and, on visuals of depth 24 and below, one with 4 samples and no accumulation
+//! buffer between the two (GLX_SAMPLE_BUFFERS 1, GLX_SAMPLES 4: llvmpipe's only count
+//! above 1, what Mesa's DRI configs on Xvfb offer, measured the same way; a request for
+//! 2 samples gets them). softgl's colour buffer is
 //! RGBA8 whatever the visual; without alpha bits alpha is never written and reads as 1.
 //! Mesa's libGL on Xvfb offers both too, and picks a config without alpha when the
 //! program does not ask for alpha (measured: glReadPixels of GL_ALPHA gives 1).
@@ -41,6 +44,8 @@ pub struct __GLXFBConfigRec {
     pub stencil_bits: u32,
     /// Bits of each accumulation buffer channel (16, as Mesa's), 0 without one.
     pub accum_bits: u32,
+    /// Samples a pixel: 0, or [`MULTISAMPLE`] (GLX_SAMPLES).
+    pub samples: usize,
 }
 
 pub type Config = __GLXFBConfigRec;
@@ -49,6 +54,11 @@ pub type Config = __GLXFBConfigRec;
 const BUFFERS: [(u32, u32); 4] = [(24, 8), (24, 0), (16, 0), (0, 0)];
 /// The accumulation buffer's bits a channel when a config has one (Mesa's RGBA16).
 const ACCUM_BITS: u32 = 16;
+/// A multisample config's samples (llvmpipe's, `softgl::framebuffer::Multisample`).
+const MULTISAMPLE: usize = softgl::framebuffer::Multisample::SAMPLES;
+/// The configs of one depth/stencil combination: (accumulation bits, samples), in Mesa's
+/// order; the multisample one only on visuals of depth 24 and below.
+const VARIANTS: [(u32, usize); 3] = [(0, 0), (0, MULTISAMPLE), (ACCUM_BITS, 0)];
 
 struct ScreenConfigs {
     display: DisplayId,
@@ -171,7 +181,10 @@ unsafe fn make_configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<Config
         for alpha in [8, 0] {
             for double in [true, false] {
                 for (depth_bits, stencil_bits) in BUFFERS {
-                    for accum_bits in [0, ACCUM_BITS] {
+                    for (accum_bits, samples) in VARIANTS {
+                        if samples > 0 && depth > 24 {
+                            continue;
+                        }
                         let visual_id = ids.get(k).copied().unwrap_or(ids[0]);
                         k += 1;
                         out.push(Config {
@@ -185,6 +198,7 @@ unsafe fn make_configs(x: &Xlib, dpy: *mut Display, screen: c_int) -> Vec<Config
                             depth_bits,
                             stencil_bits,
                             accum_bits,
+                            samples,
                         });
                         *next_id += 1;
                     }
@@ -226,7 +240,8 @@ impl Config {
             GLX_RENDER_TYPE => GLX_RGBA_BIT,
             GLX_FBCONFIG_ID => self.id,
             GLX_MAX_PBUFFER_WIDTH | GLX_MAX_PBUFFER_HEIGHT | GLX_MAX_PBUFFER_PIXELS => 0,
-            GLX_SAMPLE_BUFFERS | GLX_SAMPLES => 0,
+            GLX_SAMPLE_BUFFERS => c_int::from(self.samples > 0),
+            GLX_SAMPLES => self.samples as c_int,
             _ => return None,
         })
     }
@@ -315,6 +330,7 @@ pub fn choose_visual(
     let mut rgba = false;
     let mut double = false;
     let mut minimum = [0; 18];
+    let (mut sample_buffers, mut samples) = (0, 0);
     for &(name, value) in list {
         match name {
             GLX_RGBA => rgba = true,
@@ -326,9 +342,9 @@ pub fn choose_visual(
             GLX_BUFFER_SIZE | GLX_AUX_BUFFERS | GLX_RED_SIZE..=GLX_ACCUM_ALPHA_SIZE => {
                 minimum[name as usize] = value
             }
-            // Unknown attributes (GLX_SAMPLES, GLX_X_VISUAL_TYPE_EXT, ...): Mesa's Xlib
-            // driver refuses the list.
-            GLX_SAMPLE_BUFFERS | GLX_SAMPLES if value <= 0 => {}
+            GLX_SAMPLE_BUFFERS => sample_buffers = value,
+            GLX_SAMPLES => samples = value,
+            // Unknown attributes (GLX_X_VISUAL_TYPE_EXT, ...): refused.
             _ => return None,
         }
     }
@@ -340,6 +356,10 @@ pub fn choose_visual(
         .iter()
         .copied()
         .filter(|c| c.double == double)
+        .filter(|c| {
+            c.attribute(GLX_SAMPLE_BUFFERS) >= Some(sample_buffers)
+                && c.attribute(GLX_SAMPLES) >= Some(samples)
+        })
         .filter(|c| {
             (GLX_BUFFER_SIZE..=GLX_ACCUM_ALPHA_SIZE)
                 .filter(|&a| a != GLX_RGBA && a != GLX_DOUBLEBUFFER && a != GLX_STEREO)
@@ -356,6 +376,7 @@ pub fn choose_visual(
             // (what Mesa's libGL picks on Xvfb).
             (
                 c.attribute(GLX_BUFFER_SIZE),
+                c.samples,
                 depth,
                 c.stencil_bits,
                 c.accum_bits,
@@ -445,6 +466,7 @@ pub fn choose_fbconfig(
             -color,
             c.attribute(GLX_BUFFER_SIZE),
             c.double,
+            c.samples,
             c.depth_bits,
             c.stencil_bits,
             c.accum_bits,
@@ -470,6 +492,7 @@ mod tests {
             depth_bits,
             stencil_bits,
             accum_bits: if id % 2 == 0 { ACCUM_BITS } else { 0 },
+            samples: 0,
         }))
     }
 
@@ -535,5 +558,48 @@ mod tests {
         assert_eq!(got.len(), 16);
         let got = choose_fbconfig(&configs, &[(GLX_ACCUM_RED_SIZE, 1)]).unwrap();
         assert!(got.iter().all(|c| c.accum_bits == ACCUM_BITS) && got.len() == 8);
+    }
+
+    #[test]
+    fn samples_are_minimums_and_fewer_sort_first() {
+        let mut configs = all();
+        let multisample = |id, double| {
+            let c = config(id, double, 24, 8);
+            &*Box::leak(Box::new(Config {
+                accum_bits: 0,
+                samples: MULTISAMPLE,
+                ..*c
+            }))
+        };
+        configs.push(multisample(17, true));
+        configs.push(multisample(18, false));
+        let two = [(GLX_SAMPLE_BUFFERS, 1), (GLX_SAMPLES, 2)];
+        let got = choose_fbconfig(&configs, &two).unwrap();
+        assert_eq!(got.iter().map(|c| c.id).collect::<Vec<_>>(), [18, 17]);
+        assert_eq!(got[0].attribute(GLX_SAMPLES), Some(4));
+        assert_eq!(got[0].attribute(GLX_SAMPLE_BUFFERS), Some(1));
+        let got = choose_fbconfig(&configs, &[(GLX_DEPTH_SIZE, 24), (GLX_STENCIL_SIZE, 8)]);
+        let got = got.unwrap();
+        assert_eq!(got.len(), 6);
+        let order: Vec<_> = got.iter().map(|c| (c.double, c.samples)).collect();
+        assert_eq!(
+            order,
+            [
+                (false, 0),
+                (false, 0),
+                (false, 4),
+                (true, 0),
+                (true, 0),
+                (true, 4)
+            ],
+            "single-buffered first, then fewer samples"
+        );
+        assert!(choose_fbconfig(&configs, &[(GLX_SAMPLES, 5)])
+            .unwrap()
+            .is_empty());
+        let list = [(GLX_RGBA, 1), (GLX_DOUBLEBUFFER, 1)];
+        let c = choose_visual(&configs, &[&list[..], &two[..]].concat()).unwrap();
+        assert_eq!((c.id, c.samples), (17, MULTISAMPLE));
+        assert_eq!(choose_visual(&configs, &list).unwrap().samples, 0);
     }
 }

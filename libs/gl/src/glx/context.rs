@@ -182,6 +182,7 @@ pub fn create(config: &'static Config, render_type: c_int) -> *mut GlxContext {
         double_buffered: config.double,
         no_alpha: config.color[3] == 0,
         back_is_front: false,
+        samples: config.samples,
     });
     let handle = Box::into_raw(Box::new(GlxContext {
         gl: Arc::new(Mutex::new(context)),
@@ -707,8 +708,10 @@ fn fill(
         channel_table(alpha),
     ];
     let bytes_pp = (bpp as usize).div_ceil(8);
+    // A multisample window shows its front buffer resolved (out of memory: not shown).
+    let Some(front) = fb.shown() else { return };
     for (y, row) in out.chunks_exact_mut(bpl).enumerate().take(fb.height) {
-        let src = &fb.front()[(fb.height - 1 - y) * fb.width..][..fb.width];
+        let src = &front[(fb.height - 1 - y) * fb.width..][..fb.width];
         for (px, dst) in src.iter().zip(row.chunks_exact_mut(bytes_pp)) {
             let v = tables[0][px[0] as usize]
                 | tables[1][px[1] as usize]
