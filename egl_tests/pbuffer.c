@@ -22,15 +22,7 @@
 #define W 200
 #define H 150
 
-static int failures = 0;
-
-static void check(int ok, const char *what)
-{
-    if (!ok) {
-        printf("FAILED: %s (eglGetError 0x%04x)\n", what, (unsigned)eglGetError());
-        failures++;
-    }
-}
+#include "egl_check.h"
 
 static EGLDisplay open_display(const char *platform)
 {

@@ -26,15 +26,7 @@
 #define W2 200
 #define H2 150
 
-static int failures = 0;
-
-static void check(int ok, const char *what)
-{
-    if (!ok) {
-        printf("FAILED: %s (eglGetError 0x%04x)\n", what, (unsigned)eglGetError());
-        failures++;
-    }
-}
+#include "egl_check.h"
 
 static void expect_error(EGLint want, const char *what)
 {

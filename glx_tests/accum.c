@@ -7,14 +7,7 @@
  */
 #include "common.h"
 
-static char path[4096];
 static const char *outdir;
-
-static const char *out(const char *name)
-{
-    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
-    return path;
-}
 
 int main(int argc, char **argv)
 {
@@ -71,11 +64,11 @@ int main(int argc, char **argv)
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glAccum(GL_RETURN, 1.0f);
-    write_read_pixels(out("returned_read"), w, h);
+    write_read_pixels(image_path(outdir, "returned_read"), w, h);
     CHECK(glGetError() == GL_NO_ERROR, "GL error");
     glXSwapBuffers(dpy, win);
     glFinish();
-    write_window(dpy, win, vi, out("returned"));
+    write_window(dpy, win, vi, image_path(outdir, "returned"));
 
     glXMakeCurrent(dpy, None, NULL);
     glXDestroyContext(dpy, ctx);

@@ -9,14 +9,7 @@
  */
 #include "common.h"
 
-static char path[4096];
 static const char *outdir;
-
-static const char *out(const char *name)
-{
-    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
-    return path;
-}
 
 static void triangle(float r, float g, float b, float z)
 {
@@ -66,12 +59,12 @@ int main(int argc, char **argv)
     triangle(0.0f, 0.3f, 1.0f, -0.2f);
     glLoadIdentity();
     glFlush();
-    write_window(dpy, win, vi, out("front_window"));
+    write_window(dpy, win, vi, image_path(outdir, "front_window"));
 
     glReadBuffer(GL_BACK);
-    write_read_pixels(out("back"), w, h);
+    write_read_pixels(image_path(outdir, "back"), w, h);
     glReadBuffer(GL_FRONT);
-    write_read_pixels(out("front"), w, h);
+    write_read_pixels(image_path(outdir, "front"), w, h);
 
     /* One depth-tested quad into both buffers: the depth buffer holds the back buffer's
      * triangle (z 0.2; the front triangle was drawn after it at -0.2, depth-tested too). */
@@ -106,13 +99,13 @@ int main(int argc, char **argv)
         glEnable(GL_DEPTH_TEST);
     }
     glReadBuffer(GL_BACK);
-    write_read_pixels(out("both_back"), w, h);
+    write_read_pixels(image_path(outdir, "both_back"), w, h);
     glReadBuffer(GL_FRONT);
-    write_read_pixels(out("both_front"), w, h);
+    write_read_pixels(image_path(outdir, "both_front"), w, h);
 
     glDrawBuffer(GL_BACK);
     glXSwapBuffers(dpy, win);
-    write_window(dpy, win, vi, out("swapped_window"));
+    write_window(dpy, win, vi, image_path(outdir, "swapped_window"));
 
     glXMakeCurrent(dpy, None, NULL);
     glXDestroyContext(dpy, ctx);

@@ -91,6 +91,14 @@ static inline void draw_scene(int width, int height, float spin)
     glEnd();
 }
 
+/* OUTDIR/NAME.pam, for the programs that write their images into OUTDIR (their argv[1]). */
+static inline const char *image_path(const char *outdir, const char *name)
+{
+    static char path[4096];
+    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
+    return path;
+}
+
 static inline void write_pam(const char *path, int w, int h, const unsigned char *rgba_top_first)
 {
     FILE *f = fopen(path, "wb");

@@ -9,14 +9,7 @@
 #include "common.h"
 #include <GL/glext.h>
 
-static char path[4096];
 static const char *outdir;
-
-static const char *out(const char *name)
-{
-    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
-    return path;
-}
 
 int main(int argc, char **argv)
 {
@@ -67,10 +60,10 @@ int main(int argc, char **argv)
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     CHECK(glGetError() == GL_NO_ERROR, "GL error");
-    write_read_pixels(out("blitted_read"), w, h);
+    write_read_pixels(image_path(outdir, "blitted_read"), w, h);
     glXSwapBuffers(dpy, win);
     glFinish();
-    write_window(dpy, win, vi, out("blitted"));
+    write_window(dpy, win, vi, image_path(outdir, "blitted"));
 
     glDeleteFramebuffers(1, &fbo);
     glDeleteRenderbuffers(1, &rb);

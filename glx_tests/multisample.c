@@ -1,8 +1,8 @@
 /* A 4-sample window (glXChooseFBConfig with GLX_SAMPLE_BUFFERS 1, GLX_SAMPLES 4, as
  * piglit's samples=4 asks): the config's and the context's sample counts, then smooth
  * triangles with the depth test, lines of widths 1 and 3 at several slopes, points of
- * sizes 1, 4 and 6.5, a glDrawPixels image, a glCopyPixels of part of the frame and a
- * scissored clear, drawn into the back buffer and read back every way a window is read:
+ * sizes 1, 4 and 6.5, a glDrawPixels image, glCopyPixels of parts of the frame (one
+ * zoomed) and a scissored clear, drawn into the back buffer and read back every way a window is read:
  * glReadPixels, glCopyTexImage2D (then glGetTexImage), glBlitFramebuffer into a
  * single-sample framebuffer object, and the window after glXSwapBuffers.
  *
@@ -12,14 +12,7 @@
 #include "common.h"
 #include <GL/glext.h>
 
-static char path[4096];
 static const char *outdir;
-
-static const char *out(const char *name)
-{
-    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
-    return path;
-}
 
 /* A w x h RGBA image read from the current read framebuffer or texture, written top row
  * first. */
@@ -29,7 +22,7 @@ static void write_bottom_first(const char *name, int w, int h, const unsigned ch
     int y;
     for (y = 0; y < h; y++)
         memcpy(flipped + (size_t)y * w * 4, pixels + (size_t)(h - 1 - y) * w * 4, (size_t)w * 4);
-    write_pam(out(name), w, h, flipped);
+    write_pam(image_path(outdir, name), w, h, flipped);
     free(flipped);
 }
 
@@ -94,6 +87,11 @@ static void draw_pixels_copy_and_clear(void)
     glDrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, image);
     glRasterPos2i(66, 2);
     glCopyPixels(20, 30, 24, 20, GL_COLOR);
+    /* Zoomed: drawn as an image of the read buffer (resolved), not blitted. */
+    glPixelZoom(2.0f, 2.0f);
+    glRasterPos2i(2, 2);
+    glCopyPixels(4, 38, 8, 6, GL_COLOR);
+    glPixelZoom(1.0f, 1.0f);
     glEnable(GL_SCISSOR_TEST);
     glScissor(84, 4, 8, 6);
     glClearColor(0.8f, 0.1f, 0.6f, 1.0f);
@@ -172,7 +170,7 @@ int main(int argc, char **argv)
 
     glXSwapBuffers(dpy, win);
     glFinish();
-    write_window(dpy, win, vi, out("ms_window"));
+    write_window(dpy, win, vi, image_path(outdir, "ms_window"));
     CHECK(glGetError() == GL_NO_ERROR, "GL error");
 
     glDeleteFramebuffers(1, &fbo);

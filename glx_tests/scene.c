@@ -8,14 +8,7 @@
  */
 #include "common.h"
 
-static char path[4096];
 static const char *outdir;
-
-static const char *out(const char *name)
-{
-    snprintf(path, sizeof path, "%s/%s.pam", outdir, name);
-    return path;
-}
 
 int main(int argc, char **argv)
 {
@@ -51,9 +44,9 @@ int main(int argc, char **argv)
     CHECK(glXGetCurrentContext() == ctx1 && glXGetCurrentDrawable() == win1 &&
           glXGetCurrentDisplay() == dpy, "current");
     draw_scene(160, 120, 0.0f);
-    write_read_pixels(out("visual_read"), 160, 120);
+    write_read_pixels(image_path(outdir, "visual_read"), 160, 120);
     glXSwapBuffers(dpy, win1);
-    write_window(dpy, win1, vi, out("visual"));
+    write_window(dpy, win1, vi, image_path(outdir, "visual"));
     XFree(vi);
 
     /* GLX 1.3 */
@@ -74,18 +67,18 @@ int main(int argc, char **argv)
     glXQueryDrawable(dpy, glxwin, GLX_HEIGHT, &height);
     CHECK(width == 200 && height == 100, "glXQueryDrawable %ux%u", width, height);
     draw_scene(200, 100, 20.0f);
-    write_read_pixels(out("fbconfig_read"), 200, 100);
+    write_read_pixels(image_path(outdir, "fbconfig_read"), 200, 100);
     glXSwapBuffers(dpy, glxwin);
-    write_window(dpy, win2, vi, out("fbconfig"));
+    write_window(dpy, win2, vi, image_path(outdir, "fbconfig"));
 
     /* Resize: glViewport (the first call of draw_scene) picks up the new size, as Mesa's
      * drivers do, so the first frame after the resize is drawn at the new size. */
     XResizeWindow(dpy, win2, 240, 180);
     wait_configure(dpy, win2, 240, 180);
     draw_scene(240, 180, 40.0f);
-    write_read_pixels(out("resized_read"), 240, 180);
+    write_read_pixels(image_path(outdir, "resized_read"), 240, 180);
     glXSwapBuffers(dpy, glxwin);
-    write_window(dpy, win2, vi, out("resized"));
+    write_window(dpy, win2, vi, image_path(outdir, "resized"));
 
     glXMakeContextCurrent(dpy, None, None, NULL);
     glXDestroyWindow(dpy, glxwin);

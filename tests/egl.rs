@@ -20,6 +20,12 @@
 //!   EGL_BAD_NATIVE_WINDOW for an XID that is no window (a call Mesa 22.3 crashes on, so
 //!   run on softgl only); stdout must equal Mesa's and the images have no pixel off.
 //!
+//! - `multisample.c`: 4-sample configs (EGL_SAMPLE_BUFFERS 1, EGL_SAMPLES 4): an X11
+//!   window under a private Xvfb, shown with eglSwapBuffers (resolved: each pixel its
+//!   samples' mean) and read with glReadPixels (the first sample, as Mesa's), and a
+//!   surfaceless pbuffer read with glReadPixels and glCopyTexImage2D (resolved); stdout
+//!   (the sample counts) must equal Mesa's and the images have no pixel off.
+//!
 //! Skipped with a note when libglvnd's EGL (libegl-dev, libopengl-dev) is missing; the
 //! Mesa comparison when Mesa's EGL (libegl-mesa0) is; the X11 test when Xvfb or the
 //! libX11 headers are.
@@ -397,19 +403,26 @@ fn c_scenes_on_egl_match_mesa() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// What an X11 program's test needs: `egl_tests/<program>.c` built with libX11, whether
+/// Mesa's EGL is there, and a private Xvfb. None, with a note, without Xvfb, the libX11
+/// headers or libglvnd's EGL.
+fn prepare_x11(program: &str) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
+    if !support::tool_exists("Xvfb") || !Path::new("/usr/include/X11/Xlib.h").exists() {
+        eprintln!("egl {program}: SKIPPED: no Xvfb or no <X11/Xlib.h> (Debian: apt-get install xvfb libx11-dev)");
+        return None;
+    }
+    let setup = setup()?;
+    let source = manifest().join(format!("egl_tests/{program}.c"));
+    let exe = build(&setup, program, &[source], &["-lX11"])?;
+    let mesa = mesa_available();
+    Some((setup, exe, mesa, support::start_xvfb()))
+}
+
 #[test]
 fn x11_window_matches_mesa() {
-    if !support::tool_exists("Xvfb") || !Path::new("/usr/include/X11/Xlib.h").exists() {
-        eprintln!("egl x11_window: SKIPPED: no Xvfb or no <X11/Xlib.h> (Debian: apt-get install xvfb libx11-dev)");
-        return;
-    }
-    let Some(setup) = setup() else { return };
-    let source = manifest().join("egl_tests/x11_window.c");
-    let Some(exe) = build(&setup, "x11_window", &[source], &["-lX11"]) else {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("x11_window") else {
         return;
     };
-    let mesa = mesa_available();
-    let xvfb = support::start_xvfb();
     let display = Some(xvfb.display.as_str());
     let mut failures = Vec::new();
     for platform in ["get_display", "platform"] {
@@ -450,6 +463,44 @@ fn x11_window_matches_mesa() {
             images,
             &mut failures,
         );
+    }
+    drop(xvfb);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn multisample_configs_match_mesa() {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("multisample") else {
+        return;
+    };
+    let mut failures = Vec::new();
+    for mode in ["window", "read", "pbuffer_read", "pbuffer_copy"] {
+        // The pbuffers are the surfaceless platform's: no display for them.
+        let display = (!mode.starts_with("pbuffer")).then_some(xvfb.display.as_str());
+        let images = ["softgl", "mesa"].map(|tag| setup.work.join(format!("ms_{mode}.{tag}.pam")));
+        let mut runs = Vec::new();
+        for (vendor, image) in [(Vendor::Softgl, &images[0]), (Vendor::Mesa, &images[1])] {
+            if vendor == Vendor::Mesa && !mesa {
+                break;
+            }
+            let args = [mode, image.to_str().expect("UTF-8 path")];
+            match run_on(&setup, &exe, &args, vendor, display) {
+                Ok(run) => runs.push(run),
+                Err(e) if vendor == Vendor::Softgl => panic!("{e}"),
+                Err(e) => eprintln!("egl multisample {mode}: Mesa comparison SKIPPED: {e}"),
+            }
+        }
+        assert!(
+            runs[0].stderr.contains("GL_RENDERER: softgl") && runs[0].stdout.contains("SAMPLES 4"),
+            "{mode}: softgl's vendor library did not render with 4 samples:\n{}{}",
+            runs[0].stdout,
+            runs[0].stderr
+        );
+        if let [softgl, expected] = &runs[..] {
+            let images = (images[0].as_path(), images[1].as_path());
+            let names = ("multisample", mode);
+            compare_with_mesa(&setup, names, (softgl, expected), images, &mut failures);
+        }
     }
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));

@@ -888,7 +888,7 @@ unsafe extern "C" fn eglCreateContext(
             double_buffered: config.x11.is_some(),
             no_alpha: config.alpha == 0,
             back_is_front: config.x11.is_none(),
-            samples: 0,
+            samples: config.samples as usize,
         };
         let context = Arc::new(EglContext {
             config,
@@ -978,12 +978,9 @@ extern "C" fn eglMakeCurrent(
         drop(state);
         if let Some(s) = &surface {
             let c = s.config;
-            let same_buffers = (c.alpha, c.depth, c.stencil)
-                == (
-                    context.config.alpha,
-                    context.config.depth,
-                    context.config.stencil,
-                );
+            let x = context.config;
+            let same_buffers = (c.alpha, c.depth, c.stencil, c.samples)
+                == (x.alpha, x.depth, x.stencil, x.samples);
             if !same_buffers {
                 return Err(EGL_BAD_MATCH);
             }

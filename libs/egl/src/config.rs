@@ -2,11 +2,13 @@
 //! and sorting (EGL 1.5 §3.4.1).
 //!
 //! softgl renders into 8-bit RGBA, so the configs are Mesa surfaceless platform's 8-bit
-//! ones (RGBA8 and RGB8, each with no depth, depth 16, depth 24 and depth 24 + stencil 8),
-//! without its 10-bit, 32-bit-depth and multisampled ones: pbuffers only, desktop GL only.
+//! ones (RGBA8 and RGB8, each with no depth, depth 16, depth 24 and depth 24 + stencil 8,
+//! each once more with 4 samples: EGL_SAMPLE_BUFFERS 1, EGL_SAMPLES 4, llvmpipe's count),
+//! without its 10-bit and 32-bit-depth ones: pbuffers only, desktop GL only.
 //!
 //! An X11 display's configs are made from its screen's TrueColor visuals instead
-//! (`crate::x11`): the same four depth/stencil combinations for each kind of visual, RGB8
+//! (`crate::x11`): the same eight (four depth/stencil combinations, with and without
+//! samples) for each kind of visual, RGB8
 //! on depth-24 visuals and RGBA8 on depth-32 ones (as Mesa's X11 configs), with
 //! EGL_WINDOW_BIT and the visual as EGL_NATIVE_VISUAL_ID. There eglChooseConfig matches
 //! EGL_NATIVE_VISUAL_ID (EGL_MESA_x11_native_visual_id): a config matches every visual of
@@ -22,6 +24,8 @@ pub struct Config {
     pub alpha: EGLint,
     pub depth: EGLint,
     pub stencil: EGLint,
+    /// EGL_SAMPLES: 0, or 4 (`softgl::framebuffer::Multisample::SAMPLES`).
+    pub samples: EGLint,
     /// An X11 display's config: the visual its windows have.
     pub x11: Option<X11Visual>,
 }
@@ -39,15 +43,19 @@ pub struct X11Visual {
     pub masks: [c_ulong; 3],
 }
 
-const fn config(id: EGLint, alpha: EGLint, depth: EGLint, stencil: EGLint) -> Config {
+const fn config(id: EGLint, alpha: EGLint, (depth, stencil): (EGLint, EGLint)) -> Config {
     Config {
         id,
         alpha,
         depth,
         stencil,
+        samples: if (id - 1) % 8 >= 4 { MULTISAMPLE } else { 0 },
         x11: None,
     }
 }
+
+/// A multisample config's EGL_SAMPLES.
+const MULTISAMPLE: EGLint = softgl::framebuffer::Multisample::SAMPLES as EGLint;
 
 /// The X11 configs ever made (they live as long as the process: handles stay valid).
 static X11_CONFIGS: std::sync::Mutex<Vec<&'static Config>> = std::sync::Mutex::new(Vec::new());
@@ -55,19 +63,23 @@ static X11_CONFIGS: std::sync::Mutex<Vec<&'static Config>> = std::sync::Mutex::n
 /// The depth/stencil combinations of every kind of buffer, in CONFIG_ID order.
 pub const BUFFERS: [(EGLint, EGLint); 4] = [(0, 0), (16, 0), (24, 0), (24, 8)];
 
-/// Makes (once for the process) the configs of one kind of X visual, ids from `first_id`.
+/// Makes (once for the process) the configs of one kind of X visual, ids from `first_id`:
+/// the depth/stencil combinations without samples, then with.
 pub fn x11_configs(visual: X11Visual, first_id: EGLint) -> Vec<&'static Config> {
     let alpha = if visual.depth == 32 { 8 } else { 0 };
     let mut all = crate::objects::lock(&X11_CONFIGS);
-    BUFFERS
+    let kinds = [0, MULTISAMPLE].map(|samples| BUFFERS.map(|b| (b, samples)));
+    kinds
         .iter()
+        .flatten()
         .enumerate()
-        .map(|(i, &(depth, stencil))| {
+        .map(|(i, &((depth, stencil), samples))| {
             let c: &'static Config = Box::leak(Box::new(Config {
                 id: first_id + i as EGLint,
                 alpha,
                 depth,
                 stencil,
+                samples,
                 x11: Some(X11Visual {
                     screen: visual.screen,
                     id: visual.id,
@@ -82,16 +94,25 @@ pub fn x11_configs(visual: X11Visual, first_id: EGLint) -> Vec<&'static Config> 
         .collect()
 }
 
-/// Every configuration, in CONFIG_ID order.
-pub static CONFIGS: [Config; 8] = [
-    config(1, 8, 0, 0),
-    config(2, 8, 16, 0),
-    config(3, 8, 24, 0),
-    config(4, 8, 24, 8),
-    config(5, 0, 0, 0),
-    config(6, 0, 16, 0),
-    config(7, 0, 24, 0),
-    config(8, 0, 24, 8),
+/// Every configuration, in CONFIG_ID order: RGBA8's depth/stencil combinations, the same
+/// with samples, then RGB8's.
+pub static CONFIGS: [Config; 16] = [
+    config(1, 8, BUFFERS[0]),
+    config(2, 8, BUFFERS[1]),
+    config(3, 8, BUFFERS[2]),
+    config(4, 8, BUFFERS[3]),
+    config(5, 8, BUFFERS[0]),
+    config(6, 8, BUFFERS[1]),
+    config(7, 8, BUFFERS[2]),
+    config(8, 8, BUFFERS[3]),
+    config(9, 0, BUFFERS[0]),
+    config(10, 0, BUFFERS[1]),
+    config(11, 0, BUFFERS[2]),
+    config(12, 0, BUFFERS[3]),
+    config(13, 0, BUFFERS[0]),
+    config(14, 0, BUFFERS[1]),
+    config(15, 0, BUFFERS[2]),
+    config(16, 0, BUFFERS[3]),
 ];
 
 /// The largest pbuffer side (softgl's largest framebuffer, as OSMesa's).
@@ -138,10 +159,10 @@ impl Config {
             EGL_STENCIL_SIZE => self.stencil,
             EGL_CONFIG_ID => self.id,
             EGL_CONFIG_CAVEAT | EGL_NATIVE_VISUAL_TYPE | EGL_TRANSPARENT_TYPE => EGL_NONE,
+            EGL_SAMPLES => self.samples,
+            EGL_SAMPLE_BUFFERS => EGLint::from(self.samples > 0),
             EGL_LEVEL
             | EGL_NATIVE_VISUAL_ID
-            | EGL_SAMPLES
-            | EGL_SAMPLE_BUFFERS
             | EGL_LUMINANCE_SIZE
             | EGL_ALPHA_MASK_SIZE
             | EGL_TRANSPARENT_RED_VALUE
@@ -278,6 +299,7 @@ pub fn choose(
         (
             std::cmp::Reverse(colour_bits(c)),
             c.attrib(EGL_BUFFER_SIZE),
+            c.samples,
             c.depth,
             c.stencil,
             c.id,
@@ -312,14 +334,22 @@ mod tests {
             (EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT),
             (EGL_SURFACE_TYPE, EGL_PBUFFER_BIT),
         ];
-        // Nothing asked of colour: the smaller buffer (RGB) first, then less depth.
-        assert_eq!(ids(&gl), [5, 6, 7, 8, 1, 2, 3, 4]);
+        // Nothing asked of colour: the smaller buffer (RGB) first, then fewer samples,
+        // then less depth.
+        let rgb_then_rgba = [9, 10, 11, 12, 13, 14, 15, 16, 1, 2, 3, 4, 5, 6, 7, 8];
+        assert_eq!(ids(&gl), rgb_then_rgba);
         let mut alpha = gl.to_vec();
         alpha.extend([(EGL_ALPHA_SIZE, 1), (EGL_DEPTH_SIZE, 16)]);
-        assert_eq!(ids(&alpha), [2, 3, 4]);
+        assert_eq!(ids(&alpha), [2, 3, 4, 6, 7, 8]);
         let mut rgb = gl.to_vec();
         rgb.push((EGL_RED_SIZE, 8));
-        assert_eq!(ids(&rgb), [5, 6, 7, 8, 1, 2, 3, 4]);
+        assert_eq!(ids(&rgb), rgb_then_rgba);
+        let mut samples = gl.to_vec();
+        samples.extend([(EGL_SAMPLE_BUFFERS, 1), (EGL_SAMPLES, 2)]);
+        assert_eq!(ids(&samples), [13, 14, 15, 16, 5, 6, 7, 8]);
+        assert_eq!(CONFIGS[4].attrib(EGL_SAMPLES), Some(4));
+        assert_eq!(CONFIGS[4].attrib(EGL_SAMPLE_BUFFERS), Some(1));
+        assert_eq!(CONFIGS[0].attrib(EGL_SAMPLE_BUFFERS), Some(0));
         assert_eq!(
             ids(&[(EGL_CONFIG_ID, 4), (EGL_SURFACE_TYPE, EGL_WINDOW_BIT)]),
             [4]
