@@ -138,6 +138,24 @@ pub struct Framebuffer {
     pub sample: Option<usize>,
 }
 
+/// One sample's depth and stencil values.
+type SampleTests = (Option<DepthBuffer>, Option<Vec<u8>>);
+
+/// Copies of depth and stencil values.
+fn copied_tests(
+    depth: Option<&DepthBuffer>,
+    stencil: Option<&[u8]>,
+) -> Result<SampleTests, OutOfMemory> {
+    let depth = match depth {
+        Some(d) => Some(DepthBuffer {
+            bits: d.bits,
+            values: memory::copied(&d.values)?,
+        }),
+        None => None,
+    };
+    Ok((depth, stencil.map(memory::copied).transpose()?))
+}
+
 /// One sample of every pixel of a multisample buffer.
 #[derive(Clone, Debug)]
 pub struct SamplePlane {
@@ -241,21 +259,9 @@ impl Framebuffer {
         if samples == 0 {
             return Some(self);
         }
-        let copy = |d: &DepthBuffer| {
-            Some(DepthBuffer {
-                bits: d.bits,
-                values: memory::copied(&d.values).ok()?,
-            })
-        };
         for _ in 1..Multisample::SAMPLES {
-            let depth = match &self.depth {
-                Some(d) => Some(copy(d)?),
-                None => None,
-            };
-            let stencil = match &self.stencil {
-                Some(s) => Some(memory::copied(s).ok()?),
-                None => None,
-            };
+            let (depth, stencil) =
+                copied_tests(self.depth.as_ref(), self.stencil.as_deref()).ok()?;
             self.more_samples.push(SamplePlane {
                 color: memory::copied(&self.color).ok()?,
                 depth,
@@ -402,14 +408,26 @@ impl Framebuffer {
     ) -> Result<(), OutOfMemory> {
         if self.multisampled() {
             // Once per sample, into each colour buffer (an object's one, a window's
-            // selected ones).
+            // selected ones); with two, the second tests against the depth and stencil
+            // samples the first did, and the fragments are counted once, as below.
             let selected = [self.selected()];
             let chosen = if buffers.is_empty() {
                 &selected
             } else {
                 buffers
             };
-            for &buffer in chosen {
+            let counted = self.samples.get();
+            let mut before = match chosen.len() > 1 {
+                true => Some(self.copied_sample_tests()?),
+                false => None,
+            };
+            for (i, &buffer) in chosen.iter().enumerate() {
+                if i > 0 {
+                    self.samples.set(counted);
+                    if let Some(tests) = before.take() {
+                        self.restore_sample_tests(tests);
+                    }
+                }
                 self.select_color(buffer);
                 for k in 0..self.sample_count() {
                     self.swap_sample(k);
@@ -429,7 +447,7 @@ impl Framebuffer {
         let counted = self.samples.get();
         let before = match first.is_empty() {
             true => None,
-            false => Some((self.copied_depth()?, self.copied_stencil()?)),
+            false => Some(copied_tests(self.depth.as_ref(), self.stencil.as_deref())?),
         };
         for &buffer in first {
             self.select_color(buffer);
@@ -451,18 +469,27 @@ impl Framebuffer {
         Ok(())
     }
 
-    fn copied_depth(&self) -> Result<Option<DepthBuffer>, OutOfMemory> {
-        let copy = |d: &DepthBuffer| -> Result<DepthBuffer, OutOfMemory> {
-            Ok(DepthBuffer {
-                bits: d.bits,
-                values: memory::copied(&d.values)?,
-            })
-        };
-        self.depth.as_ref().map(copy).transpose()
+    /// Copies of every sample's depth and stencil values, sample 0's first.
+    fn copied_sample_tests(&self) -> Result<Vec<SampleTests>, OutOfMemory> {
+        let mut out = vec![copied_tests(self.depth.as_ref(), self.stencil.as_deref())?];
+        for plane in &self.more_samples {
+            out.push(copied_tests(
+                plane.depth.as_ref(),
+                plane.stencil.as_deref(),
+            )?);
+        }
+        Ok(out)
     }
 
-    fn copied_stencil(&self) -> Result<Option<Vec<u8>>, OutOfMemory> {
-        self.stencil.as_deref().map(memory::copied).transpose()
+    /// Puts [`Framebuffer::copied_sample_tests`]' values back.
+    fn restore_sample_tests(&mut self, tests: Vec<SampleTests>) {
+        let mut tests = tests.into_iter();
+        if let Some((depth, stencil)) = tests.next() {
+            (self.depth, self.stencil) = (depth, stencil);
+        }
+        for (plane, (depth, stencil)) in self.more_samples.iter_mut().zip(tests) {
+            (plane.depth, plane.stencil) = (depth, stencil);
+        }
     }
 
     /// Swap buffers: the back buffer's pixels become the front's. The back buffer keeps
@@ -581,6 +608,45 @@ mod tests {
         fb.swap_buffers();
         assert_eq!(fb.front(), &[[1, 2, 3, 4]]);
         assert_eq!(fb.color[0], [1, 2, 3, 4]);
+    }
+
+    #[test]
+    fn multisample_windows_resolve_each_colour_buffer() {
+        let mut fb = Framebuffer::new(1, 1, 16, 0)
+            .and_then(Framebuffer::with_back_buffer)
+            .and_then(|fb| fb.with_samples(4))
+            .unwrap();
+        assert_eq!(fb.sample_count(), 4);
+        // Both buffers drawn with the depth test: each sample k of each buffer takes
+        // 40·k where its depth passes, the second buffer against the same depths.
+        fb.depth.as_mut().unwrap().values[0] = 9;
+        for plane in &mut fb.more_samples {
+            plane.depth.as_mut().unwrap().values[0] = 9;
+        }
+        let both = [ColorBuffer::Front, ColorBuffer::Back];
+        fb.draw_into(&both, |fb| {
+            let k = fb.sample.unwrap() as u8;
+            let depth = &mut fb.depth.as_mut().unwrap().values[0];
+            if *depth > 5 {
+                *depth = 5;
+                fb.color[0] = [40 * k, 255, 0, 255];
+            }
+        })
+        .unwrap();
+        // The mean of 0, 40, 80, 120 is 60.
+        for buffer in both {
+            assert_eq!(&fb.resolved(buffer).unwrap()[..], &[[60, 255, 0, 255]]);
+        }
+        fb.select_color(ColorBuffer::Back);
+        fb.draw_into(&[ColorBuffer::Back], |fb| fb.color[0][2] = 200)
+            .unwrap();
+        assert_eq!(
+            fb.resolved(ColorBuffer::Front).unwrap()[0],
+            [60, 255, 0, 255]
+        );
+        fb.swap_buffers();
+        assert_eq!(fb.shown().unwrap()[..], [[60, 255, 200, 255]]);
+        assert_eq!(fb.color_buffer(ColorBuffer::Front), &[[0, 255, 200, 255]]);
     }
 
     #[test]

@@ -321,8 +321,9 @@ pub unsafe fn read_list(list: *const c_int, pairs: bool) -> Vec<(c_int, c_int)> 
 }
 
 /// glXChooseVisual's choice (GLX 1.2 §3.2.2): RGBA only; single-buffered unless
-/// GLX_DOUBLEBUFFER; sizes are minimums; among matches, no depth buffer is preferred when
-/// none is asked for, else the largest; the smallest stencil buffer.
+/// GLX_DOUBLEBUFFER; sizes, GLX_SAMPLE_BUFFERS and GLX_SAMPLES are minimums (as Mesa's
+/// GLX takes them); among matches, the fewest samples, no depth buffer when none is
+/// asked for, else the largest; the smallest stencil buffer.
 pub fn choose_visual(
     configs: &[&'static Config],
     list: &[(c_int, c_int)],
