@@ -1,7 +1,7 @@
 //! Blending (glBlendFunc, glBlendFuncSeparate, glBlendEquation, glBlendColor), the alpha
 //! test (glAlphaFunc) and logic ops (glLogicOp): the colour half of the per-fragment
-//! operations. Blending runs in float on the stored 8-bit colour; the result converts
-//! with the same rounding as any fragment colour.
+//! operations. Blending runs in the colour buffer's arithmetic ([`Channel`]), as
+//! llvmpipe's does: 8- and 16-bit fixed point, or float.
 
 use super::CompareFunc;
 use crate::enums::*;
@@ -54,11 +54,99 @@ pub struct Blend {
     pub constant: [f32; 4],
 }
 
-/// a·b/255 rounded to nearest, exactly, in integers: llvmpipe's unorm8 multiply.
-#[inline]
-fn mul8(a: u8, b: u8) -> u8 {
-    let t = a as u32 * b as u32 + 128;
-    ((t + (t >> 8)) >> 8) as u8
+/// One channel of the arithmetic llvmpipe blends in, which is the colour buffer's:
+/// unorm8 and unorm16 in fixed point (products rounded, sums saturating), floats in f32.
+pub trait Channel: Copy + PartialOrd {
+    const ZERO: Self;
+    const ONE: Self;
+    /// A fragment colour component as this arithmetic takes it.
+    fn from_float(c: f32) -> Self;
+    fn mul(self, other: Self) -> Self;
+    fn add(self, other: Self) -> Self;
+    /// self − other (saturating at 0 in fixed point).
+    fn sub(self, other: Self) -> Self;
+    fn min(self, other: Self) -> Self {
+        if other < self {
+            other
+        } else {
+            self
+        }
+    }
+    fn max(self, other: Self) -> Self {
+        if other > self {
+            other
+        } else {
+            self
+        }
+    }
+}
+
+impl Channel for u8 {
+    const ZERO: u8 = 0;
+    const ONE: u8 = 255;
+    #[inline]
+    fn from_float(c: f32) -> u8 {
+        super::to_unorm8(c)
+    }
+    /// a·b/255 rounded to nearest, exactly, in integers: llvmpipe's unorm8 multiply.
+    #[inline]
+    fn mul(self, b: u8) -> u8 {
+        let t = self as u32 * b as u32 + 128;
+        ((t + (t >> 8)) >> 8) as u8
+    }
+    #[inline]
+    fn add(self, b: u8) -> u8 {
+        self.saturating_add(b)
+    }
+    #[inline]
+    fn sub(self, b: u8) -> u8 {
+        self.saturating_sub(b)
+    }
+}
+
+impl Channel for u16 {
+    const ZERO: u16 = 0;
+    const ONE: u16 = 65535;
+    #[inline]
+    fn from_float(c: f32) -> u16 {
+        crate::framebuffer::precision::to_unorm(c, 16) as u16
+    }
+    /// a·b/65535 as llvmpipe's `lp_build_mul_norm` approximates it:
+    /// (a·b + (a·b >> 16) + 2^15) >> 16.
+    #[inline]
+    fn mul(self, b: u16) -> u16 {
+        let ab = self as u64 * b as u64;
+        ((ab + (ab >> 16) + 0x8000) >> 16) as u16
+    }
+    #[inline]
+    fn add(self, b: u16) -> u16 {
+        self.saturating_add(b)
+    }
+    #[inline]
+    fn sub(self, b: u16) -> u16 {
+        self.saturating_sub(b)
+    }
+}
+
+impl Channel for f32 {
+    const ZERO: f32 = 0.0;
+    const ONE: f32 = 1.0;
+    #[inline]
+    fn from_float(c: f32) -> f32 {
+        c
+    }
+    #[inline]
+    fn mul(self, b: f32) -> f32 {
+        self * b
+    }
+    #[inline]
+    fn add(self, b: f32) -> f32 {
+        self + b
+    }
+    #[inline]
+    fn sub(self, b: f32) -> f32 {
+        self - b
+    }
 }
 
 impl Blend {
@@ -81,57 +169,75 @@ impl Blend {
         }
     }
 
-    /// One blend factor in 8 bits for `channel` (3 = alpha).
-    fn factor(&self, factor: GLenum, src: &[u8; 4], dst: &[u8; 4], channel: usize) -> u8 {
-        let c = self.constant.map(super::to_unorm8);
+    /// One blend factor for `channel` (3 = alpha), `c` the constant colour.
+    #[inline]
+    fn factor<C: Channel>(
+        factor: GLenum,
+        (src, dst, c): (&[C; 4], &[C; 4], &[C; 4]),
+        channel: usize,
+    ) -> C {
+        let one = C::ONE;
         match factor {
-            GL_ZERO => 0,
-            GL_ONE => 255,
+            GL_ZERO => C::ZERO,
+            GL_ONE => one,
             GL_SRC_COLOR => src[channel],
-            GL_ONE_MINUS_SRC_COLOR => 255 - src[channel],
+            GL_ONE_MINUS_SRC_COLOR => one.sub(src[channel]),
             GL_DST_COLOR => dst[channel],
-            GL_ONE_MINUS_DST_COLOR => 255 - dst[channel],
+            GL_ONE_MINUS_DST_COLOR => one.sub(dst[channel]),
             GL_SRC_ALPHA => src[3],
-            GL_ONE_MINUS_SRC_ALPHA => 255 - src[3],
+            GL_ONE_MINUS_SRC_ALPHA => one.sub(src[3]),
             GL_DST_ALPHA => dst[3],
-            GL_ONE_MINUS_DST_ALPHA => 255 - dst[3],
+            GL_ONE_MINUS_DST_ALPHA => one.sub(dst[3]),
             GL_CONSTANT_COLOR => c[channel],
-            GL_ONE_MINUS_CONSTANT_COLOR => 255 - c[channel],
+            GL_ONE_MINUS_CONSTANT_COLOR => one.sub(c[channel]),
             GL_CONSTANT_ALPHA => c[3],
-            GL_ONE_MINUS_CONSTANT_ALPHA => 255 - c[3],
+            GL_ONE_MINUS_CONSTANT_ALPHA => one.sub(c[3]),
             // GL_SRC_ALPHA_SATURATE: min(As, 1 - Ad) for RGB, 1 for alpha.
-            _ if channel == 3 => 255,
-            _ => src[3].min(255 - dst[3]),
+            _ if channel == 3 => one,
+            _ => src[3].min(one.sub(dst[3])),
         }
     }
 
-    /// The blended colour of source `src` (a fragment, [0,1]) over stored `dst`. Like
-    /// llvmpipe for 8-bit colour buffers, the source converts to 8 bits first and the
-    /// blend runs in 8-bit fixed point (a·b/255 rounded, sums saturating). Measured:
-    /// white at alpha 0.5 over 26 gives 141, where float blending gives 140.
-    pub fn apply(&self, src: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
-        let s = src.map(super::to_unorm8);
+    /// The blended colour of source `src` (a fragment) over stored `dst`, in the
+    /// buffer's arithmetic `C`: the source converts to it first (llvmpipe blends in
+    /// the colour buffer's format).
+    #[inline]
+    pub fn apply_in<C: Channel>(&self, src: &[f32; 4], dst: [C; 4]) -> [C; 4] {
+        let s = src.map(C::from_float);
+        let c = self.constant.map(C::from_float);
         std::array::from_fn(|i| {
             let (sf, df, eq) = if i == 3 {
                 (self.src_alpha, self.dst_alpha, self.equation_alpha)
             } else {
                 (self.src_rgb, self.dst_rgb, self.equation_rgb)
             };
-            let a = mul8(s[i], self.factor(sf, &s, &dst, i));
-            let b = mul8(dst[i], self.factor(df, &s, &dst, i));
+            let a = s[i].mul(Self::factor(sf, (&s, &dst, &c), i));
+            let b = dst[i].mul(Self::factor(df, (&s, &dst, &c), i));
             match eq {
-                GL_FUNC_SUBTRACT => a.saturating_sub(b),
-                GL_FUNC_REVERSE_SUBTRACT => b.saturating_sub(a),
+                GL_FUNC_SUBTRACT => a.sub(b),
+                GL_FUNC_REVERSE_SUBTRACT => b.sub(a),
                 GL_MIN => s[i].min(dst[i]),
                 GL_MAX => s[i].max(dst[i]),
-                _ => a.saturating_add(b),
+                _ => a.add(b),
             }
         })
+    }
+
+    /// [`Self::apply_in`] for an 8-bit colour buffer. Measured: white at alpha 0.5
+    /// over 26 gives 141, where float blending gives 140.
+    #[inline]
+    pub fn apply(&self, src: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
+        self.apply_in(src, dst)
     }
 }
 
 /// glLogicOp applied to one 8-bit component.
 pub fn logic_op(op: GLenum, s: u8, d: u8) -> u8 {
+    logic_op16(op, s.into(), d.into()) as u8
+}
+
+/// glLogicOp applied to one component of up to 16 bits (the caller masks the result).
+pub fn logic_op16(op: GLenum, s: u16, d: u16) -> u16 {
     match op {
         GL_CLEAR => 0,
         GL_AND => s & d,
@@ -148,7 +254,7 @@ pub fn logic_op(op: GLenum, s: u8, d: u8) -> u8 {
         GL_COPY_INVERTED => !s,
         GL_OR_INVERTED => !s | d,
         GL_NAND => !(s & d),
-        _ => 0xFF, // GL_SET
+        _ => 0xFFFF, // GL_SET
     }
 }
 

@@ -8,7 +8,7 @@ pub mod fog;
 pub mod texture;
 
 use crate::enums::*;
-use crate::framebuffer::Target;
+use crate::framebuffer::{Precision, Target};
 use crate::types::GLenum;
 
 /// One fragment produced by rasterization, for the fragment operations.
@@ -394,6 +394,9 @@ impl FragmentOps {
     /// colour, then the colour mask.
     #[inline]
     pub fn write_color(&self, fb: &mut Target, index: usize, color: &[f32; 4]) {
+        if fb.precision.is_wide() {
+            return self.write_wide(fb, index, color);
+        }
         let pixel = &mut fb.color[index];
         let value = match (self.logic_op, &self.blend) {
             (Some(op), _) => {
@@ -412,6 +415,46 @@ impl FragmentOps {
                 *out = v;
             }
         }
+    }
+}
+
+impl FragmentOps {
+    /// [`Self::write_color`] into a colour buffer of another precision than 8 bits
+    /// (`Target::wide`), in its arithmetic: floats as they are, unorm codes from
+    /// llvmpipe's conversion, blending in that format (5-6-5 in 8 bits, then rounded
+    /// to its codes); logic ops on the codes (none on floats, as in llvmpipe). The
+    /// 8-bit plane takes the result in 8 bits.
+    #[cold]
+    fn write_wide(&self, fb: &mut Target, index: usize, color: &[f32; 4]) {
+        let precision = fb.precision;
+        let stored = fb.wide[index];
+        let value = match (self.logic_op, &self.blend, precision) {
+            (Some(_), _, Precision::Float) | (None, None, _) => precision.store(color),
+            (Some(op), _, _) => {
+                let src = precision.store(color);
+                std::array::from_fn(|i| {
+                    let (s, d) = (src[i] as u16, stored[i] as u16);
+                    let bits = precision.bits()[i].max(1);
+                    let mask = (1u32 << bits) as u16 - 1;
+                    f32::from(blend::logic_op16(op, s, d) & mask)
+                })
+            }
+            (None, Some(b), Precision::Float) => b.apply_in(color, stored),
+            (None, Some(b), Precision::Unorm16) => {
+                b.apply_in(color, stored.map(|c| c as u16)).map(f32::from)
+            }
+            (None, Some(b), _) => {
+                let blended = b.apply(color, fb.color[index]);
+                precision.store(&blended.map(|c| f32::from(c) / 255.0))
+            }
+        };
+        let wide = &mut fb.wide[index];
+        for ((out, v), &write) in wide.iter_mut().zip(value).zip(&self.color_mask) {
+            if write {
+                *out = v;
+            }
+        }
+        fb.color[index] = precision.to_unorm8(wide);
     }
 }
 

@@ -1,9 +1,13 @@
-//! The buffers a context draws into: RGBA8 colour, an optional depth buffer of 16, 24 or
-//! 32 bits, an optional 8-bit stencil buffer. Row 0 is the bottom row (GL window
-//! coordinates). The window system (OSMesa, GLX) copies colour to its own memory and
-//! format at presentation points; the core never sees foreign memory.
+//! The buffers a context draws into: RGBA8 colour (and, for an OSMesa buffer of another
+//! precision, its values at that precision: [`Precision`]), an optional depth buffer of
+//! 16, 24 or 32 bits, an optional 8-bit stencil buffer. Row 0 is the bottom row (GL
+//! window coordinates). The window system (OSMesa, GLX) copies colour to its own memory
+//! and format at presentation points; the core never sees foreign memory.
 
 pub mod dump;
+pub mod precision;
+
+pub use precision::Precision;
 
 use crate::memory::{self, OutOfMemory};
 
@@ -113,6 +117,13 @@ pub struct Framebuffer {
     pub width: usize,
     pub height: usize,
     pub color: Vec<[u8; 4]>,
+    /// How the colour buffer stores its values; anything but [`Precision::Unorm8`]
+    /// keeps them in `wide`, and `color` holds each in 8 bits for the readers that
+    /// take 8 bits (copies into textures, the accumulation buffer, frame dumps).
+    pub precision: Precision,
+    /// The colour buffer's values at its precision (empty for 8 bits); only
+    /// single-buffered, single-sample buffers (OSMesa's) have one.
+    pub wide: Vec<[f32; 4]>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<Vec<u8>>,
     /// The colour buffer not selected for drawing (double-buffered drawables only).
@@ -215,6 +226,8 @@ impl Framebuffer {
             width,
             height,
             color,
+            precision: Precision::Unorm8,
+            wide: Vec::new(),
             depth,
             stencil,
             other: None,
@@ -224,6 +237,19 @@ impl Framebuffer {
             more_samples: Vec::new(),
             sample: None,
         }
+    }
+
+    /// The framebuffer with its colour kept at `precision` (cleared to 0, alpha 1
+    /// without alpha). None when memory runs out.
+    pub fn with_precision(mut self, precision: Precision, no_alpha: bool) -> Option<Self> {
+        if precision.is_wide() {
+            let zero = [0.0, 0.0, 0.0, if no_alpha { 1.0 } else { 0.0 }];
+            let zero = precision.pack(&zero);
+            self.wide = memory::filled(self.width * self.height, zero).ok()?;
+            self.color.fill(precision.to_unorm8(&zero));
+        }
+        self.precision = precision;
+        Some(self)
     }
 
     /// Whether the buffer is multisampled (GL_SAMPLE_BUFFERS 1).
@@ -440,6 +466,7 @@ mod tests {
         for (rect, color, depth) in cases {
             let values = ClearValues {
                 color,
+                wide: [0.0; 4],
                 depth,
                 stencil: Some((3, 0xFF)),
                 accum: None,
@@ -490,6 +517,9 @@ pub struct Target<'a> {
     pub y0: usize,
     pub rows: usize,
     pub color: &'a mut [[u8; 4]],
+    /// The band's values at the buffer's precision (empty for 8 bits).
+    pub wide: &'a mut [[f32; 4]],
+    pub precision: Precision,
     pub depth: Option<(&'a mut [u32], u32)>,
     pub stencil: Option<&'a mut [u8]>,
     /// The fragments this band passed in counted draws (`FragmentOps::count`), added to
@@ -577,6 +607,13 @@ impl Framebuffer {
             starts,
             (sample, total),
         );
+        if self.precision.is_wide() {
+            let mut wide = &mut self.wide[..];
+            for band in &mut out {
+                band.precision = self.precision;
+                (band.wide, wide) = std::mem::take(&mut wide).split_at_mut(band.color.len());
+            }
+        }
         // Sample 0 of a multisample buffer carries the other planes' same bands.
         if sample == Some(0) {
             for plane in &mut self.more_samples {
@@ -636,6 +673,8 @@ fn split_bands<'a>(
             y0,
             rows,
             color: band_color,
+            wide: &mut [],
+            precision: Precision::Unorm8,
             depth: band_depth,
             stencil: band_stencil,
             samples: 0,
@@ -686,6 +725,8 @@ fn fill_on_threads(
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClearValues {
     pub color: Option<([u8; 4], [bool; 4])>,
+    /// The clear colour as glClearColor set it (unclamped), for a wide colour buffer.
+    pub wide: [f32; 4],
     pub depth: Option<f64>,
     pub stencil: Option<(u8, u8)>,
     /// The accumulation clear value, already converted to the buffer's 16-bit values.
@@ -707,6 +748,10 @@ impl Framebuffer {
         let whole_rows = x0 == 0 && x1 == width;
         let pixels = (y1 - y0) * width;
         let mut values = *values;
+        if let (Some((_, mask)), true) = (values.color, self.precision.is_wide()) {
+            values.color = None;
+            self.clear_wide((x0, y0, x1, y1), &values.wide, mask);
+        }
         if whole_rows && threads > 1 && pixels >= PARALLEL_CLEAR {
             let color = match values.color {
                 Some((color, [true, true, true, true])) => {
@@ -757,6 +802,30 @@ impl Framebuffer {
         if let (Some(value), Some(accum)) = (values.accum, self.accum.as_mut()) {
             for row in rows() {
                 accum[row].fill(value);
+            }
+        }
+    }
+}
+
+impl Framebuffer {
+    /// The colour part of [`Framebuffer::clear`] for a wide colour buffer: `color`
+    /// stored at its precision, and in 8 bits, under `mask`.
+    fn clear_wide(
+        &mut self,
+        (x0, y0, x1, y1): (usize, usize, usize, usize),
+        color: &[f32; 4],
+        mask: [bool; 4],
+    ) {
+        let stored = self.precision.pack(color);
+        for y in y0..y1 {
+            let row = y * self.width + x0..y * self.width + x1;
+            for (wide, pixel) in self.wide[row.clone()].iter_mut().zip(&mut self.color[row]) {
+                for c in 0..4 {
+                    if mask[c] {
+                        wide[c] = stored[c];
+                    }
+                }
+                *pixel = self.precision.to_unorm8(wide);
             }
         }
     }

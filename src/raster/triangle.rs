@@ -772,9 +772,10 @@ impl TriangleSetup {
         let width = fb.width;
         let y0 = fb.y0 as i64;
         // The common case runs in blocks of LANES pixels the compiler vectorizes:
-        // no stencil, no shader, no secondary colour. It computes exactly what the
+        // no stencil, an 8-bit colour buffer, no shader, no secondary colour. It computes exactly what the
         // general per-pixel path computes.
         let blocks = ops.stencil.is_none()
+            && !fb.precision.is_wide()
             && ops.plain_color()
             && shader.is_none()
             && self.secondary.is_none()

@@ -56,6 +56,8 @@ pub struct Layout {
     pub double_buffered: bool,
     /// GL_SAMPLES (0: single-sample).
     pub samples: usize,
+    /// How the colour buffer stores its values.
+    pub precision: crate::framebuffer::Precision,
 }
 
 impl Layout {
@@ -68,6 +70,7 @@ impl Layout {
             accum: fb.accum.is_some(),
             double_buffered: fb.double_buffered(),
             samples: fb.sample_count(),
+            precision: fb.precision,
         }
     }
 }

@@ -11,7 +11,8 @@
 //! - GL_ADD: `acc += trunc(value·32767)`, wrapping; GL_MULT: `acc = trunc(acc·value)`,
 //!   the float-to-short conversion of x86 (`cvttss2si` to 32 bits, low 16 kept);
 //! - GL_RETURN: `acc · (value / 32767)` in f32, packed to 8 bits like any float colour,
-//!   under the colour mask, bypassing every fragment operation.
+//!   under the colour mask, bypassing every fragment operation; a colour buffer of
+//!   another precision reads and takes its own values (`Precision::unpack`, `pack`).
 //!
 //! All operations cover the draw buffer's bounds, limited by the scissor box when the
 //! scissor test is on. GL_ADD with 0, GL_MULT with 1 and GL_ACCUM with 0 do nothing, as
@@ -53,17 +54,15 @@ enum Op {
 }
 
 impl Op {
+    /// Applies the operation, `color` the colour buffer's value as Mesa unpacks it
+    /// (8-bit values times 1/255).
     #[inline]
-    fn apply(self, acc: &mut [i16; 4], color: &[u8; 4]) {
+    fn apply(self, acc: &mut [i16; 4], color: &[f32; 4]) {
         for k in 0..4 {
             let a = &mut acc[k];
             *a = match self {
-                Op::Load(scale) => {
-                    float_to_i16_wrapping(f32::from(color[k]) * (1.0 / 255.0) * scale)
-                }
-                Op::Accum(scale) => a.wrapping_add(float_to_i16_wrapping(
-                    f32::from(color[k]) * (1.0 / 255.0) * scale,
-                )),
+                Op::Load(scale) => float_to_i16_wrapping(color[k] * scale),
+                Op::Accum(scale) => a.wrapping_add(float_to_i16_wrapping(color[k] * scale)),
                 Op::Add(incr) => a.wrapping_add(incr),
                 Op::Mult(value) => float_to_i16_wrapping(f32::from(*a) * value),
             };
@@ -122,13 +121,22 @@ impl Context {
                 let scale = value / 32767.0;
                 let mask = channels;
                 let returned = fb.draw_into(buffers, |fb| {
+                    let precision = fb.precision;
                     for row in rows.clone() {
                         let pixels = fb.color[row.clone()].iter_mut();
-                        for (pixel, acc) in pixels.zip(&accum[row]) {
-                            for k in 0..4 {
-                                if mask[k] {
-                                    pixel[k] = to_unorm8(f32::from(acc[k]) * scale);
+                        for (i, (pixel, acc)) in row.clone().zip(pixels.zip(&accum[row])) {
+                            let value = acc.map(|a| f32::from(a) * scale);
+                            if precision.is_wide() {
+                                let wide = &mut fb.wide[i];
+                                let packed = precision.pack(&value);
+                                for k in (0..4).filter(|&k| mask[k]) {
+                                    wide[k] = packed[k];
                                 }
+                                *pixel = precision.to_unorm8(wide);
+                                continue;
+                            }
+                            for k in (0..4).filter(|&k| mask[k]) {
+                                pixel[k] = to_unorm8(value[k]);
                             }
                         }
                     }
@@ -143,10 +151,15 @@ impl Context {
         };
         // GL_LOAD and GL_ACCUM read the read buffer; without one they do nothing.
         if !(matches!(op, Op::Load(_) | Op::Accum(_)) && s.read_buffer == GL_NONE) {
-            let color = fb.color_buffer(read);
+            let (color, precision) = (fb.color_buffer(read), fb.precision);
+            let wide = precision.is_wide() && !fb.double_buffered();
             for row in rows {
-                for (acc, color) in accum[row.clone()].iter_mut().zip(&color[row]) {
-                    op.apply(acc, color);
+                for (i, acc) in row.clone().zip(&mut accum[row]) {
+                    let value = match wide {
+                        true => precision.unpack(&fb.wide[i]),
+                        false => color[i].map(|c| f32::from(c) * (1.0 / 255.0)),
+                    };
+                    op.apply(acc, &value);
                 }
             }
         }

@@ -292,6 +292,7 @@ impl Context {
                     self.written_channels(),
                 )
             }),
+            wide: s.clear_color,
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
                 .then_some((s.clear_stencil as u8, s.stencil.write_mask)),

@@ -32,7 +32,7 @@ pub mod transform;
 
 use crate::enums::*;
 use crate::fragment::{CompareFunc, Stencil, StencilOp};
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::{Framebuffer, Precision};
 use crate::pixels::PixelStore;
 use crate::primitive::clip::USER_PLANES;
 use crate::renderer::Renderer;
@@ -443,8 +443,17 @@ impl Context {
     /// contents when the size is unchanged. The first time, viewport and scissor become
     /// the whole drawable, as the spec says.
     pub fn resize(&mut self, width: usize, height: usize) -> bool {
-        let layout = crate::renderer::Layout::of(self.window_framebuffer());
-        if layout.width != width || layout.height != height {
+        let precision = self.window_framebuffer().precision;
+        self.resize_at(width, height, precision)
+    }
+
+    /// [`Context::resize`] to a colour buffer of `precision` (an OSMesa buffer's type):
+    /// a new framebuffer when the size or the precision changes, as Mesa makes a new
+    /// buffer for another pipe format.
+    pub fn resize_at(&mut self, width: usize, height: usize, precision: Precision) -> bool {
+        let window = self.window_framebuffer();
+        let layout = crate::renderer::Layout::of(window);
+        if layout.width != width || layout.height != height || window.precision != precision {
             let visual = &self.visual;
             let made = Framebuffer::new(width, height, visual.depth_bits, visual.stencil_bits)
                 .map(|mut fb| {
@@ -453,6 +462,7 @@ impl Context {
                     }
                     fb
                 })
+                .and_then(|fb| fb.with_precision(precision, visual.no_alpha))
                 .and_then(|fb| fb.with_accum(visual.accum_bits > 0))
                 .and_then(|fb| match visual.double_buffered {
                     true => fb.with_back_buffer(),
@@ -553,7 +563,8 @@ impl Context {
 
     pub fn clear_color(&mut self, c: [f32; 4]) -> GlResult {
         self.outside_begin_end()?;
-        self.state.clear_color = c.map(|v| v.clamp(0.0, 1.0));
+        // Kept unclamped, as Mesa keeps it: a float colour buffer clears to it.
+        self.state.clear_color = c;
         Ok(())
     }
 

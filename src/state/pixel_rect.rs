@@ -311,10 +311,14 @@ impl Context {
             let mut fragments = Fragments::new(&ops, &mut target);
             match kind {
                 Kind::Color(_) | Kind::ColorIndex
-                    if ops.plain_color() && !color_transfer && texture.is_none() =>
+                    if ops.plain_color()
+                        && !color_transfer
+                        && texture.is_none()
+                        && !fragments.target.precision.is_wide() =>
                 {
-                    // No alpha test, blending or logic op: the colour lands as the fragment
-                    // rounding gives it, so rows are converted to bytes once.
+                    // No alpha test, blending or logic op, an 8-bit buffer: the colour
+                    // lands as the fragment rounding gives it, so rows are converted to
+                    // bytes once.
                     let z = quad_depth(r.position[2]);
                     let mut floats = vec![[0.0f32; 4]; w];
                     let fill = |j, out: &mut [[u8; 4]]| {

@@ -110,7 +110,7 @@ impl Context {
             }
         };
         let buffer = |id| int(self.buffers.name(id).into());
-        let color_bits = 8;
+        let color_bits = self.renderer.layout().precision.bits();
         Ok(match pname {
             GL_CURRENT_COLOR => norm(&s.current.color),
             GL_CURRENT_NORMAL => norm(&s.current.normal.to_array()),
@@ -119,7 +119,7 @@ impl Context {
             GL_CURRENT_SECONDARY_COLOR => norm(&s.current.secondary_color),
             GL_CURRENT_FOG_COORD => floats(&[s.current.fog_coord]),
             GL_EDGE_FLAG => b(s.current.edge_flag),
-            GL_COLOR_CLEAR_VALUE => norm(&s.clear_color),
+            GL_COLOR_CLEAR_VALUE => norm(&s.clear_color.map(|v| v.clamp(0.0, 1.0))),
             GL_DEPTH_CLEAR_VALUE => StateValue::new(Normalized, [s.clear_depth]),
             GL_INDEX_CLEAR_VALUE => floats(&[s.clear_index]),
             GL_INDEX_WRITEMASK => int(s.index_mask as i64),
@@ -287,7 +287,9 @@ impl Context {
                 int(bits[(pname - GL_RED_BITS) as usize].into())
             }
             GL_ALPHA_BITS if self.visual.no_alpha => int(0),
-            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => int(color_bits),
+            GL_RED_BITS | GL_GREEN_BITS | GL_BLUE_BITS | GL_ALPHA_BITS => {
+                int(color_bits[(pname - GL_RED_BITS) as usize].into())
+            }
             GL_INDEX_BITS => int(0),
             GL_DEPTH_BITS => int(self.renderer.layout().depth_bits.into()),
             GL_STENCIL_BITS => int(self.renderer.layout().stencil_bits.into()),

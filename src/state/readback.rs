@@ -104,7 +104,8 @@ impl Context {
     /// The framebuffer values glReadPixels of `format` reads after the pixel transfer
     /// operations, or None when they change nothing. Mesa's CPU path
     /// (`_mesa_readpixels`): colour bytes to floats (`unorm8_texel`), transfer, then
-    /// packed from the floats (`pack_float_color`); depth `z / (2^bits − 1)` scaled, biased and clamped (then
+    /// packed from the floats (`pack_float_color`), as a colour buffer of another
+    /// precision than 8 bits always is (`Framebuffer::wide`); depth `z / (2^bits − 1)` scaled, biased and clamped (then
     /// read as 32-bit depth);
     /// stencil shifted, offset and mapped in 8 bits.
     fn transferred(&mut self, format: GLenum, rebased: Option<&[[u8; 4]]>) -> Option<Transferred> {
@@ -163,12 +164,21 @@ impl Context {
             }
             return Some(Transferred::DepthStencil(depth, stencil));
         }
-        if !is_color_format(format) || t.color_is_identity() {
+        // A colour buffer of another precision than 8 bits reads its own values.
+        let wide = fb.precision.is_wide() && rebased.is_none() && !fb.double_buffered();
+        if !is_color_format(format) || (t.color_is_identity() && !wide) {
             return None;
         }
-        let color = rebased.unwrap_or(fb.color_buffer(read));
-        let mut rows: Vec<[f32; 4]> = color.iter().map(|c| c.map(unorm8_texel)).collect();
-        t.rgba(&mut rows);
+        let mut rows: Vec<[f32; 4]> = match wide {
+            true => fb.wide.iter().map(|v| fb.precision.to_float(v)).collect(),
+            false => {
+                let color = rebased.unwrap_or(fb.color_buffer(read));
+                color.iter().map(|c| c.map(unorm8_texel)).collect()
+            }
+        };
+        if !t.color_is_identity() {
+            t.rgba(&mut rows);
+        }
         Some(Transferred::Color(rows))
     }
 

@@ -1,12 +1,13 @@
 //! OSMesa: off-screen contexts that render into a buffer the program owns. softgl renders
-//! into its own RGBA8 framebuffer and, at glFlush / glFinish (Mesa's flush points too),
-//! converts it into the program's buffer in the context's format, bottom row first
+//! into its own framebuffer, at the precision of the buffer's type as Mesa does
+//! (`framebuffer::Precision`), and, at glFlush / glFinish (Mesa's flush points too),
+//! writes it into the program's buffer in the context's format, bottom row first
 //! unless OSMESA_Y_UP is 0, with OSMESA_ROW_LENGTH as the row pitch.
 //! The behaviour follows Mesa's gallium OSMesa front end (src/gallium/frontends/osmesa).
 
 use super::ContextHandle;
 use crate::enums::*;
-use crate::framebuffer::{Framebuffer, Presenter};
+use crate::framebuffer::{Framebuffer, Precision, Presenter};
 use crate::state::{Context, Visual};
 use crate::types::*;
 use std::sync::{Arc, Mutex};
@@ -164,10 +165,7 @@ impl ContextAttribs {
 ///
 /// GL_UNSIGNED_SHORT and GL_FLOAT buffers hold 16-bit and float channels in R, G, B(, A)
 /// order whatever the format says, as Mesa's (`osmesa_choose_format`: R16G16B16A16 and
-/// R32G32B32A32 for RGBA, BGRA and ARGB, no alpha for RGB). softgl renders into them at
-/// 8 bits a channel and widens at glFlush / glFinish (`c·257`, `c/255`): Mesa renders
-/// at the buffer's precision, so their values differ beyond 8 bits (a colour buffer of
-/// the caller's precision is still to come, #15).
+/// R32G32B32A32 for RGBA, BGRA and ARGB, no alpha for RGB).
 pub fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
     match (format, ty) {
         (OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB, GL_UNSIGNED_BYTE) => Some(4),
@@ -181,59 +179,75 @@ pub fn bytes_per_pixel(format: GLenum, ty: GLenum) -> Option<usize> {
     }
 }
 
-/// Writes one RGBA8 pixel in `format` and `ty` into `out` (its bytes-per-pixel long).
-#[inline]
-pub fn encode_pixel(format: GLenum, ty: GLenum, rgba: [u8; 4], out: &mut [u8]) {
-    let channels = out.len() / if ty == GL_FLOAT { 4 } else { 2 };
+/// The precision Mesa's colour buffer has for a buffer of type `ty`: llvmpipe renders
+/// at it, and so does softgl (`framebuffer::precision`).
+pub fn precision(ty: GLenum) -> Precision {
     match ty {
-        GL_FLOAT => {
-            for (o, &c) in out.chunks_exact_mut(4).zip(&rgba[..channels]) {
-                o.copy_from_slice(&(f32::from(c) / 255.0).to_ne_bytes());
-            }
-            return;
-        }
-        GL_UNSIGNED_SHORT => {
-            for (o, &c) in out.chunks_exact_mut(2).zip(&rgba[..channels]) {
-                o.copy_from_slice(&(u16::from(c) * 257).to_ne_bytes());
-            }
-            return;
-        }
-        _ => {}
+        GL_UNSIGNED_SHORT_5_6_5 => Precision::Rgb565,
+        GL_UNSIGNED_SHORT => Precision::Unorm16,
+        GL_FLOAT => Precision::Float,
+        _ => Precision::Unorm8,
     }
+}
+
+/// Writes one RGBA8 pixel in `format` (a GL_UNSIGNED_BYTE buffer's) into `out` (its
+/// bytes-per-pixel long).
+#[inline]
+pub fn encode_pixel(format: GLenum, rgba: [u8; 4], out: &mut [u8]) {
     let [r, g, b, a] = rgba;
     match format {
         OSMESA_RGBA => out.copy_from_slice(&[r, g, b, a]),
         OSMESA_BGRA => out.copy_from_slice(&[b, g, r, a]),
         OSMESA_ARGB => out.copy_from_slice(&[a, r, g, b]),
         OSMESA_RGB => out.copy_from_slice(&[r, g, b]),
-        OSMESA_BGR => out.copy_from_slice(&[b, g, r]),
-        _ => {
-            let to = |c: u8, max: u32| (c as u32 * max + 127) / 255;
-            let packed = (to(r, 31) << 11) | (to(g, 63) << 5) | to(b, 31);
-            out.copy_from_slice(&(packed as u16).to_ne_bytes());
-        }
+        _ => out.copy_from_slice(&[b, g, r]),
     }
 }
 
 /// Converts the framebuffer into rows of the program's buffer. `row(y)` gives the
-/// destination row for framebuffer row y (bottom = 0).
+/// destination row for framebuffer row y (bottom = 0). A buffer of another precision
+/// than 8 bits is written from the framebuffer's values at that precision.
 pub fn convert_rows<'a>(
     fb: &Framebuffer,
     (format, ty): (GLenum, GLenum),
     bpp: usize,
     mut row: impl FnMut(usize) -> Option<&'a mut [u8]>,
 ) {
+    let wanted = precision(ty);
+    let channels = match (wanted, format) {
+        (Precision::Rgb565, _) => 1,
+        (_, OSMESA_RGB | OSMESA_BGR) => 3,
+        _ => 4,
+    };
     for y in 0..fb.height {
         let Some(dst) = row(y) else { continue };
-        let src = &fb.front()[y * fb.width..(y + 1) * fb.width];
-        if format == OSMESA_RGBA && ty == GL_UNSIGNED_BYTE {
+        let pixels = y * fb.width..(y + 1) * fb.width;
+        let src = &fb.front()[pixels.clone()];
+        if wanted.is_wide() {
+            let out = dst.chunks_exact_mut(bpp);
+            if fb.precision == wanted {
+                for (out, v) in out.zip(&fb.wide[pixels]) {
+                    wanted.encode(v, channels, out);
+                }
+            } else {
+                // Not rendered at the buffer's precision (never after a make-current):
+                // its 8-bit values, converted.
+                for (out, px) in out.zip(src) {
+                    wanted.encode(
+                        &wanted.pack(&px.map(|c| f32::from(c) / 255.0)),
+                        channels,
+                        out,
+                    );
+                }
+            }
+        } else if format == OSMESA_RGBA {
             // The framebuffer's own layout: one copy per row.
             let bytes = src.as_flattened();
             let n = dst.len().min(bytes.len());
             dst[..n].copy_from_slice(&bytes[..n]);
         } else {
             for (out, px) in dst.chunks_exact_mut(bpp).zip(src) {
-                encode_pixel(format, ty, *px, out);
+                encode_pixel(format, *px, out);
             }
         }
     }
@@ -290,7 +304,7 @@ impl OsMesaContext {
             return false;
         }
         let resized = super::with_context(&self.context, |ctx| {
-            ctx.resize(width as usize, height as usize)
+            ctx.resize_at(width as usize, height as usize, precision(ty))
         });
         if resized != Some(true) {
             return false;
@@ -372,26 +386,12 @@ mod tests {
     #[test]
     fn pixel_encodings() {
         let mut out = [0u8; 4];
-        encode_pixel(OSMESA_ARGB, GL_UNSIGNED_BYTE, [1, 2, 3, 4], &mut out);
+        encode_pixel(OSMESA_ARGB, [1, 2, 3, 4], &mut out);
         assert_eq!(out, [4, 1, 2, 3]);
-        let mut out = [0u8; 2];
-        encode_pixel(
-            OSMESA_RGB_565,
-            GL_UNSIGNED_SHORT_5_6_5,
-            [255, 0, 255, 0],
-            &mut out,
-        );
-        assert_eq!(u16::from_ne_bytes(out), 0xF81F);
-        let mut out = [0u8; 8];
-        encode_pixel(OSMESA_BGRA, GL_UNSIGNED_SHORT, [255, 1, 0, 128], &mut out);
-        assert_eq!(
-            out,
-            [255, 255, 1, 1, 0, 0, 128, 128],
-            "R, G, B, A order, c * 257"
-        );
-        let mut out = [0u8; 12];
-        encode_pixel(OSMESA_RGB, GL_FLOAT, [255, 51, 0, 9], &mut out);
-        let f = |i: usize| f32::from_ne_bytes(out[4 * i..4 * i + 4].try_into().unwrap());
-        assert_eq!((f(0), f(1), f(2)), (1.0, 0.2, 0.0));
+        let mut out = [0u8; 3];
+        encode_pixel(OSMESA_BGR, [1, 2, 3, 4], &mut out);
+        assert_eq!(out, [3, 2, 1]);
+        assert_eq!(precision(GL_FLOAT), Precision::Float);
+        assert_eq!(precision(GL_UNSIGNED_SHORT_5_6_5), Precision::Rgb565);
     }
 }
