@@ -291,6 +291,35 @@ static inline float ct_rand_range(unsigned *state, float lo, float hi)
     return lo + (hi - lo) * ct_randf(state);
 }
 
+/* Raw values for tests/c_tests.rs to compare bit for bit (the image holds 8 bits a
+ * channel): the harness runs every scene with CT_RAW set to a file path, and a scene
+ * may write records there, each a name (32 bytes, NUL-padded), a u32 kind (CT_RAW_U8,
+ * CT_RAW_U16, CT_RAW_F32, CT_RAW_565: u16 of packed 5-6-5), a u32 count, then the
+ * count values in native byte order. ct_raw_open gives NULL without CT_RAW. */
+enum { CT_RAW_U8 = 1, CT_RAW_U16 = 2, CT_RAW_F32 = 4, CT_RAW_565 = 5 };
+
+static inline FILE *ct_raw_open(void)
+{
+    const char *path = getenv("CT_RAW");
+    FILE *f = path ? fopen(path, "wb") : NULL;
+    if (path && !f)
+        ct_die("cannot open CT_RAW");
+    return f;
+}
+
+static inline void ct_raw_write(FILE *f, const char *name, unsigned kind, const void *data,
+                                unsigned count)
+{
+    char padded[32] = { 0 };
+    unsigned size = kind == CT_RAW_U8 ? 1 : kind == CT_RAW_F32 ? 4 : 2;
+    if (!f)
+        return;
+    strncpy(padded, name, sizeof(padded) - 1);
+    if (fwrite(padded, 1, 32, f) != 32 || fwrite(&kind, 4, 1, f) != 1 ||
+        fwrite(&count, 4, 1, f) != 1 || fwrite(data, size, count, f) != count)
+        ct_die("cannot write CT_RAW");
+}
+
 /* Sets up a pixel-exact 2D projection for a w x h viewport at (x, y):
  * object coordinates are window pixels relative to the viewport. */
 static inline void ct_pixel_projection(int x, int y, int w, int h)

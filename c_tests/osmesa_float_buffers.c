@@ -3,11 +3,9 @@
  * OSMESA_RGBA, OSMESA_BGRA and OSMESA_ARGB (Mesa stores all three in R, G, B, A order
  * for these types), each drawing a smooth, blended picture. The image is the buffers
  * brought back to 8 bits a channel (rounded) side by side; the prints are those 8-bit
- * values of a cleared and a smooth pixel and glReadPixels. softgl renders into these
- * buffers at 8 bits a channel and widens at glFinish, where Mesa renders at their
- * precision: unblended values agree at 8 bits (not beyond), blended ones within 1 (the
- * image's tolerance; Mesa blends the unrounded colours), and GL_RED_BITS differs (8
- * against Mesa's 32 and 16, not printed). OSMESA_RGB is left out: Mesa 22.3 renders
+ * values of a cleared and a smooth pixel and glReadPixels. Both render into these
+ * buffers at their precision; osmesa_types compares their values bit for bit.
+ * OSMESA_RGB is left out: Mesa 22.3 renders
  * garbage into R16G16B16 buffers (its cleared pixels read 0, glReadPixels red). */
 #include "common.h"
 

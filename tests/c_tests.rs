@@ -27,6 +27,14 @@
 //! dimmed grey copy of the expected image) and, when stdout differs,
 //! `X_*{actual,expected}.txt`.
 //!
+//! A scene may also write raw values (`ct_raw_write` in `c_tests/common.h`: an OSMesa
+//! buffer of 16-bit or float channels, glReadPixels in GL_FLOAT) to the file the harness
+//! names in `CT_RAW`; each record is compared bit for bit with Mesa's (and with the
+//! committed `tests/reference/X.raw`), and passes when no more of its values differ
+//! than `pixels_off.tsv` records under `X:record name` (0 when not listed). The scene's
+//! line is then followed by one per record (`  raw R: N of M values not bit-equal (max
+//! D)`, D in the record's units: codes or floats).
+//!
 //! Environment:
 //! - `SOFTGL_LIB_DIR`: softgl's library folder (`libOSMesa.so.8`, `libOSMesa.so`, ...);
 //!   default `target/softgl/lib`, made by `cargo xtask build`.
@@ -95,6 +103,105 @@ enum Build {
 struct Output {
     image: RgbaImage,
     stdout: String,
+    /// The raw records the scene wrote to `CT_RAW` (none for most scenes).
+    raw: Vec<RawRecord>,
+}
+
+/// One raw record of a scene (`ct_raw_write`): a name, a kind (1 u8, 2 u16, 4 f32,
+/// 5 u16 of packed 5-6-5) and its values' bytes.
+struct RawRecord {
+    name: String,
+    kind: u32,
+    data: Vec<u8>,
+}
+
+/// How far one raw record is from the expected one.
+struct RawFigure {
+    differ: u64,
+    total: u64,
+    max: f64,
+}
+
+/// Splits a `CT_RAW` file into its records.
+fn parse_raw(bytes: &[u8]) -> Result<Vec<RawRecord>, String> {
+    let mut records = Vec::new();
+    let mut rest = bytes;
+    while !rest.is_empty() {
+        let (head, tail) = rest
+            .split_at_checked(40)
+            .ok_or("raw file: truncated record header")?;
+        let word = |i: usize| u32::from_ne_bytes(head[i..i + 4].try_into().expect("4 bytes"));
+        let (kind, count) = (word(32), word(36) as usize);
+        let size = match kind {
+            1 => 1,
+            2 | 5 => 2,
+            4 => 4,
+            _ => return Err(format!("raw file: unknown kind {kind}")),
+        };
+        let (data, tail) = tail
+            .split_at_checked(count * size)
+            .ok_or("raw file: truncated record")?;
+        let name = String::from_utf8_lossy(&head[..32]);
+        records.push(RawRecord {
+            name: name.trim_end_matches('\0').to_owned(),
+            kind,
+            data: data.to_vec(),
+        });
+        rest = tail;
+    }
+    Ok(records)
+}
+
+impl RawRecord {
+    /// The record's values as numbers to subtract: 5-6-5 as its three codes.
+    fn values(&self) -> Vec<f64> {
+        let words = |n: usize| self.data.chunks_exact(n);
+        match self.kind {
+            1 => self.data.iter().map(|&b| f64::from(b)).collect(),
+            2 => words(2)
+                .map(|w| f64::from(u16::from_ne_bytes([w[0], w[1]])))
+                .collect(),
+            5 => words(2)
+                .flat_map(|w| {
+                    let v = u16::from_ne_bytes([w[0], w[1]]);
+                    [v >> 11, (v >> 5) & 63, v & 31].map(f64::from)
+                })
+                .collect(),
+            _ => words(4)
+                .map(|w| f64::from(f32::from_ne_bytes([w[0], w[1], w[2], w[3]])))
+                .collect(),
+        }
+    }
+
+    /// The values of `self` that are not bit-equal to `expected`'s, and the largest
+    /// difference; None when the two do not hold the same kind and count.
+    fn figure(&self, expected: &RawRecord) -> Option<RawFigure> {
+        if self.kind != expected.kind || self.data.len() != expected.data.len() {
+            return None;
+        }
+        let size = match self.kind {
+            1 => 1,
+            4 => 4,
+            _ => 2,
+        };
+        let (a, e) = (self.values(), expected.values());
+        let differ = self
+            .data
+            .chunks_exact(size)
+            .zip(expected.data.chunks_exact(size))
+            .filter(|(a, e)| a != e)
+            .count() as u64;
+        let max = a
+            .iter()
+            .zip(&e)
+            .map(|(a, e)| if a == e { 0.0 } else { (a - e).abs() })
+            .fold(0.0, f64::max);
+        Some(RawFigure {
+            differ,
+            total: (self.data.len() / size) as u64,
+            max,
+        })
+    }
 }
 
 /// The outcome of comparing one output with an expected one.
@@ -102,6 +209,8 @@ struct Comparison {
     off: u64,
     total: u64,
     same_size: bool,
+    /// Each expected raw record against the actual one (None: missing or unlike).
+    raw: Vec<(String, Option<RawFigure>)>,
     /// First differing stdout line, if any.
     stdout_diff: Option<String>,
 }
@@ -268,6 +377,17 @@ fn bless_scene(paths: &Paths, scene: &str) -> Report {
     if let Err(e) = written {
         failures.push(format!("cannot update {}: {e}", txt.display()));
     }
+    let raw = paths.reference.join(format!("{scene}.raw"));
+    let written = match fs::read(paths.work.join(format!("{scene}_bless.raw"))) {
+        Ok(bytes) => fs::write(&raw, bytes),
+        Err(_) => fs::remove_file(&raw).or_else(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => Ok(()),
+            _ => Err(e),
+        }),
+    };
+    if let Err(e) = written {
+        failures.push(format!("cannot update {}: {e}", raw.display()));
+    }
     Report {
         line: format!(
             "scene {scene}: blessed from Mesa ({}x{}, {} stdout lines)",
@@ -371,6 +491,20 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
     if !failures.is_empty() {
         line.push_str("  FAILED");
     }
+    let (raw_vs, what) = match &live {
+        Some(c) => (Some(c), "vs Mesa live"),
+        None => (reference.as_ref(), "vs reference"),
+    };
+    for (name, figure) in raw_vs.map_or(&[][..], |c| &c.raw[..]) {
+        let _ = match figure {
+            Some(f) => write!(
+                line,
+                "\n  raw {name}: {} of {} values not bit-equal {what} (max {:.3e})",
+                f.differ, f.total, f.max
+            ),
+            None => write!(line, "\n  raw {name}: missing {what}"),
+        };
+    }
     Report { line, failures }
 }
 
@@ -418,13 +552,16 @@ fn run(
     let image_path = stem.with_extension("pam");
     let stdout_path = stem.with_extension("stdout");
     let stderr_path = stem.with_extension("stderr");
+    let raw_path = stem.with_extension("raw");
     let _ = fs::remove_file(&image_path);
+    let _ = fs::remove_file(&raw_path);
     let create =
         |p: &Path| File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()));
 
     let mut command = Command::new(exe);
     command
         .arg(&image_path)
+        .env("CT_RAW", &raw_path)
         .stdin(Stdio::null())
         .stdout(create(&stdout_path)?)
         .stderr(create(&stderr_path)?);
@@ -446,7 +583,11 @@ fn run(
         ));
     }
     let image = read_image(&image_path)?;
-    Ok(Output { image, stdout })
+    let raw = match fs::read(&raw_path) {
+        Ok(bytes) => parse_raw(&bytes).map_err(|e| format!("{} ({tag}): {e}", exe.display()))?,
+        Err(_) => Vec::new(),
+    };
+    Ok(Output { image, stdout, raw })
 }
 
 /// The committed reference: `scene.png` and `scene.txt` (missing = empty stdout).
@@ -461,7 +602,11 @@ fn load_reference(paths: &Paths, scene: &str) -> Result<Output, String> {
     let image = read_image(&png)?;
     let stdout =
         fs::read_to_string(paths.reference.join(format!("{scene}.txt"))).unwrap_or_default();
-    Ok(Output { image, stdout })
+    let raw = match fs::read(paths.reference.join(format!("{scene}.raw"))) {
+        Ok(bytes) => parse_raw(&bytes).map_err(|e| format!("tests/reference/{scene}.raw: {e}"))?,
+        Err(_) => Vec::new(),
+    };
+    Ok(Output { image, stdout, raw })
 }
 
 /// Compares `actual` with `expected`; on failure records why and writes the
@@ -475,10 +620,29 @@ fn compare_and_record(
     failures: &mut Vec<String>,
 ) -> Comparison {
     let c = compare(actual, expected);
-    if c.passed() && c.off <= recorded {
+    let table = paths.reference.join("pixels_off.tsv");
+    let raw_why: Vec<String> = c
+        .raw
+        .iter()
+        .filter_map(|(name, figure)| {
+            let allowed = support::recorded_off(&table, &format!("{scene}:{name}"));
+            match figure {
+                None => Some(format!(
+                    "raw {name}: missing, or not of the expected kind and size"
+                )),
+                Some(f) if f.differ > allowed => Some(format!(
+                    "raw {name}: {} values not bit-equal, more than the {allowed} recorded \
+                     in tests/reference/pixels_off.tsv",
+                    f.differ
+                )),
+                Some(_) => None,
+            }
+        })
+        .collect();
+    if c.passed() && c.off <= recorded && raw_why.is_empty() {
         return c;
     }
-    let mut why = Vec::new();
+    let mut why = raw_why;
     if !c.same_size {
         why.push(format!(
             "image is {}x{}, expected {}x{}",
@@ -522,6 +686,14 @@ fn compare(actual: &Output, expected: &Output) -> Comparison {
         total,
         same_size: a.dimensions() == e.dimensions(),
         stdout_diff: stdout_diff(&actual.stdout, &expected.stdout),
+        raw: expected
+            .raw
+            .iter()
+            .map(|e| {
+                let a = actual.raw.iter().find(|a| a.name == e.name);
+                (e.name.clone(), a.and_then(|a| a.figure(e)))
+            })
+            .collect(),
     }
 }
 
