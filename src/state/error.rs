@@ -62,6 +62,14 @@ pub fn report(name: &str, error: &GlError) {
     }
 }
 
+/// Prints why window-system function `name` refused a request (OSMesa answering NULL
+/// or GL_FALSE), when SOFTGL_DEBUG asks for it.
+pub fn note(name: &str, reason: &str) {
+    if debug_enabled() {
+        eprintln!("softgl: {name}: {reason}");
+    }
+}
+
 impl From<crate::memory::OutOfMemory> for GlError {
     fn from(_: crate::memory::OutOfMemory) -> Self {
         GlError::new(GL_OUT_OF_MEMORY, "not enough memory for the request")

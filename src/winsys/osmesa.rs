@@ -87,39 +87,65 @@ impl Default for ContextAttribs {
     }
 }
 
+/// The formats OSMesaCreateContext* take (Mesa's list; OSMESA_COLOR_INDEX makes a
+/// context that no OSMesaMakeCurrent takes, as Mesa's).
+const FORMATS: [GLenum; 7] = [
+    OSMESA_COLOR_INDEX,
+    OSMESA_RGBA,
+    OSMESA_BGRA,
+    OSMESA_ARGB,
+    OSMESA_RGB,
+    OSMESA_BGR,
+    OSMESA_RGB_565,
+];
+
 impl ContextAttribs {
-    /// Parses (name, value) pairs up to the terminating 0; None for an invalid list.
-    pub fn parse(pairs: impl IntoIterator<Item = (GLint, GLint)>) -> Option<Self> {
+    /// Parses (name, value) pairs up to the terminating 0, refusing what Mesa's
+    /// OSMesaCreateContextAttribs refuses (an unknown attribute or format, a negative
+    /// size, an unknown profile, a major version below 1, a negative minor one); the
+    /// error says why, for SOFTGL_DEBUG.
+    pub fn parse(pairs: impl IntoIterator<Item = (GLint, GLint)>) -> Result<Self, String> {
         let mut a = ContextAttribs::default();
         for (name, value) in pairs {
+            let size = |what: &str| match value {
+                0.. => Ok(value),
+                _ => Err(format!("{what} {value} is negative")),
+            };
             match name {
-                OSMESA_FORMAT => a.format = value as GLenum,
-                OSMESA_DEPTH_BITS if value >= 0 => a.depth_bits = value,
-                OSMESA_STENCIL_BITS if value >= 0 => a.stencil_bits = value,
-                OSMESA_ACCUM_BITS if value >= 0 => a.accum_bits = value,
+                OSMESA_FORMAT if FORMATS.contains(&(value as GLenum)) => a.format = value as GLenum,
+                OSMESA_FORMAT => return Err(format!("OSMESA_FORMAT 0x{value:X} is not a format")),
+                OSMESA_DEPTH_BITS => a.depth_bits = size("OSMESA_DEPTH_BITS")?,
+                OSMESA_STENCIL_BITS => a.stencil_bits = size("OSMESA_STENCIL_BITS")?,
+                OSMESA_ACCUM_BITS => a.accum_bits = size("OSMESA_ACCUM_BITS")?,
                 OSMESA_PROFILE if value == OSMESA_CORE_PROFILE => a.core_profile = true,
                 OSMESA_PROFILE if value == OSMESA_COMPAT_PROFILE => a.core_profile = false,
+                OSMESA_PROFILE => {
+                    return Err(format!("OSMESA_PROFILE 0x{value:X} is not a profile"))
+                }
                 OSMESA_CONTEXT_MAJOR_VERSION if value >= 1 => a.version.0 = value,
-                OSMESA_CONTEXT_MINOR_VERSION if value >= 0 => a.version.1 = value,
-                _ => return None,
+                OSMESA_CONTEXT_MINOR_VERSION => a.version.1 = size("OSMESA_CONTEXT_MINOR_VERSION")?,
+                OSMESA_CONTEXT_MAJOR_VERSION => {
+                    return Err(format!("OSMESA_CONTEXT_MAJOR_VERSION {value} is below 1"))
+                }
+                _ => return Err(format!("attribute 0x{name:X} is not an OSMesa attribute")),
             }
         }
-        Some(a)
+        Ok(a)
     }
 
-    /// The context these attributes describe, or None for what softgl cannot provide:
-    /// colour-index format, an unknown format, a core profile, a version above 1.5.
-    pub fn create(&self) -> Option<OsMesaContext> {
-        let known = [
-            OSMESA_RGBA,
-            OSMESA_BGRA,
-            OSMESA_ARGB,
-            OSMESA_RGB,
-            OSMESA_BGR,
-            OSMESA_RGB_565,
-        ];
-        if !known.contains(&self.format) || self.core_profile || self.version > MAX_VERSION {
-            return None;
+    /// The context these attributes describe, or why softgl cannot provide it: a core
+    /// profile, or a version above 1.5 (Mesa would make those; NULL lets the caller
+    /// fall back).
+    pub fn create(&self) -> Result<OsMesaContext, String> {
+        if self.core_profile {
+            return Err("a core profile: softgl's contexts are GL 1.5 compatibility".into());
+        }
+        if self.version > MAX_VERSION {
+            let (major, minor) = self.version;
+            return Err(format!(
+                "GL {major}.{minor}: softgl's contexts are GL {}.{}",
+                MAX_VERSION.0, MAX_VERSION.1
+            ));
         }
         // Mesa's choice of depth/stencil formats: Z24S8 when both are asked for, S8 alone,
         // Z24X8 for >= 24 bits, Z16 for >= 16 bits, none below.
@@ -152,7 +178,7 @@ impl ContextAttribs {
             format: self.format,
             binding: binding.clone(),
         }));
-        Some(OsMesaContext {
+        Ok(OsMesaContext {
             format: self.format,
             context: Arc::new(Mutex::new(context)),
             binding,
@@ -295,26 +321,36 @@ unsafe impl Send for BufferPresenter {}
 
 impl OsMesaContext {
     /// Binds the context to the program's buffer and resizes its framebuffer to match.
-    /// Returns false for a type the format does not take or an unusable size.
-    pub fn bind(&self, address: usize, ty: GLenum, width: i32, height: i32) -> bool {
-        if address == 0 || !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
-            return false;
+    /// Refuses (saying why) a type the format does not take or an unusable size.
+    pub fn bind(&self, address: usize, ty: GLenum, width: i32, height: i32) -> Result<(), String> {
+        if address == 0 {
+            return Err("the buffer is NULL".into());
+        }
+        if !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
+            return Err(format!(
+                "size {width}x{height} is not within 1..={MAX_SIZE}"
+            ));
         }
         if bytes_per_pixel(self.format, ty).is_none() {
-            return false;
+            return Err(format!(
+                "format 0x{:X} does not take type 0x{ty:X}",
+                self.format
+            ));
         }
         let resized = super::with_context(&self.context, |ctx| {
             ctx.resize_at(width as usize, height as usize, precision(ty))
         });
-        if resized != Some(true) {
-            return false;
+        match resized {
+            Some(true) => {}
+            Some(false) => return Err("not enough memory for the buffers".into()),
+            None => return Err("the context is current on another thread".into()),
         }
         let mut b = self.binding.lock().unwrap_or_else(|p| p.into_inner());
         b.address = address;
         b.ty = ty;
         b.width = width;
         b.height = height;
-        true
+        Ok(())
     }
 
     /// A copy of the depth buffer in Mesa's layout: 2 bytes per value for 16-bit depth,
@@ -348,39 +384,38 @@ mod tests {
 
     #[test]
     fn attribs_follow_mesa() {
-        let a = ContextAttribs::parse([(OSMESA_DEPTH_BITS, 32)]).unwrap();
+        let depth = |pairs: &[(GLint, GLint)]| {
+            let context = ContextAttribs::parse(pairs.iter().copied())
+                .unwrap()
+                .create();
+            let visual = context.unwrap().context.lock().unwrap().visual;
+            (visual.depth_bits, visual.stencil_bits, visual.accum_bits)
+        };
+        // Measured on Mesa (c_tests/osmesa_attribs.c).
+        assert_eq!(depth(&[(OSMESA_DEPTH_BITS, 32)]), (24, 0, 0));
+        assert_eq!(depth(&[(OSMESA_DEPTH_BITS, 16)]), (16, 0, 0));
+        assert_eq!(depth(&[(OSMESA_DEPTH_BITS, 15)]), (0, 0, 0));
         assert_eq!(
-            a.create()
-                .unwrap()
-                .context
-                .lock()
-                .unwrap()
-                .visual
-                .depth_bits,
-            24
+            depth(&[(OSMESA_DEPTH_BITS, 16), (OSMESA_STENCIL_BITS, 1)]),
+            (24, 8, 0)
         );
-        let a = ContextAttribs::parse([(OSMESA_DEPTH_BITS, 8)]).unwrap();
-        assert_eq!(
-            a.create()
-                .unwrap()
-                .context
-                .lock()
-                .unwrap()
-                .visual
-                .depth_bits,
-            0
-        );
-        assert!(
-            ContextAttribs::parse([(OSMESA_PROFILE, OSMESA_CORE_PROFILE)])
-                .unwrap()
-                .create()
-                .is_none()
-        );
-        assert!(ContextAttribs::parse([(OSMESA_CONTEXT_MAJOR_VERSION, 3)])
-            .unwrap()
-            .create()
-            .is_none());
-        assert!(ContextAttribs::parse([(0x999, 1)]).is_none());
+        assert_eq!(depth(&[(OSMESA_ACCUM_BITS, 8)]), (0, 0, 64));
+        let refused = |pairs: &[(GLint, GLint)]| {
+            let parsed = ContextAttribs::parse(pairs.iter().copied());
+            parsed.and_then(|a| a.create().map(|_| ())).unwrap_err()
+        };
+        assert!(refused(&[(OSMESA_PROFILE, OSMESA_CORE_PROFILE)]).contains("core"));
+        assert!(refused(&[(OSMESA_CONTEXT_MAJOR_VERSION, 3)]).contains("GL 3.0"));
+        assert!(refused(&[(OSMESA_CONTEXT_MAJOR_VERSION, 0)]).contains("below 1"));
+        assert!(refused(&[(OSMESA_DEPTH_BITS, -1)]).contains("negative"));
+        assert!(refused(&[(OSMESA_FORMAT, 0x1234)]).contains("not a format"));
+        assert!(refused(&[(OSMESA_PROFILE, 0x99)]).contains("not a profile"));
+        assert!(refused(&[(0x999, 1)]).contains("not an OSMesa attribute"));
+        let index = ContextAttribs::parse([(OSMESA_FORMAT, OSMESA_COLOR_INDEX as GLint)]);
+        let index = index.unwrap().create().unwrap();
+        let mut buffer = [0u8; 16];
+        let refused = index.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, 2, 2);
+        assert!(refused.is_err(), "no type takes a colour-index context");
     }
 
     #[test]

@@ -56,9 +56,13 @@ fn guard<R>(name: &str, default: R, f: impl FnOnce() -> Option<R>) -> R {
     abi::guard(name, f, || None).unwrap_or(default)
 }
 
-fn create(name: &str, attribs: impl FnOnce() -> Option<ContextAttribs>) -> OSMesaContext {
+/// Creates a context from `attribs`, or NULL saying why under SOFTGL_DEBUG.
+fn create(name: &str, attribs: impl FnOnce() -> Result<ContextAttribs, String>) -> OSMesaContext {
     guard(name, std::ptr::null_mut(), || {
-        let inner = attribs()?.create()?;
+        let inner = attribs()
+            .and_then(|a| a.create())
+            .map_err(|why| softgl::state::error::note(name, &format!("NULL: {why}")))
+            .ok()?;
         let handle = Box::into_raw(Box::new(osmesa_context { inner }));
         live().push(handle as usize);
         Some(handle)
@@ -150,11 +154,15 @@ pub extern "C" fn OSMesaMakeCurrent(
         });
     }
     with_handle("OSMesaMakeCurrent", ctx, 0, |c| {
-        if !c.inner.bind(buffer as usize, type_, width, height) {
-            return 0;
+        let refuse = |why: &str| {
+            softgl::state::error::note("OSMesaMakeCurrent", &format!("GL_FALSE: {why}"));
+            0
+        };
+        if let Err(why) = c.inner.bind(buffer as usize, type_, width, height) {
+            return refuse(&why);
         }
         if !winsys::set_current(Some(c.inner.context.clone())) {
-            return 0; // current on another thread
+            return refuse("the context is current on another thread");
         }
         CURRENT.with(|cur| cur.set(ctx as usize));
         1
