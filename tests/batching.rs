@@ -16,7 +16,9 @@ fn render(one_batch: bool) -> Vec<u8> {
     .create()
     .expect("context");
     let mut buffer = vec![0u8; (W * H * 4) as usize];
-    assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H));
+    context
+        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
+        .expect("bound");
     winsys::set_current(Some(context.context.clone()));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);

@@ -49,7 +49,9 @@ fn draw(red: f32) -> [u8; 4] {
 fn a_forked_child_draws_without_the_parent_s_workers() {
     let context = ContextAttribs::default().create().expect("context");
     let mut buffer = vec![0u8; (W * H * 4) as usize];
-    assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H));
+    context
+        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
+        .expect("bound");
     winsys::set_current(Some(context.context.clone()));
     winsys::with_current(|c| c.renderer.set_threads(2));
     assert_eq!(draw(1.0), [255, 128, 64, 255], "the parent draws");

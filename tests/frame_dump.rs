@@ -12,7 +12,9 @@ fn each_finish_writes_a_numbered_png() {
     std::env::set_var("SOFTGL_DUMP", &dir);
     let context = ContextAttribs::default().create().expect("context");
     let mut buffer = vec![0u8; 8 * 4 * 4];
-    assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, 8, 4));
+    context
+        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, 8, 4)
+        .expect("bound");
     winsys::set_current(Some(context.context.clone()));
     glClearColor(1.0, 0.0, 0.0, 1.0);
     glClear(GL_COLOR_BUFFER_BIT);

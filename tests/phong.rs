@@ -19,7 +19,9 @@ fn render(draw: impl FnOnce()) -> Vec<u8> {
     };
     let context = attribs.create().expect("context");
     let mut buffer = vec![0u8; (W * H * 4) as usize];
-    assert!(context.bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H));
+    context
+        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
+        .expect("bound");
     winsys::set_current(Some(context.context.clone()));
     glClearColor(0.0, 0.0, 0.0, 1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

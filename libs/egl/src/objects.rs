@@ -209,8 +209,9 @@ pub enum Content {
     /// Not drawn yet.
     #[default]
     Nothing,
-    /// Kept by the surface, since the context that drew them moved on.
-    Stored(Framebuffer),
+    /// Kept by the surface, since the context that drew them moved on (boxed: a
+    /// framebuffer is many times the size of the other variants).
+    Stored(Box<Framebuffer>),
     /// In this context's framebuffer.
     HeldBy(Weak<EglContext>),
 }
@@ -241,11 +242,12 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
     if !same {
         if let Some(previous) = held {
             let fb = winsys::with_context(&context.gl, take_framebuffer).ok_or(EGL_BAD_ACCESS)?;
-            *lock(&previous.content) = fb.map_or(Content::Nothing, Content::Stored);
+            *lock(&previous.content) =
+                fb.map_or(Content::Nothing, |fb| Content::Stored(Box::new(fb)));
         }
         *lock(&context.holds) = Weak::new();
         let incoming = match surface.map(|s| std::mem::take(&mut *lock(&s.content))) {
-            Some(Content::Stored(fb)) => Some(fb),
+            Some(Content::Stored(fb)) => Some(*fb),
             Some(Content::HeldBy(other)) => other.upgrade().and_then(|other| {
                 *lock(&other.holds) = Weak::new();
                 winsys::with_context(&other.gl, take_framebuffer).flatten()
