@@ -4,8 +4,9 @@
  * GL_FLOAT with Mesa's in every bit. The picture: clears (one out of [0, 1], which a
  * float buffer keeps), a smooth triangle, a lit quad, a blended and an additive rect
  * (past 1 in a float buffer), a textured quad, a fogged quad, glDrawPixels of float
- * data, glAccum, with GL_DITHER on. Prints, per buffer: whether OSMesaMakeCurrent took
- * it, GL_*_BITS, and (by glReadPixels) a few values. The image is each buffer brought
+ * data, glCopyPixels (a blit, and zoomed), glAccum, with GL_DITHER on. Prints, per
+ * buffer: whether OSMesaMakeCurrent took it, GL_*_BITS, and (by glReadPixels) a few
+ * values. The image is each buffer brought
  * to 8 bits a channel side by side; the raw records (ct_raw_write) are every buffer's
  * values and its glReadPixels(GL_RGBA, GL_FLOAT), which tests/c_tests.rs compares with
  * Mesa's bit for bit. OSMESA_RGB is only asked whether it is taken: Mesa 22.3 renders
@@ -127,6 +128,13 @@ static void draw(void)
         image[i] = (float)((i * 37 + 11) % 101) / 100.0f;
     glRasterPos2i(32, 21);
     glDrawPixels(6, 5, GL_RGBA, GL_FLOAT, image);
+    /* glCopyPixels of it (Mesa's blit), and of the blended rect scaled (drawn). */
+    glRasterPos2i(40, 0);
+    glCopyPixels(32, 21, 6, 5, GL_COLOR);
+    glPixelZoom(2.0f, 1.0f);
+    glRasterPos2i(39, 26);
+    glCopyPixels(10, 6, 4, 4, GL_COLOR);
+    glPixelZoom(1.0f, 1.0f);
 
     /* glAccum: the picture so far at 0.5, plus a third of itself back. */
     glAccum(GL_LOAD, 0.5f);

@@ -581,13 +581,20 @@ fn check_gl(run: &Run, backend: Backend) -> Result<(), String> {
                 && source.split_whitespace().nth(1).is_some_and(in_softgl)
                 && libraries.iter().all(|l| in_softgl(l))
         }
-        // glvnd's libEGL and libOpenGL dispatch to softgl's vendor; no Mesa library.
+        // glvnd's libEGL and libOpenGL dispatch to softgl's vendor; no Mesa library
+        // (by file name: a folder of softgl's may have "mesa" in its path).
         Backend::SoftglEgl => {
+            let file = |l: &&str| {
+                Path::new(l)
+                    .file_name()
+                    .map(|f| f.to_string_lossy().into_owned())
+            };
             renderer.contains("softgl")
                 && libraries.iter().any(|l| in_softgl(l))
                 && !libraries
                     .iter()
-                    .any(|l| l.contains("mesa") || l.contains("gallium"))
+                    .filter_map(file)
+                    .any(|f| f.contains("mesa") || f.contains("gallium"))
         }
         mesa => {
             renderer.contains(mesa.name())

@@ -175,6 +175,10 @@ impl ViewportTransform {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DrawState {
     pub viewport: ViewportTransform,
+    /// Triangles take their colour from llvmpipe's own attribute planes (as textured
+    /// ones always do): a colour buffer of more than 8 bits (16-bit, float) keeps the
+    /// last bit of the interpolation.
+    pub exact_color: bool,
     /// llvmpipe's y axis in the framebuffer drawn into.
     pub y_axis: YAxis,
     /// Pixels fragments may land on: framebuffer ∩ scissor.

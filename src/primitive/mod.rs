@@ -62,6 +62,7 @@ impl<'a> DrawInputs<'a> {
             && texturing.is_none()
             && state.fog.is_none()
             && !state.color_sum
+            && !state.exact_color
             && state.polygon_stipple.is_none();
         DrawInputs {
             state,
@@ -851,18 +852,18 @@ fn fan_extras<'a>(
             .map(|fog| ([polygon[0].fog, polygon[j].fog, polygon[k].fog], fog)),
         // Copied only when set (as a struct field it cost a 132-byte memcpy each).
         stipple: None,
-        tex: texturing.map(|t| {
+        tex: (texturing.is_some() || state.exact_color).then(|| {
             let fan = [0, j, k];
             let unclipped = |v: &ClipVertex| originals.iter().any(|o| o.pos == v.pos);
             TexInputs {
                 coords: [polygon[0], polygon[j], polygon[k]].map(|v| &v.tex),
-                units: t.units(),
+                units: texturing.map_or(0, |t| t.units()),
                 gallium: fan.map(|k| {
                     let v = polygon[k];
                     state.viewport.gallium(v, state.y_axis, unclipped(v))
                 }),
                 axis: state.y_axis,
-                three_d: t.any_3d(),
+                three_d: texturing.is_some_and(|t| t.any_3d()),
             }
         }),
     };

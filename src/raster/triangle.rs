@@ -258,7 +258,9 @@ pub struct Extras<'a> {
     pub fog: Option<([f32; 3], Fog)>,
     /// GL_POLYGON_STIPPLE's 32×32 pattern (row y % 32, bit x % 32 from the left).
     pub stipple: Option<[u32; 32]>,
-    /// Per-vertex texture coordinates and positions, when the draw textures.
+    /// Per-vertex texture coordinates and positions, when the draw textures or
+    /// [`crate::primitive::DrawState::exact_color`] asks for llvmpipe's colour planes
+    /// (then with no unit).
     pub tex: Option<TexInputs<'a>>,
 }
 
@@ -561,11 +563,17 @@ impl TriangleSetup {
             let primary = self.tex.as_ref()?.color(px, py);
             Some((stages, &texels[..stages.len()], primary))
         });
-        self.color_at(cx, cy, w, shader, texel)
+        // llvmpipe's planes set up without texturing ([`Extras::exact_color`]).
+        let exact = match texel {
+            None => self.tex.as_ref().map(|t| t.color(px, py)),
+            Some(_) => None,
+        };
+        self.color_at(cx, cy, w, shader, (texel, exact))
     }
 
     /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given,
-    /// with `texel` through the texture environment when texturing.
+    /// with `texel` through the texture environment when texturing; `exact`, the
+    /// colour from llvmpipe's planes, replaces the interpolated one when given.
     #[inline]
     fn color_at(
         &self,
@@ -573,7 +581,7 @@ impl TriangleSetup {
         cy: f32,
         w: f32,
         shader: Option<Shader>,
-        texel: Option<StageTexels>,
+        (texel, exact): (Option<StageTexels>, Option<[f32; 4]>),
     ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
         let mut color = match (shader, &self.varyings) {
@@ -582,7 +590,9 @@ impl TriangleSetup {
                 (Some(c), _) => c,
                 // A textured fragment's colour, from llvmpipe's planes.
                 (None, Some((_, _, primary))) => primary,
-                (None, None) => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
+                (None, None) => {
+                    exact.unwrap_or_else(|| self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)))
+                }
             },
         };
         if let Some((stages, texels, _)) = texel {

@@ -161,6 +161,7 @@ impl Context {
                 ..ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1])
             },
             y_axis: self.y_axis(),
+            exact_color: fb.precision.is_wide(),
             clip_rect,
             triangle_rect: clip_rect.intersect(rect_of(s.viewport)),
             cull,

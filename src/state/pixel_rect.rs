@@ -600,6 +600,17 @@ impl Context {
         };
         let mut copied_stencil = None;
         let (bytes, format, ty, image_kind) = match kind {
+            // A wide colour buffer's values, as Mesa unpacks them into its copy.
+            CopyKind::Color if fb.precision.is_wide() && !fb.double_buffered() => {
+                let mut bytes = memory::with_capacity(w * h * 16)?;
+                for j in 0..h {
+                    for i in 0..w {
+                        let c = pixel(i, j).map_or([0.0; 4], |p| fb.precision.unpack(&fb.wide[p]));
+                        bytes.extend(c.iter().flat_map(|c| c.to_ne_bytes()));
+                    }
+                }
+                (bytes, GL_RGBA, GL_FLOAT, Kind::Color(Format::Rgba))
+            }
             CopyKind::Color => {
                 let mut bytes = memory::with_capacity(w * h * 4)?;
                 for j in 0..h {
@@ -662,6 +673,7 @@ impl Context {
             true => Some(memory::copied(fb.color_buffer(read))?),
             false => None,
         };
+        // A wide colour buffer is single-buffered: its values copy within it.
         let width = fb.width;
         fb.draw_into(buffers, |fb| {
             for y in dst.y0..dst.y1 {
@@ -674,6 +686,9 @@ impl Context {
                 match &source {
                     Some(source) => fb.color[d0..d0 + n].copy_from_slice(&source[s0..s0 + n]),
                     None => fb.color.copy_within(s0..s0 + n, d0),
+                }
+                if fb.precision.is_wide() {
+                    fb.wide.copy_within(s0..s0 + n, d0);
                 }
             }
         })
