@@ -34,11 +34,20 @@ impl Default for Fog {
 }
 
 impl Fog {
-    /// The fog factor f of fog coordinate `c`, clamped to [0, 1] (1: no fog).
+    /// The fog factor f of fog coordinate `c`, clamped to [0, 1] (1: no fog). Linear
+    /// fog as Mesa's fragment program computes it (`_mesa_append_fog_code`): one
+    /// multiply-add, c·(−1/(end − start)) + end·(1/(end − start)), fused as llvmpipe
+    /// runs it.
     #[inline]
     pub fn factor(&self, c: f32) -> f32 {
         let f = match self.mode {
-            GL_LINEAR => (self.end - c) / (self.end - self.start),
+            GL_LINEAR => {
+                let scale = match self.end == self.start {
+                    true => 1.0,
+                    false => -1.0 / (self.end - self.start),
+                };
+                crate::numeric::fused_mul_add(c, scale, self.end * -scale)
+            }
             GL_EXP => (-self.density * c).exp(),
             _ => {
                 let dc = self.density * c;

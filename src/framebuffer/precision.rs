@@ -8,7 +8,11 @@
 //! A wide value is what the buffer stores, as f32: the float itself, or the unorm code
 //! (0..=65535; 0..=31, 0..=63, 0..=31 for 5-6-5, whose alpha is 1).
 
-use crate::fragment::to_unorm8;
+/// [`to_unorm`] to 8 bits (`fragment::to_unorm8`, which this layer cannot name).
+#[inline]
+fn to_unorm8(c: f32) -> u8 {
+    to_unorm(c, 8) as u8
+}
 
 /// How a colour buffer stores a channel.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -172,8 +176,8 @@ mod tests {
 
     #[test]
     fn unorm_codes_follow_llvmpipe() {
-        for c in [0.0, 0.3, 0.5, 0.7, 1.0, 0.123] {
-            assert_eq!(to_unorm(c, 8), u32::from(to_unorm8(c)), "{c}");
+        for c in [0.0, 0.3, 0.5, 0.7, 1.0, 0.123, 2.0, -1.0, f32::NAN] {
+            assert_eq!(to_unorm8(c), crate::fragment::to_unorm8(c), "{c}");
         }
         // Measured on Mesa: glClearColor 0.3, 0.6, 0.1, 0.7 stores these.
         let clear = [0.3, 0.6, 0.1, 0.7];

@@ -864,6 +864,10 @@ fn fan_extras<'a>(
                 }),
                 axis: state.y_axis,
                 three_d: texturing.is_some_and(|t| t.any_3d()),
+                fog: state
+                    .fog
+                    .filter(|_| state.exact_color)
+                    .map(|_| fan.map(|k| polygon[k].fog)),
             }
         }),
     };

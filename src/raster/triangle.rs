@@ -168,6 +168,8 @@ struct TexPlanes {
     /// only), and the further stages' (multitexturing: allocated per triangle).
     first: [Plane; 4],
     more: Vec<[Plane; 4]>,
+    /// The fog coordinate (premultiplied by 1/w), for [`TexInputs::fog`].
+    fog: Option<Plane>,
     /// llvmpipe's y axis, in which the planes are evaluated.
     axis: YAxis,
 }
@@ -180,6 +182,7 @@ impl TexPlanes {
             axis,
             units,
             three_d,
+            fog,
         } = *tex;
         let setup = LlvmpipeSetup::new(win)?;
         let order = setup.order;
@@ -208,8 +211,17 @@ impl TexPlanes {
             shared,
             first,
             more: stages.map(stage).collect(),
+            fog: fog.map(|f| plane([f[i0], f[i1], f[i2]])),
             axis,
         })
+    }
+
+    /// The fog coordinate at window pixel (px, py), when set up.
+    #[inline]
+    fn fog(&self, px: i64, py: i64) -> Option<f32> {
+        let (x, y) = (px as f32, self.axis.row(py) as f32);
+        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+        Some(eval(self.fog.as_ref()?) * (1.0 / eval(&self.shared[0])))
     }
 
     /// Stage `stage`'s (s/q, t/q, and with `three_d` r/q, else 0) at window pixel
@@ -279,6 +291,9 @@ pub struct TexInputs<'a> {
     pub axis: YAxis,
     /// A unit samples a 3D texture: r is interpolated too.
     pub three_d: bool,
+    /// The vertices' fog coordinates, set up with llvmpipe's planes too (only for
+    /// [`crate::primitive::DrawState::exact_color`]).
+    pub fog: Option<[f32; 3]>,
 }
 
 /// Pixels per block of the vectorized span loop.
@@ -568,12 +583,14 @@ impl TriangleSetup {
             None => self.tex.as_ref().map(|t| t.color(px, py)),
             Some(_) => None,
         };
-        self.color_at(cx, cy, w, shader, (texel, exact))
+        let fog = self.tex.as_ref().and_then(|t| t.fog(px, py));
+        self.color_at(cx, cy, w, shader, (texel, exact, fog))
     }
 
     /// The colour at pixel centre offset (cx, cy) from the setup origin, 1/w given,
     /// with `texel` through the texture environment when texturing; `exact`, the
-    /// colour from llvmpipe's planes, replaces the interpolated one when given.
+    /// colour from llvmpipe's planes, and `fog`, the fog coordinate from them, replace
+    /// the interpolated ones when given.
     #[inline]
     fn color_at(
         &self,
@@ -581,7 +598,7 @@ impl TriangleSetup {
         cy: f32,
         w: f32,
         shader: Option<Shader>,
-        (texel, exact): (Option<StageTexels>, Option<[f32; 4]>),
+        (texel, exact, fog): (Option<StageTexels>, Option<[f32; 4]>, Option<f32>),
     ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
         let mut color = match (shader, &self.varyings) {
@@ -609,8 +626,8 @@ impl TriangleSetup {
                 }
             }
         }
-        if let Some((plane, fog)) = &self.fog {
-            color = fog.apply(color, eval(plane) * w);
+        if let Some((plane, state)) = &self.fog {
+            color = state.apply(color, fog.unwrap_or_else(|| eval(plane) * w));
             if self.secondary.is_some() {
                 color = color.map(|c| c.clamp(0.0, 1.0));
             }
