@@ -1,26 +1,8 @@
 //! Rounding the pipeline shares. `f32::round_ties_even` is a libm call (`rintf`) unless
 //! the build targets SSE4.1, and it showed up at 2% of a triangle-heavy frame; adding
 //! and subtracting 1.5·2^52 in f64 rounds to nearest-even in two instructions.
-//! Also `fused_mul_add` (llvmpipe fuses its multiply-adds), and the lighting's `powf`: libm's was a tenth of the lit tiny-triangle bench, one call
+//! Also the lighting's `powf`: libm's was a tenth of the lit tiny-triangle bench, one call
 //! per lane, where this one runs on vector registers.
-
-/// `a·b + c` with a single rounding, like `f32::mul_add`, but inline: without the `fma`
-/// target feature `mul_add` is a libm call, which made line rasterization three times
-/// slower. The product of two f32 is exact in f64 and the f64 sum is rounded once; rounding
-/// that to f32 again is correct unless the f64 sum landed exactly halfway between two f32
-/// (or is subnormal, huge or not finite as an f32), and only then is libm asked.
-#[inline]
-pub fn fused_mul_add(a: f32, b: f32, c: f32) -> f32 {
-    let sum = f64::from(a) * f64::from(b) + f64::from(c);
-    const HALF_F32_ULP: u64 = 1 << 28; // f64 has 29 more mantissa bits than f32
-    let magnitude = sum.abs();
-    let halfway = sum.to_bits() & ((HALF_F32_ULP << 1) - 1) == HALF_F32_ULP;
-    if !halfway && magnitude >= f64::from(f32::MIN_POSITIVE) && magnitude <= f64::from(f32::MAX) {
-        sum as f32
-    } else {
-        a.mul_add(b, c)
-    }
-}
 
 /// 1.5·2^52: adding it pushes every fraction bit of an f64 below 2^51 out of the mantissa.
 pub(crate) const MAGIC: f64 = 6_755_399_441_055_744.0;

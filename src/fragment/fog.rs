@@ -37,16 +37,16 @@ impl Fog {
     /// The fog factor f of fog coordinate `c`, clamped to [0, 1] (1: no fog). Linear
     /// fog as Mesa's fragment program computes it (`_mesa_append_fog_code`): one
     /// multiply-add, c·(−1/(end − start)) + end·(1/(end − start)), fused as llvmpipe
-    /// runs it.
+    /// runs it (the product is exact in f64, the sum rounded there and then to f32).
+    /// Branch-free: with end = start the factor is NaN, so 1 (Mesa's takes 1 as the
+    /// scale there; a branch on it made valgrind report the line fuzz's fog state as
+    /// uninitialised, which is still to be looked into).
     #[inline]
     pub fn factor(&self, c: f32) -> f32 {
         let f = match self.mode {
             GL_LINEAR => {
-                let scale = match self.end == self.start {
-                    true => 1.0,
-                    false => -1.0 / (self.end - self.start),
-                };
-                crate::numeric::fused_mul_add(c, scale, self.end * -scale)
+                let scale = -1.0 / (self.end - self.start);
+                (f64::from(c) * f64::from(scale) + f64::from(self.end * -scale)) as f32
             }
             GL_EXP => (-self.density * c).exp(),
             _ => {

@@ -808,6 +808,20 @@ impl Framebuffer {
 }
 
 impl Framebuffer {
+    /// Takes the 8-bit values of the pixels x0..x1 × y0..y1 into the wide plane (no-op
+    /// without one), after a writer that writes bytes only (glBlitFramebuffer).
+    pub fn widen_rect(&mut self, (x0, x1, y0, y1): (usize, usize, usize, usize)) {
+        if !self.precision.is_wide() {
+            return;
+        }
+        for y in y0..y1.min(self.height) {
+            let row = y * self.width + x0..y * self.width + x1.min(self.width);
+            for (wide, pixel) in self.wide[row.clone()].iter_mut().zip(&self.color[row]) {
+                *wide = self.precision.pack(&pixel.map(|c| f32::from(c) / 255.0));
+            }
+        }
+    }
+
     /// The colour part of [`Framebuffer::clear`] for a wide colour buffer: `color`
     /// stored at its precision, and in 8 bits, under `mask`.
     fn clear_wide(

@@ -170,7 +170,23 @@ impl AttrPlane {
     }
 }
 
-pub(crate) use crate::numeric::fused_mul_add;
+/// `a·b + c` with a single rounding, like `f32::mul_add`, but inline: without the `fma`
+/// target feature `mul_add` is a libm call, which made line rasterization three times
+/// slower. The product of two f32 is exact in f64 and the f64 sum is rounded once; rounding
+/// that to f32 again is correct unless the f64 sum landed exactly halfway between two f32
+/// (or is subnormal, huge or not finite as an f32), and only then is libm asked.
+#[inline]
+pub(crate) fn fused_mul_add(a: f32, b: f32, c: f32) -> f32 {
+    let sum = f64::from(a) * f64::from(b) + f64::from(c);
+    const HALF_F32_ULP: u64 = 1 << 28; // f64 has 29 more mantissa bits than f32
+    let magnitude = sum.abs();
+    let halfway = sum.to_bits() & ((HALF_F32_ULP << 1) - 1) == HALF_F32_ULP;
+    if !halfway && magnitude >= f64::from(f32::MIN_POSITIVE) && magnitude <= f64::from(f32::MAX) {
+        sum as f32
+    } else {
+        a.mul_add(b, c)
+    }
+}
 
 /// The pieces of `setup_line_coefficients` shared by every attribute.
 struct PlaneSetup {

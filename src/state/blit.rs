@@ -194,6 +194,10 @@ impl Context {
             let color: &mut [[u8; 4]] = if from_color { &mut fb.color } else { &mut [] };
             let to = (color, fb.depth.as_mut(), fb.stencil.as_deref_mut());
             copy.write(from, size, to, fb.width);
+            // Into a wide window buffer at 8 bits (its precision is not kept here yet).
+            if from_color {
+                fb.widen_rect((x0 as usize, x1 as usize, y0 as usize, y1 as usize));
+            }
         })?;
         Ok(())
     }

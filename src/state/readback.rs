@@ -76,7 +76,7 @@ impl Context {
         dst: &mut [u8],
     ) -> GlResult {
         let rebased = self.rebased_read_color()?;
-        let transferred = self.transferred(format, rebased.as_deref());
+        let transferred = self.transferred(format, rebased.as_deref())?;
         let read = self.read_color_buffer();
         let mut src = read_source(self.renderer.framebuffer(), read);
         if let Some(color) = rebased.as_deref() {
@@ -108,7 +108,11 @@ impl Context {
     /// precision than 8 bits always is (`Framebuffer::wide`); depth `z / (2^bits − 1)` scaled, biased and clamped (then
     /// read as 32-bit depth);
     /// stencil shifted, offset and mapped in 8 bits.
-    fn transferred(&mut self, format: GLenum, rebased: Option<&[[u8; 4]]>) -> Option<Transferred> {
+    fn transferred(
+        &mut self,
+        format: GLenum,
+        rebased: Option<&[[u8; 4]]>,
+    ) -> Result<Option<Transferred>, crate::memory::OutOfMemory> {
         use crate::pixels::transfer::{is_color_format, unorm8_texel};
         let read = self.read_color_buffer();
         let t = &self.state.pixel_transfer;
@@ -160,26 +164,25 @@ impl Context {
                 _ => None,
             };
             if depth.is_none() && stencil.is_none() {
-                return None;
+                return Ok(None);
             }
-            return Some(Transferred::DepthStencil(depth, stencil));
+            return Ok(Some(Transferred::DepthStencil(depth, stencil)));
         }
         // A colour buffer of another precision than 8 bits reads its own values.
         let wide = fb.precision.is_wide() && rebased.is_none() && !fb.double_buffered();
         if !is_color_format(format) || (t.color_is_identity() && !wide) {
-            return None;
+            return Ok(None);
         }
-        let mut rows: Vec<[f32; 4]> = match wide {
-            true => fb.wide.iter().map(|v| fb.precision.to_float(v)).collect(),
-            false => {
-                let color = rebased.unwrap_or(fb.color_buffer(read));
-                color.iter().map(|c| c.map(unorm8_texel)).collect()
-            }
-        };
+        let color = rebased.unwrap_or(fb.color_buffer(read));
+        let mut rows = crate::memory::with_capacity(color.len())?;
+        match wide {
+            true => rows.extend(fb.wide.iter().map(|v| fb.precision.to_float(v))),
+            false => rows.extend(color.iter().map(|c| c.map(unorm8_texel))),
+        }
         if !t.color_is_identity() {
             t.rgba(&mut rows);
         }
-        Some(Transferred::Color(rows))
+        Ok(Some(Transferred::Color(rows)))
     }
 
     /// glFlush: deliver the frame to the window system.
