@@ -421,8 +421,8 @@ impl FragmentOps {
 impl FragmentOps {
     /// [`Self::write_color`] into a colour buffer of another precision than 8 bits
     /// (`Target::wide`), in its arithmetic: floats as they are, unorm codes from
-    /// llvmpipe's conversion, blending in that format (5-6-5 in 8 bits, then rounded
-    /// to its codes); logic ops on the codes (none on floats, as in llvmpipe). The
+    /// llvmpipe's conversion, blending in that format (5-6-5 in 8 bits, then its low
+    /// bits dropped); logic ops on the codes (none on floats, as in llvmpipe). The
     /// 8-bit plane takes the result in 8 bits.
     #[cold]
     fn write_wide(&self, fb: &mut Target, index: usize, color: &[f32; 4]) {
@@ -435,7 +435,7 @@ impl FragmentOps {
                 std::array::from_fn(|i| {
                     let (s, d) = (src[i] as u16, stored[i] as u16);
                     let bits = precision.bits()[i].max(1);
-                    let mask = (1u32 << bits) as u16 - 1;
+                    let mask = ((1u32 << bits) - 1) as u16;
                     f32::from(blend::logic_op16(op, s, d) & mask)
                 })
             }
@@ -505,6 +505,60 @@ mod tests {
         process(&ops, &mut fb, &near);
         assert_eq!(fb.color[0], [255, 0, 255, 255]);
         assert_eq!(fb.depth.as_ref().unwrap().values[0], 0);
+    }
+}
+
+#[cfg(test)]
+mod wide_tests {
+    use super::tests::process;
+    use super::*;
+    use crate::framebuffer::Framebuffer;
+
+    #[test]
+    fn wide_buffers_blend_and_combine_at_their_precision() {
+        let ops = |blend, logic_op| FragmentOps {
+            stencil: None,
+            depth_test: None,
+            depth_write: false,
+            color_mask: [true; 4],
+            alpha_test: None,
+            blend,
+            logic_op,
+            count: false,
+            multisample: None,
+        };
+        let fragment = Fragment {
+            x: 0,
+            y: 0,
+            z: 0.0,
+            color: [0.55, 0.45, 0.7, 0.6],
+        };
+        let additive = blend::Blend {
+            src_rgb: GL_ONE,
+            dst_rgb: GL_ONE,
+            src_alpha: GL_ONE,
+            dst_alpha: GL_ONE,
+            equation_rgb: GL_FUNC_ADD,
+            equation_alpha: GL_FUNC_ADD,
+            constant: [0.0; 4],
+        };
+        let float = Framebuffer::new(1, 1, 0, 0).unwrap();
+        let mut float = float.with_precision(Precision::Float, false).unwrap();
+        float.wide[0] = [0.3, 0.6, 0.1, 0.7];
+        process(&ops(Some(additive), None), &mut float, &fragment);
+        // Past 1, unclamped (measured on Mesa: 0.85, 1.05, 0.8, 1.3).
+        assert_eq!(
+            float.wide[0],
+            [0.3 + 0.55, 0.6 + 0.45, 0.1 + 0.7, 0.7 + 0.6]
+        );
+        assert_eq!(float.color[0], [217, 255, 204, 255]);
+        let short = Framebuffer::new(1, 1, 0, 0).unwrap();
+        let mut short = short.with_precision(Precision::Unorm16, false).unwrap();
+        short.wide[0] = [65535.0, 1.0, 0.0, 0.5];
+        process(&ops(None, Some(GL_XOR)), &mut short, &fragment);
+        let src = Precision::Unorm16.store(&fragment.color).map(|c| c as u16);
+        let expected = [src[0] ^ 65535, src[1] ^ 1, src[2], src[3]];
+        assert_eq!(short.wide[0], expected.map(f32::from));
     }
 }
 
