@@ -188,6 +188,8 @@ struct TexPlanes {
     /// only), and the further stages' (multitexturing: allocated per triangle).
     first: [Plane; 4],
     more: Vec<[Plane; 4]>,
+    /// The fog coordinate (premultiplied by 1/w), for [`TexInputs::fog`].
+    fog: Option<Plane>,
     /// llvmpipe's y axis, in which the planes are evaluated.
     axis: YAxis,
 }
@@ -200,6 +202,7 @@ impl TexPlanes {
             axis,
             units,
             three_d,
+            fog,
         } = *tex;
         let setup = LlvmpipeSetup::new(win)?;
         let order = setup.order;
@@ -228,8 +231,17 @@ impl TexPlanes {
             shared,
             first,
             more: stages.map(stage).collect(),
+            fog: fog.map(|f| plane([f[i0], f[i1], f[i2]])),
             axis,
         })
+    }
+
+    /// The fog coordinate at window pixel (px, py), when set up.
+    #[inline]
+    fn fog(&self, px: i64, py: i64) -> Option<f32> {
+        let (x, y) = (px as f32, self.axis.row(py) as f32);
+        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+        Some(eval(self.fog.as_ref()?) * (1.0 / eval(&self.shared[0])))
     }
 
     /// Stage `stage`'s (s/q, t/q, and with `three_d` r/q, else 0) at window pixel
@@ -322,7 +334,9 @@ pub struct Extras<'a> {
     pub fog: Option<([f32; 3], Fog)>,
     /// GL_POLYGON_STIPPLE's 32×32 pattern (row y % 32, bit x % 32 from the left).
     pub stipple: Option<[u32; 32]>,
-    /// Per-vertex texture coordinates and positions, when the draw textures.
+    /// Per-vertex texture coordinates and positions, when the draw textures or
+    /// [`crate::primitive::DrawState::exact_color`] asks for llvmpipe's colour planes
+    /// (then with no unit).
     pub tex: Option<TexInputs<'a>>,
 }
 
@@ -341,6 +355,9 @@ pub struct TexInputs<'a> {
     pub axis: YAxis,
     /// A unit samples a 3D texture: r is interpolated too.
     pub three_d: bool,
+    /// The vertices' fog coordinates, set up with llvmpipe's planes too (only for
+    /// [`crate::primitive::DrawState::exact_color`]).
+    pub fog: Option<[f32; 3]>,
 }
 
 /// Pixels per block of the vectorized span loop.
@@ -639,18 +656,26 @@ impl TriangleSetup {
             let primary = self.tex.as_ref()?.color(px, py);
             Some((stages, &texels[..stages.len()], primary))
         });
-        self.color_at(cx, cy, shader, texel)
+        // llvmpipe's planes set up without texturing ([`Extras::exact_color`]).
+        let exact = match texel {
+            None => self.tex.as_ref().map(|t| t.color(px, py)),
+            Some(_) => None,
+        };
+        let fog = self.tex.as_ref().and_then(|t| t.fog(px, py));
+        self.color_at(cx, cy, shader, (texel, exact, fog))
     }
 
     /// The colour at pixel centre offset (cx, cy) from the setup origin, with `texel`
-    /// through the texture environment when texturing.
+    /// through the texture environment when texturing; `exact`, the colour from
+    /// llvmpipe's planes, and `fog`, the fog coordinate from them, replace the
+    /// interpolated ones when given.
     #[inline]
     fn color_at(
         &self,
         cx: f32,
         cy: f32,
         shader: Option<Shader>,
-        texel: Option<StageTexels>,
+        (texel, exact, fog): (Option<StageTexels>, Option<[f32; 4]>, Option<f32>),
     ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
         // w (from the 1/w plane) for what is interpolated here; a textured or flat
@@ -670,7 +695,9 @@ impl TriangleSetup {
                 (Some(c), _) => c,
                 // A textured fragment's colour, from llvmpipe's planes.
                 (None, Some((_, _, primary))) => primary,
-                (None, None) => self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)),
+                (None, None) => {
+                    exact.unwrap_or_else(|| self.color.map(|p| (eval(&p) * w).clamp(0.0, 1.0)))
+                }
             },
         };
         if let Some((stages, texels, _)) = texel {
@@ -687,8 +714,8 @@ impl TriangleSetup {
                 }
             }
         }
-        if let Some((plane, fog)) = &self.fog {
-            color = fog.apply(color, eval(plane) * w);
+        if let Some((plane, state)) = &self.fog {
+            color = state.apply(color, fog.unwrap_or_else(|| eval(plane) * w));
             if self.secondary.is_some() {
                 color = color.map(|c| c.clamp(0.0, 1.0));
             }
@@ -861,10 +888,11 @@ impl TriangleSetup {
         let width = fb.width;
         let y0 = fb.y0 as i64;
         // The common case runs in blocks of LANES pixels the compiler vectorizes:
-        // no stencil, no shader, no secondary colour, no logic op, nothing that needs
-        // the colour before the depth test (blending is done lane by lane). It
-        // computes exactly what the general per-pixel path computes.
+        // no stencil, an 8-bit colour buffer, no shader, no secondary colour, no logic
+        // op, nothing that needs the colour before the depth test (blending is done
+        // lane by lane). It computes exactly what the general per-pixel path computes.
         let blocks = ops.stencil.is_none()
+            && !fb.precision.is_wide()
             && !ops.color_before_depth()
             && ops.logic_op.is_none()
             && shader.is_none()

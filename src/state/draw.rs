@@ -161,6 +161,7 @@ impl Context {
                 ..ViewportTransform::new(vx, vy, vw, vh, s.depth_range[0], s.depth_range[1])
             },
             y_axis: self.y_axis(),
+            exact_color: fb.precision.is_wide(),
             clip_rect,
             triangle_rect: clip_rect.intersect(rect_of(s.viewport)),
             cull,
@@ -293,6 +294,7 @@ impl Context {
                     self.written_channels(),
                 )
             }),
+            wide: s.clear_color,
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && s.depth_mask).then_some(s.clear_depth),
             stencil: (mask & GL_STENCIL_BUFFER_BIT != 0)
                 .then_some((s.clear_stencil as u8, s.stencil.write_mask)),

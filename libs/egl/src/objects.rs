@@ -209,7 +209,8 @@ pub enum Content {
     /// Not drawn yet.
     #[default]
     Nothing,
-    /// Kept by the surface, since the context that drew them moved on.
+    /// Kept by the surface, since the context that drew them moved on (boxed: a
+    /// framebuffer is many times the size of the other variants).
     Stored(Box<Framebuffer>),
     /// In this context's framebuffer.
     HeldBy(Weak<EglContext>),
