@@ -28,7 +28,14 @@ use std::time::Duration;
 /// How long each hack runs.
 const RUN: Duration = Duration::from_secs(2);
 
-/// The CI list: hacks of xscreensaver-gl that draw a non-blank frame within `RUN`.
+/// How much longer a hack that has shown only blank frames after `RUN` may run, a
+/// second at a time, before it is judged by the same rule: some open with dozens of
+/// black frames (gltext's first 45, about 1.3 s on an idle machine, more than `RUN`
+/// on a loaded one).
+const GRACE: Duration = Duration::from_secs(6);
+
+/// The CI list: hacks of xscreensaver-gl that draw a non-blank frame within `RUN` (and
+/// `GRACE`).
 const HACKS: [&str; 63] = [
     "antinspect",
     "antspotlight",
@@ -167,6 +174,11 @@ fn run_hack(dir: &Path, hack: &str, display: &str, vendor: &Path, work: &Path) -
         Err(e) => return fail(format!("cannot start: {e}")),
     };
     std::thread::sleep(RUN);
+    let mut waited = Duration::ZERO;
+    while waited < GRACE && matches!(child.try_wait(), Ok(None)) && frames(&dump).1 < 2 {
+        std::thread::sleep(Duration::from_secs(1));
+        waited += Duration::from_secs(1);
+    }
     let early = child.try_wait().ok().flatten();
     let maps = std::fs::read_to_string(format!("/proc/{}/maps", child.id())).unwrap_or_default();
     if early.is_none() {
