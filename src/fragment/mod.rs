@@ -445,9 +445,9 @@ impl FragmentOps {
         }
     }
 
-    /// Stores `value` into `pixel` under the colour mask.
+    /// Stores `value` into `pixel` (8-bit or wide) under the colour mask.
     #[inline]
-    fn store_masked(&self, pixel: &mut [u8; 4], value: [u8; 4]) {
+    fn store_masked<T: Copy>(&self, pixel: &mut [T; 4], value: [T; 4]) {
         if self.color_mask == [true; 4] {
             *pixel = value;
             return;
@@ -491,11 +491,7 @@ impl FragmentOps {
             }
         };
         let wide = &mut fb.wide[index];
-        for ((out, v), &write) in wide.iter_mut().zip(value).zip(&self.color_mask) {
-            if write {
-                *out = v;
-            }
-        }
+        self.store_masked(wide, value);
         fb.color[index] = precision.to_unorm8(wide);
     }
 }

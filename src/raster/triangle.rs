@@ -240,8 +240,8 @@ impl TexPlanes {
     #[inline]
     fn fog(&self, px: i64, py: i64) -> Option<f32> {
         let (x, y) = (px as f32, self.axis.row(py) as f32);
-        let eval = |p: &Plane| fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
-        Some(eval(self.fog.as_ref()?) * (1.0 / eval(&self.shared[0])))
+        let fog = exact_plane(self.fog.as_ref()?, x, y);
+        Some(fog * (1.0 / exact_plane(&self.shared[0], x, y)))
     }
 
     /// Stage `stage`'s (s/q, t/q, and with `three_d` r/q, else 0) at window pixel
@@ -323,7 +323,7 @@ pub struct Extras<'a> {
     /// which can otherwise move a constant colour by one unit).
     pub flat: bool,
     /// The positions are llvmpipe's window's (a framebuffer object's, drawn y up): depth
-    /// comes from llvmpipe's own plane ([`TriangleSetup::llvmpipe_z`]).
+    /// comes from llvmpipe's own plane (`TriangleSetup::exact_z`).
     pub llvmpipe_depth: bool,
     /// Per-vertex secondary colours, added to the primary colour at each fragment
     /// (GL_SEPARATE_SPECULAR_COLOR).
@@ -594,6 +594,7 @@ impl TriangleSetup {
     ) -> Option<[f32; 4]> {
         let planes = self.tex.as_ref()?;
         let three_d = texture.coords_read() == 3;
+        let vector = texture.needs_vector();
         if !texture.needs_lod() {
             return Some(texture.sample(planes.at(stage, px, py, three_d), None));
         }
@@ -603,7 +604,6 @@ impl TriangleSetup {
             _ => {
                 let at = |k: usize| planes.at(stage, corners[k].0, corners[k].1, three_d);
                 let coords = [at(0), at(1), at(2)];
-                let vector = texture.needs_vector();
                 let lod = if vector {
                     None
                 } else {
@@ -624,7 +624,7 @@ impl TriangleSetup {
         } else {
             planes.at(stage, px, py, three_d)
         };
-        if texture.needs_vector() {
+        if vector {
             // The quad beside it in llvmpipe's 4×2 vector.
             let partner = corners.map(|(x, y)| planes.at(stage, x ^ 2, y, three_d));
             return Some(texture.sample_in_vector(st, &quad, &partner));
@@ -678,10 +678,10 @@ impl TriangleSetup {
         (texel, exact, fog): (Option<StageTexels>, Option<[f32; 4]>, Option<f32>),
     ) -> [f32; 4] {
         let eval = |p: &Plane| p.a0 + p.dadx * cx + p.dady * cy;
-        // w (from the 1/w plane) for what is interpolated here; a textured or flat
-        // fragment's own colour does without (its division was a tenth of the
+        // w (from the 1/w plane) for what is interpolated here; a textured, flat or
+        // exact (llvmpipe-plane) colour does without (its division was a tenth of the
         // per-pixel colour's time), and NaN marks it unread.
-        let own_color = texel.is_some() || self.flat_color.is_some();
+        let own_color = texel.is_some() || exact.is_some() || self.flat_color.is_some();
         let needs_w =
             !own_color || shader.is_some() || self.secondary.is_some() || self.fog.is_some();
         let w = if needs_w {

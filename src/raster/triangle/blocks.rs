@@ -7,7 +7,6 @@ use super::{Plane, TriangleSetup, LANES};
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{quantize_fragment_depth, Target};
 use crate::raster::fixed::ONE;
-use crate::raster::line::fused_mul_add;
 
 /// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
 /// selects (not `max`/`min`, whose NaN rules the compiler will not vectorize).
@@ -237,6 +236,8 @@ impl TriangleSetup {
             let stored: &mut [u32; LANES] = (&mut values[start..start + LANES])
                 .try_into()
                 .expect("a block is LANES pixels");
+            // The row's integer window y, for llvmpipe's exact plane.
+            let y = (row / fb.width.max(1) + fb.y0) as f32;
             #[cfg(target_arch = "x86_64")]
             if AVX2 && *bits < 32 {
                 let max = crate::framebuffer::max_depth_value(*bits) as f32;
@@ -244,7 +245,7 @@ impl TriangleSetup {
                     cx: &cx,
                     cy,
                     x: px as f32,
-                    y: (row / fb.width.max(1) + fb.y0) as f32,
+                    y,
                 };
                 // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
                 // called after simd::avx2() found AVX2 and FMA on this CPU.
@@ -260,10 +261,8 @@ impl TriangleSetup {
                 Some(p) => {
                     // llvmpipe's plane at the pixels' integer coordinates (see
                     // `TriangleSetup::depth_at`).
-                    let y = (row / fb.width.max(1) + fb.y0) as f32;
                     for (l, z) in z.iter_mut().enumerate() {
-                        let x = (px + l as i64) as f32;
-                        *z = fused_mul_add(p.dady, y, fused_mul_add(p.dadx, x, p.a0));
+                        *z = super::exact_plane(p, (px + l as i64) as f32, y);
                     }
                 }
                 None => plane_lanes(&self.z, &cx, cy, &mut z),
