@@ -770,10 +770,42 @@ impl Target<'_> {
 }
 
 impl Framebuffer {
-    /// The whole framebuffer as one band.
+    /// The whole framebuffer as one band (no allocation unless multisampled: a
+    /// triangle drawn alone asks for it each time).
     pub fn target(&mut self) -> Target<'_> {
-        let mut bands = self.bands_from(&[0]);
-        bands.pop().expect("one start makes one band")
+        let (width, height) = (self.width, self.height);
+        let total = &self.samples;
+        let sample = self.sample;
+        let mut whole = Target::whole(
+            (
+                &mut self.color,
+                self.depth.as_mut(),
+                self.stencil.as_deref_mut(),
+            ),
+            (width, height),
+            (sample, total),
+        );
+        if self.precision.is_wide() {
+            whole.precision = self.precision;
+            whole.wide = &mut self.wide[..];
+        }
+        // Sample 0 of a multisample buffer carries the other planes' same rows.
+        if sample == Some(0) {
+            whole.more = (self.more_samples.iter_mut())
+                .map(|plane| {
+                    Target::whole(
+                        (
+                            &mut plane.color,
+                            plane.depth.as_mut(),
+                            plane.stencil.as_deref_mut(),
+                        ),
+                        (width, height),
+                        (sample, total),
+                    )
+                })
+                .collect();
+        }
+        whole
     }
 
     /// The framebuffer cut into `bands` bands of whole rows, bottom first (fewer when
@@ -787,96 +819,88 @@ impl Framebuffer {
     /// The framebuffer cut into bands of whole rows starting at rows `starts` (rising,
     /// the first 0; each band ends where the next starts, the last at the top row).
     pub fn bands_from(&mut self, starts: &[usize]) -> Vec<Target<'_>> {
-        let (width, height) = (self.width, self.height);
-        let total = &self.samples;
-        let sample = self.sample;
-        let mut out = split_bands(
-            (
-                &mut self.color,
-                self.depth.as_mut(),
-                self.stencil.as_deref_mut(),
-            ),
-            (width, height),
-            starts,
-            (sample, total),
-        );
-        if self.precision.is_wide() {
-            let mut wide = &mut self.wide[..];
-            for band in &mut out {
-                band.precision = self.precision;
-                (band.wide, wide) = std::mem::take(&mut wide).split_at_mut(band.color.len());
-            }
-        }
-        // Sample 0 of a multisample buffer carries the other planes' same bands.
-        if sample == Some(0) {
-            for plane in &mut self.more_samples {
-                let planes = split_bands(
-                    (
-                        &mut plane.color,
-                        plane.depth.as_mut(),
-                        plane.stencil.as_deref_mut(),
-                    ),
-                    (width, height),
-                    starts,
-                    (sample, total),
-                );
-                for (band, more) in out.iter_mut().zip(planes) {
-                    band.more.push(more);
-                }
-            }
-        }
-        out
+        self.target().into_bands(starts)
     }
 }
 
-/// One set of buffers (colour, depth, stencil of `width`×`height`) cut into bands of
-/// whole rows starting at rows `starts` (see [`Framebuffer::bands_from`]).
-fn split_bands<'a>(
-    (color, depth, stencil): (
-        &'a mut [[u8; 4]],
-        Option<&'a mut DepthBuffer>,
-        Option<&'a mut [u8]>,
-    ),
-    (width, height): (usize, usize),
-    starts: &[usize],
-    (sample, total): (Option<usize>, &'a Samples),
-) -> Vec<Target<'a>> {
-    let mut color = color;
-    let mut depth = depth.map(|d| (&mut d.values[..], d.bits));
-    let mut stencil = stencil;
-    let mut out = Vec::with_capacity(starts.len());
-    for (i, &y0) in starts.iter().enumerate() {
-        let end = starts.get(i + 1).map_or(height, |&e| e.min(height));
-        let rows = end.saturating_sub(y0);
-        let len = rows * width;
-        let band_color;
-        (band_color, color) = std::mem::take(&mut color).split_at_mut(len);
-        let band_depth = depth.as_mut().map(|(values, bits)| {
-            let band;
-            (band, *values) = std::mem::take(values).split_at_mut(len);
-            (band, *bits)
-        });
-        let band_stencil = stencil.as_mut().map(|values| {
-            let band;
-            (band, *values) = std::mem::take(values).split_at_mut(len);
-            band
-        });
-        out.push(Target {
+impl<'a> Target<'a> {
+    /// One set of buffers (colour, depth, stencil of `width`×`height`) as one band, at
+    /// 8 bits.
+    fn whole(
+        (color, depth, stencil): (
+            &'a mut [[u8; 4]],
+            Option<&'a mut DepthBuffer>,
+            Option<&'a mut [u8]>,
+        ),
+        (width, height): (usize, usize),
+        (sample, total): (Option<usize>, &'a Samples),
+    ) -> Self {
+        Target {
             width,
-            y0,
-            rows,
-            color: band_color,
+            y0: 0,
+            rows: height,
+            color,
             wide: &mut [],
             precision: Precision::Unorm8,
-            depth: band_depth,
-            stencil: band_stencil,
+            depth: depth.map(|d| (&mut d.values[..], d.bits)),
+            stencil,
             samples: 0,
             sample,
             more: Vec::new(),
             total,
-        });
+        }
     }
-    out
+
+    /// This band cut into bands of whole rows starting at window rows `starts` (rising,
+    /// the first this band's first; each band ends where the next starts, the last at
+    /// this band's end), each with its rows of every plane.
+    pub fn into_bands(mut self, starts: &[usize]) -> Vec<Target<'a>> {
+        let end = self.y0 + self.rows;
+        let width = self.width;
+        let mut color = std::mem::take(&mut self.color);
+        let mut wide = std::mem::take(&mut self.wide);
+        let mut depth = self.depth.take();
+        let mut stencil = self.stencil.take();
+        let mut more: Vec<_> = (std::mem::take(&mut self.more).into_iter())
+            .map(|plane| plane.into_bands(starts).into_iter())
+            .collect();
+        let mut out = Vec::with_capacity(starts.len());
+        for (i, &y0) in starts.iter().enumerate() {
+            let next = starts.get(i + 1).map_or(end, |&e| e.min(end));
+            let rows = next.saturating_sub(y0);
+            let len = rows * width;
+            let band_color;
+            (band_color, color) = std::mem::take(&mut color).split_at_mut(len);
+            let wide_len = len.min(wide.len());
+            let band_wide;
+            (band_wide, wide) = std::mem::take(&mut wide).split_at_mut(wide_len);
+            let band_depth = depth.as_mut().map(|(values, bits)| {
+                let band;
+                (band, *values) = std::mem::take(values).split_at_mut(len);
+                (band, *bits)
+            });
+            let band_stencil = stencil.as_mut().map(|values| {
+                let band;
+                (band, *values) = std::mem::take(values).split_at_mut(len);
+                band
+            });
+            out.push(Target {
+                width,
+                y0,
+                rows,
+                color: band_color,
+                wide: band_wide,
+                precision: self.precision,
+                depth: band_depth,
+                stencil: band_stencil,
+                samples: 0,
+                sample: self.sample,
+                more: more.iter_mut().filter_map(|bands| bands.next()).collect(),
+                total: self.total,
+            });
+        }
+        out
+    }
 }
 
 /// Clears of at least this many pixels are shared between threads/// Clears of at least this many pixels are shared between threads: a serial clear of a
