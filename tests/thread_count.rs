@@ -280,3 +280,87 @@ fn images_are_identical_for_every_thread_count() {
     softgl::simd::force_baseline(false);
     assert!(baseline == one, "the baseline SIMD path differs");
 }
+
+/// A big batch of small triangles into a 4-sample framebuffer object, resolved by
+/// glBlitFramebuffer and read back: the samples lie off the pixel centres, so a
+/// triangle's bands are the rows it touches rather than those whose centres it holds.
+fn render_multisampled(threads: usize) -> Vec<u8> {
+    let context = ContextAttribs {
+        depth_bits: 24,
+        ..Default::default()
+    }
+    .create()
+    .expect("context");
+    let mut buffer = vec![0u8; (W * H * 4) as usize];
+    context
+        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
+        .expect("bound");
+    winsys::set_current(Some(context.context.clone()));
+    winsys::with_current(|c| c.renderer.set_threads(threads));
+    let (mut fbo, mut buffers) = (0, [0u32; 2]);
+    // SAFETY: one and two names.
+    unsafe {
+        glGenFramebuffers(1, &mut fbo);
+        glGenRenderbuffers(2, buffers.as_mut_ptr());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    for (buffer, (format, attachment)) in buffers.into_iter().zip([
+        (GL_RGBA8, GL_COLOR_ATTACHMENT0),
+        (GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT),
+    ]) {
+        glBindRenderbuffer(GL_RENDERBUFFER, buffer);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, format, W, H);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, buffer);
+    }
+    assert_eq!(
+        glCheckFramebufferStatus(GL_FRAMEBUFFER),
+        GL_FRAMEBUFFER_COMPLETE
+    );
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
+    glBegin(GL_TRIANGLES);
+    // Slivers a few tenths of a pixel tall at every height, straddling rows and pixel
+    // centres, many enough to be drawn in bands.
+    for i in 0..2000 {
+        let (x, y) = ((i * 37 % W) as f32, (i % (H * 4)) as f32 * 0.25 + 0.1);
+        glColor3f((i % 5) as f32 * 0.2, 0.5, (i % 3) as f32 * 0.3);
+        glVertex3f(x, y, (i % 7) as f32 * 0.1);
+        glVertex3f(x + 9.5, y + 0.15, 0.0);
+        glVertex3f(x + 4.0, y + 0.35, -0.2);
+    }
+    glEnd();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    let mut pixels = vec![0u8; (W * H * 4) as usize];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    // SAFETY: the buffer holds W×H RGBA bytes.
+    unsafe {
+        glReadPixels(
+            0,
+            0,
+            W,
+            H,
+            GL_RGBA,
+            GL_UNSIGNED_BYTE,
+            pixels.as_mut_ptr().cast(),
+        )
+    };
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    winsys::set_current(None);
+    pixels
+}
+
+#[test]
+fn multisampled_images_are_identical_for_every_thread_count() {
+    let one = render_multisampled(1);
+    assert!(one.iter().any(|&b| b != 0), "something was drawn");
+    for threads in [2, 5, 16] {
+        assert!(
+            render_multisampled(threads) == one,
+            "{threads} threads differ from 1"
+        );
+    }
+}

@@ -1,14 +1,20 @@
 //! Drawing a batch's triangles in bands of rows on all the threads: where the bands
-//! start so that they share the work evenly, each thread's walk over the triangles of
-//! its bands, and the prefetch of the framebuffer rows a few triangles ahead. Every
+//! start so that they share the work evenly, the binning that puts each triangle once
+//! into the bands it draws in (so a thread's cost does not grow with the number of
+//! threads), and the prefetch of the framebuffer rows a few triangles ahead. Every
 //! pixel sees the same triangles in the same order as on one thread.
 
 use super::draw_queued;
+use super::draw_triangle;
 use super::for_each_queued_triangle;
+use super::shown_face;
 use super::Batch;
+use super::CullFace;
 use super::DrawInputs;
 use super::DrawState;
+use super::Edges;
 use super::Extent;
+use super::Mode;
 use super::Scratch;
 use super::ROWS_PER_BIN;
 use super::ROW_BINS;
@@ -77,7 +83,24 @@ impl Sink<'_, '_> {
 #[inline]
 pub(super) fn band_covers(band: &Target, min_y: i64, max_y: i64) -> bool {
     let (y0, y1) = (band.y0 as i64, (band.y0 + band.rows) as i64);
-    max_y.div_euclid(ONE) >= y0 && min_y.div_euclid(ONE) < y1
+    let (first, last) = rows_drawn(min_y, max_y, band.sample.is_some());
+    last >= y0 && first < y1
+}
+
+/// The rows a triangle between snapped y `min` and `max` may draw, first and last:
+/// those whose pixel centres (at whole fixed-point values, see `snap`) lie between, as
+/// the rasterizer's `pixel_bounds` finds them; in a `multisample` buffer, those whose
+/// samples may, up to half a pixel from the centre.
+#[inline(always)]
+fn rows_drawn(min: i64, max: i64, multisample: bool) -> (i64, i64) {
+    if multisample {
+        (
+            (min - ONE / 2).div_euclid(ONE),
+            (max + ONE / 2).div_euclid(ONE),
+        )
+    } else {
+        ((min + ONE - 1).div_euclid(ONE), max.div_euclid(ONE))
+    }
 }
 
 /// The first rows of `threads` bands that share the batch's work about equally, the
@@ -141,10 +164,12 @@ pub(super) enum BandLayout {
 }
 
 /// Draws a batch of filled triangles on `state.threads` threads at once. The framebuffer
-/// is cut into bands of rows, each thread owning some (see [`BandLayout`]); every thread
-/// walks all the triangles in order and rasterizes only the rows of its own bands. Each
-/// pixel is then written by one thread, by the same triangles in the same order as on
-/// one thread, so the image is the same for any count.
+/// is cut into bands of rows, each thread owning some (see [`BandLayout`]). Balanced
+/// bands take the triangles binned to them once, in order ([`bin_triangles`]);
+/// interleaved ones (a few big triangles) have every thread walk all the triangles and
+/// rasterize the rows of its own bands. Each pixel is then written by one thread, by the
+/// same triangles in the same order as on one thread, so the image is the same for any
+/// count.
 pub(super) fn draw_triangles_in_bands(
     batches: &[Batch],
     layout: BandLayout,
@@ -153,35 +178,189 @@ pub(super) fn draw_triangles_in_bands(
 ) {
     let DrawInputs { state, .. } = inputs;
     let threads = state.threads;
-    let bands = match layout {
-        BandLayout::Balanced => {
-            let starts = balanced_band_starts(batches, threads, fb.height);
-            fb.bands_from(&starts)
-        }
-        BandLayout::Interleaved => fb.bands(threads * 8),
+    let walk_all = |bands: Vec<Target>| {
+        on_each_thread(bands, threads, |bands| {
+            let mut scratch = Scratch::default();
+            let mut sink = Sink::Bands(bands);
+            for batch in batches {
+                draw_queued(batch, inputs, &mut scratch, &mut sink);
+            }
+        })
     };
+    if layout == BandLayout::Interleaved {
+        return walk_all(fb.bands(threads * 8));
+    }
+    let starts = balanced_band_starts(batches, threads, fb.height);
+    let mut bins = BINS.with_borrow_mut(std::mem::take);
+    if !bin_triangles(
+        batches,
+        state,
+        &starts,
+        (fb.height, fb.sample.is_some()),
+        &mut bins,
+    ) {
+        // Too many vertices to name in a bin.
+        return walk_all(fb.bands_from(&starts));
+    }
+    let bands: Vec<_> = fb.bands_from(&starts).into_iter().zip(&bins).collect();
     on_each_thread(bands, threads, |bands| {
         let mut scratch = Scratch::default();
-        let mut sink = Sink::Bands(bands);
-        for batch in batches {
-            draw_queued(batch, inputs, &mut scratch, &mut sink);
+        for (band, bin) in bands {
+            let mut sink = Sink::Bands(std::slice::from_mut(band));
+            for (i, t) in bin.iter().enumerate() {
+                if let (Some(ahead), Sink::Bands(bands)) = (bin.get(i + PREFETCH_BINNED), &sink) {
+                    let batch = &batches[ahead.batch as usize];
+                    prefetch_pixels(batch, ahead.v[0] as usize, bands);
+                }
+                let v = t.v.map(|i| i as usize);
+                let batch = &batches[t.batch as usize];
+                draw_triangle(
+                    batch,
+                    v,
+                    t.provoking as usize,
+                    t.edges,
+                    inputs,
+                    &mut scratch,
+                    &mut sink,
+                );
+            }
         }
     });
+    bins.iter_mut().for_each(Vec::clear);
+    BINS.with_borrow_mut(|kept| *kept = bins);
 }
 
-/// Deals `bands` round-robin to `threads` threads and runs `work` on each thread's
-/// bands at once (the first share on this thread).
-pub(super) fn on_each_thread<'b>(
-    bands: Vec<Target<'b>>,
-    threads: usize,
-    work: impl Fn(&mut [Target<'b>]) + Sync,
-) {
-    let mut per_thread: Vec<Vec<Target>> = (0..threads.max(1)).map(|_| Vec::new()).collect();
-    let count = per_thread.len();
-    for (i, band) in bands.into_iter().enumerate() {
-        per_thread[i % count].push(band);
+/// How many binned triangles ahead of the one being drawn [`prefetch_pixels`] looks.
+const PREFETCH_BINNED: usize = 8;
+
+/// A triangle of a batch as [`bin_triangles`] puts it in a band: its batch, its vertices
+/// and provoking vertex (indices into the batch), its polygon edges.
+#[derive(Clone, Copy)]
+pub(super) struct Binned {
+    v: [u32; 3],
+    provoking: u32,
+    batch: u32,
+    edges: Edges,
+}
+
+std::thread_local! {
+    /// The bins of the last batch drawn in balanced bands, kept for their capacity.
+    static BINS: std::cell::RefCell<Vec<Vec<Binned>>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Puts each filled triangle of `batches` into the bins of the bands (of rows from
+/// `starts`, up to `height`; of a `multisample` buffer or not) it may draw in, in order: once, where every thread would
+/// otherwise walk them all. Triangles that draw nothing are left out: wholly outside
+/// the view volume, or inside it and culled or without area (the tests
+/// [`draw_triangle`] makes); those crossing it go to every band. False (and nothing
+/// binned) when a batch has more vertices, or there are more batches, than a bin names.
+pub(super) fn bin_triangles(
+    batches: &[Batch],
+    state: &DrawState,
+    starts: &[usize],
+    (height, multisample): (usize, bool),
+    bins: &mut Vec<Vec<Binned>>,
+) -> bool {
+    let too_many = |n: usize| u32::try_from(n).is_err();
+    if too_many(batches.len()) || batches.iter().any(|b| too_many(b.vertices.len())) {
+        return false;
     }
-    crate::workers::run_parts(per_thread, |mut bands| work(&mut bands));
+    bins.resize_with(starts.len(), Vec::new);
+    bins.iter_mut().for_each(Vec::clear);
+    if state.cull == Some(CullFace::FrontAndBack) || height == 0 {
+        return true;
+    }
+    // The band of each row.
+    let mut band_of_row = vec![0u32; height];
+    for (band, &y0) in starts.iter().enumerate().skip(1) {
+        band_of_row[y0.min(height)..].fill(band as u32);
+    }
+    let last_row = height as i64 - 1;
+    // (max/min: `clamp` was left a call here.)
+    let band_of = |y: i64| band_of_row[y.max(0).min(last_row) as usize] as usize;
+    let every_band = bins.len() - 1;
+    for (b, batch) in batches.iter().enumerate() {
+        let mut put = |v: [usize; 3], provoking: usize, edges: Edges| {
+            let [a, b2, c] = v;
+            let codes = [batch.outcodes[a], batch.outcodes[b2], batch.outcodes[c]];
+            if codes[0] & codes[1] & codes[2] != 0 {
+                return;
+            }
+            let (first, last) = if codes[0] | codes[1] | codes[2] != 0 {
+                (0, every_band)
+            } else {
+                let p = [batch.snapped[a], batch.snapped[b2], batch.snapped[c]];
+                let (y0, y1) = rows_drawn(
+                    p[0].1.min(p[1].1).min(p[2].1),
+                    p[0].1.max(p[1].1).max(p[2].1),
+                    multisample,
+                );
+                if y1 < y0.max(0) || y0 > last_row || shown_face(&p, state).is_none() {
+                    return;
+                }
+                (band_of(y0), band_of(y1))
+            };
+            let binned = Binned {
+                v: v.map(|i| i as u32),
+                provoking: provoking as u32,
+                batch: b as u32,
+                edges,
+            };
+            if first == last {
+                bins[first].push(binned);
+            } else {
+                for bin in &mut bins[first..last + 1] {
+                    bin.push(binned);
+                }
+            }
+        };
+        for (i, draw) in batch.draws.iter().enumerate() {
+            let strip = draw.mode == Mode::TriangleStrip;
+            if !strip && draw.mode != Mode::Triangles {
+                let decomposition = batch.decomposition(i, state.pipeline_quads);
+                for_each_queued_triangle(draw, decomposition, &mut put);
+                continue;
+            }
+            // What `for_each_triangle` gives for these, without its generality: a
+            // strip's odd triangles swap their first two vertices.
+            let edges = Edges {
+                mask: 0b111,
+                flags: !strip,
+                reset: true,
+            };
+            let step = if strip { 1 } else { 3 };
+            let count = if draw.len < 3 {
+                0
+            } else {
+                (draw.len - 3) / step + 1
+            };
+            for t in 0..count {
+                let a = draw.start + step * t;
+                let v = if strip && t % 2 == 1 {
+                    [a + 1, a, a + 2]
+                } else {
+                    [a, a + 1, a + 2]
+                };
+                put(v, a + 2, edges);
+            }
+        }
+    }
+    true
+}
+
+/// Deals `items` (bands, with what each draws) round-robin to `threads` threads and
+/// runs `work` on each thread's share at once (the first share on this thread).
+pub(super) fn on_each_thread<T: Send>(
+    items: Vec<T>,
+    threads: usize,
+    work: impl Fn(&mut [T]) + Sync,
+) {
+    let mut per_thread: Vec<Vec<T>> = (0..threads.max(1)).map(|_| Vec::new()).collect();
+    let count = per_thread.len();
+    for (i, item) in items.into_iter().enumerate() {
+        per_thread[i % count].push(item);
+    }
+    crate::workers::run_parts(per_thread, |mut items| work(&mut items));
 }
 
 #[cfg(test)]

@@ -305,12 +305,6 @@ pub fn draw_prepared(parts: &[Part], inputs: DrawInputs, fb: &mut Framebuffer) {
 fn draw_queued(batch: &Batch, inputs: DrawInputs, scratch: &mut Scratch, sink: &mut Sink) {
     let DrawInputs { state, .. } = inputs;
     for (i, draw) in batch.draws.iter().enumerate() {
-        let walked = matches!(draw.mode, Mode::Triangles | Mode::TriangleStrip);
-        if let (true, Sink::Bands([band])) = (walked, &sink) {
-            let rows = (band.y0 as i64, (band.y0 + band.rows) as i64);
-            draw_triangles_in_band(draw, rows, batch, inputs, scratch, sink);
-            continue;
-        }
         let decomposition = batch.decomposition(i, state.pipeline_quads);
         for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
             if let Sink::Bands(bands) = sink {
@@ -318,55 +312,6 @@ fn draw_queued(batch: &Batch, inputs: DrawInputs, scratch: &mut Scratch, sink: &
             }
             draw_triangle(batch, v, provoking, edges, inputs, scratch, sink)
         });
-    }
-}
-
-/// [`draw_queued`] of one draw of independent triangles or a triangle strip into one
-/// band of rows (`rows`, the first and past the last): as each thread walks every
-/// triangle, those that cannot touch the band, wholly outside the view volume or
-/// inside it but above or below the band, are skipped in a tight loop before anything
-/// else of [`draw_triangle`] runs (it makes the same tests: the triangles drawn are the
-/// same, in the order and with the vertices [`for_each_triangle`] gives).
-fn draw_triangles_in_band(
-    draw: &QueuedDraw,
-    (y0, y1): (i64, i64),
-    batch: &Batch,
-    inputs: DrawInputs,
-    scratch: &mut Scratch,
-    sink: &mut Sink,
-) {
-    let strip = draw.mode == Mode::TriangleStrip;
-    let (at, n) = (draw.start, draw.len);
-    let codes = batch.outcodes[at..at + n].windows(3);
-    let snapped = batch.snapped[at..at + n].windows(3);
-    let edges = Edges {
-        mask: 0b111,
-        flags: !strip,
-        reset: true,
-    };
-    let step = if strip { 1 } else { 3 };
-    for (t, (c, p)) in codes.zip(snapped).step_by(step).enumerate() {
-        let a = at + step * t;
-        if let Sink::Bands(bands) = sink {
-            prefetch_pixels(batch, a + PREFETCH_AHEAD, bands);
-        }
-        if c[0] & c[1] & c[2] != 0 {
-            continue;
-        }
-        if c[0] | c[1] | c[2] == 0 {
-            let min_y = p[0].1.min(p[1].1).min(p[2].1);
-            let max_y = p[0].1.max(p[1].1).max(p[2].1);
-            if max_y.div_euclid(ONE) < y0 || min_y.div_euclid(ONE) >= y1 {
-                continue;
-            }
-        }
-        // A strip's odd triangles swap their first two vertices.
-        let v = if strip && t % 2 == 1 {
-            [a + 1, a, a + 2]
-        } else {
-            [a, a + 1, a + 2]
-        };
-        draw_triangle(batch, v, a + 2, edges, inputs, scratch, sink);
     }
 }
 
