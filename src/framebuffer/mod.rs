@@ -811,9 +811,8 @@ impl Framebuffer {
     /// The framebuffer cut into `bands` bands of whole rows, bottom first (fewer when
     /// there are fewer rows), so threads can write disjoint rows at once.
     pub fn bands(&mut self, bands: usize) -> Vec<Target<'_>> {
-        let per_band = self.height.div_ceil(bands.max(1)).max(1);
-        let starts: Vec<usize> = (0..self.height).step_by(per_band).collect();
-        self.bands_from(&starts)
+        let starts = even_starts(self.height, bands);
+        self.target().into_bands(&starts)
     }
 
     /// The framebuffer cut into bands of whole rows starting at rows `starts` (rising,
@@ -849,6 +848,36 @@ impl<'a> Target<'a> {
             more: Vec::new(),
             total,
         }
+    }
+
+    /// This band, borrowed again (for a while: [`Target::bands`]).
+    pub fn reborrow(&mut self) -> Target<'_> {
+        Target {
+            width: self.width,
+            y0: self.y0,
+            rows: self.rows,
+            color: &mut *self.color,
+            wide: &mut *self.wide,
+            precision: self.precision,
+            depth: self
+                .depth
+                .as_mut()
+                .map(|(values, bits)| (&mut **values, *bits)),
+            stencil: self.stencil.as_deref_mut(),
+            samples: 0,
+            sample: self.sample,
+            more: self.more.iter_mut().map(Target::reborrow).collect(),
+            total: self.total,
+        }
+    }
+
+    /// This band cut into `bands` bands of whole rows, bottom first, as
+    /// [`Framebuffer::bands`].
+    pub fn bands(&mut self, bands: usize) -> Vec<Target<'_>> {
+        let starts = even_starts(self.rows, bands);
+        let y0 = self.y0;
+        let starts: Vec<usize> = starts.into_iter().map(|s| s + y0).collect();
+        self.reborrow().into_bands(&starts)
     }
 
     /// This band cut into bands of whole rows starting at window rows `starts` (rising,
@@ -901,6 +930,13 @@ impl<'a> Target<'a> {
         }
         out
     }
+}
+
+/// The first rows of `bands` bands of about equal height over `rows` rows (fewer when
+/// there are fewer rows).
+fn even_starts(rows: usize, bands: usize) -> Vec<usize> {
+    let per_band = rows.div_ceil(bands.max(1)).max(1);
+    (0..rows).step_by(per_band).collect()
 }
 
 /// Clears of at least this many pixels are shared between threads/// Clears of at least this many pixels are shared between threads: a serial clear of a

@@ -56,10 +56,11 @@ pub(super) fn prefetch_pixels(batch: &Batch, v: usize, bands: &[Target]) {
 /// [`draw_triangles_in_bands`]); smaller ones are not worth starting threads for.
 pub(super) const PARALLEL_BATCH: usize = 1024;
 
-/// Where triangles are rasterized: the whole framebuffer (a big triangle is then split
-/// across threads by [`rasterize_triangle`]), or one thread's bands of rows.
+/// Where triangles are rasterized: the whole framebuffer, as one band (a big triangle
+/// is then split across threads by [`rasterize_triangle`]), or one thread's bands of
+/// rows.
 pub(super) enum Sink<'f, 'b> {
-    Whole(&'f mut Framebuffer),
+    Whole(&'f mut Target<'b>),
     Bands(&'f mut [Target<'b>]),
 }
 

@@ -286,7 +286,8 @@ pub fn draw_prepared(parts: &[Part], inputs: DrawInputs, fb: &mut Framebuffer) {
         }
     }
     let mut scratch = Scratch::default();
-    let mut sink = Sink::Whole(fb);
+    let mut whole = fb.target();
+    let mut sink = Sink::Whole(&mut whole);
     for batch in &batches {
         for (draw, first) in batch.draws.iter().zip(batch.firsts) {
             // Each draw starts the line stipple of its unfilled polygons afresh.
@@ -344,8 +345,8 @@ fn rasterize_triangle(
     sink: &mut Sink,
 ) {
     let clip = &state.triangle_rect;
-    let fb = match sink {
-        Sink::Whole(fb) => fb,
+    let whole = match sink {
+        Sink::Whole(whole) => whole,
         Sink::Bands(bands) => {
             let (min_y, max_y) = setup.y_range();
             for band in bands.iter_mut() {
@@ -358,19 +359,18 @@ fn rasterize_triangle(
         }
     };
     if state.threads <= 1 || setup.area_estimate(clip) < PARALLEL_AREA {
-        let mut target = fb.target();
         setup.rasterize(
             clip,
             shader,
             texturing,
-            &mut Fragments::new(&state.ops, &mut target),
+            &mut Fragments::new(&state.ops, whole),
         );
         return;
     }
     // Many thin bands dealt round-robin, so each thread gets rows from all over the
     // triangle (a triangle's rows vary in width: contiguous halves measured 25/75).
     let threads = state.threads;
-    on_each_thread(fb.bands(threads * 8), threads, |bands| {
+    on_each_thread(whole.bands(threads * 8), threads, |bands| {
         for band in bands {
             setup.rasterize(
                 clip,
@@ -569,7 +569,7 @@ fn draw_triangle(
     let provoking = &batch.vertices[provoking];
     let corners = [&batch.vertices[a], &batch.vertices[b], &batch.vertices[c]];
     // (Batches with unfilled faces are drawn on one thread, into the whole framebuffer.)
-    if let Sink::Whole(fb) = sink {
+    if let Sink::Whole(whole) = sink {
         if state.polygon_mode != [PolygonMode::Fill; 2]
             && draw_unfilled(
                 corners,
@@ -577,7 +577,7 @@ fn draw_triangle(
                 edges,
                 inputs,
                 scratch.stipple.as_mut(),
-                fb,
+                whole,
             )
         {
             return;

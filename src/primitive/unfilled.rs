@@ -10,7 +10,7 @@ use super::DrawInputs;
 use super::Edges;
 use super::PolygonMode;
 use crate::fragment::Fragments;
-use crate::framebuffer::Framebuffer;
+use crate::framebuffer::Target;
 
 /// GL_LINE / GL_POINT polygon modes: the triangle's polygon edges as segments, or its
 /// polygon vertices as points, with the colours of the face it shows. Facing comes from
@@ -22,7 +22,7 @@ pub(super) fn draw_unfilled(
     edges: Edges,
     inputs: DrawInputs,
     mut stipple: Option<&mut stipple::Stipple>,
-    fb: &mut Framebuffer,
+    target: &mut Target,
 ) -> bool {
     let DrawInputs {
         state, texturing, ..
@@ -56,8 +56,7 @@ pub(super) fn draw_unfilled(
         return false;
     }
     let face = usize::from(state.two_sided && !front);
-    let mut target = fb.target();
-    let mut fragments = Fragments::new(&state.ops, &mut target);
+    let mut fragments = Fragments::new(&state.ops, target);
     // The draw module's order: edge 2 (v2→v0) first, then 0 and 1 (`draw_pipe_unfilled.c`).
     for k in [2, 0, 1] {
         let drawn = edges.mask & (1 << k) != 0 && (!edges.flags || v[k].edge);
