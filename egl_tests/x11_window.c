@@ -1,5 +1,6 @@
 /* EGL on X11 through libglvnd (cc x11_window.c -lEGL -lOpenGL -lX11): a display of the
- * X11 platform (eglGetDisplay(Display *) or eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR)),
+ * X11 platform (eglGetDisplay(Display *), eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR), or
+ * eglGetDisplay(EGL_DEFAULT_DISPLAY), which opens $DISPLAY itself),
  * a window config whose EGL_NATIVE_VISUAL_ID is the screen's default visual, an X window
  * of that visual, a window surface (eglCreateWindowSurface or
  * eglCreatePlatformWindowSurface), a desktop GL context, a depth-tested smooth-shaded
@@ -7,7 +8,7 @@
  * the new size. The window's pixels are read back with XGetImage and written as a PAM.
  * The errors of bad window-surface calls are printed too.
  *
- * Usage: x11_window get_display|platform OUT.pam [bad_xid]
+ * Usage: x11_window get_display|platform|default OUT.pam [bad_xid]
  * stdout: values both implementations must agree on; stderr: the renderer (and with
  * bad_xid, the error of a window surface on an XID that is no window). Exit status 0
  * when every EGL call that should succeed did. */
@@ -125,12 +126,13 @@ static void wait_mapped(Display *dpy, Window win)
 int main(int argc, char **argv)
 {
     if (argc != 3 && argc != 4) {
-        fprintf(stderr, "usage: x11_window get_display|platform OUT.pam [bad_xid]\n");
+        fprintf(stderr, "usage: x11_window get_display|platform|default OUT.pam [bad_xid]\n");
         return 2;
     }
     int bad_xid = argc == 4 && strcmp(argv[3], "bad_xid") == 0;
     setvbuf(stdout, NULL, _IONBF, 0);
     int platform = strcmp(argv[1], "platform") == 0;
+    int by_default = strcmp(argv[1], "default") == 0;
     Display *x = XOpenDisplay(NULL);
     if (!x) {
         fprintf(stderr, "no X display\n");
@@ -139,11 +141,14 @@ int main(int argc, char **argv)
     const char *client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     check(client && strstr(client, "EGL_KHR_platform_x11") && strstr(client, "EGL_EXT_platform_x11"),
           "client extensions name EGL_KHR_platform_x11 and EGL_EXT_platform_x11");
+    /* EGL_DEFAULT_DISPLAY: the implementation's own connection to $DISPLAY; the window
+     * is made on this program's, as X windows can be shared between connections. */
+    EGLNativeDisplayType native = by_default ? EGL_DEFAULT_DISPLAY : (EGLNativeDisplayType)x;
     EGLDisplay dpy = platform ? eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, NULL)
-                              : eglGetDisplay((EGLNativeDisplayType)x);
+                              : eglGetDisplay(native);
     check(dpy != EGL_NO_DISPLAY, "display");
     EGLDisplay again = platform ? eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, NULL)
-                                : eglGetDisplay((EGLNativeDisplayType)x);
+                                : eglGetDisplay(native);
     printf("same display again: %d\n", again == dpy);
     EGLint major = 0, minor = 0;
     check(eglInitialize(dpy, &major, &minor), "eglInitialize");

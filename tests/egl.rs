@@ -132,6 +132,18 @@ fn run_on(
     vendor: Vendor,
     display: Option<&str>,
 ) -> Result<Run, String> {
+    run_with(setup, exe, args, vendor, display, &[])
+}
+
+/// [`run_on`], with the variables of `env` set (Some) or removed (None) last.
+fn run_with(
+    setup: &Setup,
+    exe: &Path,
+    args: &[&str],
+    vendor: Vendor,
+    display: Option<&str>,
+    env: &[(&str, Option<&str>)],
+) -> Result<Run, String> {
     let tag = match vendor {
         Vendor::Softgl => "softgl",
         Vendor::Mesa => "mesa",
@@ -168,6 +180,12 @@ fn run_on(
     if let Some(display) = display {
         command.env("DISPLAY", display).env_remove("EGL_PLATFORM");
     }
+    for &(name, value) in env {
+        match value {
+            Some(v) => command.env(name, v),
+            None => command.env_remove(name),
+        };
+    }
     let mut child = command
         .spawn()
         .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
@@ -186,6 +204,24 @@ fn run_on(
         ));
     }
     Ok(result)
+}
+
+/// Runs `exe` on softgl's EGL (on X display `display` when there is one) and checks that
+/// softgl rendered: the program prints `GL_RENDERER: ...` on stderr. Panics otherwise.
+fn run_softgl(setup: &Setup, exe: &Path, args: &[&str], display: Option<&str>) -> Run {
+    let run = run_on(setup, exe, args, Vendor::Softgl, display).unwrap_or_else(|e| panic!("{e}"));
+    assert_renderer(&run, &format!("{} {args:?}", exe.display()));
+    run
+}
+
+/// Checks that a run printed softgl's GL_RENDERER on stderr.
+fn assert_renderer(run: &Run, what: &str) {
+    assert!(
+        run.stderr.contains("GL_RENDERER: softgl"),
+        "{what}: softgl's vendor library did not render:\nstdout:\n{}stderr:\n{}",
+        run.stdout,
+        run.stderr
+    );
 }
 
 /// Runs `exe` on Mesa's EGL; None, with a note, when Mesa fails there (the comparison
@@ -264,18 +300,8 @@ fn pbuffer_scene_matches_mesa() {
     for platform in ["surfaceless", "device", "default"] {
         let image = |tag: &str| setup.work.join(format!("pbuffer_{platform}.{tag}.pam"));
         let softgl_image = image("softgl");
-        let softgl = run(
-            &setup,
-            &exe,
-            &[platform, softgl_image.to_str().expect("UTF-8 path")],
-            Vendor::Softgl,
-        )
-        .unwrap_or_else(|e| panic!("{e}"));
-        assert!(
-            softgl.stderr.contains("GL_RENDERER: softgl"),
-            "{platform}: softgl's vendor library did not render:\n{}",
-            softgl.stderr
-        );
+        let path = softgl_image.to_str().expect("UTF-8 path");
+        let softgl = run_softgl(&setup, &exe, &[platform, path], None);
         if !mesa {
             continue;
         }
@@ -425,23 +451,11 @@ fn x11_window_matches_mesa() {
     };
     let display = Some(xvfb.display.as_str());
     let mut failures = Vec::new();
-    for platform in ["get_display", "platform"] {
+    for platform in ["get_display", "platform", "default"] {
         let image = |tag: &str| setup.work.join(format!("x11_window_{platform}.{tag}.pam"));
         let softgl_image = image("softgl");
         let path = softgl_image.to_str().expect("UTF-8 path");
-        let softgl = run_on(
-            &setup,
-            &exe,
-            &[platform, path, "bad_xid"],
-            Vendor::Softgl,
-            display,
-        )
-        .unwrap_or_else(|e| panic!("{e}"));
-        assert!(
-            softgl.stderr.contains("GL_RENDERER: softgl"),
-            "{platform}: softgl's vendor library did not render:\n{}",
-            softgl.stderr
-        );
+        let softgl = run_softgl(&setup, &exe, &[platform, path, "bad_xid"], display);
         if !mesa {
             continue;
         }
@@ -490,16 +504,70 @@ fn multisample_configs_match_mesa() {
                 Err(e) => eprintln!("egl multisample {mode}: Mesa comparison SKIPPED: {e}"),
             }
         }
+        assert_renderer(&runs[0], &format!("multisample {mode}"));
         assert!(
-            runs[0].stderr.contains("GL_RENDERER: softgl") && runs[0].stdout.contains("SAMPLES 4"),
-            "{mode}: softgl's vendor library did not render with 4 samples:\n{}{}",
-            runs[0].stdout,
-            runs[0].stderr
+            runs[0].stdout.contains("SAMPLES 4"),
+            "{mode}: softgl did not render with 4 samples:\n{}",
+            runs[0].stdout
         );
         if let [softgl, expected] = &runs[..] {
             let images = (images[0].as_path(), images[1].as_path());
             let names = ("multisample", mode);
             compare_with_mesa(&setup, names, (softgl, expected), images, &mut failures);
+        }
+    }
+    drop(xvfb);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// eglGetDisplay(EGL_DEFAULT_DISPLAY) and eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR,
+/// NULL) with and without $DISPLAY and EGL_PLATFORM (`egl_tests/default_display.c`):
+/// the platform each gives (whether its configs have windows) and eglInitialize's
+/// result must be Mesa's, but for EGL_DEFAULT_DISPLAY with neither, where Mesa's
+/// eglInitialize fails (its X11 platform finds no server) and softgl's display is the
+/// surfaceless one (pbuffers only).
+#[test]
+fn default_display_picks_the_platform_as_mesa() {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("default_display") else {
+        return;
+    };
+    let on_x = Some(xvfb.display.as_str());
+    let cases: [(&str, Option<&str>, Option<&str>); 7] = [
+        ("default", on_x, None),
+        ("default", on_x, Some("surfaceless")),
+        ("default", None, Some("x11")),
+        ("default", None, Some("device")),
+        ("x11_null", on_x, None),
+        ("x11_null", None, None),
+        ("default", None, None),
+    ];
+    let mut failures = Vec::new();
+    for (mode, display, platform) in cases {
+        let env = [("EGL_PLATFORM", platform)];
+        let name = format!("{mode} DISPLAY={display:?} EGL_PLATFORM={platform:?}");
+        let softgl = run_with(&setup, &exe, &[mode], Vendor::Softgl, display, &env)
+            .unwrap_or_else(|e| panic!("{e}"));
+        if (mode, display, platform) == ("default", None, None) {
+            // softgl's fallback: the surfaceless display.
+            let want = "eglInitialize: 1, error 0x3000\nconfigs: window 0, pixmap 0, pbuffer 1";
+            assert!(softgl.stdout.contains(want), "{name}:\n{}", softgl.stdout);
+            continue;
+        }
+        if !mesa {
+            continue;
+        }
+        let expected = match run_with(&setup, &exe, &[mode], Vendor::Mesa, display, &env) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!("egl default_display {name}: Mesa comparison SKIPPED: {e}");
+                continue;
+            }
+        };
+        match first_difference(&softgl.stdout, &expected.stdout) {
+            Some(d) => failures.push(format!("{name}: {d}")),
+            None => println!("egl default_display {name}: as Mesa's ({})", {
+                softgl.stdout.lines().collect::<Vec<_>>().join("; ")
+            }),
         }
     }
     drop(xvfb);

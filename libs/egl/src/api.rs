@@ -192,7 +192,7 @@ fn config_of(
 // Displays and devices.
 
 /// `getPlatformDisplay` of the vendor imports: eglGetPlatformDisplay(EXT) and
-/// eglGetDisplay (platform EGL_NONE for EGL_DEFAULT_DISPLAY).
+/// eglGetDisplay (platform EGL_NONE for EGL_DEFAULT_DISPLAY, see [`default_display`]).
 ///
 /// # Safety
 /// `attribs` is NULL or an EGLAttrib list ending with EGL_NONE.
@@ -205,13 +205,14 @@ pub unsafe extern "C" fn get_platform_display(
         // SAFETY: forwarded caller contract.
         let attribs = unsafe { pairs(attribs, |a| a as i64) };
         let display = match platform {
-            NO_PLATFORM | EGL_PLATFORM_SURFACELESS_MESA if native.is_null() => {
+            NO_PLATFORM if native.is_null() => default_display(std::env::var("EGL_PLATFORM"))?,
+            EGL_PLATFORM_SURFACELESS_MESA if native.is_null() => {
                 Display::for_platform(EGL_PLATFORM_SURFACELESS_MESA)
             }
             EGL_PLATFORM_DEVICE_EXT if native == device_handle() => {
                 Display::for_platform(EGL_PLATFORM_DEVICE_EXT)
             }
-            EGL_PLATFORM_X11_KHR => return crate::x11::get_display(native, &attribs),
+            EGL_PLATFORM_X11_KHR => return Ok(crate::x11::get_display(native, &attribs)?.handle()),
             _ => return Err(EGL_BAD_PARAMETER),
         };
         if !attribs.is_empty() {
@@ -221,6 +222,35 @@ pub unsafe extern "C" fn get_platform_display(
     })
 }
 
+/// eglGetDisplay(EGL_DEFAULT_DISPLAY), which libglvnd hands every vendor as platform
+/// EGL_NONE. Mesa's egldisplay.c picks the platform named by `EGL_PLATFORM` (`platform`
+/// here), else its build's native platform, X11 on Debian (measured on Mesa 22.3: the
+/// display's configs are then the X screen's, with EGL_WINDOW_BIT). softgl does the same
+/// for the platforms it has: "x11" is $DISPLAY's X11 display (not connected, so
+/// eglInitialize fails, when no server answers: as Mesa), "surfaceless" the surfaceless
+/// one, "device" EGL_BAD_PARAMETER (Mesa's answer: that platform needs a device). With
+/// no (or another) name, $DISPLAY's X11 display when a server answers there, else the
+/// surfaceless display: where Mesa's eglInitialize fails (EGL_NOT_INITIALIZED without
+/// $DISPLAY, measured), softgl keeps headless programs working with pbuffers.
+fn default_display(
+    platform: Result<String, std::env::VarError>,
+) -> Result<&'static Display, EGLint> {
+    let surfaceless = || Display::for_platform(EGL_PLATFORM_SURFACELESS_MESA);
+    match platform.as_deref() {
+        Ok("x11") => crate::x11::get_display(std::ptr::null_mut(), &[]),
+        Ok("surfaceless") => Ok(surfaceless()),
+        Ok("device") => Err(EGL_BAD_PARAMETER),
+        _ => {
+            let x11 = crate::x11::get_display(std::ptr::null_mut(), &[])?;
+            Ok(if x11.x11.is_some() {
+                x11
+            } else {
+                surfaceless()
+            })
+        }
+    }
+}
+
 unsafe extern "C" fn eglInitialize(
     dpy: EGLDisplay,
     major: *mut EGLint,
@@ -228,6 +258,10 @@ unsafe extern "C" fn eglInitialize(
 ) -> EGLBoolean {
     entry("eglInitialize", EGL_FALSE, || {
         let display = display(dpy)?;
+        if display.platform == EGL_PLATFORM_X11_KHR && display.x11.is_none() {
+            // No X server answered at eglGetPlatformDisplay (Mesa: "xcb_connect failed").
+            return Err(EGL_NOT_INITIALIZED);
+        }
         let mut state = lock(&display.state);
         if let Some(native) = &display.x11 {
             if !state.initialized {

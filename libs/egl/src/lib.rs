@@ -22,8 +22,9 @@
 //! `eglGetError` here answers for the calls libEGL dispatched to this vendor.
 //!
 //! Platforms: `EGL_PLATFORM_SURFACELESS_MESA`, `EGL_PLATFORM_DEVICE_EXT` (one softgl
-//! device), `eglGetDisplay(EGL_DEFAULT_DISPLAY)` (the surfaceless display) and
-//! `EGL_PLATFORM_X11_KHR` (`x11`: glvnd's `eglGetDisplay(Display *)` too). Surfaces:
+//! device), `EGL_PLATFORM_X11_KHR` (`x11`: glvnd's `eglGetDisplay(Display *)` too) and
+//! `eglGetDisplay(EGL_DEFAULT_DISPLAY)`: as Mesa's, the platform `EGL_PLATFORM` names,
+//! else X11 on $DISPLAY, else (where Mesa fails) the surfaceless display. Surfaces:
 //! pbuffers and X11 windows, presented by the stand-alone libGL's GLX code (linked in,
 //! as `libGLX_softgl.so.0` links it; its `glX*` names are never called from outside:
 //! libEGL dlopens this library RTLD_LOCAL); contexts made current without a surface

@@ -128,10 +128,13 @@ const fn display(platform: EGLenum) -> Display {
     }
 }
 
-/// The surfaceless display (also eglGetDisplay(EGL_DEFAULT_DISPLAY)'s) and the device's.
-pub static DISPLAYS: [Display; 2] = [
+/// The surfaceless display, the device's, and the X11 display that could not connect
+/// (eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, NULL) with no X server: its
+/// eglInitialize fails, as Mesa's).
+pub static DISPLAYS: [Display; 3] = [
     display(EGL_PLATFORM_SURFACELESS_MESA),
     display(EGL_PLATFORM_DEVICE_EXT),
+    display(EGL_PLATFORM_X11_KHR),
 ];
 
 impl Display {

@@ -46,15 +46,40 @@ pub fn display_from_handle(handle: *mut c_void) -> Option<&'static Display> {
     displays().iter().find(|d| d.handle() == handle).copied()
 }
 
+/// The connection eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, NULL) and
+/// eglGetDisplay(EGL_DEFAULT_DISPLAY) use: XOpenDisplay(NULL) ($DISPLAY), opened once and
+/// kept for the life of the process, as an EGLDisplay is (opened again only if the
+/// program closed it). None when there is no X server to connect to.
+fn default_connection(x: &'static Xlib) -> Option<*mut xlib::Display> {
+    static DEFAULT: Mutex<Option<(usize, DisplayId)>> = Mutex::new(None);
+    let mut kept = lock(&DEFAULT);
+    if let Some((address, id)) = *kept {
+        if glx_xlib::is_open(id) {
+            return Some(address as *mut xlib::Display);
+        }
+    }
+    // SAFETY: XOpenDisplay(NULL) opens $DISPLAY; NULL when it cannot.
+    let dpy = unsafe { (x.XOpenDisplay)(std::ptr::null()) };
+    if dpy.is_null() {
+        return None;
+    }
+    // SAFETY: `dpy` was just opened; registering installs softgl's close hook on it.
+    let id = unsafe { glx_xlib::register(x, dpy) };
+    *kept = Some((dpy as usize, id));
+    Some(dpy)
+}
+
 /// eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, native, attribs): the EGLDisplay of X
-/// display `native` (NULL: XOpenDisplay(NULL), as Mesa) and the screen that
-/// EGL_PLATFORM_X11_SCREEN_KHR names (default: the display's default screen). The same
-/// display and screen give the same EGLDisplay while the X display is open.
+/// display `native` and the screen that EGL_PLATFORM_X11_SCREEN_KHR names (default: the
+/// display's default screen). For a NULL `native`, $DISPLAY's ([`default_connection`]);
+/// when no server answers there, the X11 display that is not connected, whose
+/// eglInitialize fails with EGL_NOT_INITIALIZED, as Mesa's (measured: Mesa 22.3 gives a
+/// display there and fails eglInitialize). The same display and screen give the same
+/// EGLDisplay while the X display is open.
 pub fn get_display(
     native: *mut c_void,
     attribs: &[(i64, i64)],
-) -> Result<EGLDisplayHandle, EGLint> {
-    let x = glx_xlib::xlib().ok_or(EGL_BAD_PARAMETER)?;
+) -> Result<&'static Display, EGLint> {
     let mut screen = None;
     for &(name, value) in attribs {
         match name {
@@ -62,18 +87,23 @@ pub fn get_display(
             _ => return Err(EGL_BAD_ATTRIBUTE),
         }
     }
+    let unconnected = || Display::for_platform(EGL_PLATFORM_X11_KHR);
+    let Some(x) = glx_xlib::xlib() else {
+        // No libX11: no display can be opened, nor was one handed over.
+        return match native.is_null() {
+            true => Ok(unconnected()),
+            false => Err(EGL_BAD_PARAMETER),
+        };
+    };
     let dpy = match native.is_null() {
-        // SAFETY: XOpenDisplay(NULL) opens $DISPLAY; the connection stays open for the
-        // life of the process (EGLDisplays are never freed).
-        true => unsafe { (x.XOpenDisplay)(std::ptr::null()) },
+        true => match default_connection(x) {
+            Some(dpy) => dpy,
+            None => return Ok(unconnected()),
+        },
         false => native.cast::<xlib::Display>(),
     };
-    if dpy.is_null() {
-        // No X server to connect to: not a display (Mesa answers the same way).
-        return Err(EGL_BAD_PARAMETER);
-    }
     // SAFETY: `dpy` is an open display: the program's (EGL_KHR_platform_x11 says the
-    // native display is a `Display *`), or the one just opened.
+    // native display is a `Display *`), or the default connection.
     let (count, default) = unsafe { ((x.XScreenCount)(dpy), (x.XDefaultScreen)(dpy)) };
     let screen = match screen {
         None => default,
@@ -88,7 +118,7 @@ pub fn get_display(
             .is_some_and(|n| n.id == id && n.screen == screen && n.is_open())
     });
     if let Some(d) = found {
-        return Ok(d.handle());
+        return Ok(d);
     }
     let display: &'static Display = Box::leak(Box::new(Display {
         platform: EGL_PLATFORM_X11_KHR,
@@ -100,10 +130,8 @@ pub fn get_display(
         state: Mutex::new(DisplayState::default()),
     }));
     list.push(display);
-    Ok(display.handle())
+    Ok(display)
 }
-
-type EGLDisplayHandle = *mut c_void;
 
 /// The configs of an X11 display's screen: four for each kind of TrueColor visual of
 /// depth 24 or 32 with 8-bit channels (depth 24 first, the default visual's kind first
