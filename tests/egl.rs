@@ -20,6 +20,15 @@
 //!   EGL_BAD_NATIVE_WINDOW for an XID that is no window (a call Mesa 22.3 crashes on, so
 //!   run on softgl only); stdout must equal Mesa's and the images have no pixel off.
 //!
+//!   `default` makes the display with eglGetDisplay(EGL_DEFAULT_DISPLAY) ($DISPLAY).
+//! - `x11_pixmap.c`, the same way: a pixmap surface (eglCreatePixmapSurface or
+//!   eglCreatePlatformPixmapSurface) on an X pixmap of the default visual's depth, the
+//!   scene drawn and finished (glFinish, eglWaitGL), read back with XGetImage; the
+//!   spec's errors on stdout, and on softgl only those Mesa 22.3 does not check (a bad
+//!   XID, on which it crashes; a window; a pixmap of another depth: EGL_BAD_MATCH).
+//! - `default_display.c`: which platform EGL_DEFAULT_DISPLAY and a NULL X11 display
+//!   give with and without $DISPLAY and EGL_PLATFORM, as Mesa's.
+//!
 //! - `multisample.c`: 4-sample configs (EGL_SAMPLE_BUFFERS 1, EGL_SAMPLES 4): an X11
 //!   window under a private Xvfb, shown with eglSwapBuffers (resolved: each pixel its
 //!   samples' mean) and read with glReadPixels (the first sample, as Mesa's), and a
@@ -444,42 +453,52 @@ fn prepare_x11(program: &str) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
     Some((setup, exe, mesa, support::start_xvfb()))
 }
 
-#[test]
-fn x11_window_matches_mesa() {
-    let Some((setup, exe, mesa, xvfb)) = prepare_x11("x11_window") else {
+/// Runs X11 program `program` under a private Xvfb in each of `modes` (its first
+/// argument; the second is the image it writes) on softgl, which also gets `extra` (the
+/// bad calls Mesa 22.3 crashes on), and on Mesa, and compares them.
+fn x11_program_matches_mesa(program: &str, modes: &[&str], extra: &str) {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11(program) else {
         return;
     };
     let display = Some(xvfb.display.as_str());
     let mut failures = Vec::new();
-    for platform in ["get_display", "platform", "default"] {
-        let image = |tag: &str| setup.work.join(format!("x11_window_{platform}.{tag}.pam"));
+    for &mode in modes {
+        let image = |tag: &str| setup.work.join(format!("{program}_{mode}.{tag}.pam"));
         let softgl_image = image("softgl");
         let path = softgl_image.to_str().expect("UTF-8 path");
-        let softgl = run_softgl(&setup, &exe, &[platform, path, "bad_xid"], display);
+        let softgl = run_softgl(&setup, &exe, &[mode, path, extra], display);
         if !mesa {
             continue;
         }
         let mesa_image = image("mesa");
-        let mesa_args = [platform, mesa_image.to_str().expect("UTF-8 path")];
+        let mesa_args = [mode, mesa_image.to_str().expect("UTF-8 path")];
         let expected = match run_on(&setup, &exe, &mesa_args, Vendor::Mesa, display) {
             Ok(run) => run,
             Err(e) => {
-                eprintln!("egl x11_window {platform}: Mesa comparison SKIPPED: {e}");
+                eprintln!("egl {program} {mode}: Mesa comparison SKIPPED: {e}");
                 continue;
             }
         };
         let runs = (&softgl, &expected);
         let images = (softgl_image.as_path(), mesa_image.as_path());
-        compare_with_mesa(
-            &setup,
-            ("x11_window", platform),
-            runs,
-            images,
-            &mut failures,
-        );
+        compare_with_mesa(&setup, (program, mode), runs, images, &mut failures);
     }
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn x11_window_matches_mesa() {
+    x11_program_matches_mesa(
+        "x11_window",
+        &["get_display", "platform", "default"],
+        "bad_xid",
+    );
+}
+
+#[test]
+fn x11_pixmap_matches_mesa() {
+    x11_program_matches_mesa("x11_pixmap", &["pixmap", "platform"], "bad_pixmaps");
 }
 
 #[test]

@@ -488,37 +488,40 @@ unsafe extern "C" fn eglCreatePbufferSurface(
             }
             (width, height) = (width.min(MAX_PBUFFER_SIZE), height.min(MAX_PBUFFER_SIZE));
         }
-        let surface = Arc::new(Surface::new(config, None, (width, height), largest));
+        let surface = Arc::new(Surface::new(config, None, false, (width, height), largest));
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
         Ok(handle)
     })
 }
 
-/// Pixmap surfaces: no config here renders to them.
-fn no_pixmap_surface(name: &str, dpy: EGLDisplay, config: EGLConfig) -> EGLSurface {
-    entry(name, std::ptr::null_mut(), || {
-        config_of(dpy, &*initialized(dpy)?, config)?;
-        // The configs' EGL_SURFACE_TYPE has no EGL_PIXMAP_BIT.
-        Err(EGL_BAD_MATCH)
-    })
+/// What an X11 surface is drawn on.
+#[derive(Clone, Copy, PartialEq)]
+enum Native {
+    Window,
+    Pixmap,
 }
 
-/// eglCreateWindowSurface and eglCreatePlatformWindowSurface(EXT): a surface on X window
-/// `window` (EGL 1.5 §3.5.1 with EGL_KHR_platform_x11).
-fn window_surface(
+/// eglCreateWindowSurface / eglCreatePixmapSurface and their platform forms: a surface
+/// on X drawable `xid` (EGL 1.5 §3.5.1 and §3.5.4, with EGL_KHR_platform_x11).
+fn native_surface(
     name: &str,
-    dpy: EGLDisplay,
-    config: EGLConfig,
-    window: Option<std::ffi::c_ulong>,
+    (dpy, config): (EGLDisplay, EGLConfig),
+    kind: Native,
+    xid: Option<std::ffi::c_ulong>,
     attribs: Vec<(i64, i64)>,
 ) -> EGLSurface {
+    let bad_native = match kind {
+        Native::Window => EGL_BAD_NATIVE_WINDOW,
+        Native::Pixmap => EGL_BAD_NATIVE_PIXMAP,
+    };
     entry(name, std::ptr::null_mut(), || {
         let display = display(dpy)?;
         let mut state = initialized(dpy)?;
         let config = config_of(dpy, &state, config)?;
         let (Some(native), Some(visual)) = (display.x11, config.x11.as_ref()) else {
-            // Headless displays have no windows: their configs lack EGL_WINDOW_BIT.
+            // Headless displays have neither: their configs lack EGL_WINDOW_BIT and
+            // EGL_PIXMAP_BIT.
             return Err(EGL_BAD_MATCH);
         };
         for (name, value) in attribs {
@@ -526,41 +529,59 @@ fn window_surface(
             match name as EGLint {
                 // Softgl draws windows double-buffered; EGL_SINGLE_BUFFER is a request
                 // the spec lets an implementation not honour (EGL_RENDER_BUFFER then
-                // says EGL_BACK_BUFFER), as Mesa's X11 windows do.
-                EGL_RENDER_BUFFER if value == EGL_BACK_BUFFER || value == EGL_SINGLE_BUFFER => {}
+                // says EGL_BACK_BUFFER), as Mesa's X11 windows do. Pixmaps do not take
+                // it (EGL 1.5 §3.5.4).
+                EGL_RENDER_BUFFER
+                    if kind == Native::Window
+                        && (value == EGL_BACK_BUFFER || value == EGL_SINGLE_BUFFER) => {}
                 EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_LINEAR => {}
                 EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_SRGB => return Err(EGL_BAD_MATCH),
                 EGL_VG_COLORSPACE | EGL_VG_ALPHA_FORMAT => return Err(EGL_BAD_MATCH),
                 _ => return Err(EGL_BAD_ATTRIBUTE),
             }
         }
-        let window = window.ok_or(EGL_BAD_NATIVE_WINDOW)?;
-        let x = softgl_gl::glx::xlib::xlib().ok_or(EGL_BAD_NATIVE_WINDOW)?;
-        let info = crate::x11::window_info(x, &native, window).ok_or(EGL_BAD_NATIVE_WINDOW)?;
-        // "the attributes of native_window do not correspond to config": another kind
-        // of visual packs pixels another way.
-        if !visual.ids.contains(&info.visual) {
-            return Err(EGL_BAD_MATCH);
-        }
-        // One EGL window surface per native window.
+        let xid = xid.ok_or(bad_native)?;
+        let x = softgl_gl::glx::xlib::xlib().ok_or(bad_native)?;
+        let geometry = match kind {
+            Native::Window => {
+                let info = crate::x11::window_info(x, &native, xid).ok_or(bad_native)?;
+                // "the attributes of native_window do not correspond to config": another
+                // kind of visual packs pixels another way.
+                if !visual.ids.contains(&info.visual) {
+                    return Err(EGL_BAD_MATCH);
+                }
+                info.geometry
+            }
+            Native::Pixmap => {
+                let g = crate::x11::pixmap_geometry(x, &native, xid).ok_or(bad_native)?;
+                // A pixmap has no visual: its depth must be the config's visual's.
+                if g.depth as i32 != visual.depth {
+                    return Err(EGL_BAD_MATCH);
+                }
+                g
+            }
+        };
+        // One EGL surface per native window or pixmap.
         if state
             .surfaces
             .iter()
-            .any(|s| s.window.as_ref().is_some_and(|w| w.drawable == window))
+            .any(|s| s.window.as_ref().is_some_and(|w| w.drawable == xid))
         {
             return Err(EGL_BAD_ALLOC);
         }
-        // SAFETY: the display is open (window_info checked it).
+        let pixmap = kind == Native::Pixmap;
+        // SAFETY: the display is open (window_info / pixmap_geometry checked it).
         let presented = unsafe {
-            softgl_gl::glx::context::window_surface(
+            softgl_gl::glx::context::drawable_surface(
                 x,
                 native.dpy(),
-                window,
+                xid,
                 visual.masks,
-                info.geometry,
+                geometry,
+                pixmap,
             )
         };
-        let surface = Arc::new(Surface::new(config, Some(presented), (0, 0), false));
+        let surface = Arc::new(Surface::new(config, Some(presented), pixmap, (0, 0), false));
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
         Ok(handle)
@@ -577,17 +598,24 @@ unsafe extern "C" fn eglCreateWindowSurface(
     let attribs = unsafe { pairs(attribs, i64::from) };
     // On X11, EGLNativeWindowType is the Window XID itself.
     let window = (window != 0).then_some(window as std::ffi::c_ulong);
-    window_surface("eglCreateWindowSurface", dpy, config, window, attribs)
+    native_surface(
+        "eglCreateWindowSurface",
+        (dpy, config),
+        Native::Window,
+        window,
+        attribs,
+    )
 }
 
-/// The XID a platform window points at: EGL_KHR_platform_x11 passes a `Window *`.
+/// The XID a platform window or pixmap points at: EGL_KHR_platform_x11 passes a
+/// `Window *` or `Pixmap *`.
 ///
 /// # Safety
-/// `window` is NULL or points to a readable `Window`.
-unsafe fn platform_window(window: *mut c_void) -> Option<std::ffi::c_ulong> {
-    // SAFETY: non-NULL pointers point to a Window (caller contract).
-    let xid =
-        (!window.is_null()).then(|| unsafe { window.cast::<std::ffi::c_ulong>().read_unaligned() });
+/// `drawable` is NULL or points to a readable XID.
+unsafe fn platform_xid(drawable: *mut c_void) -> Option<std::ffi::c_ulong> {
+    // SAFETY: non-NULL pointers point to an XID (caller contract).
+    let xid = (!drawable.is_null())
+        .then(|| unsafe { drawable.cast::<std::ffi::c_ulong>().read_unaligned() });
     xid.filter(|&w| w != 0)
 }
 
@@ -600,11 +628,11 @@ unsafe extern "C" fn eglCreatePlatformWindowSurface(
     // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
     let attribs = unsafe { pairs(attribs, |a| a as i64) };
     // SAFETY: `window` is NULL or a `Window *` (EGL_KHR_platform_x11).
-    let window = unsafe { platform_window(window) };
-    window_surface(
+    let window = unsafe { platform_xid(window) };
+    native_surface(
         "eglCreatePlatformWindowSurface",
-        dpy,
-        config,
+        (dpy, config),
+        Native::Window,
         window,
         attribs,
     )
@@ -620,32 +648,72 @@ unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
     // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
     let attribs = unsafe { pairs(attribs, i64::from) };
     // SAFETY: `window` is NULL or a `Window *` (EGL_EXT_platform_x11).
-    let window = unsafe { platform_window(window) };
-    window_surface(
+    let window = unsafe { platform_xid(window) };
+    native_surface(
         "eglCreatePlatformWindowSurfaceEXT",
-        dpy,
-        config,
+        (dpy, config),
+        Native::Window,
         window,
         attribs,
     )
 }
 
-extern "C" fn eglCreatePixmapSurface(
+unsafe extern "C" fn eglCreatePixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: usize,
-    _attribs: *const EGLint,
+    pixmap: usize,
+    attribs: *const EGLint,
 ) -> EGLSurface {
-    no_pixmap_surface("eglCreatePixmapSurface", dpy, config)
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, i64::from) };
+    // On X11, EGLNativePixmapType is the Pixmap XID itself.
+    let pixmap = (pixmap != 0).then_some(pixmap as std::ffi::c_ulong);
+    native_surface(
+        "eglCreatePixmapSurface",
+        (dpy, config),
+        Native::Pixmap,
+        pixmap,
+        attribs,
+    )
 }
 
-extern "C" fn eglCreatePlatformPixmapSurface(
+unsafe extern "C" fn eglCreatePlatformPixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: *mut c_void,
-    _attribs: *const EGLAttrib,
+    pixmap: *mut c_void,
+    attribs: *const EGLAttrib,
 ) -> EGLSurface {
-    no_pixmap_surface("eglCreatePlatformPixmapSurface", dpy, config)
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, |a| a as i64) };
+    // SAFETY: `pixmap` is NULL or a `Pixmap *` (EGL_KHR_platform_x11).
+    let pixmap = unsafe { platform_xid(pixmap) };
+    native_surface(
+        "eglCreatePlatformPixmapSurface",
+        (dpy, config),
+        Native::Pixmap,
+        pixmap,
+        attribs,
+    )
+}
+
+/// EGL_EXT_platform_base's form: the attribute list holds EGLints.
+unsafe extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    pixmap: *mut c_void,
+    attribs: *const EGLint,
+) -> EGLSurface {
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, i64::from) };
+    // SAFETY: `pixmap` is NULL or a `Pixmap *` (EGL_EXT_platform_x11).
+    let pixmap = unsafe { platform_xid(pixmap) };
+    native_surface(
+        "eglCreatePlatformPixmapSurfaceEXT",
+        (dpy, config),
+        Native::Pixmap,
+        pixmap,
+        attribs,
+    )
 }
 
 extern "C" fn eglCreatePbufferFromClientBuffer(
@@ -694,7 +762,7 @@ unsafe extern "C" fn eglQuerySurface(
                 EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
                 EGL_MIPMAP_TEXTURE => EGL_FALSE as EGLint,
                 EGL_MIPMAP_LEVEL => s.mipmap_level.load(Ordering::Relaxed),
-                EGL_RENDER_BUFFER => EGL_BACK_BUFFER,
+                EGL_RENDER_BUFFER => render_buffer(&s),
                 EGL_SWAP_BEHAVIOR => s.swap_behavior.load(Ordering::Relaxed),
                 EGL_MULTISAMPLE_RESOLVE => s.multisample_resolve.load(Ordering::Relaxed),
                 EGL_HORIZONTAL_RESOLUTION | EGL_VERTICAL_RESOLUTION | EGL_PIXEL_ASPECT_RATIO => {
@@ -736,6 +804,14 @@ extern "C" fn eglSurfaceAttrib(
         slot.store(value, Ordering::Relaxed);
         Ok(EGL_TRUE)
     })
+}
+
+/// A surface's EGL_RENDER_BUFFER: a pixmap's one colour buffer, or the back buffer.
+fn render_buffer(surface: &Surface) -> EGLint {
+    match surface.pixmap {
+        true => EGL_SINGLE_BUFFER,
+        false => EGL_BACK_BUFFER,
+    }
 }
 
 /// eglBindTexImage / eglReleaseTexImage: no pbuffer here has a texture format.
@@ -786,8 +862,8 @@ extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean
         if !bound.is_some_and(|b| Arc::ptr_eq(&b, &s)) {
             return Err(EGL_BAD_SURFACE);
         }
-        let Some(window) = &s.window else {
-            // A pbuffer has no back buffer to post: no effect.
+        let Some(window) = s.window.as_ref().filter(|_| !s.pixmap) else {
+            // A pbuffer or pixmap has no back buffer to post: no effect (§3.10.1).
             return Ok(EGL_TRUE);
         };
         // The back buffer to the window, then the window's new size (GLX's swap).
@@ -926,6 +1002,7 @@ unsafe extern "C" fn eglCreateContext(
         };
         let context = Arc::new(EglContext {
             config,
+            visual,
             gl: Arc::new(Mutex::new(softgl::state::Context::new(visual))),
             major,
             owner: Mutex::new(None),
@@ -959,13 +1036,11 @@ unsafe extern "C" fn eglQueryContext(
                 EGL_CONTEXT_CLIENT_VERSION => c.major,
                 EGL_RENDER_BUFFER => {
                     let on_surface = with_bound(|b| {
-                        b.is_some_and(|b| Arc::ptr_eq(&b.context, &c) && b.surface.is_some())
+                        b.filter(|b| Arc::ptr_eq(&b.context, &c))
+                            .and_then(|b| b.surface.as_deref().map(render_buffer))
                     });
-                    // A context on a pbuffer renders to its back buffer; otherwise none.
-                    match on_surface {
-                        true => EGL_BACK_BUFFER,
-                        false => EGL_NONE,
-                    }
+                    // The buffer the surface it is current on renders to; otherwise none.
+                    on_surface.unwrap_or(EGL_NONE)
                 }
                 _ => return Err(EGL_BAD_ATTRIBUTE),
             })
@@ -1199,9 +1274,8 @@ pub fn entry_point(name: &str) -> Option<*mut c_void> {
         "eglCreatePixmapSurface" => eglCreatePixmapSurface as *mut c_void,
         "eglCreatePlatformWindowSurface" => eglCreatePlatformWindowSurface as *mut c_void,
         "eglCreatePlatformWindowSurfaceEXT" => eglCreatePlatformWindowSurfaceEXT as *mut c_void,
-        "eglCreatePlatformPixmapSurface" | "eglCreatePlatformPixmapSurfaceEXT" => {
-            eglCreatePlatformPixmapSurface as *mut c_void
-        }
+        "eglCreatePlatformPixmapSurface" => eglCreatePlatformPixmapSurface as *mut c_void,
+        "eglCreatePlatformPixmapSurfaceEXT" => eglCreatePlatformPixmapSurfaceEXT as *mut c_void,
         "eglCreatePbufferFromClientBuffer" => eglCreatePbufferFromClientBuffer as *mut c_void,
         "eglDestroySurface" => eglDestroySurface as *mut c_void,
         "eglQuerySurface" => eglQuerySurface as *mut c_void,

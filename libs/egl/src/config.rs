@@ -8,10 +8,9 @@
 //!
 //! An X11 display's configs are made from its screen's TrueColor visuals instead
 //! (`crate::x11`): the same eight (four depth/stencil combinations, with and without
-//! samples) for each kind of visual, RGB8
-//! on depth-24 visuals and RGBA8 on depth-32 ones (as Mesa's X11 configs), with
-//! EGL_WINDOW_BIT and the visual as EGL_NATIVE_VISUAL_ID. There eglChooseConfig matches
-//! EGL_NATIVE_VISUAL_ID (EGL_MESA_x11_native_visual_id): a config matches every visual of
+//! samples) for each kind of visual, RGB8 on depth-24 visuals and RGBA8 on depth-32 ones
+//! (as Mesa's X11 configs), with EGL_WINDOW_BIT, EGL_PIXMAP_BIT and the visual as
+//! EGL_NATIVE_VISUAL_ID. There eglChooseConfig matches EGL_NATIVE_VISUAL_ID (EGL_MESA_x11_native_visual_id): a config matches every visual of
 //! its kind, as any of them makes the same window.
 
 use crate::consts::*;
@@ -141,7 +140,9 @@ impl Config {
             match attribute {
                 EGL_NATIVE_VISUAL_ID => return Some(v.id as EGLint),
                 EGL_NATIVE_VISUAL_TYPE => return Some(X_TRUE_COLOR),
-                EGL_SURFACE_TYPE => return Some(EGL_WINDOW_BIT | EGL_PBUFFER_BIT),
+                // Mesa's X11 configs all render to pixmaps too (measured on Xvfb: 40 of
+                // 40), as softgl's do (a pixmap of the visual's depth).
+                EGL_SURFACE_TYPE => return Some(EGL_WINDOW_BIT | EGL_PIXMAP_BIT | EGL_PBUFFER_BIT),
                 // OpenGL ES 1 as well, as Mesa's X11 configs say: Debian's xscreensaver
                 // 6.06 asks for EGL_OPENGL_ES_BIT and then binds EGL_OPENGL_API. No ES
                 // context can be made (eglBindAPI(EGL_OPENGL_ES_API) fails: libEGL
@@ -190,8 +191,8 @@ enum Rule {
     AtLeast,
     Exact,
     Mask,
-    /// Not compared: EGL_MAX_PBUFFER_*, EGL_NATIVE_VISUAL_ID (ignored by the spec),
-    /// EGL_MATCH_NATIVE_PIXMAP (no native pixmaps here: only EGL_NONE is accepted).
+    /// Not compared: EGL_MAX_PBUFFER_*, EGL_MATCH_NATIVE_PIXMAP (as Mesa's eglconfig.c,
+    /// which ignores it).
     Ignored,
     /// EGL_NATIVE_VISUAL_ID: any visual of an X11 config's kind (ignored elsewhere).
     Visual,
@@ -249,10 +250,6 @@ pub fn choose(
         let dont_care_refused = matches!(name, EGL_LEVEL | EGL_MATCH_NATIVE_PIXMAP);
         if value == EGL_DONT_CARE && dont_care_refused {
             return Err(EGL_BAD_ATTRIBUTE);
-        }
-        if name == EGL_MATCH_NATIVE_PIXMAP && value != EGL_NONE {
-            // No native pixmaps on these platforms.
-            return Err(EGL_BAD_NATIVE_PIXMAP);
         }
         entry.2 = value;
     }

@@ -12,8 +12,9 @@
 
 use crate::config::Config;
 use crate::consts::*;
+use softgl::enums::{GL_BACK, GL_FRONT};
 use softgl::framebuffer::Framebuffer;
-use softgl::state::Context;
+use softgl::state::{Context, Visual};
 use softgl::winsys::{self, ContextHandle};
 use std::cell::{Cell, RefCell};
 use std::ffi::c_void;
@@ -24,17 +25,20 @@ use std::thread::ThreadId;
 pub use softgl_gl::glx::context::Surface as XSurface;
 
 impl Surface {
-    /// A new surface of `config`: a window's (`window`, sized as the window is) or a
-    /// pbuffer of `width`×`height`, its attributes at their initial values.
+    /// A new surface of `config`: a window's or pixmap's (`window`, sized as the
+    /// drawable is; `pixmap` says which) or a pbuffer of `width`×`height`, its
+    /// attributes at their initial values.
     pub fn new(
         config: &'static Config,
         window: Option<Arc<XSurface>>,
+        pixmap: bool,
         (width, height): (EGLint, EGLint),
         largest: bool,
     ) -> Surface {
         Surface {
             config,
             window,
+            pixmap,
             width,
             height,
             largest,
@@ -175,6 +179,8 @@ pub fn device_handle() -> *mut c_void {
 /// One EGLContext.
 pub struct EglContext {
     pub config: &'static Config,
+    /// The visual made for its config (see `surface_visual` for pixmaps').
+    pub visual: Visual,
     pub gl: ContextHandle,
     /// EGL_CONTEXT_MAJOR_VERSION as asked (eglQueryContext's EGL_CONTEXT_CLIENT_VERSION).
     pub major: EGLint,
@@ -192,8 +198,12 @@ pub struct FenceSync;
 /// One pbuffer or X11 window surface.
 pub struct Surface {
     pub config: &'static Config,
-    /// A window surface's X window, presented as GLX presents (`softgl_gl::glx`).
+    /// A window or pixmap surface's X drawable, presented as GLX presents
+    /// (`softgl_gl::glx`).
     pub window: Option<Arc<XSurface>>,
+    /// An X pixmap: one colour buffer (EGL_SINGLE_BUFFER), shown in the pixmap at every
+    /// glFlush / glFinish / eglWaitGL, never swapped.
+    pub pixmap: bool,
     pub width: EGLint,
     pub height: EGLint,
     pub largest: bool,
@@ -249,6 +259,22 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
                 fb.map_or(Content::Nothing, |fb| Content::Stored(Box::new(fb)));
         }
         *lock(&context.holds) = Weak::new();
+        // A pixmap has one colour buffer, a window two: the framebuffer is made anew
+        // when the kind changes (what was drawn stays with the surface it was drawn to).
+        let visual = surface_visual(context, surface);
+        winsys::with_context(&context.gl, |gl| {
+            if gl.visual != visual {
+                gl.visual = visual;
+                gl.resize(0, 0);
+                // Mesa reads a one-buffer framebuffer's front: GL_READ_BUFFER is
+                // GL_FRONT on a pixmap, GL_DRAW_BUFFER stays the config's GL_BACK
+                // (measured, as on its pbuffers).
+                if visual.back_is_front && gl.state.read_buffer == GL_BACK {
+                    gl.state.read_buffer = GL_FRONT;
+                }
+            }
+        })
+        .ok_or(EGL_BAD_ACCESS)?;
         let incoming = match surface.map(|s| std::mem::take(&mut *lock(&s.content))) {
             Some(Content::Stored(fb)) => Some(*fb),
             Some(Content::HeldBy(other)) => other.upgrade().and_then(|other| {
@@ -280,6 +306,18 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
         *lock(&context.holds) = Arc::downgrade(s);
     }
     Ok(())
+}
+
+/// The visual `context` renders `surface` with: its own (made from its config by
+/// eglCreateContext), but single-buffered on a pixmap, whose one colour buffer both
+/// GL_FRONT and GL_BACK name (as a pbuffer's).
+fn surface_visual(context: &EglContext, surface: Option<&Arc<Surface>>) -> Visual {
+    let mut visual = context.visual;
+    if surface.is_some_and(|s| s.pixmap) {
+        visual.double_buffered = false;
+        visual.back_is_front = true;
+    }
+    visual
 }
 
 /// What is current on a thread. Dropping it (release, or the thread's exit) frees the

@@ -241,3 +241,27 @@ pub fn window_info(x: &'static Xlib, native: &Native, window: c_ulong) -> Option
         },
     })
 }
+
+/// What eglCreatePixmapSurface needs of an X pixmap: its size and depth, asked of the
+/// server inside softgl's X error trap. None when `pixmap` is no drawable, or is a
+/// window (EGL_BAD_NATIVE_PIXMAP either way).
+pub fn pixmap_geometry(x: &'static Xlib, native: &Native, pixmap: c_ulong) -> Option<Geometry> {
+    if pixmap == 0 || !native.is_open() {
+        return None;
+    }
+    let dpy = native.dpy();
+    // SAFETY: the display is open; the request and its reply run inside the trap.
+    let trap = unsafe { Trap::new(x, dpy) };
+    // SAFETY: a zeroed XWindowAttributes is a valid out-struct (integers and pointers).
+    let mut attrs: xlib::XWindowAttributes = unsafe { std::mem::zeroed() };
+    // SAFETY: dpy is open; `attrs` is a local. A pixmap's XID comes back as BadWindow,
+    // caught by the trap.
+    let ok = unsafe { (x.XGetWindowAttributes)(dpy, pixmap, &mut attrs) };
+    let window = ok != 0 && trap.error() == 0;
+    drop(trap);
+    if window {
+        return None;
+    }
+    // SAFETY: dpy is open; glx's geometry traps its own errors (BadDrawable).
+    unsafe { glx_xlib::geometry(x, dpy, pixmap) }
+}

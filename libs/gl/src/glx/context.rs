@@ -403,25 +403,28 @@ pub fn swap_surface(ctx: &mut Context, surface: &Surface) -> bool {
     !surface.lost.load(Ordering::SeqCst)
 }
 
-/// A double-buffered X window presented as GLX presents it, for another window system
-/// (EGL's X11 window surfaces): `masks` are its visual's, `geometry` its size now.
-/// Install [`presenter`] in the context that draws to it.
+/// An X drawable presented as GLX presents it, for another window system (EGL's X11
+/// window and pixmap surfaces): `masks` are its visual's, `geometry` its size now, and
+/// `front` whether it shows every glFlush / glFinish (a pixmap: one colour buffer) rather
+/// than the swaps of a double-buffered window. Install [`presenter`] in the context that
+/// draws to it.
 ///
 /// # Safety
 /// `dpy` is an open display.
-pub unsafe fn window_surface(
+pub unsafe fn drawable_surface(
     x: &'static Xlib,
     dpy: *mut Display,
-    window: c_ulong,
+    drawable: c_ulong,
     masks: [c_ulong; 3],
     geometry: Geometry,
+    front: bool,
 ) -> Arc<Surface> {
     // SAFETY: dpy is open (caller contract).
     let display = unsafe { xlib::register(x, dpy) };
     Arc::new(Surface {
         display,
-        drawable: window,
-        front: false,
+        drawable,
+        front,
         swapping: AtomicBool::new(false),
         lost: AtomicBool::new(false),
         masks,
