@@ -29,6 +29,9 @@
 //! - `default_display.c`: which platform EGL_DEFAULT_DISPLAY and a NULL X11 display
 //!   give with and without $DISPLAY and EGL_PLATFORM, as Mesa's.
 //!
+//! - `glfw_scene.c`: a GLFW 3.3 window (libglfw3) drawn through GLFW's GLX backend and
+//!   its EGL one, each compared with the same program on Mesa.
+//!
 //! - `multisample.c`: 4-sample configs (EGL_SAMPLE_BUFFERS 1, EGL_SAMPLES 4): an X11
 //!   window under a private Xvfb, shown with eglSwapBuffers (resolved: each pixel its
 //!   samples' mean) and read with glReadPixels (the first sample, as Mesa's), and a
@@ -37,7 +40,7 @@
 //!
 //! Skipped with a note when libglvnd's EGL (libegl-dev, libopengl-dev) is missing; the
 //! Mesa comparison when Mesa's EGL (libegl-mesa0) is; the X11 test when Xvfb or the
-//! libX11 headers are.
+//! libX11 headers are; the GLFW test when libglfw3-dev is.
 
 mod support;
 
@@ -144,14 +147,17 @@ fn run_on(
     run_with(setup, exe, args, vendor, display, &[])
 }
 
-/// [`run_on`], with the variables of `env` set (Some) or removed (None) last.
+/// An environment variable to set (Some) or remove (None).
+type Var<'a> = (&'a str, Option<&'a str>);
+
+/// [`run_on`], with the variables of `env` set or removed last.
 fn run_with(
     setup: &Setup,
     exe: &Path,
     args: &[&str],
     vendor: Vendor,
     display: Option<&str>,
-    env: &[(&str, Option<&str>)],
+    env: &[Var],
 ) -> Result<Run, String> {
     let tag = match vendor {
         Vendor::Softgl => "softgl",
@@ -438,17 +444,19 @@ fn c_scenes_on_egl_match_mesa() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// What an X11 program's test needs: `egl_tests/<program>.c` built with libX11, whether
+/// What an X11 program's test needs: `egl_tests/<program>.c` built with `libs` and
+/// libX11, whether
 /// Mesa's EGL is there, and a private Xvfb. None, with a note, without Xvfb, the libX11
 /// headers or libglvnd's EGL.
-fn prepare_x11(program: &str) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
+fn prepare_x11(program: &str, libs: &[&str]) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
     if !support::tool_exists("Xvfb") || !Path::new("/usr/include/X11/Xlib.h").exists() {
         eprintln!("egl {program}: SKIPPED: no Xvfb or no <X11/Xlib.h> (Debian: apt-get install xvfb libx11-dev)");
         return None;
     }
     let setup = setup()?;
     let source = manifest().join(format!("egl_tests/{program}.c"));
-    let exe = build(&setup, program, &[source], &["-lX11"])?;
+    let libs: Vec<&str> = libs.iter().copied().chain(["-lX11"]).collect();
+    let exe = build(&setup, program, &[source], &libs)?;
     let mesa = mesa_available();
     Some((setup, exe, mesa, support::start_xvfb()))
 }
@@ -457,7 +465,7 @@ fn prepare_x11(program: &str) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
 /// argument; the second is the image it writes) on softgl, which also gets `extra` (the
 /// bad calls Mesa 22.3 crashes on), and on Mesa, and compares them.
 fn x11_program_matches_mesa(program: &str, modes: &[&str], extra: &str) {
-    let Some((setup, exe, mesa, xvfb)) = prepare_x11(program) else {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11(program, &[]) else {
         return;
     };
     let display = Some(xvfb.display.as_str());
@@ -503,7 +511,7 @@ fn x11_pixmap_matches_mesa() {
 
 #[test]
 fn multisample_configs_match_mesa() {
-    let Some((setup, exe, mesa, xvfb)) = prepare_x11("multisample") else {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("multisample", &[]) else {
         return;
     };
     let mut failures = Vec::new();
@@ -547,7 +555,7 @@ fn multisample_configs_match_mesa() {
 /// surfaceless one (pbuffers only).
 #[test]
 fn default_display_picks_the_platform_as_mesa() {
-    let Some((setup, exe, mesa, xvfb)) = prepare_x11("default_display") else {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("default_display", &[]) else {
         return;
     };
     let on_x = Some(xvfb.display.as_str());
@@ -588,6 +596,63 @@ fn default_display_picks_the_platform_as_mesa() {
                 softgl.stdout.lines().collect::<Vec<_>>().join("; ")
             }),
         }
+    }
+    drop(xvfb);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A real GLFW program (`egl_tests/glfw_scene.c`, GLFW 3.3 from Debian's libglfw3) under
+/// a private Xvfb, with each of GLFW's context backends on X11: GLX (its default:
+/// glvnd's libGL.so.1 with `__GLX_VENDOR_LIBRARY_NAME=softgl` and softgl's GLX vendor
+/// library on the loader path) and EGL (`GLFW_CONTEXT_CREATION_API` EGL, softgl's EGL
+/// vendor). Each run must report softgl's GL_RENDERER, and its stdout and window image
+/// (XGetImage after glfwSwapBuffers) must be the same program's on Mesa (llvmpipe,
+/// through the same glvnd libraries). Skipped where libglfw3-dev is missing.
+#[test]
+fn glfw_matches_mesa() {
+    if !Path::new("/usr/include/GLFW/glfw3.h").exists() {
+        eprintln!("egl glfw: SKIPPED: no <GLFW/glfw3.h> (Debian: apt-get install libglfw3-dev)");
+        return;
+    }
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("glfw_scene", &["-lglfw"]) else {
+        return;
+    };
+    let display = Some(xvfb.display.as_str());
+    let lib = support::lib_dir();
+    let glvnd_dir = lib.parent().expect("lib's parent").join("glvnd");
+    let glvnd_dir = glvnd_dir.to_str().expect("UTF-8 path");
+    let mut failures = Vec::new();
+    for backend in ["glx", "egl"] {
+        let (softgl_env, mesa_env): (&[Var], &[Var]) = match backend {
+            "glx" => (
+                &[
+                    ("LD_LIBRARY_PATH", Some(glvnd_dir)),
+                    ("__GLX_VENDOR_LIBRARY_NAME", Some("softgl")),
+                ],
+                &[("__GLX_VENDOR_LIBRARY_NAME", Some("mesa"))],
+            ),
+            _ => (&[], &[]),
+        };
+        let image = |tag: &str| setup.work.join(format!("glfw_{backend}.{tag}.pam"));
+        let (softgl_image, mesa_image) = (image("softgl"), image("mesa"));
+        let args = [backend, softgl_image.to_str().expect("UTF-8 path")];
+        let softgl = run_with(&setup, &exe, &args, Vendor::Softgl, display, softgl_env)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_renderer(&softgl, &format!("glfw {backend}"));
+        if !mesa {
+            continue;
+        }
+        let args = [backend, mesa_image.to_str().expect("UTF-8 path")];
+        let expected = match run_with(&setup, &exe, &args, Vendor::Mesa, display, mesa_env) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!("egl glfw {backend}: Mesa comparison SKIPPED: {e}");
+                continue;
+            }
+        };
+        let runs = (&softgl, &expected);
+        let images = (softgl_image.as_path(), mesa_image.as_path());
+        compare_with_mesa(&setup, ("glfw", backend), runs, images, &mut failures);
     }
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
