@@ -18,6 +18,9 @@
 //!   into its back buffer, read back by glReadPixels (Mesa reads the first sample), by
 //!   glCopyTexImage2D, by glBlitFramebuffer into a single-sample object, and after
 //!   glXSwapBuffers (those three resolved: each pixel its samples' mean).
+//! - `pixmap.c`: the scene drawn into X pixmaps, through a single-buffered FBConfig with
+//!   GLX_PIXMAP_BIT (glXCreatePixmap) and a GLX 1.2 visual (glXCreateGLXPixmap), read
+//!   back with XGetImage after glFinish and glXWaitGL.
 //! - `buffers.c`: a double-buffered window's front and back buffers drawn and read
 //!   separately (glDrawBuffer / glReadBuffer GL_FRONT, GL_BACK, GL_FRONT_AND_BACK with the
 //!   depth test), the front shown by glFlush, then a swap. (Reading GL_FRONT after the

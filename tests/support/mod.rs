@@ -274,7 +274,7 @@ pub fn start_xvfb_sized(geometry: &str) -> Xvfb {
 
 /// The image-writing GLX programs of `glx_tests/` (tests/glx.rs, tests/glvnd_glx.rs),
 /// with the images each writes into its output folder.
-pub const GLX_PROGRAMS: [(&str, &[&str]); 6] = [
+pub const GLX_PROGRAMS: [(&str, &[&str]); 7] = [
     (
         "scene",
         &[
@@ -304,4 +304,5 @@ pub const GLX_PROGRAMS: [(&str, &[&str]); 6] = [
         "multisample",
         &["ms_window", "ms_read", "ms_copytex", "ms_blit"],
     ),
+    ("pixmap", &["pixmap", "glx_pixmap"]),
 ];
