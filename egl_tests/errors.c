@@ -138,9 +138,18 @@ int main(int argc, char **argv)
     E("eglCreatePbufferSurface(negative width)", eglCreatePbufferSurface(dpy, config, negative));
     E("eglCreatePbufferSurface(bad attribute)", eglCreatePbufferSurface(dpy, config, bad_attrib));
     /* EGL_BAD_MATCH (no EGL_WINDOW_BIT) and EGL_BAD_NATIVE_WINDOW (window 0) both apply;
-     * softgl says the first, Mesa the second. */
-    D("eglCreateWindowSurface(pbuffer-only config)",
+     * Mesa checks the window first. A window on a headless display: EGL_BAD_NATIVE_WINDOW
+     * (EGL_MESA_platform_surfaceless). */
+    E("eglCreateWindowSurface(pbuffer-only config)",
       eglCreateWindowSurface(dpy, config, (EGLNativeWindowType)0, NULL));
+    E("eglCreateWindowSurface(headless display)",
+      eglCreateWindowSurface(dpy, config, (EGLNativeWindowType)1, NULL));
+    /* EGL_MESA_platform_surfaceless: EGL_BAD_NATIVE_PIXMAP on that platform (Mesa says
+     * the same on the device platform). */
+    E("eglCreatePixmapSurface(headless display)",
+      eglCreatePixmapSurface(dpy, config, (EGLNativePixmapType)1, NULL));
+    E("eglCreatePlatformPixmapSurface(headless display)",
+      eglCreatePlatformPixmapSurface(dpy, config, NULL, NULL));
     /* The spec: EGL_BAD_PARAMETER; Mesa 22.3: EGL_BAD_ALLOC. */
     D("eglCreatePbufferFromClientBuffer(bad type)",
       eglCreatePbufferFromClientBuffer(dpy, 0x1234, NULL, config, NULL));

@@ -517,11 +517,16 @@ fn native_surface(
     };
     entry(name, std::ptr::null_mut(), || {
         let display = display(dpy)?;
+        // In Mesa's order (eglapi.c): no drawable, then a headless display, whose
+        // platforms have no windows or pixmaps (EGL_MESA_platform_surfaceless:
+        // EGL_BAD_NATIVE_WINDOW / _PIXMAP; Mesa says the same on the device platform).
+        let xid = xid.ok_or(bad_native)?;
+        if display.platform != EGL_PLATFORM_X11_KHR {
+            return Err(bad_native);
+        }
         let mut state = initialized(dpy)?;
         let config = config_of(dpy, &state, config)?;
         let (Some(native), Some(visual)) = (display.x11, config.x11.as_ref()) else {
-            // Headless displays have neither: their configs lack EGL_WINDOW_BIT and
-            // EGL_PIXMAP_BIT.
             return Err(EGL_BAD_MATCH);
         };
         for (name, value) in attribs {
@@ -540,7 +545,6 @@ fn native_surface(
                 _ => return Err(EGL_BAD_ATTRIBUTE),
             }
         }
-        let xid = xid.ok_or(bad_native)?;
         let x = softgl_gl::glx::xlib::xlib().ok_or(bad_native)?;
         let geometry = match kind {
             Native::Window => {
