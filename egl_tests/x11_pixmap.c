@@ -5,7 +5,12 @@
  * scene of x11_scene.h into it, finished with glFinish and eglWaitGL (EGL 1.5 §3.8: then
  * the pixmap holds the rendering), and the pixmap read back with XGetImage.
  *
- * Usage: x11_pixmap pixmap|platform OUT.pam [bad_pixmaps]
+ * In `copy` mode the scene is drawn into a pbuffer of the same config instead and put
+ * into the pixmap by eglCopyBuffers (EGL 1.5 §3.9.2), whose errors are printed too:
+ * softgl only, as Mesa 22.3's copies nothing (tests/egl.rs compares the image with
+ * Mesa's `pixmap` one).
+ *
+ * Usage: x11_pixmap pixmap|platform|copy OUT.pam [bad_pixmaps]
  * stdout: values both implementations must agree on (the errors of the spec's bad calls
  * among them); stderr: the renderer and, with bad_pixmaps, the errors of calls Mesa 22.3
  * does not check (an XID that is no pixmap, a window, a pixmap of another depth), not
@@ -53,13 +58,44 @@ static void unchecked(EGLDisplay dpy, EGLSurface s, EGLint want, const char *wha
     check(s == EGL_NO_SURFACE && got == want, what);
 }
 
+/* The copy mode: the scene drawn into pbuffer `surface` and copied into `pixmap` with
+ * eglCopyBuffers, after its errors (a pixmap of another size, a bad XID). */
+static int copy_buffers(Display *x, EGLDisplay dpy, EGLConfig config, EGLSurface surface,
+                        Pixmap pixmap, const char *path)
+{
+    check(eglBindAPI(EGL_OPENGL_API), "eglBindAPI(EGL_OPENGL_API)");
+    EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, NULL);
+    check(ctx != EGL_NO_CONTEXT && eglMakeCurrent(dpy, surface, surface, ctx),
+          "a context current on the pbuffer");
+    fprintf(stderr, "GL_RENDERER: %s\n", (const char *)glGetString(GL_RENDERER));
+    draw_scene(W, H, -30.0f);
+    Pixmap small = XCreatePixmap(x, RootWindow(x, DefaultScreen(x)), W / 2, H, 24);
+    XSync(x, False);
+    check(!eglCopyBuffers(dpy, surface, (EGLNativePixmapType)small), "no copy to a smaller pixmap");
+    expect_error(EGL_BAD_MATCH, "eglCopyBuffers(a pixmap of another size)");
+    check(!eglCopyBuffers(dpy, surface, (EGLNativePixmapType)0x7ffffff0), "no copy to a bad XID");
+    expect_error(EGL_BAD_NATIVE_PIXMAP, "eglCopyBuffers(bad XID)");
+    XFreePixmap(x, small);
+    check(eglCopyBuffers(dpy, surface, (EGLNativePixmapType)pixmap), "eglCopyBuffers");
+    XSync(x, False);
+    check(write_drawable(x, pixmap, W, H, path), "XGetImage of the pixmap");
+    check(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT), "release");
+    check(eglDestroySurface(dpy, surface) && eglDestroyContext(dpy, ctx), "destroy");
+    XFreePixmap(x, pixmap);
+    check(eglTerminate(dpy), "eglTerminate");
+    printf("failures: %d\n", failures);
+    XCloseDisplay(x);
+    return failures ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc != 3 && argc != 4) {
-        fprintf(stderr, "usage: x11_pixmap pixmap|platform OUT.pam [bad_pixmaps]\n");
+        fprintf(stderr, "usage: x11_pixmap pixmap|platform|copy OUT.pam [bad_pixmaps]\n");
         return 2;
     }
     int platform = strcmp(argv[1], "platform") == 0;
+    int copy = strcmp(argv[1], "copy") == 0;
     int bad_pixmaps = argc == 4 && strcmp(argv[3], "bad_pixmaps") == 0;
     setvbuf(stdout, NULL, _IONBF, 0);
     Display *x = XOpenDisplay(NULL);
@@ -124,6 +160,12 @@ int main(int argc, char **argv)
     }
 
     EGLSurface surface;
+    if (copy) {
+        const EGLint size[] = {EGL_WIDTH, W, EGL_HEIGHT, H, EGL_NONE};
+        surface = eglCreatePbufferSurface(dpy, config, size);
+        check(surface != EGL_NO_SURFACE, "pbuffer");
+        return copy_buffers(x, dpy, config, surface, pixmap, argv[2]);
+    }
     if (platform)
         surface = eglCreatePlatformPixmapSurface(dpy, config, &pixmap, NULL);
     else

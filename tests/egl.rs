@@ -26,6 +26,8 @@
 //!   scene drawn and finished (glFinish, eglWaitGL), read back with XGetImage; the
 //!   spec's errors on stdout, and on softgl only those Mesa 22.3 does not check (a bad
 //!   XID, on which it crashes; a window; a pixmap of another depth: EGL_BAD_MATCH).
+//!   Its `copy` run (softgl only) draws into a pbuffer and copies it into the pixmap with
+//!   eglCopyBuffers; the image must be Mesa's pixmap surface's.
 //! - `default_display.c`: which platform EGL_DEFAULT_DISPLAY and a NULL X11 display
 //!   give with and without $DISPLAY and EGL_PLATFORM, as Mesa's.
 //!
@@ -463,8 +465,14 @@ fn prepare_x11(program: &str, libs: &[&str]) -> Option<(Setup, PathBuf, bool, su
 
 /// Runs X11 program `program` under a private Xvfb in each of `modes` (its first
 /// argument; the second is the image it writes) on softgl, which also gets `extra` (the
-/// bad calls Mesa 22.3 crashes on), and on Mesa, and compares them.
-fn x11_program_matches_mesa(program: &str, modes: &[&str], extra: &str) {
+/// bad calls Mesa 22.3 crashes on), and on Mesa, and compares them; then `more` runs
+/// on the same server (its display) and adds its failures.
+fn x11_program_matches_mesa(
+    program: &str,
+    modes: &[&str],
+    extra: &str,
+    more: impl FnOnce(&Setup, &Path, &str, &mut Vec<String>),
+) {
     let Some((setup, exe, mesa, xvfb)) = prepare_x11(program, &[]) else {
         return;
     };
@@ -491,22 +499,43 @@ fn x11_program_matches_mesa(program: &str, modes: &[&str], extra: &str) {
         let images = (softgl_image.as_path(), mesa_image.as_path());
         compare_with_mesa(&setup, (program, mode), runs, images, &mut failures);
     }
+    more(&setup, &exe, &xvfb.display, &mut failures);
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]
 fn x11_window_matches_mesa() {
-    x11_program_matches_mesa(
-        "x11_window",
-        &["get_display", "platform", "default"],
-        "bad_xid",
-    );
+    let modes = ["get_display", "platform", "default"];
+    x11_program_matches_mesa("x11_window", &modes, "bad_xid", |_, _, _, _| {});
 }
 
+/// x11_pixmap.c's pixmap surfaces, then its `copy` mode on softgl: the scene drawn into
+/// a pbuffer and put into the pixmap by eglCopyBuffers, whose image must be Mesa's
+/// `pixmap` one (Mesa's own eglCopyBuffers copies nothing).
 #[test]
 fn x11_pixmap_matches_mesa() {
-    x11_program_matches_mesa("x11_pixmap", &["pixmap", "platform"], "bad_pixmaps");
+    let modes = ["pixmap", "platform"];
+    x11_program_matches_mesa("x11_pixmap", &modes, "bad_pixmaps", copy_matches_mesa);
+}
+
+/// x11_pixmap.c's `copy` run on softgl beside Mesa's `pixmap` image (see above).
+fn copy_matches_mesa(setup: &Setup, exe: &Path, display: &str, failures: &mut Vec<String>) {
+    let copied = setup.work.join("x11_pixmap_copy.softgl.pam");
+    let path = copied.to_str().expect("UTF-8 path");
+    run_softgl(setup, exe, &["copy", path], Some(display));
+    let Ok(expected) = support::read_image(&setup.work.join("x11_pixmap_pixmap.mesa.pam")) else {
+        eprintln!("egl x11_pixmap copy: Mesa comparison SKIPPED: no Mesa image");
+        return;
+    };
+    let actual = support::read_image(&copied).expect("softgl's image");
+    let (off, total) = support::count_off(&actual, &expected);
+    println!("egl x11_pixmap copy: {off} of {total} pixels off vs Mesa's pixmap surface");
+    if off != 0 || actual.dimensions() != expected.dimensions() {
+        failures.push(format!(
+            "copy: {off} of {total} pixels off vs Mesa (0 expected)"
+        ));
+    }
 }
 
 #[test]

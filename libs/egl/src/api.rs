@@ -842,11 +842,33 @@ extern "C" fn eglReleaseTexImage(
     tex_image("eglReleaseTexImage", dpy, surface, buffer)
 }
 
-extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, _pixmap: usize) -> EGLBoolean {
+/// eglCopyBuffers (EGL 1.5 §3.9.2): the surface's colour buffer (a window's back buffer)
+/// into X pixmap `pixmap`, which must have the surface's size and its config's visual
+/// depth. Mesa 22.3's swrast answers EGL_TRUE and leaves the pixmap as it was (measured:
+/// a pbuffer cleared orange copies as black), so the pixels are compared with Mesa's
+/// drawing of the same scene into a pixmap surface.
+extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, pixmap: usize) -> EGLBoolean {
     entry("eglCopyBuffers", EGL_FALSE, || {
-        initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
-        // No native pixmaps on these platforms.
-        Err(EGL_BAD_NATIVE_PIXMAP)
+        let display = display(dpy)?;
+        let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        // Headless displays have no pixmaps.
+        let (Some(native), Some(visual)) = (display.x11, s.config.x11.as_ref()) else {
+            return Err(EGL_BAD_NATIVE_PIXMAP);
+        };
+        let x = softgl_gl::glx::xlib::xlib().ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        let xid = pixmap as std::ffi::c_ulong;
+        let g = crate::x11::pixmap_geometry(x, &native, xid).ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        let (width, height) = s.size(false).ok_or(EGL_BAD_NATIVE_WINDOW)?;
+        if g.depth as i32 != visual.depth || (g.width, g.height) != (width as u32, height as u32) {
+            return Err(EGL_BAD_MATCH);
+        }
+        let pixels = color_copy(&s, (width as usize, height as usize))?;
+        // SAFETY: the display is open (pixmap_geometry checked it).
+        let target = unsafe {
+            softgl_gl::glx::context::drawable_surface(x, native.dpy(), xid, visual.masks, g, true)
+        };
+        softgl_gl::glx::context::presenter(&target).present(&pixels);
+        Ok(EGL_TRUE)
     })
 }
 

@@ -13,7 +13,7 @@
 use crate::config::Config;
 use crate::consts::*;
 use softgl::enums::{GL_BACK, GL_FRONT};
-use softgl::framebuffer::Framebuffer;
+use softgl::framebuffer::{ColorBuffer, Framebuffer};
 use softgl::state::{Context, Visual};
 use softgl::winsys::{self, ContextHandle};
 use std::cell::{Cell, RefCell};
@@ -227,6 +227,40 @@ pub enum Content {
     Stored(Box<Framebuffer>),
     /// In this context's framebuffer.
     HeldBy(Weak<EglContext>),
+}
+
+/// A copy of `surface`'s colour buffer (a window's back buffer; multisampled, its
+/// samples' mean) as a single-buffered framebuffer of `width`×`height`, for eglCopyBuffers
+/// to show in a pixmap; black where nothing was drawn. Queued draws are drawn first.
+/// Err(EGL_BAD_ACCESS) when the context holding the pixels is current on another thread,
+/// Err(EGL_BAD_ALLOC) without the memory.
+pub fn color_copy(
+    surface: &Surface,
+    (width, height): (usize, usize),
+) -> Result<Framebuffer, EGLint> {
+    let mut out = Framebuffer::new(width, height, 0, 0).ok_or(EGL_BAD_ALLOC)?;
+    let copy = |out: &mut Framebuffer, fb: &Framebuffer| -> Result<(), EGLint> {
+        if (fb.width, fb.height) == (width, height) {
+            let pixels = fb.resolved(ColorBuffer::Back).map_err(|_| EGL_BAD_ALLOC)?;
+            out.color.copy_from_slice(&pixels);
+        }
+        Ok(())
+    };
+    let holder = match &*lock(&surface.content) {
+        Content::Nothing => None,
+        Content::Stored(fb) => {
+            copy(&mut out, fb)?;
+            None
+        }
+        Content::HeldBy(context) => context.upgrade(),
+    };
+    // The context is asked outside the surface's lock (make-current takes them the
+    // other way round).
+    if let Some(context) = holder {
+        winsys::with_context(&context.gl, |gl| copy(&mut out, gl.window_framebuffer()))
+            .ok_or(EGL_BAD_ACCESS)??;
+    }
+    Ok(out)
 }
 
 /// Takes a context's window framebuffer out of it (drawing what is queued first),
