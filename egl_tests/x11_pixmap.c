@@ -13,8 +13,8 @@
  * Usage: x11_pixmap pixmap|platform|copy OUT.pam [bad_pixmaps]
  * stdout: values both implementations must agree on (the errors of the spec's bad calls
  * among them); stderr: the renderer and, with bad_pixmaps, the errors of calls Mesa 22.3
- * does not check (an XID that is no pixmap, a window, a pixmap of another depth), not
- * compared. Exit status 0 when every check passed. */
+ * does not check (an XID that is no pixmap, a window, a pixmap of another depth, making
+ * current a surface whose pixmap was freed), not compared. Exit status 0 when every check passed. */
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -208,6 +208,21 @@ int main(int argc, char **argv)
     printf("glReadPixels centre: %d %d %d %d\n", centre[0], centre[1], centre[2], centre[3]);
     XSync(x, False);
     check(write_drawable(x, pixmap, W, H, argv[2]), "XGetImage of the pixmap");
+    if (bad_pixmaps) {
+        /* A surface whose pixmap was freed cannot be made current; what was current
+         * stays current. */
+        Pixmap gone = XCreatePixmap(x, root, W, H, (unsigned)DefaultDepth(x, screen));
+        EGLSurface orphan = eglCreatePixmapSurface(dpy, config, gone, NULL);
+        check(orphan != EGL_NO_SURFACE, "a second pixmap surface");
+        XFreePixmap(x, gone);
+        XSync(x, False);
+        EGLBoolean made = eglMakeCurrent(dpy, orphan, orphan, ctx);
+        EGLint error = eglGetError();
+        fprintf(stderr, "eglMakeCurrent(freed pixmap): 0x%04x\n", (unsigned)error);
+        check(!made && error == EGL_BAD_NATIVE_PIXMAP, "EGL_BAD_NATIVE_PIXMAP for a freed pixmap");
+        check(eglGetCurrentSurface(EGL_DRAW) == surface, "the pixmap surface still current");
+        check(eglDestroySurface(dpy, orphan), "eglDestroySurface(freed pixmap's)");
+    }
 
     check(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT), "release");
     check(eglDestroySurface(dpy, surface), "eglDestroySurface");

@@ -283,6 +283,7 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
     // A window's size is asked of the server at every make-current, as GLX does.
     let (width, height) = match surface {
         None => (0, 0),
+        Some(s) if s.pixmap => s.size(true).ok_or(EGL_BAD_NATIVE_PIXMAP)?,
         Some(s) => s.size(true).ok_or(EGL_BAD_NATIVE_WINDOW)?,
     };
     let (width, height) = (width as usize, height as usize);
