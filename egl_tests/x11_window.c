@@ -1,5 +1,6 @@
 /* EGL on X11 through libglvnd (cc x11_window.c -lEGL -lOpenGL -lX11): a display of the
- * X11 platform (eglGetDisplay(Display *) or eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR)),
+ * X11 platform (eglGetDisplay(Display *), eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR), or
+ * eglGetDisplay(EGL_DEFAULT_DISPLAY), which opens $DISPLAY itself),
  * a window config whose EGL_NATIVE_VISUAL_ID is the screen's default visual, an X window
  * of that visual, a window surface (eglCreateWindowSurface or
  * eglCreatePlatformWindowSurface), a desktop GL context, a depth-tested smooth-shaded
@@ -7,7 +8,7 @@
  * the new size. The window's pixels are read back with XGetImage and written as a PAM.
  * The errors of bad window-surface calls are printed too.
  *
- * Usage: x11_window get_display|platform OUT.pam [bad_xid]
+ * Usage: x11_window get_display|platform|default OUT.pam [bad_xid]
  * stdout: values both implementations must agree on; stderr: the renderer (and with
  * bad_xid, the error of a window surface on an XID that is no window). Exit status 0
  * when every EGL call that should succeed did. */
@@ -27,6 +28,7 @@
 #define H2 150
 
 #include "egl_check.h"
+#include "x11_scene.h"
 
 static void expect_error(EGLint want, const char *what)
 {
@@ -45,74 +47,6 @@ static int ignore_x_errors(Display *dpy, XErrorEvent *event)
     return 0;
 }
 
-static void draw_scene(int width, int height, float angle)
-{
-    glViewport(0, 0, width, height);
-    glClearColor(0.1f, 0.15f, 0.2f, 1.0f);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glShadeModel(GL_SMOOTH);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1.0, 1.0, -0.75, 0.75, 1.5, 10.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glTranslatef(0.0f, 0.0f, -4.0f);
-    glRotatef(25.0f, 1.0f, 0.0f, 0.0f);
-    glRotatef(angle, 0.0f, 1.0f, 0.0f);
-    glBegin(GL_TRIANGLES);
-    glColor3f(1.0f, 0.0f, 0.0f); glVertex3f(-1.5f, -1.0f, -0.8f);
-    glColor3f(0.0f, 1.0f, 0.0f); glVertex3f(1.5f, -1.0f, 0.8f);
-    glColor3f(0.0f, 0.0f, 1.0f); glVertex3f(0.0f, 1.3f, 0.0f);
-    glColor3f(1.0f, 1.0f, 0.0f); glVertex3f(-1.5f, 0.8f, 0.9f);
-    glColor3f(0.0f, 1.0f, 1.0f); glVertex3f(1.4f, 0.9f, -0.9f);
-    glColor3f(1.0f, 0.0f, 1.0f); glVertex3f(0.2f, -1.4f, 0.1f);
-    glEnd();
-    glBegin(GL_QUAD_STRIP);
-    for (int i = 0; i <= 8; i++) {
-        float x = -2.0f + 0.5f * (float)i;
-        glColor3f(0.2f + 0.1f * (float)i, 0.5f, 0.9f - 0.1f * (float)i);
-        glVertex3f(x, -1.2f, -2.0f);
-        glColor3f(0.9f, 0.3f + 0.07f * (float)i, 0.2f);
-        glVertex3f(x, -1.2f, 2.0f);
-    }
-    glEnd();
-    glDisable(GL_DEPTH_TEST);
-    glBegin(GL_LINE_LOOP);
-    glColor3f(1.0f, 1.0f, 1.0f); glVertex3f(-1.0f, -1.0f, 1.0f);
-    glColor3f(0.5f, 0.5f, 0.5f); glVertex3f(1.0f, -1.0f, 1.0f);
-    glColor3f(1.0f, 0.5f, 0.0f); glVertex3f(1.0f, 1.0f, 1.0f);
-    glEnd();
-}
-
-/* The window's pixels as an RGBA PAM, top row first. */
-static int write_window(Display *dpy, Window win, int width, int height, const char *path)
-{
-    XImage *image = XGetImage(dpy, win, 0, 0, (unsigned)width, (unsigned)height, AllPlanes,
-                              ZPixmap);
-    if (!image)
-        return 0;
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        XDestroyImage(image);
-        return 0;
-    }
-    fprintf(f, "P7\nWIDTH %d\nHEIGHT %d\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n",
-            width, height);
-    for (int y = 0; y < height; y++)
-        for (int x = 0; x < width; x++) {
-            unsigned long p = XGetPixel(image, x, y);
-            unsigned char px[4] = {(unsigned char)((p & image->red_mask) >> 16),
-                                   (unsigned char)((p & image->green_mask) >> 8),
-                                   (unsigned char)(p & image->blue_mask), 255};
-            fwrite(px, 1, 4, f);
-        }
-    fclose(f);
-    XDestroyImage(image);
-    return 1;
-}
-
 /* Waits for the window's MapNotify (selected with StructureNotifyMask). */
 static void wait_mapped(Display *dpy, Window win)
 {
@@ -125,12 +59,13 @@ static void wait_mapped(Display *dpy, Window win)
 int main(int argc, char **argv)
 {
     if (argc != 3 && argc != 4) {
-        fprintf(stderr, "usage: x11_window get_display|platform OUT.pam [bad_xid]\n");
+        fprintf(stderr, "usage: x11_window get_display|platform|default OUT.pam [bad_xid]\n");
         return 2;
     }
     int bad_xid = argc == 4 && strcmp(argv[3], "bad_xid") == 0;
     setvbuf(stdout, NULL, _IONBF, 0);
     int platform = strcmp(argv[1], "platform") == 0;
+    int by_default = strcmp(argv[1], "default") == 0;
     Display *x = XOpenDisplay(NULL);
     if (!x) {
         fprintf(stderr, "no X display\n");
@@ -139,11 +74,14 @@ int main(int argc, char **argv)
     const char *client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     check(client && strstr(client, "EGL_KHR_platform_x11") && strstr(client, "EGL_EXT_platform_x11"),
           "client extensions name EGL_KHR_platform_x11 and EGL_EXT_platform_x11");
+    /* EGL_DEFAULT_DISPLAY: the implementation's own connection to $DISPLAY; the window
+     * is made on this program's, as X windows can be shared between connections. */
+    EGLNativeDisplayType native = by_default ? EGL_DEFAULT_DISPLAY : (EGLNativeDisplayType)x;
     EGLDisplay dpy = platform ? eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, NULL)
-                              : eglGetDisplay((EGLNativeDisplayType)x);
+                              : eglGetDisplay(native);
     check(dpy != EGL_NO_DISPLAY, "display");
     EGLDisplay again = platform ? eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, NULL)
-                                : eglGetDisplay((EGLNativeDisplayType)x);
+                                : eglGetDisplay(native);
     printf("same display again: %d\n", again == dpy);
     EGLint major = 0, minor = 0;
     check(eglInitialize(dpy, &major, &minor), "eglInitialize");
@@ -250,7 +188,7 @@ int main(int argc, char **argv)
     check(eglSwapBuffers(dpy, surface), "eglSwapBuffers at the new size");
     glFinish();
     XSync(x, False);
-    check(write_window(x, win, W2, H2, argv[2]), "XGetImage of the window");
+    check(write_drawable(x, win, W2, H2, argv[2]), "XGetImage of the window");
 
     check(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT), "release");
     check(eglDestroySurface(dpy, surface), "eglDestroySurface");

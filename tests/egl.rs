@@ -20,6 +20,20 @@
 //!   EGL_BAD_NATIVE_WINDOW for an XID that is no window (a call Mesa 22.3 crashes on, so
 //!   run on softgl only); stdout must equal Mesa's and the images have no pixel off.
 //!
+//!   `default` makes the display with eglGetDisplay(EGL_DEFAULT_DISPLAY) ($DISPLAY).
+//! - `x11_pixmap.c`, the same way: a pixmap surface (eglCreatePixmapSurface or
+//!   eglCreatePlatformPixmapSurface) on an X pixmap of the default visual's depth, the
+//!   scene drawn and finished (glFinish, eglWaitGL), read back with XGetImage; the
+//!   spec's errors on stdout, and on softgl only those Mesa 22.3 does not check (a bad
+//!   XID, on which it crashes; a window; a pixmap of another depth: EGL_BAD_MATCH).
+//!   Its `copy` run (softgl only) draws into a pbuffer and copies it into the pixmap with
+//!   eglCopyBuffers; the image must be Mesa's pixmap surface's.
+//! - `default_display.c`: which platform EGL_DEFAULT_DISPLAY and a NULL X11 display
+//!   give with and without $DISPLAY and EGL_PLATFORM, as Mesa's.
+//!
+//! - `glfw_scene.c`: a GLFW 3.3 window (libglfw3) drawn through GLFW's GLX backend and
+//!   its EGL one, each compared with the same program on Mesa.
+//!
 //! - `multisample.c`: 4-sample configs (EGL_SAMPLE_BUFFERS 1, EGL_SAMPLES 4): an X11
 //!   window under a private Xvfb, shown with eglSwapBuffers (resolved: each pixel its
 //!   samples' mean) and read with glReadPixels (the first sample, as Mesa's), and a
@@ -28,7 +42,7 @@
 //!
 //! Skipped with a note when libglvnd's EGL (libegl-dev, libopengl-dev) is missing; the
 //! Mesa comparison when Mesa's EGL (libegl-mesa0) is; the X11 test when Xvfb or the
-//! libX11 headers are.
+//! libX11 headers are; the GLFW test when libglfw3-dev is.
 
 mod support;
 
@@ -132,6 +146,21 @@ fn run_on(
     vendor: Vendor,
     display: Option<&str>,
 ) -> Result<Run, String> {
+    run_with(setup, exe, args, vendor, display, &[])
+}
+
+/// An environment variable to set (Some) or remove (None).
+type Var<'a> = (&'a str, Option<&'a str>);
+
+/// [`run_on`], with the variables of `env` set or removed last.
+fn run_with(
+    setup: &Setup,
+    exe: &Path,
+    args: &[&str],
+    vendor: Vendor,
+    display: Option<&str>,
+    env: &[Var],
+) -> Result<Run, String> {
     let tag = match vendor {
         Vendor::Softgl => "softgl",
         Vendor::Mesa => "mesa",
@@ -168,6 +197,12 @@ fn run_on(
     if let Some(display) = display {
         command.env("DISPLAY", display).env_remove("EGL_PLATFORM");
     }
+    for &(name, value) in env {
+        match value {
+            Some(v) => command.env(name, v),
+            None => command.env_remove(name),
+        };
+    }
     let mut child = command
         .spawn()
         .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
@@ -186,6 +221,24 @@ fn run_on(
         ));
     }
     Ok(result)
+}
+
+/// Runs `exe` on softgl's EGL (on X display `display` when there is one) and checks that
+/// softgl rendered: the program prints `GL_RENDERER: ...` on stderr. Panics otherwise.
+fn run_softgl(setup: &Setup, exe: &Path, args: &[&str], display: Option<&str>) -> Run {
+    let run = run_on(setup, exe, args, Vendor::Softgl, display).unwrap_or_else(|e| panic!("{e}"));
+    assert_renderer(&run, &format!("{} {args:?}", exe.display()));
+    run
+}
+
+/// Checks that a run printed softgl's GL_RENDERER on stderr.
+fn assert_renderer(run: &Run, what: &str) {
+    assert!(
+        run.stderr.contains("GL_RENDERER: softgl"),
+        "{what}: softgl's vendor library did not render:\nstdout:\n{}stderr:\n{}",
+        run.stdout,
+        run.stderr
+    );
 }
 
 /// Runs `exe` on Mesa's EGL; None, with a note, when Mesa fails there (the comparison
@@ -264,18 +317,8 @@ fn pbuffer_scene_matches_mesa() {
     for platform in ["surfaceless", "device", "default"] {
         let image = |tag: &str| setup.work.join(format!("pbuffer_{platform}.{tag}.pam"));
         let softgl_image = image("softgl");
-        let softgl = run(
-            &setup,
-            &exe,
-            &[platform, softgl_image.to_str().expect("UTF-8 path")],
-            Vendor::Softgl,
-        )
-        .unwrap_or_else(|e| panic!("{e}"));
-        assert!(
-            softgl.stderr.contains("GL_RENDERER: softgl"),
-            "{platform}: softgl's vendor library did not render:\n{}",
-            softgl.stderr
-        );
+        let path = softgl_image.to_str().expect("UTF-8 path");
+        let softgl = run_softgl(&setup, &exe, &[platform, path], None);
         if !mesa {
             continue;
         }
@@ -403,74 +446,101 @@ fn c_scenes_on_egl_match_mesa() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// What an X11 program's test needs: `egl_tests/<program>.c` built with libX11, whether
+/// What an X11 program's test needs: `egl_tests/<program>.c` built with `libs` and
+/// libX11, whether
 /// Mesa's EGL is there, and a private Xvfb. None, with a note, without Xvfb, the libX11
 /// headers or libglvnd's EGL.
-fn prepare_x11(program: &str) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
+fn prepare_x11(program: &str, libs: &[&str]) -> Option<(Setup, PathBuf, bool, support::Xvfb)> {
     if !support::tool_exists("Xvfb") || !Path::new("/usr/include/X11/Xlib.h").exists() {
         eprintln!("egl {program}: SKIPPED: no Xvfb or no <X11/Xlib.h> (Debian: apt-get install xvfb libx11-dev)");
         return None;
     }
     let setup = setup()?;
     let source = manifest().join(format!("egl_tests/{program}.c"));
-    let exe = build(&setup, program, &[source], &["-lX11"])?;
+    let libs: Vec<&str> = libs.iter().copied().chain(["-lX11"]).collect();
+    let exe = build(&setup, program, &[source], &libs)?;
     let mesa = mesa_available();
     Some((setup, exe, mesa, support::start_xvfb()))
 }
 
-#[test]
-fn x11_window_matches_mesa() {
-    let Some((setup, exe, mesa, xvfb)) = prepare_x11("x11_window") else {
+/// Runs X11 program `program` under a private Xvfb in each of `modes` (its first
+/// argument; the second is the image it writes) on softgl, which also gets `extra` (the
+/// bad calls Mesa 22.3 crashes on), and on Mesa, and compares them; then `more` runs
+/// on the same server (its display) and adds its failures.
+fn x11_program_matches_mesa(
+    program: &str,
+    modes: &[&str],
+    extra: &str,
+    more: impl FnOnce(&Setup, &Path, &str, &mut Vec<String>),
+) {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11(program, &[]) else {
         return;
     };
     let display = Some(xvfb.display.as_str());
     let mut failures = Vec::new();
-    for platform in ["get_display", "platform"] {
-        let image = |tag: &str| setup.work.join(format!("x11_window_{platform}.{tag}.pam"));
+    for &mode in modes {
+        let image = |tag: &str| setup.work.join(format!("{program}_{mode}.{tag}.pam"));
         let softgl_image = image("softgl");
         let path = softgl_image.to_str().expect("UTF-8 path");
-        let softgl = run_on(
-            &setup,
-            &exe,
-            &[platform, path, "bad_xid"],
-            Vendor::Softgl,
-            display,
-        )
-        .unwrap_or_else(|e| panic!("{e}"));
-        assert!(
-            softgl.stderr.contains("GL_RENDERER: softgl"),
-            "{platform}: softgl's vendor library did not render:\n{}",
-            softgl.stderr
-        );
+        let softgl = run_softgl(&setup, &exe, &[mode, path, extra], display);
         if !mesa {
             continue;
         }
         let mesa_image = image("mesa");
-        let mesa_args = [platform, mesa_image.to_str().expect("UTF-8 path")];
+        let mesa_args = [mode, mesa_image.to_str().expect("UTF-8 path")];
         let expected = match run_on(&setup, &exe, &mesa_args, Vendor::Mesa, display) {
             Ok(run) => run,
             Err(e) => {
-                eprintln!("egl x11_window {platform}: Mesa comparison SKIPPED: {e}");
+                eprintln!("egl {program} {mode}: Mesa comparison SKIPPED: {e}");
                 continue;
             }
         };
         let runs = (&softgl, &expected);
         let images = (softgl_image.as_path(), mesa_image.as_path());
-        compare_with_mesa(
-            &setup,
-            ("x11_window", platform),
-            runs,
-            images,
-            &mut failures,
-        );
+        compare_with_mesa(&setup, (program, mode), runs, images, &mut failures);
     }
+    more(&setup, &exe, &xvfb.display, &mut failures);
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]
+fn x11_window_matches_mesa() {
+    let modes = ["get_display", "platform", "default"];
+    x11_program_matches_mesa("x11_window", &modes, "bad_xid", |_, _, _, _| {});
+}
+
+/// x11_pixmap.c's pixmap surfaces, then its `copy` mode on softgl: the scene drawn into
+/// a pbuffer and put into the pixmap by eglCopyBuffers, whose image must be Mesa's
+/// `pixmap` one (Mesa's own eglCopyBuffers copies nothing).
+#[test]
+fn x11_pixmap_matches_mesa() {
+    let modes = ["pixmap", "platform"];
+    x11_program_matches_mesa("x11_pixmap", &modes, "bad_pixmaps", copy_matches_mesa);
+}
+
+/// x11_pixmap.c's `copy` run on softgl beside Mesa's `pixmap` image (see above).
+fn copy_matches_mesa(setup: &Setup, exe: &Path, display: &str, failures: &mut Vec<String>) {
+    let copied = setup.work.join("x11_pixmap_copy.softgl.pam");
+    let path = copied.to_str().expect("UTF-8 path");
+    run_softgl(setup, exe, &["copy", path], Some(display));
+    let Ok(expected) = support::read_image(&setup.work.join("x11_pixmap_pixmap.mesa.pam")) else {
+        eprintln!("egl x11_pixmap copy: Mesa comparison SKIPPED: no Mesa image");
+        return;
+    };
+    let actual = support::read_image(&copied).expect("softgl's image");
+    let (off, total) = support::count_off(&actual, &expected);
+    println!("egl x11_pixmap copy: {off} of {total} pixels off vs Mesa's pixmap surface");
+    if off != 0 || actual.dimensions() != expected.dimensions() {
+        failures.push(format!(
+            "copy: {off} of {total} pixels off vs Mesa (0 expected)"
+        ));
+    }
+}
+
+#[test]
 fn multisample_configs_match_mesa() {
-    let Some((setup, exe, mesa, xvfb)) = prepare_x11("multisample") else {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("multisample", &[]) else {
         return;
     };
     let mut failures = Vec::new();
@@ -490,17 +560,128 @@ fn multisample_configs_match_mesa() {
                 Err(e) => eprintln!("egl multisample {mode}: Mesa comparison SKIPPED: {e}"),
             }
         }
+        assert_renderer(&runs[0], &format!("multisample {mode}"));
         assert!(
-            runs[0].stderr.contains("GL_RENDERER: softgl") && runs[0].stdout.contains("SAMPLES 4"),
-            "{mode}: softgl's vendor library did not render with 4 samples:\n{}{}",
-            runs[0].stdout,
-            runs[0].stderr
+            runs[0].stdout.contains("SAMPLES 4"),
+            "{mode}: softgl did not render with 4 samples:\n{}",
+            runs[0].stdout
         );
         if let [softgl, expected] = &runs[..] {
             let images = (images[0].as_path(), images[1].as_path());
             let names = ("multisample", mode);
             compare_with_mesa(&setup, names, (softgl, expected), images, &mut failures);
         }
+    }
+    drop(xvfb);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// eglGetDisplay(EGL_DEFAULT_DISPLAY) and eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR,
+/// NULL) with and without $DISPLAY and EGL_PLATFORM (`egl_tests/default_display.c`):
+/// the platform each gives (whether its configs have windows) and eglInitialize's
+/// result must be Mesa's, but for EGL_DEFAULT_DISPLAY with neither, where Mesa's
+/// eglInitialize fails (its X11 platform finds no server) and softgl's display is the
+/// surfaceless one (pbuffers only).
+#[test]
+fn default_display_picks_the_platform_as_mesa() {
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("default_display", &[]) else {
+        return;
+    };
+    let on_x = Some(xvfb.display.as_str());
+    let cases: [(&str, Option<&str>, Option<&str>); 7] = [
+        ("default", on_x, None),
+        ("default", on_x, Some("surfaceless")),
+        ("default", None, Some("x11")),
+        ("default", None, Some("device")),
+        ("x11_null", on_x, None),
+        ("x11_null", None, None),
+        ("default", None, None),
+    ];
+    let mut failures = Vec::new();
+    for (mode, display, platform) in cases {
+        let env = [("EGL_PLATFORM", platform)];
+        let name = format!("{mode} DISPLAY={display:?} EGL_PLATFORM={platform:?}");
+        let softgl = run_with(&setup, &exe, &[mode], Vendor::Softgl, display, &env)
+            .unwrap_or_else(|e| panic!("{e}"));
+        if (mode, display, platform) == ("default", None, None) {
+            // softgl's fallback: the surfaceless display.
+            let want = "eglInitialize: 1, error 0x3000\nconfigs: window 0, pixmap 0, pbuffer 1";
+            assert!(softgl.stdout.contains(want), "{name}:\n{}", softgl.stdout);
+            continue;
+        }
+        if !mesa {
+            continue;
+        }
+        let expected = match run_with(&setup, &exe, &[mode], Vendor::Mesa, display, &env) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!("egl default_display {name}: Mesa comparison SKIPPED: {e}");
+                continue;
+            }
+        };
+        match first_difference(&softgl.stdout, &expected.stdout) {
+            Some(d) => failures.push(format!("{name}: {d}")),
+            None => println!("egl default_display {name}: as Mesa's ({})", {
+                softgl.stdout.lines().collect::<Vec<_>>().join("; ")
+            }),
+        }
+    }
+    drop(xvfb);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A real GLFW program (`egl_tests/glfw_scene.c`, GLFW 3.3 from Debian's libglfw3) under
+/// a private Xvfb, with each of GLFW's context backends on X11: GLX (its default:
+/// glvnd's libGL.so.1 with `__GLX_VENDOR_LIBRARY_NAME=softgl` and softgl's GLX vendor
+/// library on the loader path) and EGL (`GLFW_CONTEXT_CREATION_API` EGL, softgl's EGL
+/// vendor). Each run must report softgl's GL_RENDERER, and its stdout and window image
+/// (XGetImage after glfwSwapBuffers) must be the same program's on Mesa (llvmpipe,
+/// through the same glvnd libraries). Skipped where libglfw3-dev is missing.
+#[test]
+fn glfw_matches_mesa() {
+    if !Path::new("/usr/include/GLFW/glfw3.h").exists() {
+        eprintln!("egl glfw: SKIPPED: no <GLFW/glfw3.h> (Debian: apt-get install libglfw3-dev)");
+        return;
+    }
+    let Some((setup, exe, mesa, xvfb)) = prepare_x11("glfw_scene", &["-lglfw"]) else {
+        return;
+    };
+    let display = Some(xvfb.display.as_str());
+    let lib = support::lib_dir();
+    let glvnd_dir = lib.parent().expect("lib's parent").join("glvnd");
+    let glvnd_dir = glvnd_dir.to_str().expect("UTF-8 path");
+    let mut failures = Vec::new();
+    for backend in ["glx", "egl"] {
+        let (softgl_env, mesa_env): (&[Var], &[Var]) = match backend {
+            "glx" => (
+                &[
+                    ("LD_LIBRARY_PATH", Some(glvnd_dir)),
+                    ("__GLX_VENDOR_LIBRARY_NAME", Some("softgl")),
+                ],
+                &[("__GLX_VENDOR_LIBRARY_NAME", Some("mesa"))],
+            ),
+            _ => (&[], &[]),
+        };
+        let image = |tag: &str| setup.work.join(format!("glfw_{backend}.{tag}.pam"));
+        let (softgl_image, mesa_image) = (image("softgl"), image("mesa"));
+        let args = [backend, softgl_image.to_str().expect("UTF-8 path")];
+        let softgl = run_with(&setup, &exe, &args, Vendor::Softgl, display, softgl_env)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_renderer(&softgl, &format!("glfw {backend}"));
+        if !mesa {
+            continue;
+        }
+        let args = [backend, mesa_image.to_str().expect("UTF-8 path")];
+        let expected = match run_with(&setup, &exe, &args, Vendor::Mesa, display, mesa_env) {
+            Ok(run) => run,
+            Err(e) => {
+                eprintln!("egl glfw {backend}: Mesa comparison SKIPPED: {e}");
+                continue;
+            }
+        };
+        let runs = (&softgl, &expected);
+        let images = (softgl_image.as_path(), mesa_image.as_path());
+        compare_with_mesa(&setup, ("glfw", backend), runs, images, &mut failures);
     }
     drop(xvfb);
     assert!(failures.is_empty(), "{}", failures.join("\n"));

@@ -192,7 +192,7 @@ fn config_of(
 // Displays and devices.
 
 /// `getPlatformDisplay` of the vendor imports: eglGetPlatformDisplay(EXT) and
-/// eglGetDisplay (platform EGL_NONE for EGL_DEFAULT_DISPLAY).
+/// eglGetDisplay (platform EGL_NONE for EGL_DEFAULT_DISPLAY, see [`default_display`]).
 ///
 /// # Safety
 /// `attribs` is NULL or an EGLAttrib list ending with EGL_NONE.
@@ -205,13 +205,14 @@ pub unsafe extern "C" fn get_platform_display(
         // SAFETY: forwarded caller contract.
         let attribs = unsafe { pairs(attribs, |a| a as i64) };
         let display = match platform {
-            NO_PLATFORM | EGL_PLATFORM_SURFACELESS_MESA if native.is_null() => {
+            NO_PLATFORM if native.is_null() => default_display(std::env::var("EGL_PLATFORM"))?,
+            EGL_PLATFORM_SURFACELESS_MESA if native.is_null() => {
                 Display::for_platform(EGL_PLATFORM_SURFACELESS_MESA)
             }
             EGL_PLATFORM_DEVICE_EXT if native == device_handle() => {
                 Display::for_platform(EGL_PLATFORM_DEVICE_EXT)
             }
-            EGL_PLATFORM_X11_KHR => return crate::x11::get_display(native, &attribs),
+            EGL_PLATFORM_X11_KHR => return Ok(crate::x11::get_display(native, &attribs)?.handle()),
             _ => return Err(EGL_BAD_PARAMETER),
         };
         if !attribs.is_empty() {
@@ -221,6 +222,35 @@ pub unsafe extern "C" fn get_platform_display(
     })
 }
 
+/// eglGetDisplay(EGL_DEFAULT_DISPLAY), which libglvnd hands every vendor as platform
+/// EGL_NONE. Mesa's egldisplay.c picks the platform named by `EGL_PLATFORM` (`platform`
+/// here), else its build's native platform, X11 on Debian (measured on Mesa 22.3: the
+/// display's configs are then the X screen's, with EGL_WINDOW_BIT). softgl does the same
+/// for the platforms it has: "x11" is $DISPLAY's X11 display (not connected, so
+/// eglInitialize fails, when no server answers: as Mesa), "surfaceless" the surfaceless
+/// one, "device" EGL_BAD_PARAMETER (Mesa's answer: that platform needs a device). With
+/// no (or another) name, $DISPLAY's X11 display when a server answers there, else the
+/// surfaceless display: where Mesa's eglInitialize fails (EGL_NOT_INITIALIZED without
+/// $DISPLAY, measured), softgl keeps headless programs working with pbuffers.
+fn default_display(
+    platform: Result<String, std::env::VarError>,
+) -> Result<&'static Display, EGLint> {
+    let surfaceless = || Display::for_platform(EGL_PLATFORM_SURFACELESS_MESA);
+    match platform.as_deref() {
+        Ok("x11") => crate::x11::get_display(std::ptr::null_mut(), &[]),
+        Ok("surfaceless") => Ok(surfaceless()),
+        Ok("device") => Err(EGL_BAD_PARAMETER),
+        _ => {
+            let x11 = crate::x11::get_display(std::ptr::null_mut(), &[])?;
+            Ok(if x11.x11.is_some() {
+                x11
+            } else {
+                surfaceless()
+            })
+        }
+    }
+}
+
 unsafe extern "C" fn eglInitialize(
     dpy: EGLDisplay,
     major: *mut EGLint,
@@ -228,6 +258,10 @@ unsafe extern "C" fn eglInitialize(
 ) -> EGLBoolean {
     entry("eglInitialize", EGL_FALSE, || {
         let display = display(dpy)?;
+        if display.platform == EGL_PLATFORM_X11_KHR && display.x11.is_none() {
+            // No X server answered at eglGetPlatformDisplay (Mesa: "xcb_connect failed").
+            return Err(EGL_NOT_INITIALIZED);
+        }
         let mut state = lock(&display.state);
         if let Some(native) = &display.x11 {
             if !state.initialized {
@@ -454,37 +488,45 @@ unsafe extern "C" fn eglCreatePbufferSurface(
             }
             (width, height) = (width.min(MAX_PBUFFER_SIZE), height.min(MAX_PBUFFER_SIZE));
         }
-        let surface = Arc::new(Surface::new(config, None, (width, height), largest));
+        let surface = Arc::new(Surface::new(config, None, false, (width, height), largest));
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
         Ok(handle)
     })
 }
 
-/// Pixmap surfaces: no config here renders to them.
-fn no_pixmap_surface(name: &str, dpy: EGLDisplay, config: EGLConfig) -> EGLSurface {
-    entry(name, std::ptr::null_mut(), || {
-        config_of(dpy, &*initialized(dpy)?, config)?;
-        // The configs' EGL_SURFACE_TYPE has no EGL_PIXMAP_BIT.
-        Err(EGL_BAD_MATCH)
-    })
+/// What an X11 surface is drawn on.
+#[derive(Clone, Copy, PartialEq)]
+enum Native {
+    Window,
+    Pixmap,
 }
 
-/// eglCreateWindowSurface and eglCreatePlatformWindowSurface(EXT): a surface on X window
-/// `window` (EGL 1.5 §3.5.1 with EGL_KHR_platform_x11).
-fn window_surface(
+/// eglCreateWindowSurface / eglCreatePixmapSurface and their platform forms: a surface
+/// on X drawable `xid` (EGL 1.5 §3.5.1 and §3.5.4, with EGL_KHR_platform_x11).
+fn native_surface(
     name: &str,
-    dpy: EGLDisplay,
-    config: EGLConfig,
-    window: Option<std::ffi::c_ulong>,
+    (dpy, config): (EGLDisplay, EGLConfig),
+    kind: Native,
+    xid: Option<std::ffi::c_ulong>,
     attribs: Vec<(i64, i64)>,
 ) -> EGLSurface {
+    let bad_native = match kind {
+        Native::Window => EGL_BAD_NATIVE_WINDOW,
+        Native::Pixmap => EGL_BAD_NATIVE_PIXMAP,
+    };
     entry(name, std::ptr::null_mut(), || {
         let display = display(dpy)?;
+        // In Mesa's order (eglapi.c): no drawable, then a headless display, whose
+        // platforms have no windows or pixmaps (EGL_MESA_platform_surfaceless:
+        // EGL_BAD_NATIVE_WINDOW / _PIXMAP; Mesa says the same on the device platform).
+        let xid = xid.ok_or(bad_native)?;
+        if display.platform != EGL_PLATFORM_X11_KHR {
+            return Err(bad_native);
+        }
         let mut state = initialized(dpy)?;
         let config = config_of(dpy, &state, config)?;
         let (Some(native), Some(visual)) = (display.x11, config.x11.as_ref()) else {
-            // Headless displays have no windows: their configs lack EGL_WINDOW_BIT.
             return Err(EGL_BAD_MATCH);
         };
         for (name, value) in attribs {
@@ -492,41 +534,58 @@ fn window_surface(
             match name as EGLint {
                 // Softgl draws windows double-buffered; EGL_SINGLE_BUFFER is a request
                 // the spec lets an implementation not honour (EGL_RENDER_BUFFER then
-                // says EGL_BACK_BUFFER), as Mesa's X11 windows do.
-                EGL_RENDER_BUFFER if value == EGL_BACK_BUFFER || value == EGL_SINGLE_BUFFER => {}
+                // says EGL_BACK_BUFFER), as Mesa's X11 windows do. Pixmaps do not take
+                // it (EGL 1.5 §3.5.4).
+                EGL_RENDER_BUFFER
+                    if kind == Native::Window
+                        && (value == EGL_BACK_BUFFER || value == EGL_SINGLE_BUFFER) => {}
                 EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_LINEAR => {}
                 EGL_GL_COLORSPACE if value == EGL_GL_COLORSPACE_SRGB => return Err(EGL_BAD_MATCH),
                 EGL_VG_COLORSPACE | EGL_VG_ALPHA_FORMAT => return Err(EGL_BAD_MATCH),
                 _ => return Err(EGL_BAD_ATTRIBUTE),
             }
         }
-        let window = window.ok_or(EGL_BAD_NATIVE_WINDOW)?;
-        let x = softgl_gl::glx::xlib::xlib().ok_or(EGL_BAD_NATIVE_WINDOW)?;
-        let info = crate::x11::window_info(x, &native, window).ok_or(EGL_BAD_NATIVE_WINDOW)?;
-        // "the attributes of native_window do not correspond to config": another kind
-        // of visual packs pixels another way.
-        if !visual.ids.contains(&info.visual) {
-            return Err(EGL_BAD_MATCH);
-        }
-        // One EGL window surface per native window.
+        let x = softgl_gl::glx::xlib::xlib().ok_or(bad_native)?;
+        let geometry = match kind {
+            Native::Window => {
+                let info = crate::x11::window_info(x, &native, xid).ok_or(bad_native)?;
+                // "the attributes of native_window do not correspond to config": another
+                // kind of visual packs pixels another way.
+                if !visual.ids.contains(&info.visual) {
+                    return Err(EGL_BAD_MATCH);
+                }
+                info.geometry
+            }
+            Native::Pixmap => {
+                let g = crate::x11::pixmap_geometry(x, &native, xid).ok_or(bad_native)?;
+                // A pixmap has no visual: its depth must be the config's visual's.
+                if g.depth as i32 != visual.depth {
+                    return Err(EGL_BAD_MATCH);
+                }
+                g
+            }
+        };
+        // One EGL surface per native window or pixmap.
         if state
             .surfaces
             .iter()
-            .any(|s| s.window.as_ref().is_some_and(|w| w.drawable == window))
+            .any(|s| s.window.as_ref().is_some_and(|w| w.drawable == xid))
         {
             return Err(EGL_BAD_ALLOC);
         }
-        // SAFETY: the display is open (window_info checked it).
+        let pixmap = kind == Native::Pixmap;
+        // SAFETY: the display is open (window_info / pixmap_geometry checked it).
         let presented = unsafe {
-            softgl_gl::glx::context::window_surface(
+            softgl_gl::glx::context::drawable_surface(
                 x,
                 native.dpy(),
-                window,
+                xid,
                 visual.masks,
-                info.geometry,
+                geometry,
+                pixmap,
             )
         };
-        let surface = Arc::new(Surface::new(config, Some(presented), (0, 0), false));
+        let surface = Arc::new(Surface::new(config, Some(presented), pixmap, (0, 0), false));
         let handle = Arc::as_ptr(&surface) as EGLSurface;
         state.surfaces.push(surface);
         Ok(handle)
@@ -543,17 +602,24 @@ unsafe extern "C" fn eglCreateWindowSurface(
     let attribs = unsafe { pairs(attribs, i64::from) };
     // On X11, EGLNativeWindowType is the Window XID itself.
     let window = (window != 0).then_some(window as std::ffi::c_ulong);
-    window_surface("eglCreateWindowSurface", dpy, config, window, attribs)
+    native_surface(
+        "eglCreateWindowSurface",
+        (dpy, config),
+        Native::Window,
+        window,
+        attribs,
+    )
 }
 
-/// The XID a platform window points at: EGL_KHR_platform_x11 passes a `Window *`.
+/// The XID a platform window or pixmap points at: EGL_KHR_platform_x11 passes a
+/// `Window *` or `Pixmap *`.
 ///
 /// # Safety
-/// `window` is NULL or points to a readable `Window`.
-unsafe fn platform_window(window: *mut c_void) -> Option<std::ffi::c_ulong> {
-    // SAFETY: non-NULL pointers point to a Window (caller contract).
-    let xid =
-        (!window.is_null()).then(|| unsafe { window.cast::<std::ffi::c_ulong>().read_unaligned() });
+/// `drawable` is NULL or points to a readable XID.
+unsafe fn platform_xid(drawable: *mut c_void) -> Option<std::ffi::c_ulong> {
+    // SAFETY: non-NULL pointers point to an XID (caller contract).
+    let xid = (!drawable.is_null())
+        .then(|| unsafe { drawable.cast::<std::ffi::c_ulong>().read_unaligned() });
     xid.filter(|&w| w != 0)
 }
 
@@ -566,11 +632,11 @@ unsafe extern "C" fn eglCreatePlatformWindowSurface(
     // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
     let attribs = unsafe { pairs(attribs, |a| a as i64) };
     // SAFETY: `window` is NULL or a `Window *` (EGL_KHR_platform_x11).
-    let window = unsafe { platform_window(window) };
-    window_surface(
+    let window = unsafe { platform_xid(window) };
+    native_surface(
         "eglCreatePlatformWindowSurface",
-        dpy,
-        config,
+        (dpy, config),
+        Native::Window,
         window,
         attribs,
     )
@@ -586,32 +652,72 @@ unsafe extern "C" fn eglCreatePlatformWindowSurfaceEXT(
     // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
     let attribs = unsafe { pairs(attribs, i64::from) };
     // SAFETY: `window` is NULL or a `Window *` (EGL_EXT_platform_x11).
-    let window = unsafe { platform_window(window) };
-    window_surface(
+    let window = unsafe { platform_xid(window) };
+    native_surface(
         "eglCreatePlatformWindowSurfaceEXT",
-        dpy,
-        config,
+        (dpy, config),
+        Native::Window,
         window,
         attribs,
     )
 }
 
-extern "C" fn eglCreatePixmapSurface(
+unsafe extern "C" fn eglCreatePixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: usize,
-    _attribs: *const EGLint,
+    pixmap: usize,
+    attribs: *const EGLint,
 ) -> EGLSurface {
-    no_pixmap_surface("eglCreatePixmapSurface", dpy, config)
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, i64::from) };
+    // On X11, EGLNativePixmapType is the Pixmap XID itself.
+    let pixmap = (pixmap != 0).then_some(pixmap as std::ffi::c_ulong);
+    native_surface(
+        "eglCreatePixmapSurface",
+        (dpy, config),
+        Native::Pixmap,
+        pixmap,
+        attribs,
+    )
 }
 
-extern "C" fn eglCreatePlatformPixmapSurface(
+unsafe extern "C" fn eglCreatePlatformPixmapSurface(
     dpy: EGLDisplay,
     config: EGLConfig,
-    _pixmap: *mut c_void,
-    _attribs: *const EGLAttrib,
+    pixmap: *mut c_void,
+    attribs: *const EGLAttrib,
 ) -> EGLSurface {
-    no_pixmap_surface("eglCreatePlatformPixmapSurface", dpy, config)
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, |a| a as i64) };
+    // SAFETY: `pixmap` is NULL or a `Pixmap *` (EGL_KHR_platform_x11).
+    let pixmap = unsafe { platform_xid(pixmap) };
+    native_surface(
+        "eglCreatePlatformPixmapSurface",
+        (dpy, config),
+        Native::Pixmap,
+        pixmap,
+        attribs,
+    )
+}
+
+/// EGL_EXT_platform_base's form: the attribute list holds EGLints.
+unsafe extern "C" fn eglCreatePlatformPixmapSurfaceEXT(
+    dpy: EGLDisplay,
+    config: EGLConfig,
+    pixmap: *mut c_void,
+    attribs: *const EGLint,
+) -> EGLSurface {
+    // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
+    let attribs = unsafe { pairs(attribs, i64::from) };
+    // SAFETY: `pixmap` is NULL or a `Pixmap *` (EGL_EXT_platform_x11).
+    let pixmap = unsafe { platform_xid(pixmap) };
+    native_surface(
+        "eglCreatePlatformPixmapSurfaceEXT",
+        (dpy, config),
+        Native::Pixmap,
+        pixmap,
+        attribs,
+    )
 }
 
 extern "C" fn eglCreatePbufferFromClientBuffer(
@@ -660,7 +766,7 @@ unsafe extern "C" fn eglQuerySurface(
                 EGL_TEXTURE_FORMAT | EGL_TEXTURE_TARGET => EGL_NO_TEXTURE,
                 EGL_MIPMAP_TEXTURE => EGL_FALSE as EGLint,
                 EGL_MIPMAP_LEVEL => s.mipmap_level.load(Ordering::Relaxed),
-                EGL_RENDER_BUFFER => EGL_BACK_BUFFER,
+                EGL_RENDER_BUFFER => render_buffer(&s),
                 EGL_SWAP_BEHAVIOR => s.swap_behavior.load(Ordering::Relaxed),
                 EGL_MULTISAMPLE_RESOLVE => s.multisample_resolve.load(Ordering::Relaxed),
                 EGL_HORIZONTAL_RESOLUTION | EGL_VERTICAL_RESOLUTION | EGL_PIXEL_ASPECT_RATIO => {
@@ -704,6 +810,14 @@ extern "C" fn eglSurfaceAttrib(
     })
 }
 
+/// A surface's EGL_RENDER_BUFFER: a pixmap's one colour buffer, or the back buffer.
+fn render_buffer(surface: &Surface) -> EGLint {
+    match surface.pixmap {
+        true => EGL_SINGLE_BUFFER,
+        false => EGL_BACK_BUFFER,
+    }
+}
+
 /// eglBindTexImage / eglReleaseTexImage: no pbuffer here has a texture format.
 fn tex_image(name: &str, dpy: EGLDisplay, surface: EGLSurface, buffer: EGLint) -> EGLBoolean {
     entry(name, EGL_FALSE, || {
@@ -728,11 +842,33 @@ extern "C" fn eglReleaseTexImage(
     tex_image("eglReleaseTexImage", dpy, surface, buffer)
 }
 
-extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, _pixmap: usize) -> EGLBoolean {
+/// eglCopyBuffers (EGL 1.5 §3.9.2): the surface's colour buffer (a window's back buffer)
+/// into X pixmap `pixmap`, which must have the surface's size and its config's visual
+/// depth. Mesa 22.3's swrast answers EGL_TRUE and leaves the pixmap as it was (measured:
+/// a pbuffer cleared orange copies as black), so the pixels are compared with Mesa's
+/// drawing of the same scene into a pixmap surface.
+extern "C" fn eglCopyBuffers(dpy: EGLDisplay, surface: EGLSurface, pixmap: usize) -> EGLBoolean {
     entry("eglCopyBuffers", EGL_FALSE, || {
-        initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
-        // No native pixmaps on these platforms.
-        Err(EGL_BAD_NATIVE_PIXMAP)
+        let display = display(dpy)?;
+        let s = initialized(dpy)?.surface(surface).ok_or(EGL_BAD_SURFACE)?;
+        // Headless displays have no pixmaps.
+        let (Some(native), Some(visual)) = (display.x11, s.config.x11.as_ref()) else {
+            return Err(EGL_BAD_NATIVE_PIXMAP);
+        };
+        let x = softgl_gl::glx::xlib::xlib().ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        let xid = pixmap as std::ffi::c_ulong;
+        let g = crate::x11::pixmap_geometry(x, &native, xid).ok_or(EGL_BAD_NATIVE_PIXMAP)?;
+        let (width, height) = s.size(false).ok_or(EGL_BAD_NATIVE_WINDOW)?;
+        if g.depth as i32 != visual.depth || (g.width, g.height) != (width as u32, height as u32) {
+            return Err(EGL_BAD_MATCH);
+        }
+        let pixels = color_copy(&s, (width as usize, height as usize))?;
+        // SAFETY: the display is open (pixmap_geometry checked it).
+        let target = unsafe {
+            softgl_gl::glx::context::drawable_surface(x, native.dpy(), xid, visual.masks, g, true)
+        };
+        softgl_gl::glx::context::presenter(&target).present(&pixels);
+        Ok(EGL_TRUE)
     })
 }
 
@@ -752,8 +888,8 @@ extern "C" fn eglSwapBuffers(dpy: EGLDisplay, surface: EGLSurface) -> EGLBoolean
         if !bound.is_some_and(|b| Arc::ptr_eq(&b, &s)) {
             return Err(EGL_BAD_SURFACE);
         }
-        let Some(window) = &s.window else {
-            // A pbuffer has no back buffer to post: no effect.
+        let Some(window) = s.window.as_ref().filter(|_| !s.pixmap) else {
+            // A pbuffer or pixmap has no back buffer to post: no effect (§3.10.1).
             return Ok(EGL_TRUE);
         };
         // The back buffer to the window, then the window's new size (GLX's swap).
@@ -892,6 +1028,7 @@ unsafe extern "C" fn eglCreateContext(
         };
         let context = Arc::new(EglContext {
             config,
+            visual,
             gl: Arc::new(Mutex::new(softgl::state::Context::new(visual))),
             major,
             owner: Mutex::new(None),
@@ -925,13 +1062,11 @@ unsafe extern "C" fn eglQueryContext(
                 EGL_CONTEXT_CLIENT_VERSION => c.major,
                 EGL_RENDER_BUFFER => {
                     let on_surface = with_bound(|b| {
-                        b.is_some_and(|b| Arc::ptr_eq(&b.context, &c) && b.surface.is_some())
+                        b.filter(|b| Arc::ptr_eq(&b.context, &c))
+                            .and_then(|b| b.surface.as_deref().map(render_buffer))
                     });
-                    // A context on a pbuffer renders to its back buffer; otherwise none.
-                    match on_surface {
-                        true => EGL_BACK_BUFFER,
-                        false => EGL_NONE,
-                    }
+                    // The buffer the surface it is current on renders to; otherwise none.
+                    on_surface.unwrap_or(EGL_NONE)
                 }
                 _ => return Err(EGL_BAD_ATTRIBUTE),
             })
@@ -1165,9 +1300,8 @@ pub fn entry_point(name: &str) -> Option<*mut c_void> {
         "eglCreatePixmapSurface" => eglCreatePixmapSurface as *mut c_void,
         "eglCreatePlatformWindowSurface" => eglCreatePlatformWindowSurface as *mut c_void,
         "eglCreatePlatformWindowSurfaceEXT" => eglCreatePlatformWindowSurfaceEXT as *mut c_void,
-        "eglCreatePlatformPixmapSurface" | "eglCreatePlatformPixmapSurfaceEXT" => {
-            eglCreatePlatformPixmapSurface as *mut c_void
-        }
+        "eglCreatePlatformPixmapSurface" => eglCreatePlatformPixmapSurface as *mut c_void,
+        "eglCreatePlatformPixmapSurfaceEXT" => eglCreatePlatformPixmapSurfaceEXT as *mut c_void,
         "eglCreatePbufferFromClientBuffer" => eglCreatePbufferFromClientBuffer as *mut c_void,
         "eglDestroySurface" => eglDestroySurface as *mut c_void,
         "eglQuerySurface" => eglQuerySurface as *mut c_void,

@@ -12,8 +12,9 @@
 
 use crate::config::Config;
 use crate::consts::*;
-use softgl::framebuffer::Framebuffer;
-use softgl::state::Context;
+use softgl::enums::{GL_BACK, GL_FRONT};
+use softgl::framebuffer::{ColorBuffer, Framebuffer};
+use softgl::state::{Context, Visual};
 use softgl::winsys::{self, ContextHandle};
 use std::cell::{Cell, RefCell};
 use std::ffi::c_void;
@@ -24,17 +25,20 @@ use std::thread::ThreadId;
 pub use softgl_gl::glx::context::Surface as XSurface;
 
 impl Surface {
-    /// A new surface of `config`: a window's (`window`, sized as the window is) or a
-    /// pbuffer of `width`×`height`, its attributes at their initial values.
+    /// A new surface of `config`: a window's or pixmap's (`window`, sized as the
+    /// drawable is; `pixmap` says which) or a pbuffer of `width`×`height`, its
+    /// attributes at their initial values.
     pub fn new(
         config: &'static Config,
         window: Option<Arc<XSurface>>,
+        pixmap: bool,
         (width, height): (EGLint, EGLint),
         largest: bool,
     ) -> Surface {
         Surface {
             config,
             window,
+            pixmap,
             width,
             height,
             largest,
@@ -128,10 +132,13 @@ const fn display(platform: EGLenum) -> Display {
     }
 }
 
-/// The surfaceless display (also eglGetDisplay(EGL_DEFAULT_DISPLAY)'s) and the device's.
-pub static DISPLAYS: [Display; 2] = [
+/// The surfaceless display, the device's, and the X11 display that could not connect
+/// (eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, NULL) with no X server: its
+/// eglInitialize fails, as Mesa's).
+pub static DISPLAYS: [Display; 3] = [
     display(EGL_PLATFORM_SURFACELESS_MESA),
     display(EGL_PLATFORM_DEVICE_EXT),
+    display(EGL_PLATFORM_X11_KHR),
 ];
 
 impl Display {
@@ -172,6 +179,8 @@ pub fn device_handle() -> *mut c_void {
 /// One EGLContext.
 pub struct EglContext {
     pub config: &'static Config,
+    /// The visual made for its config (see `surface_visual` for pixmaps').
+    pub visual: Visual,
     pub gl: ContextHandle,
     /// EGL_CONTEXT_MAJOR_VERSION as asked (eglQueryContext's EGL_CONTEXT_CLIENT_VERSION).
     pub major: EGLint,
@@ -189,8 +198,12 @@ pub struct FenceSync;
 /// One pbuffer or X11 window surface.
 pub struct Surface {
     pub config: &'static Config,
-    /// A window surface's X window, presented as GLX presents (`softgl_gl::glx`).
+    /// A window or pixmap surface's X drawable, presented as GLX presents
+    /// (`softgl_gl::glx`).
     pub window: Option<Arc<XSurface>>,
+    /// An X pixmap: one colour buffer (EGL_SINGLE_BUFFER), shown in the pixmap at every
+    /// glFlush / glFinish / eglWaitGL, never swapped.
+    pub pixmap: bool,
     pub width: EGLint,
     pub height: EGLint,
     pub largest: bool,
@@ -216,6 +229,40 @@ pub enum Content {
     HeldBy(Weak<EglContext>),
 }
 
+/// A copy of `surface`'s colour buffer (a window's back buffer; multisampled, its
+/// samples' mean) as a single-buffered framebuffer of `width`×`height`, for eglCopyBuffers
+/// to show in a pixmap; black where nothing was drawn. Queued draws are drawn first.
+/// Err(EGL_BAD_ACCESS) when the context holding the pixels is current on another thread,
+/// Err(EGL_BAD_ALLOC) without the memory.
+pub fn color_copy(
+    surface: &Surface,
+    (width, height): (usize, usize),
+) -> Result<Framebuffer, EGLint> {
+    let mut out = Framebuffer::new(width, height, 0, 0).ok_or(EGL_BAD_ALLOC)?;
+    let copy = |out: &mut Framebuffer, fb: &Framebuffer| -> Result<(), EGLint> {
+        if (fb.width, fb.height) == (width, height) {
+            let pixels = fb.resolved(ColorBuffer::Back).map_err(|_| EGL_BAD_ALLOC)?;
+            out.color.copy_from_slice(&pixels);
+        }
+        Ok(())
+    };
+    let holder = match &*lock(&surface.content) {
+        Content::Nothing => None,
+        Content::Stored(fb) => {
+            copy(&mut out, fb)?;
+            None
+        }
+        Content::HeldBy(context) => context.upgrade(),
+    };
+    // The context is asked outside the surface's lock (make-current takes them the
+    // other way round).
+    if let Some(context) = holder {
+        winsys::with_context(&context.gl, |gl| copy(&mut out, gl.window_framebuffer()))
+            .ok_or(EGL_BAD_ACCESS)??;
+    }
+    Ok(out)
+}
+
 /// Takes a context's window framebuffer out of it (drawing what is queued first),
 /// leaving an empty one that keeps its occlusion sample count. None without the memory.
 fn take_framebuffer(gl: &mut Context) -> Option<Framebuffer> {
@@ -236,6 +283,7 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
     // A window's size is asked of the server at every make-current, as GLX does.
     let (width, height) = match surface {
         None => (0, 0),
+        Some(s) if s.pixmap => s.size(true).ok_or(EGL_BAD_NATIVE_PIXMAP)?,
         Some(s) => s.size(true).ok_or(EGL_BAD_NATIVE_WINDOW)?,
     };
     let (width, height) = (width as usize, height as usize);
@@ -246,6 +294,22 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
                 fb.map_or(Content::Nothing, |fb| Content::Stored(Box::new(fb)));
         }
         *lock(&context.holds) = Weak::new();
+        // A pixmap has one colour buffer, a window two: the framebuffer is made anew
+        // when the kind changes (what was drawn stays with the surface it was drawn to).
+        let visual = surface_visual(context, surface);
+        winsys::with_context(&context.gl, |gl| {
+            if gl.visual != visual {
+                gl.visual = visual;
+                gl.resize(0, 0);
+                // Mesa reads a one-buffer framebuffer's front: GL_READ_BUFFER is
+                // GL_FRONT on a pixmap, GL_DRAW_BUFFER stays the config's GL_BACK
+                // (measured, as on its pbuffers).
+                if visual.back_is_front && gl.state.read_buffer == GL_BACK {
+                    gl.state.read_buffer = GL_FRONT;
+                }
+            }
+        })
+        .ok_or(EGL_BAD_ACCESS)?;
         let incoming = match surface.map(|s| std::mem::take(&mut *lock(&s.content))) {
             Some(Content::Stored(fb)) => Some(*fb),
             Some(Content::HeldBy(other)) => other.upgrade().and_then(|other| {
@@ -277,6 +341,18 @@ pub fn attach(context: &Arc<EglContext>, surface: Option<&Arc<Surface>>) -> Resu
         *lock(&context.holds) = Arc::downgrade(s);
     }
     Ok(())
+}
+
+/// The visual `context` renders `surface` with: its own (made from its config by
+/// eglCreateContext), but single-buffered on a pixmap, whose one colour buffer both
+/// GL_FRONT and GL_BACK name (as a pbuffer's).
+fn surface_visual(context: &EglContext, surface: Option<&Arc<Surface>>) -> Visual {
+    let mut visual = context.visual;
+    if surface.is_some_and(|s| s.pixmap) {
+        visual.double_buffered = false;
+        visual.back_is_front = true;
+    }
+    visual
 }
 
 /// What is current on a thread. Dropping it (release, or the thread's exit) frees the
