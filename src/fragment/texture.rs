@@ -327,6 +327,51 @@ impl Spread {
     }
 }
 
+/// The bilinear blend of texels `[row 0 left, row 0 right, row 1 left, row 1 right]`
+/// with weights `ws` along the row and `wt` across: [`lerp8`] along s in both rows,
+/// then along t, as llvmpipe's `lp_build_lerp_2d` (the same value as three
+/// [`Spread::lerp`]s). On x86_64 the four texels' 16 channels go at once in SSE2's
+/// 16-bit lanes ([`bilinear8_sse2`]).
+#[inline(always)]
+#[allow(unsafe_code)] // calls the SSE2 copy, which every x86_64 CPU runs
+fn bilinear8(texels: [[u8; 4]; 4], ws: i32, wt: i32) -> [u8; 4] {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is part of the x86_64 baseline: every CPU this code runs on has it.
+    return unsafe { bilinear8_sse2(texels, ws, wt) };
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let row = |a: [u8; 4], b: [u8; 4]| Spread::of(a).lerp(ws, Spread::of(b));
+        let (row0, row1) = (row(texels[0], texels[1]), row(texels[2], texels[3]));
+        row0.lerp(wt, row1).texel()
+    }
+}
+
+/// [`bilinear8`] in SSE2: `(x·(256 − w) + y·w + 128) >> 8` per 16-bit lane, whose
+/// terms stay below 2^16 as in [`Spread::lerp`].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+#[inline]
+fn bilinear8_sse2(texels: [[u8; 4]; 4], ws: i32, wt: i32) -> [u8; 4] {
+    use std::arch::x86_64::*;
+    let pair = |a: [u8; 4], b: [u8; 4]| {
+        (u64::from(u32::from_le_bytes(b)) << 32 | u64::from(u32::from_le_bytes(a))) as i64
+    };
+    let all = _mm_set_epi64x(pair(texels[2], texels[3]), pair(texels[0], texels[1]));
+    let zero = _mm_setzero_si128();
+    let round = _mm_set1_epi16(0x80);
+    // The lerp of the low four lanes of `v` towards the high four.
+    let lerp = |v: __m128i, w: i32| {
+        let (w, v_w) = (w as i16, (256 - w) as i16);
+        let weighted = _mm_mullo_epi16(v, _mm_set_epi16(w, w, w, w, v_w, v_w, v_w, v_w));
+        let sum = _mm_add_epi16(weighted, _mm_srli_si128::<8>(weighted));
+        _mm_srli_epi16::<8>(_mm_add_epi16(sum, round))
+    };
+    let row0 = lerp(_mm_unpacklo_epi8(all, zero), ws);
+    let row1 = lerp(_mm_unpackhi_epi8(all, zero), ws);
+    let blended = lerp(_mm_unpacklo_epi64(row0, row1), wt);
+    (_mm_cvtsi128_si32(_mm_packus_epi16(blended, blended)) as u32).to_le_bytes()
+}
+
 #[inline]
 fn lerpf(w: f32, a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
     std::array::from_fn(|c| a[c] + w * (b[c] - a[c]))
@@ -829,13 +874,15 @@ impl Texturing {
                 } else {
                     (0, 0, 0)
                 };
+                if dims == 2 {
+                    let texel = |i, j| Self::texel(level, i, j, 0);
+                    let texels = [texel(i0, j0), texel(i1, j0), texel(i0, j1), texel(i1, j1)];
+                    return bilinear8(texels, ws, wt);
+                }
                 let slice = |k| {
                     let row = |j| texel(i0, j, k).lerp(ws, texel(i1, j, k));
                     row(j0).lerp(wt, row(j1))
                 };
-                if dims == 2 {
-                    return slice(k0).texel();
-                }
                 slice(k0).lerp(wr, slice(k1)).texel()
             }
         }
@@ -1178,6 +1225,31 @@ mod tests {
                         std::array::from_fn(|c| one(i32::from(texel_a[c]), i32::from(texel_b[c])));
                     assert_eq!(lerp8(w, texel_a, texel_b), expected, "w {w} a {a} b {b}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn bilinear_blends_as_three_lerps() {
+        // Pseudo-random texels (a fixed LCG) for every pair of weights.
+        let mut seed = 12345u32;
+        let mut texel = || {
+            seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12345);
+            seed.to_le_bytes()
+        };
+        for ws in 0..256 {
+            for wt in 0..256 {
+                let t = [texel(), texel(), texel(), texel()];
+                let expected = lerp8(wt, lerp8(ws, t[0], t[1]), lerp8(ws, t[2], t[3]));
+                assert_eq!(bilinear8(t, ws, wt), expected, "ws {ws} wt {wt} {t:?}");
+            }
+        }
+        let extremes = [[0; 4], [255; 4], [255, 0, 255, 0], [0, 255, 0, 255]];
+        for ws in [0, 1, 127, 128, 255] {
+            for wt in [0, 1, 128, 255] {
+                let t = extremes;
+                let expected = lerp8(wt, lerp8(ws, t[0], t[1]), lerp8(ws, t[2], t[3]));
+                assert_eq!(bilinear8(t, ws, wt), expected);
             }
         }
     }
