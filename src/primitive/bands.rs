@@ -208,22 +208,40 @@ pub(super) fn draw_triangles_in_bands(
         let mut scratch = Scratch::default();
         for (band, bin) in bands {
             let mut sink = Sink::Bands(std::slice::from_mut(band));
-            for (i, t) in bin.iter().enumerate() {
+            for (i, &binned) in bin.iter().enumerate() {
                 if let (Some(ahead), Sink::Bands(bands)) = (bin.get(i + PREFETCH_BINNED), &sink) {
-                    let batch = &batches[ahead.batch as usize];
-                    prefetch_pixels(batch, ahead.v[0] as usize, bands);
+                    let (batch, first) = ahead.first_vertex(batches);
+                    prefetch_pixels(batch, first, bands);
                 }
-                let v = t.v.map(|i| i as usize);
-                let batch = &batches[t.batch as usize];
-                draw_triangle(
-                    batch,
-                    v,
-                    t.provoking as usize,
-                    t.edges,
-                    inputs,
-                    &mut scratch,
-                    &mut sink,
-                );
+                match binned {
+                    Binned::Triangle {
+                        v,
+                        provoking,
+                        batch,
+                        edges,
+                    } => {
+                        let v = v.map(|i| i as usize);
+                        let batch = &batches[batch as usize];
+                        let provoking = provoking as usize;
+                        draw_triangle(batch, v, provoking, edges, inputs, &mut scratch, &mut sink);
+                    }
+                    Binned::Draw { batch, draw } => {
+                        let (batch, i) = (&batches[batch as usize], draw as usize);
+                        let decomposition = batch.decomposition(i, state.pipeline_quads);
+                        let draw = &batch.draws[i];
+                        for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
+                            draw_triangle(
+                                batch,
+                                v,
+                                provoking,
+                                edges,
+                                inputs,
+                                &mut scratch,
+                                &mut sink,
+                            )
+                        });
+                    }
+                }
             }
         }
     });
@@ -234,14 +252,38 @@ pub(super) fn draw_triangles_in_bands(
 /// How many binned triangles ahead of the one being drawn [`prefetch_pixels`] looks.
 const PREFETCH_BINNED: usize = 8;
 
-/// A triangle of a batch as [`bin_triangles`] puts it in a band: its batch, its vertices
-/// and provoking vertex (indices into the batch), its polygon edges.
+/// A draw inside the view volume that spans at most this many bands goes whole to each
+/// (its thread skips the triangles outside its rows, as cheaply as binning them).
+const WHOLE_DRAW_BANDS: usize = 3;
+
+/// What [`bin_triangles`] puts in a band: one triangle of a batch, or a whole draw.
 #[derive(Clone, Copy)]
-pub(super) struct Binned {
-    v: [u32; 3],
-    provoking: u32,
-    batch: u32,
-    edges: Edges,
+pub(super) enum Binned {
+    /// A triangle: its batch, its vertices and provoking vertex (indices into the
+    /// batch), its polygon edges.
+    Triangle {
+        v: [u32; 3],
+        provoking: u32,
+        batch: u32,
+        edges: Edges,
+    },
+    /// The triangles of draw `draw` of batch `batch` that lie in this band (a strip of a
+    /// mesh, mostly, binned whole without a look at each triangle).
+    Draw { batch: u32, draw: u32 },
+}
+
+impl Binned {
+    /// The batch and the first vertex of what this draws.
+    #[inline]
+    fn first_vertex<'b, 'a>(&self, batches: &'b [Batch<'a>]) -> (&'b Batch<'a>, usize) {
+        match *self {
+            Binned::Triangle { v, batch, .. } => (&batches[batch as usize], v[0] as usize),
+            Binned::Draw { batch, draw } => {
+                let batch = &batches[batch as usize];
+                (batch, batch.draws[draw as usize].start)
+            }
+        }
+    }
 }
 
 std::thread_local! {
@@ -281,7 +323,7 @@ pub(super) fn bin_triangles(
     let band_of = |y: i64| band_of_row[y.max(0).min(last_row) as usize] as usize;
     let every_band = bins.len() - 1;
     for (b, batch) in batches.iter().enumerate() {
-        let mut put = |v: [usize; 3], provoking: usize, edges: Edges| {
+        let put = |bins: &mut [Vec<Binned>], v: [usize; 3], provoking: usize, edges: Edges| {
             let [a, b2, c] = v;
             let codes = [batch.outcodes[a], batch.outcodes[b2], batch.outcodes[c]];
             if codes[0] & codes[1] & codes[2] != 0 {
@@ -301,7 +343,7 @@ pub(super) fn bin_triangles(
                 }
                 (band_of(y0), band_of(y1))
             };
-            let binned = Binned {
+            let binned = Binned::Triangle {
                 v: v.map(|i| i as u32),
                 provoking: provoking as u32,
                 batch: b as u32,
@@ -316,10 +358,34 @@ pub(super) fn bin_triangles(
             }
         };
         for (i, draw) in batch.draws.iter().enumerate() {
+            // A draw inside the view volume whose rows lie in one band goes there whole.
+            let range = draw.start..draw.start + draw.len;
+            let codes = batch.outcodes[range.clone()]
+                .iter()
+                .fold(0, |all, c| all | c);
+            if codes == 0 && draw.len >= 3 {
+                let snapped = &batch.snapped[range];
+                let min = snapped.iter().fold(i64::MAX, |m, p| m.min(p.1));
+                let max = snapped.iter().fold(i64::MIN, |m, p| m.max(p.1));
+                let (y0, y1) = rows_drawn(min, max, multisample);
+                if y1 < y0.max(0) || y0 > last_row {
+                    continue;
+                }
+                let (first, last) = (band_of(y0), band_of(y1));
+                if last - first < WHOLE_DRAW_BANDS {
+                    let (batch, draw) = (b as u32, i as u32);
+                    for bin in &mut bins[first..last + 1] {
+                        bin.push(Binned::Draw { batch, draw });
+                    }
+                    continue;
+                }
+            }
             let strip = draw.mode == Mode::TriangleStrip;
             if !strip && draw.mode != Mode::Triangles {
                 let decomposition = batch.decomposition(i, state.pipeline_quads);
-                for_each_queued_triangle(draw, decomposition, &mut put);
+                for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
+                    put(bins, v, provoking, edges)
+                });
                 continue;
             }
             // What `for_each_triangle` gives for these, without its generality: a
@@ -342,7 +408,7 @@ pub(super) fn bin_triangles(
                 } else {
                     [a, a + 1, a + 2]
                 };
-                put(v, a + 2, edges);
+                put(bins, v, a + 2, edges);
             }
         }
     }
