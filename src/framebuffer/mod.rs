@@ -1025,16 +1025,17 @@ impl Framebuffer {
         }
         let rows = || (y0..y1).map(move |y| y * width + x0..y * width + x1);
         if let Some((color, mask)) = values.color {
+            // The written channels' bytes of a pixel as one word (a window without alpha
+            // keeps its alpha: a loop per channel there took an eighth of glxgears'
+            // frame).
+            let kept = u32::from_le_bytes(mask.map(|on| if on { 0 } else { 0xFF }));
+            let value = u32::from_le_bytes(color) & !kept;
             for row in rows() {
-                if mask == [true; 4] {
+                if kept == 0 {
                     self.color[row].fill(color);
                 } else {
                     for pixel in &mut self.color[row] {
-                        for c in 0..4 {
-                            if mask[c] {
-                                pixel[c] = color[c];
-                            }
-                        }
+                        *pixel = (u32::from_le_bytes(*pixel) & kept | value).to_le_bytes();
                     }
                 }
             }

@@ -713,6 +713,21 @@ fn fill(
     let bytes_pp = (bpp as usize).div_ceil(8);
     // A multisample window shows its front buffer resolved (out of memory: not shown).
     let Some(front) = fb.shown() else { return };
+    if (bytes_pp, msb, masks) == (4, false, [0xFF_0000, 0xFF00, 0xFF]) {
+        // The TrueColor visuals of every X server here (BGRX or BGRA bytes): a swap of
+        // red and blue per pixel, in a loop the compiler vectorizes, where the tables
+        // took a quarter of a small window's frame (glxgears, 300×300).
+        let alpha_bits = if alpha == 0xFF00_0000 { 0xFF00_0000 } else { 0 };
+        for (y, row) in out.chunks_exact_mut(bpl).enumerate().take(fb.height) {
+            let src = &front[(fb.height - 1 - y) * fb.width..][..fb.width];
+            for (px, dst) in src.iter().zip(row.chunks_exact_mut(4)) {
+                let v = u32::from_le_bytes(*px);
+                let swapped = (v & 0xFF00) | (v >> 16 & 0xFF) | (v & 0xFF) << 16;
+                dst.copy_from_slice(&(swapped | v & alpha_bits).to_le_bytes());
+            }
+        }
+        return;
+    }
     for (y, row) in out.chunks_exact_mut(bpl).enumerate().take(fb.height) {
         let src = &front[(fb.height - 1 - y) * fb.width..][..fb.width];
         for (px, dst) in src.iter().zip(row.chunks_exact_mut(bytes_pp)) {
@@ -763,5 +778,27 @@ mod tests {
             &[3, 2, 1, 4],
             "alpha in the top byte of depth-32 visuals"
         );
+    }
+
+    #[test]
+    fn true_color_pixels_pack_as_the_tables_say() {
+        // The BGRX/BGRA loop against the masks' tables, for many colours.
+        let (width, height) = (37, 5);
+        let mut fb = Framebuffer::new(width, height, 0, 0).unwrap();
+        for (i, px) in fb.color.iter_mut().enumerate() {
+            *px = (i as u32).wrapping_mul(2_654_435_761).to_le_bytes();
+        }
+        let masks = [0xff0000, 0xff00, 0xff];
+        for (depth, alpha) in [(24, 0), (32, 0xff00_0000)] {
+            let tables = [0xff0000, 0xff00, 0xff, alpha].map(channel_table);
+            let mut out = vec![0u8; width * height * 4];
+            fill(&mut out, width * 4, 32, false, masks, depth, &fb);
+            for (i, px) in fb.color.iter().enumerate() {
+                let (x, y) = (i % width, i / width);
+                let at = ((height - 1 - y) * width + x) * 4;
+                let v = (0..4).fold(0, |v, c| v | tables[c][px[c] as usize]);
+                assert_eq!(out[at..at + 4], v.to_le_bytes(), "depth {depth} pixel {i}");
+            }
+        }
     }
 }
