@@ -256,6 +256,9 @@ const PREFETCH_BINNED: usize = 8;
 /// (its thread skips the triangles outside its rows, as cheaply as binning them).
 const WHOLE_DRAW_BANDS: usize = 3;
 
+/// Draws of at most this many vertices may go whole to their bands.
+const WHOLE_DRAW_VERTICES: usize = 1024;
+
 /// What [`bin_triangles`] puts in a band: one triangle of a batch, or a whole draw.
 #[derive(Clone, Copy)]
 pub(super) enum Binned {
@@ -358,12 +361,12 @@ pub(super) fn bin_triangles(
             }
         };
         for (i, draw) in batch.draws.iter().enumerate() {
-            // A draw inside the view volume whose rows lie in one band goes there whole.
+            // A short draw inside the view volume whose rows lie in few bands goes whole
+            // to each (a long one is binned by triangle without a look at all its
+            // vertices first: it seldom lies in so few).
             let range = draw.start..draw.start + draw.len;
-            let codes = batch.outcodes[range.clone()]
-                .iter()
-                .fold(0, |all, c| all | c);
-            if codes == 0 && draw.len >= 3 {
+            let short = (3..=WHOLE_DRAW_VERTICES).contains(&draw.len);
+            if short && batch.outcodes[range.clone()].iter().all(|&c| c == 0) {
                 let snapped = &batch.snapped[range];
                 let min = snapped.iter().fold(i64::MAX, |m, p| m.min(p.1));
                 let max = snapped.iter().fold(i64::MIN, |m, p| m.max(p.1));
