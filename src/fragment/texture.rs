@@ -185,6 +185,8 @@ pub struct Texturing {
     dims: usize,
     /// A cube map: (s, t, r) chooses the face and the coordinates on it.
     cube: bool,
+    /// Coordinates in [0, 1] over the image; false for a rectangle's, in texels.
+    normalized: bool,
     min: Filter,
     mip: Mip,
     mag: Filter,
@@ -478,6 +480,7 @@ impl Texturing {
                 .collect(),
             dims,
             cube: dim == Dim::Cube,
+            normalized: !dim.is_rect(),
             min,
             mip,
             mag,
@@ -786,6 +789,15 @@ impl Texturing {
         }
     }
 
+    /// The axes of `level` as a lookup sees them ([`Axis`]).
+    #[inline(always)]
+    fn axes(&self, level: &Level) -> [Axis; 3] {
+        [level.width, level.height, level.depth].map(|len| Axis {
+            len,
+            scale: if self.normalized { len as f32 } else { 1.0 },
+        })
+    }
+
     #[inline]
     fn texel(level: &Level, i: i32, j: i32, k: i32) -> [u8; 4] {
         level.texels[((k * level.height + j) * level.width + i) as usize]
@@ -804,7 +816,7 @@ impl Texturing {
     /// [`Self::fetch8`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetch8_in<const DIMS: usize>(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
-        let sizes = [level.width, level.height, level.depth];
+        let sizes = self.axes(level);
         let dims = DIMS;
         match filter {
             Filter::Nearest => {
@@ -853,7 +865,7 @@ impl Texturing {
     /// [`Self::fetchf`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
-        let sizes = [level.width, level.height, level.depth];
+        let sizes = self.axes(level);
         let dims = DIMS;
         // A depth comparison's reference clamped to [0, 1] (NaN to 0, as SSE's max):
         // r, but a 1D texture's t, and 1 for a cube map (measured: Mesa's fixed-function
@@ -1031,18 +1043,40 @@ fn cube_rho(at: Coords, q: &[Coords; 3], size: f32) -> f32 {
     }
 }
 
+/// One axis of a level as a lookup sees it: its texels, and the factor that takes a
+/// coordinate to texels: the size for normalized coordinates, 1 for a rectangle's,
+/// which llvmpipe does not scale (`normalized_coords` off in `lp_bld_sample_aos.c` and
+/// `lp_bld_sample_soa.c`: the same arithmetic after the scaling, 256 for the fixed
+/// point's 8 fraction bits). The repeating wraps, which rectangles refuse, always scale
+/// by the size.
+#[derive(Clone, Copy, Debug)]
+struct Axis {
+    len: i32,
+    scale: f32,
+}
+
+impl Axis {
+    #[cfg(test)]
+    fn normalized(len: i32) -> Axis {
+        Axis {
+            len,
+            scale: len as f32,
+        }
+    }
+}
+
 /// Nearest texel index along one axis on the fixed-point path.
-fn nearest8(s: f32, len: i32, wrap: Wrap) -> i32 {
+fn nearest8(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> i32 {
     let pot = len & (len - 1) == 0;
     match wrap {
         Wrap::Repeat if pot => ifloor(s * len as f32) & (len - 1),
         Wrap::Repeat => ((fract_safe(s) * len as f32) as i32).min(len - 1),
-        _ => ifloor(s * len as f32).clamp(0, len - 1),
+        _ => ifloor(s * scale).clamp(0, len - 1),
     }
 }
 
 /// The two texel indices and the 8-bit weight along one axis on the fixed-point path.
-fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
+fn linear8(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> (i32, i32, i32) {
     let pot = len & (len - 1) == 0;
     if wrap == Wrap::Repeat && !pot {
         let f = s - floor(s);
@@ -1058,7 +1092,8 @@ fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
     }
     // Non-finite and huge coordinates saturate; the index arithmetic wraps like
     // llvmpipe's 32-bit integers instead of overflowing.
-    let c = round_even_i32(s * (len * 256) as f32).wrapping_sub(128);
+    // (len·256 as f32 is len as f32 times 256, exactly.)
+    let c = round_even_i32(s * (scale * 256.0)).wrapping_sub(128);
     let (i, w) = (c >> 8, c & 0xFF);
     match wrap {
         Wrap::Repeat => (i & (len - 1), i.wrapping_add(1) & (len - 1), w),
@@ -1071,10 +1106,10 @@ fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
 }
 
 /// Nearest texel index along one axis on the float path (None: the border).
-fn nearestf(s: f32, len: i32, wrap: Wrap) -> Option<i32> {
-    let u = s * len as f32;
+fn nearestf(s: f32, axis: Axis, wrap: Wrap) -> Option<i32> {
+    let (len, u) = (axis.len, s * axis.scale);
     match wrap {
-        Wrap::Repeat => Some(nearest8(s, len, wrap)),
+        Wrap::Repeat => Some(nearest8(s, axis, wrap)),
         Wrap::Clamp | Wrap::Edge => Some(ifloor(u).clamp(0, len - 1)),
         Wrap::Border => Some(ifloor(u)).filter(|i| (0..len).contains(i)),
         // m ≥ 0, so truncation is the floor.
@@ -1098,7 +1133,7 @@ fn mirror(s: f32) -> f32 {
 
 /// The two texel indices (None: the border) and the weight along one axis on the float
 /// path.
-fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
+fn linearf(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
     let lenf = len as f32;
     let inside = |i: i32| Some(i).filter(|i| (0..len).contains(i));
     let split = |u: f32| (ifloor(u), u - floor(u));
@@ -1119,11 +1154,11 @@ fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
             }
         }
         Wrap::Clamp => {
-            let (i, w) = split((s * lenf).clamp(0.0, lenf) - 0.5);
+            let (i, w) = split((s * scale).clamp(0.0, lenf) - 0.5);
             (inside(i), inside(i.saturating_add(1)), w)
         }
         Wrap::Edge => {
-            let (i, w) = split(((s * lenf).min(lenf) - 0.5).max(0.0));
+            let (i, w) = split(((s * scale).min(lenf) - 0.5).max(0.0));
             (
                 Some(i.min(len - 1)),
                 Some(i.saturating_add(1).min(len - 1)),
@@ -1131,7 +1166,7 @@ fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
             )
         }
         Wrap::Border => {
-            let (i, w) = split((s * lenf).clamp(-0.5, lenf + 0.5) - 0.5);
+            let (i, w) = split((s * scale).clamp(-0.5, lenf + 0.5) - 0.5);
             (inside(i), inside(i.saturating_add(1)), w)
         }
         Wrap::Mirror => {
@@ -1185,9 +1220,9 @@ mod tests {
     #[test]
     fn fixed_point_linear_weights() {
         // Texel centre 1 of 4: s = 1.5/4 gives index 1, weight 0.
-        assert_eq!(linear8(1.5 / 4.0, 4, Wrap::Repeat), (1, 2, 0));
-        assert_eq!(linear8(0.0, 4, Wrap::Repeat), (3, 0, 128));
-        assert_eq!(linear8(0.0, 4, Wrap::Edge), (0, 0, 128));
+        assert_eq!(linear8(1.5 / 4.0, Axis::normalized(4), Wrap::Repeat), (1, 2, 0));
+        assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Repeat), (3, 0, 128));
+        assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Edge), (0, 0, 128));
     }
 
     /// A one-row 2D texture of `internal_format` with colour `texels` or depth `values`
@@ -1350,9 +1385,9 @@ mod tests {
         assert_eq!(mirror(-0.25), 0.25);
         assert_eq!(mirror(2.25), 0.25);
         assert_eq!(mirror(f32::NAN), 0.0);
-        assert_eq!(nearestf(1.1, 4, Wrap::Mirror), Some(3));
-        assert_eq!(nearestf(1.0, 4, Wrap::Mirror), Some(3));
-        assert_eq!(linearf(0.0, 4, Wrap::Mirror), (Some(0), Some(0), 0.5));
+        assert_eq!(nearestf(1.1, Axis::normalized(4), Wrap::Mirror), Some(3));
+        assert_eq!(nearestf(1.0, Axis::normalized(4), Wrap::Mirror), Some(3));
+        assert_eq!(linearf(0.0, Axis::normalized(4), Wrap::Mirror), (Some(0), Some(0), 0.5));
     }
 
     #[test]

@@ -80,15 +80,18 @@ pub const CAPABILITIES: &[GLenum] = &[
     GL_TEXTURE_GEN_R,
     GL_TEXTURE_GEN_S,
     GL_TEXTURE_GEN_T,
+    // ARB_texture_rectangle.
+    GL_TEXTURE_RECTANGLE,
 ];
 
 /// The capabilities each texture unit has of its own, one bit each in
 /// [`Capabilities::units`].
-pub const UNIT_CAPABILITIES: [GLenum; 8] = [
+pub const UNIT_CAPABILITIES: [GLenum; 9] = [
     GL_TEXTURE_1D,
     GL_TEXTURE_2D,
     GL_TEXTURE_3D,
     GL_TEXTURE_CUBE_MAP,
+    GL_TEXTURE_RECTANGLE,
     GL_TEXTURE_GEN_S,
     GL_TEXTURE_GEN_T,
     GL_TEXTURE_GEN_R,
@@ -103,7 +106,7 @@ pub const ENABLED_BY_DEFAULT: &[GLenum] = &[GL_DITHER, GL_MULTISAMPLE];
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Capabilities {
     bits: u128,
-    units: [u8; UNITS],
+    units: [u16; UNITS],
 }
 
 impl Default for Capabilities {
@@ -128,11 +131,11 @@ impl Capabilities {
             .map(|i| 1u128 << i)
     }
 
-    fn unit_bit(cap: GLenum) -> Option<u8> {
+    fn unit_bit(cap: GLenum) -> Option<u16> {
         UNIT_CAPABILITIES
             .iter()
             .position(|&c| c == cap)
-            .map(|i| 1u8 << i)
+            .map(|i| 1u16 << i)
     }
 
     pub fn is_capability(cap: GLenum) -> bool {
@@ -175,7 +178,7 @@ impl Capabilities {
     }
 
     /// The set as bits (for comparing sets): the shared ones, and each unit's.
-    pub fn bits(&self) -> (u128, [u8; UNITS]) {
+    pub fn bits(&self) -> (u128, [u16; UNITS]) {
         (self.bits, self.units)
     }
 
@@ -191,8 +194,8 @@ impl Capabilities {
 
     /// Whether texture unit `unit` has any of its texture targets enabled.
     pub fn unit_textures(&self, unit: usize) -> bool {
-        // The targets are the first four of UNIT_CAPABILITIES.
-        const TARGETS: u8 = 0b1111;
+        // The targets are the first five of UNIT_CAPABILITIES.
+        const TARGETS: u16 = 0b1_1111;
         self.units[unit] & TARGETS != 0
     }
 }

@@ -128,6 +128,8 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_ARB_texture_mirrored_repeat"),
     // tex_npot, tex_wrap, tex_mirrored_repeat.
     ext("GL_ARB_texture_non_power_of_two"),
+    // tex_rectangle.
+    ext("GL_ARB_texture_rectangle"),
     // transpose_matrix.
     Extension {
         name: "GL_ARB_transpose_matrix",
@@ -320,8 +322,12 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_texture_env_dot3"),
     // tex_lod.
     ext("GL_EXT_texture_lod_bias"),
+    // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).
+    ext("GL_EXT_texture_rectangle"),
     // tex_mirrored_repeat.
     ext("GL_IBM_texture_mirrored_repeat"),
+    // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).
+    ext("GL_NV_texture_rectangle"),
     // tex_compressed (GL_RGB_S3TC, GL_RGBA_S3TC and their 4-bit forms).
     ext("GL_S3_s3tc"),
     // tex_generate_mipmap.

@@ -1518,6 +1518,7 @@ impl Context {
         // Mesa's `_mesa_max_texture_levels`: log2 of the largest side, plus one.
         let levels = match expected {
             Some(Dim::Three) => MAX_3D_TEXTURE_SIZE.ilog2() as usize + 1,
+            Some(Dim::Rect) => 1,
             _ => MAX_LEVELS,
         };
         let Ok(level) = usize::try_from(level)

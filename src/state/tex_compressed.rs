@@ -26,10 +26,13 @@ pub fn compressed_size(format: GLenum, (w, h, d): Size) -> Option<usize> {
 }
 
 /// The target's dimensionality for a compressed command of `dims` (proxies allowed
-/// when `proxy_ok`) and the image's face: S3TC is 2D (and cube map faces) only.
+/// when `proxy_ok`) and the image's face: S3TC is 2D (and cube map faces) only, not
+/// rectangles (Mesa's `_mesa_target_can_be_compressed`).
 fn compressed_target(dims: Dim, target: GLenum, proxy_ok: bool) -> GlResult<(Dim, bool, usize)> {
     match Dim::for_command(dims, target) {
-        Some((d, proxy, face)) if (proxy_ok || !proxy) && dims == Dim::Two => Ok((d, proxy, face)),
+        Some((d, proxy, face)) if (proxy_ok || !proxy) && dims == Dim::Two && !d.is_rect() => {
+            Ok((d, proxy, face))
+        }
         _ => bad_enum("compressed texture target", target),
     }
 }
@@ -54,7 +57,7 @@ impl Context {
         let Some(c) = Compression::from_gl(internal_format) else {
             return bad_enum("compressed internal format", internal_format);
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let slot = TextureObject::slot(face, level);
         if border != 0 {
             return Err(invalid_operation("compressed images have no border"));
@@ -125,10 +128,10 @@ impl Context {
     ) -> GlResult {
         self.outside_begin_end()?;
         let (dim, face) = match Dim::for_command(dims, target) {
-            Some((d, false, face)) if dims != Dim::One => (d, face),
+            Some((d, false, face)) if dims != Dim::One && !d.is_rect() => (d, face),
             _ => return bad_enum("compressed texture target", target),
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let slot = TextureObject::slot(face, level);
         let image = self.bound_texture(dim).level(slot);
         let Some(image) = image.filter(|_| dims == Dim::Two) else {
@@ -176,7 +179,7 @@ impl Context {
         let Some((dim, false, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let Some(image) = self
             .bound_texture(dim)
             .level(TextureObject::slot(face, level))

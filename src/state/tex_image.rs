@@ -16,6 +16,7 @@ use crate::pixels::unpack::{mesa_depth_float, Image};
 use crate::pixels::PixelStore;
 use crate::texture::{
     sample_depth, store_depth, Base, Compression, Dim, InternalFormat, TexImage, TexParams, FACES,
+    MAX_RECTANGLE_TEXTURE_SIZE,
 };
 use crate::types::GLenum;
 use std::sync::Arc;
@@ -33,16 +34,17 @@ pub(super) fn check_size(
     (width, height, depth): Size,
     border: i32,
 ) -> GlResult {
-    check_border_and_signs((width, height, depth), border)?;
+    check_border_and_signs(dim, (width, height, depth), border)?;
     let max = match dim {
         Dim::Three => MAX_3D_TEXTURE_SIZE,
         Dim::Cube => MAX_CUBE_MAP_TEXTURE_SIZE,
+        Dim::Rect => MAX_RECTANGLE_TEXTURE_SIZE,
         _ => MAX_TEXTURE_SIZE,
     } >> level;
     let ok = |n: i32| n >= 2 * border && n - 2 * border <= max;
     let sides = match dim {
         Dim::One => 1,
-        Dim::Two | Dim::Cube => 2,
+        Dim::Two | Dim::Cube | Dim::Rect => 2,
         Dim::Three => 3,
     };
     if dim == Dim::Cube && width != height {
@@ -60,11 +62,11 @@ pub(super) fn check_size(
 }
 
 /// The errors an image's size gives even for a proxy target (Mesa's
-/// texture_error_check): a border other than 0 or 1, a negative side. A size that is
-/// only too large empties a proxy image instead.
-fn check_border_and_signs((width, height, depth): Size, border: i32) -> GlResult {
-    if border != 0 && border != 1 {
-        return Err(invalid_value(format!("border {border} is not 0 or 1")));
+/// texture_error_check): a border other than 0 or 1 (a rectangle's other than 0), a
+/// negative side. A size that is only too large empties a proxy image instead.
+fn check_border_and_signs(dim: Dim, (width, height, depth): Size, border: i32) -> GlResult {
+    if border != 0 && (border != 1 || dim.is_rect()) {
+        return Err(invalid_value(format!("border {border} is not 0 or 1 (0 for a rectangle)")));
     }
     if width < 0 || height < 0 || depth < 0 {
         return Err(invalid_value(format!(
@@ -77,9 +79,12 @@ fn check_border_and_signs((width, height, depth): Size, border: i32) -> GlResult
 /// An image's width, height and depth as the program gives them.
 pub(super) type Size = (i32, i32, i32);
 
-pub(super) fn check_level(level: i32) -> GlResult<usize> {
-    if !(0..MAX_LEVELS as i32).contains(&level) {
-        return Err(invalid_value(format!("level {level} is outside 0..15")));
+/// A level of a texture of `dim`: 0 to 14, a rectangle's 0 only (Mesa's
+/// `_mesa_max_texture_levels`); INVALID_VALUE otherwise.
+pub(super) fn check_level(dim: Dim, level: i32) -> GlResult<usize> {
+    let levels = if dim.is_rect() { 1 } else { MAX_LEVELS as i32 };
+    if !(0..levels).contains(&level) {
+        return Err(invalid_value(format!("level {level} is outside 0..{levels}")));
     }
     Ok(level as usize)
 }
@@ -263,7 +268,7 @@ impl Context {
         let Some((dim, proxy, face)) = Dim::for_command(dims, target) else {
             return bad_enum("texture target", target);
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let slot = TextureObject::slot(face, level);
         let Some(format) = InternalFormat::from_gl(internal_format as GLenum) else {
             return Err(invalid_value(format!(
@@ -287,7 +292,7 @@ impl Context {
             unused
         };
         let size = (image.width, height, depth);
-        check_border_and_signs(size, border)?;
+        check_border_and_signs(dim, size, border)?;
         check_depth(dim, &format, image.format, image.ty)?;
         let sized = check_size(dim, level as i32, size, border);
         if proxy {
@@ -427,7 +432,8 @@ impl Context {
     /// levels are computed from its decoded texels and compressed again, as Mesa does.
     pub fn generate_mipmap(&mut self, target: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        let Some(dim) = Dim::from_bind_target(target) else {
+        // A rectangle has no mipmaps (Mesa: not a target glGenerateMipmap takes).
+        let Some(dim) = Dim::from_bind_target(target).filter(|d| !d.is_rect()) else {
             return bad_enum("mipmap target", target);
         };
         let object = self.bound_texture(dim);
@@ -460,6 +466,11 @@ impl Context {
     /// The levels after the base level of `face` of the texture bound to `dim`,
     /// computed from it (see [`Context::base_level_changed`]).
     fn generate_levels(&mut self, dim: Dim, face: usize) -> GlResult {
+        if dim.is_rect() {
+            // One level only: GL_GENERATE_MIPMAP computes nothing (Mesa's
+            // `st_generate_mipmap` finds no level after the base).
+            return Ok(());
+        }
         let object = self.bound_texture(dim);
         let params = object.params;
         let Ok(level) = usize::try_from(params.base_level) else {
@@ -573,7 +584,7 @@ impl Context {
         let Some((dim, false, face)) = Dim::for_command(dims, target) else {
             return bad_enum("texture target", target);
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let slot = TextureObject::slot(face, level);
         if self.bound_texture(dim).level(slot).is_none() {
             return Err(invalid_operation(format!("level {level} has no image")));
@@ -821,7 +832,7 @@ impl Context {
             Some((d, false, face)) if d != Dim::Three => (d, face),
             _ => return bad_enum("texture target", target),
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         // GL 1.1 §3.8.2: glCopyTexImage takes no GL 1.0 component count (1–4) as
         // its internal format; its error for an unknown one differs from glTexImage's
         // (Mesa: GL_INVALID_ENUM for both).
@@ -831,7 +842,7 @@ impl Context {
         let Some(format) = format else {
             return bad_enum("internal format", internal_format);
         };
-        let format = compressible(dims, internal_format, format)?;
+        let format = compressible(dim, internal_format, format)?;
         if format.compression.is_some() && border != 0 {
             return Err(invalid_operation("compressed images have no border"));
         }
@@ -903,7 +914,7 @@ impl Context {
         let Some((dim, false, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
-        let level = TextureObject::slot(face, check_level(level)?);
+        let level = TextureObject::slot(face, check_level(dim, level)?);
         let image = self.bound_texture(dim).level(level);
         let depth_image = image.is_some_and(|i| i.format.is_depth());
         match format {
@@ -1134,14 +1145,15 @@ fn stripped<T>(
 }
 
 /// The format an image of `internal_format` takes for a texture of `dim`: the S3TC
-/// formats make 2D images only (GL_INVALID_ENUM otherwise, as Mesa), the generic
+/// formats make 2D and cube map images only, no rectangles (GL_INVALID_ENUM otherwise,
+/// as Mesa's `_mesa_target_can_be_compressed`), the generic
 /// compressed ones are stored uncompressed in 1D.
 fn compressible(
     dim: Dim,
     internal_format: GLenum,
     format: InternalFormat,
 ) -> GlResult<InternalFormat> {
-    if Compression::from_gl(internal_format).is_some() && dim.image_dims() != Dim::Two {
+    if Compression::from_gl(internal_format).is_some() && (dim.image_dims() != Dim::Two || dim.is_rect()) {
         return bad_enum("internal format for this target", internal_format);
     }
     Ok(if dim == Dim::One {

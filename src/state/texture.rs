@@ -259,13 +259,28 @@ pub struct TextureState {
 }
 
 /// The texture objects of a context (name 0 is each target's default object).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct TextureObjects {
     objects: HashMap<u32, TextureObject>,
     defaults: [TextureObject; DIMS],
     /// Proxy images (GL_PROXY_TEXTURE_1D/2D/3D): only their sizes are kept.
     proxies: [TextureObject; DIMS],
     next_name: u32,
+}
+
+impl Default for TextureObjects {
+    fn default() -> Self {
+        let object = |dim| TextureObject {
+            params: TexParams::initial(dim),
+            ..TextureObject::default()
+        };
+        TextureObjects {
+            objects: HashMap::new(),
+            defaults: Dim::ALL.map(object),
+            proxies: Dim::ALL.map(object),
+            next_name: 0,
+        }
+    }
 }
 
 impl TextureObjects {
@@ -409,7 +424,10 @@ impl Context {
                     )))
                 }
                 Some(_) => {}
-                None => object.dim = Some(dim),
+                None => {
+                    object.dim = Some(dim);
+                    object.params = TexParams::initial(dim);
+                }
             }
         }
         self.unit_mut().bound[dim as usize] = name;
@@ -468,6 +486,7 @@ impl Context {
             return Err(invalid_value("no value"));
         };
         let e = v as GLenum;
+        check_rect_parameter(dim, pname, v)?;
         let params = &mut self.bound_texture_mut(dim, false).params;
         match pname {
             GL_TEXTURE_MIN_FILTER => match e {
@@ -579,7 +598,7 @@ impl Context {
         let Some((dim, proxy, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let object = if proxy {
             &self.textures.proxies[dim as usize]
         } else {
@@ -753,10 +772,11 @@ impl Context {
     }
 
     /// The texture unit `unit` samples, per its enables (a cube map wins over 3D, 3D
-    /// over 2D, 2D over 1D), whether or not it is complete.
+    /// over a rectangle, a rectangle over 2D, 2D over 1D: ARB_texture_rectangle),
+    /// whether or not it is complete.
     fn enabled_texture(&self, unit: usize) -> Option<(Dim, &TextureObject)> {
         let caps = &self.state.caps;
-        let dim = [Dim::Cube, Dim::Three, Dim::Two, Dim::One]
+        let dim = [Dim::Cube, Dim::Three, Dim::Rect, Dim::Two, Dim::One]
             .into_iter()
             .find(|&d| caps.on_in(unit, d.target()))?;
         Some((dim, self.bound_texture_in(unit, dim)))
@@ -806,6 +826,34 @@ impl Context {
     /// The texture the active unit's binding of `dim` names (for queries).
     pub fn texture_binding(&self, dim: Dim) -> u32 {
         self.unit().bound[dim as usize]
+    }
+}
+
+/// The parameters a rectangle texture refuses (ARB_texture_rectangle, as Mesa's
+/// `set_tex_parameteri`): a mipmap minification filter or a repeating wrap mode is
+/// GL_INVALID_ENUM, a base level other than 0 GL_INVALID_OPERATION, a maximum level
+/// above 0 GL_INVALID_VALUE. Other targets refuse none of these here.
+fn check_rect_parameter(dim: Dim, pname: GLenum, v: f32) -> GlResult {
+    if !dim.is_rect() {
+        return Ok(());
+    }
+    let e = v as GLenum;
+    match pname {
+        GL_TEXTURE_MIN_FILTER if !matches!(e, GL_NEAREST | GL_LINEAR) => {
+            bad_enum("rectangle texture minification filter", e)
+        }
+        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R
+            if matches!(e, GL_REPEAT | GL_MIRRORED_REPEAT) =>
+        {
+            bad_enum("rectangle texture wrap mode", e)
+        }
+        GL_TEXTURE_BASE_LEVEL if v.round() != 0.0 => Err(invalid_operation(
+            "a rectangle texture's base level is 0",
+        )),
+        GL_TEXTURE_MAX_LEVEL if v.round() > 0.0 => Err(invalid_value(
+            "a rectangle texture's maximum level is 0",
+        )),
+        _ => Ok(()),
     }
 }
 

@@ -70,11 +70,11 @@ pub fn tex_coords(s: &State, unit: usize) -> TexCoords {
 #[derive(Clone, Debug, PartialEq, Eq)]
 struct TransformKey([u32; KEY_WORDS]);
 
-/// The matrices (32 floats), the capabilities (128 bits and 8 per texture unit), the
+/// The matrices (32 floats), the capabilities (128 bits and 16 per texture unit), the
 /// user clip planes (6 × 4 doubles), the lights (8 × 24 floats), the light model and
 /// flags (5), the texturing units (1) and [`TEX_WORDS`] per unit.
 const KEY_WORDS: usize =
-    32 + 4 + 2 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5 + 1 + TEX_UNITS * TEX_WORDS;
+    32 + 4 + 4 + USER_PLANES * 8 + MAX_LIGHTS * 24 + 5 + 1 + TEX_UNITS * TEX_WORDS;
 
 /// Per texture unit that textures: its texture matrix (16 floats) and texgen of S, T,
 /// R and Q (a mode and two planes of 4 doubles each).
@@ -94,8 +94,9 @@ impl TransformKey {
         for word in 0..4 {
             key.push((caps >> (32 * word)) as u32);
         }
-        key.push(u64::from_le_bytes(units) as u32);
-        key.push((u64::from_le_bytes(units) >> 32) as u32);
+        for pair in units.chunks_exact(2) {
+            key.push(u32::from(pair[0]) | u32::from(pair[1]) << 16);
+        }
         for plane in &s.clip_planes {
             for c in plane {
                 let bits = c.to_bits();

@@ -16,23 +16,29 @@ use crate::types::GLenum;
 pub use s3tc::Compression;
 use std::sync::Arc;
 
-/// The texture targets: GL 1.1's 1D and 2D, GL 1.2's 3D, GL 1.3's cube map.
+/// The texture targets: GL 1.1's 1D and 2D, GL 1.2's 3D, GL 1.3's cube map, and
+/// ARB_texture_rectangle's rectangle: a 2D image of one level, sampled at unnormalized
+/// coordinates (s in [0, w], t in [0, h]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Dim {
     One = 0,
     Two = 1,
     Three = 2,
     Cube = 3,
+    Rect = 4,
 }
 
 /// How many targets [`Dim`] has (the length of per-target arrays).
-pub const DIMS: usize = 4;
+pub const DIMS: usize = 5;
+
+/// GL_MAX_RECTANGLE_TEXTURE_SIZE, as Mesa 22.3 gives llvmpipe (`MAX_TEXTURE_RECT_SIZE`).
+pub const MAX_RECTANGLE_TEXTURE_SIZE: i32 = 16384;
 
 /// A cube map's faces, in the order of their targets (+X, −X, +Y, −Y, +Z, −Z).
 pub const FACES: usize = 6;
 
 impl Dim {
-    pub const ALL: [Dim; DIMS] = [Dim::One, Dim::Two, Dim::Three, Dim::Cube];
+    pub const ALL: [Dim; DIMS] = [Dim::One, Dim::Two, Dim::Three, Dim::Cube, Dim::Rect];
 
     /// The target without proxies, as glBindTexture and glTexParameter name it.
     pub fn from_bind_target(target: GLenum) -> Option<Dim> {
@@ -50,7 +56,14 @@ impl Dim {
             Dim::Two => GL_TEXTURE_2D,
             Dim::Three => GL_TEXTURE_3D,
             Dim::Cube => GL_TEXTURE_CUBE_MAP,
+            Dim::Rect => GL_TEXTURE_RECTANGLE,
         }
+    }
+
+    /// Whether the target's images have one level only and are sampled at unnormalized
+    /// coordinates (ARB_texture_rectangle).
+    pub fn is_rect(self) -> bool {
+        self == Dim::Rect
     }
 
     /// The target's dimensionality and whether it is the proxy target, for the targets
@@ -60,10 +73,12 @@ impl Dim {
             GL_TEXTURE_1D => (Dim::One, false),
             GL_TEXTURE_2D => (Dim::Two, false),
             GL_TEXTURE_3D => (Dim::Three, false),
+            GL_TEXTURE_RECTANGLE => (Dim::Rect, false),
             GL_PROXY_TEXTURE_1D => (Dim::One, true),
             GL_PROXY_TEXTURE_2D => (Dim::Two, true),
             GL_PROXY_TEXTURE_3D => (Dim::Three, true),
             GL_PROXY_TEXTURE_CUBE_MAP => (Dim::Cube, true),
+            GL_PROXY_TEXTURE_RECTANGLE => (Dim::Rect, true),
             _ => return None,
         })
     }
@@ -82,10 +97,10 @@ impl Dim {
     }
 
     /// The image command's dimensionality the target's images take: a cube map's faces
-    /// are glTexImage2D's.
+    /// and a rectangle are glTexImage2D's.
     pub fn image_dims(self) -> Dim {
         match self {
-            Dim::Cube => Dim::Two,
+            Dim::Cube | Dim::Rect => Dim::Two,
             d => d,
         }
     }
@@ -416,6 +431,25 @@ pub struct TexParams {
     /// GL_TEXTURE_COMPARE_FUNC: GL_LEQUAL, GL_GEQUAL (GL 1.4) or another of the eight
     /// (GL 1.5, EXT_shadow_funcs).
     pub compare_func: GLenum,
+}
+
+impl TexParams {
+    /// A new object's parameters for a texture of `dim`: a rectangle's wrap modes are
+    /// GL_CLAMP_TO_EDGE and its minification filter GL_LINEAR (ARB_texture_rectangle;
+    /// Mesa's `_mesa_initialize_texture_object`).
+    pub fn initial(dim: Dim) -> Self {
+        if dim.is_rect() {
+            TexParams {
+                min_filter: GL_LINEAR,
+                wrap_s: GL_CLAMP_TO_EDGE,
+                wrap_t: GL_CLAMP_TO_EDGE,
+                wrap_r: GL_CLAMP_TO_EDGE,
+                ..TexParams::default()
+            }
+        } else {
+            TexParams::default()
+        }
+    }
 }
 
 impl Default for TexParams {

@@ -17,6 +17,20 @@ const FEATURES: &[&str] = &[
 /// Extension enums softgl implements beyond the core features.
 const EXTENSION_ENUMS: &[&str] = &[
     "GL_PHONG_WIN",
+    // ARB_texture_rectangle (GL 3.1's names and the ARB and NV ones, which Mesa's
+    // glext.h carries).
+    "GL_TEXTURE_RECTANGLE",
+    "GL_TEXTURE_BINDING_RECTANGLE",
+    "GL_PROXY_TEXTURE_RECTANGLE",
+    "GL_MAX_RECTANGLE_TEXTURE_SIZE",
+    "GL_TEXTURE_RECTANGLE_ARB",
+    "GL_TEXTURE_BINDING_RECTANGLE_ARB",
+    "GL_PROXY_TEXTURE_RECTANGLE_ARB",
+    "GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB",
+    "GL_TEXTURE_RECTANGLE_NV",
+    "GL_TEXTURE_BINDING_RECTANGLE_NV",
+    "GL_PROXY_TEXTURE_RECTANGLE_NV",
+    "GL_MAX_RECTANGLE_TEXTURE_SIZE_NV",
     "GL_PHONG_HINT_WIN",
     "GL_COMPRESSED_RGB_S3TC_DXT1_EXT",
     "GL_COMPRESSED_RGBA_S3TC_DXT1_EXT",
