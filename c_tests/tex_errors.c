@@ -131,6 +131,35 @@ int main(int argc, char **argv)
     iv[0] = -1;
     E("getlevel stencil size", glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, iv));
     printf("stencil size: %d\n", iv[0]);
+    /* ARB_texture_rectangle's errors (tex_rectangle has the parameters'). */
+    E("rect bind", glBindTexture(GL_TEXTURE_RECTANGLE_ARB, tex[1]));
+    E("rect image negative level", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, -1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect image negative height", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 4, -4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect image too wide", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 16385, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+    E("rect image border 2", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 4, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect image bad internal", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, 5, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect image1d", glTexImage1D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect image3d", glTexImage3D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 4, 4, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect sub image without image", glTexSubImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect image", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 5, 3, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect sub image outside", glTexSubImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, 4, 2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect copy sub outside", glCopyTexSubImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, 0, 0, 0, 0, 6, 1));
+    E("rect copy1d", glCopyTexImage1D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 0, 0, 4, 0));
+    E("rect copy border 1", glCopyTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, 0, 0, 4, 4, 1));
+    E("rect depth image from colour", glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_DEPTH_COMPONENT, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect get image bad format", glGetTexImage(GL_TEXTURE_RECTANGLE_ARB, 0, GL_DEPTH_COMPONENT, GL_FLOAT, px));
+    E("rect proxy get image", glGetTexImage(GL_PROXY_TEXTURE_RECTANGLE_ARB, 0, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    E("rect bind proxy", glBindTexture(GL_PROXY_TEXTURE_RECTANGLE_ARB, tex[1]));
+    E("rect proxy level 1 query", glGetTexLevelParameteriv(GL_PROXY_TEXTURE_RECTANGLE_ARB, 1, GL_TEXTURE_WIDTH, iv));
+    E("rect enable in begin/end", { glBegin(GL_POINTS); glEnable(GL_TEXTURE_RECTANGLE_ARB); glEnd(); });
+    E("rect is enabled", printf("rect enabled: %d\n", glIsEnabled(GL_TEXTURE_RECTANGLE_ARB)));
+    E("rect bad parameter", glTexParameteri(GL_TEXTURE_RECTANGLE_ARB, GL_TEXTURE_MAG_FILTER, GL_NEAREST_MIPMAP_NEAREST));
+    E("rect lod bias", glTexParameterf(GL_TEXTURE_RECTANGLE_ARB, GL_TEXTURE_LOD_BIAS, 1.0f));
+    E("rect generate mipmap", glTexParameteri(GL_TEXTURE_RECTANGLE_ARB, GL_GENERATE_MIPMAP, GL_TRUE));
+    E("rect sub image after", glTexSubImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, 0, 0, 5, 3, GL_RGBA, GL_UNSIGNED_BYTE, px));
+    iv[0] = -1;
+    E("rect level 1 after generate", glGetTexLevelParameteriv(GL_TEXTURE_RECTANGLE_ARB, 0, GL_TEXTURE_WIDTH, iv));
+    printf("rect width: %d\n", iv[0]);
     ct_finish(&win, out);
     return 0;
 }

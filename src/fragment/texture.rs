@@ -1218,9 +1218,30 @@ mod tests {
     }
 
     #[test]
+    fn rectangle_coordinates_are_in_texels() {
+        // Scaled by 1, not the size: s = 1.5 is texel 1's centre of 4.
+        let rect = Axis { len: 4, scale: 1.0 };
+        assert_eq!(linear8(1.5, rect, Wrap::Edge), (1, 2, 0));
+        assert_eq!(nearest8(3.99, rect, Wrap::Edge), 3);
+        assert_eq!(nearest8(-7.0, rect, Wrap::Edge), 0);
+        assert_eq!(nearestf(4.0, rect, Wrap::Border), None);
+        assert_eq!(linearf(2.25, rect, Wrap::Clamp), (Some(1), Some(2), 0.75));
+        // The same lookups in normalized coordinates.
+        let normalized = Axis::normalized(4);
+        assert_eq!(linear8(1.5 / 4.0, normalized, Wrap::Edge), (1, 2, 0));
+        assert_eq!(
+            linearf(2.25 / 4.0, normalized, Wrap::Clamp),
+            (Some(1), Some(2), 0.75)
+        );
+    }
+
+    #[test]
     fn fixed_point_linear_weights() {
         // Texel centre 1 of 4: s = 1.5/4 gives index 1, weight 0.
-        assert_eq!(linear8(1.5 / 4.0, Axis::normalized(4), Wrap::Repeat), (1, 2, 0));
+        assert_eq!(
+            linear8(1.5 / 4.0, Axis::normalized(4), Wrap::Repeat),
+            (1, 2, 0)
+        );
         assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Repeat), (3, 0, 128));
         assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Edge), (0, 0, 128));
     }
@@ -1387,7 +1408,10 @@ mod tests {
         assert_eq!(mirror(f32::NAN), 0.0);
         assert_eq!(nearestf(1.1, Axis::normalized(4), Wrap::Mirror), Some(3));
         assert_eq!(nearestf(1.0, Axis::normalized(4), Wrap::Mirror), Some(3));
-        assert_eq!(linearf(0.0, Axis::normalized(4), Wrap::Mirror), (Some(0), Some(0), 0.5));
+        assert_eq!(
+            linearf(0.0, Axis::normalized(4), Wrap::Mirror),
+            (Some(0), Some(0), 0.5)
+        );
     }
 
     #[test]

@@ -269,9 +269,7 @@ impl Context {
             GL_TEXTURE_BINDING_RECTANGLE => int(self
                 .texture_binding(crate::state::texture::Dim::Rect)
                 .into()),
-            GL_MAX_RECTANGLE_TEXTURE_SIZE => {
-                int(crate::texture::MAX_RECTANGLE_TEXTURE_SIZE.into())
-            }
+            GL_MAX_RECTANGLE_TEXTURE_SIZE => int(crate::texture::MAX_RECTANGLE_TEXTURE_SIZE.into()),
             GL_MAX_LIGHTS => int(crate::vertex::lighting::MAX_LIGHTS as i64),
             GL_LIGHT_MODEL_AMBIENT => norm(&s.light_model.ambient),
             GL_LIGHT_MODEL_LOCAL_VIEWER => b(s.light_model.local_viewer),

@@ -66,7 +66,9 @@ pub(super) fn check_size(
 /// negative side. A size that is only too large empties a proxy image instead.
 fn check_border_and_signs(dim: Dim, (width, height, depth): Size, border: i32) -> GlResult {
     if border != 0 && (border != 1 || dim.is_rect()) {
-        return Err(invalid_value(format!("border {border} is not 0 or 1 (0 for a rectangle)")));
+        return Err(invalid_value(format!(
+            "border {border} is not 0 or 1 (0 for a rectangle)"
+        )));
     }
     if width < 0 || height < 0 || depth < 0 {
         return Err(invalid_value(format!(
@@ -84,7 +86,9 @@ pub(super) type Size = (i32, i32, i32);
 pub(super) fn check_level(dim: Dim, level: i32) -> GlResult<usize> {
     let levels = if dim.is_rect() { 1 } else { MAX_LEVELS as i32 };
     if !(0..levels).contains(&level) {
-        return Err(invalid_value(format!("level {level} is outside 0..{levels}")));
+        return Err(invalid_value(format!(
+            "level {level} is outside 0..{levels}"
+        )));
     }
     Ok(level as usize)
 }
@@ -1153,7 +1157,9 @@ fn compressible(
     internal_format: GLenum,
     format: InternalFormat,
 ) -> GlResult<InternalFormat> {
-    if Compression::from_gl(internal_format).is_some() && (dim.image_dims() != Dim::Two || dim.is_rect()) {
+    if Compression::from_gl(internal_format).is_some()
+        && (dim.image_dims() != Dim::Two || dim.is_rect())
+    {
         return bad_enum("internal format for this target", internal_format);
     }
     Ok(if dim == Dim::One {

@@ -847,12 +847,12 @@ fn check_rect_parameter(dim: Dim, pname: GLenum, v: f32) -> GlResult {
         {
             bad_enum("rectangle texture wrap mode", e)
         }
-        GL_TEXTURE_BASE_LEVEL if v.round() != 0.0 => Err(invalid_operation(
-            "a rectangle texture's base level is 0",
-        )),
-        GL_TEXTURE_MAX_LEVEL if v.round() > 0.0 => Err(invalid_value(
-            "a rectangle texture's maximum level is 0",
-        )),
+        GL_TEXTURE_BASE_LEVEL if v.round() != 0.0 => {
+            Err(invalid_operation("a rectangle texture's base level is 0"))
+        }
+        GL_TEXTURE_MAX_LEVEL if v.round() > 0.0 => {
+            Err(invalid_value("a rectangle texture's maximum level is 0"))
+        }
         _ => Ok(()),
     }
 }
@@ -1033,6 +1033,59 @@ mod tests {
             .get_tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC)
             .unwrap();
         assert_eq!(v, vec![GL_NEVER as f32]);
+    }
+
+    #[test]
+    fn rectangles_have_one_level_and_refuse_mipmaps_and_repeats() {
+        let mut c = Context::new(Visual::default());
+        let px = [255u8; 4 * 6];
+        let name = c.gen_textures(1).unwrap()[0];
+        c.bind_texture(GL_TEXTURE_RECTANGLE, name).unwrap();
+        let p = c.bound_texture(Dim::Rect).params;
+        assert_eq!(
+            (p.min_filter, p.wrap_s, p.wrap_t),
+            (GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE)
+        );
+        assert_eq!(
+            c.textures.defaults[Dim::Rect as usize].params.wrap_r,
+            GL_CLAMP_TO_EDGE
+        );
+        let image = rgba_image(3, 2, &px);
+        let level1 = c.tex_image(Dim::Two, GL_TEXTURE_RECTANGLE, 1, GL_RGBA as i32, 0, &image);
+        assert_eq!(level1.unwrap_err().code, GL_INVALID_VALUE);
+        let bordered = c.tex_image(Dim::Two, GL_TEXTURE_RECTANGLE, 0, GL_RGBA as i32, 1, &image);
+        assert_eq!(bordered.unwrap_err().code, GL_INVALID_VALUE);
+        c.tex_image(Dim::Two, GL_TEXTURE_RECTANGLE, 0, GL_RGBA as i32, 0, &image)
+            .unwrap();
+        let set = |c: &mut Context, pname, v: GLenum| {
+            c.tex_parameter(GL_TEXTURE_RECTANGLE, pname, &[v as f32])
+                .map_err(|e| e.code)
+        };
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST),
+            Err(GL_INVALID_ENUM)
+        );
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_WRAP_T, GL_REPEAT),
+            Err(GL_INVALID_ENUM)
+        );
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT),
+            Err(GL_INVALID_ENUM)
+        );
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_BASE_LEVEL, 1),
+            Err(GL_INVALID_OPERATION)
+        );
+        assert_eq!(set(&mut c, GL_TEXTURE_MAX_LEVEL, 1), Err(GL_INVALID_VALUE));
+        assert_eq!(set(&mut c, GL_TEXTURE_WRAP_S, GL_CLAMP), Ok(()));
+        // The rectangle wins over 2D, 3D over the rectangle.
+        c.enable(GL_TEXTURE_2D, true).unwrap();
+        c.enable(GL_TEXTURE_RECTANGLE, true).unwrap();
+        assert_eq!(c.enabled_texture(0).map(|(d, _)| d), Some(Dim::Rect));
+        assert!(c.texturing().is_some(), "complete without mipmaps");
+        c.enable(GL_TEXTURE_3D, true).unwrap();
+        assert_eq!(c.enabled_texture(0).map(|(d, _)| d), Some(Dim::Three));
     }
 
     #[test]

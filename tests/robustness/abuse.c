@@ -164,6 +164,28 @@ int main(void){
     glDisable(GL_TEXTURE_GEN_Q);
   }
   glDisable(GL_TEXTURE_2D);
+  /* rectangle textures: NULL pixels, huge and negative sizes, a depth rectangle that
+   * compares, non-finite and huge unnormalized coordinates in every wrap mode */
+  glTexImage2D(GL_TEXTURE_RECTANGLE_ARB,0,GL_RGBA,0x7fffffff,3,0,GL_RGBA,GL_UNSIGNED_BYTE,buf);
+  glTexImage2D(GL_TEXTURE_RECTANGLE_ARB,0x7fffffff,GL_RGBA,-1,-1,0,GL_RGBA,GL_UNSIGNED_BYTE,NULL);
+  glTexImage2D(GL_PROXY_TEXTURE_RECTANGLE_ARB,0,GL_RGBA,16384,16384,0,GL_RGBA,GL_UNSIGNED_BYTE,NULL);
+  glTexParameteriv(GL_TEXTURE_RECTANGLE_ARB,GL_TEXTURE_WRAP_S,NULL);
+  glTexImage2D(GL_TEXTURE_RECTANGLE_ARB,0,GL_RGBA,3,5,0,GL_RGBA,GL_UNSIGNED_BYTE,NULL);
+  glEnable(GL_TEXTURE_RECTANGLE_ARB);
+  for (i = 0; i < 6; i++) {
+    GLenum wraps[3] = {GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
+    if (i == 3) {
+      glTexImage2D(GL_TEXTURE_RECTANGLE_ARB,0,GL_DEPTH_COMPONENT,3,5,0,GL_DEPTH_COMPONENT,GL_FLOAT,NULL);
+      glTexParameteri(GL_TEXTURE_RECTANGLE_ARB,GL_TEXTURE_COMPARE_MODE,GL_COMPARE_R_TO_TEXTURE);
+    }
+    glTexParameteri(GL_TEXTURE_RECTANGLE_ARB,GL_TEXTURE_WRAP_S,(GLint)wraps[i%3]); glTexParameteri(GL_TEXTURE_RECTANGLE_ARB,GL_TEXTURE_WRAP_T,(GLint)wraps[(i+1)%3]);
+    glTexParameteri(GL_TEXTURE_RECTANGLE_ARB,GL_TEXTURE_MIN_FILTER,i%2?GL_NEAREST:GL_LINEAR);
+    glBegin(GL_TRIANGLES);
+    glTexCoord3f(NAN,INFINITY,NAN); glVertex2f(-1,-1); glTexCoord2f(1e30f,-1e30f); glVertex2f(1,-1); glTexCoord4f(1,1,0,0); glVertex2f(0,1);
+    glTexCoord2f(-INFINITY,3e9f); glVertex2f(-1,1); glTexCoord2f(2e9f,-2e9f); glVertex2f(1,1); glTexCoord4f(1,1,0,NAN); glVertex2f(0,-1);
+    glEnd();
+  }
+  glDisable(GL_TEXTURE_RECTANGLE_ARB);
   glGetError();
   glFinish();
   printf("final error %x\n", glGetError());
