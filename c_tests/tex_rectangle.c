@@ -17,7 +17,7 @@
 
 static int cell_at = 0;
 
-/* The next 40x40 cell of the 320x240 window (8 a row), as pixel coordinates. */
+/* The next 40x40 cell of the 320x280 window (8 a row), as pixel coordinates. */
 static void next_cell(float *x, float *y)
 {
     *x = (float)((cell_at % 8) * 40 + 2);
@@ -83,7 +83,7 @@ static void print_level(const char *what, GLenum target, GLint level)
 int main(int argc, char **argv)
 {
     const char *out = ct_path(argc, argv);
-    ct_window win = ct_open(320, 240);
+    ct_window win = ct_open(320, 280);
     GLuint tex[8], fbo;
     GLfloat border[4] = {0.9f, 0.2f, 0.7f, 0.5f};
     GLfloat plane_s[4] = {0.31f, 0.05f, 0.0f, -1.5f};
@@ -96,7 +96,7 @@ int main(int argc, char **argv)
 
     glClearColor(0.1f, 0.2f, 0.15f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    ct_pixel_ortho(320, 240);
+    ct_pixel_ortho(320, 280);
     glGenTextures(8, tex);
 
     /* Queries of a new rectangle: defaults (edge clamp, linear), the binding. */
@@ -139,6 +139,9 @@ int main(int argc, char **argv)
     filters(GL_NEAREST, GL_LINEAR);
     cell(0.0f, 0.0f, 3.0f * TW, 5.0f * TH);
     cell(0.0f, 0.0f, 0.4f * TW, 0.6f * TH);
+    /* Below a texel a pixel in texels but not times the size: magnified. */
+    cell(0.0f, 0.0f, 2.0f, 2.0f);
+    cell(3.0f, 1.0f, 3.0f + 36.0f / TW, 1.0f + 36.0f / TH);
     filters(GL_LINEAR, GL_NEAREST);
     cell(0.0f, 0.0f, 3.0f * TW, 5.0f * TH);
     cell(0.0f, 0.0f, 0.4f * TW, 0.6f * TH);
@@ -332,7 +335,7 @@ int main(int argc, char **argv)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, RECT, tex[7], 0);
     ct_errors("attach to framebuffer 0");
-    ct_pixel_ortho(320, 240);
+    ct_pixel_ortho(320, 280);
     glEnable(RECT);
     filters(GL_NEAREST, GL_NEAREST);
     cell(0.0f, 0.0f, 19.0f, 11.0f);
@@ -340,6 +343,67 @@ int main(int argc, char **argv)
     cell(-2.0f, -2.0f, 21.0f, 13.0f);
     glDisable(RECT);
     ct_check("fbo");
+
+    /* Multitexture: a 2D texture on unit 0, the rectangle on unit 1 (its own
+     * coordinates, texture matrix and texgen), modulated. */
+    glBindTexture(GL_TEXTURE_2D, tex[5]);
+    glEnable(GL_TEXTURE_2D);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(RECT, tex[0]);
+    glEnable(RECT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    filters(GL_LINEAR, GL_LINEAR);
+    wraps(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    for (i = 0; i < 2; i++) {
+        next_cell(&x, &y);
+        if (i == 1) {
+            glMatrixMode(GL_TEXTURE);
+            glLoadIdentity();
+            glTranslatef(-2.0f, 1.0f, 0.0f);
+            glScalef(1.5f, 0.75f, 1.0f);
+            glMatrixMode(GL_MODELVIEW);
+        }
+        glBegin(GL_QUADS);
+        glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 0.0f);
+        glMultiTexCoord2f(GL_TEXTURE1, 0.0f, 0.0f);
+        glVertex2f(x, y);
+        glMultiTexCoord2f(GL_TEXTURE0, 1.0f, 0.0f);
+        glMultiTexCoord2f(GL_TEXTURE1, TW, 0.0f);
+        glVertex2f(x + 36, y);
+        glMultiTexCoord2f(GL_TEXTURE0, 1.0f, 1.0f);
+        glMultiTexCoord2f(GL_TEXTURE1, TW, TH);
+        glVertex2f(x + 36, y + 36);
+        glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 1.0f);
+        glMultiTexCoord2f(GL_TEXTURE1, 0.0f, TH);
+        glVertex2f(x, y + 36);
+        glEnd();
+    }
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glDisable(RECT);
+    glActiveTexture(GL_TEXTURE0);
+    glDisable(GL_TEXTURE_2D);
+    ct_check("multitexture");
+
+    /* A textured glDrawPixels and glBitmap: the raster position's coordinates. */
+    glEnable(RECT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    filters(GL_NEAREST, GL_NEAREST);
+    next_cell(&x, &y);
+    glTexCoord2f(5.5f, 3.5f);
+    glRasterPos2f(x, y);
+    {
+        unsigned char white[16 * 16 * 4];
+        memset(white, 230, sizeof white);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, white);
+        glTexCoord2f(11.5f, 1.5f);
+        glRasterPos2f(x + 18, y + 18);
+        glBitmap(16, 16, 0, 0, 0, 0, white);
+    }
+    glDisable(RECT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    ct_check("pixels");
 
     /* glGetTexImage of the first rectangle. */
     glBindTexture(RECT, tex[0]);
