@@ -477,6 +477,21 @@ int main(int argc, char **argv)
     ct_errors("max level 2");
     glTexParameteri(RECT, GL_TEXTURE_MAX_LEVEL, 0);
     ct_errors("max level 0");
+    {
+        /* A maximum level set to the value it has (1000) changes nothing: no error. A
+         * priority given before the first bind stays. */
+        GLuint fresh;
+        GLfloat priority = 0.25f, got = -1.0f;
+        glGenTextures(1, &fresh);
+        glPrioritizeTextures(1, &fresh, &priority);
+        glBindTexture(RECT, fresh);
+        glGetTexParameterfv(RECT, GL_TEXTURE_PRIORITY, &got);
+        printf("priority before the first bind: %.2f\n", got);
+        print_param("fresh max level", GL_TEXTURE_MAX_LEVEL);
+        glTexParameteri(RECT, GL_TEXTURE_MAX_LEVEL, 1000);
+        ct_errors("max level 1000 again");
+        glBindTexture(RECT, tex[0]);
+    }
     print_param("wrap s after errors", GL_TEXTURE_WRAP_S);
     print_param("min filter after errors", GL_TEXTURE_MIN_FILTER);
     glTexImage2D(RECT, 0, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 4, 4, 0, GL_RGBA,

@@ -425,8 +425,18 @@ impl Context {
                 }
                 Some(_) => {}
                 None => {
+                    // The target's own defaults (a rectangle's wrap modes and filter,
+                    // Mesa's `finish_texture_init`); the rest as glPrioritizeTextures
+                    // may have left it.
                     object.dim = Some(dim);
-                    object.params = TexParams::initial(dim);
+                    let initial = TexParams::initial(dim);
+                    let p = &mut object.params;
+                    (p.min_filter, p.wrap_s, p.wrap_t, p.wrap_r) = (
+                        initial.min_filter,
+                        initial.wrap_s,
+                        initial.wrap_t,
+                        initial.wrap_r,
+                    );
                 }
             }
         }
@@ -486,8 +496,8 @@ impl Context {
             return Err(invalid_value("no value"));
         };
         let e = v as GLenum;
-        check_rect_parameter(dim, pname, v)?;
         let params = &mut self.bound_texture_mut(dim, false).params;
+        check_rect_parameter(dim, params, pname, v)?;
         match pname {
             GL_TEXTURE_MIN_FILTER => match e {
                 GL_NEAREST
@@ -832,8 +842,9 @@ impl Context {
 /// The parameters a rectangle texture refuses (ARB_texture_rectangle, as Mesa's
 /// `set_tex_parameteri`): a mipmap minification filter or a repeating wrap mode is
 /// GL_INVALID_ENUM, a base level other than 0 GL_INVALID_OPERATION, a maximum level
-/// above 0 GL_INVALID_VALUE. Other targets refuse none of these here.
-fn check_rect_parameter(dim: Dim, pname: GLenum, v: f32) -> GlResult {
+/// above 0 GL_INVALID_VALUE (but for the value it has: Mesa returns before its checks
+/// when a parameter does not change). Other targets refuse none of these here.
+fn check_rect_parameter(dim: Dim, params: &TexParams, pname: GLenum, v: f32) -> GlResult {
     if !dim.is_rect() {
         return Ok(());
     }
@@ -850,7 +861,7 @@ fn check_rect_parameter(dim: Dim, pname: GLenum, v: f32) -> GlResult {
         GL_TEXTURE_BASE_LEVEL if v.round() != 0.0 => {
             Err(invalid_operation("a rectangle texture's base level is 0"))
         }
-        GL_TEXTURE_MAX_LEVEL if v.round() > 0.0 => {
+        GL_TEXTURE_MAX_LEVEL if v.round() > 0.0 && v.round() as i32 != params.max_level => {
             Err(invalid_value("a rectangle texture's maximum level is 0"))
         }
         _ => Ok(()),
