@@ -129,9 +129,18 @@ fn image_command(
 /// Whether an image command of `dims` names a target of its own (a proxy when
 /// `proxy_ok`) and a level that exists: only then may it read its image.
 fn plausible(dims: Dim, target: GLenum, level: GLint, proxy_ok: bool) -> bool {
-    let levels = 0..crate::state::texture::MAX_LEVELS as GLint;
-    matches!(Dim::for_command(dims, target), Some((_, proxy, _)) if proxy_ok || !proxy)
-        && levels.contains(&level)
+    match Dim::for_command(dims, target) {
+        Some((dim, proxy, _)) if proxy_ok || !proxy => {
+            // A rectangle has level 0 only.
+            let levels = if dim.is_rect() {
+                1
+            } else {
+                crate::state::texture::MAX_LEVELS as GLint
+            };
+            (0..levels).contains(&level)
+        }
+        _ => false,
+    }
 }
 
 fn is_proxy(target: GLenum) -> bool {
