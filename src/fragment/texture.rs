@@ -77,6 +77,9 @@ struct Level {
     texels: Arc<Vec<[u8; 4]>>,
     /// A depth image's stored values (`TexImage::depth_values`) and their bits.
     depth_values: Option<(Arc<Vec<u32>>, u8)>,
+    /// Width, height and depth as a lookup sees them, each with the factor that takes
+    /// a coordinate to texels ([`Axis`]): fixed per draw, so chosen here once.
+    axes: [Axis; 3],
 }
 
 /// A fragment's texture coordinates s, t, r (divided by q); 1D and 2D textures leave
@@ -94,6 +97,7 @@ impl PartialEq for Level {
         Arc::ptr_eq(&self.texels, &other.texels)
             && same_depth
             && (self.width, self.height, self.depth) == (other.width, other.height, other.depth)
+            && self.axes == other.axes
     }
 }
 
@@ -185,8 +189,6 @@ pub struct Texturing {
     dims: usize,
     /// A cube map: (s, t, r) chooses the face and the coordinates on it.
     cube: bool,
-    /// Coordinates in [0, 1] over the image; false for a rectangle's, in texels.
-    normalized: bool,
     min: Filter,
     mip: Mip,
     mag: Filter,
@@ -474,13 +476,18 @@ impl Texturing {
                             depth: l.depth as i32,
                             texels: l.texels,
                             depth_values: l.depth_values.map(|z| (z, l.format.depth)),
+                            axes: [l.width, l.height, l.depth].map(|len| {
+                                let len = len as i32;
+                                // A rectangle's coordinates are in texels already.
+                                let scale = if dim.is_rect() { 1.0 } else { len as f32 };
+                                Axis { len, scale }
+                            }),
                         })
                         .collect()
                 })
                 .collect(),
             dims,
             cube: dim == Dim::Cube,
-            normalized: !dim.is_rect(),
             min,
             mip,
             mag,
@@ -789,15 +796,6 @@ impl Texturing {
         }
     }
 
-    /// The axes of `level` as a lookup sees them ([`Axis`]).
-    #[inline(always)]
-    fn axes(&self, level: &Level) -> [Axis; 3] {
-        [level.width, level.height, level.depth].map(|len| Axis {
-            len,
-            scale: if self.normalized { len as f32 } else { 1.0 },
-        })
-    }
-
     #[inline]
     fn texel(level: &Level, i: i32, j: i32, k: i32) -> [u8; 4] {
         level.texels[((k * level.height + j) * level.width + i) as usize]
@@ -816,7 +814,7 @@ impl Texturing {
     /// [`Self::fetch8`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetch8_in<const DIMS: usize>(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
-        let sizes = self.axes(level);
+        let sizes = level.axes;
         let dims = DIMS;
         match filter {
             Filter::Nearest => {
@@ -865,7 +863,7 @@ impl Texturing {
     /// [`Self::fetchf`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
-        let sizes = self.axes(level);
+        let sizes = level.axes;
         let dims = DIMS;
         // A depth comparison's reference clamped to [0, 1] (NaN to 0, as SSE's max):
         // r, but a 1D texture's t, and 1 for a cube map (measured: Mesa's fixed-function
@@ -1049,7 +1047,7 @@ fn cube_rho(at: Coords, q: &[Coords; 3], size: f32) -> f32 {
 /// `lp_bld_sample_soa.c`: the same arithmetic after the scaling, 256 for the fixed
 /// point's 8 fraction bits). The repeating wraps, which rectangles refuse, always scale
 /// by the size.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Axis {
     len: i32,
     scale: f32,
