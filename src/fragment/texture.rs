@@ -814,7 +814,7 @@ impl Texturing {
     /// [`Self::fetch8`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetch8_in<const DIMS: usize>(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
-        let sizes = level.axes;
+        let sizes = &level.axes;
         let dims = DIMS;
         match filter {
             Filter::Nearest => {
@@ -863,7 +863,7 @@ impl Texturing {
     /// [`Self::fetchf`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
-        let sizes = level.axes;
+        let sizes = &level.axes;
         let dims = DIMS;
         // A depth comparison's reference clamped to [0, 1] (NaN to 0, as SSE's max):
         // r, but a 1D texture's t, and 1 for a cube map (measured: Mesa's fixed-function
