@@ -77,6 +77,9 @@ struct Level {
     texels: Arc<Vec<[u8; 4]>>,
     /// A depth image's stored values (`TexImage::depth_values`) and their bits.
     depth_values: Option<(Arc<Vec<u32>>, u8)>,
+    /// Width, height and depth as a lookup sees them, each with the factor that takes
+    /// a coordinate to texels ([`Axis`]): fixed per draw, so chosen here once.
+    axes: [Axis; 3],
 }
 
 /// A fragment's texture coordinates s, t, r (divided by q); 1D and 2D textures leave
@@ -94,6 +97,7 @@ impl PartialEq for Level {
         Arc::ptr_eq(&self.texels, &other.texels)
             && same_depth
             && (self.width, self.height, self.depth) == (other.width, other.height, other.depth)
+            && self.axes == other.axes
     }
 }
 
@@ -517,6 +521,12 @@ impl Texturing {
                             depth: l.depth as i32,
                             texels: l.texels,
                             depth_values: l.depth_values.map(|z| (z, l.format.depth)),
+                            axes: [l.width, l.height, l.depth].map(|len| {
+                                let len = len as i32;
+                                // A rectangle's coordinates are in texels already.
+                                let scale = if dim.is_rect() { 1.0 } else { len as f32 };
+                                Axis { len, scale }
+                            }),
                         })
                         .collect()
                 })
@@ -849,7 +859,7 @@ impl Texturing {
     /// [`Self::fetch8`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetch8_in<const DIMS: usize>(&self, level: &Level, filter: Filter, st: Coords) -> [u8; 4] {
-        let sizes = [level.width, level.height, level.depth];
+        let sizes = &level.axes;
         let dims = DIMS;
         match filter {
             Filter::Nearest => {
@@ -900,7 +910,7 @@ impl Texturing {
     /// [`Self::fetchf`] of a texture of `DIMS` dimensions (compiled for each).
     #[inline(always)]
     fn fetchf_in<const DIMS: usize>(&self, level: &Level, lod: Lod, st: Coords) -> [f32; 4] {
-        let sizes = [level.width, level.height, level.depth];
+        let sizes = &level.axes;
         let dims = DIMS;
         // A depth comparison's reference clamped to [0, 1] (NaN to 0, as SSE's max):
         // r, but a 1D texture's t, and 1 for a cube map (measured: Mesa's fixed-function
@@ -1078,18 +1088,40 @@ fn cube_rho(at: Coords, q: &[Coords; 3], size: f32) -> f32 {
     }
 }
 
+/// One axis of a level as a lookup sees it: its texels, and the factor that takes a
+/// coordinate to texels: the size for normalized coordinates, 1 for a rectangle's,
+/// which llvmpipe does not scale (`normalized_coords` off in `lp_bld_sample_aos.c` and
+/// `lp_bld_sample_soa.c`: the same arithmetic after the scaling, 256 for the fixed
+/// point's 8 fraction bits). The repeating wraps, which rectangles refuse, always scale
+/// by the size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Axis {
+    len: i32,
+    scale: f32,
+}
+
+impl Axis {
+    #[cfg(test)]
+    fn normalized(len: i32) -> Axis {
+        Axis {
+            len,
+            scale: len as f32,
+        }
+    }
+}
+
 /// Nearest texel index along one axis on the fixed-point path.
-fn nearest8(s: f32, len: i32, wrap: Wrap) -> i32 {
+fn nearest8(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> i32 {
     let pot = len & (len - 1) == 0;
     match wrap {
         Wrap::Repeat if pot => ifloor(s * len as f32) & (len - 1),
         Wrap::Repeat => ((fract_safe(s) * len as f32) as i32).min(len - 1),
-        _ => ifloor(s * len as f32).clamp(0, len - 1),
+        _ => ifloor(s * scale).clamp(0, len - 1),
     }
 }
 
 /// The two texel indices and the 8-bit weight along one axis on the fixed-point path.
-fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
+fn linear8(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> (i32, i32, i32) {
     let pot = len & (len - 1) == 0;
     if wrap == Wrap::Repeat && !pot {
         let f = s - floor(s);
@@ -1105,7 +1137,8 @@ fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
     }
     // Non-finite and huge coordinates saturate; the index arithmetic wraps like
     // llvmpipe's 32-bit integers instead of overflowing.
-    let c = round_even_i32(s * (len * 256) as f32).wrapping_sub(128);
+    // (len·256 as f32 is len as f32 times 256, exactly.)
+    let c = round_even_i32(s * (scale * 256.0)).wrapping_sub(128);
     let (i, w) = (c >> 8, c & 0xFF);
     match wrap {
         Wrap::Repeat => (i & (len - 1), i.wrapping_add(1) & (len - 1), w),
@@ -1118,10 +1151,10 @@ fn linear8(s: f32, len: i32, wrap: Wrap) -> (i32, i32, i32) {
 }
 
 /// Nearest texel index along one axis on the float path (None: the border).
-fn nearestf(s: f32, len: i32, wrap: Wrap) -> Option<i32> {
-    let u = s * len as f32;
+fn nearestf(s: f32, axis: Axis, wrap: Wrap) -> Option<i32> {
+    let (len, u) = (axis.len, s * axis.scale);
     match wrap {
-        Wrap::Repeat => Some(nearest8(s, len, wrap)),
+        Wrap::Repeat => Some(nearest8(s, axis, wrap)),
         Wrap::Clamp | Wrap::Edge => Some(ifloor(u).clamp(0, len - 1)),
         Wrap::Border => Some(ifloor(u)).filter(|i| (0..len).contains(i)),
         // m ≥ 0, so truncation is the floor.
@@ -1145,7 +1178,7 @@ fn mirror(s: f32) -> f32 {
 
 /// The two texel indices (None: the border) and the weight along one axis on the float
 /// path.
-fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
+fn linearf(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
     let lenf = len as f32;
     let inside = |i: i32| Some(i).filter(|i| (0..len).contains(i));
     let split = |u: f32| (ifloor(u), u - floor(u));
@@ -1166,11 +1199,11 @@ fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
             }
         }
         Wrap::Clamp => {
-            let (i, w) = split((s * lenf).clamp(0.0, lenf) - 0.5);
+            let (i, w) = split((s * scale).clamp(0.0, lenf) - 0.5);
             (inside(i), inside(i.saturating_add(1)), w)
         }
         Wrap::Edge => {
-            let (i, w) = split(((s * lenf).min(lenf) - 0.5).max(0.0));
+            let (i, w) = split(((s * scale).min(lenf) - 0.5).max(0.0));
             (
                 Some(i.min(len - 1)),
                 Some(i.saturating_add(1).min(len - 1)),
@@ -1178,7 +1211,7 @@ fn linearf(s: f32, len: i32, wrap: Wrap) -> (Option<i32>, Option<i32>, f32) {
             )
         }
         Wrap::Border => {
-            let (i, w) = split((s * lenf).clamp(-0.5, lenf + 0.5) - 0.5);
+            let (i, w) = split((s * scale).clamp(-0.5, lenf + 0.5) - 0.5);
             (inside(i), inside(i.saturating_add(1)), w)
         }
         Wrap::Mirror => {
@@ -1255,11 +1288,32 @@ mod tests {
     }
 
     #[test]
+    fn rectangle_coordinates_are_in_texels() {
+        // Scaled by 1, not the size: s = 1.5 is texel 1's centre of 4.
+        let rect = Axis { len: 4, scale: 1.0 };
+        assert_eq!(linear8(1.5, rect, Wrap::Edge), (1, 2, 0));
+        assert_eq!(nearest8(3.99, rect, Wrap::Edge), 3);
+        assert_eq!(nearest8(-7.0, rect, Wrap::Edge), 0);
+        assert_eq!(nearestf(4.0, rect, Wrap::Border), None);
+        assert_eq!(linearf(2.25, rect, Wrap::Clamp), (Some(1), Some(2), 0.75));
+        // The same lookups in normalized coordinates.
+        let normalized = Axis::normalized(4);
+        assert_eq!(linear8(1.5 / 4.0, normalized, Wrap::Edge), (1, 2, 0));
+        assert_eq!(
+            linearf(2.25 / 4.0, normalized, Wrap::Clamp),
+            (Some(1), Some(2), 0.75)
+        );
+    }
+
+    #[test]
     fn fixed_point_linear_weights() {
         // Texel centre 1 of 4: s = 1.5/4 gives index 1, weight 0.
-        assert_eq!(linear8(1.5 / 4.0, 4, Wrap::Repeat), (1, 2, 0));
-        assert_eq!(linear8(0.0, 4, Wrap::Repeat), (3, 0, 128));
-        assert_eq!(linear8(0.0, 4, Wrap::Edge), (0, 0, 128));
+        assert_eq!(
+            linear8(1.5 / 4.0, Axis::normalized(4), Wrap::Repeat),
+            (1, 2, 0)
+        );
+        assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Repeat), (3, 0, 128));
+        assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Edge), (0, 0, 128));
     }
 
     /// A one-row 2D texture of `internal_format` with colour `texels` or depth `values`
@@ -1422,9 +1476,12 @@ mod tests {
         assert_eq!(mirror(-0.25), 0.25);
         assert_eq!(mirror(2.25), 0.25);
         assert_eq!(mirror(f32::NAN), 0.0);
-        assert_eq!(nearestf(1.1, 4, Wrap::Mirror), Some(3));
-        assert_eq!(nearestf(1.0, 4, Wrap::Mirror), Some(3));
-        assert_eq!(linearf(0.0, 4, Wrap::Mirror), (Some(0), Some(0), 0.5));
+        assert_eq!(nearestf(1.1, Axis::normalized(4), Wrap::Mirror), Some(3));
+        assert_eq!(nearestf(1.0, Axis::normalized(4), Wrap::Mirror), Some(3));
+        assert_eq!(
+            linearf(0.0, Axis::normalized(4), Wrap::Mirror),
+            (Some(0), Some(0), 0.5)
+        );
     }
 
     #[test]

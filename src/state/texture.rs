@@ -259,13 +259,28 @@ pub struct TextureState {
 }
 
 /// The texture objects of a context (name 0 is each target's default object).
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct TextureObjects {
     objects: HashMap<u32, TextureObject>,
     defaults: [TextureObject; DIMS],
     /// Proxy images (GL_PROXY_TEXTURE_1D/2D/3D): only their sizes are kept.
     proxies: [TextureObject; DIMS],
     next_name: u32,
+}
+
+impl Default for TextureObjects {
+    fn default() -> Self {
+        let object = |dim| TextureObject {
+            params: TexParams::initial(dim),
+            ..TextureObject::default()
+        };
+        TextureObjects {
+            objects: HashMap::new(),
+            defaults: Dim::ALL.map(object),
+            proxies: Dim::ALL.map(object),
+            next_name: 0,
+        }
+    }
 }
 
 impl TextureObjects {
@@ -409,7 +424,20 @@ impl Context {
                     )))
                 }
                 Some(_) => {}
-                None => object.dim = Some(dim),
+                None => {
+                    // The target's own defaults (a rectangle's wrap modes and filter,
+                    // Mesa's `finish_texture_init`); the rest as glPrioritizeTextures
+                    // may have left it.
+                    object.dim = Some(dim);
+                    let initial = TexParams::initial(dim);
+                    let p = &mut object.params;
+                    (p.min_filter, p.wrap_s, p.wrap_t, p.wrap_r) = (
+                        initial.min_filter,
+                        initial.wrap_s,
+                        initial.wrap_t,
+                        initial.wrap_r,
+                    );
+                }
             }
         }
         self.unit_mut().bound[dim as usize] = name;
@@ -469,6 +497,7 @@ impl Context {
         };
         let e = v as GLenum;
         let params = &mut self.bound_texture_mut(dim, false).params;
+        check_rect_parameter(dim, params, pname, v)?;
         match pname {
             GL_TEXTURE_MIN_FILTER => match e {
                 GL_NEAREST
@@ -579,7 +608,7 @@ impl Context {
         let Some((dim, proxy, face)) = Dim::from_image_target(target) else {
             return bad_enum("texture target", target);
         };
-        let level = check_level(level)?;
+        let level = check_level(dim, level)?;
         let object = if proxy {
             &self.textures.proxies[dim as usize]
         } else {
@@ -753,10 +782,11 @@ impl Context {
     }
 
     /// The texture unit `unit` samples, per its enables (a cube map wins over 3D, 3D
-    /// over 2D, 2D over 1D), whether or not it is complete.
+    /// over a rectangle, a rectangle over 2D, 2D over 1D: ARB_texture_rectangle),
+    /// whether or not it is complete.
     fn enabled_texture(&self, unit: usize) -> Option<(Dim, &TextureObject)> {
         let caps = &self.state.caps;
-        let dim = [Dim::Cube, Dim::Three, Dim::Two, Dim::One]
+        let dim = [Dim::Cube, Dim::Three, Dim::Rect, Dim::Two, Dim::One]
             .into_iter()
             .find(|&d| caps.on_in(unit, d.target()))?;
         Some((dim, self.bound_texture_in(unit, dim)))
@@ -806,6 +836,35 @@ impl Context {
     /// The texture the active unit's binding of `dim` names (for queries).
     pub fn texture_binding(&self, dim: Dim) -> u32 {
         self.unit().bound[dim as usize]
+    }
+}
+
+/// The parameters a rectangle texture refuses (ARB_texture_rectangle, as Mesa's
+/// `set_tex_parameteri`): a mipmap minification filter or a repeating wrap mode is
+/// GL_INVALID_ENUM, a base level other than 0 GL_INVALID_OPERATION, a maximum level
+/// above 0 GL_INVALID_VALUE (but for the value it has: Mesa returns before its checks
+/// when a parameter does not change). Other targets refuse none of these here.
+fn check_rect_parameter(dim: Dim, params: &TexParams, pname: GLenum, v: f32) -> GlResult {
+    if !dim.is_rect() {
+        return Ok(());
+    }
+    let e = v as GLenum;
+    match pname {
+        GL_TEXTURE_MIN_FILTER if !matches!(e, GL_NEAREST | GL_LINEAR) => {
+            bad_enum("rectangle texture minification filter", e)
+        }
+        GL_TEXTURE_WRAP_S | GL_TEXTURE_WRAP_T | GL_TEXTURE_WRAP_R
+            if matches!(e, GL_REPEAT | GL_MIRRORED_REPEAT) =>
+        {
+            bad_enum("rectangle texture wrap mode", e)
+        }
+        GL_TEXTURE_BASE_LEVEL if v.round() != 0.0 => {
+            Err(invalid_operation("a rectangle texture's base level is 0"))
+        }
+        GL_TEXTURE_MAX_LEVEL if v.round() > 0.0 && v.round() as i32 != params.max_level => {
+            Err(invalid_value("a rectangle texture's maximum level is 0"))
+        }
+        _ => Ok(()),
     }
 }
 
@@ -985,6 +1044,59 @@ mod tests {
             .get_tex_parameter(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC)
             .unwrap();
         assert_eq!(v, vec![GL_NEVER as f32]);
+    }
+
+    #[test]
+    fn rectangles_have_one_level_and_refuse_mipmaps_and_repeats() {
+        let mut c = Context::new(Visual::default());
+        let px = [255u8; 4 * 6];
+        let name = c.gen_textures(1).unwrap()[0];
+        c.bind_texture(GL_TEXTURE_RECTANGLE, name).unwrap();
+        let p = c.bound_texture(Dim::Rect).params;
+        assert_eq!(
+            (p.min_filter, p.wrap_s, p.wrap_t),
+            (GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE)
+        );
+        assert_eq!(
+            c.textures.defaults[Dim::Rect as usize].params.wrap_r,
+            GL_CLAMP_TO_EDGE
+        );
+        let image = rgba_image(3, 2, &px);
+        let level1 = c.tex_image(Dim::Two, GL_TEXTURE_RECTANGLE, 1, GL_RGBA as i32, 0, &image);
+        assert_eq!(level1.unwrap_err().code, GL_INVALID_VALUE);
+        let bordered = c.tex_image(Dim::Two, GL_TEXTURE_RECTANGLE, 0, GL_RGBA as i32, 1, &image);
+        assert_eq!(bordered.unwrap_err().code, GL_INVALID_VALUE);
+        c.tex_image(Dim::Two, GL_TEXTURE_RECTANGLE, 0, GL_RGBA as i32, 0, &image)
+            .unwrap();
+        let set = |c: &mut Context, pname, v: GLenum| {
+            c.tex_parameter(GL_TEXTURE_RECTANGLE, pname, &[v as f32])
+                .map_err(|e| e.code)
+        };
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST),
+            Err(GL_INVALID_ENUM)
+        );
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_WRAP_T, GL_REPEAT),
+            Err(GL_INVALID_ENUM)
+        );
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_WRAP_S, GL_MIRRORED_REPEAT),
+            Err(GL_INVALID_ENUM)
+        );
+        assert_eq!(
+            set(&mut c, GL_TEXTURE_BASE_LEVEL, 1),
+            Err(GL_INVALID_OPERATION)
+        );
+        assert_eq!(set(&mut c, GL_TEXTURE_MAX_LEVEL, 1), Err(GL_INVALID_VALUE));
+        assert_eq!(set(&mut c, GL_TEXTURE_WRAP_S, GL_CLAMP), Ok(()));
+        // The rectangle wins over 2D, 3D over the rectangle.
+        c.enable(GL_TEXTURE_2D, true).unwrap();
+        c.enable(GL_TEXTURE_RECTANGLE, true).unwrap();
+        assert_eq!(c.enabled_texture(0).map(|(d, _)| d), Some(Dim::Rect));
+        assert!(c.texturing().is_some(), "complete without mipmaps");
+        c.enable(GL_TEXTURE_3D, true).unwrap();
+        assert_eq!(c.enabled_texture(0).map(|(d, _)| d), Some(Dim::Three));
     }
 
     #[test]
