@@ -39,8 +39,10 @@ impl Fog {
     /// multiply-add, c·(−1/(end − start)) + end·(1/(end − start)), fused as llvmpipe
     /// runs it (the product is exact in f64, the sum rounded there and then to f32).
     /// Branch-free: with end = start the factor is NaN, so 1 (Mesa's takes 1 as the
-    /// scale there; a branch on it made valgrind report the line fuzz's fog state as
-    /// uninitialised, which is still to be looked into).
+    /// scale there). A branch on end = start once made memcheck report the line fuzz's
+    /// fog state as uninitialised (619c351); put back on 2026-12-24, `cargo test
+    /// --release --test fuzz memcheck` was clean, so the report came from elsewhere and
+    /// is gone.
     #[inline]
     pub fn factor(&self, c: f32) -> f32 {
         let f = match self.mode {
