@@ -29,23 +29,7 @@
 
 #include "egl_check.h"
 #include "x11_scene.h"
-
-static void expect_error(EGLint want, const char *what)
-{
-    EGLint got = eglGetError();
-    printf("%s: 0x%04x\n", what, (unsigned)got);
-    if (got != want) {
-        printf("FAILED: %s: 0x%04x expected\n", what, (unsigned)want);
-        failures++;
-    }
-}
-
-static int ignore_x_errors(Display *dpy, XErrorEvent *event)
-{
-    (void)dpy;
-    (void)event;
-    return 0;
-}
+#include "x11_errors.h"
 
 /* Waits for the window's MapNotify (selected with StructureNotifyMask). */
 static void wait_mapped(Display *dpy, Window win)

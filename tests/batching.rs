@@ -3,23 +3,16 @@
 
 use softgl::abi::*;
 use softgl::enums::*;
-use softgl::winsys::{self, osmesa::ContextAttribs};
+
+#[path = "support/in_process.rs"]
+mod in_process;
+use in_process::Current;
 
 const W: i32 = 200;
 const H: i32 = 150;
 
 fn render(one_batch: bool) -> Vec<u8> {
-    let context = ContextAttribs {
-        depth_bits: 24,
-        ..Default::default()
-    }
-    .create()
-    .expect("context");
-    let mut buffer = vec![0u8; (W * H * 4) as usize];
-    context
-        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
-        .expect("bound");
-    winsys::set_current(Some(context.context.clone()));
+    let current = Current::new(W, H, (24, 0), None);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_LIGHTING);
@@ -51,22 +44,7 @@ fn render(one_batch: bool) -> Vec<u8> {
     if one_batch {
         glEnd();
     }
-    let mut pixels = vec![0u8; (W * H * 4) as usize];
-    // SAFETY: W×H RGBA bytes with the default alignment of 4.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            W,
-            H,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            pixels.as_mut_ptr().cast(),
-        )
-    };
-    assert_eq!(glGetError(), GL_NO_ERROR);
-    winsys::set_current(None);
-    pixels
+    current.read(GL_RGBA, 4)
 }
 
 #[test]

@@ -8,25 +8,16 @@
 
 use softgl::abi::*;
 use softgl::enums::*;
-use softgl::winsys::{self, osmesa::ContextAttribs};
+
+#[path = "support/in_process.rs"]
+mod in_process;
+use in_process::Current;
 
 const W: i32 = 333;
 const H: i32 = 251;
 
 fn render(threads: usize) -> Vec<u8> {
-    let context = ContextAttribs {
-        depth_bits: 24,
-        stencil_bits: 8,
-        ..Default::default()
-    }
-    .create()
-    .expect("context");
-    let mut buffer = vec![0u8; (W * H * 4) as usize];
-    context
-        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
-        .expect("bound");
-    winsys::set_current(Some(context.context.clone()));
-    winsys::with_current(|c| c.renderer.set_threads(threads));
+    let current = Current::new(W, H, (24, 8), Some(threads));
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_STENCIL_TEST);
@@ -237,32 +228,8 @@ fn render(threads: usize) -> Vec<u8> {
     }
     glEnd();
     glDisable(GL_TEXTURE_2D);
-    let mut pixels = vec![0u8; (W * H * 5) as usize];
-    let (color, stencil) = pixels.split_at_mut((W * H * 4) as usize);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    // SAFETY: the buffers hold W×H RGBA bytes and W×H stencil bytes.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            W,
-            H,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            color.as_mut_ptr().cast(),
-        );
-        glReadPixels(
-            0,
-            0,
-            W,
-            H,
-            GL_STENCIL_INDEX,
-            GL_UNSIGNED_BYTE,
-            stencil.as_mut_ptr().cast(),
-        );
-    }
-    assert_eq!(glGetError(), GL_NO_ERROR);
-    winsys::set_current(None);
+    let mut pixels = current.read(GL_RGBA, 4);
+    pixels.extend(current.read(GL_STENCIL_INDEX, 1));
     pixels
 }
 
@@ -285,18 +252,7 @@ fn images_are_identical_for_every_thread_count() {
 /// glBlitFramebuffer and read back: the samples lie off the pixel centres, so a
 /// triangle's bands are the rows it touches rather than those whose centres it holds.
 fn render_multisampled(threads: usize) -> Vec<u8> {
-    let context = ContextAttribs {
-        depth_bits: 24,
-        ..Default::default()
-    }
-    .create()
-    .expect("context");
-    let mut buffer = vec![0u8; (W * H * 4) as usize];
-    context
-        .bind(buffer.as_mut_ptr() as usize, GL_UNSIGNED_BYTE, W, H)
-        .expect("bound");
-    winsys::set_current(Some(context.context.clone()));
-    winsys::with_current(|c| c.renderer.set_threads(threads));
+    let current = Current::new(W, H, (24, 0), Some(threads));
     let (mut fbo, mut buffers) = (0, [0u32; 2]);
     // SAFETY: one and two names.
     unsafe {
@@ -334,23 +290,7 @@ fn render_multisampled(threads: usize) -> Vec<u8> {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    let mut pixels = vec![0u8; (W * H * 4) as usize];
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    // SAFETY: the buffer holds W×H RGBA bytes.
-    unsafe {
-        glReadPixels(
-            0,
-            0,
-            W,
-            H,
-            GL_RGBA,
-            GL_UNSIGNED_BYTE,
-            pixels.as_mut_ptr().cast(),
-        )
-    };
-    assert_eq!(glGetError(), GL_NO_ERROR);
-    winsys::set_current(None);
-    pixels
+    current.read(GL_RGBA, 4)
 }
 
 #[test]
