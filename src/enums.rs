@@ -734,6 +734,16 @@ pub const GL_WRITE_ONLY: GLenum = 0x88B9;
 pub const GL_READ_WRITE: GLenum = 0x88BA;
 pub const GL_BUFFER_ACCESS: GLenum = 0x88BB;
 pub const GL_BUFFER_MAPPED: GLenum = 0x88BC;
+// ARB_map_buffer_range.
+pub const GL_MAP_READ_BIT: GLenum = 0x0001;
+pub const GL_MAP_WRITE_BIT: GLenum = 0x0002;
+pub const GL_MAP_INVALIDATE_RANGE_BIT: GLenum = 0x0004;
+pub const GL_MAP_INVALIDATE_BUFFER_BIT: GLenum = 0x0008;
+pub const GL_MAP_FLUSH_EXPLICIT_BIT: GLenum = 0x0010;
+pub const GL_MAP_UNSYNCHRONIZED_BIT: GLenum = 0x0020;
+pub const GL_BUFFER_ACCESS_FLAGS: GLenum = 0x911F;
+pub const GL_BUFFER_MAP_LENGTH: GLenum = 0x9120;
+pub const GL_BUFFER_MAP_OFFSET: GLenum = 0x9121;
 pub const GL_BUFFER_MAP_POINTER: GLenum = 0x88BD;
 pub const GL_STREAM_DRAW: GLenum = 0x88E0;
 pub const GL_STREAM_READ: GLenum = 0x88E1;

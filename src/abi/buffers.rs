@@ -1,4 +1,4 @@
-//! Buffer-object entry points (GL 1.5). The program's data is copied into and out of
+//! Buffer-object entry points (GL 1.5, and ARB_map_buffer_range's). The program's data is copied into and out of
 //! the core's stores here; none of these commands is compiled into display lists.
 
 use super::texture::{negative, read_n};
@@ -103,6 +103,27 @@ pub unsafe extern "C" fn glGetBufferSubData(
 #[no_mangle]
 pub extern "C" fn glMapBuffer(target: GLenum, access: GLenum) -> *mut GLvoid {
     gl("glMapBuffer", |c| c.map_buffer(target, access)) as *mut GLvoid
+}
+
+/// ARB_map_buffer_range: the address of bytes `offset..offset + length` of the store,
+/// valid until glUnmapBuffer (or glBufferData, or the buffer's deletion); NULL on error.
+#[no_mangle]
+pub extern "C" fn glMapBufferRange(
+    target: GLenum,
+    offset: GLintptr,
+    length: GLsizeiptr,
+    access: GLbitfield,
+) -> *mut GLvoid {
+    gl("glMapBufferRange", |c| {
+        c.map_buffer_range(target, offset, length, access)
+    }) as *mut GLvoid
+}
+
+#[no_mangle]
+pub extern "C" fn glFlushMappedBufferRange(target: GLenum, offset: GLintptr, length: GLsizeiptr) {
+    gl("glFlushMappedBufferRange", |c| {
+        c.flush_mapped_buffer_range(target, offset, length)
+    })
 }
 
 #[no_mangle]

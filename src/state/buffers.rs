@@ -9,7 +9,7 @@
 
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::types::GLenum;
+use crate::types::{GLbitfield, GLenum};
 use std::collections::HashMap;
 
 /// The largest store: Mesa (gallium's 32-bit resource sizes) fails above it with
@@ -27,8 +27,62 @@ pub struct BufferObject {
     deleted: bool,
     store: Box<[u8]>,
     usage: GLenum,
-    /// glMapBuffer's access while mapped.
-    mapped: Option<GLenum>,
+    /// The mapping, while mapped.
+    mapped: Option<Mapping>,
+}
+
+/// A mapped range of a buffer's store (glMapBuffer maps all of it).
+#[derive(Clone, Copy, Debug)]
+struct Mapping {
+    /// glMapBufferRange's access bits (glMapBuffer's access as the same bits).
+    flags: GLbitfield,
+    offset: usize,
+    length: usize,
+}
+
+impl Mapping {
+    /// GL_BUFFER_ACCESS: glMapBuffer's access that the bits amount to.
+    fn access(&self) -> GLenum {
+        match self.flags & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT) {
+            GL_MAP_READ_BIT => GL_READ_ONLY,
+            GL_MAP_WRITE_BIT => GL_WRITE_ONLY,
+            _ => GL_READ_WRITE,
+        }
+    }
+}
+
+/// glMapBufferRange's access bits (ARB_map_buffer_range; GL 4.4's persistent and
+/// coherent bits are unknown here, as in Mesa without ARB_buffer_storage).
+const MAP_BITS: GLbitfield = GL_MAP_READ_BIT
+    | GL_MAP_WRITE_BIT
+    | GL_MAP_INVALIDATE_RANGE_BIT
+    | GL_MAP_INVALIDATE_BUFFER_BIT
+    | GL_MAP_FLUSH_EXPLICIT_BIT
+    | GL_MAP_UNSYNCHRONIZED_BIT;
+
+/// The errors of glMapBufferRange's `access` in Mesa's order (`map_range_error_check`).
+fn check_map_bits(access: GLbitfield) -> GlResult {
+    if access & !MAP_BITS != 0 {
+        return Err(invalid_value(format!(
+            "access 0x{access:x} has unknown bits"
+        )));
+    }
+    if access & (GL_MAP_READ_BIT | GL_MAP_WRITE_BIT) == 0 {
+        return Err(invalid_operation(
+            "access has neither the read nor the write bit",
+        ));
+    }
+    let write_only =
+        GL_MAP_INVALIDATE_RANGE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT | GL_MAP_UNSYNCHRONIZED_BIT;
+    if access & GL_MAP_READ_BIT != 0 && access & write_only != 0 {
+        return Err(invalid_operation(
+            "a read mapping cannot invalidate or be unsynchronized",
+        ));
+    }
+    if access & GL_MAP_FLUSH_EXPLICIT_BIT != 0 && access & GL_MAP_WRITE_BIT == 0 {
+        return Err(invalid_operation("explicit flushes need the write bit"));
+    }
+    Ok(())
 }
 
 impl BufferObject {
@@ -318,8 +372,81 @@ impl Context {
         if object.store.is_empty() {
             return Err(invalid_operation("the buffer has no data store"));
         }
-        object.mapped = Some(access);
+        let flags = match access {
+            GL_READ_ONLY => GL_MAP_READ_BIT,
+            GL_WRITE_ONLY => GL_MAP_WRITE_BIT,
+            _ => GL_MAP_READ_BIT | GL_MAP_WRITE_BIT,
+        };
+        let length = object.store.len();
+        object.mapped = Some(Mapping {
+            flags,
+            offset: 0,
+            length,
+        });
         Ok(object.store.as_mut_ptr() as usize)
+    }
+
+    /// glMapBufferRange (ARB_map_buffer_range): the address of bytes `offset..offset +
+    /// length` of the store, with Mesa's errors in its order. The store is the
+    /// mapping's memory, so invalidating leaves the old contents (the spec allows any)
+    /// and flushes have nothing to do.
+    pub fn map_buffer_range(
+        &mut self,
+        target: GLenum,
+        offset: isize,
+        length: isize,
+        access: GLbitfield,
+    ) -> GlResult<usize> {
+        self.outside_begin_end()?;
+        let object = self.bound_object(target)?;
+        if offset < 0 {
+            return Err(invalid_value(format!("offset {offset} is negative")));
+        }
+        if length < 0 {
+            return Err(invalid_value(format!("length {length} is negative")));
+        }
+        if length == 0 {
+            return Err(invalid_operation("length is 0"));
+        }
+        check_map_bits(access)?;
+        let range = range(offset, length, object.store.len())?;
+        if object.mapped.is_some() {
+            return Err(invalid_operation("the buffer is already mapped"));
+        }
+        object.mapped = Some(Mapping {
+            flags: access,
+            offset: range.start,
+            length: range.len(),
+        });
+        Ok(object.store[range].as_mut_ptr() as usize)
+    }
+
+    /// glFlushMappedBufferRange: checks the range against the mapping, which must have
+    /// been made with GL_MAP_FLUSH_EXPLICIT_BIT (the writes are in the store already).
+    pub fn flush_mapped_buffer_range(
+        &mut self,
+        target: GLenum,
+        offset: isize,
+        length: isize,
+    ) -> GlResult {
+        self.outside_begin_end()?;
+        let object = self.bound_object(target)?;
+        if offset < 0 {
+            return Err(invalid_value(format!("offset {offset} is negative")));
+        }
+        if length < 0 {
+            return Err(invalid_value(format!("length {length} is negative")));
+        }
+        let Some(mapping) = object.mapped else {
+            return Err(invalid_operation("the buffer is not mapped"));
+        };
+        if mapping.flags & GL_MAP_FLUSH_EXPLICIT_BIT == 0 {
+            return Err(invalid_operation(
+                "the mapping was made without GL_MAP_FLUSH_EXPLICIT_BIT",
+            ));
+        }
+        range(offset, length, mapping.length)?;
+        Ok(())
     }
 
     pub fn unmap_buffer(&mut self, target: GLenum) -> GlResult<bool> {
@@ -337,8 +464,11 @@ impl Context {
         Ok(match pname {
             GL_BUFFER_SIZE => object.store.len() as i32,
             GL_BUFFER_USAGE => object.usage as i32,
-            GL_BUFFER_ACCESS => object.mapped.unwrap_or(GL_READ_WRITE) as i32,
+            GL_BUFFER_ACCESS => object.mapped.map_or(GL_READ_WRITE, |m| m.access()) as i32,
             GL_BUFFER_MAPPED => i32::from(object.mapped.is_some()),
+            GL_BUFFER_ACCESS_FLAGS => object.mapped.map_or(0, |m| m.flags) as i32,
+            GL_BUFFER_MAP_OFFSET => object.mapped.map_or(0, |m| m.offset) as i32,
+            GL_BUFFER_MAP_LENGTH => object.mapped.map_or(0, |m| m.length) as i32,
             _ => return bad_enum("buffer parameter", pname),
         })
     }
@@ -351,7 +481,7 @@ impl Context {
         }
         let object = self.bound_object(target)?;
         Ok(match object.mapped {
-            Some(_) => object.store.as_mut_ptr() as usize,
+            Some(mapping) => object.store[mapping.offset..].as_mut_ptr() as usize,
             None => 0,
         })
     }

@@ -30,6 +30,12 @@ pub const EXTENSIONS: &[Extension] = &[
     // fbo_renderbuffers, fbo_textures, fbo_blit, fbo_multisample, fbo_orientation,
     // depth_stencil_packed (GL 3.0's names: no suffix).
     ext("GL_ARB_framebuffer_object"),
+    // buffer_map_range (GL 3.0's names: no suffix).
+    Extension {
+        name: "GL_ARB_map_buffer_range",
+        suffix: "",
+        commands: &["glFlushMappedBufferRange", "glMapBufferRange"],
+    },
     // multitexture, multitexture_pixels (a glBitmap textured by two units at once takes
     // coordinates in Mesa that vary by row, which the spec does not give: not matched).
     Extension {
