@@ -278,7 +278,8 @@ pub fn draw_prepared(parts: &[Part], inputs: DrawInputs, fb: &mut Framebuffer) {
         let layout = if counts_rows(n) {
             Some(BandLayout::Balanced)
         } else {
-            (covered_area(&batches, state) >= PARALLEL_AREA).then_some(BandLayout::Interleaved)
+            (covered_area(&batches, state) >= PARALLEL_BATCH_AREA)
+                .then_some(BandLayout::Interleaved)
         };
         if let Some(layout) = layout {
             draw_triangles_in_bands(&batches, layout, inputs, fb);
@@ -333,6 +334,12 @@ fn for_each_queued_triangle(
 
 /// Triangles with more pixels than this are split across the worker threads by rows.
 const PARALLEL_AREA: i64 = 32 * 1024;
+
+/// Batches of few vertices whose triangles cover at least this many pixels (their
+/// bounding boxes) are drawn by all the threads in interleaved bands. At 32K, glxgears'
+/// batches (a 300×300 window) paid more for waking a thread than it saved: 4× the
+/// figure ran 10% more frames a second, and MuJoCo's loop no slower (bench/README.md).
+const PARALLEL_BATCH_AREA: i64 = 4 * PARALLEL_AREA;
 
 /// Rasterizes one set-up triangle: in bands of rows on `state.threads` threads when it
 /// is big enough to pay for them. Each thread owns its rows, and a pixel's result does
