@@ -57,6 +57,16 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_TEXTURE_STENCIL_SIZE",
     // EXT_packed_depth_stencil's glCopyPixels type, which Mesa takes in any GL.
     "GL_DEPTH_STENCIL_EXT",
+    // ARB_map_buffer_range's (GL 3.0's names), for `state::buffers`.
+    "GL_MAP_READ_BIT",
+    "GL_MAP_WRITE_BIT",
+    "GL_MAP_INVALIDATE_RANGE_BIT",
+    "GL_MAP_INVALIDATE_BUFFER_BIT",
+    "GL_MAP_FLUSH_EXPLICIT_BIT",
+    "GL_MAP_UNSYNCHRONIZED_BIT",
+    "GL_BUFFER_ACCESS_FLAGS",
+    "GL_BUFFER_MAP_LENGTH",
+    "GL_BUFFER_MAP_OFFSET",
     // ARB_framebuffer_object's (GL 3.0's), for the framebuffer objects of `state::fbo`.
     "GL_FRAMEBUFFER",
     "GL_READ_FRAMEBUFFER",
