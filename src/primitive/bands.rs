@@ -295,11 +295,14 @@ std::thread_local! {
 }
 
 /// Puts each filled triangle of `batches` into the bins of the bands (of rows from
-/// `starts`, up to `height`; of a `multisample` buffer or not) it may draw in, in order: once, where every thread would
-/// otherwise walk them all. Triangles that draw nothing are left out: wholly outside
-/// the view volume, or inside it and culled or without area (the tests
-/// [`draw_triangle`] makes); those crossing it go to every band. False (and nothing
-/// binned) when a batch has more vertices, or there are more batches, than a bin names.
+/// `starts`, up to `height`; of a `multisample` buffer or not) it may draw in, in
+/// order: once, where every thread would otherwise walk them all. A short draw inside
+/// the view volume that lies in few bands goes whole to each ([`Binned::Draw`]).
+/// Triangles that draw nothing are left out: wholly outside the view volume, or inside
+/// it and culled, without area or between two rows of pixel centres (the tests
+/// [`draw_triangle`] and the rasterizer make); those crossing it go to every band.
+/// False (and nothing binned) when a batch has more vertices, or there are more
+/// batches, than a bin names.
 pub(super) fn bin_triangles(
     batches: &[Batch],
     state: &DrawState,
@@ -324,6 +327,12 @@ pub(super) fn bin_triangles(
     let last_row = height as i64 - 1;
     // (max/min: `clamp` was left a call here.)
     let band_of = |y: i64| band_of_row[y.max(0).min(last_row) as usize] as usize;
+    // The first and last band that snapped y from `min` to `max` draws in; None when it
+    // draws no row of the buffer.
+    let bands_between = |min: i64, max: i64| {
+        let (y0, y1) = rows_drawn(min, max, multisample);
+        (y1 >= y0.max(0) && y0 <= last_row).then(|| (band_of(y0), band_of(y1)))
+    };
     let every_band = bins.len() - 1;
     for (b, batch) in batches.iter().enumerate() {
         let put = |bins: &mut [Vec<Binned>], v: [usize; 3], provoking: usize, edges: Edges| {
@@ -336,15 +345,14 @@ pub(super) fn bin_triangles(
                 (0, every_band)
             } else {
                 let p = [batch.snapped[a], batch.snapped[b2], batch.snapped[c]];
-                let (y0, y1) = rows_drawn(
+                let bands = bands_between(
                     p[0].1.min(p[1].1).min(p[2].1),
                     p[0].1.max(p[1].1).max(p[2].1),
-                    multisample,
                 );
-                if y1 < y0.max(0) || y0 > last_row || shown_face(&p, state).is_none() {
-                    return;
+                match bands {
+                    Some(bands) if shown_face(&p, state).is_some() => bands,
+                    _ => return,
                 }
-                (band_of(y0), band_of(y1))
             };
             let binned = Binned::Triangle {
                 v: v.map(|i| i as u32),
@@ -370,11 +378,9 @@ pub(super) fn bin_triangles(
                 let snapped = &batch.snapped[range];
                 let min = snapped.iter().fold(i64::MAX, |m, p| m.min(p.1));
                 let max = snapped.iter().fold(i64::MIN, |m, p| m.max(p.1));
-                let (y0, y1) = rows_drawn(min, max, multisample);
-                if y1 < y0.max(0) || y0 > last_row {
+                let Some((first, last)) = bands_between(min, max) else {
                     continue;
-                }
-                let (first, last) = (band_of(y0), band_of(y1));
+                };
                 if last - first < WHOLE_DRAW_BANDS {
                     let (batch, draw) = (b as u32, i as u32);
                     for bin in &mut bins[first..last + 1] {
