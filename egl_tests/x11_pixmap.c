@@ -30,7 +30,7 @@
 
 #include "egl_check.h"
 #include "x11_scene.h"
-#include "x11_errors.h"
+#include "x11_egl.h"
 
 /* A call softgl answers with the spec's error and Mesa does not check: on stderr. */
 static void unchecked(EGLDisplay dpy, EGLSurface s, EGLint want, const char *what)
@@ -92,23 +92,7 @@ int main(int argc, char **argv)
     check(dpy != EGL_NO_DISPLAY, "display");
     check(eglInitialize(dpy, NULL, NULL), "eglInitialize");
 
-    EGLint vid = (EGLint)XVisualIDFromVisual(DefaultVisual(x, screen));
-    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_PIXMAP_BIT, EGL_RENDERABLE_TYPE,
-                              EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                              EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
-    EGLConfig configs[256], config = NULL;
-    EGLint n = 0;
-    check(eglChooseConfig(dpy, attribs, configs, 256, &n) && n > 0,
-          "eglChooseConfig(EGL_PIXMAP_BIT)");
-    for (EGLint i = 0; i < n && !config; i++) {
-        EGLint v = 0, samples = -1, alpha = -1;
-        eglGetConfigAttrib(dpy, configs[i], EGL_NATIVE_VISUAL_ID, &v);
-        eglGetConfigAttrib(dpy, configs[i], EGL_SAMPLES, &samples);
-        eglGetConfigAttrib(dpy, configs[i], EGL_ALPHA_SIZE, &alpha);
-        if (v == vid && samples == 0 && alpha == 0)
-            config = configs[i];
-    }
-    check(config != NULL, "a pixmap config on the default visual");
+    EGLConfig config = default_visual_config(dpy, x, EGL_PIXMAP_BIT);
     if (!config)
         return 1;
     EGLint surface_type = 0;

@@ -29,7 +29,7 @@
 
 #include "egl_check.h"
 #include "x11_scene.h"
-#include "x11_errors.h"
+#include "x11_egl.h"
 
 /* Waits for the window's MapNotify (selected with StructureNotifyMask). */
 static void wait_mapped(Display *dpy, Window win)
@@ -73,22 +73,7 @@ int main(int argc, char **argv)
 
     /* The first RGB8 / depth 24 window config on the default visual. */
     Visual *default_visual = DefaultVisual(x, DefaultScreen(x));
-    EGLint vid = (EGLint)XVisualIDFromVisual(default_visual);
-    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE,
-                              EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                              EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
-    EGLConfig configs[256], config = NULL;
-    EGLint n = 0;
-    check(eglChooseConfig(dpy, attribs, configs, 256, &n) && n > 0, "eglChooseConfig");
-    for (EGLint i = 0; i < n && !config; i++) {
-        EGLint v = 0, samples = -1, alpha = -1;
-        eglGetConfigAttrib(dpy, configs[i], EGL_NATIVE_VISUAL_ID, &v);
-        eglGetConfigAttrib(dpy, configs[i], EGL_SAMPLES, &samples);
-        eglGetConfigAttrib(dpy, configs[i], EGL_ALPHA_SIZE, &alpha);
-        if (v == vid && samples == 0 && alpha == 0)
-            config = configs[i];
-    }
-    check(config != NULL, "a window config on the default visual");
+    EGLConfig config = default_visual_config(dpy, x, EGL_WINDOW_BIT);
     if (!config)
         return 1;
     EGLint surface_type = 0, visual_type = 0;
