@@ -868,6 +868,14 @@ typedef long GLsizeiptr;
 #define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 #define GL_TEXTURE_STENCIL_SIZE 0x88F1
 #define GL_DEPTH_STENCIL_EXT 0x84F9
+#define GL_PROVOKING_VERTEX 0x8E4F
+#define GL_FIRST_VERTEX_CONVENTION 0x8E4D
+#define GL_LAST_VERTEX_CONVENTION 0x8E4E
+#define GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION 0x8E4C
+#define GL_PROVOKING_VERTEX_EXT 0x8E4F
+#define GL_FIRST_VERTEX_CONVENTION_EXT 0x8E4D
+#define GL_LAST_VERTEX_CONVENTION_EXT 0x8E4E
+#define GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT 0x8E4C
 #define GL_MAP_READ_BIT 0x0001
 #define GL_MAP_WRITE_BIT 0x0002
 #define GL_MAP_INVALIDATE_RANGE_BIT 0x0004
@@ -1039,6 +1047,7 @@ GLAPI void APIENTRY glLogicOp(GLenum opcode);
 GLAPI void APIENTRY glCullFace(GLenum mode);
 GLAPI void APIENTRY glFrontFace(GLenum mode);
 GLAPI void APIENTRY glShadeModel(GLenum mode);
+GLAPI void APIENTRY glProvokingVertex(GLenum mode);
 GLAPI void APIENTRY glPointSize(GLfloat size);
 GLAPI void APIENTRY glPointParameterf(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glPointParameterfv(GLenum pname, const GLfloat *params);

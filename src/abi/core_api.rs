@@ -478,6 +478,11 @@ pub extern "C" fn glShadeModel(mode: GLenum) {
 }
 
 #[no_mangle]
+pub extern "C" fn glProvokingVertex(mode: GLenum) {
+    gl_cmd("glProvokingVertex", move |c| c.provoking_vertex(mode))
+}
+
+#[no_mangle]
 pub extern "C" fn glPointSize(size: GLfloat) {
     gl_cmd("glPointSize", move |c| c.point_size(size))
 }

@@ -140,7 +140,7 @@ pub(super) fn covered_area(batches: &[Batch], state: &DrawState) -> i64 {
     let mut area = 0;
     for batch in batches {
         for (i, draw) in batch.draws.iter().enumerate() {
-            let decomposition = batch.decomposition(i, state.pipeline_quads);
+            let decomposition = batch.decomposition(i, state);
             for_each_queued_triangle(draw, decomposition, |v, _, _| {
                 area += match batch.extent(v) {
                     Extent::Outside => 0,
@@ -227,7 +227,7 @@ pub(super) fn draw_triangles_in_bands(
                     }
                     Binned::Draw { batch, draw } => {
                         let (batch, i) = (&batches[batch as usize], draw as usize);
-                        let decomposition = batch.decomposition(i, state.pipeline_quads);
+                        let decomposition = batch.decomposition(i, state);
                         let draw = &batch.draws[i];
                         for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
                             draw_triangle(
@@ -390,8 +390,8 @@ pub(super) fn bin_triangles(
                 }
             }
             let strip = draw.mode == Mode::TriangleStrip;
-            if !strip && draw.mode != Mode::Triangles {
-                let decomposition = batch.decomposition(i, state.pipeline_quads);
+            if (!strip && draw.mode != Mode::Triangles) || state.provoking_first {
+                let decomposition = batch.decomposition(i, state);
                 for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
                     put(bins, v, provoking, edges)
                 });

@@ -25,15 +25,23 @@ pub(crate) struct Decomposition<'a> {
     /// From the chunk holding the draw's first vertex: whether each chunk of the run
     /// holds a vertex outside the view volume.
     pub chunks: &'a [bool],
+    /// GL_FIRST_VERTEX_CONVENTION: the first vertex of each triangle provokes (quads
+    /// and quad strips keep their last, as Mesa's llvmpipe does), and each triangle
+    /// lists it first.
+    pub first_vertex: bool,
 }
 
 impl Decomposition<'_> {
-    /// Every primitive through the pipeline (feedback and selection take that path).
-    pub const PIPELINE: Decomposition<'static> = Decomposition {
-        everywhere: true,
-        run: 0,
-        chunks: &[],
-    };
+    /// Every primitive through the pipeline (feedback and selection take that path),
+    /// with the provoking vertex convention `first_vertex`.
+    pub const fn pipeline_only(first_vertex: bool) -> Decomposition<'static> {
+        Decomposition {
+            everywhere: true,
+            run: 0,
+            chunks: &[],
+            first_vertex,
+        }
+    }
 
     /// Whether the primitive starting at the draw's vertex `at` goes through the
     /// pipeline.
@@ -78,14 +86,24 @@ pub(super) fn clipped_chunks(parts: &[Part]) -> (Vec<bool>, Vec<usize>) {
 }
 
 /// The segments of `n` vertices in a line mode: (start, end, provoking vertex, whether
-/// the segment starts its primitive — where Mesa resets the line stipple).
-pub(crate) fn for_each_segment(mode: Mode, n: usize, mut f: impl FnMut(usize, usize, usize, bool)) {
+/// the segment starts its primitive — where Mesa resets the line stipple). The
+/// provoking vertex is the end, or the start with `first_vertex`.
+pub(crate) fn for_each_segment(
+    mode: Mode,
+    n: usize,
+    first_vertex: bool,
+    mut f: impl FnMut(usize, usize, usize, bool),
+) {
+    let mut segment = |a: usize, b: usize, reset: bool| {
+        let provoking = if first_vertex { a } else { b };
+        f(a, b, provoking, reset)
+    };
     match mode {
-        Mode::Lines => (0..n / 2).for_each(|i| f(2 * i, 2 * i + 1, 2 * i + 1, true)),
+        Mode::Lines => (0..n / 2).for_each(|i| segment(2 * i, 2 * i + 1, true)),
         Mode::LineStrip | Mode::LineLoop if n >= 2 => {
-            (0..n - 1).for_each(|i| f(i, i + 1, i + 1, i == 0));
+            (0..n - 1).for_each(|i| segment(i, i + 1, i == 0));
             if mode == Mode::LineLoop {
-                f(n - 1, 0, 0, false);
+                segment(n - 1, 0, false);
             }
         }
         _ => {}
@@ -114,6 +132,9 @@ pub(crate) fn for_each_triangle(
         };
         triangle([a, b, c], provoking, edges, first)
     };
+    if decomposition.first_vertex {
+        return first_vertex_triangles(mode, n, decomposition, tri);
+    }
     match mode {
         Mode::Triangles => (0..n / 3).for_each(|i| {
             tri(3 * i, 3 * i + 1, 3 * i + 2, 3 * i + 2, 0b111, true);
@@ -153,6 +174,54 @@ pub(crate) fn for_each_triangle(
             let last = u8::from(i + 2 == n - 1) << 1;
             let first = u8::from(i == 0) << 2;
             tri(i + 1, i + 2, 0, 0, 0b001 | last | first, i == 0)
+        }),
+        _ => {}
+    }
+}
+
+/// [`for_each_triangle`]'s triangles under GL_FIRST_VERTEX_CONVENTION, in Mesa's order
+/// (its draw module's, `draw_decompose_tmp.h`, and llvmpipe's `lp_setup_vbuf.c`): each
+/// triangle lists its provoking vertex first, a strip's odd triangles swap their last
+/// two vertices, and quads and quad strips keep their last vertex as the provoking one.
+fn first_vertex_triangles(
+    mode: Mode,
+    n: usize,
+    decomposition: Decomposition,
+    mut tri: impl FnMut(usize, usize, usize, usize, u8, bool),
+) {
+    match mode {
+        Mode::Triangles => (0..n / 3).for_each(|i| {
+            tri(3 * i, 3 * i + 1, 3 * i + 2, 3 * i, 0b111, true);
+        }),
+        Mode::TriangleStrip => (0..n.saturating_sub(2)).for_each(|i| {
+            if i % 2 == 0 {
+                tri(i, i + 1, i + 2, i, 0b111, true)
+            } else {
+                tri(i, i + 2, i + 1, i, 0b111, true)
+            }
+        }),
+        Mode::TriangleFan => {
+            (0..n.saturating_sub(2)).for_each(|i| tri(i + 1, i + 2, 0, i + 1, 0b111, true))
+        }
+        Mode::Quads => (0..n / 4).for_each(|i| {
+            let q = 4 * i;
+            tri(q + 3, q, q + 1, q + 3, 0b011, true);
+            tri(q + 3, q + 1, q + 2, q + 3, 0b110, false);
+        }),
+        Mode::QuadStrip => (0..n.saturating_sub(2) / 2).for_each(|i| {
+            let q = 2 * i;
+            if decomposition.pipeline(q) {
+                tri(q + 3, q + 2, q, q + 3, 0b011, true);
+                tri(q + 3, q, q + 1, q + 3, 0b110, false);
+            } else {
+                tri(q, q + 1, q + 3, q + 3, 0b011, true);
+                tri(q + 2, q, q + 3, q + 3, 0b101, false);
+            }
+        }),
+        Mode::Polygon => (0..n.saturating_sub(2)).for_each(|i| {
+            let first = u8::from(i == 0);
+            let last = u8::from(i + 2 == n - 1) << 2;
+            tri(0, i + 1, i + 2, 0, 0b010 | first | last, i == 0)
         }),
         _ => {}
     }

@@ -188,6 +188,8 @@ pub struct DrawState {
     pub cull: Option<CullFace>,
     pub front_face_ccw: bool,
     pub flat: bool,
+    /// GL_FIRST_VERTEX_CONVENTION (glProvokingVertex): see [`Decomposition::first_vertex`].
+    pub provoking_first: bool,
     /// Two-sided lighting: back-facing polygons take the back colours.
     pub two_sided: bool,
     /// Add the secondary colour per fragment, after texturing: GL_SEPARATE_SPECULAR_COLOR

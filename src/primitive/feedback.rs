@@ -68,7 +68,7 @@ pub fn feedback(
         Mode::Lines | Mode::LineStrip | Mode::LineLoop => {
             // Mesa's draw module resets the line stipple only for polygon outlines,
             // so lines never feed back GL_LINE_RESET_TOKEN (measured).
-            for_each_segment(mode, n, |a, b, _, _| {
+            for_each_segment(mode, n, state.provoking_first, |a, b, _, _| {
                 if let Some((a, b)) = clip_line(&vertices[a], &vertices[b]) {
                     let (a, b) = (window(&a, state, height, 0), window(&b, state, height, 0));
                     sink.line(&a, &b);
@@ -77,7 +77,8 @@ pub fn feedback(
         }
         _ => {
             let (mut clipped, mut work) = (Vec::new(), Vec::new());
-            for_each_triangle(mode, n, Decomposition::PIPELINE, |v, _, edges, first| {
+            let decomposition = Decomposition::pipeline_only(state.provoking_first);
+            for_each_triangle(mode, n, decomposition, |v, _, edges, first| {
                 let corners = v.map(|i| &vertices[i]);
                 let codes = corners.map(ClipVertex::outcode);
                 if codes[0] & codes[1] & codes[2] != 0 {
@@ -144,7 +145,9 @@ fn triangle(
         PolygonMode::Fill => sink.triangle([&w[0], &w[1], &w[2]]),
         mode => {
             if state.flat {
-                let provoking = w[2].color;
+                // The pipeline's triangles list their provoking vertex last, or first
+                // under GL_FIRST_VERTEX_CONVENTION.
+                let provoking = w[if state.provoking_first { 0 } else { 2 }].color;
                 w.iter_mut().for_each(|v| v.color = provoking);
             }
             let drawn = |k: usize| edges.mask & (1 << k) != 0 && (!edges.flags || v[k].edge);

@@ -132,12 +132,14 @@ impl<'a> Batch<'a> {
         )
     }
 
-    /// How the quads of draw `i` decompose (`everywhere`: [`DrawState::pipeline_quads`]).
-    fn decomposition(&self, i: usize, everywhere: bool) -> Decomposition<'a> {
+    /// How draw `i` decomposes under `state` ([`DrawState::pipeline_quads`] and
+    /// [`DrawState::provoking_first`]).
+    fn decomposition(&self, i: usize, state: &DrawState) -> Decomposition<'a> {
         Decomposition {
-            everywhere,
+            everywhere: state.pipeline_quads,
             run: self.draws[i].run,
             chunks: self.chunks.get(self.firsts[i]..).unwrap_or(&[]),
+            first_vertex: state.provoking_first,
         }
     }
 
@@ -245,7 +247,7 @@ pub fn draw(
                     &mut fragments,
                 )
             };
-            for_each_segment(mode, n, segment)
+            for_each_segment(mode, n, state.provoking_first, segment)
         }
         _ => {
             let part = Part {
@@ -307,7 +309,7 @@ pub fn draw_prepared(parts: &[Part], inputs: DrawInputs, fb: &mut Framebuffer) {
 fn draw_queued(batch: &Batch, inputs: DrawInputs, scratch: &mut Scratch, sink: &mut Sink) {
     let DrawInputs { state, .. } = inputs;
     for (i, draw) in batch.draws.iter().enumerate() {
-        let decomposition = batch.decomposition(i, state.pipeline_quads);
+        let decomposition = batch.decomposition(i, state);
         for_each_queued_triangle(draw, decomposition, |v, provoking, edges| {
             if let Sink::Bands(bands) = sink {
                 prefetch_pixels(batch, v[0] + PREFETCH_AHEAD, bands);

@@ -167,6 +167,7 @@ impl Context {
             cull,
             front_face_ccw: s.front_face == GL_CCW,
             flat: s.shade_model == GL_FLAT,
+            provoking_first: s.provoking_vertex == GL_FIRST_VERTEX_CONVENTION,
             two_sided: s.caps.on(GL_LIGHTING) && s.light_model.two_side,
             color_sum: if s.caps.on(GL_LIGHTING) {
                 s.light_model.separate_specular

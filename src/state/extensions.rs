@@ -101,6 +101,12 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // point_sprite (GL_NV_point_sprite: Mesa 22.3 does not advertise it on llvmpipe).
     ext("GL_ARB_point_sprite"),
+    // provoking_first (GL 3.2's names: no suffix).
+    Extension {
+        name: "GL_ARB_provoking_vertex",
+        suffix: "",
+        commands: &["glProvokingVertex"],
+    },
     // tex_shadow (a 1D texture compares t, a cube map 1, as Mesa's).
     ext("GL_ARB_shadow"),
     // tex_wrap.
@@ -277,6 +283,12 @@ pub const EXTENSIONS: &[Extension] = &[
         name: "GL_EXT_point_parameters",
         suffix: "EXT",
         commands: &["glPointParameterf", "glPointParameterfv"],
+    },
+    // provoking_first.
+    Extension {
+        name: "GL_EXT_provoking_vertex",
+        suffix: "EXT",
+        commands: &["glProvokingVertex"],
     },
     // light_normalize, light_state.
     ext("GL_EXT_rescale_normal"),

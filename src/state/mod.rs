@@ -168,6 +168,8 @@ pub struct State {
     pub cull_face: GLenum,
     pub front_face: GLenum,
     pub shade_model: GLenum,
+    /// glProvokingVertex's convention (no glPushAttrib group keeps it, as on Mesa).
+    pub provoking_vertex: GLenum,
     pub point_size: f32,
     /// glPointParameter's limits, fade threshold and attenuation.
     pub point: points::PointParams,
@@ -248,6 +250,7 @@ impl State {
             cull_face: GL_BACK,
             front_face: GL_CCW,
             shade_model: GL_SMOOTH,
+            provoking_vertex: GL_LAST_VERTEX_CONVENTION,
             point_size: 1.0,
             point: Default::default(),
             line_width: 1.0,
@@ -841,6 +844,17 @@ impl Context {
         match mode {
             GL_FLAT | GL_SMOOTH | GL_PHONG_WIN => self.state.shade_model = mode,
             _ => return bad_enum("shade model", mode),
+        }
+        Ok(())
+    }
+
+    pub fn provoking_vertex(&mut self, mode: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        match mode {
+            GL_FIRST_VERTEX_CONVENTION | GL_LAST_VERTEX_CONVENTION => {
+                self.state.provoking_vertex = mode
+            }
+            _ => return bad_enum("provoking vertex convention", mode),
         }
         Ok(())
     }

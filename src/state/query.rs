@@ -170,6 +170,10 @@ impl Context {
             GL_CULL_FACE_MODE => int(s.cull_face.into()),
             GL_FRONT_FACE => int(s.front_face.into()),
             GL_SHADE_MODEL => int(s.shade_model.into()),
+            GL_PROVOKING_VERTEX => int(s.provoking_vertex.into()),
+            // llvmpipe's quads keep their last vertex (PIPE_CAP_QUADS_FOLLOW_PROVOKING_
+            // VERTEX_CONVENTION is 0).
+            GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION => b(false),
             GL_PERSPECTIVE_CORRECTION_HINT => int(s.hints.perspective_correction.into()),
             GL_POINT_SMOOTH_HINT => int(s.hints.point_smooth.into()),
             GL_LINE_SMOOTH_HINT => int(s.hints.line_smooth.into()),

@@ -57,6 +57,16 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_TEXTURE_STENCIL_SIZE",
     // EXT_packed_depth_stencil's glCopyPixels type, which Mesa takes in any GL.
     "GL_DEPTH_STENCIL_EXT",
+    // ARB/EXT_provoking_vertex's (GL 3.2's names and the EXT ones), for
+    // `primitive::decompose`.
+    "GL_PROVOKING_VERTEX",
+    "GL_FIRST_VERTEX_CONVENTION",
+    "GL_LAST_VERTEX_CONVENTION",
+    "GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION",
+    "GL_PROVOKING_VERTEX_EXT",
+    "GL_FIRST_VERTEX_CONVENTION_EXT",
+    "GL_LAST_VERTEX_CONVENTION_EXT",
+    "GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT",
     // ARB_map_buffer_range's (GL 3.0's names), for `state::buffers`.
     "GL_MAP_READ_BIT",
     "GL_MAP_WRITE_BIT",
