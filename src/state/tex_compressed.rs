@@ -7,7 +7,9 @@
 //! was given and covers whole 4×4 blocks or reaches the image's edge
 //! (GL_INVALID_OPERATION). The pixel store does not apply to compressed bytes.
 
-use super::tex_image::{check_level, check_size, decode, set_level, write_blocks, Size};
+use super::tex_image::{
+    check_level, check_memory, check_size, decode, set_level, write_blocks, Size,
+};
 use super::texture::TextureObject;
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::memory;
@@ -69,7 +71,8 @@ impl Context {
             )));
         }
         let format = InternalFormat::from_gl(internal_format).expect("an S3TC format");
-        let sized = check_size(dim, level as i32, size, 0);
+        let sized =
+            check_size(dim, level as i32, size, 0).and_then(|_| check_memory(dim, &format, size));
         let (w, h, d) = (size.0 as usize, size.1 as usize, size.2 as usize);
         if proxy {
             let image = sized.is_ok().then(|| TexImage {

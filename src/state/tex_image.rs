@@ -7,7 +7,7 @@ use super::readback::pack_error;
 use super::texture::{
     TextureObject, MAX_3D_TEXTURE_SIZE, MAX_CUBE_MAP_TEXTURE_SIZE, MAX_LEVELS, MAX_TEXTURE_SIZE,
 };
-use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
+use super::{bad_enum, invalid_operation, invalid_value, Context, GlError, GlResult};
 use crate::enums::*;
 use crate::memory;
 use crate::pixels::format::Basic;
@@ -57,6 +57,75 @@ pub(super) fn check_size(
         return Err(invalid_value(format!(
             "size {width}x{height}x{depth} with border {border} is outside 0..={max} at level {level}"
         )));
+    }
+    Ok(())
+}
+
+/// The most memory one texture may take on llvmpipe (`LP_MAX_TEXTURE_SIZE`, 2 GiB).
+const LLVMPIPE_MAX_TEXTURE_BYTES: u64 = 2 << 30;
+
+/// Whether Mesa on llvmpipe has room for an image of `size` (border included) at a
+/// level of a texture of `dim` in `format`: its `st_TestProxyTexImage`, which lays out
+/// the image's mipmap chain as `llvmpipe_texture_layout` would (a rectangle's one
+/// level; the proxy object's default minifying filter asks for every level below the
+/// image) and compares its bytes with `LLVMPIPE_MAX_TEXTURE_BYTES`. Uncompressed rows
+/// are padded to 4 texels and 64 bytes and 2D images to 4 rows, each level to 64
+/// bytes; a texel takes the bytes of Mesa's format for `format` (its bits rounded up to
+/// 1, 2, 4 or 8 bytes). Too large is GL_OUT_OF_MEMORY, or an empty proxy image.
+pub(super) fn check_memory(
+    dim: Dim,
+    format: &InternalFormat,
+    (width, height, depth): Size,
+) -> GlResult {
+    let (w, h, d) = (width as u64, height as u64, depth as u64);
+    if w == 0 || h == 0 || d == 0 {
+        return Ok(());
+    }
+    let (h, d, slices) = match dim {
+        Dim::One => (1, 1, 1),
+        Dim::Two | Dim::Rect => (h, 1, 1),
+        Dim::Cube => (h, 1, 6),
+        Dim::Three => (h, d, 0),
+    };
+    let levels = if dim.is_rect() {
+        1
+    } else {
+        log2(w.max(h).max(d) as usize) as u32 + 1
+    };
+    let texel_bytes = match format.compression {
+        Some(_) => 0,
+        None => {
+            let bits: u32 = format.bits.iter().map(|&b| b as u32).sum::<u32>()
+                + format.depth as u32
+                + format.stencil as u32;
+            (bits.div_ceil(8)).next_power_of_two() as u64
+        }
+    };
+    let align = |n: u64, to: u64| n.div_ceil(to) * to;
+    let mut total = 0u64;
+    for level in 0..levels {
+        let (lw, lh, ld) = (
+            (w >> level).max(1),
+            (h >> level).max(1),
+            (d >> level).max(1),
+        );
+        let image = match format.compression {
+            Some(c) => lw.div_ceil(4) * lh.div_ceil(4) * c.block_bytes() as u64,
+            None => {
+                let rows = if dim == Dim::One { lh } else { align(lh, 4) };
+                align(align(lw, 4) * texel_bytes, 64) * rows
+            }
+        };
+        let slices = if slices == 0 { ld } else { slices };
+        total += align(image * slices, 64);
+    }
+    if total > LLVMPIPE_MAX_TEXTURE_BYTES {
+        return Err(GlError::new(
+            GL_OUT_OF_MEMORY,
+            format!(
+                "a {width}x{height}x{depth} image and its mipmaps take {total} bytes, more than llvmpipe's 2 GiB for a texture"
+            ),
+        ));
     }
     Ok(())
 }
@@ -298,7 +367,8 @@ impl Context {
         let size = (image.width, height, depth);
         check_border_and_signs(dim, size, border)?;
         check_depth(dim, &format, image.format, image.ty)?;
-        let sized = check_size(dim, level as i32, size, border);
+        let sized = check_size(dim, level as i32, size, border)
+            .and_then(|_| check_memory(dim, &format, size));
         if proxy {
             crate::pixels::unpack::parse(image.format, image.ty).map_err(pack_error)?;
             let object = self.bound_texture_mut(dim, true);
@@ -356,10 +426,13 @@ impl Context {
                 Texels::Depth(depth)
             }
         } else {
-            let rgba = full.rgba8(&self.state.pixel_transfer)?;
-            Texels::Color(stripped((iw, ih, id), inside, |at| {
-                format.texel(rgba.as_ref().map_or([0, 0, 0, 0], |px| px[at]))
-            })?)
+            match full.rgba8(&self.state.pixel_transfer)? {
+                Some(rgba) => {
+                    Texels::Color(stripped((iw, ih, id), inside, |at| format.texel(rgba[at]))?)
+                }
+                // A NULL image's texels are all the same.
+                None => Texels::Color(memory::filled(iw * ih * id, format.texel([0; 4]))?),
+            }
         };
         self.store_image(
             dim,
@@ -659,16 +732,16 @@ impl Context {
             Some(Texels::Color(rgba)) => rgba,
             Some(Texels::Depth(z)) => {
                 if let Some(values) = image.depth_values.as_mut() {
-                    write_box(values, (w, h, d), at, &z)?;
+                    write_box(values, (w, h, d), at, &z, |z| z)?;
                 }
                 return Ok(());
             }
             Some(Texels::DepthStencil(z, s)) => {
                 if let Some(values) = image.depth_values.as_mut() {
-                    write_box(values, (w, h, d), at, &z)?;
+                    write_box(values, (w, h, d), at, &z, |z| z)?;
                 }
                 if let Some(values) = image.stencil_values.as_mut() {
-                    write_box(values, (w, h, d), at, &s)?;
+                    write_box(values, (w, h, d), at, &s, |s| s)?;
                 }
                 return Ok(());
             }
@@ -680,15 +753,7 @@ impl Context {
             let blocks = encode(c, &texels, (w, h, d))?;
             return write_blocks(image, c, (x, y, z), (w, h, d), &blocks);
         }
-        if Arc::get_mut(&mut image.texels).is_none() {
-            // Shared with a draw still holding it: written into a copy.
-            image.texels = Arc::new(memory::copied(&image.texels)?);
-        }
-        let texels = Arc::make_mut(&mut image.texels);
-        for_box((w, h, d), |i, j, k| {
-            texels[at(i, j, k)] = format.texel(rgba[(k * h + j) * w + i])
-        });
-        Ok(())
+        write_box(&mut image.texels, (w, h, d), at, &rgba, |t| format.texel(t))
     }
 
     /// glTexSubImage1D / 2D / 3D.
@@ -855,7 +920,9 @@ impl Context {
         } else {
             height
         };
-        check_size(dim, level as i32, (width, height, 1 + 2 * border), border)?;
+        let size = (width, height, 1 + 2 * border);
+        check_size(dim, level as i32, size, border)?;
+        check_memory(dim, &format, size)?;
         let b = border as usize;
         let (w, h) = (width as usize, height as usize);
         let (iw, ih) = (w - 2 * b, h - 2 * b);
@@ -1100,21 +1167,30 @@ fn unpack_float_z(z: u32, bits: u8) -> f32 {
     }
 }
 
-/// Writes `src` (a w×h×d box, row by row, slice by slice) into `values` at `at(i, j,
-/// k)`; values shared with a draw still holding them are written into a copy.
-fn write_box<T: Copy>(
-    values: &mut Arc<Vec<T>>,
+/// Writes `src` (a w×h×d box, row by row, slice by slice) through `convert` into
+/// `values`, whose texel (i, j, k) of the box is at `at(i, j, k)` (a row's texels one
+/// after another); values shared with a draw still holding them are written into a
+/// copy.
+fn write_box<T: Copy, U: Clone>(
+    values: &mut Arc<Vec<U>>,
     (w, h, d): (usize, usize, usize),
     at: impl Fn(usize, usize, usize) -> usize,
     src: &[T],
+    convert: impl Fn(T) -> U,
 ) -> GlResult {
     if Arc::get_mut(values).is_none() {
         *values = Arc::new(memory::copied(values)?);
     }
     let values = Arc::make_mut(values);
-    for_box((w, h, d), |i, j, k| {
-        values[at(i, j, k)] = src[(k * h + j) * w + i]
-    });
+    for k in 0..d {
+        for j in 0..h {
+            let row = &mut values[at(0, j, k)..][..w];
+            let from = &src[(k * h + j) * w..][..w];
+            for (value, &s) in row.iter_mut().zip(from) {
+                *value = convert(s);
+            }
+        }
+    }
     Ok(())
 }
 

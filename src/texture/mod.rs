@@ -301,6 +301,7 @@ impl InternalFormat {
     /// An RGBA colour in [0, 1] as the texel the format stores, in the form the sampler
     /// reads: luminance in R, G and B (alpha 1), intensity in all four, alpha alone with
     /// black, missing alpha 1. Components of fewer than 8 bits are narrowed.
+    #[inline]
     pub fn texel(&self, rgba: [u8; 4]) -> [u8; 4] {
         let compressed = self.compression.is_some();
         let q = |v: u8, bits: u8| -> u8 {
