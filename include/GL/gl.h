@@ -868,6 +868,38 @@ typedef long GLsizeiptr;
 #define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 #define GL_TEXTURE_STENCIL_SIZE 0x88F1
 #define GL_DEPTH_STENCIL_EXT 0x84F9
+#define GL_VERTEX_ARRAY_EXT 0x8074
+#define GL_NORMAL_ARRAY_EXT 0x8075
+#define GL_COLOR_ARRAY_EXT 0x8076
+#define GL_INDEX_ARRAY_EXT 0x8077
+#define GL_TEXTURE_COORD_ARRAY_EXT 0x8078
+#define GL_EDGE_FLAG_ARRAY_EXT 0x8079
+#define GL_VERTEX_ARRAY_SIZE_EXT 0x807A
+#define GL_VERTEX_ARRAY_TYPE_EXT 0x807B
+#define GL_VERTEX_ARRAY_STRIDE_EXT 0x807C
+#define GL_VERTEX_ARRAY_COUNT_EXT 0x807D
+#define GL_NORMAL_ARRAY_TYPE_EXT 0x807E
+#define GL_NORMAL_ARRAY_STRIDE_EXT 0x807F
+#define GL_NORMAL_ARRAY_COUNT_EXT 0x8080
+#define GL_COLOR_ARRAY_SIZE_EXT 0x8081
+#define GL_COLOR_ARRAY_TYPE_EXT 0x8082
+#define GL_COLOR_ARRAY_STRIDE_EXT 0x8083
+#define GL_COLOR_ARRAY_COUNT_EXT 0x8084
+#define GL_INDEX_ARRAY_TYPE_EXT 0x8085
+#define GL_INDEX_ARRAY_STRIDE_EXT 0x8086
+#define GL_INDEX_ARRAY_COUNT_EXT 0x8087
+#define GL_TEXTURE_COORD_ARRAY_SIZE_EXT 0x8088
+#define GL_TEXTURE_COORD_ARRAY_TYPE_EXT 0x8089
+#define GL_TEXTURE_COORD_ARRAY_STRIDE_EXT 0x808A
+#define GL_TEXTURE_COORD_ARRAY_COUNT_EXT 0x808B
+#define GL_EDGE_FLAG_ARRAY_STRIDE_EXT 0x808C
+#define GL_EDGE_FLAG_ARRAY_COUNT_EXT 0x808D
+#define GL_VERTEX_ARRAY_POINTER_EXT 0x808E
+#define GL_NORMAL_ARRAY_POINTER_EXT 0x808F
+#define GL_COLOR_ARRAY_POINTER_EXT 0x8090
+#define GL_INDEX_ARRAY_POINTER_EXT 0x8091
+#define GL_TEXTURE_COORD_ARRAY_POINTER_EXT 0x8092
+#define GL_EDGE_FLAG_ARRAY_POINTER_EXT 0x8093
 #define GL_PROVOKING_VERTEX 0x8E4F
 #define GL_FIRST_VERTEX_CONVENTION 0x8E4D
 #define GL_LAST_VERTEX_CONVENTION 0x8E4E
@@ -970,6 +1002,12 @@ GLAPI void APIENTRY glDisableClientState(GLenum cap);
 GLAPI void APIENTRY glPushClientAttrib(GLbitfield mask);
 GLAPI void APIENTRY glPopClientAttrib(void);
 GLAPI void APIENTRY glGetPointerv(GLenum pname, GLvoid **params);
+GLAPI void APIENTRY glVertexPointerEXT(GLint size, GLenum type_, GLsizei stride, GLsizei count, const GLvoid *pointer_);
+GLAPI void APIENTRY glNormalPointerEXT(GLenum type_, GLsizei stride, GLsizei count, const GLvoid *pointer_);
+GLAPI void APIENTRY glColorPointerEXT(GLint size, GLenum type_, GLsizei stride, GLsizei count, const GLvoid *pointer_);
+GLAPI void APIENTRY glIndexPointerEXT(GLenum type_, GLsizei stride, GLsizei count, const GLvoid *pointer_);
+GLAPI void APIENTRY glTexCoordPointerEXT(GLint size, GLenum type_, GLsizei stride, GLsizei count, const GLvoid *pointer_);
+GLAPI void APIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *pointer_);
 GLAPI void APIENTRY glGenBuffers(GLsizei n, GLuint *buffers);
 GLAPI void APIENTRY glDeleteBuffers(GLsizei n, const GLuint *buffers);
 GLAPI GLboolean APIENTRY glIsBuffer(GLuint buffer);

@@ -738,3 +738,130 @@ pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) 
         unsafe { params.write_unaligned(address as *mut GLvoid) };
     }
 }
+
+/// An EXT_vertex_array pointer command: the core one with `count`, the elements the
+/// program says the array holds. Arrays are read as far as draws reach, as Mesa's
+/// (which ignores `count`); a negative count is the extension's GL_INVALID_VALUE,
+/// which Mesa does not record.
+fn pointer_with_count(
+    name: &'static str,
+    kind: ArrayKind,
+    (size, ty, stride): (GLint, GLenum, GLsizei),
+    count: GLsizei,
+    ptr: *const GLvoid,
+) {
+    let address = ptr as usize;
+    gl(name, |c| {
+        if count < 0 {
+            return Err(invalid_value(format!("count {count} is negative")));
+        }
+        c.array_pointer(kind, size, ty, stride, address)?;
+        c.set_array_count(kind, count);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glVertexPointerEXT(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    let layout = (size, type_, stride);
+    pointer_with_count(
+        "glVertexPointerEXT",
+        ArrayKind::Vertex,
+        layout,
+        count,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glNormalPointerEXT(
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    let layout = (3, type_, stride);
+    pointer_with_count(
+        "glNormalPointerEXT",
+        ArrayKind::Normal,
+        layout,
+        count,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glColorPointerEXT(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    let layout = (size, type_, stride);
+    pointer_with_count(
+        "glColorPointerEXT",
+        ArrayKind::Color,
+        layout,
+        count,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glIndexPointerEXT(
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    let layout = (1, type_, stride);
+    pointer_with_count(
+        "glIndexPointerEXT",
+        ArrayKind::Index,
+        layout,
+        count,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glTexCoordPointerEXT(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    count: GLsizei,
+    pointer_: *const GLvoid,
+) {
+    let layout = (size, type_, stride);
+    pointer_with_count(
+        "glTexCoordPointerEXT",
+        ArrayKind::TexCoord,
+        layout,
+        count,
+        pointer_,
+    )
+}
+
+#[no_mangle]
+pub extern "C" fn glEdgeFlagPointerEXT(
+    stride: GLsizei,
+    count: GLsizei,
+    pointer_: *const GLboolean,
+) {
+    let layout = (1, GL_UNSIGNED_BYTE, stride);
+    let pointer_ = pointer_ as *const GLvoid;
+    pointer_with_count(
+        "glEdgeFlagPointerEXT",
+        ArrayKind::EdgeFlag,
+        layout,
+        count,
+        pointer_,
+    )
+}

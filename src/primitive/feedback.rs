@@ -20,11 +20,13 @@ use super::{
     PolygonMode,
 };
 
-/// One fed-back vertex: window x, y, z, clip w, and its colour.
+/// One fed-back vertex: window x, y, z, clip w, its colour and texture unit 0's
+/// coordinates.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FeedbackVertex {
     pub win: [f32; 4],
     pub color: [f32; 4],
+    pub tex: [f32; 4],
 }
 
 /// Where feedback and selection primitives go.
@@ -47,6 +49,7 @@ fn window(v: &ClipVertex, state: &DrawState, height: f32, face: usize) -> Feedba
     FeedbackVertex {
         win: [x, height - y_down, z, 1.0 / inv_w],
         color: v.colors[face],
+        tex: v.tex[0],
     }
 }
 

@@ -24,6 +24,10 @@ pub struct ArrayPointer {
     pub address: usize,
     /// The buffer object the array reads (0: client memory).
     pub buffer: BufferId,
+    /// The elements EXT_vertex_array's pointer commands say the array holds (its
+    /// GL_*_ARRAY_COUNT_EXT; the core commands leave it). Draws read as far as they
+    /// reach whatever it says, as Mesa's do.
+    pub count: i32,
 }
 
 impl ArrayPointer {
@@ -35,6 +39,7 @@ impl ArrayPointer {
             stride: 0,
             address: 0,
             buffer: 0,
+            count: 0,
         }
     }
 
@@ -313,6 +318,11 @@ impl Context {
         Ok(())
     }
 
+    /// EXT_vertex_array's count of an array its pointer command has just set.
+    pub fn set_array_count(&mut self, kind: ArrayKind, count: i32) {
+        self.client.arrays.get_mut(kind).count = count;
+    }
+
     pub fn enable_client_state(&mut self, cap: GLenum, on: bool) -> GlResult {
         self.outside_begin_end()?;
         let Some(kind) = ArrayKind::from_capability(cap) else {
@@ -346,6 +356,7 @@ impl Context {
         let arrays = &mut self.client.arrays;
         let buffer = arrays.array_buffer;
         let at = |offset: usize| address.wrapping_add(offset);
+        // Each array it sets keeps its EXT_vertex_array count.
         arrays.edge_flag.enabled = false;
         arrays.index.enabled = false;
         arrays.tex_coords[arrays.client_active].enabled = layout.tex > 0;
@@ -357,6 +368,7 @@ impl Context {
                 stride,
                 address,
                 buffer,
+                ..arrays.tex_coords[arrays.client_active]
             };
         }
         arrays.color.enabled = layout.color.is_some();
@@ -368,6 +380,7 @@ impl Context {
                 stride,
                 address: at(tex_bytes),
                 buffer,
+                ..arrays.color
             };
         }
         arrays.normal.enabled = layout.normal;
@@ -379,6 +392,7 @@ impl Context {
                 stride,
                 address: at(tex_bytes + color_bytes),
                 buffer,
+                ..arrays.normal
             };
         }
         arrays.vertex = ArrayPointer {
@@ -388,6 +402,7 @@ impl Context {
             stride,
             address: at(tex_bytes + color_bytes + normal_bytes),
             buffer,
+            ..arrays.vertex
         };
         Ok(())
     }

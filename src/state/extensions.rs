@@ -342,6 +342,13 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_texture_lod_bias"),
     // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).
     ext("GL_EXT_texture_rectangle"),
+    // vertex_arrays_ext (its pointer commands are entry points of their own, with a
+    // count; the others are the core ones).
+    Extension {
+        name: "GL_EXT_vertex_array",
+        suffix: "EXT",
+        commands: &["glArrayElement", "glDrawArrays", "glGetPointerv"],
+    },
     // tex_mirrored_repeat.
     ext("GL_IBM_texture_mirrored_repeat"),
     // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).

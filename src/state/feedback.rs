@@ -165,9 +165,6 @@ pub enum Written {
 /// Receives the primitives of one draw in feedback or selection mode.
 pub struct Recorder<'a> {
     pub render: &'a mut RenderMode,
-    /// Mesa feeds back the current texture coordinates (its vertex program writes none
-    /// while no texture unit is enabled).
-    pub tex_coord: [f32; 4],
 }
 
 impl Sink for Recorder<'_> {
@@ -176,19 +173,17 @@ impl Sink for Recorder<'_> {
     }
 
     fn point(&mut self, v: &FeedbackVertex) {
-        let tex = self.tex_coord;
         match self.render.mode {
             GL_FEEDBACK => {
                 let f = &mut self.render.feedback;
                 f.token(GL_POINT_TOKEN as f32);
-                f.vertex(v.win, v.color, tex);
+                f.vertex(v.win, v.color, v.tex);
             }
             _ => self.render.select.hit(v.win[2]),
         }
     }
 
     fn line(&mut self, a: &FeedbackVertex, b: &FeedbackVertex) {
-        let tex = self.tex_coord;
         match self.render.mode {
             GL_FEEDBACK => {
                 let f = &mut self.render.feedback;
@@ -198,8 +193,8 @@ impl Sink for Recorder<'_> {
                     GL_LINE_TOKEN
                 };
                 f.token(token as f32);
-                f.vertex(a.win, a.color, tex);
-                f.vertex(b.win, b.color, tex);
+                f.vertex(a.win, a.color, a.tex);
+                f.vertex(b.win, b.color, b.tex);
             }
             _ => {
                 self.render.select.hit(a.win[2]);
@@ -209,14 +204,13 @@ impl Sink for Recorder<'_> {
     }
 
     fn triangle(&mut self, v: [&FeedbackVertex; 3]) {
-        let tex = self.tex_coord;
         match self.render.mode {
             GL_FEEDBACK => {
                 let f = &mut self.render.feedback;
                 f.token(GL_POLYGON_TOKEN as f32);
                 f.token(3.0);
                 for v in v {
-                    f.vertex(v.win, v.color, tex);
+                    f.vertex(v.win, v.color, v.tex);
                 }
             }
             _ => v.iter().for_each(|v| self.render.select.hit(v.win[2])),

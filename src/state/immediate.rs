@@ -145,7 +145,8 @@ impl Context {
         if let Some(vertices) = shared {
             self.immediate.vertices.extend_from_slice(vertices);
         }
-        let setup = match self.transform_and_light(texturing.as_ref().map_or(0, Stages::units)) {
+        let textured = texturing.as_ref().map_or(0, Stages::units);
+        let setup = match self.transform_and_light(textured) {
             Ok(setup) => setup,
             Err(out_of_memory) => {
                 self.immediate.vertices.clear();
@@ -153,6 +154,16 @@ impl Context {
             }
         };
         if self.render.mode != GL_RENDER {
+            if textured & 1 == 0 {
+                // Feedback reports unit 0's coordinates whether or not it textures:
+                // Mesa's fixed-function vertex program writes them in feedback mode
+                // (ffvertex_prog.c make_state_key), as given when the unit does not
+                // texture (its texgen and matrix apply to texturing units only).
+                let given = self.immediate.vertices.iter().map(|v| v.tex_coord);
+                for (clip, tex) in self.immediate.clip.iter_mut().zip(given) {
+                    clip.tex[0] = tex;
+                }
+            }
             self.feedback_batch(mode, &draw);
             self.immediate.vertices.clear();
             return Ok(());
@@ -189,7 +200,6 @@ impl Context {
     fn feedback_batch(&mut self, mode: Mode, draw: &primitive::DrawState) {
         let mut recorder = crate::state::feedback::Recorder {
             render: &mut self.render,
-            tex_coord: self.state.current.tex_coords[0],
         };
         let height = self.renderer.layout().height as f32;
         primitive::feedback::feedback(mode, &self.immediate.clip, draw, height, &mut recorder);

@@ -219,6 +219,14 @@ impl Context {
                 int(arrays.tex_coords[arrays.client_active].stride.into())
             }
             GL_EDGE_FLAG_ARRAY_STRIDE => int(arrays.edge_flag.stride.into()),
+            GL_VERTEX_ARRAY_COUNT_EXT => int(arrays.vertex.count.into()),
+            GL_NORMAL_ARRAY_COUNT_EXT => int(arrays.normal.count.into()),
+            GL_COLOR_ARRAY_COUNT_EXT => int(arrays.color.count.into()),
+            GL_INDEX_ARRAY_COUNT_EXT => int(arrays.index.count.into()),
+            GL_TEXTURE_COORD_ARRAY_COUNT_EXT => {
+                int(arrays.tex_coords[arrays.client_active].count.into())
+            }
+            GL_EDGE_FLAG_ARRAY_COUNT_EXT => int(arrays.edge_flag.count.into()),
             GL_SECONDARY_COLOR_ARRAY_SIZE => int(arrays.secondary_color.size.into()),
             GL_SECONDARY_COLOR_ARRAY_TYPE => int(arrays.secondary_color.ty.into()),
             GL_SECONDARY_COLOR_ARRAY_STRIDE => int(arrays.secondary_color.stride.into()),
