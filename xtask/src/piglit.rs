@@ -65,10 +65,6 @@ const LEFT_OUT: &[(&str, &str)] = &[
         "spec@!opengl 1.0@gl-1.0-blend-func",
         "over 300 s on llvmpipe",
     ),
-    (
-        "spec@!opengl 1.2@tex3d-maxsize",
-        "4 GiB 3D textures: still running after 4.5 min, at 16 GB of memory, on softgl",
-    ),
 ];
 /// A test running longer is killed and counts as a timeout (`--timeout` changes it). The
 /// slowest test that finishes, streaming-texture-leak, takes 45 s alone and 55 s beside
