@@ -60,12 +60,10 @@ const TESTS: &str = "piglit/tests.tsv";
 /// softgl's recorded results.
 const BASELINE: &str = "piglit/softgl-baseline.tsv";
 /// Left out unless named by their whole or last name, and why.
-const LEFT_OUT: &[(&str, &str)] = &[
-    (
-        "spec@!opengl 1.0@gl-1.0-blend-func",
-        "over 300 s on llvmpipe",
-    ),
-];
+const LEFT_OUT: &[(&str, &str)] = &[(
+    "spec@!opengl 1.0@gl-1.0-blend-func",
+    "over 300 s on llvmpipe",
+)];
 /// A test running longer is killed and counts as a timeout (`--timeout` changes it). The
 /// slowest test that finishes, streaming-texture-leak, takes 45 s alone and 55 s beside
 /// another on a loaded 2-core machine.
