@@ -201,7 +201,10 @@ fn enum_tags(text: &str) -> impl Iterator<Item = &str> {
         .filter_map(|rest| rest.find('>').map(|end| &rest[..end]))
 }
 
-pub fn generate(xml: &str) -> String {
+/// The file: the enums of [`FEATURES`], those of each extension in `extensions` (the
+/// advertised ones, whose enums programs name by their suffixed names: GL_TEXTURE1_ARB,
+/// GL_FUNC_ADD_EXT, as Mesa's headers give them), then [`EXTENSION_ENUMS`].
+pub fn generate(xml: &str, extensions: &[String]) -> String {
     let mut values: HashMap<&str, &str> = HashMap::new();
     for block in xml.split("<enums ").skip(1) {
         let block = &block[..block.find("</enums>").unwrap_or(block.len())];
@@ -225,6 +228,28 @@ pub fn generate(xml: &str) -> String {
             if let Some(name) = attribute(tag, "name") {
                 if seen.insert(name) {
                     names.push(name);
+                }
+            }
+        }
+    }
+    for extension in extensions {
+        let marker = format!("<extension name=\"{extension}\"");
+        let Some(start) = xml.find(&marker) else {
+            continue; // softgl's own (GL_WIN_phong_shading's are in EXTENSION_ENUMS)
+        };
+        let body = &xml[start..];
+        let body = &body[..body.find("</extension>").expect("extension closes")];
+        for require in body.split("<require").skip(1) {
+            let head = &require[..require.find('>').unwrap_or(require.len())];
+            // Blocks for OpenGL ES only.
+            if attribute(&format!("<require{head}"), "api").is_some_and(|api| api != "gl") {
+                continue;
+            }
+            for tag in enum_tags(require) {
+                if let Some(name) = attribute(tag, "name") {
+                    if seen.insert(name) {
+                        names.push(name);
+                    }
                 }
             }
         }
@@ -259,8 +284,9 @@ mod tests {
 
     #[test]
     fn known_values() {
-        let text = generate(registry());
+        let text = generate(registry(), &["GL_ARB_multitexture".to_string()]);
         assert!(text.contains("pub const GL_TRIANGLES: GLenum = 0x0004;"));
+        assert!(text.contains("pub const GL_TEXTURE1_ARB: GLenum = 0x84C1;"));
         assert!(text.contains("pub const GL_TRUE: GLboolean = 1;"));
         assert!(text.contains("pub const GL_PHONG_WIN: GLenum = 0x80EA;"));
     }

@@ -35,6 +35,7 @@ mod immediate;
 mod imports;
 mod install;
 mod piglit;
+mod suffixed;
 mod version;
 
 use std::path::{Path, PathBuf};
@@ -125,9 +126,14 @@ fn generate(root: &Path) -> Result<(), String> {
 /// Each generated file with its freshly generated contents.
 fn generated_files() -> Vec<(&'static str, String)> {
     let mut files = vec![
-        (enums::OUTPUT, enums::generate(enums::registry())),
+        (
+            enums::OUTPUT,
+            enums::generate(enums::registry(), &suffixed::advertised(&project_root())),
+        ),
         (immediate::OUTPUT, immediate::generate()),
     ];
+    let suffixed = suffixed::generate(&project_root(), &files);
+    files.push((suffixed::OUTPUT, suffixed));
     // The headers are read from the Rust sources, including the ones generated above.
     files.extend(headers::generate(&project_root(), &files));
     files

@@ -1,0 +1,217 @@
+//! Generates `src/abi/suffixed.rs`: each advertised extension's entry points by their
+//! suffixed names (`glBlendColorEXT`, `glActiveTextureARB`), exported beside the core
+//! ones as Mesa's libGL and libOSMesa export them, so that a program linked against
+//! those names (compiled with GL_GLEXT_PROTOTYPES) loads on softgl. Each calls its core
+//! function. The names come from `state::extensions::EXTENSIONS` (read from its source)
+//! and the signatures from the `pub extern "C" fn` of `src/abi/`.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+pub const OUTPUT: &str = "src/abi/suffixed.rs";
+const EXTENSIONS: &str = "src/state/extensions.rs";
+const ABI: &str = "src/abi";
+
+/// Parameters whose type under the suffixed name differs from the core one's (the
+/// registry's prototypes, which a program's glext.h declares): (name, parameter, type).
+/// The value is cast to the core type.
+const OTHER_TYPES: &[(&str, &str, &str)] = &[("glTexImage3DEXT", "internalformat", "GLenum")];
+
+/// An exported function: its module in `abi`, whether it is `unsafe`, parameters
+/// (name, type) and return type.
+struct Signature {
+    module: String,
+    unsafe_: bool,
+    params: Vec<(String, String)>,
+    ret: Option<String>,
+}
+
+/// (suffix, core names) of each extension with suffixed entry points, in table order.
+fn extensions(source: &str) -> Vec<(String, Vec<String>)> {
+    let quoted = |text: &str| -> Vec<String> {
+        text.split('"')
+            .skip(1)
+            .step_by(2)
+            .map(str::to_string)
+            .collect()
+    };
+    let mut out = Vec::new();
+    for block in source.split("Extension {").skip(1) {
+        let block = &block[..block.find("},").unwrap_or(block.len())];
+        let field = |name: &str| {
+            block
+                .find(name)
+                .map(|at| &block[at + name.len()..])
+                .map(|rest| &rest[..rest.find('\n').unwrap_or(rest.len())])
+        };
+        let Some(suffix) = field("suffix:").map(quoted) else {
+            continue;
+        };
+        let Some(suffix) = suffix.into_iter().next().filter(|s| !s.is_empty()) else {
+            continue;
+        };
+        let Some(at) = block.find("commands:") else {
+            continue;
+        };
+        let list = &block[at..];
+        let list = &list[..list.find(']').unwrap_or(list.len())];
+        out.push((suffix, quoted(list)));
+    }
+    out
+}
+
+/// The names the table advertises (`ext("...")` and `name: "..."` entries), from the
+/// project at `root`.
+pub fn advertised(root: &Path) -> Vec<String> {
+    let source = std::fs::read_to_string(root.join(EXTENSIONS)).expect("the extension table");
+    let table = &source[source.find("pub const EXTENSIONS").expect("the table")..];
+    let table = &table[..table.find("\n];").expect("the table ends")];
+    ["ext(\"", "name: \""]
+        .iter()
+        .flat_map(|start| {
+            table
+                .match_indices(start)
+                .map(move |(at, _)| at + start.len())
+        })
+        .map(|at| table[at..at + table[at..].find('"').expect("a name closes")].to_string())
+        .collect()
+}
+
+/// Splits a parameter list at its top-level commas.
+fn split_params(list: &str) -> Vec<&str> {
+    let (mut depth, mut start, mut parts) = (0i32, 0, Vec::new());
+    for (i, ch) in list.char_indices() {
+        match ch {
+            '(' | '<' | '[' => depth += 1,
+            ')' | '>' | ']' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(list[start..i].trim());
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    parts.push(list[start..].trim());
+    parts.into_iter().filter(|p| !p.is_empty()).collect()
+}
+
+/// Every `pub extern "C" fn` and `pub unsafe extern "C" fn` of a module's source, by
+/// name.
+fn signatures(module: &str, source: &str, out: &mut BTreeMap<String, Signature>) {
+    const START: &str = "extern \"C\" fn ";
+    for (at, _) in source.match_indices(START) {
+        let before = &source[..at];
+        let unsafe_ = before.ends_with("pub unsafe ");
+        if !unsafe_ && !before.ends_with("pub ") {
+            continue;
+        }
+        let rest = &source[at + START.len()..];
+        let Some(open) = rest.find('(') else { continue };
+        let name = rest[..open].trim().to_string();
+        let mut depth = 0;
+        let close = rest[open..]
+            .char_indices()
+            .find(|&(_, c)| {
+                match c {
+                    '(' => depth += 1,
+                    ')' => depth -= 1,
+                    _ => {}
+                }
+                depth == 0
+            })
+            .map(|(i, _)| open + i)
+            .expect("a parameter list closes");
+        let params = split_params(&rest[open + 1..close])
+            .into_iter()
+            .map(|p| {
+                let (name, ty) = p.split_once(':').expect("a parameter has a type");
+                (name.trim().to_string(), ty.trim().to_string())
+            })
+            .collect();
+        let tail = &rest[close + 1..rest[close..].find('{').map_or(rest.len(), |i| close + i)];
+        let ret = tail.trim().strip_prefix("->").map(|t| t.trim().to_string());
+        out.insert(
+            name,
+            Signature {
+                module: module.to_string(),
+                unsafe_,
+                params,
+                ret,
+            },
+        );
+    }
+}
+
+/// The file, from the project at `root`; `generated` holds files generated before it
+/// (their fresh text stands for what is on disk).
+pub fn generate(root: &Path, generated: &[(&str, String)]) -> String {
+    let read = |path: &str| -> String {
+        generated
+            .iter()
+            .find(|(p, _)| *p == path)
+            .map(|(_, text)| text.clone())
+            .unwrap_or_else(|| {
+                std::fs::read_to_string(root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+            })
+    };
+    let mut modules: Vec<String> = std::fs::read_dir(root.join(ABI))
+        .expect("src/abi is readable")
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter_map(|f| f.strip_suffix(".rs").map(str::to_string))
+        .filter(|m| m != "mod" && format!("{ABI}/{m}.rs") != OUTPUT)
+        .collect();
+    modules.sort();
+    let mut functions = BTreeMap::new();
+    for module in &modules {
+        signatures(module, &read(&format!("{ABI}/{module}.rs")), &mut functions);
+    }
+    let mut text = String::from(
+        "//! Generated by `cargo xtask gen` (xtask/src/suffixed.rs): the suffixed names of\n\
+         //! the advertised extensions' entry points, each calling its core function, as\n\
+         //! Mesa's libGL and libOSMesa export them. Do not edit.\n\n\
+         use crate::types::*;\n",
+    );
+    let mut written = std::collections::BTreeSet::new();
+    for (suffix, commands) in extensions(&read(EXTENSIONS)) {
+        for core in commands {
+            let name = format!("{core}{suffix}");
+            // A name with an entry point of its own, or listed twice, is left alone.
+            if functions.contains_key(&name) || !written.insert(name.clone()) {
+                continue;
+            }
+            let f = functions
+                .get(&core)
+                .unwrap_or_else(|| panic!("{core} is listed in {EXTENSIONS} but not exported"));
+            let other = |param: &str| {
+                OTHER_TYPES
+                    .iter()
+                    .find(|&&(f, p, _)| f == name && p == param)
+                    .map(|&(_, _, ty)| ty)
+            };
+            let params: Vec<String> = (f.params.iter())
+                .map(|(n, t)| format!("{n}: {}", other(n).unwrap_or(t)))
+                .collect();
+            let args: Vec<String> = (f.params.iter())
+                .map(|(n, t)| match other(n) {
+                    Some(_) => format!("{n} as {t}"),
+                    None => n.clone(),
+                })
+                .collect();
+            let ret = f.ret.as_ref().map_or(String::new(), |r| format!(" -> {r}"));
+            let call = format!("super::{}::{core}({})", f.module, args.join(", "));
+            let params = params.join(", ");
+            text.push_str(&if f.unsafe_ {
+                format!(
+                    "\n/// # Safety\n/// As for [`super::{m}::{core}`].\n#[no_mangle]\n\
+                     pub unsafe extern \"C\" fn {name}({params}){ret} {{\n    \
+                     // SAFETY: the caller keeps {core}'s contract: the same arguments.\n    \
+                     unsafe {{ {call} }}\n}}\n",
+                    m = f.module
+                )
+            } else {
+                format!("\n#[no_mangle]\npub extern \"C\" fn {name}({params}){ret} {{\n    {call}\n}}\n")
+            });
+        }
+    }
+    text
+}
