@@ -5,6 +5,11 @@
 use crate::types::*;
 
 #[no_mangle]
+pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {
+    super::core_api::glSampleCoverage(value, invert)
+}
+
+#[no_mangle]
 pub extern "C" fn glActiveTextureARB(texture: GLenum) {
     super::texture::glActiveTexture(texture)
 }

@@ -36,6 +36,13 @@ pub const EXTENSIONS: &[Extension] = &[
         suffix: "",
         commands: &["glFlushMappedBufferRange", "glMapBufferRange"],
     },
+    // multisample_state (a single-sample framebuffer), fbo_multisample (coverage, alpha
+    // to coverage and to one in a 4-sample one); GLX_ARB_multisample gives the configs.
+    Extension {
+        name: "GL_ARB_multisample",
+        suffix: "ARB",
+        commands: &["glSampleCoverage"],
+    },
     // multitexture, multitexture_pixels (a glBitmap textured by two units at once takes
     // coordinates in Mesa that vary by row, which the spec does not give: not matched).
     Extension {

@@ -13,8 +13,9 @@
 //! `SOFTGL_DEBUG=1` each such failure is explained on stderr.
 //!
 //! Extensions advertised: GLX_ARB_create_context (+ _profile: only compatibility
-//! profiles of GL <= 1.5 can be made), GLX_ARB_get_proc_address, GLX_EXT_swap_control,
-//! GLX_MESA_swap_control. Swap intervals are recorded, not honoured (no vertical sync
+//! profiles of GL <= 1.5 can be made), GLX_ARB_get_proc_address, GLX_ARB_multisample
+//! (GLX 1.4's GLX_SAMPLE_BUFFERS and GLX_SAMPLES, by their ARB names as Mesa lists them),
+//! GLX_EXT_swap_control, GLX_MESA_swap_control. Swap intervals are recorded, not honoured (no vertical sync
 //! exists for XPutImage). glXMakeContextCurrent accepts a read drawable other than the
 //! draw drawable but reads come from the draw buffers, so GLX_SGI_make_current_read is not
 //! advertised. Pbuffers and glXUseXFont are not provided (the calls exist and fail).
@@ -40,7 +41,7 @@ const VERSION: (c_int, c_int) = (1, 4);
 const VENDOR: &CStr = c"softgl";
 const VERSION_STRING: &CStr = c"1.4 softgl";
 const EXTENSIONS: &CStr = c"GLX_ARB_create_context GLX_ARB_create_context_profile \
-GLX_ARB_get_proc_address GLX_EXT_swap_control GLX_MESA_swap_control ";
+GLX_ARB_get_proc_address GLX_ARB_multisample GLX_EXT_swap_control GLX_MESA_swap_control ";
 /// The newest GL version softgl's contexts provide (glXCreateContextAttribsARB refuses more).
 const MAX_GL_VERSION: (c_int, c_int) = (1, 5);
 
