@@ -24,7 +24,8 @@ fn vector_count(pname: GLenum) -> usize {
         crate::enums::GL_TEXTURE_BORDER_COLOR
         | crate::enums::GL_TEXTURE_ENV_COLOR
         | crate::enums::GL_OBJECT_PLANE
-        | crate::enums::GL_EYE_PLANE => 4,
+        | crate::enums::GL_EYE_PLANE
+        | crate::enums::GL_TEXTURE_SWIZZLE_RGBA => 4,
         _ => 1,
     }
 }

@@ -205,6 +205,9 @@ pub struct Texturing {
     env: Env,
     /// 8-bit fixed-point filtering (llvmpipe's AoS sampler).
     fixed_point: bool,
+    /// GL_TEXTURE_SWIZZLE_*: the component (0 to 3) or constant (4: zero, 5: one) each
+    /// component of a sampled texel takes; None when it is the identity.
+    swizzle: Option<[u8; 4]>,
     lod_adjust: LodAdjust,
     /// llvmpipe's y axis in the framebuffer: quads are aligned in its window.
     y_axis: YAxis,
@@ -509,8 +512,18 @@ impl Texturing {
             Base::Depth => [unit_clamp(r); 4],
         };
         let base = depth.map_or(base, DepthSampling::base);
+        let source = |e: GLenum| match e {
+            GL_RED => 0,
+            GL_GREEN => 1,
+            GL_BLUE => 2,
+            GL_ALPHA => 3,
+            GL_ZERO => 4,
+            _ => 5,
+        };
+        let swizzle = Some(params.swizzle.map(source)).filter(|&s| s != [0, 1, 2, 3]);
         Some(Texturing {
             unit,
+            swizzle,
             faces: faces
                 .into_iter()
                 .map(|levels| {
@@ -786,8 +799,24 @@ impl Texturing {
         (!own).then(|| self.lod(quad[0], Some(quad)))
     }
 
-    /// The texel colour at texture coordinates `st` sampled as `lod` says.
+    /// The texel colour at texture coordinates `st` sampled as `lod` says, through the
+    /// texture's swizzle (after filtering, as llvmpipe's sampler view applies it; the
+    /// border colour too).
     pub fn sample_lod(&self, st: Coords, lod: Lod) -> [f32; 4] {
+        let texel = self.sample_unswizzled(st, lod);
+        match self.swizzle {
+            None => texel,
+            Some(swizzle) => swizzle.map(|k| match k {
+                0..=3 => texel[k as usize],
+                4 => 0.0,
+                _ => 1.0,
+            }),
+        }
+    }
+
+    /// [`Self::sample_lod`] before the swizzle.
+    #[inline]
+    fn sample_unswizzled(&self, st: Coords, lod: Lod) -> [f32; 4] {
         let (levels, st) = if self.cube {
             let (face, st) = cube_lookup(st, self.needs_lod());
             (&self.faces[face], st)

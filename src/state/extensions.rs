@@ -149,6 +149,8 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_ARB_texture_non_power_of_two"),
     // tex_rectangle.
     ext("GL_ARB_texture_rectangle"),
+    // tex_swizzle.
+    ext("GL_ARB_texture_swizzle"),
     // transpose_matrix.
     Extension {
         name: "GL_ARB_transpose_matrix",
@@ -349,6 +351,8 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_texture_lod_bias"),
     // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).
     ext("GL_EXT_texture_rectangle"),
+    // tex_swizzle.
+    ext("GL_EXT_texture_swizzle"),
     // vertex_arrays_ext (its pointer commands are entry points of their own, with a
     // count; the others are the core ones).
     Extension {

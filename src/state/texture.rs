@@ -551,6 +551,17 @@ impl Context {
                 | GL_ALWAYS | GL_NEVER => params.compare_func = e,
                 _ => return bad_enum("texture compare function", e),
             },
+            GL_TEXTURE_SWIZZLE_R | GL_TEXTURE_SWIZZLE_G | GL_TEXTURE_SWIZZLE_B
+            | GL_TEXTURE_SWIZZLE_A => {
+                let source = swizzle_source(v)?;
+                params.swizzle[(pname - GL_TEXTURE_SWIZZLE_R) as usize] = source;
+            }
+            // Mesa sets the components before a bad one.
+            GL_TEXTURE_SWIZZLE_RGBA if values.len() >= 4 => {
+                for (k, &v) in values[..4].iter().enumerate() {
+                    params.swizzle[k] = swizzle_source(v)?;
+                }
+            }
             GL_TEXTURE_BASE_LEVEL | GL_TEXTURE_MAX_LEVEL => {
                 // Integer parameters given as floats round to the nearest.
                 let level = v.round() as i32;
@@ -593,6 +604,9 @@ impl Context {
             GL_TEXTURE_COMPARE_MODE => e(p.compare_mode),
             GL_TEXTURE_COMPARE_FUNC => e(p.compare_func),
             GL_TEXTURE_RESIDENT => e(1),
+            GL_TEXTURE_SWIZZLE_R | GL_TEXTURE_SWIZZLE_G | GL_TEXTURE_SWIZZLE_B
+            | GL_TEXTURE_SWIZZLE_A => e(p.swizzle[(pname - GL_TEXTURE_SWIZZLE_R) as usize]),
+            GL_TEXTURE_SWIZZLE_RGBA => (p.swizzle.map(|c| c as f32).to_vec(), false),
             _ => return bad_enum("texture parameter", pname),
         })
     }
@@ -877,6 +891,15 @@ fn gen_index(coord: GLenum) -> GlResult<usize> {
         GL_Q => 3,
         _ => return bad_enum("texture coordinate", coord),
     })
+}
+
+/// A GL_TEXTURE_SWIZZLE_* value (given as a float by the boundary): the component or
+/// constant, or GL_INVALID_ENUM (Mesa's `comp_to_swizzle`).
+fn swizzle_source(v: f32) -> GlResult<GLenum> {
+    match v as GLenum {
+        e @ (GL_RED | GL_GREEN | GL_BLUE | GL_ALPHA | GL_ZERO | GL_ONE) => Ok(e),
+        e => bad_enum("texture swizzle", e),
+    }
 }
 
 #[cfg(test)]

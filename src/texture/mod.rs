@@ -432,6 +432,10 @@ pub struct TexParams {
     /// GL_TEXTURE_COMPARE_FUNC: GL_LEQUAL, GL_GEQUAL (GL 1.4) or another of the eight
     /// (GL 1.5, EXT_shadow_funcs).
     pub compare_func: GLenum,
+    /// GL_TEXTURE_SWIZZLE_R, _G, _B and _A (ARB/EXT_texture_swizzle): the component
+    /// (GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA) or constant (GL_ZERO, GL_ONE) each
+    /// component of a sampled texel takes.
+    pub swizzle: [GLenum; 4],
 }
 
 impl TexParams {
@@ -472,6 +476,7 @@ impl Default for TexParams {
             depth_mode: GL_LUMINANCE,
             compare_mode: GL_NONE,
             compare_func: GL_LEQUAL,
+            swizzle: [GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA],
         }
     }
 }
