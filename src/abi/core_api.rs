@@ -682,12 +682,14 @@ pub unsafe extern "C" fn glReadPixels(
 ) {
     gl("glReadPixels", |c| {
         let size = c.read_pixels_size(width, height, format, ty)?;
-        if size == 0 || pixels.is_null() {
+        if size == 0 {
             return Ok(());
         }
+        let read =
+            |c: &mut Context, dst: &mut [u8]| c.read_pixels([x, y, width, height], format, ty, dst);
+        let access = super::pixel_buffers::datum_access(ty);
         // SAFETY: the caller provides `size` writable bytes, the size the spec's pack
-        // rules give for these arguments.
-        let dst = unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, size) };
-        c.read_pixels([x, y, width, height], format, ty, dst)
+        // rules give for these arguments (or a buffer offset).
+        unsafe { super::pixel_buffers::pack_into(c, "glReadPixels", pixels, size, access, read) }
     })
 }

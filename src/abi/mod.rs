@@ -10,6 +10,7 @@ pub mod feedback;
 pub mod framebuffers;
 pub mod lighting;
 pub mod lists;
+pub mod pixel_buffers;
 pub mod pixel_ops;
 pub mod pixel_transfer;
 pub mod queries;

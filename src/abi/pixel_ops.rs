@@ -1,11 +1,14 @@
 //! Raster-position and pixel-rectangle entry points: glRasterPos*, glWindowPos*,
-//! glPixelZoom, glBitmap, glDrawPixels. All are recorded by display lists; while a list
-//! is compiled, glBitmap and glDrawPixels copy the client image here, at call time (as
-//! the spec says), with the unpack pixel-store state it was laid out by. Otherwise the
-//! core reads the program's memory in place.
+//! glPixelZoom, glBitmap, glDrawPixels, glPolygonStipple, glGetPolygonStipple. All but
+//! the getter are recorded by display lists; while a list is compiled, the image is
+//! copied at call time (as the spec says), with the unpack pixel-store state it was laid
+//! out by. Otherwise the core reads the program's memory (or the unpack buffer) in
+//! place (`pixel_buffers`).
 
-use super::{gl, gl_cmd, gl_or, list_copy, read_array, Component};
+use super::pixel_buffers::{datum_access, pack_into, unpack_command, unpacked};
+use super::{gl, gl_cmd, gl_or, read_array, Component};
 use crate::pixels::PixelStore;
+use crate::state::buffers::PixelAccess;
 use crate::types::*;
 
 fn raster_pos(name: &'static str, p: [f32; 4]) {
@@ -341,35 +344,19 @@ pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
     gl_cmd("glPixelZoom", move |c| c.pixel_zoom(xfactor, yfactor))
 }
 
-/// The `size` bytes of a client image; None for NULL.
-///
-/// # Safety
-/// `p` is NULL or points to `size` readable bytes that stay valid and unchanged for the
-/// returned lifetime (the duration of the GL call).
-unsafe fn image<'a>(p: *const u8, size: usize) -> Option<&'a [u8]> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL, and `size` bytes readable per this function's contract.
-    Some(unsafe { std::slice::from_raw_parts(p, size) })
-}
-
-/// The current unpack store, the bytes a command's image covers, and whether a display
-/// list is being compiled (then the image is copied into the list); None without a
-/// current context.
+/// The unpack store and the bytes a command's image covers; None without a current
+/// context.
 fn source(
     name: &'static str,
-    f: impl FnOnce(&crate::state::Context) -> (PixelStore, usize),
-) -> Option<(PixelStore, usize, bool)> {
-    gl_or(name, None, |c| {
-        let (store, size) = f(c);
-        Ok(Some((store, size, c.lists.is_compiling())))
-    })
+    f: impl FnOnce(&crate::state::Context) -> (PixelStore, Option<usize>),
+) -> Option<(PixelStore, Option<usize>)> {
+    gl_or(name, None, |c| Ok(Some(f(c))))
 }
 
 /// # Safety
 /// `bitmap` is NULL or points to the `width` x `height` bits that the unpack
-/// pixel-store parameters lay out (GL 1.5 §3.6.4).
+/// pixel-store parameters lay out (GL 1.5 §3.6.4), or is an offset into the buffer
+/// bound to GL_PIXEL_UNPACK_BUFFER.
 #[no_mangle]
 pub unsafe extern "C" fn glBitmap(
     width: GLsizei,
@@ -380,30 +367,31 @@ pub unsafe extern "C" fn glBitmap(
     ymove: GLfloat,
     bitmap: *const GLubyte,
 ) {
-    let Some((store, size, compiling)) = source("glBitmap", |c| c.bitmap_source(width, height))
-    else {
+    let Some((store, size)) = source("glBitmap", |c| c.bitmap_source(width, height)) else {
         return;
     };
     let (origin, step) = ([xorig, yorig], [xmove, ymove]);
     // SAFETY: the caller provides the image the unpack rules give `size` bytes for, for
-    // the duration of this call.
-    let data = unsafe { image(bitmap, size) };
-    if !compiling {
-        return gl("glBitmap", |c| {
-            c.bitmap_feedback(width, height, step)
-                .unwrap_or_else(|| c.bitmap(width, height, origin, step, data, &store))
-        });
+    // the duration of this call (or a buffer offset).
+    unsafe {
+        unpack_command(
+            "glBitmap",
+            bitmap.cast(),
+            size,
+            PixelAccess::aligned(1),
+            true,
+            move |c, data| {
+                c.bitmap_feedback(width, height, step)
+                    .unwrap_or_else(|| c.bitmap(width, height, origin, step, data, &store))
+            },
+        )
     }
-    let data = list_copy("glBitmap", data);
-    gl_cmd("glBitmap", move |c| {
-        c.bitmap_feedback(width, height, step)
-            .unwrap_or_else(|| c.bitmap(width, height, origin, step, data.as_deref(), &store))
-    })
 }
 
 /// # Safety
 /// `pixels` is NULL or points to the `width` x `height` image of `format` and `type_`
-/// that the unpack pixel-store parameters lay out (GL 1.5 §3.6.4).
+/// that the unpack pixel-store parameters lay out (GL 1.5 §3.6.4), or is an offset into
+/// the buffer bound to GL_PIXEL_UNPACK_BUFFER.
 #[no_mangle]
 pub unsafe extern "C" fn glDrawPixels(
     width: GLsizei,
@@ -412,29 +400,32 @@ pub unsafe extern "C" fn glDrawPixels(
     type_: GLenum,
     pixels: *const GLvoid,
 ) {
-    let Some((store, size, compiling)) = source("glDrawPixels", |c| {
+    let Some((store, size)) = source("glDrawPixels", |c| {
         c.draw_pixels_source(width, height, format, type_)
     }) else {
         return;
     };
+    let access = datum_access(type_);
     // SAFETY: the caller provides the image the unpack rules give `size` bytes for, for
-    // the duration of this call.
-    let data = unsafe { image(pixels as *const u8, size) };
-    if !compiling {
-        return gl("glDrawPixels", |c| {
-            c.draw_pixels_feedback(width, height, format, type_)
-                .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data))
-        });
+    // the duration of this call (or a buffer offset).
+    unsafe {
+        unpack_command(
+            "glDrawPixels",
+            pixels,
+            size,
+            access,
+            true,
+            move |c, data| {
+                c.draw_pixels_feedback(width, height, format, type_)
+                    .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data))
+            },
+        )
     }
-    let data = list_copy("glDrawPixels", data);
-    gl_cmd("glDrawPixels", move |c| {
-        c.draw_pixels_feedback(width, height, format, type_)
-            .unwrap_or_else(|| c.draw_pixels(width, height, format, type_, &store, data.as_deref()))
-    })
 }
 
 /// # Safety
-/// `mask` is NULL or points to the 32×32 bitmap the unpack pixel-store parameters lay out.
+/// `mask` is NULL or points to the 32×32 bitmap the unpack pixel-store parameters lay
+/// out, or is an offset into the buffer bound to GL_PIXEL_UNPACK_BUFFER.
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     let Some(store) = gl_or("glPolygonStipple", None, |c| Ok(Some(c.state.unpack))) else {
@@ -443,58 +434,83 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     let Ok(size) = crate::pixels::unpack::bitmap_size(32, 32, &store) else {
         return;
     };
-    // SAFETY: the caller provides the bitmap the unpack rules give `size` bytes for.
-    let Some(data) = (unsafe { image(mask, size) }) else {
+    let rows = |data: Option<&[u8]>| {
+        let bitmap = crate::pixels::unpack::Image::bitmap(32, 32, &store, data?).ok()?;
+        Some(std::array::from_fn(|j| {
+            (0..32).fold(0u32, |row, i| {
+                row | (u32::from(bitmap.bit(i, j)) << (31 - i))
+            })
+        }))
+    };
+    // SAFETY: the caller provides the bitmap the unpack rules give `size` bytes for (or
+    // a buffer offset).
+    let Some(Some(rows)) = (unsafe {
+        unpacked(
+            "glPolygonStipple",
+            mask.cast(),
+            size,
+            PixelAccess::aligned(1),
+            rows,
+        )
+    }) else {
         return;
     };
-    let Ok(bitmap) = crate::pixels::unpack::Image::bitmap(32, 32, &store, data) else {
-        return;
-    };
-    let rows: [u32; 32] = std::array::from_fn(|j| {
-        (0..32).fold(0u32, |row, i| {
-            row | (u32::from(bitmap.bit(i, j)) << (31 - i))
-        })
-    });
+    let rows: [u32; 32] = rows;
     gl_cmd("glPolygonStipple", move |c| c.polygon_stipple(rows))
 }
 
 /// # Safety
-/// `mask` is NULL or has room for the 32×32 bitmap the pack pixel-store parameters lay out.
+/// `mask` is NULL or has room for the 32×32 bitmap the pack pixel-store parameters lay
+/// out, or is an offset into the buffer bound to GL_PIXEL_PACK_BUFFER.
 #[no_mangle]
 pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    let Some((rows, store)) = gl_or("glGetPolygonStipple", None, |c| {
+    gl("glGetPolygonStipple", |c| {
         c.outside_begin_end()?;
-        Ok(Some((c.state.polygon_stipple, c.state.pack)))
-    }) else {
-        return;
-    };
-    if mask.is_null() {
-        return;
-    }
-    // Bit layout per GL 1.5 §4.3.2 for GL_BITMAP: rows of row_length (or 32) bits,
-    // padded to the alignment, after skip_rows rows and skip_pixels bits.
-    let row_bits = if store.row_length > 0 {
-        store.row_length as usize
-    } else {
-        32
-    };
-    let align_bits = 8 * store.alignment.max(1) as usize;
-    let stride = row_bits.div_ceil(align_bits) * align_bits;
-    for (j, row) in rows.iter().enumerate() {
-        for i in 0..32 {
-            let bit = (store.skip_rows as usize + j) * stride + store.skip_pixels as usize + i;
-            let shift = if store.lsb_first {
-                bit % 8
-            } else {
-                7 - bit % 8
-            };
-            // SAFETY: the caller's buffer holds the packed bitmap (caller contract).
-            let byte = unsafe { &mut *mask.add(bit / 8) };
-            if row & (1 << (31 - i)) != 0 {
-                *byte |= 1 << shift;
-            } else {
-                *byte &= !(1 << shift);
+        let (rows, store) = (c.state.polygon_stipple, c.state.pack);
+        let size = crate::pixels::unpack::bitmap_size(32, 32, &store)
+            .map_err(|e| crate::state::GlError::new(e.code(), e.reason()))?;
+        // Bit layout per GL 1.5 §4.3.2 for GL_BITMAP: rows of row_length (or 32) bits,
+        // padded to the alignment, after skip_rows rows and skip_pixels bits.
+        let row_bits = if store.row_length > 0 {
+            store.row_length as usize
+        } else {
+            32
+        };
+        let align_bits = 8 * store.alignment.max(1) as usize;
+        let stride = row_bits.div_ceil(align_bits) * align_bits;
+        let write = |_: &mut crate::state::Context, dst: &mut [u8]| {
+            for (j, row) in rows.iter().enumerate() {
+                for i in 0..32 {
+                    let bit =
+                        (store.skip_rows as usize + j) * stride + store.skip_pixels as usize + i;
+                    let shift = if store.lsb_first {
+                        bit % 8
+                    } else {
+                        7 - bit % 8
+                    };
+                    let Some(byte) = dst.get_mut(bit / 8) else {
+                        continue;
+                    };
+                    if row & (1 << (31 - i)) != 0 {
+                        *byte |= 1 << shift;
+                    } else {
+                        *byte &= !(1 << shift);
+                    }
+                }
             }
+            Ok(())
+        };
+        // SAFETY: the caller's buffer holds the packed bitmap, `size` bytes (or a buffer
+        // offset).
+        unsafe {
+            pack_into(
+                c,
+                "glGetPolygonStipple",
+                mask.cast(),
+                size,
+                PixelAccess::aligned(1),
+                write,
+            )
         }
-    }
+    })
 }

@@ -7,11 +7,12 @@
 //! the object management and query commands are never recorded.
 
 use super::lighting::float_to_int;
+use super::pixel_buffers::{datum_access, pack_into, unpack_command};
 use super::{
-    gl, gl_cmd, gl_or, list_copy, read_components, read_values, write_array, write_generated_names,
-    Component,
+    gl, gl_cmd, gl_or, read_components, read_values, write_array, write_generated_names, Component,
 };
 use crate::pixels::PixelStore;
+use crate::state::buffers::PixelAccess;
 use crate::state::tex_image::{ClientImage, Texels};
 use crate::state::texture::{MAX_3D_TEXTURE_SIZE, MAX_TEXTURE_SIZE};
 use crate::state::Context;
@@ -57,22 +58,19 @@ struct ClientPixels {
     pointer: *const GLvoid,
 }
 
-/// The bytes of a client image and the unpack store; None without a context.
-///
-/// # Safety
-/// `image.pointer` is NULL or points to the image the unpack rules lay out for it.
-unsafe fn client_bytes<'a>(
+/// The unpack store and the bytes a client image covers (None when the command fails
+/// before it reads its image); None without a context.
+fn client_size(
     name: &'static str,
     image: ClientPixels,
     plausible: bool,
-) -> Option<(PixelStore, Option<&'a [u8]>, bool)> {
+) -> Option<(PixelStore, Option<usize>)> {
     let ClientPixels {
         width,
         height,
         depth,
         format,
         ty,
-        pointer: pixels,
         ..
     } = image;
     // The image is read (now, or copied into a list) only when the command could
@@ -89,41 +87,19 @@ unsafe fn client_bytes<'a>(
             .ok()
             .filter(|&n| plausible && n <= largest)
     });
-    let (store, size, compiling) = gl_or(name, None, |c: &mut Context| {
+    gl_or(name, None, |c: &mut Context| {
         let store = c.state.unpack;
         let size = match sides {
-            [Some(w), Some(h), Some(d)] if image.three_d => {
-                crate::pixels::unpack::image_size_3d((w, h, d), format, ty, &store).unwrap_or(0)
-            }
+            [Some(w), Some(h), Some(d)] if image.three_d => Some(
+                crate::pixels::unpack::image_size_3d((w, h, d), format, ty, &store).unwrap_or(0),
+            ),
             [Some(w), Some(h), _] => {
-                crate::pixels::unpack::image_size(w, h, format, ty, &store).unwrap_or(0)
+                Some(crate::pixels::unpack::image_size(w, h, format, ty, &store).unwrap_or(0))
             }
-            _ => 0,
+            _ => None,
         };
-        Ok(Some((store, size, c.lists.is_compiling())))
-    })?;
-    let data = if pixels.is_null() {
-        None
-    } else {
-        // SAFETY: non-NULL, and the caller provides the `size` bytes the unpack rules
-        // give for the image, for the duration of this call.
-        Some(unsafe { std::slice::from_raw_parts(pixels as *const u8, size) })
-    };
-    Some((store, data, compiling))
-}
-
-/// Runs an image command now, or records it with a copy of the image.
-fn image_command(
-    name: &'static str,
-    compiling: bool,
-    data: Option<&[u8]>,
-    run: impl Fn(&mut Context, Option<&[u8]>) -> crate::state::GlResult + Send + Sync + 'static,
-) {
-    if !compiling {
-        return gl(name, |c| run(c, data));
-    }
-    let data = list_copy(name, data);
-    gl_cmd(name, move |c| run(c, data.as_deref()))
+        Ok(Some((store, size)))
+    })
 }
 
 /// Whether an image command of `dims` names a target of its own (a proxy when
@@ -159,8 +135,7 @@ unsafe fn tex_image(
     pixels: ClientPixels,
 ) {
     let plausible = plausible(dims, target, level, true);
-    // SAFETY: forwarded caller contract of glTexImage1D/2D.
-    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels, plausible) }) else {
+    let Some((store, size)) = client_size(name, pixels, plausible) else {
         return;
     };
     let ClientPixels {
@@ -170,11 +145,11 @@ unsafe fn tex_image(
         three_d,
         format,
         ty,
-        ..
+        pointer,
     } = pixels;
     // Proxy images are executed at once, never compiled (GL 1.5 §5.4).
-    let compiling = compiling && !is_proxy(target);
-    image_command(name, compiling, data, move |c, data| {
+    let compiled = !is_proxy(target);
+    let run = move |c: &mut Context, data: Option<&[u8]>| {
         let image = ClientImage {
             width,
             height,
@@ -186,7 +161,9 @@ unsafe fn tex_image(
             data,
         };
         c.with_textures_home(|c| c.tex_image(dims, target, level, internal_format, border, &image))
-    });
+    };
+    // SAFETY: forwarded caller contract of glTexImage1D/2D/3D.
+    unsafe { unpack_command(name, pointer, size, datum_access(ty), compiled, run) }
 }
 
 /// # Safety
@@ -273,8 +250,7 @@ unsafe fn tex_sub_image(
     pixels: ClientPixels,
 ) {
     let plausible = plausible(dims, target, level, false);
-    // SAFETY: forwarded caller contract of glTexSubImage1D/2D.
-    let Some((store, data, compiling)) = (unsafe { client_bytes(name, pixels, plausible) }) else {
+    let Some((store, size)) = client_size(name, pixels, plausible) else {
         return;
     };
     let ClientPixels {
@@ -284,9 +260,9 @@ unsafe fn tex_sub_image(
         three_d,
         format,
         ty,
-        ..
+        pointer,
     } = pixels;
-    image_command(name, compiling, data, move |c, data| {
+    let run = move |c: &mut Context, data: Option<&[u8]>| {
         let image = ClientImage {
             width,
             height,
@@ -298,7 +274,9 @@ unsafe fn tex_sub_image(
             data,
         };
         c.with_textures_home(|c| c.tex_sub_image(dims, target, level, offset, &image))
-    });
+    };
+    // SAFETY: forwarded caller contract of glTexSubImage1D/2D/3D.
+    unsafe { unpack_command(name, pointer, size, datum_access(ty), true, run) }
 }
 
 /// # Safety
@@ -817,21 +795,37 @@ pub unsafe extern "C" fn glGetTexImage(
                 texture_depth: true,
             }],
         };
+        // Each slice's offset and size in the image, which ends after the last.
+        let mut spans = Vec::with_capacity(slices.len());
         for (k, src) in slices.iter().enumerate() {
             let size =
                 crate::pixels::packed_size(wi, hi, format, type_, &store, src).map_err(error)?;
-            if size == 0 || pixels.is_null() {
+            if size == 0 {
                 return Ok(());
             }
-            let start = skip + k * stride;
-            // SAFETY: the caller provides the bytes the pack rules give for the image:
-            // this slice's `size` bytes from `start`.
-            let dst =
-                unsafe { std::slice::from_raw_parts_mut((pixels as *mut u8).add(start), size) };
-            crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, src, dst)
-                .map_err(error)?;
+            spans.push((skip + k * stride, size));
         }
-        Ok(())
+        let total = spans.last().map_or(0, |&(start, size)| start + size);
+        let write = |_: &mut Context, dst: &mut [u8]| {
+            for (src, &(start, size)) in slices.iter().zip(&spans) {
+                let dst = &mut dst[start..start + size];
+                crate::pixels::pack([0, 0, wi, hi], (format, type_), &store, src, dst)
+                    .map_err(error)?;
+            }
+            Ok(())
+        };
+        // SAFETY: the caller provides the bytes the pack rules give for the image (or a
+        // buffer offset).
+        unsafe {
+            pack_into(
+                c,
+                "glGetTexImage",
+                pixels,
+                total,
+                datum_access(type_),
+                write,
+            )
+        }
     })
 }
 
@@ -989,33 +983,16 @@ pub unsafe extern "C" fn glGetTexGeniv(coord: GLenum, pname: GLenum, params: *mu
     })
 }
 
-/// The bytes of a compressed image or box: `image_size` of them when that is the size
-/// the format and box give (a command of another size fails without reading any); and
-/// whether a display list is being compiled. None without a context.
-///
-/// # Safety
-/// `data` is NULL or points to `image_size` bytes.
-unsafe fn compressed_bytes<'a>(
-    name: &'static str,
+/// The bytes a compressed image or box covers: `image_size` when that is the size the
+/// format and box give, else 0 (the command fails on its size without reading any).
+fn compressed_size(
     format: GLenum,
     size: (GLsizei, GLsizei, GLsizei),
     image_size: GLsizei,
-    data: *const GLvoid,
-) -> Option<(Option<&'a [u8]>, bool)> {
-    let compiling = gl_or(name, None, |c: &mut Context| {
-        Ok(Some(c.lists.is_compiling()))
-    })?;
+) -> usize {
     let valid = crate::state::tex_compressed::compressed_size(format, size)
         .filter(|&n| usize::try_from(image_size).ok() == Some(n));
-    let bytes = match valid {
-        Some(n) if !data.is_null() => {
-            // SAFETY: non-NULL, and the caller provides `image_size` bytes (= n) for the
-            // duration of this call.
-            Some(unsafe { std::slice::from_raw_parts(data as *const u8, n) })
-        }
-        _ => None,
-    };
-    Some((bytes, compiling))
+    valid.unwrap_or(0)
 }
 
 /// # Safety
@@ -1032,21 +1009,8 @@ unsafe fn compressed_tex_image(
     image_size: GLsizei,
     data: *const GLvoid,
 ) {
-    // SAFETY: forwarded caller contract.
-    let Some((bytes, compiling)) =
-        (unsafe { compressed_bytes(name, internal_format, size, image_size, data) })
-    else {
-        return;
-    };
-    let null = data.is_null();
-    let compiling = compiling && !is_proxy(target);
-    image_command(name, compiling, bytes, move |c, bytes| {
-        // A non-NULL image of the wrong size reads nothing and fails on its size.
-        let data = if null {
-            None
-        } else {
-            Some(bytes.unwrap_or(&[]))
-        };
+    let bytes = Some(compressed_size(internal_format, size, image_size));
+    let run = move |c: &mut Context, data: Option<&[u8]>| {
         c.with_textures_home(|c| {
             c.compressed_tex_image(
                 dims,
@@ -1059,7 +1023,18 @@ unsafe fn compressed_tex_image(
                 data,
             )
         })
-    });
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        unpack_command(
+            name,
+            data,
+            bytes,
+            PixelAccess::aligned(1),
+            !is_proxy(target),
+            run,
+        )
+    }
 }
 
 /// # Safety
@@ -1166,23 +1141,14 @@ unsafe fn compressed_tex_sub_image(
     image_size: GLsizei,
     data: *const GLvoid,
 ) {
-    // SAFETY: forwarded caller contract.
-    let Some((bytes, compiling)) =
-        (unsafe { compressed_bytes(name, format, size, image_size, data) })
-    else {
-        return;
-    };
-    let null = data.is_null();
-    image_command(name, compiling, bytes, move |c, bytes| {
-        let data = if null {
-            None
-        } else {
-            Some(bytes.unwrap_or(&[]))
-        };
+    let bytes = Some(compressed_size(format, size, image_size));
+    let run = move |c: &mut Context, data: Option<&[u8]>| {
         c.with_textures_home(|c| {
             c.compressed_tex_sub_image(dims, target, level, offset, size, format, image_size, data)
         })
-    });
+    };
+    // SAFETY: forwarded caller contract.
+    unsafe { unpack_command(name, data, bytes, PixelAccess::aligned(1), true, run) }
 }
 
 /// # Safety
@@ -1284,11 +1250,21 @@ pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, i
         else {
             return Ok(());
         };
-        if !img.is_null() {
-            // SAFETY: the caller provides the image's compressed size in bytes.
-            let dst = unsafe { std::slice::from_raw_parts_mut(img as *mut u8, blocks.len()) };
+        let copy = |_: &mut Context, dst: &mut [u8]| {
             dst.copy_from_slice(&blocks);
+            Ok(())
+        };
+        // SAFETY: the caller provides the image's compressed size in bytes (or a buffer
+        // offset).
+        unsafe {
+            pack_into(
+                c,
+                "glGetCompressedTexImage",
+                img,
+                blocks.len(),
+                PixelAccess::aligned(1),
+                copy,
+            )
         }
-        Ok(())
     })
 }

@@ -1,5 +1,7 @@
-//! Buffer objects (GL 1.5, ARB_vertex_buffer_object): names, data stores, mapping, and
-//! the GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER bindings, with Mesa 22.3's errors.
+//! Buffer objects (GL 1.5, ARB_vertex_buffer_object, ARB_pixel_buffer_object): names,
+//! data stores, mapping, the GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER and
+//! GL_PIXEL_PACK_BUFFER / GL_PIXEL_UNPACK_BUFFER bindings, with Mesa 22.3's errors, and
+//! the checks of a pixel command's image in a pixel buffer.
 //!
 //! The arrays and bindings hold an object by its id, not its name: a deleted buffer
 //! loses its name and every binding of the current state, but an array saved by
@@ -206,20 +208,57 @@ fn range(offset: isize, size: isize, len: usize) -> GlResult<std::ops::Range<usi
     }
 }
 
+/// How a pixel command reaches into a pixel buffer: the size of one datum of its type
+/// (its offset is a multiple of that, ARB_pixel_buffer_object), and whether it reads or
+/// writes a buffer the program has mapped (glPixelMap, glGetPixelMap and list compilation
+/// do, as Mesa maps the buffer for itself there) or fails (every other command).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelAccess {
+    pub align: usize,
+    pub while_mapped: bool,
+}
+
+impl PixelAccess {
+    /// An access at offsets that are multiples of `align`, failing while mapped.
+    pub const fn aligned(align: usize) -> PixelAccess {
+        PixelAccess {
+            align,
+            while_mapped: false,
+        }
+    }
+
+    /// This access, also while the buffer is mapped.
+    pub const fn while_mapped(self) -> PixelAccess {
+        PixelAccess {
+            while_mapped: true,
+            ..self
+        }
+    }
+}
+
 impl Context {
     /// The buffer bound to `target`: GL_INVALID_ENUM for another target,
     /// GL_INVALID_OPERATION when none is bound.
     fn bound_buffer(&self, target: GLenum) -> GlResult<BufferId> {
-        let arrays = &self.client.arrays;
-        let id = match target {
-            GL_ARRAY_BUFFER => arrays.array_buffer,
-            GL_ELEMENT_ARRAY_BUFFER => arrays.element_buffer,
-            _ => return bad_enum("buffer target", target),
+        let Some(&id) = self.binding(target) else {
+            return bad_enum("buffer target", target);
         };
         if id == 0 {
             return Err(invalid_operation("no buffer is bound to the target"));
         }
         Ok(id)
+    }
+
+    /// The binding point of `target`; None for a target that is none.
+    fn binding(&self, target: GLenum) -> Option<&BufferId> {
+        let (arrays, pixels) = (&self.client.arrays, &self.client.pixel_buffers);
+        match target {
+            GL_ARRAY_BUFFER => Some(&arrays.array_buffer),
+            GL_ELEMENT_ARRAY_BUFFER => Some(&arrays.element_buffer),
+            GL_PIXEL_PACK_BUFFER => Some(&pixels.pack),
+            GL_PIXEL_UNPACK_BUFFER => Some(&pixels.unpack),
+            _ => None,
+        }
     }
 
     fn bound_object(&mut self, target: GLenum) -> GlResult<&mut BufferObject> {
@@ -249,6 +288,12 @@ impl Context {
             };
             let Some(id) = entry else { continue };
             self.client.arrays.unbind(id);
+            let pixels = &mut self.client.pixel_buffers;
+            for b in [&mut pixels.pack, &mut pixels.unpack] {
+                if *b == id {
+                    *b = 0;
+                }
+            }
             let object = self
                 .buffers
                 .objects
@@ -276,7 +321,7 @@ impl Context {
 
     pub fn bind_buffer(&mut self, target: GLenum, name: u32) -> GlResult {
         self.outside_begin_end()?;
-        if !matches!(target, GL_ARRAY_BUFFER | GL_ELEMENT_ARRAY_BUFFER) {
+        if self.binding(target).is_none() {
             return bad_enum("buffer target", target);
         }
         let id = if name == 0 {
@@ -284,11 +329,13 @@ impl Context {
         } else {
             self.buffers.object_for(name)
         };
-        let arrays = &mut self.client.arrays;
-        match target {
-            GL_ARRAY_BUFFER => arrays.array_buffer = id,
-            _ => arrays.element_buffer = id,
-        }
+        let (arrays, pixels) = (&mut self.client.arrays, &mut self.client.pixel_buffers);
+        *match target {
+            GL_ARRAY_BUFFER => &mut arrays.array_buffer,
+            GL_ELEMENT_ARRAY_BUFFER => &mut arrays.element_buffer,
+            GL_PIXEL_PACK_BUFFER => &mut pixels.pack,
+            _ => &mut pixels.unpack,
+        } = id;
         Ok(())
     }
 
@@ -493,6 +540,75 @@ impl Context {
         let buffers = std::mem::take(&mut self.buffers);
         let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(self, &buffers)));
         self.buffers = buffers;
+        result.unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+    }
+
+    /// The buffer bound to GL_PIXEL_PACK_BUFFER (`pack`) or GL_PIXEL_UNPACK_BUFFER; 0 for
+    /// none (the pixel commands then take client memory).
+    pub fn pixel_buffer(&self, pack: bool) -> BufferId {
+        let pixels = &self.client.pixel_buffers;
+        if pack {
+            pixels.pack
+        } else {
+            pixels.unpack
+        }
+    }
+
+    /// The bytes `offset..offset + size` of pixel buffer `id` that a pixel command's
+    /// image covers (`size`: from its first byte to just past its last pixel, as Mesa's
+    /// `_mesa_validate_pbo_access` counts), GL_INVALID_OPERATION when they reach past the
+    /// store's end, `offset` is not a multiple of `access.align`, or the buffer is mapped
+    /// (unless `access.while_mapped`). An empty image is checked for the offset and the
+    /// mapping.
+    pub fn pixel_buffer_range(
+        &self,
+        id: BufferId,
+        offset: usize,
+        size: usize,
+        access: PixelAccess,
+    ) -> GlResult<std::ops::Range<usize>> {
+        let align = access.align;
+        let object = self.buffers.get(id).expect("a bound buffer exists");
+        let len = object.store.len();
+        // Mesa's order (`_mesa_validate_pbo_access`, then the mapping): the datum rule
+        // holds for an empty image too.
+        if !offset.is_multiple_of(align.max(1)) {
+            return Err(invalid_operation(format!(
+                "offset {offset} into the pixel buffer is not a multiple of {align}"
+            )));
+        }
+        let range = match offset.checked_add(size) {
+            _ if size == 0 => 0..0,
+            Some(end) if end <= len => offset..end,
+            _ => {
+                return Err(invalid_operation(format!(
+                    "the image ({size} bytes at offset {offset}) reaches past the pixel \
+                     buffer's {len} bytes"
+                )))
+            }
+        };
+        if object.mapped.is_some() && !access.while_mapped {
+            return Err(invalid_operation("the pixel buffer is mapped"));
+        }
+        Ok(range)
+    }
+
+    /// Runs `f` with the store of buffer `id` lent out of the context (a pixel command
+    /// reads or writes it while it works on the context); it is back afterwards, also
+    /// when `f` panics.
+    pub fn with_buffer_store<R>(
+        &mut self,
+        id: BufferId,
+        f: impl FnOnce(&mut Context, &mut [u8]) -> R,
+    ) -> R {
+        let object = self.buffers.objects.get_mut(&id);
+        let mut store = object
+            .map(|o| std::mem::take(&mut o.store))
+            .unwrap_or_default();
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(self, &mut store)));
+        if let Some(object) = self.buffers.objects.get_mut(&id) {
+            object.store = store;
+        }
         result.unwrap_or_else(|panic| std::panic::resume_unwind(panic))
     }
 

@@ -235,16 +235,38 @@ impl Arrays {
 impl ClientState {
     /// Whether the arrays or a saved copy of them hold buffer `id`.
     pub fn holds_buffer(&self, id: BufferId) -> bool {
-        self.arrays.holds(id) || self.stack.iter().any(|(_, a, _, _)| a.holds(id))
+        let pixels = |p: &PixelBuffers| p.pack == id || p.unpack == id;
+        self.arrays.holds(id)
+            || pixels(&self.pixel_buffers)
+            || (self.stack.iter()).any(|s| s.arrays.holds(id) || pixels(&s.pixel_buffers))
     }
+}
+
+/// The GL_PIXEL_PACK_BUFFER and GL_PIXEL_UNPACK_BUFFER bindings (ARB_pixel_buffer_object):
+/// pixel-store state, saved by GL_CLIENT_PIXEL_STORE_BIT as Mesa saves them (a saved
+/// buffer deleted since comes back as it was, by reference).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PixelBuffers {
+    pub pack: BufferId,
+    pub unpack: BufferId,
+}
+
+/// What glPushClientAttrib saved.
+#[derive(Clone, Debug)]
+struct SavedClient {
+    mask: u32,
+    arrays: Arrays,
+    pack: PixelStore,
+    unpack: PixelStore,
+    pixel_buffers: PixelBuffers,
 }
 
 /// Client state with its attribute stack.
 #[derive(Clone, Debug, Default)]
 pub struct ClientState {
     pub arrays: Arrays,
-    /// Saved (mask, arrays, pack, unpack) of glPushClientAttrib.
-    stack: Vec<(u32, Arrays, PixelStore, PixelStore)>,
+    pub pixel_buffers: PixelBuffers,
+    stack: Vec<SavedClient>,
 }
 
 /// glInterleavedArrays' layouts: (format, (colour size, colour type), normal?, texture
@@ -400,14 +422,27 @@ impl Context {
                 "client attribute stack is full",
             ));
         }
-        let entry = (mask, self.client.arrays, self.state.pack, self.state.unpack);
+        let entry = SavedClient {
+            mask,
+            arrays: self.client.arrays,
+            pack: self.state.pack,
+            unpack: self.state.unpack,
+            pixel_buffers: self.client.pixel_buffers,
+        };
         self.client.stack.push(entry);
         Ok(())
     }
 
     pub fn pop_client_attrib(&mut self) -> GlResult {
         self.outside_begin_end()?;
-        let Some((mask, arrays, pack, unpack)) = self.client.stack.pop() else {
+        let Some(SavedClient {
+            mask,
+            arrays,
+            pack,
+            unpack,
+            pixel_buffers,
+        }) = self.client.stack.pop()
+        else {
             return Err(GlError::new(
                 GL_STACK_UNDERFLOW,
                 "client attribute stack is empty",
@@ -420,11 +455,12 @@ impl Context {
             self.client.arrays.array_buffer = self.rebind_deleted(array);
             self.client.arrays.element_buffer = self.rebind_deleted(element);
         }
-        self.collect_buffers();
         if mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
             self.state.pack = pack;
             self.state.unpack = unpack;
+            self.client.pixel_buffers = pixel_buffers;
         }
+        self.collect_buffers();
         Ok(())
     }
 

@@ -93,6 +93,8 @@ pub const EXTENSIONS: &[Extension] = &[
             "glIsQuery",
         ],
     },
+    // pixel_buffers.
+    ext("GL_ARB_pixel_buffer_object"),
     // point_parameters.
     Extension {
         name: "GL_ARB_point_parameters",
@@ -278,6 +280,8 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_packed_depth_stencil"),
     // drawpixels.
     ext("GL_EXT_packed_pixels"),
+    // pixel_buffers.
+    ext("GL_EXT_pixel_buffer_object"),
     // point_parameters.
     Extension {
         name: "GL_EXT_point_parameters",

@@ -42,7 +42,7 @@ use super::{invalid_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::{
     GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COLOR_SUM, GL_COPY, GL_DEPTH,
     GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_EXT, GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_LIGHTING,
-    GL_NONE, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
+    GL_NONE, GL_RENDER, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
 };
 use crate::fragment::{to_unorm8, Fragments};
 use crate::framebuffer::quantize_fragment_depth;
@@ -85,31 +85,38 @@ impl Context {
         Some(move |c: [f32; 4]| texturing.apply_envs(c, &texels))
     }
 
-    /// The pixel-store state and byte count glDrawPixels reads for these arguments
-    /// (0 when they are invalid: the error is raised when the command executes).
+    /// The pixel-store state and byte count glDrawPixels reads for these arguments; None
+    /// when it reads no image: invalid arguments (the error is raised when the command
+    /// executes), an empty one, or, outside list compilation, an invalid raster position
+    /// or feedback/selection mode (as Mesa, which checks a pixel buffer only then).
     pub fn draw_pixels_source(
         &self,
         width: i32,
         height: i32,
         format: GLenum,
         ty: GLenum,
-    ) -> (PixelStore, usize) {
+    ) -> (PixelStore, Option<usize>) {
         let store = self.state.unpack;
-        let size = match (usize::try_from(width), usize::try_from(height)) {
-            (Ok(w), Ok(h)) => unpack::image_size(w, h, format, ty, &store).unwrap_or(0),
-            _ => 0,
-        };
+        let size = self
+            .image_read(width, height)
+            .and_then(|(w, h)| unpack::image_size(w, h, format, ty, &store).ok());
         (store, size)
     }
 
     /// [`Context::draw_pixels_source`] for glBitmap.
-    pub fn bitmap_source(&self, width: i32, height: i32) -> (PixelStore, usize) {
+    pub fn bitmap_source(&self, width: i32, height: i32) -> (PixelStore, Option<usize>) {
         let store = self.state.unpack;
-        let size = match (usize::try_from(width), usize::try_from(height)) {
-            (Ok(w), Ok(h)) => unpack::bitmap_size(w, h, &store).unwrap_or(0),
-            _ => 0,
-        };
+        let size = (self.image_read(width, height))
+            .and_then(|(w, h)| unpack::bitmap_size(w, h, &store).ok());
         (store, size)
+    }
+
+    /// The sides of the image glDrawPixels or glBitmap reads, if it reads one.
+    fn image_read(&self, width: i32, height: i32) -> Option<(usize, usize)> {
+        let draws = self.state.raster.valid && self.render.mode == GL_RENDER;
+        let w = usize::try_from(width).ok().filter(|&w| w > 0)?;
+        let h = usize::try_from(height).ok().filter(|&h| h > 0)?;
+        (draws || self.lists.is_compiling()).then_some((w, h))
     }
 
     /// glBitmap with the image `data` (None: a NULL pointer) laid out by `store`.

@@ -228,6 +228,8 @@ impl Context {
             GL_INDEX_ARRAY_STRIDE => int(arrays.index.stride.into()),
             GL_ARRAY_BUFFER_BINDING => buffer(arrays.array_buffer),
             GL_ELEMENT_ARRAY_BUFFER_BINDING => buffer(arrays.element_buffer),
+            GL_PIXEL_PACK_BUFFER_BINDING => buffer(self.client.pixel_buffers.pack),
+            GL_PIXEL_UNPACK_BUFFER_BINDING => buffer(self.client.pixel_buffers.unpack),
             GL_VERTEX_ARRAY_BUFFER_BINDING => buffer(arrays.vertex.buffer),
             GL_NORMAL_ARRAY_BUFFER_BINDING => buffer(arrays.normal.buffer),
             GL_COLOR_ARRAY_BUFFER_BINDING => buffer(arrays.color.buffer),
