@@ -320,6 +320,20 @@ static inline void ct_raw_write(FILE *f, const char *name, unsigned kind, const 
         ct_die("cannot write CT_RAW");
 }
 
+/* The bound 2D texture, enabled for it, on a size x size square at (x, y), texture
+ * coordinates 0 to 1. */
+static inline void ct_textured_quad(int x, int y, int size)
+{
+    glEnable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2i(x, y);
+    glTexCoord2f(1, 0); glVertex2i(x + size, y);
+    glTexCoord2f(1, 1); glVertex2i(x + size, y + size);
+    glTexCoord2f(0, 1); glVertex2i(x, y + size);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+}
+
 /* Sets up a pixel-exact 2D projection for a w x h viewport at (x, y):
  * object coordinates are window pixels relative to the viewport. */
 static inline void ct_pixel_projection(int x, int y, int w, int h)

@@ -73,18 +73,6 @@ static void show_stencil(int x0, int y0, int x1, int y1)
     glDisable(GL_STENCIL_TEST);
 }
 
-static void textured_quad(int x, int y, int size)
-{
-    glEnable(GL_TEXTURE_2D);
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0); glVertex2i(x, y);
-    glTexCoord2f(1, 0); glVertex2i(x + size, y);
-    glTexCoord2f(1, 1); glVertex2i(x + size, y + size);
-    glTexCoord2f(0, 1); glVertex2i(x, y + size);
-    glEnd();
-    glDisable(GL_TEXTURE_2D);
-}
-
 static void nearest(void)
 {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -155,14 +143,14 @@ int main(int argc, char **argv)
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &v[1]);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &v[2]);
     ct_print_ints("format, depth and stencil sizes", v, 3);
-    textured_quad(64, 4, 32);
+    ct_textured_quad(64, 4, 32);
     /* Depth alone into a quarter (the stencil there is undefined, GL 4.6 §8.5: Mesa's
      * reads as garbage, softgl's stays; only the depth is printed there). */
     for (i = 0; i < 64; i++)
         quarter[i] = 0.125f + (float)i / 128.0f;
     glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 8, 8, GL_DEPTH_COMPONENT, GL_FLOAT, quarter);
     ct_check("depth into a depth-stencil texture");
-    textured_quad(100, 4, 32);
+    ct_textured_quad(100, 4, 32);
     {
         static GLuint back[N * N];
         static GLubyte sback[N * N];
@@ -193,14 +181,14 @@ int main(int argc, char **argv)
     nearest();
     glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, N, N, 0, GL_DEPTH_STENCIL,
                  GL_UNSIGNED_INT_24_8, words);
-    textured_quad(64, 40, 32);
+    ct_textured_quad(64, 40, 32);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, image_f);
     ct_print_floats("16-bit depth from words", image_f + 3, 4);
     glBindTexture(GL_TEXTURE_2D, tex[2]);
     nearest();
     glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, N, N, 0, GL_DEPTH_STENCIL,
                  GL_UNSIGNED_INT_24_8, words);
-    textured_quad(100, 40, 32);
+    ct_textured_quad(100, 40, 32);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, image_u);
     print_words("24-bit depth from words", image_u + 3, 4);
     glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, image_u);
@@ -220,7 +208,7 @@ int main(int argc, char **argv)
         glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back);
         print_words("sub-copied words", back, 6);
     }
-    textured_quad(136, 40, 20);
+    ct_textured_quad(136, 40, 20);
 
     /* Errors. */
     glReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT, got);

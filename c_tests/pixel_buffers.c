@@ -128,14 +128,7 @@ int main(int argc, char **argv)
     ct_check("glTexImage2D from the buffer");
     glTexSubImage2D(GL_TEXTURE_2D, 0, 4, 4, 8, 8, GL_RGBA, GL_UNSIGNED_SHORT, OFFSET(3840));
     ct_check("glTexSubImage2D from the buffer");
-    glEnable(GL_TEXTURE_2D);
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0); glVertex2f(8, 8);
-    glTexCoord2f(1, 0); glVertex2f(56, 8);
-    glTexCoord2f(1, 1); glVertex2f(56, 56);
-    glTexCoord2f(0, 1); glVertex2f(8, 56);
-    glEnd();
-    glDisable(GL_TEXTURE_2D);
+    ct_textured_quad(8, 8, 48);
 
     /* glGetTexImage into the pack buffer at offset 16 */
     glBufferData(GL_PIXEL_PACK_BUFFER, 4096, NULL, GL_STREAM_READ);
@@ -163,14 +156,7 @@ int main(int argc, char **argv)
     print_pack("compressed", 5, 8);
     glGetCompressedTexImage(GL_TEXTURE_2D, 0, OFFSET(4090));
     ct_check("glGetCompressedTexImage past the end");
-    glEnable(GL_TEXTURE_2D);
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0); glVertex2f(60, 8);
-    glTexCoord2f(1, 0); glVertex2f(68, 8);
-    glTexCoord2f(1, 1); glVertex2f(68, 16);
-    glTexCoord2f(0, 1); glVertex2f(60, 16);
-    glEnd();
-    glDisable(GL_TEXTURE_2D);
+    ct_textured_quad(60, 8, 8);
 
     /* a 3D texture from the buffer, read back into client memory */
     glBindTexture(GL_TEXTURE_3D, tex[2]);
