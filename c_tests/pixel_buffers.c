@@ -36,6 +36,17 @@ static void print_pack(const char *what, size_t offset, size_t n)
     glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
 }
 
+/* Copies n bytes at offset of the bound pack buffer to dst through a mapping. */
+static int copy_pack(void *dst, size_t offset, size_t n)
+{
+    const unsigned char *p = glMapBuffer(GL_PIXEL_PACK_BUFFER, GL_READ_ONLY);
+    if (!p)
+        return 0;
+    memcpy(dst, p + offset, n);
+    glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    return 1;
+}
+
 static void print_bindings(const char *what)
 {
     GLint pack = -1, unpack = -1;
@@ -238,12 +249,8 @@ int main(int argc, char **argv)
     ct_check("glPixelMapfv past the end");
     glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, OFFSET(12));
     ct_check("glGetPixelMapfv into the buffer");
-    p = glMapBuffer(GL_PIXEL_PACK_BUFFER, GL_READ_ONLY);
-    if (p) {
-        memcpy(got, (char *)p + 12, sizeof(got));
-        glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+    if (copy_pack(got, 12, sizeof(got)))
         ct_print_floats("R to R map", got, 8);
-    }
     glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, OFFSET(2));
     ct_check("glGetPixelMapfv misaligned");
     glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, map);
@@ -320,6 +327,104 @@ int main(int argc, char **argv)
     ct_check("glDrawPixels while mapped, raster position invalid");
     glUnmapBuffer(GL_PIXEL_UNPACK_BUFFER);
     (void)p;
+
+    /* the other commands: integer maps, 1D and 3D (sub-)images, a compressed sub-image,
+     * a proxy, a list compiled and executed, an empty buffer, clipped reads */
+    {
+        static const GLuint umap[4] = {0, 3, 1, 2};
+        static const GLushort smap[4] = {0, 21845, 43690, 65535};
+        static const GLuint stencil_map[2] = {0, 5};
+        GLuint t1, l2, uv[4];
+        put(5000, umap, sizeof(umap));
+        put(5016, smap, sizeof(smap));
+        glPixelMapuiv(GL_PIXEL_MAP_I_TO_I, 4, OFFSET(5000));
+        ct_check("glPixelMapuiv from the buffer");
+        glPixelMapusv(GL_PIXEL_MAP_I_TO_R, 4, OFFSET(5016));
+        ct_check("glPixelMapusv from the buffer");
+        glPixelMapuiv(GL_PIXEL_MAP_I_TO_I, 4, OFFSET(5002));
+        ct_check("glPixelMapuiv misaligned");
+        glPixelMapusv(GL_PIXEL_MAP_I_TO_R, 4, OFFSET(5017));
+        ct_check("glPixelMapusv misaligned");
+        glGetPixelMapuiv(GL_PIXEL_MAP_I_TO_I, OFFSET(100));
+        ct_check("glGetPixelMapuiv into the buffer");
+        if (copy_pack(uv, 100, 4 * sizeof(GLuint)))
+            printf("index map: %u %u %u %u\n", uv[0], uv[1], uv[2], uv[3]);
+        put(5032, stencil_map, sizeof(stencil_map));
+        glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 2, OFFSET(5032));
+        glGetPixelMapuiv(GL_PIXEL_MAP_S_TO_S, OFFSET(240));
+        ct_check("glGetPixelMapuiv(GL_PIXEL_MAP_S_TO_S) into the buffer");
+        if (copy_pack(uv, 240, 2 * sizeof(GLuint)))
+            printf("stencil map: %u %u\n", uv[0], uv[1]);
+        glGetPixelMapusv(GL_PIXEL_MAP_I_TO_R, OFFSET(200));
+        ct_check("glGetPixelMapusv into the buffer");
+        print_pack("red map", 200, 8);
+        glGetPixelMapusv(GL_PIXEL_MAP_I_TO_R, OFFSET(201));
+        ct_check("glGetPixelMapusv misaligned");
+        glGetPixelMapuiv(GL_PIXEL_MAP_I_TO_I, OFFSET(4090));
+        ct_check("glGetPixelMapuiv past the end");
+
+        glGenTextures(1, &t1);
+        glBindTexture(GL_TEXTURE_1D, t1);
+        glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA8, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(64));
+        ct_check("glTexImage1D from the buffer");
+        glTexSubImage1D(GL_TEXTURE_1D, 0, 4, 4, GL_RGBA, GL_UNSIGNED_SHORT, OFFSET(3840));
+        ct_check("glTexSubImage1D from the buffer");
+        glTexSubImage1D(GL_TEXTURE_1D, 0, 4, 4, GL_RGBA, GL_UNSIGNED_SHORT, OFFSET(3841));
+        ct_check("glTexSubImage1D misaligned");
+        glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA8, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(8180));
+        ct_check("glTexImage1D past the end");
+        glGetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(300));
+        print_pack("1D texture", 300, 64);
+        glBindTexture(GL_TEXTURE_3D, tex[2]);
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 1, 1, 1, 2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE,
+                        OFFSET(64));
+        ct_check("glTexSubImage3D from the buffer");
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 4, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE,
+                        OFFSET(8000));
+        ct_check("glTexSubImage3D past the end");
+        glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(400));
+        print_pack("3D texture", 400, 256);
+        glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(3900));
+        ct_check("glGetTexImage 3D past the end");
+        glBindTexture(GL_TEXTURE_2D, tex[1]);
+        glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
+                                  8, OFFSET(64));
+        ct_check("glCompressedTexSubImage2D from the buffer");
+        glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_COMPRESSED_RGB_S3TC_DXT1_EXT,
+                                  8, OFFSET(8188));
+        ct_check("glCompressedTexSubImage2D past the end");
+        glGetCompressedTexImage(GL_TEXTURE_2D, 0, OFFSET(700));
+        print_pack("compressed sub-image", 700, 8);
+        glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     OFFSET(0));
+        ct_check("proxy past the end");
+
+        l2 = glGenLists(1);
+        glNewList(l2, GL_COMPILE_AND_EXECUTE);
+        glRasterPos2i(100, 72);
+        glDrawPixels(16, 16, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(64));
+        glEndList();
+        ct_check("compile and execute");
+
+        glBindBuffer(GL_PIXEL_UNPACK_BUFFER, bufs[3]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(0));
+        ct_check("empty glTexImage2D from an empty buffer");
+        glDrawPixels(0, 4, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(0));
+        ct_check("empty glDrawPixels from an empty buffer");
+        glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 1, OFFSET(0));
+        ct_check("glPixelMapfv from an empty buffer");
+        glBindBuffer(GL_PIXEL_UNPACK_BUFFER, bufs[0]);
+
+        glReadPixels(120, 120, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(3072));
+        ct_check("glReadPixels clipped, up to the end");
+        glReadPixels(120, 120, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(3328));
+        ct_check("glReadPixels clipped, past the end unclipped");
+        print_pack("clipped read", 3072, 1024);
+        glReadPixels(120, 120, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(3900));
+        ct_check("glReadPixels clipped, past the end");
+        glReadPixels(200, 200, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(4090));
+        ct_check("glReadPixels outside, past the end");
+    }
 
     /* targets and the client attribute stack */
     glBindBuffer(GL_PIXEL_PACK_BUFFER_BINDING, bufs[2]);

@@ -687,7 +687,16 @@ pub unsafe extern "C" fn glReadPixels(
         }
         let read =
             |c: &mut Context, dst: &mut [u8]| c.read_pixels([x, y, width, height], format, ty, dst);
-        let access = super::pixel_buffers::datum_access(ty);
+        let mut access = super::pixel_buffers::datum_access(ty);
+        if c.pixel_buffer(true) != 0 {
+            // Mesa checks a pack buffer for the region clipped to the framebuffer, with
+            // the unclipped pack state (readpix.c), and reads nothing outside it.
+            let [w, h] = c.read_pixels_clipped([x, y, width, height])?;
+            if w == 0 || h == 0 {
+                return Ok(());
+            }
+            access = access.checking(c.read_pixels_size(w, h, format, ty)?);
+        }
         // SAFETY: the caller provides `size` writable bytes, the size the spec's pack
         // rules give for these arguments (or a buffer offset).
         unsafe { super::pixel_buffers::pack_into(c, "glReadPixels", pixels, size, access, read) }

@@ -182,6 +182,20 @@ pub unsafe fn pack_into(
         let dst = unsafe { std::slice::from_raw_parts_mut(pointer as *mut u8, size) };
         return write(c, dst);
     }
-    let range = c.pixel_buffer_range(buffer, pointer as usize, size, access)?;
-    c.with_buffer_store(buffer, |c, store| write(c, &mut store[range]))
+    let checked = access.checked.unwrap_or(size).min(size);
+    let range = c.pixel_buffer_range(buffer, pointer as usize, checked, access)?;
+    if checked == size {
+        return c.with_buffer_store(buffer, |c, store| write(c, &mut store[range]));
+    }
+    // Fewer bytes checked than written (glReadPixels' clipped region, laid out as the
+    // whole one): the image is written to a copy, and what lies in the store kept.
+    let mut image = crate::memory::filled(size, 0u8)?;
+    c.with_buffer_store(buffer, |c, store| {
+        let start = range.start.min(store.len());
+        let kept = (store.len() - start).min(size);
+        image[..kept].copy_from_slice(&store[start..start + kept]);
+        write(c, &mut image)?;
+        store[start..start + kept].copy_from_slice(&image[..kept]);
+        Ok(())
+    })
 }

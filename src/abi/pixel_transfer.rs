@@ -2,9 +2,10 @@
 //! (glLineStipple), pixel transfer and maps (glPixelTransfer*, glPixelMap*,
 //! glGetPixelMap*) and glCopyPixels. All but the getters are recorded by display lists;
 //! glPixelMap copies its table at call time (from the unpack buffer when one is bound),
-//! and glGetPixelMap writes into the pack buffer when one is bound. Table values convert as Mesa's `pixel.c`
-//! converts them (`UINT_TO_FLOAT`, `USHORT_TO_FLOAT`, `FLOAT_TO_UINT`, and for
-//! glGetPixelMapusv round-half-even; index maps keep integers).
+//! and glGetPixelMap writes into the pack buffer when one is bound. Table values convert
+//! as Mesa's `pixel.c` converts them (`UINT_TO_FLOAT`, `USHORT_TO_FLOAT`, `FLOAT_TO_UINT`,
+//! and for glGetPixelMapusv round-half-even; index maps keep integers, but in
+//! glGetPixelMapuiv).
 
 use super::pixel_buffers::{pack_into, unpacked};
 use super::{gl, gl_cmd};
@@ -184,12 +185,17 @@ pub unsafe extern "C" fn glGetPixelMapfv(map: GLenum, values: *mut GLfloat) {
 /// buffer offset).
 #[no_mangle]
 pub unsafe extern "C" fn glGetPixelMapuiv(map: GLenum, values: *mut GLuint) {
-    let index = is_index_map(map);
+    // Mesa's: GL_PIXEL_MAP_S_TO_S copies its table's float bits (a memcpy of the floats);
+    // every other map, GL_PIXEL_MAP_I_TO_I too, is FLOAT_TO_UINT, an unclamped (GLuint) of
+    // a double that x86 converts through a 64-bit integer (0 outside its range): index
+    // 3 reads 4294967293 (measured).
+    let stencil = map == crate::enums::GL_PIXEL_MAP_S_TO_S;
     let convert = move |v: f32| {
-        if index {
-            v as GLuint
-        } else {
-            (f64::from(v) * 4294967295.0) as GLuint
+        let x = f64::from(v) * 4294967295.0;
+        match stencil {
+            true => v.to_bits(),
+            false if x.abs() < 9.223_372_036_854_776e18 => x as i64 as GLuint,
+            false => 0,
         }
     };
     // SAFETY: the caller's array has room for the map (caller contract).

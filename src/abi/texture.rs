@@ -1030,7 +1030,7 @@ unsafe fn compressed_tex_image(
             name,
             data,
             bytes,
-            PixelAccess::aligned(1),
+            PixelAccess::compressed(),
             !is_proxy(target),
             run,
         )
@@ -1148,7 +1148,7 @@ unsafe fn compressed_tex_sub_image(
         })
     };
     // SAFETY: forwarded caller contract.
-    unsafe { unpack_command(name, data, bytes, PixelAccess::aligned(1), true, run) }
+    unsafe { unpack_command(name, data, bytes, PixelAccess::compressed(), true, run) }
 }
 
 /// # Safety
@@ -1262,7 +1262,7 @@ pub unsafe extern "C" fn glGetCompressedTexImage(target: GLenum, level: GLint, i
                 "glGetCompressedTexImage",
                 img,
                 blocks.len(),
-                PixelAccess::aligned(1),
+                PixelAccess::compressed(),
                 copy,
             )
         }

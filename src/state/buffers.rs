@@ -209,13 +209,19 @@ fn range(offset: isize, size: isize, len: usize) -> GlResult<std::ops::Range<usi
 }
 
 /// How a pixel command reaches into a pixel buffer: the size of one datum of its type
-/// (its offset is a multiple of that, ARB_pixel_buffer_object), and whether it reads or
+/// (its offset is a multiple of that, ARB_pixel_buffer_object), whether it reads or
 /// writes a buffer the program has mapped (glPixelMap, glGetPixelMap and list compilation
-/// do, as Mesa maps the buffer for itself there) or fails (every other command).
+/// do, as Mesa maps the buffer for itself there) or fails (every other command), and
+/// whether a buffer with no data store fails even for an empty image (all but compressed
+/// images, as Mesa's `_mesa_validate_pbo_access` and `_mesa_validate_pbo_source_compressed`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PixelAccess {
     pub align: usize,
     pub while_mapped: bool,
+    pub empty_store_fails: bool,
+    /// The bytes checked against the store when fewer than the command writes
+    /// (glReadPixels of a region partly outside the framebuffer).
+    pub checked: Option<usize>,
 }
 
 impl PixelAccess {
@@ -224,6 +230,24 @@ impl PixelAccess {
         PixelAccess {
             align,
             while_mapped: false,
+            empty_store_fails: true,
+            checked: None,
+        }
+    }
+
+    /// A compressed image's: its bytes only.
+    pub const fn compressed() -> PixelAccess {
+        PixelAccess {
+            empty_store_fails: false,
+            ..PixelAccess::aligned(1)
+        }
+    }
+
+    /// This access, with only `bytes` of the image checked against the store.
+    pub const fn checking(self, bytes: usize) -> PixelAccess {
+        PixelAccess {
+            checked: Some(bytes),
+            ..self
         }
     }
 
@@ -558,8 +582,8 @@ impl Context {
     /// image covers (`size`: from its first byte to just past its last pixel, as Mesa's
     /// `_mesa_validate_pbo_access` counts), GL_INVALID_OPERATION when they reach past the
     /// store's end, `offset` is not a multiple of `access.align`, or the buffer is mapped
-    /// (unless `access.while_mapped`). An empty image is checked for the offset and the
-    /// mapping.
+    /// (unless `access.while_mapped`). An empty image is checked for the offset, an empty
+    /// store and the mapping.
     pub fn pixel_buffer_range(
         &self,
         id: BufferId,
@@ -576,6 +600,9 @@ impl Context {
             return Err(invalid_operation(format!(
                 "offset {offset} into the pixel buffer is not a multiple of {align}"
             )));
+        }
+        if len == 0 && access.empty_store_fails {
+            return Err(invalid_operation("the pixel buffer has no data store"));
         }
         let range = match offset.checked_add(size) {
             _ if size == 0 => 0..0,

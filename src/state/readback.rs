@@ -54,6 +54,22 @@ impl Context {
         })
     }
 
+    /// The width and height of glReadPixels' `region` (x, y, width, height) inside the
+    /// read framebuffer (Mesa's `_mesa_clip_readpixels`); 0 when none of it is.
+    pub fn read_pixels_clipped(&mut self, region: [i32; 4]) -> GlResult<[i32; 2]> {
+        self.with_pixel_read_framebuffer("glReadPixels", |c| {
+            let fb = c.renderer.framebuffer();
+            let side = |start: i32, len: i32, limit: usize| {
+                let end = (i64::from(start) + i64::from(len)).min(limit as i64);
+                (end - i64::from(start.max(0))).max(0) as i32
+            };
+            Ok([
+                side(region[0], region[2], fb.width),
+                side(region[1], region[3], fb.height),
+            ])
+        })
+    }
+
     /// glReadPixels of `region` (x, y, width, height) in `format` and `ty` into `dst`.
     pub fn read_pixels(
         &mut self,
