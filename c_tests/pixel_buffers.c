@@ -117,6 +117,12 @@ int main(int argc, char **argv)
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, bufs[0]);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, bufs[1]);
     print_bindings("bound");
+    {
+        GLint arb = -1, ext_name = -1;
+        glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING_ARB, &arb);
+        glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING_EXT, &ext_name);
+        printf("by the ARB and EXT names: pack %d unpack %d\n", arb, ext_name);
+    }
     ct_check("bind");
     glBufferData(GL_PIXEL_UNPACK_BUFFER, 8192, NULL, GL_STATIC_DRAW);
     glGetBufferParameteriv(GL_PIXEL_UNPACK_BUFFER, GL_BUFFER_SIZE, &size);

@@ -67,11 +67,20 @@ const EXTENSION_ENUMS: &[&str] = &[
     "GL_FIRST_VERTEX_CONVENTION_EXT",
     "GL_LAST_VERTEX_CONVENTION_EXT",
     "GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION_EXT",
-    // ARB_pixel_buffer_object's (GL 2.1's names), for `state::buffers`.
+    // ARB/EXT_pixel_buffer_object's (GL 2.1's names, and the ARB and EXT ones, which
+    // Mesa's glext.h carries), for `state::buffers`.
     "GL_PIXEL_PACK_BUFFER",
     "GL_PIXEL_UNPACK_BUFFER",
     "GL_PIXEL_PACK_BUFFER_BINDING",
     "GL_PIXEL_UNPACK_BUFFER_BINDING",
+    "GL_PIXEL_PACK_BUFFER_ARB",
+    "GL_PIXEL_UNPACK_BUFFER_ARB",
+    "GL_PIXEL_PACK_BUFFER_BINDING_ARB",
+    "GL_PIXEL_UNPACK_BUFFER_BINDING_ARB",
+    "GL_PIXEL_PACK_BUFFER_EXT",
+    "GL_PIXEL_UNPACK_BUFFER_EXT",
+    "GL_PIXEL_PACK_BUFFER_BINDING_EXT",
+    "GL_PIXEL_UNPACK_BUFFER_BINDING_EXT",
     // ARB_map_buffer_range's (GL 3.0's names), for `state::buffers`.
     "GL_MAP_READ_BIT",
     "GL_MAP_WRITE_BIT",
