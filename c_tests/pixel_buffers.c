@@ -326,6 +326,9 @@ int main(int argc, char **argv)
     ct_check("glCompressedTexImage2D while mapped");
     glNewList(glGenLists(1), GL_COMPILE);
     glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(0));
+    glPolygonStipple(OFFSET(0));
+    glBitmap(8, 8, 0, 0, 0, 0, OFFSET(0));
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, OFFSET(0));
     glEndList();
     ct_check("compile while mapped");
     glRasterPos2i(-10, 10);

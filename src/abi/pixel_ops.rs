@@ -428,8 +428,15 @@ pub unsafe extern "C" fn glDrawPixels(
 /// out, or is an offset into the buffer bound to GL_PIXEL_UNPACK_BUFFER.
 #[no_mangle]
 pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
-    let Some(store) = gl_or("glPolygonStipple", None, |c| Ok(Some(c.state.unpack))) else {
+    let Some((store, compiling)) = gl_or("glPolygonStipple", None, |c| {
+        Ok(Some((c.state.unpack, c.lists.is_compiling())))
+    }) else {
         return;
+    };
+    // A list compiled from a pixel buffer reads it also while mapped, as Mesa's does.
+    let access = match compiling {
+        true => PixelAccess::aligned(1).while_mapped(),
+        false => PixelAccess::aligned(1),
     };
     let Ok(size) = crate::pixels::unpack::bitmap_size(32, 32, &store) else {
         return;
@@ -444,15 +451,9 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
     };
     // SAFETY: the caller provides the bitmap the unpack rules give `size` bytes for (or
     // a buffer offset).
-    let Some(Some(rows)) = (unsafe {
-        unpacked(
-            "glPolygonStipple",
-            mask.cast(),
-            size,
-            PixelAccess::aligned(1),
-            rows,
-        )
-    }) else {
+    let Some(Some(rows)) =
+        (unsafe { unpacked("glPolygonStipple", mask.cast(), size, access, rows) })
+    else {
         return;
     };
     let rows: [u32; 32] = rows;
