@@ -357,7 +357,12 @@ fn errors_match_mesa() {
     }
 }
 
-/// Every c_tests scene that needs no more of OSMesa than `c_tests/common.h`'s ct_open
+/// Scenes that do not link with libglvnd's libOpenGL, on Mesa either: suffixed_names
+/// calls the extensions' suffixed entry points, which libGL and libOSMesa export and
+/// libOpenGL does not.
+const NOT_ON_EGL: &[&str] = &["suffixed_names"];
+
+/// Every c_tests scene (but [`NOT_ON_EGL`]) that needs no more of OSMesa than `c_tests/common.h`'s ct_open
 /// (RGBA, read back with glReadPixels), built with `egl_tests/osmesa_on_egl.c` (those
 /// OSMesa calls on an EGL pbuffer) and run on softgl's EGL and on Mesa's: the same
 /// stdout, and no more pixels off than the scene has through OSMesa
@@ -374,7 +379,8 @@ fn c_scenes_on_egl_match_mesa() {
         .filter(|p| p.extension().is_some_and(|e| e == "c"))
         .filter(|p| {
             let text = std::fs::read_to_string(p).unwrap_or_default();
-            !text.contains("OSMesa") && !text.contains("OSMESA")
+            let stem = p.file_stem().unwrap_or_default().to_string_lossy();
+            !text.contains("OSMesa") && !text.contains("OSMESA") && !NOT_ON_EGL.contains(&&*stem)
         })
         .collect();
     scenes.sort();
