@@ -30,6 +30,26 @@ static void print_state(const char *label)
     ct_errors("  errors");
 }
 
+/* Feeds back one triangle of glBegin/glEnd, each vertex with its own texture
+ * coordinates, into `feedback` (set up by the caller), and prints it. */
+static void feed_back_triangle(const char *label, const GLfloat *verts,
+                               const GLfloat *coords, GLfloat *feedback)
+{
+    GLint i, n;
+    char line[64];
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_TRIANGLES);
+    for (i = 0; i < 3; i++) {
+        glTexCoord4fv(coords + 4 * i);
+        glVertex4fv(verts + 4 * i);
+    }
+    glEnd();
+    n = glRenderMode(GL_RENDER);
+    printf("feedback %s values: %d\n", label, n);
+    snprintf(line, sizeof line, "feedback %s", label);
+    ct_print_floats(line, feedback, n > 0 && n <= 64 ? n : 0);
+}
+
 int main(int argc, char **argv)
 {
     const char *out = ct_path(argc, argv);
@@ -102,31 +122,13 @@ int main(int argc, char **argv)
     glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
     glEnable(GL_TEXTURE_GEN_T);
     glFeedbackBuffer(64, GL_4D_COLOR_TEXTURE, feedback);
-    glRenderMode(GL_FEEDBACK);
-    glBegin(GL_TRIANGLES);
-    for (i = 0; i < 3; i++) {
-        glTexCoord4fv(coords + 4 * i);
-        glVertex4fv(verts + 4 * i);
-    }
-    glEnd();
-    n = glRenderMode(GL_RENDER);
-    printf("feedback immediate values: %d\n", n);
-    ct_print_floats("feedback immediate", feedback, n > 0 && n <= 64 ? n : 0);
+    feed_back_triangle("immediate", verts, coords, feedback);
     /* Again with unit 0 texturing: its texgen and matrix apply. */
     glBindTexture(GL_TEXTURE_2D, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, tri_colors);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glEnable(GL_TEXTURE_2D);
-    glRenderMode(GL_FEEDBACK);
-    glBegin(GL_TRIANGLES);
-    for (i = 0; i < 3; i++) {
-        glTexCoord4fv(coords + 4 * i);
-        glVertex4fv(verts + 4 * i);
-    }
-    glEnd();
-    n = glRenderMode(GL_RENDER);
-    printf("feedback textured values: %d\n", n);
-    ct_print_floats("feedback textured", feedback, n > 0 && n <= 64 ? n : 0);
+    feed_back_triangle("textured", verts, coords, feedback);
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_TEXTURE_GEN_T);
     glMatrixMode(GL_TEXTURE);
