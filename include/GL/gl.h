@@ -949,6 +949,46 @@ typedef long GLsizeiptr;
 #define GL_DEPTH_STENCIL 0x84F9
 #define GL_DEPTH24_STENCIL8 0x88F0
 #define GL_UNSIGNED_INT_24_8 0x84FA
+#define GL_DEBUG_OUTPUT 0x92E0
+#define GL_DEBUG_OUTPUT_SYNCHRONOUS 0x8242
+#define GL_CONTEXT_FLAGS 0x821E
+#define GL_CONTEXT_FLAG_DEBUG_BIT 0x00000002
+#define GL_MAX_DEBUG_MESSAGE_LENGTH 0x9143
+#define GL_MAX_DEBUG_LOGGED_MESSAGES 0x9144
+#define GL_DEBUG_LOGGED_MESSAGES 0x9145
+#define GL_DEBUG_NEXT_LOGGED_MESSAGE_LENGTH 0x8243
+#define GL_MAX_DEBUG_GROUP_STACK_DEPTH 0x826C
+#define GL_DEBUG_GROUP_STACK_DEPTH 0x826D
+#define GL_MAX_LABEL_LENGTH 0x82E8
+#define GL_DEBUG_CALLBACK_FUNCTION 0x8244
+#define GL_DEBUG_CALLBACK_USER_PARAM 0x8245
+#define GL_DEBUG_SOURCE_API 0x8246
+#define GL_DEBUG_SOURCE_WINDOW_SYSTEM 0x8247
+#define GL_DEBUG_SOURCE_SHADER_COMPILER 0x8248
+#define GL_DEBUG_SOURCE_THIRD_PARTY 0x8249
+#define GL_DEBUG_SOURCE_APPLICATION 0x824A
+#define GL_DEBUG_SOURCE_OTHER 0x824B
+#define GL_DEBUG_TYPE_ERROR 0x824C
+#define GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR 0x824D
+#define GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR 0x824E
+#define GL_DEBUG_TYPE_PORTABILITY 0x824F
+#define GL_DEBUG_TYPE_PERFORMANCE 0x8250
+#define GL_DEBUG_TYPE_OTHER 0x8251
+#define GL_DEBUG_TYPE_MARKER 0x8268
+#define GL_DEBUG_TYPE_PUSH_GROUP 0x8269
+#define GL_DEBUG_TYPE_POP_GROUP 0x826A
+#define GL_DEBUG_SEVERITY_HIGH 0x9146
+#define GL_DEBUG_SEVERITY_MEDIUM 0x9147
+#define GL_DEBUG_SEVERITY_LOW 0x9148
+#define GL_DEBUG_SEVERITY_NOTIFICATION 0x826B
+#define GL_BUFFER 0x82E0
+#define GL_SHADER 0x82E1
+#define GL_PROGRAM 0x82E2
+#define GL_QUERY 0x82E3
+#define GL_PROGRAM_PIPELINE 0x82E4
+#define GL_TRANSFORM_FEEDBACK 0x8E22
+#define GL_SAMPLER 0x82E6
+#define GL_DISPLAY_LIST 0x82E7
 
 GLAPI void APIENTRY glArrayElement(GLint i);
 GLAPI void APIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count);
@@ -1066,6 +1106,16 @@ GLAPI void APIENTRY glGetDoublev(GLenum pname, GLdouble *params);
 GLAPI void APIENTRY glPixelStorei(GLenum pname, GLint param);
 GLAPI void APIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum ty, GLvoid *pixels);
+GLAPI void APIENTRY glDebugMessageCallback(void (*callback)(GLenum, GLenum, GLuint, GLenum, GLsizei, const char*, const void*), const void *user_param);
+GLAPI void APIENTRY glDebugMessageControl(GLenum source, GLenum type_, GLenum severity, GLsizei count, const GLuint *ids, GLboolean enabled);
+GLAPI void APIENTRY glDebugMessageInsert(GLenum source, GLenum type_, GLuint id, GLenum severity, GLsizei length, const char *buf);
+GLAPI GLuint APIENTRY glGetDebugMessageLog(GLuint count, GLsizei buf_size, GLenum *sources, GLenum *types, GLuint *ids, GLenum *severities, GLsizei *lengths, char *message_log);
+GLAPI void APIENTRY glPushDebugGroup(GLenum source, GLuint id, GLsizei length, const char *message);
+GLAPI void APIENTRY glPopDebugGroup(void);
+GLAPI void APIENTRY glObjectLabel(GLenum identifier, GLuint name, GLsizei length, const char *label);
+GLAPI void APIENTRY glGetObjectLabel(GLenum identifier, GLuint name, GLsizei buf_size, GLsizei *length, char *label);
+GLAPI void APIENTRY glObjectPtrLabel(const void *ptr, GLsizei length, const char *label);
+GLAPI void APIENTRY glGetObjectPtrLabel(const void *ptr, GLsizei buf_size, GLsizei *length, char *label);
 GLAPI void APIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points);
 GLAPI void APIENTRY glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points);
 GLAPI void APIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);

@@ -718,6 +718,9 @@ pub extern "C" fn glPopClientAttrib() {
 pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut GLvoid) {
     let address = gl_or("glGetPointerv", None, |c| {
         c.outside_begin_end()?;
+        if let Some(address) = c.debug.pointer(pname) {
+            return Ok(Some(address));
+        }
         let kind = match pname {
             GL_VERTEX_ARRAY_POINTER => ArrayKind::Vertex,
             GL_NORMAL_ARRAY_POINTER => ArrayKind::Normal,

@@ -5,6 +5,7 @@
 pub mod arrays;
 pub mod buffers;
 pub mod core_api;
+pub mod debug;
 pub mod eval;
 pub mod feedback;
 pub mod framebuffers;
@@ -20,6 +21,7 @@ pub mod immediate;
 pub use arrays::*;
 pub use buffers::*;
 pub use core_api::*;
+pub use debug::*;
 pub use eval::*;
 pub use feedback::*;
 pub use framebuffers::*;
@@ -140,21 +142,36 @@ pub fn guard<R>(name: &str, f: impl FnOnce() -> R, on_panic: impl FnOnce() -> R)
 /// when there is no current context or on error. If the core panicked, the context
 /// records GL_OUT_OF_MEMORY (after which the spec leaves the GL state undefined) and
 /// `default` is returned.
+///
+/// Debug messages for the program's callback (GL_KHR_debug) are handed to it after the
+/// context is let go of, on this thread, so that the callback may call GL.
 #[inline(always)]
 pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     let run = || {
-        crate::winsys::with_current(|ctx| match f(ctx) {
-            Ok(value) => Some(value),
-            Err(error) => {
-                report(name, &error);
-                ctx.record(error);
-                None
-            }
-        })
-        .flatten()
+        let (value, pending) = crate::winsys::with_current(|ctx| {
+            let value = match f(ctx) {
+                Ok(value) => Some(value),
+                Err(error) => {
+                    report(name, &error);
+                    ctx.record(name, error);
+                    None
+                }
+            };
+            (value, ctx.debug.take_pending())
+        })?;
+        if let Some(pending) = pending {
+            debug::deliver(pending);
+        }
+        value
     };
     let panicked = || {
-        crate::winsys::with_current(|ctx| ctx.record(crate::memory::OutOfMemory.into()));
+        let pending = crate::winsys::with_current(|ctx| {
+            ctx.record(name, crate::memory::OutOfMemory.into());
+            ctx.debug.take_pending()
+        });
+        if let Some(pending) = pending.flatten() {
+            debug::deliver(pending);
+        }
         None
     };
     guard(name, run, panicked).unwrap_or(default)

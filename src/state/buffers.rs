@@ -105,6 +105,11 @@ pub struct Buffers {
 }
 
 impl Buffers {
+    /// Whether `name` was generated or bound and not deleted.
+    pub fn has_name(&self, name: u32) -> bool {
+        name != 0 && self.names.contains_key(&name)
+    }
+
     pub fn get(&self, id: BufferId) -> Option<&BufferObject> {
         self.objects.get(&id)
     }
@@ -247,6 +252,7 @@ impl Context {
             let Some(entry) = self.buffers.names.remove(&name) else {
                 continue;
             };
+            self.debug.forget(GL_BUFFER, name);
             let Some(id) = entry else { continue };
             self.client.arrays.unbind(id);
             let object = self

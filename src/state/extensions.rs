@@ -344,6 +344,25 @@ pub const EXTENSIONS: &[Extension] = &[
     ext("GL_EXT_texture_rectangle"),
     // tex_mirrored_repeat.
     ext("GL_IBM_texture_mirrored_repeat"),
+    // khr_debug (desktop GL's names are unsuffixed; the KHR ones are OpenGL ES's, given
+    // too, as Mesa's dispatch does).
+    Extension {
+        name: "GL_KHR_debug",
+        suffix: "KHR",
+        commands: &[
+            "glDebugMessageCallback",
+            "glDebugMessageControl",
+            "glDebugMessageInsert",
+            "glGetDebugMessageLog",
+            "glGetObjectLabel",
+            "glGetObjectPtrLabel",
+            "glGetPointerv",
+            "glObjectLabel",
+            "glObjectPtrLabel",
+            "glPopDebugGroup",
+            "glPushDebugGroup",
+        ],
+    },
     // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).
     ext("GL_NV_texture_rectangle"),
     // tex_compressed (GL_RGB_S3TC, GL_RGBA_S3TC and their 4-bit forms).
@@ -411,6 +430,10 @@ mod tests {
         assert_eq!(
             core_name("glMultiDrawElementsEXT"),
             Some("glMultiDrawElements")
+        );
+        assert_eq!(
+            core_name("glDebugMessageCallbackKHR"),
+            Some("glDebugMessageCallback")
         );
     }
 

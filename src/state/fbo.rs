@@ -290,6 +290,16 @@ impl Objects {
         self.framebuffers.get_mut(&name).and_then(Option::as_mut)
     }
 
+    /// Whether `name` was generated or bound as a renderbuffer and not deleted.
+    pub fn has_renderbuffer_name(&self, name: u32) -> bool {
+        name != 0 && self.renderbuffer_names.contains_key(&name)
+    }
+
+    /// Whether `name` was generated or bound as a framebuffer and not deleted.
+    pub fn has_framebuffer_name(&self, name: u32) -> bool {
+        name != 0 && self.framebuffers.contains_key(&name)
+    }
+
     fn renderbuffer_id(&self, name: u32) -> Option<RenderbufferId> {
         self.renderbuffer_names.get(&name).copied().flatten()
     }
@@ -1124,6 +1134,7 @@ impl Context {
             let Some(entry) = self.fbos.renderbuffer_names.remove(&name) else {
                 continue;
             };
+            self.debug.forget(GL_RENDERBUFFER, name);
             if self.fbos.renderbuffer == name {
                 self.fbos.renderbuffer = 0;
             }
@@ -1303,6 +1314,7 @@ impl Context {
                 };
                 self.bind_framebuffer(target, 0)?;
             }
+            self.debug.forget(GL_FRAMEBUFFER, name);
             if let Some(Some(fbo)) = self.fbos.framebuffers.remove(&name) {
                 // Renderbuffers whose names were deleted live only as long as this.
                 for id in fbo.renderbuffers() {

@@ -467,6 +467,7 @@ impl Context {
         for n in doomed {
             self.lists.lists.remove(&n);
         }
+        self.debug.forget_lists(first..last);
         // Reserved ranges lose what falls in first..last, keeping the parts outside.
         let cut: Vec<(u32, u32)> = (self.lists.reserved.iter())
             .filter(|(&a, &b)| a < last && b > first)

@@ -8,6 +8,7 @@ pub mod blit;
 pub mod buffers;
 pub mod caps;
 pub mod client;
+pub mod debug;
 mod draw;
 pub mod error;
 pub mod eval;
@@ -408,6 +409,8 @@ pub struct Context {
     pub queries: occlusion::Queries,
     /// Framebuffer and renderbuffer objects and their bindings.
     pub fbos: fbo::Objects,
+    /// GL_KHR_debug's debug output, log, groups and labels.
+    pub debug: debug::Debug,
     /// The draw state last validated (see [`Context::draw_state`]).
     derived: draw::Derived,
 }
@@ -442,7 +445,14 @@ impl Context {
             buffers: Default::default(),
             queries: Default::default(),
             fbos: Default::default(),
+            debug: debug::Debug::new(false),
         }
+    }
+
+    /// Makes this a debug context (GLX_CONTEXT_DEBUG_BIT_ARB, EGL_CONTEXT_OPENGL_DEBUG):
+    /// GL_CONTEXT_FLAG_DEBUG_BIT set and debug output on, as Mesa makes one.
+    pub fn make_debug_context(&mut self) {
+        self.debug = debug::Debug::new(true);
     }
 
     /// Attaches a framebuffer of the given size (made current on a drawable). Keeps the
@@ -500,12 +510,14 @@ impl Context {
     /// boundary prints its own under SOFTGL_DEBUG.
     pub fn raise(&mut self, name: &str, error: GlError) {
         error::report(name, &error);
-        self.record(error);
+        self.record(name, error);
     }
 
-    /// Records `error` unless an earlier one is still unread.
-    pub fn record(&mut self, error: GlError) {
+    /// Records `error` of GL function `name` unless an earlier one is still unread; it
+    /// is a debug message all the same (GL_KHR_debug).
+    pub fn record(&mut self, name: &str, error: GlError) {
         self.record_lost_draws();
+        self.debug.error(name, &error);
         self.error.get_or_insert(error);
     }
 
@@ -515,6 +527,7 @@ impl Context {
         if let Some((name, lost)) = self.renderer.take_lost() {
             let error = lost.into();
             error::report(name, &error);
+            self.debug.error(name, &error);
             self.error.get_or_insert(error);
         }
     }
@@ -536,6 +549,9 @@ impl Context {
 
     pub fn enable(&mut self, cap: GLenum, on: bool) -> GlResult {
         self.outside_begin_end()?;
+        if self.enable_debug(cap, on) {
+            return Ok(());
+        }
         // Mesa accepts the client arrays here too (piglit relies on it).
         if client::ArrayKind::from_capability(cap).is_some() {
             return self.enable_client_state(cap, on);
@@ -553,6 +569,11 @@ impl Context {
 
     pub fn is_enabled(&self, cap: GLenum) -> GlResult<bool> {
         self.outside_begin_end()?;
+        match cap {
+            GL_DEBUG_OUTPUT => return Ok(self.debug.output),
+            GL_DEBUG_OUTPUT_SYNCHRONOUS => return Ok(self.debug.synchronous),
+            _ => {}
+        }
         if let Some(kind) = client::ArrayKind::from_capability(cap) {
             return Ok(self.client.arrays.get(kind).enabled);
         }

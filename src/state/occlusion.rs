@@ -42,6 +42,11 @@ pub struct Queries {
 }
 
 impl Queries {
+    /// Whether `name` was generated or begun and not deleted.
+    pub fn has_name(&self, name: u32) -> bool {
+        name != 0 && self.objects.contains_key(&name)
+    }
+
     /// Whether draws count their samples now.
     pub fn counting(&self) -> bool {
         self.active.is_some()
@@ -87,6 +92,7 @@ impl Context {
             if name == 0 || self.queries.objects.remove(&name).is_none() {
                 continue;
             }
+            self.debug.forget(GL_QUERY, name);
             if self
                 .queries
                 .active

@@ -82,6 +82,9 @@ impl Context {
         if let Some(v) = self.query_transfer(pname) {
             return Ok(v);
         }
+        if let Some(v) = self.query_debug(pname) {
+            return Ok(v);
+        }
         use Kind::*;
         let s = &self.state;
         let b = |on: bool| StateValue::new(Boolean, [f64::from(u8::from(on))]);

@@ -377,6 +377,7 @@ impl Context {
             }
             self.detach_texture(name);
             self.textures.objects.remove(&name);
+            self.debug.forget(GL_TEXTURE, name);
             // A deleted bound texture reverts the binding to the default object.
             for unit in &mut self.state.texture.units {
                 for b in &mut unit.bound {

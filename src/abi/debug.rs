@@ -1,0 +1,258 @@
+//! GL_KHR_debug's entry points (desktop GL's unsuffixed names; `glXGetProcAddress` and
+//! the others also give them for the KHR-suffixed ones). None is compiled into display
+//! lists: the spec names four that are not, and Mesa compiles none of them.
+//!
+//! The program's callback is called here, by [`deliver`], once the boundary has let go
+//! of the context (see [`super::gl_or`]).
+
+use super::{gl, write_array};
+use crate::state::debug::{Pending, Text, MAX_LABEL_LENGTH, MAX_MESSAGE_LENGTH};
+use crate::types::*;
+use std::ffi::{c_char, c_void};
+
+/// Calls the program's callback for each message, in order.
+#[cold]
+#[inline(never)]
+pub fn deliver(pending: Vec<Pending>) {
+    for p in pending {
+        let m = &p.message;
+        let length = m.length() as GLsizei;
+        // SAFETY: the program gave this function as a GLDEBUGPROC (glDebugMessageCallback's
+        // contract); the text is NUL-terminated and lives until the call returns; the
+        // user parameter is the pointer it gave, handed back untouched.
+        unsafe {
+            (p.callback)(
+                m.source,
+                m.kind,
+                m.id,
+                m.severity,
+                length,
+                m.text_with_nul().as_ptr().cast(),
+                p.user_param as *const c_void,
+            )
+        };
+    }
+}
+
+/// The bytes of a string argument: `length` of them, or up to its NUL when `length` is
+/// negative, reading no further than `max` bytes (a longer one is an error the core
+/// reports without the rest); NULL reads as empty.
+///
+/// # Safety
+/// `text` is NULL, or points to `length` readable bytes, or (when `length` is negative)
+/// to a NUL-terminated string.
+unsafe fn read_text(text: *const c_char, length: GLsizei, max: usize) -> Text {
+    if text.is_null() {
+        return Vec::new();
+    }
+    let text = text.cast::<u8>();
+    if length >= 0 {
+        if length as usize >= max {
+            return Vec::new();
+        }
+        // SAFETY: `length` readable bytes (caller contract).
+        return unsafe { std::slice::from_raw_parts(text, length as usize) }.to_vec();
+    }
+    let mut bytes = Vec::new();
+    while bytes.len() < max {
+        // SAFETY: NUL-terminated (caller contract): no byte past the NUL is read.
+        let byte = unsafe { text.add(bytes.len()).read() };
+        if byte == 0 {
+            break;
+        }
+        bytes.push(byte);
+    }
+    bytes
+}
+
+/// Writes `text` into a `buf_size`-byte buffer as glGetObjectLabel does (truncated,
+/// NUL-terminated) and its written length to `length`.
+///
+/// # Safety
+/// `label` is NULL or has room for `buf_size` bytes; `length` is NULL or writable.
+unsafe fn write_label(text: &[u8], buf_size: GLsizei, length: *mut GLsizei, label: *mut c_char) {
+    let mut written = text.len();
+    if !label.is_null() {
+        if buf_size <= 0 {
+            written = 0;
+        } else {
+            written = written.min(buf_size as usize - 1);
+            let bytes = text[..written].iter().copied().chain([0]);
+            // SAFETY: room for buf_size bytes (caller contract); written + 1 <= buf_size.
+            unsafe { write_array(label.cast::<u8>(), bytes) };
+        }
+    }
+    // SAFETY: NULL or writable (caller contract).
+    unsafe { write_array(length, [written as GLsizei]) };
+}
+
+/// # Safety
+/// `callback` is NULL or a GLDEBUGPROC; `user_param` is any pointer (never read).
+#[no_mangle]
+pub unsafe extern "C" fn glDebugMessageCallback(
+    // GLDEBUGPROC, written out: a typedef of it here would clash with glext.h's.
+    callback: Option<
+        unsafe extern "C" fn(GLenum, GLenum, GLuint, GLenum, GLsizei, *const c_char, *const c_void),
+    >,
+    user_param: *const c_void,
+) {
+    gl("glDebugMessageCallback", |c| {
+        c.debug_message_callback(callback, user_param as usize);
+        Ok(())
+    })
+}
+
+/// # Safety
+/// `ids` is NULL or points to `count` IDs.
+#[no_mangle]
+pub unsafe extern "C" fn glDebugMessageControl(
+    source: GLenum,
+    type_: GLenum,
+    severity: GLenum,
+    count: GLsizei,
+    ids: *const GLuint,
+    enabled: GLboolean,
+) {
+    // SAFETY: NULL or `count` IDs (caller contract).
+    let ids = unsafe { super::texture::read_n(ids, count) };
+    gl("glDebugMessageControl", |c| {
+        c.debug_message_control(source, type_, severity, &ids, count, enabled != 0)
+    })
+}
+
+/// # Safety
+/// `buf` is NULL, `length` readable bytes, or NUL-terminated when `length` is negative.
+#[no_mangle]
+pub unsafe extern "C" fn glDebugMessageInsert(
+    source: GLenum,
+    type_: GLenum,
+    id: GLuint,
+    severity: GLenum,
+    length: GLsizei,
+    buf: *const c_char,
+) {
+    // SAFETY: forwarded caller contract.
+    let text = unsafe { read_text(buf, length, MAX_MESSAGE_LENGTH) };
+    gl("glDebugMessageInsert", |c| {
+        c.debug_message_insert(source, type_, id, severity, length, &text)
+    })
+}
+
+/// # Safety
+/// Each array is NULL or has room for `count` values; `message_log` is NULL or has room
+/// for `buf_size` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn glGetDebugMessageLog(
+    count: GLuint,
+    buf_size: GLsizei,
+    sources: *mut GLenum,
+    types: *mut GLenum,
+    ids: *mut GLuint,
+    severities: *mut GLenum,
+    lengths: *mut GLsizei,
+    message_log: *mut c_char,
+) -> GLuint {
+    gl("glGetDebugMessageLog", |c| {
+        c.debug_message_log(count, buf_size, !message_log.is_null(), |i, m, offset| {
+            // SAFETY: each array NULL or with room for `count` values, i < count; the
+            // log with room for buf_size bytes, which the core keeps offset + text within.
+            unsafe {
+                write_array(sources.wrapping_add(i), [m.source]);
+                write_array(types.wrapping_add(i), [m.kind]);
+                write_array(ids.wrapping_add(i), [m.id]);
+                write_array(severities.wrapping_add(i), [m.severity]);
+                write_array(
+                    lengths.wrapping_add(i),
+                    [m.text_with_nul().len() as GLsizei],
+                );
+                if !message_log.is_null() {
+                    let out = message_log.cast::<u8>().add(offset);
+                    write_array(out, m.text_with_nul().iter().copied());
+                }
+            }
+        })
+    })
+}
+
+/// # Safety
+/// `message` is NULL, `length` readable bytes, or NUL-terminated when `length` is
+/// negative.
+#[no_mangle]
+pub unsafe extern "C" fn glPushDebugGroup(
+    source: GLenum,
+    id: GLuint,
+    length: GLsizei,
+    message: *const c_char,
+) {
+    // SAFETY: forwarded caller contract.
+    let text = unsafe { read_text(message, length, MAX_MESSAGE_LENGTH) };
+    gl("glPushDebugGroup", |c| {
+        c.push_debug_group(source, id, length, &text)
+    })
+}
+
+#[no_mangle]
+pub extern "C" fn glPopDebugGroup() {
+    gl("glPopDebugGroup", |c| c.pop_debug_group())
+}
+
+/// # Safety
+/// `label` is NULL, `length` readable bytes, or NUL-terminated when `length` is
+/// negative.
+#[no_mangle]
+pub unsafe extern "C" fn glObjectLabel(
+    identifier: GLenum,
+    name: GLuint,
+    length: GLsizei,
+    label: *const c_char,
+) {
+    // SAFETY: forwarded caller contract.
+    let text = unsafe { read_text(label, length, MAX_LABEL_LENGTH) };
+    let text = (!label.is_null()).then_some(text);
+    gl("glObjectLabel", |c| {
+        c.object_label(identifier, name, length, text.as_deref())
+    })
+}
+
+/// # Safety
+/// `label` is NULL or has room for `buf_size` bytes; `length` is NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn glGetObjectLabel(
+    identifier: GLenum,
+    name: GLuint,
+    buf_size: GLsizei,
+    length: *mut GLsizei,
+    label: *mut c_char,
+) {
+    gl("glGetObjectLabel", |c| {
+        let text = c.object_label_of(identifier, name, buf_size)?;
+        // SAFETY: forwarded caller contract.
+        unsafe { write_label(text, buf_size, length, label) };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// Any arguments: softgl has no sync objects, so nothing is read.
+#[no_mangle]
+pub unsafe extern "C" fn glObjectPtrLabel(
+    ptr: *const c_void,
+    length: GLsizei,
+    label: *const c_char,
+) {
+    let _ = (ptr, length, label);
+    gl("glObjectPtrLabel", |c| c.sync_label(None))
+}
+
+/// # Safety
+/// Any arguments: softgl has no sync objects, so nothing is written.
+#[no_mangle]
+pub unsafe extern "C" fn glGetObjectPtrLabel(
+    ptr: *const c_void,
+    buf_size: GLsizei,
+    length: *mut GLsizei,
+    label: *mut c_char,
+) {
+    let _ = (ptr, length, label);
+    gl("glGetObjectPtrLabel", |c| c.sync_label(Some(buf_size)))
+}
