@@ -6,7 +6,7 @@
 //! of the context (see [`super::gl_or`]).
 
 use super::{gl, write_array};
-use crate::state::debug::{Pending, Text, MAX_LABEL_LENGTH, MAX_MESSAGE_LENGTH};
+use crate::state::debug::{Pending, MAX_MESSAGE_LENGTH};
 use crate::types::*;
 use std::ffi::{c_char, c_void};
 
@@ -35,52 +35,52 @@ pub fn deliver(pending: Vec<Pending>) {
 }
 
 /// The bytes of a string argument: `length` of them, or up to its NUL when `length` is
-/// negative, reading no further than `max` bytes (a longer one is an error the core
-/// reports without the rest); NULL reads as empty.
+/// negative; NULL reads as empty. With `max`, a `length` of `max` or more reads as
+/// empty and a NUL-terminated string stops at `max` bytes (Mesa reads no further
+/// before it reports the length as too long); without it, everything is read, as
+/// Mesa reads a label.
 ///
 /// # Safety
 /// `text` is NULL, or points to `length` readable bytes, or (when `length` is negative)
-/// to a NUL-terminated string.
-unsafe fn read_text(text: *const c_char, length: GLsizei, max: usize) -> Text {
+/// to a NUL-terminated string, which outlive `'a`.
+unsafe fn read_text<'a>(text: *const c_char, length: GLsizei, max: Option<usize>) -> &'a [u8] {
     if text.is_null() {
-        return Vec::new();
+        return &[];
     }
-    let text = text.cast::<u8>();
-    if length >= 0 {
-        if length as usize >= max {
-            return Vec::new();
+    let bytes = text.cast::<u8>();
+    if let Ok(length) = usize::try_from(length) {
+        if max.is_some_and(|max| length >= max) {
+            return &[];
         }
         // SAFETY: `length` readable bytes (caller contract).
-        return unsafe { std::slice::from_raw_parts(text, length as usize) }.to_vec();
+        return unsafe { std::slice::from_raw_parts(bytes, length) };
     }
-    let mut bytes = Vec::new();
-    while bytes.len() < max {
-        // SAFETY: NUL-terminated (caller contract): no byte past the NUL is read.
-        let byte = unsafe { text.add(bytes.len()).read() };
-        if byte == 0 {
-            break;
-        }
-        bytes.push(byte);
+    let Some(max) = max else {
+        // SAFETY: NUL-terminated (caller contract).
+        return unsafe { std::ffi::CStr::from_ptr(text) }.to_bytes();
+    };
+    let mut len = 0;
+    // SAFETY: NUL-terminated (caller contract): no byte past the NUL is read.
+    while len < max && unsafe { bytes.add(len).read() } != 0 {
+        len += 1;
     }
-    bytes
+    // SAFETY: the `len` bytes just read.
+    unsafe { std::slice::from_raw_parts(bytes, len) }
 }
 
 /// Writes `text` into a `buf_size`-byte buffer as glGetObjectLabel does (truncated,
-/// NUL-terminated) and its written length to `length`.
+/// NUL-terminated) and its written length to `length`; with no buffer or a bufSize of
+/// 0, nothing is written and `length` is the whole label's, as Mesa's.
 ///
 /// # Safety
 /// `label` is NULL or has room for `buf_size` bytes; `length` is NULL or writable.
 unsafe fn write_label(text: &[u8], buf_size: GLsizei, length: *mut GLsizei, label: *mut c_char) {
     let mut written = text.len();
-    if !label.is_null() {
-        if buf_size <= 0 {
-            written = 0;
-        } else {
-            written = written.min(buf_size as usize - 1);
-            let bytes = text[..written].iter().copied().chain([0]);
-            // SAFETY: room for buf_size bytes (caller contract); written + 1 <= buf_size.
-            unsafe { write_array(label.cast::<u8>(), bytes) };
-        }
+    if !label.is_null() && buf_size > 0 {
+        written = written.min(buf_size as usize - 1);
+        let bytes = text[..written].iter().copied().chain([0]);
+        // SAFETY: room for buf_size bytes (caller contract); written + 1 <= buf_size.
+        unsafe { write_array(label.cast::<u8>(), bytes) };
     }
     // SAFETY: NULL or writable (caller contract).
     unsafe { write_array(length, [written as GLsizei]) };
@@ -97,8 +97,7 @@ pub unsafe extern "C" fn glDebugMessageCallback(
     user_param: *const c_void,
 ) {
     gl("glDebugMessageCallback", |c| {
-        c.debug_message_callback(callback, user_param as usize);
-        Ok(())
+        c.debug_message_callback(callback, user_param as usize)
     })
 }
 
@@ -132,9 +131,9 @@ pub unsafe extern "C" fn glDebugMessageInsert(
     buf: *const c_char,
 ) {
     // SAFETY: forwarded caller contract.
-    let text = unsafe { read_text(buf, length, MAX_MESSAGE_LENGTH) };
+    let text = unsafe { read_text(buf, length, Some(MAX_MESSAGE_LENGTH)) };
     gl("glDebugMessageInsert", |c| {
-        c.debug_message_insert(source, type_, id, severity, length, &text)
+        c.debug_message_insert(source, type_, id, severity, length, text)
     })
 }
 
@@ -154,21 +153,26 @@ pub unsafe extern "C" fn glGetDebugMessageLog(
 ) -> GLuint {
     gl("glGetDebugMessageLog", |c| {
         c.debug_message_log(count, buf_size, !message_log.is_null(), |i, m, offset| {
+            /// Element `i` of a program's array, or NULL when it gave none.
+            fn at<T>(array: *mut T, i: usize) -> *mut T {
+                if array.is_null() {
+                    array
+                } else {
+                    array.wrapping_add(i)
+                }
+            }
             // SAFETY: each array NULL or with room for `count` values, i < count; the
             // log with room for buf_size bytes, which the core keeps offset + text within.
             unsafe {
-                write_array(sources.wrapping_add(i), [m.source]);
-                write_array(types.wrapping_add(i), [m.kind]);
-                write_array(ids.wrapping_add(i), [m.id]);
-                write_array(severities.wrapping_add(i), [m.severity]);
+                write_array(at(sources, i), [m.source]);
+                write_array(at(types, i), [m.kind]);
+                write_array(at(ids, i), [m.id]);
+                write_array(at(severities, i), [m.severity]);
+                write_array(at(lengths, i), [m.text_with_nul().len() as GLsizei]);
                 write_array(
-                    lengths.wrapping_add(i),
-                    [m.text_with_nul().len() as GLsizei],
+                    at(message_log.cast::<u8>(), offset),
+                    m.text_with_nul().iter().copied(),
                 );
-                if !message_log.is_null() {
-                    let out = message_log.cast::<u8>().add(offset);
-                    write_array(out, m.text_with_nul().iter().copied());
-                }
             }
         })
     })
@@ -185,9 +189,9 @@ pub unsafe extern "C" fn glPushDebugGroup(
     message: *const c_char,
 ) {
     // SAFETY: forwarded caller contract.
-    let text = unsafe { read_text(message, length, MAX_MESSAGE_LENGTH) };
+    let text = unsafe { read_text(message, length, Some(MAX_MESSAGE_LENGTH)) };
     gl("glPushDebugGroup", |c| {
-        c.push_debug_group(source, id, length, &text)
+        c.push_debug_group(source, id, length, text)
     })
 }
 
@@ -207,10 +211,10 @@ pub unsafe extern "C" fn glObjectLabel(
     label: *const c_char,
 ) {
     // SAFETY: forwarded caller contract.
-    let text = unsafe { read_text(label, length, MAX_LABEL_LENGTH) };
+    let text = unsafe { read_text(label, length, None) };
     let text = (!label.is_null()).then_some(text);
     gl("glObjectLabel", |c| {
-        c.object_label(identifier, name, length, text.as_deref())
+        c.object_label(identifier, name, length, text)
     })
 }
 

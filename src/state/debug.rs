@@ -19,6 +19,11 @@ pub const MAX_GROUP_STACK_DEPTH: usize = 64;
 /// GL_MAX_LABEL_LENGTH (Mesa's): a label's bytes with its NUL.
 pub const MAX_LABEL_LENGTH: usize = 256;
 
+/// The ID of every GL error's message. Mesa gives all of them one ID, the first of the
+/// IDs it hands out as messages first occur, so 1 in a program without shaders
+/// (measured on Mesa 22.3: glEnable(0x1234) and glViewport(0, 0, -1, -1) both log ID 1).
+pub const ERROR_ID: GLuint = 1;
+
 /// GLDEBUGPROC.
 pub type Callback = unsafe extern "C" fn(
     source: GLenum,
@@ -74,9 +79,14 @@ pub struct Message {
 }
 
 impl Message {
+    /// The bytes after a NUL inside `text` read as NULs, as Mesa copies a message
+    /// with strncpy.
     pub fn new(source: GLenum, kind: GLenum, id: GLuint, severity: GLenum, text: &[u8]) -> Self {
         let mut bytes = Vec::with_capacity(text.len() + 1);
         bytes.extend_from_slice(text);
+        if let Some(nul) = text.iter().position(|&b| b == 0) {
+            bytes[nul..].fill(0);
+        }
         bytes.push(0);
         Message {
             source,
@@ -242,18 +252,19 @@ impl Debug {
     }
 
     /// The message of GL error `error` of function `name`: source API, type ERROR,
-    /// severity HIGH, the error code as its ID.
+    /// severity HIGH, ID [`ERROR_ID`], the text as Mesa's begins ("GL_INVALID_ENUM in
+    /// glEnable(...)") with softgl's reason in the parentheses.
     pub fn error(&mut self, name: &str, error: &GlError) {
         if !self.output {
             return;
         }
-        let text = format!("{name}: {}: {}", error.code_name(), error.reason);
+        let text = format!("{} in {name}({})", error.code_name(), error.reason);
         let mut bytes = text.into_bytes();
         bytes.truncate(MAX_MESSAGE_LENGTH - 1);
         self.emit(Message::new(
             GL_DEBUG_SOURCE_API,
             GL_DEBUG_TYPE_ERROR,
-            error.code,
+            ERROR_ID,
             GL_DEBUG_SEVERITY_HIGH,
             &bytes,
         ));
@@ -293,10 +304,6 @@ impl Debug {
         }
     }
 }
-
-/// The bytes of a message or label the program passed: `length` of them, or up to the
-/// NUL when `length` is negative (the boundary reads them).
-pub type Text = Vec<u8>;
 
 /// INVALID_VALUE unless `text` (the program's `length`, or its NUL-terminated length
 /// when negative) is shorter than `max`, as Mesa checks both.
@@ -350,9 +357,15 @@ impl Context {
     }
 
     /// glDebugMessageCallback.
-    pub fn debug_message_callback(&mut self, callback: Option<Callback>, user_param: usize) {
+    pub fn debug_message_callback(
+        &mut self,
+        callback: Option<Callback>,
+        user_param: usize,
+    ) -> GlResult {
+        self.outside_begin_end()?;
         self.debug.callback = callback;
         self.debug.user_param = user_param;
+        Ok(())
     }
 
     /// glDebugMessageControl.
@@ -365,6 +378,7 @@ impl Context {
         count: GLsizei,
         enabled: bool,
     ) -> GlResult {
+        self.outside_begin_end()?;
         if count < 0 {
             return Err(invalid_value(format!("count {count} is negative")));
         }
@@ -410,6 +424,7 @@ impl Context {
         length: GLsizei,
         text: &[u8],
     ) -> GlResult {
+        self.outside_begin_end()?;
         if !matches!(
             source,
             GL_DEBUG_SOURCE_APPLICATION | GL_DEBUG_SOURCE_THIRD_PARTY
@@ -437,6 +452,7 @@ impl Context {
         has_buffer: bool,
         mut out: impl FnMut(usize, &Message, usize),
     ) -> GlResult<GLuint> {
+        self.outside_begin_end()?;
         let mut room = if has_buffer { buf_size } else { 0 };
         if room < 0 {
             return Err(invalid_value(format!("bufSize {buf_size} is negative")));
@@ -470,6 +486,7 @@ impl Context {
         length: GLsizei,
         text: &[u8],
     ) -> GlResult {
+        self.outside_begin_end()?;
         if !matches!(
             source,
             GL_DEBUG_SOURCE_APPLICATION | GL_DEBUG_SOURCE_THIRD_PARTY
@@ -500,6 +517,7 @@ impl Context {
 
     /// glPopDebugGroup: back to the parent's controls, then the pop message.
     pub fn pop_debug_group(&mut self) -> GlResult {
+        self.outside_begin_end()?;
         if self.debug.groups.len() <= 1 {
             return Err(GlError::new(
                 GL_STACK_UNDERFLOW,
@@ -546,7 +564,10 @@ impl Context {
         }
     }
 
-    /// glObjectLabel: `label` None removes the label.
+    /// glObjectLabel: `label` None removes the label. As Mesa's, the old label goes
+    /// first, a label ends at its first NUL, and one too long is kept whole with the
+    /// error (measured on Mesa 22.3: a 300-character label reads back whole after
+    /// GL_INVALID_VALUE).
     pub fn object_label(
         &mut self,
         identifier: GLenum,
@@ -554,17 +575,17 @@ impl Context {
         length: GLsizei,
         label: Option<&[u8]>,
     ) -> GlResult {
+        self.outside_begin_end()?;
         let key = self.label_key(identifier, name)?;
-        match label {
-            Some(text) => {
-                check_length(text, length, MAX_LABEL_LENGTH, "label")?;
-                let copy = crate::memory::copied(text)?;
-                crate::memory::reserve_map(&mut self.debug.labels, 1)?;
-                self.debug.labels.insert(key, copy);
-            }
-            None => self.debug.forget(identifier, name),
-        }
-        Ok(())
+        self.debug.forget(identifier, name);
+        let Some(text) = label else {
+            return Ok(());
+        };
+        let end = text.iter().position(|&b| b == 0).unwrap_or(text.len());
+        let copy = crate::memory::copied(&text[..end])?;
+        crate::memory::reserve_map(&mut self.debug.labels, 1)?;
+        self.debug.labels.insert(key, copy);
+        check_length(text, length, MAX_LABEL_LENGTH, "label")
     }
 
     /// glGetObjectLabel: the label of an object (empty when it has none).
@@ -574,6 +595,7 @@ impl Context {
         name: GLuint,
         buf_size: GLsizei,
     ) -> GlResult<&[u8]> {
+        self.outside_begin_end()?;
         if buf_size < 0 {
             return Err(invalid_value(format!("bufSize {buf_size} is negative")));
         }
@@ -588,6 +610,7 @@ impl Context {
     /// glObjectPtrLabel / glGetObjectPtrLabel: softgl has no GL sync objects, so no
     /// pointer names one.
     pub fn sync_label(&self, buf_size: Option<GLsizei>) -> GlResult {
+        self.outside_begin_end()?;
         if let Some(size) = buf_size.filter(|&s| s < 0) {
             return Err(invalid_value(format!("bufSize {size} is negative")));
         }
@@ -636,7 +659,7 @@ mod tests {
         assert_eq!(log[0].0, GL_DEBUG_TYPE_ERROR);
         assert_eq!(
             log[0].2,
-            b"glEnable: GL_INVALID_ENUM: capability 0x1234 is not accepted\0"
+            b"GL_INVALID_ENUM in glEnable(capability 0x1234 is not accepted)\0"
         );
     }
 
