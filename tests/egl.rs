@@ -40,9 +40,14 @@
 //!   surfaceless pbuffer read with glReadPixels and glCopyTexImage2D (resolved); stdout
 //!   (the sample counts) must equal Mesa's and the images have no pixel off.
 //!
+//! - `pyopengl_egl.py`: PyOpenGL 4 with `PYOPENGL_PLATFORM=egl`, a pbuffer scene and
+//!   GL_KHR_debug (PyOpenGL's error checking through debug output, a program's own
+//!   callback, labels); stdout must equal Mesa's and the image have no pixel off.
+//!
 //! Skipped with a note when libglvnd's EGL (libegl-dev, libopengl-dev) is missing; the
 //! Mesa comparison when Mesa's EGL (libegl-mesa0) is; the X11 test when Xvfb or the
-//! libX11 headers are; the GLFW test when libglfw3-dev is.
+//! libX11 headers are; the GLFW test when libglfw3-dev is; the PyOpenGL test when
+//! PyOpenGL 4 is.
 
 mod support;
 
@@ -684,5 +689,72 @@ fn glfw_matches_mesa() {
         compare_with_mesa(&setup, ("glfw", backend), runs, images, &mut failures);
     }
     drop(xvfb);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// PyOpenGL 4 with `PYOPENGL_PLATFORM=egl` (`egl_tests/pyopengl_egl.py`): a pbuffer on
+/// the default display, a triangle read back, then GL_KHR_debug as PyOpenGL uses it
+/// (it checks errors through debug output where a context offers GL_KHR_debug: enables
+/// GL_DEBUG_OUTPUT and its synchronous form, installs its callback and raises GLError
+/// from it) and as a program does with a callback of its own. softgl's run must report
+/// its GL_RENDERER and PyOpenGL's debug-output checking with the errors raised; its
+/// stdout must equal Mesa's (`EGL_PLATFORM=surfaceless`, llvmpipe) and its image have no
+/// pixel off. Skipped where python3 lacks PyOpenGL 4 (`OpenGL.dispatch`).
+#[test]
+fn pyopengl_egl_matches_mesa() {
+    let probe = Command::new("python3")
+        .args(["-c", "import OpenGL.EGL, OpenGL.GL, OpenGL.dispatch"])
+        .env("PYOPENGL_PLATFORM", "egl")
+        .env("__EGL_VENDOR_LIBRARY_FILENAMES", MESA_VENDOR)
+        .stdin(Stdio::null())
+        .output();
+    if !probe.is_ok_and(|o| o.status.success()) {
+        eprintln!("egl pyopengl: SKIPPED: python3 with PyOpenGL 4 (OpenGL.EGL, OpenGL.dispatch) is not installed");
+        return;
+    }
+    let Some(setup) = setup() else {
+        return;
+    };
+    let script = manifest().join("egl_tests/pyopengl_egl.py");
+    let script = script.to_str().expect("UTF-8 path");
+    let image = |tag: &str| setup.work.join(format!("pyopengl_egl.{tag}.pam"));
+    let (softgl_image, mesa_image) = (image("softgl"), image("mesa"));
+    let env = [("PYOPENGL_PLATFORM", Some("egl"))];
+    let python = Path::new("python3");
+    let args = [script, softgl_image.to_str().expect("UTF-8 path")];
+    let softgl = run_with(&setup, python, &args, Vendor::Softgl, None, &env)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_renderer(&softgl, "pyopengl_egl.py");
+    for line in [
+        "PyOpenGL error checking: debug-output",
+        "glEnable(0x1234): GLError 1280",
+    ] {
+        assert!(
+            softgl.stdout.lines().any(|l| l == line),
+            "pyopengl_egl.py on softgl did not print {line:?}:\n{}",
+            softgl.stdout
+        );
+    }
+    if !mesa_available() {
+        return;
+    }
+    let args = [script, mesa_image.to_str().expect("UTF-8 path")];
+    let expected = match run_with(&setup, python, &args, Vendor::Mesa, None, &env) {
+        Ok(run) => run,
+        Err(e) => {
+            eprintln!("egl pyopengl: Mesa comparison SKIPPED: {e}");
+            return;
+        }
+    };
+    let mut failures = Vec::new();
+    let runs = (&softgl, &expected);
+    let images = (softgl_image.as_path(), mesa_image.as_path());
+    compare_with_mesa(
+        &setup,
+        ("pyopengl_egl", "default"),
+        runs,
+        images,
+        &mut failures,
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
