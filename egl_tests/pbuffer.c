@@ -3,7 +3,8 @@
  * an RGBA8 / depth 24 / stencil 8 pbuffer config, a desktop GL context, a depth-tested
  * smooth-shaded scene read back with glReadPixels and written as a PPM, then the same
  * context surfaceless (EGL_KHR_surfaceless_context) and a second context made current
- * first without a surface and then on the pbuffer.
+ * first without a surface and then on the pbuffer; debug contexts (GL_CONTEXT_FLAGS,
+ * GL_DEBUG_OUTPUT on at first).
  *
  * Usage: pbuffer surfaceless|device|default OUT.ppm
  * stdout: values both implementations must agree on; stderr: the renderer and client
@@ -23,6 +24,18 @@
 #define H 150
 
 #include "egl_check.h"
+
+/* GL_CONTEXT_FLAGS, GL_DEBUG_OUTPUT, and whether an error is logged as a message. */
+static void print_debug_state(const char *what)
+{
+    GLint flags = -1, logged = -1;
+    GLboolean output = glIsEnabled(GL_DEBUG_OUTPUT);
+    glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+    glEnable(0x1234);
+    glGetIntegerv(GL_DEBUG_LOGGED_MESSAGES, &logged);
+    printf("%s: context flags 0x%x, debug output %d, synchronous %d, error 0x%04x logged %d\n",
+           what, flags, output, glIsEnabled(GL_DEBUG_OUTPUT_SYNCHRONOUS), glGetError(), logged);
+}
 
 static EGLDisplay open_display(const char *platform)
 {
@@ -268,6 +281,28 @@ int main(int argc, char **argv)
     print_pixel("first context reads the second's corner", 5, 5);
     print_pixel("first context reads its scene", 100, 75);
 
+    print_debug_state("first context");
+
+    /* Debug contexts (EGL 1.5's EGL_CONTEXT_OPENGL_DEBUG, EGL_KHR_create_context's flag):
+     * GL_CONTEXT_FLAG_DEBUG_BIT, and debug output on from the start, as Mesa makes them. */
+    {
+        static const EGLint debug15[] = {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
+        static const EGLint debug_khr[] = {EGL_CONTEXT_FLAGS_KHR,
+                                           EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR, EGL_NONE};
+        const EGLint *lists[2] = {debug15, debug_khr};
+        const char *names[2] = {"EGL_CONTEXT_OPENGL_DEBUG", "EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR"};
+        int i;
+        for (i = 0; i < 2; i++) {
+            EGLContext debug = eglCreateContext(dpy, config, EGL_NO_CONTEXT, lists[i]);
+            check(debug != EGL_NO_CONTEXT, "eglCreateContext(debug)");
+            check(eglMakeCurrent(dpy, pbuffer, pbuffer, debug), "eglMakeCurrent(debug)");
+            print_debug_state(names[i]);
+            check(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT),
+                  "release(debug)");
+            check(eglDestroyContext(dpy, debug), "eglDestroyContext(debug)");
+        }
+    }
+    check(eglMakeCurrent(dpy, pbuffer, pbuffer, ctx), "eglMakeCurrent(first, after debug)");
     check(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT), "release");
     printf("released: current context none %d\n", eglGetCurrentContext() == EGL_NO_CONTEXT);
     check(eglDestroyContext(dpy, ctx2), "eglDestroyContext(second)");

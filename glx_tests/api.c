@@ -111,6 +111,42 @@ int main(void)
     glXDestroyContext(dpy, again);
     printf("ok glXCopyContext\n");
 
+    /* A debug context (GLX_CONTEXT_DEBUG_BIT_ARB): GL_CONTEXT_FLAG_DEBUG_BIT and debug
+     * output on from the start, an error logged as a message; what Mesa's debug
+     * contexts give (measured through EGL, egl_tests/pbuffer.c). */
+    {
+        int debug_attribs[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 5,
+                               GLX_CONTEXT_FLAGS_ARB, GLX_CONTEXT_DEBUG_BIT_ARB, None};
+        GLint flags = -1, logged = -1;
+        GLXFBConfig window_config = NULL;
+        int i, id;
+        /* The window's visual's config. */
+        for (i = 0; i < n && !window_config; i++)
+            if (glXGetFBConfigAttrib(dpy, configs[i], GLX_VISUAL_ID, &id) == Success &&
+                (VisualID)id == vi->visualid)
+                window_config = configs[i];
+        CHECK(window_config != NULL, "the window's config");
+        ctx = create_attribs(dpy, window_config, NULL, True, debug_attribs);
+        CHECK(ctx != NULL, "debug context");
+        CHECK(glXMakeCurrent(dpy, win, ctx), "make the debug context current");
+        glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+        CHECK(flags == GL_CONTEXT_FLAG_DEBUG_BIT, "context flags 0x%x", flags);
+        CHECK(glIsEnabled(GL_DEBUG_OUTPUT) && !glIsEnabled(GL_DEBUG_OUTPUT_SYNCHRONOUS),
+              "debug output on, not synchronous");
+        glEnable(0x1234);
+        glGetIntegerv(GL_DEBUG_LOGGED_MESSAGES, &logged);
+        CHECK(glGetError() == GL_INVALID_ENUM && logged == 1, "error logged: %d", logged);
+        glXMakeCurrent(dpy, None, NULL);
+        glXDestroyContext(dpy, ctx);
+        ctx = create_attribs(dpy, window_config, NULL, True, gl15);
+        CHECK(ctx && glXMakeCurrent(dpy, win, ctx), "a 1.5 context");
+        glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+        CHECK(flags == 0 && !glIsEnabled(GL_DEBUG_OUTPUT), "not a debug context: 0x%x", flags);
+        glXMakeCurrent(dpy, None, NULL);
+        glXDestroyContext(dpy, ctx);
+    }
+    printf("ok debug context\n");
+
     XSync(dpy, False);
     CHECK(x_errors == 0, "%d X errors reached the program", x_errors);
     XFree(configs);

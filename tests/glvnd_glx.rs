@@ -19,9 +19,10 @@
 //! - PyOpenGL with freeglut and GLU (`glx_tests/pyopengl_glut.py`), compared with Mesa
 //!   (llvmpipe) under the usual rule (`support::passes`). PyOpenGL 4 turns on
 //!   GL_DEBUG_OUTPUT in every context whose `glDebugMessageCallback` entry point
-//!   resolves, which through glvnd is every context (libOpenGL exports all GL names); a
-//!   GL 1.5 context answers GL_INVALID_ENUM and PyOpenGL raises. The test reports that
-//!   and runs the script again with `PYOPENGL_ERROR_DEBUG_OUTPUT=0`, which must pass.
+//!   resolves and checks errors through its callback (softgl has GL_KHR_debug): the
+//!   script must run with PyOpenGL's defaults, and again with
+//!   `PYOPENGL_ERROR_DEBUG_OUTPUT=0` (errors checked with glGetError), the run compared
+//!   with Mesa.
 //!
 //! Skipped with "SKIPPED: ..." when Xvfb, libglvnd (libOpenGL / libGLX), freeglut / GLU
 //! or PyOpenGL is missing. `SOFTGL_LIB_DIR` names softgl's library folder (default
@@ -387,12 +388,6 @@ fn pyopengl(paths: &Paths, display: &str, lines: &mut Vec<String>, failures: &mu
             )),
             Some(problem) => failures.push(format!("pyopengl_glut through glvnd: {problem}")),
         },
-        Err(e) if e.contains("37600") || e.contains("GL_DEBUG_OUTPUT") => lines.push(format!(
-            "glvnd pyopengl_glut: PyOpenGL {version} with its defaults: glEnable(GL_DEBUG_OUTPUT) \
-             raised GL_INVALID_ENUM (it offers debug output to every context whose \
-             glDebugMessageCallback resolves, and glvnd's libOpenGL exports every name); \
-             run again with PYOPENGL_ERROR_DEBUG_OUTPUT=0"
-        )),
         Err(e) => failures.push(format!("pyopengl_glut through glvnd: {e}")),
     }
     let off = [("PYOPENGL_ERROR_DEBUG_OUTPUT", "0")];

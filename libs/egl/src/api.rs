@@ -925,8 +925,9 @@ extern "C" fn eglSwapInterval(dpy: EGLDisplay, interval: EGLint) -> EGLBoolean {
 /// does not provide (above 1.5, or one that does not exist) is EGL_BAD_MATCH, as are a
 /// forward-compatible context (only 3.0 and later have one), robust access and reset
 /// notification (softgl has no GL_ARB_robustness). The profile mask is ignored below 3.2,
-/// as the spec says.
-fn context_version(attribs: &[(EGLint, EGLint)]) -> Result<EGLint, EGLint> {
+/// as the spec says. Also returns whether a debug context was asked for
+/// (EGL_CONTEXT_OPENGL_DEBUG, or its bit in EGL_CONTEXT_FLAGS_KHR).
+fn context_version(attribs: &[(EGLint, EGLint)]) -> Result<(EGLint, bool), EGLint> {
     let (mut major, mut minor, mut flags) = (1, 0, 0);
     let mut profile = EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
     let mut lose_on_reset = false;
@@ -967,7 +968,7 @@ fn context_version(attribs: &[(EGLint, EGLint)]) -> Result<EGLint, EGLint> {
     if flags & (2 | 4) != 0 || lose_on_reset {
         return Err(EGL_BAD_MATCH);
     }
-    Ok(major)
+    Ok((major, flags & 1 != 0))
 }
 
 /// EGL 1.5's boolean context attributes, as flag bits.
@@ -1011,7 +1012,7 @@ unsafe extern "C" fn eglCreateContext(
             return Err(EGL_BAD_MATCH);
         }
         // SAFETY: `attribs` is NULL or an EGL_NONE-terminated list (EGL's contract).
-        let major = context_version(&unsafe { int_pairs(attribs) })?;
+        let (major, debug) = context_version(&unsafe { int_pairs(attribs) })?;
         let visual = Visual {
             depth_bits: config.depth as u32,
             stencil_bits: config.stencil as u32,
@@ -1026,10 +1027,14 @@ unsafe extern "C" fn eglCreateContext(
             back_is_front: config.x11.is_none(),
             samples: config.samples as usize,
         };
+        let mut gl = softgl::state::Context::new(visual);
+        if debug {
+            gl.make_debug_context();
+        }
         let context = Arc::new(EglContext {
             config,
             visual,
-            gl: Arc::new(Mutex::new(softgl::state::Context::new(visual))),
+            gl: Arc::new(Mutex::new(gl)),
             major,
             owner: Mutex::new(None),
             holds: Mutex::new(std::sync::Weak::new()),
@@ -1342,13 +1347,13 @@ mod tests {
 
     #[test]
     fn context_versions() {
-        assert_eq!(context_version(&[]), Ok(1));
+        assert_eq!(context_version(&[]), Ok((1, false)));
         assert_eq!(
             context_version(&[
                 (EGL_CONTEXT_MAJOR_VERSION, 1),
                 (EGL_CONTEXT_MINOR_VERSION, 5)
             ]),
-            Ok(1)
+            Ok((1, false))
         );
         assert_eq!(
             context_version(&[(EGL_CONTEXT_MAJOR_VERSION, 2)]),
@@ -1371,12 +1376,12 @@ mod tests {
                 EGL_CONTEXT_OPENGL_PROFILE_MASK,
                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
             )]),
-            Ok(1)
+            Ok((1, false))
         );
         assert_eq!(context_version(&[(0x1234, 0)]), Err(EGL_BAD_ATTRIBUTE));
         assert_eq!(
             context_version(&[(EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE as EGLint)]),
-            Ok(1)
+            Ok((1, true))
         );
     }
 }

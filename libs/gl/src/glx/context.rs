@@ -173,8 +173,9 @@ pub fn is_valid(handle: *mut GlxContext) -> bool {
     with_live(handle, |c| !lock(&c.state).destroyed).unwrap_or(false)
 }
 
-pub fn create(config: &'static Config, render_type: c_int) -> *mut GlxContext {
-    let context = Context::new(Visual {
+/// A new context for `config`; `debug` makes it a debug context (GLX_CONTEXT_DEBUG_BIT_ARB).
+pub fn create(config: &'static Config, render_type: c_int, debug: bool) -> *mut GlxContext {
+    let mut context = Context::new(Visual {
         depth_bits: config.depth_bits,
         stencil_bits: config.stencil_bits,
         // The core takes the accumulation buffer's bits over all four channels.
@@ -184,6 +185,9 @@ pub fn create(config: &'static Config, render_type: c_int) -> *mut GlxContext {
         back_is_front: false,
         samples: config.samples,
     });
+    if debug {
+        context.make_debug_context();
+    }
     let handle = Box::into_raw(Box::new(GlxContext {
         gl: Arc::new(Mutex::new(context)),
         config,

@@ -225,7 +225,7 @@ pub unsafe extern "C" fn glXCreateContext(
         };
         // SAFETY: caller contract.
         match unsafe { config::for_visual(x, dpy, vis) } {
-            Some(config) => context::create(config, GLX_RGBA_TYPE),
+            Some(config) => context::create(config, GLX_RGBA_TYPE, false),
             None => {
                 xlib::note(
                     "glXCreateContext",
@@ -701,7 +701,7 @@ pub unsafe extern "C" fn glXCreateNewContext(
             return std::ptr::null_mut();
         }
         match config::from_ptr(config) {
-            Some(config) => context::create(config, renderType),
+            Some(config) => context::create(config, renderType, false),
             None => std::ptr::null_mut(),
         }
     })
@@ -853,6 +853,7 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
         let mut version = (1, 0);
         let mut profile = GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB;
         let mut render_type = GLX_RGBA_TYPE;
+        let mut debug = false;
         for (name, value) in list {
             match name {
                 GLX_CONTEXT_MAJOR_VERSION_ARB => version.0 = value,
@@ -860,7 +861,10 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
                 GLX_CONTEXT_FLAGS_ARB
                     if value
                         & !(GLX_CONTEXT_DEBUG_BIT_ARB | GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB)
-                        == 0 => {}
+                        == 0 =>
+                {
+                    debug = value & GLX_CONTEXT_DEBUG_BIT_ARB != 0;
+                }
                 GLX_CONTEXT_PROFILE_MASK_ARB => profile = value,
                 GLX_RENDER_TYPE => render_type = value,
                 _ => {
@@ -888,7 +892,7 @@ pub unsafe extern "C" fn glXCreateContextAttribsARB(
         if render_type != GLX_RGBA_TYPE {
             return std::ptr::null_mut();
         }
-        context::create(config, render_type)
+        context::create(config, render_type, debug)
     })
 }
 
