@@ -284,7 +284,8 @@ int main(int argc, char **argv)
     GLvoid *p = &token;
     GLuint n, i, list;
 
-    printf("GL_KHR_debug listed: %d\n", strstr(ext, "GL_KHR_debug") != NULL);
+    printf("GL_KHR_debug listed: %d\n", strstr(ext, "GL_KHR_debug ") != NULL);
+    printf("GL_ARB_debug_output listed: %d\n", strstr(ext, "GL_ARB_debug_output ") != NULL);
 
     /* Initial state and limits. */
     printf("GL_DEBUG_OUTPUT enabled %d, synchronous %d\n", glIsEnabled(GL_DEBUG_OUTPUT),
@@ -558,6 +559,26 @@ int main(int argc, char **argv)
     glDebugMessageCallback(NULL, NULL);
     app(2, GL_DEBUG_SEVERITY_HIGH, "logged again");
     drain("callback removed");
+    /* GL_ARB_debug_output's names, through OSMesaGetProcAddress. */
+    {
+        typedef void(APIENTRY * insert_fn)(GLenum, GLenum, GLuint, GLenum, GLsizei,
+                                           const char *);
+        typedef GLuint(APIENTRY * log_fn)(GLuint, GLsizei, GLenum *, GLenum *, GLuint *,
+                                          GLenum *, GLsizei *, char *);
+        insert_fn insert_arb = (insert_fn)OSMesaGetProcAddress("glDebugMessageInsertARB");
+        log_fn log_arb = (log_fn)OSMesaGetProcAddress("glGetDebugMessageLogARB");
+        printf("ARB names found: %d %d\n", insert_arb != NULL, log_arb != NULL);
+        if (insert_arb && log_arb) {
+            insert_arb(GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_TYPE_OTHER, 12,
+                       GL_DEBUG_SEVERITY_HIGH, -1, "through ARB");
+            n = log_arb(1, sizeof text, sources, types, ids, severities, lengths, text);
+            printf("ARB log: %u", n);
+            if (n == 1)
+                print_message("", sources[0], types[0], ids[0], severities[0], lengths[0], text);
+            else
+                printf("\n");
+        }
+    }
     glDisable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
 
     /* glBegin/glEnd, display lists, glPushAttrib. */

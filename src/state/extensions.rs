@@ -25,6 +25,18 @@ const fn ext(name: &'static str) -> Extension {
 
 /// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
 pub const EXTENSIONS: &[Extension] = &[
+    // khr_debug (GL_KHR_debug's debug output under its older ARB names, as Mesa's, whose
+    // two extensions share one implementation).
+    Extension {
+        name: "GL_ARB_debug_output",
+        suffix: "ARB",
+        commands: &[
+            "glDebugMessageCallback",
+            "glDebugMessageControl",
+            "glDebugMessageInsert",
+            "glGetDebugMessageLog",
+        ],
+    },
     // tex_depth.
     ext("GL_ARB_depth_texture"),
     // fbo_renderbuffers, fbo_textures, fbo_blit, fbo_multisample, fbo_orientation,
@@ -434,6 +446,15 @@ mod tests {
         assert_eq!(
             core_name("glDebugMessageCallbackKHR"),
             Some("glDebugMessageCallback")
+        );
+        assert_eq!(
+            core_name("glGetDebugMessageLogARB"),
+            Some("glGetDebugMessageLog")
+        );
+        assert_eq!(
+            core_name("glPushDebugGroupARB"),
+            None,
+            "not ARB_debug_output's"
         );
     }
 
