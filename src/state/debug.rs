@@ -317,6 +317,14 @@ fn check_length(text: &[u8], length: GLsizei, max: usize, what: &str) -> GlResul
     Ok(())
 }
 
+/// INVALID_ENUM unless `source` is one a program's messages and groups may have.
+fn program_source(source: GLenum) -> GlResult {
+    match source {
+        GL_DEBUG_SOURCE_APPLICATION | GL_DEBUG_SOURCE_THIRD_PARTY => Ok(()),
+        _ => bad_enum("source", source),
+    }
+}
+
 impl Context {
     /// The debug state queries of glGet*, or None for other pnames.
     pub fn query_debug(&self, pname: GLenum) -> Option<StateValue> {
@@ -425,12 +433,7 @@ impl Context {
         text: &[u8],
     ) -> GlResult {
         self.outside_begin_end()?;
-        if !matches!(
-            source,
-            GL_DEBUG_SOURCE_APPLICATION | GL_DEBUG_SOURCE_THIRD_PARTY
-        ) {
-            return bad_enum("source", source);
-        }
+        program_source(source)?;
         if index_of(&TYPES, kind).is_none() {
             return bad_enum("type", kind);
         }
@@ -487,12 +490,7 @@ impl Context {
         text: &[u8],
     ) -> GlResult {
         self.outside_begin_end()?;
-        if !matches!(
-            source,
-            GL_DEBUG_SOURCE_APPLICATION | GL_DEBUG_SOURCE_THIRD_PARTY
-        ) {
-            return bad_enum("source", source);
-        }
+        program_source(source)?;
         check_length(text, length, MAX_MESSAGE_LENGTH, "message")?;
         if self.debug.groups.len() >= MAX_GROUP_STACK_DEPTH {
             return Err(GlError::new(
