@@ -119,6 +119,8 @@ static int calls;
 static int token;
 static int bad_user;
 static GLint depth_in_callback;
+static GLenum error_in_callback;
+static int nest;
 
 static void APIENTRY on_message(GLenum source, GLenum type, GLuint id, GLenum severity,
                                 GLsizei length, const char *message, const void *user)
@@ -127,8 +129,14 @@ static void APIENTRY on_message(GLenum source, GLenum type, GLuint id, GLenum se
     calls++;
     if (user != &token)
         bad_user++;
-    /* GL may be called from the callback. */
+    /* GL may be called from the callback; the error a message reports is not yet
+     * glGetError's. */
     depth_in_callback = get_int(GL_DEBUG_GROUP_STACK_DEPTH);
+    error_in_callback = glGetError();
+    if (nest) {
+        nest = 0;
+        glViewport(0, 0, -1, -1);
+    }
     /* The text need not end at `length` for inserted messages (Mesa hands on the
      * program's buffer): print `length` bytes. */
     if (length < 0 || length >= (GLsizei)sizeof copy) {
@@ -535,13 +543,19 @@ int main(int argc, char **argv)
     glGetPointerv(GL_DEBUG_CALLBACK_USER_PARAM, &p);
     printf("user param given back %d\n", p == (GLvoid *)&token);
     glEnable(0x1234);
-    printf("calls after glEnable(0x1234): %d\n", calls);
+    printf("calls after glEnable(0x1234): %d, glGetError in the callback 0x%04X\n", calls,
+           error_in_callback);
     ct_check("glEnable(0x1234) with a callback");
     glDebugMessageInsert(GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_TYPE_MARKER, 77,
                          GL_DEBUG_SEVERITY_NOTIFICATION, 4, "markXXXX");
     printf("calls after an insert: %d\n", calls);
     glPushDebugGroup(GL_DEBUG_SOURCE_THIRD_PARTY, 3, -1, "called");
     printf("depth seen by the callback %d\n", depth_in_callback);
+    /* An error the callback causes comes before the one its message reports. */
+    nest = 1;
+    glEnable(0x1234);
+    printf("calls %d\n", calls);
+    ct_check("glEnable(0x1234) whose callback calls glViewport(0, 0, -1, -1)");
     glPopDebugGroup();
     printf("depth seen by the callback %d\n", depth_in_callback);
     text_prefix = 0;

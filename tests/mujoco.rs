@@ -60,7 +60,7 @@ use std::time::Duration;
 const RUN_TIMEOUT: Duration = Duration::from_secs(300);
 /// The extensions MuJoCo 4.2 looks for (`strings libmujoco.so`) that Mesa has and softgl
 /// has not and that change what it draws, hidden from the Mesa runs so that MuJoCo takes
-/// softgl's path on both. (GL_KHR_debug cannot be hidden and only reports; hiding
+/// softgl's path on both. (GL_KHR_debug, which softgl has too, only reports; hiding
 /// GL_EXT_texture_sRGB makes Mesa's GL 2.0, where MuJoCo fails.)
 const MESA_HIDDEN: &str =
     "-GL_ARB_clip_control -GL_ARB_depth_buffer_float -GL_ARB_seamless_cube_map";

@@ -7,13 +7,17 @@
 
 use super::{gl, write_array};
 use crate::state::debug::{Pending, MAX_MESSAGE_LENGTH};
+use crate::state::GlError;
 use crate::types::*;
 use std::ffi::{c_char, c_void};
 
-/// Calls the program's callback for each message, in order.
+/// Calls the program's callback for each message, in order, then records `held` (the
+/// GL error the messages report, kept from glGetError until now) on the context that
+/// was current, unless an error the callbacks caused came first.
 #[cold]
 #[inline(never)]
-pub fn deliver(pending: Vec<Pending>) {
+pub fn deliver(pending: Vec<Pending>, held: Option<GlError>) {
+    let context = held.as_ref().and_then(|_| crate::winsys::current());
     for p in pending {
         let m = &p.message;
         let length = m.length() as GLsizei;
@@ -31,6 +35,11 @@ pub fn deliver(pending: Vec<Pending>) {
                 p.user_param as *const c_void,
             )
         };
+    }
+    if let (Some(error), Some(context)) = (held, context) {
+        crate::winsys::with_context(&context, |c| {
+            c.error.get_or_insert(error);
+        });
     }
 }
 

@@ -144,23 +144,30 @@ pub fn guard<R>(name: &str, f: impl FnOnce() -> R, on_panic: impl FnOnce() -> R)
 /// `default` is returned.
 ///
 /// Debug messages for the program's callback (GL_KHR_debug) are handed to it after the
-/// context is let go of, on this thread, so that the callback may call GL.
+/// context is let go of, on this thread, so that the callback may call GL. As Mesa's,
+/// a GL error is not yet readable by glGetError while its message's callback runs
+/// (Mesa logs the message before it sets the error).
 #[inline(always)]
 pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     let run = || {
-        let (value, pending) = crate::winsys::with_current(|ctx| {
+        let (value, pending, held) = crate::winsys::with_current(|ctx| {
+            let mut held = None;
             let value = match f(ctx) {
                 Ok(value) => Some(value),
                 Err(error) => {
                     report(name, &error);
+                    let fresh = ctx.error.is_none();
                     ctx.record(name, error);
+                    if fresh && ctx.debug.has_pending() {
+                        held = ctx.error.take();
+                    }
                     None
                 }
             };
-            (value, ctx.debug.take_pending())
+            (value, ctx.debug.take_pending(), held)
         })?;
         if let Some(pending) = pending {
-            debug::deliver(pending);
+            debug::deliver(pending, held);
         }
         value
     };
@@ -170,7 +177,7 @@ pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> 
             ctx.debug.take_pending()
         });
         if let Some(pending) = pending.flatten() {
-            debug::deliver(pending);
+            debug::deliver(pending, None);
         }
         None
     };

@@ -270,6 +270,11 @@ impl Debug {
         ));
     }
 
+    /// Whether messages wait for the callback.
+    pub fn has_pending(&self) -> bool {
+        !self.pending.is_empty()
+    }
+
     /// The messages waiting for the callback, if any (taken).
     #[inline(always)]
     pub fn take_pending(&mut self) -> Option<Vec<Pending>> {
