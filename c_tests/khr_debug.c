@@ -484,6 +484,13 @@ int main(int argc, char **argv)
     ct_check("severity 0x1234");
     glDebugMessageControl(0x1234, GL_DONT_CARE, GL_DEBUG_SEVERITY_LOW, 2, control_ids, GL_FALSE);
     ct_check("source 0x1234 with IDs and a severity");
+    /* A huge count in a call that fails: the IDs are not read. */
+    glDebugMessageControl(GL_DONT_CARE, GL_DEBUG_TYPE_OTHER, GL_DONT_CARE, 0x7FFFFFFF,
+                          control_ids, GL_FALSE);
+    ct_check("count 0x7FFFFFFF with source DONT_CARE");
+    glDebugMessageControl(GL_DEBUG_SOURCE_APPLICATION, 0x1234, GL_DONT_CARE, 0x7FFFFFFF,
+                          control_ids, GL_FALSE);
+    ct_check("count 0x7FFFFFFF with type 0x1234");
     drain("control errors");
 
     /* Groups. */

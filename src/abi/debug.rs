@@ -111,7 +111,7 @@ pub unsafe extern "C" fn glDebugMessageCallback(
 }
 
 /// # Safety
-/// `ids` is NULL or points to `count` IDs.
+/// `ids` is NULL or points to `count` IDs (read only when the call is valid).
 #[no_mangle]
 pub unsafe extern "C" fn glDebugMessageControl(
     source: GLenum,
@@ -121,10 +121,21 @@ pub unsafe extern "C" fn glDebugMessageControl(
     ids: *const GLuint,
     enabled: GLboolean,
 ) {
-    // SAFETY: NULL or `count` IDs (caller contract).
-    let ids = unsafe { super::texture::read_n(ids, count) };
+    // Read once the arguments are valid (a NULL array as none).
+    let read = || {
+        let n = if ids.is_null() {
+            0
+        } else {
+            count.max(0) as usize
+        };
+        let mut out = crate::memory::with_capacity(n)?;
+        // SAFETY: `count` readable IDs (caller contract); unaligned reads keep odd C
+        // pointers safe.
+        out.extend((0..n).map(|i| unsafe { ids.add(i).read_unaligned() }));
+        Ok(out)
+    };
     gl("glDebugMessageControl", |c| {
-        c.debug_message_control(source, type_, severity, &ids, count, enabled != 0)
+        c.debug_message_control(source, type_, severity, count, read, enabled != 0)
     })
 }
 
@@ -219,11 +230,11 @@ pub unsafe extern "C" fn glObjectLabel(
     length: GLsizei,
     label: *const c_char,
 ) {
+    // Read once the object is known, as Mesa reads it.
     // SAFETY: forwarded caller contract.
-    let text = unsafe { read_text(label, length, None) };
-    let text = (!label.is_null()).then_some(text);
+    let read = (!label.is_null()).then_some(|| unsafe { read_text(label, length, None) });
     gl("glObjectLabel", |c| {
-        c.object_label(identifier, name, length, text)
+        c.object_label(identifier, name, length, read)
     })
 }
 

@@ -1,5 +1,6 @@
-//! GL_KHR_debug: debug output (every GL error a context records becomes a message with
-//! softgl's reason as its text), the message log, message control per debug group,
+//! GL_KHR_debug: debug output (every GL error a context records becomes a message, its
+//! text begun as Mesa's, "GL_INVALID_ENUM in glEnable(", with softgl's reason), the
+//! message log, message control per debug group,
 //! inserted messages, and object labels. Messages for the program's callback wait in
 //! [`Debug::pending`] until the boundary has let go of the context, so a callback may
 //! call GL again. Limits and defaults are Mesa's (checked by `c_tests/khr_debug.c`).
@@ -134,12 +135,14 @@ impl Namespace {
         bits & (1 << severity) != 0
     }
 
-    fn set_id(&mut self, id: GLuint, on: bool) {
+    fn set_id(&mut self, id: GLuint, on: bool) -> GlResult {
         let bits = if on { ALL_SEVERITIES } else { 0 };
         self.ids.retain(|e| e.0 != id);
         if bits != self.others {
+            crate::memory::reserve(&mut self.ids, 1)?;
             self.ids.push((id, bits));
         }
+        Ok(())
     }
 
     /// Sets `severities` (a mask) on or off for every ID.
@@ -381,14 +384,15 @@ impl Context {
         Ok(())
     }
 
-    /// glDebugMessageControl.
+    /// glDebugMessageControl: `ids` reads the program's `count` IDs, called only once
+    /// the arguments are valid (as Mesa reads them).
     pub fn debug_message_control(
         &mut self,
         source: GLenum,
         kind: GLenum,
         severity: GLenum,
-        ids: &[GLuint],
         count: GLsizei,
+        ids: impl FnOnce() -> GlResult<Vec<GLuint>>,
         enabled: bool,
     ) -> GlResult {
         self.outside_begin_end()?;
@@ -409,6 +413,7 @@ impl Context {
                 "with IDs, the source and type must be given and the severity GL_DONT_CARE",
             ));
         }
+        let ids = if count > 0 { ids()? } else { Vec::new() };
         let group = self.debug.groups.last_mut().expect("the default group");
         for (si, ti) in (0..SOURCES.len()).flat_map(|si| (0..TYPES.len()).map(move |ti| (si, ti))) {
             if s.is_some_and(|s| s != si) || t.is_some_and(|t| t != ti) {
@@ -416,8 +421,8 @@ impl Context {
             }
             let namespace = &mut group.namespaces[si * TYPES.len() + ti];
             if count > 0 {
-                for &id in ids {
-                    namespace.set_id(id, enabled);
+                for &id in &ids {
+                    namespace.set_id(id, enabled)?;
                 }
             } else {
                 namespace.set_all(v.map_or(ALL_SEVERITIES, |v| 1 << v), enabled);
@@ -537,7 +542,10 @@ impl Context {
 
     /// Whether `name` is an object of kind `identifier` that can carry a label (Mesa's:
     /// a texture once bound, a buffer, query, renderbuffer or framebuffer once
-    /// generated, a display list once generated or defined).
+    /// generated, a display list once generated or defined). Not copied: Mesa keeps the
+    /// label of a buffer, renderbuffer or framebuffer generated but never bound on one
+    /// placeholder object all such names share, and loses it at the first bind; softgl
+    /// keeps each name's own.
     fn labelled_object(&self, identifier: GLenum, name: GLuint) -> GlResult<bool> {
         Ok(match identifier {
             GL_TEXTURE => self.is_texture(name)?,
@@ -571,19 +579,22 @@ impl Context {
     /// first, a label ends at its first NUL, and one too long is kept whole with the
     /// error (measured on Mesa 22.3: a 300-character label reads back whole after
     /// GL_INVALID_VALUE).
-    pub fn object_label(
+    /// `label` reads the program's label, called only once the object is known (as
+    /// Mesa reads it).
+    pub fn object_label<'t>(
         &mut self,
         identifier: GLenum,
         name: GLuint,
         length: GLsizei,
-        label: Option<&[u8]>,
+        label: Option<impl FnOnce() -> &'t [u8]>,
     ) -> GlResult {
         self.outside_begin_end()?;
         let key = self.label_key(identifier, name)?;
         self.debug.forget(identifier, name);
-        let Some(text) = label else {
+        let Some(read) = label else {
             return Ok(());
         };
+        let text = read();
         let end = text.iter().position(|&b| b == 0).unwrap_or(text.len());
         let copy = crate::memory::copied(&text[..end])?;
         crate::memory::reserve_map(&mut self.debug.labels, 1)?;
@@ -688,8 +699,8 @@ mod tests {
             GL_DEBUG_SOURCE_APPLICATION,
             GL_DEBUG_TYPE_OTHER,
             GL_DONT_CARE,
-            &[2],
             1,
+            || Ok(vec![2]),
             false,
         )
         .unwrap();
