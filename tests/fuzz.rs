@@ -63,8 +63,17 @@ fn parse_prototypes(header: &str) -> Vec<Proto> {
             let params = if args.trim() == "void" {
                 Vec::new()
             } else {
-                args.split(',')
+                support::split_params(args)
+                    .into_iter()
                     .map(|arg| {
+                        if let Some(ty) = support::function_pointer_type(arg) {
+                            let star = arg.find("(*").expect("a function pointer") + 2;
+                            let name = arg[star..].split(')').next().unwrap_or_default();
+                            return Param {
+                                ty,
+                                name: name.trim().to_string(),
+                            };
+                        }
                         let arg = support::array_as_pointer(arg);
                         let split = arg.rfind([' ', '*']).expect("typed parameter") + 1;
                         Param {
@@ -151,6 +160,11 @@ fn kind_of(base: &str) -> &'static str {
 /// bounded; `list_limit` is the list being compiled (0 outside list blocks).
 const OVERRIDES: &[(&str, &str, &str)] = &[
     ("glBegin", "mode", "r_mode(r)"),
+    // KHR_debug: the harness's callback or none; ID counts and label lengths that stay
+    // inside the scratch buffer (message lengths are checked before any read).
+    ("glDebugMessageCallback", "callback", "chance(r, 50) ? fuzz_debug_proc : 0"),
+    ("glDebugMessageControl", "count", "(GLsizei)below(r, 70) - 5"),
+    ("glObjectLabel", "length", "(GLsizei)below(r, 600) - 300"),
     ("glDrawArrays", "mode", "r_mode(r)"),
     ("glDrawArrays", "first", "r_first(r)"),
     ("glDrawArrays", "count", "r_count(r, v_first)"),
@@ -543,6 +557,16 @@ fn arg_code(proto: &Proto, p: &Param) -> (String, String, String) {
     let ty = p.ty.as_str();
     let pool = pool_of(&proto.name, &p.name);
     let values = takes_values(&proto.name) && (p.name == "param" || p.name == "params");
+    if ty.contains("(*)") {
+        // A function pointer (glDebugMessageCallback's): NULL or the harness's own.
+        let expr = ov.unwrap_or_else(|| format!("({ty})0"));
+        let decl = ty.replacen("(*)", &format!("(*{var})"), 1);
+        return (
+            format!("{decl} = {expr};"),
+            format!("tr_i({var} != 0)"),
+            var,
+        );
+    }
     let (decl, default, tr): (String, String, String) = if ty.ends_with("**") {
         (
             ty.to_string(),

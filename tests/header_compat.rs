@@ -248,37 +248,6 @@ fn normalize_type(tokens: &[&str]) -> String {
     out.join(" ")
 }
 
-/// A parameter list split at its top-level commas (a function-pointer parameter, such
-/// as glDebugMessageCallback's, has commas of its own).
-fn split_params(params: &str) -> Vec<&str> {
-    let (mut out, mut depth, mut start) = (Vec::new(), 0, 0);
-    for (i, c) in params.char_indices() {
-        match c {
-            '(' => depth += 1,
-            ')' => depth -= 1,
-            ',' if depth == 0 => {
-                out.push(&params[start..i]);
-                start = i + 1;
-            }
-            _ => {}
-        }
-    }
-    out.push(&params[start..]);
-    out
-}
-
-/// A function-pointer parameter (`void (*callback)(GLenum, ...)`) without its name,
-/// as a cast spells it; None for other parameters.
-fn function_pointer_type(param: &str) -> Option<String> {
-    let star = param.find("(*")?;
-    let close = star + param[star..].find(')')?;
-    Some(
-        format!("{}(*){}", &param[..star], &param[close + 1..])
-            .trim()
-            .to_string(),
-    )
-}
-
 fn tokens(text: &str) -> Vec<&str> {
     let mut out = Vec::new();
     let mut start = None;
@@ -312,10 +281,10 @@ fn signature(decl: &str) -> Option<Signature> {
     let params = if params.is_empty() || params == "void" {
         Vec::new()
     } else {
-        split_params(params)
+        support::split_params(params)
             .into_iter()
             .map(|p| {
-                if let Some(ty) = function_pointer_type(p) {
+                if let Some(ty) = support::function_pointer_type(p) {
                     return ty.split_whitespace().collect::<Vec<_>>().join(" ");
                 }
                 let p = support::array_as_pointer(p);
@@ -471,14 +440,14 @@ fn call_everything(ours: &Declarations) -> String {
         // Spell each argument in the header's own type (GLvoid kept as written).
         let open = line.find('(').unwrap();
         let close = line.rfind(')').unwrap();
-        let written = split_params(&line[open + 1..close]);
+        let written = support::split_params(&line[open + 1..close]);
         let args: Vec<String> = params
             .iter()
             .zip(written)
             .map(|(ty, text)| {
                 // A null function pointer: from 0, as ISO C converts no object pointer
                 // to a function pointer.
-                if let Some(cast) = function_pointer_type(text) {
+                if let Some(cast) = support::function_pointer_type(text) {
                     return format!("({cast})0");
                 }
                 let text = support::array_as_pointer(text);

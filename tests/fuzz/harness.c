@@ -257,6 +257,13 @@ static void *in_vec_values(rng *r, int k)
     return p;
 }
 static void *out_ptr(rng *r) { return scr_ptr(r); }
+/* glDebugMessageCallback's callback: takes the messages and does nothing. */
+static void APIENTRY fuzz_debug_proc(GLenum source, GLenum type, GLuint id, GLenum severity,
+                                     GLsizei length, const char *message, const void *user)
+{
+    (void)source, (void)type, (void)id, (void)severity, (void)length, (void)message;
+    (void)user;
+}
 /* n small values (list or texture names, indices) of GL type `type` */
 static void *in_small(rng *r, GLenum type, long n, uint32_t bound)
 {

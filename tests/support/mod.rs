@@ -207,6 +207,37 @@ pub fn array_as_pointer(param: &str) -> String {
     }
 }
 
+/// A parameter list split at its top-level commas (a function-pointer parameter, such
+/// as glDebugMessageCallback's, has commas of its own).
+pub fn split_params(params: &str) -> Vec<&str> {
+    let (mut out, mut depth, mut start) = (Vec::new(), 0, 0);
+    for (i, c) in params.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            ',' if depth == 0 => {
+                out.push(&params[start..i]);
+                start = i + 1;
+            }
+            _ => {}
+        }
+    }
+    out.push(&params[start..]);
+    out
+}
+
+/// A function-pointer parameter (`void (*callback)(GLenum, ...)`) without its name,
+/// as a cast spells it; None for other parameters.
+pub fn function_pointer_type(param: &str) -> Option<String> {
+    let star = param.find("(*")?;
+    let close = star + param[star..].find(')')?;
+    Some(
+        format!("{}(*){}", &param[..star], &param[close + 1..])
+            .trim()
+            .to_string(),
+    )
+}
+
 /// An Xvfb this test started; stopped (by its own PID) when dropped.
 pub struct Xvfb {
     child: Child,
