@@ -22,7 +22,7 @@
 
 mod support;
 
-use std::collections::{BTreeMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -49,6 +49,9 @@ struct Proto {
     ret: String,
     name: String,
     params: Vec<Param>,
+    /// The name whose argument rules the function takes: the core function's for a
+    /// suffixed alias (glActiveTextureARB), else its own.
+    rules: String,
 }
 
 /// `GLAPI <ret> APIENTRY <name>(<params>);` lines.
@@ -63,8 +66,17 @@ fn parse_prototypes(header: &str) -> Vec<Proto> {
             let params = if args.trim() == "void" {
                 Vec::new()
             } else {
-                args.split(',')
+                support::split_params(args)
+                    .into_iter()
                     .map(|arg| {
+                        if let Some(ty) = support::function_pointer_type(arg) {
+                            let star = arg.find("(*").expect("a function pointer") + 2;
+                            let name = arg[star..].split(')').next().unwrap_or_default();
+                            return Param {
+                                ty,
+                                name: name.trim().to_string(),
+                            };
+                        }
                         let arg = support::array_as_pointer(arg);
                         let split = arg.rfind([' ', '*']).expect("typed parameter") + 1;
                         Param {
@@ -77,10 +89,29 @@ fn parse_prototypes(header: &str) -> Vec<Proto> {
             Some(Proto {
                 ret: ret.trim().to_string(),
                 name: name.trim().to_string(),
+                rules: name.trim().to_string(),
                 params,
             })
         })
         .collect()
+}
+
+/// Points each suffixed alias (an ARB or EXT name whose core function, with as many
+/// parameters, is also declared) at the core function's rules.
+fn share_alias_rules(protos: &mut [Proto]) {
+    let arity: HashMap<String, usize> = protos
+        .iter()
+        .map(|p| (p.name.clone(), p.params.len()))
+        .collect();
+    for p in protos.iter_mut() {
+        let core = ["ARB", "EXT"]
+            .iter()
+            .find_map(|suffix| p.name.strip_suffix(suffix))
+            .filter(|core| arity.get(*core) == Some(&p.params.len()));
+        if let Some(core) = core {
+            p.rules = core.to_string();
+        }
+    }
 }
 
 /// `#define GL_NAME value` lines with a numeric value: (value, first name) by value.
@@ -151,6 +182,11 @@ fn kind_of(base: &str) -> &'static str {
 /// bounded; `list_limit` is the list being compiled (0 outside list blocks).
 const OVERRIDES: &[(&str, &str, &str)] = &[
     ("glBegin", "mode", "r_mode(r)"),
+    // KHR_debug: the harness's callback or none; ID counts and label lengths that stay
+    // inside the scratch buffer (message lengths are checked before any read).
+    ("glDebugMessageCallback", "callback", "chance(r, 50) ? fuzz_debug_proc : 0"),
+    ("glDebugMessageControl", "count", "(GLsizei)below(r, 70) - 5"),
+    ("glObjectLabel", "length", "(GLsizei)below(r, 600) - 300"),
     ("glDrawArrays", "mode", "r_mode(r)"),
     ("glDrawArrays", "first", "r_first(r)"),
     ("glDrawArrays", "count", "r_count(r, v_first)"),
@@ -181,6 +217,19 @@ const OVERRIDES: &[(&str, &str, &str)] = &[
     ("glIndexPointer", "stride", "r_stride(r)"),
     ("glInterleavedArrays", "stride", "r_stride(r)"),
     ("glVertexPointer", "pointer_", "scr_ptr(r)"),
+    // EXT_vertex_array's, with their element counts.
+    ("glVertexPointerEXT", "stride", "r_stride(r)"),
+    ("glNormalPointerEXT", "stride", "r_stride(r)"),
+    ("glColorPointerEXT", "stride", "r_stride(r)"),
+    ("glTexCoordPointerEXT", "stride", "r_stride(r)"),
+    ("glEdgeFlagPointerEXT", "stride", "r_stride(r)"),
+    ("glIndexPointerEXT", "stride", "r_stride(r)"),
+    ("glVertexPointerEXT", "pointer_", "scr_ptr(r)"),
+    ("glNormalPointerEXT", "pointer_", "scr_ptr(r)"),
+    ("glColorPointerEXT", "pointer_", "scr_ptr(r)"),
+    ("glTexCoordPointerEXT", "pointer_", "scr_ptr(r)"),
+    ("glEdgeFlagPointerEXT", "pointer_", "(const GLboolean *)scr_ptr(r)"),
+    ("glIndexPointerEXT", "pointer_", "scr_ptr(r)"),
     ("glNormalPointer", "pointer_", "scr_ptr(r)"),
     ("glColorPointer", "pointer_", "scr_ptr(r)"),
     ("glTexCoordPointer", "pointer_", "scr_ptr(r)"),
@@ -527,7 +576,7 @@ fn is_vertexish(name: &str) -> bool {
         "glEvalPoint",
     ];
     (prefixes.iter().any(|p| name.starts_with(p))
-        && !name.ends_with("Pointer")
+        && !name.contains("Pointer")
         && !name.starts_with("glColorMa")
         && name != "glIndexMask")
         || name == "glArrayElement"
@@ -538,11 +587,21 @@ fn arg_code(proto: &Proto, p: &Param) -> (String, String, String) {
     let var = format!("v_{}", p.name);
     let ov = OVERRIDES
         .iter()
-        .find(|(f, a, _)| *f == proto.name && *a == p.name)
+        .find(|(f, a, _)| *f == proto.rules && *a == p.name)
         .map(|(_, _, e)| e.to_string());
     let ty = p.ty.as_str();
-    let pool = pool_of(&proto.name, &p.name);
-    let values = takes_values(&proto.name) && (p.name == "param" || p.name == "params");
+    let pool = pool_of(&proto.rules, &p.name);
+    let values = takes_values(&proto.rules) && (p.name == "param" || p.name == "params");
+    if ty.contains("(*)") {
+        // A function pointer (glDebugMessageCallback's): NULL or the harness's own.
+        let expr = ov.unwrap_or_else(|| format!("({ty})0"));
+        let decl = ty.replacen("(*)", &format!("(*{var})"), 1);
+        return (
+            format!("{decl} = {expr};"),
+            format!("tr_i({var} != 0)"),
+            var,
+        );
+    }
     let (decl, default, tr): (String, String, String) = if ty.ends_with("**") {
         (
             ty.to_string(),
@@ -612,10 +671,11 @@ fn arg_code(proto: &Proto, p: &Param) -> (String, String, String) {
 
 /// The complete harness source.
 fn generate(template: &str, gl_h: &str, osmesa_h: &str) -> String {
-    let protos: Vec<Proto> = parse_prototypes(gl_h)
+    let mut protos: Vec<Proto> = parse_prototypes(gl_h)
         .into_iter()
         .filter(|p| !p.name.starts_with("glX"))
         .collect();
+    share_alias_rules(&mut protos);
     assert!(protos.len() > 300, "gl.h has {} prototypes", protos.len());
     let names: HashSet<&str> = protos.iter().map(|p| p.name.as_str()).collect();
     for (f, a, _) in OVERRIDES {
@@ -681,11 +741,11 @@ fn generate(template: &str, gl_h: &str, osmesa_h: &str) -> String {
         let _ = writeln!(cases, "#define FN_{special} {}", index(special));
     }
     let vertex: Vec<String> = (0..protos.len())
-        .filter(|&i| is_vertexish(&protos[i].name))
+        .filter(|&i| is_vertexish(&protos[i].rules))
         .map(|i| i.to_string())
         .collect();
     let any: Vec<String> = (0..protos.len())
-        .filter(|&i| !DRIVER_ONLY.contains(&protos[i].name.as_str()))
+        .filter(|&i| !DRIVER_ONLY.contains(&protos[i].rules.as_str()))
         .map(|i| i.to_string())
         .collect();
     let _ = writeln!(
@@ -718,7 +778,7 @@ fn generate(template: &str, gl_h: &str, osmesa_h: &str) -> String {
             trs.push(tr);
             vars.push(var);
         }
-        for (_, fix) in FIXUPS.iter().filter(|(f, _)| *f == proto.name) {
+        for (_, fix) in FIXUPS.iter().filter(|(f, _)| *f == proto.rules) {
             let _ = writeln!(cases, "        {fix}");
         }
         let _ = writeln!(

@@ -281,9 +281,12 @@ fn signature(decl: &str) -> Option<Signature> {
     let params = if params.is_empty() || params == "void" {
         Vec::new()
     } else {
-        params
-            .split(',')
+        support::split_params(params)
+            .into_iter()
             .map(|p| {
+                if let Some(ty) = support::function_pointer_type(p) {
+                    return ty.split_whitespace().collect::<Vec<_>>().join(" ");
+                }
                 let p = support::array_as_pointer(p);
                 let mut t = tokens(&p);
                 // Drop the parameter name (both headers name every parameter).
@@ -437,11 +440,16 @@ fn call_everything(ours: &Declarations) -> String {
         // Spell each argument in the header's own type (GLvoid kept as written).
         let open = line.find('(').unwrap();
         let close = line.rfind(')').unwrap();
-        let written: Vec<&str> = line[open + 1..close].split(',').collect();
+        let written = support::split_params(&line[open + 1..close]);
         let args: Vec<String> = params
             .iter()
             .zip(written)
             .map(|(ty, text)| {
+                // A null function pointer: from 0, as ISO C converts no object pointer
+                // to a function pointer.
+                if let Some(cast) = support::function_pointer_type(text) {
+                    return format!("({cast})0");
+                }
                 let text = support::array_as_pointer(text);
                 let mut t = tokens(&text);
                 t.pop(); // the name

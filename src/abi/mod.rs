@@ -5,6 +5,7 @@
 pub mod arrays;
 pub mod buffers;
 pub mod core_api;
+pub mod debug;
 pub mod eval;
 pub mod feedback;
 pub mod framebuffers;
@@ -23,6 +24,7 @@ pub mod suffixed;
 pub use arrays::*;
 pub use buffers::*;
 pub use core_api::*;
+pub use debug::*;
 pub use eval::*;
 pub use feedback::*;
 pub use framebuffers::*;
@@ -143,21 +145,43 @@ pub fn guard<R>(name: &str, f: impl FnOnce() -> R, on_panic: impl FnOnce() -> R)
 /// when there is no current context or on error. If the core panicked, the context
 /// records GL_OUT_OF_MEMORY (after which the spec leaves the GL state undefined) and
 /// `default` is returned.
+///
+/// Debug messages for the program's callback (GL_KHR_debug) are handed to it after the
+/// context is let go of, on this thread, so that the callback may call GL. As Mesa's,
+/// a GL error is not yet readable by glGetError while its message's callback runs
+/// (Mesa logs the message before it sets the error).
 #[inline(always)]
 pub fn gl_or<R>(name: &'static str, default: R, f: impl FnOnce(&mut Context) -> GlResult<R>) -> R {
     let run = || {
-        crate::winsys::with_current(|ctx| match f(ctx) {
-            Ok(value) => Some(value),
-            Err(error) => {
-                report(name, &error);
-                ctx.record(error);
-                None
-            }
-        })
-        .flatten()
+        let (value, pending, held) = crate::winsys::with_current(|ctx| {
+            let mut held = None;
+            let value = match f(ctx) {
+                Ok(value) => Some(value),
+                Err(error) => {
+                    report(name, &error);
+                    let fresh = ctx.error.is_none();
+                    ctx.record(name, error);
+                    if fresh && ctx.debug.has_pending() {
+                        held = ctx.error.take();
+                    }
+                    None
+                }
+            };
+            (value, ctx.debug.take_pending(), held)
+        })?;
+        if let Some(pending) = pending {
+            debug::deliver(pending, held);
+        }
+        value
     };
     let panicked = || {
-        crate::winsys::with_current(|ctx| ctx.record(crate::memory::OutOfMemory.into()));
+        let pending = crate::winsys::with_current(|ctx| {
+            ctx.record(name, crate::memory::OutOfMemory.into());
+            ctx.debug.take_pending()
+        });
+        if let Some(pending) = pending.flatten() {
+            debug::deliver(pending, None);
+        }
         None
     };
     guard(name, run, panicked).unwrap_or(default)

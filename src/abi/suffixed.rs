@@ -2,7 +2,42 @@
 //! the advertised extensions' entry points, each calling its core function, as
 //! Mesa's libGL and libOSMesa export them. Do not edit.
 
+use std::ffi::{c_char, c_void};
 use crate::types::*;
+
+/// # Safety
+/// As for [`super::debug::glDebugMessageCallback`].
+#[no_mangle]
+pub unsafe extern "C" fn glDebugMessageCallbackARB(callback: Option<
+        unsafe extern "C" fn(GLenum, GLenum, GLuint, GLenum, GLsizei, *const c_char, *const c_void),
+    >, user_param: *const c_void) {
+    // SAFETY: the caller keeps glDebugMessageCallback's contract: the same arguments.
+    unsafe { super::debug::glDebugMessageCallback(callback, user_param) }
+}
+
+/// # Safety
+/// As for [`super::debug::glDebugMessageControl`].
+#[no_mangle]
+pub unsafe extern "C" fn glDebugMessageControlARB(source: GLenum, type_: GLenum, severity: GLenum, count: GLsizei, ids: *const GLuint, enabled: GLboolean) {
+    // SAFETY: the caller keeps glDebugMessageControl's contract: the same arguments.
+    unsafe { super::debug::glDebugMessageControl(source, type_, severity, count, ids, enabled) }
+}
+
+/// # Safety
+/// As for [`super::debug::glDebugMessageInsert`].
+#[no_mangle]
+pub unsafe extern "C" fn glDebugMessageInsertARB(source: GLenum, type_: GLenum, id: GLuint, severity: GLenum, length: GLsizei, buf: *const c_char) {
+    // SAFETY: the caller keeps glDebugMessageInsert's contract: the same arguments.
+    unsafe { super::debug::glDebugMessageInsert(source, type_, id, severity, length, buf) }
+}
+
+/// # Safety
+/// As for [`super::debug::glGetDebugMessageLog`].
+#[no_mangle]
+pub unsafe extern "C" fn glGetDebugMessageLogARB(count: GLuint, buf_size: GLsizei, sources: *mut GLenum, types: *mut GLenum, ids: *mut GLuint, severities: *mut GLenum, lengths: *mut GLsizei, message_log: *mut c_char) -> GLuint {
+    // SAFETY: the caller keeps glGetDebugMessageLog's contract: the same arguments.
+    unsafe { super::debug::glGetDebugMessageLog(count, buf_size, sources, types, ids, severities, lengths, message_log) }
+}
 
 #[no_mangle]
 pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {

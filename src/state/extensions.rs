@@ -25,6 +25,18 @@ const fn ext(name: &'static str) -> Extension {
 
 /// In GL_EXTENSIONS order (alphabetical, as Mesa lists them by vendor then name).
 pub const EXTENSIONS: &[Extension] = &[
+    // khr_debug (GL_KHR_debug's debug output under its older ARB names, as Mesa's, whose
+    // two extensions share one implementation).
+    Extension {
+        name: "GL_ARB_debug_output",
+        suffix: "ARB",
+        commands: &[
+            "glDebugMessageCallback",
+            "glDebugMessageControl",
+            "glDebugMessageInsert",
+            "glGetDebugMessageLog",
+        ],
+    },
     // tex_depth.
     ext("GL_ARB_depth_texture"),
     // fbo_renderbuffers, fbo_textures, fbo_blit, fbo_multisample, fbo_orientation,
@@ -366,6 +378,25 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // tex_mirrored_repeat.
     ext("GL_IBM_texture_mirrored_repeat"),
+    // khr_debug (desktop GL's names are unsuffixed; the KHR ones are OpenGL ES's, given
+    // too, as Mesa's dispatch does).
+    Extension {
+        name: "GL_KHR_debug",
+        suffix: "KHR",
+        commands: &[
+            "glDebugMessageCallback",
+            "glDebugMessageControl",
+            "glDebugMessageInsert",
+            "glGetDebugMessageLog",
+            "glGetObjectLabel",
+            "glGetObjectPtrLabel",
+            "glGetPointerv",
+            "glObjectLabel",
+            "glObjectPtrLabel",
+            "glPopDebugGroup",
+            "glPushDebugGroup",
+        ],
+    },
     // tex_rectangle (as GL_ARB_texture_rectangle, which Mesa also names so).
     ext("GL_NV_texture_rectangle"),
     // tex_compressed (GL_RGB_S3TC, GL_RGBA_S3TC and their 4-bit forms).
@@ -433,6 +464,19 @@ mod tests {
         assert_eq!(
             core_name("glMultiDrawElementsEXT"),
             Some("glMultiDrawElements")
+        );
+        assert_eq!(
+            core_name("glDebugMessageCallbackKHR"),
+            Some("glDebugMessageCallback")
+        );
+        assert_eq!(
+            core_name("glGetDebugMessageLogARB"),
+            Some("glGetDebugMessageLog")
+        );
+        assert_eq!(
+            core_name("glPushDebugGroupARB"),
+            None,
+            "not ARB_debug_output's"
         );
     }
 

@@ -83,6 +83,8 @@ fn split_params(list: &str) -> Vec<&str> {
     for (i, ch) in list.char_indices() {
         match ch {
             '(' | '<' | '[' => depth += 1,
+            // The `>` of a function pointer's `->` closes nothing.
+            '>' if list[..i].ends_with('-') => {}
             ')' | '>' | ']' => depth -= 1,
             ',' if depth == 0 => {
                 parts.push(list[start..i].trim());
@@ -121,7 +123,13 @@ fn signatures(module: &str, source: &str, out: &mut BTreeMap<String, Signature>)
             })
             .map(|(i, _)| open + i)
             .expect("a parameter list closes");
-        let params = split_params(&rest[open + 1..close])
+        // Line comments inside the list go first.
+        let list: String = rest[open + 1..close]
+            .lines()
+            .map(|line| line.split("//").next().unwrap_or(""))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let params = split_params(&list)
             .into_iter()
             .map(|p| {
                 let (name, ty) = p.split_once(':').expect("a parameter has a type");
@@ -173,6 +181,11 @@ pub fn generate(root: &Path, generated: &[(&str, String)]) -> String {
     );
     let mut written = std::collections::BTreeSet::new();
     for (suffix, commands) in extensions(&read(EXTENSIONS)) {
+        // KHR names are OpenGL ES's: Mesa's desktop libraries do not export them (they
+        // are only handed out by GetProcAddress).
+        if suffix == "KHR" {
+            continue;
+        }
         for core in commands {
             let name = format!("{core}{suffix}");
             // A name with an entry point of its own, or listed twice, is left alone.
@@ -212,6 +225,15 @@ pub fn generate(root: &Path, generated: &[(&str, String)]) -> String {
                 format!("\n#[no_mangle]\npub extern \"C\" fn {name}({params}){ret} {{\n    {call}\n}}\n")
             });
         }
+    }
+    // The C types the signatures name beside the GL ones.
+    let ffi: Vec<&str> = ["c_char", "c_void"]
+        .into_iter()
+        .filter(|t| text.contains(&format!("const {t}")) || text.contains(&format!("mut {t}")))
+        .collect();
+    if !ffi.is_empty() {
+        let at = text.find("use crate::types::*;").expect("the types import");
+        text.insert_str(at, &format!("use std::ffi::{{{}}};\n", ffi.join(", ")));
     }
     text
 }
