@@ -381,7 +381,9 @@ int main(void)
             let size = std::fs::metadata(prefix.join("lib").join(soname))
                 .unwrap()
                 .len();
-            assert!(size <= 3 << 20, "{soname} is {size} bytes, stripped");
+            // Stripped they are about 3 MB (more with each feature), unstripped about 20:
+            // the bound tells the two apart.
+            assert!(size <= 4 << 20, "{soname} is {size} bytes, stripped");
         }
         let pkg = |args: &[&str]| {
             let out = Command::new("pkg-config")
