@@ -90,6 +90,20 @@ const SCENES: &[Scene] = &[
         python: None,
     },
     Scene {
+        name: "spheres_vbo",
+        what: "the spheres from one buffer object, glDrawArrays per strip",
+        frames: (21, 6),
+        softpipe_frames: (4, 2),
+        python: None,
+    },
+    Scene {
+        name: "spheres_multitexture",
+        what: "the textured spheres with a second unit: object-linear stripes, GL_COMBINE",
+        frames: (21, 6),
+        softpipe_frames: (4, 2),
+        python: None,
+    },
+    Scene {
         name: "fill",
         what: "fill-bound: 16 full-screen smooth quads, depth tested",
         frames: (11, 4),
