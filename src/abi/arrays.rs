@@ -70,13 +70,44 @@ unsafe fn component(p: *const u8, ty: GLenum, normalized: bool) -> f32 {
     }
 }
 
-/// Where element `i` of a buffer array starts, when all its `bytes` lie in the store.
+/// Where element `i` of a buffer array starts, when all its `bytes` lie in its store.
 #[inline(always)]
-fn in_buffer(array: &ArrayPointer, buffers: &Buffers, i: usize, bytes: usize) -> Option<*const u8> {
-    let store = buffers.get(array.buffer)?.store();
+fn in_buffer(array: &ArrayPointer, store: &[u8], i: usize, bytes: usize) -> Option<*const u8> {
     let start = array.address.checked_add(i.checked_mul(array.step())?)?;
     let end = start.checked_add(bytes)?;
     (end <= store.len()).then(|| store[start..].as_ptr())
+}
+
+/// The stores of the enabled arrays that read buffer objects, looked up once a draw
+/// (a lookup per vertex and array was a tenth of spheres_vbo); None for client arrays
+/// and for a buffer that does not exist.
+struct Stores<'a> {
+    tex_coords: [Option<&'a [u8]>; crate::texture::UNITS],
+    edge_flag: Option<&'a [u8]>,
+    color: Option<&'a [u8]>,
+    normal: Option<&'a [u8]>,
+    secondary_color: Option<&'a [u8]>,
+    fog_coord: Option<&'a [u8]>,
+    vertex: Option<&'a [u8]>,
+}
+
+impl<'a> Stores<'a> {
+    fn of(arrays: &Arrays, buffers: &'a Buffers) -> Self {
+        let store = |a: &ArrayPointer| {
+            (a.enabled && a.buffer != 0)
+                .then(|| buffers.get(a.buffer).map(|b| b.store()))
+                .flatten()
+        };
+        Stores {
+            tex_coords: std::array::from_fn(|u| store(&arrays.tex_coords[u])),
+            edge_flag: store(&arrays.edge_flag),
+            color: store(&arrays.color),
+            normal: store(&arrays.normal),
+            secondary_color: store(&arrays.secondary_color),
+            fog_coord: store(&arrays.fog_coord),
+            vertex: store(&arrays.vertex),
+        }
+    }
 }
 
 /// Element `i` of an enabled array as four floats with the missing ones from `defaults`;
@@ -87,7 +118,7 @@ fn in_buffer(array: &ArrayPointer, buffers: &Buffers, i: usize, bytes: usize) ->
 #[inline(always)]
 unsafe fn fetch(
     array: &ArrayPointer,
-    buffers: &Buffers,
+    store: Option<&[u8]>,
     i: usize,
     normalized: bool,
     defaults: [f32; 4],
@@ -102,7 +133,7 @@ unsafe fn fetch(
         let start = array.address.checked_add(i.checked_mul(array.step())?)?;
         start.checked_add(n.saturating_sub(1) * size)?;
         start as *const u8
-    } else if let Some(p) = in_buffer(array, buffers, i, n * size) {
+    } else if let Some(p) = store.and_then(|store| in_buffer(array, store, i, n * size)) {
         p
     } else {
         out[..n].fill(0.0);
@@ -130,15 +161,15 @@ unsafe fn fetch(
 /// # Safety
 /// The enabled client arrays describe readable memory for element `i`.
 #[inline(always)]
-unsafe fn fetch_element(arrays: &Arrays, buffers: &Buffers, i: usize) -> Element {
+unsafe fn fetch_element(arrays: &Arrays, stores: &Stores, i: usize) -> Element {
     let unit = [0.0, 0.0, 0.0, 1.0];
-    let b = buffers;
+    let s = stores;
     let mut tex_coords = [unit; crate::texture::UNITS];
     let mut tex_units = 0;
     for (u, (array, out)) in arrays.tex_coords.iter().zip(&mut tex_coords).enumerate() {
         if array.enabled {
             // SAFETY: forwarded caller contract.
-            if let Some(t) = unsafe { fetch(array, b, i, false, unit) } {
+            if let Some(t) = unsafe { fetch(array, s.tex_coords[u], i, false, unit) } {
                 *out = t;
                 tex_units |= 1 << u;
             }
@@ -147,15 +178,15 @@ unsafe fn fetch_element(arrays: &Arrays, buffers: &Buffers, i: usize) -> Element
     // SAFETY: forwarded caller contract.
     unsafe {
         Element {
-            edge_flag: fetch(&arrays.edge_flag, b, i, false, unit).map(|v| v[0] != 0.0),
+            edge_flag: fetch(&arrays.edge_flag, s.edge_flag, i, false, unit).map(|v| v[0] != 0.0),
             tex_coords,
             tex_units,
-            color: fetch(&arrays.color, b, i, true, [0.0, 0.0, 0.0, 1.0]),
-            normal: fetch(&arrays.normal, b, i, true, unit).map(|v| [v[0], v[1], v[2]]),
-            secondary_color: fetch(&arrays.secondary_color, b, i, true, unit)
+            color: fetch(&arrays.color, s.color, i, true, [0.0, 0.0, 0.0, 1.0]),
+            normal: fetch(&arrays.normal, s.normal, i, true, unit).map(|v| [v[0], v[1], v[2]]),
+            secondary_color: fetch(&arrays.secondary_color, s.secondary_color, i, true, unit)
                 .map(|v| [v[0], v[1], v[2]]),
-            fog_coord: fetch(&arrays.fog_coord, b, i, false, unit).map(|v| v[0]),
-            position: fetch(&arrays.vertex, b, i, false, unit),
+            fog_coord: fetch(&arrays.fog_coord, s.fog_coord, i, false, unit).map(|v| v[0]),
+            position: fetch(&arrays.vertex, s.vertex, i, false, unit),
         }
     }
 }
@@ -213,19 +244,20 @@ unsafe fn draw(
     if !c.lists.is_compiling() {
         return keeping_current(c, |c| {
             c.with_buffers(|c, buffers| {
+                let stores = Stores::of(&arrays, buffers);
                 c.begin(mode)?;
                 for i in indices {
                     // SAFETY: forwarded caller contract.
-                    apply(c, &unsafe { fetch_element(&arrays, buffers, i) });
+                    apply(c, &unsafe { fetch_element(&arrays, &stores, i) });
                 }
                 end(c)
             })
         });
     }
     let mut elements: Vec<Element> = crate::memory::with_capacity(indices.size_hint().0)?;
-    let buffers = &c.buffers;
+    let stores = Stores::of(&arrays, &c.buffers);
     // SAFETY: forwarded caller contract.
-    elements.extend(indices.map(|i| unsafe { fetch_element(&arrays, buffers, i) }));
+    elements.extend(indices.map(|i| unsafe { fetch_element(&arrays, &stores, i) }));
     command(c, name, Call::Other, move |c| {
         keeping_current(c, |c| {
             c.begin(mode)?;
@@ -256,8 +288,9 @@ pub extern "C" fn glArrayElement(i: GLint) {
         if i < 0 {
             return Err(invalid_value("negative index"));
         }
+        let stores = Stores::of(&c.client.arrays, &c.buffers);
         // SAFETY: the program's enabled arrays hold element i (GL's contract for the call).
-        let element = unsafe { fetch_element(&c.client.arrays, &c.buffers, i as usize) };
+        let element = unsafe { fetch_element(&c.client.arrays, &stores, i as usize) };
         command(c, "glArrayElement", Call::Other, move |c| {
             apply(c, &element);
             Ok(())
