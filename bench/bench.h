@@ -387,4 +387,55 @@ static inline void bench_grid_draw(const bench_grid *g)
     bench_grid_draw_each(g, bench_grid_sphere_immediate);
 }
 
+/* The sphere's strips laid out for glDrawArrays: stacks strips of 2 * (slices + 1)
+ * xyz (a unit sphere: the normal is the position), into *bytes bytes. */
+static inline GLfloat *bench_sphere_strips(const bench_sphere *s, size_t *bytes)
+{
+    int i, j, ring = s->slices + 1;
+    GLfloat *strips;
+    *bytes = sizeof(GLfloat) * 3 * 2 * (size_t)ring * (size_t)s->stacks;
+    strips = (GLfloat *)bench_alloc(*bytes);
+    for (i = 0; i < s->stacks; i++) {
+        const GLfloat *top = s->normals + 3 * i * ring;
+        const GLfloat *bottom = top + 3 * ring;
+        for (j = 0; j < ring; j++) {
+            memcpy(strips + 3 * (2 * ring * i + 2 * j), top + 3 * j, sizeof(GLfloat) * 3);
+            memcpy(strips + 3 * (2 * ring * i + 2 * j + 1), bottom + 3 * j,
+                   sizeof(GLfloat) * 3);
+        }
+    }
+    return strips;
+}
+
+/* Draws sphere k from the bound arrays of bench_sphere_strips, a glDrawArrays per
+ * strip (for bench_grid_draw_each). */
+static inline void bench_grid_sphere_arrays(const bench_grid *g, int k)
+{
+    int i, ring = g->sphere.slices + 1;
+    (void)k;
+    for (i = 0; i < g->sphere.stacks; i++)
+        glDrawArrays(GL_TRIANGLE_STRIP, 2 * ring * i, 2 * ring);
+}
+
+/* Loads the bound GL_TEXTURE_2D with the textured scenes' 64 x 64 RGB checker and
+ * its mipmaps. */
+static inline void bench_checker_texture(void)
+{
+    static GLubyte texels[64 * 64 * 3];
+    int level, size, s, t;
+    for (level = 0, size = 64; size >= 1; level++, size /= 2) {
+        for (t = 0; t < size; t++) {
+            for (s = 0; s < size; s++) {
+                GLubyte *p = texels + 3 * (t * size + s);
+                int check = ((s * 8 / size) ^ (t * 8 / size)) & 1;
+                p[0] = (GLubyte)(check ? 250 : 60 + 2 * s);
+                p[1] = (GLubyte)(check ? 230 : 90 + 2 * t);
+                p[2] = (GLubyte)(check ? 200 : 160);
+            }
+        }
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                     texels);
+    }
+}
+
 #endif
