@@ -81,11 +81,10 @@ pub(super) fn check_memory(
     if w == 0 || h == 0 || d == 0 {
         return Ok(());
     }
-    let (h, d, slices) = match dim {
-        Dim::One => (1, 1, 1),
-        Dim::Two | Dim::Rect => (h, 1, 1),
-        Dim::Cube => (h, 1, 6),
-        Dim::Three => (h, d, 0),
+    let (h, d) = match dim {
+        Dim::One => (1, 1),
+        Dim::Two | Dim::Rect | Dim::Cube => (h, 1),
+        Dim::Three => (h, d),
     };
     let levels = if dim.is_rect() {
         1
@@ -116,7 +115,8 @@ pub(super) fn check_memory(
                 align(align(lw, 4) * texel_bytes, 64) * rows
             }
         };
-        let slices = if slices == 0 { ld } else { slices };
+        // A 3D level's slices, a cube map's six faces.
+        let slices = if dim == Dim::Cube { 6 } else { ld };
         total += align(image * slices, 64);
     }
     if total > LLVMPIPE_MAX_TEXTURE_BYTES {
