@@ -26,8 +26,17 @@ struct Signature {
     ret: Option<String>,
 }
 
-/// (suffix, core names) of each extension with suffixed entry points, in table order.
-fn extensions(source: &str) -> Vec<(String, Vec<String>)> {
+/// One entry of the extension table: its name, the suffix of its entry points ("" when
+/// they have none) and their core names.
+struct Entry {
+    name: String,
+    suffix: String,
+    commands: Vec<String>,
+}
+
+/// The entries of `EXTENSIONS` (`ext("...")` and `Extension { ... }`), in table order,
+/// from the source of `src/state/extensions.rs`.
+fn table(source: &str) -> Vec<Entry> {
     let quoted = |text: &str| -> Vec<String> {
         text.split('"')
             .skip(1)
@@ -35,46 +44,55 @@ fn extensions(source: &str) -> Vec<(String, Vec<String>)> {
             .map(str::to_string)
             .collect()
     };
+    let start = source.find("pub const EXTENSIONS").expect("the table");
+    let mut rest = &source[start..source[start..].find("\n];").expect("the table ends") + start];
     let mut out = Vec::new();
-    for block in source.split("Extension {").skip(1) {
-        let block = &block[..block.find("},").unwrap_or(block.len())];
-        let field = |name: &str| {
-            block
-                .find(name)
-                .map(|at| &block[at + name.len()..])
-                .map(|rest| &rest[..rest.find('\n').unwrap_or(rest.len())])
+    loop {
+        let (short, long) = (rest.find("ext(\""), rest.find("Extension {"));
+        let at = match (short, long) {
+            (Some(s), Some(l)) => s.min(l),
+            (Some(at), None) | (None, Some(at)) => at,
+            (None, None) => return out,
         };
-        let Some(suffix) = field("suffix:").map(quoted) else {
+        rest = &rest[at..];
+        if short == Some(at) {
+            let end = rest.find(')').expect("ext( closes");
+            let name = quoted(&rest[..end]).remove(0);
+            out.push(Entry {
+                name,
+                suffix: String::new(),
+                commands: Vec::new(),
+            });
+            rest = &rest[end..];
             continue;
+        }
+        let end = rest.find("},").expect("an entry closes");
+        let block = &rest[..end];
+        let field = |key: &str| {
+            let at = block.find(key).map_or(block.len(), |at| at + key.len());
+            let line = &block[at..];
+            quoted(&line[..line.find('\n').unwrap_or(line.len())])
+                .into_iter()
+                .next()
+                .unwrap_or_default()
         };
-        let Some(suffix) = suffix.into_iter().next().filter(|s| !s.is_empty()) else {
-            continue;
-        };
-        let Some(at) = block.find("commands:") else {
-            continue;
-        };
-        let list = &block[at..];
-        let list = &list[..list.find(']').unwrap_or(list.len())];
-        out.push((suffix, quoted(list)));
+        let commands = block.find("commands:").map_or(Vec::new(), |at| {
+            let list = &block[at..];
+            quoted(&list[..list.find(']').unwrap_or(list.len())])
+        });
+        out.push(Entry {
+            name: field("name:"),
+            suffix: field("suffix:"),
+            commands,
+        });
+        rest = &rest[end..];
     }
-    out
 }
 
-/// The names the table advertises (`ext("...")` and `name: "..."` entries), from the
-/// project at `root`.
+/// The names the table advertises, from the project at `root`.
 pub fn advertised(root: &Path) -> Vec<String> {
     let source = std::fs::read_to_string(root.join(EXTENSIONS)).expect("the extension table");
-    let table = &source[source.find("pub const EXTENSIONS").expect("the table")..];
-    let table = &table[..table.find("\n];").expect("the table ends")];
-    ["ext(\"", "name: \""]
-        .iter()
-        .flat_map(|start| {
-            table
-                .match_indices(start)
-                .map(move |(at, _)| at + start.len())
-        })
-        .map(|at| table[at..at + table[at..].find('"').expect("a name closes")].to_string())
-        .collect()
+    table(&source).into_iter().map(|e| e.name).collect()
 }
 
 /// Splits a parameter list at its top-level commas.
@@ -180,7 +198,13 @@ pub fn generate(root: &Path, generated: &[(&str, String)]) -> String {
          use crate::types::*;\n",
     );
     let mut written = std::collections::BTreeSet::new();
-    for (suffix, commands) in extensions(&read(EXTENSIONS)) {
+    for Entry {
+        suffix, commands, ..
+    } in table(&read(EXTENSIONS))
+    {
+        if suffix.is_empty() {
+            continue;
+        }
         // KHR names are OpenGL ES's: Mesa's desktop libraries do not export them (they
         // are only handed out by GetProcAddress).
         if suffix == "KHR" {
