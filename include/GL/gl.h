@@ -861,6 +861,23 @@ typedef long GLsizeiptr;
 #define GL_DEPTH_COMPONENT32_ARB 0x81A7
 #define GL_TEXTURE_DEPTH_SIZE_ARB 0x884A
 #define GL_DEPTH_TEXTURE_MODE_ARB 0x884B
+#define GL_MAX_DRAW_BUFFERS_ARB 0x8824
+#define GL_DRAW_BUFFER0_ARB 0x8825
+#define GL_DRAW_BUFFER1_ARB 0x8826
+#define GL_DRAW_BUFFER2_ARB 0x8827
+#define GL_DRAW_BUFFER3_ARB 0x8828
+#define GL_DRAW_BUFFER4_ARB 0x8829
+#define GL_DRAW_BUFFER5_ARB 0x882A
+#define GL_DRAW_BUFFER6_ARB 0x882B
+#define GL_DRAW_BUFFER7_ARB 0x882C
+#define GL_DRAW_BUFFER8_ARB 0x882D
+#define GL_DRAW_BUFFER9_ARB 0x882E
+#define GL_DRAW_BUFFER10_ARB 0x882F
+#define GL_DRAW_BUFFER11_ARB 0x8830
+#define GL_DRAW_BUFFER12_ARB 0x8831
+#define GL_DRAW_BUFFER13_ARB 0x8832
+#define GL_DRAW_BUFFER14_ARB 0x8833
+#define GL_DRAW_BUFFER15_ARB 0x8834
 #define GL_INVALID_FRAMEBUFFER_OPERATION 0x0506
 #define GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING 0x8210
 #define GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE 0x8211
@@ -1099,6 +1116,23 @@ typedef long GLsizeiptr;
 #define GL_DYNAMIC_DRAW_ARB 0x88E8
 #define GL_DYNAMIC_READ_ARB 0x88E9
 #define GL_DYNAMIC_COPY_ARB 0x88EA
+#define GL_MAX_DRAW_BUFFERS_ATI 0x8824
+#define GL_DRAW_BUFFER0_ATI 0x8825
+#define GL_DRAW_BUFFER1_ATI 0x8826
+#define GL_DRAW_BUFFER2_ATI 0x8827
+#define GL_DRAW_BUFFER3_ATI 0x8828
+#define GL_DRAW_BUFFER4_ATI 0x8829
+#define GL_DRAW_BUFFER5_ATI 0x882A
+#define GL_DRAW_BUFFER6_ATI 0x882B
+#define GL_DRAW_BUFFER7_ATI 0x882C
+#define GL_DRAW_BUFFER8_ATI 0x882D
+#define GL_DRAW_BUFFER9_ATI 0x882E
+#define GL_DRAW_BUFFER10_ATI 0x882F
+#define GL_DRAW_BUFFER11_ATI 0x8830
+#define GL_DRAW_BUFFER12_ATI 0x8831
+#define GL_DRAW_BUFFER13_ATI 0x8832
+#define GL_DRAW_BUFFER14_ATI 0x8833
+#define GL_DRAW_BUFFER15_ATI 0x8834
 #define GL_BGR_EXT 0x80E0
 #define GL_BGRA_EXT 0x80E1
 #define GL_CONSTANT_COLOR_EXT 0x8001
@@ -1510,6 +1544,7 @@ GLAPI void APIENTRY glGetDoublev(GLenum pname, GLdouble *params);
 GLAPI void APIENTRY glPixelStorei(GLenum pname, GLint param);
 GLAPI void APIENTRY glPixelStoref(GLenum pname, GLfloat param);
 GLAPI void APIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum ty, GLvoid *pixels);
+GLAPI void APIENTRY glDrawBuffers(GLsizei n, const GLenum *bufs);
 GLAPI void APIENTRY glDebugMessageCallback(void (*callback)(GLenum, GLenum, GLuint, GLenum, GLsizei, const char*, const void*), const void *user_param);
 GLAPI void APIENTRY glDebugMessageControl(GLenum source, GLenum type_, GLenum severity, GLsizei count, const GLuint *ids, GLboolean enabled);
 GLAPI void APIENTRY glDebugMessageInsert(GLenum source, GLenum type_, GLuint id, GLenum severity, GLsizei length, const char *buf);
@@ -1883,6 +1918,7 @@ GLAPI void APIENTRY glDebugMessageCallbackARB(void (*callback)(GLenum, GLenum, G
 GLAPI void APIENTRY glDebugMessageControlARB(GLenum source, GLenum type_, GLenum severity, GLsizei count, const GLuint *ids, GLboolean enabled);
 GLAPI void APIENTRY glDebugMessageInsertARB(GLenum source, GLenum type_, GLuint id, GLenum severity, GLsizei length, const char *buf);
 GLAPI GLuint APIENTRY glGetDebugMessageLogARB(GLuint count, GLsizei buf_size, GLenum *sources, GLenum *types, GLuint *ids, GLenum *severities, GLsizei *lengths, char *message_log);
+GLAPI void APIENTRY glDrawBuffersARB(GLsizei n, const GLenum *bufs);
 GLAPI void APIENTRY glSampleCoverageARB(GLclampf value, GLboolean invert);
 GLAPI void APIENTRY glActiveTextureARB(GLenum texture);
 GLAPI void APIENTRY glClientActiveTextureARB(GLenum texture);
@@ -1966,6 +2002,7 @@ GLAPI void APIENTRY glWindowPos3iARB(GLint x, GLint y, GLint z);
 GLAPI void APIENTRY glWindowPos3ivARB(const GLint *v);
 GLAPI void APIENTRY glWindowPos3sARB(GLshort x, GLshort y, GLshort z);
 GLAPI void APIENTRY glWindowPos3svARB(const GLshort *v);
+GLAPI void APIENTRY glDrawBuffersATI(GLsizei n, const GLenum *bufs);
 GLAPI void APIENTRY glBlendColorEXT(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
 GLAPI void APIENTRY glBlendFuncSeparateEXT(GLenum sfactor_rgb, GLenum dfactor_rgb, GLenum sfactor_alpha, GLenum dfactor_alpha);
 GLAPI void APIENTRY glBlendEquationEXT(GLenum mode);

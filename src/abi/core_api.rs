@@ -702,3 +702,18 @@ pub unsafe extern "C" fn glReadPixels(
         unsafe { super::pixel_buffers::pack_into(c, "glReadPixels", pixels, size, access, read) }
     })
 }
+
+/// glDrawBuffers (GL 2.0, GL_ARB_draw_buffers; compiled into lists, as Mesa's
+/// `save_DrawBuffers`, with the buffers copied).
+///
+/// # Safety
+/// `bufs` is NULL or points to `n` enums.
+#[no_mangle]
+pub unsafe extern "C" fn glDrawBuffers(n: GLsizei, bufs: *const GLenum) {
+    let given = usize::try_from(n)
+        .unwrap_or(0)
+        .min(crate::state::MAX_DRAW_BUFFERS);
+    // SAFETY: `given` ≤ n readable values (caller contract); NULL reads none.
+    let buffers = unsafe { read_values(bufs, given) };
+    gl_cmd("glDrawBuffers", move |c| c.draw_buffers(n, &buffers))
+}

@@ -39,6 +39,14 @@ pub unsafe extern "C" fn glGetDebugMessageLogARB(count: GLuint, buf_size: GLsize
     unsafe { super::debug::glGetDebugMessageLog(count, buf_size, sources, types, ids, severities, lengths, message_log) }
 }
 
+/// # Safety
+/// As for [`super::core_api::glDrawBuffers`].
+#[no_mangle]
+pub unsafe extern "C" fn glDrawBuffersARB(n: GLsizei, bufs: *const GLenum) {
+    // SAFETY: the caller keeps glDrawBuffers's contract: the same arguments.
+    unsafe { super::core_api::glDrawBuffers(n, bufs) }
+}
+
 #[no_mangle]
 pub extern "C" fn glSampleCoverageARB(value: GLclampf, invert: GLboolean) {
     super::core_api::glSampleCoverage(value, invert)
@@ -596,6 +604,14 @@ pub extern "C" fn glWindowPos3sARB(x: GLshort, y: GLshort, z: GLshort) {
 pub unsafe extern "C" fn glWindowPos3svARB(v: *const GLshort) {
     // SAFETY: the caller keeps glWindowPos3sv's contract: the same arguments.
     unsafe { super::pixel_ops::glWindowPos3sv(v) }
+}
+
+/// # Safety
+/// As for [`super::core_api::glDrawBuffers`].
+#[no_mangle]
+pub unsafe extern "C" fn glDrawBuffersATI(n: GLsizei, bufs: *const GLenum) {
+    // SAFETY: the caller keeps glDrawBuffers's contract: the same arguments.
+    unsafe { super::core_api::glDrawBuffers(n, bufs) }
 }
 
 #[no_mangle]

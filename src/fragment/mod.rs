@@ -252,12 +252,18 @@ impl<F: FnMut(&Fragment)> FragmentSink for F {
 /// triangles run [`Self::ops`] on [`Self::target`] themselves, 8 pixels at a time,
 /// testing depth before computing colour.
 pub struct Fragments<'a, 't> {
-    pub ops: &'a FragmentOps,
+    pub ops: FragmentOps,
     pub target: &'a mut Target<'t>,
 }
 
 impl<'a, 't> Fragments<'a, 't> {
-    pub fn new(ops: &'a FragmentOps, target: &'a mut Target<'t>) -> Self {
+    /// The operations on the target; a target that keeps its alpha (an RGB attachment
+    /// drawn beside others) takes them without alpha writes.
+    pub fn new(ops: &FragmentOps, target: &'a mut Target<'t>) -> Self {
+        let mut ops = *ops;
+        if target.keep_alpha {
+            ops.color_mask[3] = false;
+        }
         Fragments { ops, target }
     }
 
@@ -265,7 +271,7 @@ impl<'a, 't> Fragments<'a, 't> {
     /// what passes. The fragment lies inside the target (the rasterizer clips to it).
     #[inline]
     pub fn write(&mut self, x: i32, y: i32, z: f32, color: &[f32; 4]) {
-        let ops = self.ops;
+        let ops = &self.ops;
         if !ops.alpha_passes(color) {
             return;
         }
@@ -281,7 +287,7 @@ impl<'a, 't> Fragments<'a, 't> {
     /// and stencil tests, then the bytes stored under the colour mask.
     #[inline]
     pub fn write_bytes(&mut self, x: i32, y: i32, z: f32, color: &[u8; 4]) {
-        let ops = self.ops;
+        let ops = &self.ops;
         debug_assert!(ops.plain_color());
         let index = self.target.index(x as usize, y as usize);
         if ops.depth_test_fast(self.target, index, z) {

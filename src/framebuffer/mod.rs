@@ -111,10 +111,11 @@ pub fn quantize_depth_f64(z: f64, bits: u32) -> u32 {
 
 /// The buffers of one drawable. Sizes are fixed at creation; a resize makes a new one.
 ///
-/// A double-buffered drawable has two colour buffers. `color` is always the one drawing
-/// goes to (the selected one, see [`Framebuffer::select_color`]); `other` holds the
-/// other one. Selecting swaps the two vectors, so every drawing path keeps writing
-/// `color` and pays nothing for the choice.
+/// A double-buffered drawable has two colour buffers, a framebuffer object drawn with
+/// several draw buffers (GL_ARB_draw_buffers) one per attachment drawn. `color` is
+/// always the one drawing goes to (the selected one, see
+/// [`Framebuffer::select_color`]); `parked` holds the others. Selecting swaps vectors,
+/// so every drawing path keeps writing `color` and pays nothing for the choice.
 #[derive(Clone, Debug)]
 pub struct Framebuffer {
     pub width: usize,
@@ -129,10 +130,17 @@ pub struct Framebuffer {
     pub wide: Vec<[f32; 4]>,
     pub depth: Option<DepthBuffer>,
     pub stencil: Option<Vec<u8>>,
-    /// The colour buffer not selected for drawing (double-buffered drawables only).
-    other: Option<Vec<[u8; 4]>>,
-    /// Whether `color` is the front buffer (always true when single-buffered).
-    front_selected: bool,
+    /// Every colour buffer by its [`ColorBuffer`] index, the selected one's entry empty
+    /// (its values are `color`'s); empty when there is only one colour buffer.
+    parked: Vec<Parked>,
+    /// The index of the colour buffer `color` holds.
+    selected: usize,
+    /// The two colour buffers are a window's front and back (swapped), not an object's.
+    double: bool,
+    /// By [`ColorBuffer`] index, the colour buffers that hold no alpha (an object's RGB
+    /// attachments drawn beside others that do): their alpha stays as it is whatever
+    /// the colour mask (empty: every buffer's alpha is written).
+    pub keep_alpha: Vec<bool>,
     /// The accumulation buffer, when the visual has one: RGBA as signed 16-bit
     /// normalized values (Mesa's `MESA_FORMAT_RGBA_SNORM16`), see `state::accum`.
     pub accum: Option<Vec<[i16; 4]>>,
@@ -142,13 +150,24 @@ pub struct Framebuffer {
     /// A multisample buffer's samples after the first (whose values are `color`,
     /// `depth` and `stencil`); empty for a single-sample buffer. See [`Multisample`].
     pub more_samples: Vec<SamplePlane>,
-    /// A double-buffered multisample window's samples after the first of the colour
-    /// buffer not selected (`other`'s), swapped with `more_samples`' colours as `other`
-    /// is with `color`; depth and stencil samples are the drawable's, shared.
-    other_samples: Vec<Vec<[u8; 4]>>,
     /// While [`Framebuffer::draw_into`] draws one sample of a multisample buffer:
     /// which (its position: [`Multisample::offset`]).
     pub sample: Option<usize>,
+}
+
+/// One colour buffer's pixels (or one sample of each).
+pub type ColorPlane = Vec<[u8; 4]>;
+
+/// A multisample colour buffer's samples after the first, one plane each.
+pub type ColorSamples = Vec<ColorPlane>;
+
+/// A colour buffer not selected: its values, and in a multisample buffer its samples
+/// after the first (swapped with `more_samples`' colours as `color` is with `color`;
+/// depth and stencil samples are the framebuffer's, shared).
+#[derive(Clone, Debug, Default)]
+struct Parked {
+    color: ColorPlane,
+    samples: ColorSamples,
 }
 
 /// One sample's depth and stencil values.
@@ -210,11 +229,25 @@ impl Multisample {
     }
 }
 
-/// One of a drawable's colour buffers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ColorBuffer {
-    Front,
-    Back,
+/// One of a framebuffer's colour buffers, by index: a window's front (0) and back (1),
+/// or the k-th attachment a framebuffer object is drawn into (see `state::fbo`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ColorBuffer(pub usize);
+
+impl ColorBuffer {
+    pub const FRONT: ColorBuffer = ColorBuffer(0);
+    pub const BACK: ColorBuffer = ColorBuffer(1);
+    /// The first `k` colour buffers as a list, for a framebuffer object drawn into `k`.
+    pub const FIRST: [ColorBuffer; 8] = [
+        ColorBuffer(0),
+        ColorBuffer(1),
+        ColorBuffer(2),
+        ColorBuffer(3),
+        ColorBuffer(4),
+        ColorBuffer(5),
+        ColorBuffer(6),
+        ColorBuffer(7),
+    ];
 }
 
 impl Framebuffer {
@@ -257,12 +290,13 @@ impl Framebuffer {
             wide: Vec::new(),
             depth,
             stencil,
-            other: None,
-            front_selected: true,
+            parked: Vec::new(),
+            selected: 0,
+            double: false,
+            keep_alpha: Vec::new(),
             accum: None,
             samples: Samples::default(),
             more_samples: Vec::new(),
-            other_samples: Vec::new(),
             sample: None,
         }
     }
@@ -282,8 +316,8 @@ impl Framebuffer {
                 depth,
                 stencil,
             });
-            if let Some(other) = &self.other {
-                self.other_samples.push(memory::copied(other).ok()?);
+            for parked in self.parked.iter_mut().filter(|p| !p.color.is_empty()) {
+                parked.samples.push(memory::copied(&parked.color).ok()?);
             }
         }
         Some(self)
@@ -325,69 +359,119 @@ impl Framebuffer {
         }
     }
 
-    /// The buffers [`Framebuffer::from_parts`] took.
-    pub fn into_parts(self) -> (Vec<[u8; 4]>, Option<DepthBuffer>, Option<Vec<u8>>) {
-        (self.color, self.depth, self.stencil)
+    /// The buffers [`Framebuffer::from_parts`] and [`Framebuffer::with_colors`] took:
+    /// the colour buffers in index order, depth, stencil.
+    pub fn into_parts(mut self) -> (Vec<ColorPlane>, Option<DepthBuffer>, Option<Vec<u8>>) {
+        self.select_color(ColorBuffer::FRONT);
+        let mut colors = vec![self.color];
+        colors.extend(self.parked.into_iter().skip(1).map(|p| p.color));
+        (colors, self.depth, self.stencil)
+    }
+
+    /// The colour buffers after the first of a framebuffer object drawn into several
+    /// (each `width`×`height`, with its samples after the first when multisampled, as
+    /// many as `more_samples` holds), indexed 1, 2, …; buffer 0 stays selected.
+    pub fn with_colors(mut self, colors: Vec<(ColorPlane, ColorSamples)>) -> Self {
+        if !colors.is_empty() {
+            self.parked = std::iter::once(Parked::default())
+                .chain(
+                    colors
+                        .into_iter()
+                        .map(|(color, samples)| Parked { color, samples }),
+                )
+                .collect();
+        }
+        self
+    }
+
+    /// The samples after the first of the colour buffers after the first (of an object
+    /// drawn into several, as [`Framebuffer::with_colors`] took them), taken out;
+    /// buffer 0 is selected.
+    pub fn take_color_samples(&mut self) -> Vec<ColorSamples> {
+        self.select_color(ColorBuffer::FRONT);
+        let parked = self.parked.iter_mut().skip(1);
+        parked.map(|p| std::mem::take(&mut p.samples)).collect()
     }
 
     /// Adds a back buffer (a double-buffered drawable); the back buffer is selected.
     /// None when memory runs out.
     pub fn with_back_buffer(mut self) -> Option<Self> {
-        self.other = Some(memory::copied(&self.color).ok()?);
-        self.front_selected = false;
+        let front = Parked {
+            color: memory::copied(&self.color).ok()?,
+            samples: Vec::new(),
+        };
+        self.parked = vec![front, Parked::default()];
+        self.selected = ColorBuffer::BACK.0;
+        self.double = true;
         Some(self)
     }
 
     pub fn double_buffered(&self) -> bool {
-        self.other.is_some()
+        self.double
     }
 
-    /// Makes `buffer` the one `color` holds. A single-buffered drawable has only the
-    /// front buffer; selecting its back buffer changes nothing (the state layer refuses
-    /// GL_BACK there).
+    /// How many colour buffers there are.
+    pub fn color_buffers(&self) -> usize {
+        self.parked.len().max(1)
+    }
+
+    /// Makes `buffer` the one `color` holds. A buffer that does not exist (the back
+    /// buffer of a single-buffered drawable: the state layer refuses GL_BACK there)
+    /// changes nothing.
     pub fn select_color(&mut self, buffer: ColorBuffer) {
-        let front = buffer == ColorBuffer::Front;
-        if let Some(other) = self.other.as_mut() {
-            if front != self.front_selected {
-                std::mem::swap(&mut self.color, other);
-                for (plane, other) in self.more_samples.iter_mut().zip(&mut self.other_samples) {
-                    std::mem::swap(&mut plane.color, other);
-                }
-                self.front_selected = front;
-            }
+        let (old, new) = (self.selected, buffer.0);
+        if new == old || new >= self.parked.len() {
+            return;
         }
+        let mut chosen = std::mem::take(&mut self.parked[new]);
+        std::mem::swap(&mut self.color, &mut chosen.color);
+        for (plane, sample) in self.more_samples.iter_mut().zip(&mut chosen.samples) {
+            std::mem::swap(&mut plane.color, sample);
+        }
+        self.parked[old] = chosen;
+        self.selected = new;
+    }
+
+    /// Whether the selected colour buffer keeps its alpha ([`Framebuffer::keep_alpha`]).
+    pub fn keeps_alpha(&self) -> bool {
+        self.keep_alpha.get(self.selected).copied().unwrap_or(false)
     }
 
     /// Whether drawing currently goes to the front buffer.
     pub fn drawing_to_front(&self) -> bool {
-        self.front_selected
+        self.selected == ColorBuffer::FRONT.0
     }
 
     /// The colour buffer `color` holds.
     fn selected(&self) -> ColorBuffer {
-        match self.front_selected {
-            true => ColorBuffer::Front,
-            false => ColorBuffer::Back,
-        }
+        ColorBuffer(self.selected)
     }
 
-    /// The pixels of one colour buffer (the front buffer when single-buffered).
+    /// The buffer `buffer` names when it is not the selected one.
+    fn parked(&self, buffer: ColorBuffer) -> Option<&Parked> {
+        self.parked
+            .get(buffer.0)
+            .filter(|_| buffer.0 != self.selected)
+    }
+
+    /// The pixels of one colour buffer (the selected one's for a buffer that does not
+    /// exist: the front buffer when single-buffered).
     pub fn color_buffer(&self, buffer: ColorBuffer) -> &[[u8; 4]] {
-        match &self.other {
-            Some(other) if (buffer == ColorBuffer::Front) != self.front_selected => other,
-            _ => &self.color,
+        match self.parked(buffer) {
+            Some(parked) => &parked.color,
+            None => &self.color,
         }
     }
 
     /// What the window shows: the front buffer.
     pub fn front(&self) -> &[[u8; 4]] {
-        self.color_buffer(ColorBuffer::Front)
+        self.color_buffer(ColorBuffer::FRONT)
     }
 
     /// The front buffer as presented: a multisample window's resolved (see
     /// [`Framebuffer::resolved`]). None when memory runs out.
     pub fn shown(&self) -> Option<Cow<'_, [[u8; 4]]>> {
-        self.resolved(ColorBuffer::Front).ok()
+        self.resolved(ColorBuffer::FRONT).ok()
     }
 
     /// The pixels one colour buffer resolves to: each its samples' mean, as llvmpipe's
@@ -400,14 +484,9 @@ impl Framebuffer {
         if !self.multisampled() {
             return Ok(Cow::Borrowed(first));
         }
-        let others: Vec<&[[u8; 4]]> = match (&self.other, buffer) {
-            (Some(_), ColorBuffer::Front) if !self.front_selected => {
-                self.other_samples.iter().map(|c| &c[..]).collect()
-            }
-            (Some(_), ColorBuffer::Back) if self.front_selected => {
-                self.other_samples.iter().map(|c| &c[..]).collect()
-            }
-            _ => self.more_samples.iter().map(|p| &p.color[..]).collect(),
+        let others: Vec<&[[u8; 4]]> = match self.parked(buffer) {
+            Some(parked) => parked.samples.iter().map(|c| &c[..]).collect(),
+            None => self.more_samples.iter().map(|p| &p.color[..]).collect(),
         };
         let n = (1 + others.len()) as f32;
         let texel = crate::pixels::transfer::unorm8_texel;
@@ -472,27 +551,35 @@ impl Framebuffer {
             return Ok(());
         };
         // The passes write one set of fragments: they are counted once, in the last.
+        // Each pass tests against the depth and stencil values the first saw; the
+        // first pass's results are what is left.
         let counted = self.samples.get();
         let before = match first.is_empty() {
             true => None,
             false => Some(copied_tests(self.depth.as_ref(), self.stencil.as_deref())?),
         };
-        for &buffer in first {
+        let mut after = None;
+        for (i, &buffer) in first.iter().enumerate() {
+            if i > 0 {
+                if let Some((depth, stencil)) = &before {
+                    let again = copied_tests(depth.as_ref(), stencil.as_deref())?;
+                    (self.depth, self.stencil) = again;
+                }
+            }
             self.select_color(buffer);
             draw(self);
             self.samples.set(counted);
+            if i == 0 {
+                after = Some((self.depth.take(), self.stencil.take()));
+            }
         }
         if let Some((depth, stencil)) = before {
-            let after = (
-                std::mem::replace(&mut self.depth, depth),
-                std::mem::replace(&mut self.stencil, stencil),
-            );
-            self.select_color(last);
-            draw(self);
-            (self.depth, self.stencil) = after;
-        } else {
-            self.select_color(last);
-            draw(self);
+            (self.depth, self.stencil) = (depth, stencil);
+        }
+        self.select_color(last);
+        draw(self);
+        if let Some((depth, stencil)) = after {
+            (self.depth, self.stencil) = (depth, stencil);
         }
         Ok(())
     }
@@ -520,14 +607,25 @@ impl Framebuffer {
         }
     }
 
-    /// Swap buffers: the back buffer's pixels become the front's. The back buffer keeps
-    /// its contents (a back-to-front copy, which GLX allows: the back buffer is
-    /// undefined after a swap).
+    /// Swap buffers: the back buffer's pixels become the front's, whichever is
+    /// selected. The back buffer keeps its contents (a back-to-front copy, which GLX
+    /// allows: the back buffer is undefined after a swap).
     pub fn swap_buffers(&mut self) {
-        if let Some(other) = self.other.as_mut() {
-            other.copy_from_slice(&self.color);
-            for (plane, other) in self.more_samples.iter().zip(&mut self.other_samples) {
-                other.copy_from_slice(&plane.color);
+        if !self.double {
+            return;
+        }
+        let planes = self.more_samples.iter_mut().map(|p| &mut p.color);
+        if self.selected == ColorBuffer::BACK.0 {
+            let front = &mut self.parked[ColorBuffer::FRONT.0];
+            front.color.copy_from_slice(&self.color);
+            for (to, from) in front.samples.iter_mut().zip(planes) {
+                to.copy_from_slice(from);
+            }
+        } else {
+            let back = &self.parked[ColorBuffer::BACK.0];
+            self.color.copy_from_slice(&back.color);
+            for (from, to) in back.samples.iter().zip(planes) {
+                to.copy_from_slice(from);
             }
         }
     }
@@ -647,11 +745,11 @@ mod tests {
             .with_back_buffer()
             .unwrap();
         fb.color[0] = [1, 2, 3, 4];
-        fb.select_color(ColorBuffer::Front);
+        fb.select_color(ColorBuffer::FRONT);
         assert_eq!(fb.color[0], [0; 4]);
         fb.color[0] = [9; 4];
-        assert_eq!(fb.color_buffer(ColorBuffer::Back), &[[1, 2, 3, 4]]);
-        fb.select_color(ColorBuffer::Back);
+        assert_eq!(fb.color_buffer(ColorBuffer::BACK), &[[1, 2, 3, 4]]);
+        fb.select_color(ColorBuffer::BACK);
         assert_eq!(fb.front(), &[[9; 4]]);
         fb.swap_buffers();
         assert_eq!(fb.front(), &[[1, 2, 3, 4]]);
@@ -671,7 +769,7 @@ mod tests {
         for plane in &mut fb.more_samples {
             plane.depth.as_mut().unwrap().values[0] = 9;
         }
-        let both = [ColorBuffer::Front, ColorBuffer::Back];
+        let both = [ColorBuffer::FRONT, ColorBuffer::BACK];
         fb.draw_into(&both, |fb| {
             let k = fb.sample.unwrap() as u8;
             let depth = &mut fb.depth.as_mut().unwrap().values[0];
@@ -685,16 +783,16 @@ mod tests {
         for buffer in both {
             assert_eq!(&fb.resolved(buffer).unwrap()[..], &[[60, 255, 0, 255]]);
         }
-        fb.select_color(ColorBuffer::Back);
-        fb.draw_into(&[ColorBuffer::Back], |fb| fb.color[0][2] = 200)
+        fb.select_color(ColorBuffer::BACK);
+        fb.draw_into(&[ColorBuffer::BACK], |fb| fb.color[0][2] = 200)
             .unwrap();
         assert_eq!(
-            fb.resolved(ColorBuffer::Front).unwrap()[0],
+            fb.resolved(ColorBuffer::FRONT).unwrap()[0],
             [60, 255, 0, 255]
         );
         fb.swap_buffers();
         assert_eq!(fb.shown().unwrap()[..], [[60, 255, 200, 255]]);
-        assert_eq!(fb.color_buffer(ColorBuffer::Front), &[[0, 255, 200, 255]]);
+        assert_eq!(fb.color_buffer(ColorBuffer::FRONT), &[[0, 255, 200, 255]]);
     }
 
     #[test]
@@ -718,6 +816,9 @@ pub struct Target<'a> {
     /// The fragments this band passed in counted draws (`FragmentOps::count`), added to
     /// the framebuffer's [`Samples`] when the band is dropped.
     pub samples: u64,
+    /// The colour buffer keeps its alpha ([`Framebuffer::keep_alpha`]): fragments
+    /// written here leave it (`fragment::Fragments::new`).
+    pub keep_alpha: bool,
     /// The sample of a multisample buffer being drawn (see [`Framebuffer::sample`]);
     /// None for a single-sample buffer.
     pub sample: Option<usize>,
@@ -776,6 +877,7 @@ impl Framebuffer {
         let (width, height) = (self.width, self.height);
         let total = &self.samples;
         let sample = self.sample;
+        let keep_alpha = self.keeps_alpha();
         let mut whole = Target::whole(
             (
                 &mut self.color,
@@ -789,6 +891,7 @@ impl Framebuffer {
             whole.precision = self.precision;
             whole.wide = &mut self.wide[..];
         }
+        whole.keep_alpha = keep_alpha;
         // Sample 0 of a multisample buffer carries the other planes' same rows.
         if sample == Some(0) {
             whole.more = (self.more_samples.iter_mut())
@@ -844,6 +947,7 @@ impl<'a> Target<'a> {
             depth: depth.map(|d| (&mut d.values[..], d.bits)),
             stencil,
             samples: 0,
+            keep_alpha: false,
             sample,
             more: Vec::new(),
             total,
@@ -865,6 +969,7 @@ impl<'a> Target<'a> {
                 .map(|(values, bits)| (&mut **values, *bits)),
             stencil: self.stencil.as_deref_mut(),
             samples: 0,
+            keep_alpha: self.keep_alpha,
             sample: self.sample,
             more: self.more.iter_mut().map(Target::reborrow).collect(),
             total: self.total,
@@ -923,6 +1028,7 @@ impl<'a> Target<'a> {
                 depth: band_depth,
                 stencil: band_stencil,
                 samples: 0,
+                keep_alpha: self.keep_alpha,
                 sample: self.sample,
                 more: more.iter_mut().filter_map(|bands| bands.next()).collect(),
                 total: self.total,
@@ -1001,6 +1107,9 @@ impl Framebuffer {
         let whole_rows = x0 == 0 && x1 == width;
         let pixels = (y1 - y0) * width;
         let mut values = *values;
+        if let Some((_, mask)) = values.color.as_mut() {
+            mask[3] &= !self.keeps_alpha();
+        }
         if let (Some((_, mask)), true) = (values.color, self.precision.is_wide()) {
             values.color = None;
             self.clear_wide((x0, y0, x1, y1), &values.wide, mask);

@@ -757,7 +757,7 @@ impl TriangleSetup {
         fragments: &mut Fragments,
         ms: SampleOps,
     ) {
-        let (ops, fb) = (fragments.ops, &mut *fragments.target);
+        let (ops, fb) = (&fragments.ops, &mut *fragments.target);
         let mut more = std::mem::take(&mut fb.more);
         let n = 1 + more.len();
         let copies: Vec<Self> = (0..n).map(|k| self.at_sample(k, ms.y_down)).collect();
@@ -878,7 +878,7 @@ impl TriangleSetup {
         texture: Option<&Stages>,
         fragments: &mut Fragments,
     ) {
-        let (ops, fb) = (fragments.ops, &mut *fragments.target);
+        let (ops, fb) = (&fragments.ops, &mut *fragments.target);
         let texture = texture.filter(|_| self.tex.is_some());
         let band = ClipRect {
             y0: clip.y0.max(fb.y0 as i32),

@@ -115,13 +115,15 @@ impl Context {
             GL_LOAD => Op::Load(value * 32767.0),
             GL_RETURN => {
                 // No colour buffer to draw to: nothing to do.
-                if s.draw_buffer == GL_NONE {
+                if s.draw_buffers.none() {
                     return Ok(());
                 }
                 let scale = value / 32767.0;
                 let mask = channels;
                 let returned = fb.draw_into(buffers, |fb| {
                     let precision = fb.precision;
+                    let mut mask = mask;
+                    mask[3] &= !fb.keeps_alpha();
                     for row in rows.clone() {
                         let pixels = fb.color[row.clone()].iter_mut();
                         for (i, (pixel, acc)) in row.clone().zip(pixels.zip(&accum[row])) {

@@ -184,7 +184,6 @@ fn restore(state: &mut State, saved: &State, mask: GLbitfield) {
         state.clear_color = saved.clear_color;
         state.color_mask = saved.color_mask;
         state.color_ops = saved.color_ops;
-        state.draw_buffer = saved.draw_buffer;
     }
     if on(GL_FOG_BIT) {
         // Mesa 22.3 does not restore GL_FOG_COORD_SRC (measured: fog_coord).
@@ -250,6 +249,16 @@ impl Context {
         }
         if mask & GL_LIST_BIT != 0 {
             self.lists.base = list_base;
+        }
+        let popped = saved.draw_buffers;
+        if mask & GL_COLOR_BUFFER_BIT != 0 && popped != self.state.draw_buffers {
+            // Through the commands, as Mesa's: a buffer the framebuffer bound now lacks
+            // (GL_FRONT pushed, popped with an object bound) is their error. glDrawBuffer
+            // unless more than the first is named (GL_FRONT is not glDrawBuffers').
+            return match popped.0[1..].iter().any(|&b| b != GL_NONE) {
+                true => self.draw_buffers(popped.0.len() as i32, &popped.0),
+                false => self.draw_buffer(popped.first()),
+            };
         }
         Ok(())
     }

@@ -80,7 +80,7 @@ impl Context {
         let layout = self.renderer.layout();
         let same_size = (src[2] - src[0]).abs() == (dst[2] - dst[0]).abs()
             && (src[3] - src[1]).abs() == (dst[3] - dst[1]).abs();
-        let want_color = mask & GL_COLOR_BUFFER_BIT != 0 && self.state.draw_buffer != GL_NONE;
+        let want_color = mask & GL_COLOR_BUFFER_BIT != 0 && !self.state.draw_buffers.none();
         let source = self.with_read_framebuffer("glBlitFramebuffer", |c| {
             let has_color =
                 c.check_read_color("glBlitFramebuffer").is_ok() && c.state.read_buffer != GL_NONE;
@@ -189,10 +189,13 @@ impl Context {
             source.stencil.as_deref(),
         );
         let from_color = source.color.is_some();
+        let mut copy = copy;
+        let alpha = copy.alpha;
         fb.draw_into(buffers, |fb: &mut Framebuffer| {
             if to_samples && fb.sample.is_some_and(|k| k != 0) {
                 return;
             }
+            copy.alpha = alpha && !fb.keeps_alpha();
             let color: &mut [[u8; 4]] = if from_color { &mut fb.color } else { &mut [] };
             let to = (color, fb.depth.as_mut(), fb.stencil.as_deref_mut());
             copy.write(from, size, to, fb.width);

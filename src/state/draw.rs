@@ -1,6 +1,7 @@
 //! What a draw goes through and into: the state validated once per draw
 //! ([`Context::draw_state`], a `primitive::DrawState`), the colour buffers of
-//! glDrawBuffer and glReadBuffer, and glClear.
+//! glDrawBuffer, glDrawBuffers (GL_ARB_draw_buffers: fixed-function fragments write
+//! their one colour to each) and glReadBuffer, and glClear.
 
 use super::{accum, bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
@@ -12,6 +13,44 @@ use crate::raster::ClipRect;
 use crate::renderer::Layout;
 use crate::types::{GLbitfield, GLenum};
 use std::cell::Cell;
+
+/// GL_MAX_DRAW_BUFFERS: llvmpipe's (`PIPE_MAX_COLOR_BUFS`).
+pub const MAX_DRAW_BUFFERS: usize = 8;
+
+/// glDrawBuffers' setting: the colour buffer each fragment colour output goes to,
+/// GL_NONE past those given (glDrawBuffer sets the first alone).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DrawBuffers(pub [GLenum; MAX_DRAW_BUFFERS]);
+
+impl DrawBuffers {
+    /// glDrawBuffer's setting: `buffer` as draw buffer 0, the others GL_NONE.
+    pub fn one(buffer: GLenum) -> Self {
+        let mut buffers = [GL_NONE; MAX_DRAW_BUFFERS];
+        buffers[0] = buffer;
+        DrawBuffers(buffers)
+    }
+
+    /// GL_DRAW_BUFFER (GL_DRAW_BUFFER0).
+    pub fn first(&self) -> GLenum {
+        self.0[0]
+    }
+
+    /// Whether no buffer is named: colour writes go nowhere.
+    pub fn none(&self) -> bool {
+        self.0.iter().all(|&b| b == GL_NONE)
+    }
+
+    /// The buffers named, in output order.
+    pub fn named(&self) -> impl Iterator<Item = GLenum> + '_ {
+        self.0.iter().copied().filter(|&b| b != GL_NONE)
+    }
+
+    /// The one buffer named, when exactly one is.
+    pub fn only(&self) -> Option<GLenum> {
+        let mut named = self.named();
+        named.next().filter(|_| named.next().is_none())
+    }
+}
 
 /// What is derived from the GL state and kept until it changes.
 #[derive(Debug, Default)]
@@ -51,16 +90,105 @@ impl Context {
     }
 
     pub fn draw_buffer(&mut self, buffer: GLenum) -> GlResult {
-        if self.fbos.drawing_to_object() {
+        let buffer = if self.fbos.drawing_to_object() {
             self.outside_begin_end()?;
-            let buffer = self.object_color_buffer(buffer)?;
-            let old = std::mem::replace(&mut self.state.draw_buffer, buffer);
-            self.object_draw_buffer_changed(old);
-            return Ok(());
-        }
-        self.state.draw_buffer = self.color_buffer(buffer, true)?;
-        self.select_draw_buffer();
+            self.object_color_buffer(buffer)?
+        } else {
+            self.color_buffer(buffer, true)?
+        };
+        self.set_draw_buffers(DrawBuffers::one(buffer));
         Ok(())
+    }
+
+    /// glDrawBuffers: the colour buffer of each of the `n` outputs (GL 2.0 §4.2.1, with
+    /// Mesa's errors and their order: a GL_BACK alone is taken, as Mesa's GL 4.5
+    /// context takes it).
+    pub fn draw_buffers(&mut self, n: i32, buffers: &[GLenum]) -> GlResult {
+        self.outside_begin_end()?;
+        if n < 0 || n as usize > MAX_DRAW_BUFFERS {
+            return Err(invalid_value(format!(
+                "glDrawBuffers: n = {n} is not in 0..={MAX_DRAW_BUFFERS}"
+            )));
+        }
+        if buffers.len() < n as usize {
+            return Err(invalid_value("glDrawBuffers: bufs is NULL"));
+        }
+        let object = self.fbos.drawing_to_object();
+        let mut set = [GL_NONE; MAX_DRAW_BUFFERS];
+        let mut used = Vec::new();
+        for (i, &buffer) in buffers[..n as usize].iter().enumerate() {
+            let several = matches!(buffer, GL_FRONT | GL_LEFT | GL_RIGHT | GL_FRONT_AND_BACK)
+                || (buffer == GL_BACK && (object || n != 1));
+            let attachment = (GL_COLOR_ATTACHMENT0..=GL_COLOR_ATTACHMENT0 + 31).contains(&buffer);
+            let single = matches!(
+                buffer,
+                GL_NONE | GL_BACK | GL_FRONT_LEFT | GL_FRONT_RIGHT | GL_BACK_LEFT | GL_BACK_RIGHT
+            ) || matches!(buffer, GL_AUX0..=GL_AUX3)
+                || attachment;
+            if buffer == GL_BACK && !object && n != 1 {
+                return Err(invalid_operation(
+                    "glDrawBuffers: GL_BACK with n other than 1",
+                ));
+            }
+            if several || !single {
+                return bad_enum("glDrawBuffers buffer", buffer);
+            }
+            if buffer == GL_NONE {
+                continue;
+            }
+            let point = buffer.wrapping_sub(GL_COLOR_ATTACHMENT0) as usize;
+            let supported = match object {
+                true if attachment && point >= MAX_DRAW_BUFFERS => {
+                    return Err(invalid_operation(format!(
+                        "glDrawBuffers: buffers[{i}] is past GL_MAX_DRAW_BUFFERS"
+                    )))
+                }
+                true => attachment,
+                false => self.window_draw_buffer(buffer).is_some(),
+            };
+            if !supported {
+                return Err(invalid_operation(format!(
+                    "glDrawBuffers: colour buffer 0x{buffer:04X} does not exist in this framebuffer"
+                )));
+            }
+            // Two names of one buffer (GL_BACK_LEFT twice; GL_BACK and GL_BACK_LEFT).
+            let key = match object {
+                true => Some(buffer),
+                false => self.window_draw_buffer(buffer).map(|b| b.0 as GLenum),
+            };
+            if used.contains(&key) {
+                return Err(invalid_operation(format!(
+                    "glDrawBuffers: colour buffer 0x{buffer:04X} named twice"
+                )));
+            }
+            used.push(key);
+            set[i] = buffer;
+        }
+        self.set_draw_buffers(DrawBuffers(set));
+        Ok(())
+    }
+
+    /// The window's colour buffer a single glDrawBuffers name stands for (GL_BACK and
+    /// GL_BACK_LEFT are the front when there is no back buffer, as Mesa's
+    /// `_mesa_back_to_front_if_single_buffered`); None for a buffer the window lacks.
+    fn window_draw_buffer(&self, buffer: GLenum) -> Option<ColorBuffer> {
+        let double = self.visual.double_buffered;
+        match buffer {
+            GL_FRONT_LEFT => Some(ColorBuffer::FRONT),
+            GL_BACK | GL_BACK_LEFT if double => Some(ColorBuffer::BACK),
+            GL_BACK | GL_BACK_LEFT => Some(ColorBuffer::FRONT),
+            _ => None,
+        }
+    }
+
+    /// Makes `buffers` the draw buffers: an object's lent storage follows them.
+    pub(super) fn set_draw_buffers(&mut self, buffers: DrawBuffers) {
+        let old = std::mem::replace(&mut self.state.draw_buffers, buffers);
+        if self.fbos.drawing_to_object() {
+            self.object_draw_buffer_changed(old);
+        } else {
+            self.select_draw_buffer();
+        }
     }
 
     /// The colour channels drawing writes: glColorMask's, without alpha when the draw
@@ -70,16 +198,31 @@ impl Context {
         [r, g, b, a && self.draw_has_alpha()]
     }
 
-    /// The colour buffers glDrawBuffer's setting names, in drawing order (none for
-    /// GL_NONE, whose colour writes the colour mask already drops).
+    /// The colour buffers the draw buffers name, in drawing order (none for GL_NONE,
+    /// whose colour writes the colour mask already drops): a window's front and back,
+    /// an object's attachments drawn into (`Context::drawn_attachments`).
     pub fn draw_color_buffers(&self) -> &'static [ColorBuffer] {
+        if self.fbos.drawing_to_object() {
+            return match self.drawn_attachments() {
+                0 => &[],
+                k => &ColorBuffer::FIRST[..k],
+            };
+        }
         let double = self.renderer.layout().double_buffered;
-        // Without a back buffer of its own, GL_BACK is the front (`back_is_front`).
-        match self.state.draw_buffer {
-            GL_BACK | GL_BACK_LEFT if double => &[ColorBuffer::Back],
-            GL_LEFT | GL_FRONT_AND_BACK if double => &[ColorBuffer::Back, ColorBuffer::Front],
-            GL_NONE => &[],
-            _ => &[ColorBuffer::Front],
+        let (mut front, mut back) = (false, false);
+        for buffer in self.state.draw_buffers.named() {
+            // Without a back buffer of its own, GL_BACK is the front (`back_is_front`).
+            match buffer {
+                GL_BACK | GL_BACK_LEFT if double => back = true,
+                GL_LEFT | GL_FRONT_AND_BACK if double => (front, back) = (true, true),
+                _ => front = true,
+            }
+        }
+        match (front, back) {
+            (false, false) => &[],
+            (true, false) => &[ColorBuffer::FRONT],
+            (false, true) => &[ColorBuffer::BACK],
+            (true, true) => &[ColorBuffer::BACK, ColorBuffer::FRONT],
         }
     }
 
@@ -91,11 +234,15 @@ impl Context {
         }
     }
 
-    /// The colour buffer glReadBuffer names.
+    /// The colour buffer glReadBuffer names, in the framebuffer read: an object's is
+    /// its first unless it is the one lent for drawing (`Context::lent_read_color`).
     pub fn read_color_buffer(&self) -> ColorBuffer {
+        if self.fbos.read != 0 {
+            return self.lent_read_color().unwrap_or(ColorBuffer::FRONT);
+        }
         match self.state.read_buffer {
-            GL_BACK | GL_BACK_LEFT if self.visual.double_buffered => ColorBuffer::Back,
-            _ => ColorBuffer::Front,
+            GL_BACK | GL_BACK_LEFT if self.visual.double_buffered => ColorBuffer::BACK,
+            _ => ColorBuffer::FRONT,
         }
     }
 
@@ -206,7 +353,7 @@ impl Context {
                 depth_test: (s.caps.on(GL_DEPTH_TEST) && fb.depth_bits > 0).then_some(s.depth_func),
                 depth_write: s.depth_mask,
                 // GL_NONE draws no colour.
-                color_mask: if s.draw_buffer == GL_NONE {
+                color_mask: if s.draw_buffers.none() {
                     [false; 4]
                 } else {
                     self.written_channels()

@@ -39,6 +39,13 @@ pub const EXTENSIONS: &[Extension] = &[
     },
     // tex_depth.
     ext("GL_ARB_depth_texture"),
+    // draw_buffers (several colour attachments and a window's buffers, one colour
+    // written to each).
+    Extension {
+        name: "GL_ARB_draw_buffers",
+        suffix: "ARB",
+        commands: &["glDrawBuffers"],
+    },
     // fbo_renderbuffers, fbo_textures, fbo_blit, fbo_multisample, fbo_orientation,
     // depth_stencil_packed (GL 3.0's names: no suffix).
     ext("GL_ARB_framebuffer_object"),
@@ -216,6 +223,12 @@ pub const EXTENSIONS: &[Extension] = &[
             "glWindowPos3s",
             "glWindowPos3sv",
         ],
+    },
+    // draw_buffers: GL_ARB_draw_buffers under its first name.
+    Extension {
+        name: "GL_ATI_draw_buffers",
+        suffix: "ATI",
+        commands: &["glDrawBuffers"],
     },
     // drawpixels, readpixels_formats, tex_queries.
     ext("GL_EXT_bgra"),

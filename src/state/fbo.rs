@@ -20,10 +20,13 @@
 //! allows ("as closely as possible"); their low bits can differ from Mesa's.
 
 use super::buffers::gen_names;
+use super::draw::DrawBuffers;
 use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::framebuffer::{DepthBuffer, Framebuffer, Multisample, SamplePlane};
+use crate::framebuffer::{
+    ColorBuffer, ColorSamples, DepthBuffer, Framebuffer, Multisample, SamplePlane,
+};
 use crate::memory::{self, OutOfMemory};
 use crate::texture::{Base, Dim};
 use crate::types::GLenum;
@@ -182,8 +185,8 @@ pub struct FramebufferObject {
     pub color: [Option<Attachment>; MAX_COLOR_ATTACHMENTS],
     pub depth: Option<Attachment>,
     pub stencil: Option<Attachment>,
-    /// glDrawBuffer's and glReadBuffer's settings, the framebuffer's own state.
-    pub draw_buffer: GLenum,
+    /// glDrawBuffers' and glReadBuffer's settings, the framebuffer's own state.
+    pub draw_buffers: DrawBuffers,
     pub read_buffer: GLenum,
     /// The colour buffer drawing writes into when the draw buffer is GL_NONE (nothing is
     /// written to it: the colour mask is off); kept so a depth-only framebuffer is not
@@ -201,7 +204,8 @@ pub struct FramebufferObject {
 /// The whole values of the attachments [`cut`] cut, one buffer of each kind.
 #[derive(Debug, Default)]
 struct Uncut {
-    color: Option<Vec<[u8; 4]>>,
+    /// Per colour buffer drawn, in order.
+    colors: Vec<Option<Vec<[u8; 4]>>>,
     depth: Option<Vec<u32>>,
     stencil: Option<Vec<u8>>,
 }
@@ -212,7 +216,7 @@ impl Default for FramebufferObject {
             color: [None; MAX_COLOR_ATTACHMENTS],
             depth: None,
             stencil: None,
-            draw_buffer: GL_COLOR_ATTACHMENT0,
+            draw_buffers: DrawBuffers::one(GL_COLOR_ATTACHMENT0),
             read_buffer: GL_COLOR_ATTACHMENT0,
             scratch: Vec::new(),
             spare_depth: None,
@@ -227,6 +231,19 @@ impl FramebufferObject {
     fn color_at(&self, buffer: GLenum) -> Option<Attachment> {
         let i = buffer.checked_sub(GL_COLOR_ATTACHMENT0)? as usize;
         self.color.get(i).copied().flatten()
+    }
+
+    /// The attachments the colour buffers `buffers` name, in order, each once (a point
+    /// with nothing attached is left out: Mesa writes nothing there): the colour
+    /// buffers, 0, 1, …, of the framebuffer made of the object for them.
+    fn colors_at(&self, buffers: &DrawBuffers) -> Vec<Attachment> {
+        let mut out: Vec<Attachment> = Vec::new();
+        for a in buffers.named().filter_map(|b| self.color_at(b)) {
+            if !out.contains(&a) {
+                out.push(a);
+            }
+        }
+        out
     }
 
     fn attachments(&self) -> impl Iterator<Item = Attachment> + '_ {
@@ -276,7 +293,7 @@ pub struct Objects {
     window: Option<Framebuffer>,
     /// The window's glDrawBuffer and glReadBuffer while a framebuffer object's are the
     /// state's.
-    window_buffers: Option<(GLenum, GLenum)>,
+    window_buffers: Option<(DrawBuffers, GLenum)>,
     /// The framebuffer object whose attachments the renderer holds (see the module doc).
     lent: Option<u32>,
 }
@@ -325,9 +342,10 @@ impl Objects {
     }
 
     /// Whether reads come from the buffer drawing writes (or, for the window, from its
-    /// own buffers): the same framebuffer, and for an object the same attachment.
-    pub fn reads_drawn(&self, read_buffer: GLenum, draw_buffer: GLenum) -> bool {
-        self.read == self.draw && (self.read == 0 || read_buffer == draw_buffer)
+    /// own buffers): the same framebuffer, and for an object the same attachment, drawn
+    /// alone.
+    pub fn reads_drawn(&self, read_buffer: GLenum, draw_buffers: &DrawBuffers) -> bool {
+        self.read == self.draw && (self.read == 0 || draw_buffers.only() == Some(read_buffer))
     }
 
     /// Whether a framebuffer object is bound for drawing.
@@ -561,26 +579,32 @@ impl Context {
         Ok(Some(out))
     }
 
-    /// Whether the draw framebuffer's colour buffer has alpha: the visual's for the
-    /// window, the draw buffer's attachment's for an object (none: the visual's too,
-    /// whose writes the GL_NONE colour mask drops anyway).
+    /// Whether the draw framebuffer's colour buffers have alpha: the visual's for the
+    /// window; for an object, whether one of the attachments drawn has (the others
+    /// keep theirs: `Framebuffer::keep_alpha`; none: the visual's too, whose writes
+    /// the GL_NONE colour mask drops anyway).
     pub fn draw_has_alpha(&self) -> bool {
-        let attached = self
-            .fbos
-            .object(self.fbos.draw)
-            .and_then(|f| f.color_at(f.draw_buffer));
-        match attached.and_then(|a| self.describe(a)?.kind) {
-            Some(Kind::Color { alpha }) => alpha,
-            _ => !self.visual.no_alpha,
+        let Some(fbo) = self.fbos.object(self.fbos.draw) else {
+            return !self.visual.no_alpha;
+        };
+        let kinds: Vec<Option<Kind>> = (fbo.colors_at(&self.state.draw_buffers).into_iter())
+            .map(|a| self.describe(a).and_then(|d| d.kind))
+            .collect();
+        match kinds.is_empty() {
+            true => !self.visual.no_alpha,
+            false => kinds
+                .iter()
+                .any(|k| !matches!(k, Some(Kind::Color { alpha: false }))),
         }
     }
 
-    /// GL_RED_BITS .. GL_ALPHA_BITS of the draw framebuffer object: its draw buffer's.
+    /// GL_RED_BITS .. GL_ALPHA_BITS of the draw framebuffer object: its first draw
+    /// buffer's.
     pub fn draw_color_bits(&self) -> [u8; 4] {
         let described = self
             .fbos
             .object(self.fbos.draw)
-            .and_then(|f| f.color_at(f.draw_buffer))
+            .and_then(|f| f.color_at(f.draw_buffers.first()))
             .and_then(|a| self.describe(a));
         match described {
             Some(d) => [d.bits[0], d.bits[1], d.bits[2], d.bits[3]],
@@ -724,42 +748,64 @@ impl Context {
         }
     }
 
-    /// A framebuffer made of the object's storage, colour from `color_buffer` (a draw
-    /// or read buffer); it must come back through [`Context::give_back`]. Attachments
-    /// larger than the others are cut to the common size (copied, then copied back).
-    fn assemble(&mut self, name: u32, color_buffer: GLenum) -> Result<Framebuffer, OutOfMemory> {
+    /// How many colour buffers the framebuffer lent for the draw buffers has: the
+    /// attachments they name ([`FramebufferObject::colors_at`]); 0 for the window's.
+    pub fn drawn_attachments(&self) -> usize {
+        self.fbos
+            .object(self.fbos.draw)
+            .map_or(0, |f| f.colors_at(&self.state.draw_buffers).len())
+    }
+
+    /// The read buffer's colour buffer in the framebuffer lent for drawing, when the
+    /// read framebuffer is that one and its read buffer one of those drawn.
+    pub fn lent_read_color(&self) -> Option<ColorBuffer> {
+        let (draw, read) = (self.fbos.draw, self.fbos.read);
+        if read != draw || self.fbos.lent != Some(draw) {
+            return None;
+        }
+        let fbo = self.fbos.object(read)?;
+        let attached = fbo.color_at(self.state.read_buffer)?;
+        let drawn = fbo.colors_at(&self.state.draw_buffers);
+        drawn.iter().position(|&a| a == attached).map(ColorBuffer)
+    }
+
+    /// A framebuffer made of the object's storage, its colour buffers the attachments
+    /// `buffers` name (draw buffers, or a read buffer alone: [`DrawBuffers::one`]); it
+    /// must come back through [`Context::give_back`]. Attachments larger than the
+    /// others are cut to the common size (copied, then copied back).
+    fn assemble(&mut self, name: u32, buffers: &DrawBuffers) -> Result<Framebuffer, OutOfMemory> {
         let fbo = self.fbos.object(name).expect("a bound framebuffer object");
         let (width, height) = self.common_size(fbo);
-        let (color_at, depth_at, stencil_at) = (fbo.color_at(color_buffer), fbo.depth, fbo.stencil);
+        let (colors_at, depth_at, stencil_at) = (fbo.colors_at(buffers), fbo.depth, fbo.stencil);
         let pixels = width * height;
         let full = |c: &Context, a: Attachment| c.attachment_size(a).0;
         let mut uncut = Uncut::default();
-        let color = match color_at {
-            Some(a) => {
-                let w = full(self, a);
-                match self.take_storage(a)? {
-                    Some(Storage::Color(v)) => {
-                        let (v, whole) = cut(v, w, (width, height))?;
-                        uncut.color = whole;
-                        v
+        let mut colors = Vec::with_capacity(colors_at.len().max(1));
+        for &a in &colors_at {
+            let w = full(self, a);
+            match self.take_storage(a)? {
+                Some(Storage::Color(v)) => {
+                    let (v, whole) = cut(v, w, (width, height))?;
+                    uncut.colors.push(whole);
+                    colors.push(v);
+                }
+                other => {
+                    if let Some(other) = other {
+                        self.put_storage(a, other);
                     }
-                    other => {
-                        if let Some(other) = other {
-                            self.put_storage(a, other);
-                        }
-                        memory::filled(pixels, [0, 0, 0, 255])?
-                    }
+                    uncut.colors.push(None);
+                    colors.push(memory::filled(pixels, [0, 0, 0, 255])?);
                 }
             }
-            None => {
-                let fbo = self.fbos.object_mut(name).expect("bound");
-                let mut scratch = std::mem::take(&mut fbo.scratch);
-                if scratch.len() != pixels {
-                    scratch = memory::filled(pixels, [0, 0, 0, 0])?;
-                }
-                scratch
+        }
+        if colors_at.is_empty() {
+            let fbo = self.fbos.object_mut(name).expect("bound");
+            let mut scratch = std::mem::take(&mut fbo.scratch);
+            if scratch.len() != pixels {
+                scratch = memory::filled(pixels, [0, 0, 0, 0])?;
             }
-        };
+            colors.push(scratch);
+        }
         let (mut depth, mut stencil) = (None, None);
         let (mut spare_depth, mut spare_stencil) = (None, None);
         let same = depth_at.is_some() && depth_at == stencil_at;
@@ -808,21 +854,45 @@ impl Context {
         fbo.spare_depth = spare_depth;
         fbo.spare_stencil = spare_stencil;
         fbo.uncut = uncut;
-        let mut fb = Framebuffer::from_parts(width, height, color, depth, stencil);
-        fb.more_samples = self.take_samples(color_at, depth_at.or(stencil_at), pixels);
+        let (mut planes, mut color_samples) =
+            self.take_samples(&colors_at, depth_at.or(stencil_at), pixels);
+        let mut colors = colors.into_iter();
+        let first = colors.next().expect("one colour buffer at least");
+        let rest = colors
+            .map(|c| {
+                let samples = match color_samples.next() {
+                    Some(s) => s,
+                    None => vec![vec![[0, 0, 0, 0]; pixels]; planes.len()],
+                };
+                (c, samples)
+            })
+            .collect();
+        let mut fb =
+            Framebuffer::from_parts(width, height, first, depth, stencil).with_colors(rest);
+        fb.more_samples = std::mem::take(&mut planes);
+        fb.keep_alpha = colors_at
+            .iter()
+            .map(|&a| {
+                matches!(
+                    self.describe(a).and_then(|d| d.kind),
+                    Some(Kind::Color { alpha: false })
+                )
+            })
+            .collect();
         Ok(fb)
     }
 
-    /// The samples after the first of a multisample object's colour attachment
-    /// `color_at` and depth-stencil attachment `depth_at`, as the planes of its
+    /// The samples after the first of a multisample object's colour attachments
+    /// `colors_at` and depth-stencil attachment `depth_at`: the planes of its
     /// framebuffer (`pixels` each; renderbuffers of one size, the only multisample
-    /// attachments). Empty for a single-sample object.
+    /// attachments) with the first colour attachment's samples, and each other colour
+    /// attachment's. Empty for a single-sample object.
     fn take_samples(
         &mut self,
-        color_at: Option<Attachment>,
+        colors_at: &[Attachment],
         depth_at: Option<Attachment>,
         pixels: usize,
-    ) -> Vec<SamplePlane> {
+    ) -> (Vec<SamplePlane>, std::vec::IntoIter<ColorSamples>) {
         let mut take = |a: Option<Attachment>| match a {
             Some(Attachment::Renderbuffer(id)) => self
                 .fbos
@@ -832,17 +902,29 @@ impl Context {
                 .unwrap_or_default(),
             _ => Vec::new(),
         };
-        let (colors, depths) = (take(color_at), take(depth_at));
-        let n = colors.len().max(depths.len());
-        let mut colors = colors.into_iter();
+        let depths = take(depth_at);
+        let mut colors: Vec<Vec<Storage>> = colors_at.iter().map(|&a| take(Some(a))).collect();
+        let n = colors
+            .iter()
+            .map(Vec::len)
+            .chain([depths.len()])
+            .max()
+            .unwrap_or(0);
+        let color_plane = |samples: Option<Storage>| match samples {
+            Some(Storage::Color(c)) => c,
+            // No colour attachment drawn: samples of nothing.
+            _ => vec![[0, 0, 0, 0]; pixels],
+        };
+        let first = if colors.is_empty() {
+            Vec::new()
+        } else {
+            colors.remove(0)
+        };
+        let mut first = first.into_iter();
         let mut depths = depths.into_iter();
-        (0..n)
+        let planes = (0..n)
             .map(|_| {
-                let color = match colors.next() {
-                    Some(Storage::Color(c)) => c,
-                    // No colour attachment drawn: samples of nothing.
-                    _ => vec![[0, 0, 0, 0]; pixels],
-                };
+                let color = color_plane(first.next());
                 let (depth, stencil) = match depths.next() {
                     Some(Storage::Depth(d)) => (Some(d), None),
                     Some(Storage::Stencil(s)) => (None, Some(s)),
@@ -855,14 +937,24 @@ impl Context {
                     stencil,
                 }
             })
-            .collect()
+            .collect();
+        let others: Vec<ColorSamples> = colors
+            .into_iter()
+            .map(|samples| {
+                let mut samples = samples.into_iter();
+                (0..n).map(|_| color_plane(samples.next())).collect()
+            })
+            .collect();
+        (planes, others.into_iter())
     }
 
-    /// Puts the planes [`Context::take_samples`] made back into the attachments.
+    /// Puts the samples [`Context::take_samples`] made back into the attachments:
+    /// `planes` (the first colour buffer's and depth-stencil's), `others` (each other
+    /// colour buffer's).
     fn give_back_samples(
         &mut self,
-        planes: Vec<SamplePlane>,
-        color_at: Option<Attachment>,
+        (planes, others): (Vec<SamplePlane>, Vec<ColorSamples>),
+        colors_at: &[Attachment],
         depth_at: Option<Attachment>,
     ) {
         let mut colors = Vec::with_capacity(planes.len());
@@ -879,26 +971,31 @@ impl Context {
         let mut put = |a: Option<Attachment>, samples: Vec<Storage>| {
             if let Some(Attachment::Renderbuffer(id)) = a {
                 if let Some(rb) = self.fbos.renderbuffers.get_mut(&id) {
-                    rb.more_samples = samples;
+                    if !samples.is_empty() {
+                        rb.more_samples = samples;
+                    }
                 }
             }
         };
-        if matches!(color_at, Some(Attachment::Renderbuffer(_))) {
-            put(color_at, colors);
+        put(colors_at.first().copied(), colors);
+        for (&a, samples) in colors_at.iter().skip(1).zip(others) {
+            put(Some(a), samples.into_iter().map(Storage::Color).collect());
         }
         put(depth_at, depths);
     }
 
-    /// Puts the storage of a framebuffer [`Context::assemble`] made back into the
-    /// object's attachments.
-    fn give_back(&mut self, name: u32, color_buffer: GLenum, mut fb: Framebuffer) {
+    /// Puts the storage of a framebuffer [`Context::assemble`] made for `buffers` back
+    /// into the object's attachments.
+    fn give_back(&mut self, name: u32, buffers: &DrawBuffers, mut fb: Framebuffer) {
         let Some(fbo) = self.fbos.object_mut(name) else {
             return;
         };
-        let (color_at, depth_at, stencil_at) = (fbo.color_at(color_buffer), fbo.depth, fbo.stencil);
+        let (colors_at, depth_at, stencil_at) = (fbo.colors_at(buffers), fbo.depth, fbo.stencil);
+        // Buffer 0 selected first: the planes' colours are its samples.
+        let others = fb.take_color_samples();
         let planes = std::mem::take(&mut fb.more_samples);
         if !planes.is_empty() {
-            self.give_back_samples(planes, color_at, depth_at.or(stencil_at));
+            self.give_back_samples((planes, others), &colors_at, depth_at.or(stencil_at));
         }
         let Some(fbo) = self.fbos.object_mut(name) else {
             return;
@@ -906,16 +1003,19 @@ impl Context {
         let (spare_depth, spare_stencil) = (fbo.spare_depth.take(), fbo.spare_stencil.take());
         let whole = std::mem::take(&mut fbo.uncut);
         let size = (fb.width, fb.height);
-        let (color, depth, stencil) = fb.into_parts();
-        match color_at {
-            Some(a) => {
-                let full = self.attachment_size(a);
-                self.put_storage(a, Storage::Color(uncut(color, size, full, whole.color)));
+        let (colors, depth, stencil) = fb.into_parts();
+        if colors_at.is_empty() {
+            if let (Some(fbo), Some(color)) =
+                (self.fbos.object_mut(name), colors.into_iter().next())
+            {
+                fbo.scratch = color;
             }
-            None => {
-                if let Some(fbo) = self.fbos.object_mut(name) {
-                    fbo.scratch = color;
-                }
+        } else {
+            let mut wholes = whole.colors.into_iter();
+            for (a, color) in colors_at.into_iter().zip(colors) {
+                let full = self.attachment_size(a);
+                let kept = wholes.next().flatten();
+                self.put_storage(a, Storage::Color(uncut(color, size, full, kept)));
             }
         }
         let restore = |d: DepthBuffer, full| DepthBuffer {
@@ -972,14 +1072,14 @@ impl Context {
     /// Takes the lent storage back from the renderer (which then holds the window's
     /// framebuffer, or an empty one), so attachments can change or be read.
     pub(super) fn reclaim_draw(&mut self) {
-        self.reclaim_draw_from(self.state.draw_buffer);
+        self.reclaim_draw_from(self.state.draw_buffers);
     }
 
-    /// [`Context::reclaim_draw`] of storage lent with `draw_buffer` as the colour buffer.
-    fn reclaim_draw_from(&mut self, draw_buffer: GLenum) {
+    /// [`Context::reclaim_draw`] of storage lent for the draw buffers `draw_buffers`.
+    fn reclaim_draw_from(&mut self, draw_buffers: DrawBuffers) {
         if let Some(name) = self.fbos.lent.take() {
             let fb = self.renderer.take_framebuffer();
-            self.give_back(name, draw_buffer, fb);
+            self.give_back(name, &draw_buffers, fb);
         }
     }
 
@@ -1000,7 +1100,7 @@ impl Context {
         if self.fbos.lent.is_some() || self.framebuffer_status(name) != GL_FRAMEBUFFER_COMPLETE {
             return Ok(());
         }
-        let fb = self.assemble(name, self.state.draw_buffer)?;
+        let fb = self.assemble(name, &self.state.draw_buffers.clone())?;
         self.renderer.replace_framebuffer(fb);
         self.fbos.lent = Some(name);
         Ok(())
@@ -1040,8 +1140,7 @@ impl Context {
             return Err(invalid_framebuffer_operation(what));
         }
         let read_buffer = self.state.read_buffer;
-        let same_color = read == draw
-            && (read == 0 || self.fbos.lent.is_some() && read_buffer == self.state.draw_buffer);
+        let same_color = read == draw && (read == 0 || self.lent_read_color().is_some());
         if same_color {
             return f(self);
         }
@@ -1053,7 +1152,7 @@ impl Context {
                 .take()
                 .expect("the window's waits while an object draws")
         } else {
-            match self.assemble(read, read_buffer) {
+            match self.assemble(read, &DrawBuffers::one(read_buffer)) {
                 Ok(fb) => fb,
                 Err(e) => {
                     self.renderer.replace_framebuffer(held);
@@ -1068,7 +1167,7 @@ impl Context {
         if read == 0 {
             self.fbos.window = Some(source);
         } else {
-            self.give_back(read, read_buffer, source);
+            self.give_back(read, &DrawBuffers::one(read_buffer), source);
         }
         self.renderer.replace_framebuffer(held);
         self.lend_draw()?;
@@ -1362,10 +1461,10 @@ impl Context {
     /// draw buffer to the draw binding's, the read buffer to the read binding's (the
     /// window's wait in `window_buffers`).
     fn save_buffers(&mut self) {
-        let (d, r) = (self.state.draw_buffer, self.state.read_buffer);
+        let (d, r) = (self.state.draw_buffers, self.state.read_buffer);
         let mut window = self.fbos.window_buffers.unwrap_or((d, r));
         match self.fbos.object_mut(self.fbos.draw) {
-            Some(fbo) => fbo.draw_buffer = d,
+            Some(fbo) => fbo.draw_buffers = d,
             None => window.0 = d,
         }
         match self.fbos.object_mut(self.fbos.read) {
@@ -1380,17 +1479,17 @@ impl Context {
         let window = self
             .fbos
             .window_buffers
-            .unwrap_or((self.state.draw_buffer, self.state.read_buffer));
+            .unwrap_or((self.state.draw_buffers, self.state.read_buffer));
         let draw = self
             .fbos
             .object(self.fbos.draw)
-            .map_or(window.0, |f| f.draw_buffer);
+            .map_or(window.0, |f| f.draw_buffers);
         let read = self
             .fbos
             .object(self.fbos.read)
             .map_or(window.1, |f| f.read_buffer);
-        if self.state.draw_buffer != draw {
-            self.state.draw_buffer = draw;
+        if self.state.draw_buffers != draw {
+            self.state.draw_buffers = draw;
         }
         if self.state.read_buffer != read {
             self.state.read_buffer = read;
@@ -1431,12 +1530,13 @@ impl Context {
         }
     }
 
-    /// A draw buffer change while an object is drawn into: it draws into another
-    /// attachment now.
-    pub(super) fn object_draw_buffer_changed(&mut self, old: GLenum) {
+    /// A draw buffer change while an object is drawn into: it draws into other
+    /// attachments now.
+    pub(super) fn object_draw_buffer_changed(&mut self, old: DrawBuffers) {
         self.reclaim_draw_from(old);
+        let buffers = self.state.draw_buffers;
         if let Some(fbo) = self.fbos.object_mut(self.fbos.draw) {
-            fbo.draw_buffer = self.state.draw_buffer;
+            fbo.draw_buffers = buffers;
         }
         let _ = self.lend_draw();
     }

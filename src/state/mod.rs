@@ -40,6 +40,7 @@ use crate::renderer::Renderer;
 use crate::types::*;
 use crate::vertex::lighting::{Light, LightModel, Material, MAX_LIGHTS};
 use caps::Capabilities;
+pub use draw::{DrawBuffers, MAX_DRAW_BUFFERS};
 pub use error::{bad_enum, invalid_enum, invalid_operation, invalid_value, GlError, GlResult};
 use glam::Mat4;
 use immediate::Immediate;
@@ -204,8 +205,8 @@ pub struct State {
     pub polygon_offset: (f32, f32),
     /// glAlphaFunc, glBlend*, glLogicOp.
     pub color_ops: crate::fragment::blend::ColorState,
-    /// glDrawBuffer / glReadBuffer.
-    pub draw_buffer: GLenum,
+    /// glDrawBuffer(s) / glReadBuffer.
+    pub draw_buffers: draw::DrawBuffers,
     pub read_buffer: GLenum,
     /// glMapGrid1 / glMapGrid2 (GL_EVAL_BIT; the maps themselves are in the Context).
     pub grids: eval::Grids,
@@ -274,7 +275,7 @@ impl State {
             clip_planes: [[0.0; 4]; USER_PLANES],
             polygon_mode: [GL_FILL; 2],
             polygon_offset: (0.0, 0.0),
-            draw_buffer: buffer,
+            draw_buffers: draw::DrawBuffers::one(buffer),
             read_buffer: buffer,
             grids: Default::default(),
             accum_clear: [0.0; 4],
@@ -419,7 +420,7 @@ impl Context {
     pub fn new(visual: Visual) -> Self {
         let mut state = State::new(0, 0, visual.double_buffered);
         if visual.back_is_front {
-            state.draw_buffer = GL_BACK;
+            state.draw_buffers = draw::DrawBuffers::one(GL_BACK);
         }
         Context {
             state: Tracked::new(state),

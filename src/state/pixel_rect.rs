@@ -42,7 +42,7 @@ use super::{invalid_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::{
     GL_ALPHA_TEST, GL_BLEND, GL_COLOR, GL_COLOR_LOGIC_OP, GL_COLOR_SUM, GL_COPY, GL_DEPTH,
     GL_DEPTH_COMPONENT, GL_DEPTH_STENCIL_EXT, GL_DEPTH_TEST, GL_FLOAT, GL_FOG, GL_LIGHTING,
-    GL_NONE, GL_RENDER, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
+    GL_RENDER, GL_RGBA, GL_STENCIL, GL_STENCIL_INDEX, GL_STENCIL_TEST, GL_UNSIGNED_BYTE,
 };
 use crate::fragment::{to_unorm8, Fragments};
 use crate::framebuffer::quantize_fragment_depth;
@@ -517,7 +517,7 @@ impl Context {
         // `blit_copy_pixels` asks for (measured: a GL_NEVER depth test stops the copy).
         let reads_drawn = self
             .fbos
-            .reads_drawn(self.state.read_buffer, self.state.draw_buffer);
+            .reads_drawn(self.state.read_buffer, &self.state.draw_buffers);
         if r.zoom == [1.0, 1.0]
             && kind == CopyKind::Color
             && reads_drawn
@@ -654,7 +654,7 @@ impl Context {
         let s = &self.state;
         let on = |cap| s.caps.on(cap);
         let st = &s.stencil;
-        s.draw_buffer != GL_NONE
+        !s.draw_buffers.none()
             // Mesa draws the copy as a quad while an occlusion query counts.
             && !self.queries.counting()
             && s.pixel_transfer.color_is_identity()

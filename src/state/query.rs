@@ -329,7 +329,15 @@ impl Context {
             GL_MAX_COLOR_ATTACHMENTS => int(super::fbo::MAX_COLOR_ATTACHMENTS as i64),
             GL_MAX_SAMPLES => int(crate::framebuffer::Multisample::SAMPLES as i64),
             GL_INDEX_MODE | GL_STEREO => b(false),
-            GL_DRAW_BUFFER => int(s.draw_buffer.into()),
+            GL_DRAW_BUFFER => int(s.draw_buffers.first().into()),
+            GL_MAX_DRAW_BUFFERS_ARB => int(super::draw::MAX_DRAW_BUFFERS as i64),
+            GL_DRAW_BUFFER0_ARB..=GL_DRAW_BUFFER15_ARB => {
+                let i = (pname - GL_DRAW_BUFFER0_ARB) as usize;
+                match s.draw_buffers.0.get(i) {
+                    Some(&b) => int(b.into()),
+                    None => return bad_enum("glGet pname", pname),
+                }
+            }
             GL_READ_BUFFER => int(s.read_buffer.into()),
             GL_AUX_BUFFERS => int(0),
             GL_POINT_SIZE => floats(&[s.point_size]),

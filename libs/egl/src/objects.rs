@@ -241,7 +241,7 @@ pub fn color_copy(
     let mut out = Framebuffer::new(width, height, 0, 0).ok_or(EGL_BAD_ALLOC)?;
     let copy = |out: &mut Framebuffer, fb: &Framebuffer| -> Result<(), EGLint> {
         if (fb.width, fb.height) == (width, height) {
-            let pixels = fb.resolved(ColorBuffer::Back).map_err(|_| EGL_BAD_ALLOC)?;
+            let pixels = fb.resolved(ColorBuffer::BACK).map_err(|_| EGL_BAD_ALLOC)?;
             out.color.copy_from_slice(&pixels);
         }
         Ok(())
