@@ -3,6 +3,8 @@
 #define EGL_COMMON_H
 
 #include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <string.h>
 
 /* The first pbuffer / desktop GL config eglChooseConfig gives with exactly RGBA 8888,
  * `depth` depth bits, `stencil` stencil bits and no samples (Mesa also offers 10-bit
@@ -29,6 +31,31 @@ static inline EGLConfig egl_rgba8_config(EGLDisplay dpy, EGLint depth, EGLint st
             return configs[i];
     }
     return NULL;
+}
+
+/* The device platform's device (EGL_EXT_device_enumeration): the first eglQueryDevicesEXT
+ * lists, or the software one (EGL_MESA_device_software) where Mesa lists hardware devices
+ * too; NULL when none is listed, the functions are missing or a device's EGL_EXTENSIONS
+ * string cannot be had. *count: how many were listed (0 when eglQueryDevicesEXT failed). */
+static inline EGLDeviceEXT egl_software_device(EGLint *count)
+{
+    PFNEGLQUERYDEVICESEXTPROC query_devices =
+        (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
+    PFNEGLQUERYDEVICESTRINGEXTPROC query_device_string =
+        (PFNEGLQUERYDEVICESTRINGEXTPROC)eglGetProcAddress("eglQueryDeviceStringEXT");
+    EGLDeviceEXT devices[8];
+    *count = 0;
+    if (!query_devices || !query_device_string || !query_devices(8, devices, count))
+        return NULL;
+    EGLDeviceEXT chosen = *count > 0 ? devices[0] : NULL;
+    for (EGLint i = 0; i < *count; i++) {
+        const char *ext = query_device_string(devices[i], EGL_EXTENSIONS);
+        if (!ext)
+            return NULL;
+        if (strstr(ext, "EGL_MESA_device_software"))
+            chosen = devices[i];
+    }
+    return chosen;
 }
 
 #endif

@@ -47,23 +47,9 @@ static EGLDisplay open_display(const char *platform)
         return EGL_NO_DISPLAY;
     if (strcmp(platform, "surfaceless") == 0)
         return get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
-    PFNEGLQUERYDEVICESEXTPROC query_devices =
-        (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
-    PFNEGLQUERYDEVICESTRINGEXTPROC query_device_string =
-        (PFNEGLQUERYDEVICESTRINGEXTPROC)eglGetProcAddress("eglQueryDeviceStringEXT");
-    if (!query_devices || !query_device_string)
-        return EGL_NO_DISPLAY;
-    EGLDeviceEXT devices[8];
     EGLint count = 0;
-    check(query_devices(8, devices, &count) && count > 0, "eglQueryDevicesEXT");
-    /* Mesa may list hardware devices too: take its software one, else the first. */
-    EGLDeviceEXT chosen = count > 0 ? devices[0] : NULL;
-    for (EGLint i = 0; i < count; i++) {
-        const char *ext = query_device_string(devices[i], EGL_EXTENSIONS);
-        check(ext != NULL, "eglQueryDeviceStringEXT(EGL_EXTENSIONS)");
-        if (ext && strstr(ext, "EGL_MESA_device_software"))
-            chosen = devices[i];
-    }
+    EGLDeviceEXT chosen = egl_software_device(&count);
+    check(chosen != NULL, "eglQueryDevicesEXT, eglQueryDeviceStringEXT(EGL_EXTENSIONS)");
     fprintf(stderr, "devices: %d\n", count);
     return get_platform_display(EGL_PLATFORM_DEVICE_EXT, chosen, NULL);
 }

@@ -48,7 +48,7 @@ mod support;
 
 use image::RgbaImage;
 use std::fmt::Write as _;
-use std::fs::{self, File};
+use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Duration;
@@ -59,7 +59,6 @@ const RUN_TIMEOUT: Duration = Duration::from_secs(120);
 
 /// Where everything lives.
 struct Paths {
-    manifest: PathBuf,
     sources: PathBuf,
     reference: PathBuf,
     /// Scratch folder for binaries and images.
@@ -80,7 +79,6 @@ impl Paths {
             work: tmp.join("c_tests"),
             failures: target.join("c_test_failures"),
             lib_dir,
-            manifest,
         }
     }
 }
@@ -510,33 +508,13 @@ fn test_scene(paths: &Paths, scene: &str, mesa: bool) -> Report {
 
 /// Compiles `c_tests/scene.c` for one implementation; returns the executable.
 fn build(paths: &Paths, scene: &str, flavour: Build) -> Result<PathBuf, String> {
-    let (suffix, extra): (&str, Vec<String>) = match flavour {
-        Build::Softgl => (
-            "softgl",
-            vec![
-                format!("-I{}", paths.manifest.join("include").display()),
-                format!("-L{}", paths.lib_dir.display()),
-            ],
-        ),
-        Build::Mesa => ("mesa", Vec::new()),
+    let (suffix, softgl_lib) = match flavour {
+        Build::Softgl => ("softgl", Some(paths.lib_dir.as_path())),
+        Build::Mesa => ("mesa", None),
     };
     let exe = paths.work.join(format!("{scene}_{suffix}"));
     let source = paths.sources.join(format!("{scene}.c"));
-    let output = Command::new("cc")
-        .args(["-std=c99", "-Wall", "-Werror"])
-        .args(&extra)
-        .arg(&source)
-        .args(["-lOSMesa", "-lm", "-o"])
-        .arg(&exe)
-        .output()
-        .map_err(|e| format!("cannot run cc: {e}"))?;
-    if !output.status.success() {
-        return Err(format!(
-            "cc failed for {} ({suffix} build):\n{}",
-            source.display(),
-            String::from_utf8_lossy(&output.stderr)
-        ));
-    }
+    build_scene(&source, &exe, softgl_lib)?;
     Ok(exe)
 }
 
@@ -549,45 +527,18 @@ fn run(
     lib_dir: Option<&Path>,
 ) -> Result<Output, String> {
     let stem = paths.work.join(format!("{scene}_{tag}"));
-    let image_path = stem.with_extension("pam");
-    let stdout_path = stem.with_extension("stdout");
-    let stderr_path = stem.with_extension("stderr");
-    let raw_path = stem.with_extension("raw");
-    let _ = fs::remove_file(&image_path);
-    let _ = fs::remove_file(&raw_path);
-    let create =
-        |p: &Path| File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()));
-
-    let mut command = Command::new(exe);
-    command
-        .arg(&image_path)
-        .env("CT_RAW", &raw_path)
-        .stdin(Stdio::null())
-        .stdout(create(&stdout_path)?)
-        .stderr(create(&stderr_path)?);
-    match lib_dir {
-        Some(dir) => command.env("LD_LIBRARY_PATH", dir),
-        None => command.env_remove("LD_LIBRARY_PATH"),
-    };
-    let mut child = command
-        .spawn()
-        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
-    let status = wait_with_timeout(&mut child, RUN_TIMEOUT)
+    let files = run_scene(exe, &stem, lib_dir, RUN_TIMEOUT)
         .map_err(|e| format!("{} ({tag}) {e}", exe.display()))?;
-    let stdout = fs::read_to_string(&stdout_path).unwrap_or_default();
-    if !status.success() {
-        let stderr = fs::read_to_string(&stderr_path).unwrap_or_default();
-        return Err(format!(
-            "{} ({tag}) failed: {status}\nstderr:\n{stderr}",
-            exe.display()
-        ));
-    }
-    let image = read_image(&image_path)?;
-    let raw = match fs::read(&raw_path) {
+    let image = read_image(&files.image)?;
+    let raw = match fs::read(&files.raw) {
         Ok(bytes) => parse_raw(&bytes).map_err(|e| format!("{} ({tag}): {e}", exe.display()))?,
         Err(_) => Vec::new(),
     };
-    Ok(Output { image, stdout, raw })
+    Ok(Output {
+        image,
+        stdout: files.stdout,
+        raw,
+    })
 }
 
 /// The committed reference: `scene.png` and `scene.txt` (missing = empty stdout).

@@ -12,6 +12,23 @@
 //!   no pixel off (a channel differing by more than 1 of 255, as `tests/c_tests.rs`).
 //! - `errors.c`, on both platforms: the error of each bad call, which must equal Mesa's
 //!   (calls where Mesa's error is not the spec's print to stderr and are not compared).
+//! - The `c_tests/` scenes that need no more of OSMesa than `ct_open` (all but
+//!   `NOT_ON_EGL` and those whose source names OSMesa), each built with
+//!   `egl_tests/osmesa_on_egl.c` (ct_open's OSMesa calls on an EGL pbuffer;
+//!   `OSMESA_ON_EGL_PLATFORM` picks the surfaceless or the device platform) and run on
+//!   softgl's EGL on both platforms. On each, the image, stdout and raw records must be
+//!   byte for byte those of the same scene built and run on softgl's libOSMesa as
+//!   `tests/c_tests.rs` does (any byte off fails, with the count of differing pixels and
+//!   `<scene>_<platform>.vs_osmesa.{actual,expected,diff}.png` in the scratch folder);
+//!   and on Mesa's EGL on both platforms, stdout must equal softgl's and the image have
+//!   no more pixels off than the scene's OSMesa figure in
+//!   `tests/reference/pixels_off.tsv`. Measured (Mesa 22.3): 126 scenes built; on each
+//!   platform all 126 identical to softgl's OSMesa, all 126 as Mesa's EGL, 117 with 0
+//!   pixels off and 9 at their OSMesa figures (none of the 126 writes raw records today).
+//!   The one difference found was the default GL_DRAW_BUFFER / GL_READ_BUFFER (GL_BACK
+//!   on an EGL pbuffer, which is always back-buffered, in Mesa's EGL too; GL_FRONT on an
+//!   OSMesa buffer): the shim gives a context OSMesa's GL_FRONT the first time it is made
+//!   current.
 //!
 //! - `x11_window.c`, under a private Xvfb, once with eglGetDisplay(Display *) and once
 //!   with eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR): a window surface on an X window of
@@ -367,15 +384,23 @@ fn errors_match_mesa() {
 /// libOpenGL does not.
 const NOT_ON_EGL: &[&str] = &["suffixed_names"];
 
-/// Every c_tests scene (but [`NOT_ON_EGL`]) that needs no more of OSMesa than `c_tests/common.h`'s ct_open
-/// (RGBA, read back with glReadPixels), built with `egl_tests/osmesa_on_egl.c` (those
-/// OSMesa calls on an EGL pbuffer) and run on softgl's EGL and on Mesa's: the same
-/// stdout, and no more pixels off than the scene has through OSMesa
-/// (`tests/reference/pixels_off.tsv`).
+/// The headless platforms `egl_tests/osmesa_on_egl.c` opens its display on (its
+/// `OSMESA_ON_EGL_PLATFORM`).
+const SCENE_PLATFORMS: [&str; 2] = ["surfaceless", "device"];
+
+/// Every c_tests scene (but [`NOT_ON_EGL`]) that needs no more of OSMesa than
+/// `c_tests/common.h`'s ct_open (RGBA, read back with glReadPixels), built with
+/// `egl_tests/osmesa_on_egl.c` (those OSMesa calls on an EGL pbuffer) and run on softgl's
+/// EGL on the surfaceless and the device platform. Each run must give what the same
+/// scene gives through softgl's libOSMesa (built and run as `tests/c_tests.rs` does):
+/// byte for byte the same image, stdout and raw records. Each is also run on Mesa's EGL
+/// on both platforms: the same stdout, and no more pixels off than the scene has through
+/// OSMesa (`tests/reference/pixels_off.tsv`).
 #[test]
-fn c_scenes_on_egl_match_mesa() {
+fn c_scenes_on_egl_match_osmesa_and_mesa() {
     let Some(setup) = setup() else { return };
     let mesa = mesa_available();
+    let lib = support::lib_dir();
     let table = manifest().join("tests/reference/pixels_off.tsv");
     let shim = manifest().join("egl_tests/osmesa_on_egl.c");
     let mut scenes: Vec<PathBuf> = std::fs::read_dir(manifest().join("c_tests"))
@@ -389,72 +414,159 @@ fn c_scenes_on_egl_match_mesa() {
         })
         .collect();
     scenes.sort();
-    let (mut compared, mut exact, mut failures) = (0, 0, Vec::new());
+    // Per platform: scenes identical to OSMesa's, compared with Mesa, with 0 pixels off.
+    let (mut identical, mut compared, mut exact) = ([0; 2], [0; 2], [0; 2]);
+    let mut failures = Vec::new();
     for source in &scenes {
         let scene = source
             .file_stem()
             .expect("a name")
             .to_string_lossy()
             .into_owned();
-        let Some(exe) = build(
-            &setup,
-            &format!("scene_{scene}"),
-            &[source.clone(), shim.clone()],
-            &[],
-        ) else {
+        let name = format!("scene_{scene}");
+        let Some(exe) = build(&setup, &name, &[source.clone(), shim.clone()], &[]) else {
             return;
         };
-        let image = |tag: &str| setup.work.join(format!("scene_{scene}.{tag}.pam"));
-        let (softgl_image, mesa_image) = (image("softgl"), image("mesa"));
-        let softgl = match run(
-            &setup,
-            &exe,
-            &[softgl_image.to_str().expect("UTF-8")],
-            Vendor::Softgl,
-        ) {
-            Ok(run) => run,
+        let osmesa_exe = setup.work.join(format!("{name}_osmesa"));
+        let osmesa = support::build_scene(source, &osmesa_exe, Some(&lib)).and_then(|()| {
+            support::run_scene(&osmesa_exe, &osmesa_exe, Some(&lib), RUN_TIMEOUT)
+                .map_err(|e| format!("on softgl's OSMesa {e}"))
+        });
+        let osmesa = match osmesa {
+            Ok(files) => files,
             Err(e) => {
                 failures.push(format!("{scene}: {e}"));
                 continue;
             }
         };
-        if !mesa {
-            continue;
-        }
-        let Some(expected) = run_mesa(&setup, &exe, &[mesa_image.to_str().expect("UTF-8")]) else {
-            continue;
-        };
-        compared += 1;
-        if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
-            failures.push(format!("{scene}: stdout differs at {d}"));
-        }
-        let (a, e) = match (
-            support::read_image(&softgl_image),
-            support::read_image(&mesa_image),
-        ) {
-            (Ok(a), Ok(e)) => (a, e),
-            (a, e) => {
-                failures.push(format!("{scene}: no image: {:?} {:?}", a.err(), e.err()));
+        let mut line = format!("egl scene {scene}:");
+        for (i, platform) in SCENE_PLATFORMS.into_iter().enumerate() {
+            let image = |tag: &str| setup.work.join(format!("{name}_{platform}.{tag}.pam"));
+            let (softgl_image, mesa_image) = (image("softgl"), image("mesa"));
+            let raw = setup.work.join(format!("{name}_{platform}.softgl.raw"));
+            let _ = std::fs::remove_file(&raw);
+            let env = [
+                ("OSMESA_ON_EGL_PLATFORM", Some(platform)),
+                ("CT_RAW", Some(raw.to_str().expect("UTF-8"))),
+            ];
+            let args = [softgl_image.to_str().expect("UTF-8")];
+            let softgl = match run_with(&setup, &exe, &args, Vendor::Softgl, None, &env) {
+                Ok(run) => run,
+                Err(e) => {
+                    failures.push(format!("{scene} {platform}: {e}"));
+                    continue;
+                }
+            };
+            let egl = (&softgl, softgl_image.as_path(), raw.as_path());
+            match identical_to_osmesa(&setup, (&name, platform), egl, &osmesa) {
+                Ok(()) => {
+                    identical[i] += 1;
+                    line.push_str(&format!(" {platform} identical to OSMesa,"));
+                }
+                Err(e) => {
+                    line.push_str(&format!(" {platform} NOT identical to OSMesa,"));
+                    failures.push(format!("{scene} {platform}: {e}"));
+                }
+            }
+            if !mesa {
                 continue;
             }
-        };
-        let (off, total) = support::count_off(&a, &e);
-        let allowed = support::recorded_off(&table, &scene);
-        println!(
-            "egl scene {scene}: {off} of {total} pixels off vs Mesa (OSMesa's figure {allowed})"
-        );
-        exact += usize::from(off == 0);
-        if off > allowed || a.dimensions() != e.dimensions() {
-            failures.push(format!(
-                "{scene}: {off} of {total} pixels off vs Mesa, {allowed} recorded"
-            ));
+            let env = [("OSMESA_ON_EGL_PLATFORM", Some(platform))];
+            let args = [mesa_image.to_str().expect("UTF-8")];
+            let expected = match run_with(&setup, &exe, &args, Vendor::Mesa, None, &env) {
+                Ok(run) => run,
+                Err(e) => {
+                    eprintln!("egl scene {scene} {platform}: Mesa comparison SKIPPED: Mesa's EGL failed: {e}");
+                    continue;
+                }
+            };
+            compared[i] += 1;
+            if let Some(d) = first_difference(&softgl.stdout, &expected.stdout) {
+                failures.push(format!(
+                    "{scene} {platform}: stdout differs from Mesa's at {d}"
+                ));
+            }
+            let (a, e) = match (
+                support::read_image(&softgl_image),
+                support::read_image(&mesa_image),
+            ) {
+                (Ok(a), Ok(e)) => (a, e),
+                (a, e) => {
+                    failures.push(format!(
+                        "{scene} {platform}: no image: {:?} {:?}",
+                        a.err(),
+                        e.err()
+                    ));
+                    continue;
+                }
+            };
+            let (off, total) = support::count_off(&a, &e);
+            let allowed = support::recorded_off(&table, &scene);
+            line.push_str(&format!(" {off} of {total} pixels off vs Mesa,"));
+            exact[i] += usize::from(off == 0);
+            if off > allowed || a.dimensions() != e.dimensions() {
+                failures.push(format!(
+                    "{scene} {platform}: {off} of {total} pixels off vs Mesa, {allowed} recorded"
+                ));
+            }
         }
+        let allowed = support::recorded_off(&table, &scene);
+        println!("{} (OSMesa's figure {allowed})", line.trim_end_matches(','));
     }
-    println!(
-        "egl scenes: {} built, {compared} compared with Mesa's EGL, {exact} with 0 pixels off",
-        scenes.len()
-    );
+    println!("egl scenes: {} built", scenes.len());
+    for (i, platform) in SCENE_PLATFORMS.into_iter().enumerate() {
+        println!(
+            "egl scenes {platform}: {} identical to softgl's OSMesa, {} compared with Mesa's EGL, {} with 0 pixels off",
+            identical[i], compared[i], exact[i]
+        );
+    }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Whether a scene's run on softgl's EGL (its stdout, image and raw records) is byte
+/// for byte its run on softgl's OSMesa; Err says how not, with the count of differing
+/// pixels, and writes `<name>_<platform>.vs_osmesa.{actual,expected,diff}.png` (diff: the
+/// differing pixels red) into the scratch folder.
+fn identical_to_osmesa(
+    setup: &Setup,
+    (name, platform): (&str, &str),
+    (run, image, raw): (&Run, &Path, &Path),
+    osmesa: &support::SceneFiles,
+) -> Result<(), String> {
+    let mut why = Vec::new();
+    if let Some(d) = first_difference(&run.stdout, &osmesa.stdout) {
+        why.push(format!(
+            "stdout differs at {d} (softgl: EGL, Mesa: softgl's OSMesa)"
+        ));
+    }
+    if std::fs::read(raw).ok() != std::fs::read(&osmesa.raw).ok() {
+        why.push("raw records differ".to_string());
+    }
+    let a = support::read_image(image)?;
+    let e = support::read_image(&osmesa.image)?;
+    let (differ, total) = support::count_off_by(&a, &e, 0);
+    if differ != 0 || a.dimensions() != e.dimensions() {
+        let file = |what: &str| {
+            setup
+                .work
+                .join(format!("{name}_{platform}.vs_osmesa.{what}.png"))
+        };
+        let _ = a.save(file("actual"));
+        let _ = e.save(file("expected"));
+        let _ = support::diff_image_by(&a, &e, 0).save(file("diff"));
+        why.push(format!(
+            "{differ} of {total} pixels differ from softgl's OSMesa ({}x{} vs {}x{}); see {}",
+            a.width(),
+            a.height(),
+            e.width(),
+            e.height(),
+            file("{actual,expected,diff}").display()
+        ));
+    }
+    match why.is_empty() {
+        true => Ok(()),
+        false => Err(why.join("; ")),
+    }
 }
 
 /// What an X11 program's test needs: `egl_tests/<program>.c` built with `libs` and

@@ -53,13 +53,100 @@ pub fn wait_with_timeout(
     }
 }
 
+/// Compiles the OSMesa program `source` (a `c_tests/` scene) into `exe` as
+/// `tests/c_tests.rs` does: `cc -std=c99 -Wall -Werror source -lOSMesa -lm`, against
+/// softgl's `include/` and the libOSMesa in `softgl_lib` (Some), or against the system
+/// headers and Mesa's libOSMesa (None).
+pub fn build_scene(source: &Path, exe: &Path, softgl_lib: Option<&Path>) -> Result<(), String> {
+    let mut command = Command::new("cc");
+    command.args(["-std=c99", "-Wall", "-Werror"]);
+    if let Some(lib) = softgl_lib {
+        let include = Path::new(env!("CARGO_MANIFEST_DIR")).join("include");
+        command
+            .arg(format!("-I{}", include.display()))
+            .arg(format!("-L{}", lib.display()));
+    }
+    let output = command
+        .arg(source)
+        .args(["-lOSMesa", "-lm", "-o"])
+        .arg(exe)
+        .output()
+        .map_err(|e| format!("cannot run cc: {e}"))?;
+    if !output.status.success() {
+        let build = if softgl_lib.is_some() {
+            "softgl"
+        } else {
+            "mesa"
+        };
+        return Err(format!(
+            "cc failed for {} ({build} build):\n{}",
+            source.display(),
+            String::from_utf8_lossy(&output.stderr)
+        ));
+    }
+    Ok(())
+}
+
+/// What a scene's run left: its stdout, and the paths of the image and the raw records
+/// it was told to write (the raw file exists only when it wrote one).
+pub struct SceneFiles {
+    pub stdout: String,
+    pub image: PathBuf,
+    pub raw: PathBuf,
+}
+
+/// Runs scene program `exe` as `tests/c_tests.rs` does: the image to `<stem>.pam`
+/// (`argv[1]`), raw records to `<stem>.raw` (`CT_RAW`), stdout and stderr to
+/// `<stem>.stdout` and `<stem>.stderr`, `LD_LIBRARY_PATH` set to `lib_dir` (None: unset),
+/// killed after `timeout`. Err, with its stderr, when it fails.
+pub fn run_scene(
+    exe: &Path,
+    stem: &Path,
+    lib_dir: Option<&Path>,
+    timeout: Duration,
+) -> Result<SceneFiles, String> {
+    let [image, raw, stdout_path, stderr_path] =
+        ["pam", "raw", "stdout", "stderr"].map(|e| stem.with_extension(e));
+    let _ = fs::remove_file(&image);
+    let _ = fs::remove_file(&raw);
+    let create =
+        |p: &Path| fs::File::create(p).map_err(|e| format!("cannot create {}: {e}", p.display()));
+    let mut command = Command::new(exe);
+    command
+        .arg(&image)
+        .env("CT_RAW", &raw)
+        .stdin(Stdio::null())
+        .stdout(create(&stdout_path)?)
+        .stderr(create(&stderr_path)?);
+    match lib_dir {
+        Some(dir) => command.env("LD_LIBRARY_PATH", dir),
+        None => command.env_remove("LD_LIBRARY_PATH"),
+    };
+    let mut child = command
+        .spawn()
+        .map_err(|e| format!("cannot run {}: {e}", exe.display()))?;
+    let status = wait_with_timeout(&mut child, timeout)?;
+    if !status.success() {
+        let stderr = fs::read_to_string(&stderr_path).unwrap_or_default();
+        return Err(format!("failed: {status}\nstderr:\n{stderr}"));
+    }
+    let stdout = fs::read_to_string(&stdout_path).unwrap_or_default();
+    Ok(SceneFiles { stdout, image, raw })
+}
+
 /// Off pixels and the pixel count of the union of both images' areas.
 pub fn count_off(a: &RgbaImage, e: &RgbaImage) -> (u64, u64) {
+    count_off_by(a, e, CHANNEL_TOLERANCE)
+}
+
+/// [`count_off`] with a channel allowed to differ by `tolerance` (0: any byte differing
+/// makes the pixel off).
+pub fn count_off_by(a: &RgbaImage, e: &RgbaImage, tolerance: u8) -> (u64, u64) {
     let (width, height) = (a.width().max(e.width()), a.height().max(e.height()));
     let mut off = 0;
     for y in 0..height {
         for x in 0..width {
-            off += u64::from(pixel_off(a, e, x, y));
+            off += u64::from(pixel_off_by(a, e, x, y, tolerance));
         }
     }
     (off, u64::from(width) * u64::from(height))
@@ -167,11 +254,16 @@ pub fn parse_netpbm(bytes: &[u8]) -> Result<RgbaImage, String> {
 
 /// True when the pixel differs by more than the tolerance, or exists in only one image.
 pub fn pixel_off(a: &RgbaImage, e: &RgbaImage, x: u32, y: u32) -> bool {
+    pixel_off_by(a, e, x, y, CHANNEL_TOLERANCE)
+}
+
+/// [`pixel_off`] with a channel allowed to differ by `tolerance`.
+pub fn pixel_off_by(a: &RgbaImage, e: &RgbaImage, x: u32, y: u32, tolerance: u8) -> bool {
     match (a.get_pixel_checked(x, y), e.get_pixel_checked(x, y)) {
         (Some(pa), Some(pe)) => {
             pa.0.iter()
                 .zip(pe.0)
-                .any(|(&ca, ce)| ca.abs_diff(ce) > CHANNEL_TOLERANCE)
+                .any(|(&ca, ce)| ca.abs_diff(ce) > tolerance)
         }
         _ => true,
     }
@@ -179,10 +271,15 @@ pub fn pixel_off(a: &RgbaImage, e: &RgbaImage, x: u32, y: u32) -> bool {
 
 /// Off pixels in red over a dimmed grey copy of the expected image.
 pub fn diff_image(actual: &RgbaImage, expected: &RgbaImage) -> RgbaImage {
+    diff_image_by(actual, expected, CHANNEL_TOLERANCE)
+}
+
+/// [`diff_image`] with a channel allowed to differ by `tolerance`.
+pub fn diff_image_by(actual: &RgbaImage, expected: &RgbaImage, tolerance: u8) -> RgbaImage {
     let width = actual.width().max(expected.width());
     let height = actual.height().max(expected.height());
     RgbaImage::from_fn(width, height, |x, y| {
-        if pixel_off(actual, expected, x, y) {
+        if pixel_off_by(actual, expected, x, y, tolerance) {
             return Rgba([255, 0, 0, 255]);
         }
         let [r, g, b, _] = expected.get_pixel(x, y).0;
