@@ -526,13 +526,21 @@ fn c_scenes_on_egl_match_osmesa_and_mesa() {
 /// Whether a scene's run on softgl's EGL (its stdout, image and raw records) is byte
 /// for byte its run on softgl's OSMesa; Err says how not, with the count of differing
 /// pixels, and writes `<name>_<platform>.vs_osmesa.{actual,expected,diff}.png` (diff: the
-/// differing pixels red) into the scratch folder.
+/// differing pixels red) into the scratch folder, where an earlier run's are removed.
 fn identical_to_osmesa(
     setup: &Setup,
     (name, platform): (&str, &str),
     (run, image, raw): (&Run, &Path, &Path),
     osmesa: &support::SceneFiles,
 ) -> Result<(), String> {
+    let file = |what: &str| {
+        setup
+            .work
+            .join(format!("{name}_{platform}.vs_osmesa.{what}.png"))
+    };
+    for what in ["actual", "expected", "diff"] {
+        let _ = std::fs::remove_file(file(what)); // an earlier run's
+    }
     let mut why = Vec::new();
     if let Some(d) = first_difference(&run.stdout, &osmesa.stdout) {
         why.push(format!(
@@ -546,11 +554,6 @@ fn identical_to_osmesa(
     let e = support::read_image(&osmesa.image)?;
     let (differ, total) = support::count_off_by(&a, &e, 0);
     if differ != 0 || a.dimensions() != e.dimensions() {
-        let file = |what: &str| {
-            setup
-                .work
-                .join(format!("{name}_{platform}.vs_osmesa.{what}.png"))
-        };
         let _ = a.save(file("actual"));
         let _ = e.save(file("expected"));
         let _ = support::diff_image_by(&a, &e, 0).save(file("diff"));
