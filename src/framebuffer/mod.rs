@@ -754,6 +754,13 @@ mod tests {
         fb.swap_buffers();
         assert_eq!(fb.front(), &[[1, 2, 3, 4]]);
         assert_eq!(fb.color[0], [1, 2, 3, 4]);
+        // Drawing to the front: a swap still shows the back buffer.
+        fb.color[0] = [5; 4];
+        fb.select_color(ColorBuffer::FRONT);
+        fb.color[0] = [7; 4];
+        fb.swap_buffers();
+        assert_eq!(fb.front(), &[[5; 4]]);
+        assert_eq!(fb.color_buffer(ColorBuffer::BACK), &[[5; 4]]);
     }
 
     #[test]
