@@ -140,9 +140,16 @@ static inline void bench_save(const char *path, int width, int height)
 
 /* setup runs once after the context is current; draw renders one frame
  * (bench_main clears before and calls glFinish after). */
-static inline int bench_main(int argc, char **argv, void (*setup)(int width, int height),
-                             void (*draw)(void))
+/* How a frame ends in bench_main_ending: glFinish (as bench_main), nothing (frames
+ * drawn back to back, as a program that never waits does; one glFinish after the
+ * last), or a glReadPixels of the whole frame (as an off-screen renderer reads each). */
+enum bench_frame_end { BENCH_FINISH, BENCH_BACK_TO_BACK, BENCH_READ_BACK };
+
+static inline int bench_main_ending(int argc, char **argv,
+                                    void (*setup)(int width, int height),
+                                    void (*draw)(void), enum bench_frame_end end)
 {
+    GLubyte *frame = NULL;
     int width, height, frames, i;
     double start;
     const char *renderer, *version;
@@ -160,6 +167,8 @@ static inline int bench_main(int argc, char **argv, void (*setup)(int width, int
         bench_die("WIDTH, HEIGHT and FRAMES must be positive");
 
     win = bench_open(width, height);
+    if (end == BENCH_READ_BACK)
+        frame = (GLubyte *)bench_alloc((size_t)width * (size_t)height * 4);
     renderer = (const char *)glGetString(GL_RENDERER);
     version = (const char *)glGetString(GL_VERSION);
     printf("renderer=%s\nversion=%s\n", renderer ? renderer : "?", version ? version : "?");
@@ -173,8 +182,13 @@ static inline int bench_main(int argc, char **argv, void (*setup)(int width, int
         }
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         draw();
-        glFinish();
+        if (end == BENCH_FINISH)
+            glFinish();
+        else if (end == BENCH_READ_BACK)
+            glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, frame);
     }
+    if (end == BENCH_BACK_TO_BACK)
+        glFinish();
     if (frames == 1)
         printf("first_frame_ms=%.3f\n", bench_now_ms() - start);
     else
@@ -185,7 +199,14 @@ static inline int bench_main(int argc, char **argv, void (*setup)(int width, int
         printf("gl_error=0x%04X\n", error);
     bench_save(argv[4], width, height);
     bench_close(&win);
+    free(frame);
     return 0;
+}
+
+static inline int bench_main(int argc, char **argv, void (*setup)(int width, int height),
+                             void (*draw)(void))
+{
+    return bench_main_ending(argc, argv, setup, draw, BENCH_FINISH);
 }
 
 /* ---- perspective, lights, materials ---------------------------------- */
@@ -297,27 +318,38 @@ static inline int bench_sphere_triangles(const bench_sphere *s)
     return 2 * s->slices * s->stacks;
 }
 
-/* Draws the sphere in immediate mode (glNormal3f/glVertex3f). strip_rgb is
- * NULL or holds one colour (3 floats) per strip, set with glColor3fv before
- * the strip's glBegin. */
-static inline void bench_sphere_draw(const bench_sphere *s, const GLfloat *strip_rgb)
+/* Draws the sphere in immediate mode (glNormal3f/glVertex3f), each strip a glBegin of
+ * `mode` (GL_TRIANGLE_STRIP, or GL_QUAD_STRIP: the same vertices, a quad per pair).
+ * strip_rgb is NULL or holds one colour (3 floats) per strip, set with glColor3fv
+ * before the strip's glBegin; with vertex_colors each vertex gets a glColor3f of its
+ * own (from its normal). */
+static inline void bench_sphere_draw_as(const bench_sphere *s, GLenum mode,
+                                        const GLfloat *strip_rgb, int vertex_colors)
 {
-    int i, j, ring = s->slices + 1;
+    int i, j, k, ring = s->slices + 1;
     for (i = 0; i < s->stacks; i++) {
         const GLfloat *top = s->normals + 3 * i * ring;
         const GLfloat *bottom = top + 3 * ring;
         if (strip_rgb)
             glColor3fv(strip_rgb + 3 * i);
-        glBegin(GL_TRIANGLE_STRIP);
+        glBegin(mode);
         for (j = 0; j < ring; j++) {
-            const GLfloat *a = top + 3 * j, *b = bottom + 3 * j;
-            glNormal3f(a[0], a[1], a[2]);
-            glVertex3f(a[0], a[1], a[2]);
-            glNormal3f(b[0], b[1], b[2]);
-            glVertex3f(b[0], b[1], b[2]);
+            const GLfloat *v[2] = {top + 3 * j, bottom + 3 * j};
+            for (k = 0; k < 2; k++) {
+                const GLfloat *n = v[k];
+                if (vertex_colors)
+                    glColor3f(0.5f + 0.5f * n[0], 0.5f + 0.5f * n[1], 0.5f - 0.5f * n[2]);
+                glNormal3f(n[0], n[1], n[2]);
+                glVertex3f(n[0], n[1], n[2]);
+            }
         }
         glEnd();
     }
+}
+
+static inline void bench_sphere_draw(const bench_sphere *s, const GLfloat *strip_rgb)
+{
+    bench_sphere_draw_as(s, GL_TRIANGLE_STRIP, strip_rgb, 0);
 }
 
 /* A grid of cols x rows spheres (radius 0.8 by glScalef, so GL_NORMALIZE

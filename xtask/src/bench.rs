@@ -132,6 +132,27 @@ const SCENES: &[Scene] = &[
         python: None,
     },
     Scene {
+        name: "quad_strips",
+        what: "2400 lit GL_QUAD_STRIPs of 100 vertices, frames back to back (no glFinish)",
+        frames: (11, 4),
+        softpipe_frames: (2, 2),
+        python: None,
+    },
+    Scene {
+        name: "quad_strips_color",
+        what: "quad_strips with glColor per vertex, GL_FLAT, GL_COLOR_MATERIAL",
+        frames: (11, 4),
+        softpipe_frames: (2, 2),
+        python: None,
+    },
+    Scene {
+        name: "quad_strips_read",
+        what: "quad_strips with each frame read back (glReadPixels)",
+        frames: (11, 4),
+        softpipe_frames: (2, 2),
+        python: None,
+    },
+    Scene {
         name: "startup",
         what: "whole process: context, one lit sphere at 320x240, readback, exit",
         frames: (20, 10),
