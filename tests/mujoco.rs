@@ -1,6 +1,8 @@
 //! MuJoCo as a real client (#15): the scenes of `tests/mujoco/scenes.py` (a checker
 //! textured floor, shadows, a reflective floor, transparent geoms, a skybox, the text
-//! overlay, and one scene at MuJoCo's default multisampling), rendered off-screen by
+//! overlay, one scene at MuJoCo's default multisampling, and, where `gymnasium[mujoco]`
+//! is installed, a gymnasium environment's own render(): HalfCheetah-v5's colour and
+//! depth through its MujocoRenderer), rendered off-screen by
 //! `tests/mujoco/render.py` with `MUJOCO_GL=osmesa`: mujoco.Renderer's colour, depth
 //! and segmentation passes, and the low-level mjr_render / mjr_overlay / mjr_readPixels
 //! API. Each scene runs in its own process four times:

@@ -186,17 +186,39 @@ def render_with_renderer(model, data, scene, outdir, gl):
         renderer.update_scene(data, camera=camera)
         image = renderer.render()
         gl.check(what)
-        if what == "color":
-            path = os.path.join(outdir, "color.png")
-            write_png(path, image)
-        elif what == "depth":
-            path = os.path.join(outdir, "depth.pfm")
-            write_pfm(path, image)
-        else:
-            path = os.path.join(outdir, "segmentation.png")
-            write_png(path, segmentation_png(image))
-        print(f"wrote: {path}", flush=True)
+        write_pass(outdir, what, image)
     renderer.close()
+
+
+def render_gymnasium(scene, outdir, gl):
+    """The environment's render() in each pass's render mode (one environment each)."""
+    import gymnasium
+
+    for what in scene["passes"]:
+        mode = {"color": "rgb_array", "depth": "depth_array"}[what]
+        env = gymnasium.make(scene["gym"], render_mode=mode, width=scenes.WIDTH,
+                             height=scenes.HEIGHT)
+        env.reset(seed=3)
+        for _ in range(5):
+            env.step(np.zeros(env.action_space.shape))
+        image = env.render()
+        gl.check(what)
+        write_pass(outdir, what, image)
+        env.close()
+
+
+def write_pass(outdir, what, image):
+    """Writes a colour, depth or segmentation pass's image as its file."""
+    if what == "color":
+        path = os.path.join(outdir, "color.png")
+        write_png(path, image)
+    elif what == "depth":
+        path = os.path.join(outdir, "depth.pfm")
+        write_pfm(path, image)
+    else:
+        path = os.path.join(outdir, "segmentation.png")
+        write_png(path, segmentation_png(image))
+    print(f"wrote: {path}", flush=True)
 
 
 def render_overlay(model, data, scene, outdir, gl, context):
@@ -242,9 +264,6 @@ def main():
     import mujoco
     print(f"mujoco: {mujoco.__version__}", flush=True)
     scene = scenes.SCENES[name]
-    model = mujoco.MjModel.from_xml_string(scene["xml"])
-    data = mujoco.MjData(model)
-    mujoco.mj_forward(model, data)
 
     # A context of the same kind made current first, so the GL strings are printed
     # even when mjr_makeContext then refuses the implementation.
@@ -257,6 +276,13 @@ def main():
     gl = Gl(getprocaddress)
     gl.report()
 
+    if "gym" in scene:
+        render_gymnasium(scene, outdir, gl)
+        context.free()
+        return
+    model = mujoco.MjModel.from_xml_string(scene["xml"])
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
     if scene["passes"] == ("overlay",):
         render_overlay(model, data, scene, outdir, gl, context)
     else:

@@ -133,6 +133,26 @@ SCENES = {
 }
 
 
+def _gymnasium_available():
+    try:
+        import gymnasium  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+# A gymnasium environment's own render() (its MujocoRenderer: MuJoCo's default
+# offsamples, 4, and shadows), as reinforcement-learning code calls it: HalfCheetah-v5
+# reset with seed 3 and stepped 5 times with zero actions, once per render mode.
+# Listed only where `pip install gymnasium[mujoco]` was possible.
+if _gymnasium_available():
+    SCENES["gym_half_cheetah"] = {
+        "gym": "HalfCheetah-v5",
+        "passes": ("color", "depth"),
+        "offsamples": 4,
+    }
+
+
 if __name__ == "__main__":
     # One line per scene for tests/mujoco.rs: its name, offsamples, then its passes.
     for name, scene in SCENES.items():
