@@ -30,11 +30,25 @@ const SEGMENT_VERTICES: usize = 4 * 1024;
 /// What the draws of a queue share: the state they are drawn with, the colour buffers
 /// they are drawn into and their texturing (textures are copied on write, so a queued
 /// draw samples the texels it was drawn with whatever comes after it).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct QueueKey {
     pub state: DrawState,
+    /// Where `state` came from, when known (`Context::draw_state_stamped`): two keys of
+    /// one stamp have equal states, so a draw after another of the same state (a strip
+    /// of a sphere after the one before) joins the queue without the states compared.
+    pub stamp: Option<u64>,
     pub buffers: &'static [ColorBuffer],
     pub texturing: Option<Stages>,
+}
+
+impl PartialEq for QueueKey {
+    fn eq(&self, other: &Self) -> bool {
+        let same_state = match (self.stamp, other.stamp) {
+            (Some(a), Some(b)) if a == b => true,
+            _ => self.state == other.state,
+        };
+        same_state && self.buffers == other.buffers && self.texturing == other.texturing
+    }
 }
 
 /// The queued draws and what they share.
@@ -119,6 +133,21 @@ impl Deferred {
         self.key.as_ref().is_none_or(|queued| queued == key)
     }
 
+    /// Whether draws are queued with the state of `stamp` (`QueueKey::stamp`), into
+    /// `buffers`, with `texturing`.
+    pub fn holds(
+        &self,
+        stamp: u64,
+        buffers: &'static [ColorBuffer],
+        texturing: &Option<Stages>,
+    ) -> bool {
+        self.key.as_ref().is_some_and(|queued| {
+            queued.stamp == Some(stamp)
+                && queued.buffers == buffers
+                && queued.texturing == *texturing
+        })
+    }
+
     /// Whether `n` more vertices fit (an empty queue takes any number: a big batch is
     /// drawn alone rather than copied in behind others).
     pub fn has_room(&self, n: usize) -> bool {
@@ -139,9 +168,19 @@ impl Deferred {
     /// Mesa vbo draw (a matrix, light or material change) came since the draw before,
     /// so a GL_QUADS draw after whole GL_QUADS joins its run. Returns whether the queue
     /// is now full and should be drawn.
-    pub fn queued(&mut self, mode: Mode, n: usize, key: QueueKey, follows: bool) -> bool {
-        debug_assert!(self.accepts(&key));
-        self.key.get_or_insert(key);
+    pub fn queued(&mut self, mode: Mode, n: usize, key: Option<QueueKey>, follows: bool) -> bool {
+        match key {
+            Some(key) => {
+                debug_assert!(self.accepts(&key));
+                match self.key.as_mut() {
+                    // An equal state of a newer stamp (a matrix changed between two
+                    // spheres): the draws after it have that stamp.
+                    Some(queued) => queued.stamp = key.stamp,
+                    None => self.key = Some(key),
+                }
+            }
+            None => debug_assert!(self.key.is_some(), "a draw joining an empty queue"),
+        }
         // Mesa merges a GL_QUADS draw into one of whole quads before it.
         let run = match self.draws.last() {
             Some(last)
@@ -232,10 +271,11 @@ mod tests {
         for &(mode, n) in draws {
             let key = QueueKey {
                 state,
+                stamp: None,
                 buffers: &[],
                 texturing: None,
             };
-            deferred.queued(mode, n, key, true);
+            deferred.queued(mode, n, Some(key), true);
         }
         deferred
             .take(&mut Vec::new())

@@ -14,7 +14,8 @@
 pub mod deferred;
 pub mod flight;
 
-use crate::framebuffer::Framebuffer;
+use crate::fragment::texture::Stages;
+use crate::framebuffer::{ColorBuffer, Framebuffer};
 use crate::memory::OutOfMemory;
 use crate::primitive::Mode;
 
@@ -180,14 +181,15 @@ impl Renderer {
     pub fn queue(
         &mut self,
         mode: Mode,
-        key: QueueKey,
+        key: Option<QueueKey>,
         transform: Arc<Transform>,
         batch: Batch,
         tables: Tables,
         merges: bool,
     ) {
         let n = batch.len();
-        if !self.deferred.accepts(&key) || !self.deferred.has_room(n) {
+        let fits = |d: &Deferred, key: &QueueKey| d.accepts(key) && d.has_room(n);
+        if key.as_ref().is_some_and(|key| !fits(&self.deferred, key)) {
             self.draw_ahead();
         }
         let follows = merges && self.last_merges && self.queued.ends_with(&transform);
@@ -199,6 +201,19 @@ impl Renderer {
         if self.deferred.queued(mode, n, key, follows) {
             self.draw_ahead();
         }
+    }
+
+    /// Whether a draw of `n` vertices whose state has `stamp` (see
+    /// `Context::with_draw_state`), into `buffers` with `texturing`, joins the queued
+    /// draws as it is: [`Self::queue`] then takes no key.
+    pub fn joins(
+        &self,
+        stamp: u64,
+        buffers: &'static [ColorBuffer],
+        texturing: &Option<Stages>,
+        n: usize,
+    ) -> bool {
+        self.deferred.holds(stamp, buffers, texturing) && self.deferred.has_room(n)
     }
 
     /// Draws the queue in flight, then the queued draws.

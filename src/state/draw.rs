@@ -12,7 +12,7 @@ use crate::primitive::{CullFace, DrawState, PolygonMode, ViewportTransform};
 use crate::raster::ClipRect;
 use crate::renderer::Layout;
 use crate::types::{GLbitfield, GLenum};
-use std::cell::Cell;
+use std::cell::RefCell;
 
 /// GL_MAX_DRAW_BUFFERS: llvmpipe's (`PIPE_MAX_COLOR_BUFS`).
 pub const MAX_DRAW_BUFFERS: usize = 8;
@@ -57,7 +57,9 @@ impl DrawBuffers {
 pub struct Derived {
     /// The draw state, with the state generation, layout and thread count it was built
     /// from.
-    draw: Cell<Option<(DrawKey, DrawState)>>,
+    draw: RefCell<Option<(DrawKey, DrawState)>>,
+    /// How many times the draw state was built: the cached one's number.
+    builds: std::cell::Cell<u64>,
 }
 
 /// The state generation, layout, thread count, whether an occlusion query counts, and
@@ -260,6 +262,13 @@ impl Context {
     /// The state one draw needs: validated again only when the GL state, the
     /// framebuffer's layout or the thread count changed since the last draw.
     pub fn draw_state(&self) -> DrawState {
+        self.with_draw_state(|state, _| *state)
+    }
+
+    /// Runs `f` on [`Self::draw_state`] (not copied) and its stamp: equal stamps, equal
+    /// states (the cached state's build number, twice, and whether the draw pipelines
+    /// quads).
+    pub fn with_draw_state<R>(&self, f: impl FnOnce(&DrawState, u64) -> R) -> R {
         let (layout, threads) = (self.renderer.layout(), self.renderer.threads());
         let key = (
             self.state.generation(),
@@ -268,17 +277,20 @@ impl Context {
             self.queries.counting(),
             self.fbos.draw,
         );
-        let mut state = match self.derived.draw.get() {
-            Some((cached, state)) if cached == key => state,
-            _ => {
-                let state = self.validate_draw_state(layout, threads);
-                self.derived.draw.set(Some((key, state)));
-                state
-            }
-        };
+        let mut cached = self.derived.draw.borrow_mut();
+        if cached.as_ref().is_none_or(|(k, _)| *k != key) {
+            *cached = Some((key, self.validate_draw_state(layout, threads)));
+            self.derived.builds.set(self.derived.builds.get() + 1);
+        }
+        let (_, state) = cached.as_mut().expect("built above");
         // What may change from one draw to the next without a state change.
-        state.pipeline_quads |= self.indexed_draw || self.lists.is_replaying();
-        state
+        let pipelined = self.indexed_draw || self.lists.is_replaying();
+        let cached_quads = state.pipeline_quads;
+        state.pipeline_quads |= pipelined;
+        let stamp = self.derived.builds.get() * 2 + u64::from(pipelined);
+        let result = f(state, stamp);
+        state.pipeline_quads = cached_quads;
+        result
     }
 
     /// [`Self::draw_state`] built from the GL state, for a framebuffer of layout `fb`

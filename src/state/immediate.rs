@@ -111,19 +111,32 @@ impl Context {
     /// empties it. GL_OUT_OF_MEMORY: the batch is not drawn.
     fn draw_batch(&mut self, mode: Mode, shared: Option<&Arc<[Vertex]>>) -> GlResult {
         let texturing = self.texturing();
-        let draw = self.draw_state();
+        let (phong, fill, stamp) = self.with_draw_state(|draw, stamp| {
+            let fill = draw.polygon_mode == [primitive::PolygonMode::Fill; 2];
+            (draw.phong, fill, stamp)
+        });
         let buffers = self.draw_color_buffers();
-        let lit_per_fragment = draw.phong && self.state.caps.on(GL_LIGHTING);
+        let lit_per_fragment = phong && self.state.caps.on(GL_LIGHTING);
         let filled_polygons = !matches!(
             mode,
             Mode::Points | Mode::Lines | Mode::LineStrip | Mode::LineLoop
-        ) && draw.polygon_mode == [primitive::PolygonMode::Fill; 2];
+        ) && fill;
         let deferred = self.render.mode == GL_RENDER && filled_polygons && !lit_per_fragment;
         if deferred {
             // Queued untransformed: the queue's batches are transformed and lit
             // together, on all threads, when it is drawn.
             let textured = texturing.as_ref().map_or(0, Stages::units);
             let transform = self.immediate.transforms.get(&self.state, textured);
+            let n = shared.map_or(self.immediate.vertices.len(), |v| v.len());
+            // A draw of the queue's own state (a strip after the one before) joins it
+            // with no draw state copied and compared.
+            let joins = self.renderer.joins(stamp, buffers, &texturing, n);
+            let key = (!joins).then(|| QueueKey {
+                state: self.draw_state(),
+                stamp: Some(stamp),
+                buffers,
+                texturing,
+            });
             let immediate = &mut self.immediate;
             let batch = match shared {
                 Some(vertices) => Batch::Shared(vertices),
@@ -133,15 +146,11 @@ impl Context {
                 materials: &immediate.materials,
                 extras: &immediate.extras,
             };
-            let key = QueueKey {
-                state: draw,
-                buffers,
-                texturing,
-            };
             let merges = !self.array_draw;
             (self.renderer).queue(mode, key, transform, batch, tables, merges);
             return Ok(());
         }
+        let draw = self.draw_state();
         if let Some(vertices) = shared {
             self.immediate.vertices.extend_from_slice(vertices);
         }

@@ -217,7 +217,15 @@ impl Transform {
                 self.tex_coords(tex, v, tables.extras, object, eye4, normal);
             }
             let material = vs[0].material;
-            if vs.len() == LANES && vs.iter().all(|v| v.material == material) {
+            if vs.iter().all(|v| v.material == material) {
+                // A short chunk (the end of a batch: a strip of a few vertices) fills
+                // its unused lanes with its last vertex, whose colours are dropped.
+                for lane in vs.len()..LANES {
+                    for c in 0..3 {
+                        eye_lanes[c][lane] = eye_lanes[c][vs.len() - 1];
+                        normal_lanes[c][lane] = normal_lanes[c][vs.len() - 1];
+                    }
+                }
                 let materials = &materials[material as usize];
                 let mut front = [LitColor::default(); LANES];
                 setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
