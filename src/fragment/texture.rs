@@ -115,6 +115,9 @@ struct DepthSampling {
     mode: GLenum,
     /// The compare function under GL_COMPARE_R_TO_TEXTURE.
     compare: Option<GLenum>,
+    /// The reference is clamped to [0, 1]: for every format but float depth
+    /// (llvmpipe clamps it for the formats whose depth channel is no float).
+    clamp_reference: bool,
 }
 
 impl DepthSampling {
@@ -467,6 +470,7 @@ impl Texturing {
             mode: params.depth_mode,
             compare: (params.compare_mode == GL_COMPARE_R_TO_TEXTURE)
                 .then_some(params.compare_func),
+            clamp_reference: levels[0].format.depth != crate::texture::FLOAT_DEPTH,
         });
         let (min, mip) = match params.min_filter {
             GL_NEAREST => (Filter::Nearest, Mip::None),
@@ -946,10 +950,11 @@ impl Texturing {
         // shader hands the sampler the second coordinate for a 1D shadow texture, and
         // q·(1/q) of the interpolated q for a cube map's: 1 where q is constant, one
         // ulp off at some pixels where it varies, which is not matched).
-        let r = if self.cube {
-            1.0
-        } else {
-            unit_clamp(st[if DIMS == 1 { 1 } else { 2 }])
+        let r = st[if DIMS == 1 { 1 } else { 2 }];
+        let r = match self.depth {
+            _ if self.cube => 1.0,
+            Some(d) if !d.clamp_reference => r,
+            _ => unit_clamp(r),
         };
         let border = match self.depth {
             Some(depth) => [depth.value(r, self.border[0]); 4],

@@ -72,11 +72,66 @@ impl YAxis {
     }
 }
 
-/// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`.
+/// The depth buffer: one integer per pixel, `round(z * (2^bits - 1))`, or with `bits`
+/// [`FLOAT_DEPTH`] each depth's [`float_depth_key`].
 #[derive(Clone, Debug)]
 pub struct DepthBuffer {
     pub bits: u32,
     pub values: Vec<u32>,
+}
+
+/// The `bits` of a depth buffer (and a depth texture's depth bits) of 32-bit floats
+/// (ARB_depth_buffer_float's GL_DEPTH_COMPONENT32F and GL_DEPTH32F_STENCIL8, gallium's
+/// Z32_FLOAT and Z32_FLOAT_S8X24_UINT). Its values are [`float_depth_key`]s: integers
+/// that order as the floats do, so the depth test compares integers as for every other
+/// depth buffer. It has 32 bits to the size queries ([`depth_size`]).
+pub const FLOAT_DEPTH: u32 = 33;
+
+/// The depth bits the size queries report for a depth buffer's `bits`.
+pub fn depth_size(bits: u32) -> u32 {
+    bits.min(32)
+}
+
+/// A float depth as stored in a [`FLOAT_DEPTH`] buffer: its bits with the sign bit set
+/// when positive, all bits flipped when negative, so unsigned order is the float order
+/// (-0.0 is +0.0; NaN is stored as 0.0).
+#[inline]
+pub fn float_depth_key(z: f32) -> u32 {
+    let bits = if z.is_nan() { 0 } else { (z + 0.0).to_bits() };
+    if bits & 0x8000_0000 != 0 {
+        !bits
+    } else {
+        bits | 0x8000_0000
+    }
+}
+
+/// The float a [`float_depth_key`] stores.
+#[inline]
+pub fn float_depth(key: u32) -> f32 {
+    f32::from_bits(if key & 0x8000_0000 != 0 {
+        key & 0x7FFF_FFFF
+    } else {
+        !key
+    })
+}
+
+/// A stored depth value of `bits` bits as a float in [0, 1] (a float buffer's as
+/// stored): `z / (2^bits − 1)` in f64.
+pub fn depth_value(z: u32, bits: u32) -> f64 {
+    if bits == FLOAT_DEPTH {
+        f64::from(float_depth(z))
+    } else {
+        f64::from(z) / f64::from(max_depth_value(bits))
+    }
+}
+
+/// A new depth buffer's values: 0.0 in every format.
+pub fn zero_depth(bits: u32) -> u32 {
+    if bits == FLOAT_DEPTH {
+        float_depth_key(0.0)
+    } else {
+        0
+    }
 }
 
 pub fn max_depth_value(bits: u32) -> u32 {
@@ -90,10 +145,15 @@ pub fn max_depth_value(bits: u32) -> u32 {
 /// A fragment's depth as llvmpipe stores it: z clamped to [0, 1], multiplied by
 /// 2^bits − 1 in f32 (not f64: the f32 product's rounding is part of the result), then
 /// rounded to nearest-even. 32-bit depth goes through f64, where f32 would saturate.
+/// A float buffer stores the clamped z as it is (llvmpipe clamps the interpolated z
+/// after polygon offset, `lp_bld_interp.c`, for every format).
 #[inline]
 pub fn quantize_fragment_depth(z: f32, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
     if bits >= 32 {
+        if bits == FLOAT_DEPTH {
+            return float_depth_key(z);
+        }
         return quantize_depth_f64(z as f64, bits);
     }
     // Below 2^24, with no branch or saturating conversion (the per-pixel paths run
@@ -106,6 +166,9 @@ pub fn quantize_fragment_depth(z: f32, bits: u32) -> u32 {
 /// Measured on Mesa: glClearDepth(0.5) stores 8388608.
 pub fn quantize_depth_f64(z: f64, bits: u32) -> u32 {
     let z = if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) };
+    if bits == FLOAT_DEPTH {
+        return float_depth_key(z as f32);
+    }
     crate::numeric::round_half_even(z * max_depth_value(bits) as f64) as u32
 }
 
@@ -227,7 +290,7 @@ impl Framebuffer {
             0 => None,
             bits => Some(DepthBuffer {
                 bits: bits.min(32),
-                values: memory::filled(pixels, 0).ok()?,
+                values: memory::filled(pixels, zero_depth(bits)).ok()?,
             }),
         };
         let stencil = match stencil_bits {

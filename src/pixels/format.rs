@@ -166,6 +166,9 @@ pub enum Type {
     /// GL_UNSIGNED_INT_24_8, `GL_DEPTH_STENCIL` only: the depth in the top 24 bits of
     /// a 32-bit unsigned integer, the stencil index in the low 8.
     DepthStencil24_8,
+    /// GL_FLOAT_32_UNSIGNED_INT_24_8_REV, `GL_DEPTH_STENCIL` only (ARB_depth_buffer_float):
+    /// a float depth then a 32-bit word with the stencil index in its low 8 bits.
+    DepthStencil32F,
 }
 
 /// Bytes per pixel of a valid pair, or `None` for `GL_BITMAP` (one bit per pixel).
@@ -174,6 +177,7 @@ pub fn pixel_bytes(format: Format, ty: Type) -> Option<usize> {
         Type::Basic(b) => Some(b.size() * format.components()),
         Type::Packed(p) => Some(p.bytes),
         Type::DepthStencil24_8 => Some(4),
+        Type::DepthStencil32F => Some(8),
         Type::Bitmap => None,
     }
 }
@@ -187,6 +191,14 @@ pub fn parse(format: u32, ty: u32) -> Result<(Format, Type), PackError> {
             gl::DEPTH_STENCIL => Ok((Format::DepthStencil, Type::DepthStencil24_8)),
             _ => Err(PackError::InvalidOperation(
                 "GL_UNSIGNED_INT_24_8 needs format GL_DEPTH_STENCIL",
+            )),
+        };
+    }
+    if ty == gl::FLOAT_32_UNSIGNED_INT_24_8_REV {
+        return match format {
+            gl::DEPTH_STENCIL => Ok((Format::DepthStencil, Type::DepthStencil32F)),
+            _ => Err(PackError::InvalidOperation(
+                "GL_FLOAT_32_UNSIGNED_INT_24_8_REV needs format GL_DEPTH_STENCIL",
             )),
         };
     }
@@ -231,7 +243,7 @@ pub fn parse(format: u32, ty: u32) -> Result<(Format, Type), PackError> {
     }
     match Format::from_gl(format) {
         Some(Format::DepthStencil) => Err(PackError::InvalidEnum(
-            "GL_DEPTH_STENCIL needs type GL_UNSIGNED_INT_24_8",
+            "GL_DEPTH_STENCIL needs type GL_UNSIGNED_INT_24_8 or GL_FLOAT_32_UNSIGNED_INT_24_8_REV",
         )),
         Some(f) => Ok((f, ty)),
         None => Err(PackError::InvalidEnum("unknown format")),

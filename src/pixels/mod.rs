@@ -72,6 +72,7 @@ pub(crate) mod gl {
     pub const UNSIGNED_INT_10_10_10_2: u32 = 0x8036;
     pub const UNSIGNED_INT_2_10_10_10_REV: u32 = 0x8368;
     pub const UNSIGNED_INT_24_8: u32 = 0x84FA;
+    pub const FLOAT_32_UNSIGNED_INT_24_8_REV: u32 = 0x8DAD;
 
     pub const INVALID_ENUM: u32 = 0x0500;
     pub const INVALID_VALUE: u32 = 0x0501;

@@ -152,11 +152,11 @@ fn pack_with(
     let source_ok = match plan.format {
         Format::DepthComponent => src
             .depth
-            .is_some_and(|(z, bits)| holds(z.len()) && (1..=32).contains(&bits)),
+            .is_some_and(|(z, bits)| holds(z.len()) && valid_depth_bits(bits)),
         Format::StencilIndex => src.stencil.is_some_and(|s| holds(s.len())),
         Format::DepthStencil => {
             src.depth
-                .is_some_and(|(z, bits)| holds(z.len()) && (1..=32).contains(&bits))
+                .is_some_and(|(z, bits)| holds(z.len()) && valid_depth_bits(bits))
                 && src.stencil.is_some_and(|s| holds(s.len()))
         }
         _ => holds(src.color.len()),
@@ -225,6 +225,8 @@ enum Rows {
     Stencil(Basic, bool),
     /// `GL_DEPTH_STENCIL` / `GL_UNSIGNED_INT_24_8`.
     DepthStencil(bool),
+    /// `GL_DEPTH_STENCIL` / `GL_FLOAT_32_UNSIGNED_INT_24_8_REV`.
+    DepthStencil32F(bool),
     /// `GL_BITMAP` rows are written by `write_bits`.
     Bits,
 }
@@ -235,6 +237,7 @@ impl Rows {
         match (format, ty, format.channels()) {
             (_, Type::Bitmap, _) => Rows::Bits,
             (_, Type::DepthStencil24_8, _) => Rows::DepthStencil(swap),
+            (_, Type::DepthStencil32F, _) => Rows::DepthStencil32F(swap),
             (Format::DepthComponent, Type::Basic(b), _) => Rows::Depth(b, swap),
             (Format::StencilIndex, Type::Basic(b), _) => Rows::Stencil(b, swap),
             (Format::Rgba, Type::Basic(Basic::UnsignedByte), _) if !float => Rows::Rgba8,
@@ -321,7 +324,7 @@ impl Rows {
                 let s = src.stencil.unwrap_or_default();
                 write_values(b, out, swap, &s[range], 1, |&s, _| Stencil(s));
             }
-            Rows::DepthStencil(swap) => {
+            Rows::DepthStencil(swap) | Rows::DepthStencil32F(swap) => {
                 let (z, bits) = src.depth.unwrap_or_default();
                 let s = src.stencil.unwrap_or_default();
                 let pairs: Vec<(u32, u8)> = z[range.clone()]
@@ -329,9 +332,24 @@ impl Rows {
                     .zip(&s[range])
                     .map(|(&z, &s)| (z, s))
                     .collect();
-                write_elems(out, swap, &pairs, 1, |&(z, s), _| {
-                    depth_stencil_word(z, bits, s)
-                });
+                if let Rows::DepthStencil32F(_) = self {
+                    // The depth's float, then the stencil index in a word of its own
+                    // (Mesa's `_mesa_pack_depth_stencil_span`, which swaps the bytes of
+                    // as many words as there are pixels: the first half of the row).
+                    write_elems(out, false, &pairs, 2, |&(z, s), k| match k {
+                        0 => Depth::new(z, bits, false).d.to_bits(),
+                        _ => u32::from(s),
+                    });
+                    if swap {
+                        out.chunks_exact_mut(4)
+                            .take(pairs.len())
+                            .for_each(<[u8]>::reverse);
+                    }
+                } else {
+                    write_elems(out, swap, &pairs, 1, |&(z, s), _| {
+                        depth_stencil_word(z, bits, s)
+                    });
+                }
             }
             Rows::Bits => {}
         }
@@ -599,6 +617,12 @@ impl Depth {
     /// `z` of `bits` bits (1..=32). With `exact_uint`, `GL_UNSIGNED_INT` replicates the
     /// stored bits instead of converting the float (Mesa's `read_uint_depth_pixels`).
     fn new(z: u32, bits: u32, exact_uint: bool) -> Depth {
+        if bits == crate::framebuffer::FLOAT_DEPTH {
+            // The float as stored (Mesa's `_mesa_unpack_float_z_row` copies it).
+            let d = crate::framebuffer::float_depth(z);
+            let uint = (f64::from(d) * 4294967295.0) as u32;
+            return Depth { d, uint };
+        }
         let max = u32::MAX >> (32 - bits);
         let z = z.min(max);
         let d = if bits <= 16 {
@@ -643,6 +667,11 @@ impl Value for Depth {
     fn float(self) -> f32 {
         self.d
     }
+}
+
+/// Whether a source's depth `bits` are a depth buffer's (1 to 32, or float).
+fn valid_depth_bits(bits: u32) -> bool {
+    (1..=32).contains(&bits) || bits == crate::framebuffer::FLOAT_DEPTH
 }
 
 /// A depth `z` of `bits` bits and a stencil index as one GL_UNSIGNED_INT_24_8 word:

@@ -323,6 +323,14 @@ impl<'a> Image<'a> {
             }
             return;
         }
+        if self.ty == Type::DepthStencil32F {
+            // The float of each pair as it is (the callers clamp it, as Mesa's
+            // `_mesa_unpack_depth_span`).
+            for (v, d) in bytes.chunks_exact(8).zip(out.iter_mut()) {
+                *d = f32::from_bits(read_uint(&v[..4], self.swap_bytes));
+            }
+            return;
+        }
         let Type::Basic(b) = self.ty else {
             return out.fill(0.0);
         };
@@ -377,6 +385,12 @@ impl<'a> Image<'a> {
                 let bytes = self.row_bytes(row);
                 for (v, s) in bytes.chunks_exact(4).zip(out.iter_mut()) {
                     *s = read_uint(v, self.swap_bytes) as u8;
+                }
+            }
+            Type::DepthStencil32F => {
+                let bytes = self.row_bytes(row);
+                for (v, s) in bytes.chunks_exact(8).zip(out.iter_mut()) {
+                    *s = read_uint(&v[4..], self.swap_bytes) as u8;
                 }
             }
             Type::Packed(_) => out.fill(0),

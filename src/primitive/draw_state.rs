@@ -203,8 +203,10 @@ pub struct DrawState {
     pub polygon_mode: [PolygonMode; 2],
     /// glPolygonOffset (factor, units) when GL_POLYGON_OFFSET_FILL is on.
     pub polygon_offset: Option<(f32, f32)>,
-    /// The smallest depth step of the depth buffer, the unit of polygon offset.
-    pub depth_resolution: f32,
+    /// The smallest depth step of the depth buffer, the unit of polygon offset; None
+    /// for a float depth buffer, whose unit depends on the triangle
+    /// ([`Self::offset_unit`]).
+    pub depth_resolution: Option<f32>,
     /// Every quad goes through Mesa's draw pipeline (see [`Decomposition`]).
     pub pipeline_quads: bool,
     /// GL_FOG's state when enabled.
@@ -225,6 +227,37 @@ pub struct DrawState {
 }
 
 impl DrawState {
+    /// glPolygonOffset's (factor, units) move of a triangle of window positions `pos`
+    /// into a float depth buffer, as llvmpipe's setup computes it (`lp_do_offset_tri`):
+    /// factor times the larger of |dz/dx| and |dz/dy| from its cross product, plus
+    /// units times 2^(exponent(max |z|) − 23) (0 below 2^-104, as its integer
+    /// subtraction clamped at 0 gives). None for the other buffers, whose move the
+    /// setup's plane gives ([`Self::depth_resolution`]).
+    pub fn float_depth_offset(
+        &self,
+        (factor, units): (f32, f32),
+        pos: [[f32; 4]; 3],
+    ) -> Option<f32> {
+        if self.depth_resolution.is_some() {
+            return None;
+        }
+        let d01 = [0, 1, 2].map(|k| pos[0][k] - pos[1][k]);
+        let d20 = [0, 1, 2].map(|k| pos[2][k] - pos[0][k]);
+        let inv_det = 1.0 / (d01[0] * d20[1] - d01[1] * d20[0]);
+        let dzdx = ((d20[2] * d01[1] - d20[1] * d01[2]) * inv_det).abs();
+        let dzdy = ((d20[0] * d01[2] - d20[2] * d01[0]) * inv_det).abs();
+        // LLVM's unordered greater-than: NaN picks dz/dx.
+        let slope = if dzdx > dzdy || dzdx.is_nan() || dzdy.is_nan() {
+            dzdx
+        } else {
+            dzdy
+        };
+        let max = pos[0][2].abs().max(pos[1][2].abs()).max(pos[2][2].abs());
+        let exponent = (max.to_bits() & 0x7F80_0000) as i32 - (23 << 23);
+        let unit = f32::from_bits(exponent.max(0) as u32);
+        Some(unit * units + slope * factor)
+    }
+
     /// A point or line vertex for the rasterizer with the colours of `face`, its x and y
     /// in llvmpipe's window (`unclipped`: not made by the clipper, see
     /// [`ViewportTransform::gallium`]). Untextured, the secondary colour and fog are

@@ -685,10 +685,29 @@ fn draw_plain(
     let Some(setup) = setup.as_mut() else {
         return;
     };
-    if let Some((factor, units)) = state.polygon_offset {
-        setup.offset_depth(factor, units, state.depth_resolution);
+    if let Some(offset) = state.polygon_offset {
+        offset_triangle(setup, state, offset, [0, 1, 2].map(|i| vertices[i].pos));
     }
     rasterize_triangle(setup, state, None, None, sink);
+}
+
+/// glPolygonOffset's `offset` (factor, units) on the setup of a triangle of window
+/// positions `pos`: llvmpipe's own arithmetic in a float depth buffer, the plane's
+/// slope and the buffer's resolution in the others.
+fn offset_triangle(
+    setup: &mut TriangleSetup,
+    state: &DrawState,
+    offset: (f32, f32),
+    pos: [[f32; 4]; 3],
+) {
+    match (
+        state.float_depth_offset(offset, pos),
+        state.depth_resolution,
+    ) {
+        (Some(moved), _) => setup.offset_pixels(moved),
+        (None, Some(mrd)) => setup.offset_depth(offset.0, offset.1, mrd),
+        (None, None) => {}
+    }
 }
 
 /// A convex polygon to draw as the fan (0, i, i+1): its vertices, their window
@@ -760,8 +779,8 @@ fn rasterize_fan(fan: &Fan, inputs: DrawInputs, sink: &mut Sink) {
         let Some(setup) = setup.as_mut() else {
             continue;
         };
-        if let Some((factor, units)) = state.polygon_offset {
-            setup.offset_depth(factor, units, state.depth_resolution);
+        if let Some(offset) = state.polygon_offset {
+            offset_triangle(setup, state, offset, [window[0], window[j], window[k]]);
         }
         let material = provoking.material;
         let shader = lighting.map(|light| move |v: &[f32; VARYINGS]| light(face, material, v));

@@ -205,8 +205,12 @@ impl<T: Clone + Default> RowCache<T> {
 
 /// A stored depth value as the float llvmpipe samples from Mesa's depth texture:
 /// `z · (1/(2^bits − 1))` in f32 (a product with the rounded reciprocal, not a
-/// quotient: it differs from `z / (2^bits − 1)` for some 24-bit values).
+/// quotient: it differs from `z / (2^bits − 1)` for some 24-bit values); a float
+/// buffer's float as stored.
 pub fn depth_texel(z: u32, bits: u32) -> f32 {
+    if bits == crate::framebuffer::FLOAT_DEPTH {
+        return crate::framebuffer::float_depth(z);
+    }
     let max = crate::framebuffer::max_depth_value(bits);
     z as f32 * (1.0 / max as f32)
 }

@@ -165,6 +165,10 @@ pub struct TriangleSetup {
     /// ([`Extras::llvmpipe_depth`]): `lp_state_setup.c`'s plane (a0 at pixel (0, 0)),
     /// evaluated as `fma(dady, y, fma(dadx, x, a0))` at the pixel's integer coordinates.
     exact_z: Option<Plane>,
+    /// Polygon offset added to each pixel's interpolated depth (llvmpipe's
+    /// `lp_bld_interp.c`), where the plane's constant does not take it: in a float
+    /// depth buffer, whose values show the difference (see [`Self::offset_pixels`]).
+    z_offset: f32,
 }
 
 /// A textured fragment's stages, their texels (one per stage) and its primary colour.
@@ -476,6 +480,7 @@ impl TriangleSetup {
             inv_w: plane(inv_w[0], inv_w[1], inv_w[2]),
             color,
             exact_z: extras.llvmpipe_depth.then(|| llvmpipe_depth(v)).flatten(),
+            z_offset: 0.0,
         });
         if let (Some(setup), Some(stipple)) = (&mut setup, &extras.stipple) {
             setup.stipple = Some(*stipple);
@@ -487,20 +492,33 @@ impl TriangleSetup {
     /// `units` times the depth buffer's resolution (`mrd`, 1/(2^bits − 1)).
     pub fn offset_depth(&mut self, factor: f32, units: f32, mrd: f32) {
         let slope = self.z.dadx.abs().max(self.z.dady.abs());
-        self.z.a0 += factor * slope + units * mrd;
+        self.shift_depth(factor * slope + units * mrd);
+    }
+
+    /// Moves the depth plane by `offset`.
+    fn shift_depth(&mut self, offset: f32) {
+        self.z.a0 += offset;
         if let Some(z) = self.exact_z.as_mut() {
-            z.a0 += factor * slope + units * mrd;
+            z.a0 += offset;
         }
+    }
+
+    /// Adds `offset` to each pixel's depth after it is interpolated, as llvmpipe does
+    /// (the sum rounds differently from a moved plane's: a float depth buffer keeps
+    /// the last bit).
+    pub fn offset_pixels(&mut self, offset: f32) {
+        self.z_offset = offset;
     }
 
     /// The depth at pixel (px, py) ([`Self::exact_z`], else the plane at the centre
     /// (cx, cy) from the origin).
     #[inline(always)]
     fn depth_at(&self, px: i64, py: i64, (cx, cy): (f32, f32)) -> f32 {
-        match &self.exact_z {
+        let z = match &self.exact_z {
             Some(p) => exact_plane(p, px as f32, py as f32),
             None => self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
-        }
+        };
+        z + self.z_offset
     }
 
     /// Calls `pixel(px, py)` for each covered pixel inside `clip`, bottom row first, left

@@ -194,8 +194,9 @@ impl Context {
                 || (0..USER_PLANES as GLenum).any(|i| s.caps.on(GL_CLIP_PLANE0 + i)),
             // Mesa moves the depth by two steps per unit of glPolygonOffset (measured on
             // 22.3 with 16- and 24-bit depth: units 1 → +2, 0.5 → +1, 3 → +6).
-            depth_resolution: 2.0
-                / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32,
+            depth_resolution: (fb.depth_bits != crate::framebuffer::FLOAT_DEPTH).then(|| {
+                2.0 / crate::framebuffer::max_depth_value(fb.depth_bits.clamp(16, 24)) as f32
+            }),
             point_size: self.point_size_state(),
             point_sprite: s.caps.on(GL_POINT_SPRITE),
             coord_replace: s.point.coord_replace,

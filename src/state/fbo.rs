@@ -23,9 +23,10 @@ use super::buffers::gen_names;
 use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::framebuffer::{DepthBuffer, Framebuffer, Multisample, SamplePlane};
+use crate::framebuffer::{zero_depth, DepthBuffer, Framebuffer, Multisample, SamplePlane};
 use crate::memory::{self, OutOfMemory};
 use crate::texture::{Base, Dim};
+use crate::texture::{DEPTH32F_STENCIL8, DEPTH_COMPONENT32F, FLOAT_DEPTH};
 use crate::types::GLenum;
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -104,6 +105,13 @@ impl RenderbufferFormat {
             GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => RenderbufferFormat {
                 kind: Kind::DepthStencil,
                 bits: [0, 0, 0, 0, 24, 8],
+            },
+            // ARB_depth_buffer_float: Z32_FLOAT and Z32_FLOAT_S8X24_UINT (the depth
+            // size [`FLOAT_DEPTH`], 32 to the queries).
+            DEPTH_COMPONENT32F => depth(FLOAT_DEPTH),
+            DEPTH32F_STENCIL8 => RenderbufferFormat {
+                kind: Kind::DepthStencil,
+                bits: [0, 0, 0, 0, FLOAT_DEPTH, 8],
             },
             _ => return None,
         })
@@ -1247,7 +1255,7 @@ impl Context {
         let Some(rb) = self.fbos.bound_renderbuffer() else {
             return Err(invalid_operation("no renderbuffer is bound"));
         };
-        let bits = |k: usize| rb.format.map_or(0, |f| i32::from(f.bits[k]));
+        let bits = |k: usize| rb.format.map_or(0, |f| i32::from(f.bits[k].min(32)));
         Ok(match pname {
             GL_RENDERBUFFER_WIDTH => rb.width as i32,
             GL_RENDERBUFFER_HEIGHT => rb.height as i32,
@@ -1273,13 +1281,13 @@ fn new_storage(format: RenderbufferFormat, pixels: usize) -> Result<Storage, Out
         )?),
         Kind::Depth => Storage::Depth(DepthBuffer {
             bits: format.depth_bits(),
-            values: memory::filled(pixels, 0)?,
+            values: memory::filled(pixels, zero_depth(format.depth_bits()))?,
         }),
         Kind::Stencil => Storage::Stencil(memory::filled(pixels, 0)?),
         Kind::DepthStencil => Storage::DepthStencil(
             DepthBuffer {
                 bits: format.depth_bits(),
-                values: memory::filled(pixels, 0)?,
+                values: memory::filled(pixels, zero_depth(format.depth_bits()))?,
             },
             memory::filled(pixels, 0)?,
         ),
@@ -1658,7 +1666,8 @@ impl Context {
             };
         };
         let described = self.describe(a);
-        let bits = |k: usize| described.map_or(0, |d| i32::from(d.bits[k]));
+        let bits = |k: usize| described.map_or(0, |d| i32::from(d.bits[k].min(32)));
+        let float_depth = described.is_some_and(|d| d.bits[4] == FLOAT_DEPTH);
         let kind = described.and_then(|d| d.kind);
         let texture = match a {
             Attachment::Texture(t) => Some(t),
@@ -1702,6 +1711,7 @@ impl Context {
             GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => match kind {
                 Some(Kind::Stencil) => GL_INDEX as i32,
                 Some(Kind::DepthStencil) if point == Point::Stencil => GL_INDEX as i32,
+                Some(Kind::Depth | Kind::DepthStencil) if float_depth => GL_FLOAT as i32,
                 _ => GL_UNSIGNED_NORMALIZED as i32,
             },
             GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => GL_LINEAR as i32,

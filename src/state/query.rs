@@ -312,7 +312,9 @@ impl Context {
                 int(color_bits[(pname - GL_RED_BITS) as usize].into())
             }
             GL_INDEX_BITS => int(0),
-            GL_DEPTH_BITS => int(self.renderer.layout().depth_bits.into()),
+            GL_DEPTH_BITS => {
+                int(crate::framebuffer::depth_size(self.renderer.layout().depth_bits).into())
+            }
             GL_STENCIL_BITS => int(self.renderer.layout().stencil_bits.into()),
             GL_ACCUM_RED_BITS | GL_ACCUM_GREEN_BITS | GL_ACCUM_BLUE_BITS | GL_ACCUM_ALPHA_BITS => {
                 int(match self.fbos.drawing_to_object() {

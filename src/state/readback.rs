@@ -146,16 +146,22 @@ impl Context {
             let packed = format == GL_DEPTH_STENCIL && (depth_changes || stencil_changes);
             let depth = match fb.depth.as_ref() {
                 Some(depth) if depth_changes || packed => {
-                    let max = f64::from(crate::framebuffer::max_depth_value(depth.bits));
+                    use crate::framebuffer::{depth_value, float_depth_key, FLOAT_DEPTH};
                     let mut values: Vec<f32> = depth
                         .values
                         .iter()
-                        .map(|&z| (f64::from(z) / max) as f32)
+                        .map(|&z| depth_value(z, depth.bits) as f32)
                         .collect();
                     if depth_changes {
                         t.depth(&mut values);
                     }
-                    Some(if packed {
+                    Some(if depth.bits == FLOAT_DEPTH {
+                        // A float buffer's values stay floats for every type.
+                        (
+                            values.iter().map(|&d| float_depth_key(d)).collect(),
+                            FLOAT_DEPTH,
+                        )
+                    } else if packed {
                         let z24 = values.iter().map(|&d| (d * 16777215.0) as u32).collect();
                         (z24, 24)
                     } else {

@@ -95,7 +95,7 @@ pub(super) fn check_memory(
         Some(_) => 0,
         None => {
             let bits: u32 = format.bits.iter().map(|&b| b as u32).sum::<u32>()
-                + format.depth as u32
+                + u32::from(format.depth.min(32))
                 + format.stencil as u32;
             (bits.div_ceil(8)).next_power_of_two() as u64
         }
@@ -216,10 +216,22 @@ impl ClientImage<'_> {
         let mut raw = vec![0u32; w];
         if self.format == GL_DEPTH_STENCIL {
             let mut stencil = memory::with_capacity(w * h)?;
+            let (mut floats, mut indices) = (vec![0.0; w], vec![0u8; w]);
             for row in 0..h {
-                image.depth_stencil_row(row, &mut raw);
-                depth.extend(raw.iter().map(|&v| stored_depth_24_8(v, bits, transfer)));
-                stencil.extend(raw.iter().map(|&v| v as u8));
+                if image.depth_stencil_row(row, &mut raw) {
+                    depth.extend(raw.iter().map(|&v| stored_depth_24_8(v, bits, transfer)));
+                    stencil.extend(raw.iter().map(|&v| v as u8));
+                } else {
+                    // GL_FLOAT_32_UNSIGNED_INT_24_8_REV: the float scaled, biased and
+                    // clamped (`_mesa_unpack_depth_span`).
+                    image.depth_row(row, &mut floats);
+                    image.index_row(row, &mut indices);
+                    if !transfer.depth_is_identity() {
+                        transfer.depth(&mut floats);
+                    }
+                    depth.extend(floats.iter().map(|&d| store_depth(d, bits)));
+                    stencil.extend_from_slice(&indices);
+                }
             }
             if !transfer.index_is_identity(true) {
                 transfer.stencil(&mut stencil);
@@ -832,12 +844,21 @@ impl Context {
                 }
             };
             let source_bits = buffer.bits as u8;
+            let float = |bits: u8| bits == crate::texture::FLOAT_DEPTH;
             let convert = |z: u32| {
                 if !identity {
                     let max = f64::from(u32::MAX);
-                    let z32 = f64::from(widen_depth(z, source_bits));
-                    let d = (z32 * f64::from(scale) + f64::from(bias) * max).clamp(0.0, max);
-                    (d as u32) >> (32 - u32::from(bits))
+                    // A float's 32 bits: clamped and scaled (`_mesa_unpack_uint_z_row`).
+                    let z32 = match float(source_bits) {
+                        true => (sample_depth(z, source_bits).clamp(0.0, 1.0) as f64 * max) as u32,
+                        false => widen_depth(z, source_bits),
+                    };
+                    let d =
+                        (f64::from(z32) * f64::from(scale) + f64::from(bias) * max).clamp(0.0, max);
+                    match float(bits) {
+                        true => store_depth((d / max) as f32, bits),
+                        false => (d as u32) >> (32 - u32::from(bits)),
+                    }
                 } else if source_bits == bits {
                     z
                 } else {
@@ -1136,7 +1157,9 @@ fn stored_depth_24_8(v: u32, bits: u8, transfer: &PixelTransfer) -> u32 {
 /// bits): rounded as a fragment's depth, but 32 bits as the float times 2^32 (the f32
 /// product, exact), saturated.
 fn blitted_depth(z: f32, bits: u8) -> u32 {
-    if bits < 32 {
+    if bits == crate::texture::FLOAT_DEPTH {
+        crate::framebuffer::float_depth_key(z)
+    } else if bits < 32 {
         crate::framebuffer::quantize_fragment_depth(z, u32::from(bits))
     } else {
         (f64::from(z) * 4294967296.0).min(f64::from(u32::MAX)) as u32
@@ -1160,7 +1183,9 @@ fn widen_depth(z: u32, bits: u8) -> u32 {
 /// (16 bits in f32, more in double).
 fn unpack_float_z(z: u32, bits: u8) -> f32 {
     let max = crate::texture::depth_max(bits);
-    if bits <= 16 {
+    if bits == crate::texture::FLOAT_DEPTH {
+        crate::framebuffer::float_depth(z)
+    } else if bits <= 16 {
         z as f32 * (1.0 / max as f32)
     } else {
         (f64::from(z) * (1.0 / f64::from(max))) as f32

@@ -650,7 +650,7 @@ impl Context {
             GL_TEXTURE_ALPHA_SIZE => bits(3),
             GL_TEXTURE_LUMINANCE_SIZE => bits(4),
             GL_TEXTURE_INTENSITY_SIZE => bits(5),
-            GL_TEXTURE_DEPTH_SIZE => image.map_or(0, |i| i32::from(i.format.depth)),
+            GL_TEXTURE_DEPTH_SIZE => image.map_or(0, |i| i32::from(i.format.depth.min(32))),
             GL_TEXTURE_STENCIL_SIZE => image.map_or(0, |i| i32::from(i.format.stencil)),
             _ => return bad_enum("texture level parameter", pname),
         })

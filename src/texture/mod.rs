@@ -137,7 +137,8 @@ pub struct InternalFormat {
     /// llvmpipe (0 for colour formats): GL_DEPTH_COMPONENT16 is Z16_UNORM,
     /// GL_DEPTH_COMPONENT and GL_DEPTH_COMPONENT24 Z24X8_UNORM (the first of its
     /// default depth formats), GL_DEPTH_COMPONENT32 Z32_UNORM; GL_DEPTH_STENCIL and
-    /// GL_DEPTH24_STENCIL8 Z24_UNORM_S8_UINT.
+    /// GL_DEPTH24_STENCIL8 Z24_UNORM_S8_UINT; GL_DEPTH_COMPONENT32F Z32_FLOAT and
+    /// GL_DEPTH32F_STENCIL8 Z32_FLOAT_S8X24_UINT, [`FLOAT_DEPTH`] (32 to the queries).
     pub depth: u8,
     /// The stencil bits of a packed depth-stencil format (EXT_packed_depth_stencil):
     /// 8 for Z24_UNORM_S8_UINT, 0 for every other format.
@@ -174,6 +175,8 @@ impl InternalFormat {
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => (24, 0),
             GL_DEPTH_COMPONENT32 => (32, 0),
             GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => (24, 8),
+            DEPTH_COMPONENT32F => (FLOAT_DEPTH, 0),
+            DEPTH32F_STENCIL8 => (FLOAT_DEPTH, 8),
             _ => (0, 0),
         };
         if depth != 0 {
@@ -338,6 +341,15 @@ impl InternalFormat {
     }
 }
 
+/// ARB_depth_buffer_float's internal formats (GL 3.0's), and its pixel type.
+pub const DEPTH_COMPONENT32F: GLenum = 0x8CAC;
+pub const DEPTH32F_STENCIL8: GLenum = 0x8CAD;
+pub const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
+
+/// A depth texture's `depth` bits for 32-bit floats, as a depth buffer's
+/// ([`crate::framebuffer::FLOAT_DEPTH`]).
+pub const FLOAT_DEPTH: u8 = crate::framebuffer::FLOAT_DEPTH as u8;
+
 /// The largest stored value of a depth texel of `bits` bits (16, 24 or 32).
 pub fn depth_max(bits: u8) -> u32 {
     u32::MAX >> (32 - u32::from(bits.clamp(1, 32)))
@@ -348,6 +360,9 @@ pub fn depth_max(bits: u8) -> u32 {
 /// for 32 bits (saturated at the top).
 pub fn store_depth(d: f32, bits: u8) -> u32 {
     let d = if d.is_nan() { 0.0 } else { d.clamp(0.0, 1.0) };
+    if bits == FLOAT_DEPTH {
+        return crate::framebuffer::float_depth_key(d);
+    }
     let max = depth_max(bits);
     if bits < 32 {
         (d * max as f32) as u32
@@ -368,6 +383,8 @@ pub fn store_depth(d: f32, bits: u8) -> u32 {
 pub fn sample_depth(z: u32, bits: u8) -> f32 {
     if bits < 32 {
         z as f32 * (1.0 / f64::from(depth_max(bits))) as f32
+    } else if bits == FLOAT_DEPTH {
+        crate::framebuffer::float_depth(z)
     } else {
         let scale = (8_388_608.0f64 / 8_388_607.0) as f32;
         ((z >> 9) as f32 * (1.0 / 8_388_608.0)) * scale

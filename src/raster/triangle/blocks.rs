@@ -269,8 +269,9 @@ impl TriangleSetup {
             }
             let mut q = [0u32; LANES];
             if *bits >= 32 {
+                // Polygon offset into a float buffer: after interpolation.
                 for l in 0..LANES {
-                    q[l] = quantize_fragment_depth(z[l], *bits);
+                    q[l] = quantize_fragment_depth(z[l] + self.z_offset, *bits);
                 }
             } else {
                 let max = crate::framebuffer::max_depth_value(*bits) as f32;
