@@ -106,6 +106,12 @@ static void draw_scene(void)
     glBegin(GL_TRIANGLES);
     glVertex3f(26, 20, -0.2f); glVertex3f(31, 20, 0.4f); glVertex3f(31, 31, -0.6f);
     glEnd();
+    /* Clockwise (llvmpipe swaps its first two vertices). */
+    glPolygonOffset(1.5f, 2);
+    glColor3f(1, 0.5f, 0);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(12, 24, 0.3f); glVertex3f(18, 14, -0.6f); glVertex3f(8, 14, -0.1f);
+    glEnd();
     /* At the near plane, pushed below 0. */
     glPolygonOffset(0, -2e7f);
     glColor3f(0, 1, 1);
@@ -125,60 +131,52 @@ static void draw_scene(void)
     glDisable(GL_DEPTH_TEST);
 }
 
+/* Prints "<label> <what>:" and the words of n pixels at (x, y) read as format and type
+ * (two words a pixel for GL_FLOAT_32_UNSIGNED_INT_24_8_REV). */
+static void read_row(const char *label, const char *what, int x, int y, int n, GLenum format,
+                     GLenum type)
+{
+    GLuint words[16];
+    char name[96];
+    sprintf(name, "%s %s", label, what);
+    glReadPixels(x, y, n, 1, format, type, words);
+    print_hex(name, words, type == GL_FLOAT_32_UNSIGNED_INT_24_8_REV ? 2 * n : n);
+}
+
 static void read_depths(const char *label, int stencil)
 {
-    GLfloat f[8];
-    GLuint u[8];
+    const GLenum pair = GL_FLOAT_32_UNSIGNED_INT_24_8_REV;
     GLushort us[8];
-    GLuint pairs[16];
     char name[96];
     int i;
     for (i = 0; i < 4; i++) {
-        glReadPixels(2 + 7 * i, 3 + 6 * i, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, f);
-        sprintf(name, "%s float row %d", label, i);
-        print_hex(name, f, 8);
+        sprintf(name, "float row %d", i);
+        read_row(label, name, 2 + 7 * i, 3 + 6 * i, 8, GL_DEPTH_COMPONENT, GL_FLOAT);
     }
-    glReadPixels(20, 20, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, f);
-    sprintf(name, "%s offset", label);
-    print_hex(name, f, 8);
-    glReadPixels(0, 28, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, f);
-    sprintf(name, "%s below 0", label);
-    print_hex(name, f, 8);
-    glReadPixels(0, 28, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, u);
-    sprintf(name, "%s over below 0", label);
-    print_hex(name, u, 8);
-    glReadPixels(2, 9, 8, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, u);
-    sprintf(name, "%s uint", label);
-    print_hex(name, u, 8);
+    read_row(label, "offset", 20, 20, 8, GL_DEPTH_COMPONENT, GL_FLOAT);
+    read_row(label, "clockwise offset", 9, 16, 8, GL_DEPTH_COMPONENT, GL_FLOAT);
+    read_row(label, "below 0", 0, 28, 8, GL_DEPTH_COMPONENT, GL_FLOAT);
+    read_row(label, "over below 0", 0, 28, 8, GL_RGBA, GL_UNSIGNED_BYTE);
+    read_row(label, "uint", 2, 9, 8, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT);
     glReadPixels(2, 9, 8, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, us);
     sprintf(name, "%s ushort", label);
     ct_print_bytes(name, us, 16);
     if (!stencil) {
-        glReadPixels(8, 4, 8, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, pairs);
+        glReadPixels(8, 4, 1, 1, GL_DEPTH_STENCIL, pair, us);
         sprintf(name, "%s pairs without stencil", label);
         ct_check(name);
         return;
     }
-    glReadPixels(8, 4, 8, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, pairs);
-    sprintf(name, "%s pairs", label);
-    print_hex(name, pairs, 16);
-    glReadPixels(8, 4, 8, 1, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, u);
-    sprintf(name, "%s words", label);
-    print_hex(name, u, 8);
+    read_row(label, "pairs", 8, 4, 8, GL_DEPTH_STENCIL, pair);
+    read_row(label, "words", 8, 4, 8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8);
     glPixelTransferf(GL_DEPTH_SCALE, 0.5f);
     glPixelTransferf(GL_DEPTH_BIAS, 0.125f);
-    glReadPixels(8, 4, 4, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, pairs);
-    sprintf(name, "%s scaled pairs", label);
-    print_hex(name, pairs, 8);
-    glReadPixels(8, 4, 4, 1, GL_DEPTH_COMPONENT, GL_FLOAT, f);
-    sprintf(name, "%s scaled float", label);
-    print_hex(name, f, 4);
+    read_row(label, "scaled pairs", 8, 4, 4, GL_DEPTH_STENCIL, pair);
+    read_row(label, "scaled float", 8, 4, 4, GL_DEPTH_COMPONENT, GL_FLOAT);
     glPixelTransferf(GL_DEPTH_SCALE, 1.0f);
     glPixelTransferf(GL_DEPTH_BIAS, 0.0f);
     glPixelStorei(GL_PACK_SWAP_BYTES, GL_TRUE);
-    glReadPixels(8, 4, 2, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, pairs);
-    sprintf(name, "%s swapped pairs", label);
-    print_hex(name, pairs, 4);
+    read_row(label, "swapped pairs", 8, 4, 2, GL_DEPTH_STENCIL, pair);
     glPixelStorei(GL_PACK_SWAP_BYTES, GL_FALSE);
     sprintf(name, "%s reads", label);
     ct_check(name);
@@ -192,6 +190,15 @@ static void show(GLuint fbo, int x, int y)
     glBlitFramebuffer(0, 0, S, S, x, y, x + S, y + S, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+/* glBlitFramebuffer of `mask` over S x S from one object into another. */
+static void blit(GLuint from, GLuint to, GLbitfield mask, const char *what)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+    glBlitFramebuffer(0, 0, S, S, 0, 0, S, S, mask, GL_NEAREST);
+    ct_check(what);
+}
+
 static void nearest(GLenum target)
 {
     glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -200,7 +207,7 @@ static void nearest(GLenum target)
 
 int main(int argc, char **argv)
 {
-    GLuint fbo[5], tex[4], pbo, list;
+    GLuint fbo[5], tex[4], pbo, list, ms[2];
     GLfloat f[S * S], got[64];
     GLuint pairs[2 * 16 * 16], words[16];
     static GLuint big[2 * S * S];
@@ -287,6 +294,19 @@ int main(int argc, char **argv)
     glDepthMask(GL_TRUE);
     glDisable(GL_DEPTH_TEST);
     show(fbo[1], S + 4, 0);
+    ct_pixel_projection(0, 0, S, S);
+
+    /* glCopyPixels of depth-stencil and of depth within the float buffer. */
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+    glRasterPos2i(20, 20);
+    glCopyPixels(1, 1, 8, 8, GL_DEPTH_STENCIL);
+    glRasterPos2i(20, 1);
+    glCopyPixels(4, 12, 8, 4, GL_DEPTH);
+    ct_check("copied pixels");
+    glReadPixels(20, 21, 8, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, got);
+    print_hex("copied pairs", got, 16);
+    glReadPixels(20, 2, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, got);
+    print_hex("copied depth", got, 8);
 
     /* Textures. */
     glGenTextures(4, tex);
@@ -413,26 +433,18 @@ int main(int argc, char **argv)
     fbo[3] = object(GL_DEPTH32F_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT);
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-    glBlitFramebuffer(0, 0, S, S, 0, 0, S, S, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    ct_check("32F to 32F_S8 blit");
+    blit(fbo[0], fbo[3], GL_DEPTH_BUFFER_BIT, "32F to 32F_S8 blit");
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[3]);
     glReadPixels(2, 3, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, got);
     print_hex("blitted depth", got, 8);
     glReadPixels(0, 28, 4, 1, GL_DEPTH_COMPONENT, GL_FLOAT, got);
     print_hex("blitted below 0", got, 4);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[3]);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
-    glBlitFramebuffer(0, 0, S, S, 0, 0, S, S, GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
-                      GL_NEAREST);
-    ct_check("32F_S8 to 32F_S8 blit");
+    blit(fbo[1], fbo[3], GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, "32F_S8 to 32F_S8 blit");
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[3]);
     glReadPixels(8, 4, 4, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, got);
     print_hex("blitted pairs", got, 8);
     fbo[4] = object(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL_ATTACHMENT);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-    glBlitFramebuffer(0, 0, S, S, 0, 0, S, S, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    ct_check("32F to 24-bit blit");
+    blit(fbo[0], fbo[4], GL_DEPTH_BUFFER_BIT, "32F to 24-bit blit");
     /* The blitted depth shown in fbo[3]. */
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[3]);
     ct_pixel_projection(0, 0, S, S);
@@ -447,6 +459,29 @@ int main(int argc, char **argv)
     glDepthMask(GL_TRUE);
     glDisable(GL_DEPTH_TEST);
     show(fbo[3], 2 * S + 8, 2 * S + 8);
+
+    /* A 4-sample GL_DEPTH32F_STENCIL8 object drawn into, resolved into fbo[1] by a
+     * depth-stencil blit. */
+    glGenFramebuffers(1, &fbo[4]);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo[4]);
+    glGenRenderbuffers(2, ms);
+    glBindRenderbuffer(GL_RENDERBUFFER, ms[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, S, S);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms[0]);
+    glBindRenderbuffer(GL_RENDERBUFFER, ms[1]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH32F_STENCIL8, S, S);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              ms[1]);
+    describe("multisample 32F_S8 object", GL_DEPTH_ATTACHMENT);
+    draw_scene();
+    blit(fbo[4], fbo[1], GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, "multisample resolve");
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+    /* To 4 decimals: the samples' depth is llvmpipe's plane at the sample, whose last
+     * bits softgl does not match. */
+    glReadPixels(2, 3, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, got);
+    ct_print_floats("resolved depth", got, 8);
+    glReadPixels(26, 24, 6, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, words);
+    ct_print_bytes("resolved stencil", words, 6);
 
     /* Errors. */
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);

@@ -39,7 +39,7 @@ fn datum_size(ty: GLenum) -> usize {
         | GL_UNSIGNED_INT_10_10_10_2
         | GL_UNSIGNED_INT_2_10_10_10_REV
         | GL_UNSIGNED_INT_24_8 => 4,
-        crate::texture::FLOAT_32_UNSIGNED_INT_24_8_REV => 8,
+        GL_FLOAT_32_UNSIGNED_INT_24_8_REV => 8,
         _ => 1,
     }
 }

@@ -628,6 +628,32 @@ mod tests {
     use super::*;
 
     #[test]
+    fn float_depth_keys_order_as_the_floats() {
+        let values = [-2.5f32, -1e-30, -0.0, 0.0, 1e-40, 0.25, 0.5, 1.0, 3.0e30];
+        for w in values.windows(2) {
+            let (a, b) = (float_depth_key(w[0]), float_depth_key(w[1]));
+            assert!(a < b || (w[0] == w[1] && a == b), "{} {}", w[0], w[1]);
+        }
+        for &z in &values {
+            assert_eq!(float_depth(float_depth_key(z)), z + 0.0);
+        }
+        assert_eq!(float_depth_key(-0.0), float_depth_key(0.0));
+        assert_eq!(float_depth_key(f32::NAN), float_depth_key(0.0));
+        // Fragments and clears are clamped to [0, 1] first.
+        assert_eq!(
+            quantize_fragment_depth(-0.5, FLOAT_DEPTH),
+            float_depth_key(0.0)
+        );
+        assert_eq!(
+            quantize_fragment_depth(0.3, FLOAT_DEPTH),
+            float_depth_key(0.3)
+        );
+        assert_eq!(quantize_depth_f64(2.0, FLOAT_DEPTH), float_depth_key(1.0));
+        assert_eq!(depth_value(float_depth_key(0.75), FLOAT_DEPTH), 0.75);
+        assert_eq!(depth_size(FLOAT_DEPTH), 32);
+    }
+
+    #[test]
     fn depth_quantization() {
         assert_eq!(quantize_fragment_depth(1.0, 24), 0xFF_FFFF);
         assert_eq!(quantize_fragment_depth(0.5, 16), 32768);

@@ -295,11 +295,19 @@ mod tests {
     }
 
     #[test]
-    fn depth_stencil_takes_its_one_type() {
+    fn depth_stencil_takes_its_two_types() {
         assert_eq!(
             parse(gl::DEPTH_STENCIL, gl::UNSIGNED_INT_24_8),
             Ok((Format::DepthStencil, Type::DepthStencil24_8))
         );
+        assert_eq!(
+            parse(gl::DEPTH_STENCIL, gl::FLOAT_32_UNSIGNED_INT_24_8_REV),
+            Ok((Format::DepthStencil, Type::DepthStencil32F))
+        );
+        for format in [gl::DEPTH_COMPONENT, gl::RGBA, 0x1234] {
+            let e = parse(format, gl::FLOAT_32_UNSIGNED_INT_24_8_REV).unwrap_err();
+            assert_eq!(e.code(), gl::INVALID_OPERATION);
+        }
         let e = parse(gl::DEPTH_COMPONENT, gl::UNSIGNED_INT_24_8).unwrap_err();
         assert_eq!(e.code(), gl::INVALID_OPERATION);
         let e = parse(gl::DEPTH_STENCIL, gl::UNSIGNED_INT).unwrap_err();

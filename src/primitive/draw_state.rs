@@ -241,8 +241,22 @@ impl DrawState {
         if self.depth_resolution.is_some() {
             return None;
         }
-        let d01 = [0, 1, 2].map(|k| pos[0][k] - pos[1][k]);
-        let d20 = [0, 1, 2].map(|k| pos[2][k] - pos[0][k]);
+        // In llvmpipe's order: vertices 0 and 1 swapped for a clockwise snapped area.
+        let snap = |p: &[f32; 4]| {
+            (
+                crate::raster::fixed::snap(p[0]),
+                crate::raster::fixed::snap(p[1]),
+            )
+        };
+        let [f0, f1, f2] = [snap(&pos[0]), snap(&pos[1]), snap(&pos[2])];
+        let area = (f0.0 - f1.0) * (f2.1 - f0.1) - (f2.0 - f0.0) * (f0.1 - f1.1);
+        let [p0, p1, p2] = if area < 0 {
+            [pos[1], pos[0], pos[2]]
+        } else {
+            pos
+        };
+        let d01 = [0, 1, 2].map(|k| p0[k] - p1[k]);
+        let d20 = [0, 1, 2].map(|k| p2[k] - p0[k]);
         let inv_det = 1.0 / (d01[0] * d20[1] - d01[1] * d20[0]);
         let dzdx = ((d20[2] * d01[1] - d20[1] * d01[2]) * inv_det).abs();
         let dzdy = ((d20[0] * d01[2] - d20[2] * d01[0]) * inv_det).abs();

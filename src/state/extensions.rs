@@ -37,6 +37,8 @@ pub const EXTENSIONS: &[Extension] = &[
             "glGetDebugMessageLog",
         ],
     },
+    // depth_float (its formats, pixel type and float depth; GL 3.0's names).
+    ext("GL_ARB_depth_buffer_float"),
     // tex_depth.
     ext("GL_ARB_depth_texture"),
     // fbo_renderbuffers, fbo_textures, fbo_blit, fbo_multisample, fbo_orientation,

@@ -25,8 +25,8 @@ use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
 use crate::framebuffer::{zero_depth, DepthBuffer, Framebuffer, Multisample, SamplePlane};
 use crate::memory::{self, OutOfMemory};
+use crate::texture::FLOAT_DEPTH;
 use crate::texture::{Base, Dim};
-use crate::texture::{DEPTH32F_STENCIL8, DEPTH_COMPONENT32F, FLOAT_DEPTH};
 use crate::types::GLenum;
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -108,8 +108,8 @@ impl RenderbufferFormat {
             },
             // ARB_depth_buffer_float: Z32_FLOAT and Z32_FLOAT_S8X24_UINT (the depth
             // size [`FLOAT_DEPTH`], 32 to the queries).
-            DEPTH_COMPONENT32F => depth(FLOAT_DEPTH),
-            DEPTH32F_STENCIL8 => RenderbufferFormat {
+            GL_DEPTH_COMPONENT32F => depth(FLOAT_DEPTH),
+            GL_DEPTH32F_STENCIL8 => RenderbufferFormat {
                 kind: Kind::DepthStencil,
                 bits: [0, 0, 0, 0, FLOAT_DEPTH, 8],
             },

@@ -175,8 +175,8 @@ impl InternalFormat {
             GL_DEPTH_COMPONENT | GL_DEPTH_COMPONENT24 => (24, 0),
             GL_DEPTH_COMPONENT32 => (32, 0),
             GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => (24, 8),
-            DEPTH_COMPONENT32F => (FLOAT_DEPTH, 0),
-            DEPTH32F_STENCIL8 => (FLOAT_DEPTH, 8),
+            GL_DEPTH_COMPONENT32F => (FLOAT_DEPTH, 0),
+            GL_DEPTH32F_STENCIL8 => (FLOAT_DEPTH, 8),
             _ => (0, 0),
         };
         if depth != 0 {
@@ -340,11 +340,6 @@ impl InternalFormat {
         }
     }
 }
-
-/// ARB_depth_buffer_float's internal formats (GL 3.0's), and its pixel type.
-pub const DEPTH_COMPONENT32F: GLenum = 0x8CAC;
-pub const DEPTH32F_STENCIL8: GLenum = 0x8CAD;
-pub const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
 
 /// A depth texture's `depth` bits for 32-bit floats, as a depth buffer's
 /// ([`crate::framebuffer::FLOAT_DEPTH`]).
