@@ -23,7 +23,7 @@ use super::buffers::gen_names;
 use super::texture::{TextureObject, MAX_3D_TEXTURE_SIZE, MAX_LEVELS};
 use super::{bad_enum, invalid_operation, invalid_value, Context, GlResult};
 use crate::enums::*;
-use crate::framebuffer::{zero_depth, DepthBuffer, Framebuffer, Multisample, SamplePlane};
+use crate::framebuffer::{DepthBuffer, Framebuffer, Multisample, SamplePlane};
 use crate::memory::{self, OutOfMemory};
 use crate::texture::FLOAT_DEPTH;
 use crate::texture::{Base, Dim};
@@ -1274,6 +1274,7 @@ impl Context {
 
 /// The storage of one sample of a `format` renderbuffer of `pixels` pixels, cleared.
 fn new_storage(format: RenderbufferFormat, pixels: usize) -> Result<Storage, OutOfMemory> {
+    let zero = crate::framebuffer::zero_depth(format.depth_bits());
     Ok(match format.kind {
         Kind::Color { alpha } => Storage::Color(memory::filled(
             pixels,
@@ -1281,13 +1282,13 @@ fn new_storage(format: RenderbufferFormat, pixels: usize) -> Result<Storage, Out
         )?),
         Kind::Depth => Storage::Depth(DepthBuffer {
             bits: format.depth_bits(),
-            values: memory::filled(pixels, zero_depth(format.depth_bits()))?,
+            values: memory::filled(pixels, zero)?,
         }),
         Kind::Stencil => Storage::Stencil(memory::filled(pixels, 0)?),
         Kind::DepthStencil => Storage::DepthStencil(
             DepthBuffer {
                 bits: format.depth_bits(),
-                values: memory::filled(pixels, zero_depth(format.depth_bits()))?,
+                values: memory::filled(pixels, zero)?,
             },
             memory::filled(pixels, 0)?,
         ),
