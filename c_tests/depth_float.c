@@ -1,17 +1,21 @@
 /* depth_float: ARB_depth_buffer_float's GL_DEPTH_COMPONENT32F and GL_DEPTH32F_STENCIL8:
  * - renderbuffers of both formats in framebuffer objects: sizes, component type and
  *   completeness; clears, the depth test against the floats, polygon offset (its units
- *   scaled by the triangle's largest depth), a depth pushed below 0 by the offset, the
- *   depth read back as GL_FLOAT (the bits printed), GL_UNSIGNED_INT and
- *   GL_UNSIGNED_SHORT, and depth-stencil as GL_FLOAT_32_UNSIGNED_INT_24_8_REV and
- *   GL_UNSIGNED_INT_24_8 (with depth scale and bias, and swapped bytes);
+ *   scaled by the triangle's largest depth; a clockwise triangle), a depth the offset
+ *   pushes below 0 (stored as 0), the depth read back as GL_FLOAT (the bits printed),
+ *   GL_UNSIGNED_INT and GL_UNSIGNED_SHORT, and depth-stencil as
+ *   GL_FLOAT_32_UNSIGNED_INT_24_8_REV and GL_UNSIGNED_INT_24_8 (with depth scale and
+ *   bias, and swapped bytes);
  * - glDrawPixels of GL_FLOAT_32_UNSIGNED_INT_24_8_REV images (floats out of [0, 1]
  *   clamped), from a display list and from a pixel buffer object, and read into one;
- * - textures of both formats: uploaded from floats and from depth-stencil pairs, read
- *   back with glGetTexImage, their sizes; rendered into as a depth attachment, copied
- *   from the framebuffer with glCopyTexImage2D, sampled as luminance and with a
- *   shadow comparison whose reference lies in and out of [0, 1];
- * - depth blits between the float formats, and the error blitting float to 24 bits;
+ *   glCopyPixels of depth and depth-stencil;
+ * - textures of both formats (2D, 1D, rectangle, cube faces, generated mipmaps):
+ *   uploaded from floats and from depth-stencil pairs, read back with glGetTexImage,
+ *   their sizes; rendered into as a depth attachment, copied from the framebuffer with
+ *   glCopyTexImage2D, sampled as luminance and with a shadow comparison whose
+ *   reference lies in and out of [0, 1];
+ * - depth blits between the float formats, the error blitting float to 24 bits, and a
+ *   4-sample GL_DEPTH32F_STENCIL8 object resolved by a blit;
  * - the errors of the new pixel type with other formats. */
 #include "fbo_common.h"
 
@@ -360,6 +364,32 @@ int main(int argc, char **argv)
     glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, got);
     print_hex("24_8 texels as pairs", got, 8);
     ct_check("texture reads");
+
+    /* Mipmaps generated from a 32F level; 1D, rectangle and cube map images. */
+    glBindTexture(GL_TEXTURE_2D, tex[3]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, 16, 16, 0, GL_DEPTH_COMPONENT,
+                 GL_FLOAT, f + 300);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glGetTexImage(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT, GL_FLOAT, got);
+    print_hex("generated level 1", got, 8);
+    glGetTexImage(GL_TEXTURE_2D, 3, GL_DEPTH_COMPONENT, GL_FLOAT, got);
+    print_hex("generated level 3", got, 4);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_DEPTH32F_STENCIL8, 8, 0, GL_DEPTH_STENCIL,
+                 GL_FLOAT_32_UNSIGNED_INT_24_8_REV, pairs + 200);
+    glGetTexImage(GL_TEXTURE_1D, 0, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, got);
+    print_hex("1D texels", got, 16);
+    glTexImage2D(GL_TEXTURE_RECTANGLE_ARB, 0, GL_DEPTH_COMPONENT32F, 8, 4, 0,
+                 GL_DEPTH_COMPONENT, GL_FLOAT, f + 500);
+    glGetTexLevelParameteriv(GL_TEXTURE_RECTANGLE_ARB, 0, GL_TEXTURE_DEPTH_SIZE, &v[0]);
+    glGetTexImage(GL_TEXTURE_RECTANGLE_ARB, 0, GL_DEPTH_COMPONENT, GL_FLOAT, got);
+    printf("rectangle depth size %d\n", v[0]);
+    print_hex("rectangle texels", got, 8);
+    for (i = 0; i < 6; i++)
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)i, 0, GL_DEPTH32F_STENCIL8, 4, 4,
+                     0, GL_DEPTH_COMPONENT, GL_FLOAT, f + 100 * i);
+    glGetTexImage(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 0, GL_DEPTH_COMPONENT, GL_FLOAT, got);
+    print_hex("cube face -z texels", got, 8);
+    ct_check("other targets");
 
     /* A 32F texture as a framebuffer's depth, drawn into, then copied from. */
     glBindTexture(GL_TEXTURE_2D, tex[2]);
