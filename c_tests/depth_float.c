@@ -506,12 +506,17 @@ int main(int argc, char **argv)
     draw_scene();
     blit(fbo[4], fbo[1], GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, "multisample resolve");
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
-    /* To 4 decimals: the samples' depth is llvmpipe's plane at the sample, whose last
-     * bits softgl does not match. */
+    /* Each sample's depth is llvmpipe's plane evaluated at the sample (the blit takes
+     * sample 0's). */
     glReadPixels(2, 3, 8, 1, GL_DEPTH_COMPONENT, GL_FLOAT, got);
-    ct_print_floats("resolved depth", got, 8);
+    print_hex("resolved depth", got, 8);
     glReadPixels(26, 24, 6, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, words);
     ct_print_bytes("resolved stencil", words, 6);
+    for (i = 0; i < S; i += 5) {
+        glReadPixels(0, i, S, 1, GL_DEPTH_STENCIL, GL_FLOAT_32_UNSIGNED_INT_24_8_REV, big);
+        printf("resolved row %d", i);
+        print_hex("", big, 2 * S);
+    }
 
     /* Errors. */
     glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);

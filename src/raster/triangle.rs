@@ -76,10 +76,15 @@ impl LlvmpipeSetup {
     }
 }
 
-/// llvmpipe's depth plane of a triangle whose positions `v` are its window's.
-fn llvmpipe_depth(v: [&RasterVertex; 3]) -> Option<Plane> {
-    let setup = LlvmpipeSetup::new(v.map(|v| [v.pos[0], v.pos[1]]))?;
-    Some(setup.plane(setup.order.map(|i| v[i].pos[2])))
+/// llvmpipe's depth plane of a triangle whose positions `v` are its window's, and the
+/// plane's constant as its setup computes it for a multisample buffer (a0 at the pixel's
+/// corner, not its centre: `pixel_center` 0 in `lp_state_setup.c`).
+fn llvmpipe_depth(v: [&RasterVertex; 3]) -> Option<(Plane, f32)> {
+    let mut setup = LlvmpipeSetup::new(v.map(|v| [v.pos[0], v.pos[1]]))?;
+    let z = setup.order.map(|i| v[i].pos[2]);
+    let plane = setup.plane(z);
+    setup.center = (setup.center.0 + 0.5, setup.center.1 + 0.5);
+    Some((plane, setup.plane(z).a0))
 }
 
 /// A fragment's colour for sample `k` through alpha to coverage (None: the sample is not
@@ -165,6 +170,10 @@ pub struct TriangleSetup {
     /// ([`Extras::llvmpipe_depth`]): `lp_state_setup.c`'s plane (a0 at pixel (0, 0)),
     /// evaluated as `fma(dady, y, fma(dadx, x, a0))` at the pixel's integer coordinates.
     exact_z: Option<Plane>,
+    /// [`Self::exact_z`]'s constant for a multisample buffer, and the point in the pixel
+    /// (from its corner) where the plane is evaluated: (0, 0) for a single-sample
+    /// buffer, the sample's position for a sample's copy ([`Self::at_sample`]).
+    exact_z_samples: (f32, (f32, f32)),
     /// Polygon offset added to each pixel's interpolated depth (llvmpipe's
     /// `lp_bld_interp.c`), where the plane's constant does not take it: in a float
     /// depth buffer, whose values show the difference (see [`Self::offset_pixels`]).
@@ -465,6 +474,11 @@ impl TriangleSetup {
         };
         // Built in the Option it is returned in, and the stipple copied only when set:
         // moving the setup or its 132-byte stipple field cost a memcpy per triangle.
+        let (exact_z, corner_a0) = match extras.llvmpipe_depth.then(|| llvmpipe_depth(v)).flatten()
+        {
+            Some((plane, corner)) => (Some(plane), corner),
+            None => (None, 0.0),
+        };
         let mut setup = Some(TriangleSetup {
             tex,
             stipple: None,
@@ -479,7 +493,8 @@ impl TriangleSetup {
             z: plane(v[0].pos[2], v[1].pos[2], v[2].pos[2]),
             inv_w: plane(inv_w[0], inv_w[1], inv_w[2]),
             color,
-            exact_z: extras.llvmpipe_depth.then(|| llvmpipe_depth(v)).flatten(),
+            exact_z,
+            exact_z_samples: (corner_a0, (0.0, 0.0)),
             z_offset: 0.0,
         });
         if let (Some(setup), Some(stipple)) = (&mut setup, &extras.stipple) {
@@ -515,7 +530,10 @@ impl TriangleSetup {
     #[inline(always)]
     fn depth_at(&self, px: i64, py: i64, (cx, cy): (f32, f32)) -> f32 {
         let z = match &self.exact_z {
-            Some(p) => exact_plane(p, px as f32, py as f32),
+            Some(p) => {
+                let (sx, sy) = self.exact_z_samples.1;
+                exact_plane(p, px as f32 + sx, py as f32 + sy)
+            }
             None => self.z.a0 + self.z.dadx * cx + self.z.dady * cy,
         };
         z + self.z_offset
@@ -871,8 +889,10 @@ impl TriangleSetup {
         at.move_coverage((-ox, -oy));
         let (dx, dy) = (ox as f32 / ONE as f32, oy as f32 / ONE as f32);
         at.z.a0 += self.z.dadx * dx + self.z.dady * dy;
+        // llvmpipe's multisample plane, evaluated at the sample's point in the pixel.
         if let Some(z) = at.exact_z.as_mut() {
-            z.a0 += z.dadx * dx + z.dady * dy;
+            z.a0 = self.exact_z_samples.0;
+            at.exact_z_samples.1 = (0.5 + dx, 0.5 + dy);
         }
         at
     }
