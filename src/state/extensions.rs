@@ -37,6 +37,8 @@ pub const EXTENSIONS: &[Extension] = &[
             "glGetDebugMessageLog",
         ],
     },
+    // depth_float (its formats, pixel type and float depth; GL 3.0's names).
+    ext("GL_ARB_depth_buffer_float"),
     // tex_depth.
     ext("GL_ARB_depth_texture"),
     // draw_buffers (several colour attachments and a window's buffers, one colour

@@ -28,6 +28,7 @@ use crate::framebuffer::{
     ColorBuffer, ColorSamples, DepthBuffer, Framebuffer, Multisample, SamplePlane,
 };
 use crate::memory::{self, OutOfMemory};
+use crate::texture::FLOAT_DEPTH;
 use crate::texture::{Base, Dim};
 use crate::types::GLenum;
 use std::collections::HashMap;
@@ -107,6 +108,13 @@ impl RenderbufferFormat {
             GL_DEPTH_STENCIL | GL_DEPTH24_STENCIL8 => RenderbufferFormat {
                 kind: Kind::DepthStencil,
                 bits: [0, 0, 0, 0, 24, 8],
+            },
+            // ARB_depth_buffer_float: Z32_FLOAT and Z32_FLOAT_S8X24_UINT (the depth
+            // size [`FLOAT_DEPTH`], 32 to the queries).
+            GL_DEPTH_COMPONENT32F => depth(FLOAT_DEPTH),
+            GL_DEPTH32F_STENCIL8 => RenderbufferFormat {
+                kind: Kind::DepthStencil,
+                bits: [0, 0, 0, 0, FLOAT_DEPTH, 8],
             },
             _ => return None,
         })
@@ -1346,7 +1354,7 @@ impl Context {
         let Some(rb) = self.fbos.bound_renderbuffer() else {
             return Err(invalid_operation("no renderbuffer is bound"));
         };
-        let bits = |k: usize| rb.format.map_or(0, |f| i32::from(f.bits[k]));
+        let bits = |k: usize| rb.format.map_or(0, |f| i32::from(f.bits[k].min(32)));
         Ok(match pname {
             GL_RENDERBUFFER_WIDTH => rb.width as i32,
             GL_RENDERBUFFER_HEIGHT => rb.height as i32,
@@ -1365,6 +1373,7 @@ impl Context {
 
 /// The storage of one sample of a `format` renderbuffer of `pixels` pixels, cleared.
 fn new_storage(format: RenderbufferFormat, pixels: usize) -> Result<Storage, OutOfMemory> {
+    let zero = crate::framebuffer::zero_depth(format.depth_bits());
     Ok(match format.kind {
         Kind::Color { alpha } => Storage::Color(memory::filled(
             pixels,
@@ -1372,13 +1381,13 @@ fn new_storage(format: RenderbufferFormat, pixels: usize) -> Result<Storage, Out
         )?),
         Kind::Depth => Storage::Depth(DepthBuffer {
             bits: format.depth_bits(),
-            values: memory::filled(pixels, 0)?,
+            values: memory::filled(pixels, zero)?,
         }),
         Kind::Stencil => Storage::Stencil(memory::filled(pixels, 0)?),
         Kind::DepthStencil => Storage::DepthStencil(
             DepthBuffer {
                 bits: format.depth_bits(),
-                values: memory::filled(pixels, 0)?,
+                values: memory::filled(pixels, zero)?,
             },
             memory::filled(pixels, 0)?,
         ),
@@ -1758,7 +1767,8 @@ impl Context {
             };
         };
         let described = self.describe(a);
-        let bits = |k: usize| described.map_or(0, |d| i32::from(d.bits[k]));
+        let bits = |k: usize| described.map_or(0, |d| i32::from(d.bits[k].min(32)));
+        let float_depth = described.is_some_and(|d| d.bits[4] == FLOAT_DEPTH);
         let kind = described.and_then(|d| d.kind);
         let texture = match a {
             Attachment::Texture(t) => Some(t),
@@ -1802,6 +1812,7 @@ impl Context {
             GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE => match kind {
                 Some(Kind::Stencil) => GL_INDEX as i32,
                 Some(Kind::DepthStencil) if point == Point::Stencil => GL_INDEX as i32,
+                Some(Kind::Depth | Kind::DepthStencil) if float_depth => GL_FLOAT as i32,
                 _ => GL_UNSIGNED_NORMALIZED as i32,
             },
             GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING => GL_LINEAR as i32,
