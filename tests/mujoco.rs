@@ -17,10 +17,10 @@
 //! MuJoCo picks its rendering path by the extensions it finds: with Mesa's
 //! GL_ARB_clip_control and GL_ARB_depth_buffer_float it renders with reversed float
 //! depth (its shadow maps too), with GL_ARB_seamless_cube_map seamless cube maps.
-//! softgl, a GL 1.5, has none of these, so the Mesa runs hide them
-//! (`MESA_EXTENSION_OVERRIDE`, [`MESA_HIDDEN`]) and all three draw the same program
-//! path; without that the shadow scene alone differs (its shadow edges, 197 pixels), by
-//! MuJoCo's choice and not by either renderer.
+//! softgl, a GL 1.5, has GL_ARB_depth_buffer_float but not the other two, so the Mesa
+//! runs hide those (`MESA_EXTENSION_OVERRIDE`, [`MESA_HIDDEN`]) and all three draw the
+//! same program path; without that the shadow scene alone differs (its shadow edges,
+//! 197 pixels), by MuJoCo's choice and not by either renderer.
 //!
 //! PyOpenGL's osmesa platform loads libOSMesa by name with RTLD_GLOBAL, and MuJoCo
 //! takes every gl* function from that library's OSMesaGetProcAddress (see render.py),
@@ -62,10 +62,9 @@ use std::time::Duration;
 const RUN_TIMEOUT: Duration = Duration::from_secs(300);
 /// The extensions MuJoCo 4.2 looks for (`strings libmujoco.so`) that Mesa has and softgl
 /// has not and that change what it draws, hidden from the Mesa runs so that MuJoCo takes
-/// softgl's path on both. (GL_KHR_debug, which softgl has too, only reports; hiding
-/// GL_EXT_texture_sRGB makes Mesa's GL 2.0, where MuJoCo fails.)
-const MESA_HIDDEN: &str =
-    "-GL_ARB_clip_control -GL_ARB_depth_buffer_float -GL_ARB_seamless_cube_map";
+/// softgl's path on both. (GL_KHR_debug and GL_ARB_depth_buffer_float, which softgl has
+/// too, stay; hiding GL_EXT_texture_sRGB makes Mesa's GL 2.0, where MuJoCo fails.)
+const MESA_HIDDEN: &str = "-GL_ARB_clip_control -GL_ARB_seamless_cube_map";
 
 /// A depth value is off when it differs by more than this fraction of itself.
 const DEPTH_RELATIVE_TOLERANCE: f64 = 1e-4;
