@@ -209,13 +209,7 @@ impl Blend {
             C::from_float(src[2]),
             C::from_float(src[3]),
         ];
-        if self.src_rgb == GL_SRC_ALPHA
-            && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
-            && self.src_alpha == GL_SRC_ALPHA
-            && self.dst_alpha == GL_ONE_MINUS_SRC_ALPHA
-            && self.equation_rgb == GL_FUNC_ADD
-            && self.equation_alpha == GL_FUNC_ADD
-        {
+        if self.is_over() {
             // The "over" operator most programs blend with, without the factors' match.
             let (a, keep) = (s[3], C::ONE.sub(s[3]));
             let mut out = dst;
@@ -262,12 +256,66 @@ impl Blend {
         out
     }
 
-    /// [`Self::apply_in`] for an 8-bit colour buffer. Measured: white at alpha 0.5
-    /// over 26 gives 141, where float blending gives 140.
+    /// Whether this is the "over" operator (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA for
+    /// colour and alpha, GL_FUNC_ADD).
     #[inline]
+    fn is_over(&self) -> bool {
+        self.src_rgb == GL_SRC_ALPHA
+            && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
+            && self.src_alpha == GL_SRC_ALPHA
+            && self.dst_alpha == GL_ONE_MINUS_SRC_ALPHA
+            && self.equation_rgb == GL_FUNC_ADD
+            && self.equation_alpha == GL_FUNC_ADD
+    }
+
+    /// [`Self::apply_in`] for an 8-bit colour buffer. Measured: white at alpha 0.5
+    /// over 26 gives 141, where float blending gives 140. The over operator runs in
+    /// SSE2 on x86_64 ([`over8_sse2`]; `apply_in`'s lines for it are the reference).
+    #[inline]
+    #[allow(unsafe_code)] // calls the SSE2 copy, which every x86_64 CPU runs
     pub fn apply(&self, src: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if self.is_over() {
+            // SAFETY: SSE2 is part of the x86_64 baseline: every CPU this code runs on
+            // has it.
+            return unsafe { over8_sse2(src, dst) };
+        }
         self.apply_in(src, dst)
     }
+}
+
+/// [`Blend::apply_in`]'s over operator into 8 bits, one pixel's four channels in SSE2's
+/// lanes: `to_unorm8` as a clamp to [0, 1] (NaN to 0: `maxps` returns its second
+/// operand when the first is NaN) then the same `c·(255/256) + 32768` (two roundings,
+/// as the scalar), the unorm8 multiply `t = a·b + 128, (t + (t >> 8)) >> 8` in 16-bit
+/// lanes (t ≤ 65153 and t + (t >> 8) ≤ 65407 stay below 2^16) and the saturating add
+/// by `packus` of sums ≤ 510.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "sse2")]
+#[inline]
+fn over8_sse2(src: &[f32; 4], dst: [u8; 4]) -> [u8; 4] {
+    use std::arch::x86_64::*;
+    let c = _mm_set_ps(src[3], src[2], src[1], src[0]);
+    let clamped = _mm_min_ps(_mm_max_ps(c, _mm_setzero_ps()), _mm_set1_ps(1.0));
+    let magic = _mm_add_ps(
+        _mm_mul_ps(clamped, _mm_set1_ps(255.0 / 256.0)),
+        _mm_set1_ps(32768.0),
+    );
+    let s32 = _mm_and_si128(_mm_castps_si128(magic), _mm_set1_epi32(0xFF));
+    // [s0, s1, s2, s3, d0, d1, d2, d3] in 16-bit lanes.
+    let d = _mm_unpacklo_epi8(
+        _mm_cvtsi32_si128(i32::from_le_bytes(dst)),
+        _mm_setzero_si128(),
+    );
+    let s16 = _mm_packs_epi32(s32, s32);
+    let x = _mm_unpacklo_epi64(s16, d);
+    let a = _mm_extract_epi16::<3>(s16) as i16;
+    let keep = 255 - a;
+    let y = _mm_set_epi16(keep, keep, keep, keep, a, a, a, a);
+    let t = _mm_add_epi16(_mm_mullo_epi16(x, y), _mm_set1_epi16(128));
+    let m = _mm_srli_epi16::<8>(_mm_add_epi16(t, _mm_srli_epi16::<8>(t)));
+    let sum = _mm_add_epi16(m, _mm_srli_si128::<8>(m));
+    (_mm_cvtsi128_si32(_mm_packus_epi16(sum, sum)) as u32).to_le_bytes()
 }
 
 /// glLogicOp applied to one 8-bit component.
@@ -330,6 +378,37 @@ impl Default for ColorState {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn over_operator_copy_equals_the_reference() {
+        let over = Blend {
+            src_rgb: GL_SRC_ALPHA,
+            dst_rgb: GL_ONE_MINUS_SRC_ALPHA,
+            src_alpha: GL_SRC_ALPHA,
+            dst_alpha: GL_ONE_MINUS_SRC_ALPHA,
+            ..ColorState::default().blend
+        };
+        let special = [-1.0, -0.0, 0.0, 1e-30, 0.5, 1.0 - f32::EPSILON, 1.0, 1.5];
+        let steps = (0..=1024).map(|i| i as f32 / 1021.0);
+        let values: Vec<f32> = special
+            .into_iter()
+            .chain([f32::NAN, f32::INFINITY, f32::NEG_INFINITY])
+            .chain(steps)
+            .collect();
+        for (i, &c) in values.iter().enumerate() {
+            for &a in values.iter().step_by(7) {
+                let src = [c, a, 1.0 - c, a];
+                for d in (0..=255u8).step_by(3) {
+                    let dst = [d, 255 - d, d / 2, (i % 256) as u8];
+                    assert_eq!(
+                        over.apply(&src, dst),
+                        over.apply_in(&src, dst),
+                        "{src:?} {dst:?}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn over_operator_and_logic_ops() {

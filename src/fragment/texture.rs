@@ -1150,6 +1150,8 @@ fn nearest8(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> i32 {
 }
 
 /// The two texel indices and the 8-bit weight along one axis on the fixed-point path.
+/// (Inlined: as a call it was a tenth of a trilinear fragment, callgrind.)
+#[inline(always)]
 fn linear8(s: f32, Axis { len, scale }: Axis, wrap: Wrap) -> (i32, i32, i32) {
     let pot = len & (len - 1) == 0;
     if wrap == Wrap::Repeat && !pot {

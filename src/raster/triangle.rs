@@ -14,7 +14,7 @@ use crate::fragment::fog::Fog;
 use crate::fragment::texture::{Coords, Lod, Stages, Texturing};
 #[cfg(test)]
 use crate::fragment::Fragment;
-use crate::fragment::{Fragments, SampleOps};
+use crate::fragment::{FragmentOps, Fragments, SampleOps};
 use crate::framebuffer::YAxis;
 use crate::framebuffer::{Multisample, Target};
 use crate::texture::UNITS as TEX_UNITS;
@@ -536,48 +536,53 @@ impl TriangleSetup {
         // row costs otherwise (perf showed them as most of a small triangle's time).
         let narrow = x_end - x_start <= NARROW_SPAN;
         for py in y_start..y_end {
-            let fy = py * ONE;
-            let (mut lo, mut hi) = (x_start, x_end);
-            if narrow {
-                let mut value = [0i64; 3];
-                let mut step = [0i64; 3];
-                for (i, e) in self.edges.iter().enumerate() {
-                    step[i] = -e.dy * ONE;
-                    value[i] = e.row_start(fy) + step[i] * x_start;
-                }
-                // Covered pixels of a row are contiguous (the triangle is convex).
-                lo = x_end;
-                for px in x_start..x_end {
-                    if (value[0] > 0) & (value[1] > 0) & (value[2] > 0) {
-                        lo = lo.min(px);
-                        hi = px + 1;
-                    } else if lo < x_end {
-                        break;
-                    }
-                    for i in 0..3 {
-                        value[i] += step[i];
-                    }
-                }
-                if lo < hi {
-                    span(py, lo, hi);
-                }
-                continue;
-            }
-            for e in &self.edges {
-                // E(px) = c + k·px must be > 0.
-                let c = e.row_start(fy);
-                let k = -e.dy * ONE;
-                match k.signum() {
-                    0 if c <= 0 => hi = lo,
-                    1 => lo = lo.max((-c).div_euclid(k) + 1),
-                    -1 => hi = hi.min(-((-c).div_euclid(-k))),
-                    _ => {}
-                }
-            }
-            if lo < hi {
+            if let Some((lo, hi)) = self.row_span(py, (x_start, x_end), narrow) {
                 span(py, lo, hi);
             }
         }
+    }
+
+    /// Row `py`'s covered pixels lo..hi (lo < hi) within x_start..x_end, if any: the
+    /// three edge inequalities solved exactly in integers, by stepping along x when
+    /// `narrow` (see [`Self::spans`]).
+    #[inline(always)]
+    fn row_span(&self, py: i64, (x_start, x_end): (i64, i64), narrow: bool) -> Option<(i64, i64)> {
+        let fy = py * ONE;
+        let (mut lo, mut hi) = (x_start, x_end);
+        if narrow {
+            let mut value = [0i64; 3];
+            let mut step = [0i64; 3];
+            for (i, e) in self.edges.iter().enumerate() {
+                step[i] = -e.dy * ONE;
+                value[i] = e.row_start(fy) + step[i] * x_start;
+            }
+            // Covered pixels of a row are contiguous (the triangle is convex).
+            lo = x_end;
+            for px in x_start..x_end {
+                if (value[0] > 0) & (value[1] > 0) & (value[2] > 0) {
+                    lo = lo.min(px);
+                    hi = px + 1;
+                } else if lo < x_end {
+                    break;
+                }
+                for i in 0..3 {
+                    value[i] += step[i];
+                }
+            }
+            return (lo < hi).then_some((lo, hi));
+        }
+        for e in &self.edges {
+            // E(px) = c + k·px must be > 0.
+            let c = e.row_start(fy);
+            let k = -e.dy * ONE;
+            match k.signum() {
+                0 if c <= 0 => hi = lo,
+                1 => lo = lo.max((-c).div_euclid(k) + 1),
+                -1 => hi = hi.min(-((-c).div_euclid(-k))),
+                _ => {}
+            }
+        }
+        (lo < hi).then_some((lo, hi))
     }
 
     /// The texel of `texture` (the draw's stage `stage`) at window pixel (px, py), the
@@ -906,6 +911,14 @@ impl TriangleSetup {
                 return self.small_blocks(bounds, ops, fb);
             }
         }
+        // Narrow triangles (the small ones of tessellated models) have few quads to a
+        // row and go row by row: the quad walk's rows cost more than it saves there
+        // (callgrind, spheres_textured at 320×240: 860 M instructions row by row, 891 M
+        // in quads).
+        let wide = self.max.0 - self.min.0 > NARROW_SPAN * ONE;
+        if let Some(stages) = texture.filter(|s| wide && !s.is_empty()) {
+            return self.textured_quads(&band, shader, stages, ops, fb);
+        }
         let color_first = ops.color_before_depth();
         self.spans(&band, |py, lo, hi| {
             let cy = py as f32 + 0.5 - self.origin.1;
@@ -937,6 +950,89 @@ impl TriangleSetup {
                 }
             }
         });
+    }
+
+    /// [`Self::rasterize_pixels`] of a textured triangle, 2×2 quad by 2×2 quad
+    /// (llvmpipe's quads, aligned in its y axis): the two rows of a quad are walked
+    /// together, so that its four pixels run one after another and share the quad's
+    /// reference coordinates and level of detail ([`Self::texel_at`]'s cache), where a
+    /// walk row by row computed them once for each row of the quad. Each pixel's
+    /// fragment is the one the row walk makes (a triangle writes each pixel once, so
+    /// the order within it changes nothing).
+    fn textured_quads(
+        &self,
+        band: &ClipRect,
+        shader: Option<Shader>,
+        stages: &Stages,
+        ops: &FragmentOps,
+        fb: &mut Target,
+    ) {
+        let [x_start, y_start, x_end, y_end] = self.pixel_bounds(band);
+        let Some(axis) = stages.iter().next().map(Texturing::y_axis) else {
+            return;
+        };
+        let (width, y0) = (fb.width, fb.y0 as i64);
+        let color_first = ops.color_before_depth();
+        let mut py = y_start;
+        while py < y_end {
+            // The lower (in GL rows) of the two rows of py's quads.
+            let first = axis.row(py) & !1;
+            let lower = axis.row(first).min(axis.row(first + 1));
+            let pair = py == lower && py + 1 < y_end;
+            let row = |py| self.quad_row(py, (x_start, x_end), (y0, width));
+            let rows = [row(py), if pair { row(py + 1) } else { None }];
+            py += 1 + i64::from(pair);
+            let covered = rows.iter().flatten();
+            let (lo, hi) = covered.fold((i64::MAX, i64::MIN), |(a, b), r| (a.min(r.1), b.max(r.2)));
+            if lo >= hi {
+                continue;
+            }
+            let last_quads: [QuadCache; TEX_UNITS] = Default::default();
+            let mut x0 = lo & !1;
+            while x0 < hi {
+                for &(py, l, h, cy, row, pattern) in rows.iter().flatten() {
+                    for px in x0.max(l)..(x0 + 2).min(h) {
+                        if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
+                            continue;
+                        }
+                        let cx = px as f32 + 0.5 - self.origin.0;
+                        let index = row + px as usize;
+                        let z = self.depth_at(px, py, (cx, cy));
+                        let color =
+                            || self.shade(px, py, (cx, cy), shader, Some(stages), &last_quads);
+                        if color_first {
+                            // The alpha test needs the colour before the depth test.
+                            let c = color();
+                            if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
+                                fb.samples += u64::from(ops.count);
+                                ops.write_color(fb, index, &c);
+                            }
+                        } else if ops.depth_test_fast(fb, index, z) {
+                            fb.samples += u64::from(ops.count);
+                            ops.write_color(fb, index, &color());
+                        }
+                    }
+                }
+                x0 += 2;
+            }
+        }
+    }
+
+    /// Row `py`'s part in [`Self::textured_quads`]: py, its covered pixels lo..hi
+    /// within `x_range`, the centre's y from the origin, the row's first index in the
+    /// target (`y0` its first row, `width` its width) and its stipple row.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn quad_row(
+        &self,
+        py: i64,
+        (x_start, x_end): (i64, i64),
+        (y0, width): (i64, usize),
+    ) -> Option<(i64, i64, i64, f32, usize, Option<u32>)> {
+        let (l, h) = self.row_span(py, (x_start, x_end), false)?;
+        let cy = py as f32 + 0.5 - self.origin.1;
+        let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
+        Some((py, l, h, cy, (py - y0) as usize * width, pattern))
     }
 
     /// The lowest and highest snapped fixed-point y of the triangle's vertices.
