@@ -27,6 +27,13 @@ struct Plane {
     dady: f32,
 }
 
+/// The plane of a constant 0.
+const ZERO_PLANE: Plane = Plane {
+    a0: 0.0,
+    dadx: 0.0,
+    dady: 0.0,
+};
+
 /// `lp_state_setup.c`'s setup of a triangle at positions `win` (x, y in llvmpipe's
 /// window): the vertices reordered (1, 0, 2) for a negative snapped area, the edge
 /// deltas divided by the area, and vertex 0's offset from the pixel centre.
@@ -185,8 +192,11 @@ struct TexPlanes {
     /// last bit before the environment).
     shared: [Plane; 5],
     /// The first stage's s, t, q and r (premultiplied by 1/w; r set up for 3D textures
-    /// only), and the further stages' (multitexturing: allocated per triangle).
+    /// only), the second's (zero without one: two units are common, and allocating
+    /// them was 3% of spheres_multitexture's instructions) and the further stages'
+    /// (allocated per triangle).
     first: [Plane; 4],
+    second: [Plane; 4],
     more: Vec<[Plane; 4]>,
     /// The fog coordinate (premultiplied by 1/w), for [`TexInputs::fog`].
     fog: Option<Plane>,
@@ -214,22 +224,16 @@ impl TexPlanes {
         let shared = [plane([1.0; 3]), color(0), color(1), color(2), color(3)];
         let stage = |unit: usize| {
             let c = |k: usize| plane([tex[i0][unit][k], tex[i1][unit][k], tex[i2][unit][k]]);
-            let r = if three_d {
-                c(2)
-            } else {
-                Plane {
-                    a0: 0.0,
-                    dadx: 0.0,
-                    dady: 0.0,
-                }
-            };
+            let r = if three_d { c(2) } else { ZERO_PLANE };
             [c(0), c(1), c(3), r]
         };
         let mut stages = (0..TEX_UNITS).filter(|u| units & 1 << u != 0);
         let first = stage(stages.next().unwrap_or(0));
+        let second = stages.next().map_or([ZERO_PLANE; 4], stage);
         Some(TexPlanes {
             shared,
             first,
+            second,
             more: stages.map(stage).collect(),
             fog: fog.map(|f| plane([f[i0], f[i1], f[i2]])),
             axis,
@@ -277,7 +281,8 @@ impl TexPlanes {
         let eval = |p: &Plane| fma(p.dady, y, fma(p.dadx, x, p.a0));
         let [s, t, q, r] = match stage {
             0 => &self.first,
-            k => &self.more[k - 1],
+            1 => &self.second,
+            k => &self.more[k - 2],
         };
         let oow = 1.0 / eval(&self.shared[0]);
         let (s, t, q) = (eval(s) * oow, eval(t) * oow, eval(q) * oow);
