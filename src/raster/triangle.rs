@@ -222,10 +222,18 @@ impl TexPlanes {
         let [i0, i1, i2] = order;
         let color = |c: usize| plane([v[i0].color[c], v[i1].color[c], v[i2].color[c]]);
         let shared = [plane([1.0; 3]), color(0), color(1), color(2), color(3)];
+        // (Spelled out: as nested closures the compiler left a call a coordinate.)
         let stage = |unit: usize| {
-            let c = |k: usize| plane([tex[i0][unit][k], tex[i1][unit][k], tex[i2][unit][k]]);
-            let r = if three_d { c(2) } else { ZERO_PLANE };
-            [c(0), c(1), c(3), r]
+            let (t0, t1, t2) = (&tex[i0][unit], &tex[i1][unit], &tex[i2][unit]);
+            let s = plane([t0[0], t1[0], t2[0]]);
+            let t = plane([t0[1], t1[1], t2[1]]);
+            let q = plane([t0[3], t1[3], t2[3]]);
+            let r = if three_d {
+                plane([t0[2], t1[2], t2[2]])
+            } else {
+                ZERO_PLANE
+            };
+            [s, t, q, r]
         };
         let mut stages = (0..TEX_UNITS).filter(|u| units & 1 << u != 0);
         let first = stage(stages.next().unwrap_or(0));
