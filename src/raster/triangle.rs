@@ -943,26 +943,45 @@ impl TriangleSetup {
             let pattern = self.stipple.map(|rows| rows[py.rem_euclid(32) as usize]);
             let last_quads: [QuadCache; TEX_UNITS] = Default::default();
             for px in px..hi {
-                if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
-                    continue;
-                }
-                let cx = px as f32 + 0.5 - self.origin.0;
-                let index = row + px as usize;
-                let z = self.depth_at(px, py, (cx, cy));
-                let color = || self.shade(px, py, (cx, cy), shader, texture, &last_quads);
-                if color_first {
-                    // The alpha test needs the colour before the depth test.
-                    let c = color();
-                    if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
-                        fb.samples += u64::from(ops.count);
-                        ops.write_color(fb, index, &c);
-                    }
-                } else if ops.depth_test_fast(fb, index, z) {
-                    fb.samples += u64::from(ops.count);
-                    ops.write_color(fb, index, &color());
-                }
+                let at = ((px, py), (cy, row, pattern));
+                self.pixel(at, shader, texture, &last_quads, (ops, color_first), fb);
             }
         });
+    }
+
+    /// One pixel (px, py) of [`Self::rasterize_pixels`]'s per-pixel paths: the stipple
+    /// (`pattern`, the row's), the depth test (after the alpha test when `color_first`)
+    /// and the colour written. `cy`: the centre's y from the origin; `row`: the row's
+    /// first index in the target.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn pixel(
+        &self,
+        ((px, py), (cy, row, pattern)): ((i64, i64), (f32, usize, Option<u32>)),
+        shader: Option<Shader>,
+        texture: Option<&Stages>,
+        last_quads: &[QuadCache; TEX_UNITS],
+        (ops, color_first): (&FragmentOps, bool),
+        fb: &mut Target,
+    ) {
+        if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
+            return;
+        }
+        let cx = px as f32 + 0.5 - self.origin.0;
+        let index = row + px as usize;
+        let z = self.depth_at(px, py, (cx, cy));
+        let color = || self.shade(px, py, (cx, cy), shader, texture, last_quads);
+        if color_first {
+            // The alpha test needs the colour before the depth test.
+            let c = color();
+            if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
+                fb.samples += u64::from(ops.count);
+                ops.write_color(fb, index, &c);
+            }
+        } else if ops.depth_test_fast(fb, index, z) {
+            fb.samples += u64::from(ops.count);
+            ops.write_color(fb, index, &color());
+        }
     }
 
     /// [`Self::rasterize_pixels`] of a textured triangle, 2×2 quad by 2×2 quad
@@ -1005,25 +1024,9 @@ impl TriangleSetup {
             while x0 < hi {
                 for &(py, l, h, cy, row, pattern) in rows.iter().flatten() {
                     for px in x0.max(l)..(x0 + 2).min(h) {
-                        if pattern.is_some_and(|row| row & (1 << (31 - px.rem_euclid(32))) == 0) {
-                            continue;
-                        }
-                        let cx = px as f32 + 0.5 - self.origin.0;
-                        let index = row + px as usize;
-                        let z = self.depth_at(px, py, (cx, cy));
-                        let color =
-                            || self.shade(px, py, (cx, cy), shader, Some(stages), &last_quads);
-                        if color_first {
-                            // The alpha test needs the colour before the depth test.
-                            let c = color();
-                            if ops.alpha_passes(&c) && ops.depth_test_fast(fb, index, z) {
-                                fb.samples += u64::from(ops.count);
-                                ops.write_color(fb, index, &c);
-                            }
-                        } else if ops.depth_test_fast(fb, index, z) {
-                            fb.samples += u64::from(ops.count);
-                            ops.write_color(fb, index, &color());
-                        }
+                        let at = ((px, py), (cy, row, pattern));
+                        let texture = Some(stages);
+                        self.pixel(at, shader, texture, &last_quads, (ops, color_first), fb);
                     }
                 }
                 x0 += 2;
