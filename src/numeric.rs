@@ -3,6 +3,8 @@
 //! and subtracting 1.5·2^52 in f64 rounds to nearest-even in two instructions.
 //! Also the lighting's `powf`: libm's was a tenth of the lit tiny-triangle bench, one call
 //! per lane, where this one runs on vector registers.
+//! And the order-preserving integer keys float depth buffers store (`FLOAT_DEPTH`), which
+//! the framebuffer, the textures and pixel transfer share.
 
 /// 1.5·2^52: adding it pushes every fraction bit of an f64 below 2^51 out of the mantissa.
 pub(crate) const MAGIC: f64 = 6_755_399_441_055_744.0;
@@ -154,6 +156,36 @@ const EXP2_SERIES: [f64; 12] = {
     }
     c
 };
+
+/// The `bits` of a depth buffer (and a depth texture's depth bits) of 32-bit floats
+/// (ARB_depth_buffer_float's GL_DEPTH_COMPONENT32F and GL_DEPTH32F_STENCIL8, gallium's
+/// Z32_FLOAT and Z32_FLOAT_S8X24_UINT). Its values are [`float_depth_key`]s: integers
+/// that order as the floats do, so the depth test compares integers as for every other
+/// depth buffer. It has 32 bits to the size queries (`framebuffer::depth_size`).
+pub const FLOAT_DEPTH: u32 = 33;
+
+/// A float depth as stored in a [`FLOAT_DEPTH`] buffer: its bits with the sign bit set
+/// when positive, all bits flipped when negative, so unsigned order is the float order
+/// (-0.0 is +0.0; NaN is stored as 0.0).
+#[inline]
+pub fn float_depth_key(z: f32) -> u32 {
+    let bits = if z.is_nan() { 0 } else { (z + 0.0).to_bits() };
+    if bits & 0x8000_0000 != 0 {
+        !bits
+    } else {
+        bits | 0x8000_0000
+    }
+}
+
+/// The float a [`float_depth_key`] stores.
+#[inline]
+pub fn float_depth(key: u32) -> f32 {
+    f32::from_bits(if key & 0x8000_0000 != 0 {
+        key & 0x7FFF_FFFF
+    } else {
+        !key
+    })
+}
 
 #[cfg(test)]
 mod tests {

@@ -7,6 +7,8 @@
 pub mod dump;
 pub mod precision;
 
+pub use crate::numeric::{float_depth, float_depth_key, FLOAT_DEPTH};
+
 pub use precision::Precision;
 
 use crate::memory::{self, OutOfMemory};
@@ -80,39 +82,9 @@ pub struct DepthBuffer {
     pub values: Vec<u32>,
 }
 
-/// The `bits` of a depth buffer (and a depth texture's depth bits) of 32-bit floats
-/// (ARB_depth_buffer_float's GL_DEPTH_COMPONENT32F and GL_DEPTH32F_STENCIL8, gallium's
-/// Z32_FLOAT and Z32_FLOAT_S8X24_UINT). Its values are [`float_depth_key`]s: integers
-/// that order as the floats do, so the depth test compares integers as for every other
-/// depth buffer. It has 32 bits to the size queries ([`depth_size`]).
-pub const FLOAT_DEPTH: u32 = 33;
-
 /// The depth bits the size queries report for a depth buffer's `bits`.
 pub fn depth_size(bits: u32) -> u32 {
     bits.min(32)
-}
-
-/// A float depth as stored in a [`FLOAT_DEPTH`] buffer: its bits with the sign bit set
-/// when positive, all bits flipped when negative, so unsigned order is the float order
-/// (-0.0 is +0.0; NaN is stored as 0.0).
-#[inline]
-pub fn float_depth_key(z: f32) -> u32 {
-    let bits = if z.is_nan() { 0 } else { (z + 0.0).to_bits() };
-    if bits & 0x8000_0000 != 0 {
-        !bits
-    } else {
-        bits | 0x8000_0000
-    }
-}
-
-/// The float a [`float_depth_key`] stores.
-#[inline]
-pub fn float_depth(key: u32) -> f32 {
-    f32::from_bits(if key & 0x8000_0000 != 0 {
-        key & 0x7FFF_FFFF
-    } else {
-        !key
-    })
 }
 
 /// A stored depth value of `bits` bits as a float in [0, 1] (a float buffer's as

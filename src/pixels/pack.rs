@@ -617,9 +617,9 @@ impl Depth {
     /// `z` of `bits` bits (1..=32). With `exact_uint`, `GL_UNSIGNED_INT` replicates the
     /// stored bits instead of converting the float (Mesa's `read_uint_depth_pixels`).
     fn new(z: u32, bits: u32, exact_uint: bool) -> Depth {
-        if bits == crate::framebuffer::FLOAT_DEPTH {
+        if bits == crate::numeric::FLOAT_DEPTH {
             // The float as stored (Mesa's `_mesa_unpack_float_z_row` copies it).
-            let d = crate::framebuffer::float_depth(z);
+            let d = crate::numeric::float_depth(z);
             let uint = (f64::from(d) * 4294967295.0) as u32;
             return Depth { d, uint };
         }
@@ -671,7 +671,7 @@ impl Value for Depth {
 
 /// Whether a source's depth `bits` are a depth buffer's (1 to 32, or float).
 fn valid_depth_bits(bits: u32) -> bool {
-    (1..=32).contains(&bits) || bits == crate::framebuffer::FLOAT_DEPTH
+    (1..=32).contains(&bits) || bits == crate::numeric::FLOAT_DEPTH
 }
 
 /// A depth `z` of `bits` bits and a stencil index as one GL_UNSIGNED_INT_24_8 word:
