@@ -119,51 +119,48 @@ impl Context {
         let mut set = [GL_NONE; MAX_DRAW_BUFFERS];
         let mut used = Vec::new();
         for (i, &buffer) in buffers[..n as usize].iter().enumerate() {
+            if buffer == GL_BACK && !object && n != 1 {
+                return Err(invalid_operation(
+                    "glDrawBuffers: GL_BACK with n other than 1",
+                ));
+            }
             let several = matches!(buffer, GL_FRONT | GL_LEFT | GL_RIGHT | GL_FRONT_AND_BACK)
-                || (buffer == GL_BACK && (object || n != 1));
+                || (buffer == GL_BACK && object);
             let attachment = (GL_COLOR_ATTACHMENT0..=GL_COLOR_ATTACHMENT0 + 31).contains(&buffer);
             let single = matches!(
                 buffer,
                 GL_NONE | GL_BACK | GL_FRONT_LEFT | GL_FRONT_RIGHT | GL_BACK_LEFT | GL_BACK_RIGHT
             ) || matches!(buffer, GL_AUX0..=GL_AUX3)
                 || attachment;
-            if buffer == GL_BACK && !object && n != 1 {
-                return Err(invalid_operation(
-                    "glDrawBuffers: GL_BACK with n other than 1",
-                ));
-            }
             if several || !single {
                 return bad_enum("glDrawBuffers buffer", buffer);
             }
             if buffer == GL_NONE {
                 continue;
             }
+            // The buffer it names: an attachment point, or the window's colour buffer
+            // (GL_BACK and GL_BACK_LEFT are one).
             let point = buffer.wrapping_sub(GL_COLOR_ATTACHMENT0) as usize;
-            let supported = match object {
+            let named = match object {
                 true if attachment && point >= MAX_DRAW_BUFFERS => {
                     return Err(invalid_operation(format!(
                         "glDrawBuffers: buffers[{i}] is past GL_MAX_DRAW_BUFFERS"
                     )))
                 }
-                true => attachment,
-                false => self.window_draw_buffer(buffer).is_some(),
+                true => attachment.then_some(point),
+                false => self.window_draw_buffer(buffer).map(|b| b.0),
             };
-            if !supported {
+            let Some(named) = named else {
                 return Err(invalid_operation(format!(
                     "glDrawBuffers: colour buffer 0x{buffer:04X} does not exist in this framebuffer"
                 )));
-            }
-            // Two names of one buffer (GL_BACK_LEFT twice; GL_BACK and GL_BACK_LEFT).
-            let key = match object {
-                true => Some(buffer),
-                false => self.window_draw_buffer(buffer).map(|b| b.0 as GLenum),
             };
-            if used.contains(&key) {
+            if used.contains(&named) {
                 return Err(invalid_operation(format!(
                     "glDrawBuffers: colour buffer 0x{buffer:04X} named twice"
                 )));
             }
-            used.push(key);
+            used.push(named);
             set[i] = buffer;
         }
         self.set_draw_buffers(DrawBuffers(set));

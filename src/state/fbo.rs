@@ -244,14 +244,13 @@ impl FramebufferObject {
     /// The attachments the colour buffers `buffers` name, in order, each once (a point
     /// with nothing attached is left out: Mesa writes nothing there): the colour
     /// buffers, 0, 1, …, of the framebuffer made of the object for them.
-    fn colors_at(&self, buffers: &DrawBuffers) -> Vec<Attachment> {
-        let mut out: Vec<Attachment> = Vec::new();
-        for a in buffers.named().filter_map(|b| self.color_at(b)) {
-            if !out.contains(&a) {
-                out.push(a);
-            }
-        }
-        out
+    /// No allocation: the draws ask for their count ([`Context::drawn_attachments`]).
+    fn colors_at<'a>(&'a self, buffers: &'a DrawBuffers) -> impl Iterator<Item = Attachment> + 'a {
+        let at = move |i: usize| self.color_at(buffers.0[i]);
+        (0..buffers.0.len()).filter_map(move |i| {
+            let a = at(i)?;
+            (0..i).all(|j| at(j) != Some(a)).then_some(a)
+        })
     }
 
     fn attachments(&self) -> impl Iterator<Item = Attachment> + '_ {
@@ -595,15 +594,19 @@ impl Context {
         let Some(fbo) = self.fbos.object(self.fbos.draw) else {
             return !self.visual.no_alpha;
         };
-        let kinds: Vec<Option<Kind>> = (fbo.colors_at(&self.state.draw_buffers).into_iter())
-            .map(|a| self.describe(a).and_then(|d| d.kind))
-            .collect();
-        match kinds.is_empty() {
-            true => !self.visual.no_alpha,
-            false => kinds
-                .iter()
-                .any(|k| !matches!(k, Some(Kind::Color { alpha: false }))),
+        let mut drawn = fbo.colors_at(&self.state.draw_buffers).peekable();
+        match drawn.peek() {
+            None => !self.visual.no_alpha,
+            Some(_) => drawn.any(|a| !self.without_alpha(a)),
         }
+    }
+
+    /// Whether `a` is a colour attachment without alpha (its alpha stays as it is).
+    fn without_alpha(&self, a: Attachment) -> bool {
+        matches!(
+            self.describe(a).and_then(|d| d.kind),
+            Some(Kind::Color { alpha: false })
+        )
     }
 
     /// GL_RED_BITS .. GL_ALPHA_BITS of the draw framebuffer object: its first draw
@@ -761,7 +764,7 @@ impl Context {
     pub fn drawn_attachments(&self) -> usize {
         self.fbos
             .object(self.fbos.draw)
-            .map_or(0, |f| f.colors_at(&self.state.draw_buffers).len())
+            .map_or(0, |f| f.colors_at(&self.state.draw_buffers).count())
     }
 
     /// The read buffer's colour buffer in the framebuffer lent for drawing, when the
@@ -773,8 +776,8 @@ impl Context {
         }
         let fbo = self.fbos.object(read)?;
         let attached = fbo.color_at(self.state.read_buffer)?;
-        let drawn = fbo.colors_at(&self.state.draw_buffers);
-        drawn.iter().position(|&a| a == attached).map(ColorBuffer)
+        let mut drawn = fbo.colors_at(&self.state.draw_buffers);
+        drawn.position(|a| a == attached).map(ColorBuffer)
     }
 
     /// A framebuffer made of the object's storage, its colour buffers the attachments
@@ -784,7 +787,8 @@ impl Context {
     fn assemble(&mut self, name: u32, buffers: &DrawBuffers) -> Result<Framebuffer, OutOfMemory> {
         let fbo = self.fbos.object(name).expect("a bound framebuffer object");
         let (width, height) = self.common_size(fbo);
-        let (colors_at, depth_at, stencil_at) = (fbo.colors_at(buffers), fbo.depth, fbo.stencil);
+        let colors_at: Vec<Attachment> = fbo.colors_at(buffers).collect();
+        let (depth_at, stencil_at) = (fbo.depth, fbo.stencil);
         let pixels = width * height;
         let full = |c: &Context, a: Attachment| c.attachment_size(a).0;
         let mut uncut = Uncut::default();
@@ -862,31 +866,16 @@ impl Context {
         fbo.spare_depth = spare_depth;
         fbo.spare_stencil = spare_stencil;
         fbo.uncut = uncut;
-        let (mut planes, mut color_samples) =
+        let (planes, color_samples) =
             self.take_samples(&colors_at, depth_at.or(stencil_at), pixels);
         let mut colors = colors.into_iter();
         let first = colors.next().expect("one colour buffer at least");
-        let rest = colors
-            .map(|c| {
-                let samples = match color_samples.next() {
-                    Some(s) => s,
-                    None => vec![vec![[0, 0, 0, 0]; pixels]; planes.len()],
-                };
-                (c, samples)
-            })
-            .collect();
+        // The buffers after the first, each with its samples (none: single-sample).
+        let rest = colors.zip(color_samples).collect();
         let mut fb =
             Framebuffer::from_parts(width, height, first, depth, stencil).with_colors(rest);
-        fb.more_samples = std::mem::take(&mut planes);
-        fb.keep_alpha = colors_at
-            .iter()
-            .map(|&a| {
-                matches!(
-                    self.describe(a).and_then(|d| d.kind),
-                    Some(Kind::Color { alpha: false })
-                )
-            })
-            .collect();
+        fb.more_samples = planes;
+        fb.keep_alpha = colors_at.iter().map(|&a| self.without_alpha(a)).collect();
         Ok(fb)
     }
 
@@ -900,7 +889,7 @@ impl Context {
         colors_at: &[Attachment],
         depth_at: Option<Attachment>,
         pixels: usize,
-    ) -> (Vec<SamplePlane>, std::vec::IntoIter<ColorSamples>) {
+    ) -> (Vec<SamplePlane>, Vec<ColorSamples>) {
         let mut take = |a: Option<Attachment>| match a {
             Some(Attachment::Renderbuffer(id)) => self
                 .fbos
@@ -911,7 +900,7 @@ impl Context {
             _ => Vec::new(),
         };
         let depths = take(depth_at);
-        let mut colors: Vec<Vec<Storage>> = colors_at.iter().map(|&a| take(Some(a))).collect();
+        let colors: Vec<Vec<Storage>> = colors_at.iter().map(|&a| take(Some(a))).collect();
         let n = colors
             .iter()
             .map(Vec::len)
@@ -923,12 +912,8 @@ impl Context {
             // No colour attachment drawn: samples of nothing.
             _ => vec![[0, 0, 0, 0]; pixels],
         };
-        let first = if colors.is_empty() {
-            Vec::new()
-        } else {
-            colors.remove(0)
-        };
-        let mut first = first.into_iter();
+        let mut colors = colors.into_iter();
+        let mut first = colors.next().unwrap_or_default().into_iter();
         let mut depths = depths.into_iter();
         let planes = (0..n)
             .map(|_| {
@@ -946,14 +931,13 @@ impl Context {
                 }
             })
             .collect();
-        let others: Vec<ColorSamples> = colors
-            .into_iter()
+        let others = colors
             .map(|samples| {
                 let mut samples = samples.into_iter();
                 (0..n).map(|_| color_plane(samples.next())).collect()
             })
             .collect();
-        (planes, others.into_iter())
+        (planes, others)
     }
 
     /// Puts the samples [`Context::take_samples`] made back into the attachments:
@@ -998,7 +982,8 @@ impl Context {
         let Some(fbo) = self.fbos.object_mut(name) else {
             return;
         };
-        let (colors_at, depth_at, stencil_at) = (fbo.colors_at(buffers), fbo.depth, fbo.stencil);
+        let colors_at: Vec<Attachment> = fbo.colors_at(buffers).collect();
+        let (depth_at, stencil_at) = (fbo.depth, fbo.stencil);
         // Buffer 0 selected first: the planes' colours are its samples.
         let others = fb.take_color_samples();
         let planes = std::mem::take(&mut fb.more_samples);
