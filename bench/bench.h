@@ -450,8 +450,9 @@ static inline void bench_grid_sphere_arrays(const bench_grid *g, int k)
 }
 
 /* Loads the bound GL_TEXTURE_2D with the textured scenes' 64 x 64 RGB checker and
- * its mipmaps. */
-static inline void bench_checker_texture(void)
+ * its mipmaps, filtered trilinear, its coordinates from GL_SPHERE_MAP texgen, and
+ * enables it on the active unit. */
+static inline void bench_sphere_mapped_checker(void)
 {
     static GLubyte texels[64 * 64 * 3];
     int level, size, s, t;
@@ -468,6 +469,13 @@ static inline void bench_checker_texture(void)
         glTexImage2D(GL_TEXTURE_2D, level, GL_RGB, size, size, 0, GL_RGB, GL_UNSIGNED_BYTE,
                      texels);
     }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_2D);
 }
 
 #endif
