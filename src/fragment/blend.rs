@@ -259,7 +259,7 @@ impl Blend {
     /// Whether this is the "over" operator (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA for
     /// colour and alpha, GL_FUNC_ADD).
     #[inline]
-    fn is_over(&self) -> bool {
+    pub fn is_over(&self) -> bool {
         self.src_rgb == GL_SRC_ALPHA
             && self.dst_rgb == GL_ONE_MINUS_SRC_ALPHA
             && self.src_alpha == GL_SRC_ALPHA

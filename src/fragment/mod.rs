@@ -5,6 +5,7 @@
 pub mod blend;
 pub mod combine;
 pub mod fog;
+pub mod lanes;
 pub mod texture;
 
 use crate::enums::*;

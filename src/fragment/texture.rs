@@ -28,6 +28,11 @@
 //!   GL 1.1 tables 3.18/3.19 (Mesa's derived combine modes; INTERPOLATE as
 //!   `a + t·(b − a)`).
 
+mod lanes;
+
+#[cfg(target_arch = "x86_64")]
+pub use lanes::{clamp_unit, LaneTexture, QuadLevels};
+
 use crate::enums::*;
 use crate::framebuffer::YAxis;
 use crate::texture::{Base, Dim, TexImage, TexParams};

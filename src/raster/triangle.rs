@@ -2,6 +2,7 @@
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
 mod blocks;
+mod textured;
 
 #[cfg(test)]
 use blocks::unorm_below_2_24;
@@ -968,6 +969,15 @@ impl TriangleSetup {
         // in quads).
         let wide = self.max.0 - self.min.0 > NARROW_SPAN * ONE;
         if let Some(stages) = texture.filter(|s| wide && !s.is_empty()) {
+            #[cfg(target_arch = "x86_64")]
+            #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+            if let Some(lanes) = self
+                .lane_texturing(stages, ops, fb)
+                .filter(|_| shader.is_none())
+            {
+                // SAFETY: lane_texturing found AVX2 and FMA (simd::avx2()).
+                return unsafe { self.textured_blocks(&band, (stages, lanes), ops, fb) };
+            }
             return self.textured_quads(&band, shader, stages, ops, fb);
         }
         let color_first = ops.color_before_depth();

@@ -55,10 +55,10 @@ pub(super) fn unorm8_bits(c: f32) -> u32 {
 /// llvmpipe's exact plane).
 #[derive(Clone, Copy)]
 pub(super) struct Centres<'a> {
-    cx: &'a [f32; LANES],
-    cy: f32,
-    x: f32,
-    y: f32,
+    pub(super) cx: &'a [f32; LANES],
+    pub(super) cy: f32,
+    pub(super) x: f32,
+    pub(super) y: f32,
 }
 
 /// Triangles whose bounding box is at most this many pixels wide find their row spans

@@ -1,0 +1,364 @@
+//! The fixed-point sampler and the texture environment eight pixels at a time, in AVX2's
+//! lanes, for the texture most textured triangles draw with (`raster::triangle`'s
+//! textured blocks): a 2D image of 8-bit texels filtered linearly (GL_LINEAR, or
+//! GL_LINEAR_MIPMAP_NEAREST / _LINEAR with GL_LINEAR magnification), wrapped by GL_REPEAT
+//! or GL_CLAMP_TO_EDGE, with no swizzle and no level-of-detail bias or limits, through
+//! GL_MODULATE, GL_REPLACE or GL_DECAL on an RGB or RGBA texture.
+//!
+//! Every step is the scalar path's arithmetic lane by lane, so the bytes are the same:
+//! a quad's levels come from [`Texturing::levels_of`] itself; the indices and 8-bit
+//! weights are `linear8`'s (rounding half to even by `cvtps2dq`, saturating as the
+//! scalar cast does); the texels are gathered; the lerps are [`Spread::lerp`]'s
+//! `(a·(256 − w) + b·w + 128) >> 8` in 16-bit lanes; the environment is
+//! [`Texturing::apply_env`]'s IEEE operations with `f32::clamp`'s NaN rule.
+//!
+//! [`Spread::lerp`]: super::Spread
+
+#![cfg(target_arch = "x86_64")]
+
+use super::{Axis, Base, Filter, Level, LodAdjust, Texturing, Wrap};
+use crate::enums::*;
+use crate::framebuffer::YAxis;
+use crate::simd::avx2::store_u32;
+use std::arch::x86_64::*;
+
+/// A texture [`Texturing::lanes`] found the lanes can sample.
+#[derive(Clone, Copy)]
+pub struct LaneTexture<'a>(&'a Texturing);
+
+/// The levels each lane samples, as its 2×2 quad chose them: the first, the second (the
+/// first again when there is none) and the second's 8-bit weight (0 when there is none).
+#[derive(Clone, Copy)]
+pub struct QuadLevels {
+    level0: __m256i,
+    level1: __m256i,
+    weight: __m256i,
+}
+
+impl Texturing {
+    /// The texture as the lanes sample it, when they can (see the module).
+    pub fn lanes(&self) -> Option<LaneTexture<'_>> {
+        let env = self.env.combine.is_none()
+            && matches!(self.env.mode, GL_MODULATE | GL_REPLACE | GL_DECAL)
+            && matches!(self.base, Base::Rgb | Base::Rgba);
+        let sampler = self.fixed_point
+            && self.dims == 2
+            && !self.cube
+            && self.swizzle.is_none()
+            && self.depth.is_none()
+            && (self.min, self.mag) == (Filter::Linear, Filter::Linear)
+            && self.lod_adjust == LodAdjust::Off;
+        // Each level's texels can be gathered at any index the wraps give (below
+        // width·height, which fits the gather's i32 index).
+        let gatherable = |l: &Level| {
+            let texels = i64::from(l.width) * i64::from(l.height);
+            l.width > 0 && texels < i64::from(i32::MAX) && l.texels.len() as i64 >= texels
+        };
+        (env && sampler && self.faces[0].iter().all(gatherable)).then_some(LaneTexture(self))
+    }
+}
+
+impl LaneTexture<'_> {
+    /// llvmpipe's y axis in the framebuffer the draw renders into.
+    pub fn y_axis(&self) -> YAxis {
+        self.0.y_axis
+    }
+
+    /// The levels of the four quads of a 4×2 block whose rows have coordinates `top`
+    /// (s, t of the quads' first row in llvmpipe's window) and `next`, lanes 2k and
+    /// 2k + 1 quad k's: [`Texturing::levels_of`] and `levels_at` in lanes (a 2D
+    /// texture's ρ², its fast log2, with no adjustment to λ).
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[target_feature(enable = "avx2")]
+    pub fn quad_levels(&self, top: [__m256; 2], next: [__m256; 2]) -> QuadLevels {
+        let texture = self.0;
+        let zero = _mm256_setzero_si256();
+        if !texture.needs_lod() {
+            return QuadLevels {
+                level0: zero,
+                level1: zero,
+                weight: zero,
+            };
+        }
+        let levels = &texture.faces[0];
+        let (w, h) = (levels[0].width as f32, levels[0].height as f32);
+        let last = _mm256_set1_epi32(levels.len() as i32 - 1);
+        // A quad's first pixel is its even lane, its right neighbour the odd one.
+        let (s, t) = (_mm256_moveldup_ps(top[0]), _mm256_moveldup_ps(top[1]));
+        let a = _mm256_mul_ps(
+            _mm256_sub_ps(_mm256_movehdup_ps(top[0]), s),
+            _mm256_set1_ps(w),
+        );
+        let b = _mm256_mul_ps(
+            _mm256_sub_ps(_mm256_movehdup_ps(top[1]), t),
+            _mm256_set1_ps(h),
+        );
+        let c = _mm256_mul_ps(
+            _mm256_sub_ps(_mm256_moveldup_ps(next[0]), s),
+            _mm256_set1_ps(w),
+        );
+        let d = _mm256_mul_ps(
+            _mm256_sub_ps(_mm256_moveldup_ps(next[1]), t),
+            _mm256_set1_ps(h),
+        );
+        let x = _mm256_add_ps(_mm256_mul_ps(a, a), _mm256_mul_ps(b, b));
+        let y = _mm256_add_ps(_mm256_mul_ps(c, c), _mm256_mul_ps(d, d));
+        // f32::max: the other operand where one is NaN (`maxps` returns its second).
+        let larger = _mm256_max_ps(y, x);
+        let rho2 = _mm256_blendv_ps(larger, y, _mm256_cmp_ps::<_CMP_UNORD_Q>(x, x));
+        let bits = _mm256_castps_si256(rho2);
+        let biased = _mm256_and_si256(_mm256_srli_epi32::<23>(bits), _mm256_set1_epi32(0xFF));
+        if texture.mip != super::Mip::Linear {
+            // ⌊(e + 1) / 2⌋, clamped to the levels.
+            let ipart = _mm256_srai_epi32::<1>(_mm256_sub_epi32(biased, _mm256_set1_epi32(126)));
+            let level = _mm256_min_epi32(_mm256_max_epi32(ipart, zero), last);
+            return QuadLevels {
+                level0: level,
+                level1: level,
+                weight: zero,
+            };
+        }
+        // λ = ½·fast_log2(ρ²): exponent + mantissa − 1.
+        let exponent = _mm256_cvtepi32_ps(_mm256_sub_epi32(biased, _mm256_set1_epi32(127)));
+        let mantissa = _mm256_or_si256(
+            _mm256_and_si256(bits, _mm256_set1_epi32(0x007F_FFFF)),
+            _mm256_set1_epi32(0x3F80_0000),
+        );
+        let mantissa = _mm256_sub_ps(_mm256_castsi256_ps(mantissa), _mm256_set1_ps(1.0));
+        let lod = _mm256_mul_ps(_mm256_add_ps(exponent, mantissa), _mm256_set1_ps(0.5));
+        let ipart = _mm256_floor_ps(lod);
+        let frac = _mm256_sub_ps(lod, ipart);
+        // λ is within ±64: the integer part converts exactly.
+        let ipart = _mm256_cvttps_epi32(ipart);
+        let below = _mm256_cmpgt_epi32(zero, ipart);
+        let beyond = _mm256_cmpgt_epi32(ipart, _mm256_sub_epi32(last, _mm256_set1_epi32(1)));
+        let one_level = _mm256_or_si256(below, beyond);
+        let level0 = _mm256_blendv_epi8(_mm256_andnot_si256(below, ipart), last, beyond);
+        let level1 = _mm256_blendv_epi8(
+            _mm256_add_epi32(ipart, _mm256_set1_epi32(1)),
+            level0,
+            one_level,
+        );
+        let w = _mm256_cvttps_epi32(_mm256_mul_ps(frac, _mm256_set1_ps(256.0)));
+        let unweighted = _mm256_or_si256(one_level, _mm256_cmpgt_epi32(zero, w));
+        let weight = _mm256_andnot_si256(unweighted, _mm256_and_si256(w, _mm256_set1_epi32(0xFF)));
+        QuadLevels {
+            level0,
+            level1,
+            weight,
+        }
+    }
+
+    /// The texels (RGBA8, one a lane) at coordinates (`s`, `t`) of the levels `quads`
+    /// chose.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 and FMA (`simd::avx2()`).
+    #[target_feature(enable = "avx2,fma")]
+    pub fn sample(&self, s: __m256, t: __m256, quads: &QuadLevels) -> __m256i {
+        let QuadLevels {
+            level0,
+            level1,
+            weight,
+        } = *quads;
+        let (mut lowest, mut highest) = ([0u32; 8], [0u32; 8]);
+        store_u32(level0, &mut lowest);
+        store_u32(level1, &mut highest);
+        let first = lowest.into_iter().min().unwrap_or(0) as i32;
+        let last = highest.into_iter().max().unwrap_or(0) as i32;
+        let levels = &self.0.faces[0];
+        let (mut c0, mut c1) = (_mm256_setzero_si256(), _mm256_setzero_si256());
+        for k in first..=last {
+            let Some(level) = levels.get(k as usize) else {
+                break;
+            };
+            let k = _mm256_set1_epi32(k);
+            let (at0, at1) = (_mm256_cmpeq_epi32(level0, k), _mm256_cmpeq_epi32(level1, k));
+            let at = _mm256_or_si256(at0, at1);
+            if _mm256_testz_si256(at, at) != 0 {
+                continue;
+            }
+            let texels = self.bilinear(level, s, t);
+            c0 = _mm256_blendv_epi8(c0, texels, at0);
+            c1 = _mm256_blendv_epi8(c1, texels, at1);
+        }
+        lerp_texels(c0, c1, weight)
+    }
+
+    /// The bilinear texels of `level` at (`s`, `t`): `fetch8_in::<2>`'s four texels
+    /// blended along s in both rows, then along t.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn bilinear(&self, level: &Level, s: __m256, t: __m256) -> __m256i {
+        let (i0, i1, ws) = linear_lanes(s, level.axes[0], self.0.wrap[0]);
+        let (j0, j1, wt) = linear_lanes(t, level.axes[1], self.0.wrap[1]);
+        let width = _mm256_set1_epi32(level.width);
+        let (row0, row1) = (_mm256_mullo_epi32(j0, width), _mm256_mullo_epi32(j1, width));
+        let texels = &level.texels;
+        let t00 = gather(texels, _mm256_add_epi32(row0, i0));
+        let t10 = gather(texels, _mm256_add_epi32(row0, i1));
+        let t01 = gather(texels, _mm256_add_epi32(row1, i0));
+        let t11 = gather(texels, _mm256_add_epi32(row1, i1));
+        lerp_texels(lerp_texels(t00, t10, ws), lerp_texels(t01, t11, ws), wt)
+    }
+
+    /// The fragment colours `primary` (r, g, b, a lanes) through the environment with
+    /// `texels`: `apply_env`'s table rows for RGB and RGBA textures, clamped.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[target_feature(enable = "avx2")]
+    pub fn environment(&self, cf: [__m256; 4], texels: __m256i) -> [__m256; 4] {
+        let byte = _mm256_set1_epi32(0xFF);
+        let unorm = |v: __m256i| {
+            _mm256_mul_ps(
+                _mm256_cvtepi32_ps(_mm256_and_si256(v, byte)),
+                _mm256_set1_ps(1.0 / 255.0),
+            )
+        };
+        let t = [
+            unorm(texels),
+            unorm(_mm256_srli_epi32::<8>(texels)),
+            unorm(_mm256_srli_epi32::<16>(texels)),
+            unorm(_mm256_srli_epi32::<24>(texels)),
+        ];
+        let rgba = self.0.base == Base::Rgba;
+        let (c, a) = match self.0.env.mode {
+            GL_REPLACE => ([t[0], t[1], t[2]], if rgba { t[3] } else { cf[3] }),
+            GL_DECAL if rgba => {
+                let lerp = |k: usize| {
+                    _mm256_add_ps(cf[k], _mm256_mul_ps(t[3], _mm256_sub_ps(t[k], cf[k])))
+                };
+                ([lerp(0), lerp(1), lerp(2)], cf[3])
+            }
+            GL_DECAL => ([t[0], t[1], t[2]], cf[3]),
+            _ => {
+                let modulated = |k: usize| _mm256_mul_ps(cf[k], t[k]);
+                let alpha = if rgba { modulated(3) } else { cf[3] };
+                ([modulated(0), modulated(1), modulated(2)], alpha)
+            }
+        };
+        [
+            clamp_unit(c[0]),
+            clamp_unit(c[1]),
+            clamp_unit(c[2]),
+            clamp_unit(a),
+        ]
+    }
+}
+
+/// `f32::clamp(x, 0.0, 1.0)` in lanes: NaN stays NaN.
+///
+/// # Safety
+/// The CPU has AVX2 (`simd::avx2()`).
+#[target_feature(enable = "avx2")]
+#[inline]
+pub fn clamp_unit(x: __m256) -> __m256 {
+    let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
+    let low = _mm256_blendv_ps(x, zero, _mm256_cmp_ps::<_CMP_LT_OQ>(x, zero));
+    _mm256_blendv_ps(low, one, _mm256_cmp_ps::<_CMP_GT_OQ>(low, one))
+}
+
+/// `round_even_i32` in lanes: `cvtps2dq` rounds half to even (the default rounding
+/// mode) and gives i32::MIN out of range; the scalar cast saturates above and takes NaN
+/// to 0.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn round_even_i32(x: __m256) -> __m256i {
+    let rounded = _mm256_cvtps_epi32(x);
+    let above = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(
+        x,
+        _mm256_set1_ps(2_147_483_648.0),
+    ));
+    let rounded = _mm256_blendv_epi8(rounded, _mm256_set1_epi32(i32::MAX), above);
+    _mm256_and_si256(
+        rounded,
+        _mm256_castps_si256(_mm256_cmp_ps::<_CMP_ORD_Q>(x, x)),
+    )
+}
+
+/// `linear8` in lanes: the two texel indices and the 8-bit weight along one axis.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn linear_lanes(s: __m256, Axis { len, scale }: Axis, wrap: Wrap) -> (__m256i, __m256i, __m256i) {
+    let pot = len & (len - 1) == 0;
+    let (zero, one) = (_mm256_setzero_si256(), _mm256_set1_epi32(1));
+    let last = _mm256_set1_epi32(len - 1);
+    let (byte, half) = (_mm256_set1_epi32(0xFF), _mm256_set1_epi32(128));
+    if wrap == Wrap::Repeat && !pot {
+        let f = _mm256_sub_ps(s, _mm256_floor_ps(s));
+        let scaled = _mm256_mul_ps(
+            _mm256_mul_ps(f, _mm256_set1_ps(len as f32)),
+            _mm256_set1_ps(256.0),
+        );
+        let c = _mm256_sub_epi32(round_even_i32(scaled), half);
+        let i0 = _mm256_srai_epi32::<8>(c);
+        let i0 = _mm256_blendv_epi8(i0, last, _mm256_cmpgt_epi32(zero, i0));
+        let i0 = _mm256_min_epi32(i0, last);
+        let i1 = _mm256_andnot_si256(_mm256_cmpeq_epi32(i0, last), _mm256_add_epi32(i0, one));
+        return (i0, i1, _mm256_and_si256(c, byte));
+    }
+    let c = round_even_i32(_mm256_mul_ps(s, _mm256_set1_ps(scale * 256.0)));
+    let c = _mm256_sub_epi32(c, half);
+    let (i, w) = (_mm256_srai_epi32::<8>(c), _mm256_and_si256(c, byte));
+    if wrap == Wrap::Repeat {
+        return (
+            _mm256_and_si256(i, last),
+            _mm256_and_si256(_mm256_add_epi32(i, one), last),
+            w,
+        );
+    }
+    // Clamped to the edge: i.clamp(0, len − 1), and i.saturating_add(1) clamped, which
+    // is i.clamp(−1, len − 2) + 1.
+    let i0 = _mm256_min_epi32(_mm256_max_epi32(i, zero), last);
+    let below_last = _mm256_set1_epi32(len - 2);
+    let i1 = _mm256_min_epi32(_mm256_max_epi32(i, _mm256_set1_epi32(-1)), below_last);
+    (i0, _mm256_add_epi32(i1, one), w)
+}
+
+/// The texels at `indices` (each below `texels.len()`: they are clamped there).
+#[target_feature(enable = "avx2")]
+#[inline]
+#[allow(unsafe_code)] // the gather reads through a pointer
+fn gather(texels: &[[u8; 4]], indices: __m256i) -> __m256i {
+    let last = _mm256_set1_epi32(texels.len().saturating_sub(1).min(i32::MAX as usize) as i32);
+    let indices = _mm256_min_epu32(indices, last);
+    // SAFETY: every index is at most texels.len() − 1 (unsigned minimum above; `lanes`
+    // admits only non-empty levels), so each 4-byte read is inside `texels`.
+    unsafe { _mm256_i32gather_epi32::<4>(texels.as_ptr().cast(), indices) }
+}
+
+/// `Spread::lerp` of eight texels towards eight others by weights 0–255 (one a lane):
+/// `(a·(256 − w) + b·w + 128) >> 8` per channel in 16-bit lanes, whose terms stay below
+/// 2^16.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn lerp_texels(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
+    let zero = _mm256_setzero_si256();
+    let w16 = _mm256_or_si256(w, _mm256_slli_epi32::<16>(w));
+    let (w_low, w_high) = (
+        _mm256_unpacklo_epi32(w16, w16),
+        _mm256_unpackhi_epi32(w16, w16),
+    );
+    let low = lerp16(
+        _mm256_unpacklo_epi8(a, zero),
+        _mm256_unpacklo_epi8(b, zero),
+        w_low,
+    );
+    let high = lerp16(
+        _mm256_unpackhi_epi8(a, zero),
+        _mm256_unpackhi_epi8(b, zero),
+        w_high,
+    );
+    _mm256_packus_epi16(low, high)
+}
+
+#[target_feature(enable = "avx2")]
+#[inline]
+fn lerp16(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
+    let keep = _mm256_sub_epi16(_mm256_set1_epi16(256), w);
+    let sum = _mm256_add_epi16(_mm256_mullo_epi16(a, keep), _mm256_mullo_epi16(b, w));
+    _mm256_srli_epi16::<8>(_mm256_add_epi16(sum, _mm256_set1_epi16(0x80)))
+}
