@@ -362,3 +362,141 @@ fn lerp16(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
     let sum = _mm256_add_epi16(_mm256_mullo_epi16(a, keep), _mm256_mullo_epi16(b, w));
     _mm256_srli_epi16::<8>(_mm256_add_epi16(sum, _mm256_set1_epi16(0x80)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{Dim, Env, TexImage};
+    use super::*;
+    use crate::texture::{InternalFormat, TexParams};
+    use crate::types::GLenum;
+    use std::sync::Arc;
+
+    /// A mipmapped `width`×`height` texture of `internal_format` with pseudo-random
+    /// texels, sampled with `params` under environment `mode`.
+    fn mipmapped(
+        (width, height): (usize, usize),
+        internal_format: GLenum,
+        params: &TexParams,
+        mode: GLenum,
+    ) -> Texturing {
+        let format = InternalFormat::from_gl(internal_format).unwrap();
+        let mut seed = 7u32;
+        let mut levels = Vec::new();
+        let (mut w, mut h) = (width, height);
+        loop {
+            let texels = (0..w * h)
+                .map(|_| {
+                    seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                    format.texel(seed.to_le_bytes())
+                })
+                .collect();
+            levels.push(TexImage {
+                width: w,
+                height: h,
+                depth: 1,
+                internal_format,
+                format,
+                texels: Arc::new(texels),
+                border: 0,
+                blocks: None,
+                depth_values: None,
+                stencil_values: None,
+            });
+            if (w, h) == (1, 1) {
+                break;
+            }
+            (w, h) = ((w / 2).max(1), (h / 2).max(1));
+        }
+        let env = Env {
+            mode,
+            color: [0.0; 4],
+            lod_bias: 0.0,
+            combine: None,
+        };
+        let axis = YAxis::window(8);
+        Texturing::new(0, Dim::Two, vec![levels], params, env, axis).unwrap()
+    }
+
+    /// Coordinates for the lanes: ordinary ones at several scales (every level of
+    /// detail), and huge, infinite and NaN ones.
+    fn coordinate(seed: &mut u32) -> f32 {
+        *seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+        let unit = (*seed >> 8) as f32 / (1 << 24) as f32;
+        match *seed % 23 {
+            0 => f32::NAN,
+            1 => f32::INFINITY,
+            2 => -1.0e9,
+            3 => 3.0e7 * unit,
+            _ => (unit - 0.5) * [0.01, 0.1, 1.0, 4.0, 40.0][(*seed % 5) as usize],
+        }
+    }
+
+    #[test]
+    #[allow(unsafe_code)] // calls the AVX2 code once its run-time check passed
+    fn lanes_sample_what_the_scalar_path_samples() {
+        if !crate::simd::avx2() {
+            return;
+        }
+        let filters = [GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR];
+        let wraps = [GL_REPEAT, GL_CLAMP_TO_EDGE];
+        let mut seed = 1u32;
+        let mut sampled = 0;
+        for size in [(16, 8), (12, 6), (1, 5)] {
+            for (filter, wrap) in filters.iter().flat_map(|f| wraps.map(|w| (*f, w))) {
+                for (format, mode) in [
+                    (GL_RGBA8, GL_MODULATE),
+                    (GL_RGB8, GL_REPLACE),
+                    (GL_RGBA8, GL_DECAL),
+                ] {
+                    let params = TexParams {
+                        min_filter: filter,
+                        mag_filter: GL_LINEAR,
+                        wrap_s: wrap,
+                        wrap_t: GL_REPEAT,
+                        ..TexParams::default()
+                    };
+                    let texture = mipmapped(size, format, &params, mode);
+                    let lanes = texture.lanes().expect("the lanes sample it");
+                    for _ in 0..40 {
+                        let mut rows = [[[0.0f32; 8]; 2]; 2];
+                        for v in rows.iter_mut().flatten().flatten() {
+                            *v = coordinate(&mut seed);
+                        }
+                        let cf = [0.25, 0.5, 1.0, 0.75];
+                        // SAFETY: simd::avx2() found AVX2 and FMA.
+                        let colors = unsafe { lane_colors(lanes, &rows, cf) };
+                        for (l, color) in colors.iter().enumerate() {
+                            let at = |r: usize, l: usize| [rows[r][0][l], rows[r][1][l], 0.0];
+                            let k = l & !1;
+                            let quad = [at(0, k), at(0, k + 1), at(1, k)];
+                            let texel = texture.sample(at(0, l), Some(&quad));
+                            let expected = texture.apply_env(cf, texel);
+                            assert_eq!(
+                                color.map(f32::to_bits),
+                                expected.map(f32::to_bits),
+                                "{size:?} {filter:#x} {wrap:#x} {mode:#x} lane {l}, quad {quad:?}"
+                            );
+                            sampled += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(sampled, 3 * 6 * 3 * 40 * 8);
+    }
+
+    /// The lanes' colours of row 0 of a block with rows of coordinates `rows`.
+    #[target_feature(enable = "avx2,fma")]
+    fn lane_colors(lanes: LaneTexture, rows: &[[[f32; 8]; 2]; 2], cf: [f32; 4]) -> [[f32; 4]; 8] {
+        use crate::simd::avx2::{load, store};
+        let [top, next] = rows.map(|[s, t]| [load(&s), load(&t)]);
+        let levels = lanes.quad_levels(top, next);
+        let texels = lanes.sample(top[0], top[1], &levels);
+        let rgba = lanes.environment(cf.map(|c| _mm256_set1_ps(c)), texels);
+        let mut channels = [[0.0f32; 8]; 4];
+        for (channel, v) in channels.iter_mut().zip(rgba) {
+            store(v, channel);
+        }
+        std::array::from_fn(|l| [0, 1, 2, 3].map(|c| channels[c][l]))
+    }
+}
