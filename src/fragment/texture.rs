@@ -219,6 +219,9 @@ pub struct Texturing {
     lod_adjust: LodAdjust,
     /// llvmpipe's y axis in the framebuffer: quads are aligned in its window.
     y_axis: YAxis,
+    /// The lanes sample this texture (`lanes::Texturing::lanes`), decided once a draw.
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    in_lanes: bool,
 }
 
 /// GL_TEXTURE_LOD_BIAS, MIN_LOD and MAX_LOD as llvmpipe applies them, measured against
@@ -571,6 +574,14 @@ impl Texturing {
             fixed_point,
             lod_adjust,
             y_axis,
+            in_lanes: false,
+        })
+        .map(|mut texturing| {
+            #[cfg(target_arch = "x86_64")]
+            {
+                texturing.in_lanes = texturing.lanes_can_sample();
+            }
+            texturing
         })
     }
 

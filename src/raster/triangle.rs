@@ -968,7 +968,7 @@ impl TriangleSetup {
         // (callgrind, spheres_textured at 320×240: 860 M instructions row by row, 891 M
         // in quads).
         let wide = self.max.0 - self.min.0 > NARROW_SPAN * ONE;
-        if let Some(stages) = texture.filter(|s| wide && !s.is_empty()) {
+        if let Some(stages) = texture.filter(|s| !s.is_empty()) {
             #[cfg(target_arch = "x86_64")]
             #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
             if let Some(lanes) = self
@@ -978,7 +978,9 @@ impl TriangleSetup {
                 // SAFETY: lane_texturing found AVX2 and FMA (simd::avx2()).
                 return unsafe { self.textured_blocks(&band, (stages, lanes), ops, fb) };
             }
-            return self.textured_quads(&band, shader, stages, ops, fb);
+            if wide {
+                return self.textured_quads(&band, shader, stages, ops, fb);
+            }
         }
         let color_first = ops.color_before_depth();
         self.spans(&band, |py, lo, hi| {

@@ -37,7 +37,14 @@ pub struct QuadLevels {
 
 impl Texturing {
     /// The texture as the lanes sample it, when they can (see the module).
+    #[inline]
     pub fn lanes(&self) -> Option<LaneTexture<'_>> {
+        self.in_lanes.then_some(LaneTexture(self))
+    }
+
+    /// Whether the lanes can sample the texture (see the module), for
+    /// [`Texturing::new`].
+    pub(super) fn lanes_can_sample(&self) -> bool {
         let env = self.env.combine.is_none()
             && matches!(self.env.mode, GL_MODULATE | GL_REPLACE | GL_DECAL)
             && matches!(self.base, Base::Rgb | Base::Rgba);
@@ -54,7 +61,7 @@ impl Texturing {
             let texels = i64::from(l.width) * i64::from(l.height);
             l.width > 0 && texels < i64::from(i32::MAX) && l.texels.len() as i64 >= texels
         };
-        (env && sampler && self.faces[0].iter().all(gatherable)).then_some(LaneTexture(self))
+        env && sampler && self.faces[0].iter().all(gatherable)
     }
 }
 
