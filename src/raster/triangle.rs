@@ -2,7 +2,7 @@
 //! (8 sub-pixel bits) with edge functions; attributes come from float plane equations.
 
 mod blocks;
-mod textured;
+mod lane_blocks;
 
 #[cfg(test)]
 use blocks::unorm_below_2_24;
@@ -822,6 +822,18 @@ impl TriangleSetup {
             y1: clip.y1.min((fb.y0 + fb.rows) as i32),
             ..*clip
         };
+        #[cfg(target_arch = "x86_64")]
+        #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+        if let Some(shading) = self
+            .lane_shading(texture, ops, fb)
+            .filter(|_| shader.is_none() && fb.width % 2 == 0)
+        {
+            let samples = (copies.as_slice(), ms.mask);
+            // SAFETY: lane_shading found AVX2 and FMA (simd::avx2()).
+            unsafe { self.lane_blocks(&band, shading, samples, None, ops, (fb, &mut more)) };
+            fb.more = more;
+            return;
+        }
         let (width, y0) = (fb.width, fb.y0 as i64);
         // Each sample's spans, row by row (bottom first).
         let spans: Vec<Vec<(i64, i64, i64)>> = copies
@@ -971,12 +983,15 @@ impl TriangleSetup {
         if let Some(stages) = texture.filter(|s| !s.is_empty()) {
             #[cfg(target_arch = "x86_64")]
             #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
-            if let Some(lanes) = self
-                .lane_texturing(stages, ops, fb)
+            if let Some(shading @ lane_blocks::Shading::Textured(..)) = self
+                .lane_shading(Some(stages), ops, fb)
                 .filter(|_| shader.is_none())
             {
-                // SAFETY: lane_texturing found AVX2 and FMA (simd::avx2()).
-                return unsafe { self.textured_blocks(&band, (stages, lanes), ops, fb) };
+                let single = (std::slice::from_ref(self), 1);
+                // SAFETY: lane_shading found AVX2 and FMA (simd::avx2()).
+                return unsafe {
+                    self.lane_blocks(&band, shading, single, Some(stages), ops, (fb, &mut []))
+                };
             }
             if wide {
                 return self.textured_quads(&band, shader, stages, ops, fb);

@@ -59,6 +59,10 @@ pub(super) struct Centres<'a> {
     pub(super) cy: f32,
     pub(super) x: f32,
     pub(super) y: f32,
+    /// Where in the pixel llvmpipe's exact plane is evaluated, from its corner (see
+    /// `TriangleSetup::exact_z_samples`): (0, 0) but for a sample of a multisample
+    /// buffer.
+    pub(super) offset: (f32, f32),
 }
 
 /// Triangles whose bounding box is at most this many pixels wide find their row spans
@@ -246,6 +250,7 @@ impl TriangleSetup {
                     cy,
                     x: px as f32,
                     y,
+                    offset: (0.0, 0.0),
                 };
                 // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
                 // called after simd::avx2() found AVX2 and FMA on this CPU.
@@ -393,10 +398,14 @@ impl TriangleSetup {
             }
             Some(p) => {
                 // fma(dady, y, fma(dadx, x, a0)) at the lanes' integer x (exact in f32).
+                // (The offset's addition is that of `depth_at`; adding 0 to a pixel
+                // coordinate, never −0, changes nothing.)
                 let lanes = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
                 let x = _mm256_add_ps(_mm256_set1_ps(at.x), lanes);
+                let x = _mm256_add_ps(x, _mm256_set1_ps(at.offset.0));
+                let y = _mm256_set1_ps(at.y + at.offset.1);
                 let along = _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), x, _mm256_set1_ps(p.a0));
-                _mm256_fmadd_ps(_mm256_set1_ps(p.dady), _mm256_set1_ps(at.y), along)
+                _mm256_fmadd_ps(_mm256_set1_ps(p.dady), y, along)
             }
         };
         let q = avx2::unorm_below_2_24(_mm256_mul_ps(avx2::saturate(z), _mm256_set1_ps(max)));
