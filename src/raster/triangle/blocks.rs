@@ -5,7 +5,7 @@
 
 use super::{Plane, TriangleSetup, LANES};
 use crate::fragment::{CompareFunc, FragmentOps};
-use crate::framebuffer::{quantize_fragment_depth, Target};
+use crate::framebuffer::{max_depth_value, quantize_fragment_depth, Target, FLOAT_DEPTH};
 use crate::raster::fixed::ONE;
 
 /// `x` limited to [0, 1] with NaN going to 0 (`f32::clamp` keeps NaN). Written as two
@@ -72,6 +72,13 @@ pub(super) const NARROW_SPAN: i64 = 8;
 /// A row's last pixels go through one masked block when there are at least this many;
 /// one alone is cheaper on the per-pixel path.
 pub(super) const TAIL_BLOCK: i64 = 2;
+
+/// Whether [`TriangleSetup::depth_avx2`] takes a depth buffer of `bits`: unorm below 32
+/// bits, or float ([`FLOAT_DEPTH`]).
+#[inline]
+pub(super) fn lane_depth(bits: u32) -> bool {
+    bits < 32 || bits == FLOAT_DEPTH
+}
 
 impl TriangleSetup {
     /// The blocks of LANES pixels of one row from `px` up to `hi`; returns where the
@@ -243,8 +250,7 @@ impl TriangleSetup {
             // The row's integer window y, for llvmpipe's exact plane.
             let y = (row / fb.width.max(1) + fb.y0) as f32;
             #[cfg(target_arch = "x86_64")]
-            if AVX2 && *bits < 32 {
-                let max = crate::framebuffer::max_depth_value(*bits) as f32;
+            if AVX2 && lane_depth(*bits) {
                 let at = Centres {
                     cx: &cx,
                     cy,
@@ -254,8 +260,9 @@ impl TriangleSetup {
                 };
                 // SAFETY: AVX2 is true only in the copy `row_blocks_avx2` runs, which is
                 // called after simd::avx2() found AVX2 and FMA on this CPU.
-                let any =
-                    unsafe { self.depth_avx2(at, (func, max, ops.depth_write), stored, &mut pass) };
+                let any = unsafe {
+                    self.depth_avx2(at, (func, *bits, ops.depth_write), stored, &mut pass)
+                };
                 if !any {
                     return;
                 }
@@ -279,7 +286,7 @@ impl TriangleSetup {
                     q[l] = quantize_fragment_depth(z[l] + self.z_offset, *bits);
                 }
             } else {
-                let max = crate::framebuffer::max_depth_value(*bits) as f32;
+                let max = max_depth_value(*bits) as f32;
                 for l in 0..LANES {
                     q[l] = unorm_below_2_24(saturate(z[l]) * max);
                 }
@@ -373,10 +380,10 @@ impl TriangleSetup {
         }
     }
 
-    /// The depth half of [`Self::block`] with `simd::avx2` for depth buffers below 32
-    /// bits: the same plane, quantisation and comparison as the plain loops (llvmpipe's
-    /// exact plane with FMA). Narrows `pass` to the lanes that pass, writes their depth
-    /// when `write`; false when none passes.
+    /// The depth half of [`Self::block`] with `simd::avx2` for the depth buffers of
+    /// [`lane_depth`]: the same plane, quantisation and comparison as the plain loops
+    /// (llvmpipe's exact plane with FMA). Narrows `pass` to the lanes that pass, writes
+    /// their depth when `write`; false when none passes.
     ///
     /// # Safety
     /// The CPU has AVX2 and FMA (`simd::avx2()`).
@@ -385,7 +392,7 @@ impl TriangleSetup {
     pub(super) fn depth_avx2(
         &self,
         at: Centres,
-        (func, max, write): (CompareFunc, f32, bool),
+        (func, bits, write): (CompareFunc, u32, bool),
         stored: &mut [u32; LANES],
         pass: &mut [u32; LANES],
     ) -> bool {
@@ -408,9 +415,19 @@ impl TriangleSetup {
                 _mm256_fmadd_ps(_mm256_set1_ps(p.dady), y, along)
             }
         };
-        let q = avx2::unorm_below_2_24(_mm256_mul_ps(avx2::saturate(z), _mm256_set1_ps(max)));
+        // Keys compare as unsigned integers: as signed ones with the top bit flipped.
+        let flip = _mm256_set1_epi32(i32::MIN);
+        let q = if bits == FLOAT_DEPTH {
+            // `float_depth_key` of the clamped z after polygon offset (NaN to 0, −0 to
+            // +0: what saturate gives), a float in [0, 1] with the sign bit set.
+            let z = avx2::saturate(_mm256_add_ps(z, _mm256_set1_ps(self.z_offset)));
+            _mm256_or_si256(_mm256_castps_si256(z), flip)
+        } else {
+            let max = _mm256_set1_ps(max_depth_value(bits) as f32);
+            avx2::unorm_below_2_24(_mm256_mul_ps(avx2::saturate(z), max))
+        };
         let old = avx2::load_u32(stored);
-        // Depths below 2^24 compare the same signed as unsigned.
+        let (q, old) = (_mm256_xor_si256(q, flip), _mm256_xor_si256(old, flip));
         let ones = _mm256_set1_epi32(-1);
         let compared = match func {
             CompareFunc::Never => _mm256_setzero_si256(),
@@ -429,7 +446,7 @@ impl TriangleSetup {
                 _mm256_and_si256(passing, q),
                 _mm256_andnot_si256(passing, old),
             );
-            avx2::store_u32(merged, stored);
+            avx2::store_u32(_mm256_xor_si256(merged, flip), stored);
         }
         _mm256_testz_si256(passing, passing) == 0
     }

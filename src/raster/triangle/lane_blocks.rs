@@ -12,13 +12,13 @@
 
 #![cfg(target_arch = "x86_64")]
 
-use super::blocks::Centres;
+use super::blocks::{lane_depth, Centres};
 use super::{ClipRect, Plane, TexPlanes, TriangleSetup, LANES};
 use crate::fragment::lanes::write_colors;
 use crate::fragment::texture::{clamp_unit, LaneTexture, QuadLevels, Stages};
 use crate::fragment::FragmentOps;
-use crate::framebuffer::{max_depth_value, Target, YAxis};
-use crate::simd::avx2::{load, load_u32, plane, store};
+use crate::framebuffer::{Target, YAxis};
+use crate::simd::avx2::{load, load_u32, plane};
 use std::arch::x86_64::*;
 
 /// A plane at eight pixels of one row: `fma(dady, y, fma(dadx, x, a0))`, as
@@ -88,7 +88,7 @@ impl TriangleSetup {
         let fits = crate::simd::avx2()
             && fb.width >= LANES
             && !fb.precision.is_wide()
-            && fb.depth.as_ref().is_none_or(|(_, bits)| *bits < 32)
+            && fb.depth.as_ref().is_none_or(|(_, bits)| lane_depth(*bits))
             && ops.stencil.is_none()
             && !ops.color_before_depth()
             && ops.logic_op.is_none()
@@ -249,8 +249,7 @@ impl TriangleSetup {
                         y: py as f32,
                         offset: copy.exact_z_samples.1,
                     };
-                    let max = max_depth_value(*bits) as f32;
-                    if !copy.depth_avx2(at, (func, max, ops.depth_write), stored, &mut pass) {
+                    if !copy.depth_avx2(at, (func, *bits, ops.depth_write), stored, &mut pass) {
                         continue;
                     }
                 }
@@ -269,25 +268,7 @@ impl TriangleSetup {
                 let pixels: &mut [[u8; 4]; LANES] = (&mut target.color[row..row + LANES])
                     .try_into()
                     .expect("a block is LANES pixels");
-                if write_colors(ops, pixels, rgba, load_u32(&pass)) {
-                    continue;
-                }
-                // Blending other than the over operator: lane by lane.
-                let mut channels = [[0.0f32; LANES]; 4];
-                for (channel, lanes) in channels.iter_mut().zip(rgba) {
-                    store(lanes, channel);
-                }
-                for l in 0..LANES {
-                    if pass[l] != 0 {
-                        let c = [
-                            channels[0][l],
-                            channels[1][l],
-                            channels[2][l],
-                            channels[3][l],
-                        ];
-                        ops.write_color(target, row + l, &c);
-                    }
-                }
+                write_colors(ops, pixels, rgba, load_u32(&pass));
             }
         }
     }
