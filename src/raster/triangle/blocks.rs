@@ -356,6 +356,17 @@ impl TriangleSetup {
         let pixels: &mut [[u8; 4]; LANES] = (&mut fb.color[start..start + LANES])
             .try_into()
             .expect("a block is LANES pixels");
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 && ops.blend.is_some() {
+            use crate::simd::avx2::{load, load_u32};
+            // SAFETY: AVX2 is true only in the copies `row_blocks_avx2` and
+            // `small_blocks_avx2` run, called after simd::avx2() found AVX2.
+            unsafe {
+                let lanes = color.map(|c| load(&c));
+                crate::fragment::lanes::write_colors(ops, pixels, lanes, load_u32(&pass));
+            }
+            return;
+        }
         if let Some(blend) = &ops.blend {
             // Blended lane by lane, as `FragmentOps::write_color` blends a fragment.
             for l in 0..LANES {
