@@ -268,7 +268,7 @@ pub type Lanes = [f32; LANES];
 /// `v` normalized per lane as glam's `normalize_or_zero` does it: v · (1 / √((x² + y²) +
 /// z²)), or zero when that factor is not a finite positive number.
 #[inline(always)]
-fn normalize_lanes(v: &[Lanes; 3]) -> [Lanes; 3] {
+pub(super) fn normalize_lanes(v: &[Lanes; 3]) -> [Lanes; 3] {
     scale_or_zero(v, &dot_lanes(v, v).map(f32::sqrt))
 }
 
@@ -283,7 +283,9 @@ fn scale_or_zero(v: &[Lanes; 3], length: &Lanes) -> [Lanes; 3] {
     let mut out = [[0.0; LANES]; 3];
     for c in 0..3 {
         for l in 0..LANES {
-            let ok = (rcp[l].abs() < f32::INFINITY) & (rcp[l] > 0.0);
+            // Finite and positive: the bits of the positive floats below infinity,
+            // tested as integers (as float compares the test came out scalar).
+            let ok = rcp[l].to_bits().wrapping_sub(1) < f32::INFINITY.to_bits() - 1;
             out[c][l] = if ok { v[c][l] * rcp[l] } else { 0.0 };
         }
     }

@@ -5,7 +5,7 @@
 //! thread: at once for a batch drawn at once, or at the flush of the deferred queue
 //! ([`Queued`]) for the batches waiting there.
 
-use super::lighting::{LightSetup, Material, LANES};
+use super::lighting::{normalize_lanes, Lanes, LightSetup, Material, LANES};
 use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Extras, Tables, Vertex};
 use crate::primitive::clip::LitColor;
@@ -166,33 +166,15 @@ impl Transform {
             return self.apply_unlit(tables.extras, vs, outs);
         };
         let materials = tables.materials;
-        let (modelview, mvp) = (self.modelview, self.mvp);
-        let (normal_matrix, rescale) = self.normals.unwrap_or((Mat3::IDENTITY, 1.0));
-        let (normalize, rescaling) = (self.normalize, self.rescaling);
-        // Positions and normals one vertex at a time; lighting LANES vertices at a time
-        // when they share their material (bit for bit what one at a time gives).
-        let to_eye = |n: [f32; 3]| eye_normal(&normal_matrix, rescale, n, normalize, rescaling);
-        // A normal bit for bit the one before (glNormal once a triangle, as in the tiny
-        // bench) keeps its eye normal.
-        let Some(first) = vs.first() else {
-            return;
-        };
-        let mut last = (first.normal.map(f32::to_bits), to_eye(first.normal));
+        // Positions and normals LANES vertices at a time (`transform_lanes`), then the
+        // fields one vertex at a time; lighting LANES vertices at a time when they
+        // share their material (bit for bit what one at a time gives).
         for (vs, outs) in vs.chunks(LANES).zip(outs.chunks_mut(LANES)) {
-            let mut eye_lanes = [[0.0; LANES]; 3];
-            let mut normal_lanes = [[0.0; LANES]; 3];
+            let Transformed { eye, clip, normal } = self.transform_lanes(&Objects::gather(vs));
             for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
                 let object = Vec4::from_array(v.position);
-                let eye4 = modelview * object;
-                let eye = eye4.truncate();
-                let bits = v.normal.map(f32::to_bits);
-                if bits != last.0 {
-                    last = (bits, to_eye(v.normal));
-                }
-                let normal = last.1;
-                (eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]) = (eye.x, eye.y, eye.z);
-                (normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]) =
-                    (normal.x, normal.y, normal.z);
+                let eye4 = Vec4::new(eye[0][l], eye[1][l], eye[2][l], eye[3][l]);
+                let n = Vec3::new(normal[0][l], normal[1][l], normal[2][l]);
                 // Every field named, so a new one cannot be forgotten here; the
                 // colours are filled in once the chunk is lit.
                 let ClipVertex {
@@ -206,26 +188,19 @@ impl Transform {
                     fog,
                     tex,
                 } = out;
-                *pos = (mvp * object).to_array();
+                *pos = [clip[0][l], clip[1][l], clip[2][l], clip[3][l]];
                 *colors = [[0.0; 4]; 2];
                 *secondary = [[0.0; 4]; 2];
-                *varyings = [eye.x, eye.y, eye.z, normal.x, normal.y, normal.z];
+                *varyings = [eye4.x, eye4.y, eye4.z, n.x, n.y, n.z];
                 *material = v.material;
                 *edge = v.edge_flag;
                 *user = self.user(eye4);
                 *fog = self.fog_coord(v, tables.extras, Some(eye4));
-                self.tex_coords(tex, v, tables.extras, object, eye4, normal);
+                self.tex_coords(tex, v, tables.extras, object, eye4, n);
             }
+            let (eye_lanes, mut normal_lanes) = ([eye[0], eye[1], eye[2]], normal);
             let material = vs[0].material;
             if vs.iter().all(|v| v.material == material) {
-                // A short chunk (the end of a batch: a strip of a few vertices) fills
-                // its unused lanes with its last vertex, whose colours are dropped.
-                for lane in vs.len()..LANES {
-                    for c in 0..3 {
-                        eye_lanes[c][lane] = eye_lanes[c][vs.len() - 1];
-                        normal_lanes[c][lane] = normal_lanes[c][vs.len() - 1];
-                    }
-                }
                 let materials = &materials[material as usize];
                 let mut front = [LitColor::default(); LANES];
                 setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
@@ -263,6 +238,55 @@ impl Transform {
                     out.secondary = [front.secondary, back.secondary];
                 }
             }
+        }
+    }
+
+    /// The eye and clip positions and eye normals of a chunk's vertices, LANES at a
+    /// time: per lane exactly glam's operations in glam's order (`Mat4 * Vec4`,
+    /// `Mat3 * Vec3`, `normalize_or_zero`), as [`eye_normal`] and the matrices give
+    /// them one vertex at a time, side by side on vector registers (the AVX2 copy when
+    /// the CPU has it, see `simd`). Every vertex's normal is transformed: the lanes
+    /// cost less than testing for a repeated normal (tiny bench).
+    #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
+    fn transform_lanes(&self, objects: &Objects) -> Transformed {
+        #[cfg(target_arch = "x86_64")]
+        if crate::simd::avx2() {
+            // SAFETY: simd::avx2() found AVX2 on this CPU, all the copy enables.
+            return unsafe { self.transform_lanes_avx2(objects) };
+        }
+        self.transform_lanes_here(objects)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn transform_lanes_avx2(&self, objects: &Objects) -> Transformed {
+        self.transform_lanes_here(objects)
+    }
+
+    #[inline(always)]
+    fn transform_lanes_here(&self, objects: &Objects) -> Transformed {
+        let (matrix, rescale) = self.normals.unwrap_or((Mat3::IDENTITY, 1.0));
+        let m = matrix.to_cols_array_2d();
+        let n = &objects.normal;
+        let mut normal = [[0.0; LANES]; 3];
+        for (k, out) in normal.iter_mut().enumerate() {
+            for l in 0..LANES {
+                out[l] = (m[0][k] * n[0][l] + m[1][k] * n[1][l]) + m[2][k] * n[2][l];
+            }
+        }
+        if self.normalize {
+            normal = normalize_lanes(&normal);
+        } else if self.rescaling {
+            for c in &mut normal {
+                for x in c.iter_mut() {
+                    *x *= rescale;
+                }
+            }
+        }
+        Transformed {
+            eye: mat4_lanes(&self.modelview, &objects.position),
+            clip: mat4_lanes(&self.mvp, &objects.position),
+            normal,
         }
     }
 
@@ -305,6 +329,61 @@ impl Transform {
             self.tex_coords(tex, v, extras, object, eye.unwrap_or(Vec4::ZERO), normal);
         }
     }
+}
+
+/// A chunk of at most LANES vertices' object positions and normals as structure of
+/// arrays (`position[0]` the x of each vertex...); a short chunk (the end of a batch: a
+/// strip of a few vertices) fills its unused lanes with its last vertex, whose results
+/// are dropped.
+struct Objects {
+    position: [Lanes; 4],
+    normal: [Lanes; 3],
+}
+
+impl Objects {
+    /// The lanes of `vs` (1 to LANES vertices).
+    #[inline(always)]
+    fn gather(vs: &[Vertex]) -> Self {
+        let mut objects = Objects {
+            position: [[0.0; LANES]; 4],
+            normal: [[0.0; LANES]; 3],
+        };
+        let Some(last) = vs.last() else {
+            return objects;
+        };
+        for l in 0..LANES {
+            let v = vs.get(l).unwrap_or(last);
+            for c in 0..4 {
+                objects.position[c][l] = v.position[c];
+            }
+            for c in 0..3 {
+                objects.normal[c][l] = v.normal[c];
+            }
+        }
+        objects
+    }
+}
+
+/// What [`Transform::transform_lanes`] gives for [`Objects`]: eye and clip positions,
+/// eye normals, lane by lane.
+struct Transformed {
+    eye: [Lanes; 4],
+    clip: [Lanes; 4],
+    normal: [Lanes; 3],
+}
+
+/// `matrix * p` per lane, in glam's order: ((c0·x + c1·y) + c2·z) + c3·w.
+#[inline(always)]
+fn mat4_lanes(matrix: &Mat4, p: &[Lanes; 4]) -> [Lanes; 4] {
+    let m = matrix.to_cols_array_2d();
+    let mut out = [[0.0; LANES]; 4];
+    for (k, out) in out.iter_mut().enumerate() {
+        for l in 0..LANES {
+            out[l] =
+                ((m[0][k] * p[0][l] + m[1][k] * p[1][l]) + m[2][k] * p[2][l]) + m[3][k] * p[3][l];
+        }
+    }
+    out
 }
 
 /// The batches of the deferred queue before T&L: their vertices as glVertex captured
