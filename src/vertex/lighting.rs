@@ -265,6 +265,124 @@ pub const LANES: usize = 8;
 /// One value per lane.
 pub type Lanes = [f32; LANES];
 
+/// A material as [`LightSetup::shade_lanes`] reads it, lane by lane: one [`Material`]
+/// for every lane, or each lane's own colours ([`MaterialLanes`]). Channel `c` (red,
+/// green, blue) of lane `ln`'s colours; the shininess is every lane's (it picks the
+/// specular term's branch for all of them).
+pub trait LaneMaterial {
+    fn ambient(&self, c: usize, ln: usize) -> f32;
+    fn diffuse(&self, c: usize, ln: usize) -> f32;
+    fn specular(&self, c: usize, ln: usize) -> f32;
+    fn emission(&self, c: usize, ln: usize) -> f32;
+    /// The diffuse alpha.
+    fn alpha(&self, ln: usize) -> f32;
+    fn shininess(&self) -> f32;
+}
+
+impl LaneMaterial for Material {
+    #[inline(always)]
+    fn ambient(&self, c: usize, _: usize) -> f32 {
+        self.ambient[c]
+    }
+    #[inline(always)]
+    fn diffuse(&self, c: usize, _: usize) -> f32 {
+        self.diffuse[c]
+    }
+    #[inline(always)]
+    fn specular(&self, c: usize, _: usize) -> f32 {
+        self.specular[c]
+    }
+    #[inline(always)]
+    fn emission(&self, c: usize, _: usize) -> f32 {
+        self.emission[c]
+    }
+    #[inline(always)]
+    fn alpha(&self, _: usize) -> f32 {
+        self.diffuse[3]
+    }
+    #[inline(always)]
+    fn shininess(&self) -> f32 {
+        self.shininess
+    }
+}
+
+impl LaneMaterial for MaterialLanes {
+    #[inline(always)]
+    fn ambient(&self, c: usize, ln: usize) -> f32 {
+        self.ambient[c][ln]
+    }
+    #[inline(always)]
+    fn diffuse(&self, c: usize, ln: usize) -> f32 {
+        self.diffuse[c][ln]
+    }
+    #[inline(always)]
+    fn specular(&self, c: usize, ln: usize) -> f32 {
+        self.specular[c][ln]
+    }
+    #[inline(always)]
+    fn emission(&self, c: usize, ln: usize) -> f32 {
+        self.emission[c][ln]
+    }
+    #[inline(always)]
+    fn alpha(&self, ln: usize) -> f32 {
+        self.alpha[ln]
+    }
+    #[inline(always)]
+    fn shininess(&self) -> f32 {
+        self.shininess
+    }
+}
+
+/// LANES vertices' materials with their own colours, as structure of arrays
+/// (`ambient[0]` the red of each lane...), and the shininess they share.
+#[derive(Clone, Copy, Debug)]
+pub struct MaterialLanes {
+    ambient: [Lanes; 3],
+    diffuse: [Lanes; 3],
+    specular: [Lanes; 3],
+    emission: [Lanes; 3],
+    alpha: Lanes,
+    shininess: f32,
+}
+
+impl MaterialLanes {
+    /// `material` in every lane.
+    fn splat(material: &Material) -> Self {
+        let c = |v: [f32; 4]| [[v[0]; LANES], [v[1]; LANES], [v[2]; LANES]];
+        MaterialLanes {
+            ambient: c(material.ambient),
+            diffuse: c(material.diffuse),
+            specular: c(material.specular),
+            emission: c(material.emission),
+            alpha: [material.diffuse[3]; LANES],
+            shininess: material.shininess,
+        }
+    }
+
+    /// Lane `l` with `materials[l]` (GL_COLOR_MATERIAL gives each vertex its own);
+    /// None when their shininesses differ.
+    pub fn gather(materials: [&Material; LANES]) -> Option<Self> {
+        let shininess = materials[0].shininess;
+        if materials
+            .iter()
+            .any(|m| m.shininess.to_bits() != shininess.to_bits())
+        {
+            return None;
+        }
+        let mut lanes = MaterialLanes::splat(materials[0]);
+        for (l, m) in materials.iter().enumerate() {
+            for c in 0..3 {
+                lanes.ambient[c][l] = m.ambient[c];
+                lanes.diffuse[c][l] = m.diffuse[c];
+                lanes.specular[c][l] = m.specular[c];
+                lanes.emission[c][l] = m.emission[c];
+            }
+            lanes.alpha[l] = m.diffuse[3];
+        }
+        Some(lanes)
+    }
+}
+
 /// `v` normalized per lane as glam's `normalize_or_zero` does it: v · (1 / √((x² + y²) +
 /// z²)), or zero when that factor is not a finite positive number.
 #[inline(always)]
@@ -330,17 +448,17 @@ fn clamp01(c: f32) -> f32 {
 }
 
 impl LightSetup {
-    /// [`Self::shade`] of LANES vertices with the same material at once: eye positions and
-    /// normals as structure of arrays (`eye[0]` the x of each vertex...). Every lane runs
+    /// [`Self::shade`] of LANES vertices at once: eye positions and normals as structure
+    /// of arrays (`eye[0]` the x of each vertex...), and their materials' colours. Every lane runs
     /// exactly the float operations `shade` runs, in the same order (and [`powf`]
     /// where it calls it), so each result is bit for bit `shade`'s; the operations run
     /// side by side on vector registers (the AVX2 copy when the CPU has it, see `simd`).
     #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
-    pub fn shade_lanes(
+    pub fn shade_lanes<M: LaneMaterial>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &Material,
+        material: &M,
         out: &mut [LitColor; LANES],
     ) {
         #[cfg(target_arch = "x86_64")]
@@ -353,27 +471,32 @@ impl LightSetup {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn shade_lanes_avx2(
+    fn shade_lanes_avx2<M: LaneMaterial>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &Material,
+        material: &M,
         out: &mut [LitColor; LANES],
     ) {
         self.shade_lanes_here(eye, normal, material, out)
     }
 
     #[inline(always)]
-    fn shade_lanes_here(
+    fn shade_lanes_here<M: LaneMaterial>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &Material,
+        material: &M,
         out: &mut [LitColor; LANES],
     ) {
         let m = material;
-        let base = v3(m.emission) + v3(m.ambient) * v3(self.model.ambient);
-        let mut color = [[base.x; LANES], [base.y; LANES], [base.z; LANES]];
+        let model = self.model.ambient;
+        let mut color = [[0.0f32; LANES]; 3];
+        for (c, color) in color.iter_mut().enumerate() {
+            for (ln, color) in color.iter_mut().enumerate() {
+                *color = m.emission(c, ln) + m.ambient(c, ln) * model[c];
+            }
+        }
         let mut specular_sum = [[0.0f32; LANES]; 3];
         let to_eye = if self.model.local_viewer {
             let mut minus_eye = [[0.0; LANES]; 3];
@@ -438,13 +561,15 @@ impl LightSetup {
                 }
             }
             let shininess_zero_quirk =
-                m.shininess == 0.0 && (l.spot_cutoff != 180.0 || p.attenuated);
-            let ambient = v3(m.ambient) * v3(l.ambient);
-            let diffuse = v3(m.diffuse) * v3(l.diffuse);
-            let (ambient, diffuse) = (
-                [ambient.x, ambient.y, ambient.z],
-                [diffuse.x, diffuse.y, diffuse.z],
-            );
+                m.shininess() == 0.0 && (l.spot_cutoff != 180.0 || p.attenuated);
+            let mut ambient = [[0.0f32; LANES]; 3];
+            let mut diffuse = [[0.0f32; LANES]; 3];
+            for c in 0..3 {
+                for ln in 0..LANES {
+                    ambient[c][ln] = m.ambient(c, ln) * l.ambient[c];
+                    diffuse[c][ln] = m.diffuse(c, ln) * l.diffuse[c];
+                }
+            }
             let n_dot_l = dot_lanes(normal, &to_light);
             // The specular power per lane: 0 where there is none.
             let mut facing = [false; LANES];
@@ -454,7 +579,7 @@ impl LightSetup {
             let mut s = [0.0f32; LANES];
             if shininess_zero_quirk {
                 s = powf_where(&facing, &n_dot_l, &n_dot_l);
-            } else if m.shininess == 0.0 {
+            } else if m.shininess() == 0.0 {
                 for ln in 0..LANES {
                     s[ln] = if facing[ln] { 1.0 } else { 0.0 };
                 }
@@ -476,7 +601,7 @@ impl LightSetup {
                 for ln in 0..LANES {
                     powered[ln] = facing[ln] & (n_dot_h[ln] > 0.0);
                 }
-                s = powf_where(&powered, &n_dot_h, &[m.shininess; LANES]);
+                s = powf_where(&powered, &n_dot_h, &[m.shininess(); LANES]);
             }
             // Branch-free selects (`&`, not `&&`), so the loops vectorize.
             let mut lit = [false; LANES];
@@ -488,19 +613,25 @@ impl LightSetup {
                 fs[ln] = factor[ln] * s[ln];
             }
             for c in 0..3 {
-                let (ambient, diffuse) = (ambient[c], diffuse[c]);
-                let (ms, ls) = (m.specular[c], l.specular[c]);
+                let (ambient, diffuse) = (&ambient[c], &diffuse[c]);
+                let ls = l.specular[c];
                 let color = &mut color[c];
                 let specular_sum = &mut specular_sum[c];
+                // Every lane's diffuse term first, then selects: computed under the
+                // select, it made LLVM branch per lane.
+                let mut lit_contribution = [0.0f32; LANES];
+                for ln in 0..LANES {
+                    lit_contribution[ln] = ambient[ln] + diffuse[ln] * n_dot_l[ln];
+                }
                 for ln in 0..LANES {
                     let contribution = if facing[ln] {
-                        ambient + diffuse * n_dot_l[ln]
+                        lit_contribution[ln]
                     } else {
-                        ambient
+                        ambient[ln]
                     };
                     let with = color[ln] + factor[ln] * contribution;
                     color[ln] = if lit[ln] { with } else { color[ln] };
-                    let spec = specular_sum[ln] + (fs[ln] * ms) * ls;
+                    let spec = specular_sum[ln] + (fs[ln] * m.specular(c, ln)) * ls;
                     specular_sum[ln] = if specular[ln] { spec } else { specular_sum[ln] };
                 }
             }
@@ -519,9 +650,9 @@ impl LightSetup {
                 }
             }
         }
-        let alpha = clamp01(m.diffuse[3]);
         let secondary_alpha = if separate { clamp01(0.0) } else { 0.0 };
         for (ln, o) in out.iter_mut().enumerate() {
+            let alpha = clamp01(m.alpha(ln));
             o.primary = [primary[0][ln], primary[1][ln], primary[2][ln], alpha];
             o.secondary = [
                 secondary[0][ln],
@@ -548,6 +679,7 @@ mod tests {
     }
 
     /// `shade_lanes` (both copies) gives bit for bit what `shade` gives per vertex, for
+    /// one material in every lane and for each lane's own colours,
     /// directional, positional, spot and attenuated lights, local and infinite viewers,
     /// separate specular, shininess 0 (and its quirk), and odd inputs (zero normals,
     /// the eye at the light).
@@ -624,20 +756,56 @@ mod tests {
                                 (eye[0][2], eye[1][2], eye[2][2]) = (3.0, 3.0, -4.0);
                                 (eye[0][3], eye[1][3], eye[2][3]) = (0.0, 0.0, 2.0);
                             }
+                            // Odd rounds give each lane its own colours (as
+                            // GL_COLOR_MATERIAL does), gathered.
+                            let mut colour = || [next().abs(), next().abs(), next().abs(), 0.5];
+                            let own: [Material; LANES] = std::array::from_fn(|_| Material {
+                                ambient: colour(),
+                                diffuse: colour(),
+                                specular: colour(),
+                                emission: colour(),
+                                ..*material
+                            });
+                            let gathered =
+                                MaterialLanes::gather(std::array::from_fn(|l| &own[l])).unwrap();
+                            let materials: [&Material; LANES] = if round % 2 == 1 {
+                                std::array::from_fn(|l| &own[l])
+                            } else {
+                                [material; LANES]
+                            };
+                            // Both kinds through both copies.
+                            let run = |out: &mut [LitColor; LANES], avx2: bool| {
+                                let _ = avx2;
+                                #[cfg(target_arch = "x86_64")]
+                                if avx2 {
+                                    // SAFETY: the caller asked the CPU: it has AVX2.
+                                    return unsafe {
+                                        if round % 2 == 1 {
+                                            s.shade_lanes_avx2(&eye, &normal, &gathered, out)
+                                        } else {
+                                            s.shade_lanes_avx2(&eye, &normal, material, out)
+                                        }
+                                    };
+                                }
+                                if round % 2 == 1 {
+                                    s.shade_lanes_here(&eye, &normal, &gathered, out)
+                                } else {
+                                    s.shade_lanes_here(&eye, &normal, material, out)
+                                }
+                            };
                             let mut lanes = [LitColor::default(); LANES];
-                            s.shade_lanes_here(&eye, &normal, material, &mut lanes);
+                            run(&mut lanes, false);
                             #[cfg(target_arch = "x86_64")]
                             let avx2 = std::arch::is_x86_feature_detected!("avx2").then(|| {
                                 let mut out = [LitColor::default(); LANES];
-                                // SAFETY: simd::avx2() not needed: the CPU was just asked, it has AVX2.
-                                unsafe { s.shade_lanes_avx2(&eye, &normal, material, &mut out) };
+                                run(&mut out, true);
                                 out
                             });
                             for l in 0..LANES {
                                 let one = s.shade(
                                     Vec3::new(eye[0][l], eye[1][l], eye[2][l]),
                                     Vec3::new(normal[0][l], normal[1][l], normal[2][l]),
-                                    material,
+                                    materials[l],
                                 );
                                 assert_eq!(
                                     bits(&lanes[l]),

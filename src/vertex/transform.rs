@@ -5,7 +5,9 @@
 //! thread: at once for a batch drawn at once, or at the flush of the deferred queue
 //! ([`Queued`]) for the batches waiting there.
 
-use super::lighting::{normalize_lanes, Lanes, LightSetup, Material, LANES};
+use super::lighting::{
+    normalize_lanes, LaneMaterial, Lanes, LightSetup, Material, MaterialLanes, LANES,
+};
 use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Extras, Tables, Vertex};
 use crate::primitive::clip::LitColor;
@@ -198,45 +200,29 @@ impl Transform {
                 *fog = self.fog_coord(v, tables.extras, Some(eye4));
                 self.tex_coords(tex, v, tables.extras, object, eye4, n);
             }
-            let (eye_lanes, mut normal_lanes) = ([eye[0], eye[1], eye[2]], normal);
+            let (eye_lanes, normal_lanes) = ([eye[0], eye[1], eye[2]], normal);
+            let lanes = (&eye_lanes, normal_lanes);
+            // The lanes' materials (a short chunk's last lanes take its last vertex's):
+            // one for all, or each lane's own colours (GL_COLOR_MATERIAL); the back's
+            // only under two-sided lighting.
             let material = vs[0].material;
+            let gathered = |face: usize| {
+                let last = vs.last().map_or(material, |v| v.material);
+                MaterialLanes::gather(std::array::from_fn(|l| {
+                    &materials[vs.get(l).map_or(last, |v| v.material) as usize][face]
+                }))
+            };
             if vs.iter().all(|v| v.material == material) {
-                let materials = &materials[material as usize];
-                let mut front = [LitColor::default(); LANES];
-                setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[0], &mut front);
-                if *two_side {
-                    let mut back = [LitColor::default(); LANES];
-                    for c in &mut normal_lanes {
-                        for n in c.iter_mut() {
-                            *n = -*n;
-                        }
-                    }
-                    setup.shade_lanes(&eye_lanes, &normal_lanes, &materials[1], &mut back);
-                    for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
-                        out.colors = [front.primary, back.primary];
-                        out.secondary = [front.secondary, back.secondary];
-                    }
-                } else {
-                    for (out, front) in outs.iter_mut().zip(&front) {
-                        out.colors = [front.primary; 2];
-                        out.secondary = [front.secondary; 2];
-                    }
+                let [front, back] = &materials[material as usize];
+                light_lanes(setup, lanes, [front, back], *two_side, outs);
+            } else if let Some(front) = gathered(0) {
+                match (*two_side).then(|| gathered(1)) {
+                    Some(Some(back)) => light_lanes(setup, lanes, [&front, &back], true, outs),
+                    None => light_lanes(setup, lanes, [&front, &front], false, outs),
+                    Some(None) => light_one_at_a_time(setup, lanes, vs, materials, true, outs),
                 }
             } else {
-                for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
-                    let eye = Vec3::new(eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]);
-                    let normal =
-                        Vec3::new(normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]);
-                    let materials = &materials[v.material as usize];
-                    let front = setup.shade(eye, normal, &materials[0]);
-                    let back = if *two_side {
-                        setup.shade(eye, -normal, &materials[1])
-                    } else {
-                        front
-                    };
-                    out.colors = [front.primary, back.primary];
-                    out.secondary = [front.secondary, back.secondary];
-                }
+                light_one_at_a_time(setup, lanes, vs, materials, *two_side, outs);
             }
         }
     }
@@ -328,6 +314,67 @@ impl Transform {
             *fog = self.fog_coord(v, extras, eye);
             self.tex_coords(tex, v, extras, object, eye.unwrap_or(Vec4::ZERO), normal);
         }
+    }
+}
+
+/// A chunk's eye positions and eye normals as lanes.
+type EyeLanes<'a> = (&'a [Lanes; 3], [Lanes; 3]);
+
+/// Lights a chunk's vertices (eye positions and normals `lanes`, materials by face
+/// `[front, back]`, the back lit only when `two_side`) into `outs`' colours, LANES at a
+/// time.
+#[inline(always)]
+fn light_lanes<M: LaneMaterial>(
+    setup: &LightSetup,
+    (eye, mut normal): EyeLanes,
+    [front_material, back_material]: [&M; 2],
+    two_side: bool,
+    outs: &mut [ClipVertex],
+) {
+    let mut front = [LitColor::default(); LANES];
+    setup.shade_lanes(eye, &normal, front_material, &mut front);
+    if two_side {
+        let mut back = [LitColor::default(); LANES];
+        for c in &mut normal {
+            for n in c.iter_mut() {
+                *n = -*n;
+            }
+        }
+        setup.shade_lanes(eye, &normal, back_material, &mut back);
+        for ((out, front), back) in outs.iter_mut().zip(&front).zip(&back) {
+            out.colors = [front.primary, back.primary];
+            out.secondary = [front.secondary, back.secondary];
+        }
+    } else {
+        for (out, front) in outs.iter_mut().zip(&front) {
+            out.colors = [front.primary; 2];
+            out.secondary = [front.secondary; 2];
+        }
+    }
+}
+
+/// [`light_lanes`] one vertex at a time, each with its own `materials` entry (their
+/// shininesses differ).
+fn light_one_at_a_time(
+    setup: &LightSetup,
+    (eye_lanes, normal_lanes): EyeLanes,
+    vs: &[Vertex],
+    materials: &[[Material; 2]],
+    two_side: bool,
+    outs: &mut [ClipVertex],
+) {
+    for (l, (v, out)) in vs.iter().zip(outs.iter_mut()).enumerate() {
+        let eye = Vec3::new(eye_lanes[0][l], eye_lanes[1][l], eye_lanes[2][l]);
+        let normal = Vec3::new(normal_lanes[0][l], normal_lanes[1][l], normal_lanes[2][l]);
+        let materials = &materials[v.material as usize];
+        let front = setup.shade(eye, normal, &materials[0]);
+        let back = if two_side {
+            setup.shade(eye, -normal, &materials[1])
+        } else {
+            front
+        };
+        out.colors = [front.primary, back.primary];
+        out.secondary = [front.secondary, back.secondary];
     }
 }
 
