@@ -259,13 +259,7 @@ impl Context {
     fn tracked_by_color_material(&self) -> impl Iterator<Item = (usize, GLenum)> + Clone {
         let (face, mode) = self.state.color_material;
         let on = self.state.caps.on(GL_COLOR_MATERIAL);
-        let params: &[GLenum] = match mode {
-            GL_AMBIENT_AND_DIFFUSE => &[GL_AMBIENT, GL_DIFFUSE],
-            GL_AMBIENT => &[GL_AMBIENT],
-            GL_DIFFUSE => &[GL_DIFFUSE],
-            GL_SPECULAR => &[GL_SPECULAR],
-            _ => &[GL_EMISSION],
-        };
+        let params = tracked_params(mode);
         let faces = if on { faces(face).unwrap_or(&[]) } else { &[] };
         faces
             .iter()
@@ -275,21 +269,40 @@ impl Context {
     /// Copies the current colour into the tracked material parameters (when
     /// GL_COLOR_MATERIAL is on). Called when the colour, the mode or the enable changes.
     pub fn apply_color_material(&mut self) {
-        let mut tracked = self.tracked_by_color_material().peekable();
-        if tracked.peek().is_none() {
+        // Straight loops rather than `tracked_by_color_material`'s iterator: this runs
+        // at every glColor (quad_strips_color: about 190 instructions a call that way).
+        let (face, mode) = self.state.color_material;
+        if !self.state.caps.on(GL_COLOR_MATERIAL) {
             return;
         }
+        let Ok(faces) = faces(face) else {
+            return;
+        };
         let color = self.state.current.color;
-        for (f, param) in tracked {
-            let m = &mut self.state.materials_mut()[f];
-            match param {
-                GL_AMBIENT => m.ambient = color,
-                GL_DIFFUSE => m.diffuse = color,
-                GL_SPECULAR => m.specular = color,
-                _ => m.emission = color,
+        let materials = self.state.materials_mut();
+        for &f in faces {
+            let m = &mut materials[f];
+            for &param in tracked_params(mode) {
+                *match param {
+                    GL_AMBIENT => &mut m.ambient,
+                    GL_DIFFUSE => &mut m.diffuse,
+                    GL_SPECULAR => &mut m.specular,
+                    _ => &mut m.emission,
+                } = color;
             }
         }
         self.immediate.material_changed(&self.state.materials);
+    }
+}
+
+/// The material parameters GL_COLOR_MATERIAL's `mode` makes follow the colour.
+fn tracked_params(mode: GLenum) -> &'static [GLenum] {
+    match mode {
+        GL_AMBIENT_AND_DIFFUSE => &[GL_AMBIENT, GL_DIFFUSE],
+        GL_AMBIENT => &[GL_AMBIENT],
+        GL_DIFFUSE => &[GL_DIFFUSE],
+        GL_SPECULAR => &[GL_SPECULAR],
+        _ => &[GL_EMISSION],
     }
 }
 
