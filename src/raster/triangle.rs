@@ -461,9 +461,12 @@ impl TriangleSetup {
             dadx: 0.0,
             dady: 0.0,
         };
+        // A flat triangle's colour is `flat_color`: its planes would never be read.
         let mut color = [zero; 4];
-        for (c, out) in color.iter_mut().enumerate() {
-            *out = plane_w([v[0].color[c], v[1].color[c], v[2].color[c]]);
+        if !extras.flat {
+            for (c, out) in color.iter_mut().enumerate() {
+                *out = plane_w([v[0].color[c], v[1].color[c], v[2].color[c]]);
+            }
         }
         let flat_color = extras.flat.then_some(v[0].color);
         let secondary = extras.secondary.as_ref().map(|s| {
