@@ -678,6 +678,7 @@ fn draw_plain(
     let extras = Extras {
         flat: state.flat,
         llvmpipe_depth: !state.y_axis.down,
+        centres_only: state.ops.multisample.is_none(),
         ..Extras::default()
     };
     let mut setup =
@@ -818,6 +819,7 @@ fn fan_extras<'a>(
     let mut extras = Extras {
         flat,
         llvmpipe_depth: !state.y_axis.down,
+        centres_only: state.ops.multisample.is_none(),
         secondary,
         varyings: lighting.map(|_| {
             [

@@ -351,6 +351,10 @@ pub struct Extras<'a> {
     /// The positions are llvmpipe's window's (a framebuffer object's, drawn y up): depth
     /// comes from llvmpipe's own plane (`TriangleSetup::exact_z`).
     pub llvmpipe_depth: bool,
+    /// Coverage is tested at pixel centres only (no multisample rasterization): a
+    /// triangle whose bounding box holds no centre covers nothing and is not set up
+    /// (in quad_strips, the slivers between rows of centres).
+    pub centres_only: bool,
     /// Per-vertex secondary colours, added to the primary colour at each fragment
     /// (GL_SEPARATE_SPECULAR_COLOR).
     pub secondary: Option<[[f32; 4]; 3]>,
@@ -414,6 +418,22 @@ impl TriangleSetup {
         p: &[(i64, i64); 3],
         extras: &Extras,
     ) -> Option<Self> {
+        let min = (
+            p[0].0.min(p[1].0).min(p[2].0),
+            p[0].1.min(p[1].1).min(p[2].1),
+        );
+        let max = (
+            p[0].0.max(p[1].0).max(p[2].0),
+            p[0].1.max(p[1].1).max(p[2].1),
+        );
+        // Pixel i samples at fixed i·ONE (see `snap`): no centre in [lo, hi] when the
+        // largest multiple of ONE at or below hi is below lo (`pixel_bounds` is empty).
+        // First, as it needs the snapped positions only (a triangle failing the checks
+        // below is dropped too).
+        let no_centre = |lo: i64, hi: i64| hi.div_euclid(ONE) * ONE < lo;
+        if extras.centres_only && (no_centre(min.0, max.0) || no_centre(min.1, max.1)) {
+            return None;
+        }
         for v in &v {
             if !(v.pos[0].is_finite()
                 & v.pos[1].is_finite()
@@ -433,8 +453,6 @@ impl TriangleSetup {
             (p[0], p[2], p[1])
         };
         let edges = [Edge::new(p0, p1), Edge::new(p1, p2), Edge::new(p2, p0)];
-        let min = (p0.0.min(p1.0).min(p2.0), p0.1.min(p1.1).min(p2.1));
-        let max = (p0.0.max(p1.0).max(p2.0), p0.1.max(p1.1).max(p2.1));
 
         // Attribute planes from the float positions, relative to vertex 0.
         let (x0, y0) = (v[0].pos[0], v[0].pos[1]);
@@ -1148,6 +1166,27 @@ mod tests {
         }
         out.sort();
         out
+    }
+
+    /// A triangle whose bounding box holds no pixel centre covers nothing, and with
+    /// `centres_only` is not set up; one with a centre on its box's corner is.
+    #[test]
+    fn triangles_between_pixel_centres_are_dropped() {
+        let centres_only = Extras {
+            centres_only: true,
+            ..Extras::default()
+        };
+        let setup = |v: [RasterVertex; 3], extras: &Extras| {
+            TriangleSetup::new([&v[0], &v[1], &v[2]], extras).is_some()
+        };
+        let between = [vertex(0.6, 0.6), vertex(1.4, 0.6), vertex(0.6, 3.0)];
+        assert!(covered(between).is_empty());
+        assert!(setup(between, &Extras::default()));
+        assert!(!setup(between, &centres_only));
+        // A centre (1.5, 1.5) at the box's lower left corner: drawn by the tie rule.
+        let corner = [vertex(1.5, 1.5), vertex(2.4, 1.5), vertex(1.5, 2.4)];
+        assert_eq!(covered(corner), vec![(1, 1)]);
+        assert!(setup(corner, &centres_only));
     }
 
     #[test]
