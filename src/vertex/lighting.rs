@@ -265,102 +265,59 @@ pub const LANES: usize = 8;
 /// One value per lane.
 pub type Lanes = [f32; LANES];
 
-/// A material as [`LightSetup::shade_lanes`] reads it, lane by lane: one [`Material`]
-/// for every lane, or each lane's own colours ([`MaterialLanes`]). Channel `c` (red,
-/// green, blue) of lane `ln`'s colours; the shininess is every lane's (it picks the
-/// specular term's branch for all of them).
-pub trait LaneMaterial {
-    fn ambient(&self, c: usize, ln: usize) -> f32;
-    fn diffuse(&self, c: usize, ln: usize) -> f32;
-    fn specular(&self, c: usize, ln: usize) -> f32;
-    fn emission(&self, c: usize, ln: usize) -> f32;
-    /// The diffuse alpha.
-    fn alpha(&self, ln: usize) -> f32;
-    fn shininess(&self) -> f32;
+/// A value the same in every lane (`f32`) or one per lane ([`Lanes`]).
+pub trait PerLane: Copy {
+    /// Lane `ln`'s value.
+    fn lane(&self, ln: usize) -> f32;
 }
 
-impl LaneMaterial for Material {
+impl PerLane for f32 {
     #[inline(always)]
-    fn ambient(&self, c: usize, _: usize) -> f32 {
-        self.ambient[c]
-    }
-    #[inline(always)]
-    fn diffuse(&self, c: usize, _: usize) -> f32 {
-        self.diffuse[c]
-    }
-    #[inline(always)]
-    fn specular(&self, c: usize, _: usize) -> f32 {
-        self.specular[c]
-    }
-    #[inline(always)]
-    fn emission(&self, c: usize, _: usize) -> f32 {
-        self.emission[c]
-    }
-    #[inline(always)]
-    fn alpha(&self, _: usize) -> f32 {
-        self.diffuse[3]
-    }
-    #[inline(always)]
-    fn shininess(&self) -> f32 {
-        self.shininess
+    fn lane(&self, _: usize) -> f32 {
+        *self
     }
 }
 
-impl LaneMaterial for MaterialLanes {
+impl PerLane for Lanes {
     #[inline(always)]
-    fn ambient(&self, c: usize, ln: usize) -> f32 {
-        self.ambient[c][ln]
-    }
-    #[inline(always)]
-    fn diffuse(&self, c: usize, ln: usize) -> f32 {
-        self.diffuse[c][ln]
-    }
-    #[inline(always)]
-    fn specular(&self, c: usize, ln: usize) -> f32 {
-        self.specular[c][ln]
-    }
-    #[inline(always)]
-    fn emission(&self, c: usize, ln: usize) -> f32 {
-        self.emission[c][ln]
-    }
-    #[inline(always)]
-    fn alpha(&self, ln: usize) -> f32 {
-        self.alpha[ln]
-    }
-    #[inline(always)]
-    fn shininess(&self) -> f32 {
-        self.shininess
+    fn lane(&self, ln: usize) -> f32 {
+        self[ln]
     }
 }
 
-/// LANES vertices' materials with their own colours, as structure of arrays
-/// (`ambient[0]` the red of each lane...), and the shininess they share.
+/// What [`LightSetup::shade_lanes`] reads of LANES vertices' materials: the red, green
+/// and blue of their colours and their diffuse alpha, one [`Material`]'s for every
+/// lane (`C` = `f32`, [`Self::of`]) or each lane's own (`C` = [`Lanes`], as
+/// GL_COLOR_MATERIAL gives each vertex, [`Self::gather`]); and the shininess they
+/// share (it picks the specular term's branch for all lanes).
 #[derive(Clone, Copy, Debug)]
-pub struct MaterialLanes {
-    ambient: [Lanes; 3],
-    diffuse: [Lanes; 3],
-    specular: [Lanes; 3],
-    emission: [Lanes; 3],
-    alpha: Lanes,
+pub struct MaterialLanes<C> {
+    ambient: [C; 3],
+    diffuse: [C; 3],
+    specular: [C; 3],
+    emission: [C; 3],
+    alpha: C,
     shininess: f32,
 }
 
-impl MaterialLanes {
+impl MaterialLanes<f32> {
     /// `material` in every lane.
-    fn splat(material: &Material) -> Self {
-        let c = |v: [f32; 4]| [[v[0]; LANES], [v[1]; LANES], [v[2]; LANES]];
+    #[inline(always)]
+    pub fn of(material: &Material) -> Self {
+        let c = |v: [f32; 4]| [v[0], v[1], v[2]];
         MaterialLanes {
             ambient: c(material.ambient),
             diffuse: c(material.diffuse),
             specular: c(material.specular),
             emission: c(material.emission),
-            alpha: [material.diffuse[3]; LANES],
+            alpha: material.diffuse[3],
             shininess: material.shininess,
         }
     }
+}
 
-    /// Lane `l` with `materials[l]` (GL_COLOR_MATERIAL gives each vertex its own);
-    /// None when their shininesses differ.
+impl MaterialLanes<Lanes> {
+    /// Lane `l` with `materials[l]`; None when their shininesses differ.
     pub fn gather(materials: [&Material; LANES]) -> Option<Self> {
         let shininess = materials[0].shininess;
         if materials
@@ -369,7 +326,14 @@ impl MaterialLanes {
         {
             return None;
         }
-        let mut lanes = MaterialLanes::splat(materials[0]);
+        let mut lanes = MaterialLanes {
+            ambient: [[0.0; LANES]; 3],
+            diffuse: [[0.0; LANES]; 3],
+            specular: [[0.0; LANES]; 3],
+            emission: [[0.0; LANES]; 3],
+            alpha: [0.0; LANES],
+            shininess,
+        };
         for (l, m) in materials.iter().enumerate() {
             for c in 0..3 {
                 lanes.ambient[c][l] = m.ambient[c];
@@ -454,11 +418,11 @@ impl LightSetup {
     /// where it calls it), so each result is bit for bit `shade`'s; the operations run
     /// side by side on vector registers (the AVX2 copy when the CPU has it, see `simd`).
     #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
-    pub fn shade_lanes<M: LaneMaterial>(
+    pub fn shade_lanes<C: PerLane>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &M,
+        material: &MaterialLanes<C>,
         out: &mut [LitColor; LANES],
     ) {
         #[cfg(target_arch = "x86_64")]
@@ -471,22 +435,22 @@ impl LightSetup {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn shade_lanes_avx2<M: LaneMaterial>(
+    fn shade_lanes_avx2<C: PerLane>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &M,
+        material: &MaterialLanes<C>,
         out: &mut [LitColor; LANES],
     ) {
         self.shade_lanes_here(eye, normal, material, out)
     }
 
     #[inline(always)]
-    fn shade_lanes_here<M: LaneMaterial>(
+    fn shade_lanes_here<C: PerLane>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &M,
+        material: &MaterialLanes<C>,
         out: &mut [LitColor; LANES],
     ) {
         let m = material;
@@ -494,7 +458,7 @@ impl LightSetup {
         let mut color = [[0.0f32; LANES]; 3];
         for (c, color) in color.iter_mut().enumerate() {
             for (ln, color) in color.iter_mut().enumerate() {
-                *color = m.emission(c, ln) + m.ambient(c, ln) * model[c];
+                *color = m.emission[c].lane(ln) + m.ambient[c].lane(ln) * model[c];
             }
         }
         let mut specular_sum = [[0.0f32; LANES]; 3];
@@ -561,13 +525,13 @@ impl LightSetup {
                 }
             }
             let shininess_zero_quirk =
-                m.shininess() == 0.0 && (l.spot_cutoff != 180.0 || p.attenuated);
+                m.shininess == 0.0 && (l.spot_cutoff != 180.0 || p.attenuated);
             let mut ambient = [[0.0f32; LANES]; 3];
             let mut diffuse = [[0.0f32; LANES]; 3];
             for c in 0..3 {
                 for ln in 0..LANES {
-                    ambient[c][ln] = m.ambient(c, ln) * l.ambient[c];
-                    diffuse[c][ln] = m.diffuse(c, ln) * l.diffuse[c];
+                    ambient[c][ln] = m.ambient[c].lane(ln) * l.ambient[c];
+                    diffuse[c][ln] = m.diffuse[c].lane(ln) * l.diffuse[c];
                 }
             }
             let n_dot_l = dot_lanes(normal, &to_light);
@@ -579,7 +543,7 @@ impl LightSetup {
             let mut s = [0.0f32; LANES];
             if shininess_zero_quirk {
                 s = powf_where(&facing, &n_dot_l, &n_dot_l);
-            } else if m.shininess() == 0.0 {
+            } else if m.shininess == 0.0 {
                 for ln in 0..LANES {
                     s[ln] = if facing[ln] { 1.0 } else { 0.0 };
                 }
@@ -601,7 +565,7 @@ impl LightSetup {
                 for ln in 0..LANES {
                     powered[ln] = facing[ln] & (n_dot_h[ln] > 0.0);
                 }
-                s = powf_where(&powered, &n_dot_h, &[m.shininess(); LANES]);
+                s = powf_where(&powered, &n_dot_h, &[m.shininess; LANES]);
             }
             // Branch-free selects (`&`, not `&&`), so the loops vectorize.
             let mut lit = [false; LANES];
@@ -631,7 +595,7 @@ impl LightSetup {
                     };
                     let with = color[ln] + factor[ln] * contribution;
                     color[ln] = if lit[ln] { with } else { color[ln] };
-                    let spec = specular_sum[ln] + (fs[ln] * m.specular(c, ln)) * ls;
+                    let spec = specular_sum[ln] + (fs[ln] * m.specular[c].lane(ln)) * ls;
                     specular_sum[ln] = if specular[ln] { spec } else { specular_sum[ln] };
                 }
             }
@@ -652,7 +616,7 @@ impl LightSetup {
         }
         let secondary_alpha = if separate { clamp01(0.0) } else { 0.0 };
         for (ln, o) in out.iter_mut().enumerate() {
-            let alpha = clamp01(m.alpha(ln));
+            let alpha = clamp01(m.alpha.lane(ln));
             o.primary = [primary[0][ln], primary[1][ln], primary[2][ln], alpha];
             o.secondary = [
                 secondary[0][ln],
@@ -768,6 +732,7 @@ mod tests {
                             });
                             let gathered =
                                 MaterialLanes::gather(std::array::from_fn(|l| &own[l])).unwrap();
+                            let one = MaterialLanes::of(material);
                             let materials: [&Material; LANES] = if round % 2 == 1 {
                                 std::array::from_fn(|l| &own[l])
                             } else {
@@ -783,14 +748,14 @@ mod tests {
                                         if round % 2 == 1 {
                                             s.shade_lanes_avx2(&eye, &normal, &gathered, out)
                                         } else {
-                                            s.shade_lanes_avx2(&eye, &normal, material, out)
+                                            s.shade_lanes_avx2(&eye, &normal, &one, out)
                                         }
                                     };
                                 }
                                 if round % 2 == 1 {
                                     s.shade_lanes_here(&eye, &normal, &gathered, out)
                                 } else {
-                                    s.shade_lanes_here(&eye, &normal, material, out)
+                                    s.shade_lanes_here(&eye, &normal, &one, out)
                                 }
                             };
                             let mut lanes = [LitColor::default(); LANES];

@@ -6,7 +6,7 @@
 //! ([`Queued`]) for the batches waiting there.
 
 use super::lighting::{
-    normalize_lanes, LaneMaterial, Lanes, LightSetup, Material, MaterialLanes, LANES,
+    normalize_lanes, Lanes, LightSetup, Material, MaterialLanes, PerLane, LANES,
 };
 use super::texgen::TexCoords;
 use super::{eye_normal, normal_transform, Extras, Tables, Vertex};
@@ -214,7 +214,13 @@ impl Transform {
             };
             if vs.iter().all(|v| v.material == material) {
                 let [front, back] = &materials[material as usize];
-                light_lanes(setup, lanes, [front, back], *two_side, outs);
+                let front = MaterialLanes::of(front);
+                let back = if *two_side {
+                    MaterialLanes::of(back)
+                } else {
+                    front
+                };
+                light_lanes(setup, lanes, [&front, &back], *two_side, outs);
             } else if let Some(front) = gathered(0) {
                 match (*two_side).then(|| gathered(1)) {
                     Some(Some(back)) => light_lanes(setup, lanes, [&front, &back], true, outs),
@@ -324,10 +330,10 @@ type EyeLanes<'a> = (&'a [Lanes; 3], [Lanes; 3]);
 /// `[front, back]`, the back lit only when `two_side`) into `outs`' colours, LANES at a
 /// time.
 #[inline(always)]
-fn light_lanes<M: LaneMaterial>(
+fn light_lanes<C: PerLane>(
     setup: &LightSetup,
     (eye, mut normal): EyeLanes,
-    [front_material, back_material]: [&M; 2],
+    [front_material, back_material]: [&MaterialLanes<C>; 2],
     two_side: bool,
     outs: &mut [ClipVertex],
 ) {
