@@ -265,10 +265,92 @@ pub const LANES: usize = 8;
 /// One value per lane.
 pub type Lanes = [f32; LANES];
 
+/// A value the same in every lane (`f32`) or one per lane ([`Lanes`]).
+pub trait PerLane: Copy {
+    /// Lane `ln`'s value.
+    fn lane(&self, ln: usize) -> f32;
+}
+
+impl PerLane for f32 {
+    #[inline(always)]
+    fn lane(&self, _: usize) -> f32 {
+        *self
+    }
+}
+
+impl PerLane for Lanes {
+    #[inline(always)]
+    fn lane(&self, ln: usize) -> f32 {
+        self[ln]
+    }
+}
+
+/// What [`LightSetup::shade_lanes`] reads of LANES vertices' materials: the red, green
+/// and blue of their colours and their diffuse alpha, one [`Material`]'s for every
+/// lane (`C` = `f32`, [`Self::of`]) or each lane's own (`C` = [`Lanes`], as
+/// GL_COLOR_MATERIAL gives each vertex, [`Self::gather`]); and the shininess they
+/// share (it picks the specular term's branch for all lanes).
+#[derive(Clone, Copy, Debug)]
+pub struct MaterialLanes<C> {
+    ambient: [C; 3],
+    diffuse: [C; 3],
+    specular: [C; 3],
+    emission: [C; 3],
+    alpha: C,
+    shininess: f32,
+}
+
+impl MaterialLanes<f32> {
+    /// `material` in every lane.
+    #[inline(always)]
+    pub fn of(material: &Material) -> Self {
+        let c = |v: [f32; 4]| [v[0], v[1], v[2]];
+        MaterialLanes {
+            ambient: c(material.ambient),
+            diffuse: c(material.diffuse),
+            specular: c(material.specular),
+            emission: c(material.emission),
+            alpha: material.diffuse[3],
+            shininess: material.shininess,
+        }
+    }
+}
+
+impl MaterialLanes<Lanes> {
+    /// Lane `l` with `materials[l]`; None when their shininesses differ.
+    pub fn gather(materials: [&Material; LANES]) -> Option<Self> {
+        let shininess = materials[0].shininess;
+        if materials
+            .iter()
+            .any(|m| m.shininess.to_bits() != shininess.to_bits())
+        {
+            return None;
+        }
+        let mut lanes = MaterialLanes {
+            ambient: [[0.0; LANES]; 3],
+            diffuse: [[0.0; LANES]; 3],
+            specular: [[0.0; LANES]; 3],
+            emission: [[0.0; LANES]; 3],
+            alpha: [0.0; LANES],
+            shininess,
+        };
+        for (l, m) in materials.iter().enumerate() {
+            for c in 0..3 {
+                lanes.ambient[c][l] = m.ambient[c];
+                lanes.diffuse[c][l] = m.diffuse[c];
+                lanes.specular[c][l] = m.specular[c];
+                lanes.emission[c][l] = m.emission[c];
+            }
+            lanes.alpha[l] = m.diffuse[3];
+        }
+        Some(lanes)
+    }
+}
+
 /// `v` normalized per lane as glam's `normalize_or_zero` does it: v · (1 / √((x² + y²) +
 /// z²)), or zero when that factor is not a finite positive number.
 #[inline(always)]
-fn normalize_lanes(v: &[Lanes; 3]) -> [Lanes; 3] {
+pub(super) fn normalize_lanes(v: &[Lanes; 3]) -> [Lanes; 3] {
     scale_or_zero(v, &dot_lanes(v, v).map(f32::sqrt))
 }
 
@@ -283,7 +365,9 @@ fn scale_or_zero(v: &[Lanes; 3], length: &Lanes) -> [Lanes; 3] {
     let mut out = [[0.0; LANES]; 3];
     for c in 0..3 {
         for l in 0..LANES {
-            let ok = (rcp[l].abs() < f32::INFINITY) & (rcp[l] > 0.0);
+            // Finite and positive: the bits of the positive floats below infinity,
+            // tested as integers (as float compares the test came out scalar).
+            let ok = rcp[l].to_bits().wrapping_sub(1) < f32::INFINITY.to_bits() - 1;
             out[c][l] = if ok { v[c][l] * rcp[l] } else { 0.0 };
         }
     }
@@ -328,17 +412,17 @@ fn clamp01(c: f32) -> f32 {
 }
 
 impl LightSetup {
-    /// [`Self::shade`] of LANES vertices with the same material at once: eye positions and
-    /// normals as structure of arrays (`eye[0]` the x of each vertex...). Every lane runs
+    /// [`Self::shade`] of LANES vertices at once: eye positions and normals as structure
+    /// of arrays (`eye[0]` the x of each vertex...), and their materials' colours. Every lane runs
     /// exactly the float operations `shade` runs, in the same order (and [`powf`]
     /// where it calls it), so each result is bit for bit `shade`'s; the operations run
     /// side by side on vector registers (the AVX2 copy when the CPU has it, see `simd`).
     #[allow(unsafe_code)] // calls AVX2 code once its run-time check passed
-    pub fn shade_lanes(
+    pub fn shade_lanes<C: PerLane>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &Material,
+        material: &MaterialLanes<C>,
         out: &mut [LitColor; LANES],
     ) {
         #[cfg(target_arch = "x86_64")]
@@ -351,27 +435,32 @@ impl LightSetup {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn shade_lanes_avx2(
+    fn shade_lanes_avx2<C: PerLane>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &Material,
+        material: &MaterialLanes<C>,
         out: &mut [LitColor; LANES],
     ) {
         self.shade_lanes_here(eye, normal, material, out)
     }
 
     #[inline(always)]
-    fn shade_lanes_here(
+    fn shade_lanes_here<C: PerLane>(
         &self,
         eye: &[Lanes; 3],
         normal: &[Lanes; 3],
-        material: &Material,
+        material: &MaterialLanes<C>,
         out: &mut [LitColor; LANES],
     ) {
         let m = material;
-        let base = v3(m.emission) + v3(m.ambient) * v3(self.model.ambient);
-        let mut color = [[base.x; LANES], [base.y; LANES], [base.z; LANES]];
+        let model = self.model.ambient;
+        let mut color = [[0.0f32; LANES]; 3];
+        for (c, color) in color.iter_mut().enumerate() {
+            for (ln, color) in color.iter_mut().enumerate() {
+                *color = m.emission[c].lane(ln) + m.ambient[c].lane(ln) * model[c];
+            }
+        }
         let mut specular_sum = [[0.0f32; LANES]; 3];
         let to_eye = if self.model.local_viewer {
             let mut minus_eye = [[0.0; LANES]; 3];
@@ -437,12 +526,14 @@ impl LightSetup {
             }
             let shininess_zero_quirk =
                 m.shininess == 0.0 && (l.spot_cutoff != 180.0 || p.attenuated);
-            let ambient = v3(m.ambient) * v3(l.ambient);
-            let diffuse = v3(m.diffuse) * v3(l.diffuse);
-            let (ambient, diffuse) = (
-                [ambient.x, ambient.y, ambient.z],
-                [diffuse.x, diffuse.y, diffuse.z],
-            );
+            let mut ambient = [[0.0f32; LANES]; 3];
+            let mut diffuse = [[0.0f32; LANES]; 3];
+            for c in 0..3 {
+                for ln in 0..LANES {
+                    ambient[c][ln] = m.ambient[c].lane(ln) * l.ambient[c];
+                    diffuse[c][ln] = m.diffuse[c].lane(ln) * l.diffuse[c];
+                }
+            }
             let n_dot_l = dot_lanes(normal, &to_light);
             // The specular power per lane: 0 where there is none.
             let mut facing = [false; LANES];
@@ -486,19 +577,25 @@ impl LightSetup {
                 fs[ln] = factor[ln] * s[ln];
             }
             for c in 0..3 {
-                let (ambient, diffuse) = (ambient[c], diffuse[c]);
-                let (ms, ls) = (m.specular[c], l.specular[c]);
+                let (ambient, diffuse) = (&ambient[c], &diffuse[c]);
+                let ls = l.specular[c];
                 let color = &mut color[c];
                 let specular_sum = &mut specular_sum[c];
+                // Every lane's diffuse term first, then selects: computed under the
+                // select, it made LLVM branch per lane.
+                let mut lit_contribution = [0.0f32; LANES];
+                for ln in 0..LANES {
+                    lit_contribution[ln] = ambient[ln] + diffuse[ln] * n_dot_l[ln];
+                }
                 for ln in 0..LANES {
                     let contribution = if facing[ln] {
-                        ambient + diffuse * n_dot_l[ln]
+                        lit_contribution[ln]
                     } else {
-                        ambient
+                        ambient[ln]
                     };
                     let with = color[ln] + factor[ln] * contribution;
                     color[ln] = if lit[ln] { with } else { color[ln] };
-                    let spec = specular_sum[ln] + (fs[ln] * ms) * ls;
+                    let spec = specular_sum[ln] + (fs[ln] * m.specular[c].lane(ln)) * ls;
                     specular_sum[ln] = if specular[ln] { spec } else { specular_sum[ln] };
                 }
             }
@@ -517,9 +614,9 @@ impl LightSetup {
                 }
             }
         }
-        let alpha = clamp01(m.diffuse[3]);
         let secondary_alpha = if separate { clamp01(0.0) } else { 0.0 };
         for (ln, o) in out.iter_mut().enumerate() {
+            let alpha = clamp01(m.alpha.lane(ln));
             o.primary = [primary[0][ln], primary[1][ln], primary[2][ln], alpha];
             o.secondary = [
                 secondary[0][ln],
@@ -546,6 +643,7 @@ mod tests {
     }
 
     /// `shade_lanes` (both copies) gives bit for bit what `shade` gives per vertex, for
+    /// one material in every lane and for each lane's own colours,
     /// directional, positional, spot and attenuated lights, local and infinite viewers,
     /// separate specular, shininess 0 (and its quirk), and odd inputs (zero normals,
     /// the eye at the light).
@@ -622,20 +720,57 @@ mod tests {
                                 (eye[0][2], eye[1][2], eye[2][2]) = (3.0, 3.0, -4.0);
                                 (eye[0][3], eye[1][3], eye[2][3]) = (0.0, 0.0, 2.0);
                             }
+                            // Odd rounds give each lane its own colours (as
+                            // GL_COLOR_MATERIAL does), gathered.
+                            let mut colour = || [next().abs(), next().abs(), next().abs(), 0.5];
+                            let own: [Material; LANES] = std::array::from_fn(|_| Material {
+                                ambient: colour(),
+                                diffuse: colour(),
+                                specular: colour(),
+                                emission: colour(),
+                                ..*material
+                            });
+                            let gathered =
+                                MaterialLanes::gather(std::array::from_fn(|l| &own[l])).unwrap();
+                            let one = MaterialLanes::of(material);
+                            let materials: [&Material; LANES] = if round % 2 == 1 {
+                                std::array::from_fn(|l| &own[l])
+                            } else {
+                                [material; LANES]
+                            };
+                            // Both kinds through both copies.
+                            let run = |out: &mut [LitColor; LANES], avx2: bool| {
+                                let _ = avx2;
+                                #[cfg(target_arch = "x86_64")]
+                                if avx2 {
+                                    // SAFETY: the caller asked the CPU: it has AVX2.
+                                    return unsafe {
+                                        if round % 2 == 1 {
+                                            s.shade_lanes_avx2(&eye, &normal, &gathered, out)
+                                        } else {
+                                            s.shade_lanes_avx2(&eye, &normal, &one, out)
+                                        }
+                                    };
+                                }
+                                if round % 2 == 1 {
+                                    s.shade_lanes_here(&eye, &normal, &gathered, out)
+                                } else {
+                                    s.shade_lanes_here(&eye, &normal, &one, out)
+                                }
+                            };
                             let mut lanes = [LitColor::default(); LANES];
-                            s.shade_lanes_here(&eye, &normal, material, &mut lanes);
+                            run(&mut lanes, false);
                             #[cfg(target_arch = "x86_64")]
                             let avx2 = std::arch::is_x86_feature_detected!("avx2").then(|| {
                                 let mut out = [LitColor::default(); LANES];
-                                // SAFETY: simd::avx2() not needed: the CPU was just asked, it has AVX2.
-                                unsafe { s.shade_lanes_avx2(&eye, &normal, material, &mut out) };
+                                run(&mut out, true);
                                 out
                             });
                             for l in 0..LANES {
                                 let one = s.shade(
                                     Vec3::new(eye[0][l], eye[1][l], eye[2][l]),
                                     Vec3::new(normal[0][l], normal[1][l], normal[2][l]),
-                                    material,
+                                    materials[l],
                                 );
                                 assert_eq!(
                                     bits(&lanes[l]),
