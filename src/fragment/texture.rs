@@ -1368,6 +1368,26 @@ mod tests {
         assert_eq!(linear8(0.0, Axis::normalized(4), Wrap::Edge), (0, 0, 128));
     }
 
+    /// A `width`×`height` image of `internal_format` with `texels`.
+    pub(super) fn tex_image(
+        internal_format: GLenum,
+        (width, height): (usize, usize),
+        texels: Vec<[u8; 4]>,
+    ) -> TexImage {
+        TexImage {
+            width,
+            height,
+            depth: 1,
+            internal_format,
+            format: crate::texture::InternalFormat::from_gl(internal_format).unwrap(),
+            texels: Arc::new(texels),
+            border: 0,
+            blocks: None,
+            depth_values: None,
+            stencil_values: None,
+        }
+    }
+
     /// A one-row 2D texture of `internal_format` with colour `texels` or depth `values`
     /// sampled with `params` under environment `mode`.
     fn row_texturing(
@@ -1376,19 +1396,9 @@ mod tests {
         params: &TexParams,
         mode: GLenum,
     ) -> Texturing {
-        let format = crate::texture::InternalFormat::from_gl(internal_format).unwrap();
-        let image = TexImage {
-            width: texels.len().max(values.as_ref().map_or(0, Vec::len)),
-            height: 1,
-            depth: 1,
-            internal_format,
-            format,
-            texels: Arc::new(texels),
-            border: 0,
-            blocks: None,
-            depth_values: values.map(Arc::new),
-            stencil_values: None,
-        };
+        let width = texels.len().max(values.as_ref().map_or(0, Vec::len));
+        let mut image = tex_image(internal_format, (width, 1), texels);
+        image.depth_values = values.map(Arc::new);
         let env = Env {
             mode,
             color: [1.0, 0.0, 0.0, 0.5],

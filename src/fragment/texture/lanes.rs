@@ -372,11 +372,11 @@ fn lerp16(a: __m256i, b: __m256i, w: __m256i) -> __m256i {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Dim, Env, TexImage};
+    use super::super::tests::tex_image;
+    use super::super::{Dim, Env};
     use super::*;
     use crate::texture::{InternalFormat, TexParams};
     use crate::types::GLenum;
-    use std::sync::Arc;
 
     /// A mipmapped `width`×`height` texture of `internal_format` with pseudo-random
     /// texels, sampled with `params` under environment `mode`.
@@ -397,18 +397,7 @@ mod tests {
                     format.texel(seed.to_le_bytes())
                 })
                 .collect();
-            levels.push(TexImage {
-                width: w,
-                height: h,
-                depth: 1,
-                internal_format,
-                format,
-                texels: Arc::new(texels),
-                border: 0,
-                blocks: None,
-                depth_values: None,
-                stencil_values: None,
-            });
+            levels.push(tex_image(internal_format, (w, h), texels));
             if (w, h) == (1, 1) {
                 break;
             }
