@@ -1,25 +1,31 @@
-//! The fixed-point sampler and the texture environment eight pixels at a time, in AVX2's
-//! lanes, for the texture most textured triangles draw with (`raster::triangle`'s
-//! textured blocks): a 2D image of 8-bit texels filtered linearly (GL_LINEAR, or
-//! GL_LINEAR_MIPMAP_NEAREST / _LINEAR with GL_LINEAR magnification), wrapped by GL_REPEAT
-//! or GL_CLAMP_TO_EDGE, with no swizzle and no level-of-detail bias or limits, through
-//! GL_MODULATE, GL_REPLACE or GL_DECAL on an RGB or RGBA texture.
+//! The texture lookups and environments most textured triangles draw with, eight pixels
+//! at a time in AVX2's lanes (`raster::triangle`'s lane blocks):
+//!
+//! - a 2D image of 8-bit texels filtered linearly (GL_LINEAR, or GL_LINEAR_MIPMAP_NEAREST
+//!   / _LINEAR with GL_LINEAR magnification), wrapped by GL_REPEAT or GL_CLAMP_TO_EDGE,
+//!   with no swizzle and no level-of-detail bias or limits;
+//! - a 2D depth texture compared to r (a shadow map, as MuJoCo's), GL_NEAREST, clamped;
+//!
+//! through GL_MODULATE, GL_REPLACE or GL_DECAL.
 //!
 //! Every step is the scalar path's arithmetic lane by lane, so the bytes are the same:
-//! a quad's levels come from [`Texturing::levels_of`] itself; the indices and 8-bit
-//! weights are `linear8`'s (rounding half to even by `cvtps2dq`, saturating as the
-//! scalar cast does); the texels are gathered; the lerps are [`Spread::lerp`]'s
-//! `(a·(256 − w) + b·w + 128) >> 8` in 16-bit lanes; the environment is
-//! [`Texturing::apply_env`]'s IEEE operations with `f32::clamp`'s NaN rule.
+//! a quad's levels are [`Texturing::levels_of`]'s and `levels_at`'s choice; the indices
+//! and 8-bit weights are `linear8`'s (rounding half to even by `cvtps2dq`, saturating as
+//! the scalar cast does), a shadow map's `nearestf`'s; the texels are gathered; the
+//! lerps are [`Spread::lerp`]'s `(a·(256 − w) + b·w + 128) >> 8` in 16-bit lanes; depths
+//! are `sample_depth`'s and compared as `DepthSampling::value` compares them; the
+//! environment is [`Texturing::apply_env`]'s IEEE operations with `f32::clamp`'s NaN
+//! rule.
 //!
 //! [`Spread::lerp`]: super::Spread
 
 #![cfg(target_arch = "x86_64")]
 
-use super::{Axis, Base, Filter, Level, LodAdjust, Texturing, Wrap};
+use super::{Axis, Base, Filter, Level, LodAdjust, Mip, Texturing, Wrap};
 use crate::enums::*;
 use crate::framebuffer::YAxis;
-use crate::simd::avx2::store_u32;
+use crate::numeric::FLOAT_DEPTH;
+use crate::simd::avx2::{saturate, store_u32};
 use std::arch::x86_64::*;
 
 /// A texture [`Texturing::lanes`] found the lanes can sample.
@@ -46,26 +52,49 @@ impl Texturing {
     /// [`Texturing::new`].
     pub(super) fn lanes_can_sample(&self) -> bool {
         let env = self.env.combine.is_none()
-            && matches!(self.env.mode, GL_MODULATE | GL_REPLACE | GL_DECAL)
-            && matches!(self.base, Base::Rgb | Base::Rgba);
-        let sampler = self.fixed_point
-            && self.dims == 2
-            && !self.cube
-            && self.swizzle.is_none()
-            && self.depth.is_none()
-            && (self.min, self.mag) == (Filter::Linear, Filter::Linear)
-            && self.lod_adjust == LodAdjust::Off;
+            && matches!(self.env.mode, GL_MODULATE | GL_REPLACE | GL_DECAL);
+        let plain = self.dims == 2 && !self.cube && self.swizzle.is_none();
         // Each level's texels can be gathered at any index the wraps give (below
         // width·height, which fits the gather's i32 index).
-        let gatherable = |l: &Level| {
+        let gatherable = |l: &Level, len: usize| {
             let texels = i64::from(l.width) * i64::from(l.height);
-            l.width > 0 && texels < i64::from(i32::MAX) && l.texels.len() as i64 >= texels
+            l.width > 0 && texels < i64::from(i32::MAX) && len as i64 >= texels
         };
-        env && sampler && self.faces[0].iter().all(gatherable)
+        let levels = &self.faces[0];
+        let sampler = match self.depth {
+            None => {
+                self.fixed_point
+                    && (self.min, self.mag) == (Filter::Linear, Filter::Linear)
+                    && self.lod_adjust == LodAdjust::Off
+                    && levels.iter().all(|l| gatherable(l, l.texels.len()))
+            }
+            Some(depth) => {
+                let stored = |l: &Level| match &l.depth_values {
+                    Some((values, bits)) => {
+                        let bits = u32::from(*bits);
+                        (bits < 32 || bits == FLOAT_DEPTH) && gatherable(l, values.len())
+                    }
+                    None => false,
+                };
+                depth.compare.is_some()
+                    && (self.min, self.mag, self.mip)
+                        == (Filter::Nearest, Filter::Nearest, Mip::None)
+                    && self.wrap[..2]
+                        .iter()
+                        .all(|w| matches!(w, Wrap::Clamp | Wrap::Edge))
+                    && stored(&levels[0])
+            }
+        };
+        env && plain && sampler
     }
 }
 
 impl LaneTexture<'_> {
+    /// Whether a lookup reads r (a shadow map's reference) besides s and t.
+    pub fn reads_r(&self) -> bool {
+        self.0.coords_read() == 3
+    }
+
     /// llvmpipe's y axis in the framebuffer the draw renders into.
     pub fn y_axis(&self) -> YAxis {
         self.0.y_axis
@@ -164,7 +193,7 @@ impl LaneTexture<'_> {
     /// # Safety
     /// The CPU has AVX2 and FMA (`simd::avx2()`).
     #[target_feature(enable = "avx2,fma")]
-    pub fn sample(&self, s: __m256, t: __m256, quads: &QuadLevels) -> __m256i {
+    fn sample(&self, s: __m256, t: __m256, quads: &QuadLevels) -> __m256i {
         let QuadLevels {
             level0,
             level1,
@@ -211,13 +240,17 @@ impl LaneTexture<'_> {
         lerp_texels(lerp_texels(t00, t10, ws), lerp_texels(t01, t11, ws), wt)
     }
 
-    /// The fragment colours `primary` (r, g, b, a lanes) through the environment with
-    /// `texels`: `apply_env`'s table rows for RGB and RGBA textures, clamped.
+    /// The texels (r, g, b, a lanes of floats) at coordinates `str` (s, t and, when
+    /// the texture reads it, r) of the levels `quads` chose, as `sample_lod` gives them.
     ///
     /// # Safety
-    /// The CPU has AVX2 (`simd::avx2()`).
-    #[target_feature(enable = "avx2")]
-    pub fn environment(&self, cf: [__m256; 4], texels: __m256i) -> [__m256; 4] {
+    /// The CPU has AVX2 and FMA (`simd::avx2()`).
+    #[target_feature(enable = "avx2,fma")]
+    pub fn texels(&self, [s, t, r]: [__m256; 3], quads: &QuadLevels) -> [__m256; 4] {
+        if self.0.depth.is_some() {
+            return self.shadow(s, t, r);
+        }
+        let texels = self.sample(s, t, quads);
         let byte = _mm256_set1_epi32(0xFF);
         let unorm = |v: __m256i| {
             _mm256_mul_ps(
@@ -225,27 +258,92 @@ impl LaneTexture<'_> {
                 _mm256_set1_ps(1.0 / 255.0),
             )
         };
-        let t = [
+        [
             unorm(texels),
             unorm(_mm256_srli_epi32::<8>(texels)),
             unorm(_mm256_srli_epi32::<16>(texels)),
             unorm(_mm256_srli_epi32::<24>(texels)),
-        ];
-        let rgba = self.0.base == Base::Rgba;
-        let (c, a) = match self.0.env.mode {
-            GL_REPLACE => ([t[0], t[1], t[2]], if rgba { t[3] } else { cf[3] }),
-            GL_DECAL if rgba => {
+        ]
+    }
+
+    /// A shadow map's texels: the nearest depth (`nearestf` clamped to the image)
+    /// compared to the reference r (clamped to [0, 1] unless the texture is float),
+    /// 1 or 0, where GL_DEPTH_TEXTURE_MODE puts it.
+    #[target_feature(enable = "avx2,fma")]
+    fn shadow(&self, s: __m256, t: __m256, r: __m256) -> [__m256; 4] {
+        let texture = self.0;
+        let level = &texture.faces[0][0];
+        let (Some(depth), Some((values, bits))) = (texture.depth, &level.depth_values) else {
+            return [_mm256_setzero_ps(); 4];
+        };
+        let r = if depth.clamp_reference {
+            saturate(r)
+        } else {
+            r
+        };
+        let i = nearest_clamped(s, level.axes[0]);
+        let j = nearest_clamped(t, level.axes[1]);
+        let stored = gather(
+            values,
+            _mm256_add_epi32(_mm256_mullo_epi32(j, _mm256_set1_epi32(level.width)), i),
+        );
+        let z = if u32::from(*bits) == FLOAT_DEPTH {
+            // `float_depth`: the key's low bits where its top bit is set, else its
+            // complement.
+            let top = _mm256_srai_epi32::<31>(stored);
+            let positive = _mm256_and_si256(stored, _mm256_set1_epi32(i32::MAX));
+            let negative = _mm256_xor_si256(stored, _mm256_set1_epi32(-1));
+            _mm256_castsi256_ps(_mm256_blendv_epi8(negative, positive, top))
+        } else {
+            // Below 2^24: the conversion is exact, then `sample_depth`'s one product.
+            let scale = crate::texture::sample_depth(1, *bits);
+            _mm256_mul_ps(_mm256_cvtepi32_ps(stored), _mm256_set1_ps(scale))
+        };
+        let pass = match depth.compare {
+            Some(GL_LEQUAL) => _mm256_cmp_ps::<_CMP_LE_OQ>(r, z),
+            Some(GL_GEQUAL) => _mm256_cmp_ps::<_CMP_GE_OQ>(r, z),
+            Some(GL_LESS) => _mm256_cmp_ps::<_CMP_LT_OQ>(r, z),
+            Some(GL_GREATER) => _mm256_cmp_ps::<_CMP_GT_OQ>(r, z),
+            Some(GL_EQUAL) => _mm256_cmp_ps::<_CMP_EQ_OQ>(r, z),
+            Some(GL_NOTEQUAL) => _mm256_cmp_ps::<_CMP_NEQ_UQ>(r, z),
+            Some(GL_ALWAYS) => _mm256_castsi256_ps(_mm256_set1_epi32(-1)),
+            _ => _mm256_setzero_ps(),
+        };
+        let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
+        let v = _mm256_and_ps(pass, one);
+        match depth.mode {
+            GL_INTENSITY => [v; 4],
+            GL_ALPHA => [zero, zero, zero, v],
+            GL_RED => [v, zero, zero, one],
+            _ => [v, v, v, one],
+        }
+    }
+
+    /// The fragment colours `cf` (r, g, b, a lanes) through the environment with
+    /// texels `t`: `apply_env`'s table for GL_MODULATE, GL_REPLACE and GL_DECAL,
+    /// clamped.
+    ///
+    /// # Safety
+    /// The CPU has AVX2 (`simd::avx2()`).
+    #[target_feature(enable = "avx2")]
+    pub fn environment(&self, cf: [__m256; 4], t: [__m256; 4]) -> [__m256; 4] {
+        let rgb = |c: [__m256; 4]| [c[0], c[1], c[2]];
+        let modulated = |k: usize| _mm256_mul_ps(cf[k], t[k]);
+        let (c, a) = match (self.0.env.mode, self.0.base) {
+            (GL_REPLACE, Base::Alpha) => (rgb(cf), t[3]),
+            (GL_REPLACE, Base::Luminance | Base::Rgb) => (rgb(t), cf[3]),
+            (GL_REPLACE, _) => (rgb(t), t[3]),
+            (GL_DECAL, Base::Rgb) => (rgb(t), cf[3]),
+            (GL_DECAL, Base::Rgba) => {
                 let lerp = |k: usize| {
                     _mm256_add_ps(cf[k], _mm256_mul_ps(t[3], _mm256_sub_ps(t[k], cf[k])))
                 };
                 ([lerp(0), lerp(1), lerp(2)], cf[3])
             }
-            GL_DECAL => ([t[0], t[1], t[2]], cf[3]),
-            _ => {
-                let modulated = |k: usize| _mm256_mul_ps(cf[k], t[k]);
-                let alpha = if rgba { modulated(3) } else { cf[3] };
-                ([modulated(0), modulated(1), modulated(2)], alpha)
-            }
+            (GL_DECAL, _) => (rgb(cf), cf[3]),
+            (_, Base::Alpha) => (rgb(cf), modulated(3)),
+            (_, Base::Luminance | Base::Rgb) => ([modulated(0), modulated(1), modulated(2)], cf[3]),
+            (_, _) => ([modulated(0), modulated(1), modulated(2)], modulated(3)),
         };
         [
             clamp_unit(c[0]),
@@ -254,6 +352,25 @@ impl LaneTexture<'_> {
             clamp_unit(a),
         ]
     }
+}
+
+/// `nearestf` for GL_CLAMP and GL_CLAMP_TO_EDGE in lanes: ⌊s·scale⌋ saturated to i32
+/// (`cvttps2dq` of the floor, i32::MAX above its range; NaN's i32::MIN clamps to 0 as
+/// the scalar's 0 does), clamped to the image.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn nearest_clamped(s: __m256, Axis { len, scale }: Axis) -> __m256i {
+    let u = _mm256_floor_ps(_mm256_mul_ps(s, _mm256_set1_ps(scale)));
+    let i = _mm256_cvttps_epi32(u);
+    let above = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(
+        u,
+        _mm256_set1_ps(2_147_483_648.0),
+    ));
+    let i = _mm256_blendv_epi8(i, _mm256_set1_epi32(i32::MAX), above);
+    _mm256_min_epi32(
+        _mm256_max_epi32(i, _mm256_setzero_si256()),
+        _mm256_set1_epi32(len - 1),
+    )
 }
 
 /// `f32::clamp(x, 0.0, 1.0)` in lanes: NaN stays NaN.
@@ -325,16 +442,17 @@ fn linear_lanes(s: __m256, Axis { len, scale }: Axis, wrap: Wrap) -> (__m256i, _
     (i0, _mm256_add_epi32(i1, one), w)
 }
 
-/// The texels at `indices` (each below `texels.len()`: they are clamped there).
+/// The 4-byte items at `indices` (each below `items.len()`: they are clamped there).
 #[target_feature(enable = "avx2")]
 #[inline]
 #[allow(unsafe_code)] // the gather reads through a pointer
-fn gather(texels: &[[u8; 4]], indices: __m256i) -> __m256i {
-    let last = _mm256_set1_epi32(texels.len().saturating_sub(1).min(i32::MAX as usize) as i32);
+fn gather<T: Copy>(items: &[T], indices: __m256i) -> __m256i {
+    const { assert!(std::mem::size_of::<T>() == 4) };
+    let last = _mm256_set1_epi32(items.len().saturating_sub(1).min(i32::MAX as usize) as i32);
     let indices = _mm256_min_epu32(indices, last);
-    // SAFETY: every index is at most texels.len() − 1 (unsigned minimum above; `lanes`
-    // admits only non-empty levels), so each 4-byte read is inside `texels`.
-    unsafe { _mm256_i32gather_epi32::<4>(texels.as_ptr().cast(), indices) }
+    // SAFETY: every index is at most items.len() − 1 (unsigned minimum above; `lanes`
+    // admits only non-empty levels), so each 4-byte read is inside `items`.
+    unsafe { _mm256_i32gather_epi32::<4>(items.as_ptr().cast(), indices) }
 }
 
 /// `Spread::lerp` of eight texels towards eight others by weights 0–255 (one a lane):
@@ -377,6 +495,7 @@ mod tests {
     use super::*;
     use crate::texture::{InternalFormat, TexParams};
     use crate::types::GLenum;
+    use std::sync::Arc;
 
     /// A mipmapped `width`×`height` texture of `internal_format` with pseudo-random
     /// texels, sampled with `params` under environment `mode`.
@@ -481,13 +600,112 @@ mod tests {
         assert_eq!(sampled, 3 * 6 * 3 * 40 * 8);
     }
 
+    #[test]
+    #[allow(unsafe_code)] // calls the AVX2 code once its run-time check passed
+    fn lanes_compare_shadow_maps_as_the_scalar_path() {
+        if !crate::simd::avx2() {
+            return;
+        }
+        let funcs = [
+            GL_LEQUAL,
+            GL_GEQUAL,
+            GL_LESS,
+            GL_GREATER,
+            GL_EQUAL,
+            GL_NOTEQUAL,
+            GL_ALWAYS,
+            GL_NEVER,
+        ];
+        let modes = [GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED];
+        let envs = [GL_MODULATE, GL_REPLACE, GL_DECAL];
+        let mut seed = 3u32;
+        let mut sampled = 0;
+        for format in [
+            GL_DEPTH_COMPONENT24,
+            GL_DEPTH_COMPONENT32F,
+            GL_DEPTH_COMPONENT16,
+        ] {
+            for (k, &compare_func) in funcs.iter().enumerate() {
+                let (w, h) = (7, 5);
+                let mut image = tex_image(format, (w, h), vec![[0; 4]; w * h]);
+                let bits = image.format.depth;
+                let values = (0..w * h)
+                    .map(|n| {
+                        let z = n as f32 / (w * h) as f32;
+                        if u32::from(bits) == FLOAT_DEPTH {
+                            crate::numeric::float_depth_key(z)
+                        } else {
+                            (z * crate::texture::depth_max(bits) as f32) as u32
+                        }
+                    })
+                    .collect();
+                image.depth_values = Some(Arc::new(values));
+                let params = TexParams {
+                    min_filter: GL_NEAREST,
+                    mag_filter: GL_NEAREST,
+                    wrap_s: [GL_CLAMP_TO_EDGE, GL_CLAMP][k % 2],
+                    wrap_t: GL_CLAMP_TO_EDGE,
+                    compare_mode: GL_COMPARE_R_TO_TEXTURE,
+                    compare_func,
+                    depth_mode: modes[k % 4],
+                    ..TexParams::default()
+                };
+                let env = Env {
+                    mode: envs[k % 3],
+                    color: [0.0; 4],
+                    lod_bias: 0.0,
+                    combine: None,
+                };
+                let axis = YAxis::window(8);
+                let texture =
+                    Texturing::new(0, Dim::Two, vec![vec![image]], &params, env, axis).unwrap();
+                let lanes = texture.lanes().expect("the lanes sample it");
+                for _ in 0..40 {
+                    let mut str = [[0.0f32; 8]; 3];
+                    for v in str.iter_mut().flatten() {
+                        *v = coordinate(&mut seed) + 0.5;
+                    }
+                    let cf = [0.25, 0.5, 1.0, 0.75];
+                    // SAFETY: simd::avx2() found AVX2 and FMA.
+                    let colors = unsafe { shadow_colors(lanes, &str, cf) };
+                    for (l, color) in colors.iter().enumerate() {
+                        let at = [str[0][l], str[1][l], str[2][l]];
+                        let expected = texture.apply_env(cf, texture.sample(at, None));
+                        assert_eq!(
+                            color.map(f32::to_bits),
+                            expected.map(f32::to_bits),
+                            "{format:#x} {compare_func:#x} lane {l} at {at:?}"
+                        );
+                        sampled += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(sampled, 3 * 8 * 40 * 8);
+    }
+
+    /// The lanes' colours of a shadow map at coordinates `str`.
+    #[target_feature(enable = "avx2,fma")]
+    fn shadow_colors(lanes: LaneTexture, str: &[[f32; 8]; 3], cf: [f32; 4]) -> [[f32; 4]; 8] {
+        use crate::simd::avx2::{load, store};
+        let zero = _mm256_setzero_ps();
+        let none = lanes.quad_levels([zero; 2], [zero; 2]);
+        let texels = lanes.texels(str.map(|c| load(&c)), &none);
+        let rgba = lanes.environment(cf.map(|c| _mm256_set1_ps(c)), texels);
+        let mut channels = [[0.0f32; 8]; 4];
+        for (channel, v) in channels.iter_mut().zip(rgba) {
+            store(v, channel);
+        }
+        std::array::from_fn(|l| [0, 1, 2, 3].map(|c| channels[c][l]))
+    }
+
     /// The lanes' colours of row 0 of a block with rows of coordinates `rows`.
     #[target_feature(enable = "avx2,fma")]
     fn lane_colors(lanes: LaneTexture, rows: &[[[f32; 8]; 2]; 2], cf: [f32; 4]) -> [[f32; 4]; 8] {
         use crate::simd::avx2::{load, store};
         let [top, next] = rows.map(|[s, t]| [load(&s), load(&t)]);
         let levels = lanes.quad_levels(top, next);
-        let texels = lanes.sample(top[0], top[1], &levels);
+        let texels = lanes.texels([top[0], top[1], _mm256_setzero_ps()], &levels);
         let rgba = lanes.environment(cf.map(|c| _mm256_set1_ps(c)), texels);
         let mut channels = [[0.0f32; 8]; 4];
         for (channel, v) in channels.iter_mut().zip(rgba) {

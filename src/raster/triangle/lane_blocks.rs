@@ -16,9 +16,9 @@ use super::blocks::{lane_depth, Centres};
 use super::{ClipRect, Plane, TexPlanes, TriangleSetup, LANES};
 use crate::fragment::lanes::write_colors;
 use crate::fragment::texture::{clamp_unit, LaneTexture, QuadLevels, Stages};
-use crate::fragment::FragmentOps;
+use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{Target, YAxis};
-use crate::simd::avx2::{load, load_u32, plane};
+use crate::simd::avx2::{load, load_u32, plane, store_u32};
 use std::arch::x86_64::*;
 
 /// A plane at eight pixels of one row: `fma(dady, y, fma(dadx, x, a0))`, as
@@ -30,20 +30,44 @@ fn fused_plane(p: &Plane, x: __m256, y: __m256) -> __m256 {
     _mm256_fmadd_ps(_mm256_set1_ps(p.dady), y, along)
 }
 
+/// `FragmentOps::alpha_passes` in lanes: `func.passes(alpha.clamp(0, 1), reference)`,
+/// all bits set where it passes (NaN fails but for GL_NOTEQUAL, as Rust's comparisons).
+#[target_feature(enable = "avx2")]
+#[inline]
+fn alpha_passes(func: CompareFunc, alpha: __m256, reference: f32) -> __m256i {
+    let (a, reference) = (clamp_unit(alpha), _mm256_set1_ps(reference));
+    let passes = match func {
+        CompareFunc::Never => _mm256_setzero_ps(),
+        CompareFunc::Less => _mm256_cmp_ps::<_CMP_LT_OQ>(a, reference),
+        CompareFunc::Equal => _mm256_cmp_ps::<_CMP_EQ_OQ>(a, reference),
+        CompareFunc::LessOrEqual => _mm256_cmp_ps::<_CMP_LE_OQ>(a, reference),
+        CompareFunc::Greater => _mm256_cmp_ps::<_CMP_GT_OQ>(a, reference),
+        CompareFunc::NotEqual => _mm256_cmp_ps::<_CMP_NEQ_UQ>(a, reference),
+        CompareFunc::GreaterOrEqual => _mm256_cmp_ps::<_CMP_GE_OQ>(a, reference),
+        CompareFunc::Always => _mm256_castsi256_ps(_mm256_set1_epi32(-1)),
+    };
+    _mm256_castps_si256(passes)
+}
+
 impl TexPlanes {
-    /// The first stage's s/q and t/q at eight pixels (x, y in llvmpipe's window), and
-    /// 1/w there: [`Self::at`]'s operations.
+    /// The first stage's s/q, t/q and (with `r`, else 0) r/q at eight pixels (x, y in
+    /// llvmpipe's window), and 1/w there: [`Self::at`]'s operations.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn coords_lanes(&self, x: __m256, y: __m256) -> [__m256; 3] {
+    fn coords_lanes(&self, x: __m256, y: __m256, r: bool) -> ([__m256; 3], __m256) {
         let one = _mm256_set1_ps(1.0);
         let oow = _mm256_div_ps(one, fused_plane(&self.shared[0], x, y));
-        let [s, t, q, _] = &self.first;
+        let [s, t, q, r_plane] = &self.first;
         let s = _mm256_mul_ps(fused_plane(s, x, y), oow);
         let t = _mm256_mul_ps(fused_plane(t, x, y), oow);
         let q = _mm256_mul_ps(fused_plane(q, x, y), oow);
         let rq = _mm256_div_ps(one, q);
-        [_mm256_mul_ps(s, rq), _mm256_mul_ps(t, rq), oow]
+        let r = if r {
+            _mm256_mul_ps(_mm256_mul_ps(fused_plane(r_plane, x, y), oow), rq)
+        } else {
+            _mm256_setzero_ps()
+        };
+        ([_mm256_mul_ps(s, rq), _mm256_mul_ps(t, rq), r], oow)
     }
 
     /// The primary colour at eight pixels whose 1/w is `oow`: [`Self::color`]'s
@@ -69,16 +93,16 @@ pub(super) enum Shading<'a> {
 /// coordinates and 1/w, and the quads' levels.
 struct Quads {
     y: [__m256; 2],
-    coords: [[__m256; 3]; 2],
+    coords: [([__m256; 3], __m256); 2],
     levels: QuadLevels,
 }
 
 impl TriangleSetup {
     /// How the lane blocks shade this triangle, drawn with `texture` (the draw's
     /// stages, None or empty for none) and `ops` into `fb`, when they can: the CPU has
-    /// AVX2, there is no stencil, wide colour buffer, alpha test or alpha to coverage,
-    /// logic op, secondary colour, fog, stipple or float depth buffer (the triangle
-    /// blocks' conditions), and there is one texture, which the lanes sample, or none.
+    /// AVX2, there is no stencil, wide colour buffer, alpha to coverage or to one, logic
+    /// op, secondary colour, fog, stipple or 32-bit unorm depth buffer, and there is one
+    /// texture, which the lanes sample, or none.
     pub(super) fn lane_shading<'s>(
         &'s self,
         texture: Option<&'s Stages>,
@@ -90,7 +114,9 @@ impl TriangleSetup {
             && !fb.precision.is_wide()
             && fb.depth.as_ref().is_none_or(|(_, bits)| lane_depth(*bits))
             && ops.stencil.is_none()
-            && !ops.color_before_depth()
+            && ops
+                .multisample
+                .is_none_or(|m| !m.alpha_to_coverage && !m.alpha_to_one)
             && ops.logic_op.is_none()
             && self.secondary.is_none()
             && self.fog.is_none()
@@ -224,6 +250,19 @@ impl TriangleSetup {
             }
             let cy = py as f32 + 0.5 - self.origin.1;
             let mut color = None;
+            // The alpha test decides before the depth test: the colours first.
+            let mut alpha = [!0u32; LANES];
+            if let Some((func, reference)) = ops.alpha_test {
+                let drawn = |(k, spans): (usize, &[Option<(i64, i64)>; 2])| {
+                    mask & 1 << k != 0 && spans[r].is_some_and(|(lo, hi)| lo.max(from) < hi)
+                };
+                if !spans.iter().enumerate().any(drawn) {
+                    continue;
+                }
+                let rgba =
+                    *color.insert(self.lane_colors(shading, &mut quads, (x, rows, r), (&cx, cy)));
+                store_u32(alpha_passes(func, rgba[3], reference), &mut alpha);
+            }
             for (k, (copy, spans)) in copies.iter().zip(spans).enumerate() {
                 // Lane l is drawn when bit l of `covered` is set.
                 let Some((lo, hi)) = spans[r].filter(|_| mask & 1 << k != 0) else {
@@ -233,7 +272,11 @@ impl TriangleSetup {
                 let mut pass = [0u32; LANES];
                 for (l, pass) in pass.iter_mut().enumerate() {
                     let l = l as i64;
-                    *pass = if l >= lo && l < hi { !0 } else { 0 };
+                    *pass = if l >= lo && l < hi {
+                        alpha[l as usize]
+                    } else {
+                        0
+                    };
                 }
                 let target: &mut Target = if k == 0 { &mut *fb } else { &mut more[k - 1] };
                 let row = (py - target.y0 as i64) as usize * target.width + start as usize;
@@ -313,14 +356,15 @@ impl TriangleSetup {
             Some(quads) => quads,
             None => {
                 let y = rows.map(|row| _mm256_set1_ps(planes.axis.row(row) as f32));
-                let coords = [planes.coords_lanes(x, y[0]), planes.coords_lanes(x, y[1])];
-                let [[s0, t0, _], [s1, t1, _]] = coords;
+                let with_r = texture.reads_r();
+                let coords = [0, 1].map(|k| planes.coords_lanes(x, y[k], with_r));
+                let [([s0, t0, _], _), ([s1, t1, _], _)] = coords;
                 let levels = texture.quad_levels([s0, t0], [s1, t1]);
                 quads.insert(Quads { y, coords, levels })
             }
         };
-        let [s, t, oow] = quads.coords[r];
-        let texels = texture.sample(s, t, &quads.levels);
+        let (str, oow) = quads.coords[r];
+        let texels = texture.texels(str, &quads.levels);
         let primary = match flat {
             Some(flat) => flat,
             None => planes.color_lanes(x, quads.y[r], oow),
