@@ -50,14 +50,18 @@ fn alpha_passes(func: CompareFunc, alpha: __m256, reference: f32) -> __m256i {
 }
 
 impl TexPlanes {
-    /// The first stage's s/q, t/q and (with `r`, else 0) r/q at eight pixels (x, y in
-    /// llvmpipe's window), and 1/w there: [`Self::at`]'s operations.
+    /// Stage `stage`'s (0 or 1) s/q, t/q and (with `r`, else 0) r/q at eight pixels
+    /// (x, y in llvmpipe's window), and 1/w there: [`Self::at`]'s operations.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn coords_lanes(&self, x: __m256, y: __m256, r: bool) -> ([__m256; 3], __m256) {
+    fn coords_lanes(&self, stage: usize, x: __m256, y: __m256, r: bool) -> ([__m256; 3], __m256) {
         let one = _mm256_set1_ps(1.0);
         let oow = _mm256_div_ps(one, fused_plane(&self.shared[0], x, y));
-        let [s, t, q, r_plane] = &self.first;
+        let [s, t, q, r_plane] = if stage == 0 {
+            &self.first
+        } else {
+            &self.second
+        };
         let s = _mm256_mul_ps(fused_plane(s, x, y), oow);
         let t = _mm256_mul_ps(fused_plane(t, x, y), oow);
         let q = _mm256_mul_ps(fused_plane(q, x, y), oow);
@@ -83,18 +87,19 @@ impl TexPlanes {
 /// Where a block's colours come from.
 #[derive(Clone, Copy)]
 pub(super) enum Shading<'a> {
-    /// The one stage's texture, which the lanes sample, through the environment.
-    Textured(&'a TexPlanes, LaneTexture<'a>),
+    /// The draw's one or two stages, whose textures the lanes sample, through their
+    /// environments in turn.
+    Textured(&'a TexPlanes, LaneTexture<'a>, Option<LaneTexture<'a>>),
     /// No texture: the flat colour, llvmpipe's colour planes, or the interpolated one.
     Plain,
 }
 
-/// What a textured block knows of its quads: each row's llvmpipe y, the rows'
-/// coordinates and 1/w, and the quads' levels.
+/// What a textured block knows of its quads: each row's llvmpipe y and 1/w, and each
+/// stage's coordinates of the rows and the quads' levels.
 struct Quads {
     y: [__m256; 2],
-    coords: [([__m256; 3], __m256); 2],
-    levels: QuadLevels,
+    oow: [__m256; 2],
+    stages: [Option<([[__m256; 3]; 2], QuadLevels)>; 2],
 }
 
 impl TriangleSetup {
@@ -128,10 +133,18 @@ impl TriangleSetup {
             return Some(Shading::Plain);
         };
         let mut stages = stages.iter();
-        let (Some(stage), None) = (stages.next(), stages.next()) else {
+        let (Some(first), second, None) = (stages.next(), stages.next(), stages.next()) else {
             return None;
         };
-        Some(Shading::Textured(self.tex.as_ref()?, stage.lanes()?))
+        let second = match second {
+            Some(stage) => Some(stage.lanes()?),
+            None => None,
+        };
+        Some(Shading::Textured(
+            self.tex.as_ref()?,
+            first.lanes()?,
+            second,
+        ))
     }
 
     /// Draws the triangle's pixels inside `band` in 8×2 blocks (see the module), into
@@ -161,7 +174,7 @@ impl TriangleSetup {
         );
         // Quads are llvmpipe's for a texture's levels; without one, any pairs of rows.
         let axis = match shading {
-            Shading::Textured(_, texture) => texture.y_axis(),
+            Shading::Textured(_, texture, _) => texture.y_axis(),
             Shading::Plain => YAxis::object(0),
         };
         // A block at the right edge moves left to stay inside the row (quad-aligned).
@@ -330,8 +343,8 @@ impl TriangleSetup {
         let flat = self
             .flat_color
             .map(|[r, g, b, a]| [r, g, b, a].map(|c| _mm256_set1_ps(c)));
-        let (planes, texture) = match shading {
-            Shading::Textured(planes, texture) => (planes, texture),
+        let (planes, units) = match shading {
+            Shading::Textured(planes, first, second) => (planes, [Some(first), second]),
             Shading::Plain => {
                 if let Some(flat) = flat {
                     return flat;
@@ -356,19 +369,29 @@ impl TriangleSetup {
             Some(quads) => quads,
             None => {
                 let y = rows.map(|row| _mm256_set1_ps(planes.axis.row(row) as f32));
-                let with_r = texture.reads_r();
-                let coords = [0, 1].map(|k| planes.coords_lanes(x, y[k], with_r));
-                let [([s0, t0, _], _), ([s1, t1, _], _)] = coords;
-                let levels = texture.quad_levels([s0, t0], [s1, t1]);
-                quads.insert(Quads { y, coords, levels })
+                let mut oow = [_mm256_setzero_ps(); 2];
+                let stages = [0, 1].map(|stage| {
+                    let texture = units[stage]?;
+                    let with_r = texture.reads_r();
+                    let mut coords = [[_mm256_setzero_ps(); 3]; 2];
+                    for (k, row) in coords.iter_mut().enumerate() {
+                        (*row, oow[k]) = planes.coords_lanes(stage, x, y[k], with_r);
+                    }
+                    let [[s0, t0, _], [s1, t1, _]] = coords;
+                    Some((coords, texture.quad_levels([s0, t0], [s1, t1])))
+                });
+                quads.insert(Quads { y, oow, stages })
             }
         };
-        let (str, oow) = quads.coords[r];
-        let texels = texture.texels(str, &quads.levels);
-        let primary = match flat {
+        let mut color = match flat {
             Some(flat) => flat,
-            None => planes.color_lanes(x, quads.y[r], oow),
+            None => planes.color_lanes(x, quads.y[r], quads.oow[r]),
         };
-        texture.environment(primary, texels)
+        for (texture, stage) in units.iter().zip(&quads.stages) {
+            if let (Some(texture), Some((coords, levels))) = (texture, stage) {
+                color = texture.environment(color, texture.texels(coords[r], levels));
+            }
+        }
+        color
     }
 }
