@@ -190,6 +190,29 @@ impl Stencil {
         let new = op.apply(*stored, self.reference);
         *stored = (*stored & !self.write_mask) | (new & self.write_mask);
     }
+
+    /// The stencil test of a fragment over `stored`, with the update a failure makes:
+    /// whether it passes.
+    #[inline]
+    pub fn test(&self, stored: &mut u8) -> bool {
+        if self.passes(*stored) {
+            return true;
+        }
+        self.update(self.fail, stored);
+        false
+    }
+
+    /// The update of `stored` by a fragment that passed the stencil test, after its
+    /// depth test.
+    #[inline]
+    pub fn after_depth(&self, depth_passed: bool, stored: &mut u8) {
+        let op = if depth_passed {
+            self.depth_pass
+        } else {
+            self.depth_fail
+        };
+        self.update(op, stored);
+    }
 }
 
 /// The fragment state of one draw.
@@ -345,27 +368,22 @@ impl FragmentOps {
             .stencil
             .and_then(|st| fb.stencil.as_mut().map(|buffer| (st, &mut buffer[index])));
         if let Some((st, stored)) = stencil.as_mut() {
-            if !st.passes(**stored) {
-                st.update(st.fail, stored);
+            if !st.test(stored) {
                 return false;
             }
         }
+        let mut passed = true;
         if let (Some(func), Some((values, bits))) = (self.depth_test, fb.depth.as_mut()) {
             let z = crate::framebuffer::quantize_fragment_depth(z, *bits);
-            if !func.passes(z, values[index]) {
-                if let Some((st, stored)) = stencil {
-                    st.update(st.depth_fail, stored);
-                }
-                return false;
-            }
-            if self.depth_write {
+            passed = func.passes(z, values[index]);
+            if passed && self.depth_write {
                 values[index] = z;
             }
         }
         if let Some((st, stored)) = stencil {
-            st.update(st.depth_pass, stored);
+            st.after_depth(passed, stored);
         }
-        true
+        passed
     }
 
     /// Whether every per-fragment colour operation is off (no alpha test, blend or

@@ -105,7 +105,7 @@ struct Quads {
 impl TriangleSetup {
     /// How the lane blocks shade this triangle, drawn with `texture` (the draw's
     /// stages, None or empty for none) and `ops` into `fb`, when they can: the CPU has
-    /// AVX2, there is no stencil, wide colour buffer, alpha to coverage or to one, logic
+    /// AVX2, there is no wide colour buffer, alpha to coverage or to one, logic
     /// op, secondary colour, fog, stipple or 32-bit unorm depth buffer, and there is one
     /// texture, which the lanes sample, or none.
     pub(super) fn lane_shading<'s>(
@@ -118,7 +118,6 @@ impl TriangleSetup {
             && fb.width >= LANES
             && !fb.precision.is_wide()
             && fb.depth.as_ref().is_none_or(|(_, bits)| lane_depth(*bits))
-            && ops.stencil.is_none()
             && ops
                 .multisample
                 .is_none_or(|m| !m.alpha_to_coverage && !m.alpha_to_one)
@@ -293,6 +292,20 @@ impl TriangleSetup {
                 }
                 let target: &mut Target = if k == 0 { &mut *fb } else { &mut more[k - 1] };
                 let row = (py - target.y0 as i64) as usize * target.width + start as usize;
+                // The stencil test lane by lane (a failure's update made), then the
+                // depth test in lanes, then the updates of the lanes that passed the
+                // stencil test, as `FragmentOps::depth_stencil` orders them per pixel.
+                let stencil = ops.stencil.zip(target.stencil.as_deref_mut());
+                let stencil = stencil.map(|(st, buffer)| {
+                    let stored = &mut buffer[row..row + LANES];
+                    for (pass, stored) in pass.iter_mut().zip(stored.iter_mut()) {
+                        if *pass != 0 && !st.test(stored) {
+                            *pass = 0;
+                        }
+                    }
+                    (st, pass)
+                });
+                let mut any = true;
                 if let (Some(func), Some((values, bits))) = (ops.depth_test, target.depth.as_mut())
                 {
                     let stored: &mut [u32; LANES] = (&mut values[row..row + LANES])
@@ -305,9 +318,19 @@ impl TriangleSetup {
                         y: py as f32,
                         offset: copy.exact_z_samples.1,
                     };
-                    if !copy.depth_avx2(at, (func, *bits, ops.depth_write), stored, &mut pass) {
-                        continue;
+                    any = copy.depth_avx2(at, (func, *bits, ops.depth_write), stored, &mut pass);
+                }
+                if let (Some((st, tested)), Some(buffer)) = (stencil, target.stencil.as_deref_mut())
+                {
+                    let stored = &mut buffer[row..row + LANES];
+                    for l in 0..LANES {
+                        if tested[l] != 0 {
+                            st.after_depth(pass[l] != 0, &mut stored[l]);
+                        }
                     }
+                }
+                if !any {
+                    continue;
                 }
                 if ops.count {
                     target.samples += pass.iter().map(|&m| u64::from(m & 1)).sum::<u64>();
