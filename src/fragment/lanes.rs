@@ -8,7 +8,7 @@
 #![cfg(target_arch = "x86_64")]
 
 use super::blend::Blend;
-use super::{to_unorm8, FragmentOps};
+use super::{to_unorm8, CompareFunc, FragmentOps};
 use crate::enums::*;
 use crate::simd::avx2::saturate;
 use crate::types::GLenum;
@@ -57,6 +57,26 @@ pub fn write_colors(
     );
     // SAFETY: `pixels` is eight writable 4-byte pixels; the store is unaligned.
     unsafe { _mm256_storeu_si256(pixels.as_mut_ptr().cast(), merged) };
+}
+
+/// [`CompareFunc::passes`]`(a, b)` in lanes, all bits set where it passes: Rust's float
+/// comparisons (NaN fails but for GL_NOTEQUAL).
+///
+/// # Safety
+/// The CPU has AVX2 (`simd::avx2()`).
+#[target_feature(enable = "avx2")]
+#[inline]
+pub fn passes(func: CompareFunc, a: __m256, b: __m256) -> __m256 {
+    match func {
+        CompareFunc::Never => _mm256_setzero_ps(),
+        CompareFunc::Less => _mm256_cmp_ps::<_CMP_LT_OQ>(a, b),
+        CompareFunc::Equal => _mm256_cmp_ps::<_CMP_EQ_OQ>(a, b),
+        CompareFunc::LessOrEqual => _mm256_cmp_ps::<_CMP_LE_OQ>(a, b),
+        CompareFunc::Greater => _mm256_cmp_ps::<_CMP_GT_OQ>(a, b),
+        CompareFunc::NotEqual => _mm256_cmp_ps::<_CMP_NEQ_UQ>(a, b),
+        CompareFunc::GreaterOrEqual => _mm256_cmp_ps::<_CMP_GE_OQ>(a, b),
+        CompareFunc::Always => _mm256_castsi256_ps(_mm256_set1_epi32(-1)),
+    }
 }
 
 /// `to_unorm8` in lanes: c·(255/256) + 2^15 of the saturated c, its low byte.

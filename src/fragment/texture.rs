@@ -616,9 +616,7 @@ impl Texturing {
     /// the level of detail: the quad's first pixel (its first row in llvmpipe's
     /// window), its right neighbour and the one in the quad's next row there.
     pub fn quad(&self, x: i64, y: i64) -> [(i64, i64); 3] {
-        let axis = self.y_axis;
-        let first_row = axis.row(y) & !1;
-        let (top, next) = (axis.row(first_row), axis.row(first_row + 1));
+        let [top, next] = self.y_axis.quad_rows(y);
         let x0 = x & !1;
         [(x0, top), (x0 + 1, top), (x0, next)]
     }

@@ -66,6 +66,14 @@ impl YAxis {
         }
     }
 
+    /// The GL rows of the 2×2 quads holding GL row `row` (quads are aligned in
+    /// llvmpipe's rows): the quads' first row there, then the next.
+    #[inline]
+    pub fn quad_rows(self, row: i64) -> [i64; 2] {
+        let first = self.row(row) & !1;
+        [self.row(first), self.row(first + 1)]
+    }
+
     /// GL rows `y0..y1` as llvmpipe's rows, inclusive (lowest first).
     #[inline]
     pub fn rows(self, y0: i32, y1: i32) -> (i64, i64) {

@@ -1093,10 +1093,9 @@ impl TriangleSetup {
         let color_first = ops.color_before_depth();
         let mut py = y_start;
         while py < y_end {
-            // The lower (in GL rows) of the two rows of py's quads.
-            let first = axis.row(py) & !1;
-            let lower = axis.row(first).min(axis.row(first + 1));
-            let pair = py == lower && py + 1 < y_end;
+            // py's quads' two rows are drawn together when py is the lower of them.
+            let [top, next] = axis.quad_rows(py);
+            let pair = py == top.min(next) && py + 1 < y_end;
             let row = |py| self.quad_row(py, (x_start, x_end), (y0, width));
             let rows = [row(py), if pair { row(py + 1) } else { None }];
             py += 1 + i64::from(pair);

@@ -23,6 +23,8 @@
 
 use super::{Axis, Base, Filter, Level, LodAdjust, Mip, Texturing, Wrap};
 use crate::enums::*;
+use crate::fragment::lanes::passes;
+use crate::fragment::CompareFunc;
 use crate::framebuffer::YAxis;
 use crate::numeric::FLOAT_DEPTH;
 use crate::simd::avx2::{saturate, store_u32};
@@ -39,6 +41,19 @@ pub struct QuadLevels {
     level0: __m256i,
     level1: __m256i,
     weight: __m256i,
+}
+
+impl QuadLevels {
+    /// One level a lane, `level`.
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn single(level: __m256i) -> QuadLevels {
+        QuadLevels {
+            level0: level,
+            level1: level,
+            weight: _mm256_setzero_si256(),
+        }
+    }
 }
 
 impl Texturing {
@@ -112,11 +127,7 @@ impl LaneTexture<'_> {
         let texture = self.0;
         let zero = _mm256_setzero_si256();
         if !texture.needs_lod() {
-            return QuadLevels {
-                level0: zero,
-                level1: zero,
-                weight: zero,
-            };
+            return QuadLevels::single(zero);
         }
         let levels = &texture.faces[0];
         let (w, h) = (levels[0].width as f32, levels[0].height as f32);
@@ -146,15 +157,10 @@ impl LaneTexture<'_> {
         let rho2 = _mm256_blendv_ps(larger, y, _mm256_cmp_ps::<_CMP_UNORD_Q>(x, x));
         let bits = _mm256_castps_si256(rho2);
         let biased = _mm256_and_si256(_mm256_srli_epi32::<23>(bits), _mm256_set1_epi32(0xFF));
-        if texture.mip != super::Mip::Linear {
+        if texture.mip != Mip::Linear {
             // ⌊(e + 1) / 2⌋, clamped to the levels.
             let ipart = _mm256_srai_epi32::<1>(_mm256_sub_epi32(biased, _mm256_set1_epi32(126)));
-            let level = _mm256_min_epi32(_mm256_max_epi32(ipart, zero), last);
-            return QuadLevels {
-                level0: level,
-                level1: level,
-                weight: zero,
-            };
+            return QuadLevels::single(_mm256_min_epi32(_mm256_max_epi32(ipart, zero), last));
         }
         // λ = ½·fast_log2(ρ²): exponent + mantissa − 1.
         let exponent = _mm256_cvtepi32_ps(_mm256_sub_epi32(biased, _mm256_set1_epi32(127)));
@@ -299,16 +305,9 @@ impl LaneTexture<'_> {
             let scale = crate::texture::sample_depth(1, *bits);
             _mm256_mul_ps(_mm256_cvtepi32_ps(stored), _mm256_set1_ps(scale))
         };
-        let pass = match depth.compare {
-            Some(GL_LEQUAL) => _mm256_cmp_ps::<_CMP_LE_OQ>(r, z),
-            Some(GL_GEQUAL) => _mm256_cmp_ps::<_CMP_GE_OQ>(r, z),
-            Some(GL_LESS) => _mm256_cmp_ps::<_CMP_LT_OQ>(r, z),
-            Some(GL_GREATER) => _mm256_cmp_ps::<_CMP_GT_OQ>(r, z),
-            Some(GL_EQUAL) => _mm256_cmp_ps::<_CMP_EQ_OQ>(r, z),
-            Some(GL_NOTEQUAL) => _mm256_cmp_ps::<_CMP_NEQ_UQ>(r, z),
-            Some(GL_ALWAYS) => _mm256_castsi256_ps(_mm256_set1_epi32(-1)),
-            _ => _mm256_setzero_ps(),
-        };
+        // `DepthSampling::value`'s `r FUNC z` (any other enum: never).
+        let func = depth.compare.and_then(CompareFunc::from_gl);
+        let pass = passes(func.unwrap_or(CompareFunc::Never), r, z);
         let (zero, one) = (_mm256_setzero_ps(), _mm256_set1_ps(1.0));
         let v = _mm256_and_ps(pass, one);
         match depth.mode {
@@ -361,12 +360,7 @@ impl LaneTexture<'_> {
 #[inline]
 fn nearest_clamped(s: __m256, Axis { len, scale }: Axis) -> __m256i {
     let u = _mm256_floor_ps(_mm256_mul_ps(s, _mm256_set1_ps(scale)));
-    let i = _mm256_cvttps_epi32(u);
-    let above = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(
-        u,
-        _mm256_set1_ps(2_147_483_648.0),
-    ));
-    let i = _mm256_blendv_epi8(i, _mm256_set1_epi32(i32::MAX), above);
+    let i = saturated_above(_mm256_cvttps_epi32(u), u);
     _mm256_min_epi32(
         _mm256_max_epi32(i, _mm256_setzero_si256()),
         _mm256_set1_epi32(len - 1),
@@ -385,18 +379,26 @@ pub fn clamp_unit(x: __m256) -> __m256 {
     _mm256_blendv_ps(low, one, _mm256_cmp_ps::<_CMP_GT_OQ>(low, one))
 }
 
+/// `converted`, the i32 conversion of `x` by `cvtps2dq` or `cvttps2dq` (i32::MIN out of
+/// range), with i32::MAX where x ≥ 2^31, as Rust's saturating cast gives.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn saturated_above(converted: __m256i, x: __m256) -> __m256i {
+    let above = _mm256_cmp_ps::<_CMP_GE_OQ>(x, _mm256_set1_ps(2_147_483_648.0));
+    _mm256_blendv_epi8(
+        converted,
+        _mm256_set1_epi32(i32::MAX),
+        _mm256_castps_si256(above),
+    )
+}
+
 /// `round_even_i32` in lanes: `cvtps2dq` rounds half to even (the default rounding
 /// mode) and gives i32::MIN out of range; the scalar cast saturates above and takes NaN
 /// to 0.
 #[target_feature(enable = "avx2")]
 #[inline]
 fn round_even_i32(x: __m256) -> __m256i {
-    let rounded = _mm256_cvtps_epi32(x);
-    let above = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GE_OQ>(
-        x,
-        _mm256_set1_ps(2_147_483_648.0),
-    ));
-    let rounded = _mm256_blendv_epi8(rounded, _mm256_set1_epi32(i32::MAX), above);
+    let rounded = saturated_above(_mm256_cvtps_epi32(x), x);
     _mm256_and_si256(
         rounded,
         _mm256_castps_si256(_mm256_cmp_ps::<_CMP_ORD_Q>(x, x)),

@@ -14,7 +14,7 @@
 
 use super::blocks::{lane_depth, Centres};
 use super::{ClipRect, Plane, TexPlanes, TriangleSetup, LANES};
-use crate::fragment::lanes::write_colors;
+use crate::fragment::lanes::{passes, write_colors};
 use crate::fragment::texture::{clamp_unit, LaneTexture, QuadLevels, Stages};
 use crate::fragment::{CompareFunc, FragmentOps};
 use crate::framebuffer::{Target, YAxis};
@@ -31,32 +31,35 @@ fn fused_plane(p: &Plane, x: __m256, y: __m256) -> __m256 {
 }
 
 /// `FragmentOps::alpha_passes` in lanes: `func.passes(alpha.clamp(0, 1), reference)`,
-/// all bits set where it passes (NaN fails but for GL_NOTEQUAL, as Rust's comparisons).
+/// all bits set where it passes.
 #[target_feature(enable = "avx2")]
 #[inline]
 fn alpha_passes(func: CompareFunc, alpha: __m256, reference: f32) -> __m256i {
-    let (a, reference) = (clamp_unit(alpha), _mm256_set1_ps(reference));
-    let passes = match func {
-        CompareFunc::Never => _mm256_setzero_ps(),
-        CompareFunc::Less => _mm256_cmp_ps::<_CMP_LT_OQ>(a, reference),
-        CompareFunc::Equal => _mm256_cmp_ps::<_CMP_EQ_OQ>(a, reference),
-        CompareFunc::LessOrEqual => _mm256_cmp_ps::<_CMP_LE_OQ>(a, reference),
-        CompareFunc::Greater => _mm256_cmp_ps::<_CMP_GT_OQ>(a, reference),
-        CompareFunc::NotEqual => _mm256_cmp_ps::<_CMP_NEQ_UQ>(a, reference),
-        CompareFunc::GreaterOrEqual => _mm256_cmp_ps::<_CMP_GE_OQ>(a, reference),
-        CompareFunc::Always => _mm256_castsi256_ps(_mm256_set1_epi32(-1)),
-    };
-    _mm256_castps_si256(passes)
+    let reference = _mm256_set1_ps(reference);
+    _mm256_castps_si256(passes(func, clamp_unit(alpha), reference))
 }
 
 impl TexPlanes {
-    /// Stage `stage`'s (0 or 1) s/q, t/q and (with `r`, else 0) r/q at eight pixels
-    /// (x, y in llvmpipe's window), and 1/w there: [`Self::at`]'s operations.
+    /// 1/w at eight pixels (x, y in llvmpipe's window), as [`Self::at`] and
+    /// [`Self::color`] compute it.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn coords_lanes(&self, stage: usize, x: __m256, y: __m256, r: bool) -> ([__m256; 3], __m256) {
+    fn oow_lanes(&self, x: __m256, y: __m256) -> __m256 {
+        _mm256_div_ps(_mm256_set1_ps(1.0), fused_plane(&self.shared[0], x, y))
+    }
+
+    /// Stage `stage`'s (0 or 1) s/q, t/q and (with `r`, else 0) r/q at eight pixels
+    /// (x, y in llvmpipe's window) whose 1/w is `oow`: [`Self::at`]'s operations.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn coords_lanes(
+        &self,
+        stage: usize,
+        (x, y): (__m256, __m256),
+        oow: __m256,
+        r: bool,
+    ) -> [__m256; 3] {
         let one = _mm256_set1_ps(1.0);
-        let oow = _mm256_div_ps(one, fused_plane(&self.shared[0], x, y));
         let [s, t, q, r_plane] = if stage == 0 {
             &self.first
         } else {
@@ -71,7 +74,7 @@ impl TexPlanes {
         } else {
             _mm256_setzero_ps()
         };
-        ([_mm256_mul_ps(s, rq), _mm256_mul_ps(t, rq), r], oow)
+        [_mm256_mul_ps(s, rq), _mm256_mul_ps(t, rq), r]
     }
 
     /// The primary colour at eight pixels whose 1/w is `oow`: [`Self::color`]'s
@@ -106,8 +109,8 @@ impl TriangleSetup {
     /// How the lane blocks shade this triangle, drawn with `texture` (the draw's
     /// stages, None or empty for none) and `ops` into `fb`, when they can: the CPU has
     /// AVX2, there is no wide colour buffer, alpha to coverage or to one, logic
-    /// op, secondary colour, fog, stipple or 32-bit unorm depth buffer, and there is one
-    /// texture, which the lanes sample, or none.
+    /// op, secondary colour, fog, stipple or 32-bit unorm depth buffer, and there are one
+    /// or two textures, which the lanes sample, or none.
     pub(super) fn lane_shading<'s>(
         &'s self,
         texture: Option<&'s Stages>,
@@ -183,8 +186,7 @@ impl TriangleSetup {
         while py < y_end {
             // The window rows of py's quads: their first row in llvmpipe's window, then
             // the next; py and the row above it are drawn together when both are.
-            let first = axis.row(py) & !1;
-            let rows = [axis.row(first), axis.row(first + 1)];
+            let rows = axis.quad_rows(py);
             let pair = py == rows[0].min(rows[1]) && py + 1 < y_end;
             let (mut lo, mut hi) = (i64::MAX, i64::MIN);
             for (copy, spans) in copies.iter().zip(spans.iter_mut()) {
@@ -375,9 +377,7 @@ impl TriangleSetup {
                 if let Some(planes) = &self.tex {
                     // llvmpipe's colour planes ([`Extras::exact_color`]).
                     let y = _mm256_set1_ps(planes.axis.row(rows[r]) as f32);
-                    let oow =
-                        _mm256_div_ps(_mm256_set1_ps(1.0), fused_plane(&planes.shared[0], x, y));
-                    return planes.color_lanes(x, y, oow);
+                    return planes.color_lanes(x, y, planes.oow_lanes(x, y));
                 }
                 let cx = load(cx);
                 let p = &self.inv_w;
@@ -392,14 +392,12 @@ impl TriangleSetup {
             Some(quads) => quads,
             None => {
                 let y = rows.map(|row| _mm256_set1_ps(planes.axis.row(row) as f32));
-                let mut oow = [_mm256_setzero_ps(); 2];
+                let oow = y.map(|y| planes.oow_lanes(x, y));
                 let stages = [0, 1].map(|stage| {
                     let texture = units[stage]?;
                     let with_r = texture.reads_r();
-                    let mut coords = [[_mm256_setzero_ps(); 3]; 2];
-                    for (k, row) in coords.iter_mut().enumerate() {
-                        (*row, oow[k]) = planes.coords_lanes(stage, x, y[k], with_r);
-                    }
+                    let coords =
+                        [0, 1].map(|k| planes.coords_lanes(stage, (x, y[k]), oow[k], with_r));
                     let [[s0, t0, _], [s1, t1, _]] = coords;
                     Some((coords, texture.quad_levels([s0, t0], [s1, t1])))
                 });
